@@ -1,0 +1,23 @@
+# The seed paper's Table 1 is compiled into the program so that `accelcal demo` runs from any
+# directory; `accelcal demo --data FILE` reads another copy.
+set(SEED_TABLE ${PROJECT_SOURCE_DIR}/examples/yu-xiong-2018/table1.csv)
+file(READ ${SEED_TABLE} ACCELCAL_SEED_TABLE1_CSV)
+configure_file(seed_data.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/seed_data.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SEED_TABLE})
+
+add_library(accelcal_cli STATIC
+  text_table.cpp
+  tumble_fit.cpp
+  fit_output.cpp
+  cmd_fit.cpp
+  cmd_demo.cpp)
+target_include_directories(accelcal_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                                               ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(accelcal_cli PUBLIC
+  accelcal::core accelcal::model accelcal::fit accelcal::uncertainty accelcal::stats accelcal::io
+  CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+accelcal_warnings(accelcal_cli)
+
+add_executable(accelcal main.cpp)
+target_link_libraries(accelcal PRIVATE accelcal_cli)
+accelcal_warnings(accelcal)

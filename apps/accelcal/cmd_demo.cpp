@@ -1,0 +1,244 @@
+// `accelcal demo`: the seed paper [YuXiong2018] end to end, from its Table 1.
+#include <fmt/format.h>
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "accelcal/core/units.hpp"
+#include "accelcal/uncertainty/published_budget.hpp"
+#include "accelcal/uncertainty/type_b.hpp"
+#include "commands.hpp"
+#include "fit_output.hpp"
+#include "seed_data.hpp"
+#include "seed_paper.hpp"
+#include "text_table.hpp"
+
+namespace accelcal::cli {
+
+namespace {
+
+namespace paper = seed_paper;
+
+struct DemoArgs {
+  std::string data;
+  bool json = false;
+};
+
+io::TumbleData load_table1(const DemoArgs& a) {
+  if (!a.data.empty())
+    return io::read_tumble_csv_file(a.data);
+  std::istringstream in(kSeedTable1Csv);
+  return io::read_tumble_csv(in, kSeedTable1Name);
+}
+
+uncertainty::PublishedK1Inputs published_inputs(bool as_printed) {
+  uncertainty::PublishedK1Inputs in;
+  in.resistance_ohm = paper::resistance_ohm;
+  if (as_printed) {
+    in.u_level_angle_rad = paper::u_level_rad;
+    in.u_output_V = paper::u_output_V;
+    in.u_indexing_angle_rad = paper::u_angle_rad;
+    in.u_resistance_ohm = paper::u_resistance_ohm;
+  } else {
+    // The same sources from their bounds, with no intermediate rounding.
+    using uncertainty::rectangular_std_uncertainty;
+    using uncertainty::root_sum_of_squares;
+    in.u_level_angle_rad = rectangular_std_uncertainty(paper::level_bound_rad);
+    in.u_output_V = rectangular_std_uncertainty(paper::dmm_bound_V);
+    in.u_indexing_angle_rad = units::arcsec_to_rad(
+        root_sum_of_squares(rectangular_std_uncertainty(paper::encoder_ruling_arcsec),
+                            rectangular_std_uncertainty(paper::encoder_count_arcsec)));
+    in.u_resistance_ohm =
+        root_sum_of_squares(rectangular_std_uncertainty(paper::resistor_dmm_bound_ohm),
+                            rectangular_std_uncertainty(paper::resistor_tempco_bound_ohm));
+  }
+  return in;
+}
+
+Json budget_json(const uncertainty::PublishedK1Budget& b, const char* basis) {
+  Json terms = Json::array();
+  for (const auto& t : b.terms) {
+    terms.push_back(Json{{"source", t.source},
+                         {"equation", t.equation},
+                         {"std_uncertainty", t.u_input},
+                         {"input_unit", t.input_unit},
+                         {"sensitivity", t.sensitivity},
+                         {"multiplicity", t.multiplicity},
+                         {"contribution_A_per_g", t.contribution_A_per_g}});
+  }
+  return Json{{"basis", basis},
+              {"terms", std::move(terms)},
+              {"u_c_A_per_g", b.u_c_A_per_g},
+              {"coverage_factor", b.coverage_factor},
+              {"expanded_mA_per_g", units::A_per_g_to_mA_per_g(b.expanded_A_per_g)}};
+}
+
+void print_table1(std::ostream& out, const io::TumbleData& data, const FitReport& report) {
+  TextTable t;
+  t.column("unit", TextTable::Align::left).column("run");
+  for (const char* h : {"E0 (mV)", "E90 (mV)", "E180 (mV)", "E270 (mV)"})
+    t.column(h);
+  t.column("K1 (mA/g)").column("K1 paper (mA/g)").column("difference (mA/g)");
+  for (std::size_t i = 0; i < report.fits.size(); ++i) {
+    const auto& f = report.fits[i];
+    const auto& run = data.runs[i];
+    std::vector<std::string> cells{f.unit, std::to_string(f.run)};
+    // Voltages at 0/90/180/270 deg, whatever the order of the file's positions.
+    const auto out = four_point_outputs(data, run, 1.0, 1e-6);
+    for (double e_V : {out.at_0_A, out.at_90_A, out.at_180_A, out.at_270_A}) {
+      cells.push_back(fmt::format("{:.4f}", e_V / units::milli));
+    }
+    const double k1 = reported_value(f.result, 0);
+    cells.push_back(fmt::format("{:.9f}", k1));
+    std::string ref = "—";
+    std::string diff = "—";
+    for (const auto& r : f.references) {
+      if (r.quantity == "K1") {
+        const double v = units::A_per_g_to_mA_per_g(r.value_si);
+        ref = fmt::format("{:.6f}", v);
+        diff = fmt::format("{:+.2e}", k1 - v);
+      }
+    }
+    cells.push_back(ref);
+    cells.push_back(diff);
+    t.row(std::move(cells));
+  }
+  t.print(out);
+}
+
+// Type A statistics of the paper's own K1 column, to show which formula its figures used.
+std::vector<double> paper_k1_column(const io::TumbleData& data, const std::string& unit) {
+  std::vector<double> v;
+  for (const auto& run : data.runs) {
+    if (run.unit != unit)
+      continue;
+    for (const auto& r : run.references) {
+      if (r.quantity == "K1")
+        v.push_back(units::A_per_g_to_mA_per_g(r.value_si));
+    }
+  }
+  return v;
+}
+
+void print_repeatability(std::ostream& out, const io::TumbleData& data, const FitReport& report) {
+  TextTable t;
+  t.column("unit", TextTable::Align::left)
+      .column("K1 from", TextTable::Align::left)
+      .column("n")
+      .column("s (n−1)")
+      .column("σ (n), population")
+      .column("range")
+      .column("paper: s")
+      .column("paper: range");
+  for (const auto& s : report.summaries) {
+    if (s.quantity != "k1_mA_per_g")
+      continue;
+    std::string paper_s = "—";
+    std::string paper_range = "—";
+    for (const auto& p : paper::repeatability) {
+      if (s.unit == p.unit) {
+        paper_s = fmt::format("{:.1e}", p.std_deviation_mA_per_g);
+        paper_range = fmt::format("{:.1e}", p.range_mA_per_g);
+      }
+    }
+    t.row({s.unit, "data (eq. 7)", std::to_string(s.summary.n), fmt::format("{:.2e}", *s.summary.s),
+           fmt::format("{:.2e}", s.population_std_deviation),
+           fmt::format("{:.2e}", s.summary.range), paper_s, paper_range});
+    const auto column = paper_k1_column(data, s.unit);
+    if (column.size() > 1) {
+      const auto c = stats::summarize(column);
+      t.row({s.unit, "paper's column", std::to_string(c.n), fmt::format("{:.2e}", *c.s),
+             fmt::format("{:.2e}", stats::population_std_deviation(column)),
+             fmt::format("{:.2e}", c.range), paper_s, paper_range});
+    }
+  }
+  t.print(out);
+}
+
+void print_budget(std::ostream& out, const uncertainty::PublishedK1Budget& printed,
+                  const uncertainty::PublishedK1Budget& exact) {
+  TextTable t;
+  t.column("source", TextTable::Align::left)
+      .column("paper", TextTable::Align::left)
+      .column("u(x)")
+      .column("unit", TextTable::Align::left)
+      .column("|c| (A/g per unit)")
+      .column("|c|·u (A/g)")
+      .column("× in eq. 18");
+  for (const auto& term : printed.terms) {
+    t.row({term.source, term.equation, fmt::format("{:.2g}", term.u_input), term.input_unit,
+           fmt::format("{:.3g}", std::abs(term.sensitivity)),
+           fmt::format("{:.3g}", term.contribution_A_per_g), std::to_string(term.multiplicity)});
+  }
+  t.print(out);
+  out << fmt::format(
+      "\n  u_c(K1) = sqrt(2 u²(θ0) + 4 u²(E) + 4 u²(a) + 2 u²(R))        (eq. 18)\n"
+      "          = {:.3g} A/g from the paper's rounded u(x); published: {:.1e} A/g\n"
+      "          = {:.3g} A/g from the same bounds without rounding\n"
+      "  U(K1)   = k u_c, k = 2: as published {:.1e} mA/g = 2 × 2.6e-8 A/g; the paper truncates "
+      "u_c\n"
+      "          to two digits (2 × u_c from the rounded u(x) = {:.2e} mA/g)\n",
+      printed.u_c_A_per_g, paper::u_c_A_per_g, exact.u_c_A_per_g, paper::expanded_mA_per_g,
+      units::A_per_g_to_mA_per_g(printed.expanded_A_per_g));
+}
+
+int run_demo(const DemoArgs& a) {
+  const io::TumbleData data = load_table1(a);
+  FitSettings settings;
+  settings.resistance_ohm = paper::resistance_ohm;
+  const FitReport report = fit_tumble_data(data, settings);
+  const auto printed = uncertainty::published_k1_budget(published_inputs(true));
+  const auto exact = uncertainty::published_k1_budget(published_inputs(false));
+
+  if (a.json) {
+    Json j = fit_report_json(data, settings, report);
+    j["published_budget"] = budget_json(printed, "the paper's rounded standard uncertainties");
+    j["published_budget_unrounded"] = budget_json(exact, "the paper's bounds, no rounding");
+    std::cout << j.dump(2) << '\n';
+    return 0;
+  }
+
+  std::cout << "accelcal demo — Yu & Xiong 2018, \"Repeated test error analysis of the "
+               "accelerometer scale factor\"\n"
+               "Four-point tumble of two quartz-flexure accelerometers, 8 runs each, R = 500 ohm, "
+               "theta0 = 0.\nData: "
+            << data.file << "\n\n";
+
+  std::cout << "1. Table 1 recomputed: K1 = [cos θ0 (E90 − E270) − sin θ0 (E180 − E0)] / (2 g R) "
+               "(paper eq. 7)\n";
+  print_table1(std::cout, data, report);
+  std::cout << "  The paper's K1 column is not exactly what eq. 7 gives from its printed outputs;\n"
+               "  accelcal computes from the data and shows the difference.\n\n";
+
+  std::cout << "2. All coefficients of every run (four-point closed form)\n";
+  print_fit_table(std::cout, report, settings.options.mounting);
+
+  std::cout << "\n3. Repeatability of K1 (mA/g)\n";
+  print_repeatability(std::cout, data, report);
+  std::cout << "  The paper's figures match the population formula (divisor n) applied to its own\n"
+               "  K1 column; the experimental standard deviation of JCGM 100 4.2.2 divides by "
+               "n − 1.\n\n";
+
+  std::cout << "4. The paper's K1 budget, as published (§3, eq. 18)\n";
+  print_budget(std::cout, printed, exact);
+  std::cout << "  This is the paper's arithmetic reproduced as published: fixed multiplicities,\n"
+               "  nominal outputs, R counted twice, no correlation (see docs/yu-xiong-2018.md).\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_demo_command(CLI::App& app, Action& action) {
+  auto args = std::make_shared<DemoArgs>();
+  CLI::App* cmd =
+      app.add_subcommand("demo", "The seed paper (Yu & Xiong 2018) end to end from its Table 1");
+  cmd->add_option("--data", args->data,
+                  "Read Table 1 from this file instead of the copy built into the program");
+  cmd->add_flag("--json", args->json, "Write JSON instead of tables");
+  cmd->footer("Example:\n  accelcal demo\n  accelcal demo --json > demo.json");
+  cmd->callback([args, &action] { action = [args] { return run_demo(*args); }; });
+}
+
+}  // namespace accelcal::cli

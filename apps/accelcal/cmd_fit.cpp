@@ -1,0 +1,101 @@
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include "accelcal/core/error.hpp"
+#include "accelcal/core/gravity.hpp"
+#include "commands.hpp"
+#include "fit_output.hpp"
+
+namespace accelcal::cli {
+
+namespace {
+
+struct FitArgs {
+  std::string file;
+  std::optional<double> resistance_ohm;
+  double level_angle_rad = 0.0;
+  std::optional<double> gravity_g;
+  std::optional<double> latitude_deg;
+  double height_m = 0.0;
+  std::string mounting = "oa";
+  double angle_tolerance_deg = 1e-3;
+  bool json = false;
+};
+
+int run_fit(const FitArgs& a) {
+  FitSettings settings;
+  settings.resistance_ohm = a.resistance_ohm;
+  settings.options.level_angle_rad = a.level_angle_rad;
+  settings.options.angle_tolerance_deg = a.angle_tolerance_deg;
+  settings.options.mounting = a.mounting == "pa" ? model::Mounting::pendulous_axis_along_head
+                                                 : model::Mounting::output_axis_along_head;
+  if (a.latitude_deg) {
+    settings.options.gravity_g = gravity::normal_gravity_g(*a.latitude_deg, a.height_m);
+  } else if (a.gravity_g) {
+    settings.options.gravity_g = *a.gravity_g;
+  }
+
+  const io::TumbleData data = io::read_tumble_csv_file(a.file);
+  const FitReport report = fit_tumble_data(data, settings);
+  bool all_usable = true;
+  for (const auto& f : report.fits)
+    all_usable = all_usable && f.result.usable;
+
+  if (a.json) {
+    std::cout << fit_report_json(data, settings, report).dump(2) << '\n';
+    return all_usable ? 0 : 1;
+  }
+  std::cout << "accelcal fit: " << data.file << " ("
+            << (data.form == io::TumbleForm::long_form ? "long" : "wide") << " form, outputs in "
+            << data.output_unit << ")\n"
+            << "  four-point closed form; ";
+  if (settings.resistance_ohm)
+    std::cout << "R = " << *settings.resistance_ohm << " ohm, ";
+  std::cout << "theta0 = " << settings.options.level_angle_rad
+            << " rad, g = " << settings.options.gravity_g << " g_n, mounting "
+            << model::to_string(settings.options.mounting) << "\n\n";
+  print_fit_table(std::cout, report, settings.options.mounting);
+  std::cout << "\nRepeatability per unit (Type A, s with divisor n − 1, JCGM 100 4.2):\n";
+  print_summary_table(std::cout, report);
+  std::cout << "\nWhat four points cannot separate:\n";
+  for (const auto& l : fit::four_point_limitations(settings.options.mounting)) {
+    std::cout << "  - " << l << '\n';
+  }
+  return all_usable ? 0 : 1;
+}
+
+}  // namespace
+
+void add_fit_command(CLI::App& app, Action& action) {
+  auto args = std::make_shared<FitArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "fit", "Fit K1, K0, K2 and the misalignment of every run in a tumble data file");
+  cmd->add_option("FILE", args->file, "Tumble data, long or wide form CSV (docs/formats.md)")
+      ->required();
+  cmd->add_option("--resistance-ohm", args->resistance_ohm,
+                  "Sampling resistor R in ohm; required when the outputs are voltages");
+  cmd->add_option("--level-angle-rad", args->level_angle_rad,
+                  "Base level angle theta0 in rad (default 0)");
+  auto* g = cmd->add_option("--gravity-g", args->gravity_g,
+                            "Local gravity in units of g_n = 9.80665 m/s^2 (default 1)");
+  auto* lat = cmd->add_option("--latitude-deg", args->latitude_deg,
+                              "Use GRS80 normal gravity at this geodetic latitude instead");
+  cmd->add_option("--height-m", args->height_m,
+                  "Ellipsoidal height for --latitude-deg, m (default 0)")
+      ->needs(lat);
+  g->excludes(lat);
+  cmd->add_option("--mounting", args->mounting,
+                  "oa: output axis along the head axis (default); pa: pendulous axis")
+      ->check(CLI::IsMember({"oa", "pa"}));
+  cmd->add_option("--angle-tolerance-deg", args->angle_tolerance_deg,
+                  "How far a recorded angle may be from 0/90/180/270 deg (default 0.001)");
+  cmd->add_flag("--json", args->json, "Write JSON (docs/json.md) instead of tables");
+  cmd->footer(
+      "Example:\n"
+      "  accelcal fit examples/yu-xiong-2018/table1.csv --resistance-ohm 500\n"
+      "  accelcal fit readings.csv --resistance-ohm 500 --level-angle-rad 2e-5 --json");
+  cmd->callback([args, &action] { action = [args] { return run_fit(*args); }; });
+}
+
+}  // namespace accelcal::cli

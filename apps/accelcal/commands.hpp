@@ -1,0 +1,16 @@
+// The subcommands of the accelcal program. Each adds itself to the application and sets the
+// action that main() runs after parsing. Actions return the exit status: 0 ok, 1 a failed check
+// (e.g. an unusable result), 2 bad input (accelcal::Error, caught in main).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace accelcal::cli {
+
+using Action = std::function<int()>;
+
+void add_fit_command(CLI::App& app, Action& action);
+void add_demo_command(CLI::App& app, Action& action);
+
+}  // namespace accelcal::cli

@@ -1,0 +1,16 @@
+# accelcal_module(NAME SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
+# One library target per module, aliased accelcal::NAME. A module may use only the
+# modules it names, so the build enforces the direction of dependencies.
+function(accelcal_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Werror)
+endfunction()
+
+function(accelcal_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(accelcal_${name} STATIC ${M_SOURCES})
+  add_library(accelcal::${name} ALIAS accelcal_${name})
+  target_include_directories(accelcal_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(accelcal_${name} PUBLIC ${M_PUBLIC_DEPS} PRIVATE ${M_PRIVATE_DEPS})
+  set_target_properties(accelcal_${name} PROPERTIES OUTPUT_NAME accelcal_${name})
+  accelcal_warnings(accelcal_${name})
+endfunction()

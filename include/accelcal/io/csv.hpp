@@ -1,0 +1,53 @@
+// A small, strict CSV reader (RFC 4180 subset) that remembers where every field came from, so
+// that errors can name the file, line, column and field.
+//
+// Accepted: a UTF-8 byte-order mark, LF or CRLF line ends, blank lines, lines whose first
+// character is '#' (comments), double-quoted fields with "" as an escaped quote (a quoted field
+// may not span lines). Whitespace around a field is trimmed.
+#pragma once
+
+#include <cstddef>
+#include <istream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "accelcal/core/error.hpp"
+
+namespace accelcal::io {
+
+struct CsvField {
+  std::string text;
+  std::size_t column = 0;  ///< 1-based character column where the field starts
+};
+
+struct CsvRow {
+  std::size_t line = 0;  ///< 1-based line number in the file
+  std::vector<CsvField> fields;
+};
+
+struct CsvTable {
+  std::string file;  ///< name used in messages
+  CsvRow header;
+  std::vector<CsvRow> rows;
+
+  /// Index of a header name, or -1.
+  int column_index(std::string_view name) const;
+  /// Location of field `index` of `row` (for error messages), naming the header field.
+  SourceLocation where(const CsvRow& row, std::size_t index) const;
+};
+
+/// Reads a table: first non-blank, non-comment line is the header; every data row must have as
+/// many fields as the header. Throws accelcal::Error with the location on malformed input,
+/// including an empty file.
+CsvTable read_csv(std::istream& in, const std::string& file_name);
+CsvTable read_csv_file(const std::string& path);
+
+/// Parses a whole field as a finite decimal number; throws accelcal::Error naming the location
+/// and what was expected otherwise (empty, not a number, trailing characters, NaN, infinity).
+double parse_number(const CsvTable& table, const CsvRow& row, std::size_t index);
+
+/// Parses a whole field as an integer in [lo, hi]; throws accelcal::Error otherwise.
+long parse_integer(const CsvTable& table, const CsvRow& row, std::size_t index, long lo, long hi);
+
+}  // namespace accelcal::io

@@ -1,0 +1,25 @@
+# Modules and the direction of their dependencies:
+#   core -> model -> fit -> uncertainty;  stats -> core;  io -> core, stats
+accelcal_module(core
+  SOURCES core/error.cpp core/gravity.cpp core/units.cpp)
+
+accelcal_module(model
+  SOURCES model/static_model.cpp
+  PUBLIC_DEPS accelcal::core)
+
+accelcal_module(fit
+  SOURCES fit/four_point.cpp
+  PUBLIC_DEPS accelcal::model)
+
+accelcal_module(uncertainty
+  SOURCES uncertainty/published_budget.cpp uncertainty/type_b.cpp
+  PUBLIC_DEPS accelcal::fit)
+
+accelcal_module(stats
+  SOURCES stats/summary.cpp
+  PUBLIC_DEPS accelcal::core)
+
+accelcal_module(io
+  SOURCES io/csv.cpp io/tumble_data.cpp
+  PUBLIC_DEPS accelcal::core
+  PRIVATE_DEPS accelcal::stats)

@@ -1,0 +1,196 @@
+#include "accelcal/io/csv.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+
+namespace accelcal::io {
+
+namespace {
+
+bool is_space(char c) {
+  return c == ' ' || c == '\t';
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && is_space(s.front()))
+    s.remove_prefix(1);
+  while (!s.empty() && is_space(s.back()))
+    s.remove_suffix(1);
+  return s;
+}
+
+// Splits one line into fields, recording the 1-based start column of each.
+CsvRow split_line(std::string_view line, std::size_t line_no, const std::string& file) {
+  CsvRow row;
+  row.line = line_no;
+  std::size_t i = 0;
+  const std::size_t n = line.size();
+  while (true) {
+    std::size_t start = i;
+    while (start < n && is_space(line[start]))
+      ++start;
+    CsvField field;
+    field.column = start + 1;
+    if (start < n && line[start] == '"') {
+      std::string text;
+      std::size_t j = start + 1;
+      bool closed = false;
+      while (j < n) {
+        if (line[j] == '"') {
+          if (j + 1 < n && line[j + 1] == '"') {
+            text += '"';
+            j += 2;
+            continue;
+          }
+          closed = true;
+          ++j;
+          break;
+        }
+        text += line[j++];
+      }
+      if (!closed) {
+        throw Error("unterminated quoted field: a closing '\"' is missing on this line",
+                    SourceLocation{file, line_no, start + 1, ""});
+      }
+      while (j < n && is_space(line[j]))
+        ++j;
+      if (j < n && line[j] != ',') {
+        throw Error("unexpected character after a quoted field: expected ',' or end of line",
+                    SourceLocation{file, line_no, j + 1, ""});
+      }
+      field.text = std::move(text);
+      row.fields.push_back(std::move(field));
+      if (j >= n)
+        break;
+      i = j + 1;
+    } else {
+      std::size_t comma = line.find(',', i);
+      std::size_t end = comma == std::string_view::npos ? n : comma;
+      field.text = std::string(trim(line.substr(i, end - i)));
+      row.fields.push_back(std::move(field));
+      if (comma == std::string_view::npos)
+        break;
+      i = comma + 1;
+    }
+  }
+  return row;
+}
+
+}  // namespace
+
+int CsvTable::column_index(std::string_view name) const {
+  for (std::size_t i = 0; i < header.fields.size(); ++i) {
+    if (header.fields[i].text == name)
+      return static_cast<int>(i);
+  }
+  return -1;
+}
+
+SourceLocation CsvTable::where(const CsvRow& row, std::size_t index) const {
+  SourceLocation loc{file, row.line, 0, ""};
+  if (index < row.fields.size())
+    loc.column = row.fields[index].column;
+  if (index < header.fields.size())
+    loc.field = header.fields[index].text;
+  return loc;
+}
+
+CsvTable read_csv(std::istream& in, const std::string& file_name) {
+  CsvTable table;
+  table.file = file_name;
+  std::string line;
+  std::size_t line_no = 0;
+  bool have_header = false;
+  while (std::getline(in, line)) {
+    ++line_no;
+    std::string_view view(line);
+    if (line_no == 1 && view.starts_with("\xEF\xBB\xBF"))
+      view.remove_prefix(3);
+    if (!view.empty() && view.back() == '\r')
+      view.remove_suffix(1);
+    if (trim(view).empty() || view.front() == '#')
+      continue;
+    if (view.find('\0') != std::string_view::npos) {
+      throw Error("line contains a NUL byte: this is not a text CSV file",
+                  SourceLocation{file_name, line_no, 0, ""});
+    }
+    CsvRow row = split_line(view, line_no, file_name);
+    if (!have_header) {
+      for (const auto& f : row.fields) {
+        if (f.text.empty()) {
+          throw Error("empty column name in the header",
+                      SourceLocation{file_name, line_no, f.column, ""});
+        }
+      }
+      table.header = std::move(row);
+      have_header = true;
+      continue;
+    }
+    if (row.fields.size() != table.header.fields.size()) {
+      throw Error("row has " + std::to_string(row.fields.size()) + " fields, the header has " +
+                      std::to_string(table.header.fields.size()),
+                  SourceLocation{file_name, line_no, 0, ""});
+    }
+    table.rows.push_back(std::move(row));
+  }
+  if (in.bad())
+    throw Error("read error", SourceLocation{file_name, line_no, 0, ""});
+  if (!have_header) {
+    throw Error("file is empty: expected a header line naming the columns",
+                SourceLocation{file_name, 1, 1, ""});
+  }
+  return table;
+}
+
+CsvTable read_csv_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw Error("cannot open file for reading", SourceLocation{path, 0, 0, ""});
+  return read_csv(in, path);
+}
+
+double parse_number(const CsvTable& table, const CsvRow& row, std::size_t index) {
+  const std::string& text = row.fields.at(index).text;
+  const SourceLocation loc = table.where(row, index);
+  if (text.empty())
+    throw Error("missing value: expected a number", loc);
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  if (*first == '+') {  // from_chars does not take a leading '+'
+    ++first;
+    if (first == last || *first == '+' || *first == '-') {
+      throw Error("'" + text + "' is not a number: expected a decimal such as 99.9047", loc);
+    }
+  }
+  double value = 0.0;
+  const auto [ptr, ec] = std::from_chars(first, last, value);
+  if (ec == std::errc::result_out_of_range) {
+    throw Error("number '" + text + "' is out of the range of a double", loc);
+  }
+  if (ec != std::errc() || ptr != last) {
+    throw Error("'" + text + "' is not a number: expected a decimal such as 99.9047 or 1.2e-3",
+                loc);
+  }
+  if (!std::isfinite(value)) {
+    throw Error("'" + text + "' is not a finite number: NaN and infinity are not accepted", loc);
+  }
+  return value;
+}
+
+long parse_integer(const CsvTable& table, const CsvRow& row, std::size_t index, long lo, long hi) {
+  const std::string& text = row.fields.at(index).text;
+  const SourceLocation loc = table.where(row, index);
+  if (text.empty())
+    throw Error("missing value: expected a whole number", loc);
+  long value = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || ptr != text.data() + text.size() || value < lo || value > hi) {
+    throw Error("'" + text + "' is not a whole number in [" + std::to_string(lo) + ", " +
+                    std::to_string(hi) + "]",
+                loc);
+  }
+  return value;
+}
+
+}  // namespace accelcal::io

@@ -1,0 +1,337 @@
+#include "accelcal/io/tumble_data.hpp"
+
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <utility>
+
+#include "accelcal/io/csv.hpp"
+#include "accelcal/stats/summary.hpp"
+
+namespace accelcal::io {
+
+namespace {
+
+constexpr long kMaxRun = 1000000000L;
+
+struct ReferenceUnit {
+  std::string_view suffix;
+  double to_si;
+};
+
+struct ReferenceKind {
+  std::string_view prefix;
+  std::string_view quantity;
+  std::array<ReferenceUnit, 2> units;  // longer suffix first, so "_ug" wins over "_g"
+};
+
+constexpr std::array<ReferenceKind, 4> kReferenceKinds{{
+    {"K1_", "K1", {{{"_mA_per_g", 1e-3}, {"_A_per_g", 1.0}}}},
+    {"K0_", "K0", {{{"_ug", 1e-6}, {"_g", 1.0}}}},
+    {"K2_", "K2", {{{"_ug_per_g2", 1e-6}, {"_g_per_g2", 1.0}}}},
+    {"delta_o_", "delta_o", {{{"_urad", 1e-6}, {"_rad", 1.0}}}},
+}};
+
+struct ReferenceColumn {
+  std::size_t index;
+  std::string quantity;
+  std::string label;
+  double to_si;
+};
+
+bool is_label(std::string_view s) {
+  if (s.empty())
+    return false;
+  for (char c : s) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+    if (!ok)
+      return false;
+  }
+  return true;
+}
+
+std::optional<ReferenceColumn> parse_reference_column(std::string_view name, std::size_t index) {
+  for (const auto& kind : kReferenceKinds) {
+    if (!name.starts_with(kind.prefix))
+      continue;
+    std::string_view rest = name.substr(kind.prefix.size());
+    for (const auto& u : kind.units) {
+      if (rest.size() > u.suffix.size() && rest.ends_with(u.suffix)) {
+        std::string_view label = rest.substr(0, rest.size() - u.suffix.size());
+        if (is_label(label)) {
+          return ReferenceColumn{index, std::string(kind.quantity), std::string(label), u.to_si};
+        }
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+// An output column such as output_mV or E90_mV: its electrical unit, or an error naming it.
+units::ElectricalUnit output_unit(const CsvTable& t, std::size_t index, std::string_view prefix) {
+  const std::string& name = t.header.fields[index].text;
+  const auto u = units::parse_electrical_unit(std::string_view(name).substr(prefix.size()));
+  if (!u) {
+    throw Error("column '" + name + "' has an unknown unit: expected " + std::string(prefix) +
+                    "<unit> with <unit> one of " + std::string(units::electrical_unit_symbols()),
+                t.where(t.header, index));
+  }
+  return *u;
+}
+
+void reject_duplicate_columns(const CsvTable& t) {
+  for (std::size_t i = 0; i < t.header.fields.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (t.header.fields[i].text == t.header.fields[j].text) {
+        throw Error("column '" + t.header.fields[i].text + "' appears twice (also column " +
+                        std::to_string(t.header.fields[j].column) + ")",
+                    t.where(t.header, i));
+      }
+    }
+  }
+}
+
+std::size_t required_column(const CsvTable& t, std::string_view name, std::string_view form) {
+  const int i = t.column_index(name);
+  if (i < 0) {
+    throw Error("missing column '" + std::string(name) + "': the " + std::string(form) +
+                    " needs it (see docs/formats.md)",
+                SourceLocation{t.file, t.header.line, 1, std::string(name)});
+  }
+  return static_cast<std::size_t>(i);
+}
+
+std::string unit_name(const CsvTable& t, const CsvRow& row, std::size_t index) {
+  const std::string& text = row.fields[index].text;
+  if (text.empty())
+    throw Error("missing unit identifier", t.where(row, index));
+  return text;
+}
+
+void require_rows(const CsvTable& t) {
+  if (t.rows.empty()) {
+    throw Error("no data rows after the header", SourceLocation{t.file, t.header.line + 1, 1, ""});
+  }
+}
+
+double reduced_angle_deg(double angle_deg) {
+  double r = std::fmod(angle_deg, 360.0);
+  return r < 0.0 ? r + 360.0 : r;
+}
+
+struct PositionAccumulator {
+  PositionReading reading;
+  std::vector<double> outputs;
+  std::vector<double> temperatures;
+};
+
+void finish_position(PositionAccumulator& acc) {
+  const stats::Summary s = stats::summarize(acc.outputs);
+  acc.reading.mean_output = s.mean;
+  acc.reading.s_output = s.s;
+  acc.reading.samples = s.n;
+  if (!acc.temperatures.empty())
+    acc.reading.temperature_C = stats::summarize(acc.temperatures).mean;
+}
+
+TumbleData read_long(const CsvTable& t) {
+  const std::string_view form = "long form (unit,run,angle_deg,output_<unit>)";
+  const std::size_t c_unit = required_column(t, "unit", form);
+  const std::size_t c_run = required_column(t, "run", form);
+  const std::size_t c_angle = required_column(t, "angle_deg", form);
+  std::optional<std::size_t> c_output;
+  std::optional<std::size_t> c_temp;
+  units::ElectricalUnit unit{};
+  for (std::size_t i = 0; i < t.header.fields.size(); ++i) {
+    const std::string& name = t.header.fields[i].text;
+    if (i == c_unit || i == c_run || i == c_angle)
+      continue;
+    if (name == "temperature_C") {
+      c_temp = i;
+    } else if (name.starts_with("output_")) {
+      if (c_output) {
+        throw Error("a second output column '" + name + "': the long form has exactly one",
+                    t.where(t.header, i));
+      }
+      unit = output_unit(t, i, "output_");
+      c_output = i;
+    } else {
+      throw Error("unknown column '" + name +
+                      "': the long form has unit, run, angle_deg, output_<unit> and optionally "
+                      "temperature_C",
+                  t.where(t.header, i));
+    }
+  }
+  if (!c_output) {
+    throw Error("missing column 'output_<unit>' (e.g. output_V, output_mV, output_mA)",
+                SourceLocation{t.file, t.header.line, 1, "output_<unit>"});
+  }
+  require_rows(t);
+
+  TumbleData data;
+  data.file = t.file;
+  data.form = TumbleForm::long_form;
+  data.output_kind = unit.kind;
+  data.output_unit = std::string(unit.symbol);
+
+  std::map<std::pair<std::string, long>, std::size_t> run_index;
+  std::vector<std::vector<PositionAccumulator>> accumulators;
+  for (const CsvRow& row : t.rows) {
+    std::string unit_id = unit_name(t, row, c_unit);
+    const long run = parse_integer(t, row, c_run, 1, kMaxRun);
+    const double angle = parse_number(t, row, c_angle);
+    const double output = parse_number(t, row, *c_output) * unit.to_si;
+    auto [it, inserted] = run_index.try_emplace({unit_id, run}, data.runs.size());
+    if (inserted) {
+      TumbleRun r;
+      r.unit = std::move(unit_id);
+      r.run = run;
+      r.where = t.where(row, c_unit);
+      data.runs.push_back(std::move(r));
+      accumulators.emplace_back();
+    }
+    auto& positions = accumulators[it->second];
+    PositionAccumulator* acc = nullptr;
+    for (auto& p : positions) {
+      if (std::abs(reduced_angle_deg(p.reading.angle_deg) - reduced_angle_deg(angle)) <= 1e-9) {
+        acc = &p;
+      }
+    }
+    if (acc == nullptr) {
+      positions.emplace_back();
+      acc = &positions.back();
+      acc->reading.angle_deg = angle;
+      acc->reading.where = t.where(row, c_angle);
+    }
+    acc->outputs.push_back(output);
+    if (c_temp)
+      acc->temperatures.push_back(parse_number(t, row, *c_temp));
+  }
+  for (std::size_t i = 0; i < data.runs.size(); ++i) {
+    for (auto& acc : accumulators[i]) {
+      finish_position(acc);
+      data.runs[i].positions.push_back(acc.reading);
+    }
+  }
+  return data;
+}
+
+TumbleData read_wide(const CsvTable& t) {
+  const std::string_view form = "wide form (unit,run,E0_<unit>,E90_<unit>,E180_<unit>,E270_<unit>)";
+  const std::size_t c_unit = required_column(t, "unit", form);
+  const std::size_t c_run = required_column(t, "run", form);
+  constexpr std::array<std::string_view, 4> prefixes{"E0_", "E90_", "E180_", "E270_"};
+  constexpr std::array<double, 4> angles{0.0, 90.0, 180.0, 270.0};
+  std::array<std::optional<std::size_t>, 4> c_out;
+  std::array<units::ElectricalUnit, 4> out_unit{};
+  std::optional<std::size_t> c_temp;
+  std::vector<ReferenceColumn> refs;
+  for (std::size_t i = 0; i < t.header.fields.size(); ++i) {
+    const std::string& name = t.header.fields[i].text;
+    if (i == c_unit || i == c_run)
+      continue;
+    bool matched = false;
+    for (std::size_t k = 0; k < 4; ++k) {
+      if (name.starts_with(prefixes[k])) {
+        out_unit[k] = output_unit(t, i, prefixes[k]);
+        c_out[k] = i;
+        matched = true;
+      }
+    }
+    if (matched)
+      continue;
+    if (name == "temperature_C") {
+      c_temp = i;
+    } else if (auto ref = parse_reference_column(name, i)) {
+      refs.push_back(*ref);
+    } else {
+      throw Error("unknown column '" + name +
+                      "': the wide form has unit, run, E0_<unit>, E90_<unit>, E180_<unit>, "
+                      "E270_<unit>, optionally temperature_C and reference columns such as "
+                      "K1_paper_mA_per_g",
+                  t.where(t.header, i));
+    }
+  }
+  for (std::size_t k = 0; k < 4; ++k) {
+    if (!c_out[k]) {
+      throw Error("missing column '" + std::string(prefixes[k]) +
+                      "<unit>': a four-point wide-form file needs E0, E90, E180 and E270",
+                  SourceLocation{t.file, t.header.line, 1, std::string(prefixes[k]) + "<unit>"});
+    }
+    if (out_unit[k].kind != out_unit[0].kind) {
+      throw Error("column '" + t.header.fields[*c_out[k]].text + "' is a " +
+                      (out_unit[k].kind == units::OutputKind::voltage ? "voltage" : "current") +
+                      " but '" + t.header.fields[*c_out[0]].text +
+                      "' is not: all outputs must be voltages or all currents",
+                  t.where(t.header, *c_out[k]));
+    }
+  }
+  require_rows(t);
+
+  TumbleData data;
+  data.file = t.file;
+  data.form = TumbleForm::wide_form;
+  data.output_kind = out_unit[0].kind;
+  data.output_unit = std::string(out_unit[0].symbol);
+  std::map<std::pair<std::string, long>, std::size_t> seen;
+  for (const CsvRow& row : t.rows) {
+    TumbleRun r;
+    r.unit = unit_name(t, row, c_unit);
+    r.run = parse_integer(t, row, c_run, 1, kMaxRun);
+    r.where = t.where(row, c_unit);
+    auto [it, inserted] = seen.try_emplace({r.unit, r.run}, row.line);
+    if (!inserted) {
+      throw Error("unit " + r.unit + " run " + std::to_string(r.run) +
+                      " appears twice (first on line " + std::to_string(it->second) +
+                      "): each run has one row in the wide form",
+                  t.where(row, c_run));
+    }
+    std::optional<double> temperature;
+    if (c_temp)
+      temperature = parse_number(t, row, *c_temp);
+    for (std::size_t k = 0; k < 4; ++k) {
+      PositionReading p;
+      p.angle_deg = angles[k];
+      p.mean_output = parse_number(t, row, *c_out[k]) * out_unit[k].to_si;
+      p.samples = 1;
+      p.temperature_C = temperature;
+      p.where = t.where(row, *c_out[k]);
+      r.positions.push_back(p);
+    }
+    for (const auto& ref : refs) {
+      r.references.push_back({t.header.fields[ref.index].text, ref.quantity, ref.label,
+                              parse_number(t, row, ref.index) * ref.to_si,
+                              t.where(row, ref.index)});
+    }
+    data.runs.push_back(std::move(r));
+  }
+  return data;
+}
+
+}  // namespace
+
+TumbleData read_tumble_csv(std::istream& in, const std::string& file_name) {
+  const CsvTable t = read_csv(in, file_name);
+  reject_duplicate_columns(t);
+  if (t.column_index("angle_deg") >= 0)
+    return read_long(t);
+  for (const auto& f : t.header.fields) {
+    if (f.text.starts_with("E0_"))
+      return read_wide(t);
+  }
+  throw Error(
+      "cannot tell the file's form from its header: expected long form "
+      "'unit,run,angle_deg,output_<unit>' or wide form "
+      "'unit,run,E0_<unit>,E90_<unit>,E180_<unit>,E270_<unit>' (see docs/formats.md)",
+      SourceLocation{t.file, t.header.line, 1, ""});
+}
+
+TumbleData read_tumble_csv_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw Error("cannot open file for reading", SourceLocation{path, 0, 0, ""});
+  return read_tumble_csv(in, path);
+}
+
+}  // namespace accelcal::io
