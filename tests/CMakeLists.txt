@@ -1,1 +1,19 @@
+include(GoogleTest)
+
+# accelcal_test(NAME SOURCES... LIBS...): one GoogleTest executable, its tests registered in CTest.
+function(accelcal_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    ACCELCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  accelcal_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+endfunction()
+
 add_subdirectory(unit)
+add_subdirectory(reference)
+add_subdirectory(cli)
+
+add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

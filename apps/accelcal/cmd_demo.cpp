@@ -86,8 +86,8 @@ void print_table1(std::ostream& out, const io::TumbleData& data, const FitReport
     const auto& run = data.runs[i];
     std::vector<std::string> cells{f.unit, std::to_string(f.run)};
     // Voltages at 0/90/180/270 deg, whatever the order of the file's positions.
-    const auto out = four_point_outputs(data, run, 1.0, 1e-6);
-    for (double e_V : {out.at_0_A, out.at_90_A, out.at_180_A, out.at_270_A}) {
+    const auto e = four_point_outputs(data, run, 1.0, 1e-6);
+    for (double e_V : {e.at_0_A, e.at_90_A, e.at_180_A, e.at_270_A}) {
       cells.push_back(fmt::format("{:.4f}", e_V / units::milli));
     }
     const double k1 = reported_value(f.result, 0);

@@ -1,0 +1,92 @@
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "accelcal/io/csv.hpp"
+
+namespace accelcal::io {
+namespace {
+
+CsvTable parse(const std::string& text) {
+  std::istringstream in(text);
+  return read_csv(in, "t.csv");
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse(text);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Csv, HeaderRowsAndColumns) {
+  const auto t = parse("a,b,c\n1, 2 ,3\n");
+  ASSERT_EQ(t.header.fields.size(), 3u);
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(t.rows[0].line, 2u);
+  EXPECT_EQ(t.rows[0].fields[1].text, "2");
+  EXPECT_EQ(t.rows[0].fields[1].column, 4u);  // the field starts after "1, "
+  EXPECT_EQ(t.column_index("c"), 2);
+  EXPECT_EQ(t.column_index("d"), -1);
+}
+
+TEST(Csv, BomCrlfBlankLinesAndComments) {
+  const auto t = parse("\xEF\xBB\xBFunit,run\r\n# a comment\r\n\r\n001,1\r\n");
+  EXPECT_EQ(t.header.fields[0].text, "unit");
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(t.rows[0].line, 4u);
+  EXPECT_EQ(t.rows[0].fields[1].text, "1");
+}
+
+TEST(Csv, QuotedFields) {
+  const auto t = parse("name,x\n\"a, \"\"b\"\"\",1\n");
+  EXPECT_EQ(t.rows[0].fields[0].text, "a, \"b\"");
+  EXPECT_EQ(t.rows[0].fields[1].text, "1");
+}
+
+TEST(Csv, ErrorsNameLineAndColumn) {
+  EXPECT_EQ(error_of(""), "t.csv:1:1: file is empty: expected a header line naming the columns");
+  EXPECT_EQ(error_of("a,b\n1,2,3\n"), "t.csv:2: row has 3 fields, the header has 2");
+  EXPECT_EQ(error_of("a,b\n\"1,2\n"),
+            "t.csv:2:1: unterminated quoted field: a closing '\"' is missing on this line");
+  EXPECT_EQ(error_of("a,,b\n"), "t.csv:1:3: empty column name in the header");
+}
+
+TEST(Csv, NumbersAreStrict) {
+  const auto t = parse("x\n99.9047\n+1.5e-3\n-0.1\nabc\n1.2.3\nnan\ninf\n\n1e999\n--1\n+-1\n");
+  EXPECT_DOUBLE_EQ(parse_number(t, t.rows[0], 0), 99.9047);
+  EXPECT_DOUBLE_EQ(parse_number(t, t.rows[1], 0), 1.5e-3);
+  EXPECT_DOUBLE_EQ(parse_number(t, t.rows[2], 0), -0.1);
+  for (std::size_t i = 3; i < t.rows.size(); ++i) {
+    EXPECT_THROW(parse_number(t, t.rows[i], 0), Error) << t.rows[i].fields[0].text;
+  }
+  try {
+    parse_number(t, t.rows[5], 0);
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "t.csv:7:1 (field 'x'): 'nan' is not a finite number: NaN and infinity are not "
+              "accepted");
+  }
+}
+
+TEST(Csv, MissingValueIsNamed) {
+  const auto t = parse("a,b\n1,\n");
+  try {
+    parse_number(t, t.rows[0], 1);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "t.csv:2:3 (field 'b'): missing value: expected a number");
+  }
+}
+
+TEST(Csv, Integers) {
+  const auto t = parse("run\n3\n0\n2.5\n");
+  EXPECT_EQ(parse_integer(t, t.rows[0], 0, 1, 10), 3);
+  EXPECT_THROW(parse_integer(t, t.rows[1], 0, 1, 10), Error);
+  EXPECT_THROW(parse_integer(t, t.rows[2], 0, 1, 10), Error);
+}
+
+}  // namespace
+}  // namespace accelcal::io
