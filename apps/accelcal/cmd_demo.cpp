@@ -86,7 +86,7 @@ void print_table1(std::ostream& out, const io::TumbleData& data, const FitReport
     const auto& run = data.runs[i];
     std::vector<std::string> cells{f.unit, std::to_string(f.run)};
     // Voltages at 0/90/180/270 deg, whatever the order of the file's positions.
-    const auto e = four_point_outputs(data, run, 1.0, 1e-6);
+    const auto e = four_point_outputs(run, 1.0, 1e-6);
     for (double e_V : {e.at_0_A, e.at_90_A, e.at_180_A, e.at_270_A}) {
       cells.push_back(fmt::format("{:.4f}", e_V / units::milli));
     }

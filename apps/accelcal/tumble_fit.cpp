@@ -24,8 +24,7 @@ double reported_value(const fit::FourPointResult& r, std::size_t index) {
   return si.at(index) * reported_quantities(r.mounting).at(index).from_si;
 }
 
-fit::FourPointOutputs four_point_outputs(const io::TumbleData& data, const io::TumbleRun& run,
-                                         double amperes_per_output_unit,
+fit::FourPointOutputs four_point_outputs(const io::TumbleRun& run, double amperes_per_output_unit,
                                          double angle_tolerance_deg) {
   constexpr std::array<double, 4> nominal{0.0, 90.0, 180.0, 270.0};
   std::array<const io::PositionReading*, 4> at{};
@@ -48,8 +47,8 @@ fit::FourPointOutputs four_point_outputs(const io::TumbleData& data, const io::T
   }
   for (std::size_t k = 0; k < 4; ++k) {
     if (at[k] == nullptr) {
-      SourceLocation where = run.where;
-      where.field = data.form == io::TumbleForm::long_form ? "angle_deg" : where.field;
+      // The angle field of the run's first row: where the run's positions are listed.
+      const SourceLocation where = run.positions.empty() ? run.where : run.positions.front().where;
       throw Error(fmt::format("missing angle: unit {} run {} has no reading at {} deg; a "
                               "four-point tumble needs 0, 90, 180 and 270 deg",
                               run.unit, run.run, nominal[k]),
@@ -78,7 +77,7 @@ FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& setting
   FitReport report;
   for (const auto& run : data.runs) {
     const auto outputs =
-        four_point_outputs(data, run, amperes_per_output, settings.options.angle_tolerance_deg);
+        four_point_outputs(run, amperes_per_output, settings.options.angle_tolerance_deg);
     report.fits.push_back(
         {run.unit, run.run, fit::fit_four_point(outputs, settings.options), run.references});
   }

@@ -41,8 +41,7 @@ struct FitReport {
 /// The four outputs of a run as currents (A), matched to 0/90/180/270 deg. Throws
 /// accelcal::Error naming the file, line and field for an angle off the four positions, two
 /// angles on one position, or a missing position.
-fit::FourPointOutputs four_point_outputs(const io::TumbleData& data, const io::TumbleRun& run,
-                                         double amperes_per_output_unit,
+fit::FourPointOutputs four_point_outputs(const io::TumbleRun& run, double amperes_per_output_unit,
                                          double angle_tolerance_deg);
 
 /// Fits every run and summarises every unit. Throws accelcal::Error on bad input.

@@ -1,8 +1,15 @@
 #include "accelcal/core/error.hpp"
 
+#include <charconv>
 #include <utility>
 
 namespace accelcal {
+
+std::string format_number(double value) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, value);
+  return std::string(buf, r.ptr);
+}
 
 std::string to_string(const SourceLocation& where) {
   std::string out = where.file.empty() ? std::string("<input>") : where.file;

@@ -11,12 +11,12 @@ void FourPointOptions::validate() const {
   check::finite(level_angle_rad, "level_angle_rad");
   if (!(std::abs(level_angle_rad) < std::numbers::pi / 8)) {
     throw Error("level_angle_rad must satisfy |theta0| < pi/8 rad (22.5 deg), got " +
-                std::to_string(level_angle_rad));
+                format_number(level_angle_rad));
   }
   check::positive(gravity_g, "gravity_g");
   if (!(angle_tolerance_deg >= 0.0 && angle_tolerance_deg < 45.0)) {
     throw Error("angle_tolerance_deg must lie in [0, 45) deg, got " +
-                std::to_string(angle_tolerance_deg));
+                format_number(angle_tolerance_deg));
   }
 }
 

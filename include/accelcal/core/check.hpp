@@ -12,27 +12,27 @@ namespace accelcal::check {
 
 inline void finite(double value, std::string_view name) {
   if (!std::isfinite(value)) {
-    throw Error(std::string(name) + " must be a finite number, got " + std::to_string(value));
+    throw Error(std::string(name) + " must be a finite number, got " + format_number(value));
   }
 }
 
 inline void positive(double value, std::string_view name) {
   if (!(value > 0.0) || !std::isfinite(value)) {
-    throw Error(std::string(name) + " must be a finite number > 0, got " + std::to_string(value));
+    throw Error(std::string(name) + " must be a finite number > 0, got " + format_number(value));
   }
 }
 
 inline void non_negative(double value, std::string_view name) {
   if (!(value >= 0.0) || !std::isfinite(value)) {
-    throw Error(std::string(name) + " must be a finite number >= 0, got " + std::to_string(value));
+    throw Error(std::string(name) + " must be a finite number >= 0, got " + format_number(value));
   }
 }
 
 /// Checks lo <= value <= hi (closed interval).
 inline void in_range(double value, double lo, double hi, std::string_view name) {
   if (!(value >= lo && value <= hi)) {
-    throw Error(std::string(name) + " must lie in [" + std::to_string(lo) + ", " +
-                std::to_string(hi) + "], got " + std::to_string(value));
+    throw Error(std::string(name) + " must lie in [" + format_number(lo) + ", " +
+                format_number(hi) + "], got " + format_number(value));
   }
 }
 

@@ -21,6 +21,9 @@ struct SourceLocation {
   std::string field;  ///< column or key name, when there is one
 };
 
+/// A number as the shortest text that reads back to the same double (for messages).
+std::string format_number(double value);
+
 /// Formats a location as `file:line:column (field 'name')`, leaving out what is unknown.
 std::string to_string(const SourceLocation& where);
 

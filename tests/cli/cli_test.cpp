@@ -1,0 +1,274 @@
+// The accelcal program as a user meets it: exit status, messages, JSON.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "run_command.hpp"
+
+namespace accelcal::testing {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+const std::string kTable1 = source_path("examples/yu-xiong-2018/table1.csv");
+
+std::string bad(const std::string& name) {
+  return source_path("tests/cli/bad/" + name);
+}
+
+// The wide-form rows of Table 1, read here independently of the program's own reader.
+struct Row {
+  std::string unit;
+  int run;
+  double e0, e90, e180, e270;
+};
+
+std::vector<Row> read_table1_by_hand() {
+  std::ifstream in(kTable1);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<Row> rows;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    std::vector<std::string> c;
+    while (std::getline(ss, cell, ','))
+      c.push_back(cell);
+    rows.push_back({c[0], std::stoi(c[1]), std::stod(c[2]), std::stod(c[3]), std::stod(c[4]),
+                    std::stod(c[5])});
+  }
+  return rows;
+}
+
+TEST(CliFit, JsonK1IsDifferenceOverTwoR) {
+  const auto r = run_accelcal({"fit", kTable1, "--resistance-ohm", "500", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto rows = read_table1_by_hand();
+  ASSERT_EQ(j["fits"].size(), rows.size());
+  std::map<std::string, std::vector<double>> k1_by_unit;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& f = j["fits"][i];
+    EXPECT_EQ(f["unit"], rows[i].unit);
+    EXPECT_EQ(f["run"], rows[i].run);
+    EXPECT_EQ(f["method"], "four_point");
+    // Acceptance: K1 = (E90 - E270) / (2R) from the printed outputs, mV / ohm = mA.
+    const double expected_mA_per_g = (rows[i].e90 - rows[i].e270) / (2.0 * 500.0);
+    EXPECT_NEAR(f["k1_mA_per_g"].get<double>() / expected_mA_per_g, 1.0, 1e-9);
+    for (const char* key : {"k0_ug", "k2_ug_per_g2", "delta_o_urad"}) {
+      EXPECT_TRUE(f[key].is_number()) << key;
+    }
+    k1_by_unit[rows[i].unit].push_back(expected_mA_per_g);
+  }
+  // Per unit: the experimental s with divisor n - 1, computed here by hand.
+  int checked = 0;
+  for (const auto& s : j["summaries"]) {
+    if (s["quantity"] != "k1_mA_per_g")
+      continue;
+    const auto& v = k1_by_unit[s["unit"].get<std::string>()];
+    double mean = 0;
+    for (double x : v)
+      mean += x / v.size();
+    double ss = 0;
+    for (double x : v)
+      ss += (x - mean) * (x - mean);
+    EXPECT_EQ(s["n"], v.size());
+    EXPECT_NEAR(s["s"].get<double>(), std::sqrt(ss / (v.size() - 1)), 1e-6 * s["s"].get<double>());
+    EXPECT_NEAR(s["s_mean"].get<double>(), s["s"].get<double>() / std::sqrt(v.size()), 1e-18);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2);
+}
+
+TEST(CliFit, JsonShowsReferenceDifference) {
+  const auto r = run_accelcal({"fit", kTable1, "--resistance-ohm", "500", "--json"});
+  ASSERT_EQ(r.status, 0);
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& ref = j["fits"][0]["references"][0];
+  EXPECT_EQ(ref["column"], "K1_paper_mA_per_g");
+  EXPECT_EQ(ref["quantity"], "k1_mA_per_g");
+  EXPECT_DOUBLE_EQ(ref["value"].get<double>(), 0.199843);
+  // Row 1: (99.9047 + 99.9304) / 1000 - 0.199843 = -7.9e-6 mA/g.
+  EXPECT_NEAR(ref["difference"].get<double>(), -7.9e-6, 1e-12);
+  EXPECT_EQ(j["input"]["resistance_ohm"], 500.0);
+}
+
+TEST(CliFit, TablesForPeople) {
+  const auto r = run_accelcal({"fit", kTable1, "--resistance-ohm", "500"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("K1 (mA/g)"));
+  EXPECT_THAT(r.out, HasSubstr("0.199835100"));  // unit 001 run 1: 199.8351 mV / 1000 ohm
+  EXPECT_THAT(r.out, HasSubstr("Repeatability per unit"));
+  EXPECT_THAT(r.out, HasSubstr("s (n−1)"));
+}
+
+TEST(CliFit, LongFormAndCurrentOutputs) {
+  const std::string file = ::testing::TempDir() + "long_current.csv";
+  {
+    std::ofstream out(file);
+    out << "unit,run,angle_deg,output_mA\n"
+        << "X1,1,0,0.0001\nX1,1,90,0.2\nX1,1,90,0.2002\nX1,1,180,-0.0001\nX1,1,-90,-0.2\n";
+  }
+  const auto r = run_accelcal({"fit", file, "--json"});  // currents: no resistor needed
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["fits"][0]["k1_mA_per_g"].get<double>(), (0.2001 + 0.2) / 2, 1e-15);
+  EXPECT_TRUE(j["input"]["resistance_ohm"].is_null());
+}
+
+TEST(CliFit, PendulousMountingReportsDeltaP) {
+  const auto r =
+      run_accelcal({"fit", kTable1, "--resistance-ohm", "500", "--mounting", "pa", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["fits"][0].contains("delta_p_urad"));
+  EXPECT_FALSE(j["fits"][0].contains("delta_o_urad"));
+}
+
+TEST(CliFit, LocalGravityFromLatitude) {
+  const auto r = run_accelcal({"fit", kTable1, "--resistance-ohm", "500", "--latitude-deg", "39.9",
+                               "--height-m", "50", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const double g = j["input"]["gravity_g"].get<double>();
+  // Beijing's measured gravity is about 9.8015 m/s^2; normal gravity differs from it by the
+  // local anomaly, well under 1e-3 m/s^2.
+  EXPECT_NEAR(g * 9.80665, 9.8015, 1e-3);
+  EXPECT_NEAR(j["fits"][0]["k1_mA_per_g"].get<double>() * g, 0.1998351, 1e-12);
+}
+
+// Every bad-input class: exit status 2 and a message with file, line, column and field.
+struct BadCase {
+  const char* file;
+  const char* where;  // file:line[:column] and field, as the message must give them
+  const char* what;
+};
+
+class CliBadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(CliBadInput, ExitsTwoAndSaysWhere) {
+  const BadCase& c = GetParam();
+  const auto r = run_accelcal({"fit", bad(c.file), "--resistance-ohm", "500"});
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_THAT(r.err, StartsWith("accelcal: error: "));
+  EXPECT_THAT(r.err, HasSubstr(std::string("/") + c.where));
+  EXPECT_THAT(r.err, HasSubstr(c.what));
+  EXPECT_TRUE(r.out.empty()) << "no partial results on bad input: " << r.out;
+}
+
+std::string case_name(const ::testing::TestParamInfo<BadCase>& info) {
+  std::string name = info.param.file;
+  name = name.substr(0, name.find('.'));
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Classes, CliBadInput,
+    ::testing::Values(
+        BadCase{"missing_column.csv", "missing_column.csv:1:1 (field 'E270_<unit>')",
+                "missing column 'E270_<unit>'"},
+        BadCase{"non_numeric.csv", "non_numeric.csv:3:14 (field 'E90_mV')",
+                "'abc' is not a number"},
+        BadCase{"nan.csv", "nan.csv:2:22 (field 'E180_mV')", "'NaN' is not a finite number"},
+        BadCase{"huge_number.csv", "huge_number.csv:2:12 (field 'E90_mV')", "out of the range"},
+        BadCase{"duplicate_angle.csv", "duplicate_angle.csv:4:7 (field 'angle_deg')",
+                "duplicate angle: 90.0005 deg and 90 deg (line 3)"},
+        BadCase{"missing_angle.csv", "missing_angle.csv:2:7 (field 'angle_deg')",
+                "missing angle: unit 001 run 1 has no reading at 180 deg"},
+        BadCase{"off_grid_angle.csv", "off_grid_angle.csv:3:7 (field 'angle_deg')",
+                "angle 45 deg of unit 001 run 1 is not a four-point position"},
+        BadCase{"empty.csv", "empty.csv:1:1", "file is empty"},
+        BadCase{"header_only.csv", "header_only.csv:2:1", "no data rows"},
+        BadCase{"duplicate_column.csv", "duplicate_column.csv:1:23 (field 'E90_mV')",
+                "appears twice"},
+        BadCase{"duplicate_run.csv", "duplicate_run.csv:3:5 (field 'run')",
+                "unit 001 run 1 appears twice (first on line 2)"},
+        BadCase{"unknown_unit.csv", "unknown_unit.csv:1:10 (field 'E0_mv')", "unknown unit"},
+        BadCase{"wrong_field_count.csv", "wrong_field_count.csv:3",
+                "row has 7 fields, the header has 6"}),
+    case_name);
+
+TEST(CliFit, ResistanceMustBePositive) {
+  for (const char* r_ohm : {"0", "-500", "nan"}) {
+    const auto r = run_accelcal({"fit", kTable1, "--resistance-ohm", r_ohm});
+    EXPECT_EQ(r.status, 2) << r_ohm;
+    EXPECT_THAT(r.err, HasSubstr("--resistance-ohm must be a finite number > 0")) << r.err;
+  }
+}
+
+TEST(CliFit, VoltagesNeedAResistor) {
+  const auto r = run_accelcal({"fit", kTable1});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr("are voltages: give the sampling resistor with --resistance-ohm"));
+}
+
+TEST(CliFit, MissingFile) {
+  const auto r = run_accelcal({"fit", "no/such/file.csv", "--resistance-ohm", "500"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr("no/such/file.csv: cannot open file for reading"));
+}
+
+TEST(CliFit, LevelAngleOutOfDomain) {
+  const auto r =
+      run_accelcal({"fit", kTable1, "--resistance-ohm", "500", "--level-angle-rad", "1"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr("level_angle_rad must satisfy |theta0| < pi/8"));
+}
+
+TEST(CliUsage, BadOptionsExitTwo) {
+  EXPECT_EQ(run_accelcal({"fit"}).status, 2);
+  EXPECT_EQ(run_accelcal({"fit", kTable1, "--no-such-option"}).status, 2);
+  EXPECT_EQ(run_accelcal({"fit", kTable1, "--resistance-ohm", "abc"}).status, 2);
+  EXPECT_EQ(run_accelcal({"fit", kTable1, "--mounting", "sideways"}).status, 2);
+  EXPECT_EQ(run_accelcal({}).status, 2);
+  EXPECT_EQ(run_accelcal({"no-such-command"}).status, 2);
+}
+
+TEST(CliUsage, HelpHasAnExampleForEachCommand) {
+  for (const char* cmd : {"fit", "demo"}) {
+    const auto r = run_accelcal({cmd, "--help"});
+    EXPECT_EQ(r.status, 0) << cmd;
+    EXPECT_THAT(r.out, HasSubstr("Example:\n  accelcal " + std::string(cmd))) << cmd;
+  }
+  EXPECT_EQ(run_accelcal({"--help"}).status, 0);
+}
+
+TEST(CliDemo, ReproducesTheSeedPaper) {
+  const auto r = run_accelcal({"demo"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Table 1 recomputed"));
+  EXPECT_THAT(r.out, HasSubstr("0.199835100"));
+  EXPECT_THAT(r.out, HasSubstr("-7.90e-06"));  // difference to the paper's K1, unit 001 run 1
+  EXPECT_THAT(r.out, HasSubstr("as published"));
+  EXPECT_THAT(r.out, HasSubstr("2.66e-08 A/g"));
+  EXPECT_THAT(r.out, HasSubstr("published: 2.6e-08 A/g"));
+  EXPECT_THAT(r.out, HasSubstr("5.2e-05 mA/g"));
+  EXPECT_THAT(r.out, HasSubstr("3.0e-06"));  // the paper's s for unit 001, shown beside ours
+}
+
+TEST(CliDemo, JsonCarriesFitsAndPublishedBudget) {
+  const auto r = run_accelcal({"demo", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["fits"].size(), 16u);
+  EXPECT_NEAR(j["published_budget"]["u_c_A_per_g"].get<double>(), 2.66e-8, 0.005e-8);
+  EXPECT_EQ(j["published_budget"]["coverage_factor"], 2.0);
+}
+
+TEST(CliDemo, ReadsTheExampleFileToo) {
+  const auto embedded = run_accelcal({"demo", "--json"});
+  const auto from_file = run_accelcal({"demo", "--data", kTable1, "--json"});
+  ASSERT_EQ(from_file.status, 0) << from_file.err;
+  auto a = nlohmann::json::parse(embedded.out);
+  auto b = nlohmann::json::parse(from_file.out);
+  EXPECT_EQ(a["fits"], b["fits"]);
+}
+
+}  // namespace
+}  // namespace accelcal::testing
