@@ -1,1 +1,4 @@
-# Benchmarks (Google Benchmark); see docs/performance.md.
+# Benchmarks (Google Benchmark); figures and the commands that made them: docs/performance.md.
+add_executable(bench_fit fit_bench.cpp)
+target_link_libraries(bench_fit PRIVATE accelcal::fit accelcal::io benchmark::benchmark)
+accelcal_warnings(bench_fit)

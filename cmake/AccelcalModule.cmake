@@ -3,6 +3,11 @@
 # modules it names, so the build enforces the direction of dependencies.
 function(accelcal_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Werror)
+  # GCC 12 at -O3 reports -Wrestrict inside libstdc++ for ordinary std::string concatenation
+  # (GCC bug 105329, a false positive); it says nothing about our code.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
 endfunction()
 
 function(accelcal_module name)

@@ -21,7 +21,7 @@ void require_finite_values(std::span<const double> values) {
 }
 
 // Two-pass mean and corrected sum of squares; the second pass's correction term removes the
-// rounding error of the first mean (Chan, Golub & LeVeque 1983, "corrected two-pass").
+// rounding error of the first mean [ChanGolubLeVeque1983], corrected two-pass.
 struct Moments {
   double mean;
   double sum_sq;

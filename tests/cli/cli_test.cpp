@@ -122,6 +122,24 @@ TEST(CliFit, LongFormAndCurrentOutputs) {
   EXPECT_TRUE(j["input"]["resistance_ohm"].is_null());
 }
 
+// examples/long-form/sn1042.csv is synthetic: K1 = 1.2 mA/g, K0 = 50 ug, K2 = 10 ug/g^2,
+// delta_o = 100 urad, theta0 = 2.1e-5 rad, 0.5 uV noise on three samples per position. The noise
+// of a position mean (0.29 uV) is 2.4e-7 relative to E90 - E270 and 0.24 ug, 0.24 urad on K0
+// and delta_o; K2 sees four means over 2 K1 R = 1.2 V, about 0.5 ug/g^2. Bounds are 4 sigma.
+TEST(CliFit, LongFormExampleRecoversItsCoefficients) {
+  const auto r = run_accelcal({"fit", source_path("examples/long-form/sn1042.csv"),
+                               "--resistance-ohm", "500", "--level-angle-rad", "2.1e-5", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["fits"].size(), 3u);
+  for (const auto& f : j["fits"]) {
+    EXPECT_NEAR(f["k1_mA_per_g"].get<double>(), 1.2, 1.2 * 1e-6);
+    EXPECT_NEAR(f["k0_ug"].get<double>(), 50.0, 1.0);
+    EXPECT_NEAR(f["k2_ug_per_g2"].get<double>(), 10.0, 2.0);
+    EXPECT_NEAR(f["delta_o_urad"].get<double>(), 100.0, 1.0);
+  }
+}
+
 TEST(CliFit, PendulousMountingReportsDeltaP) {
   const auto r =
       run_accelcal({"fit", kTable1, "--resistance-ohm", "500", "--mounting", "pa", "--json"});
@@ -149,6 +167,10 @@ struct BadCase {
   const char* where;  // file:line[:column] and field, as the message must give them
   const char* what;
 };
+
+void PrintTo(const BadCase& c, std::ostream* os) {
+  *os << c.file;
+}
 
 class CliBadInput : public ::testing::TestWithParam<BadCase> {};
 
