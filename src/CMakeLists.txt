@@ -1,5 +1,5 @@
 # Modules and the direction of their dependencies:
-#   core -> model -> fit -> uncertainty;  stats -> core;  io -> core, stats
+#   core -> model -> fit -> uncertainty (-> stats);  stats -> core;  io -> core, stats
 accelcal_module(core
   SOURCES core/error.cpp core/gravity.cpp core/units.cpp)
 
@@ -12,8 +12,17 @@ accelcal_module(fit
   PUBLIC_DEPS accelcal::model)
 
 accelcal_module(uncertainty
-  SOURCES uncertainty/published_budget.cpp uncertainty/type_b.cpp
-  PUBLIC_DEPS accelcal::fit)
+  SOURCES
+    uncertainty/coverage.cpp
+    uncertainty/expression.cpp
+    uncertainty/input.cpp
+    uncertainty/model_file.cpp
+    uncertainty/model_function.cpp
+    uncertainty/propagation.cpp
+    uncertainty/published_budget.cpp
+    uncertainty/type_b.cpp
+  PUBLIC_DEPS accelcal::fit accelcal::stats Eigen3::Eigen
+  PRIVATE_DEPS Boost::boost fmt::fmt tomlplusplus::tomlplusplus)
 
 accelcal_module(stats
   SOURCES stats/summary.cpp

@@ -10,7 +10,9 @@ add_library(accelcal_cli STATIC
   tumble_fit.cpp
   fit_output.cpp
   cmd_fit.cpp
-  cmd_demo.cpp)
+  cmd_demo.cpp
+  cmd_uncertainty.cpp
+  uncertainty_output.cpp)
 target_include_directories(accelcal_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(accelcal_cli PUBLIC

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <sstream>
 
 namespace accelcal::cli {
 
@@ -43,14 +44,18 @@ void TextTable::print(std::ostream& out, const std::string& indent) const {
     for (const auto& r : rows_)
       width[c] = std::max(width[c], display_width(r[c]));
   }
+  // Cells padded to their column; the line's trailing blanks dropped.
   auto line = [&](const std::vector<std::string>& cells) {
-    out << indent;
+    std::ostringstream s;
+    s << indent;
     for (std::size_t c = 0; c < cells.size(); ++c) {
       if (c > 0)
-        out << "  ";
-      pad(out, cells[c], width[c], aligns_[c]);
+        s << "  ";
+      pad(s, cells[c], width[c], aligns_[c]);
     }
-    out << '\n';
+    std::string text = s.str();
+    text.erase(text.find_last_not_of(' ') + 1);
+    out << text << '\n';
   };
   line(headers_);
   std::size_t total = 0;

@@ -1,0 +1,225 @@
+#include "uncertainty_output.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "text_table.hpp"
+
+namespace accelcal::cli {
+
+using Json = nlohmann::ordered_json;
+using uncertainty::BudgetRow;
+
+namespace {
+
+Json dof_json(double dof) {
+  return std::isinf(dof) ? Json(nullptr) : Json(dof);
+}
+
+std::string dof_text(double dof) {
+  return std::isinf(dof) ? "∞" : fmt::format("{:.3g}", dof);
+}
+
+std::string g3(double v) {
+  return fmt::format("{:.3g}", v);
+}
+
+std::string kind_name(BudgetRow::Kind k) {
+  switch (k) {
+    case BudgetRow::Kind::component:
+      return "component";
+    case BudgetRow::Kind::correlation:
+      return "correlation";
+    case BudgetRow::Kind::higher_order:
+      return "higher_order";
+  }
+  return "component";
+}
+
+std::string method_text(const uncertainty::PropagationOptions& o) {
+  std::string s = o.order == 2 ? "first and second order (JCGM 100 eqs. 13, 14)"
+                               : "first order (JCGM 100 eq. 13)";
+  if (o.coverage_factor) {
+    s += fmt::format("; fixed coverage factor k = {}", *o.coverage_factor);
+  } else {
+    s += fmt::format("; coverage p = {}, k from Student t with {} nu_eff", o.coverage_probability,
+                     o.truncate_dof ? "truncated" : "fractional");
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string format_with_uncertainty(double value, double u) {
+  if (!(u > 0.0) || value == 0.0)
+    return fmt::format("{:.10g}", value);
+  const int digits = static_cast<int>(std::floor(std::log10(std::abs(value)))) -
+                     static_cast<int>(std::floor(std::log10(u))) + 3;
+  return fmt::format("{:#.{}g}", value, std::clamp(digits, 3, 17));
+}
+
+Json propagation_json(const uncertainty::ModelFile& model,
+                      const uncertainty::PropagationOptions& options,
+                      const uncertainty::PropagationResult& result) {
+  Json outputs = Json::array();
+  Json budget = Json::array();
+  for (const auto& o : result.outputs) {
+    outputs.push_back(Json{
+        {"name", o.name},
+        {"unit", o.unit},
+        {"value", o.value},
+        {"std_uncertainty", o.std_uncertainty},
+        {"first_order_std_uncertainty", o.first_order_std_uncertainty},
+        {"higher_order_std_uncertainty",
+         o.higher_order_std_uncertainty ? Json(*o.higher_order_std_uncertainty) : Json(nullptr)},
+        {"dof_eff", dof_json(o.dof_eff)},
+        {"coverage_factor", o.coverage_factor},
+        {"coverage_probability",
+         o.coverage_probability ? Json(*o.coverage_probability) : Json(nullptr)},
+        {"expanded_uncertainty", o.expanded_uncertainty},
+        {"interval", Json::array({o.interval_low, o.interval_high})},
+        {"warnings", o.warnings}});
+    for (const auto& r : o.budget) {
+      Json row{{"output", r.output}, {"kind", kind_name(r.kind)}, {"input", r.input}};
+      if (r.kind == BudgetRow::Kind::correlation) {
+        row["input_b"] = r.input_b;
+        row["coefficient"] = r.std_uncertainty;
+        row["sensitivity"] = r.sensitivity;
+        row["contribution"] = r.contribution;
+      } else if (r.kind == BudgetRow::Kind::higher_order) {
+        row["contribution"] = r.contribution;
+      } else {
+        row["component"] = r.component.empty() ? Json(nullptr) : Json(r.component);
+        row["unit"] = r.unit;
+        row["distribution"] = r.distribution
+                                  ? Json(std::string(uncertainty::to_string(*r.distribution)))
+                                  : Json(nullptr);
+        row["value"] = r.value;
+        row["std_uncertainty"] = r.std_uncertainty;
+        row["dof"] = dof_json(r.dof);
+        row["sensitivity"] = r.sensitivity;
+        row["contribution"] = r.contribution;
+      }
+      row["percent"] = r.percent;
+      budget.push_back(std::move(row));
+    }
+  }
+  Json names = Json::array();
+  for (const auto& o : result.outputs)
+    names.push_back(o.name);
+  auto matrix = [](const Eigen::MatrixXd& m) {
+    Json rows = Json::array();
+    for (Eigen::Index i = 0; i < m.rows(); ++i) {
+      Json row = Json::array();
+      for (Eigen::Index j = 0; j < m.cols(); ++j)
+        row.push_back(m(i, j));
+      rows.push_back(std::move(row));
+    }
+    return rows;
+  };
+  Json warnings = model.warnings;
+  return Json{
+      {"file", model.file},
+      {"title", model.title},
+      {"method",
+       Json{{"order", options.order},
+            {"coverage_probability",
+             options.coverage_factor ? Json(nullptr) : Json(options.coverage_probability)},
+            {"coverage_factor",
+             options.coverage_factor ? Json(*options.coverage_factor) : Json(nullptr)},
+            {"truncate_dof", options.truncate_dof}}},
+      {"outputs", std::move(outputs)},
+      {"budget", std::move(budget)},
+      {"output_correlation", Json{{"outputs", names}, {"matrix", matrix(result.correlation)}}},
+      {"output_covariance", Json{{"outputs", names}, {"matrix", matrix(result.covariance)}}},
+      {"warnings", std::move(warnings)}};
+}
+
+void print_budget_table(std::ostream& out, const uncertainty::OutputResult& o) {
+  TextTable t;
+  t.column("input", TextTable::Align::left)
+      .column("component", TextTable::Align::left)
+      .column("value")
+      .column("u(x)")
+      .column("unit", TextTable::Align::left)
+      .column("distribution", TextTable::Align::left)
+      .column("ν")
+      .column("c")
+      .column(o.unit.empty() ? std::string("c·u(x)") : "c·u(x) (" + o.unit + ")")
+      .column("share");
+  for (const auto& r : o.budget) {
+    const std::string share = fmt::format("{:.1f} %", r.percent);
+    if (r.kind == BudgetRow::Kind::correlation) {
+      t.row({r.input + " × " + r.input_b, "correlation", "",
+             fmt::format("r = {:.3g}", r.std_uncertainty), "", "", "", g3(r.sensitivity),
+             "2 c c r u u = " + g3(r.contribution), share});
+    } else if (r.kind == BudgetRow::Kind::higher_order) {
+      t.row({r.input, "", "", "", "", "", "", "", "variance " + g3(r.contribution), share});
+    } else {
+      t.row({r.input, r.component, format_with_uncertainty(r.value, r.std_uncertainty),
+             r.distribution ? g3(r.std_uncertainty) : "exact", r.unit,
+             r.distribution ? std::string(uncertainty::to_string(*r.distribution)) : "",
+             r.distribution ? dof_text(r.dof) : "", g3(r.sensitivity),
+             r.distribution ? g3(r.contribution) : "", r.distribution ? share : ""});
+    }
+  }
+  t.print(out);
+}
+
+void print_propagation(std::ostream& out, const uncertainty::ModelFile& model,
+                       const uncertainty::PropagationOptions& options,
+                       const uncertainty::PropagationResult& result) {
+  out << "accelcal uncertainty: " << model.file << '\n';
+  if (!model.title.empty())
+    out << "  " << model.title << '\n';
+  out << "  " << method_text(options) << "\n\nResults\n";
+  TextTable t;
+  t.column("output", TextTable::Align::left)
+      .column("value")
+      .column("u_c")
+      .column("ν_eff")
+      .column("k")
+      .column("U")
+      .column("interval", TextTable::Align::left)
+      .column("unit", TextTable::Align::left);
+  for (const auto& o : result.outputs) {
+    t.row({o.name, format_with_uncertainty(o.value, o.std_uncertainty), g3(o.std_uncertainty),
+           dof_text(o.dof_eff), fmt::format("{:.3g}", o.coverage_factor),
+           g3(o.expanded_uncertainty),
+           "[" + format_with_uncertainty(o.interval_low, o.std_uncertainty) + ", " +
+               format_with_uncertainty(o.interval_high, o.std_uncertainty) + "]",
+           o.unit});
+  }
+  t.print(out);
+  for (const auto& o : result.outputs) {
+    out << "\nBudget of " << o.name << (o.unit.empty() ? "" : " (" + o.unit + ")") << '\n';
+    print_budget_table(out, o);
+  }
+  if (result.outputs.size() > 1) {
+    out << "\nCorrelation of the outputs (first order)\n";
+    TextTable c;
+    c.column("", TextTable::Align::left);
+    for (const auto& o : result.outputs)
+      c.column(o.name);
+    for (std::size_t i = 0; i < result.outputs.size(); ++i) {
+      std::vector<std::string> row{result.outputs[i].name};
+      for (std::size_t j = 0; j < result.outputs.size(); ++j) {
+        row.push_back(fmt::format("{:.3f}", result.correlation(static_cast<Eigen::Index>(i),
+                                                               static_cast<Eigen::Index>(j))));
+      }
+      c.row(std::move(row));
+    }
+    c.print(out);
+  }
+  std::vector<std::string> warnings = model.warnings;
+  for (const auto& o : result.outputs)
+    warnings.insert(warnings.end(), o.warnings.begin(), o.warnings.end());
+  if (!warnings.empty()) {
+    out << "\nWarnings\n";
+    for (const auto& w : warnings)
+      out << "  - " << w << '\n';
+  }
+}
+
+}  // namespace accelcal::cli

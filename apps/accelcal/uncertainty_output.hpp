@@ -1,0 +1,27 @@
+// Output of an uncertainty evaluation: tables for people, JSON for machines (docs/json.md).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+
+#include "accelcal/uncertainty/model_file.hpp"
+#include "accelcal/uncertainty/propagation.hpp"
+
+namespace accelcal::cli {
+
+/// A value written to the resolution its uncertainty warrants (two digits of u and one guard).
+std::string format_with_uncertainty(double value, double u);
+
+nlohmann::ordered_json propagation_json(const uncertainty::ModelFile& model,
+                                        const uncertainty::PropagationOptions& options,
+                                        const uncertainty::PropagationResult& result);
+
+void print_propagation(std::ostream& out, const uncertainty::ModelFile& model,
+                       const uncertainty::PropagationOptions& options,
+                       const uncertainty::PropagationResult& result);
+
+/// The budget table of one output (used by the demo too).
+void print_budget_table(std::ostream& out, const uncertainty::OutputResult& r);
+
+}  // namespace accelcal::cli

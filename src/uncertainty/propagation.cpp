@@ -1,0 +1,282 @@
+#include "accelcal/uncertainty/propagation.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "accelcal/core/check.hpp"
+#include "accelcal/uncertainty/coverage.hpp"
+
+namespace accelcal::uncertainty {
+
+namespace {
+
+// Second-order terms cost n^2 model sweeps on nested duals; beyond this many inputs they are
+// left out unless asked for.
+constexpr std::size_t kHigherOrderAutoLimit = 64;
+
+std::string percent_text(double fraction) {
+  return fmt::format("{:.1f} %", 100.0 * fraction);
+}
+
+}  // namespace
+
+void PropagationOptions::validate() const {
+  if (coverage_factor) {
+    check::positive(*coverage_factor, "coverage_factor");
+  } else if (!(coverage_probability > 0.0 && coverage_probability < 1.0)) {
+    throw Error("coverage probability must lie strictly between 0 and 1, got " +
+                format_number(coverage_probability));
+  }
+  if (order != 1 && order != 2) {
+    throw Error("order must be 1 or 2, got " + std::to_string(order));
+  }
+  check::non_negative(second_order_warning, "second_order_warning");
+}
+
+Eigen::MatrixXd correlation_matrix(const std::vector<Input>& inputs,
+                                   const std::vector<Correlation>& correlations) {
+  const auto n = static_cast<Eigen::Index>(inputs.size());
+  Eigen::MatrixXd r = Eigen::MatrixXd::Identity(n, n);
+  Eigen::MatrixXi given = Eigen::MatrixXi::Zero(n, n);
+  auto index = [&](const std::string& name) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (inputs[static_cast<std::size_t>(i)].name == name)
+        return i;
+    }
+    throw Error("correlation names '" + name + "', which is not an input");
+  };
+  for (const auto& c : correlations) {
+    const Eigen::Index i = index(c.a);
+    const Eigen::Index j = index(c.b);
+    if (i == j)
+      throw Error("correlation of '" + c.a + "' with itself: give two different inputs");
+    if (!(std::abs(c.coefficient) <= 1.0)) {
+      throw Error("correlation between '" + c.a + "' and '" + c.b + "' must lie in [-1, 1], got " +
+                  format_number(c.coefficient));
+    }
+    if (given(i, j) != 0) {
+      throw Error("the correlation between '" + c.a + "' and '" + c.b + "' is given twice");
+    }
+    given(i, j) = given(j, i) = 1;
+    r(i, j) = r(j, i) = c.coefficient;
+  }
+  if (!correlations.empty()) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(r);
+    const double smallest = eig.eigenvalues()(0);
+    if (smallest < -1e-12) {
+      // The inputs that carry the offending direction.
+      const Eigen::VectorXd v = eig.eigenvectors().col(0);
+      const double top = v.cwiseAbs().maxCoeff();
+      std::string names;
+      for (Eigen::Index i = 0; i < n; ++i) {
+        if (std::abs(v(i)) >= 0.1 * top) {
+          names += (names.empty() ? "" : ", ") + inputs[static_cast<std::size_t>(i)].name;
+        }
+      }
+      throw Error(fmt::format(
+          "the correlation matrix is not positive semi-definite (smallest eigenvalue {:.3g}): the "
+          "correlations among {} contradict each other",
+          smallest, names));
+    }
+  }
+  return r;
+}
+
+PropagationResult propagate(const std::vector<Input>& inputs,
+                            const std::vector<Correlation>& correlations, const ModelFunction& f,
+                            const std::vector<std::string>& output_names,
+                            const std::vector<std::string>& output_units,
+                            const PropagationOptions& options) {
+  options.validate();
+  const std::size_t n = inputs.size();
+  const std::size_t m = f.outputs();
+  if (output_names.size() != m || output_units.size() != m) {
+    throw Error("propagate: output names and units must be given for every output");
+  }
+  const Eigen::MatrixXd r = correlation_matrix(inputs, correlations);
+  bool correlated = false;
+  for (const auto& c : correlations)
+    correlated = correlated || c.coefficient != 0.0;
+  if (options.order == 2 && correlated) {
+    throw Error(
+        "second-order terms (order = 2) need uncorrelated inputs ([JCGM100] 5.1.2 NOTE); remove "
+        "the correlations or use the first order");
+  }
+  const bool higher = !correlated && (options.order == 2 || n <= kHigherOrderAutoLimit);
+
+  std::vector<double> x(n);
+  Eigen::VectorXd u(static_cast<Eigen::Index>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    check::finite(inputs[i].value, "value of input '" + inputs[i].name + "'");
+    x[i] = inputs[i].value;
+    u(static_cast<Eigen::Index>(i)) = inputs[i].std_uncertainty();
+  }
+  const ModelDerivatives d = differentiate(f, x, higher);
+  for (std::size_t k = 0; k < m; ++k) {
+    if (!std::isfinite(d.value[k])) {
+      throw Error("output '" + output_names[k] + "' is not finite at the input estimates (got " +
+                  format_number(d.value[k]) + ")");
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(d.jacobian(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i)))) {
+        throw Error("the sensitivity of output '" + output_names[k] + "' to input '" +
+                    inputs[i].name + "' is not finite at the estimates");
+      }
+    }
+  }
+  const Eigen::MatrixXd ux = u.asDiagonal() * r * u.asDiagonal();
+
+  PropagationResult result;
+  // [JCGM102] 6.2.1: covariance of the outputs U_y = C U_x C^T (first order).
+  result.covariance = d.jacobian * ux * d.jacobian.transpose();
+  result.correlation = result.covariance;
+  for (Eigen::Index a = 0; a < result.covariance.rows(); ++a) {
+    for (Eigen::Index b = 0; b < result.covariance.cols(); ++b) {
+      const double s = std::sqrt(result.covariance(a, a) * result.covariance(b, b));
+      result.correlation(a, b) = s > 0.0 ? result.covariance(a, b) / s : (a == b ? 1.0 : 0.0);
+    }
+  }
+
+  for (std::size_t k = 0; k < m; ++k) {
+    const auto kk = static_cast<Eigen::Index>(k);
+    const Eigen::VectorXd c = d.jacobian.row(kk).transpose();
+    OutputResult out;
+    out.name = output_names[k];
+    out.unit = output_units[k];
+    out.value = d.value[k];
+
+    // [JCGM100] eq. (13): u_c^2 = sum_i sum_j c_i c_j u(x_i, x_j).
+    const double var1 = std::max(0.0, c.dot(ux * c));
+    out.first_order_std_uncertainty = std::sqrt(var1);
+
+    // [JCGM100] 5.1.2 NOTE, eq. (14): sum_i sum_j [1/2 (d2f/dxi dxj)^2 + df/dxi d3f/dxi dxj^2]
+    // u^2(x_i) u^2(x_j), for independent inputs.
+    double var_higher = 0.0;
+    if (higher) {
+      for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = 0; j < n; ++j) {
+          const auto ii = static_cast<Eigen::Index>(i);
+          const auto jj = static_cast<Eigen::Index>(j);
+          const double f_ij = d.second[k](ii, jj);
+          const double f_ijj = d.third[k](ii, jj);
+          var_higher += (0.5 * f_ij * f_ij + c(ii) * f_ijj) * u(ii) * u(ii) * u(jj) * u(jj);
+        }
+      }
+      if (var1 + var_higher >= 0.0)
+        out.higher_order_std_uncertainty = std::sqrt(var1 + var_higher);
+    }
+    double var = var1;
+    if (options.order == 2) {
+      if (!out.higher_order_std_uncertainty) {
+        throw Error("the second-order terms make u_c^2 of output '" + out.name +
+                    "' negative: the model is too non-linear for the law of propagation here");
+      }
+      var = var1 + var_higher;
+    }
+    out.std_uncertainty = std::sqrt(var);
+
+    // Budget rows and the Welch-Satterthwaite terms, one per component.
+    std::vector<double> contributions;
+    std::vector<double> dofs;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto ii = static_cast<Eigen::Index>(i);
+      const Input& in = inputs[i];
+      auto row_for = [&](const Component* comp) {
+        BudgetRow row;
+        row.output = out.name;
+        row.input = in.name;
+        row.unit = in.unit;
+        row.value = in.value;
+        row.sensitivity = c(ii);
+        if (comp != nullptr) {
+          row.component = comp->name;
+          row.distribution = comp->distribution;
+          row.std_uncertainty = comp->std_uncertainty;
+          row.dof = comp->dof;
+          row.contribution = c(ii) * comp->std_uncertainty;
+          row.percent = var > 0.0 ? 100.0 * row.contribution * row.contribution / var : 0.0;
+          contributions.push_back(row.contribution);
+          dofs.push_back(comp->dof);
+        }
+        out.budget.push_back(row);
+      };
+      if (in.components.empty())
+        row_for(nullptr);
+      for (const auto& comp : in.components)
+        row_for(&comp);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = i + 1; j < n; ++j) {
+        const auto ii = static_cast<Eigen::Index>(i);
+        const auto jj = static_cast<Eigen::Index>(j);
+        if (r(ii, jj) == 0.0)
+          continue;
+        BudgetRow row;
+        row.kind = BudgetRow::Kind::correlation;
+        row.output = out.name;
+        row.input = inputs[i].name;
+        row.input_b = inputs[j].name;
+        row.std_uncertainty = r(ii, jj);
+        row.dof = kInfiniteDof;
+        row.sensitivity = c(ii) * c(jj);
+        row.contribution = 2.0 * c(ii) * c(jj) * ux(ii, jj);
+        row.percent = var > 0.0 ? 100.0 * row.contribution / var : 0.0;
+        out.budget.push_back(row);
+      }
+    }
+    if (options.order == 2 && var_higher != 0.0) {
+      BudgetRow row;
+      row.kind = BudgetRow::Kind::higher_order;
+      row.output = out.name;
+      row.input = "(second-order terms)";
+      row.contribution = var_higher;
+      row.percent = var > 0.0 ? 100.0 * var_higher / var : 0.0;
+      out.budget.push_back(row);
+    }
+    if (options.sort == PropagationOptions::Sort::share) {
+      std::stable_sort(out.budget.begin(), out.budget.end(),
+                       [](const BudgetRow& a, const BudgetRow& b) {
+                         return std::abs(a.percent) > std::abs(b.percent);
+                       });
+    }
+
+    // [JCGM100] G.4.1: nu_eff from the component contributions; higher-order terms count as
+    // infinitely well known.
+    out.dof_eff = welch_satterthwaite(out.std_uncertainty, contributions, dofs);
+    if (options.coverage_factor) {
+      out.coverage_factor = *options.coverage_factor;
+    } else {
+      out.coverage_probability = options.coverage_probability;
+      out.coverage_factor =
+          coverage_factor(options.coverage_probability, out.dof_eff, options.truncate_dof);
+    }
+    out.expanded_uncertainty = out.coverage_factor * out.std_uncertainty;
+    out.interval_low = out.value - out.expanded_uncertainty;
+    out.interval_high = out.value + out.expanded_uncertainty;
+
+    if (out.higher_order_std_uncertainty && out.first_order_std_uncertainty > 0.0) {
+      const double change =
+          *out.higher_order_std_uncertainty / out.first_order_std_uncertainty - 1.0;
+      if (std::abs(change) > options.second_order_warning) {
+        out.warnings.push_back(fmt::format(
+            "second-order terms change u_c of {} by {} ({:.3g} -> {:.3g} {}){}", out.name,
+            percent_text(change), out.first_order_std_uncertainty,
+            *out.higher_order_std_uncertainty, out.unit,
+            options.order == 2 ? "" : "; they are not included: use order = 2, or Monte Carlo"));
+      }
+    }
+    if (correlated && std::isfinite(out.dof_eff)) {
+      out.warnings.push_back(
+          "nu_eff of " + out.name +
+          " is from Welch-Satterthwaite, which assumes independent inputs; the correlation terms "
+          "are not in it ([JCGM100] G.4.1)");
+    }
+    result.outputs.push_back(std::move(out));
+  }
+  return result;
+}
+
+}  // namespace accelcal::uncertainty
