@@ -1,9 +1,11 @@
-# The seed paper's Table 1 is compiled into the program so that `accelcal demo` runs from any
-# directory; `accelcal demo --data FILE` reads another copy.
+# The seed paper's Table 1 and its K1 model are compiled into the program so that
+# `accelcal demo` runs from any directory; `accelcal demo --data FILE` reads another table.
 set(SEED_TABLE ${PROJECT_SOURCE_DIR}/examples/yu-xiong-2018/table1.csv)
+set(SEED_K1_MODEL ${PROJECT_SOURCE_DIR}/examples/yu-xiong-2018/k1-proper.toml)
 file(READ ${SEED_TABLE} ACCELCAL_SEED_TABLE1_CSV)
+file(READ ${SEED_K1_MODEL} ACCELCAL_SEED_K1_PROPER_TOML)
 configure_file(seed_data.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/seed_data.hpp @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SEED_TABLE})
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SEED_TABLE} ${SEED_K1_MODEL})
 
 add_library(accelcal_cli STATIC
   text_table.cpp

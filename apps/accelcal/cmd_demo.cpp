@@ -7,6 +7,7 @@
 #include <string>
 
 #include "accelcal/core/units.hpp"
+#include "accelcal/uncertainty/model_file.hpp"
 #include "accelcal/uncertainty/published_budget.hpp"
 #include "accelcal/uncertainty/type_b.hpp"
 #include "commands.hpp"
@@ -14,6 +15,7 @@
 #include "seed_data.hpp"
 #include "seed_paper.hpp"
 #include "text_table.hpp"
+#include "uncertainty_output.hpp"
 
 namespace accelcal::cli {
 
@@ -191,11 +193,16 @@ int run_demo(const DemoArgs& a) {
   const FitReport report = fit_tumble_data(data, settings);
   const auto printed = uncertainty::published_k1_budget(published_inputs(true));
   const auto exact = uncertainty::published_k1_budget(published_inputs(false));
+  const auto proper_model = uncertainty::parse_model_file(kSeedK1ProperToml, kSeedK1ProperName);
+  const auto proper = uncertainty::propagate(proper_model.inputs, proper_model.correlations,
+                                             proper_model.function(), proper_model.output_names(),
+                                             proper_model.output_units(), proper_model.options);
 
   if (a.json) {
     Json j = fit_report_json(data, settings, report);
     j["published_budget"] = budget_json(printed, "the paper's rounded standard uncertainties");
     j["published_budget_unrounded"] = budget_json(exact, "the paper's bounds, no rounding");
+    j["proper_budget"] = propagation_json(proper_model, proper_model.options, proper);
     std::cout << j.dump(2) << '\n';
     return 0;
   }
@@ -223,8 +230,23 @@ int run_demo(const DemoArgs& a) {
 
   std::cout << "4. The paper's K1 budget, as published (§3, eq. 18)\n";
   print_budget(std::cout, printed, exact);
-  std::cout << "  This is the paper's arithmetic reproduced as published: fixed multiplicities,\n"
-               "  nominal outputs, R counted twice, no correlation (see docs/yu-xiong-2018.md).\n";
+  std::cout
+      << "  This is the paper's arithmetic reproduced as published: fixed multiplicities,\n"
+         "  nominal outputs, R counted twice, no correlation (see docs/yu-xiong-2018.md).\n\n";
+
+  const auto& k1 = proper.outputs.at(0);
+  std::cout << "5. The same sources, each quantity entered once (JCGM 100 eq. 10; "
+            << kSeedK1ProperName << ")\n";
+  print_budget_table(std::cout, k1);
+  std::cout << fmt::format(
+      "\n  u_c(K1) = {:.3g} A/g, U = {:.3g} mA/g (k = {:.3g}, p = 0.95); published: {:.1e} A/g.\n",
+      k1.std_uncertainty, units::A_per_g_to_mA_per_g(k1.expanded_uncertainty), k1.coverage_factor,
+      paper::u_c_A_per_g);
+  std::cout
+      << "  They differ because eq. 18 counts four DMM readings where only E90 and E270 carry\n"
+         "  sensitivity at θ0 = 0, counts the one resistor twice, and gives the encoder a\n"
+         "  first-order effect it does not have: at 90° and 270° an angle error changes the\n"
+         "  gravity component only as its cosine, to second order.\n";
   return 0;
 }
 

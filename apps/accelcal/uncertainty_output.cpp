@@ -51,12 +51,14 @@ std::string method_text(const uncertainty::PropagationOptions& o) {
 
 }  // namespace
 
-std::string format_with_uncertainty(double value, double u) {
+std::string format_with_uncertainty(double value, double u, bool strip_zeros) {
   if (!(u > 0.0) || value == 0.0)
     return fmt::format("{:.10g}", value);
   const int digits = static_cast<int>(std::floor(std::log10(std::abs(value)))) -
                      static_cast<int>(std::floor(std::log10(u))) + 3;
-  return fmt::format("{:#.{}g}", value, std::clamp(digits, 3, 17));
+  const int precision = std::clamp(digits, 3, 17);
+  return strip_zeros ? fmt::format("{:.{}g}", value, precision)
+                     : fmt::format("{:#.{}g}", value, precision);
 }
 
 Json propagation_json(const uncertainty::ModelFile& model,
@@ -157,7 +159,7 @@ void print_budget_table(std::ostream& out, const uncertainty::OutputResult& o) {
     } else if (r.kind == BudgetRow::Kind::higher_order) {
       t.row({r.input, "", "", "", "", "", "", "", "variance " + g3(r.contribution), share});
     } else {
-      t.row({r.input, r.component, format_with_uncertainty(r.value, r.std_uncertainty),
+      t.row({r.input, r.component, format_with_uncertainty(r.value, r.std_uncertainty, true),
              r.distribution ? g3(r.std_uncertainty) : "exact", r.unit,
              r.distribution ? std::string(uncertainty::to_string(*r.distribution)) : "",
              r.distribution ? dof_text(r.dof) : "", g3(r.sensitivity),

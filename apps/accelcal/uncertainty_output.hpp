@@ -10,8 +10,9 @@
 
 namespace accelcal::cli {
 
-/// A value written to the resolution its uncertainty warrants (two digits of u and one guard).
-std::string format_with_uncertainty(double value, double u);
+/// A value written to the resolution its uncertainty warrants (two digits of u and one guard);
+/// trailing zeros are kept (they are significant) unless strip_zeros.
+std::string format_with_uncertainty(double value, double u, bool strip_zeros = false);
 
 nlohmann::ordered_json propagation_json(const uncertainty::ModelFile& model,
                                         const uncertainty::PropagationOptions& options,

@@ -253,7 +253,7 @@ TEST(CliUsage, BadOptionsExitTwo) {
 }
 
 TEST(CliUsage, HelpHasAnExampleForEachCommand) {
-  for (const char* cmd : {"fit", "demo"}) {
+  for (const char* cmd : {"fit", "uncertainty", "demo"}) {
     const auto r = run_accelcal({cmd, "--help"});
     EXPECT_EQ(r.status, 0) << cmd;
     EXPECT_THAT(r.out, HasSubstr("Example:\n  accelcal " + std::string(cmd))) << cmd;
@@ -272,6 +272,9 @@ TEST(CliDemo, ReproducesTheSeedPaper) {
   EXPECT_THAT(r.out, HasSubstr("published: 2.6e-08 A/g"));
   EXPECT_THAT(r.out, HasSubstr("5.2e-05 mA/g"));
   EXPECT_THAT(r.out, HasSubstr("3.0e-06"));  // the paper's s for unit 001, shown beside ours
+  EXPECT_THAT(r.out, HasSubstr("each quantity entered once"));
+  EXPECT_THAT(r.out, HasSubstr("u_c(K1) = 1.86e-08 A/g"));
+  EXPECT_THAT(r.out, HasSubstr("They differ because"));
 }
 
 TEST(CliDemo, JsonCarriesFitsAndPublishedBudget) {
@@ -281,6 +284,8 @@ TEST(CliDemo, JsonCarriesFitsAndPublishedBudget) {
   EXPECT_EQ(j["fits"].size(), 16u);
   EXPECT_NEAR(j["published_budget"]["u_c_A_per_g"].get<double>(), 2.66e-8, 0.005e-8);
   EXPECT_EQ(j["published_budget"]["coverage_factor"], 2.0);
+  EXPECT_NEAR(j["proper_budget"]["outputs"][0]["std_uncertainty"].get<double>(), 1.8646e-8,
+              0.00005e-8);
 }
 
 TEST(CliDemo, ReadsTheExampleFileToo) {

@@ -1,0 +1,169 @@
+// `accelcal uncertainty` as a user meets it: every example, the options, and bad model files.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "run_command.hpp"
+
+namespace accelcal::testing {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+nlohmann::json run_json(const std::vector<std::string>& args) {
+  const auto r = run_accelcal(args);
+  EXPECT_EQ(r.status, 0) << r.err;
+  return nlohmann::json::parse(r.out);
+}
+
+std::string example(const std::string& name) {
+  return source_path("examples/" + name);
+}
+
+// Each example file through the program, its headline result checked against its source
+// (values and tolerances as in tests/reference/gum_examples_test.cpp).
+TEST(CliUncertainty, GumH1Example) {
+  const auto j = run_json({"uncertainty", example("uncertainty/gum-h1-end-gauge.toml"), "--json"});
+  const auto& o = j["outputs"][0];
+  EXPECT_EQ(o["name"], "l");
+  EXPECT_EQ(o["unit"], "mm");
+  EXPECT_NEAR(o["value"].get<double>(), 50.000838, 5e-7);
+  EXPECT_NEAR(o["std_uncertainty"].get<double>(), 32e-6, 0.5e-6);
+  EXPECT_NEAR(o["coverage_factor"].get<double>(), 2.92, 0.005);
+  EXPECT_EQ(o["coverage_probability"], 0.99);
+  EXPECT_EQ(o["interval"].size(), 2u);
+  EXPECT_NEAR(o["expanded_uncertainty"].get<double>(), 93e-6, 1.46e-6);
+  // Budget: one row per component; d has three.
+  int d_rows = 0;
+  for (const auto& row : j["budget"])
+    d_rows += row["input"] == "d" ? 1 : 0;
+  EXPECT_EQ(d_rows, 3);
+  const auto& first = j["budget"][0];
+  for (const char* key : {"output", "input", "component", "value", "std_uncertainty", "dof",
+                          "sensitivity", "contribution", "percent"}) {
+    EXPECT_TRUE(first.contains(key)) << key;
+  }
+}
+
+TEST(CliUncertainty, GumH1SecondOrderFromTheCommandLine) {
+  const auto j = run_json(
+      {"uncertainty", example("uncertainty/gum-h1-end-gauge.toml"), "--order", "2", "--json"});
+  EXPECT_NEAR(j["outputs"][0]["std_uncertainty"].get<double>(), 34e-6, 0.5e-6);
+  EXPECT_EQ(j["method"]["order"], 2);
+}
+
+TEST(CliUncertainty, MassExampleWarnsAboutSecondOrderTerms) {
+  const auto r = run_accelcal({"uncertainty", example("uncertainty/jcgm101-9.3-mass.toml")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("0.0539"));
+  EXPECT_THAT(r.out, HasSubstr("[1.1285, 1.3395]"));
+  EXPECT_THAT(r.out, HasSubstr("second-order terms change u_c of delta_m by 39.2 %"));
+  const auto j = run_json(
+      {"uncertainty", example("uncertainty/jcgm101-9.3-mass.toml"), "--order", "2", "--json"});
+  EXPECT_NEAR(j["outputs"][0]["std_uncertainty"].get<double>(), 0.0750, 0.00005);
+}
+
+TEST(CliUncertainty, AdditiveExamples) {
+  for (const char* f : {"uncertainty/jcgm101-9.2-additive-normal.toml",
+                        "uncertainty/jcgm101-9.2-additive-rectangular.toml"}) {
+    const auto j = run_json({"uncertainty", example(f), "--json"});
+    EXPECT_NEAR(j["outputs"][0]["std_uncertainty"].get<double>(), 2.0, 0.005) << f;
+    EXPECT_NEAR(j["outputs"][0]["interval"][1].get<double>(), 3.92, 0.005) << f;
+    EXPECT_TRUE(j["outputs"][0]["dof_eff"].is_null());  // infinite
+  }
+}
+
+TEST(CliUncertainty, SeedExamples) {
+  auto j = run_json({"uncertainty", example("yu-xiong-2018/k1-published.toml"), "--json"});
+  EXPECT_NEAR(j["outputs"][0]["std_uncertainty"].get<double>(), 2.66e-8, 0.005e-8);
+  EXPECT_EQ(j["outputs"][0]["coverage_factor"], 2.0);
+  j = run_json({"uncertainty", example("yu-xiong-2018/k1-proper.toml"), "--json"});
+  EXPECT_NEAR(j["outputs"][0]["std_uncertainty"].get<double>(), 1.8646e-8, 0.00005e-8);
+}
+
+TEST(CliUncertainty, CoverageOptions) {
+  const std::string f = example("uncertainty/gum-h1-end-gauge.toml");
+  auto j = run_json({"uncertainty", f, "--k", "2", "--json"});
+  EXPECT_EQ(j["outputs"][0]["coverage_factor"], 2.0);
+  EXPECT_TRUE(j["outputs"][0]["coverage_probability"].is_null());
+  j = run_json({"uncertainty", f, "--coverage", "0.95", "--json"});
+  EXPECT_NEAR(j["outputs"][0]["coverage_factor"].get<double>(), 2.12, 0.005);  // t_0.975(16)
+  j = run_json({"uncertainty", f, "--coverage", "0.99", "--fractional-dof", "--json"});
+  EXPECT_LT(j["outputs"][0]["coverage_factor"].get<double>(), 2.92);
+  EXPECT_EQ(j["method"]["truncate_dof"], false);
+  j = run_json({"uncertainty", f, "--sort", "share", "--json"});
+  EXPECT_EQ(j["budget"][0]["input"], "l_s");
+  EXPECT_EQ(run_accelcal({"uncertainty", f, "--k", "2", "--coverage", "0.9"}).status, 2);
+  EXPECT_EQ(run_accelcal({"uncertainty", f, "--order", "3"}).status, 2);
+  EXPECT_EQ(run_accelcal({"uncertainty", f, "--coverage", "1.5"}).status, 2);
+}
+
+TEST(CliUncertainty, TablesForPeople) {
+  const auto r = run_accelcal({"uncertainty", example("uncertainty/gum-h1-end-gauge.toml")});
+  ASSERT_EQ(r.status, 0);
+  EXPECT_THAT(r.out, HasSubstr("Results"));
+  EXPECT_THAT(r.out, HasSubstr("Budget of l (mm)"));
+  EXPECT_THAT(r.out, HasSubstr("comparator, systematic effects"));
+  EXPECT_THAT(r.out, HasSubstr("50.0008380"));
+}
+
+struct BadModel {
+  const char* file;
+  const char* where;
+  const char* what;
+};
+
+void PrintTo(const BadModel& c, std::ostream* os) {
+  *os << c.file;
+}
+
+class CliBadModel : public ::testing::TestWithParam<BadModel> {};
+
+TEST_P(CliBadModel, ExitsTwoAndNamesTheCulprit) {
+  const auto& c = GetParam();
+  const auto r = run_accelcal({"uncertainty", source_path("tests/cli/bad/uncertainty/") + c.file});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, StartsWith("accelcal: error: "));
+  EXPECT_THAT(r.err, HasSubstr(std::string("/") + c.where));
+  EXPECT_THAT(r.err, HasSubstr(c.what));
+  EXPECT_TRUE(r.out.empty());
+}
+
+std::string bad_model_name(const ::testing::TestParamInfo<BadModel>& info) {
+  std::string n = info.param.file;
+  return n.substr(0, n.find('.'));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Classes, CliBadModel,
+    ::testing::Values(
+        BadModel{"not_positive_definite.toml", "not_positive_definite.toml:15:1",
+                 "not positive semi-definite (smallest eigenvalue -0.8): the correlations among a, "
+                 "b, c contradict each other"},
+        BadModel{"unknown_function.toml", "unknown_function.toml:4:42 (field 'output.K1.equation')",
+                 "unknown function 'coss'"},
+        BadModel{"undefined_input.toml", "undefined_input.toml:4:20 (field 'output.K1.equation')",
+                 "undefined name 'E271' in the equation of output 'K1'"},
+        BadModel{"output_cycle.toml", "output_cycle.toml:3:13",
+                 "the outputs refer to each other in a cycle: K1 -> K0 -> K1"},
+        BadModel{"negative_half_width.toml",
+                 "negative_half_width.toml:8:14 (field 'input.a.half_width')",
+                 "'half_width' must be >= 0, got -0.06"},
+        BadModel{"syntax_error.toml", "syntax_error.toml:3:", "TOML syntax"},
+        BadModel{"unknown_key.toml", "unknown_key.toml:7:1 (field 'input.a.std_uncertanty')",
+                 "unknown key 'std_uncertanty' in input.a"},
+        BadModel{"parse_error_column.toml", "parse_error_column.toml:3:23",
+                 "missing ')' to close the '(' at column 5 (column 11 of the equation)"}),
+    bad_model_name);
+
+TEST(CliUncertainty, MissingFile) {
+  const auto r = run_accelcal({"uncertainty", "no/such/model.toml"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr("no/such/model.toml: cannot open file for reading"));
+}
+
+}  // namespace
+}  // namespace accelcal::testing
