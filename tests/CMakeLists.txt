@@ -5,6 +5,7 @@ function(accelcal_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/common)
   target_compile_definitions(${name} PRIVATE
     ACCELCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   accelcal_warnings(${name})

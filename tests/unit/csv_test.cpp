@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "error_message.hpp"
+
 #include <sstream>
 
 #include "accelcal/io/csv.hpp"
@@ -13,12 +15,7 @@ CsvTable parse(const std::string& text) {
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return testing::error_message([&] { parse(text); });
 }
 
 TEST(Csv, HeaderRowsAndColumns) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "error_message.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -14,12 +16,9 @@ double eval(const std::string& text, const std::vector<double>& x = {}) {
 }
 
 std::string error_of(const std::string& text) {
-  try {
+  return testing::error_message([&] {
     Expression::parse(text, SourceLocation{"m.toml", 7, 13, "output.K1.equation"});
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  });
 }
 
 TEST(Expression, PrecedenceAndAssociativity) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "error_message.hpp"
+
 #include <cmath>
 #include <string>
 
@@ -13,12 +15,7 @@ ModelFile parse(const std::string& text) {
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return testing::error_message([&] { parse(text); });
 }
 
 const std::string kOutput = "[[output]]\nname = \"y\"\nequation = \"a + b\"\n";

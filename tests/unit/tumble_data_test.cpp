@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "error_message.hpp"
+
 #include <cmath>
 
 #include <sstream>
@@ -15,12 +17,7 @@ TumbleData parse(const std::string& text) {
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return testing::error_message([&] { parse(text); });
 }
 
 TEST(TumbleData, WideFormWithReference) {
