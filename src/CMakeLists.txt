@@ -13,16 +13,23 @@ accelcal_module(fit
 
 accelcal_module(uncertainty
   SOURCES
+    uncertainty/batch_eval.cpp
+    uncertainty/batch_math.cpp
     uncertainty/coverage.cpp
     uncertainty/expression.cpp
     uncertainty/input.cpp
     uncertainty/model_file.cpp
     uncertainty/model_function.cpp
+    uncertainty/monte_carlo.cpp
     uncertainty/propagation.cpp
     uncertainty/published_budget.cpp
+    uncertainty/sampler.cpp
     uncertainty/type_b.cpp
   PUBLIC_DEPS accelcal::fit accelcal::stats Eigen3::Eigen
-  PRIVATE_DEPS Boost::boost fmt::fmt tomlplusplus::tomlplusplus)
+  PRIVATE_DEPS Boost::boost fmt::fmt tomlplusplus::tomlplusplus Threads::Threads)
+# The Monte Carlo kernels never read errno: let sqrt and friends vectorise.
+set_source_files_properties(uncertainty/batch_eval.cpp uncertainty/batch_math.cpp
+                            uncertainty/sampler.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
 accelcal_module(stats
   SOURCES stats/summary.cpp

@@ -1,6 +1,12 @@
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <functional>
 #include <iostream>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "uncertainty_output.hpp"
@@ -17,7 +23,23 @@ struct UncertaintyArgs {
   bool fractional_dof = false;
   std::string sort;
   bool json = false;
+  std::optional<std::uint64_t> mc_trials;
+  bool mc_adaptive = false;
+  int digits = 2;
+  std::uint64_t seed = 1;
+  unsigned threads = 0;
+  std::uint64_t mc_max = 50'000'000;
 };
+
+// A one-line progress indicator on a terminal; nothing when stderr is a file or pipe.
+std::function<void(double)> progress_indicator() {
+  if (isatty(STDERR_FILENO) == 0)
+    return {};
+  return [](double fraction) {
+    std::fprintf(stderr, "\r  Monte Carlo: %3.0f %%", 100.0 * fraction);
+    std::fflush(stderr);
+  };
+}
 
 int run_uncertainty(const UncertaintyArgs& a) {
   const uncertainty::ModelFile model = uncertainty::read_model_file(a.file);
@@ -39,12 +61,36 @@ int run_uncertainty(const UncertaintyArgs& a) {
 
   const auto result = uncertainty::propagate(model.inputs, model.correlations, model.function(),
                                              model.output_names(), model.output_units(), options);
+  std::optional<uncertainty::MonteCarloResult> mc;
+  if (a.mc_trials || a.mc_adaptive) {
+    uncertainty::MonteCarloOptions mo;
+    mo.trials = a.mc_trials.value_or(0);
+    mo.adaptive = a.mc_adaptive;
+    mo.digits = a.digits;
+    mo.seed = a.seed;
+    mo.threads = a.threads;
+    mo.max_trials = a.mc_max;
+    mo.coverage_probability = options.coverage_probability;
+    mo.progress = progress_indicator();
+    std::vector<uncertainty::Expression> expressions;
+    for (const auto& o : model.outputs)
+      expressions.push_back(o.expression);
+    mc = uncertainty::run_monte_carlo(model.inputs, model.correlations, expressions,
+                                      model.output_names(), model.output_units(), mo, &result);
+    if (mo.progress)
+      std::fprintf(stderr, "\r%30s\r", "");
+  }
   if (a.json) {
-    std::cout << propagation_json(model, options, result).dump(2) << '\n';
+    auto j = propagation_json(model, options, result);
+    if (mc)
+      j["monte_carlo"] = monte_carlo_json(*mc);
+    std::cout << j.dump(2) << '\n';
   } else {
     print_propagation(std::cout, model, options, result);
+    if (mc)
+      print_monte_carlo(std::cout, result, *mc);
   }
-  return 0;
+  return mc && !mc->usable ? 1 : 0;
 }
 
 }  // namespace
@@ -66,11 +112,28 @@ void add_uncertainty_command(CLI::App& app, Action& action) {
                 "Look up t at the fractional nu_eff instead of truncating it");
   cmd->add_option("--sort", args->sort, "Budget rows in file order or by share")
       ->check(CLI::IsMember({"file", "share"}));
+  auto* mc = cmd->add_option("--mc", args->mc_trials,
+                             "Also run Monte Carlo (JCGM 101) with this many trials, e.g. 1000000");
+  auto* adaptive = cmd->add_flag("--mc-adaptive", args->mc_adaptive,
+                                 "Also run adaptive Monte Carlo (JCGM 101 7.9) until --digits are "
+                                 "stable");
+  mc->excludes(adaptive);
+  cmd->add_option("--digits", args->digits,
+                  "Significant digits of u for adaptive Monte Carlo and validation (default 2)")
+      ->check(CLI::Range(1, 6));
+  cmd->add_option("--seed", args->seed,
+                  "Random seed; the same seed gives the same numbers (default 1)");
+  cmd->add_option("--threads", args->threads, "Threads for Monte Carlo (default: all cores)")
+      ->check(CLI::Range(1u, 1024u));
+  cmd->add_option("--mc-max", args->mc_max, "Cap on adaptive Monte Carlo trials (default 50000000)")
+      ->check(CLI::Range(std::uint64_t{20000}, std::uint64_t{2'000'000'000}));
   cmd->add_flag("--json", args->json, "Write JSON (docs/json.md) instead of tables");
   cmd->footer(
       "Example:\n"
       "  accelcal uncertainty examples/uncertainty/gum-h1-end-gauge.toml\n"
-      "  accelcal uncertainty examples/uncertainty/jcgm101-9.3-mass.toml --order 2 --json");
+      "  accelcal uncertainty examples/uncertainty/jcgm101-9.3-mass.toml --order 2 --json\n"
+      "  accelcal uncertainty examples/yu-xiong-2018/k1-proper.toml --mc 1000000 --seed 7\n"
+      "  accelcal uncertainty examples/uncertainty/jcgm101-9.3-mass.toml --mc-adaptive --digits 2");
   cmd->callback([args, &action] { action = [args] { return run_uncertainty(*args); }; });
 }
 

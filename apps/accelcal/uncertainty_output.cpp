@@ -138,6 +138,100 @@ Json propagation_json(const uncertainty::ModelFile& model,
       {"warnings", std::move(warnings)}};
 }
 
+Json monte_carlo_json(const uncertainty::MonteCarloResult& mc) {
+  Json outputs = Json::array();
+  for (const auto& o : mc.outputs) {
+    Json v = nullptr;
+    if (o.validation) {
+      const auto& val = *o.validation;
+      v = Json{{"digits", val.digits},
+               {"delta", val.delta},
+               {"guf_interval", Json::array({val.guf_low, val.guf_high})},
+               {"d_low", val.d_low},
+               {"d_high", val.d_high},
+               {"passed", val.passed},
+               {"verdict", val.verdict}};
+    }
+    outputs.push_back(Json{
+        {"name", o.name},
+        {"unit", o.unit},
+        {"mean", o.mean},
+        {"std_uncertainty", o.std_uncertainty},
+        {"interval_symmetric",
+         Json::array({o.intervals.symmetric.low, o.intervals.symmetric.high})},
+        {"interval_shortest", Json::array({o.intervals.shortest.low, o.intervals.shortest.high})},
+        {"histogram",
+         Json{
+             {"low", o.histogram.low}, {"high", o.histogram.high}, {"counts", o.histogram.counts}}},
+        {"validation", std::move(v)}});
+  }
+  Json corr = Json::array();
+  for (Eigen::Index i = 0; i < mc.correlation.rows(); ++i) {
+    Json row = Json::array();
+    for (Eigen::Index j = 0; j < mc.correlation.cols(); ++j)
+      row.push_back(mc.correlation(i, j));
+    corr.push_back(std::move(row));
+  }
+  return Json{
+      {"usable", mc.usable},           {"reason", mc.usable ? Json(nullptr) : Json(mc.reason)},
+      {"trials", mc.trials},           {"seed", mc.seed},
+      {"threads", mc.threads},         {"coverage_probability", mc.coverage_probability},
+      {"adaptive", mc.adaptive},       {"converged", mc.converged},
+      {"batches", mc.batches},         {"batch_trials", mc.batch_trials},
+      {"outputs", std::move(outputs)}, {"output_correlation", std::move(corr)},
+      {"warnings", mc.warnings}};
+}
+
+void print_monte_carlo(std::ostream& out, const uncertainty::PropagationResult& guf,
+                       const uncertainty::MonteCarloResult& mc) {
+  out << fmt::format(
+      "\nMonte Carlo (JCGM 101): {} trials{}, seed {}, {} thread{}\n", mc.trials,
+      mc.adaptive ? fmt::format(" in {} adaptive batches of {}", mc.batches, mc.batch_trials) : "",
+      mc.seed, mc.threads, mc.threads == 1 ? "" : "s");
+  if (!mc.usable) {
+    out << "  not usable: " << mc.reason << '\n';
+    return;
+  }
+  const std::string p = fmt::format("{:g} %", 100.0 * mc.coverage_probability);
+  TextTable t;
+  t.column("output", TextTable::Align::left)
+      .column("method", TextTable::Align::left)
+      .column("value")
+      .column("u")
+      .column("interval " + p + " (GUM: y ± U; MC: symmetric)", TextTable::Align::left)
+      .column("shortest " + p, TextTable::Align::left)
+      .column("unit", TextTable::Align::left);
+  for (std::size_t k = 0; k < mc.outputs.size(); ++k) {
+    const auto& m = mc.outputs[k];
+    const auto& g = guf.outputs.at(k);
+    const double u = g.std_uncertainty;
+    auto iv = [&](double lo, double hi) {
+      return "[" + format_with_uncertainty(lo, u) + ", " + format_with_uncertainty(hi, u) + "]";
+    };
+    const std::string guf_iv = m.validation ? iv(m.validation->guf_low, m.validation->guf_high)
+                                            : iv(g.interval_low, g.interval_high);
+    t.row({g.name, "GUM", format_with_uncertainty(g.value, u), g3(g.std_uncertainty), guf_iv, "",
+           g.unit});
+    t.row({"", "MC", format_with_uncertainty(m.mean, u), g3(m.std_uncertainty),
+           iv(m.intervals.symmetric.low, m.intervals.symmetric.high),
+           iv(m.intervals.shortest.low, m.intervals.shortest.high), m.unit});
+  }
+  t.print(out);
+  bool any = false;
+  for (const auto& m : mc.outputs) {
+    if (!m.validation)
+      continue;
+    if (!any)
+      out << "\nValidation of the GUM framework (JCGM 101 §8)\n";
+    any = true;
+    const auto& v = *m.validation;
+    out << fmt::format("  {}: d_low = {:.2g}, d_high = {:.2g}, delta = {:.2g} {}: {}\n", m.name,
+                       v.d_low, v.d_high, v.delta, m.unit, v.verdict);
+  }
+  for (const auto& w : mc.warnings)
+    out << "  - " << w << '\n';
+}
+
 void print_budget_table(std::ostream& out, const uncertainty::OutputResult& o) {
   TextTable t;
   t.column("input", TextTable::Align::left)

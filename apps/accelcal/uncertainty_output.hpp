@@ -6,6 +6,7 @@
 #include <string>
 
 #include "accelcal/uncertainty/model_file.hpp"
+#include "accelcal/uncertainty/monte_carlo.hpp"
 #include "accelcal/uncertainty/propagation.hpp"
 
 namespace accelcal::cli {
@@ -21,6 +22,12 @@ nlohmann::ordered_json propagation_json(const uncertainty::ModelFile& model,
 void print_propagation(std::ostream& out, const uncertainty::ModelFile& model,
                        const uncertainty::PropagationOptions& options,
                        const uncertainty::PropagationResult& result);
+
+nlohmann::ordered_json monte_carlo_json(const uncertainty::MonteCarloResult& mc);
+
+/// The GUM and Monte Carlo results side by side, with the validation verdicts.
+void print_monte_carlo(std::ostream& out, const uncertainty::PropagationResult& guf,
+                       const uncertainty::MonteCarloResult& mc);
 
 /// The budget table of one output (used by the demo too).
 void print_budget_table(std::ostream& out, const uncertainty::OutputResult& r);

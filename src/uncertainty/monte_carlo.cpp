@@ -1,0 +1,542 @@
+#include "accelcal/uncertainty/monte_carlo.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <thread>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+#include "accelcal/core/check.hpp"
+#include "accelcal/uncertainty/batch_eval.hpp"
+#include "accelcal/uncertainty/coverage.hpp"
+#include "accelcal/uncertainty/sampler.hpp"
+
+namespace accelcal::uncertainty {
+
+namespace {
+
+constexpr std::uint64_t kBlock = 65536;   // trials per random stream (fixed runs)
+constexpr std::size_t kFineBins = 65536;  // for locating the tails of the distribution
+constexpr std::size_t kPlotBins = 64;     // kFineBins / kPlotBins fine bins make one plot bin
+
+// Output values: one large buffer per output, backed by transparent huge pages where the system
+// offers them (first touch of small pages costs more than generating the values).
+class ValueBuffer {
+ public:
+  explicit ValueBuffer(std::size_t n) : n_(n) {
+    constexpr std::size_t kHuge = 2u << 20;
+    const std::size_t bytes =
+        std::max<std::size_t>(8, ((n * sizeof(double) + kHuge - 1) / kHuge) * kHuge);
+    void* p = std::aligned_alloc(kHuge, bytes);
+    if (p == nullptr)
+      throw Error("cannot allocate " + std::to_string(bytes >> 20) +
+                  " MiB for the Monte Carlo values");
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    madvise(p, bytes, MADV_HUGEPAGE);
+#endif
+    data_.reset(static_cast<double*>(p));
+  }
+  double* data() {
+    return data_.get();
+  }
+  std::size_t size() const {
+    return n_;
+  }
+  std::span<double> span() {
+    return {data_.get(), n_};
+  }
+
+ private:
+  struct Free {
+    void operator()(double* p) const { std::free(p); }
+  };
+  std::unique_ptr<double, Free> data_;
+  std::size_t n_;
+};
+
+unsigned thread_count(unsigned requested) {
+  if (requested > 0)
+    return requested;
+  const unsigned hw = std::thread::hardware_concurrency();
+  return hw == 0 ? 1 : hw;
+}
+
+// Runs task(i) for i in [0, n) on `threads` threads; each index once, in any order.
+template <class Task>
+void parallel_for(std::uint64_t n, unsigned threads, Task&& task) {
+  std::atomic<std::uint64_t> next{0};
+  auto worker = [&](unsigned id) {
+    for (std::uint64_t i = next++; i < n; i = next++)
+      task(i, id);
+  };
+  std::vector<std::thread> pool;
+  const unsigned extra = static_cast<unsigned>(std::min<std::uint64_t>(threads, n)) - 1;
+  for (unsigned t = 0; t < extra; ++t)
+    pool.emplace_back(worker, t + 1);
+  worker(0);
+  for (auto& th : pool)
+    th.join();
+}
+
+// One thread's tools: evaluators and input arrays.
+struct Worker {
+  Worker(const std::vector<Expression>& expressions, std::size_t n_inputs)
+      : x_storage(n_inputs * InputSampler::kChunk) {
+    for (const auto& e : expressions)
+      evaluators.emplace_back(e);
+    for (std::size_t i = 0; i < n_inputs; ++i)
+      x.push_back(x_storage.data() + i * InputSampler::kChunk);
+  }
+  std::vector<BatchEvaluator> evaluators;
+  std::vector<double> x_storage;
+  std::vector<double*> x;
+  std::vector<double> scratch;
+};
+
+// Generates trials [first, first + count) of stream `stream` into out[k] + offset.
+void generate_block(const InputSampler& sampler, Worker& w, std::uint64_t seed,
+                    std::uint64_t stream, std::uint64_t count, const std::vector<double*>& out,
+                    std::uint64_t offset) {
+  TrialStreams streams(seed, stream);
+  for (std::uint64_t t = 0; t < count; t += InputSampler::kChunk) {
+    const std::size_t n =
+        static_cast<std::size_t>(std::min<std::uint64_t>(InputSampler::kChunk, count - t));
+    sampler.sample(streams, w.x, n, w.scratch);
+    const std::span<const double* const> inputs(w.x.data(), w.x.size());
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      w.evaluators[k].evaluate(inputs, out[k] + offset + t, n);
+    }
+  }
+}
+
+struct Moments {
+  double mean = 0.0;
+  double sd = 0.0;
+  double lo = 0.0;
+  double hi = 0.0;
+  std::uint64_t non_finite = 0;
+};
+
+// Mean and standard deviation by two passes over fixed segments, summed in segment order, so
+// the result does not depend on the number of threads.
+Moments moments(std::span<const double> y, unsigned threads) {
+  const std::uint64_t segments = (y.size() + kBlock - 1) / kBlock;
+  std::vector<double> sum(segments), sq(segments), lo(segments), hi(segments);
+  std::vector<std::uint64_t> bad(segments);
+  parallel_for(segments, threads, [&](std::uint64_t s, unsigned) {
+    const std::size_t a = s * kBlock;
+    const std::size_t b = std::min<std::size_t>(y.size(), a + kBlock);
+    double acc = 0.0, mn = y[a], mx = y[a];
+    std::uint64_t nb = 0;
+    for (std::size_t i = a; i < b; ++i) {
+      acc += y[i];
+      mn = std::min(mn, y[i]);
+      mx = std::max(mx, y[i]);
+      nb += std::isfinite(y[i]) ? 0 : 1;
+    }
+    sum[s] = acc;
+    lo[s] = mn;
+    hi[s] = mx;
+    bad[s] = nb;
+  });
+  Moments m;
+  for (std::uint64_t s = 0; s < segments; ++s) {
+    m.mean += sum[s];
+    m.non_finite += bad[s];
+  }
+  if (m.non_finite > 0)
+    return m;
+  m.mean /= static_cast<double>(y.size());
+  parallel_for(segments, threads, [&](std::uint64_t s, unsigned) {
+    const std::size_t a = s * kBlock;
+    const std::size_t b = std::min<std::size_t>(y.size(), a + kBlock);
+    double acc = 0.0;
+    for (std::size_t i = a; i < b; ++i)
+      acc += (y[i] - m.mean) * (y[i] - m.mean);
+    sq[s] = acc;
+  });
+  double ss = 0.0;
+  m.lo = lo[0];
+  m.hi = hi[0];
+  for (std::uint64_t s = 0; s < segments; ++s) {
+    ss += sq[s];
+    m.lo = std::min(m.lo, lo[s]);
+    m.hi = std::max(m.hi, hi[s]);
+  }
+  // [JCGM101] eq. (13): u^2(y) = sum (y_r - y)^2 / (M - 1).
+  m.sd = y.size() > 1 ? std::sqrt(ss / static_cast<double>(y.size() - 1)) : 0.0;
+  return m;
+}
+
+std::size_t fine_bin(double v, double lo, double scale) {
+  const double b = (v - lo) * scale;
+  return b >= static_cast<double>(kFineBins - 1) ? kFineBins - 1 : static_cast<std::size_t>(b);
+}
+
+Histogram plot_histogram(std::span<const double> y, double lo, double hi) {
+  Histogram h;
+  h.low = lo;
+  h.high = hi;
+  h.counts.assign(kPlotBins, 0);
+  if (!(hi > lo)) {
+    h.counts[0] = y.size();
+    return h;
+  }
+  const double scale = static_cast<double>(kFineBins) / (hi - lo);
+  for (double v : y)
+    h.counts[fine_bin(v, lo, scale) / (kFineBins / kPlotBins)]++;
+  return h;
+}
+
+// [JCGM101] 7.7: q = pM (integer part of pM + 1/2); the probabilistically symmetric interval is
+// [y_(r), y_(r+q)] with r = (M - q)/2, or (M - q + 1)/2 when M - q is odd; the shortest is the
+// narrowest [y_(r), y_(r+q)], r = 1 .. M - q. Only the L = M - q smallest and L largest values
+// take part: a fine histogram finds them, they are copied out, and only they are sorted (no
+// full sort of all M values).
+CoverageIntervals intervals_of(std::span<const double> y, double p, double lo, double hi,
+                               unsigned threads) {
+  const std::size_t m = y.size();
+  const auto q = static_cast<std::size_t>(std::floor(p * static_cast<double>(m) + 0.5));
+  if (q >= m) {
+    throw Error(
+        fmt::format("{} trials are too few for a {} coverage interval: M - pM must be at "
+                    "least 1 (JCGM 101 7.2.1 asks for M >= 1e4 / (1 - p))",
+                    m, p));
+  }
+  const std::size_t l = m - q;
+  const std::size_t r_sym = (l + 1) / 2;  // 1-based
+  CoverageIntervals out;
+  if (!(hi > lo)) {
+    out.symmetric = out.shortest = {lo, hi};
+    return out;
+  }
+  const double scale = static_cast<double>(kFineBins) / (hi - lo);
+  const std::uint64_t segments = (m + kBlock - 1) / kBlock;
+  threads =
+      static_cast<unsigned>(std::max<std::uint64_t>(1, std::min<std::uint64_t>(threads, segments)));
+  std::vector<std::vector<std::uint32_t>> hist(threads, std::vector<std::uint32_t>(kFineBins, 0));
+  parallel_for(segments, threads, [&](std::uint64_t s, unsigned id) {
+    const std::size_t a = s * kBlock;
+    const std::size_t b = std::min<std::size_t>(m, a + kBlock);
+    auto& h = hist[id];
+    for (std::size_t i = a; i < b; ++i)
+      h[fine_bin(y[i], lo, scale)]++;
+  });
+  std::vector<std::uint64_t> counts(kFineBins, 0);
+  for (const auto& h : hist) {
+    for (std::size_t b = 0; b < kFineBins; ++b)
+      counts[b] += h[b];
+  }
+  std::size_t below = 0, b_lo = 0;
+  for (; b_lo < kFineBins; ++b_lo) {
+    below += counts[b_lo];
+    if (below >= l)
+      break;
+  }
+  std::size_t above = 0, b_hi = kFineBins - 1;
+  for (;; --b_hi) {
+    above += counts[b_hi];
+    if (above >= l || b_hi == 0)
+      break;
+  }
+  std::vector<double> low_tail, high_tail;
+  if (b_lo < b_hi) {
+    std::vector<std::vector<double>> low_t(threads), high_t(threads);
+    parallel_for(segments, threads, [&](std::uint64_t s, unsigned id) {
+      const std::size_t a = s * kBlock;
+      const std::size_t b = std::min<std::size_t>(m, a + kBlock);
+      for (std::size_t i = a; i < b; ++i) {
+        const std::size_t bin = fine_bin(y[i], lo, scale);
+        if (bin <= b_lo)
+          low_t[id].push_back(y[i]);
+        if (bin >= b_hi)
+          high_t[id].push_back(y[i]);
+      }
+    });
+    low_tail.reserve(below);
+    high_tail.reserve(above);
+    for (unsigned t = 0; t < threads; ++t) {
+      low_tail.insert(low_tail.end(), low_t[t].begin(), low_t[t].end());
+      high_tail.insert(high_tail.end(), high_t[t].begin(), high_t[t].end());
+    }
+    parallel_for(2, threads, [&](std::uint64_t which, unsigned) {
+      auto& v = which == 0 ? low_tail : high_tail;
+      std::sort(v.begin(), v.end());
+    });
+  } else {  // the tails meet (p near or below 1/2): sort a copy of everything
+    low_tail.assign(y.begin(), y.end());
+    std::sort(low_tail.begin(), low_tail.end());
+    high_tail = low_tail;
+  }
+  // Ranks 1..l from the low tail; ranks q+1..m from the high tail, whose last value is y_(m).
+  auto lower = [&](std::size_t r) { return low_tail[r - 1]; };
+  auto upper = [&](std::size_t r) { return high_tail[high_tail.size() - (m - (r + q)) - 1]; };
+  out.symmetric = {lower(r_sym), upper(r_sym)};
+  out.shortest = out.symmetric;
+  double width = out.shortest.high - out.shortest.low;
+  for (std::size_t r = 1; r <= l; ++r) {
+    const double w = upper(r) - lower(r);
+    if (w < width) {
+      width = w;
+      out.shortest = {lower(r), upper(r)};
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void MonteCarloOptions::validate() const {
+  if (!(coverage_probability > 0.0 && coverage_probability < 1.0)) {
+    throw Error("Monte Carlo coverage probability must lie strictly between 0 and 1, got " +
+                format_number(coverage_probability));
+  }
+  if (!adaptive && trials < 2)
+    throw Error("Monte Carlo needs at least 2 trials");
+  if (adaptive && (digits < 1 || digits > 6)) {
+    throw Error("--digits must be 1 to 6, got " + std::to_string(digits));
+  }
+  if (trials > 2'000'000'000ULL || max_trials > 2'000'000'000ULL) {
+    throw Error("at most 2e9 Monte Carlo trials");
+  }
+}
+
+// [JCGM101] 7.9.2: u(y) = c x 10^l with c an n_dig-digit integer; delta = 10^l / 2.
+double numerical_tolerance(double u, int digits) {
+  if (!(u > 0.0))
+    return 0.0;
+  const int l = static_cast<int>(std::floor(std::log10(u))) - (digits - 1);
+  return 0.5 * std::pow(10.0, l);
+}
+
+CoverageIntervals coverage_intervals(std::span<const double> values, double p, double lo,
+                                     double hi) {
+  for (double v : values) {
+    if (!std::isfinite(v))
+      throw Error("coverage_intervals: a value is not finite");
+  }
+  return intervals_of(values, p, lo, hi, 1);
+}
+
+MonteCarloResult run_monte_carlo(const std::vector<Input>& inputs,
+                                 const std::vector<Correlation>& correlations,
+                                 const std::vector<Expression>& expressions,
+                                 const std::vector<std::string>& names,
+                                 const std::vector<std::string>& units,
+                                 const MonteCarloOptions& options, const PropagationResult* guf) {
+  options.validate();
+  const InputSampler sampler(inputs, correlation_matrix(inputs, correlations));
+  const std::size_t n_out = expressions.size();
+  const unsigned threads = thread_count(options.threads);
+  MonteCarloResult result;
+  result.seed = options.seed;
+  result.threads = threads;
+  result.coverage_probability = options.coverage_probability;
+  result.adaptive = options.adaptive;
+
+  std::vector<std::unique_ptr<Worker>> workers;
+  for (unsigned t = 0; t < threads; ++t) {
+    workers.push_back(std::make_unique<Worker>(expressions, sampler.inputs()));
+  }
+  const double p = options.coverage_probability;
+
+  std::vector<ValueBuffer> values;
+  if (!options.adaptive) {
+    const std::uint64_t m = options.trials;
+    for (std::size_t k = 0; k < n_out; ++k)
+      values.emplace_back(m);
+    std::vector<double*> out;
+    for (auto& v : values)
+      out.push_back(v.data());
+    const std::uint64_t blocks = (m + kBlock - 1) / kBlock;
+    std::atomic<std::uint64_t> done{0};
+    parallel_for(blocks, threads, [&](std::uint64_t b, unsigned id) {
+      generate_block(sampler, *workers[id], options.seed, b, std::min(kBlock, m - b * kBlock), out,
+                     b * kBlock);
+      const std::uint64_t d = ++done;
+      if (options.progress && id == 0)
+        options.progress(static_cast<double>(d) / static_cast<double>(blocks));
+    });
+    result.trials = m;
+    result.batches = 1;
+    result.batch_trials = m;
+  } else {
+    // [JCGM101] 7.9.4: batches of M = max(ceil(100 / (1 - p)), 10^4) trials, each its own stream;
+    // after every batch h >= 2, stop when twice the standard deviations of the batch results
+    // (y, u(y), y_low, y_high) are all within delta. Batches are made `threads` at a time; the
+    // stopping test runs batch by batch, so the result does not depend on the thread count.
+    const std::uint64_t batch =
+        std::max<std::uint64_t>(10000, static_cast<std::uint64_t>(std::ceil(100.0 / (1.0 - p))));
+    const std::uint64_t max_batches = std::max<std::uint64_t>(2, options.max_trials / batch);
+    result.batch_trials = batch;
+    for (std::size_t k = 0; k < n_out; ++k)
+      values.emplace_back(max_batches * batch);
+    std::vector<double*> out;
+    for (auto& v : values)
+      out.push_back(v.data());
+    struct BatchStats {
+      double y, u, low, high;
+    };
+    std::vector<std::vector<BatchStats>> stats(n_out);
+    std::uint64_t made = 0;
+    std::uint64_t h = 0;
+    bool stop = false;
+    while (!stop) {
+      const std::uint64_t group = std::min<std::uint64_t>(threads, max_batches - made);
+      parallel_for(group, threads, [&](std::uint64_t g, unsigned id) {
+        generate_block(sampler, *workers[id], options.seed, made + g, batch, out,
+                       (made + g) * batch);
+      });
+      made += group;
+      while (h < made && !stop) {
+        ++h;
+        bool all_ok = h >= 2;
+        for (std::size_t k = 0; k < n_out; ++k) {
+          std::span<const double> yb(out[k] + (h - 1) * batch, batch);
+          const Moments mb = moments(yb, 1);
+          if (mb.non_finite > 0) {
+            all_ok = true;  // stop: reported below
+            continue;
+          }
+          const auto iv = intervals_of(yb, p, mb.lo, mb.hi, 1);
+          stats[k].push_back({mb.mean, mb.sd, iv.symmetric.low, iv.symmetric.high});
+          if (h < 2)
+            continue;
+          // 7.9.4 d): standard deviations of the averages of the h batch results.
+          auto sd_of_average = [&](auto field) {
+            double mean = 0.0;
+            for (const auto& s : stats[k])
+              mean += field(s);
+            mean /= static_cast<double>(h);
+            double ss = 0.0;
+            for (const auto& s : stats[k])
+              ss += (field(s) - mean) * (field(s) - mean);
+            return std::sqrt(ss / (static_cast<double>(h) * static_cast<double>(h - 1)));
+          };
+          // 7.9.4 f): delta from u(y) of all h M values, pooled from the batches' means and
+          // standard deviations (equal batch sizes).
+          double grand = 0.0;
+          for (const auto& s : stats[k])
+            grand += s.y;
+          grand /= static_cast<double>(h);
+          double m2 = 0.0;
+          for (const auto& s : stats[k]) {
+            m2 += static_cast<double>(batch - 1) * s.u * s.u +
+                  static_cast<double>(batch) * (s.y - grand) * (s.y - grand);
+          }
+          const double u_all = std::sqrt(m2 / static_cast<double>(h * batch - 1));
+          const double delta = numerical_tolerance(u_all, options.digits);
+          const bool ok = 2 * sd_of_average([](const BatchStats& s) { return s.y; }) <= delta &&
+                          2 * sd_of_average([](const BatchStats& s) { return s.u; }) <= delta &&
+                          2 * sd_of_average([](const BatchStats& s) { return s.low; }) <= delta &&
+                          2 * sd_of_average([](const BatchStats& s) { return s.high; }) <= delta;
+          all_ok = all_ok && ok;
+        }
+        if (all_ok)
+          stop = true;
+        if (h == max_batches) {
+          if (!all_ok)
+            result.converged = false;
+          stop = true;
+        }
+        if (options.progress)
+          options.progress(static_cast<double>(h) / static_cast<double>(max_batches));
+      }
+    }
+    result.trials = h * batch;
+    result.batches = h;
+    if (!result.converged) {
+      result.warnings.push_back(fmt::format(
+          "adaptive Monte Carlo stopped at the cap of {} trials before {} significant digits "
+          "were stable; raise --mc-max or ask for fewer --digits",
+          result.trials, options.digits));
+    }
+  }
+
+  // Results per output over all trials.
+  const std::uint64_t m = result.trials;
+  for (std::size_t k = 0; k < n_out; ++k) {
+    std::span<double> y(values[k].data(), m);
+    const Moments mo = moments(y, threads);
+    if (mo.non_finite > 0) {
+      result.usable = false;
+      result.reason = fmt::format(
+          "{} of {} trials gave a value of {} that is not a finite number: the model is not "
+          "defined over the whole of its inputs' distributions (e.g. a square root or logarithm "
+          "of a negative draw)",
+          mo.non_finite, m, names[k]);
+      return result;
+    }
+    MonteCarloOutput o;
+    o.name = names[k];
+    o.unit = units[k];
+    o.mean = mo.mean;
+    o.std_uncertainty = mo.sd;
+    o.histogram = plot_histogram(y, mo.lo, mo.hi);
+    result.outputs.push_back(std::move(o));
+  }
+  // Correlation of the outputs' values.
+  result.correlation =
+      Eigen::MatrixXd::Identity(static_cast<Eigen::Index>(n_out), static_cast<Eigen::Index>(n_out));
+  for (std::size_t a = 0; a < n_out; ++a) {
+    for (std::size_t b = a + 1; b < n_out; ++b) {
+      double s = 0.0;
+      const double* ya = values[a].data();
+      const double* yb = values[b].data();
+      for (std::uint64_t t = 0; t < m; ++t)
+        s += (ya[t] - result.outputs[a].mean) * (yb[t] - result.outputs[b].mean);
+      const double den = result.outputs[a].std_uncertainty * result.outputs[b].std_uncertainty *
+                         static_cast<double>(m - 1);
+      const double r = den > 0.0 ? s / den : 0.0;
+      result.correlation(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) = r;
+      result.correlation(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(a)) = r;
+    }
+  }
+  for (std::size_t k = 0; k < n_out; ++k) {
+    auto& o = result.outputs[k];
+    std::span<double> y(values[k].data(), m);
+    o.intervals = intervals_of(y, p, o.histogram.low, o.histogram.high, threads);
+    if (guf != nullptr && k < guf->outputs.size()) {
+      // [JCGM101] 8.2: d_low = |y - U_p - y_low|, d_high = |y + U_p - y_high|, against delta of
+      // n_dig digits of the GUM u(y).
+      const OutputResult& g = guf->outputs[k];
+      const double k_p = (g.coverage_probability && *g.coverage_probability == p)
+                             ? g.coverage_factor
+                             : coverage_factor(p, g.dof_eff, true);
+      Validation v;
+      v.digits = options.digits;
+      v.delta = numerical_tolerance(g.std_uncertainty, options.digits);
+      v.guf_low = g.value - k_p * g.std_uncertainty;
+      v.guf_high = g.value + k_p * g.std_uncertainty;
+      v.d_low = std::abs(v.guf_low - o.intervals.symmetric.low);
+      v.d_high = std::abs(v.guf_high - o.intervals.symmetric.high);
+      v.passed = v.d_low <= v.delta && v.d_high <= v.delta;
+      v.verdict = v.passed ? fmt::format(
+                                 "the GUM uncertainty framework is validated for {} to {} "
+                                 "significant digits",
+                                 o.name, v.digits)
+                           : fmt::format(
+                                 "the GUM uncertainty framework is not validated for {}: its "
+                                 "interval ends differ from Monte Carlo's by more than {:.2g} {}; "
+                                 "use the Monte Carlo interval",
+                                 o.name, v.delta, o.unit);
+      o.validation = v;
+    }
+  }
+  if (m < static_cast<std::uint64_t>(std::ceil(1e4 / (1.0 - p)))) {
+    result.warnings.push_back(fmt::format(
+        "{} trials are fewer than the 1e4 / (1 - p) = {:.0f} JCGM 101 7.2.1 suggests for a "
+        "coverage probability of {}",
+        m, std::ceil(1e4 / (1.0 - p)), p));
+  }
+  return result;
+}
+
+}  // namespace accelcal::uncertainty
