@@ -195,6 +195,29 @@ Histogram plot_histogram(std::span<const double> y, double lo, double hi) {
   return h;
 }
 
+// Both intervals from the sorted L smallest values (low, ranks 1..) and the sorted L largest
+// (high, ranks ..M). Among intervals of equal width the symmetric one is kept.
+CoverageIntervals shortest_and_symmetric(const std::vector<double>& low,
+                                         const std::vector<double>& high, std::size_t m,
+                                         std::size_t q) {
+  const std::size_t l = m - q;
+  const std::size_t r_sym = (l + 1) / 2;  // 1-based
+  auto lower = [&](std::size_t r) { return low[r - 1]; };
+  auto upper = [&](std::size_t r) { return high[high.size() - (m - (r + q)) - 1]; };
+  CoverageIntervals out;
+  out.symmetric = {lower(r_sym), upper(r_sym)};
+  out.shortest = out.symmetric;
+  double width = out.shortest.high - out.shortest.low;
+  for (std::size_t r = 1; r <= l; ++r) {
+    const double w = upper(r) - lower(r);
+    if (w < width) {
+      width = w;
+      out.shortest = {lower(r), upper(r)};
+    }
+  }
+  return out;
+}
+
 // [JCGM101] 7.7: q = pM (integer part of pM + 1/2); the probabilistically symmetric interval is
 // [y_(r), y_(r+q)] with r = (M - q)/2, or (M - q + 1)/2 when M - q is odd; the shortest is the
 // narrowest [y_(r), y_(r+q)], r = 1 .. M - q. Only the L = M - q smallest and L largest values
@@ -211,11 +234,15 @@ CoverageIntervals intervals_of(std::span<const double> y, double p, double lo, d
                     m, p));
   }
   const std::size_t l = m - q;
-  const std::size_t r_sym = (l + 1) / 2;  // 1-based
   CoverageIntervals out;
   if (!(hi > lo)) {
     out.symmetric = out.shortest = {lo, hi};
     return out;
+  }
+  if (m < 4 * kFineBins) {  // small: sorting a copy is cheaper than the histogram
+    std::vector<double> s(y.begin(), y.end());
+    std::sort(s.begin(), s.end());
+    return shortest_and_symmetric(s, s, m, q);
   }
   const double scale = static_cast<double>(kFineBins) / (hi - lo);
   const std::uint64_t segments = (m + kBlock - 1) / kBlock;
@@ -275,20 +302,7 @@ CoverageIntervals intervals_of(std::span<const double> y, double p, double lo, d
     std::sort(low_tail.begin(), low_tail.end());
     high_tail = low_tail;
   }
-  // Ranks 1..l from the low tail; ranks q+1..m from the high tail, whose last value is y_(m).
-  auto lower = [&](std::size_t r) { return low_tail[r - 1]; };
-  auto upper = [&](std::size_t r) { return high_tail[high_tail.size() - (m - (r + q)) - 1]; };
-  out.symmetric = {lower(r_sym), upper(r_sym)};
-  out.shortest = out.symmetric;
-  double width = out.shortest.high - out.shortest.low;
-  for (std::size_t r = 1; r <= l; ++r) {
-    const double w = upper(r) - lower(r);
-    if (w < width) {
-      width = w;
-      out.shortest = {lower(r), upper(r)};
-    }
-  }
-  return out;
+  return shortest_and_symmetric(low_tail, high_tail, m, q);
 }
 
 }  // namespace

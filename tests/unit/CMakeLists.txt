@@ -5,5 +5,5 @@ accelcal_test(unit_stats SOURCES summary_test.cpp LIBS accelcal::stats)
 accelcal_test(unit_io SOURCES csv_test.cpp tumble_data_test.cpp LIBS accelcal::io)
 accelcal_test(unit_uncertainty
   SOURCES dual_test.cpp expression_test.cpp coverage_test.cpp propagation_test.cpp
-          model_file_test.cpp
+          model_file_test.cpp monte_carlo_test.cpp
   LIBS accelcal::uncertainty)

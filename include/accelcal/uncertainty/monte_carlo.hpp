@@ -39,7 +39,7 @@ struct Interval {
 /// `lo`/`hi` are the smallest and largest value.
 struct CoverageIntervals {
   Interval symmetric;  ///< probabilistically symmetric: y_(r) and y_(r+q), 7.7.1
-  Interval shortest;   ///< the shortest of all [y_(r), y_(r+q)], 7.7.2
+  Interval shortest;   ///< the shortest of all [y_(r), y_(r+q)], 7.7.2; the symmetric on a tie
 };
 CoverageIntervals coverage_intervals(std::span<const double> values, double p, double lo,
                                      double hi);

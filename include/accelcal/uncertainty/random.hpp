@@ -48,6 +48,12 @@ class Xoshiro256pp {
     for (auto& w : s_)
       w = sm.next();
   }
+  /// A generator with the given state (not all zero), for reference tests.
+  static Xoshiro256pp from_state(const std::array<std::uint64_t, 4>& state) {
+    Xoshiro256pp g(0);
+    g.s_ = state;
+    return g;
+  }
   static constexpr result_type min() { return 0; }
   static constexpr result_type max() { return std::numeric_limits<result_type>::max(); }
   result_type operator()() {
