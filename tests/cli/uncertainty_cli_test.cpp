@@ -167,3 +167,77 @@ TEST(CliUncertainty, MissingFile) {
 
 }  // namespace
 }  // namespace accelcal::testing
+
+namespace accelcal::testing {
+namespace {
+
+TEST(CliMonteCarlo, JsonCarriesTheMonteCarloResults) {
+  const auto j = run_json({"uncertainty", example("uncertainty/jcgm101-9.3-mass.toml"), "--mc",
+                           "200000", "--seed", "3", "--json"});
+  const auto& mc = j["monte_carlo"];
+  EXPECT_EQ(mc["trials"], 200000);
+  EXPECT_EQ(mc["seed"], 3);
+  const auto& o = mc["outputs"][0];
+  for (const char* key : {"mean", "std_uncertainty", "interval_symmetric", "interval_shortest",
+                          "histogram", "validation"}) {
+    EXPECT_TRUE(o.contains(key)) << key;
+  }
+  EXPECT_NEAR(o["std_uncertainty"].get<double>(), 0.0754, 0.001);
+  std::uint64_t total = 0;
+  for (const auto& c : o["histogram"]["counts"])
+    total += c.get<std::uint64_t>();
+  EXPECT_EQ(total, 200000u);
+  EXPECT_EQ(o["validation"]["passed"], false);
+}
+
+TEST(CliMonteCarlo, SameSeedSameJsonOnOneOrTwoThreads) {
+  const std::string f = example("yu-xiong-2018/k1-proper.toml");
+  auto one =
+      run_json({"uncertainty", f, "--mc", "300000", "--seed", "9", "--threads", "1", "--json"});
+  auto two =
+      run_json({"uncertainty", f, "--mc", "300000", "--seed", "9", "--threads", "2", "--json"});
+  one["monte_carlo"].erase("threads");
+  two["monte_carlo"].erase("threads");
+  EXPECT_EQ(one["monte_carlo"], two["monte_carlo"]);
+}
+
+// Adaptive Monte Carlo stops on every example and says how many trials it took; the validation
+// verdict is printed.
+TEST(CliMonteCarlo, AdaptiveOnEveryExample) {
+  for (const char* f : {"uncertainty/gum-h1-end-gauge.toml", "uncertainty/jcgm101-9.3-mass.toml",
+                        "uncertainty/jcgm101-9.2-additive-normal.toml",
+                        "uncertainty/jcgm101-9.2-additive-rectangular.toml",
+                        "yu-xiong-2018/k1-proper.toml", "yu-xiong-2018/k1-published.toml"}) {
+    SCOPED_TRACE(f);
+    const auto r = run_accelcal({"uncertainty", example(f), "--mc-adaptive"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_THAT(r.out, ::testing::ContainsRegex("Monte Carlo \\(JCGM 101\\): [0-9]+ trials in "
+                                                "[0-9]+ adaptive batches of 10000"));
+    EXPECT_THAT(r.out, HasSubstr("Validation of the GUM framework (JCGM 101 §8)"));
+    EXPECT_THAT(r.out,
+                ::testing::ContainsRegex("the GUM uncertainty framework is (not )?validated"));
+    const auto j = run_json({"uncertainty", example(f), "--mc-adaptive", "--json"});
+    EXPECT_TRUE(j["monte_carlo"]["converged"].get<bool>());
+    EXPECT_EQ(j["monte_carlo"]["trials"].get<std::uint64_t>() % 10000, 0u);
+  }
+}
+
+TEST(CliMonteCarlo, BadOptionsAndUndefinedModels) {
+  const std::string f = example("uncertainty/jcgm101-9.3-mass.toml");
+  EXPECT_EQ(run_accelcal({"uncertainty", f, "--mc", "1000", "--mc-adaptive"}).status, 2);
+  EXPECT_EQ(run_accelcal({"uncertainty", f, "--mc", "1"}).status, 2);
+  EXPECT_EQ(run_accelcal({"uncertainty", f, "--mc", "abc"}).status, 2);
+  EXPECT_EQ(run_accelcal({"uncertainty", f, "--mc-adaptive", "--digits", "9"}).status, 2);
+  const auto few = run_accelcal({"uncertainty", f, "--mc", "10"});
+  EXPECT_EQ(few.status, 2);
+  EXPECT_THAT(few.err, HasSubstr("too few for a 0.95 coverage interval"));
+  const auto r = run_accelcal({"uncertainty",
+                               source_path("tests/cli/bad/uncertainty/undefined_for_draws.toml"),
+                               "--mc", "10000"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.out, HasSubstr("not usable"));
+  EXPECT_THAT(r.out, HasSubstr("not a finite number"));
+}
+
+}  // namespace
+}  // namespace accelcal::testing
