@@ -2,3 +2,7 @@
 add_executable(bench_fit fit_bench.cpp)
 target_link_libraries(bench_fit PRIVATE accelcal::fit accelcal::io benchmark::benchmark)
 accelcal_warnings(bench_fit)
+
+add_executable(bench_monte_carlo monte_carlo_bench.cpp)
+target_link_libraries(bench_monte_carlo PRIVATE accelcal::uncertainty benchmark::benchmark)
+accelcal_warnings(bench_monte_carlo)

@@ -29,8 +29,7 @@ struct DemoArgs {
 };
 
 io::TumbleData load_table1(const DemoArgs& a) {
-  if (!a.data.empty())
-    return io::read_tumble_csv_file(a.data);
+  if (!a.data.empty()) return io::read_tumble_csv_file(a.data);
   std::istringstream in(kSeedTable1Csv);
   return io::read_tumble_csv(in, kSeedTable1Name);
 }
@@ -80,8 +79,7 @@ Json budget_json(const uncertainty::PublishedK1Budget& b, const char* basis) {
 void print_table1(std::ostream& out, const io::TumbleData& data, const FitReport& report) {
   TextTable t;
   t.column("unit", TextTable::Align::left).column("run");
-  for (const char* h : {"E0 (mV)", "E90 (mV)", "E180 (mV)", "E270 (mV)"})
-    t.column(h);
+  for (const char* h : {"E0 (mV)", "E90 (mV)", "E180 (mV)", "E270 (mV)"}) t.column(h);
   t.column("K1 (mA/g)").column("K1 paper (mA/g)").column("difference (mA/g)");
   for (std::size_t i = 0; i < report.fits.size(); ++i) {
     const auto& f = report.fits[i];
@@ -114,11 +112,9 @@ void print_table1(std::ostream& out, const io::TumbleData& data, const FitReport
 std::vector<double> paper_k1_column(const io::TumbleData& data, const std::string& unit) {
   std::vector<double> v;
   for (const auto& run : data.runs) {
-    if (run.unit != unit)
-      continue;
+    if (run.unit != unit) continue;
     for (const auto& r : run.references) {
-      if (r.quantity == "K1")
-        v.push_back(units::A_per_g_to_mA_per_g(r.value_si));
+      if (r.quantity == "K1") v.push_back(units::A_per_g_to_mA_per_g(r.value_si));
     }
   }
   return v;
@@ -135,8 +131,7 @@ void print_repeatability(std::ostream& out, const io::TumbleData& data, const Fi
       .column("paper: s")
       .column("paper: range");
   for (const auto& s : report.summaries) {
-    if (s.quantity != "k1_mA_per_g")
-      continue;
+    if (s.quantity != "k1_mA_per_g") continue;
     std::string paper_s = "—";
     std::string paper_range = "—";
     for (const auto& p : paper::repeatability) {

@@ -39,8 +39,7 @@ int run_fit(const FitArgs& a) {
   const io::TumbleData data = io::read_tumble_csv_file(a.file);
   const FitReport report = fit_tumble_data(data, settings);
   bool all_usable = true;
-  for (const auto& f : report.fits)
-    all_usable = all_usable && f.result.usable;
+  for (const auto& f : report.fits) all_usable = all_usable && f.result.usable;
 
   if (a.json) {
     std::cout << fit_report_json(data, settings, report).dump(2) << '\n';
@@ -50,8 +49,7 @@ int run_fit(const FitArgs& a) {
             << (data.form == io::TumbleForm::long_form ? "long" : "wide") << " form, outputs in "
             << data.output_unit << ")\n"
             << "  four-point closed form; ";
-  if (settings.resistance_ohm)
-    std::cout << "R = " << *settings.resistance_ohm << " ohm, ";
+  if (settings.resistance_ohm) std::cout << "R = " << *settings.resistance_ohm << " ohm, ";
   std::cout << "theta0 = " << settings.options.level_angle_rad
             << " rad, g = " << settings.options.gravity_g << " g_n, mounting "
             << model::to_string(settings.options.mounting) << "\n\n";

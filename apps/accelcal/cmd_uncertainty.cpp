@@ -33,8 +33,7 @@ struct UncertaintyArgs {
 
 // A one-line progress indicator on a terminal; nothing when stderr is a file or pipe.
 std::function<void(double)> progress_indicator() {
-  if (isatty(STDERR_FILENO) == 0)
-    return {};
+  if (isatty(STDERR_FILENO) == 0) return {};
   return [](double fraction) {
     std::fprintf(stderr, "\r  Monte Carlo: %3.0f %%", 100.0 * fraction);
     std::fflush(stderr);
@@ -48,16 +47,11 @@ int run_uncertainty(const UncertaintyArgs& a) {
     options.coverage_probability = *a.coverage;
     options.coverage_factor.reset();
   }
-  if (a.k)
-    options.coverage_factor = *a.k;
-  if (a.order)
-    options.order = *a.order;
-  if (a.fractional_dof)
-    options.truncate_dof = false;
-  if (a.sort == "share")
-    options.sort = uncertainty::PropagationOptions::Sort::share;
-  if (a.sort == "file")
-    options.sort = uncertainty::PropagationOptions::Sort::file;
+  if (a.k) options.coverage_factor = *a.k;
+  if (a.order) options.order = *a.order;
+  if (a.fractional_dof) options.truncate_dof = false;
+  if (a.sort == "share") options.sort = uncertainty::PropagationOptions::Sort::share;
+  if (a.sort == "file") options.sort = uncertainty::PropagationOptions::Sort::file;
 
   const auto result = uncertainty::propagate(model.inputs, model.correlations, model.function(),
                                              model.output_names(), model.output_units(), options);
@@ -73,22 +67,18 @@ int run_uncertainty(const UncertaintyArgs& a) {
     mo.coverage_probability = options.coverage_probability;
     mo.progress = progress_indicator();
     std::vector<uncertainty::Expression> expressions;
-    for (const auto& o : model.outputs)
-      expressions.push_back(o.expression);
+    for (const auto& o : model.outputs) expressions.push_back(o.expression);
     mc = uncertainty::run_monte_carlo(model.inputs, model.correlations, expressions,
                                       model.output_names(), model.output_units(), mo, &result);
-    if (mo.progress)
-      std::fprintf(stderr, "\r%30s\r", "");
+    if (mo.progress) std::fprintf(stderr, "\r%30s\r", "");
   }
   if (a.json) {
     auto j = propagation_json(model, options, result);
-    if (mc)
-      j["monte_carlo"] = monte_carlo_json(*mc);
+    if (mc) j["monte_carlo"] = monte_carlo_json(*mc);
     std::cout << j.dump(2) << '\n';
   } else {
     print_propagation(std::cout, model, options, result);
-    if (mc)
-      print_monte_carlo(std::cout, result, *mc);
+    if (mc) print_monte_carlo(std::cout, result, *mc);
   }
   return mc && !mc->usable ? 1 : 0;
 }

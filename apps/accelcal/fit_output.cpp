@@ -23,14 +23,10 @@ std::string format_spread(double v) {
 
 std::optional<std::size_t> reference_quantity_index(const io::ReferenceValue& ref,
                                                     model::Mounting mounting) {
-  if (ref.quantity == "K1")
-    return 0;
-  if (ref.quantity == "K0")
-    return 1;
-  if (ref.quantity == "K2")
-    return 2;
-  if (ref.quantity == "delta_o" && mounting == model::Mounting::output_axis_along_head)
-    return 3;
+  if (ref.quantity == "K1") return 0;
+  if (ref.quantity == "K0") return 1;
+  if (ref.quantity == "K2") return 2;
+  if (ref.quantity == "delta_o" && mounting == model::Mounting::output_axis_along_head) return 3;
   return std::nullopt;
 }
 
@@ -90,11 +86,9 @@ Json fit_report_json(const io::TumbleData& data, const FitSettings& settings,
              {"mounting", model::to_string(settings.options.mounting)},
              {"angle_tolerance_deg", settings.options.angle_tolerance_deg}};
   Json fits = Json::array();
-  for (const auto& f : report.fits)
-    fits.push_back(fit_json(f));
+  for (const auto& f : report.fits) fits.push_back(fit_json(f));
   Json summaries = Json::array();
-  for (const auto& s : report.summaries)
-    summaries.push_back(summary_json(s));
+  for (const auto& s : report.summaries) summaries.push_back(summary_json(s));
   return Json{{"input", std::move(input)},
               {"fits", std::move(fits)},
               {"summaries", std::move(summaries)},
@@ -105,14 +99,12 @@ void print_fit_table(std::ostream& out, const FitReport& report, model::Mounting
   const auto quantities = reported_quantities(mounting);
   TextTable t;
   t.column("unit", TextTable::Align::left).column("run");
-  for (const auto& q : quantities)
-    t.column(q.label);
+  for (const auto& q : quantities) t.column(q.label);
   // One difference column per reference column of the file.
   std::vector<std::string> ref_columns;
   for (const auto& f : report.fits) {
     for (const auto& ref : f.references) {
-      if (!reference_quantity_index(ref, mounting))
-        continue;
+      if (!reference_quantity_index(ref, mounting)) continue;
       if (std::find(ref_columns.begin(), ref_columns.end(), ref.column) == ref_columns.end()) {
         ref_columns.push_back(ref.column);
         t.column("− " + ref.column);

@@ -16,11 +16,9 @@ std::size_t display_width(const std::string& s) {
 
 void pad(std::ostream& out, const std::string& text, std::size_t width, TextTable::Align align) {
   const std::size_t fill = width - std::min(width, display_width(text));
-  if (align == TextTable::Align::right)
-    out << std::string(fill, ' ');
+  if (align == TextTable::Align::right) out << std::string(fill, ' ');
   out << text;
-  if (align == TextTable::Align::left)
-    out << std::string(fill, ' ');
+  if (align == TextTable::Align::left) out << std::string(fill, ' ');
 }
 
 }  // namespace
@@ -41,16 +39,14 @@ void TextTable::print(std::ostream& out, const std::string& indent) const {
   std::vector<std::size_t> width(headers_.size());
   for (std::size_t c = 0; c < headers_.size(); ++c) {
     width[c] = display_width(headers_[c]);
-    for (const auto& r : rows_)
-      width[c] = std::max(width[c], display_width(r[c]));
+    for (const auto& r : rows_) width[c] = std::max(width[c], display_width(r[c]));
   }
   // Cells padded to their column; the line's trailing blanks dropped.
   auto line = [&](const std::vector<std::string>& cells) {
     std::ostringstream s;
     s << indent;
     for (std::size_t c = 0; c < cells.size(); ++c) {
-      if (c > 0)
-        s << "  ";
+      if (c > 0) s << "  ";
       pad(s, cells[c], width[c], aligns_[c]);
     }
     std::string text = s.str();
@@ -59,11 +55,9 @@ void TextTable::print(std::ostream& out, const std::string& indent) const {
   };
   line(headers_);
   std::size_t total = 0;
-  for (std::size_t c = 0; c < width.size(); ++c)
-    total += width[c] + (c > 0 ? 2 : 0);
+  for (std::size_t c = 0; c < width.size(); ++c) total += width[c] + (c > 0 ? 2 : 0);
   out << indent << std::string(total, '-') << '\n';
-  for (const auto& r : rows_)
-    line(r);
+  for (const auto& r : rows_) line(r);
 }
 
 }  // namespace accelcal::cli

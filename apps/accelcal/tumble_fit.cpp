@@ -93,11 +93,9 @@ FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& setting
     for (std::size_t q = 0; q < quantities.size(); ++q) {
       std::vector<double> values;
       for (const auto& f : report.fits) {
-        if (f.unit == unit && f.result.usable)
-          values.push_back(reported_value(f.result, q));
+        if (f.unit == unit && f.result.usable) values.push_back(reported_value(f.result, q));
       }
-      if (values.empty())
-        continue;
+      if (values.empty()) continue;
       report.summaries.push_back({unit, quantities[q].key, stats::summarize(values),
                                   stats::population_std_deviation(values)});
     }

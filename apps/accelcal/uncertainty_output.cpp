@@ -52,8 +52,7 @@ std::string method_text(const uncertainty::PropagationOptions& o) {
 }  // namespace
 
 std::string format_with_uncertainty(double value, double u, bool strip_zeros) {
-  if (!(u > 0.0) || value == 0.0)
-    return fmt::format("{:.10g}", value);
+  if (!(u > 0.0) || value == 0.0) return fmt::format("{:.10g}", value);
   const int digits = static_cast<int>(std::floor(std::log10(std::abs(value)))) -
                      static_cast<int>(std::floor(std::log10(u))) + 3;
   const int precision = std::clamp(digits, 3, 17);
@@ -108,14 +107,12 @@ Json propagation_json(const uncertainty::ModelFile& model,
     }
   }
   Json names = Json::array();
-  for (const auto& o : result.outputs)
-    names.push_back(o.name);
+  for (const auto& o : result.outputs) names.push_back(o.name);
   auto matrix = [](const Eigen::MatrixXd& m) {
     Json rows = Json::array();
     for (Eigen::Index i = 0; i < m.rows(); ++i) {
       Json row = Json::array();
-      for (Eigen::Index j = 0; j < m.cols(); ++j)
-        row.push_back(m(i, j));
+      for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
       rows.push_back(std::move(row));
     }
     return rows;
@@ -168,8 +165,7 @@ Json monte_carlo_json(const uncertainty::MonteCarloResult& mc) {
   Json corr = Json::array();
   for (Eigen::Index i = 0; i < mc.correlation.rows(); ++i) {
     Json row = Json::array();
-    for (Eigen::Index j = 0; j < mc.correlation.cols(); ++j)
-      row.push_back(mc.correlation(i, j));
+    for (Eigen::Index j = 0; j < mc.correlation.cols(); ++j) row.push_back(mc.correlation(i, j));
     corr.push_back(std::move(row));
   }
   return Json{
@@ -219,17 +215,14 @@ void print_monte_carlo(std::ostream& out, const uncertainty::PropagationResult& 
   t.print(out);
   bool any = false;
   for (const auto& m : mc.outputs) {
-    if (!m.validation)
-      continue;
-    if (!any)
-      out << "\nValidation of the GUM framework (JCGM 101 §8)\n";
+    if (!m.validation) continue;
+    if (!any) out << "\nValidation of the GUM framework (JCGM 101 §8)\n";
     any = true;
     const auto& v = *m.validation;
     out << fmt::format("  {}: d_low = {:.2g}, d_high = {:.2g}, delta = {:.2g} {}: {}\n", m.name,
                        v.d_low, v.d_high, v.delta, m.unit, v.verdict);
   }
-  for (const auto& w : mc.warnings)
-    out << "  - " << w << '\n';
+  for (const auto& w : mc.warnings) out << "  - " << w << '\n';
 }
 
 void print_budget_table(std::ostream& out, const uncertainty::OutputResult& o) {
@@ -267,8 +260,7 @@ void print_propagation(std::ostream& out, const uncertainty::ModelFile& model,
                        const uncertainty::PropagationOptions& options,
                        const uncertainty::PropagationResult& result) {
   out << "accelcal uncertainty: " << model.file << '\n';
-  if (!model.title.empty())
-    out << "  " << model.title << '\n';
+  if (!model.title.empty()) out << "  " << model.title << '\n';
   out << "  " << method_text(options) << "\n\nResults\n";
   TextTable t;
   t.column("output", TextTable::Align::left)
@@ -296,8 +288,7 @@ void print_propagation(std::ostream& out, const uncertainty::ModelFile& model,
     out << "\nCorrelation of the outputs (first order)\n";
     TextTable c;
     c.column("", TextTable::Align::left);
-    for (const auto& o : result.outputs)
-      c.column(o.name);
+    for (const auto& o : result.outputs) c.column(o.name);
     for (std::size_t i = 0; i < result.outputs.size(); ++i) {
       std::vector<std::string> row{result.outputs[i].name};
       for (std::size_t j = 0; j < result.outputs.size(); ++j) {
@@ -313,8 +304,7 @@ void print_propagation(std::ostream& out, const uncertainty::ModelFile& model,
     warnings.insert(warnings.end(), o.warnings.begin(), o.warnings.end());
   if (!warnings.empty()) {
     out << "\nWarnings\n";
-    for (const auto& w : warnings)
-      out << "  - " << w << '\n';
+    for (const auto& w : warnings) out << "  - " << w << '\n';
   }
 }
 

@@ -15,11 +15,9 @@ std::string to_string(const SourceLocation& where) {
   std::string out = where.file.empty() ? std::string("<input>") : where.file;
   if (where.line > 0) {
     out += ':' + std::to_string(where.line);
-    if (where.column > 0)
-      out += ':' + std::to_string(where.column);
+    if (where.column > 0) out += ':' + std::to_string(where.column);
   }
-  if (!where.field.empty())
-    out += " (field '" + where.field + "')";
+  if (!where.field.empty()) out += " (field '" + where.field + "')";
   return out;
 }
 

@@ -17,8 +17,7 @@ constexpr std::array<ElectricalUnit, 6> kElectricalUnits{{
 
 std::optional<ElectricalUnit> parse_electrical_unit(std::string_view symbol) {
   for (const auto& u : kElectricalUnits) {
-    if (u.symbol == symbol)
-      return u;
+    if (u.symbol == symbol) return u;
   }
   return std::nullopt;
 }

@@ -80,14 +80,11 @@ FourPointResult fit_four_point(const FourPointOutputs& out, const FourPointOptio
 }
 
 int four_point_position(double angle_deg, double tolerance_deg) {
-  if (!std::isfinite(angle_deg))
-    return -1;
+  if (!std::isfinite(angle_deg)) return -1;
   double reduced = std::fmod(angle_deg, 360.0);
-  if (reduced < 0.0)
-    reduced += 360.0;
+  if (reduced < 0.0) reduced += 360.0;
   for (int k = 0; k <= 4; ++k) {
-    if (std::abs(reduced - 90.0 * k) <= tolerance_deg)
-      return k % 4;
+    if (std::abs(reduced - 90.0 * k) <= tolerance_deg) return k % 4;
   }
   return -1;
 }

@@ -13,10 +13,8 @@ bool is_space(char c) {
 }
 
 std::string_view trim(std::string_view s) {
-  while (!s.empty() && is_space(s.front()))
-    s.remove_prefix(1);
-  while (!s.empty() && is_space(s.back()))
-    s.remove_suffix(1);
+  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
+  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
   return s;
 }
 
@@ -28,8 +26,7 @@ CsvRow split_line(std::string_view line, std::size_t line_no, const std::string&
   const std::size_t n = line.size();
   while (true) {
     std::size_t start = i;
-    while (start < n && is_space(line[start]))
-      ++start;
+    while (start < n && is_space(line[start])) ++start;
     CsvField field;
     field.column = start + 1;
     if (start < n && line[start] == '"') {
@@ -53,24 +50,21 @@ CsvRow split_line(std::string_view line, std::size_t line_no, const std::string&
         throw Error("unterminated quoted field: a closing '\"' is missing on this line",
                     SourceLocation{file, line_no, start + 1, ""});
       }
-      while (j < n && is_space(line[j]))
-        ++j;
+      while (j < n && is_space(line[j])) ++j;
       if (j < n && line[j] != ',') {
         throw Error("unexpected character after a quoted field: expected ',' or end of line",
                     SourceLocation{file, line_no, j + 1, ""});
       }
       field.text = std::move(text);
       row.fields.push_back(std::move(field));
-      if (j >= n)
-        break;
+      if (j >= n) break;
       i = j + 1;
     } else {
       std::size_t comma = line.find(',', i);
       std::size_t end = comma == std::string_view::npos ? n : comma;
       field.text = std::string(trim(line.substr(i, end - i)));
       row.fields.push_back(std::move(field));
-      if (comma == std::string_view::npos)
-        break;
+      if (comma == std::string_view::npos) break;
       i = comma + 1;
     }
   }
@@ -81,18 +75,15 @@ CsvRow split_line(std::string_view line, std::size_t line_no, const std::string&
 
 int CsvTable::column_index(std::string_view name) const {
   for (std::size_t i = 0; i < header.fields.size(); ++i) {
-    if (header.fields[i].text == name)
-      return static_cast<int>(i);
+    if (header.fields[i].text == name) return static_cast<int>(i);
   }
   return -1;
 }
 
 SourceLocation CsvTable::where(const CsvRow& row, std::size_t index) const {
   SourceLocation loc{file, row.line, 0, ""};
-  if (index < row.fields.size())
-    loc.column = row.fields[index].column;
-  if (index < header.fields.size())
-    loc.field = header.fields[index].text;
+  if (index < row.fields.size()) loc.column = row.fields[index].column;
+  if (index < header.fields.size()) loc.field = header.fields[index].text;
   return loc;
 }
 
@@ -105,12 +96,9 @@ CsvTable read_csv(std::istream& in, const std::string& file_name) {
   while (std::getline(in, line)) {
     ++line_no;
     std::string_view view(line);
-    if (line_no == 1 && view.starts_with("\xEF\xBB\xBF"))
-      view.remove_prefix(3);
-    if (!view.empty() && view.back() == '\r')
-      view.remove_suffix(1);
-    if (trim(view).empty() || view.front() == '#')
-      continue;
+    if (line_no == 1 && view.starts_with("\xEF\xBB\xBF")) view.remove_prefix(3);
+    if (!view.empty() && view.back() == '\r') view.remove_suffix(1);
+    if (trim(view).empty() || view.front() == '#') continue;
     if (view.find('\0') != std::string_view::npos) {
       throw Error("line contains a NUL byte: this is not a text CSV file",
                   SourceLocation{file_name, line_no, 0, ""});
@@ -134,8 +122,7 @@ CsvTable read_csv(std::istream& in, const std::string& file_name) {
     }
     table.rows.push_back(std::move(row));
   }
-  if (in.bad())
-    throw Error("read error", SourceLocation{file_name, line_no, 0, ""});
+  if (in.bad()) throw Error("read error", SourceLocation{file_name, line_no, 0, ""});
   if (!have_header) {
     throw Error("file is empty: expected a header line naming the columns",
                 SourceLocation{file_name, 1, 1, ""});
@@ -145,16 +132,14 @@ CsvTable read_csv(std::istream& in, const std::string& file_name) {
 
 CsvTable read_csv_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw Error("cannot open file for reading", SourceLocation{path, 0, 0, ""});
+  if (!in) throw Error("cannot open file for reading", SourceLocation{path, 0, 0, ""});
   return read_csv(in, path);
 }
 
 double parse_number(const CsvTable& table, const CsvRow& row, std::size_t index) {
   const std::string& text = row.fields.at(index).text;
   const SourceLocation loc = table.where(row, index);
-  if (text.empty())
-    throw Error("missing value: expected a number", loc);
+  if (text.empty()) throw Error("missing value: expected a number", loc);
   const char* first = text.data();
   const char* last = text.data() + text.size();
   if (*first == '+') {  // from_chars does not take a leading '+'
@@ -181,8 +166,7 @@ double parse_number(const CsvTable& table, const CsvRow& row, std::size_t index)
 long parse_integer(const CsvTable& table, const CsvRow& row, std::size_t index, long lo, long hi) {
   const std::string& text = row.fields.at(index).text;
   const SourceLocation loc = table.where(row, index);
-  if (text.empty())
-    throw Error("missing value: expected a whole number", loc);
+  if (text.empty()) throw Error("missing value: expected a whole number", loc);
   long value = 0;
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || ptr != text.data() + text.size() || value < lo || value > hi) {

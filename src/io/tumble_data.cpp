@@ -41,20 +41,17 @@ struct ReferenceColumn {
 };
 
 bool is_label(std::string_view s) {
-  if (s.empty())
-    return false;
+  if (s.empty()) return false;
   for (char c : s) {
     const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
-    if (!ok)
-      return false;
+    if (!ok) return false;
   }
   return true;
 }
 
 std::optional<ReferenceColumn> parse_reference_column(std::string_view name, std::size_t index) {
   for (const auto& kind : kReferenceKinds) {
-    if (!name.starts_with(kind.prefix))
-      continue;
+    if (!name.starts_with(kind.prefix)) continue;
     std::string_view rest = name.substr(kind.prefix.size());
     for (const auto& u : kind.units) {
       if (rest.size() > u.suffix.size() && rest.ends_with(u.suffix)) {
@@ -104,8 +101,7 @@ std::size_t required_column(const CsvTable& t, std::string_view name, std::strin
 
 std::string unit_name(const CsvTable& t, const CsvRow& row, std::size_t index) {
   const std::string& text = row.fields[index].text;
-  if (text.empty())
-    throw Error("missing unit identifier", t.where(row, index));
+  if (text.empty()) throw Error("missing unit identifier", t.where(row, index));
   return text;
 }
 
@@ -145,8 +141,7 @@ TumbleData read_long(const CsvTable& t) {
   units::ElectricalUnit unit{};
   for (std::size_t i = 0; i < t.header.fields.size(); ++i) {
     const std::string& name = t.header.fields[i].text;
-    if (i == c_unit || i == c_run || i == c_angle)
-      continue;
+    if (i == c_unit || i == c_run || i == c_angle) continue;
     if (name == "temperature_C") {
       c_temp = i;
     } else if (name.starts_with("output_")) {
@@ -205,8 +200,7 @@ TumbleData read_long(const CsvTable& t) {
       acc->reading.where = t.where(row, c_angle);
     }
     acc->outputs.push_back(output);
-    if (c_temp)
-      acc->temperatures.push_back(parse_number(t, row, *c_temp));
+    if (c_temp) acc->temperatures.push_back(parse_number(t, row, *c_temp));
   }
   for (std::size_t i = 0; i < data.runs.size(); ++i) {
     for (auto& acc : accumulators[i]) {
@@ -229,8 +223,7 @@ TumbleData read_wide(const CsvTable& t) {
   std::vector<ReferenceColumn> refs;
   for (std::size_t i = 0; i < t.header.fields.size(); ++i) {
     const std::string& name = t.header.fields[i].text;
-    if (i == c_unit || i == c_run)
-      continue;
+    if (i == c_unit || i == c_run) continue;
     bool matched = false;
     for (std::size_t k = 0; k < 4; ++k) {
       if (name.starts_with(prefixes[k])) {
@@ -239,8 +232,7 @@ TumbleData read_wide(const CsvTable& t) {
         matched = true;
       }
     }
-    if (matched)
-      continue;
+    if (matched) continue;
     if (name == "temperature_C") {
       c_temp = i;
     } else if (auto ref = parse_reference_column(name, i)) {
@@ -288,8 +280,7 @@ TumbleData read_wide(const CsvTable& t) {
                   t.where(row, c_run));
     }
     std::optional<double> temperature;
-    if (c_temp)
-      temperature = parse_number(t, row, *c_temp);
+    if (c_temp) temperature = parse_number(t, row, *c_temp);
     for (std::size_t k = 0; k < 4; ++k) {
       PositionReading p;
       p.angle_deg = angles[k];
@@ -314,11 +305,9 @@ TumbleData read_wide(const CsvTable& t) {
 TumbleData read_tumble_csv(std::istream& in, const std::string& file_name) {
   const CsvTable t = read_csv(in, file_name);
   reject_duplicate_columns(t);
-  if (t.column_index("angle_deg") >= 0)
-    return read_long(t);
+  if (t.column_index("angle_deg") >= 0) return read_long(t);
   for (const auto& f : t.header.fields) {
-    if (f.text.starts_with("E0_"))
-      return read_wide(t);
+    if (f.text.starts_with("E0_")) return read_wide(t);
   }
   throw Error(
       "cannot tell the file's form from its header: expected long form "
@@ -329,8 +318,7 @@ TumbleData read_tumble_csv(std::istream& in, const std::string& file_name) {
 
 TumbleData read_tumble_csv_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw Error("cannot open file for reading", SourceLocation{path, 0, 0, ""});
+  if (!in) throw Error("cannot open file for reading", SourceLocation{path, 0, 0, ""});
   return read_tumble_csv(in, path);
 }
 

@@ -11,8 +11,7 @@ namespace accelcal::stats {
 namespace {
 
 void require_finite_values(std::span<const double> values) {
-  if (values.empty())
-    throw Error("no values to summarise");
+  if (values.empty()) throw Error("no values to summarise");
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (!std::isfinite(values[i])) {
       throw Error("value " + std::to_string(i + 1) + " is not a finite number");
@@ -30,8 +29,7 @@ struct Moments {
 Moments moments(std::span<const double> values) {
   const auto n = static_cast<double>(values.size());
   double sum = 0.0;
-  for (double v : values)
-    sum += v;
+  for (double v : values) sum += v;
   const double first = sum / n;
   double dev = 0.0;
   double dev_sq = 0.0;

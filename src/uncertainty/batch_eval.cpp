@@ -15,49 +15,38 @@ void run(Op op, const double* __restrict a, const double* __restrict b, double c
          double* __restrict y, std::size_t n) {
   switch (op) {
     case Op::add:
-      for (std::size_t i = 0; i < n; ++i)
-        y[i] = a[i] + b[i];
+      for (std::size_t i = 0; i < n; ++i) y[i] = a[i] + b[i];
       return;
     case Op::sub:
-      for (std::size_t i = 0; i < n; ++i)
-        y[i] = a[i] - b[i];
+      for (std::size_t i = 0; i < n; ++i) y[i] = a[i] - b[i];
       return;
     case Op::mul:
-      for (std::size_t i = 0; i < n; ++i)
-        y[i] = a[i] * b[i];
+      for (std::size_t i = 0; i < n; ++i) y[i] = a[i] * b[i];
       return;
     case Op::div:
-      for (std::size_t i = 0; i < n; ++i)
-        y[i] = a[i] / b[i];
+      for (std::size_t i = 0; i < n; ++i) y[i] = a[i] / b[i];
       return;
     case Op::neg:
-      for (std::size_t i = 0; i < n; ++i)
-        y[i] = -a[i];
+      for (std::size_t i = 0; i < n; ++i) y[i] = -a[i];
       return;
     case Op::sqrt:
-      for (std::size_t i = 0; i < n; ++i)
-        y[i] = std::sqrt(a[i]);
+      for (std::size_t i = 0; i < n; ++i) y[i] = std::sqrt(a[i]);
       return;
     case Op::abs:
-      for (std::size_t i = 0; i < n; ++i)
-        y[i] = std::fabs(a[i]);
+      for (std::size_t i = 0; i < n; ++i) y[i] = std::fabs(a[i]);
       return;
     case Op::min:
       // Same selection as the scalar tree: the right operand only when strictly smaller.
-      for (std::size_t i = 0; i < n; ++i)
-        y[i] = b[i] < a[i] ? b[i] : a[i];
+      for (std::size_t i = 0; i < n; ++i) y[i] = b[i] < a[i] ? b[i] : a[i];
       return;
     case Op::max:
-      for (std::size_t i = 0; i < n; ++i)
-        y[i] = a[i] < b[i] ? b[i] : a[i];
+      for (std::size_t i = 0; i < n; ++i) y[i] = a[i] < b[i] ? b[i] : a[i];
       return;
     case Op::pow_constant:
       if (c == 2.0) {
-        for (std::size_t i = 0; i < n; ++i)
-          y[i] = a[i] * a[i];
+        for (std::size_t i = 0; i < n; ++i) y[i] = a[i] * a[i];
       } else {
-        for (std::size_t i = 0; i < n; ++i)
-          y[i] = std::pow(a[i], c);
+        for (std::size_t i = 0; i < n; ++i) y[i] = std::pow(a[i], c);
       }
       return;
     default:
@@ -120,13 +109,11 @@ BatchEvaluator::BatchEvaluator(const Expression& e) {
   storage_.assign(static_cast<std::size_t>(computed) * kChunk, 0.0);
   reg_.assign(nodes.size(), nullptr);
   for (std::size_t i = 0; i < nodes.size(); ++i) {
-    if (storage_index[i] < 0)
-      continue;
+    if (storage_index[i] < 0) continue;
     double* p = storage_.data() + static_cast<std::size_t>(storage_index[i]) * kChunk;
     reg_[i] = p;
     if (nodes[i].op == Op::constant) {
-      for (std::size_t t = 0; t < kChunk; ++t)
-        p[t] = nodes[i].value;
+      for (std::size_t t = 0; t < kChunk; ++t) p[t] = nodes[i].value;
     }
   }
   result_ = e.root();
@@ -151,8 +138,7 @@ void BatchEvaluator::evaluate(std::span<const double* const> inputs, double* out
     }
   }
   const double* r = reg_[static_cast<std::size_t>(result_)];
-  for (std::size_t t = 0; t < n; ++t)
-    out[t] = r[t];
+  for (std::size_t t = 0; t < n; ++t) out[t] = r[t];
 }
 
 }  // namespace accelcal::uncertainty

@@ -92,8 +92,7 @@ bool kernel(const double* x, double* y, std::size_t n, std::uint64_t phase) {
 void sin(const double* x, double* y, std::size_t n) {
   if (kernel(x, y, n, 0)) {
     for (std::size_t i = 0; i < n; ++i) {
-      if (!(std::fabs(x[i]) <= kLargest))
-        y[i] = std::sin(x[i]);
+      if (!(std::fabs(x[i]) <= kLargest)) y[i] = std::sin(x[i]);
     }
   }
 }
@@ -101,8 +100,7 @@ void sin(const double* x, double* y, std::size_t n) {
 void cos(const double* x, double* y, std::size_t n) {
   if (kernel(x, y, n, 1)) {
     for (std::size_t i = 0; i < n; ++i) {
-      if (!(std::fabs(x[i]) <= kLargest))
-        y[i] = std::cos(x[i]);
+      if (!(std::fabs(x[i]) <= kLargest)) y[i] = std::cos(x[i]);
     }
   }
 }

@@ -16,13 +16,11 @@ double welch_satterthwaite(double u_c, std::span<const double> contributions,
   }
   double denominator = 0.0;
   for (std::size_t i = 0; i < contributions.size(); ++i) {
-    if (std::isinf(dofs[i]) || contributions[i] == 0.0)
-      continue;
+    if (std::isinf(dofs[i]) || contributions[i] == 0.0) continue;
     const double u2 = contributions[i] * contributions[i];
     denominator += u2 * u2 / dofs[i];
   }
-  if (!(denominator > 0.0) || !(u_c > 0.0))
-    return std::numeric_limits<double>::infinity();
+  if (!(denominator > 0.0) || !(u_c > 0.0)) return std::numeric_limits<double>::infinity();
   const double uc2 = u_c * u_c;
   return uc2 * uc2 / denominator;
 }
@@ -32,14 +30,11 @@ double coverage_factor(double p, double dof, bool truncate_dof) {
   if (!(p > 0.0 && p < 1.0)) {
     throw Error("coverage probability must lie strictly between 0 and 1, got " + format_number(p));
   }
-  if (!(dof > 0.0))
-    throw Error("degrees of freedom must be > 0, got " + format_number(dof));
+  if (!(dof > 0.0)) throw Error("degrees of freedom must be > 0, got " + format_number(dof));
   const double q = 0.5 * (1.0 + p);
-  if (std::isinf(dof))
-    return boost::math::quantile(boost::math::normal_distribution<double>(), q);
+  if (std::isinf(dof)) return boost::math::quantile(boost::math::normal_distribution<double>(), q);
   double nu = truncate_dof ? std::floor(dof) : dof;
-  if (nu < 1.0)
-    nu = 1.0;
+  if (nu < 1.0) nu = 1.0;
   return boost::math::quantile(boost::math::students_t_distribution<double>(nu), q);
 }
 

@@ -52,8 +52,7 @@ class ExpressionParser {
 
   Expression run() {
     skip_space();
-    if (pos_ >= text_.size())
-      fail("the equation is empty: expected an expression");
+    if (pos_ >= text_.size()) fail("the equation is empty: expected an expression");
     const int root = expression(0);
     skip_space();
     if (pos_ < text_.size()) {
@@ -68,14 +67,12 @@ class ExpressionParser {
 
   [[noreturn]] void fail_at(std::size_t offset, const std::string& message) const {
     SourceLocation loc = where_;
-    if (loc.column > 0)
-      loc.column += offset;
+    if (loc.column > 0) loc.column += offset;
     throw Error(message + " (column " + std::to_string(offset + 1) + " of the equation)", loc);
   }
 
   void skip_space() {
-    while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_])))
-      ++pos_;
+    while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
   }
 
   bool accept(char c) {
@@ -88,8 +85,7 @@ class ExpressionParser {
   }
 
   int add(ExprNode n) {
-    if (e_.nodes_.size() >= kMaxNodes)
-      fail("the equation is too long");
+    if (e_.nodes_.size() >= kMaxNodes) fail("the equation is too long");
     e_.nodes_.push_back(n);
     return static_cast<int>(e_.nodes_.size()) - 1;
   }
@@ -104,8 +100,7 @@ class ExpressionParser {
   }
 
   void enter(std::size_t depth) const {
-    if (depth > kMaxDepth)
-      fail("the equation nests deeper than " + std::to_string(kMaxDepth));
+    if (depth > kMaxDepth) fail("the equation nests deeper than " + std::to_string(kMaxDepth));
   }
 
   int expression(std::size_t depth) {
@@ -150,8 +145,7 @@ class ExpressionParser {
       n.column = at + 1;
       return add(n);
     }
-    if (accept('+'))
-      return unary(depth + 1);
+    if (accept('+')) return unary(depth + 1);
     return power(depth);
   }
 
@@ -159,8 +153,7 @@ class ExpressionParser {
     const int base = primary(depth);
     skip_space();
     const std::size_t at = pos_;
-    if (!accept('^'))
-      return base;
+    if (!accept('^')) return base;
     const int exponent = unary(depth + 1);
     return make_pow(base, exponent, at + 1);
   }
@@ -180,8 +173,7 @@ class ExpressionParser {
 
   bool uses_variable(int i) const {
     const ExprNode& n = e_.nodes_[static_cast<std::size_t>(i)];
-    if (n.op == Op::variable)
-      return true;
+    if (n.op == Op::variable) return true;
     return (n.a >= 0 && uses_variable(n.a)) || (n.b >= 0 && uses_variable(n.b));
   }
 
@@ -190,26 +182,21 @@ class ExpressionParser {
   int primary(std::size_t depth) {
     enter(depth);
     skip_space();
-    if (pos_ >= text_.size())
-      fail("the equation ends where an operand was expected");
+    if (pos_ >= text_.size()) fail("the equation ends where an operand was expected");
     const char c = text_[pos_];
     const std::size_t start = pos_;
     if (c == '(') {
       ++pos_;
       const int inner = expression(depth + 1);
-      if (!accept(')'))
-        fail("missing ')' to close the '(' at column " + std::to_string(start + 1));
+      if (!accept(')')) fail("missing ')' to close the '(' at column " + std::to_string(start + 1));
       return inner;
     }
-    if (std::isdigit(static_cast<unsigned char>(c)) || c == '.')
-      return number();
+    if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') return number();
     if (is_name_start(c)) {
-      while (pos_ < text_.size() && is_name_char(text_[pos_]))
-        ++pos_;
+      while (pos_ < text_.size() && is_name_char(text_[pos_])) ++pos_;
       const std::string name(text_.substr(start, pos_ - start));
       skip_space();
-      if (pos_ < text_.size() && text_[pos_] == '(')
-        return call(name, start, depth);
+      if (pos_ < text_.size() && text_[pos_] == '(') return call(name, start, depth);
       if (name == "pi") {
         ExprNode n;
         n.op = Op::constant;
@@ -246,8 +233,7 @@ class ExpressionParser {
   int variable(const std::string& name, std::size_t start) {
     int slot = -1;
     for (std::size_t i = 0; i < e_.names_.size(); ++i) {
-      if (e_.names_[i] == name)
-        slot = static_cast<int>(i);
+      if (e_.names_[i] == name) slot = static_cast<int>(i);
     }
     if (slot < 0) {
       slot = static_cast<int>(e_.names_.size());
@@ -264,8 +250,7 @@ class ExpressionParser {
   int call(const std::string& name, std::size_t start, std::size_t depth) {
     const FunctionInfo* f = nullptr;
     for (const auto& info : kFunctions) {
-      if (info.name == name)
-        f = &info;
+      if (info.name == name) f = &info;
     }
     if (f == nullptr) {
       fail_at(start, "unknown function '" + name +
@@ -277,17 +262,14 @@ class ExpressionParser {
     skip_space();
     if (!(pos_ < text_.size() && text_[pos_] == ')')) {
       args.push_back(expression(depth + 1));
-      while (accept(','))
-        args.push_back(expression(depth + 1));
+      while (accept(',')) args.push_back(expression(depth + 1));
     }
-    if (!accept(')'))
-      fail("missing ')' to close the call of " + name + "()");
+    if (!accept(')')) fail("missing ')' to close the call of " + name + "()");
     if (static_cast<int>(args.size()) != f->arity) {
       fail_at(start, name + "() takes " + std::to_string(f->arity) + " argument" +
                          (f->arity == 1 ? "" : "s") + ", got " + std::to_string(args.size()));
     }
-    if (f->op == Op::pow)
-      return make_pow(args[0], args[1], start + 1);
+    if (f->op == Op::pow) return make_pow(args[0], args[1], start + 1);
     ExprNode n;
     n.op = f->op;
     n.a = args[0];
@@ -318,14 +300,11 @@ Expression Expression::substitute(const std::vector<int>& slots,
     ExprNode n = from.nodes_[static_cast<std::size_t>(i)];
     if (n.op == Op::variable && top) {
       const auto s = static_cast<std::size_t>(n.var);
-      if (replace[s] != nullptr)
-        return copy(*replace[s], replace[s]->root_, false);
+      if (replace[s] != nullptr) return copy(*replace[s], replace[s]->root_, false);
       n.var = slots[s];
     }
-    if (n.a >= 0)
-      n.a = copy(from, n.a, top);
-    if (n.b >= 0)
-      n.b = copy(from, n.b, top);
+    if (n.a >= 0) n.a = copy(from, n.a, top);
+    if (n.b >= 0) n.b = copy(from, n.b, top);
     out.nodes_.push_back(n);
     return static_cast<int>(out.nodes_.size()) - 1;
   };

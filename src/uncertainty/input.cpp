@@ -119,8 +119,7 @@ TypeA type_a_component(std::span<const double> observations) {
 
 double Input::std_uncertainty() const {
   double sum = 0.0;
-  for (const auto& c : components)
-    sum += c.std_uncertainty * c.std_uncertainty;
+  for (const auto& c : components) sum += c.std_uncertainty * c.std_uncertainty;
   return std::sqrt(sum);
 }
 

@@ -34,8 +34,7 @@ class Reader {
     for (auto&& [k, v] : t) {
       if (std::find(keys.begin(), keys.end(), k.str()) == keys.end()) {
         std::string list;
-        for (auto key : keys)
-          list += (list.empty() ? "" : ", ") + std::string(key);
+        for (auto key : keys) list += (list.empty() ? "" : ", ") + std::string(key);
         throw Error(
             "unknown key '" + std::string(k.str()) + "' in " + path + ": expected one of " + list,
             at(file_, k.source(), path + "." + std::string(k.str())));
@@ -46,18 +45,15 @@ class Reader {
   double number(const toml::table& t, std::string_view key, const std::string& path) const {
     const toml::node& n = *t.get(key);
     const std::string field = path + "." + std::string(key);
-    if (!n.is_number())
-      fail(n, field, "'" + std::string(key) + "' must be a number");
+    if (!n.is_number()) fail(n, field, "'" + std::string(key) + "' must be a number");
     const double v = *n.value<double>();
-    if (!std::isfinite(v))
-      fail(n, field, "'" + std::string(key) + "' must be a finite number");
+    if (!std::isfinite(v)) fail(n, field, "'" + std::string(key) + "' must be a finite number");
     return v;
   }
 
   std::optional<double> optional_number(const toml::table& t, std::string_view key,
                                         const std::string& path) const {
-    if (!t.contains(key))
-      return std::nullopt;
+    if (!t.contains(key)) return std::nullopt;
     return number(t, key, path);
   }
 
@@ -74,8 +70,7 @@ class Reader {
   }
 
   const toml::table& table(const toml::node& n, const std::string& path) const {
-    if (!n.is_table())
-      fail(n, path, path + " must be a table");
+    if (!n.is_table()) fail(n, path, path + " must be a table");
     return *n.as_table();
   }
 
@@ -86,8 +81,7 @@ class Reader {
 };
 
 bool is_identifier(std::string_view s) {
-  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_'))
-    return false;
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
   return std::all_of(s.begin(), s.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
   });
@@ -155,8 +149,7 @@ std::optional<Component> read_uncertainty(const Reader& rd, const toml::table& t
   // Half-width from `half_width`, from `lower` and `upper`, or from the standard deviation
   // `std_uncertainty` (u = a / divisor, the divisor of the distribution's shape).
   auto half_width = [&](double divisor) -> double {
-    if (t.contains("half_width"))
-      return non_negative("half_width", require("half_width"));
+    if (t.contains("half_width")) return non_negative("half_width", require("half_width"));
     if (t.contains("std_uncertainty")) {
       return divisor * non_negative("std_uncertainty", require("std_uncertainty"));
     }
@@ -235,8 +228,7 @@ std::optional<Component> read_uncertainty(const Reader& rd, const toml::table& t
       used.push_back("samples");
       const toml::node& sn = *t.get("samples");
       const toml::array* arr = sn.as_array();
-      if (arr == nullptr)
-        rd.fail(sn, path + ".samples", "'samples' must be an array of numbers");
+      if (arr == nullptr) rd.fail(sn, path + ".samples", "'samples' must be an array of numbers");
       std::vector<double> obs;
       for (const toml::node& e : *arr) {
         if (!e.is_number() || !std::isfinite(*e.value<double>())) {
@@ -258,8 +250,7 @@ std::optional<Component> read_uncertainty(const Reader& rd, const toml::table& t
                   "or type_a");
     }
   } catch (const Error& e) {
-    if (e.where())
-      throw;
+    if (e.where()) throw;
     throw Error(e.message(), at(rd.file(), t.source(), path));
   }
   for (auto key : kParameterKeys) {
@@ -355,55 +346,47 @@ void order_outputs(const std::vector<ModelOutput>& outputs,
   std::vector<int> state(outputs.size(), 0);  // 0 new, 1 on the path, 2 done
   std::vector<std::size_t> path;
   std::function<void(std::size_t)> visit = [&](std::size_t k) {
-    if (state[k] == 2)
-      return;
+    if (state[k] == 2) return;
     if (state[k] == 1) {
       std::string cycle;
       auto it = std::find(path.begin(), path.end(), k);
-      for (; it != path.end(); ++it)
-        cycle += outputs[*it].name + " -> ";
+      for (; it != path.end(); ++it) cycle += outputs[*it].name + " -> ";
       cycle += outputs[k].name;
       throw Error("the outputs refer to each other in a cycle: " + cycle, outputs[k].where);
     }
     state[k] = 1;
     path.push_back(k);
-    for (std::size_t u : uses[k])
-      visit(u);
+    for (std::size_t u : uses[k]) visit(u);
     path.pop_back();
     state[k] = 2;
     order.push_back(k);
   };
-  for (std::size_t k = 0; k < outputs.size(); ++k)
-    visit(k);
+  for (std::size_t k = 0; k < outputs.size(); ++k) visit(k);
 }
 
 }  // namespace
 
 ModelFunction ModelFile::function() const {
   auto expressions = std::make_shared<std::vector<Expression>>();
-  for (const auto& o : outputs)
-    expressions->push_back(o.expression);
+  for (const auto& o : outputs) expressions->push_back(o.expression);
   return ModelFunction(outputs.size(), [expressions](auto x) {
     using T = std::remove_cv_t<typename decltype(x)::element_type>;
     std::vector<T> y;
     y.reserve(expressions->size());
-    for (const auto& e : *expressions)
-      y.push_back(e.template evaluate<T>(x));
+    for (const auto& e : *expressions) y.push_back(e.template evaluate<T>(x));
     return y;
   });
 }
 
 std::vector<std::string> ModelFile::output_names() const {
   std::vector<std::string> v;
-  for (const auto& o : outputs)
-    v.push_back(o.name);
+  for (const auto& o : outputs) v.push_back(o.name);
   return v;
 }
 
 std::vector<std::string> ModelFile::output_units() const {
   std::vector<std::string> v;
-  for (const auto& o : outputs)
-    v.push_back(o.unit);
+  for (const auto& o : outputs) v.push_back(o.unit);
   return v;
 }
 
@@ -440,8 +423,7 @@ ModelFile parse_model_file(std::string_view text, const std::string& file_name) 
     m.options.coverage_factor = *k;
   }
   if (const toml::node* n = root.get("truncate_dof")) {
-    if (!n->is_boolean())
-      rd.fail(*n, "truncate_dof", "'truncate_dof' must be true or false");
+    if (!n->is_boolean()) rd.fail(*n, "truncate_dof", "'truncate_dof' must be true or false");
     m.options.truncate_dof = *n->value<bool>();
   }
   if (const toml::node* n = root.get("order")) {
@@ -471,8 +453,7 @@ ModelFile parse_model_file(std::string_view text, const std::string& file_name) 
     const toml::table& inputs = rd.table(*n, "input");
     // toml++ iterates keys in sorted order; the budget lists inputs as the file does.
     std::vector<std::pair<const toml::key*, const toml::node*>> in_file_order;
-    for (auto&& [k, v] : inputs)
-      in_file_order.emplace_back(&k, &v);
+    for (auto&& [k, v] : inputs) in_file_order.emplace_back(&k, &v);
     std::stable_sort(in_file_order.begin(), in_file_order.end(), [](const auto& a, const auto& b) {
       return a.first->source().begin < b.first->source().begin;
     });
@@ -481,8 +462,7 @@ ModelFile parse_model_file(std::string_view text, const std::string& file_name) 
     }
   }
   std::map<std::string, std::size_t> input_index;
-  for (std::size_t i = 0; i < m.inputs.size(); ++i)
-    input_index[m.inputs[i].name] = i;
+  for (std::size_t i = 0; i < m.inputs.size(); ++i) input_index[m.inputs[i].name] = i;
 
   // Outputs.
   const toml::node* out_node = root.get("output");
@@ -537,8 +517,7 @@ ModelFile parse_model_file(std::string_view text, const std::string& file_name) 
     const Expression& e = m.outputs[k].expression;
     for (std::size_t v = 0; v < e.names().size(); ++v) {
       const std::string& name = e.names()[v];
-      if (input_index.count(name) != 0)
-        continue;
+      if (input_index.count(name) != 0) continue;
       auto it = output_index.find(name);
       if (it == output_index.end()) {
         SourceLocation loc = m.outputs[k].where;
@@ -554,8 +533,7 @@ ModelFile parse_model_file(std::string_view text, const std::string& file_name) 
   std::vector<std::size_t> order;
   order_outputs(m.outputs, uses, order);
   std::vector<std::string> input_names;
-  for (const auto& in : m.inputs)
-    input_names.push_back(in.name);
+  for (const auto& in : m.inputs) input_names.push_back(in.name);
   std::vector<Expression> bound(m.outputs.size());
   for (std::size_t k : order) {
     const Expression& e = m.outputs[k].expression;
@@ -575,8 +553,7 @@ ModelFile parse_model_file(std::string_view text, const std::string& file_name) 
   for (std::size_t k = 0; k < m.outputs.size(); ++k) {
     m.outputs[k].expression = std::move(bound[k]);
     for (const auto& node : m.outputs[k].expression.nodes()) {
-      if (node.op == Op::variable)
-        used[static_cast<std::size_t>(node.var)] = true;
+      if (node.op == Op::variable) used[static_cast<std::size_t>(node.var)] = true;
     }
   }
   for (std::size_t i = 0; i < m.inputs.size(); ++i) {
@@ -613,8 +590,7 @@ ModelFile parse_model_file(std::string_view text, const std::string& file_name) 
         if (input_index.count(nm) == 0)
           rd.fail(names, path + ".inputs", "'" + nm + "' is not an input");
       }
-      if (c.a == c.b)
-        rd.fail(names, path + ".inputs", "an input cannot be correlated with itself");
+      if (c.a == c.b) rd.fail(names, path + ".inputs", "an input cannot be correlated with itself");
       if (!(std::abs(c.coefficient) <= 1.0)) {
         rd.fail(*t.get("coefficient"), path + ".coefficient",
                 "'coefficient' must lie in [-1, 1], got " + format_number(c.coefficient));
@@ -632,8 +608,7 @@ ModelFile parse_model_file(std::string_view text, const std::string& file_name) 
 
 ModelFile read_model_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw Error("cannot open file for reading", SourceLocation{path, 0, 0, ""});
+  if (!in) throw Error("cannot open file for reading", SourceLocation{path, 0, 0, ""});
   std::ostringstream ss;
   ss << in.rdbuf();
   return parse_model_file(ss.str(), path);

@@ -27,16 +27,14 @@ ModelDerivatives differentiate(const ModelFunction& f, std::span<const double> x
   // One forward sweep per input direction.
   std::vector<D1> x1(n);
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t k = 0; k < n; ++k)
-      x1[k] = D1(x[k], k == i ? 1.0 : 0.0);
+    for (std::size_t k = 0; k < n; ++k) x1[k] = D1(x[k], k == i ? 1.0 : 0.0);
     const auto y = f(std::span<const D1>(x1));
     check_outputs(y.size(), m);
     for (std::size_t k = 0; k < m; ++k) {
       d.jacobian(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i)) = y[k].d;
     }
   }
-  if (!higher_order)
-    return d;
+  if (!higher_order) return d;
 
   // f(x + e1 a + e2 b + e3 b) with a = e_i, b = e_j: the e1 e2 coefficient is d2f/dxi dxj and
   // the e1 e2 e3 coefficient d3f/dxi dxj^2. Levels: e1 outermost (x.d), e3 innermost.

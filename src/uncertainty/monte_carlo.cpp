@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <cstdlib>
 #include <memory>
@@ -62,8 +63,7 @@ class ValueBuffer {
 };
 
 unsigned thread_count(unsigned requested) {
-  if (requested > 0)
-    return requested;
+  if (requested > 0) return requested;
   const unsigned hw = std::thread::hardware_concurrency();
   return hw == 0 ? 1 : hw;
 }
@@ -73,24 +73,20 @@ template <class Task>
 void parallel_for(std::uint64_t n, unsigned threads, Task&& task) {
   std::atomic<std::uint64_t> next{0};
   auto worker = [&](unsigned id) {
-    for (std::uint64_t i = next++; i < n; i = next++)
-      task(i, id);
+    for (std::uint64_t i = next++; i < n; i = next++) task(i, id);
   };
   std::vector<std::thread> pool;
   const unsigned extra = static_cast<unsigned>(std::min<std::uint64_t>(threads, n)) - 1;
-  for (unsigned t = 0; t < extra; ++t)
-    pool.emplace_back(worker, t + 1);
+  for (unsigned t = 0; t < extra; ++t) pool.emplace_back(worker, t + 1);
   worker(0);
-  for (auto& th : pool)
-    th.join();
+  for (auto& th : pool) th.join();
 }
 
 // One thread's tools: evaluators and input arrays.
 struct Worker {
   Worker(const std::vector<Expression>& expressions, std::size_t n_inputs)
       : x_storage(n_inputs * InputSampler::kChunk) {
-    for (const auto& e : expressions)
-      evaluators.emplace_back(e);
+    for (const auto& e : expressions) evaluators.emplace_back(e);
     for (std::size_t i = 0; i < n_inputs; ++i)
       x.push_back(x_storage.data() + i * InputSampler::kChunk);
   }
@@ -151,15 +147,13 @@ Moments moments(std::span<const double> y, unsigned threads) {
     m.mean += sum[s];
     m.non_finite += bad[s];
   }
-  if (m.non_finite > 0)
-    return m;
+  if (m.non_finite > 0) return m;
   m.mean /= static_cast<double>(y.size());
   parallel_for(segments, threads, [&](std::uint64_t s, unsigned) {
     const std::size_t a = s * kBlock;
     const std::size_t b = std::min<std::size_t>(y.size(), a + kBlock);
     double acc = 0.0;
-    for (std::size_t i = a; i < b; ++i)
-      acc += (y[i] - m.mean) * (y[i] - m.mean);
+    for (std::size_t i = a; i < b; ++i) acc += (y[i] - m.mean) * (y[i] - m.mean);
     sq[s] = acc;
   });
   double ss = 0.0;
@@ -190,9 +184,50 @@ Histogram plot_histogram(std::span<const double> y, double lo, double hi) {
     return h;
   }
   const double scale = static_cast<double>(kFineBins) / (hi - lo);
-  for (double v : y)
-    h.counts[fine_bin(v, lo, scale) / (kFineBins / kPlotBins)]++;
+  for (double v : y) h.counts[fine_bin(v, lo, scale) / (kFineBins / kPlotBins)]++;
   return h;
+}
+
+// Sorts doubles (no NaN) by LSD radix sort on 11-bit digits of their order-preserving bit
+// patterns, skipping digits all keys share (the high digits, for values of one magnitude):
+// several times faster than std::sort on the tails of a Monte Carlo distribution.
+void radix_sort(std::vector<double>& v) {
+  const std::size_t n = v.size();
+  if (n < 4096) {
+    std::sort(v.begin(), v.end());
+    return;
+  }
+  constexpr int kBits = 11;
+  constexpr int kDigits = 6;  // 66 bits >= 64
+  constexpr std::size_t kBuckets = std::size_t{1} << kBits;
+  auto key = [](double d) {
+    const auto u = std::bit_cast<std::uint64_t>(d);
+    return (u >> 63) != 0 ? ~u : u | 0x8000000000000000ULL;
+  };
+  std::vector<std::uint64_t> a(n), b(n);
+  std::vector<std::size_t> count(kDigits * kBuckets, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    a[i] = key(v[i]);
+    for (int d = 0; d < kDigits; ++d) {
+      count[static_cast<std::size_t>(d) * kBuckets + ((a[i] >> (d * kBits)) & (kBuckets - 1))]++;
+    }
+  }
+  for (int d = 0; d < kDigits; ++d) {
+    std::size_t* c = &count[static_cast<std::size_t>(d) * kBuckets];
+    if (*std::max_element(c, c + kBuckets) == n) continue;  // every key has this digit
+    std::size_t sum = 0;
+    for (std::size_t k = 0; k < kBuckets; ++k) {
+      const std::size_t t = c[k];
+      c[k] = sum;
+      sum += t;
+    }
+    for (std::size_t i = 0; i < n; ++i) b[c[(a[i] >> (d * kBits)) & (kBuckets - 1)]++] = a[i];
+    a.swap(b);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint64_t u = a[i];
+    v[i] = std::bit_cast<double>((u >> 63) != 0 ? u & 0x7fffffffffffffffULL : ~u);
+  }
 }
 
 // Both intervals from the sorted L smallest values (low, ranks 1..) and the sorted L largest
@@ -253,49 +288,45 @@ CoverageIntervals intervals_of(std::span<const double> y, double p, double lo, d
     const std::size_t a = s * kBlock;
     const std::size_t b = std::min<std::size_t>(m, a + kBlock);
     auto& h = hist[id];
-    for (std::size_t i = a; i < b; ++i)
-      h[fine_bin(y[i], lo, scale)]++;
+    for (std::size_t i = a; i < b; ++i) h[fine_bin(y[i], lo, scale)]++;
   });
   std::vector<std::uint64_t> counts(kFineBins, 0);
   for (const auto& h : hist) {
-    for (std::size_t b = 0; b < kFineBins; ++b)
-      counts[b] += h[b];
+    for (std::size_t b = 0; b < kFineBins; ++b) counts[b] += h[b];
   }
   std::size_t below = 0, b_lo = 0;
   for (; b_lo < kFineBins; ++b_lo) {
     below += counts[b_lo];
-    if (below >= l)
-      break;
+    if (below >= l) break;
   }
   std::size_t above = 0, b_hi = kFineBins - 1;
   for (;; --b_hi) {
     above += counts[b_hi];
-    if (above >= l || b_hi == 0)
-      break;
+    if (above >= l || b_hi == 0) break;
   }
   std::vector<double> low_tail, high_tail;
   if (b_lo < b_hi) {
-    std::vector<std::vector<double>> low_t(threads), high_t(threads);
-    parallel_for(segments, threads, [&](std::uint64_t s, unsigned id) {
+    // The histogram gave the tails' exact sizes; segments claim slots in them as they go (the
+    // order of the values in a tail does not matter: it is sorted next).
+    low_tail.resize(below);
+    high_tail.resize(above);
+    std::atomic<std::size_t> low_used{0}, high_used{0};
+    parallel_for(segments, threads, [&](std::uint64_t s, unsigned) {
       const std::size_t a = s * kBlock;
       const std::size_t b = std::min<std::size_t>(m, a + kBlock);
+      std::vector<double> low_local, high_local;
       for (std::size_t i = a; i < b; ++i) {
         const std::size_t bin = fine_bin(y[i], lo, scale);
-        if (bin <= b_lo)
-          low_t[id].push_back(y[i]);
-        if (bin >= b_hi)
-          high_t[id].push_back(y[i]);
+        if (bin <= b_lo) low_local.push_back(y[i]);
+        if (bin >= b_hi) high_local.push_back(y[i]);
       }
+      const auto low_at = static_cast<std::ptrdiff_t>(low_used.fetch_add(low_local.size()));
+      const auto high_at = static_cast<std::ptrdiff_t>(high_used.fetch_add(high_local.size()));
+      std::copy(low_local.begin(), low_local.end(), low_tail.begin() + low_at);
+      std::copy(high_local.begin(), high_local.end(), high_tail.begin() + high_at);
     });
-    low_tail.reserve(below);
-    high_tail.reserve(above);
-    for (unsigned t = 0; t < threads; ++t) {
-      low_tail.insert(low_tail.end(), low_t[t].begin(), low_t[t].end());
-      high_tail.insert(high_tail.end(), high_t[t].begin(), high_t[t].end());
-    }
     parallel_for(2, threads, [&](std::uint64_t which, unsigned) {
-      auto& v = which == 0 ? low_tail : high_tail;
-      std::sort(v.begin(), v.end());
+      radix_sort(which == 0 ? low_tail : high_tail);
     });
   } else {  // the tails meet (p near or below 1/2): sort a copy of everything
     low_tail.assign(y.begin(), y.end());
@@ -312,8 +343,7 @@ void MonteCarloOptions::validate() const {
     throw Error("Monte Carlo coverage probability must lie strictly between 0 and 1, got " +
                 format_number(coverage_probability));
   }
-  if (!adaptive && trials < 2)
-    throw Error("Monte Carlo needs at least 2 trials");
+  if (!adaptive && trials < 2) throw Error("Monte Carlo needs at least 2 trials");
   if (adaptive && (digits < 1 || digits > 6)) {
     throw Error("--digits must be 1 to 6, got " + std::to_string(digits));
   }
@@ -324,8 +354,7 @@ void MonteCarloOptions::validate() const {
 
 // [JCGM101] 7.9.2: u(y) = c x 10^l with c an n_dig-digit integer; delta = 10^l / 2.
 double numerical_tolerance(double u, int digits) {
-  if (!(u > 0.0))
-    return 0.0;
+  if (!(u > 0.0)) return 0.0;
   const int l = static_cast<int>(std::floor(std::log10(u))) - (digits - 1);
   return 0.5 * std::pow(10.0, l);
 }
@@ -333,8 +362,7 @@ double numerical_tolerance(double u, int digits) {
 CoverageIntervals coverage_intervals(std::span<const double> values, double p, double lo,
                                      double hi) {
   for (double v : values) {
-    if (!std::isfinite(v))
-      throw Error("coverage_intervals: a value is not finite");
+    if (!std::isfinite(v)) throw Error("coverage_intervals: a value is not finite");
   }
   return intervals_of(values, p, lo, hi, 1);
 }
@@ -364,11 +392,9 @@ MonteCarloResult run_monte_carlo(const std::vector<Input>& inputs,
   std::vector<ValueBuffer> values;
   if (!options.adaptive) {
     const std::uint64_t m = options.trials;
-    for (std::size_t k = 0; k < n_out; ++k)
-      values.emplace_back(m);
+    for (std::size_t k = 0; k < n_out; ++k) values.emplace_back(m);
     std::vector<double*> out;
-    for (auto& v : values)
-      out.push_back(v.data());
+    for (auto& v : values) out.push_back(v.data());
     const std::uint64_t blocks = (m + kBlock - 1) / kBlock;
     std::atomic<std::uint64_t> done{0};
     parallel_for(blocks, threads, [&](std::uint64_t b, unsigned id) {
@@ -390,11 +416,9 @@ MonteCarloResult run_monte_carlo(const std::vector<Input>& inputs,
         std::max<std::uint64_t>(10000, static_cast<std::uint64_t>(std::ceil(100.0 / (1.0 - p))));
     const std::uint64_t max_batches = std::max<std::uint64_t>(2, options.max_trials / batch);
     result.batch_trials = batch;
-    for (std::size_t k = 0; k < n_out; ++k)
-      values.emplace_back(max_batches * batch);
+    for (std::size_t k = 0; k < n_out; ++k) values.emplace_back(max_batches * batch);
     std::vector<double*> out;
-    for (auto& v : values)
-      out.push_back(v.data());
+    for (auto& v : values) out.push_back(v.data());
     struct BatchStats {
       double y, u, low, high;
     };
@@ -421,24 +445,20 @@ MonteCarloResult run_monte_carlo(const std::vector<Input>& inputs,
           }
           const auto iv = intervals_of(yb, p, mb.lo, mb.hi, 1);
           stats[k].push_back({mb.mean, mb.sd, iv.symmetric.low, iv.symmetric.high});
-          if (h < 2)
-            continue;
+          if (h < 2) continue;
           // 7.9.4 d): standard deviations of the averages of the h batch results.
           auto sd_of_average = [&](auto field) {
             double mean = 0.0;
-            for (const auto& s : stats[k])
-              mean += field(s);
+            for (const auto& s : stats[k]) mean += field(s);
             mean /= static_cast<double>(h);
             double ss = 0.0;
-            for (const auto& s : stats[k])
-              ss += (field(s) - mean) * (field(s) - mean);
+            for (const auto& s : stats[k]) ss += (field(s) - mean) * (field(s) - mean);
             return std::sqrt(ss / (static_cast<double>(h) * static_cast<double>(h - 1)));
           };
           // 7.9.4 f): delta from u(y) of all h M values, pooled from the batches' means and
           // standard deviations (equal batch sizes).
           double grand = 0.0;
-          for (const auto& s : stats[k])
-            grand += s.y;
+          for (const auto& s : stats[k]) grand += s.y;
           grand /= static_cast<double>(h);
           double m2 = 0.0;
           for (const auto& s : stats[k]) {
@@ -453,11 +473,9 @@ MonteCarloResult run_monte_carlo(const std::vector<Input>& inputs,
                           2 * sd_of_average([](const BatchStats& s) { return s.high; }) <= delta;
           all_ok = all_ok && ok;
         }
-        if (all_ok)
-          stop = true;
+        if (all_ok) stop = true;
         if (h == max_batches) {
-          if (!all_ok)
-            result.converged = false;
+          if (!all_ok) result.converged = false;
           stop = true;
         }
         if (options.progress)
@@ -544,7 +562,7 @@ MonteCarloResult run_monte_carlo(const std::vector<Input>& inputs,
       o.validation = v;
     }
   }
-  if (m < static_cast<std::uint64_t>(std::ceil(1e4 / (1.0 - p)))) {
+  if (!options.adaptive && m < static_cast<std::uint64_t>(std::ceil(1e4 / (1.0 - p)))) {
     result.warnings.push_back(fmt::format(
         "{} trials are fewer than the 1e4 / (1 - p) = {:.0f} JCGM 101 7.2.1 suggests for a "
         "coverage probability of {}",

@@ -43,16 +43,14 @@ Eigen::MatrixXd correlation_matrix(const std::vector<Input>& inputs,
   Eigen::MatrixXi given = Eigen::MatrixXi::Zero(n, n);
   auto index = [&](const std::string& name) {
     for (Eigen::Index i = 0; i < n; ++i) {
-      if (inputs[static_cast<std::size_t>(i)].name == name)
-        return i;
+      if (inputs[static_cast<std::size_t>(i)].name == name) return i;
     }
     throw Error("correlation names '" + name + "', which is not an input");
   };
   for (const auto& c : correlations) {
     const Eigen::Index i = index(c.a);
     const Eigen::Index j = index(c.b);
-    if (i == j)
-      throw Error("correlation of '" + c.a + "' with itself: give two different inputs");
+    if (i == j) throw Error("correlation of '" + c.a + "' with itself: give two different inputs");
     if (!(std::abs(c.coefficient) <= 1.0)) {
       throw Error("correlation between '" + c.a + "' and '" + c.b + "' must lie in [-1, 1], got " +
                   format_number(c.coefficient));
@@ -98,8 +96,7 @@ PropagationResult propagate(const std::vector<Input>& inputs,
   }
   const Eigen::MatrixXd r = correlation_matrix(inputs, correlations);
   bool correlated = false;
-  for (const auto& c : correlations)
-    correlated = correlated || c.coefficient != 0.0;
+  for (const auto& c : correlations) correlated = correlated || c.coefficient != 0.0;
   if (options.order == 2 && correlated) {
     throw Error(
         "second-order terms (order = 2) need uncorrelated inputs ([JCGM100] 5.1.2 NOTE); remove "
@@ -165,8 +162,7 @@ PropagationResult propagate(const std::vector<Input>& inputs,
           var_higher += (0.5 * f_ij * f_ij + c(ii) * f_ijj) * u(ii) * u(ii) * u(jj) * u(jj);
         }
       }
-      if (var1 + var_higher >= 0.0)
-        out.higher_order_std_uncertainty = std::sqrt(var1 + var_higher);
+      if (var1 + var_higher >= 0.0) out.higher_order_std_uncertainty = std::sqrt(var1 + var_higher);
     }
     double var = var1;
     if (options.order == 2) {
@@ -203,17 +199,14 @@ PropagationResult propagate(const std::vector<Input>& inputs,
         }
         out.budget.push_back(row);
       };
-      if (in.components.empty())
-        row_for(nullptr);
-      for (const auto& comp : in.components)
-        row_for(&comp);
+      if (in.components.empty()) row_for(nullptr);
+      for (const auto& comp : in.components) row_for(&comp);
     }
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t j = i + 1; j < n; ++j) {
         const auto ii = static_cast<Eigen::Index>(i);
         const auto jj = static_cast<Eigen::Index>(j);
-        if (r(ii, jj) == 0.0)
-          continue;
+        if (r(ii, jj) == 0.0) continue;
         BudgetRow row;
         row.kind = BudgetRow::Kind::correlation;
         row.output = out.name;

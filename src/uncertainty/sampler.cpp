@@ -31,10 +31,8 @@ double inverse_cdf(const Component& c, double u, double z) {
       const double b = c.beta * a;
       const double h = 1.0 / (a + b);
       const double flank = 0.5 * h * (a - b);  // probability of each flank
-      if (u < flank)
-        return -a + std::sqrt(2.0 * (a - b) * u / h);
-      if (u > 1.0 - flank)
-        return a - std::sqrt(2.0 * (a - b) * (1.0 - u) / h);
+      if (u < flank) return -a + std::sqrt(2.0 * (a - b) * u / h);
+      if (u > 1.0 - flank) return a - std::sqrt(2.0 * (a - b) * (1.0 - u) / h);
       return -b + (u - flank) / h;
     }
     case Distribution::student_t:
@@ -50,8 +48,7 @@ double inverse_cdf(const Component& c, double u, double z) {
 // The elementwise steps of drawing, as loops the compiler vectorises.
 ACCELCAL_CLONES
 void fill(double* x, double v, std::size_t n) {
-  for (std::size_t t = 0; t < n; ++t)
-    x[t] = v;
+  for (std::size_t t = 0; t < n; ++t) x[t] = v;
 }
 
 // x += w1 u1 + w2 u2 + c (u2 may be null).
@@ -59,11 +56,9 @@ ACCELCAL_CLONES
 void add_linear(double* __restrict x, const double* __restrict u1, const double* __restrict u2,
                 double w1, double w2, double c, std::size_t n) {
   if (u2 == nullptr) {
-    for (std::size_t t = 0; t < n; ++t)
-      x[t] += w1 * u1[t] + c;
+    for (std::size_t t = 0; t < n; ++t) x[t] += w1 * u1[t] + c;
   } else {
-    for (std::size_t t = 0; t < n; ++t)
-      x[t] += w1 * u1[t] + w2 * u2[t] + c;
+    for (std::size_t t = 0; t < n; ++t) x[t] += w1 * u1[t] + w2 * u2[t] + c;
   }
 }
 
@@ -93,8 +88,7 @@ InputSampler::InputSampler(const std::vector<Input>& inputs, const Eigen::Matrix
       group.push_back(i);
       correlated_.push_back({i, inputs[i].components[0]});
     } else {
-      for (const auto& c : inputs[i].components)
-        independent_.push_back({i, c});
+      for (const auto& c : inputs[i].components) independent_.push_back({i, c});
     }
   }
   if (!group.empty()) {
@@ -119,8 +113,7 @@ void InputSampler::sample(TrialStreams& s, std::span<double* const> x, std::size
   double* u1 = scratch.data();
   double* u2 = u1 + kChunk;
   double* tmp = u2 + kChunk;
-  for (std::size_t i = 0; i < values_.size(); ++i)
-    fill(x[i], values_[i], n);
+  for (std::size_t i = 0; i < values_.size(); ++i) fill(x[i], values_[i], n);
   boost::random::normal_distribution<double> normal;
   for (const Draw& d : independent_) {
     double* xi = x[d.input];
@@ -128,8 +121,7 @@ void InputSampler::sample(TrialStreams& s, std::span<double* const> x, std::size
     const double a = c.half_width;
     switch (c.distribution) {
       case Distribution::normal:
-        for (std::size_t t = 0; t < n; ++t)
-          xi[t] += c.std_uncertainty * normal(s.scalar);
+        for (std::size_t t = 0; t < n; ++t) xi[t] += c.std_uncertainty * normal(s.scalar);
         break;
       case Distribution::rectangular:  // [JCGM101] 6.4.2.4: a (2U - 1)
         s.uniform.fill_uniform(u1, n);
@@ -147,17 +139,14 @@ void InputSampler::sample(TrialStreams& s, std::span<double* const> x, std::size
         break;
       case Distribution::arcsine:  // [JCGM101] 6.4.6.4: a sin(2 pi U), written as a sin(pi (2U-1))
         s.uniform.fill_uniform(u1, n);
-        for (std::size_t t = 0; t < n; ++t)
-          u1[t] = std::numbers::pi * (2.0 * u1[t] - 1.0);
+        for (std::size_t t = 0; t < n; ++t) u1[t] = std::numbers::pi * (2.0 * u1[t] - 1.0);
         batch::sin(u1, tmp, n);
-        for (std::size_t t = 0; t < n; ++t)
-          xi[t] += a * tmp[t];
+        for (std::size_t t = 0; t < n; ++t) xi[t] += a * tmp[t];
         break;
       case Distribution::student_t:  // [JCGM101] 6.4.9.7: scale times t with nu dof
       case Distribution::type_a: {
         boost::random::student_t_distribution<double> student(c.dof);
-        for (std::size_t t = 0; t < n; ++t)
-          xi[t] += c.std_uncertainty * student(s.scalar);
+        for (std::size_t t = 0; t < n; ++t) xi[t] += c.std_uncertainty * student(s.scalar);
         break;
       }
     }
@@ -166,8 +155,7 @@ void InputSampler::sample(TrialStreams& s, std::span<double* const> x, std::size
     const auto k = static_cast<Eigen::Index>(correlated_.size());
     Eigen::VectorXd e(k);
     for (std::size_t t = 0; t < n; ++t) {
-      for (Eigen::Index j = 0; j < k; ++j)
-        e(j) = normal(s.scalar);
+      for (Eigen::Index j = 0; j < k; ++j) e(j) = normal(s.scalar);
       const Eigen::VectorXd z = factor_ * e;
       for (Eigen::Index j = 0; j < k; ++j) {
         const Draw& d = correlated_[static_cast<std::size_t>(j)];

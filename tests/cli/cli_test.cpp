@@ -38,8 +38,7 @@ std::vector<Row> read_table1_by_hand() {
     std::stringstream ss(line);
     std::string cell;
     std::vector<std::string> c;
-    while (std::getline(ss, cell, ','))
-      c.push_back(cell);
+    while (std::getline(ss, cell, ',')) c.push_back(cell);
     rows.push_back({c[0], std::stoi(c[1]), std::stod(c[2]), std::stod(c[3]), std::stod(c[4]),
                     std::stod(c[5])});
   }
@@ -69,15 +68,12 @@ TEST(CliFit, JsonK1IsDifferenceOverTwoR) {
   // Per unit: the experimental s with divisor n - 1, computed here by hand.
   int checked = 0;
   for (const auto& s : j["summaries"]) {
-    if (s["quantity"] != "k1_mA_per_g")
-      continue;
+    if (s["quantity"] != "k1_mA_per_g") continue;
     const auto& v = k1_by_unit[s["unit"].get<std::string>()];
     double mean = 0;
-    for (double x : v)
-      mean += x / v.size();
+    for (double x : v) mean += x / v.size();
     double ss = 0;
-    for (double x : v)
-      ss += (x - mean) * (x - mean);
+    for (double x : v) ss += (x - mean) * (x - mean);
     EXPECT_EQ(s["n"], v.size());
     EXPECT_NEAR(s["s"].get<double>(), std::sqrt(ss / (v.size() - 1)), 1e-6 * s["s"].get<double>());
     EXPECT_NEAR(s["s_mean"].get<double>(), s["s"].get<double>() / std::sqrt(v.size()), 1e-18);

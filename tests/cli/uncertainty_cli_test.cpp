@@ -38,8 +38,7 @@ TEST(CliUncertainty, GumH1Example) {
   EXPECT_NEAR(o["expanded_uncertainty"].get<double>(), 93e-6, 1.46e-6);
   // Budget: one row per component; d has three.
   int d_rows = 0;
-  for (const auto& row : j["budget"])
-    d_rows += row["input"] == "d" ? 1 : 0;
+  for (const auto& row : j["budget"]) d_rows += row["input"] == "d" ? 1 : 0;
   EXPECT_EQ(d_rows, 3);
   const auto& first = j["budget"][0];
   for (const char* key : {"output", "input", "component", "value", "std_uncertainty", "dof",
@@ -184,8 +183,7 @@ TEST(CliMonteCarlo, JsonCarriesTheMonteCarloResults) {
   }
   EXPECT_NEAR(o["std_uncertainty"].get<double>(), 0.0754, 0.001);
   std::uint64_t total = 0;
-  for (const auto& c : o["histogram"]["counts"])
-    total += c.get<std::uint64_t>();
+  for (const auto& c : o["histogram"]["counts"]) total += c.get<std::uint64_t>();
   EXPECT_EQ(total, 200000u);
   EXPECT_EQ(o["validation"]["passed"], false);
 }

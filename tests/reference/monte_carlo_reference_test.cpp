@@ -27,8 +27,7 @@ Run run(const std::string& example, std::uint64_t trials, std::uint64_t seed = 2
   o.seed = seed;
   o.coverage_probability = 0.95;
   std::vector<Expression> e;
-  for (const auto& out : m.outputs)
-    e.push_back(out.expression);
+  for (const auto& out : m.outputs) e.push_back(out.expression);
   r.mc =
       run_monte_carlo(m.inputs, m.correlations, e, m.output_names(), m.output_units(), o, &r.guf);
   return r;

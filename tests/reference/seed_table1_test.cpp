@@ -70,8 +70,7 @@ TEST(SeedTable1, ReconcilingResistanceRange) {
 // formula (seed digest §7.4); the experimental s (n - 1) of the same column is larger.
 TEST(SeedTable1, PapersRepeatabilityFiguresUseThePopulationFormula) {
   std::map<std::string, std::vector<double>> column;
-  for (const auto& run : table1().runs)
-    column[run.unit].push_back(paper_k1_mA_per_g(run));
+  for (const auto& run : table1().runs) column[run.unit].push_back(paper_k1_mA_per_g(run));
   const auto s1 = stats::summarize(column["001"]);
   const auto s2 = stats::summarize(column["002"]);
   // Published to two significant digits: half a unit in the last digit.

@@ -37,8 +37,7 @@ TEST(SensitivityFiniteDifferences, EveryExampleAgreesTo1e7) {
     const ModelFile m = read_model_file(file);
     const ModelFunction f = m.function();
     std::vector<double> x;
-    for (const auto& in : m.inputs)
-      x.push_back(in.value);
+    for (const auto& in : m.inputs) x.push_back(in.value);
     const ModelDerivatives d = differentiate(f, x, false);
     const auto result =
         propagate(m.inputs, m.correlations, f, m.output_names(), m.output_units(), m.options);
@@ -53,8 +52,7 @@ TEST(SensitivityFiniteDifferences, EveryExampleAgreesTo1e7) {
         const auto fu = f(std::span<const double>(up));
         const auto fd = f(std::span<const double>(down));
         std::vector<double> g(fu.size());
-        for (std::size_t k = 0; k < fu.size(); ++k)
-          g[k] = (fu[k] - fd[k]) / (2 * step);
+        for (std::size_t k = 0; k < fu.size(); ++k) g[k] = (fu[k] - fd[k]) / (2 * step);
         return g;
       };
       const auto d1 = central(h);

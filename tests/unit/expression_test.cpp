@@ -71,8 +71,7 @@ TEST(Expression, ExactDerivativeThroughTheTree) {
   const std::vector<double> x{1e-3, 0.1, -0.1, 1.0, 500.0};
   for (std::size_t i = 0; i < x.size(); ++i) {
     std::vector<ad::Dual<double>> xd;
-    for (std::size_t k = 0; k < x.size(); ++k)
-      xd.emplace_back(x[k], k == i ? 1.0 : 0.0);
+    for (std::size_t k = 0; k < x.size(); ++k) xd.emplace_back(x[k], k == i ? 1.0 : 0.0);
     const double d = e.evaluate<ad::Dual<double>>(std::span<const ad::Dual<double>>(xd)).d;
     const double t0 = x[0], e90 = x[1], e270 = x[2], g = x[3], r = x[4];
     const double a = std::atan2(t0, r);

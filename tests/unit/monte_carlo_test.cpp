@@ -48,12 +48,10 @@ TEST(Random, UniformsAreUniform) {
   std::vector<double> u(n);
   lanes.fill_uniform(u.data(), n);
   double mean = 0.0;
-  for (double v : u)
-    mean += v;
+  for (double v : u) mean += v;
   mean /= n;
   double var = 0.0;
-  for (double v : u)
-    var += (v - mean) * (v - mean);
+  for (double v : u) var += (v - mean) * (v - mean);
   var /= n - 1;
   EXPECT_NEAR(mean, 0.5, 5.0 / std::sqrt(12.0 * n));
   EXPECT_NEAR(var, 1.0 / 12.0, 5.0 * std::sqrt(1.0 / (180.0 * n)));
@@ -62,8 +60,7 @@ TEST(Random, UniformsAreUniform) {
 }
 
 double ulps(double a, double b) {
-  if (a == b)
-    return 0.0;
+  if (a == b) return 0.0;
   return std::abs(a - b) / std::numeric_limits<double>::epsilon() /
          std::max(std::abs(b), std::numeric_limits<double>::min());
 }
@@ -75,11 +72,9 @@ TEST(BatchMath, SinCosWithinTwoUlp) {
   std::vector<double> x;
   for (double s : {1e-8, 1e-3, 0.7, 3.0, 50.0, 1e3, 1e6}) {
     std::uniform_real_distribution<double> d(-s, s);
-    for (int i = 0; i < 20000; ++i)
-      x.push_back(d(rng));
+    for (int i = 0; i < 20000; ++i) x.push_back(d(rng));
   }
-  for (double v : {0.0, -0.0, std::numbers::pi / 2, std::numbers::pi, 1e7, -3e9})
-    x.push_back(v);
+  for (double v : {0.0, -0.0, std::numbers::pi / 2, std::numbers::pi, 1e7, -3e9}) x.push_back(v);
   std::vector<double> s(x.size()), c(x.size());
   batch::sin(x.data(), s.data(), x.size());
   batch::cos(x.data(), c.data(), x.size());
@@ -114,21 +109,18 @@ TEST(BatchEvaluator, MatchesTheScalarTree) {
   const std::size_t n = 777;
   std::vector<std::vector<double>> x(6, std::vector<double>(n));
   for (std::size_t t = 0; t < n; ++t) {
-    for (std::size_t i = 0; i < 6; ++i)
-      x[i][t] = d(rng);
+    for (std::size_t i = 0; i < 6; ++i) x[i][t] = d(rng);
     x[4][t] = 1.0 + 0.1 * x[4][t];
     x[5][t] = 500.0 + x[5][t];
   }
   std::vector<const double*> ptr;
-  for (auto& v : x)
-    ptr.push_back(v.data());
+  for (auto& v : x) ptr.push_back(v.data());
   std::vector<double> out(n);
   BatchEvaluator be(e);
   be.evaluate(ptr, out.data(), n);
   for (std::size_t t = 0; t < n; ++t) {
     std::vector<double> xt;
-    for (std::size_t i = 0; i < 6; ++i)
-      xt.push_back(x[i][t]);
+    for (std::size_t i = 0; i < 6; ++i) xt.push_back(x[i][t]);
     const double ref = e.evaluate<double>(std::span<const double>(xt));
     // sin and cos differ from the C library by up to 2 ulp; the sum carries it.
     EXPECT_NEAR(out[t], ref, 1e-13 * std::max(1.0, std::abs(ref)));
@@ -168,8 +160,7 @@ TEST(InputSampler, EveryDistributionHasItsMeanAndStandardDeviation) {
   std::vector<std::vector<double>> all(6);
   std::vector<std::vector<double>> chunk(6, std::vector<double>(InputSampler::kChunk));
   std::vector<double*> ptr;
-  for (auto& c : chunk)
-    ptr.push_back(c.data());
+  for (auto& c : chunk) ptr.push_back(c.data());
   std::vector<double> scratch;
   TrialStreams streams(5, 0);
   for (std::size_t done = 0; done < n; done += InputSampler::kChunk) {
@@ -179,12 +170,10 @@ TEST(InputSampler, EveryDistributionHasItsMeanAndStandardDeviation) {
   }
   for (std::size_t i = 0; i < 6; ++i) {
     double mean = 0.0;
-    for (double v : all[i])
-      mean += v;
+    for (double v : all[i]) mean += v;
     mean /= n;
     double var = 0.0;
-    for (double v : all[i])
-      var += (v - mean) * (v - mean);
+    for (double v : all[i]) var += (v - mean) * (v - mean);
     var /= n - 1;
     SCOPED_TRACE(inputs[i].name);
     EXPECT_NEAR(mean, inputs[i].value, 5.0 * sd[i] / std::sqrt(double(n)));
@@ -231,8 +220,7 @@ TEST(InputSampler, CorrelatedNormals) {
 // shortest is a tie, which keeps the symmetric interval.
 TEST(CoverageIntervals, OrderStatisticsByHand) {
   std::vector<double> y(1000);
-  for (int i = 0; i < 1000; ++i)
-    y[i] = i + 1;
+  for (int i = 0; i < 1000; ++i) y[i] = i + 1;
   std::shuffle(y.begin(), y.end(), std::mt19937_64(1));
   const auto iv = coverage_intervals(y, 0.95, 1.0, 1000.0);
   EXPECT_EQ(iv.symmetric.low, 25.0);
@@ -242,8 +230,7 @@ TEST(CoverageIntervals, OrderStatisticsByHand) {
   // Pull the 50 largest values down onto 951: every window [y_r, y_(r+950)] with r <= 50 then
   // ends at 951, so the last, [y_50, y_1000] = [50, 951] (901 wide), is the shortest.
   std::vector<double> squeezed = y;
-  for (auto& v : squeezed)
-    v = std::min(v, 951.0);
+  for (auto& v : squeezed) v = std::min(v, 951.0);
   const auto iv_sq = coverage_intervals(squeezed, 0.95, 1.0, 951.0);
   EXPECT_EQ(iv_sq.shortest.low, 50.0);
   EXPECT_EQ(iv_sq.shortest.high, 951.0);
@@ -259,8 +246,7 @@ TEST(CoverageIntervals, MatchFullSortOnSkewedData) {
   std::mt19937_64 rng(17);
   std::exponential_distribution<double> ex(1.0);
   std::vector<double> y(200001);
-  for (auto& v : y)
-    v = ex(rng);
+  for (auto& v : y) v = ex(rng);
   const double lo = *std::min_element(y.begin(), y.end());
   const double hi = *std::max_element(y.begin(), y.end());
   for (double p : {0.95, 0.99, 0.6827}) {
@@ -274,8 +260,7 @@ TEST(CoverageIntervals, MatchFullSortOnSkewedData) {
     EXPECT_EQ(iv.symmetric.high, s[r + q - 1]);
     std::size_t best = r;  // ties keep the symmetric interval
     for (std::size_t k = 1; k <= m - q; ++k) {
-      if (s[k + q - 1] - s[k - 1] < s[best + q - 1] - s[best - 1])
-        best = k;
+      if (s[k + q - 1] - s[k - 1] < s[best + q - 1] - s[best - 1]) best = k;
     }
     EXPECT_EQ(iv.shortest.low, s[best - 1]);
     EXPECT_EQ(iv.shortest.high, s[best + q - 1]);
@@ -382,8 +367,7 @@ TEST(MonteCarlo, HistogramCountsEveryTrial) {
   o.trials = 50000;
   const auto r = run(product_model(), o);
   std::uint64_t total = 0;
-  for (auto c : r.outputs[0].histogram.counts)
-    total += c;
+  for (auto c : r.outputs[0].histogram.counts) total += c;
   EXPECT_EQ(total, 50000u);
   EXPECT_LT(r.outputs[0].histogram.low, r.outputs[0].intervals.shortest.low);
 }

@@ -13,8 +13,7 @@ Input input(const std::string& name, double value, double u) {
   Input in;
   in.name = name;
   in.value = value;
-  if (u > 0)
-    in.components.push_back(normal_component(u));
+  if (u > 0) in.components.push_back(normal_component(u));
   return in;
 }
 
@@ -52,8 +51,7 @@ TEST(Propagation, CorrelatedSum) {
   EXPECT_DOUBLE_EQ(r.outputs[1].std_uncertainty, std::sqrt(1 + 4 - 2 * 0.5 * 2));
   // The budget's shares, correlation row included, add up to 100 %.
   double total = 0;
-  for (const auto& row : r.outputs[0].budget)
-    total += row.percent;
+  for (const auto& row : r.outputs[0].budget) total += row.percent;
   EXPECT_NEAR(total, 100.0, 1e-12);
   ASSERT_EQ(r.outputs[0].budget.size(), 3u);
   EXPECT_EQ(r.outputs[0].budget[2].kind, BudgetRow::Kind::correlation);

@@ -156,16 +156,14 @@ Dual<T> abs(const Dual<T>& x) {
 template <class T>
 Dual<T> pow(const Dual<T>& x, double c) {
   using std::pow;
-  if (c == 0.0)
-    return Dual<T>(1.0);
+  if (c == 0.0) return Dual<T>(1.0);
   return {pow(x.v, c), c * pow(x.v, c - 1.0) * x.d};
 }
 /// x^y with both variable: exp(y log x) for x > 0. For x <= 0 the power is real only for a
 /// constant exponent, so y is taken as the constant primal(y) there (its derivative dropped).
 template <class T>
 Dual<T> pow(const Dual<T>& x, const Dual<T>& y) {
-  if (primal(x) > 0.0)
-    return exp(y * log(x));
+  if (primal(x) > 0.0) return exp(y * log(x));
   return pow(x, primal(y));
 }
 template <class T>

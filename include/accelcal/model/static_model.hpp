@@ -68,8 +68,7 @@ GravityComponents<T> gravity_components(Mounting mounting, const T& theta_rad, c
   const T phi = theta_rad + theta0_rad;
   const T along_ia = gravity_g * sin(phi);
   const T across = -gravity_g * cos(phi);
-  if (mounting == Mounting::output_axis_along_head)
-    return {along_ia, across, T(0)};
+  if (mounting == Mounting::output_axis_along_head) return {along_ia, across, T(0)};
   return {along_ia, T(0), across};
 }
 

@@ -45,8 +45,7 @@ class Xoshiro256pp {
   using result_type = std::uint64_t;
   explicit Xoshiro256pp(std::uint64_t seed) {
     SplitMix64 sm(seed);
-    for (auto& w : s_)
-      w = sm.next();
+    for (auto& w : s_) w = sm.next();
   }
   /// A generator with the given state (not all zero), for reference tests.
   static Xoshiro256pp from_state(const std::array<std::uint64_t, 4>& state) {
@@ -80,8 +79,7 @@ class Xoshiro256ppX8 {
   explicit Xoshiro256ppX8(std::uint64_t seed) {
     for (std::size_t lane = 0; lane < kLanes; ++lane) {
       SplitMix64 sm(stream_seed(seed, lane));
-      for (std::size_t w = 0; w < 4; ++w)
-        s_[w][lane] = sm.next();
+      for (std::size_t w = 0; w < 4; ++w) s_[w][lane] = sm.next();
     }
   }
 
