@@ -19,6 +19,7 @@ accelcal_module(uncertainty
     uncertainty/expression.cpp
     uncertainty/input.cpp
     uncertainty/model_file.cpp
+    uncertainty/mc_intervals.cpp
     uncertainty/model_function.cpp
     uncertainty/monte_carlo.cpp
     uncertainty/propagation.cpp

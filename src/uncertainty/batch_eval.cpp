@@ -1,6 +1,10 @@
 #include "accelcal/uncertainty/batch_eval.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <map>
+#include <tuple>
 
 #include "accelcal/uncertainty/batch_math.hpp"
 
@@ -92,10 +96,23 @@ void run(Op op, const double* __restrict a, const double* __restrict b, double c
 
 BatchEvaluator::BatchEvaluator(const Expression& e) {
   const auto& nodes = e.nodes();
+  // Identical subtrees (cos(t0) written twice, say) share one register: each node is mapped to
+  // the first node with the same operation, constant and (already mapped) operands.
+  std::vector<int> same(nodes.size());
+  std::map<std::tuple<int, std::uint64_t, int, int, int>, int> seen;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const ExprNode& n = nodes[i];
+    const int a = n.a >= 0 ? same[static_cast<std::size_t>(n.a)] : -1;
+    const int b = n.b >= 0 ? same[static_cast<std::size_t>(n.b)] : -1;
+    const auto key =
+        std::make_tuple(static_cast<int>(n.op), std::bit_cast<std::uint64_t>(n.value), n.var, a, b);
+    same[i] = seen.emplace(key, static_cast<int>(i)).first->second;
+  }
   variable_of_register_.assign(nodes.size(), -1);
   std::vector<int> storage_index(nodes.size(), -1);
   int computed = 0;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
+    if (same[i] != static_cast<int>(i)) continue;
     const ExprNode& n = nodes[i];
     if (n.op == Op::variable) {
       variable_of_register_[i] = n.var;
@@ -103,7 +120,9 @@ BatchEvaluator::BatchEvaluator(const Expression& e) {
     }
     storage_index[i] = computed++;
     if (n.op != Op::constant) {
-      code_.push_back({n.op, static_cast<int>(i), n.a, n.b, n.value});
+      const int a = n.a >= 0 ? same[static_cast<std::size_t>(n.a)] : -1;
+      const int b = n.b >= 0 ? same[static_cast<std::size_t>(n.b)] : -1;
+      code_.push_back({n.op, static_cast<int>(i), a, b, n.value});
     }
   }
   storage_.assign(static_cast<std::size_t>(computed) * kChunk, 0.0);
@@ -116,7 +135,7 @@ BatchEvaluator::BatchEvaluator(const Expression& e) {
       for (std::size_t t = 0; t < kChunk; ++t) p[t] = nodes[i].value;
     }
   }
-  result_ = e.root();
+  result_ = same[static_cast<std::size_t>(e.root())];
 }
 
 void BatchEvaluator::evaluate(std::span<const double* const> inputs, double* out, std::size_t n) {

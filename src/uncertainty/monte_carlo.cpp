@@ -18,68 +18,23 @@
 #include "accelcal/uncertainty/batch_eval.hpp"
 #include "accelcal/uncertainty/coverage.hpp"
 #include "accelcal/uncertainty/sampler.hpp"
+#include "mc_internal.hpp"
 
 namespace accelcal::uncertainty {
 
 namespace {
 
-constexpr std::uint64_t kBlock = 65536;   // trials per random stream (fixed runs)
-constexpr std::size_t kFineBins = 65536;  // for locating the tails of the distribution
-constexpr std::size_t kPlotBins = 64;     // kFineBins / kPlotBins fine bins make one plot bin
+using detail::HugeArray;
+using detail::intervals_of;
+using detail::kBlock;
+using detail::parallel_for;
 
-// Output values: one large buffer per output, backed by transparent huge pages where the system
-// offers them (first touch of small pages costs more than generating the values).
-class ValueBuffer {
- public:
-  explicit ValueBuffer(std::size_t n) : n_(n) {
-    constexpr std::size_t kHuge = 2u << 20;
-    const std::size_t bytes =
-        std::max<std::size_t>(8, ((n * sizeof(double) + kHuge - 1) / kHuge) * kHuge);
-    void* p = std::aligned_alloc(kHuge, bytes);
-    if (p == nullptr)
-      throw Error("cannot allocate " + std::to_string(bytes >> 20) +
-                  " MiB for the Monte Carlo values");
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    madvise(p, bytes, MADV_HUGEPAGE);
-#endif
-    data_.reset(static_cast<double*>(p));
-  }
-  double* data() {
-    return data_.get();
-  }
-  std::size_t size() const {
-    return n_;
-  }
-  std::span<double> span() {
-    return {data_.get(), n_};
-  }
-
- private:
-  struct Free {
-    void operator()(double* p) const { std::free(p); }
-  };
-  std::unique_ptr<double, Free> data_;
-  std::size_t n_;
-};
+constexpr std::size_t kPlotBins = 64;
 
 unsigned thread_count(unsigned requested) {
   if (requested > 0) return requested;
   const unsigned hw = std::thread::hardware_concurrency();
   return hw == 0 ? 1 : hw;
-}
-
-// Runs task(i) for i in [0, n) on `threads` threads; each index once, in any order.
-template <class Task>
-void parallel_for(std::uint64_t n, unsigned threads, Task&& task) {
-  std::atomic<std::uint64_t> next{0};
-  auto worker = [&](unsigned id) {
-    for (std::uint64_t i = next++; i < n; i = next++) task(i, id);
-  };
-  std::vector<std::thread> pool;
-  const unsigned extra = static_cast<unsigned>(std::min<std::uint64_t>(threads, n)) - 1;
-  for (unsigned t = 0; t < extra; ++t) pool.emplace_back(worker, t + 1);
-  worker(0);
-  for (auto& th : pool) th.join();
 }
 
 // One thread's tools: evaluators and input arrays.
@@ -169,12 +124,8 @@ Moments moments(std::span<const double> y, unsigned threads) {
   return m;
 }
 
-std::size_t fine_bin(double v, double lo, double scale) {
-  const double b = (v - lo) * scale;
-  return b >= static_cast<double>(kFineBins - 1) ? kFineBins - 1 : static_cast<std::size_t>(b);
-}
-
-Histogram plot_histogram(std::span<const double> y, double lo, double hi) {
+// kPlotBins equal bins from the smallest to the largest value.
+Histogram plot_histogram(std::span<const double> y, double lo, double hi, unsigned threads) {
   Histogram h;
   h.low = lo;
   h.high = hi;
@@ -183,157 +134,21 @@ Histogram plot_histogram(std::span<const double> y, double lo, double hi) {
     h.counts[0] = y.size();
     return h;
   }
-  const double scale = static_cast<double>(kFineBins) / (hi - lo);
-  for (double v : y) h.counts[fine_bin(v, lo, scale) / (kFineBins / kPlotBins)]++;
-  return h;
-}
-
-// Sorts doubles (no NaN) by LSD radix sort on 11-bit digits of their order-preserving bit
-// patterns, skipping digits all keys share (the high digits, for values of one magnitude):
-// several times faster than std::sort on the tails of a Monte Carlo distribution.
-void radix_sort(std::vector<double>& v) {
-  const std::size_t n = v.size();
-  if (n < 4096) {
-    std::sort(v.begin(), v.end());
-    return;
-  }
-  constexpr int kBits = 11;
-  constexpr int kDigits = 6;  // 66 bits >= 64
-  constexpr std::size_t kBuckets = std::size_t{1} << kBits;
-  auto key = [](double d) {
-    const auto u = std::bit_cast<std::uint64_t>(d);
-    return (u >> 63) != 0 ? ~u : u | 0x8000000000000000ULL;
-  };
-  std::vector<std::uint64_t> a(n), b(n);
-  std::vector<std::size_t> count(kDigits * kBuckets, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    a[i] = key(v[i]);
-    for (int d = 0; d < kDigits; ++d) {
-      count[static_cast<std::size_t>(d) * kBuckets + ((a[i] >> (d * kBits)) & (kBuckets - 1))]++;
-    }
-  }
-  for (int d = 0; d < kDigits; ++d) {
-    std::size_t* c = &count[static_cast<std::size_t>(d) * kBuckets];
-    if (*std::max_element(c, c + kBuckets) == n) continue;  // every key has this digit
-    std::size_t sum = 0;
-    for (std::size_t k = 0; k < kBuckets; ++k) {
-      const std::size_t t = c[k];
-      c[k] = sum;
-      sum += t;
-    }
-    for (std::size_t i = 0; i < n; ++i) b[c[(a[i] >> (d * kBits)) & (kBuckets - 1)]++] = a[i];
-    a.swap(b);
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint64_t u = a[i];
-    v[i] = std::bit_cast<double>((u >> 63) != 0 ? u & 0x7fffffffffffffffULL : ~u);
-  }
-}
-
-// Both intervals from the sorted L smallest values (low, ranks 1..) and the sorted L largest
-// (high, ranks ..M). Among intervals of equal width the symmetric one is kept.
-CoverageIntervals shortest_and_symmetric(const std::vector<double>& low,
-                                         const std::vector<double>& high, std::size_t m,
-                                         std::size_t q) {
-  const std::size_t l = m - q;
-  const std::size_t r_sym = (l + 1) / 2;  // 1-based
-  auto lower = [&](std::size_t r) { return low[r - 1]; };
-  auto upper = [&](std::size_t r) { return high[high.size() - (m - (r + q)) - 1]; };
-  CoverageIntervals out;
-  out.symmetric = {lower(r_sym), upper(r_sym)};
-  out.shortest = out.symmetric;
-  double width = out.shortest.high - out.shortest.low;
-  for (std::size_t r = 1; r <= l; ++r) {
-    const double w = upper(r) - lower(r);
-    if (w < width) {
-      width = w;
-      out.shortest = {lower(r), upper(r)};
-    }
-  }
-  return out;
-}
-
-// [JCGM101] 7.7: q = pM (integer part of pM + 1/2); the probabilistically symmetric interval is
-// [y_(r), y_(r+q)] with r = (M - q)/2, or (M - q + 1)/2 when M - q is odd; the shortest is the
-// narrowest [y_(r), y_(r+q)], r = 1 .. M - q. Only the L = M - q smallest and L largest values
-// take part: a fine histogram finds them, they are copied out, and only they are sorted (no
-// full sort of all M values).
-CoverageIntervals intervals_of(std::span<const double> y, double p, double lo, double hi,
-                               unsigned threads) {
-  const std::size_t m = y.size();
-  const auto q = static_cast<std::size_t>(std::floor(p * static_cast<double>(m) + 0.5));
-  if (q >= m) {
-    throw Error(
-        fmt::format("{} trials are too few for a {} coverage interval: M - pM must be at "
-                    "least 1 (JCGM 101 7.2.1 asks for M >= 1e4 / (1 - p))",
-                    m, p));
-  }
-  const std::size_t l = m - q;
-  CoverageIntervals out;
-  if (!(hi > lo)) {
-    out.symmetric = out.shortest = {lo, hi};
-    return out;
-  }
-  if (m < 4 * kFineBins) {  // small: sorting a copy is cheaper than the histogram
-    std::vector<double> s(y.begin(), y.end());
-    std::sort(s.begin(), s.end());
-    return shortest_and_symmetric(s, s, m, q);
-  }
-  const double scale = static_cast<double>(kFineBins) / (hi - lo);
-  const std::uint64_t segments = (m + kBlock - 1) / kBlock;
-  threads =
-      static_cast<unsigned>(std::max<std::uint64_t>(1, std::min<std::uint64_t>(threads, segments)));
-  std::vector<std::vector<std::uint32_t>> hist(threads, std::vector<std::uint32_t>(kFineBins, 0));
+  const double scale = static_cast<double>(kPlotBins) / (hi - lo);
+  const std::uint64_t segments = (y.size() + kBlock - 1) / kBlock;
+  std::vector<std::vector<std::uint64_t>> counts(threads, std::vector<std::uint64_t>(kPlotBins, 0));
   parallel_for(segments, threads, [&](std::uint64_t s, unsigned id) {
     const std::size_t a = s * kBlock;
-    const std::size_t b = std::min<std::size_t>(m, a + kBlock);
-    auto& h = hist[id];
-    for (std::size_t i = a; i < b; ++i) h[fine_bin(y[i], lo, scale)]++;
+    const std::size_t b = std::min<std::size_t>(y.size(), a + kBlock);
+    for (std::size_t i = a; i < b; ++i) {
+      const double bin = (y[i] - lo) * scale;
+      counts[id][bin >= kPlotBins - 1 ? kPlotBins - 1 : static_cast<std::size_t>(bin)]++;
+    }
   });
-  std::vector<std::uint64_t> counts(kFineBins, 0);
-  for (const auto& h : hist) {
-    for (std::size_t b = 0; b < kFineBins; ++b) counts[b] += h[b];
+  for (const auto& c : counts) {
+    for (std::size_t b = 0; b < kPlotBins; ++b) h.counts[b] += c[b];
   }
-  std::size_t below = 0, b_lo = 0;
-  for (; b_lo < kFineBins; ++b_lo) {
-    below += counts[b_lo];
-    if (below >= l) break;
-  }
-  std::size_t above = 0, b_hi = kFineBins - 1;
-  for (;; --b_hi) {
-    above += counts[b_hi];
-    if (above >= l || b_hi == 0) break;
-  }
-  std::vector<double> low_tail, high_tail;
-  if (b_lo < b_hi) {
-    // The histogram gave the tails' exact sizes; segments claim slots in them as they go (the
-    // order of the values in a tail does not matter: it is sorted next).
-    low_tail.resize(below);
-    high_tail.resize(above);
-    std::atomic<std::size_t> low_used{0}, high_used{0};
-    parallel_for(segments, threads, [&](std::uint64_t s, unsigned) {
-      const std::size_t a = s * kBlock;
-      const std::size_t b = std::min<std::size_t>(m, a + kBlock);
-      std::vector<double> low_local, high_local;
-      for (std::size_t i = a; i < b; ++i) {
-        const std::size_t bin = fine_bin(y[i], lo, scale);
-        if (bin <= b_lo) low_local.push_back(y[i]);
-        if (bin >= b_hi) high_local.push_back(y[i]);
-      }
-      const auto low_at = static_cast<std::ptrdiff_t>(low_used.fetch_add(low_local.size()));
-      const auto high_at = static_cast<std::ptrdiff_t>(high_used.fetch_add(high_local.size()));
-      std::copy(low_local.begin(), low_local.end(), low_tail.begin() + low_at);
-      std::copy(high_local.begin(), high_local.end(), high_tail.begin() + high_at);
-    });
-    parallel_for(2, threads, [&](std::uint64_t which, unsigned) {
-      radix_sort(which == 0 ? low_tail : high_tail);
-    });
-  } else {  // the tails meet (p near or below 1/2): sort a copy of everything
-    low_tail.assign(y.begin(), y.end());
-    std::sort(low_tail.begin(), low_tail.end());
-    high_tail = low_tail;
-  }
-  return shortest_and_symmetric(low_tail, high_tail, m, q);
+  return h;
 }
 
 }  // namespace
@@ -359,14 +174,6 @@ double numerical_tolerance(double u, int digits) {
   return 0.5 * std::pow(10.0, l);
 }
 
-CoverageIntervals coverage_intervals(std::span<const double> values, double p, double lo,
-                                     double hi) {
-  for (double v : values) {
-    if (!std::isfinite(v)) throw Error("coverage_intervals: a value is not finite");
-  }
-  return intervals_of(values, p, lo, hi, 1);
-}
-
 MonteCarloResult run_monte_carlo(const std::vector<Input>& inputs,
                                  const std::vector<Correlation>& correlations,
                                  const std::vector<Expression>& expressions,
@@ -389,7 +196,7 @@ MonteCarloResult run_monte_carlo(const std::vector<Input>& inputs,
   }
   const double p = options.coverage_probability;
 
-  std::vector<ValueBuffer> values;
+  std::vector<detail::HugeArray<double>> values;
   if (!options.adaptive) {
     const std::uint64_t m = options.trials;
     for (std::size_t k = 0; k < n_out; ++k) values.emplace_back(m);
@@ -511,7 +318,7 @@ MonteCarloResult run_monte_carlo(const std::vector<Input>& inputs,
     o.unit = units[k];
     o.mean = mo.mean;
     o.std_uncertainty = mo.sd;
-    o.histogram = plot_histogram(y, mo.lo, mo.hi);
+    o.histogram = plot_histogram(y, mo.lo, mo.hi, threads);
     result.outputs.push_back(std::move(o));
   }
   // Correlation of the outputs' values.
