@@ -1,6 +1,7 @@
 #include "accelcal/uncertainty/model_file.hpp"
 
 #include <toml++/toml.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -10,75 +11,17 @@
 #include <memory>
 #include <set>
 #include <sstream>
+#include "toml_reader.hpp"
 
 namespace accelcal::uncertainty {
 
 namespace {
 
-// Where a TOML node or key is, for messages.
+using Reader = detail::TomlReader;
+
 SourceLocation at(const std::string& file, const toml::source_region& r, std::string field) {
-  return SourceLocation{file, r.begin.line, r.begin.column, std::move(field)};
+  return detail::toml_location(file, r, std::move(field));
 }
-
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const toml::node& n, const std::string& field,
-                         const std::string& message) const {
-    throw Error(message, at(file_, n.source(), field));
-  }
-
-  void allow_only(const toml::table& t, const std::string& path,
-                  std::initializer_list<std::string_view> keys) const {
-    for (auto&& [k, v] : t) {
-      if (std::find(keys.begin(), keys.end(), k.str()) == keys.end()) {
-        std::string list;
-        for (auto key : keys) list += (list.empty() ? "" : ", ") + std::string(key);
-        throw Error(
-            "unknown key '" + std::string(k.str()) + "' in " + path + ": expected one of " + list,
-            at(file_, k.source(), path + "." + std::string(k.str())));
-      }
-    }
-  }
-
-  double number(const toml::table& t, std::string_view key, const std::string& path) const {
-    const toml::node& n = *t.get(key);
-    const std::string field = path + "." + std::string(key);
-    if (!n.is_number()) fail(n, field, "'" + std::string(key) + "' must be a number");
-    const double v = *n.value<double>();
-    if (!std::isfinite(v)) fail(n, field, "'" + std::string(key) + "' must be a finite number");
-    return v;
-  }
-
-  std::optional<double> optional_number(const toml::table& t, std::string_view key,
-                                        const std::string& path) const {
-    if (!t.contains(key)) return std::nullopt;
-    return number(t, key, path);
-  }
-
-  std::string string(const toml::table& t, std::string_view key, const std::string& path) const {
-    const toml::node& n = *t.get(key);
-    if (!n.is_string())
-      fail(n, path + "." + std::string(key), "'" + std::string(key) + "' must be a string");
-    return *n.value<std::string>();
-  }
-
-  std::string optional_string(const toml::table& t, std::string_view key,
-                              const std::string& path) const {
-    return t.contains(key) ? string(t, key, path) : std::string();
-  }
-
-  const toml::table& table(const toml::node& n, const std::string& path) const {
-    if (!n.is_table()) fail(n, path, path + " must be a table");
-    return *n.as_table();
-  }
-
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-};
 
 bool is_identifier(std::string_view s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
@@ -391,13 +334,8 @@ std::vector<std::string> ModelFile::output_units() const {
 }
 
 ModelFile parse_model_file(std::string_view text, const std::string& file_name) {
-  toml::table root;
-  try {
-    root = toml::parse(text, file_name);
-  } catch (const toml::parse_error& e) {
-    throw Error("TOML syntax: " + std::string(e.description()), at(file_name, e.source(), ""));
-  }
   const Reader rd(file_name);
+  const toml::table root = rd.parse(text);
   rd.allow_only(root, "the model file",
                 {"title", "description", "coverage", "coverage_factor", "truncate_dof", "order",
                  "second_order_warning", "sort", "output", "input", "correlation"});

@@ -107,7 +107,7 @@ TEST(ModelFile, ErrorsNameTheCulpritAndTheLine) {
                                "[input.b]\nvalue = 1\n"),
             "m.toml:7:14 (field 'input.a.half_width'): 'half_width' does not apply to a normal "
             "distribution");
-  EXPECT_EQ(error_of("title = 3\n"), "m.toml:1:9 (field '.title'): 'title' must be a string");
+  EXPECT_EQ(error_of("title = 3\n"), "m.toml:1:9 (field 'title'): 'title' must be a string");
   EXPECT_TRUE(error_of("title = \"x\n").starts_with("m.toml:1:"));
   EXPECT_EQ(error_of("title = \"x\"\n"),
             "m.toml:1:1 (field 'output'): no [[output]]: a model needs at least one output with a "
