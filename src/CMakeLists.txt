@@ -28,15 +28,24 @@ accelcal_module(uncertainty
     uncertainty/type_b.cpp
   PUBLIC_DEPS accelcal::fit accelcal::stats Eigen3::Eigen
   PRIVATE_DEPS Boost::boost fmt::fmt tomlplusplus::tomlplusplus Threads::Threads)
+target_include_directories(accelcal_uncertainty PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 # The Monte Carlo kernels never read errno: let sqrt and friends vectorise.
 set_source_files_properties(uncertainty/batch_eval.cpp uncertainty/batch_math.cpp
                             uncertainty/sampler.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
 accelcal_module(stats
-  SOURCES stats/summary.cpp
-  PUBLIC_DEPS accelcal::core)
+  SOURCES stats/summary.cpp stats/variance_test.cpp
+  PUBLIC_DEPS accelcal::core
+  PRIVATE_DEPS Boost::boost)
 
 accelcal_module(io
   SOURCES io/csv.cpp io/tumble_data.cpp
   PUBLIC_DEPS accelcal::core
   PRIVATE_DEPS accelcal::stats)
+
+# calibration: the tumble test's measurement model from the instruments' specifications.
+accelcal_module(calibration
+  SOURCES calibration/catalogue.cpp calibration/plan.cpp calibration/station_model.cpp
+  PUBLIC_DEPS accelcal::uncertainty accelcal::model accelcal::stats
+  PRIVATE_DEPS tomlplusplus::tomlplusplus fmt::fmt)
+target_include_directories(accelcal_calibration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)

@@ -14,13 +14,18 @@ add_library(accelcal_cli STATIC
   cmd_fit.cpp
   cmd_demo.cpp
   cmd_uncertainty.cpp
+  cmd_budget.cpp
+  budget_report.cpp
   uncertainty_output.cpp)
 target_include_directories(accelcal_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(accelcal_cli PUBLIC
   accelcal::core accelcal::model accelcal::fit accelcal::uncertainty accelcal::stats accelcal::io
+  accelcal::calibration
   CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 accelcal_warnings(accelcal_cli)
+target_compile_definitions(accelcal_cli PRIVATE
+  ACCELCAL_CATALOGUE_DIR="${PROJECT_SOURCE_DIR}/catalogue")
 
 add_executable(accelcal main.cpp)
 target_link_libraries(accelcal PRIVATE accelcal_cli)

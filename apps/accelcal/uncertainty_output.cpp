@@ -63,6 +63,13 @@ std::string format_with_uncertainty(double value, double u, bool strip_zeros) {
 Json propagation_json(const uncertainty::ModelFile& model,
                       const uncertainty::PropagationOptions& options,
                       const uncertainty::PropagationResult& result) {
+  return propagation_json(model.file, model.title, model.warnings, options, result);
+}
+
+Json propagation_json(const std::string& file, const std::string& title,
+                      const std::vector<std::string>& file_warnings,
+                      const uncertainty::PropagationOptions& options,
+                      const uncertainty::PropagationResult& result) {
   Json outputs = Json::array();
   Json budget = Json::array();
   for (const auto& o : result.outputs) {
@@ -117,10 +124,10 @@ Json propagation_json(const uncertainty::ModelFile& model,
     }
     return rows;
   };
-  Json warnings = model.warnings;
+  Json warnings = file_warnings;
   return Json{
-      {"file", model.file},
-      {"title", model.title},
+      {"file", file},
+      {"title", title},
       {"method",
        Json{{"order", options.order},
             {"coverage_probability",
@@ -256,12 +263,7 @@ void print_budget_table(std::ostream& out, const uncertainty::OutputResult& o) {
   t.print(out);
 }
 
-void print_propagation(std::ostream& out, const uncertainty::ModelFile& model,
-                       const uncertainty::PropagationOptions& options,
-                       const uncertainty::PropagationResult& result) {
-  out << "accelcal uncertainty: " << model.file << '\n';
-  if (!model.title.empty()) out << "  " << model.title << '\n';
-  out << "  " << method_text(options) << "\n\nResults\n";
+void print_propagation_results(std::ostream& out, const uncertainty::PropagationResult& result) {
   TextTable t;
   t.column("output", TextTable::Align::left)
       .column("value")
@@ -280,6 +282,15 @@ void print_propagation(std::ostream& out, const uncertainty::ModelFile& model,
            o.unit});
   }
   t.print(out);
+}
+
+void print_propagation(std::ostream& out, const uncertainty::ModelFile& model,
+                       const uncertainty::PropagationOptions& options,
+                       const uncertainty::PropagationResult& result) {
+  out << "accelcal uncertainty: " << model.file << '\n';
+  if (!model.title.empty()) out << "  " << model.title << '\n';
+  out << "  " << method_text(options) << "\n\nResults\n";
+  print_propagation_results(out, result);
   for (const auto& o : result.outputs) {
     out << "\nBudget of " << o.name << (o.unit.empty() ? "" : " (" + o.unit + ")") << '\n';
     print_budget_table(out, o);

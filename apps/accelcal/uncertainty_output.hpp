@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "accelcal/uncertainty/model_file.hpp"
 #include "accelcal/uncertainty/monte_carlo.hpp"
@@ -23,11 +24,19 @@ void print_propagation(std::ostream& out, const uncertainty::ModelFile& model,
                        const uncertainty::PropagationOptions& options,
                        const uncertainty::PropagationResult& result);
 
+nlohmann::ordered_json propagation_json(const std::string& file, const std::string& title,
+                                        const std::vector<std::string>& file_warnings,
+                                        const uncertainty::PropagationOptions& options,
+                                        const uncertainty::PropagationResult& result);
+
 nlohmann::ordered_json monte_carlo_json(const uncertainty::MonteCarloResult& mc);
 
 /// The GUM and Monte Carlo results side by side, with the validation verdicts.
 void print_monte_carlo(std::ostream& out, const uncertainty::PropagationResult& guf,
                        const uncertainty::MonteCarloResult& mc);
+
+/// The results table (value, u_c, nu_eff, k, U, interval per output).
+void print_propagation_results(std::ostream& out, const uncertainty::PropagationResult& result);
 
 /// The budget table of one output (used by the demo too).
 void print_budget_table(std::ostream& out, const uncertainty::OutputResult& r);

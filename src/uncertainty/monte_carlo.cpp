@@ -39,15 +39,20 @@ unsigned thread_count(unsigned requested) {
 
 // One thread's tools: evaluators and input arrays.
 struct Worker {
-  Worker(const std::vector<Expression>& expressions, std::size_t n_inputs)
-      : x_storage(n_inputs * InputSampler::kChunk) {
-    for (const auto& e : expressions) evaluators.emplace_back(e);
-    for (std::size_t i = 0; i < n_inputs; ++i)
+  Worker(const std::vector<Expression>* expressions, const ModelFunction* f, std::size_t n_inputs)
+      : function(f), x_storage(n_inputs * InputSampler::kChunk), xt(n_inputs) {
+    if (expressions != nullptr) {
+      for (const auto& e : *expressions) evaluators.emplace_back(e);
+    }
+    for (std::size_t i = 0; i < n_inputs; ++i) {
       x.push_back(x_storage.data() + i * InputSampler::kChunk);
+    }
   }
   std::vector<BatchEvaluator> evaluators;
+  const ModelFunction* function;  ///< instead of evaluators: a C++ model, one trial at a time
   std::vector<double> x_storage;
   std::vector<double*> x;
+  std::vector<double> xt;
   std::vector<double> scratch;
 };
 
@@ -60,6 +65,14 @@ void generate_block(const InputSampler& sampler, Worker& w, std::uint64_t seed,
     const std::size_t n =
         static_cast<std::size_t>(std::min<std::uint64_t>(InputSampler::kChunk, count - t));
     sampler.sample(streams, w.x, n, w.scratch);
+    if (w.function != nullptr) {
+      for (std::size_t j = 0; j < n; ++j) {
+        for (std::size_t i = 0; i < w.x.size(); ++i) w.xt[i] = w.x[i][j];
+        const std::vector<double> y = (*w.function)(std::span<const double>(w.xt));
+        for (std::size_t k = 0; k < out.size(); ++k) out[k][offset + t + j] = y[k];
+      }
+      continue;
+    }
     const std::span<const double* const> inputs(w.x.data(), w.x.size());
     for (std::size_t k = 0; k < out.size(); ++k) {
       w.evaluators[k].evaluate(inputs, out[k] + offset + t, n);
@@ -174,15 +187,20 @@ double numerical_tolerance(double u, int digits) {
   return 0.5 * std::pow(10.0, l);
 }
 
-MonteCarloResult run_monte_carlo(const std::vector<Input>& inputs,
-                                 const std::vector<Correlation>& correlations,
-                                 const std::vector<Expression>& expressions,
-                                 const std::vector<std::string>& names,
-                                 const std::vector<std::string>& units,
-                                 const MonteCarloOptions& options, const PropagationResult* guf) {
+namespace {
+
+MonteCarloResult run_impl(const std::vector<Input>& inputs,
+                          const std::vector<Correlation>& correlations,
+                          const std::vector<Expression>* expressions, const ModelFunction* function,
+                          const std::vector<std::string>& names,
+                          const std::vector<std::string>& units, const MonteCarloOptions& options,
+                          const PropagationResult* guf) {
   options.validate();
   const InputSampler sampler(inputs, correlation_matrix(inputs, correlations));
-  const std::size_t n_out = expressions.size();
+  const std::size_t n_out = expressions != nullptr ? expressions->size() : function->outputs();
+  if (names.size() != n_out || units.size() != n_out) {
+    throw Error("run_monte_carlo: names and units must be given for every output");
+  }
   const unsigned threads = thread_count(options.threads);
   MonteCarloResult result;
   result.seed = options.seed;
@@ -192,7 +210,7 @@ MonteCarloResult run_monte_carlo(const std::vector<Input>& inputs,
 
   std::vector<std::unique_ptr<Worker>> workers;
   for (unsigned t = 0; t < threads; ++t) {
-    workers.push_back(std::make_unique<Worker>(expressions, sampler.inputs()));
+    workers.push_back(std::make_unique<Worker>(expressions, function, sampler.inputs()));
   }
   const double p = options.coverage_probability;
 
@@ -376,6 +394,26 @@ MonteCarloResult run_monte_carlo(const std::vector<Input>& inputs,
         m, std::ceil(1e4 / (1.0 - p)), p));
   }
   return result;
+}
+
+}  // namespace
+
+MonteCarloResult run_monte_carlo(const std::vector<Input>& inputs,
+                                 const std::vector<Correlation>& correlations,
+                                 const std::vector<Expression>& expressions,
+                                 const std::vector<std::string>& names,
+                                 const std::vector<std::string>& units,
+                                 const MonteCarloOptions& options, const PropagationResult* guf) {
+  return run_impl(inputs, correlations, &expressions, nullptr, names, units, options, guf);
+}
+
+MonteCarloResult run_monte_carlo(const std::vector<Input>& inputs,
+                                 const std::vector<Correlation>& correlations,
+                                 const ModelFunction& function,
+                                 const std::vector<std::string>& names,
+                                 const std::vector<std::string>& units,
+                                 const MonteCarloOptions& options, const PropagationResult* guf) {
+  return run_impl(inputs, correlations, nullptr, &function, names, units, options, guf);
 }
 
 }  // namespace accelcal::uncertainty

@@ -23,6 +23,9 @@ using D3 = ad::Dual<D2>;
 
 class ModelFunction {
  public:
+  /// An empty model of no outputs (to be assigned).
+  ModelFunction() = default;
+
   template <class F>
   ModelFunction(std::size_t n_outputs, F f)
       : n_outputs_(n_outputs),
@@ -36,7 +39,7 @@ class ModelFunction {
   std::vector<D3> operator()(std::span<const D3> x) const { return f3_(x); }
 
  private:
-  std::size_t n_outputs_;
+  std::size_t n_outputs_ = 0;
   std::function<std::vector<double>(std::span<const double>)> f0_;
   std::function<std::vector<D1>(std::span<const D1>)> f1_;
   std::function<std::vector<D3>(std::span<const D3>)> f3_;

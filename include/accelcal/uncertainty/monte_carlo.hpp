@@ -12,6 +12,7 @@
 
 #include "accelcal/uncertainty/expression.hpp"
 #include "accelcal/uncertainty/input.hpp"
+#include "accelcal/uncertainty/model_function.hpp"
 #include "accelcal/uncertainty/propagation.hpp"
 
 namespace accelcal::uncertainty {
@@ -100,6 +101,17 @@ double numerical_tolerance(double u, int digits);
 MonteCarloResult run_monte_carlo(const std::vector<Input>& inputs,
                                  const std::vector<Correlation>& correlations,
                                  const std::vector<Expression>& expressions,
+                                 const std::vector<std::string>& names,
+                                 const std::vector<std::string>& units,
+                                 const MonteCarloOptions& options,
+                                 const PropagationResult* guf = nullptr);
+
+/// The same for a model written in C++ (accelcal/uncertainty/model_function.hpp), evaluated one
+/// trial at a time: slower than a model file's batch evaluation, for models such as the tumble
+/// test's that solve a system rather than evaluate a formula.
+MonteCarloResult run_monte_carlo(const std::vector<Input>& inputs,
+                                 const std::vector<Correlation>& correlations,
+                                 const ModelFunction& function,
                                  const std::vector<std::string>& names,
                                  const std::vector<std::string>& units,
                                  const MonteCarloOptions& options,

@@ -1,0 +1,86 @@
+// `accelcal budget PLAN.toml [--data FILE]`: the tumble test's uncertainty from the instruments'
+// specifications, and whether the run-to-run spread is what the random effects explain.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "accelcal/calibration/station_model.hpp"
+#include "accelcal/stats/summary.hpp"
+#include "accelcal/stats/variance_test.hpp"
+#include "accelcal/uncertainty/monte_carlo.hpp"
+#include "budget_report.hpp"
+#include "commands.hpp"
+#include "text_table.hpp"
+#include "tumble_fit.hpp"
+#include "uncertainty_output.hpp"
+
+#ifndef ACCELCAL_CATALOGUE_DIR
+#define ACCELCAL_CATALOGUE_DIR "catalogue"
+#endif
+
+namespace accelcal::cli {
+
+namespace {
+
+struct BudgetArgs {
+  std::string plan;
+  std::string data;
+  std::string catalogue;
+  std::optional<std::uint64_t> mc;
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+
+std::string catalogue_dir(const BudgetArgs& a) {
+  if (!a.catalogue.empty()) return a.catalogue;
+  if (const char* env = std::getenv("ACCELCAL_CATALOGUE")) return env;
+  return ACCELCAL_CATALOGUE_DIR;
+}
+
+int run_budget(const BudgetArgs& a) {
+  const calibration::Catalogue catalogue(catalogue_dir(a));
+  const calibration::Plan plan = calibration::read_plan(a.plan, catalogue);
+  BudgetReport report = evaluate_budget(plan, a.data.empty() ? nullptr : &a.data);
+  if (a.mc) report.monte_carlo = budget_monte_carlo(plan, report, *a.mc, a.seed);
+  if (a.json) {
+    std::cout << budget_json(plan, catalogue, report).dump(2) << '\n';
+  } else {
+    print_budget_report(std::cout, plan, report);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_budget_command(CLI::App& app, Action& action) {
+  auto args = std::make_shared<BudgetArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "budget",
+      "K1, K0, K2 and the misalignment with their uncertainty from the station's instruments, "
+      "and the run-to-run spread tested against the random effects");
+  cmd->add_option("PLAN", args->plan, "Test plan, TOML (docs/plan-file.md)")->required();
+  cmd->add_option("--data", args->data,
+                  "Tumble data (long or wide CSV): evaluate each run at its readings and test the "
+                  "spread of each unit's runs");
+  cmd->add_option("--catalogue", args->catalogue,
+                  "Directory of instrument entries (default: $ACCELCAL_CATALOGUE, else the "
+                  "project's catalogue/)");
+  cmd->add_option("--mc", args->mc,
+                  "Also run Monte Carlo with this many trials (at nominal readings)")
+      ->check(CLI::Range(std::uint64_t{10000}, std::uint64_t{100'000'000}));
+  cmd->add_option("--seed", args->seed, "Random seed for --mc (default 1)");
+  cmd->add_flag("--json", args->json, "Write JSON (docs/json.md) instead of tables");
+  cmd->footer(
+      "Example:\n"
+      "  accelcal budget examples/yu-xiong-2018/plan.toml\n"
+      "  accelcal budget examples/yu-xiong-2018/plan.toml --data examples/yu-xiong-2018/table1.csv "
+      "--mc 200000 --json");
+  cmd->callback([args, &action] { action = [args] { return run_budget(*args); }; });
+}
+
+}  // namespace accelcal::cli

@@ -1,0 +1,66 @@
+// A test plan: the station's instruments by catalogue name, the mounting, the resistor, local
+// gravity and the lab's temperature band. Format: docs/plan-file.md.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "accelcal/calibration/catalogue.hpp"
+#include "accelcal/model/static_model.hpp"
+
+namespace accelcal::calibration {
+
+/// Standard uncertainties a source printed, to reproduce its own arithmetic (optional).
+struct PublishedFigures {
+  double u_level_rad = 0.0;
+  double u_output_V = 0.0;
+  double u_angle_rad = 0.0;
+  double u_resistance_ohm = 0.0;
+};
+
+struct Plan {
+  std::string file;
+  std::string title;
+  model::Mounting mounting = model::Mounting::output_axis_along_head;
+  double coverage_probability = 0.95;
+  std::optional<double> coverage_factor;
+  double nominal_output_V = 0.1;  ///< the output at +1 g, for an evaluation without data
+
+  double gravity_g = 1.0;
+  double u_gravity_g = 0.0;
+
+  double lab_temperature_C = 23.0;
+  double lab_half_range_C = 5.0;
+  ErrorClass temperature_class = ErrorClass::random;
+
+  Dmm dmm;
+  DmmRange dmm_range;
+  std::string dmm_interval;
+  DmmErrorBounds dmm_bounds;
+  ErrorClass gain_class = ErrorClass::systematic;
+  ErrorClass offset_class = ErrorClass::systematic;
+
+  double resistor_ohm = 0.0;
+  double tcr_ppm_per_C = 0.0;
+  std::string resistor_instrument;       ///< e.g. "Keysight 34401A, ohm4w 1 kOhm, 1y"
+  double resistor_half_width_ohm = 0.0;  ///< the measuring instrument's bound at the value
+  ErrorClass resistor_class = ErrorClass::systematic;
+
+  Level level;
+  double level_reading_digits = 0.0;
+  double level_angle_rad = 0.0;
+  ErrorClass level_class = ErrorClass::systematic;
+
+  Encoder encoder;
+  ErrorClass ruling_class = ErrorClass::systematic;
+  ErrorClass counting_class = ErrorClass::random;
+
+  std::optional<PublishedFigures> published;
+};
+
+/// Reads a plan, resolving instruments in the catalogue. Throws accelcal::Error with the file,
+/// line and key on malformed input, and when the lab's temperature band lies outside the band
+/// in which the DMM's accuracy applies.
+Plan read_plan(const std::string& path, const Catalogue& catalogue);
+
+}  // namespace accelcal::calibration

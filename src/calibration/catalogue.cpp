@@ -1,0 +1,189 @@
+#include "accelcal/calibration/catalogue.hpp"
+
+#include <toml++/toml.h>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "accelcal/core/error.hpp"
+#include "accelcal/core/units.hpp"
+#include "toml_reader.hpp"
+
+namespace accelcal::calibration {
+
+ErrorClass parse_error_class(const std::string& text, const std::string& where) {
+  if (text == "systematic") return ErrorClass::systematic;
+  if (text == "random") return ErrorClass::random;
+  throw Error("'" + text + "' is not an error class: expected \"systematic\" or \"random\" (" +
+              where + ")");
+}
+
+const char* to_string(ErrorClass c) {
+  return c == ErrorClass::systematic ? "systematic" : "random";
+}
+
+const DmmRange& Dmm::range(const std::string& function, const std::string& range_name) const {
+  for (const auto& r : ranges) {
+    if (r.function == function && r.name == range_name) return r;
+  }
+  std::string list;
+  for (const auto& r : ranges)
+    list += (list.empty() ? "" : ", ") + r.function + " \"" + r.name + "\"";
+  throw Error("the " + name + " has no " + function + " range \"" + range_name +
+              "\"; it has: " + list);
+}
+
+double DmmErrorBounds::half_width(double reading) const {
+  return gain_relative * std::abs(reading) + offset;
+}
+
+DmmErrorBounds dmm_error_bounds(const DmmRange& r, const std::string& interval) {
+  auto it = r.accuracy.find(interval);
+  if (it == r.accuracy.end()) {
+    std::string list;
+    for (const auto& [k, v] : r.accuracy) list += (list.empty() ? "" : ", ") + k;
+    throw Error("range \"" + r.name + "\" has no accuracy for the interval \"" + interval +
+                "\"; it has: " + list);
+  }
+  return {it->second.percent_of_reading / 100.0,
+          it->second.percent_of_range / 100.0 * r.full_scale};
+}
+
+// The NT-11 rule (Yu & Xiong 2018 §3.1): (1 + A x 2 %) x resolution.
+double Level::max_error_rad(double reading_digits) const {
+  return units::arcsec_to_rad((1.0 + std::abs(reading_digits) * mpe_percent_of_reading / 100.0) *
+                              resolution_arcsec);
+}
+
+Catalogue::Catalogue(std::string directory) : directory_(std::move(directory)) {}
+
+std::string Catalogue::path_of(const std::string& id) const {
+  namespace fs = std::filesystem;
+  const fs::path p = fs::path(directory_) / (id + ".toml");
+  if (!fs::exists(p)) {
+    std::string list;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(directory_, ec)) {
+      if (e.path().extension() == ".toml") {
+        list += (list.empty() ? "" : ", ") + e.path().stem().string();
+      }
+    }
+    throw Error("no catalogue entry '" + id + "' in " + directory_ +
+                (list.empty() ? std::string(" (the directory has none)") : "; it has: " + list));
+  }
+  return p.string();
+}
+
+namespace {
+
+using detail::TomlReader;
+
+void require_kind(const TomlReader& rd, const toml::table& t, const std::string& kind) {
+  const std::string k = rd.string(t, "kind", "");
+  if (k != kind) rd.fail(*t.get("kind"), "kind", "this entry is a " + k + ", not a " + kind);
+}
+
+ErrorClass class_of(const TomlReader& rd, const toml::table& classes, const char* key,
+                    ErrorClass fallback) {
+  if (!classes.contains(key)) return fallback;
+  const std::string text = rd.string(classes, key, "classes");
+  try {
+    return parse_error_class(text, "classes." + std::string(key));
+  } catch (const Error& e) {
+    rd.fail(*classes.get(key), std::string("classes.") + key, e.message());
+  }
+}
+
+}  // namespace
+
+Dmm Catalogue::dmm(const std::string& id) const {
+  const std::string path = path_of(id);
+  TomlReader rd(path);
+  const toml::table root = rd.parse_file();
+  rd.allow_only(root, "the entry",
+                {"kind", "name", "source", "tcal_half_band_C", "classes", "range"});
+  require_kind(rd, root, "dmm");
+  Dmm d;
+  d.id = id;
+  d.name = rd.string(root, "name", "");
+  d.source = rd.optional_string(root, "source", "");
+  d.tcal_half_band_C = rd.optional_number(root, "tcal_half_band_C", "").value_or(5.0);
+  if (const toml::node* c = root.get("classes")) {
+    const toml::table& classes = rd.table(*c, "classes");
+    rd.allow_only(classes, "classes", {"gain", "offset"});
+    d.gain_class = class_of(rd, classes, "gain", d.gain_class);
+    d.offset_class = class_of(rd, classes, "offset", d.offset_class);
+  }
+  for (const toml::table* t : rd.array_of_tables(root, "range")) {
+    rd.allow_only(*t, "range", {"function", "name", "full_scale", "unit", "accuracy"});
+    DmmRange r;
+    r.function = rd.string(*t, "function", "range");
+    r.name = rd.string(*t, "name", "range");
+    r.full_scale = rd.positive(*t, "full_scale", "range");
+    r.unit = rd.optional_string(*t, "unit", "range");
+    const toml::table& acc = rd.table(*t->get("accuracy"), "range.accuracy");
+    for (auto&& [k, v] : acc) {
+      const toml::array* pair = v.as_array();
+      if (pair == nullptr || pair->size() != 2 || !(*pair)[0].is_number() ||
+          !(*pair)[1].is_number()) {
+        rd.fail(v, "range.accuracy." + std::string(k.str()),
+                "an accuracy is [% of reading, % of range], two numbers");
+      }
+      const double a = *(*pair)[0].value<double>();
+      const double b = *(*pair)[1].value<double>();
+      if (!(a >= 0.0) || !(b >= 0.0)) {
+        rd.fail(v, "range.accuracy." + std::string(k.str()), "accuracy figures must be >= 0");
+      }
+      r.accuracy[std::string(k.str())] = {a, b};
+    }
+    d.ranges.push_back(std::move(r));
+  }
+  return d;
+}
+
+Level Catalogue::level(const std::string& id) const {
+  const std::string path = path_of(id);
+  TomlReader rd(path);
+  const toml::table root = rd.parse_file();
+  rd.allow_only(
+      root, "the entry",
+      {"kind", "name", "source", "resolution_arcsec", "mpe_percent_of_reading", "classes"});
+  require_kind(rd, root, "level");
+  Level l;
+  l.id = id;
+  l.name = rd.string(root, "name", "");
+  l.source = rd.optional_string(root, "source", "");
+  l.resolution_arcsec = rd.positive(root, "resolution_arcsec", "");
+  l.mpe_percent_of_reading = rd.optional_number(root, "mpe_percent_of_reading", "").value_or(0.0);
+  if (const toml::node* c = root.get("classes")) {
+    const toml::table& classes = rd.table(*c, "classes");
+    rd.allow_only(classes, "classes", {"level"});
+    l.level_class = class_of(rd, classes, "level", l.level_class);
+  }
+  return l;
+}
+
+Encoder Catalogue::encoder(const std::string& id) const {
+  const std::string path = path_of(id);
+  TomlReader rd(path);
+  const toml::table root = rd.parse_file();
+  rd.allow_only(
+      root, "the entry",
+      {"kind", "name", "source", "ruling_error_arcsec", "counting_error_arcsec", "classes"});
+  require_kind(rd, root, "encoder");
+  Encoder e;
+  e.id = id;
+  e.name = rd.string(root, "name", "");
+  e.source = rd.optional_string(root, "source", "");
+  e.ruling_error_arcsec = rd.non_negative(root, "ruling_error_arcsec", "");
+  e.counting_error_arcsec = rd.non_negative(root, "counting_error_arcsec", "");
+  if (const toml::node* c = root.get("classes")) {
+    const toml::table& classes = rd.table(*c, "classes");
+    rd.allow_only(classes, "classes", {"ruling", "counting"});
+    e.ruling_class = class_of(rd, classes, "ruling", e.ruling_class);
+    e.counting_class = class_of(rd, classes, "counting", e.counting_class);
+  }
+  return e;
+}
+
+}  // namespace accelcal::calibration

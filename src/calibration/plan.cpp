@@ -1,0 +1,166 @@
+#include "accelcal/calibration/plan.hpp"
+
+#include <fmt/format.h>
+#include <cmath>
+
+#include "toml_reader.hpp"
+
+namespace accelcal::calibration {
+
+namespace {
+
+using detail::TomlReader;
+
+ErrorClass class_key(const TomlReader& rd, const toml::table& t, const char* key,
+                     const std::string& path, ErrorClass fallback) {
+  if (!t.contains(key)) return fallback;
+  const std::string text = rd.string(t, key, path);
+  try {
+    return parse_error_class(text, path + "." + key);
+  } catch (const Error& e) {
+    rd.fail(*t.get(key), path + "." + key, e.message());
+  }
+}
+
+// Runs f, turning a catalogue error without a location into one at the plan's table.
+template <class F>
+auto at_table(const TomlReader& rd, const toml::table& t, const std::string& path, F&& f) {
+  try {
+    return f();
+  } catch (const Error& e) {
+    if (e.where() && !e.where()->file.empty() && e.where()->file != rd.file()) throw;
+    rd.fail_table(t, path, e.message());
+  }
+}
+
+}  // namespace
+
+Plan read_plan(const std::string& path, const Catalogue& catalogue) {
+  TomlReader rd(path);
+  const toml::table root = rd.parse_file();
+  rd.allow_only(
+      root, "the plan",
+      {"title", "mounting", "positions_deg", "coverage", "coverage_factor", "nominal_output_V",
+       "gravity", "lab", "dmm", "resistor", "level", "encoder", "published"});
+  Plan p;
+  p.file = path;
+  p.title = rd.optional_string(root, "title", "");
+  if (root.contains("mounting")) {
+    const std::string m = rd.string(root, "mounting", "");
+    if (m == "oa") {
+      p.mounting = model::Mounting::output_axis_along_head;
+    } else if (m == "pa") {
+      p.mounting = model::Mounting::pendulous_axis_along_head;
+    } else {
+      rd.fail(*root.get("mounting"), "mounting", "mounting must be \"oa\" or \"pa\"");
+    }
+  }
+  if (const toml::node* n = root.get("positions_deg")) {
+    const toml::array* a = n->as_array();
+    bool four = a != nullptr && a->size() == 4;
+    for (std::size_t k = 0; four && k < 4; ++k) {
+      four = (*a)[k].is_number() && *(*a)[k].value<double>() == 90.0 * static_cast<double>(k);
+    }
+    if (!four) {
+      rd.fail(*n, "positions_deg",
+              "the budget models the four-point tumble: positions_deg must be [0, 90, 180, 270]");
+    }
+  }
+  if (root.contains("coverage") && root.contains("coverage_factor")) {
+    rd.fail(*root.get("coverage_factor"), "coverage_factor",
+            "give coverage or coverage_factor, not both");
+  }
+  if (auto c = rd.optional_number(root, "coverage", "")) {
+    if (!(*c > 0.0 && *c < 1.0))
+      rd.fail(*root.get("coverage"), "coverage", "coverage must lie in (0, 1)");
+    p.coverage_probability = *c;
+  }
+  if (root.contains("coverage_factor"))
+    p.coverage_factor = rd.positive(root, "coverage_factor", "");
+  if (root.contains("nominal_output_V"))
+    p.nominal_output_V = rd.positive(root, "nominal_output_V", "");
+
+  if (const toml::node* n = root.get("gravity")) {
+    const toml::table& g = rd.table(*n, "gravity");
+    rd.allow_only(g, "gravity", {"value_g", "std_uncertainty_g"});
+    p.gravity_g = rd.positive(g, "value_g", "gravity");
+    p.u_gravity_g = rd.optional_number(g, "std_uncertainty_g", "gravity").value_or(0.0);
+    if (!(p.u_gravity_g >= 0.0))
+      rd.fail(*g.get("std_uncertainty_g"), "gravity.std_uncertainty_g", "must be >= 0");
+  }
+  if (const toml::node* n = root.get("lab")) {
+    const toml::table& lab = rd.table(*n, "lab");
+    rd.allow_only(lab, "lab", {"temperature_C", "half_range_C", "temperature_class"});
+    p.lab_temperature_C = rd.number(lab, "temperature_C", "lab");
+    p.lab_half_range_C = rd.non_negative(lab, "half_range_C", "lab");
+    p.temperature_class = class_key(rd, lab, "temperature_class", "lab", p.temperature_class);
+  }
+
+  const toml::table& dmm = rd.table(rd.required(root, "dmm", ""), "dmm");
+  rd.allow_only(dmm, "dmm", {"catalogue", "function", "range", "interval", "gain", "offset"});
+  p.dmm =
+      at_table(rd, dmm, "dmm", [&] { return catalogue.dmm(rd.string(dmm, "catalogue", "dmm")); });
+  p.dmm_range = at_table(rd, dmm, "dmm", [&] {
+    return p.dmm.range(rd.string(dmm, "function", "dmm"), rd.string(dmm, "range", "dmm"));
+  });
+  p.dmm_interval = rd.string(dmm, "interval", "dmm");
+  p.dmm_bounds =
+      at_table(rd, dmm, "dmm", [&] { return dmm_error_bounds(p.dmm_range, p.dmm_interval); });
+  p.gain_class = class_key(rd, dmm, "gain", "dmm", p.dmm.gain_class);
+  p.offset_class = class_key(rd, dmm, "offset", "dmm", p.dmm.offset_class);
+  if (p.lab_half_range_C > p.dmm.tcal_half_band_C) {
+    rd.fail_table(dmm, "lab.half_range_C",
+                  fmt::format("the lab band of +-{} degC is wider than the +-{} degC about Tcal in "
+                              "which the {} accuracy applies, and its catalogue entry gives no "
+                              "temperature coefficient for outside it",
+                              p.lab_half_range_C, p.dmm.tcal_half_band_C, p.dmm.name));
+  }
+
+  const toml::table& res = rd.table(rd.required(root, "resistor", ""), "resistor");
+  rd.allow_only(res, "resistor", {"value_ohm", "tcr_ppm_per_C", "measured"});
+  p.resistor_ohm = rd.positive(res, "value_ohm", "resistor");
+  p.tcr_ppm_per_C = rd.non_negative(res, "tcr_ppm_per_C", "resistor");
+  const toml::table& meas = rd.table(rd.required(res, "measured", "resistor"), "resistor.measured");
+  rd.allow_only(meas, "resistor.measured", {"catalogue", "function", "range", "interval", "class"});
+  const Dmm ohmmeter = at_table(rd, meas, "resistor.measured", [&] {
+    return catalogue.dmm(rd.string(meas, "catalogue", "resistor.measured"));
+  });
+  const std::string fn = rd.string(meas, "function", "resistor.measured");
+  const std::string rn = rd.string(meas, "range", "resistor.measured");
+  const std::string iv = rd.string(meas, "interval", "resistor.measured");
+  const DmmRange& rr = at_table(rd, meas, "resistor.measured",
+                                [&]() -> const DmmRange& { return ohmmeter.range(fn, rn); });
+  const DmmErrorBounds rb =
+      at_table(rd, meas, "resistor.measured", [&] { return dmm_error_bounds(rr, iv); });
+  p.resistor_half_width_ohm = rb.half_width(p.resistor_ohm);
+  p.resistor_instrument = ohmmeter.name + ", " + fn + " " + rn + ", " + iv;
+  p.resistor_class = class_key(rd, meas, "class", "resistor.measured", ErrorClass::systematic);
+
+  const toml::table& lev = rd.table(rd.required(root, "level", ""), "level");
+  rd.allow_only(lev, "level", {"catalogue", "reading_digits", "angle_rad", "class"});
+  p.level = at_table(rd, lev, "level",
+                     [&] { return catalogue.level(rd.string(lev, "catalogue", "level")); });
+  p.level_reading_digits = rd.non_negative(lev, "reading_digits", "level");
+  p.level_angle_rad = rd.optional_number(lev, "angle_rad", "level").value_or(0.0);
+  p.level_class = class_key(rd, lev, "class", "level", p.level.level_class);
+
+  const toml::table& enc = rd.table(rd.required(root, "encoder", ""), "encoder");
+  rd.allow_only(enc, "encoder", {"catalogue", "ruling", "counting"});
+  p.encoder = at_table(rd, enc, "encoder",
+                       [&] { return catalogue.encoder(rd.string(enc, "catalogue", "encoder")); });
+  p.ruling_class = class_key(rd, enc, "ruling", "encoder", p.encoder.ruling_class);
+  p.counting_class = class_key(rd, enc, "counting", "encoder", p.encoder.counting_class);
+
+  if (const toml::node* n = root.get("published")) {
+    const toml::table& pub = rd.table(*n, "published");
+    rd.allow_only(pub, "published",
+                  {"u_level_rad", "u_output_V", "u_angle_rad", "u_resistance_ohm"});
+    p.published = PublishedFigures{rd.non_negative(pub, "u_level_rad", "published"),
+                                   rd.non_negative(pub, "u_output_V", "published"),
+                                   rd.non_negative(pub, "u_angle_rad", "published"),
+                                   rd.non_negative(pub, "u_resistance_ohm", "published")};
+  }
+  return p;
+}
+
+}  // namespace accelcal::calibration

@@ -1,0 +1,219 @@
+#include "accelcal/calibration/station_model.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <span>
+
+#include "accelcal/core/dual.hpp"
+#include "accelcal/core/units.hpp"
+#include "accelcal/uncertainty/input.hpp"
+#include "accelcal/uncertainty/type_b.hpp"
+
+namespace accelcal::calibration {
+
+namespace {
+
+using uncertainty::Component;
+using uncertainty::Input;
+
+// Solves a x = b (4 x 4) by Gaussian elimination with partial pivoting on the primal values.
+template <class T>
+std::array<T, 4> solve4(std::array<std::array<T, 4>, 4> a, std::array<T, 4> b) {
+  for (std::size_t k = 0; k < 4; ++k) {
+    std::size_t p = k;
+    for (std::size_t i = k + 1; i < 4; ++i) {
+      if (std::abs(ad::primal(a[i][k])) > std::abs(ad::primal(a[p][k]))) p = i;
+    }
+    std::swap(a[k], a[p]);
+    std::swap(b[k], b[p]);
+    for (std::size_t i = k + 1; i < 4; ++i) {
+      const T f = a[i][k] / a[k][k];
+      for (std::size_t j = k; j < 4; ++j) a[i][j] = a[i][j] - f * a[k][j];
+      b[i] = b[i] - f * b[k];
+    }
+  }
+  std::array<T, 4> x{};
+  for (std::size_t k = 4; k-- > 0;) {
+    T s = b[k];
+    for (std::size_t j = k + 1; j < 4; ++j) s = s - a[k][j] * x[j];
+    x[k] = s / a[k][k];
+  }
+  return x;
+}
+
+// Inputs, in this order: E0 E90 E180 E270 dmm_gain dmm_offset R t0 d0 d90 d180 d270 g.
+struct FourPointStation {
+  model::Mounting mounting;
+
+  template <class T>
+  std::vector<T> operator()(std::span<const T> x) const {
+    using ad::cos, ad::sin, std::cos, std::sin;
+    constexpr double kPi = std::numbers::pi;
+    const T& gain = x[4];
+    const T& offset = x[5];
+    const T& r = x[6];
+    const T& t0 = x[7];
+    const T& g = x[12];
+    const double sign = mounting == model::Mounting::output_axis_along_head ? -1.0 : 1.0;
+    std::array<std::array<T, 4>, 4> a;
+    std::array<T, 4> b;
+    for (std::size_t k = 0; k < 4; ++k) {
+      b[k] = (x[k] - offset) / (1.0 + gain) / r;
+      const T phi = x[8 + k] + t0 + 0.5 * kPi * static_cast<double>(k);
+      const T s = sin(phi);
+      const T c = cos(phi);
+      a[k] = {T(1.0), g * s, g * g * s * s, sign * (g * c)};
+    }
+    const auto v = solve4(a, b);
+    const T& k1 = v[1];
+    return {k1 * 1e3, v[0] / k1 * 1e6, v[2] / k1 * 1e6, v[3] / k1 * 1e6};
+  }
+};
+
+Input exact(std::string name, std::string unit, double value) {
+  Input in;
+  in.name = std::move(name);
+  in.unit = std::move(unit);
+  in.value = value;
+  return in;
+}
+
+Component named(Component c, std::string name) {
+  c.name = std::move(name);
+  return c;
+}
+
+}  // namespace
+
+RunReadings nominal_readings(const Plan& plan) {
+  RunReadings r;
+  r.output_V = {0.0, plan.nominal_output_V, 0.0, -plan.nominal_output_V};
+  return r;
+}
+
+StationModel station_model(const Plan& plan, const RunReadings& readings) {
+  StationModel m{{}, {}, uncertainty::ModelFunction(4, FourPointStation{plan.mounting}), {}, {}};
+  auto add = [&m](Input in, std::vector<ErrorClass> classes) {
+    m.inputs.push_back(std::move(in));
+    m.classes.push_back(std::move(classes));
+  };
+  const char* names[4] = {"E0", "E90", "E180", "E270"};
+  for (std::size_t k = 0; k < 4; ++k) {
+    Input e = exact(names[k], "V", readings.output_V[k]);
+    std::vector<ErrorClass> cls;
+    if (readings.samples[k] > 1 && readings.s_V[k]) {
+      Component noise = uncertainty::normal_component(
+          *readings.s_V[k] / std::sqrt(static_cast<double>(readings.samples[k])),
+          static_cast<double>(readings.samples[k] - 1));
+      noise.distribution = uncertainty::Distribution::type_a;
+      e.components.push_back(named(noise, "noise of the samples (Type A)"));
+      cls.push_back(ErrorClass::random);
+    }
+    add(e, cls);
+  }
+  const std::string dmm = plan.dmm.name + ", " + plan.dmm_range.function + " " +
+                          plan.dmm_range.name + ", " + plan.dmm_interval;
+  Input gain = exact("dmm_gain", "1", 0.0);
+  gain.description = dmm + ": % of reading, common to all readings on the range";
+  gain.components.push_back(
+      named(uncertainty::rectangular_component(plan.dmm_bounds.gain_relative), "gain"));
+  add(gain, {plan.gain_class});
+  Input offset = exact("dmm_offset", "V", 0.0);
+  offset.description = dmm + ": % of range, common to all readings on the range";
+  offset.components.push_back(
+      named(uncertainty::rectangular_component(plan.dmm_bounds.offset), "offset"));
+  add(offset, {plan.offset_class});
+
+  Input r = exact("R", "ohm", plan.resistor_ohm);
+  r.description = "sampling resistor";
+  r.components.push_back(named(uncertainty::rectangular_component(plan.resistor_half_width_ohm),
+                               "measured with " + plan.resistor_instrument));
+  r.components.push_back(
+      named(uncertainty::rectangular_component(plan.resistor_ohm * plan.tcr_ppm_per_C * 1e-6 *
+                                               plan.lab_half_range_C),
+            "temperature coefficient over the lab band"));
+  add(r, {plan.resistor_class, plan.temperature_class});
+
+  Input t0 = exact("t0", "rad", plan.level_angle_rad);
+  t0.description = "base level angle, " + plan.level.name;
+  t0.components.push_back(
+      named(uncertainty::rectangular_component(plan.level.max_error_rad(plan.level_reading_digits)),
+            "level"));
+  add(t0, {plan.level_class});
+
+  const char* dnames[4] = {"d0", "d90", "d180", "d270"};
+  for (const char* d : dnames) {
+    Input e = exact(d, "rad", 0.0);
+    e.description = "indexing angle error, " + plan.encoder.name;
+    e.components.push_back(named(
+        uncertainty::rectangular_component(units::arcsec_to_rad(plan.encoder.ruling_error_arcsec)),
+        "ruling"));
+    e.components.push_back(named(uncertainty::rectangular_component(
+                                     units::arcsec_to_rad(plan.encoder.counting_error_arcsec)),
+                                 "counting"));
+    add(e, {plan.ruling_class, plan.counting_class});
+  }
+  Input g = exact("g", "g", plan.gravity_g);
+  g.description = "local gravity in g_n";
+  if (plan.u_gravity_g > 0.0) {
+    g.components.push_back(named(uncertainty::normal_component(plan.u_gravity_g), "local gravity"));
+    add(g, {ErrorClass::systematic});
+  } else {
+    add(g, {});
+  }
+  const bool oa = plan.mounting == model::Mounting::output_axis_along_head;
+  m.output_names = {"K1", "K0", "K2", oa ? "delta_o" : "delta_p"};
+  m.output_units = {"mA/g", "ug", "ug/g2", "urad"};
+  return m;
+}
+
+std::vector<Input> inputs_of_class(const StationModel& m, ErrorClass c) {
+  std::vector<Input> out = m.inputs;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    std::vector<Component> kept;
+    for (std::size_t k = 0; k < out[i].components.size(); ++k) {
+      if (m.classes[i][k] == c) kept.push_back(out[i].components[k]);
+    }
+    out[i].components = std::move(kept);
+  }
+  return out;
+}
+
+uncertainty::PropagationOptions propagation_options(const Plan& plan) {
+  uncertainty::PropagationOptions o;
+  o.coverage_probability = plan.coverage_probability;
+  o.coverage_factor = plan.coverage_factor;
+  return o;
+}
+
+uncertainty::PublishedK1Budget published_arithmetic(const Plan& plan) {
+  using uncertainty::rectangular_std_uncertainty;
+  using uncertainty::root_sum_of_squares;
+  uncertainty::PublishedK1Inputs in;
+  in.e90_V = plan.nominal_output_V;
+  in.e270_V = -plan.nominal_output_V;
+  in.resistance_ohm = plan.resistor_ohm;
+  in.level_angle_rad = plan.level_angle_rad;
+  in.gravity_g = plan.gravity_g;
+  in.coverage_factor = plan.coverage_factor.value_or(2.0);
+  if (plan.published) {
+    in.u_level_angle_rad = plan.published->u_level_rad;
+    in.u_output_V = plan.published->u_output_V;
+    in.u_indexing_angle_rad = plan.published->u_angle_rad;
+    in.u_resistance_ohm = plan.published->u_resistance_ohm;
+  } else {
+    in.u_level_angle_rad =
+        rectangular_std_uncertainty(plan.level.max_error_rad(plan.level_reading_digits));
+    in.u_output_V = rectangular_std_uncertainty(plan.dmm_bounds.half_width(plan.nominal_output_V));
+    in.u_indexing_angle_rad = units::arcsec_to_rad(
+        root_sum_of_squares(rectangular_std_uncertainty(plan.encoder.ruling_error_arcsec),
+                            rectangular_std_uncertainty(plan.encoder.counting_error_arcsec)));
+    in.u_resistance_ohm =
+        root_sum_of_squares(rectangular_std_uncertainty(plan.resistor_half_width_ohm),
+                            rectangular_std_uncertainty(plan.resistor_ohm * plan.tcr_ppm_per_C *
+                                                        1e-6 * plan.lab_half_range_C));
+  }
+  return uncertainty::published_k1_budget(in);
+}
+
+}  // namespace accelcal::calibration
