@@ -100,9 +100,9 @@ Dmm Catalogue::dmm(const std::string& id) const {
   const std::string path = path_of(id);
   TomlReader rd(path);
   const toml::table root = rd.parse_file();
+  require_kind(rd, root, "dmm");
   rd.allow_only(root, "the entry",
                 {"kind", "name", "source", "tcal_half_band_C", "classes", "range"});
-  require_kind(rd, root, "dmm");
   Dmm d;
   d.id = id;
   d.name = rd.string(root, "name", "");
@@ -145,10 +145,10 @@ Level Catalogue::level(const std::string& id) const {
   const std::string path = path_of(id);
   TomlReader rd(path);
   const toml::table root = rd.parse_file();
+  require_kind(rd, root, "level");
   rd.allow_only(
       root, "the entry",
       {"kind", "name", "source", "resolution_arcsec", "mpe_percent_of_reading", "classes"});
-  require_kind(rd, root, "level");
   Level l;
   l.id = id;
   l.name = rd.string(root, "name", "");
@@ -167,10 +167,10 @@ Encoder Catalogue::encoder(const std::string& id) const {
   const std::string path = path_of(id);
   TomlReader rd(path);
   const toml::table root = rd.parse_file();
+  require_kind(rd, root, "encoder");
   rd.allow_only(
       root, "the entry",
       {"kind", "name", "source", "ruling_error_arcsec", "counting_error_arcsec", "classes"});
-  require_kind(rd, root, "encoder");
   Encoder e;
   e.id = id;
   e.name = rd.string(root, "name", "");

@@ -7,3 +7,4 @@ accelcal_test(unit_uncertainty
   SOURCES dual_test.cpp expression_test.cpp coverage_test.cpp propagation_test.cpp
           model_file_test.cpp monte_carlo_test.cpp
   LIBS accelcal::uncertainty)
+accelcal_test(unit_calibration SOURCES calibration_test.cpp LIBS accelcal::calibration accelcal::fit)

@@ -1,0 +1,242 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <random>
+
+#include "accelcal/calibration/station_model.hpp"
+#include "accelcal/fit/four_point.hpp"
+#include "accelcal/stats/summary.hpp"
+#include "accelcal/stats/variance_test.hpp"
+#include "error_message.hpp"
+
+namespace accelcal::calibration {
+namespace {
+
+Catalogue project_catalogue() {
+  return Catalogue(std::string(ACCELCAL_SOURCE_DIR) + "/catalogue");
+}
+
+Plan seed_plan() {
+  return read_plan(std::string(ACCELCAL_SOURCE_DIR) + "/examples/yu-xiong-2018/plan.toml",
+                   project_catalogue());
+}
+
+// The figures the catalogue must reproduce (standards-notes §3; Yu & Xiong 2018 §3.2, §3.4).
+TEST(Catalogue, Keysight34401aArithmetic) {
+  const Dmm dmm = project_catalogue().dmm("keysight-34401a");
+  const auto dcv = dmm_error_bounds(dmm.range("dcv", "1 V"), "1y");
+  EXPECT_NEAR(dcv.half_width(0.1), 1.1e-5, 1e-18);  // 0.004 % of 0.1 V + 0.0007 % of 1 V
+  EXPECT_NEAR(dcv.half_width(1.0), 47e-6, 1e-18);   // the service guide's +-47 uV at full scale
+  EXPECT_DOUBLE_EQ(dcv.gain_relative, 4e-5);
+  EXPECT_DOUBLE_EQ(dcv.offset, 7e-6);
+  const auto ohm = dmm_error_bounds(dmm.range("ohm4w", "1 kOhm"), "1y");
+  EXPECT_NEAR(ohm.half_width(500.0), 0.06, 1e-15);  // 0.010 % of 500 + 0.001 % of 1 kOhm
+  EXPECT_EQ(dmm.gain_class, ErrorClass::systematic);
+}
+
+// Yu & Xiong 2018 §3.1: (1 + 200 x 2 %) x 0.2" = 1.0" = 4.85e-6 rad (the paper rounds to 5e-6).
+TEST(Catalogue, Nt11AndGrating) {
+  const Level level = project_catalogue().level("nt-11");
+  EXPECT_NEAR(level.max_error_rad(200), std::numbers::pi / 648000.0, 1e-20);
+  const Encoder enc = project_catalogue().encoder("grating-5000");
+  EXPECT_DOUBLE_EQ(enc.ruling_error_arcsec, 10.0);
+  EXPECT_EQ(enc.counting_class, ErrorClass::random);
+}
+
+TEST(Catalogue, ErrorsSayWhatThereIs) {
+  const Catalogue c = project_catalogue();
+  EXPECT_NE(testing::error_message([&] { c.dmm("fluke-8508a"); }).find("it has: "),
+            std::string::npos);
+  const Dmm dmm = c.dmm("keysight-34401a");
+  EXPECT_NE(testing::error_message([&] { dmm.range("dcv", "2 V"); }).find("dcv \"1 V\""),
+            std::string::npos);
+  EXPECT_NE(testing::error_message([&] {
+              dmm_error_bounds(dmm.range("dcv", "1 V"), "2y");
+            }).find("it has: 1y, 24h, 90d"),
+            std::string::npos);
+  EXPECT_NE(
+      testing::error_message([&] { c.level("keysight-34401a"); }).find("is a dmm, not a level"),
+      std::string::npos);
+}
+
+Plan plan_from(const std::string& text) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "accelcal_plan_test";
+  std::filesystem::create_directories(dir);
+  const auto path = (dir / "plan.toml").string();
+  std::ofstream(path) << text;
+  return read_plan(path, project_catalogue());
+}
+
+const char* kPlanTail = R"(
+[dmm]
+catalogue = "keysight-34401a"
+function = "dcv"
+range = "1 V"
+interval = "1y"
+[resistor]
+value_ohm = 500
+tcr_ppm_per_C = 15
+[resistor.measured]
+catalogue = "keysight-34401a"
+function = "ohm4w"
+range = "1 kOhm"
+interval = "1y"
+[level]
+catalogue = "nt-11"
+reading_digits = 200
+[encoder]
+catalogue = "grating-5000"
+)";
+
+TEST(Plan, ReadsTheSeedStation) {
+  const Plan p = seed_plan();
+  EXPECT_EQ(p.mounting, model::Mounting::output_axis_along_head);
+  EXPECT_DOUBLE_EQ(p.resistor_half_width_ohm, 0.06);
+  EXPECT_EQ(p.temperature_class, ErrorClass::random);
+  ASSERT_TRUE(p.published);
+}
+
+TEST(Plan, Errors) {
+  EXPECT_NE(testing::error_message([] {
+              plan_from("[lab]\ntemperature_C = 23\nhalf_range_C = 8\n" + std::string(kPlanTail));
+            }).find("wider than the +-5 degC about Tcal"),
+            std::string::npos);
+  EXPECT_NE(testing::error_message([] {
+              plan_from("colour = \"red\"\n" + std::string(kPlanTail));
+            }).find("unknown key 'colour'"),
+            std::string::npos);
+  EXPECT_NE(testing::error_message([] {
+              plan_from("positions_deg = [0, 120, 240]\n" + std::string(kPlanTail));
+            }).find("positions_deg must be [0, 90, 180, 270]"),
+            std::string::npos);
+  const std::string wrong_class = std::string(kPlanTail) + "ruling = \"sometimes\"\n";
+  EXPECT_NE(testing::error_message([&] { plan_from(wrong_class); }).find("not an error class"),
+            std::string::npos);
+}
+
+// At zero instrument errors the station model is the four-point closed form (both mountings,
+// tilted base, random readings).
+TEST(StationModel, ReducesToTheClosedForm) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> e(-1e-3, 1e-3);
+  for (auto mounting :
+       {model::Mounting::output_axis_along_head, model::Mounting::pendulous_axis_along_head}) {
+    Plan p = plan_from(kPlanTail);
+    p.mounting = mounting;
+    p.level_angle_rad = 2e-4;
+    RunReadings r;
+    r.output_V = {e(rng), 0.1 + e(rng), e(rng), -0.1 + e(rng)};
+    const StationModel m = station_model(p, r);
+    std::vector<double> x;
+    for (const auto& in : m.inputs) x.push_back(in.value);
+    const auto y = m.function(std::span<const double>(x));
+    fit::FourPointOptions o;
+    o.level_angle_rad = 2e-4;
+    o.mounting = mounting;
+    const auto cf = fit::fit_four_point(
+        {r.output_V[0] / 500, r.output_V[1] / 500, r.output_V[2] / 500, r.output_V[3] / 500}, o);
+    EXPECT_NEAR(y[0], cf.k1_A_per_g * 1e3, 1e-15);
+    EXPECT_NEAR(y[1], cf.k0_g * 1e6, 1e-8);
+    EXPECT_NEAR(y[2], cf.k2_g_per_g2 * 1e6, 1e-8);
+    EXPECT_NEAR(y[3], cf.misalignment_rad * 1e6, 1e-8);
+  }
+}
+
+// One DMM on one range for all readings: its offset cancels in K1 (E90 - E270, E180 - E0) and
+// its gain does not. By hand: dK1/dg = -K1, so the gain's contribution is K1 a_g / sqrt(3) with
+// a_g = 4e-5 (0.004 % of reading), i.e. 0.2 mA/g x 2.309e-5 = 4.62e-6 mA/g.
+TEST(StationModel, DmmOffsetCancelsInK1AndGainDoesNot) {
+  const Plan p = seed_plan();
+  const StationModel m = station_model(p, nominal_readings(p));
+  const auto r = uncertainty::propagate(m.inputs, {}, m.function, m.output_names, m.output_units,
+                                        propagation_options(p));
+  const auto& k1 = r.outputs[0];
+  double gain = -1.0, offset = -1.0;
+  for (const auto& row : k1.budget) {
+    if (row.input == "dmm_gain") gain = row.contribution;
+    if (row.input == "dmm_offset") offset = row.contribution;
+  }
+  EXPECT_NEAR(gain, -0.2 * 4e-5 / std::sqrt(3.0), 1e-15);
+  EXPECT_EQ(offset, 0.0);
+  // Whereas K0, from E0 + E180, sees the offset twice over.
+  double k0_offset = 0.0;
+  for (const auto& row : r.outputs[1].budget) {
+    if (row.input == "dmm_offset") k0_offset = row.contribution;
+  }
+  EXPECT_NEAR(std::abs(k0_offset), 7e-6 / std::sqrt(3.0) / (0.2e-3 * 500) * 1e6, 1e-6);
+}
+
+TEST(StationModel, ClassesSplitTheComponents) {
+  const Plan p = seed_plan();
+  const StationModel m = station_model(p, nominal_readings(p));
+  const auto random = inputs_of_class(m, ErrorClass::random);
+  std::size_t n = 0;
+  for (const auto& in : random) n += in.components.size();
+  EXPECT_EQ(n, 5u);  // the resistor's temperature part and the four counting errors
+}
+
+// Yu & Xiong 2018 §3.5 from the plan's printed figures: u_c = 2.66e-8 A/g, which the paper states
+// as 2.6e-8 A/g, U = 5.2e-5 mA/g (k = 2).
+TEST(StationModel, PublishedArithmeticFromThePlan) {
+  const auto b = published_arithmetic(seed_plan());
+  EXPECT_NEAR(b.u_c_A_per_g, 2.66e-8, 0.005e-8);
+  EXPECT_EQ(std::floor(b.u_c_A_per_g * 1e9) / 10.0, 2.6);
+  EXPECT_NEAR(2.0 * std::floor(b.u_c_A_per_g * 1e9) / 10.0 * 1e-8 * 1e3, 5.2e-5, 1e-18);
+}
+
+// Simulated campaigns whose true spread is known: the temperature of each run drawn from the
+// lab band moves R, and with it the fitted K1 = K1 R_true / R. With nothing else varying the
+// verdict is "consistent" in about 95 % of campaigns (alpha = 0.05); with an extra run-to-run
+// instability of three times the predicted sigma it is "more spread" nearly always.
+TEST(SpreadTest, SimulatedCampaigns) {
+  const Plan p = seed_plan();
+  const StationModel m = station_model(p, nominal_readings(p));
+  const auto random =
+      uncertainty::propagate(inputs_of_class(m, ErrorClass::random), {}, m.function, m.output_names,
+                             m.output_units, propagation_options(p));
+  const double sigma = random.outputs[0].std_uncertainty;          // mA/g
+  EXPECT_NEAR(sigma, 0.2 * 15e-6 * 5 / std::sqrt(3.0), 0.002e-6);  // by hand, the counting adds ~0
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> dt(-5.0, 5.0);
+  std::normal_distribution<double> extra(0.0, 3 * sigma);
+  int consistent = 0, too_large = 0;
+  const int campaigns = 400;
+  for (int c = 0; c < campaigns; ++c) {
+    std::vector<double> k1, k1_unstable;
+    for (int run = 0; run < 8; ++run) {
+      const double fitted = 0.2 * (1.0 + 15e-6 * dt(rng));
+      k1.push_back(fitted);
+      k1_unstable.push_back(fitted + extra(rng));
+    }
+    consistent += stats::chi_square_variance_test(*stats::summarize(k1).s, 8, sigma).verdict ==
+                  stats::SpreadVerdict::consistent;
+    too_large +=
+        stats::chi_square_variance_test(*stats::summarize(k1_unstable).s, 8, sigma).verdict ==
+        stats::SpreadVerdict::more_than_predicted;
+  }
+  // Binomial(400, 0.95): 380 expected, sd 4.4; the rectangular draws make the test a little
+  // conservative, so the bound is 360.
+  EXPECT_GE(consistent, 360);
+  EXPECT_GE(too_large, 380);
+}
+
+// The chi-square test by hand: n = 8, s = sigma gives X = 7; the chi-square(7) distribution
+// function at 7 is 0.5711, so p = 2 (1 - 0.5711) = 0.858.
+TEST(SpreadTest, ByHand) {
+  const auto t = stats::chi_square_variance_test(2.0, 8, 2.0);
+  EXPECT_DOUBLE_EQ(t.statistic, 7.0);
+  EXPECT_NEAR(t.p_value, 0.858, 0.001);
+  EXPECT_EQ(t.verdict, stats::SpreadVerdict::consistent);
+  EXPECT_EQ(stats::chi_square_variance_test(0.5, 8, 2.0).verdict,
+            stats::SpreadVerdict::less_than_predicted);
+  EXPECT_EQ(stats::chi_square_variance_test(4.0, 8, 2.0).verdict,
+            stats::SpreadVerdict::more_than_predicted);
+  EXPECT_THROW(stats::chi_square_variance_test(1.0, 1, 2.0), Error);
+  EXPECT_THROW(stats::chi_square_variance_test(1.0, 8, 0.0), Error);
+}
+
+}  // namespace
+}  // namespace accelcal::calibration
