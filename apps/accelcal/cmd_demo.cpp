@@ -6,10 +6,12 @@
 #include <sstream>
 #include <string>
 
+#include "accelcal/calibration/station_model.hpp"
 #include "accelcal/core/units.hpp"
 #include "accelcal/uncertainty/model_file.hpp"
 #include "accelcal/uncertainty/published_budget.hpp"
 #include "accelcal/uncertainty/type_b.hpp"
+#include "budget_report.hpp"
 #include "commands.hpp"
 #include "fit_output.hpp"
 #include "seed_data.hpp"
@@ -27,6 +29,74 @@ struct DemoArgs {
   std::string data;
   bool json = false;
 };
+
+#ifndef ACCELCAL_CATALOGUE_DIR
+#define ACCELCAL_CATALOGUE_DIR "catalogue"
+#endif
+#ifndef ACCELCAL_SEED_PLAN
+#define ACCELCAL_SEED_PLAN "examples/yu-xiong-2018/plan.toml"
+#endif
+
+// Section 6: the station's budget from the instrument catalogue and the spread test.
+struct StationPart {
+  calibration::Plan plan;
+  BudgetReport report;
+};
+
+StationPart station_part(const DemoArgs& a) {
+  const calibration::Catalogue catalogue(ACCELCAL_CATALOGUE_DIR);
+  StationPart s{calibration::read_plan(ACCELCAL_SEED_PLAN, catalogue), {}};
+  // The budget reads the table from a file: the example's, or the one given with --data.
+  const std::string data = a.data.empty() ? std::string(ACCELCAL_SEED_TABLE_FILE) : a.data;
+  s.report = evaluate_budget(s.plan, &data);
+  s.report.monte_carlo = budget_monte_carlo(s.plan, s.report, 200000, 1);
+  return s;
+}
+
+void print_station(std::ostream& out, const StationPart& s) {
+  const auto& k1 = s.report.nominal.outputs.at(0);
+  out << "6. The station's own budget: examples/yu-xiong-2018/plan.toml and catalogue/ (one DMM\n"
+         "   on one range: its gain and its offset are each one input, common to all readings)\n";
+  print_budget_table(out, k1);
+  const auto& mc = s.report.monte_carlo->outputs.at(0);
+  out << fmt::format(
+      "\n  u_c(K1) = {:.3g} mA/g, U = {:.3g} mA/g (k = {:.3g}); Monte Carlo ({} trials): u = "
+      "{:.3g} "
+      "mA/g,\n  95 % interval [{:.7f}, {:.7f}] mA/g, narrower than ±1.96 u_c because the "
+      "resistor's "
+      "rectangular terms dominate.\n",
+      k1.std_uncertainty, k1.expanded_uncertainty, k1.coverage_factor, s.report.monte_carlo->trials,
+      mc.std_uncertainty, mc.intervals.symmetric.low, mc.intervals.symmetric.high);
+  out << "  Lower than section 5 because the DMM's offset cancels in E90 − E270 and only its gain\n"
+         "  (0.004 % of reading) remains, instead of two independent reading errors.\n\n";
+  out << "7. Run-to-run spread against the random effects alone (two-sided χ² test, α = 0.05)\n";
+  print_spread_table(out, s.report);
+  // What the table says, in words: K1 per unit, then the other coefficients.
+  out << "  The station's random effects are the lab temperature's effect on R (its temperature\n"
+         "  anywhere in the lab band, run by run) and the encoder's counting error.\n";
+  bool others_more = true;
+  for (const auto& r : s.report.spread) {
+    if (r.coefficient == "K1") {
+      out << fmt::format(
+          "  K1 of unit {}: predicted σ = {:.2g} mA/g, observed s = {:.2g} mA/g: {}.\n", r.unit,
+          r.test.predicted_sd, r.test.observed_s,
+          r.test.verdict == stats::SpreadVerdict::consistent
+              ? "the random effects explain the spread"
+          : r.test.verdict == stats::SpreadVerdict::more_than_predicted
+              ? "more spread than they explain"
+              : "less spread than they predict (runs closer in temperature than "
+                "the whole band?)");
+    } else {
+      others_more = others_more && r.test.verdict == stats::SpreadVerdict::more_than_predicted;
+    }
+  }
+  if (others_more && !s.report.spread.empty()) {
+    out << "  K0, K2 and the misalignment spread far more than any instrument's random error: the\n"
+           "  accelerometer's own bias and misalignment change from run to run.\n";
+  }
+  out << "  Repeatability is not uncertainty: the calibration errors of R and of the DMM shift\n"
+         "  every run alike, so the absolute u_c(K1) above stays a separate result.\n";
+}
 
 io::TumbleData load_table1(const DemoArgs& a) {
   if (!a.data.empty()) return io::read_tumble_csv_file(a.data);
@@ -192,12 +262,15 @@ int run_demo(const DemoArgs& a) {
   const auto proper = uncertainty::propagate(proper_model.inputs, proper_model.correlations,
                                              proper_model.function(), proper_model.output_names(),
                                              proper_model.output_units(), proper_model.options);
+  const StationPart station = station_part(a);
 
   if (a.json) {
     Json j = fit_report_json(data, settings, report);
     j["published_budget"] = budget_json(printed, "the paper's rounded standard uncertainties");
     j["published_budget_unrounded"] = budget_json(exact, "the paper's bounds, no rounding");
     j["proper_budget"] = propagation_json(proper_model, proper_model.options, proper);
+    j["station_budget"] =
+        budget_json(station.plan, calibration::Catalogue(ACCELCAL_CATALOGUE_DIR), station.report);
     std::cout << j.dump(2) << '\n';
     return 0;
   }
@@ -241,7 +314,8 @@ int run_demo(const DemoArgs& a) {
       << "  They differ because eq. 18 counts four DMM readings where only E90 and E270 carry\n"
          "  sensitivity at θ0 = 0, counts the one resistor twice, and gives the encoder a\n"
          "  first-order effect it does not have: at 90° and 270° an angle error changes the\n"
-         "  gravity component only as its cosine, to second order.\n";
+         "  gravity component only as its cosine, to second order.\n\n";
+  print_station(std::cout, station);
   return 0;
 }
 

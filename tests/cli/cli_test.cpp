@@ -271,6 +271,10 @@ TEST(CliDemo, ReproducesTheSeedPaper) {
   EXPECT_THAT(r.out, HasSubstr("each quantity entered once"));
   EXPECT_THAT(r.out, HasSubstr("u_c(K1) = 1.86e-08 A/g"));
   EXPECT_THAT(r.out, HasSubstr("They differ because"));
+  EXPECT_THAT(r.out, HasSubstr("6. The station's own budget"));
+  EXPECT_THAT(r.out, HasSubstr("u_c(K1) = 1.7e-05 mA/g"));
+  EXPECT_THAT(r.out, HasSubstr("7. Run-to-run spread against the random effects alone"));
+  EXPECT_THAT(r.out, HasSubstr("K1 of unit 002: predicted σ = 8.7e-06 mA/g"));
 }
 
 TEST(CliDemo, JsonCarriesFitsAndPublishedBudget) {
@@ -282,6 +286,8 @@ TEST(CliDemo, JsonCarriesFitsAndPublishedBudget) {
   EXPECT_EQ(j["published_budget"]["coverage_factor"], 2.0);
   EXPECT_NEAR(j["proper_budget"]["outputs"][0]["std_uncertainty"].get<double>(), 1.8646e-8,
               0.00005e-8);
+  EXPECT_EQ(j["station_budget"]["repeatability"].size(), 8u);
+  EXPECT_EQ(j["station_budget"]["monte_carlo"]["trials"], 200000);
 }
 
 TEST(CliDemo, ReadsTheExampleFileToo) {
