@@ -9,6 +9,7 @@
 #include "accelcal/fit/four_point.hpp"
 #include "accelcal/io/tumble_data.hpp"
 #include "accelcal/stats/summary.hpp"
+#include "accelcal/uncertainty/random.hpp"
 #include "text_table.hpp"
 #include "tumble_fit.hpp"
 #include "uncertainty_output.hpp"
@@ -118,6 +119,20 @@ uncertainty::MonteCarloResult budget_monte_carlo(const calibration::Plan& plan,
                                       &report.nominal);
 }
 
+void add_run_monte_carlo(const calibration::Plan& plan, BudgetReport& report, std::uint64_t trials,
+                         std::uint64_t seed) {
+  uncertainty::MonteCarloOptions o;
+  o.trials = trials;
+  o.coverage_probability = plan.coverage_probability;
+  for (std::size_t i = 0; i < report.runs.size(); ++i) {
+    auto& b = report.runs[i];
+    const auto m = calibration::station_model(plan, b.readings);
+    o.seed = uncertainty::stream_seed(seed, i + 1);
+    b.monte_carlo = uncertainty::run_monte_carlo(m.inputs, {}, m.function, m.output_names,
+                                                 m.output_units, o, &b.result);
+  }
+}
+
 Json published_budget_json(const uncertainty::PublishedK1Budget& b) {
   // K1 reported in mA/g like the other budgets; the eq. (18) terms keep their input units.
   const double to_mA = 1.0 / units::milli;
@@ -160,10 +175,11 @@ Json budget_json(const calibration::Plan& plan, const calibration::Catalogue& ca
   const auto options = calibration::propagation_options(plan);
   Json runs = Json::array();
   for (const auto& b : report.runs) {
-    runs.push_back(
-        Json{{"unit", b.unit},
+    Json run{{"unit", b.unit},
              {"run", b.run},
-             {"budget", propagation_json(plan.file, plan.title, {}, options, b.result)}});
+             {"budget", propagation_json(plan.file, plan.title, {}, options, b.result)}};
+    if (b.monte_carlo) run["monte_carlo"] = monte_carlo_json(*b.monte_carlo);
+    runs.push_back(std::move(run));
   }
   Json spread = Json::array();
   for (const auto& s : report.spread) {

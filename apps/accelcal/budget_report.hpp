@@ -19,6 +19,7 @@ struct RunBudget {
   long run = 0;
   calibration::RunReadings readings;
   uncertainty::PropagationResult result;  ///< all components (the absolute uncertainty)
+  std::optional<uncertainty::MonteCarloResult> monte_carlo;  ///< at the run's readings, on request
 };
 
 struct SpreadResult {
@@ -44,6 +45,10 @@ BudgetReport evaluate_budget(const calibration::Plan& plan, const std::string* d
 uncertainty::MonteCarloResult budget_monte_carlo(const calibration::Plan& plan,
                                                  const BudgetReport& report, std::uint64_t trials,
                                                  std::uint64_t seed);
+
+/// Monte Carlo at every run's readings (each run seeded from `seed` and its index).
+void add_run_monte_carlo(const calibration::Plan& plan, BudgetReport& report, std::uint64_t trials,
+                         std::uint64_t seed);
 
 nlohmann::ordered_json budget_json(const calibration::Plan& plan,
                                    const calibration::Catalogue& catalogue,

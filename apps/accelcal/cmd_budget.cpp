@@ -46,7 +46,10 @@ int run_budget(const BudgetArgs& a) {
   const calibration::Catalogue catalogue(catalogue_dir(a));
   const calibration::Plan plan = calibration::read_plan(a.plan, catalogue);
   BudgetReport report = evaluate_budget(plan, a.data.empty() ? nullptr : &a.data);
-  if (a.mc) report.monte_carlo = budget_monte_carlo(plan, report, *a.mc, a.seed);
+  if (a.mc) {
+    report.monte_carlo = budget_monte_carlo(plan, report, *a.mc, a.seed);
+    add_run_monte_carlo(plan, report, *a.mc, a.seed);
+  }
   if (a.json) {
     std::cout << budget_json(plan, catalogue, report).dump(2) << '\n';
   } else {
@@ -70,8 +73,9 @@ void add_budget_command(CLI::App& app, Action& action) {
   cmd->add_option("--catalogue", args->catalogue,
                   "Directory of instrument entries (default: $ACCELCAL_CATALOGUE, else the "
                   "project's catalogue/)");
-  cmd->add_option("--mc", args->mc,
-                  "Also run Monte Carlo with this many trials (at nominal readings)")
+  cmd->add_option(
+         "--mc", args->mc,
+         "Also run Monte Carlo with this many trials, at nominal readings and at every run's")
       ->check(CLI::Range(std::uint64_t{10000}, std::uint64_t{100'000'000}));
   cmd->add_option("--seed", args->seed, "Random seed for --mc (default 1)");
   cmd->add_flag("--json", args->json, "Write JSON (docs/json.md) instead of tables");

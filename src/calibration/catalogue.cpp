@@ -49,6 +49,25 @@ DmmErrorBounds dmm_error_bounds(const DmmRange& r, const std::string& interval) 
           it->second.percent_of_range / 100.0 * r.full_scale};
 }
 
+DmmErrorBounds dmm_error_bounds(const DmmRange& r, const std::string& interval,
+                                double degrees_outside, const std::string& instrument) {
+  DmmErrorBounds b = dmm_error_bounds(r, interval);
+  if (!(degrees_outside > 0.0)) return b;
+  if (!r.temperature_coefficient_per_C) {
+    throw Error("the lab band reaches " + format_number(degrees_outside) +
+                " degC beyond the band in which the " + instrument +
+                " accuracy applies, and the "
+                "catalogue gives no temperature coefficient for its " +
+                r.function + " range \"" + r.name +
+                "\": add temperature_coefficient = [% of reading, % of range] per degC "
+                "to the entry, or narrow the lab band");
+  }
+  b.gain_relative += degrees_outside * r.temperature_coefficient_per_C->percent_of_reading / 100.0;
+  b.offset +=
+      degrees_outside * r.temperature_coefficient_per_C->percent_of_range / 100.0 * r.full_scale;
+  return b;
+}
+
 // The NT-11 rule (Yu & Xiong 2018 §3.1): (1 + A x 2 %) x resolution.
 double Level::max_error_rad(double reading_digits) const {
   return units::arcsec_to_rad((1.0 + std::abs(reading_digits) * mpe_percent_of_reading / 100.0) *
@@ -115,7 +134,9 @@ Dmm Catalogue::dmm(const std::string& id) const {
     d.offset_class = class_of(rd, classes, "offset", d.offset_class);
   }
   for (const toml::table* t : rd.array_of_tables(root, "range")) {
-    rd.allow_only(*t, "range", {"function", "name", "full_scale", "unit", "accuracy"});
+    rd.allow_only(
+        *t, "range",
+        {"function", "name", "full_scale", "unit", "accuracy", "temperature_coefficient"});
     DmmRange r;
     r.function = rd.string(*t, "function", "range");
     r.name = rd.string(*t, "name", "range");
@@ -135,6 +156,18 @@ Dmm Catalogue::dmm(const std::string& id) const {
         rd.fail(v, "range.accuracy." + std::string(k.str()), "accuracy figures must be >= 0");
       }
       r.accuracy[std::string(k.str())] = {a, b};
+    }
+    if (const toml::node* tc = t->get("temperature_coefficient")) {
+      const toml::array* pair = tc->as_array();
+      if (pair == nullptr || pair->size() != 2 || !(*pair)[0].is_number() ||
+          !(*pair)[1].is_number() || !(*(*pair)[0].value<double>() >= 0.0) ||
+          !(*(*pair)[1].value<double>() >= 0.0)) {
+        rd.fail(
+            *tc, "range.temperature_coefficient",
+            "a temperature coefficient is [% of reading, % of range] per degC, two numbers >= 0");
+      }
+      r.temperature_coefficient_per_C =
+          DmmAccuracy{*(*pair)[0].value<double>(), *(*pair)[1].value<double>()};
     }
     d.ranges.push_back(std::move(r));
   }

@@ -1,6 +1,7 @@
 #include "accelcal/calibration/plan.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <cmath>
 
 #include "toml_reader.hpp"
@@ -104,37 +105,51 @@ Plan read_plan(const std::string& path, const Catalogue& catalogue) {
     return p.dmm.range(rd.string(dmm, "function", "dmm"), rd.string(dmm, "range", "dmm"));
   });
   p.dmm_interval = rd.string(dmm, "interval", "dmm");
-  p.dmm_bounds =
-      at_table(rd, dmm, "dmm", [&] { return dmm_error_bounds(p.dmm_range, p.dmm_interval); });
+  // Beyond the band where the accuracy applies, the entry's temperature coefficient adds to it.
+  const double outside_C = std::max(0.0, p.lab_half_range_C - p.dmm.tcal_half_band_C);
+  p.dmm_bounds = at_table(rd, dmm, "dmm", [&] {
+    return dmm_error_bounds(p.dmm_range, p.dmm_interval, outside_C, p.dmm.name);
+  });
   p.gain_class = class_key(rd, dmm, "gain", "dmm", p.dmm.gain_class);
   p.offset_class = class_key(rd, dmm, "offset", "dmm", p.dmm.offset_class);
-  if (p.lab_half_range_C > p.dmm.tcal_half_band_C) {
-    rd.fail_table(dmm, "lab.half_range_C",
-                  fmt::format("the lab band of +-{} degC is wider than the +-{} degC about Tcal in "
-                              "which the {} accuracy applies, and its catalogue entry gives no "
-                              "temperature coefficient for outside it",
-                              p.lab_half_range_C, p.dmm.tcal_half_band_C, p.dmm.name));
-  }
-
   const toml::table& res = rd.table(rd.required(root, "resistor", ""), "resistor");
-  rd.allow_only(res, "resistor", {"value_ohm", "tcr_ppm_per_C", "measured"});
+  rd.allow_only(res, "resistor", {"value_ohm", "tcr_ppm_per_C", "measured", "certificate"});
   p.resistor_ohm = rd.positive(res, "value_ohm", "resistor");
   p.tcr_ppm_per_C = rd.non_negative(res, "tcr_ppm_per_C", "resistor");
-  const toml::table& meas = rd.table(rd.required(res, "measured", "resistor"), "resistor.measured");
-  rd.allow_only(meas, "resistor.measured", {"catalogue", "function", "range", "interval", "class"});
-  const Dmm ohmmeter = at_table(rd, meas, "resistor.measured", [&] {
-    return catalogue.dmm(rd.string(meas, "catalogue", "resistor.measured"));
-  });
-  const std::string fn = rd.string(meas, "function", "resistor.measured");
-  const std::string rn = rd.string(meas, "range", "resistor.measured");
-  const std::string iv = rd.string(meas, "interval", "resistor.measured");
-  const DmmRange& rr = at_table(rd, meas, "resistor.measured",
-                                [&]() -> const DmmRange& { return ohmmeter.range(fn, rn); });
-  const DmmErrorBounds rb =
-      at_table(rd, meas, "resistor.measured", [&] { return dmm_error_bounds(rr, iv); });
-  p.resistor_half_width_ohm = rb.half_width(p.resistor_ohm);
-  p.resistor_instrument = ohmmeter.name + ", " + fn + " " + rn + ", " + iv;
-  p.resistor_class = class_key(rd, meas, "class", "resistor.measured", ErrorClass::systematic);
+  if (res.contains("measured") == res.contains("certificate")) {
+    rd.fail_table(res, "resistor",
+                  "say how the resistor's value is known: [resistor.measured] (by a catalogue "
+                  "DMM) or [resistor.certificate] (expanded uncertainty and coverage factor), one "
+                  "of the two");
+  }
+  if (const toml::node* c = res.get("certificate")) {
+    const toml::table& cert = rd.table(*c, "resistor.certificate");
+    rd.allow_only(cert, "resistor.certificate", {"expanded_ohm", "coverage_factor", "class"});
+    const double big_u = rd.non_negative(cert, "expanded_ohm", "resistor.certificate");
+    const double k = rd.positive(cert, "coverage_factor", "resistor.certificate");
+    p.resistor_certificate_u_ohm = big_u / k;
+    p.resistor_instrument = fmt::format("certificate, U = {} ohm (k = {})", big_u, k);
+    p.resistor_class = class_key(rd, cert, "class", "resistor.certificate", ErrorClass::systematic);
+  } else {
+    const toml::table& meas = rd.table(*res.get("measured"), "resistor.measured");
+    rd.allow_only(meas, "resistor.measured",
+                  {"catalogue", "function", "range", "interval", "class"});
+    const Dmm ohmmeter = at_table(rd, meas, "resistor.measured", [&] {
+      return catalogue.dmm(rd.string(meas, "catalogue", "resistor.measured"));
+    });
+    const std::string fn = rd.string(meas, "function", "resistor.measured");
+    const std::string rn = rd.string(meas, "range", "resistor.measured");
+    const std::string iv = rd.string(meas, "interval", "resistor.measured");
+    const DmmRange& rr = at_table(rd, meas, "resistor.measured",
+                                  [&]() -> const DmmRange& { return ohmmeter.range(fn, rn); });
+    const DmmErrorBounds rb = at_table(rd, meas, "resistor.measured", [&] {
+      return dmm_error_bounds(rr, iv, std::max(0.0, p.lab_half_range_C - ohmmeter.tcal_half_band_C),
+                              ohmmeter.name);
+    });
+    p.resistor_half_width_ohm = rb.half_width(p.resistor_ohm);
+    p.resistor_instrument = ohmmeter.name + ", " + fn + " " + rn + ", " + iv;
+    p.resistor_class = class_key(rd, meas, "class", "resistor.measured", ErrorClass::systematic);
+  }
 
   const toml::table& lev = rd.table(rd.required(root, "level", ""), "level");
   rd.allow_only(lev, "level", {"catalogue", "reading_digits", "angle_rad", "class"});

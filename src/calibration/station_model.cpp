@@ -126,8 +126,13 @@ StationModel station_model(const Plan& plan, const RunReadings& readings) {
 
   Input r = exact("R", "ohm", plan.resistor_ohm);
   r.description = "sampling resistor";
-  r.components.push_back(named(uncertainty::rectangular_component(plan.resistor_half_width_ohm),
-                               "measured with " + plan.resistor_instrument));
+  if (plan.resistor_certificate_u_ohm > 0.0) {
+    r.components.push_back(named(uncertainty::normal_component(plan.resistor_certificate_u_ohm),
+                                 plan.resistor_instrument));
+  } else {
+    r.components.push_back(named(uncertainty::rectangular_component(plan.resistor_half_width_ohm),
+                                 "measured with " + plan.resistor_instrument));
+  }
   r.components.push_back(
       named(uncertainty::rectangular_component(plan.resistor_ohm * plan.tcr_ppm_per_C * 1e-6 *
                                                plan.lab_half_range_C),
@@ -209,7 +214,9 @@ uncertainty::PublishedK1Budget published_arithmetic(const Plan& plan) {
         root_sum_of_squares(rectangular_std_uncertainty(plan.encoder.ruling_error_arcsec),
                             rectangular_std_uncertainty(plan.encoder.counting_error_arcsec)));
     in.u_resistance_ohm =
-        root_sum_of_squares(rectangular_std_uncertainty(plan.resistor_half_width_ohm),
+        root_sum_of_squares(plan.resistor_certificate_u_ohm > 0.0
+                                ? plan.resistor_certificate_u_ohm
+                                : rectangular_std_uncertainty(plan.resistor_half_width_ohm),
                             rectangular_std_uncertainty(plan.resistor_ohm * plan.tcr_ppm_per_C *
                                                         1e-6 * plan.lab_half_range_C));
   }

@@ -99,10 +99,51 @@ TEST(Plan, ReadsTheSeedStation) {
   ASSERT_TRUE(p.published);
 }
 
+// An entry with a temperature coefficient: a lab band 3 degC beyond Tcal +- 5 degC adds
+// 3 x (0.0005 % of reading + 0.0001 % of range) to the 1 year bounds (figures made up for the
+// test, not a real instrument's).
+TEST(Catalogue, TemperatureCoefficientOutsideTheBand) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "accelcal_catalogue_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "test-dmm.toml")
+      << "kind = \"dmm\"\nname = \"test DMM\"\n[[range]]\nfunction = \"dcv\"\nname = \"1 V\"\n"
+         "full_scale = 1.0\naccuracy = { 1y = [0.0040, 0.0007] }\n"
+         "temperature_coefficient = [0.0005, 0.0001]\n";
+  const Dmm d = Catalogue(dir.string()).dmm("test-dmm");
+  const auto inside = dmm_error_bounds(d.range("dcv", "1 V"), "1y", 0.0, d.name);
+  const auto outside = dmm_error_bounds(d.range("dcv", "1 V"), "1y", 3.0, d.name);
+  EXPECT_NEAR(outside.gain_relative - inside.gain_relative, 3 * 0.0005e-2, 1e-18);
+  EXPECT_NEAR(outside.offset - inside.offset, 3 * 0.0001e-2, 1e-18);
+  const Dmm k = project_catalogue().dmm("keysight-34401a");
+  EXPECT_THROW(dmm_error_bounds(k.range("dcv", "1 V"), "1y", 3.0, k.name), Error);
+}
+
+TEST(Plan, ResistorFromACertificate) {
+  std::string text = kPlanTail;
+  const std::string measured =
+      "[resistor.measured]\ncatalogue = \"keysight-34401a\"\nfunction = \"ohm4w\"\nrange = "
+      "\"1 kOhm\"\ninterval = \"1y\"\n";
+  const auto at = text.find(measured);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, measured.size(),
+               "[resistor.certificate]\nexpanded_ohm = 0.004\ncoverage_factor = 2\n");
+  const Plan p = plan_from(text);
+  EXPECT_DOUBLE_EQ(p.resistor_certificate_u_ohm, 0.002);
+  const StationModel m = station_model(p, nominal_readings(p));
+  EXPECT_EQ(m.inputs[6].components[0].distribution, uncertainty::Distribution::normal);
+  EXPECT_DOUBLE_EQ(m.inputs[6].components[0].std_uncertainty, 0.002);
+  // Both, or neither, is an error.
+  EXPECT_NE(testing::error_message([&] {
+              plan_from(std::string(kPlanTail) +
+                        "[resistor.certificate]\nexpanded_ohm = 0.004\ncoverage_factor = 2\n");
+            }).find("one of the two"),
+            std::string::npos);
+}
+
 TEST(Plan, Errors) {
   EXPECT_NE(testing::error_message([] {
               plan_from("[lab]\ntemperature_C = 23\nhalf_range_C = 8\n" + std::string(kPlanTail));
-            }).find("wider than the +-5 degC about Tcal"),
+            }).find("gives no temperature coefficient"),
             std::string::npos);
   EXPECT_NE(testing::error_message([] {
               plan_from("colour = \"red\"\n" + std::string(kPlanTail));

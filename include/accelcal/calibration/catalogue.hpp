@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,8 @@ struct DmmRange {
   double full_scale = 0.0;
   std::string unit;
   std::map<std::string, DmmAccuracy> accuracy;  ///< by interval: 24h, 90d, 1y
+  /// Added per degC outside Tcal +- tcal_half_band_C, when the entry gives it.
+  std::optional<DmmAccuracy> temperature_coefficient_per_C;
 };
 
 struct Dmm {
@@ -51,6 +54,12 @@ struct DmmErrorBounds {
 
 /// Throws accelcal::Error for an unknown interval, listing those the range has.
 DmmErrorBounds dmm_error_bounds(const DmmRange& r, const std::string& interval);
+
+/// The bounds with the temperature coefficient added for `degrees_outside` degC beyond the band
+/// where the accuracy applies. Throws accelcal::Error if that is > 0 and the range has no
+/// temperature coefficient.
+DmmErrorBounds dmm_error_bounds(const DmmRange& r, const std::string& interval,
+                                double degrees_outside, const std::string& instrument);
 
 struct Level {
   std::string id, name, source;

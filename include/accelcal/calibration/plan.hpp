@@ -44,6 +44,8 @@ struct Plan {
   double tcr_ppm_per_C = 0.0;
   std::string resistor_instrument;       ///< e.g. "Keysight 34401A, ohm4w 1 kOhm, 1y"
   double resistor_half_width_ohm = 0.0;  ///< the measuring instrument's bound at the value
+  /// From a calibration certificate instead: U / k, normal (0 when measured by a DMM).
+  double resistor_certificate_u_ohm = 0.0;
   ErrorClass resistor_class = ErrorClass::systematic;
 
   Level level;
