@@ -67,6 +67,11 @@ TEST(CliBudget, TablesAndMonteCarlo) {
   EXPECT_THAT(r.out, HasSubstr("Budget of K1 (mA/g)"));
   EXPECT_THAT(r.out, HasSubstr("Run-to-run spread against the random components alone"));
   EXPECT_THAT(r.out, HasSubstr("Monte Carlo (JCGM 101): 50000 trials"));
+  const auto j = nlohmann::json::parse(
+      run_accelcal({"budget", kPlan, "--data", kData, "--mc", "20000", "--json"}).out);
+  EXPECT_EQ(j["runs"][3]["monte_carlo"]["trials"], 20000);
+  EXPECT_NEAR(j["runs"][3]["monte_carlo"]["outputs"][0]["std_uncertainty"].get<double>(), 1.70e-5,
+              0.05e-5);  // within 3 % at 2e4 trials
   const auto nominal = run_accelcal({"budget", kPlan});
   EXPECT_EQ(nominal.status, 0) << nominal.err;
 }
