@@ -8,8 +8,8 @@ accelcal_module(model
   PUBLIC_DEPS accelcal::core)
 
 accelcal_module(fit
-  SOURCES fit/four_point.cpp
-  PUBLIC_DEPS accelcal::model)
+  SOURCES fit/four_point.cpp fit/polynomial.cpp
+  PUBLIC_DEPS accelcal::model Eigen3::Eigen)
 
 accelcal_module(uncertainty
   SOURCES

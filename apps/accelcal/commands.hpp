@@ -14,5 +14,6 @@ void add_fit_command(CLI::App& app, Action& action);
 void add_demo_command(CLI::App& app, Action& action);
 void add_uncertainty_command(CLI::App& app, Action& action);
 void add_budget_command(CLI::App& app, Action& action);
+void add_curvefit_command(CLI::App& app, Action& action);
 
 }  // namespace accelcal::cli

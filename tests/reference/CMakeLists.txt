@@ -4,3 +4,4 @@ accelcal_test(reference_seed
 accelcal_test(reference_uncertainty
   SOURCES gum_examples_test.cpp sensitivity_fd_test.cpp monte_carlo_reference_test.cpp
   LIBS accelcal::uncertainty)
+accelcal_test(reference_fit SOURCES nist_strd_test.cpp LIBS accelcal::fit)
