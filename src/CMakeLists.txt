@@ -8,8 +8,9 @@ accelcal_module(model
   PUBLIC_DEPS accelcal::core)
 
 accelcal_module(fit
-  SOURCES fit/four_point.cpp fit/polynomial.cpp
-  PUBLIC_DEPS accelcal::model Eigen3::Eigen)
+  SOURCES fit/four_point.cpp fit/n_position.cpp fit/polynomial.cpp
+  PUBLIC_DEPS accelcal::model Eigen3::Eigen
+  PRIVATE_DEPS fmt::fmt)
 
 accelcal_module(uncertainty
   SOURCES

@@ -1,0 +1,271 @@
+#include "accelcal/fit/n_position.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "accelcal/core/check.hpp"
+#include "accelcal/core/units.hpp"
+
+namespace accelcal::fit {
+
+namespace {
+
+constexpr Term kAll[] = {Term::k1, Term::k0,    Term::misalignment, Term::k2,
+                         Term::k3, Term::cross, Term::square};
+
+// The design column of a term at gravity components (a_i, a_c), a_c the across component
+// (a_p or a_o). For the pendulous-axis mounting the misalignment enters as -delta_p a_o.
+double column(Term t, double ai, double ac, bool oa) {
+  switch (t) {
+    case Term::k1:
+      return ai;
+    case Term::k0:
+      return 1.0;
+    case Term::misalignment:
+      return oa ? ac : -ac;
+    case Term::k2:
+      return ai * ai;
+    case Term::k3:
+      return ai * ai * ai;
+    case Term::cross:
+      return ai * ac;
+    case Term::square:
+      return ac * ac;
+  }
+  return 0.0;
+}
+
+// Reported unit factor from the model's own (g-based) value.
+double unit_factor(Term t) {
+  return t == Term::k1 ? 1.0 / units::milli : 1.0 / units::micro;
+}
+
+}  // namespace
+
+std::string term_key(Term t, model::Mounting m) {
+  const bool oa = m == model::Mounting::output_axis_along_head;
+  switch (t) {
+    case Term::k1:
+      return "k1_mA_per_g";
+    case Term::k0:
+      return "k0_ug";
+    case Term::misalignment:
+      return oa ? "delta_o_urad" : "delta_p_urad";
+    case Term::k2:
+      return "k2_ug_per_g2";
+    case Term::k3:
+      return "k3_ug_per_g3";
+    case Term::cross:
+      return oa ? "kip_ug_per_g2" : "kio_ug_per_g2";
+    case Term::square:
+      return oa ? "kpp_ug_per_g2" : "koo_ug_per_g2";
+  }
+  return "";
+}
+
+std::string term_name(Term t, model::Mounting m) {
+  const bool oa = m == model::Mounting::output_axis_along_head;
+  switch (t) {
+    case Term::k1:
+      return "K1";
+    case Term::k0:
+      return "K0";
+    case Term::misalignment:
+      return oa ? "delta_o" : "delta_p";
+    case Term::k2:
+      return "K2";
+    case Term::k3:
+      return "K3";
+    case Term::cross:
+      return oa ? "Kip" : "Kio";
+    case Term::square:
+      return oa ? "Kpp" : "Koo";
+  }
+  return "";
+}
+
+void NPositionOptions::validate() const {
+  check::finite(level_angle_rad, "level_angle_rad");
+  check::positive(gravity_g, "gravity_g");
+  if (!(rank_tolerance > 0.0 && rank_tolerance < 1e-2)) {
+    throw Error("rank_tolerance must lie in (0, 0.01), got " + format_number(rank_tolerance));
+  }
+}
+
+const FittedTerm* NPositionResult::find(Term t) const {
+  for (const auto& f : terms) {
+    if (f.term == t) return &f;
+  }
+  return nullptr;
+}
+
+NPositionResult fit_n_position(std::span<const double> angles_deg,
+                               std::span<const double> current_A, const NPositionOptions& options) {
+  options.validate();
+  const std::size_t n = angles_deg.size();
+  if (current_A.size() != n) throw Error("angles and outputs differ in length");
+  if (n < 3) throw Error("an N-position fit needs at least 3 positions, got " + std::to_string(n));
+  const bool oa = options.mounting == model::Mounting::output_axis_along_head;
+  const double g = options.gravity_g;
+  Eigen::MatrixXd full(static_cast<Eigen::Index>(n), 7);
+  Eigen::VectorXd y(static_cast<Eigen::Index>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    check::finite(angles_deg[i], "angle_deg");
+    check::finite(current_A[i], "output");
+    const double phi = units::deg_to_rad(angles_deg[i]) + options.level_angle_rad;
+    const double ai = g * std::sin(phi);
+    const double ac = -g * std::cos(phi);
+    for (int t = 0; t < 7; ++t) full(static_cast<Eigen::Index>(i), t) = column(kAll[t], ai, ac, oa);
+    y(static_cast<Eigen::Index>(i)) = current_A[i];
+  }
+  // Column-scaled design: the rank test is then relative to each term's own size.
+  auto scaled = [&](const std::vector<int>& cols) {
+    Eigen::MatrixXd a(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(cols.size()));
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+      a.col(static_cast<Eigen::Index>(k)) = full.col(cols[k]);
+      const double norm = a.col(static_cast<Eigen::Index>(k)).norm();
+      if (norm > 0.0) a.col(static_cast<Eigen::Index>(k)) /= norm;
+    }
+    return a;
+  };
+  auto rank_of = [&](const std::vector<int>& cols) {
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(scaled(cols));
+    qr.setThreshold(options.rank_tolerance);
+    return static_cast<std::size_t>(qr.rank());
+  };
+
+  std::vector<int> kept;
+  NPositionResult r;
+  r.positions = n;
+  if (options.terms.empty()) {
+    for (int t = 0; t < 7; ++t) {
+      std::vector<int> trial = kept;
+      trial.push_back(t);
+      if (rank_of(trial) == trial.size()) {
+        kept = trial;
+      } else {
+        r.not_identified.push_back(term_name(kAll[t], options.mounting));
+      }
+    }
+  } else {
+    for (Term t : options.terms) kept.push_back(static_cast<int>(t));
+    std::sort(kept.begin(), kept.end());
+    kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
+    if (kept.front() != static_cast<int>(Term::k1)) throw Error("the terms must include K1");
+    if (rank_of(kept) < kept.size()) {
+      std::string names;
+      for (int t : kept)
+        names += (names.empty() ? "" : ", ") + term_name(kAll[t], options.mounting);
+      throw Error(
+          fmt::format("{} positions cannot identify the terms {} together: choose fewer "
+                      "terms or add positions (the default takes the largest identifiable set)",
+                      n, names));
+    }
+    for (int t = 0; t < 7; ++t) {
+      if (std::find(kept.begin(), kept.end(), t) == kept.end()) {
+        r.not_identified.push_back(term_name(kAll[t], options.mounting));
+      }
+    }
+  }
+  const std::size_t p = kept.size();
+  if (n < p) throw Error("fewer positions than terms");
+  Eigen::MatrixXd a(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(p));
+  Eigen::VectorXd norms(static_cast<Eigen::Index>(p));
+  for (std::size_t k = 0; k < p; ++k) {
+    a.col(static_cast<Eigen::Index>(k)) = full.col(kept[k]);
+    norms(static_cast<Eigen::Index>(k)) = a.col(static_cast<Eigen::Index>(k)).norm();
+    a.col(static_cast<Eigen::Index>(k)) /= norms(static_cast<Eigen::Index>(k));
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
+  const Eigen::VectorXd beta = qr.solve(y).cwiseQuotient(norms);
+  const double k1 = beta(0);
+  if (!(std::abs(k1) > 0.0)) {
+    r.reason = "K1 came out zero: the outputs do not follow the input acceleration";
+    return r;
+  }
+  // How each unidentified term folds into the kept ones: its column's least-squares expression.
+  for (int t = 0; t < 7; ++t) {
+    if (std::find(kept.begin(), kept.end(), t) != kept.end()) continue;
+    const Eigen::VectorXd c = qr.solve(full.col(t)).cwiseQuotient(norms);
+    const Eigen::VectorXd rest = full.col(t) - a * c.cwiseProduct(norms);
+    if (rest.norm() > 1e-6 * full.col(t).norm()) continue;  // orthogonal: simply not seen
+    for (std::size_t k = 0; k < p; ++k) {
+      if (std::abs(c(static_cast<Eigen::Index>(k))) < 1e-9) continue;
+      const Term kt = kAll[kept[k]];
+      const std::string unknown = term_name(kAll[t], options.mounting);
+      if (kt == Term::k1) {
+        r.combinations.push_back(
+            fmt::format("K1 reports K1 (1 {:+.6g} {})", c(static_cast<Eigen::Index>(k)), unknown));
+      } else {
+        r.combinations.push_back(
+            fmt::format("{} reports {} {:+.6g} {}", term_name(kt, options.mounting),
+                        term_name(kt, options.mounting), c(static_cast<Eigen::Index>(k)), unknown));
+      }
+    }
+  }
+  // Residuals and their statistics.
+  const Eigen::VectorXd fitted = full(Eigen::all, kept) * beta;
+  const Eigen::VectorXd resid = y - fitted;
+  r.dof = n - p;
+  r.residuals_A.assign(resid.data(), resid.data() + n);
+  const double rss = resid.squaredNorm();
+  r.residual_std_A = r.dof > 0 ? std::sqrt(rss / static_cast<double>(r.dof)) : 0.0;
+  // (A^T A)^-1 of the scaled design from R.
+  Eigen::MatrixXd r_mat =
+      qr.matrixR()
+          .topLeftCorner(static_cast<Eigen::Index>(p), static_cast<Eigen::Index>(p))
+          .triangularView<Eigen::Upper>();
+  const Eigen::MatrixXd rinv = r_mat.triangularView<Eigen::Upper>().solve(
+      Eigen::MatrixXd::Identity(static_cast<Eigen::Index>(p), static_cast<Eigen::Index>(p)));
+  const Eigen::MatrixXd perm = qr.colsPermutation();
+  const Eigen::MatrixXd xtx_inv_scaled = perm * rinv * rinv.transpose() * perm.transpose();
+  const Eigen::MatrixXd cov_beta = norms.cwiseInverse().asDiagonal() * xtx_inv_scaled *
+                                   norms.cwiseInverse().asDiagonal() *
+                                   (r.residual_std_A * r.residual_std_A);
+  if (r.dof > 0) {
+    // Studentized residuals r_i / (s sqrt(1 - h_ii)), h the hat matrix of the scaled design.
+    const Eigen::MatrixXd h = a * xtx_inv_scaled * a.transpose();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double one_minus_h =
+          1.0 - h(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i));
+      const double t =
+          one_minus_h > 1e-12 && r.residual_std_A > 0.0
+              ? resid(static_cast<Eigen::Index>(i)) / (r.residual_std_A * std::sqrt(one_minus_h))
+              : 0.0;
+      r.studentized_residuals.push_back(t);
+      r.outliers.push_back(std::abs(t) > 3.0);
+    }
+  }
+  // Reported terms: K1 = beta_0; others beta_k / K1, by the delta method for the covariance.
+  Eigen::MatrixXd jac =
+      Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(p), static_cast<Eigen::Index>(p));
+  for (std::size_t k = 0; k < p; ++k) {
+    const Term t = kAll[kept[k]];
+    const auto kk = static_cast<Eigen::Index>(k);
+    const double f = unit_factor(t);
+    FittedTerm ft{t, term_key(t, options.mounting), term_name(t, options.mounting), 0.0,
+                  std::nullopt};
+    if (k == 0) {
+      ft.value = k1 * f;
+      jac(0, 0) = f;
+    } else {
+      ft.value = beta(kk) / k1 * f;
+      jac(kk, kk) = f / k1;
+      jac(kk, 0) = -beta(kk) / (k1 * k1) * f;
+    }
+    r.terms.push_back(ft);
+  }
+  if (r.dof > 0) {
+    r.covariance = jac * cov_beta * jac.transpose();
+    for (std::size_t k = 0; k < p; ++k) {
+      r.terms[k].std_uncertainty = std::sqrt(
+          std::max(0.0, r.covariance(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(k))));
+    }
+  }
+  r.usable = true;
+  return r;
+}
+
+}  // namespace accelcal::fit

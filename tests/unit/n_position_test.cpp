@@ -1,0 +1,162 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "accelcal/core/error.hpp"
+#include "accelcal/fit/n_position.hpp"
+
+namespace accelcal::fit {
+namespace {
+
+using model::Coefficients;
+using model::Mounting;
+
+struct Positions {
+  std::vector<double> angles_deg;
+  std::vector<double> current_A;
+};
+
+Positions simulate(const Coefficients& c, Mounting m, int n, double theta0, double g) {
+  Positions p;
+  for (int k = 0; k < n; ++k) {
+    const double deg = 360.0 * k / n;
+    p.angles_deg.push_back(deg);
+    p.current_A.push_back(model::output_current_A(
+        c, model::gravity_components(m, deg * std::numbers::pi / 180.0, theta0, g)));
+  }
+  return p;
+}
+
+// standards-notes §2: K1 = 1.2 mA/g, K0 = 50 ug, K2 = 10 ug/g^2, K3 = 2 ug/g^3, Kip = 20 ug/g^2,
+// Kpp = 0, delta_o = 100 urad: N = 8, 12, 16, 24, 36 recover every coefficient exactly (to the
+// rounding of the data, 1e-9 of the reported units here).
+TEST(NPosition, RecoversTheStandardsNotesCase) {
+  Coefficients c;
+  c.k1_A_per_g = 1.2e-3;
+  c.k0_g = 50e-6;
+  c.k2_g_per_g2 = 10e-6;
+  c.k3_g_per_g3 = 2e-6;
+  c.kip_g_per_g2 = 20e-6;
+  c.delta_o_rad = 100e-6;
+  for (int n : {8, 12, 16, 24, 36}) {
+    SCOPED_TRACE(n);
+    const auto p = simulate(c, Mounting::output_axis_along_head, n, 0.0, 1.0);
+    const auto r = fit_n_position(p.angles_deg, p.current_A, {});
+    ASSERT_TRUE(r.usable) << r.reason;
+    ASSERT_EQ(r.terms.size(), 6u);
+    EXPECT_NEAR(r.find(Term::k1)->value, 1.2, 1e-12);
+    EXPECT_NEAR(r.find(Term::k0)->value, 50.0, 1e-9);
+    EXPECT_NEAR(r.find(Term::k2)->value, 10.0, 1e-9);
+    EXPECT_NEAR(r.find(Term::k3)->value, 2.0, 1e-9);
+    EXPECT_NEAR(r.find(Term::cross)->value, 20.0, 1e-9);
+    EXPECT_NEAR(r.find(Term::misalignment)->value, 100.0, 1e-9);
+    EXPECT_EQ(r.find(Term::square), nullptr);  // Kpp is never reported by itself
+    ASSERT_EQ(r.not_identified.size(), 1u);
+    EXPECT_EQ(r.not_identified[0], "Kpp");
+    EXPECT_LT(r.residual_std_A, 1e-15);
+  }
+}
+
+// With Kpp != 0 the guard is seen at work: K0 and K2 report K0 + g^2 Kpp and K2 - Kpp, the
+// combinations say so, and asking for Kpp is refused.
+TEST(NPosition, KppIsFoldedAndTheGuardRefusesIt) {
+  Coefficients c;
+  c.k1_A_per_g = 1.0e-3;
+  c.k0_g = 50e-6;
+  c.k2_g_per_g2 = 10e-6;
+  c.kpp_g_per_g2 = 7e-6;
+  const auto p = simulate(c, Mounting::output_axis_along_head, 12, 0.0, 1.0);
+  const auto r = fit_n_position(p.angles_deg, p.current_A, {});
+  EXPECT_NEAR(r.find(Term::k0)->value, 57.0, 1e-9);
+  EXPECT_NEAR(r.find(Term::k2)->value, 3.0, 1e-9);
+  bool k0_says = false, k2_says = false;
+  for (const auto& s : r.combinations) {
+    k0_says = k0_says || s == "K0 reports K0 +1 Kpp";
+    k2_says = k2_says || s == "K2 reports K2 -1 Kpp";
+  }
+  EXPECT_TRUE(k0_says && k2_says) << r.combinations.size();
+  NPositionOptions o;
+  o.terms = {Term::k1, Term::k0, Term::k2, Term::square};
+  try {
+    fit_n_position(p.angles_deg, p.current_A, o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot identify the terms K1, K0, K2, Kpp together"),
+              std::string::npos);
+  }
+}
+
+// Four positions: only K1, K0, delta_o and K2; K3 folds into K1 and Kip is not seen.
+TEST(NPosition, FourPositionsIdentifyFourTerms) {
+  Coefficients c;
+  c.k1_A_per_g = 1.2e-3;
+  c.k3_g_per_g3 = 2e-6;
+  const auto p = simulate(c, Mounting::output_axis_along_head, 4, 0.0, 1.0);
+  const auto r = fit_n_position(p.angles_deg, p.current_A, {});
+  ASSERT_EQ(r.terms.size(), 4u);
+  EXPECT_NEAR(r.find(Term::k1)->value, 1.2000024, 1e-12);  // K1 (1 + K3), as the closed form
+  EXPECT_EQ(r.dof, 0u);
+  EXPECT_FALSE(r.terms[0].std_uncertainty);  // no residual degrees of freedom
+}
+
+// Random coefficient sets, both mountings, tilted bases, unequal angles: the identified terms
+// come back; with noise the covariance from the residuals is there and an outlier is flagged.
+TEST(NPosition, RandomCasesAndOutliers) {
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 200; ++i) {
+    Coefficients c;
+    c.k1_A_per_g = 1e-3 * (1.0 + 0.5 * u(rng));
+    c.k0_g = 1e-4 * u(rng);
+    c.k2_g_per_g2 = 1e-5 * u(rng);
+    c.k3_g_per_g3 = 1e-5 * u(rng);
+    const Mounting m =
+        i % 2 == 0 ? Mounting::output_axis_along_head : Mounting::pendulous_axis_along_head;
+    (m == Mounting::output_axis_along_head ? c.kip_g_per_g2 : c.kio_g_per_g2) = 1e-5 * u(rng);
+    (m == Mounting::output_axis_along_head ? c.delta_o_rad : c.delta_p_rad) = 1e-3 * u(rng);
+    NPositionOptions o;
+    o.mounting = m;
+    o.level_angle_rad = 1e-3 * u(rng);
+    Positions p;
+    for (int k = 0; k < 10; ++k) {
+      const double deg = 36.0 * k + 5.0 * u(rng);
+      p.angles_deg.push_back(deg);
+      p.current_A.push_back(model::output_current_A(
+          c, model::gravity_components(m, deg * std::numbers::pi / 180.0, o.level_angle_rad, 1.0)));
+    }
+    const auto r = fit_n_position(p.angles_deg, p.current_A, o);
+    ASSERT_TRUE(r.usable);
+    EXPECT_NEAR(r.find(Term::k1)->value / (c.k1_A_per_g * 1e3), 1.0, 1e-10);
+    EXPECT_NEAR(r.find(Term::k3)->value, c.k3_g_per_g3 * 1e6, 1e-6);
+    const double mis = m == Mounting::output_axis_along_head ? c.delta_o_rad : c.delta_p_rad;
+    EXPECT_NEAR(r.find(Term::misalignment)->value, mis * 1e6, 1e-6);
+  }
+  Coefficients c;
+  c.k1_A_per_g = 1e-3;
+  auto p = simulate(c, Mounting::output_axis_along_head, 24, 0.0, 1.0);
+  std::normal_distribution<double> noise(0.0, 1e-9);
+  for (auto& v : p.current_A) v += noise(rng);
+  p.current_A[5] += 50e-9;
+  const auto r = fit_n_position(p.angles_deg, p.current_A, {});
+  ASSERT_TRUE(r.terms[0].std_uncertainty);
+  EXPECT_GT(*r.terms[0].std_uncertainty, 0.0);
+  EXPECT_TRUE(r.outliers[5]);
+  int flagged = 0;
+  for (bool o : r.outliers) flagged += o ? 1 : 0;
+  EXPECT_EQ(flagged, 1);
+}
+
+TEST(NPosition, BadInput) {
+  EXPECT_THROW(fit_n_position(std::vector<double>{0, 90}, std::vector<double>{0, 1e-3}, {}), Error);
+  EXPECT_THROW(fit_n_position(std::vector<double>{0, 90, 180}, std::vector<double>{0, 1e-3}, {}),
+               Error);
+  EXPECT_THROW(
+      fit_n_position(std::vector<double>{0, 90, std::nan("")}, std::vector<double>{0, 1e-3, 0}, {}),
+      Error);
+}
+
+}  // namespace
+}  // namespace accelcal::fit
