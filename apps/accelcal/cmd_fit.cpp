@@ -1,6 +1,8 @@
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/gravity.hpp"
@@ -20,8 +22,41 @@ struct FitArgs {
   double height_m = 0.0;
   std::string mounting = "oa";
   double angle_tolerance_deg = 1e-3;
+  std::string method = "auto";
+  std::string terms;
   bool json = false;
 };
+
+std::vector<fit::Term> parse_terms(const std::string& text) {
+  std::vector<fit::Term> out;
+  std::string item;
+  std::stringstream ss(text);
+  const std::pair<const char*, fit::Term> names[] = {{"K1", fit::Term::k1},
+                                                     {"K0", fit::Term::k0},
+                                                     {"K2", fit::Term::k2},
+                                                     {"K3", fit::Term::k3},
+                                                     {"Kip", fit::Term::cross},
+                                                     {"Kio", fit::Term::cross},
+                                                     {"Kpp", fit::Term::square},
+                                                     {"Koo", fit::Term::square},
+                                                     {"delta_o", fit::Term::misalignment},
+                                                     {"delta_p", fit::Term::misalignment}};
+  while (std::getline(ss, item, ',')) {
+    bool found = false;
+    for (const auto& [name, term] : names) {
+      if (item == name) {
+        out.push_back(term);
+        found = true;
+      }
+    }
+    if (!found) {
+      throw Error("--terms: unknown term '" + item +
+                  "': expected a list of K1, K0, K2, K3, Kip, Kpp, delta_o (Kio, Koo, delta_p in "
+                  "the pa mounting)");
+    }
+  }
+  return out;
+}
 
 int run_fit(const FitArgs& a) {
   FitSettings settings;
@@ -36,10 +71,14 @@ int run_fit(const FitArgs& a) {
     settings.options.gravity_g = *a.gravity_g;
   }
 
+  settings.method = a.method == "four-point"   ? FitMethod::four_point
+                    : a.method == "n-position" ? FitMethod::n_position
+                                               : FitMethod::automatic;
+  if (!a.terms.empty()) settings.terms = parse_terms(a.terms);
   const io::TumbleData data = io::read_tumble_csv_file(a.file);
   const FitReport report = fit_tumble_data(data, settings);
   bool all_usable = true;
-  for (const auto& f : report.fits) all_usable = all_usable && f.result.usable;
+  for (const auto& f : report.fits) all_usable = all_usable && f.usable;
 
   if (a.json) {
     std::cout << fit_report_json(data, settings, report).dump(2) << '\n';
@@ -48,7 +87,8 @@ int run_fit(const FitArgs& a) {
   std::cout << "accelcal fit: " << data.file << " ("
             << (data.form == io::TumbleForm::long_form ? "long" : "wide") << " form, outputs in "
             << data.output_unit << ")\n"
-            << "  four-point closed form; ";
+            << "  method " << a.method
+            << " (four-point closed form at 0/90/180/270 deg, else N-position least squares); ";
   if (settings.resistance_ohm) std::cout << "R = " << *settings.resistance_ohm << " ohm, ";
   std::cout << "theta0 = " << settings.options.level_angle_rad
             << " rad, g = " << settings.options.gravity_g << " g_n, mounting "
@@ -56,9 +96,20 @@ int run_fit(const FitArgs& a) {
   print_fit_table(std::cout, report, settings.options.mounting);
   std::cout << "\nRepeatability per unit (Type A, s with divisor n − 1, JCGM 100 4.2):\n";
   print_summary_table(std::cout, report);
-  std::cout << "\nWhat four points cannot separate:\n";
-  for (const auto& l : fit::four_point_limitations(settings.options.mounting)) {
-    std::cout << "  - " << l << '\n';
+  bool any_four = false;
+  for (const auto& f : report.fits) {
+    any_four = any_four || f.method == "four_point";
+    if (f.n_position && !f.n_position->combinations.empty()) {
+      std::cout << "\nUnit " << f.unit << " run " << f.run << ": not identified "
+                << f.n_position->not_identified.size() << " term(s); reported combinations:\n";
+      for (const auto& c : f.n_position->combinations) std::cout << "  - " << c << '\n';
+    }
+  }
+  if (any_four) {
+    std::cout << "\nWhat four points cannot separate:\n";
+    for (const auto& l : fit::four_point_limitations(settings.options.mounting)) {
+      std::cout << "  - " << l << '\n';
+    }
   }
   return all_usable ? 0 : 1;
 }
@@ -88,6 +139,13 @@ void add_fit_command(CLI::App& app, Action& action) {
       ->check(CLI::IsMember({"oa", "pa"}));
   cmd->add_option("--angle-tolerance-deg", args->angle_tolerance_deg,
                   "How far a recorded angle may be from 0/90/180/270 deg (default 0.001)");
+  cmd->add_option("--method", args->method,
+                  "auto (default): N-position least squares for runs of 8 or more positions, else "
+                  "the four-point closed form; or four-point, n-position")
+      ->check(CLI::IsMember({"auto", "four-point", "n-position"}));
+  cmd->add_option(
+      "--terms", args->terms,
+      "N-position terms, e.g. K1,K0,K2,K3,delta_o (default: the largest identifiable set)");
   cmd->add_flag("--json", args->json, "Write JSON (docs/json.md) instead of tables");
   cmd->footer(
       "Example:\n"

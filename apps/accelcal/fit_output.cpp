@@ -11,8 +11,8 @@ namespace accelcal::cli {
 namespace {
 
 // Digits shown per reported quantity in tables (JSON always carries full precision).
-std::string format_quantity(std::size_t index, double v) {
-  return index == 0 ? fmt::format("{:.9f}", v) : fmt::format("{:.3f}", v);
+std::string format_value(const std::string& key, double v) {
+  return key == "k1_mA_per_g" ? fmt::format("{:.9f}", v) : fmt::format("{:.3f}", v);
 }
 
 std::string format_spread(double v) {
@@ -48,22 +48,48 @@ Json summary_json(const QuantitySummary& s) {
 }
 
 Json fit_json(const RunFit& f) {
-  const auto quantities = reported_quantities(f.result.mounting);
-  Json j{{"unit", f.unit}, {"run", f.run}, {"method", "four_point"}, {"usable", f.result.usable}};
-  j["reason"] = f.result.usable ? Json(nullptr) : Json(f.result.reason);
-  for (std::size_t q = 0; q < quantities.size(); ++q) {
-    j[quantities[q].key] = f.result.usable ? Json(reported_value(f.result, q)) : Json(nullptr);
+  const model::Mounting mounting = f.result.mounting;
+  Json j{{"unit", f.unit}, {"run", f.run}, {"method", f.method}, {"usable", f.usable}};
+  j["reason"] = f.usable ? Json(nullptr) : Json(f.reason);
+  if (f.method == "four_point") {
+    for (const auto& q : reported_quantities(mounting)) {
+      const KeyedValue* v = f.find(q.key);
+      j[q.key] = v != nullptr ? Json(v->value) : Json(nullptr);
+    }
+  } else {
+    Json u = Json::object();
+    for (const auto& v : f.values) {
+      j[v.key] = v.value;
+      u[v.key] = v.std_uncertainty ? Json(*v.std_uncertainty) : Json(nullptr);
+    }
+    const auto& n = *f.n_position;
+    j["std_uncertainty"] = std::move(u);
+    j["combinations"] = n.combinations;
+    j["not_identified"] = n.not_identified;
+    j["positions"] = n.positions;
+    j["dof"] = n.dof;
+    j["residual_std_uA"] = n.residual_std_A * 1e6;
+    Json res = Json::array();
+    for (double r : n.residuals_A) res.push_back(r * 1e6);
+    j["residuals_uA"] = std::move(res);
+    j["studentized_residuals"] = n.studentized_residuals;
+    Json out = Json::array();
+    for (std::size_t i = 0; i < n.outliers.size(); ++i) {
+      if (n.outliers[i]) out.push_back(i);
+    }
+    j["outliers"] = std::move(out);
   }
+  const auto quantities = reported_quantities(mounting);
   Json refs = Json::array();
   for (const auto& ref : f.references) {
-    const auto q = reference_quantity_index(ref, f.result.mounting);
+    const auto q = reference_quantity_index(ref, mounting);
     Json r{{"column", ref.column}, {"label", ref.label}};
     if (q) {
       const double value = ref.value_si * quantities[*q].from_si;
+      const KeyedValue* v = f.find(quantities[*q].key);
       r["quantity"] = quantities[*q].key;
       r["value"] = value;
-      r["difference"] =
-          f.result.usable ? Json(reported_value(f.result, *q) - value) : Json(nullptr);
+      r["difference"] = f.usable && v != nullptr ? Json(v->value - value) : Json(nullptr);
     } else {
       r["quantity"] = nullptr;
       r["value"] = ref.value_si;
@@ -97,9 +123,19 @@ Json fit_report_json(const io::TumbleData& data, const FitSettings& settings,
 
 void print_fit_table(std::ostream& out, const FitReport& report, model::Mounting mounting) {
   const auto quantities = reported_quantities(mounting);
+  // Columns: every reported key, in order of first appearance.
+  std::vector<std::string> keys;
+  for (const auto& f : report.fits) {
+    for (const auto& v : f.values) {
+      if (std::find(keys.begin(), keys.end(), v.key) == keys.end()) keys.push_back(v.key);
+    }
+  }
+  if (keys.empty()) {
+    for (const auto& q : quantities) keys.push_back(q.key);
+  }
   TextTable t;
   t.column("unit", TextTable::Align::left).column("run");
-  for (const auto& q : quantities) t.column(q.label);
+  for (const auto& k : keys) t.column(key_label(k));
   // One difference column per reference column of the file.
   std::vector<std::string> ref_columns;
   for (const auto& f : report.fits) {
@@ -114,29 +150,29 @@ void print_fit_table(std::ostream& out, const FitReport& report, model::Mounting
   bool any_unusable = false;
   for (const auto& f : report.fits) {
     std::vector<std::string> cells{f.unit, std::to_string(f.run)};
-    for (std::size_t q = 0; q < quantities.size(); ++q) {
-      cells.push_back(f.result.usable ? format_quantity(q, reported_value(f.result, q)) : "—");
+    for (const auto& k : keys) {
+      const KeyedValue* v = f.find(k);
+      cells.push_back(f.usable && v != nullptr ? format_value(k, v->value) : "—");
     }
     for (const auto& column : ref_columns) {
-      std::string cell = "";
+      std::string cell;
       for (const auto& ref : f.references) {
         const auto q = reference_quantity_index(ref, mounting);
-        if (ref.column == column && q && f.result.usable) {
-          cell =
-              format_spread(reported_value(f.result, *q) - ref.value_si * quantities[*q].from_si);
+        const KeyedValue* v = q ? f.find(quantities[*q].key) : nullptr;
+        if (ref.column == column && v != nullptr && f.usable) {
+          cell = format_spread(v->value - ref.value_si * quantities[*q].from_si);
         }
       }
       cells.push_back(cell);
     }
-    any_unusable = any_unusable || !f.result.usable;
+    any_unusable = any_unusable || !f.usable;
     t.row(std::move(cells));
   }
   t.print(out);
   if (any_unusable) {
     out << "\n  Not usable:\n";
     for (const auto& f : report.fits) {
-      if (!f.result.usable)
-        out << "    unit " << f.unit << " run " << f.run << ": " << f.result.reason << '\n';
+      if (!f.usable) out << "    unit " << f.unit << " run " << f.run << ": " << f.reason << '\n';
     }
   }
 }
@@ -153,11 +189,11 @@ void print_summary_table(std::ostream& out, const FitReport& report) {
       .column("max")
       .column("range");
   for (const auto& s : report.summaries) {
-    const std::size_t q = s.quantity == "k1_mA_per_g" ? 0 : 1;
     auto opt = [](const std::optional<double>& v) { return v ? format_spread(*v) : "—"; };
-    t.row({s.unit, s.quantity, std::to_string(s.summary.n), format_quantity(q, s.summary.mean),
-           opt(s.summary.s), opt(s.summary.s_mean), format_quantity(q, s.summary.min),
-           format_quantity(q, s.summary.max), format_spread(s.summary.range)});
+    t.row({s.unit, s.quantity, std::to_string(s.summary.n),
+           format_value(s.quantity, s.summary.mean), opt(s.summary.s), opt(s.summary.s_mean),
+           format_value(s.quantity, s.summary.min), format_value(s.quantity, s.summary.max),
+           format_spread(s.summary.range)});
   }
   t.print(out);
 }

@@ -1,8 +1,10 @@
 #include "tumble_fit.hpp"
 
 #include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
+#include <map>
 
 #include "accelcal/core/check.hpp"
 #include "accelcal/core/units.hpp"
@@ -24,6 +26,24 @@ double reported_value(const fit::FourPointResult& r, std::size_t index) {
   return si.at(index) * reported_quantities(r.mounting).at(index).from_si;
 }
 
+std::string key_label(const std::string& key) {
+  static const std::map<std::string, std::string> labels{
+      {"k1_mA_per_g", "K1 (mA/g)"},     {"k0_ug", "K0 (µg)"},
+      {"k2_ug_per_g2", "K2 (µg/g²)"},   {"k3_ug_per_g3", "K3 (µg/g³)"},
+      {"kip_ug_per_g2", "Kip (µg/g²)"}, {"kio_ug_per_g2", "Kio (µg/g²)"},
+      {"kpp_ug_per_g2", "Kpp (µg/g²)"}, {"koo_ug_per_g2", "Koo (µg/g²)"},
+      {"delta_o_urad", "δo (µrad)"},    {"delta_p_urad", "δp (µrad)"}};
+  const auto it = labels.find(key);
+  return it == labels.end() ? key : it->second;
+}
+
+const KeyedValue* RunFit::find(const std::string& key) const {
+  for (const auto& v : values) {
+    if (v.key == key) return &v;
+  }
+  return nullptr;
+}
+
 fit::FourPointOutputs four_point_outputs(const io::TumbleRun& run, double amperes_per_output_unit,
                                          double angle_tolerance_deg) {
   constexpr std::array<double, 4> nominal{0.0, 90.0, 180.0, 270.0};
@@ -32,7 +52,8 @@ fit::FourPointOutputs four_point_outputs(const io::TumbleRun& run, double ampere
     const int k = fit::four_point_position(p.angle_deg, angle_tolerance_deg);
     if (k < 0) {
       throw Error(fmt::format("angle {} deg of unit {} run {} is not a four-point position: "
-                              "expected 0, 90, 180 or 270 deg within {} deg",
+                              "expected 0, 90, 180 or 270 deg within {} deg (for other positions "
+                              "use --method n-position)",
                               p.angle_deg, run.unit, run.run, angle_tolerance_deg),
                   p.where);
     }
@@ -60,6 +81,51 @@ fit::FourPointOutputs four_point_outputs(const io::TumbleRun& run, double ampere
       at[2]->mean_output * amperes_per_output_unit, at[3]->mean_output * amperes_per_output_unit};
 }
 
+namespace {
+
+RunFit fit_four_point_run(const io::TumbleRun& run, double amperes, const FitSettings& s) {
+  RunFit f;
+  f.method = "four_point";
+  const auto outputs = four_point_outputs(run, amperes, s.options.angle_tolerance_deg);
+  f.result = fit::fit_four_point(outputs, s.options);
+  f.usable = f.result.usable;
+  f.reason = f.result.reason;
+  if (f.usable) {
+    const auto q = reported_quantities(s.options.mounting);
+    for (std::size_t k = 0; k < q.size(); ++k)
+      f.values.push_back({q[k].key, reported_value(f.result, k), {}});
+  }
+  return f;
+}
+
+RunFit fit_n_position_run(const io::TumbleRun& run, double amperes, const FitSettings& s) {
+  RunFit f;
+  f.method = "n_position";
+  f.result.mounting = s.options.mounting;
+  std::vector<double> angles, currents;
+  for (const auto& p : run.positions) {
+    angles.push_back(p.angle_deg);
+    currents.push_back(p.mean_output * amperes);
+  }
+  fit::NPositionOptions o;
+  o.level_angle_rad = s.options.level_angle_rad;
+  o.gravity_g = s.options.gravity_g;
+  o.mounting = s.options.mounting;
+  o.terms = s.terms;
+  try {
+    f.n_position = fit::fit_n_position(angles, currents, o);
+  } catch (const Error& e) {
+    if (e.where()) throw;
+    throw Error(fmt::format("unit {} run {}: {}", run.unit, run.run, e.message()), run.where);
+  }
+  f.usable = f.n_position->usable;
+  f.reason = f.n_position->reason;
+  for (const auto& t : f.n_position->terms) f.values.push_back({t.key, t.value, t.std_uncertainty});
+  return f;
+}
+
+}  // namespace
+
 FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& settings) {
   settings.options.validate();
   double amperes_per_output = 1.0;
@@ -76,13 +142,19 @@ FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& setting
 
   FitReport report;
   for (const auto& run : data.runs) {
-    const auto outputs =
-        four_point_outputs(run, amperes_per_output, settings.options.angle_tolerance_deg);
-    report.fits.push_back(
-        {run.unit, run.run, fit::fit_four_point(outputs, settings.options), run.references});
+    // Automatic: the N-position fit for runs of 8 or more positions (a multi-position tumble);
+    // otherwise the four-point closed form, which checks its four positions strictly, so that a
+    // missing or stray reading is reported rather than fitted around.
+    const bool four = settings.method == FitMethod::four_point ||
+                      (settings.method == FitMethod::automatic && run.positions.size() < 8);
+    RunFit f = four ? fit_four_point_run(run, amperes_per_output, settings)
+                    : fit_n_position_run(run, amperes_per_output, settings);
+    f.unit = run.unit;
+    f.run = run.run;
+    f.references = run.references;
+    report.fits.push_back(std::move(f));
   }
 
-  const auto quantities = reported_quantities(settings.options.mounting);
   std::vector<std::string> units_in_order;
   for (const auto& f : report.fits) {
     if (std::find(units_in_order.begin(), units_in_order.end(), f.unit) == units_in_order.end()) {
@@ -90,14 +162,21 @@ FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& setting
     }
   }
   for (const auto& unit : units_in_order) {
-    for (std::size_t q = 0; q < quantities.size(); ++q) {
+    std::vector<std::string> keys;
+    for (const auto& f : report.fits) {
+      if (f.unit != unit || !f.usable) continue;
+      for (const auto& v : f.values) {
+        if (std::find(keys.begin(), keys.end(), v.key) == keys.end()) keys.push_back(v.key);
+      }
+    }
+    for (const auto& key : keys) {
       std::vector<double> values;
       for (const auto& f : report.fits) {
-        if (f.unit == unit && f.result.usable) values.push_back(reported_value(f.result, q));
+        if (f.unit != unit || !f.usable) continue;
+        if (const KeyedValue* v = f.find(key)) values.push_back(v->value);
       }
-      if (values.empty()) continue;
-      report.summaries.push_back({unit, quantities[q].key, stats::summarize(values),
-                                  stats::population_std_deviation(values)});
+      report.summaries.push_back(
+          {unit, key, stats::summarize(values), stats::population_std_deviation(values)});
     }
   }
   return report;

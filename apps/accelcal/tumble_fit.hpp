@@ -4,25 +4,47 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "accelcal/fit/four_point.hpp"
+#include "accelcal/fit/n_position.hpp"
 #include "accelcal/io/tumble_data.hpp"
 #include "accelcal/stats/summary.hpp"
 
 namespace accelcal::cli {
 
+enum class FitMethod { automatic, four_point, n_position };
+
 struct FitSettings {
   /// Sampling resistor, ohm; required when the outputs are voltages.
   std::optional<double> resistance_ohm;
   fit::FourPointOptions options;
+  /// automatic: N-position least squares for runs of 8 or more positions, else the four-point
+  /// closed form (strict about its positions).
+  FitMethod method = FitMethod::automatic;
+  std::vector<fit::Term> terms;  ///< N-position terms; empty: the largest identifiable set
+};
+
+/// A reported value: its JSON key (with its unit, e.g. k1_mA_per_g) and value in that unit.
+struct KeyedValue {
+  std::string key;
+  double value = 0.0;
+  std::optional<double> std_uncertainty;
 };
 
 struct RunFit {
   std::string unit;
   long run = 0;
-  fit::FourPointResult result;
+  std::string method;  ///< four_point or n_position
+  bool usable = false;
+  std::string reason;
+  std::vector<KeyedValue> values;  ///< the reported coefficients, in report order
+  fit::FourPointResult result;     ///< the four-point result (method four_point)
+  std::optional<fit::NPositionResult> n_position;
   std::vector<io::ReferenceValue> references;
+
+  const KeyedValue* find(const std::string& key) const;
 };
 
 /// One reported quantity's Type A summary over the usable runs of a unit.
@@ -47,7 +69,7 @@ fit::FourPointOutputs four_point_outputs(const io::TumbleRun& run, double ampere
 /// Fits every run and summarises every unit. Throws accelcal::Error on bad input.
 FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& settings);
 
-/// Name and scale of a reported quantity: the JSON key and the factor from SI.
+/// Name and scale of a four-point reported quantity: the JSON key and the factor from SI.
 struct ReportedQuantity {
   const char* key;    ///< e.g. k1_mA_per_g
   const char* label;  ///< e.g. K1 (mA/g)
@@ -57,7 +79,10 @@ struct ReportedQuantity {
 /// The four reported quantities, in report order, for a mounting (delta_o or delta_p).
 std::vector<ReportedQuantity> reported_quantities(model::Mounting mounting);
 
-/// The value of reported quantity `index` (as ordered by reported_quantities) in its unit.
+/// The value of four-point quantity `index` (as ordered by reported_quantities) in its unit.
 double reported_value(const fit::FourPointResult& r, std::size_t index);
+
+/// The table heading of a key, e.g. "K3 (µg/g³)" for k3_ug_per_g3.
+std::string key_label(const std::string& key);
 
 }  // namespace accelcal::cli

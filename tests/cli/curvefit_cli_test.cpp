@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
@@ -60,6 +61,56 @@ TEST(CliCurvefit, BadInput) {
       run_accelcal({"curvefit", kStrd + "pontius.csv", "--x", "x", "--y", "y", "--degree", "21"})
           .status,
       2);
+}
+
+}  // namespace
+}  // namespace accelcal::testing
+
+namespace accelcal::testing {
+namespace {
+
+// examples/long-form/sn2001-12-position.csv is synthetic: K1 = 1.2 mA/g, K0 = 50 ug,
+// K2 = 10 ug/g^2, K3 = 2 ug/g^3, Kip = 20 ug/g^2, delta_o = 100 urad, 0.3 uV noise. Each
+// identified term must lie within 4 of its own standard uncertainties of the truth.
+TEST(CliNPosition, TwelvePositionExample) {
+  const auto r = run_accelcal({"fit", source_path("examples/long-form/sn2001-12-position.csv"),
+                               "--resistance-ohm", "500", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const std::map<std::string, double> truth{{"k1_mA_per_g", 1.2},    {"k0_ug", 50.0},
+                                            {"k2_ug_per_g2", 10.0},  {"k3_ug_per_g3", 2.0},
+                                            {"kip_ug_per_g2", 20.0}, {"delta_o_urad", 100.0}};
+  for (const auto& f : j["fits"]) {
+    EXPECT_EQ(f["method"], "n_position");
+    EXPECT_FALSE(f.contains("kpp_ug_per_g2"));  // never reported alone
+    EXPECT_EQ(f["combinations"].size(), 2u);
+    for (const auto& [key, value] : truth) {
+      const double u = f["std_uncertainty"][key].get<double>();
+      EXPECT_NEAR(f[key].get<double>(), value, 4 * u) << key;
+    }
+  }
+  // The repeatability summary covers every identified term.
+  EXPECT_EQ(j["summaries"].size(), 6u);
+}
+
+TEST(CliNPosition, TermsAndMethod) {
+  const std::string f = source_path("examples/long-form/sn2001-12-position.csv");
+  auto r = run_accelcal({"fit", f, "--resistance-ohm", "500", "--terms", "K1,K0,K2,Kpp"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr("cannot identify the terms K1, K0, K2, Kpp together"));
+  r = run_accelcal({"fit", f, "--resistance-ohm", "500", "--terms", "K1,K9"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr("unknown term 'K9'"));
+  r = run_accelcal({"fit", f, "--resistance-ohm", "500", "--terms", "K1,K0,delta_o", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["fits"][0]["dof"], 9);
+  // The seed's four-point table through the N-position fit: the same K1 as the closed form.
+  r = run_accelcal({"fit", source_path("examples/yu-xiong-2018/table1.csv"), "--resistance-ohm",
+                    "500", "--method", "n-position", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["fits"][0]["k1_mA_per_g"].get<double>(), 0.1998351, 1e-12);
+  EXPECT_EQ(j["fits"][0]["dof"], 0);
 }
 
 }  // namespace
