@@ -8,7 +8,7 @@ accelcal_module(model
   PUBLIC_DEPS accelcal::core)
 
 accelcal_module(fit
-  SOURCES fit/four_point.cpp fit/n_position.cpp fit/polynomial.cpp
+  SOURCES fit/four_point.cpp fit/n_position.cpp fit/polynomial.cpp fit/temperature.cpp
   PUBLIC_DEPS accelcal::model Eigen3::Eigen
   PRIVATE_DEPS fmt::fmt)
 

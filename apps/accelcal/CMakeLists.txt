@@ -16,6 +16,7 @@ add_library(accelcal_cli STATIC
   cmd_uncertainty.cpp
   cmd_budget.cpp
   cmd_curvefit.cpp
+  cmd_tempco.cpp
   budget_report.cpp
   uncertainty_output.cpp)
 target_include_directories(accelcal_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}

@@ -15,5 +15,6 @@ void add_demo_command(CLI::App& app, Action& action);
 void add_uncertainty_command(CLI::App& app, Action& action);
 void add_budget_command(CLI::App& app, Action& action);
 void add_curvefit_command(CLI::App& app, Action& action);
+void add_tempco_command(CLI::App& app, Action& action);
 
 }  // namespace accelcal::cli

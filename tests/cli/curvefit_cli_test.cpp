@@ -115,3 +115,32 @@ TEST(CliNPosition, TermsAndMethod) {
 
 }  // namespace
 }  // namespace accelcal::testing
+
+namespace accelcal::testing {
+namespace {
+
+// examples/long-form/sn3003-temperature.csv is synthetic: scale-factor TC 40 ppm/degC and bias TC
+// 2 ug/degC at 25 degC (with a 0.2 ppm/degC^2 curvature); both recovered within 4 of their
+// standard uncertainties by a quadratic.
+TEST(CliTempco, RecoversTheSyntheticCoefficients) {
+  const auto r = run_accelcal({"tempco", source_path("examples/long-form/sn3003-temperature.csv"),
+                               "--resistance-ohm", "500", "--degree", "2", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto u = nlohmann::json::parse(r.out)["units"][0];
+  EXPECT_EQ(u["runs"], 8);
+  EXPECT_NEAR(u["scale_factor_tc_ppm_per_C"].get<double>(), 40.0,
+              4 * u["scale_factor_tc_std_uncertainty"].get<double>());
+  EXPECT_NEAR(u["bias_tc_ug_per_C"].get<double>(), 2.0,
+              4 * u["bias_tc_std_uncertainty"].get<double>());
+  EXPECT_FALSE(u["k1_hysteresis_mA_per_g"].is_null());
+}
+
+TEST(CliTempco, NeedsTemperatures) {
+  const auto r = run_accelcal(
+      {"tempco", source_path("examples/yu-xiong-2018/table1.csv"), "--resistance-ohm", "500"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr("the file needs a temperature_C column"));
+}
+
+}  // namespace
+}  // namespace accelcal::testing
