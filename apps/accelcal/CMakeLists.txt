@@ -17,6 +17,7 @@ add_library(accelcal_cli STATIC
   cmd_budget.cpp
   cmd_curvefit.cpp
   cmd_tempco.cpp
+  cmd_allan.cpp
   budget_report.cpp
   uncertainty_output.cpp)
 target_include_directories(accelcal_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}

@@ -16,5 +16,6 @@ void add_uncertainty_command(CLI::App& app, Action& action);
 void add_budget_command(CLI::App& app, Action& action);
 void add_curvefit_command(CLI::App& app, Action& action);
 void add_tempco_command(CLI::App& app, Action& action);
+void add_allan_command(CLI::App& app, Action& action);
 
 }  // namespace accelcal::cli

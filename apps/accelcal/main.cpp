@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   accelcal::cli::add_budget_command(app, action);
   accelcal::cli::add_curvefit_command(app, action);
   accelcal::cli::add_tempco_command(app, action);
+  accelcal::cli::add_allan_command(app, action);
   accelcal::cli::add_demo_command(app, action);
 
   try {

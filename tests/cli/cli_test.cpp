@@ -249,7 +249,7 @@ TEST(CliUsage, BadOptionsExitTwo) {
 }
 
 TEST(CliUsage, HelpHasAnExampleForEachCommand) {
-  for (const char* cmd : {"fit", "uncertainty", "budget", "curvefit", "tempco", "demo"}) {
+  for (const char* cmd : {"fit", "uncertainty", "budget", "curvefit", "tempco", "allan", "demo"}) {
     const auto r = run_accelcal({cmd, "--help"});
     EXPECT_EQ(r.status, 0) << cmd;
     EXPECT_THAT(r.out, HasSubstr("Example:\n  accelcal " + std::string(cmd))) << cmd;

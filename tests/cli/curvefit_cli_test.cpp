@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "run_command.hpp"
 
@@ -140,6 +141,69 @@ TEST(CliTempco, NeedsTemperatures) {
       {"tempco", source_path("examples/yu-xiong-2018/table1.csv"), "--resistance-ohm", "500"});
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.err, HasSubstr("the file needs a temperature_C column"));
+}
+
+}  // namespace
+}  // namespace accelcal::testing
+
+namespace accelcal::testing {
+namespace {
+
+// White noise of 0.5 (record units) at 100 Hz written as float64: ADEV(tau) = 0.5 / sqrt(100 tau)
+// and the velocity random walk 0.5 / sqrt(100) = 0.05 per sqrt(Hz).
+TEST(CliAllan, BinaryRecordOfWhiteNoise) {
+  const std::string file = ::testing::TempDir() + "white.f64";
+  {
+    std::mt19937_64 rng(8);
+    std::normal_distribution<double> d(0.0, 0.5);
+    std::ofstream out(file, std::ios::binary);
+    for (int i = 0; i < 1 << 17; ++i) {
+      const double v = d(rng);
+      out.write(reinterpret_cast<const char*>(&v), sizeof v);
+    }
+  }
+  const auto r = run_accelcal({"allan", file, "--rate-hz", "100", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["samples"], 1 << 17);
+  for (const auto& p : j["points"]) {
+    if (p["n"].get<int>() < 2000) continue;
+    const double expected = 0.5 / std::sqrt(100.0 * p["tau_s"].get<double>());
+    const double half = 0.5 * (p["ci_high"].get<double>() - p["ci_low"].get<double>());
+    EXPECT_NEAR(p["deviation"].get<double>(), expected, 3 * half) << p["tau_s"];
+  }
+  ASSERT_FALSE(j["noise_terms"].empty());
+  EXPECT_EQ(j["noise_terms"][0]["name"], "velocity_random_walk");
+  EXPECT_NEAR(j["noise_terms"][0]["value"].get<double>(), 0.05,
+              3 * j["noise_terms"][0]["std_uncertainty"].get<double>());
+  // The same record's total and modified deviations run too.
+  EXPECT_EQ(run_accelcal({"allan", file, "--rate-hz", "100", "--kind", "totdev"}).status, 0);
+  EXPECT_EQ(run_accelcal({"allan", file, "--rate-hz", "100", "--kind", "mdev", "--taus", "decade"})
+                .status,
+            0);
+}
+
+TEST(CliAllan, BadInput) {
+  const std::string csv = ::testing::TempDir() + "short.csv";
+  std::ofstream(csv) << "a_g\n1\n2\n3\n4\n5\n6\n";
+  auto r = run_accelcal({"allan", csv, "--rate-hz", "1", "--taus", "10"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr("tau = 10 s is longer than the record allows"));
+  const std::string nan = ::testing::TempDir() + "nan.f64";
+  {
+    std::ofstream out(nan, std::ios::binary);
+    const double v[4] = {1.0, std::nan(""), 2.0, 3.0};
+    out.write(reinterpret_cast<const char*>(v), sizeof v);
+  }
+  r = run_accelcal({"allan", nan, "--rate-hz", "1"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr("sample 2 is not a finite number"));
+  const std::string odd = ::testing::TempDir() + "odd.bin";
+  std::ofstream(odd, std::ios::binary) << "12345";
+  r = run_accelcal({"allan", odd, "--rate-hz", "1"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr("8 bytes each, but the file has 5 bytes"));
+  EXPECT_EQ(run_accelcal({"allan", csv, "--rate-hz", "0"}).status, 2);
 }
 
 }  // namespace

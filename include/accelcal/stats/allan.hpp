@@ -1,0 +1,49 @@
+// The Allan family of a static record ([Riley2008], NIST SP 1065): overlapping Allan deviation,
+// modified Allan deviation and total deviation of rate data (an accelerometer's output sampled
+// at a fixed rate), and the accelerometer noise terms read from the ADEV curve
+// ([IEEE952]-style: velocity random walk on the -1/2 slope at tau = 1 s, bias instability from
+// the flat minimum / 0.664, acceleration random walk on the +1/2 slope at tau = 3 s).
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace accelcal::stats {
+
+enum class AllanKind { oadev, mdev, totdev };
+
+struct AllanPoint {
+  double tau_s = 0.0;
+  std::size_t m = 0;  ///< averaging factor, tau = m / rate
+  double deviation = 0.0;
+  std::size_t n = 0;             ///< number of terms summed
+  double edf = 0.0;              ///< equivalent degrees of freedom (white FM model)
+  std::optional<double> ci_low;  ///< 68.3 % chi-square interval from edf
+  std::optional<double> ci_high;
+};
+
+/// Averaging factors: octave (1, 2, 4, ...), decade (1, 2, 5, 10, 20, 50, ...), or all.
+std::vector<std::size_t> allan_factors(const std::string& spacing, std::size_t n_samples,
+                                       AllanKind kind);
+
+/// The deviation of `kind` at each averaging factor. Throws accelcal::Error for rate <= 0, a
+/// non-finite sample, or a factor too large for the record (naming it and the largest allowed).
+std::vector<AllanPoint> allan_deviation(std::span<const double> samples, double rate_hz,
+                                        AllanKind kind, std::span<const std::size_t> factors);
+
+struct NoiseTerm {
+  std::string name;  ///< velocity_random_walk, bias_instability, acceleration_random_walk
+  double value = 0.0;
+  double std_uncertainty = 0.0;  ///< from the confidence intervals of the points used
+  std::string unit_note;         ///< e.g. "(record unit) / sqrt(Hz)"
+  double tau_s = 0.0;            ///< where it was read
+  double slope = 0.0;            ///< local log-log slope there
+};
+
+/// Reads the noise terms from an ADEV curve: each only where the curve shows its slope.
+std::vector<NoiseTerm> noise_terms(const std::vector<AllanPoint>& adev);
+
+}  // namespace accelcal::stats

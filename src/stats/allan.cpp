@@ -1,0 +1,277 @@
+#include "accelcal/stats/allan.hpp"
+
+#include <algorithm>
+#include <boost/math/distributions/chi_squared.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <thread>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+#include "accelcal/core/check.hpp"
+
+namespace accelcal::stats {
+
+namespace {
+
+// An uninitialised buffer of doubles in transparent huge pages where the system offers them
+// (first touch of small pages costs more than the sums over them).
+class PhaseBuffer {
+ public:
+  explicit PhaseBuffer(std::size_t n) : n_(n) {
+    constexpr std::size_t kHuge = std::size_t{2} << 20;
+    const std::size_t bytes = std::max(kHuge, (n * sizeof(double) + kHuge - 1) / kHuge * kHuge);
+    p_ = static_cast<double*>(std::aligned_alloc(kHuge, bytes));
+    if (p_ == nullptr)
+      throw Error("cannot allocate " + std::to_string(bytes >> 20) + " MiB for the phase");
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    madvise(p_, bytes, MADV_HUGEPAGE);
+#endif
+  }
+  PhaseBuffer(const PhaseBuffer&) = delete;
+  PhaseBuffer& operator=(const PhaseBuffer&) = delete;
+  ~PhaseBuffer() {
+    std::free(p_);
+  }
+  double* data() {
+    return p_;
+  }
+  const double* data() const {
+    return p_;
+  }
+  double operator[](std::size_t i) const {
+    return p_[i];
+  }
+  std::size_t size() const {
+    return n_;
+  }
+
+ private:
+  double* p_ = nullptr;
+  std::size_t n_;
+};
+
+// Phase x_0 = 0, x_k = tau0 sum_{i<k} (y_i - mean): the SP 1065 §5.2 form of rate data, centred
+// so that the sums keep their digits over long records (the deviations do not see a constant).
+// Blocks of 4096 are summed in double, the running total carried in long double.
+void phase(std::span<const double> y, double tau0, PhaseBuffer& x) {
+  long double total = 0.0L;
+  for (std::size_t a = 0; a < y.size(); a += 4096) {
+    double block = 0.0;
+    for (std::size_t i = a; i < std::min(y.size(), a + 4096); ++i) block += y[i];
+    total += block;
+  }
+  const double mean = static_cast<double>(total / static_cast<long double>(y.size()));
+  long double acc = 0.0L;
+  x.data()[0] = 0.0;
+  for (std::size_t a = 0; a < y.size(); a += 4096) {
+    const std::size_t b = std::min(y.size(), a + 4096);
+    double local = 0.0;
+    const double base = static_cast<double>(acc);
+    for (std::size_t i = a; i < b; ++i) {
+      local += y[i] - mean;
+      x.data()[i + 1] = (base + local) * tau0;
+    }
+    acc += local;
+  }
+}
+
+// Sums f(i) for i in [0, n): blocks of 4096 terms summed in double across 8 lanes (a loop the
+// compiler vectorises), the block sums in long double, the blocks split over two threads in a
+// fixed way: the result does not depend on the machine's thread count.
+template <class F>
+long double split_sum(std::size_t n, F&& f) {
+  constexpr std::size_t kBlockTerms = 4096;
+  auto range = [&](std::size_t a, std::size_t b) {
+    long double total = 0.0L;
+    for (std::size_t start = a; start < b; start += kBlockTerms) {
+      const std::size_t end = std::min(b, start + kBlockTerms);
+      double lane[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+      std::size_t i = start;
+      for (; i + 8 <= end; i += 8) {
+        for (std::size_t l = 0; l < 8; ++l) lane[l] += f(i + l);
+      }
+      double tail = 0.0;
+      for (; i < end; ++i) tail += f(i);
+      total += ((lane[0] + lane[1]) + (lane[2] + lane[3])) +
+               ((lane[4] + lane[5]) + (lane[6] + lane[7])) + tail;
+    }
+    return total;
+  };
+  if (n < 400000) return range(0, n);
+  const std::size_t half = (n / 2 / kBlockTerms) * kBlockTerms;
+  long double second = 0.0L;
+  std::thread t([&] { second = range(half, n); });
+  const long double first = range(0, half);
+  t.join();
+  return first + second;
+}
+
+// SP 1065 Table 5, white FM: edf of the overlapping Allan variance.
+double edf_white_fm_oadev(double n, double m) {
+  return (3.0 * (n - 1.0) / (2.0 * m) - 2.0 * (n - 2.0) / n) * 4.0 * m * m / (4.0 * m * m + 5.0);
+}
+
+void confidence(AllanPoint& p) {
+  if (!(p.edf > 0.0) || !(p.deviation > 0.0)) return;
+  // 68.3 % two-sided: sigma^2 edf / chi2(0.8415) .. sigma^2 edf / chi2(0.1585).
+  const boost::math::chi_squared_distribution<double> chi2(p.edf);
+  const double var = p.deviation * p.deviation;
+  p.ci_low = std::sqrt(var * p.edf / boost::math::quantile(chi2, 0.84135));
+  p.ci_high = std::sqrt(var * p.edf / boost::math::quantile(chi2, 0.15865));
+}
+
+}  // namespace
+
+std::vector<std::size_t> allan_factors(const std::string& spacing, std::size_t n, AllanKind kind) {
+  // The largest factor each kind allows: oadev and totdev need N >= 2m + 1 (of rate samples),
+  // mdev N >= 3m.
+  const std::size_t max_m = kind == AllanKind::mdev ? n / 3 : (n - 1) / 2;
+  std::vector<std::size_t> out;
+  if (spacing == "octave") {
+    for (std::size_t m = 1; m <= max_m; m *= 2) out.push_back(m);
+  } else if (spacing == "decade") {
+    for (std::size_t d = 1; d <= max_m; d *= 10) {
+      for (std::size_t k : {1, 2, 5}) {
+        if (k * d <= max_m) out.push_back(k * d);
+      }
+    }
+  } else if (spacing == "all") {
+    for (std::size_t m = 1; m <= max_m; ++m) out.push_back(m);
+  } else {
+    throw Error("tau spacing must be octave, decade, all or a list, got '" + spacing + "'");
+  }
+  return out;
+}
+
+std::vector<AllanPoint> allan_deviation(std::span<const double> y, double rate_hz, AllanKind kind,
+                                        std::span<const std::size_t> factors) {
+  check::positive(rate_hz, "rate_hz");
+  if (y.size() < 3)
+    throw Error("an Allan deviation needs at least 3 samples, got " + std::to_string(y.size()));
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    if (!std::isfinite(y[i])) {
+      throw Error("sample " + std::to_string(i + 1) +
+                  " is not a finite number: the record has a gap or NaN");
+    }
+  }
+  const double tau0 = 1.0 / rate_hz;
+  PhaseBuffer x(y.size() + 1);
+  phase(y, tau0, x);
+  const std::size_t nx = x.size();
+  const auto n = static_cast<double>(y.size());
+  std::vector<AllanPoint> out;
+  for (std::size_t m : factors) {
+    const std::size_t max_m = kind == AllanKind::mdev ? y.size() / 3 : (y.size() - 1) / 2;
+    if (m < 1 || m > max_m) {
+      throw Error("tau = " + format_number(static_cast<double>(m) * tau0) +
+                  " s is longer than the record allows for this deviation: at most " +
+                  format_number(static_cast<double>(max_m) * tau0) + " s (" +
+                  std::to_string(y.size()) + " samples at " + format_number(rate_hz) + " Hz)");
+    }
+    AllanPoint p;
+    p.m = m;
+    p.tau_s = static_cast<double>(m) * tau0;
+    const double tau = p.tau_s;
+    if (kind == AllanKind::oadev) {
+      // SP 1065 eq. (11): sigma^2 = sum (x_{i+2m} - 2x_{i+m} + x_i)^2 / (2 tau^2 (N_x - 2m)).
+      p.n = nx - 2 * m;
+      const double* xp = x.data();
+      const long double s = split_sum(p.n, [xp, m](std::size_t i) {
+        const double d = xp[i + 2 * m] - 2.0 * xp[i + m] + xp[i];
+        return d * d;
+      });
+      p.deviation =
+          static_cast<double>(std::sqrt(s / (2.0L * tau * tau * static_cast<long double>(p.n))));
+      p.edf = edf_white_fm_oadev(n, static_cast<double>(m));
+    } else if (kind == AllanKind::mdev) {
+      // SP 1065 eq. (14): Mod sigma^2 = sum_j [sum_{i=j}^{j+m-1} (x_{i+2m} - 2x_{i+m} + x_i)]^2
+      // / (2 m^2 tau^2 (N_x - 3m + 1)), the inner sums by a running window.
+      p.n = nx - 3 * m + 1;
+      std::vector<double> d(nx - 2 * m);
+      for (std::size_t i = 0; i + 2 * m < nx; ++i) d[i] = x[i + 2 * m] - 2.0 * x[i + m] + x[i];
+      long double window = 0.0L;
+      for (std::size_t i = 0; i < m; ++i) window += d[i];
+      long double s = window * window;
+      for (std::size_t j = 1; j < p.n; ++j) {
+        window += static_cast<long double>(d[j + m - 1]) - d[j - 1];
+        s += window * window;
+      }
+      const long double mm = static_cast<long double>(m);
+      p.deviation = static_cast<double>(
+          std::sqrt(s / (2.0L * mm * mm * tau * tau * static_cast<long double>(p.n))));
+      p.edf = 0.0;  // no EDF model for MDEV here: no interval is given
+    } else {
+      // SP 1065 eq. (25): total variance over the phase extended by reflection at both ends,
+      // x*_{1-j} = 2x_1 - x_{1+j}, x*_{N+j} = 2x_N - x_{N-j};
+      // sigma^2 = sum_{i=2}^{N-1} (x*_{i-m} - 2x*_i + x*_{i+m})^2 / (2 tau^2 (N_x - 2)).
+      auto xs = [&](std::ptrdiff_t k) -> double {
+        const auto last = static_cast<std::ptrdiff_t>(nx) - 1;
+        if (k < 0) return 2.0 * x[0] - x[static_cast<std::size_t>(-k)];
+        if (k > last) return 2.0 * x[nx - 1] - x[static_cast<std::size_t>(2 * last - k)];
+        return x[static_cast<std::size_t>(k)];
+      };
+      p.n = nx - 2;
+      const auto mi = static_cast<std::ptrdiff_t>(m);
+      const long double s = split_sum(p.n, [&](std::size_t j) {
+        const auto i = static_cast<std::ptrdiff_t>(j) + 1;
+        const double dd = xs(i - mi) - 2.0 * xs(i) + xs(i + mi);
+        return dd * dd;
+      });
+      p.deviation =
+          static_cast<double>(std::sqrt(s / (2.0L * tau * tau * static_cast<long double>(p.n))));
+      p.edf = 1.5 * n / static_cast<double>(m);  // SP 1065 Table 11, white FM: b = 1.50, c = 0
+    }
+    confidence(p);
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::vector<NoiseTerm> noise_terms(const std::vector<AllanPoint>& a) {
+  std::vector<NoiseTerm> terms;
+  if (a.size() < 3) return terms;
+  auto slope = [&](std::size_t i) {
+    const std::size_t lo = i == 0 ? 0 : i - 1;
+    const std::size_t hi = i + 1 < a.size() ? i + 1 : i;
+    return std::log(a[hi].deviation / a[lo].deviation) / std::log(a[hi].tau_s / a[lo].tau_s);
+  };
+  auto u_of = [](const AllanPoint& p) {
+    return p.ci_low && p.ci_high ? 0.5 * (*p.ci_high - *p.ci_low) : 0.0;
+  };
+  // Velocity random walk: sigma(tau) = N / sqrt(tau); read from the first point of -1/2 slope,
+  // N = sigma(tau) sqrt(tau) (the value at tau = 1 s of the fitted line).
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double s = slope(i);
+    if (std::abs(s + 0.5) < 0.1) {
+      const double f = std::sqrt(a[i].tau_s);
+      terms.push_back({"velocity_random_walk", a[i].deviation * f, u_of(a[i]) * f,
+                       "(record unit) / sqrt(Hz)", a[i].tau_s, s});
+      break;
+    }
+  }
+  // Bias instability: the minimum where the curve is flat, divided by 0.664.
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < a.size(); ++i) {
+    if (a[i].deviation < a[best].deviation) best = i;
+  }
+  if (best > 0 && best + 1 < a.size() && std::abs(slope(best)) < 0.2) {
+    terms.push_back({"bias_instability", a[best].deviation / 0.664, u_of(a[best]) / 0.664,
+                     "(record unit)", a[best].tau_s, slope(best)});
+  }
+  // Acceleration random walk: sigma(tau) = K sqrt(tau / 3); from the last point of +1/2 slope.
+  for (std::size_t i = a.size(); i-- > 0;) {
+    const double s = slope(i);
+    if (std::abs(s - 0.5) < 0.1) {
+      const double f = std::sqrt(3.0 / a[i].tau_s);
+      terms.push_back({"acceleration_random_walk", a[i].deviation * f, u_of(a[i]) * f,
+                       "(record unit) sqrt(Hz)", a[i].tau_s, s});
+      break;
+    }
+  }
+  return terms;
+}
+
+}  // namespace accelcal::stats

@@ -1,0 +1,85 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "accelcal/core/error.hpp"
+#include "accelcal/stats/allan.hpp"
+
+namespace accelcal::stats {
+namespace {
+
+std::vector<double> white(std::size_t n, double sigma, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> d(0.0, sigma);
+  std::vector<double> y(n);
+  for (auto& v : y) v = d(rng);
+  return y;
+}
+
+// White noise of sigma at rate f: ADEV(tau) = sigma / sqrt(tau f) (SP 1065 Table 2, white FM).
+// Each point must lie within 3 of its 68 % half-widths of that line.
+TEST(Allan, WhiteNoiseFollowsSigmaOverRootTau) {
+  const double rate = 10.0;
+  const auto y = white(1 << 18, 2.0, 1);
+  const auto factors = allan_factors("octave", y.size(), AllanKind::oadev);
+  const auto a = allan_deviation(y, rate, AllanKind::oadev, factors);
+  ASSERT_GE(a.size(), 15u);
+  for (const auto& p : a) {
+    if (p.edf < 10) continue;
+    const double expected = 2.0 / std::sqrt(p.tau_s * rate);
+    ASSERT_TRUE(p.ci_low && p.ci_high);
+    EXPECT_NEAR(p.deviation, expected, 3.0 * 0.5 * (*p.ci_high - *p.ci_low)) << p.tau_s;
+    EXPECT_LT(*p.ci_low, p.deviation);
+    EXPECT_GT(*p.ci_high, p.deviation);
+  }
+}
+
+// A random walk (integrated white noise) has the +1/2 slope.
+TEST(Allan, RandomWalkHasPlusHalfSlope) {
+  auto y = white(1 << 17, 1.0, 2);
+  for (std::size_t i = 1; i < y.size(); ++i) y[i] += y[i - 1];
+  const std::vector<std::size_t> m{64, 1024};
+  const auto a = allan_deviation(y, 1.0, AllanKind::oadev, m);
+  const double slope = std::log(a[1].deviation / a[0].deviation) / std::log(1024.0 / 64.0);
+  EXPECT_NEAR(slope, 0.5, 0.1);
+}
+
+// For white FM, Mod AVAR / AVAR tends to 1/2 and the total deviation to the ADEV (SP 1065 §5.2).
+TEST(Allan, ModifiedAndTotalAgainstOverlapping) {
+  const auto y = white(1 << 17, 1.0, 3);
+  const std::vector<std::size_t> m{64};
+  const double adev = allan_deviation(y, 1.0, AllanKind::oadev, m)[0].deviation;
+  const double mdev = allan_deviation(y, 1.0, AllanKind::mdev, m)[0].deviation;
+  const double tdev = allan_deviation(y, 1.0, AllanKind::totdev, m)[0].deviation;
+  EXPECT_NEAR(mdev / adev, 1.0 / std::sqrt(2.0), 0.05);
+  EXPECT_NEAR(tdev / adev, 1.0, 0.05);
+}
+
+// The velocity random walk of white noise sigma at rate f is sigma / sqrt(f) per sqrt(Hz).
+TEST(Allan, NoiseTermOfWhiteNoise) {
+  const double rate = 100.0;
+  const auto y = white(1 << 18, 0.5, 4);
+  const auto a = allan_deviation(y, rate, AllanKind::oadev,
+                                 allan_factors("octave", y.size(), AllanKind::oadev));
+  const auto terms = noise_terms(a);
+  ASSERT_FALSE(terms.empty());
+  EXPECT_EQ(terms[0].name, "velocity_random_walk");
+  EXPECT_NEAR(terms[0].value, 0.5 / std::sqrt(rate), 3 * terms[0].std_uncertainty + 1e-12);
+}
+
+TEST(Allan, BadInput) {
+  const auto y = white(100, 1.0, 5);
+  const std::vector<std::size_t> too_long{60};
+  EXPECT_THROW(allan_deviation(y, 1.0, AllanKind::oadev, too_long), Error);
+  std::vector<double> gap = y;
+  gap[7] = std::nan("");
+  const std::vector<std::size_t> one{1};
+  EXPECT_THROW(allan_deviation(gap, 1.0, AllanKind::oadev, one), Error);
+  EXPECT_THROW(allan_deviation(y, 0.0, AllanKind::oadev, one), Error);
+  EXPECT_THROW(allan_factors("weekly", 100, AllanKind::oadev), Error);
+}
+
+}  // namespace
+}  // namespace accelcal::stats
