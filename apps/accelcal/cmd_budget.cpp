@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <iomanip>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -51,7 +52,7 @@ int run_budget(const BudgetArgs& a) {
     add_run_monte_carlo(plan, report, *a.mc, a.seed);
   }
   if (a.json) {
-    std::cout << budget_json(plan, catalogue, report).dump(2) << '\n';
+    std::cout << std::setw(2) << budget_json(plan, catalogue, report) << '\n';
   } else {
     print_budget_report(std::cout, plan, report);
   }

@@ -1,6 +1,7 @@
 // `accelcal curvefit FILE --x COL --y COL --degree N`: polynomial least squares of two columns.
 #include <fmt/format.h>
 
+#include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -84,7 +85,7 @@ int run_curvefit(const CurvefitArgs& a) {
         {"covariance", std::move(cov)},
         {"residual_std", f.residual_std},
         {"condition", f.condition}};
-    std::cout << j.dump(2) << '\n';
+    std::cout << std::setw(2) << j << '\n';
     return f.usable ? 0 : 1;
   }
   std::cout << "accelcal curvefit: " << a.file << ", " << a.y << " = B0 + B1 " << a.x

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -271,7 +272,7 @@ int run_demo(const DemoArgs& a) {
     j["proper_budget"] = propagation_json(proper_model, proper_model.options, proper);
     j["station_budget"] =
         budget_json(station.plan, calibration::Catalogue(ACCELCAL_CATALOGUE_DIR), station.report);
-    std::cout << j.dump(2) << '\n';
+    std::cout << std::setw(2) << j << '\n';
     return 0;
   }
 

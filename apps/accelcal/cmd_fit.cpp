@@ -1,3 +1,4 @@
+#include <iomanip>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -81,7 +82,7 @@ int run_fit(const FitArgs& a) {
   for (const auto& f : report.fits) all_usable = all_usable && f.usable;
 
   if (a.json) {
-    std::cout << fit_report_json(data, settings, report).dump(2) << '\n';
+    std::cout << std::setw(2) << fit_report_json(data, settings, report) << '\n';
     return all_usable ? 0 : 1;
   }
   std::cout << "accelcal fit: " << data.file << " ("

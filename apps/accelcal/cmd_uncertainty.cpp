@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
+#include <iomanip>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -75,7 +76,7 @@ int run_uncertainty(const UncertaintyArgs& a) {
   if (a.json) {
     auto j = propagation_json(model, options, result);
     if (mc) j["monte_carlo"] = monte_carlo_json(*mc);
-    std::cout << j.dump(2) << '\n';
+    std::cout << std::setw(2) << j << '\n';
   } else {
     print_propagation(std::cout, model, options, result);
     if (mc) print_monte_carlo(std::cout, result, *mc);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <map>
+#include <unordered_map>
 
 #include "accelcal/core/check.hpp"
 #include "accelcal/core/units.hpp"
@@ -155,25 +156,28 @@ FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& setting
     report.fits.push_back(std::move(f));
   }
 
+  // Group the runs by unit once (files may hold thousands of units).
   std::vector<std::string> units_in_order;
-  for (const auto& f : report.fits) {
-    if (std::find(units_in_order.begin(), units_in_order.end(), f.unit) == units_in_order.end()) {
-      units_in_order.push_back(f.unit);
-    }
+  std::unordered_map<std::string, std::vector<std::size_t>> runs_of;
+  for (std::size_t i = 0; i < report.fits.size(); ++i) {
+    auto [it, inserted] = runs_of.try_emplace(report.fits[i].unit);
+    if (inserted) units_in_order.push_back(report.fits[i].unit);
+    it->second.push_back(i);
   }
   for (const auto& unit : units_in_order) {
+    const auto& idx = runs_of[unit];
     std::vector<std::string> keys;
-    for (const auto& f : report.fits) {
-      if (f.unit != unit || !f.usable) continue;
-      for (const auto& v : f.values) {
+    for (std::size_t i : idx) {
+      if (!report.fits[i].usable) continue;
+      for (const auto& v : report.fits[i].values) {
         if (std::find(keys.begin(), keys.end(), v.key) == keys.end()) keys.push_back(v.key);
       }
     }
     for (const auto& key : keys) {
       std::vector<double> values;
-      for (const auto& f : report.fits) {
-        if (f.unit != unit || !f.usable) continue;
-        if (const KeyedValue* v = f.find(key)) values.push_back(v->value);
+      for (std::size_t i : idx) {
+        if (!report.fits[i].usable) continue;
+        if (const KeyedValue* v = report.fits[i].find(key)) values.push_back(v->value);
       }
       report.summaries.push_back(
           {unit, key, stats::summarize(values), stats::population_std_deviation(values)});
