@@ -4,6 +4,7 @@
 #include <boost/math/distributions/chi_squared.hpp>
 #include <cmath>
 #include <cstdlib>
+#include <memory>
 #include <thread>
 
 #if defined(__linux__)
@@ -161,6 +162,9 @@ std::vector<AllanPoint> allan_deviation(std::span<const double> y, double rate_h
   PhaseBuffer x(y.size() + 1);
   phase(y, tau0, x);
   const std::size_t nx = x.size();
+  std::unique_ptr<PhaseBuffer> second_diff;  // mdev: reused for every tau
+  std::unique_ptr<PhaseBuffer> extended;     // totdev: the reflected phase, built once
+  std::size_t ext_margin = 0;
   const auto n = static_cast<double>(y.size());
   std::vector<AllanPoint> out;
   for (std::size_t m : factors) {
@@ -188,16 +192,39 @@ std::vector<AllanPoint> allan_deviation(std::span<const double> y, double rate_h
       p.edf = edf_white_fm_oadev(n, static_cast<double>(m));
     } else if (kind == AllanKind::mdev) {
       // SP 1065 eq. (14): Mod sigma^2 = sum_j [sum_{i=j}^{j+m-1} (x_{i+2m} - 2x_{i+m} + x_i)]^2
-      // / (2 m^2 tau^2 (N_x - 3m + 1)), the inner sums by a running window.
+      // / (2 m^2 tau^2 (N_x - 3m + 1)). The second differences go into one reused buffer; the
+      // inner sums run as a sliding window, each of two halves started afresh.
       p.n = nx - 3 * m + 1;
-      std::vector<double> d(nx - 2 * m);
-      for (std::size_t i = 0; i + 2 * m < nx; ++i) d[i] = x[i + 2 * m] - 2.0 * x[i + m] + x[i];
-      long double window = 0.0L;
-      for (std::size_t i = 0; i < m; ++i) window += d[i];
-      long double s = window * window;
-      for (std::size_t j = 1; j < p.n; ++j) {
-        window += static_cast<long double>(d[j + m - 1]) - d[j - 1];
-        s += window * window;
+      const std::size_t nd = nx - 2 * m;
+      if (!second_diff) second_diff = std::make_unique<PhaseBuffer>(nx);
+      double* d = second_diff->data();
+      const double* xp = x.data();
+      for (std::size_t i = 0; i < nd; ++i) d[i] = xp[i + 2 * m] - 2.0 * xp[i + m] + xp[i];
+      auto windows = [d, m](std::size_t j0, std::size_t j1) {
+        double window = 0.0;
+        for (std::size_t i = j0; i < j0 + m; ++i) window += d[i];
+        long double s = 0.0L;
+        double block = window * window;
+        for (std::size_t j = j0 + 1; j < j1; ++j) {
+          window += d[j + m - 1] - d[j - 1];
+          block += window * window;
+          if (((j - j0) & 4095) == 0) {
+            s += block;
+            block = 0.0;
+          }
+        }
+        return s + block;
+      };
+      long double s = 0.0L;
+      if (p.n < 400000) {
+        s = windows(0, p.n);
+      } else {
+        const std::size_t half = p.n / 2;
+        long double second = 0.0L;
+        std::thread t([&] { second = windows(half, p.n); });
+        s = windows(0, half) + 0.0L;
+        t.join();
+        s += second;
       }
       const long double mm = static_cast<long double>(m);
       p.deviation = static_cast<double>(
@@ -207,17 +234,32 @@ std::vector<AllanPoint> allan_deviation(std::span<const double> y, double rate_h
       // SP 1065 eq. (25): total variance over the phase extended by reflection at both ends,
       // x*_{1-j} = 2x_1 - x_{1+j}, x*_{N+j} = 2x_N - x_{N-j};
       // sigma^2 = sum_{i=2}^{N-1} (x*_{i-m} - 2x*_i + x*_{i+m})^2 / (2 tau^2 (N_x - 2)).
-      auto xs = [&](std::ptrdiff_t k) -> double {
+      // The extension by the largest m is built once; each tau is then the ADEV loop on it.
+      if (!extended) {
+        std::size_t largest = 0;
+        for (std::size_t f : factors) largest = std::max(largest, f);
+        ext_margin = largest;
+        extended = std::make_unique<PhaseBuffer>(nx + 2 * largest);
+        double* e = extended->data();
         const auto last = static_cast<std::ptrdiff_t>(nx) - 1;
-        if (k < 0) return 2.0 * x[0] - x[static_cast<std::size_t>(-k)];
-        if (k > last) return 2.0 * x[nx - 1] - x[static_cast<std::size_t>(2 * last - k)];
-        return x[static_cast<std::size_t>(k)];
-      };
+        for (std::ptrdiff_t k = -static_cast<std::ptrdiff_t>(largest);
+             k <= last + static_cast<std::ptrdiff_t>(largest); ++k) {
+          double v;
+          if (k < 0) {
+            v = 2.0 * x[0] - x[static_cast<std::size_t>(-k)];
+          } else if (k > last) {
+            v = 2.0 * x[nx - 1] - x[static_cast<std::size_t>(2 * last - k)];
+          } else {
+            v = x[static_cast<std::size_t>(k)];
+          }
+          e[k + static_cast<std::ptrdiff_t>(largest)] = v;
+        }
+      }
       p.n = nx - 2;
-      const auto mi = static_cast<std::ptrdiff_t>(m);
-      const long double s = split_sum(p.n, [&](std::size_t j) {
-        const auto i = static_cast<std::ptrdiff_t>(j) + 1;
-        const double dd = xs(i - mi) - 2.0 * xs(i) + xs(i + mi);
+      // x*_i for i = 1 .. N_x - 2 (0-based), at offset ext_margin in the extended buffer.
+      const double* e = extended->data() + ext_margin + 1;
+      const long double s = split_sum(p.n, [e, m](std::size_t j) {
+        const double dd = e[j - m] - 2.0 * e[j] + e[j + m];
         return dd * dd;
       });
       p.deviation =
