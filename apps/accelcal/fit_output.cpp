@@ -73,6 +73,12 @@ Json fit_json(const RunFit& f) {
     for (double r : n.residuals_A) res.push_back(r * 1e6);
     j["residuals_uA"] = std::move(res);
     j["studentized_residuals"] = n.studentized_residuals;
+    Json harmonics = Json::array();
+    for (std::size_t k = 0; k < n.residual_harmonics_A.size(); ++k) {
+      harmonics.push_back(
+          Json{{"harmonic", k + 1}, {"amplitude_uA", n.residual_harmonics_A[k] * 1e6}});
+    }
+    j["residual_harmonics"] = std::move(harmonics);
     Json out = Json::array();
     for (std::size_t i = 0; i < n.outliers.size(); ++i) {
       if (n.outliers[i]) out.push_back(i);

@@ -238,6 +238,18 @@ NPositionResult fit_n_position(std::span<const double> angles_deg,
       r.outliers.push_back(std::abs(t) > 3.0);
     }
   }
+  // Harmonic content of the residuals: least squares of the residuals on cos k theta, sin k theta.
+  const std::size_t k_max = std::min<std::size_t>(8, (n - 1) / 2);
+  for (std::size_t k = 1; k <= k_max; ++k) {
+    Eigen::MatrixXd h(static_cast<Eigen::Index>(n), 2);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double th = static_cast<double>(k) * units::deg_to_rad(angles_deg[i]);
+      h(static_cast<Eigen::Index>(i), 0) = std::cos(th);
+      h(static_cast<Eigen::Index>(i), 1) = std::sin(th);
+    }
+    const Eigen::Vector2d ab = h.colPivHouseholderQr().solve(resid);
+    r.residual_harmonics_A.push_back(ab.norm());
+  }
   // Reported terms: K1 = beta_0; others beta_k / K1, by the delta method for the covariance.
   Eigen::MatrixXd jac =
       Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(p), static_cast<Eigen::Index>(p));

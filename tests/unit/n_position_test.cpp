@@ -149,6 +149,28 @@ TEST(NPosition, RandomCasesAndOutliers) {
   EXPECT_EQ(flagged, 1);
 }
 
+// A dividing-head error of 4 arcsec at the 6th harmonic of the angle (an encoder's periodic
+// error) leaves the model's terms alone and shows in the residuals at harmonic 6: the output
+// error is K1 g cos(theta) e(theta), whose 5th and 7th harmonics carry it (amplitude K1 e / 2).
+TEST(NPosition, AngleErrorShowsInTheResidualHarmonics) {
+  Coefficients c;
+  c.k1_A_per_g = 1e-3;
+  Positions p;
+  const double e = 4.0 * std::numbers::pi / 648000.0;
+  for (int k = 0; k < 36; ++k) {
+    const double th = 10.0 * k * std::numbers::pi / 180.0;
+    p.angles_deg.push_back(10.0 * k);
+    p.current_A.push_back(
+        model::output_current_A(c, model::gravity_components(Mounting::output_axis_along_head,
+                                                             th + e * std::sin(6 * th), 0.0, 1.0)));
+  }
+  const auto r = fit_n_position(p.angles_deg, p.current_A, {});
+  ASSERT_EQ(r.residual_harmonics_A.size(), 8u);
+  EXPECT_NEAR(r.residual_harmonics_A[4], 1e-3 * e / 2, 1e-3 * e * 0.05);  // harmonic 5
+  EXPECT_NEAR(r.residual_harmonics_A[6], 1e-3 * e / 2, 1e-3 * e * 0.05);  // harmonic 7
+  EXPECT_LT(r.residual_harmonics_A[1], 1e-3 * e * 0.01);                  // harmonic 2: fitted
+}
+
 TEST(NPosition, BadInput) {
   EXPECT_THROW(fit_n_position(std::vector<double>{0, 90}, std::vector<double>{0, 1e-3}, {}), Error);
   EXPECT_THROW(fit_n_position(std::vector<double>{0, 90, 180}, std::vector<double>{0, 1e-3}, {}),

@@ -59,6 +59,10 @@ struct NPositionResult {
   std::vector<double> residuals_A;            ///< per position, data order
   std::vector<double> studentized_residuals;  ///< per position (empty without dof)
   std::vector<bool> outliers;                 ///< |studentized| > 3
+  /// Amplitude (A) of harmonics k = 1, 2, ... of the residuals against the indexing angle, up to
+  /// the highest the positions resolve ((N - 1) / 2, at most 8). Harmonics the model's own terms
+  /// span come out near zero; a dividing head's angle error shows at the others.
+  std::vector<double> residual_harmonics_A;
   /// The covariance of the reported terms (in their units); empty without residual dof.
   Eigen::MatrixXd covariance;
 
