@@ -6,3 +6,7 @@ accelcal_warnings(bench_fit)
 add_executable(bench_monte_carlo monte_carlo_bench.cpp)
 target_link_libraries(bench_monte_carlo PRIVATE accelcal::uncertainty benchmark::benchmark)
 accelcal_warnings(bench_monte_carlo)
+
+add_executable(bench_analysis analysis_bench.cpp)
+target_link_libraries(bench_analysis PRIVATE accelcal::fit accelcal::stats benchmark::benchmark)
+accelcal_warnings(bench_analysis)
