@@ -120,7 +120,7 @@ int run_fit(const FitArgs& a) {
 void add_fit_command(CLI::App& app, Action& action) {
   auto args = std::make_shared<FitArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "fit", "Fit K1, K0, K2 and the misalignment of every run in a tumble data file");
+      "fit", "Fit the static model to every run of a tumble data file (four-point or N-position)");
   cmd->add_option("FILE", args->file, "Tumble data, long or wide form CSV (docs/formats.md)")
       ->required();
   cmd->add_option("--resistance-ohm", args->resistance_ohm,

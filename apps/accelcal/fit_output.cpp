@@ -79,6 +79,11 @@ Json fit_json(const RunFit& f) {
           Json{{"harmonic", k + 1}, {"amplitude_uA", n.residual_harmonics_A[k] * 1e6}});
     }
     j["residual_harmonics"] = std::move(harmonics);
+    j["hysteresis"] = f.hysteresis ? Json{{"pairs", f.hysteresis->pairs},
+                                          {"largest_ug", f.hysteresis->largest_ug},
+                                          {"at_angle_deg", f.hysteresis->at_angle_deg},
+                                          {"mean_ug", f.hysteresis->mean_ug}}
+                                   : Json(nullptr);
     Json out = Json::array();
     for (std::size_t i = 0; i < n.outliers.size(); ++i) {
       if (n.outliers[i]) out.push_back(i);

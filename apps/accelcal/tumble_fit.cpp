@@ -121,6 +121,29 @@ RunFit fit_n_position_run(const io::TumbleRun& run, double amperes, const FitSet
   }
   f.usable = f.n_position->usable;
   f.reason = f.n_position->reason;
+  // Hysteresis between the forward and reverse sequences at the angles both visit.
+  if (f.usable) {
+    const double k1_A_per_g = f.n_position->terms.front().value * units::milli;
+    SequenceHysteresis h;
+    double sum = 0.0;
+    for (const auto& fw : run.positions) {
+      if (fw.direction != "forward") continue;
+      for (const auto& rv : run.positions) {
+        if (rv.direction != "reverse" || std::abs(rv.angle_deg - fw.angle_deg) > 1e-9) continue;
+        const double d_ug = (rv.mean_output - fw.mean_output) * amperes / k1_A_per_g / units::micro;
+        ++h.pairs;
+        sum += d_ug;
+        if (std::abs(d_ug) >= std::abs(h.largest_ug)) {
+          h.largest_ug = d_ug;
+          h.at_angle_deg = fw.angle_deg;
+        }
+      }
+    }
+    if (h.pairs > 0) {
+      h.mean_ug = sum / static_cast<double>(h.pairs);
+      f.hysteresis = h;
+    }
+  }
   for (const auto& t : f.n_position->terms) f.values.push_back({t.key, t.value, t.std_uncertainty});
   return f;
 }

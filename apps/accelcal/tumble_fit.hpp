@@ -33,6 +33,14 @@ struct KeyedValue {
   std::optional<double> std_uncertainty;
 };
 
+/// Forward against reverse sequence at the same angles: (I_reverse - I_forward) / K1.
+struct SequenceHysteresis {
+  std::size_t pairs = 0;
+  double largest_ug = 0.0;  ///< the largest in magnitude
+  double at_angle_deg = 0.0;
+  double mean_ug = 0.0;
+};
+
 struct RunFit {
   std::string unit;
   long run = 0;
@@ -42,6 +50,7 @@ struct RunFit {
   std::vector<KeyedValue> values;  ///< the reported coefficients, in report order
   fit::FourPointResult result;     ///< the four-point result (method four_point)
   std::optional<fit::NPositionResult> n_position;
+  std::optional<SequenceHysteresis> hysteresis;  ///< when forward and reverse share angles
   std::vector<io::ReferenceValue> references;
 
   const KeyedValue* find(const std::string& key) const;

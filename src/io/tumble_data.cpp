@@ -138,12 +138,15 @@ TumbleData read_long(const CsvTable& t) {
   const std::size_t c_angle = required_column(t, "angle_deg", form);
   std::optional<std::size_t> c_output;
   std::optional<std::size_t> c_temp;
+  std::optional<std::size_t> c_direction;
   units::ElectricalUnit unit{};
   for (std::size_t i = 0; i < t.header.fields.size(); ++i) {
     const std::string& name = t.header.fields[i].text;
     if (i == c_unit || i == c_run || i == c_angle) continue;
     if (name == "temperature_C") {
       c_temp = i;
+    } else if (name == "direction") {
+      c_direction = i;
     } else if (name.starts_with("output_")) {
       if (c_output) {
         throw Error("a second output column '" + name + "': the long form has exactly one",
@@ -154,7 +157,7 @@ TumbleData read_long(const CsvTable& t) {
     } else {
       throw Error("unknown column '" + name +
                       "': the long form has unit, run, angle_deg, output_<unit> and optionally "
-                      "temperature_C",
+                      "temperature_C and direction",
                   t.where(t.header, i));
     }
   }
@@ -177,6 +180,14 @@ TumbleData read_long(const CsvTable& t) {
     const long run = parse_integer(t, row, c_run, 1, kMaxRun);
     const double angle = parse_number(t, row, c_angle);
     const double output = parse_number(t, row, *c_output) * unit.to_si;
+    std::string direction;
+    if (c_direction) {
+      direction = row.fields[*c_direction].text;
+      if (direction != "forward" && direction != "reverse") {
+        throw Error("'" + direction + "' is not a direction: expected forward or reverse",
+                    t.where(row, *c_direction));
+      }
+    }
     auto [it, inserted] = run_index.try_emplace({unit_id, run}, data.runs.size());
     if (inserted) {
       TumbleRun r;
@@ -189,7 +200,8 @@ TumbleData read_long(const CsvTable& t) {
     auto& positions = accumulators[it->second];
     PositionAccumulator* acc = nullptr;
     for (auto& p : positions) {
-      if (std::abs(reduced_angle_deg(p.reading.angle_deg) - reduced_angle_deg(angle)) <= 1e-9) {
+      if (std::abs(reduced_angle_deg(p.reading.angle_deg) - reduced_angle_deg(angle)) <= 1e-9 &&
+          p.reading.direction == direction) {
         acc = &p;
       }
     }
@@ -197,6 +209,7 @@ TumbleData read_long(const CsvTable& t) {
       positions.emplace_back();
       acc = &positions.back();
       acc->reading.angle_deg = angle;
+      acc->reading.direction = direction;
       acc->reading.where = t.where(row, c_angle);
     }
     acc->outputs.push_back(output);

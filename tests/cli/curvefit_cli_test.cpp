@@ -208,3 +208,27 @@ TEST(CliAllan, BadInput) {
 
 }  // namespace
 }  // namespace accelcal::testing
+
+namespace accelcal::testing {
+namespace {
+
+// examples/long-form/sn4004-forward-reverse.csv is synthetic: the reverse sequence reads 3 ug
+// higher at every angle; with 0.2 uV noise on 0.5 V per g the mean of 8 pairs is within 0.3 ug.
+TEST(CliNPosition, ForwardReverseHysteresis) {
+  const auto r = run_accelcal({"fit", source_path("examples/long-form/sn4004-forward-reverse.csv"),
+                               "--resistance-ohm", "500", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto f = nlohmann::json::parse(r.out)["fits"][0];
+  EXPECT_EQ(f["positions"], 16);
+  EXPECT_EQ(f["hysteresis"]["pairs"], 8);
+  EXPECT_NEAR(f["hysteresis"]["mean_ug"].get<double>(), 3.0, 0.3);
+  const std::string bad = ::testing::TempDir() + "direction.csv";
+  std::ofstream(bad) << "unit,run,angle_deg,direction,output_V\nA,1,0,sideways,0.1\n";
+  const auto e = run_accelcal({"fit", bad, "--resistance-ohm", "500"});
+  EXPECT_EQ(e.status, 2);
+  EXPECT_THAT(e.err,
+              HasSubstr("direction.csv:2:11 (field 'direction'): 'sideways' is not a direction"));
+}
+
+}  // namespace
+}  // namespace accelcal::testing

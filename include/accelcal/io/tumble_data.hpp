@@ -22,7 +22,8 @@ struct PositionReading {
   std::optional<double> s_output;  ///< scatter of the rows, divisor n - 1; absent for one row
   std::size_t samples = 0;
   std::optional<double> temperature_C;  ///< mean of the rows' temperature_C, when given
-  SourceLocation where;                 ///< first row of this position, angle field
+  std::string direction;  ///< "forward" or "reverse" sequence, when the file says; else empty
+  SourceLocation where;   ///< first row of this position, angle field
 };
 
 /// A value given in the file for comparison only (e.g. K1_paper_mA_per_g): never used in fits.
