@@ -227,7 +227,7 @@ TEST(CliNPosition, ForwardReverseHysteresis) {
   const auto e = run_accelcal({"fit", bad, "--resistance-ohm", "500"});
   EXPECT_EQ(e.status, 2);
   EXPECT_THAT(e.err,
-              HasSubstr("direction.csv:2:11 (field 'direction'): 'sideways' is not a direction"));
+              HasSubstr("direction.csv:2:7 (field 'direction'): 'sideways' is not a direction"));
 }
 
 }  // namespace
