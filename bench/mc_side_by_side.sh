@@ -13,12 +13,13 @@ ACCELCAL="$BUILD/apps/accelcal/accelcal"
 MODEL=examples/yu-xiong-2018/k1-proper.toml
 PYTHON=/usr/bin/python3
 
+scripts/install-deps --bench >/dev/null
 if [ ! -x "$ACCELCAL" ]; then
     cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
     cmake --build "$BUILD" --target accelcal
 fi
 if ! "$PYTHON" -c "import numpy" 2>/dev/null; then
-    echo "mc_side_by_side: NumPy is missing; run: scripts/install-deps --bench" >&2
+    echo "mc_side_by_side: NumPy is still missing after scripts/install-deps --bench" >&2
     exit 2
 fi
 
