@@ -9,3 +9,4 @@ accelcal_test(unit_uncertainty
           model_file_test.cpp monte_carlo_test.cpp
   LIBS accelcal::uncertainty)
 accelcal_test(unit_calibration SOURCES calibration_test.cpp LIBS accelcal::calibration accelcal::fit)
+accelcal_test(unit_robustness SOURCES robustness_test.cpp LIBS accelcal::uncertainty accelcal::io)
