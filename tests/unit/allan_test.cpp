@@ -69,6 +69,33 @@ TEST(Allan, NoiseTermOfWhiteNoise) {
   EXPECT_NEAR(terms[0].value, 0.5 / std::sqrt(rate), 3 * terms[0].std_uncertainty + 1e-12);
 }
 
+// White noise plus a rate random walk: the rate's increments per sample have standard deviation
+// K sqrt(tau0), and on the +1/2 slope ADEV(tau) = K sqrt(tau / 3) (IEEE Std 952 annex C), so the
+// acceleration random walk read there is K, within its stated uncertainty (three times: the
+// intervals are 68 %).
+TEST(Allan, AccelerationRandomWalkOfASimulatedRecord) {
+  const double rate = 10.0;
+  const double k = 0.02;
+  std::mt19937_64 rng(6);
+  std::normal_distribution<double> w(0.0, 0.01), step(0.0, k * std::sqrt(1.0 / rate));
+  std::vector<double> y(1 << 18);
+  double walk = 0.0;
+  for (auto& v : y) {
+    walk += step(rng);
+    v = w(rng) + walk;
+  }
+  const auto a = allan_deviation(y, rate, AllanKind::oadev,
+                                 allan_factors("octave", y.size(), AllanKind::oadev));
+  const auto terms = noise_terms(a);
+  const NoiseTerm* arw = nullptr;
+  for (const auto& t : terms) {
+    if (t.name == "acceleration_random_walk") arw = &t;
+  }
+  ASSERT_NE(arw, nullptr);
+  EXPECT_NEAR(arw->value, k, 3 * arw->std_uncertainty);
+  EXPECT_NEAR(arw->slope, 0.5, 0.1);
+}
+
 TEST(Allan, BadInput) {
   const auto y = white(100, 1.0, 5);
   const std::vector<std::size_t> too_long{60};
