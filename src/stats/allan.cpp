@@ -299,7 +299,12 @@ std::vector<NoiseTerm> noise_terms(const std::vector<AllanPoint>& a) {
   for (std::size_t i = 1; i < a.size(); ++i) {
     if (a[i].deviation < a[best].deviation) best = i;
   }
-  if (best > 0 && best + 1 < a.size() && std::abs(slope(best)) < 0.2) {
+  // Flat on both sides of the minimum (one-sided slopes), not merely the bottom of a V.
+  auto one_sided = [&](std::size_t i, std::size_t j) {
+    return std::log(a[j].deviation / a[i].deviation) / std::log(a[j].tau_s / a[i].tau_s);
+  };
+  if (best > 0 && best + 1 < a.size() && std::abs(one_sided(best - 1, best)) < 0.25 &&
+      std::abs(one_sided(best, best + 1)) < 0.25) {
     terms.push_back({"bias_instability", a[best].deviation / 0.664, u_of(a[best]) / 0.664,
                      "(record unit)", a[best].tau_s, slope(best)});
   }

@@ -94,6 +94,8 @@ TEST(Allan, AccelerationRandomWalkOfASimulatedRecord) {
   ASSERT_NE(arw, nullptr);
   EXPECT_NEAR(arw->value, k, 3 * arw->std_uncertainty);
   EXPECT_NEAR(arw->slope, 0.5, 0.1);
+  // The curve is a V (white noise down, random walk up), not flat: no bias instability is read.
+  for (const auto& t : terms) EXPECT_NE(t.name, "bias_instability");
 }
 
 TEST(Allan, BadInput) {
