@@ -89,7 +89,9 @@ int run_fit(const FitArgs& a) {
             << (data.form == io::TumbleForm::long_form ? "long" : "wide") << " form, outputs in "
             << data.output_unit << ")\n"
             << "  method " << a.method
-            << " (four-point closed form at 0/90/180/270 deg, else N-position least squares); ";
+            << (a.method == "auto" ? " (four-point closed form below 8 positions, else N-position)"
+                                   : "")
+            << "; ";
   if (settings.resistance_ohm) std::cout << "R = " << *settings.resistance_ohm << " ohm, ";
   std::cout << "theta0 = " << settings.options.level_angle_rad
             << " rad, g = " << settings.options.gravity_g << " g_n, mounting "
