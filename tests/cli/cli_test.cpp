@@ -105,7 +105,7 @@ TEST(CliFit, TablesForPeople) {
 }
 
 TEST(CliFit, LongFormAndCurrentOutputs) {
-  const std::string file = ::testing::TempDir() + "long_current.csv";
+  const std::string file = temp_path("long_current.csv");
   {
     std::ofstream out(file);
     out << "unit,run,angle_deg,output_mA\n"

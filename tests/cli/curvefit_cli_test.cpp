@@ -34,7 +34,7 @@ TEST(CliCurvefit, Wampler1Json) {
 }
 
 TEST(CliCurvefit, WeightedFitUsesTheGivenUncertainties) {
-  const std::string file = ::testing::TempDir() + "weighted.csv";
+  const std::string file = temp_path("weighted.csv");
   // A straight line y = 1 + 2x with u(y) = 0.1 everywhere: u(B1) = 0.1 / sqrt(sum (x - mean)^2)
   // = 0.1 / sqrt(10) for x = 0..4, whatever the residuals.
   std::ofstream(file) << "x,y,u\n0,1.01,0.1\n1,2.98,0.1\n2,5.02,0.1\n3,6.99,0.1\n4,9.0,0.1\n";
@@ -152,7 +152,7 @@ namespace {
 // White noise of 0.5 (record units) at 100 Hz written as float64: ADEV(tau) = 0.5 / sqrt(100 tau)
 // and the velocity random walk 0.5 / sqrt(100) = 0.05 per sqrt(Hz).
 TEST(CliAllan, BinaryRecordOfWhiteNoise) {
-  const std::string file = ::testing::TempDir() + "white.f64";
+  const std::string file = temp_path("white.f64");
   {
     std::mt19937_64 rng(8);
     std::normal_distribution<double> d(0.0, 0.5);
@@ -184,12 +184,12 @@ TEST(CliAllan, BinaryRecordOfWhiteNoise) {
 }
 
 TEST(CliAllan, BadInput) {
-  const std::string csv = ::testing::TempDir() + "short.csv";
+  const std::string csv = temp_path("short.csv");
   std::ofstream(csv) << "a_g\n1\n2\n3\n4\n5\n6\n";
   auto r = run_accelcal({"allan", csv, "--rate-hz", "1", "--taus", "10"});
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.err, HasSubstr("tau = 10 s is longer than the record allows"));
-  const std::string nan = ::testing::TempDir() + "nan.f64";
+  const std::string nan = temp_path("nan.f64");
   {
     std::ofstream out(nan, std::ios::binary);
     const double v[4] = {1.0, std::nan(""), 2.0, 3.0};
@@ -198,7 +198,7 @@ TEST(CliAllan, BadInput) {
   r = run_accelcal({"allan", nan, "--rate-hz", "1"});
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.err, HasSubstr("sample 2 is not a finite number"));
-  const std::string odd = ::testing::TempDir() + "odd.bin";
+  const std::string odd = temp_path("odd.bin");
   std::ofstream(odd, std::ios::binary) << "12345";
   r = run_accelcal({"allan", odd, "--rate-hz", "1"});
   EXPECT_EQ(r.status, 2);
@@ -222,7 +222,7 @@ TEST(CliNPosition, ForwardReverseHysteresis) {
   EXPECT_EQ(f["positions"], 16);
   EXPECT_EQ(f["hysteresis"]["pairs"], 8);
   EXPECT_NEAR(f["hysteresis"]["mean_ug"].get<double>(), 3.0, 0.3);
-  const std::string bad = ::testing::TempDir() + "direction.csv";
+  const std::string bad = temp_path("direction.csv");
   std::ofstream(bad) << "unit,run,angle_deg,direction,output_V\nA,1,0,sideways,0.1\n";
   const auto e = run_accelcal({"fit", bad, "--resistance-ohm", "500"});
   EXPECT_EQ(e.status, 2);

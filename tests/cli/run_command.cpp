@@ -58,6 +58,10 @@ CommandResult run_accelcal(const std::vector<std::string>& args) {
   return r;
 }
 
+std::string temp_path(const std::string& name) {
+  return ::testing::TempDir() + "accelcal_" + std::to_string(::getpid()) + "_" + name;
+}
+
 std::string source_path(const std::string& relative) {
   return std::string(ACCELCAL_SOURCE_DIR) + "/" + relative;
 }

@@ -15,6 +15,9 @@ struct CommandResult {
 /// Runs ACCELCAL_BINARY with the arguments (each quoted for the shell).
 CommandResult run_accelcal(const std::vector<std::string>& args);
 
+/// A scratch file of this test process's own (CTest runs tests in parallel processes).
+std::string temp_path(const std::string& name);
+
 /// Path of a file in the source tree.
 std::string source_path(const std::string& relative);
 

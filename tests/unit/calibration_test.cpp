@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -62,8 +63,12 @@ TEST(Catalogue, ErrorsSayWhatThereIs) {
       std::string::npos);
 }
 
+// A plan written to a file of this test's own: CTest runs tests in parallel processes.
 Plan plan_from(const std::string& text) {
-  const auto dir = std::filesystem::path(::testing::TempDir()) / "accelcal_plan_test";
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const auto dir = std::filesystem::path(::testing::TempDir()) /
+                   ("accelcal_plan_" + std::string(info->test_suite_name()) + "_" + info->name() +
+                    "_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto path = (dir / "plan.toml").string();
   std::ofstream(path) << text;
@@ -103,7 +108,8 @@ TEST(Plan, ReadsTheSeedStation) {
 // 3 x (0.0005 % of reading + 0.0001 % of range) to the 1 year bounds (figures made up for the
 // test, not a real instrument's).
 TEST(Catalogue, TemperatureCoefficientOutsideTheBand) {
-  const auto dir = std::filesystem::path(::testing::TempDir()) / "accelcal_catalogue_test";
+  const auto dir = std::filesystem::path(::testing::TempDir()) /
+                   ("accelcal_catalogue_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "test-dmm.toml")
       << "kind = \"dmm\"\nname = \"test DMM\"\n[[range]]\nfunction = \"dcv\"\nname = \"1 V\"\n"
