@@ -7,52 +7,14 @@
 #include <memory>
 #include <thread>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
-
 #include "accelcal/core/check.hpp"
+#include "accelcal/core/huge_array.hpp"
 
 namespace accelcal::stats {
 
 namespace {
 
-// An uninitialised buffer of doubles in transparent huge pages where the system offers them
-// (first touch of small pages costs more than the sums over them).
-class PhaseBuffer {
- public:
-  explicit PhaseBuffer(std::size_t n) : n_(n) {
-    constexpr std::size_t kHuge = std::size_t{2} << 20;
-    const std::size_t bytes = std::max(kHuge, (n * sizeof(double) + kHuge - 1) / kHuge * kHuge);
-    p_ = static_cast<double*>(std::aligned_alloc(kHuge, bytes));
-    if (p_ == nullptr)
-      throw Error("cannot allocate " + std::to_string(bytes >> 20) + " MiB for the phase");
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    madvise(p_, bytes, MADV_HUGEPAGE);
-#endif
-  }
-  PhaseBuffer(const PhaseBuffer&) = delete;
-  PhaseBuffer& operator=(const PhaseBuffer&) = delete;
-  ~PhaseBuffer() {
-    std::free(p_);
-  }
-  double* data() {
-    return p_;
-  }
-  const double* data() const {
-    return p_;
-  }
-  double operator[](std::size_t i) const {
-    return p_[i];
-  }
-  std::size_t size() const {
-    return n_;
-  }
-
- private:
-  double* p_ = nullptr;
-  std::size_t n_;
-};
+using PhaseBuffer = HugeArray<double>;
 
 // Phase x_0 = 0, x_k = tau0 sum_{i<k} (y_i - mean): the SP 1065 §5.2 form of rate data, centred
 // so that the sums keep their digits over long records (the deviations do not see a constant).
@@ -222,7 +184,7 @@ std::vector<AllanPoint> allan_deviation(std::span<const double> y, double rate_h
         const std::size_t half = p.n / 2;
         long double second = 0.0L;
         std::thread t([&] { second = windows(half, p.n); });
-        s = windows(0, half) + 0.0L;
+        s = windows(0, half);
         t.join();
         s += second;
       }
