@@ -7,6 +7,7 @@
 
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/units.hpp"
+#include "error_class_key.hpp"
 #include "toml_reader.hpp"
 
 namespace accelcal::calibration {
@@ -95,22 +96,11 @@ std::string Catalogue::path_of(const std::string& id) const {
 
 namespace {
 
-using detail::TomlReader;
+using accelcal::detail::TomlReader;
 
 void require_kind(const TomlReader& rd, const toml::table& t, const std::string& kind) {
   const std::string k = rd.string(t, "kind", "");
   if (k != kind) rd.fail(*t.get("kind"), "kind", "this entry is a " + k + ", not a " + kind);
-}
-
-ErrorClass class_of(const TomlReader& rd, const toml::table& classes, const char* key,
-                    ErrorClass fallback) {
-  if (!classes.contains(key)) return fallback;
-  const std::string text = rd.string(classes, key, "classes");
-  try {
-    return parse_error_class(text, "classes." + std::string(key));
-  } catch (const Error& e) {
-    rd.fail(*classes.get(key), std::string("classes.") + key, e.message());
-  }
 }
 
 }  // namespace
@@ -130,8 +120,8 @@ Dmm Catalogue::dmm(const std::string& id) const {
   if (const toml::node* c = root.get("classes")) {
     const toml::table& classes = rd.table(*c, "classes");
     rd.allow_only(classes, "classes", {"gain", "offset"});
-    d.gain_class = class_of(rd, classes, "gain", d.gain_class);
-    d.offset_class = class_of(rd, classes, "offset", d.offset_class);
+    d.gain_class = detail::error_class_key(rd, classes, "gain", "classes", d.gain_class);
+    d.offset_class = detail::error_class_key(rd, classes, "offset", "classes", d.offset_class);
   }
   for (const toml::table* t : rd.array_of_tables(root, "range")) {
     rd.allow_only(
@@ -191,7 +181,7 @@ Level Catalogue::level(const std::string& id) const {
   if (const toml::node* c = root.get("classes")) {
     const toml::table& classes = rd.table(*c, "classes");
     rd.allow_only(classes, "classes", {"level"});
-    l.level_class = class_of(rd, classes, "level", l.level_class);
+    l.level_class = detail::error_class_key(rd, classes, "level", "classes", l.level_class);
   }
   return l;
 }
@@ -213,8 +203,9 @@ Encoder Catalogue::encoder(const std::string& id) const {
   if (const toml::node* c = root.get("classes")) {
     const toml::table& classes = rd.table(*c, "classes");
     rd.allow_only(classes, "classes", {"ruling", "counting"});
-    e.ruling_class = class_of(rd, classes, "ruling", e.ruling_class);
-    e.counting_class = class_of(rd, classes, "counting", e.counting_class);
+    e.ruling_class = detail::error_class_key(rd, classes, "ruling", "classes", e.ruling_class);
+    e.counting_class =
+        detail::error_class_key(rd, classes, "counting", "classes", e.counting_class);
   }
   return e;
 }

@@ -4,24 +4,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "error_class_key.hpp"
 #include "toml_reader.hpp"
 
 namespace accelcal::calibration {
 
 namespace {
 
-using detail::TomlReader;
-
-ErrorClass class_key(const TomlReader& rd, const toml::table& t, const char* key,
-                     const std::string& path, ErrorClass fallback) {
-  if (!t.contains(key)) return fallback;
-  const std::string text = rd.string(t, key, path);
-  try {
-    return parse_error_class(text, path + "." + key);
-  } catch (const Error& e) {
-    rd.fail(*t.get(key), path + "." + key, e.message());
-  }
-}
+using accelcal::detail::TomlReader;
 
 // Runs f, turning a catalogue error without a location into one at the plan's table.
 template <class F>
@@ -94,7 +84,8 @@ Plan read_plan(const std::string& path, const Catalogue& catalogue) {
     rd.allow_only(lab, "lab", {"temperature_C", "half_range_C", "temperature_class"});
     p.lab_temperature_C = rd.number(lab, "temperature_C", "lab");
     p.lab_half_range_C = rd.non_negative(lab, "half_range_C", "lab");
-    p.temperature_class = class_key(rd, lab, "temperature_class", "lab", p.temperature_class);
+    p.temperature_class =
+        detail::error_class_key(rd, lab, "temperature_class", "lab", p.temperature_class);
   }
 
   const toml::table& dmm = rd.table(rd.required(root, "dmm", ""), "dmm");
@@ -110,8 +101,8 @@ Plan read_plan(const std::string& path, const Catalogue& catalogue) {
   p.dmm_bounds = at_table(rd, dmm, "dmm", [&] {
     return dmm_error_bounds(p.dmm_range, p.dmm_interval, outside_C, p.dmm.name);
   });
-  p.gain_class = class_key(rd, dmm, "gain", "dmm", p.dmm.gain_class);
-  p.offset_class = class_key(rd, dmm, "offset", "dmm", p.dmm.offset_class);
+  p.gain_class = detail::error_class_key(rd, dmm, "gain", "dmm", p.dmm.gain_class);
+  p.offset_class = detail::error_class_key(rd, dmm, "offset", "dmm", p.dmm.offset_class);
   const toml::table& res = rd.table(rd.required(root, "resistor", ""), "resistor");
   rd.allow_only(res, "resistor", {"value_ohm", "tcr_ppm_per_C", "measured", "certificate"});
   p.resistor_ohm = rd.positive(res, "value_ohm", "resistor");
@@ -129,7 +120,8 @@ Plan read_plan(const std::string& path, const Catalogue& catalogue) {
     const double k = rd.positive(cert, "coverage_factor", "resistor.certificate");
     p.resistor_certificate_u_ohm = big_u / k;
     p.resistor_instrument = fmt::format("certificate, U = {} ohm (k = {})", big_u, k);
-    p.resistor_class = class_key(rd, cert, "class", "resistor.certificate", ErrorClass::systematic);
+    p.resistor_class =
+        detail::error_class_key(rd, cert, "class", "resistor.certificate", ErrorClass::systematic);
   } else {
     const toml::table& meas = rd.table(*res.get("measured"), "resistor.measured");
     rd.allow_only(meas, "resistor.measured",
@@ -148,7 +140,8 @@ Plan read_plan(const std::string& path, const Catalogue& catalogue) {
     });
     p.resistor_half_width_ohm = rb.half_width(p.resistor_ohm);
     p.resistor_instrument = ohmmeter.name + ", " + fn + " " + rn + ", " + iv;
-    p.resistor_class = class_key(rd, meas, "class", "resistor.measured", ErrorClass::systematic);
+    p.resistor_class =
+        detail::error_class_key(rd, meas, "class", "resistor.measured", ErrorClass::systematic);
   }
 
   const toml::table& lev = rd.table(rd.required(root, "level", ""), "level");
@@ -157,14 +150,15 @@ Plan read_plan(const std::string& path, const Catalogue& catalogue) {
                      [&] { return catalogue.level(rd.string(lev, "catalogue", "level")); });
   p.level_reading_digits = rd.non_negative(lev, "reading_digits", "level");
   p.level_angle_rad = rd.optional_number(lev, "angle_rad", "level").value_or(0.0);
-  p.level_class = class_key(rd, lev, "class", "level", p.level.level_class);
+  p.level_class = detail::error_class_key(rd, lev, "class", "level", p.level.level_class);
 
   const toml::table& enc = rd.table(rd.required(root, "encoder", ""), "encoder");
   rd.allow_only(enc, "encoder", {"catalogue", "ruling", "counting"});
   p.encoder = at_table(rd, enc, "encoder",
                        [&] { return catalogue.encoder(rd.string(enc, "catalogue", "encoder")); });
-  p.ruling_class = class_key(rd, enc, "ruling", "encoder", p.encoder.ruling_class);
-  p.counting_class = class_key(rd, enc, "counting", "encoder", p.encoder.counting_class);
+  p.ruling_class = detail::error_class_key(rd, enc, "ruling", "encoder", p.encoder.ruling_class);
+  p.counting_class =
+      detail::error_class_key(rd, enc, "counting", "encoder", p.encoder.counting_class);
 
   if (const toml::node* n = root.get("published")) {
     const toml::table& pub = rd.table(*n, "published");
