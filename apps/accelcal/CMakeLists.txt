@@ -29,8 +29,7 @@ target_link_libraries(accelcal_cli PUBLIC
 accelcal_warnings(accelcal_cli)
 target_compile_definitions(accelcal_cli PRIVATE
   ACCELCAL_CATALOGUE_DIR="${PROJECT_SOURCE_DIR}/catalogue"
-  ACCELCAL_SEED_PLAN="${PROJECT_SOURCE_DIR}/examples/yu-xiong-2018/plan.toml"
-  ACCELCAL_SEED_TABLE_FILE="${SEED_TABLE}")
+  ACCELCAL_SEED_PLAN="${PROJECT_SOURCE_DIR}/examples/yu-xiong-2018/plan.toml")
 
 add_executable(accelcal main.cpp)
 target_link_libraries(accelcal PRIVATE accelcal_cli)

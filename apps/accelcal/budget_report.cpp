@@ -58,15 +58,15 @@ const char* verdict_text(stats::SpreadVerdict v) {
 
 }  // namespace
 
-BudgetReport evaluate_budget(const calibration::Plan& plan, const std::string* data_file) {
+BudgetReport evaluate_budget(const calibration::Plan& plan, const io::TumbleData* data_in) {
   BudgetReport r;
   r.published = calibration::published_arithmetic(plan);
   r.nominal_model = calibration::station_model(plan, calibration::nominal_readings(plan));
   r.nominal = propagate_model(r.nominal_model, r.nominal_model.inputs, plan);
-  if (data_file == nullptr) return r;
+  if (data_in == nullptr) return r;
 
-  r.data_file = *data_file;
-  const io::TumbleData data = io::read_tumble_csv_file(*data_file);
+  const io::TumbleData& data = *data_in;
+  r.data_file = data.file;
   std::vector<std::string> units_in_order;
   std::map<std::string, std::vector<std::size_t>> runs_of;
   for (const auto& run : data.runs) {
@@ -230,7 +230,6 @@ void print_spread_table(std::ostream& out, const BudgetReport& report) {
 
 void print_budget_report(std::ostream& out, const calibration::Plan& plan,
                          const BudgetReport& report) {
-  const auto options = calibration::propagation_options(plan);
   out << "accelcal budget: " << plan.file << '\n';
   if (!plan.title.empty()) out << "  " << plan.title << '\n';
   out << fmt::format(
@@ -263,7 +262,6 @@ void print_budget_report(std::ostream& out, const calibration::Plan& plan,
     print_spread_table(out, report);
   }
   if (report.monte_carlo) print_monte_carlo(out, report.nominal, *report.monte_carlo);
-  (void)options;
 }
 
 }  // namespace accelcal::cli

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "accelcal/calibration/station_model.hpp"
+#include "accelcal/io/tumble_data.hpp"
 #include "accelcal/stats/variance_test.hpp"
 #include "accelcal/uncertainty/monte_carlo.hpp"
 
@@ -39,8 +40,8 @@ struct BudgetReport {
   std::optional<uncertainty::MonteCarloResult> monte_carlo;
 };
 
-/// Evaluates a plan at nominal readings, and at every run of `data_file` when given.
-BudgetReport evaluate_budget(const calibration::Plan& plan, const std::string* data_file);
+/// Evaluates a plan at nominal readings, and at every run of `data` when given.
+BudgetReport evaluate_budget(const calibration::Plan& plan, const io::TumbleData* data);
 
 uncertainty::MonteCarloResult budget_monte_carlo(const calibration::Plan& plan,
                                                  const BudgetReport& report, std::uint64_t trials,

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "accelcal/calibration/station_model.hpp"
+#include "accelcal/io/tumble_data.hpp"
 #include "accelcal/stats/summary.hpp"
 #include "accelcal/stats/variance_test.hpp"
 #include "accelcal/uncertainty/monte_carlo.hpp"
@@ -46,7 +47,9 @@ std::string catalogue_dir(const BudgetArgs& a) {
 int run_budget(const BudgetArgs& a) {
   const calibration::Catalogue catalogue(catalogue_dir(a));
   const calibration::Plan plan = calibration::read_plan(a.plan, catalogue);
-  BudgetReport report = evaluate_budget(plan, a.data.empty() ? nullptr : &a.data);
+  std::optional<io::TumbleData> data;
+  if (!a.data.empty()) data = io::read_tumble_csv_file(a.data);
+  BudgetReport report = evaluate_budget(plan, data ? &*data : nullptr);
   if (a.mc) {
     report.monte_carlo = budget_monte_carlo(plan, report, *a.mc, a.seed);
     add_run_monte_carlo(plan, report, *a.mc, a.seed);

@@ -44,11 +44,10 @@ struct StationPart {
   BudgetReport report;
 };
 
-StationPart station_part(const DemoArgs& a) {
+// The same Table 1 as the other sections (built in, or --data).
+StationPart station_part(const io::TumbleData& data) {
   const calibration::Catalogue catalogue(ACCELCAL_CATALOGUE_DIR);
   StationPart s{calibration::read_plan(ACCELCAL_SEED_PLAN, catalogue), {}};
-  // The budget reads the table from a file: the example's, or the one given with --data.
-  const std::string data = a.data.empty() ? std::string(ACCELCAL_SEED_TABLE_FILE) : a.data;
   s.report = evaluate_budget(s.plan, &data);
   s.report.monte_carlo = budget_monte_carlo(s.plan, s.report, 200000, 1);
   return s;
@@ -263,7 +262,7 @@ int run_demo(const DemoArgs& a) {
   const auto proper = uncertainty::propagate(proper_model.inputs, proper_model.correlations,
                                              proper_model.function(), proper_model.output_names(),
                                              proper_model.output_units(), proper_model.options);
-  const StationPart station = station_part(a);
+  const StationPart station = station_part(data);
 
   if (a.json) {
     Json j = fit_report_json(data, settings, report);
