@@ -48,7 +48,7 @@ Json summary_json(const QuantitySummary& s) {
 }
 
 Json fit_json(const RunFit& f) {
-  const model::Mounting mounting = f.result.mounting;
+  const model::Mounting mounting = f.mounting;
   Json j{{"unit", f.unit}, {"run", f.run}, {"method", f.method}, {"usable", f.usable}};
   j["reason"] = f.usable ? Json(nullptr) : Json(f.reason);
   if (f.method == "four_point") {

@@ -15,10 +15,10 @@ namespace accelcal::cli {
 std::vector<ReportedQuantity> reported_quantities(model::Mounting mounting) {
   const bool oa = mounting == model::Mounting::output_axis_along_head;
   return {
-      {"k1_mA_per_g", "K1 (mA/g)", 1.0 / units::milli},
-      {"k0_ug", "K0 (µg)", 1.0 / units::micro},
-      {"k2_ug_per_g2", "K2 (µg/g²)", 1.0 / units::micro},
-      {oa ? "delta_o_urad" : "delta_p_urad", oa ? "δo (µrad)" : "δp (µrad)", 1.0 / units::micro},
+      {"k1_mA_per_g", 1.0 / units::milli},
+      {"k0_ug", 1.0 / units::micro},
+      {"k2_ug_per_g2", 1.0 / units::micro},
+      {oa ? "delta_o_urad" : "delta_p_urad", 1.0 / units::micro},
   };
 }
 
@@ -102,7 +102,6 @@ RunFit fit_four_point_run(const io::TumbleRun& run, double amperes, const FitSet
 RunFit fit_n_position_run(const io::TumbleRun& run, double amperes, const FitSettings& s) {
   RunFit f;
   f.method = "n_position";
-  f.result.mounting = s.options.mounting;
   std::vector<double> angles, currents;
   for (const auto& p : run.positions) {
     angles.push_back(p.angle_deg);
@@ -175,6 +174,7 @@ FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& setting
                     : fit_n_position_run(run, amperes_per_output, settings);
     f.unit = run.unit;
     f.run = run.run;
+    f.mounting = settings.options.mounting;
     f.references = run.references;
     report.fits.push_back(std::move(f));
   }

@@ -45,6 +45,7 @@ struct RunFit {
   std::string unit;
   long run = 0;
   std::string method;  ///< four_point or n_position
+  model::Mounting mounting = model::Mounting::output_axis_along_head;
   bool usable = false;
   std::string reason;
   std::vector<KeyedValue> values;  ///< the reported coefficients, in report order
@@ -80,8 +81,7 @@ FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& setting
 
 /// Name and scale of a four-point reported quantity: the JSON key and the factor from SI.
 struct ReportedQuantity {
-  const char* key;    ///< e.g. k1_mA_per_g
-  const char* label;  ///< e.g. K1 (mA/g)
+  const char* key;  ///< e.g. k1_mA_per_g (its table heading: key_label)
   double from_si;
 };
 
