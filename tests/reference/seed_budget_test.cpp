@@ -35,8 +35,9 @@ TEST(SeedBudget, Eq18AsPublished) {
   EXPECT_NEAR(b.u_c_A_per_g,
               std::sqrt(4 * 6.4e-9 * 6.4e-9 + 4 * 2.8e-9 * 2.8e-9 + 2 * 1.6e-8 * 1.6e-8), 1e-22);
   EXPECT_EQ(std::floor(b.u_c_A_per_g * 1e9) / 10.0, 2.6);  // 2.66e-8 truncated: 2.6e-8
-  // U = k u_c with the published u_c: 2 x 2.6e-8 A/g = 5.2e-5 mA/g.
-  EXPECT_NEAR(2 * 2.6e-8 * 1e3, 5.2e-5, 1e-18);
+  // U = k u_c with u_c stated as the paper does (two digits, truncated): 5.2e-5 mA/g.
+  const double stated_u_c = std::floor(b.u_c_A_per_g * 1e9) / 10.0 * 1e-8;
+  EXPECT_NEAR(b.coverage_factor * stated_u_c * 1e3, 5.2e-5, 1e-18);
   EXPECT_DOUBLE_EQ(b.expanded_A_per_g, 2.0 * b.u_c_A_per_g);
 }
 

@@ -7,6 +7,7 @@
 
 #include "accelcal/core/error.hpp"
 #include "accelcal/fit/four_point.hpp"
+#include "tumble_simulation.hpp"
 
 namespace accelcal::fit {
 namespace {
@@ -14,14 +15,9 @@ namespace {
 using model::Coefficients;
 using model::Mounting;
 
-constexpr double kPi = std::numbers::pi;
-
 // Readings from the forward model at the four nominal positions.
 FourPointOutputs simulate(const Coefficients& c, Mounting m, double theta0_rad, double g) {
-  auto at = [&](double deg) {
-    return model::output_current_A(c,
-                                   model::gravity_components(m, deg * kPi / 180.0, theta0_rad, g));
-  };
+  auto at = [&](double deg) { return testing::current_at(c, m, deg, theta0_rad, g); };
   return {at(0.0), at(90.0), at(180.0), at(270.0)};
 }
 
@@ -83,13 +79,7 @@ TEST(FourPoint, LevelBaseReducesToDifferenceOverTwoG) {
 // The folded K1 then divides the other three: each is reported as its value / (1 + K3 g^2).
 // Kip = 20 ug/g^2 is present and must change nothing at theta0 = 0.
 TEST(FourPoint, K3FoldsIntoK1AndKipIsUnseen) {
-  Coefficients c;
-  c.k1_A_per_g = 1.2e-3;
-  c.k0_g = 50e-6;
-  c.k2_g_per_g2 = 10e-6;
-  c.k3_g_per_g3 = 2e-6;
-  c.kip_g_per_g2 = 20e-6;
-  c.delta_o_rad = 100e-6;
+  Coefficients c = testing::standards_notes_case();
   const auto r = fit_four_point(simulate(c, Mounting::output_axis_along_head, 0.0, 1.0), {});
   const double fold = 1.0 + 2e-6;
   EXPECT_NEAR(r.k1_A_per_g, 1.2000024e-3, 1e-15);

@@ -136,9 +136,9 @@ Input input_with(const std::string& name, double value, Component c) {
 }
 
 // Draws of every distribution have the estimate as mean and u as standard deviation, within
-// 5 sigma of their sampling error at n = 2e5 (sigma of the mean u/sqrt(n); of the standard
-// deviation, at most u sqrt((kurtosis - 1)/(4 n)) with kurtosis <= 9 for t with 5 dof... the
-// bound 3 u/sqrt(n) covers all used here).
+// 5 sigma of their sampling error at n = 2e5: sigma of the mean is u/sqrt(n); sigma of the
+// standard deviation is u sqrt((kurtosis - 1)/(4 n)), largest here for the t with 8 dof
+// (kurtosis 3 + 6/(8 - 4) = 4.5, so 0.94 u/sqrt(n)); the bound uses 3 u/sqrt(n) for all.
 TEST(InputSampler, EveryDistributionHasItsMeanAndStandardDeviation) {
   const std::vector<Input> inputs{
       input_with("n", 1.0, normal_component(0.2)),

@@ -7,6 +7,7 @@
 
 #include "accelcal/core/error.hpp"
 #include "accelcal/fit/n_position.hpp"
+#include "tumble_simulation.hpp"
 
 namespace accelcal::fit {
 namespace {
@@ -24,8 +25,7 @@ Positions simulate(const Coefficients& c, Mounting m, int n, double theta0, doub
   for (int k = 0; k < n; ++k) {
     const double deg = 360.0 * k / n;
     p.angles_deg.push_back(deg);
-    p.current_A.push_back(model::output_current_A(
-        c, model::gravity_components(m, deg * std::numbers::pi / 180.0, theta0, g)));
+    p.current_A.push_back(testing::current_at(c, m, deg, theta0, g));
   }
   return p;
 }
@@ -34,13 +34,7 @@ Positions simulate(const Coefficients& c, Mounting m, int n, double theta0, doub
 // Kpp = 0, delta_o = 100 urad: N = 8, 12, 16, 24, 36 recover every coefficient exactly (to the
 // rounding of the data, 1e-9 of the reported units here).
 TEST(NPosition, RecoversTheStandardsNotesCase) {
-  Coefficients c;
-  c.k1_A_per_g = 1.2e-3;
-  c.k0_g = 50e-6;
-  c.k2_g_per_g2 = 10e-6;
-  c.k3_g_per_g3 = 2e-6;
-  c.kip_g_per_g2 = 20e-6;
-  c.delta_o_rad = 100e-6;
+  const Coefficients c = testing::standards_notes_case();
   for (int n : {8, 12, 16, 24, 36}) {
     SCOPED_TRACE(n);
     const auto p = simulate(c, Mounting::output_axis_along_head, n, 0.0, 1.0);
@@ -124,8 +118,7 @@ TEST(NPosition, RandomCasesAndOutliers) {
     for (int k = 0; k < 10; ++k) {
       const double deg = 36.0 * k + 5.0 * u(rng);
       p.angles_deg.push_back(deg);
-      p.current_A.push_back(model::output_current_A(
-          c, model::gravity_components(m, deg * std::numbers::pi / 180.0, o.level_angle_rad, 1.0)));
+      p.current_A.push_back(testing::current_at(c, m, deg, o.level_angle_rad, 1.0));
     }
     const auto r = fit_n_position(p.angles_deg, p.current_A, o);
     ASSERT_TRUE(r.usable);

@@ -1,4 +1,4 @@
-// `accelcal curvefit` as a user meets it.
+// `accelcal curvefit`, `fit --method n-position`, `tempco` and `allan` as a user meets them.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
