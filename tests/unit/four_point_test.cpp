@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include <numbers>
 #include <random>
 
 #include "accelcal/core/error.hpp"
