@@ -32,29 +32,14 @@ std::vector<fit::Term> parse_terms(const std::string& text) {
   std::vector<fit::Term> out;
   std::string item;
   std::stringstream ss(text);
-  const std::pair<const char*, fit::Term> names[] = {{"K1", fit::Term::k1},
-                                                     {"K0", fit::Term::k0},
-                                                     {"K2", fit::Term::k2},
-                                                     {"K3", fit::Term::k3},
-                                                     {"Kip", fit::Term::cross},
-                                                     {"Kio", fit::Term::cross},
-                                                     {"Kpp", fit::Term::square},
-                                                     {"Koo", fit::Term::square},
-                                                     {"delta_o", fit::Term::misalignment},
-                                                     {"delta_p", fit::Term::misalignment}};
   while (std::getline(ss, item, ',')) {
-    bool found = false;
-    for (const auto& [name, term] : names) {
-      if (item == name) {
-        out.push_back(term);
-        found = true;
-      }
-    }
-    if (!found) {
+    const auto term = fit::term_from_name(item);
+    if (!term) {
       throw Error("--terms: unknown term '" + item +
-                  "': expected a list of K1, K0, K2, K3, Kip, Kpp, delta_o (Kio, Koo, delta_p in "
-                  "the pa mounting)");
+                  "': expected a list of K1, K0, K2, K3, delta_o, Kip, Kpp (the oa mounting) "
+                  "and delta_p, Kio, Koo (the pa mounting)");
     }
+    out.push_back(*term);
   }
   return out;
 }
@@ -95,7 +80,11 @@ int run_fit(const FitArgs& a) {
   if (settings.resistance_ohm) std::cout << "R = " << *settings.resistance_ohm << " ohm, ";
   std::cout << "theta0 = " << settings.options.level_angle_rad
             << " rad, g = " << settings.options.gravity_g << " g_n, mounting "
-            << model::to_string(settings.options.mounting) << "\n\n";
+            << model::to_string(settings.options.mounting);
+  bool file_mountings = false;
+  for (const auto& f : report.fits) file_mountings = file_mountings || f.both_mountings;
+  if (file_mountings) std::cout << " (runs in both mountings: as the file's mounting column says)";
+  std::cout << "\n\n";
   print_fit_table(std::cout, report, settings.options.mounting);
   std::cout << "\nRepeatability per unit (Type A, s with divisor n − 1, JCGM 100 4.2):\n";
   print_summary_table(std::cout, report);
@@ -103,8 +92,10 @@ int run_fit(const FitArgs& a) {
   for (const auto& f : report.fits) {
     any_four = any_four || f.method == "four_point";
     if (f.n_position && !f.n_position->combinations.empty()) {
-      std::cout << "\nUnit " << f.unit << " run " << f.run << ": not identified "
-                << f.n_position->not_identified.size() << " term(s); reported combinations:\n";
+      std::string names;
+      for (const auto& t : f.n_position->not_identified) names += (names.empty() ? "" : ", ") + t;
+      std::cout << "\nUnit " << f.unit << " run " << f.run << ": not identified " << names
+                << "; reported combinations:\n";
       for (const auto& c : f.n_position->combinations) std::cout << "  - " << c << '\n';
     }
   }
@@ -143,17 +134,19 @@ void add_fit_command(CLI::App& app, Action& action) {
   cmd->add_option("--angle-tolerance-deg", args->angle_tolerance_deg,
                   "How far a recorded angle may be from 0/90/180/270 deg (default 0.001)");
   cmd->add_option("--method", args->method,
-                  "auto (default): N-position least squares for runs of 8 or more positions, else "
-                  "the four-point closed form; or four-point, n-position")
+                  "auto (default): N-position least squares for runs of 8 or more positions or "
+                  "in both mountings, else the four-point closed form; or four-point, n-position")
       ->check(CLI::IsMember({"auto", "four-point", "n-position"}));
   cmd->add_option(
       "--terms", args->terms,
-      "N-position terms, e.g. K1,K0,K2,K3,delta_o (default: the largest identifiable set)");
+      "N-position terms from K1, K0, K2, K3, delta_o, Kip, Kpp (oa) and delta_p, Kio, Koo (pa), "
+      "e.g. K1,K0,K2,K3,delta_o (default: the largest identifiable set)");
   cmd->add_flag("--json", args->json, "Write JSON (docs/json.md) instead of tables");
   cmd->footer(
       "Example:\n"
       "  accelcal fit examples/yu-xiong-2018/table1.csv --resistance-ohm 500\n"
-      "  accelcal fit readings.csv --resistance-ohm 500 --level-angle-rad 2e-5 --json");
+      "  accelcal fit readings.csv --resistance-ohm 500 --level-angle-rad 2e-5 --json\n"
+      "  accelcal fit examples/long-form/sn5005-both-mountings.csv --resistance-ohm 500");
   cmd->callback([args, &action] { action = [args] { return run_fit(*args); }; });
 }
 

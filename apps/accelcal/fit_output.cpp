@@ -49,7 +49,11 @@ Json summary_json(const QuantitySummary& s) {
 
 Json fit_json(const RunFit& f) {
   const model::Mounting mounting = f.mounting;
-  Json j{{"unit", f.unit}, {"run", f.run}, {"method", f.method}, {"usable", f.usable}};
+  Json j{{"unit", f.unit},
+         {"run", f.run},
+         {"method", f.method},
+         {"mounting", f.mounting_name()},
+         {"usable", f.usable}};
   j["reason"] = f.usable ? Json(nullptr) : Json(f.reason);
   if (f.method == "four_point") {
     for (const auto& q : reported_quantities(mounting)) {

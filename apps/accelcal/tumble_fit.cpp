@@ -38,6 +38,10 @@ std::string key_label(const std::string& key) {
   return it == labels.end() ? key : it->second;
 }
 
+std::string RunFit::mounting_name() const {
+  return both_mountings ? "both" : std::string(model::to_string(mounting));
+}
+
 const KeyedValue* RunFit::find(const std::string& key) const {
   for (const auto& v : values) {
     if (v.key == key) return &v;
@@ -84,15 +88,25 @@ fit::FourPointOutputs four_point_outputs(const io::TumbleRun& run, double ampere
 
 namespace {
 
-RunFit fit_four_point_run(const io::TumbleRun& run, double amperes, const FitSettings& s) {
+model::Mounting mounting_of(const io::PositionReading& p, model::Mounting otherwise) {
+  if (p.mounting == "oa") return model::Mounting::output_axis_along_head;
+  if (p.mounting == "pa") return model::Mounting::pendulous_axis_along_head;
+  return otherwise;
+}
+
+RunFit fit_four_point_run(const io::TumbleRun& run, double amperes, const FitSettings& s,
+                          model::Mounting mounting) {
   RunFit f;
   f.method = "four_point";
+  f.mounting = mounting;
   const auto outputs = four_point_outputs(run, amperes, s.options.angle_tolerance_deg);
-  f.result = fit::fit_four_point(outputs, s.options);
+  fit::FourPointOptions options = s.options;
+  options.mounting = mounting;
+  f.result = fit::fit_four_point(outputs, options);
   f.usable = f.result.usable;
   f.reason = f.result.reason;
   if (f.usable) {
-    const auto q = reported_quantities(s.options.mounting);
+    const auto q = reported_quantities(mounting);
     for (std::size_t k = 0; k < q.size(); ++k)
       f.values.push_back({q[k].key, reported_value(f.result, k), {}});
   }
@@ -103,17 +117,22 @@ RunFit fit_n_position_run(const io::TumbleRun& run, double amperes, const FitSet
   RunFit f;
   f.method = "n_position";
   std::vector<double> angles, currents;
+  std::vector<model::Mounting> mountings;
   for (const auto& p : run.positions) {
     angles.push_back(p.angle_deg);
     currents.push_back(p.mean_output * amperes);
+    mountings.push_back(mounting_of(p, s.options.mounting));
   }
+  f.mounting = mountings.front();
+  f.both_mountings = std::any_of(mountings.begin(), mountings.end(),
+                                 [&](model::Mounting m) { return m != f.mounting; });
   fit::NPositionOptions o;
   o.level_angle_rad = s.options.level_angle_rad;
   o.gravity_g = s.options.gravity_g;
   o.mounting = s.options.mounting;
   o.terms = s.terms;
   try {
-    f.n_position = fit::fit_n_position(angles, currents, o);
+    f.n_position = fit::fit_n_position(angles, currents, mountings, o);
   } catch (const Error& e) {
     if (e.where()) throw;
     throw Error(fmt::format("unit {} run {}: {}", run.unit, run.run, e.message()), run.where);
@@ -128,7 +147,9 @@ RunFit fit_n_position_run(const io::TumbleRun& run, double amperes, const FitSet
     for (const auto& fw : run.positions) {
       if (fw.direction != "forward") continue;
       for (const auto& rv : run.positions) {
-        if (rv.direction != "reverse" || std::abs(rv.angle_deg - fw.angle_deg) > 1e-9) continue;
+        if (rv.direction != "reverse" || rv.mounting != fw.mounting ||
+            std::abs(rv.angle_deg - fw.angle_deg) > 1e-9)
+          continue;
         const double d_ug = (rv.mean_output - fw.mean_output) * amperes / k1_A_per_g / units::micro;
         ++h.pairs;
         sum += d_ug;
@@ -165,16 +186,27 @@ FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& setting
 
   FitReport report;
   for (const auto& run : data.runs) {
-    // Automatic: the N-position fit for runs of 8 or more positions (a multi-position tumble);
-    // otherwise the four-point closed form, which checks its four positions strictly, so that a
-    // missing or stray reading is reported rather than fitted around.
-    const bool four = settings.method == FitMethod::four_point ||
-                      (settings.method == FitMethod::automatic && run.positions.size() < 8);
-    RunFit f = four ? fit_four_point_run(run, amperes_per_output, settings)
+    // Automatic: the N-position fit for runs of 8 or more positions (a multi-position tumble)
+    // or in both mountings; otherwise the four-point closed form, which checks its four
+    // positions strictly, so that a missing or stray reading is reported rather than fitted
+    // around.
+    const model::Mounting first = mounting_of(run.positions.front(), settings.options.mounting);
+    const bool both = std::any_of(run.positions.begin(), run.positions.end(), [&](const auto& p) {
+      return mounting_of(p, settings.options.mounting) != first;
+    });
+    if (both && settings.method == FitMethod::four_point) {
+      throw Error(fmt::format("unit {} run {} has positions in both mountings: the four-point "
+                              "closed form takes one mounting (use --method n-position)",
+                              run.unit, run.run),
+                  run.where);
+    }
+    const bool four =
+        settings.method == FitMethod::four_point ||
+        (settings.method == FitMethod::automatic && run.positions.size() < 8 && !both);
+    RunFit f = four ? fit_four_point_run(run, amperes_per_output, settings, first)
                     : fit_n_position_run(run, amperes_per_output, settings);
     f.unit = run.unit;
     f.run = run.run;
-    f.mounting = settings.options.mounting;
     f.references = run.references;
     report.fits.push_back(std::move(f));
   }

@@ -45,7 +45,9 @@ struct RunFit {
   std::string unit;
   long run = 0;
   std::string method;  ///< four_point or n_position
+  /// The run's mounting (the file's, else --mounting); for a run in both, the default.
   model::Mounting mounting = model::Mounting::output_axis_along_head;
+  bool both_mountings = false;
   bool usable = false;
   std::string reason;
   std::vector<KeyedValue> values;  ///< the reported coefficients, in report order
@@ -55,6 +57,8 @@ struct RunFit {
   std::vector<io::ReferenceValue> references;
 
   const KeyedValue* find(const std::string& key) const;
+  /// output_axis_along_head, pendulous_axis_along_head or both.
+  std::string mounting_name() const;
 };
 
 /// One reported quantity's Type A summary over the usable runs of a unit.

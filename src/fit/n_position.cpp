@@ -12,78 +12,45 @@ namespace accelcal::fit {
 
 namespace {
 
-constexpr Term kAll[] = {Term::k1, Term::k0,    Term::misalignment, Term::k2,
-                         Term::k3, Term::cross, Term::square};
-
-// The design column of a term at gravity components (a_i, a_c), a_c the across component
-// (a_p or a_o). For the pendulous-axis mounting the misalignment enters as -delta_p a_o.
-double column(Term t, double ai, double ac, bool oa) {
-  switch (t) {
-    case Term::k1:
-      return ai;
-    case Term::k0:
-      return 1.0;
-    case Term::misalignment:
-      return oa ? ac : -ac;
-    case Term::k2:
-      return ai * ai;
-    case Term::k3:
-      return ai * ai * ai;
-    case Term::cross:
-      return ai * ac;
-    case Term::square:
-      return ac * ac;
-  }
-  return 0.0;
-}
+constexpr Term kAll[kTermCount] = {Term::k1, Term::k0,  Term::delta_o, Term::delta_p, Term::k2,
+                                   Term::k3, Term::kip, Term::kio,     Term::kpp,     Term::koo};
 
 // Reported unit factor from the model's own (g-based) value.
 double unit_factor(Term t) {
   return t == Term::k1 ? 1.0 / units::milli : 1.0 / units::micro;
 }
 
-}  // namespace
-
-std::string term_key(Term t, model::Mounting m) {
-  const bool oa = m == model::Mounting::output_axis_along_head;
-  switch (t) {
-    case Term::k1:
-      return "k1_mA_per_g";
-    case Term::k0:
-      return "k0_ug";
-    case Term::misalignment:
-      return oa ? "delta_o_urad" : "delta_p_urad";
-    case Term::k2:
-      return "k2_ug_per_g2";
-    case Term::k3:
-      return "k3_ug_per_g3";
-    case Term::cross:
-      return oa ? "kip_ug_per_g2" : "kio_ug_per_g2";
-    case Term::square:
-      return oa ? "kpp_ug_per_g2" : "koo_ug_per_g2";
-  }
-  return "";
+// The terms only the pendulous-axis mounting exercises (a_o != 0).
+bool needs_pendulous_axis(Term t) {
+  return t == Term::delta_p || t == Term::kio || t == Term::koo;
 }
 
-std::string term_name(Term t, model::Mounting m) {
-  const bool oa = m == model::Mounting::output_axis_along_head;
-  switch (t) {
-    case Term::k1:
-      return "K1";
-    case Term::k0:
-      return "K0";
-    case Term::misalignment:
-      return oa ? "delta_o" : "delta_p";
-    case Term::k2:
-      return "K2";
-    case Term::k3:
-      return "K3";
-    case Term::cross:
-      return oa ? "Kip" : "Kio";
-    case Term::square:
-      return oa ? "Kpp" : "Koo";
+struct TermText {
+  const char* key;
+  const char* name;
+};
+
+constexpr TermText kText[kTermCount] = {{"k1_mA_per_g", "K1"},       {"k0_ug", "K0"},
+                                        {"delta_o_urad", "delta_o"}, {"delta_p_urad", "delta_p"},
+                                        {"k2_ug_per_g2", "K2"},      {"k3_ug_per_g3", "K3"},
+                                        {"kip_ug_per_g2", "Kip"},    {"kio_ug_per_g2", "Kio"},
+                                        {"kpp_ug_per_g2", "Kpp"},    {"koo_ug_per_g2", "Koo"}};
+
+}  // namespace
+
+std::string term_key(Term t) {
+  return kText[static_cast<std::size_t>(t)].key;
+}
+
+std::string term_name(Term t) {
+  return kText[static_cast<std::size_t>(t)].name;
+}
+
+std::optional<Term> term_from_name(std::string_view name) {
+  for (Term t : kAll) {
+    if (name == kText[static_cast<std::size_t>(t)].name) return t;
   }
-  return "";
+  return std::nullopt;
 }
 
 void NPositionOptions::validate() const {
@@ -103,23 +70,35 @@ const FittedTerm* NPositionResult::find(Term t) const {
 
 NPositionResult fit_n_position(std::span<const double> angles_deg,
                                std::span<const double> current_A, const NPositionOptions& options) {
+  return fit_n_position(angles_deg, current_A, {}, options);
+}
+
+NPositionResult fit_n_position(std::span<const double> angles_deg,
+                               std::span<const double> current_A,
+                               std::span<const model::Mounting> mountings,
+                               const NPositionOptions& options) {
   options.validate();
   const std::size_t n = angles_deg.size();
   if (current_A.size() != n) throw Error("angles and outputs differ in length");
+  if (!mountings.empty() && mountings.size() != n) {
+    throw Error("angles and mountings differ in length");
+  }
   if (n < 3) throw Error("an N-position fit needs at least 3 positions, got " + std::to_string(n));
-  const bool oa = options.mounting == model::Mounting::output_axis_along_head;
-  const double g = options.gravity_g;
-  Eigen::MatrixXd full(static_cast<Eigen::Index>(n), 7);
+  constexpr int kTerms = static_cast<int>(kTermCount);
+  Eigen::MatrixXd full(static_cast<Eigen::Index>(n), kTerms);
   Eigen::VectorXd y(static_cast<Eigen::Index>(n));
   for (std::size_t i = 0; i < n; ++i) {
     check::finite(angles_deg[i], "angle_deg");
     check::finite(current_A[i], "output");
-    const double phi = units::deg_to_rad(angles_deg[i]) + options.level_angle_rad;
-    const double ai = g * std::sin(phi);
-    const double ac = -g * std::cos(phi);
-    for (int t = 0; t < 7; ++t) full(static_cast<Eigen::Index>(i), t) = column(kAll[t], ai, ac, oa);
+    const auto a = model::gravity_components(mountings.empty() ? options.mounting : mountings[i],
+                                             units::deg_to_rad(angles_deg[i]),
+                                             options.level_angle_rad, options.gravity_g);
+    for (int t = 0; t < kTerms; ++t)
+      full(static_cast<Eigen::Index>(i), t) = design_column(kAll[t], a);
     y(static_cast<Eigen::Index>(i)) = current_A[i];
   }
+  // A term whose column is zero at every position belongs to a mounting not in the data.
+  auto exercised = [&](int t) { return full.col(t).cwiseAbs().maxCoeff() > 0.0; };
   // Column-scaled design: the rank test is then relative to each term's own size.
   auto scaled = [&](const std::vector<int>& cols) {
     Eigen::MatrixXd a(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(cols.size()));
@@ -140,13 +119,14 @@ NPositionResult fit_n_position(std::span<const double> angles_deg,
   NPositionResult r;
   r.positions = n;
   if (options.terms.empty()) {
-    for (int t = 0; t < 7; ++t) {
+    for (int t = 0; t < kTerms; ++t) {
+      if (!exercised(t)) continue;
       std::vector<int> trial = kept;
       trial.push_back(t);
       if (rank_of(trial) == trial.size()) {
         kept = trial;
       } else {
-        r.not_identified.push_back(term_name(kAll[t], options.mounting));
+        r.not_identified.push_back(term_name(kAll[t]));
       }
     }
   } else {
@@ -154,18 +134,25 @@ NPositionResult fit_n_position(std::span<const double> angles_deg,
     std::sort(kept.begin(), kept.end());
     kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
     if (kept.front() != static_cast<int>(Term::k1)) throw Error("the terms must include K1");
+    for (int t : kept) {
+      if (!exercised(t)) {
+        throw Error(fmt::format(
+            "{} does not enter the model in the mounting of these positions "
+            "({} needs the {} mounting)",
+            term_name(kAll[t]), term_name(kAll[t]), needs_pendulous_axis(kAll[t]) ? "pa" : "oa"));
+      }
+    }
     if (rank_of(kept) < kept.size()) {
       std::string names;
-      for (int t : kept)
-        names += (names.empty() ? "" : ", ") + term_name(kAll[t], options.mounting);
+      for (int t : kept) names += (names.empty() ? "" : ", ") + term_name(kAll[t]);
       throw Error(
           fmt::format("{} positions cannot identify the terms {} together: choose fewer "
                       "terms or add positions (the default takes the largest identifiable set)",
                       n, names));
     }
-    for (int t = 0; t < 7; ++t) {
-      if (std::find(kept.begin(), kept.end(), t) == kept.end()) {
-        r.not_identified.push_back(term_name(kAll[t], options.mounting));
+    for (int t = 0; t < kTerms; ++t) {
+      if (exercised(t) && std::find(kept.begin(), kept.end(), t) == kept.end()) {
+        r.not_identified.push_back(term_name(kAll[t]));
       }
     }
   }
@@ -186,22 +173,22 @@ NPositionResult fit_n_position(std::span<const double> angles_deg,
     return r;
   }
   // How each unidentified term folds into the kept ones: its column's least-squares expression.
-  for (int t = 0; t < 7; ++t) {
-    if (std::find(kept.begin(), kept.end(), t) != kept.end()) continue;
+  for (int t = 0; t < kTerms; ++t) {
+    if (!exercised(t) || std::find(kept.begin(), kept.end(), t) != kept.end()) continue;
     const Eigen::VectorXd c = qr.solve(full.col(t)).cwiseQuotient(norms);
     const Eigen::VectorXd rest = full.col(t) - a * c.cwiseProduct(norms);
     if (rest.norm() > 1e-6 * full.col(t).norm()) continue;  // orthogonal: simply not seen
     for (std::size_t k = 0; k < p; ++k) {
       if (std::abs(c(static_cast<Eigen::Index>(k))) < 1e-9) continue;
       const Term kt = kAll[kept[k]];
-      const std::string unknown = term_name(kAll[t], options.mounting);
+      const std::string unknown = term_name(kAll[t]);
       if (kt == Term::k1) {
         r.combinations.push_back(
             fmt::format("K1 reports K1 (1 {:+.6g} {})", c(static_cast<Eigen::Index>(k)), unknown));
       } else {
-        r.combinations.push_back(
-            fmt::format("{} reports {} {:+.6g} {}", term_name(kt, options.mounting),
-                        term_name(kt, options.mounting), c(static_cast<Eigen::Index>(k)), unknown));
+        r.combinations.push_back(fmt::format("{} reports {} {:+.6g} {}", term_name(kt),
+                                             term_name(kt), c(static_cast<Eigen::Index>(k)),
+                                             unknown));
       }
     }
   }
@@ -257,8 +244,7 @@ NPositionResult fit_n_position(std::span<const double> angles_deg,
     const Term t = kAll[kept[k]];
     const auto kk = static_cast<Eigen::Index>(k);
     const double f = unit_factor(t);
-    FittedTerm ft{t, term_key(t, options.mounting), term_name(t, options.mounting), 0.0,
-                  std::nullopt};
+    FittedTerm ft{t, term_key(t), term_name(t), 0.0, std::nullopt};
     if (k == 0) {
       ft.value = k1 * f;
       jac(0, 0) = f;

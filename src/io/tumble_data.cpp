@@ -139,6 +139,7 @@ TumbleData read_long(const CsvTable& t) {
   std::optional<std::size_t> c_output;
   std::optional<std::size_t> c_temp;
   std::optional<std::size_t> c_direction;
+  std::optional<std::size_t> c_mounting;
   units::ElectricalUnit unit{};
   for (std::size_t i = 0; i < t.header.fields.size(); ++i) {
     const std::string& name = t.header.fields[i].text;
@@ -147,6 +148,8 @@ TumbleData read_long(const CsvTable& t) {
       c_temp = i;
     } else if (name == "direction") {
       c_direction = i;
+    } else if (name == "mounting") {
+      c_mounting = i;
     } else if (name.starts_with("output_")) {
       if (c_output) {
         throw Error("a second output column '" + name + "': the long form has exactly one",
@@ -157,7 +160,7 @@ TumbleData read_long(const CsvTable& t) {
     } else {
       throw Error("unknown column '" + name +
                       "': the long form has unit, run, angle_deg, output_<unit> and optionally "
-                      "temperature_C and direction",
+                      "temperature_C, direction and mounting",
                   t.where(t.header, i));
     }
   }
@@ -188,6 +191,16 @@ TumbleData read_long(const CsvTable& t) {
                     t.where(row, *c_direction));
       }
     }
+    std::string mounting;
+    if (c_mounting) {
+      mounting = row.fields[*c_mounting].text;
+      if (mounting != "oa" && mounting != "pa") {
+        throw Error("'" + mounting +
+                        "' is not a mounting: expected oa (output axis along the head) or pa "
+                        "(pendulous axis along the head)",
+                    t.where(row, *c_mounting));
+      }
+    }
     auto [it, inserted] = run_index.try_emplace({unit_id, run}, data.runs.size());
     if (inserted) {
       TumbleRun r;
@@ -201,7 +214,7 @@ TumbleData read_long(const CsvTable& t) {
     PositionAccumulator* acc = nullptr;
     for (auto& p : positions) {
       if (std::abs(reduced_angle_deg(p.reading.angle_deg) - reduced_angle_deg(angle)) <= 1e-9 &&
-          p.reading.direction == direction) {
+          p.reading.direction == direction && p.reading.mounting == mounting) {
         acc = &p;
       }
     }
@@ -210,6 +223,7 @@ TumbleData read_long(const CsvTable& t) {
       acc = &positions.back();
       acc->reading.angle_deg = angle;
       acc->reading.direction = direction;
+      acc->reading.mounting = mounting;
       acc->reading.where = t.where(row, c_angle);
     }
     acc->outputs.push_back(output);

@@ -230,5 +230,37 @@ TEST(CliNPosition, ForwardReverseHysteresis) {
               HasSubstr("direction.csv:2:7 (field 'direction'): 'sideways' is not a direction"));
 }
 
+// examples/long-form/sn5005-both-mountings.csv is synthetic (coefficients in its header): both
+// mountings fitted together give every term but Koo, with K0, K2 and Kpp carrying Koo = 3 ug/g2.
+// Each value lies within 4 of its own standard uncertainty (from the residuals of 0.1 uV noise)
+// of the true value or combination.
+TEST(CliNPosition, BothMountingsInOneFit) {
+  const std::string f = source_path("examples/long-form/sn5005-both-mountings.csv");
+  const auto r = run_accelcal({"fit", f, "--resistance-ohm", "500", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::map<std::string, double> truth{
+      {"k1_mA_per_g", 1.2},   {"k0_ug", 53.0},         {"k2_ug_per_g2", 7.0},
+      {"k3_ug_per_g3", 2.0},  {"kip_ug_per_g2", 20.0}, {"kio_ug_per_g2", -15.0},
+      {"kpp_ug_per_g2", 4.0}, {"delta_o_urad", 100.0}, {"delta_p_urad", -40.0}};
+  for (const auto& fit : nlohmann::json::parse(r.out)["fits"]) {
+    EXPECT_EQ(fit["mounting"], "both");
+    EXPECT_EQ(fit["positions"], 24);
+    EXPECT_EQ(fit["not_identified"], nlohmann::json::array({"Koo"}));
+    for (const auto& [key, value] : truth) {
+      const double u = fit["std_uncertainty"][key].get<double>();
+      EXPECT_GT(u, 0.0) << key;
+      EXPECT_NEAR(fit[key].get<double>(), value, 4.0 * u) << key;
+    }
+  }
+  const auto four = run_accelcal({"fit", f, "--resistance-ohm", "500", "--method", "four-point"});
+  EXPECT_EQ(four.status, 2);
+  EXPECT_THAT(four.err, HasSubstr("has positions in both mountings"));
+  const std::string bad = temp_path("mounting.csv");
+  std::ofstream(bad) << "unit,run,angle_deg,mounting,output_V\nA,1,0,door,0.1\n";
+  const auto e = run_accelcal({"fit", bad, "--resistance-ohm", "500"});
+  EXPECT_EQ(e.status, 2);
+  EXPECT_THAT(e.err, HasSubstr("mounting.csv:2:7 (field 'mounting'): 'door' is not a mounting"));
+}
+
 }  // namespace
 }  // namespace accelcal::testing

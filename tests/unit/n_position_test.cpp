@@ -45,9 +45,10 @@ TEST(NPosition, RecoversTheStandardsNotesCase) {
     EXPECT_NEAR(r.find(Term::k0)->value, 50.0, 1e-9);
     EXPECT_NEAR(r.find(Term::k2)->value, 10.0, 1e-9);
     EXPECT_NEAR(r.find(Term::k3)->value, 2.0, 1e-9);
-    EXPECT_NEAR(r.find(Term::cross)->value, 20.0, 1e-9);
-    EXPECT_NEAR(r.find(Term::misalignment)->value, 100.0, 1e-9);
-    EXPECT_EQ(r.find(Term::square), nullptr);  // Kpp is never reported by itself
+    EXPECT_NEAR(r.find(Term::kip)->value, 20.0, 1e-9);
+    EXPECT_NEAR(r.find(Term::delta_o)->value, 100.0, 1e-9);
+    EXPECT_EQ(r.find(Term::kpp), nullptr);      // Kpp is never reported by itself
+    EXPECT_EQ(r.find(Term::delta_p), nullptr);  // not in this mounting's model
     ASSERT_EQ(r.not_identified.size(), 1u);
     EXPECT_EQ(r.not_identified[0], "Kpp");
     EXPECT_LT(r.residual_std_A, 1e-15);
@@ -73,7 +74,7 @@ TEST(NPosition, KppIsFoldedAndTheGuardRefusesIt) {
   }
   EXPECT_TRUE(k0_says && k2_says) << r.combinations.size();
   NPositionOptions o;
-  o.terms = {Term::k1, Term::k0, Term::k2, Term::square};
+  o.terms = {Term::k1, Term::k0, Term::k2, Term::kpp};
   try {
     fit_n_position(p.angles_deg, p.current_A, o);
     FAIL();
@@ -125,7 +126,8 @@ TEST(NPosition, RandomCasesAndOutliers) {
     EXPECT_NEAR(r.find(Term::k1)->value / (c.k1_A_per_g * 1e3), 1.0, 1e-10);
     EXPECT_NEAR(r.find(Term::k3)->value, c.k3_g_per_g3 * 1e6, 1e-6);
     const double mis = m == Mounting::output_axis_along_head ? c.delta_o_rad : c.delta_p_rad;
-    EXPECT_NEAR(r.find(Term::misalignment)->value, mis * 1e6, 1e-6);
+    const Term mis_term = m == Mounting::output_axis_along_head ? Term::delta_o : Term::delta_p;
+    EXPECT_NEAR(r.find(mis_term)->value, mis * 1e6, 1e-6);
   }
   Coefficients c;
   c.k1_A_per_g = 1e-3;
@@ -162,6 +164,57 @@ TEST(NPosition, AngleErrorShowsInTheResidualHarmonics) {
   EXPECT_NEAR(r.residual_harmonics_A[4], 1e-3 * e / 2, 1e-3 * e * 0.05);  // harmonic 5
   EXPECT_NEAR(r.residual_harmonics_A[6], 1e-3 * e / 2, 1e-3 * e * 0.05);  // harmonic 7
   EXPECT_LT(r.residual_harmonics_A[1], 1e-3 * e * 0.01);                  // harmonic 2: fitted
+}
+
+// Both mountings in one fit: 12 positions in each of a unit with every coefficient non-zero.
+// Everything but Koo is identified; the reported K0, K2 and Kpp are K0 + g^2 Koo, K2 - Koo and
+// Kpp - Koo, and the combinations say so. Recovered to the rounding of the data.
+TEST(NPosition, BothMountingsTogether) {
+  Coefficients c = testing::standards_notes_case();
+  c.kpp_g_per_g2 = 7e-6;
+  c.koo_g_per_g2 = 3e-6;
+  c.kio_g_per_g2 = -15e-6;
+  c.delta_p_rad = -40e-6;
+  c.kpo_g_per_g2 = 0.0;  // a_p a_o = 0 in both mountings: never seen on a dividing head
+  std::vector<double> angles, currents;
+  std::vector<Mounting> mountings;
+  const double theta0 = 2e-4, g = 0.99981;
+  for (Mounting m : {Mounting::output_axis_along_head, Mounting::pendulous_axis_along_head}) {
+    for (int k = 0; k < 12; ++k) {
+      angles.push_back(30.0 * k);
+      currents.push_back(testing::current_at(c, m, 30.0 * k, theta0, g));
+      mountings.push_back(m);
+    }
+  }
+  NPositionOptions o;
+  o.level_angle_rad = theta0;
+  o.gravity_g = g;
+  const auto r = fit_n_position(angles, currents, mountings, o);
+  ASSERT_TRUE(r.usable) << r.reason;
+  ASSERT_EQ(r.terms.size(), 9u);
+  ASSERT_EQ(r.not_identified, std::vector<std::string>{"Koo"});
+  EXPECT_NEAR(r.find(Term::k1)->value, 1.2, 1e-12);
+  EXPECT_NEAR(r.find(Term::k0)->value, 50.0 + g * g * 3.0, 1e-8);
+  EXPECT_NEAR(r.find(Term::k2)->value, 10.0 - 3.0, 1e-8);
+  EXPECT_NEAR(r.find(Term::kpp)->value, 7.0 - 3.0, 1e-8);
+  EXPECT_NEAR(r.find(Term::k3)->value, 2.0, 1e-8);
+  EXPECT_NEAR(r.find(Term::kip)->value, 20.0, 1e-8);
+  EXPECT_NEAR(r.find(Term::kio)->value, -15.0, 1e-8);
+  EXPECT_NEAR(r.find(Term::delta_o)->value, 100.0, 1e-8);
+  EXPECT_NEAR(r.find(Term::delta_p)->value, -40.0, 1e-8);
+  int koo_said = 0;
+  for (const auto& s : r.combinations) koo_said += s.ends_with(" Koo") ? 1 : 0;
+  EXPECT_EQ(koo_said, 3);  // into K0, K2 and Kpp
+  // One mounting alone cannot identify Kpp; asking for Kio there is refused by name.
+  o.terms = {Term::k1, Term::kio};
+  try {
+    fit_n_position(std::span(angles).first(12), std::span(currents).first(12),
+                   std::span(mountings).first(12), o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("Kio needs the pa mounting"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(NPosition, BadInput) {

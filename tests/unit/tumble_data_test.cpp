@@ -92,7 +92,7 @@ TEST(TumbleData, ErrorsNameTheCulprit) {
             "one row in the wide form");
   EXPECT_EQ(error_of("unit,run,angle_deg,output_V,extra\n"),
             "d.csv:1:29 (field 'extra'): unknown column 'extra': the long form has unit, run, "
-            "angle_deg, output_<unit> and optionally temperature_C and direction");
+            "angle_deg, output_<unit> and optionally temperature_C, direction and mounting");
   EXPECT_TRUE(error_of("a,b\n1,2\n").starts_with("d.csv:1:1: cannot tell the file's form"));
   EXPECT_EQ(error_of("unit,run,angle_deg,output_V\n,1,0,1\n"),
             "d.csv:2:1 (field 'unit'): missing unit identifier");

@@ -6,31 +6,40 @@
 //   I = K1 [K0 + a_i + K2 a_i^2 + K3 a_i^3 + Kip a_i a_p + Kpp a_p^2 + delta_o a_p],
 // linear in beta = K1 (K0, 1, K2, K3, Kip, Kpp, delta_o); the pendulous-axis mounting has
 // Kio, Koo and -delta_p (a_o) in place of Kip, Kpp and delta_o. Because a_i^2 + a_p^2 = g^2 at
-// every angle, no 1 g tumble separates K0, K2 and Kpp: Kpp (Koo) is always folded into K0 and
-// K2, and fewer positions fold more (standards-notes §2).
+// every angle, no 1 g tumble in one mounting separates K0, K2 and Kpp: Kpp (Koo) is always
+// folded into K0 and K2, and fewer positions fold more (standards-notes §2). Positions in both
+// mountings fitted together identify Kpp - Koo, both misalignments and both cross-couplings;
+// Koo then folds into K0, K2 and Kpp. The fit finds all this from the rank of the design.
 #pragma once
 
 #include <Eigen/Dense>
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "accelcal/model/static_model.hpp"
 
 namespace accelcal::fit {
 
-/// Terms of the model, in the order they are taken into the fit when identifiable.
-enum class Term { k1, k0, misalignment, k2, k3, cross, square };
+/// Terms of the model, in the order they are taken into the fit when identifiable. A term a
+/// mounting does not exercise (delta_p, Kio, Koo with the output axis along the head; delta_o,
+/// Kip, Kpp with the pendulous axis) has a zero design column there.
+enum class Term { k1, k0, delta_o, delta_p, k2, k3, kip, kio, kpp, koo };
+inline constexpr std::size_t kTermCount = 10;
 
-/// The JSON key of a term's reported value for a mounting (k1_mA_per_g, ..., kpp_ug_per_g2).
-std::string term_key(Term t, model::Mounting m);
-/// Its name in text (K1, K0, delta_o, K2, K3, Kip, Kpp, or Kio, Koo, delta_p).
-std::string term_name(Term t, model::Mounting m);
+/// The JSON key of a term's reported value (k1_mA_per_g, k0_ug, ..., koo_ug_per_g2).
+std::string term_key(Term t);
+/// Its name in text (K1, K0, delta_o, delta_p, K2, K3, Kip, Kio, Kpp, Koo).
+std::string term_name(Term t);
+/// The term of a name as term_name gives it; nullopt for anything else.
+std::optional<Term> term_from_name(std::string_view name);
 
 struct NPositionOptions {
   double level_angle_rad = 0.0;  ///< theta0
   double gravity_g = 1.0;
+  /// The mounting of positions that do not state their own.
   model::Mounting mounting = model::Mounting::output_axis_along_head;
   /// The terms to fit; empty: the largest identifiable set.
   std::vector<Term> terms;
@@ -69,10 +78,45 @@ struct NPositionResult {
   const FittedTerm* find(Term t) const;
 };
 
-/// Fits output currents (A) at indexing angles (deg). Throws accelcal::Error for mismatched or
-/// non-finite input, fewer than 3 positions, or chosen terms the positions cannot identify
-/// (naming the terms).
+/// Fits output currents (A) at indexing angles (deg), all in options.mounting. Throws
+/// accelcal::Error for mismatched or non-finite input, fewer than 3 positions, or chosen terms
+/// the positions cannot identify (naming the terms).
 NPositionResult fit_n_position(std::span<const double> angles_deg,
                                std::span<const double> current_A, const NPositionOptions& options);
+
+/// The same with a mounting per position (positions in both mountings fitted together).
+NPositionResult fit_n_position(std::span<const double> angles_deg,
+                               std::span<const double> current_A,
+                               std::span<const model::Mounting> mountings,
+                               const NPositionOptions& options);
+
+/// A term's design column at gravity components a: its factor in I / K1 (K1's own factor is
+/// a_i). Shared with the station's measurement model so that both fit the same columns.
+template <class T>
+T design_column(Term t, const model::GravityComponents<T>& a) {
+  switch (t) {
+    case Term::k1:
+      return a.a_i_g;
+    case Term::k0:
+      return T(1.0);
+    case Term::delta_o:
+      return a.a_p_g;
+    case Term::delta_p:
+      return -a.a_o_g;
+    case Term::k2:
+      return a.a_i_g * a.a_i_g;
+    case Term::k3:
+      return a.a_i_g * a.a_i_g * a.a_i_g;
+    case Term::kip:
+      return a.a_i_g * a.a_p_g;
+    case Term::kio:
+      return a.a_i_g * a.a_o_g;
+    case Term::kpp:
+      return a.a_p_g * a.a_p_g;
+    case Term::koo:
+      return a.a_o_g * a.a_o_g;
+  }
+  return T(0.0);
+}
 
 }  // namespace accelcal::fit

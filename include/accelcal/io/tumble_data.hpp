@@ -23,7 +23,10 @@ struct PositionReading {
   std::size_t samples = 0;
   std::optional<double> temperature_C;  ///< mean of the rows' temperature_C, when given
   std::string direction;  ///< "forward" or "reverse" sequence, when the file says; else empty
-  SourceLocation where;   ///< first row of this position, angle field
+  /// "oa" (output axis along the head) or "pa" (pendulous axis), when the file says; else empty
+  /// (the mounting the command is told).
+  std::string mounting;
+  SourceLocation where;  ///< first row of this position, angle field
 };
 
 /// A value given in the file for comparison only (e.g. K1_paper_mA_per_g): never used in fits.
