@@ -47,6 +47,7 @@ accelcal_module(io
 # calibration: the tumble test's measurement model from the instruments' specifications.
 accelcal_module(calibration
   SOURCES calibration/catalogue.cpp calibration/plan.cpp calibration/station_model.cpp
-  PUBLIC_DEPS accelcal::uncertainty accelcal::model accelcal::stats
+          calibration/n_position_station.cpp
+  PUBLIC_DEPS accelcal::uncertainty accelcal::model accelcal::fit accelcal::stats
   PRIVATE_DEPS tomlplusplus::tomlplusplus fmt::fmt)
 target_include_directories(accelcal_calibration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)

@@ -27,23 +27,6 @@ uncertainty::PropagationResult propagate_model(const calibration::StationModel& 
                                 calibration::propagation_options(plan));
 }
 
-calibration::RunReadings readings_of(const io::TumbleData& data, const io::TumbleRun& run) {
-  if (data.output_kind != units::OutputKind::voltage) {
-    throw Error("the budget models a DMM reading the voltage across the sampling resistor, but " +
-                data.file + " holds currents: give voltages (output_V, E90_mV, ...)");
-  }
-  const double tolerance_deg = fit::FourPointOptions{}.angle_tolerance_deg;
-  four_point_outputs(run, 1.0, tolerance_deg);  // checks the positions, naming any culprit
-  calibration::RunReadings r;
-  for (const auto& p : run.positions) {
-    const auto k = static_cast<std::size_t>(fit::four_point_position(p.angle_deg, tolerance_deg));
-    r.output_V[k] = p.mean_output;
-    r.s_V[k] = p.s_output;
-    r.samples[k] = p.samples;
-  }
-  return r;
-}
-
 const char* verdict_text(stats::SpreadVerdict v) {
   switch (v) {
     case stats::SpreadVerdict::consistent:
@@ -73,7 +56,7 @@ BudgetReport evaluate_budget(const calibration::Plan& plan, const io::TumbleData
     RunBudget b;
     b.unit = run.unit;
     b.run = run.run;
-    b.readings = readings_of(data, run);
+    b.readings = four_point_readings(data, run);
     const auto m = calibration::station_model(plan, b.readings);
     b.result = propagate_model(m, m.inputs, plan);
     if (runs_of.find(run.unit) == runs_of.end()) units_in_order.push_back(run.unit);

@@ -27,6 +27,12 @@
 
 namespace accelcal::cli {
 
+std::string catalogue_directory(const std::string& given) {
+  if (!given.empty()) return given;
+  if (const char* env = std::getenv("ACCELCAL_CATALOGUE")) return env;
+  return ACCELCAL_CATALOGUE_DIR;
+}
+
 namespace {
 
 struct BudgetArgs {
@@ -38,14 +44,8 @@ struct BudgetArgs {
   bool json = false;
 };
 
-std::string catalogue_dir(const BudgetArgs& a) {
-  if (!a.catalogue.empty()) return a.catalogue;
-  if (const char* env = std::getenv("ACCELCAL_CATALOGUE")) return env;
-  return ACCELCAL_CATALOGUE_DIR;
-}
-
 int run_budget(const BudgetArgs& a) {
-  const calibration::Catalogue catalogue(catalogue_dir(a));
+  const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
   const calibration::Plan plan = calibration::read_plan(a.plan, catalogue);
   std::optional<io::TumbleData> data;
   if (!a.data.empty()) data = io::read_tumble_csv_file(a.data);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "accelcal/calibration/plan.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/gravity.hpp"
 #include "commands.hpp"
@@ -25,6 +26,8 @@ struct FitArgs {
   double angle_tolerance_deg = 1e-3;
   std::string method = "auto";
   std::string terms;
+  std::string plan;
+  std::string catalogue;
   bool json = false;
 };
 
@@ -61,6 +64,15 @@ int run_fit(const FitArgs& a) {
                     : a.method == "n-position" ? FitMethod::n_position
                                                : FitMethod::automatic;
   if (!a.terms.empty()) settings.terms = parse_terms(a.terms);
+  std::optional<calibration::Plan> plan;
+  if (!a.plan.empty()) {
+    plan = calibration::read_plan(a.plan, calibration::Catalogue(catalogue_directory(a.catalogue)));
+    settings.plan = &*plan;
+    settings.resistance_ohm = plan->resistor_ohm;
+    settings.options.level_angle_rad = plan->level_angle_rad;
+    settings.options.gravity_g = plan->gravity_g;
+    settings.options.mounting = plan->mounting;
+  }
   const io::TumbleData data = io::read_tumble_csv_file(a.file);
   const FitReport report = fit_tumble_data(data, settings);
   bool all_usable = true;
@@ -86,6 +98,7 @@ int run_fit(const FitArgs& a) {
   if (file_mountings) std::cout << " (runs in both mountings: as the file's mounting column says)";
   std::cout << "\n\n";
   print_fit_table(std::cout, report, settings.options.mounting);
+  print_uncertainty_table(std::cout, report);
   std::cout << "\nRepeatability per unit (Type A, s with divisor n − 1, JCGM 100 4.2):\n";
   print_summary_table(std::cout, report);
   bool any_four = false;
@@ -116,10 +129,19 @@ void add_fit_command(CLI::App& app, Action& action) {
       "fit", "Fit the static model to every run of a tumble data file (four-point or N-position)");
   cmd->add_option("FILE", args->file, "Tumble data, long or wide form CSV (docs/formats.md)")
       ->required();
-  cmd->add_option("--resistance-ohm", args->resistance_ohm,
-                  "Sampling resistor R in ohm; required when the outputs are voltages");
-  cmd->add_option("--level-angle-rad", args->level_angle_rad,
-                  "Base level angle theta0 in rad (default 0)");
+  auto* plan = cmd->add_option(
+      "--plan", args->plan,
+      "Test plan, TOML (docs/plan-file.md): the coefficients' uncertainty then comes from the "
+      "station's instruments through the uncertainty engine, and R, theta0, g and the mounting "
+      "from the plan");
+  cmd->add_option("--catalogue", args->catalogue,
+                  "Instrument catalogue for --plan (default: $ACCELCAL_CATALOGUE, else the "
+                  "project's catalogue/)")
+      ->needs(plan);
+  auto* r = cmd->add_option("--resistance-ohm", args->resistance_ohm,
+                            "Sampling resistor R in ohm; required when the outputs are voltages");
+  auto* t0 = cmd->add_option("--level-angle-rad", args->level_angle_rad,
+                             "Base level angle theta0 in rad (default 0)");
   auto* g = cmd->add_option("--gravity-g", args->gravity_g,
                             "Local gravity in units of g_n = 9.80665 m/s^2 (default 1)");
   auto* lat = cmd->add_option("--latitude-deg", args->latitude_deg,
@@ -128,9 +150,11 @@ void add_fit_command(CLI::App& app, Action& action) {
                   "Ellipsoidal height for --latitude-deg, m (default 0)")
       ->needs(lat);
   g->excludes(lat);
-  cmd->add_option("--mounting", args->mounting,
-                  "oa: output axis along the head axis (default); pa: pendulous axis")
-      ->check(CLI::IsMember({"oa", "pa"}));
+  auto* mounting =
+      cmd->add_option("--mounting", args->mounting,
+                      "oa: output axis along the head axis (default); pa: pendulous axis")
+          ->check(CLI::IsMember({"oa", "pa"}));
+  for (auto* o : {r, t0, g, lat, mounting}) plan->excludes(o);
   cmd->add_option("--angle-tolerance-deg", args->angle_tolerance_deg,
                   "How far a recorded angle may be from 0/90/180/270 deg (default 0.001)");
   cmd->add_option("--method", args->method,
@@ -146,7 +170,8 @@ void add_fit_command(CLI::App& app, Action& action) {
       "Example:\n"
       "  accelcal fit examples/yu-xiong-2018/table1.csv --resistance-ohm 500\n"
       "  accelcal fit readings.csv --resistance-ohm 500 --level-angle-rad 2e-5 --json\n"
-      "  accelcal fit examples/long-form/sn5005-both-mountings.csv --resistance-ohm 500");
+      "  accelcal fit examples/long-form/sn5005-both-mountings.csv --resistance-ohm 500\n"
+      "  accelcal fit examples/yu-xiong-2018/table1.csv --plan examples/yu-xiong-2018/plan.toml");
   cmd->callback([args, &action] { action = [args] { return run_fit(*args); }; });
 }
 

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
 
 namespace accelcal::cli {
 
@@ -17,5 +18,9 @@ void add_budget_command(CLI::App& app, Action& action);
 void add_curvefit_command(CLI::App& app, Action& action);
 void add_tempco_command(CLI::App& app, Action& action);
 void add_allan_command(CLI::App& app, Action& action);
+
+/// The instrument catalogue directory: `given` (a --catalogue option) if not empty, else
+/// $ACCELCAL_CATALOGUE, else the project's catalogue/.
+std::string catalogue_directory(const std::string& given);
 
 }  // namespace accelcal::cli

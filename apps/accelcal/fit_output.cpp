@@ -61,13 +61,8 @@ Json fit_json(const RunFit& f) {
       j[q.key] = v != nullptr ? Json(v->value) : Json(nullptr);
     }
   } else {
-    Json u = Json::object();
-    for (const auto& v : f.values) {
-      j[v.key] = v.value;
-      u[v.key] = v.std_uncertainty ? Json(*v.std_uncertainty) : Json(nullptr);
-    }
+    for (const auto& v : f.values) j[v.key] = v.value;
     const auto& n = *f.n_position;
-    j["std_uncertainty"] = std::move(u);
     j["combinations"] = n.combinations;
     j["not_identified"] = n.not_identified;
     j["positions"] = n.positions;
@@ -93,6 +88,18 @@ Json fit_json(const RunFit& f) {
       if (n.outliers[i]) out.push_back(i);
     }
     j["outliers"] = std::move(out);
+  }
+  j["uncertainty_basis"] = f.uncertainty_basis;
+  if (f.uncertainty_basis != "none") {
+    Json used = Json::object(), residuals = Json::object(), instruments = Json::object();
+    for (const auto& v : f.values) {
+      used[v.key] = json_number(v.std_uncertainty);
+      residuals[v.key] = json_number(v.u_residuals);
+      instruments[v.key] = json_number(v.u_instruments);
+    }
+    j["std_uncertainty"] = std::move(used);
+    if (f.n_position) j["u_residuals"] = std::move(residuals);
+    if (f.uncertainty_basis == "instruments") j["u_instruments"] = std::move(instruments);
   }
   const auto quantities = reported_quantities(mounting);
   Json refs = Json::array();
@@ -190,6 +197,34 @@ void print_fit_table(std::ostream& out, const FitReport& report, model::Mounting
       if (!f.usable) out << "    unit " << f.unit << " run " << f.run << ": " << f.reason << '\n';
     }
   }
+}
+
+void print_uncertainty_table(std::ostream& out, const FitReport& report) {
+  std::vector<std::string> keys;
+  bool any = false;
+  for (const auto& f : report.fits) {
+    any = any || f.uncertainty_basis != "none";
+    for (const auto& v : f.values) {
+      if (std::find(keys.begin(), keys.end(), v.key) == keys.end()) keys.push_back(v.key);
+    }
+  }
+  if (!any) return;
+  out << "\nStandard uncertainties of the coefficients (u; from the instruments through the "
+         "uncertainty engine when a plan is given, else from the residuals):\n";
+  TextTable t;
+  t.column("unit", TextTable::Align::left).column("run").column("from", TextTable::Align::left);
+  for (const auto& k : keys) t.column("u " + key_label(k));
+  for (const auto& f : report.fits) {
+    if (f.uncertainty_basis == "none") continue;
+    std::vector<std::string> cells{f.unit, std::to_string(f.run), f.uncertainty_basis};
+    for (const auto& k : keys) {
+      const KeyedValue* v = f.find(k);
+      cells.push_back(v != nullptr && v->std_uncertainty ? format_spread(*v->std_uncertainty)
+                                                         : "—");
+    }
+    t.row(std::move(cells));
+  }
+  t.print(out);
 }
 
 void print_summary_table(std::ostream& out, const FitReport& report) {

@@ -25,6 +25,9 @@ Json fit_report_json(const io::TumbleData& data, const FitSettings& settings,
                      const FitReport& report);
 
 void print_fit_table(std::ostream& out, const FitReport& report, model::Mounting mounting);
+/// The standard uncertainty of every coefficient per run and where it came from (nothing when
+/// no run has one).
+void print_uncertainty_table(std::ostream& out, const FitReport& report);
 void print_summary_table(std::ostream& out, const FitReport& report);
 
 }  // namespace accelcal::cli

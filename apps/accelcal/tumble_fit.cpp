@@ -7,6 +7,7 @@
 #include <map>
 #include <unordered_map>
 
+#include "accelcal/calibration/n_position_station.hpp"
 #include "accelcal/core/check.hpp"
 #include "accelcal/core/units.hpp"
 
@@ -86,6 +87,25 @@ fit::FourPointOutputs four_point_outputs(const io::TumbleRun& run, double ampere
       at[2]->mean_output * amperes_per_output_unit, at[3]->mean_output * amperes_per_output_unit};
 }
 
+calibration::RunReadings four_point_readings(const io::TumbleData& data, const io::TumbleRun& run) {
+  if (data.output_kind != units::OutputKind::voltage) {
+    throw Error(
+        "the station's model has a DMM reading the voltage across the sampling "
+        "resistor, but " +
+        data.file + " holds currents: give voltages (output_V, E90_mV, ...)");
+  }
+  const double tolerance_deg = fit::FourPointOptions{}.angle_tolerance_deg;
+  four_point_outputs(run, 1.0, tolerance_deg);  // checks the positions, naming any culprit
+  calibration::RunReadings r;
+  for (const auto& p : run.positions) {
+    const auto k = static_cast<std::size_t>(fit::four_point_position(p.angle_deg, tolerance_deg));
+    r.output_V[k] = p.mean_output;
+    r.s_V[k] = p.s_output;
+    r.samples[k] = p.samples;
+  }
+  return r;
+}
+
 namespace {
 
 model::Mounting mounting_of(const io::PositionReading& p, model::Mounting otherwise) {
@@ -108,7 +128,7 @@ RunFit fit_four_point_run(const io::TumbleRun& run, double amperes, const FitSet
   if (f.usable) {
     const auto q = reported_quantities(mounting);
     for (std::size_t k = 0; k < q.size(); ++k)
-      f.values.push_back({q[k].key, reported_value(f.result, k), {}});
+      f.values.push_back({q[k].key, reported_value(f.result, k), {}, {}, {}});
   }
   return f;
 }
@@ -164,8 +184,47 @@ RunFit fit_n_position_run(const io::TumbleRun& run, double amperes, const FitSet
       f.hysteresis = h;
     }
   }
-  for (const auto& t : f.n_position->terms) f.values.push_back({t.key, t.value, t.std_uncertainty});
+  for (const auto& t : f.n_position->terms)
+    f.values.push_back({t.key, t.value, t.std_uncertainty, t.std_uncertainty, {}});
+  f.uncertainty_basis = "residuals";
   return f;
+}
+
+// The coefficients' uncertainty from the plan's instruments: the station's measurement model of
+// the run propagated by the engine (first order: the model is linear but for the angles' sines).
+void add_instrument_uncertainty(RunFit& f, const io::TumbleData& data, const io::TumbleRun& run,
+                                const FitSettings& s) {
+  const calibration::Plan& plan = *s.plan;
+  calibration::StationModel m;
+  if (f.method == "four_point") {
+    calibration::Plan p = plan;
+    p.mounting = f.mounting;
+    m = calibration::station_model(p, four_point_readings(data, run));
+  } else {
+    if (data.output_kind != units::OutputKind::voltage) {
+      throw Error(
+          "the station's model has a DMM reading the voltage across the sampling "
+          "resistor, but " +
+          data.file + " holds currents: give voltages (output_V, output_mV, ...)");
+    }
+    std::vector<calibration::PositionVoltage> positions;
+    for (const auto& p : run.positions) {
+      positions.push_back(
+          {p.angle_deg, mounting_of(p, s.options.mounting), p.mean_output, p.s_output, p.samples});
+    }
+    std::vector<fit::Term> terms;
+    for (const auto& t : f.n_position->terms) terms.push_back(t.term);
+    m = calibration::n_position_station_model(plan, positions, terms);
+  }
+  uncertainty::PropagationOptions o = calibration::propagation_options(plan);
+  o.higher_order_auto_limit = 0;
+  const auto result =
+      uncertainty::propagate(m.inputs, {}, m.function, m.output_names, m.output_units, o);
+  for (std::size_t k = 0; k < f.values.size(); ++k) {
+    f.values[k].u_instruments = result.outputs.at(k).std_uncertainty;
+    f.values[k].std_uncertainty = f.values[k].u_instruments;
+  }
+  f.uncertainty_basis = "instruments";
 }
 
 }  // namespace
@@ -207,6 +266,7 @@ FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& setting
                     : fit_n_position_run(run, amperes_per_output, settings);
     f.unit = run.unit;
     f.run = run.run;
+    if (settings.plan != nullptr && f.usable) add_instrument_uncertainty(f, data, run, settings);
     f.references = run.references;
     report.fits.push_back(std::move(f));
   }

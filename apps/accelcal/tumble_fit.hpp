@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "accelcal/calibration/plan.hpp"
+#include "accelcal/calibration/station_model.hpp"
 #include "accelcal/fit/four_point.hpp"
 #include "accelcal/fit/n_position.hpp"
 #include "accelcal/io/tumble_data.hpp"
@@ -24,13 +26,19 @@ struct FitSettings {
   /// closed form (strict about its positions).
   FitMethod method = FitMethod::automatic;
   std::vector<fit::Term> terms;  ///< N-position terms; empty: the largest identifiable set
+  /// The station's plan: each run's coefficients then also get their uncertainty from the
+  /// instruments, through the uncertainty engine, and that is the one used. The plan supplies
+  /// R, theta0, g and the default mounting.
+  const calibration::Plan* plan = nullptr;
 };
 
 /// A reported value: its JSON key (with its unit, e.g. k1_mA_per_g) and value in that unit.
 struct KeyedValue {
   std::string key;
   double value = 0.0;
-  std::optional<double> std_uncertainty;
+  std::optional<double> std_uncertainty;  ///< the one used (RunFit::uncertainty_basis)
+  std::optional<double> u_residuals;      ///< from the residuals of an N-position fit
+  std::optional<double> u_instruments;    ///< from the plan's instruments
 };
 
 /// Forward against reverse sequence at the same angles: (I_reverse - I_forward) / K1.
@@ -50,6 +58,9 @@ struct RunFit {
   bool both_mountings = false;
   bool usable = false;
   std::string reason;
+  /// Where std_uncertainty comes from: "instruments" (a plan was given), "residuals" (an
+  /// N-position fit without a plan) or "none" (four points without a plan).
+  std::string uncertainty_basis = "none";
   std::vector<KeyedValue> values;  ///< the reported coefficients, in report order
   fit::FourPointResult result;     ///< the four-point result (method four_point)
   std::optional<fit::NPositionResult> n_position;
@@ -79,6 +90,11 @@ struct FitReport {
 /// angles on one position, or a missing position.
 fit::FourPointOutputs four_point_outputs(const io::TumbleRun& run, double amperes_per_output_unit,
                                          double angle_tolerance_deg);
+
+/// The four readings of a run in V for the station's measurement model, matched to 0, 90, 180
+/// and 270 deg. Throws accelcal::Error for current files and for the position errors of
+/// four_point_outputs.
+calibration::RunReadings four_point_readings(const io::TumbleData& data, const io::TumbleRun& run);
 
 /// Fits every run and summarises every unit. Throws accelcal::Error on bad input.
 FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& settings);

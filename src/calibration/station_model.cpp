@@ -8,6 +8,7 @@
 #include "accelcal/core/units.hpp"
 #include "accelcal/uncertainty/input.hpp"
 #include "accelcal/uncertainty/type_b.hpp"
+#include "station_inputs.hpp"
 
 namespace accelcal::calibration {
 
@@ -91,20 +92,21 @@ RunReadings nominal_readings(const Plan& plan) {
   return r;
 }
 
-StationModel station_model(const Plan& plan, const RunReadings& readings) {
-  StationModel m{{}, {}, uncertainty::ModelFunction(4, FourPointStation{plan.mounting}), {}, {}};
+void detail::add_station_inputs(StationModel& m, const Plan& plan,
+                                std::span<const ReadingInput> readings,
+                                std::span<const std::string> angle_errors) {
   auto add = [&m](Input in, std::vector<ErrorClass> classes) {
     m.inputs.push_back(std::move(in));
     m.classes.push_back(std::move(classes));
   };
-  const char* names[4] = {"E0", "E90", "E180", "E270"};
-  for (std::size_t k = 0; k < 4; ++k) {
-    Input e = exact(names[k], "V", readings.output_V[k]);
+  for (const auto& reading : readings) {
+    Input e = exact(reading.name, "V", reading.output_V);
+    e.description = reading.description;
     std::vector<ErrorClass> cls;
-    if (readings.samples[k] > 1 && readings.s_V[k]) {
+    if (reading.samples > 1 && reading.s_V) {
       Component noise = uncertainty::normal_component(
-          *readings.s_V[k] / std::sqrt(static_cast<double>(readings.samples[k])),
-          static_cast<double>(readings.samples[k] - 1));
+          *reading.s_V / std::sqrt(static_cast<double>(reading.samples)),
+          static_cast<double>(reading.samples - 1));
       noise.distribution = uncertainty::Distribution::type_a;
       e.components.push_back(named(noise, "noise of the samples (Type A)"));
       cls.push_back(ErrorClass::random);
@@ -146,8 +148,7 @@ StationModel station_model(const Plan& plan, const RunReadings& readings) {
             "level"));
   add(t0, {plan.level_class});
 
-  const char* dnames[4] = {"d0", "d90", "d180", "d270"};
-  for (const char* d : dnames) {
+  for (const auto& d : angle_errors) {
     Input e = exact(d, "rad", 0.0);
     e.description = "indexing angle error, " + plan.encoder.name;
     e.components.push_back(named(
@@ -166,6 +167,19 @@ StationModel station_model(const Plan& plan, const RunReadings& readings) {
   } else {
     add(g, {});
   }
+}
+
+StationModel station_model(const Plan& plan, const RunReadings& readings) {
+  StationModel m{{}, {}, uncertainty::ModelFunction(4, FourPointStation{plan.mounting}), {}, {}};
+  const char* names[4] = {"E0", "E90", "E180", "E270"};
+  const char* dnames[4] = {"d0", "d90", "d180", "d270"};
+  std::vector<detail::ReadingInput> r;
+  std::vector<std::string> d;
+  for (std::size_t k = 0; k < 4; ++k) {
+    r.push_back({names[k], "", readings.output_V[k], readings.s_V[k], readings.samples[k]});
+    d.push_back(dnames[k]);
+  }
+  detail::add_station_inputs(m, plan, r, d);
   const bool oa = plan.mounting == model::Mounting::output_axis_along_head;
   m.output_names = {"K1", "K0", "K2", oa ? "delta_o" : "delta_p"};
   m.output_units = {"mA/g", "ug", "ug/g2", "urad"};

@@ -15,7 +15,6 @@ namespace {
 
 // Second-order terms cost n^2 model sweeps on nested duals; beyond this many inputs they are
 // left out unless asked for.
-constexpr std::size_t kHigherOrderAutoLimit = 64;
 
 std::string percent_text(double fraction) {
   return fmt::format("{:.1f} %", 100.0 * fraction);
@@ -102,7 +101,7 @@ PropagationResult propagate(const std::vector<Input>& inputs,
         "second-order terms (order = 2) need uncorrelated inputs ([JCGM100] 5.1.2 NOTE); remove "
         "the correlations or use the first order");
   }
-  const bool higher = !correlated && (options.order == 2 || n <= kHigherOrderAutoLimit);
+  const bool higher = !correlated && (options.order == 2 || n <= options.higher_order_auto_limit);
 
   std::vector<double> x(n);
   Eigen::VectorXd u(static_cast<Eigen::Index>(n));

@@ -262,5 +262,45 @@ TEST(CliNPosition, BothMountingsInOneFit) {
   EXPECT_THAT(e.err, HasSubstr("mounting.csv:2:7 (field 'mounting'): 'door' is not a mounting"));
 }
 
+// With a plan the coefficients' uncertainty comes from the instruments through the engine. For
+// the seed's four-point runs it is the budget's own (`accelcal budget --data`, first order), run
+// by run; for the both-mountings example both sources are reported, the instruments' is used,
+// and for K1 it exceeds the residuals' (the DMM's gain and the resistor are systematic: no
+// residual sees them).
+TEST(CliFitPlan, UncertaintyFromTheInstruments) {
+  const std::string plan = source_path("examples/yu-xiong-2018/plan.toml");
+  const std::string table = source_path("examples/yu-xiong-2018/table1.csv");
+  const auto fit = run_accelcal({"fit", table, "--plan", plan, "--json"});
+  ASSERT_EQ(fit.status, 0) << fit.err;
+  const auto budget = run_accelcal({"budget", plan, "--data", table, "--json"});
+  ASSERT_EQ(budget.status, 0) << budget.err;
+  const auto fits = nlohmann::json::parse(fit.out)["fits"];
+  const auto runs = nlohmann::json::parse(budget.out)["runs"];
+  ASSERT_EQ(fits.size(), runs.size());
+  const char* keys[] = {"k1_mA_per_g", "k0_ug", "k2_ug_per_g2", "delta_o_urad"};
+  for (std::size_t i = 0; i < fits.size(); ++i) {
+    EXPECT_EQ(fits[i]["uncertainty_basis"], "instruments");
+    for (std::size_t k = 0; k < 4; ++k) {
+      const double expected =
+          runs[i]["budget"]["outputs"][k]["first_order_std_uncertainty"].get<double>();
+      EXPECT_NEAR(fits[i]["std_uncertainty"][keys[k]].get<double>() / expected, 1.0, 1e-12)
+          << i << ' ' << keys[k];
+    }
+  }
+  const auto both =
+      run_accelcal({"fit", source_path("examples/long-form/sn5005-both-mountings.csv"), "--plan",
+                    plan, "--json"});
+  ASSERT_EQ(both.status, 0) << both.err;
+  const auto f = nlohmann::json::parse(both.out)["fits"][0];
+  EXPECT_EQ(f["uncertainty_basis"], "instruments");
+  EXPECT_EQ(f["std_uncertainty"], f["u_instruments"]);
+  EXPECT_EQ(f["u_instruments"].size(), 9u);
+  EXPECT_GT(f["u_instruments"]["k1_mA_per_g"].get<double>(),
+            10.0 * f["u_residuals"]["k1_mA_per_g"].get<double>());
+  const auto clash = run_accelcal({"fit", table, "--plan", plan, "--resistance-ohm", "500"});
+  EXPECT_EQ(clash.status, 2);
+  EXPECT_THAT(clash.err, HasSubstr("--plan excludes --resistance-ohm"));
+}
+
 }  // namespace
 }  // namespace accelcal::testing

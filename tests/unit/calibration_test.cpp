@@ -7,11 +7,15 @@
 #include <numbers>
 #include <random>
 
+#include "accelcal/calibration/n_position_station.hpp"
 #include "accelcal/calibration/station_model.hpp"
 #include "accelcal/fit/four_point.hpp"
+#include "accelcal/fit/n_position.hpp"
+#include "accelcal/model/static_model.hpp"
 #include "accelcal/stats/summary.hpp"
 #include "accelcal/stats/variance_test.hpp"
 #include "error_message.hpp"
+#include "tumble_simulation.hpp"
 
 namespace accelcal::calibration {
 namespace {
@@ -232,6 +236,96 @@ TEST(StationModel, PublishedArithmeticFromThePlan) {
   EXPECT_NEAR(b.u_c_A_per_g, 2.66e-8, 0.005e-8);
   EXPECT_EQ(std::floor(b.u_c_A_per_g * 1e9) / 10.0, 2.6);
   EXPECT_NEAR(2.0 * std::floor(b.u_c_A_per_g * 1e9) / 10.0 * 1e-8 * 1e3, 5.2e-5, 1e-18);
+}
+
+// A 12-position run in both mountings of the standards-notes unit with Kio and delta_p added,
+// noise_V of noise per reading (its s of 4 samples given), at the seed plan's 500 ohm; fitted,
+// and its station model built for the terms the fit identified.
+struct BothMountingsCase {
+  Plan plan = seed_plan();
+  std::vector<PositionVoltage> run;
+  fit::NPositionResult fit;
+  std::vector<fit::Term> terms;
+  StationModel model;
+};
+
+BothMountingsCase both_mountings_case(std::uint64_t seed, double noise_V) {
+  model::Coefficients c = testing::standards_notes_case();
+  c.kio_g_per_g2 = -15e-6;
+  c.delta_p_rad = -40e-6;
+  BothMountingsCase b;
+  b.plan.level_angle_rad = 2e-4;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, noise_V);
+  std::vector<double> angles, currents;
+  std::vector<model::Mounting> mountings;
+  for (auto m :
+       {model::Mounting::output_axis_along_head, model::Mounting::pendulous_axis_along_head}) {
+    for (int k = 0; k < 12; ++k) {
+      const double deg = 30.0 * k;
+      const double v = b.plan.resistor_ohm * testing::current_at(c, m, deg, 2e-4, 1.0);
+      b.run.push_back({deg, m, v + noise(rng), 2.0 * noise_V, 4});  // s/sqrt(4) = noise_V
+      angles.push_back(deg);
+      currents.push_back(b.run.back().output_V / b.plan.resistor_ohm);
+      mountings.push_back(m);
+    }
+  }
+  fit::NPositionOptions o;
+  o.level_angle_rad = 2e-4;
+  b.fit = fit::fit_n_position(angles, currents, mountings, o);
+  for (const auto& t : b.fit.terms) b.terms.push_back(t.term);
+  b.model = n_position_station_model(b.plan, b.run, b.terms);
+  return b;
+}
+
+// At zero instrument errors the model is the fit: the same terms, the same values.
+TEST(NPositionStation, ReducesToTheFit) {
+  const auto b = both_mountings_case(11, 1e-7);
+  const auto& r = b.fit;
+  const auto& m = b.model;
+  ASSERT_EQ(r.terms.size(), 9u);
+  ASSERT_EQ(m.function.outputs(), r.terms.size());
+  std::vector<double> x;
+  for (const auto& in : m.inputs) x.push_back(in.value);
+  const auto y = m.function(std::span<const double>(x));
+  EXPECT_NEAR(y[0] / r.terms[0].value, 1.0, 1e-13);
+  for (std::size_t k = 1; k < y.size(); ++k) {
+    EXPECT_NEAR(y[k], r.terms[k].value, 1e-8) << r.terms[k].name;  // ug, urad
+  }
+}
+
+// Propagated through the engine, reading noise of u per reading alone gives the least-squares
+// covariance u^2 / R^2 (A^T A)^-1: here the fit's residual covariance, rescaled from its s to
+// u. The DMM's gain moves K1 by K1 u(gain) and no ratio term; the resistor likewise.
+TEST(NPositionStation, EngineCovarianceIsTheLeastSquaresOne) {
+  const double u_V = 1e-7;
+  const auto b = both_mountings_case(12, u_V);
+  const auto& [p, run, r, terms, m] = b;
+  uncertainty::PropagationOptions po;
+  po.higher_order_auto_limit = 0;
+  std::vector<uncertainty::Input> readings_only = m.inputs;
+  for (std::size_t i = run.size(); i < readings_only.size(); ++i)
+    readings_only[i].components.clear();
+  const auto res =
+      uncertainty::propagate(readings_only, {}, m.function, m.output_names, m.output_units, po);
+  const double scale = (u_V / p.resistor_ohm) / r.residual_std_A;
+  for (std::size_t k = 0; k < terms.size(); ++k) {
+    const double expected = std::sqrt(r.covariance(k, k)) * scale;
+    EXPECT_NEAR(res.outputs[k].std_uncertainty / expected, 1.0, 1e-6) << m.output_names[k];
+  }
+  // The gain alone: u(K1) = K1 a / sqrt(3), every ratio term untouched.
+  std::vector<uncertainty::Input> gain_only = m.inputs;
+  for (std::size_t i = 0; i < gain_only.size(); ++i) {
+    if (gain_only[i].name != "dmm_gain") gain_only[i].components.clear();
+  }
+  const auto g =
+      uncertainty::propagate(gain_only, {}, m.function, m.output_names, m.output_units, po);
+  EXPECT_NEAR(g.outputs[0].std_uncertainty,
+              g.outputs[0].value * p.dmm_bounds.gain_relative / std::sqrt(3.0), 1e-15);
+  for (std::size_t k = 1; k < terms.size(); ++k) {
+    EXPECT_LT(g.outputs[k].std_uncertainty, 1e-9) << m.output_names[k];
+  }
+  EXPECT_THROW(n_position_station_model(p, std::span(run).first(3), terms), Error);
 }
 
 // Simulated campaigns whose true spread is known: the temperature of each run drawn from the

@@ -29,6 +29,10 @@ struct PropagationOptions {
   /// 1: first order ([JCGM100] eq. (13)). 2: add the second-order terms of [JCGM100] 5.1.2 NOTE
   /// (eq. (14)); needs uncorrelated inputs.
   int order = 1;
+  /// With order 1, the second-order terms are still computed (to warn when they matter) for
+  /// models of at most this many uncorrelated inputs: their cost grows as inputs^2. Default 64;
+  /// 0 never.
+  std::size_t higher_order_auto_limit = 64;
   /// Warn when the second-order terms change u_c by more than this fraction. Default 0.05.
   double second_order_warning = 0.05;
   enum class Sort { file, share };
