@@ -87,13 +87,21 @@ fit::FourPointOutputs four_point_outputs(const io::TumbleRun& run, double ampere
       at[2]->mean_output * amperes_per_output_unit, at[3]->mean_output * amperes_per_output_unit};
 }
 
-calibration::RunReadings four_point_readings(const io::TumbleData& data, const io::TumbleRun& run) {
+namespace {
+
+void require_voltages(const io::TumbleData& data) {
   if (data.output_kind != units::OutputKind::voltage) {
     throw Error(
         "the station's model has a DMM reading the voltage across the sampling "
         "resistor, but " +
         data.file + " holds currents: give voltages (output_V, E90_mV, ...)");
   }
+}
+
+}  // namespace
+
+calibration::RunReadings four_point_readings(const io::TumbleData& data, const io::TumbleRun& run) {
+  require_voltages(data);
   const double tolerance_deg = fit::FourPointOptions{}.angle_tolerance_deg;
   four_point_outputs(run, 1.0, tolerance_deg);  // checks the positions, naming any culprit
   calibration::RunReadings r;
@@ -201,12 +209,7 @@ void add_instrument_uncertainty(RunFit& f, const io::TumbleData& data, const io:
     p.mounting = f.mounting;
     m = calibration::station_model(p, four_point_readings(data, run));
   } else {
-    if (data.output_kind != units::OutputKind::voltage) {
-      throw Error(
-          "the station's model has a DMM reading the voltage across the sampling "
-          "resistor, but " +
-          data.file + " holds currents: give voltages (output_V, output_mV, ...)");
-    }
+    require_voltages(data);
     std::vector<calibration::PositionVoltage> positions;
     for (const auto& p : run.positions) {
       positions.push_back(
