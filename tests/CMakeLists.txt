@@ -16,5 +16,7 @@ add_subdirectory(unit)
 add_subdirectory(reference)
 add_subdirectory(cli)
 
+add_test(NAME references_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-references
+         ${PROJECT_SOURCE_DIR})
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
