@@ -35,9 +35,10 @@ set_source_files_properties(uncertainty/batch_eval.cpp uncertainty/batch_math.cp
                             uncertainty/sampler.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
 accelcal_module(stats
-  SOURCES stats/allan.cpp stats/summary.cpp stats/variance_test.cpp
+  SOURCES stats/allan.cpp stats/allan_edf.cpp stats/power_law_noise.cpp stats/summary.cpp
+          stats/variance_test.cpp
   PUBLIC_DEPS accelcal::core
-  PRIVATE_DEPS Boost::boost Threads::Threads)
+  PRIVATE_DEPS Boost::boost Eigen3::Eigen Threads::Threads)
 
 accelcal_module(io
   SOURCES io/csv.cpp io/tumble_data.cpp

@@ -1,0 +1,41 @@
+// Confidence of the Allan family under power-law noise: the noise type identified from the
+// data, and the equivalent degrees of freedom (EDF) of each estimate for that type.
+//
+// Noise types are the exponent alpha of the rate's power spectral density, S_y(f) ~ f^alpha
+// (rate = the accelerometer's output, the "frequency" of SP 1065): 2 white phase (e.g.
+// quantisation of an integrated output), 1 flicker phase, 0 white rate (velocity random walk),
+// -1 flicker rate (bias instability), -2 random-walk rate (acceleration random walk).
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <span>
+
+namespace accelcal::stats {
+
+/// EDF of the overlapping Allan variance (modified = false) or the modified Allan variance
+/// (modified = true) at averaging factor m from n_phase phase points, for noise alpha in
+/// [-2, 2] ([GreenhallRiley2003] §5, overlapping estimators; for the unmodified variance with
+/// alpha <= 0 the phase is taken as sampled, F = infinity, see the source). Difference order
+/// d = 2.
+double greenhall_edf(int alpha, std::size_t m, std::size_t n_phase, bool modified);
+
+/// EDF of the total variance: [Riley2008] Table 11, EDF = b (T / tau) - c for white, flicker and
+/// random-walk rate noise (alpha 0, -1, -2); for the phase noises (alpha 1, 2), which the table
+/// does not cover, the overlapping Allan variance's EDF (total variance has at least that).
+double totdev_edf(int alpha, std::size_t m, std::size_t n_rate);
+
+/// The dominant noise type at averaging factor m from the lag-1 autocorrelation of the rate
+/// averaged over m ([RileyGreenhall2004]), read from the phase x (x_{k+1} - x_k = tau0 y_k):
+/// the averages are (x_{(j+1)m} - x_{jm}) / (m tau0). At most 2^20 averages are used. Empty
+/// when fewer than 30 averages exist (too few for the method).
+std::optional<int> identify_noise_alpha(std::span<const double> phase, std::size_t m);
+
+namespace detail {
+/// The same EDF from the basic sum over all J = 3 m terms with the estimator's own filter
+/// factor, without the paper's shortcuts for large J (tables, J_max = 100): slow for large m; for
+/// checking the shortcuts.
+double greenhall_edf_full_sum(int alpha, std::size_t m, std::size_t n_phase, bool modified);
+}  // namespace detail
+
+}  // namespace accelcal::stats
