@@ -13,6 +13,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -35,8 +36,24 @@ struct AllanArgs {
   std::string kind = "oadev";
   std::string taus = "octave";
   std::string format = "auto";
+  std::optional<int> noise_alpha;
   bool json = false;
 };
+
+const char* noise_name(int alpha) {
+  switch (alpha) {
+    case 2:
+      return "white phase";
+    case 1:
+      return "flicker phase";
+    case 0:
+      return "white rate";
+    case -1:
+      return "flicker rate";
+    default:
+      return "random-walk rate";
+  }
+}
 
 // Raw little-endian float64, as long records are kept: mapped, not copied.
 class MappedRecord {
@@ -126,18 +143,21 @@ int run_allan(const AllanArgs& a) {
                                          : stats::AllanKind::oadev;
   const auto m = factors(a, y.size(), kind);
   std::vector<stats::AllanPoint> points;
+  stats::AllanOptions options;
+  options.noise_alpha = a.noise_alpha;
   try {
-    points = stats::allan_deviation(y, a.rate_hz, kind, m);
+    points = stats::allan_deviation(y, a.rate_hz, kind, m, options);
   } catch (const Error& e) {
     if (e.where()) throw;
     throw Error(e.message(), SourceLocation{a.file, 0, 0, ""});
   }
   // Noise terms are read from the overlapping ADEV (IEEE 952 style).
-  const auto adev = kind == stats::AllanKind::oadev
-                        ? points
-                        : stats::allan_deviation(
-                              y, a.rate_hz, stats::AllanKind::oadev,
-                              stats::allan_factors("octave", y.size(), stats::AllanKind::oadev));
+  const auto adev =
+      kind == stats::AllanKind::oadev
+          ? points
+          : stats::allan_deviation(
+                y, a.rate_hz, stats::AllanKind::oadev,
+                stats::allan_factors("octave", y.size(), stats::AllanKind::oadev), options);
   const auto terms = stats::noise_terms(adev);
   if (a.json) {
     Json pts = Json::array();
@@ -147,7 +167,9 @@ int run_allan(const AllanArgs& a) {
                          {"ci_low", p.ci_low ? Json(*p.ci_low) : Json(nullptr)},
                          {"ci_high", p.ci_high ? Json(*p.ci_high) : Json(nullptr)},
                          {"n", p.n},
-                         {"edf", p.edf > 0 ? Json(p.edf) : Json(nullptr)}});
+                         {"edf", p.edf > 0 ? Json(p.edf) : Json(nullptr)},
+                         {"noise_alpha", p.noise_alpha},
+                         {"noise_source", p.noise_source}});
     }
     Json nt = Json::array();
     for (const auto& t : terms) {
@@ -167,11 +189,19 @@ int run_allan(const AllanArgs& a) {
   std::cout << fmt::format("accelcal allan: {} ({} samples at {} Hz), {}\n\n", a.file, y.size(),
                            a.rate_hz, a.kind);
   TextTable t;
-  t.column("tau (s)").column(a.kind).column("68 % low").column("68 % high").column("terms");
+  t.column("tau (s)")
+      .column(a.kind)
+      .column("68 % low")
+      .column("68 % high")
+      .column("edf")
+      .column("noise (alpha)", TextTable::Align::left)
+      .column("terms");
   for (const auto& p : points) {
     t.row({fmt::format("{:.6g}", p.tau_s), fmt::format("{:.4g}", p.deviation),
            p.ci_low ? fmt::format("{:.4g}", *p.ci_low) : "—",
-           p.ci_high ? fmt::format("{:.4g}", *p.ci_high) : "—", std::to_string(p.n)});
+           p.ci_high ? fmt::format("{:.4g}", *p.ci_high) : "—", fmt::format("{:.3g}", p.edf),
+           fmt::format("{} ({:+d}, {})", noise_name(p.noise_alpha), p.noise_alpha, p.noise_source),
+           std::to_string(p.n)});
   }
   t.print(std::cout);
   if (!terms.empty()) {
@@ -200,6 +230,11 @@ void add_allan_command(CLI::App& app, Action& action) {
   cmd->add_option("--taus", args->taus, "octave (default), decade, all, or a list of tau in s");
   cmd->add_option("--format", args->format, "auto (by extension), csv or binary")
       ->check(CLI::IsMember({"auto", "csv", "binary"}));
+  cmd->add_option("--noise-alpha", args->noise_alpha,
+                  "Noise type for the confidence intervals at every tau, as alpha of S_y ~ f^alpha "
+                  "(2 white phase, 1 flicker phase, 0 white rate, -1 flicker rate, -2 random-walk "
+                  "rate); default: identified at each tau from the data")
+      ->check(CLI::Range(-2, 2));
   cmd->add_flag("--json", args->json, "Write JSON instead of tables");
   cmd->footer(
       "Example:\n"

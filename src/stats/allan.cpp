@@ -9,6 +9,7 @@
 
 #include "accelcal/core/check.hpp"
 #include "accelcal/core/huge_array.hpp"
+#include "accelcal/stats/allan_edf.hpp"
 
 namespace accelcal::stats {
 
@@ -72,11 +73,6 @@ long double split_sum(std::size_t n, F&& f) {
   return first + second;
 }
 
-// SP 1065 Table 5, white FM: edf of the overlapping Allan variance.
-double edf_white_fm_oadev(double n, double m) {
-  return (3.0 * (n - 1.0) / (2.0 * m) - 2.0 * (n - 2.0) / n) * 4.0 * m * m / (4.0 * m * m + 5.0);
-}
-
 void confidence(AllanPoint& p) {
   if (!(p.edf > 0.0) || !(p.deviation > 0.0)) return;
   // 68.3 % two-sided: sigma^2 edf / chi2(0.8415) .. sigma^2 edf / chi2(0.1585).
@@ -109,8 +105,19 @@ std::vector<std::size_t> allan_factors(const std::string& spacing, std::size_t n
   return out;
 }
 
+void AllanOptions::validate() const {
+  if (noise_alpha && (*noise_alpha < -2 || *noise_alpha > 2)) {
+    throw Error(
+        "noise alpha must be an integer in [-2, 2] (2 white phase ... -2 random-walk "
+        "rate), got " +
+        std::to_string(*noise_alpha));
+  }
+}
+
 std::vector<AllanPoint> allan_deviation(std::span<const double> y, double rate_hz, AllanKind kind,
-                                        std::span<const std::size_t> factors) {
+                                        std::span<const std::size_t> factors,
+                                        const AllanOptions& options) {
+  options.validate();
   check::positive(rate_hz, "rate_hz");
   if (y.size() < 3)
     throw Error("an Allan deviation needs at least 3 samples, got " + std::to_string(y.size()));
@@ -127,7 +134,6 @@ std::vector<AllanPoint> allan_deviation(std::span<const double> y, double rate_h
   std::unique_ptr<PhaseBuffer> second_diff;  // mdev: reused for every tau
   std::unique_ptr<PhaseBuffer> extended;     // totdev: the reflected phase, built once
   std::size_t ext_margin = 0;
-  const auto n = static_cast<double>(y.size());
   std::vector<AllanPoint> out;
   for (std::size_t m : factors) {
     const std::size_t max_m = kind == AllanKind::mdev ? y.size() / 3 : (y.size() - 1) / 2;
@@ -151,7 +157,6 @@ std::vector<AllanPoint> allan_deviation(std::span<const double> y, double rate_h
       });
       p.deviation =
           static_cast<double>(std::sqrt(s / (2.0L * tau * tau * static_cast<long double>(p.n))));
-      p.edf = edf_white_fm_oadev(n, static_cast<double>(m));
     } else if (kind == AllanKind::mdev) {
       // SP 1065 eq. (14): Mod sigma^2 = sum_j [sum_{i=j}^{j+m-1} (x_{i+2m} - 2x_{i+m} + x_i)]^2
       // / (2 m^2 tau^2 (N_x - 3m + 1)). The second differences go into one reused buffer; the
@@ -191,7 +196,6 @@ std::vector<AllanPoint> allan_deviation(std::span<const double> y, double rate_h
       const long double mm = static_cast<long double>(m);
       p.deviation = static_cast<double>(
           std::sqrt(s / (2.0L * mm * mm * tau * tau * static_cast<long double>(p.n))));
-      p.edf = 0.0;  // no EDF model for MDEV here: no interval is given
     } else {
       // SP 1065 eq. (25): total variance over the phase extended by reflection at both ends,
       // x*_{1-j} = 2x_1 - x_{1+j}, x*_{N+j} = 2x_N - x_{N-j};
@@ -226,17 +230,45 @@ std::vector<AllanPoint> allan_deviation(std::span<const double> y, double rate_h
       });
       p.deviation =
           static_cast<double>(std::sqrt(s / (2.0L * tau * tau * static_cast<long double>(p.n))));
-      p.edf = 1.5 * n / static_cast<double>(m);  // SP 1065 Table 11, white FM: b = 1.50, c = 0
     }
+    // The noise type at this tau, then the EDF of the estimate for it.
+    if (options.noise_alpha) {
+      p.noise_alpha = *options.noise_alpha;
+      p.noise_source = "given";
+    } else if (const auto id = identify_noise_alpha({x.data(), nx}, m)) {
+      // Noise reddens with tau (quantisation and white noise at short tau, random walks at
+      // long): a type whiter than at the shorter tau is a misreading of few averages, and
+      // would give too narrow an interval, so the shorter tau's type bounds it.
+      p.noise_alpha = *id;
+      p.noise_source = "identified";
+      if (!out.empty() && *id > out.back().noise_alpha) {
+        p.noise_alpha = out.back().noise_alpha;
+        p.noise_source = "bounded";
+      }
+    } else if (!out.empty()) {
+      p.noise_alpha = out.back().noise_alpha;
+      p.noise_source = "neighbour";
+    } else {
+      p.noise_alpha = 0;
+      p.noise_source = "assumed";
+    }
+    p.edf = kind == AllanKind::totdev
+                ? totdev_edf(p.noise_alpha, m, y.size())
+                : greenhall_edf(p.noise_alpha, m, nx, kind == AllanKind::mdev);
     confidence(p);
     out.push_back(p);
   }
   return out;
 }
 
-std::vector<NoiseTerm> noise_terms(const std::vector<AllanPoint>& a) {
-  std::vector<NoiseTerm> terms;
-  if (a.size() < 3) return terms;
+std::vector<NoiseTerm> noise_terms(const std::vector<AllanPoint>& all) {
+  // Only points known to about +-20 % (EDF >= 10) are read: at the longest tau a single noisy
+  // point would otherwise pass for a minimum or a slope.
+  std::vector<AllanPoint> a;
+  for (const auto& p : all) {
+    if (p.edf >= 10.0) a.push_back(p);
+  }
+  if (a.size() < 3) return {};
   auto slope = [&](std::size_t i) {
     const std::size_t lo = i == 0 ? 0 : i - 1;
     const std::size_t hi = i + 1 < a.size() ? i + 1 : i;
@@ -245,41 +277,64 @@ std::vector<NoiseTerm> noise_terms(const std::vector<AllanPoint>& a) {
   auto u_of = [](const AllanPoint& p) {
     return p.ci_low && p.ci_high ? 0.5 * (*p.ci_high - *p.ci_low) : 0.0;
   };
-  // Velocity random walk: sigma(tau) = N / sqrt(tau); read from the first point of -1/2 slope,
-  // N = sigma(tau) sqrt(tau) (the value at tau = 1 s of the fitted line).
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const double s = slope(i);
-    if (std::abs(s + 0.5) < 0.1) {
-      const double f = std::sqrt(a[i].tau_s);
-      terms.push_back({"velocity_random_walk", a[i].deviation * f, u_of(a[i]) * f,
-                       "(record unit) / sqrt(Hz)", a[i].tau_s, s});
-      break;
-    }
+  // Each term is read at one point of its own slope; the other terms' share of the variance
+  // there is then taken out by the sum model sigma^2(tau) = N^2 / tau + (0.664 B)^2 + K^2 tau / 3
+  // ([IEEE952] annex C: the noises add as variances), iterated to a fixed point. The stated
+  // uncertainty is the reading point's interval carried through that expression (the
+  // subtracted terms' own uncertainty, second order there, is left out).
+  constexpr double kFloor = 0.664;
+  struct Reading {
+    std::optional<std::size_t> at;
+    double value = 0.0;
+  };
+  Reading vrw, bi, arw;
+  // Velocity random walk: sigma(tau) = N / sqrt(tau), at the first point of -1/2 slope from
+  // m = 8 on: at the shortest tau a sampled flicker or random walk is not yet its continuous
+  // self, and the sum model would take out too little of it.
+  for (std::size_t i = 0; i < a.size() && !vrw.at; ++i) {
+    if (a[i].m >= 8 && std::abs(slope(i) + 0.5) < 0.1) vrw.at = i;
   }
-  // Bias instability: the minimum where the curve is flat, divided by 0.664.
+  // Bias instability: the minimum where the curve is flat on both sides (one-sided slopes),
+  // not merely the bottom of a V.
   std::size_t best = 0;
   for (std::size_t i = 1; i < a.size(); ++i) {
     if (a[i].deviation < a[best].deviation) best = i;
   }
-  // Flat on both sides of the minimum (one-sided slopes), not merely the bottom of a V.
   auto one_sided = [&](std::size_t i, std::size_t j) {
     return std::log(a[j].deviation / a[i].deviation) / std::log(a[j].tau_s / a[i].tau_s);
   };
   if (best > 0 && best + 1 < a.size() && std::abs(one_sided(best - 1, best)) < 0.25 &&
       std::abs(one_sided(best, best + 1)) < 0.25) {
-    terms.push_back({"bias_instability", a[best].deviation / 0.664, u_of(a[best]) / 0.664,
-                     "(record unit)", a[best].tau_s, slope(best)});
+    bi.at = best;
   }
-  // Acceleration random walk: sigma(tau) = K sqrt(tau / 3); from the last point of +1/2 slope.
-  for (std::size_t i = a.size(); i-- > 0;) {
-    const double s = slope(i);
-    if (std::abs(s - 0.5) < 0.1) {
-      const double f = std::sqrt(3.0 / a[i].tau_s);
-      terms.push_back({"acceleration_random_walk", a[i].deviation * f, u_of(a[i]) * f,
-                       "(record unit) sqrt(Hz)", a[i].tau_s, s});
-      break;
-    }
+  // Acceleration random walk: sigma(tau) = K sqrt(tau / 3), at the last point of +1/2 slope.
+  for (std::size_t i = a.size(); i-- > 0 && !arw.at;) {
+    if (std::abs(slope(i) - 0.5) < 0.1) arw.at = i;
   }
+  auto var = [&](const Reading& r) { return a[*r.at].deviation * a[*r.at].deviation; };
+  auto tau = [&](const Reading& r) { return a[*r.at].tau_s; };
+  const double c2 = kFloor * kFloor;
+  double n2 = vrw.at ? var(vrw) * tau(vrw) : 0.0;
+  double b2 = bi.at ? var(bi) / c2 : 0.0;
+  double k2 = arw.at ? 3.0 * var(arw) / tau(arw) : 0.0;
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    if (vrw.at) n2 = std::max(0.0, tau(vrw) * (var(vrw) - c2 * b2 - k2 * tau(vrw) / 3.0));
+    if (bi.at) b2 = std::max(0.0, (var(bi) - n2 / tau(bi) - k2 * tau(bi) / 3.0) / c2);
+    if (arw.at) k2 = std::max(0.0, 3.0 * (var(arw) - n2 / tau(arw) - c2 * b2) / tau(arw));
+  }
+  std::vector<NoiseTerm> terms;
+  auto add = [&](const Reading& r, const char* name, double value2, double dvalue2_dvar,
+                 const char* unit) {
+    if (!r.at || !(value2 > 0.0)) return;  // nothing left once the other terms are taken out
+    const AllanPoint& p = a[*r.at];
+    const double value = std::sqrt(value2);
+    // d value / d sigma = (d value^2 / d var) sigma / value.
+    const double u = u_of(p) * dvalue2_dvar * p.deviation / value;
+    terms.push_back({name, value, u, unit, p.tau_s, slope(*r.at)});
+  };
+  if (vrw.at) add(vrw, "velocity_random_walk", n2, tau(vrw), "(record unit) / sqrt(Hz)");
+  if (bi.at) add(bi, "bias_instability", b2, 1.0 / c2, "(record unit)");
+  if (arw.at) add(arw, "acceleration_random_walk", k2, 3.0 / tau(arw), "(record unit) sqrt(Hz)");
   return terms;
 }
 

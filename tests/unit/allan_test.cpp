@@ -6,6 +6,7 @@
 
 #include "accelcal/core/error.hpp"
 #include "accelcal/stats/allan.hpp"
+#include "accelcal/stats/power_law_noise.hpp"
 
 namespace accelcal::stats {
 namespace {
@@ -96,6 +97,35 @@ TEST(Allan, AccelerationRandomWalkOfASimulatedRecord) {
   EXPECT_NEAR(arw->slope, 0.5, 0.1);
   // The curve is a V (white noise down, random walk up), not flat: no bias instability is read.
   for (const auto& t : terms) EXPECT_NE(t.name, "bias_instability");
+}
+
+// White noise plus flicker (bias instability B): Kasdin's flicker of sigma_w has the Allan floor
+// sqrt(2 ln 2 / pi) sigma_w = 0.664 sigma_w (PowerLawNoise.LevelsMatchTheirSpectra), and IEEE
+// Std 952 annex C reads B as that floor / 0.664, so sigma_w = B. The
+// bias instability read at the flat minimum is B within three of its stated uncertainties (68 %
+// intervals), and the velocity random walk of the white part as well, each after the other's
+// share of the variance is taken out at its reading point.
+TEST(Allan, BiasInstabilityOfASimulatedRecord) {
+  const double rate = 10.0;
+  const double b = 1e-5;         // bias instability, record unit
+  const double sigma = 6.64e-5;  // white part: ADEV = sigma / sqrt(tau f), meets 0.664 B at 10 s
+  auto y = power_law_noise(1 << 20, 1.0, b, 21);
+  const auto w = white(y.size(), sigma, 22);
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] += w[i];
+  const auto a = allan_deviation(y, rate, AllanKind::oadev,
+                                 allan_factors("octave", y.size(), AllanKind::oadev));
+  const auto terms = noise_terms(a);
+  const NoiseTerm* bi = nullptr;
+  const NoiseTerm* vrw = nullptr;
+  for (const auto& t : terms) {
+    if (t.name == "bias_instability") bi = &t;
+    if (t.name == "velocity_random_walk") vrw = &t;
+  }
+  ASSERT_NE(bi, nullptr);
+  EXPECT_NEAR(bi->value, b, 3 * bi->std_uncertainty);
+  EXPECT_GT(bi->tau_s, 50.0);  // on the floor, past the white noise
+  ASSERT_NE(vrw, nullptr);
+  EXPECT_NEAR(vrw->value, sigma / std::sqrt(rate), 3 * vrw->std_uncertainty);
 }
 
 TEST(Allan, BadInput) {

@@ -19,10 +19,24 @@ struct AllanPoint {
   double tau_s = 0.0;
   std::size_t m = 0;  ///< averaging factor, tau = m / rate
   double deviation = 0.0;
-  std::size_t n = 0;             ///< number of terms summed
-  double edf = 0.0;              ///< equivalent degrees of freedom (white FM model)
+  std::size_t n = 0;  ///< number of terms summed
+  /// The noise type the EDF assumes: alpha of S_y ~ f^alpha (accelcal/stats/allan_edf.hpp),
+  /// identified from the data at this tau unless AllanOptions fixes it.
+  int noise_alpha = 0;
+  /// How noise_alpha was chosen: "identified" (lag-1 autocorrelation at this tau), "bounded"
+  /// (identified as whiter than at the shorter tau, which is taken instead), "neighbour"
+  /// (too few averages here: the nearest shorter tau's), "assumed" (white rate: nothing to
+  /// identify from) or "given" (AllanOptions).
+  std::string noise_source;
+  double edf = 0.0;              ///< equivalent degrees of freedom for noise_alpha
   std::optional<double> ci_low;  ///< 68.3 % chi-square interval from edf
   std::optional<double> ci_high;
+};
+
+struct AllanOptions {
+  /// The noise type for every tau's EDF instead of identifying it (alpha in [-2, 2]).
+  std::optional<int> noise_alpha;
+  void validate() const;
 };
 
 /// Averaging factors: octave (1, 2, 4, ...), decade (1, 2, 5, 10, 20, 50, ...), or all.
@@ -32,7 +46,8 @@ std::vector<std::size_t> allan_factors(const std::string& spacing, std::size_t n
 /// The deviation of `kind` at each averaging factor. Throws accelcal::Error for rate <= 0, a
 /// non-finite sample, or a factor too large for the record (naming it and the largest allowed).
 std::vector<AllanPoint> allan_deviation(std::span<const double> samples, double rate_hz,
-                                        AllanKind kind, std::span<const std::size_t> factors);
+                                        AllanKind kind, std::span<const std::size_t> factors,
+                                        const AllanOptions& options = {});
 
 struct NoiseTerm {
   std::string name;  ///< velocity_random_walk, bias_instability, acceleration_random_walk
@@ -43,7 +58,8 @@ struct NoiseTerm {
   double slope = 0.0;            ///< local log-log slope there
 };
 
-/// Reads the noise terms from an ADEV curve: each only where the curve shows its slope.
+/// Reads the noise terms from an ADEV curve: each only where the curve shows its slope, and
+/// only from points of at least 10 equivalent degrees of freedom.
 std::vector<NoiseTerm> noise_terms(const std::vector<AllanPoint>& adev);
 
 }  // namespace accelcal::stats
