@@ -17,60 +17,127 @@ namespace {
 
 using PhaseBuffer = HugeArray<double>;
 
-// Phase x_0 = 0, x_k = tau0 sum_{i<k} (y_i - mean): the SP 1065 §5.2 form of rate data, centred
-// so that the sums keep their digits over long records (the deviations do not see a constant).
-// Blocks of 4096 are summed in double, the running total carried in long double.
-void phase(std::span<const double> y, double tau0, PhaseBuffer& x) {
-  long double total = 0.0L;
-  for (std::size_t a = 0; a < y.size(); a += 4096) {
-    double block = 0.0;
-    for (std::size_t i = a; i < std::min(y.size(), a + 4096); ++i) block += y[i];
-    total += block;
+// Runs f(0, h) and f(h, n) for h = n / 2, the second on another thread for long records. The
+// split point does not depend on the machine, so neither do the results.
+template <class F>
+void in_two_halves(std::size_t n, F&& f) {
+  const std::size_t h = n / 2;
+  if (n < 400000) {
+    f(std::size_t{0}, h);
+    f(h, n);
+    return;
   }
-  const double mean = static_cast<double>(total / static_cast<long double>(y.size()));
-  long double acc = 0.0L;
-  x.data()[0] = 0.0;
-  for (std::size_t a = 0; a < y.size(); a += 4096) {
-    const std::size_t b = std::min(y.size(), a + 4096);
-    double local = 0.0;
-    const double base = static_cast<double>(acc);
-    for (std::size_t i = a; i < b; ++i) {
-      local += y[i] - mean;
-      x.data()[i + 1] = (base + local) * tau0;
-    }
-    acc += local;
-  }
+  std::thread worker([&] { f(h, n); });
+  f(std::size_t{0}, h);
+  worker.join();
 }
 
-// Sums f(i) for i in [0, n): blocks of 4096 terms summed in double across 8 lanes (a loop the
-// compiler vectorises), the block sums in long double, the blocks split over two threads in a
-// fixed way: the result does not depend on the machine's thread count.
-template <class F>
-long double split_sum(std::size_t n, F&& f) {
-  constexpr std::size_t kBlockTerms = 4096;
-  auto range = [&](std::size_t a, std::size_t b) {
-    long double total = 0.0L;
-    for (std::size_t start = a; start < b; start += kBlockTerms) {
-      const std::size_t end = std::min(b, start + kBlockTerms);
-      double lane[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-      std::size_t i = start;
-      for (; i + 8 <= end; i += 8) {
-        for (std::size_t l = 0; l < 8; ++l) lane[l] += f(i + l);
+// Sum of y[a, b): blocks of 4096 in double, the blocks in long double.
+long double block_sum(std::span<const double> y, std::size_t a, std::size_t b, double shift) {
+  long double total = 0.0L;
+  for (std::size_t start = a; start < b; start += 4096) {
+    double block = 0.0;
+    for (std::size_t i = start; i < std::min(b, start + 4096); ++i) block += y[i] - shift;
+    total += block;
+  }
+  return total;
+}
+
+// Phase x_0 = 0, x_k = tau0 sum_{i<k} (y_i - mean): the SP 1065 §5.2 form of rate data, centred
+// so that the sums keep their digits over long records (the deviations do not see a constant).
+// Blocks of 4096 are summed in double, the running total carried in long double; the two halves
+// of the record are done at once, the second starting from the first's exact sum. Throws for a
+// sample that is not finite (a non-finite total is how one shows).
+void phase(std::span<const double> y, double tau0, PhaseBuffer& x) {
+  long double half_sum[2] = {0.0L, 0.0L};
+  in_two_halves(y.size(), [&](std::size_t a, std::size_t b) {
+    half_sum[a == 0 ? 0 : 1] = block_sum(y, a, b, 0.0);
+  });
+  if (!std::isfinite(static_cast<double>(half_sum[0] + half_sum[1]))) {
+    for (std::size_t i = 0; i < y.size(); ++i) {
+      if (!std::isfinite(y[i])) {
+        throw Error("sample " + std::to_string(i + 1) +
+                    " is not a finite number: the record has a gap or NaN");
       }
-      double tail = 0.0;
-      for (; i < end; ++i) tail += f(i);
-      total += ((lane[0] + lane[1]) + (lane[2] + lane[3])) +
-               ((lane[4] + lane[5]) + (lane[6] + lane[7])) + tail;
     }
-    return total;
+    throw Error("the samples are too large: their sum overflows double precision");
+  }
+  const double mean =
+      static_cast<double>((half_sum[0] + half_sum[1]) / static_cast<long double>(y.size()));
+  const std::size_t h = y.size() / 2;
+  const long double second_base = half_sum[0] - static_cast<long double>(mean) * h;
+  x.data()[0] = 0.0;
+  in_two_halves(y.size(), [&](std::size_t a0, std::size_t b0) {
+    long double acc = a0 == 0 ? 0.0L : second_base;
+    for (std::size_t a = a0; a < b0; a += 4096) {
+      const std::size_t b = std::min(b0, a + 4096);
+      double local = 0.0;
+      const double base = static_cast<double>(acc);
+      for (std::size_t i = a; i < b; ++i) {
+        local += y[i] - mean;
+        x.data()[i + 1] = (base + local) * tau0;
+      }
+      acc += local;
+    }
+  });
+}
+
+// Sums of squared second differences (p_t[i + 2m_t] - 2 p_t[i + m_t] + p_t[i])^2 over
+// i < n_t for every tau t in one sweep: the phase is taken a block of 65536 terms at a time and
+// every tau's terms of that block are summed before the next, so that the short-tau terms come
+// from cache and, for octave tau, the long-tau streams (offsets m and 2m) are shared between
+// neighbouring tau (measured: 64 Ki terms beat 4 Ki and 16 Ki on this project's machines, see
+// docs/performance.md). Per (block, tau) 8 lanes of double, the block sums in long double; the
+// blocks split over two threads at a fixed point, so the result does not depend on the machine.
+struct SecondDifferenceSeries {
+  const double* base;  ///< p_t
+  std::size_t m;
+  std::size_t terms;  ///< n_t
+};
+
+std::vector<long double> fused_second_difference_sums(std::span<const SecondDifferenceSeries> ts) {
+  constexpr std::size_t kBlockTerms = 65536;
+  std::size_t longest = 0;
+  for (const auto& t : ts) longest = std::max(longest, t.terms);
+  const std::size_t blocks = (longest + kBlockTerms - 1) / kBlockTerms;
+  auto range = [&](std::size_t b0, std::size_t b1) {
+    std::vector<long double> acc(ts.size(), 0.0L);
+    for (std::size_t b = b0; b < b1; ++b) {
+      const std::size_t start = b * kBlockTerms;
+      for (std::size_t k = 0; k < ts.size(); ++k) {
+        const SecondDifferenceSeries& t = ts[k];
+        if (start >= t.terms) continue;
+        const std::size_t end = std::min(t.terms, start + kBlockTerms);
+        const double* x0 = t.base;
+        const double* x1 = t.base + t.m;
+        const double* x2 = t.base + 2 * t.m;
+        double lane[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+        std::size_t i = start;
+        for (; i + 8 <= end; i += 8) {
+          for (std::size_t l = 0; l < 8; ++l) {
+            const double d = x2[i + l] - 2.0 * x1[i + l] + x0[i + l];
+            lane[l] += d * d;
+          }
+        }
+        double tail = 0.0;
+        for (; i < end; ++i) {
+          const double d = x2[i] - 2.0 * x1[i] + x0[i];
+          tail += d * d;
+        }
+        acc[k] += ((lane[0] + lane[1]) + (lane[2] + lane[3])) +
+                  ((lane[4] + lane[5]) + (lane[6] + lane[7])) + tail;
+      }
+    }
+    return acc;
   };
-  if (n < 400000) return range(0, n);
-  const std::size_t half = (n / 2 / kBlockTerms) * kBlockTerms;
-  long double second = 0.0L;
-  std::thread t([&] { second = range(half, n); });
-  const long double first = range(0, half);
-  t.join();
-  return first + second;
+  if (longest < 400000) return range(0, blocks);
+  const std::size_t half = blocks / 2;
+  std::vector<long double> second;
+  std::thread worker([&] { second = range(half, blocks); });
+  std::vector<long double> first = range(0, half);
+  worker.join();
+  for (std::size_t k = 0; k < first.size(); ++k) first[k] += second[k];
+  return first;
 }
 
 void confidence(AllanPoint& p) {
@@ -121,47 +188,65 @@ std::vector<AllanPoint> allan_deviation(std::span<const double> y, double rate_h
   check::positive(rate_hz, "rate_hz");
   if (y.size() < 3)
     throw Error("an Allan deviation needs at least 3 samples, got " + std::to_string(y.size()));
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    if (!std::isfinite(y[i])) {
-      throw Error("sample " + std::to_string(i + 1) +
-                  " is not a finite number: the record has a gap or NaN");
-    }
-  }
   const double tau0 = 1.0 / rate_hz;
-  PhaseBuffer x(y.size() + 1);
-  phase(y, tau0, x);
-  const std::size_t nx = x.size();
-  std::unique_ptr<PhaseBuffer> second_diff;  // mdev: reused for every tau
-  std::unique_ptr<PhaseBuffer> extended;     // totdev: the reflected phase, built once
-  std::size_t ext_margin = 0;
-  std::vector<AllanPoint> out;
+  const std::size_t max_m = kind == AllanKind::mdev ? y.size() / 3 : (y.size() - 1) / 2;
+  std::size_t largest = 0;
   for (std::size_t m : factors) {
-    const std::size_t max_m = kind == AllanKind::mdev ? y.size() / 3 : (y.size() - 1) / 2;
     if (m < 1 || m > max_m) {
       throw Error("tau = " + format_number(static_cast<double>(m) * tau0) +
                   " s is longer than the record allows for this deviation: at most " +
                   format_number(static_cast<double>(max_m) * tau0) + " s (" +
                   std::to_string(y.size()) + " samples at " + format_number(rate_hz) + " Hz)");
     }
-    AllanPoint p;
-    p.m = m;
-    p.tau_s = static_cast<double>(m) * tau0;
-    const double tau = p.tau_s;
-    if (kind == AllanKind::oadev) {
-      // SP 1065 eq. (11): sigma^2 = sum (x_{i+2m} - 2x_{i+m} + x_i)^2 / (2 tau^2 (N_x - 2m)).
-      p.n = nx - 2 * m;
-      const double* xp = x.data();
-      const long double s = split_sum(p.n, [xp, m](std::size_t i) {
-        const double d = xp[i + 2 * m] - 2.0 * xp[i + m] + xp[i];
-        return d * d;
-      });
-      p.deviation =
-          static_cast<double>(std::sqrt(s / (2.0L * tau * tau * static_cast<long double>(p.n))));
-    } else if (kind == AllanKind::mdev) {
-      // SP 1065 eq. (14): Mod sigma^2 = sum_j [sum_{i=j}^{j+m-1} (x_{i+2m} - 2x_{i+m} + x_i)]^2
-      // / (2 m^2 tau^2 (N_x - 3m + 1)). The second differences go into one reused buffer; the
-      // inner sums run as a sliding window, each of two halves started afresh.
-      p.n = nx - 3 * m + 1;
+    largest = std::max(largest, m);
+  }
+  PhaseBuffer x(y.size() + 1);
+  phase(y, tau0, x);
+  const std::size_t nx = x.size();
+
+  // The sums of each deviation, one per factor.
+  std::vector<long double> sums;
+  std::vector<std::size_t> terms;
+  if (kind == AllanKind::oadev) {
+    // SP 1065 eq. (11): sigma^2 = sum (x_{i+2m} - 2x_{i+m} + x_i)^2 / (2 tau^2 (N_x - 2m)).
+    std::vector<SecondDifferenceSeries> series;
+    for (std::size_t m : factors) series.push_back({x.data(), m, nx - 2 * m});
+    sums = fused_second_difference_sums(series);
+    for (const auto& t : series) terms.push_back(t.terms);
+  } else if (kind == AllanKind::totdev) {
+    // SP 1065 eq. (25): total variance over the phase extended by reflection at both ends,
+    // x*_{1-j} = 2x_1 - x_{1+j}, x*_{N+j} = 2x_N - x_{N-j};
+    // sigma^2 = sum_{i=2}^{N-1} (x*_{i-m} - 2x*_i + x*_{i+m})^2 / (2 tau^2 (N_x - 2)).
+    // The extension by the largest m is built once; every tau is then the ADEV sum on it.
+    PhaseBuffer extended(nx + 2 * largest);
+    double* e = extended.data();
+    const auto last = static_cast<std::ptrdiff_t>(nx) - 1;
+    const auto margin = static_cast<std::ptrdiff_t>(largest);
+    for (std::ptrdiff_t k = -margin; k <= last + margin; ++k) {
+      double v;
+      if (k < 0) {
+        v = 2.0 * x[0] - x[static_cast<std::size_t>(-k)];
+      } else if (k > last) {
+        v = 2.0 * x[nx - 1] - x[static_cast<std::size_t>(2 * last - k)];
+      } else {
+        v = x[static_cast<std::size_t>(k)];
+      }
+      e[k + margin] = v;
+    }
+    // x*_i for i = 1 .. N_x - 2 (0-based) starts at offset margin + 1; term j reads
+    // x*_{j+1-m}, x*_{j+1}, x*_{j+1+m}.
+    const double* centre = e + margin + 1;
+    std::vector<SecondDifferenceSeries> series;
+    for (std::size_t m : factors) series.push_back({centre - m, m, nx - 2});
+    sums = fused_second_difference_sums(series);
+    for (const auto& t : series) terms.push_back(t.terms);
+  } else {
+    // SP 1065 eq. (14): Mod sigma^2 = sum_j [sum_{i=j}^{j+m-1} (x_{i+2m} - 2x_{i+m} + x_i)]^2
+    // / (2 m^2 tau^2 (N_x - 3m + 1)). The second differences go into one reused buffer; the
+    // inner sums run as a sliding window, each of two halves started afresh.
+    std::unique_ptr<PhaseBuffer> second_diff;  // reused for every tau
+    for (std::size_t m : factors) {
+      long double sum = 0.0L;
       const std::size_t nd = nx - 2 * m;
       if (!second_diff) second_diff = std::make_unique<PhaseBuffer>(nx);
       double* d = second_diff->data();
@@ -182,55 +267,34 @@ std::vector<AllanPoint> allan_deviation(std::span<const double> y, double rate_h
         }
         return s + block;
       };
-      long double s = 0.0L;
-      if (p.n < 400000) {
-        s = windows(0, p.n);
+      const std::size_t n_terms = nx - 3 * m + 1;
+      if (n_terms < 400000) {
+        sum = windows(0, n_terms);
       } else {
-        const std::size_t half = p.n / 2;
+        const std::size_t half = n_terms / 2;
         long double second = 0.0L;
-        std::thread t([&] { second = windows(half, p.n); });
-        s = windows(0, half);
+        std::thread t([&] { second = windows(half, n_terms); });
+        sum = windows(0, half);
         t.join();
-        s += second;
+        sum += second;
       }
-      const long double mm = static_cast<long double>(m);
-      p.deviation = static_cast<double>(
-          std::sqrt(s / (2.0L * mm * mm * tau * tau * static_cast<long double>(p.n))));
-    } else {
-      // SP 1065 eq. (25): total variance over the phase extended by reflection at both ends,
-      // x*_{1-j} = 2x_1 - x_{1+j}, x*_{N+j} = 2x_N - x_{N-j};
-      // sigma^2 = sum_{i=2}^{N-1} (x*_{i-m} - 2x*_i + x*_{i+m})^2 / (2 tau^2 (N_x - 2)).
-      // The extension by the largest m is built once; each tau is then the ADEV loop on it.
-      if (!extended) {
-        std::size_t largest = 0;
-        for (std::size_t f : factors) largest = std::max(largest, f);
-        ext_margin = largest;
-        extended = std::make_unique<PhaseBuffer>(nx + 2 * largest);
-        double* e = extended->data();
-        const auto last = static_cast<std::ptrdiff_t>(nx) - 1;
-        for (std::ptrdiff_t k = -static_cast<std::ptrdiff_t>(largest);
-             k <= last + static_cast<std::ptrdiff_t>(largest); ++k) {
-          double v;
-          if (k < 0) {
-            v = 2.0 * x[0] - x[static_cast<std::size_t>(-k)];
-          } else if (k > last) {
-            v = 2.0 * x[nx - 1] - x[static_cast<std::size_t>(2 * last - k)];
-          } else {
-            v = x[static_cast<std::size_t>(k)];
-          }
-          e[k + static_cast<std::ptrdiff_t>(largest)] = v;
-        }
-      }
-      p.n = nx - 2;
-      // x*_i for i = 1 .. N_x - 2 (0-based), at offset ext_margin in the extended buffer.
-      const double* e = extended->data() + ext_margin + 1;
-      const long double s = split_sum(p.n, [e, m](std::size_t j) {
-        const double dd = e[j - m] - 2.0 * e[j] + e[j + m];
-        return dd * dd;
-      });
-      p.deviation =
-          static_cast<double>(std::sqrt(s / (2.0L * tau * tau * static_cast<long double>(p.n))));
+      sums.push_back(sum);
+      terms.push_back(nx - 3 * m + 1);
     }
+  }
+
+  std::vector<AllanPoint> out;
+  for (std::size_t k = 0; k < factors.size(); ++k) {
+    AllanPoint p;
+    p.m = factors[k];
+    p.tau_s = static_cast<double>(p.m) * tau0;
+    p.n = terms[k];
+    const long double tau = p.tau_s;
+    const long double scale = kind == AllanKind::mdev ? static_cast<long double>(p.m) : 1.0L;
+    // SP 1065 eqs. (11), (14), (25): the divisor 2 (m^2 for mdev) tau^2 times the terms.
+    p.deviation = static_cast<double>(
+        std::sqrt(sums[k] / (2.0L * scale * scale * tau * tau * static_cast<long double>(p.n))));
+    const std::size_t m = p.m;
     // The noise type at this tau, then the EDF of the estimate for it.
     if (options.noise_alpha) {
       p.noise_alpha = *options.noise_alpha;

@@ -229,7 +229,7 @@ double totdev_edf(int alpha, std::size_t m, std::size_t n_rate) {
 
 std::optional<int> identify_noise_alpha(std::span<const double> x, std::size_t m) {
   if (m < 1 || x.size() < 2) return std::nullopt;
-  const std::size_t count = std::min<std::size_t>((x.size() - 1) / m, std::size_t{1} << 20);
+  const std::size_t count = std::min<std::size_t>((x.size() - 1) / m, std::size_t{1} << 16);
   if (count < 30) return std::nullopt;
   std::vector<double> z(count);
   for (std::size_t j = 0; j < count; ++j) z[j] = x[(j + 1) * m] - x[j * m];

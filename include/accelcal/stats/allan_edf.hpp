@@ -27,8 +27,9 @@ double totdev_edf(int alpha, std::size_t m, std::size_t n_rate);
 
 /// The dominant noise type at averaging factor m from the lag-1 autocorrelation of the rate
 /// averaged over m ([RileyGreenhall2004]), read from the phase x (x_{k+1} - x_k = tau0 y_k):
-/// the averages are (x_{(j+1)m} - x_{jm}) / (m tau0). At most 2^20 averages are used. Empty
-/// when fewer than 30 averages exist (too few for the method).
+/// the averages are (x_{(j+1)m} - x_{jm}) / (m tau0). At most the first 2^16 averages are used
+/// (the lag-1 autocorrelation is then known to +-0.004). Empty when fewer than 30 averages
+/// exist (too few for the method).
 std::optional<int> identify_noise_alpha(std::span<const double> phase, std::size_t m);
 
 namespace detail {
