@@ -31,6 +31,6 @@ target_compile_definitions(accelcal_cli PRIVATE
   ACCELCAL_CATALOGUE_DIR="${PROJECT_SOURCE_DIR}/catalogue"
   ACCELCAL_SEED_PLAN="${PROJECT_SOURCE_DIR}/examples/yu-xiong-2018/plan.toml")
 
-add_executable(accelcal main.cpp)
+add_executable(accelcal main.cpp huge_page_heap.cpp)
 target_link_libraries(accelcal PRIVATE accelcal_cli)
 accelcal_warnings(accelcal)

@@ -3,8 +3,10 @@
 
 #include "accelcal/core/error.hpp"
 #include "commands.hpp"
+#include "huge_page_heap.hpp"
 
 int main(int argc, char** argv) {
+  accelcal::cli::use_huge_page_heap(argv);
   CLI::App app{
       "accelcal: calibration of precision accelerometers in the Earth's gravity field.\n"
       "Tumble-test fits of the static model, with repeatability and uncertainty."};

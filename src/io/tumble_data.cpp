@@ -118,18 +118,42 @@ double reduced_angle_deg(double angle_deg) {
 
 struct PositionAccumulator {
   PositionReading reading;
-  std::vector<double> outputs;
-  std::vector<double> temperatures;
+  double reduced_deg = 0.0;  ///< the angle reduced modulo 360, to match rows against
+  std::size_t id = 0;        ///< index of the position over the whole file
 };
 
-void finish_position(PositionAccumulator& acc) {
-  const stats::Summary s = stats::summarize(acc.outputs);
-  acc.reading.mean_output = s.mean;
-  acc.reading.s_output = s.s;
-  acc.reading.samples = s.n;
-  if (!acc.temperatures.empty())
-    acc.reading.temperature_C = stats::summarize(acc.temperatures).mean;
-}
+// The rows' values, each with the position it belongs to; grouped by position at the end, so
+// that a file of many positions does not cost an allocation per position.
+struct Samples {
+  std::vector<std::size_t> position;
+  std::vector<double> output;
+  std::vector<double> temperature;  ///< empty without a temperature column
+
+  /// Fills mean, s and samples (and the mean temperature) of every position, indexed by id.
+  void summarise(std::vector<PositionReading*>& by_id) const {
+    std::vector<std::size_t> start(by_id.size() + 1, 0);
+    for (std::size_t p : position) ++start[p + 1];
+    for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    std::vector<double> out(output.size()), temp(temperature.size());
+    for (std::size_t r = 0; r < position.size(); ++r) {
+      const std::size_t k = next[position[r]]++;
+      out[k] = output[r];
+      if (!temperature.empty()) temp[k] = temperature[r];
+    }
+    for (std::size_t id = 0; id < by_id.size(); ++id) {
+      const std::span<const double> values(out.data() + start[id], start[id + 1] - start[id]);
+      const stats::Summary s = stats::summarize(values);
+      by_id[id]->mean_output = s.mean;
+      by_id[id]->s_output = s.s;
+      by_id[id]->samples = s.n;
+      if (!temp.empty()) {
+        by_id[id]->temperature_C =
+            stats::summarize(std::span<const double>(temp.data() + start[id], values.size())).mean;
+      }
+    }
+  }
+};
 
 TumbleData read_long(const CsvTable& t) {
   const std::string_view form = "long form (unit,run,angle_deg,output_<unit>)";
@@ -178,6 +202,12 @@ TumbleData read_long(const CsvTable& t) {
 
   std::map<std::pair<std::string, long>, std::size_t> run_index;
   std::vector<std::vector<PositionAccumulator>> accumulators;
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::size_t last_run = kNone;
+  std::size_t position_count = 0;
+  Samples samples;
+  samples.position.reserve(t.rows.size());
+  samples.output.reserve(t.rows.size());
   for (const CsvRow& row : t.rows) {
     std::string unit_id = unit_name(t, row, c_unit);
     const long run = parse_integer(t, row, c_run, 1, kMaxRun);
@@ -201,7 +231,15 @@ TumbleData read_long(const CsvTable& t) {
                     t.where(row, *c_mounting));
       }
     }
-    auto [it, inserted] = run_index.try_emplace({unit_id, run}, data.runs.size());
+    // Rows of one run are usually adjacent: the previous row's run is tried first.
+    std::size_t run_at = last_run;
+    bool inserted = false;
+    if (run_at == kNone || data.runs[run_at].run != run || data.runs[run_at].unit != unit_id) {
+      const auto found = run_index.try_emplace({unit_id, run}, data.runs.size());
+      run_at = found.first->second;
+      inserted = found.second;
+    }
+    last_run = run_at;
     if (inserted) {
       TumbleRun r;
       r.unit = std::move(unit_id);
@@ -210,11 +248,12 @@ TumbleData read_long(const CsvTable& t) {
       data.runs.push_back(std::move(r));
       accumulators.emplace_back();
     }
-    auto& positions = accumulators[it->second];
+    auto& positions = accumulators[run_at];
     PositionAccumulator* acc = nullptr;
+    const double reduced = reduced_angle_deg(angle);
     for (auto& p : positions) {
-      if (std::abs(reduced_angle_deg(p.reading.angle_deg) - reduced_angle_deg(angle)) <= 1e-9 &&
-          p.reading.direction == direction && p.reading.mounting == mounting) {
+      if (std::abs(p.reduced_deg - reduced) <= 1e-9 && p.reading.direction == direction &&
+          p.reading.mounting == mounting) {
         acc = &p;
       }
     }
@@ -222,19 +261,25 @@ TumbleData read_long(const CsvTable& t) {
       positions.emplace_back();
       acc = &positions.back();
       acc->reading.angle_deg = angle;
+      acc->reduced_deg = reduced;
+      acc->id = position_count++;
       acc->reading.direction = direction;
       acc->reading.mounting = mounting;
       acc->reading.where = t.where(row, c_angle);
     }
-    acc->outputs.push_back(output);
-    if (c_temp) acc->temperatures.push_back(parse_number(t, row, *c_temp));
+    samples.position.push_back(acc->id);
+    samples.output.push_back(output);
+    if (c_temp) samples.temperature.push_back(parse_number(t, row, *c_temp));
   }
+  std::vector<PositionReading*> by_id(position_count);
   for (std::size_t i = 0; i < data.runs.size(); ++i) {
+    data.runs[i].positions.reserve(accumulators[i].size());
     for (auto& acc : accumulators[i]) {
-      finish_position(acc);
-      data.runs[i].positions.push_back(acc.reading);
+      data.runs[i].positions.push_back(std::move(acc.reading));
+      by_id[acc.id] = &data.runs[i].positions.back();
     }
   }
+  samples.summarise(by_id);
   return data;
 }
 

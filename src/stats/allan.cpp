@@ -243,7 +243,7 @@ std::vector<AllanPoint> allan_deviation(std::span<const double> y, double rate_h
   } else {
     // SP 1065 eq. (14): Mod sigma^2 = sum_j [sum_{i=j}^{j+m-1} (x_{i+2m} - 2x_{i+m} + x_i)]^2
     // / (2 m^2 tau^2 (N_x - 3m + 1)). The second differences go into one reused buffer; the
-    // inner sums run as a sliding window, each of two halves started afresh.
+    // inner sums run as sliding windows, each half of the range on its own thread.
     std::unique_ptr<PhaseBuffer> second_diff;  // reused for every tau
     for (std::size_t m : factors) {
       long double sum = 0.0L;
@@ -251,7 +251,9 @@ std::vector<AllanPoint> allan_deviation(std::span<const double> y, double rate_h
       if (!second_diff) second_diff = std::make_unique<PhaseBuffer>(nx);
       double* d = second_diff->data();
       const double* xp = x.data();
-      for (std::size_t i = 0; i < nd; ++i) d[i] = xp[i + 2 * m] - 2.0 * xp[i + m] + xp[i];
+      in_two_halves(nd, [&](std::size_t a, std::size_t b) {
+        for (std::size_t i = a; i < b; ++i) d[i] = xp[i + 2 * m] - 2.0 * xp[i + m] + xp[i];
+      });
       auto windows = [d, m](std::size_t j0, std::size_t j1) {
         double window = 0.0;
         for (std::size_t i = j0; i < j0 + m; ++i) window += d[i];
