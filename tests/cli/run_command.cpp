@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "scratch.hpp"
+
 namespace accelcal::testing {
 
 namespace {
@@ -38,8 +40,7 @@ std::string slurp(const std::string& path) {
 
 CommandResult run_accelcal(const std::vector<std::string>& args) {
   static std::atomic<int> counter{0};
-  const std::string base = ::testing::TempDir() + "accelcal_cli_" + std::to_string(::getpid()) +
-                           "_" + std::to_string(counter++);
+  const std::string base = scratch_path("run_" + std::to_string(counter++));
   std::string cmd = shell_quote(ACCELCAL_BINARY);
   for (const auto& a : args) {
     cmd.push_back(' ');
@@ -59,7 +60,7 @@ CommandResult run_accelcal(const std::vector<std::string>& args) {
 }
 
 std::string temp_path(const std::string& name) {
-  return ::testing::TempDir() + "accelcal_" + std::to_string(::getpid()) + "_" + name;
+  return scratch_path(name);
 }
 
 std::string source_path(const std::string& relative) {

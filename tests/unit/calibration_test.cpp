@@ -15,6 +15,7 @@
 #include "accelcal/stats/summary.hpp"
 #include "accelcal/stats/variance_test.hpp"
 #include "error_message.hpp"
+#include "scratch.hpp"
 #include "tumble_simulation.hpp"
 
 namespace accelcal::calibration {
@@ -70,9 +71,8 @@ TEST(Catalogue, ErrorsSayWhatThereIs) {
 // A plan written to a file of this test's own: CTest runs tests in parallel processes.
 Plan plan_from(const std::string& text) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const auto dir = std::filesystem::path(::testing::TempDir()) /
-                   ("accelcal_plan_" + std::string(info->test_suite_name()) + "_" + info->name() +
-                    "_" + std::to_string(::getpid()));
+  const auto dir = testing::scratch_dir() /
+                   ("plan_" + std::string(info->test_suite_name()) + "_" + info->name());
   std::filesystem::create_directories(dir);
   const auto path = (dir / "plan.toml").string();
   std::ofstream(path) << text;
@@ -112,8 +112,7 @@ TEST(Plan, ReadsTheSeedStation) {
 // 3 x (0.0005 % of reading + 0.0001 % of range) to the 1 year bounds (figures made up for the
 // test, not a real instrument's).
 TEST(Catalogue, TemperatureCoefficientOutsideTheBand) {
-  const auto dir = std::filesystem::path(::testing::TempDir()) /
-                   ("accelcal_catalogue_test_" + std::to_string(::getpid()));
+  const auto dir = testing::scratch_dir() / "catalogue_test";
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "test-dmm.toml")
       << "kind = \"dmm\"\nname = \"test DMM\"\n[[range]]\nfunction = \"dcv\"\nname = \"1 V\"\n"
