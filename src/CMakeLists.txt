@@ -52,3 +52,10 @@ accelcal_module(calibration
   PUBLIC_DEPS accelcal::uncertainty accelcal::model accelcal::fit accelcal::stats
   PRIVATE_DEPS tomlplusplus::tomlplusplus fmt::fmt)
 target_include_directories(accelcal_calibration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+
+accelcal_module(instruments
+  SOURCES instruments/instrument_error.cpp instruments/scpi.cpp instruments/line_buffer.cpp
+          instruments/tcp_transport.cpp instruments/serial_transport.cpp
+          instruments/scpi_client.cpp instruments/voltmeter.cpp instruments/positioner.cpp
+  PUBLIC_DEPS accelcal::core
+  PRIVATE_DEPS fmt::fmt)

@@ -1,0 +1,38 @@
+// Parsing of SCPI replies (IEEE 488.2 / SCPI-1999 response formats): numbers such as
+// +9.99047000E-02, comma-separated multi-readings, the error queue's "<code>,\"<text>\"" and
+// *IDN? identification. A reply that does not parse throws InstrumentError (garbled); the
+// overload value +-9.9E+37 throws InstrumentError (out_of_range): it is not a number to keep.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace accelcal::instruments {
+
+/// SCPI-1999 Vol. 1 §7.2.1: the value instruments send for an overload, +-9.9E37.
+inline constexpr double kScpiOverload = 9.9e37;
+
+/// One numeric reply (NR1, NR2 or NR3, optional sign, surrounding white space and the newline
+/// allowed). `instrument` names the source in error messages.
+double parse_scpi_number(std::string_view reply, const std::string& instrument);
+
+/// A comma-separated list of numeric replies (e.g. READ? with SAMP:COUN > 1).
+std::vector<double> parse_scpi_readings(std::string_view reply, const std::string& instrument);
+
+struct ScpiError {
+  int code = 0;  ///< 0: no error
+  std::string message;
+};
+
+/// SYST:ERR? reply: +0,"No error" or -113,"Undefined header".
+ScpiError parse_scpi_error(std::string_view reply, const std::string& instrument);
+
+struct Identification {
+  std::string manufacturer, model, serial, firmware;
+};
+
+/// *IDN? reply: four comma-separated fields (IEEE 488.2 §10.14).
+Identification parse_identification(std::string_view reply, const std::string& instrument);
+
+}  // namespace accelcal::instruments

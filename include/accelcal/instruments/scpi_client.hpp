@@ -1,0 +1,68 @@
+// Commands and queries to a SCPI instrument over a Transport, with a deadline per reply and
+// bounded retries of what may pass (a timeout or garbled reply: the link is reopened first, so
+// that a late reply cannot answer the next query).
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <string>
+#include <string_view>
+
+#include "accelcal/instruments/instrument_error.hpp"
+#include "accelcal/instruments/scpi.hpp"
+#include "accelcal/instruments/transport.hpp"
+
+namespace accelcal::instruments {
+
+struct LinkOptions {
+  std::chrono::milliseconds timeout{3000};  ///< per reply; default 3 s
+  int retries = 2;                          ///< further attempts after a transient fault
+  void validate() const;
+};
+
+class ScpiClient {
+ public:
+  /// `name` names the instrument in messages (e.g. "DMM keysight-34401a").
+  ScpiClient(Transport& link, std::string name, LinkOptions options = {});
+
+  void command(std::string_view text);
+  /// Sends and reads one reply line, retried within bounds on transient faults.
+  std::string query(std::string_view text, std::chrono::milliseconds timeout);
+  std::string query(std::string_view text) { return query(text, options_.timeout); }
+  /// Runs `parse` on the reply of `text`, retrying when it throws a transient fault.
+  template <class T>
+  T query_parsed(std::string_view text, std::chrono::milliseconds timeout,
+                 const std::function<T(const std::string&)>& parse);
+
+  Identification identify();
+  /// Reads the error queue (SYST:ERR?) until it is empty; throws InstrumentError (instrument)
+  /// listing every error found, after `context` (e.g. "after configuration").
+  void check_errors(const std::string& context);
+
+  const std::string& name() const { return name_; }
+  int faults_recovered() const { return recovered_; }
+
+ private:
+  void recover(const std::string& why);
+
+  Transport& link_;
+  std::string name_;
+  LinkOptions options_;
+  int recovered_ = 0;
+};
+
+template <class T>
+T ScpiClient::query_parsed(std::string_view text, std::chrono::milliseconds timeout,
+                           const std::function<T(const std::string&)>& parse) {
+  for (int attempt = 0;; ++attempt) {
+    try {
+      link_.write_line(text);
+      return parse(link_.read_line(timeout));
+    } catch (const InstrumentError& e) {
+      if (!is_transient(e.kind()) || attempt >= options_.retries) throw;
+      recover(e.what());
+    }
+  }
+}
+
+}  // namespace accelcal::instruments

@@ -1,0 +1,108 @@
+#include "accelcal/instruments/scpi.hpp"
+
+#include <charconv>
+#include <cmath>
+
+#include "accelcal/instruments/instrument_error.hpp"
+
+namespace accelcal::instruments {
+
+namespace {
+
+std::string_view trim(std::string_view s) {
+  const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
+  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+// Shows a reply in a message: quoted, control characters escaped, long replies cut.
+std::string shown(std::string_view s) {
+  std::string out = "'";
+  for (char c : s.substr(0, 60)) {
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) {
+      static const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[(static_cast<unsigned char>(c) >> 4) & 0xf];
+      out += hex[static_cast<unsigned char>(c) & 0xf];
+    } else {
+      out += c;
+    }
+  }
+  out += s.size() > 60 ? "...'" : "'";
+  return out;
+}
+
+}  // namespace
+
+double parse_scpi_number(std::string_view reply, const std::string& instrument) {
+  std::string_view t = trim(reply);
+  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (t.empty() || ec != std::errc() || end != t.data() + t.size() || !std::isfinite(v)) {
+    throw InstrumentError(FaultKind::garbled, instrument,
+                          "expected a number such as +9.99047000E-02, got " + shown(reply));
+  }
+  if (std::abs(v) >= kScpiOverload * 0.999) {
+    throw InstrumentError(FaultKind::out_of_range, instrument,
+                          "overload (" + std::string(trim(reply)) +
+                              "): the input exceeds the range; choose a larger range");
+  }
+  return v;
+}
+
+std::vector<double> parse_scpi_readings(std::string_view reply, const std::string& instrument) {
+  std::vector<double> out;
+  std::string_view rest = trim(reply);
+  if (rest.empty()) {
+    throw InstrumentError(FaultKind::garbled, instrument, "expected readings, got an empty reply");
+  }
+  while (true) {
+    const std::size_t comma = rest.find(',');
+    out.push_back(parse_scpi_number(rest.substr(0, comma), instrument));
+    if (comma == std::string_view::npos) break;
+    rest.remove_prefix(comma + 1);
+  }
+  return out;
+}
+
+ScpiError parse_scpi_error(std::string_view reply, const std::string& instrument) {
+  const std::string_view t = trim(reply);
+  const std::size_t comma = t.find(',');
+  std::string_view code_text = trim(t.substr(0, comma));
+  if (!code_text.empty() && code_text.front() == '+') code_text.remove_prefix(1);
+  int code = 0;
+  const auto [end, ec] =
+      std::from_chars(code_text.data(), code_text.data() + code_text.size(), code);
+  if (comma == std::string_view::npos || code_text.empty() || ec != std::errc() ||
+      end != code_text.data() + code_text.size()) {
+    throw InstrumentError(
+        FaultKind::garbled, instrument,
+        "expected an error-queue entry such as +0,\"No error\", got " + shown(reply));
+  }
+  std::string_view text = trim(t.substr(comma + 1));
+  if (text.size() >= 2 && text.front() == '"' && text.back() == '"') {
+    text = text.substr(1, text.size() - 2);
+  }
+  return {code, std::string(text)};
+}
+
+Identification parse_identification(std::string_view reply, const std::string& instrument) {
+  std::vector<std::string> fields;
+  std::string_view rest = trim(reply);
+  while (true) {
+    const std::size_t comma = rest.find(',');
+    fields.emplace_back(trim(rest.substr(0, comma)));
+    if (comma == std::string_view::npos) break;
+    rest.remove_prefix(comma + 1);
+  }
+  if (fields.size() != 4 || fields[0].empty() || fields[1].empty()) {
+    throw InstrumentError(
+        FaultKind::garbled, instrument,
+        "expected *IDN? fields manufacturer,model,serial,firmware, got " + shown(reply));
+  }
+  return {fields[0], fields[1], fields[2], fields[3]};
+}
+
+}  // namespace accelcal::instruments
