@@ -59,3 +59,8 @@ accelcal_module(instruments
           instruments/scpi_client.cpp instruments/voltmeter.cpp instruments/positioner.cpp
   PUBLIC_DEPS accelcal::core
   PRIVATE_DEPS fmt::fmt)
+
+accelcal_module(simulator
+  SOURCES simulator/station_sim.cpp simulator/scpi_server.cpp
+  PUBLIC_DEPS accelcal::model Threads::Threads
+  PRIVATE_DEPS fmt::fmt)

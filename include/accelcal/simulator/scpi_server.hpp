@@ -1,0 +1,86 @@
+// The simulated station's instruments on TCP, bound to 127.0.0.1 only: the DMM speaks SCPI
+// (a 34401A's subset: *IDN?, *RST, *CLS, CONF:VOLT:DC, VOLT:DC:NPLC, TRIG:SOUR, SAMP:COUN, READ?,
+// MEAS:VOLT:DC?, SYST:ERR?) and the dividing head the default ASCII protocol of
+// accelcal::instruments::PositionerProtocol (MOVE <deg>, POS?, STAT?). Faults can be injected
+// once per link: a dropped connection, a stalled reply, a garbled reply.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstddef>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "accelcal/simulator/station_sim.hpp"
+
+namespace accelcal::simulator {
+
+struct FaultPlan {
+  std::size_t drop_at = 0;   ///< close the link instead of sending reply number n (0: never)
+  std::size_t stall_at = 0;  ///< delay reply number n by `stall` (0: never)
+  std::chrono::milliseconds stall{0};
+  std::size_t garbage_at = 0;  ///< send garbage instead of reply number n (0: never)
+};
+
+/// The DMM's command interpreter: the reply to a line, if the line asks for one.
+class DmmEmulator {
+ public:
+  explicit DmmEmulator(StationSim& station) : station_(station) {}
+  std::optional<std::string> handle(const std::string& line);
+
+ private:
+  StationSim& station_;
+  std::mutex mutex_;
+  double range_V_ = 10.0;
+  double nplc_ = 10.0;
+  int samples_ = 1;
+  std::vector<std::string> errors_;
+};
+
+class HeadEmulator {
+ public:
+  explicit HeadEmulator(StationSim& station) : station_(station) {}
+  std::optional<std::string> handle(const std::string& line);
+
+ private:
+  StationSim& station_;
+};
+
+class SimServer {
+ public:
+  /// Port 0 takes a free port (see dmm_port(), head_port()).
+  SimServer(StationSim& station, int dmm_port, int head_port, FaultPlan dmm_faults = {},
+            FaultPlan head_faults = {});
+  ~SimServer();
+  SimServer(const SimServer&) = delete;
+  SimServer& operator=(const SimServer&) = delete;
+
+  int dmm_port() const { return dmm_.port; }
+  int head_port() const { return head_.port; }
+  void stop();
+
+ private:
+  struct Listener {
+    int fd = -1;
+    int port = 0;
+    FaultPlan faults;
+    std::atomic<std::size_t> replies{0};
+    std::thread thread;
+  };
+  void listen_on(Listener& l, int port);
+  void accept_loop(Listener& l, bool dmm);
+  void serve(int fd, Listener& l, bool dmm);
+
+  DmmEmulator dmm_emulator_;
+  HeadEmulator head_emulator_;
+  Listener dmm_, head_;
+  std::atomic<bool> stopping_{false};
+  std::mutex connections_mutex_;
+  std::vector<std::thread> connections_;
+};
+
+}  // namespace accelcal::simulator

@@ -1,0 +1,114 @@
+// A physical twin of a tumble station ([YuXiong2018] §2): the accelerometer with its static
+// model, noise (white, flicker as bias instability, random walk) and temperature sensitivity;
+// the dividing head with its encoder's periodic angle error and settling; the DMM with gain and
+// offset errors, noise falling with NPLC and a finite resolution; the base level; and a chamber
+// with first-order thermal dynamics. Time runs `time_scale` times faster than the wall clock,
+// so that a simulated hour passes in seconds. Thread-safe: the SCPI servers of the DMM and the
+// head share one station.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <mutex>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "accelcal/model/static_model.hpp"
+
+namespace accelcal::simulator {
+
+struct UnitSim {
+  model::Coefficients coefficients;  ///< the true values (SI: A/g, g, g/g^2, rad)
+  model::Mounting mounting = model::Mounting::output_axis_along_head;
+  double white_noise_g = 1e-6;  ///< of the indicated acceleration, over a 1 s average
+  double bias_instability_g = 0.0;
+  double random_walk_g_per_sqrt_s = 0.0;
+  double k0_tc_g_per_C = 0.0;    ///< bias change per degree from reference_C
+  double k1_tc_ppm_per_C = 0.0;  ///< scale-factor change per degree
+  double reference_C = 23.0;
+};
+
+struct Harmonic {
+  int order = 1;
+  double amplitude_arcsec = 0.0;
+  double phase_rad = 0.0;
+};
+
+struct HeadSim {
+  double rate_deg_per_s = 30.0;
+  double settle_s = 2.0;  ///< after arriving, the angle error decays with this time constant
+  double overshoot_deg = 0.05;
+  std::vector<Harmonic> angle_error;  ///< actual = commanded + sum a_k sin(k theta + phi_k)
+};
+
+struct DmmSim {
+  std::string identity = "HEWLETT-PACKARD,34401A,0,11-5-2";
+  double gain_error = 0.0;  ///< relative
+  double offset_V = 0.0;
+  double noise_V_at_1plc = 1e-6;  ///< reading noise at 1 NPLC; falls as 1/sqrt(NPLC)
+  double resolution_digits = 6.5;
+  std::vector<double> ranges_V{0.1, 1.0, 10.0, 100.0, 1000.0};
+};
+
+struct StationSimOptions {
+  UnitSim unit;
+  HeadSim head;
+  DmmSim dmm;
+  double resistance_ohm = 500.0;
+  double gravity_g = 1.0;
+  double level_angle_rad = 0.0;
+  double level_noise_rad = 0.0;
+  double chamber_start_C = 23.0;
+  double chamber_time_constant_s = 600.0;
+  double time_scale = 1.0;  ///< simulated seconds per wall second
+  std::uint64_t seed = 1;
+  void validate() const;
+};
+
+class StationSim {
+ public:
+  explicit StationSim(StationSimOptions options);
+
+  /// Simulated seconds since the start.
+  double now_s() const;
+
+  // Dividing head.
+  void head_move(double angle_deg);
+  double head_position_deg();  ///< the encoder's reading (commanded path, no angle error)
+  bool head_settled();
+
+  // DMM: one reading on a range at an integration time; throws nothing: an input beyond the
+  // range reads as the SCPI overload value 9.9E37.
+  double dmm_read_V(double range_V, double nplc);
+  double dmm_range_for(double range_V) const;  ///< the smallest range >= range_V
+  const DmmSim& dmm() const { return options_.dmm; }
+
+  // Level and chamber.
+  double level_rad();
+  void chamber_set_C(double setpoint_C);
+  double chamber_C();
+
+  const StationSimOptions& options() const { return options_; }
+  /// The true output voltage at an indexing angle at rest (no noise, no DMM error): for tests.
+  double true_output_V(double angle_deg, double temperature_C) const;
+
+ private:
+  double head_true_angle_deg_locked(double t);
+  double chamber_C_locked(double t);
+  double drift_g_locked(double t);
+
+  StationSimOptions options_;
+  std::chrono::steady_clock::time_point start_;
+  mutable std::mutex mutex_;
+  std::mt19937_64 rng_;
+  // Head motion: from from_deg at move_start_s towards target_deg.
+  double from_deg_ = 0.0, target_deg_ = 0.0, move_start_s_ = 0.0;
+  // Chamber: first order from start_C at set_s towards setpoint.
+  double chamber_from_C_, chamber_set_C_, chamber_set_s_ = 0.0;
+  // Drift: flicker as a bank of first-order Markov processes, plus a random walk.
+  std::vector<double> markov_state_, markov_tau_s_;
+  double walk_g_ = 0.0, drift_t_s_ = 0.0;
+};
+
+}  // namespace accelcal::simulator

@@ -1,0 +1,253 @@
+#include "accelcal/simulator/scpi_server.hpp"
+
+#include <arpa/inet.h>
+#include <fmt/format.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cstring>
+
+#include "accelcal/core/error.hpp"
+
+namespace accelcal::simulator {
+
+namespace {
+
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string trimmed(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r\n");
+  if (a == std::string::npos) return "";
+  const auto b = s.find_last_not_of(" \t\r\n");
+  return s.substr(a, b - a + 1);
+}
+
+std::optional<double> number(const std::string& s) {
+  const std::string t = trimmed(s);
+  double v = 0.0;
+  const char* begin = t.data() + (!t.empty() && t[0] == '+' ? 1 : 0);
+  const auto [end, ec] = std::from_chars(begin, t.data() + t.size(), v);
+  if (t.empty() || ec != std::errc() || end != t.data() + t.size()) return std::nullopt;
+  return v;
+}
+
+// Splits "HEADER args" and normalises the header's long forms to the short ones the emulator
+// matches (CONFigure -> CONF, VOLTage -> VOLT, SENSe: dropped, ...).
+std::pair<std::string, std::string> split(const std::string& line) {
+  const std::string t = trimmed(line);
+  const auto space = t.find(' ');
+  std::string header = upper(t.substr(0, space));
+  const std::string args = space == std::string::npos ? "" : trimmed(t.substr(space + 1));
+  if (header.rfind("SENS:", 0) == 0) header = header.substr(5);
+  if (header.rfind("SENSE:", 0) == 0) header = header.substr(6);
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"CONFIGURE", "CONF"},
+                                 {"VOLTAGE", "VOLT"},
+                                 {"MEASURE", "MEAS"},
+                                 {"TRIGGER", "TRIG"},
+                                 {"SOURCE", "SOUR"},
+                                 {"SAMPLE", "SAMP"},
+                                 {"COUNT", "COUN"},
+                                 {"SYSTEM", "SYST"},
+                                 {"ERROR", "ERR"}}) {
+    for (auto at = header.find(from); at != std::string::npos; at = header.find(from)) {
+      header.replace(at, from.size(), to);
+    }
+  }
+  return {header, args};
+}
+
+}  // namespace
+
+std::optional<std::string> DmmEmulator::handle(const std::string& line) {
+  const auto [header, args] = split(line);
+  std::lock_guard lock(mutex_);
+  if (header.empty()) return std::nullopt;
+  if (header == "*IDN?") return station_.dmm().identity;
+  if (header == "*RST") {
+    range_V_ = 10.0;
+    nplc_ = 10.0;
+    samples_ = 1;
+    return std::nullopt;
+  }
+  if (header == "*CLS") {
+    errors_.clear();
+    return std::nullopt;
+  }
+  if (header == "SYST:ERR?") {
+    if (errors_.empty()) return "+0,\"No error\"";
+    std::string e = errors_.front();
+    errors_.erase(errors_.begin());
+    return e;
+  }
+  if (header == "CONF:VOLT:DC" || header == "CONF:VOLT") {
+    const std::string first = args.substr(0, args.find(','));
+    if (upper(first) == "AUTO" || first.empty()) {
+      range_V_ = 10.0;
+    } else if (const auto r = number(first); r && *r > 0.0) {
+      range_V_ = station_.dmm_range_for(*r);
+    } else {
+      errors_.push_back("-222,\"Data out of range\"");
+    }
+    samples_ = 1;
+    return std::nullopt;
+  }
+  if (header == "VOLT:DC:NPLC" || header == "VOLT:NPLC") {
+    const auto n = number(args);
+    if (n && *n >= 0.02 && *n <= 100.0) {
+      nplc_ = *n;
+    } else {
+      errors_.push_back("-222,\"Data out of range\"");
+    }
+    return std::nullopt;
+  }
+  if (header == "TRIG:SOUR") {
+    const std::string a = upper(args);
+    if (a != "IMM" && a != "IMMEDIATE" && a != "BUS" && a != "EXT" && a != "EXTERNAL") {
+      errors_.push_back("-224,\"Illegal parameter value\"");
+    }
+    return std::nullopt;
+  }
+  if (header == "SAMP:COUN") {
+    const auto n = number(args);
+    if (n && *n >= 1 && *n <= 50000 && *n == std::floor(*n)) {
+      samples_ = static_cast<int>(*n);
+    } else {
+      errors_.push_back("-222,\"Data out of range\"");
+    }
+    return std::nullopt;
+  }
+  if (header == "READ?" || header == "MEAS:VOLT:DC?") {
+    // The readings take their integration time, on the station's clock.
+    const int count = header == "READ?" ? samples_ : 1;
+    const double seconds = count * nplc_ / 50.0 / station_.options().time_scale;
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+    std::string reply;
+    for (int i = 0; i < count; ++i) {
+      reply += (i ? "," : "") + fmt::format("{:+.8E}", station_.dmm_read_V(range_V_, nplc_));
+    }
+    return reply;
+  }
+  errors_.push_back("-113,\"Undefined header\"");
+  return std::nullopt;
+}
+
+std::optional<std::string> HeadEmulator::handle(const std::string& line) {
+  const auto [header, args] = split(line);
+  if (header == "MOVE") {
+    if (const auto a = number(args)) {
+      station_.head_move(*a);
+      return std::nullopt;
+    }
+    return "ERR bad angle '" + args + "'";
+  }
+  if (header == "POS?") return fmt::format("POS {:.4f}", station_.head_position_deg());
+  if (header == "STAT?") return station_.head_settled() ? "READY" : "BUSY";
+  if (header == "*IDN?") return "ACCELCAL,SIMULATED-HEAD,0,1";
+  return "ERR unknown command '" + trimmed(line) + "'";
+}
+
+SimServer::SimServer(StationSim& station, int dmm_port, int head_port, FaultPlan dmm_faults,
+                     FaultPlan head_faults)
+    : dmm_emulator_(station), head_emulator_(station) {
+  dmm_.faults = dmm_faults;
+  head_.faults = head_faults;
+  listen_on(dmm_, dmm_port);
+  try {
+    listen_on(head_, head_port);
+  } catch (...) {
+    ::close(dmm_.fd);
+    throw;
+  }
+  dmm_.thread = std::thread([this] { accept_loop(dmm_, true); });
+  head_.thread = std::thread([this] { accept_loop(head_, false); });
+}
+
+SimServer::~SimServer() {
+  stop();
+}
+
+void SimServer::listen_on(Listener& l, int port) {
+  l.fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  if (l.fd < 0) throw Error(std::string("sim-server: socket: ") + std::strerror(errno));
+  const int one = 1;
+  ::setsockopt(l.fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);  // 127.0.0.1 only
+  if (::bind(l.fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 || ::listen(l.fd, 8) != 0) {
+    const std::string why = std::strerror(errno);
+    ::close(l.fd);
+    throw Error("sim-server: cannot listen on 127.0.0.1:" + std::to_string(port) + ": " + why);
+  }
+  socklen_t len = sizeof a;
+  ::getsockname(l.fd, reinterpret_cast<sockaddr*>(&a), &len);
+  l.port = ntohs(a.sin_port);
+}
+
+void SimServer::accept_loop(Listener& l, bool dmm) {
+  while (!stopping_) {
+    pollfd p{l.fd, POLLIN, 0};
+    if (::poll(&p, 1, 100) <= 0) continue;
+    const int fd = ::accept4(l.fd, nullptr, nullptr, SOCK_CLOEXEC);
+    if (fd < 0) continue;
+    std::lock_guard lock(connections_mutex_);
+    connections_.emplace_back([this, fd, &l, dmm] { serve(fd, l, dmm); });
+  }
+}
+
+void SimServer::serve(int fd, Listener& l, bool dmm) {
+  std::string buffer;
+  while (!stopping_) {
+    pollfd p{fd, POLLIN, 0};
+    const int r = ::poll(&p, 1, 100);
+    if (r == 0) continue;
+    if (r < 0) break;
+    char chunk[4096];
+    const ssize_t got = ::read(fd, chunk, sizeof chunk);
+    if (got <= 0) break;
+    buffer.append(chunk, static_cast<std::size_t>(got));
+    for (auto nl = buffer.find('\n'); nl != std::string::npos; nl = buffer.find('\n')) {
+      const std::string line = buffer.substr(0, nl);
+      buffer.erase(0, nl + 1);
+      const auto reply = dmm ? dmm_emulator_.handle(line) : head_emulator_.handle(line);
+      if (!reply) continue;
+      const std::size_t n = ++l.replies;
+      if (n == l.faults.drop_at) {
+        ::close(fd);
+        return;
+      }
+      if (n == l.faults.stall_at) std::this_thread::sleep_for(l.faults.stall);
+      const std::string out =
+          (n == l.faults.garbage_at ? std::string("#\x01?garbage") : *reply) + "\n";
+      if (::send(fd, out.data(), out.size(), MSG_NOSIGNAL) < 0) {
+        ::close(fd);
+        return;
+      }
+    }
+  }
+  ::close(fd);
+}
+
+void SimServer::stop() {
+  if (stopping_.exchange(true)) return;
+  for (Listener* l : {&dmm_, &head_}) {
+    if (l->thread.joinable()) l->thread.join();
+    if (l->fd >= 0) ::close(l->fd);
+    l->fd = -1;
+  }
+  std::lock_guard lock(connections_mutex_);
+  for (auto& t : connections_) {
+    if (t.joinable()) t.join();
+  }
+}
+
+}  // namespace accelcal::simulator

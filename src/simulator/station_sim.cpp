@@ -1,0 +1,188 @@
+#include "accelcal/simulator/station_sim.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "accelcal/core/check.hpp"
+#include "accelcal/core/units.hpp"
+
+namespace accelcal::simulator {
+
+namespace {
+
+constexpr double kLineHz = 50.0;
+// Flicker from first-order Markov processes, three per decade of time constant from 1 s to
+// 10^6 s: their summed PSD is sigma^2 / (f dlnTau) with dlnTau = ln(10) / 3, so a variance of
+// B^2 dlnTau / pi each gives h_-1 = B^2 / pi, the Allan floor 0.664 B of a bias instability B
+// (IEEE 952 annex C, as accelcal::stats reads it).
+constexpr int kMarkovPerDecade = 3;
+constexpr int kMarkovDecades = 6;
+
+}  // namespace
+
+void StationSimOptions::validate() const {
+  check::positive(unit.coefficients.k1_A_per_g, "simulator unit K1");
+  check::non_negative(unit.white_noise_g, "white_noise");
+  check::non_negative(unit.bias_instability_g, "bias_instability");
+  check::non_negative(unit.random_walk_g_per_sqrt_s, "random_walk");
+  check::positive(head.rate_deg_per_s, "head rate_deg_per_s");
+  check::non_negative(head.settle_s, "head settle_s");
+  check::non_negative(dmm.noise_V_at_1plc, "dmm noise");
+  if (dmm.ranges_V.empty()) throw Error("simulator dmm: no ranges");
+  check::positive(resistance_ohm, "resistance_ohm");
+  check::positive(gravity_g, "gravity_g");
+  check::positive(chamber_time_constant_s, "chamber time constant");
+  if (!(time_scale >= 1e-3 && time_scale <= 1e6)) {
+    throw Error("time_scale must lie in [0.001, 1e6], got " + format_number(time_scale));
+  }
+}
+
+StationSim::StationSim(StationSimOptions options)
+    : options_(std::move(options)),
+      start_(std::chrono::steady_clock::now()),
+      rng_(options_.seed),
+      chamber_from_C_(options_.chamber_start_C),
+      chamber_set_C_(options_.chamber_start_C) {
+  options_.validate();
+  for (int i = 0; i < kMarkovPerDecade * kMarkovDecades; ++i) {
+    markov_tau_s_.push_back(std::pow(10.0, static_cast<double>(i) / kMarkovPerDecade));
+  }
+  markov_state_.assign(markov_tau_s_.size(), 0.0);
+  // Start each process in its stationary distribution.
+  const double sigma = options_.unit.bias_instability_g *
+                       std::sqrt(std::log(10.0) / kMarkovPerDecade / std::numbers::pi);
+  std::normal_distribution<double> n(0.0, sigma);
+  for (auto& s : markov_state_) s = n(rng_);
+}
+
+double StationSim::now_s() const {
+  const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start_;
+  return wall.count() * options_.time_scale;
+}
+
+void StationSim::head_move(double angle_deg) {
+  std::lock_guard lock(mutex_);
+  const double t = now_s();
+  from_deg_ = head_true_angle_deg_locked(t);  // a move may start from anywhere on the path
+  target_deg_ = angle_deg;
+  move_start_s_ = t;
+}
+
+double StationSim::head_position_deg() {
+  std::lock_guard lock(mutex_);
+  const double t = now_s();
+  const double travel = std::abs(target_deg_ - from_deg_) / options_.head.rate_deg_per_s;
+  if (t >= move_start_s_ + travel) return target_deg_;
+  const double dir = target_deg_ > from_deg_ ? 1.0 : -1.0;
+  return from_deg_ + dir * options_.head.rate_deg_per_s * (t - move_start_s_);
+}
+
+bool StationSim::head_settled() {
+  std::lock_guard lock(mutex_);
+  const double travel = std::abs(target_deg_ - from_deg_) / options_.head.rate_deg_per_s;
+  return now_s() >= move_start_s_ + travel + 3.0 * options_.head.settle_s;
+}
+
+double StationSim::head_true_angle_deg_locked(double t) {
+  const HeadSim& h = options_.head;
+  const double travel = std::abs(target_deg_ - from_deg_) / h.rate_deg_per_s;
+  const double dir = target_deg_ > from_deg_ ? 1.0 : -1.0;
+  double angle;
+  if (t < move_start_s_ + travel) {
+    angle = from_deg_ + dir * h.rate_deg_per_s * (t - move_start_s_);
+  } else {
+    const double since = t - move_start_s_ - travel;
+    angle = target_deg_ +
+            (h.settle_s > 0.0 ? dir * h.overshoot_deg * std::exp(-since / h.settle_s) : 0.0);
+  }
+  double error_arcsec = 0.0;
+  const double th = units::deg_to_rad(angle);
+  for (const auto& k : h.angle_error) {
+    error_arcsec += k.amplitude_arcsec * std::sin(k.order * th + k.phase_rad);
+  }
+  return angle + error_arcsec / 3600.0;
+}
+
+double StationSim::chamber_C_locked(double t) {
+  return chamber_set_C_ + (chamber_from_C_ - chamber_set_C_) *
+                              std::exp(-(t - chamber_set_s_) / options_.chamber_time_constant_s);
+}
+
+double StationSim::drift_g_locked(double t) {
+  const double dt = std::max(0.0, t - drift_t_s_);
+  drift_t_s_ = std::max(drift_t_s_, t);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const double sigma = options_.unit.bias_instability_g *
+                       std::sqrt(std::log(10.0) / kMarkovPerDecade / std::numbers::pi);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < markov_state_.size(); ++i) {
+    const double a = std::exp(-dt / markov_tau_s_[i]);
+    markov_state_[i] = a * markov_state_[i] + sigma * std::sqrt(1.0 - a * a) * n(rng_);
+    sum += markov_state_[i];
+  }
+  walk_g_ += options_.unit.random_walk_g_per_sqrt_s * std::sqrt(dt) * n(rng_);
+  return sum + walk_g_;
+}
+
+double StationSim::true_output_V(double angle_deg, double temperature_C) const {
+  const UnitSim& u = options_.unit;
+  model::Coefficients c = u.coefficients;
+  const double dt = temperature_C - u.reference_C;
+  c.k0_g += u.k0_tc_g_per_C * dt;
+  c.k1_A_per_g *= 1.0 + u.k1_tc_ppm_per_C * 1e-6 * dt;
+  const auto a = model::gravity_components(u.mounting, units::deg_to_rad(angle_deg),
+                                           options_.level_angle_rad, options_.gravity_g);
+  return model::output_voltage_V(c, a, options_.resistance_ohm);
+}
+
+double StationSim::dmm_range_for(double range_V) const {
+  for (double r : options_.dmm.ranges_V) {
+    if (r >= range_V * (1.0 - 1e-12)) return r;
+  }
+  return options_.dmm.ranges_V.back();
+}
+
+double StationSim::dmm_read_V(double range_V, double nplc) {
+  std::lock_guard lock(mutex_);
+  const double t = now_s();
+  const double temperature = chamber_C_locked(t);
+  const UnitSim& u = options_.unit;
+  const double integration_s = nplc / kLineHz;
+  std::normal_distribution<double> n(0.0, 1.0);
+  const double k1 =
+      u.coefficients.k1_A_per_g * (1.0 + u.k1_tc_ppm_per_C * 1e-6 * (temperature - u.reference_C));
+  const double noise_g = u.white_noise_g / std::sqrt(integration_s) * n(rng_);
+  const double drift_g = drift_g_locked(t);
+  const double v_true = true_output_V(head_true_angle_deg_locked(t), temperature) +
+                        (noise_g + drift_g) * k1 * options_.resistance_ohm;
+  const DmmSim& d = options_.dmm;
+  const double range = dmm_range_for(range_V);
+  double v =
+      v_true * (1.0 + d.gain_error) + d.offset_V + d.noise_V_at_1plc / std::sqrt(nplc) * n(rng_);
+  if (std::abs(v) > 1.2 * range) return v > 0 ? 9.9e37 : -9.9e37;
+  const double step = range * std::pow(10.0, -std::floor(d.resolution_digits));
+  v = std::round(v / step) * step;
+  return v;
+}
+
+double StationSim::level_rad() {
+  std::lock_guard lock(mutex_);
+  std::normal_distribution<double> n(0.0, 1.0);
+  return options_.level_angle_rad + options_.level_noise_rad * n(rng_);
+}
+
+void StationSim::chamber_set_C(double setpoint_C) {
+  std::lock_guard lock(mutex_);
+  const double t = now_s();
+  chamber_from_C_ = chamber_C_locked(t);
+  chamber_set_C_ = setpoint_C;
+  chamber_set_s_ = t;
+}
+
+double StationSim::chamber_C() {
+  std::lock_guard lock(mutex_);
+  return chamber_C_locked(now_s());
+}
+
+}  // namespace accelcal::simulator

@@ -1,0 +1,147 @@
+// The drivers against the simulated station over real TCP on 127.0.0.1: what a SCPI client
+// sees, the faults it recovers from, and what it must not hide.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "accelcal/instruments/instrument_error.hpp"
+#include "accelcal/instruments/positioner.hpp"
+#include "accelcal/instruments/scpi_client.hpp"
+#include "accelcal/instruments/transport.hpp"
+#include "accelcal/instruments/voltmeter.hpp"
+#include "accelcal/simulator/scpi_server.hpp"
+#include "accelcal/simulator/station_sim.hpp"
+
+namespace accelcal {
+namespace {
+
+using namespace std::chrono_literals;
+using instruments::FaultKind;
+
+simulator::StationSimOptions seed_like_station() {
+  simulator::StationSimOptions o;
+  o.unit.coefficients.k1_A_per_g = 0.1998e-3;
+  o.unit.coefficients.k0_g = -250e-6;
+  o.unit.coefficients.k2_g_per_g2 = 80e-6;
+  o.unit.coefficients.delta_o_rad = -830e-6;
+  o.unit.white_noise_g = 2e-6;
+  o.head.settle_s = 0.5;
+  o.dmm.noise_V_at_1plc = 1e-6;
+  o.time_scale = 100.0;
+  return o;
+}
+
+std::unique_ptr<instruments::Transport> link_to(int port) {
+  instruments::TcpOptions t;
+  t.port = port;
+  return instruments::open_tcp(t);
+}
+
+TEST(SimServer, DmmReadsTheUnitAtTheHeadsAngle) {
+  simulator::StationSim station(seed_like_station());
+  simulator::SimServer server(station, 0, 0);
+  auto dmm_link = link_to(server.dmm_port());
+  auto head_link = link_to(server.head_port());
+  instruments::ScpiClient dmm_client(*dmm_link, "DMM");
+  instruments::ScpiClient head_client(*head_link, "head");
+  instruments::ScpiDmm dmm(dmm_client);
+  instruments::AsciiPositioner head(head_client, {});
+  EXPECT_EQ(dmm.identify().model, "34401A");
+  dmm.configure({1.0, 10.0, 20, 50.0});
+  head.move_to(90.0);
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (!head.settled()) {
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "the head never settled";
+    std::this_thread::sleep_for(10ms);
+  }
+  EXPECT_NEAR(head.position_deg(), 90.0, 1e-9);
+  const auto v = dmm.read();
+  ASSERT_EQ(v.size(), 20u);
+  double mean = 0.0;
+  for (double x : v) mean += x / 20.0;
+  // Noise per reading: 2 ug over 0.2 s (0.1 uV) and 0.3 uV of DMM noise; 20 readings.
+  EXPECT_NEAR(mean, station.true_output_V(90.0, 23.0), 1e-6);
+}
+
+// A command the instrument does not know shows in its error queue, and check_errors says so.
+TEST(SimServer, ErrorQueueIsReported) {
+  simulator::StationSim station(seed_like_station());
+  simulator::SimServer server(station, 0, 0);
+  auto link = link_to(server.dmm_port());
+  instruments::ScpiClient client(*link, "DMM");
+  client.command("VOLT:DC:FROB 3");
+  try {
+    client.check_errors("after configuration");
+    FAIL();
+  } catch (const instruments::InstrumentError& e) {
+    EXPECT_EQ(e.kind(), FaultKind::instrument);
+    EXPECT_NE(std::string(e.what()).find("-113 \"Undefined header\""), std::string::npos)
+        << e.what();
+  }
+  client.check_errors("afterwards");  // the queue was emptied
+}
+
+// A dropped link, a reply stalled past the 300 ms timeout and a garbled reply are each recovered
+// from by reopening the link and asking again, within the retry bound.
+TEST(SimServer, TransientFaultsAreRetried) {
+  for (int fault = 0; fault < 3; ++fault) {
+    SCOPED_TRACE(fault);
+    simulator::StationSim station(seed_like_station());
+    simulator::FaultPlan plan;
+    if (fault == 0) plan.drop_at = 1;
+    if (fault == 1) {
+      plan.stall_at = 1;
+      plan.stall = 700ms;
+    }
+    if (fault == 2) plan.garbage_at = 1;
+    simulator::SimServer server(station, 0, 0, plan);
+    auto link = link_to(server.dmm_port());
+    instruments::ScpiClient client(*link, "DMM", {300ms, 2});
+    instruments::ScpiDmm dmm(client);
+    dmm.configure({1.0, 1.0, 3, 50.0});  // reply 1 (SYST:ERR?): the fault, then the retry's
+    const auto v = dmm.read();
+    EXPECT_EQ(v.size(), 3u);
+    EXPECT_EQ(client.faults_recovered(), 1);
+  }
+}
+
+// Past the retry bound the fault is reported, with its kind; an overload is never retried.
+TEST(SimServer, PersistentFaultsAndOverloadStop) {
+  simulator::StationSimOptions o = seed_like_station();
+  simulator::StationSim station(o);
+  simulator::SimServer server(station, 0, 0);
+  auto link = link_to(server.dmm_port());
+  instruments::ScpiClient client(*link, "DMM", {300ms, 1});
+  instruments::ScpiDmm dmm(client);
+  dmm.configure({0.1, 1.0, 1, 50.0});
+  // A unit of 1 V per g on the 0.1 V range overloads at 90 deg.
+  simulator::StationSimOptions big = o;
+  big.unit.coefficients.k1_A_per_g = 2e-3;  // 1 V at 1 g
+  simulator::StationSim station2(big);
+  simulator::SimServer server2(station2, 0, 0);
+  auto link2 = link_to(server2.dmm_port());
+  instruments::ScpiClient client2(*link2, "DMM", {300ms, 1});
+  instruments::ScpiDmm dmm2(client2);
+  dmm2.configure({0.1, 1.0, 1, 50.0});
+  station2.head_move(90.0);
+  std::this_thread::sleep_for(100ms);
+  try {
+    dmm2.read();
+    FAIL();
+  } catch (const instruments::InstrumentError& e) {
+    EXPECT_EQ(e.kind(), FaultKind::out_of_range);
+    EXPECT_EQ(client2.faults_recovered(), 0);
+  }
+  server.stop();
+  try {
+    dmm.read();
+    FAIL();
+  } catch (const instruments::InstrumentError& e) {
+    EXPECT_EQ(e.kind(), FaultKind::disconnected);
+  }
+}
+
+}  // namespace
+}  // namespace accelcal
