@@ -64,3 +64,8 @@ accelcal_module(simulator
   SOURCES simulator/station_sim.cpp simulator/scpi_server.cpp
   PUBLIC_DEPS accelcal::model Threads::Threads
   PRIVATE_DEPS fmt::fmt)
+
+accelcal_module(store
+  SOURCES store/store.cpp
+  PUBLIC_DEPS accelcal::core
+  PRIVATE_DEPS SQLite::SQLite3)

@@ -1,0 +1,94 @@
+// The run database: every reading committed when it is taken, so that a crash, a kill -9 or a
+// power cut loses nothing and a run resumes where it stopped. SQLite (WAL journal, full
+// synchronous commits) embedded; the schema carries its version and is migrated on open.
+// Tables: runs (the unit, station, plan text as run, planned number of readings, status),
+// readings (one row per sample; the key (run, step, sample) makes a reading taken twice
+// impossible), events (faults, retries, interruptions), results (the fit and budget as JSON).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace accelcal::store {
+
+enum class RunStatus { running, interrupted, complete, failed };
+const char* to_string(RunStatus s);
+
+struct RunRecord {
+  long id = 0;
+  std::string unit;
+  std::string station;  ///< the station file's title
+  std::string plan_file;
+  std::string plan_text;     ///< the plan as it was run (a resume uses this, not the file)
+  std::string station_text;  ///< the station file as it was run
+  long planned_readings = 0;
+  RunStatus status = RunStatus::running;
+  std::string reason;  ///< why it is interrupted or failed
+  std::string started_utc;
+  std::string ended_utc;
+};
+
+struct Reading {
+  long step = 0;    ///< index in the plan's sequence of positions
+  long repeat = 1;  ///< the plan's run number
+  double angle_deg = 0.0;
+  std::string direction;  ///< forward or reverse
+  std::string mounting;   ///< oa or pa
+  long sample = 0;        ///< index within the position's READ?
+  double output_V = 0.0;
+  std::optional<double> head_deg;       ///< the head's reading of its angle
+  std::optional<double> temperature_C;  ///< the chamber's, when there is one
+  std::string time_utc;
+};
+
+struct Event {
+  std::string time_utc;
+  std::string kind;  ///< e.g. fault, retry, interrupted, resumed
+  std::string message;
+};
+
+/// The schema version this build writes and reads.
+inline constexpr int kSchemaVersion = 1;
+
+class Store {
+ public:
+  /// Opens (creating if need be) and migrates to kSchemaVersion. Throws accelcal::Error naming
+  /// the file for a database that cannot be opened, is newer than this build, or is not ours.
+  explicit Store(const std::string& path);
+  ~Store();
+  Store(const Store&) = delete;
+  Store& operator=(const Store&) = delete;
+
+  long create_run(const RunRecord& run);
+  /// Commits the readings in one transaction (all of a position's samples, or none).
+  void add_readings(long run_id, std::span<const Reading> readings);
+  void set_status(long run_id, RunStatus status, const std::string& reason);
+  void add_event(long run_id, const std::string& kind, const std::string& message);
+  void save_result(long run_id, const std::string& kind, const std::string& json);
+
+  std::optional<RunRecord> run(long run_id) const;
+  std::vector<RunRecord> runs() const;
+  std::vector<Reading> readings(long run_id) const;
+  /// The steps of a run that have their readings (complete positions).
+  long readings_count(long run_id) const;
+  std::vector<Event> events(long run_id) const;
+  std::optional<std::string> result(long run_id, const std::string& kind) const;
+
+  /// PRAGMA integrity_check: "ok" or the problems found.
+  std::string integrity_check() const;
+  int schema_version() const;
+  const std::string& path() const { return path_; }
+
+ private:
+  struct Db;
+  std::unique_ptr<Db> db_;
+  std::string path_;
+};
+
+/// Now, as ISO 8601 UTC with milliseconds (2026-12-13T15:52:21.123Z).
+std::string utc_now();
+
+}  // namespace accelcal::store
