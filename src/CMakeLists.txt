@@ -69,3 +69,9 @@ accelcal_module(store
   SOURCES store/store.cpp
   PUBLIC_DEPS accelcal::core
   PRIVATE_DEPS SQLite::SQLite3)
+
+accelcal_module(station
+  SOURCES station/station_file.cpp station/sequence.cpp station/sequencer.cpp
+  PUBLIC_DEPS accelcal::instruments accelcal::simulator accelcal::store accelcal::model
+  PRIVATE_DEPS tomlplusplus::tomlplusplus fmt::fmt)
+target_include_directories(accelcal_station PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)

@@ -26,13 +26,14 @@ auto at_table(const TomlReader& rd, const toml::table& t, const std::string& pat
 
 }  // namespace
 
-Plan read_plan(const std::string& path, const Catalogue& catalogue) {
-  TomlReader rd(path);
-  const toml::table root = rd.parse_file();
+namespace {
+
+Plan parse_plan_table(const TomlReader& rd, const toml::table& root, const Catalogue& catalogue) {
+  const std::string& path = rd.file();
   rd.allow_only(
       root, "the plan",
       {"title", "mounting", "positions_deg", "coverage", "coverage_factor", "nominal_output_V",
-       "gravity", "lab", "dmm", "resistor", "level", "encoder", "published"});
+       "gravity", "lab", "dmm", "resistor", "level", "encoder", "published", "sequence"});
   Plan p;
   p.file = path;
   p.title = rd.optional_string(root, "title", "");
@@ -170,6 +171,18 @@ Plan read_plan(const std::string& path, const Catalogue& catalogue) {
                                    rd.non_negative(pub, "u_resistance_ohm", "published")};
   }
   return p;
+}
+
+}  // namespace
+
+Plan read_plan(const std::string& path, const Catalogue& catalogue) {
+  const TomlReader rd(path);
+  return parse_plan_table(rd, rd.parse_file(), catalogue);
+}
+
+Plan parse_plan(const std::string& text, const std::string& file, const Catalogue& catalogue) {
+  const TomlReader rd(file);
+  return parse_plan_table(rd, rd.parse(text), catalogue);
 }
 
 }  // namespace accelcal::calibration

@@ -64,5 +64,7 @@ struct Plan {
 /// line and key on malformed input, and when the lab's temperature band lies outside the band
 /// in which the DMM's accuracy applies.
 Plan read_plan(const std::string& path, const Catalogue& catalogue);
+/// The same from text; `file` names it in messages (a plan stored with a run).
+Plan parse_plan(const std::string& text, const std::string& file, const Catalogue& catalogue);
 
 }  // namespace accelcal::calibration

@@ -1,0 +1,37 @@
+// The plan's [sequence] table: the unit, the positions and their order, the settling wait, the
+// samples per position and the number of runs (docs/plan-file.md); and the steps it expands
+// to, the same every time it is read, so that a resumed run knows which step comes next.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace accelcal::station {
+
+enum class Order { forward, reverse, both };
+
+struct Sequence {
+  std::string unit;
+  std::vector<double> positions_deg;
+  Order order = Order::forward;
+  std::string mounting = "oa";
+  double settle_s = 2.0;  ///< wait after the head reports settled, s
+  int samples = 10;       ///< readings per position (one READ?)
+  int runs = 1;
+};
+
+struct Step {
+  long index = 0;   ///< 0-based, over the whole plan
+  long repeat = 1;  ///< the run number, 1-based
+  double angle_deg = 0.0;
+  std::string direction;  ///< forward or reverse
+};
+
+/// Reads [sequence] from a plan (throws accelcal::Error naming file, line, key).
+Sequence parse_sequence(const std::string& plan_text, const std::string& file);
+Sequence read_sequence(const std::string& plan_path);
+
+/// Each run visits the positions forward, in reverse, or forward then in reverse.
+std::vector<Step> expand(const Sequence& s);
+
+}  // namespace accelcal::station

@@ -1,0 +1,45 @@
+// The automatic sequencer: moves the head to each step's angle, waits for it to settle, reads
+// the DMM, and commits the readings of the step before moving on. A fault the links cannot
+// recover from within their retry bounds, or a stop request (Ctrl-C), ends the run cleanly:
+// marked interrupted, with the reason, resumable from the next step.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+
+#include "accelcal/instruments/positioner.hpp"
+#include "accelcal/instruments/voltmeter.hpp"
+#include "accelcal/station/sequence.hpp"
+#include "accelcal/station/station_file.hpp"
+#include "accelcal/store/store.hpp"
+
+namespace accelcal::station {
+
+struct Progress {
+  long done = 0;  ///< steps with their readings stored
+  long total = 0;
+  long repeat = 0;
+  double angle_deg = 0.0;
+  double elapsed_s = 0.0;  ///< this session's
+  double eta_s = 0.0;      ///< from this session's pace
+};
+
+struct SequencerHooks {
+  std::function<void(const Progress&)> progress;  ///< after each step; may be empty
+  const std::atomic<bool>* stop = nullptr;        ///< set: finish the step, then stop
+};
+
+struct RunOutcome {
+  store::RunStatus status = store::RunStatus::running;
+  std::string reason;
+  long steps_done = 0;
+  long steps_total = 0;
+};
+
+/// Runs (or resumes) run `run_id` from its first step without readings.
+RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& dmm,
+                        instruments::Positioner& head, const Sequence& sequence,
+                        const StationFile& station, const SequencerHooks& hooks);
+
+}  // namespace accelcal::station

@@ -1,0 +1,43 @@
+// The station file (docs/station-file.md): how to reach the DMM and the dividing head, the
+// head's protocol, the DMM's settings, and, for `accelcal sim-server`, the simulated station.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "accelcal/instruments/positioner.hpp"
+#include "accelcal/instruments/scpi_client.hpp"
+#include "accelcal/instruments/transport.hpp"
+#include "accelcal/instruments/voltmeter.hpp"
+#include "accelcal/simulator/station_sim.hpp"
+
+namespace accelcal::station {
+
+struct LinkSpec {
+  std::optional<instruments::TcpOptions> tcp;
+  std::optional<instruments::SerialOptions> serial;
+  instruments::LinkOptions link;
+};
+
+struct StationFile {
+  std::string file;
+  std::string text;  ///< the file as read
+  std::string title;
+  LinkSpec dmm_link;
+  instruments::VoltmeterSettings dmm;  ///< samples come from the plan's sequence
+  LinkSpec head_link;
+  instruments::PositionerProtocol head;
+  double settle_timeout_s = 120.0;  ///< longest wait for the head to report settled
+  double poll_interval_s = 0.05;
+  std::optional<simulator::StationSimOptions> simulator;
+  int simulator_port = 5025;  ///< the DMM's; the head's is the next
+};
+
+/// Reads a station file. Throws accelcal::Error naming the file, line and key.
+StationFile read_station_file(const std::string& path);
+/// The same from text (`file` names it in messages): a run resumes from the text it stored.
+StationFile parse_station_file(const std::string& text, const std::string& file);
+
+std::unique_ptr<instruments::Transport> open_link(const LinkSpec& spec);
+
+}  // namespace accelcal::station

@@ -1,0 +1,93 @@
+#include "accelcal/station/sequence.hpp"
+
+#include <cmath>
+
+#include "toml_reader.hpp"
+
+namespace accelcal::station {
+
+Sequence parse_sequence(const std::string& plan_text, const std::string& file) {
+  detail::TomlReader rd(file);
+  const toml::table root = rd.parse(plan_text);
+  const toml::node* n = root.get("sequence");
+  if (n == nullptr) {
+    rd.fail_table(root, "sequence",
+                  "the plan has no [sequence] table: `accelcal run` needs the unit, "
+                  "positions_deg, samples and runs (docs/plan-file.md)");
+  }
+  const toml::table& t = rd.table(*n, "sequence");
+  rd.allow_only(t, "sequence",
+                {"unit", "positions_deg", "order", "settle_s", "samples", "runs", "mounting"});
+  Sequence s;
+  s.unit = rd.string(t, "unit", "sequence");
+  if (s.unit.empty()) rd.fail(*t.get("unit"), "sequence.unit", "the unit must not be empty");
+  const toml::node& pos = rd.required(t, "positions_deg", "sequence");
+  const toml::array* a = pos.as_array();
+  if (a == nullptr || a->empty()) {
+    rd.fail(pos, "sequence.positions_deg", "positions_deg must be a list of angles in degrees");
+  }
+  for (const toml::node& e : *a) {
+    const auto v = e.value<double>();
+    if (!e.is_number() || !v || !std::isfinite(*v)) {
+      rd.fail(e, "sequence.positions_deg", "each position must be a finite number of degrees");
+    }
+    s.positions_deg.push_back(*v);
+  }
+  const std::string order = t.contains("order") ? rd.string(t, "order", "sequence") : "forward";
+  if (order == "forward") {
+    s.order = Order::forward;
+  } else if (order == "reverse") {
+    s.order = Order::reverse;
+  } else if (order == "both") {
+    s.order = Order::both;
+  } else {
+    rd.fail(*t.get("order"), "sequence.order", "order must be forward, reverse or both");
+  }
+  if (t.contains("mounting")) {
+    s.mounting = rd.string(t, "mounting", "sequence");
+    if (s.mounting != "oa" && s.mounting != "pa") {
+      rd.fail(*t.get("mounting"), "sequence.mounting", "mounting must be \"oa\" or \"pa\"");
+    }
+  }
+  if (t.contains("settle_s")) s.settle_s = rd.non_negative(t, "settle_s", "sequence");
+  auto whole = [&](std::string_view key, int lo, int hi) {
+    const double v = rd.number(t, key, "sequence");
+    if (v != std::floor(v) || v < lo || v > hi) {
+      rd.fail(*t.get(key), "sequence." + std::string(key),
+              std::string(key) + " must be a whole number in " + std::to_string(lo) + ".." +
+                  std::to_string(hi));
+    }
+    return static_cast<int>(v);
+  };
+  s.samples = whole("samples", 1, 50000);
+  s.runs = whole("runs", 1, 100000);
+  return s;
+}
+
+Sequence read_sequence(const std::string& plan_path) {
+  detail::TomlReader rd(plan_path);
+  std::ifstream in(plan_path, std::ios::binary);
+  if (!in) throw Error("cannot open file for reading", SourceLocation{plan_path, 0, 0, ""});
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_sequence(ss.str(), plan_path);
+}
+
+std::vector<Step> expand(const Sequence& s) {
+  std::vector<Step> out;
+  for (int r = 1; r <= s.runs; ++r) {
+    auto add = [&](double angle, const char* direction) {
+      out.push_back({static_cast<long>(out.size()), r, angle, direction});
+    };
+    if (s.order != Order::reverse) {
+      for (double a : s.positions_deg) add(a, "forward");
+    }
+    if (s.order != Order::forward) {
+      for (auto it = s.positions_deg.rbegin(); it != s.positions_deg.rend(); ++it)
+        add(*it, "reverse");
+    }
+  }
+  return out;
+}
+
+}  // namespace accelcal::station

@@ -1,0 +1,125 @@
+#include "accelcal/station/sequencer.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <thread>
+
+#include "accelcal/instruments/instrument_error.hpp"
+
+namespace accelcal::station {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+bool stopping(const SequencerHooks& h) {
+  return h.stop != nullptr && h.stop->load();
+}
+
+// Sleeps for `seconds`, waking early when a stop is requested.
+void wait(double seconds, const SequencerHooks& h) {
+  const auto until = Clock::now() + std::chrono::duration<double>(seconds);
+  while (Clock::now() < until && !stopping(h)) {
+    std::this_thread::sleep_for(std::min<Clock::duration>(
+        std::chrono::milliseconds(20),
+        std::chrono::duration_cast<Clock::duration>(until - Clock::now())));
+  }
+}
+
+void settle(instruments::Positioner& head, const StationFile& station, double angle_deg,
+            const SequencerHooks& h) {
+  const auto deadline = Clock::now() + std::chrono::duration<double>(station.settle_timeout_s);
+  while (!head.settled()) {
+    if (stopping(h)) return;
+    if (Clock::now() > deadline) {
+      throw instruments::InstrumentError(
+          instruments::FaultKind::timeout, "positioner",
+          fmt::format("the head did not report settled at {} deg within {} s (settle_timeout_s)",
+                      angle_deg, station.settle_timeout_s));
+    }
+    wait(station.poll_interval_s, h);
+  }
+}
+
+}  // namespace
+
+RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& dmm,
+                        instruments::Positioner& head, const Sequence& sequence,
+                        const StationFile& station, const SequencerHooks& hooks) {
+  const std::vector<Step> steps = expand(sequence);
+  RunOutcome out;
+  out.steps_total = static_cast<long>(steps.size());
+  // Steps commit whole and in order: the next step is the one after the last stored.
+  const std::vector<store::Reading> stored = db.readings(run_id);
+  const long done = stored.empty() ? 0 : stored.back().step + 1;
+  if (static_cast<long>(stored.size()) != done * sequence.samples || done > out.steps_total) {
+    throw Error(fmt::format("run {}: the database holds {} readings up to step {}, which is not "
+                            "what this plan ({} samples per step, {} steps) writes",
+                            run_id, stored.size(), done, sequence.samples, out.steps_total),
+                SourceLocation{db.path(), 0, 0, ""});
+  }
+  out.steps_done = done;
+  if (done > 0)
+    db.add_event(run_id, "resumed", fmt::format("from step {} of {}", done + 1, steps.size()));
+  db.set_status(run_id, store::RunStatus::running, "");
+
+  auto interrupted = [&](const std::string& kind, const std::string& why) {
+    out.status = store::RunStatus::interrupted;
+    out.reason = why;
+    try {
+      db.add_event(run_id, kind, why);
+      db.set_status(run_id, store::RunStatus::interrupted, why);
+    } catch (const Error&) {
+      // The database itself failed (a full disk): the run stays marked running, which a
+      // resume accepts as well; the reason goes to the caller.
+    }
+    return out;
+  };
+
+  const auto start = Clock::now();
+  try {
+    instruments::VoltmeterSettings settings = station.dmm;
+    settings.samples = sequence.samples;
+    dmm.configure(settings);
+    for (std::size_t k = static_cast<std::size_t>(done); k < steps.size(); ++k) {
+      if (stopping(hooks)) return interrupted("interrupted", "stopped by the operator");
+      const Step& s = steps[k];
+      head.move_to(s.angle_deg);
+      settle(head, station, s.angle_deg, hooks);
+      wait(sequence.settle_s, hooks);
+      if (stopping(hooks)) return interrupted("interrupted", "stopped by the operator");
+      const double head_deg = head.position_deg();
+      const std::vector<double> values = dmm.read();
+      const std::string now = store::utc_now();
+      std::vector<store::Reading> readings;
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        readings.push_back({s.index, s.repeat, s.angle_deg, s.direction, sequence.mounting,
+                            static_cast<long>(i), values[i], head_deg, std::nullopt, now});
+      }
+      db.add_readings(run_id, readings);
+      out.steps_done = s.index + 1;
+      if (hooks.progress) {
+        Progress p;
+        p.done = out.steps_done;
+        p.total = out.steps_total;
+        p.repeat = s.repeat;
+        p.angle_deg = s.angle_deg;
+        p.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
+        const double per_step = p.elapsed_s / static_cast<double>(out.steps_done - done);
+        p.eta_s = per_step * static_cast<double>(out.steps_total - out.steps_done);
+        hooks.progress(p);
+      }
+    }
+  } catch (const instruments::InstrumentError& e) {
+    return interrupted("fault", e.what());
+  } catch (const Error& e) {
+    // The database refused a write (e.g. the disk is full): nothing of this step was stored.
+    return interrupted("storage", e.what());
+  }
+  out.status = store::RunStatus::complete;
+  db.set_status(run_id, store::RunStatus::complete, "");
+  return out;
+}
+
+}  // namespace accelcal::station

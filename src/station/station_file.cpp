@@ -1,0 +1,274 @@
+#include "accelcal/station/station_file.hpp"
+
+#include <cmath>
+
+#include "accelcal/core/units.hpp"
+#include "toml_reader.hpp"
+
+namespace accelcal::station {
+
+namespace {
+
+using detail::TomlReader;
+
+std::string text_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot open file for reading", SourceLocation{path, 0, 0, ""});
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int whole(const TomlReader& rd, const toml::table& t, std::string_view key, const std::string& path,
+          int lo, int hi) {
+  const double v = rd.number(t, key, path);
+  if (v != std::floor(v) || v < lo || v > hi) {
+    rd.fail(*t.get(key), path + "." + std::string(key),
+            std::string(key) + " must be a whole number in " + std::to_string(lo) + ".." +
+                std::to_string(hi));
+  }
+  return static_cast<int>(v);
+}
+
+LinkSpec read_link(const TomlReader& rd, const toml::table& t, const std::string& path) {
+  LinkSpec l;
+  if (t.contains("tcp") == t.contains("serial")) {
+    rd.fail_table(t, path,
+                  "[" + path +
+                      "] needs exactly one of tcp = \"host:port\" or serial = "
+                      "\"/dev/ttyS0\"");
+  }
+  if (t.contains("tcp")) {
+    const std::string a = rd.string(t, "tcp", path);
+    const auto colon = a.rfind(':');
+    instruments::TcpOptions o;
+    int port = 0;
+    try {
+      if (colon == std::string::npos || colon == 0) throw std::invalid_argument("");
+      std::size_t used = 0;
+      port = std::stoi(a.substr(colon + 1), &used);
+      if (used != a.size() - colon - 1) throw std::invalid_argument("");
+    } catch (const std::exception&) {
+      rd.fail(*t.get("tcp"), path + ".tcp", "tcp must be \"host:port\", e.g. \"127.0.0.1:5025\"");
+    }
+    o.host = a.substr(0, colon);
+    o.port = port;
+    try {
+      o.validate();
+    } catch (const Error& e) {
+      rd.fail(*t.get("tcp"), path + ".tcp", e.message());
+    }
+    l.tcp = o;
+  } else {
+    instruments::SerialOptions o;
+    o.device = rd.string(t, "serial", path);
+    if (t.contains("baud")) o.baud = whole(rd, t, "baud", path, 300, 4000000);
+    if (t.contains("data_bits")) o.data_bits = whole(rd, t, "data_bits", path, 5, 8);
+    if (t.contains("stop_bits")) o.stop_bits = whole(rd, t, "stop_bits", path, 1, 2);
+    if (t.contains("parity")) {
+      const std::string p = rd.string(t, "parity", path);
+      o.parity = p.size() == 1 ? p[0] : '?';
+    }
+    if (t.contains("hardware_flow")) {
+      const auto b = t.get("hardware_flow")->value<bool>();
+      if (!b) rd.fail(*t.get("hardware_flow"), path + ".hardware_flow", "must be true or false");
+      o.hardware_flow = *b;
+    }
+    try {
+      o.validate();
+    } catch (const Error& e) {
+      rd.fail(*t.get("serial"), path + ".serial", e.message());
+    }
+    l.serial = o;
+  }
+  if (t.contains("timeout_ms")) {
+    l.link.timeout = std::chrono::milliseconds(whole(rd, t, "timeout_ms", path, 1, 3600000));
+  }
+  if (t.contains("retries")) l.link.retries = whole(rd, t, "retries", path, 0, 20);
+  return l;
+}
+
+simulator::StationSimOptions read_simulator(const TomlReader& rd, const toml::table& t) {
+  rd.allow_only(t, "simulator",
+                {"port", "time_scale", "seed", "resistance_ohm", "gravity_g", "level_angle_urad",
+                 "chamber_C", "chamber_time_constant_s", "unit", "head", "dmm"});
+  simulator::StationSimOptions o;
+  if (t.contains("time_scale")) o.time_scale = rd.positive(t, "time_scale", "simulator");
+  if (t.contains("seed"))
+    o.seed = static_cast<std::uint64_t>(whole(rd, t, "seed", "simulator", 0, 2147483647));
+  if (t.contains("resistance_ohm"))
+    o.resistance_ohm = rd.positive(t, "resistance_ohm", "simulator");
+  if (t.contains("gravity_g")) o.gravity_g = rd.positive(t, "gravity_g", "simulator");
+  if (auto v = rd.optional_number(t, "level_angle_urad", "simulator"))
+    o.level_angle_rad = *v * 1e-6;
+  if (auto v = rd.optional_number(t, "chamber_C", "simulator")) o.chamber_start_C = *v;
+  if (t.contains("chamber_time_constant_s")) {
+    o.chamber_time_constant_s = rd.positive(t, "chamber_time_constant_s", "simulator");
+  }
+  const std::string up = "simulator.unit";
+  const toml::table& u = rd.table(rd.required(t, "unit", "simulator"), up);
+  rd.allow_only(u, up,
+                {"mounting", "k1_mA_per_g", "k0_ug", "k2_ug_per_g2", "k3_ug_per_g3",
+                 "kip_ug_per_g2", "kio_ug_per_g2", "kpp_ug_per_g2", "koo_ug_per_g2", "delta_o_urad",
+                 "delta_p_urad", "white_noise_ug", "bias_instability_ug",
+                 "random_walk_ug_per_sqrt_s", "k0_tc_ug_per_C", "k1_tc_ppm_per_C", "reference_C"});
+  auto& c = o.unit.coefficients;
+  c.k1_A_per_g = rd.positive(u, "k1_mA_per_g", up) * 1e-3;
+  auto micro = [&](std::string_view key, double& into) {
+    if (auto v = rd.optional_number(u, key, up)) into = *v * 1e-6;
+  };
+  micro("k0_ug", c.k0_g);
+  micro("k2_ug_per_g2", c.k2_g_per_g2);
+  micro("k3_ug_per_g3", c.k3_g_per_g3);
+  micro("kip_ug_per_g2", c.kip_g_per_g2);
+  micro("kio_ug_per_g2", c.kio_g_per_g2);
+  micro("kpp_ug_per_g2", c.kpp_g_per_g2);
+  micro("koo_ug_per_g2", c.koo_g_per_g2);
+  micro("delta_o_urad", c.delta_o_rad);
+  micro("delta_p_urad", c.delta_p_rad);
+  micro("white_noise_ug", o.unit.white_noise_g);
+  micro("bias_instability_ug", o.unit.bias_instability_g);
+  micro("random_walk_ug_per_sqrt_s", o.unit.random_walk_g_per_sqrt_s);
+  micro("k0_tc_ug_per_C", o.unit.k0_tc_g_per_C);
+  if (auto v = rd.optional_number(u, "k1_tc_ppm_per_C", up)) o.unit.k1_tc_ppm_per_C = *v;
+  if (auto v = rd.optional_number(u, "reference_C", up)) o.unit.reference_C = *v;
+  if (u.contains("mounting")) {
+    const std::string m = rd.string(u, "mounting", up);
+    if (m != "oa" && m != "pa") rd.fail(*u.get("mounting"), up + ".mounting", "must be oa or pa");
+    o.unit.mounting = m == "oa" ? model::Mounting::output_axis_along_head
+                                : model::Mounting::pendulous_axis_along_head;
+  }
+  if (const toml::node* hn = t.get("head")) {
+    const std::string hp = "simulator.head";
+    const toml::table& h = rd.table(*hn, hp);
+    rd.allow_only(h, hp, {"rate_deg_per_s", "settle_s", "overshoot_deg", "angle_error"});
+    if (h.contains("rate_deg_per_s")) o.head.rate_deg_per_s = rd.positive(h, "rate_deg_per_s", hp);
+    if (h.contains("settle_s")) o.head.settle_s = rd.non_negative(h, "settle_s", hp);
+    if (auto v = rd.optional_number(h, "overshoot_deg", hp)) o.head.overshoot_deg = *v;
+    if (const toml::node* e = h.get("angle_error")) {
+      const toml::array* a = e->as_array();
+      if (a == nullptr) rd.fail(*e, hp + ".angle_error", "angle_error must be a list");
+      for (const toml::node& k : *a) {
+        const toml::array* triple = k.as_array();
+        if (triple == nullptr || triple->size() != 3 || !(*triple)[0].is_number() ||
+            !(*triple)[1].is_number() || !(*triple)[2].is_number()) {
+          rd.fail(k, hp + ".angle_error",
+                  "each angle error term is [order, amplitude_arcsec, phase_rad]");
+        }
+        o.head.angle_error.push_back({static_cast<int>(*(*triple)[0].value<double>()),
+                                      *(*triple)[1].value<double>(),
+                                      *(*triple)[2].value<double>()});
+      }
+    }
+  }
+  if (const toml::node* dn = t.get("dmm")) {
+    const std::string dp = "simulator.dmm";
+    const toml::table& d = rd.table(*dn, dp);
+    rd.allow_only(d, dp,
+                  {"identity", "gain_ppm", "offset_uV", "noise_uV_at_1plc", "resolution_digits"});
+    if (d.contains("identity")) o.dmm.identity = rd.string(d, "identity", dp);
+    if (auto v = rd.optional_number(d, "gain_ppm", dp)) o.dmm.gain_error = *v * 1e-6;
+    if (auto v = rd.optional_number(d, "offset_uV", dp)) o.dmm.offset_V = *v * 1e-6;
+    if (d.contains("noise_uV_at_1plc")) {
+      o.dmm.noise_V_at_1plc = rd.non_negative(d, "noise_uV_at_1plc", dp) * 1e-6;
+    }
+    if (d.contains("resolution_digits")) {
+      o.dmm.resolution_digits = rd.positive(d, "resolution_digits", dp);
+    }
+  }
+  try {
+    o.validate();
+  } catch (const Error& e) {
+    rd.fail_table(t, "simulator", e.message());
+  }
+  return o;
+}
+
+}  // namespace
+
+StationFile parse_station_file(const std::string& text, const std::string& file) {
+  TomlReader rd(file);
+  const toml::table root = rd.parse(text);
+  rd.allow_only(root, "the station file", {"title", "dmm", "positioner", "simulator"});
+  StationFile s;
+  s.file = file;
+  s.text = text;
+  s.title = rd.optional_string(root, "title", "");
+
+  const toml::table& d = rd.table(rd.required(root, "dmm", ""), "dmm");
+  rd.allow_only(d, "dmm",
+                {"tcp", "serial", "baud", "data_bits", "parity", "stop_bits", "hardware_flow",
+                 "timeout_ms", "retries", "range_V", "nplc", "line_hz"});
+  s.dmm_link = read_link(rd, d, "dmm");
+  if (d.contains("range_V")) s.dmm.range_V = rd.positive(d, "range_V", "dmm");
+  if (d.contains("nplc")) s.dmm.nplc = rd.positive(d, "nplc", "dmm");
+  if (d.contains("line_hz")) s.dmm.line_hz = rd.positive(d, "line_hz", "dmm");
+  try {
+    s.dmm.validate();
+  } catch (const Error& e) {
+    rd.fail_table(d, "dmm", e.message());
+  }
+
+  const toml::table& p = rd.table(rd.required(root, "positioner", ""), "positioner");
+  rd.allow_only(p, "positioner",
+                {"tcp",
+                 "serial",
+                 "baud",
+                 "data_bits",
+                 "parity",
+                 "stop_bits",
+                 "hardware_flow",
+                 "timeout_ms",
+                 "retries",
+                 "move_command",
+                 "angle_decimals",
+                 "move_reply",
+                 "position_query",
+                 "position_reply",
+                 "settled_query",
+                 "settled_reply",
+                 "busy_reply",
+                 "error_reply",
+                 "settle_timeout_s",
+                 "poll_interval_s"});
+  s.head_link = read_link(rd, p, "positioner");
+  for (auto [key, field] : {std::pair{"move_command", &s.head.move_command},
+                            std::pair{"move_reply", &s.head.move_reply},
+                            std::pair{"position_query", &s.head.position_query},
+                            std::pair{"position_reply", &s.head.position_reply},
+                            std::pair{"settled_query", &s.head.settled_query},
+                            std::pair{"settled_reply", &s.head.settled_reply},
+                            std::pair{"busy_reply", &s.head.busy_reply},
+                            std::pair{"error_reply", &s.head.error_reply}}) {
+    if (p.contains(key)) *field = rd.string(p, key, "positioner");
+  }
+  if (p.contains("angle_decimals"))
+    s.head.angle_decimals = whole(rd, p, "angle_decimals", "positioner", 0, 9);
+  if (p.contains("settle_timeout_s"))
+    s.settle_timeout_s = rd.positive(p, "settle_timeout_s", "positioner");
+  if (p.contains("poll_interval_s"))
+    s.poll_interval_s = rd.positive(p, "poll_interval_s", "positioner");
+  try {
+    s.head.validate();
+  } catch (const Error& e) {
+    rd.fail_table(p, "positioner", e.message());
+  }
+
+  if (const toml::node* sim = root.get("simulator")) {
+    const toml::table& t = rd.table(*sim, "simulator");
+    if (t.contains("port")) s.simulator_port = whole(rd, t, "port", "simulator", 0, 65534);
+    s.simulator = read_simulator(rd, t);
+  }
+  return s;
+}
+
+StationFile read_station_file(const std::string& path) {
+  return parse_station_file(text_of(path), path);
+}
+
+std::unique_ptr<instruments::Transport> open_link(const LinkSpec& spec) {
+  if (spec.tcp) return instruments::open_tcp(*spec.tcp);
+  return instruments::open_serial(*spec.serial);
+}
+
+}  // namespace accelcal::station
