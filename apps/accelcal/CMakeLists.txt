@@ -19,12 +19,16 @@ add_library(accelcal_cli STATIC
   cmd_tempco.cpp
   cmd_allan.cpp
   budget_report.cpp
+  cmd_run.cpp
+  cmd_sim_server.cpp
+  cmd_db.cpp
+  run_data.cpp
   uncertainty_output.cpp)
 target_include_directories(accelcal_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(accelcal_cli PUBLIC
   accelcal::core accelcal::model accelcal::fit accelcal::uncertainty accelcal::stats accelcal::io
-  accelcal::calibration
+  accelcal::calibration accelcal::station accelcal::store
   CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 accelcal_warnings(accelcal_cli)
 target_compile_definitions(accelcal_cli PRIVATE

@@ -18,6 +18,9 @@ void add_budget_command(CLI::App& app, Action& action);
 void add_curvefit_command(CLI::App& app, Action& action);
 void add_tempco_command(CLI::App& app, Action& action);
 void add_allan_command(CLI::App& app, Action& action);
+void add_sim_server_command(CLI::App& app, Action& action);
+void add_run_command(CLI::App& app, Action& action);
+void add_db_command(CLI::App& app, Action& action);
 
 /// The instrument catalogue directory: `given` (a --catalogue option) if not empty, else
 /// $ACCELCAL_CATALOGUE, else the project's catalogue/.

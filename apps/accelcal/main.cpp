@@ -22,6 +22,9 @@ int main(int argc, char** argv) {
   accelcal::cli::add_tempco_command(app, action);
   accelcal::cli::add_allan_command(app, action);
   accelcal::cli::add_demo_command(app, action);
+  accelcal::cli::add_run_command(app, action);
+  accelcal::cli::add_sim_server_command(app, action);
+  accelcal::cli::add_db_command(app, action);
 
   try {
     app.parse(argc, argv);

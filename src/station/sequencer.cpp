@@ -87,7 +87,8 @@ RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& d
       const Step& s = steps[k];
       head.move_to(s.angle_deg);
       settle(head, station, s.angle_deg, hooks);
-      wait(sequence.settle_s, hooks);
+      // A simulated station runs its clock time_scale times faster; so does the waiting.
+      wait(sequence.settle_s / (station.simulator ? station.simulator->time_scale : 1.0), hooks);
       if (stopping(hooks)) return interrupted("interrupted", "stopped by the operator");
       const double head_deg = head.position_deg();
       const std::vector<double> values = dmm.read();

@@ -1,12 +1,17 @@
 #include "run_command.hpp"
 
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <atomic>
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "scratch.hpp"
 
@@ -65,6 +70,59 @@ std::string temp_path(const std::string& name) {
 
 std::string source_path(const std::string& relative) {
   return std::string(ACCELCAL_SOURCE_DIR) + "/" + relative;
+}
+
+Background::Background(const std::vector<std::string>& args, const std::string& output_file) {
+  std::vector<std::string> argv_s{ACCELCAL_BINARY};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::fflush(nullptr);  // the child must not write the parent's buffered output again
+  pid_ = ::fork();
+  if (pid_ == 0) {
+    std::freopen(output_file.c_str(), "w", stdout);
+    std::freopen((output_file + ".err").c_str(), "w", stderr);
+    std::vector<char*> argv;
+    for (auto& a : argv_s) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(ACCELCAL_BINARY, argv.data());
+    ::_exit(127);
+  }
+}
+
+Background::~Background() {
+  if (pid_ > 0) kill();
+}
+
+int Background::kill(int signal) {
+  if (pid_ <= 0) return -1;
+  ::kill(pid_, signal);
+  int status = 0;
+  ::waitpid(pid_, &status, 0);
+  pid_ = -1;
+  return status;
+}
+
+int Background::wait(double seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (pid_ > 0 && std::chrono::steady_clock::now() < deadline) {
+    int status = 0;
+    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+      pid_ = -1;
+      return status;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return -1;
+}
+
+std::string wait_for_output(const std::string& file, const std::string& text, double seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  std::string content;
+  while (std::chrono::steady_clock::now() < deadline) {
+    content = slurp(file);
+    if (content.find(text) != std::string::npos) return content;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return content;
 }
 
 }  // namespace accelcal::testing

@@ -15,6 +15,28 @@ struct CommandResult {
 /// Runs ACCELCAL_BINARY with the arguments (each quoted for the shell).
 CommandResult run_accelcal(const std::vector<std::string>& args);
 
+/// The program running in the background (a server, or a run to be killed). Killed (SIGKILL)
+/// and reaped on destruction if still running.
+class Background {
+ public:
+  Background(const std::vector<std::string>& args, const std::string& output_file);
+  ~Background();
+  Background(const Background&) = delete;
+  Background& operator=(const Background&) = delete;
+  /// Sends the signal (SIGKILL by default) and waits for the process; returns its wait status.
+  int kill(int signal = 9);
+  /// Waits for the process to end by itself, at most `seconds`; -1 if it did not.
+  int wait(double seconds);
+  int pid() const { return pid_; }
+
+ private:
+  int pid_ = -1;
+};
+
+/// Waits (at most `seconds`) until `file` contains `text`; returns the file's content then, or
+/// what it holds at the deadline.
+std::string wait_for_output(const std::string& file, const std::string& text, double seconds);
+
 /// A scratch file of this test process's own (CTest runs tests in parallel processes).
 std::string temp_path(const std::string& name);
 

@@ -15,8 +15,10 @@ struct Sequence {
   std::vector<double> positions_deg;
   Order order = Order::forward;
   std::string mounting = "oa";
-  double settle_s = 2.0;  ///< wait after the head reports settled, s
-  int samples = 10;       ///< readings per position (one READ?)
+  /// Wait after the head reports settled, s (of the station's clock: a simulated station with
+  /// time_scale 100 waits a hundredth of it).
+  double settle_s = 2.0;
+  int samples = 10;  ///< readings per position (one READ?)
   int runs = 1;
 };
 

@@ -1,0 +1,214 @@
+// `accelcal db`: the runs in a database: list, show, export as CSV, import a CSV.
+#include <fmt/format.h>
+
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <optional>
+
+#include "accelcal/core/error.hpp"
+#include "accelcal/io/csv.hpp"
+#include "accelcal/io/tumble_data.hpp"
+#include "accelcal/store/store.hpp"
+#include "commands.hpp"
+#include "fit_output.hpp"
+#include "run_data.hpp"
+#include "text_table.hpp"
+
+namespace accelcal::cli {
+
+namespace {
+
+struct DbArgs {
+  std::string db = "accelcal.db";
+  long run = 0;
+  std::string file;
+  std::string out;
+  bool json = false;
+};
+
+Json run_json(const store::Store& db, const store::RunRecord& r) {
+  return Json{{"id", r.id},
+              {"unit", r.unit},
+              {"station", r.station},
+              {"plan_file", r.plan_file},
+              {"status", store::to_string(r.status)},
+              {"reason", r.reason},
+              {"readings", db.readings_count(r.id)},
+              {"planned_readings", r.planned_readings},
+              {"started_utc", r.started_utc},
+              {"ended_utc", r.ended_utc}};
+}
+
+int db_list(const DbArgs& a) {
+  const store::Store db(a.db);
+  const auto runs = db.runs();
+  if (a.json) {
+    Json j = Json::array();
+    for (const auto& r : runs) j.push_back(run_json(db, r));
+    std::cout << std::setw(2) << j << '\n';
+    return 0;
+  }
+  TextTable t;
+  t.column("run")
+      .column("unit", TextTable::Align::left)
+      .column("status", TextTable::Align::left)
+      .column("readings")
+      .column("started (UTC)", TextTable::Align::left)
+      .column("reason", TextTable::Align::left);
+  for (const auto& r : runs) {
+    t.row({std::to_string(r.id), r.unit, store::to_string(r.status),
+           fmt::format("{}/{}", db.readings_count(r.id), r.planned_readings), r.started_utc,
+           r.reason});
+  }
+  t.print(std::cout);
+  return 0;
+}
+
+int db_show(const DbArgs& a) {
+  const store::Store db(a.db);
+  const auto r = db.run(a.run);
+  if (!r) {
+    throw Error("no run " + std::to_string(a.run) + " in the database",
+                SourceLocation{a.db, 0, 0, "run"});
+  }
+  Json j = run_json(db, *r);
+  Json events = Json::array();
+  for (const auto& e : db.events(a.run)) {
+    events.push_back(Json{{"time_utc", e.time_utc}, {"kind", e.kind}, {"message", e.message}});
+  }
+  j["events"] = std::move(events);
+  if (const auto fit = db.result(a.run, "fit")) j["fit"] = Json::parse(*fit);
+  if (a.json) {
+    std::cout << std::setw(2) << j << '\n';
+    return 0;
+  }
+  std::cout << fmt::format(
+      "run {}: unit {}, station '{}', plan {}\n  status {}{}\n  readings {}/{}, "
+      "started {}{}\n",
+      r->id, r->unit, r->station, r->plan_file, store::to_string(r->status),
+      r->reason.empty() ? "" : " (" + r->reason + ")", db.readings_count(r->id),
+      r->planned_readings, r->started_utc, r->ended_utc.empty() ? "" : ", ended " + r->ended_utc);
+  for (const auto& e : db.events(a.run)) {
+    std::cout << fmt::format("  {}  {}: {}\n", e.time_utc, e.kind, e.message);
+  }
+  return 0;
+}
+
+int db_export(const DbArgs& a) {
+  const store::Store db(a.db);
+  const std::string csv = run_csv(db, a.run);
+  if (a.out.empty()) {
+    std::cout << csv;
+  } else {
+    std::ofstream out(a.out, std::ios::binary);
+    if (!(out << csv)) throw Error("cannot write the file", SourceLocation{a.out, 0, 0, ""});
+  }
+  return 0;
+}
+
+// A long-form CSV becomes one database run per (unit, run) of the file, marked complete: the
+// readings as they were, one row per sample.
+int db_import(const DbArgs& a) {
+  const io::TumbleData checked = io::read_tumble_csv_file(a.file);  // validates everything
+  if (checked.form != io::TumbleForm::long_form ||
+      checked.output_kind != units::OutputKind::voltage) {
+    throw Error(
+        "import takes the long form with voltage outputs (unit,run,angle_deg,output_V, "
+        "...)",
+        SourceLocation{a.file, 1, 1, ""});
+  }
+  const io::CsvTable t = io::read_csv_file(a.file);
+  auto column = [&](const std::string& name) -> std::optional<std::size_t> {
+    for (std::size_t i = 0; i < t.header.fields.size(); ++i) {
+      if (t.header.fields[i].text == name) return i;
+    }
+    return std::nullopt;
+  };
+  std::optional<std::size_t> c_out;
+  double scale = 1.0;
+  for (const auto& [name, s] :
+       {std::pair{"output_V", 1.0}, std::pair{"output_mV", 1e-3}, std::pair{"output_uV", 1e-6}}) {
+    if (auto c = column(name)) {
+      c_out = c;
+      scale = s;
+    }
+  }
+  const auto c_unit = *column("unit"), c_run = *column("run"), c_angle = *column("angle_deg");
+  const auto c_dir = column("direction"), c_mount = column("mounting");
+  store::Store db(a.db);
+  std::map<std::pair<std::string, long>, std::pair<long, std::vector<store::Reading>>> runs;
+  for (const auto& row : t.rows) {
+    const std::string unit = row.fields[c_unit].text;
+    const long run = std::stol(row.fields[c_run].text);
+    auto& [id, readings] = runs[{unit, run}];
+    store::Reading r;
+    r.repeat = run;
+    r.angle_deg = std::stod(row.fields[c_angle].text);
+    r.direction = c_dir ? row.fields[*c_dir].text : "forward";
+    r.mounting = c_mount ? row.fields[*c_mount].text : "oa";
+    r.output_V = std::stod(row.fields[*c_out].text) * scale;
+    readings.push_back(r);
+  }
+  std::vector<long> ids;
+  for (auto& [key, entry] : runs) {
+    store::RunRecord rec;
+    rec.unit = key.first;
+    rec.station = "(imported)";
+    rec.plan_file = a.file;
+    rec.planned_readings = static_cast<long>(entry.second.size());
+    rec.status = store::RunStatus::complete;
+    const long id = db.create_run(rec);
+    // Steps in order of first appearance of each position; samples numbered within.
+    std::map<std::tuple<double, std::string, std::string>, long> step_of;
+    std::map<long, long> samples;
+    for (auto& r : entry.second) {
+      auto [it, inserted] = step_of.try_emplace({r.angle_deg, r.direction, r.mounting},
+                                                static_cast<long>(step_of.size()));
+      r.step = it->second;
+      r.sample = samples[r.step]++;
+    }
+    db.add_readings(id, entry.second);
+    db.set_status(id, store::RunStatus::complete, "");
+    ids.push_back(id);
+  }
+  std::cout << fmt::format("imported {} run(s) from {} into {}:", ids.size(), a.file, a.db);
+  for (long id : ids) std::cout << ' ' << id;
+  std::cout << '\n';
+  return 0;
+}
+
+}  // namespace
+
+void add_db_command(CLI::App& app, Action& action) {
+  auto args = std::make_shared<DbArgs>();
+  CLI::App* cmd = app.add_subcommand("db", "The run database: list, show, export, import");
+  cmd->require_subcommand(1);
+  auto add_db = [&](CLI::App* c) {
+    c->add_option("--db", args->db, "Run database, SQLite (default accelcal.db)");
+  };
+  CLI::App* list = cmd->add_subcommand("list", "The runs, one line each");
+  add_db(list);
+  list->add_flag("--json", args->json, "JSON instead of a table");
+  list->footer("Example:\n  accelcal db list --db lab.db");
+  list->callback([args, &action] { action = [args] { return db_list(*args); }; });
+  CLI::App* show = cmd->add_subcommand("show", "One run: its record, events and result");
+  add_db(show);
+  show->add_option("RUN", args->run, "Run id")->required();
+  show->add_flag("--json", args->json, "JSON instead of text");
+  show->footer("Example:\n  accelcal db show 3 --db lab.db --json");
+  show->callback([args, &action] { action = [args] { return db_show(*args); }; });
+  CLI::App* exp = cmd->add_subcommand("export", "A run's readings as long-form CSV");
+  add_db(exp);
+  exp->add_option("RUN", args->run, "Run id")->required();
+  exp->add_option("--out", args->out, "File to write (default: standard output)");
+  exp->footer("Example:\n  accelcal db export 3 --db lab.db --out run3.csv");
+  exp->callback([args, &action] { action = [args] { return db_export(*args); }; });
+  CLI::App* imp = cmd->add_subcommand("import", "Long-form CSV readings as new runs");
+  add_db(imp);
+  imp->add_option("FILE", args->file, "Long-form tumble CSV with voltage outputs")->required();
+  imp->footer("Example:\n  accelcal db import examples/long-form/sn1042.csv --db lab.db");
+  imp->callback([args, &action] { action = [args] { return db_import(*args); }; });
+}
+
+}  // namespace accelcal::cli

@@ -1,0 +1,207 @@
+// `accelcal run`: a test plan on a station, every reading committed as it is taken; resumable.
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include "accelcal/calibration/plan.hpp"
+#include "accelcal/core/error.hpp"
+#include "accelcal/instruments/positioner.hpp"
+#include "accelcal/instruments/voltmeter.hpp"
+#include "accelcal/station/sequencer.hpp"
+#include "accelcal/station/station_file.hpp"
+#include "accelcal/store/store.hpp"
+#include "commands.hpp"
+#include "fit_output.hpp"
+#include "run_data.hpp"
+
+namespace accelcal::cli {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_interrupt(int) {
+  g_stop = true;
+}
+
+struct RunArgs {
+  std::string plan;
+  std::string station;
+  std::string db = "accelcal.db";
+  std::optional<long> resume;
+  std::string catalogue;
+  bool json = false;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot open file for reading", SourceLocation{path, 0, 0, ""});
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string clock_text(double s) {
+  const long t = static_cast<long>(s + 0.5);
+  return fmt::format("{}:{:02d}:{:02d}", t / 3600, (t / 60) % 60, t % 60);
+}
+
+// The analysis at the end of a complete run: the fit with the instruments' uncertainty.
+int analyse(store::Store& db, long run_id, const store::RunRecord& run, const RunArgs& a) {
+  const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
+  const calibration::Plan plan = calibration::parse_plan(run.plan_text, run.plan_file, catalogue);
+  const io::TumbleData data = tumble_data_of_run(db, run_id);
+  FitSettings settings;
+  settings.plan = &plan;
+  settings.resistance_ohm = plan.resistor_ohm;
+  settings.options.level_angle_rad = plan.level_angle_rad;
+  settings.options.gravity_g = plan.gravity_g;
+  settings.options.mounting = plan.mounting;
+  const FitReport report = fit_tumble_data(data, settings);
+  const Json j = fit_report_json(data, settings, report);
+  db.save_result(run_id, "fit", j.dump());
+  if (a.json) {
+    std::cout << std::setw(2) << Json{{"run_id", run_id}, {"status", "complete"}, {"fit", j}}
+              << '\n';
+  } else {
+    std::cout << "\nResults of run " << run_id << " (unit " << run.unit << "):\n";
+    print_fit_table(std::cout, report, plan.mounting);
+    print_uncertainty_table(std::cout, report);
+    std::cout << "\nRepeatability (Type A, s with divisor n − 1):\n";
+    print_summary_table(std::cout, report);
+  }
+  bool usable = true;
+  for (const auto& f : report.fits) usable = usable && f.usable;
+  return usable ? 0 : 1;
+}
+
+int run_plan(const RunArgs& a) {
+  store::Store db(a.db);
+  long run_id = 0;
+  store::RunRecord run;
+  if (a.resume) {
+    const auto stored = db.run(*a.resume);
+    if (!stored) {
+      throw Error("no run " + std::to_string(*a.resume) + " to resume in " + a.db,
+                  SourceLocation{a.db, 0, 0, "run"});
+    }
+    if (stored->status == store::RunStatus::complete) {
+      throw Error("run " + std::to_string(*a.resume) + " is complete: nothing to resume",
+                  SourceLocation{a.db, 0, 0, "run"});
+    }
+    run = *stored;
+    run_id = run.id;
+  } else {
+    if (a.plan.empty()) throw Error("give the plan file (or --resume RUN_ID)");
+    run.plan_file = a.plan;
+    run.plan_text = slurp(a.plan);
+  }
+  // The plan is always the one the run started with; the station file may be given anew on a
+  // resume (an instrument's address may have changed), else the stored one is used.
+  const station::Sequence sequence = station::parse_sequence(run.plan_text, run.plan_file);
+  const station::StationFile st =
+      !a.station.empty() ? station::read_station_file(a.station)
+                         : station::parse_station_file(run.station_text, "(stored station file)");
+  if (!a.resume) {
+    run.unit = sequence.unit;
+    run.station = st.title;
+    run.station_text = st.text;
+    run.planned_readings = static_cast<long>(station::expand(sequence).size()) * sequence.samples;
+    run_id = db.create_run(run);
+  }
+  if (!a.json) {
+    std::cout << fmt::format("accelcal run {}: unit {}, {} readings planned, database {}{}\n",
+                             run_id, run.unit, run.planned_readings, a.db,
+                             a.resume ? " (resumed)" : "");
+  }
+
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  station::RunOutcome outcome;
+  try {
+    auto dmm_link = station::open_link(st.dmm_link);
+    auto head_link = station::open_link(st.head_link);
+    instruments::ScpiClient dmm_client(*dmm_link, "DMM", st.dmm_link.link);
+    instruments::ScpiClient head_client(*head_link, "positioner", st.head_link.link);
+    instruments::ScpiDmm dmm(dmm_client);
+    instruments::AsciiPositioner head(head_client, st.head);
+    const auto id = dmm.identify();
+    db.add_event(run_id, "instrument",
+                 fmt::format("DMM {} {} serial {} firmware {}", id.manufacturer, id.model,
+                             id.serial, id.firmware));
+    station::SequencerHooks hooks;
+    hooks.stop = &g_stop;
+    const bool terminal = ::isatty(STDERR_FILENO) != 0;
+    if (terminal) {
+      hooks.progress = [](const station::Progress& p) {
+        std::cerr << fmt::format("\r  step {}/{}  run {}  {:g} deg  elapsed {}  ETA {}   ", p.done,
+                                 p.total, p.repeat, p.angle_deg, clock_text(p.elapsed_s),
+                                 clock_text(p.eta_s))
+                  << std::flush;
+      };
+    }
+    outcome = station::run_sequence(db, run_id, dmm, head, sequence, st, hooks);
+    if (terminal) std::cerr << '\n';
+  } catch (const instruments::InstrumentError& e) {
+    // The link could not be opened at all: nothing was measured in this session.
+    db.add_event(run_id, "fault", e.what());
+    db.set_status(run_id, store::RunStatus::interrupted, e.what());
+    outcome.status = store::RunStatus::interrupted;
+    outcome.reason = e.what();
+  }
+  if (outcome.status != store::RunStatus::complete) {
+    const long have = db.readings_count(run_id);
+    if (a.json) {
+      std::cout << std::setw(2)
+                << Json{{"run_id", run_id},
+                        {"status", store::to_string(outcome.status)},
+                        {"reason", outcome.reason},
+                        {"readings", have},
+                        {"planned_readings", run.planned_readings}}
+                << '\n';
+    } else {
+      std::cerr << fmt::format(
+          "accelcal: run {} interrupted after {} of {} readings: {}\n  resume with: accelcal "
+          "run --resume {} --db {}\n",
+          run_id, have, run.planned_readings, outcome.reason, run_id, a.db);
+    }
+    return 1;
+  }
+  return analyse(db, run_id, *db.run(run_id), a);
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, Action& action) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Run a test plan on a station; every reading is stored as it is taken");
+  cmd->add_option("PLAN", args->plan, "Test plan with a [sequence] table (docs/plan-file.md)");
+  cmd->add_option("--station", args->station, "Station file (docs/station-file.md)");
+  cmd->add_option("--db", args->db, "Run database, SQLite (default accelcal.db)");
+  cmd->add_option("--resume", args->resume, "Continue an interrupted run where it stopped");
+  cmd->add_option("--catalogue", args->catalogue, "Instrument catalogue for the analysis");
+  cmd->add_flag("--json", args->json, "Write JSON instead of tables");
+  cmd->footer(
+      "Example:\n"
+      "  accelcal run examples/station/campaign-001.toml --station "
+      "examples/station/simulated-001.toml --db lab.db\n"
+      "  accelcal run --resume 3 --db lab.db");
+  cmd->callback([args, &action] {
+    if (args->plan.empty() == !args->resume) {
+      throw CLI::ValidationError("run", "give either PLAN (a new run) or --resume RUN_ID");
+    }
+    if (!args->resume && args->station.empty()) {
+      throw CLI::ValidationError("--station", "a new run needs --station STATION.toml");
+    }
+    action = [args] { return run_plan(*args); };
+  });
+}
+
+}  // namespace accelcal::cli

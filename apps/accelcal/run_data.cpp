@@ -1,0 +1,85 @@
+#include "run_data.hpp"
+
+#include <fmt/format.h>
+
+#include <map>
+#include <tuple>
+#include <vector>
+
+#include "accelcal/stats/summary.hpp"
+
+namespace accelcal::cli {
+
+namespace {
+
+store::RunRecord run_or_throw(const store::Store& db, long run_id) {
+  const auto run = db.run(run_id);
+  if (!run) {
+    throw Error("no run " + std::to_string(run_id) +
+                    " in the database (accelcal db list shows "
+                    "the runs)",
+                SourceLocation{db.path(), 0, 0, "run"});
+  }
+  return *run;
+}
+
+}  // namespace
+
+io::TumbleData tumble_data_of_run(const store::Store& db, long run_id) {
+  const store::RunRecord run = run_or_throw(db, run_id);
+  const auto readings = db.readings(run_id);
+  if (readings.empty()) {
+    throw Error("run " + std::to_string(run_id) + " has no readings yet",
+                SourceLocation{db.path(), 0, 0, "run"});
+  }
+  io::TumbleData d;
+  d.file = fmt::format("{} (run {})", db.path(), run_id);
+  d.form = io::TumbleForm::long_form;
+  d.output_kind = units::OutputKind::voltage;
+  d.output_unit = "V";
+  // One tumble run per repeat; positions in order of first appearance.
+  std::map<long, std::size_t> run_index;
+  using Key = std::tuple<long, double, std::string, std::string>;
+  std::map<Key, std::vector<double>> values;
+  std::vector<Key> order;
+  for (const auto& r : readings) {
+    const Key k{r.repeat, r.angle_deg, r.direction, r.mounting};
+    auto [it, inserted] = values.try_emplace(k);
+    if (inserted) order.push_back(k);
+    it->second.push_back(r.output_V);
+  }
+  for (const Key& k : order) {
+    const auto& [repeat, angle, direction, mounting] = k;
+    auto [it, inserted] = run_index.try_emplace(repeat, d.runs.size());
+    if (inserted) {
+      io::TumbleRun tr;
+      tr.unit = run.unit;
+      tr.run = repeat;
+      tr.where = SourceLocation{d.file, 0, 0, "run " + std::to_string(repeat)};
+      d.runs.push_back(tr);
+    }
+    const stats::Summary s = stats::summarize(values[k]);
+    io::PositionReading p;
+    p.angle_deg = angle;
+    p.mean_output = s.mean;
+    p.s_output = s.s;
+    p.samples = s.n;
+    p.direction = direction;
+    p.mounting = mounting;
+    p.where = d.runs[it->second].where;
+    d.runs[it->second].positions.push_back(p);
+  }
+  return d;
+}
+
+std::string run_csv(const store::Store& db, long run_id) {
+  const store::RunRecord run = run_or_throw(db, run_id);
+  std::string out = "unit,run,angle_deg,direction,mounting,output_V\n";
+  for (const auto& r : db.readings(run_id)) {
+    out += fmt::format("{},{},{},{},{},{}\n", run.unit, r.repeat, r.angle_deg, r.direction,
+                       r.mounting, format_number(r.output_V));
+  }
+  return out;
+}
+
+}  // namespace accelcal::cli

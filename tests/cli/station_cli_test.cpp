@@ -1,0 +1,269 @@
+// The station end to end: `accelcal sim-server` and `accelcal run` as separate processes talking
+// TCP on 127.0.0.1, faults injected at the server, the sequencer killed and resumed. Every wait
+// is bounded (run_accelcal's 60 s limit, the servers' --duration-s, explicit deadlines).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include "run_command.hpp"
+
+namespace accelcal::testing {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void replace_all(std::string& s, const std::string& from, const std::string& to) {
+  for (auto at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) {
+    s.replace(at, from.size(), to);
+  }
+}
+
+bool port_free(int port) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const bool ok = ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+  ::close(fd);
+  return ok;
+}
+
+// A simulated station of one unit served by `accelcal sim-server` on two free ports, with a
+// station file of its own pointing at them.
+struct SimStation {
+  int port = 0;
+  std::string station_file;
+  std::string log;
+  std::unique_ptr<Background> server;
+
+  SimStation(const std::string& unit, const std::string& tag,
+             const std::vector<std::string>& faults = {},
+             const std::map<std::string, std::string>& edits = {}) {
+    std::string text = read_file(source_path("examples/station/simulated-" + unit + ".toml"));
+    for (const auto& [from, to] : edits) replace_all(text, from, to);
+    std::mt19937 rng(static_cast<unsigned>(::getpid()) * 7919u + std::hash<std::string>{}(tag));
+    for (int attempt = 0; attempt < 20 && !server; ++attempt) {
+      port = 20000 + static_cast<int>(rng() % 40000);
+      if (!port_free(port) || !port_free(port + 1)) continue;
+      station_file = temp_path(tag + "-station.toml");
+      std::string t = text;
+      replace_all(t, "127.0.0.1:5025", "127.0.0.1:" + std::to_string(port));
+      replace_all(t, "127.0.0.1:5026", "127.0.0.1:" + std::to_string(port + 1));
+      std::ofstream(station_file) << t;
+      start(faults, tag);
+    }
+  }
+
+  void start(const std::vector<std::string>& faults, const std::string& tag) {
+    log = temp_path(tag + "-server.log");
+    std::vector<std::string> args{"sim-server",         "--station",    station_file, "--port",
+                                  std::to_string(port), "--duration-s", "100"};
+    args.insert(args.end(), faults.begin(), faults.end());
+    server = std::make_unique<Background>(args, log);
+    if (wait_for_output(log, "DMM on", 5.0).find("DMM on") == std::string::npos) server.reset();
+  }
+};
+
+nlohmann::json json_of(const CommandResult& r) {
+  try {
+    return nlohmann::json::parse(r.out);
+  } catch (const std::exception&) {
+    ADD_FAILURE() << "not JSON: " << r.out << "\nstderr: " << r.err;
+    return {};
+  }
+}
+
+// The run's readings: exactly the planned ones, each step whole (10 samples), no step twice.
+void expect_exact_readings(const std::string& db, int run_id) {
+  const auto csv = run_accelcal({"db", "export", std::to_string(run_id), "--db", db});
+  ASSERT_EQ(csv.status, 0) << csv.err;
+  std::istringstream in(csv.out);
+  std::string line;
+  std::getline(in, line);
+  std::map<std::string, int> per_position;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    // unit,run,angle,direction,mounting,output
+    const auto third = line.find(',', line.find(',', line.find(',') + 1) + 1);
+    ++per_position[line.substr(0, third)];
+  }
+  EXPECT_EQ(rows, 320);
+  EXPECT_EQ(per_position.size(), 32u);  // 8 runs x 4 positions
+  for (const auto& [position, n] : per_position) EXPECT_EQ(n, 10) << position;
+}
+
+// The seed's campaign, 2 units x 8 runs x 4 positions x 10 readings, through the servers, in
+// under a minute; each run's K1 lies within its expanded uncertainty (k = 2, from the
+// instruments) of the simulator's true value.
+TEST(CliStation, SeedCampaignEndToEnd) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::string db = temp_path("campaign.db");
+  const std::map<std::string, double> true_k1{{"001", 0.199835}, {"002", 0.199879}};
+  for (const auto& [unit, k1] : true_k1) {
+    SimStation s(unit, "campaign-" + unit);
+    ASSERT_TRUE(s.server) << "the sim-server did not start";
+    const auto r = run_accelcal({"run", source_path("examples/station/campaign-" + unit + ".toml"),
+                                 "--station", s.station_file, "--db", db, "--json"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = json_of(r);
+    EXPECT_EQ(j["status"], "complete");
+    const auto& fits = j["fit"]["fits"];
+    ASSERT_EQ(fits.size(), 8u);
+    for (const auto& f : fits) {
+      const double u = f["std_uncertainty"]["k1_mA_per_g"].get<double>();
+      EXPECT_EQ(f["uncertainty_basis"], "instruments");
+      EXPECT_NEAR(f["k1_mA_per_g"].get<double>(), k1, 2.0 * u) << unit << " run " << f["run"];
+    }
+    expect_exact_readings(db, j["run_id"].get<int>());
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "[ campaign ] 2 units x 8 runs x 4 positions in " << seconds << " s\n";
+  EXPECT_LT(seconds, 60.0);
+  const auto list = run_accelcal({"db", "list", "--db", db, "--json"});
+  ASSERT_EQ(list.status, 0);
+  EXPECT_EQ(json_of(list).size(), 2u);
+}
+
+// The server drops the DMM link, answers garbage and stalls past the timeout, once each: the
+// run rides through all three and completes with exactly the planned readings.
+TEST(CliStation, TransientFaultsDoNotCostReadings) {
+  const std::string db = temp_path("faults.db");
+  // 1 NPLC: a READ? of 10 readings then has a 3.4 s deadline, which the 4 s stall exceeds.
+  SimStation s("001", "faults",
+               {"--drop-at", "8", "--garbage-at", "15", "--stall-at", "22", "--stall-ms", "4000"},
+               {{"nplc = 10", "nplc = 1"}});
+  ASSERT_TRUE(s.server);
+  const auto r = run_accelcal({"run", source_path("examples/station/campaign-001.toml"),
+                               "--station", s.station_file, "--db", db, "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(json_of(r)["status"], "complete");
+  expect_exact_readings(db, 1);
+}
+
+// kill -9 of the sequencer at a random moment, then --resume: the run completes with exactly
+// the planned readings, none lost and none twice.
+TEST(CliStation, KillNineAndResume) {
+  const std::string db = temp_path("kill.db");
+  SimStation s("001", "kill");
+  ASSERT_TRUE(s.server);
+  std::random_device rd;
+  const double delay_s = std::uniform_real_distribution<double>(0.5, 3.5)(rd);
+  std::cout << "[ kill -9 ] after " << delay_s << " s\n";
+  {
+    Background run({"run", source_path("examples/station/campaign-001.toml"), "--station",
+                    s.station_file, "--db", db},
+                   temp_path("kill-run.log"));
+    std::this_thread::sleep_for(std::chrono::duration<double>(delay_s));
+    run.kill(9);
+  }
+  const auto before = run_accelcal({"db", "show", "1", "--db", db, "--json"});
+  ASSERT_EQ(before.status, 0) << before.err;
+  const int had = json_of(before)["readings"].get<int>();
+  std::cout << "[ kill -9 ] " << had << " readings stored before the kill\n";
+  EXPECT_EQ(had % 10, 0);
+  const auto resumed = run_accelcal({"run", "--resume", "1", "--db", db, "--json"});
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(json_of(resumed)["status"], "complete");
+  expect_exact_readings(db, 1);
+}
+
+// The station going away is not transient for long: the run stops, marked interrupted with the
+// reason, exit status 1; with the station back, --resume completes it.
+TEST(CliStation, LostStationInterruptsAndResumes) {
+  const std::string db = temp_path("lost.db");
+  auto s = std::make_unique<SimStation>("001", "lost");
+  ASSERT_TRUE(s->server);
+  {
+    Background run({"run", source_path("examples/station/campaign-001.toml"), "--station",
+                    s->station_file, "--db", db},
+                   temp_path("lost-run.log"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    s->server->kill(9);
+    const int status = run.wait(30.0);
+    ASSERT_NE(status, -1) << "the run did not stop";
+    EXPECT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 1);
+    EXPECT_THAT(read_file(temp_path("lost-run.log") + ".err"), HasSubstr("interrupted after"));
+  }
+  const auto shown = json_of(run_accelcal({"db", "show", "1", "--db", db, "--json"}));
+  EXPECT_EQ(shown["status"], "interrupted");
+  EXPECT_THAT(shown["reason"].get<std::string>(), HasSubstr("disconnected"));
+  s->start({}, "lost-again");
+  ASSERT_TRUE(s->server);
+  const auto resumed =
+      run_accelcal({"run", "--resume", "1", "--station", s->station_file, "--db", db, "--json"});
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  expect_exact_readings(db, 1);
+}
+
+TEST(CliStation, BadStationAndPlanFiles) {
+  const std::string plan = source_path("examples/station/campaign-001.toml");
+  auto station_with = [](const std::string& name, const std::string& from, const std::string& to) {
+    std::string t = read_file(source_path("examples/station/simulated-001.toml"));
+    replace_all(t, from, to);
+    const std::string f = temp_path(name);
+    std::ofstream(f) << t;
+    return f;
+  };
+  struct Case {
+    std::string file;
+    std::string message;
+  } cases[] = {
+      {station_with("port.toml", "127.0.0.1:5025", "127.0.0.1:99999"),
+       "port.toml:7:7 (field 'dmm.tcp'): tcp: port must lie in 1..65535, got 99999"},
+      {station_with("notcp.toml", "tcp = \"127.0.0.1:5025\"", "tcpp = \"x\""),
+       "notcp.toml:7:1 (field 'dmm.tcpp'): unknown key 'tcpp' in dmm"},
+      {station_with("regex.toml", "POS ([-+0-9.eE]+)", "POS ([-+0-9.eE]+"),
+       "is not a regular expression"},
+      {station_with("nogroup.toml", "POS ([-+0-9.eE]+)", "POS [-+0-9.eE]+"),
+       "position_reply must capture the angle in a group"},
+      {station_with("nplc.toml", "nplc = 10", "nplc = 1000"), "nplc must lie in [0.02, 100]"},
+  };
+  for (const auto& c : cases) {
+    const auto r = run_accelcal({"run", plan, "--station", c.file, "--db", temp_path("bad.db")});
+    EXPECT_EQ(r.status, 2) << c.file;
+    EXPECT_THAT(r.err, HasSubstr(c.message)) << c.file;
+  }
+  // A plan without [sequence], and one whose sequence is malformed.
+  const auto no_seq = run_accelcal({"run", source_path("examples/yu-xiong-2018/plan.toml"),
+                                    "--station", cases[0].file, "--db", temp_path("bad.db")});
+  EXPECT_EQ(no_seq.status, 2);
+  EXPECT_THAT(no_seq.err, HasSubstr("the plan has no [sequence] table"));
+  std::string text = read_file(plan);
+  replace_all(text, "samples = 10", "samples = 2.5");
+  const std::string bad_plan = temp_path("bad-plan.toml");
+  std::ofstream(bad_plan) << text;
+  const auto bad_samples = run_accelcal({"run", bad_plan, "--station",
+                                         source_path("examples/station/simulated-001.toml"), "--db",
+                                         temp_path("bad.db")});
+  EXPECT_EQ(bad_samples.status, 2);
+  EXPECT_THAT(bad_samples.err,
+              HasSubstr("(field 'sequence.samples'): samples must be a whole number"));
+  const auto no_run = run_accelcal({"run", "--resume", "77", "--db", temp_path("bad.db")});
+  EXPECT_EQ(no_run.status, 2);
+  EXPECT_THAT(no_run.err, HasSubstr("no run 77 to resume"));
+}
+
+}  // namespace
+}  // namespace accelcal::testing
