@@ -8,6 +8,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -215,6 +217,24 @@ TEST(CliStation, LostStationInterruptsAndResumes) {
       run_accelcal({"run", "--resume", "1", "--station", s->station_file, "--db", db, "--json"});
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   expect_exact_readings(db, 1);
+}
+
+// PyVISA (pyvisa-py, Debian's python3-pyvisa-py) as the client: identification, configuration
+// with its error queue, readings, and a bad command that shows in the queue.
+TEST(CliStation, PyVisaTalksToTheSimServer) {
+  SimStation s("001", "pyvisa");
+  ASSERT_TRUE(s.server);
+  const std::string out = temp_path("pyvisa.json");
+  const std::string cmd = "timeout 30 /usr/bin/python3 " +
+                          source_path("tests/cli/pyvisa_client.py") + " " + std::to_string(s.port) +
+                          " > " + out + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read_file(out);
+  const auto j = nlohmann::json::parse(read_file(out));
+  EXPECT_THAT(j["identity"].get<std::string>(), HasSubstr("34401A"));
+  EXPECT_EQ(j["error"], "+0,\"No error\"");
+  ASSERT_EQ(j["readings"].size(), 5u);
+  for (const auto& v : j["readings"]) EXPECT_LT(std::abs(v.get<double>()), 1.0);
+  EXPECT_EQ(j["after_bad_command"], "-113,\"Undefined header\"");
 }
 
 TEST(CliStation, BadStationAndPlanFiles) {

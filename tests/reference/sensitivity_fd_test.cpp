@@ -10,6 +10,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -22,9 +24,11 @@ std::vector<std::string> example_models() {
   std::vector<std::string> files;
   for (const auto& e : std::filesystem::recursive_directory_iterator(
            std::string(ACCELCAL_SOURCE_DIR) + "/examples")) {
-    if (e.path().extension() == ".toml" && e.path().filename() != "plan.toml") {
-      files.push_back(e.path().string());
-    }
+    if (e.path().extension() != ".toml") continue;
+    // Model files are the TOML files with inputs (plans and station files have none).
+    std::ifstream in(e.path());
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (text.find("[[input]]") != std::string::npos) files.push_back(e.path().string());
   }
   return files;
 }
