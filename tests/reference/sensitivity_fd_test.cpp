@@ -28,7 +28,7 @@ std::vector<std::string> example_models() {
     // Model files are the TOML files with inputs (plans and station files have none).
     std::ifstream in(e.path());
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (text.find("[[input]]") != std::string::npos) files.push_back(e.path().string());
+    if (text.find("[input.") != std::string::npos) files.push_back(e.path().string());
   }
   return files;
 }
