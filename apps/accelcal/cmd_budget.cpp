@@ -17,6 +17,7 @@
 #include "accelcal/uncertainty/monte_carlo.hpp"
 #include "budget_report.hpp"
 #include "commands.hpp"
+#include "run_data.hpp"
 #include "text_table.hpp"
 #include "tumble_fit.hpp"
 #include "uncertainty_output.hpp"
@@ -39,6 +40,8 @@ struct BudgetArgs {
   std::string plan;
   std::string data;
   std::string catalogue;
+  std::string db;
+  std::optional<long> run;
   std::optional<std::uint64_t> mc;
   std::uint64_t seed = 1;
   bool json = false;
@@ -49,6 +52,7 @@ int run_budget(const BudgetArgs& a) {
   const calibration::Plan plan = calibration::read_plan(a.plan, catalogue);
   std::optional<io::TumbleData> data;
   if (!a.data.empty()) data = io::read_tumble_csv_file(a.data);
+  if (!a.db.empty()) data = tumble_data_of_run(store::Store(a.db), *a.run);
   BudgetReport report = evaluate_budget(plan, data ? &*data : nullptr);
   if (a.mc) {
     report.monte_carlo = budget_monte_carlo(plan, report, *a.mc, a.seed);
@@ -71,9 +75,15 @@ void add_budget_command(CLI::App& app, Action& action) {
       "K1, K0, K2 and the misalignment with their uncertainty from the station's instruments, "
       "and the run-to-run spread tested against the random effects");
   cmd->add_option("PLAN", args->plan, "Test plan, TOML (docs/plan-file.md)")->required();
-  cmd->add_option("--data", args->data,
-                  "Tumble data (long or wide CSV): evaluate each run at its readings and test the "
-                  "spread of each unit's runs");
+  auto* data = cmd->add_option(
+      "--data", args->data,
+      "Tumble data (long or wide CSV): evaluate each run at its readings and test the spread of "
+      "each unit's runs");
+  auto* db = cmd->add_option("--db", args->db, "Run database: use a stored run's readings");
+  auto* run = cmd->add_option("--run", args->run, "The stored run (with --db)");
+  db->needs(run);
+  run->needs(db);
+  data->excludes(db);
   cmd->add_option("--catalogue", args->catalogue,
                   "Directory of instrument entries (default: $ACCELCAL_CATALOGUE, else the "
                   "project's catalogue/)");

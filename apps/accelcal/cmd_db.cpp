@@ -1,10 +1,14 @@
 // `accelcal db`: the runs in a database: list, show, export as CSV, import a CSV.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <optional>
+#include <tuple>
+#include <vector>
 
 #include "accelcal/core/error.hpp"
 #include "accelcal/io/csv.hpp"
@@ -107,8 +111,8 @@ int db_export(const DbArgs& a) {
   return 0;
 }
 
-// A long-form CSV becomes one database run per (unit, run) of the file, marked complete: the
-// readings as they were, one row per sample.
+// A long-form CSV becomes one database run per unit of the file (its runs the run's repeats),
+// marked complete: the readings as they were, one row per sample.
 int db_import(const DbArgs& a) {
   const io::TumbleData checked = io::read_tumble_csv_file(a.file);  // validates everything
   if (checked.form != io::TumbleForm::long_form ||
@@ -137,11 +141,14 @@ int db_import(const DbArgs& a) {
   const auto c_unit = *column("unit"), c_run = *column("run"), c_angle = *column("angle_deg");
   const auto c_dir = column("direction"), c_mount = column("mounting");
   store::Store db(a.db);
-  std::map<std::pair<std::string, long>, std::pair<long, std::vector<store::Reading>>> runs;
+  std::map<std::string, std::vector<store::Reading>> runs;
+  std::vector<std::string> unit_order;
   for (const auto& row : t.rows) {
     const std::string unit = row.fields[c_unit].text;
     const long run = std::stol(row.fields[c_run].text);
-    auto& [id, readings] = runs[{unit, run}];
+    auto [it, inserted] = runs.try_emplace(unit);
+    if (inserted) unit_order.push_back(unit);
+    std::vector<store::Reading>& readings = it->second;
     store::Reading r;
     r.repeat = run;
     r.angle_deg = std::stod(row.fields[c_angle].text);
@@ -151,24 +158,29 @@ int db_import(const DbArgs& a) {
     readings.push_back(r);
   }
   std::vector<long> ids;
-  for (auto& [key, entry] : runs) {
+  for (const std::string& unit : unit_order) {
+    std::vector<store::Reading>& entry = runs[unit];
     store::RunRecord rec;
-    rec.unit = key.first;
+    rec.unit = unit;
     rec.station = "(imported)";
     rec.plan_file = a.file;
-    rec.planned_readings = static_cast<long>(entry.second.size());
+    rec.planned_readings = static_cast<long>(entry.size());
     rec.status = store::RunStatus::complete;
     const long id = db.create_run(rec);
     // Steps in order of first appearance of each position; samples numbered within.
-    std::map<std::tuple<double, std::string, std::string>, long> step_of;
+    std::map<std::tuple<long, double, std::string, std::string>, long> step_of;
     std::map<long, long> samples;
-    for (auto& r : entry.second) {
-      auto [it, inserted] = step_of.try_emplace({r.angle_deg, r.direction, r.mounting},
-                                                static_cast<long>(step_of.size()));
-      r.step = it->second;
+    for (auto& r : entry) {
+      auto [at, added] = step_of.try_emplace({r.repeat, r.angle_deg, r.direction, r.mounting},
+                                             static_cast<long>(step_of.size()));
+      r.step = at->second;
       r.sample = samples[r.step]++;
     }
-    db.add_readings(id, entry.second);
+    // Readings stored in step order, as a run writes them.
+    std::stable_sort(
+        entry.begin(), entry.end(),
+        [](const store::Reading& x, const store::Reading& y) { return x.step < y.step; });
+    db.add_readings(id, entry);
     db.set_status(id, store::RunStatus::complete, "");
     ids.push_back(id);
   }

@@ -10,6 +10,7 @@
 #include "accelcal/core/gravity.hpp"
 #include "commands.hpp"
 #include "fit_output.hpp"
+#include "run_data.hpp"
 
 namespace accelcal::cli {
 
@@ -28,6 +29,8 @@ struct FitArgs {
   std::string terms;
   std::string plan;
   std::string catalogue;
+  std::string db;
+  std::optional<long> run;
   bool json = false;
 };
 
@@ -73,7 +76,8 @@ int run_fit(const FitArgs& a) {
     settings.options.gravity_g = plan->gravity_g;
     settings.options.mounting = plan->mounting;
   }
-  const io::TumbleData data = io::read_tumble_csv_file(a.file);
+  const io::TumbleData data = a.db.empty() ? io::read_tumble_csv_file(a.file)
+                                           : tumble_data_of_run(store::Store(a.db), *a.run);
   const FitReport report = fit_tumble_data(data, settings);
   bool all_usable = true;
   for (const auto& f : report.fits) all_usable = all_usable && f.usable;
@@ -127,8 +131,13 @@ void add_fit_command(CLI::App& app, Action& action) {
   auto args = std::make_shared<FitArgs>();
   CLI::App* cmd = app.add_subcommand(
       "fit", "Fit the static model to every run of a tumble data file (four-point or N-position)");
-  cmd->add_option("FILE", args->file, "Tumble data, long or wide form CSV (docs/formats.md)")
-      ->required();
+  auto* file =
+      cmd->add_option("FILE", args->file, "Tumble data, long or wide form CSV (docs/formats.md)");
+  auto* db = cmd->add_option("--db", args->db, "Run database: fit a stored run instead of a file");
+  auto* run = cmd->add_option("--run", args->run, "The stored run to fit (with --db)");
+  db->needs(run);
+  run->needs(db);
+  file->excludes(db);
   auto* plan = cmd->add_option(
       "--plan", args->plan,
       "Test plan, TOML (docs/plan-file.md): the coefficients' uncertainty then comes from the "
@@ -171,8 +180,14 @@ void add_fit_command(CLI::App& app, Action& action) {
       "  accelcal fit examples/yu-xiong-2018/table1.csv --resistance-ohm 500\n"
       "  accelcal fit readings.csv --resistance-ohm 500 --level-angle-rad 2e-5 --json\n"
       "  accelcal fit examples/long-form/sn5005-both-mountings.csv --resistance-ohm 500\n"
-      "  accelcal fit examples/yu-xiong-2018/table1.csv --plan examples/yu-xiong-2018/plan.toml");
-  cmd->callback([args, &action] { action = [args] { return run_fit(*args); }; });
+      "  accelcal fit examples/yu-xiong-2018/table1.csv --plan examples/yu-xiong-2018/plan.toml\n"
+      "  accelcal fit --db lab.db --run 3 --plan examples/station/campaign-001.toml");
+  cmd->callback([args, &action] {
+    if (args->file.empty() && args->db.empty()) {
+      throw CLI::ValidationError("FILE", "give a tumble data file, or --db DB --run ID");
+    }
+    action = [args] { return run_fit(*args); };
+  });
 }
 
 }  // namespace accelcal::cli

@@ -237,6 +237,41 @@ TEST(CliStation, PyVisaTalksToTheSimServer) {
   EXPECT_EQ(j["after_bad_command"], "-113,\"Undefined header\"");
 }
 
+// A CSV imported into the database fits as the file does; exported again, it reads back the
+// same; budget reads the stored run too.
+TEST(CliDb, ImportExportFit) {
+  const std::string db = temp_path("import.db");
+  const std::string csv = source_path("examples/long-form/sn1042.csv");
+  const auto imported = run_accelcal({"db", "import", csv, "--db", db});
+  ASSERT_EQ(imported.status, 0) << imported.err;
+  EXPECT_THAT(imported.out, HasSubstr("imported 1 run(s)"));
+  const auto from_file = run_accelcal({"fit", csv, "--resistance-ohm", "500", "--json"});
+  const auto from_db =
+      run_accelcal({"fit", "--db", db, "--run", "1", "--resistance-ohm", "500", "--json"});
+  ASSERT_EQ(from_file.status, 0) << from_file.err;
+  ASSERT_EQ(from_db.status, 0) << from_db.err;
+  const auto a = json_of(from_file)["fits"][0];
+  const auto b = json_of(from_db)["fits"][0];
+  for (const char* key : {"k1_mA_per_g", "k0_ug", "k2_ug_per_g2", "delta_o_urad"}) {
+    EXPECT_NEAR(a[key].get<double>(), b[key].get<double>(),
+                1e-12 * std::max(1.0, std::abs(a[key].get<double>())))
+        << key;
+  }
+  const std::string exported = temp_path("exported.csv");
+  ASSERT_EQ(run_accelcal({"db", "export", "1", "--db", db, "--out", exported}).status, 0);
+  const auto refit = run_accelcal({"fit", exported, "--resistance-ohm", "500", "--json"});
+  ASSERT_EQ(refit.status, 0) << refit.err;
+  EXPECT_NEAR(json_of(refit)["fits"][0]["k1_mA_per_g"].get<double>(),
+              a["k1_mA_per_g"].get<double>(), 1e-12);
+  const auto budget = run_accelcal({"budget", source_path("examples/yu-xiong-2018/plan.toml"),
+                                    "--db", db, "--run", "1", "--json"});
+  ASSERT_EQ(budget.status, 0) << budget.err;
+  EXPECT_EQ(json_of(budget)["runs"].size(), 3u);  // the file's three runs, one stored run
+  const auto missing = run_accelcal({"fit", "--db", db, "--run", "9"});
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_THAT(missing.err, HasSubstr("no run 9 in the database"));
+}
+
 TEST(CliStation, BadStationAndPlanFiles) {
   const std::string plan = source_path("examples/station/campaign-001.toml");
   auto station_with = [](const std::string& name, const std::string& from, const std::string& to) {
