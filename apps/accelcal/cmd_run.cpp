@@ -13,6 +13,7 @@
 #include "accelcal/calibration/plan.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/instruments/positioner.hpp"
+#include "accelcal/instruments/sensors.hpp"
 #include "accelcal/instruments/voltmeter.hpp"
 #include "accelcal/station/sequencer.hpp"
 #include "accelcal/station/station_file.hpp"
@@ -135,6 +136,27 @@ int run_plan(const RunArgs& a) {
     db.add_event(run_id, "instrument",
                  fmt::format("DMM {} {} serial {} firmware {}", id.manufacturer, id.model,
                              id.serial, id.firmware));
+    // The level and the chamber, when the station has them, each on a link of its own.
+    std::unique_ptr<instruments::Transport> level_link, chamber_link;
+    std::unique_ptr<instruments::ScpiClient> level_client, chamber_client;
+    std::optional<instruments::Level> level;
+    std::optional<instruments::Chamber> chamber;
+    station::Environment env;
+    if (st.level) {
+      level_link = station::open_link(st.level->link);
+      level_client =
+          std::make_unique<instruments::ScpiClient>(*level_link, "level", st.level->link.link);
+      level.emplace(instruments::QueriedValue(*level_client, st.level->tilt));
+      env.level = &*level;
+    }
+    if (st.chamber) {
+      chamber_link = station::open_link(st.chamber->link);
+      chamber_client = std::make_unique<instruments::ScpiClient>(*chamber_link, "chamber",
+                                                                 st.chamber->link.link);
+      chamber.emplace(*chamber_client, st.chamber->set_command,
+                      instruments::QueriedValue(*chamber_client, st.chamber->temperature));
+      env.chamber = &*chamber;
+    }
     station::SequencerHooks hooks;
     hooks.stop = &g_stop;
     const bool terminal = ::isatty(STDERR_FILENO) != 0;
@@ -146,7 +168,7 @@ int run_plan(const RunArgs& a) {
                   << std::flush;
       };
     }
-    outcome = station::run_sequence(db, run_id, dmm, head, sequence, st, hooks);
+    outcome = station::run_sequence(db, run_id, dmm, head, sequence, st, hooks, env);
     if (terminal) std::cerr << '\n';
   } catch (const instruments::InstrumentError& e) {
     // The link could not be opened at all: nothing was measured in this session.

@@ -40,13 +40,14 @@ io::TumbleData tumble_data_of_run(const store::Store& db, long run_id) {
   // One tumble run per repeat; positions in order of first appearance.
   std::map<long, std::size_t> run_index;
   using Key = std::tuple<long, double, std::string, std::string>;
-  std::map<Key, std::vector<double>> values;
+  std::map<Key, std::vector<double>> values, temperatures;
   std::vector<Key> order;
   for (const auto& r : readings) {
     const Key k{r.repeat, r.angle_deg, r.direction, r.mounting};
     auto [it, inserted] = values.try_emplace(k);
     if (inserted) order.push_back(k);
     it->second.push_back(r.output_V);
+    if (r.temperature_C) temperatures[k].push_back(*r.temperature_C);
   }
   for (const Key& k : order) {
     const auto& [repeat, angle, direction, mounting] = k;
@@ -64,6 +65,7 @@ io::TumbleData tumble_data_of_run(const store::Store& db, long run_id) {
     p.mean_output = s.mean;
     p.s_output = s.s;
     p.samples = s.n;
+    if (!temperatures[k].empty()) p.temperature_C = stats::summarize(temperatures[k]).mean;
     p.direction = direction;
     p.mounting = mounting;
     p.where = d.runs[it->second].where;
@@ -74,10 +76,22 @@ io::TumbleData tumble_data_of_run(const store::Store& db, long run_id) {
 
 std::string run_csv(const store::Store& db, long run_id) {
   const store::RunRecord run = run_or_throw(db, run_id);
-  std::string out = "unit,run,angle_deg,direction,mounting,output_V\n";
-  for (const auto& r : db.readings(run_id)) {
-    out += fmt::format("{},{},{},{},{},{}\n", run.unit, r.repeat, r.angle_deg, r.direction,
-                       r.mounting, format_number(r.output_V));
+  const auto readings = db.readings(run_id);
+  bool temperature = !readings.empty();
+  for (const auto& r : readings) temperature = temperature && r.temperature_C.has_value();
+  std::string out = "unit,run,angle_deg,direction,mounting,output_V";
+  out += temperature ? ",temperature_C\n" : "\n";
+  // A unit name with a comma or a quote is quoted (RFC 4180).
+  std::string unit = run.unit;
+  if (unit.find_first_of(",\"") != std::string::npos) {
+    std::string q = "\"";
+    for (char c : unit) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    unit = q + "\"";
+  }
+  for (const auto& r : readings) {
+    out += fmt::format("{},{},{},{},{},{}", unit, r.repeat, r.angle_deg, r.direction, r.mounting,
+                       format_number(r.output_V));
+    out += temperature ? "," + format_number(*r.temperature_C) + "\n" : "\n";
   }
   return out;
 }

@@ -151,6 +151,16 @@ std::optional<std::string> HeadEmulator::handle(const std::string& line) {
   if (header == "POS?") return fmt::format("POS {:.4f}", station_.head_position_deg());
   if (header == "STAT?") return station_.head_settled() ? "READY" : "BUSY";
   if (header == "*IDN?") return "ACCELCAL,SIMULATED-HEAD,0,1";
+  // The level and the chamber share the head's controller on the simulated station.
+  if (header == "TILT?") return fmt::format("{:+.4E}", station_.level_rad() * 1e6);  // urad
+  if (header == "TEMP?") return fmt::format("{:+.4f}", station_.chamber_C());
+  if (header == "TEMP:SET") {
+    if (const auto c = number(args)) {
+      station_.chamber_set_C(*c);
+      return std::nullopt;
+    }
+    return "ERR bad temperature '" + args + "'";
+  }
   return "ERR unknown command '" + trimmed(line) + "'";
 }
 

@@ -17,7 +17,8 @@ Sequence parse_sequence(const std::string& plan_text, const std::string& file) {
   }
   const toml::table& t = rd.table(*n, "sequence");
   rd.allow_only(t, "sequence",
-                {"unit", "positions_deg", "order", "settle_s", "samples", "runs", "mounting"});
+                {"unit", "positions_deg", "order", "settle_s", "samples", "runs", "mounting",
+                 "temperatures_C"});
   Sequence s;
   s.unit = rd.string(t, "unit", "sequence");
   if (s.unit.empty()) rd.fail(*t.get("unit"), "sequence.unit", "the unit must not be empty");
@@ -61,6 +62,20 @@ Sequence parse_sequence(const std::string& plan_text, const std::string& file) {
   };
   s.samples = whole("samples", 1, 50000);
   s.runs = whole("runs", 1, 100000);
+  if (const toml::node* tn = t.get("temperatures_C")) {
+    const toml::array* ta = tn->as_array();
+    if (ta == nullptr || ta->empty()) {
+      rd.fail(*tn, "sequence.temperatures_C", "temperatures_C must be a list of set points, degC");
+    }
+    for (const toml::node& e : *ta) {
+      const auto v = e.value<double>();
+      if (!e.is_number() || !v || !(*v > -100.0 && *v < 300.0)) {
+        rd.fail(e, "sequence.temperatures_C",
+                "each set point must be a number in (-100, 300) degC");
+      }
+      s.temperatures_C.push_back(*v);
+    }
+  }
   return s;
 }
 
@@ -75,16 +90,22 @@ Sequence read_sequence(const std::string& plan_path) {
 
 std::vector<Step> expand(const Sequence& s) {
   std::vector<Step> out;
-  for (int r = 1; r <= s.runs; ++r) {
-    auto add = [&](double angle, const char* direction) {
-      out.push_back({static_cast<long>(out.size()), r, angle, direction});
-    };
-    if (s.order != Order::reverse) {
-      for (double a : s.positions_deg) add(a, "forward");
-    }
-    if (s.order != Order::forward) {
-      for (auto it = s.positions_deg.rbegin(); it != s.positions_deg.rend(); ++it)
-        add(*it, "reverse");
+  std::vector<std::optional<double>> set_points(s.temperatures_C.begin(), s.temperatures_C.end());
+  if (set_points.empty()) set_points.push_back(std::nullopt);
+  long repeat = 0;
+  for (const auto& set_C : set_points) {
+    for (int r = 1; r <= s.runs; ++r) {
+      ++repeat;
+      auto add = [&](double angle, const char* direction) {
+        out.push_back({static_cast<long>(out.size()), repeat, angle, direction, set_C});
+      };
+      if (s.order != Order::reverse) {
+        for (double a : s.positions_deg) add(a, "forward");
+      }
+      if (s.order != Order::forward) {
+        for (auto it = s.positions_deg.rbegin(); it != s.positions_deg.rend(); ++it)
+          add(*it, "reverse");
+      }
     }
   }
   return out;

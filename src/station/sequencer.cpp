@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 #include "accelcal/instruments/instrument_error.hpp"
@@ -42,12 +43,57 @@ void settle(instruments::Positioner& head, const StationFile& station, double an
   }
 }
 
+double time_scale(const StationFile& station) {
+  return station.simulator ? station.simulator->time_scale : 1.0;
+}
+
+// Sets the chamber and waits until it has stayed within the tolerance for the soak time.
+void soak(instruments::Chamber& chamber, const StationFile& station, double set_C, store::Store& db,
+          long run_id, const SequencerHooks& h) {
+  const ChamberSpec& spec = *station.chamber;
+  const double scale = time_scale(station);
+  chamber.set_point_C(set_C);
+  db.add_event(run_id, "chamber", fmt::format("set point {} degC", set_C));
+  const auto start = Clock::now();
+  const auto deadline = start + std::chrono::duration<double>(spec.soak_timeout_s / scale);
+  auto within_since = Clock::time_point::max();
+  while (!stopping(h)) {
+    const double t = chamber.temperature_C();
+    const auto now = Clock::now();
+    if (std::abs(t - set_C) <= spec.soak_tolerance_C) {
+      if (within_since == Clock::time_point::max()) within_since = now;
+      if (std::chrono::duration<double>(now - within_since).count() * scale >= spec.soak_s) {
+        db.add_event(run_id, "chamber",
+                     fmt::format("soaked at {} degC ({:.4f} degC read) after {:.0f} s", set_C, t,
+                                 std::chrono::duration<double>(now - start).count() * scale));
+        return;
+      }
+    } else {
+      within_since = Clock::time_point::max();
+    }
+    if (now > deadline) {
+      throw instruments::InstrumentError(
+          instruments::FaultKind::timeout, "chamber",
+          fmt::format("not within {} degC of {} degC for {} s inside soak_timeout_s = {} s (last "
+                      "read {:.3f} degC)",
+                      spec.soak_tolerance_C, set_C, spec.soak_s, spec.soak_timeout_s, t));
+    }
+    wait(station.poll_interval_s, h);
+  }
+}
+
 }  // namespace
 
 RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& dmm,
                         instruments::Positioner& head, const Sequence& sequence,
-                        const StationFile& station, const SequencerHooks& hooks) {
+                        const StationFile& station, const SequencerHooks& hooks, Environment env) {
   const std::vector<Step> steps = expand(sequence);
+  if (!sequence.temperatures_C.empty() && (env.chamber == nullptr || !station.chamber)) {
+    throw Error(
+        "the plan's sequence has temperatures_C, but the station file has no [chamber] "
+        "to set them (docs/station-file.md)",
+        SourceLocation{station.file, 0, 0, "chamber"});
+  }
   RunOutcome out;
   out.steps_total = static_cast<long>(steps.size());
   // Steps commit whole and in order: the next step is the one after the last stored.
@@ -85,18 +131,30 @@ RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& d
     for (std::size_t k = static_cast<std::size_t>(done); k < steps.size(); ++k) {
       if (stopping(hooks)) return interrupted("interrupted", "stopped by the operator");
       const Step& s = steps[k];
+      const bool new_set_point =
+          s.set_C && (k == static_cast<std::size_t>(done) || steps[k - 1].set_C != s.set_C);
+      if (new_set_point) soak(*env.chamber, station, *s.set_C, db, run_id, hooks);
+      if (stopping(hooks)) return interrupted("interrupted", "stopped by the operator");
+      if (env.level != nullptr && (k == 0 || steps[k - 1].repeat != s.repeat)) {
+        db.add_event(
+            run_id, "level",
+            fmt::format("run {}: base tilt {:.3f} urad", s.repeat, env.level->tilt_rad() * 1e6));
+      }
       head.move_to(s.angle_deg);
       settle(head, station, s.angle_deg, hooks);
       // A simulated station runs its clock time_scale times faster; so does the waiting.
-      wait(sequence.settle_s / (station.simulator ? station.simulator->time_scale : 1.0), hooks);
+      wait(sequence.settle_s / time_scale(station), hooks);
       if (stopping(hooks)) return interrupted("interrupted", "stopped by the operator");
       const double head_deg = head.position_deg();
       const std::vector<double> values = dmm.read();
+      const std::optional<double> temperature =
+          env.chamber != nullptr ? std::optional<double>(env.chamber->temperature_C())
+                                 : std::nullopt;
       const std::string now = store::utc_now();
       std::vector<store::Reading> readings;
       for (std::size_t i = 0; i < values.size(); ++i) {
         readings.push_back({s.index, s.repeat, s.angle_deg, s.direction, sequence.mounting,
-                            static_cast<long>(i), values[i], head_deg, std::nullopt, now});
+                            static_cast<long>(i), values[i], head_deg, temperature, now});
       }
       db.add_readings(run_id, readings);
       out.steps_done = s.index + 1;

@@ -189,7 +189,8 @@ simulator::StationSimOptions read_simulator(const TomlReader& rd, const toml::ta
 StationFile parse_station_file(const std::string& text, const std::string& file) {
   TomlReader rd(file);
   const toml::table root = rd.parse(text);
-  rd.allow_only(root, "the station file", {"title", "dmm", "positioner", "simulator"});
+  rd.allow_only(root, "the station file",
+                {"title", "dmm", "positioner", "level", "chamber", "simulator"});
   StationFile s;
   s.file = file;
   s.text = text;
@@ -254,6 +255,45 @@ StationFile parse_station_file(const std::string& text, const std::string& file)
     rd.fail_table(p, "positioner", e.message());
   }
 
+  auto value_query = [&](const toml::table& t, const std::string& path, const char* default_query) {
+    instruments::ValueQuery q;
+    q.query = t.contains("query") ? rd.string(t, "query", path) : default_query;
+    if (t.contains("reply")) q.reply = rd.string(t, "reply", path);
+    if (t.contains("scale")) q.scale = rd.number(t, "scale", path);
+    try {
+      q.validate(path);
+    } catch (const Error& e) {
+      rd.fail_table(t, path, e.message());
+    }
+    return q;
+  };
+  if (const toml::node* ln = root.get("level")) {
+    const toml::table& l = rd.table(*ln, "level");
+    rd.allow_only(l, "level",
+                  {"tcp", "serial", "baud", "data_bits", "parity", "stop_bits", "hardware_flow",
+                   "timeout_ms", "retries", "query", "reply", "scale"});
+    s.level = LevelSpec{read_link(rd, l, "level"), value_query(l, "level", "TILT?")};
+  }
+  if (const toml::node* cn = root.get("chamber")) {
+    const toml::table& c = rd.table(*cn, "chamber");
+    rd.allow_only(c, "chamber",
+                  {"tcp", "serial", "baud", "data_bits", "parity", "stop_bits", "hardware_flow",
+                   "timeout_ms", "retries", "query", "reply", "scale", "set_command",
+                   "soak_tolerance_C", "soak_s", "soak_timeout_s"});
+    ChamberSpec ch;
+    ch.link = read_link(rd, c, "chamber");
+    ch.temperature = value_query(c, "chamber", "TEMP?");
+    if (c.contains("set_command")) ch.set_command = rd.string(c, "set_command", "chamber");
+    if (ch.set_command.find("{value}") == std::string::npos) {
+      rd.fail(*c.get("set_command"), "chamber.set_command", "set_command must contain {value}");
+    }
+    if (c.contains("soak_tolerance_C"))
+      ch.soak_tolerance_C = rd.positive(c, "soak_tolerance_C", "chamber");
+    if (c.contains("soak_s")) ch.soak_s = rd.non_negative(c, "soak_s", "chamber");
+    if (c.contains("soak_timeout_s"))
+      ch.soak_timeout_s = rd.positive(c, "soak_timeout_s", "chamber");
+    s.chamber = ch;
+  }
   if (const toml::node* sim = root.get("simulator")) {
     const toml::table& t = rd.table(*sim, "simulator");
     if (t.contains("port")) s.simulator_port = whole(rd, t, "port", "simulator", 0, 65534);

@@ -237,6 +237,44 @@ TEST(CliStation, PyVisaTalksToTheSimServer) {
   EXPECT_EQ(j["after_bad_command"], "-113,\"Undefined header\"");
 }
 
+// Temperature steps: the chamber is set and soaked before each set point's runs, every reading
+// carries the chamber's temperature, and tempco on the exported run recovers the simulator's
+// scale-factor coefficient (20 ppm/degC) within its stated uncertainty (k = 3).
+TEST(CliStation, TemperatureStepsWithSoak) {
+  const std::string db = temp_path("temperature.db");
+  SimStation s("001", "temperature", {}, {{"time_scale = 100 ", "time_scale = 1000 "}});
+  ASSERT_TRUE(s.server);
+  const auto r = run_accelcal({"run", source_path("examples/station/campaign-001-temperature.toml"),
+                               "--station", s.station_file, "--db", db, "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto shown = json_of(run_accelcal({"db", "show", "1", "--db", db, "--json"}));
+  int soaked = 0;
+  for (const auto& e : shown["events"]) {
+    soaked += e["message"].get<std::string>().rfind("soaked at", 0) == 0 ? 1 : 0;
+  }
+  EXPECT_EQ(soaked, 2);
+  const std::string csv = temp_path("temperature.csv");
+  ASSERT_EQ(run_accelcal({"db", "export", "1", "--db", db, "--out", csv}).status, 0);
+  std::istringstream in(read_file(csv));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_THAT(line, HasSubstr("temperature_C"));
+  int rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    const double t = std::stod(line.substr(line.rfind(',') + 1));
+    EXPECT_TRUE(std::abs(t - 20.0) < 0.15 || std::abs(t - 40.0) < 0.15) << line;
+  }
+  EXPECT_EQ(rows, 2 * 2 * 4 * 5);
+  const auto tc = run_accelcal({"tempco", csv, "--resistance-ohm", "500", "--json"});
+  ASSERT_EQ(tc.status, 0) << tc.err;
+  const auto j = json_of(tc);
+  const auto& unit = j["units"][0];
+  EXPECT_NEAR(unit["scale_factor_tc_ppm_per_C"].get<double>(), 20.0,
+              3.0 * unit["scale_factor_tc_std_uncertainty"].get<double>())
+      << tc.out;
+}
+
 // A CSV imported into the database fits as the file does; exported again, it reads back the
 // same; budget reads the stored run too.
 TEST(CliDb, ImportExportFit) {

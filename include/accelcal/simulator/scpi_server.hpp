@@ -1,7 +1,8 @@
 // The simulated station's instruments on TCP, bound to 127.0.0.1 only: the DMM speaks SCPI
 // (a 34401A's subset: *IDN?, *RST, *CLS, CONF:VOLT:DC, VOLT:DC:NPLC, TRIG:SOUR, SAMP:COUN, READ?,
 // MEAS:VOLT:DC?, SYST:ERR?) and the dividing head the default ASCII protocol of
-// accelcal::instruments::PositionerProtocol (MOVE <deg>, POS?, STAT?). Faults can be injected
+// accelcal::instruments::PositionerProtocol (MOVE <deg>, POS?, STAT?), and on the same port the
+// level (TILT?, in urad) and the chamber (TEMP?, TEMP:SET <degC>). Faults can be injected
 // once per link: a dropped connection, a stalled reply, a garbled reply.
 #pragma once
 

@@ -3,6 +3,7 @@
 // to, the same every time it is read, so that a resumed run knows which step comes next.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,20 +21,24 @@ struct Sequence {
   double settle_s = 2.0;
   int samples = 10;  ///< readings per position (one READ?)
   int runs = 1;
+  /// Chamber set points, degC, each soaked before its runs; empty: no chamber (the room's).
+  std::vector<double> temperatures_C;
 };
 
 struct Step {
   long index = 0;   ///< 0-based, over the whole plan
-  long repeat = 1;  ///< the run number, 1-based
+  long repeat = 1;  ///< the run number, 1-based, counting on from one temperature to the next
   double angle_deg = 0.0;
-  std::string direction;  ///< forward or reverse
+  std::string direction;        ///< forward or reverse
+  std::optional<double> set_C;  ///< the chamber set point of this step, if the plan has one
 };
 
 /// Reads [sequence] from a plan (throws accelcal::Error naming file, line, key).
 Sequence parse_sequence(const std::string& plan_text, const std::string& file);
 Sequence read_sequence(const std::string& plan_path);
 
-/// Each run visits the positions forward, in reverse, or forward then in reverse.
+/// At each temperature (or once without), each run visits the positions forward, in reverse,
+/// or forward then in reverse.
 std::vector<Step> expand(const Sequence& s);
 
 }  // namespace accelcal::station

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "accelcal/instruments/positioner.hpp"
+#include "accelcal/instruments/sensors.hpp"
 #include "accelcal/instruments/voltmeter.hpp"
 #include "accelcal/station/sequence.hpp"
 #include "accelcal/station/station_file.hpp"
@@ -30,6 +31,13 @@ struct SequencerHooks {
   const std::atomic<bool>* stop = nullptr;        ///< set: finish the step, then stop
 };
 
+/// The station's optional instruments: a chamber for plans with temperatures, a level read at
+/// the start of each run.
+struct Environment {
+  instruments::Chamber* chamber = nullptr;
+  instruments::Level* level = nullptr;
+};
+
 struct RunOutcome {
   store::RunStatus status = store::RunStatus::running;
   std::string reason;
@@ -37,9 +45,12 @@ struct RunOutcome {
   long steps_total = 0;
 };
 
-/// Runs (or resumes) run `run_id` from its first step without readings.
+/// Runs (or resumes) run `run_id` from its first step without readings. Before the first step
+/// at each chamber set point the chamber is set and soaked (within soak_tolerance_C for soak_s);
+/// throws accelcal::Error if the plan has set points and `env` no chamber.
 RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& dmm,
                         instruments::Positioner& head, const Sequence& sequence,
-                        const StationFile& station, const SequencerHooks& hooks);
+                        const StationFile& station, const SequencerHooks& hooks,
+                        Environment env = {});
 
 }  // namespace accelcal::station

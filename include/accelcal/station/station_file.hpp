@@ -7,6 +7,7 @@
 
 #include "accelcal/instruments/positioner.hpp"
 #include "accelcal/instruments/scpi_client.hpp"
+#include "accelcal/instruments/sensors.hpp"
 #include "accelcal/instruments/transport.hpp"
 #include "accelcal/instruments/voltmeter.hpp"
 #include "accelcal/simulator/station_sim.hpp"
@@ -19,6 +20,20 @@ struct LinkSpec {
   instruments::LinkOptions link;
 };
 
+struct LevelSpec {
+  LinkSpec link;
+  instruments::ValueQuery tilt;  ///< scale converts the reply to rad
+};
+
+struct ChamberSpec {
+  LinkSpec link;
+  std::string set_command = "TEMP:SET {value}";
+  instruments::ValueQuery temperature;  ///< scale converts the reply to degC
+  double soak_tolerance_C = 0.1;        ///< soaked: within this of the set point ...
+  double soak_s = 600.0;                ///< ... for this long (station clock)
+  double soak_timeout_s = 14400.0;
+};
+
 struct StationFile {
   std::string file;
   std::string text;  ///< the file as read
@@ -29,6 +44,8 @@ struct StationFile {
   instruments::PositionerProtocol head;
   double settle_timeout_s = 120.0;  ///< longest wait for the head to report settled
   double poll_interval_s = 0.05;
+  std::optional<LevelSpec> level;      ///< read at the start of each run, when given
+  std::optional<ChamberSpec> chamber;  ///< needed by plans with temperatures_C
   std::optional<simulator::StationSimOptions> simulator;
   int simulator_port = 5025;  ///< the DMM's; the head's is the next
 };

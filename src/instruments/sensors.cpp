@@ -1,0 +1,56 @@
+#include "accelcal/instruments/sensors.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "accelcal/instruments/instrument_error.hpp"
+
+namespace accelcal::instruments {
+
+void ValueQuery::validate(const std::string& what) const {
+  if (query.empty()) throw Error(what + ": the query is empty");
+  std::regex r;
+  try {
+    r = std::regex(reply, std::regex::ECMAScript);
+  } catch (const std::regex_error& e) {
+    throw Error(what + ": reply '" + reply + "' is not a regular expression (" + e.what() + ")");
+  }
+  if (r.mark_count() < 1) {
+    throw Error(what + ": reply must capture the value in a group, e.g. '([-+0-9.eE]+)'");
+  }
+  if (!std::isfinite(scale) || scale == 0.0)
+    throw Error(what + ": scale must be a finite non-zero number");
+}
+
+QueriedValue::QueriedValue(ScpiClient& client, ValueQuery q)
+    : client_(client), q_(std::move(q)), reply_(q_.reply, std::regex::ECMAScript) {}
+
+double QueriedValue::read() {
+  return client_.query_parsed<double>(
+      q_.query, std::chrono::milliseconds(3000), [this](const std::string& reply) {
+        std::smatch m;
+        if (!std::regex_match(reply, m, reply_)) {
+          throw InstrumentError(FaultKind::garbled, client_.name(),
+                                q_.query + ": reply '" + reply.substr(0, 60) +
+                                    "' does not match the station file's pattern");
+        }
+        return parse_scpi_number(m[1].str(), client_.name()) * q_.scale;
+      });
+}
+
+Chamber::Chamber(ScpiClient& client, std::string set_command, QueriedValue temperature)
+    : client_(client), set_command_(std::move(set_command)), temperature_(std::move(temperature)) {
+  if (set_command_.find("{value}") == std::string::npos) {
+    throw Error("chamber set_command must contain {value}, got '" + set_command_ + "'");
+  }
+}
+
+void Chamber::set_point_C(double c) {
+  if (!std::isfinite(c)) throw Error("chamber: the set point is not a finite number");
+  std::string cmd = set_command_;
+  cmd.replace(cmd.find("{value}"), 7, fmt::format("{:.3f}", c));
+  client_.command(cmd);
+}
+
+}  // namespace accelcal::instruments
