@@ -83,6 +83,7 @@ int db_show(const DbArgs& a) {
   }
   j["events"] = std::move(events);
   if (const auto fit = db.result(a.run, "fit")) j["fit"] = Json::parse(*fit);
+  if (const auto budget = db.result(a.run, "budget")) j["budget"] = Json::parse(*budget);
   if (a.json) {
     std::cout << std::setw(2) << j << '\n';
     return 0;

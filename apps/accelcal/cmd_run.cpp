@@ -18,6 +18,7 @@
 #include "accelcal/station/sequencer.hpp"
 #include "accelcal/station/station_file.hpp"
 #include "accelcal/store/store.hpp"
+#include "budget_report.hpp"
 #include "commands.hpp"
 #include "fit_output.hpp"
 #include "run_data.hpp"
@@ -67,6 +68,13 @@ int analyse(store::Store& db, long run_id, const store::RunRecord& run, const Ru
   const FitReport report = fit_tumble_data(data, settings);
   const Json j = fit_report_json(data, settings, report);
   db.save_result(run_id, "fit", j.dump());
+  // The budget and the spread test where the runs are four-point tumbles (what it models).
+  bool four_point = true;
+  for (const auto& f : report.fits) four_point = four_point && f.method == "four_point";
+  if (four_point) {
+    const BudgetReport budget = evaluate_budget(plan, &data);
+    db.save_result(run_id, "budget", budget_json(plan, catalogue, budget).dump());
+  }
   if (a.json) {
     std::cout << std::setw(2) << Json{{"run_id", run_id}, {"status", "complete"}, {"fit", j}}
               << '\n';

@@ -137,6 +137,11 @@ TEST(CliStation, SeedCampaignEndToEnd) {
       EXPECT_NEAR(f["k1_mA_per_g"].get<double>(), k1, 2.0 * u) << unit << " run " << f["run"];
     }
     expect_exact_readings(db, j["run_id"].get<int>());
+    // The run's budget is stored with it: the spread test of its 8 runs is there.
+    const auto shown = json_of(
+        run_accelcal({"db", "show", std::to_string(j["run_id"].get<int>()), "--db", db, "--json"}));
+    EXPECT_EQ(shown["budget"]["runs"].size(), 8u);
+    EXPECT_FALSE(shown["budget"]["repeatability"].empty());
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
