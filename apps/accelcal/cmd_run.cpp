@@ -141,6 +141,9 @@ int run_plan(const RunArgs& a) {
     instruments::ScpiDmm dmm(dmm_client);
     instruments::AsciiPositioner head(head_client, st.head);
     const auto id = dmm.identify();
+    db.record_instrument(
+        run_id, "dmm",
+        fmt::format("{},{},{},{}", id.manufacturer, id.model, id.serial, id.firmware));
     db.add_event(run_id, "instrument",
                  fmt::format("DMM {} {} serial {} firmware {}", id.manufacturer, id.model,
                              id.serial, id.firmware));

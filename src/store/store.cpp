@@ -72,6 +72,35 @@ CREATE TABLE results (
   json TEXT NOT NULL,
   PRIMARY KEY (run_id, kind));
 )sql",
+    // 2: the entities behind a run get tables of their own; runs refer to them. Existing runs
+    // are carried over.
+    R"sql(
+CREATE TABLE units (id INTEGER PRIMARY KEY AUTOINCREMENT, serial TEXT NOT NULL UNIQUE);
+CREATE TABLE stations (
+  id INTEGER PRIMARY KEY AUTOINCREMENT, title TEXT NOT NULL, text TEXT NOT NULL UNIQUE);
+CREATE TABLE plans (
+  id INTEGER PRIMARY KEY AUTOINCREMENT, file TEXT NOT NULL, text TEXT NOT NULL UNIQUE);
+CREATE TABLE instruments (
+  run_id INTEGER NOT NULL REFERENCES runs(id),
+  role TEXT NOT NULL,
+  identity TEXT NOT NULL,
+  time_utc TEXT NOT NULL);
+ALTER TABLE runs ADD COLUMN unit_id INTEGER REFERENCES units(id);
+ALTER TABLE runs ADD COLUMN station_id INTEGER REFERENCES stations(id);
+ALTER TABLE runs ADD COLUMN plan_id INTEGER REFERENCES plans(id);
+INSERT OR IGNORE INTO units (serial) SELECT DISTINCT unit FROM runs;
+INSERT OR IGNORE INTO stations (title, text) SELECT station, station_text FROM runs;
+INSERT OR IGNORE INTO plans (file, text) SELECT plan_file, plan_text FROM runs;
+UPDATE runs SET
+  unit_id = (SELECT id FROM units WHERE serial = runs.unit),
+  station_id = (SELECT id FROM stations WHERE text = runs.station_text),
+  plan_id = (SELECT id FROM plans WHERE text = runs.plan_text);
+CREATE VIEW positions AS
+  SELECT run_id, step, repeat, angle_deg, direction, mounting, COUNT(*) AS samples,
+         AVG(output_V) AS mean_output_V, AVG(temperature_C) AS temperature_C,
+         MIN(time_utc) AS time_utc
+  FROM readings GROUP BY run_id, step;
+)sql",
 };
 static_assert(std::size(kMigrations) == kSchemaVersion);
 
@@ -244,15 +273,78 @@ int Store::schema_version() const {
 }
 
 long Store::create_run(const RunRecord& r) {
+  db_->exec("BEGIN IMMEDIATE");
+  try {
+    Statement unit(db_->handle, "INSERT OR IGNORE INTO units (serial) VALUES (?)", path_);
+    unit.bind(1, r.unit).step();
+    Statement station(db_->handle, "INSERT OR IGNORE INTO stations (title, text) VALUES (?,?)",
+                      path_);
+    station.bind(1, r.station).bind(2, r.station_text).step();
+    Statement plan(db_->handle, "INSERT OR IGNORE INTO plans (file, text) VALUES (?,?)", path_);
+    plan.bind(1, r.plan_file).bind(2, r.plan_text).step();
+    Statement s(
+        db_->handle,
+        "INSERT INTO runs (unit, station, plan_file, plan_text, station_text, "
+        "planned_readings, status, reason, started_utc, unit_id, station_id, plan_id) "
+        "VALUES (?,?,?,?,?,?,?,?,?, (SELECT id FROM units WHERE serial = ?1), "
+        "(SELECT id FROM stations WHERE text = ?5), (SELECT id FROM plans WHERE text = ?4))",
+        path_);
+    s.bind(1, r.unit).bind(2, r.station).bind(3, r.plan_file).bind(4, r.plan_text);
+    s.bind(5, r.station_text).bind(6, r.planned_readings);
+    s.bind(7, std::string(to_string(r.status)));
+    s.bind(8, r.reason).bind(9, r.started_utc.empty() ? utc_now() : r.started_utc);
+    s.step();
+    const long id = static_cast<long>(sqlite3_last_insert_rowid(db_->handle));
+    db_->exec("COMMIT");
+    return id;
+  } catch (...) {
+    sqlite3_exec(db_->handle, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+void Store::record_instrument(long run_id, const std::string& role, const std::string& identity) {
   Statement s(db_->handle,
-              "INSERT INTO runs (unit, station, plan_file, plan_text, station_text, "
-              "planned_readings, status, reason, started_utc) VALUES (?,?,?,?,?,?,?,?,?)",
-              path_);
-  s.bind(1, r.unit).bind(2, r.station).bind(3, r.plan_file).bind(4, r.plan_text);
-  s.bind(5, r.station_text).bind(6, r.planned_readings).bind(7, std::string(to_string(r.status)));
-  s.bind(8, r.reason).bind(9, r.started_utc.empty() ? utc_now() : r.started_utc);
+              "INSERT INTO instruments (run_id, role, identity, time_utc) VALUES (?,?,?,?)", path_);
+  s.bind(1, run_id).bind(2, role).bind(3, identity).bind(4, utc_now());
   s.step();
-  return static_cast<long>(sqlite3_last_insert_rowid(db_->handle));
+}
+
+std::vector<std::pair<std::string, std::string>> Store::instruments(long run_id) const {
+  Statement s(db_->handle, "SELECT role, identity FROM instruments WHERE run_id = ? ORDER BY rowid",
+              path_);
+  s.bind(1, run_id);
+  std::vector<std::pair<std::string, std::string>> out;
+  while (s.step()) out.emplace_back(s.text(0), s.text(1));
+  return out;
+}
+
+std::vector<std::string> Store::units() const {
+  Statement s(db_->handle, "SELECT serial FROM units ORDER BY id", path_);
+  std::vector<std::string> out;
+  while (s.step()) out.push_back(s.text(0));
+  return out;
+}
+
+void create_database_at_version(const std::string& path, int version) {
+  if (version < 1 || version > kSchemaVersion)
+    throw Error("no schema version " + std::to_string(version));
+  sqlite3* db = nullptr;
+  if (sqlite3_open(path.c_str(), &db) != SQLITE_OK) {
+    sqlite3_close(db);
+    throw Error("cannot create the database", SourceLocation{path, 0, 0, ""});
+  }
+  std::string sql = "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);";
+  for (int v = 0; v < version; ++v) sql += kMigrations[v];
+  sql +=
+      "INSERT INTO meta (key, value) VALUES ('schema_version', '" + std::to_string(version) + "');";
+  char* err = nullptr;
+  const int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err);
+  const std::string why = err != nullptr ? err : "";
+  sqlite3_free(err);
+  sqlite3_close(db);
+  if (rc != SQLITE_OK)
+    throw Error("cannot create the database: " + why, SourceLocation{path, 0, 0, ""});
 }
 
 void Store::add_readings(long run_id, std::span<const Reading> readings) {

@@ -104,10 +104,44 @@ TEST(Store, RefusesWhatIsNotOurs) {
     Store s(newer);
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("schema version 99, newer than this program's 1"),
+    EXPECT_NE(std::string(e.what()).find("schema version 99, newer than this program's " +
+                                         std::to_string(kSchemaVersion)),
               std::string::npos)
         << e.what();
   }
+}
+
+// A database written by the first schema is migrated on open, its runs and readings intact and
+// the new tables filled from them.
+TEST(Store, MigratesFromSchemaOne) {
+  const std::string path = fresh("v1.db");
+  create_database_at_version(path, 1);
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db,
+                         "INSERT INTO runs (unit, station, plan_file, plan_text, station_text, "
+                         "planned_readings, status, started_utc) VALUES ('SN7', 'st', 'p.toml', "
+                         "'plan text', 'station text', 2, 'complete', '2026-01-01T00:00:00Z');"
+                         "INSERT INTO readings (run_id, step, repeat, angle_deg, direction, "
+                         "mounting, sample, output_V, time_utc) VALUES (1, 0, 1, 90, 'forward', "
+                         "'oa', 0, 0.1, 't'), (1, 0, 1, 90, 'forward', 'oa', 1, 0.2, 't');",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  Store s(path);
+  EXPECT_EQ(s.schema_version(), kSchemaVersion);
+  EXPECT_EQ(s.units(), std::vector<std::string>{"SN7"});
+  EXPECT_EQ(s.readings_count(1), 2);
+  EXPECT_EQ(s.run(1)->plan_text, "plan text");
+  EXPECT_EQ(s.integrity_check(), "ok");
+  // New runs of the same unit and plan refer to the same rows.
+  RunRecord r = a_run();
+  r.unit = "SN7";
+  s.create_run(r);
+  EXPECT_EQ(s.units().size(), 1u);
+  s.record_instrument(2, "dmm", "HEWLETT-PACKARD,34401A,0,11-5-2");
+  ASSERT_EQ(s.instruments(2).size(), 1u);
+  EXPECT_EQ(s.instruments(2)[0].first, "dmm");
 }
 
 // kill -9 in the middle of writing: after reopening, the database is intact and holds whole

@@ -1,15 +1,18 @@
 // The run database: every reading committed when it is taken, so that a crash, a kill -9 or a
 // power cut loses nothing and a run resumes where it stopped. SQLite (WAL journal, full
 // synchronous commits) embedded; the schema carries its version and is migrated on open.
-// Tables: runs (the unit, station, plan text as run, planned number of readings, status),
-// readings (one row per sample; the key (run, step, sample) makes a reading taken twice
-// impossible), events (faults, retries, interruptions), results (the fit and budget as JSON).
+// Tables: units, stations and plans (each stored once, runs refer to them), runs (the unit,
+// station, plan text as run, planned number of readings, status), instruments (what answered
+// *IDN? for each run), readings (one row per sample; the key (run, step, sample) makes a reading
+// taken twice impossible), events (faults, retries, interruptions), results (the fit and the
+// budget as JSON); the view positions summarises the readings per step.
 #pragma once
 
 #include <memory>
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace accelcal::store {
@@ -51,7 +54,7 @@ struct Event {
 };
 
 /// The schema version this build writes and reads.
-inline constexpr int kSchemaVersion = 1;
+inline constexpr int kSchemaVersion = 2;
 
 class Store {
  public:
@@ -68,6 +71,7 @@ class Store {
   void set_status(long run_id, RunStatus status, const std::string& reason);
   void add_event(long run_id, const std::string& kind, const std::string& message);
   void save_result(long run_id, const std::string& kind, const std::string& json);
+  void record_instrument(long run_id, const std::string& role, const std::string& identity);
 
   std::optional<RunRecord> run(long run_id) const;
   std::vector<RunRecord> runs() const;
@@ -76,6 +80,10 @@ class Store {
   long readings_count(long run_id) const;
   std::vector<Event> events(long run_id) const;
   std::optional<std::string> result(long run_id, const std::string& kind) const;
+  /// (role, identity) of the instruments of a run, in the order recorded.
+  std::vector<std::pair<std::string, std::string>> instruments(long run_id) const;
+  /// The serial numbers of every unit with a run.
+  std::vector<std::string> units() const;
 
   /// PRAGMA integrity_check: "ok" or the problems found.
   std::string integrity_check() const;
@@ -87,6 +95,9 @@ class Store {
   std::unique_ptr<Db> db_;
   std::string path_;
 };
+
+/// For testing migrations: an empty database at an older schema `version`.
+void create_database_at_version(const std::string& path, int version);
 
 /// Now, as ISO 8601 UTC with milliseconds (2026-12-13T15:52:21.123Z).
 std::string utc_now();
