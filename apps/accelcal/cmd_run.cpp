@@ -148,9 +148,10 @@ int run_plan(const RunArgs& a) {
                  fmt::format("DMM {} {} serial {} firmware {}", id.manufacturer, id.model,
                              id.serial, id.firmware));
     // The level and the chamber, when the station has them, each on a link of its own.
-    std::unique_ptr<instruments::Transport> level_link, chamber_link;
-    std::unique_ptr<instruments::ScpiClient> level_client, chamber_client;
+    std::unique_ptr<instruments::Transport> level_link, chamber_link, thermometer_link;
+    std::unique_ptr<instruments::ScpiClient> level_client, chamber_client, thermometer_client;
     std::optional<instruments::Level> level;
+    std::optional<instruments::Thermometer> thermometer;
     std::optional<instruments::Chamber> chamber;
     station::Environment env;
     if (st.level) {
@@ -159,6 +160,13 @@ int run_plan(const RunArgs& a) {
           std::make_unique<instruments::ScpiClient>(*level_link, "level", st.level->link.link);
       level.emplace(instruments::QueriedValue(*level_client, st.level->tilt));
       env.level = &*level;
+    }
+    if (st.thermometer) {
+      thermometer_link = station::open_link(st.thermometer->link);
+      thermometer_client = std::make_unique<instruments::ScpiClient>(
+          *thermometer_link, "thermometer", st.thermometer->link.link);
+      thermometer.emplace(instruments::QueriedValue(*thermometer_client, st.thermometer->tilt));
+      env.thermometer = &*thermometer;
     }
     if (st.chamber) {
       chamber_link = station::open_link(st.chamber->link);

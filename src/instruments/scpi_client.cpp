@@ -18,7 +18,7 @@ ScpiClient::ScpiClient(Transport& link, std::string name, LinkOptions options)
   options_.validate();
 }
 
-void ScpiClient::recover(const std::string& /*why*/) {
+void ScpiClient::recover() {
   ++recovered_;
   // Reopen the link; if the instrument is not back yet, the next attempt reports it.
   for (int i = 0; i < 3; ++i) {
@@ -38,7 +38,7 @@ void ScpiClient::command(std::string_view text) {
       return;
     } catch (const InstrumentError& e) {
       if (!is_transient(e.kind()) || attempt >= options_.retries) throw;
-      recover(e.what());
+      recover();
     }
   }
 }

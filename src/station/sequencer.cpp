@@ -147,9 +147,12 @@ RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& d
       if (stopping(hooks)) return interrupted("interrupted", "stopped by the operator");
       const double head_deg = head.position_deg();
       const std::vector<double> values = dmm.read();
-      const std::optional<double> temperature =
-          env.chamber != nullptr ? std::optional<double>(env.chamber->temperature_C())
-                                 : std::nullopt;
+      std::optional<double> temperature;
+      if (env.thermometer != nullptr) {
+        temperature = env.thermometer->temperature_C();
+      } else if (env.chamber != nullptr) {
+        temperature = env.chamber->temperature_C();
+      }
       const std::string now = store::utc_now();
       std::vector<store::Reading> readings;
       for (std::size_t i = 0; i < values.size(); ++i) {

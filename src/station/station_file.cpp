@@ -190,7 +190,7 @@ StationFile parse_station_file(const std::string& text, const std::string& file)
   TomlReader rd(file);
   const toml::table root = rd.parse(text);
   rd.allow_only(root, "the station file",
-                {"title", "dmm", "positioner", "level", "chamber", "simulator"});
+                {"title", "dmm", "positioner", "level", "thermometer", "chamber", "simulator"});
   StationFile s;
   s.file = file;
   s.text = text;
@@ -273,6 +273,14 @@ StationFile parse_station_file(const std::string& text, const std::string& file)
                   {"tcp", "serial", "baud", "data_bits", "parity", "stop_bits", "hardware_flow",
                    "timeout_ms", "retries", "query", "reply", "scale"});
     s.level = LevelSpec{read_link(rd, l, "level"), value_query(l, "level", "TILT?")};
+  }
+  if (const toml::node* tn = root.get("thermometer")) {
+    const toml::table& t = rd.table(*tn, "thermometer");
+    rd.allow_only(t, "thermometer",
+                  {"tcp", "serial", "baud", "data_bits", "parity", "stop_bits", "hardware_flow",
+                   "timeout_ms", "retries", "query", "reply", "scale"});
+    s.thermometer =
+        LevelSpec{read_link(rd, t, "thermometer"), value_query(t, "thermometer", "TEMP?")};
   }
   if (const toml::node* cn = root.get("chamber")) {
     const toml::table& c = rd.table(*cn, "chamber");

@@ -4,7 +4,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
+#include <signal.h>
 #include <sys/socket.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -192,6 +194,32 @@ TEST(CliStation, KillNineAndResume) {
   const auto resumed = run_accelcal({"run", "--resume", "1", "--db", db, "--json"});
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   EXPECT_EQ(json_of(resumed)["status"], "complete");
+  expect_exact_readings(db, 1);
+}
+
+// Ctrl-C (SIGINT) finishes the step in hand and stops: exit status 1, the run interrupted with
+// the reason, and resumable to exactly the planned readings.
+TEST(CliStation, CtrlCStopsCleanly) {
+  const std::string db = temp_path("sigint.db");
+  SimStation s("001", "sigint");
+  ASSERT_TRUE(s.server);
+  {
+    Background run({"run", source_path("examples/station/campaign-001.toml"), "--station",
+                    s.station_file, "--db", db},
+                   temp_path("sigint-run.log"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1200));
+    ::kill(run.pid(), SIGINT);
+    const int status = run.wait(20.0);
+    ASSERT_NE(status, -1) << "the run did not stop on SIGINT";
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 1);
+  }
+  const auto shown = json_of(run_accelcal({"db", "show", "1", "--db", db, "--json"}));
+  EXPECT_EQ(shown["status"], "interrupted");
+  EXPECT_EQ(shown["reason"], "stopped by the operator");
+  EXPECT_EQ(shown["readings"].get<int>() % 10, 0);
+  const auto resumed = run_accelcal({"run", "--resume", "1", "--db", db, "--json"});
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
   expect_exact_readings(db, 1);
 }
 

@@ -43,7 +43,8 @@ class ScpiClient {
   int faults_recovered() const { return recovered_; }
 
  private:
-  void recover(const std::string& why);
+  /// Reopens the link after a transient fault (counted in faults_recovered()).
+  void recover();
 
   Transport& link_;
   std::string name_;
@@ -60,7 +61,7 @@ T ScpiClient::query_parsed(std::string_view text, std::chrono::milliseconds time
       return parse(link_.read_line(timeout));
     } catch (const InstrumentError& e) {
       if (!is_transient(e.kind()) || attempt >= options_.retries) throw;
-      recover(e.what());
+      recover();
     }
   }
 }

@@ -32,10 +32,11 @@ struct SequencerHooks {
 };
 
 /// The station's optional instruments: a chamber for plans with temperatures, a level read at
-/// the start of each run.
+/// the start of each run, a thermometer read at every step.
 struct Environment {
   instruments::Chamber* chamber = nullptr;
   instruments::Level* level = nullptr;
+  instruments::Thermometer* thermometer = nullptr;  ///< preferred to the chamber's reading
 };
 
 struct RunOutcome {

@@ -20,9 +20,10 @@ struct LinkSpec {
   instruments::LinkOptions link;
 };
 
+/// A link and one queried value: the level (scale to rad) or a thermometer (to degC).
 struct LevelSpec {
   LinkSpec link;
-  instruments::ValueQuery tilt;  ///< scale converts the reply to rad
+  instruments::ValueQuery tilt;  ///< the value; for a thermometer, the temperature
 };
 
 struct ChamberSpec {
@@ -44,7 +45,9 @@ struct StationFile {
   instruments::PositionerProtocol head;
   double settle_timeout_s = 120.0;  ///< longest wait for the head to report settled
   double poll_interval_s = 0.05;
-  std::optional<LevelSpec> level;      ///< read at the start of each run, when given
+  std::optional<LevelSpec> level;  ///< read at the start of each run, when given
+  /// A thermometer on the unit, read at every step (else the chamber's own reading is kept).
+  std::optional<LevelSpec> thermometer;
   std::optional<ChamberSpec> chamber;  ///< needed by plans with temperatures_C
   std::optional<simulator::StationSimOptions> simulator;
   int simulator_port = 5025;  ///< the DMM's; the head's is the next
