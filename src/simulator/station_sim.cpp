@@ -93,8 +93,11 @@ double StationSim::head_true_angle_deg_locked(double t) {
     angle = from_deg_ + dir * h.rate_deg_per_s * (t - move_start_s_);
   } else {
     const double since = t - move_start_s_ - travel;
-    angle = target_deg_ +
-            (h.settle_s > 0.0 ? dir * h.overshoot_deg * std::exp(-since / h.settle_s) : 0.0);
+    // A move overshoots and settles back; a head that has not moved does neither.
+    const bool moved = travel > 0.0;
+    angle =
+        target_deg_ +
+        (moved && h.settle_s > 0.0 ? dir * h.overshoot_deg * std::exp(-since / h.settle_s) : 0.0);
   }
   double error_arcsec = 0.0;
   const double th = units::deg_to_rad(angle);
@@ -158,8 +161,14 @@ double StationSim::dmm_read_V(double range_V, double nplc) {
                         (noise_g + drift_g) * k1 * options_.resistance_ohm;
   const DmmSim& d = options_.dmm;
   const double range = dmm_range_for(range_V);
-  double v =
-      v_true * (1.0 + d.gain_error) + d.offset_V + d.noise_V_at_1plc / std::sqrt(nplc) * n(rng_);
+  double gain = d.gain_error, offset = d.offset_V;
+  for (const auto& e : d.range_errors) {
+    if (std::abs(e.range_V - range) <= 1e-12 * range) {
+      gain = e.gain_error;
+      offset = e.offset_V;
+    }
+  }
+  double v = v_true * (1.0 + gain) + offset + d.noise_V_at_1plc / std::sqrt(nplc) * n(rng_);
   if (std::abs(v) > 1.2 * range) return v > 0 ? 9.9e37 : -9.9e37;
   const double step = range * std::pow(10.0, -std::floor(d.resolution_digits));
   v = std::round(v / step) * step;

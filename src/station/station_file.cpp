@@ -165,10 +165,24 @@ simulator::StationSimOptions read_simulator(const TomlReader& rd, const toml::ta
     const std::string dp = "simulator.dmm";
     const toml::table& d = rd.table(*dn, dp);
     rd.allow_only(d, dp,
-                  {"identity", "gain_ppm", "offset_uV", "noise_uV_at_1plc", "resolution_digits"});
+                  {"identity", "gain_ppm", "offset_uV", "range_errors", "noise_uV_at_1plc",
+                   "resolution_digits"});
     if (d.contains("identity")) o.dmm.identity = rd.string(d, "identity", dp);
     if (auto v = rd.optional_number(d, "gain_ppm", dp)) o.dmm.gain_error = *v * 1e-6;
     if (auto v = rd.optional_number(d, "offset_uV", dp)) o.dmm.offset_V = *v * 1e-6;
+    if (const toml::node* re = d.get("range_errors")) {
+      const toml::array* a = re->as_array();
+      if (a == nullptr) rd.fail(*re, dp + ".range_errors", "range_errors must be a list");
+      for (const toml::node& k : *a) {
+        const toml::array* e = k.as_array();
+        if (e == nullptr || e->size() != 3 || !(*e)[0].is_number() || !(*e)[1].is_number() ||
+            !(*e)[2].is_number() || !(*(*e)[0].value<double>() > 0.0)) {
+          rd.fail(k, dp + ".range_errors", "each entry is [range_V, gain_ppm, offset_uV]");
+        }
+        o.dmm.range_errors.push_back({*(*e)[0].value<double>(), *(*e)[1].value<double>() * 1e-6,
+                                      *(*e)[2].value<double>() * 1e-6});
+      }
+    }
     if (d.contains("noise_uV_at_1plc")) {
       o.dmm.noise_V_at_1plc = rd.non_negative(d, "noise_uV_at_1plc", dp) * 1e-6;
     }

@@ -65,6 +65,24 @@ TEST(SimServer, DmmReadsTheUnitAtTheHeadsAngle) {
   EXPECT_NEAR(mean, station.true_output_V(90.0, 23.0), 1e-6);
 }
 
+// The simulated DMM's errors: the global gain and offset, or a range's own where it has them;
+// without noise a reading is exactly v (1 + gain) + offset, to the resolution.
+TEST(SimStation, DmmErrorsPerRange) {
+  simulator::StationSimOptions o = seed_like_station();
+  o.unit.white_noise_g = 0.0;
+  o.dmm.noise_V_at_1plc = 0.0;
+  o.dmm.resolution_digits = 12.0;
+  o.dmm.gain_error = 20e-6;
+  o.dmm.offset_V = 3e-6;
+  o.dmm.range_errors = {{1.0, 100e-6, -5e-6}};
+  simulator::StationSim station(o);
+  const double v = station.true_output_V(0.0, 23.0);
+  EXPECT_NEAR(station.dmm_read_V(1.0, 10.0), v * (1 + 100e-6) - 5e-6, 1e-11);
+  EXPECT_NEAR(station.dmm_read_V(10.0, 10.0), v * (1 + 20e-6) + 3e-6, 1e-10);
+  EXPECT_EQ(station.dmm_range_for(0.5), 1.0);
+  EXPECT_EQ(station.dmm_range_for(2.0), 10.0);
+}
+
 // A command the instrument does not know shows in its error queue, and check_errors says so.
 TEST(SimServer, ErrorQueueIsReported) {
   simulator::StationSim station(seed_like_station());

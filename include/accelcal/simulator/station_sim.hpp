@@ -44,8 +44,15 @@ struct HeadSim {
 
 struct DmmSim {
   std::string identity = "HEWLETT-PACKARD,34401A,0,11-5-2";
-  double gain_error = 0.0;  ///< relative
+  double gain_error = 0.0;  ///< relative, on every range without its own
   double offset_V = 0.0;
+  /// Errors of particular ranges: (range_V, gain_error, offset_V), overriding the above there.
+  struct RangeError {
+    double range_V;
+    double gain_error;
+    double offset_V;
+  };
+  std::vector<RangeError> range_errors;
   double noise_V_at_1plc = 1e-6;  ///< reading noise at 1 NPLC; falls as 1/sqrt(NPLC)
   double resolution_digits = 6.5;
   std::vector<double> ranges_V{0.1, 1.0, 10.0, 100.0, 1000.0};
