@@ -56,8 +56,10 @@ int run_curvefit(const CurvefitArgs& a) {
       }
     }
   }
-  const auto f = u ? fit::fit_polynomial(x, y, a.degree, std::span<const double>(*u))
-                   : fit::fit_polynomial(x, y, a.degree);
+  const auto f = about_file(a.file, [&] {
+    return u ? fit::fit_polynomial(x, y, a.degree, std::span<const double>(*u))
+             : fit::fit_polynomial(x, y, a.degree);
+  });
   if (a.json) {
     nlohmann::ordered_json coefficients = nlohmann::ordered_json::array();
     for (std::size_t j = 0; j < f.coefficients.size(); ++j) {

@@ -54,8 +54,10 @@ int run_uncertainty(const UncertaintyArgs& a) {
   if (a.sort == "share") options.sort = uncertainty::PropagationOptions::Sort::share;
   if (a.sort == "file") options.sort = uncertainty::PropagationOptions::Sort::file;
 
-  const auto result = uncertainty::propagate(model.inputs, model.correlations, model.function(),
-                                             model.output_names(), model.output_units(), options);
+  const auto result = about_file(a.file, [&] {
+    return uncertainty::propagate(model.inputs, model.correlations, model.function(),
+                                  model.output_names(), model.output_units(), options);
+  });
   std::optional<uncertainty::MonteCarloResult> mc;
   if (a.mc_trials || a.mc_adaptive) {
     uncertainty::MonteCarloOptions mo;

@@ -87,13 +87,40 @@ SourceLocation CsvTable::where(const CsvRow& row, std::size_t index) const {
   return loc;
 }
 
+namespace {
+
+// Reads one line, refusing one longer than `limit` bytes without holding more than that: a
+// binary or runaway file is reported at its line instead of filling memory.
+bool read_line(std::istream& in, std::string& line, std::size_t limit, const std::string& file,
+               std::size_t line_no) {
+  line.clear();
+  std::streambuf* buf = in.rdbuf();
+  bool any = false;
+  for (int c = buf->sbumpc(); c != std::char_traits<char>::eof(); c = buf->sbumpc()) {
+    any = true;
+    if (c == '\n') return true;
+    if (line.size() >= limit) {
+      throw Error("line is longer than " + std::to_string(limit >> 20) +
+                      " MiB: this is not a CSV file of readings (a binary file, or line ends "
+                      "missing?)",
+                  SourceLocation{file, line_no, 0, ""});
+    }
+    line.push_back(static_cast<char>(c));
+  }
+  return any;
+}
+
+constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;
+
+}  // namespace
+
 CsvTable read_csv(std::istream& in, const std::string& file_name) {
   CsvTable table;
   table.file = file_name;
   std::string line;
   std::size_t line_no = 0;
   bool have_header = false;
-  while (std::getline(in, line)) {
+  while (read_line(in, line, kMaxLineBytes, file_name, line_no + 1)) {
     ++line_no;
     std::string_view view(line);
     if (line_no == 1 && view.starts_with("\xEF\xBB\xBF")) view.remove_prefix(3);

@@ -3,7 +3,8 @@
 //
 // Accepted: a UTF-8 byte-order mark, LF or CRLF line ends, blank lines, lines whose first
 // character is '#' (comments), double-quoted fields with "" as an escaped quote (a quoted field
-// may not span lines). Whitespace around a field is trimmed.
+// may not span lines). Whitespace around a field is trimmed. A line longer than 1 MiB is refused
+// (without reading it whole).
 #pragma once
 
 #include <cstddef>
