@@ -5,13 +5,18 @@
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <signal.h>
+#include <sys/mount.h>
 #include <sys/socket.h>
+#include <sys/statvfs.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -217,6 +222,46 @@ TEST(CliStation, CtrlCStopsCleanly) {
   const auto shown = json_of(run_accelcal({"db", "show", "1", "--db", db, "--json"}));
   EXPECT_EQ(shown["status"], "interrupted");
   EXPECT_EQ(shown["reason"], "stopped by the operator");
+  EXPECT_EQ(shown["readings"].get<int>() % 10, 0);
+  const auto resumed = run_accelcal({"run", "--resume", "1", "--db", db, "--json"});
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  expect_exact_readings(db, 1);
+}
+
+// A full disk: the database on a small tmpfs almost filled by another file. The run stops with
+// a clear message, exit status 1, its readings intact; with space freed, --resume completes it.
+// Needs the right to mount a tmpfs (root on the project's machines); skipped, saying so, where
+// that is refused.
+TEST(CliStation, FullDiskStopsCleanlyAndResumes) {
+  const std::filesystem::path dir = std::filesystem::path(temp_path("small-disk"));
+  std::filesystem::create_directories(dir);
+  if (::mount("tmpfs", dir.c_str(), "tmpfs", 0, "size=4m") != 0) {
+    GTEST_SKIP() << "cannot mount a tmpfs here: " << std::strerror(errno);
+  }
+  struct Unmount {
+    std::string d;
+    ~Unmount() { ::umount2(d.c_str(), MNT_DETACH); }
+  } unmount{dir.string()};
+  struct statvfs fs {};
+  ASSERT_EQ(::statvfs(dir.c_str(), &fs), 0);
+  const auto free_bytes = static_cast<std::size_t>(fs.f_bavail) * fs.f_frsize;
+  const std::string filler = (dir / "filler").string();
+  {
+    std::ofstream f(filler, std::ios::binary);
+    const std::string block(4096, 'x');
+    for (std::size_t n = 0; n + 4096 + 320 * 1024 < free_bytes; n += 4096) f << block;
+  }
+  const std::string db = (dir / "run.db").string();
+  SimStation s("001", "full-disk");
+  ASSERT_TRUE(s.server);
+  const auto r = run_accelcal({"run", source_path("examples/station/campaign-001.toml"),
+                               "--station", s.station_file, "--db", db});
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("the disk is full: free space, then resume the run"));
+  std::filesystem::remove(filler);
+  const auto shown = json_of(run_accelcal({"db", "show", "1", "--db", db, "--json"}));
+  std::cout << "[ full disk ] " << shown["readings"] << " readings stored when the disk filled\n";
+  EXPECT_GT(shown["readings"].get<int>(), 0);
   EXPECT_EQ(shown["readings"].get<int>() % 10, 0);
   const auto resumed = run_accelcal({"run", "--resume", "1", "--db", db, "--json"});
   ASSERT_EQ(resumed.status, 0) << resumed.err;
