@@ -190,7 +190,7 @@ int run_plan(const RunArgs& a) {
     outcome = station::run_sequence(db, run_id, dmm, head, sequence, st, hooks, env);
     if (terminal) std::cerr << '\n';
   } catch (const instruments::InstrumentError& e) {
-    // The link could not be opened at all: nothing was measured in this session.
+    // The link could not be opened at all: nothing was measured this time.
     db.add_event(run_id, "fault", e.what());
     db.set_status(run_id, store::RunStatus::interrupted, e.what());
     outcome.status = store::RunStatus::interrupted;

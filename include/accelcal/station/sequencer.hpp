@@ -22,8 +22,8 @@ struct Progress {
   long total = 0;
   long repeat = 0;
   double angle_deg = 0.0;
-  double elapsed_s = 0.0;  ///< this session's
-  double eta_s = 0.0;      ///< from this session's pace
+  double elapsed_s = 0.0;  ///< since this start or resume
+  double eta_s = 0.0;      ///< at the pace since this start or resume
 };
 
 struct SequencerHooks {
