@@ -86,7 +86,8 @@ int run_curvefit(const CurvefitArgs& a) {
         {"coefficients", std::move(coefficients)},
         {"covariance", std::move(cov)},
         {"residual_std", f.residual_std},
-        {"condition", f.condition}};
+        {"condition", f.condition},
+        {"warnings", f.warnings}};
     std::cout << std::setw(2) << j << '\n';
     return f.usable ? 0 : 1;
   }
@@ -110,6 +111,7 @@ int run_curvefit(const CurvefitArgs& a) {
       "\n  n = {}, dof = {}, residual standard deviation = {:.6g}, condition of the "
       "scaled design = {:.3g}\n",
       x.size(), f.dof, f.residual_std, f.condition);
+  for (const auto& w : f.warnings) std::cout << "  warning: " << w << '\n';
   return 0;
 }
 

@@ -105,6 +105,12 @@ int run_fit(const FitArgs& a) {
   print_uncertainty_table(std::cout, report);
   std::cout << "\nRepeatability per unit (Type A, s with divisor n − 1, JCGM 100 4.2):\n";
   print_summary_table(std::cout, report);
+  for (const auto& f : report.fits) {
+    if (!f.n_position) continue;
+    for (const auto& w : f.n_position->warnings) {
+      std::cout << "\nUnit " << f.unit << " run " << f.run << ": warning: " << w << '\n';
+    }
+  }
   bool any_four = false;
   for (const auto& f : report.fits) {
     any_four = any_four || f.method == "four_point";

@@ -66,6 +66,8 @@ Json fit_json(const RunFit& f) {
     j["combinations"] = n.combinations;
     j["not_identified"] = n.not_identified;
     j["positions"] = n.positions;
+    j["condition_number"] = n.condition;
+    j["warnings"] = n.warnings;
     j["dof"] = n.dof;
     j["residual_std_uA"] = n.residual_std_A * 1e6;
     Json res = Json::array();

@@ -7,6 +7,7 @@
 
 #include "accelcal/core/check.hpp"
 #include "accelcal/core/units.hpp"
+#include "accelcal/fit/polynomial.hpp"
 
 namespace accelcal::fit {
 
@@ -167,6 +168,11 @@ NPositionResult fit_n_position(std::span<const double> angles_deg,
   }
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
   const Eigen::VectorXd beta = qr.solve(y).cwiseQuotient(norms);
+  {
+    const Eigen::VectorXd d = qr.matrixR().diagonal().head(static_cast<Eigen::Index>(p)).cwiseAbs();
+    r.condition = d.maxCoeff() / d.minCoeff();
+    if (auto w = conditioning_warning(r.condition); !w.empty()) r.warnings.push_back(w);
+  }
   const double k1 = beta(0);
   if (!(std::abs(k1) > 0.0)) {
     r.reason = "K1 came out zero: the outputs do not follow the input acceleration";

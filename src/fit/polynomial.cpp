@@ -65,6 +65,7 @@ PolynomialFit fit_polynomial(std::span<const double> x, std::span<const double> 
   const long double rmax = r.diagonal().cwiseAbs().maxCoeff();
   const long double rmin = r.diagonal().cwiseAbs().minCoeff();
   f.condition = static_cast<double>(rmax / rmin);
+  if (auto w = conditioning_warning(f.condition); !w.empty()) f.warnings.push_back(w);
   // (A^T A)^-1 = P R^-1 R^-T P^T for the scaled design.
   const MatrixL rinv = r.template triangularView<Eigen::Upper>().solve(
       MatrixL::Identity(static_cast<Eigen::Index>(p), static_cast<Eigen::Index>(p)));
@@ -100,6 +101,14 @@ PolynomialFit fit_polynomial(std::span<const double> x, std::span<const double> 
   }
   f.usable = true;
   return f;
+}
+
+std::string conditioning_warning(double condition) {
+  if (!(condition > kIllConditioned)) return "";
+  return "the design is ill-conditioned (condition number " + format_number(condition) +
+         " after column scaling): the coefficients may have lost about " +
+         std::to_string(static_cast<int>(std::log10(condition))) +
+         " significant digits; choose points that separate the terms better, or fewer terms";
 }
 
 double log_relative_error(double value, double certified) {

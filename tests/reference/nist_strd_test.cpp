@@ -39,6 +39,7 @@ void check(const std::string& name, int degree) {
   const auto cert = read_columns(dir + name + "_certified.csv", 2, 1);
   const auto f = fit_polynomial(data[0], data[1], degree);
   ASSERT_TRUE(f.usable) << f.reason;
+  EXPECT_TRUE(f.warnings.empty()) << name << ": " << f.warnings.front();  // none is flagged
   ASSERT_EQ(f.coefficients.size(), cert[0].size());
   for (std::size_t j = 0; j < cert[0].size(); ++j) {
     const double lre_b = log_relative_error(f.coefficients[j], cert[0][j]);
@@ -60,6 +61,20 @@ TEST(NistStrd, Wampler1) {
 }
 TEST(NistStrd, Wampler2) {
   check("wampler2", 5);
+}
+
+// Points bunched far from the origin (x = 1000 .. 1000.009) make x, x^2, x^3 nearly the same
+// column even after scaling: the fit is flagged as having lost significance.
+TEST(PolynomialGuard, BunchedPointsAreFlagged) {
+  std::vector<double> x, y;
+  for (int i = 0; i < 10; ++i) {
+    x.push_back(1000.0 + 0.001 * i);
+    y.push_back(1.0 + 2.0 * x.back());
+  }
+  const auto f = fit_polynomial(x, y, 3);
+  EXPECT_GT(f.condition, kIllConditioned);
+  ASSERT_EQ(f.warnings.size(), 1u);
+  EXPECT_NE(f.warnings[0].find("significant digits"), std::string::npos);
 }
 
 }  // namespace

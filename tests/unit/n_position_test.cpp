@@ -7,6 +7,7 @@
 
 #include "accelcal/core/error.hpp"
 #include "accelcal/fit/n_position.hpp"
+#include "accelcal/fit/polynomial.hpp"
 #include "tumble_simulation.hpp"
 
 namespace accelcal::fit {
@@ -215,6 +216,31 @@ TEST(NPosition, BothMountingsTogether) {
     EXPECT_NE(std::string(e.what()).find("Kio needs the pa mounting"), std::string::npos)
         << e.what();
   }
+}
+
+// Positions bunched within a few degrees barely separate K2 from K0 and K1: the fit is made, and
+// flagged, not printed as if exact. A tumble over the full circle is not flagged.
+TEST(NPosition, IllConditionedDesignIsFlagged) {
+  Coefficients c;
+  c.k1_A_per_g = 1e-3;
+  std::vector<double> angles, currents;
+  for (int k = 0; k < 8; ++k) {
+    angles.push_back(88.0 + 0.5 * k);
+    currents.push_back(
+        testing::current_at(c, Mounting::output_axis_along_head, angles.back(), 0.0, 1.0));
+  }
+  NPositionOptions o;
+  o.terms = {Term::k1, Term::k0, Term::k2, Term::k3, Term::delta_o};
+  o.rank_tolerance = 1e-12;
+  const auto r = fit_n_position(angles, currents, o);
+  EXPECT_GT(r.condition, kIllConditioned);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("the design is ill-conditioned"), std::string::npos);
+  const auto good =
+      simulate(testing::standards_notes_case(), Mounting::output_axis_along_head, 12, 0.0, 1.0);
+  const auto ok = fit_n_position(good.angles_deg, good.current_A, {});
+  EXPECT_LT(ok.condition, 100.0);
+  EXPECT_TRUE(ok.warnings.empty());
 }
 
 TEST(NPosition, BadInput) {

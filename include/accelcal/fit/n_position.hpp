@@ -74,6 +74,8 @@ struct NPositionResult {
   std::vector<double> residual_harmonics_A;
   /// The covariance of the reported terms (in their units); empty without residual dof.
   Eigen::MatrixXd covariance;
+  double condition = 0.0;             ///< of the column-scaled design of the kept terms
+  std::vector<std::string> warnings;  ///< e.g. an ill-conditioned design
 
   const FittedTerm* find(Term t) const;
 };

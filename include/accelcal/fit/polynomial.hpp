@@ -26,7 +26,16 @@ struct PolynomialFit {
   std::size_t dof = 0;            ///< n - (degree + 1)
   bool weighted = false;          ///< standard uncertainties of y were given
   double condition = 0.0;         ///< estimate of the scaled design's condition number
+  /// Results that may have lost significance say so here (e.g. an ill-conditioned design).
+  std::vector<std::string> warnings;
 };
+
+/// Designs whose column-scaled condition number exceeds this (half the digits of a double) are
+/// flagged in the fit's warnings.
+inline constexpr double kIllConditioned = 1e8;
+
+/// The warning for a design of condition number `condition` (empty below kIllConditioned).
+std::string conditioning_warning(double condition);
 
 /// Fits a polynomial of `degree` (0 to 20) to (x, y). `u_y`, when given, holds the standard
 /// uncertainty of each y (weights 1/u^2; all > 0). Throws accelcal::Error for mismatched or
