@@ -12,6 +12,8 @@ endif()
 
 option(ACCELCAL_BUILD_TESTS "Build the test suite" ON)
 option(ACCELCAL_BUILD_BENCH "Build the benchmarks" ON)
+option(ACCELCAL_BUILD_FUZZ "Build the libFuzzer targets (clang)" OFF)
+option(ACCELCAL_WERROR "Treat warnings as errors" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(AccelcalModule)
@@ -27,6 +29,9 @@ find_package(SQLite3 REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(apps/accelcal)
+if(ACCELCAL_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(ACCELCAL_BUILD_TESTS)
   enable_testing()

@@ -2,7 +2,10 @@
 # One library target per module, aliased accelcal::NAME. A module may use only the
 # modules it names, so the build enforces the direction of dependencies.
 function(accelcal_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Werror)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+  if(ACCELCAL_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
   # GCC 12 at -O3 reports -Wrestrict inside libstdc++ for ordinary std::string concatenation
   # (GCC bug 105329, a false positive); it says nothing about our code.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

@@ -141,7 +141,7 @@ int run_allan(const AllanArgs& a) {
   const auto kind = a.kind == "mdev"     ? stats::AllanKind::mdev
                     : a.kind == "totdev" ? stats::AllanKind::totdev
                                          : stats::AllanKind::oadev;
-  const auto m = factors(a, y.size(), kind);
+  const auto m = about_file(a.file, [&] { return factors(a, y.size(), kind); });
   std::vector<stats::AllanPoint> points;
   stats::AllanOptions options;
   options.noise_alpha = a.noise_alpha;

@@ -152,6 +152,9 @@ void confidence(AllanPoint& p) {
 }  // namespace
 
 std::vector<std::size_t> allan_factors(const std::string& spacing, std::size_t n, AllanKind kind) {
+  if (n < 3) {
+    throw Error("an Allan deviation needs at least 3 samples, got " + std::to_string(n));
+  }
   // The largest factor each kind allows: oadev and totdev need N >= 2m + 1 (of rate samples),
   // mdev N >= 3m.
   const std::size_t max_m = kind == AllanKind::mdev ? n / 3 : (n - 1) / 2;

@@ -138,6 +138,8 @@ TEST(Allan, BadInput) {
   EXPECT_THROW(allan_deviation(gap, 1.0, AllanKind::oadev, one), Error);
   EXPECT_THROW(allan_deviation(y, 0.0, AllanKind::oadev, one), Error);
   EXPECT_THROW(allan_factors("weekly", 100, AllanKind::oadev), Error);
+  EXPECT_THROW(allan_factors("octave", 0, AllanKind::oadev), Error);  // (n - 1) / 2 would wrap
+  EXPECT_THROW(allan_factors("octave", 2, AllanKind::totdev), Error);
 }
 
 }  // namespace

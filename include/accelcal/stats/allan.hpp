@@ -39,7 +39,8 @@ struct AllanOptions {
   void validate() const;
 };
 
-/// Averaging factors: octave (1, 2, 4, ...), decade (1, 2, 5, 10, 20, 50, ...), or all.
+/// Averaging factors: octave (1, 2, 4, ...), decade (1, 2, 5, 10, 20, 50, ...), or all. Throws
+/// accelcal::Error for fewer than 3 samples or an unknown spacing.
 std::vector<std::size_t> allan_factors(const std::string& spacing, std::size_t n_samples,
                                        AllanKind kind);
 
