@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: all run test deps configure build format clean
+.PHONY: all run test test-sanitizers fuzz deps configure build format clean
 
 all: build
 
@@ -22,8 +22,34 @@ run: build
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
+# The whole suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer (any report
+# fails the test that caused it); the benchmarks are left out. Warnings are not errors here:
+# GCC's flow analysis under instrumentation reports false ones in libstdc++ (std::regex); the
+# Release build keeps -Werror.
+SAN_DIR ?= build-sanitizers
+SAN_FLAGS = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+test-sanitizers: deps
+	@cmake -S . -B $(SAN_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACCELCAL_BUILD_BENCH=OFF \
+	  -DACCELCAL_WERROR=OFF \
+	  -DCMAKE_CXX_FLAGS="$(SAN_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SAN_FLAGS)" >/dev/null
+	@cmake --build $(SAN_DIR) -j $(JOBS)
+	@cd $(SAN_DIR) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS)
+
+# The libFuzzer targets (clang), each run FUZZ_SECONDS on a seed corpus of the project's files.
+FUZZ_DIR ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_FLAGS = -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g -O1
+fuzz: deps
+	@CC=clang CXX=clang++ cmake -S . -B $(FUZZ_DIR) -G Ninja -DCMAKE_BUILD_TYPE=None \
+	  -DACCELCAL_BUILD_FUZZ=ON -DACCELCAL_BUILD_TESTS=OFF -DACCELCAL_BUILD_BENCH=OFF \
+	  -DACCELCAL_WERROR=OFF -DCMAKE_CXX_FLAGS="$(FUZZ_FLAGS)" >/dev/null
+	@cmake --build $(FUZZ_DIR) -j $(JOBS) --target fuzz_tumble_csv fuzz_model_file \
+	  fuzz_station_files fuzz_scpi fuzz_allan
+	@scripts/run-fuzz $(FUZZ_DIR) $(FUZZ_SECONDS)
+
 format:
 	@scripts/check-format --fix
 
 clean:
-	rm -rf $(BUILD_DIR)
+	rm -rf $(BUILD_DIR) $(SAN_DIR) $(FUZZ_DIR)
