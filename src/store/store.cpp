@@ -232,14 +232,24 @@ Store::Store(const std::string& path) : db_(std::make_unique<Db>()), path_(path)
     throw Error("cannot open the database: " + why, SourceLocation{path, 0, 0, ""});
   }
   sqlite3_busy_timeout(db_->handle, 10000);
+  try {
+    open_schema();
+  } catch (...) {
+    // A constructor that throws runs no destructor: the connection is closed here.
+    sqlite3_close(db_->handle);
+    db_->handle = nullptr;
+    throw;
+  }
+}
+
+void Store::open_schema() {
+  const std::string& path = path_;
   // WAL: readers do not block the writer; synchronous FULL: a committed reading survives a
   // power cut, not only a crash of the program.
   try {
     db_->exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL; PRAGMA foreign_keys=ON;");
     db_->exec("CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)");
   } catch (const Error& e) {
-    sqlite3_close(db_->handle);
-    db_->handle = nullptr;
     throw Error(e.message() + " (is this an accelcal database?)", SourceLocation{path, 0, 0, ""});
   }
   const int version = schema_version();

@@ -242,7 +242,8 @@ TEST(CliNPosition, BothMountingsInOneFit) {
       {"k1_mA_per_g", 1.2},   {"k0_ug", 53.0},         {"k2_ug_per_g2", 7.0},
       {"k3_ug_per_g3", 2.0},  {"kip_ug_per_g2", 20.0}, {"kio_ug_per_g2", -15.0},
       {"kpp_ug_per_g2", 4.0}, {"delta_o_urad", 100.0}, {"delta_p_urad", -40.0}};
-  for (const auto& fit : nlohmann::json::parse(r.out)["fits"]) {
+  const auto j = nlohmann::json::parse(r.out);  // kept: a loop over a temporary's member dangles
+  for (const auto& fit : j["fits"]) {
     EXPECT_EQ(fit["mounting"], "both");
     EXPECT_EQ(fit["positions"], 24);
     EXPECT_EQ(fit["not_identified"], nlohmann::json::array({"Koo"}));

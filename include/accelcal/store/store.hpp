@@ -91,6 +91,8 @@ class Store {
   const std::string& path() const { return path_; }
 
  private:
+  void open_schema();  ///< pragmas, version check and migrations
+
   struct Db;
   std::unique_ptr<Db> db_;
   std::string path_;
