@@ -97,12 +97,12 @@ RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& d
   RunOutcome out;
   out.steps_total = static_cast<long>(steps.size());
   // Steps commit whole and in order: the next step is the one after the last stored.
-  const std::vector<store::Reading> stored = db.readings(run_id);
-  const long done = stored.empty() ? 0 : stored.back().step + 1;
-  if (static_cast<long>(stored.size()) != done * sequence.samples || done > out.steps_total) {
+  const long done = db.next_step(run_id);
+  const long stored = db.readings_count(run_id);
+  if (stored != done * sequence.samples || done > out.steps_total) {
     throw Error(fmt::format("run {}: the database holds {} readings up to step {}, which is not "
                             "what this plan ({} samples per step, {} steps) writes",
-                            run_id, stored.size(), done, sequence.samples, out.steps_total),
+                            run_id, stored, done, sequence.samples, out.steps_total),
                 SourceLocation{db.path(), 0, 0, ""});
   }
   out.steps_done = done;

@@ -104,6 +104,13 @@ CREATE VIEW positions AS
 };
 static_assert(std::size(kMigrations) == kSchemaVersion);
 
+// The message of a failed database call; a full disk says what to do about it.
+std::string database_message(const std::string& what, int rc) {
+  std::string msg = "database" + what;
+  if ((rc & 0xff) == SQLITE_FULL) msg += " (the disk is full: free space, then resume the run)";
+  return msg;
+}
+
 }  // namespace
 
 struct Store::Db {
@@ -116,8 +123,7 @@ struct Store::Db {
     if (rc != SQLITE_OK) {
       const std::string m = err != nullptr ? err : sqlite3_errstr(rc);
       sqlite3_free(err);
-      std::string msg = "database: " + m;
-      if ((rc & 0xff) == SQLITE_FULL) msg += " (the disk is full: free space, then resume the run)";
+      const std::string msg = database_message(": " + m, rc);
       throw Error(msg, SourceLocation{path, 0, 0, ""});
     }
   }
@@ -173,10 +179,9 @@ class Statement {
 
  private:
   [[noreturn]] void fail(const char* what, int rc = SQLITE_ERROR) {
-    std::string msg = std::string("database ") + what + ": " + sqlite3_errmsg(db_);
-    if ((rc & 0xff) == SQLITE_FULL || (sqlite3_errcode(db_) & 0xff) == SQLITE_FULL) {
-      msg += " (the disk is full: free space, then resume the run)";
-    }
+    const int code = (rc & 0xff) == SQLITE_FULL ? rc : sqlite3_errcode(db_);
+    const std::string msg =
+        database_message(" " + std::string(what) + ": " + sqlite3_errmsg(db_), code);
     throw Error(msg, SourceLocation{path_, 0, 0, ""});
   }
   sqlite3* db_;
@@ -442,6 +447,14 @@ std::vector<Reading> Store::readings(long run_id) const {
 
 long Store::readings_count(long run_id) const {
   Statement s(db_->handle, "SELECT COUNT(*) FROM readings WHERE run_id = ?", path_);
+  s.bind(1, run_id);
+  s.step();
+  return s.integer(0);
+}
+
+long Store::next_step(long run_id) const {
+  Statement s(db_->handle, "SELECT COALESCE(MAX(step) + 1, 0) FROM readings WHERE run_id = ?",
+              path_);
   s.bind(1, run_id);
   s.step();
   return s.integer(0);

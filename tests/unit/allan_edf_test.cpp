@@ -13,7 +13,8 @@ namespace accelcal::stats {
 namespace {
 
 // The paper's Tables 1-3 stand in for the basic sum when J = 3m exceeds 100. Each entry used
-// (d = 2) against the full sum: the tables are asymptotic forms, good to about 1 % here.
+// (d = 2) against the full sum: the tables are asymptotic forms; over these cases they agree
+// to 1.9 % at worst (measured), so 3 % leaves room for rounding in the published entries.
 TEST(GreenhallEdf, TablesAgreeWithTheFullSum) {
   for (bool modified : {false, true}) {
     for (int alpha : {1, 0, -1, -2}) {

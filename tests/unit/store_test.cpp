@@ -61,6 +61,8 @@ TEST(Store, RunsAndReadingsRoundTrip) {
   EXPECT_EQ(r->reason, "DMM: timeout after 2 retries");
   EXPECT_EQ(r->plan_text, "title = 'x'");
   EXPECT_EQ(s.readings_count(id), 20);
+  EXPECT_EQ(s.next_step(id), 2);      // steps 0 and 1 stored
+  EXPECT_EQ(s.next_step(id + 1), 0);  // a run without readings starts at step 0
   const auto readings = s.readings(id);
   EXPECT_DOUBLE_EQ(readings[13].output_V, 0.1 + 3e-7);
   EXPECT_EQ(readings[13].step, 1);

@@ -76,8 +76,10 @@ class Store {
   std::optional<RunRecord> run(long run_id) const;
   std::vector<RunRecord> runs() const;
   std::vector<Reading> readings(long run_id) const;
-  /// The steps of a run that have their readings (complete positions).
+  /// The number of readings of a run.
   long readings_count(long run_id) const;
+  /// One past the last step with readings (0 for none): where a run continues.
+  long next_step(long run_id) const;
   std::vector<Event> events(long run_id) const;
   std::optional<std::string> result(long run_id, const std::string& kind) const;
   /// (role, identity) of the instruments of a run, in the order recorded.
