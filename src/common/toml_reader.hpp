@@ -58,6 +58,11 @@ class TomlReader {
 
   void allow_only(const toml::table& t, const std::string& path,
                   std::initializer_list<std::string_view> keys) const {
+    allow_only(t, path, std::vector<std::string_view>(keys));
+  }
+
+  void allow_only(const toml::table& t, const std::string& path,
+                  const std::vector<std::string_view>& keys) const {
     for (auto&& [k, v] : t) {
       if (std::find(keys.begin(), keys.end(), k.str()) == keys.end()) {
         std::string list;

@@ -30,6 +30,15 @@ int whole(const TomlReader& rd, const toml::table& t, std::string_view key, cons
   return static_cast<int>(v);
 }
 
+// The keys of a table that describes a link, followed by the table's own.
+std::vector<std::string_view> link_keys_and(std::initializer_list<std::string_view> own) {
+  std::vector<std::string_view> keys{"tcp",           "serial",     "baud",
+                                     "data_bits",     "parity",     "stop_bits",
+                                     "hardware_flow", "timeout_ms", "retries"};
+  keys.insert(keys.end(), own);
+  return keys;
+}
+
 LinkSpec read_link(const TomlReader& rd, const toml::table& t, const std::string& path) {
   LinkSpec l;
   if (t.contains("tcp") == t.contains("serial")) {
@@ -211,9 +220,7 @@ StationFile parse_station_file(const std::string& text, const std::string& file)
   s.title = rd.optional_string(root, "title", "");
 
   const toml::table& d = rd.table(rd.required(root, "dmm", ""), "dmm");
-  rd.allow_only(d, "dmm",
-                {"tcp", "serial", "baud", "data_bits", "parity", "stop_bits", "hardware_flow",
-                 "timeout_ms", "retries", "range_V", "nplc", "line_hz"});
+  rd.allow_only(d, "dmm", link_keys_and({"range_V", "nplc", "line_hz"}));
   s.dmm_link = read_link(rd, d, "dmm");
   if (d.contains("range_V")) s.dmm.range_V = rd.positive(d, "range_V", "dmm");
   if (d.contains("nplc")) s.dmm.nplc = rd.positive(d, "nplc", "dmm");
@@ -226,26 +233,9 @@ StationFile parse_station_file(const std::string& text, const std::string& file)
 
   const toml::table& p = rd.table(rd.required(root, "positioner", ""), "positioner");
   rd.allow_only(p, "positioner",
-                {"tcp",
-                 "serial",
-                 "baud",
-                 "data_bits",
-                 "parity",
-                 "stop_bits",
-                 "hardware_flow",
-                 "timeout_ms",
-                 "retries",
-                 "move_command",
-                 "angle_decimals",
-                 "move_reply",
-                 "position_query",
-                 "position_reply",
-                 "settled_query",
-                 "settled_reply",
-                 "busy_reply",
-                 "error_reply",
-                 "settle_timeout_s",
-                 "poll_interval_s"});
+                link_keys_and({"move_command", "angle_decimals", "move_reply", "position_query",
+                               "position_reply", "settled_query", "settled_reply", "busy_reply",
+                               "error_reply", "settle_timeout_s", "poll_interval_s"}));
   s.head_link = read_link(rd, p, "positioner");
   for (auto [key, field] : {std::pair{"move_command", &s.head.move_command},
                             std::pair{"move_reply", &s.head.move_reply},
@@ -283,25 +273,20 @@ StationFile parse_station_file(const std::string& text, const std::string& file)
   };
   if (const toml::node* ln = root.get("level")) {
     const toml::table& l = rd.table(*ln, "level");
-    rd.allow_only(l, "level",
-                  {"tcp", "serial", "baud", "data_bits", "parity", "stop_bits", "hardware_flow",
-                   "timeout_ms", "retries", "query", "reply", "scale"});
+    rd.allow_only(l, "level", link_keys_and({"query", "reply", "scale"}));
     s.level = LevelSpec{read_link(rd, l, "level"), value_query(l, "level", "TILT?")};
   }
   if (const toml::node* tn = root.get("thermometer")) {
     const toml::table& t = rd.table(*tn, "thermometer");
-    rd.allow_only(t, "thermometer",
-                  {"tcp", "serial", "baud", "data_bits", "parity", "stop_bits", "hardware_flow",
-                   "timeout_ms", "retries", "query", "reply", "scale"});
+    rd.allow_only(t, "thermometer", link_keys_and({"query", "reply", "scale"}));
     s.thermometer =
         LevelSpec{read_link(rd, t, "thermometer"), value_query(t, "thermometer", "TEMP?")};
   }
   if (const toml::node* cn = root.get("chamber")) {
     const toml::table& c = rd.table(*cn, "chamber");
     rd.allow_only(c, "chamber",
-                  {"tcp", "serial", "baud", "data_bits", "parity", "stop_bits", "hardware_flow",
-                   "timeout_ms", "retries", "query", "reply", "scale", "set_command",
-                   "soak_tolerance_C", "soak_s", "soak_timeout_s"});
+                  link_keys_and({"query", "reply", "scale", "set_command", "soak_tolerance_C",
+                                 "soak_s", "soak_timeout_s"}));
     ChamberSpec ch;
     ch.link = read_link(rd, c, "chamber");
     ch.temperature = value_query(c, "chamber", "TEMP?");
