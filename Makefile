@@ -19,8 +19,10 @@ build: configure
 run: build
 	@$(BUILD_DIR)/apps/accelcal/accelcal demo
 
+# The store's tests run on SQLite and on a PostgreSQL server of the suite's own (127.0.0.1,
+# started and removed by scripts/with-postgresql).
 test: build
-	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+	@scripts/with-postgresql ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
 
 # The whole suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer (any report
 # fails the test that caused it); the benchmarks are left out. Warnings are not errors here:
@@ -33,8 +35,8 @@ test-sanitizers: deps
 	  -DACCELCAL_WERROR=OFF \
 	  -DCMAKE_CXX_FLAGS="$(SAN_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SAN_FLAGS)" >/dev/null
 	@cmake --build $(SAN_DIR) -j $(JOBS)
-	@cd $(SAN_DIR) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
-	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS)
+	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  scripts/with-postgresql ctest --test-dir $(SAN_DIR) --output-on-failure -j $(JOBS)
 
 # The libFuzzer targets (clang), each run FUZZ_SECONDS on a seed corpus of the project's files.
 FUZZ_DIR ?= build-fuzz

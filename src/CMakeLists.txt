@@ -67,9 +67,9 @@ accelcal_module(simulator
   PRIVATE_DEPS fmt::fmt)
 
 accelcal_module(store
-  SOURCES store/store.cpp
+  SOURCES store/store.cpp store/schema.cpp store/sqlite_backend.cpp store/postgresql_backend.cpp
   PUBLIC_DEPS accelcal::core
-  PRIVATE_DEPS SQLite::SQLite3)
+  PRIVATE_DEPS SQLite::SQLite3 PkgConfig::PQXX)
 
 accelcal_module(station
   SOURCES station/station_file.cpp station/sequence.cpp station/sequencer.cpp

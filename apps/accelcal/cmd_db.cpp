@@ -74,7 +74,7 @@ int db_show(const DbArgs& a) {
   const auto r = db.run(a.run);
   if (!r) {
     throw Error("no run " + std::to_string(a.run) + " in the database",
-                SourceLocation{a.db, 0, 0, "run"});
+                SourceLocation{db.path(), 0, 0, "run"});
   }
   Json j = run_json(db, *r);
   Json events = Json::array();
@@ -185,7 +185,7 @@ int db_import(const DbArgs& a) {
     db.set_status(id, store::RunStatus::complete, "");
     ids.push_back(id);
   }
-  std::cout << fmt::format("imported {} run(s) from {} into {}:", ids.size(), a.file, a.db);
+  std::cout << fmt::format("imported {} run(s) from {} into {}:", ids.size(), a.file, db.path());
   for (long id : ids) std::cout << ' ' << id;
   std::cout << '\n';
   return 0;
@@ -198,7 +198,8 @@ void add_db_command(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand("db", "The run database: list, show, export, import");
   cmd->require_subcommand(1);
   auto add_db = [&](CLI::App* c) {
-    c->add_option("--db", args->db, "Run database, SQLite (default accelcal.db)");
+    c->add_option("--db", args->db,
+                  "Run database: an SQLite file (default accelcal.db) or a postgresql:// URL");
   };
   CLI::App* list = cmd->add_subcommand("list", "The runs, one line each");
   add_db(list);

@@ -97,12 +97,12 @@ int run_plan(const RunArgs& a) {
   if (a.resume) {
     const auto stored = db.run(*a.resume);
     if (!stored) {
-      throw Error("no run " + std::to_string(*a.resume) + " to resume in " + a.db,
-                  SourceLocation{a.db, 0, 0, "run"});
+      throw Error("no run " + std::to_string(*a.resume) + " to resume in " + db.path(),
+                  SourceLocation{db.path(), 0, 0, "run"});
     }
     if (stored->status == store::RunStatus::complete) {
       throw Error("run " + std::to_string(*a.resume) + " is complete: nothing to resume",
-                  SourceLocation{a.db, 0, 0, "run"});
+                  SourceLocation{db.path(), 0, 0, "run"});
     }
     run = *stored;
     run_id = run.id;
@@ -126,7 +126,7 @@ int run_plan(const RunArgs& a) {
   }
   if (!a.json) {
     std::cout << fmt::format("accelcal run {}: unit {}, {} readings planned, database {}{}\n",
-                             run_id, run.unit, run.planned_readings, a.db,
+                             run_id, run.unit, run.planned_readings, db.path(),
                              a.resume ? " (resumed)" : "");
   }
 
@@ -210,7 +210,7 @@ int run_plan(const RunArgs& a) {
       std::cerr << fmt::format(
           "accelcal: run {} interrupted after {} of {} readings: {}\n  resume with: accelcal "
           "run --resume {} --db {}\n",
-          run_id, have, run.planned_readings, outcome.reason, run_id, a.db);
+          run_id, have, run.planned_readings, outcome.reason, run_id, db.path());
     }
     return 1;
   }
@@ -225,7 +225,8 @@ void add_run_command(CLI::App& app, Action& action) {
       "run", "Run a test plan on a station; every reading is stored as it is taken");
   cmd->add_option("PLAN", args->plan, "Test plan with a [sequence] table (docs/plan-file.md)");
   cmd->add_option("--station", args->station, "Station file (docs/station-file.md)");
-  cmd->add_option("--db", args->db, "Run database, SQLite (default accelcal.db)");
+  cmd->add_option("--db", args->db,
+                  "Run database: an SQLite file (default accelcal.db) or a postgresql:// URL");
   cmd->add_option("--resume", args->resume, "Continue an interrupted run where it stopped");
   cmd->add_option("--catalogue", args->catalogue, "Instrument catalogue for the analysis");
   cmd->add_flag("--json", args->json, "Write JSON instead of tables");

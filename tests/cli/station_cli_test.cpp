@@ -22,9 +22,11 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <set>
 #include <sstream>
 #include <thread>
 
+#include "postgresql_db.hpp"
 #include "run_command.hpp"
 
 namespace accelcal::testing {
@@ -386,6 +388,54 @@ TEST(CliDb, ImportExportFit) {
   const auto missing = run_accelcal({"fit", "--db", db, "--run", "9"});
   EXPECT_EQ(missing.status, 2);
   EXPECT_THAT(missing.err, HasSubstr("no run 9 in the database"));
+}
+
+// Two stations of a lab run their campaigns at the same time into one PostgreSQL database: each
+// run gets exactly its planned readings, and db, fit and budget read them from the server as
+// they do from a file.
+TEST(CliStation, TwoStationsShareAPostgresqlDatabase) {
+  ACCELCAL_NEED_POSTGRESQL();
+  const std::string db = fresh_postgresql_database("cli_shared");
+  SimStation s1("001", "pg-001");
+  SimStation s2("002", "pg-002");
+  ASSERT_TRUE(s1.server && s2.server);
+  std::vector<std::string> logs{temp_path("pg-run-1.json"), temp_path("pg-run-2.json")};
+  {
+    Background a({"run", source_path("examples/station/campaign-001.toml"), "--station",
+                  s1.station_file, "--db", db, "--json"},
+                 logs[0]);
+    Background b({"run", source_path("examples/station/campaign-002.toml"), "--station",
+                  s2.station_file, "--db", db, "--json"},
+                 logs[1]);
+    const int sa = a.wait(60.0);
+    const int sb = b.wait(60.0);
+    ASSERT_TRUE(WIFEXITED(sa) && WEXITSTATUS(sa) == 0) << read_file(logs[0] + ".err");
+    ASSERT_TRUE(WIFEXITED(sb) && WEXITSTATUS(sb) == 0) << read_file(logs[1] + ".err");
+  }
+  std::set<int> ids;
+  for (const auto& log : logs) {
+    const auto j = nlohmann::json::parse(read_file(log));
+    EXPECT_EQ(j["status"], "complete");
+    ids.insert(j["run_id"].get<int>());
+    expect_exact_readings(db, j["run_id"].get<int>());
+  }
+  EXPECT_EQ(ids, (std::set<int>{1, 2}));
+  const auto list = run_accelcal({"db", "list", "--db", db, "--json"});
+  ASSERT_EQ(list.status, 0) << list.err;
+  EXPECT_EQ(json_of(list).size(), 2u);
+  const auto fit =
+      run_accelcal({"fit", "--db", db, "--run", "2", "--resistance-ohm", "500", "--json"});
+  ASSERT_EQ(fit.status, 0) << fit.err;
+  EXPECT_EQ(json_of(fit)["fits"].size(), 8u);
+  const auto budget = run_accelcal({"budget", source_path("examples/yu-xiong-2018/plan.toml"),
+                                    "--db", db, "--run", "1", "--json"});
+  ASSERT_EQ(budget.status, 0) << budget.err;
+  EXPECT_EQ(json_of(budget)["runs"].size(), 8u);
+  // A server that is not there: bad input (2), named without its password.
+  const auto down = run_accelcal({"db", "list", "--db", "postgresql://lab:pw@127.0.0.1:1/runs"});
+  EXPECT_EQ(down.status, 2);
+  EXPECT_THAT(down.err, HasSubstr("postgresql://lab@127.0.0.1:1/runs"));
+  EXPECT_THAT(down.err, ::testing::Not(HasSubstr("pw")));
 }
 
 TEST(CliStation, BadStationAndPlanFiles) {

@@ -12,4 +12,4 @@ accelcal_test(unit_calibration SOURCES calibration_test.cpp LIBS accelcal::calib
 accelcal_test(unit_robustness SOURCES robustness_test.cpp LIBS accelcal::uncertainty accelcal::io)
 accelcal_test(unit_instruments SOURCES scpi_test.cpp serial_test.cpp LIBS accelcal::instruments)
 accelcal_test(unit_sim_server SOURCES sim_server_test.cpp LIBS accelcal::instruments accelcal::simulator)
-accelcal_test(unit_store SOURCES store_test.cpp LIBS accelcal::store SQLite::SQLite3)
+accelcal_test(unit_store SOURCES store_test.cpp LIBS accelcal::store SQLite::SQLite3 PkgConfig::PQXX)

@@ -4,22 +4,60 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <set>
 #include <thread>
 
 #include "accelcal/core/error.hpp"
 #include "accelcal/store/store.hpp"
+#include "postgresql_db.hpp"
 #include "scratch.hpp"
 
 namespace accelcal::store {
 namespace {
 
-std::string fresh(const std::string& name) {
-  const std::string p = testing::scratch_path(name);
-  for (const char* suffix : {"", "-wal", "-shm"}) std::remove((p + suffix).c_str());
-  return p;
+void sqlite_exec(const std::string& path, const std::string& sql) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  char* err = nullptr;
+  const int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err);
+  const std::string why = err != nullptr ? err : "";
+  sqlite3_free(err);
+  sqlite3_close(db);
+  ASSERT_EQ(rc, SQLITE_OK) << why;
 }
+
+// Every test of the store runs on both back ends: an SQLite file and a database on a real
+// PostgreSQL server.
+class StoreTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    if (postgresql()) ACCELCAL_NEED_POSTGRESQL();
+  }
+  bool postgresql() const { return GetParam() == "postgresql"; }
+
+  // A new, empty database.
+  std::string fresh(const std::string& name) const {
+    if (postgresql()) return testing::fresh_postgresql_database(name);
+    const std::string p = testing::scratch_path(name);
+    for (const char* suffix : {"", "-wal", "-shm"}) std::remove((p + suffix).c_str());
+    return p;
+  }
+
+  // SQL on the database behind the store's back.
+  void exec(const std::string& location, const std::string& sql) const {
+    if (postgresql()) {
+      testing::postgresql_exec(location, sql);
+    } else {
+      sqlite_exec(location, sql);
+    }
+  }
+};
+
+INSTANTIATE_TEST_SUITE_P(Backends, StoreTest, ::testing::Values("sqlite", "postgresql"),
+                         [](const auto& p) { return p.param; });
 
 RunRecord a_run() {
   RunRecord r;
@@ -41,12 +79,13 @@ std::vector<Reading> position(long step, int samples) {
   return out;
 }
 
-TEST(Store, RunsAndReadingsRoundTrip) {
+TEST_P(StoreTest, RunsAndReadingsRoundTrip) {
   const std::string path = fresh("round.db");
   long id = 0;
   {
     Store s(path);
     EXPECT_EQ(s.schema_version(), kSchemaVersion);
+    EXPECT_EQ(s.backend(), GetParam());
     id = s.create_run(a_run());
     s.add_readings(id, position(0, 10));
     s.add_readings(id, position(1, 10));
@@ -64,8 +103,11 @@ TEST(Store, RunsAndReadingsRoundTrip) {
   EXPECT_EQ(s.next_step(id), 2);      // steps 0 and 1 stored
   EXPECT_EQ(s.next_step(id + 1), 0);  // a run without readings starts at step 0
   const auto readings = s.readings(id);
-  EXPECT_DOUBLE_EQ(readings[13].output_V, 0.1 + 3e-7);
+  // Exactly the value written, to the last bit, on both back ends.
+  EXPECT_EQ(readings[13].output_V, 0.1 + 1e-7 * 3);
   EXPECT_EQ(readings[13].step, 1);
+  EXPECT_EQ(readings[13].head_deg, 90.0);
+  EXPECT_FALSE(readings[13].temperature_C);
   EXPECT_EQ(s.events(id).size(), 1u);
   EXPECT_EQ(*s.result(id, "fit"), "{\"k1\": 1}");
   EXPECT_FALSE(s.run(id + 1));
@@ -74,7 +116,7 @@ TEST(Store, RunsAndReadingsRoundTrip) {
 
 // A reading cannot be stored twice: the second commit of a position fails as a whole and the
 // first stays as it was.
-TEST(Store, NoReadingTwice) {
+TEST_P(StoreTest, NoReadingTwice) {
   Store s(fresh("twice.db"));
   const long id = s.create_run(a_run());
   s.add_readings(id, position(0, 5));
@@ -84,24 +126,32 @@ TEST(Store, NoReadingTwice) {
   EXPECT_EQ(s.readings_count(id), 5);
 }
 
-TEST(Store, RefusesWhatIsNotOurs) {
-  const std::string junk = fresh("junk.db");
-  std::ofstream(junk) << "this is not a database, it is a text file long enough to matter\n";
-  try {
-    Store s(junk);
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("junk.db"), std::string::npos) << e.what();
+// SQLite: a file that is not a database is refused by name.
+TEST_P(StoreTest, RefusesWhatIsNotOurs) {
+  if (postgresql()) {
+    // A server that is not there: the message names it, without the password.
+    try {
+      Store s("postgresql://accelcal:secret@127.0.0.1:1/none?connect_timeout=5");
+      FAIL();
+    } catch (const Error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("postgresql://accelcal@127.0.0.1:1/none"), std::string::npos) << what;
+      EXPECT_EQ(what.find("secret"), std::string::npos) << what;
+    }
+  } else {
+    const std::string junk = fresh("junk.db");
+    std::ofstream(junk) << "this is not a database, it is a text file long enough to matter\n";
+    try {
+      Store s(junk);
+      FAIL();
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("junk.db"), std::string::npos) << e.what();
+    }
   }
   // A database a later accelcal wrote (schema version 99) is refused, not misread.
   const std::string newer = fresh("newer.db");
   { Store created(newer); }
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(newer.c_str(), &db), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(db, "UPDATE meta SET value = '99' WHERE key = 'schema_version'", nullptr,
-                         nullptr, nullptr),
-            SQLITE_OK);
-  sqlite3_close(db);
+  exec(newer, "UPDATE meta SET value = '99' WHERE key = 'schema_version'");
   try {
     Store s(newer);
     FAIL();
@@ -115,21 +165,16 @@ TEST(Store, RefusesWhatIsNotOurs) {
 
 // A database written by the first schema is migrated on open, its runs and readings intact and
 // the new tables filled from them.
-TEST(Store, MigratesFromSchemaOne) {
+TEST_P(StoreTest, MigratesFromSchemaOne) {
   const std::string path = fresh("v1.db");
   create_database_at_version(path, 1);
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(db,
-                         "INSERT INTO runs (unit, station, plan_file, plan_text, station_text, "
-                         "planned_readings, status, started_utc) VALUES ('SN7', 'st', 'p.toml', "
-                         "'plan text', 'station text', 2, 'complete', '2026-01-01T00:00:00Z');"
-                         "INSERT INTO readings (run_id, step, repeat, angle_deg, direction, "
-                         "mounting, sample, output_V, time_utc) VALUES (1, 0, 1, 90, 'forward', "
-                         "'oa', 0, 0.1, 't'), (1, 0, 1, 90, 'forward', 'oa', 1, 0.2, 't');",
-                         nullptr, nullptr, nullptr),
-            SQLITE_OK);
-  sqlite3_close(db);
+  exec(path,
+       "INSERT INTO runs (unit, station, plan_file, plan_text, station_text, "
+       "planned_readings, status, started_utc) VALUES ('SN7', 'st', 'p.toml', "
+       "'plan text', 'station text', 2, 'complete', '2026-01-01T00:00:00Z');"
+       "INSERT INTO readings (run_id, step, repeat, angle_deg, direction, "
+       "mounting, sample, output_V, time_utc) VALUES (1, 0, 1, 90, 'forward', "
+       "'oa', 0, 0.1, 't'), (1, 0, 1, 90, 'forward', 'oa', 1, 0.2, 't');");
   Store s(path);
   EXPECT_EQ(s.schema_version(), kSchemaVersion);
   EXPECT_EQ(s.units(), std::vector<std::string>{"SN7"});
@@ -149,7 +194,7 @@ TEST(Store, MigratesFromSchemaOne) {
 // kill -9 in the middle of writing: after reopening, the database is intact and holds whole
 // positions only (each position's samples commit together). Bounded: the writer is killed
 // after 300 ms and the test waits for it.
-TEST(Store, SurvivesKillNineDuringWrites) {
+TEST_P(StoreTest, SurvivesKillNineDuringWrites) {
   const std::string path = fresh("kill.db");
   long id = 0;
   {
@@ -175,6 +220,119 @@ TEST(Store, SurvivesKillNineDuringWrites) {
   EXPECT_EQ(n % 10, 0) << "a position was stored in part";
   const auto readings = s.readings(id);
   EXPECT_EQ(readings.back().step + 1, n / 10);  // and in order, none missing
+}
+
+// Two stations writing runs at the same time, each through its own connection, starting on a
+// new database that both open (and so both would migrate) at once: every reading of each run
+// is there, once; the unit they share is one row; nothing is mixed between the runs. Bounded:
+// 2 × 60 positions of 10 samples.
+TEST_P(StoreTest, TwoStationsWriteAtOnce) {
+  const std::string location = fresh("shared.db");
+  constexpr long kPositions = 60;
+  std::vector<long> ids(2, 0);
+  std::vector<std::string> failures(2);
+  auto station = [&](int k) {
+    try {
+      Store s(location);
+      RunRecord r = a_run();
+      r.unit = "SN-shared";
+      r.station = "station " + std::to_string(k);
+      r.station_text = "title = 'station " + std::to_string(k) + "'";
+      r.planned_readings = kPositions * 10;
+      ids[k] = s.create_run(r);
+      s.record_instrument(ids[k], "dmm", "station " + std::to_string(k));
+      for (long step = 0; step < kPositions; ++step) {
+        auto p = position(step, 10);
+        for (auto& reading : p) reading.output_V += k;  // whose reading it is
+        s.add_readings(ids[k], p);
+        s.add_event(ids[k], "position", std::to_string(step));
+      }
+      s.set_status(ids[k], RunStatus::complete, "");
+    } catch (const std::exception& e) {
+      failures[k] = e.what();
+    }
+  };
+  std::thread a(station, 0);
+  std::thread b(station, 1);
+  a.join();
+  b.join();
+  ASSERT_EQ(failures[0], "");
+  ASSERT_EQ(failures[1], "");
+  Store s(location);
+  EXPECT_NE(ids[0], ids[1]);
+  EXPECT_EQ(s.units(), std::vector<std::string>{"SN-shared"});
+  for (int k = 0; k < 2; ++k) {
+    const auto readings = s.readings(ids[k]);
+    ASSERT_EQ(readings.size(), static_cast<std::size_t>(kPositions * 10));
+    EXPECT_TRUE(std::all_of(readings.begin(), readings.end(), [&](const Reading& r) {
+      return r.output_V >= k && r.output_V < k + 1;
+    }));
+    EXPECT_EQ(s.events(ids[k]).size(), static_cast<std::size_t>(kPositions));
+    EXPECT_EQ(s.events(ids[k]).back().message, std::to_string(kPositions - 1));
+    EXPECT_EQ(s.run(ids[k])->status, RunStatus::complete);
+    EXPECT_EQ(s.instruments(ids[k]).at(0).second, "station " + std::to_string(k));
+  }
+  EXPECT_EQ(s.integrity_check(), "ok");
+}
+
+// The store's integrity check finds what it looks for (a check that cannot fail is none).
+// (On SQLite it is SQLite's own PRAGMA integrity_check.)
+TEST(StorePostgresql, IntegrityCheckFindsDamage) {
+  ACCELCAL_NEED_POSTGRESQL();
+  const std::string location = testing::fresh_postgresql_database("damaged");
+  long id = 0;
+  {
+    Store s(location);
+    id = s.create_run(a_run());
+    for (long step = 0; step < 3; ++step) s.add_readings(id, position(step, 10));
+    EXPECT_EQ(s.integrity_check(), "ok");
+  }
+  testing::postgresql_exec(location,
+                           "DELETE FROM readings WHERE (step = 0 AND sample = 3) OR step = 1");
+  const std::string problems = Store(location).integrity_check();
+  EXPECT_NE(problems.find("run " + std::to_string(id) + " has a position missing before its last"),
+            std::string::npos)
+      << problems;
+  EXPECT_NE(problems.find("step 0 has samples missing"), std::string::npos) << problems;
+}
+
+// The same schema on both back ends: every table and view with the same columns, after the
+// same migrations (PostgreSQL's seq columns stand for SQLite's implicit rowid).
+TEST(StoreSchema, SameOnBothBackEnds) {
+  ACCELCAL_NEED_POSTGRESQL();
+  const std::string file = testing::scratch_path("schema.db");
+  std::remove(file.c_str());
+  { Store s(file); }
+  std::set<std::string> sqlite_columns;
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+    sqlite3_stmt* st = nullptr;
+    ASSERT_EQ(sqlite3_prepare_v2(db,
+                                 "SELECT m.name, lower(p.name) FROM sqlite_master m, "
+                                 "pragma_table_info(m.name) p WHERE m.type IN ('table', 'view') "
+                                 "AND m.name <> 'sqlite_sequence'",
+                                 -1, &st, nullptr),
+              SQLITE_OK);
+    while (sqlite3_step(st) == SQLITE_ROW) {
+      sqlite_columns.insert(std::string(reinterpret_cast<const char*>(sqlite3_column_text(st, 0))) +
+                            "." + reinterpret_cast<const char*>(sqlite3_column_text(st, 1)));
+    }
+    sqlite3_finalize(st);
+    sqlite3_close(db);
+  }
+  const std::string url = testing::fresh_postgresql_database("schema");
+  { Store s(url); }
+  std::set<std::string> pg_columns;
+  {
+    pqxx::connection c(url);
+    pqxx::nontransaction t(c);
+    for (const auto& row : t.exec("SELECT table_name, column_name FROM information_schema.columns "
+                                  "WHERE table_schema = current_schema() AND column_name <> 'seq'"))
+      pg_columns.insert(row[0].as<std::string>() + "." + row[1].as<std::string>());
+  }
+  EXPECT_GT(sqlite_columns.size(), 40u);
+  EXPECT_EQ(sqlite_columns, pg_columns);
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
 // The run database: every reading committed when it is taken, so that a crash, a kill -9 or a
-// power cut loses nothing and a run resumes where it stopped. SQLite (WAL journal, full
-// synchronous commits) embedded; the schema carries its version and is migrated on open.
+// power cut loses nothing and a run resumes where it stopped. Two back ends with one schema:
+// SQLite (a file; WAL journal, full synchronous commits), and PostgreSQL (a server the
+// stations of a lab share, named by a postgresql:// URL). The schema carries its version and
+// is migrated on open, under a lock, so two programs opening a new database do not both
+// migrate it.
 // Tables: units, stations and plans (each stored once, runs refer to them), runs (the unit,
 // station, plan text as run, planned number of readings, status), instruments (what answered
 // *IDN? for each run), readings (one row per sample; the key (run, step, sample) makes a reading
@@ -56,11 +59,22 @@ struct Event {
 /// The schema version this build writes and reads.
 inline constexpr int kSchemaVersion = 2;
 
+namespace detail {
+class Backend;
+}
+
+/// true for postgresql://... and postgres://... (a libpq connection URL).
+bool is_postgresql_url(const std::string& location);
+/// The location as messages show it: a URL's password is left out.
+std::string redacted_location(const std::string& location);
+
 class Store {
  public:
-  /// Opens (creating if need be) and migrates to kSchemaVersion. Throws accelcal::Error naming
-  /// the file for a database that cannot be opened, is newer than this build, or is not ours.
-  explicit Store(const std::string& path);
+  /// Opens (creating if need be) and migrates to kSchemaVersion. `location` is a file name
+  /// (SQLite) or a postgresql:// URL (the database must exist; its tables are created). Throws
+  /// accelcal::Error naming the database for one that cannot be opened, is newer than this
+  /// build, or is not ours.
+  explicit Store(const std::string& location);
   ~Store();
   Store(const Store&) = delete;
   Store& operator=(const Store&) = delete;
@@ -87,21 +101,24 @@ class Store {
   /// The serial numbers of every unit with a run.
   std::vector<std::string> units() const;
 
-  /// PRAGMA integrity_check: "ok" or the problems found.
+  /// "ok" or the problems found: SQLite's PRAGMA integrity_check; on PostgreSQL (whose server
+  /// checks its own pages) the store's invariants: no reading without its run, no position
+  /// missing before a run's last, no position with a sample missing.
   std::string integrity_check() const;
   int schema_version() const;
-  const std::string& path() const { return path_; }
+  /// "sqlite" or "postgresql".
+  const char* backend() const;
+  /// The database as messages name it (a URL without its password).
+  const std::string& path() const { return location_; }
 
  private:
-  void open_schema();  ///< pragmas, version check and migrations
-
-  struct Db;
-  std::unique_ptr<Db> db_;
-  std::string path_;
+  std::unique_ptr<detail::Backend> backend_;
+  std::string location_;
 };
 
-/// For testing migrations: an empty database at an older schema `version`.
-void create_database_at_version(const std::string& path, int version);
+/// For testing migrations: an empty database at an older schema `version` (a new SQLite file,
+/// or an existing PostgreSQL database with no tables).
+void create_database_at_version(const std::string& location, int version);
 
 /// Now, as ISO 8601 UTC with milliseconds (2026-12-13T15:52:21.123Z).
 std::string utc_now();

@@ -1,0 +1,415 @@
+// The PostgreSQL back end (libpqxx): the shared database of a lab with several stations.
+// Every write is its own transaction at READ COMMITTED, the server's default; the schema is
+// migrated under an advisory lock so that two programs opening a new database do not both
+// migrate it.
+#include <pqxx/pqxx>
+
+#include <charconv>
+
+#include "accelcal/core/error.hpp"
+#include "schema.hpp"
+
+namespace accelcal::store::detail {
+
+namespace {
+
+// Any number will do as long as no other program of the lab's uses it for its own lock.
+constexpr long kMigrationLock = 0x61636365;  // "acce"
+
+// SQLSTATE class 53 is insufficient resources; 53100 is disk_full.
+bool is_full(const pqxx::sql_error& e) {
+  return e.sqlstate() == "53100";
+}
+
+// Parameters of one statement as text (NULL for none). Doubles are written in their shortest
+// form that reads back to the same bits, so a reading is stored exactly.
+class Params {
+ public:
+  Params& add(long v) { return text(std::to_string(v)); }
+  Params& add(double v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return text(std::string(buf, r.ptr));
+  }
+  Params& add(const std::string& v) { return text(v); }
+  Params& add(const std::optional<double>& v) {
+    if (v) return add(*v);
+    values_.emplace_back(std::nullopt);
+    return *this;
+  }
+  std::vector<const char*> pointers() const {
+    std::vector<const char*> p;
+    for (const auto& v : values_) p.push_back(v ? v->c_str() : nullptr);
+    return p;
+  }
+
+ private:
+  Params& text(std::string v) {
+    values_.emplace_back(std::move(v));
+    return *this;
+  }
+  std::vector<std::optional<std::string>> values_;
+};
+
+pqxx::result exec(pqxx::transaction_base& t, const std::string& sql, const Params& p = {}) {
+  const auto ptrs = p.pointers();
+  return t.exec_params(sql, pqxx::prepare::make_dynamic_params(ptrs));
+}
+
+std::optional<double> optional_real(const pqxx::field& f) {
+  if (f.is_null()) return std::nullopt;
+  return f.as<double>();
+}
+
+RunRecord run_of(const pqxx::row& row) {
+  RunRecord r;
+  r.id = row[0].as<long>();
+  r.unit = row[1].as<std::string>();
+  r.station = row[2].as<std::string>();
+  r.plan_file = row[3].as<std::string>();
+  r.plan_text = row[4].as<std::string>();
+  r.station_text = row[5].as<std::string>();
+  r.planned_readings = row[6].as<long>();
+  r.status = status_of(row[7].as<std::string>());
+  r.reason = row[8].as<std::string>();
+  r.started_utc = row[9].as<std::string>();
+  r.ended_utc = row[10].as<std::string>();
+  return r;
+}
+
+constexpr const char* kRunColumns =
+    "id, unit, station, plan_file, plan_text, station_text, planned_readings, status, reason, "
+    "started_utc, ended_utc";
+
+class PostgresqlBackend final : public Backend {
+ private:
+  // Runs `body` in a transaction of its own, committed when it returns. Server and connection
+  // errors become accelcal::Error naming the database. libpqxx reopens a broken connection
+  // when the next transaction begins; the failed call is not repeated: the caller decides (the
+  // sequencer stops the run, resumably).
+  template <class F>
+  auto work(F&& body) {
+    return guarded("", [&] {
+      pqxx::work t(*connection_);
+      auto out = body(t);
+      t.commit();
+      return out;
+    });
+  }
+
+  template <class F>
+  auto guarded(const std::string& what, F&& body) {
+    const std::string prefix = what.empty() ? "" : " " + what;
+    try {
+      return body();
+    } catch (const Error&) {
+      throw;
+    } catch (const pqxx::sql_error& e) {
+      throw Error(database_message(prefix + ": " + first_line(e.what()), is_full(e)),
+                  SourceLocation{location_, 0, 0, ""});
+    } catch (const std::exception& e) {
+      throw Error(database_message(prefix + ": " + first_line(e.what()), false),
+                  SourceLocation{location_, 0, 0, ""});
+    }
+  }
+
+  static std::string first_line(const std::string& s) {
+    std::string line = s.substr(0, s.find('\n'));
+    while (!line.empty() && (line.back() == ' ' || line.back() == '\r')) line.pop_back();
+    return line;
+  }
+
+  long scalar(const char* sql, long run_id) {
+    return work([&](pqxx::work& t) { return exec(t, sql, Params{}.add(run_id))[0][0].as<long>(); });
+  }
+
+ public:
+  PostgresqlBackend(const std::string& url, const std::string& location) : location_(location) {
+    guarded("cannot open the database", [&] {
+      connection_ = std::make_unique<pqxx::connection>(url);
+      return 0;
+    });
+    open_schema();
+  }
+
+  const char* name() const override { return "postgresql"; }
+
+  int schema_version() override {
+    return work([&](pqxx::work& t) {
+      const auto r = exec(t, "SELECT value FROM meta WHERE key = 'schema_version'");
+      return r.empty() ? 0 : std::stoi(r[0][0].as<std::string>());
+    });
+  }
+
+  long create_run(const RunRecord& r) override {
+    return work([&](pqxx::work& t) {
+      // A unit, station or plan another station is inserting at the same moment: ON CONFLICT
+      // waits for its transaction and then finds the row, so both runs refer to one.
+      exec(t, "INSERT INTO units (serial) VALUES ($1) ON CONFLICT DO NOTHING",
+           Params{}.add(r.unit));
+      exec(t, "INSERT INTO stations (title, text) VALUES ($1, $2) ON CONFLICT DO NOTHING",
+           Params{}.add(r.station).add(r.station_text));
+      exec(t, "INSERT INTO plans (file, text) VALUES ($1, $2) ON CONFLICT DO NOTHING",
+           Params{}.add(r.plan_file).add(r.plan_text));
+      Params p;
+      p.add(r.unit).add(r.station).add(r.plan_file).add(r.plan_text).add(r.station_text);
+      p.add(r.planned_readings).add(std::string(to_string(r.status))).add(r.reason);
+      p.add(r.started_utc.empty() ? utc_now() : r.started_utc);
+      const auto out =
+          exec(t,
+               "INSERT INTO runs (unit, station, plan_file, plan_text, station_text, "
+               "planned_readings, status, reason, started_utc, unit_id, station_id, plan_id) "
+               "VALUES ($1,$2,$3,$4,$5,$6,$7,$8,$9, (SELECT id FROM units WHERE serial = $1), "
+               "(SELECT id FROM stations WHERE text = $5), (SELECT id FROM plans WHERE text = $4)) "
+               "RETURNING id",
+               p);
+      return out[0][0].as<long>();
+    });
+  }
+
+  void add_readings(long run_id, std::span<const Reading> readings) override {
+    if (readings.empty()) return;
+    work([&](pqxx::work& t) {
+      // One statement for the position: one round trip to the server, not one per sample.
+      std::string sql =
+          "INSERT INTO readings (run_id, step, repeat, angle_deg, direction, mounting, sample, "
+          "output_V, head_deg, temperature_C, time_utc) VALUES ";
+      Params p;
+      int n = 0;
+      for (const Reading& r : readings) {
+        sql += n == 0 ? "(" : ", (";
+        for (int c = 0; c < 11; ++c) sql += (c == 0 ? "$" : ", $") + std::to_string(++n);
+        sql += ")";
+        p.add(run_id).add(r.step).add(r.repeat).add(r.angle_deg).add(r.direction);
+        p.add(r.mounting).add(r.sample).add(r.output_V).add(r.head_deg).add(r.temperature_C);
+        p.add(r.time_utc.empty() ? utc_now() : r.time_utc);
+      }
+      exec(t, sql, p);
+      return 0;
+    });
+  }
+
+  void set_status(long run_id, RunStatus status, const std::string& reason) override {
+    work([&](pqxx::work& t) {
+      exec(t, "UPDATE runs SET status = $1, reason = $2, ended_utc = $3 WHERE id = $4",
+           Params{}
+               .add(std::string(to_string(status)))
+               .add(reason)
+               .add(status == RunStatus::running ? std::string() : utc_now())
+               .add(run_id));
+      return 0;
+    });
+  }
+
+  void add_event(long run_id, const std::string& kind, const std::string& message) override {
+    work([&](pqxx::work& t) {
+      exec(t, "INSERT INTO events (run_id, time_utc, kind, message) VALUES ($1, $2, $3, $4)",
+           Params{}.add(run_id).add(utc_now()).add(kind).add(message));
+      return 0;
+    });
+  }
+
+  void save_result(long run_id, const std::string& kind, const std::string& json) override {
+    work([&](pqxx::work& t) {
+      exec(t,
+           "INSERT INTO results (run_id, kind, json) VALUES ($1, $2, $3) "
+           "ON CONFLICT (run_id, kind) DO UPDATE SET json = excluded.json",
+           Params{}.add(run_id).add(kind).add(json));
+      return 0;
+    });
+  }
+
+  void record_instrument(long run_id, const std::string& role,
+                         const std::string& identity) override {
+    work([&](pqxx::work& t) {
+      exec(t, "INSERT INTO instruments (run_id, role, identity, time_utc) VALUES ($1, $2, $3, $4)",
+           Params{}.add(run_id).add(role).add(identity).add(utc_now()));
+      return 0;
+    });
+  }
+
+  std::optional<RunRecord> run(long run_id) override {
+    return work([&](pqxx::work& t) -> std::optional<RunRecord> {
+      const auto r = exec(t, std::string("SELECT ") + kRunColumns + " FROM runs WHERE id = $1",
+                          Params{}.add(run_id));
+      if (r.empty()) return std::nullopt;
+      return run_of(r[0]);
+    });
+  }
+
+  std::vector<RunRecord> runs() override {
+    return work([&](pqxx::work& t) {
+      std::vector<RunRecord> out;
+      for (const auto& row :
+           exec(t, std::string("SELECT ") + kRunColumns + " FROM runs ORDER BY id"))
+        out.push_back(run_of(row));
+      return out;
+    });
+  }
+
+  std::vector<Reading> readings(long run_id) override {
+    return work([&](pqxx::work& t) {
+      std::vector<Reading> out;
+      const auto rows = exec(t,
+                             "SELECT step, repeat, angle_deg, direction, mounting, sample, "
+                             "output_V, head_deg, temperature_C, time_utc FROM readings "
+                             "WHERE run_id = $1 ORDER BY step, sample",
+                             Params{}.add(run_id));
+      for (const auto& row : rows) {
+        Reading r;
+        r.step = row[0].as<long>();
+        r.repeat = row[1].as<long>();
+        r.angle_deg = row[2].as<double>();
+        r.direction = row[3].as<std::string>();
+        r.mounting = row[4].as<std::string>();
+        r.sample = row[5].as<long>();
+        r.output_V = row[6].as<double>();
+        r.head_deg = optional_real(row[7]);
+        r.temperature_C = optional_real(row[8]);
+        r.time_utc = row[9].as<std::string>();
+        out.push_back(std::move(r));
+      }
+      return out;
+    });
+  }
+
+  long readings_count(long run_id) override {
+    return scalar("SELECT COUNT(*) FROM readings WHERE run_id = $1", run_id);
+  }
+
+  long next_step(long run_id) override {
+    return scalar("SELECT COALESCE(MAX(step) + 1, 0) FROM readings WHERE run_id = $1", run_id);
+  }
+
+  std::vector<Event> events(long run_id) override {
+    return work([&](pqxx::work& t) {
+      std::vector<Event> out;
+      for (const auto& row : exec(t,
+                                  "SELECT time_utc, kind, message FROM events WHERE run_id = $1 "
+                                  "ORDER BY seq",
+                                  Params{}.add(run_id)))
+        out.push_back(
+            {row[0].as<std::string>(), row[1].as<std::string>(), row[2].as<std::string>()});
+      return out;
+    });
+  }
+
+  std::optional<std::string> result(long run_id, const std::string& kind) override {
+    return work([&](pqxx::work& t) -> std::optional<std::string> {
+      const auto r = exec(t, "SELECT json FROM results WHERE run_id = $1 AND kind = $2",
+                          Params{}.add(run_id).add(kind));
+      if (r.empty()) return std::nullopt;
+      return r[0][0].as<std::string>();
+    });
+  }
+
+  std::vector<std::pair<std::string, std::string>> instruments(long run_id) override {
+    return work([&](pqxx::work& t) {
+      std::vector<std::pair<std::string, std::string>> out;
+      for (const auto& row : exec(t,
+                                  "SELECT role, identity FROM instruments WHERE run_id = $1 "
+                                  "ORDER BY seq",
+                                  Params{}.add(run_id)))
+        out.emplace_back(row[0].as<std::string>(), row[1].as<std::string>());
+      return out;
+    });
+  }
+
+  std::vector<std::string> units() override {
+    return work([&](pqxx::work& t) {
+      std::vector<std::string> out;
+      for (const auto& row : exec(t, "SELECT serial FROM units ORDER BY id"))
+        out.push_back(row[0].as<std::string>());
+      return out;
+    });
+  }
+
+  // The server keeps its pages consistent itself (its own checks, amcheck, need a superuser);
+  // what is checked here is the store's own invariants: every reading belongs to a run, a run's
+  // positions are stored in order with none missing before the last (the sequencer writes
+  // them so, each in one transaction), and each position's samples are numbered 0..n-1.
+  std::string integrity_check() override {
+    return work([&](pqxx::work& t) {
+      std::string out;
+      const long orphans = exec(t,
+                                "SELECT COUNT(*) FROM readings r LEFT JOIN runs ON runs.id = "
+                                "r.run_id WHERE runs.id IS NULL")[0][0]
+                               .as<long>();
+      if (orphans > 0) out += std::to_string(orphans) + " readings without a run";
+      for (const auto& row : exec(t,
+                                  "SELECT run_id FROM readings GROUP BY run_id "
+                                  "HAVING COUNT(DISTINCT step) <> MAX(step) + 1")) {
+        out += (out.empty() ? "" : "; ") + std::string("run ") + row[0].as<std::string>() +
+               " has a position missing before its last";
+      }
+      for (const auto& row : exec(t,
+                                  "SELECT run_id, step FROM readings GROUP BY run_id, step "
+                                  "HAVING MAX(sample) + 1 <> COUNT(*) OR MIN(sample) <> 0")) {
+        out += (out.empty() ? "" : "; ") + std::string("run ") + row[0].as<std::string>() +
+               " step " + row[1].as<std::string>() + " has samples missing";
+      }
+      return out.empty() ? std::string("ok") : out;
+    });
+  }
+
+  void open_schema() {
+    work([&](pqxx::work& t) {
+      // Waits for another program migrating the same database, then sees its work.
+      exec(t, "SELECT pg_advisory_xact_lock(" + std::to_string(kMigrationLock) + ")");
+      exec(t, "CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)");
+      const auto r = exec(t, "SELECT value FROM meta WHERE key = 'schema_version'");
+      int version = r.empty() ? 0 : std::stoi(r[0][0].as<std::string>());
+      if (version > kSchemaVersion) {
+        throw Error("the database has schema version " + std::to_string(version) +
+                        ", newer than this program's " + std::to_string(kSchemaVersion) +
+                        ": use a newer accelcal",
+                    SourceLocation{location_, 0, 0, ""});
+      }
+      for (; version < kSchemaVersion; ++version) {
+        t.exec(migration_sql(version, Dialect::postgresql));
+        t.exec(set_version_sql(version + 1));
+      }
+      return 0;
+    });
+  }
+
+ private:
+  std::unique_ptr<pqxx::connection> connection_;
+  std::string location_;
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> open_postgresql(const std::string& url, const std::string& location) {
+  return std::make_unique<PostgresqlBackend>(url, location);
+}
+
+void create_postgresql_at_version(const std::string& url, const std::string& location,
+                                  int version) {
+  // The back end's constructor would migrate to the newest version; open without it.
+  struct Raw {
+    static void run(const std::string& u, const std::string& loc, int v) {
+      pqxx::connection c(u);
+      pqxx::work t(c);
+      t.exec("SELECT pg_advisory_xact_lock(" + std::to_string(kMigrationLock) + ")");
+      const auto r = t.exec(
+          "SELECT COUNT(*) FROM information_schema.tables WHERE table_schema = current_schema()");
+      if (r[0][0].as<long>() != 0)
+        throw Error("the database is not empty", SourceLocation{loc, 0, 0, ""});
+      t.exec("CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)");
+      for (int k = 0; k < v; ++k) t.exec(migration_sql(k, Dialect::postgresql));
+      t.exec(set_version_sql(v));
+      t.commit();
+    }
+  };
+  try {
+    Raw::run(url, location, version);
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw Error(std::string("cannot create the database: ") + e.what(),
+                SourceLocation{location, 0, 0, ""});
+  }
+}
+
+}  // namespace accelcal::store::detail

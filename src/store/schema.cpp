@@ -1,0 +1,123 @@
+#include "schema.hpp"
+
+#include <iterator>
+
+namespace accelcal::store::detail {
+
+namespace {
+
+// Migrations, in order: migration k brings the schema from version k to k + 1. One text for
+// both back ends; the few words the dialects spell differently are placeholders:
+//   {id}   a table's own key (SQLite: INTEGER PRIMARY KEY AUTOINCREMENT, PostgreSQL: BIGSERIAL)
+//   {int}  an integer column (PostgreSQL: BIGINT, 64 bits like SQLite's INTEGER)
+//   {real} a double-precision column
+//   {seq}  the insertion order of a table without a key: SQLite has it as the implicit rowid,
+//          PostgreSQL gets a column seq (rows of a heap table have no order of their own)
+// PostgreSQL folds unquoted names to lower case (output_V is output_v there); every query
+// leaves them unquoted, so the same names work on both.
+const char* const kMigrations[] = {
+    R"sql(
+CREATE TABLE runs (
+  id {id},
+  unit TEXT NOT NULL,
+  station TEXT NOT NULL,
+  plan_file TEXT NOT NULL,
+  plan_text TEXT NOT NULL,
+  station_text TEXT NOT NULL,
+  planned_readings {int} NOT NULL,
+  status TEXT NOT NULL,
+  reason TEXT NOT NULL DEFAULT '',
+  started_utc TEXT NOT NULL,
+  ended_utc TEXT NOT NULL DEFAULT '');
+CREATE TABLE readings (
+  run_id {int} NOT NULL REFERENCES runs(id),
+  step {int} NOT NULL,
+  repeat {int} NOT NULL,
+  angle_deg {real} NOT NULL,
+  direction TEXT NOT NULL,
+  mounting TEXT NOT NULL,
+  sample {int} NOT NULL,
+  output_V {real} NOT NULL,
+  head_deg {real},
+  temperature_C {real},
+  time_utc TEXT NOT NULL,
+  PRIMARY KEY (run_id, step, sample));
+CREATE TABLE events (
+  {seq}run_id {int} NOT NULL REFERENCES runs(id),
+  time_utc TEXT NOT NULL,
+  kind TEXT NOT NULL,
+  message TEXT NOT NULL);
+CREATE TABLE results (
+  run_id {int} NOT NULL REFERENCES runs(id),
+  kind TEXT NOT NULL,
+  json TEXT NOT NULL,
+  PRIMARY KEY (run_id, kind));
+)sql",
+    // 2: the entities behind a run get tables of their own; runs refer to them. Existing runs
+    // are carried over.
+    R"sql(
+CREATE TABLE units (id {id}, serial TEXT NOT NULL UNIQUE);
+CREATE TABLE stations (id {id}, title TEXT NOT NULL, text TEXT NOT NULL UNIQUE);
+CREATE TABLE plans (id {id}, file TEXT NOT NULL, text TEXT NOT NULL UNIQUE);
+CREATE TABLE instruments (
+  {seq}run_id {int} NOT NULL REFERENCES runs(id),
+  role TEXT NOT NULL,
+  identity TEXT NOT NULL,
+  time_utc TEXT NOT NULL);
+ALTER TABLE runs ADD COLUMN unit_id {int} REFERENCES units(id);
+ALTER TABLE runs ADD COLUMN station_id {int} REFERENCES stations(id);
+ALTER TABLE runs ADD COLUMN plan_id {int} REFERENCES plans(id);
+INSERT INTO units (serial) SELECT DISTINCT unit FROM runs WHERE true ON CONFLICT DO NOTHING;
+INSERT INTO stations (title, text) SELECT station, station_text FROM runs WHERE true
+  ON CONFLICT DO NOTHING;
+INSERT INTO plans (file, text) SELECT plan_file, plan_text FROM runs WHERE true
+  ON CONFLICT DO NOTHING;
+UPDATE runs SET
+  unit_id = (SELECT id FROM units WHERE serial = runs.unit),
+  station_id = (SELECT id FROM stations WHERE text = runs.station_text),
+  plan_id = (SELECT id FROM plans WHERE text = runs.plan_text);
+CREATE VIEW positions AS
+  SELECT run_id, step, repeat, angle_deg, direction, mounting, COUNT(*) AS samples,
+         AVG(output_V) AS mean_output_V, AVG(temperature_C) AS temperature_C,
+         MIN(time_utc) AS time_utc
+  FROM readings GROUP BY run_id, step, repeat, angle_deg, direction, mounting;
+)sql",
+};
+static_assert(std::size(kMigrations) == kSchemaVersion);
+
+void replace_all(std::string& s, const std::string& from, const std::string& to) {
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+std::string migration_sql(int from_version, Dialect d) {
+  std::string sql = kMigrations[from_version];
+  const bool pg = d == Dialect::postgresql;
+  replace_all(sql, "{id}", pg ? "BIGSERIAL PRIMARY KEY" : "INTEGER PRIMARY KEY AUTOINCREMENT");
+  replace_all(sql, "{int}", pg ? "BIGINT" : "INTEGER");
+  replace_all(sql, "{real}", pg ? "DOUBLE PRECISION" : "REAL");
+  replace_all(sql, "{seq}", pg ? "seq BIGSERIAL NOT NULL,\n  " : "");
+  return sql;
+}
+
+std::string set_version_sql(int version) {
+  return "INSERT INTO meta (key, value) VALUES ('schema_version', '" + std::to_string(version) +
+         "') ON CONFLICT (key) DO UPDATE SET value = excluded.value";
+}
+
+std::string database_message(const std::string& what, bool disk_full) {
+  std::string msg = "database" + what;
+  if (disk_full) msg += " (the disk is full: free space, then resume the run)";
+  return msg;
+}
+
+RunStatus status_of(const std::string& s) {
+  if (s == "interrupted") return RunStatus::interrupted;
+  if (s == "complete") return RunStatus::complete;
+  if (s == "failed") return RunStatus::failed;
+  return RunStatus::running;
+}
+
+}  // namespace accelcal::store::detail

@@ -1,0 +1,59 @@
+// The run database's schema, written once for both back ends, and the interface each back end
+// implements. Internal to the store module.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "accelcal/store/store.hpp"
+
+namespace accelcal::store::detail {
+
+enum class Dialect { sqlite, postgresql };
+
+/// The SQL of migration `from_version` (to from_version + 1) in the dialect `d`.
+std::string migration_sql(int from_version, Dialect d);
+
+/// The statement that records `version` in the meta table (an upsert both dialects accept).
+std::string set_version_sql(int version);
+
+/// The message of a failed database call; a full disk says what to do about it.
+std::string database_message(const std::string& what, bool disk_full);
+
+RunStatus status_of(const std::string& s);
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  virtual const char* name() const = 0;
+  virtual long create_run(const RunRecord& run) = 0;
+  virtual void add_readings(long run_id, std::span<const Reading> readings) = 0;
+  virtual void set_status(long run_id, RunStatus status, const std::string& reason) = 0;
+  virtual void add_event(long run_id, const std::string& kind, const std::string& message) = 0;
+  virtual void save_result(long run_id, const std::string& kind, const std::string& json) = 0;
+  virtual void record_instrument(long run_id, const std::string& role,
+                                 const std::string& identity) = 0;
+  virtual std::optional<RunRecord> run(long run_id) = 0;
+  virtual std::vector<RunRecord> runs() = 0;
+  virtual std::vector<Reading> readings(long run_id) = 0;
+  virtual long readings_count(long run_id) = 0;
+  virtual long next_step(long run_id) = 0;
+  virtual std::vector<Event> events(long run_id) = 0;
+  virtual std::optional<std::string> result(long run_id, const std::string& kind) = 0;
+  virtual std::vector<std::pair<std::string, std::string>> instruments(long run_id) = 0;
+  virtual std::vector<std::string> units() = 0;
+  virtual std::string integrity_check() = 0;
+  virtual int schema_version() = 0;
+};
+
+/// `location` names the database in messages (a file, or a URL without its password).
+std::unique_ptr<Backend> open_sqlite(const std::string& path);
+std::unique_ptr<Backend> open_postgresql(const std::string& url, const std::string& location);
+void create_sqlite_at_version(const std::string& path, int version);
+void create_postgresql_at_version(const std::string& url, const std::string& location, int version);
+
+}  // namespace accelcal::store::detail

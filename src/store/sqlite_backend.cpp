@@ -1,0 +1,377 @@
+// The SQLite back end: one file, WAL journal, full synchronous commits.
+#include <sqlite3.h>
+
+#include "accelcal/core/error.hpp"
+#include "schema.hpp"
+
+namespace accelcal::store::detail {
+
+namespace {
+
+bool is_full(int rc) {
+  return (rc & 0xff) == SQLITE_FULL;
+}
+
+[[noreturn]] void fail(const std::string& path, const std::string& what, int rc) {
+  throw Error(database_message(what, is_full(rc)), SourceLocation{path, 0, 0, ""});
+}
+
+void exec(sqlite3* db, const std::string& path, const std::string& sql) {
+  char* err = nullptr;
+  const int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err);
+  if (rc != SQLITE_OK) {
+    const std::string m = err != nullptr ? err : sqlite3_errstr(rc);
+    sqlite3_free(err);
+    fail(path, ": " + m, rc);
+  }
+}
+
+// A prepared statement, finalised on scope exit.
+class Statement {
+ public:
+  Statement(sqlite3* db, const std::string& sql, const std::string& path) : db_(db), path_(path) {
+    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s_, nullptr) != SQLITE_OK) raise("prepare");
+  }
+  ~Statement() { sqlite3_finalize(s_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+  Statement& bind(int i, long v) {
+    sqlite3_bind_int64(s_, i, v);
+    return *this;
+  }
+  Statement& bind(int i, double v) {
+    sqlite3_bind_double(s_, i, v);
+    return *this;
+  }
+  Statement& bind(int i, const std::string& v) {
+    sqlite3_bind_text(s_, i, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+    return *this;
+  }
+  Statement& bind(int i, const std::optional<double>& v) {
+    if (v) return bind(i, *v);
+    sqlite3_bind_null(s_, i);
+    return *this;
+  }
+  /// true: a row is ready.
+  bool step() {
+    const int rc = sqlite3_step(s_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    raise("write", rc);
+  }
+  void reset() {
+    sqlite3_reset(s_);
+    sqlite3_clear_bindings(s_);
+  }
+  long integer(int c) const { return static_cast<long>(sqlite3_column_int64(s_, c)); }
+  double real(int c) const { return sqlite3_column_double(s_, c); }
+  std::optional<double> optional_real(int c) const {
+    if (sqlite3_column_type(s_, c) == SQLITE_NULL) return std::nullopt;
+    return real(c);
+  }
+  std::string text(int c) const {
+    const auto* p = sqlite3_column_text(s_, c);
+    return p != nullptr ? reinterpret_cast<const char*>(p) : "";
+  }
+
+ private:
+  [[noreturn]] void raise(const char* what, int rc = SQLITE_ERROR) {
+    const int code = is_full(rc) ? rc : sqlite3_errcode(db_);
+    fail(path_, " " + std::string(what) + ": " + sqlite3_errmsg(db_), code);
+  }
+  sqlite3* db_;
+  std::string path_;
+  sqlite3_stmt* s_ = nullptr;
+};
+
+RunRecord run_of(const Statement& s) {
+  RunRecord r;
+  r.id = s.integer(0);
+  r.unit = s.text(1);
+  r.station = s.text(2);
+  r.plan_file = s.text(3);
+  r.plan_text = s.text(4);
+  r.station_text = s.text(5);
+  r.planned_readings = s.integer(6);
+  r.status = status_of(s.text(7));
+  r.reason = s.text(8);
+  r.started_utc = s.text(9);
+  r.ended_utc = s.text(10);
+  return r;
+}
+
+constexpr const char* kRunColumns =
+    "id, unit, station, plan_file, plan_text, station_text, planned_readings, status, reason, "
+    "started_utc, ended_utc";
+
+class SqliteBackend final : public Backend {
+ private:
+  template <class F>
+  auto transaction(F&& body) {
+    // IMMEDIATE: the write lock is taken at BEGIN, so two writers queue instead of failing
+    // when both upgrade a read lock.
+    exec(db_, path_, "BEGIN IMMEDIATE");
+    try {
+      auto out = body();
+      exec(db_, path_, "COMMIT");
+      return out;
+    } catch (...) {
+      sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+      throw;
+    }
+  }
+
+  long scalar(const char* sql, long run_id) {
+    Statement s(db_, sql, path_);
+    s.bind(1, run_id);
+    s.step();
+    return s.integer(0);
+  }
+
+ public:
+  explicit SqliteBackend(const std::string& path) : path_(path) {
+    const int rc = sqlite3_open_v2(
+        path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
+        nullptr);
+    if (rc != SQLITE_OK) {
+      const std::string why = db_ != nullptr ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
+      sqlite3_close(db_);
+      throw Error("cannot open the database: " + why, SourceLocation{path, 0, 0, ""});
+    }
+    sqlite3_busy_timeout(db_, 10000);
+    try {
+      open_schema();
+    } catch (...) {
+      // A constructor that throws runs no destructor: the connection is closed here.
+      sqlite3_close(db_);
+      throw;
+    }
+  }
+  ~SqliteBackend() override { sqlite3_close(db_); }
+  SqliteBackend(const SqliteBackend&) = delete;
+  SqliteBackend& operator=(const SqliteBackend&) = delete;
+
+  const char* name() const override { return "sqlite"; }
+
+  int schema_version() override {
+    Statement s(db_, "SELECT value FROM meta WHERE key = 'schema_version'", path_);
+    return s.step() ? std::stoi(s.text(0)) : 0;
+  }
+
+  long create_run(const RunRecord& r) override {
+    return transaction([&] {
+      Statement unit(db_, "INSERT OR IGNORE INTO units (serial) VALUES (?)", path_);
+      unit.bind(1, r.unit).step();
+      Statement station(db_, "INSERT OR IGNORE INTO stations (title, text) VALUES (?,?)", path_);
+      station.bind(1, r.station).bind(2, r.station_text).step();
+      Statement plan(db_, "INSERT OR IGNORE INTO plans (file, text) VALUES (?,?)", path_);
+      plan.bind(1, r.plan_file).bind(2, r.plan_text).step();
+      Statement s(
+          db_,
+          "INSERT INTO runs (unit, station, plan_file, plan_text, station_text, "
+          "planned_readings, status, reason, started_utc, unit_id, station_id, plan_id) "
+          "VALUES (?,?,?,?,?,?,?,?,?, (SELECT id FROM units WHERE serial = ?1), "
+          "(SELECT id FROM stations WHERE text = ?5), (SELECT id FROM plans WHERE text = ?4))",
+          path_);
+      s.bind(1, r.unit).bind(2, r.station).bind(3, r.plan_file).bind(4, r.plan_text);
+      s.bind(5, r.station_text).bind(6, r.planned_readings);
+      s.bind(7, std::string(to_string(r.status)));
+      s.bind(8, r.reason).bind(9, r.started_utc.empty() ? utc_now() : r.started_utc);
+      s.step();
+      return static_cast<long>(sqlite3_last_insert_rowid(db_));
+    });
+  }
+
+  void add_readings(long run_id, std::span<const Reading> readings) override {
+    transaction([&] {
+      Statement s(db_,
+                  "INSERT INTO readings (run_id, step, repeat, angle_deg, direction, mounting, "
+                  "sample, output_V, head_deg, temperature_C, time_utc) "
+                  "VALUES (?,?,?,?,?,?,?,?,?,?,?)",
+                  path_);
+      for (const Reading& r : readings) {
+        s.bind(1, run_id).bind(2, r.step).bind(3, r.repeat).bind(4, r.angle_deg);
+        s.bind(5, r.direction).bind(6, r.mounting).bind(7, r.sample).bind(8, r.output_V);
+        s.bind(9, r.head_deg).bind(10, r.temperature_C);
+        s.bind(11, r.time_utc.empty() ? utc_now() : r.time_utc);
+        s.step();
+        s.reset();
+      }
+      return 0;
+    });
+  }
+
+  void set_status(long run_id, RunStatus status, const std::string& reason) override {
+    Statement s(db_, "UPDATE runs SET status = ?, reason = ?, ended_utc = ? WHERE id = ?", path_);
+    s.bind(1, std::string(to_string(status))).bind(2, reason);
+    s.bind(3, status == RunStatus::running ? std::string() : utc_now()).bind(4, run_id);
+    s.step();
+  }
+
+  void add_event(long run_id, const std::string& kind, const std::string& message) override {
+    Statement s(db_, "INSERT INTO events (run_id, time_utc, kind, message) VALUES (?,?,?,?)",
+                path_);
+    s.bind(1, run_id).bind(2, utc_now()).bind(3, kind).bind(4, message);
+    s.step();
+  }
+
+  void save_result(long run_id, const std::string& kind, const std::string& json) override {
+    Statement s(db_, "INSERT OR REPLACE INTO results (run_id, kind, json) VALUES (?,?,?)", path_);
+    s.bind(1, run_id).bind(2, kind).bind(3, json);
+    s.step();
+  }
+
+  void record_instrument(long run_id, const std::string& role,
+                         const std::string& identity) override {
+    Statement s(db_, "INSERT INTO instruments (run_id, role, identity, time_utc) VALUES (?,?,?,?)",
+                path_);
+    s.bind(1, run_id).bind(2, role).bind(3, identity).bind(4, utc_now());
+    s.step();
+  }
+
+  std::optional<RunRecord> run(long run_id) override {
+    Statement s(db_, std::string("SELECT ") + kRunColumns + " FROM runs WHERE id = ?", path_);
+    s.bind(1, run_id);
+    if (!s.step()) return std::nullopt;
+    return run_of(s);
+  }
+
+  std::vector<RunRecord> runs() override {
+    Statement s(db_, std::string("SELECT ") + kRunColumns + " FROM runs ORDER BY id", path_);
+    std::vector<RunRecord> out;
+    while (s.step()) out.push_back(run_of(s));
+    return out;
+  }
+
+  std::vector<Reading> readings(long run_id) override {
+    Statement s(db_,
+                "SELECT step, repeat, angle_deg, direction, mounting, sample, output_V, head_deg, "
+                "temperature_C, time_utc FROM readings WHERE run_id = ? ORDER BY step, sample",
+                path_);
+    s.bind(1, run_id);
+    std::vector<Reading> out;
+    while (s.step()) {
+      Reading r;
+      r.step = s.integer(0);
+      r.repeat = s.integer(1);
+      r.angle_deg = s.real(2);
+      r.direction = s.text(3);
+      r.mounting = s.text(4);
+      r.sample = s.integer(5);
+      r.output_V = s.real(6);
+      r.head_deg = s.optional_real(7);
+      r.temperature_C = s.optional_real(8);
+      r.time_utc = s.text(9);
+      out.push_back(std::move(r));
+    }
+    return out;
+  }
+
+  long readings_count(long run_id) override {
+    return scalar("SELECT COUNT(*) FROM readings WHERE run_id = ?", run_id);
+  }
+
+  long next_step(long run_id) override {
+    return scalar("SELECT COALESCE(MAX(step) + 1, 0) FROM readings WHERE run_id = ?", run_id);
+  }
+
+  std::vector<Event> events(long run_id) override {
+    Statement s(db_, "SELECT time_utc, kind, message FROM events WHERE run_id = ? ORDER BY rowid",
+                path_);
+    s.bind(1, run_id);
+    std::vector<Event> out;
+    while (s.step()) out.push_back({s.text(0), s.text(1), s.text(2)});
+    return out;
+  }
+
+  std::optional<std::string> result(long run_id, const std::string& kind) override {
+    Statement s(db_, "SELECT json FROM results WHERE run_id = ? AND kind = ?", path_);
+    s.bind(1, run_id).bind(2, kind);
+    if (!s.step()) return std::nullopt;
+    return s.text(0);
+  }
+
+  std::vector<std::pair<std::string, std::string>> instruments(long run_id) override {
+    Statement s(db_, "SELECT role, identity FROM instruments WHERE run_id = ? ORDER BY rowid",
+                path_);
+    s.bind(1, run_id);
+    std::vector<std::pair<std::string, std::string>> out;
+    while (s.step()) out.emplace_back(s.text(0), s.text(1));
+    return out;
+  }
+
+  std::vector<std::string> units() override {
+    Statement s(db_, "SELECT serial FROM units ORDER BY id", path_);
+    std::vector<std::string> out;
+    while (s.step()) out.push_back(s.text(0));
+    return out;
+  }
+
+  std::string integrity_check() override {
+    Statement s(db_, "PRAGMA integrity_check", path_);
+    std::string out;
+    while (s.step()) out += (out.empty() ? "" : "; ") + s.text(0);
+    return out;
+  }
+
+ private:
+  void open_schema() {
+    // WAL: readers do not block the writer; synchronous FULL: a committed reading survives a
+    // power cut, not only a crash of the program.
+    try {
+      exec(db_, path_, "PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL; PRAGMA foreign_keys=ON;");
+      exec(db_, path_,
+           "CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)");
+    } catch (const Error& e) {
+      throw Error(e.message() + " (is this an accelcal database?)",
+                  SourceLocation{path_, 0, 0, ""});
+    }
+    // One migration per transaction, the version read again inside it: a second program
+    // opening the same new database waits, then finds the work done.
+    for (;;) {
+      const bool done = transaction([&] {
+        const int version = schema_version();
+        if (version > kSchemaVersion) {
+          throw Error("the database has schema version " + std::to_string(version) +
+                          ", newer than this program's " + std::to_string(kSchemaVersion) +
+                          ": use a newer accelcal",
+                      SourceLocation{path_, 0, 0, ""});
+        }
+        if (version == kSchemaVersion) return true;
+        exec(db_, path_, migration_sql(version, Dialect::sqlite));
+        exec(db_, path_, set_version_sql(version + 1));
+        return false;
+      });
+      if (done) break;
+    }
+  }
+
+  sqlite3* db_ = nullptr;
+  std::string path_;
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> open_sqlite(const std::string& path) {
+  return std::make_unique<SqliteBackend>(path);
+}
+
+void create_sqlite_at_version(const std::string& path, int version) {
+  sqlite3* db = nullptr;
+  if (sqlite3_open(path.c_str(), &db) != SQLITE_OK) {
+    sqlite3_close(db);
+    throw Error("cannot create the database", SourceLocation{path, 0, 0, ""});
+  }
+  std::string sql = "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);";
+  for (int v = 0; v < version; ++v) sql += migration_sql(v, Dialect::sqlite);
+  sql += set_version_sql(version) + ";";
+  char* err = nullptr;
+  const int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err);
+  const std::string why = err != nullptr ? err : "";
+  sqlite3_free(err);
+  sqlite3_close(db);
+  if (rc != SQLITE_OK)
+    throw Error("cannot create the database: " + why, SourceLocation{path, 0, 0, ""});
+}
+
+}  // namespace accelcal::store::detail
