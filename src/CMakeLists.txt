@@ -71,6 +71,11 @@ accelcal_module(store
   PUBLIC_DEPS accelcal::core
   PRIVATE_DEPS SQLite::SQLite3 PkgConfig::PQXX)
 
+accelcal_module(report
+  SOURCES report/svg_chart.cpp report/certificate.cpp
+  PUBLIC_DEPS accelcal::core nlohmann_json::nlohmann_json
+  PRIVATE_DEPS fmt::fmt)
+
 accelcal_module(station
   SOURCES station/station_file.cpp station/sequence.cpp station/sequencer.cpp
   PUBLIC_DEPS accelcal::instruments accelcal::simulator accelcal::store accelcal::model

@@ -15,6 +15,7 @@ endfunction()
 add_subdirectory(unit)
 add_subdirectory(reference)
 add_subdirectory(cli)
+add_subdirectory(report)
 
 add_test(NAME references_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-references
          ${PROJECT_SOURCE_DIR})

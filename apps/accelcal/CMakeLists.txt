@@ -23,18 +23,22 @@ add_library(accelcal_cli STATIC
   cmd_sim_server.cpp
   cmd_db.cpp
   run_data.cpp
+  cmd_report.cpp
+  report_document.cpp
   uncertainty_output.cpp)
 target_include_directories(accelcal_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(accelcal_cli PUBLIC
   accelcal::core accelcal::model accelcal::fit accelcal::uncertainty accelcal::stats accelcal::io
-  accelcal::calibration accelcal::station accelcal::store
+  accelcal::calibration accelcal::station accelcal::store accelcal::report
   CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 accelcal_warnings(accelcal_cli)
 target_compile_definitions(accelcal_cli PRIVATE
+  ACCELCAL_VERSION="${PROJECT_VERSION}"
   ACCELCAL_CATALOGUE_DIR="${PROJECT_SOURCE_DIR}/catalogue"
   ACCELCAL_SEED_PLAN="${PROJECT_SOURCE_DIR}/examples/yu-xiong-2018/plan.toml")
 
 add_executable(accelcal main.cpp huge_page_heap.cpp)
 target_link_libraries(accelcal PRIVATE accelcal_cli)
+target_compile_definitions(accelcal PRIVATE ACCELCAL_VERSION="${PROJECT_VERSION}")
 accelcal_warnings(accelcal)

@@ -179,10 +179,30 @@ Json budget_json(const calibration::Plan& plan, const calibration::Catalogue& ca
                           {"verdict", stats::to_string(s.test.verdict)},
                           {"verdict_text", verdict_text(s.test.verdict)}});
   }
+  Json instruments = Json::array();
+  instruments.push_back(Json{{"role", "DMM"},
+                             {"name", plan.dmm.name},
+                             {"use", plan.dmm_range.function + " " + plan.dmm_range.name + ", " +
+                                         plan.dmm_interval + " specification"}});
+  instruments.push_back(
+      Json{{"role", "sampling resistor"},
+           {"name", fmt::format("{} ohm, {} ppm/°C", format_number(plan.resistor_ohm),
+                                format_number(plan.tcr_ppm_per_C))},
+           {"use", plan.resistor_instrument}});
+  instruments.push_back(
+      Json{{"role", "level"}, {"name", plan.level.name}, {"use", "base levelling"}});
+  instruments.push_back(Json{
+      {"role", "dividing head encoder"}, {"name", plan.encoder.name}, {"use", "indexing angle"}});
   Json j{{"plan", Json{{"file", plan.file},
                        {"title", plan.title},
                        {"mounting", model::to_string(plan.mounting)},
-                       {"catalogue", catalogue.directory()}}},
+                       {"catalogue", catalogue.directory()},
+                       {"lab_temperature_C", plan.lab_temperature_C},
+                       {"lab_half_range_C", plan.lab_half_range_C},
+                       {"gravity_g", plan.gravity_g},
+                       {"u_gravity_g", plan.u_gravity_g},
+                       {"coverage_probability", plan.coverage_probability},
+                       {"instruments", std::move(instruments)}}},
          {"data", report.data_file.empty() ? Json(nullptr) : Json(report.data_file)},
          {"published_budget", published_budget_json(report.published)},
          {"proper_budget", propagation_json(plan.file, plan.title, {}, options, report.nominal)},

@@ -20,6 +20,7 @@
 
 #include "accelcal/io/csv.hpp"
 #include "accelcal/stats/allan.hpp"
+#include "allan_analysis.hpp"
 #include "commands.hpp"
 #include "text_table.hpp"
 
@@ -29,14 +30,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-struct AllanArgs {
-  std::string file;
-  double rate_hz = 0.0;
-  std::string column;
-  std::string kind = "oadev";
-  std::string taus = "octave";
-  std::string format = "auto";
-  std::optional<int> noise_alpha;
+struct AllanArgs : AllanRequest {
   bool json = false;
 };
 
@@ -104,7 +98,7 @@ std::vector<double> read_csv_column(const std::string& path, const std::string& 
   return y;
 }
 
-std::vector<std::size_t> factors(const AllanArgs& a, std::size_t n, stats::AllanKind kind) {
+std::vector<std::size_t> factors(const AllanRequest& a, std::size_t n, stats::AllanKind kind) {
   if (a.taus == "octave" || a.taus == "decade" || a.taus == "all")
     return stats::allan_factors(a.taus, n, kind);
   // A list of tau in seconds, each a whole number of samples.
@@ -126,7 +120,9 @@ std::vector<std::size_t> factors(const AllanArgs& a, std::size_t n, stats::Allan
   return out;
 }
 
-int run_allan(const AllanArgs& a) {
+}  // namespace
+
+AllanAnalysis analyse_allan(const AllanRequest& a) {
   const bool binary =
       a.format == "binary" ||
       (a.format == "auto" && (a.file.ends_with(".bin") || a.file.ends_with(".f64")));
@@ -159,35 +155,48 @@ int run_allan(const AllanArgs& a) {
                 y, a.rate_hz, stats::AllanKind::oadev,
                 stats::allan_factors("octave", y.size(), stats::AllanKind::oadev), options);
   const auto terms = stats::noise_terms(adev);
+  return AllanAnalysis{y.size(), std::move(points), std::move(terms)};
+}
+
+Json allan_json(const AllanRequest& a, const AllanAnalysis& analysis) {
+  const auto& points = analysis.points;
+  const auto& terms = analysis.terms;
+  Json pts = Json::array();
+  for (const auto& p : points) {
+    pts.push_back(Json{{"tau_s", p.tau_s},
+                       {"deviation", p.deviation},
+                       {"ci_low", p.ci_low ? Json(*p.ci_low) : Json(nullptr)},
+                       {"ci_high", p.ci_high ? Json(*p.ci_high) : Json(nullptr)},
+                       {"n", p.n},
+                       {"edf", p.edf > 0 ? Json(p.edf) : Json(nullptr)},
+                       {"noise_alpha", p.noise_alpha},
+                       {"noise_source", p.noise_source}});
+  }
+  Json nt = Json::array();
+  for (const auto& t : terms) {
+    nt.push_back(Json{{"name", t.name},
+                      {"value", t.value},
+                      {"std_uncertainty", t.std_uncertainty},
+                      {"unit", t.unit_note},
+                      {"tau_s", t.tau_s},
+                      {"slope", t.slope}});
+  }
+  return Json{{"file", a.file}, {"samples", analysis.samples}, {"rate_hz", a.rate_hz},
+              {"kind", a.kind}, {"points", std::move(pts)},    {"noise_terms", std::move(nt)}};
+}
+
+namespace {
+
+int run_allan(const AllanArgs& a) {
+  const AllanAnalysis analysis = analyse_allan(a);
+  const auto& points = analysis.points;
+  const auto& terms = analysis.terms;
   if (a.json) {
-    Json pts = Json::array();
-    for (const auto& p : points) {
-      pts.push_back(Json{{"tau_s", p.tau_s},
-                         {"deviation", p.deviation},
-                         {"ci_low", p.ci_low ? Json(*p.ci_low) : Json(nullptr)},
-                         {"ci_high", p.ci_high ? Json(*p.ci_high) : Json(nullptr)},
-                         {"n", p.n},
-                         {"edf", p.edf > 0 ? Json(p.edf) : Json(nullptr)},
-                         {"noise_alpha", p.noise_alpha},
-                         {"noise_source", p.noise_source}});
-    }
-    Json nt = Json::array();
-    for (const auto& t : terms) {
-      nt.push_back(Json{{"name", t.name},
-                        {"value", t.value},
-                        {"std_uncertainty", t.std_uncertainty},
-                        {"unit", t.unit_note},
-                        {"tau_s", t.tau_s},
-                        {"slope", t.slope}});
-    }
-    std::cout << Json{{"file", a.file}, {"samples", y.size()},      {"rate_hz", a.rate_hz},
-                      {"kind", a.kind}, {"points", std::move(pts)}, {"noise_terms", std::move(nt)}}
-                     .dump(2)
-              << '\n';
+    std::cout << allan_json(a, analysis).dump(2) << '\n';
     return 0;
   }
-  std::cout << fmt::format("accelcal allan: {} ({} samples at {} Hz), {}\n\n", a.file, y.size(),
-                           a.rate_hz, a.kind);
+  std::cout << fmt::format("accelcal allan: {} ({} samples at {} Hz), {}\n\n", a.file,
+                           analysis.samples, a.rate_hz, a.kind);
   TextTable t;
   t.column("tau (s)")
       .column(a.kind)

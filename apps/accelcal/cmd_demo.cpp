@@ -15,6 +15,7 @@
 #include "budget_report.hpp"
 #include "commands.hpp"
 #include "fit_output.hpp"
+#include "report_document.hpp"
 #include "seed_data.hpp"
 #include "seed_paper.hpp"
 #include "text_table.hpp"
@@ -28,6 +29,7 @@ namespace paper = seed_paper;
 
 struct DemoArgs {
   std::string data;
+  std::string report = "yu-xiong-2018-report.html";
   bool json = false;
 };
 
@@ -263,9 +265,20 @@ int run_demo(const DemoArgs& a) {
                                              proper_model.function(), proper_model.output_names(),
                                              proper_model.output_units(), proper_model.options);
   const StationPart station = station_part(data);
+  // The report: the same fit and station budget as the sections below and the JSON.
+  if (!a.report.empty()) {
+    ReportParts parts;
+    parts.source = a.data.empty() ? "the seed paper's Table 1 (Yu & Xiong 2018)" : a.data;
+    parts.identification = Json{{"plan", station.plan.file}};
+    parts.fit = fit_report_json(data, settings, report);
+    parts.budget =
+        budget_json(station.plan, calibration::Catalogue(ACCELCAL_CATALOGUE_DIR), station.report);
+    write_report_html(report_document(std::move(parts)), a.report);
+  }
 
   if (a.json) {
     Json j = fit_report_json(data, settings, report);
+    if (!a.report.empty()) j["report_file"] = a.report;
     j["published_budget"] = budget_json(printed, "the paper's rounded standard uncertainties");
     j["published_budget_unrounded"] = budget_json(exact, "the paper's bounds, no rounding");
     j["proper_budget"] = propagation_json(proper_model, proper_model.options, proper);
@@ -316,6 +329,10 @@ int run_demo(const DemoArgs& a) {
          "  first-order effect it does not have: at 90° and 270° an angle error changes the\n"
          "  gravity component only as its cosine, to second order.\n\n";
   print_station(std::cout, station);
+  if (!a.report.empty()) {
+    std::cout << "\nThe report (results, budget, charts; open it in a browser): " << a.report
+              << '\n';
+  }
   return 0;
 }
 
@@ -327,8 +344,12 @@ void add_demo_command(CLI::App& app, Action& action) {
       app.add_subcommand("demo", "The seed paper (Yu & Xiong 2018) end to end from its Table 1");
   cmd->add_option("--data", args->data,
                   "Read Table 1 from this file instead of the copy built into the program");
+  cmd->add_option("--report", args->report,
+                  "Write the HTML report here (default yu-xiong-2018-report.html; \"\" for none)");
   cmd->add_flag("--json", args->json, "Write JSON instead of tables");
-  cmd->footer("Example:\n  accelcal demo\n  accelcal demo --json > demo.json");
+  cmd->footer(
+      "Example:\n  accelcal demo\n  accelcal demo --report seed.html\n  accelcal demo --json "
+      "--report \"\" > demo.json");
   cmd->callback([args, &action] { action = [args] { return run_demo(*args); }; });
 }
 

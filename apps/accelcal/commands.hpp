@@ -23,6 +23,7 @@ void add_allan_command(CLI::App& app, Action& action);
 void add_sim_server_command(CLI::App& app, Action& action);
 void add_run_command(CLI::App& app, Action& action);
 void add_db_command(CLI::App& app, Action& action);
+void add_report_command(CLI::App& app, Action& action);
 
 /// Runs f; an accelcal::Error that has no location is given `file` as its location, so that a
 /// message about an input names the file it came from.

@@ -136,7 +136,21 @@ Json fit_report_json(const io::TumbleData& data, const FitSettings& settings,
              {"mounting", model::to_string(settings.options.mounting)},
              {"angle_tolerance_deg", settings.options.angle_tolerance_deg}};
   Json fits = Json::array();
-  for (const auto& f : report.fits) fits.push_back(fit_json(f));
+  for (std::size_t i = 0; i < report.fits.size(); ++i) {
+    Json f = fit_json(report.fits[i]);
+    // The position means the fit used, in the file's output unit (fits and runs correspond).
+    Json observations = Json::array();
+    for (const auto& p : data.runs.at(i).positions) {
+      observations.push_back(Json{{"angle_deg", p.angle_deg},
+                                  {"direction", p.direction},
+                                  {"mounting", p.mounting},
+                                  {"mean_output", p.mean_output},
+                                  {"samples", p.samples},
+                                  {"temperature_C", json_number(p.temperature_C)}});
+    }
+    f["observations"] = std::move(observations);
+    fits.push_back(std::move(f));
+  }
   Json summaries = Json::array();
   for (const auto& s : report.summaries) summaries.push_back(summary_json(s));
   return Json{{"input", std::move(input)},

@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
       "accelcal: calibration of precision accelerometers in the Earth's gravity field.\n"
       "Tumble-test fits of the static model, with repeatability and uncertainty."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "accelcal 0.1.0");
+  app.set_version_flag("--version", "accelcal " ACCELCAL_VERSION);
   app.footer("Run 'accelcal COMMAND --help' for a command's options and an example.");
 
   accelcal::cli::Action action;
@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   accelcal::cli::add_run_command(app, action);
   accelcal::cli::add_sim_server_command(app, action);
   accelcal::cli::add_db_command(app, action);
+  accelcal::cli::add_report_command(app, action);
 
   try {
     app.parse(argc, argv);

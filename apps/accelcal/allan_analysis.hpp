@@ -1,0 +1,36 @@
+// The analysis behind `accelcal allan`, shared with `accelcal report --allan`: a static record
+// read from CSV or mapped float64, its deviations at the chosen taus, and its noise terms.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "accelcal/stats/allan.hpp"
+
+namespace accelcal::cli {
+
+struct AllanRequest {
+  std::string file;
+  double rate_hz = 0.0;
+  std::string column;  ///< CSV column; empty: the first
+  std::string kind = "oadev";
+  std::string taus = "octave";
+  std::string format = "auto";
+  std::optional<int> noise_alpha;
+};
+
+struct AllanAnalysis {
+  std::size_t samples = 0;
+  std::vector<stats::AllanPoint> points;
+  std::vector<stats::NoiseTerm> terms;  ///< from the overlapping ADEV
+};
+
+/// Throws accelcal::Error naming the file for a record that cannot be read or analysed.
+AllanAnalysis analyse_allan(const AllanRequest& r);
+
+/// The record of `accelcal allan --json` (docs/json.md).
+nlohmann::ordered_json allan_json(const AllanRequest& r, const AllanAnalysis& a);
+
+}  // namespace accelcal::cli

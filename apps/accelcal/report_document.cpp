@@ -1,0 +1,85 @@
+#include "report_document.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+
+#include "accelcal/core/error.hpp"
+#include "accelcal/report/certificate.hpp"
+#include "accelcal/store/store.hpp"
+#include "budget_report.hpp"
+#include "fit_output.hpp"
+#include "tumble_fit.hpp"
+
+#ifndef ACCELCAL_VERSION
+#define ACCELCAL_VERSION "unknown"
+#endif
+
+namespace accelcal::cli {
+
+ReportJson report_document(ReportParts parts) {
+  std::vector<std::string> units;
+  for (const auto& f : parts.fit["fits"]) {
+    const auto u = f.value("unit", std::string());
+    if (std::find(units.begin(), units.end(), u) == units.end()) units.push_back(u);
+  }
+  std::string list;
+  for (const auto& u : units) list += (list.empty() ? "" : ", ") + u;
+  ReportJson meta{
+      {"title", "Calibration of accelerometer" + std::string(units.size() > 1 ? "s " : " ") + list +
+                    " in the Earth's gravity field"},
+      {"source", parts.source},
+      {"generated_utc", store::utc_now()},
+      {"accelcal_version", ACCELCAL_VERSION}};
+  return ReportJson{
+      {"report", std::move(meta)},
+      {"identification",
+       parts.identification.is_null() ? ReportJson::object() : std::move(parts.identification)},
+      {"fit", std::move(parts.fit)},
+      {"budget", std::move(parts.budget)},
+      {"allan", std::move(parts.allan)}};
+}
+
+void evaluate_for_report(const calibration::Plan& plan, const calibration::Catalogue& catalogue,
+                         const io::TumbleData& data, std::uint64_t trials, std::uint64_t seed,
+                         ReportParts& parts) {
+  FitSettings settings;
+  settings.plan = &plan;
+  settings.resistance_ohm = plan.resistor_ohm;
+  settings.options.level_angle_rad = plan.level_angle_rad;
+  settings.options.gravity_g = plan.gravity_g;
+  settings.options.mounting = plan.mounting;
+  const FitReport report = fit_tumble_data(data, settings);
+  parts.fit = fit_report_json(data, settings, report);
+  bool four_point = true;
+  for (const auto& f : report.fits) four_point = four_point && f.method == "four_point";
+  if (four_point) {
+    BudgetReport budget = evaluate_budget(plan, &data);
+    budget.monte_carlo = budget_monte_carlo(plan, budget, trials, seed);
+    parts.budget = budget_json(plan, catalogue, budget);
+  }
+}
+
+void write_report_html(const ReportJson& doc, const std::string& path) {
+  const std::string html = report::certificate_html(doc);
+  // A name of this process's own: two programs writing the same report do not share it.
+  const std::string tmp = path + ".part-" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error("cannot write the report", SourceLocation{path, 0, 0, ""});
+    out << html;
+    out.flush();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw Error("cannot write the report (disk full?)", SourceLocation{path, 0, 0, ""});
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw Error("cannot write the report", SourceLocation{path, 0, 0, ""});
+  }
+}
+
+}  // namespace accelcal::cli

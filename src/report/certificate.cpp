@@ -1,0 +1,782 @@
+#include "accelcal/report/certificate.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <set>
+
+#include "accelcal/report/svg_chart.hpp"
+
+namespace accelcal::report {
+
+using Json = nlohmann::ordered_json;
+
+std::string significant(double v, int digits) {
+  if (!std::isfinite(v)) return "—";
+  if (v == 0.0) return "0";
+  const int exponent = static_cast<int>(std::floor(std::log10(std::abs(v))));
+  if (exponent < -4 || exponent >= 7) return fmt::format("{:.{}e}", v, digits - 1);
+  return fmt::format("{:.{}f}", v, std::max(0, digits - 1 - exponent));
+}
+
+Rounded round_to_uncertainty(double value, double U) {
+  if (!(U > 0.0) || !std::isfinite(U) || !std::isfinite(value))
+    return {significant(value, 7), significant(U, 2)};
+  // The decimal place of U's second significant digit, after U is rounded to two digits.
+  int place = static_cast<int>(std::floor(std::log10(U))) - 1;
+  const double rounded = std::round(U / std::pow(10.0, place)) * std::pow(10.0, place);
+  place = static_cast<int>(std::floor(std::log10(rounded))) - 1;
+  if (place < 0) {
+    const int decimals = -place;
+    return {fmt::format("{:.{}f}", value, decimals), fmt::format("{:.{}f}", rounded, decimals)};
+  }
+  const double scale = std::pow(10.0, place);
+  return {fmt::format("{:.0f}", std::round(value / scale) * scale), fmt::format("{:.0f}", rounded)};
+}
+
+std::string pretty_unit(const std::string& unit) {
+  static const std::map<std::string, std::string> kUnits{
+      {"ug", "µg"},     {"ug/g2", "µg/g²"},     {"ug/g3", "µg/g³"},
+      {"urad", "µrad"}, {"uA", "µA"},           {"ug/degC", "µg/°C"},
+      {"degC", "°C"},   {"ppm/degC", "ppm/°C"}, {"ug/g^2", "µg/g²"},
+  };
+  const auto it = kUnits.find(unit);
+  return it != kUnits.end() ? it->second : unit;
+}
+
+namespace {
+
+std::string esc(const std::string& s) {
+  return xml_escape(s);
+}
+
+// An element id from free text (a serial number): letters, digits and '-' only.
+std::string id_of(const std::string& s) {
+  std::string out;
+  for (char c : s) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '-';
+  return out;
+}
+
+std::optional<double> number(const Json& j, const char* key) {
+  if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return std::nullopt;
+  return j[key].get<double>();
+}
+
+std::string text(const Json& j, const char* key, const std::string& otherwise = "—") {
+  if (!j.is_object() || !j.contains(key) || j[key].is_null()) return otherwise;
+  if (j[key].is_string()) return j[key].get<std::string>();
+  return j[key].dump();
+}
+
+const Json* section(const Json& doc, const char* key) {
+  if (!doc.contains(key) || doc[key].is_null()) return nullptr;
+  return &doc[key];
+}
+
+// The fit's keys, as a certificate names them, with the budget's output name.
+struct Quantity {
+  const char* key;
+  const char* symbol;
+  const char* unit;
+  const char* budget_name;
+};
+constexpr Quantity kQuantities[] = {
+    {"k1_mA_per_g", "K1", "mA/g", "K1"},       {"k0_ug", "K0", "µg", "K0"},
+    {"k2_ug_per_g2", "K2", "µg/g²", "K2"},     {"k3_ug_per_g3", "K3", "µg/g³", "K3"},
+    {"delta_o_urad", "δo", "µrad", "delta_o"}, {"delta_p_urad", "δp", "µrad", "delta_p"},
+    {"kip_ug_per_g2", "Kip", "µg/g²", "Kip"},  {"kio_ug_per_g2", "Kio", "µg/g²", "Kio"},
+    {"kpp_ug_per_g2", "Kpp", "µg/g²", "Kpp"},  {"koo_ug_per_g2", "Koo", "µg/g²", "Koo"},
+};
+
+// The quantities the fits report, in the table's order.
+std::vector<Quantity> quantities_of(const Json& fits) {
+  std::vector<Quantity> out;
+  for (const auto& q : kQuantities) {
+    for (const auto& f : fits) {
+      if (f.contains(q.key) && f[q.key].is_number()) {
+        out.push_back(q);
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+// The budget output (value, U, k) of one run, when the budget has it.
+const Json* run_output(const Json* budget, const std::string& unit, long run, const char* name) {
+  if (budget == nullptr || !budget->contains("runs")) return nullptr;
+  for (const auto& r : (*budget)["runs"]) {
+    if (text(r, "unit") != unit || r.value("run", -1L) != run) continue;
+    for (const auto& o : r["budget"]["outputs"])
+      if (o.value("name", "") == name) return &o;
+  }
+  return nullptr;
+}
+
+const Json* nominal_output(const Json* budget, const char* name) {
+  if (budget == nullptr) return nullptr;
+  for (const auto& o : (*budget)["proper_budget"]["outputs"])
+    if (o.value("name", "") == name) return &o;
+  return nullptr;
+}
+
+std::vector<std::string> units_of(const Json& fits) {
+  std::vector<std::string> out;
+  for (const auto& f : fits) {
+    const std::string u = text(f, "unit");
+    if (std::find(out.begin(), out.end(), u) == out.end()) out.push_back(u);
+  }
+  return out;
+}
+
+std::string row(std::initializer_list<std::string> cells, bool header = false) {
+  std::string o = "<tr>";
+  for (const auto& c : cells) o += (header ? "<th>" : "<td>") + c + (header ? "</th>" : "</td>");
+  return o + "</tr>\n";
+}
+
+std::string figure(const std::string& svg, const std::string& caption) {
+  return "<figure>\n" + svg + "<figcaption>" + esc(caption) + "</figcaption>\n</figure>\n";
+}
+
+constexpr const char* kStyle = R"css(
+@page { size: A4; margin: 14mm 12mm; }
+body { font-family: "DejaVu Sans", "Liberation Sans", Arial, sans-serif; font-size: 10pt;
+       color: #1a1a1a; max-width: 190mm; margin: 0 auto; padding: 8mm 0; }
+header { border-bottom: 2px solid #1f4e79; margin-bottom: 4mm; }
+h1 { font-size: 17pt; margin: 0 0 1mm 0; color: #1f4e79; }
+h2 { font-size: 12pt; color: #1f4e79; border-bottom: 1px solid #c9d6e3; margin: 6mm 0 2mm 0; }
+table { border-collapse: collapse; margin: 2mm 0; width: 100%; }
+th, td { border: 1px solid #c9d6e3; padding: 1.2mm 2mm; text-align: left; vertical-align: top; }
+th { background: #eef3f8; font-weight: 600; }
+td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
+table.kv th { width: 32%; }
+figure { margin: 3mm 0; page-break-inside: avoid; break-inside: avoid; }
+figcaption { font-size: 9pt; color: #444; margin-top: 1mm; }
+svg.chart { width: 100%; height: auto; background: #ffffff; }
+svg .grid line { stroke: #e3e9ef; stroke-width: 1; }
+svg .frame { fill: none; stroke: #7f8c99; stroke-width: 1; }
+svg text { font-family: "DejaVu Sans", Arial, sans-serif; font-size: 11px; fill: #333333; }
+svg .chart-title { font-size: 13px; font-weight: 600; }
+svg .tick-x { text-anchor: middle; }
+svg .tick-y { text-anchor: end; }
+svg .axis-x, svg .axis-y { text-anchor: middle; font-size: 12px; }
+svg .bar-label { text-anchor: end; }
+svg .rule-label { font-size: 10px; }
+svg .errorbar { stroke-width: 1.2; }
+.verdict-ok { color: #1e6b2f; font-weight: 600; }
+.verdict-attention { color: #9c4a00; font-weight: 600; }
+.statement { font-size: 9pt; color: #333; border-top: 1px solid #c9d6e3; margin-top: 6mm;
+             padding-top: 2mm; }
+section { page-break-inside: auto; }
+@media print { body { padding: 0; } h2 { page-break-after: avoid; break-after: avoid; } }
+)css";
+
+// The data island: JSON inside <script>, its <, > and & written as \u escapes (they occur only
+// in strings), so no text in it can end the element or break the XML.
+std::string data_island(const Json& doc) {
+  const std::string dumped = doc.dump();
+  std::string out;
+  out.reserve(dumped.size());
+  for (char c : dumped) {
+    if (c == '<') {
+      out += "\\u003c";
+    } else if (c == '>') {
+      out += "\\u003e";
+    } else if (c == '&') {
+      out += "\\u0026";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+double amperes_per_output_unit(const Json& input) {
+  // Position means are in SI (V or A), whatever unit the file used.
+  const auto r = number(input, "resistance_ohm");
+  if (text(input, "output_unit", "V").ends_with("V")) return r ? 1.0 / *r : std::nan("");
+  return 1.0;
+}
+
+const char* kColors[] = {"#1f4e79", "#c55a11", "#548235", "#7030a0",
+                         "#bf9000", "#2e75b6", "#a5001e", "#3b3838"};
+
+std::string identification(const Json& doc, const Json* budget) {
+  const Json& id = doc.contains("identification") ? doc["identification"] : Json::object();
+  const Json& fit = doc["fit"];
+  std::string units;
+  for (const auto& u : units_of(fit["fits"])) units += (units.empty() ? "" : ", ") + u;
+  std::string o =
+      "<section id=\"identification\">\n<h2>1. Identification</h2>\n<table class=\"kv\">\n";
+  o += row({"Unit(s) under test", esc(units)});
+  o += row({"Station", esc(text(id, "station", budget ? text((*budget)["plan"], "title") : "—"))});
+  o += row({"Test plan", esc(budget ? text((*budget)["plan"], "file") : text(id, "plan"))});
+  o += row({"Readings", esc(text(fit["input"], "file"))});
+  if (id.contains("run_id") && !id["run_id"].is_null())
+    o += row(
+        {"Run in the database", esc(text(id, "run_id") + ", started " + text(id, "started_utc") +
+                                    ", ended " + text(id, "ended_utc"))});
+  std::string instruments;
+  auto add = [&](const std::string& role, const std::string& name, const std::string& use) {
+    instruments += "<li>" + esc(role) + ": " + esc(name) +
+                   (use.empty() ? "" : " (" + esc(use) + ")") + "</li>";
+  };
+  if (id.contains("instruments") && !id["instruments"].empty()) {
+    for (const auto& i : id["instruments"]) add(text(i, "role"), text(i, "identity"), "");
+  } else if (budget != nullptr && (*budget)["plan"].contains("instruments")) {
+    for (const auto& i : (*budget)["plan"]["instruments"])
+      add(text(i, "role"), text(i, "name"), text(i, "use", ""));
+  }
+  if (!instruments.empty()) o += row({"Instruments", "<ul>" + instruments + "</ul>"});
+  o += "</table>\n</section>\n";
+  return o;
+}
+
+std::string conditions_and_method(const Json& doc, const Json* budget) {
+  const Json& fit = doc["fit"];
+  const Json& input = fit["input"];
+  std::string o = "<section id=\"conditions\">\n<h2>2. Conditions</h2>\n<table class=\"kv\">\n";
+  if (budget != nullptr) {
+    const Json& plan = (*budget)["plan"];
+    o += row({"Laboratory temperature",
+              esc(significant(number(plan, "lab_temperature_C").value_or(NAN), 3) + " °C ± " +
+                  significant(number(plan, "lab_half_range_C").value_or(NAN), 2) + " °C")});
+  }
+  double tmin = INFINITY, tmax = -INFINITY;
+  std::set<double> angles;
+  long samples_min = 0, samples_max = 0;
+  for (const auto& f : fit["fits"]) {
+    for (const auto& p : f.value("observations", Json::array())) {
+      if (const auto t = number(p, "temperature_C")) {
+        tmin = std::min(tmin, *t);
+        tmax = std::max(tmax, *t);
+      }
+      angles.insert(p.value("angle_deg", 0.0));
+      const long n = p.value("samples", 0L);
+      samples_min = samples_min == 0 ? n : std::min(samples_min, n);
+      samples_max = std::max(samples_max, n);
+    }
+  }
+  if (tmin <= tmax)
+    o += row({"Temperature at the unit",
+              esc(fmt::format("{:.2f} °C to {:.2f} °C (recorded with the readings)", tmin, tmax))});
+  const double g = number(input, "gravity_g").value_or(1.0);
+  o += row({"Gravity", esc(g == 1.0 ? "the local g; K1 is per local g (1 g = the local gravity)"
+                                    : "the input is " + significant(g, 8) + " local g")});
+  o += row({"Base level angle θ0",
+            esc(significant(number(input, "level_angle_rad").value_or(0.0), 3) + " rad")});
+  o += "</table>\n</section>\n";
+
+  o += "<section id=\"method\">\n<h2>3. Method</h2>\n<table class=\"kv\">\n";
+  std::set<std::string> methods;
+  for (const auto& f : fit["fits"]) methods.insert(text(f, "method"));
+  std::string m;
+  for (const auto& name : methods) {
+    m += (m.empty() ? "" : "; ") +
+         std::string(name == "four_point"
+                         ? "four-point tumble, closed form (Yu & Xiong 2018 eqs. 3–7)"
+                         : "N-position tumble, least squares (IEEE Std 1293-2018 annex, "
+                           "covariance from the residuals or the instruments)");
+  }
+  o += row({"Method", esc(m)});
+  std::string angle_list;
+  for (double a : angles) angle_list += (angle_list.empty() ? "" : ", ") + fmt::format("{:g}°", a);
+  o += row({"Positions", esc(angle_list)});
+  o += row({"Mounting", esc(text(input, "mounting") == "output_axis_along_head"
+                                ? "output axis along the head axis (oa)"
+                                : text(input, "mounting"))});
+  if (samples_max > 0)
+    o += row({"Readings per position",
+              esc(samples_min == samples_max ? std::to_string(samples_max)
+                                             : fmt::format("{} to {}", samples_min, samples_max))});
+  std::map<std::string, int> runs;
+  for (const auto& f : fit["fits"]) ++runs[text(f, "unit")];
+  std::string r;
+  for (const auto& [unit, n] : runs)
+    r += (r.empty() ? "" : ", ") + fmt::format("{} runs of unit {}", n, unit);
+  o += row({"Runs", esc(r)});
+  if (budget != nullptr) {
+    o += row({"Uncertainty",
+              esc("JCGM 100:2008 (law of propagation, each quantity once, from the "
+                  "instruments' specifications) and JCGM 101:2008 (Monte Carlo); "
+                  "coverage probability " +
+                  significant(
+                      number((*budget)["plan"], "coverage_probability").value_or(0.95) * 100, 3) +
+                  " %")});
+  }
+  o += "</table>\n</section>\n";
+  return o;
+}
+
+std::string results(const Json& doc, const Json* budget) {
+  const Json& fits = doc["fit"]["fits"];
+  const auto qs = quantities_of(fits);
+  std::string o = "<section id=\"results\">\n<h2>4. Results</h2>\n";
+  // Per unit: the mean of its runs, their spread, and one run's expanded uncertainty.
+  o += "<table class=\"results\">\n" +
+       row({"Unit", "Quantity", "Mean of the runs", "s (n − 1)", "n", "U of one run (k)"}, true);
+  for (const auto& s : doc["fit"]["summaries"]) {
+    const std::string key = text(s, "quantity");
+    const Quantity* q = nullptr;
+    for (const auto& c : kQuantities)
+      if (key == c.key) q = &c;
+    if (q == nullptr) continue;
+    const Json* nominal = nominal_output(budget, q->budget_name);
+    const double U = nominal ? number(*nominal, "expanded_uncertainty").value_or(NAN) : NAN;
+    const double k = nominal ? number(*nominal, "coverage_factor").value_or(NAN) : NAN;
+    const double mean = number(s, "mean").value_or(NAN);
+    const auto shown =
+        std::isfinite(U) ? round_to_uncertainty(mean, U) : Rounded{significant(mean, 7), "—"};
+    o += row({esc(text(s, "unit")), esc(q->symbol),
+              "<span class=\"value\" data-key=\"" + std::string(q->key) + "\">" + shown.value +
+                  "</span> " + q->unit,
+              esc(number(s, "s") ? significant(*number(s, "s"), 2) + " " + q->unit : "—"),
+              std::to_string(s.value("n", 0)),
+              std::isfinite(U)
+                  ? esc(shown.uncertainty + " " + q->unit + " (k = " + significant(k, 3) + ")")
+                  : "—"});
+  }
+  o += "</table>\n";
+  o += "<p>U is the expanded uncertainty of one run from the instruments' specifications "
+       "(section 5), at the stated coverage probability; s is the run-to-run experimental "
+       "standard deviation (JCGM 100 4.2.2). The mean's own uncertainty keeps the instruments' "
+       "systematic part, which does not average out over runs.</p>\n";
+  // Every run.
+  std::string head = "<tr><th>Unit</th><th>Run</th>";
+  for (const auto& q : qs) head += std::string("<th>") + q.symbol + " (" + q.unit + ")</th>";
+  head += "<th>Usable</th></tr>\n";
+  o += "<table class=\"runs\">\n" + head;
+  for (const auto& f : fits) {
+    const std::string unit = text(f, "unit");
+    const long run = f.value("run", 0L);
+    o += "<tr><td>" + esc(unit) + "</td><td class=\"num\">" + std::to_string(run) + "</td>";
+    for (const auto& q : qs) {
+      const auto v = number(f, q.key);
+      if (!v) {
+        o += "<td>—</td>";
+        continue;
+      }
+      const Json* out = run_output(budget, unit, run, q.budget_name);
+      std::optional<double> U = out ? number(*out, "expanded_uncertainty") : std::nullopt;
+      if (!U && f.contains("std_uncertainty")) {
+        if (const auto u = number(f["std_uncertainty"], q.key)) U = 2.0 * *u;
+      }
+      const auto shown = U ? round_to_uncertainty(*v, *U) : Rounded{significant(*v, 7), ""};
+      o += "<td class=\"num\">" + shown.value + (U ? " ± " + shown.uncertainty : "") + "</td>";
+    }
+    o += std::string("<td>") +
+         (f.value("usable", false) ? "yes" : "no: " + esc(text(f, "reason"))) + "</td></tr>\n";
+  }
+  o += "</table>\n<p>Each run's value ± its expanded uncertainty U (k as above; for N-position "
+       "fits without a budget, U = 2u from the fit's covariance).</p>\n</section>\n";
+  return o;
+}
+
+std::string budget_section(const Json* budget) {
+  std::string o = "<section id=\"budget\">\n<h2>5. Uncertainty budget of K1</h2>\n";
+  if (budget == nullptr) {
+    return o +
+           "<p>No budget: the plan gives no station model for these runs (the budget models "
+           "four-point tumbles).</p>\n</section>\n";
+  }
+  const Json* k1 = nominal_output(budget, "K1");
+  // Inputs below kShown of u² are counted, not listed: at a position where a reading has no
+  // first-order effect its share is rounding noise (1e-30 %).
+  constexpr double kShown = 0.05;  // %
+  std::vector<const Json*> lines;
+  int below = 0;
+  for (const auto& b : (*budget)["proper_budget"]["budget"]) {
+    if (b.value("output", "") != "K1") continue;
+    if (number(b, "percent").value_or(0.0) >= kShown) {
+      lines.push_back(&b);
+    } else {
+      ++below;
+    }
+  }
+  std::sort(lines.begin(), lines.end(), [](const Json* a, const Json* b) {
+    return number(*a, "percent").value_or(0) > number(*b, "percent").value_or(0);
+  });
+  const std::string out_unit = k1 ? text(*k1, "unit") : "mA/g";
+  o +=
+      "<table class=\"budget\">\n" + row({"Input quantity", "Component", "Distribution", "u(x)",
+                                          "|c|", "|c| u(x) (" + esc(out_unit) + ")", "Share of u²"},
+                                         true);
+  std::vector<Bar> bars;
+  for (const Json* b : lines) {
+    const std::string unit = pretty_unit(text(*b, "unit", ""));
+    o += row({esc(text(*b, "input")), esc(text(*b, "component", "")),
+              esc(text(*b, "distribution", "")),
+              "<span class=\"num\">" +
+                  esc(significant(number(*b, "std_uncertainty").value_or(NAN), 3) + " " + unit) +
+                  "</span>",
+              esc(significant(std::abs(number(*b, "sensitivity").value_or(NAN)), 3)),
+              esc(significant(std::abs(number(*b, "contribution").value_or(NAN)), 3)),
+              esc(fmt::format("{:.1f} %", number(*b, "percent").value_or(NAN)))});
+    const std::string component = text(*b, "component", "");
+    bars.push_back({text(*b, "input") + (component.empty() ? "" : ": " + component),
+                    number(*b, "percent").value_or(0.0)});
+  }
+  o += "</table>\n";
+  if (k1 != nullptr) {
+    const auto r = round_to_uncertainty(number(*k1, "value").value_or(NAN),
+                                        number(*k1, "expanded_uncertainty").value_or(NAN));
+    o += "<p>At the plan's nominal readings: u<sub>c</sub>(K1) = " +
+         esc(significant(number(*k1, "std_uncertainty").value_or(NAN), 3)) + " " + esc(out_unit) +
+         ", U = <span class=\"value\" data-key=\"U_K1\">" + r.uncertainty + "</span> " +
+         esc(out_unit) +
+         " (k = " + esc(significant(number(*k1, "coverage_factor").value_or(NAN), 3)) +
+         ", p = " + esc(significant(100 * number(*k1, "coverage_probability").value_or(NAN), 3)) +
+         " %).";
+    if (below > 0)
+      o += fmt::format(
+          " {} further input components have less than {} % of u² each (at these "
+          "positions their first-order effect is nil) and are not listed.",
+          below, kShown);
+    o += "</p>\n";
+  }
+  o += figure(bar_chart_svg("chart-pareto", "Share of each input in u²(K1)", bars,
+                            Axis{"share of u²(K1)", "%", false, {}, {}}, "{:.1f} %"),
+              "Pareto chart of the K1 budget: each input's contribution (c u)² as a share of "
+              "u_c², largest first.");
+  return o + "</section>\n";
+}
+
+std::string residual_chart(const Json& doc) {
+  const Json& fit = doc["fit"];
+  const Json& fits = fit["fits"];
+  std::string o = "<section id=\"residuals\">\n<h2>6. Residuals against angle</h2>\n";
+  Chart chart("chart-residuals", "", Axis{"indexing angle", "°", false, {}, {}},
+              Axis{"", "µg", false, {}, {}});
+  bool least_squares = false;
+  for (const auto& f : fits) least_squares = least_squares || f.contains("residuals_uA");
+  std::size_t color = 0;
+  if (least_squares) {
+    chart =
+        Chart("chart-residuals", "Residuals of each run's fit",
+              Axis{"indexing angle", "°", false, {}, {}}, Axis{"residual", "µg", false, {}, {}});
+    for (const auto& f : fits) {
+      if (!f.contains("residuals_uA")) continue;
+      const double k1 = number(f, "k1_mA_per_g").value_or(NAN);
+      Series s{fmt::format("{} run {}", text(f, "unit"), f.value("run", 0)),
+               {},
+               {},
+               Mark::points,
+               kColors[color++ % std::size(kColors)],
+               false,
+               {},
+               {}};
+      const auto& obs = f["observations"];
+      const auto& res = f["residuals_uA"];
+      for (std::size_t i = 0; i < res.size() && i < obs.size(); ++i) {
+        s.x.push_back(obs[i].value("angle_deg", 0.0));
+        s.y.push_back(res[i].get<double>() / k1 * 1e3);  // µA / (mA/g) = 1e-3 g
+      }
+      chart.add(std::move(s));
+    }
+    o += figure(chart.svg(),
+                "Each position's residual from its run's least-squares fit, as "
+                "acceleration (residual current / K1). Structure against angle "
+                "points to a term the model lacks or a dividing-head angle error.");
+  } else {
+    // Four positions and four coefficients: each run's fit is exact. What varies is the run:
+    // each position's output against the mean over the unit's runs at that angle.
+    chart =
+        Chart("chart-residuals", "Output at each angle, against the unit's mean over its runs",
+              Axis{"indexing angle", "°", false, {}, {}}, Axis{"deviation", "µg", false, {}, {}});
+    const double amps = amperes_per_output_unit(fit["input"]);
+    for (const auto& unit : units_of(fits)) {
+      std::map<double, std::pair<double, int>> mean;  // angle -> (sum, n)
+      double k1_sum = 0.0;
+      int k1_n = 0;
+      for (const auto& f : fits) {
+        if (text(f, "unit") != unit) continue;
+        if (const auto k1 = number(f, "k1_mA_per_g")) {
+          k1_sum += *k1;
+          ++k1_n;
+        }
+        for (const auto& p : f["observations"]) {
+          auto& m = mean[p.value("angle_deg", 0.0)];
+          m.first += p.value("mean_output", 0.0);
+          ++m.second;
+        }
+      }
+      const double k1_A_per_g = k1_sum / k1_n * 1e-3;
+      Series s{"unit " + unit, {}, {}, Mark::points, kColors[color++ % std::size(kColors)],
+               false,          {}, {}};
+      for (const auto& f : fits) {
+        if (text(f, "unit") != unit) continue;
+        for (const auto& p : f["observations"]) {
+          const auto& m = mean[p.value("angle_deg", 0.0)];
+          const double dev = p.value("mean_output", 0.0) - m.first / m.second;
+          s.x.push_back(p.value("angle_deg", 0.0));
+          s.y.push_back(dev * amps / k1_A_per_g * 1e6);
+        }
+      }
+      chart.add(std::move(s));
+    }
+    o += figure(chart.svg(),
+                "A four-point fit has no residuals (four readings, four "
+                "coefficients). Shown instead: each run's output at each angle minus "
+                "the mean of the unit's runs there, as acceleration (deviation / "
+                "mean K1): the run-to-run scatter the repeatability test weighs.");
+  }
+  return o + "</section>\n";
+}
+
+std::string run_charts(const Json& doc, const Json* budget) {
+  const Json& fits = doc["fit"]["fits"];
+  std::string o = "<section id=\"repeatability\">\n<h2>7. Repeatability</h2>\n";
+  for (const auto& unit : units_of(fits)) {
+    Series s{"K1 ± U", {}, {}, Mark::points, kColors[0], false, {}, {}};
+    std::vector<double> lows, highs;
+    for (const auto& f : fits) {
+      if (text(f, "unit") != unit || !number(f, "k1_mA_per_g")) continue;
+      const double k1 = *number(f, "k1_mA_per_g");
+      s.x.push_back(f.value("run", 0));
+      s.y.push_back(k1);
+      const Json* out = run_output(budget, unit, f.value("run", 0L), "K1");
+      const double U = out ? number(*out, "expanded_uncertainty").value_or(0.0) : 0.0;
+      lows.push_back(k1 - U);
+      highs.push_back(k1 + U);
+    }
+    if (s.x.empty()) continue;
+    if (budget != nullptr) {
+      s.y_low = lows;
+      s.y_high = highs;
+    }
+    std::optional<double> mean, sd;
+    for (const auto& sm : doc["fit"]["summaries"]) {
+      if (text(sm, "unit") == unit && text(sm, "quantity") == "k1_mA_per_g") {
+        mean = number(sm, "mean");
+        sd = number(sm, "s");
+      }
+    }
+    const double x0 = *std::min_element(s.x.begin(), s.x.end()) - 0.5;
+    const double x1 = *std::max_element(s.x.begin(), s.x.end()) + 0.5;
+    Chart chart("chart-run-" + id_of(unit), "K1 of unit " + unit + ", run by run",
+                Axis{"run", "", false, x0, x1}, Axis{"K1", "mA/g", false, {}, {}});
+    std::string verdict;
+    if (budget != nullptr && mean) {
+      for (const auto& r : (*budget)["repeatability"]) {
+        if (text(r, "unit") != unit || text(r, "coefficient") != "K1") continue;
+        const double p = number(r, "predicted_sd").value_or(NAN);
+        chart.add(Band{"mean ± 2σ predicted by the random effects",
+                       {x0, x1},
+                       {*mean - 2 * p, *mean - 2 * p},
+                       {*mean + 2 * p, *mean + 2 * p},
+                       "#c5e0b4"});
+        verdict = text(r, "verdict_text");
+      }
+    }
+    if (mean) chart.add(Rule{false, *mean, "mean", "#1f4e79", false});
+    if (mean && sd) {
+      chart.add(Rule{false, *mean + 2 * *sd, "+2s", "#c55a11", true});
+      chart.add(Rule{false, *mean - 2 * *sd, "−2s", "#c55a11", true});
+    }
+    chart.add(std::move(s));
+    o += figure(chart.svg(),
+                "Run chart of K1 for unit " + unit +
+                    ": each run with its expanded uncertainty, the mean, ±2s of the runs, and "
+                    "(shaded) ±2σ that the station's random effects alone predict." +
+                    (verdict.empty() ? std::string() : " Spread test: " + verdict + "."));
+  }
+  return o + "</section>\n";
+}
+
+std::string monte_carlo_chart(const Json* budget) {
+  std::string o = "<section id=\"monte-carlo\">\n<h2>8. Monte Carlo (JCGM 101)</h2>\n";
+  const Json* mc = budget ? section(*budget, "monte_carlo") : nullptr;
+  if (mc == nullptr) return o + "<p>No Monte Carlo evaluation in this report.</p>\n</section>\n";
+  for (const auto& out : (*mc)["outputs"]) {
+    if (out.value("name", "") != "K1" || !out.contains("histogram")) continue;
+    const auto& h = out["histogram"];
+    const double lo = h.value("low", 0.0), hi = h.value("high", 1.0);
+    Histogram hist{"trials per bin", {}, {}, "#9dc3e6"};
+    const auto& counts = h["counts"];
+    for (std::size_t i = 0; i <= counts.size(); ++i)
+      hist.edges.push_back(lo +
+                           (hi - lo) * static_cast<double>(i) / static_cast<double>(counts.size()));
+    for (const auto& c : counts) hist.counts.push_back(c.get<double>());
+    const std::string unit = text(out, "unit");
+    Chart chart("chart-mc",
+                fmt::format("Distribution of K1 from {} trials", mc->value("trials", 0)),
+                Axis{"K1", unit, false, {}, {}}, Axis{"trials per bin", "", false, {}, {}});
+    chart.add(std::move(hist));
+    const auto& v = out["validation"];
+    if (v.contains("guf_interval")) {
+      chart.add(Rule{true, v["guf_interval"][0].get<double>(), "GUM", "#c55a11", true, 0, true});
+      chart.add(Rule{true, v["guf_interval"][1].get<double>(), "GUM", "#c55a11", true, 0, false});
+    }
+    chart.add(
+        Rule{true, out["interval_symmetric"][0].get<double>(), "MC", "#1f4e79", false, 1, true});
+    chart.add(
+        Rule{true, out["interval_symmetric"][1].get<double>(), "MC", "#1f4e79", false, 1, false});
+    o += figure(chart.svg(),
+                "Monte Carlo distribution of K1 at the plan's nominal readings, with the "
+                "probabilistically symmetric 95 % coverage interval (MC, solid) and the GUM "
+                "uncertainty framework's interval (GUM, dashed).");
+    o += "<table class=\"kv\">\n";
+    o += row(
+        {"Monte Carlo interval (symmetric)",
+         esc(fmt::format("[{}, {}] {}", significant(out["interval_symmetric"][0].get<double>(), 8),
+                         significant(out["interval_symmetric"][1].get<double>(), 8), unit))});
+    o += row(
+        {"Monte Carlo interval (shortest)",
+         esc(fmt::format("[{}, {}] {}", significant(out["interval_shortest"][0].get<double>(), 8),
+                         significant(out["interval_shortest"][1].get<double>(), 8), unit))});
+    if (v.contains("guf_interval"))
+      o += row({"GUM interval",
+                esc(fmt::format("[{}, {}] {}", significant(v["guf_interval"][0].get<double>(), 8),
+                                significant(v["guf_interval"][1].get<double>(), 8), unit))});
+    o += row({"u(K1) from the trials",
+              esc(significant(number(out, "std_uncertainty").value_or(NAN), 3) + " " + unit)});
+    o += "</table>\n";
+  }
+  return o + "</section>\n";
+}
+
+std::string allan_chart(const Json& doc) {
+  std::string o = "<section id=\"allan\">\n<h2>9. Allan deviation</h2>\n";
+  const Json* allan = section(doc, "allan");
+  if (allan == nullptr)
+    return o +
+           "<p>No static record with this report (accelcal report --allan RECORD adds "
+           "one).</p>\n</section>\n";
+  Series s{text(*allan, "kind") + " with 68 % interval",
+           {},
+           {},
+           Mark::line_and_points,
+           kColors[0],
+           false,
+           {},
+           {}};
+  bool bars = true;
+  for (const auto& p : (*allan)["points"]) {
+    s.x.push_back(p.value("tau_s", 0.0));
+    s.y.push_back(p.value("deviation", 0.0));
+    const auto lo = number(p, "ci_low"), hi = number(p, "ci_high");
+    bars = bars && lo && hi;
+    s.y_low.push_back(lo.value_or(NAN));
+    s.y_high.push_back(hi.value_or(NAN));
+  }
+  if (!bars) s.y_low.clear(), s.y_high.clear();
+  const std::string unit = text(*allan, "record_unit", "");
+  Chart chart("chart-allan", "Allan deviation of " + text(*allan, "file"),
+              Axis{"averaging time τ", "s", true, {}, {}}, Axis{"σ(τ)", unit, true, {}, {}});
+  const double t0 = s.x.empty() ? 1.0 : s.x.front(), t1 = s.x.empty() ? 10.0 : s.x.back();
+  std::string terms;
+  std::size_t color = 1;
+  for (const auto& t : (*allan)["noise_terms"]) {
+    const std::string name = text(t, "name");
+    const double v = number(t, "value").value_or(NAN);
+    Series line{"", {}, {}, Mark::line, kColors[color++ % std::size(kColors)], true, {}, {}};
+    for (int i = 0; i <= 24; ++i) {
+      const double tau = t0 * std::pow(t1 / t0, i / 24.0);
+      // IEEE Std 952-1997 annex C: each term's own slope.
+      const double y = name == "velocity_random_walk" ? v / std::sqrt(tau)
+                       : name == "bias_instability"   ? 0.664 * v
+                                                      : v * std::sqrt(tau / 3.0);
+      line.x.push_back(tau);
+      line.y.push_back(y);
+    }
+    line.name = name == "velocity_random_walk" ? "white noise, slope −1/2"
+                : name == "bias_instability"   ? "bias instability, flat"
+                                               : "rate random walk, slope +1/2";
+    chart.add(std::move(line));
+    terms +=
+        row({esc(name),
+             esc(significant(v, 3) + " ± " +
+                 significant(number(t, "std_uncertainty").value_or(NAN), 2)),
+             esc(text(t, "unit")), esc(significant(number(t, "tau_s").value_or(NAN), 3) + " s")});
+  }
+  chart.add(std::move(s));
+  o += figure(chart.svg(),
+              "Allan deviation of the static record against averaging time, with "
+              "the 68 % interval of each point and the noise terms' lines (IEEE Std "
+              "952-1997), each drawn where the curve showed its slope.");
+  if (!terms.empty())
+    o += "<table>\n" + row({"Noise term", "Value ± u", "Unit", "Read at τ"}, true) + terms +
+         "</table>\n";
+  return o + "</section>\n";
+}
+
+std::string verdicts(const Json& doc, const Json* budget) {
+  std::string o = "<section id=\"verdicts\">\n<h2>10. Validation</h2>\n<ul>\n";
+  auto item = [&](bool ok, const std::string& what) {
+    o += std::string("<li><span class=\"") +
+         (ok ? "verdict-ok\">passed" : "verdict-attention\">attention") + "</span>: " + esc(what) +
+         "</li>\n";
+  };
+  const Json& fits = doc["fit"]["fits"];
+  int usable = 0;
+  for (const auto& f : fits) {
+    usable += f.value("usable", false) ? 1 : 0;
+    for (const auto& w : f.value("warnings", Json::array()))
+      item(false, fmt::format("unit {} run {}: {}", text(f, "unit"), f.value("run", 0),
+                              w.get<std::string>()));
+  }
+  item(usable == static_cast<int>(fits.size()),
+       fmt::format("{} of {} runs give a usable fit", usable, fits.size()));
+  if (budget != nullptr) {
+    for (const auto& r : (*budget)["repeatability"]) {
+      const std::string verdict = text(r, "verdict");
+      item(verdict == "consistent",
+           fmt::format(
+               "spread of {} for unit {}: {} (observed s = {} {}, predicted σ = {} {}, p = {})",
+               text(r, "coefficient"), text(r, "unit"), text(r, "verdict_text"),
+               significant(number(r, "observed_s").value_or(NAN), 2),
+               pretty_unit(text(r, "coefficient_unit")),
+               significant(number(r, "predicted_sd").value_or(NAN), 2),
+               pretty_unit(text(r, "coefficient_unit")),
+               significant(number(r, "p_value").value_or(NAN), 2)));
+    }
+    if (const Json* mc = section(*budget, "monte_carlo")) {
+      for (const auto& out : (*mc)["outputs"]) {
+        if (!out.contains("validation")) continue;
+        item(out["validation"].value("passed", false), text(out["validation"], "verdict"));
+      }
+      for (const auto& w : mc->value("warnings", Json::array())) item(false, w.get<std::string>());
+    }
+    for (const auto& w : (*budget)["proper_budget"].value("warnings", Json::array()))
+      item(false, w.get<std::string>());
+  }
+  return o + "</ul>\n</section>\n";
+}
+
+}  // namespace
+
+std::string certificate_html(const Json& doc) {
+  const Json& meta = doc.at("report");
+  const Json* budget = section(doc, "budget");
+  std::string o =
+      "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n<meta "
+      "charset=\"utf-8\"/>\n<meta name=\"viewport\" content=\"width=device-width, "
+      "initial-scale=1\"/>\n<title>" +
+      esc(text(meta, "title")) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
+  o += "<header>\n<h1>" + esc(text(meta, "title")) + "</h1>\n<p>Report of " +
+       esc(text(meta, "source")) + " · generated " + esc(text(meta, "generated_utc")) +
+       " by accelcal " + esc(text(meta, "accelcal_version")) + "</p>\n</header>\n";
+  o += identification(doc, budget);
+  o += conditions_and_method(doc, budget);
+  o += results(doc, budget);
+  o += budget_section(budget);
+  o += residual_chart(doc);
+  o += run_charts(doc, budget);
+  o += monte_carlo_chart(budget);
+  o += allan_chart(doc);
+  o += verdicts(doc, budget);
+  o += "<p class=\"statement\">The expanded uncertainty U is the combined standard uncertainty "
+       "multiplied by the coverage factor k, for the stated coverage probability (JCGM "
+       "100:2008 section 6). The results refer to the unit as tested, under the conditions "
+       "above. Every number here is in the JSON document embedded in this file.</p>\n";
+  o += "<script type=\"application/json\" id=\"accelcal-report-data\">" + data_island(doc) +
+       "</script>\n</body>\n</html>\n";
+  return o;
+}
+
+}  // namespace accelcal::report
