@@ -27,6 +27,7 @@ struct ReportArgs {
   std::string allan;
   double allan_rate_hz = 0.0;
   std::string allan_column;
+  std::string allan_unit = "record unit";
   bool json = false;
 };
 
@@ -71,6 +72,7 @@ int run_report(const ReportArgs& a) {
     r.rate_hz = a.allan_rate_hz;
     r.column = a.allan_column;
     parts.allan = allan_json(r, analyse_allan(r));
+    parts.allan["record_unit"] = a.allan_unit;
   }
   bool usable = true;
   for (const auto& f : parts.fit["fits"]) usable = usable && f.value("usable", false);
@@ -112,6 +114,7 @@ void add_report_command(CLI::App& app, Action& action) {
                   "A static record (CSV or float64) to add its Allan deviation and noise terms");
   cmd->add_option("--allan-rate-hz", args->allan_rate_hz, "The record's sampling rate, Hz");
   cmd->add_option("--allan-column", args->allan_column, "The record's CSV column (default: first)");
+  cmd->add_option("--allan-unit", args->allan_unit, "The record's unit, for the chart (e.g. V)");
   cmd->add_option("--catalogue", args->catalogue,
                   "Directory of instrument entries (default: $ACCELCAL_CATALOGUE, else the "
                   "project's catalogue/)");

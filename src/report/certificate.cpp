@@ -688,8 +688,10 @@ std::string allan_chart(const Json& doc) {
                 : name == "bias_instability"   ? "bias instability, flat"
                                                : "rate random walk, slope +1/2";
     chart.add(std::move(line));
+    std::string label = name;
+    std::replace(label.begin(), label.end(), '_', ' ');
     terms +=
-        row({esc(name),
+        row({esc(label),
              esc(significant(v, 3) + " ± " +
                  significant(number(t, "std_uncertainty").value_or(NAN), 2)),
              esc(text(t, "unit")), esc(significant(number(t, "tau_s").value_or(NAN), 3) + " s")});

@@ -44,9 +44,13 @@ std::string slurp(const std::string& path) {
 }  // namespace
 
 CommandResult run_accelcal(const std::vector<std::string>& args) {
+  return run_program(ACCELCAL_BINARY, args);
+}
+
+CommandResult run_program(const std::string& program, const std::vector<std::string>& args) {
   static std::atomic<int> counter{0};
   const std::string base = scratch_path("run_" + std::to_string(counter++));
-  std::string cmd = shell_quote(ACCELCAL_BINARY);
+  std::string cmd = shell_quote(program);
   for (const auto& a : args) {
     cmd.push_back(' ');
     cmd.append(shell_quote(a));

@@ -15,6 +15,9 @@ struct CommandResult {
 /// Runs ACCELCAL_BINARY with the arguments (each quoted for the shell).
 CommandResult run_accelcal(const std::vector<std::string>& args);
 
+/// Runs another program the same way (found on PATH), bounded to 60 s.
+CommandResult run_program(const std::string& program, const std::vector<std::string>& args);
+
 /// The program running in the background (a server, or a run to be killed). Killed (SIGKILL)
 /// and reaped on destruction if still running.
 class Background {

@@ -431,6 +431,17 @@ TEST(CliStation, TwoStationsShareAPostgresqlDatabase) {
                                     "--db", db, "--run", "1", "--json"});
   ASSERT_EQ(budget.status, 0) << budget.err;
   EXPECT_EQ(json_of(budget)["runs"].size(), 8u);
+  // The report of a run on the server, from the plan stored with it.
+  const std::string html = temp_path("pg-run-2.html");
+  const auto report = run_accelcal({"report", "2", "--db", db, "--html", html, "--json"});
+  ASSERT_EQ(report.status, 0) << report.err;
+  const auto doc = json_of(report);
+  ASSERT_FALSE(doc["identification"]["instruments"].empty());  // what answered *IDN?
+  EXPECT_EQ(doc["identification"]["instruments"][0]["role"], "dmm");
+  EXPECT_EQ(doc["budget"]["runs"].size(), 8u);
+  const auto checked = run_program("python3", {source_path("tests/report/check_report.py"), html,
+                                               "--expect-charts", "chart-pareto,chart-mc"});
+  EXPECT_EQ(checked.status, 0) << checked.out;
   // A server that is not there: bad input (2), named without its password.
   const auto down = run_accelcal({"db", "list", "--db", "postgresql://lab:pw@127.0.0.1:1/runs"});
   EXPECT_EQ(down.status, 2);

@@ -1,0 +1,167 @@
+// `accelcal report`: the report of a data file under a plan, of stored runs on both database
+// back ends, with an Allan record; its numbers the JSON's; bad input refused. Each report is
+// checked as a file by tests/report/check_report.py (well-formed, self-contained, charts with
+// data, numbers equal to the embedded document's).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "postgresql_db.hpp"
+#include "run_command.hpp"
+
+namespace accelcal::testing {
+namespace {
+
+using ::testing::HasSubstr;
+using Json = nlohmann::json;
+
+const std::string kTable = "examples/yu-xiong-2018/table1.csv";
+const std::string kPlan = "examples/yu-xiong-2018/plan.toml";
+
+CommandResult check_report(const std::string& html, const std::string& charts) {
+  return run_program(
+      "python3", {source_path("tests/report/check_report.py"), html, "--expect-charts", charts});
+}
+
+Json parse(const CommandResult& r) {
+  try {
+    return Json::parse(r.out);
+  } catch (const std::exception&) {
+    ADD_FAILURE() << "not JSON: " << r.out.substr(0, 400) << "\nstderr: " << r.err;
+    return {};
+  }
+}
+
+// One source: the report's fit and budget are what `fit --plan` and `budget --data` print.
+TEST(CliReport, NumbersAreTheFitAndBudgetCommands) {
+  const std::string html = temp_path("seed-report.html");
+  const auto r = run_accelcal({"report", "--data", source_path(kTable), "--plan",
+                               source_path(kPlan), "--html", html, "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Json doc = parse(r);
+  const Json fit =
+      parse(run_accelcal({"fit", source_path(kTable), "--plan", source_path(kPlan), "--json"}));
+  const Json budget =
+      parse(run_accelcal({"budget", source_path(kPlan), "--data", source_path(kTable), "--json"}));
+  ASSERT_EQ(doc["fit"]["fits"].size(), fit["fits"].size());
+  for (std::size_t i = 0; i < fit["fits"].size(); ++i) {
+    for (const char* key : {"k1_mA_per_g", "k0_ug", "k2_ug_per_g2", "delta_o_urad"}) {
+      EXPECT_EQ(doc["fit"]["fits"][i][key], fit["fits"][i][key]) << key << " run " << i;
+      EXPECT_EQ(doc["fit"]["fits"][i]["std_uncertainty"][key],
+                fit["fits"][i]["std_uncertainty"][key]);
+    }
+  }
+  EXPECT_EQ(doc["budget"]["runs"], budget["runs"]);
+  EXPECT_EQ(doc["budget"]["repeatability"], budget["repeatability"]);
+  EXPECT_EQ(doc["budget"]["monte_carlo"]["trials"], 200000);
+  const auto checked =
+      check_report(html, "chart-pareto,chart-residuals,chart-run-001,chart-run-002,chart-mc");
+  EXPECT_EQ(checked.status, 0) << checked.out << checked.err;
+  std::cout << checked.out;
+}
+
+// The checker itself: a report with an external image or a broken tag fails it.
+TEST(CliReport, TheCheckerRefusesWhatIsNotSelfContained) {
+  const std::string html = temp_path("seed-report-for-tampering.html");
+  ASSERT_EQ(run_accelcal({"report", "--data", source_path(kTable), "--plan", source_path(kPlan),
+                          "--html", html})
+                .status,
+            0);
+  std::ifstream in(html);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = text.find("</header>");
+  ASSERT_NE(at, std::string::npos);
+  for (const std::string& injected :
+       {std::string("<img src=\"http://example.com/logo.png\"/>"),
+        std::string("<style>body { background: url(https://example.com/a.png); }</style>"),
+        std::string("<p>unclosed")}) {
+    const std::string bad = temp_path("tampered.html");
+    std::ofstream(bad) << text.substr(0, at) << injected << text.substr(at);
+    const auto r = check_report(bad, "chart-mc");
+    EXPECT_EQ(r.status, 1) << injected << "\n" << r.out;
+  }
+}
+
+// A stored run's report, from SQLite and from PostgreSQL: the same document either way.
+void stored_run_report(const std::string& db, const std::string& tag) {
+  const auto imported =
+      run_accelcal({"db", "import", source_path("examples/long-form/sn1042.csv"), "--db", db});
+  ASSERT_EQ(imported.status, 0) << imported.err;
+  const std::string html = temp_path(tag + "-run-report.html");
+  const auto r = run_accelcal(
+      {"report", "1", "--db", db, "--plan", source_path(kPlan), "--html", html, "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Json doc = parse(r);
+  EXPECT_EQ(doc["identification"]["run_id"], 1);
+  EXPECT_THAT(doc["report"]["source"].get<std::string>(), HasSubstr("run 1 in"));
+  EXPECT_EQ(doc["fit"]["fits"].size(), 3u);
+  const auto checked = check_report(html, "chart-pareto,chart-residuals,chart-run-SN1042,chart-mc");
+  EXPECT_EQ(checked.status, 0) << checked.out << checked.err;
+}
+
+TEST(CliReport, StoredRunOnSqlite) {
+  stored_run_report(temp_path("report.db"), "sqlite");
+}
+
+TEST(CliReport, StoredRunOnPostgresql) {
+  ACCELCAL_NEED_POSTGRESQL();
+  stored_run_report(fresh_postgresql_database("cli_report"), "postgresql");
+}
+
+// A static record adds the Allan chart with its noise-term lines.
+TEST(CliReport, WithAnAllanRecord) {
+  const std::string record = temp_path("static.csv");
+  {
+    std::ofstream out(record);
+    out << "output_V\n";
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> white(0.0, 1e-6);
+    double walk = 0.0;
+    for (int i = 0; i < 40000; ++i) {
+      walk += 2e-9 * white(rng) / 1e-6;
+      out << 0.1 + white(rng) + walk << '\n';
+    }
+  }
+  const std::string html = temp_path("allan-report.html");
+  const auto r =
+      run_accelcal({"report", "--data", source_path(kTable), "--plan", source_path(kPlan),
+                    "--allan", record, "--allan-rate-hz", "10", "--html", html, "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Json doc = parse(r);
+  EXPECT_FALSE(doc["allan"]["points"].empty());
+  EXPECT_FALSE(doc["allan"]["noise_terms"].empty());
+  const auto checked = check_report(html, "chart-allan,chart-mc");
+  EXPECT_EQ(checked.status, 0) << checked.out << checked.err;
+}
+
+TEST(CliReport, BadInputExitsTwoAndSaysWhatIsMissing) {
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::string db = temp_path("empty-report.db");
+  const std::vector<Case> cases{
+      {{"report", "--data", source_path(kTable), "--plan", source_path(kPlan)}, "--html OUT.html"},
+      {{"report"}, "give RUN_ID --db DB, or --data FILE --plan PLAN"},
+      {{"report", "--data", source_path(kTable)}, "--plan"},
+      {{"report", "9", "--db", db, "--html", temp_path("x.html")}, "no run 9 in the database"},
+      {{"report", "--data", source_path(kTable), "--plan", source_path(kPlan), "--allan",
+        source_path(kTable), "--html", temp_path("y.html")},
+       "--allan-rate-hz"},
+      {{"report", "--data", source_path(kTable), "--plan", source_path(kPlan), "--html",
+        temp_path("no/such/dir/r.html")},
+       "cannot write the report"},
+  };
+  for (const auto& c : cases) {
+    const auto r = run_accelcal(c.args);
+    EXPECT_EQ(r.status, 2) << c.args.back() << "\n" << r.err;
+    EXPECT_THAT(r.err + r.out, HasSubstr(c.message)) << c.args.back();
+  }
+}
+
+}  // namespace
+}  // namespace accelcal::testing
