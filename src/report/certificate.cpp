@@ -279,9 +279,9 @@ std::string conditions_and_method(const Json& doc, const Json* budget) {
   for (const auto& name : methods) {
     m += (m.empty() ? "" : "; ") +
          std::string(name == "four_point"
-                         ? "four-point tumble, closed form (Yu & Xiong 2018 eqs. 3–7)"
-                         : "N-position tumble, least squares (IEEE Std 1293-2018 annex, "
-                           "covariance from the residuals or the instruments)");
+                         ? "four-point tumble, closed form (K1 by Yu & Xiong 2018 eq. 7)"
+                         : "N-position tumble, least squares of the static model of IEEE "
+                           "Std 1293-2018 (covariance from the residuals or the instruments)");
   }
   o += row({"Method", esc(m)});
   std::string angle_list;
@@ -318,8 +318,9 @@ std::string results(const Json& doc, const Json* budget) {
   const auto qs = quantities_of(fits);
   std::string o = "<section id=\"results\">\n<h2>4. Results</h2>\n";
   // Per unit: the mean of its runs, their spread, and one run's expanded uncertainty.
-  o += "<table class=\"results\">\n" +
-       row({"Unit", "Quantity", "Mean of the runs", "s (n − 1)", "n", "U of one run (k)"}, true);
+  o += "<table class=\"results\">\n" + row({"Unit", "Quantity", "Mean of the runs", "s (n − 1)",
+                                            "n", "U of one run at nominal readings (k)"},
+                                           true);
   for (const auto& s : doc["fit"]["summaries"]) {
     const std::string key = text(s, "quantity");
     const Quantity* q = nullptr;
@@ -364,7 +365,7 @@ std::string results(const Json& doc, const Json* budget) {
       const Json* out = run_output(budget, unit, run, q.budget_name);
       std::optional<double> U = out ? number(*out, "expanded_uncertainty") : std::nullopt;
       if (!U && f.contains("std_uncertainty")) {
-        if (const auto u = number(f["std_uncertainty"], q.key)) U = 2.0 * *u;
+        if (const auto u = number(f["std_uncertainty"], q.key)) U = *u;
       }
       const auto shown = U ? round_to_uncertainty(*v, *U) : Rounded{significant(*v, 7), ""};
       o += "<td class=\"num\">" + shown.value + (U ? " ± " + shown.uncertainty : "") + "</td>";
@@ -372,8 +373,9 @@ std::string results(const Json& doc, const Json* budget) {
     o += std::string("<td>") +
          (f.value("usable", false) ? "yes" : "no: " + esc(text(f, "reason"))) + "</td></tr>\n";
   }
-  o += "</table>\n<p>Each run's value ± its expanded uncertainty U (k as above; for N-position "
-       "fits without a budget, U = 2u from the fit's covariance).</p>\n</section>\n";
+  o += "</table>\n<p>Each run's value ± its expanded uncertainty U at the k above; where there "
+       "is no budget (N-position fits), ± the standard uncertainty u (k = 1) of the fit's "
+       "covariance, whose basis the JSON states (uncertainty_basis).</p>\n</section>\n";
   return o;
 }
 
@@ -440,25 +442,35 @@ std::string budget_section(const Json* budget) {
     o += "</p>\n";
   }
   o += figure(bar_chart_svg("chart-pareto", "Share of each input in u²(K1)", bars,
-                            Axis{"share of u²(K1)", "%", false, {}, {}}, "{:.1f} %"),
+                            Axis{"share of u²(K1)", "%", false, {}, {}, {}}, "{:.1f} %"),
               "Pareto chart of the K1 budget: each input's contribution (c u)² as a share of "
               "u_c², largest first.");
   return o + "</section>\n";
+}
+
+// 0 to 360° in quarter turns, the way a dividing head is read, when the angles are in it.
+Axis angle_axis(const Json& fits) {
+  bool within = true;
+  for (const auto& f : fits)
+    for (const auto& p : f["observations"]) {
+      const double a = p.value("angle_deg", 0.0);
+      within = within && a >= 0.0 && a <= 360.0;
+    }
+  if (!within) return Axis{"indexing angle", "°", false, {}, {}, {}};
+  return Axis{"indexing angle", "°", false, 0.0, 360.0, {0, 90, 180, 270, 360}};
 }
 
 std::string residual_chart(const Json& doc) {
   const Json& fit = doc["fit"];
   const Json& fits = fit["fits"];
   std::string o = "<section id=\"residuals\">\n<h2>6. Residuals against angle</h2>\n";
-  Chart chart("chart-residuals", "", Axis{"indexing angle", "°", false, {}, {}},
-              Axis{"", "µg", false, {}, {}});
+  Chart chart("chart-residuals", "", angle_axis(fits), Axis{"", "µg", false, {}, {}, {}});
   bool least_squares = false;
   for (const auto& f : fits) least_squares = least_squares || f.contains("residuals_uA");
   std::size_t color = 0;
   if (least_squares) {
-    chart =
-        Chart("chart-residuals", "Residuals of each run's fit",
-              Axis{"indexing angle", "°", false, {}, {}}, Axis{"residual", "µg", false, {}, {}});
+    chart = Chart("chart-residuals", "Residuals of each run's fit", angle_axis(fits),
+                  Axis{"residual", "µg", false, {}, {}, {}});
     for (const auto& f : fits) {
       if (!f.contains("residuals_uA")) continue;
       const double k1 = number(f, "k1_mA_per_g").value_or(NAN);
@@ -485,9 +497,8 @@ std::string residual_chart(const Json& doc) {
   } else {
     // Four positions and four coefficients: each run's fit is exact. What varies is the run:
     // each position's output against the mean over the unit's runs at that angle.
-    chart =
-        Chart("chart-residuals", "Output at each angle, against the unit's mean over its runs",
-              Axis{"indexing angle", "°", false, {}, {}}, Axis{"deviation", "µg", false, {}, {}});
+    chart = Chart("chart-residuals", "Output at each angle, against the unit's mean over its runs",
+                  angle_axis(fits), Axis{"deviation", "µg", false, {}, {}, {}});
     const double amps = amperes_per_output_unit(fit["input"]);
     for (const auto& unit : units_of(fits)) {
       std::map<double, std::pair<double, int>> mean;  // angle -> (sum, n)
@@ -559,7 +570,7 @@ std::string run_charts(const Json& doc, const Json* budget) {
     const double x0 = *std::min_element(s.x.begin(), s.x.end()) - 0.5;
     const double x1 = *std::max_element(s.x.begin(), s.x.end()) + 0.5;
     Chart chart("chart-run-" + id_of(unit), "K1 of unit " + unit + ", run by run",
-                Axis{"run", "", false, x0, x1}, Axis{"K1", "mA/g", false, {}, {}});
+                Axis{"run", "", false, x0, x1, {}}, Axis{"K1", "mA/g", false, {}, {}, {}});
     std::string verdict;
     if (budget != nullptr && mean) {
       for (const auto& r : (*budget)["repeatability"]) {
@@ -605,7 +616,7 @@ std::string monte_carlo_chart(const Json* budget) {
     const std::string unit = text(out, "unit");
     Chart chart("chart-mc",
                 fmt::format("Distribution of K1 from {} trials", mc->value("trials", 0)),
-                Axis{"K1", unit, false, {}, {}}, Axis{"trials per bin", "", false, {}, {}});
+                Axis{"K1", unit, false, {}, {}, {}}, Axis{"trials per bin", "", false, {}, {}, {}});
     chart.add(std::move(hist));
     const auto& v = out["validation"];
     if (v.contains("guf_interval")) {
@@ -667,7 +678,8 @@ std::string allan_chart(const Json& doc) {
   if (!bars) s.y_low.clear(), s.y_high.clear();
   const std::string unit = text(*allan, "record_unit", "");
   Chart chart("chart-allan", "Allan deviation of " + text(*allan, "file"),
-              Axis{"averaging time τ", "s", true, {}, {}}, Axis{"σ(τ)", unit, true, {}, {}});
+              Axis{"averaging time τ", "s", true, {}, {}, {}},
+              Axis{"σ(τ)", unit, true, {}, {}, {}});
   const double t0 = s.x.empty() ? 1.0 : s.x.front(), t1 = s.x.empty() ? 10.0 : s.x.back();
   std::string terms;
   std::size_t color = 1;

@@ -126,7 +126,7 @@ Scale make_scale(const Axis& axis, std::vector<double> values) {
                                                : *std::max_element(values.begin(), values.end()));
   Scale s;
   s.log = axis.log;
-  s.ticks = axis.log ? log_ticks(lo, hi) : linear_ticks(lo, hi);
+  s.ticks = !axis.ticks.empty() ? axis.ticks : axis.log ? log_ticks(lo, hi) : linear_ticks(lo, hi);
   s.lo = axis.min ? *axis.min : s.ticks.front();
   s.hi = axis.max ? *axis.max : s.ticks.back();
   if (s.hi <= s.lo) s.hi = s.lo + 1.0;

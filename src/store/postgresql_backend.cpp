@@ -170,21 +170,25 @@ class PostgresqlBackend final : public Backend {
   void add_readings(long run_id, std::span<const Reading> readings) override {
     if (readings.empty()) return;
     work([&](pqxx::work& t) {
-      // One statement for the position: one round trip to the server, not one per sample.
-      std::string sql =
-          "INSERT INTO readings (run_id, step, repeat, angle_deg, direction, mounting, sample, "
-          "output_V, head_deg, temperature_C, time_utc) VALUES ";
-      Params p;
-      int n = 0;
-      for (const Reading& r : readings) {
-        sql += n == 0 ? "(" : ", (";
-        for (int c = 0; c < 11; ++c) sql += (c == 0 ? "$" : ", $") + std::to_string(++n);
-        sql += ")";
-        p.add(run_id).add(r.step).add(r.repeat).add(r.angle_deg).add(r.direction);
-        p.add(r.mounting).add(r.sample).add(r.output_V).add(r.head_deg).add(r.temperature_C);
-        p.add(r.time_utc.empty() ? utc_now() : r.time_utc);
+      // Few statements for the position: one round trip per kRows samples, not one per sample
+      // (a statement takes at most 65535 parameters, 11 a sample), all in one transaction.
+      constexpr std::size_t kRows = 2000;
+      for (std::size_t first = 0; first < readings.size(); first += kRows) {
+        std::string sql =
+            "INSERT INTO readings (run_id, step, repeat, angle_deg, direction, mounting, sample, "
+            "output_V, head_deg, temperature_C, time_utc) VALUES ";
+        Params p;
+        int n = 0;
+        for (const Reading& r : readings.subspan(first, std::min(kRows, readings.size() - first))) {
+          sql += n == 0 ? "(" : ", (";
+          for (int c = 0; c < 11; ++c) sql += (c == 0 ? "$" : ", $") + std::to_string(++n);
+          sql += ")";
+          p.add(run_id).add(r.step).add(r.repeat).add(r.angle_deg).add(r.direction);
+          p.add(r.mounting).add(r.sample).add(r.output_V).add(r.head_deg).add(r.temperature_C);
+          p.add(r.time_utc.empty() ? utc_now() : r.time_utc);
+        }
+        exec(t, sql, p);
       }
-      exec(t, sql, p);
       return 0;
     });
   }

@@ -82,12 +82,12 @@ double attribute(const std::string& svg, const std::string& element, const std::
 // A point at the axes' lower ends lands on the plot's lower left corner, one at their upper
 // ends on the upper right: the inverse of the mapping, checked at both ends.
 TEST(Chart, MapsDataOntoThePlotArea) {
-  Chart c("t", "A test", Axis{"angle", "°", false, 0.0, 300.0},
-          Axis{"dev", "µg", false, -1.0, 1.0});
+  Chart c("t", "A test", Axis{"angle", "°", false, 0.0, 300.0, {}},
+          Axis{"dev", "µg", false, -1.0, 1.0, {}});
   c.add(Series{"lo", {0.0}, {-1.0}, Mark::points, "#000000", false, {}, {}});
   const std::string lo = c.svg(640, 360);
-  Chart d("t", "A test", Axis{"angle", "°", false, 0.0, 300.0},
-          Axis{"dev", "µg", false, -1.0, 1.0});
+  Chart d("t", "A test", Axis{"angle", "°", false, 0.0, 300.0, {}},
+          Axis{"dev", "µg", false, -1.0, 1.0, {}});
   d.add(Series{"hi", {300.0}, {1.0}, Mark::points, "#000000", false, {}, {}});
   const std::string hi = d.svg(640, 360);
   const double left = attribute(lo, "rect", "x");  // the frame's first attribute is x
@@ -103,7 +103,7 @@ TEST(Chart, MapsDataOntoThePlotArea) {
 }
 
 TEST(Chart, LogAxesSkipWhatTheyCannotShow) {
-  Chart c("log", "Allan", Axis{"tau", "s", true, {}, {}}, Axis{"sigma", "g", true, {}, {}});
+  Chart c("log", "Allan", Axis{"tau", "s", true, {}, {}, {}}, Axis{"sigma", "g", true, {}, {}, {}});
   c.add(Series{"adev",
                {0.1, 1.0, 10.0, -1.0},
                {1e-3, 3e-4, 1e-4, 5.0},
@@ -122,13 +122,23 @@ TEST(Chart, LogAxesSkipWhatTheyCannotShow) {
   EXPECT_NE(svg.find(">10<"), std::string::npos);
 }
 
+TEST(Chart, ExplicitTicksAreTheOnesDrawn) {
+  Chart c("angles", "Residuals", Axis{"angle", "°", false, 0.0, 360.0, {0, 90, 180, 270, 360}},
+          Axis{"r", "µg", false, {}, {}, {}});
+  c.add(Series{"", {45.0, 300.0}, {0.1, -0.2}, Mark::points, "#000000", false, {}, {}});
+  const std::string svg = c.svg();
+  for (const char* label : {">90<", ">180<", ">270<", ">360<"})
+    EXPECT_NE(svg.find(label), std::string::npos) << label;
+  EXPECT_EQ(svg.find(">100<"), std::string::npos);
+}
+
 TEST(Chart, RefusesInconsistentSeriesAndEscapesText) {
   Chart c("bad", "x", Axis{}, Axis{});
   EXPECT_THROW(c.add(Series{"s", {1.0, 2.0}, {1.0}, Mark::line, "#000", false, {}, {}}), Error);
   EXPECT_THROW(c.add(Histogram{"h", {0.0, 1.0}, {1.0, 2.0}, "#000"}), Error);
   EXPECT_EQ(xml_escape("a < b & \"c\" > d"), "a &lt; b &amp; &quot;c&quot; &gt; d");
   const std::string bars = bar_chart_svg("p", "R & <T>", {{"R: a<b", 66.6}, {"gain", 7.4}},
-                                         Axis{"share", "%", false, {}, {}}, "{:.1f} %");
+                                         Axis{"share", "%", false, {}, {}, {}}, "{:.1f} %");
   EXPECT_EQ(bars.find("R & <T>"), std::string::npos);
   EXPECT_NE(bars.find("R &amp; &lt;T&gt;"), std::string::npos);
   EXPECT_NE(bars.find("66.6 %"), std::string::npos);

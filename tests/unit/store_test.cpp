@@ -222,6 +222,19 @@ TEST_P(StoreTest, SurvivesKillNineDuringWrites) {
   EXPECT_EQ(readings.back().step + 1, n / 10);  // and in order, none missing
 }
 
+// A long position (7000 samples: more than one statement's 65535 parameters on PostgreSQL)
+// commits whole, in order.
+TEST_P(StoreTest, LongPositionCommitsWhole) {
+  Store s(fresh("long.db"));
+  const long id = s.create_run(a_run());
+  s.add_readings(id, position(0, 7000));
+  const auto readings = s.readings(id);
+  ASSERT_EQ(readings.size(), 7000u);
+  EXPECT_EQ(readings.back().sample, 6999);
+  EXPECT_EQ(readings.back().output_V, 0.1 + 1e-7 * 6999);
+  EXPECT_EQ(s.integrity_check(), "ok");
+}
+
 // Two stations writing runs at the same time, each through its own connection, starting on a
 // new database that both open (and so both would migrate) at once: every reading of each run
 // is there, once; the unit they share is one row; nothing is mixed between the runs. Bounded:

@@ -15,6 +15,7 @@ struct Axis {
   std::string unit;                ///< e.g. "mA/g"; shown as "label (unit)"
   bool log = false;                ///< base-10 logarithmic (all values must be > 0)
   std::optional<double> min, max;  ///< default: the data's range, padded to whole ticks
+  std::vector<double> ticks;       ///< explicit ticks (e.g. every 90°); default: chosen
 };
 
 /// Tick positions for a linear axis over [lo, hi]: multiples of 1, 2 or 5 × 10^k, at most
