@@ -21,8 +21,13 @@ run: build
 
 # The store's tests run on SQLite and on a PostgreSQL server of the suite's own (127.0.0.1,
 # started and removed by scripts/with-postgresql).
+# The seed's report as headless Chromium rendered it is kept; its paths end the log.
 test: build
 	@scripts/with-postgresql ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
+	@for f in $(BUILD_DIR)/tests/report/artifacts/report.png \
+	  $(BUILD_DIR)/tests/report/artifacts/report.pdf; do \
+	  test -f "$$f" && echo "report artifact: $$(realpath "$$f") ($$(stat -c %s "$$f") bytes)"; \
+	done; true
 
 # The whole suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer (any report
 # fails the test that caused it); the benchmarks are left out. Warnings are not errors here:

@@ -43,6 +43,12 @@ int run_report(const ReportArgs& a) {
       throw Error("no run " + std::to_string(*a.run) + " in the database",
                   SourceLocation{db.path(), 0, 0, "run"});
     }
+    if (a.plan.empty() && run->plan_text.empty()) {
+      throw Error("run " + std::to_string(*a.run) +
+                      " has no plan stored with it (it was imported from " + run->plan_file +
+                      "): give the plan it was measured under with --plan PLAN",
+                  SourceLocation{db.path(), 0, 0, "run"});
+    }
     const io::TumbleData data = tumble_data_of_run(db, *a.run);
     const calibration::Plan plan =
         a.plan.empty() ? calibration::parse_plan(run->plan_text, run->plan_file, catalogue)

@@ -91,6 +91,10 @@ void stored_run_report(const std::string& db, const std::string& tag) {
   const auto imported =
       run_accelcal({"db", "import", source_path("examples/long-form/sn1042.csv"), "--db", db});
   ASSERT_EQ(imported.status, 0) << imported.err;
+  // An imported run has no plan of its own: the report asks for one.
+  const auto no_plan = run_accelcal({"report", "1", "--db", db, "--html", temp_path("np.html")});
+  EXPECT_EQ(no_plan.status, 2);
+  EXPECT_THAT(no_plan.err, HasSubstr("has no plan stored with it"));
   const std::string html = temp_path(tag + "-run-report.html");
   const auto r = run_accelcal(
       {"report", "1", "--db", db, "--plan", source_path(kPlan), "--html", html, "--json"});
