@@ -431,6 +431,10 @@ TEST(CliStation, TwoStationsShareAPostgresqlDatabase) {
                                     "--db", db, "--run", "1", "--json"});
   ASSERT_EQ(budget.status, 0) << budget.err;
   EXPECT_EQ(json_of(budget)["runs"].size(), 8u);
+  const auto shown = run_accelcal({"db", "show", "1", "--db", db, "--json"});
+  ASSERT_EQ(shown.status, 0) << shown.err;
+  EXPECT_FALSE(json_of(shown)["events"].empty());
+  EXPECT_EQ(json_of(shown)["budget"]["runs"].size(), 8u);
   // The report of a run on the server, from the plan stored with it.
   const std::string html = temp_path("pg-run-2.html");
   const auto report = run_accelcal({"report", "2", "--db", db, "--html", html, "--json"});
