@@ -50,6 +50,8 @@ struct StationPart {
 StationPart station_part(const io::TumbleData& data) {
   const calibration::Catalogue catalogue(ACCELCAL_CATALOGUE_DIR);
   StationPart s{calibration::read_plan(ACCELCAL_SEED_PLAN, catalogue), {}};
+  // Named as the project names it (the build's own path is of no use to a reader).
+  s.plan.file = "examples/yu-xiong-2018/plan.toml";
   s.report = evaluate_budget(s.plan, &data);
   s.report.monte_carlo = budget_monte_carlo(s.plan, s.report, 200000, 1);
   return s;
