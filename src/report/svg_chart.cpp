@@ -147,6 +147,17 @@ std::string dash(bool dashed) {
   return dashed ? " stroke-dasharray=\"6 4\"" : "";
 }
 
+// At most `chars` characters (UTF-8 code points), the last an ellipsis when cut.
+std::string shortened(const std::string& text, std::size_t chars) {
+  std::size_t count = 0, cut = text.size();
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if ((static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) continue;  // a continuation byte
+    if (count == chars - 1) cut = i;
+    if (++count > chars) return text.substr(0, cut) + "…";
+  }
+  return text;
+}
+
 }  // namespace
 
 Chart::Chart(std::string id, std::string title, Axis x, Axis y)
@@ -341,7 +352,9 @@ std::string Chart::svg(int width, int height) const {
 std::string bar_chart_svg(const std::string& id, const std::string& title,
                           const std::vector<Bar>& bars, const Axis& value_axis,
                           const std::string& value_format, int width) {
-  constexpr double label_width = 230.0, row = 22.0, top = 30.0, bottom = 44.0;
+  constexpr double label_width = 260.0, row = 22.0, top = 30.0, bottom = 44.0;
+  // About 6.5 px a character at 11 px: longer labels are cut, whole in their tooltip.
+  constexpr std::size_t label_chars = 38;
   const double height = top + row * static_cast<double>(bars.size()) + bottom;
   double hi = value_axis.max.value_or(0.0);
   for (const auto& b : bars) hi = std::max(hi, b.value);
@@ -368,10 +381,12 @@ std::string bar_chart_svg(const std::string& id, const std::string& title,
     const double y = top + row * static_cast<double>(i);
     const double v = std::isfinite(bars[i].value) ? std::max(0.0, bars[i].value) : 0.0;
     o += fmt::format(
-        "<text x=\"{:.2f}\" y=\"{:.2f}\" class=\"bar-label\">{}</text>\n<rect class=\"data\" "
+        "<text x=\"{:.2f}\" y=\"{:.2f}\" class=\"bar-label\"><title>{}</title>{}</text>\n<rect "
+        "class=\"data\" "
         "x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"#2e75b6\"/>\n<text "
         "x=\"{:.2f}\" y=\"{:.2f}\" class=\"bar-value\">{}</text>\n",
-        label_width - 8, y + 15, xml_escape(bars[i].label), label_width, y + 4,
+        label_width - 8, y + 15, xml_escape(bars[i].label),
+        xml_escape(shortened(bars[i].label, label_chars)), label_width, y + 4,
         std::max(0.5, X(v) - label_width), row - 8, X(v) + 4, y + 15,
         xml_escape(fmt::format(fmt::runtime(value_format), bars[i].value)));
   }

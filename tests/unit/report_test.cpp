@@ -142,6 +142,13 @@ TEST(Chart, RefusesInconsistentSeriesAndEscapesText) {
   EXPECT_EQ(bars.find("R & <T>"), std::string::npos);
   EXPECT_NE(bars.find("R &amp; &lt;T&gt;"), std::string::npos);
   EXPECT_NE(bars.find("66.6 %"), std::string::npos);
+  // A label too long for its column is cut with an ellipsis, whole in its tooltip.
+  const std::string label = "R: measured with Keysight 34401A, ohm4w 1 kOhm, 1y, µΩ";
+  const std::string cut =
+      bar_chart_svg("q", "t", {{label, 1.0}}, Axis{"s", "%", false, {}, {}, {}});
+  EXPECT_NE(cut.find("<title>" + label + "</title>R: measured with Keysight 34401A, ohm…"),
+            std::string::npos)
+      << cut;
 }
 
 nlohmann::ordered_json small_document() {
