@@ -70,11 +70,7 @@ int run_fit(const FitArgs& a) {
   std::optional<calibration::Plan> plan;
   if (!a.plan.empty()) {
     plan = calibration::read_plan(a.plan, calibration::Catalogue(catalogue_directory(a.catalogue)));
-    settings.plan = &*plan;
-    settings.resistance_ohm = plan->resistor_ohm;
-    settings.options.level_angle_rad = plan->level_angle_rad;
-    settings.options.gravity_g = plan->gravity_g;
-    settings.options.mounting = plan->mounting;
+    use_plan(settings, *plan);
   }
   const io::TumbleData data = a.db.empty() ? io::read_tumble_csv_file(a.file)
                                            : tumble_data_of_run(store::Store(a.db), *a.run);

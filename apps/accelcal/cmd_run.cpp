@@ -60,18 +60,12 @@ int analyse(store::Store& db, long run_id, const store::RunRecord& run, const Ru
   const calibration::Plan plan = calibration::parse_plan(run.plan_text, run.plan_file, catalogue);
   const io::TumbleData data = tumble_data_of_run(db, run_id);
   FitSettings settings;
-  settings.plan = &plan;
-  settings.resistance_ohm = plan.resistor_ohm;
-  settings.options.level_angle_rad = plan.level_angle_rad;
-  settings.options.gravity_g = plan.gravity_g;
-  settings.options.mounting = plan.mounting;
+  use_plan(settings, plan);
   const FitReport report = fit_tumble_data(data, settings);
   const Json j = fit_report_json(data, settings, report);
   db.save_result(run_id, "fit", j.dump());
   // The budget and the spread test where the runs are four-point tumbles (what it models).
-  bool four_point = true;
-  for (const auto& f : report.fits) four_point = four_point && f.method == "four_point";
-  if (four_point) {
+  if (all_four_point(report)) {
     const BudgetReport budget = evaluate_budget(plan, &data);
     db.save_result(run_id, "budget", budget_json(plan, catalogue, budget).dump());
   }

@@ -46,16 +46,10 @@ void evaluate_for_report(const calibration::Plan& plan, const calibration::Catal
                          const io::TumbleData& data, std::uint64_t trials, std::uint64_t seed,
                          ReportParts& parts) {
   FitSettings settings;
-  settings.plan = &plan;
-  settings.resistance_ohm = plan.resistor_ohm;
-  settings.options.level_angle_rad = plan.level_angle_rad;
-  settings.options.gravity_g = plan.gravity_g;
-  settings.options.mounting = plan.mounting;
+  use_plan(settings, plan);
   const FitReport report = fit_tumble_data(data, settings);
   parts.fit = fit_report_json(data, settings, report);
-  bool four_point = true;
-  for (const auto& f : report.fits) four_point = four_point && f.method == "four_point";
-  if (four_point) {
+  if (all_four_point(report)) {
     BudgetReport budget = evaluate_budget(plan, &data);
     budget.monte_carlo = budget_monte_carlo(plan, budget, trials, seed);
     parts.budget = budget_json(plan, catalogue, budget);

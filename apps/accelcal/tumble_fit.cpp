@@ -304,4 +304,17 @@ FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& setting
   return report;
 }
 
+void use_plan(FitSettings& settings, const calibration::Plan& plan) {
+  settings.plan = &plan;
+  settings.resistance_ohm = plan.resistor_ohm;
+  settings.options.level_angle_rad = plan.level_angle_rad;
+  settings.options.gravity_g = plan.gravity_g;
+  settings.options.mounting = plan.mounting;
+}
+
+bool all_four_point(const FitReport& report) {
+  return std::all_of(report.fits.begin(), report.fits.end(),
+                     [](const RunFit& f) { return f.method == "four_point"; });
+}
+
 }  // namespace accelcal::cli

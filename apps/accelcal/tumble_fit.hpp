@@ -99,6 +99,13 @@ calibration::RunReadings four_point_readings(const io::TumbleData& data, const i
 /// Fits every run and summarises every unit. Throws accelcal::Error on bad input.
 FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& settings);
 
+/// Settings taken from a station's plan: R, theta0, g, the mounting, and the plan itself (so
+/// that each run's uncertainty comes from the instruments). `plan` must outlive the settings.
+void use_plan(FitSettings& settings, const calibration::Plan& plan);
+
+/// true when every run took the four-point closed form (what the station budget models).
+bool all_four_point(const FitReport& report);
+
 /// Name and scale of a four-point reported quantity: the JSON key and the factor from SI.
 struct ReportedQuantity {
   const char* key;  ///< e.g. k1_mA_per_g (its table heading: key_label)
