@@ -72,7 +72,8 @@ accelcal_module(store
   PRIVATE_DEPS SQLite::SQLite3 PkgConfig::PQXX)
 
 accelcal_module(report
-  SOURCES report/svg_chart.cpp report/certificate.cpp
+  SOURCES report/svg_chart.cpp report/certificate.cpp report/certificate_parts.cpp
+          report/certificate_charts.cpp
   PUBLIC_DEPS accelcal::core nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt)
 

@@ -1,0 +1,297 @@
+// The certificate's chart sections: residuals against angle, the run charts, the Monte Carlo
+// distribution and the Allan curve.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "accelcal/report/certificate.hpp"
+#include "accelcal/report/svg_chart.hpp"
+#include "certificate_parts.hpp"
+
+namespace accelcal::report::detail {
+
+namespace {
+
+double amperes_per_output_unit(const Json& input) {
+  // Position means are in SI (V or A), whatever unit the file used.
+  const auto r = number(input, "resistance_ohm");
+  if (text(input, "output_unit", "V").ends_with("V")) return r ? 1.0 / *r : std::nan("");
+  return 1.0;
+}
+
+// 0 to 360° in quarter turns, the way a dividing head is read, when the angles are in it.
+Axis angle_axis(const Json& fits) {
+  bool within = true;
+  for (const auto& f : fits)
+    for (const auto& p : f["observations"]) {
+      const double a = p.value("angle_deg", 0.0);
+      within = within && a >= 0.0 && a <= 360.0;
+    }
+  if (!within) return Axis{"indexing angle", "°", false, {}, {}, {}};
+  return Axis{"indexing angle", "°", false, 0.0, 360.0, {0, 90, 180, 270, 360}};
+}
+
+}  // namespace
+
+std::string residual_chart(const Json& doc) {
+  const Json& fit = doc["fit"];
+  const Json& fits = fit["fits"];
+  std::string o = "<section id=\"residuals\">\n<h2>6. Residuals against angle</h2>\n";
+  Chart chart("chart-residuals", "", angle_axis(fits), Axis{"", "µg", false, {}, {}, {}});
+  bool least_squares = false;
+  for (const auto& f : fits) least_squares = least_squares || f.contains("residuals_uA");
+  std::size_t color = 0;
+  if (least_squares) {
+    chart = Chart("chart-residuals", "Residuals of each run's fit", angle_axis(fits),
+                  Axis{"residual", "µg", false, {}, {}, {}});
+    for (const auto& f : fits) {
+      if (!f.contains("residuals_uA")) continue;
+      const double k1 = number(f, "k1_mA_per_g").value_or(NAN);
+      Series s{fmt::format("{} run {}", text(f, "unit"), f.value("run", 0)),
+               {},
+               {},
+               Mark::points,
+               kColors[color++ % std::size(kColors)],
+               false,
+               {},
+               {}};
+      const auto& obs = f["observations"];
+      const auto& res = f["residuals_uA"];
+      for (std::size_t i = 0; i < res.size() && i < obs.size(); ++i) {
+        s.x.push_back(obs[i].value("angle_deg", 0.0));
+        s.y.push_back(res[i].get<double>() / k1 * 1e3);  // µA / (mA/g) = 1e-3 g
+      }
+      chart.add(std::move(s));
+    }
+    o += figure(chart.svg(),
+                "Each position's residual from its run's least-squares fit, as "
+                "acceleration (residual current / K1). Structure against angle "
+                "points to a term the model lacks or a dividing-head angle error.");
+  } else {
+    // Four positions and four coefficients: each run's fit is exact. What varies is the run:
+    // each position's output against the mean over the unit's runs at that angle.
+    chart = Chart("chart-residuals", "Output at each angle, against the unit's mean over its runs",
+                  angle_axis(fits), Axis{"deviation", "µg", false, {}, {}, {}});
+    const double amps = amperes_per_output_unit(fit["input"]);
+    for (const auto& unit : units_of(fits)) {
+      std::map<double, std::pair<double, int>> mean;  // angle -> (sum, n)
+      double k1_sum = 0.0;
+      int k1_n = 0;
+      for (const auto& f : fits) {
+        if (text(f, "unit") != unit) continue;
+        if (const auto k1 = number(f, "k1_mA_per_g")) {
+          k1_sum += *k1;
+          ++k1_n;
+        }
+        for (const auto& p : f["observations"]) {
+          auto& m = mean[p.value("angle_deg", 0.0)];
+          m.first += p.value("mean_output", 0.0);
+          ++m.second;
+        }
+      }
+      const double k1_A_per_g = k1_sum / k1_n * 1e-3;
+      Series s{"unit " + unit, {}, {}, Mark::points, kColors[color++ % std::size(kColors)],
+               false,          {}, {}};
+      for (const auto& f : fits) {
+        if (text(f, "unit") != unit) continue;
+        for (const auto& p : f["observations"]) {
+          const auto& m = mean[p.value("angle_deg", 0.0)];
+          const double dev = p.value("mean_output", 0.0) - m.first / m.second;
+          s.x.push_back(p.value("angle_deg", 0.0));
+          s.y.push_back(dev * amps / k1_A_per_g * 1e6);
+        }
+      }
+      chart.add(std::move(s));
+    }
+    o += figure(chart.svg(),
+                "A four-point fit has no residuals (four readings, four "
+                "coefficients). Shown instead: each run's output at each angle minus "
+                "the mean of the unit's runs there, as acceleration (deviation / "
+                "mean K1): the run-to-run scatter the repeatability test weighs.");
+  }
+  return o + "</section>\n";
+}
+
+std::string run_charts(const Json& doc, const Json* budget) {
+  const Json& fits = doc["fit"]["fits"];
+  std::string o = "<section id=\"repeatability\">\n<h2>7. Repeatability</h2>\n";
+  for (const auto& unit : units_of(fits)) {
+    Series s{"K1 ± U", {}, {}, Mark::points, kColors[0], false, {}, {}};
+    std::vector<double> lows, highs;
+    for (const auto& f : fits) {
+      if (text(f, "unit") != unit || !number(f, "k1_mA_per_g")) continue;
+      const double k1 = *number(f, "k1_mA_per_g");
+      s.x.push_back(f.value("run", 0));
+      s.y.push_back(k1);
+      const Json* out = run_output(budget, unit, f.value("run", 0L), "K1");
+      const double U = out ? number(*out, "expanded_uncertainty").value_or(0.0) : 0.0;
+      lows.push_back(k1 - U);
+      highs.push_back(k1 + U);
+    }
+    if (s.x.empty()) continue;
+    if (budget != nullptr) {
+      s.y_low = lows;
+      s.y_high = highs;
+    }
+    std::optional<double> mean, sd;
+    for (const auto& sm : doc["fit"]["summaries"]) {
+      if (text(sm, "unit") == unit && text(sm, "quantity") == "k1_mA_per_g") {
+        mean = number(sm, "mean");
+        sd = number(sm, "s");
+      }
+    }
+    const double x0 = *std::min_element(s.x.begin(), s.x.end()) - 0.5;
+    const double x1 = *std::max_element(s.x.begin(), s.x.end()) + 0.5;
+    Chart chart("chart-run-" + id_of(unit), "K1 of unit " + unit + ", run by run",
+                Axis{"run", "", false, x0, x1, {}}, Axis{"K1", "mA/g", false, {}, {}, {}});
+    std::string verdict;
+    if (budget != nullptr && mean) {
+      for (const auto& r : (*budget)["repeatability"]) {
+        if (text(r, "unit") != unit || text(r, "coefficient") != "K1") continue;
+        const double p = number(r, "predicted_sd").value_or(NAN);
+        chart.add(Band{"mean ± 2σ predicted by the random effects",
+                       {x0, x1},
+                       {*mean - 2 * p, *mean - 2 * p},
+                       {*mean + 2 * p, *mean + 2 * p},
+                       "#c5e0b4"});
+        verdict = text(r, "verdict_text");
+      }
+    }
+    if (mean) chart.add(Rule{false, *mean, "mean", "#1f4e79", false});
+    if (mean && sd) {
+      chart.add(Rule{false, *mean + 2 * *sd, "+2s", "#c55a11", true});
+      chart.add(Rule{false, *mean - 2 * *sd, "−2s", "#c55a11", true});
+    }
+    chart.add(std::move(s));
+    o += figure(chart.svg(),
+                "Run chart of K1 for unit " + unit +
+                    ": each run with its expanded uncertainty, the mean, ±2s of the runs, and "
+                    "(shaded) ±2σ that the station's random effects alone predict." +
+                    (verdict.empty() ? std::string() : " Spread test: " + verdict + "."));
+  }
+  return o + "</section>\n";
+}
+
+std::string monte_carlo_chart(const Json* budget) {
+  std::string o = "<section id=\"monte-carlo\">\n<h2>8. Monte Carlo (JCGM 101)</h2>\n";
+  const Json* mc = budget ? section(*budget, "monte_carlo") : nullptr;
+  if (mc == nullptr) return o + "<p>No Monte Carlo evaluation in this report.</p>\n</section>\n";
+  for (const auto& out : (*mc)["outputs"]) {
+    if (out.value("name", "") != "K1" || !out.contains("histogram")) continue;
+    const auto& h = out["histogram"];
+    const double lo = h.value("low", 0.0), hi = h.value("high", 1.0);
+    Histogram hist{"trials per bin", {}, {}, "#9dc3e6"};
+    const auto& counts = h["counts"];
+    for (std::size_t i = 0; i <= counts.size(); ++i)
+      hist.edges.push_back(lo +
+                           (hi - lo) * static_cast<double>(i) / static_cast<double>(counts.size()));
+    for (const auto& c : counts) hist.counts.push_back(c.get<double>());
+    const std::string unit = text(out, "unit");
+    Chart chart("chart-mc",
+                fmt::format("Distribution of K1 from {} trials", mc->value("trials", 0)),
+                Axis{"K1", unit, false, {}, {}, {}}, Axis{"trials per bin", "", false, {}, {}, {}});
+    chart.add(std::move(hist));
+    const auto& v = out["validation"];
+    if (v.contains("guf_interval")) {
+      chart.add(Rule{true, v["guf_interval"][0].get<double>(), "GUM", "#c55a11", true, 0, true});
+      chart.add(Rule{true, v["guf_interval"][1].get<double>(), "GUM", "#c55a11", true, 0, false});
+    }
+    chart.add(
+        Rule{true, out["interval_symmetric"][0].get<double>(), "MC", "#1f4e79", false, 1, true});
+    chart.add(
+        Rule{true, out["interval_symmetric"][1].get<double>(), "MC", "#1f4e79", false, 1, false});
+    o += figure(chart.svg(),
+                "Monte Carlo distribution of K1 at the plan's nominal readings, with the "
+                "probabilistically symmetric 95 % coverage interval (MC, solid) and the GUM "
+                "uncertainty framework's interval (GUM, dashed).");
+    o += "<table class=\"kv\">\n";
+    o += row(
+        {"Monte Carlo interval (symmetric)",
+         esc(fmt::format("[{}, {}] {}", significant(out["interval_symmetric"][0].get<double>(), 8),
+                         significant(out["interval_symmetric"][1].get<double>(), 8), unit))});
+    o += row(
+        {"Monte Carlo interval (shortest)",
+         esc(fmt::format("[{}, {}] {}", significant(out["interval_shortest"][0].get<double>(), 8),
+                         significant(out["interval_shortest"][1].get<double>(), 8), unit))});
+    if (v.contains("guf_interval"))
+      o += row({"GUM interval",
+                esc(fmt::format("[{}, {}] {}", significant(v["guf_interval"][0].get<double>(), 8),
+                                significant(v["guf_interval"][1].get<double>(), 8), unit))});
+    o += row({"u(K1) from the trials",
+              esc(significant(number(out, "std_uncertainty").value_or(NAN), 3) + " " + unit)});
+    o += "</table>\n";
+  }
+  return o + "</section>\n";
+}
+
+std::string allan_chart(const Json& doc) {
+  std::string o = "<section id=\"allan\">\n<h2>9. Allan deviation</h2>\n";
+  const Json* allan = section(doc, "allan");
+  if (allan == nullptr)
+    return o +
+           "<p>No static record with this report (accelcal report --allan RECORD adds "
+           "one).</p>\n</section>\n";
+  Series s{text(*allan, "kind") + " with 68 % interval",
+           {},
+           {},
+           Mark::line_and_points,
+           kColors[0],
+           false,
+           {},
+           {}};
+  bool bars = true;
+  for (const auto& p : (*allan)["points"]) {
+    s.x.push_back(p.value("tau_s", 0.0));
+    s.y.push_back(p.value("deviation", 0.0));
+    const auto lo = number(p, "ci_low"), hi = number(p, "ci_high");
+    bars = bars && lo && hi;
+    s.y_low.push_back(lo.value_or(NAN));
+    s.y_high.push_back(hi.value_or(NAN));
+  }
+  if (!bars) s.y_low.clear(), s.y_high.clear();
+  const std::string unit = text(*allan, "record_unit", "");
+  Chart chart("chart-allan", "Allan deviation of " + text(*allan, "file"),
+              Axis{"averaging time τ", "s", true, {}, {}, {}},
+              Axis{"σ(τ)", unit, true, {}, {}, {}});
+  const double t0 = s.x.empty() ? 1.0 : s.x.front(), t1 = s.x.empty() ? 10.0 : s.x.back();
+  std::string terms;
+  std::size_t color = 1;
+  for (const auto& t : (*allan)["noise_terms"]) {
+    const std::string name = text(t, "name");
+    const double v = number(t, "value").value_or(NAN);
+    Series line{"", {}, {}, Mark::line, kColors[color++ % std::size(kColors)], true, {}, {}};
+    for (int i = 0; i <= 24; ++i) {
+      const double tau = t0 * std::pow(t1 / t0, i / 24.0);
+      // IEEE Std 952-1997 annex C: each term's own slope.
+      const double y = name == "velocity_random_walk" ? v / std::sqrt(tau)
+                       : name == "bias_instability"   ? 0.664 * v
+                                                      : v * std::sqrt(tau / 3.0);
+      line.x.push_back(tau);
+      line.y.push_back(y);
+    }
+    line.name = name == "velocity_random_walk" ? "white noise, slope −1/2"
+                : name == "bias_instability"   ? "bias instability, flat"
+                                               : "rate random walk, slope +1/2";
+    chart.add(std::move(line));
+    std::string label = name;
+    std::replace(label.begin(), label.end(), '_', ' ');
+    terms +=
+        row({esc(label),
+             esc(significant(v, 3) + " ± " +
+                 significant(number(t, "std_uncertainty").value_or(NAN), 2)),
+             esc(text(t, "unit")), esc(significant(number(t, "tau_s").value_or(NAN), 3) + " s")});
+  }
+  chart.add(std::move(s));
+  o += figure(chart.svg(),
+              "Allan deviation of the static record against averaging time, with "
+              "the 68 % interval of each point and the noise terms' lines (IEEE Std "
+              "952-1997), each drawn where the curve showed its slope.");
+  if (!terms.empty())
+    o += "<table>\n" + row({"Noise term", "Value ± u", "Unit", "Read at τ"}, true) + terms +
+         "</table>\n";
+  return o + "</section>\n";
+}
+
+}  // namespace accelcal::report::detail

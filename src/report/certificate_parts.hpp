@@ -1,0 +1,37 @@
+// Internal to the report module: what the certificate's sections share, and the chart
+// sections (certificate_charts.cpp). Each section takes the report document (certificate.hpp)
+// and returns its HTML.
+#pragma once
+
+#include <initializer_list>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace accelcal::report::detail {
+
+using Json = nlohmann::ordered_json;
+
+std::string esc(const std::string& s);
+/// An element id from free text (a serial number): letters, digits and '-' only.
+std::string id_of(const std::string& s);
+std::optional<double> number(const Json& j, const char* key);
+std::string text(const Json& j, const char* key, const std::string& otherwise = "—");
+/// doc[key], or null when it is absent or null.
+const Json* section(const Json& doc, const char* key);
+/// The budget output (value, U, k) of one run, when the budget has it.
+const Json* run_output(const Json* budget, const std::string& unit, long run, const char* name);
+const Json* nominal_output(const Json* budget, const char* name);
+std::vector<std::string> units_of(const Json& fits);
+std::string row(std::initializer_list<std::string> cells, bool header = false);
+std::string figure(const std::string& svg, const std::string& caption);
+
+extern const char* const kColors[8];
+
+std::string residual_chart(const Json& doc);
+std::string run_charts(const Json& doc, const Json* budget);
+std::string monte_carlo_chart(const Json* budget);
+std::string allan_chart(const Json& doc);
+
+}  // namespace accelcal::report::detail
