@@ -15,6 +15,13 @@ option(ACCELCAL_BUILD_BENCH "Build the benchmarks" ON)
 option(ACCELCAL_BUILD_FUZZ "Build the libFuzzer targets (clang)" OFF)
 option(ACCELCAL_WERROR "Treat warnings as errors" ON)
 
+# ccache, where installed, keeps the three builds of a CI run (Release, sanitizers, fuzz) and
+# repeated runs from compiling the same translation unit twice.
+find_program(ACCELCAL_CCACHE ccache)
+if(ACCELCAL_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${ACCELCAL_CCACHE})
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(AccelcalModule)
 

@@ -2,6 +2,10 @@
 BUILD_DIR ?= build
 BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+# ccache (used by CMakeLists.txt where installed) keys on paths relative to the checkout, so
+# that another clone of the same commit (a CI run) reuses what was compiled here.
+export CCACHE_BASEDIR := $(CURDIR)
+export CCACHE_NOHASHDIR := true
 
 .PHONY: all run test test-sanitizers fuzz deps configure build format clean
 
