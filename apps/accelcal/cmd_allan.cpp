@@ -57,6 +57,11 @@ class MappedRecord {
     if (fd_ < 0) throw Error("cannot open file for reading", SourceLocation{path, 0, 0, ""});
     struct stat st {};
     ::fstat(fd_, &st);
+    if (!S_ISREG(st.st_mode)) {
+      ::close(fd_);
+      throw Error(S_ISDIR(st.st_mode) ? "is a directory, not a file" : "is not a regular file",
+                  SourceLocation{path, 0, 0, ""});
+    }
     bytes_ = static_cast<std::size_t>(st.st_size);
     if (bytes_ == 0 || bytes_ % 8 != 0) {
       ::close(fd_);

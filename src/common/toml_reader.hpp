@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "accelcal/core/error.hpp"
+#include "accelcal/core/file.hpp"
+#include "toml_depth.hpp"
 
 namespace accelcal::detail {
 
@@ -28,8 +30,15 @@ class TomlReader {
 
   const std::string& file() const { return file_; }
 
-  /// Parses text; TOML syntax errors become accelcal::Error at their line and column.
+  /// Parses text; TOML syntax errors become accelcal::Error at their line and column, and a
+  /// text nested deeper than kMaxTomlNesting is refused before the library sees it.
   toml::table parse(std::string_view text) const {
+    const TomlDepth d = toml_depth(text);
+    if (d.line != 0) {
+      throw Error("TOML nested deeper than " + std::to_string(kMaxTomlNesting) +
+                      " levels (keys, tables, arrays): no accelcal file needs that many",
+                  SourceLocation{file_, d.line, d.column, ""});
+    }
     try {
       return toml::parse(text, file_);
     } catch (const toml::parse_error& e) {
@@ -38,13 +47,7 @@ class TomlReader {
     }
   }
 
-  toml::table parse_file() const {
-    std::ifstream in(file_, std::ios::binary);
-    if (!in) throw Error("cannot open file for reading", SourceLocation{file_, 0, 0, ""});
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return parse(ss.str());
-  }
+  toml::table parse_file() const { return parse(file::read_text(file_)); }
 
   [[noreturn]] void fail(const toml::node& n, const std::string& field,
                          const std::string& message) const {

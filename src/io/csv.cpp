@@ -1,5 +1,7 @@
 #include "accelcal/io/csv.hpp"
 
+#include "accelcal/core/file.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -158,8 +160,7 @@ CsvTable read_csv(std::istream& in, const std::string& file_name) {
 }
 
 CsvTable read_csv_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open file for reading", SourceLocation{path, 0, 0, ""});
+  std::ifstream in = file::open_for_reading(path);
   return read_csv(in, path);
 }
 

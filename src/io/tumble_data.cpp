@@ -1,5 +1,7 @@
 #include "accelcal/io/tumble_data.hpp"
 
+#include "accelcal/core/file.hpp"
+
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -389,8 +391,7 @@ TumbleData read_tumble_csv(std::istream& in, const std::string& file_name) {
 }
 
 TumbleData read_tumble_csv_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open file for reading", SourceLocation{path, 0, 0, ""});
+  std::ifstream in = file::open_for_reading(path);
   return read_tumble_csv(in, path);
 }
 

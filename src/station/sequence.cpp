@@ -1,5 +1,7 @@
 #include "accelcal/station/sequence.hpp"
 
+#include "accelcal/core/file.hpp"
+
 #include <cmath>
 
 #include "toml_reader.hpp"
@@ -81,11 +83,7 @@ Sequence parse_sequence(const std::string& plan_text, const std::string& file) {
 
 Sequence read_sequence(const std::string& plan_path) {
   detail::TomlReader rd(plan_path);
-  std::ifstream in(plan_path, std::ios::binary);
-  if (!in) throw Error("cannot open file for reading", SourceLocation{plan_path, 0, 0, ""});
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_sequence(ss.str(), plan_path);
+  return parse_sequence(file::read_text(plan_path), plan_path);
 }
 
 std::vector<Step> expand(const Sequence& s) {

@@ -1,5 +1,7 @@
 #include "accelcal/uncertainty/model_file.hpp"
 
+#include "accelcal/core/file.hpp"
+
 #include <toml++/toml.h>
 
 #include <algorithm>
@@ -545,11 +547,7 @@ ModelFile parse_model_file(std::string_view text, const std::string& file_name) 
 }
 
 ModelFile read_model_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open file for reading", SourceLocation{path, 0, 0, ""});
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_model_file(ss.str(), path);
+  return parse_model_file(file::read_text(path), path);
 }
 
 }  // namespace accelcal::uncertainty

@@ -1,4 +1,4 @@
-accelcal_test(unit_core SOURCES core_test.cpp gravity_test.cpp LIBS accelcal::core)
+accelcal_test(unit_core SOURCES core_test.cpp gravity_test.cpp text_test.cpp LIBS accelcal::core)
 accelcal_test(unit_model SOURCES model_test.cpp LIBS accelcal::model)
 accelcal_test(unit_fit SOURCES four_point_test.cpp n_position_test.cpp temperature_test.cpp
   LIBS accelcal::fit)
@@ -9,7 +9,7 @@ accelcal_test(unit_uncertainty
           model_file_test.cpp monte_carlo_test.cpp
   LIBS accelcal::uncertainty)
 accelcal_test(unit_calibration SOURCES calibration_test.cpp LIBS accelcal::calibration accelcal::fit)
-accelcal_test(unit_robustness SOURCES robustness_test.cpp LIBS accelcal::uncertainty accelcal::io)
+accelcal_test(unit_robustness SOURCES robustness_test.cpp LIBS accelcal::uncertainty accelcal::io accelcal::station)
 accelcal_test(unit_instruments SOURCES scpi_test.cpp serial_test.cpp LIBS accelcal::instruments)
 accelcal_test(unit_sim_server SOURCES sim_server_test.cpp LIBS accelcal::instruments accelcal::simulator)
 accelcal_test(unit_store SOURCES store_test.cpp LIBS accelcal::store SQLite::SQLite3 PkgConfig::PQXX)

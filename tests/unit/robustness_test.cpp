@@ -8,6 +8,7 @@
 
 #include "accelcal/core/error.hpp"
 #include "accelcal/io/tumble_data.hpp"
+#include "accelcal/station/station_file.hpp"
 #include "accelcal/uncertainty/expression.hpp"
 #include "accelcal/uncertainty/model_file.hpp"
 #include "accelcal/uncertainty/propagation.hpp"
@@ -99,6 +100,41 @@ TEST(Robustness, ModelFiles) {
     uncertainty::propagate(m.inputs, m.correlations, m.function(), m.output_names(),
                            m.output_units(), m.options);
   });
+}
+
+// A TOML text nested 40 000 levels deep (80 KB) overflowed the stack inside the TOML library
+// (SIGSEGV in run, budget and sim-server): now refused, with the line, before it is parsed.
+TEST(Robustness, DeepTomlIsRefusedBeforeParsing) {
+  std::string dotted = "title = \"t\"\n";
+  for (int i = 0; i < 40000; ++i) dotted += "a.";
+  dotted += "b = 1\n";
+  std::string arrays = "x = ";
+  arrays += std::string(40000, '[') + std::string(40000, ']') + "\n";
+  std::string inline_tables = "y = ";
+  for (int i = 0; i < 40000; ++i) inline_tables += "{a = ";
+  inline_tables += "1" + std::string(40000, '}') + "\n";
+  for (const std::string& text : {dotted, arrays, inline_tables}) {
+    try {
+      uncertainty::parse_model_file(text, "deep.toml");
+      ADD_FAILURE() << "accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("nested deeper than 64 levels"), std::string::npos)
+          << e.what();
+      ASSERT_TRUE(e.where());
+      EXPECT_EQ(e.where()->file, "deep.toml");
+      EXPECT_GE(e.where()->line, 1u);
+    }
+    EXPECT_THROW(station::parse_station_file(text, "deep-station.toml"), Error);
+  }
+  // Nesting a file may have is not refused for it: a dotted key of 60 levels parses.
+  std::string fine = "[dmm]\n";
+  for (int i = 0; i < 60; ++i) fine += "k.";
+  fine += "z = 1\n";
+  try {
+    station::parse_station_file(fine, "fine.toml");
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).find("nested deeper"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

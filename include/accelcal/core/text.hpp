@@ -1,0 +1,26 @@
+// Text that enters from outside (instruments' replies, files): checked as UTF-8, and made
+// printable where it is kept or shown, so that what is stored and printed is always valid.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace accelcal::text {
+
+/// The offset of the first byte that is not part of well-formed UTF-8 (RFC 3629: no overlong
+/// forms, no surrogates, nothing above U+10FFFF), or npos when all of `s` is valid.
+std::size_t first_invalid_utf8(std::string_view s);
+
+inline bool is_valid_utf8(std::string_view s) {
+  return first_invalid_utf8(s) == std::string_view::npos;
+}
+
+/// `s` with every byte that is not valid UTF-8, and every control character (C0, DEL; tab
+/// kept when `keep_tab`), written as a visible \xNN escape; a backslash stays as it is.
+std::string printable(std::string_view s, bool keep_tab = false);
+
+/// Whether `printable(s)` would change `s`.
+bool needs_escaping(std::string_view s, bool keep_tab = false);
+
+}  // namespace accelcal::text

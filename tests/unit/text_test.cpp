@@ -1,0 +1,35 @@
+// UTF-8 validation and visible escaping of text from instruments and files.
+#include <gtest/gtest.h>
+
+#include "accelcal/core/text.hpp"
+
+namespace accelcal {
+namespace {
+
+// Well-formed and ill-formed sequences from RFC 3629 §4 and the Unicode Standard's Table 3-7.
+TEST(Text, Utf8Validation) {
+  EXPECT_TRUE(text::is_valid_utf8("plain ASCII"));
+  EXPECT_TRUE(text::is_valid_utf8("\xe5\xa4\x87\xe6\xb3\xa8"));  // 备注
+  EXPECT_TRUE(text::is_valid_utf8("\xc2\xb5g"));                 // µg
+  EXPECT_TRUE(text::is_valid_utf8("\xf0\x9f\x98\x80"));          // U+1F600
+  EXPECT_EQ(text::first_invalid_utf8("ab\xff"), 2u);
+  EXPECT_EQ(text::first_invalid_utf8("\xc0\xaf"), 0u);          // overlong '/'
+  EXPECT_EQ(text::first_invalid_utf8("x\xed\xa0\x80"), 1u);     // a surrogate
+  EXPECT_EQ(text::first_invalid_utf8("\xf4\x90\x80\x80"), 0u);  // above U+10FFFF
+  EXPECT_EQ(text::first_invalid_utf8("\xe5\xa4"), 0u);          // cut short
+  EXPECT_EQ(text::first_invalid_utf8("\xb1\xb8\xd7\xa2"), 0u);  // 备注 in GBK
+}
+
+TEST(Text, PrintableEscapesWhatCannotBeShown) {
+  EXPECT_EQ(text::printable("ACME\x1b[31m"), "ACME\\x1b[31m");
+  EXPECT_EQ(text::printable("34401A\xff"), "34401A\\xff");
+  EXPECT_EQ(text::printable("a\tb\x7f"), "a\\x09b\\x7f");
+  EXPECT_EQ(text::printable("a\tb", true), "a\tb");
+  EXPECT_EQ(text::printable("\xc2\xb5V"), "\xc2\xb5V");  // valid UTF-8 is kept
+  EXPECT_FALSE(text::needs_escaping("K1 \xc2\xb5g"));
+  EXPECT_TRUE(text::needs_escaping("\xb1\xb8"));
+  EXPECT_TRUE(text::is_valid_utf8(text::printable("\xb1\xb8\xd7\xa2\x01")));
+}
+
+}  // namespace
+}  // namespace accelcal
