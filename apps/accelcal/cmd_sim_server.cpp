@@ -33,6 +33,10 @@ struct SimArgs {
 };
 
 int run_sim_server(SimArgs a) {
+  if (a.duration_s && !(*a.duration_s > 0.0)) {
+    throw Error("--duration-s must be a positive number of seconds (inf: until stopped), got " +
+                format_number(*a.duration_s));
+  }
   const station::StationFile s = station::read_station_file(a.station);
   if (!s.simulator) {
     throw Error(
@@ -52,7 +56,10 @@ int run_sim_server(SimArgs a) {
                    "{}); Ctrl-C stops",
                    server.dmm_port(), server.head_port(), s.simulator->time_scale)
             << std::endl;
-  const auto until = a.duration_s
+  // inf (or anything past a century) means until stopped; the conversion of a larger number
+  // to the clock's ticks would overflow into the past.
+  constexpr double kForever_s = 3.2e9;
+  const auto until = a.duration_s && *a.duration_s < kForever_s
                          ? std::chrono::steady_clock::now() +
                                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                    std::chrono::duration<double>(*a.duration_s))
@@ -74,7 +81,8 @@ void add_sim_server_command(CLI::App& app, Action& action) {
   cmd->add_option("--port", args->port,
                   "DMM port (the head listens on the next); default: the station file's, 0: any "
                   "free port");
-  cmd->add_option("--duration-s", args->duration_s, "Stop after this many seconds");
+  cmd->add_option("--duration-s", args->duration_s,
+                  "Stop after this many seconds (default and inf: until Ctrl-C or SIGTERM)");
   cmd->add_option("--drop-at", args->dmm_faults.drop_at,
                   "Fault: close the DMM link instead of sending reply number N (once)");
   cmd->add_option("--stall-at", args->dmm_faults.stall_at,

@@ -9,7 +9,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 
 #include "accelcal/core/error.hpp"
@@ -35,7 +37,9 @@ std::optional<double> number(const std::string& s) {
   double v = 0.0;
   const char* begin = t.data() + (!t.empty() && t[0] == '+' ? 1 : 0);
   const auto [end, ec] = std::from_chars(begin, t.data() + t.size(), v);
-  if (t.empty() || ec != std::errc() || end != t.data() + t.size()) return std::nullopt;
+  if (t.empty() || ec != std::errc() || end != t.data() + t.size() || !std::isfinite(v)) {
+    return std::nullopt;
+  }
   return v;
 }
 
@@ -66,6 +70,15 @@ std::pair<std::string, std::string> split(const std::string& line) {
 
 }  // namespace
 
+void DmmEmulator::push_error(std::string error) {
+  // A 34401A keeps 20 errors; past that the last is replaced by -350 (SCPI-1999 Vol. 2 §21.8).
+  if (errors_.size() < kErrorQueueLength) {
+    errors_.push_back(std::move(error));
+  } else {
+    errors_.back() = "-350,\"Queue overflow\"";
+  }
+}
+
 std::optional<std::string> DmmEmulator::handle(const std::string& line) {
   const auto [header, args] = split(line);
   std::lock_guard lock(mutex_);
@@ -75,6 +88,7 @@ std::optional<std::string> DmmEmulator::handle(const std::string& line) {
     range_V_ = 10.0;
     nplc_ = 10.0;
     samples_ = 1;
+    trigger_ = "IMM";
     return std::nullopt;
   }
   if (header == "*CLS") {
@@ -87,6 +101,12 @@ std::optional<std::string> DmmEmulator::handle(const std::string& line) {
     errors_.erase(errors_.begin());
     return e;
   }
+  // The configuration read back, in a 34401A's reply formats.
+  if (header == "CONF?") return fmt::format("\"VOLT {:+.6E},{:+.6E}\"", range_V_, range_V_ * 3e-6);
+  if (header == "VOLT:DC:RANG?" || header == "VOLT:RANG?") return fmt::format("{:+.6E}", range_V_);
+  if (header == "VOLT:DC:NPLC?" || header == "VOLT:NPLC?") return fmt::format("{:+.6E}", nplc_);
+  if (header == "SAMP:COUN?") return fmt::format("{:+d}", samples_);
+  if (header == "TRIG:SOUR?") return trigger_;
   if (header == "CONF:VOLT:DC" || header == "CONF:VOLT") {
     const std::string first = args.substr(0, args.find(','));
     if (upper(first) == "AUTO" || first.empty()) {
@@ -94,7 +114,7 @@ std::optional<std::string> DmmEmulator::handle(const std::string& line) {
     } else if (const auto r = number(first); r && *r > 0.0) {
       range_V_ = station_.dmm_range_for(*r);
     } else {
-      errors_.push_back("-222,\"Data out of range\"");
+      push_error("-222,\"Data out of range\"");
     }
     samples_ = 1;
     return std::nullopt;
@@ -104,14 +124,20 @@ std::optional<std::string> DmmEmulator::handle(const std::string& line) {
     if (n && *n >= 0.02 && *n <= 100.0) {
       nplc_ = *n;
     } else {
-      errors_.push_back("-222,\"Data out of range\"");
+      push_error("-222,\"Data out of range\"");
     }
     return std::nullopt;
   }
   if (header == "TRIG:SOUR") {
     const std::string a = upper(args);
-    if (a != "IMM" && a != "IMMEDIATE" && a != "BUS" && a != "EXT" && a != "EXTERNAL") {
-      errors_.push_back("-224,\"Illegal parameter value\"");
+    if (a == "IMM" || a == "IMMEDIATE") {
+      trigger_ = "IMM";
+    } else if (a == "BUS") {
+      trigger_ = "BUS";
+    } else if (a == "EXT" || a == "EXTERNAL") {
+      trigger_ = "EXT";
+    } else {
+      push_error("-224,\"Illegal parameter value\"");
     }
     return std::nullopt;
   }
@@ -120,7 +146,7 @@ std::optional<std::string> DmmEmulator::handle(const std::string& line) {
     if (n && *n >= 1 && *n <= 50000 && *n == std::floor(*n)) {
       samples_ = static_cast<int>(*n);
     } else {
-      errors_.push_back("-222,\"Data out of range\"");
+      push_error("-222,\"Data out of range\"");
     }
     return std::nullopt;
   }
@@ -135,14 +161,14 @@ std::optional<std::string> DmmEmulator::handle(const std::string& line) {
     }
     return reply;
   }
-  errors_.push_back("-113,\"Undefined header\"");
+  push_error("-113,\"Undefined header\"");
   return std::nullopt;
 }
 
 std::optional<std::string> HeadEmulator::handle(const std::string& line) {
   const auto [header, args] = split(line);
   if (header == "MOVE") {
-    if (const auto a = number(args)) {
+    if (const auto a = number(args)) {  // finite only: MOVE nan is refused
       station_.head_move(*a);
       return std::nullopt;
     }
@@ -203,15 +229,61 @@ void SimServer::listen_on(Listener& l, int port) {
   l.port = ntohs(a.sin_port);
 }
 
+void SimServer::reap_finished() {
+  std::lock_guard lock(connections_mutex_);
+  for (auto it = connections_.begin(); it != connections_.end();) {
+    if (it->done->load()) {
+      it->thread.join();
+      it = connections_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
 void SimServer::accept_loop(Listener& l, bool dmm) {
   while (!stopping_) {
     pollfd p{l.fd, POLLIN, 0};
     if (::poll(&p, 1, 100) <= 0) continue;
     const int fd = ::accept4(l.fd, nullptr, nullptr, SOCK_CLOEXEC);
     if (fd < 0) continue;
+    // Threads of connections that have ended are joined here, so that a client that connects
+    // again and again does not grow the server without bound.
+    reap_finished();
     std::lock_guard lock(connections_mutex_);
-    connections_.emplace_back([this, fd, &l, dmm] { serve(fd, l, dmm); });
+    if (connections_.size() >= kMaxClients) {
+      ::close(fd);  // more clients than an instrument serves at once: refused
+      continue;
+    }
+    auto done = std::make_shared<std::atomic<bool>>(false);
+    connections_.push_back({std::thread([this, fd, &l, dmm, done] {
+                              serve(fd, l, dmm);
+                              ::close(fd);
+                              *done = true;
+                            }),
+                            done});
   }
+}
+
+bool SimServer::send_all(int fd, const std::string& data) {
+  // A client that does not read fills the socket's buffer; the wait for room is polled so that
+  // stop() is never held up by it.
+  std::size_t sent = 0;
+  while (sent < data.size()) {
+    if (stopping_) return false;
+    pollfd p{fd, POLLOUT, 0};
+    const int r = ::poll(&p, 1, 100);
+    if (r < 0 && errno != EINTR) return false;
+    if (r <= 0) continue;
+    const ssize_t n =
+        ::send(fd, data.data() + sent, data.size() - sent, MSG_NOSIGNAL | MSG_DONTWAIT);
+    if (n < 0) {
+      if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) continue;
+      return false;
+    }
+    sent += static_cast<std::size_t>(n);
+  }
+  return true;
 }
 
 void SimServer::serve(int fd, Listener& l, bool dmm) {
@@ -220,10 +292,10 @@ void SimServer::serve(int fd, Listener& l, bool dmm) {
     pollfd p{fd, POLLIN, 0};
     const int r = ::poll(&p, 1, 100);
     if (r == 0) continue;
-    if (r < 0) break;
+    if (r < 0) return;
     char chunk[4096];
     const ssize_t got = ::read(fd, chunk, sizeof chunk);
-    if (got <= 0) break;
+    if (got <= 0) return;
     buffer.append(chunk, static_cast<std::size_t>(got));
     for (auto nl = buffer.find('\n'); nl != std::string::npos; nl = buffer.find('\n')) {
       const std::string line = buffer.substr(0, nl);
@@ -231,20 +303,16 @@ void SimServer::serve(int fd, Listener& l, bool dmm) {
       const auto reply = dmm ? dmm_emulator_.handle(line) : head_emulator_.handle(line);
       if (!reply) continue;
       const std::size_t n = ++l.replies;
-      if (n == l.faults.drop_at) {
-        ::close(fd);
-        return;
-      }
+      if (n == l.faults.drop_at) return;
       if (n == l.faults.stall_at) std::this_thread::sleep_for(l.faults.stall);
       const std::string out =
           (n == l.faults.garbage_at ? std::string("#\x01?garbage") : *reply) + "\n";
-      if (::send(fd, out.data(), out.size(), MSG_NOSIGNAL) < 0) {
-        ::close(fd);
-        return;
-      }
+      if (!send_all(fd, out)) return;
     }
+    // No command is this long: a client that sends on without a line end is cut off rather
+    // than buffered without bound.
+    if (buffer.size() > kMaxLineBytes) return;
   }
-  ::close(fd);
 }
 
 void SimServer::stop() {
@@ -255,9 +323,16 @@ void SimServer::stop() {
     l->fd = -1;
   }
   std::lock_guard lock(connections_mutex_);
-  for (auto& t : connections_) {
-    if (t.joinable()) t.join();
+  for (auto& c : connections_) {
+    if (c.thread.joinable()) c.thread.join();
   }
+  connections_.clear();
+}
+
+std::size_t SimServer::connections() {
+  reap_finished();
+  std::lock_guard lock(connections_mutex_);
+  return connections_.size();
 }
 
 }  // namespace accelcal::simulator

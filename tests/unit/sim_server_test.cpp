@@ -1,6 +1,10 @@
 // The drivers against the simulated station over real TCP on 127.0.0.1: what a SCPI client
 // sees, the faults it recovers from, and what it must not hide.
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -159,6 +163,132 @@ TEST(SimServer, PersistentFaultsAndOverloadStop) {
   } catch (const instruments::InstrumentError& e) {
     EXPECT_EQ(e.kind(), FaultKind::disconnected);
   }
+}
+
+// A raw client socket on 127.0.0.1, for what a well-behaved driver never does.
+struct RawClient {
+  int fd = -1;
+  explicit RawClient(int port) {
+    fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(static_cast<std::uint16_t>(port));
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+      ::close(fd);
+      fd = -1;
+    }
+  }
+  ~RawClient() {
+    if (fd >= 0) ::close(fd);
+  }
+  bool send(const std::string& s) const {
+    return ::send(fd, s.data(), s.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(s.size());
+  }
+  /// Whether the server closed the connection within `timeout` (reading what it sends).
+  bool closed_within(std::chrono::milliseconds timeout) const {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    char buf[4096];
+    while (std::chrono::steady_clock::now() < deadline) {
+      pollfd p{fd, POLLIN, 0};
+      if (::poll(&p, 1, 20) <= 0) continue;
+      const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+      if (n <= 0) return true;
+    }
+    return false;
+  }
+};
+
+// After 200 short connections the server holds none of their threads (before, each stayed
+// until the server stopped: 1.8 GB of virtual memory after 200, abort after 161 under a
+// 1.5 GB limit).
+TEST(SimServer, FinishedConnectionsAreReclaimed) {
+  simulator::StationSim station(seed_like_station());
+  simulator::SimServer server(station, 0, 0);
+  for (int i = 0; i < 200; ++i) {
+    auto link = link_to(server.dmm_port());
+    instruments::ScpiClient client(*link, "DMM");
+    ASSERT_EQ(client.identify().model, "34401A");
+  }
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (server.connections() > 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(20ms);
+  }
+  EXPECT_EQ(server.connections(), 0u);
+}
+
+// No more than kMaxClients at once: the next is closed at once, the first ones still served.
+TEST(SimServer, ClientsAreBounded) {
+  simulator::StationSim station(seed_like_station());
+  simulator::SimServer server(station, 0, 0);
+  std::vector<std::unique_ptr<RawClient>> held;
+  for (std::size_t i = 0; i < simulator::SimServer::kMaxClients; ++i) {
+    held.push_back(std::make_unique<RawClient>(server.dmm_port()));
+    ASSERT_GE(held.back()->fd, 0);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (server.connections() < simulator::SimServer::kMaxClients &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(10ms);
+  }
+  RawClient extra(server.dmm_port());
+  EXPECT_TRUE(extra.closed_within(2s));
+  EXPECT_TRUE(held[0]->send("*IDN?\n"));
+  EXPECT_FALSE(held[0]->closed_within(200ms));
+  held.clear();
+  auto link = link_to(server.dmm_port());  // room again once they are gone
+  instruments::ScpiClient client(*link, "DMM", {2000ms, 3});
+  EXPECT_EQ(client.identify().model, "34401A");
+}
+
+// A line that never ends is cut off past kMaxLineBytes instead of being buffered without
+// bound; MOVE nan is refused as a bad angle; the DMM's error queue keeps 20 errors and
+// reports the overflow as a 34401A does.
+TEST(SimServer, LinesAnglesAndErrorQueueAreBounded) {
+  simulator::StationSim station(seed_like_station());
+  simulator::SimServer server(station, 0, 0);
+  RawClient flood(server.dmm_port());
+  ASSERT_GE(flood.fd, 0);
+  flood.send(std::string(simulator::SimServer::kMaxLineBytes + 8192, 'A'));
+  EXPECT_TRUE(flood.closed_within(2s));
+
+  auto head_link = link_to(server.head_port());
+  instruments::ScpiClient head(*head_link, "head");
+  EXPECT_EQ(head.query("MOVE nan"), "ERR bad angle 'nan'");
+  EXPECT_EQ(head.query("MOVE inf"), "ERR bad angle 'inf'");
+  EXPECT_EQ(head.query("POS?"), "POS 0.0000");
+
+  auto link = link_to(server.dmm_port());
+  instruments::ScpiClient dmm(*link, "DMM");
+  for (int i = 0; i < 30; ++i) dmm.command("FROB");
+  std::vector<std::string> queue;
+  for (int i = 0; i < 25; ++i) {
+    const std::string e = dmm.query("SYST:ERR?");
+    if (e.rfind("+0,", 0) == 0) break;
+    queue.push_back(e);
+  }
+  ASSERT_EQ(queue.size(), simulator::DmmEmulator::kErrorQueueLength);
+  EXPECT_EQ(queue.front(), "-113,\"Undefined header\"");
+  EXPECT_EQ(queue.back(), "-350,\"Queue overflow\"");
+}
+
+// stop() (what SIGTERM calls) returns at once even with a client that sends queries and never
+// reads the replies, whose socket buffers are full.
+TEST(SimServer, StopsWithAClientThatNeverReads) {
+  simulator::StationSim station(seed_like_station());
+  auto server = std::make_unique<simulator::SimServer>(station, 0, 0);
+  RawClient hog(server->head_port());
+  ASSERT_GE(hog.fd, 0);
+  std::string burst;
+  for (int i = 0; i < 20000; ++i) burst += "*IDN?\n";
+  for (int i = 0; i < 40; ++i) {
+    pollfd p{hog.fd, POLLOUT, 0};
+    if (::poll(&p, 1, 50) <= 0) break;  // the server stopped reading: its replies are stuck
+    ::send(hog.fd, burst.data(), burst.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  server->stop();
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 2s);
 }
 
 }  // namespace

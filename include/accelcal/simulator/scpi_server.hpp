@@ -1,6 +1,7 @@
 // The simulated station's instruments on TCP, bound to 127.0.0.1 only: the DMM speaks SCPI
 // (a 34401A's subset: *IDN?, *RST, *CLS, CONF:VOLT:DC, VOLT:DC:NPLC, TRIG:SOUR, SAMP:COUN, READ?,
-// MEAS:VOLT:DC?, SYST:ERR?) and the dividing head the default ASCII protocol of
+// MEAS:VOLT:DC?, SYST:ERR?, and the queries CONF?, VOLT:DC:RANG?, VOLT:DC:NPLC?, TRIG:SOUR?,
+// SAMP:COUN?) and the dividing head the default ASCII protocol of
 // accelcal::instruments::PositionerProtocol (MOVE <deg>, POS?, STAT?), and on the same port the
 // level (TILT?, in urad) and the chamber (TEMP?, TEMP:SET <degC>). Faults can be injected
 // once per link: a dropped connection, a stalled reply, a garbled reply.
@@ -30,15 +31,19 @@ struct FaultPlan {
 /// The DMM's command interpreter: the reply to a line, if the line asks for one.
 class DmmEmulator {
  public:
+  static constexpr std::size_t kErrorQueueLength = 20;  ///< as a 34401A's
   explicit DmmEmulator(StationSim& station) : station_(station) {}
   std::optional<std::string> handle(const std::string& line);
 
  private:
+  void push_error(std::string error);
+
   StationSim& station_;
   std::mutex mutex_;
   double range_V_ = 10.0;
   double nplc_ = 10.0;
   int samples_ = 1;
+  std::string trigger_ = "IMM";
   std::vector<std::string> errors_;
 };
 
@@ -51,8 +56,14 @@ class HeadEmulator {
   StationSim& station_;
 };
 
+/// Served on 127.0.0.1 like a LAN instrument, and bounded like one: at most kMaxClients
+/// connections at once (more are closed at once), lines of at most kMaxLineBytes, a client that
+/// never reads cannot hold up stop(), and the threads of closed connections are reclaimed.
 class SimServer {
  public:
+  static constexpr std::size_t kMaxClients = 16;
+  static constexpr std::size_t kMaxLineBytes = 64 * 1024;
+
   /// Port 0 takes a free port (see dmm_port(), head_port()).
   SimServer(StationSim& station, int dmm_port, int head_port, FaultPlan dmm_faults = {},
             FaultPlan head_faults = {});
@@ -62,6 +73,8 @@ class SimServer {
 
   int dmm_port() const { return dmm_.port; }
   int head_port() const { return head_.port; }
+  /// Connections being served now.
+  std::size_t connections();
   void stop();
 
  private:
@@ -75,13 +88,20 @@ class SimServer {
   void listen_on(Listener& l, int port);
   void accept_loop(Listener& l, bool dmm);
   void serve(int fd, Listener& l, bool dmm);
+  bool send_all(int fd, const std::string& data);
+  void reap_finished();
+
+  struct Connection {
+    std::thread thread;
+    std::shared_ptr<std::atomic<bool>> done;
+  };
 
   DmmEmulator dmm_emulator_;
   HeadEmulator head_emulator_;
   Listener dmm_, head_;
   std::atomic<bool> stopping_{false};
   std::mutex connections_mutex_;
-  std::vector<std::thread> connections_;
+  std::vector<Connection> connections_;
 };
 
 }  // namespace accelcal::simulator
