@@ -12,6 +12,7 @@
 
 #include "accelcal/calibration/plan.hpp"
 #include "accelcal/core/error.hpp"
+#include "accelcal/core/file.hpp"
 #include "accelcal/instruments/positioner.hpp"
 #include "accelcal/instruments/sensors.hpp"
 #include "accelcal/instruments/voltmeter.hpp"
@@ -40,14 +41,6 @@ struct RunArgs {
   std::string catalogue;
   bool json = false;
 };
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open file for reading", SourceLocation{path, 0, 0, ""});
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::string clock_text(double s) {
   const long t = static_cast<long>(s + 0.5);
@@ -103,7 +96,7 @@ int run_plan(const RunArgs& a) {
   } else {
     if (a.plan.empty()) throw Error("give the plan file (or --resume RUN_ID)");
     run.plan_file = a.plan;
-    run.plan_text = slurp(a.plan);
+    run.plan_text = file::read_text(a.plan);
   }
   // The plan is always the one the run started with; the station file may be given anew on a
   // resume (an instrument's address may have changed), else the stored one is used.
@@ -128,10 +121,20 @@ int run_plan(const RunArgs& a) {
   std::signal(SIGTERM, on_interrupt);
   station::RunOutcome outcome;
   try {
-    auto dmm_link = station::open_link(st.dmm_link);
+    auto dmm_link = station::open_link(st.dmm_link, station::dmm_reply_bytes(sequence.samples));
     auto head_link = station::open_link(st.head_link);
     instruments::ScpiClient dmm_client(*dmm_link, "DMM", st.dmm_link.link);
     instruments::ScpiClient head_client(*head_link, "positioner", st.head_link.link);
+    // Faults the links ride through are kept with the run, as events.
+    const auto log_retries = [&db, run_id](instruments::ScpiClient& client) {
+      client.on_retry([&db, run_id, &client](const instruments::InstrumentError& e) {
+        db.add_event(
+            run_id, "retry",
+            client.name() + ": " + e.what() + "; the link is reopened and the command repeated");
+      });
+    };
+    log_retries(dmm_client);
+    log_retries(head_client);
     instruments::ScpiDmm dmm(dmm_client);
     instruments::AsciiPositioner head(head_client, st.head);
     const auto id = dmm.identify();
@@ -152,6 +155,7 @@ int run_plan(const RunArgs& a) {
       level_link = station::open_link(st.level->link);
       level_client =
           std::make_unique<instruments::ScpiClient>(*level_link, "level", st.level->link.link);
+      log_retries(*level_client);
       level.emplace(instruments::QueriedValue(*level_client, st.level->tilt));
       env.level = &*level;
     }
@@ -159,6 +163,7 @@ int run_plan(const RunArgs& a) {
       thermometer_link = station::open_link(st.thermometer->link);
       thermometer_client = std::make_unique<instruments::ScpiClient>(
           *thermometer_link, "thermometer", st.thermometer->link.link);
+      log_retries(*thermometer_client);
       thermometer.emplace(instruments::QueriedValue(*thermometer_client, st.thermometer->tilt));
       env.thermometer = &*thermometer;
     }
@@ -166,6 +171,7 @@ int run_plan(const RunArgs& a) {
       chamber_link = station::open_link(st.chamber->link);
       chamber_client = std::make_unique<instruments::ScpiClient>(*chamber_link, "chamber",
                                                                  st.chamber->link.link);
+      log_retries(*chamber_client);
       chamber.emplace(*chamber_client, st.chamber->set_command,
                       instruments::QueriedValue(*chamber_client, st.chamber->temperature));
       env.chamber = &*chamber;

@@ -58,15 +58,22 @@ AsciiPositioner::AsciiPositioner(ScpiClient& client, PositionerProtocol protocol
 std::string AsciiPositioner::checked(const std::string& reply, const std::regex& expected,
                                      const std::string& what, std::smatch* match) {
   std::smatch m;
+  if (reply.size() > kMaxPatternReply) {
+    throw InstrumentError(FaultKind::garbled, client_.name(),
+                          what + ": a reply of " + std::to_string(reply.size()) +
+                              " bytes, longer than a head sends (" +
+                              std::to_string(kMaxPatternReply) +
+                              " at most): " + quoted_reply(reply));
+  }
   if (!protocol_.error_reply.empty() && std::regex_match(reply, m, error_reply_)) {
     throw InstrumentError(
         FaultKind::instrument, client_.name(),
-        what + ": the head reports '" + (m.size() > 1 ? m[1].str() : reply) + "'");
+        what + ": the head reports " + quoted_reply(m.size() > 1 ? m[1].str() : reply));
   }
   if (!std::regex_match(reply, m, expected)) {
-    throw InstrumentError(FaultKind::garbled, client_.name(),
-                          what + ": reply '" + reply.substr(0, 60) + "' does not match the " +
-                              "station file's pattern");
+    throw InstrumentError(
+        FaultKind::garbled, client_.name(),
+        what + ": reply " + quoted_reply(reply) + " does not match the station file's pattern");
   }
   if (match != nullptr) *match = m;
   return reply;
@@ -95,13 +102,14 @@ double AsciiPositioner::position_deg() {
 }
 
 bool AsciiPositioner::settled() {
-  return client_.query_parsed<bool>(protocol_.settled_query, std::chrono::milliseconds(3000),
-                                    [this](const std::string& reply) {
-                                      std::smatch m;
-                                      if (std::regex_match(reply, m, busy_reply_)) return false;
-                                      checked(reply, settled_reply_, "settled", nullptr);
-                                      return true;
-                                    });
+  return client_.query_parsed<bool>(
+      protocol_.settled_query, std::chrono::milliseconds(3000), [this](const std::string& reply) {
+        std::smatch m;
+        if (reply.size() <= kMaxPatternReply && std::regex_match(reply, m, busy_reply_))
+          return false;
+        checked(reply, settled_reply_, "settled", nullptr);
+        return true;
+      });
 }
 
 }  // namespace accelcal::instruments

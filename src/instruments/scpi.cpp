@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "accelcal/core/text.hpp"
 #include "accelcal/instruments/instrument_error.hpp"
 
 namespace accelcal::instruments {
@@ -16,24 +17,11 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-// Shows a reply in a message: quoted, control characters escaped, long replies cut.
-std::string shown(std::string_view s) {
-  std::string out = "'";
-  for (char c : s.substr(0, 60)) {
-    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) {
-      static const char* hex = "0123456789abcdef";
-      out += "\\x";
-      out += hex[(static_cast<unsigned char>(c) >> 4) & 0xf];
-      out += hex[static_cast<unsigned char>(c) & 0xf];
-    } else {
-      out += c;
-    }
-  }
-  out += s.size() > 60 ? "...'" : "'";
-  return out;
-}
-
 }  // namespace
+
+std::string quoted_reply(std::string_view s) {
+  return "'" + text::printable(s.substr(0, 60)) + (s.size() > 60 ? "...'" : "'");
+}
 
 double parse_scpi_number(std::string_view reply, const std::string& instrument) {
   std::string_view t = trim(reply);
@@ -42,7 +30,7 @@ double parse_scpi_number(std::string_view reply, const std::string& instrument) 
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
   if (t.empty() || ec != std::errc() || end != t.data() + t.size() || !std::isfinite(v)) {
     throw InstrumentError(FaultKind::garbled, instrument,
-                          "expected a number such as +9.99047000E-02, got " + shown(reply));
+                          "expected a number such as +9.99047000E-02, got " + quoted_reply(reply));
   }
   if (std::abs(v) >= kScpiOverload * 0.999) {
     throw InstrumentError(FaultKind::out_of_range, instrument,
@@ -79,7 +67,7 @@ ScpiError parse_scpi_error(std::string_view reply, const std::string& instrument
       end != code_text.data() + code_text.size()) {
     throw InstrumentError(
         FaultKind::garbled, instrument,
-        "expected an error-queue entry such as +0,\"No error\", got " + shown(reply));
+        "expected an error-queue entry such as +0,\"No error\", got " + quoted_reply(reply));
   }
   std::string_view text = trim(t.substr(comma + 1));
   if (text.size() >= 2 && text.front() == '"' && text.back() == '"') {
@@ -93,14 +81,15 @@ Identification parse_identification(std::string_view reply, const std::string& i
   std::string_view rest = trim(reply);
   while (true) {
     const std::size_t comma = rest.find(',');
-    fields.emplace_back(trim(rest.substr(0, comma)));
+    // Kept and shown as text: bytes that are not UTF-8, and control characters, escaped.
+    fields.push_back(text::printable(trim(rest.substr(0, comma))));
     if (comma == std::string_view::npos) break;
     rest.remove_prefix(comma + 1);
   }
   if (fields.size() != 4 || fields[0].empty() || fields[1].empty()) {
     throw InstrumentError(
         FaultKind::garbled, instrument,
-        "expected *IDN? fields manufacturer,model,serial,firmware, got " + shown(reply));
+        "expected *IDN? fields manufacturer,model,serial,firmware, got " + quoted_reply(reply));
   }
   return {fields[0], fields[1], fields[2], fields[3]};
 }

@@ -18,8 +18,9 @@ ScpiClient::ScpiClient(Transport& link, std::string name, LinkOptions options)
   options_.validate();
 }
 
-void ScpiClient::recover() {
+void ScpiClient::recover(const InstrumentError& e) {
   ++recovered_;
+  if (observer_) observer_(e);
   // Reopen the link; if the instrument is not back yet, the next attempt reports it.
   for (int i = 0; i < 3; ++i) {
     try {
@@ -38,7 +39,7 @@ void ScpiClient::command(std::string_view text) {
       return;
     } catch (const InstrumentError& e) {
       if (!is_transient(e.kind()) || attempt >= options_.retries) throw;
-      recover();
+      recover(e);
     }
   }
 }

@@ -30,10 +30,11 @@ double QueriedValue::read() {
   return client_.query_parsed<double>(
       q_.query, std::chrono::milliseconds(3000), [this](const std::string& reply) {
         std::smatch m;
-        if (!std::regex_match(reply, m, reply_)) {
+        if (reply.size() > kMaxPatternReply || !std::regex_match(reply, m, reply_)) {
           throw InstrumentError(FaultKind::garbled, client_.name(),
-                                q_.query + ": reply '" + reply.substr(0, 60) +
-                                    "' does not match the station file's pattern");
+                                q_.query + ": reply " + quoted_reply(reply) + " (" +
+                                    std::to_string(reply.size()) +
+                                    " bytes) does not match the station file's pattern");
         }
         return parse_scpi_number(m[1].str(), client_.name()) * q_.scale;
       });

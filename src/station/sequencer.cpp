@@ -47,6 +47,44 @@ double time_scale(const StationFile& station) {
   return station.simulator ? station.simulator->time_scale : 1.0;
 }
 
+// The difference between two head angles, deg, modulo a turn (in [-180, 180)): 360 deg and
+// 0 deg are the same position of the head.
+double angle_difference_deg(double a_deg, double b_deg) {
+  const double d = std::fmod(a_deg - b_deg, 360.0);
+  if (d >= 180.0) return d - 360.0;
+  if (d < -180.0) return d + 360.0;
+  return d;
+}
+
+// Moves the head to the step's angle, waits for it to settle, and checks that the head reports
+// the planned angle: a move lost on the link (a dropped line, a head restarted) leaves the head
+// elsewhere while it reports settled. A mismatch is re-commanded up to move_retries times (each
+// an event); one that persists is a fault. Returns the verified angle the head reports, or
+// nothing when a stop was requested while waiting.
+std::optional<double> move_verified(instruments::Positioner& head, const StationFile& station,
+                                    const Step& step, double settle_s, store::Store& db,
+                                    long run_id, const SequencerHooks& h) {
+  for (int attempt = 0;; ++attempt) {
+    head.move_to(step.angle_deg);
+    settle(head, station, step.angle_deg, h);
+    // A simulated station runs its clock time_scale times faster; so does the waiting.
+    wait(settle_s / time_scale(station), h);
+    if (stopping(h)) return std::nullopt;
+    const double reported = head.position_deg();
+    const double off = angle_difference_deg(reported, step.angle_deg);
+    if (std::abs(off) <= station.position_tolerance_deg) return reported;
+    const std::string what = fmt::format(
+        "step {}: the head reports {} deg for the planned {} deg ({:+.6g} deg, tolerance {} deg)",
+        step.index + 1, reported, step.angle_deg, off, station.position_tolerance_deg);
+    if (attempt >= station.move_retries) {
+      throw instruments::InstrumentError(
+          instruments::FaultKind::instrument, "positioner",
+          fmt::format("{}; still so after {} re-commanded move(s) (move_retries)", what, attempt));
+    }
+    db.add_event(run_id, "position", what + "; the move is commanded again");
+  }
+}
+
 // Sets the chamber and waits until it has stayed within the tolerance for the soak time.
 void soak(instruments::Chamber& chamber, const StationFile& station, double set_C, store::Store& db,
           long run_id, const SequencerHooks& h) {
@@ -79,6 +117,37 @@ void soak(instruments::Chamber& chamber, const StationFile& station, double set_
                       spec.soak_tolerance_C, set_C, spec.soak_s, spec.soak_timeout_s, t));
     }
     wait(station.poll_interval_s, h);
+  }
+}
+
+struct Measured {
+  std::vector<double> values;
+  double head_deg = 0.0;  ///< the head's reading after the samples were taken
+  instruments::ActiveSettings dmm;
+};
+
+// One step's samples, taken with the head verified at the planned angle before and after them:
+// a head restarted or moved during the reading (its controller power-cycled, say) would
+// otherwise leave samples at another angle behind a position checked before them.
+std::optional<Measured> measure_step(instruments::Voltmeter& dmm, instruments::Positioner& head,
+                                     const StationFile& station, const Step& step, double settle_s,
+                                     store::Store& db, long run_id, const SequencerHooks& h) {
+  for (int attempt = 0;; ++attempt) {
+    if (!move_verified(head, station, step, settle_s, db, run_id, h)) return std::nullopt;
+    Measured m;
+    m.values = dmm.read();
+    m.dmm = dmm.active();
+    m.head_deg = head.position_deg();
+    const double off = angle_difference_deg(m.head_deg, step.angle_deg);
+    if (std::abs(off) <= station.position_tolerance_deg) return m;
+    const std::string what =
+        fmt::format("step {}: after the samples the head reports {} deg for the planned {} deg",
+                    step.index + 1, m.head_deg, step.angle_deg);
+    if (attempt >= station.move_retries) {
+      throw instruments::InstrumentError(instruments::FaultKind::instrument, "positioner",
+                                         what + "; the samples are not kept");
+    }
+    db.add_event(run_id, "position", what + "; the samples are discarded and the step taken again");
   }
 }
 
@@ -140,13 +209,9 @@ RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& d
             run_id, "level",
             fmt::format("run {}: base tilt {:.3f} urad", s.repeat, env.level->tilt_rad() * 1e6));
       }
-      head.move_to(s.angle_deg);
-      settle(head, station, s.angle_deg, hooks);
-      // A simulated station runs its clock time_scale times faster; so does the waiting.
-      wait(sequence.settle_s / time_scale(station), hooks);
-      if (stopping(hooks)) return interrupted("interrupted", "stopped by the operator");
-      const double head_deg = head.position_deg();
-      const std::vector<double> values = dmm.read();
+      const std::optional<Measured> m =
+          measure_step(dmm, head, station, s, sequence.settle_s, db, run_id, hooks);
+      if (!m) return interrupted("interrupted", "stopped by the operator");
       std::optional<double> temperature;
       if (env.thermometer != nullptr) {
         temperature = env.thermometer->temperature_C();
@@ -155,9 +220,10 @@ RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& d
       }
       const std::string now = store::utc_now();
       std::vector<store::Reading> readings;
-      for (std::size_t i = 0; i < values.size(); ++i) {
+      for (std::size_t i = 0; i < m->values.size(); ++i) {
         readings.push_back({s.index, s.repeat, s.angle_deg, s.direction, sequence.mounting,
-                            static_cast<long>(i), values[i], head_deg, temperature, now});
+                            static_cast<long>(i), m->values[i], m->head_deg, temperature, now,
+                            m->dmm.range_V, m->dmm.nplc});
       }
       db.add_readings(run_id, readings);
       out.steps_done = s.index + 1;

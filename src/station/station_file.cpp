@@ -1,5 +1,8 @@
 #include "accelcal/station/station_file.hpp"
 
+#include "accelcal/core/file.hpp"
+
+#include <algorithm>
 #include <cmath>
 
 #include "accelcal/core/units.hpp"
@@ -12,11 +15,7 @@ namespace {
 using detail::TomlReader;
 
 std::string text_of(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open file for reading", SourceLocation{path, 0, 0, ""});
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return file::read_text(path);
 }
 
 int whole(const TomlReader& rd, const toml::table& t, std::string_view key, const std::string& path,
@@ -235,7 +234,8 @@ StationFile parse_station_file(const std::string& text, const std::string& file)
   rd.allow_only(p, "positioner",
                 link_keys_and({"move_command", "angle_decimals", "move_reply", "position_query",
                                "position_reply", "settled_query", "settled_reply", "busy_reply",
-                               "error_reply", "settle_timeout_s", "poll_interval_s"}));
+                               "error_reply", "settle_timeout_s", "poll_interval_s",
+                               "position_tolerance_deg", "move_retries"}));
   s.head_link = read_link(rd, p, "positioner");
   for (auto [key, field] : {std::pair{"move_command", &s.head.move_command},
                             std::pair{"move_reply", &s.head.move_reply},
@@ -253,6 +253,17 @@ StationFile parse_station_file(const std::string& text, const std::string& file)
     s.settle_timeout_s = rd.positive(p, "settle_timeout_s", "positioner");
   if (p.contains("poll_interval_s"))
     s.poll_interval_s = rd.positive(p, "poll_interval_s", "positioner");
+  s.position_tolerance_deg = 10.0 * std::pow(10.0, -s.head.angle_decimals);
+  if (p.contains("position_tolerance_deg")) {
+    s.position_tolerance_deg = rd.positive(p, "position_tolerance_deg", "positioner");
+    if (s.position_tolerance_deg >= 1.0) {
+      rd.fail(*p.get("position_tolerance_deg"), "positioner.position_tolerance_deg",
+              "position_tolerance_deg must be below 1 deg (a tumble position is meant to the "
+              "head's resolution)");
+    }
+  }
+  if (p.contains("move_retries"))
+    s.move_retries = whole(rd, p, "move_retries", "positioner", 0, 10);
   try {
     s.head.validate();
   } catch (const Error& e) {
@@ -313,9 +324,22 @@ StationFile read_station_file(const std::string& path) {
   return parse_station_file(text_of(path), path);
 }
 
-std::unique_ptr<instruments::Transport> open_link(const LinkSpec& spec) {
-  if (spec.tcp) return instruments::open_tcp(*spec.tcp);
-  return instruments::open_serial(*spec.serial);
+std::unique_ptr<instruments::Transport> open_link(const LinkSpec& spec,
+                                                  std::size_t max_reply_bytes) {
+  if (spec.tcp) {
+    instruments::TcpOptions o = *spec.tcp;
+    o.max_line_bytes = max_reply_bytes;
+    return instruments::open_tcp(o);
+  }
+  instruments::SerialOptions o = *spec.serial;
+  o.max_line_bytes = max_reply_bytes;
+  return instruments::open_serial(o);
+}
+
+std::size_t dmm_reply_bytes(int samples) {
+  constexpr std::size_t kPerReading = 24;  // 16 characters and a comma, with room to spare
+  return std::max(instruments::kMaxReplyBytes,
+                  static_cast<std::size_t>(std::max(samples, 1)) * kPerReading);
 }
 
 }  // namespace accelcal::station

@@ -171,21 +171,22 @@ class PostgresqlBackend final : public Backend {
     if (readings.empty()) return;
     work([&](pqxx::work& t) {
       // Few statements for the position: one round trip per kRows samples, not one per sample
-      // (a statement takes at most 65535 parameters, 11 a sample), all in one transaction.
+      // (a statement takes at most 65535 parameters, 13 a sample), all in one transaction.
       constexpr std::size_t kRows = 2000;
+      constexpr int kColumns = 13;
       for (std::size_t first = 0; first < readings.size(); first += kRows) {
         std::string sql =
             "INSERT INTO readings (run_id, step, repeat, angle_deg, direction, mounting, sample, "
-            "output_V, head_deg, temperature_C, time_utc) VALUES ";
+            "output_V, head_deg, temperature_C, time_utc, range_V, nplc) VALUES ";
         Params p;
         int n = 0;
         for (const Reading& r : readings.subspan(first, std::min(kRows, readings.size() - first))) {
           sql += n == 0 ? "(" : ", (";
-          for (int c = 0; c < 11; ++c) sql += (c == 0 ? "$" : ", $") + std::to_string(++n);
+          for (int c = 0; c < kColumns; ++c) sql += (c == 0 ? "$" : ", $") + std::to_string(++n);
           sql += ")";
           p.add(run_id).add(r.step).add(r.repeat).add(r.angle_deg).add(r.direction);
           p.add(r.mounting).add(r.sample).add(r.output_V).add(r.head_deg).add(r.temperature_C);
-          p.add(r.time_utc.empty() ? utc_now() : r.time_utc);
+          p.add(r.time_utc.empty() ? utc_now() : r.time_utc).add(r.range_V).add(r.nplc);
         }
         exec(t, sql, p);
       }
@@ -256,7 +257,8 @@ class PostgresqlBackend final : public Backend {
       std::vector<Reading> out;
       const auto rows = exec(t,
                              "SELECT step, repeat, angle_deg, direction, mounting, sample, "
-                             "output_V, head_deg, temperature_C, time_utc FROM readings "
+                             "output_V, head_deg, temperature_C, time_utc, range_V, nplc "
+                             "FROM readings "
                              "WHERE run_id = $1 ORDER BY step, sample",
                              Params{}.add(run_id));
       for (const auto& row : rows) {
@@ -271,6 +273,8 @@ class PostgresqlBackend final : public Backend {
         r.head_deg = optional_real(row[7]);
         r.temperature_C = optional_real(row[8]);
         r.time_utc = row[9].as<std::string>();
+        r.range_V = optional_real(row[10]);
+        r.nplc = optional_real(row[11]);
         out.push_back(std::move(r));
       }
       return out;

@@ -82,6 +82,19 @@ CREATE VIEW positions AS
          MIN(time_utc) AS time_utc
   FROM readings GROUP BY run_id, step, repeat, angle_deg, direction, mounting;
 )sql",
+    // 3: each reading carries the DMM range and integration time it was taken with, as the
+    // DMM read them back after its configuration (NULL for imported readings).
+    R"sql(
+ALTER TABLE readings ADD COLUMN range_V {real};
+ALTER TABLE readings ADD COLUMN nplc {real};
+DROP VIEW positions;
+CREATE VIEW positions AS
+  SELECT run_id, step, repeat, angle_deg, direction, mounting, COUNT(*) AS samples,
+         AVG(output_V) AS mean_output_V, AVG(temperature_C) AS temperature_C,
+         MIN(time_utc) AS time_utc, MIN(head_deg) AS head_deg_min, MAX(head_deg) AS head_deg_max,
+         MIN(range_V) AS range_V, MIN(nplc) AS nplc
+  FROM readings GROUP BY run_id, step, repeat, angle_deg, direction, mounting;
+)sql",
 };
 static_assert(std::size(kMigrations) == kSchemaVersion);
 

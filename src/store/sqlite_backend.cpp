@@ -186,14 +186,15 @@ class SqliteBackend final : public Backend {
     transaction([&] {
       Statement s(db_,
                   "INSERT INTO readings (run_id, step, repeat, angle_deg, direction, mounting, "
-                  "sample, output_V, head_deg, temperature_C, time_utc) "
-                  "VALUES (?,?,?,?,?,?,?,?,?,?,?)",
+                  "sample, output_V, head_deg, temperature_C, time_utc, range_V, nplc) "
+                  "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)",
                   path_);
       for (const Reading& r : readings) {
         s.bind(1, run_id).bind(2, r.step).bind(3, r.repeat).bind(4, r.angle_deg);
         s.bind(5, r.direction).bind(6, r.mounting).bind(7, r.sample).bind(8, r.output_V);
         s.bind(9, r.head_deg).bind(10, r.temperature_C);
         s.bind(11, r.time_utc.empty() ? utc_now() : r.time_utc);
+        s.bind(12, r.range_V).bind(13, r.nplc);
         s.step();
         s.reset();
       }
@@ -246,7 +247,8 @@ class SqliteBackend final : public Backend {
   std::vector<Reading> readings(long run_id) override {
     Statement s(db_,
                 "SELECT step, repeat, angle_deg, direction, mounting, sample, output_V, head_deg, "
-                "temperature_C, time_utc FROM readings WHERE run_id = ? ORDER BY step, sample",
+                "temperature_C, time_utc, range_V, nplc FROM readings WHERE run_id = ? "
+                "ORDER BY step, sample",
                 path_);
     s.bind(1, run_id);
     std::vector<Reading> out;
@@ -262,6 +264,8 @@ class SqliteBackend final : public Backend {
       r.head_deg = s.optional_real(7);
       r.temperature_C = s.optional_real(8);
       r.time_utc = s.text(9);
+      r.range_V = s.optional_real(10);
+      r.nplc = s.optional_real(11);
       out.push_back(std::move(r));
     }
     return out;

@@ -1,3 +1,9 @@
-accelcal_test(cli_accelcal SOURCES cli_test.cpp uncertainty_cli_test.cpp budget_cli_test.cpp analysis_cli_test.cpp station_cli_test.cpp bad_corpus_test.cpp report_cli_test.cpp run_command.cpp LIBS nlohmann_json::nlohmann_json PkgConfig::PQXX)
+accelcal_test(cli_accelcal SOURCES cli_test.cpp uncertainty_cli_test.cpp budget_cli_test.cpp analysis_cli_test.cpp station_cli_test.cpp bad_corpus_test.cpp report_cli_test.cpp run_command.cpp LIBS nlohmann_json::nlohmann_json PkgConfig::PQXX accelcal::store)
 target_compile_definitions(cli_accelcal PRIVATE ACCELCAL_BINARY="$<TARGET_FILE:accelcal>")
 add_dependencies(cli_accelcal accelcal)
+
+# Faults injected between the sequencer and the instruments (tests/cli/line_proxy.py): what the
+# station stores must be what the plan asked for.
+accelcal_test(cli_station_faults SOURCES station_fault_test.cpp run_command.cpp LIBS nlohmann_json::nlohmann_json accelcal::store)
+target_compile_definitions(cli_station_faults PRIVATE ACCELCAL_BINARY="$<TARGET_FILE:accelcal>")
+add_dependencies(cli_station_faults accelcal)

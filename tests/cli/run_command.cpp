@@ -76,8 +76,12 @@ std::string source_path(const std::string& relative) {
   return std::string(ACCELCAL_SOURCE_DIR) + "/" + relative;
 }
 
-Background::Background(const std::vector<std::string>& args, const std::string& output_file) {
-  std::vector<std::string> argv_s{ACCELCAL_BINARY};
+Background::Background(const std::vector<std::string>& args, const std::string& output_file)
+    : Background(ACCELCAL_BINARY, args, output_file) {}
+
+Background::Background(const std::string& program, const std::vector<std::string>& args,
+                       const std::string& output_file) {
+  std::vector<std::string> argv_s{program};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::fflush(nullptr);  // the child must not write the parent's buffered output again
   pid_ = ::fork();
@@ -87,7 +91,7 @@ Background::Background(const std::vector<std::string>& args, const std::string& 
     std::vector<char*> argv;
     for (auto& a : argv_s) argv.push_back(a.data());
     argv.push_back(nullptr);
-    ::execv(ACCELCAL_BINARY, argv.data());
+    ::execvp(argv_s[0].c_str(), argv.data());
     ::_exit(127);
   }
 }

@@ -23,6 +23,9 @@ CommandResult run_program(const std::string& program, const std::vector<std::str
 class Background {
  public:
   Background(const std::vector<std::string>& args, const std::string& output_file);
+  /// Another program (found on PATH), e.g. python3 with a test script.
+  Background(const std::string& program, const std::vector<std::string>& args,
+             const std::string& output_file);
   ~Background();
   Background(const Background&) = delete;
   Background& operator=(const Background&) = delete;

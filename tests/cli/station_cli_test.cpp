@@ -28,100 +28,12 @@
 
 #include "postgresql_db.hpp"
 #include "run_command.hpp"
+#include "sim_station.hpp"
 
 namespace accelcal::testing {
 namespace {
 
 using ::testing::HasSubstr;
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void replace_all(std::string& s, const std::string& from, const std::string& to) {
-  for (auto at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) {
-    s.replace(at, from.size(), to);
-  }
-}
-
-bool port_free(int port) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_port = htons(static_cast<std::uint16_t>(port));
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  const bool ok = ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
-  ::close(fd);
-  return ok;
-}
-
-// A simulated station of one unit served by `accelcal sim-server` on two free ports, with a
-// station file of its own pointing at them.
-struct SimStation {
-  int port = 0;
-  std::string station_file;
-  std::string log;
-  std::unique_ptr<Background> server;
-
-  SimStation(const std::string& unit, const std::string& tag,
-             const std::vector<std::string>& faults = {},
-             const std::map<std::string, std::string>& edits = {}) {
-    std::string text = read_file(source_path("examples/station/simulated-" + unit + ".toml"));
-    for (const auto& [from, to] : edits) replace_all(text, from, to);
-    std::mt19937 rng(static_cast<unsigned>(::getpid()) * 7919u + std::hash<std::string>{}(tag));
-    for (int attempt = 0; attempt < 20 && !server; ++attempt) {
-      port = 20000 + static_cast<int>(rng() % 40000);
-      if (!port_free(port) || !port_free(port + 1)) continue;
-      station_file = temp_path(tag + "-station.toml");
-      std::string t = text;
-      replace_all(t, "127.0.0.1:5025", "127.0.0.1:" + std::to_string(port));
-      replace_all(t, "127.0.0.1:5026", "127.0.0.1:" + std::to_string(port + 1));
-      std::ofstream(station_file) << t;
-      start(faults, tag);
-    }
-  }
-
-  void start(const std::vector<std::string>& faults, const std::string& tag) {
-    log = temp_path(tag + "-server.log");
-    std::vector<std::string> args{"sim-server",         "--station",    station_file, "--port",
-                                  std::to_string(port), "--duration-s", "100"};
-    args.insert(args.end(), faults.begin(), faults.end());
-    server = std::make_unique<Background>(args, log);
-    if (wait_for_output(log, "DMM on", 5.0).find("DMM on") == std::string::npos) server.reset();
-  }
-};
-
-nlohmann::json json_of(const CommandResult& r) {
-  try {
-    return nlohmann::json::parse(r.out);
-  } catch (const std::exception&) {
-    ADD_FAILURE() << "not JSON: " << r.out << "\nstderr: " << r.err;
-    return {};
-  }
-}
-
-// The run's readings: exactly the planned ones, each step whole (10 samples), no step twice.
-void expect_exact_readings(const std::string& db, int run_id) {
-  const auto csv = run_accelcal({"db", "export", std::to_string(run_id), "--db", db});
-  ASSERT_EQ(csv.status, 0) << csv.err;
-  std::istringstream in(csv.out);
-  std::string line;
-  std::getline(in, line);
-  std::map<std::string, int> per_position;
-  int rows = 0;
-  while (std::getline(in, line)) {
-    ++rows;
-    // unit,run,angle,direction,mounting,output
-    const auto third = line.find(',', line.find(',', line.find(',') + 1) + 1);
-    ++per_position[line.substr(0, third)];
-  }
-  EXPECT_EQ(rows, 320);
-  EXPECT_EQ(per_position.size(), 32u);  // 8 runs x 4 positions
-  for (const auto& [position, n] : per_position) EXPECT_EQ(n, 10) << position;
-}
 
 // The seed's campaign, 2 units x 8 runs x 4 positions x 10 readings, through the servers, in
 // under a minute; each run's K1 lies within its expanded uncertainty (k = 2, from the

@@ -74,7 +74,8 @@ std::vector<Reading> position(long step, int samples) {
   std::vector<Reading> out;
   for (int k = 0; k < samples; ++k) {
     const double angle = 90.0 * static_cast<double>(step % 4);
-    out.push_back(Reading{step, 1, angle, "forward", "oa", k, 0.1 + 1e-7 * k, angle, {}, ""});
+    out.push_back(
+        Reading{step, 1, angle, "forward", "oa", k, 0.1 + 1e-7 * k, angle, {}, "", 1.0, 10.0});
   }
   return out;
 }
@@ -108,6 +109,8 @@ TEST_P(StoreTest, RunsAndReadingsRoundTrip) {
   EXPECT_EQ(readings[13].step, 1);
   EXPECT_EQ(readings[13].head_deg, 90.0);
   EXPECT_FALSE(readings[13].temperature_C);
+  EXPECT_EQ(readings[13].range_V, 1.0);  // the DMM's settings as read back (schema 3)
+  EXPECT_EQ(readings[13].nplc, 10.0);
   EXPECT_EQ(s.events(id).size(), 1u);
   EXPECT_EQ(*s.result(id, "fit"), "{\"k1\": 1}");
   EXPECT_FALSE(s.run(id + 1));

@@ -4,11 +4,20 @@
 // overload value +-9.9E+37 throws InstrumentError (out_of_range): it is not a number to keep.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace accelcal::instruments {
+
+/// The longest reply matched against a station file's pattern: a head's or a sensor's reply is
+/// a short line, and the regular expression engine recurses once per character.
+inline constexpr std::size_t kMaxPatternReply = 1024;
+
+/// A reply as messages show it: quoted, cut after 60 bytes, control characters and bytes that
+/// are not UTF-8 written as \xNN.
+std::string quoted_reply(std::string_view reply);
 
 /// SCPI-1999 Vol. 1 §7.2.1: the value instruments send for an overload, +-9.9E37.
 inline constexpr double kScpiOverload = 9.9e37;

@@ -40,16 +40,24 @@ class ScpiClient {
   void check_errors(const std::string& context);
 
   const std::string& name() const { return name_; }
+  /// How often the link was reopened after a transient fault: a change says the instrument at
+  /// the other end may have been restarted since.
   int faults_recovered() const { return recovered_; }
+  /// Called with each transient fault that is retried (e.g. to log it as an event); may be
+  /// empty. It may throw, which ends the operation in hand.
+  void on_retry(std::function<void(const InstrumentError&)> observer) {
+    observer_ = std::move(observer);
+  }
 
  private:
-  /// Reopens the link after a transient fault (counted in faults_recovered()).
-  void recover();
+  /// Reopens the link after the transient fault `e` (counted in faults_recovered()).
+  void recover(const InstrumentError& e);
 
   Transport& link_;
   std::string name_;
   LinkOptions options_;
   int recovered_ = 0;
+  std::function<void(const InstrumentError&)> observer_;
 };
 
 template <class T>
@@ -61,7 +69,7 @@ T ScpiClient::query_parsed(std::string_view text, std::chrono::milliseconds time
       return parse(link_.read_line(timeout));
     } catch (const InstrumentError& e) {
       if (!is_transient(e.kind()) || attempt >= options_.retries) throw;
-      recover();
+      recover(e);
     }
   }
 }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -25,12 +26,17 @@ class Transport {
   virtual std::string name() const = 0;
 };
 
+/// The longest reply line a link accepts by default: an instrument's reply that runs on past it
+/// is garbled, not something to buffer without bound. A DMM's multi-reading reply may need more
+/// (about 16 bytes a reading); its link is opened with room for the plan's sample count.
+inline constexpr std::size_t kMaxReplyBytes = 64 * 1024;
+
 struct TcpOptions {
   std::string host = "127.0.0.1";
   int port = 5025;
   std::chrono::milliseconds connect_timeout{2000};
   std::string terminator = "\n";
-  std::size_t max_line_bytes = 1 << 20;
+  std::size_t max_line_bytes = kMaxReplyBytes;
   void validate() const;
 };
 
@@ -45,7 +51,7 @@ struct SerialOptions {
   int stop_bits = 1;           ///< 1 or 2
   bool hardware_flow = false;  ///< RTS/CTS
   std::string terminator = "\n";
-  std::size_t max_line_bytes = 1 << 20;
+  std::size_t max_line_bytes = kMaxReplyBytes;
   void validate() const;
 };
 

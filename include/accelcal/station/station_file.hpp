@@ -45,6 +45,10 @@ struct StationFile {
   instruments::PositionerProtocol head;
   double settle_timeout_s = 120.0;  ///< longest wait for the head to report settled
   double poll_interval_s = 0.05;
+  /// Largest difference between the head's reported angle and the planned one (deg, modulo a
+  /// turn); default ten counts of the last commanded decimal (0.001 deg with 4 decimals).
+  double position_tolerance_deg = 1e-3;
+  int move_retries = 2;            ///< re-commanded moves before a position mismatch stops the run
   std::optional<LevelSpec> level;  ///< read at the start of each run, when given
   /// A thermometer on the unit, read at every step (else the chamber's own reading is kept).
   std::optional<LevelSpec> thermometer;
@@ -58,6 +62,11 @@ StationFile read_station_file(const std::string& path);
 /// The same from text (`file` names it in messages): a run resumes from the text it stored.
 StationFile parse_station_file(const std::string& text, const std::string& file);
 
-std::unique_ptr<instruments::Transport> open_link(const LinkSpec& spec);
+/// Opens the link; replies longer than `max_reply_bytes` are refused as garbled.
+std::unique_ptr<instruments::Transport> open_link(
+    const LinkSpec& spec, std::size_t max_reply_bytes = instruments::kMaxReplyBytes);
+/// The reply bound of a DMM link that returns `samples` readings per READ?: room for each
+/// reading as a 34401A writes it (+9.99047000E-02, and its comma), or the default if larger.
+std::size_t dmm_reply_bytes(int samples);
 
 }  // namespace accelcal::station

@@ -48,6 +48,8 @@ struct Reading {
   std::optional<double> head_deg;       ///< the head's reading of its angle
   std::optional<double> temperature_C;  ///< the chamber's, when there is one
   std::string time_utc;
+  std::optional<double> range_V;  ///< the DMM's range as it read it back, V
+  std::optional<double> nplc;     ///< the DMM's integration time as it read it back, PLC
 };
 
 struct Event {
@@ -57,7 +59,7 @@ struct Event {
 };
 
 /// The schema version this build writes and reads.
-inline constexpr int kSchemaVersion = 2;
+inline constexpr int kSchemaVersion = 3;
 
 namespace detail {
 class Backend;

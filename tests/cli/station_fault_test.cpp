@@ -1,0 +1,211 @@
+// Faults between `accelcal run` and the simulated station, injected by a line proxy
+// (tests/cli/line_proxy.py) or by restarting the server: whatever the links do, every stored
+// reading is at its planned angle, and a run that cannot make it so stops as interrupted with
+// the reason. Every wait is bounded (run_accelcal's 60 s, the servers' and proxies' durations).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <iostream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "run_command.hpp"
+#include "sim_station.hpp"
+
+namespace accelcal::testing {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kPlan = "examples/station/campaign-001.toml";
+
+// Events of a run of the given kind, as `db show --json` lists them.
+std::vector<std::string> events_of(const std::string& db, long run_id, const std::string& kind) {
+  const auto shown =
+      json_of(run_accelcal({"db", "show", std::to_string(run_id), "--db", db, "--json"}));
+  std::vector<std::string> found;
+  for (const auto& e : shown["events"]) {
+    if (e["kind"] == kind) found.push_back(e["message"].get<std::string>());
+  }
+  return found;
+}
+
+// `run --json` ended with exit status 1, the run interrupted for `reason` with `readings` kept.
+void expect_interrupted(const CommandResult& r, const std::string& reason, int readings) {
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  const auto j = json_of(r);
+  EXPECT_EQ(j["status"], "interrupted");
+  EXPECT_THAT(j["reason"].get<std::string>(), HasSubstr(reason));
+  EXPECT_EQ(j["readings"], readings);
+}
+
+enum class Link { dmm, head };
+
+// The seed campaign for unit 001 run once on a simulated station with a line proxy, with the
+// fault rules given, between the sequencer and one of its links.
+struct ProxiedRun {
+  std::string db;
+  std::string proxy_log;
+  CommandResult result;
+};
+
+ProxiedRun run_behind_proxy(const std::string& tag, Link link,
+                            const std::vector<std::string>& rules) {
+  ProxiedRun out{temp_path(tag + ".db"), "", {}};
+  SimStation s("001", tag);
+  if (!s.server) {
+    ADD_FAILURE() << "the sim-server did not start";
+    return out;
+  }
+  LineProxy proxy(link == Link::dmm ? s.port : s.port + 1, rules, tag);
+  out.proxy_log = proxy.log;
+  if (proxy.port == 0) {
+    ADD_FAILURE() << "the proxy did not start: " << read_file(proxy.log + ".err");
+    return out;
+  }
+  if (link == Link::dmm) {
+    s.point_dmm_at(proxy.port);
+  } else {
+    s.point_head_at(proxy.port);
+  }
+  out.result = run_accelcal(
+      {"run", source_path(kPlan), "--station", s.station_file, "--db", out.db, "--json"});
+  return out;
+}
+
+// The link drops while MOVE 180 is on its way: the head stays at 90 deg and reports settled.
+// Before position verification the run stored run 1's 180 deg readings at 90 deg and ended
+// complete; now the mismatch is seen, the move commanded again, and every reading is in place.
+TEST(StationFaults, LostMoveIsCommandedAgain) {
+  const auto [db, proxy_log, r] =
+      run_behind_proxy("lost-move", Link::head, {"--cut", "up", "MOVE 180(\\.0*)?", "1"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(json_of(r)["status"], "complete");
+  EXPECT_THAT(read_file(proxy_log), HasSubstr("cut up 'MOVE 180"));
+  expect_exact_readings(db, 1);
+  expect_positions_as_planned(db, 1, 1e-3);
+  const auto moves = events_of(db, 1, "position");
+  ASSERT_EQ(moves.size(), 1u);
+  EXPECT_THAT(moves[0], HasSubstr("the head reports 90 deg for the planned 180 deg"));
+  // The dropped link itself was ridden through, and is an event too.
+  const auto retries = events_of(db, 1, "retry");
+  ASSERT_FALSE(retries.empty());
+  EXPECT_THAT(retries[0], HasSubstr("positioner: tcp 127.0.0.1"));
+}
+
+// A head that keeps going elsewhere (every MOVE 180 rewritten to 90): after move_retries
+// re-commanded moves the run stops as interrupted, saying where the head is, with only the
+// readings taken before it.
+TEST(StationFaults, PersistentMismatchInterrupts) {
+  const auto [db, proxy_log, r] = run_behind_proxy(
+      "mismatch", Link::head, {"--rewrite", "up", "MOVE 180(\\.0*)?", "1+", "MOVE 90"});
+  expect_interrupted(r, "the head reports 90 deg for the planned 180 deg", 20);  // 0, 90 deg
+  expect_positions_as_planned(db, 1, 1e-3);
+  EXPECT_EQ(events_of(db, 1, "position").size(), 2u);  // move_retries = 2 by default
+}
+
+// Replies far longer than a head sends: 200 KB (past the link's 64 KiB bound) and 30 KB (under
+// it, but past what is matched against a pattern). Before the bounds, std::regex recursed once
+// per character and `run` died of SIGSEGV; now each is a garbled reply, retried, and the run
+// completes with every reading in place.
+TEST(StationFaults, HugeRepliesAreGarbledNotACrash) {
+  const auto [db, proxy_log, r] =
+      run_behind_proxy("long-reply", Link::head,
+                       {"--rewrite", "down", "POS .*", "3", "POS {repeat:200000:1}", "--rewrite",
+                        "down", "POS .*", "6", "POS {repeat:30000:2}"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(json_of(r)["status"], "complete");
+  EXPECT_EQ(read_file(proxy_log).find("line_proxy: rewrite") != std::string::npos, true);
+  expect_exact_readings(db, 1);
+  expect_positions_as_planned(db, 1, 1e-3);
+}
+
+// A DMM whose *IDN? reply carries an ESC sequence and a byte that is not UTF-8: before, the run
+// completed but stored them raw, `db show` printed the ESC to the terminal and every later
+// `report` failed (invalid UTF-8 in the JSON writer, exit 3). Now they are stored escaped.
+TEST(StationFaults, InstrumentTextIsStoredPrintable) {
+  const auto [db, proxy_log, r] = run_behind_proxy(
+      "idn", Link::dmm, {"--rewrite", "down", ".*34401A.*", "1", "ACME\\x1b[31m,34401A\\xff,1,2"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(read_file(proxy_log), HasSubstr("rewrite down"));
+  const auto shown = run_accelcal({"db", "show", "1", "--db", db});
+  ASSERT_EQ(shown.status, 0) << shown.err;
+  EXPECT_EQ(shown.out.find('\x1b'), std::string::npos);
+  EXPECT_THAT(shown.out, HasSubstr("ACME\\x1b[31m 34401A\\xff"));
+  const auto report =
+      run_accelcal({"report", "1", "--db", db, "--html", temp_path("idn-report.html")});
+  EXPECT_EQ(report.status, 0) << report.err;
+}
+
+// A DMM that did not take the range it was sent (here the proxy turns CONF:VOLT:DC 1 into 10 V):
+// the configuration read back says so, and the run stops before the first reading.
+TEST(StationFaults, DmmConfigurationIsReadBack) {
+  const auto [db, proxy_log, r] = run_behind_proxy(
+      "dmm-conf", Link::dmm, {"--rewrite", "up", "CONF:VOLT:DC 1", "1", "CONF:VOLT:DC 10"});
+  expect_interrupted(r,
+                     "the configuration read back is not the one sent: range 10 V, the station "
+                     "file's range_V = 1 V",
+                     0);
+}
+
+// The station's server (the DMM and the head) restarted three times during a run: each time
+// the DMM comes back on its default 10 V range and the head at 0 deg. Before, the readings
+// after a restart were stored on the 10 V range and some at the wrong angle, and the run was
+// called complete; now the DMM is configured and read back after every reconnect and the head
+// verified, so that every reading is at its planned angle on its planned range, and the range
+// and NPLC are stored with each. A run the restarts interrupt is resumed.
+TEST(StationFaults, ServerRestartsAreRiddenThrough) {
+  const std::string db = temp_path("restarts.db");
+  SimStation s("001", "restarts", {}, {{"nplc = 10", "nplc = 5"}});
+  ASSERT_TRUE(s.server);
+  const std::string plan = source_path(kPlan);
+  int resumes = 0;
+  {
+    Background run({"run", plan, "--station", s.station_file, "--db", db},
+                   temp_path("restarts-run.log"));
+    for (int k = 0; k < 3; ++k) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(900));
+      s.server.reset();
+      s.start({}, "restarts-" + std::to_string(k));
+      ASSERT_TRUE(s.server) << "the sim-server did not start again";
+    }
+    EXPECT_NE(run.wait(60.0), -1) << "the run did not end";
+  }
+  for (; resumes < 3; ++resumes) {
+    const auto shown = json_of(run_accelcal({"db", "show", "1", "--db", db, "--json"}));
+    if (shown["status"] == "complete") break;
+    run_accelcal({"run", "--resume", "1", "--db", db});
+  }
+  std::cout << "[ restarts ] " << resumes << " resume(s) after 3 server restarts\n";
+  const auto shown = json_of(run_accelcal({"db", "show", "1", "--db", db, "--json"}));
+  ASSERT_EQ(shown["status"], "complete");
+  expect_exact_readings(db, 1);
+  expect_positions_as_planned(db, 1, 1e-3);
+  expect_dmm_as_planned(db, 1, 1.0, 5.0);
+}
+
+// `--duration-s inf` serves until stopped (it had meant "stop now": the conversion to clock ticks
+// overflowed); zero, negative and NaN durations are refused.
+TEST(SimServerCommand, DurationIsForeverOrRefused) {
+  const std::string station = source_path("examples/station/simulated-001.toml");
+  for (const char* bad : {"0", "-1", "nan"}) {
+    const auto r =
+        run_accelcal({"sim-server", "--station", station, "--port", "0", "--duration-s", bad});
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_THAT(r.err, HasSubstr("--duration-s must be a positive number of seconds")) << bad;
+  }
+  const std::string log = temp_path("forever.log");
+  Background server({"sim-server", "--station", station, "--port", "0", "--duration-s", "inf"},
+                    log);
+  EXPECT_THAT(wait_for_output(log, "DMM on", 5.0), HasSubstr("DMM on"));
+  EXPECT_EQ(server.wait(1.0), -1) << "stopped at once";
+  const int status = server.kill(SIGTERM);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+}
+
+}  // namespace
+}  // namespace accelcal::testing
