@@ -21,7 +21,7 @@ build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
 run: build
-	@$(BUILD_DIR)/apps/accelcal/accelcal demo --report $(BUILD_DIR)/yu-xiong-2018-report.html
+	@$(BUILD_DIR)/apps/accelcal/accelcal demo --force --report $(BUILD_DIR)/yu-xiong-2018-report.html
 
 # The store's tests run on SQLite and on a PostgreSQL server of the suite's own (127.0.0.1,
 # started and removed by scripts/with-postgresql).

@@ -1,7 +1,8 @@
 # Modules and the direction of their dependencies:
 #   core -> model -> fit -> uncertainty (-> stats);  stats -> core;  io -> core, stats
 accelcal_module(core
-  SOURCES core/error.cpp core/file.cpp core/gravity.cpp core/text.cpp core/units.cpp)
+  SOURCES core/error.cpp core/file.cpp core/gravity.cpp core/text.cpp core/units.cpp
+  PRIVATE_DEPS OpenSSL::Crypto)
 
 accelcal_module(model
   SOURCES model/static_model.cpp

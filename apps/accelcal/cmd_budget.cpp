@@ -52,7 +52,7 @@ int run_budget(const BudgetArgs& a) {
   const calibration::Plan plan = calibration::read_plan(a.plan, catalogue);
   std::optional<io::TumbleData> data;
   if (!a.data.empty()) data = io::read_tumble_csv_file(a.data);
-  if (!a.db.empty()) data = tumble_data_of_run(store::Store(a.db), *a.run);
+  if (!a.db.empty()) data = tumble_data_of_run(store::Store(a.db, store::Access::existing), *a.run);
   BudgetReport report = evaluate_budget(plan, data ? &*data : nullptr);
   if (a.mc) {
     report.monte_carlo = budget_monte_carlo(plan, report, *a.mc, a.seed);

@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "accelcal/core/error.hpp"
+#include "accelcal/core/file.hpp"
+#include "accelcal/core/text.hpp"
 #include "accelcal/io/csv.hpp"
 #include "accelcal/io/tumble_data.hpp"
 #include "accelcal/store/store.hpp"
@@ -29,6 +31,8 @@ struct DbArgs {
   std::string file;
   std::string out;
   bool json = false;
+  bool force = false;
+  bool again = false;
 };
 
 Json run_json(const store::Store& db, const store::RunRecord& r) {
@@ -45,7 +49,7 @@ Json run_json(const store::Store& db, const store::RunRecord& r) {
 }
 
 int db_list(const DbArgs& a) {
-  const store::Store db(a.db);
+  const store::Store db(a.db, store::Access::existing);
   const auto runs = db.runs();
   if (a.json) {
     Json j = Json::array();
@@ -70,7 +74,7 @@ int db_list(const DbArgs& a) {
 }
 
 int db_show(const DbArgs& a) {
-  const store::Store db(a.db);
+  const store::Store db(a.db, store::Access::existing);
   const auto r = db.run(a.run);
   if (!r) {
     throw Error("no run " + std::to_string(a.run) + " in the database",
@@ -100,29 +104,30 @@ int db_show(const DbArgs& a) {
   return 0;
 }
 
+// An output of a db command may replace an older file (with --force), never the database.
+file::OutputOptions output_options(const DbArgs& a) {
+  file::OutputOptions o;
+  o.force = a.force;
+  if (!store::is_postgresql_url(a.db)) o.inputs.push_back(a.db);
+  return o;
+}
+
 int db_export(const DbArgs& a) {
-  const store::Store db(a.db);
+  if (!a.out.empty()) file::check_output(a.out, output_options(a));
+  const store::Store db(a.db, store::Access::existing);
   const std::string csv = run_csv(db, a.run);
   if (a.out.empty()) {
     std::cout << csv;
   } else {
-    std::ofstream out(a.out, std::ios::binary);
-    if (!(out << csv)) throw Error("cannot write the file", SourceLocation{a.out, 0, 0, ""});
+    file::write_output(a.out, csv, output_options(a));
   }
   return 0;
 }
 
 // A long-form CSV becomes one database run per unit of the file (its runs the run's repeats),
-// marked complete: the readings as they were, one row per sample.
-int db_import(const DbArgs& a) {
-  const io::TumbleData checked = io::read_tumble_csv_file(a.file);  // validates everything
-  if (checked.form != io::TumbleForm::long_form ||
-      checked.output_kind != units::OutputKind::voltage) {
-    throw Error(
-        "import takes the long form with voltage outputs (unit,run,angle_deg,output_V, "
-        "...)",
-        SourceLocation{a.file, 1, 1, ""});
-  }
+// marked complete: the readings as they were, one row per sample, with their temperature when
+// the file has one. All of the file's runs are stored in one transaction, or none.
+std::vector<store::ImportedRun> runs_of_csv(const DbArgs& a, const std::string& sha256) {
   const io::CsvTable t = io::read_csv_file(a.file);
   auto column = [&](const std::string& name) -> std::optional<std::size_t> {
     for (std::size_t i = 0; i < t.header.fields.size(); ++i) {
@@ -141,33 +146,28 @@ int db_import(const DbArgs& a) {
   }
   const auto c_unit = *column("unit"), c_run = *column("run"), c_angle = *column("angle_deg");
   const auto c_dir = column("direction"), c_mount = column("mounting");
-  store::Store db(a.db);
-  std::map<std::string, std::vector<store::Reading>> runs;
+  const auto c_temp = column("temperature_C");
+  std::map<std::string, std::vector<store::Reading>> readings_of;
   std::vector<std::string> unit_order;
   for (const auto& row : t.rows) {
     const std::string unit = row.fields[c_unit].text;
-    const long run = std::stol(row.fields[c_run].text);
-    auto [it, inserted] = runs.try_emplace(unit);
+    auto [it, inserted] = readings_of.try_emplace(unit);
     if (inserted) unit_order.push_back(unit);
-    std::vector<store::Reading>& readings = it->second;
     store::Reading r;
-    r.repeat = run;
+    r.repeat = std::stol(row.fields[c_run].text);
     r.angle_deg = std::stod(row.fields[c_angle].text);
     r.direction = c_dir ? row.fields[*c_dir].text : "forward";
     r.mounting = c_mount ? row.fields[*c_mount].text : "oa";
     r.output_V = std::stod(row.fields[*c_out].text) * scale;
-    readings.push_back(r);
+    if (c_temp && !row.fields[*c_temp].text.empty()) {
+      r.temperature_C = io::parse_number(t, row, *c_temp);
+    }
+    it->second.push_back(r);
   }
-  std::vector<long> ids;
+  std::vector<store::ImportedRun> out;
   for (const std::string& unit : unit_order) {
-    std::vector<store::Reading>& entry = runs[unit];
-    store::RunRecord rec;
-    rec.unit = unit;
-    rec.station = "(imported)";
-    rec.plan_file = a.file;
-    rec.planned_readings = static_cast<long>(entry.size());
-    rec.status = store::RunStatus::complete;
-    const long id = db.create_run(rec);
+    store::ImportedRun imported;
+    std::vector<store::Reading>& entry = readings_of[unit];
     // Steps in order of first appearance of each position; samples numbered within.
     std::map<std::tuple<long, double, std::string, std::string>, long> step_of;
     std::map<long, long> samples;
@@ -181,13 +181,69 @@ int db_import(const DbArgs& a) {
     std::stable_sort(
         entry.begin(), entry.end(),
         [](const store::Reading& x, const store::Reading& y) { return x.step < y.step; });
-    db.add_readings(id, entry);
-    db.set_status(id, store::RunStatus::complete, "");
-    ids.push_back(id);
+    imported.run.unit = text::printable(unit);
+    imported.run.station = "(imported)";
+    imported.run.plan_file = a.file;
+    imported.run.planned_readings = static_cast<long>(entry.size());
+    imported.run.status = store::RunStatus::complete;
+    imported.run.source_sha256 = sha256;
+    imported.readings = std::move(entry);
+    out.push_back(std::move(imported));
   }
+  return out;
+}
+
+int db_import(const DbArgs& a) {
+  const io::TumbleData checked = io::read_tumble_csv_file(a.file);  // validates everything
+  if (checked.form != io::TumbleForm::long_form ||
+      checked.output_kind != units::OutputKind::voltage) {
+    throw Error(
+        "import takes the long form with voltage outputs (unit,run,angle_deg,output_V, "
+        "...)",
+        SourceLocation{a.file, 1, 1, ""});
+  }
+  const std::string sha256 = file::sha256_hex(file::read_text(a.file));
+  store::Store db(a.db);
+  if (!a.again) {
+    for (const auto& r : db.runs()) {
+      if (r.source_sha256 == sha256) {
+        throw Error(fmt::format("this file's content was imported before, as run {} (from {}, "
+                                "{}): give --again to import it once more",
+                                r.id, r.plan_file, r.started_utc),
+                    SourceLocation{a.file, 0, 0, ""});
+      }
+    }
+  }
+  const std::vector<long> ids = db.import_runs(runs_of_csv(a, sha256));
   std::cout << fmt::format("imported {} run(s) from {} into {}:", ids.size(), a.file, db.path());
   for (long id : ids) std::cout << ' ' << id;
   std::cout << '\n';
+  return 0;
+}
+
+// Every check the database offers: SQLite's full integrity check, or on PostgreSQL the store's
+// own invariants. Exit 1 when it finds a problem.
+int db_check(const DbArgs& a) {
+  const store::Store db(a.db, store::Access::check);
+  const std::string result = db.integrity_check();
+  if (a.json) {
+    std::cout << std::setw(2)
+              << Json{{"database", db.path()},
+                      {"backend", db.backend()},
+                      {"result", result},
+                      {"ok", result == "ok"}}
+              << '\n';
+  } else {
+    std::cout << fmt::format("{} ({}): {}\n", db.path(), db.backend(), result);
+  }
+  return result == "ok" ? 0 : 1;
+}
+
+int db_backup(const DbArgs& a) {
+  file::check_output(a.out, output_options(a));
+  const store::Store db(a.db, store::Access::existing);
+  db.backup(a.out);
+  std::cout << fmt::format("backed up {} to {}\n", db.path(), a.out);
   return 0;
 }
 
@@ -195,7 +251,8 @@ int db_import(const DbArgs& a) {
 
 void add_db_command(CLI::App& app, Action& action) {
   auto args = std::make_shared<DbArgs>();
-  CLI::App* cmd = app.add_subcommand("db", "The run database: list, show, export, import");
+  CLI::App* cmd =
+      app.add_subcommand("db", "The run database: list, show, export, import, check, backup");
   cmd->require_subcommand(1);
   auto add_db = [&](CLI::App* c) {
     c->add_option("--db", args->db,
@@ -215,14 +272,30 @@ void add_db_command(CLI::App& app, Action& action) {
   CLI::App* exp = cmd->add_subcommand("export", "A run's readings as long-form CSV");
   add_db(exp);
   exp->add_option("RUN", args->run, "Run id")->required();
-  exp->add_option("--out", args->out, "File to write (default: standard output)");
+  exp->add_option("--out", args->out,
+                  "File to write (default: standard output); a new file, never the database");
+  exp->add_flag("--force", args->force, "Replace an existing file");
   exp->footer("Example:\n  accelcal db export 3 --db lab.db --out run3.csv");
   exp->callback([args, &action] { action = [args] { return db_export(*args); }; });
   CLI::App* imp = cmd->add_subcommand("import", "Long-form CSV readings as new runs");
   add_db(imp);
   imp->add_option("FILE", args->file, "Long-form tumble CSV with voltage outputs")->required();
+  imp->add_flag("--again", args->again, "Import a file whose content was imported before");
   imp->footer("Example:\n  accelcal db import examples/long-form/sn1042.csv --db lab.db");
   imp->callback([args, &action] { action = [args] { return db_import(*args); }; });
+  CLI::App* check = cmd->add_subcommand(
+      "check", "Check the whole database for damage (SQLite integrity_check); exit 1 if any");
+  add_db(check);
+  check->add_flag("--json", args->json, "JSON instead of text");
+  check->footer("Example:\n  accelcal db check --db lab.db");
+  check->callback([args, &action] { action = [args] { return db_check(*args); }; });
+  CLI::App* backup =
+      cmd->add_subcommand("backup", "Copy a database safely while stations may be writing to it");
+  add_db(backup);
+  backup->add_option("OUT", args->out, "The backup file to write (a new file)")->required();
+  backup->add_flag("--force", args->force, "Replace an existing file");
+  backup->footer("Example:\n  accelcal db backup lab-2026-12-15.db --db lab.db");
+  backup->callback([args, &action] { action = [args] { return db_backup(*args); }; });
 }
 
 }  // namespace accelcal::cli

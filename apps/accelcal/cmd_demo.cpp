@@ -31,6 +31,8 @@ struct DemoArgs {
   std::string data;
   std::string report = "yu-xiong-2018-report.html";
   bool json = false;
+  bool force = false;
+  bool report_named = false;  ///< --report was given
 };
 
 #ifndef ACCELCAL_CATALOGUE_DIR
@@ -275,7 +277,11 @@ int run_demo(const DemoArgs& a) {
     parts.fit = fit_report_json(data, settings, report);
     parts.budget =
         budget_json(station.plan, calibration::Catalogue(ACCELCAL_CATALOGUE_DIR), station.report);
-    write_report_html(report_document(std::move(parts)), a.report);
+    file::OutputOptions output;
+    // The demo's own default file is its to replace; a file the user named is not.
+    output.force = a.force || !a.report_named;
+    if (!a.data.empty()) output.inputs.push_back(a.data);
+    write_report_html(report_document(std::move(parts)), a.report, output);
   }
 
   if (a.json) {
@@ -346,13 +352,18 @@ void add_demo_command(CLI::App& app, Action& action) {
       app.add_subcommand("demo", "The seed paper (Yu & Xiong 2018) end to end from its Table 1");
   cmd->add_option("--data", args->data,
                   "Read Table 1 from this file instead of the copy built into the program");
-  cmd->add_option("--report", args->report,
-                  "Write the HTML report here (default yu-xiong-2018-report.html; \"\" for none)");
+  CLI::Option* report_option = cmd->add_option(
+      "--report", args->report,
+      "Write the HTML report here (default yu-xiong-2018-report.html; \"\" for none)");
   cmd->add_flag("--json", args->json, "Write JSON instead of tables");
+  cmd->add_flag("--force", args->force, "Replace an existing report file");
   cmd->footer(
       "Example:\n  accelcal demo\n  accelcal demo --report seed.html\n  accelcal demo --json "
       "--report \"\" > demo.json");
-  cmd->callback([args, &action] { action = [args] { return run_demo(*args); }; });
+  cmd->callback([args, report_option, &action] {
+    args->report_named = report_option->count() > 0;
+    action = [args] { return run_demo(*args); };
+  });
 }
 
 }  // namespace accelcal::cli

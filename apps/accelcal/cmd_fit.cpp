@@ -72,8 +72,9 @@ int run_fit(const FitArgs& a) {
     plan = calibration::read_plan(a.plan, calibration::Catalogue(catalogue_directory(a.catalogue)));
     use_plan(settings, *plan);
   }
-  const io::TumbleData data = a.db.empty() ? io::read_tumble_csv_file(a.file)
-                                           : tumble_data_of_run(store::Store(a.db), *a.run);
+  const io::TumbleData data =
+      a.db.empty() ? io::read_tumble_csv_file(a.file)
+                   : tumble_data_of_run(store::Store(a.db, store::Access::existing), *a.run);
   const FitReport report = fit_tumble_data(data, settings);
   bool all_usable = true;
   for (const auto& f : report.fits) all_usable = all_usable && f.usable;

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "accelcal/calibration/plan.hpp"
+#include "accelcal/core/file.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
 #include "report_document.hpp"
@@ -29,15 +30,27 @@ struct ReportArgs {
   std::string allan_column;
   std::string allan_unit = "record unit";
   bool json = false;
+  bool force = false;
 };
+
+// The report's file may replace an older report (with --force), never what it is made from.
+file::OutputOptions output_options(const ReportArgs& a) {
+  file::OutputOptions o;
+  o.force = a.force;
+  for (const std::string* input : {&a.data, &a.plan, &a.allan, &a.db}) {
+    if (!input->empty() && !store::is_postgresql_url(*input)) o.inputs.push_back(*input);
+  }
+  return o;
+}
 
 int run_report(const ReportArgs& a) {
   if (a.html.empty() && !a.json)
     throw Error("say where the report goes: --html OUT.html (or --json for the document)");
+  if (!a.html.empty()) file::check_output(a.html, output_options(a));
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
   ReportParts parts;
   if (a.run) {
-    const store::Store db(a.db);
+    const store::Store db(a.db, store::Access::existing);
     const auto run = db.run(*a.run);
     if (!run) {
       throw Error("no run " + std::to_string(*a.run) + " in the database",
@@ -83,7 +96,7 @@ int run_report(const ReportArgs& a) {
   bool usable = true;
   for (const auto& f : parts.fit["fits"]) usable = usable && f.value("usable", false);
   const ReportJson doc = report_document(std::move(parts));
-  if (!a.html.empty()) write_report_html(doc, a.html);
+  if (!a.html.empty()) write_report_html(doc, a.html, output_options(a));
   if (a.json) {
     std::cout << std::setw(2) << doc << '\n';
   } else {
@@ -112,7 +125,9 @@ void add_report_command(CLI::App& app, Action& action) {
   db->needs(run);
   data->needs(plan);
   data->excludes(run);
-  cmd->add_option("--html", args->html, "Write the report here");
+  cmd->add_option("--html", args->html,
+                  "Write the report here (a new file; never one of the command's inputs)");
+  cmd->add_flag("--force", args->force, "Replace an existing report file");
   cmd->add_option("--mc", args->mc, "Monte Carlo trials for the K1 distribution (default 200000)")
       ->check(CLI::Range(std::uint64_t{10000}, std::uint64_t{100'000'000}));
   cmd->add_option("--seed", args->seed, "Random seed for the Monte Carlo (default 1)");

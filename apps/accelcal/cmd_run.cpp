@@ -78,7 +78,11 @@ int analyse(store::Store& db, long run_id, const store::RunRecord& run, const Ru
 }
 
 int run_plan(const RunArgs& a) {
-  store::Store db(a.db);
+  store::Store db(a.db, a.resume ? store::Access::existing : store::Access::create);
+  if (db.read_only()) {
+    throw Error("the database is read-only: a run writes every reading to it",
+                SourceLocation{db.path(), 0, 0, ""});
+  }
   long run_id = 0;
   store::RunRecord run;
   if (a.resume) {

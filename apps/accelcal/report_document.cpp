@@ -1,5 +1,7 @@
 #include "report_document.hpp"
 
+#include "accelcal/core/file.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -7,6 +9,7 @@
 #include <fstream>
 
 #include "accelcal/core/error.hpp"
+#include "accelcal/core/file.hpp"
 #include "accelcal/report/certificate.hpp"
 #include "accelcal/store/store.hpp"
 #include "budget_report.hpp"
@@ -56,24 +59,9 @@ void evaluate_for_report(const calibration::Plan& plan, const calibration::Catal
   }
 }
 
-void write_report_html(const ReportJson& doc, const std::string& path) {
-  const std::string html = report::certificate_html(doc);
-  // A name of this process's own: two programs writing the same report do not share it.
-  const std::string tmp = path + ".part-" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error("cannot write the report", SourceLocation{path, 0, 0, ""});
-    out << html;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw Error("cannot write the report (disk full?)", SourceLocation{path, 0, 0, ""});
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw Error("cannot write the report", SourceLocation{path, 0, 0, ""});
-  }
+void write_report_html(const ReportJson& doc, const std::string& path,
+                       const file::OutputOptions& options) {
+  file::write_output(path, report::certificate_html(doc), options);
 }
 
 }  // namespace accelcal::cli

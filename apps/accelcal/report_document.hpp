@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include "accelcal/core/file.hpp"
 
 #include "accelcal/calibration/plan.hpp"
 #include "accelcal/io/tumble_data.hpp"
@@ -32,7 +33,9 @@ void evaluate_for_report(const calibration::Plan& plan, const calibration::Catal
                          const io::TumbleData& data, std::uint64_t trials, std::uint64_t seed,
                          ReportParts& parts);
 
-/// Writes the HTML report of `doc` to `path`, whole or not at all (a temporary file renamed).
-void write_report_html(const ReportJson& doc, const std::string& path);
+/// Writes the HTML report of `doc` to `path`, whole or not at all, never over an input
+/// (file::write_output).
+void write_report_html(const ReportJson& doc, const std::string& path,
+                       const file::OutputOptions& options);
 
 }  // namespace accelcal::cli

@@ -1,6 +1,9 @@
 #include "accelcal/core/file.hpp"
 
+#include <fcntl.h>
+#include <openssl/evp.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
@@ -33,6 +36,94 @@ std::string read_text(const std::string& path) {
   ss << in.rdbuf();
   if (in.bad()) throw Error("cannot read the file", SourceLocation{path, 0, 0, ""});
   return ss.str();
+}
+
+std::string sha256_hex(std::string_view data) {
+  // OpenSSL's EVP interface (decision 0010): a maintained, validated implementation.
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  if (EVP_Digest(data.data(), data.size(), digest, &length, EVP_sha256(), nullptr) != 1) {
+    throw Error("SHA-256 could not be computed (OpenSSL EVP_Digest failed)");
+  }
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (unsigned int i = 0; i < length; ++i) {
+    out += hex[digest[i] >> 4];
+    out += hex[digest[i] & 0xf];
+  }
+  return out;
+}
+
+namespace {
+
+// The same file as `other`: one inode, whatever the names and links.
+bool same_file(const struct stat& a, const std::string& other) {
+  struct stat b {};
+  return ::stat(other.c_str(), &b) == 0 && a.st_dev == b.st_dev && a.st_ino == b.st_ino;
+}
+
+std::string directory_of(const std::string& path) {
+  const auto slash = path.rfind('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+}  // namespace
+
+void check_output(const std::string& path, const OutputOptions& options) {
+  const SourceLocation where{path, 0, 0, ""};
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT) return;  // a new file (a dangling link is replaced, not followed)
+    throw Error(std::string("cannot write the file: ") + std::strerror(errno), where);
+  }
+  if (S_ISDIR(st.st_mode)) throw Error("is a directory: name a file to write", where);
+  for (const std::string& input : options.inputs) {
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
+      if (same_file(st, input + suffix)) {
+        throw Error("is " + (std::string(suffix).empty() ? "" : std::string("part of ")) +
+                        "an input of this command (" + input +
+                        "): an output never replaces it; name another file",
+                    where);
+      }
+    }
+  }
+  if (!options.force) {
+    throw Error("exists already: give --force to replace it, or name another file", where);
+  }
+}
+
+void write_output(const std::string& path, std::string_view content, const OutputOptions& options) {
+  const SourceLocation where{path, 0, 0, ""};
+  if (path.empty() || path.back() == '/') throw Error("name a file to write", where);
+  check_output(path, options);
+  // mkstemp: a random name, created with O_EXCL (a file or link planted there is never
+  // followed or truncated), in the target's directory so that the rename stays on one disk.
+  std::string tmp = directory_of(path) + "/." + path.substr(path.rfind('/') + 1) + ".XXXXXX";
+  const int fd = ::mkstemp(tmp.data());
+  if (fd < 0) throw Error(std::string("cannot write the file: ") + std::strerror(errno), where);
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd, 0666 & ~mask);
+  int err = 0;  // the first failure's errno
+  for (std::string_view rest = content; !rest.empty();) {
+    const ssize_t n = ::write(fd, rest.data(), rest.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      err = n < 0 ? errno : ENOSPC;
+      break;
+    }
+    rest.remove_prefix(static_cast<std::size_t>(n));
+  }
+  if (err == 0 && ::fsync(fd) != 0) err = errno;
+  if (::close(fd) != 0 && err == 0) err = errno;
+  if (err == 0 && ::rename(tmp.c_str(), path.c_str()) != 0) err = errno;
+  if (err != 0) {
+    ::unlink(tmp.c_str());
+    throw Error(std::string("cannot write the file: ") + std::strerror(err) +
+                    (err == ENOSPC ? " (free space, then write it again)" : ""),
+                where);
+  }
 }
 
 }  // namespace accelcal::file

@@ -74,12 +74,13 @@ RunRecord run_of(const pqxx::row& row) {
   r.reason = row[8].as<std::string>();
   r.started_utc = row[9].as<std::string>();
   r.ended_utc = row[10].as<std::string>();
+  r.source_sha256 = row[11].as<std::string>();
   return r;
 }
 
 constexpr const char* kRunColumns =
     "id, unit, station, plan_file, plan_text, station_text, planned_readings, status, reason, "
-    "started_utc, ended_utc";
+    "started_utc, ended_utc, source_sha256";
 
 class PostgresqlBackend final : public Backend {
  private:
@@ -124,15 +125,29 @@ class PostgresqlBackend final : public Backend {
   }
 
  public:
-  PostgresqlBackend(const std::string& url, const std::string& location) : location_(location) {
+  PostgresqlBackend(const std::string& url, const std::string& location, Access access)
+      : location_(location) {
     guarded("cannot open the database", [&] {
       connection_ = std::make_unique<pqxx::connection>(url);
       return 0;
     });
+    if (access != Access::create && !has_tables()) {
+      throw Error(
+          "the database has no accelcal tables (nothing was created): check the URL, or "
+          "make them with accelcal run or accelcal db import",
+          SourceLocation{location_, 0, 0, ""});
+    }
     open_schema();
   }
 
   const char* name() const override { return "postgresql"; }
+
+  void backup(const std::string&) override {
+    throw Error(
+        "a PostgreSQL database is backed up by the server's tools: pg_dump (a consistent "
+        "copy while stations write) or the server's base backups",
+        SourceLocation{location_, 0, 0, ""});
+  }
 
   int schema_version() override {
     return work([&](pqxx::work& t) {
@@ -141,56 +156,74 @@ class PostgresqlBackend final : public Backend {
     });
   }
 
-  long create_run(const RunRecord& r) override {
-    return work([&](pqxx::work& t) {
-      // A unit, station or plan another station is inserting at the same moment: ON CONFLICT
-      // waits for its transaction and then finds the row, so both runs refer to one.
-      exec(t, "INSERT INTO units (serial) VALUES ($1) ON CONFLICT DO NOTHING",
-           Params{}.add(r.unit));
-      exec(t, "INSERT INTO stations (title, text) VALUES ($1, $2) ON CONFLICT DO NOTHING",
-           Params{}.add(r.station).add(r.station_text));
-      exec(t, "INSERT INTO plans (file, text) VALUES ($1, $2) ON CONFLICT DO NOTHING",
-           Params{}.add(r.plan_file).add(r.plan_text));
+  static long insert_run(pqxx::work& t, const RunRecord& r) {
+    // A unit, station or plan another station is inserting at the same moment: ON CONFLICT
+    // waits for its transaction and then finds the row, so both runs refer to one.
+    exec(t, "INSERT INTO units (serial) VALUES ($1) ON CONFLICT DO NOTHING", Params{}.add(r.unit));
+    exec(t, "INSERT INTO stations (title, text) VALUES ($1, $2) ON CONFLICT DO NOTHING",
+         Params{}.add(r.station).add(r.station_text));
+    exec(t, "INSERT INTO plans (file, text) VALUES ($1, $2) ON CONFLICT DO NOTHING",
+         Params{}.add(r.plan_file).add(r.plan_text));
+    Params p;
+    p.add(r.unit).add(r.station).add(r.plan_file).add(r.plan_text).add(r.station_text);
+    p.add(r.planned_readings).add(std::string(to_string(r.status))).add(r.reason);
+    p.add(r.started_utc.empty() ? utc_now() : r.started_utc).add(r.source_sha256);
+    const auto out =
+        exec(t,
+             "INSERT INTO runs (unit, station, plan_file, plan_text, station_text, "
+             "planned_readings, status, reason, started_utc, unit_id, station_id, plan_id, "
+             "source_sha256) "
+             "VALUES ($1,$2,$3,$4,$5,$6,$7,$8,$9, (SELECT id FROM units WHERE serial = $1), "
+             "(SELECT id FROM stations WHERE text = $5), (SELECT id FROM plans WHERE text = $4), "
+             "$10) RETURNING id",
+             p);
+    return out[0][0].as<long>();
+  }
+
+  static void insert_readings(pqxx::work& t, long run_id, std::span<const Reading> readings) {
+    // Few statements for the position: one round trip per kRows samples, not one per sample
+    // (a statement takes at most 65535 parameters, 14 a sample), all in one transaction.
+    constexpr std::size_t kRows = 2000;
+    constexpr int kColumns = 14;
+    for (std::size_t first = 0; first < readings.size(); first += kRows) {
+      std::string sql =
+          "INSERT INTO readings (run_id, step, repeat, angle_deg, direction, mounting, sample, "
+          "output_V, head_deg, temperature_C, time_utc, range_V, nplc, checksum) VALUES ";
       Params p;
-      p.add(r.unit).add(r.station).add(r.plan_file).add(r.plan_text).add(r.station_text);
-      p.add(r.planned_readings).add(std::string(to_string(r.status))).add(r.reason);
-      p.add(r.started_utc.empty() ? utc_now() : r.started_utc);
-      const auto out =
-          exec(t,
-               "INSERT INTO runs (unit, station, plan_file, plan_text, station_text, "
-               "planned_readings, status, reason, started_utc, unit_id, station_id, plan_id) "
-               "VALUES ($1,$2,$3,$4,$5,$6,$7,$8,$9, (SELECT id FROM units WHERE serial = $1), "
-               "(SELECT id FROM stations WHERE text = $5), (SELECT id FROM plans WHERE text = $4)) "
-               "RETURNING id",
-               p);
-      return out[0][0].as<long>();
-    });
+      int n = 0;
+      for (Reading r : readings.subspan(first, std::min(kRows, readings.size() - first))) {
+        if (r.time_utc.empty()) r.time_utc = utc_now();
+        sql += n == 0 ? "(" : ", (";
+        for (int c = 0; c < kColumns; ++c) sql += (c == 0 ? "$" : ", $") + std::to_string(++n);
+        sql += ")";
+        p.add(run_id).add(r.step).add(r.repeat).add(r.angle_deg).add(r.direction);
+        p.add(r.mounting).add(r.sample).add(r.output_V).add(r.head_deg).add(r.temperature_C);
+        p.add(r.time_utc).add(r.range_V).add(r.nplc).add(reading_checksum(run_id, r));
+      }
+      exec(t, sql, p);
+    }
+  }
+
+  long create_run(const RunRecord& r) override {
+    return work([&](pqxx::work& t) { return insert_run(t, r); });
   }
 
   void add_readings(long run_id, std::span<const Reading> readings) override {
     if (readings.empty()) return;
     work([&](pqxx::work& t) {
-      // Few statements for the position: one round trip per kRows samples, not one per sample
-      // (a statement takes at most 65535 parameters, 13 a sample), all in one transaction.
-      constexpr std::size_t kRows = 2000;
-      constexpr int kColumns = 13;
-      for (std::size_t first = 0; first < readings.size(); first += kRows) {
-        std::string sql =
-            "INSERT INTO readings (run_id, step, repeat, angle_deg, direction, mounting, sample, "
-            "output_V, head_deg, temperature_C, time_utc, range_V, nplc) VALUES ";
-        Params p;
-        int n = 0;
-        for (const Reading& r : readings.subspan(first, std::min(kRows, readings.size() - first))) {
-          sql += n == 0 ? "(" : ", (";
-          for (int c = 0; c < kColumns; ++c) sql += (c == 0 ? "$" : ", $") + std::to_string(++n);
-          sql += ")";
-          p.add(run_id).add(r.step).add(r.repeat).add(r.angle_deg).add(r.direction);
-          p.add(r.mounting).add(r.sample).add(r.output_V).add(r.head_deg).add(r.temperature_C);
-          p.add(r.time_utc.empty() ? utc_now() : r.time_utc).add(r.range_V).add(r.nplc);
-        }
-        exec(t, sql, p);
-      }
+      insert_readings(t, run_id, readings);
       return 0;
+    });
+  }
+
+  std::vector<long> import_runs(std::span<const ImportedRun> runs) override {
+    return work([&](pqxx::work& t) {
+      std::vector<long> ids;
+      for (const ImportedRun& r : runs) {
+        ids.push_back(insert_run(t, r.run));
+        if (!r.readings.empty()) insert_readings(t, ids.back(), r.readings);
+      }
+      return ids;
     });
   }
 
@@ -257,7 +290,7 @@ class PostgresqlBackend final : public Backend {
       std::vector<Reading> out;
       const auto rows = exec(t,
                              "SELECT step, repeat, angle_deg, direction, mounting, sample, "
-                             "output_V, head_deg, temperature_C, time_utc, range_V, nplc "
+                             "output_V, head_deg, temperature_C, time_utc, range_V, nplc, checksum "
                              "FROM readings "
                              "WHERE run_id = $1 ORDER BY step, sample",
                              Params{}.add(run_id));
@@ -275,6 +308,9 @@ class PostgresqlBackend final : public Backend {
         r.time_utc = row[9].as<std::string>();
         r.range_V = optional_real(row[10]);
         r.nplc = optional_real(row[11]);
+        verify_reading(run_id, r,
+                       row[12].is_null() ? std::nullopt : std::optional<long>(row[12].as<long>()),
+                       location_);
         out.push_back(std::move(r));
       }
       return out;
@@ -360,6 +396,15 @@ class PostgresqlBackend final : public Backend {
     });
   }
 
+  bool has_tables() {
+    return work([&](pqxx::work& t) {
+      return !exec(t,
+                   "SELECT 1 FROM information_schema.tables WHERE table_schema = "
+                   "current_schema() AND table_name = 'meta'")
+                  .empty();
+    });
+  }
+
   void open_schema() {
     work([&](pqxx::work& t) {
       // Waits for another program migrating the same database, then sees its work.
@@ -388,8 +433,9 @@ class PostgresqlBackend final : public Backend {
 
 }  // namespace
 
-std::unique_ptr<Backend> open_postgresql(const std::string& url, const std::string& location) {
-  return std::make_unique<PostgresqlBackend>(url, location);
+std::unique_ptr<Backend> open_postgresql(const std::string& url, const std::string& location,
+                                         Access access) {
+  return std::make_unique<PostgresqlBackend>(url, location, access);
 }
 
 void create_postgresql_at_version(const std::string& url, const std::string& location,

@@ -1,6 +1,9 @@
 #include "schema.hpp"
 
+#include <cstdint>
 #include <iterator>
+
+#include "accelcal/core/error.hpp"
 
 namespace accelcal::store::detail {
 
@@ -83,10 +86,14 @@ CREATE VIEW positions AS
   FROM readings GROUP BY run_id, step, repeat, angle_deg, direction, mounting;
 )sql",
     // 3: each reading carries the DMM range and integration time it was taken with, as the
-    // DMM read them back after its configuration (NULL for imported readings).
+    // DMM read them back after its configuration (NULL for imported readings), and a checksum
+    // of its values (reading_checksum; NULL for readings stored before); an imported run, the
+    // SHA-256 of its file.
     R"sql(
+ALTER TABLE runs ADD COLUMN source_sha256 TEXT NOT NULL DEFAULT '';
 ALTER TABLE readings ADD COLUMN range_V {real};
 ALTER TABLE readings ADD COLUMN nplc {real};
+ALTER TABLE readings ADD COLUMN checksum {int};
 DROP VIEW positions;
 CREATE VIEW positions AS
   SELECT run_id, step, repeat, angle_deg, direction, mounting, COUNT(*) AS samples,
@@ -124,6 +131,52 @@ std::string database_message(const std::string& what, bool disk_full) {
   std::string msg = "database" + what;
   if (disk_full) msg += " (the disk is full: free space, then resume the run)";
   return msg;
+}
+
+namespace {
+
+// FNV-1a, 64 bits (Fowler, Noll, Vo): any change of the hashed bytes changes it but with
+// probability 2^-64, which is all a check for damage needs; it is no defence against someone
+// who means to change a reading.
+struct Fnv1a {
+  std::uint64_t h = 14695981039346656037ull;
+  Fnv1a& bytes(const void* p, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+    return *this;
+  }
+  Fnv1a& number(long v) { return bytes(&v, sizeof v); }
+  Fnv1a& number(double v) { return bytes(&v, sizeof v); }
+  Fnv1a& number(const std::optional<double>& v) {
+    const char present = v ? 1 : 0;
+    bytes(&present, 1);
+    return v ? number(*v) : *this;
+  }
+  Fnv1a& text(const std::string& s) {
+    number(static_cast<long>(s.size()));
+    return bytes(s.data(), s.size());
+  }
+};
+
+}  // namespace
+
+long reading_checksum(long run_id, const Reading& r) {
+  Fnv1a f;
+  f.number(run_id).number(r.step).number(r.repeat).number(r.angle_deg).text(r.direction);
+  f.text(r.mounting).number(r.sample).number(r.output_V).number(r.head_deg);
+  f.number(r.temperature_C).text(r.time_utc).number(r.range_V).number(r.nplc);
+  return static_cast<long>(f.h);
+}
+
+void verify_reading(long run_id, const Reading& r, std::optional<long> stored,
+                    const std::string& location) {
+  if (stored && *stored != reading_checksum(run_id, r)) {
+    throw Error("run " + std::to_string(run_id) + " step " + std::to_string(r.step) + " sample " +
+                    std::to_string(r.sample) +
+                    ": the stored reading does not match its checksum (the database was "
+                    "damaged or changed outside accelcal); restore it from a backup",
+                SourceLocation{location, 0, 0, ""});
+  }
 }
 
 RunStatus status_of(const std::string& s) {

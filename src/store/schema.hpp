@@ -26,11 +26,20 @@ std::string database_message(const std::string& what, bool disk_full);
 
 RunStatus status_of(const std::string& s);
 
+/// A checksum of everything stored of a reading (with its run), kept beside it: a value
+/// changed by damage to the file, which SQLite's own checks cannot see, is caught on reading.
+long reading_checksum(long run_id, const Reading& r);
+/// Throws accelcal::Error naming the reading if `stored` (when there is one) does not match.
+void verify_reading(long run_id, const Reading& r, std::optional<long> stored,
+                    const std::string& location);
+
 class Backend {
  public:
   virtual ~Backend() = default;
   virtual const char* name() const = 0;
   virtual long create_run(const RunRecord& run) = 0;
+  virtual std::vector<long> import_runs(std::span<const ImportedRun> runs) = 0;
+  virtual void backup(const std::string& path) = 0;
   virtual void add_readings(long run_id, std::span<const Reading> readings) = 0;
   virtual void set_status(long run_id, RunStatus status, const std::string& reason) = 0;
   virtual void add_event(long run_id, const std::string& kind, const std::string& message) = 0;
@@ -48,11 +57,13 @@ class Backend {
   virtual std::vector<std::string> units() = 0;
   virtual std::string integrity_check() = 0;
   virtual int schema_version() = 0;
+  virtual bool read_only() const { return false; }
 };
 
 /// `location` names the database in messages (a file, or a URL without its password).
-std::unique_ptr<Backend> open_sqlite(const std::string& path);
-std::unique_ptr<Backend> open_postgresql(const std::string& url, const std::string& location);
+std::unique_ptr<Backend> open_sqlite(const std::string& path, Access access);
+std::unique_ptr<Backend> open_postgresql(const std::string& url, const std::string& location,
+                                         Access access);
 void create_sqlite_at_version(const std::string& path, int version);
 void create_postgresql_at_version(const std::string& url, const std::string& location, int version);
 

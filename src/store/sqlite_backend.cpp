@@ -1,5 +1,12 @@
 // The SQLite back end: one file, WAL journal, full synchronous commits.
 #include <sqlite3.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <thread>
 
 #include "accelcal/core/error.hpp"
 #include "schema.hpp"
@@ -12,7 +19,16 @@ bool is_full(int rc) {
   return (rc & 0xff) == SQLITE_FULL;
 }
 
+constexpr const char* kDamaged =
+    "the database is damaged ({}); nothing was changed. accelcal db check lists every problem; "
+    "restore the file from a backup (accelcal db backup)";
+
 [[noreturn]] void fail(const std::string& path, const std::string& what, int rc) {
+  if ((rc & 0xff) == SQLITE_CORRUPT) {
+    std::string message = kDamaged;
+    message.replace(message.find("{}"), 2, sqlite3_errstr(rc));
+    throw Error(message, SourceLocation{path, 0, 0, ""});
+  }
   throw Error(database_message(what, is_full(rc)), SourceLocation{path, 0, 0, ""});
 }
 
@@ -65,6 +81,10 @@ class Statement {
   }
   long integer(int c) const { return static_cast<long>(sqlite3_column_int64(s_, c)); }
   double real(int c) const { return sqlite3_column_double(s_, c); }
+  std::optional<long> optional_integer(int c) const {
+    if (sqlite3_column_type(s_, c) == SQLITE_NULL) return std::nullopt;
+    return integer(c);
+  }
   std::optional<double> optional_real(int c) const {
     if (sqlite3_column_type(s_, c) == SQLITE_NULL) return std::nullopt;
     return real(c);
@@ -97,12 +117,13 @@ RunRecord run_of(const Statement& s) {
   r.reason = s.text(8);
   r.started_utc = s.text(9);
   r.ended_utc = s.text(10);
+  r.source_sha256 = s.text(11);
   return r;
 }
 
 constexpr const char* kRunColumns =
     "id, unit, station, plan_file, plan_text, station_text, planned_readings, status, reason, "
-    "started_utc, ended_utc";
+    "started_utc, ended_utc, source_sha256";
 
 class SqliteBackend final : public Backend {
  private:
@@ -129,18 +150,30 @@ class SqliteBackend final : public Backend {
   }
 
  public:
-  explicit SqliteBackend(const std::string& path) : path_(path) {
-    const int rc = sqlite3_open_v2(
-        path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
-        nullptr);
-    if (rc != SQLITE_OK) {
-      const std::string why = db_ != nullptr ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
-      sqlite3_close(db_);
-      throw Error("cannot open the database: " + why, SourceLocation{path, 0, 0, ""});
+  SqliteBackend(const std::string& path, Access access) : path_(path) {
+    const SourceLocation where{path, 0, 0, ""};
+    struct stat st {};
+    const bool exists = ::stat(path.c_str(), &st) == 0;
+    if (access != Access::create && !exists) {
+      throw Error(
+          "no such database (nothing was created): check the name, or make one with "
+          "accelcal run or accelcal db import",
+          where);
     }
+    if (exists && S_ISDIR(st.st_mode)) throw Error("is a directory, not a database", where);
+    read_only_ = access == Access::check ||
+                 (access == Access::existing && ::access(path.c_str(), W_OK) != 0);
+    open_connection();
     sqlite3_busy_timeout(db_, 10000);
     try {
-      open_schema();
+      if (access == Access::check) {
+        // Only SQLite's own checks and the readings' checksums follow: no version needed.
+      } else if (read_only_) {
+        check_version_read_only();
+      } else {
+        open_schema();
+      }
+      if (access != Access::check) quick_check();
     } catch (...) {
       // A constructor that throws runs no destructor: the connection is closed here.
       sqlite3_close(db_);
@@ -153,52 +186,106 @@ class SqliteBackend final : public Backend {
 
   const char* name() const override { return "sqlite"; }
 
+  void backup(const std::string& out) override {
+    const SourceLocation where{out, 0, 0, ""};
+    // Into a new file of an unpredictable name beside the target, renamed when complete: a
+    // backup is whole or absent.
+    std::string tmp = out + ".XXXXXX";
+    const int fd = ::mkstemp(tmp.data());
+    if (fd < 0) throw Error(std::string("cannot write the backup: ") + std::strerror(errno), where);
+    ::close(fd);
+    sqlite3* dest = nullptr;
+    int rc = sqlite3_open_v2(tmp.c_str(), &dest, SQLITE_OPEN_READWRITE, nullptr);
+    if (rc == SQLITE_OK) {
+      sqlite3_backup* b = sqlite3_backup_init(dest, "main", db_, "main");
+      if (b == nullptr) {
+        rc = sqlite3_errcode(dest);
+      } else {
+        // All pages in one step: the copy is one consistent state of the database, however
+        // many stations commit meanwhile (they wait for at most the busy timeout).
+        rc = sqlite3_backup_step(b, -1);
+        sqlite3_backup_finish(b);
+        rc = rc == SQLITE_DONE ? SQLITE_OK : rc;
+      }
+    }
+    const std::string why = dest != nullptr ? sqlite3_errmsg(dest) : sqlite3_errstr(rc);
+    sqlite3_close(dest);
+    if (rc != SQLITE_OK || ::rename(tmp.c_str(), out.c_str()) != 0) {
+      ::unlink(tmp.c_str());
+      throw Error(database_message(" backup: " + (rc != SQLITE_OK ? why : std::strerror(errno)),
+                                   is_full(rc)),
+                  where);
+    }
+  }
+  bool read_only() const override { return read_only_; }
+
   int schema_version() override {
     Statement s(db_, "SELECT value FROM meta WHERE key = 'schema_version'", path_);
     return s.step() ? std::stoi(s.text(0)) : 0;
   }
 
-  long create_run(const RunRecord& r) override {
-    return transaction([&] {
-      Statement unit(db_, "INSERT OR IGNORE INTO units (serial) VALUES (?)", path_);
-      unit.bind(1, r.unit).step();
-      Statement station(db_, "INSERT OR IGNORE INTO stations (title, text) VALUES (?,?)", path_);
-      station.bind(1, r.station).bind(2, r.station_text).step();
-      Statement plan(db_, "INSERT OR IGNORE INTO plans (file, text) VALUES (?,?)", path_);
-      plan.bind(1, r.plan_file).bind(2, r.plan_text).step();
-      Statement s(
-          db_,
-          "INSERT INTO runs (unit, station, plan_file, plan_text, station_text, "
-          "planned_readings, status, reason, started_utc, unit_id, station_id, plan_id) "
-          "VALUES (?,?,?,?,?,?,?,?,?, (SELECT id FROM units WHERE serial = ?1), "
-          "(SELECT id FROM stations WHERE text = ?5), (SELECT id FROM plans WHERE text = ?4))",
-          path_);
-      s.bind(1, r.unit).bind(2, r.station).bind(3, r.plan_file).bind(4, r.plan_text);
-      s.bind(5, r.station_text).bind(6, r.planned_readings);
-      s.bind(7, std::string(to_string(r.status)));
-      s.bind(8, r.reason).bind(9, r.started_utc.empty() ? utc_now() : r.started_utc);
+  long insert_run(const RunRecord& r) {
+    Statement unit(db_, "INSERT OR IGNORE INTO units (serial) VALUES (?)", path_);
+    unit.bind(1, r.unit).step();
+    Statement station(db_, "INSERT OR IGNORE INTO stations (title, text) VALUES (?,?)", path_);
+    station.bind(1, r.station).bind(2, r.station_text).step();
+    Statement plan(db_, "INSERT OR IGNORE INTO plans (file, text) VALUES (?,?)", path_);
+    plan.bind(1, r.plan_file).bind(2, r.plan_text).step();
+    Statement s(
+        db_,
+        "INSERT INTO runs (unit, station, plan_file, plan_text, station_text, "
+        "planned_readings, status, reason, started_utc, unit_id, station_id, plan_id, "
+        "source_sha256) "
+        "VALUES (?,?,?,?,?,?,?,?,?, (SELECT id FROM units WHERE serial = ?1), "
+        "(SELECT id FROM stations WHERE text = ?5), (SELECT id FROM plans WHERE text = ?4), ?10)",
+        path_);
+    s.bind(1, r.unit).bind(2, r.station).bind(3, r.plan_file).bind(4, r.plan_text);
+    s.bind(5, r.station_text).bind(6, r.planned_readings);
+    s.bind(7, std::string(to_string(r.status)));
+    s.bind(8, r.reason).bind(9, r.started_utc.empty() ? utc_now() : r.started_utc);
+    s.bind(10, r.source_sha256);
+    s.step();
+    return static_cast<long>(sqlite3_last_insert_rowid(db_));
+  }
+
+  void insert_readings(long run_id, std::span<const Reading> readings) {
+    Statement s(db_,
+                "INSERT INTO readings (run_id, step, repeat, angle_deg, direction, mounting, "
+                "sample, output_V, head_deg, temperature_C, time_utc, range_V, nplc, checksum) "
+                "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
+                path_);
+    for (const Reading& given : readings) {
+      Reading r = given;
+      if (r.time_utc.empty()) r.time_utc = utc_now();
+      s.bind(1, run_id).bind(2, r.step).bind(3, r.repeat).bind(4, r.angle_deg);
+      s.bind(5, r.direction).bind(6, r.mounting).bind(7, r.sample).bind(8, r.output_V);
+      s.bind(9, r.head_deg).bind(10, r.temperature_C);
+      s.bind(11, r.time_utc);
+      s.bind(12, r.range_V).bind(13, r.nplc).bind(14, reading_checksum(run_id, r));
       s.step();
-      return static_cast<long>(sqlite3_last_insert_rowid(db_));
-    });
+      s.reset();
+    }
+  }
+
+  long create_run(const RunRecord& r) override {
+    return transaction([&] { return insert_run(r); });
   }
 
   void add_readings(long run_id, std::span<const Reading> readings) override {
     transaction([&] {
-      Statement s(db_,
-                  "INSERT INTO readings (run_id, step, repeat, angle_deg, direction, mounting, "
-                  "sample, output_V, head_deg, temperature_C, time_utc, range_V, nplc) "
-                  "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)",
-                  path_);
-      for (const Reading& r : readings) {
-        s.bind(1, run_id).bind(2, r.step).bind(3, r.repeat).bind(4, r.angle_deg);
-        s.bind(5, r.direction).bind(6, r.mounting).bind(7, r.sample).bind(8, r.output_V);
-        s.bind(9, r.head_deg).bind(10, r.temperature_C);
-        s.bind(11, r.time_utc.empty() ? utc_now() : r.time_utc);
-        s.bind(12, r.range_V).bind(13, r.nplc);
-        s.step();
-        s.reset();
-      }
+      insert_readings(run_id, readings);
       return 0;
+    });
+  }
+
+  std::vector<long> import_runs(std::span<const ImportedRun> runs) override {
+    return transaction([&] {
+      std::vector<long> ids;
+      for (const ImportedRun& r : runs) {
+        ids.push_back(insert_run(r.run));
+        insert_readings(ids.back(), r.readings);
+      }
+      return ids;
     });
   }
 
@@ -247,7 +334,7 @@ class SqliteBackend final : public Backend {
   std::vector<Reading> readings(long run_id) override {
     Statement s(db_,
                 "SELECT step, repeat, angle_deg, direction, mounting, sample, output_V, head_deg, "
-                "temperature_C, time_utc, range_V, nplc FROM readings WHERE run_id = ? "
+                "temperature_C, time_utc, range_V, nplc, checksum FROM readings WHERE run_id = ? "
                 "ORDER BY step, sample",
                 path_);
     s.bind(1, run_id);
@@ -266,6 +353,7 @@ class SqliteBackend final : public Backend {
       r.time_utc = s.text(9);
       r.range_V = s.optional_real(10);
       r.nplc = s.optional_real(11);
+      verify_reading(run_id, r, s.optional_integer(12), path_);
       out.push_back(std::move(r));
     }
     return out;
@@ -312,10 +400,14 @@ class SqliteBackend final : public Backend {
   }
 
   std::string integrity_check() override {
-    Statement s(db_, "PRAGMA integrity_check", path_);
-    std::string out;
-    while (s.step()) out += (out.empty() ? "" : "; ") + s.text(0);
-    return out;
+    try {
+      Statement s(db_, "PRAGMA integrity_check", path_);
+      std::string out;
+      while (s.step()) out += (out.empty() ? "" : "; ") + s.text(0);
+      return out;
+    } catch (const Error&) {
+      return std::string("SQLite cannot read the file: ") + sqlite3_errmsg(db_);
+    }
   }
 
  private:
@@ -323,7 +415,17 @@ class SqliteBackend final : public Backend {
     // WAL: readers do not block the writer; synchronous FULL: a committed reading survives a
     // power cut, not only a crash of the program.
     try {
-      exec(db_, path_, "PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL; PRAGMA foreign_keys=ON;");
+      // Switching a new file to WAL needs it to itself: another program opening the same new
+      // database at that moment makes it answer SQLITE_BUSY at once, without the busy handler.
+      // Bounded retries, as the busy timeout would have waited.
+      for (int attempt = 0;; ++attempt) {
+        const int rc = sqlite3_exec(db_, "PRAGMA journal_mode=WAL", nullptr, nullptr, nullptr);
+        if (rc == SQLITE_OK) break;
+        if ((rc & 0xff) != SQLITE_BUSY || attempt >= 500)
+          fail(path_, ": " + std::string(sqlite3_errmsg(db_)), rc);
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
+      exec(db_, path_, "PRAGMA synchronous=FULL; PRAGMA foreign_keys=ON;");
       exec(db_, path_,
            "CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)");
     } catch (const Error& e) {
@@ -350,14 +452,76 @@ class SqliteBackend final : public Backend {
     }
   }
 
+  void open_connection() {
+    const int flags =
+        (read_only_ ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) |
+        SQLITE_OPEN_FULLMUTEX | SQLITE_OPEN_URI;
+    int rc = sqlite3_open_v2(path_.c_str(), &db_, flags, nullptr);
+    if (rc == SQLITE_OK && read_only_) {
+      // A WAL database read-only in a directory where its -shm cannot be made: read the file
+      // as it stands, which is all of it when no -wal is left beside it.
+      rc = sqlite3_exec(db_, "SELECT 1 FROM sqlite_master LIMIT 1", nullptr, nullptr, nullptr);
+      struct stat wal {};
+      if (rc != SQLITE_OK && ::stat((path_ + "-wal").c_str(), &wal) != 0) {
+        sqlite3_close(db_);
+        db_ = nullptr;
+        rc = sqlite3_open_v2(("file:" + path_ + "?immutable=1").c_str(), &db_, flags, nullptr);
+      }
+    }
+    if (rc != SQLITE_OK) {
+      const std::string why = db_ != nullptr ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
+      sqlite3_close(db_);
+      db_ = nullptr;
+      throw Error("cannot open the database: " + why, SourceLocation{path_, 0, 0, ""});
+    }
+  }
+
+  void check_version_read_only() {
+    int version = 0;
+    try {
+      version = schema_version();
+    } catch (const Error& e) {
+      throw Error(e.message() + " (is this an accelcal database?)",
+                  SourceLocation{path_, 0, 0, ""});
+    }
+    if (version != kSchemaVersion) {
+      throw Error(
+          "the database has schema version " + std::to_string(version) +
+              ", this program reads version " + std::to_string(kSchemaVersion) +
+              ", and the file is read-only, so it cannot be migrated: open a writable "
+              "copy" +
+              (version > kSchemaVersion ? std::string(" with a newer accelcal") : std::string()),
+          SourceLocation{path_, 0, 0, ""});
+    }
+  }
+
+  // SQLite's quick check (the pages, not the indexes against their tables): damage found on
+  // opening stops the command before it reads a wrong value.
+  void quick_check() {
+    Statement s(db_, "PRAGMA quick_check", path_);
+    std::string problems;
+    int n = 0;
+    while (s.step()) {
+      const std::string t = s.text(0);
+      if (t == "ok") break;
+      if (++n <= 3) problems += (problems.empty() ? "" : "; ") + t;
+    }
+    if (n > 0) {
+      std::string message = kDamaged;
+      message.replace(message.find("{}"), 2, problems + (n > 3 ? "; ..." : ""));
+      throw Error(message, SourceLocation{path_, 0, 0, ""});
+    }
+  }
+
   sqlite3* db_ = nullptr;
   std::string path_;
+  bool read_only_ = false;
 };
 
 }  // namespace
 
-std::unique_ptr<Backend> open_sqlite(const std::string& path) {
-  return std::make_unique<SqliteBackend>(path);
+std::unique_ptr<Backend> open_sqlite(const std::string& path, Access access) {
+  return std::make_unique<SqliteBackend>(path, access);
 }
 
 void create_sqlite_at_version(const std::string& path, int version) {

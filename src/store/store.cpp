@@ -57,9 +57,13 @@ std::string utc_now() {
   return buf;
 }
 
-Store::Store(const std::string& location) : location_(redacted_location(location)) {
-  backend_ = is_postgresql_url(location) ? detail::open_postgresql(location, location_)
-                                         : detail::open_sqlite(location);
+Store::Store(const std::string& location, Access access) : location_(redacted_location(location)) {
+  backend_ = is_postgresql_url(location) ? detail::open_postgresql(location, location_, access)
+                                         : detail::open_sqlite(location, access);
+}
+
+bool Store::read_only() const {
+  return backend_->read_only();
 }
 
 Store::~Store() = default;
@@ -67,6 +71,14 @@ Store::~Store() = default;
 const char* Store::backend() const {
   return backend_->name();
 }
+std::vector<long> Store::import_runs(std::span<const ImportedRun> runs) {
+  return backend_->import_runs(runs);
+}
+
+void Store::backup(const std::string& path) const {
+  backend_->backup(path);
+}
+
 long Store::create_run(const RunRecord& run) {
   return backend_->create_run(run);
 }
@@ -113,7 +125,24 @@ std::vector<std::string> Store::units() const {
   return backend_->units();
 }
 std::string Store::integrity_check() const {
-  return backend_->integrity_check();
+  std::string out = backend_->integrity_check();
+  // The values themselves, against the checksum stored with each reading.
+  std::string changed;
+  try {
+    // Checksums are kept from schema 3 on (a database that is not migrated has none).
+    if (backend_->schema_version() != kSchemaVersion) return out;
+    for (const RunRecord& r : backend_->runs()) {
+      try {
+        backend_->readings(r.id);
+      } catch (const Error& e) {
+        changed += (changed.empty() ? "" : "; ") + e.message();
+      }
+    }
+  } catch (const Error& e) {
+    changed += (changed.empty() ? "" : "; ") + ("the runs cannot be read: " + e.message());
+  }
+  if (changed.empty()) return out;
+  return out == "ok" ? changed : out + "; " + changed;
 }
 int Store::schema_version() const {
   return backend_->schema_version();

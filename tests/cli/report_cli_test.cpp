@@ -147,7 +147,11 @@ TEST(CliReport, BadInputExitsTwoAndSaysWhatIsMissing) {
     std::vector<std::string> args;
     std::string message;
   };
-  const std::string db = temp_path("empty-report.db");
+  // A database with one run (run 9 is not in it).
+  const std::string db = temp_path("one-run-report.db");
+  ASSERT_EQ(run_accelcal({"db", "import", source_path("examples/long-form/sn1042.csv"), "--db", db})
+                .status,
+            0);
   const std::vector<Case> cases{
       {{"report", "--data", source_path(kTable), "--plan", source_path(kPlan)}, "--html OUT.html"},
       {{"report"}, "give RUN_ID --db DB, or --data FILE --plan PLAN"},
@@ -158,7 +162,7 @@ TEST(CliReport, BadInputExitsTwoAndSaysWhatIsMissing) {
        "--allan-rate-hz"},
       {{"report", "--data", source_path(kTable), "--plan", source_path(kPlan), "--html",
         temp_path("no/such/dir/r.html")},
-       "cannot write the report"},
+       "r.html: cannot write the file: No such file or directory"},
   };
   for (const auto& c : cases) {
     const auto r = run_accelcal(c.args);

@@ -29,6 +29,7 @@
 #include "postgresql_db.hpp"
 #include "run_command.hpp"
 #include "sim_station.hpp"
+#include "small_disk.hpp"
 
 namespace accelcal::testing {
 namespace {
@@ -147,15 +148,9 @@ TEST(CliStation, CtrlCStopsCleanly) {
 // Needs the right to mount a tmpfs (root on the project's machines); skipped, saying so, where
 // that is refused.
 TEST(CliStation, FullDiskStopsCleanlyAndResumes) {
-  const std::filesystem::path dir = std::filesystem::path(temp_path("small-disk"));
-  std::filesystem::create_directories(dir);
-  if (::mount("tmpfs", dir.c_str(), "tmpfs", 0, "size=4m") != 0) {
-    GTEST_SKIP() << "cannot mount a tmpfs here: " << std::strerror(errno);
-  }
-  struct Unmount {
-    std::string d;
-    ~Unmount() { ::umount2(d.c_str(), MNT_DETACH); }
-  } unmount{dir.string()};
+  SmallDisk disk("small-disk", "4m");
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here: " << disk.why();
+  const std::filesystem::path dir = disk.dir();
   struct statvfs fs {};
   ASSERT_EQ(::statvfs(dir.c_str(), &fs), 0);
   const auto free_bytes = static_cast<std::size_t>(fs.f_bavail) * fs.f_frsize;

@@ -8,7 +8,7 @@ bin=$1
 out=$2
 here=$(dirname "$0")
 mkdir -p "$out"
-"$bin" demo --json --report "$out/yu-xiong-2018-report.html" >"$out/demo.json"
+"$bin" demo --json --force --report "$out/yu-xiong-2018-report.html" >"$out/demo.json"
 # The key numbers, from the demo's JSON (not from the report): each unit's mean K1 to the
 # decimal place of U's second digit, U itself, and u_c.
 numbers=$(python3 - "$out/demo.json" <<'PY'

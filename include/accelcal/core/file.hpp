@@ -1,9 +1,12 @@
-// Opening input files: one place says what is wrong with a path that cannot be read (missing,
-// a directory, unreadable), naming it, so that no reader meets a stream error later.
+// Input and output files. One place says what is wrong with a path that cannot be read
+// (missing, a directory, unreadable), naming it, so that no reader meets a stream error later;
+// and one place writes outputs so that they never destroy an input or leave half a file.
 #pragma once
 
 #include <fstream>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace accelcal::file {
 
@@ -13,5 +16,29 @@ std::ifstream open_for_reading(const std::string& path);
 
 /// The whole content of `path` (the same checks).
 std::string read_text(const std::string& path);
+
+/// The SHA-256 of `data` (FIPS 180-4), as 64 lower-case hexadecimal digits: what identifies a
+/// file's content (an imported data file, say).
+std::string sha256_hex(std::string_view data);
+
+/// How an output file may be written.
+struct OutputOptions {
+  bool force = false;  ///< replace an existing file (never one of `inputs`)
+  /// Files the command reads (its data, plan, station, the database): an output that is one of
+  /// them, by name, link or hard link, is refused even with force. A database's -wal, -shm and
+  /// -journal companions count as the database.
+  std::vector<std::string> inputs;
+};
+
+/// Throws accelcal::Error naming `path` when write_output would refuse it (an input, an
+/// existing file without force, a directory): for a command to check before its work.
+void check_output(const std::string& path, const OutputOptions& options);
+
+/// Writes `content` to `path` whole or not at all: into a new file of a name no other
+/// process can predict, created exclusively in the same directory (O_EXCL, never through a
+/// symbolic link), flushed to disk, then renamed over `path`. Throws accelcal::Error naming
+/// `path` when it is an input, exists without `force`, is a directory, or cannot be written
+/// (and then leaves nothing behind).
+void write_output(const std::string& path, std::string_view content, const OutputOptions& options);
 
 }  // namespace accelcal::file

@@ -35,6 +35,9 @@ struct RunRecord {
   std::string reason;  ///< why it is interrupted or failed
   std::string started_utc;
   std::string ended_utc;
+  /// For an imported run: the SHA-256 of the file it came from, so that importing the same
+  /// file again is noticed (empty for a measured run).
+  std::string source_sha256;
 };
 
 struct Reading {
@@ -52,10 +55,25 @@ struct Reading {
   std::optional<double> nplc;     ///< the DMM's integration time as it read it back, PLC
 };
 
+/// A run and all its readings, as `db import` stores it.
+struct ImportedRun {
+  RunRecord run;
+  std::vector<Reading> readings;
+};
+
 struct Event {
   std::string time_utc;
   std::string kind;  ///< e.g. fault, retry, interrupted, resumed
   std::string message;
+};
+
+/// How a command opens the database.
+enum class Access {
+  create,    ///< create it if need be, migrate it (run, import)
+  existing,  ///< it must exist (nothing is created for a mistyped name); read-only if the file
+             ///< is (list, show, export, fit, report)
+  check,     ///< it must exist; opened read-only and without the check on opening, so that a
+             ///< damaged database can be examined (db check)
 };
 
 /// The schema version this build writes and reads.
@@ -72,16 +90,24 @@ std::string redacted_location(const std::string& location);
 
 class Store {
  public:
-  /// Opens (creating if need be) and migrates to kSchemaVersion. `location` is a file name
-  /// (SQLite) or a postgresql:// URL (the database must exist; its tables are created). Throws
-  /// accelcal::Error naming the database for one that cannot be opened, is newer than this
-  /// build, or is not ours.
-  explicit Store(const std::string& location);
+  /// Opens and migrates to kSchemaVersion. `location` is a file name (SQLite) or a
+  /// postgresql:// URL (the database must exist; with Access::create its tables are created).
+  /// An SQLite file is checked on opening (PRAGMA quick_check). Throws accelcal::Error naming
+  /// the database for one that cannot be opened, does not exist (Access::existing), is damaged,
+  /// is newer than this build, or is not ours.
+  explicit Store(const std::string& location, Access access = Access::create);
   ~Store();
   Store(const Store&) = delete;
   Store& operator=(const Store&) = delete;
 
   long create_run(const RunRecord& run);
+  /// Stores the runs with their readings in one transaction: all of them, or (a full disk,
+  /// any error) none. Returns their ids.
+  std::vector<long> import_runs(std::span<const ImportedRun> runs);
+  /// Copies the database to the new file `path` while it may be in use (SQLite's online
+  /// backup API: a consistent copy, the -wal's committed content included). PostgreSQL
+  /// databases are backed up by the server's own tools (pg_dump); this throws for them.
+  void backup(const std::string& path) const;
   /// Commits the readings in one transaction (all of a position's samples, or none).
   void add_readings(long run_id, std::span<const Reading> readings);
   void set_status(long run_id, RunStatus status, const std::string& reason);
@@ -103,7 +129,10 @@ class Store {
   /// The serial numbers of every unit with a run.
   std::vector<std::string> units() const;
 
-  /// "ok" or the problems found: SQLite's PRAGMA integrity_check; on PostgreSQL (whose server
+  /// Whether the database was opened read-only (an SQLite file the user may not write).
+  bool read_only() const;
+  /// "ok" or the problems found: every reading against its checksum, and SQLite's PRAGMA
+  /// integrity_check; on PostgreSQL (whose server
   /// checks its own pages) the store's invariants: no reading without its run, no position
   /// missing before a run's last, no position with a sample missing.
   std::string integrity_check() const;

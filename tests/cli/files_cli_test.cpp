@@ -1,0 +1,264 @@
+// Outputs never destroy inputs, and the database is never created or changed by a command that
+// only reads it: as a user who mistypes a name would meet it.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "accelcal/store/store.hpp"
+#include "run_command.hpp"
+#include "sim_station.hpp"
+#include "small_disk.hpp"
+
+namespace accelcal::testing {
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+const std::string kSn1042 = "examples/long-form/sn1042.csv";
+const std::string kPlan = "examples/yu-xiong-2018/plan.toml";
+
+// A database with one imported run (sn1042, three runs of four positions).
+std::string imported_database(const std::string& name) {
+  const std::string db = temp_path(name);
+  const auto r = run_accelcal({"db", "import", source_path(kSn1042), "--db", db});
+  EXPECT_EQ(r.status, 0) << r.err;
+  return db;
+}
+
+// Before, `report 1 --db victim.db --html victim.db` replaced the database with the HTML (exit
+// 0). Every output that is one of the command's inputs, by name, by symbolic link or by hard
+// link, is refused with exit 2, --force or not, and the input stays as it was.
+TEST(CliFiles, OutputsNeverReplaceTheirInputs) {
+  const std::string db = imported_database("victim.db");
+  const std::string before = read_file(db);
+  const std::string link = temp_path("to-victim.html");
+  fs::create_symlink(db, link);
+  const std::string hard = temp_path("hard-victim.html");
+  fs::create_hard_link(db, hard);
+  for (const std::string& out : {db, link, hard}) {
+    for (const bool force : {false, true}) {
+      std::vector<std::string> args{"report",           "1",      "--db", db, "--plan",
+                                    source_path(kPlan), "--html", out};
+      if (force) args.push_back("--force");
+      const auto r = run_accelcal(args);
+      EXPECT_EQ(r.status, 2) << out << r.out;
+      EXPECT_THAT(r.err, HasSubstr("is an input of this command")) << out;
+    }
+    const auto e = run_accelcal({"db", "export", "1", "--db", db, "--out", out, "--force"});
+    EXPECT_EQ(e.status, 2) << out;
+    EXPECT_THAT(e.err, HasSubstr("an output never replaces it"));
+  }
+  EXPECT_EQ(read_file(db), before);
+  EXPECT_EQ(run_accelcal({"db", "list", "--db", db}).status, 0);
+  // The data file and the plan of a report from files are inputs too.
+  const std::string data = temp_path("data-copy.csv");
+  fs::copy_file(source_path(kSn1042), data);
+  const auto r = run_accelcal(
+      {"report", "--data", data, "--plan", source_path(kPlan), "--html", data, "--force"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr("data-copy.csv: is an input of this command"));
+  EXPECT_EQ(read_file(data), read_file(source_path(kSn1042)));
+}
+
+// An existing output is refused unless --force; with it, it is replaced whole, through a file
+// of an unpredictable name (nothing is left beside it), and a symbolic link planted at the
+// output's name is replaced, not followed.
+TEST(CliFiles, ExistingOutputNeedsForce) {
+  const std::string db = imported_database("force.db");
+  const fs::path dir = temp_path("force-out");
+  fs::create_directories(dir);
+  const std::string out = (dir / "report.html").string();
+  const std::vector<std::string> report{"report",           "1",      "--db", db, "--plan",
+                                        source_path(kPlan), "--html", out};
+  ASSERT_EQ(run_accelcal(report).status, 0);
+  const auto again = run_accelcal(report);
+  EXPECT_EQ(again.status, 2);
+  EXPECT_THAT(again.err, HasSubstr("report.html: exists already: give --force to replace it"));
+  auto forced = report;
+  forced.push_back("--force");
+  EXPECT_EQ(run_accelcal(forced).status, 0);
+  // A link planted at the output's name to a file of someone else's.
+  const std::string other = (dir / "other.txt").string();
+  std::ofstream(other) << "not mine";
+  fs::remove(out);
+  fs::create_symlink(other, out);
+  EXPECT_EQ(run_accelcal(forced).status, 0);
+  EXPECT_EQ(read_file(other), "not mine");
+  EXPECT_FALSE(fs::is_symlink(out));
+  EXPECT_THAT(read_file(out), HasSubstr("<html"));
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 2);  // report.html and other.txt: no temporary left behind
+  // A directory is no file to write.
+  const auto to_dir = run_accelcal({"db", "export", "1", "--db", db, "--out", dir.string()});
+  EXPECT_EQ(to_dir.status, 2);
+  EXPECT_THAT(to_dir.err, HasSubstr("is a directory: name a file to write"));
+}
+
+// Before, `db list --db typo.db` created an empty database and listed nothing. A command that
+// reads the database refuses a name that does not exist, with exit 2, and creates nothing.
+TEST(CliFiles, ReadingCommandsCreateNoDatabase) {
+  const std::string typo = temp_path("typo.db");
+  const std::vector<std::vector<std::string>> commands{
+      {"db", "list", "--db", typo},
+      {"db", "show", "1", "--db", typo},
+      {"db", "export", "1", "--db", typo},
+      {"fit", "--db", typo, "--run", "1", "--resistance-ohm", "500"},
+      {"budget", source_path(kPlan), "--db", typo, "--run", "1"},
+      {"report", "1", "--db", typo, "--html", temp_path("typo.html")},
+      {"run", "--resume", "1", "--db", typo}};
+  for (const auto& c : commands) {
+    const auto r = run_accelcal(c);
+    EXPECT_EQ(r.status, 2) << c[0] << " " << c[1];
+    EXPECT_THAT(r.err, HasSubstr("typo.db: no such database (nothing was created)")) << c[0];
+    EXPECT_FALSE(fs::exists(typo)) << c[0] << " " << c[1];
+    EXPECT_FALSE(fs::exists(typo + "-wal"));
+  }
+}
+
+// A database on a read-only file system is listed, shown and exported; a run refuses it.
+TEST(CliFiles, ReadOnlyDatabaseIsRead) {
+  SmallDisk disk("ro-disk", "8m");
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here: " << disk.why();
+  const std::string db = disk.path("lab.db");
+  ASSERT_EQ(run_accelcal({"db", "import", source_path(kSn1042), "--db", db}).status, 0);
+  ASSERT_TRUE(disk.make_read_only()) << std::strerror(errno);
+  const auto list = run_accelcal({"db", "list", "--db", db});
+  EXPECT_EQ(list.status, 0) << list.err;
+  EXPECT_THAT(list.out, HasSubstr("complete"));
+  EXPECT_EQ(run_accelcal({"db", "show", "1", "--db", db}).status, 0);
+  const auto csv = run_accelcal({"db", "export", "1", "--db", db});
+  EXPECT_EQ(csv.status, 0) << csv.err;
+  EXPECT_THAT(csv.out, HasSubstr("unit,run,angle_deg"));
+  const auto fit = run_accelcal({"fit", "--db", db, "--run", "1", "--resistance-ohm", "500"});
+  EXPECT_EQ(fit.status, 0) << fit.err;
+  const auto resume = run_accelcal({"run", "--resume", "1", "--db", db});
+  EXPECT_EQ(resume.status, 2);
+  EXPECT_THAT(resume.err, HasSubstr("the database is read-only"));
+}
+
+// A long-form file of `runs` four-point runs of unit T1 with a temperature column, 3 samples a
+// position: K1 = 0.2 mA/g across 500 ohm.
+std::string temperature_csv(const std::string& name, int runs) {
+  const std::string path = temp_path(name);
+  std::ofstream out(path);
+  out << "unit,run,angle_deg,output_V,temperature_C\n";
+  for (int run = 1; run <= runs; ++run) {
+    for (const int angle : {0, 90, 180, 270}) {
+      for (int k = 0; k < 3; ++k) {
+        const double v = 0.1 * std::sin(angle * M_PI / 180.0) + 1e-6 * k;
+        out << "T1," << run << "," << angle << "," << v << "," << 23.0 + 0.01 * run << "\n";
+      }
+    }
+  }
+  return path;
+}
+
+// Before, the import dropped temperature_C and imported the same file twice without a word.
+// The temperature is kept (export gives it back); the same content again is refused, naming
+// the run it became, unless --again.
+TEST(CliDb, ImportKeepsTemperatureAndRefusesTheSameFileTwice) {
+  const std::string db = temp_path("import-twice.db");
+  const std::string csv = temperature_csv("t1.csv", 2);
+  ASSERT_EQ(run_accelcal({"db", "import", csv, "--db", db}).status, 0);
+  const auto exported = run_accelcal({"db", "export", "1", "--db", db});
+  ASSERT_EQ(exported.status, 0) << exported.err;
+  EXPECT_THAT(exported.out,
+              HasSubstr("unit,run,angle_deg,direction,mounting,output_V,temperature_C"));
+  EXPECT_THAT(exported.out, HasSubstr(",23.02\n"));
+  const std::string copy = temp_path("t1-copy.csv");  // the same content under another name
+  fs::copy_file(csv, copy);
+  const auto again = run_accelcal({"db", "import", copy, "--db", db});
+  EXPECT_EQ(again.status, 2);
+  EXPECT_THAT(again.err,
+              HasSubstr("t1-copy.csv: this file's content was imported before, as run 1"));
+  EXPECT_THAT(again.err, HasSubstr("give --again"));
+  const auto forced = run_accelcal({"db", "import", copy, "--db", db, "--again"});
+  EXPECT_EQ(forced.status, 0) << forced.err;
+  EXPECT_THAT(forced.out, HasSubstr("imported 1 run(s)"));
+}
+
+// Before, an import that filled the disk left a 'complete' run with 0 of 10 000 readings. It is
+// one transaction now: on a full disk nothing of it is left.
+TEST(CliDb, ImportIsWholeOrNothing) {
+  SmallDisk disk("import-disk", "512k");
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here: " << disk.why();
+  const std::string db = disk.path("lab.db");
+  ASSERT_EQ(run_accelcal({"db", "import", source_path(kSn1042), "--db", db}).status, 0);
+  const std::string big = temperature_csv("big.csv", 1000);  // 12 000 readings, about 1 MB
+  const auto r = run_accelcal({"db", "import", big, "--db", db});
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.err, HasSubstr("the disk is full"));
+  const auto list = run_accelcal({"db", "list", "--db", db, "--json"});
+  ASSERT_EQ(list.status, 0) << list.err;
+  const auto runs = json_of(list);
+  ASSERT_EQ(runs.size(), 1u);  // the first import only
+  EXPECT_EQ(runs[0]["readings"], 36);
+}
+
+// A reading's value changed in the file (one bit of one double), which SQLite's own checks do
+// not see: reading it is refused, naming the reading, and db check reports it (exit 1). A
+// damaged page is refused on opening (PRAGMA quick_check).
+TEST(CliDb, DamageIsFoundNotRead) {
+  const std::string db = imported_database("damage.db");
+  const std::string bytes = read_file(db);
+  double value = 0.0;
+  {
+    const store::Store s(db);
+    value = s.readings(1).at(3).output_V;
+  }
+  unsigned char be[8];
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &value, 8);
+  for (int i = 0; i < 8; ++i) be[i] = static_cast<unsigned char>(bits >> (56 - 8 * i));
+  const auto at = bytes.find(std::string(reinterpret_cast<const char*>(be), 8));
+  ASSERT_NE(at, std::string::npos);
+  std::string changed = bytes;
+  changed[at + 7] = static_cast<char>(changed[at + 7] ^ 1);
+  std::ofstream(db, std::ios::binary | std::ios::trunc) << changed;
+  const auto exported = run_accelcal({"db", "export", "1", "--db", db});
+  EXPECT_EQ(exported.status, 2);
+  EXPECT_THAT(exported.err, HasSubstr("run 1 step 1 sample 0: the stored reading does not match "
+                                      "its checksum"));
+  const auto check = run_accelcal({"db", "check", "--db", db});
+  EXPECT_EQ(check.status, 1);
+  EXPECT_THAT(check.out, HasSubstr("does not match its checksum"));
+
+  std::string paged = bytes;  // page 3's b-tree header overwritten
+  paged.replace(2 * 4096, 5, "\x0d\xff\xff\xff\xff");
+  const std::string db2 = temp_path("damaged-page.db");
+  std::ofstream(db2, std::ios::binary) << paged;
+  const auto list = run_accelcal({"db", "list", "--db", db2});
+  EXPECT_EQ(list.status, 2);
+  EXPECT_THAT(list.err, HasSubstr("the database is damaged"));
+}
+
+// db backup copies the database (its -wal's committed content included) to a new file, which
+// reads the same; an existing file needs --force, and the database itself is refused.
+TEST(CliDb, BackupIsACompleteCopy) {
+  const std::string db = imported_database("to-back-up.db");
+  const std::string out = temp_path("backup.db");
+  const auto r = run_accelcal({"db", "backup", out, "--db", db});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(run_accelcal({"db", "check", "--db", out}).status, 0);
+  EXPECT_EQ(run_accelcal({"db", "export", "1", "--db", out}).out,
+            run_accelcal({"db", "export", "1", "--db", db}).out);
+  EXPECT_EQ(run_accelcal({"db", "backup", out, "--db", db}).status, 2);
+  EXPECT_EQ(run_accelcal({"db", "backup", out, "--db", db, "--force"}).status, 0);
+  const auto self = run_accelcal({"db", "backup", db, "--db", db, "--force"});
+  EXPECT_EQ(self.status, 2);
+  EXPECT_THAT(self.err, HasSubstr("is an input of this command"));
+}
+
+}  // namespace
+}  // namespace accelcal::testing
