@@ -70,7 +70,7 @@ accelcal_module(simulator
 accelcal_module(store
   SOURCES store/store.cpp store/schema.cpp store/sqlite_backend.cpp store/postgresql_backend.cpp
   PUBLIC_DEPS accelcal::core
-  PRIVATE_DEPS SQLite::SQLite3 PkgConfig::PQXX)
+  PRIVATE_DEPS SQLite::SQLite3 PkgConfig::PQXX fmt::fmt)
 
 accelcal_module(report
   SOURCES report/svg_chart.cpp report/certificate.cpp report/certificate_parts.cpp

@@ -40,6 +40,7 @@ struct RunArgs {
   std::optional<long> resume;
   std::string catalogue;
   bool json = false;
+  bool station_changed = false;
 };
 
 std::string clock_text(double s) {
@@ -77,6 +78,22 @@ int analyse(store::Store& db, long run_id, const store::RunRecord& run, const Ru
   return usable ? 0 : 1;
 }
 
+// A resumed run continues on the station file it started with: another one (an address that
+// changed, say) only when asked for, and then it is an event of the run.
+void check_station_file(store::Store& db, const store::RunRecord& run,
+                        const station::StationFile& st, const RunArgs& a) {
+  if (!a.resume || a.station.empty() || st.text == run.station_text) return;
+  if (!a.station_changed) {
+    throw Error(fmt::format("this is not the station file run {} started with; give "
+                            "--station-changed to resume it on this one (it is recorded), or "
+                            "leave --station out to use the stored one",
+                            run.id),
+                SourceLocation{a.station, 0, 0, ""});
+  }
+  db.add_event(run.id, "station",
+               "resumed with another station file, " + a.station + " ('" + st.title + "')");
+}
+
 int run_plan(const RunArgs& a) {
   store::Store db(a.db, a.resume ? store::Access::existing : store::Access::create);
   if (db.read_only()) {
@@ -97,6 +114,8 @@ int run_plan(const RunArgs& a) {
     }
     run = *stored;
     run_id = run.id;
+    // One process drives a run: a second resume while the first is alive is refused here.
+    db.acquire_lease("run:" + std::to_string(run_id), run_id);
   } else {
     if (a.plan.empty()) throw Error("give the plan file (or --resume RUN_ID)");
     run.plan_file = a.plan;
@@ -108,12 +127,18 @@ int run_plan(const RunArgs& a) {
   const station::StationFile st =
       !a.station.empty() ? station::read_station_file(a.station)
                          : station::parse_station_file(run.station_text, "(stored station file)");
+  check_station_file(db, run, st, a);
+  // One run at a time on a station: its instruments are leased before anything is sent.
+  const std::string station_lease = "station:" + station::station_key(st);
+  db.acquire_lease(station_lease, run_id);
   if (!a.resume) {
     run.unit = sequence.unit;
     run.station = st.title;
     run.station_text = st.text;
     run.planned_readings = static_cast<long>(station::expand(sequence).size()) * sequence.samples;
     run_id = db.create_run(run);
+    db.acquire_lease("run:" + std::to_string(run_id), run_id);
+    db.acquire_lease(station_lease, run_id);
   }
   if (!a.json) {
     std::cout << fmt::format("accelcal run {}: unit {}, {} readings planned, database {}{}\n",
@@ -182,6 +207,7 @@ int run_plan(const RunArgs& a) {
     }
     station::SequencerHooks hooks;
     hooks.stop = &g_stop;
+    hooks.heartbeat = [&db] { db.renew_leases(); };
     const bool terminal = ::isatty(STDERR_FILENO) != 0;
     if (terminal) {
       hooks.progress = [](const station::Progress& p) {
@@ -234,6 +260,8 @@ void add_run_command(CLI::App& app, Action& action) {
   cmd->add_option("--resume", args->resume, "Continue an interrupted run where it stopped");
   cmd->add_option("--catalogue", args->catalogue, "Instrument catalogue for the analysis");
   cmd->add_flag("--json", args->json, "Write JSON instead of tables");
+  cmd->add_flag("--station-changed", args->station_changed,
+                "Resume with a station file other than the one the run started with");
   cmd->footer(
       "Example:\n"
       "  accelcal run examples/station/campaign-001.toml --station "

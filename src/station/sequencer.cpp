@@ -22,6 +22,7 @@ bool stopping(const SequencerHooks& h) {
 void wait(double seconds, const SequencerHooks& h) {
   const auto until = Clock::now() + std::chrono::duration<double>(seconds);
   while (Clock::now() < until && !stopping(h)) {
+    if (h.heartbeat) h.heartbeat();
     std::this_thread::sleep_for(std::min<Clock::duration>(
         std::chrono::milliseconds(20),
         std::chrono::duration_cast<Clock::duration>(until - Clock::now())));
@@ -227,6 +228,7 @@ RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& d
       }
       db.add_readings(run_id, readings);
       out.steps_done = s.index + 1;
+      if (hooks.heartbeat) hooks.heartbeat();
       if (hooks.progress) {
         Progress p;
         p.done = out.steps_done;

@@ -336,6 +336,19 @@ std::unique_ptr<instruments::Transport> open_link(const LinkSpec& spec,
   return instruments::open_serial(o);
 }
 
+namespace {
+
+std::string link_address(const LinkSpec& l) {
+  if (l.tcp) return "tcp " + l.tcp->host + ":" + std::to_string(l.tcp->port);
+  return "serial " + l.serial->device;
+}
+
+}  // namespace
+
+std::string station_key(const StationFile& s) {
+  return "dmm " + link_address(s.dmm_link) + ", head " + link_address(s.head_link);
+}
+
 std::size_t dmm_reply_bytes(int samples) {
   constexpr std::size_t kPerReading = 24;  // 16 characters and a comma, with room to spare
   return std::max(instruments::kMaxReplyBytes,

@@ -247,6 +247,61 @@ class PostgresqlBackend final : public Backend {
     });
   }
 
+  std::vector<Lease> leases() override {
+    return work([&](pqxx::work& t) {
+      std::vector<Lease> out;
+      for (const auto& row : exec(
+               t,
+               "SELECT name, run_id, holder, host, pid, heartbeat_utc FROM leases ORDER BY name")) {
+        out.push_back({row[0].as<std::string>(), row[1].as<long>(), row[2].as<std::string>(),
+                       row[3].as<std::string>(), row[4].as<long>(), row[5].as<std::string>()});
+      }
+      return out;
+    });
+  }
+
+  bool swap_lease(const std::optional<Lease>& expected, const Lease& n) override {
+    return work([&](pqxx::work& t) {
+      const pqxx::result r =
+          expected
+              ? exec(t,
+                     "UPDATE leases SET run_id = $1, holder = $2, host = $3, pid = $4, "
+                     "heartbeat_utc = $5 WHERE name = $6 AND holder = $7 AND "
+                     "heartbeat_utc = $8",
+                     Params{}
+                         .add(n.run_id)
+                         .add(n.holder)
+                         .add(n.host)
+                         .add(n.pid)
+                         .add(n.heartbeat_utc)
+                         .add(n.name)
+                         .add(expected->holder)
+                         .add(expected->heartbeat_utc))
+              : exec(t,
+                     "INSERT INTO leases (name, run_id, holder, host, pid, heartbeat_utc) "
+                     "VALUES ($1, $2, $3, $4, $5, $6) ON CONFLICT (name) DO NOTHING",
+                     Params{}.add(n.name).add(n.run_id).add(n.holder).add(n.host).add(n.pid).add(
+                         n.heartbeat_utc));
+      return r.affected_rows() == 1;
+    });
+  }
+
+  bool renew_lease(const std::string& name, const std::string& holder,
+                   const std::string& now_utc) override {
+    return work([&](pqxx::work& t) {
+      return exec(t, "UPDATE leases SET heartbeat_utc = $1 WHERE name = $2 AND holder = $3",
+                  Params{}.add(now_utc).add(name).add(holder))
+                 .affected_rows() == 1;
+    });
+  }
+
+  void drop_lease(const std::string& name, const std::string& holder) override {
+    work([&](pqxx::work& t) {
+      exec(t, "DELETE FROM leases WHERE name = $1 AND holder = $2", Params{}.add(name).add(holder));
+      return 0;
+    });
+  }
+
   void save_result(long run_id, const std::string& kind, const std::string& json) override {
     work([&](pqxx::work& t) {
       exec(t,

@@ -88,12 +88,20 @@ CREATE VIEW positions AS
     // 3: each reading carries the DMM range and integration time it was taken with, as the
     // DMM read them back after its configuration (NULL for imported readings), and a checksum
     // of its values (reading_checksum; NULL for readings stored before); an imported run, the
-    // SHA-256 of its file.
+    // SHA-256 of its file. Leases: which process drives a run, and a station
+    // (docs/station-file.md).
     R"sql(
 ALTER TABLE runs ADD COLUMN source_sha256 TEXT NOT NULL DEFAULT '';
 ALTER TABLE readings ADD COLUMN range_V {real};
 ALTER TABLE readings ADD COLUMN nplc {real};
 ALTER TABLE readings ADD COLUMN checksum {int};
+CREATE TABLE leases (
+  name TEXT PRIMARY KEY,
+  run_id {int} NOT NULL,
+  holder TEXT NOT NULL,
+  host TEXT NOT NULL,
+  pid {int} NOT NULL,
+  heartbeat_utc TEXT NOT NULL);
 DROP VIEW positions;
 CREATE VIEW positions AS
   SELECT run_id, step, repeat, angle_deg, direction, mounting, COUNT(*) AS samples,

@@ -58,6 +58,14 @@ class Backend {
   virtual std::string integrity_check() = 0;
   virtual int schema_version() = 0;
   virtual bool read_only() const { return false; }
+  virtual std::vector<Lease> leases() = 0;
+  /// Writes `next` if the lease row of next.name is still `expected` (nothing: no row);
+  /// whether it did (a compare-and-swap: two programs cannot both take a lease).
+  virtual bool swap_lease(const std::optional<Lease>& expected, const Lease& next) = 0;
+  /// Sets the heartbeat if `holder` still holds `name`; whether it does.
+  virtual bool renew_lease(const std::string& name, const std::string& holder,
+                           const std::string& now_utc) = 0;
+  virtual void drop_lease(const std::string& name, const std::string& holder) = 0;
 };
 
 /// `location` names the database in messages (a file, or a URL without its password).

@@ -303,6 +303,51 @@ class SqliteBackend final : public Backend {
     s.step();
   }
 
+  std::vector<Lease> leases() override {
+    Statement s(db_,
+                "SELECT name, run_id, holder, host, pid, heartbeat_utc FROM leases ORDER BY name",
+                path_);
+    std::vector<Lease> out;
+    while (s.step()) {
+      out.push_back({s.text(0), s.integer(1), s.text(2), s.text(3), s.integer(4), s.text(5)});
+    }
+    return out;
+  }
+
+  bool swap_lease(const std::optional<Lease>& expected, const Lease& n) override {
+    return transaction([&] {
+      if (!expected) {
+        Statement s(db_,
+                    "INSERT INTO leases (name, run_id, holder, host, pid, heartbeat_utc) "
+                    "VALUES (?,?,?,?,?,?) ON CONFLICT (name) DO NOTHING",
+                    path_);
+        s.bind(1, n.name).bind(2, n.run_id).bind(3, n.holder).bind(4, n.host);
+        s.bind(5, n.pid).bind(6, n.heartbeat_utc).step();
+      } else {
+        Statement s(db_,
+                    "UPDATE leases SET run_id = ?, holder = ?, host = ?, pid = ?, "
+                    "heartbeat_utc = ? WHERE name = ? AND holder = ? AND heartbeat_utc = ?",
+                    path_);
+        s.bind(1, n.run_id).bind(2, n.holder).bind(3, n.host).bind(4, n.pid);
+        s.bind(5, n.heartbeat_utc).bind(6, n.name).bind(7, expected->holder);
+        s.bind(8, expected->heartbeat_utc).step();
+      }
+      return sqlite3_changes(db_) == 1;
+    });
+  }
+
+  bool renew_lease(const std::string& name, const std::string& holder,
+                   const std::string& now_utc) override {
+    Statement s(db_, "UPDATE leases SET heartbeat_utc = ? WHERE name = ? AND holder = ?", path_);
+    s.bind(1, now_utc).bind(2, name).bind(3, holder).step();
+    return sqlite3_changes(db_) == 1;
+  }
+
+  void drop_lease(const std::string& name, const std::string& holder) override {
+    Statement s(db_, "DELETE FROM leases WHERE name = ? AND holder = ?", path_);
+    s.bind(1, name).bind(2, holder).step();
+  }
+
   void save_result(long run_id, const std::string& kind, const std::string& json) override {
     Statement s(db_, "INSERT OR REPLACE INTO results (run_id, kind, json) VALUES (?,?,?)", path_);
     s.bind(1, run_id).bind(2, kind).bind(3, json);

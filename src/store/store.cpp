@@ -1,8 +1,16 @@
 #include "accelcal/store/store.hpp"
 
+#include <fmt/format.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <limits>
+#include <random>
 
 #include "accelcal/core/error.hpp"
 #include "schema.hpp"
@@ -66,7 +74,127 @@ bool Store::read_only() const {
   return backend_->read_only();
 }
 
-Store::~Store() = default;
+Store::~Store() {
+  release_leases();
+}
+
+namespace {
+
+std::string host_name() {
+  char buf[256] = {};
+  if (::gethostname(buf, sizeof buf - 1) != 0) return "unknown-host";
+  return buf;
+}
+
+// Seconds since the epoch of a time utc_now() wrote (2026-12-13T15:52:21.123Z); NaN if it is
+// not one.
+double utc_seconds(const std::string& t) {
+  std::tm tm{};
+  int ms = 0;
+  if (std::sscanf(t.c_str(), "%4d-%2d-%2dT%2d:%2d:%2d.%3dZ", &tm.tm_year, &tm.tm_mon, &tm.tm_mday,
+                  &tm.tm_hour, &tm.tm_min, &tm.tm_sec, &ms) != 7) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  tm.tm_year -= 1900;
+  tm.tm_mon -= 1;
+  return static_cast<double>(::timegm(&tm)) + ms / 1000.0;
+}
+
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+double steady_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+std::string describe(const Lease& l) {
+  const double age = now_seconds() - utc_seconds(l.heartbeat_utc);
+  return fmt::format("PID {} on {}, heartbeat {:.0f} s ago", l.pid, l.host, std::max(0.0, age));
+}
+
+}  // namespace
+
+bool Store::is_live(const Lease& l) const {
+  const double age = now_seconds() - utc_seconds(l.heartbeat_utc);
+  if (!(age <= kLeaseTimeout_s)) return false;  // also a heartbeat that cannot be read
+  // On this host a holder whose PID is gone (killed, crashed) is known dead at once.
+  if (l.host == host_name() && ::kill(static_cast<pid_t>(l.pid), 0) != 0 && errno == ESRCH) {
+    return false;
+  }
+  return true;
+}
+
+void Store::acquire_lease(const std::string& name, long run_id) {
+  if (holder_.empty()) {
+    std::random_device rd;
+    holder_ = fmt::format("{}:{}:{:08x}{:08x}", host_name(), ::getpid(), rd(), rd());
+  }
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    std::optional<Lease> current;
+    for (const Lease& l : backend_->leases()) {
+      if (l.name == name) current = l;
+    }
+    if (current && current->holder != holder_ && is_live(*current)) {
+      const std::string what = name.rfind("run:", 0) == 0 ? "run " + name.substr(4)
+                                                          : "the station (" + name.substr(8) + ")";
+      throw Error(fmt::format("{} is in use by another accelcal run ({}, run {}): one process "
+                              "drives a run and a station at a time",
+                              what, describe(*current), current->run_id),
+                  SourceLocation{location_, 0, 0, "leases"});
+    }
+    const Lease next{name, run_id, holder_, host_name(), static_cast<long>(::getpid()), utc_now()};
+    if (backend_->swap_lease(current, next)) {
+      if (std::find(held_.begin(), held_.end(), name) == held_.end()) held_.push_back(name);
+      last_renewal_s_ = steady_seconds();
+      return;
+    }
+    // Another program changed the row between our read and our write: look again.
+  }
+  throw Error("the lease '" + name + "' keeps changing hands: another program is taking it",
+              SourceLocation{location_, 0, 0, "leases"});
+}
+
+void Store::renew_leases() {
+  if (held_.empty() || steady_seconds() - last_renewal_s_ < 2.0) return;
+  const std::string now = utc_now();
+  for (const std::string& name : held_) {
+    if (!backend_->renew_lease(name, holder_, now)) {
+      throw Error("the lease '" + name + "' was taken over by another program (no heartbeat for " +
+                      format_number(kLeaseTimeout_s) + " s?): this process stops",
+                  SourceLocation{location_, 0, 0, "leases"});
+    }
+  }
+  last_renewal_s_ = steady_seconds();
+}
+
+void Store::release_leases() noexcept {
+  for (const std::string& name : held_) {
+    try {
+      backend_->drop_lease(name, holder_);
+    } catch (...) {
+      // The database is gone (a full disk, a lost server): the lease goes stale by itself.
+    }
+  }
+  held_.clear();
+}
+
+std::vector<Lease> Store::leases() const {
+  return backend_->leases();
+}
+
+RunRecord Store::with_lease_status(RunRecord r, const std::vector<Lease>& leases) const {
+  if (r.status != RunStatus::running) return r;
+  std::optional<Lease> holder;
+  for (const Lease& l : leases) {
+    if (l.name == "run:" + std::to_string(r.id)) holder = l;
+  }
+  if (holder && is_live(*holder)) return r;
+  r.status = RunStatus::interrupted;
+  r.reason = holder ? "the process that ran it is gone (" + describe(*holder) + ")"
+                    : "no process is running it (it stopped without saying why)";
+  return r;
+}
 
 const char* Store::backend() const {
   return backend_->name();
@@ -98,10 +226,16 @@ void Store::record_instrument(long run_id, const std::string& role, const std::s
   backend_->record_instrument(run_id, role, identity);
 }
 std::optional<RunRecord> Store::run(long run_id) const {
-  return backend_->run(run_id);
+  auto r = backend_->run(run_id);
+  if (r && r->status == RunStatus::running)
+    r = with_lease_status(std::move(*r), backend_->leases());
+  return r;
 }
 std::vector<RunRecord> Store::runs() const {
-  return backend_->runs();
+  std::vector<RunRecord> out = backend_->runs();
+  const std::vector<Lease> leases = backend_->leases();
+  for (RunRecord& r : out) r = with_lease_status(std::move(r), leases);
+  return out;
 }
 std::vector<Reading> Store::readings(long run_id) const {
   return backend_->readings(run_id);

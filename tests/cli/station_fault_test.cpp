@@ -8,11 +8,13 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <fstream>
 #include <iostream>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "accelcal/store/store.hpp"
 #include "run_command.hpp"
 #include "sim_station.hpp"
 
@@ -186,6 +188,77 @@ TEST(StationFaults, ServerRestartsAreRiddenThrough) {
   expect_exact_readings(db, 1);
   expect_positions_as_planned(db, 1, 1e-3);
   expect_dmm_as_planned(db, 1, 1.0, 5.0);
+}
+
+// Waits (at most 20 s) until run 1 has at least `readings` readings stored.
+bool wait_for_readings(const std::string& db, int readings) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (std::chrono::steady_clock::now() < deadline) {
+    const auto r = run_accelcal({"db", "show", "1", "--db", db, "--json"});
+    if (r.status == 0 && json_of(r)["readings"].get<int>() >= readings) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return false;
+}
+
+// One process drives a run, and one run a station. Before, a second `run --resume` of a
+// running run was accepted and both drove the head; a killed run stayed `running` forever.
+TEST(StationLeases, OneProcessPerRunAndPerStation) {
+  const std::string db = temp_path("leases.db");
+  SimStation s("001", "leases");
+  ASSERT_TRUE(s.server);
+  const std::string plan = source_path(kPlan);
+  Background first({"run", plan, "--station", s.station_file, "--db", db},
+                   temp_path("leases-first.log"));
+  ASSERT_TRUE(wait_for_readings(db, 10)) << read_file(temp_path("leases-first.log.err"));
+  const auto second = run_accelcal({"run", "--resume", "1", "--db", db});
+  EXPECT_EQ(second.status, 2) << second.err;
+  EXPECT_THAT(second.err, HasSubstr("run 1 is in use by another accelcal run (PID " +
+                                    std::to_string(first.pid())));
+  const auto other = run_accelcal({"run", plan, "--station", s.station_file, "--db", db});
+  EXPECT_EQ(other.status, 2) << other.err;
+  EXPECT_THAT(other.err, HasSubstr("the station (dmm tcp 127.0.0.1:" + std::to_string(s.port)));
+  EXPECT_EQ(json_of(run_accelcal({"db", "list", "--db", db, "--json"})).size(), 1u);
+  EXPECT_EQ(json_of(run_accelcal({"db", "show", "1", "--db", db, "--json"}))["status"], "running");
+  first.kill(9);
+  // Its holder is gone: the run shows interrupted, and a resume takes it over.
+  const auto shown = json_of(run_accelcal({"db", "show", "1", "--db", db, "--json"}));
+  EXPECT_EQ(shown["status"], "interrupted");
+  EXPECT_THAT(shown["reason"].get<std::string>(), HasSubstr("the process that ran it is gone"));
+  const auto resumed = run_accelcal({"run", "--resume", "1", "--db", db, "--json"});
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  expect_exact_readings(db, 1);
+  // Released at the end: the station takes a new run.
+  EXPECT_TRUE(store::Store(db).leases().empty());
+}
+
+// A resume with a station file other than the run's is refused unless --station-changed, and
+// then it is an event of the run.
+TEST(StationLeases, ResumingOnAnotherStationFileIsExplicit) {
+  const std::string db = temp_path("station-changed.db");
+  SimStation s("001", "station-changed");
+  ASSERT_TRUE(s.server);
+  {
+    Background first({"run", source_path(kPlan), "--station", s.station_file, "--db", db},
+                     temp_path("station-changed-first.log"));
+    ASSERT_TRUE(wait_for_readings(db, 10));
+    first.kill(9);
+  }
+  std::string text = read_file(s.station_file);
+  replace_all(text, "title = \"Simulated seed station, unit 001\"", "title = \"Moved station\"");
+  const std::string moved = temp_path("moved-station.toml");
+  std::ofstream(moved) << text;
+  const auto refused = run_accelcal({"run", "--resume", "1", "--db", db, "--station", moved});
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_THAT(refused.err, HasSubstr("moved-station.toml: this is not the station file run 1 "
+                                     "started with; give --station-changed"));
+  const auto resumed = run_accelcal(
+      {"run", "--resume", "1", "--db", db, "--station", moved, "--station-changed", "--json"});
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  const auto events = events_of(db, 1, "station");
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_THAT(events[0], HasSubstr("resumed with another station file"));
+  expect_exact_readings(db, 1);
 }
 
 // `--duration-s inf` serves until stopped (it had meant "stop now": the conversion to clock ticks

@@ -117,6 +117,42 @@ TEST_P(StoreTest, RunsAndReadingsRoundTrip) {
   EXPECT_EQ(s.integrity_check(), "ok");
 }
 
+// Leases: a live holder keeps its lease from another program; one without a heartbeat for
+// kLeaseTimeout_s, or whose PID is gone on this host, loses it, and then the old holder's next
+// renewal fails; a running run without a live holder reads as interrupted.
+TEST_P(StoreTest, LeasesHaveOneLiveHolder) {
+  const std::string path = fresh("leases.db");
+  Store a(path);
+  Store b(path);
+  const long id = a.create_run(a_run());
+  a.acquire_lease("run:" + std::to_string(id), id);
+  try {
+    b.acquire_lease("run:" + std::to_string(id), id);
+    ADD_FAILURE() << "taken from a live holder";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("run 1 is in use by another accelcal run (PID " +
+                                         std::to_string(::getpid())),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(b.run(id)->status, RunStatus::running);
+  // Two minutes without a heartbeat.
+  exec(path, "UPDATE leases SET heartbeat_utc = '2026-01-01T00:00:00.000Z'");
+  EXPECT_EQ(b.run(id)->status, RunStatus::interrupted);
+  EXPECT_NE(b.run(id)->reason.find("the process that ran it is gone"), std::string::npos);
+  b.acquire_lease("run:" + std::to_string(id), id);
+  std::this_thread::sleep_for(std::chrono::milliseconds(2100));  // past renewal's rate limit
+  EXPECT_THROW(a.renew_leases(), Error);
+  b.renew_leases();
+  EXPECT_EQ(b.run(id)->status, RunStatus::running);
+  // A holder on this host whose PID has ended: stale at once.
+  exec(path, "UPDATE leases SET pid = 2147483000");
+  Store c(path);
+  c.acquire_lease("run:" + std::to_string(id), id);
+  c.release_leases();
+  EXPECT_TRUE(c.leases().empty());
+}
+
 // A reading cannot be stored twice: the second commit of a position fails as a whole and the
 // first stays as it was.
 TEST_P(StoreTest, NoReadingTwice) {

@@ -29,6 +29,9 @@ struct Progress {
 struct SequencerHooks {
   std::function<void(const Progress&)> progress;  ///< after each step; may be empty
   const std::atomic<bool>* stop = nullptr;        ///< set: finish the step, then stop
+  /// Called while waiting and after each step (e.g. to renew the run's lease); may throw
+  /// accelcal::Error, which stops the run. May be empty.
+  std::function<void()> heartbeat;
 };
 
 /// The station's optional instruments: a chamber for plans with temperatures, a level read at

@@ -57,6 +57,10 @@ struct StationFile {
   int simulator_port = 5025;  ///< the DMM's; the head's is the next
 };
 
+/// The station's identity for its lease: the addresses of its DMM and head (two station files
+/// that reach the same instruments are one station).
+std::string station_key(const StationFile& s);
+
 /// Reads a station file. Throws accelcal::Error naming the file, line and key.
 StationFile read_station_file(const std::string& path);
 /// The same from text (`file` names it in messages): a run resumes from the text it stored.

@@ -61,6 +61,20 @@ struct ImportedRun {
   std::vector<Reading> readings;
 };
 
+/// Who drives a run, or uses a station: one process, named by its holder token, on a host
+/// with a PID, alive while its heartbeat is fresh.
+struct Lease {
+  std::string name;  ///< "run:3", "station:<its instruments>"
+  long run_id = 0;
+  std::string holder;  ///< unique to the process
+  std::string host;
+  long pid = 0;
+  std::string heartbeat_utc;
+};
+
+/// How long a lease stays live without a heartbeat (the holder renews it every few seconds).
+inline constexpr double kLeaseTimeout_s = 60.0;
+
 struct Event {
   std::string time_utc;
   std::string kind;  ///< e.g. fault, retry, interrupted, resumed
@@ -129,6 +143,19 @@ class Store {
   /// The serial numbers of every unit with a run.
   std::vector<std::string> units() const;
 
+  /// Takes the lease `name` for this process, or throws accelcal::Error naming its holder if
+  /// a live one has it. A lease is stale, and is taken over, when its heartbeat is older than
+  /// kLeaseTimeout_s or its holder's PID is gone on this host.
+  void acquire_lease(const std::string& name, long run_id);
+  /// Renews the heartbeat of every lease this Store holds (at most every two seconds);
+  /// throws accelcal::Error if one was taken over meanwhile.
+  void renew_leases();
+  /// Gives up the leases this Store holds (also on destruction).
+  void release_leases() noexcept;
+  std::vector<Lease> leases() const;
+  /// Whether `l` is held by a live process (see acquire_lease).
+  bool is_live(const Lease& l) const;
+
   /// Whether the database was opened read-only (an SQLite file the user may not write).
   bool read_only() const;
   /// "ok" or the problems found: every reading against its checksum, and SQLite's PRAGMA
@@ -145,6 +172,11 @@ class Store {
  private:
   std::unique_ptr<detail::Backend> backend_;
   std::string location_;
+  std::string holder_;             ///< this process's token
+  std::vector<std::string> held_;  ///< names of the leases taken
+  double last_renewal_s_ = 0.0;    ///< steady clock, s
+  /// A run whose status says running but that no live process holds: shown interrupted.
+  RunRecord with_lease_status(RunRecord r, const std::vector<Lease>& leases) const;
 };
 
 /// For testing migrations: an empty database at an older schema `version` (a new SQLite file,
