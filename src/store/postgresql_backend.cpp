@@ -106,12 +106,18 @@ class PostgresqlBackend final : public Backend {
     } catch (const Error&) {
       throw;
     } catch (const pqxx::sql_error& e) {
-      throw Error(database_message(prefix + ": " + first_line(e.what()), is_full(e)),
+      throw Error(database_message(prefix + ": " + shown(e.what()), is_full(e)),
                   SourceLocation{location_, 0, 0, ""});
     } catch (const std::exception& e) {
-      throw Error(database_message(prefix + ": " + first_line(e.what()), false),
+      throw Error(database_message(prefix + ": " + shown(e.what()), false),
                   SourceLocation{location_, 0, 0, ""});
     }
+  }
+
+  // A client message as shown: its first line, without any password of the URL (libpq quotes
+  // parts of a URL it cannot parse).
+  std::string shown(const std::string& what) const {
+    return without_secrets(first_line(what), secrets_);
   }
 
   static std::string first_line(const std::string& s) {
@@ -126,11 +132,24 @@ class PostgresqlBackend final : public Backend {
 
  public:
   PostgresqlBackend(const std::string& url, const std::string& location, Access access)
-      : location_(location) {
-    guarded("cannot open the database", [&] {
-      connection_ = std::make_unique<pqxx::connection>(url);
-      return 0;
-    });
+      : location_(location), secrets_(url_secrets(url)) {
+    try {
+      guarded("cannot open the database", [&] {
+        connection_ = std::make_unique<pqxx::connection>(url);
+        return 0;
+      });
+    } catch (const Error& e) {
+      const std::string m = e.message();
+      if (m.find("no password supplied") == std::string::npos &&
+          m.find("password authentication failed") == std::string::npos) {
+        throw;
+      }
+      // The way to give a password that appears in no command line, no shell history and no
+      // message: libpq reads it from the environment or a password file.
+      throw Error(m + " (give the password in PGPASSWORD, or in ~/.pgpass or the file PGPASSFILE "
+                      "names, rather than in the URL)",
+                  SourceLocation{location_, 0, 0, ""});
+    }
     if (access != Access::create && !has_tables()) {
       throw Error(
           "the database has no accelcal tables (nothing was created): check the URL, or "
@@ -484,6 +503,7 @@ class PostgresqlBackend final : public Backend {
  private:
   std::unique_ptr<pqxx::connection> connection_;
   std::string location_;
+  std::vector<std::string> secrets_;
 };
 
 }  // namespace

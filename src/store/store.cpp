@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -35,21 +36,89 @@ bool is_postgresql_url(const std::string& location) {
   return location.starts_with("postgresql://") || location.starts_with("postgres://");
 }
 
-std::string redacted_location(const std::string& location) {
-  if (!is_postgresql_url(location)) return location;
-  // scheme://user:password@host...: the password is dropped; so is a password= parameter.
-  std::string out = location;
-  const std::size_t scheme = out.find("://") + 3;
-  const std::size_t at = out.find('@', scheme);
-  const std::size_t colon = out.find(':', scheme);
-  if (at != std::string::npos && colon != std::string::npos && colon < at)
-    out.erase(colon, at - colon);
-  const std::size_t pw = out.find("password=");
-  if (pw != std::string::npos) {
-    const std::size_t end = out.find('&', pw);
-    out.replace(pw, (end == std::string::npos ? out.size() : end) - pw, "password=...");
+namespace {
+
+// %XX escapes decoded where they are well formed (a malformed one is kept as written).
+std::string percent_decoded(const std::string& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '%' && i + 2 < s.size() && std::isxdigit(static_cast<unsigned char>(s[i + 1])) &&
+        std::isxdigit(static_cast<unsigned char>(s[i + 2]))) {
+      out += static_cast<char>(std::stoi(s.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      out += s[i];
+    }
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<std::string> url_secrets(const std::string& url) {
+  std::vector<std::string> out;
+  if (!is_postgresql_url(url)) return out;
+  auto add = [&out](const std::string& s) {
+    if (s.empty()) return;
+    out.push_back(s);
+    const std::string d = percent_decoded(s);
+    if (d != s) out.push_back(d);
+    // A password with an unencoded '/', '?' or '#' ends the authority early for libpq, which
+    // then quotes a piece of it (as a port, say): each piece of four or more characters too.
+    std::size_t from = 0;
+    for (std::size_t i = 0; i <= s.size(); ++i) {
+      if (i == s.size() || s[i] == '/' || s[i] == '?' || s[i] == '#') {
+        if (i - from >= 4 && i - from < s.size()) out.push_back(s.substr(from, i - from));
+        from = i + 1;
+      }
+    }
+  };
+  // user:password@host: the password runs from the first ':' of the authority to its last '@'
+  // as the user meant it (an unencoded '@' in a password), to its first as libpq reads it;
+  // both, and what lies between (which libpq then takes for the host), are secrets.
+  const std::size_t start = url.find("://") + 3;
+  const std::size_t query = url.find('?', start);
+  const std::size_t last = url.rfind('@', query == std::string::npos ? std::string::npos : query);
+  const std::size_t first = url.find('@', start);
+  const std::size_t colon = url.find(':', start);
+  if (last != std::string::npos && last > start && colon != std::string::npos && colon < first) {
+    add(url.substr(colon + 1, last - colon - 1));
+    add(url.substr(colon + 1, first - colon - 1));
+    if (first < last) add(url.substr(first + 1, last - first - 1));
+  }
+  // Every password= parameter (there may be more than one).
+  for (std::size_t p = url.find("password="); p != std::string::npos;
+       p = url.find("password=", p + 9)) {
+    const std::size_t end = url.find('&', p);
+    add(url.substr(p + 9, (end == std::string::npos ? url.size() : end) - p - 9));
+  }
+  // Longest first, so that a secret containing another is removed whole.
+  std::sort(out.begin(), out.end(),
+            [](const std::string& a, const std::string& b) { return a.size() > b.size(); });
+  return out;
+}
+
+std::string without_secrets(std::string text, const std::vector<std::string>& secrets) {
+  for (const std::string& s : secrets) {
+    for (auto at = text.find(s); at != std::string::npos; at = text.find(s, at + 3)) {
+      text.replace(at, s.size(), "...");
+    }
+  }
+  return text;
+}
+
+std::string redacted_location(const std::string& location) {
+  if (!is_postgresql_url(location)) return location;
+  std::string out = location;
+  // user:password@host becomes user@host (up to the authority's last '@', see url_secrets).
+  const std::size_t start = out.find("://") + 3;
+  const std::size_t query = out.find('?', start);
+  const std::size_t at = out.rfind('@', query == std::string::npos ? std::string::npos : query);
+  if (at != std::string::npos && at > start) {
+    const std::size_t colon = out.find(':', start);
+    if (colon != std::string::npos && colon < at) out.erase(colon, at - colon);
+  }
+  return without_secrets(out, url_secrets(location));
 }
 
 std::string utc_now() {

@@ -8,12 +8,14 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "accelcal/store/store.hpp"
+#include "postgresql_db.hpp"
 #include "run_command.hpp"
 #include "sim_station.hpp"
 #include "small_disk.hpp"
@@ -258,6 +260,46 @@ TEST(CliDb, BackupIsACompleteCopy) {
   const auto self = run_accelcal({"db", "backup", db, "--db", db, "--force"});
   EXPECT_EQ(self.status, 2);
   EXPECT_THAT(self.err, HasSubstr("is an input of this command"));
+}
+
+// A PostgreSQL password need not be on the command line at all: libpq takes it from
+// PGPASSWORD or from a password file (~/.pgpass, or the one PGPASSFILE names). Without one the
+// message says so; a wrong one in the URL never shows.
+TEST(CliDb, PostgresqlPasswordFromEnvironmentOrFile) {
+  const char* url_env = std::getenv("ACCELCAL_TEST_POSTGRESQL_PW_URL");
+  const char* password_env = std::getenv("ACCELCAL_TEST_POSTGRESQL_PASSWORD");
+  if (url_env == nullptr || password_env == nullptr) {
+    if (postgresql_required()) FAIL() << "scripts/with-postgresql set no password role";
+    GTEST_SKIP() << "no PostgreSQL role with a password (scripts/with-postgresql makes one)";
+  }
+  const std::string url = url_env, password = password_env;
+  const auto none = run_accelcal({"db", "list", "--db", url});
+  EXPECT_EQ(none.status, 2);
+  EXPECT_THAT(none.err, HasSubstr("give the password in PGPASSWORD, or in ~/.pgpass"));
+  ::setenv("PGPASSWORD", password.c_str(), 1);
+  const auto imported =
+      run_accelcal({"db", "import", source_path(kSn1042), "--db", url, "--again"});
+  ::unsetenv("PGPASSWORD");
+  EXPECT_EQ(imported.status, 0) << imported.err;
+  const std::string passfile = temp_path("pgpass");
+  {
+    // host:port:database:user:password; libpq ignores a file others may read.
+    const std::string rest = url.substr(url.find('@') + 1);
+    const std::string host = rest.substr(0, rest.find(':'));
+    const std::string port = rest.substr(rest.find(':') + 1, rest.find('/') - rest.find(':') - 1);
+    std::ofstream(passfile) << host << ":" << port << ":*:accelcal_pw:" << password << "\n";
+    fs::permissions(passfile, fs::perms::owner_read | fs::perms::owner_write);
+  }
+  ::setenv("PGPASSFILE", passfile.c_str(), 1);
+  const auto listed = run_accelcal({"db", "list", "--db", url, "--json"});
+  ::unsetenv("PGPASSFILE");
+  EXPECT_EQ(listed.status, 0) << listed.err;
+  EXPECT_GE(json_of(listed).size(), 1u);
+  const std::string wrong = "postgresql://accelcal_pw:WRONGpw42@" + url.substr(url.find('@') + 1);
+  const auto refused = run_accelcal({"db", "list", "--db", wrong});
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_THAT(refused.err, HasSubstr("password authentication failed"));
+  EXPECT_THAT(refused.err, ::testing::Not(HasSubstr("WRONGpw42")));
 }
 
 }  // namespace

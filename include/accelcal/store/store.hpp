@@ -99,8 +99,14 @@ class Backend;
 
 /// true for postgresql://... and postgres://... (a libpq connection URL).
 bool is_postgresql_url(const std::string& location);
-/// The location as messages show it: a URL's password is left out.
+/// The location as messages show it: a URL's password (user:PASSWORD@, password=PASSWORD,
+/// escaped or not, however malformed the URL) is replaced by "...".
 std::string redacted_location(const std::string& location);
+/// The passwords a postgresql:// URL holds, as written and decoded.
+std::vector<std::string> url_secrets(const std::string& url);
+/// `text` with every occurrence of each secret replaced by "..." (for a client library's
+/// message, which may quote the URL it could not parse).
+std::string without_secrets(std::string text, const std::vector<std::string>& secrets);
 
 class Store {
  public:
