@@ -94,6 +94,34 @@ void check_station_file(store::Store& db, const store::RunRecord& run,
                "resumed with another station file, " + a.station + " ('" + st.title + "')");
 }
 
+// Says where an interrupted run stands and how to resume it, even with the database gone.
+void print_interrupted(store::Store& db, long run_id, const store::RunRecord& run,
+                       const station::RunOutcome& outcome, const RunArgs& a) {
+  std::optional<long> have;
+  try {
+    have = db.readings_count(run_id);
+  } catch (const Error&) {
+    // The database cannot be reached: the count is unknown, the resume advice still holds.
+  }
+  if (a.json) {
+    std::cout << std::setw(2)
+              << Json{{"run_id", run_id},
+                      {"status", store::to_string(outcome.status)},
+                      {"reason", outcome.reason},
+                      {"readings", have ? Json(*have) : Json(nullptr)},
+                      {"planned_readings", run.planned_readings},
+                      {"resume",
+                       fmt::format("accelcal run --resume {} --db {}", run_id, db.path())}}
+              << '\n';
+  } else {
+    std::cerr << fmt::format(
+        "accelcal: run {} interrupted after {} of {} readings: {}\n  resume with: accelcal "
+        "run --resume {} --db {}\n",
+        run_id, have ? std::to_string(*have) : std::string("(not known: no database)"),
+        run.planned_readings, outcome.reason, run_id, db.path());
+  }
+}
+
 int run_plan(const RunArgs& a) {
   store::Store db(a.db, a.resume ? store::Access::existing : store::Access::create);
   if (db.read_only()) {
@@ -219,29 +247,24 @@ int run_plan(const RunArgs& a) {
     }
     outcome = station::run_sequence(db, run_id, dmm, head, sequence, st, hooks, env);
     if (terminal) std::cerr << '\n';
-  } catch (const instruments::InstrumentError& e) {
-    // The link could not be opened at all: nothing was measured this time.
-    db.add_event(run_id, "fault", e.what());
-    db.set_status(run_id, store::RunStatus::interrupted, e.what());
+  } catch (const Error& e) {
+    // A link that could not be opened at all (nothing was measured this time), or the database
+    // lost before the sequencer's own handling (a server that went away; the store's errors
+    // name the database): the run stops, resumable, like any lasting fault. Bad input is not
+    // a fault of the run.
+    const bool database = e.where() && e.where()->file == db.path();
+    if (dynamic_cast<const instruments::InstrumentError*>(&e) == nullptr && !database) throw;
     outcome.status = store::RunStatus::interrupted;
     outcome.reason = e.what();
+    try {
+      db.add_event(run_id, "fault", e.what());
+      db.set_status(run_id, store::RunStatus::interrupted, e.what());
+    } catch (const Error&) {
+      // Not recorded: the run reads as interrupted anyway once its lease goes stale.
+    }
   }
   if (outcome.status != store::RunStatus::complete) {
-    const long have = db.readings_count(run_id);
-    if (a.json) {
-      std::cout << std::setw(2)
-                << Json{{"run_id", run_id},
-                        {"status", store::to_string(outcome.status)},
-                        {"reason", outcome.reason},
-                        {"readings", have},
-                        {"planned_readings", run.planned_readings}}
-                << '\n';
-    } else {
-      std::cerr << fmt::format(
-          "accelcal: run {} interrupted after {} of {} readings: {}\n  resume with: accelcal "
-          "run --resume {} --db {}\n",
-          run_id, have, run.planned_readings, outcome.reason, run_id, db.path());
-    }
+    print_interrupted(db, run_id, run, outcome, a);
     return 1;
   }
   return analyse(db, run_id, *db.run(run_id), a);

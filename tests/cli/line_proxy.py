@@ -11,7 +11,8 @@ the whole line, and which occurrence counts (1 = the first matching line, over e
   --rewrite DIR PATTERN N TEXT       the line is replaced by TEXT: {line} stands for the line,
                                      {repeat:K:X} for X written K times, \\xNN for a raw byte
 
-DIR is `up` (client to instrument) or `down` (instrument to client). The proxy prints
+DIR is `up` (client to instrument) or `down` (instrument to client). With --raw the bytes pass
+unchanged and no rule applies (a stand-in for a server that can be stopped: kill the proxy). The proxy prints
 "proxy on 127.0.0.1:PORT" once it listens, stops after --duration-s, and sends traffic to the
 --target on 127.0.0.1 only.
 """
@@ -44,7 +45,8 @@ class Rule:
 
 
 class Proxy:
-    def __init__(self, target_port, rules, log):
+    def __init__(self, target_port, rules, log, raw=False):
+        self.raw = raw
         self.target_port = target_port
         self.rules = rules
         self.lock = threading.Lock()
@@ -77,6 +79,9 @@ class Proxy:
                 chunk = src.recv(65536)
                 if not chunk:
                     break
+                if self.raw:
+                    dst.sendall(chunk)
+                    continue
                 buffer += chunk
                 while b"\n" in buffer:
                     line, buffer = buffer.split(b"\n", 1)
@@ -118,6 +123,7 @@ def main():
     p.add_argument("--listen", type=int, default=0, help="port on 127.0.0.1 (0: any free port)")
     p.add_argument("--target", type=int, required=True, help="the instrument's port on 127.0.0.1")
     p.add_argument("--duration-s", type=float, default=60.0)
+    p.add_argument("--raw", action="store_true", help="pass bytes unchanged (no rules)")
     p.add_argument("--drop", nargs=3, action="append", default=[], metavar=("DIR", "RE", "N"))
     p.add_argument("--cut", nargs=3, action="append", default=[], metavar=("DIR", "RE", "N"))
     p.add_argument("--rewrite", nargs=4, action="append", default=[],
@@ -131,7 +137,7 @@ def main():
     listener.listen(8)
     listener.settimeout(0.1)
     print(f"proxy on 127.0.0.1:{listener.getsockname()[1]}", flush=True)
-    proxy = Proxy(a.target, rules, sys.stdout)
+    proxy = Proxy(a.target, rules, sys.stdout, a.raw)
     until = time.monotonic() + a.duration_s
     while time.monotonic() < until:
         try:

@@ -135,10 +135,14 @@ struct LineProxy {
   std::unique_ptr<Background> process;
 
   LineProxy(int target_port, const std::vector<std::string>& rules, const std::string& tag,
-            double duration_s = 100.0) {
+            double duration_s = 100.0, int listen_port = 0) {
     log = temp_path(tag + "-proxy.log");
-    std::vector<std::string> args{source_path("tests/cli/line_proxy.py"), "--target",
-                                  std::to_string(target_port), "--duration-s",
+    std::vector<std::string> args{source_path("tests/cli/line_proxy.py"),
+                                  "--target",
+                                  std::to_string(target_port),
+                                  "--listen",
+                                  std::to_string(listen_port),
+                                  "--duration-s",
                                   std::to_string(duration_s)};
     args.insert(args.end(), rules.begin(), rules.end());
     process = std::make_unique<Background>("python3", args, log);

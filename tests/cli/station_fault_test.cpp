@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "accelcal/store/store.hpp"
+#include "postgresql_db.hpp"
 #include "run_command.hpp"
 #include "sim_station.hpp"
 
@@ -259,6 +260,44 @@ TEST(StationLeases, ResumingOnAnotherStationFileIsExplicit) {
   ASSERT_EQ(events.size(), 1u);
   EXPECT_THAT(events[0], HasSubstr("resumed with another station file"));
   expect_exact_readings(db, 1);
+}
+
+// The PostgreSQL server goes away during a run (here the connection runs through a proxy that
+// is stopped, then started again). Before, the run ended with exit 2 and the connection error,
+// no resume advice; now it stops as interrupted (exit 1) with the resume command, and the
+// resume completes it.
+TEST(StationFaults, PostgresqlOutageInterruptsResumably) {
+  ACCELCAL_NEED_POSTGRESQL();
+  const std::string direct = fresh_postgresql_database("pg_outage");
+  const std::string server = postgresql_server();  // postgresql://accelcal@127.0.0.1:PORT
+  const int pg_port = std::stoi(server.substr(server.rfind(':') + 1));
+  auto proxy = std::make_unique<LineProxy>(pg_port, std::vector<std::string>{"--raw"}, "pg-outage");
+  ASSERT_GT(proxy->port, 0);
+  const int proxy_port = proxy->port;
+  const std::string db = "postgresql://accelcal@127.0.0.1:" + std::to_string(proxy_port) +
+                         direct.substr(direct.rfind('/'));
+  SimStation s("001", "pg-outage");
+  ASSERT_TRUE(s.server);
+  const std::string log = temp_path("pg-outage-run.log");
+  Background run({"run", source_path(kPlan), "--station", s.station_file, "--db", db, "--json"},
+                 log);
+  ASSERT_TRUE(wait_for_readings(direct, 40)) << read_file(log + ".err");
+  proxy.reset();  // the server is gone for the run
+  const int status = run.wait(40.0);
+  ASSERT_NE(status, -1) << "the run did not stop";
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << status << read_file(log + ".err");
+  const auto j = json_of({0, read_file(log), ""});
+  EXPECT_EQ(j["status"], "interrupted");
+  EXPECT_THAT(j["resume"].get<std::string>(), HasSubstr("accelcal run --resume 1 --db " + db));
+  // The server is back.
+  proxy = std::make_unique<LineProxy>(pg_port, std::vector<std::string>{"--raw"}, "pg-outage-2",
+                                      100.0, proxy_port);
+  ASSERT_EQ(proxy->port, proxy_port);
+  const auto resumed = run_accelcal({"run", "--resume", "1", "--db", db, "--json"});
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(json_of(resumed)["status"], "complete");
+  expect_exact_readings(direct, 1);
+  expect_positions_as_planned(direct, 1, 1e-3);
 }
 
 // `--duration-s inf` serves until stopped (it had meant "stop now": the conversion to clock ticks
