@@ -4,6 +4,6 @@ add_dependencies(cli_accelcal accelcal)
 
 # Faults injected between the sequencer and the instruments (tests/cli/line_proxy.py): what the
 # station stores must be what the plan asked for.
-accelcal_test(cli_station_faults SOURCES station_fault_test.cpp run_command.cpp LIBS nlohmann_json::nlohmann_json accelcal::store PkgConfig::PQXX)
+accelcal_test(cli_station_faults SOURCES station_fault_test.cpp fault_campaign_test.cpp run_command.cpp LIBS nlohmann_json::nlohmann_json accelcal::store PkgConfig::PQXX)
 target_compile_definitions(cli_station_faults PRIVATE ACCELCAL_BINARY="$<TARGET_FILE:accelcal>")
 add_dependencies(cli_station_faults accelcal)

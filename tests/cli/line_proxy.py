@@ -8,6 +8,7 @@ the whole line, and which occurrence counts (1 = the first matching line, over e
 
   --drop    DIR PATTERN N            the line is not passed on
   --cut     DIR PATTERN N            the line is not passed on and the connection is closed
+  --stall   DIR PATTERN N MS         the line is passed on after MS milliseconds
   --rewrite DIR PATTERN N TEXT       the line is replaced by TEXT: {line} stands for the line,
                                      {repeat:K:X} for X written K times, \\xNN for a raw byte
 
@@ -69,6 +70,8 @@ class Proxy:
                     return None, False
                 if r.action == "cut":
                     return None, True
+                if r.action == "stall":
+                    return ("stall", int(r.text) / 1000.0), False
                 return r.replacement(line), False
         return line, False
 
@@ -88,6 +91,9 @@ class Proxy:
                     out, cut = self.decide(direction, line.rstrip(b"\r"))
                     if cut:
                         return
+                    if isinstance(out, tuple):  # a stall: the line goes on later
+                        time.sleep(out[1])
+                        out = line
                     if out is not None:
                         dst.sendall(out + b"\n")
         except OSError:
@@ -126,11 +132,13 @@ def main():
     p.add_argument("--raw", action="store_true", help="pass bytes unchanged (no rules)")
     p.add_argument("--drop", nargs=3, action="append", default=[], metavar=("DIR", "RE", "N"))
     p.add_argument("--cut", nargs=3, action="append", default=[], metavar=("DIR", "RE", "N"))
+    p.add_argument("--stall", nargs=4, action="append", default=[],
+                   metavar=("DIR", "RE", "N", "MS"))
     p.add_argument("--rewrite", nargs=4, action="append", default=[],
                    metavar=("DIR", "RE", "N", "TEXT"))
     a = p.parse_args()
     rules = ([Rule("drop", *r) for r in a.drop] + [Rule("cut", *r) for r in a.cut] +
-             [Rule("rewrite", *r) for r in a.rewrite])
+             [Rule("rewrite", *r) for r in a.rewrite] + [Rule("stall", *r) for r in a.stall])
     listener = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
     listener.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
     listener.bind(("127.0.0.1", a.listen))
