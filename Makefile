@@ -7,7 +7,7 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 export CCACHE_BASEDIR := $(CURDIR)
 export CCACHE_NOHASHDIR := true
 
-.PHONY: all run test test-sanitizers fuzz deps configure build format clean
+.PHONY: all run test test-sanitizers test-tsan fuzz deps configure build format clean
 
 all: build
 
@@ -47,6 +47,22 @@ test-sanitizers: deps
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  scripts/with-postgresql ctest --test-dir $(SAN_DIR) --output-on-failure -j $(JOBS)
 
+# The station and store tests again, built with ThreadSanitizer: the sequencer, the simulated
+# station's server threads, leases and two stations writing one database at once. A report
+# fails the test (exit code 66).
+TSAN_DIR ?= build-tsan
+TSAN_FLAGS = -fsanitize=thread -fno-omit-frame-pointer
+TSAN_TESTS = StoreTest|StoreLocation|SimServer|SimStation|StationFaults|StationLeases|FaultCampaign|CliStation|CliDb
+test-tsan: deps
+	@cmake -S . -B $(TSAN_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACCELCAL_BUILD_BENCH=OFF \
+	  -DACCELCAL_WERROR=OFF \
+	  -DCMAKE_CXX_FLAGS="$(TSAN_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(TSAN_FLAGS)" >/dev/null
+	@cmake --build $(TSAN_DIR) -j $(JOBS) --target accelcal unit_store unit_sim_server \
+	  cli_station_faults cli_accelcal
+	@TSAN_OPTIONS=halt_on_error=1:exitcode=66:second_deadlock_stack=1 \
+	  scripts/with-postgresql ctest --test-dir $(TSAN_DIR) --output-on-failure -j $(JOBS) \
+	  -R '$(TSAN_TESTS)'
+
 # The libFuzzer targets (clang), each run FUZZ_SECONDS on a seed corpus of the project's files.
 FUZZ_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 60
@@ -63,4 +79,4 @@ format:
 	@scripts/check-format --fix
 
 clean:
-	rm -rf $(BUILD_DIR) $(SAN_DIR) $(FUZZ_DIR)
+	rm -rf $(BUILD_DIR) $(SAN_DIR) $(TSAN_DIR) $(FUZZ_DIR)

@@ -44,7 +44,7 @@ accelcal_module(stats
 accelcal_module(io
   SOURCES io/csv.cpp io/tumble_data.cpp
   PUBLIC_DEPS accelcal::core
-  PRIVATE_DEPS accelcal::stats)
+  PRIVATE_DEPS accelcal::stats fmt::fmt)
 
 # calibration: the tumble test's measurement model from the instruments' specifications.
 accelcal_module(calibration

@@ -45,13 +45,14 @@ struct BudgetArgs {
   std::optional<std::uint64_t> mc;
   std::uint64_t seed = 1;
   bool json = false;
+  std::string encoding;
 };
 
 int run_budget(const BudgetArgs& a) {
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
   const calibration::Plan plan = calibration::read_plan(a.plan, catalogue);
   std::optional<io::TumbleData> data;
-  if (!a.data.empty()) data = io::read_tumble_csv_file(a.data);
+  if (!a.data.empty()) data = io::read_tumble_csv_file(a.data, a.encoding);
   if (!a.db.empty()) data = tumble_data_of_run(store::Store(a.db, store::Access::existing), *a.run);
   BudgetReport report = evaluate_budget(plan, data ? &*data : nullptr);
   if (a.mc) {
@@ -93,6 +94,9 @@ void add_budget_command(CLI::App& app, Action& action) {
       ->check(CLI::Range(std::uint64_t{10000}, std::uint64_t{100'000'000}));
   cmd->add_option("--seed", args->seed, "Random seed for --mc (default 1)");
   cmd->add_flag("--json", args->json, "Write JSON (docs/json.md) instead of tables");
+  cmd->add_option(
+      "--encoding", args->encoding,
+      "The data file's character encoding if not UTF-8 (an iconv name: gbk, latin1, ...)");
   cmd->footer(
       "Example:\n"
       "  accelcal budget examples/yu-xiong-2018/plan.toml\n"

@@ -24,6 +24,7 @@ struct CurvefitArgs {
   int degree = 1;
   std::string weights;
   bool json = false;
+  std::string encoding;
 };
 
 std::vector<double> column(const io::CsvTable& t, const std::string& name, const char* option) {
@@ -40,7 +41,7 @@ std::vector<double> column(const io::CsvTable& t, const std::string& name, const
 }
 
 int run_curvefit(const CurvefitArgs& a) {
-  const io::CsvTable t = io::read_csv_file(a.file);
+  const io::CsvTable t = io::read_csv_file(a.file, a.encoding);
   if (t.rows.empty()) {
     throw Error("no data rows after the header", SourceLocation{t.file, t.header.line + 1, 1, ""});
   }
@@ -130,6 +131,9 @@ void add_curvefit_command(CLI::App& app, Action& action) {
       "--weights", args->weights,
       "Column of the standard uncertainty of each y: weighted fit, covariance from them");
   cmd->add_flag("--json", args->json, "Write JSON (docs/json.md) instead of tables");
+  cmd->add_option(
+      "--encoding", args->encoding,
+      "The data file's character encoding if not UTF-8 (an iconv name: gbk, latin1, ...)");
   cmd->footer(
       "Example:\n"
       "  accelcal curvefit tests/reference/data/nist-strd/pontius.csv --x x --y y --degree 2\n"

@@ -33,6 +33,7 @@ struct DbArgs {
   bool json = false;
   bool force = false;
   bool again = false;
+  std::string encoding;
 };
 
 Json run_json(const store::Store& db, const store::RunRecord& r) {
@@ -128,7 +129,7 @@ int db_export(const DbArgs& a) {
 // marked complete: the readings as they were, one row per sample, with their temperature when
 // the file has one. All of the file's runs are stored in one transaction, or none.
 std::vector<store::ImportedRun> runs_of_csv(const DbArgs& a, const std::string& sha256) {
-  const io::CsvTable t = io::read_csv_file(a.file);
+  const io::CsvTable t = io::read_csv_file(a.file, a.encoding);
   auto column = [&](const std::string& name) -> std::optional<std::size_t> {
     for (std::size_t i = 0; i < t.header.fields.size(); ++i) {
       if (t.header.fields[i].text == name) return i;
@@ -194,7 +195,8 @@ std::vector<store::ImportedRun> runs_of_csv(const DbArgs& a, const std::string& 
 }
 
 int db_import(const DbArgs& a) {
-  const io::TumbleData checked = io::read_tumble_csv_file(a.file);  // validates everything
+  const io::TumbleData checked =
+      io::read_tumble_csv_file(a.file, a.encoding);  // validates everything
   if (checked.form != io::TumbleForm::long_form ||
       checked.output_kind != units::OutputKind::voltage) {
     throw Error(
@@ -202,7 +204,7 @@ int db_import(const DbArgs& a) {
         "...)",
         SourceLocation{a.file, 1, 1, ""});
   }
-  const std::string sha256 = file::sha256_hex(file::read_text(a.file));
+  const std::string sha256 = file::sha256_hex(file::read_text(a.file));  // the bytes as stored
   store::Store db(a.db);
   if (!a.again) {
     for (const auto& r : db.runs()) {
@@ -281,6 +283,9 @@ void add_db_command(CLI::App& app, Action& action) {
   add_db(imp);
   imp->add_option("FILE", args->file, "Long-form tumble CSV with voltage outputs")->required();
   imp->add_flag("--again", args->again, "Import a file whose content was imported before");
+  imp->add_option(
+      "--encoding", args->encoding,
+      "The data file's character encoding if not UTF-8 (an iconv name: gbk, latin1, ...)");
   imp->footer("Example:\n  accelcal db import examples/long-form/sn1042.csv --db lab.db");
   imp->callback([args, &action] { action = [args] { return db_import(*args); }; });
   CLI::App* check = cmd->add_subcommand(

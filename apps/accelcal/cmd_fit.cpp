@@ -32,6 +32,7 @@ struct FitArgs {
   std::string db;
   std::optional<long> run;
   bool json = false;
+  std::string encoding;
 };
 
 std::vector<fit::Term> parse_terms(const std::string& text) {
@@ -73,7 +74,7 @@ int run_fit(const FitArgs& a) {
     use_plan(settings, *plan);
   }
   const io::TumbleData data =
-      a.db.empty() ? io::read_tumble_csv_file(a.file)
+      a.db.empty() ? io::read_tumble_csv_file(a.file, a.encoding)
                    : tumble_data_of_run(store::Store(a.db, store::Access::existing), *a.run);
   const FitReport report = fit_tumble_data(data, settings);
   bool all_usable = true;
@@ -178,6 +179,9 @@ void add_fit_command(CLI::App& app, Action& action) {
       "N-position terms from K1, K0, K2, K3, delta_o, Kip, Kpp (oa) and delta_p, Kio, Koo (pa), "
       "e.g. K1,K0,K2,K3,delta_o (default: the largest identifiable set)");
   cmd->add_flag("--json", args->json, "Write JSON (docs/json.md) instead of tables");
+  cmd->add_option(
+      "--encoding", args->encoding,
+      "The data file's character encoding if not UTF-8 (an iconv name: gbk, latin1, ...)");
   cmd->footer(
       "Example:\n"
       "  accelcal fit examples/yu-xiong-2018/table1.csv --resistance-ohm 500\n"

@@ -31,6 +31,7 @@ struct ReportArgs {
   std::string allan_unit = "record unit";
   bool json = false;
   bool force = false;
+  std::string encoding;
 };
 
 // The report's file may replace an older report (with --force), never what it is made from.
@@ -80,7 +81,7 @@ int run_report(const ReportArgs& a) {
                                       {"instruments", std::move(instruments)}};
   } else {
     const calibration::Plan plan = calibration::read_plan(a.plan, catalogue);
-    const io::TumbleData data = io::read_tumble_csv_file(a.data);
+    const io::TumbleData data = io::read_tumble_csv_file(a.data, a.encoding);
     evaluate_for_report(plan, catalogue, data, a.mc, a.seed, parts);
     parts.source = fmt::format("{} under the plan {}", a.data, a.plan);
     parts.identification = ReportJson{{"plan", a.plan}};
@@ -140,6 +141,9 @@ void add_report_command(CLI::App& app, Action& action) {
                   "Directory of instrument entries (default: $ACCELCAL_CATALOGUE, else the "
                   "project's catalogue/)");
   cmd->add_flag("--json", args->json, "Write the report's JSON document (docs/json.md) to stdout");
+  cmd->add_option(
+      "--encoding", args->encoding,
+      "The data file's character encoding if not UTF-8 (an iconv name: gbk, latin1, ...)");
   cmd->footer(
       "Examples:\n"
       "  accelcal report --data examples/yu-xiong-2018/table1.csv --plan "

@@ -26,6 +26,7 @@ struct TempcoArgs {
   int degree = 1;
   double reference_C = 25.0;
   bool json = false;
+  std::string encoding;
 };
 
 struct UnitCurves {
@@ -61,7 +62,7 @@ Json hysteresis_json(const std::optional<fit::Hysteresis>& h) {
 }
 
 int run_tempco(const TempcoArgs& a) {
-  const io::TumbleData data = io::read_tumble_csv_file(a.file);
+  const io::TumbleData data = io::read_tumble_csv_file(a.file, a.encoding);
   FitSettings settings;
   settings.resistance_ohm = a.resistance_ohm;
   const FitReport report = fit_tumble_data(data, settings);
@@ -166,6 +167,9 @@ void add_tempco_command(CLI::App& app, Action& action) {
       ->check(CLI::Range(1, 4));
   cmd->add_option("--reference-C", args->reference_C, "Reference temperature, degC (default 25)");
   cmd->add_flag("--json", args->json, "Write JSON instead of tables");
+  cmd->add_option(
+      "--encoding", args->encoding,
+      "The data file's character encoding if not UTF-8 (an iconv name: gbk, latin1, ...)");
   cmd->footer(
       "Example:\n"
       "  accelcal tempco examples/long-form/sn3003-temperature.csv --resistance-ohm 500 --degree "

@@ -1,5 +1,12 @@
 #include "accelcal/core/text.hpp"
 
+#include <iconv.h>
+
+#include <cctype>
+#include <cerrno>
+
+#include "accelcal/core/error.hpp"
+
 namespace accelcal::text {
 
 namespace {
@@ -79,6 +86,37 @@ bool needs_escaping(std::string_view s, bool keep_tab) {
     i += n;
   }
   return false;
+}
+
+std::string to_utf8(std::string_view bytes, const std::string& encoding, const std::string& file) {
+  std::string name;
+  for (char c : encoding) name += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (name.empty() || name == "utf-8" || name == "utf8") return std::string(bytes);
+  iconv_t cd = ::iconv_open("UTF-8", name.c_str());
+  if (cd == reinterpret_cast<iconv_t>(-1)) {
+    throw Error("unknown encoding '" + encoding +
+                    "': give a name iconv knows (iconv -l lists them), e.g. gbk, gb18030, "
+                    "latin1, windows-1252",
+                SourceLocation{file, 0, 0, ""});
+  }
+  std::string out;
+  out.resize(bytes.size() * 4 + 16);
+  char* in = const_cast<char*>(bytes.data());
+  std::size_t in_left = bytes.size();
+  char* to = out.data();
+  std::size_t out_left = out.size();
+  const std::size_t rc = ::iconv(cd, &in, &in_left, &to, &out_left);
+  const int err = errno;
+  ::iconv_close(cd);
+  if (rc == static_cast<std::size_t>(-1)) {
+    const std::size_t at = bytes.size() - in_left;
+    throw Error("the bytes at offset " + std::to_string(at) + " are not valid " + encoding +
+                    (err == EINVAL ? " (the file ends inside a character)" : "") +
+                    ": check the file's encoding",
+                SourceLocation{file, 0, 0, ""});
+  }
+  out.resize(out.size() - out_left);
+  return out;
 }
 
 }  // namespace accelcal::text

@@ -2,6 +2,12 @@
 
 #include "accelcal/core/file.hpp"
 
+#include <fmt/format.h>
+
+#include <sstream>
+
+#include "accelcal/core/text.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -132,6 +138,14 @@ CsvTable read_csv(std::istream& in, const std::string& file_name) {
       throw Error("line contains a NUL byte: this is not a text CSV file",
                   SourceLocation{file_name, line_no, 0, ""});
     }
+    // Text is UTF-8 inside the program: a file saved in another encoding (a GBK header, a
+    // Latin-1 unit name) is refused here, at its first such byte, with the way to read it.
+    if (const std::size_t bad = text::first_invalid_utf8(view); bad != std::string_view::npos) {
+      throw Error(fmt::format("byte 0x{:02x} is not UTF-8: the file is in another encoding; "
+                              "give --encoding gbk (or latin1, windows-1252, ...) to read it",
+                              static_cast<unsigned char>(view[bad])),
+                  SourceLocation{file_name, line_no, bad + 1, ""});
+    }
     CsvRow row = split_line(view, line_no, file_name);
     if (!have_header) {
       for (const auto& f : row.fields) {
@@ -159,7 +173,11 @@ CsvTable read_csv(std::istream& in, const std::string& file_name) {
   return table;
 }
 
-CsvTable read_csv_file(const std::string& path) {
+CsvTable read_csv_file(const std::string& path, const std::string& encoding) {
+  if (!encoding.empty()) {
+    std::istringstream in(text::to_utf8(file::read_text(path), encoding, path));
+    return read_csv(in, path);
+  }
   std::ifstream in = file::open_for_reading(path);
   return read_csv(in, path);
 }

@@ -2,6 +2,9 @@
 
 #include "accelcal/core/file.hpp"
 
+#include <sstream>
+#include "accelcal/core/text.hpp"
+
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -390,7 +393,11 @@ TumbleData read_tumble_csv(std::istream& in, const std::string& file_name) {
       SourceLocation{t.file, t.header.line, 1, ""});
 }
 
-TumbleData read_tumble_csv_file(const std::string& path) {
+TumbleData read_tumble_csv_file(const std::string& path, const std::string& encoding) {
+  if (!encoding.empty()) {
+    std::istringstream in(text::to_utf8(file::read_text(path), encoding, path));
+    return read_tumble_csv(in, path);
+  }
   std::ifstream in = file::open_for_reading(path);
   return read_tumble_csv(in, path);
 }

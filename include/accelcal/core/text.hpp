@@ -23,4 +23,10 @@ std::string printable(std::string_view s, bool keep_tab = false);
 /// Whether `printable(s)` would change `s`.
 bool needs_escaping(std::string_view s, bool keep_tab = false);
 
+/// `bytes` in the character encoding `encoding` (an iconv name: gbk, gb18030, latin1,
+/// windows-1252, utf-16, ...; utf-8 or an empty name leaves them as they are) as UTF-8.
+/// Throws accelcal::Error naming `file` for an encoding iconv does not know, or a byte
+/// sequence that is not valid in it (with its offset).
+std::string to_utf8(std::string_view bytes, const std::string& encoding, const std::string& file);
+
 }  // namespace accelcal::text

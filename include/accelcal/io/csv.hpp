@@ -42,7 +42,8 @@ struct CsvTable {
 /// many fields as the header. Throws accelcal::Error with the location on malformed input,
 /// including an empty file.
 CsvTable read_csv(std::istream& in, const std::string& file_name);
-CsvTable read_csv_file(const std::string& path);
+/// `encoding`: the file's character encoding (an iconv name; empty: UTF-8, which is checked).
+CsvTable read_csv_file(const std::string& path, const std::string& encoding = "");
 
 /// Parses a whole field as a finite decimal number; throws accelcal::Error naming the location
 /// and what was expected otherwise (empty, not a number, trailing characters, NaN, infinity).

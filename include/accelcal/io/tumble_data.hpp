@@ -57,6 +57,7 @@ struct TumbleData {
 /// Reads either form (told apart by the header). Throws accelcal::Error naming file, line,
 /// column and field on any malformed input.
 TumbleData read_tumble_csv(std::istream& in, const std::string& file_name);
-TumbleData read_tumble_csv_file(const std::string& path);
+/// `encoding`: the file's character encoding (an iconv name; empty: UTF-8, which is checked).
+TumbleData read_tumble_csv_file(const std::string& path, const std::string& encoding = "");
 
 }  // namespace accelcal::io
