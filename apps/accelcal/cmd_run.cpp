@@ -9,6 +9,7 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <vector>
 
 #include "accelcal/calibration/plan.hpp"
 #include "accelcal/core/error.hpp"
@@ -122,33 +123,127 @@ void print_interrupted(store::Store& db, long run_id, const store::RunRecord& ru
   }
 }
 
+// The run to drive: the stored one for --resume (leased to this process), else a new record
+// with the plan's text.
+store::RunRecord open_run(store::Store& db, const RunArgs& a) {
+  store::RunRecord run;
+  if (!a.resume) {
+    if (a.plan.empty()) throw Error("give the plan file (or --resume RUN_ID)");
+    run.plan_file = a.plan;
+    run.plan_text = file::read_text(a.plan);
+    return run;
+  }
+  const auto stored = db.run(*a.resume);
+  if (!stored) {
+    throw Error("no run " + std::to_string(*a.resume) + " to resume in " + db.path(),
+                SourceLocation{db.path(), 0, 0, "run"});
+  }
+  if (stored->status == store::RunStatus::complete) {
+    throw Error("run " + std::to_string(*a.resume) + " is complete: nothing to resume",
+                SourceLocation{db.path(), 0, 0, "run"});
+  }
+  // One process drives a run: a second resume while the first is alive is refused here.
+  db.acquire_lease("run:" + std::to_string(stored->id), stored->id);
+  return *stored;
+}
+
+// The station's instruments, connected: the DMM and the head, and the level, thermometer and
+// chamber when the station has them, each on a link of its own. Every fault a link rides
+// through is kept with the run as an event.
+class StationLinks {
+ public:
+  StationLinks(const station::StationFile& st, int samples, store::Store& db, long run_id)
+      : db_(db), run_id_(run_id) {
+    dmm_client_ = client(st.dmm_link, "DMM", station::dmm_reply_bytes(samples));
+    head_client_ = client(st.head_link, "positioner");
+    dmm_.emplace(*dmm_client_);
+    head_.emplace(*head_client_, st.head);
+    if (st.level) {
+      level_client_ = client(st.level->link, "level");
+      level_.emplace(instruments::QueriedValue(*level_client_, st.level->tilt));
+      env.level = &*level_;
+    }
+    if (st.thermometer) {
+      thermometer_client_ = client(st.thermometer->link, "thermometer");
+      thermometer_.emplace(instruments::QueriedValue(*thermometer_client_, st.thermometer->tilt));
+      env.thermometer = &*thermometer_;
+    }
+    if (st.chamber) {
+      chamber_client_ = client(st.chamber->link, "chamber");
+      chamber_.emplace(*chamber_client_, st.chamber->set_command,
+                       instruments::QueriedValue(*chamber_client_, st.chamber->temperature));
+      env.chamber = &*chamber_;
+    }
+  }
+
+  instruments::ScpiDmm& dmm() { return *dmm_; }
+  instruments::AsciiPositioner& head() { return *head_; }
+  station::Environment env;
+
+ private:
+  std::unique_ptr<instruments::ScpiClient> client(
+      const station::LinkSpec& spec, const std::string& name,
+      std::size_t max_reply = instruments::kMaxReplyBytes) {
+    links_.push_back(station::open_link(spec, max_reply));
+    auto c = std::make_unique<instruments::ScpiClient>(*links_.back(), name, spec.link);
+    instruments::ScpiClient& ref = *c;
+    c->on_retry([this, &ref](const instruments::InstrumentError& e) {
+      db_.add_event(
+          run_id_, "retry",
+          ref.name() + ": " + e.what() + "; the link is reopened and the command repeated");
+    });
+    return c;
+  }
+
+  store::Store& db_;
+  long run_id_;
+  std::vector<std::unique_ptr<instruments::Transport>> links_;  // outlive their clients
+  std::unique_ptr<instruments::ScpiClient> dmm_client_, head_client_, level_client_,
+      thermometer_client_, chamber_client_;
+  std::optional<instruments::ScpiDmm> dmm_;
+  std::optional<instruments::AsciiPositioner> head_;
+  std::optional<instruments::Level> level_;
+  std::optional<instruments::Thermometer> thermometer_;
+  std::optional<instruments::Chamber> chamber_;
+};
+
+// Connects the station and runs the sequence, with progress on a terminal and the leases'
+// heartbeat.
+station::RunOutcome drive(store::Store& db, long run_id, const station::Sequence& sequence,
+                          const station::StationFile& st) {
+  StationLinks links(st, sequence.samples, db, run_id);
+  const auto id = links.dmm().identify();
+  db.record_instrument(
+      run_id, "dmm", fmt::format("{},{},{},{}", id.manufacturer, id.model, id.serial, id.firmware));
+  db.add_event(run_id, "instrument",
+               fmt::format("DMM {} {} serial {} firmware {}", id.manufacturer, id.model, id.serial,
+                           id.firmware));
+  station::SequencerHooks hooks;
+  hooks.stop = &g_stop;
+  hooks.heartbeat = [&db] { db.renew_leases(); };
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  if (terminal) {
+    hooks.progress = [](const station::Progress& p) {
+      std::cerr << fmt::format("\r  step {}/{}  run {}  {:g} deg  elapsed {}  ETA {}   ", p.done,
+                               p.total, p.repeat, p.angle_deg, clock_text(p.elapsed_s),
+                               clock_text(p.eta_s))
+                << std::flush;
+    };
+  }
+  station::RunOutcome outcome =
+      station::run_sequence(db, run_id, links.dmm(), links.head(), sequence, st, hooks, links.env);
+  if (terminal) std::cerr << '\n';
+  return outcome;
+}
+
 int run_plan(const RunArgs& a) {
   store::Store db(a.db, a.resume ? store::Access::existing : store::Access::create);
   if (db.read_only()) {
     throw Error("the database is read-only: a run writes every reading to it",
                 SourceLocation{db.path(), 0, 0, ""});
   }
-  long run_id = 0;
-  store::RunRecord run;
-  if (a.resume) {
-    const auto stored = db.run(*a.resume);
-    if (!stored) {
-      throw Error("no run " + std::to_string(*a.resume) + " to resume in " + db.path(),
-                  SourceLocation{db.path(), 0, 0, "run"});
-    }
-    if (stored->status == store::RunStatus::complete) {
-      throw Error("run " + std::to_string(*a.resume) + " is complete: nothing to resume",
-                  SourceLocation{db.path(), 0, 0, "run"});
-    }
-    run = *stored;
-    run_id = run.id;
-    // One process drives a run: a second resume while the first is alive is refused here.
-    db.acquire_lease("run:" + std::to_string(run_id), run_id);
-  } else {
-    if (a.plan.empty()) throw Error("give the plan file (or --resume RUN_ID)");
-    run.plan_file = a.plan;
-    run.plan_text = file::read_text(a.plan);
-  }
+  store::RunRecord run = open_run(db, a);
+  long run_id = run.id;
   // The plan is always the one the run started with; the station file may be given anew on a
   // resume (an instrument's address may have changed), else the stored one is used.
   const station::Sequence sequence = station::parse_sequence(run.plan_text, run.plan_file);
@@ -178,75 +273,7 @@ int run_plan(const RunArgs& a) {
   std::signal(SIGTERM, on_interrupt);
   station::RunOutcome outcome;
   try {
-    auto dmm_link = station::open_link(st.dmm_link, station::dmm_reply_bytes(sequence.samples));
-    auto head_link = station::open_link(st.head_link);
-    instruments::ScpiClient dmm_client(*dmm_link, "DMM", st.dmm_link.link);
-    instruments::ScpiClient head_client(*head_link, "positioner", st.head_link.link);
-    // Faults the links ride through are kept with the run, as events.
-    const auto log_retries = [&db, run_id](instruments::ScpiClient& client) {
-      client.on_retry([&db, run_id, &client](const instruments::InstrumentError& e) {
-        db.add_event(
-            run_id, "retry",
-            client.name() + ": " + e.what() + "; the link is reopened and the command repeated");
-      });
-    };
-    log_retries(dmm_client);
-    log_retries(head_client);
-    instruments::ScpiDmm dmm(dmm_client);
-    instruments::AsciiPositioner head(head_client, st.head);
-    const auto id = dmm.identify();
-    db.record_instrument(
-        run_id, "dmm",
-        fmt::format("{},{},{},{}", id.manufacturer, id.model, id.serial, id.firmware));
-    db.add_event(run_id, "instrument",
-                 fmt::format("DMM {} {} serial {} firmware {}", id.manufacturer, id.model,
-                             id.serial, id.firmware));
-    // The level and the chamber, when the station has them, each on a link of its own.
-    std::unique_ptr<instruments::Transport> level_link, chamber_link, thermometer_link;
-    std::unique_ptr<instruments::ScpiClient> level_client, chamber_client, thermometer_client;
-    std::optional<instruments::Level> level;
-    std::optional<instruments::Thermometer> thermometer;
-    std::optional<instruments::Chamber> chamber;
-    station::Environment env;
-    if (st.level) {
-      level_link = station::open_link(st.level->link);
-      level_client =
-          std::make_unique<instruments::ScpiClient>(*level_link, "level", st.level->link.link);
-      log_retries(*level_client);
-      level.emplace(instruments::QueriedValue(*level_client, st.level->tilt));
-      env.level = &*level;
-    }
-    if (st.thermometer) {
-      thermometer_link = station::open_link(st.thermometer->link);
-      thermometer_client = std::make_unique<instruments::ScpiClient>(
-          *thermometer_link, "thermometer", st.thermometer->link.link);
-      log_retries(*thermometer_client);
-      thermometer.emplace(instruments::QueriedValue(*thermometer_client, st.thermometer->tilt));
-      env.thermometer = &*thermometer;
-    }
-    if (st.chamber) {
-      chamber_link = station::open_link(st.chamber->link);
-      chamber_client = std::make_unique<instruments::ScpiClient>(*chamber_link, "chamber",
-                                                                 st.chamber->link.link);
-      log_retries(*chamber_client);
-      chamber.emplace(*chamber_client, st.chamber->set_command,
-                      instruments::QueriedValue(*chamber_client, st.chamber->temperature));
-      env.chamber = &*chamber;
-    }
-    station::SequencerHooks hooks;
-    hooks.stop = &g_stop;
-    hooks.heartbeat = [&db] { db.renew_leases(); };
-    const bool terminal = ::isatty(STDERR_FILENO) != 0;
-    if (terminal) {
-      hooks.progress = [](const station::Progress& p) {
-        std::cerr << fmt::format("\r  step {}/{}  run {}  {:g} deg  elapsed {}  ETA {}   ", p.done,
-                                 p.total, p.repeat, p.angle_deg, clock_text(p.elapsed_s),
-                                 clock_text(p.eta_s))
-                  << std::flush;
-      };
-    }
-    outcome = station::run_sequence(db, run_id, dmm, head, sequence, st, hooks, env);
-    if (terminal) std::cerr << '\n';
+    outcome = drive(db, run_id, sequence, st);
   } catch (const Error& e) {
     // A link that could not be opened at all (nothing was measured this time), or the database
     // lost before the sequencer's own handling (a server that went away; the store's errors
