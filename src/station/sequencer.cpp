@@ -152,6 +152,39 @@ std::optional<Measured> measure_step(instruments::Voltmeter& dmm, instruments::P
   }
 }
 
+// The unit's temperature now: the thermometer's, else the chamber's air, else none.
+std::optional<double> temperature_now(const Environment& env) {
+  if (env.thermometer != nullptr) return env.thermometer->temperature_C();
+  if (env.chamber != nullptr) return env.chamber->temperature_C();
+  return std::nullopt;
+}
+
+// A step's samples as stored, with what was verified of them.
+std::vector<store::Reading> readings_of(const Step& s, const Sequence& sequence, const Measured& m,
+                                        std::optional<double> temperature) {
+  const std::string now = store::utc_now();
+  std::vector<store::Reading> readings;
+  for (std::size_t i = 0; i < m.values.size(); ++i) {
+    readings.push_back({s.index, s.repeat, s.angle_deg, s.direction, sequence.mounting,
+                        static_cast<long>(i), m.values[i], m.head_deg, temperature, now,
+                        m.dmm.range_V, m.dmm.nplc});
+  }
+  return readings;
+}
+
+Progress progress(const RunOutcome& out, const Step& s, long done_at_start,
+                  Clock::time_point start) {
+  Progress p;
+  p.done = out.steps_done;
+  p.total = out.steps_total;
+  p.repeat = s.repeat;
+  p.angle_deg = s.angle_deg;
+  p.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
+  const double per_step = p.elapsed_s / static_cast<double>(out.steps_done - done_at_start);
+  p.eta_s = per_step * static_cast<double>(out.steps_total - out.steps_done);
+  return p;
+}
+
 }  // namespace
 
 RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& dmm,
@@ -213,33 +246,10 @@ RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& d
       const std::optional<Measured> m =
           measure_step(dmm, head, station, s, sequence.settle_s, db, run_id, hooks);
       if (!m) return interrupted("interrupted", "stopped by the operator");
-      std::optional<double> temperature;
-      if (env.thermometer != nullptr) {
-        temperature = env.thermometer->temperature_C();
-      } else if (env.chamber != nullptr) {
-        temperature = env.chamber->temperature_C();
-      }
-      const std::string now = store::utc_now();
-      std::vector<store::Reading> readings;
-      for (std::size_t i = 0; i < m->values.size(); ++i) {
-        readings.push_back({s.index, s.repeat, s.angle_deg, s.direction, sequence.mounting,
-                            static_cast<long>(i), m->values[i], m->head_deg, temperature, now,
-                            m->dmm.range_V, m->dmm.nplc});
-      }
-      db.add_readings(run_id, readings);
+      db.add_readings(run_id, readings_of(s, sequence, *m, temperature_now(env)));
       out.steps_done = s.index + 1;
       if (hooks.heartbeat) hooks.heartbeat();
-      if (hooks.progress) {
-        Progress p;
-        p.done = out.steps_done;
-        p.total = out.steps_total;
-        p.repeat = s.repeat;
-        p.angle_deg = s.angle_deg;
-        p.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
-        const double per_step = p.elapsed_s / static_cast<double>(out.steps_done - done);
-        p.eta_s = per_step * static_cast<double>(out.steps_total - out.steps_done);
-        hooks.progress(p);
-      }
+      if (hooks.progress) hooks.progress(progress(out, s, done, start));
     }
   } catch (const instruments::InstrumentError& e) {
     return interrupted("fault", e.what());
