@@ -11,8 +11,8 @@ namespace accelcal::text {
 
 namespace {
 
-// The length of the well-formed UTF-8 sequence at s[i], or 0 if there is none (RFC 3629 §4,
-// the table of well-formed byte sequences).
+// The length of the well-formed UTF-8 sequence at s[i], or 0 if there is none ([RFC3629]
+// §4, the table of well-formed byte sequences).
 std::size_t sequence_length(std::string_view s, std::size_t i) {
   const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
   const unsigned char b0 = byte(i);

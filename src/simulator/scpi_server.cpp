@@ -71,7 +71,7 @@ std::pair<std::string, std::string> split(const std::string& line) {
 }  // namespace
 
 void DmmEmulator::push_error(std::string error) {
-  // A 34401A keeps 20 errors; past that the last is replaced by -350 (SCPI-1999 Vol. 2 §21.8).
+  // A 34401A keeps 20 errors; past that the last is replaced by -350 ([SCPI1999] Vol. 2 §21.8).
   if (errors_.size() < kErrorQueueLength) {
     errors_.push_back(std::move(error));
   } else {

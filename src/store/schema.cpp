@@ -143,7 +143,7 @@ std::string database_message(const std::string& what, bool disk_full) {
 
 namespace {
 
-// FNV-1a, 64 bits (Fowler, Noll, Vo): any change of the hashed bytes changes it but with
+// FNV-1a, 64 bits ([FNV1a]): any change of the hashed bytes changes it but with
 // probability 2^-64, which is all a check for damage needs; it is no defence against someone
 // who means to change a reading.
 struct Fnv1a {

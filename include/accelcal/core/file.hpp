@@ -17,7 +17,7 @@ std::ifstream open_for_reading(const std::string& path);
 /// The whole content of `path` (the same checks).
 std::string read_text(const std::string& path);
 
-/// The SHA-256 of `data` (FIPS 180-4), as 64 lower-case hexadecimal digits: what identifies a
+/// The SHA-256 of `data` ([FIPS180]), as 64 lower-case hexadecimal digits: what identifies a
 /// file's content (an imported data file, say).
 std::string sha256_hex(std::string_view data);
 
