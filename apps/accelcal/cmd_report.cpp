@@ -72,13 +72,19 @@ int run_report(const ReportArgs& a) {
     ReportJson instruments = ReportJson::array();
     for (const auto& [role, identity] : db.instruments(*a.run))
       instruments.push_back(ReportJson{{"role", role}, {"identity", identity}});
+    // What the run rode through: link faults retried, moves commanded again.
+    ReportJson faults{{"retry", 0}, {"position", 0}};
+    for (const auto& e : db.events(*a.run)) {
+      if (faults.contains(e.kind)) faults[e.kind] = faults[e.kind].get<int>() + 1;
+    }
     parts.identification = ReportJson{{"station", run->station},
                                       {"plan", run->plan_file},
                                       {"run_id", run->id},
                                       {"status", store::to_string(run->status)},
                                       {"started_utc", run->started_utc},
                                       {"ended_utc", run->ended_utc},
-                                      {"instruments", std::move(instruments)}};
+                                      {"instruments", std::move(instruments)},
+                                      {"faults_ridden_through", std::move(faults)}};
   } else {
     const calibration::Plan plan = calibration::read_plan(a.plan, catalogue);
     const io::TumbleData data = io::read_tumble_csv_file(a.data, a.encoding);

@@ -162,6 +162,13 @@ std::string identification(const Json& doc, const Json* budget) {
       add(text(i, "role"), text(i, "name"), text(i, "use", ""));
   }
   if (!instruments.empty()) o += row({"Instruments", "<ul>" + instruments + "</ul>"});
+  if (id.contains("faults_ridden_through")) {
+    const Json& f = id["faults_ridden_through"];
+    o += row({"Faults ridden through",
+              esc(fmt::format("{} link fault(s) retried, {} move(s) commanded again (the run's "
+                              "events)",
+                              f.value("retry", 0), f.value("position", 0)))});
+  }
   o += "</table>\n</section>\n";
   return o;
 }

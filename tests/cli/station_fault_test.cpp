@@ -98,6 +98,12 @@ TEST(StationFaults, LostMoveIsCommandedAgain) {
   const auto retries = events_of(db, 1, "retry");
   ASSERT_FALSE(retries.empty());
   EXPECT_THAT(retries[0], HasSubstr("positioner: tcp 127.0.0.1"));
+  // The report counts what the run rode through.
+  const auto report = run_accelcal({"report", "1", "--db", db, "--json"});
+  ASSERT_EQ(report.status, 0) << report.err;
+  const auto faults = json_of(report)["identification"]["faults_ridden_through"];
+  EXPECT_EQ(faults["position"], 1);
+  EXPECT_EQ(faults["retry"], static_cast<int>(retries.size()));
 }
 
 // A head that keeps going elsewhere (every MOVE 180 rewritten to 90): after move_retries
