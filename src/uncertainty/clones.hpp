@@ -1,10 +1,12 @@
 // Function multiversioning for the Monte Carlo kernels: GCC compiles a function marked
 // ACCELCAL_CLONES for several instruction sets and picks one at load time. The clones run the
 // same operations in the same order (no contraction into FMA: ISO C++ mode), so results do not
-// depend on the clone picked.
+// depend on the clone picked. Not under ThreadSanitizer: the clones' resolver runs while the
+// program is loaded, before the sanitizer's runtime is up, and its instrumented code crashes.
 #pragma once
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
+    !defined(__SANITIZE_THREAD__)
 #define ACCELCAL_CLONES __attribute__((target_clones("default", "avx2", "arch=x86-64-v4")))
 #else
 #define ACCELCAL_CLONES
