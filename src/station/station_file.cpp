@@ -253,7 +253,9 @@ StationFile parse_station_file(const std::string& text, const std::string& file)
     s.settle_timeout_s = rd.positive(p, "settle_timeout_s", "positioner");
   if (p.contains("poll_interval_s"))
     s.poll_interval_s = rd.positive(p, "poll_interval_s", "positioner");
-  s.position_tolerance_deg = 10.0 * std::pow(10.0, -s.head.angle_decimals);
+  // Ten counts of the last commanded decimal, never coarser than 0.01 deg (a head commanded in
+  // whole degrees is still meant to be at the plan's angle).
+  s.position_tolerance_deg = std::min(10.0 * std::pow(10.0, -s.head.angle_decimals), 0.01);
   if (p.contains("position_tolerance_deg")) {
     s.position_tolerance_deg = rd.positive(p, "position_tolerance_deg", "positioner");
     if (s.position_tolerance_deg >= 1.0) {

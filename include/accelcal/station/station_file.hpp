@@ -46,7 +46,8 @@ struct StationFile {
   double settle_timeout_s = 120.0;  ///< longest wait for the head to report settled
   double poll_interval_s = 0.05;
   /// Largest difference between the head's reported angle and the planned one (deg, modulo a
-  /// turn); default ten counts of the last commanded decimal (0.001 deg with 4 decimals).
+  /// turn); default ten counts of the last commanded decimal (0.001 deg with 4 decimals), at
+  /// most 0.01 deg.
   double position_tolerance_deg = 1e-3;
   int move_retries = 2;            ///< re-commanded moves before a position mismatch stops the run
   std::optional<LevelSpec> level;  ///< read at the start of each run, when given
