@@ -80,6 +80,7 @@ accelcal_module(report
 
 accelcal_module(station
   SOURCES station/station_file.cpp station/sequence.cpp station/sequencer.cpp
+          station/station_links.cpp
   PUBLIC_DEPS accelcal::instruments accelcal::simulator accelcal::store accelcal::model
   PRIVATE_DEPS tomlplusplus::tomlplusplus fmt::fmt)
 target_include_directories(accelcal_station PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)

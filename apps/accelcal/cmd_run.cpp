@@ -19,6 +19,7 @@
 #include "accelcal/instruments/voltmeter.hpp"
 #include "accelcal/station/sequencer.hpp"
 #include "accelcal/station/station_file.hpp"
+#include "accelcal/station/station_links.hpp"
 #include "accelcal/store/store.hpp"
 #include "budget_report.hpp"
 #include "commands.hpp"
@@ -147,71 +148,17 @@ store::RunRecord open_run(store::Store& db, const RunArgs& a) {
   return *stored;
 }
 
-// The station's instruments, connected: the DMM and the head, and the level, thermometer and
-// chamber when the station has them, each on a link of its own. Every fault a link rides
-// through is kept with the run as an event.
-class StationLinks {
- public:
-  StationLinks(const station::StationFile& st, int samples, store::Store& db, long run_id)
-      : db_(db), run_id_(run_id) {
-    dmm_client_ = client(st.dmm_link, "DMM", station::dmm_reply_bytes(samples));
-    head_client_ = client(st.head_link, "positioner");
-    dmm_.emplace(*dmm_client_);
-    head_.emplace(*head_client_, st.head);
-    if (st.level) {
-      level_client_ = client(st.level->link, "level");
-      level_.emplace(instruments::QueriedValue(*level_client_, st.level->tilt));
-      env.level = &*level_;
-    }
-    if (st.thermometer) {
-      thermometer_client_ = client(st.thermometer->link, "thermometer");
-      thermometer_.emplace(instruments::QueriedValue(*thermometer_client_, st.thermometer->tilt));
-      env.thermometer = &*thermometer_;
-    }
-    if (st.chamber) {
-      chamber_client_ = client(st.chamber->link, "chamber");
-      chamber_.emplace(*chamber_client_, st.chamber->set_command,
-                       instruments::QueriedValue(*chamber_client_, st.chamber->temperature));
-      env.chamber = &*chamber_;
-    }
-  }
-
-  instruments::ScpiDmm& dmm() { return *dmm_; }
-  instruments::AsciiPositioner& head() { return *head_; }
-  station::Environment env;
-
- private:
-  std::unique_ptr<instruments::ScpiClient> client(
-      const station::LinkSpec& spec, const std::string& name,
-      std::size_t max_reply = instruments::kMaxReplyBytes) {
-    links_.push_back(station::open_link(spec, max_reply));
-    auto c = std::make_unique<instruments::ScpiClient>(*links_.back(), name, spec.link);
-    instruments::ScpiClient& ref = *c;
-    c->on_retry([this, &ref](const instruments::InstrumentError& e) {
-      db_.add_event(
-          run_id_, "retry",
-          ref.name() + ": " + e.what() + "; the link is reopened and the command repeated");
-    });
-    return c;
-  }
-
-  store::Store& db_;
-  long run_id_;
-  std::vector<std::unique_ptr<instruments::Transport>> links_;  // outlive their clients
-  std::unique_ptr<instruments::ScpiClient> dmm_client_, head_client_, level_client_,
-      thermometer_client_, chamber_client_;
-  std::optional<instruments::ScpiDmm> dmm_;
-  std::optional<instruments::AsciiPositioner> head_;
-  std::optional<instruments::Level> level_;
-  std::optional<instruments::Thermometer> thermometer_;
-  std::optional<instruments::Chamber> chamber_;
-};
-
 // Connects the station and runs the sequence, with progress on a terminal and the leases'
 // heartbeat.
 station::RunOutcome drive(store::Store& db, long run_id, const station::Sequence& sequence,
                           const station::StationFile& st) {
-  StationLinks links(st, sequence.samples, db, run_id);
+  // Faults the links ride through are kept with the run, as events.
+  station::StationLinks links(
+      st, sequence.samples,
+      [&db, run_id](const std::string& client, const instruments::InstrumentError& e) {
+        db.add_event(run_id, "retry",
+                     client + ": " + e.what() + "; the link is reopened and the command repeated");
+      });
   const auto id = links.dmm().identify();
   db.record_instrument(
       run_id, "dmm", fmt::format("{},{},{},{}", id.manufacturer, id.model, id.serial, id.firmware));
@@ -230,8 +177,8 @@ station::RunOutcome drive(store::Store& db, long run_id, const station::Sequence
                 << std::flush;
     };
   }
-  station::RunOutcome outcome =
-      station::run_sequence(db, run_id, links.dmm(), links.head(), sequence, st, hooks, links.env);
+  station::RunOutcome outcome = station::run_sequence(db, run_id, links.dmm(), links.head(),
+                                                      sequence, st, hooks, links.environment());
   if (terminal) std::cerr << '\n';
   return outcome;
 }
