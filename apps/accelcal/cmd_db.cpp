@@ -7,6 +7,7 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <tuple>
 #include <vector>
 
@@ -128,8 +129,10 @@ int db_export(const DbArgs& a) {
 // A long-form CSV becomes one database run per unit of the file (its runs the run's repeats),
 // marked complete: the readings as they were, one row per sample, with their temperature when
 // the file has one. All of the file's runs are stored in one transaction, or none.
-std::vector<store::ImportedRun> runs_of_csv(const DbArgs& a, const std::string& sha256) {
-  const io::CsvTable t = io::read_csv_file(a.file, a.encoding);
+std::vector<store::ImportedRun> runs_of_csv(const DbArgs& a, const std::string& text,
+                                            const std::string& sha256) {
+  std::istringstream in(text);
+  const io::CsvTable t = io::read_csv(in, a.file);
   auto column = [&](const std::string& name) -> std::optional<std::size_t> {
     for (std::size_t i = 0; i < t.header.fields.size(); ++i) {
       if (t.header.fields[i].text == name) return i;
@@ -195,8 +198,12 @@ std::vector<store::ImportedRun> runs_of_csv(const DbArgs& a, const std::string& 
 }
 
 int db_import(const DbArgs& a) {
-  const io::TumbleData checked =
-      io::read_tumble_csv_file(a.file, a.encoding);  // validates everything
+  // The file is read once: its bytes as stored identify it, their UTF-8 text is parsed.
+  const std::string bytes = file::read_text(a.file);
+  const std::string sha256 = file::sha256_hex(bytes);
+  const std::string text = accelcal::text::to_utf8(bytes, a.encoding, a.file);
+  std::istringstream in(text);
+  const io::TumbleData checked = io::read_tumble_csv(in, a.file);  // validates everything
   if (checked.form != io::TumbleForm::long_form ||
       checked.output_kind != units::OutputKind::voltage) {
     throw Error(
@@ -204,7 +211,6 @@ int db_import(const DbArgs& a) {
         "...)",
         SourceLocation{a.file, 1, 1, ""});
   }
-  const std::string sha256 = file::sha256_hex(file::read_text(a.file));  // the bytes as stored
   store::Store db(a.db);
   if (!a.again) {
     for (const auto& r : db.runs()) {
@@ -216,7 +222,7 @@ int db_import(const DbArgs& a) {
       }
     }
   }
-  const std::vector<long> ids = db.import_runs(runs_of_csv(a, sha256));
+  const std::vector<long> ids = db.import_runs(runs_of_csv(a, text, sha256));
   std::cout << fmt::format("imported {} run(s) from {} into {}:", ids.size(), a.file, db.path());
   for (long id : ids) std::cout << ' ' << id;
   std::cout << '\n';
