@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <ctime>
 #include <limits>
+#include <optional>
 #include <random>
 
 #include "accelcal/core/error.hpp"
@@ -53,6 +54,25 @@ std::string percent_decoded(const std::string& s) {
   return out;
 }
 
+// Where the password of user:password@host lies in a URL: from the authority's first ':' to an
+// '@' (the last before the query, as a user with an unencoded '@' in the password meant it, or
+// the first, as libpq reads it). Nothing when the URL has no password there.
+struct PasswordSpan {
+  std::size_t colon, first_at, last_at;
+};
+
+std::optional<PasswordSpan> password_span(const std::string& url) {
+  const std::size_t start = url.find("://") + 3;
+  const std::size_t query = url.find('?', start);
+  const std::size_t last = url.rfind('@', query == std::string::npos ? std::string::npos : query);
+  const std::size_t first = url.find('@', start);
+  const std::size_t colon = url.find(':', start);
+  if (last == std::string::npos || last <= start || colon == std::string::npos || colon >= first) {
+    return std::nullopt;
+  }
+  return PasswordSpan{colon, first, last};
+}
+
 }  // namespace
 
 std::vector<std::string> url_secrets(const std::string& url) {
@@ -73,18 +93,12 @@ std::vector<std::string> url_secrets(const std::string& url) {
       }
     }
   };
-  // user:password@host: the password runs from the first ':' of the authority to its last '@'
-  // as the user meant it (an unencoded '@' in a password), to its first as libpq reads it;
-  // both, and what lies between (which libpq then takes for the host), are secrets.
-  const std::size_t start = url.find("://") + 3;
-  const std::size_t query = url.find('?', start);
-  const std::size_t last = url.rfind('@', query == std::string::npos ? std::string::npos : query);
-  const std::size_t first = url.find('@', start);
-  const std::size_t colon = url.find(':', start);
-  if (last != std::string::npos && last > start && colon != std::string::npos && colon < first) {
-    add(url.substr(colon + 1, last - colon - 1));
-    add(url.substr(colon + 1, first - colon - 1));
-    if (first < last) add(url.substr(first + 1, last - first - 1));
+  // Up to the last '@' as the user meant it, to the first as libpq reads it; both, and what
+  // lies between (which libpq then takes for the host), are secrets.
+  if (const auto p = password_span(url)) {
+    add(url.substr(p->colon + 1, p->last_at - p->colon - 1));
+    add(url.substr(p->colon + 1, p->first_at - p->colon - 1));
+    if (p->first_at < p->last_at) add(url.substr(p->first_at + 1, p->last_at - p->first_at - 1));
   }
   // Every password= parameter (there may be more than one).
   for (std::size_t p = url.find("password="); p != std::string::npos;
@@ -110,14 +124,8 @@ std::string without_secrets(std::string text, const std::vector<std::string>& se
 std::string redacted_location(const std::string& location) {
   if (!is_postgresql_url(location)) return location;
   std::string out = location;
-  // user:password@host becomes user@host (up to the authority's last '@', see url_secrets).
-  const std::size_t start = out.find("://") + 3;
-  const std::size_t query = out.find('?', start);
-  const std::size_t at = out.rfind('@', query == std::string::npos ? std::string::npos : query);
-  if (at != std::string::npos && at > start) {
-    const std::size_t colon = out.find(':', start);
-    if (colon != std::string::npos && colon < at) out.erase(colon, at - colon);
-  }
+  // user:password@host becomes user@host.
+  if (const auto p = password_span(location)) out.erase(p->colon, p->last_at - p->colon);
   return without_secrets(out, url_secrets(location));
 }
 
