@@ -183,13 +183,14 @@ TEST(FaultCampaign, EveryReadingAsPlannedThroughTwentyFaults) {
   }
   EXPECT_EQ(fired, proxy_faults);
   expect_exact_readings(direct, 1);
-  expect_positions_as_planned(direct, 1, 1e-3);
+  expect_positions_as_planned(direct, 1, kStationTolerance_deg);
   expect_dmm_as_planned(direct, 1, 1.0, 1.0);
   const auto shown = json_of(run_accelcal({"db", "show", "1", "--db", direct, "--json"}));
   const auto& fits = shown["fit"]["fits"];
   ASSERT_EQ(fits.size(), 8u);
   for (const auto& f : fits) {
     const double u = f["std_uncertainty"]["k1_mA_per_g"].get<double>();
+    // The truth: k1_mA_per_g of examples/station/simulated-001.toml; U = 2u (k = 2).
     EXPECT_NEAR(f["k1_mA_per_g"].get<double>(), 0.199835, 2.0 * u) << "run " << f["run"];
   }
 }

@@ -152,6 +152,10 @@ struct LineProxy {
   }
 };
 
+// The position tolerance of the example station files: position_tolerance_deg's default for
+// the default angle_decimals = 4 (docs/station-file.md), what the station verified against.
+inline constexpr double kStationTolerance_deg = 1e-3;
+
 // Every stored reading of the run was taken with the head at its planned angle: the head's
 // own reading, stored with it, lies within `tolerance_deg` of the plan's (modulo a turn).
 inline void expect_positions_as_planned(const std::string& db, long run_id, double tolerance_deg) {

@@ -90,7 +90,7 @@ TEST(StationFaults, LostMoveIsCommandedAgain) {
   EXPECT_EQ(json_of(r)["status"], "complete");
   EXPECT_THAT(read_file(proxy_log), HasSubstr("cut up 'MOVE 180"));
   expect_exact_readings(db, 1);
-  expect_positions_as_planned(db, 1, 1e-3);
+  expect_positions_as_planned(db, 1, kStationTolerance_deg);
   const auto moves = events_of(db, 1, "position");
   ASSERT_EQ(moves.size(), 1u);
   EXPECT_THAT(moves[0], HasSubstr("the head reports 90 deg for the planned 180 deg"));
@@ -113,7 +113,7 @@ TEST(StationFaults, PersistentMismatchInterrupts) {
   const auto [db, proxy_log, r] = run_behind_proxy(
       "mismatch", Link::head, {"--rewrite", "up", "MOVE 180(\\.0*)?", "1+", "MOVE 90"});
   expect_interrupted(r, "the head reports 90 deg for the planned 180 deg", 20);  // 0, 90 deg
-  expect_positions_as_planned(db, 1, 1e-3);
+  expect_positions_as_planned(db, 1, kStationTolerance_deg);
   EXPECT_EQ(events_of(db, 1, "position").size(), 2u);  // move_retries = 2 by default
 }
 
@@ -128,9 +128,16 @@ TEST(StationFaults, HugeRepliesAreGarbledNotACrash) {
                         "down", "POS .*", "6", "POS {repeat:30000:2}"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(json_of(r)["status"], "complete");
-  EXPECT_EQ(read_file(proxy_log).find("line_proxy: rewrite") != std::string::npos, true);
+  // Both long replies were sent: each rule logs the line it replaced, once, when it fires.
+  const std::string fired = read_file(proxy_log);
+  int rewrites = 0;
+  for (auto at = fired.find("line_proxy: rewrite down 'POS "); at != std::string::npos;
+       at = fired.find("line_proxy: rewrite down 'POS ", at + 1)) {
+    ++rewrites;
+  }
+  EXPECT_EQ(rewrites, 2);
   expect_exact_readings(db, 1);
-  expect_positions_as_planned(db, 1, 1e-3);
+  expect_positions_as_planned(db, 1, kStationTolerance_deg);
 }
 
 // A DMM whose *IDN? reply carries an ESC sequence and a byte that is not UTF-8: before, the run
@@ -193,7 +200,7 @@ TEST(StationFaults, ServerRestartsAreRiddenThrough) {
   const auto shown = json_of(run_accelcal({"db", "show", "1", "--db", db, "--json"}));
   ASSERT_EQ(shown["status"], "complete");
   expect_exact_readings(db, 1);
-  expect_positions_as_planned(db, 1, 1e-3);
+  expect_positions_as_planned(db, 1, kStationTolerance_deg);
   expect_dmm_as_planned(db, 1, 1.0, 5.0);
 }
 
@@ -303,7 +310,7 @@ TEST(StationFaults, PostgresqlOutageInterruptsResumably) {
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   EXPECT_EQ(json_of(resumed)["status"], "complete");
   expect_exact_readings(direct, 1);
-  expect_positions_as_planned(direct, 1, 1e-3);
+  expect_positions_as_planned(direct, 1, kStationTolerance_deg);
 }
 
 // `--duration-s inf` serves until stopped (it had meant "stop now": the conversion to clock ticks
