@@ -84,3 +84,12 @@ accelcal_module(station
   PUBLIC_DEPS accelcal::instruments accelcal::simulator accelcal::store accelcal::model
   PRIVATE_DEPS tomlplusplus::tomlplusplus fmt::fmt)
 target_include_directories(accelcal_station PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+
+# analysis: one calibration's analysis for every front end (fit, budget, report, run): runs
+# fitted with their uncertainty, units summarised per set point, the budget, their JSON.
+accelcal_module(analysis
+  SOURCES analysis/tumble_fit.cpp analysis/budget.cpp analysis/calibration.cpp
+          analysis/stored_run.cpp analysis/allan.cpp analysis/json.cpp
+  PUBLIC_DEPS accelcal::calibration accelcal::fit accelcal::io accelcal::stats accelcal::uncertainty
+              accelcal::store nlohmann_json::nlohmann_json
+  PRIVATE_DEPS fmt::fmt)

@@ -9,7 +9,6 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SEED_TABLE} ${S
 
 add_library(accelcal_cli STATIC
   text_table.cpp
-  tumble_fit.cpp
   fit_output.cpp
   cmd_fit.cpp
   cmd_demo.cpp
@@ -18,19 +17,17 @@ add_library(accelcal_cli STATIC
   cmd_curvefit.cpp
   cmd_tempco.cpp
   cmd_allan.cpp
-  budget_report.cpp
+  budget_output.cpp
   cmd_run.cpp
   cmd_sim_server.cpp
   cmd_db.cpp
-  run_data.cpp
   cmd_report.cpp
-  report_document.cpp
   uncertainty_output.cpp)
 target_include_directories(accelcal_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(accelcal_cli PUBLIC
   accelcal::core accelcal::model accelcal::fit accelcal::uncertainty accelcal::stats accelcal::io
-  accelcal::calibration accelcal::station accelcal::store accelcal::report
+  accelcal::calibration accelcal::station accelcal::store accelcal::report accelcal::analysis
   CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 accelcal_warnings(accelcal_cli)
 target_compile_definitions(accelcal_cli PRIVATE

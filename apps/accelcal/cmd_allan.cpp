@@ -1,26 +1,11 @@
 // `accelcal allan FILE --rate-hz F`: the Allan family of a static record and its noise terms.
 #include <fmt/format.h>
 
-#include <fcntl.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
-#include <bit>
-
-#include <cmath>
-#include <cstring>
-#include <fstream>
 #include <iostream>
-#include <memory>
 #include <nlohmann/json.hpp>
-#include <optional>
-#include <sstream>
 #include <string>
-#include <vector>
 
-#include "accelcal/io/csv.hpp"
-#include "accelcal/stats/allan.hpp"
-#include "allan_analysis.hpp"
+#include "accelcal/analysis/allan.hpp"
 #include "commands.hpp"
 #include "text_table.hpp"
 
@@ -29,6 +14,8 @@ namespace accelcal::cli {
 namespace {
 
 using Json = nlohmann::ordered_json;
+
+using analysis::AllanRequest;
 
 struct AllanArgs : AllanRequest {
   bool json = false;
@@ -49,159 +36,16 @@ const char* noise_name(int alpha) {
   }
 }
 
-// Raw little-endian float64, as long records are kept: mapped, not copied.
-class MappedRecord {
- public:
-  explicit MappedRecord(const std::string& path) {
-    fd_ = ::open(path.c_str(), O_RDONLY);
-    if (fd_ < 0) throw Error("cannot open file for reading", SourceLocation{path, 0, 0, ""});
-    struct stat st {};
-    ::fstat(fd_, &st);
-    if (!S_ISREG(st.st_mode)) {
-      ::close(fd_);
-      throw Error(S_ISDIR(st.st_mode) ? "is a directory, not a file" : "is not a regular file",
-                  SourceLocation{path, 0, 0, ""});
-    }
-    bytes_ = static_cast<std::size_t>(st.st_size);
-    if (bytes_ == 0 || bytes_ % 8 != 0) {
-      ::close(fd_);
-      throw Error("a binary record is float64 samples, 8 bytes each, but the file has " +
-                      std::to_string(bytes_) + " bytes",
-                  SourceLocation{path, 0, 0, ""});
-    }
-    map_ = ::mmap(nullptr, bytes_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd_, 0);
-    if (map_ == MAP_FAILED) {
-      ::close(fd_);
-      throw Error("cannot map the file", SourceLocation{path, 0, 0, ""});
-    }
-    ::madvise(map_, bytes_, MADV_SEQUENTIAL);
-    static_assert(std::endian::native == std::endian::little, "binary records are little-endian");
-  }
-  MappedRecord(const MappedRecord&) = delete;
-  MappedRecord& operator=(const MappedRecord&) = delete;
-  ~MappedRecord() {
-    if (map_ != nullptr && map_ != MAP_FAILED) ::munmap(map_, bytes_);
-    if (fd_ >= 0) ::close(fd_);
-  }
-  std::span<const double> samples() const { return {static_cast<const double*>(map_), bytes_ / 8}; }
-
- private:
-  int fd_ = -1;
-  void* map_ = nullptr;
-  std::size_t bytes_ = 0;
-};
-
-std::vector<double> read_csv_column(const std::string& path, const std::string& column) {
-  const io::CsvTable t = io::read_csv_file(path);
-  int c = column.empty() ? 0 : t.column_index(column);
-  if (c < 0) {
-    throw Error("no column '" + column + "'", SourceLocation{path, t.header.line, 1, column});
-  }
-  std::vector<double> y;
-  y.reserve(t.rows.size());
-  for (const auto& row : t.rows) y.push_back(io::parse_number(t, row, static_cast<std::size_t>(c)));
-  return y;
-}
-
-std::vector<std::size_t> factors(const AllanRequest& a, std::size_t n, stats::AllanKind kind) {
-  if (a.taus == "octave" || a.taus == "decade" || a.taus == "all")
-    return stats::allan_factors(a.taus, n, kind);
-  // A list of tau in seconds, each a whole number of samples.
-  std::vector<std::size_t> out;
-  std::stringstream ss(a.taus);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    char* end = nullptr;
-    const double tau = std::strtod(item.c_str(), &end);
-    const double m = tau * a.rate_hz;
-    if (end == item.c_str() || *end != '\0' || !(tau > 0.0) ||
-        std::abs(m - std::round(m)) > 1e-9 * m) {
-      throw Error("--taus: '" + item +
-                  "' is not a tau in seconds that is a whole number of samples at " +
-                  format_number(a.rate_hz) + " Hz");
-    }
-    out.push_back(static_cast<std::size_t>(std::round(m)));
-  }
-  return out;
-}
-
-}  // namespace
-
-AllanAnalysis analyse_allan(const AllanRequest& a) {
-  const bool binary =
-      a.format == "binary" ||
-      (a.format == "auto" && (a.file.ends_with(".bin") || a.file.ends_with(".f64")));
-  std::unique_ptr<MappedRecord> mapped;
-  std::vector<double> from_csv;
-  if (binary) {
-    mapped = std::make_unique<MappedRecord>(a.file);
-  } else {
-    from_csv = read_csv_column(a.file, a.column);
-  }
-  const std::span<const double> y = mapped ? mapped->samples() : std::span<const double>(from_csv);
-  const auto kind = a.kind == "mdev"     ? stats::AllanKind::mdev
-                    : a.kind == "totdev" ? stats::AllanKind::totdev
-                                         : stats::AllanKind::oadev;
-  const auto m = about_file(a.file, [&] { return factors(a, y.size(), kind); });
-  std::vector<stats::AllanPoint> points;
-  stats::AllanOptions options;
-  options.noise_alpha = a.noise_alpha;
-  try {
-    points = stats::allan_deviation(y, a.rate_hz, kind, m, options);
-  } catch (const Error& e) {
-    if (e.where()) throw;
-    throw Error(e.message(), SourceLocation{a.file, 0, 0, ""});
-  }
-  // Noise terms are read from the overlapping ADEV (IEEE 952 style).
-  const auto adev =
-      kind == stats::AllanKind::oadev
-          ? points
-          : stats::allan_deviation(
-                y, a.rate_hz, stats::AllanKind::oadev,
-                stats::allan_factors("octave", y.size(), stats::AllanKind::oadev), options);
-  const auto terms = stats::noise_terms(adev);
-  return AllanAnalysis{y.size(), std::move(points), std::move(terms)};
-}
-
-Json allan_json(const AllanRequest& a, const AllanAnalysis& analysis) {
-  const auto& points = analysis.points;
-  const auto& terms = analysis.terms;
-  Json pts = Json::array();
-  for (const auto& p : points) {
-    pts.push_back(Json{{"tau_s", p.tau_s},
-                       {"deviation", p.deviation},
-                       {"ci_low", p.ci_low ? Json(*p.ci_low) : Json(nullptr)},
-                       {"ci_high", p.ci_high ? Json(*p.ci_high) : Json(nullptr)},
-                       {"n", p.n},
-                       {"edf", p.edf > 0 ? Json(p.edf) : Json(nullptr)},
-                       {"noise_alpha", p.noise_alpha},
-                       {"noise_source", p.noise_source}});
-  }
-  Json nt = Json::array();
-  for (const auto& t : terms) {
-    nt.push_back(Json{{"name", t.name},
-                      {"value", t.value},
-                      {"std_uncertainty", t.std_uncertainty},
-                      {"unit", t.unit_note},
-                      {"tau_s", t.tau_s},
-                      {"slope", t.slope}});
-  }
-  return Json{{"file", a.file}, {"samples", analysis.samples}, {"rate_hz", a.rate_hz},
-              {"kind", a.kind}, {"points", std::move(pts)},    {"noise_terms", std::move(nt)}};
-}
-
-namespace {
-
 int run_allan(const AllanArgs& a) {
-  const AllanAnalysis analysis = analyse_allan(a);
-  const auto& points = analysis.points;
-  const auto& terms = analysis.terms;
+  const analysis::AllanAnalysis result = analysis::analyse_allan(a);
+  const auto& points = result.points;
+  const auto& terms = result.terms;
   if (a.json) {
-    std::cout << allan_json(a, analysis).dump(2) << '\n';
+    std::cout << analysis::allan_json(a, result).dump(2) << '\n';
     return 0;
   }
   std::cout << fmt::format("accelcal allan: {} ({} samples at {} Hz), {}\n\n", a.file,
-                           analysis.samples, a.rate_hz, a.kind);
+                           result.samples, a.rate_hz, a.kind);
   TextTable t;
   t.column("tau (s)")
       .column(a.kind)

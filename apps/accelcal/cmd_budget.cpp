@@ -10,17 +10,11 @@
 #include <optional>
 #include <string>
 
-#include "accelcal/calibration/station_model.hpp"
+#include "accelcal/analysis/calibration.hpp"
+#include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/io/tumble_data.hpp"
-#include "accelcal/stats/summary.hpp"
-#include "accelcal/stats/variance_test.hpp"
-#include "accelcal/uncertainty/monte_carlo.hpp"
-#include "budget_report.hpp"
+#include "budget_output.hpp"
 #include "commands.hpp"
-#include "run_data.hpp"
-#include "text_table.hpp"
-#include "tumble_fit.hpp"
-#include "uncertainty_output.hpp"
 
 #ifndef ACCELCAL_CATALOGUE_DIR
 #define ACCELCAL_CATALOGUE_DIR "catalogue"
@@ -48,21 +42,50 @@ struct BudgetArgs {
   std::string encoding;
 };
 
+// The budget of `data` under `plan`: the analysis's, which every run's fit shares.
+analysis::BudgetReport budget_of(const calibration::Plan& plan, const io::TumbleData& data,
+                                 const BudgetArgs& a) {
+  analysis::AnalysisOptions o;
+  o.monte_carlo_trials = a.mc.value_or(0);
+  o.seed = a.seed;
+  o.unit_monte_carlo = false;
+  analysis::CalibrationAnalysis result = analysis::analyse(data, &plan, o);
+  if (!result.budget) {
+    for (const auto& f : result.fit.fits) {
+      if (!f.usable)
+        throw Error(fmt::format("unit {} run {} is not usable: {}", f.unit, f.run, f.reason));
+    }
+    throw Error("the station's budget models four-point runs (0, 90, 180 and 270 deg); " +
+                data.file + " has runs of other positions: their uncertainty is in the fit");
+  }
+  return std::move(*result.budget);
+}
+
 int run_budget(const BudgetArgs& a) {
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
-  const calibration::Plan plan = calibration::read_plan(a.plan, catalogue);
-  std::optional<io::TumbleData> data;
-  if (!a.data.empty()) data = io::read_tumble_csv_file(a.data, a.encoding);
-  if (!a.db.empty()) data = tumble_data_of_run(store::Store(a.db, store::Access::existing), *a.run);
-  BudgetReport report = evaluate_budget(plan, data ? &*data : nullptr);
-  if (a.mc) {
-    report.monte_carlo = budget_monte_carlo(plan, report, *a.mc, a.seed);
-    add_run_monte_carlo(plan, report, *a.mc, a.seed);
+  std::optional<calibration::Plan> plan;
+  analysis::BudgetReport report;
+  if (!a.db.empty()) {
+    const store::Store db(a.db, store::Access::existing);
+    const analysis::StoredRun run = analysis::load_stored_run(db, *a.run, catalogue, a.plan);
+    if (run.plan_overridden)
+      std::cerr << "accelcal budget: PLAN " << a.plan << " given: it replaces the stored plan\n";
+    plan = analysis::plan_of(run, db.path());
+    report = budget_of(*plan, run.data, a);
+  } else {
+    if (a.plan.empty()) throw Error("give the test plan (PLAN), or a stored run with --db --run");
+    plan = calibration::read_plan(a.plan, catalogue);
+    if (!a.data.empty()) {
+      report = budget_of(*plan, io::read_tumble_csv_file(a.data, a.encoding), a);
+    } else {
+      report = analysis::evaluate_budget(*plan);
+      if (a.mc) report.monte_carlo = analysis::budget_monte_carlo(*plan, report, *a.mc, a.seed);
+    }
   }
   if (a.json) {
-    std::cout << std::setw(2) << budget_json(plan, catalogue, report) << '\n';
+    std::cout << std::setw(2) << analysis::budget_json(*plan, catalogue, report) << '\n';
   } else {
-    print_budget_report(std::cout, plan, report);
+    print_budget_report(std::cout, *plan, report);
   }
   return 0;
 }
@@ -75,7 +98,9 @@ void add_budget_command(CLI::App& app, Action& action) {
       "budget",
       "K1, K0, K2 and the misalignment with their uncertainty from the station's instruments, "
       "and the run-to-run spread tested against the random effects");
-  cmd->add_option("PLAN", args->plan, "Test plan, TOML (docs/plan-file.md)")->required();
+  cmd->add_option("PLAN", args->plan,
+                  "Test plan, TOML (docs/plan-file.md); a stored run (--db) uses the plan stored "
+                  "with it unless this is given");
   auto* data = cmd->add_option(
       "--data", args->data,
       "Tumble data (long or wide CSV): evaluate each run at its readings and test the spread of "
@@ -101,7 +126,8 @@ void add_budget_command(CLI::App& app, Action& action) {
       "Example:\n"
       "  accelcal budget examples/yu-xiong-2018/plan.toml\n"
       "  accelcal budget examples/yu-xiong-2018/plan.toml --data examples/yu-xiong-2018/table1.csv "
-      "--mc 200000 --json");
+      "--mc 200000 --json\n"
+      "  accelcal budget --db lab.db --run 3 --json   # under the plan stored with the run");
   cmd->callback([args, &action] { action = [args] { return run_budget(*args); }; });
 }
 

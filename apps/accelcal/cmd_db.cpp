@@ -11,6 +11,7 @@
 #include <tuple>
 #include <vector>
 
+#include <nlohmann/json.hpp>
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/text.hpp"
@@ -19,12 +20,15 @@
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
 #include "fit_output.hpp"
-#include "run_data.hpp"
+
+#include "accelcal/analysis/stored_run.hpp"
 #include "text_table.hpp"
 
 namespace accelcal::cli {
 
 namespace {
+
+using Json = nlohmann::ordered_json;
 
 struct DbArgs {
   std::string db = "accelcal.db";
@@ -117,7 +121,7 @@ file::OutputOptions output_options(const DbArgs& a) {
 int db_export(const DbArgs& a) {
   if (!a.out.empty()) file::check_output(a.out, output_options(a));
   const store::Store db(a.db, store::Access::existing);
-  const std::string csv = run_csv(db, a.run);
+  const std::string csv = analysis::run_csv(db, a.run);
   if (a.out.empty()) {
     std::cout << csv;
   } else {
@@ -266,6 +270,17 @@ void add_db_command(CLI::App& app, Action& action) {
     c->add_option("--db", args->db,
                   "Run database: an SQLite file (default accelcal.db) or a postgresql:// URL");
   };
+  // A run is named --run N, as in fit, budget and report; the positional N is kept for one
+  // release (docs/json.md, "Naming a run").
+  auto add_run = [&](CLI::App* c, int (*command)(const DbArgs&)) {
+    auto* named = c->add_option("--run", args->run, "The run");
+    auto* positional = c->add_option("RUN", args->run, "Same as --run (deprecated spelling)");
+    positional->excludes(named);
+    c->callback([args, &action, named, positional, command] {
+      if (named->count() + positional->count() == 0) throw CLI::RequiredError("--run");
+      action = [args, command] { return command(*args); };
+    });
+  };
   CLI::App* list = cmd->add_subcommand("list", "The runs, one line each");
   add_db(list);
   list->add_flag("--json", args->json, "JSON instead of a table");
@@ -273,18 +288,16 @@ void add_db_command(CLI::App& app, Action& action) {
   list->callback([args, &action] { action = [args] { return db_list(*args); }; });
   CLI::App* show = cmd->add_subcommand("show", "One run: its record, events and result");
   add_db(show);
-  show->add_option("RUN", args->run, "Run id")->required();
+  add_run(show, db_show);
   show->add_flag("--json", args->json, "JSON instead of text");
-  show->footer("Example:\n  accelcal db show 3 --db lab.db --json");
-  show->callback([args, &action] { action = [args] { return db_show(*args); }; });
+  show->footer("Example:\n  accelcal db show --run 3 --db lab.db --json");
   CLI::App* exp = cmd->add_subcommand("export", "A run's readings as long-form CSV");
   add_db(exp);
-  exp->add_option("RUN", args->run, "Run id")->required();
+  add_run(exp, db_export);
   exp->add_option("--out", args->out,
                   "File to write (default: standard output); a new file, never the database");
   exp->add_flag("--force", args->force, "Replace an existing file");
-  exp->footer("Example:\n  accelcal db export 3 --db lab.db --out run3.csv");
-  exp->callback([args, &action] { action = [args] { return db_export(*args); }; });
+  exp->footer("Example:\n  accelcal db export --run 3 --db lab.db --out run3.csv");
   CLI::App* imp = cmd->add_subcommand("import", "Long-form CSV readings as new runs");
   add_db(imp);
   imp->add_option("FILE", args->file, "Long-form tumble CSV with voltage outputs")->required();

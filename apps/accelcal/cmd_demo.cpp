@@ -4,18 +4,21 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 
+#include "accelcal/analysis/calibration.hpp"
 #include "accelcal/calibration/station_model.hpp"
+#include "accelcal/core/file.hpp"
 #include "accelcal/core/units.hpp"
+#include "accelcal/report/certificate.hpp"
 #include "accelcal/uncertainty/model_file.hpp"
 #include "accelcal/uncertainty/published_budget.hpp"
 #include "accelcal/uncertainty/type_b.hpp"
-#include "budget_report.hpp"
+#include "budget_output.hpp"
 #include "commands.hpp"
 #include "fit_output.hpp"
-#include "report_document.hpp"
 #include "seed_data.hpp"
 #include "seed_paper.hpp"
 #include "text_table.hpp"
@@ -42,46 +45,57 @@ struct DemoArgs {
 #define ACCELCAL_SEED_PLAN "examples/yu-xiong-2018/plan.toml"
 #endif
 
-// Section 6: the station's budget from the instrument catalogue and the spread test.
+using analysis::FitReport;
+using analysis::Json;
+
+// Section 6 and the report: the same Table 1 (built in, or --data) analysed under the seed
+// station's plan, its budget from the instrument catalogue, and the spread test.
 struct StationPart {
-  calibration::Plan plan;
-  BudgetReport report;
+  std::unique_ptr<calibration::Plan> plan;  // the analysis points into it
+  analysis::CalibrationAnalysis analysis;
+  const analysis::BudgetReport& report() const { return *analysis.budget; }
 };
 
-// The same Table 1 as the other sections (built in, or --data).
 StationPart station_part(const io::TumbleData& data) {
   const calibration::Catalogue catalogue(ACCELCAL_CATALOGUE_DIR);
-  StationPart s{calibration::read_plan(ACCELCAL_SEED_PLAN, catalogue), {}};
+  StationPart s{
+      std::make_unique<calibration::Plan>(calibration::read_plan(ACCELCAL_SEED_PLAN, catalogue)),
+      {}};
   // Named as the project names it (the build's own path is of no use to a reader).
-  s.plan.file = "examples/yu-xiong-2018/plan.toml";
-  s.report = evaluate_budget(s.plan, &data);
-  s.report.monte_carlo = budget_monte_carlo(s.plan, s.report, 200000, 1);
+  s.plan->file = "examples/yu-xiong-2018/plan.toml";
+  analysis::AnalysisOptions o;
+  o.monte_carlo_trials = 200000;
+  o.run_monte_carlo = false;
+  s.analysis = analysis::analyse(data, s.plan.get(), o);
+  if (!s.analysis.budget)
+    throw Error(data.file + ": the demo's station budget needs four-point runs");
   return s;
 }
 
 void print_station(std::ostream& out, const StationPart& s) {
-  const auto& k1 = s.report.nominal.outputs.at(0);
+  const auto& k1 = s.report().nominal.outputs.at(0);
   out << "6. The station's own budget: examples/yu-xiong-2018/plan.toml and catalogue/ (one DMM\n"
          "   on one range: its gain and its offset are each one input, common to all readings)\n";
   print_budget_table(out, k1);
-  const auto& mc = s.report.monte_carlo->outputs.at(0);
+  const auto& mc = s.report().monte_carlo->outputs.at(0);
   out << fmt::format(
       "\n  u_c(K1) = {:.3g} mA/g, U = {:.3g} mA/g (k = {:.3g}); Monte Carlo ({} trials): u = "
       "{:.3g} "
       "mA/g,\n  95 % interval [{:.7f}, {:.7f}] mA/g, narrower than ±1.96 u_c because the "
       "resistor's "
       "rectangular terms dominate.\n",
-      k1.std_uncertainty, k1.expanded_uncertainty, k1.coverage_factor, s.report.monte_carlo->trials,
-      mc.std_uncertainty, mc.intervals.symmetric.low, mc.intervals.symmetric.high);
+      k1.std_uncertainty, k1.expanded_uncertainty, k1.coverage_factor,
+      s.report().monte_carlo->trials, mc.std_uncertainty, mc.intervals.symmetric.low,
+      mc.intervals.symmetric.high);
   out << "  Lower than section 5 because the DMM's offset cancels in E90 − E270 and only its gain\n"
          "  (0.004 % of reading) remains, instead of two independent reading errors.\n\n";
   out << "7. Run-to-run spread against the random effects alone (two-sided χ² test, α = 0.05)\n";
-  print_spread_table(out, s.report);
+  print_spread_table(out, s.report());
   // What the table says, in words: K1 per unit, then the other coefficients.
   out << "  The station's random effects are the lab temperature's effect on R (its temperature\n"
          "  anywhere in the lab band, run by run) and the encoder's counting error.\n";
   bool others_more = true;
-  for (const auto& r : s.report.spread) {
+  for (const auto& r : s.report().spread) {
     if (r.coefficient == "K1") {
       out << fmt::format(
           "  K1 of unit {}: predicted σ = {:.2g} mA/g, observed s = {:.2g} mA/g: {}.\n", r.unit,
@@ -96,7 +110,7 @@ void print_station(std::ostream& out, const StationPart& s) {
       others_more = others_more && r.test.verdict == stats::SpreadVerdict::more_than_predicted;
     }
   }
-  if (others_more && !s.report.spread.empty()) {
+  if (others_more && !s.report().spread.empty()) {
     out << "  K0, K2 and the misalignment spread far more than any instrument's random error: the\n"
            "  accelerometer's own bias and misalignment change from run to run.\n";
   }
@@ -162,11 +176,11 @@ void print_table1(std::ostream& out, const io::TumbleData& data, const FitReport
     const auto& run = data.runs[i];
     std::vector<std::string> cells{f.unit, std::to_string(f.run)};
     // Voltages at 0/90/180/270 deg, whatever the order of the file's positions.
-    const auto e = four_point_outputs(run, 1.0, 1e-6);
+    const auto e = analysis::four_point_outputs(run, 1.0, 1e-6);
     for (double e_V : {e.at_0_A, e.at_90_A, e.at_180_A, e.at_270_A}) {
       cells.push_back(fmt::format("{:.4f}", e_V / units::milli));
     }
-    const double k1 = reported_value(f.result, 0);
+    const double k1 = analysis::reported_value(f.result, 0);
     cells.push_back(fmt::format("{:.9f}", k1));
     std::string ref = "—";
     std::string diff = "—";
@@ -259,9 +273,9 @@ void print_budget(std::ostream& out, const uncertainty::PublishedK1Budget& print
 
 int run_demo(const DemoArgs& a) {
   const io::TumbleData data = load_table1(a);
-  FitSettings settings;
+  analysis::FitSettings settings;
   settings.resistance_ohm = paper::resistance_ohm;
-  const FitReport report = fit_tumble_data(data, settings);
+  const FitReport report = analysis::fit_tumble_data(data, settings);
   const auto printed = uncertainty::published_k1_budget(published_inputs(true));
   const auto exact = uncertainty::published_k1_budget(published_inputs(false));
   const auto proper_model = uncertainty::parse_model_file(kSeedK1ProperToml, kSeedK1ProperName);
@@ -271,27 +285,28 @@ int run_demo(const DemoArgs& a) {
   const StationPart station = station_part(data);
   // The report: the same fit and station budget as the sections below and the JSON.
   if (!a.report.empty()) {
-    ReportParts parts;
+    analysis::ReportParts parts;
     parts.source = a.data.empty() ? "the seed paper's Table 1 (Yu & Xiong 2018)" : a.data;
-    parts.identification = Json{{"plan", station.plan.file}};
-    parts.fit = fit_report_json(data, settings, report);
-    parts.budget =
-        budget_json(station.plan, calibration::Catalogue(ACCELCAL_CATALOGUE_DIR), station.report);
+    parts.identification = Json{{"plan", station.plan->file}};
+    parts.fit = analysis::fit_document(data, station.analysis);
+    parts.budget = analysis::budget_document(
+        *station.plan, calibration::Catalogue(ACCELCAL_CATALOGUE_DIR), station.analysis);
     file::OutputOptions output;
     // The demo's own default file is its to replace; a file the user named is not.
     output.force = a.force || !a.report_named;
     if (!a.data.empty()) output.inputs.push_back(a.data);
-    write_report_html(report_document(std::move(parts)), a.report, output);
+    const Json doc = analysis::report_document(std::move(parts), ACCELCAL_VERSION);
+    file::write_output(a.report, report::certificate_html(doc), output);
   }
 
   if (a.json) {
-    Json j = fit_report_json(data, settings, report);
+    Json j = analysis::fit_report_json(data, settings, report);
     if (!a.report.empty()) j["report_file"] = a.report;
     j["published_budget"] = budget_json(printed, "the paper's rounded standard uncertainties");
     j["published_budget_unrounded"] = budget_json(exact, "the paper's bounds, no rounding");
-    j["proper_budget"] = propagation_json(proper_model, proper_model.options, proper);
-    j["station_budget"] =
-        budget_json(station.plan, calibration::Catalogue(ACCELCAL_CATALOGUE_DIR), station.report);
+    j["proper_budget"] = analysis::propagation_json(proper_model, proper_model.options, proper);
+    j["station_budget"] = analysis::budget_json(
+        *station.plan, calibration::Catalogue(ACCELCAL_CATALOGUE_DIR), station.report());
     std::cout << std::setw(2) << j << '\n';
     return 0;
   }

@@ -5,12 +5,13 @@
 #include <string>
 #include <vector>
 
+#include "accelcal/analysis/calibration.hpp"
+#include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/calibration/plan.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/gravity.hpp"
 #include "commands.hpp"
 #include "fit_output.hpp"
-#include "run_data.hpp"
 
 namespace accelcal::cli {
 
@@ -19,11 +20,11 @@ namespace {
 struct FitArgs {
   std::string file;
   std::optional<double> resistance_ohm;
-  double level_angle_rad = 0.0;
+  std::optional<double> level_angle_rad;
   std::optional<double> gravity_g;
   std::optional<double> latitude_deg;
   double height_m = 0.0;
-  std::string mounting = "oa";
+  std::optional<std::string> mounting;
   double angle_tolerance_deg = 1e-3;
   std::string method = "auto";
   std::string terms;
@@ -51,37 +52,75 @@ std::vector<fit::Term> parse_terms(const std::string& text) {
   return out;
 }
 
-int run_fit(const FitArgs& a) {
-  FitSettings settings;
-  settings.resistance_ohm = a.resistance_ohm;
-  settings.options.level_angle_rad = a.level_angle_rad;
-  settings.options.angle_tolerance_deg = a.angle_tolerance_deg;
-  settings.options.mounting = a.mounting == "pa" ? model::Mounting::pendulous_axis_along_head
-                                                 : model::Mounting::output_axis_along_head;
+using analysis::FitMethod;
+using analysis::FitReport;
+using analysis::FitSettings;
+
+// The settings given on the command line over `settings` (a plan's, or the defaults); each one
+// that replaces a plan's is named in `overrides`.
+void apply_options(const FitArgs& a, FitSettings& settings, bool from_plan,
+                   std::vector<std::string>& overrides) {
+  auto note = [&](const char* what) {
+    if (from_plan) overrides.push_back(what);
+  };
+  if (a.resistance_ohm) {
+    settings.resistance_ohm = a.resistance_ohm;
+    note("--resistance-ohm");
+  }
+  if (a.level_angle_rad) {
+    settings.options.level_angle_rad = *a.level_angle_rad;
+    note("--level-angle-rad");
+  }
+  if (a.mounting) {
+    settings.options.mounting = *a.mounting == "pa" ? model::Mounting::pendulous_axis_along_head
+                                                    : model::Mounting::output_axis_along_head;
+    note("--mounting");
+  }
   if (a.latitude_deg) {
     settings.options.gravity_g = gravity::normal_gravity_g(*a.latitude_deg, a.height_m);
+    note("--latitude-deg");
   } else if (a.gravity_g) {
     settings.options.gravity_g = *a.gravity_g;
+    note("--gravity-g");
   }
-
+  settings.options.angle_tolerance_deg = a.angle_tolerance_deg;
   settings.method = a.method == "four-point"   ? FitMethod::four_point
                     : a.method == "n-position" ? FitMethod::n_position
                                                : FitMethod::automatic;
   if (!a.terms.empty()) settings.terms = parse_terms(a.terms);
+}
+
+int run_fit(const FitArgs& a) {
+  const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
+  std::optional<analysis::StoredRun> stored;
   std::optional<calibration::Plan> plan;
-  if (!a.plan.empty()) {
-    plan = calibration::read_plan(a.plan, calibration::Catalogue(catalogue_directory(a.catalogue)));
-    use_plan(settings, *plan);
+  std::vector<std::string> overrides;
+  io::TumbleData data;
+  if (!a.db.empty()) {
+    const store::Store db(a.db, store::Access::existing);
+    stored = analysis::load_stored_run(db, *a.run, catalogue, a.plan);
+    if (stored->plan_overridden) overrides.push_back("--plan " + a.plan);
+    plan = stored->plan;
+    data = stored->data;
+  } else {
+    if (!a.plan.empty()) plan = calibration::read_plan(a.plan, catalogue);
+    data = io::read_tumble_csv_file(a.file, a.encoding);
   }
-  const io::TumbleData data =
-      a.db.empty() ? io::read_tumble_csv_file(a.file, a.encoding)
-                   : tumble_data_of_run(store::Store(a.db, store::Access::existing), *a.run);
-  const FitReport report = fit_tumble_data(data, settings);
+  analysis::AnalysisOptions o;
+  if (plan) analysis::use_plan(o.fit, *plan);
+  o.keep_fit_settings = true;
+  apply_options(a, o.fit, stored && plan, overrides);
+  for (const auto& w : overrides) {
+    std::cerr << "accelcal fit: " << w << " given: it replaces the stored plan's\n";
+  }
+  const analysis::CalibrationAnalysis result = analysis::analyse(data, plan ? &*plan : nullptr, o);
+  const FitReport& report = result.fit;
+  const FitSettings& settings = result.settings;
   bool all_usable = true;
   for (const auto& f : report.fits) all_usable = all_usable && f.usable;
 
   if (a.json) {
-    std::cout << std::setw(2) << fit_report_json(data, settings, report) << '\n';
+    std::cout << std::setw(2) << analysis::fit_document(data, result) << '\n';
     return all_usable ? 0 : 1;
   }
   std::cout << "accelcal fit: " << data.file << " ("
@@ -146,11 +185,10 @@ void add_fit_command(CLI::App& app, Action& action) {
       "--plan", args->plan,
       "Test plan, TOML (docs/plan-file.md): the coefficients' uncertainty then comes from the "
       "station's instruments through the uncertainty engine, and R, theta0, g and the mounting "
-      "from the plan");
+      "from the plan. A stored run (--db) uses the plan stored with it unless this is given");
   cmd->add_option("--catalogue", args->catalogue,
-                  "Instrument catalogue for --plan (default: $ACCELCAL_CATALOGUE, else the "
-                  "project's catalogue/)")
-      ->needs(plan);
+                  "Instrument catalogue for the plan (default: $ACCELCAL_CATALOGUE, else the "
+                  "project's catalogue/)");
   auto* r = cmd->add_option("--resistance-ohm", args->resistance_ohm,
                             "Sampling resistor R in ohm; required when the outputs are voltages");
   auto* t0 = cmd->add_option("--level-angle-rad", args->level_angle_rad,
@@ -167,7 +205,6 @@ void add_fit_command(CLI::App& app, Action& action) {
       cmd->add_option("--mounting", args->mounting,
                       "oa: output axis along the head axis (default); pa: pendulous axis")
           ->check(CLI::IsMember({"oa", "pa"}));
-  for (auto* o : {r, t0, g, lat, mounting}) plan->excludes(o);
   cmd->add_option("--angle-tolerance-deg", args->angle_tolerance_deg,
                   "How far a recorded angle may be from 0/90/180/270 deg (default 0.001)");
   cmd->add_option("--method", args->method,
@@ -188,10 +225,16 @@ void add_fit_command(CLI::App& app, Action& action) {
       "  accelcal fit readings.csv --resistance-ohm 500 --level-angle-rad 2e-5 --json\n"
       "  accelcal fit examples/long-form/sn5005-both-mountings.csv --resistance-ohm 500\n"
       "  accelcal fit examples/yu-xiong-2018/table1.csv --plan examples/yu-xiong-2018/plan.toml\n"
-      "  accelcal fit --db lab.db --run 3 --plan examples/station/campaign-001.toml");
-  cmd->callback([args, &action] {
+      "  accelcal fit --db lab.db --run 3          # under the plan stored with the run");
+  cmd->callback([args, &action, plan, file, r, t0, g, lat, mounting] {
     if (args->file.empty() && args->db.empty()) {
       throw CLI::ValidationError("FILE", "give a tumble data file, or --db DB --run ID");
+    }
+    // A file's plan supplies R, theta0, g and the mounting; a stored run's may be overridden.
+    for (auto* o : {r, t0, g, lat, mounting}) {
+      if (file->count() > 0 && plan->count() > 0 && o->count() > 0)
+        throw CLI::ValidationError(
+            o->get_name(), "--plan excludes " + o->get_name() + ": a data file's plan gives it");
     }
     action = [args] { return run_fit(*args); };
   });

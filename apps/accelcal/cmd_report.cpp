@@ -5,12 +5,14 @@
 #include <iomanip>
 #include <iostream>
 
+#include "accelcal/analysis/allan.hpp"
+#include "accelcal/analysis/calibration.hpp"
+#include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/calibration/plan.hpp"
 #include "accelcal/core/file.hpp"
+#include "accelcal/report/certificate.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
-#include "report_document.hpp"
-#include "run_data.hpp"
 
 namespace accelcal::cli {
 
@@ -44,66 +46,69 @@ file::OutputOptions output_options(const ReportArgs& a) {
   return o;
 }
 
+// The fit and, for four-point runs, the budget with Monte Carlo of `data` under `plan`.
+void evaluate(const calibration::Plan& plan, const calibration::Catalogue& catalogue,
+              const io::TumbleData& data, const ReportArgs& a, analysis::ReportParts& parts) {
+  analysis::AnalysisOptions o;
+  o.monte_carlo_trials = a.mc;
+  o.seed = a.seed;
+  o.run_monte_carlo = false;
+  const analysis::CalibrationAnalysis result = analysis::analyse(data, &plan, o);
+  parts.fit = analysis::fit_document(data, result);
+  parts.budget = analysis::budget_document(plan, catalogue, result);
+}
+
+// What a stored run is and rode through: its station, instruments, faults retried, moves
+// commanded again.
+analysis::Json stored_identification(const store::Store& db, const store::RunRecord& run) {
+  analysis::Json instruments = analysis::Json::array();
+  for (const auto& [role, identity] : db.instruments(run.id))
+    instruments.push_back(analysis::Json{{"role", role}, {"identity", identity}});
+  analysis::Json faults{{"retry", 0}, {"position", 0}};
+  for (const auto& e : db.events(run.id)) {
+    if (faults.contains(e.kind)) faults[e.kind] = faults[e.kind].get<int>() + 1;
+  }
+  return analysis::Json{{"station", run.station},
+                        {"plan", run.plan_file},
+                        {"run_id", run.id},
+                        {"status", store::to_string(run.status)},
+                        {"started_utc", run.started_utc},
+                        {"ended_utc", run.ended_utc},
+                        {"instruments", std::move(instruments)},
+                        {"faults_ridden_through", std::move(faults)}};
+}
+
 int run_report(const ReportArgs& a) {
   if (a.html.empty() && !a.json)
     throw Error("say where the report goes: --html OUT.html (or --json for the document)");
   if (!a.html.empty()) file::check_output(a.html, output_options(a));
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
-  ReportParts parts;
+  analysis::ReportParts parts;
   if (a.run) {
     const store::Store db(a.db, store::Access::existing);
-    const auto run = db.run(*a.run);
-    if (!run) {
-      throw Error("no run " + std::to_string(*a.run) + " in the database",
-                  SourceLocation{db.path(), 0, 0, "run"});
-    }
-    if (a.plan.empty() && run->plan_text.empty()) {
-      throw Error("run " + std::to_string(*a.run) +
-                      " has no plan stored with it (it was imported from " + run->plan_file +
-                      "): give the plan it was measured under with --plan PLAN",
-                  SourceLocation{db.path(), 0, 0, "run"});
-    }
-    const io::TumbleData data = tumble_data_of_run(db, *a.run);
-    const calibration::Plan plan =
-        a.plan.empty() ? calibration::parse_plan(run->plan_text, run->plan_file, catalogue)
-                       : calibration::read_plan(a.plan, catalogue);
-    evaluate_for_report(plan, catalogue, data, a.mc, a.seed, parts);
+    const analysis::StoredRun run = analysis::load_stored_run(db, *a.run, catalogue, a.plan);
+    evaluate(analysis::plan_of(run, db.path()), catalogue, run.data, a, parts);
     parts.source = fmt::format("run {} in {}", *a.run, db.path());
-    ReportJson instruments = ReportJson::array();
-    for (const auto& [role, identity] : db.instruments(*a.run))
-      instruments.push_back(ReportJson{{"role", role}, {"identity", identity}});
-    // What the run rode through: link faults retried, moves commanded again.
-    ReportJson faults{{"retry", 0}, {"position", 0}};
-    for (const auto& e : db.events(*a.run)) {
-      if (faults.contains(e.kind)) faults[e.kind] = faults[e.kind].get<int>() + 1;
-    }
-    parts.identification = ReportJson{{"station", run->station},
-                                      {"plan", run->plan_file},
-                                      {"run_id", run->id},
-                                      {"status", store::to_string(run->status)},
-                                      {"started_utc", run->started_utc},
-                                      {"ended_utc", run->ended_utc},
-                                      {"instruments", std::move(instruments)},
-                                      {"faults_ridden_through", std::move(faults)}};
+    parts.identification = stored_identification(db, run.record);
   } else {
     const calibration::Plan plan = calibration::read_plan(a.plan, catalogue);
     const io::TumbleData data = io::read_tumble_csv_file(a.data, a.encoding);
-    evaluate_for_report(plan, catalogue, data, a.mc, a.seed, parts);
+    evaluate(plan, catalogue, data, a, parts);
     parts.source = fmt::format("{} under the plan {}", a.data, a.plan);
-    parts.identification = ReportJson{{"plan", a.plan}};
+    parts.identification = analysis::Json{{"plan", a.plan}};
   }
   if (!a.allan.empty()) {
-    AllanRequest r;
+    analysis::AllanRequest r;
     r.file = a.allan;
     r.rate_hz = a.allan_rate_hz;
     r.column = a.allan_column;
-    parts.allan = allan_json(r, analyse_allan(r));
+    parts.allan = analysis::allan_json(r, analysis::analyse_allan(r));
     parts.allan["record_unit"] = a.allan_unit;
   }
   bool usable = true;
   for (const auto& f : parts.fit["fits"]) usable = usable && f.value("usable", false);
-  const ReportJson doc = report_document(std::move(parts));
-  if (!a.html.empty()) write_report_html(doc, a.html, output_options(a));
+  const analysis::Json doc = analysis::report_document(std::move(parts), ACCELCAL_VERSION);
+  if (!a.html.empty()) file::write_output(a.html, report::certificate_html(doc), output_options(a));
   if (a.json) {
     std::cout << std::setw(2) << doc << '\n';
   } else {
@@ -121,7 +126,10 @@ void add_report_command(CLI::App& app, Action& action) {
       "report",
       "The calibration report (results with U and k, budget, charts, verdicts) as one "
       "self-contained HTML file");
-  auto* run = cmd->add_option("RUN_ID", args->run, "A stored run (with --db)");
+  auto* run = cmd->add_option("--run", args->run, "The stored run (with --db)");
+  // The old spelling `report N --db DB`, kept for one release (docs/json.md, "Naming a run").
+  auto* run_id = cmd->add_option("RUN_ID", args->run, "Same as --run (deprecated spelling)");
+  run_id->excludes(run);
   auto* db =
       cmd->add_option("--db", args->db, "Run database: an SQLite file or a postgresql:// URL");
   auto* data = cmd->add_option("--data", args->data, "Tumble data (long or wide CSV)");
@@ -129,7 +137,9 @@ void add_report_command(CLI::App& app, Action& action) {
                                "Test plan (docs/plan-file.md); for a stored run, instead of the "
                                "plan it was run with");
   run->needs(db);
-  db->needs(run);
+  run_id->needs(db);
+  data->excludes(run);
+  data->excludes(run_id);
   data->needs(plan);
   data->excludes(run);
   cmd->add_option("--html", args->html,
@@ -154,11 +164,13 @@ void add_report_command(CLI::App& app, Action& action) {
       "Examples:\n"
       "  accelcal report --data examples/yu-xiong-2018/table1.csv --plan "
       "examples/yu-xiong-2018/plan.toml --html seed-report.html\n"
-      "  accelcal report 3 --db runs.db --html run-3.html\n"
-      "  accelcal report 3 --db postgresql://lab@dbhost/accelcal --html run-3.html --json");
-  cmd->callback([args, &action, run, data] {
-    if (run->count() == 0 && data->count() == 0)
-      throw CLI::ValidationError("report", "give RUN_ID --db DB, or --data FILE --plan PLAN");
+      "  accelcal report --run 3 --db runs.db --html run-3.html\n"
+      "  accelcal report --run 3 --db postgresql://lab@dbhost/accelcal --html run-3.html --json");
+  cmd->callback([args, &action, db, data] {
+    if (!args->run && data->count() == 0)
+      throw CLI::ValidationError("report", "give --run N --db DB, or --data FILE --plan PLAN");
+    if (args->run && db->count() == 0)
+      throw CLI::ValidationError("--run", "needs --db DB, the database the run is in");
     if (!args->allan.empty() && !(args->allan_rate_hz > 0.0))
       throw CLI::ValidationError("--allan", "needs --allan-rate-hz, the record's sampling rate");
     action = [args] { return run_report(*args); };

@@ -11,6 +11,8 @@
 #include <sstream>
 #include <vector>
 
+#include "accelcal/analysis/calibration.hpp"
+#include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/calibration/plan.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
@@ -21,10 +23,8 @@
 #include "accelcal/station/station_file.hpp"
 #include "accelcal/station/station_links.hpp"
 #include "accelcal/store/store.hpp"
-#include "budget_report.hpp"
 #include "commands.hpp"
 #include "fit_output.hpp"
-#include "run_data.hpp"
 
 namespace accelcal::cli {
 
@@ -50,34 +50,30 @@ std::string clock_text(double s) {
   return fmt::format("{}:{:02d}:{:02d}", t / 3600, (t / 60) % 60, t % 60);
 }
 
-// The analysis at the end of a complete run: the fit with the instruments' uncertainty.
-int analyse(store::Store& db, long run_id, const store::RunRecord& run, const RunArgs& a) {
+using Json = analysis::Json;
+
+// The analysis at the end of a complete run, under its stored plan: the fit with the
+// instruments' uncertainty and, for four-point runs, the budget, both stored with the run.
+int analyse(store::Store& db, long run_id, const RunArgs& a) {
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
-  const calibration::Plan plan = calibration::parse_plan(run.plan_text, run.plan_file, catalogue);
-  const io::TumbleData data = tumble_data_of_run(db, run_id);
-  FitSettings settings;
-  use_plan(settings, plan);
-  const FitReport report = fit_tumble_data(data, settings);
-  const Json j = fit_report_json(data, settings, report);
-  db.save_result(run_id, "fit", j.dump());
-  // The budget and the spread test where the runs are four-point tumbles (what it models).
-  if (all_four_point(report)) {
-    const BudgetReport budget = evaluate_budget(plan, &data);
-    db.save_result(run_id, "budget", budget_json(plan, catalogue, budget).dump());
-  }
+  const analysis::StoredRun run = analysis::load_stored_run(db, run_id, catalogue);
+  const calibration::Plan& plan = analysis::plan_of(run, db.path());
+  const analysis::CalibrationAnalysis result = analysis::analyse(run.data, &plan, {});
+  const Json fit = analysis::fit_document(run.data, result);
+  db.save_result(run_id, "fit", fit.dump());
+  if (result.budget)
+    db.save_result(run_id, "budget", analysis::budget_document(plan, catalogue, result).dump());
   if (a.json) {
-    std::cout << std::setw(2) << Json{{"run_id", run_id}, {"status", "complete"}, {"fit", j}}
+    std::cout << std::setw(2) << Json{{"run_id", run_id}, {"status", "complete"}, {"fit", fit}}
               << '\n';
   } else {
-    std::cout << "\nResults of run " << run_id << " (unit " << run.unit << "):\n";
-    print_fit_table(std::cout, report, plan.mounting);
-    print_uncertainty_table(std::cout, report);
+    std::cout << "\nResults of run " << run_id << " (unit " << run.record.unit << "):\n";
+    print_fit_table(std::cout, result.fit, plan.mounting);
+    print_uncertainty_table(std::cout, result.fit);
     std::cout << "\nRepeatability (Type A, s with divisor n − 1):\n";
-    print_summary_table(std::cout, report);
+    print_summary_table(std::cout, result.fit);
   }
-  bool usable = true;
-  for (const auto& f : report.fits) usable = usable && f.usable;
-  return usable ? 0 : 1;
+  return result.usable() ? 0 : 1;
 }
 
 // A resumed run continues on the station file it started with: another one (an address that
@@ -241,7 +237,7 @@ int run_plan(const RunArgs& a) {
     print_interrupted(db, run_id, run, outcome, a);
     return 1;
   }
-  return analyse(db, run_id, *db.run(run_id), a);
+  return analyse(db, run_id, a);
 }
 
 }  // namespace

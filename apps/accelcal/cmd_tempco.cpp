@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "accelcal/analysis/tumble_fit.hpp"
 #include "accelcal/fit/temperature.hpp"
 #include "commands.hpp"
 #include "text_table.hpp"
-#include "tumble_fit.hpp"
 
 namespace accelcal::cli {
 
@@ -63,9 +63,9 @@ Json hysteresis_json(const std::optional<fit::Hysteresis>& h) {
 
 int run_tempco(const TempcoArgs& a) {
   const io::TumbleData data = io::read_tumble_csv_file(a.file, a.encoding);
-  FitSettings settings;
+  analysis::FitSettings settings;
   settings.resistance_ohm = a.resistance_ohm;
-  const FitReport report = fit_tumble_data(data, settings);
+  const analysis::FitReport report = analysis::fit_tumble_data(data, settings);
   std::vector<UnitCurves> units;
   for (std::size_t i = 0; i < data.runs.size(); ++i) {
     const auto& run = data.runs[i];

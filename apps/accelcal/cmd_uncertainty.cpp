@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "accelcal/analysis/json.hpp"
 #include "commands.hpp"
 #include "uncertainty_output.hpp"
 
@@ -76,8 +77,8 @@ int run_uncertainty(const UncertaintyArgs& a) {
     if (mo.progress) std::fprintf(stderr, "\r%30s\r", "");
   }
   if (a.json) {
-    auto j = propagation_json(model, options, result);
-    if (mc) j["monte_carlo"] = monte_carlo_json(*mc);
+    auto j = analysis::propagation_json(model, options, result);
+    if (mc) j["monte_carlo"] = analysis::monte_carlo_json(*mc);
     std::cout << std::setw(2) << j << '\n';
   } else {
     print_propagation(std::cout, model, options, result);

@@ -4,9 +4,13 @@
 
 #include <algorithm>
 
+#include "accelcal/analysis/json.hpp"
 #include "text_table.hpp"
 
 namespace accelcal::cli {
+
+using analysis::KeyedValue;
+using analysis::reference_quantity_index;
 
 namespace {
 
@@ -21,146 +25,8 @@ std::string format_spread(double v) {
 
 }  // namespace
 
-std::optional<std::size_t> reference_quantity_index(const io::ReferenceValue& ref,
-                                                    model::Mounting mounting) {
-  if (ref.quantity == "K1") return 0;
-  if (ref.quantity == "K0") return 1;
-  if (ref.quantity == "K2") return 2;
-  if (ref.quantity == "delta_o" && mounting == model::Mounting::output_axis_along_head) return 3;
-  return std::nullopt;
-}
-
-Json json_number(const std::optional<double>& v) {
-  return v ? Json(*v) : Json(nullptr);
-}
-
-Json summary_json(const QuantitySummary& s) {
-  return Json{{"unit", s.unit},
-              {"quantity", s.quantity},
-              {"n", s.summary.n},
-              {"mean", s.summary.mean},
-              {"s", json_number(s.summary.s)},
-              {"s_mean", json_number(s.summary.s_mean)},
-              {"min", s.summary.min},
-              {"max", s.summary.max},
-              {"range", s.summary.range},
-              {"population_std_deviation", s.population_std_deviation}};
-}
-
-Json fit_json(const RunFit& f) {
-  const model::Mounting mounting = f.mounting;
-  Json j{{"unit", f.unit},
-         {"run", f.run},
-         {"method", f.method},
-         {"mounting", f.mounting_name()},
-         {"usable", f.usable}};
-  j["reason"] = f.usable ? Json(nullptr) : Json(f.reason);
-  if (f.method == "four_point") {
-    for (const auto& q : reported_quantities(mounting)) {
-      const KeyedValue* v = f.find(q.key);
-      j[q.key] = v != nullptr ? Json(v->value) : Json(nullptr);
-    }
-  } else {
-    for (const auto& v : f.values) j[v.key] = v.value;
-    const auto& n = *f.n_position;
-    j["combinations"] = n.combinations;
-    j["not_identified"] = n.not_identified;
-    j["positions"] = n.positions;
-    j["condition_number"] = n.condition;
-    j["warnings"] = n.warnings;
-    j["dof"] = n.dof;
-    j["residual_std_uA"] = n.residual_std_A * 1e6;
-    Json res = Json::array();
-    for (double r : n.residuals_A) res.push_back(r * 1e6);
-    j["residuals_uA"] = std::move(res);
-    j["studentized_residuals"] = n.studentized_residuals;
-    Json harmonics = Json::array();
-    for (std::size_t k = 0; k < n.residual_harmonics_A.size(); ++k) {
-      harmonics.push_back(
-          Json{{"harmonic", k + 1}, {"amplitude_uA", n.residual_harmonics_A[k] * 1e6}});
-    }
-    j["residual_harmonics"] = std::move(harmonics);
-    j["hysteresis"] = f.hysteresis ? Json{{"pairs", f.hysteresis->pairs},
-                                          {"largest_ug", f.hysteresis->largest_ug},
-                                          {"at_angle_deg", f.hysteresis->at_angle_deg},
-                                          {"mean_ug", f.hysteresis->mean_ug}}
-                                   : Json(nullptr);
-    Json out = Json::array();
-    for (std::size_t i = 0; i < n.outliers.size(); ++i) {
-      if (n.outliers[i]) out.push_back(i);
-    }
-    j["outliers"] = std::move(out);
-  }
-  j["uncertainty_basis"] = f.uncertainty_basis;
-  if (f.uncertainty_basis != "none") {
-    Json used = Json::object(), residuals = Json::object(), instruments = Json::object();
-    for (const auto& v : f.values) {
-      used[v.key] = json_number(v.std_uncertainty);
-      residuals[v.key] = json_number(v.u_residuals);
-      instruments[v.key] = json_number(v.u_instruments);
-    }
-    j["std_uncertainty"] = std::move(used);
-    if (f.n_position) j["u_residuals"] = std::move(residuals);
-    if (f.uncertainty_basis == "instruments") j["u_instruments"] = std::move(instruments);
-  }
-  const auto quantities = reported_quantities(mounting);
-  Json refs = Json::array();
-  for (const auto& ref : f.references) {
-    const auto q = reference_quantity_index(ref, mounting);
-    Json r{{"column", ref.column}, {"label", ref.label}};
-    if (q) {
-      const double value = ref.value_si * quantities[*q].from_si;
-      const KeyedValue* v = f.find(quantities[*q].key);
-      r["quantity"] = quantities[*q].key;
-      r["value"] = value;
-      r["difference"] = f.usable && v != nullptr ? Json(v->value - value) : Json(nullptr);
-    } else {
-      r["quantity"] = nullptr;
-      r["value"] = ref.value_si;
-      r["difference"] = nullptr;
-    }
-    refs.push_back(std::move(r));
-  }
-  j["references"] = std::move(refs);
-  return j;
-}
-
-Json fit_report_json(const io::TumbleData& data, const FitSettings& settings,
-                     const FitReport& report) {
-  Json input{{"file", data.file},
-             {"form", data.form == io::TumbleForm::long_form ? "long" : "wide"},
-             {"output_unit", data.output_unit},
-             {"resistance_ohm", json_number(settings.resistance_ohm)},
-             {"level_angle_rad", settings.options.level_angle_rad},
-             {"gravity_g", settings.options.gravity_g},
-             {"mounting", model::to_string(settings.options.mounting)},
-             {"angle_tolerance_deg", settings.options.angle_tolerance_deg}};
-  Json fits = Json::array();
-  for (std::size_t i = 0; i < report.fits.size(); ++i) {
-    Json f = fit_json(report.fits[i]);
-    // The position means the fit used, in the file's output unit (fits and runs correspond).
-    Json observations = Json::array();
-    for (const auto& p : data.runs.at(i).positions) {
-      observations.push_back(Json{{"angle_deg", p.angle_deg},
-                                  {"direction", p.direction},
-                                  {"mounting", p.mounting},
-                                  {"mean_output", p.mean_output},
-                                  {"samples", p.samples},
-                                  {"temperature_C", json_number(p.temperature_C)}});
-    }
-    f["observations"] = std::move(observations);
-    fits.push_back(std::move(f));
-  }
-  Json summaries = Json::array();
-  for (const auto& s : report.summaries) summaries.push_back(summary_json(s));
-  return Json{{"input", std::move(input)},
-              {"fits", std::move(fits)},
-              {"summaries", std::move(summaries)},
-              {"limitations", fit::four_point_limitations(settings.options.mounting)}};
-}
-
 void print_fit_table(std::ostream& out, const FitReport& report, model::Mounting mounting) {
-  const auto quantities = reported_quantities(mounting);
+  const auto quantities = analysis::reported_quantities(mounting);
   // Columns: every reported key, in order of first appearance.
   std::vector<std::string> keys;
   for (const auto& f : report.fits) {
@@ -173,7 +39,7 @@ void print_fit_table(std::ostream& out, const FitReport& report, model::Mounting
   }
   TextTable t;
   t.column("unit", TextTable::Align::left).column("run");
-  for (const auto& k : keys) t.column(key_label(k));
+  for (const auto& k : keys) t.column(analysis::key_label(k));
   // One difference column per reference column of the file.
   std::vector<std::string> ref_columns;
   for (const auto& f : report.fits) {
@@ -229,7 +95,7 @@ void print_uncertainty_table(std::ostream& out, const FitReport& report) {
          "uncertainty engine when a plan is given, else from the residuals):\n";
   TextTable t;
   t.column("unit", TextTable::Align::left).column("run").column("from", TextTable::Align::left);
-  for (const auto& k : keys) t.column("u " + key_label(k));
+  for (const auto& k : keys) t.column("u " + analysis::key_label(k));
   for (const auto& f : report.fits) {
     if (f.uncertainty_basis == "none") continue;
     std::vector<std::string> cells{f.unit, std::to_string(f.run), f.uncertainty_basis};
@@ -244,24 +110,42 @@ void print_uncertainty_table(std::ostream& out, const FitReport& report) {
 }
 
 void print_summary_table(std::ostream& out, const FitReport& report) {
-  TextTable t;
-  t.column("unit", TextTable::Align::left)
-      .column("quantity", TextTable::Align::left)
-      .column("n")
-      .column("mean")
-      .column("s (n−1)")
-      .column("s/√n")
-      .column("min")
-      .column("max")
-      .column("range");
+  bool warm = false, with_u = false;
   for (const auto& s : report.summaries) {
-    auto opt = [](const std::optional<double>& v) { return v ? format_spread(*v) : "—"; };
-    t.row({s.unit, s.quantity, std::to_string(s.summary.n),
-           format_value(s.quantity, s.summary.mean), opt(s.summary.s), opt(s.summary.s_mean),
-           format_value(s.quantity, s.summary.min), format_value(s.quantity, s.summary.max),
-           format_spread(s.summary.range)});
+    warm = warm || s.temperature_C.has_value();
+    with_u = with_u || s.mean.has_value();
+  }
+  TextTable t;
+  t.column("unit", TextTable::Align::left);
+  if (warm) t.column("°C");
+  t.column("quantity", TextTable::Align::left).column("n").column("mean").column("s (n−1)");
+  t.column("s/√n");
+  if (with_u) t.column("U of the mean").column("k").column("U of one run");
+  t.column("min").column("max").column("range");
+  auto opt = [](const std::optional<double>& v) { return v ? format_spread(*v) : "—"; };
+  for (const auto& s : report.summaries) {
+    std::vector<std::string> cells{s.unit};
+    if (warm) cells.push_back(s.temperature_C ? fmt::format("{:.1f}", *s.temperature_C) : "");
+    cells.insert(cells.end(),
+                 {s.quantity, std::to_string(s.summary.n), format_value(s.quantity, s.summary.mean),
+                  opt(s.summary.s), opt(s.summary.s_mean)});
+    if (with_u) {
+      cells.push_back(s.mean ? format_spread(s.mean->expanded_uncertainty) : "");
+      cells.push_back(s.mean ? fmt::format("{:.3g}", s.mean->coverage_factor) : "");
+      cells.push_back(s.one_run ? format_spread(s.one_run->expanded_uncertainty) : "");
+    }
+    cells.insert(cells.end(),
+                 {format_value(s.quantity, s.summary.min), format_value(s.quantity, s.summary.max),
+                  format_spread(s.summary.range)});
+    t.row(std::move(cells));
   }
   t.print(out);
+  if (with_u) {
+    out << "\n  U of the mean: its systematic components once, its random ones through s/√n of "
+           "the runs or, where larger, the budget's random part over √n; U of one run: the "
+           "largest of the runs' own.\n";
+  }
+  for (const auto& w : report.warnings) out << "\n  warning: " << w << '\n';
 }
 
 }  // namespace accelcal::cli

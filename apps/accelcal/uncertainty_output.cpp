@@ -8,14 +8,9 @@
 
 namespace accelcal::cli {
 
-using Json = nlohmann::ordered_json;
 using uncertainty::BudgetRow;
 
 namespace {
-
-Json dof_json(double dof) {
-  return std::isinf(dof) ? Json(nullptr) : Json(dof);
-}
 
 std::string dof_text(double dof) {
   return std::isinf(dof) ? "∞" : fmt::format("{:.3g}", dof);
@@ -23,18 +18,6 @@ std::string dof_text(double dof) {
 
 std::string g3(double v) {
   return fmt::format("{:.3g}", v);
-}
-
-std::string kind_name(BudgetRow::Kind k) {
-  switch (k) {
-    case BudgetRow::Kind::component:
-      return "component";
-    case BudgetRow::Kind::correlation:
-      return "correlation";
-    case BudgetRow::Kind::higher_order:
-      return "higher_order";
-  }
-  return "component";
 }
 
 std::string method_text(const uncertainty::PropagationOptions& o) {
@@ -58,131 +41,6 @@ std::string format_with_uncertainty(double value, double u, bool strip_zeros) {
   const int precision = std::clamp(digits, 3, 17);
   return strip_zeros ? fmt::format("{:.{}g}", value, precision)
                      : fmt::format("{:#.{}g}", value, precision);
-}
-
-Json propagation_json(const uncertainty::ModelFile& model,
-                      const uncertainty::PropagationOptions& options,
-                      const uncertainty::PropagationResult& result) {
-  return propagation_json(model.file, model.title, model.warnings, options, result);
-}
-
-Json propagation_json(const std::string& file, const std::string& title,
-                      const std::vector<std::string>& file_warnings,
-                      const uncertainty::PropagationOptions& options,
-                      const uncertainty::PropagationResult& result) {
-  Json outputs = Json::array();
-  Json budget = Json::array();
-  for (const auto& o : result.outputs) {
-    outputs.push_back(Json{
-        {"name", o.name},
-        {"unit", o.unit},
-        {"value", o.value},
-        {"std_uncertainty", o.std_uncertainty},
-        {"first_order_std_uncertainty", o.first_order_std_uncertainty},
-        {"higher_order_std_uncertainty",
-         o.higher_order_std_uncertainty ? Json(*o.higher_order_std_uncertainty) : Json(nullptr)},
-        {"dof_eff", dof_json(o.dof_eff)},
-        {"coverage_factor", o.coverage_factor},
-        {"coverage_probability",
-         o.coverage_probability ? Json(*o.coverage_probability) : Json(nullptr)},
-        {"expanded_uncertainty", o.expanded_uncertainty},
-        {"interval", Json::array({o.interval_low, o.interval_high})},
-        {"warnings", o.warnings}});
-    for (const auto& r : o.budget) {
-      Json row{{"output", r.output}, {"kind", kind_name(r.kind)}, {"input", r.input}};
-      if (r.kind == BudgetRow::Kind::correlation) {
-        row["input_b"] = r.input_b;
-        row["coefficient"] = r.std_uncertainty;
-        row["sensitivity"] = r.sensitivity;
-        row["contribution"] = r.contribution;
-      } else if (r.kind == BudgetRow::Kind::higher_order) {
-        row["contribution"] = r.contribution;
-      } else {
-        row["component"] = r.component.empty() ? Json(nullptr) : Json(r.component);
-        row["unit"] = r.unit;
-        row["distribution"] = r.distribution
-                                  ? Json(std::string(uncertainty::to_string(*r.distribution)))
-                                  : Json(nullptr);
-        row["value"] = r.value;
-        row["std_uncertainty"] = r.std_uncertainty;
-        row["dof"] = dof_json(r.dof);
-        row["sensitivity"] = r.sensitivity;
-        row["contribution"] = r.contribution;
-      }
-      row["percent"] = r.percent;
-      budget.push_back(std::move(row));
-    }
-  }
-  Json names = Json::array();
-  for (const auto& o : result.outputs) names.push_back(o.name);
-  auto matrix = [](const Eigen::MatrixXd& m) {
-    Json rows = Json::array();
-    for (Eigen::Index i = 0; i < m.rows(); ++i) {
-      Json row = Json::array();
-      for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
-      rows.push_back(std::move(row));
-    }
-    return rows;
-  };
-  Json warnings = file_warnings;
-  return Json{
-      {"file", file},
-      {"title", title},
-      {"method",
-       Json{{"order", options.order},
-            {"coverage_probability",
-             options.coverage_factor ? Json(nullptr) : Json(options.coverage_probability)},
-            {"coverage_factor",
-             options.coverage_factor ? Json(*options.coverage_factor) : Json(nullptr)},
-            {"truncate_dof", options.truncate_dof}}},
-      {"outputs", std::move(outputs)},
-      {"budget", std::move(budget)},
-      {"output_correlation", Json{{"outputs", names}, {"matrix", matrix(result.correlation)}}},
-      {"output_covariance", Json{{"outputs", names}, {"matrix", matrix(result.covariance)}}},
-      {"warnings", std::move(warnings)}};
-}
-
-Json monte_carlo_json(const uncertainty::MonteCarloResult& mc) {
-  Json outputs = Json::array();
-  for (const auto& o : mc.outputs) {
-    Json v = nullptr;
-    if (o.validation) {
-      const auto& val = *o.validation;
-      v = Json{{"digits", val.digits},
-               {"delta", val.delta},
-               {"guf_interval", Json::array({val.guf_low, val.guf_high})},
-               {"d_low", val.d_low},
-               {"d_high", val.d_high},
-               {"passed", val.passed},
-               {"verdict", val.verdict}};
-    }
-    outputs.push_back(Json{
-        {"name", o.name},
-        {"unit", o.unit},
-        {"mean", o.mean},
-        {"std_uncertainty", o.std_uncertainty},
-        {"interval_symmetric",
-         Json::array({o.intervals.symmetric.low, o.intervals.symmetric.high})},
-        {"interval_shortest", Json::array({o.intervals.shortest.low, o.intervals.shortest.high})},
-        {"histogram",
-         Json{
-             {"low", o.histogram.low}, {"high", o.histogram.high}, {"counts", o.histogram.counts}}},
-        {"validation", std::move(v)}});
-  }
-  Json corr = Json::array();
-  for (Eigen::Index i = 0; i < mc.correlation.rows(); ++i) {
-    Json row = Json::array();
-    for (Eigen::Index j = 0; j < mc.correlation.cols(); ++j) row.push_back(mc.correlation(i, j));
-    corr.push_back(std::move(row));
-  }
-  return Json{
-      {"usable", mc.usable},           {"reason", mc.usable ? Json(nullptr) : Json(mc.reason)},
-      {"trials", mc.trials},           {"seed", mc.seed},
-      {"threads", mc.threads},         {"coverage_probability", mc.coverage_probability},
-      {"adaptive", mc.adaptive},       {"converged", mc.converged},
-      {"batches", mc.batches},         {"batch_trials", mc.batch_trials},
-      {"outputs", std::move(outputs)}, {"output_correlation", std::move(corr)},
-      {"warnings", mc.warnings}};
 }
 
 void print_monte_carlo(std::ostream& out, const uncertainty::PropagationResult& guf,

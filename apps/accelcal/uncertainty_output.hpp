@@ -1,7 +1,6 @@
-// Output of an uncertainty evaluation: tables for people, JSON for machines (docs/json.md).
+// Tables of an uncertainty evaluation (its JSON: accelcal/analysis/json.hpp).
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -16,20 +15,9 @@ namespace accelcal::cli {
 /// trailing zeros are kept (they are significant) unless strip_zeros.
 std::string format_with_uncertainty(double value, double u, bool strip_zeros = false);
 
-nlohmann::ordered_json propagation_json(const uncertainty::ModelFile& model,
-                                        const uncertainty::PropagationOptions& options,
-                                        const uncertainty::PropagationResult& result);
-
 void print_propagation(std::ostream& out, const uncertainty::ModelFile& model,
                        const uncertainty::PropagationOptions& options,
                        const uncertainty::PropagationResult& result);
-
-nlohmann::ordered_json propagation_json(const std::string& file, const std::string& title,
-                                        const std::vector<std::string>& file_warnings,
-                                        const uncertainty::PropagationOptions& options,
-                                        const uncertainty::PropagationResult& result);
-
-nlohmann::ordered_json monte_carlo_json(const uncertainty::MonteCarloResult& mc);
 
 /// The GUM and Monte Carlo results side by side, with the validation verdicts.
 void print_monte_carlo(std::ostream& out, const uncertainty::PropagationResult& guf,

@@ -253,36 +253,57 @@ std::string results(const Json& doc, const Json* budget) {
   const Json& fits = doc["fit"]["fits"];
   const auto qs = quantities_of(fits);
   std::string o = "<section id=\"results\">\n<h2>4. Results</h2>\n";
-  // Per unit: the mean of its runs, their spread, and one run's expanded uncertainty.
-  o += "<table class=\"results\">\n" + row({"Unit", "Quantity", "Mean of the runs", "s (n − 1)",
-                                            "n", "U of one run at nominal readings (k)"},
-                                           true);
+  // Per unit and set point: the mean of its runs with its own U, their spread, one run's U.
+  bool warm = false;
+  for (const auto& s : doc["fit"]["summaries"]) warm = warm || number(s, "temperature_C");
+  o += "<table class=\"results\">\n<tr><th>Unit</th>" +
+       std::string(warm ? "<th>Set point (°C)</th>" : "") +
+       "<th>Quantity</th><th>Mean of the runs</th><th>U of the mean (k)</th><th>s (n − 1)</th>"
+       "<th>n</th><th>U of one run (k)</th></tr>\n";
   for (const auto& s : doc["fit"]["summaries"]) {
     const std::string key = text(s, "quantity");
     const Quantity* q = nullptr;
     for (const auto& c : kQuantities)
       if (key == c.key) q = &c;
     if (q == nullptr) continue;
-    const Json* nominal = nominal_output(budget, q->budget_name);
-    const double U = nominal ? number(*nominal, "expanded_uncertainty").value_or(NAN) : NAN;
-    const double k = nominal ? number(*nominal, "coverage_factor").value_or(NAN) : NAN;
+    const Json* mean_u = s.contains("mean_uncertainty") && s["mean_uncertainty"].is_object()
+                             ? &s["mean_uncertainty"]
+                             : nullptr;
+    const Json* one = s.contains("one_run") && s["one_run"].is_object() ? &s["one_run"] : nullptr;
+    const double U = mean_u ? number(*mean_u, "expanded_uncertainty").value_or(NAN) : NAN;
     const double mean = number(s, "mean").value_or(NAN);
     const auto shown =
         std::isfinite(U) ? round_to_uncertainty(mean, U) : Rounded{significant(mean, 7), "—"};
-    o += row({esc(text(s, "unit")), esc(q->symbol),
-              "<span class=\"value\" data-key=\"" + std::string(q->key) + "\">" + shown.value +
-                  "</span> " + q->unit,
-              esc(number(s, "s") ? significant(*number(s, "s"), 2) + " " + q->unit : "—"),
-              std::to_string(s.value("n", 0)),
-              std::isfinite(U)
-                  ? esc(shown.uncertainty + " " + q->unit + " (k = " + significant(k, 3) + ")")
-                  : "—"});
+    // The number alone in the span (the checker compares it with the document), then its unit
+    // and k.
+    auto with_k = [&](const Json* u, const std::string& span_key) {
+      if (u == nullptr) return std::string("—");
+      const double e = number(*u, "expanded_uncertainty").value_or(NAN);
+      return "<span class=\"value\" data-key=\"" + span_key + "\">" +
+             round_to_uncertainty(mean, e).uncertainty + "</span> " +
+             esc(std::string(q->unit) +
+                 " (k = " + significant(number(*u, "coverage_factor").value_or(NAN), 3) + ")");
+    };
+    o += "<tr><td>" + esc(text(s, "unit")) + "</td>";
+    if (warm) {
+      const auto t = number(s, "temperature_C");
+      o += "<td class=\"num\">" + (t ? esc(fmt::format("{:.1f}", *t)) : std::string("—")) + "</td>";
+    }
+    o += "<td>" + esc(q->symbol) + "</td><td><span class=\"value\" data-key=\"" +
+         std::string(q->key) + "\">" + shown.value + "</span> " + q->unit + "</td>";
+    o += "<td>" + with_k(mean_u, "U_mean_" + std::string(q->key)) + "</td>";
+    o += "<td>" + esc(number(s, "s") ? significant(*number(s, "s"), 2) + " " + q->unit : "—") +
+         "</td><td class=\"num\">" + std::to_string(s.value("n", 0)) + "</td>";
+    o += "<td>" + with_k(one, "U_run_" + std::string(q->key)) + "</td></tr>\n";
   }
   o += "</table>\n";
-  o += "<p>U is the expanded uncertainty of one run from the instruments' specifications "
-       "(section 5), at the stated coverage probability; s is the run-to-run experimental "
-       "standard deviation (JCGM 100 4.2.2). The mean's own uncertainty keeps the instruments' "
-       "systematic part, which does not average out over runs.</p>\n";
+  o += "<p>U of the mean: the instruments' systematic components once (they do not average out "
+       "over runs on one station) combined with the runs' experimental standard deviation of "
+       "the mean s/√n (JCGM 100 4.2.3) or, where that is larger, the budget's random part over "
+       "√n (the JSON says which: random_basis). U of one "
+       "run: the largest of the unit's runs, each from the instruments' specifications at its "
+       "own readings (section 5). s is the run-to-run experimental standard deviation (JCGM 100 "
+       "4.2.2).</p>\n";
   // Every run.
   std::string head = "<tr><th>Unit</th><th>Run</th>";
   for (const auto& q : qs) head += std::string("<th>") + q.symbol + " (" + q.unit + ")</th>";
@@ -322,13 +343,14 @@ std::string budget_section(const Json* budget) {
            "<p>No budget: the plan gives no station model for these runs (the budget models "
            "four-point tumbles).</p>\n</section>\n";
   }
-  const Json* k1 = nominal_output(budget, "K1");
+  const Json* k1 = unit_output(budget, "K1");
+  const Json& evaluation = unit_budget(*budget);
   // Inputs below kShown of u² are counted, not listed: at a position where a reading has no
   // first-order effect its share is rounding noise (1e-30 %).
   constexpr double kShown = 0.05;  // %
   std::vector<const Json*> lines;
   int below = 0;
-  for (const auto& b : (*budget)["proper_budget"]["budget"]) {
+  for (const auto& b : evaluation["budget"]) {
     if (b.value("output", "") != "K1") continue;
     if (number(b, "percent").value_or(0.0) >= kShown) {
       lines.push_back(&b);
@@ -363,7 +385,7 @@ std::string budget_section(const Json* budget) {
   if (k1 != nullptr) {
     const auto r = round_to_uncertainty(number(*k1, "value").value_or(NAN),
                                         number(*k1, "expanded_uncertainty").value_or(NAN));
-    o += "<p>At the plan's nominal readings: u<sub>c</sub>(K1) = " +
+    o += "<p>At " + esc(readings_text(*budget)) + ": u<sub>c</sub>(K1) = " +
          esc(significant(number(*k1, "std_uncertainty").value_or(NAN), 3)) + " " + esc(out_unit) +
          ", U = <span class=\"value\" data-key=\"U_K1\">" + r.uncertainty + "</span> " +
          esc(out_unit) +

@@ -176,7 +176,9 @@ std::string run_charts(const Json& doc, const Json* budget) {
 
 std::string monte_carlo_chart(const Json* budget) {
   std::string o = "<section id=\"monte-carlo\">\n<h2>8. Monte Carlo (JCGM 101)</h2>\n";
-  const Json* mc = budget ? section(*budget, "monte_carlo") : nullptr;
+  const Json* at_unit = budget ? section(*budget, "unit_monte_carlo") : nullptr;
+  const Json* mc = at_unit ? section(*at_unit, "monte_carlo")
+                           : (budget ? section(*budget, "monte_carlo") : nullptr);
   if (mc == nullptr) return o + "<p>No Monte Carlo evaluation in this report.</p>\n</section>\n";
   for (const auto& out : (*mc)["outputs"]) {
     if (out.value("name", "") != "K1" || !out.contains("histogram")) continue;
@@ -203,9 +205,9 @@ std::string monte_carlo_chart(const Json* budget) {
     chart.add(
         Rule{true, out["interval_symmetric"][1].get<double>(), "MC", "#1f4e79", false, 1, false});
     o += figure(chart.svg(),
-                "Monte Carlo distribution of K1 at the plan's nominal readings, with the "
-                "probabilistically symmetric 95 % coverage interval (MC, solid) and the GUM "
-                "uncertainty framework's interval (GUM, dashed).");
+                "Monte Carlo distribution of K1 at " + readings_text(*budget) +
+                    ", with the probabilistically symmetric 95 % coverage interval (MC, solid) "
+                    "and the GUM uncertainty framework's interval (GUM, dashed).");
     o += "<table class=\"kv\">\n";
     o += row(
         {"Monte Carlo interval (symmetric)",

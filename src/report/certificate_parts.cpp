@@ -1,5 +1,7 @@
 #include "certificate_parts.hpp"
 
+#include <fmt/format.h>
+
 #include <cctype>
 
 #include "accelcal/report/svg_chart.hpp"
@@ -42,11 +44,24 @@ const Json* run_output(const Json* budget, const std::string& unit, long run, co
   return nullptr;
 }
 
-const Json* nominal_output(const Json* budget, const char* name) {
+const Json& unit_budget(const Json& budget) {
+  if (const Json* u = section(budget, "unit_monte_carlo")) return (*u)["budget"];
+  return budget["proper_budget"];
+}
+
+const Json* unit_output(const Json* budget, const char* name) {
   if (budget == nullptr) return nullptr;
-  for (const auto& o : (*budget)["proper_budget"]["outputs"])
+  for (const auto& o : unit_budget(*budget)["outputs"])
     if (o.value("name", "") == name) return &o;
   return nullptr;
+}
+
+std::string readings_text(const Json& budget) {
+  const Json* u = section(budget, "unit_monte_carlo");
+  if (u == nullptr) return "the plan's nominal readings";
+  std::string t = "the mean readings of unit " + text(*u, "unit");
+  if (const auto c = number(*u, "temperature_C")) t += fmt::format(" at {:.1f} °C", *c);
+  return t;
 }
 
 std::vector<std::string> units_of(const Json& fits) {

@@ -22,7 +22,12 @@ std::string text(const Json& j, const char* key, const std::string& otherwise = 
 const Json* section(const Json& doc, const char* key);
 /// The budget output (value, U, k) of one run, when the budget has it.
 const Json* run_output(const Json* budget, const std::string& unit, long run, const char* name);
-const Json* nominal_output(const Json* budget, const char* name);
+/// The budget at the first unit's own mean readings when the document has it (unit_monte_carlo),
+/// else the one at the plan's nominal readings; unit_output: one of its outputs.
+const Json& unit_budget(const Json& budget);
+const Json* unit_output(const Json* budget, const char* name);
+/// Where unit_budget was evaluated, in words.
+std::string readings_text(const Json& budget);
 std::vector<std::string> units_of(const Json& fits);
 std::string row(std::initializer_list<std::string> cells, bool header = false);
 std::string figure(const std::string& svg, const std::string& caption);

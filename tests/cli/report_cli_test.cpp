@@ -64,6 +64,42 @@ TEST(CliReport, NumbersAreTheFitAndBudgetCommands) {
   std::cout << checked.out;
 }
 
+// A unit far from the plan's nominal output (SN1042: 1.2 mA/g, the plan's nominal unit 0.2 mA/g):
+// the unit's U is its runs' own, about 2.0e-4 mA/g at k = 1.96 (worked by hand in
+// tests/unit/analysis_test.cpp), not the 3.3e-5 mA/g of the plan's nominal readings, and the
+// mean of its runs has a U of its own; the report shows both and its Monte Carlo is of this unit.
+TEST(CliReport, UnitFarFromTheNominalHasItsOwnU) {
+  const std::string html = temp_path("sn1042-report.html");
+  const auto r =
+      run_accelcal({"report", "--data", source_path("examples/long-form/sn1042.csv"), "--plan",
+                    source_path(kPlan), "--html", html, "--json", "--mc", "20000"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Json doc = parse(r);
+  const Json* k1 = nullptr;
+  for (const auto& s : doc["fit"]["summaries"])
+    if (s["quantity"] == "k1_mA_per_g") k1 = &s;
+  ASSERT_NE(k1, nullptr);
+  EXPECT_NEAR((*k1)["one_run"]["expanded_uncertainty"].get<double>(), 2.0e-4, 0.05e-4);
+  EXPECT_NEAR((*k1)["one_run"]["coverage_factor"].get<double>(), 1.96, 0.005);
+  const auto& mean = (*k1)["mean_uncertainty"];
+  ASSERT_TRUE(mean.is_object());
+  EXPECT_GT(mean["expanded_uncertainty"].get<double>(), 1.5e-4);
+  EXPECT_LT(mean["expanded_uncertainty"].get<double>(),
+            (*k1)["one_run"]["expanded_uncertainty"].get<double>());
+  EXPECT_FALSE(doc["fit"]["warnings"].empty());
+  // The histogram is of this unit: centred on 1.2 mA/g, not on the plan's 0.2 mA/g.
+  const auto& mc = doc["budget"]["unit_monte_carlo"];
+  EXPECT_EQ(mc["unit"], "SN1042");
+  EXPECT_NEAR(mc["monte_carlo"]["outputs"][0]["mean"].get<double>(), 1.2, 1e-4);
+  // The HTML shows these numbers (the checker compares every shown one with the document).
+  std::ifstream in(html);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(text, HasSubstr("data-key=\"U_run_k1_mA_per_g\">0.00020</span>"));
+  EXPECT_THAT(text, ::testing::Not(HasSubstr("0.000033 mA/g")));
+  const auto checked = check_report(html, "chart-pareto,chart-mc,chart-run-SN1042");
+  EXPECT_EQ(checked.status, 0) << checked.out << checked.err;
+}
+
 // The checker itself: a report with an external image or a broken tag fails it.
 TEST(CliReport, TheCheckerRefusesWhatIsNotSelfContained) {
   const std::string html = temp_path("seed-report-for-tampering.html");
@@ -154,7 +190,7 @@ TEST(CliReport, BadInputExitsTwoAndSaysWhatIsMissing) {
             0);
   const std::vector<Case> cases{
       {{"report", "--data", source_path(kTable), "--plan", source_path(kPlan)}, "--html OUT.html"},
-      {{"report"}, "give RUN_ID --db DB, or --data FILE --plan PLAN"},
+      {{"report"}, "give --run N --db DB, or --data FILE --plan PLAN"},
       {{"report", "--data", source_path(kTable)}, "--plan"},
       {{"report", "9", "--db", db, "--html", temp_path("x.html")}, "no run 9 in the database"},
       {{"report", "--data", source_path(kTable), "--plan", source_path(kPlan), "--allan",

@@ -39,6 +39,39 @@ using ::testing::HasSubstr;
 // The seed's campaign, 2 units x 8 runs x 4 positions x 10 readings, through the servers, in
 // under a minute; each run's K1 lies within its expanded uncertainty (k = 2, from the
 // instruments) of the simulator's true value.
+// fit, budget and report of a stored run need nothing but the database and the run (the plan is
+// stored with it), and give the same coefficients and U: one analysis behind all three.
+void expect_one_analysis(const std::string& db, int run_id) {
+  const std::string id = std::to_string(run_id);
+  const auto fit = run_accelcal({"fit", "--db", db, "--run", id, "--json"});
+  ASSERT_EQ(fit.status, 0) << fit.err;
+  const auto budget = run_accelcal({"budget", "--db", db, "--run", id, "--json"});
+  ASSERT_EQ(budget.status, 0) << budget.err;
+  const auto report = run_accelcal({"report", "--run", id, "--db", db, "--json", "--mc", "10000"});
+  ASSERT_EQ(report.status, 0) << report.err;
+  const auto f = json_of(fit), b = json_of(budget), r = json_of(report);
+  const auto& fits = f["fits"];
+  ASSERT_EQ(fits.size(), b["runs"].size());
+  ASSERT_EQ(fits, r["fit"]["fits"]);
+  EXPECT_EQ(f["summaries"], r["fit"]["summaries"]);
+  const std::vector<std::pair<const char*, const char*>> keys{
+      {"k1_mA_per_g", "K1"}, {"k0_ug", "K0"}, {"k2_ug_per_g2", "K2"}, {"delta_o_urad", "delta_o"}};
+  for (std::size_t i = 0; i < fits.size(); ++i) {
+    EXPECT_EQ(fits[i]["uncertainty_basis"], "instruments");
+    const auto& outputs = b["runs"][i]["budget"]["outputs"];
+    for (std::size_t q = 0; q < keys.size(); ++q) {
+      const auto& [key, name] = keys[q];
+      ASSERT_EQ(outputs[q]["name"], name);
+      const double v = fits[i][key].get<double>();
+      EXPECT_NEAR(v, outputs[q]["value"].get<double>(), 1e-9 * std::abs(v) + 1e-12) << key;
+      EXPECT_EQ(fits[i]["std_uncertainty"][key], outputs[q]["std_uncertainty"]) << key;
+      EXPECT_EQ(fits[i]["expanded_uncertainty"][key], outputs[q]["expanded_uncertainty"]) << key;
+    }
+  }
+  EXPECT_EQ(b["runs"], r["budget"]["runs"]);
+  EXPECT_EQ(b["repeatability"], r["budget"]["repeatability"]);
+}
+
 TEST(CliStation, SeedCampaignEndToEnd) {
   const auto start = std::chrono::steady_clock::now();
   const std::string db = temp_path("campaign.db");
@@ -64,6 +97,7 @@ TEST(CliStation, SeedCampaignEndToEnd) {
         run_accelcal({"db", "show", std::to_string(j["run_id"].get<int>()), "--db", db, "--json"}));
     EXPECT_EQ(shown["budget"]["runs"].size(), 8u);
     EXPECT_FALSE(shown["budget"]["repeatability"].empty());
+    expect_one_analysis(db, j["run_id"].get<int>());
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -240,6 +274,21 @@ TEST(CliStation, TemperatureStepsWithSoak) {
     soaked += e["message"].get<std::string>().rfind("soaked at", 0) == 0 ? 1 : 0;
   }
   EXPECT_EQ(soaked, 2);
+  // The campaign's results are per set point: 2 runs at 20 degC and 2 at 40 degC, never pooled.
+  const auto fit = json_of(run_accelcal({"fit", "--db", db, "--run", "1", "--json"}));
+  std::map<long, int> runs_at;
+  for (const auto& sm : fit["summaries"]) {
+    if (sm["quantity"] != "k1_mA_per_g") continue;
+    ASSERT_TRUE(sm["temperature_C"].is_number()) << sm;
+    runs_at[std::lround(sm["temperature_C"].get<double>())] = sm["n"].get<int>();
+    EXPECT_TRUE(sm["mean_uncertainty"].is_object());
+  }
+  EXPECT_EQ(runs_at, (std::map<long, int>{{20, 2}, {40, 2}}));
+  const auto budget = json_of(run_accelcal({"budget", "--db", db, "--run", "1", "--json"}));
+  std::set<long> spread_at;
+  for (const auto& t : budget["repeatability"])
+    spread_at.insert(std::lround(t["temperature_C"].get<double>()));
+  EXPECT_EQ(spread_at, (std::set<long>{20, 40}));
   const std::string csv = temp_path("temperature.csv");
   ASSERT_EQ(run_accelcal({"db", "export", "1", "--db", db, "--out", csv}).status, 0);
   std::istringstream in(read_file(csv));

@@ -96,9 +96,19 @@ def check(path, expect_charts):
         decimals = len(shown.split(".")[1]) if "." in shown else 0
         half = 0.5 * 10.0 ** (-decimals) * (1 + 1e-9)
         if key == "U_K1":
-            k1 = [o for o in island["budget"]["proper_budget"]["outputs"] if o["name"] == "K1"][0]
+            budget = island["budget"]
+            at = budget["unit_monte_carlo"]["budget"] if budget.get("unit_monte_carlo") \
+                else budget["proper_budget"]
+            k1 = [o for o in at["outputs"] if o["name"] == "K1"][0]
             candidates = [k1["expanded_uncertainty"]]
             half = 10.0 ** (-decimals)  # U is rounded up or to nearest at two digits
+        elif key.startswith("U_mean_") or key.startswith("U_run_"):
+            mean = key.startswith("U_mean_")
+            quantity = key[len("U_mean_"):] if mean else key[len("U_run_"):]
+            part = "mean_uncertainty" if mean else "one_run"
+            candidates = [s[part]["expanded_uncertainty"] for s in summaries
+                          if s["quantity"] == quantity and s.get(part)]
+            half = 10.0 ** (-decimals)
         else:
             candidates = [s["mean"] for s in summaries if s["quantity"] == key]
         if not any(abs(float(shown) - c) <= half for c in candidates):

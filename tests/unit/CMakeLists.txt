@@ -15,3 +15,4 @@ accelcal_test(unit_sim_server SOURCES sim_server_test.cpp LIBS accelcal::instrum
 accelcal_test(unit_store SOURCES store_test.cpp LIBS accelcal::store SQLite::SQLite3 PkgConfig::PQXX)
 accelcal_test(unit_report SOURCES report_test.cpp LIBS accelcal::report)
 accelcal_test(unit_station SOURCES station_file_test.cpp LIBS accelcal::station)
+accelcal_test(unit_analysis SOURCES analysis_test.cpp LIBS accelcal::analysis)

@@ -1,4 +1,4 @@
-#include "run_data.hpp"
+#include "accelcal/analysis/stored_run.hpp"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 
 #include "accelcal/stats/summary.hpp"
 
-namespace accelcal::cli {
+namespace accelcal::analysis {
 
 namespace {
 
@@ -16,8 +16,7 @@ store::RunRecord run_or_throw(const store::Store& db, long run_id) {
   const auto run = db.run(run_id);
   if (!run) {
     throw Error("no run " + std::to_string(run_id) +
-                    " in the database (accelcal db list shows "
-                    "the runs)",
+                    " in the database (its list of runs shows which there are)",
                 SourceLocation{db.path(), 0, 0, "run"});
   }
   return *run;
@@ -74,6 +73,29 @@ io::TumbleData tumble_data_of_run(const store::Store& db, long run_id) {
   return d;
 }
 
+StoredRun load_stored_run(const store::Store& db, long run_id,
+                          const calibration::Catalogue& catalogue,
+                          const std::string& override_plan) {
+  StoredRun r{run_or_throw(db, run_id), tumble_data_of_run(db, run_id), std::nullopt, false};
+  if (!override_plan.empty()) {
+    r.plan = calibration::read_plan(override_plan, catalogue);
+    r.plan_overridden = true;
+  } else if (!r.record.plan_text.empty()) {
+    r.plan = calibration::parse_plan(r.record.plan_text, r.record.plan_file, catalogue);
+  }
+  return r;
+}
+
+const calibration::Plan& plan_of(const StoredRun& run, const std::string& db_path) {
+  if (!run.plan) {
+    throw Error("run " + std::to_string(run.record.id) +
+                    " has no plan stored with it (it was imported from " + run.record.plan_file +
+                    "): give the plan it was measured under",
+                SourceLocation{db_path, 0, 0, "run"});
+  }
+  return *run.plan;
+}
+
 std::string run_csv(const store::Store& db, long run_id) {
   const store::RunRecord run = run_or_throw(db, run_id);
   const auto readings = db.readings(run_id);
@@ -96,4 +118,4 @@ std::string run_csv(const store::Store& db, long run_id) {
   return out;
 }
 
-}  // namespace accelcal::cli
+}  // namespace accelcal::analysis

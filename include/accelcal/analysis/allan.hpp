@@ -1,5 +1,5 @@
-// The analysis behind `accelcal allan`, shared with `accelcal report --allan`: a static record
-// read from CSV or mapped float64, its deviations at the chosen taus, and its noise terms.
+// The Allan analysis of a static record (read from CSV or mapped float64): its deviations at the
+// chosen taus and its noise terms, as `accelcal allan` and the report's Allan section show them.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -9,7 +9,7 @@
 
 #include "accelcal/stats/allan.hpp"
 
-namespace accelcal::cli {
+namespace accelcal::analysis {
 
 struct AllanRequest {
   std::string file;
@@ -33,4 +33,4 @@ AllanAnalysis analyse_allan(const AllanRequest& r);
 /// The record of `accelcal allan --json` (docs/json.md).
 nlohmann::ordered_json allan_json(const AllanRequest& r, const AllanAnalysis& a);
 
-}  // namespace accelcal::cli
+}  // namespace accelcal::analysis

@@ -1,17 +1,20 @@
-#include "tumble_fit.hpp"
+#include "accelcal/analysis/tumble_fit.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <limits>
 #include <map>
 #include <unordered_map>
 
 #include "accelcal/calibration/n_position_station.hpp"
 #include "accelcal/core/check.hpp"
 #include "accelcal/core/units.hpp"
+#include "accelcal/uncertainty/coverage.hpp"
 
-namespace accelcal::cli {
+namespace accelcal::analysis {
 
 std::vector<ReportedQuantity> reported_quantities(model::Mounting mounting) {
   const bool oa = mounting == model::Mounting::output_axis_along_head;
@@ -122,6 +125,16 @@ model::Mounting mounting_of(const io::PositionReading& p, model::Mounting otherw
   return otherwise;
 }
 
+// A coefficient as the fit reports it; u_residuals: from an N-position fit's residuals.
+KeyedValue keyed(std::string key, double value, std::optional<double> u_residuals) {
+  KeyedValue v;
+  v.key = std::move(key);
+  v.value = value;
+  v.std_uncertainty = u_residuals;
+  v.u_residuals = u_residuals;
+  return v;
+}
+
 RunFit fit_four_point_run(const io::TumbleRun& run, double amperes, const FitSettings& s,
                           model::Mounting mounting) {
   RunFit f;
@@ -136,7 +149,7 @@ RunFit fit_four_point_run(const io::TumbleRun& run, double amperes, const FitSet
   if (f.usable) {
     const auto q = reported_quantities(mounting);
     for (std::size_t k = 0; k < q.size(); ++k)
-      f.values.push_back({q[k].key, reported_value(f.result, k), {}, {}, {}});
+      f.values.push_back(keyed(q[k].key, reported_value(f.result, k), std::nullopt));
   }
   return f;
 }
@@ -193,44 +206,215 @@ RunFit fit_n_position_run(const io::TumbleRun& run, double amperes, const FitSet
     }
   }
   for (const auto& t : f.n_position->terms)
-    f.values.push_back({t.key, t.value, t.std_uncertainty, t.std_uncertainty, {}});
+    f.values.push_back(keyed(t.key, t.value, t.std_uncertainty));
   f.uncertainty_basis = "residuals";
   return f;
 }
 
-// The coefficients' uncertainty from the plan's instruments: the station's measurement model of
-// the run propagated by the engine (first order: the model is linear but for the angles' sines).
-void add_instrument_uncertainty(RunFit& f, const io::TumbleData& data, const io::TumbleRun& run,
-                                const FitSettings& s) {
+// The station's measurement model of a fitted run, from the plan's instruments.
+calibration::StationModel run_station_model(const RunFit& f, const io::TumbleData& data,
+                                            const io::TumbleRun& run, const FitSettings& s) {
   const calibration::Plan& plan = *s.plan;
-  calibration::StationModel m;
   if (f.method == "four_point") {
     calibration::Plan p = plan;
     p.mounting = f.mounting;
-    m = calibration::station_model(p, four_point_readings(data, run));
-  } else {
-    require_voltages(data);
-    std::vector<calibration::PositionVoltage> positions;
-    for (const auto& p : run.positions) {
-      positions.push_back(
-          {p.angle_deg, mounting_of(p, s.options.mounting), p.mean_output, p.s_output, p.samples});
-    }
-    std::vector<fit::Term> terms;
-    for (const auto& t : f.n_position->terms) terms.push_back(t.term);
-    m = calibration::n_position_station_model(plan, positions, terms);
+    return calibration::station_model(p, four_point_readings(data, run));
   }
-  uncertainty::PropagationOptions o = calibration::propagation_options(plan);
+  require_voltages(data);
+  std::vector<calibration::PositionVoltage> positions;
+  for (const auto& p : run.positions) {
+    positions.push_back(
+        {p.angle_deg, mounting_of(p, s.options.mounting), p.mean_output, p.s_output, p.samples});
+  }
+  std::vector<fit::Term> terms;
+  for (const auto& t : f.n_position->terms) terms.push_back(t.term);
+  return calibration::n_position_station_model(plan, positions, terms);
+}
+
+// The coefficients' uncertainty from the plan's instruments: the station's measurement model of
+// the run propagated by the engine, all components and then each class alone. The four-point
+// model is small enough for the second-order terms the plan's options ask for; an N-position
+// model (inputs per position) is taken to first order, its model being linear but for the
+// angles' sines.
+void add_instrument_uncertainty(RunFit& f, const io::TumbleData& data, const io::TumbleRun& run,
+                                const FitSettings& s) {
+  const calibration::StationModel m = run_station_model(f, data, run, s);
+  uncertainty::PropagationOptions o = calibration::propagation_options(*s.plan);
+  if (f.method != "four_point") o.higher_order_auto_limit = 0;
+  auto propagate = [&](const std::vector<uncertainty::Input>& inputs) {
+    return uncertainty::propagate(inputs, {}, m.function, m.output_names, m.output_units, o);
+  };
+  auto all = propagate(m.inputs);
   o.higher_order_auto_limit = 0;
-  const auto result =
-      uncertainty::propagate(m.inputs, {}, m.function, m.output_names, m.output_units, o);
+  const auto systematic =
+      propagate(calibration::inputs_of_class(m, calibration::ErrorClass::systematic));
+  const auto random = propagate(calibration::inputs_of_class(m, calibration::ErrorClass::random));
   for (std::size_t k = 0; k < f.values.size(); ++k) {
-    f.values[k].u_instruments = result.outputs.at(k).std_uncertainty;
-    f.values[k].std_uncertainty = f.values[k].u_instruments;
+    const auto& out = all.outputs.at(k);
+    KeyedValue& v = f.values[k];
+    v.u_instruments = out.std_uncertainty;
+    v.std_uncertainty = out.std_uncertainty;
+    v.expanded_uncertainty = out.expanded_uncertainty;
+    v.coverage_factor = out.coverage_factor;
+    v.dof_eff = out.dof_eff;
+    v.u_systematic = systematic.outputs.at(k).std_uncertainty;
+    v.dof_systematic = systematic.outputs.at(k).dof_eff;
+    v.u_random = random.outputs.at(k).std_uncertainty;
   }
+  f.instrument_result = std::move(all);
   f.uncertainty_basis = "instruments";
 }
 
+std::optional<double> run_temperature(const io::TumbleRun& run) {
+  double sum = 0.0;
+  for (const auto& p : run.positions) {
+    if (!p.temperature_C) return std::nullopt;
+    sum += *p.temperature_C;
+  }
+  if (run.positions.empty()) return std::nullopt;
+  return sum / static_cast<double>(run.positions.size());
+}
+
+// The summaries of one quantity over a group's usable runs, with the uncertainty of one run and
+// of the mean when the runs have it from a plan.
+QuantitySummary summarise(const FitReport& report, const RunGroup& g, const std::string& key,
+                          const FitSettings& s) {
+  std::vector<double> values;
+  std::vector<KeyedValue> with_u;
+  std::optional<RunUncertainty> one_run;
+  for (std::size_t i : g.runs) {
+    const RunFit& f = report.fits[i];
+    const KeyedValue* v = f.usable ? f.find(key) : nullptr;
+    if (v == nullptr) continue;
+    values.push_back(v->value);
+    if (v->expanded_uncertainty) {
+      with_u.push_back(*v);
+      if (!one_run || *v->expanded_uncertainty > one_run->expanded_uncertainty)
+        one_run = RunUncertainty{*v->u_instruments, *v->coverage_factor, *v->expanded_uncertainty};
+    }
+  }
+  QuantitySummary q{g.unit,
+                    g.temperature_C,
+                    key,
+                    stats::summarize(values),
+                    stats::population_std_deviation(values),
+                    {},
+                    {}};
+  if (s.plan != nullptr && !with_u.empty() && with_u.size() == values.size()) {
+    const auto o = calibration::propagation_options(*s.plan);
+    q.one_run = one_run;
+    q.mean =
+        mean_uncertainty(values, with_u, o.coverage_probability, o.coverage_factor, o.truncate_dof);
+  }
+  return q;
+}
+
+// A plan's nominal output far from the unit's own: its nominal budget (and the published
+// arithmetic) describe another unit, so say so.
+void check_nominal_output(FitReport& report, const io::TumbleData& data, const FitSettings& s) {
+  if (s.plan == nullptr || data.output_kind != units::OutputKind::voltage) return;
+  const double nominal_V = s.plan->nominal_output_V;
+  for (const RunFit& f : report.fits) {
+    const KeyedValue* k1 = f.usable ? f.find("k1_mA_per_g") : nullptr;
+    if (k1 == nullptr) continue;
+    const double own_V = k1->value * units::milli * s.plan->gravity_g * s.plan->resistor_ohm;
+    if (std::abs(own_V - nominal_V) > 0.2 * nominal_V) {
+      report.warnings.push_back(fmt::format(
+          "unit {}: its output at 1 g is {} V, the plan's nominal_output_V {} V: the plan's "
+          "nominal budget is of another unit; each run's and each mean's uncertainty here is "
+          "evaluated at the unit's own readings",
+          f.unit, format_number(own_V), format_number(nominal_V)));
+      return;
+    }
+  }
+}
+
 }  // namespace
+
+const char* to_string(RandomBasis b) {
+  return b == RandomBasis::observed_spread ? "observed_spread" : "budget";
+}
+
+// [JCGM100] 4.2.3 (s/sqrt(n), nu = n - 1), 5.1.2 (the sum of the squares), eq. (G.2b) and
+// G.3.4 (k from Student t).
+MeanUncertainty mean_uncertainty(std::span<const double> values, std::span<const KeyedValue> runs,
+                                 double coverage_probability, std::optional<double> fixed_k,
+                                 bool truncate_dof) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  MeanUncertainty m;
+  double dof_sys_sum = 0.0;
+  for (const KeyedValue& v : runs) {
+    m.u_systematic += v.u_systematic.value_or(0.0);
+    dof_sys_sum += v.dof_systematic.value_or(inf);
+  }
+  const double n = static_cast<double>(runs.size());
+  m.u_systematic /= n;
+  m.dof_systematic = dof_sys_sum / n;
+  // The random part: the runs' s / sqrt(n), or the budget's random part over sqrt(n) where that
+  // is larger, so that runs which happen to agree closely are not credited with less scatter
+  // than the station's random effects allow.
+  double u_random_run = 0.0;
+  for (const KeyedValue& v : runs) u_random_run += v.u_random.value_or(0.0);
+  u_random_run /= n;
+  m.u_random = u_random_run / std::sqrt(n);
+  m.dof_random = inf;
+  m.random_basis = RandomBasis::budget;
+  const stats::Summary s = stats::summarize(std::vector<double>(values.begin(), values.end()));
+  if (s.s_mean && *s.s_mean > m.u_random) {
+    m.u_random = *s.s_mean;
+    m.dof_random = static_cast<double>(s.dof());
+    m.random_basis = RandomBasis::observed_spread;
+  }
+  m.std_uncertainty = std::hypot(m.u_systematic, m.u_random);
+  const std::array<double, 2> parts{m.u_systematic, m.u_random};
+  const std::array<double, 2> dofs{m.dof_systematic, m.dof_random};
+  m.dof_eff = uncertainty::welch_satterthwaite(m.std_uncertainty, parts, dofs);
+  m.coverage_factor =
+      fixed_k ? *fixed_k
+              : uncertainty::coverage_factor(coverage_probability, m.dof_eff, truncate_dof);
+  m.expanded_uncertainty = m.coverage_factor * m.std_uncertainty;
+  return m;
+}
+
+std::vector<RunGroup> group_runs(const io::TumbleData& data, double set_point_tolerance_C) {
+  check::positive(set_point_tolerance_C, "set_point_tolerance_C");
+  std::vector<std::string> units_in_order;
+  std::unordered_map<std::string, std::vector<std::size_t>> runs_of;
+  for (std::size_t i = 0; i < data.runs.size(); ++i) {
+    auto [it, inserted] = runs_of.try_emplace(data.runs[i].unit);
+    if (inserted) units_in_order.push_back(data.runs[i].unit);
+    it->second.push_back(i);
+  }
+  std::vector<RunGroup> groups;
+  for (const auto& unit : units_in_order) {
+    std::vector<std::pair<double, std::size_t>> warm;  // (temperature, run)
+    RunGroup room{unit, std::nullopt, {}};
+    for (std::size_t i : runs_of[unit]) {
+      if (const auto t = run_temperature(data.runs[i])) {
+        warm.emplace_back(*t, i);
+      } else {
+        room.runs.push_back(i);
+      }
+    }
+    if (!room.runs.empty()) groups.push_back(std::move(room));
+    std::stable_sort(warm.begin(), warm.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    // A chain of temperatures each within the tolerance of the last is one set point.
+    for (std::size_t k = 0; k < warm.size(); ++k) {
+      if (k == 0 || warm[k].first - warm[k - 1].first > set_point_tolerance_C)
+        groups.push_back({unit, 0.0, {}});
+      groups.back().runs.push_back(warm[k].second);
+    }
+    for (auto& g : groups) {
+      if (g.unit != unit || !g.temperature_C) continue;
+      double sum = 0.0;
+      for (std::size_t i : g.runs) sum += *run_temperature(data.runs[i]);
+      g.temperature_C = sum / static_cast<double>(g.runs.size());
+      std::sort(g.runs.begin(), g.runs.end());
+    }
+  }
+  return groups;
+}
 
 FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& settings) {
   settings.options.validate();
@@ -271,36 +455,22 @@ FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& setting
     f.run = run.run;
     if (settings.plan != nullptr && f.usable) add_instrument_uncertainty(f, data, run, settings);
     f.references = run.references;
+    f.temperature_C = run_temperature(run);
     report.fits.push_back(std::move(f));
   }
 
-  // Group the runs by unit once (files may hold thousands of units).
-  std::vector<std::string> units_in_order;
-  std::unordered_map<std::string, std::vector<std::size_t>> runs_of;
-  for (std::size_t i = 0; i < report.fits.size(); ++i) {
-    auto [it, inserted] = runs_of.try_emplace(report.fits[i].unit);
-    if (inserted) units_in_order.push_back(report.fits[i].unit);
-    it->second.push_back(i);
-  }
-  for (const auto& unit : units_in_order) {
-    const auto& idx = runs_of[unit];
-    std::vector<std::string> keys;
-    for (std::size_t i : idx) {
+  report.groups = group_runs(data, settings.set_point_tolerance_C);
+  for (const RunGroup& g : report.groups) {
+    std::vector<std::string> keys;  // every reported key of the group, in order
+    for (std::size_t i : g.runs) {
       if (!report.fits[i].usable) continue;
       for (const auto& v : report.fits[i].values) {
         if (std::find(keys.begin(), keys.end(), v.key) == keys.end()) keys.push_back(v.key);
       }
     }
-    for (const auto& key : keys) {
-      std::vector<double> values;
-      for (std::size_t i : idx) {
-        if (!report.fits[i].usable) continue;
-        if (const KeyedValue* v = report.fits[i].find(key)) values.push_back(v->value);
-      }
-      report.summaries.push_back(
-          {unit, key, stats::summarize(values), stats::population_std_deviation(values)});
-    }
+    for (const auto& key : keys) report.summaries.push_back(summarise(report, g, key, settings));
   }
+  check_nominal_output(report, data, settings);
   return report;
 }
 
@@ -317,4 +487,4 @@ bool all_four_point(const FitReport& report) {
                      [](const RunFit& f) { return f.method == "four_point"; });
 }
 
-}  // namespace accelcal::cli
+}  // namespace accelcal::analysis

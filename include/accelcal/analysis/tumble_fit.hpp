@@ -1,8 +1,10 @@
-// From a tumble data file to fitted coefficients and their repeatability: the analysis behind
-// `accelcal fit` and `accelcal demo`.
+// From tumble data to fitted coefficients, each run's uncertainty from the plan's instruments,
+// and per unit and temperature set point the mean of its runs with an uncertainty of its own:
+// the analysis every command and the report read (docs/decisions/0011-analysis-layer.md).
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,8 +15,9 @@
 #include "accelcal/fit/n_position.hpp"
 #include "accelcal/io/tumble_data.hpp"
 #include "accelcal/stats/summary.hpp"
+#include "accelcal/uncertainty/propagation.hpp"
 
-namespace accelcal::cli {
+namespace accelcal::analysis {
 
 enum class FitMethod { automatic, four_point, n_position };
 
@@ -30,6 +33,9 @@ struct FitSettings {
   /// instruments, through the uncertainty engine, and that is the one used. The plan supplies
   /// R, theta0, g and the default mounting.
   const calibration::Plan* plan = nullptr;
+  /// Runs of a unit whose mean temperatures lie within this of each other (in a chain) are one
+  /// temperature set point, summarised apart from the others. degC, > 0.
+  double set_point_tolerance_C = 2.0;
 };
 
 /// A reported value: its JSON key (with its unit, e.g. k1_mA_per_g) and value in that unit.
@@ -39,6 +45,15 @@ struct KeyedValue {
   std::optional<double> std_uncertainty;  ///< the one used (RunFit::uncertainty_basis)
   std::optional<double> u_residuals;      ///< from the residuals of an N-position fit
   std::optional<double> u_instruments;    ///< from the plan's instruments
+  /// From the plan's instruments, all components: U = k u_instruments with its k and nu_eff.
+  std::optional<double> expanded_uncertainty;
+  std::optional<double> coverage_factor;
+  std::optional<double> dof_eff;
+  /// The parts of u_instruments from the systematic and from the random components alone (the
+  /// plan's classes), with the systematic part's nu_eff.
+  std::optional<double> u_systematic;
+  std::optional<double> u_random;
+  std::optional<double> dof_systematic;
 };
 
 /// Forward against reverse sequence at the same angles: (I_reverse - I_forward) / K1.
@@ -66,24 +81,83 @@ struct RunFit {
   std::optional<fit::NPositionResult> n_position;
   std::optional<SequenceHysteresis> hysteresis;  ///< when forward and reverse share angles
   std::vector<io::ReferenceValue> references;
+  /// The mean temperature of the run's positions, when every position has one.
+  std::optional<double> temperature_C;
+  /// The engine's result from the plan's instruments (all components), when a plan was given.
+  std::optional<uncertainty::PropagationResult> instrument_result;
 
   const KeyedValue* find(const std::string& key) const;
   /// output_axis_along_head, pendulous_axis_along_head or both.
   std::string mounting_name() const;
 };
 
-/// One reported quantity's Type A summary over the usable runs of a unit.
+/// Where the random part of a mean's uncertainty comes from.
+enum class RandomBasis {
+  observed_spread,  ///< s / sqrt(n) of the runs, nu = n - 1 ([JCGM100] 4.2.3)
+  budget,  ///< the runs' budgets' random part / sqrt(n): one run, or runs closer than it allows
+};
+const char* to_string(RandomBasis b);
+
+/// The uncertainty of the mean of a unit's runs at one set point: the systematic components once
+/// (they do not average out over runs on the same station), the random ones through the runs'
+/// observed spread s / sqrt(n) or, where larger (and for one run), the budget's random part
+/// over sqrt(n).
+struct MeanUncertainty {
+  double u_systematic = 0.0;
+  double dof_systematic = 0.0;  ///< infinite when every systematic component is
+  double u_random = 0.0;
+  double dof_random = 0.0;
+  RandomBasis random_basis = RandomBasis::observed_spread;
+  double std_uncertainty = 0.0;
+  double dof_eff = 0.0;  ///< Welch-Satterthwaite, [JCGM100] eq. (G.2b)
+  double coverage_factor = 0.0;
+  double expanded_uncertainty = 0.0;
+};
+
+/// The largest expanded uncertainty among a unit's runs at one set point, each at its own
+/// readings: what one run of this unit is good to.
+struct RunUncertainty {
+  double std_uncertainty = 0.0;
+  double coverage_factor = 0.0;
+  double expanded_uncertainty = 0.0;
+};
+
+/// The runs of one unit at one temperature set point.
+struct RunGroup {
+  std::string unit;
+  std::optional<double> temperature_C;  ///< the mean of its runs' temperatures; none: no chamber
+  std::vector<std::size_t> runs;        ///< indices into the data's runs (and FitReport::fits)
+};
+
+/// One reported quantity over the usable runs of a unit at one set point.
 struct QuantitySummary {
   std::string unit;
-  std::string quantity;  ///< JSON key of the quantity, e.g. k1_mA_per_g
+  std::optional<double> temperature_C;  ///< the set point (RunGroup::temperature_C)
+  std::string quantity;                 ///< JSON key of the quantity, e.g. k1_mA_per_g
   stats::Summary summary;
   double population_std_deviation = 0.0;  ///< divisor n; shown only where asked for
+  std::optional<RunUncertainty> one_run;  ///< with a plan
+  std::optional<MeanUncertainty> mean;    ///< with a plan: the uncertainty of summary.mean
 };
 
 struct FitReport {
   std::vector<RunFit> fits;
+  std::vector<RunGroup> groups;
   std::vector<QuantitySummary> summaries;
+  /// Whatever a reader of the results should know (e.g. a plan's nominal output far from the
+  /// unit's own).
+  std::vector<std::string> warnings;
 };
+
+/// The runs of `data` by unit and temperature set point: units in order of first appearance,
+/// set points in rising temperature. Runs without a temperature form one group per unit.
+std::vector<RunGroup> group_runs(const io::TumbleData& data, double set_point_tolerance_C);
+
+/// The uncertainty of the mean of `values` (one per run) whose runs' systematic and random parts
+/// are `runs`; `fixed_k` or else Student t at `coverage_probability`.
+MeanUncertainty mean_uncertainty(std::span<const double> values, std::span<const KeyedValue> runs,
+                                 double coverage_probability, std::optional<double> fixed_k,
+                                 bool truncate_dof);
 
 /// The four outputs of a run as currents (A), matched to 0/90/180/270 deg. Throws
 /// accelcal::Error naming the file, line and field for an angle off the four positions, two
@@ -121,4 +195,4 @@ double reported_value(const fit::FourPointResult& r, std::size_t index);
 /// The table heading of a key, e.g. "K3 (µg/g³)" for k3_ug_per_g3.
 std::string key_label(const std::string& key);
 
-}  // namespace accelcal::cli
+}  // namespace accelcal::analysis

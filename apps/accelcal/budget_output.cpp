@@ -1,0 +1,77 @@
+#include "budget_output.hpp"
+
+#include <fmt/format.h>
+
+#include "accelcal/core/units.hpp"
+#include "text_table.hpp"
+#include "uncertainty_output.hpp"
+
+namespace accelcal::cli {
+
+using analysis::BudgetReport;
+
+namespace {
+
+std::string set_point_text(const std::optional<double>& t) {
+  return t ? fmt::format("{:.1f}", *t) : "";
+}
+
+}  // namespace
+
+void print_spread_table(std::ostream& out, const BudgetReport& report) {
+  TextTable t;
+  t.column("unit", TextTable::Align::left)
+      .column("°C")
+      .column("coefficient", TextTable::Align::left)
+      .column("n")
+      .column("observed s")
+      .column("predicted σ (random)")
+      .column("χ²")
+      .column("p")
+      .column("verdict", TextTable::Align::left);
+  for (const auto& s : report.spread) {
+    t.row({s.unit, set_point_text(s.temperature_C), s.coefficient + " (" + s.coefficient_unit + ")",
+           std::to_string(s.test.n), fmt::format("{:.3g}", s.test.observed_s),
+           fmt::format("{:.3g}", s.test.predicted_sd), fmt::format("{:.3g}", s.test.statistic),
+           fmt::format("{:.3g}", s.test.p_value), analysis::verdict_text(s.test.verdict)});
+  }
+  t.print(out);
+}
+
+void print_budget_report(std::ostream& out, const calibration::Plan& plan,
+                         const BudgetReport& report) {
+  out << "accelcal budget: " << plan.file << '\n';
+  if (!plan.title.empty()) out << "  " << plan.title << '\n';
+  out << fmt::format(
+      "\nThe published arithmetic (Yu & Xiong 2018 eq. 18) from this station: "
+      "u_c(K1) = {:.3g} A/g, U = {:.3g} mA/g (k = {:g})\n",
+      report.published.u_c_A_per_g, report.published.expanded_A_per_g / units::milli,
+      report.published.coverage_factor);
+  out << "\nEach quantity once, at nominal readings (every instrument error an input of its own)\n";
+  print_propagation_results(out, report.nominal);
+  out << "\nBudget of K1 (mA/g)\n";
+  print_budget_table(out, report.nominal.outputs.at(0));
+  if (!report.runs.empty()) {
+    out << "\nEvery run of " << report.data_file << " at its own readings (all components)\n";
+    TextTable t;
+    t.column("unit", TextTable::Align::left).column("run");
+    for (const auto& o : report.nominal.outputs) {
+      t.column(o.name + " (" + o.unit + ")").column("U");
+    }
+    for (const auto& b : report.runs) {
+      std::vector<std::string> cells{b.unit, std::to_string(b.run)};
+      for (const auto& o : b.result.outputs) {
+        cells.push_back(format_with_uncertainty(o.value, o.std_uncertainty));
+        cells.push_back(fmt::format("{:.2g}", o.expanded_uncertainty));
+      }
+      t.row(std::move(cells));
+    }
+    t.print(out);
+    out << "\nRun-to-run spread against the random components alone (two-sided χ² test, α = "
+           "0.05)\n";
+    print_spread_table(out, report);
+  }
+  if (report.monte_carlo) print_monte_carlo(out, report.nominal, *report.monte_carlo);
+}
+
+}  // namespace accelcal::cli

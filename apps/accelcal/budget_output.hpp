@@ -1,0 +1,17 @@
+// Tables of the station's budget (`accelcal budget`, the demo); its JSON is written by the
+// analysis library (accelcal/analysis/json.hpp).
+#pragma once
+
+#include <ostream>
+
+#include "accelcal/analysis/budget.hpp"
+
+namespace accelcal::cli {
+
+void print_budget_report(std::ostream& out, const calibration::Plan& plan,
+                         const analysis::BudgetReport& report);
+
+/// The repeatability table alone (used by the demo).
+void print_spread_table(std::ostream& out, const analysis::BudgetReport& report);
+
+}  // namespace accelcal::cli

@@ -1,0 +1,115 @@
+#include "accelcal/analysis/calibration.hpp"
+
+#include <algorithm>
+
+#include "accelcal/core/check.hpp"
+#include "accelcal/core/error.hpp"
+#include "accelcal/store/store.hpp"
+
+namespace accelcal::analysis {
+
+namespace {
+
+UnitMonteCarlo unit_monte_carlo(const calibration::Plan& plan, const BudgetReport& b,
+                                const RunGroup& g, std::uint64_t trials, std::uint64_t seed) {
+  const auto m = calibration::station_model(plan, mean_readings(b, g));
+  UnitMonteCarlo u{g.unit, g.temperature_C, {}, {}};
+  u.guf = uncertainty::propagate(m.inputs, {}, m.function, m.output_names, m.output_units,
+                                 calibration::propagation_options(plan));
+  uncertainty::MonteCarloOptions o;
+  o.trials = trials;
+  o.seed = seed;
+  o.coverage_probability = plan.coverage_probability;
+  u.mc = uncertainty::run_monte_carlo(m.inputs, {}, m.function, m.output_names, m.output_units, o,
+                                      &u.guf);
+  return u;
+}
+
+}  // namespace
+
+void AnalysisOptions::validate() const {
+  fit.options.validate();
+  check::positive(fit.set_point_tolerance_C, "set_point_tolerance_C");
+  if (monte_carlo_trials != 0 && monte_carlo_trials < 1000) {
+    throw Error("monte_carlo_trials must be 0 (none) or at least 1000, got " +
+                std::to_string(monte_carlo_trials));
+  }
+}
+
+bool CalibrationAnalysis::usable() const {
+  return std::all_of(fit.fits.begin(), fit.fits.end(), [](const RunFit& f) { return f.usable; });
+}
+
+CalibrationAnalysis analyse(const io::TumbleData& data, const calibration::Plan* plan,
+                            const AnalysisOptions& options) {
+  options.validate();
+  CalibrationAnalysis a;
+  a.settings = options.fit;
+  if (plan != nullptr) {
+    if (options.keep_fit_settings) {
+      a.settings.plan = plan;
+    } else {
+      use_plan(a.settings, *plan);
+    }
+  }
+  a.fit = fit_tumble_data(data, a.settings);
+  if (plan == nullptr || !all_four_point(a.fit)) return a;
+  const bool fitted = std::all_of(a.fit.fits.begin(), a.fit.fits.end(),
+                                  [](const RunFit& f) { return f.instrument_result.has_value(); });
+  if (!fitted) return a;  // an unusable run: no budget of the set
+  a.budget = evaluate_budget(*plan, data, a.fit);
+  if (options.monte_carlo_trials > 0) {
+    a.budget->monte_carlo =
+        budget_monte_carlo(*plan, *a.budget, options.monte_carlo_trials, options.seed);
+    if (options.run_monte_carlo)
+      add_run_monte_carlo(*plan, *a.budget, options.monte_carlo_trials, options.seed);
+    if (options.unit_monte_carlo && !a.fit.groups.empty()) {
+      a.unit_monte_carlo = unit_monte_carlo(*plan, *a.budget, a.fit.groups.front(),
+                                            options.monte_carlo_trials, options.seed);
+    }
+  }
+  return a;
+}
+
+Json fit_document(const io::TumbleData& data, const CalibrationAnalysis& a) {
+  return fit_report_json(data, a.settings, a.fit);
+}
+
+Json budget_document(const calibration::Plan& plan, const calibration::Catalogue& catalogue,
+                     const CalibrationAnalysis& a) {
+  if (!a.budget) return nullptr;
+  Json j = budget_json(plan, catalogue, *a.budget);
+  if (a.unit_monte_carlo) {
+    const UnitMonteCarlo& u = *a.unit_monte_carlo;
+    j["unit_monte_carlo"] =
+        Json{{"unit", u.unit},
+             {"temperature_C", json_number(u.temperature_C)},
+             {"budget", propagation_json(plan.file, plan.title, {},
+                                         calibration::propagation_options(plan), u.guf)},
+             {"monte_carlo", monte_carlo_json(u.mc)}};
+  }
+  return j;
+}
+
+Json report_document(ReportParts parts, const std::string& version) {
+  std::vector<std::string> units;
+  for (const auto& f : parts.fit["fits"]) {
+    const auto u = f.value("unit", std::string());
+    if (std::find(units.begin(), units.end(), u) == units.end()) units.push_back(u);
+  }
+  std::string list;
+  for (const auto& u : units) list += (list.empty() ? "" : ", ") + u;
+  Json meta{{"title", "Calibration of accelerometer" + std::string(units.size() > 1 ? "s " : " ") +
+                          list + " in the Earth's gravity field"},
+            {"source", parts.source},
+            {"generated_utc", store::utc_now()},
+            {"accelcal_version", version}};
+  return Json{{"report", std::move(meta)},
+              {"identification",
+               parts.identification.is_null() ? Json::object() : std::move(parts.identification)},
+              {"fit", std::move(parts.fit)},
+              {"budget", std::move(parts.budget)},
+              {"allan", std::move(parts.allan)}};
+}
+
+}  // namespace accelcal::analysis

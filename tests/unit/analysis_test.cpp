@@ -1,0 +1,158 @@
+// The analysis layer: each run's uncertainty at its own readings, the mean of a unit's runs with
+// an uncertainty of its own, runs grouped per temperature set point, one evaluation shared by
+// the fit and the budget.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "accelcal/analysis/calibration.hpp"
+#include "accelcal/analysis/tumble_fit.hpp"
+#include "accelcal/io/tumble_data.hpp"
+
+namespace accelcal::analysis {
+namespace {
+
+std::string source(const std::string& relative) {
+  return std::string(ACCELCAL_SOURCE_DIR) + "/" + relative;
+}
+
+calibration::Plan seed_plan() {
+  return calibration::read_plan(source("examples/yu-xiong-2018/plan.toml"),
+                                calibration::Catalogue(source("catalogue")));
+}
+
+const QuantitySummary& k1_summary(const FitReport& r, std::size_t group = 0) {
+  std::size_t seen = 0;
+  for (const auto& s : r.summaries) {
+    if (s.quantity == "k1_mA_per_g" && seen++ == group) return s;
+  }
+  throw std::runtime_error("no K1 summary");
+}
+
+// SN1042 (K1 = 1.2 mA/g, a 0.6 V output at 1 g) under the seed plan, whose nominal output is
+// 0.1 V. Its relative standard uncertainties from the plan's instruments (rectangular bounds
+// over sqrt(3)): R measured on the 34401A's 1 kOhm range, (0.010 % of 500 + 0.001 % of 1000)
+// ohm / 500 ohm = 1.2e-4; the resistor's 15 ppm/degC over the lab's +-5 degC, 7.5e-5 (random
+// class); the DMM's gain, 0.004 % of reading, 4e-5 (its offset cancels in E90 - E270). So one
+// run: u(K1)/K1 = sqrt(1.2e-4^2 + 7.5e-5^2 + 4e-5^2) / sqrt(3) = 8.49e-5, U = 1.96 u =
+// 2.0e-4 mA/g at K1 = 1.2 mA/g: six times the 3.3e-5 mA/g of the plan's nominal 0.2 mA/g unit.
+TEST(Analysis, EachRunsUncertaintyIsAtItsOwnReadings) {
+  const auto plan = seed_plan();
+  const auto data = io::read_tumble_csv_file(source("examples/long-form/sn1042.csv"));
+  const CalibrationAnalysis a = analyse(data, &plan, {});
+  ASSERT_TRUE(a.usable());
+  const double k1 = 1.2;  // mA/g
+  const double u_run =
+      k1 * std::sqrt(1.2e-4 * 1.2e-4 + 7.5e-5 * 7.5e-5 + 4e-5 * 4e-5) / std::sqrt(3.0);
+  for (const RunFit& f : a.fit.fits) {
+    const KeyedValue* v = f.find("k1_mA_per_g");
+    ASSERT_NE(v, nullptr);
+    EXPECT_NEAR(*v->u_instruments, u_run, 0.01 * u_run);  // 1 %: the hand figures' rounding
+  }
+  const QuantitySummary& s = k1_summary(a.fit);
+  ASSERT_TRUE(s.one_run);
+  EXPECT_NEAR(s.one_run->expanded_uncertainty, 1.96 * u_run, 0.01 * 1.96 * u_run);
+  EXPECT_NEAR(s.one_run->coverage_factor, 1.96, 0.005);
+  // The mean of the 3 runs: R's calibration and the DMM's gain once (systematic), the lab
+  // temperature's effect on R (random) over sqrt(3), since the runs agree far more closely.
+  ASSERT_TRUE(s.mean);
+  const double u_sys = k1 * std::sqrt(1.2e-4 * 1.2e-4 + 4e-5 * 4e-5) / std::sqrt(3.0);
+  const double u_rand = k1 * 7.5e-5 / std::sqrt(3.0) / std::sqrt(3.0);
+  EXPECT_NEAR(s.mean->u_systematic, u_sys, 0.01 * u_sys);
+  EXPECT_NEAR(s.mean->u_random, u_rand, 0.01 * u_rand);
+  EXPECT_EQ(s.mean->random_basis, RandomBasis::budget);
+  EXPECT_NEAR(s.mean->expanded_uncertainty, 1.96 * std::hypot(u_sys, u_rand),
+              0.01 * 1.96 * std::hypot(u_sys, u_rand));
+  ASSERT_FALSE(a.fit.warnings.empty());  // the plan's nominal unit is not this one
+  EXPECT_NE(a.fit.warnings.front().find("nominal_output_V"), std::string::npos);
+}
+
+// The fit and the budget read one evaluation: every run's budget uncertainty is its fit's, to
+// the bit.
+TEST(Analysis, TheBudgetIsTheFitsEvaluation) {
+  const auto plan = seed_plan();
+  const auto data = io::read_tumble_csv_file(source("examples/yu-xiong-2018/table1.csv"));
+  const CalibrationAnalysis a = analyse(data, &plan, {});
+  ASSERT_TRUE(a.budget);
+  ASSERT_EQ(a.budget->runs.size(), a.fit.fits.size());
+  for (std::size_t i = 0; i < a.fit.fits.size(); ++i) {
+    const auto& outputs = a.budget->runs[i].result.outputs;
+    const auto& values = a.fit.fits[i].values;
+    ASSERT_EQ(outputs.size(), values.size());
+    for (std::size_t q = 0; q < values.size(); ++q) {
+      // The closed form and the station model agree to rounding (tests of calibration/).
+      EXPECT_NEAR(outputs[q].value, values[q].value, 1e-9 * std::abs(values[q].value) + 1e-12)
+          << values[q].key;
+      EXPECT_EQ(outputs[q].std_uncertainty, *values[q].u_instruments) << values[q].key;
+      EXPECT_EQ(outputs[q].expanded_uncertainty, *values[q].expanded_uncertainty);
+    }
+  }
+  // Two units (001, 002), no temperature: one group each, 8 runs, one spread test per unit
+  // and coefficient the random effects reach.
+  ASSERT_EQ(a.fit.groups.size(), 2u);
+  EXPECT_EQ(a.fit.groups[0].runs.size(), 8u);
+  EXPECT_FALSE(a.fit.groups[0].temperature_C);
+  EXPECT_FALSE(a.budget->spread.empty());
+}
+
+// examples/long-form/sn3003-temperature.csv: runs at 20, 40 and 60 degC (3, 3 and 2 runs, in
+// the order 20, 40, 60, 40, 20, 20, 40, 60): three set points, never one pooled mean.
+TEST(Analysis, TemperatureCampaignsArePerSetPoint) {
+  const auto data = io::read_tumble_csv_file(source("examples/long-form/sn3003-temperature.csv"));
+  const auto groups = group_runs(data, 2.0);
+  ASSERT_EQ(groups.size(), 3u);
+  EXPECT_DOUBLE_EQ(*groups[0].temperature_C, 20.0);
+  EXPECT_DOUBLE_EQ(*groups[1].temperature_C, 40.0);
+  EXPECT_DOUBLE_EQ(*groups[2].temperature_C, 60.0);
+  EXPECT_EQ(groups[0].runs, (std::vector<std::size_t>{0, 4, 5}));
+  EXPECT_EQ(groups[1].runs, (std::vector<std::size_t>{1, 3, 6}));
+  EXPECT_EQ(groups[2].runs, (std::vector<std::size_t>{2, 7}));
+  FitSettings s;
+  s.resistance_ohm = 500.0;
+  const FitReport r = fit_tumble_data(data, s);
+  // K1 = 1.2 mA/g (1 + 40e-6 (T - 25) + 0.2e-6 (T - 25)^2), the file's header.
+  for (std::size_t g = 0; g < 3; ++g) {
+    const double t = 20.0 * static_cast<double>(g + 1) - 25.0;
+    const double k1 = 1.2 * (1.0 + 40e-6 * t + 0.2e-6 * t * t);
+    EXPECT_NEAR(k1_summary(r, g).summary.mean, k1, 2e-6) << "set point " << g;
+  }
+  // A tolerance wider than the steps pools them (as it says).
+  EXPECT_EQ(group_runs(data, 25.0).size(), 1u);
+}
+
+// JCGM 100 4.2.3 and G.2b with numbers worked by hand: two runs 1.000 and 1.004 (s = 2.83e-3,
+// s/sqrt(2) = 2e-3, nu = 1) over a systematic 1e-3 (nu infinite): u = sqrt(5) e-3, nu_eff =
+// u^4 / (2e-3^4 / 1) = 25/16 = 1.5625, k = t_0.975(1.5625).
+TEST(Analysis, MeanUncertaintyByHand) {
+  KeyedValue a, b;
+  for (KeyedValue* v : {&a, &b}) {
+    v->u_systematic = 1e-3;
+    v->u_random = 1e-4;
+    v->dof_systematic = std::numeric_limits<double>::infinity();
+  }
+  const std::vector<double> values{1.000, 1.004};
+  const std::vector<KeyedValue> runs{a, b};
+  const MeanUncertainty m = mean_uncertainty(values, runs, 0.95, std::nullopt, false);
+  EXPECT_EQ(m.random_basis, RandomBasis::observed_spread);
+  EXPECT_NEAR(m.u_random, 2e-3, 1e-12);
+  EXPECT_NEAR(m.std_uncertainty, std::sqrt(5.0) * 1e-3, 1e-12);
+  EXPECT_NEAR(m.dof_eff, 1.5625, 1e-9);
+  EXPECT_GT(m.coverage_factor, 4.3);  // t_0.975 at nu = 2 is 4.30; at 1.56 it is larger
+  EXPECT_NEAR(m.expanded_uncertainty, m.coverage_factor * m.std_uncertainty, 1e-15);
+  // A fixed k is used as given.
+  EXPECT_DOUBLE_EQ(mean_uncertainty(values, runs, 0.95, 2.0, false).coverage_factor, 2.0);
+}
+
+TEST(Analysis, OptionsAreChecked) {
+  AnalysisOptions o;
+  o.fit.set_point_tolerance_C = 0.0;
+  EXPECT_THROW(o.validate(), Error);
+  o.fit.set_point_tolerance_C = 2.0;
+  o.monte_carlo_trials = 10;
+  EXPECT_THROW(o.validate(), Error);
+}
+
+}  // namespace
+}  // namespace accelcal::analysis
