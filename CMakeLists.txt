@@ -39,6 +39,7 @@ pkg_check_modules(PQXX REQUIRED IMPORTED_TARGET libpqxx)
 
 add_subdirectory(src)
 add_subdirectory(apps/accelcal)
+include(AccelcalInstall)
 if(ACCELCAL_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -5,6 +5,8 @@ accelcal_warnings(bench_fit)
 
 add_executable(bench_monte_carlo monte_carlo_bench.cpp)
 target_link_libraries(bench_monte_carlo PRIVATE accelcal::uncertainty benchmark::benchmark)
+# The Monte Carlo kernels are the module's private headers.
+target_include_directories(bench_monte_carlo PRIVATE ${PROJECT_SOURCE_DIR}/src)
 accelcal_warnings(bench_monte_carlo)
 
 add_executable(bench_analysis analysis_bench.cpp)

@@ -5,10 +5,10 @@
 #include <random>
 #include <vector>
 
-#include "accelcal/uncertainty/batch_eval.hpp"
-#include "accelcal/uncertainty/batch_math.hpp"
 #include "accelcal/uncertainty/monte_carlo.hpp"
 #include "accelcal/uncertainty/random.hpp"
+#include "uncertainty/batch_eval.hpp"
+#include "uncertainty/batch_math.hpp"
 
 namespace {
 

@@ -17,8 +17,11 @@ function(accelcal_module name)
   cmake_parse_arguments(M "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(accelcal_${name} STATIC ${M_SOURCES})
   add_library(accelcal::${name} ALIAS accelcal_${name})
-  target_include_directories(accelcal_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_include_directories(accelcal_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                    $<INSTALL_INTERFACE:include>)
   target_link_libraries(accelcal_${name} PUBLIC ${M_PUBLIC_DEPS} PRIVATE ${M_PRIVATE_DEPS})
-  set_target_properties(accelcal_${name} PROPERTIES OUTPUT_NAME accelcal_${name})
+  set_target_properties(accelcal_${name} PROPERTIES OUTPUT_NAME accelcal_${name}
+                                                    EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY ACCELCAL_MODULES accelcal_${name})
   accelcal_warnings(accelcal_${name})
 endfunction()

@@ -1,5 +1,9 @@
-# Modules and the direction of their dependencies:
-#   core -> model -> fit -> uncertainty (-> stats);  stats -> core;  io -> core, stats
+# Modules and the direction of their dependencies (each links what it includes, no more):
+#   model, stats, store, report, instruments -> core;  fit -> model;  io -> core (stats inside)
+#   uncertainty -> core (stats inside);  calibration -> uncertainty, fit, model
+#   simulator -> model;  station -> instruments, simulator, store
+#   analysis -> calibration, fit, io, stats, uncertainty, store
+# fit and uncertainty are siblings: neither uses the other.
 accelcal_module(core
   SOURCES core/error.cpp core/file.cpp core/gravity.cpp core/text.cpp core/units.cpp
   PRIVATE_DEPS OpenSSL::Crypto)
@@ -28,8 +32,8 @@ accelcal_module(uncertainty
     uncertainty/published_budget.cpp
     uncertainty/sampler.cpp
     uncertainty/type_b.cpp
-  PUBLIC_DEPS accelcal::fit accelcal::stats Eigen3::Eigen
-  PRIVATE_DEPS Boost::boost fmt::fmt tomlplusplus::tomlplusplus Threads::Threads)
+  PUBLIC_DEPS accelcal::core Eigen3::Eigen
+  PRIVATE_DEPS accelcal::stats Boost::boost fmt::fmt tomlplusplus::tomlplusplus Threads::Threads)
 target_include_directories(accelcal_uncertainty PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 # The Monte Carlo kernels never read errno: let sqrt and friends vectorise.
 set_source_files_properties(uncertainty/batch_eval.cpp uncertainty/batch_math.cpp
@@ -50,7 +54,7 @@ accelcal_module(io
 accelcal_module(calibration
   SOURCES calibration/catalogue.cpp calibration/plan.cpp calibration/station_model.cpp
           calibration/n_position_station.cpp
-  PUBLIC_DEPS accelcal::uncertainty accelcal::model accelcal::fit accelcal::stats
+  PUBLIC_DEPS accelcal::uncertainty accelcal::model accelcal::fit
   PRIVATE_DEPS tomlplusplus::tomlplusplus fmt::fmt)
 target_include_directories(accelcal_calibration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 
@@ -81,7 +85,7 @@ accelcal_module(report
 accelcal_module(station
   SOURCES station/station_file.cpp station/sequence.cpp station/sequencer.cpp
           station/station_links.cpp
-  PUBLIC_DEPS accelcal::instruments accelcal::simulator accelcal::store accelcal::model
+  PUBLIC_DEPS accelcal::instruments accelcal::simulator accelcal::store
   PRIVATE_DEPS tomlplusplus::tomlplusplus fmt::fmt)
 target_include_directories(accelcal_station PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 

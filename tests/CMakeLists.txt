@@ -21,3 +21,8 @@ add_test(NAME references_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-refer
          ${PROJECT_SOURCE_DIR})
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The installed library linked by a program of its own (examples/find-package).
+add_test(NAME example_find_package
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-example ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(example_find_package PROPERTIES TIMEOUT 300)

@@ -2,10 +2,13 @@
 # `accelcal demo` runs from any directory; `accelcal demo --data FILE` reads another table.
 set(SEED_TABLE ${PROJECT_SOURCE_DIR}/examples/yu-xiong-2018/table1.csv)
 set(SEED_K1_MODEL ${PROJECT_SOURCE_DIR}/examples/yu-xiong-2018/k1-proper.toml)
+set(SEED_PLAN ${PROJECT_SOURCE_DIR}/examples/yu-xiong-2018/plan.toml)
 file(READ ${SEED_TABLE} ACCELCAL_SEED_TABLE1_CSV)
 file(READ ${SEED_K1_MODEL} ACCELCAL_SEED_K1_PROPER_TOML)
+file(READ ${SEED_PLAN} ACCELCAL_SEED_PLAN_TOML)
 configure_file(seed_data.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/seed_data.hpp @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SEED_TABLE} ${SEED_K1_MODEL})
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SEED_TABLE} ${SEED_K1_MODEL}
+                                                               ${SEED_PLAN})
 
 add_library(accelcal_cli STATIC
   text_table.cpp
@@ -31,11 +34,16 @@ target_link_libraries(accelcal_cli PUBLIC
   CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 accelcal_warnings(accelcal_cli)
 target_compile_definitions(accelcal_cli PRIVATE
-  ACCELCAL_VERSION="${PROJECT_VERSION}"
-  ACCELCAL_CATALOGUE_DIR="${PROJECT_SOURCE_DIR}/catalogue"
-  ACCELCAL_SEED_PLAN="${PROJECT_SOURCE_DIR}/examples/yu-xiong-2018/plan.toml")
+  ACCELCAL_VERSION="${PROJECT_VERSION}")
 
 add_executable(accelcal main.cpp huge_page_heap.cpp)
+# The program finds its instrument catalogue beside itself (catalogue/, in the build tree) or in
+# ../share/accelcal/catalogue (installed); no path of the source tree is compiled in.
+add_custom_target(accelcal_catalogue
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/catalogue
+          ${CMAKE_CURRENT_BINARY_DIR}/catalogue
+  COMMENT "Catalogue beside the program")
+add_dependencies(accelcal accelcal_catalogue)
 target_link_libraries(accelcal PRIVATE accelcal_cli)
 target_compile_definitions(accelcal PRIVATE ACCELCAL_VERSION="${PROJECT_VERSION}")
 accelcal_warnings(accelcal)

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -16,16 +17,22 @@
 #include "budget_output.hpp"
 #include "commands.hpp"
 
-#ifndef ACCELCAL_CATALOGUE_DIR
-#define ACCELCAL_CATALOGUE_DIR "catalogue"
-#endif
-
 namespace accelcal::cli {
 
 std::string catalogue_directory(const std::string& given) {
   if (!given.empty()) return given;
   if (const char* env = std::getenv("ACCELCAL_CATALOGUE")) return env;
-  return ACCELCAL_CATALOGUE_DIR;
+  // Beside the program (a build tree), else where it is installed (bin/../share/accelcal).
+  std::error_code ec;
+  const auto program = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    for (const auto& candidate :
+         {program.parent_path() / "catalogue",
+          program.parent_path().parent_path() / "share" / "accelcal" / "catalogue"}) {
+      if (std::filesystem::is_directory(candidate, ec)) return candidate.string();
+    }
+  }
+  return "catalogue";  // the working directory's, as a last resort (named in any error)
 }
 
 namespace {

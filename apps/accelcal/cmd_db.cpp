@@ -130,77 +130,6 @@ int db_export(const DbArgs& a) {
   return 0;
 }
 
-// A long-form CSV becomes one database run per unit of the file (its runs the run's repeats),
-// marked complete: the readings as they were, one row per sample, with their temperature when
-// the file has one. All of the file's runs are stored in one transaction, or none.
-std::vector<store::ImportedRun> runs_of_csv(const DbArgs& a, const std::string& text,
-                                            const std::string& sha256) {
-  std::istringstream in(text);
-  const io::CsvTable t = io::read_csv(in, a.file);
-  auto column = [&](const std::string& name) -> std::optional<std::size_t> {
-    for (std::size_t i = 0; i < t.header.fields.size(); ++i) {
-      if (t.header.fields[i].text == name) return i;
-    }
-    return std::nullopt;
-  };
-  std::optional<std::size_t> c_out;
-  double scale = 1.0;
-  for (const auto& [name, s] :
-       {std::pair{"output_V", 1.0}, std::pair{"output_mV", 1e-3}, std::pair{"output_uV", 1e-6}}) {
-    if (auto c = column(name)) {
-      c_out = c;
-      scale = s;
-    }
-  }
-  const auto c_unit = *column("unit"), c_run = *column("run"), c_angle = *column("angle_deg");
-  const auto c_dir = column("direction"), c_mount = column("mounting");
-  const auto c_temp = column("temperature_C");
-  std::map<std::string, std::vector<store::Reading>> readings_of;
-  std::vector<std::string> unit_order;
-  for (const auto& row : t.rows) {
-    const std::string unit = row.fields[c_unit].text;
-    auto [it, inserted] = readings_of.try_emplace(unit);
-    if (inserted) unit_order.push_back(unit);
-    store::Reading r;
-    r.repeat = std::stol(row.fields[c_run].text);
-    r.angle_deg = std::stod(row.fields[c_angle].text);
-    r.direction = c_dir ? row.fields[*c_dir].text : "forward";
-    r.mounting = c_mount ? row.fields[*c_mount].text : "oa";
-    r.output_V = std::stod(row.fields[*c_out].text) * scale;
-    if (c_temp && !row.fields[*c_temp].text.empty()) {
-      r.temperature_C = io::parse_number(t, row, *c_temp);
-    }
-    it->second.push_back(r);
-  }
-  std::vector<store::ImportedRun> out;
-  for (const std::string& unit : unit_order) {
-    store::ImportedRun imported;
-    std::vector<store::Reading>& entry = readings_of[unit];
-    // Steps in order of first appearance of each position; samples numbered within.
-    std::map<std::tuple<long, double, std::string, std::string>, long> step_of;
-    std::map<long, long> samples;
-    for (auto& r : entry) {
-      auto [at, added] = step_of.try_emplace({r.repeat, r.angle_deg, r.direction, r.mounting},
-                                             static_cast<long>(step_of.size()));
-      r.step = at->second;
-      r.sample = samples[r.step]++;
-    }
-    // Readings stored in step order, as a run writes them.
-    std::stable_sort(
-        entry.begin(), entry.end(),
-        [](const store::Reading& x, const store::Reading& y) { return x.step < y.step; });
-    imported.run.unit = text::printable(unit);
-    imported.run.station = "(imported)";
-    imported.run.plan_file = a.file;
-    imported.run.planned_readings = static_cast<long>(entry.size());
-    imported.run.status = store::RunStatus::complete;
-    imported.run.source_sha256 = sha256;
-    imported.readings = std::move(entry);
-    out.push_back(std::move(imported));
-  }
-  return out;
-}
-
 int db_import(const DbArgs& a) {
   // The file is read once: its bytes as stored identify it, their UTF-8 text is parsed.
   const std::string bytes = file::read_text(a.file);
@@ -226,7 +155,7 @@ int db_import(const DbArgs& a) {
       }
     }
   }
-  const std::vector<long> ids = db.import_runs(runs_of_csv(a, text, sha256));
+  const std::vector<long> ids = db.import_runs(analysis::imported_runs(a.file, text, sha256));
   std::cout << fmt::format("imported {} run(s) from {} into {}:", ids.size(), a.file, db.path());
   for (long id : ids) std::cout << ' ' << id;
   std::cout << '\n';

@@ -38,13 +38,6 @@ struct DemoArgs {
   bool report_named = false;  ///< --report was given
 };
 
-#ifndef ACCELCAL_CATALOGUE_DIR
-#define ACCELCAL_CATALOGUE_DIR "catalogue"
-#endif
-#ifndef ACCELCAL_SEED_PLAN
-#define ACCELCAL_SEED_PLAN "examples/yu-xiong-2018/plan.toml"
-#endif
-
 using analysis::FitReport;
 using analysis::Json;
 
@@ -57,12 +50,10 @@ struct StationPart {
 };
 
 StationPart station_part(const io::TumbleData& data) {
-  const calibration::Catalogue catalogue(ACCELCAL_CATALOGUE_DIR);
-  StationPart s{
-      std::make_unique<calibration::Plan>(calibration::read_plan(ACCELCAL_SEED_PLAN, catalogue)),
-      {}};
-  // Named as the project names it (the build's own path is of no use to a reader).
-  s.plan->file = "examples/yu-xiong-2018/plan.toml";
+  const calibration::Catalogue catalogue(catalogue_directory(""));
+  StationPart s{std::make_unique<calibration::Plan>(
+                    calibration::parse_plan(kSeedPlanToml, kSeedPlanName, catalogue)),
+                {}};
   analysis::AnalysisOptions o;
   o.monte_carlo_trials = 200000;
   o.run_monte_carlo = false;
@@ -290,7 +281,7 @@ int run_demo(const DemoArgs& a) {
     parts.identification = Json{{"plan", station.plan->file}};
     parts.fit = analysis::fit_document(data, station.analysis);
     parts.budget = analysis::budget_document(
-        *station.plan, calibration::Catalogue(ACCELCAL_CATALOGUE_DIR), station.analysis);
+        *station.plan, calibration::Catalogue(catalogue_directory("")), station.analysis);
     file::OutputOptions output;
     // The demo's own default file is its to replace; a file the user named is not.
     output.force = a.force || !a.report_named;
@@ -306,7 +297,7 @@ int run_demo(const DemoArgs& a) {
     j["published_budget_unrounded"] = budget_json(exact, "the paper's bounds, no rounding");
     j["proper_budget"] = analysis::propagation_json(proper_model, proper_model.options, proper);
     j["station_budget"] = analysis::budget_json(
-        *station.plan, calibration::Catalogue(ACCELCAL_CATALOGUE_DIR), station.report());
+        *station.plan, calibration::Catalogue(catalogue_directory("")), station.report());
     std::cout << std::setw(2) << j << '\n';
     return 0;
   }

@@ -1,4 +1,4 @@
-#include "accelcal/uncertainty/batch_eval.hpp"
+#include "batch_eval.hpp"
 
 #include <bit>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <map>
 #include <tuple>
 
-#include "accelcal/uncertainty/batch_math.hpp"
+#include "batch_math.hpp"
 
 #include "clones.hpp"
 

@@ -1,4 +1,4 @@
-#include "accelcal/uncertainty/batch_math.hpp"
+#include "batch_math.hpp"
 
 #include <bit>
 #include <cmath>

@@ -15,10 +15,10 @@
 #endif
 
 #include "accelcal/core/check.hpp"
-#include "accelcal/uncertainty/batch_eval.hpp"
 #include "accelcal/uncertainty/coverage.hpp"
-#include "accelcal/uncertainty/sampler.hpp"
+#include "batch_eval.hpp"
 #include "mc_internal.hpp"
+#include "sampler.hpp"
 
 namespace accelcal::uncertainty {
 

@@ -1,4 +1,4 @@
-#include "accelcal/uncertainty/sampler.hpp"
+#include "sampler.hpp"
 
 #include <boost/math/distributions/students_t.hpp>
 #include <boost/random/normal_distribution.hpp>
@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "accelcal/core/error.hpp"
-#include "accelcal/uncertainty/batch_math.hpp"
+#include "batch_math.hpp"
 #include "clones.hpp"
 
 namespace accelcal::uncertainty {

@@ -7,12 +7,12 @@
 #include <random>
 #include <vector>
 
-#include "accelcal/uncertainty/batch_eval.hpp"
-#include "accelcal/uncertainty/batch_math.hpp"
 #include "accelcal/uncertainty/monte_carlo.hpp"
 #include "accelcal/uncertainty/random.hpp"
-#include "accelcal/uncertainty/sampler.hpp"
 #include "error_message.hpp"
+#include "uncertainty/batch_eval.hpp"
+#include "uncertainty/batch_math.hpp"
+#include "uncertainty/sampler.hpp"
 
 namespace accelcal::uncertainty {
 namespace {

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "accelcal/calibration/plan.hpp"
 
@@ -34,6 +35,12 @@ StoredRun load_stored_run(const store::Store& db, long run_id,
 
 /// The plan of a stored run, or an error saying the run has none and how to give it.
 const calibration::Plan& plan_of(const StoredRun& run, const std::string& db_path);
+
+/// A long-form CSV (its text, already UTF-8, checked by the tumble reader) as one database run per
+/// unit of the file, its runs the run's repeats, marked complete: the readings as they were, one
+/// row per sample, with their temperature when the file has one. `sha256` identifies the file.
+std::vector<store::ImportedRun> imported_runs(const std::string& file, const std::string& text,
+                                              const std::string& sha256);
 
 /// The long-form CSV of a run's readings, one row per sample (docs/formats.md).
 std::string run_csv(const store::Store& db, long run_id);

@@ -1,0 +1,136 @@
+// The analysis layer's inputs and outputs: a stored run with (or without) its plan, a CSV as
+// imported runs and back, the Allan analysis of a record, and the JSON written from the typed
+// results.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "accelcal/analysis/allan.hpp"
+#include "accelcal/analysis/calibration.hpp"
+#include "accelcal/analysis/json.hpp"
+#include "accelcal/analysis/stored_run.hpp"
+#include "accelcal/core/file.hpp"
+#include "accelcal/io/tumble_data.hpp"
+#include "accelcal/store/store.hpp"
+#include "error_message.hpp"
+#include "scratch.hpp"
+
+namespace accelcal::analysis {
+namespace {
+
+std::string source(const std::string& relative) {
+  return std::string(ACCELCAL_SOURCE_DIR) + "/" + relative;
+}
+
+const calibration::Catalogue& catalogue() {
+  static const calibration::Catalogue c(source("catalogue"));
+  return c;
+}
+
+// examples/long-form/sn1042.csv: 3 runs of 4 positions, 3 samples each.
+TEST(StoredRun, AnImportedRunReadsAsItsFileAndAsksForItsPlan) {
+  const std::string csv = source("examples/long-form/sn1042.csv");
+  const std::string text = file::read_text(csv);
+  const std::string db_path = testing::scratch_path("stored-run.db");
+  std::filesystem::remove(db_path);
+  store::Store db(db_path, store::Access::create);
+  const auto runs = imported_runs(csv, text, file::sha256_hex(text));
+  ASSERT_EQ(runs.size(), 1u);  // one unit
+  EXPECT_EQ(runs[0].readings.size(), 36u);
+  const long id = db.import_runs(runs).at(0);
+
+  const StoredRun stored = load_stored_run(db, id, catalogue());
+  EXPECT_FALSE(stored.plan);
+  const io::TumbleData file_data = io::read_tumble_csv_file(csv);
+  ASSERT_EQ(stored.data.runs.size(), file_data.runs.size());
+  for (std::size_t r = 0; r < file_data.runs.size(); ++r) {
+    ASSERT_EQ(stored.data.runs[r].positions.size(), 4u);
+    for (std::size_t p = 0; p < 4; ++p) {
+      EXPECT_NEAR(stored.data.runs[r].positions[p].mean_output,
+                  file_data.runs[r].positions[p].mean_output, 1e-15);
+      EXPECT_EQ(stored.data.runs[r].positions[p].samples, 3u);
+    }
+  }
+  // No plan stored: asked for, naming the run and where it came from.
+  const std::string message = testing::error_message([&] { plan_of(stored, db.path()); });
+  EXPECT_NE(message.find("run " + std::to_string(id) + " has no plan stored"), std::string::npos)
+      << message;
+  EXPECT_NE(message.find("sn1042.csv"), std::string::npos) << message;
+  // A plan given replaces it, and says so.
+  const StoredRun with_plan =
+      load_stored_run(db, id, catalogue(), source("examples/yu-xiong-2018/plan.toml"));
+  EXPECT_TRUE(with_plan.plan_overridden);
+  ASSERT_TRUE(with_plan.plan);
+  EXPECT_DOUBLE_EQ(plan_of(with_plan, db.path()).resistor_ohm, 500.0);
+  // Exported again, the CSV reads back as the stored data.
+  std::istringstream again(run_csv(db, id));
+  const io::TumbleData back = io::read_tumble_csv(again, "exported.csv");
+  ASSERT_EQ(back.runs.size(), 3u);
+  EXPECT_NEAR(back.runs[2].positions[1].mean_output, file_data.runs[2].positions[1].mean_output,
+              1e-15);
+  // An unknown run is named.
+  EXPECT_NE(testing::error_message([&] { load_stored_run(db, 99, catalogue()); }).find("no run 99"),
+            std::string::npos);
+}
+
+// White noise of sigma 1 at 1 Hz: its overlapping Allan deviation at tau is 1/sqrt(tau)
+// (IEEE 1139 / [IEEE952]: for white FM noise sigma_y(tau) = sigma / sqrt(tau / tau0)).
+TEST(AllanAnalysis, WhiteNoiseFallsAsOneOverRootTau) {
+  const std::string path = testing::scratch_path("white.csv");
+  {
+    std::ofstream out(path);
+    out << "y\n";
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> n(0.0, 1.0);
+    for (int i = 0; i < 20000; ++i) out << n(rng) << '\n';
+  }
+  AllanRequest r;
+  r.file = path;
+  r.rate_hz = 1.0;
+  r.taus = "1,16,256";
+  const AllanAnalysis a = analyse_allan(r);
+  ASSERT_EQ(a.points.size(), 3u);
+  EXPECT_EQ(a.samples, 20000u);
+  for (const auto& p : a.points) {
+    EXPECT_NEAR(p.deviation, 1.0 / std::sqrt(p.tau_s), 0.15 / std::sqrt(p.tau_s)) << p.tau_s;
+  }
+  const Json j = allan_json(r, a);
+  EXPECT_EQ(j["points"].size(), 3u);
+  EXPECT_EQ(j["samples"], 20000);
+  // A tau that is not a whole number of samples is refused, in the library's words.
+  r.taus = "1.5";
+  const std::string message = testing::error_message([&] { analyse_allan(r); });
+  EXPECT_NE(message.find("taus: '1.5'"), std::string::npos) << message;
+  EXPECT_EQ(message.find("--"), std::string::npos) << message;
+}
+
+// The fit document carries what the typed result holds: per set point, one run's U and the
+// mean's U, and the warnings.
+TEST(AnalysisJson, FitDocumentCarriesTheSummariesUncertainties) {
+  const auto plan = calibration::read_plan(source("examples/yu-xiong-2018/plan.toml"), catalogue());
+  const auto data = io::read_tumble_csv_file(source("examples/long-form/sn1042.csv"));
+  const CalibrationAnalysis a = analyse(data, &plan, {});
+  const Json doc = fit_document(data, a);
+  ASSERT_EQ(doc["summaries"].size(), a.fit.summaries.size());
+  for (std::size_t i = 0; i < a.fit.summaries.size(); ++i) {
+    const auto& s = a.fit.summaries[i];
+    const auto& j = doc["summaries"][i];
+    EXPECT_EQ(j["quantity"], s.quantity);
+    EXPECT_EQ(j["one_run"]["expanded_uncertainty"].get<double>(), s.one_run->expanded_uncertainty);
+    EXPECT_EQ(j["mean_uncertainty"]["expanded_uncertainty"].get<double>(),
+              s.mean->expanded_uncertainty);
+    EXPECT_EQ(j["mean_uncertainty"]["random_basis"], to_string(s.mean->random_basis));
+    EXPECT_NEAR(j["temperature_C"].get<double>(), *s.temperature_C, 0.0);
+  }
+  EXPECT_EQ(doc["warnings"].size(), a.fit.warnings.size());
+  const Json budget = budget_document(plan, catalogue(), a);
+  EXPECT_EQ(budget["runs"].size(), 3u);
+  EXPECT_FALSE(budget.contains("unit_monte_carlo"));  // no Monte Carlo was asked for
+}
+
+}  // namespace
+}  // namespace accelcal::analysis
