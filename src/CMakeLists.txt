@@ -2,7 +2,7 @@
 #   model, stats, store, report, instruments -> core;  fit -> model;  io -> core (stats inside)
 #   uncertainty -> core (stats inside);  calibration -> uncertainty, fit, model
 #   simulator -> model;  station -> instruments, simulator, store
-#   analysis -> calibration, fit, io, stats, uncertainty, store
+#   seed -> calibration, io;  analysis -> calibration, fit, io, stats, uncertainty, store, seed
 # fit and uncertainty are siblings: neither uses the other.
 accelcal_module(core
   SOURCES core/error.cpp core/file.cpp core/gravity.cpp core/text.cpp core/units.cpp
@@ -29,7 +29,6 @@ accelcal_module(uncertainty
     uncertainty/model_function.cpp
     uncertainty/monte_carlo.cpp
     uncertainty/propagation.cpp
-    uncertainty/published_budget.cpp
     uncertainty/sampler.cpp
     uncertainty/type_b.cpp
   PUBLIC_DEPS accelcal::core Eigen3::Eigen
@@ -84,16 +83,33 @@ accelcal_module(report
 
 accelcal_module(station
   SOURCES station/station_file.cpp station/sequence.cpp station/sequencer.cpp
-          station/station_links.cpp
+          station/station_links.cpp station/campaign.cpp
   PUBLIC_DEPS accelcal::instruments accelcal::simulator accelcal::store
   PRIVATE_DEPS tomlplusplus::tomlplusplus fmt::fmt)
 target_include_directories(accelcal_station PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+
+# seed: the seed paper's own figures and arithmetic, shown beside accelcal's (never used by it).
+# The paper's Table 1, its plan and its K1 model are compiled in, so that `accelcal demo` runs
+# from any directory (a private generated header).
+set(SEED_DIR ${PROJECT_SOURCE_DIR}/examples/yu-xiong-2018)
+file(READ ${SEED_DIR}/table1.csv ACCELCAL_SEED_TABLE1_CSV)
+file(READ ${SEED_DIR}/k1-proper.toml ACCELCAL_SEED_K1_PROPER_TOML)
+file(READ ${SEED_DIR}/plan.toml ACCELCAL_SEED_PLAN_TOML)
+configure_file(seed/seed_data.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/seed_data.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SEED_DIR}/table1.csv
+                                                               ${SEED_DIR}/k1-proper.toml
+                                                               ${SEED_DIR}/plan.toml)
+accelcal_module(seed
+  SOURCES seed/published_budget.cpp seed/seed.cpp
+  PUBLIC_DEPS accelcal::calibration accelcal::io accelcal::uncertainty nlohmann_json::nlohmann_json)
+target_include_directories(accelcal_seed PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # analysis: one calibration's analysis for every front end (fit, budget, report, run): runs
 # fitted with their uncertainty, units summarised per set point, the budget, their JSON.
 accelcal_module(analysis
   SOURCES analysis/tumble_fit.cpp analysis/budget.cpp analysis/calibration.cpp
-          analysis/stored_run.cpp analysis/allan.cpp analysis/json.cpp
+          analysis/stored_run.cpp analysis/allan.cpp analysis/json.cpp analysis/tempco.cpp
+          analysis/curvefit.cpp
   PUBLIC_DEPS accelcal::calibration accelcal::fit accelcal::io accelcal::stats accelcal::uncertainty
-              accelcal::store nlohmann_json::nlohmann_json
+              accelcal::store accelcal::seed nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt)

@@ -1,15 +1,3 @@
-# The seed paper's Table 1 and its K1 model are compiled into the program so that
-# `accelcal demo` runs from any directory; `accelcal demo --data FILE` reads another table.
-set(SEED_TABLE ${PROJECT_SOURCE_DIR}/examples/yu-xiong-2018/table1.csv)
-set(SEED_K1_MODEL ${PROJECT_SOURCE_DIR}/examples/yu-xiong-2018/k1-proper.toml)
-set(SEED_PLAN ${PROJECT_SOURCE_DIR}/examples/yu-xiong-2018/plan.toml)
-file(READ ${SEED_TABLE} ACCELCAL_SEED_TABLE1_CSV)
-file(READ ${SEED_K1_MODEL} ACCELCAL_SEED_K1_PROPER_TOML)
-file(READ ${SEED_PLAN} ACCELCAL_SEED_PLAN_TOML)
-configure_file(seed_data.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/seed_data.hpp @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SEED_TABLE} ${SEED_K1_MODEL}
-                                                               ${SEED_PLAN})
-
 add_library(accelcal_cli STATIC
   text_table.cpp
   fit_output.cpp
@@ -26,11 +14,10 @@ add_library(accelcal_cli STATIC
   cmd_db.cpp
   cmd_report.cpp
   uncertainty_output.cpp)
-target_include_directories(accelcal_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-                                               ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(accelcal_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(accelcal_cli PUBLIC
   accelcal::core accelcal::model accelcal::fit accelcal::uncertainty accelcal::stats accelcal::io
-  accelcal::calibration accelcal::station accelcal::store accelcal::report accelcal::analysis
+  accelcal::calibration accelcal::station accelcal::store accelcal::report accelcal::analysis accelcal::seed
   CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 accelcal_warnings(accelcal_cli)
 target_compile_definitions(accelcal_cli PRIVATE

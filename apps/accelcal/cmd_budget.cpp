@@ -49,23 +49,12 @@ struct BudgetArgs {
   std::string encoding;
 };
 
-// The budget of `data` under `plan`: the analysis's, which every run's fit shares.
-analysis::BudgetReport budget_of(const calibration::Plan& plan, const io::TumbleData& data,
-                                 const BudgetArgs& a) {
+analysis::AnalysisOptions options_of(const BudgetArgs& a) {
   analysis::AnalysisOptions o;
   o.monte_carlo_trials = a.mc.value_or(0);
   o.seed = a.seed;
   o.unit_monte_carlo = false;
-  analysis::CalibrationAnalysis result = analysis::analyse(data, &plan, o);
-  if (!result.budget) {
-    for (const auto& f : result.fit.fits) {
-      if (!f.usable)
-        throw Error(fmt::format("unit {} run {} is not usable: {}", f.unit, f.run, f.reason));
-    }
-    throw Error("the station's budget models four-point runs (0, 90, 180 and 270 deg); " +
-                data.file + " has runs of other positions: their uncertainty is in the fit");
-  }
-  return std::move(*result.budget);
+  return o;
 }
 
 int run_budget(const BudgetArgs& a) {
@@ -78,12 +67,13 @@ int run_budget(const BudgetArgs& a) {
     if (run.plan_overridden)
       std::cerr << "accelcal budget: PLAN " << a.plan << " given: it replaces the stored plan\n";
     plan = analysis::plan_of(run, db.path());
-    report = budget_of(*plan, run.data, a);
+    report = analysis::station_budget(run.data, *plan, options_of(a));
   } else {
     if (a.plan.empty()) throw Error("give the test plan (PLAN), or a stored run with --db --run");
     plan = calibration::read_plan(a.plan, catalogue);
     if (!a.data.empty()) {
-      report = budget_of(*plan, io::read_tumble_csv_file(a.data, a.encoding), a);
+      report = analysis::station_budget(io::read_tumble_csv_file(a.data, a.encoding), *plan,
+                                        options_of(a));
     } else {
       report = analysis::evaluate_budget(*plan);
       if (a.mc) report.monte_carlo = analysis::budget_monte_carlo(*plan, report, *a.mc, a.seed);

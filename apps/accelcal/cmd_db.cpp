@@ -41,25 +41,12 @@ struct DbArgs {
   std::string encoding;
 };
 
-Json run_json(const store::Store& db, const store::RunRecord& r) {
-  return Json{{"id", r.id},
-              {"unit", r.unit},
-              {"station", r.station},
-              {"plan_file", r.plan_file},
-              {"status", store::to_string(r.status)},
-              {"reason", r.reason},
-              {"readings", db.readings_count(r.id)},
-              {"planned_readings", r.planned_readings},
-              {"started_utc", r.started_utc},
-              {"ended_utc", r.ended_utc}};
-}
-
 int db_list(const DbArgs& a) {
   const store::Store db(a.db, store::Access::existing);
   const auto runs = db.runs();
   if (a.json) {
     Json j = Json::array();
-    for (const auto& r : runs) j.push_back(run_json(db, r));
+    for (const auto& r : runs) j.push_back(analysis::run_record_json(db, r));
     std::cout << std::setw(2) << j << '\n';
     return 0;
   }
@@ -86,16 +73,8 @@ int db_show(const DbArgs& a) {
     throw Error("no run " + std::to_string(a.run) + " in the database",
                 SourceLocation{db.path(), 0, 0, "run"});
   }
-  Json j = run_json(db, *r);
-  Json events = Json::array();
-  for (const auto& e : db.events(a.run)) {
-    events.push_back(Json{{"time_utc", e.time_utc}, {"kind", e.kind}, {"message", e.message}});
-  }
-  j["events"] = std::move(events);
-  if (const auto fit = db.result(a.run, "fit")) j["fit"] = Json::parse(*fit);
-  if (const auto budget = db.result(a.run, "budget")) j["budget"] = Json::parse(*budget);
   if (a.json) {
-    std::cout << std::setw(2) << j << '\n';
+    std::cout << std::setw(2) << analysis::stored_run_json(db, *r) << '\n';
     return 0;
   }
   std::cout << fmt::format(

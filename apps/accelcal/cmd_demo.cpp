@@ -13,14 +13,13 @@
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/units.hpp"
 #include "accelcal/report/certificate.hpp"
+#include "accelcal/seed/paper.hpp"
+#include "accelcal/seed/seed.hpp"
 #include "accelcal/uncertainty/model_file.hpp"
-#include "accelcal/uncertainty/published_budget.hpp"
 #include "accelcal/uncertainty/type_b.hpp"
 #include "budget_output.hpp"
 #include "commands.hpp"
 #include "fit_output.hpp"
-#include "seed_data.hpp"
-#include "seed_paper.hpp"
 #include "text_table.hpp"
 #include "uncertainty_output.hpp"
 
@@ -28,7 +27,7 @@ namespace accelcal::cli {
 
 namespace {
 
-namespace paper = seed_paper;
+namespace paper = seed::paper;
 
 struct DemoArgs {
   std::string data;
@@ -51,9 +50,7 @@ struct StationPart {
 
 StationPart station_part(const io::TumbleData& data) {
   const calibration::Catalogue catalogue(catalogue_directory(""));
-  StationPart s{std::make_unique<calibration::Plan>(
-                    calibration::parse_plan(kSeedPlanToml, kSeedPlanName, catalogue)),
-                {}};
+  StationPart s{std::make_unique<calibration::Plan>(seed::station_plan(catalogue)), {}};
   analysis::AnalysisOptions o;
   o.monte_carlo_trials = 200000;
   o.run_monte_carlo = false;
@@ -109,54 +106,6 @@ void print_station(std::ostream& out, const StationPart& s) {
          "  every run alike, so the absolute u_c(K1) above stays a separate result.\n";
 }
 
-io::TumbleData load_table1(const DemoArgs& a) {
-  if (!a.data.empty()) return io::read_tumble_csv_file(a.data);
-  std::istringstream in(kSeedTable1Csv);
-  return io::read_tumble_csv(in, kSeedTable1Name);
-}
-
-uncertainty::PublishedK1Inputs published_inputs(bool as_printed) {
-  uncertainty::PublishedK1Inputs in;
-  in.resistance_ohm = paper::resistance_ohm;
-  if (as_printed) {
-    in.u_level_angle_rad = paper::u_level_rad;
-    in.u_output_V = paper::u_output_V;
-    in.u_indexing_angle_rad = paper::u_angle_rad;
-    in.u_resistance_ohm = paper::u_resistance_ohm;
-  } else {
-    // The same sources from their bounds, with no intermediate rounding.
-    using uncertainty::rectangular_std_uncertainty;
-    using uncertainty::root_sum_of_squares;
-    in.u_level_angle_rad = rectangular_std_uncertainty(paper::level_bound_rad);
-    in.u_output_V = rectangular_std_uncertainty(paper::dmm_bound_V);
-    in.u_indexing_angle_rad = units::arcsec_to_rad(
-        root_sum_of_squares(rectangular_std_uncertainty(paper::encoder_ruling_arcsec),
-                            rectangular_std_uncertainty(paper::encoder_count_arcsec)));
-    in.u_resistance_ohm =
-        root_sum_of_squares(rectangular_std_uncertainty(paper::resistor_dmm_bound_ohm),
-                            rectangular_std_uncertainty(paper::resistor_tempco_bound_ohm));
-  }
-  return in;
-}
-
-Json budget_json(const uncertainty::PublishedK1Budget& b, const char* basis) {
-  Json terms = Json::array();
-  for (const auto& t : b.terms) {
-    terms.push_back(Json{{"source", t.source},
-                         {"equation", t.equation},
-                         {"std_uncertainty", t.u_input},
-                         {"input_unit", t.input_unit},
-                         {"sensitivity", t.sensitivity},
-                         {"multiplicity", t.multiplicity},
-                         {"contribution_A_per_g", t.contribution_A_per_g}});
-  }
-  return Json{{"basis", basis},
-              {"terms", std::move(terms)},
-              {"u_c_A_per_g", b.u_c_A_per_g},
-              {"coverage_factor", b.coverage_factor},
-              {"expanded_mA_per_g", units::A_per_g_to_mA_per_g(b.expanded_A_per_g)}};
-}
-
 void print_table1(std::ostream& out, const io::TumbleData& data, const FitReport& report) {
   TextTable t;
   t.column("unit", TextTable::Align::left).column("run");
@@ -189,18 +138,6 @@ void print_table1(std::ostream& out, const io::TumbleData& data, const FitReport
   t.print(out);
 }
 
-// Type A statistics of the paper's own K1 column, to show which formula its figures used.
-std::vector<double> paper_k1_column(const io::TumbleData& data, const std::string& unit) {
-  std::vector<double> v;
-  for (const auto& run : data.runs) {
-    if (run.unit != unit) continue;
-    for (const auto& r : run.references) {
-      if (r.quantity == "K1") v.push_back(units::A_per_g_to_mA_per_g(r.value_si));
-    }
-  }
-  return v;
-}
-
 void print_repeatability(std::ostream& out, const io::TumbleData& data, const FitReport& report) {
   TextTable t;
   t.column("unit", TextTable::Align::left)
@@ -224,7 +161,7 @@ void print_repeatability(std::ostream& out, const io::TumbleData& data, const Fi
     t.row({s.unit, "data (eq. 7)", std::to_string(s.summary.n), fmt::format("{:.2e}", *s.summary.s),
            fmt::format("{:.2e}", s.population_std_deviation),
            fmt::format("{:.2e}", s.summary.range), paper_s, paper_range});
-    const auto column = paper_k1_column(data, s.unit);
+    const auto column = seed::paper_k1_column(data, s.unit);
     if (column.size() > 1) {
       const auto c = stats::summarize(column);
       t.row({s.unit, "paper's column", std::to_string(c.n), fmt::format("{:.2e}", *c.s),
@@ -235,8 +172,8 @@ void print_repeatability(std::ostream& out, const io::TumbleData& data, const Fi
   t.print(out);
 }
 
-void print_budget(std::ostream& out, const uncertainty::PublishedK1Budget& printed,
-                  const uncertainty::PublishedK1Budget& exact) {
+void print_budget(std::ostream& out, const seed::PublishedK1Budget& printed,
+                  const seed::PublishedK1Budget& exact) {
   TextTable t;
   t.column("source", TextTable::Align::left)
       .column("paper", TextTable::Align::left)
@@ -263,13 +200,13 @@ void print_budget(std::ostream& out, const uncertainty::PublishedK1Budget& print
 }
 
 int run_demo(const DemoArgs& a) {
-  const io::TumbleData data = load_table1(a);
+  const io::TumbleData data = a.data.empty() ? seed::table1() : io::read_tumble_csv_file(a.data);
   analysis::FitSettings settings;
   settings.resistance_ohm = paper::resistance_ohm;
   const FitReport report = analysis::fit_tumble_data(data, settings);
-  const auto printed = uncertainty::published_k1_budget(published_inputs(true));
-  const auto exact = uncertainty::published_k1_budget(published_inputs(false));
-  const auto proper_model = uncertainty::parse_model_file(kSeedK1ProperToml, kSeedK1ProperName);
+  const auto printed = seed::published_k1_budget(seed::published_inputs(true));
+  const auto exact = seed::published_k1_budget(seed::published_inputs(false));
+  const auto proper_model = seed::k1_proper_model();
   const auto proper = uncertainty::propagate(proper_model.inputs, proper_model.correlations,
                                              proper_model.function(), proper_model.output_names(),
                                              proper_model.output_units(), proper_model.options);
@@ -293,8 +230,10 @@ int run_demo(const DemoArgs& a) {
   if (a.json) {
     Json j = analysis::fit_report_json(data, settings, report);
     if (!a.report.empty()) j["report_file"] = a.report;
-    j["published_budget"] = budget_json(printed, "the paper's rounded standard uncertainties");
-    j["published_budget_unrounded"] = budget_json(exact, "the paper's bounds, no rounding");
+    j["published_budget"] =
+        seed::published_terms_json(printed, "the paper's rounded standard uncertainties");
+    j["published_budget_unrounded"] =
+        seed::published_terms_json(exact, "the paper's bounds, no rounding");
     j["proper_budget"] = analysis::propagation_json(proper_model, proper_model.options, proper);
     j["station_budget"] = analysis::budget_json(
         *station.plan, calibration::Catalogue(catalogue_directory("")), station.report());
@@ -331,7 +270,7 @@ int run_demo(const DemoArgs& a) {
 
   const auto& k1 = proper.outputs.at(0);
   std::cout << "5. The same sources, each quantity entered once (JCGM 100 eq. 10; "
-            << kSeedK1ProperName << ")\n";
+            << proper_model.file << ")\n";
   print_budget_table(std::cout, k1);
   std::cout << fmt::format(
       "\n  u_c(K1) = {:.3g} A/g, U = {:.3g} mA/g (k = {:.3g}, p = 0.95); published: {:.1e} A/g.\n",

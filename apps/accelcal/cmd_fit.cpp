@@ -36,22 +36,6 @@ struct FitArgs {
   std::string encoding;
 };
 
-std::vector<fit::Term> parse_terms(const std::string& text) {
-  std::vector<fit::Term> out;
-  std::string item;
-  std::stringstream ss(text);
-  while (std::getline(ss, item, ',')) {
-    const auto term = fit::term_from_name(item);
-    if (!term) {
-      throw Error("--terms: unknown term '" + item +
-                  "': expected a list of K1, K0, K2, K3, delta_o, Kip, Kpp (the oa mounting) "
-                  "and delta_p, Kio, Koo (the pa mounting)");
-    }
-    out.push_back(*term);
-  }
-  return out;
-}
-
 using analysis::FitMethod;
 using analysis::FitReport;
 using analysis::FitSettings;
@@ -87,7 +71,7 @@ void apply_options(const FitArgs& a, FitSettings& settings, bool from_plan,
   settings.method = a.method == "four-point"   ? FitMethod::four_point
                     : a.method == "n-position" ? FitMethod::n_position
                                                : FitMethod::automatic;
-  if (!a.terms.empty()) settings.terms = parse_terms(a.terms);
+  if (!a.terms.empty()) settings.terms = fit::parse_terms(a.terms);
 }
 
 int run_fit(const FitArgs& a) {

@@ -58,26 +58,6 @@ void evaluate(const calibration::Plan& plan, const calibration::Catalogue& catal
   parts.budget = analysis::budget_document(plan, catalogue, result);
 }
 
-// What a stored run is and rode through: its station, instruments, faults retried, moves
-// commanded again.
-analysis::Json stored_identification(const store::Store& db, const store::RunRecord& run) {
-  analysis::Json instruments = analysis::Json::array();
-  for (const auto& [role, identity] : db.instruments(run.id))
-    instruments.push_back(analysis::Json{{"role", role}, {"identity", identity}});
-  analysis::Json faults{{"retry", 0}, {"position", 0}};
-  for (const auto& e : db.events(run.id)) {
-    if (faults.contains(e.kind)) faults[e.kind] = faults[e.kind].get<int>() + 1;
-  }
-  return analysis::Json{{"station", run.station},
-                        {"plan", run.plan_file},
-                        {"run_id", run.id},
-                        {"status", store::to_string(run.status)},
-                        {"started_utc", run.started_utc},
-                        {"ended_utc", run.ended_utc},
-                        {"instruments", std::move(instruments)},
-                        {"faults_ridden_through", std::move(faults)}};
-}
-
 int run_report(const ReportArgs& a) {
   if (a.html.empty() && !a.json)
     throw Error("say where the report goes: --html OUT.html (or --json for the document)");
@@ -89,7 +69,7 @@ int run_report(const ReportArgs& a) {
     const analysis::StoredRun run = analysis::load_stored_run(db, *a.run, catalogue, a.plan);
     evaluate(analysis::plan_of(run, db.path()), catalogue, run.data, a, parts);
     parts.source = fmt::format("run {} in {}", *a.run, db.path());
-    parts.identification = stored_identification(db, run.record);
+    parts.identification = analysis::stored_identification(db, run.record);
   } else {
     const calibration::Plan plan = calibration::read_plan(a.plan, catalogue);
     const io::TumbleData data = io::read_tumble_csv_file(a.data, a.encoding);

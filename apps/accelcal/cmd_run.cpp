@@ -4,24 +4,15 @@
 
 #include <atomic>
 #include <csignal>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <optional>
-#include <sstream>
-#include <vector>
 
 #include "accelcal/analysis/calibration.hpp"
 #include "accelcal/analysis/stored_run.hpp"
-#include "accelcal/calibration/plan.hpp"
 #include "accelcal/core/error.hpp"
-#include "accelcal/core/file.hpp"
-#include "accelcal/instruments/positioner.hpp"
-#include "accelcal/instruments/sensors.hpp"
-#include "accelcal/instruments/voltmeter.hpp"
-#include "accelcal/station/sequencer.hpp"
-#include "accelcal/station/station_file.hpp"
-#include "accelcal/station/station_links.hpp"
+#include "accelcal/instruments/instrument_error.hpp"
+#include "accelcal/station/campaign.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
 #include "fit_output.hpp"
@@ -76,22 +67,6 @@ int analyse(store::Store& db, long run_id, const RunArgs& a) {
   return result.usable() ? 0 : 1;
 }
 
-// A resumed run continues on the station file it started with: another one (an address that
-// changed, say) only when asked for, and then it is an event of the run.
-void check_station_file(store::Store& db, const store::RunRecord& run,
-                        const station::StationFile& st, const RunArgs& a) {
-  if (!a.resume || a.station.empty() || st.text == run.station_text) return;
-  if (!a.station_changed) {
-    throw Error(fmt::format("this is not the station file run {} started with; give "
-                            "--station-changed to resume it on this one (it is recorded), or "
-                            "leave --station out to use the stored one",
-                            run.id),
-                SourceLocation{a.station, 0, 0, ""});
-  }
-  db.add_event(run.id, "station",
-               "resumed with another station file, " + a.station + " ('" + st.title + "')");
-}
-
 // Says where an interrupted run stands and how to resume it, even with the database gone.
 void print_interrupted(store::Store& db, long run_id, const store::RunRecord& run,
                        const station::RunOutcome& outcome, const RunArgs& a) {
@@ -120,50 +95,27 @@ void print_interrupted(store::Store& db, long run_id, const store::RunRecord& ru
   }
 }
 
-// The run to drive: the stored one for --resume (leased to this process), else a new record
-// with the plan's text.
-store::RunRecord open_run(store::Store& db, const RunArgs& a) {
-  store::RunRecord run;
-  if (!a.resume) {
-    if (a.plan.empty()) throw Error("give the plan file (or --resume RUN_ID)");
-    run.plan_file = a.plan;
-    run.plan_text = file::read_text(a.plan);
-    return run;
+// The campaign of the arguments; a resume on another station file says how to allow it.
+station::Campaign open(store::Store& db, const RunArgs& a) {
+  station::CampaignRequest r;
+  r.plan_path = a.plan;
+  r.resume = a.resume;
+  r.station_path = a.station;
+  r.station_changed = a.station_changed;
+  try {
+    return station::open_campaign(db, r);
+  } catch (const station::StationChangedError& e) {
+    throw Error(e.message() +
+                    "; give --station-changed to resume it on this one (it is recorded), or "
+                    "leave --station out to use the stored one",
+                *e.where());
   }
-  const auto stored = db.run(*a.resume);
-  if (!stored) {
-    throw Error("no run " + std::to_string(*a.resume) + " to resume in " + db.path(),
-                SourceLocation{db.path(), 0, 0, "run"});
-  }
-  if (stored->status == store::RunStatus::complete) {
-    throw Error("run " + std::to_string(*a.resume) + " is complete: nothing to resume",
-                SourceLocation{db.path(), 0, 0, "run"});
-  }
-  // One process drives a run: a second resume while the first is alive is refused here.
-  db.acquire_lease("run:" + std::to_string(stored->id), stored->id);
-  return *stored;
 }
 
-// Connects the station and runs the sequence, with progress on a terminal and the leases'
-// heartbeat.
-station::RunOutcome drive(store::Store& db, long run_id, const station::Sequence& sequence,
-                          const station::StationFile& st) {
-  // Faults the links ride through are kept with the run, as events.
-  station::StationLinks links(
-      st, sequence.samples,
-      [&db, run_id](const std::string& client, const instruments::InstrumentError& e) {
-        db.add_event(run_id, "retry",
-                     client + ": " + e.what() + "; the link is reopened and the command repeated");
-      });
-  const auto id = links.dmm().identify();
-  db.record_instrument(
-      run_id, "dmm", fmt::format("{},{},{},{}", id.manufacturer, id.model, id.serial, id.firmware));
-  db.add_event(run_id, "instrument",
-               fmt::format("DMM {} {} serial {} firmware {}", id.manufacturer, id.model, id.serial,
-                           id.firmware));
+// Runs the sequence, with progress on a terminal.
+station::RunOutcome drive(store::Store& db, const station::Campaign& c) {
   station::SequencerHooks hooks;
   hooks.stop = &g_stop;
-  hooks.heartbeat = [&db] { db.renew_leases(); };
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   if (terminal) {
     hooks.progress = [](const station::Progress& p) {
@@ -173,39 +125,16 @@ station::RunOutcome drive(store::Store& db, long run_id, const station::Sequence
                 << std::flush;
     };
   }
-  station::RunOutcome outcome = station::run_sequence(db, run_id, links.dmm(), links.head(),
-                                                      sequence, st, hooks, links.environment());
+  station::RunOutcome outcome = station::drive_campaign(db, c, hooks);
   if (terminal) std::cerr << '\n';
   return outcome;
 }
 
 int run_plan(const RunArgs& a) {
   store::Store db(a.db, a.resume ? store::Access::existing : store::Access::create);
-  if (db.read_only()) {
-    throw Error("the database is read-only: a run writes every reading to it",
-                SourceLocation{db.path(), 0, 0, ""});
-  }
-  store::RunRecord run = open_run(db, a);
-  long run_id = run.id;
-  // The plan is always the one the run started with; the station file may be given anew on a
-  // resume (an instrument's address may have changed), else the stored one is used.
-  const station::Sequence sequence = station::parse_sequence(run.plan_text, run.plan_file);
-  const station::StationFile st =
-      !a.station.empty() ? station::read_station_file(a.station)
-                         : station::parse_station_file(run.station_text, "(stored station file)");
-  check_station_file(db, run, st, a);
-  // One run at a time on a station: its instruments are leased before anything is sent.
-  const std::string station_lease = "station:" + station::station_key(st);
-  db.acquire_lease(station_lease, run_id);
-  if (!a.resume) {
-    run.unit = sequence.unit;
-    run.station = st.title;
-    run.station_text = st.text;
-    run.planned_readings = static_cast<long>(station::expand(sequence).size()) * sequence.samples;
-    run_id = db.create_run(run);
-    db.acquire_lease("run:" + std::to_string(run_id), run_id);
-    db.acquire_lease(station_lease, run_id);
-  }
+  const station::Campaign campaign = open(db, a);
+  const store::RunRecord& run = campaign.run;
+  const long run_id = run.id;
   if (!a.json) {
     std::cout << fmt::format("accelcal run {}: unit {}, {} readings planned, database {}{}\n",
                              run_id, run.unit, run.planned_readings, db.path(),
@@ -216,7 +145,7 @@ int run_plan(const RunArgs& a) {
   std::signal(SIGTERM, on_interrupt);
   station::RunOutcome outcome;
   try {
-    outcome = drive(db, run_id, sequence, st);
+    outcome = drive(db, campaign);
   } catch (const Error& e) {
     // A link that could not be opened at all (nothing was measured this time), or the database
     // lost before the sequencer's own handling (a server that went away; the store's errors

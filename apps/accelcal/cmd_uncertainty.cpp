@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "accelcal/analysis/json.hpp"
+#include "accelcal/analysis/calibration.hpp"
 #include "commands.hpp"
 #include "uncertainty_output.hpp"
 
@@ -55,27 +55,22 @@ int run_uncertainty(const UncertaintyArgs& a) {
   if (a.sort == "share") options.sort = uncertainty::PropagationOptions::Sort::share;
   if (a.sort == "file") options.sort = uncertainty::PropagationOptions::Sort::file;
 
-  const auto result = about_file(a.file, [&] {
-    return uncertainty::propagate(model.inputs, model.correlations, model.function(),
-                                  model.output_names(), model.output_units(), options);
-  });
-  std::optional<uncertainty::MonteCarloResult> mc;
+  std::optional<uncertainty::MonteCarloOptions> mo;
   if (a.mc_trials || a.mc_adaptive) {
-    uncertainty::MonteCarloOptions mo;
-    mo.trials = a.mc_trials.value_or(0);
-    mo.adaptive = a.mc_adaptive;
-    mo.digits = a.digits;
-    mo.seed = a.seed;
-    mo.threads = a.threads;
-    mo.max_trials = a.mc_max;
-    mo.coverage_probability = options.coverage_probability;
-    mo.progress = progress_indicator();
-    std::vector<uncertainty::Expression> expressions;
-    for (const auto& o : model.outputs) expressions.push_back(o.expression);
-    mc = uncertainty::run_monte_carlo(model.inputs, model.correlations, expressions,
-                                      model.output_names(), model.output_units(), mo, &result);
-    if (mo.progress) std::fprintf(stderr, "\r%30s\r", "");
+    mo.emplace();
+    mo->trials = a.mc_trials.value_or(0);
+    mo->adaptive = a.mc_adaptive;
+    mo->digits = a.digits;
+    mo->seed = a.seed;
+    mo->threads = a.threads;
+    mo->max_trials = a.mc_max;
+    mo->coverage_probability = options.coverage_probability;
+    mo->progress = progress_indicator();
   }
+  const analysis::ModelEvaluation e = analysis::evaluate_model(model, options, mo);
+  if (mo && mo->progress) std::fprintf(stderr, "\r%30s\r", "");
+  const auto& result = e.guf;
+  const auto& mc = e.monte_carlo;
   if (a.json) {
     auto j = analysis::propagation_json(model, options, result);
     if (mc) j["monte_carlo"] = analysis::monte_carlo_json(*mc);

@@ -25,18 +25,6 @@ void add_run_command(CLI::App& app, Action& action);
 void add_db_command(CLI::App& app, Action& action);
 void add_report_command(CLI::App& app, Action& action);
 
-/// Runs f; an accelcal::Error that has no location is given `file` as its location, so that a
-/// message about an input names the file it came from.
-template <class F>
-decltype(auto) about_file(const std::string& file, F&& f) {
-  try {
-    return f();
-  } catch (const Error& e) {
-    if (e.where()) throw;
-    throw Error(e.message(), SourceLocation{file, 0, 0, ""});
-  }
-}
-
 /// The instrument catalogue directory: `given` (a --catalogue option) if not empty, else
 /// $ACCELCAL_CATALOGUE, else the project's catalogue/.
 std::string catalogue_directory(const std::string& given);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "accelcal/core/error.hpp"
+#include "accelcal/seed/seed.hpp"
 #include "accelcal/stats/summary.hpp"
 #include "accelcal/uncertainty/random.hpp"
 
@@ -62,7 +63,7 @@ const char* verdict_text(stats::SpreadVerdict v) {
 
 BudgetReport evaluate_budget(const calibration::Plan& plan) {
   BudgetReport r;
-  r.published = calibration::published_arithmetic(plan);
+  r.published = seed::published_arithmetic(plan);
   r.nominal_model = calibration::station_model(plan, calibration::nominal_readings(plan));
   r.nominal = propagate_model(r.nominal_model, r.nominal_model.inputs, plan);
   return r;

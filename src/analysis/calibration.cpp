@@ -1,5 +1,7 @@
 #include "accelcal/analysis/calibration.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 #include "accelcal/core/check.hpp"
@@ -69,6 +71,41 @@ CalibrationAnalysis analyse(const io::TumbleData& data, const calibration::Plan*
     }
   }
   return a;
+}
+
+BudgetReport station_budget(const io::TumbleData& data, const calibration::Plan& plan,
+                            const AnalysisOptions& options) {
+  CalibrationAnalysis result = analyse(data, &plan, options);
+  if (!result.budget) {
+    for (const auto& f : result.fit.fits) {
+      if (!f.usable)
+        throw Error(fmt::format("unit {} run {} is not usable: {}", f.unit, f.run, f.reason));
+    }
+    throw Error("the station's budget models four-point runs (0, 90, 180 and 270 deg); " +
+                data.file + " has runs of other positions: their uncertainty is in the fit");
+  }
+  return std::move(*result.budget);
+}
+
+ModelEvaluation evaluate_model(const uncertainty::ModelFile& model,
+                               const uncertainty::PropagationOptions& options,
+                               const std::optional<uncertainty::MonteCarloOptions>& monte_carlo) {
+  ModelEvaluation e;
+  try {
+    e.guf = uncertainty::propagate(model.inputs, model.correlations, model.function(),
+                                   model.output_names(), model.output_units(), options);
+  } catch (const Error& err) {
+    if (err.where()) throw;
+    throw Error(err.message(), SourceLocation{model.file, 0, 0, ""});
+  }
+  if (monte_carlo) {
+    std::vector<uncertainty::Expression> expressions;
+    for (const auto& o : model.outputs) expressions.push_back(o.expression);
+    e.monte_carlo = uncertainty::run_monte_carlo(model.inputs, model.correlations, expressions,
+                                                 model.output_names(), model.output_units(),
+                                                 *monte_carlo, &e.guf);
+  }
+  return e;
 }
 
 Json fit_document(const io::TumbleData& data, const CalibrationAnalysis& a) {

@@ -8,6 +8,7 @@
 
 #include "accelcal/core/units.hpp"
 #include "accelcal/fit/four_point.hpp"
+#include "accelcal/seed/seed.hpp"
 
 namespace accelcal::analysis {
 
@@ -325,43 +326,6 @@ Json monte_carlo_json(const uncertainty::MonteCarloResult& mc) {
       {"warnings", mc.warnings}};
 }
 
-Json published_budget_json(const uncertainty::PublishedK1Budget& b) {
-  // K1 reported in mA/g like the other budgets; the eq. (18) terms keep their input units.
-  const double to_mA = 1.0 / units::milli;
-  const double u = b.u_c_A_per_g * to_mA;
-  // The seed paper states u_c cut to two significant digits (2.66e-8 as 2.6e-8 A/g) and U as k
-  // times that; the stated figures are reproduced beside the computed ones.
-  const double scale = std::pow(10.0, std::floor(std::log10(u)) - 1.0);
-  const double stated = std::floor(u / scale) * scale;
-  Json rows = Json::array();
-  for (const auto& t : b.terms) {
-    rows.push_back(Json{{"output", "K1"},
-                        {"kind", "component"},
-                        {"input", t.source},
-                        {"component", t.equation},
-                        {"unit", t.input_unit},
-                        {"distribution", "rectangular"},
-                        {"std_uncertainty", t.u_input},
-                        {"dof", nullptr},
-                        {"sensitivity", t.sensitivity * to_mA},
-                        {"multiplicity", t.multiplicity},
-                        {"contribution", t.contribution_A_per_g * to_mA},
-                        {"percent", 100.0 * t.multiplicity * t.contribution_A_per_g *
-                                        t.contribution_A_per_g / (b.u_c_A_per_g * b.u_c_A_per_g)}});
-  }
-  return Json{
-      {"method", "Yu & Xiong 2018 eq. (18): fixed multiplicities, nominal outputs"},
-      {"outputs", Json::array({Json{{"name", "K1"},
-                                    {"unit", "mA/g"},
-                                    {"std_uncertainty", u},
-                                    {"dof_eff", nullptr},
-                                    {"coverage_factor", b.coverage_factor},
-                                    {"expanded_uncertainty", b.expanded_A_per_g * to_mA},
-                                    {"stated_std_uncertainty", stated},
-                                    {"stated_expanded_uncertainty", b.coverage_factor * stated}}})},
-      {"budget", std::move(rows)}};
-}
-
 Json budget_json(const calibration::Plan& plan, const calibration::Catalogue& catalogue,
                  const BudgetReport& report) {
   const auto options = calibration::propagation_options(plan);
@@ -415,7 +379,7 @@ Json budget_json(const calibration::Plan& plan, const calibration::Catalogue& ca
                        {"coverage_probability", plan.coverage_probability},
                        {"instruments", std::move(instruments)}}},
          {"data", report.data_file.empty() ? Json(nullptr) : Json(report.data_file)},
-         {"published_budget", published_budget_json(report.published)},
+         {"published_budget", seed::published_budget_json(report.published)},
          {"proper_budget", propagation_json(plan.file, plan.title, {}, options, report.nominal)},
          {"runs", std::move(runs)},
          {"repeatability", std::move(spread)}};

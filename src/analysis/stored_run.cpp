@@ -171,6 +171,51 @@ std::vector<store::ImportedRun> imported_runs(const std::string& file, const std
   return out;
 }
 
+Json run_record_json(const store::Store& db, const store::RunRecord& r) {
+  return Json{{"id", r.id},
+              {"unit", r.unit},
+              {"station", r.station},
+              {"plan_file", r.plan_file},
+              {"status", store::to_string(r.status)},
+              {"reason", r.reason},
+              {"readings", db.readings_count(r.id)},
+              {"planned_readings", r.planned_readings},
+              {"started_utc", r.started_utc},
+              {"ended_utc", r.ended_utc}};
+}
+
+Json stored_run_json(const store::Store& db, const store::RunRecord& r) {
+  Json j = run_record_json(db, r);
+  Json events = Json::array();
+  for (const auto& e : db.events(r.id)) {
+    events.push_back(Json{{"time_utc", e.time_utc}, {"kind", e.kind}, {"message", e.message}});
+  }
+  j["events"] = std::move(events);
+  if (const auto fit = db.result(r.id, "fit")) j["fit"] = Json::parse(*fit);
+  if (const auto budget = db.result(r.id, "budget")) j["budget"] = Json::parse(*budget);
+  return j;
+}
+
+// What a stored run is and rode through: its station, instruments, faults retried, moves
+// commanded again.
+Json stored_identification(const store::Store& db, const store::RunRecord& run) {
+  Json instruments = Json::array();
+  for (const auto& [role, identity] : db.instruments(run.id))
+    instruments.push_back(Json{{"role", role}, {"identity", identity}});
+  Json faults{{"retry", 0}, {"position", 0}};
+  for (const auto& e : db.events(run.id)) {
+    if (faults.contains(e.kind)) faults[e.kind] = faults[e.kind].get<int>() + 1;
+  }
+  return Json{{"station", run.station},
+              {"plan", run.plan_file},
+              {"run_id", run.id},
+              {"status", store::to_string(run.status)},
+              {"started_utc", run.started_utc},
+              {"ended_utc", run.ended_utc},
+              {"instruments", std::move(instruments)},
+              {"faults_ridden_through", std::move(faults)}};
+}
+
 std::string run_csv(const store::Store& db, long run_id) {
   const store::RunRecord run = run_or_throw(db, run_id);
   const auto readings = db.readings(run_id);

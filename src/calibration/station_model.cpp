@@ -205,36 +205,4 @@ uncertainty::PropagationOptions propagation_options(const Plan& plan) {
   return o;
 }
 
-uncertainty::PublishedK1Budget published_arithmetic(const Plan& plan) {
-  using uncertainty::rectangular_std_uncertainty;
-  using uncertainty::root_sum_of_squares;
-  uncertainty::PublishedK1Inputs in;
-  in.e90_V = plan.nominal_output_V;
-  in.e270_V = -plan.nominal_output_V;
-  in.resistance_ohm = plan.resistor_ohm;
-  in.level_angle_rad = plan.level_angle_rad;
-  in.gravity_g = plan.gravity_g;
-  in.coverage_factor = plan.coverage_factor.value_or(2.0);
-  if (plan.published) {
-    in.u_level_angle_rad = plan.published->u_level_rad;
-    in.u_output_V = plan.published->u_output_V;
-    in.u_indexing_angle_rad = plan.published->u_angle_rad;
-    in.u_resistance_ohm = plan.published->u_resistance_ohm;
-  } else {
-    in.u_level_angle_rad =
-        rectangular_std_uncertainty(plan.level.max_error_rad(plan.level_reading_digits));
-    in.u_output_V = rectangular_std_uncertainty(plan.dmm_bounds.half_width(plan.nominal_output_V));
-    in.u_indexing_angle_rad = units::arcsec_to_rad(
-        root_sum_of_squares(rectangular_std_uncertainty(plan.encoder.ruling_error_arcsec),
-                            rectangular_std_uncertainty(plan.encoder.counting_error_arcsec)));
-    in.u_resistance_ohm =
-        root_sum_of_squares(plan.resistor_certificate_u_ohm > 0.0
-                                ? plan.resistor_certificate_u_ohm
-                                : rectangular_std_uncertainty(plan.resistor_half_width_ohm),
-                            rectangular_std_uncertainty(plan.resistor_ohm * plan.tcr_ppm_per_C *
-                                                        1e-6 * plan.lab_half_range_C));
-  }
-  return uncertainty::published_k1_budget(in);
-}
-
 }  // namespace accelcal::calibration

@@ -54,6 +54,23 @@ std::optional<Term> term_from_name(std::string_view name) {
   return std::nullopt;
 }
 
+std::vector<Term> parse_terms(std::string_view list) {
+  std::vector<Term> out;
+  while (true) {
+    const std::size_t comma = list.find(',');
+    const std::string_view item = list.substr(0, comma);
+    const auto term = term_from_name(item);
+    if (!term) {
+      throw Error("terms: unknown term '" + std::string(item) +
+                  "': expected a list of K1, K0, K2, K3, delta_o, Kip, Kpp (the oa mounting) "
+                  "and delta_p, Kio, Koo (the pa mounting)");
+    }
+    out.push_back(*term);
+    if (comma == std::string_view::npos) return out;
+    list.remove_prefix(comma + 1);
+  }
+}
+
 void NPositionOptions::validate() const {
   check::finite(level_angle_rad, "level_angle_rad");
   check::positive(gravity_g, "gravity_g");

@@ -49,7 +49,7 @@ TEST(CliCurvefit, WeightedFitUsesTheGivenUncertainties) {
 TEST(CliCurvefit, BadInput) {
   auto r = run_accelcal({"curvefit", kStrd + "pontius.csv", "--x", "t", "--y", "y"});
   EXPECT_EQ(r.status, 2);
-  EXPECT_THAT(r.err, HasSubstr("pontius.csv:1:1 (field 't'): no column 't' (--x)"));
+  EXPECT_THAT(r.err, HasSubstr("pontius.csv:1:1 (field 't'): no column 't' (x)"));
   r = run_accelcal({"curvefit", source_path("tests/cli/bad/three_points.csv"), "--x", "x", "--y",
                     "y", "--degree", "5"});
   EXPECT_EQ(r.status, 2);

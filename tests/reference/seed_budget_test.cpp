@@ -6,11 +6,14 @@
 
 #include "accelcal/core/error.hpp"
 #include "accelcal/fit/four_point.hpp"
-#include "accelcal/uncertainty/published_budget.hpp"
+#include "accelcal/seed/published_budget.hpp"
 #include "accelcal/uncertainty/type_b.hpp"
 
-namespace accelcal::uncertainty {
+namespace accelcal::seed {
 namespace {
+
+using uncertainty::rectangular_std_uncertainty;
+using uncertainty::root_sum_of_squares;
 
 // The standard uncertainties as printed: eqs. (8), (10), (12), (16).
 PublishedK1Inputs as_printed() {
@@ -97,4 +100,4 @@ TEST(SeedBudget, SensitivitiesAgreeWithFiniteDifferences) {
 }
 
 }  // namespace
-}  // namespace accelcal::uncertainty
+}  // namespace accelcal::seed

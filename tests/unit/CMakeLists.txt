@@ -8,13 +8,13 @@ accelcal_test(unit_uncertainty
   SOURCES dual_test.cpp expression_test.cpp coverage_test.cpp propagation_test.cpp
           model_file_test.cpp monte_carlo_test.cpp
   LIBS accelcal::uncertainty)
-accelcal_test(unit_calibration SOURCES calibration_test.cpp LIBS accelcal::calibration accelcal::fit)
+accelcal_test(unit_calibration SOURCES calibration_test.cpp LIBS accelcal::calibration accelcal::fit accelcal::seed)
 accelcal_test(unit_robustness SOURCES robustness_test.cpp LIBS accelcal::uncertainty accelcal::io accelcal::station)
 accelcal_test(unit_instruments SOURCES scpi_test.cpp serial_test.cpp LIBS accelcal::instruments)
 accelcal_test(unit_sim_server SOURCES sim_server_test.cpp LIBS accelcal::instruments accelcal::simulator)
 accelcal_test(unit_store SOURCES store_test.cpp LIBS accelcal::store SQLite::SQLite3 PkgConfig::PQXX)
 accelcal_test(unit_report SOURCES report_test.cpp LIBS accelcal::report)
-accelcal_test(unit_station SOURCES station_file_test.cpp LIBS accelcal::station)
+accelcal_test(unit_station SOURCES station_file_test.cpp campaign_test.cpp LIBS accelcal::station)
 accelcal_test(unit_analysis SOURCES analysis_test.cpp analysis_io_test.cpp LIBS accelcal::analysis)
 # The Monte Carlo kernels (batch_eval, batch_math, sampler) are the module's private headers.
 target_include_directories(unit_uncertainty PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -11,8 +11,10 @@
 
 #include "accelcal/analysis/allan.hpp"
 #include "accelcal/analysis/calibration.hpp"
+#include "accelcal/analysis/curvefit.hpp"
 #include "accelcal/analysis/json.hpp"
 #include "accelcal/analysis/stored_run.hpp"
+#include "accelcal/analysis/tempco.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/io/tumble_data.hpp"
 #include "accelcal/store/store.hpp"
@@ -130,6 +132,52 @@ TEST(AnalysisJson, FitDocumentCarriesTheSummariesUncertainties) {
   const Json budget = budget_document(plan, catalogue(), a);
   EXPECT_EQ(budget["runs"].size(), 3u);
   EXPECT_FALSE(budget.contains("unit_monte_carlo"));  // no Monte Carlo was asked for
+}
+
+}  // namespace
+}  // namespace accelcal::analysis
+
+namespace accelcal::analysis {
+namespace {
+
+// A straight line through (0, 1), (1, 3), (2, 5): B0 = 1, B1 = 2 exactly, no residual.
+TEST(ColumnFit, TwoColumnsOfAFile) {
+  const std::string path = testing::scratch_path("line.csv");
+  {
+    std::ofstream out(path);
+    out << "t,v\n0,1\n1,3\n2,5\n";
+  }
+  ColumnFitRequest r;
+  r.file = path;
+  r.x = "t";
+  r.y = "v";
+  const ColumnFit f = fit_columns(r);
+  ASSERT_TRUE(f.fit.usable);
+  EXPECT_EQ(f.n, 3u);
+  EXPECT_NEAR(f.fit.coefficients[0], 1.0, 1e-12);
+  EXPECT_NEAR(f.fit.coefficients[1], 2.0, 1e-12);
+  EXPECT_EQ(column_fit_json(r, f)["coefficients"].size(), 2u);
+  r.x = "time";
+  const std::string message = testing::error_message([&] { fit_columns(r); });
+  EXPECT_NE(message.find("no column 'time' (x); the columns are: t, v"), std::string::npos)
+      << message;
+}
+
+// examples/long-form/sn3003-temperature.csv (its header): K1 = 1.2 mA/g (1 + 40e-6 (T - 25) +
+// 0.2e-6 (T - 25)^2), so a quadratic's slope at 25 degC is 40 ppm/degC of K1 and K0's 2 ug/degC.
+TEST(Tempco, CoefficientsOfTheSyntheticCampaign) {
+  const auto data = io::read_tumble_csv_file(source("examples/long-form/sn3003-temperature.csv"));
+  FitSettings s;
+  s.resistance_ohm = 500.0;
+  TempcoOptions o;
+  o.degree = 2;
+  const auto units = temperature_curves(data, fit_tumble_data(data, s), o);
+  ASSERT_EQ(units.size(), 1u);
+  const auto& u = units[0];
+  ASSERT_TRUE(u.k1.usable);
+  EXPECT_NEAR(u.k1.slope_per_C / u.k1.value * 1e6, 40.0, 1.0);  // 0.5 uV reading noise
+  EXPECT_NEAR(u.k0.slope_per_C, 2.0, 0.1);
+  EXPECT_EQ(tempco_json(data.file, o, units)["units"].size(), 1u);
 }
 
 }  // namespace

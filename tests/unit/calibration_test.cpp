@@ -12,6 +12,7 @@
 #include "accelcal/fit/four_point.hpp"
 #include "accelcal/fit/n_position.hpp"
 #include "accelcal/model/static_model.hpp"
+#include "accelcal/seed/seed.hpp"
 #include "accelcal/stats/summary.hpp"
 #include "accelcal/stats/variance_test.hpp"
 #include "error_message.hpp"
@@ -231,7 +232,7 @@ TEST(StationModel, ClassesSplitTheComponents) {
 // Yu & Xiong 2018 §3.5 from the plan's printed figures: u_c = 2.66e-8 A/g, which the paper states
 // as 2.6e-8 A/g, U = 5.2e-5 mA/g (k = 2).
 TEST(StationModel, PublishedArithmeticFromThePlan) {
-  const auto b = published_arithmetic(seed_plan());
+  const auto b = seed::published_arithmetic(seed_plan());
   EXPECT_NEAR(b.u_c_A_per_g, 2.66e-8, 0.005e-8);
   EXPECT_EQ(std::floor(b.u_c_A_per_g * 1e9) / 10.0, 2.6);
   EXPECT_NEAR(2.0 * std::floor(b.u_c_A_per_g * 1e9) / 10.0 * 1e-8 * 1e3, 5.2e-5, 1e-18);

@@ -254,3 +254,23 @@ TEST(NPosition, BadInput) {
 
 }  // namespace
 }  // namespace accelcal::fit
+
+namespace accelcal::fit {
+namespace {
+
+// Term lists as `accelcal fit --terms` takes them: names in order, an unknown one named.
+TEST(ParseTerms, NamesInOrderAndTheUnknownOneNamed) {
+  EXPECT_EQ(parse_terms("K1,K0,delta_o"), (std::vector<Term>{Term::k1, Term::k0, Term::delta_o}));
+  EXPECT_EQ(parse_terms("K1"), std::vector<Term>{Term::k1});
+  try {
+    parse_terms("K1,K9");
+    ADD_FAILURE() << "K9 was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown term 'K9'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_terms(""), Error);
+  EXPECT_THROW(parse_terms("K1,"), Error);
+}
+
+}  // namespace
+}  // namespace accelcal::fit

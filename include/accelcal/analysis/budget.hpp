@@ -12,6 +12,7 @@
 #include "accelcal/analysis/tumble_fit.hpp"
 #include "accelcal/calibration/station_model.hpp"
 #include "accelcal/io/tumble_data.hpp"
+#include "accelcal/seed/published_budget.hpp"
 #include "accelcal/stats/variance_test.hpp"
 #include "accelcal/uncertainty/monte_carlo.hpp"
 
@@ -35,8 +36,8 @@ struct SpreadResult {
 };
 
 struct BudgetReport {
-  std::string data_file;  ///< empty without data
-  uncertainty::PublishedK1Budget published;
+  std::string data_file;              ///< empty without data
+  seed::PublishedK1Budget published;  ///< the seed paper's eq. (18) from this station
   calibration::StationModel nominal_model;
   uncertainty::PropagationResult nominal;  ///< each quantity once, at nominal readings
   std::vector<RunBudget> runs;

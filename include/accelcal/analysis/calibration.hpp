@@ -56,6 +56,23 @@ struct CalibrationAnalysis {
 CalibrationAnalysis analyse(const io::TumbleData& data, const calibration::Plan* plan,
                             const AnalysisOptions& options);
 
+/// The station's budget of `data` under `plan` (the analysis's, which every run's fit shares).
+/// Throws accelcal::Error naming the run that is not usable, or saying the runs are not
+/// four-point runs (their uncertainty is then in the fit).
+BudgetReport station_budget(const io::TumbleData& data, const calibration::Plan& plan,
+                            const AnalysisOptions& options);
+
+/// A measurement model file evaluated: the GUM result and, when asked, Monte Carlo.
+struct ModelEvaluation {
+  uncertainty::PropagationResult guf;
+  std::optional<uncertainty::MonteCarloResult> monte_carlo;
+};
+
+/// Throws accelcal::Error naming the model's file for a model that cannot be evaluated.
+ModelEvaluation evaluate_model(const uncertainty::ModelFile& model,
+                               const uncertainty::PropagationOptions& options,
+                               const std::optional<uncertainty::MonteCarloOptions>& monte_carlo);
+
 /// The document of the analysis, as the report embeds it (docs/json.md, "report"): `fit` and,
 /// with a budget, `budget` as `accelcal fit --json` and `accelcal budget --json` write them.
 Json fit_document(const io::TumbleData& data, const CalibrationAnalysis& a);

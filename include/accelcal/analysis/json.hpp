@@ -44,8 +44,6 @@ Json propagation_json(const std::string& file, const std::string& title,
                       const uncertainty::PropagationResult& result);
 Json monte_carlo_json(const uncertainty::MonteCarloResult& mc);
 
-/// The published arithmetic in the record shape of `accelcal uncertainty --json`.
-Json published_budget_json(const uncertainty::PublishedK1Budget& b);
 /// `accelcal budget --json`.
 Json budget_json(const calibration::Plan& plan, const calibration::Catalogue& catalogue,
                  const BudgetReport& report);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "accelcal/analysis/json.hpp"
 #include "accelcal/calibration/plan.hpp"
 
 #include "accelcal/io/tumble_data.hpp"
@@ -41,6 +42,14 @@ const calibration::Plan& plan_of(const StoredRun& run, const std::string& db_pat
 /// row per sample, with their temperature when the file has one. `sha256` identifies the file.
 std::vector<store::ImportedRun> imported_runs(const std::string& file, const std::string& text,
                                               const std::string& sha256);
+
+/// A run's record as `accelcal db list --json` gives it (docs/json.md).
+Json run_record_json(const store::Store& db, const store::RunRecord& r);
+/// The record with its events and stored results, as `accelcal db show --json` gives it.
+Json stored_run_json(const store::Store& db, const store::RunRecord& r);
+/// The report's identification of a stored run: station, plan, status, times, the instruments
+/// as they answered *IDN?, and the faults the run rode through (counted from its events).
+Json stored_identification(const store::Store& db, const store::RunRecord& run);
 
 /// The long-form CSV of a run's readings, one row per sample (docs/formats.md).
 std::string run_csv(const store::Store& db, long run_id);

@@ -20,7 +20,6 @@
 #include "accelcal/calibration/plan.hpp"
 #include "accelcal/uncertainty/model_function.hpp"
 #include "accelcal/uncertainty/propagation.hpp"
-#include "accelcal/uncertainty/published_budget.hpp"
 
 namespace accelcal::calibration {
 
@@ -51,8 +50,5 @@ std::vector<uncertainty::Input> inputs_of_class(const StationModel& m, ErrorClas
 
 /// The propagation options a plan asks for (coverage probability or a fixed k).
 uncertainty::PropagationOptions propagation_options(const Plan& plan);
-
-/// [YuXiong2018] eq. (18) from the plan's instruments (or from its `published` figures).
-uncertainty::PublishedK1Budget published_arithmetic(const Plan& plan);
 
 }  // namespace accelcal::calibration

@@ -35,6 +35,9 @@ std::string term_key(Term t);
 std::string term_name(Term t);
 /// The term of a name as term_name gives it; nullopt for anything else.
 std::optional<Term> term_from_name(std::string_view name);
+/// A comma-separated list of term names (e.g. "K1,K0,K2,K3,delta_o"). Throws accelcal::Error
+/// naming the term that is not one and listing those that are.
+std::vector<Term> parse_terms(std::string_view list);
 
 struct NPositionOptions {
   double level_angle_rad = 0.0;  ///< theta0

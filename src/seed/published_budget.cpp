@@ -1,10 +1,10 @@
-#include "accelcal/uncertainty/published_budget.hpp"
+#include "accelcal/seed/published_budget.hpp"
 
 #include <cmath>
 
 #include "accelcal/core/check.hpp"
 
-namespace accelcal::uncertainty {
+namespace accelcal::seed {
 
 PublishedK1Budget published_k1_budget(const PublishedK1Inputs& in) {
   check::finite(in.e0_V, "e0_V");
@@ -60,4 +60,4 @@ PublishedK1Budget published_k1_budget(const PublishedK1Inputs& in) {
   return b;
 }
 
-}  // namespace accelcal::uncertainty
+}  // namespace accelcal::seed

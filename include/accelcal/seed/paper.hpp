@@ -2,7 +2,7 @@
 // the paper's stated values, never inputs to a fit.
 #pragma once
 
-namespace accelcal::cli::seed_paper {
+namespace accelcal::seed::paper {
 
 // §3: bounds of the four sources (each taken as rectangular by the paper).
 inline constexpr double level_bound_rad = 5e-6;              // §3.1, NT-11, (1 + 200 * 2 %) * 0.2"
@@ -34,4 +34,4 @@ inline constexpr UnitRepeatability repeatability[] = {
     {"002", 1.2e-5, 4.3e-6},
 };
 
-}  // namespace accelcal::cli::seed_paper
+}  // namespace accelcal::seed::paper

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace accelcal::uncertainty {
+namespace accelcal::seed {
 
 struct PublishedK1Inputs {
   // Nominal values the paper substitutes (§3.5).
@@ -50,4 +50,4 @@ struct PublishedK1Budget {
 /// theta0 term would be 0/0. Throws accelcal::Error on non-finite inputs or R <= 0.
 PublishedK1Budget published_k1_budget(const PublishedK1Inputs& in);
 
-}  // namespace accelcal::uncertainty
+}  // namespace accelcal::seed

@@ -1,0 +1,38 @@
+// Temperature coefficients of a unit from runs at several temperatures: K1 and K0 against the
+// runs' mean temperature as polynomials in (T - T_ref), with thermal hysteresis, as
+// `accelcal tempco` shows them.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "accelcal/analysis/json.hpp"
+#include "accelcal/analysis/tumble_fit.hpp"
+#include "accelcal/fit/temperature.hpp"
+#include "accelcal/io/tumble_data.hpp"
+
+namespace accelcal::analysis {
+
+struct TempcoOptions {
+  int degree = 1;  ///< of the polynomial in (T - reference_C)
+  double reference_C = 25.0;
+};
+
+struct UnitCurves {
+  std::string unit;
+  std::vector<double> temperature_C, k1_mA_per_g, k0_ug;  ///< per usable run
+  fit::TemperatureCurve k1, k0;
+  std::optional<fit::Hysteresis> k1_hysteresis, k0_hysteresis;
+};
+
+/// The curves of every unit of `data`, fitted (`fits`, fit_tumble_data of `data`). Throws
+/// accelcal::Error naming the run for a run without temperatures.
+std::vector<UnitCurves> temperature_curves(const io::TumbleData& data, const FitReport& fits,
+                                           const TempcoOptions& options);
+
+/// `accelcal tempco --json` (docs/json.md).
+Json tempco_json(const std::string& file, const TempcoOptions& options,
+                 const std::vector<UnitCurves>& units);
+
+}  // namespace accelcal::analysis

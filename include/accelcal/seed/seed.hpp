@@ -1,0 +1,43 @@
+// The seed paper [YuXiong2018] as published: its stated figures (paper.hpp), its K1 budget's
+// arithmetic (published_budget.hpp) from its own inputs or from a plan's instruments, and the
+// records the demo and the budget show them in. Kept apart from the generic engine: this is
+// the paper's arithmetic, shown beside a proper evaluation, never one.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "accelcal/calibration/plan.hpp"
+#include "accelcal/io/tumble_data.hpp"
+#include "accelcal/seed/published_budget.hpp"
+#include "accelcal/uncertainty/model_file.hpp"
+
+namespace accelcal::seed {
+
+using Json = nlohmann::ordered_json;
+
+/// The paper's Table 1 (examples/yu-xiong-2018/table1.csv, compiled in).
+io::TumbleData table1();
+/// The seed station's plan (examples/yu-xiong-2018/plan.toml, compiled in) with `catalogue`.
+calibration::Plan station_plan(const calibration::Catalogue& catalogue);
+/// The K1 model with every quantity entered once (examples/yu-xiong-2018/k1-proper.toml).
+uncertainty::ModelFile k1_proper_model();
+
+/// The paper's inputs to eq. (18): its rounded standard uncertainties (as_printed), or the same
+/// sources from its stated bounds without intermediate rounding.
+PublishedK1Inputs published_inputs(bool as_printed);
+
+/// [YuXiong2018] eq. (18) from a plan's instruments (or from its `published` figures).
+PublishedK1Budget published_arithmetic(const calibration::Plan& plan);
+
+/// The eq. (18) terms as the demo's JSON gives them (docs/json.md, "demo").
+Json published_terms_json(const PublishedK1Budget& b, const std::string& basis);
+
+/// The published arithmetic in the record shape of `accelcal uncertainty --json`.
+Json published_budget_json(const PublishedK1Budget& b);
+
+/// The K1 reference column of a unit's runs (the paper's own figures), mA/g.
+std::vector<double> paper_k1_column(const io::TumbleData& data, const std::string& unit);
+
+}  // namespace accelcal::seed

@@ -1,0 +1,98 @@
+#include "accelcal/station/campaign.hpp"
+
+#include <fmt/format.h>
+
+#include "accelcal/core/file.hpp"
+#include "accelcal/station/station_links.hpp"
+
+namespace accelcal::station {
+
+namespace {
+
+// The stored run to resume, leased to this process.
+store::RunRecord resumable(store::Store& db, long id) {
+  const auto stored = db.run(id);
+  if (!stored) {
+    throw Error("no run " + std::to_string(id) + " to resume in " + db.path(),
+                SourceLocation{db.path(), 0, 0, "run"});
+  }
+  if (stored->status == store::RunStatus::complete) {
+    throw Error("run " + std::to_string(id) + " is complete: nothing to resume",
+                SourceLocation{db.path(), 0, 0, "run"});
+  }
+  // One process drives a run: a second resume while the first is alive is refused here.
+  db.acquire_lease("run:" + std::to_string(stored->id), stored->id);
+  return *stored;
+}
+
+// A resumed run continues on the station file it started with: another one only when asked
+// for, and then it is an event of the run.
+void check_station_file(store::Store& db, const Campaign& c, const CampaignRequest& r) {
+  if (!r.resume || r.station_path.empty() || c.station.text == c.run.station_text) return;
+  if (!r.station_changed) {
+    throw StationChangedError(
+        fmt::format("this is not the station file run {} started with", c.run.id),
+        SourceLocation{r.station_path, 0, 0, ""});
+  }
+  db.add_event(
+      c.run.id, "station",
+      "resumed with another station file, " + r.station_path + " ('" + c.station.title + "')");
+}
+
+}  // namespace
+
+Campaign open_campaign(store::Store& db, const CampaignRequest& r) {
+  if (db.read_only()) {
+    throw Error("the database is read-only: a run writes every reading to it",
+                SourceLocation{db.path(), 0, 0, ""});
+  }
+  Campaign c;
+  c.resumed = r.resume.has_value();
+  if (r.resume) {
+    c.run = resumable(db, *r.resume);
+  } else {
+    c.run.plan_file = r.plan_path;
+    c.run.plan_text = file::read_text(r.plan_path);
+  }
+  // The plan is always the one the run started with; the station file may be given anew on a
+  // resume (an instrument's address may have changed), else the stored one is used.
+  c.sequence = parse_sequence(c.run.plan_text, c.run.plan_file);
+  c.station = !r.station_path.empty()
+                  ? read_station_file(r.station_path)
+                  : parse_station_file(c.run.station_text, "(stored station file)");
+  check_station_file(db, c, r);
+  // One run at a time on a station: its instruments are leased before anything is sent.
+  const std::string station_lease = "station:" + station_key(c.station);
+  db.acquire_lease(station_lease, c.run.id);
+  if (!r.resume) {
+    c.run.unit = c.sequence.unit;
+    c.run.station = c.station.title;
+    c.run.station_text = c.station.text;
+    c.run.planned_readings = static_cast<long>(expand(c.sequence).size()) * c.sequence.samples;
+    c.run.id = db.create_run(c.run);
+    db.acquire_lease("run:" + std::to_string(c.run.id), c.run.id);
+    db.acquire_lease(station_lease, c.run.id);
+  }
+  return c;
+}
+
+RunOutcome drive_campaign(store::Store& db, const Campaign& c, SequencerHooks hooks) {
+  const long run_id = c.run.id;
+  StationLinks links(
+      c.station, c.sequence.samples,
+      [&db, run_id](const std::string& client, const instruments::InstrumentError& e) {
+        db.add_event(run_id, "retry",
+                     client + ": " + e.what() + "; the link is reopened and the command repeated");
+      });
+  const auto id = links.dmm().identify();
+  db.record_instrument(
+      run_id, "dmm", fmt::format("{},{},{},{}", id.manufacturer, id.model, id.serial, id.firmware));
+  db.add_event(run_id, "instrument",
+               fmt::format("DMM {} {} serial {} firmware {}", id.manufacturer, id.model, id.serial,
+                           id.firmware));
+  if (!hooks.heartbeat) hooks.heartbeat = [&db] { db.renew_leases(); };
+  return run_sequence(db, run_id, links.dmm(), links.head(), c.sequence, c.station, hooks,
+                      links.environment());
+}
+
+}  // namespace accelcal::station
