@@ -1,4 +1,4 @@
-// Test helpers: outputs from the forward model, and the synthetic case of standards-notes §2.
+// Test helpers: outputs from the forward model, and the synthetic case of docs/reference-values.md §2.
 #pragma once
 
 #include <numbers>
@@ -14,7 +14,7 @@ inline double current_at(const model::Coefficients& c, model::Mounting m, double
       c, model::gravity_components(m, deg * std::numbers::pi / 180.0, theta0_rad, g));
 }
 
-/// standards-notes §2: K1 = 1.2 mA/g, K0 = 50 ug, K2 = 10 ug/g^2, K3 = 2 ug/g^3,
+/// docs/reference-values.md §2: K1 = 1.2 mA/g, K0 = 50 ug, K2 = 10 ug/g^2, K3 = 2 ug/g^3,
 /// Kip = 20 ug/g^2, Kpp = 0, delta_o = 100 urad.
 inline model::Coefficients standards_notes_case() {
   model::Coefficients c;
