@@ -1,5 +1,6 @@
 # Modules and the direction of their dependencies (each links what it includes, no more):
-#   model, stats, store, report, instruments -> core;  fit -> model;  io -> core (stats inside)
+#   model, stats, store, report, instruments -> core;  fit -> model
+#   io -> core (stats inside for averages, model inside for the mounting's codes)
 #   uncertainty -> core (stats inside);  calibration -> uncertainty, fit, model
 #   simulator -> model;  station -> instruments, simulator, store
 #   seed -> calibration, io;  analysis -> calibration, fit, io, stats, uncertainty, store, seed
@@ -47,7 +48,7 @@ accelcal_module(stats
 accelcal_module(io
   SOURCES io/csv.cpp io/tumble_data.cpp
   PUBLIC_DEPS accelcal::core
-  PRIVATE_DEPS accelcal::stats fmt::fmt)
+  PRIVATE_DEPS accelcal::stats accelcal::model fmt::fmt)
 
 # calibration: the tumble test's measurement model from the instruments' specifications.
 accelcal_module(calibration

@@ -56,8 +56,7 @@ void apply_options(const FitArgs& a, FitSettings& settings, bool from_plan,
     note("--level-angle-rad");
   }
   if (a.mounting) {
-    settings.options.mounting = *a.mounting == "pa" ? model::Mounting::pendulous_axis_along_head
-                                                    : model::Mounting::output_axis_along_head;
+    settings.options.mounting = *model::parse_mounting(*a.mounting);  // checked by the option
     note("--mounting");
   }
   if (a.latitude_deg) {

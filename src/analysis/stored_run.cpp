@@ -135,7 +135,8 @@ std::vector<store::ImportedRun> imported_runs(const std::string& file, const std
     r.repeat = std::stol(row.fields[c_run].text);
     r.angle_deg = std::stod(row.fields[c_angle].text);
     r.direction = c_dir ? row.fields[*c_dir].text : "forward";
-    r.mounting = c_mount ? row.fields[*c_mount].text : "oa";
+    r.mounting = c_mount ? row.fields[*c_mount].text
+                         : std::string(model::code(model::Mounting::output_axis_along_head));
     r.output_V = std::stod(row.fields[*c_out].text) * scale;
     if (c_temp && !row.fields[*c_temp].text.empty()) {
       r.temperature_C = io::parse_number(t, row, *c_temp);

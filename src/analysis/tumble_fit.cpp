@@ -120,9 +120,7 @@ calibration::RunReadings four_point_readings(const io::TumbleData& data, const i
 namespace {
 
 model::Mounting mounting_of(const io::PositionReading& p, model::Mounting otherwise) {
-  if (p.mounting == "oa") return model::Mounting::output_axis_along_head;
-  if (p.mounting == "pa") return model::Mounting::pendulous_axis_along_head;
-  return otherwise;
+  return model::parse_mounting(p.mounting).value_or(otherwise);
 }
 
 // A coefficient as the fit reports it; u_residuals: from an N-position fit's residuals.

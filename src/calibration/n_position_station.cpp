@@ -118,8 +118,7 @@ StationModel n_position_station_model(const Plan& plan, std::span<const Position
     f.angle_rad.push_back(units::deg_to_rad(p.angle_deg));
     f.mounting.push_back(p.mounting);
     const std::string where =
-        fmt::format("position {}: {} deg, {}", i + 1, p.angle_deg,
-                    p.mounting == model::Mounting::output_axis_along_head ? "oa" : "pa");
+        fmt::format("position {}: {} deg, {}", i + 1, p.angle_deg, model::code(p.mounting));
     readings.push_back({fmt::format("E{}", i + 1), where, p.output_V, p.s_V, p.samples});
     angle_errors.push_back(fmt::format("d{}", i + 1));
   }

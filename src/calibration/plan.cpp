@@ -38,14 +38,9 @@ Plan parse_plan_table(const TomlReader& rd, const toml::table& root, const Catal
   p.file = path;
   p.title = rd.optional_string(root, "title", "");
   if (root.contains("mounting")) {
-    const std::string m = rd.string(root, "mounting", "");
-    if (m == "oa") {
-      p.mounting = model::Mounting::output_axis_along_head;
-    } else if (m == "pa") {
-      p.mounting = model::Mounting::pendulous_axis_along_head;
-    } else {
-      rd.fail(*root.get("mounting"), "mounting", "mounting must be \"oa\" or \"pa\"");
-    }
+    const auto m = model::parse_mounting(rd.string(root, "mounting", ""));
+    if (!m) rd.fail(*root.get("mounting"), "mounting", "mounting must be \"oa\" or \"pa\"");
+    p.mounting = *m;
   }
   if (const toml::node* n = root.get("positions_deg")) {
     const toml::array* a = n->as_array();

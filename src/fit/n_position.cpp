@@ -157,7 +157,9 @@ NPositionResult fit_n_position(std::span<const double> angles_deg,
         throw Error(fmt::format(
             "{} does not enter the model in the mounting of these positions "
             "({} needs the {} mounting)",
-            term_name(kAll[t]), term_name(kAll[t]), needs_pendulous_axis(kAll[t]) ? "pa" : "oa"));
+            term_name(kAll[t]), term_name(kAll[t]),
+            model::code(needs_pendulous_axis(kAll[t]) ? model::Mounting::pendulous_axis_along_head
+                                                      : model::Mounting::output_axis_along_head)));
       }
     }
     if (rank_of(kept) < kept.size()) {

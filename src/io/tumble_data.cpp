@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "accelcal/io/csv.hpp"
+#include "accelcal/model/static_model.hpp"
 #include "accelcal/stats/summary.hpp"
 
 namespace accelcal::io {
@@ -229,7 +230,7 @@ TumbleData read_long(const CsvTable& t) {
     std::string mounting;
     if (c_mounting) {
       mounting = row.fields[*c_mounting].text;
-      if (mounting != "oa" && mounting != "pa") {
+      if (!model::parse_mounting(mounting)) {
         throw Error("'" + mounting +
                         "' is not a mounting: expected oa (output axis along the head) or pa "
                         "(pendulous axis along the head)",

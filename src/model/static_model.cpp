@@ -2,6 +2,16 @@
 
 namespace accelcal::model {
 
+std::string_view code(Mounting m) {
+  return m == Mounting::output_axis_along_head ? "oa" : "pa";
+}
+
+std::optional<Mounting> parse_mounting(std::string_view c) {
+  if (c == "oa") return Mounting::output_axis_along_head;
+  if (c == "pa") return Mounting::pendulous_axis_along_head;
+  return std::nullopt;
+}
+
 std::string_view to_string(Mounting m) {
   switch (m) {
     case Mounting::output_axis_along_head:

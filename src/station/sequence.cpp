@@ -1,6 +1,7 @@
 #include "accelcal/station/sequence.hpp"
 
 #include "accelcal/core/file.hpp"
+#include "accelcal/model/static_model.hpp"
 
 #include <cmath>
 
@@ -48,7 +49,7 @@ Sequence parse_sequence(const std::string& plan_text, const std::string& file) {
   }
   if (t.contains("mounting")) {
     s.mounting = rd.string(t, "mounting", "sequence");
-    if (s.mounting != "oa" && s.mounting != "pa") {
+    if (!model::parse_mounting(s.mounting)) {
       rd.fail(*t.get("mounting"), "sequence.mounting", "mounting must be \"oa\" or \"pa\"");
     }
   }

@@ -141,10 +141,9 @@ simulator::StationSimOptions read_simulator(const TomlReader& rd, const toml::ta
   if (auto v = rd.optional_number(u, "k1_tc_ppm_per_C", up)) o.unit.k1_tc_ppm_per_C = *v;
   if (auto v = rd.optional_number(u, "reference_C", up)) o.unit.reference_C = *v;
   if (u.contains("mounting")) {
-    const std::string m = rd.string(u, "mounting", up);
-    if (m != "oa" && m != "pa") rd.fail(*u.get("mounting"), up + ".mounting", "must be oa or pa");
-    o.unit.mounting = m == "oa" ? model::Mounting::output_axis_along_head
-                                : model::Mounting::pendulous_axis_along_head;
+    const auto m = model::parse_mounting(rd.string(u, "mounting", up));
+    if (!m) rd.fail(*u.get("mounting"), up + ".mounting", "must be oa or pa");
+    o.unit.mounting = *m;
   }
   if (const toml::node* hn = t.get("head")) {
     const std::string hp = "simulator.head";

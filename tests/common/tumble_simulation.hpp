@@ -1,4 +1,5 @@
-// Test helpers: outputs from the forward model, and the synthetic case of docs/reference-values.md §2.
+// Test helpers: outputs from the forward model, and the synthetic case of docs/reference-values.md
+// §2.
 #pragma once
 
 #include <numbers>

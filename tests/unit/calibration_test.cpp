@@ -31,7 +31,8 @@ Plan seed_plan() {
                    project_catalogue());
 }
 
-// The figures the catalogue must reproduce (docs/reference-values.md §3; Yu & Xiong 2018 §3.2, §3.4).
+// The figures the catalogue must reproduce (docs/reference-values.md §3; Yu & Xiong 2018 §3.2,
+// §3.4).
 TEST(Catalogue, Keysight34401aArithmetic) {
   const Dmm dmm = project_catalogue().dmm("keysight-34401a");
   const auto dcv = dmm_error_bounds(dmm.range("dcv", "1 V"), "1y");
@@ -238,9 +239,9 @@ TEST(StationModel, PublishedArithmeticFromThePlan) {
   EXPECT_NEAR(2.0 * std::floor(b.u_c_A_per_g * 1e9) / 10.0 * 1e-8 * 1e3, 5.2e-5, 1e-18);
 }
 
-// A 12-position run in both mountings of the docs/reference-values.md §2 unit with Kio and delta_p added,
-// noise_V of noise per reading (its s of 4 samples given), at the seed plan's 500 ohm; fitted,
-// and its station model built for the terms the fit identified.
+// A 12-position run in both mountings of the docs/reference-values.md §2 unit with Kio and delta_p
+// added, noise_V of noise per reading (its s of 4 samples given), at the seed plan's 500 ohm;
+// fitted, and its station model built for the terms the fit identified.
 struct BothMountingsCase {
   Plan plan = seed_plan();
   std::vector<PositionVoltage> run;

@@ -74,8 +74,8 @@ TEST(FourPoint, LevelBaseReducesToDifferenceOverTwoG) {
   EXPECT_DOUBLE_EQ(r.misalignment_rad, (out.at_180_A - out.at_0_A) / (2.0 * r.k1_A_per_g));
 }
 
-// docs/reference-values.md §2: K1 = 1.2 mA/g with K3 = 2 ug/g^3 gives 1.2000024 mA/g from four points.
-// The folded K1 then divides the other three: each is reported as its value / (1 + K3 g^2).
+// docs/reference-values.md §2: K1 = 1.2 mA/g with K3 = 2 ug/g^3 gives 1.2000024 mA/g from four
+// points. The folded K1 then divides the other three: each is reported as its value / (1 + K3 g^2).
 // Kip = 20 ug/g^2 is present and must change nothing at theta0 = 0.
 TEST(FourPoint, K3FoldsIntoK1AndKipIsUnseen) {
   Coefficients c = testing::standards_notes_case();

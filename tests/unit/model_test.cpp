@@ -83,3 +83,19 @@ TEST(ForwardModel, VoltageIsCurrentTimesResistance) {
 
 }  // namespace
 }  // namespace accelcal::model
+
+namespace accelcal::model {
+namespace {
+
+// The mounting's codes, parsed in one place for files and options alike.
+TEST(Mounting, CodesParseBothWaysAndNothingElse) {
+  for (Mounting m : {Mounting::output_axis_along_head, Mounting::pendulous_axis_along_head})
+    EXPECT_EQ(parse_mounting(code(m)), m);
+  EXPECT_EQ(code(Mounting::output_axis_along_head), "oa");
+  EXPECT_EQ(code(Mounting::pendulous_axis_along_head), "pa");
+  for (const char* bad : {"", "OA", "oa ", "ia", "output_axis_along_head"})
+    EXPECT_FALSE(parse_mounting(bad)) << bad;
+}
+
+}  // namespace
+}  // namespace accelcal::model

@@ -31,9 +31,9 @@ Positions simulate(const Coefficients& c, Mounting m, int n, double theta0, doub
   return p;
 }
 
-// docs/reference-values.md §2: K1 = 1.2 mA/g, K0 = 50 ug, K2 = 10 ug/g^2, K3 = 2 ug/g^3, Kip = 20 ug/g^2,
-// Kpp = 0, delta_o = 100 urad: N = 8, 12, 16, 24, 36 recover every coefficient exactly (to the
-// rounding of the data, 1e-9 of the reported units here).
+// docs/reference-values.md §2: K1 = 1.2 mA/g, K0 = 50 ug, K2 = 10 ug/g^2, K3 = 2 ug/g^3, Kip = 20
+// ug/g^2, Kpp = 0, delta_o = 100 urad: N = 8, 12, 16, 24, 36 recover every coefficient exactly (to
+// the rounding of the data, 1e-9 of the reported units here).
 TEST(NPosition, RecoversTheStandardsNotesCase) {
   const Coefficients c = testing::standards_notes_case();
   for (int n : {8, 12, 16, 24, 36}) {

@@ -7,8 +7,8 @@
 // linear in beta = K1 (K0, 1, K2, K3, Kip, Kpp, delta_o); the pendulous-axis mounting has
 // Kio, Koo and -delta_p (a_o) in place of Kip, Kpp and delta_o. Because a_i^2 + a_p^2 = g^2 at
 // every angle, no 1 g tumble in one mounting separates K0, K2 and Kpp: Kpp (Koo) is always
-// folded into K0 and K2, and fewer positions fold more (docs/reference-values.md §2). Positions in both
-// mountings fitted together identify Kpp - Koo, both misalignments and both cross-couplings;
+// folded into K0 and K2, and fewer positions fold more (docs/reference-values.md §2). Positions in
+// both mountings fitted together identify Kpp - Koo, both misalignments and both cross-couplings;
 // Koo then folds into K0, K2 and Kpp. The fit finds all this from the rank of the design.
 #pragma once
 

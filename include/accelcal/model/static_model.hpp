@@ -27,6 +27,7 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
 #include <string_view>
 
 namespace accelcal::model {
@@ -49,6 +50,12 @@ struct Coefficients {
 enum class Mounting { output_axis_along_head, pendulous_axis_along_head };
 
 std::string_view to_string(Mounting m);
+/// The mounting's code in files and on the command line: "oa" (output axis along the head axis)
+/// or "pa" (pendulous axis along it).
+std::string_view code(Mounting m);
+/// The mounting of a code as code() gives it; nullopt for anything else. Every reader of files
+/// and options parses mountings here.
+std::optional<Mounting> parse_mounting(std::string_view code);
 
 /// Specific-force components along IA, PA, OA, in g.
 template <class T>
