@@ -10,7 +10,7 @@ accelcal_module(core
   PRIVATE_DEPS OpenSSL::Crypto)
 
 accelcal_module(model
-  SOURCES model/static_model.cpp
+  SOURCES model/static_model.cpp model/coefficient.cpp
   PUBLIC_DEPS accelcal::core)
 
 accelcal_module(fit
@@ -80,7 +80,7 @@ accelcal_module(report
   SOURCES report/svg_chart.cpp report/certificate.cpp report/certificate_parts.cpp
           report/certificate_charts.cpp
   PUBLIC_DEPS accelcal::core nlohmann_json::nlohmann_json
-  PRIVATE_DEPS fmt::fmt)
+  PRIVATE_DEPS accelcal::model fmt::fmt)
 
 accelcal_module(station
   SOURCES station/station_file.cpp station/sequence.cpp station/sequencer.cpp

@@ -17,13 +17,15 @@
 namespace accelcal::analysis {
 
 std::vector<ReportedQuantity> reported_quantities(model::Mounting mounting) {
+  using model::Coefficient;
   const bool oa = mounting == model::Mounting::output_axis_along_head;
-  return {
-      {"k1_mA_per_g", 1.0 / units::milli},
-      {"k0_ug", 1.0 / units::micro},
-      {"k2_ug_per_g2", 1.0 / units::micro},
-      {oa ? "delta_o_urad" : "delta_p_urad", 1.0 / units::micro},
-  };
+  std::vector<ReportedQuantity> out;
+  for (Coefficient c : {Coefficient::k1, Coefficient::k0, Coefficient::k2,
+                        oa ? Coefficient::delta_o : Coefficient::delta_p}) {
+    const auto& i = model::info(c);
+    out.push_back({i.key.data(), i.from_si});
+  }
+  return out;
 }
 
 double reported_value(const fit::FourPointResult& r, std::size_t index) {
@@ -32,14 +34,8 @@ double reported_value(const fit::FourPointResult& r, std::size_t index) {
 }
 
 std::string key_label(const std::string& key) {
-  static const std::map<std::string, std::string> labels{
-      {"k1_mA_per_g", "K1 (mA/g)"},     {"k0_ug", "K0 (µg)"},
-      {"k2_ug_per_g2", "K2 (µg/g²)"},   {"k3_ug_per_g3", "K3 (µg/g³)"},
-      {"kip_ug_per_g2", "Kip (µg/g²)"}, {"kio_ug_per_g2", "Kio (µg/g²)"},
-      {"kpp_ug_per_g2", "Kpp (µg/g²)"}, {"koo_ug_per_g2", "Koo (µg/g²)"},
-      {"delta_o_urad", "δo (µrad)"},    {"delta_p_urad", "δp (µrad)"}};
-  const auto it = labels.find(key);
-  return it == labels.end() ? key : it->second;
+  const model::CoefficientInfo* c = model::coefficient_by_key(key);
+  return c ? model::label(*c) : key;
 }
 
 std::string RunFit::mounting_name() const {

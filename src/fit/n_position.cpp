@@ -16,9 +16,9 @@ namespace {
 constexpr Term kAll[kTermCount] = {Term::k1, Term::k0,  Term::delta_o, Term::delta_p, Term::k2,
                                    Term::k3, Term::kip, Term::kio,     Term::kpp,     Term::koo};
 
-// Reported unit factor from the model's own (g-based) value.
+// Reported unit factor from the model's own (SI, g-based) value.
 double unit_factor(Term t) {
-  return t == Term::k1 ? 1.0 / units::milli : 1.0 / units::micro;
+  return model::info(t).from_si;
 }
 
 // The terms only the pendulous-axis mounting exercises (a_o != 0).
@@ -26,32 +26,19 @@ bool needs_pendulous_axis(Term t) {
   return t == Term::delta_p || t == Term::kio || t == Term::koo;
 }
 
-struct TermText {
-  const char* key;
-  const char* name;
-};
-
-constexpr TermText kText[kTermCount] = {{"k1_mA_per_g", "K1"},       {"k0_ug", "K0"},
-                                        {"delta_o_urad", "delta_o"}, {"delta_p_urad", "delta_p"},
-                                        {"k2_ug_per_g2", "K2"},      {"k3_ug_per_g3", "K3"},
-                                        {"kip_ug_per_g2", "Kip"},    {"kio_ug_per_g2", "Kio"},
-                                        {"kpp_ug_per_g2", "Kpp"},    {"koo_ug_per_g2", "Koo"}};
-
 }  // namespace
 
 std::string term_key(Term t) {
-  return kText[static_cast<std::size_t>(t)].key;
+  return std::string(model::info(t).key);
 }
 
 std::string term_name(Term t) {
-  return kText[static_cast<std::size_t>(t)].name;
+  return std::string(model::info(t).name);
 }
 
 std::optional<Term> term_from_name(std::string_view name) {
-  for (Term t : kAll) {
-    if (name == kText[static_cast<std::size_t>(t)].name) return t;
-  }
-  return std::nullopt;
+  const model::CoefficientInfo* c = model::coefficient_by_name(name);
+  return c ? std::optional<Term>(c->id) : std::nullopt;
 }
 
 std::vector<Term> parse_terms(std::string_view list) {

@@ -1,5 +1,7 @@
 #include "accelcal/report/certificate.hpp"
 
+#include "accelcal/model/coefficient.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -60,18 +62,27 @@ struct Quantity {
   const char* unit;
   const char* budget_name;
 };
-constexpr Quantity kQuantities[] = {
-    {"k1_mA_per_g", "K1", "mA/g", "K1"},       {"k0_ug", "K0", "µg", "K0"},
-    {"k2_ug_per_g2", "K2", "µg/g²", "K2"},     {"k3_ug_per_g3", "K3", "µg/g³", "K3"},
-    {"delta_o_urad", "δo", "µrad", "delta_o"}, {"delta_p_urad", "δp", "µrad", "delta_p"},
-    {"kip_ug_per_g2", "Kip", "µg/g²", "Kip"},  {"kio_ug_per_g2", "Kio", "µg/g²", "Kio"},
-    {"kpp_ug_per_g2", "Kpp", "µg/g²", "Kpp"},  {"koo_ug_per_g2", "Koo", "µg/g²", "Koo"},
-};
+// Every coefficient of the model's registry, in the report's order (the scale factor and bias,
+// the nonlinearity, then the cross-axis terms).
+const std::vector<Quantity>& quantities() {
+  using model::Coefficient;
+  static const std::vector<Quantity> all = [] {
+    std::vector<Quantity> q;
+    for (Coefficient id : {Coefficient::k1, Coefficient::k0, Coefficient::k2, Coefficient::k3,
+                           Coefficient::delta_o, Coefficient::delta_p, Coefficient::kip,
+                           Coefficient::kio, Coefficient::kpp, Coefficient::koo}) {
+      const auto& c = model::info(id);
+      q.push_back({c.key.data(), c.symbol.data(), c.unit.data(), c.name.data()});
+    }
+    return q;
+  }();
+  return all;
+}
 
 // The quantities the fits report, in the table's order.
 std::vector<Quantity> quantities_of(const Json& fits) {
   std::vector<Quantity> out;
-  for (const auto& q : kQuantities) {
+  for (const auto& q : quantities()) {
     for (const auto& f : fits) {
       if (f.contains(q.key) && f[q.key].is_number()) {
         out.push_back(q);
@@ -263,7 +274,7 @@ std::string results(const Json& doc, const Json* budget) {
   for (const auto& s : doc["fit"]["summaries"]) {
     const std::string key = text(s, "quantity");
     const Quantity* q = nullptr;
-    for (const auto& c : kQuantities)
+    for (const auto& c : quantities())
       if (key == c.key) q = &c;
     if (q == nullptr) continue;
     const Json* mean_u = s.contains("mean_uncertainty") && s["mean_uncertainty"].is_object()

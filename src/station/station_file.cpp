@@ -1,5 +1,7 @@
 #include "accelcal/station/station_file.hpp"
 
+#include "accelcal/model/coefficient.hpp"
+
 #include "accelcal/core/file.hpp"
 
 #include <algorithm>
@@ -120,20 +122,18 @@ simulator::StationSimOptions read_simulator(const TomlReader& rd, const toml::ta
                  "kip_ug_per_g2", "kio_ug_per_g2", "kpp_ug_per_g2", "koo_ug_per_g2", "delta_o_urad",
                  "delta_p_urad", "white_noise_ug", "bias_instability_ug",
                  "random_walk_ug_per_sqrt_s", "k0_tc_ug_per_C", "k1_tc_ppm_per_C", "reference_C"});
+  // The coefficients by their registry keys, each in its reported unit (k1_mA_per_g, k0_ug, ...).
   auto& c = o.unit.coefficients;
-  c.k1_A_per_g = rd.positive(u, "k1_mA_per_g", up) * 1e-3;
+  for (const auto& info : model::coefficients()) {
+    if (info.id == model::Coefficient::k1) {
+      c.k1_A_per_g = rd.positive(u, info.key, up) / info.from_si;
+    } else if (auto v = rd.optional_number(u, info.key, up)) {
+      model::value_of(c, info.id) = *v / info.from_si;
+    }
+  }
   auto micro = [&](std::string_view key, double& into) {
     if (auto v = rd.optional_number(u, key, up)) into = *v * 1e-6;
   };
-  micro("k0_ug", c.k0_g);
-  micro("k2_ug_per_g2", c.k2_g_per_g2);
-  micro("k3_ug_per_g3", c.k3_g_per_g3);
-  micro("kip_ug_per_g2", c.kip_g_per_g2);
-  micro("kio_ug_per_g2", c.kio_g_per_g2);
-  micro("kpp_ug_per_g2", c.kpp_g_per_g2);
-  micro("koo_ug_per_g2", c.koo_g_per_g2);
-  micro("delta_o_urad", c.delta_o_rad);
-  micro("delta_p_urad", c.delta_p_rad);
   micro("white_noise_ug", o.unit.white_noise_g);
   micro("bias_instability_ug", o.unit.bias_instability_g);
   micro("random_walk_ug_per_sqrt_s", o.unit.random_walk_g_per_sqrt_s);

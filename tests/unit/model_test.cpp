@@ -5,6 +5,7 @@
 
 #include <numbers>
 
+#include "accelcal/model/coefficient.hpp"
 #include "accelcal/model/static_model.hpp"
 
 namespace accelcal::model {
@@ -95,6 +96,33 @@ TEST(Mounting, CodesParseBothWaysAndNothingElse) {
   EXPECT_EQ(code(Mounting::pendulous_axis_along_head), "pa");
   for (const char* bad : {"", "OA", "oa ", "ia", "output_axis_along_head"})
     EXPECT_FALSE(parse_mounting(bad)) << bad;
+}
+
+}  // namespace
+}  // namespace accelcal::model
+
+namespace accelcal::model {
+namespace {
+
+// One spelling of every coefficient: keys carry the reported unit, the factor converts from SI
+// (K1 in A/g to mA/g: 1e3; g and rad to µg and µrad: 1e6), and each looks itself up.
+TEST(CoefficientRegistry, EveryCoefficientOnceAndConsistent) {
+  ASSERT_EQ(coefficients().size(), kCoefficientCount);
+  for (const auto& c : coefficients()) {
+    EXPECT_EQ(&info(c.id), &c);
+    EXPECT_EQ(coefficient_by_key(c.key), &c);
+    EXPECT_EQ(coefficient_by_name(c.name), &c);
+    EXPECT_DOUBLE_EQ(c.from_si, c.id == Coefficient::k1 ? 1e3 : 1e6) << c.key;
+    Coefficients values;
+    value_of(values, c.id) = 1.0;
+    EXPECT_EQ(value_of(values, c.id), 1.0);
+  }
+  EXPECT_EQ(label(info(Coefficient::k3)), "K3 (µg/g³)");
+  EXPECT_EQ(info(Coefficient::delta_o).key, "delta_o_urad");
+  EXPECT_EQ(coefficient_by_key("k9_ug"), nullptr);
+  Coefficients v;
+  value_of(v, Coefficient::kpp) = 2.0;
+  EXPECT_EQ(v.kpp_g_per_g2, 2.0);
 }
 
 }  // namespace

@@ -19,6 +19,7 @@
 #include <string_view>
 #include <vector>
 
+#include "accelcal/model/coefficient.hpp"
 #include "accelcal/model/static_model.hpp"
 
 namespace accelcal::fit {
@@ -26,8 +27,9 @@ namespace accelcal::fit {
 /// Terms of the model, in the order they are taken into the fit when identifiable. A term a
 /// mounting does not exercise (delta_p, Kio, Koo with the output axis along the head; delta_o,
 /// Kip, Kpp with the pendulous axis) has a zero design column there.
-enum class Term { k1, k0, delta_o, delta_p, k2, k3, kip, kio, kpp, koo };
-inline constexpr std::size_t kTermCount = 10;
+/// The terms are the model's coefficients (accelcal/model/coefficient.hpp).
+using Term = model::Coefficient;
+inline constexpr std::size_t kTermCount = model::kCoefficientCount;
 
 /// The JSON key of a term's reported value (k1_mA_per_g, k0_ug, ..., koo_ug_per_g2).
 std::string term_key(Term t);
