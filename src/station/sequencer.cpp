@@ -44,10 +44,6 @@ void settle(instruments::Positioner& head, const StationFile& station, double an
   }
 }
 
-double time_scale(const StationFile& station) {
-  return station.simulator ? station.simulator->time_scale : 1.0;
-}
-
 // The difference between two head angles, deg, modulo a turn (in [-180, 180)): 360 deg and
 // 0 deg are the same position of the head.
 double angle_difference_deg(double a_deg, double b_deg) {
@@ -69,7 +65,7 @@ std::optional<double> move_verified(instruments::Positioner& head, const Station
     head.move_to(step.angle_deg);
     settle(head, station, step.angle_deg, h);
     // A simulated station runs its clock time_scale times faster; so does the waiting.
-    wait(settle_s / time_scale(station), h);
+    wait(settle_s / station.clock_scale, h);
     if (stopping(h)) return std::nullopt;
     const double reported = head.position_deg();
     const double off = angle_difference_deg(reported, step.angle_deg);
@@ -90,7 +86,7 @@ std::optional<double> move_verified(instruments::Positioner& head, const Station
 void soak(instruments::Chamber& chamber, const StationFile& station, double set_C, store::Store& db,
           long run_id, const SequencerHooks& h) {
   const ChamberSpec& spec = *station.chamber;
-  const double scale = time_scale(station);
+  const double scale = station.clock_scale;
   chamber.set_point_C(set_C);
   db.add_event(run_id, "chamber", fmt::format("set point {} degC", set_C));
   const auto start = Clock::now();

@@ -317,6 +317,7 @@ StationFile parse_station_file(const std::string& text, const std::string& file)
     const toml::table& t = rd.table(*sim, "simulator");
     if (t.contains("port")) s.simulator_port = whole(rd, t, "port", "simulator", 0, 65534);
     s.simulator = read_simulator(rd, t);
+    s.clock_scale = s.simulator->time_scale;
   }
   return s;
 }

@@ -54,6 +54,11 @@ struct StationFile {
   /// A thermometer on the unit, read at every step (else the chamber's own reading is kept).
   std::optional<LevelSpec> thermometer;
   std::optional<ChamberSpec> chamber;  ///< needed by plans with temperatures_C
+  /// How many times faster than real time the station's clock runs: 1 for instruments, the
+  /// simulated station's time_scale for it. The sequencer's settle and soak waits divide by it.
+  double clock_scale = 1.0;
+  /// The simulated station's own settings ([simulator]): read by sim-server, never by the
+  /// sequencer.
   std::optional<simulator::StationSimOptions> simulator;
   int simulator_port = 5025;  ///< the DMM's; the head's is the next
 };
