@@ -82,6 +82,151 @@ Eigen::MatrixXd correlation_matrix(const std::vector<Input>& inputs,
   return r;
 }
 
+namespace {
+
+using Index = Eigen::Index;
+
+// The model's value and sensitivities must be finite at the estimates.
+void check_finite(const ModelDerivatives& d, const std::vector<Input>& inputs,
+                  const std::vector<std::string>& output_names) {
+  for (std::size_t k = 0; k < d.value.size(); ++k) {
+    if (!std::isfinite(d.value[k])) {
+      throw Error("output '" + output_names[k] + "' is not finite at the input estimates (got " +
+                  format_number(d.value[k]) + ")");
+    }
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+      if (!std::isfinite(d.jacobian(static_cast<Index>(k), static_cast<Index>(i)))) {
+        throw Error("the sensitivity of output '" + output_names[k] + "' to input '" +
+                    inputs[i].name + "' is not finite at the estimates");
+      }
+    }
+  }
+}
+
+// [JCGM102] 6.2.1: covariance of the outputs U_y = C U_x C^T (first order), and its correlation.
+void output_covariance(const Eigen::MatrixXd& jacobian, const Eigen::MatrixXd& ux,
+                       PropagationResult& result) {
+  result.covariance = jacobian * ux * jacobian.transpose();
+  result.correlation = result.covariance;
+  for (Index a = 0; a < result.covariance.rows(); ++a) {
+    for (Index b = 0; b < result.covariance.cols(); ++b) {
+      const double s = std::sqrt(result.covariance(a, a) * result.covariance(b, b));
+      result.correlation(a, b) = s > 0.0 ? result.covariance(a, b) / s : (a == b ? 1.0 : 0.0);
+    }
+  }
+}
+
+// [JCGM100] 5.1.2 NOTE, eq. (14): sum_i sum_j [1/2 (d2f/dxi dxj)^2 + df/dxi d3f/dxi dxj^2]
+// u^2(x_i) u^2(x_j), for independent inputs.
+double higher_order_variance(const ModelDerivatives& d, std::size_t k, const Eigen::VectorXd& c,
+                             const Eigen::VectorXd& u) {
+  double var = 0.0;
+  for (Index i = 0; i < u.size(); ++i) {
+    for (Index j = 0; j < u.size(); ++j) {
+      const double f_ij = d.second[k](i, j);
+      const double f_ijj = d.third[k](i, j);
+      var += (0.5 * f_ij * f_ij + c(i) * f_ijj) * u(i) * u(i) * u(j) * u(j);
+    }
+  }
+  return var;
+}
+
+// One budget row per input component (an input without components: one row), and the
+// contributions with their degrees of freedom for Welch-Satterthwaite.
+void component_rows(const std::vector<Input>& inputs, const Eigen::VectorXd& c, double var,
+                    OutputResult& out, std::vector<double>& contributions,
+                    std::vector<double>& dofs) {
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const auto ii = static_cast<Index>(i);
+    const Input& in = inputs[i];
+    auto row_for = [&](const Component* comp) {
+      BudgetRow row;
+      row.output = out.name;
+      row.input = in.name;
+      row.unit = in.unit;
+      row.value = in.value;
+      row.sensitivity = c(ii);
+      if (comp != nullptr) {
+        row.component = comp->name;
+        row.distribution = comp->distribution;
+        row.std_uncertainty = comp->std_uncertainty;
+        row.dof = comp->dof;
+        row.contribution = c(ii) * comp->std_uncertainty;
+        row.percent = var > 0.0 ? 100.0 * row.contribution * row.contribution / var : 0.0;
+        contributions.push_back(row.contribution);
+        dofs.push_back(comp->dof);
+      }
+      out.budget.push_back(row);
+    };
+    if (in.components.empty()) row_for(nullptr);
+    for (const auto& comp : in.components) row_for(&comp);
+  }
+}
+
+// [JCGM100] eq. (13)'s cross terms 2 c_i c_j u(x_i, x_j), one row per correlated pair.
+void correlation_rows(const std::vector<Input>& inputs, const Eigen::MatrixXd& r,
+                      const Eigen::MatrixXd& ux, const Eigen::VectorXd& c, double var,
+                      OutputResult& out) {
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    for (std::size_t j = i + 1; j < inputs.size(); ++j) {
+      const auto ii = static_cast<Index>(i);
+      const auto jj = static_cast<Index>(j);
+      if (r(ii, jj) == 0.0) continue;
+      BudgetRow row;
+      row.kind = BudgetRow::Kind::correlation;
+      row.output = out.name;
+      row.input = inputs[i].name;
+      row.input_b = inputs[j].name;
+      row.std_uncertainty = r(ii, jj);
+      row.dof = kInfiniteDof;
+      row.sensitivity = c(ii) * c(jj);
+      row.contribution = 2.0 * c(ii) * c(jj) * ux(ii, jj);
+      row.percent = var > 0.0 ? 100.0 * row.contribution / var : 0.0;
+      out.budget.push_back(row);
+    }
+  }
+}
+
+// [JCGM100] G.4.1 and G.3.4: nu_eff from the component contributions (higher-order terms count
+// as infinitely well known), the coverage factor, U and the interval.
+void add_coverage(const std::vector<double>& contributions, const std::vector<double>& dofs,
+                  const PropagationOptions& options, OutputResult& out) {
+  out.dof_eff = welch_satterthwaite(out.std_uncertainty, contributions, dofs);
+  if (options.coverage_factor) {
+    out.coverage_factor = *options.coverage_factor;
+  } else {
+    out.coverage_probability = options.coverage_probability;
+    out.coverage_factor =
+        coverage_factor(options.coverage_probability, out.dof_eff, options.truncate_dof);
+  }
+  out.expanded_uncertainty = out.coverage_factor * out.std_uncertainty;
+  out.interval_low = out.value - out.expanded_uncertainty;
+  out.interval_high = out.value + out.expanded_uncertainty;
+}
+
+// What a reader of the result should know: second-order terms that change u_c noticeably, and
+// nu_eff from a formula that assumes independent inputs.
+void add_warnings(const PropagationOptions& options, bool correlated, OutputResult& out) {
+  if (out.higher_order_std_uncertainty && out.first_order_std_uncertainty > 0.0) {
+    const double change = *out.higher_order_std_uncertainty / out.first_order_std_uncertainty - 1.0;
+    if (std::abs(change) > options.second_order_warning) {
+      out.warnings.push_back(fmt::format(
+          "second-order terms change u_c of {} by {} ({:.3g} -> {:.3g} {}){}", out.name,
+          percent_text(change), out.first_order_std_uncertainty, *out.higher_order_std_uncertainty,
+          out.unit,
+          options.order == 2 ? "" : "; they are not included: use order = 2, or Monte Carlo"));
+    }
+  }
+  if (correlated && std::isfinite(out.dof_eff)) {
+    out.warnings.push_back(
+        "nu_eff of " + out.name +
+        " is from Welch-Satterthwaite, which assumes independent inputs; the correlation terms "
+        "are not in it ([JCGM100] G.4.1)");
+  }
+}
+
+}  // namespace
+
 PropagationResult propagate(const std::vector<Input>& inputs,
                             const std::vector<Correlation>& correlations, const ModelFunction& f,
                             const std::vector<std::string>& output_names,
@@ -104,65 +249,30 @@ PropagationResult propagate(const std::vector<Input>& inputs,
   const bool higher = !correlated && (options.order == 2 || n <= options.higher_order_auto_limit);
 
   std::vector<double> x(n);
-  Eigen::VectorXd u(static_cast<Eigen::Index>(n));
+  Eigen::VectorXd u(static_cast<Index>(n));
   for (std::size_t i = 0; i < n; ++i) {
     check::finite(inputs[i].value, "value of input '" + inputs[i].name + "'");
     x[i] = inputs[i].value;
-    u(static_cast<Eigen::Index>(i)) = inputs[i].std_uncertainty();
+    u(static_cast<Index>(i)) = inputs[i].std_uncertainty();
   }
   const ModelDerivatives d = differentiate(f, x, higher);
-  for (std::size_t k = 0; k < m; ++k) {
-    if (!std::isfinite(d.value[k])) {
-      throw Error("output '" + output_names[k] + "' is not finite at the input estimates (got " +
-                  format_number(d.value[k]) + ")");
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!std::isfinite(d.jacobian(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i)))) {
-        throw Error("the sensitivity of output '" + output_names[k] + "' to input '" +
-                    inputs[i].name + "' is not finite at the estimates");
-      }
-    }
-  }
+  check_finite(d, inputs, output_names);
   const Eigen::MatrixXd ux = u.asDiagonal() * r * u.asDiagonal();
 
   PropagationResult result;
-  // [JCGM102] 6.2.1: covariance of the outputs U_y = C U_x C^T (first order).
-  result.covariance = d.jacobian * ux * d.jacobian.transpose();
-  result.correlation = result.covariance;
-  for (Eigen::Index a = 0; a < result.covariance.rows(); ++a) {
-    for (Eigen::Index b = 0; b < result.covariance.cols(); ++b) {
-      const double s = std::sqrt(result.covariance(a, a) * result.covariance(b, b));
-      result.correlation(a, b) = s > 0.0 ? result.covariance(a, b) / s : (a == b ? 1.0 : 0.0);
-    }
-  }
-
+  output_covariance(d.jacobian, ux, result);
   for (std::size_t k = 0; k < m; ++k) {
-    const auto kk = static_cast<Eigen::Index>(k);
-    const Eigen::VectorXd c = d.jacobian.row(kk).transpose();
+    const Eigen::VectorXd c = d.jacobian.row(static_cast<Index>(k)).transpose();
     OutputResult out;
     out.name = output_names[k];
     out.unit = output_units[k];
     out.value = d.value[k];
-
     // [JCGM100] eq. (13): u_c^2 = sum_i sum_j c_i c_j u(x_i, x_j).
     const double var1 = std::max(0.0, c.dot(ux * c));
     out.first_order_std_uncertainty = std::sqrt(var1);
-
-    // [JCGM100] 5.1.2 NOTE, eq. (14): sum_i sum_j [1/2 (d2f/dxi dxj)^2 + df/dxi d3f/dxi dxj^2]
-    // u^2(x_i) u^2(x_j), for independent inputs.
-    double var_higher = 0.0;
-    if (higher) {
-      for (std::size_t i = 0; i < n; ++i) {
-        for (std::size_t j = 0; j < n; ++j) {
-          const auto ii = static_cast<Eigen::Index>(i);
-          const auto jj = static_cast<Eigen::Index>(j);
-          const double f_ij = d.second[k](ii, jj);
-          const double f_ijj = d.third[k](ii, jj);
-          var_higher += (0.5 * f_ij * f_ij + c(ii) * f_ijj) * u(ii) * u(ii) * u(jj) * u(jj);
-        }
-      }
-      if (var1 + var_higher >= 0.0) out.higher_order_std_uncertainty = std::sqrt(var1 + var_higher);
-    }
+    const double var_higher = higher ? higher_order_variance(d, k, c, u) : 0.0;
+    if (higher && var1 + var_higher >= 0.0)
+      out.higher_order_std_uncertainty = std::sqrt(var1 + var_higher);
     double var = var1;
     if (options.order == 2) {
       if (!out.higher_order_std_uncertainty) {
@@ -173,52 +283,9 @@ PropagationResult propagate(const std::vector<Input>& inputs,
     }
     out.std_uncertainty = std::sqrt(var);
 
-    // Budget rows and the Welch-Satterthwaite terms, one per component.
-    std::vector<double> contributions;
-    std::vector<double> dofs;
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto ii = static_cast<Eigen::Index>(i);
-      const Input& in = inputs[i];
-      auto row_for = [&](const Component* comp) {
-        BudgetRow row;
-        row.output = out.name;
-        row.input = in.name;
-        row.unit = in.unit;
-        row.value = in.value;
-        row.sensitivity = c(ii);
-        if (comp != nullptr) {
-          row.component = comp->name;
-          row.distribution = comp->distribution;
-          row.std_uncertainty = comp->std_uncertainty;
-          row.dof = comp->dof;
-          row.contribution = c(ii) * comp->std_uncertainty;
-          row.percent = var > 0.0 ? 100.0 * row.contribution * row.contribution / var : 0.0;
-          contributions.push_back(row.contribution);
-          dofs.push_back(comp->dof);
-        }
-        out.budget.push_back(row);
-      };
-      if (in.components.empty()) row_for(nullptr);
-      for (const auto& comp : in.components) row_for(&comp);
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = i + 1; j < n; ++j) {
-        const auto ii = static_cast<Eigen::Index>(i);
-        const auto jj = static_cast<Eigen::Index>(j);
-        if (r(ii, jj) == 0.0) continue;
-        BudgetRow row;
-        row.kind = BudgetRow::Kind::correlation;
-        row.output = out.name;
-        row.input = inputs[i].name;
-        row.input_b = inputs[j].name;
-        row.std_uncertainty = r(ii, jj);
-        row.dof = kInfiniteDof;
-        row.sensitivity = c(ii) * c(jj);
-        row.contribution = 2.0 * c(ii) * c(jj) * ux(ii, jj);
-        row.percent = var > 0.0 ? 100.0 * row.contribution / var : 0.0;
-        out.budget.push_back(row);
-      }
-    }
+    std::vector<double> contributions, dofs;
+    component_rows(inputs, c, var, out, contributions, dofs);
+    correlation_rows(inputs, r, ux, c, var, out);
     if (options.order == 2 && var_higher != 0.0) {
       BudgetRow row;
       row.kind = BudgetRow::Kind::higher_order;
@@ -234,38 +301,8 @@ PropagationResult propagate(const std::vector<Input>& inputs,
                          return std::abs(a.percent) > std::abs(b.percent);
                        });
     }
-
-    // [JCGM100] G.4.1: nu_eff from the component contributions; higher-order terms count as
-    // infinitely well known.
-    out.dof_eff = welch_satterthwaite(out.std_uncertainty, contributions, dofs);
-    if (options.coverage_factor) {
-      out.coverage_factor = *options.coverage_factor;
-    } else {
-      out.coverage_probability = options.coverage_probability;
-      out.coverage_factor =
-          coverage_factor(options.coverage_probability, out.dof_eff, options.truncate_dof);
-    }
-    out.expanded_uncertainty = out.coverage_factor * out.std_uncertainty;
-    out.interval_low = out.value - out.expanded_uncertainty;
-    out.interval_high = out.value + out.expanded_uncertainty;
-
-    if (out.higher_order_std_uncertainty && out.first_order_std_uncertainty > 0.0) {
-      const double change =
-          *out.higher_order_std_uncertainty / out.first_order_std_uncertainty - 1.0;
-      if (std::abs(change) > options.second_order_warning) {
-        out.warnings.push_back(fmt::format(
-            "second-order terms change u_c of {} by {} ({:.3g} -> {:.3g} {}){}", out.name,
-            percent_text(change), out.first_order_std_uncertainty,
-            *out.higher_order_std_uncertainty, out.unit,
-            options.order == 2 ? "" : "; they are not included: use order = 2, or Monte Carlo"));
-      }
-    }
-    if (correlated && std::isfinite(out.dof_eff)) {
-      out.warnings.push_back(
-          "nu_eff of " + out.name +
-          " is from Welch-Satterthwaite, which assumes independent inputs; the correlation terms "
-          "are not in it ([JCGM100] G.4.1)");
-    }
+    add_coverage(contributions, dofs, options, out);
+    add_warnings(options, correlated, out);
     result.outputs.push_back(std::move(out));
   }
   return result;
