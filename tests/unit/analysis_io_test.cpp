@@ -182,3 +182,24 @@ TEST(Tempco, CoefficientsOfTheSyntheticCampaign) {
 
 }  // namespace
 }  // namespace accelcal::analysis
+
+namespace accelcal::analysis {
+namespace {
+
+// [JCGM101] 9.2.2 (examples/uncertainty/jcgm101-9.2-additive-normal.toml): Y = X1 + X2 + X3 + X4,
+// each N(0, 1): u(y) = 2.00 by the GUM and by Monte Carlo (10^5 trials: within 1 %).
+TEST(ModelEvaluation, GumAndMonteCarloOfAModelFile) {
+  const auto model =
+      uncertainty::read_model_file(source("examples/uncertainty/jcgm101-9.2-additive-normal.toml"));
+  uncertainty::MonteCarloOptions mc;
+  mc.trials = 100000;
+  const ModelEvaluation e = evaluate_model(model, model.options, mc);
+  ASSERT_EQ(e.guf.outputs.size(), 1u);
+  EXPECT_NEAR(e.guf.outputs[0].std_uncertainty, 2.0, 1e-12);
+  ASSERT_TRUE(e.monte_carlo);
+  EXPECT_NEAR(e.monte_carlo->outputs[0].std_uncertainty, 2.0, 0.02);
+  EXPECT_FALSE(evaluate_model(model, model.options, std::nullopt).monte_carlo);
+}
+
+}  // namespace
+}  // namespace accelcal::analysis
