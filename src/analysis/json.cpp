@@ -50,6 +50,7 @@ Json json_number(const std::optional<double>& v) {
 Json summary_json(const QuantitySummary& s) {
   Json j{{"unit", s.unit},
          {"temperature_C", json_number(s.temperature_C)},
+         {"runs", s.runs},
          {"quantity", s.quantity},
          {"n", s.summary.n},
          {"mean", s.summary.mean},

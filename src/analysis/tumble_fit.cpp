@@ -287,13 +287,13 @@ QuantitySummary summarise(const FitReport& report, const RunGroup& g, const std:
         one_run = RunUncertainty{*v->u_instruments, *v->coverage_factor, *v->expanded_uncertainty};
     }
   }
-  QuantitySummary q{g.unit,
-                    g.temperature_C,
-                    key,
-                    stats::summarize(values),
-                    stats::population_std_deviation(values),
-                    {},
-                    {}};
+  QuantitySummary q;
+  q.unit = g.unit;
+  q.temperature_C = g.temperature_C;
+  for (std::size_t i : g.runs) q.runs.push_back(report.fits[i].run);
+  q.quantity = key;
+  q.summary = stats::summarize(values);
+  q.population_std_deviation = stats::population_std_deviation(values);
   if (s.plan != nullptr && !with_u.empty() && with_u.size() == values.size()) {
     const auto o = calibration::propagation_options(*s.plan);
     q.one_run = one_run;

@@ -114,18 +114,39 @@ std::string residual_chart(const Json& doc) {
   return o + "</section>\n";
 }
 
+namespace {
+
+// A set point (or none) of the document: the same when both are absent or equal.
+bool same_set_point(const std::optional<double>& a, const std::optional<double>& b) {
+  return a.has_value() == b.has_value() && (!a || std::abs(*a - *b) < 1e-9);
+}
+
+}  // namespace
+
 std::string run_charts(const Json& doc, const Json* budget) {
   const Json& fits = doc["fit"]["fits"];
   std::string o = "<section id=\"repeatability\">\n<h2>7. Repeatability</h2>\n";
-  for (const auto& unit : units_of(fits)) {
+  // One chart per unit and set point (a K1 summary each); the set point is named where a unit
+  // has several.
+  std::map<std::string, int> set_points;
+  for (const auto& sm : doc["fit"]["summaries"])
+    if (text(sm, "quantity") == "k1_mA_per_g") ++set_points[text(sm, "unit")];
+  for (const auto& sm : doc["fit"]["summaries"]) {
+    if (text(sm, "quantity") != "k1_mA_per_g") continue;
+    const std::string unit = text(sm, "unit");
+    const std::optional<double> t = number(sm, "temperature_C");
+    std::vector<long> runs;
+    for (const auto& r : sm.value("runs", Json::array())) runs.push_back(r.get<long>());
     Series s{"K1 ± U", {}, {}, Mark::points, kColors[0], false, {}, {}};
     std::vector<double> lows, highs;
     for (const auto& f : fits) {
+      const long run = f.value("run", 0L);
       if (text(f, "unit") != unit || !number(f, "k1_mA_per_g")) continue;
+      if (!runs.empty() && std::find(runs.begin(), runs.end(), run) == runs.end()) continue;
       const double k1 = *number(f, "k1_mA_per_g");
-      s.x.push_back(f.value("run", 0));
+      s.x.push_back(static_cast<double>(run));
       s.y.push_back(k1);
-      const Json* out = run_output(budget, unit, f.value("run", 0L), "K1");
+      const Json* out = run_output(budget, unit, run, "K1");
       const double U = out ? number(*out, "expanded_uncertainty").value_or(0.0) : 0.0;
       lows.push_back(k1 - U);
       highs.push_back(k1 + U);
@@ -135,21 +156,20 @@ std::string run_charts(const Json& doc, const Json* budget) {
       s.y_low = lows;
       s.y_high = highs;
     }
-    std::optional<double> mean, sd;
-    for (const auto& sm : doc["fit"]["summaries"]) {
-      if (text(sm, "unit") == unit && text(sm, "quantity") == "k1_mA_per_g") {
-        mean = number(sm, "mean");
-        sd = number(sm, "s");
-      }
-    }
+    const std::optional<double> mean = number(sm, "mean"), sd = number(sm, "s");
+    const bool named = set_points[unit] > 1 && t;
+    const std::string at = named ? fmt::format(" at {:.1f} °C", *t) : "";
     const double x0 = *std::min_element(s.x.begin(), s.x.end()) - 0.5;
     const double x1 = *std::max_element(s.x.begin(), s.x.end()) + 0.5;
-    Chart chart("chart-run-" + id_of(unit), "K1 of unit " + unit + ", run by run",
-                Axis{"run", "", false, x0, x1, {}}, Axis{"K1", "mA/g", false, {}, {}, {}});
+    Chart chart("chart-run-" + id_of(unit) + (named ? id_of(fmt::format("-{:.1f}C", *t)) : ""),
+                "K1 of unit " + unit + at + ", run by run", Axis{"run", "", false, x0, x1, {}},
+                Axis{"K1", "mA/g", false, {}, {}, {}});
     std::string verdict;
     if (budget != nullptr && mean) {
       for (const auto& r : (*budget)["repeatability"]) {
-        if (text(r, "unit") != unit || text(r, "coefficient") != "K1") continue;
+        if (text(r, "unit") != unit || text(r, "coefficient") != "K1" ||
+            !same_set_point(number(r, "temperature_C"), t))
+          continue;
         const double p = number(r, "predicted_sd").value_or(NAN);
         chart.add(Band{"mean ± 2σ predicted by the random effects",
                        {x0, x1},
@@ -166,7 +186,7 @@ std::string run_charts(const Json& doc, const Json* budget) {
     }
     chart.add(std::move(s));
     o += figure(chart.svg(),
-                "Run chart of K1 for unit " + unit +
+                "Run chart of K1 for unit " + unit + at +
                     ": each run with its expanded uncertainty, the mean, ±2s of the runs, and "
                     "(shaded) ±2σ that the station's random effects alone predict." +
                     (verdict.empty() ? std::string() : " Spread test: " + verdict + "."));

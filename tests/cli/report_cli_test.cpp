@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 
@@ -97,6 +98,26 @@ TEST(CliReport, UnitFarFromTheNominalHasItsOwnU) {
   EXPECT_THAT(text, HasSubstr("data-key=\"U_run_k1_mA_per_g\">0.00020</span>"));
   EXPECT_THAT(text, ::testing::Not(HasSubstr("0.000033 mA/g")));
   const auto checked = check_report(html, "chart-pareto,chart-mc,chart-run-SN1042");
+  EXPECT_EQ(checked.status, 0) << checked.out << checked.err;
+}
+
+// A temperature campaign (examples/long-form/sn3003-temperature.csv: 3, 3 and 2 runs at 20, 40
+// and 60 degC) is reported per set point: a results row and a run chart each, never one mean.
+TEST(CliReport, TemperatureCampaignPerSetPoint) {
+  const std::string html = temp_path("sn3003-report.html");
+  const auto r =
+      run_accelcal({"report", "--data", source_path("examples/long-form/sn3003-temperature.csv"),
+                    "--plan", source_path(kPlan), "--html", html, "--json", "--mc", "10000"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Json doc = parse(r);
+  std::map<long, std::size_t> runs_at;
+  for (const auto& s : doc["fit"]["summaries"]) {
+    if (s["quantity"] == "k1_mA_per_g")
+      runs_at[std::lround(s["temperature_C"].get<double>())] = s["runs"].size();
+  }
+  EXPECT_EQ(runs_at, (std::map<long, std::size_t>{{20, 3}, {40, 3}, {60, 2}}));
+  const auto checked =
+      check_report(html, "chart-run-SN3003-20-0C,chart-run-SN3003-40-0C,chart-run-SN3003-60-0C");
   EXPECT_EQ(checked.status, 0) << checked.out << checked.err;
 }
 

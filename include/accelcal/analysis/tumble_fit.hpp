@@ -133,6 +133,7 @@ struct RunGroup {
 struct QuantitySummary {
   std::string unit;
   std::optional<double> temperature_C;  ///< the set point (RunGroup::temperature_C)
+  std::vector<long> runs;               ///< the group's run numbers
   std::string quantity;                 ///< JSON key of the quantity, e.g. k1_mA_per_g
   stats::Summary summary;
   double population_std_deviation = 0.0;  ///< divisor n; shown only where asked for
