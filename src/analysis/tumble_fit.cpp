@@ -303,23 +303,24 @@ QuantitySummary summarise(const FitReport& report, const RunGroup& g, const std:
   return q;
 }
 
-// A plan's nominal output far from the unit's own: its nominal budget (and the published
-// arithmetic) describe another unit, so say so.
+// A plan's nominal output far from a unit's own: its nominal budget (and the published
+// arithmetic) describe another unit, so say so, once per unit. The readings' uncertainties scale
+// with the readings, so beyond 20 % the nominal U is visibly not this unit's.
 void check_nominal_output(FitReport& report, const io::TumbleData& data, const FitSettings& s) {
   if (s.plan == nullptr || data.output_kind != units::OutputKind::voltage) return;
   const double nominal_V = s.plan->nominal_output_V;
-  for (const RunFit& f : report.fits) {
-    const KeyedValue* k1 = f.usable ? f.find("k1_mA_per_g") : nullptr;
-    if (k1 == nullptr) continue;
-    const double own_V = k1->value * units::milli * s.plan->gravity_g * s.plan->resistor_ohm;
-    if (std::abs(own_V - nominal_V) > 0.2 * nominal_V) {
-      report.warnings.push_back(fmt::format(
-          "unit {}: its output at 1 g is {} V, the plan's nominal_output_V {} V: the plan's "
-          "nominal budget is of another unit; each run's and each mean's uncertainty here is "
-          "evaluated at the unit's own readings",
-          f.unit, format_number(own_V), format_number(nominal_V)));
-      return;
-    }
+  std::vector<std::string> warned;
+  for (const QuantitySummary& q : report.summaries) {
+    if (q.quantity != "k1_mA_per_g" || q.summary.n == 0) continue;
+    if (std::find(warned.begin(), warned.end(), q.unit) != warned.end()) continue;
+    const double own_V = q.summary.mean * units::milli * s.plan->gravity_g * s.plan->resistor_ohm;
+    if (std::abs(own_V - nominal_V) <= 0.2 * nominal_V) continue;
+    warned.push_back(q.unit);
+    report.warnings.push_back(fmt::format(
+        "unit {}: its output at 1 g is {} V, the plan's nominal_output_V {} V: the plan's "
+        "nominal budget is of another unit; each run's and each mean's uncertainty here is "
+        "evaluated at the unit's own readings",
+        q.unit, format_number(own_V), format_number(nominal_V)));
   }
 }
 

@@ -65,8 +65,24 @@ TEST(Analysis, EachRunsUncertaintyIsAtItsOwnReadings) {
   EXPECT_EQ(s.mean->random_basis, RandomBasis::budget);
   EXPECT_NEAR(s.mean->expanded_uncertainty, 1.96 * std::hypot(u_sys, u_rand),
               0.01 * 1.96 * std::hypot(u_sys, u_rand));
-  ASSERT_FALSE(a.fit.warnings.empty());  // the plan's nominal unit is not this one
+  ASSERT_EQ(a.fit.warnings.size(), 1u);  // the plan's nominal unit is not this one
   EXPECT_NE(a.fit.warnings.front().find("nominal_output_V"), std::string::npos);
+}
+
+// The warning is per unit: Table 1 (both units at 0.1 V, the plan's nominal output) has none; a
+// file of SN1042 and SN3003 (both 0.6 V) warns of each (the first version stopped at the first
+// warning, so SN3003 went unwarned).
+TEST(Analysis, NominalOutputWarningIsPerUnit) {
+  const auto plan = seed_plan();
+  const auto table1 = io::read_tumble_csv_file(source("examples/yu-xiong-2018/table1.csv"));
+  EXPECT_TRUE(analyse(table1, &plan, {}).fit.warnings.empty());
+  auto both = io::read_tumble_csv_file(source("examples/long-form/sn1042.csv"));
+  const auto sn3003 = io::read_tumble_csv_file(source("examples/long-form/sn3003-temperature.csv"));
+  both.runs.insert(both.runs.end(), sn3003.runs.begin(), sn3003.runs.end());
+  const auto warnings = analyse(both, &plan, {}).fit.warnings;
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_NE(warnings[0].find("unit SN1042"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[1].find("unit SN3003"), std::string::npos) << warnings[1];
 }
 
 // The fit and the budget read one evaluation: every run's budget uncertainty is its fit's, to
