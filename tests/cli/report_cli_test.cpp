@@ -80,17 +80,21 @@ TEST(CliReport, UnitFarFromTheNominalHasItsOwnU) {
   for (const auto& s : doc["fit"]["summaries"])
     if (s["quantity"] == "k1_mA_per_g") k1 = &s;
   ASSERT_NE(k1, nullptr);
+  // 2.0e-4 to the two digits the hand figures give (1.96 x 1.019e-4 = 1.997e-4).
   EXPECT_NEAR((*k1)["one_run"]["expanded_uncertainty"].get<double>(), 2.0e-4, 0.05e-4);
   EXPECT_NEAR((*k1)["one_run"]["coverage_factor"].get<double>(), 1.96, 0.005);
   const auto& mean = (*k1)["mean_uncertainty"];
   ASSERT_TRUE(mean.is_object());
-  EXPECT_GT(mean["expanded_uncertainty"].get<double>(), 1.5e-4);
+  // The mean keeps the systematic part, 1.96 x 1.2 x 1.26e-4 / sqrt(3) = 1.71e-4 mA/g by hand
+  // (R's calibration and the DMM's gain), so it lies between that and one run's U.
+  EXPECT_GT(mean["expanded_uncertainty"].get<double>(), 1.70e-4);
   EXPECT_LT(mean["expanded_uncertainty"].get<double>(),
             (*k1)["one_run"]["expanded_uncertainty"].get<double>());
   EXPECT_FALSE(doc["fit"]["warnings"].empty());
   // The histogram is of this unit: centred on 1.2 mA/g, not on the plan's 0.2 mA/g.
   const auto& mc = doc["budget"]["unit_monte_carlo"];
   EXPECT_EQ(mc["unit"], "SN1042");
+  // Within 1e-4 mA/g: the trials' mean scatters by u / sqrt(20000) = 7e-7 mA/g about K1.
   EXPECT_NEAR(mc["monte_carlo"]["outputs"][0]["mean"].get<double>(), 1.2, 1e-4);
   // The HTML shows these numbers (the checker compares every shown one with the document).
   std::ifstream in(html);

@@ -97,6 +97,8 @@ TEST(AllanAnalysis, WhiteNoiseFallsAsOneOverRootTau) {
   const AllanAnalysis a = analyse_allan(r);
   ASSERT_EQ(a.points.size(), 3u);
   EXPECT_EQ(a.samples, 20000u);
+  // 15 %: at tau = 256 s the overlapping estimate has about 20000 / 256 = 78 degrees of freedom
+  // ([Riley2008] Table 5), a relative standard deviation of 1 / sqrt(2 x 78) = 8 %: two of them.
   for (const auto& p : a.points) {
     EXPECT_NEAR(p.deviation, 1.0 / std::sqrt(p.tau_s), 0.15 / std::sqrt(p.tau_s)) << p.tau_s;
   }
@@ -175,7 +177,9 @@ TEST(Tempco, CoefficientsOfTheSyntheticCampaign) {
   ASSERT_EQ(units.size(), 1u);
   const auto& u = units[0];
   ASSERT_TRUE(u.k1.usable);
-  EXPECT_NEAR(u.k1.slope_per_C / u.k1.value * 1e6, 40.0, 1.0);  // 0.5 uV reading noise
+  // 1 ppm/degC: the file's 0.5 uV reading noise on 600 mV is 1 ppm of K1 per run, over a 40 degC
+  // span with 8 runs that is well under 1 ppm/degC of slope.
+  EXPECT_NEAR(u.k1.slope_per_C / u.k1.value * 1e6, 40.0, 1.0);
   EXPECT_NEAR(u.k0.slope_per_C, 2.0, 0.1);
   EXPECT_EQ(tempco_json(data.file, o, units)["units"].size(), 1u);
 }
@@ -197,6 +201,8 @@ TEST(ModelEvaluation, GumAndMonteCarloOfAModelFile) {
   ASSERT_EQ(e.guf.outputs.size(), 1u);
   EXPECT_NEAR(e.guf.outputs[0].std_uncertainty, 2.0, 1e-12);
   ASSERT_TRUE(e.monte_carlo);
+  // 0.02: the sample standard deviation of 10^5 normal trials scatters by 2 / sqrt(2 x 10^5)
+  // = 0.0045, so this is four of those.
   EXPECT_NEAR(e.monte_carlo->outputs[0].std_uncertainty, 2.0, 0.02);
   EXPECT_FALSE(evaluate_model(model, model.options, std::nullopt).monte_carlo);
 }
