@@ -213,18 +213,27 @@ double detail::greenhall_edf_full_sum(int alpha, std::size_t m_factor, std::size
   return 1.0 / (basic_sum(j, big_m, m, f, alpha) / (z0 * z0 * big_m));
 }
 
-double totdev_edf(int alpha, std::size_t m, std::size_t n_rate) {
+// [Riley2008] Table 11: EDF = b (T / tau) - c, fitted at long averaging times.
+double totdev_table11_edf(int alpha, std::size_t m, std::size_t n_rate) {
   const double ratio = static_cast<double>(n_rate) / static_cast<double>(m);  // T / tau
   switch (alpha) {
     case 0:
       return 1.50 * ratio;
     case -1:
       return 1.17 * ratio - 0.22;
-    case -2:
+    default:  // -2
       return 0.93 * ratio - 0.36;
-    default:
-      return greenhall_edf(alpha, m, n_rate + 1, false);
   }
+}
+
+double totdev_edf(int alpha, std::size_t m, std::size_t n_rate) {
+  // The overlapping Allan variance's EDF for the same record: at m = 1 the total variance is
+  // that estimator (tests/unit/allan_test.cpp checks the two agree there), and at short
+  // tau it differs from it only by the few terms the extension adds at the ends.
+  const double adev = greenhall_edf(alpha, m, n_rate + 1, false);
+  if (alpha > 0 || m < kTotdevTable11FromM) return adev;
+  // Where Table 11 holds the total variance is at least as well known as the Allan variance.
+  return std::max(adev, totdev_table11_edf(alpha, m, n_rate));
 }
 
 std::optional<int> identify_noise_alpha(std::span<const double> x, std::size_t m) {

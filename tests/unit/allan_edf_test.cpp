@@ -144,6 +144,33 @@ TEST(PowerLawNoise, LevelsMatchTheirSpectra) {
   EXPECT_THROW(power_law_noise(10, 2.5, 1.0, 1), Error);
 }
 
+// Total variance at short tau (issue figures, from SP 1065 Table 11 against the overlapping
+// Allan variance's EDF for white rate noise in a record of 1e6 samples): Table 11 gives
+// 1.5e6 at m = 1 where the estimator is the overlapping Allan variance, whose EDF is 6.7e5, and
+// overstates by 2.25, 1.31 and 1.08 times at m = 1, 2, 4. The ratios are checked to the two
+// digits given; the EDF used is the Allan variance's there, and Table 11's from m = 32.
+TEST(TotdevEdf, ShortTauIsTheAllanVariances) {
+  const std::size_t n = 1000000;
+  const double adev_at_1 = greenhall_edf(0, 1, n + 1, false);
+  EXPECT_NEAR(adev_at_1, 6.7e5, 0.05e5);
+  EXPECT_DOUBLE_EQ(totdev_edf(0, 1, n), adev_at_1);
+  const std::vector<std::pair<std::size_t, double>> ratios{{1, 2.25}, {2, 1.31}, {4, 1.08}};
+  for (const auto& [m, ratio] : ratios) {
+    const double table11 = 1.5 * static_cast<double>(n) / static_cast<double>(m);
+    const double used = totdev_edf(0, m, n);
+    EXPECT_NEAR(table11 / used, ratio, 0.006) << "m = " << m;
+    EXPECT_DOUBLE_EQ(used, greenhall_edf(0, m, n + 1, false)) << "m = " << m;
+  }
+  // From m = 32 Table 11 (1.5 T/tau for white rate noise) is within 0.2 % of the Allan
+  // variance's EDF, and the larger of the two is taken.
+  const double t64 = 1.5 * static_cast<double>(n) / 64.0;
+  EXPECT_NEAR(totdev_edf(0, 64, n) / t64, 1.0, 0.002);
+  EXPECT_GE(totdev_edf(0, 64, n), t64);
+  // Flicker and random-walk rate noise follow Table 11 at long tau.
+  EXPECT_GE(totdev_edf(-1, 1000, n), 1.17 * 1000.0 - 0.22);
+  EXPECT_GE(totdev_edf(-2, 1000, n), 0.93 * 1000.0 - 0.36);
+}
+
 TEST(GreenhallEdf, BadInput) {
   EXPECT_THROW(greenhall_edf(3, 4, 1000, false), Error);
   EXPECT_THROW(greenhall_edf(0, 600, 1000, false), Error);  // needs N >= 2m + 1 phase points

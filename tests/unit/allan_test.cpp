@@ -58,6 +58,26 @@ TEST(Allan, ModifiedAndTotalAgainstOverlapping) {
   EXPECT_NEAR(tdev / adev, 1.0, 0.05);
 }
 
+// At m = 1 the total deviation is the overlapping Allan deviation itself (the basis of its EDF
+// there, accelcal/stats/allan_edf.hpp), and the modified deviation has its confidence interval
+// from its own EDF as the others do.
+TEST(Allan, TotalIsOverlappingAtOneAndEveryKindHasAnInterval) {
+  const auto y = white(1 << 14, 1.0, 5);
+  const std::vector<std::size_t> one{1};
+  const auto adev = allan_deviation(y, 1.0, AllanKind::oadev, one)[0];
+  const auto tdev = allan_deviation(y, 1.0, AllanKind::totdev, one)[0];
+  EXPECT_NEAR(tdev.deviation / adev.deviation, 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(tdev.edf, adev.edf);
+  const std::vector<std::size_t> m{4};
+  for (auto kind : {AllanKind::oadev, AllanKind::mdev, AllanKind::totdev}) {
+    const auto p = allan_deviation(y, 1.0, kind, m)[0];
+    ASSERT_TRUE(p.ci_low && p.ci_high);
+    EXPECT_LT(*p.ci_low, p.deviation);
+    EXPECT_GT(*p.ci_high, p.deviation);
+    EXPECT_GT(p.edf, 1000.0);
+  }
+}
+
 // The velocity random walk of white noise sigma at rate f is sigma / sqrt(f) per sqrt(Hz).
 TEST(Allan, NoiseTermOfWhiteNoise) {
   const double rate = 100.0;

@@ -20,9 +20,15 @@ namespace accelcal::stats {
 /// d = 2.
 double greenhall_edf(int alpha, std::size_t m, std::size_t n_phase, bool modified);
 
-/// EDF of the total variance: [Riley2008] Table 11, EDF = b (T / tau) - c for white, flicker and
-/// random-walk rate noise (alpha 0, -1, -2); for the phase noises (alpha 1, 2), which the table
-/// does not cover, the overlapping Allan variance's EDF (total variance has at least that).
+/// From this averaging factor on, [Riley2008] Table 11 gives the total variance's EDF: below it
+/// the table overstates it (at m = 1, 2, 4 by 2.25, 1.31 and 1.08 times for white rate noise in a
+/// long record, where the estimator is, or nearly is, the overlapping Allan variance).
+inline constexpr std::size_t kTotdevTable11FromM = 32;
+
+/// EDF of the total variance: for m < kTotdevTable11FromM, and for the phase noises (alpha 1, 2)
+/// which Table 11 does not cover, the overlapping Allan variance's EDF ([GreenhallRiley2003]);
+/// from there on, the larger of that and [Riley2008] Table 11's EDF = b (T / tau) - c for white,
+/// flicker and random-walk rate noise (alpha 0, -1, -2).
 double totdev_edf(int alpha, std::size_t m, std::size_t n_rate);
 
 /// The dominant noise type at averaging factor m from the lag-1 autocorrelation of the rate
