@@ -23,4 +23,5 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/accelcalConfigVersion.cma
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/accelcalConfig.cmake
               ${PROJECT_BINARY_DIR}/accelcalConfigVersion.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/FindUDUNITS2.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/accelcal)

@@ -1,13 +1,20 @@
 # Modules and the direction of their dependencies (each links what it includes, no more):
-#   model, stats, store, report, instruments -> core;  fit -> model
+#   model, stats, store, report, instruments, units -> core;  fit -> model
 #   io -> core (stats inside for averages, model inside for the mounting's codes)
-#   uncertainty -> core (stats inside);  calibration -> uncertainty, fit, model
+#   uncertainty -> core (stats and units inside)
+#   calibration -> uncertainty, fit, model (units inside)
 #   simulator -> model;  station -> instruments, simulator, store
 #   seed -> calibration, io;  analysis -> calibration, fit, io, stats, uncertainty, store, seed
 # fit and uncertainty are siblings: neither uses the other.
 accelcal_module(core
-  SOURCES core/error.cpp core/file.cpp core/gravity.cpp core/text.cpp core/units.cpp
-  PRIVATE_DEPS OpenSSL::Crypto)
+  SOURCES core/error.cpp core/file.cpp core/gravity.cpp core/rounding.cpp core/text.cpp
+          core/units.cpp
+  PRIVATE_DEPS OpenSSL::Crypto fmt::fmt)
+
+accelcal_module(units
+  SOURCES units/unit.cpp
+  PUBLIC_DEPS accelcal::core
+  PRIVATE_DEPS UDUNITS2::UDUNITS2)
 
 accelcal_module(model
   SOURCES model/static_model.cpp model/coefficient.cpp
@@ -26,6 +33,7 @@ accelcal_module(uncertainty
     uncertainty/expression.cpp
     uncertainty/input.cpp
     uncertainty/model_file.cpp
+    uncertainty/model_units.cpp
     uncertainty/mc_intervals.cpp
     uncertainty/model_function.cpp
     uncertainty/monte_carlo.cpp
@@ -33,7 +41,8 @@ accelcal_module(uncertainty
     uncertainty/sampler.cpp
     uncertainty/type_b.cpp
   PUBLIC_DEPS accelcal::core Eigen3::Eigen
-  PRIVATE_DEPS accelcal::stats Boost::boost fmt::fmt tomlplusplus::tomlplusplus Threads::Threads)
+  PRIVATE_DEPS accelcal::stats accelcal::units Boost::boost fmt::fmt tomlplusplus::tomlplusplus
+               Threads::Threads)
 target_include_directories(accelcal_uncertainty PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 # The Monte Carlo kernels never read errno: let sqrt and friends vectorise.
 set_source_files_properties(uncertainty/batch_eval.cpp uncertainty/batch_math.cpp
@@ -55,7 +64,7 @@ accelcal_module(calibration
   SOURCES calibration/catalogue.cpp calibration/plan.cpp calibration/station_model.cpp
           calibration/n_position_station.cpp
   PUBLIC_DEPS accelcal::uncertainty accelcal::model accelcal::fit
-  PRIVATE_DEPS tomlplusplus::tomlplusplus fmt::fmt)
+  PRIVATE_DEPS accelcal::units tomlplusplus::tomlplusplus fmt::fmt)
 target_include_directories(accelcal_calibration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 
 accelcal_module(instruments

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "accelcal/core/rounding.hpp"
 #include "accelcal/core/units.hpp"
 #include "text_table.hpp"
 #include "uncertainty_output.hpp"
@@ -61,8 +62,9 @@ void print_budget_report(std::ostream& out, const calibration::Plan& plan,
     for (const auto& b : report.runs) {
       std::vector<std::string> cells{b.unit, std::to_string(b.run)};
       for (const auto& o : b.result.outputs) {
-        cells.push_back(format_with_uncertainty(o.value, o.std_uncertainty));
-        cells.push_back(fmt::format("{:.2g}", o.expanded_uncertainty));
+        const auto r = rounding::round_result(o.value, o.expanded_uncertainty);
+        cells.push_back(r.value);
+        cells.push_back(r.uncertainty);
       }
       t.row(std::move(cells));
     }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "accelcal/core/rounding.hpp"
 #include "text_table.hpp"
 
 namespace accelcal::cli {
@@ -16,8 +17,21 @@ std::string dof_text(double dof) {
   return std::isinf(dof) ? "∞" : fmt::format("{:.3g}", dof);
 }
 
-std::string g3(double v) {
-  return fmt::format("{:.3g}", v);
+// Budget figures keep four significant digits, so that the budget can be re-calculated
+// ([JCGM100] 7.2.6: additional digits to avoid round-off in subsequent calculations).
+std::string budget_number(double v) {
+  return rounding::significant(v, 4);
+}
+
+std::string dof_text(const uncertainty::OutputResult& o) {
+  return o.dof_method == uncertainty::DofMethod::unavailable ? "—" : dof_text(o.dof_eff);
+}
+
+// A standard uncertainty as stated: two significant digits.
+std::string u_text(double u) {
+  if (!(u > 0.0) || !std::isfinite(u)) return rounding::significant(u, 2);
+  const auto r = rounding::round_uncertainty(u);
+  return rounding::at_place(r.value, r.last_place);
 }
 
 std::string method_text(const uncertainty::PropagationOptions& o) {
@@ -65,15 +79,19 @@ void print_monte_carlo(std::ostream& out, const uncertainty::PropagationResult& 
   for (std::size_t k = 0; k < mc.outputs.size(); ++k) {
     const auto& m = mc.outputs[k];
     const auto& g = guf.outputs.at(k);
-    const double u = g.std_uncertainty;
-    auto iv = [&](double lo, double hi) {
-      return "[" + format_with_uncertainty(lo, u) + ", " + format_with_uncertainty(hi, u) + "]";
+    // Both methods at the decimal place of the GUM's U rounded (the validation below compares
+    // the unrounded ends).
+    const auto shown = rounding::round_result(g.value, g.expanded_uncertainty);
+    const int place = shown.rounded.last_place;
+    auto at = [&](double x) {
+      return g.expanded_uncertainty > 0.0 ? rounding::at_place(x, place)
+                                          : rounding::significant(x, 7);
     };
+    auto iv = [&](double lo, double hi) { return "[" + at(lo) + ", " + at(hi) + "]"; };
     const std::string guf_iv = m.validation ? iv(m.validation->guf_low, m.validation->guf_high)
                                             : iv(g.interval_low, g.interval_high);
-    t.row({g.name, "GUM", format_with_uncertainty(g.value, u), g3(g.std_uncertainty), guf_iv, "",
-           g.unit});
-    t.row({"", "MC", format_with_uncertainty(m.mean, u), g3(m.std_uncertainty),
+    t.row({g.name, "GUM", at(g.value), u_text(g.std_uncertainty), guf_iv, "", g.unit});
+    t.row({"", "MC", at(m.mean), u_text(m.std_uncertainty),
            iv(m.intervals.symmetric.low, m.intervals.symmetric.high),
            iv(m.intervals.shortest.low, m.intervals.shortest.high), m.unit});
   }
@@ -102,20 +120,23 @@ void print_budget_table(std::ostream& out, const uncertainty::OutputResult& o) {
       .column("c")
       .column(o.unit.empty() ? std::string("c·u(x)") : "c·u(x) (" + o.unit + ")")
       .column("share");
+  // With u_c = 0 there are no shares (they would add up to 0 %).
+  const bool shares = o.std_uncertainty > 0.0;
   for (const auto& r : o.budget) {
-    const std::string share = fmt::format("{:.1f} %", r.percent);
+    const std::string share = shares ? fmt::format("{:.1f} %", r.percent) : "—";
     if (r.kind == BudgetRow::Kind::correlation) {
       t.row({r.input + " × " + r.input_b, "correlation", "",
-             fmt::format("r = {:.3g}", r.std_uncertainty), "", "", "", g3(r.sensitivity),
-             "2 c c r u u = " + g3(r.contribution), share});
+             fmt::format("r = {:.3f}", r.std_uncertainty), "", "", "", budget_number(r.sensitivity),
+             "2 c c r u u = " + budget_number(r.contribution), share});
     } else if (r.kind == BudgetRow::Kind::higher_order) {
-      t.row({r.input, "", "", "", "", "", "", "", "variance " + g3(r.contribution), share});
+      t.row({r.input, "", "", "", "", "", "", "", "variance " + budget_number(r.contribution),
+             share});
     } else {
       t.row({r.input, r.component, format_with_uncertainty(r.value, r.std_uncertainty, true),
-             r.distribution ? g3(r.std_uncertainty) : "exact", r.unit,
+             r.distribution ? budget_number(r.std_uncertainty) : "exact", r.unit,
              r.distribution ? std::string(uncertainty::to_string(*r.distribution)) : "",
-             r.distribution ? dof_text(r.dof) : "", g3(r.sensitivity),
-             r.distribution ? g3(r.contribution) : "", r.distribution ? share : ""});
+             r.distribution ? dof_text(r.dof) : "", budget_number(r.sensitivity),
+             r.distribution ? budget_number(r.contribution) : "", r.distribution ? share : ""});
     }
   }
   t.print(out);
@@ -132,14 +153,16 @@ void print_propagation_results(std::ostream& out, const uncertainty::Propagation
       .column("interval", TextTable::Align::left)
       .column("unit", TextTable::Align::left);
   for (const auto& o : result.outputs) {
-    t.row({o.name, format_with_uncertainty(o.value, o.std_uncertainty), g3(o.std_uncertainty),
-           dof_text(o.dof_eff), fmt::format("{:.3g}", o.coverage_factor),
-           g3(o.expanded_uncertainty),
-           "[" + format_with_uncertainty(o.interval_low, o.std_uncertainty) + ", " +
-               format_with_uncertainty(o.interval_high, o.std_uncertainty) + "]",
-           o.unit});
+    // [JCGM100] 7.2.6: U to two significant digits, the estimate and the ends to its place.
+    const auto r = rounding::round_result(o.value, o.expanded_uncertainty);
+    t.row({o.name, r.value, u_text(o.std_uncertainty), dof_text(o),
+           rounding::significant(o.coverage_factor, 3), r.uncertainty,
+           "[" + r.low + ", " + r.high + "]", o.unit});
   }
   t.print(out);
+  for (const auto& o : result.outputs) {
+    if (!o.dof_note.empty()) out << "  ν_eff of " << o.name << ": " << o.dof_note << '\n';
+  }
 }
 
 void print_propagation(std::ostream& out, const uncertainty::ModelFile& model,

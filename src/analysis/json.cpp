@@ -224,6 +224,8 @@ Json propagation_json(const std::string& file, const std::string& title,
         {"higher_order_std_uncertainty",
          o.higher_order_std_uncertainty ? Json(*o.higher_order_std_uncertainty) : Json(nullptr)},
         {"dof_eff", dof_json(o.dof_eff)},
+        {"dof_method", std::string(uncertainty::to_string(o.dof_method))},
+        {"dof_note", o.dof_note},
         {"coverage_factor", o.coverage_factor},
         {"coverage_probability",
          o.coverage_probability ? Json(*o.coverage_probability) : Json(nullptr)},
@@ -251,7 +253,8 @@ Json propagation_json(const std::string& file, const std::string& title,
         row["sensitivity"] = r.sensitivity;
         row["contribution"] = r.contribution;
       }
-      row["percent"] = r.percent;
+      // No share is defined when u_c is 0.
+      row["percent"] = o.std_uncertainty > 0.0 ? Json(r.percent) : Json(nullptr);
       budget.push_back(std::move(row));
     }
   }

@@ -1,9 +1,11 @@
 #include "accelcal/calibration/catalogue.hpp"
 
 #include <toml++/toml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include "accelcal/units/unit.hpp"
 
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/units.hpp"
@@ -96,6 +98,34 @@ std::string Catalogue::path_of(const std::string& id) const {
 
 namespace {
 
+// The SI unit a DMM function reads in, by the function's name (dcv, acv: V; ohm2w, ohm4w: ohm;
+// dci, aci: A); empty when the name says nothing.
+std::string function_unit(const std::string& function) {
+  if (function.rfind("dcv", 0) == 0 || function.rfind("acv", 0) == 0) return "V";
+  if (function.rfind("ohm", 0) == 0) return "ohm";
+  if (function.rfind("dci", 0) == 0 || function.rfind("aci", 0) == 0) return "A";
+  return "";
+}
+
+// A range's full scale in the SI unit of its function (100 mV is 0.1 V); r.unit becomes that
+// unit. The unit must be one UDUNITS-2 reads and measure what the function measures.
+double range_in_si(const accelcal::detail::TomlReader& rd, const toml::table& t, DmmRange& r) {
+  const toml::node& node = *t.get("unit");
+  const auto unit = units::Unit::try_parse(r.unit);
+  if (!unit) {
+    rd.fail(node, "range.unit", "unknown unit '" + r.unit + "' (write V, mV, ohm, kOhm, mA)");
+  }
+  const std::string si = function_unit(r.function);
+  if (si.empty()) return r.full_scale;
+  const auto base = units::Unit::parse(si);
+  if (!unit->commensurable(base)) {
+    rd.fail(node, "range.unit",
+            "a " + r.function + " range reads in " + si + ", not in '" + r.unit + "'");
+  }
+  r.unit = si;
+  return r.full_scale * unit->factor_to(base);
+}
+
 using accelcal::detail::TomlReader;
 
 void require_kind(const TomlReader& rd, const toml::table& t, const std::string& kind) {
@@ -132,6 +162,7 @@ Dmm Catalogue::dmm(const std::string& id) const {
     r.name = rd.string(*t, "name", "range");
     r.full_scale = rd.positive(*t, "full_scale", "range");
     r.unit = rd.optional_string(*t, "unit", "range");
+    if (!r.unit.empty()) r.full_scale = range_in_si(rd, *t, r);
     const toml::table& acc = rd.table(*t->get("accuracy"), "range.accuracy");
     for (auto&& [k, v] : acc) {
       const toml::array* pair = v.as_array();

@@ -11,6 +11,7 @@
 #include <optional>
 #include <set>
 
+#include "accelcal/core/rounding.hpp"
 #include "accelcal/report/svg_chart.hpp"
 #include "certificate_parts.hpp"
 
@@ -19,26 +20,12 @@ namespace accelcal::report {
 using Json = nlohmann::ordered_json;
 
 std::string significant(double v, int digits) {
-  if (!std::isfinite(v)) return "—";
-  if (v == 0.0) return "0";
-  const int exponent = static_cast<int>(std::floor(std::log10(std::abs(v))));
-  if (exponent < -4 || exponent >= 7) return fmt::format("{:.{}e}", v, digits - 1);
-  return fmt::format("{:.{}f}", v, std::max(0, digits - 1 - exponent));
+  return rounding::significant(v, digits);
 }
 
 Rounded round_to_uncertainty(double value, double U) {
-  if (!(U > 0.0) || !std::isfinite(U) || !std::isfinite(value))
-    return {significant(value, 7), significant(U, 2)};
-  // The decimal place of U's second significant digit, after U is rounded to two digits.
-  int place = static_cast<int>(std::floor(std::log10(U))) - 1;
-  const double rounded = std::round(U / std::pow(10.0, place)) * std::pow(10.0, place);
-  place = static_cast<int>(std::floor(std::log10(rounded))) - 1;
-  if (place < 0) {
-    const int decimals = -place;
-    return {fmt::format("{:.{}f}", value, decimals), fmt::format("{:.{}f}", rounded, decimals)};
-  }
-  const double scale = std::pow(10.0, place);
-  return {fmt::format("{:.0f}", std::round(value / scale) * scale), fmt::format("{:.0f}", rounded)};
+  const rounding::RoundedResult r = rounding::round_result(value, U);
+  return {r.value, r.uncertainty};
 }
 
 std::string pretty_unit(const std::string& unit) {

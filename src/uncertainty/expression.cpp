@@ -312,4 +312,96 @@ Expression Expression::substitute(const std::vector<int>& slots,
   return out;
 }
 
+Expression Expression::scaled(const std::vector<double>& factors) const {
+  if (factors.size() != nodes_.size()) throw Error("Expression::scaled: one factor per node");
+  Expression out = *this;
+  out.nodes_.clear();
+  std::function<int(int)> copy = [&](int i) -> int {
+    ExprNode n = nodes_[static_cast<std::size_t>(i)];
+    if (n.a >= 0) n.a = copy(n.a);
+    if (n.b >= 0) n.b = copy(n.b);
+    out.nodes_.push_back(n);
+    const int at = static_cast<int>(out.nodes_.size()) - 1;
+    const double f = factors[static_cast<std::size_t>(i)];
+    if (f == 1.0) return at;
+    ExprNode c;
+    c.op = Op::constant;
+    c.value = f;
+    c.column = n.column;
+    out.nodes_.push_back(c);
+    ExprNode m;
+    m.op = Op::mul;
+    m.a = at;
+    m.b = static_cast<int>(out.nodes_.size()) - 1;
+    m.column = n.column;
+    out.nodes_.push_back(m);
+    return static_cast<int>(out.nodes_.size()) - 1;
+  };
+  out.root_ = copy(root_);
+  return out;
+}
+
+namespace {
+
+// Binding strength for printing: sums 1, products 2, unary minus 3, powers 4, atoms 5.
+int binding(Op op) {
+  switch (op) {
+    case Op::add:
+    case Op::sub:
+      return 1;
+    case Op::mul:
+    case Op::div:
+      return 2;
+    case Op::neg:
+      return 3;
+    case Op::pow:
+    case Op::pow_constant:
+      return 4;
+    default:
+      return 5;
+  }
+}
+
+std::string_view function_name(Op op) {
+  for (const auto& info : kFunctions) {
+    if (info.op == op) return info.name;
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::string Expression::text(int node) const {
+  const ExprNode& n = nodes_.at(static_cast<std::size_t>(node));
+  auto operand = [&](int i, int min_binding) {
+    const std::string t = text(i);
+    return binding(nodes_[static_cast<std::size_t>(i)].op) < min_binding ? "(" + t + ")" : t;
+  };
+  switch (n.op) {
+    case Op::constant:
+      return format_number(n.value);
+    case Op::variable:
+      return names_.at(static_cast<std::size_t>(n.var));
+    case Op::add:
+      return operand(n.a, 1) + " + " + operand(n.b, 1);
+    case Op::sub:
+      return operand(n.a, 1) + " - " + operand(n.b, 2);
+    case Op::mul:
+      return operand(n.a, 2) + " * " + operand(n.b, 2);
+    case Op::div:
+      return operand(n.a, 2) + " / " + operand(n.b, 3);
+    case Op::neg:
+      return "-" + operand(n.a, 3);
+    case Op::pow:
+      return operand(n.a, 5) + "^" + operand(n.b, 5);
+    case Op::pow_constant:
+      return operand(n.a, 5) + "^" + format_number(n.value);
+    default:
+      break;
+  }
+  std::string s = std::string(function_name(n.op)) + "(" + text(n.a);
+  if (n.b >= 0) s += ", " + text(n.b);
+  return s + ")";
+}
+
 }  // namespace accelcal::uncertainty

@@ -13,16 +13,18 @@
 #include <memory>
 #include <set>
 #include <sstream>
+#include "accelcal/units/unit.hpp"
+#include "model_units.hpp"
 #include "toml_reader.hpp"
 
 namespace accelcal::uncertainty {
 
 namespace {
 
-using Reader = detail::TomlReader;
+using Reader = accelcal::detail::TomlReader;
 
 SourceLocation at(const std::string& file, const toml::source_region& r, std::string field) {
-  return detail::toml_location(file, r, std::move(field));
+  return accelcal::detail::toml_location(file, r, std::move(field));
 }
 
 bool is_identifier(std::string_view s) {
@@ -210,6 +212,16 @@ std::optional<Component> read_uncertainty(const Reader& rd, const toml::table& t
   return c;
 }
 
+// A `unit` must be one UDUNITS-2 reads (with accelcal's g, unit.hpp).
+units::Unit check_unit(const Reader& rd, const toml::table& t, const std::string& path,
+                       const std::string& unit) {
+  try {
+    return units::Unit::parse(unit);
+  } catch (const Error& e) {
+    rd.fail(*t.get("unit"), path + ".unit", e.message());
+  }
+}
+
 Input read_input(const Reader& rd, const std::string& name, const toml::node& node,
                  const toml::source_region& key_source) {
   const std::string path = "input." + name;
@@ -227,6 +239,7 @@ Input read_input(const Reader& rd, const std::string& name, const toml::node& no
   Input in;
   in.name = name;
   in.unit = rd.optional_string(t, "unit", path);
+  check_unit(rd, t, path, in.unit);
   in.description = rd.optional_string(t, "description", path);
   std::optional<double> value = rd.optional_number(t, "value", path);
 
@@ -282,6 +295,82 @@ Input read_input(const Reader& rd, const std::string& name, const toml::node& no
   }
   in.value = *value;
   return in;
+}
+
+// The samples of input `name` ([input.NAME].samples), empty when it has none.
+std::vector<double> samples_of(const toml::table& root, const std::string& name) {
+  std::vector<double> out;
+  const toml::node* n = root.at_path("input")[name]["samples"].node();
+  if (n == nullptr || !n->is_array()) return out;
+  for (const toml::node& e : *n->as_array()) out.push_back(e.value<double>().value_or(NAN));
+  return out;
+}
+
+// [JCGM100] eq. (17): r(q, w) = s(q, w) / (s(q) s(w)) of two inputs' means from one set of
+// simultaneous observations (the k-th sample of each taken together).
+double coefficient_from_samples(const Reader& rd, const toml::table& root, const Correlation& c,
+                                const toml::table& t, const std::string& path) {
+  const std::vector<double> q = samples_of(root, c.a);
+  const std::vector<double> w = samples_of(root, c.b);
+  if (q.empty() || w.empty() || q.size() != w.size()) {
+    throw Error("give 'coefficient': it comes from the samples only when both '" + c.a + "' and '" +
+                    c.b + "' have samples of one set of simultaneous observations (" +
+                    std::to_string(q.size()) + " and " + std::to_string(w.size()) + " samples)",
+                at(rd.file(), t.source(), path));
+  }
+  const double n = static_cast<double>(q.size());
+  double mq = 0.0, mw = 0.0;
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    mq += q[k] / n;
+    mw += w[k] / n;
+  }
+  double sqw = 0.0, sqq = 0.0, sww = 0.0;
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    sqw += (q[k] - mq) * (w[k] - mw);
+    sqq += (q[k] - mq) * (q[k] - mq);
+    sww += (w[k] - mw) * (w[k] - mw);
+  }
+  if (!(sqq > 0.0 && sww > 0.0)) {
+    throw Error("the samples of '" + (sqq > 0.0 ? c.b : c.a) +
+                    "' do not vary: no correlation coefficient follows from them",
+                at(rd.file(), t.source(), path));
+  }
+  return sqw / std::sqrt(sqq * sww);
+}
+
+// Output k's equation, dimensionally checked, with unit conversions in place and converted to
+// the output's unit; output_units[k] is set to that unit (the equation's own when none is
+// declared). Outputs it uses are checked already (dependency order).
+Expression checked_units(ModelFile& m, std::size_t k, std::vector<units::Unit>& output_units,
+                         const std::map<std::string, std::size_t>& input_index,
+                         const std::map<std::string, std::size_t>& output_index) {
+  ModelOutput& o = m.outputs[k];
+  std::vector<units::Unit> variable_units;
+  for (const auto& name : o.expression.names()) {
+    auto in = input_index.find(name);
+    variable_units.push_back(in != input_index.end() ? units::Unit::parse(m.inputs[in->second].unit)
+                                                     : output_units[output_index.at(name)]);
+  }
+  detail::UnitChecked c = detail::check_units(o.expression, variable_units, o.name, o.where);
+  if (o.unit.empty()) {
+    output_units[k] = c.unit;
+    if (!c.unit.dimensionless()) o.unit = c.unit.text();
+    return c.expression;
+  }
+  const units::Unit declared = units::Unit::parse(o.unit);
+  output_units[k] = declared;
+  if (!c.unit.commensurable(declared) ||
+      ((c.unit.has_offset() || declared.has_offset()) && c.unit.text() != declared.text())) {
+    throw Error("output '" + o.name + "' is declared in " + units::describe(declared) + " (" +
+                    declared.definition() + "), but its equation gives " + units::describe(c.unit) +
+                    " (" + c.unit.definition() + ")" + units::gram_hint(c.unit, declared),
+                o.where);
+  }
+  const double f = c.unit.factor_to(declared);
+  if (f == 1.0) return c.expression;
+  std::vector<double> factors(c.expression.size(), 1.0);
+  factors[static_cast<std::size_t>(c.expression.root())] = f;
+  return c.expression.scaled(factors);
 }
 
 // Output references: a depth-first walk that reports the first cycle it meets.
@@ -441,6 +530,7 @@ ModelFile parse_model_file(std::string_view text, const std::string& file_name) 
       rd.fail(*t.get("name"), path + ".name", "output name '" + o.name + "' is used twice");
     }
     o.unit = rd.optional_string(t, "unit", path);
+    if (!o.unit.empty()) check_unit(rd, t, path, o.unit);
     o.description = rd.optional_string(t, "description", path);
     o.equation = rd.string(t, "equation", path);
     const auto& src = t.get("equation")->source();
@@ -475,8 +565,9 @@ ModelFile parse_model_file(std::string_view text, const std::string& file_name) 
   std::vector<std::string> input_names;
   for (const auto& in : m.inputs) input_names.push_back(in.name);
   std::vector<Expression> bound(m.outputs.size());
+  std::vector<units::Unit> output_units(m.outputs.size());
   for (std::size_t k : order) {
-    const Expression& e = m.outputs[k].expression;
+    const Expression e = checked_units(m, k, output_units, input_index, output_index);
     std::vector<int> slots(e.names().size(), -1);
     std::vector<const Expression*> replace(e.names().size(), nullptr);
     for (std::size_t v = 0; v < e.names().size(); ++v) {
@@ -513,9 +604,11 @@ ModelFile parse_model_file(std::string_view text, const std::string& file_name) 
       const std::string path = "correlation[" + std::to_string(ci) + "]";
       const toml::table& t = *e.as_table();
       rd.allow_only(t, path, {"inputs", "coefficient"});
-      if (!t.contains("inputs") || !t.contains("coefficient")) {
-        throw Error("a correlation needs 'inputs' (two names) and 'coefficient'",
-                    at(file_name, t.source(), path));
+      if (!t.contains("inputs")) {
+        throw Error(
+            "a correlation needs 'inputs' (two names), and 'coefficient' unless both "
+            "inputs have samples of one set of simultaneous observations",
+            at(file_name, t.source(), path));
       }
       const toml::node& names = *t.get("inputs");
       const toml::array* pair = names.as_array();
@@ -524,11 +617,15 @@ ModelFile parse_model_file(std::string_view text, const std::string& file_name) 
         rd.fail(names, path + ".inputs",
                 "'inputs' must be two input names, e.g. [\"E90\", \"E270\"]");
       }
-      Correlation c{*(*pair)[0].value<std::string>(), *(*pair)[1].value<std::string>(),
-                    rd.number(t, "coefficient", path)};
+      Correlation c{*(*pair)[0].value<std::string>(), *(*pair)[1].value<std::string>(), 0.0};
       for (const auto& nm : {c.a, c.b}) {
         if (input_index.count(nm) == 0)
           rd.fail(names, path + ".inputs", "'" + nm + "' is not an input");
+      }
+      if (t.contains("coefficient")) {
+        c.coefficient = rd.number(t, "coefficient", path);
+      } else if (c.a != c.b) {
+        c.coefficient = coefficient_from_samples(rd, root, c, t, path);
       }
       if (c.a == c.b) rd.fail(names, path + ".inputs", "an input cannot be correlated with itself");
       if (!(std::abs(c.coefficient) <= 1.0)) {

@@ -22,6 +22,18 @@ std::string percent_text(double fraction) {
 
 }  // namespace
 
+std::string_view to_string(DofMethod m) {
+  switch (m) {
+    case DofMethod::welch_satterthwaite:
+      return "welch_satterthwaite";
+    case DofMethod::correlated_groups:
+      return "correlated_groups";
+    case DofMethod::unavailable:
+      return "unavailable";
+  }
+  return "unavailable";
+}
+
 void PropagationOptions::validate() const {
   if (coverage_factor) {
     check::positive(*coverage_factor, "coverage_factor");
@@ -116,26 +128,47 @@ void output_covariance(const Eigen::MatrixXd& jacobian, const Eigen::MatrixXd& u
   }
 }
 
-// [JCGM100] 5.1.2 NOTE, eq. (14): sum_i sum_j [1/2 (d2f/dxi dxj)^2 + df/dxi d3f/dxi dxj^2]
-// u^2(x_i) u^2(x_j), for independent inputs.
-double higher_order_variance(const ModelDerivatives& d, std::size_t k, const Eigen::VectorXd& c,
-                             const Eigen::VectorXd& u) {
-  double var = 0.0;
-  for (Index i = 0; i < u.size(); ++i) {
-    for (Index j = 0; j < u.size(); ++j) {
-      const double f_ij = d.second[k](i, j);
-      const double f_ijj = d.third[k](i, j);
-      var += (0.5 * f_ij * f_ij + c(i) * f_ijj) * u(i) * u(i) * u(j) * u(j);
-    }
-  }
-  return var;
+// The degrees of freedom of a product of independent variance estimates u_i^2 u_j^2 (or of u_i^4
+// when i = j): its relative variance is, to first order, the sum of 2 p^2 / nu over the factors
+// u^2 raised to the power p, and a variance estimate with nu degrees of freedom has relative
+// variance 2 / nu ([Satterthwaite1946]).
+double product_dof(double nu_i, double nu_j, bool same) {
+  const double inverse = same ? 4.0 / nu_i : 1.0 / nu_i + 1.0 / nu_j;
+  return inverse > 0.0 ? 1.0 / inverse : kInfiniteDof;
 }
 
-// One budget row per input component (an input without components: one row), and the
-// contributions with their degrees of freedom for Welch-Satterthwaite.
+// [JCGM100] 5.1.2 NOTE, eq. (14): sum_i sum_j [1/2 (d2f/dxi dxj)^2 + df/dxi d3f/dxi dxj^2]
+// u^2(x_i) u^2(x_j), for independent inputs. One term per pair {i, j} (its (i, j) and (j, i)
+// parts are one estimate), with the degrees of freedom of the inputs it involves.
+std::vector<VarianceTerm> higher_order_terms(const ModelDerivatives& d, std::size_t k,
+                                             const Eigen::VectorXd& c, const Eigen::VectorXd& u,
+                                             const std::vector<double>& input_dof) {
+  auto part = [&](Index i, Index j) {
+    const double f_ij = d.second[k](i, j);
+    const double f_ijj = d.third[k](i, j);
+    return (0.5 * f_ij * f_ij + c(i) * f_ijj) * u(i) * u(i) * u(j) * u(j);
+  };
+  std::vector<VarianceTerm> terms;
+  for (Index i = 0; i < u.size(); ++i) {
+    for (Index j = i; j < u.size(); ++j) {
+      const double v = i == j ? part(i, i) : part(i, j) + part(j, i);
+      if (v == 0.0) continue;
+      terms.push_back({v, product_dof(input_dof[static_cast<std::size_t>(i)],
+                                      input_dof[static_cast<std::size_t>(j)], i == j)});
+    }
+  }
+  return terms;
+}
+
+double sum_of(const std::vector<VarianceTerm>& terms) {
+  double s = 0.0;
+  for (const auto& t : terms) s += t.variance;
+  return s;
+}
+
+// One budget row per input component (an input without components: one row).
 void component_rows(const std::vector<Input>& inputs, const Eigen::VectorXd& c, double var,
-                    OutputResult& out, std::vector<double>& contributions,
-                    std::vector<double>& dofs) {
+                    OutputResult& out) {
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     const auto ii = static_cast<Index>(i);
     const Input& in = inputs[i];
@@ -153,8 +186,6 @@ void component_rows(const std::vector<Input>& inputs, const Eigen::VectorXd& c, 
         row.dof = comp->dof;
         row.contribution = c(ii) * comp->std_uncertainty;
         row.percent = var > 0.0 ? 100.0 * row.contribution * row.contribution / var : 0.0;
-        contributions.push_back(row.contribution);
-        dofs.push_back(comp->dof);
       }
       out.budget.push_back(row);
     };
@@ -187,26 +218,147 @@ void correlation_rows(const std::vector<Input>& inputs, const Eigen::MatrixXd& r
   }
 }
 
-// [JCGM100] G.4.1 and G.3.4: nu_eff from the component contributions (higher-order terms count
-// as infinitely well known), the coverage factor, U and the interval.
-void add_coverage(const std::vector<double>& contributions, const std::vector<double>& dofs,
-                  const PropagationOptions& options, OutputResult& out) {
-  out.dof_eff = welch_satterthwaite(out.std_uncertainty, contributions, dofs);
+// Inputs linked by non-zero correlations, directly or through others: one group each, in
+// input order.
+std::vector<std::vector<std::size_t>> correlation_groups(const Eigen::MatrixXd& r) {
+  const auto n = static_cast<std::size_t>(r.rows());
+  std::vector<int> group(n, -1);
+  std::vector<std::vector<std::size_t>> groups;
+  for (std::size_t start = 0; start < n; ++start) {
+    if (group[start] >= 0) continue;
+    groups.emplace_back();
+    std::vector<std::size_t> stack{start};
+    group[start] = static_cast<int>(groups.size() - 1);
+    while (!stack.empty()) {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      groups.back().push_back(i);
+      for (std::size_t j = 0; j < n; ++j) {
+        if (group[j] < 0 && r(static_cast<Index>(i), static_cast<Index>(j)) != 0.0) {
+          group[j] = group[start];
+          stack.push_back(j);
+        }
+      }
+    }
+    std::sort(groups.back().begin(), groups.back().end());
+  }
+  return groups;
+}
+
+struct DofTerms {
+  std::vector<VarianceTerm> terms;
+  DofMethod method = DofMethod::welch_satterthwaite;
+  std::string note;
+};
+
+std::string names_of(const std::vector<Input>& inputs, const std::vector<std::size_t>& group) {
+  std::string s;
+  for (std::size_t i : group) s += (s.empty() ? "" : ", ") + inputs[i].name;
+  return s;
+}
+
+// The common nu of a correlated group, when one applies: every input a single component with
+// the same finite nu (one set of simultaneous observations), or every component of infinite nu.
+std::optional<double> group_dof(const std::vector<Input>& inputs,
+                                const std::vector<std::size_t>& group) {
+  bool all_infinite = true;
+  for (std::size_t i : group) {
+    for (const auto& comp : inputs[i].components)
+      all_infinite = all_infinite && std::isinf(comp.dof);
+  }
+  if (all_infinite) return kInfiniteDof;
+  const auto& first = inputs[group.front()].components;
+  if (first.size() != 1) return std::nullopt;
+  for (std::size_t i : group) {
+    const auto& comps = inputs[i].components;
+    if (comps.size() != 1 || comps.front().dof != first.front().dof) return std::nullopt;
+  }
+  return first.front().dof;
+}
+
+// The variance terms whose estimates are independent, for Satterthwaite's formula: each
+// component of an uncorrelated input, c^T U c of each correlated group that has a common nu.
+DofTerms first_order_terms(const std::vector<Input>& inputs, const Eigen::MatrixXd& r,
+                           const Eigen::MatrixXd& ux, const Eigen::VectorXd& c) {
+  DofTerms out;
+  for (const auto& group : correlation_groups(r)) {
+    if (group.size() == 1) {
+      const std::size_t i = group.front();
+      for (const auto& comp : inputs[i].components) {
+        const double cu = c(static_cast<Index>(i)) * comp.std_uncertainty;
+        out.terms.push_back({cu * cu, comp.dof});
+      }
+      continue;
+    }
+    const std::optional<double> nu = group_dof(inputs, group);
+    if (!nu) {
+      out.method = DofMethod::unavailable;
+      out.note = "the correlated inputs " + names_of(inputs, group) +
+                 " do not share one nu from a single set of simultaneous observations (their "
+                 "nu differ, or they have several components): no formula for nu_eff holds";
+      return out;
+    }
+    double v = 0.0;
+    for (std::size_t i : group) {
+      for (std::size_t j : group) {
+        const auto ii = static_cast<Index>(i);
+        const auto jj = static_cast<Index>(j);
+        v += c(ii) * c(jj) * ux(ii, jj);
+      }
+    }
+    out.terms.push_back({v, *nu});
+    out.method = DofMethod::correlated_groups;
+    out.note += (out.note.empty() ? "" : "; ") + std::string("the correlated inputs ") +
+                names_of(inputs, group) + " count as one group" +
+                (std::isinf(*nu) ? " of infinite nu" : fmt::format(" with nu = {:g}", *nu));
+  }
+  return out;
+}
+
+// nu_eff, the coverage factor, U and the interval. Without a nu_eff, k is the normal
+// distribution's, and a warning says so.
+void add_coverage(const DofTerms& dof, const PropagationOptions& options, OutputResult& out) {
+  out.dof_method = dof.method;
+  out.dof_note = dof.note;
+  out.dof_eff = dof.method == DofMethod::unavailable ? kInfiniteDof : satterthwaite(dof.terms);
   if (options.coverage_factor) {
     out.coverage_factor = *options.coverage_factor;
   } else {
     out.coverage_probability = options.coverage_probability;
+    double nu_used = out.dof_eff;
     out.coverage_factor =
-        coverage_factor(options.coverage_probability, out.dof_eff, options.truncate_dof);
+        coverage_factor(options.coverage_probability, out.dof_eff, options.truncate_dof, &nu_used);
+    if (dof.method == DofMethod::unavailable) {
+      out.warnings.push_back(fmt::format(
+          "{} has no nu_eff: {}; k = {:.3f} is the normal distribution's, which understates U "
+          "when the inputs' nu are small: run Monte Carlo (--mc) for the interval",
+          out.name, dof.note, out.coverage_factor));
+    } else if (nu_used > out.dof_eff) {
+      out.warnings.push_back(
+          fmt::format("nu_eff of {} is {:.3g}, below 1: k = {:.3f} is taken from Student t with "
+                      "nu = 1",
+                      out.name, out.dof_eff, out.coverage_factor));
+    }
   }
   out.expanded_uncertainty = out.coverage_factor * out.std_uncertainty;
   out.interval_low = out.value - out.expanded_uncertainty;
   out.interval_high = out.value + out.expanded_uncertainty;
 }
 
-// What a reader of the result should know: second-order terms that change u_c noticeably, and
-// nu_eff from a formula that assumes independent inputs.
-void add_warnings(const PropagationOptions& options, bool correlated, OutputResult& out) {
+// What a reader of the result should know: a first-order u_c of zero while inputs are
+// uncertain, and second-order terms that change u_c noticeably.
+void add_warnings(const std::vector<Input>& inputs, const PropagationOptions& options,
+                  OutputResult& out) {
+  bool uncertain = false;
+  for (const auto& in : inputs) uncertain = uncertain || in.std_uncertainty() > 0.0;
+  if (uncertain && out.first_order_std_uncertainty == 0.0) {
+    out.warnings.push_back(
+        "the first-order u_c of " + out.name +
+        " is 0: the model is stationary in every uncertain input at the estimates, where the "
+        "law of propagation to first order fails ([JCGM100] 5.1.2); " +
+        (options.order == 2 ? std::string("u_c here is from the second-order terms alone")
+                            : std::string("use order = 2 (--order 2) or Monte Carlo (--mc)")));
+  }
   if (out.higher_order_std_uncertainty && out.first_order_std_uncertainty > 0.0) {
     const double change = *out.higher_order_std_uncertainty / out.first_order_std_uncertainty - 1.0;
     if (std::abs(change) > options.second_order_warning) {
@@ -216,12 +368,6 @@ void add_warnings(const PropagationOptions& options, bool correlated, OutputResu
           out.unit,
           options.order == 2 ? "" : "; they are not included: use order = 2, or Monte Carlo"));
     }
-  }
-  if (correlated && std::isfinite(out.dof_eff)) {
-    out.warnings.push_back(
-        "nu_eff of " + out.name +
-        " is from Welch-Satterthwaite, which assumes independent inputs; the correlation terms "
-        "are not in it ([JCGM100] G.4.1)");
   }
 }
 
@@ -249,11 +395,13 @@ PropagationResult propagate(const std::vector<Input>& inputs,
   const bool higher = !correlated && (options.order == 2 || n <= options.higher_order_auto_limit);
 
   std::vector<double> x(n);
+  std::vector<double> input_dof(n);
   Eigen::VectorXd u(static_cast<Index>(n));
   for (std::size_t i = 0; i < n; ++i) {
     check::finite(inputs[i].value, "value of input '" + inputs[i].name + "'");
     x[i] = inputs[i].value;
     u(static_cast<Index>(i)) = inputs[i].std_uncertainty();
+    input_dof[i] = inputs[i].dof();
   }
   const ModelDerivatives d = differentiate(f, x, higher);
   check_finite(d, inputs, output_names);
@@ -270,7 +418,9 @@ PropagationResult propagate(const std::vector<Input>& inputs,
     // [JCGM100] eq. (13): u_c^2 = sum_i sum_j c_i c_j u(x_i, x_j).
     const double var1 = std::max(0.0, c.dot(ux * c));
     out.first_order_std_uncertainty = std::sqrt(var1);
-    const double var_higher = higher ? higher_order_variance(d, k, c, u) : 0.0;
+    const std::vector<VarianceTerm> second =
+        higher ? higher_order_terms(d, k, c, u, input_dof) : std::vector<VarianceTerm>{};
+    const double var_higher = sum_of(second);
     if (higher && var1 + var_higher >= 0.0)
       out.higher_order_std_uncertainty = std::sqrt(var1 + var_higher);
     double var = var1;
@@ -283,8 +433,7 @@ PropagationResult propagate(const std::vector<Input>& inputs,
     }
     out.std_uncertainty = std::sqrt(var);
 
-    std::vector<double> contributions, dofs;
-    component_rows(inputs, c, var, out, contributions, dofs);
+    component_rows(inputs, c, var, out);
     correlation_rows(inputs, r, ux, c, var, out);
     if (options.order == 2 && var_higher != 0.0) {
       BudgetRow row;
@@ -301,8 +450,16 @@ PropagationResult propagate(const std::vector<Input>& inputs,
                          return std::abs(a.percent) > std::abs(b.percent);
                        });
     }
-    add_coverage(contributions, dofs, options, out);
-    add_warnings(options, correlated, out);
+    DofTerms dof = first_order_terms(inputs, r, ux, c);
+    if (options.order == 2 && !second.empty()) {
+      dof.terms.insert(dof.terms.end(), second.begin(), second.end());
+      dof.note += (dof.note.empty() ? "" : "; ") +
+                  std::string(
+                      "each second-order term u_i^2 u_j^2 has nu = 1 / (1/nu_i + "
+                      "1/nu_j), and u_i^4 nu_i / 4");
+    }
+    add_coverage(dof, options, out);
+    add_warnings(inputs, options, out);
     result.outputs.push_back(std::move(out));
   }
   return result;

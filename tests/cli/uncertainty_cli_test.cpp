@@ -11,6 +11,7 @@ namespace accelcal::testing {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using ::testing::StartsWith;
 
 nlohmann::json run_json(const std::vector<std::string>& args) {
@@ -57,8 +58,10 @@ TEST(CliUncertainty, GumH1SecondOrderFromTheCommandLine) {
 TEST(CliUncertainty, MassExampleWarnsAboutSecondOrderTerms) {
   const auto r = run_accelcal({"uncertainty", example("uncertainty/jcgm101-9.3-mass.toml")});
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_THAT(r.out, HasSubstr("0.0539"));
-  EXPECT_THAT(r.out, HasSubstr("[1.1285, 1.3395]"));
+  // [JCGM101] 9.3 states u = 0.0539 mg and [1.1285, 1.3395] mg; stated per [JCGM100] 7.2.6,
+  // U = 1.96 x 0.0539 = 0.106 is 0.11 mg and the result 1.23 mg, [1.12, 1.34] mg (the JSON keeps
+  // every digit: GumExamples checks the published figures there).
+  EXPECT_THAT(r.out, HasSubstr("1.23  0.054      ∞  1.96  0.11  [1.12, 1.34]  mg"));
   EXPECT_THAT(r.out, HasSubstr("second-order terms change u_c of delta_m by 39.2 %"));
   const auto j = run_json(
       {"uncertainty", example("uncertainty/jcgm101-9.3-mass.toml"), "--order", "2", "--json"});
@@ -106,7 +109,15 @@ TEST(CliUncertainty, TablesForPeople) {
   EXPECT_THAT(r.out, HasSubstr("Results"));
   EXPECT_THAT(r.out, HasSubstr("Budget of l (mm)"));
   EXPECT_THAT(r.out, HasSubstr("comparator, systematic effects"));
-  EXPECT_THAT(r.out, HasSubstr("50.0008380"));
+  // [JCGM100] 7.2.6: U to two significant digits (92.5 nm unrounded here, the GUM's 93 nm being
+  // 2.92 x 32 nm), the estimate and the interval's ends to its place: 50.000838 mm, not the
+  // 50.0008380 with digits past U's shown before.
+  EXPECT_THAT(r.out, HasSubstr("l       50.000838  0.000032   16.8  2.92  0.000092  [50.000746, "
+                               "50.000930]  mm"));
+  EXPECT_THAT(r.out, Not(HasSubstr("50.0008380")));
+  // The budget keeps four significant digits, trailing zeros too, to be re-calculated.
+  EXPECT_THAT(r.out, HasSubstr("2.500e-05"));
+  EXPECT_THAT(r.out, HasSubstr("-0.0005750"));
 }
 
 struct BadModel {

@@ -1,4 +1,5 @@
-accelcal_test(unit_core SOURCES core_test.cpp gravity_test.cpp text_test.cpp LIBS accelcal::core)
+accelcal_test(unit_core SOURCES core_test.cpp gravity_test.cpp rounding_test.cpp text_test.cpp
+  LIBS accelcal::core)
 accelcal_test(unit_model SOURCES model_test.cpp LIBS accelcal::model)
 accelcal_test(unit_fit SOURCES four_point_test.cpp n_position_test.cpp temperature_test.cpp
   LIBS accelcal::fit)
@@ -6,8 +7,8 @@ accelcal_test(unit_stats SOURCES summary_test.cpp allan_test.cpp allan_edf_test.
 accelcal_test(unit_io SOURCES csv_test.cpp tumble_data_test.cpp LIBS accelcal::io)
 accelcal_test(unit_uncertainty
   SOURCES dual_test.cpp expression_test.cpp coverage_test.cpp propagation_test.cpp
-          model_file_test.cpp monte_carlo_test.cpp
-  LIBS accelcal::uncertainty)
+          model_file_test.cpp model_units_test.cpp monte_carlo_test.cpp dof_test.cpp
+  LIBS accelcal::uncertainty accelcal::units)
 accelcal_test(unit_calibration SOURCES calibration_test.cpp LIBS accelcal::calibration accelcal::fit accelcal::seed)
 accelcal_test(unit_robustness SOURCES robustness_test.cpp LIBS accelcal::uncertainty accelcal::io accelcal::station)
 accelcal_test(unit_instruments SOURCES scpi_test.cpp serial_test.cpp LIBS accelcal::instruments)

@@ -70,6 +70,33 @@ TEST(Catalogue, ErrorsSayWhatThereIs) {
       std::string::npos);
 }
 
+// A range's unit is read by UDUNITS-2: its full scale comes out in the SI unit of the function
+// (100 mV is 0.1 V), and a unit that is not what the function reads is refused.
+TEST(Catalogue, RangeUnitsAreParsedAndConverted) {
+  const auto dir = testing::scratch_dir() / "catalogue_range_units";
+  std::filesystem::create_directories(dir);
+  auto write = [&](const std::string& unit) {
+    std::ofstream(dir / "dmm.toml") << "kind = \"dmm\"\nname = \"test DMM\"\n[[range]]\n"
+                                       "function = \"dcv\"\nname = \"100 mV\"\n"
+                                       "full_scale = 100\nunit = \""
+                                    << unit << "\"\naccuracy = { 1y = [0.005, 0.0035] }\n";
+  };
+  write("mV");
+  const Dmm dmm = Catalogue(dir.string()).dmm("dmm");
+  EXPECT_DOUBLE_EQ(dmm.range("dcv", "100 mV").full_scale, 0.1);
+  EXPECT_EQ(dmm.range("dcv", "100 mV").unit, "V");
+  write("ohm");
+  EXPECT_NE(testing::error_message([&] {
+              Catalogue(dir.string()).dmm("dmm");
+            }).find("a dcv range reads in V, not in 'ohm'"),
+            std::string::npos);
+  write("volts_of_the_moon");
+  EXPECT_NE(testing::error_message([&] {
+              Catalogue(dir.string()).dmm("dmm");
+            }).find("unknown unit 'volts_of_the_moon'"),
+            std::string::npos);
+}
+
 // A plan written to a file of this test's own: CTest runs tests in parallel processes.
 Plan plan_from(const std::string& text) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();

@@ -24,7 +24,7 @@ TEST(ModelFile, ReadsInputsInFileOrderWithComponents) {
   const auto m = parse(
       "title = \"t\"\ncoverage = 0.99\n" + kOutput +
       "[input.b]\nvalue = 2\nunit = \"V\"\nstd_uncertainty = 0.1\ndof = 9\n"
-      "[input.a]\nvalue = 1\n"
+      "[input.a]\nvalue = 1\nunit = \"V\"\n"
       "[[input.a.component]]\nname = \"gain\"\ndistribution = \"rectangular\"\nhalf_width = 0.3\n"
       "[[input.a.component]]\nname = \"noise\"\nstd_uncertainty = 0.02\ndof = 4\n");
   EXPECT_EQ(m.title, "t");

@@ -84,6 +84,25 @@ Dual<T> operator/(double a, const Dual<T>& b) {
   return Dual<T>(a) / b;
 }
 
+/// True when every part of a (possibly nested) derivative is exactly zero.
+inline bool is_zero(double x) {
+  return x == 0.0;
+}
+template <class T>
+bool is_zero(const Dual<T>& x) {
+  return is_zero(x.v) && is_zero(x.d);
+}
+
+/// dx / q for a chain-rule denominator q that may vanish where the function's derivative is
+/// singular (sqrt, asin, acos at their end points). Along a direction the argument does not
+/// depend on (dx exactly zero) the derivative is zero, not 0/0: only the inputs the singular
+/// argument depends on get an infinite sensitivity.
+template <class T>
+T chain_divide(const T& dx, const T& q) {
+  if (is_zero(dx)) return T(0.0);
+  return dx / q;
+}
+
 // Elementary functions: value and chain rule.
 template <class T>
 Dual<T> sin(const Dual<T>& x) {
@@ -107,13 +126,13 @@ template <class T>
 Dual<T> asin(const Dual<T>& x) {
   using std::asin;
   using std::sqrt;
-  return {asin(x.v), x.d / sqrt(1.0 - x.v * x.v)};
+  return {asin(x.v), chain_divide(x.d, T(sqrt(1.0 - x.v * x.v)))};
 }
 template <class T>
 Dual<T> acos(const Dual<T>& x) {
   using std::acos;
   using std::sqrt;
-  return {acos(x.v), -(x.d / sqrt(1.0 - x.v * x.v))};
+  return {acos(x.v), -chain_divide(x.d, T(sqrt(1.0 - x.v * x.v)))};
 }
 template <class T>
 Dual<T> atan(const Dual<T>& x) {
@@ -145,7 +164,7 @@ template <class T>
 Dual<T> sqrt(const Dual<T>& x) {
   using std::sqrt;
   const T s = sqrt(x.v);
-  return {s, x.d / (2.0 * s)};
+  return {s, chain_divide(x.d, T(2.0 * s))};
 }
 /// |x|; at x = 0 the derivative taken is that of +x (a one-sided choice, documented).
 template <class T>
@@ -157,6 +176,7 @@ template <class T>
 Dual<T> pow(const Dual<T>& x, double c) {
   using std::pow;
   if (c == 0.0) return Dual<T>(1.0);
+  if (is_zero(x.d)) return {pow(x.v, c), T(0.0)};  // x^(c-1) may be infinite at 0
   return {pow(x.v, c), c * pow(x.v, c - 1.0) * x.d};
 }
 /// x^y with both variable: exp(y log x) for x > 0. For x <= 0 the power is real only for a

@@ -20,7 +20,8 @@ namespace accelcal::report {
 std::string certificate_html(const nlohmann::ordered_json& doc);
 
 /// `value` and its expanded uncertainty `U`, both to the decimal place of U's second
-/// significant digit (JCGM 100 7.2.6): (0.1998352, 3.33e-5) gives {"0.199835", "0.000033"}.
+/// significant digit (JCGM 100 7.2.6, by accelcal/core/rounding.hpp): (0.1998352, 3.33e-5)
+/// gives {"0.199835", "0.000033"}.
 struct Rounded {
   std::string value, uncertainty;
 };

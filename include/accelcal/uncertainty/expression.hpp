@@ -80,6 +80,16 @@ class Expression {
                         const std::vector<const Expression*>& replace,
                         const std::vector<std::string>& new_names) const;
 
+  /// A copy in which node i is multiplied by factors[i] wherever factors[i] != 1 (unit
+  /// conversions); factors has one entry per node.
+  Expression scaled(const std::vector<double>& factors) const;
+
+  /// The value of the sub-expression at `node`, which uses no variable.
+  double constant_value(int node) const { return eval<double>(node, std::span<const double>()); }
+
+  /// The sub-expression at `node` as text, for messages ("d_alpha * theta").
+  std::string text(int node) const;
+
   template <class T>
   T evaluate(std::span<const T> x) const {
     return eval<T>(root_, x);

@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "accelcal/uncertainty/input.hpp"
@@ -58,8 +59,27 @@ struct BudgetRow {
   double dof = kInfiniteDof;
   double sensitivity = 0.0;   ///< c_i = df/dx_i at the estimates
   double contribution = 0.0;  ///< c_i u (component), 2 c_i c_j r u_i u_j (correlation: a variance)
-  double percent = 0.0;       ///< share of u_c^2, in percent; correlation rows may be negative
+  double percent = 0.0;       ///< share of u_c^2, in percent; correlation rows may be negative; 0
+                              ///< when u_c is 0 (then no share is defined and none is shown)
 };
+
+/// How nu_eff was obtained.
+enum class DofMethod {
+  /// [JCGM100] G.4.1 over independent components (and, with order 2, the second-order terms,
+  /// each a product of the inputs' variance estimates, with nu = 1 / (1/nu_i + 1/nu_j) for
+  /// u_i^2 u_j^2 and nu_i / 4 for u_i^4).
+  welch_satterthwaite,
+  /// Satterthwaite's formula over independent groups, a group of correlated inputs counting as
+  /// one variance c^T U c with the common nu of its inputs: exact for a joint Type A evaluation
+  /// of simultaneous observations (the estimate is a scaled chi-square, [Anderson2003] ch. 7), as
+  /// in [JCGM100] H.2.
+  correlated_groups,
+  /// No formula holds (correlated inputs whose nu differ, or that have several components):
+  /// there is no nu_eff, and k is the normal distribution's (a warning says so).
+  unavailable,
+};
+
+std::string_view to_string(DofMethod m);
 
 struct OutputResult {
   std::string name;
@@ -68,7 +88,9 @@ struct OutputResult {
   double std_uncertainty = 0.0;              ///< u_c, including higher-order terms if asked
   double first_order_std_uncertainty = 0.0;  ///< [JCGM100] eq. (13)
   std::optional<double> higher_order_std_uncertainty;  ///< eq. (13) + eq. (14), when computable
-  double dof_eff = kInfiniteDof;
+  double dof_eff = kInfiniteDof;  ///< infinite when unavailable (see dof_method)
+  DofMethod dof_method = DofMethod::welch_satterthwaite;
+  std::string dof_note;  ///< what the method did, in words (groups, second-order terms)
   double coverage_factor = 0.0;
   std::optional<double> coverage_probability;  ///< absent when k was fixed
   double expanded_uncertainty = 0.0;
