@@ -76,7 +76,15 @@ std::optional<Unit> Unit::try_parse(std::string_view text) {
 }
 
 Unit Unit::parse(std::string_view text) {
-  if (auto u = try_parse(text)) return *u;
+  if (auto u = try_parse(text)) {
+    if (!u->is_linear()) {
+      throw Error("'" + std::string(text) +
+                  "' is not a unit a quantity can be measured in here (a logarithmic unit, or a "
+                  "time stamp or other unit with an origin): give a plain unit such as s or dB "
+                  "as a number");
+    }
+    return *u;
+  }
   throw Error(
       "unknown unit '" + std::string(text) +
       "': write SI symbols or names with prefixes (mm, um, kOhm, mA), '.' or '/' between "
@@ -105,6 +113,34 @@ double Unit::factor_to(const Unit& other) const {
   const double factor = cv_convert_double(cv, 1.0) - cv_convert_double(cv, 0.0);
   cv_free(cv);
   return factor;
+}
+
+bool Unit::is_linear() const {
+  // Against the same unit times a metre divided by a metre, in which UDUNITS-2 keeps the scale
+  // alone: a logarithmic unit cannot be multiplied, a time stamp (s since 2000) does not convert
+  // to its scale, and a unit with an origin other than a temperature's (m @ 2) is a shifted
+  // scale, not a quantity's unit.
+  double at0 = 0.0, at1 = 0.0, at2 = 0.0;
+  {
+    const std::lock_guard lock(library_mutex());
+    ut_unit* metre = ut_parse(unit_system(), "m", UT_ASCII);
+    ut_unit* times = metre != nullptr ? ut_multiply(handle_->unit, metre) : nullptr;
+    ut_unit* product = times != nullptr ? ut_divide(times, metre) : nullptr;
+    ut_free(times);
+    ut_free(metre);
+    if (product == nullptr) return false;
+    cv_converter* cv = ut_get_converter(handle_->unit, product);
+    ut_free(product);
+    if (cv == nullptr) return false;
+    at0 = cv_convert_double(cv, 0.0);
+    at1 = cv_convert_double(cv, 1.0);
+    at2 = cv_convert_double(cv, 2.0);
+    cv_free(cv);
+  }
+  if (!(std::abs(at2 - 2.0 * at1 + at0) <= 1e-12 * (std::abs(at1) + std::abs(at2)))) return false;
+  if (at0 == 0.0) return true;
+  static const Unit kelvin = *try_parse("K");
+  return commensurable(kelvin);
 }
 
 bool Unit::dimensionless() const {

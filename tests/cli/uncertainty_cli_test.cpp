@@ -103,6 +103,22 @@ TEST(CliUncertainty, CoverageOptions) {
   EXPECT_EQ(run_accelcal({"uncertainty", f, "--coverage", "1.5"}).status, 2);
 }
 
+// [JCGM100] H.2 from its model file: the current in mA, R, X and Z in ohm, one group of
+// simultaneous observations with nu = 4 (tests/reference checks the published figures).
+TEST(CliUncertainty, GumH2CorrelatedGroup) {
+  const auto j =
+      run_json({"uncertainty", example("uncertainty/gum-h2-resistance-reactance.toml"), "--json"});
+  ASSERT_EQ(j["outputs"].size(), 3u);
+  EXPECT_EQ(j["outputs"][0]["dof_method"], "correlated_groups");
+  EXPECT_NEAR(j["outputs"][0]["dof_eff"].get<double>(), 4.0, 1e-9);
+  EXPECT_NEAR(j["outputs"][0]["value"].get<double>(), 127.732, 0.0005);
+  const auto r =
+      run_accelcal({"uncertainty", example("uncertainty/gum-h2-resistance-reactance.toml")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("R       127.73  0.071      4  2.78  0.20  [127.53, 127.93]  ohm"));
+  EXPECT_THAT(r.out, HasSubstr("the correlated inputs V, I, phi count as one group with nu = 4"));
+}
+
 TEST(CliUncertainty, TablesForPeople) {
   const auto r = run_accelcal({"uncertainty", example("uncertainty/gum-h1-end-gauge.toml")});
   ASSERT_EQ(r.status, 0);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "accelcal/core/error.hpp"
 #include "accelcal/uncertainty/model_file.hpp"
 #include "accelcal/units/unit.hpp"
 
@@ -156,6 +157,10 @@ TEST(Units, ParseAndConvert) {
   EXPECT_FALSE(Unit::parse("K").has_offset());
   EXPECT_FALSE(Unit::parse("m").commensurable(Unit::parse("s")));
   EXPECT_FALSE(Unit::try_parse("no_such_unit"));
+  // Parsed by UDUNITS-2, but not the unit of a quantity: refused.
+  for (const char* odd : {"s since 2000-01-01", "m @ 2", "lg(re 1 mW)"}) {
+    EXPECT_THROW(Unit::parse(odd), Error) << odd;
+  }
   EXPECT_NEAR(Unit::parse("g").factor_to(Unit::parse("m/s^2")), 9.80665, 1e-15);
 }
 

@@ -21,9 +21,10 @@ class Unit {
   Unit();
 
   /// Parses `text`. Throws accelcal::Error saying what could not be read and how units are
-  /// written; the caller adds where the text came from.
+  /// written, or that it is no quantity's unit (logarithmic, a time stamp); the caller adds
+  /// where the text came from.
   static Unit parse(std::string_view text);
-  /// As parse, or nothing (no exception).
+  /// As parse without the check of is_linear, or nothing (no exception).
   static std::optional<Unit> try_parse(std::string_view text);
 
   /// The text it was parsed from ("" for one, or a derived unit's formatted form).
@@ -40,6 +41,8 @@ class Unit {
   bool dimensionless() const;
   /// A unit whose zero is not the quantity's zero (degC, degF).
   bool has_offset() const;
+  /// Not logarithmic, and without an origin unless it is a temperature's (degC).
+  bool is_linear() const;
 
   Unit operator*(const Unit& other) const;
   Unit operator/(const Unit& other) const;
