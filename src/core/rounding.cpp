@@ -55,7 +55,8 @@ RoundedUncertainty round_uncertainty(double u, const Options& opts) {
 std::string at_place(double x, int last_place) {
   if (!std::isfinite(x)) return "—";
   const double unit = std::pow(10.0, last_place);
-  const double rounded = std::round(x / unit) * unit;
+  double rounded = std::round(x / unit) * unit;
+  if (rounded == 0.0) rounded = 0.0;  // -0.0 reads "0", not "-0"
   if (last_place < 0 && -last_place <= kMaxDecimals) {
     return fmt::format("{:.{}f}", rounded, -last_place);
   }

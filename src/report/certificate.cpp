@@ -374,7 +374,8 @@ std::string budget_section(const Json* budget) {
                   "</span>",
               esc(significant(std::abs(number(*b, "sensitivity").value_or(NAN)), 3)),
               esc(significant(std::abs(number(*b, "contribution").value_or(NAN)), 3)),
-              esc(fmt::format("{:.1f} %", number(*b, "percent").value_or(NAN)))});
+              esc(number(*b, "percent") ? fmt::format("{:.1f} %", *number(*b, "percent"))
+                                        : std::string("—"))});
     const std::string component = text(*b, "component", "");
     bars.push_back({text(*b, "input") + (component.empty() ? "" : ": " + component),
                     number(*b, "percent").value_or(0.0)});

@@ -398,44 +398,8 @@ void order_outputs(const std::vector<ModelOutput>& outputs,
   for (std::size_t k = 0; k < outputs.size(); ++k) visit(k);
 }
 
-}  // namespace
-
-ModelFunction ModelFile::function() const {
-  auto expressions = std::make_shared<std::vector<Expression>>();
-  for (const auto& o : outputs) expressions->push_back(o.expression);
-  return ModelFunction(outputs.size(), [expressions](auto x) {
-    using T = std::remove_cv_t<typename decltype(x)::element_type>;
-    std::vector<T> y;
-    y.reserve(expressions->size());
-    for (const auto& e : *expressions) y.push_back(e.template evaluate<T>(x));
-    return y;
-  });
-}
-
-std::vector<std::string> ModelFile::output_names() const {
-  std::vector<std::string> v;
-  for (const auto& o : outputs) v.push_back(o.name);
-  return v;
-}
-
-std::vector<std::string> ModelFile::output_units() const {
-  std::vector<std::string> v;
-  for (const auto& o : outputs) v.push_back(o.unit);
-  return v;
-}
-
-ModelFile parse_model_file(std::string_view text, const std::string& file_name) {
-  const Reader rd(file_name);
-  const toml::table root = rd.parse(text);
-  rd.allow_only(root, "the model file",
-                {"title", "description", "coverage", "coverage_factor", "truncate_dof", "order",
-                 "second_order_warning", "sort", "output", "input", "correlation"});
-  ModelFile m;
-  m.file = file_name;
-  m.title = rd.optional_string(root, "title", "");
-  m.description = rd.optional_string(root, "description", "");
-
-  // Options.
+// The top-level options (coverage, coverage_factor, truncate_dof, order, ...).
+void read_options(const Reader& rd, const toml::table& root, PropagationOptions& options) {
   if (root.contains("coverage") && root.contains("coverage_factor")) {
     rd.fail(*root.get("coverage_factor"), "coverage_factor",
             "give either 'coverage' (a probability) or 'coverage_factor' (a fixed k), not both");
@@ -444,40 +408,42 @@ ModelFile parse_model_file(std::string_view text, const std::string& file_name) 
     if (!(*p > 0.0 && *p < 1.0)) {
       rd.fail(*root.get("coverage"), "coverage", "'coverage' must lie strictly between 0 and 1");
     }
-    m.options.coverage_probability = *p;
+    options.coverage_probability = *p;
   }
   if (auto k = rd.optional_number(root, "coverage_factor", "")) {
     if (!(*k > 0.0))
       rd.fail(*root.get("coverage_factor"), "coverage_factor", "'coverage_factor' must be > 0");
-    m.options.coverage_factor = *k;
+    options.coverage_factor = *k;
   }
   if (const toml::node* n = root.get("truncate_dof")) {
     if (!n->is_boolean()) rd.fail(*n, "truncate_dof", "'truncate_dof' must be true or false");
-    m.options.truncate_dof = *n->value<bool>();
+    options.truncate_dof = *n->value<bool>();
   }
   if (const toml::node* n = root.get("order")) {
     if (!n->is_integer() || (*n->value<int64_t>() != 1 && *n->value<int64_t>() != 2)) {
       rd.fail(*n, "order", "'order' must be 1 or 2");
     }
-    m.options.order = static_cast<int>(*n->value<int64_t>());
+    options.order = static_cast<int>(*n->value<int64_t>());
   }
   if (auto w = rd.optional_number(root, "second_order_warning", "")) {
     if (!(*w >= 0.0))
       rd.fail(*root.get("second_order_warning"), "second_order_warning", "must be >= 0");
-    m.options.second_order_warning = *w;
+    options.second_order_warning = *w;
   }
   if (root.contains("sort")) {
     const std::string s = rd.string(root, "sort", "");
     if (s == "file") {
-      m.options.sort = PropagationOptions::Sort::file;
+      options.sort = PropagationOptions::Sort::file;
     } else if (s == "share") {
-      m.options.sort = PropagationOptions::Sort::share;
+      options.sort = PropagationOptions::Sort::share;
     } else {
       rd.fail(*root.get("sort"), "sort", "'sort' must be \"file\" or \"share\"");
     }
   }
+}
 
-  // Inputs, in file order.
+// [input.NAME] tables, in file order.
+void read_inputs(const Reader& rd, const toml::table& root, ModelFile& m) {
   if (const toml::node* n = root.get("input")) {
     const toml::table& inputs = rd.table(*n, "input");
     // toml++ iterates keys in sorted order; the budget lists inputs as the file does.
@@ -490,10 +456,13 @@ ModelFile parse_model_file(std::string_view text, const std::string& file_name) 
       m.inputs.push_back(read_input(rd, std::string(k->str()), *v, k->source()));
     }
   }
-  std::map<std::string, std::size_t> input_index;
-  for (std::size_t i = 0; i < m.inputs.size(); ++i) input_index[m.inputs[i].name] = i;
+}
 
-  // Outputs.
+// [[output]] tables: names, units and parsed equations (names not yet bound).
+std::map<std::string, std::size_t> read_outputs(
+    const Reader& rd, const toml::table& root, ModelFile& m,
+    const std::map<std::string, std::size_t>& input_index) {
+  const std::string& file_name = m.file;
   const toml::node* out_node = root.get("output");
   if (out_node == nullptr) {
     throw Error("no [[output]]: a model needs at least one output with a name and an equation",
@@ -541,7 +510,13 @@ ModelFile parse_model_file(std::string_view text, const std::string& file_name) 
     m.outputs.push_back(std::move(o));
   }
 
-  // Bind names: inputs by slot, outputs by inlining in dependency order.
+  return output_index;
+}
+
+// Binds the equations' names: inputs by slot, other outputs by inlining them in dependency
+// order, each equation dimensionally checked on the way; warns of inputs no output uses.
+void bind_outputs(ModelFile& m, const std::map<std::string, std::size_t>& input_index,
+                  const std::map<std::string, std::size_t>& output_index) {
   std::vector<std::vector<std::size_t>> uses(m.outputs.size());
   for (std::size_t k = 0; k < m.outputs.size(); ++k) {
     const Expression& e = m.outputs[k].expression;
@@ -591,8 +566,12 @@ ModelFile parse_model_file(std::string_view text, const std::string& file_name) 
     if (!used[i])
       m.warnings.push_back("input '" + m.inputs[i].name + "' is not used by any output");
   }
+}
 
-  // Correlations.
+// [[correlation]] tables, checked for a positive semi-definite matrix.
+void read_correlations(const Reader& rd, const toml::table& root, ModelFile& m,
+                       const std::map<std::string, std::size_t>& input_index) {
+  const std::string& file_name = m.file;
   if (const toml::node* n = root.get("correlation")) {
     const toml::array* arr = n->as_array();
     if (arr == nullptr || !arr->is_array_of_tables()) {
@@ -640,6 +619,51 @@ ModelFile parse_model_file(std::string_view text, const std::string& file_name) 
       throw Error(e.message(), at(file_name, n->source(), "correlation"));
     }
   }
+}
+
+}  // namespace
+
+ModelFunction ModelFile::function() const {
+  auto expressions = std::make_shared<std::vector<Expression>>();
+  for (const auto& o : outputs) expressions->push_back(o.expression);
+  return ModelFunction(outputs.size(), [expressions](auto x) {
+    using T = std::remove_cv_t<typename decltype(x)::element_type>;
+    std::vector<T> y;
+    y.reserve(expressions->size());
+    for (const auto& e : *expressions) y.push_back(e.template evaluate<T>(x));
+    return y;
+  });
+}
+
+std::vector<std::string> ModelFile::output_names() const {
+  std::vector<std::string> v;
+  for (const auto& o : outputs) v.push_back(o.name);
+  return v;
+}
+
+std::vector<std::string> ModelFile::output_units() const {
+  std::vector<std::string> v;
+  for (const auto& o : outputs) v.push_back(o.unit);
+  return v;
+}
+
+ModelFile parse_model_file(std::string_view text, const std::string& file_name) {
+  const Reader rd(file_name);
+  const toml::table root = rd.parse(text);
+  rd.allow_only(root, "the model file",
+                {"title", "description", "coverage", "coverage_factor", "truncate_dof", "order",
+                 "second_order_warning", "sort", "output", "input", "correlation"});
+  ModelFile m;
+  m.file = file_name;
+  m.title = rd.optional_string(root, "title", "");
+  m.description = rd.optional_string(root, "description", "");
+  read_options(rd, root, m.options);
+  read_inputs(rd, root, m);
+  std::map<std::string, std::size_t> input_index;
+  for (std::size_t i = 0; i < m.inputs.size(); ++i) input_index[m.inputs[i].name] = i;
+  const auto output_index = read_outputs(rd, root, m, input_index);
+  bind_outputs(m, input_index, output_index);
+  read_correlations(rd, root, m, input_index);
   return m;
 }
 

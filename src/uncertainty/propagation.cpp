@@ -371,6 +371,74 @@ void add_warnings(const std::vector<Input>& inputs, const PropagationOptions& op
   }
 }
 
+// What every output's evaluation shares: the inputs, their correlation and covariance
+// matrices, standard uncertainties and degrees of freedom, and the model's derivatives.
+struct Evaluation {
+  const std::vector<Input>& inputs;
+  const Eigen::MatrixXd& r;
+  const Eigen::MatrixXd& ux;
+  const Eigen::VectorXd& u;
+  const std::vector<double>& input_dof;
+  const ModelDerivatives& d;
+  bool higher;  ///< second-order derivatives computed
+};
+
+// Output k: u_c (first order, and with the second-order terms), its budget, nu_eff, k, U.
+OutputResult propagate_output(const Evaluation& e, std::size_t k, const std::string& name,
+                              const std::string& unit, const PropagationOptions& options) {
+  const Eigen::VectorXd c = e.d.jacobian.row(static_cast<Index>(k)).transpose();
+  OutputResult out;
+  out.name = name;
+  out.unit = unit;
+  out.value = e.d.value[k];
+  // [JCGM100] eq. (13): u_c^2 = sum_i sum_j c_i c_j u(x_i, x_j).
+  const double var1 = std::max(0.0, c.dot(e.ux * c));
+  out.first_order_std_uncertainty = std::sqrt(var1);
+  const std::vector<VarianceTerm> second =
+      e.higher ? higher_order_terms(e.d, k, c, e.u, e.input_dof) : std::vector<VarianceTerm>{};
+  const double var_higher = sum_of(second);
+  if (e.higher && var1 + var_higher >= 0.0)
+    out.higher_order_std_uncertainty = std::sqrt(var1 + var_higher);
+  double var = var1;
+  if (options.order == 2) {
+    if (!out.higher_order_std_uncertainty) {
+      throw Error("the second-order terms make u_c^2 of output '" + out.name +
+                  "' negative: the model is too non-linear for the law of propagation here");
+    }
+    var = var1 + var_higher;
+  }
+  out.std_uncertainty = std::sqrt(var);
+
+  component_rows(e.inputs, c, var, out);
+  correlation_rows(e.inputs, e.r, e.ux, c, var, out);
+  if (options.order == 2 && var_higher != 0.0) {
+    BudgetRow row;
+    row.kind = BudgetRow::Kind::higher_order;
+    row.output = out.name;
+    row.input = "(second-order terms)";
+    row.contribution = var_higher;
+    row.percent = var > 0.0 ? 100.0 * var_higher / var : 0.0;
+    out.budget.push_back(row);
+  }
+  if (options.sort == PropagationOptions::Sort::share) {
+    std::stable_sort(out.budget.begin(), out.budget.end(),
+                     [](const BudgetRow& a, const BudgetRow& b) {
+                       return std::abs(a.percent) > std::abs(b.percent);
+                     });
+  }
+  DofTerms dof = first_order_terms(e.inputs, e.r, e.ux, c);
+  if (options.order == 2 && !second.empty()) {
+    dof.terms.insert(dof.terms.end(), second.begin(), second.end());
+    dof.note += (dof.note.empty() ? "" : "; ") +
+                std::string(
+                    "each second-order term u_i^2 u_j^2 has nu = 1 / (1/nu_i + "
+                    "1/nu_j), and u_i^4 nu_i / 4");
+  }
+  add_coverage(dof, options, out);
+  add_warnings(e.inputs, options, out);
+  return out;
+}
+
 }  // namespace
 
 PropagationResult propagate(const std::vector<Input>& inputs,
@@ -409,58 +477,9 @@ PropagationResult propagate(const std::vector<Input>& inputs,
 
   PropagationResult result;
   output_covariance(d.jacobian, ux, result);
+  const Evaluation e{inputs, r, ux, u, input_dof, d, higher};
   for (std::size_t k = 0; k < m; ++k) {
-    const Eigen::VectorXd c = d.jacobian.row(static_cast<Index>(k)).transpose();
-    OutputResult out;
-    out.name = output_names[k];
-    out.unit = output_units[k];
-    out.value = d.value[k];
-    // [JCGM100] eq. (13): u_c^2 = sum_i sum_j c_i c_j u(x_i, x_j).
-    const double var1 = std::max(0.0, c.dot(ux * c));
-    out.first_order_std_uncertainty = std::sqrt(var1);
-    const std::vector<VarianceTerm> second =
-        higher ? higher_order_terms(d, k, c, u, input_dof) : std::vector<VarianceTerm>{};
-    const double var_higher = sum_of(second);
-    if (higher && var1 + var_higher >= 0.0)
-      out.higher_order_std_uncertainty = std::sqrt(var1 + var_higher);
-    double var = var1;
-    if (options.order == 2) {
-      if (!out.higher_order_std_uncertainty) {
-        throw Error("the second-order terms make u_c^2 of output '" + out.name +
-                    "' negative: the model is too non-linear for the law of propagation here");
-      }
-      var = var1 + var_higher;
-    }
-    out.std_uncertainty = std::sqrt(var);
-
-    component_rows(inputs, c, var, out);
-    correlation_rows(inputs, r, ux, c, var, out);
-    if (options.order == 2 && var_higher != 0.0) {
-      BudgetRow row;
-      row.kind = BudgetRow::Kind::higher_order;
-      row.output = out.name;
-      row.input = "(second-order terms)";
-      row.contribution = var_higher;
-      row.percent = var > 0.0 ? 100.0 * var_higher / var : 0.0;
-      out.budget.push_back(row);
-    }
-    if (options.sort == PropagationOptions::Sort::share) {
-      std::stable_sort(out.budget.begin(), out.budget.end(),
-                       [](const BudgetRow& a, const BudgetRow& b) {
-                         return std::abs(a.percent) > std::abs(b.percent);
-                       });
-    }
-    DofTerms dof = first_order_terms(inputs, r, ux, c);
-    if (options.order == 2 && !second.empty()) {
-      dof.terms.insert(dof.terms.end(), second.begin(), second.end());
-      dof.note += (dof.note.empty() ? "" : "; ") +
-                  std::string(
-                      "each second-order term u_i^2 u_j^2 has nu = 1 / (1/nu_i + "
-                      "1/nu_j), and u_i^4 nu_i / 4");
-    }
-    add_coverage(dof, options, out);
-    add_warnings(inputs, options, out);
-    result.outputs.push_back(std::move(out));
+    result.outputs.push_back(propagate_output(e, k, output_names[k], output_units[k], options));
   }
   return result;
 }

@@ -11,6 +11,8 @@ namespace accelcal::units {
 
 namespace {
 
+constexpr std::size_t kMaxUnitLength = 128;
+
 // UDUNITS-2's parser keeps global state: every call into the library holds this lock.
 std::mutex& library_mutex() {
   static std::mutex m;
@@ -69,6 +71,11 @@ std::optional<Unit> Unit::try_parse(std::string_view text) {
   const auto first = t.find_first_not_of(" \t");
   if (first == std::string::npos) return Unit();
   t = t.substr(first, t.find_last_not_of(" \t") - first + 1);
+  // A unit is a short printable text: anything else is refused before the parser sees it.
+  if (t.size() > kMaxUnitLength) return std::nullopt;
+  for (unsigned char c : t) {
+    if (c < 0x20 || c == 0x7f) return std::nullopt;
+  }
   const std::lock_guard lock(library_mutex());
   ut_unit* u = ut_parse(unit_system(), t.c_str(), UT_UTF8);
   if (u == nullptr) return std::nullopt;

@@ -71,6 +71,13 @@ TEST(Rounding, ScientificWhereFixedIsTooLong) {
   EXPECT_EQ(k1.uncertainty, "0.00000020");
 }
 
+// A value that rounds to zero from below reads 0, not -0 (K0 of a simulated ideal unit).
+TEST(Rounding, NoNegativeZero) {
+  EXPECT_EQ(round_result(-1e-9, 88.0).value, "0");
+  EXPECT_EQ(round_result(-1e-9, 0.0020).value, "0.0000");
+  EXPECT_EQ(round_result(-1e-9, 88.0).low, "-88");
+}
+
 TEST(Rounding, BadInput) {
   EXPECT_THROW(round_uncertainty(0.0), Error);
   EXPECT_THROW(round_uncertainty(-1.0), Error);
