@@ -13,6 +13,7 @@ add_library(accelcal_cli STATIC
   cmd_sim_server.cpp
   cmd_db.cpp
   cmd_report.cpp
+  data_file_options.cpp
   uncertainty_output.cpp)
 target_include_directories(accelcal_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(accelcal_cli PUBLIC

@@ -16,6 +16,7 @@
 #include "accelcal/io/tumble_data.hpp"
 #include "budget_output.hpp"
 #include "commands.hpp"
+#include "data_file_options.hpp"
 
 namespace accelcal::cli {
 
@@ -46,7 +47,7 @@ struct BudgetArgs {
   std::optional<std::uint64_t> mc;
   std::uint64_t seed = 1;
   bool json = false;
-  std::string encoding;
+  DataFileOptions file_options;
 };
 
 analysis::AnalysisOptions options_of(const BudgetArgs& a) {
@@ -72,7 +73,7 @@ int run_budget(const BudgetArgs& a) {
     if (a.plan.empty()) throw Error("give the test plan (PLAN), or a stored run with --db --run");
     plan = calibration::read_plan(a.plan, catalogue);
     if (!a.data.empty()) {
-      report = analysis::station_budget(io::read_tumble_csv_file(a.data, a.encoding), *plan,
+      report = analysis::station_budget(read_data_file(a.data, a.file_options, "budget"), *plan,
                                         options_of(a));
     } else {
       report = analysis::evaluate_budget(*plan);
@@ -116,9 +117,7 @@ void add_budget_command(CLI::App& app, Action& action) {
       ->check(CLI::Range(std::uint64_t{10000}, std::uint64_t{100'000'000}));
   cmd->add_option("--seed", args->seed, "Random seed for --mc (default 1)");
   cmd->add_flag("--json", args->json, "Write JSON (docs/json.md) instead of tables");
-  cmd->add_option(
-      "--encoding", args->encoding,
-      "The data file's character encoding if not UTF-8 (an iconv name: gbk, latin1, ...)");
+  add_data_file_options(cmd, args->file_options);
   cmd->footer(
       "Example:\n"
       "  accelcal budget examples/yu-xiong-2018/plan.toml\n"

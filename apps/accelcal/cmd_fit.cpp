@@ -11,6 +11,7 @@
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/gravity.hpp"
 #include "commands.hpp"
+#include "data_file_options.hpp"
 #include "fit_output.hpp"
 
 namespace accelcal::cli {
@@ -33,7 +34,7 @@ struct FitArgs {
   std::string db;
   std::optional<long> run;
   bool json = false;
-  std::string encoding;
+  DataFileOptions file_options;
 };
 
 using analysis::FitMethod;
@@ -87,7 +88,7 @@ int run_fit(const FitArgs& a) {
     data = stored->data;
   } else {
     if (!a.plan.empty()) plan = calibration::read_plan(a.plan, catalogue);
-    data = io::read_tumble_csv_file(a.file, a.encoding);
+    data = read_data_file(a.file, a.file_options, "fit");
   }
   analysis::AnalysisOptions o;
   if (plan) analysis::use_plan(o.fit, *plan);
@@ -199,9 +200,7 @@ void add_fit_command(CLI::App& app, Action& action) {
       "N-position terms from K1, K0, K2, K3, delta_o, Kip, Kpp (oa) and delta_p, Kio, Koo (pa), "
       "e.g. K1,K0,K2,K3,delta_o (default: the largest identifiable set)");
   cmd->add_flag("--json", args->json, "Write JSON (docs/json.md) instead of tables");
-  cmd->add_option(
-      "--encoding", args->encoding,
-      "The data file's character encoding if not UTF-8 (an iconv name: gbk, latin1, ...)");
+  add_data_file_options(cmd, args->file_options);
   cmd->footer(
       "Example:\n"
       "  accelcal fit examples/yu-xiong-2018/table1.csv --resistance-ohm 500\n"

@@ -13,6 +13,7 @@
 #include "accelcal/report/certificate.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
+#include "data_file_options.hpp"
 
 namespace accelcal::cli {
 
@@ -33,7 +34,7 @@ struct ReportArgs {
   std::string allan_unit = "record unit";
   bool json = false;
   bool force = false;
-  std::string encoding;
+  DataFileOptions file_options;
 };
 
 // The report's file may replace an older report (with --force), never what it is made from.
@@ -72,7 +73,7 @@ int run_report(const ReportArgs& a) {
     parts.identification = analysis::stored_identification(db, run.record);
   } else {
     const calibration::Plan plan = calibration::read_plan(a.plan, catalogue);
-    const io::TumbleData data = io::read_tumble_csv_file(a.data, a.encoding);
+    const io::TumbleData data = read_data_file(a.data, a.file_options, "report");
     evaluate(plan, catalogue, data, a, parts);
     parts.source = fmt::format("{} under the plan {}", a.data, a.plan);
     parts.identification = analysis::Json{{"plan", a.plan}};
@@ -137,9 +138,7 @@ void add_report_command(CLI::App& app, Action& action) {
                   "Directory of instrument entries (default: $ACCELCAL_CATALOGUE, else the "
                   "project's catalogue/)");
   cmd->add_flag("--json", args->json, "Write the report's JSON document (docs/json.md) to stdout");
-  cmd->add_option(
-      "--encoding", args->encoding,
-      "The data file's character encoding if not UTF-8 (an iconv name: gbk, latin1, ...)");
+  add_data_file_options(cmd, args->file_options);
   cmd->footer(
       "Examples:\n"
       "  accelcal report --data examples/yu-xiong-2018/table1.csv --plan "

@@ -10,6 +10,7 @@
 
 #include "accelcal/analysis/tempco.hpp"
 #include "commands.hpp"
+#include "data_file_options.hpp"
 #include "text_table.hpp"
 
 namespace accelcal::cli {
@@ -22,11 +23,11 @@ struct TempcoArgs {
   int degree = 1;
   double reference_C = 25.0;
   bool json = false;
-  std::string encoding;
+  DataFileOptions file_options;
 };
 
 int run_tempco(const TempcoArgs& a) {
-  const io::TumbleData data = io::read_tumble_csv_file(a.file, a.encoding);
+  const io::TumbleData data = read_data_file(a.file, a.file_options, "tempco");
   analysis::FitSettings settings;
   settings.resistance_ohm = a.resistance_ohm;
   const analysis::FitReport report = analysis::fit_tumble_data(data, settings);
@@ -85,9 +86,7 @@ void add_tempco_command(CLI::App& app, Action& action) {
       ->check(CLI::Range(1, 4));
   cmd->add_option("--reference-C", args->reference_C, "Reference temperature, degC (default 25)");
   cmd->add_flag("--json", args->json, "Write JSON instead of tables");
-  cmd->add_option(
-      "--encoding", args->encoding,
-      "The data file's character encoding if not UTF-8 (an iconv name: gbk, latin1, ...)");
+  add_data_file_options(cmd, args->file_options);
   cmd->footer(
       "Example:\n"
       "  accelcal tempco examples/long-form/sn3003-temperature.csv --resistance-ohm 500 --degree "

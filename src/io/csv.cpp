@@ -27,7 +27,8 @@ std::string_view trim(std::string_view s) {
 }
 
 // Splits one line into fields, recording the 1-based start column of each.
-CsvRow split_line(std::string_view line, std::size_t line_no, const std::string& file) {
+CsvRow split_line(std::string_view line, std::size_t line_no, const std::string& file,
+                  char delimiter) {
   CsvRow row;
   row.line = line_no;
   std::size_t i = 0;
@@ -59,8 +60,9 @@ CsvRow split_line(std::string_view line, std::size_t line_no, const std::string&
                     SourceLocation{file, line_no, start + 1, ""});
       }
       while (j < n && is_space(line[j])) ++j;
-      if (j < n && line[j] != ',') {
-        throw Error("unexpected character after a quoted field: expected ',' or end of line",
+      if (j < n && line[j] != delimiter) {
+        throw Error("unexpected character after a quoted field: expected " +
+                        delimiter_name(delimiter) + " or end of line",
                     SourceLocation{file, line_no, j + 1, ""});
       }
       field.text = std::move(text);
@@ -68,7 +70,7 @@ CsvRow split_line(std::string_view line, std::size_t line_no, const std::string&
       if (j >= n) break;
       i = j + 1;
     } else {
-      std::size_t comma = line.find(',', i);
+      std::size_t comma = line.find(delimiter, i);
       std::size_t end = comma == std::string_view::npos ? n : comma;
       field.text = std::string(trim(line.substr(i, end - i)));
       row.fields.push_back(std::move(field));
@@ -77,6 +79,45 @@ CsvRow split_line(std::string_view line, std::size_t line_no, const std::string&
     }
   }
   return row;
+}
+
+}  // namespace
+
+std::string delimiter_name(char delimiter) {
+  if (delimiter == '\t') return "a tab";
+  return std::string("'") + delimiter + "'";
+}
+
+void CsvDialect::validate() const {
+  if (delimiter != 0 && delimiter != ',' && delimiter != ';' && delimiter != '\t') {
+    throw Error("the separator must be ',', ';' or a tab (--delimiter tab), not '" +
+                std::string(1, delimiter) + "'");
+  }
+  if (decimal_comma && delimiter == ',') {
+    throw Error(
+        "a decimal comma cannot be read when ',' also separates the fields: a spreadsheet that "
+        "writes 0,5 separates with ';' (give --delimiter ';', or leave the separator to the "
+        "header)");
+  }
+}
+
+namespace {
+
+// The separator the header line uses: the one of ',', ';' and tab it has most of outside quoted
+// fields; ',' when it has none.
+char detect_delimiter(std::string_view header) {
+  std::size_t comma = 0, semicolon = 0, tab = 0;
+  bool quoted = false;
+  for (char c : header) {
+    if (c == '"') quoted = !quoted;
+    if (quoted) continue;
+    comma += c == ',';
+    semicolon += c == ';';
+    tab += c == '\t';
+  }
+  if (semicolon > comma && semicolon >= tab) return ';';
+  if (tab > comma && tab > semicolon) return '\t';
+  return ',';
 }
 
 }  // namespace
@@ -122,9 +163,11 @@ constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;
 
 }  // namespace
 
-CsvTable read_csv(std::istream& in, const std::string& file_name) {
+CsvTable read_csv(std::istream& in, const std::string& file_name, const CsvDialect& dialect) {
+  dialect.validate();
   CsvTable table;
   table.file = file_name;
+  table.delimiter = dialect.delimiter;
   std::string line;
   std::size_t line_no = 0;
   bool have_header = false;
@@ -146,7 +189,8 @@ CsvTable read_csv(std::istream& in, const std::string& file_name) {
                               static_cast<unsigned char>(view[bad])),
                   SourceLocation{file_name, line_no, bad + 1, ""});
     }
-    CsvRow row = split_line(view, line_no, file_name);
+    if (!have_header && table.delimiter == 0) table.delimiter = detect_delimiter(view);
+    CsvRow row = split_line(view, line_no, file_name, table.delimiter);
     if (!have_header) {
       for (const auto& f : row.fields) {
         if (f.text.empty()) {
@@ -160,7 +204,12 @@ CsvTable read_csv(std::istream& in, const std::string& file_name) {
     }
     if (row.fields.size() != table.header.fields.size()) {
       throw Error("row has " + std::to_string(row.fields.size()) + " fields, the header has " +
-                      std::to_string(table.header.fields.size()),
+                      std::to_string(table.header.fields.size()) + " (fields separated by " +
+                      delimiter_name(table.delimiter) + ", as the header is" +
+                      (table.delimiter == ',' && row.fields.size() > table.header.fields.size()
+                           ? "; numbers with a decimal comma need ';' between fields"
+                           : "") +
+                      ")",
                   SourceLocation{file_name, line_no, 0, ""});
     }
     table.rows.push_back(std::move(row));
@@ -170,41 +219,67 @@ CsvTable read_csv(std::istream& in, const std::string& file_name) {
     throw Error("file is empty: expected a header line naming the columns",
                 SourceLocation{file_name, 1, 1, ""});
   }
+  table.decimal_comma = dialect.decimal_comma || table.delimiter != ',';
   return table;
 }
 
 CsvTable read_csv_file(const std::string& path, const std::string& encoding) {
-  if (!encoding.empty()) {
-    std::istringstream in(text::to_utf8(file::read_text(path), encoding, path));
-    return read_csv(in, path);
+  CsvDialect d;
+  d.encoding = encoding;
+  return read_csv_file(path, d);
+}
+
+CsvTable read_csv_file(const std::string& path, const CsvDialect& dialect) {
+  if (!dialect.encoding.empty()) {
+    std::istringstream in(text::to_utf8(file::read_text(path), dialect.encoding, path));
+    return read_csv(in, path, dialect);
   }
   std::ifstream in = file::open_for_reading(path);
-  return read_csv(in, path);
+  return read_csv(in, path, dialect);
 }
 
 double parse_number(const CsvTable& table, const CsvRow& row, std::size_t index) {
-  const std::string& text = row.fields.at(index).text;
+  const std::string& field = row.fields.at(index).text;
   const SourceLocation loc = table.where(row, index);
-  if (text.empty()) throw Error("missing value: expected a number", loc);
+  if (field.empty()) throw Error("missing value: expected a number", loc);
+  const std::size_t comma = field.find(',');
+  if (comma != std::string::npos) {
+    if (!table.decimal_comma) {
+      throw Error("'" + field +
+                      "' has a decimal comma, which this file's separator does not allow: "
+                      "save it with ';' between fields, or quote the field and give "
+                      "--decimal-comma",
+                  loc);
+    }
+    if (field.find(',', comma + 1) != std::string::npos || field.find('.') != std::string::npos) {
+      throw Error("'" + field +
+                      "' is not a number: one decimal comma and no other separator (digit "
+                      "grouping such as 1.234,5 is not read)",
+                  loc);
+    }
+  }
+  std::string decimal = field;
+  if (comma != std::string::npos) decimal[comma] = '.';
+  const std::string& text = decimal;
   const char* first = text.data();
   const char* last = text.data() + text.size();
   if (*first == '+') {  // from_chars does not take a leading '+'
     ++first;
     if (first == last || *first == '+' || *first == '-') {
-      throw Error("'" + text + "' is not a number: expected a decimal such as 99.9047", loc);
+      throw Error("'" + field + "' is not a number: expected a decimal such as 99.9047", loc);
     }
   }
   double value = 0.0;
   const auto [ptr, ec] = std::from_chars(first, last, value);
   if (ec == std::errc::result_out_of_range) {
-    throw Error("number '" + text + "' is out of the range of a double", loc);
+    throw Error("number '" + field + "' is out of the range of a double", loc);
   }
   if (ec != std::errc() || ptr != last) {
-    throw Error("'" + text + "' is not a number: expected a decimal such as 99.9047 or 1.2e-3",
+    throw Error("'" + field + "' is not a number: expected a decimal such as 99.9047 or 1.2e-3",
                 loc);
   }
   if (!std::isfinite(value)) {
-    throw Error("'" + text + "' is not a finite number: NaN and infinity are not accepted", loc);
+    throw Error("'" + field + "' is not a finite number: NaN and infinity are not accepted", loc);
   }
   return value;
 }

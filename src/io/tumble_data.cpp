@@ -117,6 +117,46 @@ void require_rows(const CsvTable& t) {
   }
 }
 
+// For a missing column's message: the columns the header had that were not read.
+std::string seen_columns(const std::vector<std::string>& ignored) {
+  if (ignored.empty()) return "";
+  std::string s;
+  for (const auto& c : ignored) s += (s.empty() ? "" : ", ") + ("'" + c + "'");
+  return "; the header has " + s +
+         (ignored.size() == 1 ? ", which is not a column of the form"
+                              : ", which are not columns of the form");
+}
+
+void note_ignored(TumbleData& data, const std::vector<std::string>& ignored,
+                  const std::string& form) {
+  if (ignored.empty()) return;
+  std::string s;
+  for (const auto& c : ignored) s += (s.empty() ? "" : ", ") + ("'" + c + "'");
+  data.notes.push_back("ignored column" + std::string(ignored.size() > 1 ? "s " : " ") + s + " (" +
+                       form + ")");
+}
+
+// Outputs in different units are each converted, but a file that mixes them has often one
+// mislabelled column: the odd one out is named.
+void note_mixed_units(TumbleData& data, const CsvTable& t,
+                      const std::array<std::optional<std::size_t>, 4>& columns,
+                      const std::array<units::ElectricalUnit, 4>& unit) {
+  std::map<std::string_view, int> count;
+  for (const auto& u : unit) ++count[u.symbol];
+  if (count.size() < 2) return;
+  std::string_view common = unit[0].symbol;
+  for (const auto& [symbol, n] : count) {
+    if (n > count[common]) common = symbol;
+  }
+  for (std::size_t k = 0; k < 4; ++k) {
+    if (unit[k].symbol == common) continue;
+    data.notes.push_back("column '" + t.header.fields[*columns[k]].text + "' is in " +
+                         std::string(unit[k].symbol) + " where the other outputs are in " +
+                         std::string(common) +
+                         ": each is read in its own unit; check that its label is right");
+  }
+}
+
 double reduced_angle_deg(double angle_deg) {
   double r = std::fmod(angle_deg, 360.0);
   return r < 0.0 ? r + 360.0 : r;
@@ -170,6 +210,7 @@ TumbleData read_long(const CsvTable& t) {
   std::optional<std::size_t> c_temp;
   std::optional<std::size_t> c_direction;
   std::optional<std::size_t> c_mounting;
+  std::vector<std::string> ignored;
   units::ElectricalUnit unit{};
   for (std::size_t i = 0; i < t.header.fields.size(); ++i) {
     const std::string& name = t.header.fields[i].text;
@@ -188,14 +229,12 @@ TumbleData read_long(const CsvTable& t) {
       unit = output_unit(t, i, "output_");
       c_output = i;
     } else {
-      throw Error("unknown column '" + name +
-                      "': the long form has unit, run, angle_deg, output_<unit> and optionally "
-                      "temperature_C, direction and mounting",
-                  t.where(t.header, i));
+      ignored.push_back(name);
     }
   }
   if (!c_output) {
-    throw Error("missing column 'output_<unit>' (e.g. output_V, output_mV, output_mA)",
+    throw Error("missing column 'output_<unit>' (e.g. output_V, output_mV, output_mA)" +
+                    seen_columns(ignored),
                 SourceLocation{t.file, t.header.line, 1, "output_<unit>"});
   }
   require_rows(t);
@@ -205,6 +244,9 @@ TumbleData read_long(const CsvTable& t) {
   data.form = TumbleForm::long_form;
   data.output_kind = unit.kind;
   data.output_unit = std::string(unit.symbol);
+  note_ignored(data, ignored,
+               "the long form reads unit, run, angle_deg, output_<unit>, temperature_C, "
+               "direction and mounting");
 
   std::map<std::pair<std::string, long>, std::size_t> run_index;
   std::vector<std::vector<PositionAccumulator>> accumulators;
@@ -299,6 +341,7 @@ TumbleData read_wide(const CsvTable& t) {
   std::array<units::ElectricalUnit, 4> out_unit{};
   std::optional<std::size_t> c_temp;
   std::vector<ReferenceColumn> refs;
+  std::vector<std::string> ignored;
   for (std::size_t i = 0; i < t.header.fields.size(); ++i) {
     const std::string& name = t.header.fields[i].text;
     if (i == c_unit || i == c_run) continue;
@@ -316,17 +359,14 @@ TumbleData read_wide(const CsvTable& t) {
     } else if (auto ref = parse_reference_column(name, i)) {
       refs.push_back(*ref);
     } else {
-      throw Error("unknown column '" + name +
-                      "': the wide form has unit, run, E0_<unit>, E90_<unit>, E180_<unit>, "
-                      "E270_<unit>, optionally temperature_C and reference columns such as "
-                      "K1_paper_mA_per_g",
-                  t.where(t.header, i));
+      ignored.push_back(name);
     }
   }
   for (std::size_t k = 0; k < 4; ++k) {
     if (!c_out[k]) {
       throw Error("missing column '" + std::string(prefixes[k]) +
-                      "<unit>': a four-point wide-form file needs E0, E90, E180 and E270",
+                      "<unit>': a four-point wide-form file needs E0, E90, E180 and E270" +
+                      seen_columns(ignored),
                   SourceLocation{t.file, t.header.line, 1, std::string(prefixes[k]) + "<unit>"});
     }
     if (out_unit[k].kind != out_unit[0].kind) {
@@ -344,6 +384,10 @@ TumbleData read_wide(const CsvTable& t) {
   data.form = TumbleForm::wide_form;
   data.output_kind = out_unit[0].kind;
   data.output_unit = std::string(out_unit[0].symbol);
+  note_ignored(data, ignored,
+               "the wide form reads unit, run, E0_<unit>, E90_<unit>, E180_<unit>, E270_<unit>, "
+               "temperature_C and reference columns such as K1_paper_mA_per_g");
+  note_mixed_units(data, t, c_out, out_unit);
   std::map<std::pair<std::string, long>, std::size_t> seen;
   for (const CsvRow& row : t.rows) {
     TumbleRun r;
@@ -380,27 +424,56 @@ TumbleData read_wide(const CsvTable& t) {
 
 }  // namespace
 
-TumbleData read_tumble_csv(std::istream& in, const std::string& file_name) {
-  const CsvTable t = read_csv(in, file_name);
+TumbleData read_tumble_csv(std::istream& in, const std::string& file_name,
+                           const CsvDialect& dialect) {
+  const CsvTable t = read_csv(in, file_name, dialect);
   reject_duplicate_columns(t);
-  if (t.column_index("angle_deg") >= 0) return read_long(t);
-  for (const auto& f : t.header.fields) {
-    if (f.text.starts_with("E0_")) return read_wide(t);
+  TumbleData data;
+  bool found = false;
+  if (t.column_index("angle_deg") >= 0) {
+    data = read_long(t);
+    found = true;
   }
-  throw Error(
-      "cannot tell the file's form from its header: expected long form "
-      "'unit,run,angle_deg,output_<unit>' or wide form "
-      "'unit,run,E0_<unit>,E90_<unit>,E180_<unit>,E270_<unit>' (see docs/formats.md)",
-      SourceLocation{t.file, t.header.line, 1, ""});
+  for (const auto& f : t.header.fields) {
+    if (!found && f.text.starts_with("E0_")) {
+      data = read_wide(t);
+      found = true;
+    }
+  }
+  if (!found) {
+    std::string header;
+    for (const auto& f : t.header.fields) header += (header.empty() ? "" : ", ") + f.text;
+    throw Error(
+        "cannot tell the file's form from its header: expected long form "
+        "'unit,run,angle_deg,output_<unit>' or wide form "
+        "'unit,run,E0_<unit>,E90_<unit>,E180_<unit>,E270_<unit>' (see docs/formats.md); read " +
+            std::to_string(t.header.fields.size()) + " column" +
+            (t.header.fields.size() == 1 ? "" : "s") + " separated by " +
+            delimiter_name(t.delimiter) + ": " + header +
+            (t.header.fields.size() == 1 ? " (give --delimiter if the file uses another)" : ""),
+        SourceLocation{t.file, t.header.line, 1, ""});
+  }
+  if (t.delimiter != ',') {
+    data.notes.insert(data.notes.begin(),
+                      "fields separated by " + delimiter_name(t.delimiter) +
+                          (t.decimal_comma ? ", numbers read with a decimal comma or point" : ""));
+  }
+  return data;
 }
 
 TumbleData read_tumble_csv_file(const std::string& path, const std::string& encoding) {
-  if (!encoding.empty()) {
-    std::istringstream in(text::to_utf8(file::read_text(path), encoding, path));
-    return read_tumble_csv(in, path);
+  CsvDialect d;
+  d.encoding = encoding;
+  return read_tumble_csv_file(path, d);
+}
+
+TumbleData read_tumble_csv_file(const std::string& path, const CsvDialect& dialect) {
+  if (!dialect.encoding.empty()) {
+    std::istringstream in(text::to_utf8(file::read_text(path), dialect.encoding, path));
+    return read_tumble_csv(in, path, dialect);
   }
   std::ifstream in = file::open_for_reading(path);
-  return read_tumble_csv(in, path);
+  return read_tumble_csv(in, path, dialect);
 }
 
 }  // namespace accelcal::io

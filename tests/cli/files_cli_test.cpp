@@ -14,6 +14,8 @@
 #include <fstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "accelcal/store/store.hpp"
 #include "postgresql_db.hpp"
 #include "run_command.hpp"
@@ -300,6 +302,64 @@ TEST(CliDb, PostgresqlPasswordFromEnvironmentOrFile) {
   EXPECT_EQ(refused.status, 2);
   EXPECT_THAT(refused.err, HasSubstr("password authentication failed"));
   EXPECT_THAT(refused.err, ::testing::Not(HasSubstr("WRONGpw42")));
+}
+
+// Files as spreadsheets on lab PCs save them, made from the project's own files by
+// tests/cli/excel/make_excel_files.py: Excel "CSV UTF-8" in a European locale (BOM, CRLF, ';',
+// decimal comma, a notes column with a quoted ';'), Excel "CSV" on a Chinese Windows (GBK, CRLF,
+// a 备注 column) and "Unicode Text" (UTF-16LE, tabs). Each fits to exactly the coefficients of
+// the plain file: the digits are the same, only how they are written differs.
+TEST(CliFiles, FilesAsSpreadsheetsWriteThem) {
+  for (const std::string& source :
+       std::vector<std::string>{kSn1042, "examples/yu-xiong-2018/table1.csv"}) {
+    SCOPED_TRACE(source);
+    const std::string dir = temp_path(fs::path(source).stem().string() + "-excel");
+    const auto made = run_program(
+        "python3", {source_path("tests/cli/excel/make_excel_files.py"), source_path(source), dir});
+    ASSERT_EQ(made.status, 0) << made.err;
+    auto fits_of = [](const std::vector<std::string>& args) {
+      const auto r = run_accelcal(args);
+      EXPECT_EQ(r.status, 0) << r.err;
+      return std::make_pair(nlohmann::json::parse(r.out)["fits"], r.err);
+    };
+    const auto plain = fits_of({"fit", source_path(source), "--resistance-ohm", "500", "--json"});
+    ASSERT_FALSE(plain.first.empty());
+    const std::vector<std::vector<std::string>> variants{
+        {dir + "/semicolon.csv"},
+        {dir + "/gbk.csv", "--encoding", "gbk"},
+        {dir + "/unicode.txt", "--encoding", "utf-16"},
+        {dir + "/semicolon.csv", "--delimiter", ";", "--decimal-comma"},
+    };
+    for (const auto& v : variants) {
+      SCOPED_TRACE(v[0]);
+      std::vector<std::string> args{"fit"};
+      args.insert(args.end(), v.begin(), v.end());
+      args.insert(args.end(), {"--resistance-ohm", "500", "--json"});
+      const auto [fits, notes] = fits_of(args);
+      ASSERT_EQ(fits.size(), plain.first.size());
+      for (std::size_t i = 0; i < fits.size(); ++i) {
+        for (const char* key : {"k1_mA_per_g", "k0_ug", "k2_ug_per_g2", "delta_o_urad"}) {
+          EXPECT_EQ(fits[i][key], plain.first[i][key]) << key;
+        }
+      }
+      if (v[0].ends_with("semicolon.csv")) {
+        EXPECT_THAT(notes, HasSubstr("note: " + v[0] + ": fields separated by ';'"));
+        EXPECT_THAT(notes, HasSubstr("ignored column 'Notes'"));
+      }
+      if (v[0].ends_with("gbk.csv")) {
+        EXPECT_THAT(notes, HasSubstr("ignored column '备注'"));
+      }
+    }
+    // Without the encoding the GBK file is refused at its first such byte, saying how to read it.
+    const auto gbk = run_accelcal({"fit", dir + "/gbk.csv", "--resistance-ohm", "500"});
+    EXPECT_EQ(gbk.status, 2);
+    EXPECT_THAT(gbk.err, HasSubstr("give --encoding gbk"));
+    // A decimal comma cannot be read where ',' separates the fields.
+    const auto bad = run_accelcal({"fit", dir + "/semicolon.csv", "--delimiter", ",",
+                                   "--decimal-comma", "--resistance-ohm", "500"});
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_THAT(bad.err, HasSubstr("a decimal comma cannot be read when ',' also separates"));
+  }
 }
 
 }  // namespace

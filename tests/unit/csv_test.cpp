@@ -43,9 +43,38 @@ TEST(Csv, QuotedFields) {
   EXPECT_EQ(t.rows[0].fields[1].text, "1");
 }
 
+// The separator is told from the header; with ';' or a tab a decimal comma is read, and a
+// decimal comma where ',' separates the fields is refused, saying why.
+TEST(Csv, SeparatorAndDecimalComma) {
+  const auto semi = parse("a;b\n1,5;-0,25\n");
+  EXPECT_EQ(semi.delimiter, ';');
+  EXPECT_DOUBLE_EQ(parse_number(semi, semi.rows[0], 0), 1.5);
+  EXPECT_DOUBLE_EQ(parse_number(semi, semi.rows[0], 1), -0.25);
+  const auto tab = parse("a\tb\n1.5\t2\n");
+  EXPECT_EQ(tab.delimiter, '\t');
+  EXPECT_DOUBLE_EQ(parse_number(tab, tab.rows[0], 0), 1.5);
+  const auto comma = parse("a,b\n\"1,5\",2\n");
+  EXPECT_EQ(comma.delimiter, ',');
+  EXPECT_NE(testing::error_message([&] {
+              parse_number(comma, comma.rows[0], 0);
+            }).find("has a decimal comma, which this file's separator does not allow"),
+            std::string::npos);
+  EXPECT_NE(testing::error_message([&] {
+              parse_number(semi, parse("a;b\n1.234,5;1\n").rows[0], 0);
+            }).find("digit grouping such as 1.234,5 is not read"),
+            std::string::npos);
+  CsvDialect wrong;
+  wrong.delimiter = ',';
+  wrong.decimal_comma = true;
+  EXPECT_THROW(wrong.validate(), Error);
+}
+
 TEST(Csv, ErrorsNameLineAndColumn) {
   EXPECT_EQ(error_of(""), "t.csv:1:1: file is empty: expected a header line naming the columns");
-  EXPECT_EQ(error_of("a,b\n1,2,3\n"), "t.csv:2: row has 3 fields, the header has 2");
+  // More fields than the header in a ',' file: often numbers written with a decimal comma.
+  EXPECT_EQ(error_of("a,b\n1,2,3\n"),
+            "t.csv:2: row has 3 fields, the header has 2 (fields separated by ',', as the header "
+            "is; numbers with a decimal comma need ';' between fields)");
   EXPECT_EQ(error_of("a,b\n\"1,2\n"),
             "t.csv:2:1: unterminated quoted field: a closing '\"' is missing on this line");
   EXPECT_EQ(error_of("a,,b\n"), "t.csv:1:3: empty column name in the header");

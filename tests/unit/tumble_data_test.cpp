@@ -70,6 +70,19 @@ TEST(TumbleData, CurrentOutputs) {
   EXPECT_DOUBLE_EQ(d.runs[0].positions[0].mean_output, 1.2e-3);
 }
 
+// Columns a form does not read are ignored and named in a note; outputs in different units are
+// each read in their own, and the odd one is named (one mislabelled column is the usual cause).
+TEST(TumbleData, NotesNameIgnoredColumnsAndMixedUnits) {
+  const auto d = parse("unit,run,angle_deg,output_V,remarks\nX,1,0,0.1,ok\n");
+  ASSERT_EQ(d.notes.size(), 1u);
+  EXPECT_NE(d.notes[0].find("ignored column 'remarks'"), std::string::npos);
+  const auto w = parse("unit,run,E0_mV,E90_mV,E180_V,E270_mV\nX,1,0.06,99.9,-0.0001,-99.9\n");
+  ASSERT_EQ(w.notes.size(), 1u);
+  EXPECT_NE(w.notes[0].find("column 'E180_V' is in V where the other outputs are in mV"),
+            std::string::npos);
+  EXPECT_DOUBLE_EQ(w.runs[0].positions[2].mean_output, -0.0001);
+}
+
 TEST(TumbleData, ErrorsNameTheCulprit) {
   EXPECT_EQ(error_of("unit,run,angle_deg\n"),
             "d.csv:1:1 (field 'output_<unit>'): missing column 'output_<unit>' (e.g. output_V, "
@@ -90,9 +103,11 @@ TEST(TumbleData, ErrorsNameTheCulprit) {
   EXPECT_EQ(error_of("unit,run,E0_mV,E90_mV,E180_mV,E270_mV\nX,1,0,1,2,3\nX,1,0,1,2,3\n"),
             "d.csv:3:3 (field 'run'): unit X run 1 appears twice (first on line 2): each run has "
             "one row in the wide form");
-  EXPECT_EQ(error_of("unit,run,angle_deg,output_V,extra\n"),
-            "d.csv:1:29 (field 'extra'): unknown column 'extra': the long form has unit, run, "
-            "angle_deg, output_<unit> and optionally temperature_C, direction and mounting");
+  // A column the form does not have is ignored with a note; when a needed one is missing the
+  // message names what the header had instead.
+  EXPECT_EQ(error_of("unit,run,angle_deg,ouput_V\n"),
+            "d.csv:1:1 (field 'output_<unit>'): missing column 'output_<unit>' (e.g. output_V, "
+            "output_mV, output_mA); the header has 'ouput_V', which is not a column of the form");
   EXPECT_TRUE(error_of("a,b\n1,2\n").starts_with("d.csv:1:1: cannot tell the file's form"));
   EXPECT_EQ(error_of("unit,run,angle_deg,output_V\n,1,0,1\n"),
             "d.csv:2:1 (field 'unit'): missing unit identifier");

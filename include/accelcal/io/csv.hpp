@@ -4,7 +4,9 @@
 // Accepted: a UTF-8 byte-order mark, LF or CRLF line ends, blank lines, lines whose first
 // character is '#' (comments), double-quoted fields with "" as an escaped quote (a quoted field
 // may not span lines). Whitespace around a field is trimmed. A line longer than 1 MiB is refused
-// (without reading it whole).
+// (without reading it whole). The separator is ',', ';' or a tab, told from the header (or
+// given); with ';' or a tab, numbers may have a decimal comma, as spreadsheets write them in
+// European and other locales.
 #pragma once
 
 #include <cstddef>
@@ -27,8 +29,26 @@ struct CsvRow {
   std::vector<CsvField> fields;
 };
 
+/// How a file is written, as a spreadsheet saves it.
+struct CsvDialect {
+  /// ',', ';' or '\t'; 0: told from the header line (the one of them it contains most; ','
+  /// when it has none).
+  char delimiter = 0;
+  /// Read numbers with a decimal comma (0,1234). By default that is accepted when the separator
+  /// is ';' or a tab, where a comma cannot separate fields; with ',' it cannot be asked for.
+  bool decimal_comma = false;
+  std::string encoding;  ///< an iconv name; empty: UTF-8, which is checked
+
+  void validate() const;
+};
+
+/// The separator's name for messages: "','", "';'" or "tab".
+std::string delimiter_name(char delimiter);
+
 struct CsvTable {
   std::string file;  ///< name used in messages
+  char delimiter = ',';
+  bool decimal_comma = false;  ///< numbers may be written with a decimal comma
   CsvRow header;
   std::vector<CsvRow> rows;
 
@@ -41,12 +61,14 @@ struct CsvTable {
 /// Reads a table: first non-blank, non-comment line is the header; every data row must have as
 /// many fields as the header. Throws accelcal::Error with the location on malformed input,
 /// including an empty file.
-CsvTable read_csv(std::istream& in, const std::string& file_name);
+CsvTable read_csv(std::istream& in, const std::string& file_name, const CsvDialect& dialect = {});
 /// `encoding`: the file's character encoding (an iconv name; empty: UTF-8, which is checked).
 CsvTable read_csv_file(const std::string& path, const std::string& encoding = "");
+CsvTable read_csv_file(const std::string& path, const CsvDialect& dialect);
 
-/// Parses a whole field as a finite decimal number; throws accelcal::Error naming the location
-/// and what was expected otherwise (empty, not a number, trailing characters, NaN, infinity).
+/// Parses a whole field as a finite decimal number (with a decimal comma where the table allows
+/// it); throws accelcal::Error naming the location and what was expected otherwise (empty, not a
+/// number, trailing characters, NaN, infinity, a decimal comma the table does not allow).
 double parse_number(const CsvTable& table, const CsvRow& row, std::size_t index);
 
 /// Parses a whole field as an integer in [lo, hi]; throws accelcal::Error otherwise.

@@ -10,6 +10,7 @@
 
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/units.hpp"
+#include "accelcal/io/csv.hpp"
 
 namespace accelcal::io {
 
@@ -52,12 +53,17 @@ struct TumbleData {
   units::OutputKind output_kind = units::OutputKind::voltage;
   std::string output_unit;      ///< symbol used in the file, e.g. mV
   std::vector<TumbleRun> runs;  ///< in order of first appearance
+  /// What the reader did that the user should know: columns it ignored (named), outputs in
+  /// different units (the odd column named), the separator and decimal comma it read.
+  std::vector<std::string> notes;
 };
 
 /// Reads either form (told apart by the header). Throws accelcal::Error naming file, line,
 /// column and field on any malformed input.
-TumbleData read_tumble_csv(std::istream& in, const std::string& file_name);
+TumbleData read_tumble_csv(std::istream& in, const std::string& file_name,
+                           const CsvDialect& dialect = {});
 /// `encoding`: the file's character encoding (an iconv name; empty: UTF-8, which is checked).
 TumbleData read_tumble_csv_file(const std::string& path, const std::string& encoding = "");
+TumbleData read_tumble_csv_file(const std::string& path, const CsvDialect& dialect);
 
 }  // namespace accelcal::io
