@@ -1,13 +1,7 @@
 #include "accelcal/io/tumble_data.hpp"
 
-#include "accelcal/core/file.hpp"
-
-#include <sstream>
-#include "accelcal/core/text.hpp"
-
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <utility>
 
@@ -424,9 +418,10 @@ TumbleData read_wide(const CsvTable& t) {
 
 }  // namespace
 
-TumbleData read_tumble_csv(std::istream& in, const std::string& file_name,
-                           const CsvDialect& dialect) {
-  const CsvTable t = read_csv(in, file_name, dialect);
+namespace {
+
+// The table as tumble data, in the form its header says.
+TumbleData tumble_from_table(const CsvTable& t) {
   reject_duplicate_columns(t);
   TumbleData data;
   bool found = false;
@@ -461,6 +456,13 @@ TumbleData read_tumble_csv(std::istream& in, const std::string& file_name,
   return data;
 }
 
+}  // namespace
+
+TumbleData read_tumble_csv(std::istream& in, const std::string& file_name,
+                           const CsvDialect& dialect) {
+  return tumble_from_table(read_csv(in, file_name, dialect));
+}
+
 TumbleData read_tumble_csv_file(const std::string& path, const std::string& encoding) {
   CsvDialect d;
   d.encoding = encoding;
@@ -468,12 +470,7 @@ TumbleData read_tumble_csv_file(const std::string& path, const std::string& enco
 }
 
 TumbleData read_tumble_csv_file(const std::string& path, const CsvDialect& dialect) {
-  if (!dialect.encoding.empty()) {
-    std::istringstream in(text::to_utf8(file::read_text(path), dialect.encoding, path));
-    return read_tumble_csv(in, path, dialect);
-  }
-  std::ifstream in = file::open_for_reading(path);
-  return read_tumble_csv(in, path, dialect);
+  return tumble_from_table(read_csv_file(path, dialect));
 }
 
 }  // namespace accelcal::io
