@@ -7,6 +7,7 @@
 
 #include "accelcal/analysis/allan.hpp"
 #include "commands.hpp"
+#include "quantity_option.hpp"
 #include "text_table.hpp"
 
 namespace accelcal::cli {
@@ -81,7 +82,9 @@ void add_allan_command(CLI::App& app, Action& action) {
       app.add_subcommand("allan", "Allan, modified Allan and total deviation of a static record");
   cmd->add_option("FILE", args->file, "CSV (a column) or raw little-endian float64 (.bin, .f64)")
       ->required();
-  cmd->add_option("--rate-hz", args->rate_hz, "Sampling rate, Hz")->required();
+  cmd->add_option("--rate-hz", args->rate_hz, "Sampling rate, Hz (or with a unit: 1 kHz)")
+      ->transform(in_unit("Hz", "--rate-hz"))
+      ->required();
   cmd->add_option("--column", args->column, "CSV column (default: the first)");
   cmd->add_option("--kind", args->kind, "oadev (default), mdev or totdev")
       ->check(CLI::IsMember({"oadev", "mdev", "totdev"}));

@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "data_file_options.hpp"
 #include "fit_output.hpp"
+#include "quantity_option.hpp"
 
 namespace accelcal::cli {
 
@@ -174,9 +175,13 @@ void add_fit_command(CLI::App& app, Action& action) {
                   "Instrument catalogue for the plan (default: $ACCELCAL_CATALOGUE, else the "
                   "project's catalogue/)");
   auto* r = cmd->add_option("--resistance-ohm", args->resistance_ohm,
-                            "Sampling resistor R in ohm; required when the outputs are voltages");
+                            "Sampling resistor R in ohm (500, or with a unit: 500Ω, 0.5 kOhm); "
+                            "required when the outputs are voltages")
+                ->transform(in_unit("ohm", "--resistance-ohm"));
   auto* t0 = cmd->add_option("--level-angle-rad", args->level_angle_rad,
-                             "Base level angle theta0 in rad (default 0)");
+                             "Base level angle theta0 in rad, or with a unit such as urad or "
+                             "arcsec (default 0)")
+                 ->transform(in_unit("rad", "--level-angle-rad"));
   auto* g = cmd->add_option("--gravity-g", args->gravity_g,
                             "Local gravity in units of g_n = 9.80665 m/s^2 (default 1)");
   auto* lat = cmd->add_option("--latitude-deg", args->latitude_deg,
@@ -190,7 +195,8 @@ void add_fit_command(CLI::App& app, Action& action) {
                       "oa: output axis along the head axis (default); pa: pendulous axis")
           ->check(CLI::IsMember({"oa", "pa"}));
   cmd->add_option("--angle-tolerance-deg", args->angle_tolerance_deg,
-                  "How far a recorded angle may be from 0/90/180/270 deg (default 0.001)");
+                  "How far a recorded angle may be from 0/90/180/270 deg (default 0.001)")
+      ->transform(in_unit("deg", "--angle-tolerance-deg"));
   cmd->add_option("--method", args->method,
                   "auto (default): N-position least squares for runs of 8 or more positions or "
                   "in both mountings, else the four-point closed form; or four-point, n-position")

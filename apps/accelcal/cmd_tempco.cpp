@@ -11,6 +11,7 @@
 #include "accelcal/analysis/tempco.hpp"
 #include "commands.hpp"
 #include "data_file_options.hpp"
+#include "quantity_option.hpp"
 #include "text_table.hpp"
 
 namespace accelcal::cli {
@@ -81,10 +82,14 @@ void add_tempco_command(CLI::App& app, Action& action) {
       "tempco", "Scale-factor and bias temperature coefficients, and thermal hysteresis");
   cmd->add_option("FILE", args->file, "Tumble data with a temperature_C column (docs/formats.md)")
       ->required();
-  cmd->add_option("--resistance-ohm", args->resistance_ohm, "Sampling resistor R in ohm");
+  cmd->add_option("--resistance-ohm", args->resistance_ohm,
+                  "Sampling resistor R in ohm (500, or with a unit: 500Ω, 0.5 kOhm)")
+      ->transform(in_unit("ohm", "--resistance-ohm"));
   cmd->add_option("--degree", args->degree, "Degree in T of the curves (default 1)")
       ->check(CLI::Range(1, 4));
-  cmd->add_option("--reference-C", args->reference_C, "Reference temperature, degC (default 25)");
+  cmd->add_option("--reference-C", args->reference_C,
+                  "Reference temperature, degC, or with a unit (298.15 K) (default 25)")
+      ->transform(in_unit("degC", "--reference-C"));
   cmd->add_flag("--json", args->json, "Write JSON instead of tables");
   add_data_file_options(cmd, args->file_options);
   cmd->footer(

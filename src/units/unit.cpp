@@ -122,6 +122,18 @@ double Unit::factor_to(const Unit& other) const {
   return factor;
 }
 
+double Unit::convert(double value, const Unit& other) const {
+  const std::lock_guard lock(library_mutex());
+  cv_converter* cv = ut_get_converter(handle_->unit, other.handle_->unit);
+  if (cv == nullptr) {
+    throw Error("cannot convert " + describe(*this) + " to " + describe(other) +
+                ": they measure different quantities");
+  }
+  const double out = cv_convert_double(cv, value);
+  cv_free(cv);
+  return out;
+}
+
 bool Unit::is_linear() const {
   // Against the same unit times a metre divided by a metre, in which UDUNITS-2 keeps the scale
   // alone: a logarithmic unit cannot be multiplied, a time stamp (s since 2000) does not convert

@@ -82,6 +82,31 @@ TEST(CliFit, JsonK1IsDifferenceOverTwoR) {
   EXPECT_EQ(checked, 2);
 }
 
+// A value typed with its unit (issue 17: `--resistance-ohm 500Ω` was "Could not convert"): the
+// unit is read by UDUNITS-2 and the value converted to the option's; another quantity's unit or
+// an unknown one is refused naming the option's unit.
+TEST(CliFit, OptionValuesWithTheirUnits) {
+  const std::string table = source_path("examples/yu-xiong-2018/table1.csv");
+  for (const char* r : {"500", "500Ω", "500 ohm", "0.5 kOhm", "500000 mohm"}) {
+    SCOPED_TRACE(r);
+    const auto res = run_accelcal({"fit", table, "--resistance-ohm", r, "--json"});
+    ASSERT_EQ(res.status, 0) << res.err;
+    EXPECT_DOUBLE_EQ(nlohmann::json::parse(res.out)["input"]["resistance_ohm"].get<double>(),
+                     500.0);
+  }
+  const auto angle = run_accelcal(
+      {"fit", table, "--resistance-ohm", "500", "--level-angle-rad", "20 urad", "--json"});
+  ASSERT_EQ(angle.status, 0) << angle.err;
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(angle.out)["input"]["level_angle_rad"].get<double>(),
+                   2e-5);
+  const auto mv = run_accelcal({"fit", table, "--resistance-ohm", "500 mV"});
+  EXPECT_EQ(mv.status, 2);
+  EXPECT_THAT(mv.err, HasSubstr("'500 mV' is in mV, which does not measure what ohm does"));
+  const auto typo = run_accelcal({"fit", table, "--resistance-ohm", "500 Ohmz"});
+  EXPECT_EQ(typo.status, 2);
+  EXPECT_THAT(typo.err, HasSubstr("'Ohmz' in '500 Ohmz' is not a unit: give the number in ohm"));
+}
+
 TEST(CliFit, JsonShowsReferenceDifference) {
   const auto r = run_accelcal({"fit", kTable1, "--resistance-ohm", "500", "--json"});
   ASSERT_EQ(r.status, 0);

@@ -38,6 +38,9 @@ class Unit {
   /// offset (degC) converts by its scale alone: 1 degC of difference is 1 K. Throws
   /// accelcal::Error when the units are not commensurable.
   double factor_to(const Unit& other) const;
+  /// `value` in this unit expressed in `other`, offsets included (20 degC is 293.15 K): for
+  /// absolute values such as a temperature set point. Throws as factor_to.
+  double convert(double value, const Unit& other) const;
   bool dimensionless() const;
   /// A unit whose zero is not the quantity's zero (degC, degF).
   bool has_offset() const;
