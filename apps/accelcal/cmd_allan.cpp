@@ -39,6 +39,9 @@ const char* noise_name(int alpha) {
 
 int run_allan(const AllanArgs& a) {
   const analysis::AllanAnalysis result = analysis::analyse_allan(a);
+  for (const auto& note : result.notes) {
+    std::cerr << "accelcal allan: note: " << a.file << ": " << note << '\n';
+  }
   const auto& points = result.points;
   const auto& terms = result.terms;
   if (a.json) {
@@ -99,8 +102,9 @@ void add_allan_command(CLI::App& app, Action& action) {
   cmd->add_flag("--json", args->json, "Write JSON instead of tables");
   cmd->footer(
       "Example:\n"
-      "  accelcal allan static.csv --rate-hz 10 --column output_V\n"
-      "  accelcal allan record.f64 --rate-hz 100 --kind totdev --taus decade --json");
+      "  accelcal allan examples/allan/static-100hz.csv --rate-hz 100\n"
+      "  accelcal allan examples/allan/static-100hz.f64 --rate-hz 100 --kind totdev --taus decade "
+      "--json");
   cmd->callback([args, &action] { action = [args] { return run_allan(*args); }; });
 }
 

@@ -123,7 +123,7 @@ void add_budget_command(CLI::App& app, Action& action) {
       "  accelcal budget examples/yu-xiong-2018/plan.toml\n"
       "  accelcal budget examples/yu-xiong-2018/plan.toml --data examples/yu-xiong-2018/table1.csv "
       "--mc 200000 --json\n"
-      "  accelcal budget --db lab.db --run 3 --json   # under the plan stored with the run");
+      "  accelcal budget --db lab.db --run 1 --json   # under the plan stored with the run");
   cmd->callback([args, &action] { action = [args] { return run_budget(*args); }; });
 }
 

@@ -71,7 +71,8 @@ void add_curvefit_command(CLI::App& app, Action& action) {
   cmd->footer(
       "Example:\n"
       "  accelcal curvefit tests/reference/data/nist-strd/pontius.csv --x x --y y --degree 2\n"
-      "  accelcal curvefit calibration.csv --x input_g --y output_V --degree 3 --json");
+      "  accelcal curvefit tests/reference/data/nist-strd/wampler1.csv --x x --y y --degree 5 "
+      "--json");
   cmd->callback([args, &action] { action = [args] { return run_curvefit(*args); }; });
 }
 

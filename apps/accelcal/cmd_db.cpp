@@ -198,14 +198,14 @@ void add_db_command(CLI::App& app, Action& action) {
   add_db(show);
   add_run(show, db_show);
   show->add_flag("--json", args->json, "JSON instead of text");
-  show->footer("Example:\n  accelcal db show --run 3 --db lab.db --json");
+  show->footer("Example:\n  accelcal db show --run 1 --db lab.db --json");
   CLI::App* exp = cmd->add_subcommand("export", "A run's readings as long-form CSV");
   add_db(exp);
   add_run(exp, db_export);
   exp->add_option("--out", args->out,
                   "File to write (default: standard output); a new file, never the database");
   exp->add_flag("--force", args->force, "Replace an existing file");
-  exp->footer("Example:\n  accelcal db export --run 3 --db lab.db --out run3.csv");
+  exp->footer("Example:\n  accelcal db export --run 1 --db lab.db --out run1.csv");
   CLI::App* imp = cmd->add_subcommand("import", "Long-form CSV readings as new runs");
   add_db(imp);
   imp->add_option("FILE", args->file, "Long-form tumble CSV with voltage outputs")->required();

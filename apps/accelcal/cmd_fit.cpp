@@ -210,10 +210,11 @@ void add_fit_command(CLI::App& app, Action& action) {
   cmd->footer(
       "Example:\n"
       "  accelcal fit examples/yu-xiong-2018/table1.csv --resistance-ohm 500\n"
-      "  accelcal fit readings.csv --resistance-ohm 500 --level-angle-rad 2e-5 --json\n"
+      "  accelcal fit examples/long-form/sn1042.csv --resistance-ohm 500Ω --level-angle-rad 2.1e-5 "
+      "--json\n"
       "  accelcal fit examples/long-form/sn5005-both-mountings.csv --resistance-ohm 500\n"
       "  accelcal fit examples/yu-xiong-2018/table1.csv --plan examples/yu-xiong-2018/plan.toml\n"
-      "  accelcal fit --db lab.db --run 3          # under the plan stored with the run");
+      "  accelcal fit --db lab.db --run 1          # under the plan stored with the run");
   cmd->callback([args, &action, plan, file, r, t0, g, lat, mounting] {
     if (args->file.empty() && args->db.empty()) {
       throw CLI::ValidationError("FILE", "give a tumble data file, or --db DB --run ID");

@@ -143,8 +143,8 @@ void add_report_command(CLI::App& app, Action& action) {
       "Examples:\n"
       "  accelcal report --data examples/yu-xiong-2018/table1.csv --plan "
       "examples/yu-xiong-2018/plan.toml --html seed-report.html\n"
-      "  accelcal report --run 3 --db runs.db --html run-3.html\n"
-      "  accelcal report --run 3 --db postgresql://lab@dbhost/accelcal --html run-3.html --json");
+      "  accelcal report --run 1 --db lab.db --html run-1.html\n"
+      "  accelcal report --run 1 --db postgresql://lab@dbhost/accelcal --html run-1.html --json");
   cmd->callback([args, &action, db, data] {
     if (!args->run && data->count() == 0)
       throw CLI::ValidationError("report", "give --run N --db DB, or --data FILE --plan PLAN");

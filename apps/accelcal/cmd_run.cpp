@@ -188,7 +188,7 @@ void add_run_command(CLI::App& app, Action& action) {
       "Example:\n"
       "  accelcal run examples/station/campaign-001.toml --station "
       "examples/station/simulated-001.toml --db lab.db\n"
-      "  accelcal run --resume 3 --db lab.db");
+      "  accelcal run --resume 1 --db lab.db");
   cmd->callback([args, &action] {
     if (args->plan.empty() == !args->resume) {
       throw CLI::ValidationError("run", "give either PLAN (a new run) or --resume RUN_ID");

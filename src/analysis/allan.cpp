@@ -8,7 +8,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <bit>
+#include <cctype>
 #include <cmath>
 #include <memory>
 #include <span>
@@ -66,16 +68,83 @@ class MappedRecord {
   std::size_t bytes_ = 0;
 };
 
-std::vector<double> read_csv_column(const std::string& path, const std::string& column) {
+// A logger's time column, by its name: its step in seconds per unit of the column, or nothing.
+std::optional<double> time_column_scale(std::string name) {
+  for (auto& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (name == "t" || name == "time" || name == "time_s" || name == "timestamp" || name == "t_s") {
+    return 1.0;
+  }
+  if (name == "time_ms" || name == "t_ms") return 1e-3;
+  return std::nullopt;
+}
+
+// The time column's steps must be those of the given rate (to 1 %), and strictly positive.
+void check_time_column(const io::CsvTable& t, std::size_t c, double scale, double rate_hz) {
+  const std::string& name = t.header.fields[c].text;
+  std::vector<double> steps;
+  for (std::size_t r = 1; r < t.rows.size(); ++r) {
+    const double step =
+        (io::parse_number(t, t.rows[r], c) - io::parse_number(t, t.rows[r - 1], c)) * scale;
+    if (!(step > 0.0)) {
+      throw Error("the time column '" + name + "' does not increase here (step " +
+                      format_number(step) + " s): a record's samples are in time order",
+                  t.where(t.rows[r], c));
+    }
+    steps.push_back(step);
+  }
+  if (steps.empty() || !(rate_hz > 0.0)) return;
+  std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2), steps.end());
+  const double median = steps[steps.size() / 2];
+  if (std::abs(median * rate_hz - 1.0) > 0.01) {
+    throw Error("--rate-hz " + format_number(rate_hz) + " does not match the time column '" + name +
+                    "', whose median step is " + fmt::format("{:.6g}", median) + " s (" +
+                    fmt::format("{:.6g}", 1.0 / median) +
+                    " Hz): give the rate the record was taken at",
+                SourceLocation{t.file, t.header.line, t.header.fields[c].column, name});
+  }
+}
+
+struct CsvRecord {
+  std::vector<double> samples;
+  std::string column;
+  std::vector<std::string> notes;
+};
+
+// The samples of a CSV record: `column`, or the first column that is not time (a logger's
+// first column usually is: it is then used to check the rate, and a note says so).
+CsvRecord read_csv_column(const std::string& path, const std::string& column, double rate_hz) {
   const io::CsvTable t = io::read_csv_file(path);
+  CsvRecord out;
   int c = column.empty() ? 0 : t.column_index(column);
   if (c < 0) {
-    throw Error("no column '" + column + "'", SourceLocation{path, t.header.line, 1, column});
+    std::string have;
+    for (const auto& f : t.header.fields) have += (have.empty() ? "" : ", ") + f.text;
+    throw Error("no column '" + column + "': the header has " + have,
+                SourceLocation{path, t.header.line, 1, column});
   }
-  std::vector<double> y;
-  y.reserve(t.rows.size());
-  for (const auto& row : t.rows) y.push_back(io::parse_number(t, row, static_cast<std::size_t>(c)));
-  return y;
+  for (std::size_t i = 0; i < t.header.fields.size(); ++i) {
+    const auto scale = time_column_scale(t.header.fields[i].text);
+    if (!scale) continue;
+    check_time_column(t, i, *scale, rate_hz);
+    if (column.empty() && static_cast<int>(i) == c) {
+      if (t.header.fields.size() < 2) {
+        throw Error("the only column, '" + t.header.fields[i].text +
+                        "', is time: the record needs a column of samples",
+                    SourceLocation{path, t.header.line, 1, t.header.fields[i].text});
+      }
+      c = i == 0 ? 1 : 0;
+      out.notes.push_back(
+          "column '" + t.header.fields[i].text + "' is time (it matches --rate-hz " +
+          format_number(rate_hz) + "); the samples are column '" +
+          t.header.fields[static_cast<std::size_t>(c)].text + "' (--column chooses another)");
+    }
+  }
+  out.column = t.header.fields[static_cast<std::size_t>(c)].text;
+  out.samples.reserve(t.rows.size());
+  for (const auto& row : t.rows) {
+    out.samples.push_back(io::parse_number(t, row, static_cast<std::size_t>(c)));
+  }
+  return out;
 }
 
 std::vector<std::size_t> factors(const AllanRequest& a, std::size_t n, stats::AllanKind kind) {
@@ -107,13 +176,14 @@ AllanAnalysis analyse_allan(const AllanRequest& a) {
       a.format == "binary" ||
       (a.format == "auto" && (a.file.ends_with(".bin") || a.file.ends_with(".f64")));
   std::unique_ptr<MappedRecord> mapped;
-  std::vector<double> from_csv;
+  CsvRecord from_csv;
   if (binary) {
     mapped = std::make_unique<MappedRecord>(a.file);
   } else {
-    from_csv = read_csv_column(a.file, a.column);
+    from_csv = read_csv_column(a.file, a.column, a.rate_hz);
   }
-  const std::span<const double> y = mapped ? mapped->samples() : std::span<const double>(from_csv);
+  const std::span<const double> y =
+      mapped ? mapped->samples() : std::span<const double>(from_csv.samples);
   const auto kind = a.kind == "mdev"     ? stats::AllanKind::mdev
                     : a.kind == "totdev" ? stats::AllanKind::totdev
                                          : stats::AllanKind::oadev;
@@ -141,7 +211,8 @@ AllanAnalysis analyse_allan(const AllanRequest& a) {
                 y, a.rate_hz, stats::AllanKind::oadev,
                 stats::allan_factors("octave", y.size(), stats::AllanKind::oadev), options);
   const auto terms = stats::noise_terms(adev);
-  return AllanAnalysis{y.size(), std::move(points), std::move(terms)};
+  return AllanAnalysis{y.size(), std::move(points), std::move(terms), from_csv.column,
+                       std::move(from_csv.notes)};
 }
 
 Json allan_json(const AllanRequest& a, const AllanAnalysis& analysis) {
@@ -167,8 +238,14 @@ Json allan_json(const AllanRequest& a, const AllanAnalysis& analysis) {
                       {"tau_s", t.tau_s},
                       {"slope", t.slope}});
   }
-  return Json{{"file", a.file}, {"samples", analysis.samples}, {"rate_hz", a.rate_hz},
-              {"kind", a.kind}, {"points", std::move(pts)},    {"noise_terms", std::move(nt)}};
+  return Json{{"file", a.file},
+              {"column", analysis.column.empty() ? Json(nullptr) : Json(analysis.column)},
+              {"notes", analysis.notes},
+              {"samples", analysis.samples},
+              {"rate_hz", a.rate_hz},
+              {"kind", a.kind},
+              {"points", std::move(pts)},
+              {"noise_terms", std::move(nt)}};
 }
 
 }  // namespace accelcal::analysis

@@ -183,6 +183,32 @@ TEST(CliAllan, BinaryRecordOfWhiteNoise) {
             0);
 }
 
+// A logger's CSV starts with time (issue 17: the first column was taken, the Allan deviation of
+// the clock). A column named t, time, time_s, timestamp (or time_ms) is time: it checks
+// --rate-hz, and the samples are the first other column, which a note names.
+TEST(CliAllan, TimeColumnChecksTheRateAndIsNotTheRecord) {
+  const std::string csv = source_path("examples/allan/static-100hz.csv");
+  const auto r = run_accelcal({"allan", csv, "--rate-hz", "100", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("note: " + csv + ": column 'time_s' is time"));
+  EXPECT_THAT(r.err, HasSubstr("the samples are column 'output_V'"));
+  const auto chosen =
+      run_accelcal({"allan", csv, "--rate-hz", "100", "--column", "output_V", "--json"});
+  ASSERT_EQ(chosen.status, 0) << chosen.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["column"], "output_V");
+  EXPECT_EQ(j["points"], nlohmann::json::parse(chosen.out)["points"]);
+  // The same samples as the raw record of examples/allan (both written by make_record.py).
+  const auto raw = run_accelcal(
+      {"allan", source_path("examples/allan/static-100hz.f64"), "--rate-hz", "100", "--json"});
+  ASSERT_EQ(raw.status, 0) << raw.err;
+  EXPECT_EQ(j["points"], nlohmann::json::parse(raw.out)["points"]);
+  const auto wrong = run_accelcal({"allan", csv, "--rate-hz", "50"});
+  EXPECT_EQ(wrong.status, 2);
+  EXPECT_THAT(wrong.err, HasSubstr("--rate-hz 50 does not match the time column 'time_s', whose "
+                                   "median step is 0.01 s (100 Hz)"));
+}
+
 TEST(CliAllan, BadInput) {
   const std::string csv = temp_path("short.csv");
   std::ofstream(csv) << "a_g\n1\n2\n3\n4\n5\n6\n";

@@ -14,7 +14,7 @@ namespace accelcal::analysis {
 struct AllanRequest {
   std::string file;
   double rate_hz = 0.0;
-  std::string column;  ///< CSV column; empty: the first
+  std::string column;  ///< CSV column; empty: the first that is not time (t, time, time_s, ...)
   std::string kind = "oadev";
   std::string taus = "octave";
   std::string format = "auto";
@@ -25,6 +25,8 @@ struct AllanAnalysis {
   std::size_t samples = 0;
   std::vector<stats::AllanPoint> points;
   std::vector<stats::NoiseTerm> terms;  ///< from the overlapping ADEV
+  std::string column;                   ///< the CSV column read; empty for a raw record
+  std::vector<std::string> notes;       ///< e.g. the time column found and what was read instead
 };
 
 /// Throws accelcal::Error naming the file for a record that cannot be read or analysed.
