@@ -88,7 +88,9 @@ void add_allan_command(CLI::App& app, Action& action) {
   cmd->add_option("--rate-hz", args->rate_hz, "Sampling rate, Hz (or with a unit: 1 kHz)")
       ->transform(in_unit("Hz", "--rate-hz"))
       ->required();
-  cmd->add_option("--column", args->column, "CSV column (default: the first)");
+  cmd->add_option("--column", args->column,
+                  "CSV column (default: the first that is not time: t, time, time_s, ...)");
+  cmd->add_option("--unit", args->unit, "The record's unit, for the noise terms (e.g. V)");
   cmd->add_option("--kind", args->kind, "oadev (default), mdev or totdev")
       ->check(CLI::IsMember({"oadev", "mdev", "totdev"}));
   cmd->add_option("--taus", args->taus, "octave (default), decade, all, or a list of tau in s");

@@ -83,6 +83,7 @@ int run_report(const ReportArgs& a) {
     r.file = a.allan;
     r.rate_hz = a.allan_rate_hz;
     r.column = a.allan_column;
+    if (a.allan_unit != "record unit") r.unit = a.allan_unit;
     parts.allan = analysis::allan_json(r, analysis::analyse_allan(r));
     parts.allan["record_unit"] = a.allan_unit;
   }

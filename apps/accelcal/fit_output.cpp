@@ -44,10 +44,16 @@ void print_fit_table(std::ostream& out, const FitReport& report, model::Mounting
   std::vector<std::string> ref_columns;
   for (const auto& f : report.fits) {
     for (const auto& ref : f.references) {
-      if (!reference_quantity_index(ref, mounting)) continue;
+      const auto q = reference_quantity_index(ref, mounting);
+      if (!q) continue;
       if (std::find(ref_columns.begin(), ref_columns.end(), ref.column) == ref_columns.end()) {
         ref_columns.push_back(ref.column);
-        t.column("− " + ref.column);
+        // "K1 − paper (mA/g)": the difference from the file's reference column, in the
+        // quantity's unit (the column's own name, K1_paper_mA_per_g, was the heading before).
+        const std::string label = analysis::key_label(quantities[*q].key);
+        const auto unit_at = label.find(" (");
+        t.column(label.substr(0, unit_at) + " − " + ref.label +
+                 (unit_at == std::string::npos ? "" : label.substr(unit_at)));
       }
     }
   }

@@ -1,9 +1,56 @@
+#include <algorithm>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "accelcal/core/error.hpp"
 #include "commands.hpp"
 #include "huge_page_heap.hpp"
+
+namespace {
+
+// Levenshtein distance, for the command a mistyped one is closest to.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1] ? 1 : 0)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// "accelcal fitt": no such command. The nearest one (within two edits) is suggested, and the
+// list of commands given; nothing when the first word is an option or a command.
+bool unknown_command(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return false;
+  const std::string word = argv[1];
+  std::string best;
+  std::size_t best_distance = 3;
+  std::string names;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    const std::string& name = sub->get_name();
+    if (name == word) return false;
+    names += (names.empty() ? "" : ", ") + name;
+    const std::size_t d = edit_distance(word, name);
+    if (d < best_distance) {
+      best_distance = d;
+      best = name;
+    }
+  }
+  std::cerr << "accelcal: error: '" << word << "' is not a command"
+            << (best.empty() ? "" : ": did you mean '" + best + "'?") << "\n  commands: " << names
+            << "\n  (accelcal COMMAND --help shows a command's options and an example)\n";
+  return true;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   accelcal::cli::use_huge_page_heap(argv);
@@ -27,6 +74,7 @@ int main(int argc, char** argv) {
   accelcal::cli::add_db_command(app, action);
   accelcal::cli::add_report_command(app, action);
 
+  if (unknown_command(app, argc, argv)) return 2;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

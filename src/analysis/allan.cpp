@@ -210,7 +210,7 @@ AllanAnalysis analyse_allan(const AllanRequest& a) {
           : stats::allan_deviation(
                 y, a.rate_hz, stats::AllanKind::oadev,
                 stats::allan_factors("octave", y.size(), stats::AllanKind::oadev), options);
-  const auto terms = stats::noise_terms(adev);
+  const auto terms = stats::noise_terms(adev, a.unit);
   return AllanAnalysis{y.size(), std::move(points), std::move(terms), from_csv.column,
                        std::move(from_csv.notes)};
 }

@@ -330,7 +330,8 @@ std::vector<AllanPoint> allan_deviation(std::span<const double> y, double rate_h
   return out;
 }
 
-std::vector<NoiseTerm> noise_terms(const std::vector<AllanPoint>& all) {
+std::vector<NoiseTerm> noise_terms(const std::vector<AllanPoint>& all,
+                                   const std::string& record_unit) {
   // Only points known to about +-20 % (EDF >= 10) are read: at the longest tau a single noisy
   // point would otherwise pass for a minimum or a slope.
   std::vector<AllanPoint> a;
@@ -392,8 +393,9 @@ std::vector<NoiseTerm> noise_terms(const std::vector<AllanPoint>& all) {
     if (arw.at) k2 = std::max(0.0, 3.0 * (var(arw) - n2 / tau(arw) - c2 * b2) / tau(arw));
   }
   std::vector<NoiseTerm> terms;
+  const std::string u_rec = record_unit.empty() ? "(record unit)" : record_unit;
   auto add = [&](const Reading& r, const char* name, double value2, double dvalue2_dvar,
-                 const char* unit) {
+                 const std::string& unit) {
     if (!r.at || !(value2 > 0.0)) return;  // nothing left once the other terms are taken out
     const AllanPoint& p = a[*r.at];
     const double value = std::sqrt(value2);
@@ -401,9 +403,9 @@ std::vector<NoiseTerm> noise_terms(const std::vector<AllanPoint>& all) {
     const double u = u_of(p) * dvalue2_dvar * p.deviation / value;
     terms.push_back({name, value, u, unit, p.tau_s, slope(*r.at)});
   };
-  if (vrw.at) add(vrw, "velocity_random_walk", n2, tau(vrw), "(record unit) / sqrt(Hz)");
-  if (bi.at) add(bi, "bias_instability", b2, 1.0 / c2, "(record unit)");
-  if (arw.at) add(arw, "acceleration_random_walk", k2, 3.0 / tau(arw), "(record unit) sqrt(Hz)");
+  if (vrw.at) add(vrw, "velocity_random_walk", n2, tau(vrw), u_rec + " / sqrt(Hz)");
+  if (bi.at) add(bi, "bias_instability", b2, 1.0 / c2, u_rec);
+  if (arw.at) add(arw, "acceleration_random_walk", k2, 3.0 / tau(arw), u_rec + " sqrt(Hz)");
   return terms;
 }
 

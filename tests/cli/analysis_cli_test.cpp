@@ -209,6 +209,19 @@ TEST(CliAllan, TimeColumnChecksTheRateAndIsNotTheRecord) {
                                    "median step is 0.01 s (100 Hz)"));
 }
 
+// The noise terms carry the record's unit when it is given (issue 17: "(record unit)" was shown
+// even with the report's --allan-unit V).
+TEST(CliAllan, NoiseTermsInTheRecordsUnit) {
+  const std::string csv = source_path("examples/allan/static-100hz.csv");
+  const auto j = nlohmann::json::parse(
+      run_accelcal({"allan", csv, "--rate-hz", "100", "--unit", "V", "--json"}).out);
+  ASSERT_FALSE(j["noise_terms"].empty());
+  EXPECT_EQ(j["noise_terms"][0]["unit"], "V / sqrt(Hz)");
+  const auto plain =
+      nlohmann::json::parse(run_accelcal({"allan", csv, "--rate-hz", "100", "--json"}).out);
+  EXPECT_EQ(plain["noise_terms"][0]["unit"], "(record unit) / sqrt(Hz)");
+}
+
 TEST(CliAllan, BadInput) {
   const std::string csv = temp_path("short.csv");
   std::ofstream(csv) << "a_g\n1\n2\n3\n4\n5\n6\n";

@@ -107,6 +107,27 @@ TEST(CliFit, OptionValuesWithTheirUnits) {
   EXPECT_THAT(typo.err, HasSubstr("'Ohmz' in '500 Ohmz' is not a unit: give the number in ohm"));
 }
 
+// A mistyped command names the nearest one (issue 17: `accelcal fitt` said "A subcommand is
+// required"), and every command.
+TEST(Cli, MistypedCommandSuggestsTheNearest) {
+  const auto r = run_accelcal({"fitt", "x.csv"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr("accelcal: error: 'fitt' is not a command: did you mean 'fit'?"));
+  EXPECT_THAT(r.err, HasSubstr("commands: fit, uncertainty, budget"));
+  const auto far = run_accelcal({"calibrate"});
+  EXPECT_EQ(far.status, 2);
+  EXPECT_THAT(far.err, HasSubstr("'calibrate' is not a command\n"));
+}
+
+// The reference column's difference is headed by its quantity and label, in the quantity's
+// unit: "K1 − paper (mA/g)", not "− K1_paper_mA_per_g".
+TEST(CliFit, ReferenceDifferenceHeading) {
+  const auto r = run_accelcal(
+      {"fit", source_path("examples/yu-xiong-2018/table1.csv"), "--resistance-ohm", "500"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("δo (µrad)  K1 − paper (mA/g)"));
+}
+
 TEST(CliFit, JsonShowsReferenceDifference) {
   const auto r = run_accelcal({"fit", kTable1, "--resistance-ohm", "500", "--json"});
   ASSERT_EQ(r.status, 0);

@@ -19,6 +19,7 @@ struct AllanRequest {
   std::string taus = "octave";
   std::string format = "auto";
   std::optional<int> noise_alpha;
+  std::string unit;  ///< the record's unit, for the noise terms (empty: "(record unit)")
 };
 
 struct AllanAnalysis {

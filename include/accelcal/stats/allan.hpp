@@ -61,6 +61,9 @@ struct NoiseTerm {
 
 /// Reads the noise terms from an ADEV curve: each only where the curve shows its slope, and
 /// only from points of at least 10 equivalent degrees of freedom.
-std::vector<NoiseTerm> noise_terms(const std::vector<AllanPoint>& adev);
+/// `record_unit`: the record's unit for the terms' unit notes ("V" gives "V / sqrt(Hz)");
+/// empty: "(record unit)".
+std::vector<NoiseTerm> noise_terms(const std::vector<AllanPoint>& adev,
+                                   const std::string& record_unit = "");
 
 }  // namespace accelcal::stats
