@@ -9,16 +9,6 @@
 
 namespace accelcal::cli {
 
-namespace {
-
-// A p-value below what double precision resolves in the tail computation is stated as a bound
-// (2.74e-306 was printed where p < 1e-300 is meant).
-std::string p_text(double p) {
-  return p < 1e-300 ? std::string("< 1e-300") : fmt::format("{:.3g}", p);
-}
-
-}  // namespace
-
 using analysis::BudgetReport;
 
 namespace {
@@ -44,7 +34,7 @@ void print_spread_table(std::ostream& out, const BudgetReport& report) {
     t.row({s.unit, set_point_text(s.temperature_C), s.coefficient + " (" + s.coefficient_unit + ")",
            std::to_string(s.test.n), fmt::format("{:.3g}", s.test.observed_s),
            fmt::format("{:.3g}", s.test.predicted_sd), fmt::format("{:.3g}", s.test.statistic),
-           p_text(s.test.p_value), analysis::verdict_text(s.test.verdict)});
+           rounding::p_value(s.test.p_value), analysis::verdict_text(s.test.verdict)});
   }
   t.print(out);
 }

@@ -100,4 +100,10 @@ std::string significant(double v, int digits) {
   return fmt::format("{:.{}f}", v, std::max(0, digits - 1 - exponent));
 }
 
+std::string p_value(double p, int digits) {
+  if (!std::isfinite(p)) return "—";
+  if (p < 1e-300) return "< 1e-300";
+  return fmt::format("{:.{}g}", p, std::max(1, digits));
+}
+
 }  // namespace accelcal::rounding

@@ -433,7 +433,7 @@ std::string verdicts(const Json& doc, const Json* budget) {
                pretty_unit(text(r, "coefficient_unit")),
                significant(number(r, "predicted_sd").value_or(NAN), 2),
                pretty_unit(text(r, "coefficient_unit")),
-               significant(number(r, "p_value").value_or(NAN), 2)));
+               rounding::p_value(number(r, "p_value").value_or(NAN), 2)));
     }
     if (const Json* mc = section(*budget, "monte_carlo")) {
       for (const auto& out : (*mc)["outputs"]) {

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "accelcal/core/error.hpp"
 
 namespace accelcal::rounding {
@@ -76,6 +78,15 @@ TEST(Rounding, NoNegativeZero) {
   EXPECT_EQ(round_result(-1e-9, 88.0).value, "0");
   EXPECT_EQ(round_result(-1e-9, 0.0020).value, "0.0000");
   EXPECT_EQ(round_result(-1e-9, 88.0).low, "-88");
+}
+
+// A p-value the tail computation no longer resolves is a bound (2.74e-306 was printed).
+TEST(Rounding, PValues) {
+  EXPECT_EQ(p_value(0.911), "0.911");
+  EXPECT_EQ(p_value(0.00218, 2), "0.0022");
+  EXPECT_EQ(p_value(2.74e-306), "< 1e-300");
+  EXPECT_EQ(p_value(0.0), "< 1e-300");
+  EXPECT_EQ(p_value(std::nan("")), "—");
 }
 
 TEST(Rounding, BadInput) {

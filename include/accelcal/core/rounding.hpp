@@ -49,4 +49,8 @@ std::string at_place(double x, int last_place);
 /// 3 digits is "0.0700", 2.9036 is "2.90". Non-finite values are "—".
 std::string significant(double v, int digits);
 
+/// A p-value to `digits` significant digits; below 1e-300, where the tail computation no
+/// longer resolves it, the bound "< 1e-300".
+std::string p_value(double p, int digits = 3);
+
 }  // namespace accelcal::rounding
