@@ -31,12 +31,14 @@ ut_system* unit_system() {
     }
     ut_unit* g_n = ut_parse(s, "standard_free_fall", UT_ASCII);
     ut_unit* degree = ut_parse(s, "arc_degree", UT_ASCII);
+    // ut_get_unit_by_symbol returns a unit of the caller's, to be freed.
+    ut_unit* existing_deg = ut_get_unit_by_symbol(s, "deg");
+    const bool map_deg = degree != nullptr && existing_deg == nullptr;
+    ut_free(existing_deg);
     for (ut_encoding enc : {UT_ASCII, UT_LATIN1, UT_UTF8}) {
       ut_unmap_symbol_to_unit(s, "g", enc);
       if (g_n != nullptr) ut_map_symbol_to_unit("g", enc, g_n);
-      if (degree != nullptr && ut_get_unit_by_symbol(s, "deg") == nullptr) {
-        ut_map_symbol_to_unit("deg", enc, degree);
-      }
+      if (map_deg) ut_map_symbol_to_unit("deg", enc, degree);
     }
     ut_free(g_n);
     ut_free(degree);
