@@ -6,6 +6,7 @@
 #include <string>
 
 #include "accelcal/analysis/allan.hpp"
+#include "accelcal/analysis/tables.hpp"
 #include "commands.hpp"
 #include "quantity_option.hpp"
 #include "text_table.hpp"
@@ -20,6 +21,7 @@ using analysis::AllanRequest;
 
 struct AllanArgs : AllanRequest {
   bool json = false;
+  bool csv = false;
 };
 
 const char* noise_name(int alpha) {
@@ -46,6 +48,10 @@ int run_allan(const AllanArgs& a) {
   const auto& terms = result.terms;
   if (a.json) {
     std::cout << analysis::allan_json(a, result).dump(2) << '\n';
+    return 0;
+  }
+  if (a.csv) {
+    std::cout << analysis::allan_csv(result);
     return 0;
   }
   std::cout << fmt::format("accelcal allan: {} ({} samples at {} Hz), {}\n\n", a.file,
@@ -101,7 +107,8 @@ void add_allan_command(CLI::App& app, Action& action) {
                   "(2 white phase, 1 flicker phase, 0 white rate, -1 flicker rate, -2 random-walk "
                   "rate); default: identified at each tau from the data")
       ->check(CLI::Range(-2, 2));
-  cmd->add_flag("--json", args->json, "Write JSON instead of tables");
+  auto* json = cmd->add_flag("--json", args->json, "Write JSON instead of tables");
+  cmd->add_flag("--csv", args->csv, "Write CSV instead of tables: one row per tau")->excludes(json);
   cmd->footer(
       "Example:\n"
       "  accelcal allan examples/allan/static-100hz.csv --rate-hz 100\n"

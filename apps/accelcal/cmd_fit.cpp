@@ -7,6 +7,7 @@
 
 #include "accelcal/analysis/calibration.hpp"
 #include "accelcal/analysis/stored_run.hpp"
+#include "accelcal/analysis/tables.hpp"
 #include "accelcal/calibration/plan.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/gravity.hpp"
@@ -35,6 +36,7 @@ struct FitArgs {
   std::string db;
   std::optional<long> run;
   bool json = false;
+  bool csv = false;
   DataFileOptions file_options;
 };
 
@@ -106,6 +108,10 @@ int run_fit(const FitArgs& a) {
 
   if (a.json) {
     std::cout << std::setw(2) << analysis::fit_document(data, result) << '\n';
+    return all_usable ? 0 : 1;
+  }
+  if (a.csv) {
+    std::cout << analysis::fit_csv(report);
     return all_usable ? 0 : 1;
   }
   std::cout << "accelcal fit: " << data.file << " ("
@@ -205,7 +211,11 @@ void add_fit_command(CLI::App& app, Action& action) {
       "--terms", args->terms,
       "N-position terms from K1, K0, K2, K3, delta_o, Kip, Kpp (oa) and delta_p, Kio, Koo (pa), "
       "e.g. K1,K0,K2,K3,delta_o (default: the largest identifiable set)");
-  cmd->add_flag("--json", args->json, "Write JSON (docs/json.md) instead of tables");
+  auto* json = cmd->add_flag("--json", args->json, "Write JSON (docs/json.md) instead of tables");
+  cmd->add_flag("--csv", args->csv,
+                "Write CSV instead of tables: one row per run and coefficient with value, u, U, "
+                "k and unit (docs/json.md, CSV)")
+      ->excludes(json);
   add_data_file_options(cmd, args->file_options);
   cmd->footer(
       "Example:\n"

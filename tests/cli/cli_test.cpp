@@ -7,6 +7,8 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "run_command.hpp"
 
@@ -126,6 +128,73 @@ TEST(CliFit, ReferenceDifferenceHeading) {
       {"fit", source_path("examples/yu-xiong-2018/table1.csv"), "--resistance-ohm", "500"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("δo (µrad)  K1 − paper (mA/g)"));
+}
+
+// Rows of a CSV the program wrote (no quoted fields in these), as name -> cell maps.
+std::vector<std::map<std::string, std::string>> csv_rows(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    if (line.ends_with(",")) cells.emplace_back();
+    if (header.empty()) {
+      header = cells;
+      continue;
+    }
+    EXPECT_EQ(cells.size(), header.size()) << line;
+    std::map<std::string, std::string> r;
+    for (std::size_t i = 0; i < cells.size() && i < header.size(); ++i) r[header[i]] = cells[i];
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+// --csv (issue 17, for spreadsheets and LIMS): one row per run and coefficient with value, u, U,
+// k and unit, read back equal to the JSON's numbers, every digit.
+TEST(CliFit, CsvRowsEqualTheJson) {
+  const std::vector<std::string> base{"fit", source_path("examples/yu-xiong-2018/table1.csv"),
+                                      "--plan", source_path("examples/yu-xiong-2018/plan.toml")};
+  auto with = [&](const char* flag) {
+    std::vector<std::string> args = base;
+    args.push_back(flag);
+    const auto r = run_accelcal(args);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return r.out;
+  };
+  const auto json = nlohmann::json::parse(with("--json"));
+  const auto rows = csv_rows(with("--csv"));
+  ASSERT_EQ(rows.size(), 4 * json["fits"].size());
+  std::size_t i = 0;
+  for (const auto& f : json["fits"]) {
+    for (const char* key : {"k1_mA_per_g", "k0_ug", "k2_ug_per_g2", "delta_o_urad"}) {
+      const auto& r = rows[i++];
+      EXPECT_EQ(r.at("unit"), f["unit"].get<std::string>());
+      EXPECT_EQ(r.at("key"), key);
+      EXPECT_EQ(std::stod(r.at("value")), f[key].get<double>()) << key;
+      EXPECT_EQ(std::stod(r.at("std_uncertainty")), f["std_uncertainty"][key].get<double>()) << key;
+      EXPECT_EQ(std::stod(r.at("expanded_uncertainty")),
+                f["expanded_uncertainty"][key].get<double>())
+          << key;
+      EXPECT_EQ(std::stod(r.at("coverage_factor")), f["coverage_factor"][key].get<double>());
+    }
+  }
+  EXPECT_EQ(rows[0].at("value_unit"), "mA/g");
+  EXPECT_EQ(rows[0].at("coefficient"), "K1");
+  EXPECT_EQ(run_accelcal({"fit", base[1], "--resistance-ohm", "500", "--csv", "--json"}).status, 2);
+  // allan --csv: one row per tau, equal to the JSON's points.
+  const std::string f64 = source_path("examples/allan/static-100hz.f64");
+  const auto aj = nlohmann::json::parse(
+      run_accelcal({"allan", f64, "--rate-hz", "100", "--json"}).out)["points"];
+  const auto ac = csv_rows(run_accelcal({"allan", f64, "--rate-hz", "100", "--csv"}).out);
+  ASSERT_EQ(ac.size(), aj.size());
+  for (std::size_t k = 0; k < ac.size(); ++k) {
+    EXPECT_EQ(std::stod(ac[k].at("deviation")), aj[k]["deviation"].get<double>());
+    EXPECT_EQ(std::stod(ac[k].at("ci_high")), aj[k]["ci_high"].get<double>());
+  }
 }
 
 TEST(CliFit, JsonShowsReferenceDifference) {
