@@ -321,6 +321,36 @@ void check_nominal_output(FitReport& report, const io::TumbleData& data, const F
         "nominal budget is of another unit; each run's and each mean's uncertainty here is "
         "evaluated at the unit's own readings",
         q.unit, format_number(own_V), format_number(nominal_V)));
+    const double ratio = own_V / nominal_V;
+    if (ratio > 2.0 || ratio < 0.5) {
+      report.warnings.push_back(fmt::format(
+          "unit {}: K1 is {:.3g} times the plan's nominal: unless the unit is of another model "
+          "than the plan's, check the output columns' unit (values in mV labelled uV read 1000 "
+          "times smaller) and the sampling resistor",
+          q.unit, ratio));
+    }
+  }
+}
+
+// Coefficients no pendulous servo accelerometer has: a mislabelled column is the usual cause
+// (one output in V among mV ones gives a bias of tenths of g).
+constexpr double kImplausibleK0_ug = 1e5;  // 0.1 g
+constexpr double kImplausibleK2_ug = 1e4;  // 1 %/g
+void check_plausibility(FitReport& report) {
+  for (const QuantitySummary& q : report.summaries) {
+    if (q.summary.n == 0) continue;
+    const double m = std::abs(q.summary.mean);
+    if (q.quantity == "k0_ug" && m > kImplausibleK0_ug) {
+      report.warnings.push_back(fmt::format(
+          "unit {}: |K0| = {:.4g} µg is above 0.1 g, implausible for a servo accelerometer: check "
+          "the output columns' units (one mislabelled column shifts the bias)",
+          q.unit, m));
+    } else if (q.quantity == "k2_ug_per_g2" && m > kImplausibleK2_ug) {
+      report.warnings.push_back(fmt::format(
+          "unit {}: |K2| = {:.4g} µg/g² is above 1 %/g, implausible for a servo accelerometer: "
+          "check the output columns' units and the angles",
+          q.unit, m));
+    }
   }
 }
 
@@ -466,6 +496,7 @@ FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& setting
     for (const auto& key : keys) report.summaries.push_back(summarise(report, g, key, settings));
   }
   check_nominal_output(report, data, settings);
+  check_plausibility(report);
   return report;
 }
 

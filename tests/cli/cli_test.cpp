@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -195,6 +196,28 @@ TEST(CliFit, CsvRowsEqualTheJson) {
     EXPECT_EQ(std::stod(ac[k].at("deviation")), aj[k]["deviation"].get<double>());
     EXPECT_EQ(std::stod(ac[k].at("ci_high")), aj[k]["ci_high"].get<double>());
   }
+}
+
+// Files whose labels lie (issue 17) no longer pass without a word: Table 1 with its E0 column
+// labelled in V among mV gives K0 of 0.28 g, and all outputs labelled uV (they are mV) give a
+// K1 1000 times below the plan's nominal. Both warn, naming what to check.
+TEST(CliFit, LabelsThatLieAreWarned) {
+  std::ifstream in(source_path("examples/yu-xiong-2018/table1.csv"));
+  const std::string table((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string one_in_v = temp_path("one-column-in-V.csv");
+  std::ofstream(one_in_v) << std::regex_replace(table, std::regex("unit,run,E0_mV"),
+                                                "unit,run,E0_V");
+  const auto r = run_accelcal({"fit", one_in_v, "--resistance-ohm", "500"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("column 'E0_V' is in V where the other outputs are in mV"));
+  EXPECT_THAT(r.out, HasSubstr("warning: unit 001: |K0| = 2.842e+05 µg is above 0.1 g"));
+  const std::string all_uv = temp_path("all-in-uV.csv");
+  std::ofstream(all_uv) << std::regex_replace(table, std::regex("_mV"), "_uV");
+  const auto u =
+      run_accelcal({"fit", all_uv, "--plan", source_path("examples/yu-xiong-2018/plan.toml")});
+  EXPECT_EQ(u.status, 0) << u.err;
+  EXPECT_THAT(u.out, HasSubstr("K1 is 0.000999 times the plan's nominal: unless the unit is of "
+                               "another model than the plan's, check the output columns' unit"));
 }
 
 TEST(CliFit, JsonShowsReferenceDifference) {

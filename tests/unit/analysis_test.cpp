@@ -65,8 +65,12 @@ TEST(Analysis, EachRunsUncertaintyIsAtItsOwnReadings) {
   EXPECT_EQ(s.mean->random_basis, RandomBasis::budget);
   EXPECT_NEAR(s.mean->expanded_uncertainty, 1.96 * std::hypot(u_sys, u_rand),
               0.01 * 1.96 * std::hypot(u_sys, u_rand));
-  ASSERT_EQ(a.fit.warnings.size(), 1u);  // the plan's nominal unit is not this one
-  EXPECT_NE(a.fit.warnings.front().find("nominal_output_V"), std::string::npos);
+  // The plan's nominal unit is not this one (0.6 V against 0.1 V), and K1 is 6 times the plan's
+  // nominal (more than a factor of 2: the check of mislabelled units).
+  ASSERT_EQ(a.fit.warnings.size(), 2u);
+  EXPECT_NE(a.fit.warnings[0].find("nominal_output_V"), std::string::npos);
+  EXPECT_NE(a.fit.warnings[1].find("K1 is 6 times the plan's nominal"), std::string::npos)
+      << a.fit.warnings[1];
 }
 
 // The warning is per unit: Table 1 (both units at 0.1 V, the plan's nominal output) has none; a
@@ -79,7 +83,10 @@ TEST(Analysis, NominalOutputWarningIsPerUnit) {
   auto both = io::read_tumble_csv_file(source("examples/long-form/sn1042.csv"));
   const auto sn3003 = io::read_tumble_csv_file(source("examples/long-form/sn3003-temperature.csv"));
   both.runs.insert(both.runs.end(), sn3003.runs.begin(), sn3003.runs.end());
-  const auto warnings = analyse(both, &plan, {}).fit.warnings;
+  std::vector<std::string> warnings;
+  for (const auto& w : analyse(both, &plan, {}).fit.warnings) {
+    if (w.find("nominal_output_V") != std::string::npos) warnings.push_back(w);
+  }
   ASSERT_EQ(warnings.size(), 2u);
   EXPECT_NE(warnings[0].find("unit SN1042"), std::string::npos) << warnings[0];
   EXPECT_NE(warnings[1].find("unit SN3003"), std::string::npos) << warnings[1];
