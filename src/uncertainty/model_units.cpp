@@ -129,7 +129,9 @@ struct Walker {
       if (f != 1.0) factors[static_cast<std::size_t>(base)] *= f;
       return Unit();
     }
-    for (int q = 1; q <= 6; ++q) {
+    // Powers beyond these are no unit's (and would not fit the library's integer exponents).
+    constexpr double kMaxPower = 64.0;
+    for (int q = 1; q <= 6 && std::abs(c) <= kMaxPower; ++q) {
       const double p = c * q;
       if (std::abs(p - std::round(p)) > 1e-9 * std::max(1.0, std::abs(p))) continue;
       const Unit raised = u->pow(static_cast<int>(std::round(p)));

@@ -87,6 +87,8 @@ TEST(ModelUnits, PowersAndRoots) {
   EXPECT_THAT(error_of(model("sqrt(a)", "", input("a", 4, "m"))),
               HasSubstr("sqrt of 'a' (m): that unit has no square root"));
   EXPECT_THAT(error_of(model("a^2.5", "", input("a", 4, "m"))), HasSubstr("to the power 2.5"));
+  EXPECT_THAT(error_of(model("a^1e10", "", input("a", 4, "m"))), HasSubstr("to the power 1e+10"));
+  EXPECT_NEAR(value_of(parse(model("a^(1/3)", "m", input("a", 8, "m3")))), 2.0, 1e-15);
 }
 
 TEST(ModelUnits, DeclaredOutputUnitMustMatchTheEquation) {
