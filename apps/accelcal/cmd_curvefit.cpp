@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "accelcal/analysis/curvefit.hpp"
+#include "accelcal/analysis/tables.hpp"
 #include "commands.hpp"
 #include "text_table.hpp"
 
@@ -17,6 +18,7 @@ namespace {
 
 struct CurvefitArgs : analysis::ColumnFitRequest {
   bool json = false;
+  bool csv = false;
 };
 
 int run_curvefit(const CurvefitArgs& a) {
@@ -25,6 +27,15 @@ int run_curvefit(const CurvefitArgs& a) {
   if (a.json) {
     std::cout << std::setw(2) << analysis::column_fit_json(a, cf) << '\n';
     return f.usable ? 0 : 1;
+  }
+  if (a.csv) {
+    if (!f.usable) {  // a failed check, as with --json: exit 1, and no table
+      std::cerr << "accelcal curvefit: " << a.file << ": the fit is not usable: " << f.reason
+                << '\n';
+      return 1;
+    }
+    std::cout << analysis::curvefit_csv(cf);
+    return 0;
   }
   std::cout << "accelcal curvefit: " << a.file << ", " << a.y << " = B0 + B1 " << a.x
             << (a.degree > 1 ? " + ... + B" + std::to_string(a.degree) + " " + a.x + "^" +
@@ -64,7 +75,9 @@ void add_curvefit_command(CLI::App& app, Action& action) {
   cmd->add_option(
       "--weights", args->weights,
       "Column of the standard uncertainty of each y: weighted fit, covariance from them");
-  cmd->add_flag("--json", args->json, "Write JSON (docs/json.md) instead of tables");
+  auto* json = cmd->add_flag("--json", args->json, "Write JSON (docs/json.md) instead of tables");
+  cmd->add_flag("--csv", args->csv, "Write CSV instead of tables: one row per coefficient")
+      ->excludes(json);
   cmd->add_option(
       "--encoding", args->encoding,
       "The data file's character encoding if not UTF-8 (an iconv name: gbk, latin1, ...)");

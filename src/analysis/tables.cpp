@@ -73,4 +73,13 @@ std::string allan_csv(const AllanAnalysis& a) {
   return out;
 }
 
+std::string curvefit_csv(const ColumnFit& r) {
+  std::string out = row({"coefficient", "power", "value", "std_uncertainty"});
+  for (std::size_t j = 0; j < r.fit.coefficients.size(); ++j) {
+    out += row({"B" + std::to_string(j), std::to_string(j), number(r.fit.coefficients[j]),
+                number(r.fit.std_uncertainty.at(j))});
+  }
+  return out;
+}
+
 }  // namespace accelcal::analysis

@@ -186,6 +186,22 @@ TEST(CliFit, CsvRowsEqualTheJson) {
   EXPECT_EQ(rows[0].at("value_unit"), "mA/g");
   EXPECT_EQ(rows[0].at("coefficient"), "K1");
   EXPECT_EQ(run_accelcal({"fit", base[1], "--resistance-ohm", "500", "--csv", "--json"}).status, 2);
+  // curvefit --csv: one row per coefficient, equal to the JSON's (NIST StRD Wampler1, degree 5).
+  const std::string w1 = source_path("tests/reference/data/nist-strd/wampler1.csv");
+  const std::vector<std::string> cf{"curvefit", w1, "--x", "x", "--y", "y", "--degree", "5"};
+  auto cf_with = [&](const char* flag) {
+    std::vector<std::string> args = cf;
+    args.push_back(flag);
+    return run_accelcal(args).out;
+  };
+  const auto cj = nlohmann::json::parse(cf_with("--json"))["coefficients"];
+  const auto cc = csv_rows(cf_with("--csv"));
+  ASSERT_EQ(cc.size(), cj.size());
+  for (std::size_t k = 0; k < cc.size(); ++k) {
+    EXPECT_EQ(cc[k].at("coefficient"), cj[k]["name"].get<std::string>());
+    EXPECT_EQ(std::stod(cc[k].at("value")), cj[k]["value"].get<double>());
+    EXPECT_EQ(std::stod(cc[k].at("std_uncertainty")), cj[k]["std_uncertainty"].get<double>());
+  }
   // allan --csv: one row per tau, equal to the JSON's points.
   const std::string f64 = source_path("examples/allan/static-100hz.f64");
   const auto aj = nlohmann::json::parse(

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "accelcal/analysis/allan.hpp"
+#include "accelcal/analysis/curvefit.hpp"
 #include "accelcal/analysis/tumble_fit.hpp"
 
 namespace accelcal::analysis {
@@ -19,5 +20,9 @@ std::string fit_csv(const FitReport& report);
 /// tau_s,deviation,ci_low,ci_high,edf,noise_alpha,n — one row per averaging time, the deviation
 /// in the record's unit.
 std::string allan_csv(const AllanAnalysis& a);
+
+/// coefficient,power,value,std_uncertainty — one row per coefficient B0..Bn of y = sum Bj x^j,
+/// in the units of the file's columns.
+std::string curvefit_csv(const ColumnFit& r);
 
 }  // namespace accelcal::analysis
