@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "accelcal/analysis/tables.hpp"
 #include "accelcal/analysis/tempco.hpp"
 #include "commands.hpp"
 #include "data_file_options.hpp"
@@ -24,6 +25,7 @@ struct TempcoArgs {
   int degree = 1;
   double reference_C = 25.0;
   bool json = false;
+  bool csv = false;
   DataFileOptions file_options;
 };
 
@@ -38,6 +40,10 @@ int run_tempco(const TempcoArgs& a) {
   const std::vector<analysis::UnitCurves> units = analysis::temperature_curves(data, report, o);
   if (a.json) {
     std::cout << analysis::tempco_json(data.file, o, units).dump(2) << '\n';
+    return 0;
+  }
+  if (a.csv) {
+    std::cout << analysis::tempco_csv(units);
     return 0;
   }
   std::cout << "accelcal tempco: " << data.file << ", degree " << a.degree << " in T, reference "
@@ -90,7 +96,10 @@ void add_tempco_command(CLI::App& app, Action& action) {
   cmd->add_option("--reference-C", args->reference_C,
                   "Reference temperature, degC, or with a unit (298.15 K) (default 25)")
       ->transform(in_unit("degC", "--reference-C"));
-  cmd->add_flag("--json", args->json, "Write JSON instead of tables");
+  auto* json = cmd->add_flag("--json", args->json, "Write JSON instead of tables");
+  cmd->add_flag("--csv", args->csv,
+                "Write CSV instead of tables: one row per unit and temperature coefficient")
+      ->excludes(json);
   add_data_file_options(cmd, args->file_options);
   cmd->footer(
       "Example:\n"

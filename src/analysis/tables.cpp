@@ -82,4 +82,33 @@ std::string curvefit_csv(const ColumnFit& r) {
   return out;
 }
 
+std::string tempco_csv(const std::vector<UnitCurves>& units) {
+  std::string out = row({"unit", "coefficient", "reference_C", "value", "std_uncertainty",
+                         "value_unit", "slope_per_C", "slope_std_uncertainty", "slope_unit"});
+  for (const auto& u : units) {
+    const struct {
+      const char* name;
+      const fit::TemperatureCurve& c;
+      const char* unit;
+      const char* slope_unit;
+      bool relative;  ///< the slope in ppm of the value at the reference (as the JSON's)
+    } curves[] = {
+        {"scale factor K1", u.k1, "mA/g", "ppm/degC", true},
+        {"bias K0", u.k0, "µg", "µg/degC", false},
+    };
+    for (const auto& c : curves) {
+      if (!c.c.usable) {
+        out += row({u.unit, c.name, number(c.c.reference_C), "", "", "not usable: " + c.c.reason,
+                    "", "", ""});
+        continue;
+      }
+      const double slope = c.relative ? c.c.slope_per_C / c.c.value * 1e6 : c.c.slope_per_C;
+      const double u_slope = c.relative ? c.c.u_slope_per_C / c.c.value * 1e6 : c.c.u_slope_per_C;
+      out += row({u.unit, c.name, number(c.c.reference_C), number(c.c.value), number(c.c.u_value),
+                  c.unit, number(slope), number(u_slope), c.slope_unit});
+    }
+  }
+  return out;
+}
+
 }  // namespace accelcal::analysis

@@ -202,6 +202,25 @@ TEST(CliFit, CsvRowsEqualTheJson) {
     EXPECT_EQ(std::stod(cc[k].at("value")), cj[k]["value"].get<double>());
     EXPECT_EQ(std::stod(cc[k].at("std_uncertainty")), cj[k]["std_uncertainty"].get<double>());
   }
+  // tempco --csv: one row per unit and coefficient, equal to the JSON's (SN3003, degree 2).
+  const std::vector<std::string> tc{
+      "tempco",           source_path("examples/long-form/sn3003-temperature.csv"),
+      "--resistance-ohm", "500",
+      "--degree",         "2"};
+  auto tc_with = [&](const char* flag) {
+    std::vector<std::string> args = tc;
+    args.push_back(flag);
+    return run_accelcal(args).out;
+  };
+  const auto tj = nlohmann::json::parse(tc_with("--json"))["units"][0];
+  const auto tr = csv_rows(tc_with("--csv"));
+  ASSERT_EQ(tr.size(), 2u);
+  EXPECT_EQ(std::stod(tr[0].at("value")), tj["k1_mA_per_g"]["value_at_reference"].get<double>());
+  EXPECT_EQ(std::stod(tr[0].at("slope_per_C")), tj["scale_factor_tc_ppm_per_C"].get<double>());
+  EXPECT_EQ(std::stod(tr[1].at("slope_per_C")), tj["bias_tc_ug_per_C"].get<double>());
+  EXPECT_EQ(std::stod(tr[1].at("slope_std_uncertainty")),
+            tj["bias_tc_std_uncertainty"].get<double>());
+  EXPECT_EQ(tr[0].at("slope_unit"), "ppm/degC");
   // allan --csv: one row per tau, equal to the JSON's points.
   const std::string f64 = source_path("examples/allan/static-100hz.f64");
   const auto aj = nlohmann::json::parse(

@@ -7,6 +7,7 @@
 
 #include "accelcal/analysis/allan.hpp"
 #include "accelcal/analysis/curvefit.hpp"
+#include "accelcal/analysis/tempco.hpp"
 #include "accelcal/analysis/tumble_fit.hpp"
 
 namespace accelcal::analysis {
@@ -24,5 +25,11 @@ std::string allan_csv(const AllanAnalysis& a);
 /// coefficient,power,value,std_uncertainty — one row per coefficient B0..Bn of y = sum Bj x^j,
 /// in the units of the file's columns.
 std::string curvefit_csv(const ColumnFit& r);
+
+/// unit,coefficient,reference_C,value,std_uncertainty,value_unit,slope_per_C,
+/// slope_std_uncertainty,slope_unit — one row per unit and temperature coefficient: the scale
+/// factor's (K1 at the reference, its slope in ppm/degC) and the bias's (K0, in µg/degC); empty
+/// cells for a curve that could not be fitted, its reason in the value_unit column's place.
+std::string tempco_csv(const std::vector<UnitCurves>& units);
 
 }  // namespace accelcal::analysis
