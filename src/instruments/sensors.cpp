@@ -10,6 +10,12 @@ namespace accelcal::instruments {
 
 void ValueQuery::validate(const std::string& what) const {
   if (query.empty()) throw Error(what + ": the query is empty");
+  if (reply.size() > kMaxPattern) {
+    throw Error(
+        fmt::format("{}: a reply pattern of {} characters is longer than the {} a "
+                    "reply's pattern may have",
+                    what, reply.size(), kMaxPattern));
+  }
   std::regex r;
   try {
     r = std::regex(reply, std::regex::ECMAScript);
@@ -24,7 +30,9 @@ void ValueQuery::validate(const std::string& what) const {
 }
 
 QueriedValue::QueriedValue(ScpiClient& client, ValueQuery q)
-    : client_(client), q_(std::move(q)), reply_(q_.reply, std::regex::ECMAScript) {}
+    : client_(client),
+      q_((q.validate("query"), std::move(q))),
+      reply_(q_.reply, std::regex::ECMAScript) {}
 
 double QueriedValue::read() {
   return client_.query_parsed<double>(

@@ -15,6 +15,11 @@ namespace accelcal::instruments {
 /// a short line, and the regular expression engine recurses once per character.
 inline constexpr std::size_t kMaxPatternReply = 1024;
 
+/// The longest pattern a station file may give for a reply: the standard library's regular
+/// expression compiler recurses once per term, so a pattern of some thousand characters
+/// overflows the stack (the station-file fuzzer found one of 24 KB); a reply's pattern is short.
+inline constexpr std::size_t kMaxPattern = 256;
+
 /// A reply as messages show it: quoted, cut after 60 bytes, control characters and bytes that
 /// are not UTF-8 written as \xNN.
 std::string quoted_reply(std::string_view reply);
