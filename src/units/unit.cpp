@@ -2,6 +2,7 @@
 
 #include <udunits2.h>
 
+#include <charconv>
 #include <cmath>
 #include <mutex>
 
@@ -235,6 +236,44 @@ std::string gram_hint(const Unit& a, const Unit& b) {
 std::string describe(const Unit& u) {
   if (u.text().empty() || u.text() == "1") return "1 (a number)";
   return u.text();
+}
+
+namespace {
+
+std::string trimmed(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t");
+  if (first == std::string::npos) return "";
+  return s.substr(first, s.find_last_not_of(" \t") - first + 1);
+}
+
+}  // namespace
+
+double value_in(std::string_view text_view, const std::string& unit, const std::string& option) {
+  const std::string text(text_view);
+  const std::string t = trimmed(text);
+  const char* first = t.data();
+  const char* last = t.data() + t.size();
+  if (first != last && *first == '+') ++first;
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(first, last, value);
+  if (ec != std::errc()) {
+    throw Error("'" + text + "' is not a number (give e.g. " + option + " 500, or " + option +
+                " '500 " + unit + "')");
+  }
+  const std::string written = trimmed(std::string(end, last));
+  // A bare number is the option's own (NaN and infinity too: the option's check refuses them).
+  if (written.empty()) return value;
+  const auto from = Unit::try_parse(written);
+  const Unit to = Unit::parse(unit);
+  if (!from || !from->is_linear()) {
+    throw Error("'" + written + "' in '" + text + "' is not a unit: give the number in " + unit +
+                " (the unit in the option's name), or with a unit such as " + unit);
+  }
+  if (!from->commensurable(to)) {
+    throw Error("'" + text + "' is in " + written + ", which does not measure what " + unit +
+                " does: give the number in " + unit);
+  }
+  return from->convert(value, to);
 }
 
 }  // namespace accelcal::units

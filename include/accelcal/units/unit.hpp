@@ -60,6 +60,12 @@ class Unit {
   std::string text_;
 };
 
+/// A value as people type it, in `unit`: "500" is 500 of `unit`; "500Ω", "500 ohm" and
+/// "0.5 kOhm" are converted to it (offsets included: "298.15 K" in degC is 25). Throws
+/// accelcal::Error saying what is not a number, what is not a unit, or what measures another
+/// quantity; `option` (e.g. "--resistance-ohm") names the place in the message.
+double value_in(std::string_view text, const std::string& unit, const std::string& option);
+
 /// When one of two units that do not match is a mass and the other an acceleration written with
 /// g, the reminder that g is g_n here and the gram is `gram`; else empty.
 std::string gram_hint(const Unit& a, const Unit& b);
