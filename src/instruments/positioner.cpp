@@ -11,18 +11,7 @@ namespace accelcal::instruments {
 namespace {
 
 std::regex compile(const std::string& pattern, const char* key) {
-  if (pattern.size() > kMaxPattern) {
-    throw Error(
-        fmt::format("positioner {}: a pattern of {} characters is longer than the {} a "
-                    "reply's pattern may have",
-                    key, pattern.size(), kMaxPattern));
-  }
-  try {
-    return std::regex(pattern, std::regex::ECMAScript);
-  } catch (const std::regex_error& e) {
-    throw Error(fmt::format("positioner {}: '{}' is not a regular expression ({})", key, pattern,
-                            e.what()));
-  }
+  return compile_reply_pattern(pattern, std::string("positioner ") + key);
 }
 
 }  // namespace

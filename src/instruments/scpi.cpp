@@ -19,6 +19,19 @@ std::string_view trim(std::string_view s) {
 
 }  // namespace
 
+std::regex compile_reply_pattern(const std::string& pattern, const std::string& what) {
+  if (pattern.size() > kMaxPattern) {
+    throw Error(what + ": a pattern of " + std::to_string(pattern.size()) +
+                " characters is longer than the " + std::to_string(kMaxPattern) +
+                " a reply's pattern may have");
+  }
+  try {
+    return std::regex(pattern, std::regex::ECMAScript);
+  } catch (const std::regex_error& e) {
+    throw Error(what + ": '" + pattern + "' is not a regular expression (" + e.what() + ")");
+  }
+}
+
 std::string quoted_reply(std::string_view s) {
   return "'" + text::printable(s.substr(0, 60)) + (s.size() > 60 ? "...'" : "'");
 }

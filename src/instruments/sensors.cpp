@@ -10,18 +10,7 @@ namespace accelcal::instruments {
 
 void ValueQuery::validate(const std::string& what) const {
   if (query.empty()) throw Error(what + ": the query is empty");
-  if (reply.size() > kMaxPattern) {
-    throw Error(
-        fmt::format("{}: a reply pattern of {} characters is longer than the {} a "
-                    "reply's pattern may have",
-                    what, reply.size(), kMaxPattern));
-  }
-  std::regex r;
-  try {
-    r = std::regex(reply, std::regex::ECMAScript);
-  } catch (const std::regex_error& e) {
-    throw Error(what + ": reply '" + reply + "' is not a regular expression (" + e.what() + ")");
-  }
+  const std::regex r = compile_reply_pattern(reply, what + ": reply");
   if (r.mark_count() < 1) {
     throw Error(what + ": reply must capture the value in a group, e.g. '([-+0-9.eE]+)'");
   }
@@ -30,9 +19,7 @@ void ValueQuery::validate(const std::string& what) const {
 }
 
 QueriedValue::QueriedValue(ScpiClient& client, ValueQuery q)
-    : client_(client),
-      q_((q.validate("query"), std::move(q))),
-      reply_(q_.reply, std::regex::ECMAScript) {}
+    : client_(client), q_(std::move(q)), reply_(compile_reply_pattern(q_.reply, "reply")) {}
 
 double QueriedValue::read() {
   return client_.query_parsed<double>(

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <regex>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,6 +20,10 @@ inline constexpr std::size_t kMaxPatternReply = 1024;
 /// expression compiler recurses once per term, so a pattern of some thousand characters
 /// overflows the stack (the station-file fuzzer found one of 24 KB); a reply's pattern is short.
 inline constexpr std::size_t kMaxPattern = 256;
+
+/// A station file's reply pattern compiled (ECMAScript). Throws accelcal::Error beginning with
+/// `what` for a pattern longer than kMaxPattern or one that is not a regular expression.
+std::regex compile_reply_pattern(const std::string& pattern, const std::string& what);
 
 /// A reply as messages show it: quoted, cut after 60 bytes, control characters and bytes that
 /// are not UTF-8 written as \xNN.
