@@ -341,14 +341,15 @@ double coefficient_from_samples(const Reader& rd, const toml::table& root, const
 // Output k's equation, dimensionally checked, with unit conversions in place and converted to
 // the output's unit; output_units[k] is set to that unit (the equation's own when none is
 // declared). Outputs it uses are checked already (dependency order).
-Expression checked_units(ModelFile& m, std::size_t k, std::vector<units::Unit>& output_units,
+Expression checked_units(ModelFile& m, std::size_t k, const std::vector<units::Unit>& input_units,
+                         std::vector<units::Unit>& output_units,
                          const std::map<std::string, std::size_t>& input_index,
                          const std::map<std::string, std::size_t>& output_index) {
   ModelOutput& o = m.outputs[k];
   std::vector<units::Unit> variable_units;
   for (const auto& name : o.expression.names()) {
     auto in = input_index.find(name);
-    variable_units.push_back(in != input_index.end() ? units::Unit::parse(m.inputs[in->second].unit)
+    variable_units.push_back(in != input_index.end() ? input_units[in->second]
                                                      : output_units[output_index.at(name)]);
   }
   detail::UnitChecked c = detail::check_units(o.expression, variable_units, o.name, o.where);
@@ -541,8 +542,11 @@ void bind_outputs(ModelFile& m, const std::map<std::string, std::size_t>& input_
   for (const auto& in : m.inputs) input_names.push_back(in.name);
   std::vector<Expression> bound(m.outputs.size());
   std::vector<units::Unit> output_units(m.outputs.size());
+  // Each input's unit parsed once (read_input checked that it parses).
+  std::vector<units::Unit> input_units;
+  for (const auto& in : m.inputs) input_units.push_back(units::Unit::parse(in.unit));
   for (std::size_t k : order) {
-    const Expression e = checked_units(m, k, output_units, input_index, output_index);
+    const Expression e = checked_units(m, k, input_units, output_units, input_index, output_index);
     std::vector<int> slots(e.names().size(), -1);
     std::vector<const Expression*> replace(e.names().size(), nullptr);
     for (std::size_t v = 0; v < e.names().size(); ++v) {

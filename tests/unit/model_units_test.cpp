@@ -1,5 +1,7 @@
 // Units in model files: parsed by UDUNITS-2, equations checked for dimensional consistency,
-// commensurable units converted (docs/uncertainty-file.md, Units).
+// commensurable units converted (docs/uncertainty-file.md, Units). The expected values are
+// exact; tolerances of 1e-15 to 1e-12 (relative to the values) allow the few roundings of the
+// conversion factors' binary multiplication, nothing more.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
