@@ -37,6 +37,7 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(UDUNITS2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PQXX REQUIRED IMPORTED_TARGET libpqxx)
+pkg_check_modules(XLSXWRITER REQUIRED IMPORTED_TARGET xlsxwriter)
 
 add_subdirectory(src)
 add_subdirectory(apps/accelcal)

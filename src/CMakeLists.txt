@@ -1,6 +1,7 @@
 # Modules and the direction of their dependencies (each links what it includes, no more):
 #   model, stats, store, report, instruments, units -> core;  fit -> model
 #   io -> core (stats inside for averages, model inside for the mounting's codes)
+#   spreadsheet -> io (libxlsxwriter inside)
 #   uncertainty -> core (stats and units inside)
 #   calibration -> uncertainty, fit, model (units inside)
 #   simulator -> model;  station -> instruments, simulator, store
@@ -55,9 +56,15 @@ accelcal_module(stats
   PRIVATE_DEPS Boost::boost Eigen3::Eigen Threads::Threads)
 
 accelcal_module(io
-  SOURCES io/csv.cpp io/tumble_data.cpp
+  SOURCES io/csv.cpp io/table.cpp io/tumble_data.cpp
   PUBLIC_DEPS accelcal::core
   PRIVATE_DEPS accelcal::stats accelcal::model fmt::fmt)
+
+# spreadsheet: io's tables as Excel workbooks (libxlsxwriter).
+accelcal_module(spreadsheet
+  SOURCES spreadsheet/xlsx.cpp
+  PUBLIC_DEPS accelcal::io accelcal::core
+  PRIVATE_DEPS PkgConfig::XLSXWRITER fmt::fmt)
 
 # calibration: the tumble test's measurement model from the instruments' specifications.
 accelcal_module(calibration

@@ -15,11 +15,12 @@ add_library(accelcal_cli STATIC
   cmd_report.cpp
   data_file_options.cpp
   quantity_option.cpp
+  table_output.cpp
   uncertainty_output.cpp)
 target_include_directories(accelcal_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(accelcal_cli PUBLIC
   accelcal::core accelcal::model accelcal::fit accelcal::uncertainty accelcal::stats accelcal::io
-  accelcal::units accelcal::calibration accelcal::station accelcal::store accelcal::report accelcal::analysis accelcal::seed
+  accelcal::units accelcal::calibration accelcal::station accelcal::store accelcal::report accelcal::analysis accelcal::seed accelcal::spreadsheet
   CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 accelcal_warnings(accelcal_cli)
 target_compile_definitions(accelcal_cli PRIVATE

@@ -9,6 +9,7 @@
 #include "accelcal/analysis/tables.hpp"
 #include "commands.hpp"
 #include "quantity_option.hpp"
+#include "table_output.hpp"
 #include "text_table.hpp"
 
 namespace accelcal::cli {
@@ -21,7 +22,7 @@ using analysis::AllanRequest;
 
 struct AllanArgs : AllanRequest {
   bool json = false;
-  bool csv = false;
+  TableOutputArgs tables;
 };
 
 const char* noise_name(int alpha) {
@@ -39,19 +40,18 @@ const char* noise_name(int alpha) {
   }
 }
 
-int run_allan(const AllanArgs& a) {
+int run_allan(AllanArgs a) {
+  a.tables.inputs = {a.file};
+  check_table_outputs(a.tables);
   const analysis::AllanAnalysis result = analysis::analyse_allan(a);
   for (const auto& note : result.notes) {
     std::cerr << "accelcal allan: note: " << a.file << ": " << note << '\n';
   }
   const auto& points = result.points;
   const auto& terms = result.terms;
+  if (write_table_outputs(a.tables, {analysis::allan_table(result, a.unit)})) return 0;
   if (a.json) {
     std::cout << analysis::allan_json(a, result).dump(2) << '\n';
-    return 0;
-  }
-  if (a.csv) {
-    std::cout << analysis::allan_csv(result);
     return 0;
   }
   std::cout << fmt::format("accelcal allan: {} ({} samples at {} Hz), {}\n\n", a.file,
@@ -108,7 +108,7 @@ void add_allan_command(CLI::App& app, Action& action) {
                   "rate); default: identified at each tau from the data")
       ->check(CLI::Range(-2, 2));
   auto* json = cmd->add_flag("--json", args->json, "Write JSON instead of tables");
-  cmd->add_flag("--csv", args->csv, "Write CSV instead of tables: one row per tau")->excludes(json);
+  add_table_output_options(cmd, args->tables, json, "one row per tau");
   cmd->footer(
       "Example:\n"
       "  accelcal allan examples/allan/static-100hz.csv --rate-hz 100\n"

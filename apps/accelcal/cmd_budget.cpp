@@ -13,10 +13,12 @@
 
 #include "accelcal/analysis/calibration.hpp"
 #include "accelcal/analysis/stored_run.hpp"
+#include "accelcal/analysis/tables.hpp"
 #include "accelcal/io/tumble_data.hpp"
 #include "budget_output.hpp"
 #include "commands.hpp"
 #include "data_file_options.hpp"
+#include "table_output.hpp"
 
 namespace accelcal::cli {
 
@@ -47,6 +49,7 @@ struct BudgetArgs {
   std::optional<std::uint64_t> mc;
   std::uint64_t seed = 1;
   bool json = false;
+  TableOutputArgs tables;
   DataFileOptions file_options;
 };
 
@@ -58,7 +61,9 @@ analysis::AnalysisOptions options_of(const BudgetArgs& a) {
   return o;
 }
 
-int run_budget(const BudgetArgs& a) {
+int run_budget(BudgetArgs a) {
+  a.tables.inputs = {a.plan, a.data, a.db};
+  check_table_outputs(a.tables);
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
   std::optional<calibration::Plan> plan;
   analysis::BudgetReport report;
@@ -79,6 +84,11 @@ int run_budget(const BudgetArgs& a) {
       report = analysis::evaluate_budget(*plan);
       if (a.mc) report.monte_carlo = analysis::budget_monte_carlo(*plan, report, *a.mc, a.seed);
     }
+  }
+  if (write_table_outputs(
+          a.tables, {analysis::budget_table(report), analysis::budget_components_table(report),
+                     analysis::repeatability_table(report)})) {
+    return 0;
   }
   if (a.json) {
     std::cout << std::setw(2) << analysis::budget_json(*plan, catalogue, report) << '\n';
@@ -116,13 +126,19 @@ void add_budget_command(CLI::App& app, Action& action) {
          "Also run Monte Carlo with this many trials, at nominal readings and at every run's")
       ->check(CLI::Range(std::uint64_t{10000}, std::uint64_t{100'000'000}));
   cmd->add_option("--seed", args->seed, "Random seed for --mc (default 1)");
-  cmd->add_flag("--json", args->json, "Write JSON (docs/json.md) instead of tables");
+  auto* json = cmd->add_flag("--json", args->json, "Write JSON (docs/json.md) instead of tables");
+  add_table_output_options(cmd, args->tables, json,
+                           "one row per coefficient at nominal readings, then per run and "
+                           "coefficient, with value, u, nu_eff, k, U and the interval (the "
+                           "workbook adds the components and the repeatability test)");
   add_data_file_options(cmd, args->file_options);
   cmd->footer(
       "Example:\n"
       "  accelcal budget examples/yu-xiong-2018/plan.toml\n"
       "  accelcal budget examples/yu-xiong-2018/plan.toml --data examples/yu-xiong-2018/table1.csv "
       "--mc 200000 --json\n"
+      "  accelcal budget examples/yu-xiong-2018/plan.toml --data examples/yu-xiong-2018/table1.csv "
+      "--csv\n"
       "  accelcal budget --db lab.db --run 1 --json   # under the plan stored with the run");
   cmd->callback([args, &action] { action = [args] { return run_budget(*args); }; });
 }

@@ -10,6 +10,7 @@
 #include "accelcal/analysis/curvefit.hpp"
 #include "accelcal/analysis/tables.hpp"
 #include "commands.hpp"
+#include "table_output.hpp"
 #include "text_table.hpp"
 
 namespace accelcal::cli {
@@ -18,24 +19,23 @@ namespace {
 
 struct CurvefitArgs : analysis::ColumnFitRequest {
   bool json = false;
-  bool csv = false;
+  TableOutputArgs tables;
 };
 
-int run_curvefit(const CurvefitArgs& a) {
+int run_curvefit(CurvefitArgs a) {
+  a.tables.inputs = {a.file};
+  check_table_outputs(a.tables);
   const analysis::ColumnFit cf = analysis::fit_columns(a);
   const fit::PolynomialFit& f = cf.fit;
+  if ((a.tables.csv || !a.tables.xlsx.empty()) && !f.usable) {
+    // A failed check, as with --json: exit 1, and no table.
+    std::cerr << "accelcal curvefit: " << a.file << ": the fit is not usable: " << f.reason << '\n';
+    return 1;
+  }
+  if (write_table_outputs(a.tables, {analysis::curvefit_table(cf)})) return 0;
   if (a.json) {
     std::cout << std::setw(2) << analysis::column_fit_json(a, cf) << '\n';
     return f.usable ? 0 : 1;
-  }
-  if (a.csv) {
-    if (!f.usable) {  // a failed check, as with --json: exit 1, and no table
-      std::cerr << "accelcal curvefit: " << a.file << ": the fit is not usable: " << f.reason
-                << '\n';
-      return 1;
-    }
-    std::cout << analysis::curvefit_csv(cf);
-    return 0;
   }
   std::cout << "accelcal curvefit: " << a.file << ", " << a.y << " = B0 + B1 " << a.x
             << (a.degree > 1 ? " + ... + B" + std::to_string(a.degree) + " " + a.x + "^" +
@@ -76,8 +76,7 @@ void add_curvefit_command(CLI::App& app, Action& action) {
       "--weights", args->weights,
       "Column of the standard uncertainty of each y: weighted fit, covariance from them");
   auto* json = cmd->add_flag("--json", args->json, "Write JSON (docs/json.md) instead of tables");
-  cmd->add_flag("--csv", args->csv, "Write CSV instead of tables: one row per coefficient")
-      ->excludes(json);
+  add_table_output_options(cmd, args->tables, json, "one row per coefficient");
   cmd->add_option(
       "--encoding", args->encoding,
       "The data file's character encoding if not UTF-8 (an iconv name: gbk, latin1, ...)");

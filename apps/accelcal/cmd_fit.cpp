@@ -15,6 +15,7 @@
 #include "data_file_options.hpp"
 #include "fit_output.hpp"
 #include "quantity_option.hpp"
+#include "table_output.hpp"
 
 namespace accelcal::cli {
 
@@ -36,7 +37,7 @@ struct FitArgs {
   std::string db;
   std::optional<long> run;
   bool json = false;
-  bool csv = false;
+  TableOutputArgs tables;
   DataFileOptions file_options;
 };
 
@@ -77,7 +78,9 @@ void apply_options(const FitArgs& a, FitSettings& settings, bool from_plan,
   if (!a.terms.empty()) settings.terms = fit::parse_terms(a.terms);
 }
 
-int run_fit(const FitArgs& a) {
+int run_fit(FitArgs a) {
+  a.tables.inputs = {a.file, a.plan, a.db};
+  check_table_outputs(a.tables);
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
   std::optional<analysis::StoredRun> stored;
   std::optional<calibration::Plan> plan;
@@ -106,12 +109,9 @@ int run_fit(const FitArgs& a) {
   bool all_usable = true;
   for (const auto& f : report.fits) all_usable = all_usable && f.usable;
 
+  if (write_table_outputs(a.tables, {analysis::fit_table(report)})) return all_usable ? 0 : 1;
   if (a.json) {
     std::cout << std::setw(2) << analysis::fit_document(data, result) << '\n';
-    return all_usable ? 0 : 1;
-  }
-  if (a.csv) {
-    std::cout << analysis::fit_csv(report);
     return all_usable ? 0 : 1;
   }
   std::cout << "accelcal fit: " << data.file << " ("
@@ -212,10 +212,8 @@ void add_fit_command(CLI::App& app, Action& action) {
       "N-position terms from K1, K0, K2, K3, delta_o, Kip, Kpp (oa) and delta_p, Kio, Koo (pa), "
       "e.g. K1,K0,K2,K3,delta_o (default: the largest identifiable set)");
   auto* json = cmd->add_flag("--json", args->json, "Write JSON (docs/json.md) instead of tables");
-  cmd->add_flag("--csv", args->csv,
-                "Write CSV instead of tables: one row per run and coefficient with value, u, U, "
-                "k and unit (docs/json.md, CSV)")
-      ->excludes(json);
+  add_table_output_options(cmd, args->tables, json,
+                           "one row per run and coefficient with value, u, U, k and unit");
   add_data_file_options(cmd, args->file_options);
   cmd->footer(
       "Example:\n"
@@ -224,6 +222,8 @@ void add_fit_command(CLI::App& app, Action& action) {
       "--json\n"
       "  accelcal fit examples/long-form/sn5005-both-mountings.csv --resistance-ohm 500\n"
       "  accelcal fit examples/yu-xiong-2018/table1.csv --plan examples/yu-xiong-2018/plan.toml\n"
+      "  accelcal fit examples/yu-xiong-2018/table1.csv --plan examples/yu-xiong-2018/plan.toml "
+      "--xlsx table1-fit.xlsx\n"
       "  accelcal fit --db lab.db --run 1          # under the plan stored with the run");
   cmd->callback([args, &action, plan, file, r, t0, g, lat, mounting] {
     if (args->file.empty() && args->db.empty()) {

@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "data_file_options.hpp"
 #include "quantity_option.hpp"
+#include "table_output.hpp"
 #include "text_table.hpp"
 
 namespace accelcal::cli {
@@ -25,11 +26,13 @@ struct TempcoArgs {
   int degree = 1;
   double reference_C = 25.0;
   bool json = false;
-  bool csv = false;
+  TableOutputArgs tables;
   DataFileOptions file_options;
 };
 
-int run_tempco(const TempcoArgs& a) {
+int run_tempco(TempcoArgs a) {
+  a.tables.inputs = {a.file};
+  check_table_outputs(a.tables);
   const io::TumbleData data = read_data_file(a.file, a.file_options, "tempco");
   analysis::FitSettings settings;
   settings.resistance_ohm = a.resistance_ohm;
@@ -38,12 +41,9 @@ int run_tempco(const TempcoArgs& a) {
   o.degree = a.degree;
   o.reference_C = a.reference_C;
   const std::vector<analysis::UnitCurves> units = analysis::temperature_curves(data, report, o);
+  if (write_table_outputs(a.tables, {analysis::tempco_table(units)})) return 0;
   if (a.json) {
     std::cout << analysis::tempco_json(data.file, o, units).dump(2) << '\n';
-    return 0;
-  }
-  if (a.csv) {
-    std::cout << analysis::tempco_csv(units);
     return 0;
   }
   std::cout << "accelcal tempco: " << data.file << ", degree " << a.degree << " in T, reference "
@@ -97,9 +97,7 @@ void add_tempco_command(CLI::App& app, Action& action) {
                   "Reference temperature, degC, or with a unit (298.15 K) (default 25)")
       ->transform(in_unit("degC", "--reference-C"));
   auto* json = cmd->add_flag("--json", args->json, "Write JSON instead of tables");
-  cmd->add_flag("--csv", args->csv,
-                "Write CSV instead of tables: one row per unit and temperature coefficient")
-      ->excludes(json);
+  add_table_output_options(cmd, args->tables, json, "one row per unit and temperature coefficient");
   add_data_file_options(cmd, args->file_options);
   cmd->footer(
       "Example:\n"

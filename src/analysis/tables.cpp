@@ -1,36 +1,31 @@
 #include "accelcal/analysis/tables.hpp"
 
-#include <fmt/format.h>
-
+#include <cmath>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "accelcal/uncertainty/input.hpp"
 
 namespace accelcal::analysis {
 
 namespace {
 
-// [RFC4180] §2: a field with a comma, a quote or a line end is quoted, its quotes doubled.
-std::string field(const std::string& s) {
-  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
+using io::Table;
+using io::TableCell;
+
+TableCell cell(const std::optional<double>& v) {
+  return v ? TableCell(*v) : TableCell();
 }
 
-// Every digit a double has (the JSON's numbers, read back equal).
-std::string number(double v) {
-  return fmt::format("{}", v);
+// An infinite number of degrees of freedom is an empty cell (as the JSON's null).
+TableCell dof_cell(double nu) {
+  return std::isfinite(nu) ? TableCell(nu) : TableCell();
 }
 
-std::string number(const std::optional<double>& v) {
-  return v ? number(*v) : std::string();
-}
-
-std::string row(const std::vector<std::string>& cells) {
-  std::string s;
-  for (std::size_t i = 0; i < cells.size(); ++i) s += (i ? "," : "") + field(cells[i]);
-  return s + "\n";
+TableCell temperature_cell(const std::optional<double>& t) {
+  return cell(t);
 }
 
 // "K1 (mA/g)" as its name and its unit.
@@ -41,50 +36,190 @@ std::pair<std::string, std::string> name_and_unit(const std::string& key) {
   return {label.substr(0, open), label.substr(open + 2, label.size() - open - 3)};
 }
 
+Table table(std::string name, std::vector<io::TableColumn> columns) {
+  Table t;
+  t.name = std::move(name);
+  t.columns = std::move(columns);
+  return t;
+}
+
+// The rows of one propagation (at nominal readings when `unit` is empty), with the Monte Carlo
+// of the same readings beside them when there is one.
+void add_budget_rows(Table& t, const std::string& unit, std::optional<long> run,
+                     const std::optional<double>& temperature_C,
+                     const uncertainty::PropagationResult& r,
+                     const std::optional<uncertainty::MonteCarloResult>& mc) {
+  for (std::size_t i = 0; i < r.outputs.size(); ++i) {
+    const auto& o = r.outputs[i];
+    TableCell mc_u, mc_low, mc_high;
+    if (mc && mc->usable && i < mc->outputs.size()) {
+      const auto& m = mc->outputs[i];
+      mc_u = m.std_uncertainty;
+      mc_low = m.intervals.symmetric.low;
+      mc_high = m.intervals.symmetric.high;
+    }
+    t.add_row({unit, run ? TableCell(static_cast<double>(*run)) : TableCell(),
+               temperature_cell(temperature_C), o.name, o.value, o.unit, o.std_uncertainty,
+               dof_cell(o.dof_eff), o.coverage_factor, cell(o.coverage_probability),
+               o.expanded_uncertainty, o.interval_low, o.interval_high, mc_u, mc_low, mc_high});
+  }
+}
+
+std::string kind_text(uncertainty::BudgetRow::Kind k) {
+  switch (k) {
+    case uncertainty::BudgetRow::Kind::correlation:
+      return "correlation";
+    case uncertainty::BudgetRow::Kind::higher_order:
+      return "higher order";
+    case uncertainty::BudgetRow::Kind::component:
+      break;
+  }
+  return "component";
+}
+
 }  // namespace
 
-std::string fit_csv(const FitReport& report) {
-  std::string out =
-      row({"unit", "run", "coefficient", "key", "value", "value_unit", "std_uncertainty",
-           "expanded_uncertainty", "coverage_factor", "uncertainty_basis"});
+Table fit_table(const FitReport& report) {
+  Table t = table("fit", {{"unit"},
+                          {"run"},
+                          {"coefficient"},
+                          {"key"},
+                          {"value"},
+                          {"value_unit"},
+                          {"std_uncertainty"},
+                          {"expanded_uncertainty"},
+                          {"coverage_factor"},
+                          {"uncertainty_basis"}});
   for (const auto& f : report.fits) {
+    const TableCell run = static_cast<double>(f.run);
     if (!f.usable) {
-      out += row(
-          {f.unit, std::to_string(f.run), "", "", "", "", "", "", "", "not usable: " + f.reason});
+      t.add_row({f.unit, run, {}, {}, {}, {}, {}, {}, {}, "not usable: " + f.reason});
       continue;
     }
     for (const auto& v : f.values) {
       const auto [name, unit] = name_and_unit(v.key);
-      out += row({f.unit, std::to_string(f.run), name, v.key, number(v.value), unit,
-                  number(v.std_uncertainty), number(v.expanded_uncertainty),
-                  number(v.coverage_factor), f.uncertainty_basis});
+      t.add_row({f.unit, run, name, v.key, v.value, unit, cell(v.std_uncertainty),
+                 cell(v.expanded_uncertainty), cell(v.coverage_factor), f.uncertainty_basis});
     }
   }
-  return out;
+  return t;
 }
 
-std::string allan_csv(const AllanAnalysis& a) {
-  std::string out = row({"tau_s", "deviation", "ci_low", "ci_high", "edf", "noise_alpha", "n"});
+Table budget_table(const BudgetReport& report) {
+  Table t = table("budget", {{"unit"},
+                             {"run"},
+                             {"temperature_C", "temperature", "°C"},
+                             {"coefficient"},
+                             {"value"},
+                             {"value_unit"},
+                             {"std_uncertainty"},
+                             {"dof_eff"},
+                             {"coverage_factor"},
+                             {"coverage_probability"},
+                             {"expanded_uncertainty"},
+                             {"interval_low"},
+                             {"interval_high"},
+                             {"mc_std_uncertainty"},
+                             {"mc_interval_low"},
+                             {"mc_interval_high"}});
+  add_budget_rows(t, "", std::nullopt, std::nullopt, report.nominal, report.monte_carlo);
+  for (const auto& b : report.runs) {
+    add_budget_rows(t, b.unit, b.run, b.temperature_C, b.result, b.monte_carlo);
+  }
+  return t;
+}
+
+Table budget_components_table(const BudgetReport& report) {
+  Table t = table("components", {{"coefficient"},
+                                 {"kind"},
+                                 {"input"},
+                                 {"input_b"},
+                                 {"component"},
+                                 {"distribution"},
+                                 {"value"},
+                                 {"input_unit"},
+                                 {"std_uncertainty"},
+                                 {"correlation"},
+                                 {"dof"},
+                                 {"sensitivity"},
+                                 {"contribution"},
+                                 {"percent", "share", "%"}});
+  using Kind = uncertainty::BudgetRow::Kind;
+  for (const auto& o : report.nominal.outputs) {
+    for (const auto& r : o.budget) {
+      const bool component = r.kind == Kind::component;
+      const TableCell share = o.std_uncertainty > 0.0 ? TableCell(r.percent) : TableCell();
+      t.add_row({o.name, kind_text(r.kind), r.input, r.input_b, r.component,
+                 r.distribution ? TableCell(std::string(uncertainty::to_string(*r.distribution)))
+                                : TableCell(),
+                 component ? TableCell(r.value) : TableCell(), component ? r.unit : "",
+                 component ? TableCell(r.std_uncertainty) : TableCell(),
+                 r.kind == Kind::correlation ? TableCell(r.std_uncertainty) : TableCell(),
+                 component ? dof_cell(r.dof) : TableCell(),
+                 r.kind == Kind::higher_order ? TableCell() : TableCell(r.sensitivity),
+                 r.contribution, share});
+    }
+  }
+  return t;
+}
+
+Table repeatability_table(const BudgetReport& report) {
+  Table t = table("repeatability", {{"unit"},
+                                    {"temperature_C", "temperature", "°C"},
+                                    {"coefficient"},
+                                    {"coefficient_unit"},
+                                    {"n"},
+                                    {"observed_s"},
+                                    {"predicted_sd"},
+                                    {"statistic"},
+                                    {"dof"},
+                                    {"p_value"},
+                                    {"alpha"},
+                                    {"verdict"}});
+  for (const auto& s : report.spread) {
+    t.add_row({s.unit, temperature_cell(s.temperature_C), s.coefficient, s.coefficient_unit,
+               static_cast<double>(s.test.n), s.test.observed_s, s.test.predicted_sd,
+               s.test.statistic, static_cast<double>(s.test.dof), s.test.p_value, s.test.alpha,
+               verdict_text(s.test.verdict)});
+  }
+  return t;
+}
+
+Table allan_table(const AllanAnalysis& a, const std::string& unit) {
+  Table t = table("allan", {{"tau_s", "tau", "s"},
+                            {"deviation", "deviation", unit},
+                            {"ci_low", "68 % low", unit},
+                            {"ci_high", "68 % high", unit},
+                            {"edf"},
+                            {"noise_alpha"},
+                            {"n"}});
   for (const auto& p : a.points) {
-    out +=
-        row({number(p.tau_s), number(p.deviation), number(p.ci_low), number(p.ci_high),
-             p.edf > 0.0 ? number(p.edf) : "", std::to_string(p.noise_alpha), std::to_string(p.n)});
+    t.add_row({p.tau_s, p.deviation, cell(p.ci_low), cell(p.ci_high),
+               p.edf > 0.0 ? TableCell(p.edf) : TableCell(), static_cast<double>(p.noise_alpha),
+               static_cast<double>(p.n)});
   }
-  return out;
+  return t;
 }
 
-std::string curvefit_csv(const ColumnFit& r) {
-  std::string out = row({"coefficient", "power", "value", "std_uncertainty"});
+Table curvefit_table(const ColumnFit& r) {
+  Table t = table("curvefit", {{"coefficient"}, {"power"}, {"value"}, {"std_uncertainty"}});
   for (std::size_t j = 0; j < r.fit.coefficients.size(); ++j) {
-    out += row({"B" + std::to_string(j), std::to_string(j), number(r.fit.coefficients[j]),
-                number(r.fit.std_uncertainty.at(j))});
+    t.add_row({"B" + std::to_string(j), static_cast<double>(j), r.fit.coefficients[j],
+               r.fit.std_uncertainty.at(j)});
   }
-  return out;
+  return t;
 }
 
-std::string tempco_csv(const std::vector<UnitCurves>& units) {
-  std::string out = row({"unit", "coefficient", "reference_C", "value", "std_uncertainty",
-                         "value_unit", "slope_per_C", "slope_std_uncertainty", "slope_unit"});
+Table tempco_table(const std::vector<UnitCurves>& units) {
+  Table t = table("tempco", {{"unit"},
+                             {"coefficient"},
+                             {"reference_C", "reference", "°C"},
+                             {"value"},
+                             {"std_uncertainty"},
+                             {"value_unit"},
+                             {"slope_per_C"},
+                             {"slope_std_uncertainty"},
+                             {"slope_unit"}});
   for (const auto& u : units) {
     const struct {
       const char* name;
@@ -98,17 +233,17 @@ std::string tempco_csv(const std::vector<UnitCurves>& units) {
     };
     for (const auto& c : curves) {
       if (!c.c.usable) {
-        out += row({u.unit, c.name, number(c.c.reference_C), "", "", "not usable: " + c.c.reason,
-                    "", "", ""});
+        t.add_row(
+            {u.unit, c.name, c.c.reference_C, {}, {}, "not usable: " + c.c.reason, {}, {}, {}});
         continue;
       }
       const double slope = c.relative ? c.c.slope_per_C / c.c.value * 1e6 : c.c.slope_per_C;
       const double u_slope = c.relative ? c.c.u_slope_per_C / c.c.value * 1e6 : c.c.u_slope_per_C;
-      out += row({u.unit, c.name, number(c.c.reference_C), number(c.c.value), number(c.c.u_value),
-                  c.unit, number(slope), number(u_slope), c.slope_unit});
+      t.add_row({u.unit, c.name, c.c.reference_C, c.c.value, c.c.u_value, c.unit, slope, u_slope,
+                 c.slope_unit});
     }
   }
-  return out;
+  return t;
 }
 
 }  // namespace accelcal::analysis

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "csv_rows.hpp"
 #include "run_command.hpp"
 
 namespace accelcal::testing {
@@ -129,29 +130,6 @@ TEST(CliFit, ReferenceDifferenceHeading) {
       {"fit", source_path("examples/yu-xiong-2018/table1.csv"), "--resistance-ohm", "500"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("δo (µrad)  K1 − paper (mA/g)"));
-}
-
-// Rows of a CSV the program wrote (no quoted fields in these), as name -> cell maps.
-std::vector<std::map<std::string, std::string>> csv_rows(const std::string& text) {
-  std::istringstream in(text);
-  std::string line;
-  std::vector<std::string> header;
-  std::vector<std::map<std::string, std::string>> rows;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-    if (line.ends_with(",")) cells.emplace_back();
-    if (header.empty()) {
-      header = cells;
-      continue;
-    }
-    EXPECT_EQ(cells.size(), header.size()) << line;
-    std::map<std::string, std::string> r;
-    for (std::size_t i = 0; i < cells.size() && i < header.size(); ++i) r[header[i]] = cells[i];
-    rows.push_back(r);
-  }
-  return rows;
 }
 
 // --csv (issue 17, for spreadsheets and LIMS): one row per run and coefficient with value, u, U,

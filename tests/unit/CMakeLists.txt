@@ -4,7 +4,8 @@ accelcal_test(unit_model SOURCES model_test.cpp LIBS accelcal::model)
 accelcal_test(unit_fit SOURCES four_point_test.cpp n_position_test.cpp temperature_test.cpp
   LIBS accelcal::fit)
 accelcal_test(unit_stats SOURCES summary_test.cpp allan_test.cpp allan_edf_test.cpp LIBS accelcal::stats)
-accelcal_test(unit_io SOURCES csv_test.cpp tumble_data_test.cpp LIBS accelcal::io)
+accelcal_test(unit_io SOURCES csv_test.cpp tumble_data_test.cpp table_test.cpp
+  LIBS accelcal::io accelcal::spreadsheet)
 accelcal_test(unit_uncertainty
   SOURCES dual_test.cpp expression_test.cpp coverage_test.cpp propagation_test.cpp
           model_file_test.cpp model_units_test.cpp monte_carlo_test.cpp dof_test.cpp

@@ -1,0 +1,106 @@
+// io::Table and its two writers: CSV (RFC 4180) and the workbook (read back by the CLI tests
+// with openpyxl; here what the writer refuses).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <string>
+
+#include "accelcal/core/error.hpp"
+#include "accelcal/io/table.hpp"
+#include "accelcal/spreadsheet/xlsx.hpp"
+#include "scratch.hpp"
+
+namespace accelcal {
+namespace {
+
+using ::testing::HasSubstr;
+
+io::Table two_columns() {
+  io::Table t;
+  t.name = "t";
+  t.columns = {{"tau_s", "tau", "s"}, {"note"}};
+  return t;
+}
+
+TEST(Table, CsvQuotesWhatWouldSplitAFieldAndKeepsEveryDigit) {
+  io::Table t = two_columns();
+  t.add_row({0.1, "a, \"b\""});
+  t.add_row({{}, "line\nend"});
+  t.add_row({1.0 / 3.0, {}});
+  EXPECT_EQ(io::to_csv(t),
+            "tau_s,note\n"
+            "0.1,\"a, \"\"b\"\"\"\n"
+            ",\"line\nend\"\n"
+            "0.3333333333333333,\n");
+}
+
+TEST(Table, HeaderCarriesTheUnit) {
+  const io::Table t = two_columns();
+  EXPECT_EQ(io::header_with_unit(t.columns[0]), "tau (s)");
+  EXPECT_EQ(io::header_with_unit(t.columns[1]), "note");
+}
+
+TEST(Table, RowOfTheWrongWidthIsRefused) {
+  io::Table t = two_columns();
+  try {
+    t.add_row({1.0});
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("a row of 1 cells, where the table has 2 columns"));
+  }
+}
+
+TEST(Workbook, SheetNameExcelCannotTakeIsRefusedAndNothingIsLeft) {
+  const std::string path = testing::scratch_path("bad-name.xlsx");
+  io::Table t = two_columns();
+  t.name = "a/b";
+  try {
+    spreadsheet::write_xlsx(path, {t}, {});
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("table 'a/b' cannot be a worksheet"));
+  }
+  EXPECT_FALSE(std::filesystem::exists(path));
+  t.name = "t";
+  EXPECT_THROW(spreadsheet::write_xlsx(path, {t, t}, {}), Error);  // the same name twice
+  EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+// The worksheet's XML inside a workbook, read with Python's zipfile (python3 is in
+// scripts/install-deps).
+std::string sheet_xml(const std::string& path) {
+  const std::string cmd =
+      "/usr/bin/python3 -c 'import sys, zipfile; "
+      "sys.stdout.write(zipfile.ZipFile(sys.argv[1]).read(\"xl/worksheets/"
+      "sheet1.xml\").decode())' " +
+      path;
+  std::string out;
+  if (FILE* p = ::popen(cmd.c_str(), "r")) {
+    char buf[4096];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+    ::pclose(p);
+  }
+  return out;
+}
+
+TEST(Workbook, NumbersThatAreNotFiniteAreWrittenAsTheirWord) {
+  // A workbook's number is finite: libxlsxwriter would write "INF" as a number's text, which
+  // a spreadsheet refuses to open. The word goes in as text (a shared string, t="s"), as the
+  // CSV has it.
+  const std::string path = testing::scratch_path("inf.xlsx");
+  std::filesystem::remove(path);
+  io::Table t = two_columns();
+  t.add_row({std::numeric_limits<double>::infinity(), "x"});
+  t.add_row({2.5, "y"});
+  spreadsheet::write_xlsx(path, {t}, {});
+  const std::string xml = sheet_xml(path);
+  EXPECT_THAT(xml, HasSubstr("<c r=\"A2\" t=\"s\">"));
+  EXPECT_THAT(xml, HasSubstr("<c r=\"A3\"><v>2.5</v></c>"));
+  EXPECT_THAT(xml, ::testing::Not(HasSubstr("INF")));
+}
+
+}  // namespace
+}  // namespace accelcal
