@@ -4,7 +4,7 @@
 #   spreadsheet -> io (libxlsxwriter inside)
 #   uncertainty -> core (stats and units inside)
 #   calibration -> uncertainty, fit, model (units inside)
-#   simulator -> model;  station -> instruments, simulator, store
+#   simulator -> model;  station -> instruments, simulator, store (units inside)
 #   seed -> calibration, io;  analysis -> calibration, fit, io, stats, uncertainty, store, seed
 # fit and uncertainty are siblings: neither uses the other.
 accelcal_module(core
@@ -100,9 +100,9 @@ accelcal_module(report
 
 accelcal_module(station
   SOURCES station/station_file.cpp station/sequence.cpp station/sequencer.cpp
-          station/station_links.cpp station/campaign.cpp
+          station/station_links.cpp station/campaign.cpp station/plan_check.cpp
   PUBLIC_DEPS accelcal::instruments accelcal::simulator accelcal::store
-  PRIVATE_DEPS tomlplusplus::tomlplusplus fmt::fmt)
+  PRIVATE_DEPS accelcal::units tomlplusplus::tomlplusplus fmt::fmt)
 target_include_directories(accelcal_station PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 
 # seed: the seed paper's own figures and arithmetic, shown beside accelcal's (never used by it).

@@ -135,6 +135,7 @@ int run_plan(const RunArgs& a) {
   const station::Campaign campaign = open(db, a);
   const store::RunRecord& run = campaign.run;
   const long run_id = run.id;
+  for (const auto& w : campaign.warnings) std::cerr << "accelcal run: warning: " << w << '\n';
   if (!a.json) {
     std::cout << fmt::format("accelcal run {}: unit {}, {} readings planned, database {}{}\n",
                              run_id, run.unit, run.planned_readings, db.path(),

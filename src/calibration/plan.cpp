@@ -65,7 +65,7 @@ Plan parse_plan_table(const TomlReader& rd, const toml::table& root, const Catal
   if (root.contains("coverage_factor"))
     p.coverage_factor = rd.positive(root, "coverage_factor", "");
   if (root.contains("nominal_output_V"))
-    p.nominal_output_V = rd.positive(root, "nominal_output_V", "");
+    p.nominal_output_V = rd.positive_quantity(root, "nominal_output_V", "", "V");
 
   if (const toml::node* n = root.get("gravity")) {
     const toml::table& g = rd.table(*n, "gravity");
@@ -78,14 +78,16 @@ Plan parse_plan_table(const TomlReader& rd, const toml::table& root, const Catal
   if (const toml::node* n = root.get("lab")) {
     const toml::table& lab = rd.table(*n, "lab");
     rd.allow_only(lab, "lab", {"temperature_C", "half_range_C", "temperature_class"});
-    p.lab_temperature_C = rd.number(lab, "temperature_C", "lab");
+    p.lab_temperature_C = rd.quantity(lab, "temperature_C", "lab", "degC");
     p.lab_half_range_C = rd.non_negative(lab, "half_range_C", "lab");
     p.temperature_class =
         detail::error_class_key(rd, lab, "temperature_class", "lab", p.temperature_class);
   }
 
   const toml::table& dmm = rd.table(rd.required(root, "dmm", ""), "dmm");
-  rd.allow_only(dmm, "dmm", {"catalogue", "function", "range", "interval", "gain", "offset"});
+  rd.allow_only(dmm, "dmm",
+                {"catalogue", "function", "range", "interval", "nplc", "gain", "offset"});
+  if (dmm.contains("nplc")) p.dmm_nplc = rd.positive(dmm, "nplc", "dmm");
   p.dmm =
       at_table(rd, dmm, "dmm", [&] { return catalogue.dmm(rd.string(dmm, "catalogue", "dmm")); });
   p.dmm_range = at_table(rd, dmm, "dmm", [&] {
@@ -101,7 +103,7 @@ Plan parse_plan_table(const TomlReader& rd, const toml::table& root, const Catal
   p.offset_class = detail::error_class_key(rd, dmm, "offset", "dmm", p.dmm.offset_class);
   const toml::table& res = rd.table(rd.required(root, "resistor", ""), "resistor");
   rd.allow_only(res, "resistor", {"value_ohm", "tcr_ppm_per_C", "measured", "certificate"});
-  p.resistor_ohm = rd.positive(res, "value_ohm", "resistor");
+  p.resistor_ohm = rd.positive_quantity(res, "value_ohm", "resistor", "ohm");
   p.tcr_ppm_per_C = rd.non_negative(res, "tcr_ppm_per_C", "resistor");
   if (res.contains("measured") == res.contains("certificate")) {
     rd.fail_table(res, "resistor",
@@ -145,7 +147,7 @@ Plan parse_plan_table(const TomlReader& rd, const toml::table& root, const Catal
   p.level = at_table(rd, lev, "level",
                      [&] { return catalogue.level(rd.string(lev, "catalogue", "level")); });
   p.level_reading_digits = rd.non_negative(lev, "reading_digits", "level");
-  p.level_angle_rad = rd.optional_number(lev, "angle_rad", "level").value_or(0.0);
+  if (lev.contains("angle_rad")) p.level_angle_rad = rd.quantity(lev, "angle_rad", "level", "rad");
   p.level_class = detail::error_class_key(rd, lev, "class", "level", p.level.level_class);
 
   const toml::table& enc = rd.table(rd.required(root, "encoder", ""), "encoder");

@@ -15,6 +15,7 @@
 
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
+#include "accelcal/units/unit.hpp"
 #include "toml_depth.hpp"
 
 namespace accelcal::detail {
@@ -101,6 +102,30 @@ class TomlReader {
                                         const std::string& path) const {
     if (!t.contains(key)) return std::nullopt;
     return number(t, key, path);
+  }
+
+  /// A number in `unit`, or a value with its unit as people write it ("0.5 kOhm" for a key in
+  /// ohm, "20 urad" for one in rad), converted by the units library; a value of another
+  /// quantity is refused at its line, naming both units.
+  double quantity(const toml::table& t, std::string_view key, const std::string& path,
+                  const std::string& unit) const {
+    const toml::node& n = required(t, key, path);
+    if (!n.is_string()) return number(t, key, path);
+    double v = 0.0;
+    try {
+      v = units::value_in(*n.value<std::string>(), unit, join(path, key));
+    } catch (const Error& e) {
+      fail(n, join(path, key), e.message());
+    }
+    if (!std::isfinite(v)) fail(n, join(path, key), "'" + std::string(key) + "' must be finite");
+    return v;
+  }
+
+  double positive_quantity(const toml::table& t, std::string_view key, const std::string& path,
+                           const std::string& unit) const {
+    const double v = quantity(t, key, path, unit);
+    if (!(v > 0.0)) fail(*t.get(key), join(path, key), "'" + std::string(key) + "' must be > 0");
+    return v;
   }
 
   double positive(const toml::table& t, std::string_view key, const std::string& path) const {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "accelcal/core/file.hpp"
+#include "accelcal/station/plan_check.hpp"
 #include "accelcal/station/station_links.hpp"
 
 namespace accelcal::station {
@@ -61,6 +62,8 @@ Campaign open_campaign(store::Store& db, const CampaignRequest& r) {
                   ? read_station_file(r.station_path)
                   : parse_station_file(c.run.station_text, "(stored station file)");
   check_station_file(db, c, r);
+  const std::vector<std::string> departures =
+      dmm_departures(c.station, c.run.plan_text, c.run.plan_file);
   // One run at a time on a station: its instruments are leased before anything is sent.
   const std::string station_lease = "station:" + station_key(c.station);
   db.acquire_lease(station_lease, c.run.id);
@@ -73,6 +76,8 @@ Campaign open_campaign(store::Store& db, const CampaignRequest& r) {
     db.acquire_lease("run:" + std::to_string(c.run.id), c.run.id);
     db.acquire_lease(station_lease, c.run.id);
   }
+  for (const auto& w : departures) db.add_event(c.run.id, "warning", w);
+  c.warnings = departures;
   return c;
 }
 
@@ -90,6 +95,9 @@ RunOutcome drive_campaign(store::Store& db, const Campaign& c, SequencerHooks ho
   db.add_event(run_id, "instrument",
                fmt::format("DMM {} {} serial {} firmware {}", id.manufacturer, id.model, id.serial,
                            id.firmware));
+  db.add_event(run_id, "instrument",
+               fmt::format("DMM set up for DC volts, {:g} V range, {:g} NPLC ({})",
+                           c.station.dmm.range_V, c.station.dmm.nplc, c.station.file));
   if (!hooks.heartbeat) hooks.heartbeat = [&db] { db.renew_leases(); };
   return run_sequence(db, run_id, links.dmm(), links.head(), c.sequence, c.station, hooks,
                       links.environment());

@@ -53,7 +53,11 @@ Sequence parse_sequence(const std::string& plan_text, const std::string& file) {
       rd.fail(*t.get("mounting"), "sequence.mounting", "mounting must be \"oa\" or \"pa\"");
     }
   }
-  if (t.contains("settle_s")) s.settle_s = rd.non_negative(t, "settle_s", "sequence");
+  if (t.contains("settle_s")) {
+    s.settle_s = rd.quantity(t, "settle_s", "sequence", "s");
+    if (s.settle_s < 0.0)
+      rd.fail(*t.get("settle_s"), "sequence.settle_s", "'settle_s' must be >= 0");
+  }
   auto whole = [&](std::string_view key, int lo, int hi) {
     const double v = rd.number(t, key, "sequence");
     if (v != std::floor(v) || v < lo || v > hi) {

@@ -220,9 +220,9 @@ StationFile parse_station_file(const std::string& text, const std::string& file)
   const toml::table& d = rd.table(rd.required(root, "dmm", ""), "dmm");
   rd.allow_only(d, "dmm", link_keys_and({"range_V", "nplc", "line_hz"}));
   s.dmm_link = read_link(rd, d, "dmm");
-  if (d.contains("range_V")) s.dmm.range_V = rd.positive(d, "range_V", "dmm");
+  if (d.contains("range_V")) s.dmm.range_V = rd.positive_quantity(d, "range_V", "dmm", "V");
   if (d.contains("nplc")) s.dmm.nplc = rd.positive(d, "nplc", "dmm");
-  if (d.contains("line_hz")) s.dmm.line_hz = rd.positive(d, "line_hz", "dmm");
+  if (d.contains("line_hz")) s.dmm.line_hz = rd.positive_quantity(d, "line_hz", "dmm", "Hz");
   try {
     s.dmm.validate();
   } catch (const Error& e) {

@@ -124,6 +124,50 @@ TEST(CliStation, TransientFaultsDoNotCostReadings) {
   expect_exact_readings(db, 1);
 }
 
+// A station set up otherwise than the plan's budget assumed (issue 17): the 10 V range at
+// 1 NPLC against a plan budgeted for the 1 V range at 10 NPLC. Both are warned before the first
+// reading, are events of the stored run, and the run stores what it used with every reading.
+TEST(CliStation, DmmSetUpOtherThanBudgetedIsWarned) {
+  const std::string db = temp_path("departures.db");
+  SimStation s("001", "departures", {},
+               {{"range_V = 1\n", "range_V = 10\n"}, {"nplc = 10", "nplc = 1"}});
+  ASSERT_TRUE(s.server);
+  std::string plan = read_file(source_path("examples/station/campaign-001.toml"));
+  replace_all(plan, "interval = \"1y\"\n\n[resistor]",
+              "interval = \"1y\"\nnplc = 10\n\n[resistor]");
+  replace_all(plan, "runs = 8", "runs = 2");  // two runs are enough to say it
+  const std::string plan_file = temp_path("departures-plan.toml");
+  std::ofstream(plan_file) << plan;
+  const auto r = run_accelcal({"run", plan_file, "--station", s.station_file, "--db", db});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("warning: the station's DMM measures on its 10 V range"));
+  EXPECT_THAT(r.err, HasSubstr("where the plan's budget is for the 1 V range"));
+  EXPECT_THAT(r.err, HasSubstr("integrates over 1 power-line cycles"));
+  // Stored in order: both warnings before the DMM was first spoken to (its identity), then
+  // the settings it was given.
+  const auto shown = json_of(run_accelcal({"db", "show", "1", "--db", db, "--json"}));
+  std::vector<std::string> kinds;
+  std::size_t set_up = 0;
+  for (const auto& e : shown["events"]) {
+    kinds.push_back(e["kind"].get<std::string>());
+    if (e["message"].get<std::string>().find("DMM set up for DC volts, 10 V range, 1 NPLC") !=
+        std::string::npos)
+      set_up = kinds.size();
+  }
+  ASSERT_GE(kinds.size(), 4u) << shown["events"].dump();
+  EXPECT_EQ(kinds[0], "warning");
+  EXPECT_EQ(kinds[1], "warning");
+  EXPECT_EQ(kinds[2], "instrument");  // the DMM's identity: the first thing sent to it
+  EXPECT_EQ(set_up, 4u) << shown["events"].dump();
+  // The same plan on a station set up as budgeted says nothing.
+  SimStation agreeing("001", "agreeing");
+  ASSERT_TRUE(agreeing.server);
+  const auto quiet = run_accelcal(
+      {"run", plan_file, "--station", agreeing.station_file, "--db", temp_path("agreeing.db")});
+  ASSERT_EQ(quiet.status, 0) << quiet.err;
+  EXPECT_THAT(quiet.err, ::testing::Not(HasSubstr("warning")));
+}
+
 // kill -9 of the sequencer at a random moment, then --resume: the run completes with exactly
 // the planned readings, none lost and none twice.
 TEST(CliStation, KillNineAndResume) {

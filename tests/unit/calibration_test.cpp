@@ -196,6 +196,27 @@ TEST(Plan, Errors) {
             std::string::npos);
 }
 
+// A value with its unit where a key's name gives one (issue 17: "500 Ω in a file"): converted
+// by the units library, and a value of another quantity refused at its line.
+TEST(Plan, ValuesWithTheirUnits) {
+  auto with = [](const std::string& from, const std::string& to) {
+    std::string text = std::string("nominal_output_V = \"600 mV\"\n") + kPlanTail;
+    text.replace(text.find(from), from.size(), to);
+    return text;
+  };
+  const Plan p = plan_from(with("value_ohm = 500", "value_ohm = \"0.5 kΩ\""));
+  EXPECT_DOUBLE_EQ(p.resistor_ohm, 500.0);
+  EXPECT_DOUBLE_EQ(p.nominal_output_V, 0.6);
+  EXPECT_DOUBLE_EQ(
+      plan_from(with("reading_digits = 200", "reading_digits = 200\nangle_rad = \"21 urad\""))
+          .level_angle_rad,
+      21e-6);
+  const std::string wrong =
+      testing::error_message([&] { plan_from(with("value_ohm = 500", "value_ohm = \"500 V\"")); });
+  EXPECT_NE(wrong.find("resistor.value_ohm"), std::string::npos) << wrong;
+  EXPECT_NE(wrong.find(":9:"), std::string::npos) << wrong;  // the line of value_ohm
+}
+
 // At zero instrument errors the station model is the four-point closed form (both mountings,
 // tilted base, random readings).
 TEST(StationModel, ReducesToTheClosedForm) {

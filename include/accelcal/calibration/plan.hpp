@@ -36,6 +36,9 @@ struct Plan {
   Dmm dmm;
   DmmRange dmm_range;
   std::string dmm_interval;
+  /// The integration time the budget assumes, in power-line cycles, when the plan states it
+  /// (a station set to another is warned before its first reading).
+  std::optional<double> dmm_nplc;
   DmmErrorBounds dmm_bounds;
   ErrorClass gain_class = ErrorClass::systematic;
   ErrorClass offset_class = ErrorClass::systematic;

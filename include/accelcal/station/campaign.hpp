@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "accelcal/station/sequence.hpp"
 #include "accelcal/station/sequencer.hpp"
@@ -36,6 +37,9 @@ struct Campaign {
   Sequence sequence;     ///< always the plan the run started with
   StationFile station;
   bool resumed = false;
+  /// Where the station departs from what the plan's budget assumed (plan_check.hpp), found
+  /// before anything is sent to an instrument; each is also an event of the run.
+  std::vector<std::string> warnings;
 };
 
 /// Opens the run and leases it and its station to this process (one process per run, one run
