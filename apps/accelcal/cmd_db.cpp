@@ -19,6 +19,7 @@
 #include "accelcal/io/tumble_data.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
+#include "data_file_options.hpp"
 #include "fit_output.hpp"
 
 #include "accelcal/analysis/stored_run.hpp"
@@ -38,7 +39,7 @@ struct DbArgs {
   bool json = false;
   bool force = false;
   bool again = false;
-  std::string encoding;
+  DataFileOptions file_options;  ///< import: how the file is written
 };
 
 int db_list(const DbArgs& a) {
@@ -113,9 +114,14 @@ int db_import(const DbArgs& a) {
   // The file is read once: its bytes as stored identify it, their UTF-8 text is parsed.
   const std::string bytes = file::read_text(a.file);
   const std::string sha256 = file::sha256_hex(bytes);
-  const std::string text = accelcal::text::to_utf8(bytes, a.encoding, a.file);
+  io::CsvDialect dialect = a.file_options.dialect();
+  const std::string text = accelcal::text::to_utf8(bytes, dialect.encoding, a.file);
+  dialect.encoding.clear();  // the text is UTF-8 now
   std::istringstream in(text);
-  const io::TumbleData checked = io::read_tumble_csv(in, a.file);  // validates everything
+  const io::TumbleData checked = io::read_tumble_csv(in, a.file, dialect);  // validates everything
+  for (const auto& note : checked.notes) {
+    std::cerr << "accelcal db import: note: " << a.file << ": " << note << '\n';
+  }
   if (checked.form != io::TumbleForm::long_form ||
       checked.output_kind != units::OutputKind::voltage) {
     throw Error(
@@ -134,7 +140,8 @@ int db_import(const DbArgs& a) {
       }
     }
   }
-  const std::vector<long> ids = db.import_runs(analysis::imported_runs(a.file, text, sha256));
+  const std::vector<long> ids =
+      db.import_runs(analysis::imported_runs(a.file, text, sha256, dialect));
   std::cout << fmt::format("imported {} run(s) from {} into {}:", ids.size(), a.file, db.path());
   for (long id : ids) std::cout << ' ' << id;
   std::cout << '\n';
@@ -210,9 +217,7 @@ void add_db_command(CLI::App& app, Action& action) {
   add_db(imp);
   imp->add_option("FILE", args->file, "Long-form tumble CSV with voltage outputs")->required();
   imp->add_flag("--again", args->again, "Import a file whose content was imported before");
-  imp->add_option(
-      "--encoding", args->encoding,
-      "The data file's character encoding if not UTF-8 (an iconv name: gbk, latin1, ...)");
+  add_data_file_options(imp, args->file_options);
   imp->footer("Example:\n  accelcal db import examples/long-form/sn1042.csv --db lab.db");
   imp->callback([args, &action] { action = [args] { return db_import(*args); }; });
   CLI::App* check = cmd->add_subcommand(

@@ -104,14 +104,25 @@ const calibration::Plan& plan_of(const StoredRun& run, const std::string& db_pat
 // marked complete: the readings as they were, one row per sample, with their temperature when
 // the file has one. All of the file's runs are stored in one transaction, or none.
 std::vector<store::ImportedRun> imported_runs(const std::string& file, const std::string& text,
-                                              const std::string& sha256) {
+                                              const std::string& sha256,
+                                              const io::CsvDialect& dialect) {
   std::istringstream in(text);
-  const io::CsvTable t = io::read_csv(in, file);
+  // The dialect the tumble reader checked the file with: a decimal comma is read as one here
+  // too (std::stod would stop at it, and 0,6 V would be stored as 0).
+  const io::CsvTable t = io::read_csv(in, file, dialect);
   auto column = [&](const std::string& name) -> std::optional<std::size_t> {
     for (std::size_t i = 0; i < t.header.fields.size(); ++i) {
       if (t.header.fields[i].text == name) return i;
     }
     return std::nullopt;
+  };
+  auto required = [&](const std::string& name) {
+    const auto c = column(name);
+    if (!c) {
+      throw Error("import takes the long form with a column named " + name,
+                  SourceLocation{file, t.header.line, 1, name});
+    }
+    return *c;
   };
   std::optional<std::size_t> c_out;
   double scale = 1.0;
@@ -122,7 +133,12 @@ std::vector<store::ImportedRun> imported_runs(const std::string& file, const std
       scale = s;
     }
   }
-  const auto c_unit = *column("unit"), c_run = *column("run"), c_angle = *column("angle_deg");
+  if (!c_out) {
+    throw Error(
+        "import takes the long form with voltage outputs (output_V, output_mV or output_uV)",
+        SourceLocation{file, t.header.line, 1, ""});
+  }
+  const auto c_unit = required("unit"), c_run = required("run"), c_angle = required("angle_deg");
   const auto c_dir = column("direction"), c_mount = column("mounting");
   const auto c_temp = column("temperature_C");
   std::map<std::string, std::vector<store::Reading>> readings_of;
@@ -132,12 +148,12 @@ std::vector<store::ImportedRun> imported_runs(const std::string& file, const std
     auto [it, inserted] = readings_of.try_emplace(unit);
     if (inserted) unit_order.push_back(unit);
     store::Reading r;
-    r.repeat = std::stol(row.fields[c_run].text);
-    r.angle_deg = std::stod(row.fields[c_angle].text);
+    r.repeat = static_cast<long>(io::parse_number(t, row, c_run));
+    r.angle_deg = io::parse_number(t, row, c_angle);
     r.direction = c_dir ? row.fields[*c_dir].text : "forward";
     r.mounting = c_mount ? row.fields[*c_mount].text
                          : std::string(model::code(model::Mounting::output_axis_along_head));
-    r.output_V = std::stod(row.fields[*c_out].text) * scale;
+    r.output_V = io::parse_number(t, row, *c_out) * scale;
     if (c_temp && !row.fields[*c_temp].text.empty()) {
       r.temperature_C = io::parse_number(t, row, *c_temp);
     }

@@ -154,7 +154,12 @@ struct Fnv1a {
     return *this;
   }
   Fnv1a& number(long v) { return bytes(&v, sizeof v); }
-  Fnv1a& number(double v) { return bytes(&v, sizeof v); }
+  // -0.0 hashes as 0.0: SQLite stores a whole REAL as an integer, so a reading of -0 comes
+  // back as 0, the same number.
+  Fnv1a& number(double v) {
+    const double same = v == 0.0 ? 0.0 : v;
+    return bytes(&same, sizeof same);
+  }
   Fnv1a& number(const std::optional<double>& v) {
     const char present = v ? 1 : 0;
     bytes(&present, 1);

@@ -350,6 +350,36 @@ TEST(CliFiles, FilesAsSpreadsheetsWriteThem) {
         EXPECT_THAT(notes, HasSubstr("ignored column '备注'"));
       }
     }
+    // Imported into a database, each gives the plain file's readings: a decimal comma was read
+    // as 0 there before (std::stod stops at it), which the checksum of the -0 it made of
+    // "-0,00001753" happened to catch at the next read.
+    if (source == kSn1042) {
+      const std::string db = temp_path("excel-import.db");
+      fs::remove(db);
+      auto imported_fits = [&](std::vector<std::string> import_args) {
+        std::vector<std::string> args{"db", "import"};
+        args.insert(args.end(), import_args.begin(), import_args.end());
+        args.insert(args.end(), {"--db", db, "--again"});
+        const auto imported = run_accelcal(args);
+        EXPECT_EQ(imported.status, 0) << imported.err;
+        const std::string id = imported.out.substr(imported.out.rfind(' ') + 1);
+        return fits_of({"fit", "--db", db, "--run", id.substr(0, id.size() - 1), "--resistance-ohm",
+                        "500", "--json"})
+            .first;
+      };
+      const auto stored_plain = imported_fits({source_path(source)});
+      ASSERT_EQ(stored_plain.size(), plain.first.size());
+      for (const auto& v : variants) {
+        SCOPED_TRACE("db import " + v[0]);
+        const auto fits = imported_fits(v);
+        ASSERT_EQ(fits.size(), stored_plain.size());
+        for (std::size_t i = 0; i < fits.size(); ++i) {
+          for (const char* key : {"k1_mA_per_g", "k0_ug", "k2_ug_per_g2", "delta_o_urad"}) {
+            EXPECT_EQ(fits[i][key], stored_plain[i][key]) << key;
+          }
+        }
+      }
+    }
     // Without the encoding the GBK file is refused at its first such byte, saying how to read it.
     const auto gbk = run_accelcal({"fit", dir + "/gbk.csv", "--resistance-ohm", "500"});
     EXPECT_EQ(gbk.status, 2);

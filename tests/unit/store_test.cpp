@@ -117,6 +117,25 @@ TEST_P(StoreTest, RunsAndReadingsRoundTrip) {
   EXPECT_EQ(s.integrity_check(), "ok");
 }
 
+// A reading of exactly -0 (a DMM prints -0.000000E+00 at a null): SQLite gives it back as 0, the
+// same number, and its checksum must still hold (it did not: the hash took the sign bit). The
+// angle and the head's reading of -0 too.
+TEST_P(StoreTest, NegativeZeroReadsBackAndVerifies) {
+  const std::string path = fresh("negzero.db");
+  Store s(path);
+  const long id = s.create_run(a_run());
+  std::vector<Reading> p = position(0, 2);
+  p[0].output_V = -0.0;
+  p[1].head_deg = -0.0;
+  p[1].temperature_C = -0.0;
+  s.add_readings(id, p);
+  const auto readings = s.readings(id);  // verifies every checksum
+  ASSERT_EQ(readings.size(), 2u);
+  EXPECT_EQ(readings[0].output_V, 0.0);
+  EXPECT_EQ(readings[1].head_deg, 0.0);
+  EXPECT_EQ(s.integrity_check(), "ok");
+}
+
 // Leases: a live holder keeps its lease from another program; one without a heartbeat for
 // kLeaseTimeout_s, or whose PID is gone on this host, loses it, and then the old holder's next
 // renewal fails; a running run without a live holder reads as interrupted.
