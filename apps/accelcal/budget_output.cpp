@@ -45,8 +45,8 @@ void print_budget_report(std::ostream& out, const calibration::Plan& plan,
   if (!plan.title.empty()) out << "  " << plan.title << '\n';
   out << fmt::format(
       "\nThe published arithmetic (Yu & Xiong 2018 eq. 18) from this station: "
-      "u_c(K1) = {:.3g} A/g, U = {:.3g} mA/g (k = {:g})\n",
-      report.published.u_c_A_per_g, report.published.expanded_A_per_g / units::milli,
+      "u_c(K1) = {:.3g} mA/g, U = {:.3g} mA/g (k = {:g})\n",
+      report.published.u_c_A_per_g / units::milli, report.published.expanded_A_per_g / units::milli,
       report.published.coverage_factor);
   out << "\nEach quantity once, at nominal readings (every instrument error an input of its own)\n";
   print_propagation_results(out, report.nominal);

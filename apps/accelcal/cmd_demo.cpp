@@ -179,24 +179,28 @@ void print_budget(std::ostream& out, const seed::PublishedK1Budget& printed,
       .column("paper", TextTable::Align::left)
       .column("u(x)")
       .column("unit", TextTable::Align::left)
-      .column("|c| (A/g per unit)")
-      .column("|c|·u (A/g)")
+      .column("|c| (mA/g per unit)")
+      .column("|c|·u (mA/g)")
       .column("× in eq. 18");
   for (const auto& term : printed.terms) {
     t.row({term.source, term.equation, fmt::format("{:.2g}", term.u_input), term.input_unit,
-           fmt::format("{:.3g}", std::abs(term.sensitivity)),
-           fmt::format("{:.3g}", term.contribution_A_per_g), std::to_string(term.multiplicity)});
+           fmt::format("{:.3g}", units::A_per_g_to_mA_per_g(std::abs(term.sensitivity))),
+           fmt::format("{:.3g}", units::A_per_g_to_mA_per_g(term.contribution_A_per_g)),
+           std::to_string(term.multiplicity)});
   }
   t.print(out);
   out << fmt::format(
       "\n  u_c(K1) = sqrt(2 u²(θ0) + 4 u²(E) + 4 u²(a) + 2 u²(R))        (eq. 18)\n"
-      "          = {:.3g} A/g from the paper's rounded u(x); published: {:.1e} A/g\n"
-      "          = {:.3g} A/g from the same bounds without rounding\n"
-      "  U(K1)   = k u_c, k = 2: as published {:.1e} mA/g = 2 × 2.6e-8 A/g; the paper truncates "
-      "u_c\n"
-      "          to two digits (2 × u_c from the rounded u(x) = {:.2e} mA/g)\n",
-      printed.u_c_A_per_g, paper::u_c_A_per_g, exact.u_c_A_per_g, paper::expanded_mA_per_g,
-      units::A_per_g_to_mA_per_g(printed.expanded_A_per_g));
+      "          = {:.3g} mA/g from the paper's rounded u(x); published: {:.1e} mA/g\n"
+      "          = {:.3g} mA/g from the same bounds without rounding\n"
+      "  U(K1)   = k u_c, k = 2: as published {:.1e} mA/g = 2 × {:.1e} mA/g; the paper "
+      "truncates u_c\n"
+      "          to two digits (2 × u_c from the rounded u(x) = {:.2e} mA/g)\n"
+      "  (The paper states u_c in A/g, {:.1e} A/g; every figure here is in mA/g.)\n",
+      units::A_per_g_to_mA_per_g(printed.u_c_A_per_g),
+      units::A_per_g_to_mA_per_g(paper::u_c_A_per_g), units::A_per_g_to_mA_per_g(exact.u_c_A_per_g),
+      paper::expanded_mA_per_g, units::A_per_g_to_mA_per_g(paper::u_c_A_per_g),
+      units::A_per_g_to_mA_per_g(printed.expanded_A_per_g), paper::u_c_A_per_g);
 }
 
 int run_demo(const DemoArgs& a) {
@@ -268,14 +272,16 @@ int run_demo(const DemoArgs& a) {
       << "  This is the paper's arithmetic reproduced as published: fixed multiplicities,\n"
          "  nominal outputs, R counted twice, no correlation (see docs/yu-xiong-2018.md).\n\n";
 
-  const auto& k1 = proper.outputs.at(0);
+  // The model file states K1 in A/g (as the paper's equations); shown in mA/g like the rest.
+  const auto k1 = uncertainty::expressed_in(proper.outputs.at(0), "mA/g");
   std::cout << "5. The same sources, each quantity entered once (JCGM 100 eq. 10; "
             << proper_model.file << ")\n";
   print_budget_table(std::cout, k1);
   std::cout << fmt::format(
-      "\n  u_c(K1) = {:.3g} A/g, U = {:.3g} mA/g (k = {:.3g}, p = 0.95); published: {:.1e} A/g.\n",
-      k1.std_uncertainty, units::A_per_g_to_mA_per_g(k1.expanded_uncertainty), k1.coverage_factor,
-      paper::u_c_A_per_g);
+      "\n  u_c(K1) = {:.3g} mA/g, U = {:.3g} mA/g (k = {:.3g}, p = 0.95); published: u_c = "
+      "{:.1e} mA/g.\n",
+      k1.std_uncertainty, k1.expanded_uncertainty, k1.coverage_factor,
+      units::A_per_g_to_mA_per_g(paper::u_c_A_per_g));
   std::cout
       << "  They differ because eq. 18 counts four DMM readings where only E90 and E270 carry\n"
          "  sensitivity at θ0 = 0, counts the one resistor twice, and gives the encoder a\n"

@@ -87,14 +87,14 @@ std::string term_unit(fit::Term t) {
     case fit::Term::k1:
       return "mA/g";
     case fit::Term::k0:
-      return "ug";
+      return "µg";
     case fit::Term::delta_o:
     case fit::Term::delta_p:
-      return "urad";
+      return "µrad";
     case fit::Term::k3:
-      return "ug/g3";
+      return "µg/g³";
     default:
-      return "ug/g2";
+      return "µg/g²";
   }
 }
 

@@ -182,7 +182,7 @@ StationModel station_model(const Plan& plan, const RunReadings& readings) {
   detail::add_station_inputs(m, plan, r, d);
   const bool oa = plan.mounting == model::Mounting::output_axis_along_head;
   m.output_names = {"K1", "K0", "K2", oa ? "delta_o" : "delta_p"};
-  m.output_units = {"mA/g", "ug", "ug/g2", "urad"};
+  m.output_units = {"mA/g", "µg", "µg/g²", "µrad"};
   return m;
 }
 

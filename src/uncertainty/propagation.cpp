@@ -8,6 +8,7 @@
 
 #include "accelcal/core/check.hpp"
 #include "accelcal/uncertainty/coverage.hpp"
+#include "accelcal/units/unit.hpp"
 
 namespace accelcal::uncertainty {
 
@@ -482,6 +483,31 @@ PropagationResult propagate(const std::vector<Input>& inputs,
     result.outputs.push_back(propagate_output(e, k, output_names[k], output_units[k], options));
   }
   return result;
+}
+
+OutputResult expressed_in(const OutputResult& o, const std::string& unit) {
+  double f = 1.0;
+  try {
+    f = units::Unit::parse(o.unit).factor_to(units::Unit::parse(unit));
+  } catch (const Error& e) {
+    throw Error("output '" + o.name + "' in " + o.unit + " cannot be expressed in " + unit + ": " +
+                e.message());
+  }
+  OutputResult r = o;
+  r.unit = unit;
+  for (double* v : {&r.value, &r.std_uncertainty, &r.first_order_std_uncertainty,
+                    &r.expanded_uncertainty, &r.interval_low, &r.interval_high}) {
+    *v *= f;
+  }
+  if (r.higher_order_std_uncertainty) *r.higher_order_std_uncertainty *= f;
+  for (auto& row : r.budget) {
+    // A component row holds c_i and c_i u_i; a correlation row c_i c_j and a variance; the
+    // second-order row a variance.
+    const double g = row.kind == BudgetRow::Kind::component ? f : f * f;
+    row.sensitivity *= g;
+    row.contribution *= g;
+  }
+  return r;
 }
 
 }  // namespace accelcal::uncertainty

@@ -415,12 +415,20 @@ TEST(CliDemo, ReproducesTheSeedPaper) {
   EXPECT_THAT(r.out, HasSubstr("0.199835100"));
   EXPECT_THAT(r.out, HasSubstr("-7.90e-06"));  // difference to the paper's K1, unit 001 run 1
   EXPECT_THAT(r.out, HasSubstr("as published"));
-  EXPECT_THAT(r.out, HasSubstr("2.66e-08 A/g"));
-  EXPECT_THAT(r.out, HasSubstr("published: 2.6e-08 A/g"));
+  // K1 in mA/g throughout (issue 17: A/g and mA/g were mixed); the paper's A/g figure named once.
+  EXPECT_THAT(r.out, HasSubstr("2.66e-05 mA/g from the paper's rounded u(x)"));
+  EXPECT_THAT(r.out, HasSubstr("published: 2.6e-05 mA/g"));
+  EXPECT_THAT(r.out, HasSubstr("The paper states u_c in A/g, 2.6e-08 A/g"));
   EXPECT_THAT(r.out, HasSubstr("5.2e-05 mA/g"));
   EXPECT_THAT(r.out, HasSubstr("3.0e-06"));  // the paper's s for unit 001, shown beside ours
   EXPECT_THAT(r.out, HasSubstr("each quantity entered once"));
-  EXPECT_THAT(r.out, HasSubstr("u_c(K1) = 1.86e-08 A/g"));
+  EXPECT_THAT(r.out, HasSubstr("u_c(K1) = 1.86e-05 mA/g"));
+  EXPECT_THAT(r.out, HasSubstr("c·u(x) (mA/g)"));
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("The paper states u_c in A/g") != std::string::npos) continue;
+    EXPECT_EQ(std::regex_search(line, std::regex("[^m]A/g")), false) << line;
+  }
   EXPECT_THAT(r.out, HasSubstr("They differ because"));
   EXPECT_THAT(r.out, HasSubstr("6. The station's own budget"));
   EXPECT_THAT(r.out, HasSubstr("u_c(K1) = 1.7e-05 mA/g"));

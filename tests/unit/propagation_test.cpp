@@ -58,6 +58,28 @@ TEST(Propagation, CorrelatedSum) {
   EXPECT_DOUBLE_EQ(r.outputs[0].budget[2].contribution, 2.0);
 }
 
+// An output moved to another unit of its quantity (A/g to mA/g, a factor of 1000): values and
+// uncertainties scale by it, a correlation row's c_i c_j and its variance by its square, the
+// shares stay; the sum of correlated a and b as above.
+TEST(Propagation, ExpressedInAnotherUnit) {
+  const std::vector<Input> in{input("a", 1.0, 1.0), input("b", 2.0, 2.0)};
+  auto r = run(in, {{"a", "b", 0.5}}, sum_and_difference());
+  r.outputs[0].unit = "A/g";
+  const OutputResult m = expressed_in(r.outputs[0], "mA/g");
+  EXPECT_EQ(m.unit, "mA/g");
+  EXPECT_DOUBLE_EQ(m.value, 3000.0);
+  EXPECT_DOUBLE_EQ(m.std_uncertainty, 1000.0 * std::sqrt(7.0));
+  EXPECT_DOUBLE_EQ(m.expanded_uncertainty, 1000.0 * r.outputs[0].expanded_uncertainty);
+  EXPECT_DOUBLE_EQ(m.interval_high, 1000.0 * r.outputs[0].interval_high);
+  EXPECT_DOUBLE_EQ(m.budget[0].sensitivity, 1000.0);
+  EXPECT_DOUBLE_EQ(m.budget[0].contribution, 1000.0);
+  EXPECT_DOUBLE_EQ(m.budget[2].sensitivity, 1.0e6);   // c_a c_b
+  EXPECT_DOUBLE_EQ(m.budget[2].contribution, 2.0e6);  // a variance
+  EXPECT_DOUBLE_EQ(m.budget[2].percent, r.outputs[0].budget[2].percent);
+  EXPECT_EQ(m.coverage_factor, r.outputs[0].coverage_factor);
+  EXPECT_THROW(expressed_in(r.outputs[0], "V"), Error);  // another quantity
+}
+
 // [JCGM102]: y1 = a + b and y2 = a - b with independent a, b have covariance u_a^2 - u_b^2.
 TEST(Propagation, CovarianceOfOutputs) {
   const std::vector<Input> in{input("a", 1.0, 1.0), input("b", 2.0, 2.0)};

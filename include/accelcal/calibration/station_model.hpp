@@ -40,7 +40,7 @@ struct StationModel {
   std::vector<std::vector<ErrorClass>> classes;
   uncertainty::ModelFunction function;
   std::vector<std::string> output_names;  ///< K1, K0, K2, delta_o (or delta_p)
-  std::vector<std::string> output_units;  ///< mA/g, ug, ug/g2, urad
+  std::vector<std::string> output_units;  ///< mA/g, µg, µg/g², µrad (as every output spells them)
 };
 
 StationModel station_model(const Plan& plan, const RunReadings& readings);

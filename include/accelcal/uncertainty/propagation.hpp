@@ -122,4 +122,11 @@ PropagationResult propagate(const std::vector<Input>& inputs,
                             const std::vector<std::string>& output_units,
                             const PropagationOptions& options);
 
+/// The same result in another unit of the same quantity (K1 of a model in A/g shown in mA/g,
+/// beside results in mA/g): the estimate, u, U, the interval, and each budget row's
+/// sensitivity and contribution scaled (a correlation row's, c_i c_j and a variance, and the
+/// second-order terms' variance by the square); shares, nu_eff and k unchanged. Throws
+/// accelcal::Error naming both units when they measure different quantities.
+OutputResult expressed_in(const OutputResult& o, const std::string& unit);
+
 }  // namespace accelcal::uncertainty
