@@ -1,5 +1,6 @@
 #include "data_file_options.hpp"
 
+#include <algorithm>
 #include <iostream>
 
 #include "accelcal/core/error.hpp"
@@ -17,6 +18,17 @@ io::CsvDialect DataFileOptions::dialect() const {
   } else if (!delimiter.empty()) {
     throw Error("--delimiter '" + delimiter + "': give ',', ';' or tab");
   }
+  std::size_t start = 0;
+  while (!columns.empty() && start <= columns.size()) {
+    const std::size_t end = std::min(columns.find(',', start), columns.size());
+    const std::string item = columns.substr(start, end - start);
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos) {
+      throw Error("--columns '" + item + "': give FILE_NAME=NAME, e.g. Spannung=output_V");
+    }
+    d.columns.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+    start = end + 1;
+  }
   d.validate();
   return d;
 }
@@ -28,6 +40,9 @@ void add_data_file_options(CLI::App* cmd, DataFileOptions& o) {
   cmd->add_option("--delimiter", o.delimiter,
                   "The data file's field separator: ',', ';' or tab (default: told from the "
                   "header line)");
+  cmd->add_option("--columns", o.columns,
+                  "Read the file's columns under the names accelcal knows, e.g. "
+                  "'Spannung=output_V,Winkel=angle_deg' (docs/formats.md)");
   cmd->add_flag("--decimal-comma", o.decimal_comma,
                 "Numbers have a decimal comma (0,1234); implied when fields are separated by "
                 "';' or a tab");

@@ -14,6 +14,7 @@ struct DataFileOptions {
   std::string encoding;
   std::string delimiter;  ///< "", ",", ";", "tab" (or a tab character)
   bool decimal_comma = false;
+  std::string columns;  ///< "Spannung=output_V,Winkel=angle_deg"
 
   /// The dialect; throws accelcal::Error for a separator it does not know.
   io::CsvDialect dialect() const;

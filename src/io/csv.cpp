@@ -8,6 +8,7 @@
 
 #include "accelcal/core/text.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -93,6 +94,13 @@ void CsvDialect::validate() const {
     throw Error("the separator must be ',', ';' or a tab (--delimiter tab), not '" +
                 std::string(1, delimiter) + "'");
   }
+  for (const auto& [from, to] : columns) {
+    if (from.empty() || to.empty()) {
+      throw Error(
+          "a column to rename needs both names, the file's and the one to read it as "
+          "(e.g. Spannung=output_V)");
+    }
+  }
   if (decimal_comma && delimiter == ',') {
     throw Error(
         "a decimal comma cannot be read when ',' also separates the fields: a spreadsheet that "
@@ -163,6 +171,40 @@ constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;
 
 }  // namespace
 
+namespace {
+
+std::string column_list(const CsvRow& header) {
+  std::string s;
+  for (const auto& f : header.fields) s += (s.empty() ? "" : ", ") + f.text;
+  return s;
+}
+
+// CsvDialect::columns applied to the header.
+void rename_columns(CsvRow& header, const std::vector<std::pair<std::string, std::string>>& names,
+                    const std::string& file_name) {
+  for (const auto& [from, to] : names) {
+    auto is = [&](const std::string& name) {
+      return [&name](const CsvField& f) { return f.text == name; };
+    };
+    const auto at = std::find_if(header.fields.begin(), header.fields.end(), is(from));
+    if (at == header.fields.end()) {
+      throw Error(fmt::format("no column '{}' to read as '{}': the header has {}", from, to,
+                              column_list(header)),
+                  SourceLocation{file_name, header.line, 1, from});
+    }
+    if (from != to &&
+        std::find_if(header.fields.begin(), header.fields.end(), is(to)) != header.fields.end()) {
+      throw Error(fmt::format("column '{}' cannot be read as '{}': the header has a column '{}' "
+                              "already",
+                              from, to, to),
+                  SourceLocation{file_name, header.line, at->column, from});
+    }
+    at->text = to;
+  }
+}
+
+}  // namespace
+
 CsvTable read_csv(std::istream& in, const std::string& file_name, const CsvDialect& dialect) {
   dialect.validate();
   CsvTable table;
@@ -198,6 +240,7 @@ CsvTable read_csv(std::istream& in, const std::string& file_name, const CsvDiale
                       SourceLocation{file_name, line_no, f.column, ""});
         }
       }
+      rename_columns(row, dialect.columns, file_name);
       table.header = std::move(row);
       have_header = true;
       continue;

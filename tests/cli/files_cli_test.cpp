@@ -394,3 +394,47 @@ TEST(CliFiles, FilesAsSpreadsheetsWriteThem) {
 
 }  // namespace
 }  // namespace accelcal::testing
+
+namespace accelcal::testing {
+namespace {
+
+// A lab's own column names (issue 17): --columns reads them under the names accelcal knows, and
+// the fit is the plain file's; a name the header does not have is refused, listing the header.
+TEST(CliFiles, ColumnsMapALabsOwnNames) {
+  std::string text = read_file(source_path(kSn1042));
+  const std::string header = "unit,run,angle_deg,output_V";
+  const auto at = text.find(header);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, header.size(), "Prüfling,Lauf,Winkel,Spannung");
+  const std::string file = temp_path("german-names.csv");
+  std::ofstream(file) << text;
+  const auto plain =
+      run_accelcal({"fit", source_path(kSn1042), "--resistance-ohm", "500", "--json"});
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  const auto unmapped = run_accelcal({"fit", file, "--resistance-ohm", "500"});
+  EXPECT_EQ(unmapped.status, 2);
+  const auto mapped = run_accelcal({"fit", file, "--columns",
+                                    "Prüfling=unit,Lauf=run,Winkel=angle_deg,Spannung=output_V",
+                                    "--resistance-ohm", "500", "--json"});
+  ASSERT_EQ(mapped.status, 0) << mapped.err;
+  const auto p = nlohmann::json::parse(plain.out)["fits"];
+  const auto m = nlohmann::json::parse(mapped.out)["fits"];
+  ASSERT_EQ(m.size(), p.size());
+  for (std::size_t i = 0; i < m.size(); ++i) EXPECT_EQ(m[i]["k1_mA_per_g"], p[i]["k1_mA_per_g"]);
+  const auto missing =
+      run_accelcal({"fit", file, "--columns", "Volt=output_V", "--resistance-ohm", "500"});
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_THAT(missing.err, HasSubstr("no column 'Volt' to read as 'output_V': the header has "
+                                     "Prüfling, Lauf, Winkel, Spannung"));
+  const auto twice =
+      run_accelcal({"fit", file, "--columns", "Lauf=Prüfling", "--resistance-ohm", "500"});
+  EXPECT_EQ(twice.status, 2);
+  EXPECT_THAT(twice.err, HasSubstr("has a column 'Prüfling' already"));
+  const auto malformed =
+      run_accelcal({"fit", file, "--columns", "Spannung", "--resistance-ohm", "500"});
+  EXPECT_EQ(malformed.status, 2);
+  EXPECT_THAT(malformed.err, HasSubstr("give FILE_NAME=NAME"));
+}
+
+}  // namespace
+}  // namespace accelcal::testing

@@ -13,6 +13,7 @@
 #include <istream>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "accelcal/core/error.hpp"
@@ -38,6 +39,10 @@ struct CsvDialect {
   /// is ';' or a tab, where a comma cannot separate fields; with ',' it cannot be asked for.
   bool decimal_comma = false;
   std::string encoding;  ///< an iconv name; empty: UTF-8, which is checked
+  /// Columns renamed as the header is read, the file's name to the one a reader knows (a lab's
+  /// "Spannung" read as output_V). A name the header does not have, or a new name it already
+  /// has, is an error naming the header's columns.
+  std::vector<std::pair<std::string, std::string>> columns;
 
   void validate() const;
 };
