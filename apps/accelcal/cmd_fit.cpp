@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "accelcal/analysis/calibration.hpp"
+#include "accelcal/analysis/last_calibration.hpp"
 #include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/analysis/tables.hpp"
 #include "accelcal/calibration/plan.hpp"
@@ -86,9 +87,10 @@ int run_fit(FitArgs a) {
   std::optional<calibration::Plan> plan;
   std::vector<std::string> overrides;
   io::TumbleData data;
+  std::optional<store::Store> db;
   if (!a.db.empty()) {
-    const store::Store db(a.db, store::Access::existing);
-    stored = analysis::load_stored_run(db, *a.run, catalogue, a.plan);
+    db.emplace(a.db, store::Access::existing);
+    stored = analysis::load_stored_run(*db, *a.run, catalogue, a.plan);
     if (stored->plan_overridden) overrides.push_back("--plan " + a.plan);
     plan = stored->plan;
     data = stored->data;
@@ -103,7 +105,10 @@ int run_fit(FitArgs a) {
   for (const auto& w : overrides) {
     std::cerr << "accelcal fit: " << w << " given: it replaces the stored plan's\n";
   }
-  const analysis::CalibrationAnalysis result = analysis::analyse(data, plan ? &*plan : nullptr, o);
+  const calibration::Plan* p = plan ? &*plan : nullptr;
+  const analysis::CalibrationAnalysis result =
+      stored ? analysis::analyse_stored_run(*db, *stored, p, o, catalogue)
+             : analysis::analyse(data, p, o);
   const FitReport& report = result.fit;
   const FitSettings& settings = result.settings;
   bool all_usable = true;

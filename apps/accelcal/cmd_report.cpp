@@ -7,6 +7,7 @@
 
 #include "accelcal/analysis/allan.hpp"
 #include "accelcal/analysis/calibration.hpp"
+#include "accelcal/analysis/last_calibration.hpp"
 #include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/calibration/plan.hpp"
 #include "accelcal/core/file.hpp"
@@ -48,13 +49,17 @@ file::OutputOptions output_options(const ReportArgs& a) {
 }
 
 // The fit and, for four-point runs, the budget with Monte Carlo of `data` under `plan`.
+// A stored run (`db` and `run` given) is also compared with the unit's last calibration.
 void evaluate(const calibration::Plan& plan, const calibration::Catalogue& catalogue,
-              const io::TumbleData& data, const ReportArgs& a, analysis::ReportParts& parts) {
+              const io::TumbleData& data, const ReportArgs& a, analysis::ReportParts& parts,
+              const store::Store* db = nullptr, const analysis::StoredRun* run = nullptr) {
   analysis::AnalysisOptions o;
   o.monte_carlo_trials = a.mc;
   o.seed = a.seed;
   o.run_monte_carlo = false;
-  const analysis::CalibrationAnalysis result = analysis::analyse(data, &plan, o);
+  const analysis::CalibrationAnalysis result =
+      db != nullptr ? analysis::analyse_stored_run(*db, *run, &plan, o, catalogue)
+                    : analysis::analyse(data, &plan, o);
   parts.fit = analysis::fit_document(data, result);
   parts.budget = analysis::budget_document(plan, catalogue, result);
 }
@@ -68,7 +73,7 @@ int run_report(const ReportArgs& a) {
   if (a.run) {
     const store::Store db(a.db, store::Access::existing);
     const analysis::StoredRun run = analysis::load_stored_run(db, *a.run, catalogue, a.plan);
-    evaluate(analysis::plan_of(run, db.path()), catalogue, run.data, a, parts);
+    evaluate(analysis::plan_of(run, db.path()), catalogue, run.data, a, parts, &db, &run);
     parts.source = fmt::format("run {} in {}", *a.run, db.path());
     parts.identification = analysis::stored_identification(db, run.record);
   } else {

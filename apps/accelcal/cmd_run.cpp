@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "accelcal/analysis/calibration.hpp"
+#include "accelcal/analysis/last_calibration.hpp"
 #include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/instruments/instrument_error.hpp"
@@ -49,7 +50,8 @@ int analyse(store::Store& db, long run_id, const RunArgs& a) {
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
   const analysis::StoredRun run = analysis::load_stored_run(db, run_id, catalogue);
   const calibration::Plan& plan = analysis::plan_of(run, db.path());
-  const analysis::CalibrationAnalysis result = analysis::analyse(run.data, &plan, {});
+  const analysis::CalibrationAnalysis result =
+      analysis::analyse_stored_run(db, run, &plan, {}, catalogue);
   const Json fit = analysis::fit_document(run.data, result);
   db.save_result(run_id, "fit", fit.dump());
   if (result.budget)

@@ -1,5 +1,6 @@
 // Outputs never destroy inputs, and the database is never created or changed by a command that
 // only reads it: as a user who mistypes a name would meet it.
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -12,7 +13,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -434,6 +437,48 @@ TEST(CliFiles, ColumnsMapALabsOwnNames) {
       run_accelcal({"fit", file, "--columns", "Spannung", "--resistance-ohm", "500"});
   EXPECT_EQ(malformed.status, 2);
   EXPECT_THAT(malformed.err, HasSubstr("give FILE_NAME=NAME"));
+}
+
+// SN1042 with every output scaled: its K1 scales the same.
+std::string scaled_sn1042(double factor, const std::string& name) {
+  std::istringstream in(read_file(source_path(kSn1042)));
+  std::ostringstream out;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("SN1042,", 0) == 0) {
+      std::vector<std::string> f;
+      std::stringstream ss(line);
+      for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+      f[3] = fmt::format("{:.10g}", std::stod(f[3]) * factor);
+      line = f[0];
+      for (std::size_t k = 1; k < f.size(); ++k) line += "," + f[k];
+    }
+    out << line << '\n';
+  }
+  const std::string file = temp_path(name);
+  std::ofstream(file) << out.str();
+  return file;
+}
+
+// Imported calibrations of one unit have no uncertainty to test a change by: a K1 that moved by
+// more than 1 % since the unit's last calibration is still said (a mislabelled or rescaled
+// file), one that moved by 0.1 % is not.
+TEST(CliFiles, GrossChangeSinceTheLastImportIsWarned) {
+  const std::string db = temp_path("gross.db");
+  fs::remove(db);
+  ASSERT_EQ(run_accelcal({"db", "import", source_path(kSn1042), "--db", db}).status, 0);
+  ASSERT_EQ(
+      run_accelcal({"db", "import", scaled_sn1042(1.001, "sn1042-x1.001.csv"), "--db", db}).status,
+      0);
+  ASSERT_EQ(
+      run_accelcal({"db", "import", scaled_sn1042(1.05, "sn1042-x1.05.csv"), "--db", db}).status,
+      0);
+  const auto small = run_accelcal({"fit", "--db", db, "--run", "2", "--resistance-ohm", "500"});
+  ASSERT_EQ(small.status, 0) << small.err;
+  EXPECT_THAT(small.out, ::testing::Not(HasSubstr("last calibration")));
+  const auto gross = run_accelcal({"fit", "--db", db, "--run", "3", "--resistance-ohm", "500"});
+  ASSERT_EQ(gross.status, 0) << gross.err;
+  EXPECT_THAT(gross.out, HasSubstr("where its last calibration (run 2,"));
+  EXPECT_THAT(gross.out, HasSubstr("more than 1 % (neither has an uncertainty to test it by)"));
 }
 
 }  // namespace

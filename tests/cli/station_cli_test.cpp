@@ -168,6 +168,41 @@ TEST(CliStation, DmmSetUpOtherThanBudgetedIsWarned) {
   EXPECT_THAT(quiet.err, ::testing::Not(HasSubstr("warning")));
 }
 
+// The unit's last calibration (issue 17): a second calibration of unit 001 whose K1 moved by
+// 0.5 % (the simulator's unit changed) is warned by fit, report and run with its E_n; one that
+// agrees is not.
+TEST(CliStation, ChangeSinceTheLastCalibrationIsWarned) {
+  const std::string db = temp_path("recalibration.db");
+  std::string plan = read_file(source_path("examples/station/campaign-001.toml"));
+  replace_all(plan, "runs = 8", "runs = 2");
+  const std::string plan_file = temp_path("recalibration-plan.toml");
+  std::ofstream(plan_file) << plan;
+  auto calibrate = [&](const std::string& tag, const std::map<std::string, std::string>& edits) {
+    SimStation s("001", tag, {}, edits);
+    EXPECT_TRUE(s.server);
+    return run_accelcal({"run", plan_file, "--station", s.station_file, "--db", db});
+  };
+  const auto first = calibrate("first", {});
+  ASSERT_EQ(first.status, 0) << first.err;
+  EXPECT_THAT(first.out, ::testing::Not(HasSubstr("last calibration")));
+  const auto same = calibrate("same", {});
+  ASSERT_EQ(same.status, 0) << same.err;
+  EXPECT_THAT(same.out, ::testing::Not(HasSubstr("last calibration")));
+  const auto moved = calibrate("moved", {{"k1_mA_per_g = 0.199835", "k1_mA_per_g = 0.200834"}});
+  ASSERT_EQ(moved.status, 0) << moved.err;
+  EXPECT_THAT(moved.out, HasSubstr("warning: unit 001 at 23.0 °C: K1 = 0.20083"));
+  EXPECT_THAT(moved.out, HasSubstr("where its last calibration (run 2,"));
+  EXPECT_THAT(moved.out, HasSubstr("more than the two calibrations' uncertainties allow"));
+  const auto fit = json_of(run_accelcal({"fit", "--db", db, "--run", "3", "--json"}));
+  bool warned = false;
+  for (const auto& w : fit["warnings"]) {
+    warned = warned || w.get<std::string>().find("E_n = ") != std::string::npos;
+  }
+  EXPECT_TRUE(warned) << fit["warnings"].dump();
+  const auto report = json_of(run_accelcal({"report", "--run", "3", "--db", db, "--json"}));
+  EXPECT_EQ(report["fit"]["warnings"], fit["warnings"]);
+}
+
 // kill -9 of the sequencer at a random moment, then --resume: the run completes with exactly
 // the planned readings, none lost and none twice.
 TEST(CliStation, KillNineAndResume) {

@@ -1,0 +1,132 @@
+#include "accelcal/analysis/last_calibration.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "accelcal/core/error.hpp"
+
+namespace accelcal::analysis {
+
+namespace {
+
+// The latest complete run of the same unit stored before `run` (a smaller id), if any.
+std::optional<store::RunRecord> previous_run(const store::Store& db, const store::RunRecord& run) {
+  std::optional<store::RunRecord> best;
+  for (const auto& r : db.runs()) {
+    if (r.id >= run.id || r.unit != run.unit || r.status != store::RunStatus::complete) continue;
+    if (!best || r.id > best->id) best = r;
+  }
+  return best;
+}
+
+const QuantitySummary* k1_at(const FitReport& report, const std::string& unit,
+                             const std::optional<double>& temperature_C, double tolerance_C) {
+  for (const auto& q : report.summaries) {
+    if (q.quantity != "k1_mA_per_g" || q.unit != unit || q.summary.n == 0) continue;
+    const bool same =
+        temperature_C.has_value() == q.temperature_C.has_value() &&
+        (!temperature_C || std::abs(*temperature_C - *q.temperature_C) <= tolerance_C);
+    if (same) return &q;
+  }
+  return nullptr;
+}
+
+std::optional<double> expanded_of(const QuantitySummary& q) {
+  if (!q.mean) return std::nullopt;
+  return q.mean->expanded_uncertainty;
+}
+
+// [ISO13528] §9.7: E_n = (x - X) / sqrt(U_x^2 + U_X^2), both at about 95 %; |E_n| <= 1 is
+// consistent.
+double normalised_error(double x, double u_x, double x_ref, double u_ref) {
+  return (x - x_ref) / std::sqrt(u_x * u_x + u_ref * u_ref);
+}
+
+CalibrationComparison compare(const QuantitySummary& now, const QuantitySummary& before,
+                              const store::RunRecord& previous) {
+  CalibrationComparison c;
+  c.unit = now.unit;
+  c.temperature_C = now.temperature_C;
+  c.previous_run = previous.id;
+  c.previous_started_utc = previous.started_utc;
+  c.k1_mA_per_g = now.summary.mean;
+  c.previous_k1_mA_per_g = before.summary.mean;
+  c.expanded_uncertainty = expanded_of(now);
+  c.previous_expanded_uncertainty = expanded_of(before);
+  c.relative_change = (c.k1_mA_per_g - c.previous_k1_mA_per_g) / c.previous_k1_mA_per_g;
+  if (c.expanded_uncertainty && c.previous_expanded_uncertainty &&
+      (*c.expanded_uncertainty > 0.0 || *c.previous_expanded_uncertainty > 0.0)) {
+    c.normalised_error = normalised_error(c.k1_mA_per_g, *c.expanded_uncertainty,
+                                          c.previous_k1_mA_per_g, *c.previous_expanded_uncertainty);
+    c.consistent = std::abs(*c.normalised_error) <= 1.0;
+  } else {
+    c.consistent = std::abs(c.relative_change) <= kGrossChange;
+  }
+  return c;
+}
+
+}  // namespace
+
+std::vector<CalibrationComparison> compare_with_last_calibration(
+    const store::Store& db, const StoredRun& run, const CalibrationAnalysis& now,
+    const calibration::Catalogue& catalogue) {
+  const auto previous = previous_run(db, run.record);
+  if (!previous) return {};
+  std::optional<CalibrationAnalysis> before;
+  try {
+    const StoredRun p = load_stored_run(db, previous->id, catalogue);
+    AnalysisOptions o;
+    o.fit = now.settings;
+    o.fit.plan = nullptr;
+    o.keep_fit_settings = !p.plan;  // an import: this run's R, theta0, g and mounting
+    before = analyse(p.data, p.plan ? &*p.plan : nullptr, o);
+  } catch (const Error&) {
+    return {};  // a previous run that no longer reads is no basis for a comparison
+  }
+  std::vector<CalibrationComparison> out;
+  for (const auto& q : now.fit.summaries) {
+    if (q.quantity != "k1_mA_per_g" || q.summary.n == 0) continue;
+    const QuantitySummary* b =
+        k1_at(before->fit, q.unit, q.temperature_C, now.settings.set_point_tolerance_C);
+    if (b != nullptr && b->summary.mean != 0.0) out.push_back(compare(q, *b, *previous));
+  }
+  return out;
+}
+
+void add_last_calibration_warnings(const std::vector<CalibrationComparison>& comparisons,
+                                   FitReport& report) {
+  for (const auto& c : comparisons) {
+    if (c.consistent) continue;
+    const std::string at =
+        c.temperature_C ? fmt::format(" at {:.1f} °C", *c.temperature_C) : std::string();
+    const std::string test =
+        c.normalised_error
+            ? fmt::format(
+                  "E_n = {:.2g} with U = {:.2g} and {:.2g} mA/g, more than the two "
+                  "calibrations' uncertainties allow",
+                  *c.normalised_error, *c.expanded_uncertainty, *c.previous_expanded_uncertainty)
+            : fmt::format("more than {:g} % (neither has an uncertainty to test it by)",
+                          100.0 * kGrossChange);
+    report.warnings.push_back(fmt::format(
+        "unit {}{}: K1 = {:.7g} mA/g, where its last calibration (run {}, {}) gave {:.7g} mA/g: "
+        "a change of {:.4g} ppm, {}; check the output columns' unit, the sampling resistor and "
+        "the unit itself",
+        c.unit, at, c.k1_mA_per_g, c.previous_run, c.previous_started_utc, c.previous_k1_mA_per_g,
+        1e6 * c.relative_change, test));
+  }
+}
+
+CalibrationAnalysis analyse_stored_run(const store::Store& db, const StoredRun& run,
+                                       const calibration::Plan* plan,
+                                       const AnalysisOptions& options,
+                                       const calibration::Catalogue& catalogue) {
+  CalibrationAnalysis a = analyse(run.data, plan, options);
+  add_last_calibration_warnings(compare_with_last_calibration(db, run, a, catalogue), a.fit);
+  return a;
+}
+
+}  // namespace accelcal::analysis
