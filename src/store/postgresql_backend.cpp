@@ -433,6 +433,54 @@ class PostgresqlBackend final : public Backend {
     });
   }
 
+  // The counter's row is locked by the upsert until the transaction ends: a second process
+  // issuing at once waits there and then takes the next value.
+  Certificate issue_certificate(const Certificate& c,
+                                const std::function<std::string(long)>& number_of) override {
+    return work([&](pqxx::work& t) {
+      Certificate out = c;
+      out.sequence =
+          exec(t,
+               "INSERT INTO certificate_counters (counter, last_sequence) VALUES ($1, 1) "
+               "ON CONFLICT (counter) DO UPDATE SET last_sequence = "
+               "certificate_counters.last_sequence + 1 RETURNING last_sequence",
+               Params{}.add(c.counter))[0][0]
+              .as<long>();
+      out.number = number_of(out.sequence);
+      if (!exec(t, "SELECT 1 FROM certificates WHERE number = $1", Params{}.add(out.number))
+               .empty()) {
+        throw Error(issued_before(out.number), SourceLocation{location_, 0, 0, ""});
+      }
+      out.issued_utc = utc_now();
+      exec(t,
+           "INSERT INTO certificates (number, counter, sequence_number, run_id, replaces, "
+           "issued_utc, document, sha256) VALUES ($1, $2, $3, $4, $5, $6, $7, $8)",
+           Params{}
+               .add(out.number)
+               .add(out.counter)
+               .add(out.sequence)
+               .add(out.run_id)
+               .add(out.replaces)
+               .add(out.issued_utc)
+               .add(out.document)
+               .add(out.sha256));
+      return out;
+    });
+  }
+
+  std::vector<Certificate> certificates() override {
+    return work([&](pqxx::work& t) {
+      std::vector<Certificate> out;
+      for (const auto& r : exec(t, std::string("SELECT ") + kCertificateColumns +
+                                       " FROM certificates ORDER BY " + kCertificateOrder)) {
+        out.push_back(Certificate{r[0].as<std::string>(), r[1].as<std::string>(), r[2].as<long>(),
+                                  r[3].as<long>(), r[4].as<std::string>(), r[5].as<std::string>(),
+                                  r[6].as<std::string>(), r[7].as<std::string>()});
+      }
+      return out;
+    });
+  }
+
   std::vector<std::string> units() override {
     return work([&](pqxx::work& t) {
       std::vector<std::string> out;

@@ -110,6 +110,26 @@ CREATE VIEW positions AS
          MIN(range_V) AS range_V, MIN(nplc) AS nplc
   FROM readings GROUP BY run_id, step, repeat, angle_deg, direction, mounting;
 )sql",
+    // 4: issued calibration certificates, numbered by a counter per lab (and year, where the
+    // lab's numbers count by year) that only ever goes up, so that no number is given twice;
+    // a certificate is never changed or deleted once stored (an amendment is a new one naming
+    // the number it replaces, ISO/IEC 17025 §7.8.8).
+    R"sql(
+CREATE TABLE certificate_counters (
+  counter TEXT PRIMARY KEY,
+  last_sequence {int} NOT NULL);
+CREATE TABLE certificates (
+  number TEXT PRIMARY KEY,
+  counter TEXT NOT NULL,
+  sequence_number {int} NOT NULL,
+  run_id {int} NOT NULL REFERENCES runs(id),
+  replaces TEXT NOT NULL DEFAULT '',
+  issued_utc TEXT NOT NULL,
+  document TEXT NOT NULL,
+  sha256 TEXT NOT NULL,
+  UNIQUE (counter, sequence_number));
+{immutable certificates}
+)sql",
 };
 static_assert(std::size(kMigrations) == kSchemaVersion);
 
@@ -127,12 +147,31 @@ std::string migration_sql(int from_version, Dialect d) {
   replace_all(sql, "{int}", pg ? "BIGINT" : "INTEGER");
   replace_all(sql, "{real}", pg ? "DOUBLE PRECISION" : "REAL");
   replace_all(sql, "{seq}", pg ? "seq BIGSERIAL NOT NULL,\n  " : "");
+  // A table whose rows may be added, never changed or deleted.
+  replace_all(sql, "{immutable certificates}",
+              pg ? "CREATE FUNCTION certificates_immutable() RETURNS trigger LANGUAGE plpgsql AS "
+                   "$$ BEGIN RAISE EXCEPTION 'an issued certificate is never changed or deleted: "
+                   "issue an amendment'; END $$;\n"
+                   "CREATE TRIGGER certificates_immutable BEFORE UPDATE OR DELETE ON "
+                   "certificates FOR EACH ROW EXECUTE FUNCTION certificates_immutable();"
+                 : "CREATE TRIGGER certificates_no_update BEFORE UPDATE ON certificates BEGIN "
+                   "SELECT RAISE(ABORT, 'an issued certificate is never changed or deleted: "
+                   "issue an amendment'); END;\n"
+                   "CREATE TRIGGER certificates_no_delete BEFORE DELETE ON certificates BEGIN "
+                   "SELECT RAISE(ABORT, 'an issued certificate is never changed or deleted: "
+                   "issue an amendment'); END;");
   return sql;
 }
 
 std::string set_version_sql(int version) {
   return "INSERT INTO meta (key, value) VALUES ('schema_version', '" + std::to_string(version) +
          "') ON CONFLICT (key) DO UPDATE SET value = excluded.value";
+}
+
+std::string issued_before(const std::string& number) {
+  return "certificate number " + number +
+         " was issued before (a number is never given twice): has the lab's number pattern "
+         "changed? Give it a prefix of its own";
 }
 
 std::string database_message(const std::string& what, bool disk_full) {

@@ -55,6 +55,9 @@ class Backend {
   virtual std::optional<std::string> result(long run_id, const std::string& kind) = 0;
   virtual std::vector<std::pair<std::string, std::string>> instruments(long run_id) = 0;
   virtual std::vector<std::string> units() = 0;
+  virtual Certificate issue_certificate(const Certificate& c,
+                                        const std::function<std::string(long)>& number_of) = 0;
+  virtual std::vector<Certificate> certificates() = 0;
   virtual std::string integrity_check() = 0;
   virtual int schema_version() = 0;
   virtual bool read_only() const { return false; }
@@ -67,6 +70,14 @@ class Backend {
                            const std::string& now_utc) = 0;
   virtual void drop_lease(const std::string& name, const std::string& holder) = 0;
 };
+
+/// The certificates' columns as Certificate has them, and their order of issue.
+inline constexpr const char* kCertificateColumns =
+    "number, counter, sequence_number, run_id, replaces, issued_utc, document, sha256";
+inline constexpr const char* kCertificateOrder = "issued_utc, counter, sequence_number";
+
+/// Why a certificate cannot take `number`: one was issued with it before.
+std::string issued_before(const std::string& number);
 
 /// `location` names the database in messages (a file, or a URL without its password).
 std::unique_ptr<Backend> open_sqlite(const std::string& path, Access access);

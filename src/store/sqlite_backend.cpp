@@ -437,6 +437,47 @@ class SqliteBackend final : public Backend {
     return out;
   }
 
+  Certificate issue_certificate(const Certificate& c,
+                                const std::function<std::string(long)>& number_of) override {
+    return transaction([&] {
+      Statement next(db_,
+                     "INSERT INTO certificate_counters (counter, last_sequence) VALUES (?, 1) "
+                     "ON CONFLICT (counter) DO UPDATE SET last_sequence = "
+                     "certificate_counters.last_sequence + 1 RETURNING last_sequence",
+                     path_);
+      next.bind(1, c.counter);
+      next.step();
+      Certificate out = c;
+      out.sequence = next.integer(0);
+      out.number = number_of(out.sequence);
+      Statement seen(db_, "SELECT 1 FROM certificates WHERE number = ?", path_);
+      seen.bind(1, out.number);
+      if (seen.step()) throw Error(issued_before(out.number), SourceLocation{path_, 0, 0, ""});
+      out.issued_utc = utc_now();
+      Statement s(db_,
+                  "INSERT INTO certificates (number, counter, sequence_number, run_id, replaces, "
+                  "issued_utc, document, sha256) VALUES (?,?,?,?,?,?,?,?)",
+                  path_);
+      s.bind(1, out.number).bind(2, out.counter).bind(3, out.sequence).bind(4, out.run_id);
+      s.bind(5, out.replaces).bind(6, out.issued_utc).bind(7, out.document).bind(8, out.sha256);
+      s.step();
+      return out;
+    });
+  }
+
+  std::vector<Certificate> certificates() override {
+    Statement s(db_,
+                std::string("SELECT ") + kCertificateColumns + " FROM certificates ORDER BY " +
+                    kCertificateOrder,
+                path_);
+    std::vector<Certificate> out;
+    while (s.step()) {
+      out.push_back(Certificate{s.text(0), s.text(1), s.integer(2), s.integer(3), s.text(4),
+                                s.text(5), s.text(6), s.text(7)});
+    }
+    return out;
+  }
+
   std::vector<std::string> units() override {
     Statement s(db_, "SELECT serial FROM units ORDER BY id", path_);
     std::vector<std::string> out;

@@ -335,6 +335,39 @@ std::vector<std::pair<std::string, std::string>> Store::instruments(long run_id)
 std::vector<std::string> Store::units() const {
   return backend_->units();
 }
+
+Certificate Store::issue_certificate(Certificate c,
+                                     const std::function<std::string(long)>& number_of) {
+  const SourceLocation where{location_, 0, 0, ""};
+  if (c.counter.empty()) throw Error("a certificate needs the counter its number counts in", where);
+  if (!run(c.run_id)) {
+    throw Error("no run " + std::to_string(c.run_id) + " to issue a certificate of", where);
+  }
+  if (!c.replaces.empty()) {
+    const auto old = certificate(c.replaces);
+    if (!old) {
+      throw Error("certificate " + c.replaces + " to be replaced was never issued here", where);
+    }
+    if (old->run_id != c.run_id) {
+      throw Error("certificate " + c.replaces + " is of run " + std::to_string(old->run_id) +
+                      ", not of run " + std::to_string(c.run_id) +
+                      ": an amendment replaces a certificate of the same run",
+                  where);
+    }
+  }
+  return backend_->issue_certificate(c, number_of);
+}
+
+std::vector<Certificate> Store::certificates() const {
+  return backend_->certificates();
+}
+
+std::optional<Certificate> Store::certificate(const std::string& number) const {
+  for (auto& c : certificates()) {
+    if (c.number == number) return c;
+  }
+  return std::nullopt;
+}
 std::string Store::integrity_check() const {
   std::string out = backend_->integrity_check();
   // The values themselves, against the checksum stored with each reading.

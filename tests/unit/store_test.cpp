@@ -46,6 +46,23 @@ class StoreTest : public ::testing::TestWithParam<std::string> {
     return p;
   }
 
+  // Whether the database refuses `sql` sent behind the store's back.
+  bool refuses(const std::string& location, const std::string& sql) const {
+    if (postgresql()) {
+      try {
+        testing::postgresql_exec(location, sql);
+      } catch (const std::exception&) {
+        return true;
+      }
+      return false;
+    }
+    sqlite3* db = nullptr;
+    if (sqlite3_open(location.c_str(), &db) != SQLITE_OK) return false;
+    const int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr);
+    sqlite3_close(db);
+    return rc != SQLITE_OK;
+  }
+
   // SQL on the database behind the store's back.
   void exec(const std::string& location, const std::string& sql) const {
     if (postgresql()) {
@@ -134,6 +151,95 @@ TEST_P(StoreTest, NegativeZeroReadsBackAndVerifies) {
   EXPECT_EQ(readings[0].output_V, 0.0);
   EXPECT_EQ(readings[1].head_deg, 0.0);
   EXPECT_EQ(s.integrity_check(), "ok");
+}
+
+// Certificates (issue 18): numbered by a counter that only goes up, an amendment naming the one
+// it replaces, and never changed or deleted once stored, even behind the store's back.
+TEST_P(StoreTest, CertificatesAreNumberedOnceAndNeverChanged) {
+  const std::string path = fresh("certificates.db");
+  Store s(path);
+  const long run = s.create_run(a_run());
+  const long other = s.create_run(a_run());
+  auto number = [](long n) { return "ACC-2026-" + std::to_string(1000 + n).substr(1); };
+  Certificate c;
+  c.counter = "lab/2026";
+  c.run_id = run;
+  c.document = "{\"k1\": 1}";
+  c.sha256 = std::string(64, 'a');
+  const Certificate first = s.issue_certificate(c, number);
+  EXPECT_EQ(first.number, "ACC-2026-001");
+  EXPECT_EQ(first.sequence, 1);
+  EXPECT_FALSE(first.issued_utc.empty());
+  c.replaces = first.number;
+  const Certificate amended = s.issue_certificate(c, number);
+  EXPECT_EQ(amended.number, "ACC-2026-002");
+  EXPECT_EQ(s.certificate("ACC-2026-002")->replaces, "ACC-2026-001");
+  // Another counter (next year's) starts at 1; a replaced number must be this run's own.
+  Certificate next_year = c;
+  next_year.counter = "lab/2027";
+  next_year.replaces.clear();
+  EXPECT_EQ(
+      s.issue_certificate(next_year, [](long n) { return "ACC-2027-" + std::to_string(n); }).number,
+      "ACC-2027-1");
+  Certificate wrong_run = c;
+  wrong_run.run_id = other;
+  EXPECT_THROW(s.issue_certificate(wrong_run, number), Error);
+  Certificate unknown = c;
+  unknown.replaces = "ACC-1999-001";
+  EXPECT_THROW(s.issue_certificate(unknown, number), Error);
+  // A pattern that gives a number issued before: refused, nothing stored.
+  c.replaces.clear();
+  EXPECT_THROW(s.issue_certificate(c, [](long) { return std::string("ACC-2026-001"); }), Error);
+  EXPECT_EQ(s.certificates().size(), 3u);
+  // The database itself refuses to change or delete an issued certificate.
+  EXPECT_TRUE(refuses(path, "UPDATE certificates SET document = 'x'"));
+  EXPECT_TRUE(refuses(path, "DELETE FROM certificates"));
+  EXPECT_FALSE(refuses(path, "SELECT COUNT(*) FROM certificates"));  // the check can tell
+  EXPECT_EQ(s.certificate("ACC-2026-001")->document, "{\"k1\": 1}");
+}
+
+// Two stations issuing at once (two connections, 2 x 20 certificates of one lab): every value
+// of the counter once, 1 to 40, and no number twice.
+TEST_P(StoreTest, CertificatesIssuedAtOnceGetConsecutiveNumbers) {
+  const std::string location = fresh("issue-at-once.db");
+  long run = 0;
+  {
+    Store s(location);
+    run = s.create_run(a_run());
+  }
+  std::vector<std::string> failures(2);
+  auto issuer = [&](int k) {
+    try {
+      Store s(location);
+      for (int i = 0; i < 20; ++i) {
+        Certificate c;
+        c.counter = "lab";
+        c.run_id = run;
+        c.document = "station " + std::to_string(k);
+        c.sha256 = "x";
+        s.issue_certificate(c, [](long n) { return "N" + std::to_string(n); });
+      }
+    } catch (const std::exception& e) {
+      failures[k] = e.what();
+    }
+  };
+  std::thread a(issuer, 0);
+  std::thread b(issuer, 1);
+  a.join();
+  b.join();
+  ASSERT_EQ(failures[0], "");
+  ASSERT_EQ(failures[1], "");
+  Store s(location);
+  std::set<long> sequences;
+  std::set<std::string> numbers;
+  for (const auto& c : s.certificates()) {
+    sequences.insert(c.sequence);
+    numbers.insert(c.number);
+  }
+  ASSERT_EQ(sequences.size(), 40u);
+  EXPECT_EQ(*sequences.begin(), 1);
+  EXPECT_EQ(*sequences.rbegin(), 40);
+  EXPECT_EQ(numbers.size(), 40u);
 }
 
 // Leases: a live holder keeps its lease from another program; one without a heartbeat for

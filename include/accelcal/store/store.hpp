@@ -11,6 +11,7 @@
 // budget as JSON); the view positions summarises the readings per step.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -81,6 +82,19 @@ struct Event {
   std::string message;
 };
 
+/// An issued calibration certificate as stored: never changed once written (the database
+/// refuses an update or a delete); an amendment is a new certificate naming the one it replaces.
+struct Certificate {
+  std::string number;   ///< as the lab's pattern makes it, e.g. ACC-2026-0007
+  std::string counter;  ///< what its number counts in: a lab, and a year where they count by year
+  long sequence = 0;    ///< the counter's value it took, from 1
+  long run_id = 0;
+  std::string replaces;  ///< the number of the certificate it amends; empty for a first issue
+  std::string issued_utc;
+  std::string document;  ///< the embedded document (JSON)
+  std::string sha256;    ///< of the rendered file
+};
+
 /// How a command opens the database.
 enum class Access {
   create,    ///< create it if need be, migrate it (run, import)
@@ -91,7 +105,7 @@ enum class Access {
 };
 
 /// The schema version this build writes and reads.
-inline constexpr int kSchemaVersion = 3;
+inline constexpr int kSchemaVersion = 4;
 
 namespace detail {
 class Backend;
@@ -148,6 +162,17 @@ class Store {
   std::vector<std::pair<std::string, std::string>> instruments(long run_id) const;
   /// The serial numbers of every unit with a run.
   std::vector<std::string> units() const;
+
+  /// Issues `c` under the next number of its counter, in one transaction: the counter goes up
+  /// by one (from 1; two processes issuing at once get consecutive numbers, on both back
+  /// ends), `number_of` makes the number of that value, and the certificate is stored with it
+  /// and the time of issue. Returns it as stored. Throws accelcal::Error naming the database
+  /// for an unknown run, a number issued before (nothing is stored then, and the counter keeps
+  /// its value), or a `replaces` that is not a certificate of the same run.
+  Certificate issue_certificate(Certificate c, const std::function<std::string(long)>& number_of);
+  /// Every issued certificate, in order of issue.
+  std::vector<Certificate> certificates() const;
+  std::optional<Certificate> certificate(const std::string& number) const;
 
   /// Takes the lease `name` for this process, or throws accelcal::Error naming its holder if
   /// a live one has it. A lease is stale, and is taken over, when its heartbeat is older than
