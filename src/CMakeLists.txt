@@ -1,5 +1,6 @@
 # Modules and the direction of their dependencies (each links what it includes, no more):
 #   model, stats, store, report, instruments, units -> core;  fit -> model
+#   certificate -> core (units inside, through the TOML reader)
 #   io -> core (stats inside for averages, model inside for the mounting's codes)
 #   spreadsheet -> io (libxlsxwriter inside)
 #   uncertainty -> core (stats and units inside)
@@ -104,6 +105,13 @@ accelcal_module(station
   PUBLIC_DEPS accelcal::instruments accelcal::simulator accelcal::store
   PRIVATE_DEPS accelcal::units tomlplusplus::tomlplusplus fmt::fmt)
 target_include_directories(accelcal_station PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+
+# certificate: the laboratory that issues calibration certificates (its profile, numbering).
+accelcal_module(certificate
+  SOURCES certificate/lab_profile.cpp
+  PUBLIC_DEPS accelcal::core
+  PRIVATE_DEPS accelcal::units tomlplusplus::tomlplusplus fmt::fmt)
+target_include_directories(accelcal_certificate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 
 # seed: the seed paper's own figures and arithmetic, shown beside accelcal's (never used by it).
 # The paper's Table 1, its plan and its K1 model are compiled in, so that `accelcal demo` runs

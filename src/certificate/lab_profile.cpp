@@ -1,0 +1,161 @@
+#include "accelcal/certificate/lab_profile.hpp"
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <string>
+#include <vector>
+
+#include "accelcal/core/error.hpp"
+#include "toml_reader.hpp"
+
+namespace accelcal::certificate {
+
+namespace {
+
+bool allowed_literal(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '-' || c == '_' || c == '.' ||
+         c == '/';
+}
+
+// One placeholder of a pattern: {year}, {seq} or {seq:0N}; returns the width (0: none) for seq.
+struct Placeholder {
+  bool year = false;
+  int width = 0;
+};
+
+Placeholder parse_placeholder(const std::string& inner, const std::string& pattern) {
+  if (inner == "year") return {true, 0};
+  if (inner == "seq") return {false, 0};
+  if (inner.size() == 6 && inner.rfind("seq:0", 0) == 0 && inner[5] >= '1' && inner[5] <= '9') {
+    return {false, inner[5] - '0'};
+  }
+  throw Error(
+      fmt::format("number pattern '{}': unknown placeholder {{{}}}: use {{year}}, {{seq}} "
+                  "or {{seq:04}} (zero-padded to 4 digits)",
+                  pattern, inner));
+}
+
+}  // namespace
+
+NumberPattern::NumberPattern(std::string text) : text_(std::move(text)) {
+  bool has_seq = false;
+  for (std::size_t i = 0; i < text_.size(); ++i) {
+    if (text_[i] == '{') {
+      const auto close = text_.find('}', i);
+      if (close == std::string::npos) {
+        throw Error(fmt::format("number pattern '{}': a '{{' without its '}}'", text_));
+      }
+      const Placeholder p = parse_placeholder(text_.substr(i + 1, close - i - 1), text_);
+      by_year_ = by_year_ || p.year;
+      has_seq = has_seq || !p.year;
+      i = close;
+    } else if (!allowed_literal(text_[i])) {
+      throw Error(fmt::format(
+          "number pattern '{}': character '{}' cannot be part of a certificate number (letters, "
+          "digits and - _ . / only; a number goes into file names and the database)",
+          text_, text_[i]));
+    }
+  }
+  if (!has_seq) {
+    throw Error(
+        fmt::format("number pattern '{}' has no {{seq}}: every certificate needs a number "
+                    "of its own (e.g. ACC-{{year}}-{{seq:04}})",
+                    text_));
+  }
+}
+
+std::string NumberPattern::format(int year, long seq) const {
+  std::string out;
+  for (std::size_t i = 0; i < text_.size(); ++i) {
+    if (text_[i] != '{') {
+      out += text_[i];
+      continue;
+    }
+    const auto close = text_.find('}', i);
+    const Placeholder p = parse_placeholder(text_.substr(i + 1, close - i - 1), text_);
+    out += p.year ? fmt::format("{:04d}", year) : fmt::format("{:0{}d}", seq, p.width);
+    i = close;
+  }
+  return out;
+}
+
+std::string_view to_string(DecisionRule r) {
+  return r == DecisionRule::guarded_acceptance ? "guarded acceptance" : "simple acceptance";
+}
+
+std::string LabProfile::counter(int year) const {
+  return numbering.counts_by_year() ? id + "/" + std::to_string(year) : id;
+}
+
+LabProfile parse_lab_profile(const std::string& text, const std::string& file) {
+  detail::TomlReader rd(file);
+  const toml::table root = rd.parse(text);
+  rd.allow_only(root, "the lab profile", {"lab", "accreditation", "signatory", "certificate"});
+  LabProfile p;
+  p.file = file;
+  const toml::table& lab = rd.table(rd.required(root, "lab", ""), "lab");
+  rd.allow_only(lab, "lab", {"id", "name", "address", "logo"});
+  p.id = rd.string(lab, "id", "lab");
+  if (p.id.empty() || p.id.find_first_of("/ \t") != std::string::npos) {
+    rd.fail(*lab.get("id"), "lab.id", "the lab's id must be a short key without spaces or '/'");
+  }
+  p.name = rd.string(lab, "name", "lab");
+  p.address = rd.string(lab, "address", "lab");
+  p.logo = rd.optional_string(lab, "logo", "lab");
+  if (!p.logo.empty() && p.logo.rfind("data:image/", 0) != 0) {
+    rd.fail(*lab.get("logo"), "lab.logo",
+            "the logo is an inline image, a data:image/png;base64,... URL (nothing is fetched)");
+  }
+  if (const toml::node* a = root.get("accreditation")) {
+    const toml::table& acc = rd.table(*a, "accreditation");
+    rd.allow_only(acc, "accreditation", {"body", "number"});
+    p.accreditation_body = rd.string(acc, "body", "accreditation");
+    p.accreditation_number = rd.string(acc, "number", "accreditation");
+  }
+  const toml::node& s = rd.required(root, "signatory", "");
+  const toml::array* list = s.as_array();
+  if (list == nullptr || list->empty()) {
+    rd.fail(s, "signatory", "give at least one [[signatory]] with name and role");
+  }
+  for (const toml::node& e : *list) {
+    const toml::table& t = rd.table(e, "signatory");
+    rd.allow_only(t, "signatory", {"name", "role"});
+    p.signatories.push_back({rd.string(t, "name", "signatory"), rd.string(t, "role", "signatory")});
+  }
+  if (const toml::node* c = root.get("certificate")) {
+    const toml::table& cert = rd.table(*c, "certificate");
+    rd.allow_only(cert, "certificate", {"number_pattern", "decision_rule", "language"});
+    if (cert.contains("number_pattern")) {
+      try {
+        p.numbering = NumberPattern(rd.string(cert, "number_pattern", "certificate"));
+      } catch (const Error& e) {
+        rd.fail(*cert.get("number_pattern"), "certificate.number_pattern", e.message());
+      }
+    }
+    if (cert.contains("decision_rule")) {
+      const std::string r = rd.string(cert, "decision_rule", "certificate");
+      if (r == "simple") {
+        p.decision_rule = DecisionRule::simple_acceptance;
+      } else if (r == "guarded") {
+        p.decision_rule = DecisionRule::guarded_acceptance;
+      } else {
+        rd.fail(*cert.get("decision_rule"), "certificate.decision_rule",
+                "decision_rule must be \"simple\" (w = 0) or \"guarded\" (w = U)");
+      }
+    }
+    if (cert.contains("language")) {
+      p.language = rd.string(cert, "language", "certificate");
+      if (p.language != "en" && p.language != "zh") {
+        rd.fail(*cert.get("language"), "certificate.language", "language must be \"en\" or \"zh\"");
+      }
+    }
+  }
+  return p;
+}
+
+LabProfile read_lab_profile(const std::string& path) {
+  return parse_lab_profile(file::read_text(path), path);
+}
+
+}  // namespace accelcal::certificate
