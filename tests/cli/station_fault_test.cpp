@@ -219,7 +219,10 @@ bool wait_for_readings(const std::string& db, int readings) {
 // running run was accepted and both drove the head; a killed run stayed `running` forever.
 TEST(StationLeases, OneProcessPerRunAndPerStation) {
   const std::string db = temp_path("leases.db");
-  SimStation s("001", "leases");
+  // The station's clock at a fifth of the examples' speed: the run lasts about 20 s, so that it
+  // is still running after the checks below, even under the sanitizers on a loaded machine
+  // (at time_scale 100 it once completed first, in a CI run with the machine busy).
+  SimStation s("001", "leases", {}, {{"time_scale = 100", "time_scale = 20"}});
   ASSERT_TRUE(s.server);
   const std::string plan = source_path(kPlan);
   Background first({"run", plan, "--station", s.station_file, "--db", db},
