@@ -1,6 +1,7 @@
 # Modules and the direction of their dependencies (each links what it includes, no more):
 #   model, stats, store, report, instruments, units -> core;  fit -> model
-#   certificate -> core (units inside, through the TOML reader)
+#   certificate -> analysis, store (report inside for its HTML helpers, units through the TOML
+#   reader)
 #   io -> core (stats inside for averages, model inside for the mounting's codes)
 #   spreadsheet -> io (libxlsxwriter inside)
 #   uncertainty -> core (stats and units inside)
@@ -107,11 +108,6 @@ accelcal_module(station
 target_include_directories(accelcal_station PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 
 # certificate: the laboratory that issues calibration certificates (its profile, numbering).
-accelcal_module(certificate
-  SOURCES certificate/lab_profile.cpp
-  PUBLIC_DEPS accelcal::core
-  PRIVATE_DEPS accelcal::units tomlplusplus::tomlplusplus fmt::fmt)
-target_include_directories(accelcal_certificate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 
 # seed: the seed paper's own figures and arithmetic, shown beside accelcal's (never used by it).
 # The paper's Table 1, its plan and its K1 model are compiled in, so that `accelcal demo` runs
@@ -138,3 +134,12 @@ accelcal_module(analysis
   PUBLIC_DEPS accelcal::calibration accelcal::fit accelcal::io accelcal::stats accelcal::uncertainty
               accelcal::store accelcal::seed nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt)
+
+# certificate: calibration certificates a lab issues: its profile and numbering, what a
+# certificate states (from a stored run's analysis), its page and its verification.
+accelcal_module(certificate
+  SOURCES certificate/lab_profile.cpp certificate/content.cpp certificate/issue.cpp
+  PUBLIC_DEPS accelcal::analysis accelcal::store accelcal::calibration accelcal::core
+              nlohmann_json::nlohmann_json
+  PRIVATE_DEPS accelcal::model accelcal::report accelcal::units tomlplusplus::tomlplusplus fmt::fmt)
+target_include_directories(accelcal_certificate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)

@@ -28,13 +28,31 @@ auto at_table(const TomlReader& rd, const toml::table& t, const std::string& pat
 
 namespace {
 
+// [item] and [customer]: what a certificate names (every key a string; serial and name required).
+void read_item_and_customer(const TomlReader& rd, const toml::table& root, Plan& p) {
+  if (const toml::node* n = root.get("item")) {
+    const toml::table& t = rd.table(*n, "item");
+    rd.allow_only(t, "item", {"manufacturer", "model", "serial", "description"});
+    p.item =
+        Item{rd.optional_string(t, "manufacturer", "item"), rd.optional_string(t, "model", "item"),
+             rd.string(t, "serial", "item"), rd.optional_string(t, "description", "item")};
+  }
+  if (const toml::node* n = root.get("customer")) {
+    const toml::table& t = rd.table(*n, "customer");
+    rd.allow_only(t, "customer", {"name", "address"});
+    p.customer =
+        Customer{rd.string(t, "name", "customer"), rd.optional_string(t, "address", "customer")};
+  }
+}
+
 Plan parse_plan_table(const TomlReader& rd, const toml::table& root, const Catalogue& catalogue) {
   const std::string& path = rd.file();
-  rd.allow_only(
-      root, "the plan",
-      {"title", "mounting", "positions_deg", "coverage", "coverage_factor", "nominal_output_V",
-       "gravity", "lab", "dmm", "resistor", "level", "encoder", "published", "sequence"});
+  rd.allow_only(root, "the plan",
+                {"title", "mounting", "positions_deg", "coverage", "coverage_factor",
+                 "nominal_output_V", "gravity", "lab", "dmm", "resistor", "level", "encoder",
+                 "published", "sequence", "item", "customer"});
   Plan p;
+  read_item_and_customer(rd, root, p);
   p.file = path;
   p.title = rd.optional_string(root, "title", "");
   if (root.contains("mounting")) {

@@ -113,26 +113,6 @@ section { page-break-inside: auto; }
 @media print { body { padding: 0; } h2 { page-break-after: avoid; break-after: avoid; } }
 )css";
 
-// The data island: JSON inside <script>, its <, > and & written as \u escapes (they occur only
-// in strings), so no text in it can end the element or break the XML.
-std::string data_island(const Json& doc) {
-  const std::string dumped = doc.dump();
-  std::string out;
-  out.reserve(dumped.size());
-  for (char c : dumped) {
-    if (c == '<') {
-      out += "\\u003c";
-    } else if (c == '>') {
-      out += "\\u003e";
-    } else if (c == '&') {
-      out += "\\u0026";
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
 std::string identification(const Json& doc, const Json* budget) {
   const Json& id = doc.contains("identification") ? doc["identification"] : Json::object();
   const Json& fit = doc["fit"];
@@ -449,6 +429,26 @@ std::string verdicts(const Json& doc, const Json* budget) {
 }
 
 }  // namespace
+
+// The data island: JSON inside <script>, its <, > and & written as \u escapes (they occur only
+// in strings), so no text in it can end the element or break the XML.
+std::string data_island(const nlohmann::ordered_json& doc) {
+  const std::string dumped = doc.dump();
+  std::string out;
+  out.reserve(dumped.size());
+  for (char c : dumped) {
+    if (c == '<') {
+      out += "\\u003c";
+    } else if (c == '>') {
+      out += "\\u003e";
+    } else if (c == '&') {
+      out += "\\u0026";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
 
 std::string certificate_html(const Json& doc) {
   const Json& meta = doc.at("report");

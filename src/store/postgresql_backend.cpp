@@ -436,7 +436,8 @@ class PostgresqlBackend final : public Backend {
   // The counter's row is locked by the upsert until the transaction ends: a second process
   // issuing at once waits there and then takes the next value.
   Certificate issue_certificate(const Certificate& c,
-                                const std::function<std::string(long)>& number_of) override {
+                                const std::function<std::string(long)>& number_of,
+                                const std::function<void(Certificate&)>& complete) override {
     return work([&](pqxx::work& t) {
       Certificate out = c;
       out.sequence =
@@ -452,6 +453,7 @@ class PostgresqlBackend final : public Backend {
         throw Error(issued_before(out.number), SourceLocation{location_, 0, 0, ""});
       }
       out.issued_utc = utc_now();
+      if (complete) complete(out);
       exec(t,
            "INSERT INTO certificates (number, counter, sequence_number, run_id, replaces, "
            "issued_utc, document, sha256) VALUES ($1, $2, $3, $4, $5, $6, $7, $8)",

@@ -56,7 +56,8 @@ class Backend {
   virtual std::vector<std::pair<std::string, std::string>> instruments(long run_id) = 0;
   virtual std::vector<std::string> units() = 0;
   virtual Certificate issue_certificate(const Certificate& c,
-                                        const std::function<std::string(long)>& number_of) = 0;
+                                        const std::function<std::string(long)>& number_of,
+                                        const std::function<void(Certificate&)>& complete) = 0;
   virtual std::vector<Certificate> certificates() = 0;
   virtual std::string integrity_check() = 0;
   virtual int schema_version() = 0;

@@ -438,7 +438,8 @@ class SqliteBackend final : public Backend {
   }
 
   Certificate issue_certificate(const Certificate& c,
-                                const std::function<std::string(long)>& number_of) override {
+                                const std::function<std::string(long)>& number_of,
+                                const std::function<void(Certificate&)>& complete) override {
     return transaction([&] {
       Statement next(db_,
                      "INSERT INTO certificate_counters (counter, last_sequence) VALUES (?, 1) "
@@ -454,6 +455,7 @@ class SqliteBackend final : public Backend {
       seen.bind(1, out.number);
       if (seen.step()) throw Error(issued_before(out.number), SourceLocation{path_, 0, 0, ""});
       out.issued_utc = utc_now();
+      if (complete) complete(out);
       Statement s(db_,
                   "INSERT INTO certificates (number, counter, sequence_number, run_id, replaces, "
                   "issued_utc, document, sha256) VALUES (?,?,?,?,?,?,?,?)",

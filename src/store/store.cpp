@@ -337,7 +337,8 @@ std::vector<std::string> Store::units() const {
 }
 
 Certificate Store::issue_certificate(Certificate c,
-                                     const std::function<std::string(long)>& number_of) {
+                                     const std::function<std::string(long)>& number_of,
+                                     const std::function<void(Certificate&)>& complete) {
   const SourceLocation where{location_, 0, 0, ""};
   if (c.counter.empty()) throw Error("a certificate needs the counter its number counts in", where);
   if (!run(c.run_id)) {
@@ -355,7 +356,7 @@ Certificate Store::issue_certificate(Certificate c,
                   where);
     }
   }
-  return backend_->issue_certificate(c, number_of);
+  return backend_->issue_certificate(c, number_of, complete);
 }
 
 std::vector<Certificate> Store::certificates() const {

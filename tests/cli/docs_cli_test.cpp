@@ -173,11 +173,26 @@ TEST(Docs, EveryExampleRunsAsWritten) {
   // README first: its station example makes the database the later examples read.
   std::vector<Example> all = readme_examples();
   EXPECT_GE(all.size(), 20u);
-  const std::vector<std::vector<std::string>> commands{
-      {"fit"},          {"demo"},         {"uncertainty"}, {"budget"},
-      {"curvefit"},     {"tempco"},       {"allan"},       {"sim-server"},
-      {"run"},          {"report"},       {"db", "list"},  {"db", "show"},
-      {"db", "export"}, {"db", "import"}, {"db", "check"}, {"db", "backup"}};
+  const std::vector<std::vector<std::string>> commands{{"fit"},
+                                                       {"demo"},
+                                                       {"uncertainty"},
+                                                       {"budget"},
+                                                       {"curvefit"},
+                                                       {"tempco"},
+                                                       {"allan"},
+                                                       {"sim-server"},
+                                                       {"run"},
+                                                       {"report"},
+                                                       {"db", "list"},
+                                                       {"db", "show"},
+                                                       {"db", "export"},
+                                                       {"db", "import"},
+                                                       {"db", "check"},
+                                                       {"db", "backup"},
+                                                       {"certificate", "issue"},
+                                                       {"certificate", "list"},
+                                                       {"certificate", "show"},
+                                                       {"certificate", "verify"}};
   for (const auto& c : commands) {
     const auto h = help_examples(c);
     all.insert(all.end(), h.begin(), h.end());

@@ -18,6 +18,20 @@ struct PublishedFigures {
   double u_resistance_ohm = 0.0;
 };
 
+/// The unit under calibration as a certificate identifies it ([ISO17025] §7.8.2.1).
+struct Item {
+  std::string manufacturer;
+  std::string model;
+  std::string serial;
+  std::string description;
+};
+
+/// Who the calibration is for ([ISO17025] §7.8.2.1).
+struct Customer {
+  std::string name;
+  std::string address;
+};
+
 struct Plan {
   std::string file;
   std::string title;
@@ -61,6 +75,9 @@ struct Plan {
   ErrorClass counting_class = ErrorClass::random;
 
   std::optional<PublishedFigures> published;
+
+  std::optional<Item> item;          ///< [item], when the plan says
+  std::optional<Customer> customer;  ///< [customer], when the plan says
 };
 
 /// Reads a plan, resolving instruments in the catalogue. Throws accelcal::Error with the file,

@@ -166,10 +166,13 @@ class Store {
   /// Issues `c` under the next number of its counter, in one transaction: the counter goes up
   /// by one (from 1; two processes issuing at once get consecutive numbers, on both back
   /// ends), `number_of` makes the number of that value, and the certificate is stored with it
-  /// and the time of issue. Returns it as stored. Throws accelcal::Error naming the database
-  /// for an unknown run, a number issued before (nothing is stored then, and the counter keeps
-  /// its value), or a `replaces` that is not a certificate of the same run.
-  Certificate issue_certificate(Certificate c, const std::function<std::string(long)>& number_of);
+  /// and the time of issue, after `complete` (when given) has filled in what depends on them
+  /// (the document and the rendered file's hash). Returns it as stored. Throws accelcal::Error
+  /// naming the database for an unknown run, a number issued before, or a `replaces` that is
+  /// not a certificate of the same run; whatever throws (complete too), nothing is stored and
+  /// the counter keeps its value.
+  Certificate issue_certificate(Certificate c, const std::function<std::string(long)>& number_of,
+                                const std::function<void(Certificate&)>& complete = {});
   /// Every issued certificate, in order of issue.
   std::vector<Certificate> certificates() const;
   std::optional<Certificate> certificate(const std::string& number) const;

@@ -1,0 +1,212 @@
+// `accelcal certificate issue|list|show|verify`: calibration certificates of stored runs, issued
+// under a lab profile, numbered and kept by the run database (docs/certificate.md).
+#include <fmt/format.h>
+
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "accelcal/certificate/content.hpp"
+#include "accelcal/certificate/issue.hpp"
+#include "accelcal/certificate/lab_profile.hpp"
+#include "accelcal/core/error.hpp"
+#include "accelcal/core/file.hpp"
+#include "accelcal/store/store.hpp"
+#include "commands.hpp"
+#include "text_table.hpp"
+
+namespace accelcal::cli {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+struct CertificateArgs {
+  std::string db = "accelcal.db";
+  long run = 0;
+  std::string lab;
+  std::string html;
+  std::string number;
+  std::string file;
+  std::string catalogue;
+  std::string verify_db;  ///< verify: the database to compare with (none by default)
+  bool force = false;
+  bool json = false;
+};
+
+file::OutputOptions output_options(const CertificateArgs& a) {
+  file::OutputOptions o;
+  o.force = a.force;
+  o.inputs = {a.db, a.lab};
+  return o;
+}
+
+Json record_json(const store::Certificate& c) {
+  return Json{{"number", c.number},
+              {"run_id", c.run_id},
+              {"replaces", c.replaces.empty() ? Json(nullptr) : Json(c.replaces)},
+              {"issued_utc", c.issued_utc},
+              {"sha256", c.sha256}};
+}
+
+int certificate_issue(const CertificateArgs& a) {
+  if (!a.html.empty()) file::check_output(a.html, output_options(a));
+  const certificate::LabProfile lab = certificate::read_lab_profile(a.lab);
+  store::Store db(a.db, store::Access::existing);
+  const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
+  const certificate::Issued issued = certificate::issue(db, a.run, lab, catalogue);
+  if (!a.html.empty()) file::write_output(a.html, issued.html, output_options(a));
+  const store::Certificate& c = issued.certificate;
+  if (a.json) {
+    std::cout << std::setw(2) << record_json(c) << '\n';
+  } else {
+    std::cout << fmt::format("certificate {} issued for run {}{}{}\n", c.number, c.run_id,
+                             c.replaces.empty() ? "" : ", replacing " + c.replaces,
+                             a.html.empty() ? "" : ", written to " + a.html);
+  }
+  return 0;
+}
+
+int certificate_list(const CertificateArgs& a) {
+  const store::Store db(a.db, store::Access::existing);
+  const auto all = db.certificates();
+  if (a.json) {
+    Json j = Json::array();
+    for (const auto& c : all) j.push_back(record_json(c));
+    std::cout << std::setw(2) << j << '\n';
+    return 0;
+  }
+  TextTable t;
+  t.column("number", TextTable::Align::left)
+      .column("run")
+      .column("issued (UTC)", TextTable::Align::left)
+      .column("replaces", TextTable::Align::left);
+  for (const auto& c : all) t.row({c.number, std::to_string(c.run_id), c.issued_utc, c.replaces});
+  t.print(std::cout);
+  return 0;
+}
+
+// The certificate named by its number, or a run's latest.
+store::Certificate named_certificate(const store::Store& db, const CertificateArgs& a) {
+  std::optional<store::Certificate> c;
+  if (!a.number.empty()) {
+    c = db.certificate(a.number);
+  } else {
+    for (const auto& k : db.certificates()) {
+      if (k.run_id == a.run) c = k;
+    }
+  }
+  if (!c) {
+    throw Error((a.number.empty() ? "no certificate of run " + std::to_string(a.run)
+                                  : "no certificate " + a.number) +
+                    " was issued here (certificate list shows them)",
+                SourceLocation{db.path(), 0, 0, ""});
+  }
+  return *c;
+}
+
+int certificate_show(const CertificateArgs& a) {
+  const store::Store db(a.db, store::Access::existing);
+  const std::optional<store::Certificate> c = named_certificate(db, a);
+  if (!a.html.empty()) {
+    file::write_output(a.html, certificate::page_of(*c), output_options(a));
+  }
+  if (a.json || a.html.empty()) {
+    Json j = record_json(*c);
+    j["document"] = Json::parse(c->document);
+    std::cout << std::setw(2) << j << '\n';
+  }
+  return 0;
+}
+
+int certificate_verify(const CertificateArgs& a) {
+  const std::string html = file::read_text(a.file);
+  const certificate::Verification v = certificate::verify_html(html);
+  bool intact = v.intact;
+  std::string reason = v.reason;
+  if (intact && !a.verify_db.empty()) {
+    const store::Store db(a.verify_db, store::Access::existing);
+    const auto stored = db.certificate(v.number);
+    if (!stored) {
+      intact = false;
+      reason = "certificate " + v.number + " was never issued in " + db.path();
+    } else if (stored->sha256 != file::sha256_hex(html)) {
+      intact = false;
+      reason = "the file is not the page issued as " + v.number + " (its SHA-256 differs)";
+    }
+  }
+  if (a.json) {
+    std::cout << std::setw(2)
+              << Json{{"file", a.file},
+                      {"number", v.number},
+                      {"intact", intact},
+                      {"document_sha256", v.document_sha256},
+                      {"reason", intact ? Json(nullptr) : Json(reason)}}
+              << '\n';
+  } else if (intact) {
+    std::cout << fmt::format("{}: certificate {} is intact (document SHA-256 {})\n", a.file,
+                             v.number, v.document_sha256);
+  } else {
+    std::cout << fmt::format("{}: NOT intact: {}\n", a.file, reason);
+  }
+  return intact ? 0 : 1;
+}
+
+}  // namespace
+
+void add_certificate_command(CLI::App& app, Action& action) {
+  auto args = std::make_shared<CertificateArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "certificate", "Calibration certificates of stored runs: issue, list, show, verify");
+  cmd->require_subcommand(1);
+  auto add_db = [&](CLI::App* c) {
+    c->add_option("--db", args->db,
+                  "Run database: an SQLite file (default accelcal.db) or a postgresql:// URL");
+  };
+  CLI::App* issue = cmd->add_subcommand(
+      "issue", "Issue the next certificate of a complete run (again: an amendment)");
+  add_db(issue);
+  issue->add_option("--run", args->run, "The run")->required();
+  issue->add_option("--lab", args->lab, "The issuing lab's profile (docs/lab-profile.md)")
+      ->required();
+  issue->add_option("--html", args->html, "Write the certificate's page to this file");
+  issue->add_option("--catalogue", args->catalogue, "Instrument catalogue for the analysis");
+  issue->add_flag("--force", args->force, "Replace an existing --html file");
+  issue->add_flag("--json", args->json, "Write JSON instead of text");
+  issue->footer(
+      "Example:\n  accelcal certificate issue --run 1 --db lab.db --lab examples/lab/lab.toml "
+      "--html certificate.html");
+  issue->callback([args, &action] { action = [args] { return certificate_issue(*args); }; });
+  CLI::App* list = cmd->add_subcommand("list", "The issued certificates, in order of issue");
+  add_db(list);
+  list->add_flag("--json", args->json, "Write JSON instead of a table");
+  list->footer("Example:\n  accelcal certificate list --db lab.db");
+  list->callback([args, &action] { action = [args] { return certificate_list(*args); }; });
+  CLI::App* show = cmd->add_subcommand("show", "One issued certificate: its record and document");
+  add_db(show);
+  auto* number = show->add_option("NUMBER", args->number, "The certificate's number");
+  auto* of_run = show->add_option("--run", args->run, "Or the latest certificate of this run");
+  number->excludes(of_run);
+  show->add_option("--html", args->html, "Write its page again (the bytes issued) to this file");
+  show->add_flag("--force", args->force, "Replace an existing --html file");
+  show->add_flag("--json", args->json, "Write JSON (also when --html is given)");
+  show->footer("Example:\n  accelcal certificate show --run 1 --db lab.db --json");
+  show->callback([args, &action, number, of_run] {
+    if (number->count() + of_run->count() == 0) {
+      throw CLI::ValidationError("NUMBER", "name the certificate: NUMBER, or --run N");
+    }
+    action = [args] { return certificate_show(*args); };
+  });
+  CLI::App* verify = cmd->add_subcommand(
+      "verify", "Check a certificate's page: intact (exit 0) or changed after issue (exit 1)");
+  verify->add_option("FILE", args->file, "The certificate's HTML page")->required();
+  verify->add_option("--db", args->verify_db,
+                     "Also compare the file with the page stored when it was issued");
+  verify->add_flag("--json", args->json, "Write JSON instead of text");
+  verify->footer("Example:\n  accelcal certificate verify certificate.html --db lab.db");
+  verify->callback([args, &action] { action = [args] { return certificate_verify(*args); }; });
+}
+
+}  // namespace accelcal::cli

@@ -1,0 +1,29 @@
+// Issuing a certificate of a stored run: analysed under its stored plan, numbered by the run
+// database (Store::issue_certificate), rendered, and stored with its document and the page's
+// SHA-256; issuing a run again is an amendment of its latest certificate ([ISO17025] §7.8.8).
+#pragma once
+
+#include <string>
+
+#include "accelcal/calibration/catalogue.hpp"
+#include "accelcal/certificate/lab_profile.hpp"
+#include "accelcal/store/store.hpp"
+
+namespace accelcal::certificate {
+
+struct Issued {
+  store::Certificate certificate;  ///< as stored (its document and the page's SHA-256)
+  std::string html;                ///< the page, whose SHA-256 is certificate.sha256
+};
+
+/// Throws accelcal::Error naming the database for a run that is not there or not complete,
+/// one without a stored plan or without a result to state (gather), or whatever the store
+/// refuses; nothing is stored then.
+Issued issue(store::Store& db, long run_id, const LabProfile& lab,
+             const calibration::Catalogue& catalogue);
+
+/// The page of a stored certificate, rendered again from its document: the same bytes as when
+/// it was issued.
+std::string page_of(const store::Certificate& c);
+
+}  // namespace accelcal::certificate
