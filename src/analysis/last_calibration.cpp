@@ -109,8 +109,10 @@ void add_last_calibration_warnings(const std::vector<CalibrationComparison>& com
                   "E_n = {:.2g} with U = {:.2g} and {:.2g} mA/g, more than the two "
                   "calibrations' uncertainties allow",
                   *c.normalised_error, *c.expanded_uncertainty, *c.previous_expanded_uncertainty)
-            : fmt::format("more than {:g} % (neither has an uncertainty to test it by)",
-                          100.0 * kGrossChange);
+            : fmt::format("more than {:g} % ({} to test it by)", 100.0 * kGrossChange,
+                          c.expanded_uncertainty || c.previous_expanded_uncertainty
+                              ? "one of the two has no uncertainty"
+                              : "neither has an uncertainty");
     report.warnings.push_back(fmt::format(
         "unit {}{}: K1 = {:.7g} mA/g, where its last calibration (run {}, {}) gave {:.7g} mA/g: "
         "a change of {:.4g} ppm, {}; check the output columns' unit, the sampling resistor and "
