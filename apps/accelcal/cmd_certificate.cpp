@@ -43,14 +43,6 @@ file::OutputOptions output_options(const CertificateArgs& a) {
   return o;
 }
 
-Json record_json(const store::Certificate& c) {
-  return Json{{"number", c.number},
-              {"run_id", c.run_id},
-              {"replaces", c.replaces.empty() ? Json(nullptr) : Json(c.replaces)},
-              {"issued_utc", c.issued_utc},
-              {"sha256", c.sha256}};
-}
-
 int certificate_issue(const CertificateArgs& a) {
   if (!a.html.empty()) file::check_output(a.html, output_options(a));
   const certificate::LabProfile lab = certificate::read_lab_profile(a.lab);
@@ -60,7 +52,7 @@ int certificate_issue(const CertificateArgs& a) {
   if (!a.html.empty()) file::write_output(a.html, issued.html, output_options(a));
   const store::Certificate& c = issued.certificate;
   if (a.json) {
-    std::cout << std::setw(2) << record_json(c) << '\n';
+    std::cout << std::setw(2) << certificate::record_json(c) << '\n';
   } else {
     std::cout << fmt::format("certificate {} issued for run {}{}{}\n", c.number, c.run_id,
                              c.replaces.empty() ? "" : ", replacing " + c.replaces,
@@ -74,7 +66,7 @@ int certificate_list(const CertificateArgs& a) {
   const auto all = db.certificates();
   if (a.json) {
     Json j = Json::array();
-    for (const auto& c : all) j.push_back(record_json(c));
+    for (const auto& c : all) j.push_back(certificate::record_json(c));
     std::cout << std::setw(2) << j << '\n';
     return 0;
   }
@@ -90,14 +82,8 @@ int certificate_list(const CertificateArgs& a) {
 
 // The certificate named by its number, or a run's latest.
 store::Certificate named_certificate(const store::Store& db, const CertificateArgs& a) {
-  std::optional<store::Certificate> c;
-  if (!a.number.empty()) {
-    c = db.certificate(a.number);
-  } else {
-    for (const auto& k : db.certificates()) {
-      if (k.run_id == a.run) c = k;
-    }
-  }
+  const auto c =
+      a.number.empty() ? certificate::latest_of_run(db, a.run) : db.certificate(a.number);
   if (!c) {
     throw Error((a.number.empty() ? "no certificate of run " + std::to_string(a.run)
                                   : "no certificate " + a.number) +
@@ -109,13 +95,13 @@ store::Certificate named_certificate(const store::Store& db, const CertificateAr
 
 int certificate_show(const CertificateArgs& a) {
   const store::Store db(a.db, store::Access::existing);
-  const std::optional<store::Certificate> c = named_certificate(db, a);
+  const store::Certificate c = named_certificate(db, a);
   if (!a.html.empty()) {
-    file::write_output(a.html, certificate::page_of(*c), output_options(a));
+    file::write_output(a.html, certificate::page_of(c), output_options(a));
   }
   if (a.json || a.html.empty()) {
-    Json j = record_json(*c);
-    j["document"] = Json::parse(c->document);
+    Json j = certificate::record_json(c);
+    j["document"] = Json::parse(c.document);
     std::cout << std::setw(2) << j << '\n';
   }
   return 0;
@@ -123,20 +109,11 @@ int certificate_show(const CertificateArgs& a) {
 
 int certificate_verify(const CertificateArgs& a) {
   const std::string html = file::read_text(a.file);
-  const certificate::Verification v = certificate::verify_html(html);
-  bool intact = v.intact;
-  std::string reason = v.reason;
-  if (intact && !a.verify_db.empty()) {
-    const store::Store db(a.verify_db, store::Access::existing);
-    const auto stored = db.certificate(v.number);
-    if (!stored) {
-      intact = false;
-      reason = "certificate " + v.number + " was never issued in " + db.path();
-    } else if (stored->sha256 != file::sha256_hex(html)) {
-      intact = false;
-      reason = "the file is not the page issued as " + v.number + " (its SHA-256 differs)";
-    }
-  }
+  std::optional<store::Store> db;
+  if (!a.verify_db.empty()) db.emplace(a.verify_db, store::Access::existing);
+  const certificate::Verification v = certificate::verify(html, db ? &*db : nullptr);
+  const bool intact = v.intact;
+  const std::string& reason = v.reason;
   if (a.json) {
     std::cout << std::setw(2)
               << Json{{"file", a.file},

@@ -10,19 +10,6 @@
 
 namespace accelcal::certificate {
 
-namespace {
-
-// The run's latest certificate, which issuing it again amends; empty for a first issue.
-std::string latest_of_run(const store::Store& db, long run_id) {
-  std::string latest;
-  for (const auto& c : db.certificates()) {
-    if (c.run_id == run_id) latest = c.number;
-  }
-  return latest;
-}
-
-}  // namespace
-
 Issued issue(store::Store& db, long run_id, const LabProfile& lab,
              const calibration::Catalogue& catalogue) {
   const analysis::StoredRun run = analysis::load_stored_run(db, run_id, catalogue);
@@ -40,7 +27,7 @@ Issued issue(store::Store& db, long run_id, const LabProfile& lab,
   store::Certificate c;
   c.counter = lab.counter(year);
   c.run_id = run_id;
-  c.replaces = latest_of_run(db, run_id);
+  if (const auto latest = latest_of_run(db, run_id)) c.replaces = latest->number;
   Issued out;
   out.certificate = db.issue_certificate(
       c, [&](long seq) { return lab.numbering.format(year, seq); },
@@ -58,6 +45,36 @@ Issued issue(store::Store& db, long run_id, const LabProfile& lab,
 
 std::string page_of(const store::Certificate& c) {
   return render_html(Json::parse(c.document));
+}
+
+std::optional<store::Certificate> latest_of_run(const store::Store& db, long run_id) {
+  std::optional<store::Certificate> latest;
+  for (auto& c : db.certificates()) {  // in order of issue
+    if (c.run_id == run_id) latest = std::move(c);
+  }
+  return latest;
+}
+
+Json record_json(const store::Certificate& c) {
+  return Json{{"number", c.number},
+              {"run_id", c.run_id},
+              {"replaces", c.replaces.empty() ? Json(nullptr) : Json(c.replaces)},
+              {"issued_utc", c.issued_utc},
+              {"sha256", c.sha256}};
+}
+
+Verification verify(const std::string& html, const store::Store* db) {
+  Verification v = verify_html(html);
+  if (!v.intact || db == nullptr) return v;
+  const auto stored = db->certificate(v.number);
+  if (!stored) {
+    v.intact = false;
+    v.reason = "certificate " + v.number + " was never issued in " + db->path();
+  } else if (stored->sha256 != file::sha256_hex(html)) {
+    v.intact = false;
+    v.reason = "the file is not the page issued as " + v.number + " (its SHA-256 differs)";
+  }
+  return v;
 }
 
 }  // namespace accelcal::certificate

@@ -433,6 +433,12 @@ class PostgresqlBackend final : public Backend {
     });
   }
 
+  static Certificate certificate_of(const pqxx::row& r) {
+    return Certificate{r[0].as<std::string>(), r[1].as<std::string>(), r[2].as<long>(),
+                       r[3].as<long>(),        r[4].as<std::string>(), r[5].as<std::string>(),
+                       r[6].as<std::string>(), r[7].as<std::string>()};
+  }
+
   // The counter's row is locked by the upsert until the transaction ends: a second process
   // issuing at once waits there and then takes the next value.
   Certificate issue_certificate(const Certificate& c,
@@ -475,11 +481,19 @@ class PostgresqlBackend final : public Backend {
       std::vector<Certificate> out;
       for (const auto& r : exec(t, std::string("SELECT ") + kCertificateColumns +
                                        " FROM certificates ORDER BY " + kCertificateOrder)) {
-        out.push_back(Certificate{r[0].as<std::string>(), r[1].as<std::string>(), r[2].as<long>(),
-                                  r[3].as<long>(), r[4].as<std::string>(), r[5].as<std::string>(),
-                                  r[6].as<std::string>(), r[7].as<std::string>()});
+        out.push_back(certificate_of(r));
       }
       return out;
+    });
+  }
+
+  std::optional<Certificate> certificate(const std::string& number) override {
+    return work([&](pqxx::work& t) -> std::optional<Certificate> {
+      const auto r = exec(
+          t, std::string("SELECT ") + kCertificateColumns + " FROM certificates WHERE number = $1",
+          Params{}.add(number));
+      if (r.empty()) return std::nullopt;
+      return certificate_of(r[0]);
     });
   }
 

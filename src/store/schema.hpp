@@ -59,6 +59,7 @@ class Backend {
                                         const std::function<std::string(long)>& number_of,
                                         const std::function<void(Certificate&)>& complete) = 0;
   virtual std::vector<Certificate> certificates() = 0;
+  virtual std::optional<Certificate> certificate(const std::string& number) = 0;
   virtual std::string integrity_check() = 0;
   virtual int schema_version() = 0;
   virtual bool read_only() const { return false; }

@@ -121,6 +121,12 @@ RunRecord run_of(const Statement& s) {
   return r;
 }
 
+// A row of kCertificateColumns.
+Certificate certificate_of(const Statement& s) {
+  return Certificate{s.text(0), s.text(1), s.integer(2), s.integer(3),
+                     s.text(4), s.text(5), s.text(6),    s.text(7)};
+}
+
 constexpr const char* kRunColumns =
     "id, unit, station, plan_file, plan_text, station_text, planned_readings, status, reason, "
     "started_utc, ended_utc, source_sha256";
@@ -474,10 +480,18 @@ class SqliteBackend final : public Backend {
                 path_);
     std::vector<Certificate> out;
     while (s.step()) {
-      out.push_back(Certificate{s.text(0), s.text(1), s.integer(2), s.integer(3), s.text(4),
-                                s.text(5), s.text(6), s.text(7)});
+      out.push_back(certificate_of(s));
     }
     return out;
+  }
+
+  std::optional<Certificate> certificate(const std::string& number) override {
+    Statement s(
+        db_, std::string("SELECT ") + kCertificateColumns + " FROM certificates WHERE number = ?",
+        path_);
+    s.bind(1, number);
+    if (!s.step()) return std::nullopt;
+    return certificate_of(s);
   }
 
   std::vector<std::string> units() override {

@@ -364,10 +364,7 @@ std::vector<Certificate> Store::certificates() const {
 }
 
 std::optional<Certificate> Store::certificate(const std::string& number) const {
-  for (auto& c : certificates()) {
-    if (c.number == number) return c;
-  }
-  return std::nullopt;
+  return backend_->certificate(number);
 }
 std::string Store::integrity_check() const {
   std::string out = backend_->integrity_check();

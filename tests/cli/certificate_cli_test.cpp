@@ -70,6 +70,8 @@ TEST(CliCertificate, IssuedAmendedAndVerified) {
   EXPECT_EQ(k1["quantity"], "K1");
   EXPECT_THAT(html, HasSubstr(k1["stated_value"].get<std::string>() + " mA/g"));
   EXPECT_THAT(html, HasSubstr(k1["stated_uncertainty"].get<std::string>() + " mA/g"));
+  // 0.199835 mA/g: the simulated unit's true K1 (examples/station/simulated-001.toml); the mean
+  // of two runs lies within its U of it (3 U leaves room for the chance of a 95 % interval).
   EXPECT_NEAR(k1["value"].get<double>(), 0.199835, 3 * k1["expanded_uncertainty"].get<double>());
   // No path of this machine on the certificate: the plan by its file name only.
   EXPECT_THAT(html, ::testing::Not(HasSubstr(fs::path(db).parent_path().string())));

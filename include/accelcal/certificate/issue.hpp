@@ -3,9 +3,12 @@
 // SHA-256; issuing a run again is an amendment of its latest certificate ([ISO17025] §7.8.8).
 #pragma once
 
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "accelcal/calibration/catalogue.hpp"
+#include "accelcal/certificate/content.hpp"
 #include "accelcal/certificate/lab_profile.hpp"
 #include "accelcal/store/store.hpp"
 
@@ -25,5 +28,15 @@ Issued issue(store::Store& db, long run_id, const LabProfile& lab,
 /// The page of a stored certificate, rendered again from its document: the same bytes as when
 /// it was issued.
 std::string page_of(const store::Certificate& c);
+
+/// The latest certificate issued for `run_id` (the one issuing it again amends), if any.
+std::optional<store::Certificate> latest_of_run(const store::Store& db, long run_id);
+
+/// A certificate's record as `certificate issue|list|show --json` write it (docs/certificate.md).
+nlohmann::ordered_json record_json(const store::Certificate& c);
+
+/// verify_html, and with `db` also whether the file is the page stored when it was issued (its
+/// SHA-256): that finds a page forged with a recomputed document hash too.
+Verification verify(const std::string& html, const store::Store* db);
 
 }  // namespace accelcal::certificate
