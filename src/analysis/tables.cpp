@@ -24,10 +24,6 @@ TableCell dof_cell(double nu) {
   return std::isfinite(nu) ? TableCell(nu) : TableCell();
 }
 
-TableCell temperature_cell(const std::optional<double>& t) {
-  return cell(t);
-}
-
 // "K1 (mA/g)" as its name and its unit.
 std::pair<std::string, std::string> name_and_unit(const std::string& key) {
   const std::string label = key_label(key);
@@ -58,10 +54,10 @@ void add_budget_rows(Table& t, const std::string& unit, std::optional<long> run,
       mc_low = m.intervals.symmetric.low;
       mc_high = m.intervals.symmetric.high;
     }
-    t.add_row({unit, run ? TableCell(static_cast<double>(*run)) : TableCell(),
-               temperature_cell(temperature_C), o.name, o.value, o.unit, o.std_uncertainty,
-               dof_cell(o.dof_eff), o.coverage_factor, cell(o.coverage_probability),
-               o.expanded_uncertainty, o.interval_low, o.interval_high, mc_u, mc_low, mc_high});
+    t.add_row({unit, run ? TableCell(static_cast<double>(*run)) : TableCell(), cell(temperature_C),
+               o.name, o.value, o.unit, o.std_uncertainty, dof_cell(o.dof_eff), o.coverage_factor,
+               cell(o.coverage_probability), o.expanded_uncertainty, o.interval_low,
+               o.interval_high, mc_u, mc_low, mc_high});
   }
 }
 
@@ -177,7 +173,7 @@ Table repeatability_table(const BudgetReport& report) {
                                     {"alpha"},
                                     {"verdict"}});
   for (const auto& s : report.spread) {
-    t.add_row({s.unit, temperature_cell(s.temperature_C), s.coefficient, s.coefficient_unit,
+    t.add_row({s.unit, cell(s.temperature_C), s.coefficient, s.coefficient_unit,
                static_cast<double>(s.test.n), s.test.observed_s, s.test.predicted_sd,
                s.test.statistic, static_cast<double>(s.test.dof), s.test.p_value, s.test.alpha,
                verdict_text(s.test.verdict)});

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "accelcal/analysis/json.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/rounding.hpp"
@@ -64,10 +65,6 @@ std::vector<ResultLine> results_of(const analysis::CalibrationAnalysis& a,
   return out;
 }
 
-Json optional_number(const std::optional<double>& v) {
-  return v ? Json(*v) : Json(nullptr);
-}
-
 std::string text_of(const Json& j, const char* key) {
   return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string();
 }
@@ -114,7 +111,7 @@ Json document(const Content& c) {
     results.push_back(Json{{"quantity", r.quantity},
                            {"symbol", r.symbol},
                            {"unit", r.unit},
-                           {"temperature_C", optional_number(r.temperature_C)},
+                           {"temperature_C", analysis::json_number(r.temperature_C)},
                            {"runs", r.runs},
                            {"value", r.value},
                            {"expanded_uncertainty", r.expanded_uncertainty},
@@ -150,9 +147,9 @@ Json document(const Content& c) {
                            {"to_utc", c.calibrated_to_utc},
                            {"method", c.method},
                            {"plan", c.plan_name}}},
-      {"environment", Json{{"temperature_min_C", optional_number(c.environment.min_C)},
-                           {"temperature_max_C", optional_number(c.environment.max_C)},
-                           {"temperature_mean_C", optional_number(c.environment.mean_C)},
+      {"environment", Json{{"temperature_min_C", analysis::json_number(c.environment.min_C)},
+                           {"temperature_max_C", analysis::json_number(c.environment.max_C)},
+                           {"temperature_mean_C", analysis::json_number(c.environment.mean_C)},
                            {"readings_with_temperature", c.environment.readings_with_temperature}}},
       {"results", std::move(results)},
       {"instruments", std::move(instruments)}};
