@@ -96,7 +96,7 @@ accelcal_module(store
 
 accelcal_module(report
   SOURCES report/svg_chart.cpp report/certificate.cpp report/certificate_parts.cpp
-          report/certificate_charts.cpp
+          report/certificate_charts.cpp report/pdf.cpp
   PUBLIC_DEPS accelcal::core nlohmann_json::nlohmann_json
   PRIVATE_DEPS accelcal::model fmt::fmt)
 
@@ -106,8 +106,6 @@ accelcal_module(station
   PUBLIC_DEPS accelcal::instruments accelcal::simulator accelcal::store
   PRIVATE_DEPS accelcal::units tomlplusplus::tomlplusplus fmt::fmt)
 target_include_directories(accelcal_station PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
-
-# certificate: the laboratory that issues calibration certificates (its profile, numbering).
 
 # seed: the seed paper's own figures and arithmetic, shown beside accelcal's (never used by it).
 # The paper's Table 1, its plan and its K1 model are compiled in, so that `accelcal demo` runs
@@ -137,9 +135,18 @@ accelcal_module(analysis
 
 # certificate: calibration certificates a lab issues: its profile and numbering, what a
 # certificate states (from a stored run's analysis), its page and its verification.
+# The page's words are compiled in from one catalogue file (a private generated header).
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/certificate/labels.toml ACCELCAL_CERTIFICATE_LABELS_TOML)
+configure_file(certificate/labels_data.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/labels_data.hpp
+               @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+                                       ${CMAKE_CURRENT_SOURCE_DIR}/certificate/labels.toml)
 accelcal_module(certificate
   SOURCES certificate/lab_profile.cpp certificate/content.cpp certificate/issue.cpp
+          certificate/inventory.cpp certificate/conformity.cpp certificate/labels.cpp
+          certificate/page.cpp
   PUBLIC_DEPS accelcal::analysis accelcal::store accelcal::calibration accelcal::core
               nlohmann_json::nlohmann_json
   PRIVATE_DEPS accelcal::model accelcal::report accelcal::units tomlplusplus::tomlplusplus fmt::fmt)
-target_include_directories(accelcal_certificate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_include_directories(accelcal_certificate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common
+                                                        ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -2,6 +2,7 @@
 // under a lab profile, numbered and kept by the run database (docs/certificate.md).
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -9,10 +10,12 @@
 #include <string>
 
 #include "accelcal/certificate/content.hpp"
+#include "accelcal/certificate/inventory.hpp"
 #include "accelcal/certificate/issue.hpp"
 #include "accelcal/certificate/lab_profile.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
+#include "accelcal/report/pdf.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
 #include "text_table.hpp"
@@ -32,6 +35,13 @@ struct CertificateArgs {
   std::string file;
   std::string catalogue;
   std::string verify_db;  ///< verify: the database to compare with (none by default)
+  std::string pdf;
+  std::string inventory;  ///< else the lab profile's
+  std::string decision_rule;
+  std::string lang;
+  bool allow_overdue = false;
+  calibration::Item item;
+  calibration::Customer customer;
   bool force = false;
   bool json = false;
 };
@@ -43,20 +53,67 @@ file::OutputOptions output_options(const CertificateArgs& a) {
   return o;
 }
 
+certificate::GatherOptions gather_options(const CertificateArgs& a,
+                                          const certificate::Inventory& inventory) {
+  certificate::GatherOptions o;
+  o.inventory = &inventory;
+  o.allow_overdue = a.allow_overdue;
+  if (!a.decision_rule.empty()) {
+    o.decision_rule = a.decision_rule == "guarded" ? certificate::DecisionRule::guarded_acceptance
+                                                   : certificate::DecisionRule::simple_acceptance;
+  }
+  o.language = a.lang;
+  o.item = a.item;
+  o.customer = a.customer;
+  return o;
+}
+
+// The HTML beside the PDF when only --pdf is given: printed from it, and kept when no PDF
+// could be made.
+std::string html_file_of(const CertificateArgs& a) {
+  if (!a.html.empty() || a.pdf.empty()) return a.html;
+  std::filesystem::path p(a.pdf);
+  return p.replace_extension(".html").string();
+}
+
 int certificate_issue(const CertificateArgs& a) {
-  if (!a.html.empty()) file::check_output(a.html, output_options(a));
+  const std::string html = html_file_of(a);
+  if (!html.empty()) file::check_output(html, output_options(a));
+  if (!a.pdf.empty()) file::check_output(a.pdf, output_options(a));
   const certificate::LabProfile lab = certificate::read_lab_profile(a.lab);
+  const std::string inventory_file = a.inventory.empty() ? lab.inventory : a.inventory;
+  if (inventory_file.empty()) {
+    throw Error(
+        "no instrument inventory: the lab profile names none ([lab] inventory) and "
+        "--inventory was not given; a certificate states each instrument's calibration",
+        SourceLocation{a.lab, 0, 0, "lab.inventory"});
+  }
+  const certificate::Inventory inventory = certificate::read_inventory(inventory_file);
   store::Store db(a.db, store::Access::existing);
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
-  const certificate::Issued issued = certificate::issue(db, a.run, lab, catalogue);
-  if (!a.html.empty()) file::write_output(a.html, issued.html, output_options(a));
+  const certificate::Issued issued =
+      certificate::issue(db, a.run, lab, catalogue, gather_options(a, inventory));
+  if (!html.empty()) file::write_output(html, issued.html, output_options(a));
+  report::PdfResult pdf;
+  if (!a.pdf.empty()) pdf = report::print_pdf(html, a.pdf, {});
   const store::Certificate& c = issued.certificate;
   if (a.json) {
-    std::cout << std::setw(2) << certificate::record_json(c) << '\n';
+    Json j = certificate::record_json(c);
+    j["html"] = html.empty() ? Json(nullptr) : Json(html);
+    j["pdf"] = pdf.written ? Json(a.pdf) : Json(nullptr);
+    std::cout << std::setw(2) << j << '\n';
   } else {
-    std::cout << fmt::format("certificate {} issued for run {}{}{}\n", c.number, c.run_id,
+    std::cout << fmt::format("certificate {} issued for run {}{}{}{}\n", c.number, c.run_id,
                              c.replaces.empty() ? "" : ", replacing " + c.replaces,
-                             a.html.empty() ? "" : ", written to " + a.html);
+                             html.empty() ? "" : ", written to " + html,
+                             pdf.written ? " and " + a.pdf : "");
+  }
+  if (!a.pdf.empty() && !pdf.written) {
+    std::cerr << fmt::format(
+        "accelcal: certificate {} is issued and its HTML is in {}, but no PDF was written: "
+        "{}\n",
+        c.number, html, pdf.reason);
+    return 1;
   }
   return 0;
 }
@@ -149,12 +206,32 @@ void add_certificate_command(CLI::App& app, Action& action) {
   issue->add_option("--lab", args->lab, "The issuing lab's profile (docs/lab-profile.md)")
       ->required();
   issue->add_option("--html", args->html, "Write the certificate's page to this file");
+  issue->add_option("--pdf", args->pdf,
+                    "Also print it to this PDF (A4, headless Chromium; with no --html the page "
+                    "goes beside it as .html)");
+  issue->add_option("--lang", args->lang, "Language of the certificate (default: the lab's)")
+      ->check(CLI::IsMember({"en", "zh"}));
+  issue->add_option("--inventory", args->inventory,
+                    "The lab's instruments and their calibrations (default: the lab profile's)");
+  issue->add_flag("--allow-overdue", args->allow_overdue,
+                  "Issue although an instrument was past its calibration due date (stated)");
+  issue
+      ->add_option("--decision-rule", args->decision_rule,
+                   "simple (w = 0) or guarded (w = U); default: the lab's")
+      ->check(CLI::IsMember({"simple", "guarded"}));
+  issue->add_option("--manufacturer", args->item.manufacturer, "The item's manufacturer");
+  issue->add_option("--model", args->item.model, "The item's model");
+  issue->add_option("--serial", args->item.serial, "The item's serial number");
+  issue->add_option("--description", args->item.description, "What the item is");
+  issue->add_option("--customer", args->customer.name, "The customer's name");
+  issue->add_option("--customer-address", args->customer.address, "The customer's address");
   issue->add_option("--catalogue", args->catalogue, "Instrument catalogue for the analysis");
-  issue->add_flag("--force", args->force, "Replace an existing --html file");
+  issue->add_flag("--force", args->force, "Replace an existing --html or --pdf file");
   issue->add_flag("--json", args->json, "Write JSON instead of text");
   issue->footer(
+      "The plan's [item] and [customer] are the defaults of the item and customer options.\n"
       "Example:\n  accelcal certificate issue --run 1 --db lab.db --lab examples/lab/lab.toml "
-      "--html certificate.html");
+      "--pdf certificate.pdf --lang zh");
   issue->callback([args, &action] { action = [args] { return certificate_issue(*args); }; });
   CLI::App* list = cmd->add_subcommand("list", "The issued certificates, in order of issue");
   add_db(list);

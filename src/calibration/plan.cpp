@@ -45,14 +45,51 @@ void read_item_and_customer(const TomlReader& rd, const toml::table& root, Plan&
   }
 }
 
+// [limits]: a coefficient's tolerance limits, lower and/or upper, each a value with its unit
+// ("1.30 mA/g", "-2 mg") or a number in the coefficient's reported unit.
+void read_limits(const TomlReader& rd, const toml::table& root, Plan& p) {
+  const toml::node* n = root.get("limits");
+  if (n == nullptr) return;
+  const toml::table& t = rd.table(*n, "limits");
+  for (auto&& [key, value] : t) {
+    const std::string name(key.str());
+    const std::string path = "limits." + name;
+    const model::CoefficientInfo* info = model::coefficient_by_name(name);
+    if (info == nullptr) {
+      std::string names;
+      for (const auto& c : model::coefficients())
+        names += (names.empty() ? "" : ", ") + std::string(c.name);
+      rd.fail(value, path, "'" + name + "' is not a coefficient: expected one of " + names);
+    }
+    const toml::table& l = rd.table(value, path);
+    rd.allow_only(l, path, {"lower", "upper"});
+    const std::string unit(info->unit);
+    SpecLimit s{info->id, {}};
+    if (l.contains("lower")) s.limits.lower = rd.quantity(l, "lower", path, unit);
+    if (l.contains("upper")) s.limits.upper = rd.quantity(l, "upper", path, unit);
+    if (!s.limits.lower && !s.limits.upper) {
+      rd.fail(value, path, "give the limit's 'lower', 'upper' or both, e.g. upper = \"5 mg\"");
+    }
+    if (s.limits.lower && s.limits.upper && !(*s.limits.lower < *s.limits.upper)) {
+      rd.fail(value, path,
+              fmt::format("the lower limit {} {} is not below the upper {} {}", *s.limits.lower,
+                          unit, *s.limits.upper, unit));
+    }
+    p.limits.push_back(s);
+  }
+  std::sort(p.limits.begin(), p.limits.end(),
+            [](const SpecLimit& a, const SpecLimit& b) { return a.coefficient < b.coefficient; });
+}
+
 Plan parse_plan_table(const TomlReader& rd, const toml::table& root, const Catalogue& catalogue) {
   const std::string& path = rd.file();
   rd.allow_only(root, "the plan",
                 {"title", "mounting", "positions_deg", "coverage", "coverage_factor",
                  "nominal_output_V", "gravity", "lab", "dmm", "resistor", "level", "encoder",
-                 "published", "sequence", "item", "customer"});
+                 "published", "sequence", "item", "customer", "limits"});
   Plan p;
   read_item_and_customer(rd, root, p);
+  read_limits(rd, root, p);
   p.file = path;
   p.title = rd.optional_string(root, "title", "");
   if (root.contains("mounting")) {

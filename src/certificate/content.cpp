@@ -8,20 +8,19 @@
 #include <vector>
 
 #include "accelcal/analysis/json.hpp"
+#include "accelcal/certificate/labels.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/rounding.hpp"
 #include "accelcal/model/coefficient.hpp"
-#include "accelcal/report/certificate.hpp"
-#include "accelcal/report/svg_chart.hpp"
+#include "document_text.hpp"
 
 namespace accelcal::certificate {
 
-namespace {
+using detail::date_of;
+using detail::text_of;
 
-constexpr const char* kDocumentOpen =
-    "<script type=\"application/json\" id=\"certificate-document\">";
-constexpr const char* kDocumentClose = "</script>";
+namespace {
 
 Environment environment_of(const std::vector<store::Reading>& readings) {
   Environment e;
@@ -65,24 +64,118 @@ std::vector<ResultLine> results_of(const analysis::CalibrationAnalysis& a,
   return out;
 }
 
-std::string text_of(const Json& j, const char* key) {
-  return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string();
+}  // namespace
+
+namespace {
+
+// The instrument of `role` in the inventory: the one whose *IDN? identity matches where the run
+// recorded one, else the only one of that role.
+const InventoryEntry& inventory_entry(const Inventory& inv, const std::string& role,
+                                      const std::string& identity) {
+  const std::string where = " in the inventory " + inv.file;
+  if (!identity.empty()) {
+    if (const InventoryEntry* e = inv.find(role, identity)) return *e;
+    throw Error("the run's " + role + " answered *IDN? as '" + identity +
+                "', and no [[instrument]] with role = \"" + role +
+                "\" and that manufacturer, model and serial is" + where +
+                ": a certificate states each instrument's calibration");
+  }
+  const InventoryEntry* found = nullptr;
+  for (const auto& e : inv.instruments) {
+    if (e.role != role) continue;
+    if (found != nullptr) {
+      throw Error("the inventory " + inv.file + " lists more than one " + role + " (lines " +
+                  std::to_string(found->line) + " and " + std::to_string(e.line) +
+                  ") and the run does not record which it used: keep the station's own");
+    }
+    found = &e;
+  }
+  if (found == nullptr) {
+    throw Error("no [[instrument]] with role = \"" + role + "\"" + where +
+                ": the run used one, and a certificate states each instrument's calibration");
+  }
+  return *found;
 }
 
-// A date people read: 2026-12-18 (UTC), from 2026-12-18T14:21:36.044Z.
-std::string date_of(const std::string& utc) {
-  return utc.size() >= 10 ? utc.substr(0, 10) : utc;
+// [ISO17025] §6.5, §7.8.4.1: every instrument the result depends on, with its calibration. The
+// DMM answered *IDN?; the level and the head's encoder enter the budget; the thermometer gave
+// the stated conditions; a resistor calibrated by certificate (not measured by the DMM).
+std::vector<TracedInstrument> traced_instruments(const store::Store& db, long run_id,
+                                                 const calibration::Plan& plan,
+                                                 bool temperature_measured, const Inventory& inv,
+                                                 const std::string& last_reading_date) {
+  std::vector<std::pair<std::string, std::string>> used = db.instruments(run_id);
+  used.emplace_back("level", "");
+  used.emplace_back("encoder", "");
+  if (temperature_measured) used.emplace_back("thermometer", "");
+  if (plan.resistor_certificate_u_ohm > 0.0) used.emplace_back("resistor", "");
+  std::vector<TracedInstrument> out;
+  for (const auto& [role, identity] : used) {
+    const InventoryEntry& e = inventory_entry(inv, role, identity);
+    out.push_back(TracedInstrument{role, identity.empty() ? e.identity : identity, e.certificate,
+                                   e.calibrated_by, e.due, e.due < last_reading_date});
+  }
+  return out;
+}
+
+void attach_conformity(std::vector<ResultLine>& results, const calibration::Plan& plan,
+                       DecisionRule rule) {
+  for (auto& r : results) {
+    for (const auto& l : plan.limits) {
+      if (model::info(l.coefficient).name != r.quantity) continue;
+      r.conformity = decide(r.value, r.expanded_uncertainty, r.coverage_factor, l.limits, rule);
+    }
+  }
+}
+
+void take(std::string& field, const std::string& given) {
+  if (!given.empty()) field = given;
+}
+
+calibration::Item item_of(calibration::Item item, const calibration::Item& given) {
+  take(item.manufacturer, given.manufacturer);
+  take(item.model, given.model);
+  take(item.serial, given.serial);
+  take(item.description, given.description);
+  return item;
+}
+
+std::optional<calibration::Customer> customer_of(std::optional<calibration::Customer> planned,
+                                                 const calibration::Customer& given) {
+  if (!planned && given.name.empty()) {
+    if (!given.address.empty()) {
+      throw Error(
+          "a customer's address was given without the customer's name, and the plan "
+          "has no [customer] to take it from");
+    }
+    return std::nullopt;
+  }
+  calibration::Customer c = planned.value_or(calibration::Customer{});
+  take(c.name, given.name);
+  take(c.address, given.address);
+  return c;
+}
+
+void refuse_overdue(const std::vector<TracedInstrument>& instruments, const std::string& date) {
+  for (const auto& i : instruments) {
+    if (!i.overdue) continue;
+    throw Error("the " + i.role + " '" + i.identity + "' (certificate " + i.certificate +
+                ") was due for calibration on " + i.due + ", before the run's readings of " + date +
+                ": its results are not traceable. Calibrate it and measure again, or issue "
+                "with --allow-overdue: the certificate then says so");
+  }
 }
 
 }  // namespace
 
 Content gather(const store::Store& db, const store::RunRecord& run, const calibration::Plan& plan,
-               const analysis::CalibrationAnalysis& analysis, const LabProfile& lab) {
+               const analysis::CalibrationAnalysis& analysis, const LabProfile& lab,
+               const GatherOptions& options) {
   Content c;
   c.lab = lab;
   c.run_id = run.id;
-  c.item = plan.item.value_or(calibration::Item{"", "", run.unit, ""});
-  c.customer = plan.customer;
+  c.item = item_of(plan.item.value_or(calibration::Item{"", "", run.unit, ""}), options.item);
+  c.customer = customer_of(plan.customer, options.customer);
   c.method = plan.title;
   c.plan_name = std::filesystem::path(run.plan_file).filename().string();
   const std::vector<store::Reading> readings = db.readings(run.id);
@@ -92,22 +185,45 @@ Content gather(const store::Store& db, const store::RunRecord& run, const calibr
     if (r.time_utc > c.calibrated_to_utc) c.calibrated_to_utc = r.time_utc;
   }
   c.environment = environment_of(readings);
+  c.decision_rule = options.decision_rule.value_or(lab.decision_rule);
+  c.language = options.language.empty() ? lab.language : options.language;
+  if (!has_labels(c.language)) {
+    throw Error("no certificate in language '" + c.language + "': the languages are en and zh");
+  }
   c.results = results_of(analysis, plan);
   if (c.results.empty()) {
     throw Error("run " + std::to_string(run.id) +
                 " has no result with an uncertainty to state: a certificate needs the run's "
                 "plan (its instruments' budget)");
   }
-  c.instruments = db.instruments(run.id);
+  attach_conformity(c.results, plan, c.decision_rule);
+  if (options.inventory == nullptr) {
+    throw Error(
+        "no instrument inventory: give the lab's [lab] inventory file or --inventory "
+        "(docs/lab-profile.md); a certificate states each instrument's calibration");
+  }
+  const std::string last_date = date_of(c.calibrated_to_utc);
+  c.instruments = traced_instruments(db, run.id, plan, c.environment.readings_with_temperature > 0,
+                                     *options.inventory, last_date);
+  if (!options.allow_overdue) refuse_overdue(c.instruments, last_date);
   return c;
 }
 
-Json document(const Content& c) {
-  Json signatories = Json::array();
-  for (const auto& s : c.lab.signatories)
-    signatories.push_back({{"name", s.name}, {"role", s.role}});
+namespace {
+
+Json conformity_json(const std::optional<Conformity>& c) {
+  if (!c) return nullptr;
+  return Json{{"lower", analysis::json_number(c->limits.lower)},
+              {"upper", analysis::json_number(c->limits.upper)},
+              {"guard_band", c->guard_band},
+              {"verdict", to_string(c->verdict)},
+              {"conformance_probability", c->conformance_probability},
+              {"specific_risk", analysis::json_number(c->specific_risk)}};
+}
+
+Json results_json(const std::vector<ResultLine>& lines) {
   Json results = Json::array();
-  for (const auto& r : c.results) {
+  for (const auto& r : lines) {
     results.push_back(Json{{"quantity", r.quantity},
                            {"symbol", r.symbol},
                            {"unit", r.unit},
@@ -118,18 +234,41 @@ Json document(const Content& c) {
                            {"coverage_factor", r.coverage_factor},
                            {"coverage_probability", r.coverage_probability},
                            {"stated_value", r.stated_value},
-                           {"stated_uncertainty", r.stated_uncertainty}});
+                           {"stated_uncertainty", r.stated_uncertainty},
+                           {"conformity", conformity_json(r.conformity)}});
   }
+  return results;
+}
+
+Json instruments_json(const std::vector<TracedInstrument>& list) {
   Json instruments = Json::array();
-  for (const auto& [role, identity] : c.instruments)
-    instruments.push_back({{"role", role}, {"identity", identity}});
+  for (const auto& i : list) {
+    instruments.push_back({{"role", i.role},
+                           {"identity", i.identity},
+                           {"certificate", i.certificate},
+                           {"calibrated_by", i.calibrated_by},
+                           {"due", i.due},
+                           {"overdue", i.overdue}});
+  }
+  return instruments;
+}
+
+}  // namespace
+
+Json document(const Content& c) {
+  Json signatories = Json::array();
+  for (const auto& s : c.lab.signatories)
+    signatories.push_back({{"name", s.name}, {"role", s.role}});
   Json customer = nullptr;
   if (c.customer) customer = Json{{"name", c.customer->name}, {"address", c.customer->address}};
   return Json{
-      {"certificate", Json{{"number", c.number},
-                           {"replaces", c.replaces.empty() ? Json(nullptr) : Json(c.replaces)},
-                           {"issued_utc", c.issued_utc},
-                           {"language", c.lab.language}}},
+      {"certificate",
+       Json{{"number", c.number},
+            {"replaces", c.replaces.empty() ? Json(nullptr) : Json(c.replaces)},
+            {"issued_utc", c.issued_utc},
+            {"language", c.language},
+            {"decision_rule",
+             c.decision_rule == DecisionRule::guarded_acceptance ? "guarded" : "simple"}}},
       {"lab", Json{{"id", c.lab.id},
                    {"name", c.lab.name},
                    {"address", c.lab.address},
@@ -151,179 +290,12 @@ Json document(const Content& c) {
                            {"temperature_max_C", analysis::json_number(c.environment.max_C)},
                            {"temperature_mean_C", analysis::json_number(c.environment.mean_C)},
                            {"readings_with_temperature", c.environment.readings_with_temperature}}},
-      {"results", std::move(results)},
-      {"instruments", std::move(instruments)}};
+      {"results", results_json(c.results)},
+      {"instruments", instruments_json(c.instruments)}};
 }
 
 std::string document_sha256(const Json& document) {
   return file::sha256_hex(document.dump());
-}
-
-namespace {
-
-void section(std::string& out, const std::string& title, const std::string& body) {
-  out += "<section><h2>" + report::xml_escape(title) + "</h2>" + body + "</section>\n";
-}
-
-std::string row(const std::string& label, const std::string& value) {
-  return "<tr><th>" + report::xml_escape(label) + "</th><td>" + report::xml_escape(value) +
-         "</td></tr>";
-}
-
-std::string environment_text(const Json& e) {
-  if (e["temperature_min_C"].is_null()) {
-    return "The temperature at the unit was not measured during this calibration.";
-  }
-  return fmt::format(
-      "Temperature at the unit {:.1f} °C to {:.1f} °C (mean {:.1f} °C, {} readings).",
-      e["temperature_min_C"].get<double>(), e["temperature_max_C"].get<double>(),
-      e["temperature_mean_C"].get<double>(), e["readings_with_temperature"].get<long>());
-}
-
-std::string results_table(const Json& results) {
-  std::string t =
-      "<table class=\"results\"><thead><tr><th>quantity</th><th>set point</th><th>runs</th>"
-      "<th>value</th><th>U</th><th>k</th><th>p</th></tr></thead><tbody>";
-  for (const auto& r : results) {
-    const std::string unit = r["unit"].get<std::string>();
-    t += "<tr><td>" + report::xml_escape(r["symbol"].get<std::string>()) + "</td><td>" +
-         (r["temperature_C"].is_null()
-              ? std::string("room")
-              : fmt::format("{:.1f} °C", r["temperature_C"].get<double>())) +
-         "</td><td>" + std::to_string(r["runs"].get<long>()) + "</td><td>" +
-         report::xml_escape(r["stated_value"].get<std::string>() + " " + unit) + "</td><td>" +
-         report::xml_escape(r["stated_uncertainty"].get<std::string>() + " " + unit) + "</td><td>" +
-         fmt::format("{:.2f}", r["coverage_factor"].get<double>()) + "</td><td>" +
-         fmt::format("{:g} %", 100.0 * r["coverage_probability"].get<double>()) + "</td></tr>";
-  }
-  return t + "</tbody></table>";
-}
-
-}  // namespace
-
-std::string render_html(const Json& d) {
-  const Json& cert = d["certificate"];
-  const Json& lab = d["lab"];
-  const std::string number = text_of(cert, "number");
-  const std::string sha = document_sha256(d);
-  std::string out =
-      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Calibration "
-      "certificate " +
-      report::xml_escape(number) + "</title>\n<style>\n";
-  // The number, the document's hash and "Page x of y" on every printed page (CSS paged media;
-  // the number's characters are letters, digits and - _ . / only: NumberPattern).
-  out += "@page { size: A4; margin: 22mm 16mm 24mm 16mm;\n  @top-right { content: \"Certificate " +
-         number + "\"; font: 9pt sans-serif; }\n  @bottom-left { content: \"SHA-256 " + sha +
-         "\"; font: 6pt monospace; }\n  @bottom-right { content: \"Page \" counter(page) \" of \" "
-         "counter(pages); font: 9pt sans-serif; } }\n"
-         "body { font: 10pt sans-serif; color: #000; }\n"
-         "table { border-collapse: collapse; width: 100%; }\n"
-         "th, td { border: 1px solid #999; padding: 2px 6px; text-align: left; }\n"
-         "thead { display: table-header-group; } tr { break-inside: avoid; }\n"
-         "h1 { font-size: 16pt; } h2 { font-size: 11pt; margin: 10px 0 4px; }\n"
-         ".hash { font: 7pt monospace; }\n</style></head><body>\n";
-  out += "<header>";
-  if (!text_of(lab, "logo").empty())
-    out += "<img alt=\"\" src=\"" + report::xml_escape(lab["logo"]) + "\">";
-  out += "<p><strong>" + report::xml_escape(text_of(lab, "name")) + "</strong><br>" +
-         report::xml_escape(text_of(lab, "address")) + "</p>";
-  if (!text_of(lab, "accreditation_body").empty()) {
-    out += "<p>Accredited by " + report::xml_escape(text_of(lab, "accreditation_body")) + ", " +
-           report::xml_escape(text_of(lab, "accreditation_number")) + "</p>";
-  }
-  out += "</header>\n<h1>Calibration certificate " + report::xml_escape(number) + "</h1>\n";
-  if (!cert["replaces"].is_null()) {
-    out += "<p>This certificate replaces certificate " +
-           report::xml_escape(cert["replaces"].get<std::string>()) + ", which is withdrawn.</p>\n";
-  }
-  const Json& cal = d["calibration"];
-  std::string id = "<table>" +
-                   row("date of issue", date_of(text_of(cert, "issued_utc")) + " (UTC)") +
-                   row("date of calibration",
-                       date_of(text_of(cal, "from_utc")) +
-                           (date_of(text_of(cal, "to_utc")) != date_of(text_of(cal, "from_utc"))
-                                ? " to " + date_of(text_of(cal, "to_utc"))
-                                : std::string()) +
-                           " (UTC)");
-  if (!d["customer"].is_null()) {
-    id +=
-        row("customer", text_of(d["customer"], "name") + ", " + text_of(d["customer"], "address"));
-  }
-  const Json& item = d["item"];
-  id += row("item", text_of(item, "description")) +
-        row("manufacturer", text_of(item, "manufacturer")) + row("model", text_of(item, "model")) +
-        row("serial number", text_of(item, "serial")) + "</table>";
-  section(out, "Identification", id);
-  section(out, "Method",
-          "<p>Static calibration in the Earth's gravity field by the four-point tumble on a "
-          "dividing head (plan " +
-              report::xml_escape(text_of(cal, "plan")) + ": " +
-              report::xml_escape(text_of(cal, "method")) + ").</p>");
-  section(out, "Environmental conditions",
-          "<p>" + report::xml_escape(environment_text(d["environment"])) + "</p>");
-  section(out, "Results",
-          results_table(d["results"]) +
-              "<p>The expanded uncertainty U is the standard uncertainty multiplied by the "
-              "coverage factor k, for the coverage probability p (JCGM 100:2008); it is stated "
-              "to two significant digits and the value to the same decimal place. The results "
-              "relate only to the item calibrated.</p>");
-  std::string instruments =
-      "<table><thead><tr><th>role</th><th>identity (as it answered *IDN?)</th></tr></thead><tbody>";
-  for (const auto& i : d["instruments"]) {
-    instruments += "<tr><td>" + report::xml_escape(text_of(i, "role")) + "</td><td>" +
-                   report::xml_escape(text_of(i, "identity")) + "</td></tr>";
-  }
-  section(out, "Measuring instruments", instruments + "</tbody></table>");
-  std::string signed_by = "<table>";
-  for (const auto& s : lab["signatories"]) signed_by += row(text_of(s, "role"), text_of(s, "name"));
-  section(out, "Authorisation", signed_by + "</table>");
-  out += "<p class=\"hash\">Document SHA-256 " + sha + "</p>\n";
-  out +=
-      std::string(kDocumentOpen) + report::data_island(d) + kDocumentClose + "\n</body></html>\n";
-  return out;
-}
-
-Verification verify_html(const std::string& html) {
-  Verification v;
-  const auto open = html.find(kDocumentOpen);
-  if (open == std::string::npos) {
-    v.reason = "no embedded certificate document: this is not a certificate accelcal issued";
-    return v;
-  }
-  const auto start = open + std::string(kDocumentOpen).size();
-  const auto close = html.find(kDocumentClose, start);
-  if (close == std::string::npos) {
-    v.reason = "the embedded document is cut off";
-    return v;
-  }
-  Json d;
-  try {
-    d = Json::parse(html.substr(start, close - start));
-  } catch (const std::exception&) {
-    v.reason = "the embedded document is not valid JSON: it was changed";
-    return v;
-  }
-  if (!d.contains("certificate") || !d["certificate"].is_object()) {
-    v.reason = "the embedded document is not a certificate's";
-    return v;
-  }
-  v.number = text_of(d["certificate"], "number");
-  v.document_sha256 = document_sha256(d);
-  std::string again;
-  try {
-    again = render_html(d);
-  } catch (const std::exception&) {
-    v.reason = "the embedded document does not make a certificate: it was changed";
-    return v;
-  }
-  if (again != html) {
-    v.reason =
-        "the file differs from the certificate its embedded document makes: it was "
-        "changed after issue";
-    return v;
-  }
-  v.intact = true;
-  return v;
 }
 
 }  // namespace accelcal::certificate

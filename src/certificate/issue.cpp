@@ -11,7 +11,7 @@
 namespace accelcal::certificate {
 
 Issued issue(store::Store& db, long run_id, const LabProfile& lab,
-             const calibration::Catalogue& catalogue) {
+             const calibration::Catalogue& catalogue, const GatherOptions& options) {
   const analysis::StoredRun run = analysis::load_stored_run(db, run_id, catalogue);
   if (run.record.status != store::RunStatus::complete) {
     throw Error("run " + std::to_string(run_id) + " is " +
@@ -22,7 +22,7 @@ Issued issue(store::Store& db, long run_id, const LabProfile& lab,
   const calibration::Plan& plan = analysis::plan_of(run, db.path());
   const analysis::CalibrationAnalysis a =
       analysis::analyse_stored_run(db, run, &plan, {}, catalogue);
-  Content content = gather(db, run.record, plan, a, lab);
+  Content content = gather(db, run.record, plan, a, lab, options);
   const int year = std::stoi(store::utc_now().substr(0, 4));
   store::Certificate c;
   c.counter = lab.counter(year);

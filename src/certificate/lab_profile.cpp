@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cctype>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -95,7 +96,13 @@ LabProfile parse_lab_profile(const std::string& text, const std::string& file) {
   LabProfile p;
   p.file = file;
   const toml::table& lab = rd.table(rd.required(root, "lab", ""), "lab");
-  rd.allow_only(lab, "lab", {"id", "name", "address", "logo"});
+  rd.allow_only(lab, "lab", {"id", "name", "address", "logo", "inventory"});
+  if (lab.contains("inventory")) {
+    const std::string inv = rd.string(lab, "inventory", "lab");
+    const std::filesystem::path path(inv);
+    p.inventory =
+        path.is_absolute() ? inv : (std::filesystem::path(file).parent_path() / path).string();
+  }
   p.id = rd.string(lab, "id", "lab");
   if (p.id.empty() || p.id.find_first_of("/ \t") != std::string::npos) {
     rd.fail(*lab.get("id"), "lab.id", "the lab's id must be a short key without spaces or '/'");

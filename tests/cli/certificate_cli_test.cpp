@@ -3,10 +3,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include "run_command.hpp"
@@ -137,6 +141,236 @@ TEST(CliCertificate, IssuedAtOnceFromTwoProcesses) {
   ASSERT_EQ(numbers.size(), 2u);
   EXPECT_TRUE(numbers.begin()->ends_with("-0001")) << *numbers.begin();
   EXPECT_TRUE(numbers.rbegin()->ends_with("-0002")) << *numbers.rbegin();
+}
+
+// The text of a PDF's page `page` (1-based), or of all pages with page 0, with every run of
+// white space removed: a table cell's line breaks are the layout's, not the text's.
+std::string pdf_text(const std::string& pdf, int page = 0) {
+  std::vector<std::string> args;
+  if (page > 0) args = {"-f", std::to_string(page), "-l", std::to_string(page)};
+  args.insert(args.end(), {pdf, "-"});
+  const auto r = run_program("pdftotext", args);
+  EXPECT_EQ(r.status, 0) << r.err;
+  std::string out;
+  for (char c : r.out) {
+    if (!std::isspace(static_cast<unsigned char>(c))) out += c;
+  }
+  return out;
+}
+
+std::string squeezed(std::string s) {
+  std::erase_if(s, [](char c) { return std::isspace(static_cast<unsigned char>(c)); });
+  return s;
+}
+
+int pdf_pages(const std::string& pdf) {
+  const auto r = run_program("pdfinfo", {pdf});
+  EXPECT_EQ(r.status, 0) << r.err;
+  const auto at = r.out.find("Pages:");
+  return at == std::string::npos ? 0 : std::stoi(r.out.substr(at + 6));
+}
+
+// What ISO/IEC 17025 §7.8 asks of the certificate, found in the PDF as Chromium printed it:
+// the number and "Page x of y" on every page, the customer, the item, U and k, each
+// instrument's certificate and due date, the decision statement and the signatories.
+void expect_certificate_pdf(const std::string& pdf, const nlohmann::json& record,
+                            const std::string& page_format, const std::vector<std::string>& words) {
+  const nlohmann::json& d = record["document"];
+  const int pages = pdf_pages(pdf);
+  ASSERT_GE(pages, 1);
+  const std::string number = d["certificate"]["number"];
+  for (int i = 1; i <= pages; ++i) {
+    const std::string text = pdf_text(pdf, i);
+    EXPECT_NE(text.find(number), std::string::npos) << "no " << number << " on page " << i;
+    std::string page = page_format;
+    replace_all(page, "{page}", std::to_string(i));
+    replace_all(page, "{pages}", std::to_string(pages));
+    EXPECT_NE(text.find(squeezed(page)), std::string::npos) << "no '" << page << "' on page " << i;
+  }
+  const std::string all = pdf_text(pdf);
+  std::vector<std::string> expected = words;
+  expected.push_back(d["customer"]["name"]);
+  expected.push_back(d["item"]["model"]);
+  expected.push_back(d["item"]["serial"]);
+  for (const auto& r : d["results"]) {
+    expected.push_back(r["stated_uncertainty"].get<std::string>() + r["unit"].get<std::string>());
+    char k[16];
+    std::snprintf(k, sizeof k, "%.2f", r["coverage_factor"].get<double>());
+    expected.push_back(k);
+  }
+  for (const auto& i : d["instruments"]) {
+    expected.push_back(i["certificate"]);
+    expected.push_back(i["due"]);
+  }
+  for (const auto& s : d["lab"]["signatories"]) expected.push_back(s["name"]);
+  for (const auto& w : expected) {
+    EXPECT_NE(all.find(squeezed(w)), std::string::npos) << "not in the PDF's text: " << w;
+  }
+  // Every font is in the file: the PDF shows the same characters on any machine.
+  const auto fonts = run_program("pdffonts", {pdf});
+  ASSERT_EQ(fonts.status, 0) << fonts.err;
+  std::istringstream lines(fonts.out);
+  std::string line;
+  int listed = 0;
+  for (int n = 0; std::getline(lines, line); ++n) {
+    if (n < 2 || line.empty()) continue;  // the heading and its rule
+    ++listed;
+    EXPECT_THAT(line, ::testing::ContainsRegex(" yes +(yes|no) +(yes|no) ")) << line;
+  }
+  EXPECT_GT(listed, 0);
+}
+
+// Done-when of issue 18: the example campaign under the example lab, as PDF in English and in
+// Chinese, read back with poppler's pdftotext, pdfinfo and pdffonts.
+TEST(CliCertificate, PdfInEnglishAndChinese) {
+  const std::string db = campaign_database("certificate-pdf.db");
+  const std::string en = temp_path("certificate-en.pdf");
+  const std::string zh = temp_path("certificate-zh.pdf");
+  const auto issued = run_accelcal({"certificate", "issue", "--run", "1", "--db", db, "--lab", kLab,
+                                    "--pdf", en, "--force", "--json"});
+  ASSERT_EQ(issued.status, 0) << issued.err;
+  const auto record = nlohmann::json::parse(issued.out);
+  ASSERT_EQ(record["pdf"], en);
+  const auto shown = nlohmann::json::parse(
+      run_accelcal(
+          {"certificate", "show", record["number"].get<std::string>(), "--db", db, "--json"})
+          .out);
+  // The example plan's limits under the lab's simple acceptance: K1 and δo well inside, K0
+  // (-238 µg or so, U 88 µg) inside ±300 µg with a specific risk of some per cent.
+  expect_certificate_pdf(
+      en, shown, "Page {page} of {pages}",
+      {"Calibration certificate", "Statement of conformity", "Decision rule: simple acceptance",
+       "pass", "calibrated by", "approved by", "Measuring instruments and traceability"});
+  // The HTML beside it, and intact.
+  const std::string html = record["html"];
+  EXPECT_EQ(run_accelcal({"certificate", "verify", html, "--db", db}).status, 0);
+
+  const auto chinese = run_accelcal({"certificate", "issue", "--run", "1", "--db", db, "--lab",
+                                     kLab, "--pdf", zh, "--lang", "zh", "--force", "--json"});
+  ASSERT_EQ(chinese.status, 0) << chinese.err;
+  const auto zh_record = nlohmann::json::parse(chinese.out);
+  const auto zh_shown = nlohmann::json::parse(
+      run_accelcal(
+          {"certificate", "show", zh_record["number"].get<std::string>(), "--db", db, "--json"})
+          .out);
+  EXPECT_EQ(zh_shown["document"]["certificate"]["language"], "zh");
+  EXPECT_EQ(zh_shown["document"]["certificate"]["replaces"], record["number"]);
+  expect_certificate_pdf(
+      zh, zh_shown, "第 {page} 页，共 {pages} 页",
+      {"校准证书", "证书编号", "校准依据", "校准环境条件", "校准结果", "测量不确定度", "符合性声明",
+       "判定规则：简单接受", "合格", "校准所依据的计量标准/主要测量设备", "校准员", "核验员",
+       "批准人", "本证书替代证书"});
+}
+
+// A copy of the example inventory with one entry's due date changed.
+std::string inventory_with_due(const std::string& name, const std::string& role,
+                               const std::string& due) {
+  std::string text = read_file(source_path("examples/lab/instruments.toml"));
+  const auto at = text.find("role = \"" + role + "\"");
+  const auto due_at = text.find("due = ", at);
+  text.replace(due_at + 6, 10, due);
+  const std::string file = temp_path(name);
+  std::ofstream(file, std::ios::trunc) << text;
+  return file;
+}
+
+// An instrument past its due date at the readings blocks issue (exit 2 naming it and the
+// date); --allow-overdue issues, and the certificate says so.
+TEST(CliCertificate, OverdueInstrumentBlocksIssue) {
+  const std::string db = campaign_database("certificate-overdue.db");
+  const std::string inventory =
+      inventory_with_due("overdue-instruments.toml", "thermometer", "2020-01-31");
+  const auto refused = run_accelcal(
+      {"certificate", "issue", "--run", "1", "--db", db, "--lab", kLab, "--inventory", inventory});
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_THAT(refused.err, HasSubstr("the thermometer 'Pt100 probe on the unit, serial T-42'"));
+  EXPECT_THAT(refused.err, HasSubstr("was due for calibration on 2020-01-31"));
+  EXPECT_THAT(refused.err, HasSubstr("--allow-overdue"));
+  EXPECT_EQ(
+      nlohmann::json::parse(run_accelcal({"certificate", "list", "--db", db, "--json"}).out).size(),
+      0u);  // nothing numbered, nothing stored
+  const std::string page = temp_path("certificate-overdue.html");
+  const auto issued =
+      run_accelcal({"certificate", "issue", "--run", "1", "--db", db, "--lab", kLab, "--inventory",
+                    inventory, "--allow-overdue", "--html", page, "--force"});
+  ASSERT_EQ(issued.status, 0) << issued.err;
+  const std::string html = read_file(page);
+  EXPECT_THAT(html, HasSubstr("past its calibration due date (2020-01-31)"));
+  EXPECT_THAT(html, HasSubstr("2020-01-31 (overdue)"));
+  // An instrument of the run missing from the inventory: refused, naming its role.
+  std::string text = read_file(source_path("examples/lab/instruments.toml"));
+  text.resize(text.find("[[instrument]]\nrole = \"thermometer\""));
+  const std::string partial = temp_path("partial-instruments.toml");
+  std::ofstream(partial, std::ios::trunc) << text;
+  const auto missing = run_accelcal(
+      {"certificate", "issue", "--run", "1", "--db", db, "--lab", kLab, "--inventory", partial});
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_THAT(missing.err, HasSubstr("no [[instrument]] with role = \"thermometer\""));
+}
+
+// The item and the customer from the command line over the plan's; the guarded rule from the
+// command line over the lab's, with K0 near its limit stated as conditional.
+TEST(CliCertificate, ItemCustomerAndRuleFromTheCommandLine) {
+  const std::string db = campaign_database("certificate-options.db");
+  const std::string page = temp_path("certificate-options.html");
+  const auto issued = run_accelcal({"certificate",
+                                    "issue",
+                                    "--run",
+                                    "1",
+                                    "--db",
+                                    db,
+                                    "--lab",
+                                    kLab,
+                                    "--serial",
+                                    "SN-0815",
+                                    "--customer",
+                                    "Other Instruments Co.",
+                                    "--customer-address",
+                                    "3 Other Street",
+                                    "--decision-rule",
+                                    "guarded",
+                                    "--html",
+                                    page,
+                                    "--force",
+                                    "--json"});
+  ASSERT_EQ(issued.status, 0) << issued.err;
+  const auto shown = nlohmann::json::parse(
+      run_accelcal({"certificate", "show", "--run", "1", "--db", db, "--json"}).out)["document"];
+  EXPECT_EQ(shown["item"]["serial"], "SN-0815");
+  EXPECT_EQ(shown["item"]["manufacturer"], "Example Sensors");  // the plan's, kept
+  EXPECT_EQ(shown["customer"]["name"], "Other Instruments Co.");
+  EXPECT_EQ(shown["certificate"]["decision_rule"], "guarded");
+  const std::string html = read_file(page);
+  EXPECT_THAT(html, HasSubstr("SN-0815"));
+  EXPECT_THAT(html, HasSubstr("Other Instruments Co., 3 Other Street"));
+  EXPECT_THAT(html, HasSubstr("guarded acceptance with guard band w = U"));
+  for (const auto& r : shown["results"]) {
+    if (r["conformity"].is_null()) continue;
+    const double y = r["value"], U = r["expanded_uncertainty"];
+    const double lower = r["conformity"]["lower"], upper = r["conformity"]["upper"];
+    const std::string expected = (y >= lower + U && y <= upper - U)   ? "pass"
+                                 : (y >= lower - U && y <= upper + U) ? "conditional"
+                                                                      : "fail";
+    EXPECT_EQ(r["conformity"]["verdict"], expected) << r["quantity"];
+  }
+}
+
+// Without Chromium the certificate is still issued and its HTML written; the command says so
+// and exits 1.
+TEST(CliCertificate, PdfWithoutChromiumSaysSo) {
+  const std::string db = campaign_database("certificate-no-chromium.db");
+  const std::string pdf = temp_path("no-chromium.pdf");
+  fs::remove(pdf);
+  ::setenv("ACCELCAL_CHROMIUM", "/nonexistent/chromium", 1);
+  const auto r = run_accelcal(
+      {"certificate", "issue", "--run", "1", "--db", db, "--lab", kLab, "--pdf", pdf, "--force"});
+  ::unsetenv("ACCELCAL_CHROMIUM");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.err, HasSubstr("Chromium was not found"));
+  EXPECT_THAT(r.err, HasSubstr("its HTML is in"));
+  EXPECT_FALSE(fs::exists(pdf));
+  const std::string html = fs::path(pdf).replace_extension(".html").string();
+  EXPECT_EQ(run_accelcal({"certificate", "verify", html, "--db", db}).status, 0);
 }
 
 TEST(CliCertificate, RefusesWhatItCannotIssue) {

@@ -1,3 +1,4 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -215,6 +216,31 @@ TEST(Plan, ValuesWithTheirUnits) {
       testing::error_message([&] { plan_from(with("value_ohm = 500", "value_ohm = \"500 V\"")); });
   EXPECT_NE(wrong.find("resistor.value_ohm"), std::string::npos) << wrong;
   EXPECT_NE(wrong.find(":9:"), std::string::npos) << wrong;  // the line of value_ohm
+}
+
+// [limits] (issue 18): a coefficient's tolerance limits with their units, in the coefficient's
+// reported unit, one-sided or two; a wrong name or order refused at its key.
+TEST(Plan, SpecificationLimits) {
+  const Plan p = plan_from(std::string(kPlanTail) +
+                           "[limits]\nK0 = { lower = \"-2 mg\", upper = 2000 }\n"
+                           "K1 = { upper = \"1.2 mA/g\" }\ndelta_o = { lower = \"-1 mrad\" }\n");
+  ASSERT_EQ(p.limits.size(), 3u);  // in Coefficient order: K1, K0, delta_o
+  EXPECT_EQ(p.limits[0].coefficient, model::Coefficient::k1);
+  EXPECT_FALSE(p.limits[0].limits.lower);
+  EXPECT_DOUBLE_EQ(*p.limits[0].limits.upper, 1.2);
+  EXPECT_EQ(p.limits[1].coefficient, model::Coefficient::k0);
+  EXPECT_DOUBLE_EQ(*p.limits[1].limits.lower, -2000.0);  // µg
+  EXPECT_DOUBLE_EQ(*p.limits[1].limits.upper, 2000.0);
+  EXPECT_DOUBLE_EQ(*p.limits[2].limits.lower, -1000.0);  // µrad
+  const auto error = [](const std::string& limits) {
+    return testing::error_message(
+        [&] { plan_from(std::string(kPlanTail) + "[limits]\n" + limits + "\n"); });
+  };
+  EXPECT_THAT(error("K9 = { upper = 1 }"), ::testing::HasSubstr("'K9' is not a coefficient"));
+  EXPECT_THAT(error("K0 = { lower = 5, upper = 1 }"), ::testing::HasSubstr("is not below"));
+  EXPECT_THAT(error("K0 = { }"), ::testing::HasSubstr("give the limit's 'lower', 'upper'"));
+  EXPECT_THAT(error("K0 = { upper = \"5 V\" }"), ::testing::HasSubstr("limits.K0.upper"));
+  EXPECT_THAT(error("K0 = { max = 5 }"), ::testing::HasSubstr("unknown key 'max'"));
 }
 
 // At zero instrument errors the station model is the four-point closed form (both mountings,

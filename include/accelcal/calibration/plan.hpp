@@ -4,8 +4,10 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "accelcal/calibration/catalogue.hpp"
+#include "accelcal/model/coefficient.hpp"
 #include "accelcal/model/static_model.hpp"
 
 namespace accelcal::calibration {
@@ -24,6 +26,19 @@ struct Item {
   std::string model;
   std::string serial;
   std::string description;
+};
+
+/// A tolerance interval in a coefficient's reported unit (model::CoefficientInfo::unit): either
+/// limit may be absent (one-sided).
+struct ToleranceLimits {
+  std::optional<double> lower;
+  std::optional<double> upper;
+};
+
+/// A specification limit a certificate states conformity with ([ILACG8] §3).
+struct SpecLimit {
+  model::Coefficient coefficient;
+  ToleranceLimits limits;
 };
 
 /// Who the calibration is for ([ISO17025] §7.8.2.1).
@@ -78,6 +93,7 @@ struct Plan {
 
   std::optional<Item> item;          ///< [item], when the plan says
   std::optional<Customer> customer;  ///< [customer], when the plan says
+  std::vector<SpecLimit> limits;     ///< [limits], in Coefficient order
 };
 
 /// Reads a plan, resolving instruments in the catalogue. Throws accelcal::Error with the file,

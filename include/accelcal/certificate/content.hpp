@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "accelcal/analysis/calibration.hpp"
+#include "accelcal/certificate/conformity.hpp"
+#include "accelcal/certificate/inventory.hpp"
 #include "accelcal/certificate/lab_profile.hpp"
 #include "accelcal/store/store.hpp"
 
@@ -30,6 +32,30 @@ struct ResultLine {
   double coverage_probability = 0.95;
   std::string stated_value;  ///< rounded to U's last digit
   std::string stated_uncertainty;
+  std::optional<Conformity> conformity;  ///< where the plan gives the coefficient's limits
+};
+
+/// An instrument of the run with its calibration, as the traceability statement names it.
+struct TracedInstrument {
+  std::string role;
+  std::string identity;  ///< as it answered *IDN?, else as the inventory names it
+  std::string certificate;
+  std::string calibrated_by;
+  std::string due;       ///< YYYY-MM-DD
+  bool overdue = false;  ///< its calibration was due before the last reading
+};
+
+/// What `certificate issue` is told beside the run and the lab.
+struct GatherOptions {
+  const Inventory* inventory = nullptr;  ///< required: the lab's instruments
+  /// Issue although an instrument was past its due date (the certificate says so).
+  bool allow_overdue = false;
+  std::optional<DecisionRule> decision_rule;  ///< else the lab's default
+  std::string language;                       ///< en or zh; empty: the lab's
+  /// Fields that replace the plan's [item] and [customer] where they are not empty (the command
+  /// line's --serial, --customer, ...).
+  calibration::Item item;
+  calibration::Customer customer;
 };
 
 /// The measured environment during the readings: the unit's temperature where the station
@@ -52,21 +78,27 @@ struct Content {
   long run_id = 0;
   Environment environment;
   std::vector<ResultLine> results;
-  std::vector<std::pair<std::string, std::string>> instruments;  ///< role, *IDN? identity
+  DecisionRule decision_rule = DecisionRule::simple_acceptance;
+  std::string language = "en";
+  std::vector<TracedInstrument> instruments;
 };
 
 /// Everything but the number, the replaced number and the time of issue, which the store gives
-/// when it issues (Store::issue_certificate). The item is the plan's [item], else the run's unit
-/// as its serial. Throws accelcal::Error when the analysis has no result with an uncertainty to
-/// state (a run without a plan).
+/// when it issues (Store::issue_certificate). The item is the plan's [item] (else the run's
+/// unit as its serial) with the options' fields over it; the customer likewise. Throws
+/// accelcal::Error when the analysis has no result with an uncertainty to state (a run without a
+/// plan), when an instrument of the run is not in the inventory, and when one was past its due date
+/// at the last reading without `allow_overdue` (naming the instrument and the date).
 Content gather(const store::Store& db, const store::RunRecord& run, const calibration::Plan& plan,
-               const analysis::CalibrationAnalysis& analysis, const LabProfile& lab);
+               const analysis::CalibrationAnalysis& analysis, const LabProfile& lab,
+               const GatherOptions& options);
 
 /// The document embedded in the certificate (docs/certificate.md).
 Json document(const Content& c);
 
-/// The certificate as a self-contained HTML page for A4: the number and "Page x of y" on every
-/// printed page, the document embedded (script type application/json) with its SHA-256 shown.
+/// The certificate as a self-contained HTML page for A4 in the document's language (labels.hpp):
+/// the number, "Page x of y" and the document's SHA-256 on every printed page, the document
+/// embedded (script type application/json).
 std::string render_html(const Json& document);
 
 /// SHA-256 of the document as embedded (its compact JSON text).

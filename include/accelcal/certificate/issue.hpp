@@ -20,10 +20,10 @@ struct Issued {
 };
 
 /// Throws accelcal::Error naming the database for a run that is not there or not complete,
-/// one without a stored plan or without a result to state (gather), or whatever the store
-/// refuses; nothing is stored then.
+/// one without a stored plan or without a result to state, an instrument missing from the
+/// inventory or overdue (gather), or whatever the store refuses; nothing is stored then.
 Issued issue(store::Store& db, long run_id, const LabProfile& lab,
-             const calibration::Catalogue& catalogue);
+             const calibration::Catalogue& catalogue, const GatherOptions& options);
 
 /// The page of a stored certificate, rendered again from its document: the same bytes as when
 /// it was issued.

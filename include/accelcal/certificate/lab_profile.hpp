@@ -54,6 +54,9 @@ struct LabProfile {
   NumberPattern numbering{"{seq}"};
   DecisionRule decision_rule = DecisionRule::simple_acceptance;
   std::string language = "en";  ///< en or zh
+  /// The lab's instrument inventory (inventory.hpp), as [lab] inventory names it, relative to
+  /// the profile's directory; empty when the profile names none.
+  std::string inventory;
 
   /// The counter a certificate issued in `year` takes its number from.
   std::string counter(int year) const;
