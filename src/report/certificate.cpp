@@ -110,6 +110,11 @@ svg .errorbar { stroke-width: 1.2; }
 .statement { font-size: 9pt; color: #333; border-top: 1px solid #c9d6e3; margin-top: 6mm;
              padding-top: 2mm; }
 section { page-break-inside: auto; }
+/* Printed on A4: a table breaks between rows and repeats its header; no line alone at the top
+   or the foot of a page. */
+thead { display: table-header-group; }
+tr { break-inside: avoid; page-break-inside: avoid; }
+p { orphans: 3; widows: 3; }
 @media print { body { padding: 0; } h2 { page-break-after: avoid; break-after: avoid; } }
 )css";
 
@@ -234,10 +239,10 @@ std::string results(const Json& doc, const Json* budget) {
   // Per unit and set point: the mean of its runs with its own U, their spread, one run's U.
   bool warm = false;
   for (const auto& s : doc["fit"]["summaries"]) warm = warm || number(s, "temperature_C");
-  o += "<table class=\"results\">\n<tr><th>Unit</th>" +
+  o += "<table class=\"results\">\n<thead><tr><th>Unit</th>" +
        std::string(warm ? "<th>Set point (°C)</th>" : "") +
        "<th>Quantity</th><th>Mean of the runs</th><th>U of the mean (k)</th><th>s (n − 1)</th>"
-       "<th>n</th><th>U of one run (k)</th></tr>\n";
+       "<th>n</th><th>U of one run (k)</th></tr></thead>\n";
   for (const auto& s : doc["fit"]["summaries"]) {
     const std::string key = text(s, "quantity");
     const Quantity* q = nullptr;
@@ -286,7 +291,7 @@ std::string results(const Json& doc, const Json* budget) {
   std::string head = "<tr><th>Unit</th><th>Run</th>";
   for (const auto& q : qs) head += std::string("<th>") + q.symbol + " (" + q.unit + ")</th>";
   head += "<th>Usable</th></tr>\n";
-  o += "<table class=\"runs\">\n" + head;
+  o += "<table class=\"runs\">\n<thead>" + head + "</thead>\n";
   for (const auto& f : fits) {
     const std::string unit = text(f, "unit");
     const long run = f.value("run", 0L);
@@ -340,10 +345,11 @@ std::string budget_section(const Json* budget) {
     return number(*a, "percent").value_or(0) > number(*b, "percent").value_or(0);
   });
   const std::string out_unit = k1 ? text(*k1, "unit") : "mA/g";
-  o +=
-      "<table class=\"budget\">\n" + row({"Input quantity", "Component", "Distribution", "u(x)",
-                                          "|c|", "|c| u(x) (" + esc(out_unit) + ")", "Share of u²"},
-                                         true);
+  o += "<table class=\"budget\">\n<thead>" +
+       row({"Input quantity", "Component", "Distribution", "u(x)", "|c|",
+            "|c| u(x) (" + esc(out_unit) + ")", "Share of u²"},
+           true) +
+       "</thead>\n";
   std::vector<Bar> bars;
   for (const Json* b : lines) {
     const std::string unit = pretty_unit(text(*b, "unit", ""));

@@ -187,6 +187,11 @@ void expect_certificate_pdf(const std::string& pdf, const nlohmann::json& record
     replace_all(page, "{pages}", std::to_string(pages));
     EXPECT_NE(text.find(squeezed(page)), std::string::npos) << "no '" << page << "' on page " << i;
   }
+  // No orphan last page: the closing block (the signatories and the hash) is whole on it.
+  const std::string last = pdf_text(pdf, pages);
+  for (const auto& s : d["lab"]["signatories"]) {
+    EXPECT_NE(last.find(squeezed(s["name"])), std::string::npos) << "not on the last page: " << s;
+  }
   const std::string all = pdf_text(pdf);
   std::vector<std::string> expected = words;
   expected.push_back(d["customer"]["name"]);

@@ -198,6 +198,12 @@ TEST(Certificate, HasEverySectionAndCarriesItsDocument) {
   // Without a budget the report says so instead of inventing one.
   EXPECT_NE(html.find("No budget"), std::string::npos);
   EXPECT_NE(html.find("No Monte Carlo"), std::string::npos);
+  // Printed on A4 (issue 18): the results and per-run tables repeat their header on each page
+  // (a header row inside <thead>, shown as a table header group) and rows are not split.
+  EXPECT_NE(html.find("<table class=\"results\">\n<thead><tr>"), std::string::npos);
+  EXPECT_NE(html.find("<table class=\"runs\">\n<thead><tr>"), std::string::npos);
+  EXPECT_NE(html.find("thead { display: table-header-group; }"), std::string::npos);
+  EXPECT_NE(html.find("tr { break-inside: avoid;"), std::string::npos);
 }
 
 }  // namespace
