@@ -1,7 +1,7 @@
 # Modules and the direction of their dependencies (each links what it includes, no more):
 #   model, stats, store, report, instruments, units -> core;  fit -> model
 #   certificate -> analysis, store (report inside for its HTML helpers, units through the TOML
-#   reader)
+#   reader);  history -> analysis, store (uncertainty and stats inside)
 #   io -> core (stats inside for averages, model inside for the mounting's codes)
 #   spreadsheet -> io (libxlsxwriter inside)
 #   uncertainty -> core (stats and units inside)
@@ -11,7 +11,7 @@
 # fit and uncertainty are siblings: neither uses the other.
 accelcal_module(core
   SOURCES core/error.cpp core/file.cpp core/gravity.cpp core/rounding.cpp core/text.cpp
-          core/units.cpp
+          core/units.cpp core/utc.cpp
   PRIVATE_DEPS OpenSSL::Crypto fmt::fmt)
 
 accelcal_module(units
@@ -53,7 +53,7 @@ set_source_files_properties(uncertainty/batch_eval.cpp uncertainty/batch_math.cp
 
 accelcal_module(stats
   SOURCES stats/allan.cpp stats/allan_edf.cpp stats/power_law_noise.cpp stats/summary.cpp
-          stats/variance_test.cpp
+          stats/variance_test.cpp stats/comparison.cpp
   PUBLIC_DEPS accelcal::core
   PRIVATE_DEPS Boost::boost Eigen3::Eigen Threads::Threads)
 
@@ -132,6 +132,13 @@ accelcal_module(analysis
   PUBLIC_DEPS accelcal::calibration accelcal::fit accelcal::io accelcal::stats accelcal::uncertainty
               accelcal::store accelcal::seed nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt)
+
+# history: a unit's calibrations across years, their drift and its recalibration interval.
+accelcal_module(history
+  SOURCES history/history.cpp history/unit_history.cpp
+  PUBLIC_DEPS accelcal::analysis accelcal::store accelcal::calibration accelcal::model
+              accelcal::core nlohmann_json::nlohmann_json
+  PRIVATE_DEPS accelcal::uncertainty accelcal::stats)
 
 # certificate: calibration certificates a lab issues: its profile and numbering, what a
 # certificate states (from a stored run's analysis), its page and its verification.

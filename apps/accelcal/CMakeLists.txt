@@ -14,6 +14,7 @@ add_library(accelcal_cli STATIC
   cmd_db.cpp
   cmd_report.cpp
   cmd_certificate.cpp
+  cmd_history.cpp
   data_file_options.cpp
   quantity_option.cpp
   table_output.cpp
@@ -22,6 +23,7 @@ target_include_directories(accelcal_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(accelcal_cli PUBLIC
   accelcal::core accelcal::model accelcal::fit accelcal::uncertainty accelcal::stats accelcal::io
   accelcal::units accelcal::calibration accelcal::station accelcal::store accelcal::report accelcal::analysis accelcal::seed accelcal::spreadsheet accelcal::certificate
+  accelcal::history
   CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 accelcal_warnings(accelcal_cli)
 target_compile_definitions(accelcal_cli PRIVATE

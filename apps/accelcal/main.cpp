@@ -74,6 +74,7 @@ int main(int argc, char** argv) {
   accelcal::cli::add_db_command(app, action);
   accelcal::cli::add_report_command(app, action);
   accelcal::cli::add_certificate_command(app, action);
+  accelcal::cli::add_history_command(app, action);
 
   if (unknown_command(app, argc, argv)) return 2;
   try {

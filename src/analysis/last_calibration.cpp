@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "accelcal/core/error.hpp"
+#include "accelcal/stats/comparison.hpp"
 
 namespace accelcal::analysis {
 
@@ -40,12 +41,6 @@ std::optional<double> expanded_of(const QuantitySummary& q) {
   return q.mean->expanded_uncertainty;
 }
 
-// [ISO13528] §9.7: E_n = (x - X) / sqrt(U_x^2 + U_X^2), both at about 95 %; |E_n| <= 1 is
-// consistent.
-double normalised_error(double x, double u_x, double x_ref, double u_ref) {
-  return (x - x_ref) / std::sqrt(u_x * u_x + u_ref * u_ref);
-}
-
 CalibrationComparison compare(const QuantitySummary& now, const QuantitySummary& before,
                               const store::RunRecord& previous) {
   CalibrationComparison c;
@@ -60,8 +55,9 @@ CalibrationComparison compare(const QuantitySummary& now, const QuantitySummary&
   c.relative_change = (c.k1_mA_per_g - c.previous_k1_mA_per_g) / c.previous_k1_mA_per_g;
   if (c.expanded_uncertainty && c.previous_expanded_uncertainty &&
       (*c.expanded_uncertainty > 0.0 || *c.previous_expanded_uncertainty > 0.0)) {
-    c.normalised_error = normalised_error(c.k1_mA_per_g, *c.expanded_uncertainty,
-                                          c.previous_k1_mA_per_g, *c.previous_expanded_uncertainty);
+    c.normalised_error =
+        stats::normalised_error(c.k1_mA_per_g, *c.expanded_uncertainty, c.previous_k1_mA_per_g,
+                                *c.previous_expanded_uncertainty);
     c.consistent = std::abs(*c.normalised_error) <= 1.0;
   } else {
     c.consistent = std::abs(c.relative_change) <= kGrossChange;

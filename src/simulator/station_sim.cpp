@@ -128,6 +128,25 @@ double StationSim::drift_g_locked(double t) {
   return sum + walk_g_;
 }
 
+UnitSim aged(const UnitSim& unit, const AgingSim& aging, double years) {
+  UnitSim u = unit;
+  if (!(years > 0.0)) return u;
+  // A Wiener process sampled daily: each day adds N(0, 1/365.25) year of variance.
+  std::mt19937_64 rng(aging.seed);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const double day = 1.0 / 365.25;
+  double w1 = 0.0, w0 = 0.0;
+  for (double t = 0.0; t < years; t += day) {
+    const double step = std::sqrt(std::min(day, years - t));
+    w1 += step * n(rng);
+    w0 += step * n(rng);
+  }
+  const double k1_ppm = aging.k1_ppm_per_year * years + aging.k1_walk_ppm_per_sqrt_year * w1;
+  u.coefficients.k1_A_per_g *= 1.0 + k1_ppm * 1e-6;
+  u.coefficients.k0_g += aging.k0_g_per_year * years + aging.k0_walk_g_per_sqrt_year * w0;
+  return u;
+}
+
 double StationSim::true_output_V(double angle_deg, double temperature_C) const {
   const UnitSim& u = options_.unit;
   model::Coefficients c = u.coefficients;

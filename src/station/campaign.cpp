@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
+
 #include "accelcal/core/file.hpp"
+#include "accelcal/core/utc.hpp"
 #include "accelcal/station/plan_check.hpp"
 #include "accelcal/station/station_links.hpp"
 
@@ -81,6 +84,26 @@ Campaign open_campaign(store::Store& db, const CampaignRequest& r) {
   return c;
 }
 
+namespace {
+
+// The simulated station's clock: its start date plus the elapsed time at its time scale.
+std::function<std::string()> station_clock(const StationFile& station) {
+  const auto start = utc::parse(station.clock_start_utc);
+  if (!start) {
+    throw Error("the station's clock start '" + station.clock_start_utc + "' is not a date",
+                SourceLocation{station.file, 0, 0, "simulator.date"});
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const double scale = station.clock_scale;
+  return [at = *start, t0, scale] {
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - t0;
+    return utc::format(
+        at + std::chrono::duration_cast<std::chrono::system_clock::duration>(elapsed * scale));
+  };
+}
+
+}  // namespace
+
 RunOutcome drive_campaign(store::Store& db, const Campaign& c, SequencerHooks hooks) {
   const long run_id = c.run.id;
   StationLinks links(
@@ -99,6 +122,12 @@ RunOutcome drive_campaign(store::Store& db, const Campaign& c, SequencerHooks ho
                fmt::format("DMM set up for DC volts, {:g} V range, {:g} NPLC ({})",
                            c.station.dmm.range_V, c.station.dmm.nplc, c.station.file));
   if (!hooks.heartbeat) hooks.heartbeat = [&db] { db.renew_leases(); };
+  if (!hooks.clock && !c.station.clock_start_utc.empty()) {
+    hooks.clock = station_clock(c.station);
+    db.add_event(run_id, "clock",
+                 "readings stamped by the simulated station's clock, from " +
+                     c.station.clock_start_utc + " ([simulator] date of " + c.station.file + ")");
+  }
   return run_sequence(db, run_id, links.dmm(), links.head(), c.sequence, c.station, hooks,
                       links.environment());
 }

@@ -157,8 +157,9 @@ std::optional<double> temperature_now(const Environment& env) {
 
 // A step's samples as stored, with what was verified of them.
 std::vector<store::Reading> readings_of(const Step& s, const Sequence& sequence, const Measured& m,
-                                        std::optional<double> temperature) {
-  const std::string now = store::utc_now();
+                                        std::optional<double> temperature,
+                                        const SequencerHooks& hooks) {
+  const std::string now = hooks.clock ? hooks.clock() : store::utc_now();
   std::vector<store::Reading> readings;
   for (std::size_t i = 0; i < m.values.size(); ++i) {
     readings.push_back({s.index, s.repeat, s.angle_deg, s.direction, sequence.mounting,
@@ -242,7 +243,7 @@ RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& d
       const std::optional<Measured> m =
           measure_step(dmm, head, station, s, sequence.settle_s, db, run_id, hooks);
       if (!m) return interrupted("interrupted", "stopped by the operator");
-      db.add_readings(run_id, readings_of(s, sequence, *m, temperature_now(env)));
+      db.add_readings(run_id, readings_of(s, sequence, *m, temperature_now(env), hooks));
       out.steps_done = s.index + 1;
       if (hooks.heartbeat) hooks.heartbeat();
       if (hooks.progress) hooks.progress(progress(out, s, done, start));

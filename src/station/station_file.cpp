@@ -4,10 +4,13 @@
 
 #include "accelcal/core/file.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
 #include "accelcal/core/units.hpp"
+#include "accelcal/core/utc.hpp"
 #include "toml_reader.hpp"
 
 namespace accelcal::station {
@@ -98,11 +101,76 @@ LinkSpec read_link(const TomlReader& rd, const toml::table& t, const std::string
   return l;
 }
 
+// A date or a date and time (TOML's, or a string in ISO 8601), UTC.
+utc::Instant date_key(const TomlReader& rd, const toml::table& t, std::string_view key,
+                      const std::string& path) {
+  const toml::node& n = rd.required(t, key, path);
+  std::string text;
+  if (const auto d = n.value<toml::date>()) {
+    text = fmt::format("{:04d}-{:02d}-{:02d}", d->year, d->month, d->day);
+  } else if (const auto dt = n.value<toml::date_time>()) {
+    if (!dt->offset) {
+      rd.fail(n, path + "." + std::string(key),
+              "a date and time needs its offset from UTC (Z for UTC itself): no local times");
+    }
+    const int off = dt->offset->minutes;
+    text =
+        fmt::format("{:04d}-{:02d}-{:02d}T{:02d}:{:02d}:{:02d}{}{:02d}:{:02d}", dt->date.year,
+                    dt->date.month, dt->date.day, dt->time.hour, dt->time.minute, dt->time.second,
+                    off < 0 ? '-' : '+', std::abs(off) / 60, std::abs(off) % 60);
+  } else if (const auto s = n.value<std::string>()) {
+    text = *s;
+  }
+  const auto instant = utc::parse(text);
+  if (!instant) {
+    rd.fail(n, path + "." + std::string(key),
+            "'" + std::string(key) + "' must be a date such as 2024-03-01 or 2024-03-01T09:00:00Z");
+  }
+  return *instant;
+}
+
+// [simulator.unit] aging: drift and random walk from reference_date to the station's date.
+void age_unit(const TomlReader& rd, const toml::table& u, const std::string& up,
+              simulator::StationSimOptions& o) {
+  simulator::AgingSim a;
+  bool ages = false;
+  auto rate = [&](std::string_view key, double& into, double scale) {
+    if (auto v = rd.optional_number(u, key, up)) {
+      into = *v * scale;
+      ages = true;
+    }
+  };
+  rate("k1_drift_ppm_per_year", a.k1_ppm_per_year, 1.0);
+  rate("k0_drift_ug_per_year", a.k0_g_per_year, 1e-6);
+  rate("k1_walk_ppm_per_sqrt_year", a.k1_walk_ppm_per_sqrt_year, 1.0);
+  rate("k0_walk_ug_per_sqrt_year", a.k0_walk_g_per_sqrt_year, 1e-6);
+  if (u.contains("aging_seed")) {
+    a.seed = static_cast<std::uint64_t>(whole(rd, u, "aging_seed", up, 0, 2147483647));
+  }
+  if (!u.contains("reference_date")) {
+    if (ages) {
+      rd.fail_table(u, up + ".reference_date",
+                    "a unit that ages needs the date its coefficients hold: reference_date");
+    }
+    return;
+  }
+  const utc::Instant reference = date_key(rd, u, "reference_date", up);
+  const auto now =
+      o.start_utc.empty() ? std::chrono::system_clock::now() : *utc::parse(o.start_utc);
+  const double years = utc::years_between(reference, now);
+  if (years < 0.0) {
+    rd.fail(*u.get("reference_date"), up + ".reference_date",
+            "the reference date lies after the station's date: a unit ages forward only");
+  }
+  o.unit = simulator::aged(o.unit, a, years);
+}
+
 simulator::StationSimOptions read_simulator(const TomlReader& rd, const toml::table& t) {
   rd.allow_only(t, "simulator",
                 {"port", "time_scale", "seed", "resistance_ohm", "gravity_g", "level_angle_urad",
-                 "chamber_C", "chamber_time_constant_s", "unit", "head", "dmm"});
+                 "chamber_C", "chamber_time_constant_s", "unit", "head", "dmm", "date"});
   simulator::StationSimOptions o;
+  if (t.contains("date")) o.start_utc = utc::format(date_key(rd, t, "date", "simulator"));
   if (t.contains("time_scale")) o.time_scale = rd.positive(t, "time_scale", "simulator");
   if (t.contains("seed"))
     o.seed = static_cast<std::uint64_t>(whole(rd, t, "seed", "simulator", 0, 2147483647));
@@ -118,10 +186,29 @@ simulator::StationSimOptions read_simulator(const TomlReader& rd, const toml::ta
   const std::string up = "simulator.unit";
   const toml::table& u = rd.table(rd.required(t, "unit", "simulator"), up);
   rd.allow_only(u, up,
-                {"mounting", "k1_mA_per_g", "k0_ug", "k2_ug_per_g2", "k3_ug_per_g3",
-                 "kip_ug_per_g2", "kio_ug_per_g2", "kpp_ug_per_g2", "koo_ug_per_g2", "delta_o_urad",
-                 "delta_p_urad", "white_noise_ug", "bias_instability_ug",
-                 "random_walk_ug_per_sqrt_s", "k0_tc_ug_per_C", "k1_tc_ppm_per_C", "reference_C"});
+                {"mounting",
+                 "k1_mA_per_g",
+                 "k0_ug",
+                 "k2_ug_per_g2",
+                 "k3_ug_per_g3",
+                 "kip_ug_per_g2",
+                 "kio_ug_per_g2",
+                 "kpp_ug_per_g2",
+                 "koo_ug_per_g2",
+                 "delta_o_urad",
+                 "delta_p_urad",
+                 "white_noise_ug",
+                 "bias_instability_ug",
+                 "random_walk_ug_per_sqrt_s",
+                 "k0_tc_ug_per_C",
+                 "k1_tc_ppm_per_C",
+                 "reference_C",
+                 "reference_date",
+                 "k1_drift_ppm_per_year",
+                 "k0_drift_ug_per_year",
+                 "k1_walk_ppm_per_sqrt_year",
+                 "k0_walk_ug_per_sqrt_year",
+                 "aging_seed"});
   // The coefficients by their registry keys, each in its reported unit (k1_mA_per_g, k0_ug, ...).
   auto& c = o.unit.coefficients;
   for (const auto& info : model::coefficients()) {
@@ -140,6 +227,7 @@ simulator::StationSimOptions read_simulator(const TomlReader& rd, const toml::ta
   micro("k0_tc_ug_per_C", o.unit.k0_tc_g_per_C);
   if (auto v = rd.optional_number(u, "k1_tc_ppm_per_C", up)) o.unit.k1_tc_ppm_per_C = *v;
   if (auto v = rd.optional_number(u, "reference_C", up)) o.unit.reference_C = *v;
+  age_unit(rd, u, up, o);
   if (u.contains("mounting")) {
     const auto m = model::parse_mounting(rd.string(u, "mounting", up));
     if (!m) rd.fail(*u.get("mounting"), up + ".mounting", "must be oa or pa");
@@ -318,6 +406,7 @@ StationFile parse_station_file(const std::string& text, const std::string& file)
     if (t.contains("port")) s.simulator_port = whole(rd, t, "port", "simulator", 0, 65534);
     s.simulator = read_simulator(rd, t);
     s.clock_scale = s.simulator->time_scale;
+    s.clock_start_utc = s.simulator->start_utc;
   }
   return s;
 }

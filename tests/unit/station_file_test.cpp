@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "accelcal/core/error.hpp"
@@ -49,6 +50,61 @@ TEST(StationFile, PositionSettingsOutOfBoundsAreRefusedByKey) {
       EXPECT_NE(std::string(e.what()).find("s.toml:6"), std::string::npos) << e.what();
     }
   }
+}
+
+// A unit that ages (issue 19): its coefficients of reference_date drifted to the station's
+// date; the station's clock starts at that date.
+TEST(StationFile, SimulatedUnitAgesToTheStationsDate) {
+  const std::string sim =
+      "[simulator]\ndate = 2026-03-01T09:00:00Z\n[simulator.unit]\nk1_mA_per_g = 0.2\n"
+      "k0_ug = -100\nreference_date = 2022-03-01\nk1_drift_ppm_per_year = 20\n"
+      "k0_drift_ug_per_year = 30\n";
+  const auto s = station::parse_station_file(station_text("") + sim, "s.toml");
+  EXPECT_EQ(s.clock_start_utc, "2026-03-01T09:00:00.000Z");
+  // 2022-03-01 to 2026-03-01T09:00Z: (1461 days + 9 h) / 365.25 days = 4.001027 years.
+  const double years = (1461.0 + 9.0 / 24.0) / 365.25;
+  ASSERT_TRUE(s.simulator);
+  EXPECT_NEAR(s.simulator->unit.coefficients.k1_A_per_g, 0.2e-3 * (1.0 + 20e-6 * years), 1e-15);
+  EXPECT_NEAR(s.simulator->unit.coefficients.k0_g, (-100.0 + 30.0 * years) * 1e-6, 1e-12);
+  for (const auto& [extra, message] :
+       {std::pair<std::string, std::string>{"k1_drift_ppm_per_year = 20\n",
+                                            "needs the date its coefficients hold"},
+        {"reference_date = 2027-01-01\n", "a unit ages forward only"},
+        {"reference_date = \"1 March 2022\"\n", "must be a date such as 2024-03-01"}}) {
+    try {
+      station::parse_station_file(station_text("") +
+                                      "[simulator]\ndate = 2026-03-01\n[simulator.unit]\n"
+                                      "k1_mA_per_g = 0.2\n" +
+                                      extra,
+                                  "s.toml");
+      ADD_FAILURE() << extra;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+}
+
+// The walk is one path: aged to two dates, the later one extends the earlier (the walk's
+// variance grows as the time: over 4 years at 5 ppm/sqrt(year), about 10 ppm).
+TEST(SimulatorAging, OneUnitOneWalk) {
+  simulator::UnitSim u;
+  u.coefficients.k1_A_per_g = 0.2e-3;
+  simulator::AgingSim a;
+  a.k1_walk_ppm_per_sqrt_year = 5.0;
+  a.seed = 7;
+  const double k1_2y = simulator::aged(u, a, 2.0).coefficients.k1_A_per_g;
+  const double k1_2y_again = simulator::aged(u, a, 2.0).coefficients.k1_A_per_g;
+  EXPECT_EQ(k1_2y, k1_2y_again);
+  EXPECT_NE(k1_2y, u.coefficients.k1_A_per_g);
+  EXPECT_EQ(simulator::aged(u, a, 0.0).coefficients.k1_A_per_g, u.coefficients.k1_A_per_g);
+  // Over 200 seeds the 4-year walk's spread is 5 sqrt(4) = 10 ppm, within 20 %.
+  double ss = 0.0;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    a.seed = seed;
+    const double ppm = (simulator::aged(u, a, 4.0).coefficients.k1_A_per_g / 0.2e-3 - 1.0) * 1e6;
+    ss += ppm * ppm;
+  }
+  EXPECT_NEAR(std::sqrt(ss / 200.0), 10.0, 2.0);
 }
 
 // The station's identity for its lease: its DMM's and head's addresses.

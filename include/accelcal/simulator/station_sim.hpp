@@ -29,6 +29,21 @@ struct UnitSim {
   double reference_C = 23.0;
 };
 
+/// How the unit changes between calibrations (issue 19): a steady drift of its scale factor and
+/// bias, and a random walk in calendar time, from the date its coefficients hold.
+struct AgingSim {
+  double k1_ppm_per_year = 0.0;
+  double k0_g_per_year = 0.0;
+  double k1_walk_ppm_per_sqrt_year = 0.0;
+  double k0_walk_g_per_sqrt_year = 0.0;
+  std::uint64_t seed = 1;  ///< the walk's path: one seed, one unit's life
+};
+
+/// The unit `years` (>= 0) after the date its coefficients hold. The walk is drawn day by day
+/// from `aging.seed`, so that one unit aged to two dates follows one path (to within the
+/// last day).
+UnitSim aged(const UnitSim& unit, const AgingSim& aging, double years);
+
 struct Harmonic {
   int order = 1;
   double amplitude_arcsec = 0.0;
@@ -69,6 +84,9 @@ struct StationSimOptions {
   double chamber_start_C = 23.0;
   double chamber_time_constant_s = 600.0;
   double time_scale = 1.0;  ///< simulated seconds per wall second
+  /// The simulated date and time the campaign starts at (the station's clock, UTC,
+  /// utc::format), when the station file sets one; empty: the host's clock.
+  std::string start_utc;
   std::uint64_t seed = 1;
   void validate() const;
 };

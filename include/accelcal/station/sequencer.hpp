@@ -32,6 +32,8 @@ struct SequencerHooks {
   /// Called while waiting and after each step (e.g. to renew the run's lease); may throw
   /// accelcal::Error, which stops the run. May be empty.
   std::function<void()> heartbeat;
+  /// The time readings are stamped with (utc::format); empty: the host's UTC clock.
+  std::function<std::string()> clock;
 };
 
 /// The station's optional instruments: a chamber for plans with temperatures, a level read at

@@ -57,6 +57,10 @@ struct StationFile {
   /// How many times faster than real time the station's clock runs: 1 for instruments, the
   /// simulated station's time_scale for it. The sequencer's settle and soak waits divide by it.
   double clock_scale = 1.0;
+  /// Where the station's clock starts (UTC, utc::format): the simulated station's [simulator]
+  /// date, so that a history of yearly calibrations can be rehearsed; empty: the host's clock.
+  /// Readings are stamped start + elapsed × clock_scale.
+  std::string clock_start_utc;
   /// The simulated station's own settings ([simulator]): read by sim-server, never by the
   /// sequencer.
   std::optional<simulator::StationSimOptions> simulator;

@@ -1,0 +1,40 @@
+// A unit's history read from the run database: every complete run of the unit (by its serial:
+// the run's unit, or the serial of its plan's [item]) analysed under its own stored plan, in
+// date order, each coefficient followed across them (history.hpp).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "accelcal/calibration/catalogue.hpp"
+#include "accelcal/history/history.hpp"
+#include "accelcal/store/store.hpp"
+
+namespace accelcal::history {
+
+struct Calibration {
+  long run_id = 0;
+  std::string date_utc;  ///< the last reading's time
+  std::string plan;      ///< the plan's file name
+};
+
+struct UnitHistory {
+  std::string serial;
+  std::vector<Calibration> calibrations;  ///< in date order
+  std::vector<CoefficientHistory> coefficients;
+  std::vector<std::string> notes;  ///< runs left out, and why
+  /// The earliest recommended next calibration over the coefficients with an interval.
+  std::string next_calibration_utc;
+  std::string next_calibration_basis;  ///< which coefficient decides it, or why there is none
+};
+
+/// Throws accelcal::Error naming the database when it holds no complete run of `serial`.
+UnitHistory unit_history(const store::Store& db, const std::string& serial,
+                         const calibration::Catalogue& catalogue, const HistoryOptions& options);
+
+/// As `accelcal history --json` writes it (docs/history.md).
+nlohmann::ordered_json history_json(const UnitHistory& h, const HistoryOptions& options);
+
+}  // namespace accelcal::history

@@ -1,0 +1,248 @@
+#include "accelcal/history/unit_history.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "accelcal/analysis/json.hpp"
+#include "accelcal/analysis/last_calibration.hpp"
+#include "accelcal/analysis/stored_run.hpp"
+#include "accelcal/core/error.hpp"
+#include "accelcal/core/utc.hpp"
+
+namespace accelcal::history {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::string last_reading_utc(const store::Store& db, long run_id) {
+  std::string last;
+  for (const auto& r : db.readings(run_id)) last = std::max(last, r.time_utc);
+  return last;
+}
+
+bool is_of_unit(const analysis::StoredRun& run, const std::string& serial) {
+  if (run.record.unit == serial) return true;
+  return run.plan && run.plan->item && run.plan->item->serial == serial;
+}
+
+std::optional<double> set_point(const std::optional<double>& t) {
+  if (!t) return std::nullopt;
+  return std::round(*t);
+}
+
+// The key a coefficient's history is kept under: the coefficient and its set point.
+using Key = std::pair<model::Coefficient, std::optional<double>>;
+
+void add_points(const analysis::CalibrationAnalysis& a, const Calibration& c,
+                std::map<Key, CoefficientHistory>& by_key) {
+  for (const auto& q : a.fit.summaries) {
+    const model::CoefficientInfo* info = model::coefficient_by_key(q.quantity);
+    if (info == nullptr || !q.mean || !(q.mean->expanded_uncertainty > 0.0)) continue;
+    const Key key{info->id, set_point(q.temperature_C)};
+    CoefficientHistory& h = by_key[key];
+    h.coefficient = info->id;
+    h.temperature_C = key.second;
+    Point p;
+    p.run_id = c.run_id;
+    p.date_utc = c.date_utc;
+    p.value = q.summary.mean;
+    p.expanded_uncertainty = q.mean->expanded_uncertainty;
+    p.coverage_factor = q.mean->coverage_factor;
+    h.points.push_back(p);
+  }
+}
+
+std::optional<calibration::ToleranceLimits> tolerance_of(const calibration::Plan& plan,
+                                                         model::Coefficient c) {
+  for (const auto& l : plan.limits) {
+    if (l.coefficient == c) return l.limits;
+  }
+  return std::nullopt;
+}
+
+void choose_next_calibration(UnitHistory& h) {
+  for (const auto& c : h.coefficients) {
+    if (!c.interval.available) continue;
+    if (h.next_calibration_utc.empty() || c.interval.next_date_utc < h.next_calibration_utc) {
+      h.next_calibration_utc = c.interval.next_date_utc;
+      h.next_calibration_basis =
+          std::string(model::info(c.coefficient).name) +
+          (c.interval.capped ? " (capped at the longest interval)"
+                             : " reaching its " + c.interval.limit + " tolerance limit");
+    }
+  }
+  if (h.next_calibration_utc.empty()) {
+    h.next_calibration_basis = h.coefficients.empty() ? "no coefficient with an uncertainty"
+                                                      : "no coefficient has an interval: " +
+                                                            h.coefficients.front().interval.reason;
+  }
+}
+
+}  // namespace
+
+UnitHistory unit_history(const store::Store& db, const std::string& serial,
+                         const calibration::Catalogue& catalogue, const HistoryOptions& options) {
+  options.validate();
+  UnitHistory h;
+  h.serial = serial;
+  std::vector<std::pair<Calibration, analysis::CalibrationAnalysis>> analysed;
+  std::optional<calibration::Plan> latest_plan;
+  std::string latest_date;
+  for (const auto& record : db.runs()) {
+    if (record.status != store::RunStatus::complete) continue;
+    const analysis::StoredRun run = analysis::load_stored_run(db, record.id, catalogue);
+    if (!is_of_unit(run, serial)) continue;
+    if (!run.plan) {
+      h.notes.push_back("run " + std::to_string(record.id) +
+                        " has no plan, so no uncertainty: left out of the history");
+      continue;
+    }
+    Calibration c{record.id, last_reading_utc(db, record.id),
+                  std::filesystem::path(record.plan_file).filename().string()};
+    analysed.emplace_back(c, analysis::analyse_stored_run(db, run, &*run.plan, {}, catalogue));
+    if (c.date_utc >= latest_date) {
+      latest_date = c.date_utc;
+      latest_plan = run.plan;
+    }
+  }
+  if (analysed.empty()) {
+    throw Error("no complete run of unit '" + serial + "' with its plan in " + db.path() +
+                " (a run's unit, or the serial of its plan's [item]; db list shows the runs)");
+  }
+  std::stable_sort(analysed.begin(), analysed.end(), [](const auto& a, const auto& b) {
+    return a.first.date_utc < b.first.date_utc;
+  });
+  const std::string first = analysed.front().first.date_utc;
+  const auto first_instant = utc::parse(first);
+  std::map<Key, CoefficientHistory> by_key;
+  for (const auto& [c, a] : analysed) {
+    h.calibrations.push_back(c);
+    add_points(a, c, by_key);
+  }
+  for (auto& [key, coefficient] : by_key) {
+    for (auto& p : coefficient.points) {
+      const auto t = utc::parse(p.date_utc);
+      p.years = t && first_instant ? utc::years_between(*first_instant, *t) : 0.0;
+    }
+    coefficient.tolerance = tolerance_of(*latest_plan, key.first);
+    evaluate(coefficient, first, options);
+    h.coefficients.push_back(std::move(coefficient));
+  }
+  choose_next_calibration(h);
+  return h;
+}
+
+namespace {
+
+Json point_json(const Point& p) {
+  return Json{{"run_id", p.run_id},
+              {"date_utc", p.date_utc},
+              {"years", p.years},
+              {"value", p.value},
+              {"expanded_uncertainty", p.expanded_uncertainty},
+              {"coverage_factor", p.coverage_factor}};
+}
+
+Json step_json(const Step& s) {
+  return Json{{"from_run", s.from_run},
+              {"to_run", s.to_run},
+              {"change", s.change},
+              {"expanded_uncertainty", s.expanded_uncertainty},
+              {"normalised_error", s.normalised_error},
+              {"consistent", s.consistent}};
+}
+
+Json drift_json(const std::optional<Drift>& d, const std::string& reason) {
+  if (!d) return Json{{"available", false}, {"reason", reason}};
+  return Json{{"available", true},
+              {"rate_per_year", d->rate_per_year},
+              {"u_rate_per_year", d->u_rate},
+              {"intercept", d->intercept},
+              {"u_intercept", d->u_intercept},
+              {"covariance", d->covariance},
+              {"chi_squared", d->chi_squared},
+              {"dof", d->dof},
+              {"birge_ratio", d->birge_ratio},
+              {"scale", d->scale},
+              {"t_statistic", d->t_statistic},
+              {"critical", d->critical},
+              {"significant", d->significant}};
+}
+
+Json stability_json(const std::optional<Stability>& s) {
+  if (!s) return nullptr;
+  return Json{{"s_about_mean", s->s_about_mean},
+              {"s_about_drift", analysis::json_number(s->s_about_drift)},
+              {"relative_ppm", analysis::json_number(s->relative_ppm)}};
+}
+
+Json chart_json(const std::optional<ControlChart>& c) {
+  if (!c) return nullptr;
+  return Json{{"centre", c->centre},   {"sigma", c->sigma},
+              {"lower", c->lower},     {"upper", c->upper},
+              {"outside", c->outside}, {"run_on_one_side", c->run_on_one_side},
+              {"trend", c->trend}};
+}
+
+Json interval_json(const Interval& i) {
+  Json j{{"available", i.available}, {"reason", i.reason.empty() ? Json(nullptr) : Json(i.reason)}};
+  if (i.available) {
+    j["next_date_utc"] = i.next_date_utc;
+    j["years_after_last"] = i.years_after_last;
+    j["limit"] = i.limit.empty() ? Json(nullptr) : Json(i.limit);
+    j["capped"] = i.capped;
+  }
+  return j;
+}
+
+}  // namespace
+
+Json history_json(const UnitHistory& h, const HistoryOptions& options) {
+  Json calibrations = Json::array();
+  for (const auto& c : h.calibrations) {
+    calibrations.push_back({{"run_id", c.run_id}, {"date_utc", c.date_utc}, {"plan", c.plan}});
+  }
+  Json coefficients = Json::array();
+  for (const auto& c : h.coefficients) {
+    const model::CoefficientInfo& info = model::info(c.coefficient);
+    Json points = Json::array(), steps = Json::array();
+    for (const auto& p : c.points) points.push_back(point_json(p));
+    for (const auto& s : c.steps) steps.push_back(step_json(s));
+    Json tolerance = nullptr;
+    if (c.tolerance) {
+      tolerance = Json{{"lower", analysis::json_number(c.tolerance->lower)},
+                       {"upper", analysis::json_number(c.tolerance->upper)}};
+    }
+    coefficients.push_back(Json{{"quantity", info.name},
+                                {"symbol", info.symbol},
+                                {"unit", info.unit},
+                                {"temperature_C", analysis::json_number(c.temperature_C)},
+                                {"points", std::move(points)},
+                                {"steps", std::move(steps)},
+                                {"drift", drift_json(c.drift, c.drift_reason)},
+                                {"stability", stability_json(c.stability)},
+                                {"control_chart", chart_json(c.chart)},
+                                {"tolerance", std::move(tolerance)},
+                                {"interval", interval_json(c.interval)}});
+  }
+  return Json{{"serial", h.serial},
+              {"calibrations", std::move(calibrations)},
+              {"coefficients", std::move(coefficients)},
+              {"next_calibration_utc",
+               h.next_calibration_utc.empty() ? Json(nullptr) : Json(h.next_calibration_utc)},
+              {"next_calibration_basis", h.next_calibration_basis},
+              {"interval_method",
+               {{"method",
+                 "ILAC-G24:2007 method 2 (control chart, calendar time) on the drift "
+                 "line"},
+                {"confidence", options.confidence},
+                {"sided", "one-sided"},
+                {"max_interval_years", options.max_interval_years}}},
+              {"notes", h.notes}};
+}
+
+}  // namespace accelcal::history

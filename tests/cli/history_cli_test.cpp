@@ -1,0 +1,110 @@
+// A unit's history through the whole station (issue 19): a simulated unit that ages, calibrated
+// once a year by `run` on the simulated station with its clock at each date, then `history`.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "run_command.hpp"
+#include "sim_station.hpp"
+
+namespace accelcal::testing {
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+// The example campaign (two runs) of unit 001 on its simulated station at `date`: a unit whose
+// coefficients of 2022-03-01 drift by 20 ppm/year (K1) and 30 µg/year (K0); each date's noise
+// from a seed of its own.
+void calibrate_at(const std::string& db, const std::string& date, int seed) {
+  std::string plan = read_file(source_path("examples/station/campaign-001.toml"));
+  replace_all(plan, "runs = 8", "runs = 2");
+  const std::string plan_file = temp_path("history-plan.toml");
+  std::ofstream(plan_file, std::ios::trunc) << plan;
+  SimStation s("001", "history-" + date, {},
+               {{"[simulator]\n", "[simulator]\ndate = " + date + "T09:00:00Z\n"},
+                {"seed = 1\n", "seed = " + std::to_string(seed) + "\n"},
+                {"[simulator.unit]\n",
+                 "[simulator.unit]\nreference_date = 2022-03-01\nk1_drift_ppm_per_year = 20\n"
+                 "k0_drift_ug_per_year = 30\n"}});
+  ASSERT_TRUE(s.server);
+  const auto r = run_accelcal({"run", plan_file, "--station", s.station_file, "--db", db});
+  ASSERT_EQ(r.status, 0) << r.err;
+}
+
+const nlohmann::json& coefficient(const nlohmann::json& h, const std::string& name) {
+  for (const auto& c : h["coefficients"]) {
+    if (c["quantity"] == name) return c;
+  }
+  static const nlohmann::json none;
+  ADD_FAILURE() << "no " << name << " in the history";
+  return none;
+}
+
+// Done-when of issue 19: five dates over four years recover both drifts within twice their
+// stated standard uncertainty, with each step's E_n and a recommended date.
+TEST(CliHistory, FiveYearlyCalibrationsOfAnAgingUnit) {
+  const std::string db = temp_path("history-five.db");
+  fs::remove(db);
+  int seed = 11;
+  for (const char* date : {"2022-03-01", "2023-03-01", "2024-03-01", "2025-03-01", "2026-03-01"}) {
+    calibrate_at(db, date, seed++);
+  }
+  const auto r = run_accelcal({"history", "001", "--db", db, "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto h = nlohmann::json::parse(r.out);
+  ASSERT_EQ(h["calibrations"].size(), 5u);
+  EXPECT_EQ(h["calibrations"][0]["date_utc"].get<std::string>().substr(0, 10), "2022-03-01");
+  EXPECT_EQ(h["calibrations"][4]["date_utc"].get<std::string>().substr(0, 10), "2026-03-01");
+  const auto& k1 = coefficient(h, "K1");
+  const auto& k0 = coefficient(h, "K0");
+  ASSERT_TRUE(k1["drift"]["available"]);
+  // K1's rate in ppm of its value per year; the simulated unit's 20 ppm/year.
+  const double k1_value = k1["points"][0]["value"];
+  const double k1_rate_ppm = k1["drift"]["rate_per_year"].get<double>() / k1_value * 1e6;
+  const double k1_u_ppm = k1["drift"]["u_rate_per_year"].get<double>() / k1_value * 1e6;
+  EXPECT_NEAR(k1_rate_ppm, 20.0, 2.0 * k1_u_ppm);
+  EXPECT_NEAR(k0["drift"]["rate_per_year"].get<double>(), 30.0,
+              2.0 * k0["drift"]["u_rate_per_year"].get<double>());
+  for (const auto* c : {&k1, &k0}) {
+    ASSERT_EQ((*c)["steps"].size(), 4u);
+    for (const auto& s : (*c)["steps"]) EXPECT_TRUE(s["normalised_error"].is_number());
+  }
+  EXPECT_TRUE(h["next_calibration_utc"].is_string()) << h["next_calibration_basis"];
+  EXPECT_GT(h["next_calibration_utc"].get<std::string>(), "2026-03-01");
+  // The tables say the same.
+  const auto text = run_accelcal({"history", "001", "--db", db});
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_THAT(text.out, HasSubstr("unit 001: 5 calibration(s) from 2022-03-01 to 2026-03-01"));
+  EXPECT_THAT(text.out, HasSubstr("recommended next calibration: "));
+}
+
+// Two dates: the change and its E_n, and no interval, with the reason.
+TEST(CliHistory, TwoDatesGiveTheChangeButNoInterval) {
+  const std::string db = temp_path("history-two.db");
+  fs::remove(db);
+  calibrate_at(db, "2023-06-01", 31);
+  calibrate_at(db, "2024-06-01", 32);
+  const auto r = run_accelcal({"history", "001", "--db", db, "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto h = nlohmann::json::parse(r.out);
+  const auto& k1 = coefficient(h, "K1");
+  ASSERT_EQ(k1["steps"].size(), 1u);
+  EXPECT_TRUE(k1["steps"][0]["normalised_error"].is_number());
+  EXPECT_FALSE(k1["drift"]["available"]);
+  EXPECT_FALSE(k1["interval"]["available"]);
+  EXPECT_THAT(k1["interval"]["reason"].get<std::string>(),
+              HasSubstr("three or more calibration dates, this history has 2"));
+  EXPECT_TRUE(h["next_calibration_utc"].is_null());
+  const auto unknown = run_accelcal({"history", "SN-404", "--db", db});
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_THAT(unknown.err, HasSubstr("no complete run of unit 'SN-404'"));
+}
+
+}  // namespace
+}  // namespace accelcal::testing
