@@ -12,9 +12,12 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include "accelcal/calibration/catalogue.hpp"
+#include "accelcal/calibration/plan.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/text.hpp"
+#include "accelcal/core/utc.hpp"
 #include "accelcal/io/csv.hpp"
 #include "accelcal/io/tumble_data.hpp"
 #include "accelcal/store/store.hpp"
@@ -40,6 +43,8 @@ struct DbArgs {
   bool force = false;
   bool again = false;
   DataFileOptions file_options;  ///< import: how the file is written
+  std::string date;              ///< import: the readings' date, where the file has no time_utc
+  std::string plan;              ///< import: the plan the readings were measured under
 };
 
 int db_list(const DbArgs& a) {
@@ -140,8 +145,29 @@ int db_import(const DbArgs& a) {
       }
     }
   }
-  const std::vector<long> ids =
-      db.import_runs(analysis::imported_runs(a.file, text, sha256, dialect));
+  std::string date_utc;
+  if (!a.date.empty()) {
+    const auto d = utc::parse(a.date);
+    if (!d) {
+      throw Error("--date '" + a.date +
+                  "' is not a date: write it as 2026-03-01 or 2026-03-01T09:00:00Z");
+    }
+    date_utc = utc::format(*d);
+  }
+  std::vector<store::ImportedRun> runs =
+      analysis::imported_runs(a.file, text, sha256, dialect, date_utc);
+  if (!a.plan.empty()) {
+    // The plan the readings were measured under, checked now and stored with each run: the
+    // run then has its uncertainty (fit, report, history, certificate), like a measured one.
+    const std::string plan_text = file::read_text(a.plan);
+    (void)calibration::parse_plan(plan_text, a.plan,
+                                  calibration::Catalogue(catalogue_directory("")));
+    for (auto& r : runs) {
+      r.run.plan_file = a.plan;
+      r.run.plan_text = plan_text;
+    }
+  }
+  const std::vector<long> ids = db.import_runs(runs);
   std::cout << fmt::format("imported {} run(s) from {} into {}:", ids.size(), a.file, db.path());
   for (long id : ids) std::cout << ' ' << id;
   std::cout << '\n';
@@ -217,6 +243,10 @@ void add_db_command(CLI::App& app, Action& action) {
   add_db(imp);
   imp->add_option("FILE", args->file, "Long-form tumble CSV with voltage outputs")->required();
   imp->add_flag("--again", args->again, "Import a file whose content was imported before");
+  imp->add_option("--plan", args->plan,
+                  "The plan the readings were measured under, stored with the runs");
+  imp->add_option("--date", args->date,
+                  "When the readings were taken (UTC), for a file without a time_utc column");
   add_data_file_options(imp, args->file_options);
   imp->footer("Example:\n  accelcal db import examples/long-form/sn1042.csv --db lab.db");
   imp->callback([args, &action] { action = [args] { return db_import(*args); }; });

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "accelcal/core/text.hpp"
+#include "accelcal/core/utc.hpp"
 #include "accelcal/io/csv.hpp"
 #include "accelcal/stats/summary.hpp"
 
@@ -105,7 +106,8 @@ const calibration::Plan& plan_of(const StoredRun& run, const std::string& db_pat
 // the file has one. All of the file's runs are stored in one transaction, or none.
 std::vector<store::ImportedRun> imported_runs(const std::string& file, const std::string& text,
                                               const std::string& sha256,
-                                              const io::CsvDialect& dialect) {
+                                              const io::CsvDialect& dialect,
+                                              const std::string& date_utc) {
   std::istringstream in(text);
   // The dialect the tumble reader checked the file with: a decimal comma is read as one here
   // too (std::stod would stop at it, and 0,6 V would be stored as 0).
@@ -141,6 +143,7 @@ std::vector<store::ImportedRun> imported_runs(const std::string& file, const std
   const auto c_unit = required("unit"), c_run = required("run"), c_angle = required("angle_deg");
   const auto c_dir = column("direction"), c_mount = column("mounting");
   const auto c_temp = column("temperature_C");
+  const auto c_time = column("time_utc");
   std::map<std::string, std::vector<store::Reading>> readings_of;
   std::vector<std::string> unit_order;
   for (const auto& row : t.rows) {
@@ -156,6 +159,18 @@ std::vector<store::ImportedRun> imported_runs(const std::string& file, const std
     r.output_V = io::parse_number(t, row, *c_out) * scale;
     if (c_temp && !row.fields[*c_temp].text.empty()) {
       r.temperature_C = io::parse_number(t, row, *c_temp);
+    }
+    r.time_utc = date_utc;
+    if (c_time && !row.fields[*c_time].text.empty()) {
+      const std::string& cell = row.fields[*c_time].text;
+      const auto instant = utc::parse(cell);
+      if (!instant) {
+        throw Error("time_utc '" + cell +
+                        "' is not a time in UTC: write it as ISO 8601, 2026-03-01T09:00:00Z "
+                        "(or with its offset, +08:00), or a date, 2026-03-01",
+                    t.where(row, *c_time));
+      }
+      r.time_utc = utc::format(*instant);
     }
     it->second.push_back(r);
   }

@@ -215,6 +215,8 @@ TumbleData read_long(const CsvTable& t) {
       c_direction = i;
     } else if (name == "mounting") {
       c_mounting = i;
+    } else if (name == "time_utc") {
+      // Each reading's time: stored by db import (a calibration's date), not fitted.
     } else if (name.starts_with("output_")) {
       if (c_output) {
         throw Error("a second output column '" + name + "': the long form has exactly one",
@@ -240,7 +242,7 @@ TumbleData read_long(const CsvTable& t) {
   data.output_unit = std::string(unit.symbol);
   note_ignored(data, ignored,
                "the long form reads unit, run, angle_deg, output_<unit>, temperature_C, "
-               "direction and mounting");
+               "direction, mounting and time_utc");
 
   std::map<std::pair<std::string, long>, std::size_t> run_index;
   std::vector<std::vector<PositionAccumulator>> accumulators;

@@ -195,6 +195,51 @@ TEST(CliDb, ImportKeepsTemperatureAndRefusesTheSameFileTwice) {
   EXPECT_THAT(forced.out, HasSubstr("imported 1 run(s)"));
 }
 
+// Issue 19: an imported run's readings carry their time: a time_utc column (ISO 8601 with Z or
+// an offset), else --date, so that the history and the certificate date it; a cell that is not
+// a time is refused at its line and column.
+TEST(CliDb, ImportDatesTheReadings) {
+  std::istringstream in(read_file(source_path("examples/long-form/sn1042.csv")));
+  std::string text, line;
+  while (std::getline(in, line)) {
+    if (line.rfind("unit,", 0) == 0) {
+      line += ",time_utc";
+    } else if (!line.empty() && line[0] != '#') {
+      line += ",2021-05-04T08:00:00+08:00";
+    }
+    text += line + "\n";
+  }
+  const std::string dated = temp_path("dated.csv");
+  std::ofstream(dated, std::ios::trunc) << text;
+  const std::string db = temp_path("import-dated.db");
+  fs::remove(db);
+  const auto r = run_accelcal({"db", "import", dated, "--db", db});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.err, ::testing::Not(HasSubstr("ignored column")));
+  const auto plain = run_accelcal({"db", "import", source_path("examples/long-form/sn1042.csv"),
+                                   "--db", db, "--date", "2020-01-02"});
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  {
+    const store::Store s(db, store::Access::existing);
+    const auto first = s.readings(1);
+    ASSERT_FALSE(first.empty());
+    for (const auto& reading : first) EXPECT_EQ(reading.time_utc, "2021-05-04T00:00:00.000Z");
+    EXPECT_EQ(s.readings(2).front().time_utc, "2020-01-02T00:00:00.000Z");
+  }
+  std::string bad = text;
+  bad.replace(bad.find("2021-05-04T08:00:00+08:00"), 25, "yesterday");
+  const std::string bad_file = temp_path("badly-dated.csv");
+  std::ofstream(bad_file, std::ios::trunc) << bad;
+  const auto refused = run_accelcal({"db", "import", bad_file, "--db", db});
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_THAT(refused.err, HasSubstr("badly-dated.csv:5:"));
+  EXPECT_THAT(refused.err, HasSubstr("time_utc 'yesterday' is not a time in UTC"));
+  const auto bad_date =
+      run_accelcal({"db", "import", bad_file, "--db", db, "--date", "02/01/2020"});
+  EXPECT_EQ(bad_date.status, 2);
+  EXPECT_THAT(bad_date.err, HasSubstr("--date '02/01/2020' is not a date"));
+}
+
 // Before, an import that filled the disk left a 'complete' run with 0 of 10 000 readings. It is
 // one transaction now: on a full disk nothing of it is left.
 TEST(CliDb, ImportIsWholeOrNothing) {

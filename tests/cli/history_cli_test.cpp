@@ -106,5 +106,41 @@ TEST(CliHistory, TwoDatesGiveTheChangeButNoInterval) {
   EXPECT_THAT(unknown.err, HasSubstr("no complete run of unit 'SN-404'"));
 }
 
+// Imported runs join the history once they carry their plan and their date (db import --plan
+// --date): the same file at three dates is a unit that did not change.
+TEST(CliHistory, ImportedRunsWithTheirPlanAndDate) {
+  const std::string db = temp_path("history-imported.db");
+  fs::remove(db);
+  const std::string csv = source_path("examples/long-form/sn1042.csv");
+  const std::string plan = source_path("examples/yu-xiong-2018/plan.toml");
+  for (const char* date : {"2021-01-15", "2022-01-14", "2023-01-16"}) {
+    const auto r =
+        run_accelcal({"db", "import", csv, "--db", db, "--plan", plan, "--date", date, "--again"});
+    ASSERT_EQ(r.status, 0) << r.err;
+  }
+  const auto r = run_accelcal({"history", "SN1042", "--db", db, "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto h = nlohmann::json::parse(r.out);
+  ASSERT_EQ(h["calibrations"].size(), 3u);
+  EXPECT_EQ(h["calibrations"][1]["date_utc"], "2022-01-14T00:00:00.000Z");
+  const auto& k1 = coefficient(h, "K1");
+  ASSERT_TRUE(k1["drift"]["available"]);
+  EXPECT_NEAR(k1["drift"]["rate_per_year"].get<double>(), 0.0, 1e-12);
+  EXPECT_FALSE(k1["drift"]["significant"]);
+  // The seed plan has no [limits]: no tolerance, no interval, and the history says why.
+  EXPECT_TRUE(h["next_calibration_utc"].is_null());
+  EXPECT_THAT(k1["interval"]["reason"].get<std::string>(), HasSubstr("no tolerance"));
+  // Without its plan an import has no uncertainty, and is left out with a note.
+  ASSERT_EQ(run_accelcal({"db", "import", csv, "--db", db, "--again"}).status, 0);
+  const auto again =
+      nlohmann::json::parse(run_accelcal({"history", "SN1042", "--db", db, "--json"}).out);
+  EXPECT_EQ(again["calibrations"].size(), 3u);
+  ASSERT_EQ(again["notes"].size(), 1u);
+  EXPECT_THAT(again["notes"][0].get<std::string>(), HasSubstr("has no plan"));
+  // A plan that does not read is refused before anything is stored.
+  const auto bad = run_accelcal({"db", "import", csv, "--db", db, "--plan", csv, "--again"});
+  EXPECT_EQ(bad.status, 2);
+}
+
 }  // namespace
 }  // namespace accelcal::testing

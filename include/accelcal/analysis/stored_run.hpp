@@ -40,10 +40,14 @@ const calibration::Plan& plan_of(const StoredRun& run, const std::string& db_pat
 /// A long-form CSV (its text, already UTF-8, checked by the tumble reader) as one database run per
 /// unit of the file, its runs the run's repeats, marked complete: the readings as they were, one
 /// row per sample, with their temperature when the file has one. `sha256` identifies the file;
-/// `dialect` is the one the file was checked with (its separator and decimal comma).
+/// `dialect` is the one the file was checked with (its separator and decimal comma). A reading's
+/// time is its `time_utc` cell (ISO 8601 with Z or an offset, or a date), else `date_utc`
+/// (utc::format) when given, else the time of the import; a cell that is not such a time is an
+/// error at its row and column.
 std::vector<store::ImportedRun> imported_runs(const std::string& file, const std::string& text,
                                               const std::string& sha256,
-                                              const io::CsvDialect& dialect = {});
+                                              const io::CsvDialect& dialect = {},
+                                              const std::string& date_utc = "");
 
 /// A run's record as `accelcal db list --json` gives it (docs/json.md).
 Json run_record_json(const store::Store& db, const store::RunRecord& r);
