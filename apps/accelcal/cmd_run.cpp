@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <iomanip>
 #include <iostream>
@@ -126,6 +127,22 @@ station::RunOutcome drive(store::Store& db, const station::Campaign& c) {
                                clock_text(p.eta_s))
                 << std::flush;
     };
+    // The chamber is polled often; the line is redrawn five times a second at most.
+    hooks.soak =
+        [last = std::chrono::steady_clock::time_point{}](const station::SoakProgress& s) mutable {
+          const auto now = std::chrono::steady_clock::now();
+          if (now - last < std::chrono::milliseconds(200)) return;
+          last = now;
+          std::cerr << fmt::format(
+                           "\r  soaking at {:g} °C: chamber {:.2f} °C ({:+.2f} °C), {}   ", s.set_C,
+                           s.temperature_C, s.distance_C,
+                           s.held_s > 0.0
+                               ? fmt::format("{} of {} held, {} left", clock_text(s.held_s),
+                                             clock_text(s.soak_s), clock_text(s.soak_s - s.held_s))
+                               : fmt::format("not yet within tolerance, then {} to hold",
+                                             clock_text(s.soak_s)))
+                    << std::flush;
+        };
   }
   station::RunOutcome outcome = station::drive_campaign(db, c, hooks);
   if (terminal) std::cerr << '\n';

@@ -8,8 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/analysis/tables.hpp"
 #include "accelcal/analysis/tempco.hpp"
+#include "accelcal/calibration/catalogue.hpp"
+#include "accelcal/store/store.hpp"
 #include "commands.hpp"
 #include "data_file_options.hpp"
 #include "quantity_option.hpp"
@@ -22,6 +25,9 @@ namespace {
 
 struct TempcoArgs {
   std::string file;
+  std::string db;  ///< with run: a stored temperature campaign instead of a file
+  long run = 0;
+  std::string catalogue;
   std::optional<double> resistance_ohm;
   int degree = 1;
   double reference_C = 25.0;
@@ -30,12 +36,29 @@ struct TempcoArgs {
   DataFileOptions file_options;
 };
 
+// A stored campaign's readings, with R, theta0, g and the mounting from its plan (coefficients
+// only, as from its exported file).
+io::TumbleData stored_campaign(const TempcoArgs& a, analysis::FitSettings& settings,
+                               std::optional<calibration::Plan>& plan) {
+  const store::Store db(a.db, store::Access::existing);
+  const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
+  analysis::StoredRun run = analysis::load_stored_run(db, a.run, catalogue);
+  plan = std::move(run.plan);
+  if (plan) {
+    analysis::use_plan(settings, *plan);
+    settings.plan = nullptr;
+  }
+  return std::move(run.data);
+}
+
 int run_tempco(TempcoArgs a) {
-  a.tables.inputs = {a.file};
+  a.tables.inputs = {a.file.empty() ? a.db : a.file};
   check_table_outputs(a.tables);
-  const io::TumbleData data = read_data_file(a.file, a.file_options, "tempco");
   analysis::FitSettings settings;
-  settings.resistance_ohm = a.resistance_ohm;
+  std::optional<calibration::Plan> plan;
+  const io::TumbleData data = a.db.empty() ? read_data_file(a.file, a.file_options, "tempco")
+                                           : stored_campaign(a, settings, plan);
+  if (a.resistance_ohm) settings.resistance_ohm = a.resistance_ohm;
   const analysis::FitReport report = analysis::fit_tumble_data(data, settings);
   analysis::TempcoOptions o;
   o.degree = a.degree;
@@ -86,8 +109,15 @@ void add_tempco_command(CLI::App& app, Action& action) {
   auto args = std::make_shared<TempcoArgs>();
   CLI::App* cmd = app.add_subcommand(
       "tempco", "Scale-factor and bias temperature coefficients, and thermal hysteresis");
-  cmd->add_option("FILE", args->file, "Tumble data with a temperature_C column (docs/formats.md)")
-      ->required();
+  auto* file = cmd->add_option("FILE", args->file,
+                               "Tumble data with a temperature_C column (docs/formats.md)");
+  auto* db = cmd->add_option("--db", args->db,
+                             "Or a run database (SQLite file or postgresql:// URL) with --run");
+  auto* run = cmd->add_option("--run", args->run, "The stored temperature campaign (with --db)");
+  file->excludes(db);
+  db->needs(run);
+  run->needs(db);
+  cmd->add_option("--catalogue", args->catalogue, "Instrument catalogue for a stored run's plan");
   cmd->add_option("--resistance-ohm", args->resistance_ohm,
                   "Sampling resistor R in ohm (500, or with a unit: 500Ω, 0.5 kOhm)")
       ->transform(in_unit("ohm", "--resistance-ohm"));
@@ -102,8 +132,14 @@ void add_tempco_command(CLI::App& app, Action& action) {
   cmd->footer(
       "Example:\n"
       "  accelcal tempco examples/long-form/sn3003-temperature.csv --resistance-ohm 500 --degree "
-      "2");
-  cmd->callback([args, &action] { action = [args] { return run_tempco(*args); }; });
+      "2\n"
+      "A stored temperature campaign: --db lab.db --run 3 (R, theta0, g from its plan).");
+  cmd->callback([args, &action, file, db] {
+    if (file->count() + db->count() == 0) {
+      throw CLI::ValidationError("FILE", "give the data: FILE, or --db DB --run N");
+    }
+    action = [args] { return run_tempco(*args); };
+  });
 }
 
 }  // namespace accelcal::cli

@@ -95,9 +95,16 @@ void soak(instruments::Chamber& chamber, const StationFile& station, double set_
   while (!stopping(h)) {
     const double t = chamber.temperature_C();
     const auto now = Clock::now();
-    if (std::abs(t - set_C) <= spec.soak_tolerance_C) {
-      if (within_since == Clock::time_point::max()) within_since = now;
-      if (std::chrono::duration<double>(now - within_since).count() * scale >= spec.soak_s) {
+    const bool within = std::abs(t - set_C) <= spec.soak_tolerance_C;
+    if (within && within_since == Clock::time_point::max()) within_since = now;
+    const double held =
+        within ? std::chrono::duration<double>(now - within_since).count() * scale : 0.0;
+    if (h.soak) {
+      h.soak(SoakProgress{set_C, t, t - set_C, std::min(held, spec.soak_s), spec.soak_s,
+                          std::chrono::duration<double>(now - start).count() * scale});
+    }
+    if (within) {
+      if (held >= spec.soak_s) {
         db.add_event(run_id, "chamber",
                      fmt::format("soaked at {} degC ({:.4f} degC read) after {:.0f} s", set_C, t,
                                  std::chrono::duration<double>(now - start).count() * scale));
@@ -169,16 +176,33 @@ std::vector<store::Reading> readings_of(const Step& s, const Sequence& sequence,
   return readings;
 }
 
-Progress progress(const RunOutcome& out, const Step& s, long done_at_start,
-                  Clock::time_point start) {
+// The time soaks took since this start or resume, and how many are still to come.
+struct SoakTally {
+  double wall_s = 0.0;
+  int done = 0;
+  int ahead = 0;
+  double planned_wall_s = 0.0;  ///< the plan's soak_s on the wall clock, before the first
+};
+
+int soaks_after(const std::vector<Step>& steps, std::size_t k) {
+  int n = 0;
+  for (std::size_t i = k + 1; i < steps.size(); ++i) n += steps[i].set_C != steps[i - 1].set_C;
+  return n;
+}
+
+Progress progress(const RunOutcome& out, const Step& s, long done_at_start, Clock::time_point start,
+                  const SoakTally& soaks) {
   Progress p;
   p.done = out.steps_done;
   p.total = out.steps_total;
   p.repeat = s.repeat;
   p.angle_deg = s.angle_deg;
   p.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
-  const double per_step = p.elapsed_s / static_cast<double>(out.steps_done - done_at_start);
-  p.eta_s = per_step * static_cast<double>(out.steps_total - out.steps_done);
+  const double per_step =
+      (p.elapsed_s - soaks.wall_s) / static_cast<double>(out.steps_done - done_at_start);
+  const double per_soak = soaks.done > 0 ? soaks.wall_s / soaks.done : soaks.planned_wall_s;
+  p.eta_s =
+      per_step * static_cast<double>(out.steps_total - out.steps_done) + per_soak * soaks.ahead;
   return p;
 }
 
@@ -224,6 +248,8 @@ RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& d
   };
 
   const auto start = Clock::now();
+  SoakTally soaks;
+  if (station.chamber) soaks.planned_wall_s = station.chamber->soak_s / station.clock_scale;
   try {
     instruments::VoltmeterSettings settings = station.dmm;
     settings.samples = sequence.samples;
@@ -233,7 +259,13 @@ RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& d
       const Step& s = steps[k];
       const bool new_set_point =
           s.set_C && (k == static_cast<std::size_t>(done) || steps[k - 1].set_C != s.set_C);
-      if (new_set_point) soak(*env.chamber, station, *s.set_C, db, run_id, hooks);
+      if (new_set_point) {
+        const auto soak_start = Clock::now();
+        soak(*env.chamber, station, *s.set_C, db, run_id, hooks);
+        soaks.wall_s += std::chrono::duration<double>(Clock::now() - soak_start).count();
+        ++soaks.done;
+      }
+      soaks.ahead = soaks_after(steps, k);
       if (stopping(hooks)) return interrupted("interrupted", "stopped by the operator");
       if (env.level != nullptr && (k == 0 || steps[k - 1].repeat != s.repeat)) {
         db.add_event(
@@ -246,7 +278,7 @@ RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& d
       db.add_readings(run_id, readings_of(s, sequence, *m, temperature_now(env), hooks));
       out.steps_done = s.index + 1;
       if (hooks.heartbeat) hooks.heartbeat();
-      if (hooks.progress) hooks.progress(progress(out, s, done, start));
+      if (hooks.progress) hooks.progress(progress(out, s, done, start, soaks));
     }
   } catch (const instruments::InstrumentError& e) {
     return interrupted("fault", e.what());

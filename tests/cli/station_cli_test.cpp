@@ -388,6 +388,40 @@ TEST(CliStation, TemperatureStepsWithSoak) {
   EXPECT_NEAR(unit["scale_factor_tc_ppm_per_C"].get<double>(), 20.0,
               3.0 * unit["scale_factor_tc_std_uncertainty"].get<double>())
       << tc.out;
+  // Issue 19: the stored campaign itself, R from its plan, gives the same coefficients as its
+  // exported file.
+  const auto stored = run_accelcal({"tempco", "--db", db, "--run", "1", "--json"});
+  ASSERT_EQ(stored.status, 0) << stored.err;
+  const auto stored_json = json_of(stored);
+  const auto& from_db = stored_json["units"][0];
+  for (const char* key : {"scale_factor_tc_ppm_per_C", "scale_factor_tc_std_uncertainty",
+                          "bias_tc_ug_per_C", "bias_tc_std_uncertainty"}) {
+    ASSERT_TRUE(unit.contains(key) && from_db.contains(key)) << key;
+    EXPECT_NEAR(from_db[key].get<double>(), unit[key].get<double>(),
+                1e-12 * std::max(1.0, std::abs(unit[key].get<double>())))
+        << key;
+  }
+  EXPECT_EQ(from_db["runs"], unit["runs"]);
+}
+
+// Issue 19: on a terminal, a chamber soak shows the chamber's reading, its distance to the set
+// point and the time still to hold (the run under script(1), which gives it a terminal).
+TEST(CliStation, SoakShownOnATerminal) {
+  const std::string db = temp_path("soak-terminal.db");
+  std::string plan = read_file(source_path("examples/station/campaign-001-temperature.toml"));
+  replace_all(plan, "runs = 2 ", "runs = 1 ");
+  replace_all(plan, "temperatures_C = [20, 40]", "temperatures_C = [30]");
+  const std::string plan_file = temp_path("soak-terminal-plan.toml");
+  std::ofstream(plan_file, std::ios::trunc) << plan;
+  SimStation s("001", "soak-terminal");
+  ASSERT_TRUE(s.server);
+  const std::string command = std::string(ACCELCAL_BINARY) + " run '" + plan_file +
+                              "' --station '" + s.station_file + "' --db '" + db + "'";
+  const auto r = run_program("script", {"-qfec", command, "/dev/null"});
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("soaking at 30 °C: chamber "));
+  EXPECT_THAT(r.out, HasSubstr(" to hold"));  // before it is within the tolerance
+  EXPECT_THAT(r.out, ::testing::ContainsRegex("of 0:05:00 held, [0-9:]+ left"));
 }
 
 // A CSV imported into the database fits as the file does; exported again, it reads back the

@@ -23,11 +23,25 @@ struct Progress {
   long repeat = 0;
   double angle_deg = 0.0;
   double elapsed_s = 0.0;  ///< since this start or resume
-  double eta_s = 0.0;      ///< at the pace since this start or resume
+  /// The steps at their pace since this start or resume (soaks apart), and each soak still to
+  /// come at the mean of the soaks so far (the plan's soak_s before the first).
+  double eta_s = 0.0;
+};
+
+/// A chamber soak as it goes: the chamber's reading against the set point, and how long it
+/// must still hold within the tolerance (station seconds).
+struct SoakProgress {
+  double set_C = 0.0;
+  double temperature_C = 0.0;
+  double distance_C = 0.0;  ///< temperature − set point
+  double held_s = 0.0;      ///< within the tolerance so far
+  double soak_s = 0.0;      ///< to hold in all
+  double elapsed_s = 0.0;   ///< since the set point was given
 };
 
 struct SequencerHooks {
   std::function<void(const Progress&)> progress;  ///< after each step; may be empty
+  std::function<void(const SoakProgress&)> soak;  ///< at each chamber reading of a soak
   const std::atomic<bool>* stop = nullptr;        ///< set: finish the step, then stop
   /// Called while waiting and after each step (e.g. to renew the run's lease); may throw
   /// accelcal::Error, which stops the run. May be empty.
