@@ -203,6 +203,17 @@ TEST(CliStation, ChangeSinceTheLastCalibrationIsWarned) {
   EXPECT_EQ(report["fit"]["warnings"], fit["warnings"]);
 }
 
+// Waits (at most 30 s) until run 1 is recorded in `db`: a delay before a kill counts from
+// there, since on a loaded machine (a sanitizer build) the process may take longer than the
+// shortest delay to get that far, and a kill before it is not the case under test.
+void wait_for_run_record(const std::string& db) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (run_accelcal({"db", "show", "1", "--db", db}).status != 0 &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
 // kill -9 of the sequencer at a random moment, then --resume: the run completes with exactly
 // the planned readings, none lost and none twice.
 TEST(CliStation, KillNineAndResume) {
@@ -211,11 +222,12 @@ TEST(CliStation, KillNineAndResume) {
   ASSERT_TRUE(s.server);
   std::random_device rd;
   const double delay_s = std::uniform_real_distribution<double>(0.5, 3.5)(rd);
-  std::cout << "[ kill -9 ] after " << delay_s << " s\n";
+  std::cout << "[ kill -9 ] after " << delay_s << " s of the run\n";
   {
     Background run({"run", source_path("examples/station/campaign-001.toml"), "--station",
                     s.station_file, "--db", db},
                    temp_path("kill-run.log"));
+    wait_for_run_record(db);
     std::this_thread::sleep_for(std::chrono::duration<double>(delay_s));
     run.kill(9);
   }
@@ -240,6 +252,7 @@ TEST(CliStation, CtrlCStopsCleanly) {
     Background run({"run", source_path("examples/station/campaign-001.toml"), "--station",
                     s.station_file, "--db", db},
                    temp_path("sigint-run.log"));
+    wait_for_run_record(db);
     std::this_thread::sleep_for(std::chrono::milliseconds(1200));
     ::kill(run.pid(), SIGINT);
     const int status = run.wait(20.0);
