@@ -1,7 +1,7 @@
 # Modules and the direction of their dependencies (each links what it includes, no more):
 #   model, stats, store, report, instruments, units -> core;  fit -> model
 #   certificate -> analysis, store (report inside for its HTML helpers, units through the TOML
-#   reader);  history -> analysis, store (uncertainty and stats inside)
+#   reader, history for the recommended next date);  history -> analysis, store (uncertainty, stats and report inside)
 #   io -> core (stats inside for averages, model inside for the mounting's codes)
 #   spreadsheet -> io (libxlsxwriter inside)
 #   uncertainty -> core (stats and units inside)
@@ -135,10 +135,10 @@ accelcal_module(analysis
 
 # history: a unit's calibrations across years, their drift and its recalibration interval.
 accelcal_module(history
-  SOURCES history/history.cpp history/unit_history.cpp
+  SOURCES history/history.cpp history/unit_history.cpp history/page.cpp
   PUBLIC_DEPS accelcal::analysis accelcal::store accelcal::calibration accelcal::model
               accelcal::core nlohmann_json::nlohmann_json
-  PRIVATE_DEPS accelcal::uncertainty accelcal::stats)
+  PRIVATE_DEPS accelcal::uncertainty accelcal::stats accelcal::report fmt::fmt)
 
 # certificate: calibration certificates a lab issues: its profile and numbering, what a
 # certificate states (from a stored run's analysis), its page and its verification.
@@ -154,6 +154,7 @@ accelcal_module(certificate
           certificate/page.cpp
   PUBLIC_DEPS accelcal::analysis accelcal::store accelcal::calibration accelcal::core
               nlohmann_json::nlohmann_json
-  PRIVATE_DEPS accelcal::model accelcal::report accelcal::units tomlplusplus::tomlplusplus fmt::fmt)
+  PRIVATE_DEPS accelcal::model accelcal::report accelcal::units accelcal::history
+               tomlplusplus::tomlplusplus fmt::fmt)
 target_include_directories(accelcal_certificate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common
                                                         ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "accelcal/calibration/catalogue.hpp"
+#include "accelcal/core/file.hpp"
 #include "accelcal/history/unit_history.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
@@ -22,6 +23,8 @@ struct HistoryArgs {
   std::string db = "accelcal.db";
   std::string catalogue;
   history::HistoryOptions options;
+  std::string html;
+  bool force = false;
   bool json = false;
 };
 
@@ -104,9 +107,22 @@ void print_coefficient(const history::CoefficientHistory& c) {
 }
 
 int history_command(const HistoryArgs& a) {
+  if (!a.html.empty()) {
+    file::OutputOptions o;
+    o.force = a.force;
+    o.inputs = {a.db};
+    file::check_output(a.html, o);
+  }
   const store::Store db(a.db, store::Access::existing);
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
   const history::UnitHistory h = history::unit_history(db, a.serial, catalogue, a.options);
+  if (!a.html.empty()) {
+    file::OutputOptions o;
+    o.force = a.force;
+    o.inputs = {a.db};
+    file::write_output(a.html, history::history_html(h, a.options), o);
+    if (!a.json) std::cout << "history of unit " << h.serial << " written to " << a.html << '\n';
+  }
   if (a.json) {
     std::cout << std::setw(2) << history::history_json(h, a.options) << '\n';
     return 0;
@@ -143,8 +159,11 @@ void add_history_command(CLI::App& app, Action& action) {
                   "One-sided confidence that the unit stays within its tolerance (default 0.95)");
   cmd->add_option("--max-interval-years", args->options.max_interval_years,
                   "The longest interval recommended (default 5 years)");
+  cmd->add_option("--html", args->html,
+                  "Write the history's page (charts of each coefficient) to this file");
+  cmd->add_flag("--force", args->force, "Replace an existing --html file");
   cmd->add_flag("--json", args->json, "Write JSON instead of tables");
-  cmd->footer("Example:\n  accelcal history 001 --db lab.db");
+  cmd->footer("Example:\n  accelcal history 001 --db lab.db --html history-001.html");
   cmd->callback([args, &action] { action = [args] { return history_command(*args); }; });
 }
 

@@ -1,5 +1,7 @@
 #include "accelcal/certificate/issue.hpp"
 
+#include <fmt/format.h>
+
 #include <string>
 
 #include "accelcal/analysis/last_calibration.hpp"
@@ -7,8 +9,32 @@
 #include "accelcal/certificate/content.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
+#include "accelcal/history/unit_history.hpp"
 
 namespace accelcal::certificate {
+
+namespace {
+
+// The unit's history as it stood at this calibration ([ILACG24] method 2 on its drift line,
+// history::unit_history): its recommended next date, where it gives one.
+void add_next_calibration(const store::Store& db, Content& content,
+                          const calibration::Catalogue& catalogue) {
+  history::HistoryOptions o;
+  o.until_utc = content.calibrated_to_utc;
+  try {
+    const history::UnitHistory h = history::unit_history(db, content.item.serial, catalogue, o);
+    if (h.next_calibration_utc.empty()) return;
+    content.next_calibration_utc = h.next_calibration_utc;
+    content.next_calibration_basis = fmt::format(
+        "from the unit's {} calibrations: {}, ILAC-G24 method 2 on the drift line, {:g} % "
+        "one-sided",
+        h.calibrations.size(), h.next_calibration_basis, 100.0 * o.confidence);
+  } catch (const Error&) {
+    // No history of this serial to speak of (the run under another unit name): no date.
+  }
+}
+
+}  // namespace
 
 Issued issue(store::Store& db, long run_id, const LabProfile& lab,
              const calibration::Catalogue& catalogue, const GatherOptions& options) {
@@ -23,6 +49,7 @@ Issued issue(store::Store& db, long run_id, const LabProfile& lab,
   const analysis::CalibrationAnalysis a =
       analysis::analyse_stored_run(db, run, &plan, {}, catalogue);
   Content content = gather(db, run.record, plan, a, lab, options);
+  add_next_calibration(db, content, catalogue);
   const int year = std::stoi(store::utc_now().substr(0, 4));
   store::Certificate c;
   c.counter = lab.counter(year);

@@ -239,6 +239,13 @@ std::string render_html(const Json& d) {
     id += row(p.esc("customer"),
               text_of(d.at("customer"), "name") + (address.empty() ? "" : ", " + address));
   }
+  const Json& next =
+      cal.contains("next_calibration_utc") ? cal.at("next_calibration_utc") : Json(nullptr);
+  if (!next.is_null()) {
+    id += row(p.esc("next_calibration"), next.get<std::string>() + p.word("utc") + " (" +
+                                             cal.at("next_calibration_basis").get<std::string>() +
+                                             ")");
+  }
   const Json& item = d.at("item");
   id += row(p.esc("item"), text_of(item, "description")) +
         row(p.esc("manufacturer"), text_of(item, "manufacturer")) +

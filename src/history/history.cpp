@@ -188,6 +188,12 @@ std::optional<ControlChart> control_chart_of(const std::vector<Point>& points) {
   return c;
 }
 
+double prediction_factor(const Drift& drift, const HistoryOptions& options) {
+  const double nu = drift.scale > 1.0 ? static_cast<double>(drift.dof) : INFINITY;
+  // The one-sided quantile at c is the two-sided one at 2c − 1.
+  return uncertainty::coverage_factor(2.0 * options.confidence - 1.0, nu, false);
+}
+
 // [ILACG24] method 2 (control chart, calendar time), with the drift line as the chart's model:
 // the first day after the last calibration on which intercept + rate t ± k u_pred(t) crosses a
 // tolerance limit, k the one-sided quantile at the stated confidence.
@@ -212,8 +218,7 @@ Interval interval_of(const std::vector<Point>& points, const std::optional<Drift
   }
   const auto first = utc::parse(first_date_utc);
   if (!first) throw Error("the first calibration's date '" + first_date_utc + "' is not a date");
-  const double nu = drift->scale > 1.0 ? static_cast<double>(drift->dof) : INFINITY;
-  const double k = uncertainty::coverage_factor(2.0 * options.confidence - 1.0, nu, false);
+  const double k = prediction_factor(*drift, options);
   const double last = points.back().years;
   const double day = 1.0 / 365.25;
   double t = last;

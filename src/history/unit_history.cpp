@@ -103,6 +103,7 @@ UnitHistory unit_history(const store::Store& db, const std::string& serial,
     }
     Calibration c{record.id, last_reading_utc(db, record.id),
                   std::filesystem::path(record.plan_file).filename().string()};
+    if (!options.until_utc.empty() && c.date_utc > options.until_utc) continue;
     analysed.emplace_back(c, analysis::analyse_stored_run(db, run, &*run.plan, {}, catalogue));
     if (c.date_utc >= latest_date) {
       latest_date = c.date_utc;

@@ -94,17 +94,6 @@ td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: now
 table.kv th { width: 32%; }
 figure { margin: 3mm 0; page-break-inside: avoid; break-inside: avoid; }
 figcaption { font-size: 9pt; color: #444; margin-top: 1mm; }
-svg.chart { width: 100%; height: auto; background: #ffffff; }
-svg .grid line { stroke: #e3e9ef; stroke-width: 1; }
-svg .frame { fill: none; stroke: #7f8c99; stroke-width: 1; }
-svg text { font-family: "DejaVu Sans", Arial, sans-serif; font-size: 11px; fill: #333333; }
-svg .chart-title { font-size: 13px; font-weight: 600; }
-svg .tick-x { text-anchor: middle; }
-svg .tick-y { text-anchor: end; }
-svg .axis-x, svg .axis-y { text-anchor: middle; font-size: 12px; }
-svg .bar-label { text-anchor: end; }
-svg .rule-label { font-size: 10px; }
-svg .errorbar { stroke-width: 1.2; }
 .verdict-ok { color: #1e6b2f; font-weight: 600; }
 .verdict-attention { color: #9c4a00; font-weight: 600; }
 .statement { font-size: 9pt; color: #333; border-top: 1px solid #c9d6e3; margin-top: 6mm;
@@ -117,6 +106,11 @@ tr { break-inside: avoid; page-break-inside: avoid; }
 p { orphans: 3; widows: 3; }
 @media print { body { padding: 0; } h2 { page-break-after: avoid; break-after: avoid; } }
 )css";
+
+// The page's own rules and the charts' (svg_chart.hpp).
+std::string style() {
+  return std::string(kStyle) + chart_css();
+}
 
 std::string identification(const Json& doc, const Json* budget) {
   const Json& id = doc.contains("identification") ? doc["identification"] : Json::object();
@@ -463,7 +457,7 @@ std::string certificate_html(const Json& doc) {
       "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n<meta "
       "charset=\"utf-8\"/>\n<meta name=\"viewport\" content=\"width=device-width, "
       "initial-scale=1\"/>\n<title>" +
-      esc(text(meta, "title")) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
+      esc(text(meta, "title")) + "</title>\n<style>" + style() + "</style>\n</head>\n<body>\n";
   o += "<header>\n<h1>" + esc(text(meta, "title")) + "</h1>\n<p>Report of " +
        esc(text(meta, "source")) + " · generated " + esc(text(meta, "generated_utc")) +
        " by accelcal " + esc(text(meta, "accelcal_version")) + "</p>\n</header>\n";

@@ -395,4 +395,19 @@ std::string bar_chart_svg(const std::string& id, const std::string& title,
   return o;
 }
 
+std::string chart_css() {
+  return R"css(svg.chart { width: 100%; height: auto; background: #ffffff; }
+svg .grid line { stroke: #e3e9ef; stroke-width: 1; }
+svg .frame { fill: none; stroke: #7f8c99; stroke-width: 1; }
+svg text { font-family: "DejaVu Sans", Arial, sans-serif; font-size: 11px; fill: #333333; }
+svg .chart-title { font-size: 13px; font-weight: 600; }
+svg .tick-x { text-anchor: middle; }
+svg .tick-y { text-anchor: end; }
+svg .axis-x, svg .axis-y { text-anchor: middle; font-size: 12px; }
+svg .bar-label { text-anchor: end; }
+svg .rule-label { font-size: 10px; }
+svg .errorbar { stroke-width: 1.2; }
+)css";
+}
+
 }  // namespace accelcal::report

@@ -77,6 +77,38 @@ TEST(CliHistory, FiveYearlyCalibrationsOfAnAgingUnit) {
   }
   EXPECT_TRUE(h["next_calibration_utc"].is_string()) << h["next_calibration_basis"];
   EXPECT_GT(h["next_calibration_utc"].get<std::string>(), "2026-03-01");
+  // The page: a chart per coefficient with data, nothing fetched, the JSON embedded.
+  const std::string page = temp_path("history-001.html");
+  fs::remove(page);
+  ASSERT_EQ(run_accelcal({"history", "001", "--db", db, "--html", page}).status, 0);
+  const std::string html = read_file(page);
+  for (const char* id : {"chart-K1-23C", "chart-K0-23C"}) {
+    EXPECT_THAT(html, HasSubstr(std::string("id=\"") + id + "\"")) << id;
+  }
+  for (auto a = html.find("//"); a != std::string::npos; a = html.find("//", a + 2)) {
+    if (html.compare(a, 13, "//www.w3.org/") == 0 || html.compare(a, 3, "// ") == 0) continue;
+    if (a > 0 && html[a - 1] == ':') ADD_FAILURE() << "an address: " << html.substr(a - 6, 40);
+  }
+  EXPECT_THAT(html, HasSubstr("next calibration " + h["next_calibration_utc"].get<std::string>()));
+  const std::string open = "<script type=\"application/json\" id=\"accelcal-history-data\">";
+  const auto at = html.find(open);
+  ASSERT_NE(at, std::string::npos);
+  const auto end = html.find("</script>", at);
+  EXPECT_EQ(nlohmann::json::parse(html.substr(at + open.size(), end - at - open.size())), h);
+  // The certificate of the latest calibration states the recommended date of the history as
+  // it stands then; one of the second has none (two dates).
+  const std::string lab = source_path("examples/lab/lab.toml");
+  const auto latest =
+      run_accelcal({"certificate", "issue", "--run", "5", "--db", db, "--lab", lab, "--json"});
+  ASSERT_EQ(latest.status, 0) << latest.err;
+  const auto shown = nlohmann::json::parse(
+      run_accelcal({"certificate", "show", "--run", "5", "--db", db, "--json"}).out);
+  EXPECT_EQ(shown["document"]["calibration"]["next_calibration_utc"], h["next_calibration_utc"]);
+  ASSERT_EQ(run_accelcal({"certificate", "issue", "--run", "2", "--db", db, "--lab", lab}).status,
+            0);
+  const auto second = nlohmann::json::parse(
+      run_accelcal({"certificate", "show", "--run", "2", "--db", db, "--json"}).out);
+  EXPECT_TRUE(second["document"]["calibration"]["next_calibration_utc"].is_null());
   // The tables say the same.
   const auto text = run_accelcal({"history", "001", "--db", db});
   ASSERT_EQ(text.status, 0) << text.err;

@@ -80,6 +80,9 @@ struct Content {
   std::vector<ResultLine> results;
   DecisionRule decision_rule = DecisionRule::simple_acceptance;
   std::string language = "en";
+  /// From the unit's history up to this calibration (history::unit_history), when it gives one.
+  std::string next_calibration_utc;
+  std::string next_calibration_basis;
   std::vector<TracedInstrument> instruments;
 };
 

@@ -85,6 +85,9 @@ struct HistoryOptions {
   double confidence = 0.95;
   /// The longest interval recommended, even where the drift would allow more (years).
   double max_interval_years = 5.0;
+  /// Only calibrations dated on or before this (utc::format); empty: all. A certificate of an
+  /// earlier run states the history as it stood then.
+  std::string until_utc;
   void validate() const;
 };
 
@@ -115,6 +118,10 @@ std::optional<Stability> stability_of(const std::vector<Point>& points, const Dr
 
 /// The individuals chart of three or more points; none for fewer.
 std::optional<ControlChart> control_chart_of(const std::vector<Point>& points);
+
+/// The one-sided factor k of the prediction band at options.confidence: the normal quantile, or
+/// Student t at the drift's dof where its uncertainty was scaled by the scatter.
+double prediction_factor(const Drift& drift, const HistoryOptions& options);
 
 /// The date at which value ± k u_pred first leaves `tolerance` after the last point (k the
 /// one-sided quantile at options.confidence: normal, or Student t at the drift's dof when its

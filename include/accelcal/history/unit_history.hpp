@@ -37,4 +37,9 @@ UnitHistory unit_history(const store::Store& db, const std::string& serial,
 /// As `accelcal history --json` writes it (docs/history.md).
 nlohmann::ordered_json history_json(const UnitHistory& h, const HistoryOptions& options);
 
+/// The history as a self-contained HTML page: per coefficient its values with U bars against
+/// the date, the drift line with its prediction band, the tolerance limits and the recommended
+/// date; the JSON of history_json embedded.
+std::string history_html(const UnitHistory& h, const HistoryOptions& options);
+
 }  // namespace accelcal::history

@@ -101,6 +101,10 @@ std::string bar_chart_svg(const std::string& id, const std::string& title,
                           const std::vector<Bar>& bars, const Axis& value_axis,
                           const std::string& value_format = "{:.3g}", int width = 640);
 
+/// The CSS the charts are drawn with (frame, grid, ticks, labels): a page that embeds charts
+/// puts it in its <style>.
+std::string chart_css();
+
 /// Text for XML: & < > " escaped.
 std::string xml_escape(const std::string& text);
 
