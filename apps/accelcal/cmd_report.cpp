@@ -9,12 +9,14 @@
 #include "accelcal/analysis/calibration.hpp"
 #include "accelcal/analysis/last_calibration.hpp"
 #include "accelcal/analysis/stored_run.hpp"
+#include "accelcal/analysis/tempco.hpp"
 #include "accelcal/calibration/plan.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/report/certificate.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
 #include "data_file_options.hpp"
+#include "quantity_option.hpp"
 
 namespace accelcal::cli {
 
@@ -33,6 +35,7 @@ struct ReportArgs {
   double allan_rate_hz = 0.0;
   std::string allan_column;
   std::string allan_unit = "record unit";
+  double reference_C = 25.0;  ///< of a temperature campaign's coefficients
   bool json = false;
   bool force = false;
   DataFileOptions file_options;
@@ -62,6 +65,7 @@ void evaluate(const calibration::Plan& plan, const calibration::Catalogue& catal
                     : analysis::analyse(data, &plan, o);
   parts.fit = analysis::fit_document(data, result);
   parts.budget = analysis::budget_document(plan, catalogue, result);
+  parts.temperature = analysis::temperature_section(data, result.fit, a.reference_C);
 }
 
 int run_report(const ReportArgs& a) {
@@ -140,6 +144,9 @@ void add_report_command(CLI::App& app, Action& action) {
   cmd->add_option("--allan-rate-hz", args->allan_rate_hz, "The record's sampling rate, Hz");
   cmd->add_option("--allan-column", args->allan_column, "The record's CSV column (default: first)");
   cmd->add_option("--allan-unit", args->allan_unit, "The record's unit, for the chart (e.g. V)");
+  cmd->add_option("--reference-C", args->reference_C,
+                  "A temperature campaign's reference temperature, degC (default 25)")
+      ->transform(in_unit("degC", "--reference-C"));
   cmd->add_option("--catalogue", args->catalogue,
                   "Directory of instrument entries (default: $ACCELCAL_CATALOGUE, else the "
                   "project's catalogue/)");

@@ -146,7 +146,8 @@ Json report_document(ReportParts parts, const std::string& version) {
                parts.identification.is_null() ? Json::object() : std::move(parts.identification)},
               {"fit", std::move(parts.fit)},
               {"budget", std::move(parts.budget)},
-              {"allan", std::move(parts.allan)}};
+              {"allan", std::move(parts.allan)},
+              {"temperature", std::move(parts.temperature)}};
 }
 
 }  // namespace accelcal::analysis

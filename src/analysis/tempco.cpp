@@ -95,4 +95,47 @@ Json tempco_json(const std::string& file, const TempcoOptions& options,
   return Json{{"file", file}, {"degree", options.degree}, {"units", std::move(out)}};
 }
 
+namespace {
+
+// Whether some unit has runs whose mean temperatures differ by more than `tolerance_C`, every
+// run having a temperature.
+bool at_two_set_points(const io::TumbleData& data, double tolerance_C) {
+  std::vector<std::pair<std::string, std::pair<double, double>>> range;  // unit: min, max
+  for (const auto& run : data.runs) {
+    if (run.positions.empty()) return false;
+    double t = 0.0;
+    for (const auto& p : run.positions) {
+      if (!p.temperature_C) return false;
+      t += *p.temperature_C / static_cast<double>(run.positions.size());
+    }
+    auto it = std::find_if(range.begin(), range.end(),
+                           [&](const auto& r) { return r.first == run.unit; });
+    if (it == range.end()) {
+      range.push_back({run.unit, {t, t}});
+    } else {
+      it->second.first = std::min(it->second.first, t);
+      it->second.second = std::max(it->second.second, t);
+    }
+  }
+  return std::any_of(range.begin(), range.end(),
+                     [&](const auto& r) { return r.second.second - r.second.first > tolerance_C; });
+}
+
+}  // namespace
+
+Json temperature_section(const io::TumbleData& data, const FitReport& fits, double reference_C) {
+  if (!at_two_set_points(data, 2.0)) return nullptr;
+  TempcoOptions o;
+  o.reference_C = reference_C;
+  const std::vector<UnitCurves> units = temperature_curves(data, fits, o);
+  Json doc = tempco_json(data.file, o, units);
+  for (std::size_t i = 0; i < units.size(); ++i) {
+    doc["units"][i]["runs_in_order"] = Json{{"temperature_C", units[i].temperature_C},
+                                            {"k1_mA_per_g", units[i].k1_mA_per_g},
+                                            {"k0_ug", units[i].k0_ug}};
+  }
+  doc["reference_C"] = reference_C;
+  return doc;
+}
+
 }  // namespace accelcal::analysis

@@ -317,3 +317,81 @@ std::string allan_chart(const Json& doc) {
 }
 
 }  // namespace accelcal::report::detail
+
+namespace accelcal::report::detail {
+
+namespace {
+
+// One coefficient against temperature: the runs in their order (a campaign that rises and
+// falls shows its hysteresis as two branches) and the fitted curve.
+std::string temperature_chart(const Json& unit, const char* key, const std::string& symbol,
+                              const std::string& unit_text, const std::string& id) {
+  const Json& runs = unit["runs_in_order"];
+  Series measured{"runs in their order (value at the run's temperature)",
+                  {},
+                  {},
+                  Mark::line_and_points,
+                  kColors[0],
+                  false,
+                  {},
+                  {}};
+  for (std::size_t i = 0; i < runs["temperature_C"].size(); ++i) {
+    measured.x.push_back(runs["temperature_C"][i].get<double>());
+    measured.y.push_back(runs[key][i].get<double>());
+  }
+  Chart chart(id, symbol + " against temperature, unit " + text(unit, "unit"),
+              Axis{"temperature", "°C", false, {}, {}, {}},
+              Axis{symbol, unit_text, false, {}, {}, {}});
+  const Json& curve = unit[key];
+  if (curve.value("usable", false) && !measured.x.empty()) {
+    const auto [lo, hi] = std::minmax_element(measured.x.begin(), measured.x.end());
+    Series fitted{"fitted curve", {}, {}, Mark::line, kColors[1], true, {}, {}};
+    for (int i = 0; i <= 40; ++i) {
+      const double t = *lo + (*hi - *lo) * i / 40.0;
+      double y = 0.0, power = 1.0;  // B0 + B1 T + ... (fit::TemperatureCurve)
+      for (const auto& c : curve["coefficients"]) {
+        y += c.value("value", 0.0) * power;
+        power *= t;
+      }
+      fitted.x.push_back(t);
+      fitted.y.push_back(y);
+    }
+    chart.add(std::move(fitted));
+  }
+  chart.add(std::move(measured));
+  return figure(chart.svg(), symbol +
+                                 " of each usable run against its mean temperature, "
+                                 "joined in run order, and the fitted curve.");
+}
+
+}  // namespace
+
+std::string temperature_chart_section(const Json& doc) {
+  std::string o = "<section id=\"temperature\">\n<h2>10. Temperature dependence</h2>\n";
+  const Json* t = section(doc, "temperature");
+  if (t == nullptr) {
+    return o + "<p>No temperature campaign: the runs are at one set point.</p>\n</section>\n";
+  }
+  std::string rows;
+  for (const auto& unit : (*t)["units"]) {
+    const std::string u = text(unit, "unit");
+    auto pm = [&](const char* v, const char* s, int digits) {
+      const auto value = number(unit, v), sd = number(unit, s);
+      return value && sd ? esc(significant(*value, digits) + " ± " + significant(*sd, 2))
+                         : std::string("—");
+    };
+    rows += row({esc(u), pm("scale_factor_tc_ppm_per_C", "scale_factor_tc_std_uncertainty", 3),
+                 pm("bias_tc_ug_per_C", "bias_tc_std_uncertainty", 3)});
+    const std::string id = id_of(u);
+    o += temperature_chart(unit, "k1_mA_per_g", "K1", "mA/g", "chart-tempco-k1-" + id);
+    o += temperature_chart(unit, "k0_ug", "K0", "µg", "chart-tempco-k0-" + id);
+  }
+  o += "<table>\n" + row({"Unit", "Scale-factor TC (ppm/°C), ± u", "Bias TC (µg/°C), ± u"}, true) +
+       rows + "</table>\n<p>Temperature coefficients at " +
+       esc(significant(t->value("reference_C", 25.0), 3)) +
+       " °C from a straight line in T through each unit's runs (accelcal tempco); "
+       "the scale-factor coefficient relative to K1 there.</p>\n";
+  return o + "</section>\n";
+}
+
+}  // namespace accelcal::report::detail

@@ -38,5 +38,6 @@ std::string residual_chart(const Json& doc);
 std::string run_charts(const Json& doc, const Json* budget);
 std::string monte_carlo_chart(const Json* budget);
 std::string allan_chart(const Json& doc);
+std::string temperature_chart_section(const Json& doc);
 
 }  // namespace accelcal::report::detail

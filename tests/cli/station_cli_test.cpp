@@ -415,6 +415,12 @@ TEST(CliStation, TemperatureStepsWithSoak) {
         << key;
   }
   EXPECT_EQ(from_db["runs"], unit["runs"]);
+  // ... and its report has the temperature section with the same coefficients.
+  const auto report = json_of(run_accelcal({"report", "--run", "1", "--db", db, "--json"}));
+  ASSERT_TRUE(report["temperature"].is_object()) << report["temperature"];
+  EXPECT_NEAR(report["temperature"]["units"][0]["scale_factor_tc_ppm_per_C"].get<double>(),
+              from_db["scale_factor_tc_ppm_per_C"].get<double>(), 1e-9);
+  EXPECT_EQ(report["temperature"]["units"][0]["runs_in_order"]["temperature_C"].size(), 4u);
 }
 
 // Issue 19: on a terminal, a chamber soak shows the chamber's reading, its distance to the set

@@ -182,7 +182,7 @@ TEST(Certificate, HasEverySectionAndCarriesItsDocument) {
   const auto doc = small_document();
   const std::string html = certificate_html(doc);
   for (const char* id : {"identification", "conditions", "method", "results", "budget", "residuals",
-                         "repeatability", "monte-carlo", "allan", "verdicts"})
+                         "repeatability", "monte-carlo", "allan", "temperature", "verdicts"})
     EXPECT_NE(html.find(std::string("<section id=\"") + id + "\">"), std::string::npos) << id;
   EXPECT_NE(html.find("id=\"chart-residuals\""), std::string::npos);
   // An id made from a serial number keeps to letters, digits and '-'.

@@ -81,11 +81,12 @@ Json budget_document(const calibration::Plan& plan, const calibration::Catalogue
 
 /// What a report is of and what it holds: each part as its command writes it.
 struct ReportParts {
-  std::string source;     ///< what the report is of, e.g. "run 3 in runs.db"
-  Json identification;    ///< object: station, run_id, instruments, ... (may be empty)
-  Json fit;               ///< fit_document
-  Json budget = nullptr;  ///< budget_document, or null
-  Json allan = nullptr;   ///< allan_json, or null
+  std::string source;          ///< what the report is of, e.g. "run 3 in runs.db"
+  Json identification;         ///< object: station, run_id, instruments, ... (may be empty)
+  Json fit;                    ///< fit_document
+  Json budget = nullptr;       ///< budget_document, or null
+  Json allan = nullptr;        ///< allan_json, or null
+  Json temperature = nullptr;  ///< temperature_section, or null
 };
 
 /// The report's document (docs/json.md, "report"): its parts with a title and a date. The HTML

@@ -31,6 +31,12 @@ struct UnitCurves {
 std::vector<UnitCurves> temperature_curves(const io::TumbleData& data, const FitReport& fits,
                                            const TempcoOptions& options);
 
+/// The report's temperature section (docs/report.md): tempco_json of the units at two or more
+/// set points, with each usable run's temperature, K1 and K0 in run order (the rising and
+/// falling parts of a campaign), at the reference `reference_C`. Null when no unit has runs
+/// at two set points, or a run has no temperature.
+Json temperature_section(const io::TumbleData& data, const FitReport& fits, double reference_C);
+
 /// `accelcal tempco --json` (docs/json.md).
 Json tempco_json(const std::string& file, const TempcoOptions& options,
                  const std::vector<UnitCurves>& units);
