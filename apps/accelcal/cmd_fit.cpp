@@ -1,3 +1,5 @@
+#include <fmt/format.h>
+
 #include <iomanip>
 #include <iostream>
 #include <optional>
@@ -37,6 +39,7 @@ struct FitArgs {
   std::string catalogue;
   std::string db;
   std::optional<long> run;
+  bool partial = false;  ///< a stored run's complete tumbles only (a run still going)
   bool json = false;
   TableOutputArgs tables;
   DataFileOptions file_options;
@@ -88,10 +91,22 @@ int run_fit(FitArgs a) {
   std::vector<std::string> overrides;
   io::TumbleData data;
   std::optional<store::Store> db;
+  std::vector<std::string> left_out;
   if (!a.db.empty()) {
     db.emplace(a.db, store::Access::existing);
     stored = analysis::load_stored_run(*db, *a.run, catalogue, a.plan);
     if (stored->plan_overridden) overrides.push_back("--plan " + a.plan);
+    if (a.partial) {
+      analysis::CompleteTumbles complete = analysis::complete_tumbles(stored->data);
+      left_out = std::move(complete.left_out);
+      stored->data = std::move(complete.data);
+      std::cerr << fmt::format(
+          "accelcal fit: preliminary: run {} is {}; its {} complete "
+          "tumble(s) fitted{}\n",
+          *a.run, store::to_string(stored->record.status), stored->data.runs.size(),
+          left_out.empty() ? "" : ", left out:");
+      for (const auto& l : left_out) std::cerr << "  " << l << '\n';
+    }
     plan = stored->plan;
     data = stored->data;
   } else {
@@ -116,7 +131,12 @@ int run_fit(FitArgs a) {
 
   if (write_table_outputs(a.tables, {analysis::fit_table(report)})) return all_usable ? 0 : 1;
   if (a.json) {
-    std::cout << std::setw(2) << analysis::fit_document(data, result) << '\n';
+    analysis::Json doc = analysis::fit_document(data, result);
+    if (a.partial) {
+      doc["preliminary"] = {{"run_status", std::string(store::to_string(stored->record.status))},
+                            {"left_out", left_out}};
+    }
+    std::cout << std::setw(2) << doc << '\n';
     return all_usable ? 0 : 1;
   }
   std::cout << "accelcal fit: " << data.file << " ("
@@ -177,6 +197,10 @@ void add_fit_command(CLI::App& app, Action& action) {
   db->needs(run);
   run->needs(db);
   file->excludes(db);
+  cmd->add_flag("--partial", args->partial,
+                "With --db: fit the run's complete tumbles only, while it is still measured or "
+                "after an interruption (preliminary results)")
+      ->needs(db);
   auto* plan = cmd->add_option(
       "--plan", args->plan,
       "Test plan, TOML (docs/plan-file.md): the coefficients' uncertainty then comes from the "

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <iomanip>
 #include <iostream>
@@ -36,6 +37,7 @@ struct RunArgs {
   std::string catalogue;
   bool json = false;
   bool station_changed = false;
+  std::string progress;  ///< bar, lines or none; empty: a bar on a terminal, else lines
 };
 
 std::string clock_text(double s) {
@@ -115,37 +117,58 @@ station::Campaign open(store::Store& db, const RunArgs& a) {
   }
 }
 
-// Runs the sequence, with progress on a terminal.
-station::RunOutcome drive(store::Store& db, const station::Campaign& c) {
+std::string step_text(const station::Progress& p) {
+  return fmt::format("step {}/{}  run {}  {:g} deg  elapsed {}  ETA {}", p.done, p.total, p.repeat,
+                     p.angle_deg, clock_text(p.elapsed_s), clock_text(p.eta_s));
+}
+
+std::string soak_text(const station::SoakProgress& s) {
+  return fmt::format(
+      "soaking at {:g} °C: chamber {:.2f} °C ({:+.2f} °C), {}", s.set_C, s.temperature_C,
+      s.distance_C,
+      s.held_s > 0.0
+          ? fmt::format("{} of {} held, {} left", clock_text(s.held_s), clock_text(s.soak_s),
+                        clock_text(s.soak_s - s.held_s))
+          : fmt::format("not yet within tolerance, then {} to hold", clock_text(s.soak_s)));
+}
+
+// A bar redrawn in place on a terminal (five times a second at most during a soak).
+void bar_progress(station::SequencerHooks& hooks) {
+  hooks.progress = [](const station::Progress& p) {
+    std::cerr << "\r  " << step_text(p) << "   " << std::flush;
+  };
+  hooks.soak =
+      [last = std::chrono::steady_clock::time_point{}](const station::SoakProgress& s) mutable {
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last < std::chrono::milliseconds(200)) return;
+        last = now;
+        std::cerr << "\r  " << soak_text(s) << "   " << std::flush;
+      };
+}
+
+// One line per step and per minute of a soak (of the station's clock), each flushed: what a log
+// file shows while the campaign runs. On standard output, or standard error under --json.
+void line_progress(station::SequencerHooks& hooks, std::ostream& out) {
+  hooks.progress = [&out](const station::Progress& p) { out << step_text(p) << std::endl; };
+  hooks.soak = [&out, minute = -1.0, set = 0.0](const station::SoakProgress& s) mutable {
+    if (s.set_C != set) minute = -1.0, set = s.set_C;
+    const double m = std::floor(s.elapsed_s / 60.0);
+    if (m <= minute) return;
+    minute = m;
+    out << soak_text(s) << std::endl;
+  };
+}
+
+// Runs the sequence with its progress as the arguments ask.
+station::RunOutcome drive(store::Store& db, const station::Campaign& c, const RunArgs& a) {
   station::SequencerHooks hooks;
   hooks.stop = &g_stop;
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
-  if (terminal) {
-    hooks.progress = [](const station::Progress& p) {
-      std::cerr << fmt::format("\r  step {}/{}  run {}  {:g} deg  elapsed {}  ETA {}   ", p.done,
-                               p.total, p.repeat, p.angle_deg, clock_text(p.elapsed_s),
-                               clock_text(p.eta_s))
-                << std::flush;
-    };
-    // The chamber is polled often; the line is redrawn five times a second at most.
-    hooks.soak =
-        [last = std::chrono::steady_clock::time_point{}](const station::SoakProgress& s) mutable {
-          const auto now = std::chrono::steady_clock::now();
-          if (now - last < std::chrono::milliseconds(200)) return;
-          last = now;
-          std::cerr << fmt::format(
-                           "\r  soaking at {:g} °C: chamber {:.2f} °C ({:+.2f} °C), {}   ", s.set_C,
-                           s.temperature_C, s.distance_C,
-                           s.held_s > 0.0
-                               ? fmt::format("{} of {} held, {} left", clock_text(s.held_s),
-                                             clock_text(s.soak_s), clock_text(s.soak_s - s.held_s))
-                               : fmt::format("not yet within tolerance, then {} to hold",
-                                             clock_text(s.soak_s)))
-                    << std::flush;
-        };
-  }
+  const std::string mode = a.progress.empty() ? (terminal ? "bar" : "lines") : a.progress;
+  if (mode == "bar") bar_progress(hooks);
+  if (mode == "lines") line_progress(hooks, a.json ? std::cerr : std::cout);
   station::RunOutcome outcome = station::drive_campaign(db, c, hooks);
-  if (terminal) std::cerr << '\n';
+  if (mode == "bar") std::cerr << '\n';
   return outcome;
 }
 
@@ -158,14 +181,15 @@ int run_plan(const RunArgs& a) {
   if (!a.json) {
     std::cout << fmt::format("accelcal run {}: unit {}, {} readings planned, database {}{}\n",
                              run_id, run.unit, run.planned_readings, db.path(),
-                             a.resume ? " (resumed)" : "");
+                             a.resume ? " (resumed)" : "")
+              << std::flush;
   }
 
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   station::RunOutcome outcome;
   try {
-    outcome = drive(db, campaign);
+    outcome = drive(db, campaign, a);
   } catch (const Error& e) {
     // A link that could not be opened at all (nothing was measured this time), or the database
     // lost before the sequencer's own handling (a server that went away; the store's errors
@@ -202,6 +226,10 @@ void add_run_command(CLI::App& app, Action& action) {
   cmd->add_option("--resume", args->resume, "Continue an interrupted run where it stopped");
   cmd->add_option("--catalogue", args->catalogue, "Instrument catalogue for the analysis");
   cmd->add_flag("--json", args->json, "Write JSON instead of tables");
+  cmd->add_option("--progress", args->progress,
+                  "bar (redrawn on a terminal), lines (one per step and soak minute, for a log) "
+                  "or none; default: bar on a terminal, else lines")
+      ->check(CLI::IsMember({"bar", "lines", "none"}));
   cmd->add_flag("--station-changed", args->station_changed,
                 "Resume with a station file other than the one the run started with");
   cmd->footer(

@@ -91,6 +91,46 @@ StoredRun load_stored_run(const store::Store& db, long run_id,
   return r;
 }
 
+CompleteTumbles complete_tumbles(const io::TumbleData& data) {
+  std::map<std::string, std::size_t> fullest;  // positions of each unit's fullest run
+  for (const auto& r : data.runs) {
+    fullest[r.unit] = std::max(fullest[r.unit], r.positions.size());
+  }
+  CompleteTumbles out;
+  out.data = data;
+  out.data.runs.clear();
+  for (const auto& r : data.runs) {
+    if (r.positions.size() == fullest[r.unit]) {
+      out.data.runs.push_back(r);
+    } else {
+      out.left_out.push_back(fmt::format("unit {} run {}: {} of {} positions", r.unit, r.run,
+                                         r.positions.size(), fullest[r.unit]));
+    }
+  }
+  // One run of a unit is complete only if another shows what complete is, or it has four
+  // positions (a four-point tumble): a lone run part-way is not a tumble yet.
+  std::vector<io::TumbleRun> kept;
+  for (const auto& r : out.data.runs) {
+    const auto runs_of_unit =
+        std::count_if(data.runs.begin(), data.runs.end(),
+                      [&](const io::TumbleRun& x) { return x.unit == r.unit; });
+    if (runs_of_unit > 1 || r.positions.size() >= 4) {
+      kept.push_back(r);
+    } else {
+      out.left_out.push_back(fmt::format("unit {} run {}: {} position(s), the only run so far",
+                                         r.unit, r.run, r.positions.size()));
+    }
+  }
+  out.data.runs = std::move(kept);
+  if (out.data.runs.empty()) {
+    throw Error("no complete tumble yet in " + data.file + " (" +
+                    (out.left_out.empty() ? std::string("no readings") : out.left_out.front()) +
+                    ")",
+                SourceLocation{data.file, 0, 0, ""});
+  }
+  return out;
+}
+
 const calibration::Plan& plan_of(const StoredRun& run, const std::string& db_path) {
   if (!run.plan) {
     throw Error("run " + std::to_string(run.record.id) +

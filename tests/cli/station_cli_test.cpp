@@ -443,6 +443,73 @@ TEST(CliStation, SoakShownOnATerminal) {
   EXPECT_THAT(r.out, ::testing::ContainsRegex("of 0:05:00 held, [0-9:]+ left"));
 }
 
+// Issue 20: with its output in a log file, a run writes a line per step while it runs (each
+// flushed), and a line per minute of a soak; the default off a terminal, or --progress lines.
+TEST(CliStation, ProgressLinesInALog) {
+  const std::string db = temp_path("progress-log.db");
+  std::string plan = read_file(source_path("examples/station/campaign-001-temperature.toml"));
+  replace_all(plan, "runs = 2 ", "runs = 1 ");
+  replace_all(plan, "temperatures_C = [20, 40]", "temperatures_C = [30]");
+  const std::string plan_file = temp_path("progress-log-plan.toml");
+  std::ofstream(plan_file, std::ios::trunc) << plan;
+  SimStation s("001", "progress-log");
+  ASSERT_TRUE(s.server);
+  const std::string log = temp_path("progress-run.log");
+  Background run({"run", plan_file, "--station", s.station_file, "--db", db}, log);
+  // While the run goes on: the soak's lines, then the first step's.
+  const std::string soaking = wait_for_output(log, "soaking at 30 °C: chamber", 60.0);
+  EXPECT_THAT(soaking, HasSubstr("soaking at 30 °C: chamber"));
+  const std::string first = wait_for_output(log, "step 1/4", 60.0);
+  ASSERT_THAT(first, HasSubstr("step 1/4"));
+  EXPECT_THAT(first, ::testing::Not(HasSubstr("step 4/4")));  // seen before the end
+  EXPECT_EQ(run.wait(60.0), 0);
+  const std::string all = read_file(log);
+  for (const char* step : {"step 2/4", "step 3/4", "step 4/4"}) EXPECT_THAT(all, HasSubstr(step));
+  // A soak of 300 s on the station's clock: a line at its start and one per minute.
+  int soak_lines = 0;
+  for (auto at = all.find("soaking at"); at != std::string::npos;
+       at = all.find("soaking at", at + 1))
+    ++soak_lines;
+  EXPECT_GE(soak_lines, 5) << all;
+}
+
+// Issue 20: fit --partial on an interrupted run fits its complete tumbles and names the others;
+// without it, the incomplete tumble is refused as before.
+TEST(CliStation, PartialFitOfAnInterruptedRun) {
+  const std::string db = temp_path("partial.db");
+  SimStation s("001", "partial");
+  ASSERT_TRUE(s.server);
+  {
+    Background run({"run", source_path("examples/station/campaign-001.toml"), "--station",
+                    s.station_file, "--db", db},
+                   temp_path("partial-run.log"));
+    // Until two tumbles and a part of the third are stored (each tumble 40 readings).
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    int readings = 0;
+    while (std::chrono::steady_clock::now() < deadline) {
+      const auto shown = run_accelcal({"db", "show", "1", "--db", db, "--json"});
+      if (shown.status == 0) readings = json_of(shown)["readings"].get<int>();
+      if (readings >= 90) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    run.kill(9);
+  }
+  const int readings = json_of(run_accelcal({"db", "show", "1", "--db", db, "--json"}))["readings"];
+  ASSERT_GE(readings, 90);
+  const int complete = readings / 40;
+  const auto whole = run_accelcal({"fit", "--db", db, "--run", "1"});
+  if (readings % 40 != 0) {
+    EXPECT_EQ(whole.status, 2);
+    EXPECT_THAT(whole.err, HasSubstr("missing angle"));
+  }
+  const auto partial = run_accelcal({"fit", "--db", db, "--run", "1", "--partial", "--json"});
+  ASSERT_EQ(partial.status, 0) << partial.err;
+  const auto j = json_of(partial);
+  EXPECT_EQ(j["fits"].size(), static_cast<std::size_t>(complete));
+  EXPECT_EQ(j["preliminary"]["left_out"].size(), readings % 40 != 0 ? 1u : 0u);
+  EXPECT_THAT(partial.err, HasSubstr("preliminary"));
+}
+
 // A CSV imported into the database fits as the file does; exported again, it reads back the
 // same; budget reads the stored run too.
 TEST(CliDb, ImportExportFit) {

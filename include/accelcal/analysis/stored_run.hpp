@@ -34,6 +34,15 @@ StoredRun load_stored_run(const store::Store& db, long run_id,
                           const calibration::Catalogue& catalogue,
                           const std::string& override_plan = "");
 
+/// The tumbles of a run still being measured (or interrupted) that are complete: each unit's
+/// runs with as many positions as its fullest run, the others left out and named in `left_out`
+/// ("unit 001 run 4: 2 of 4 positions"). Throws accelcal::Error when no tumble is complete.
+struct CompleteTumbles {
+  io::TumbleData data;
+  std::vector<std::string> left_out;
+};
+CompleteTumbles complete_tumbles(const io::TumbleData& data);
+
 /// The plan of a stored run, or an error saying the run has none and how to give it.
 const calibration::Plan& plan_of(const StoredRun& run, const std::string& db_path);
 
