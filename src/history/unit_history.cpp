@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "accelcal/analysis/json.hpp"
@@ -94,7 +95,19 @@ UnitHistory unit_history(const store::Store& db, const std::string& serial,
   std::string latest_date;
   for (const auto& record : db.runs()) {
     if (record.status != store::RunStatus::complete) continue;
-    const analysis::StoredRun run = analysis::load_stored_run(db, record.id, catalogue);
+    std::optional<analysis::StoredRun> loaded;
+    try {
+      loaded = analysis::load_stored_run(db, record.id, catalogue);
+    } catch (const Error& e) {
+      // A run whose stored plan no longer reads (a catalogue entry since removed, say) is
+      // named, not allowed to hide the rest of the unit's history.
+      if (record.unit == serial) {
+        h.notes.push_back("run " + std::to_string(record.id) + " cannot be analysed (" +
+                          e.message() + "): left out of the history");
+      }
+      continue;
+    }
+    const analysis::StoredRun& run = *loaded;
     if (!is_of_unit(run, serial)) continue;
     if (!run.plan) {
       h.notes.push_back("run " + std::to_string(record.id) +
