@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <map>
 #include <optional>
 #include <string>
 
@@ -30,23 +29,32 @@ bool is_of_unit(const analysis::StoredRun& run, const std::string& serial) {
   return run.plan && run.plan->item && run.plan->item->serial == serial;
 }
 
-std::optional<double> set_point(const std::optional<double>& t) {
-  if (!t) return std::nullopt;
-  return std::round(*t);
+// Calibrations at room temperature differ by a degree or so from one year to the next; set
+// points within this of a history's first are the same set point (as a fit groups runs).
+constexpr double kSetPointTolerance_C = 2.0;
+
+// The history of `coefficient` at `temperature_C` among `all`, begun if there is none yet.
+CoefficientHistory& history_of(std::vector<CoefficientHistory>& all, model::Coefficient coefficient,
+                               const std::optional<double>& temperature_C) {
+  for (auto& h : all) {
+    if (h.coefficient != coefficient || h.temperature_C.has_value() != temperature_C.has_value())
+      continue;
+    if (!temperature_C || std::abs(*h.temperature_C - *temperature_C) <= kSetPointTolerance_C)
+      return h;
+  }
+  CoefficientHistory h;
+  h.coefficient = coefficient;
+  if (temperature_C) h.temperature_C = std::round(*temperature_C * 10.0) / 10.0;
+  all.push_back(std::move(h));
+  return all.back();
 }
 
-// The key a coefficient's history is kept under: the coefficient and its set point.
-using Key = std::pair<model::Coefficient, std::optional<double>>;
-
 void add_points(const analysis::CalibrationAnalysis& a, const Calibration& c,
-                std::map<Key, CoefficientHistory>& by_key) {
+                std::vector<CoefficientHistory>& all) {
   for (const auto& q : a.fit.summaries) {
     const model::CoefficientInfo* info = model::coefficient_by_key(q.quantity);
     if (info == nullptr || !q.mean || !(q.mean->expanded_uncertainty > 0.0)) continue;
-    const Key key{info->id, set_point(q.temperature_C)};
-    CoefficientHistory& h = by_key[key];
-    h.coefficient = info->id;
-    h.temperature_C = key.second;
+    CoefficientHistory& h = history_of(all, info->id, q.temperature_C);
     Point p;
     p.run_id = c.run_id;
     p.date_utc = c.date_utc;
@@ -132,17 +140,21 @@ UnitHistory unit_history(const store::Store& db, const std::string& serial,
   });
   const std::string first = analysed.front().first.date_utc;
   const auto first_instant = utc::parse(first);
-  std::map<Key, CoefficientHistory> by_key;
+  std::vector<CoefficientHistory> all;
   for (const auto& [c, a] : analysed) {
     h.calibrations.push_back(c);
-    add_points(a, c, by_key);
+    add_points(a, c, all);
   }
-  for (auto& [key, coefficient] : by_key) {
+  // In the registry's order of coefficients, set points rising.
+  std::stable_sort(all.begin(), all.end(), [](const auto& x, const auto& y) {
+    return std::pair(x.coefficient, x.temperature_C) < std::pair(y.coefficient, y.temperature_C);
+  });
+  for (auto& coefficient : all) {
     for (auto& p : coefficient.points) {
       const auto t = utc::parse(p.date_utc);
       p.years = t && first_instant ? utc::years_between(*first_instant, *t) : 0.0;
     }
-    coefficient.tolerance = tolerance_of(*latest_plan, key.first);
+    coefficient.tolerance = tolerance_of(*latest_plan, coefficient.coefficient);
     evaluate(coefficient, first, options);
     h.coefficients.push_back(std::move(coefficient));
   }

@@ -21,7 +21,8 @@ namespace fs = std::filesystem;
 // The example campaign (two runs) of unit 001 on its simulated station at `date`: a unit whose
 // coefficients of 2022-03-01 drift by 20 ppm/year (K1) and 30 µg/year (K0); each date's noise
 // from a seed of its own.
-void calibrate_at(const std::string& db, const std::string& date, int seed) {
+void calibrate_at(const std::string& db, const std::string& date, int seed,
+                  const std::string& chamber_C = "23") {
   std::string plan = read_file(source_path("examples/station/campaign-001.toml"));
   replace_all(plan, "runs = 8", "runs = 2");
   const std::string plan_file = temp_path("history-plan.toml");
@@ -29,6 +30,7 @@ void calibrate_at(const std::string& db, const std::string& date, int seed) {
   SimStation s("001", "history-" + date, {},
                {{"[simulator]\n", "[simulator]\ndate = " + date + "T09:00:00Z\n"},
                 {"seed = 1\n", "seed = " + std::to_string(seed) + "\n"},
+                {"chamber_C = 23\n", "chamber_C = " + chamber_C + "\n"},
                 {"[simulator.unit]\n",
                  "[simulator.unit]\nreference_date = 2022-03-01\nk1_drift_ppm_per_year = 20\n"
                  "k0_drift_ug_per_year = 30\n"}});
@@ -116,16 +118,21 @@ TEST(CliHistory, FiveYearlyCalibrationsOfAnAgingUnit) {
   EXPECT_THAT(text.out, HasSubstr("recommended next calibration: "));
 }
 
-// Two dates: the change and its E_n, and no interval, with the reason.
+// Two dates: the change and its E_n, and no interval, with the reason. The room was at 22.4 °C
+// one year and 23.6 °C the next: one set point, one history (not two of one point each).
 TEST(CliHistory, TwoDatesGiveTheChangeButNoInterval) {
   const std::string db = temp_path("history-two.db");
   fs::remove(db);
-  calibrate_at(db, "2023-06-01", 31);
-  calibrate_at(db, "2024-06-01", 32);
+  calibrate_at(db, "2023-06-01", 31, "22.4");
+  calibrate_at(db, "2024-06-01", 32, "23.6");
   const auto r = run_accelcal({"history", "001", "--db", db, "--json"});
   ASSERT_EQ(r.status, 0) << r.err;
   const auto h = nlohmann::json::parse(r.out);
   const auto& k1 = coefficient(h, "K1");
+  int k1_histories = 0;
+  for (const auto& c : h["coefficients"]) k1_histories += c["quantity"] == "K1" ? 1 : 0;
+  EXPECT_EQ(k1_histories, 1);
+  EXPECT_NEAR(k1["temperature_C"].get<double>(), 22.4, 0.15);
   ASSERT_EQ(k1["steps"].size(), 1u);
   EXPECT_TRUE(k1["steps"][0]["normalised_error"].is_number());
   EXPECT_FALSE(k1["drift"]["available"]);

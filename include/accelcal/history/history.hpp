@@ -94,8 +94,10 @@ struct HistoryOptions {
 /// One coefficient at one set point across the unit's calibrations.
 struct CoefficientHistory {
   model::Coefficient coefficient = model::Coefficient::k1;
-  std::optional<double> temperature_C;  ///< the set point, rounded to 1 °C; none: the room's
-  std::vector<Point> points;            ///< in date order
+  /// The set point (its first calibration's, to 0.1 °C; later ones within 2 °C of it join);
+  /// none where the runs had no temperature.
+  std::optional<double> temperature_C;
+  std::vector<Point> points;  ///< in date order
   std::vector<Step> steps;
   std::optional<Drift> drift;
   std::string drift_reason;  ///< why there is none
