@@ -13,7 +13,6 @@
 
 #include <nlohmann/json.hpp>
 #include "accelcal/calibration/catalogue.hpp"
-#include "accelcal/calibration/plan.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/text.hpp"
@@ -157,15 +156,8 @@ int db_import(const DbArgs& a) {
   std::vector<store::ImportedRun> runs =
       analysis::imported_runs(a.file, text, sha256, dialect, date_utc);
   if (!a.plan.empty()) {
-    // The plan the readings were measured under, checked now and stored with each run: the
-    // run then has its uncertainty (fit, report, history, certificate), like a measured one.
-    const std::string plan_text = file::read_text(a.plan);
-    (void)calibration::parse_plan(plan_text, a.plan,
-                                  calibration::Catalogue(catalogue_directory("")));
-    for (auto& r : runs) {
-      r.run.plan_file = a.plan;
-      r.run.plan_text = plan_text;
-    }
+    analysis::attach_plan(runs, a.plan, file::read_text(a.plan),
+                          calibration::Catalogue(catalogue_directory("")));
   }
   const std::vector<long> ids = db.import_runs(runs);
   std::cout << fmt::format("imported {} run(s) from {} into {}:", ids.size(), a.file, db.path());

@@ -91,6 +91,15 @@ StoredRun load_stored_run(const store::Store& db, long run_id,
   return r;
 }
 
+void attach_plan(std::vector<store::ImportedRun>& runs, const std::string& plan_file,
+                 const std::string& plan_text, const calibration::Catalogue& catalogue) {
+  (void)calibration::parse_plan(plan_text, plan_file, catalogue);  // refused before it is stored
+  for (auto& r : runs) {
+    r.run.plan_file = plan_file;
+    r.run.plan_text = plan_text;
+  }
+}
+
 CompleteTumbles complete_tumbles(const io::TumbleData& data) {
   std::map<std::string, std::size_t> fullest;  // positions of each unit's fullest run
   for (const auto& r : data.runs) {

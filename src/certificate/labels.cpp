@@ -69,6 +69,14 @@ std::vector<std::string> missing_labels(std::string_view language) {
   return out;
 }
 
+const std::string* find_label(std::string_view language, std::string_view key) {
+  const auto& all = catalogue().words;
+  const auto lang = all.find(language);
+  if (lang == all.end()) return nullptr;
+  const auto w = lang->second.find(key);
+  return w == lang->second.end() ? nullptr : &w->second;
+}
+
 const std::string& label(std::string_view language, std::string_view key) {
   const auto& all = catalogue().words;
   const auto lang = all.find(language);

@@ -133,12 +133,10 @@ std::string conformity_section(const Page& p) {
          "</tbody></table>";
 }
 
+// A role the catalogue does not name is shown as the run recorded it.
 std::string role_name(const Page& p, const std::string& role) {
-  try {
-    return p.word("roles." + role);
-  } catch (const Error&) {
-    return role;  // a role the catalogue does not name is shown as the run recorded it
-  }
+  const std::string* w = find_label(p.lang(), "roles." + role);
+  return w != nullptr ? *w : role;
 }
 
 std::string instruments_section(const Page& p, const std::string& last_date) {
@@ -164,12 +162,10 @@ std::string instruments_section(const Page& p, const std::string& last_date) {
   return t + "</tbody></table><p>" + p.esc("traceability_text") + "</p>" + overdue;
 }
 
+// The lab profile's role in the page's language, or as the profile writes it.
 std::string signatory_role(const Page& p, const std::string& role) {
-  try {
-    return p.word("signatories." + role);
-  } catch (const Error&) {
-    return role;
-  }
+  const std::string* w = find_label(p.lang(), "signatories." + role);
+  return w != nullptr ? *w : role;
 }
 
 std::string style(const Page& p, const std::string& number, const std::string& sha) {

@@ -35,10 +35,9 @@ double to_decimal_year(const UnitHistory& h, double years_since_first) {
 std::string chart_of(const UnitHistory& h, const CoefficientHistory& c,
                      const HistoryOptions& options) {
   const model::CoefficientInfo& info = model::info(c.coefficient);
-  std::string id = "chart-" + std::string(info.name) +
-                   (c.temperature_C ? fmt::format("-{:g}C", *c.temperature_C) : "");
-  std::replace(id.begin(), id.end(), '.', '-');  // an element id: letters, digits and '-'
-  id.erase(std::remove(id.begin(), id.end(), '_'), id.end());
+  const std::string id =
+      report::element_id("chart-" + std::string(info.name) +
+                         (c.temperature_C ? fmt::format("-{:g}C", *c.temperature_C) : ""));
   report::Axis x, y;
   x.label = "date";
   x.unit = "year";

@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "accelcal/analysis/calibration.hpp"
 #include "accelcal/analysis/json.hpp"
-#include "accelcal/analysis/last_calibration.hpp"
 #include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/utc.hpp"
@@ -125,7 +125,9 @@ UnitHistory unit_history(const store::Store& db, const std::string& serial,
     Calibration c{record.id, last_reading_utc(db, record.id),
                   std::filesystem::path(record.plan_file).filename().string()};
     if (!options.until_utc.empty() && c.date_utc > options.until_utc) continue;
-    analysed.emplace_back(c, analysis::analyse_stored_run(db, run, &*run.plan, {}, catalogue));
+    // The fit alone: analyse_stored_run would also analyse the run before it for its warning,
+    // which the history does itself, step by step.
+    analysed.emplace_back(c, analysis::analyse(run.data, &*run.plan, {}));
     if (c.date_utc >= latest_date) {
       latest_date = c.date_utc;
       latest_plan = run.plan;

@@ -161,9 +161,10 @@ std::string run_charts(const Json& doc, const Json* budget) {
     const std::string at = named ? fmt::format(" at {:.1f} °C", *t) : "";
     const double x0 = *std::min_element(s.x.begin(), s.x.end()) - 0.5;
     const double x1 = *std::max_element(s.x.begin(), s.x.end()) + 0.5;
-    Chart chart("chart-run-" + id_of(unit) + (named ? id_of(fmt::format("-{:.1f}C", *t)) : ""),
-                "K1 of unit " + unit + at + ", run by run", Axis{"run", "", false, x0, x1, {}},
-                Axis{"K1", "mA/g", false, {}, {}, {}});
+    Chart chart(
+        "chart-run-" + element_id(unit) + (named ? element_id(fmt::format("-{:.1f}C", *t)) : ""),
+        "K1 of unit " + unit + at + ", run by run", Axis{"run", "", false, x0, x1, {}},
+        Axis{"K1", "mA/g", false, {}, {}, {}});
     std::string verdict;
     if (budget != nullptr && mean) {
       for (const auto& r : (*budget)["repeatability"]) {
@@ -382,7 +383,7 @@ std::string temperature_chart_section(const Json& doc) {
     };
     rows += row({esc(u), pm("scale_factor_tc_ppm_per_C", "scale_factor_tc_std_uncertainty", 3),
                  pm("bias_tc_ug_per_C", "bias_tc_std_uncertainty", 3)});
-    const std::string id = id_of(u);
+    const std::string id = element_id(u);
     o += temperature_chart(unit, "k1_mA_per_g", "K1", "mA/g", "chart-tempco-k1-" + id);
     o += temperature_chart(unit, "k0_ug", "K0", "µg", "chart-tempco-k0-" + id);
   }

@@ -2,20 +2,12 @@
 
 #include <fmt/format.h>
 
-#include <cctype>
-
 #include "accelcal/report/svg_chart.hpp"
 
 namespace accelcal::report::detail {
 
 std::string esc(const std::string& s) {
   return xml_escape(s);
-}
-
-std::string id_of(const std::string& s) {
-  std::string out;
-  for (char c : s) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '-';
-  return out;
 }
 
 std::optional<double> number(const Json& j, const char* key) {

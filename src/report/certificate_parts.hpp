@@ -15,7 +15,6 @@ using Json = nlohmann::ordered_json;
 
 std::string esc(const std::string& s);
 /// An element id from free text (a serial number): letters, digits and '-' only.
-std::string id_of(const std::string& s);
 std::optional<double> number(const Json& j, const char* key);
 std::string text(const Json& j, const char* key, const std::string& otherwise = "—");
 /// doc[key], or null when it is absent or null.

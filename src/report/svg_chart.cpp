@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cctype>
 #include <cmath>
 #include <limits>
 
@@ -393,6 +394,12 @@ std::string bar_chart_svg(const std::string& id, const std::string& title,
   o += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" class=\"axis-x\">{}</text>\n</svg>\n",
                    label_width + pw / 2, height - 8, xml_escape(axis_title(value_axis)));
   return o;
+}
+
+std::string element_id(const std::string& text) {
+  std::string out;
+  for (char c : text) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '-';
+  return out;
 }
 
 std::string chart_css() {

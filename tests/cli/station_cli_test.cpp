@@ -423,15 +423,21 @@ TEST(CliStation, TemperatureStepsWithSoak) {
   EXPECT_EQ(report["temperature"]["units"][0]["runs_in_order"]["temperature_C"].size(), 4u);
 }
 
+// The example temperature campaign cut to one run at one set point, 30 °C: one soak.
+std::string one_soak_plan(const std::string& name) {
+  std::string plan = read_file(source_path("examples/station/campaign-001-temperature.toml"));
+  replace_all(plan, "runs = 2 ", "runs = 1 ");
+  replace_all(plan, "temperatures_C = [20, 40]", "temperatures_C = [30]");
+  const std::string plan_file = temp_path(name);
+  std::ofstream(plan_file, std::ios::trunc) << plan;
+  return plan_file;
+}
+
 // Issue 19: on a terminal, a chamber soak shows the chamber's reading, its distance to the set
 // point and the time still to hold (the run under script(1), which gives it a terminal).
 TEST(CliStation, SoakShownOnATerminal) {
   const std::string db = temp_path("soak-terminal.db");
-  std::string plan = read_file(source_path("examples/station/campaign-001-temperature.toml"));
-  replace_all(plan, "runs = 2 ", "runs = 1 ");
-  replace_all(plan, "temperatures_C = [20, 40]", "temperatures_C = [30]");
-  const std::string plan_file = temp_path("soak-terminal-plan.toml");
-  std::ofstream(plan_file, std::ios::trunc) << plan;
+  const std::string plan_file = one_soak_plan("soak-terminal-plan.toml");
   SimStation s("001", "soak-terminal");
   ASSERT_TRUE(s.server);
   const std::string command = std::string(ACCELCAL_BINARY) + " run '" + plan_file +
@@ -447,11 +453,7 @@ TEST(CliStation, SoakShownOnATerminal) {
 // flushed), and a line per minute of a soak; the default off a terminal, or --progress lines.
 TEST(CliStation, ProgressLinesInALog) {
   const std::string db = temp_path("progress-log.db");
-  std::string plan = read_file(source_path("examples/station/campaign-001-temperature.toml"));
-  replace_all(plan, "runs = 2 ", "runs = 1 ");
-  replace_all(plan, "temperatures_C = [20, 40]", "temperatures_C = [30]");
-  const std::string plan_file = temp_path("progress-log-plan.toml");
-  std::ofstream(plan_file, std::ios::trunc) << plan;
+  const std::string plan_file = one_soak_plan("progress-log-plan.toml");
   SimStation s("001", "progress-log");
   ASSERT_TRUE(s.server);
   const std::string log = temp_path("progress-run.log");

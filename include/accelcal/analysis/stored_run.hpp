@@ -58,6 +58,12 @@ std::vector<store::ImportedRun> imported_runs(const std::string& file, const std
                                               const io::CsvDialect& dialect = {},
                                               const std::string& date_utc = "");
 
+/// The plan the imported readings were measured under (`plan_text`, read from `plan_file`),
+/// checked against `catalogue` and stored with each run, so that they have their uncertainty
+/// like measured runs. Throws accelcal::Error naming the plan's file, line and key.
+void attach_plan(std::vector<store::ImportedRun>& runs, const std::string& plan_file,
+                 const std::string& plan_text, const calibration::Catalogue& catalogue);
+
 /// A run's record as `accelcal db list --json` gives it (docs/json.md).
 Json run_record_json(const store::Store& db, const store::RunRecord& r);
 /// The record with its events and stored results, as `accelcal db show --json` gives it.

@@ -18,6 +18,10 @@ bool has_labels(std::string_view language);
 /// "section.key" or "key".
 std::vector<std::string> missing_labels(std::string_view language);
 
+/// A label that may be absent (a run's instrument role, a lab's own signatory role): null when
+/// the language or the key is not in the catalogue.
+const std::string* find_label(std::string_view language, std::string_view key);
+
 /// One label: `key` is "title", "roles.dmm", ... Throws accelcal::Error for a language or key
 /// the catalogue does not have.
 const std::string& label(std::string_view language, std::string_view key);

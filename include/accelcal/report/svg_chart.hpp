@@ -105,6 +105,9 @@ std::string bar_chart_svg(const std::string& id, const std::string& title,
 /// puts it in its <style>.
 std::string chart_css();
 
+/// `text` as an element id (a chart's): letters and digits kept, anything else '-'.
+std::string element_id(const std::string& text);
+
 /// Text for XML: & < > " escaped.
 std::string xml_escape(const std::string& text);
 
