@@ -8,6 +8,8 @@
 #   calibration -> uncertainty, fit, model (units inside)
 #   simulator -> model;  station -> instruments, simulator, store (units inside)
 #   seed -> calibration, io;  analysis -> calibration, fit, io, stats, uncertainty, store, seed
+#   live -> store, station, calibration (analysis and report inside);  serve -> nothing public
+#   (live, analysis, history, report and cpp-httplib inside)
 # fit and uncertainty are siblings: neither uses the other.
 accelcal_module(core
   SOURCES core/error.cpp core/file.cpp core/gravity.cpp core/rounding.cpp core/text.cpp
@@ -104,7 +106,7 @@ accelcal_module(station
   SOURCES station/station_file.cpp station/sequence.cpp station/sequencer.cpp
           station/station_links.cpp station/campaign.cpp station/plan_check.cpp
   PUBLIC_DEPS accelcal::instruments accelcal::simulator accelcal::store
-  PRIVATE_DEPS accelcal::units tomlplusplus::tomlplusplus fmt::fmt)
+  PRIVATE_DEPS accelcal::units tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json)
 target_include_directories(accelcal_station PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 
 # seed: the seed paper's own figures and arithmetic, shown beside accelcal's (never used by it).
@@ -129,6 +131,7 @@ accelcal_module(analysis
   SOURCES analysis/tumble_fit.cpp analysis/budget.cpp analysis/calibration.cpp
           analysis/stored_run.cpp analysis/allan.cpp analysis/json.cpp analysis/tempco.cpp
           analysis/curvefit.cpp analysis/tables.cpp analysis/last_calibration.cpp
+          analysis/stored_report.cpp
   PUBLIC_DEPS accelcal::calibration accelcal::fit accelcal::io accelcal::stats accelcal::uncertainty
               accelcal::store accelcal::seed nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt)
@@ -158,3 +161,19 @@ accelcal_module(certificate
                tomlplusplus::tomlplusplus fmt::fmt)
 target_include_directories(accelcal_certificate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common
                                                         ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+# live: what an operator sees of the run database while the station measures, as JSON and as
+# self-contained pages (the web view's; docs/serve.md).
+accelcal_module(live
+  SOURCES live/eta.cpp live/run_view.cpp live/pages.cpp
+  PUBLIC_DEPS accelcal::store accelcal::station accelcal::calibration accelcal::core
+              nlohmann_json::nlohmann_json
+  PRIVATE_DEPS accelcal::analysis accelcal::report fmt::fmt)
+
+# serve: the web view over HTTP (cpp-httplib inside, decision 0016).
+accelcal_module(serve
+  SOURCES serve/server.cpp
+  PRIVATE_DEPS accelcal::live accelcal::analysis accelcal::history accelcal::report
+               accelcal::store accelcal::calibration accelcal::core PkgConfig::HTTPLIB
+               OpenSSL::Crypto fmt::fmt Threads::Threads)
+target_compile_definitions(accelcal_serve PRIVATE ACCELCAL_VERSION="${PROJECT_VERSION}")

@@ -26,3 +26,11 @@ add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format
 add_test(NAME example_find_package
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-example ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(example_find_package PROPERTIES TIMEOUT 300)
+
+# The web view against a campaign as it runs: sim-server, run and serve as three processes, the
+# pages in headless Chromium (issue 20).
+add_test(NAME ServeInChromium.LiveCampaign
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/serve/serve_test.py
+                 --accelcal $<TARGET_FILE:accelcal> --source ${PROJECT_SOURCE_DIR}
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/serve-artifacts)
+set_tests_properties(ServeInChromium.LiveCampaign PROPERTIES TIMEOUT 480)

@@ -8,8 +8,8 @@
 #include "accelcal/analysis/allan.hpp"
 #include "accelcal/analysis/calibration.hpp"
 #include "accelcal/analysis/last_calibration.hpp"
+#include "accelcal/analysis/stored_report.hpp"
 #include "accelcal/analysis/stored_run.hpp"
-#include "accelcal/analysis/tempco.hpp"
 #include "accelcal/calibration/plan.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/report/certificate.hpp"
@@ -51,21 +51,12 @@ file::OutputOptions output_options(const ReportArgs& a) {
   return o;
 }
 
-// The fit and, for four-point runs, the budget with Monte Carlo of `data` under `plan`.
-// A stored run (`db` and `run` given) is also compared with the unit's last calibration.
-void evaluate(const calibration::Plan& plan, const calibration::Catalogue& catalogue,
-              const io::TumbleData& data, const ReportArgs& a, analysis::ReportParts& parts,
-              const store::Store* db = nullptr, const analysis::StoredRun* run = nullptr) {
-  analysis::AnalysisOptions o;
+analysis::ReportOptions report_options(const ReportArgs& a) {
+  analysis::ReportOptions o;
   o.monte_carlo_trials = a.mc;
   o.seed = a.seed;
-  o.run_monte_carlo = false;
-  const analysis::CalibrationAnalysis result =
-      db != nullptr ? analysis::analyse_stored_run(*db, *run, &plan, o, catalogue)
-                    : analysis::analyse(data, &plan, o);
-  parts.fit = analysis::fit_document(data, result);
-  parts.budget = analysis::budget_document(plan, catalogue, result);
-  parts.temperature = analysis::temperature_section(data, result.fit, a.reference_C);
+  o.reference_C = a.reference_C;
+  return o;
 }
 
 int run_report(const ReportArgs& a) {
@@ -76,14 +67,11 @@ int run_report(const ReportArgs& a) {
   analysis::ReportParts parts;
   if (a.run) {
     const store::Store db(a.db, store::Access::existing);
-    const analysis::StoredRun run = analysis::load_stored_run(db, *a.run, catalogue, a.plan);
-    evaluate(analysis::plan_of(run, db.path()), catalogue, run.data, a, parts, &db, &run);
-    parts.source = fmt::format("run {} in {}", *a.run, db.path());
-    parts.identification = analysis::stored_identification(db, run.record);
+    parts = analysis::stored_report_parts(db, *a.run, catalogue, report_options(a), a.plan);
   } else {
     const calibration::Plan plan = calibration::read_plan(a.plan, catalogue);
     const io::TumbleData data = read_data_file(a.data, a.file_options, "report");
-    evaluate(plan, catalogue, data, a, parts);
+    analysis::evaluate_report(plan, catalogue, data, report_options(a), parts);
     parts.source = fmt::format("{} under the plan {}", a.data, a.plan);
     parts.identification = analysis::Json{{"plan", a.plan}};
   }

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <nlohmann/json.hpp>
+
 #include <chrono>
 #include <cmath>
 #include <thread>
@@ -82,6 +84,29 @@ std::optional<double> move_verified(instruments::Positioner& head, const Station
   }
 }
 
+// The chamber as a viewer of the database shows it (the result "chamber", replaced at every
+// reading of a soak; docs/serve.md): its reading against the set point and the time held.
+std::string chamber_state_json(const SoakProgress& p, bool soaked) {
+  nlohmann::ordered_json j;
+  j["state"] = soaked ? "soaked" : "soaking";
+  j["set_point_C"] = p.set_C;
+  j["temperature_C"] = p.temperature_C;
+  j["distance_C"] = p.distance_C;
+  j["held_s"] = p.held_s;
+  j["soak_s"] = p.soak_s;
+  j["elapsed_s"] = p.elapsed_s;
+  j["time_utc"] = store::utc_now();
+  return j.dump();
+}
+
+// The soak as the run's events record it once a station-minute.
+std::string soak_message(const SoakProgress& p, double tolerance_C) {
+  return fmt::format(
+      "soaking at {} degC: chamber {:.3f} degC ({:+.3f} degC), within {} degC for {:.0f} of "
+      "{:.0f} s, {:.0f} s since the set point",
+      p.set_C, p.temperature_C, p.distance_C, tolerance_C, p.held_s, p.soak_s, p.elapsed_s);
+}
+
 // Sets the chamber and waits until it has stayed within the tolerance for the soak time.
 void soak(instruments::Chamber& chamber, const StationFile& station, double set_C, store::Store& db,
           long run_id, const SequencerHooks& h) {
@@ -92,6 +117,7 @@ void soak(instruments::Chamber& chamber, const StationFile& station, double set_
   const auto start = Clock::now();
   const auto deadline = start + std::chrono::duration<double>(spec.soak_timeout_s / scale);
   auto within_since = Clock::time_point::max();
+  double next_minute_s = 0.0;  // of the station's clock: a soak event at its start and each minute
   while (!stopping(h)) {
     const double t = chamber.temperature_C();
     const auto now = Clock::now();
@@ -99,15 +125,22 @@ void soak(instruments::Chamber& chamber, const StationFile& station, double set_
     if (within && within_since == Clock::time_point::max()) within_since = now;
     const double held =
         within ? std::chrono::duration<double>(now - within_since).count() * scale : 0.0;
-    if (h.soak) {
-      h.soak(SoakProgress{set_C, t, t - set_C, std::min(held, spec.soak_s), spec.soak_s,
-                          std::chrono::duration<double>(now - start).count() * scale});
+    const SoakProgress progress{
+        set_C,       t,
+        t - set_C,   std::min(held, spec.soak_s),
+        spec.soak_s, std::chrono::duration<double>(now - start).count() * scale};
+    const bool soaked = within && held >= spec.soak_s;
+    db.save_result(run_id, "chamber", chamber_state_json(progress, soaked));
+    if (progress.elapsed_s >= next_minute_s) {
+      db.add_event(run_id, "soak", soak_message(progress, spec.soak_tolerance_C));
+      next_minute_s += 60.0;
     }
+    if (h.soak) h.soak(progress);
     if (within) {
-      if (held >= spec.soak_s) {
+      if (soaked) {
         db.add_event(run_id, "chamber",
                      fmt::format("soaked at {} degC ({:.4f} degC read) after {:.0f} s", set_C, t,
-                                 std::chrono::duration<double>(now - start).count() * scale));
+                                 progress.elapsed_s));
         return;
       }
     } else {

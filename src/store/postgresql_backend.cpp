@@ -156,7 +156,11 @@ class PostgresqlBackend final : public Backend {
           "make them with accelcal run or accelcal db import",
           SourceLocation{location_, 0, 0, ""});
     }
-    open_schema();
+    if (access == Access::read_only) {
+      open_read_only();
+    } else {
+      open_schema();
+    }
   }
 
   const char* name() const override { return "postgresql"; }
@@ -540,6 +544,24 @@ class PostgresqlBackend final : public Backend {
                    "SELECT 1 FROM information_schema.tables WHERE table_schema = "
                    "current_schema() AND table_name = 'meta'")
                   .empty();
+    });
+  }
+
+  // A viewer's session: every transaction read-only (the server refuses any write), at this
+  // build's schema version, which it does not migrate.
+  void open_read_only() {
+    const int version = schema_version();
+    if (version != kSchemaVersion) {
+      throw Error("the database has schema version " + std::to_string(version) +
+                      ", this program reads version " + std::to_string(kSchemaVersion) +
+                      " and opens it read-only, so it is not migrated: open it once with "
+                      "accelcal run or accelcal db import " +
+                      (version > kSchemaVersion ? "of a newer accelcal" : "of this version"),
+                  SourceLocation{location_, 0, 0, ""});
+    }
+    work([&](pqxx::work& t) {
+      exec(t, "SET SESSION CHARACTERISTICS AS TRANSACTION READ ONLY");
+      return 0;
     });
   }
 

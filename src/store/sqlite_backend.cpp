@@ -167,7 +167,7 @@ class SqliteBackend final : public Backend {
           where);
     }
     if (exists && S_ISDIR(st.st_mode)) throw Error("is a directory, not a database", where);
-    read_only_ = access == Access::check ||
+    read_only_ = access == Access::check || access == Access::read_only ||
                  (access == Access::existing && ::access(path.c_str(), W_OK) != 0);
     open_connection();
     sqlite3_busy_timeout(db_, 10000);

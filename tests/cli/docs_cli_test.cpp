@@ -6,6 +6,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -152,6 +157,30 @@ void run_example(const Docs& docs, const Example& e, std::set<std::string>& seen
     EXPECT_THAT(wait_for_output(log, "DMM on", 5.0), HasSubstr("DMM on"));
     return;
   }
+  if (args.at(0) == "serve") {
+    // A server too: on a free port of 127.0.0.1 (whatever address the example binds), with a
+    // token of the test's for the example's token file; it must start, then stop on SIGTERM.
+    for (std::size_t i = 0; i + 1 < args.size(); ++i) {
+      if (args[i] == "--port") args[i + 1] = "0";
+      if (args[i] == "--bind") args[i + 1] = "127.0.0.1";
+      if (args[i] == "--token-file") {
+        args[i + 1] = temp_path("docs-token");
+        std::ofstream(args[i + 1]) << "0123456789abcdef0123456789abcdef\n";
+      }
+    }
+    if (std::find(args.begin(), args.end(), "--port") == args.end()) {
+      args.insert(args.end(), {"--port", "0"});
+    }
+    const std::string log = temp_path("docs-serve.log");
+    std::remove(log.c_str());  // not the previous example's line
+    Background server(args, log);
+    EXPECT_THAT(wait_for_output(log, "accelcal serve: http://127.0.0.1:", 10.0),
+                HasSubstr("accelcal serve: http://127.0.0.1:"));
+    const int status = server.kill(SIGTERM);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+        << read_file(log) << read_file(log + ".err");
+    return;
+  }
   const auto r = run_accelcal(args);
   if (text.find("tests/cli/bad/") != std::string::npos) {
     EXPECT_EQ(r.status, 2) << r.out << r.err;  // README shows this one's error
@@ -192,7 +221,8 @@ TEST(Docs, EveryExampleRunsAsWritten) {
                                                        {"certificate", "issue"},
                                                        {"certificate", "list"},
                                                        {"certificate", "show"},
-                                                       {"certificate", "verify"}};
+                                                       {"certificate", "verify"},
+                                                       {"serve"}};
   for (const auto& c : commands) {
     const auto h = help_examples(c);
     all.insert(all.end(), h.begin(), h.end());

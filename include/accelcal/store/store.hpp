@@ -97,11 +97,13 @@ struct Certificate {
 
 /// How a command opens the database.
 enum class Access {
-  create,    ///< create it if need be, migrate it (run, import)
-  existing,  ///< it must exist (nothing is created for a mistyped name); read-only if the file
-             ///< is (list, show, export, fit, report)
-  check,     ///< it must exist; opened read-only and without the check on opening, so that a
-             ///< damaged database can be examined (db check)
+  create,     ///< create it if need be, migrate it (run, import)
+  existing,   ///< it must exist (nothing is created for a mistyped name); read-only if the file
+              ///< is (list, show, export, fit, report)
+  check,      ///< it must exist; opened read-only and without the check on opening, so that a
+              ///< damaged database can be examined (db check)
+  read_only,  ///< it must exist at this build's schema version; opened read-only whoever may
+              ///< write it (no migration, no lease): for a viewer beside a running station (serve)
 };
 
 /// The schema version this build writes and reads.

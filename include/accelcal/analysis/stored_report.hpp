@@ -1,0 +1,54 @@
+// A calibration report's parts and a stored run's preliminary fit, as every front end makes them
+// (`accelcal report`, `fit --partial`, the web view of `accelcal serve`), so that each shows the
+// same numbers.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "accelcal/analysis/calibration.hpp"
+#include "accelcal/analysis/stored_run.hpp"
+#include "accelcal/calibration/catalogue.hpp"
+#include "accelcal/calibration/plan.hpp"
+#include "accelcal/io/tumble_data.hpp"
+#include "accelcal/store/store.hpp"
+
+namespace accelcal::analysis {
+
+struct ReportOptions {
+  std::uint64_t monte_carlo_trials = 200000;  ///< of the budget at the first unit's readings
+  std::uint64_t seed = 1;
+  double reference_C = 25.0;  ///< of a temperature campaign's coefficients
+};
+
+/// The fit, the budget (with Monte Carlo) and the temperature section of `data` under `plan`
+/// into `parts`. With `db` and `run` (the stored run `data` is of), the fit is also compared
+/// with the unit's last calibration. Throws accelcal::Error on bad input.
+void evaluate_report(const calibration::Plan& plan, const calibration::Catalogue& catalogue,
+                     const io::TumbleData& data, const ReportOptions& options, ReportParts& parts,
+                     const store::Store* db = nullptr, const StoredRun* run = nullptr);
+
+/// The report's parts of stored run `run_id` under its stored plan (or `override_plan`, read from
+/// that file): what `accelcal report --run N --db DB` renders. Throws accelcal::Error for an
+/// unknown run, one without readings or without a plan, or one that is not complete enough to fit.
+ReportParts stored_report_parts(const store::Store& db, long run_id,
+                                const calibration::Catalogue& catalogue,
+                                const ReportOptions& options,
+                                const std::string& override_plan = "");
+
+/// A stored run's fit as `accelcal fit --db DB --run N [--partial] --json` writes it: every tumble
+/// of a complete run; of a run still going (or interrupted), with `partial`, its complete tumbles
+/// only, the document then carrying "preliminary" (the run's status and the tumbles left out).
+struct StoredFit {
+  store::RunRecord record;
+  Json document;                      ///< fit_document, with "preliminary" when partial
+  std::vector<std::string> left_out;  ///< tumbles not fitted, with partial
+  bool usable = false;                ///< every fitted tumble usable
+};
+/// Under the run's stored plan and the fit's default settings. Throws accelcal::Error as
+/// load_stored_run and analyse_stored_run do, and (partial) when no tumble is complete.
+StoredFit stored_fit(const store::Store& db, long run_id, const calibration::Catalogue& catalogue,
+                     bool partial);
+
+}  // namespace accelcal::analysis

@@ -1,0 +1,63 @@
+#include "accelcal/analysis/stored_report.hpp"
+
+#include <fmt/format.h>
+
+#include <utility>
+
+#include "accelcal/analysis/last_calibration.hpp"
+#include "accelcal/analysis/tempco.hpp"
+
+namespace accelcal::analysis {
+
+void evaluate_report(const calibration::Plan& plan, const calibration::Catalogue& catalogue,
+                     const io::TumbleData& data, const ReportOptions& options, ReportParts& parts,
+                     const store::Store* db, const StoredRun* run) {
+  AnalysisOptions o;
+  o.monte_carlo_trials = options.monte_carlo_trials;
+  o.seed = options.seed;
+  o.run_monte_carlo = false;
+  const CalibrationAnalysis result = db != nullptr && run != nullptr
+                                         ? analyse_stored_run(*db, *run, &plan, o, catalogue)
+                                         : analyse(data, &plan, o);
+  parts.fit = fit_document(data, result);
+  parts.budget = budget_document(plan, catalogue, result);
+  parts.temperature = temperature_section(data, result.fit, options.reference_C);
+}
+
+ReportParts stored_report_parts(const store::Store& db, long run_id,
+                                const calibration::Catalogue& catalogue,
+                                const ReportOptions& options, const std::string& override_plan) {
+  const StoredRun run = load_stored_run(db, run_id, catalogue, override_plan);
+  ReportParts parts;
+  evaluate_report(plan_of(run, db.path()), catalogue, run.data, options, parts, &db, &run);
+  parts.source = fmt::format("run {} in {}", run_id, db.path());
+  parts.identification = stored_identification(db, run.record);
+  return parts;
+}
+
+StoredFit stored_fit(const store::Store& db, long run_id, const calibration::Catalogue& catalogue,
+                     bool partial) {
+  StoredRun run = load_stored_run(db, run_id, catalogue);
+  StoredFit out;
+  out.record = run.record;
+  if (partial) {
+    CompleteTumbles complete = complete_tumbles(run.data);
+    out.left_out = std::move(complete.left_out);
+    run.data = std::move(complete.data);
+  }
+  AnalysisOptions o;
+  if (run.plan) use_plan(o.fit, *run.plan);
+  o.keep_fit_settings = true;
+  const calibration::Plan* plan = run.plan ? &*run.plan : nullptr;
+  const CalibrationAnalysis result = analyse_stored_run(db, run, plan, o, catalogue);
+  out.document = fit_document(run.data, result);
+  if (partial) {
+    out.document["preliminary"] = {{"run_status", std::string(store::to_string(run.record.status))},
+                                   {"left_out", out.left_out}};
+  }
+  out.usable = true;
+  for (const auto& f : result.fit.fits) out.usable = out.usable && f.usable;
+  return out;
+}
+
+}  // namespace accelcal::analysis
