@@ -47,18 +47,18 @@ test-sanitizers: deps
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  scripts/with-postgresql ctest --test-dir $(SAN_DIR) --output-on-failure -j $(JOBS)
 
-# The station and store tests again, built with ThreadSanitizer: the sequencer, the simulated
-# station's server threads, leases and two stations writing one database at once. A report
-# fails the test (exit code 66).
+# The station, store and web-view tests again, built with ThreadSanitizer: the sequencer, the
+# simulated station's server threads, leases, two stations writing one database at once, and
+# serve's connection pool beside a running campaign. A report fails the test (exit code 66).
 TSAN_DIR ?= build-tsan
 TSAN_FLAGS = -fsanitize=thread -fno-omit-frame-pointer
-TSAN_TESTS = StoreTest|StoreLocation|SimServer|SimStation|StationFaults|StationLeases|FaultCampaign|CliStation|CliDb
+TSAN_TESTS = StoreTest|StoreLocation|SimServer|SimStation|StationFaults|StationLeases|FaultCampaign|CliStation|CliDb|ServeInChromium|ServeOptions|LiveRunView
 test-tsan: deps
 	@cmake -S . -B $(TSAN_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACCELCAL_BUILD_BENCH=OFF \
 	  -DACCELCAL_WERROR=OFF \
 	  -DCMAKE_CXX_FLAGS="$(TSAN_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(TSAN_FLAGS)" >/dev/null
 	@cmake --build $(TSAN_DIR) -j $(JOBS) --target accelcal unit_store unit_sim_server \
-	  cli_station_faults cli_accelcal
+	  cli_station_faults cli_accelcal unit_live
 	@TSAN_OPTIONS=halt_on_error=1:exitcode=66:second_deadlock_stack=1 \
 	  scripts/with-postgresql ctest --test-dir $(TSAN_DIR) --output-on-failure -j $(JOBS) \
 	  -R '$(TSAN_TESTS)'

@@ -134,6 +134,23 @@ TEST_P(StoreTest, RunsAndReadingsRoundTrip) {
   EXPECT_EQ(s.integrity_check(), "ok");
 }
 
+// A viewer's connection (accelcal serve): it reads what a station writes meanwhile and cannot
+// write itself, on both back ends.
+TEST_P(StoreTest, ReadOnlyAccessReadsButNeverWrites) {
+  const std::string path = fresh("viewer.db");
+  Store station(path);
+  const long id = station.create_run(a_run());
+  station.add_readings(id, position(0, 10));
+  Store viewer(path, Access::read_only);
+  EXPECT_EQ(viewer.readings_count(id), 10);
+  station.add_readings(id, position(1, 10));  // committed while the viewer is open
+  EXPECT_EQ(viewer.readings_count(id), 20);
+  EXPECT_THROW(viewer.add_event(id, "note", "from a viewer"), Error);
+  EXPECT_THROW(viewer.create_run(a_run()), Error);
+  EXPECT_EQ(station.events(id).size(), 0u);
+  EXPECT_EQ(station.runs().size(), 1u);
+}
+
 // A reading of exactly -0 (a DMM prints -0.000000E+00 at a null): SQLite gives it back as 0, the
 // same number, and its checksum must still hold (it did not: the hash took the sign bit). The
 // angle and the head's reading of -0 too.
