@@ -82,7 +82,7 @@ accelcal_module(instruments
   SOURCES instruments/instrument_error.cpp instruments/scpi.cpp instruments/line_buffer.cpp
           instruments/tcp_transport.cpp instruments/serial_transport.cpp
           instruments/scpi_client.cpp instruments/voltmeter.cpp instruments/positioner.cpp
-          instruments/sensors.cpp
+          instruments/sensors.cpp instruments/power_supply.cpp
   PUBLIC_DEPS accelcal::core
   PRIVATE_DEPS fmt::fmt)
 

@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
-#include <exception>
 #include <vector>
 
 #include "accelcal/analysis/stored_report.hpp"
@@ -31,14 +29,14 @@ std::optional<utc::Instant> instant(const std::string& text) {
   return utc::parse(text);
 }
 
-// The plan's steps as the sequencer takes them; empty for a run without a plan that reads (an
+// The plan's sequence as the sequencer takes it; empty for a run without a plan that reads (an
 // import).
-std::vector<Step> planned_steps(const store::RunRecord& r) {
-  if (r.plan_text.empty()) return {};
+std::optional<station::Sequence> sequence_of(const store::RunRecord& r) {
+  if (r.plan_text.empty()) return std::nullopt;
   try {
-    return station::expand(station::parse_sequence(r.plan_text, r.plan_file));
+    return station::parse_sequence(r.plan_text, r.plan_file);
   } catch (const Error&) {
-    return {};
+    return std::nullopt;
   }
 }
 
@@ -93,17 +91,16 @@ Json record_json(const store::Store& db, const store::RunRecord& r) {
 
 Json progress_json(const store::Store& db, const store::RunRecord& r,
                    const std::vector<store::Event>& events, const RunViewOptions& options) {
-  const std::vector<Step> steps = planned_steps(r);
+  const std::optional<station::Sequence> sequence = sequence_of(r);
+  const std::vector<Step> steps = sequence ? station::expand(*sequence) : std::vector<Step>{};
   const long done = db.next_step(r.id);
   const utc::Instant now = options.now.value_or(std::chrono::system_clock::now());
   Json p;
   p["steps_done"] = done;
   p["steps_planned"] = steps.empty() ? Json(nullptr) : Json(static_cast<long>(steps.size()));
   const bool going = r.status == store::RunStatus::running;
-  std::string mounting;
-  if (!steps.empty()) mounting = station::parse_sequence(r.plan_text, r.plan_file).mounting;
   p["current"] = going && done < static_cast<long>(steps.size())
-                     ? step_json(steps[static_cast<std::size_t>(done)], mounting)
+                     ? step_json(steps[static_cast<std::size_t>(done)], sequence->mounting)
                      : Json(nullptr);
   const auto started = instant(r.started_utc);
   const auto ended = instant(r.ended_utc);

@@ -60,7 +60,12 @@ std::pair<std::string, std::string> split(const std::string& line) {
                                  {"SAMPLE", "SAMP"},
                                  {"COUNT", "COUN"},
                                  {"SYSTEM", "SYST"},
-                                 {"ERROR", "ERR"}}) {
+                                 {"ERROR", "ERR"},
+                                 {"APPLY", "APPL"},
+                                 {"OUTPUT", "OUTP"},
+                                 {"CURRENT", "CURR"},
+                                 {"INSTRUMENT", "INST"},
+                                 {"SELECT", "SEL"}}) {
     for (auto at = header.find(from); at != std::string::npos; at = header.find(from)) {
       header.replace(at, from.size(), to);
     }
@@ -165,8 +170,122 @@ std::optional<std::string> DmmEmulator::handle(const std::string& line) {
   return std::nullopt;
 }
 
+SupplyEmulator::SupplyEmulator(StationSim& station)
+    : station_(station),
+      outputs_{{"P6V", {6.18, 5.15}}, {"P25V", {25.75, 1.03}}, {"N25V", {25.75, 1.03}}} {}
+
+bool SupplyEmulator::handles(const std::string& header) {
+  for (const char* h : {"APPL", "APPL?", "OUTP", "OUTP?", "MEAS:VOLT?", "MEAS:CURR?", "SYST:ERR?",
+                        "*CLS", "*RST", "INST:SEL", "INST"}) {
+    if (header == h) return true;
+  }
+  return false;
+}
+
+void SupplyEmulator::push_error(std::string error) {
+  if (errors_.size() < kErrorQueueLength) {
+    errors_.push_back(std::move(error));
+  } else {
+    errors_.back() = "-350,\"Queue overflow\"";
+  }
+}
+
+SupplyEmulator::Output* SupplyEmulator::output_named(const std::string& name) {
+  for (auto& [n, o] : outputs_) {
+    if (n == upper(trimmed(name))) return &o;
+  }
+  return nullptr;
+}
+
+std::optional<std::string> SupplyEmulator::handle(const std::string& line) {
+  const auto [header, args] = split(line);
+  std::lock_guard lock(mutex_);
+  if (header == "SYST:ERR?") {
+    if (errors_.empty()) return "+0,\"No error\"";
+    std::string e = errors_.front();
+    errors_.erase(errors_.begin());
+    return e;
+  }
+  if (header == "*CLS") {
+    errors_.clear();
+    return std::nullopt;
+  }
+  if (header == "*RST") {
+    for (auto& [n, o] : outputs_) o.set_V = o.limit_A = 0.0;
+    station_.supply_output(false);
+    return std::nullopt;
+  }
+  if (header == "INST:SEL" || header == "INST") {
+    if (output_named(args) == nullptr) {
+      push_error("-224,\"Illegal parameter value\"");
+    } else {
+      selected_ = upper(trimmed(args));
+    }
+    return std::nullopt;
+  }
+  if (header == "OUTP") {
+    const std::string a = upper(trimmed(args));
+    if (a == "ON" || a == "1") {
+      station_.supply_output(true);
+    } else if (a == "OFF" || a == "0") {
+      station_.supply_output(false);
+    } else {
+      push_error("-224,\"Illegal parameter value\"");
+    }
+    return std::nullopt;
+  }
+  if (header == "OUTP?") return station_.supply_output_on() ? "1" : "0";
+  if (header == "APPL" || header == "APPL?") {
+    const std::string name = args.substr(0, args.find(','));
+    Output* o = output_named(name);
+    if (o == nullptr) {
+      push_error("-224,\"Illegal parameter value\"");
+      return header == "APPL?" ? std::optional<std::string>("\"+0.000000,+0.000000\"")
+                               : std::nullopt;
+    }
+    if (header == "APPL?") return fmt::format("\"{:+.6f},{:+.6f}\"", o->set_V, o->limit_A);
+    std::vector<double> values;
+    for (auto at = args.find(','); at != std::string::npos; at = args.find(',', at + 1)) {
+      const auto next = args.find(',', at + 1);
+      const auto v = number(args.substr(at + 1, next == std::string::npos ? next : next - at - 1));
+      if (!v) {
+        push_error("-224,\"Illegal parameter value\"");
+        return std::nullopt;
+      }
+      values.push_back(*v);
+    }
+    const bool negative = upper(trimmed(name)) == "N25V";
+    const double volts = values.empty() ? o->set_V : values[0];
+    const double amps = values.size() < 2 ? o->limit_A : values[1];
+    const bool volts_ok =
+        negative ? volts <= 0.0 && -volts <= o->max_V : volts >= 0.0 && volts <= o->max_V;
+    if (values.size() > 2 || !volts_ok || amps < 0.0 || amps > o->max_A) {
+      push_error("-222,\"Data out of range\"");
+      return std::nullopt;
+    }
+    o->set_V = volts;
+    o->limit_A = amps;
+    return std::nullopt;
+  }
+  if (header == "MEAS:VOLT?" || header == "MEAS:CURR?") {
+    const std::string name = trimmed(args).empty() ? selected_ : args;
+    const Output* o = output_named(name);
+    if (o == nullptr) {
+      push_error("-224,\"Illegal parameter value\"");
+      return "+0.000000E+00";
+    }
+    const bool on = station_.supply_output_on();
+    if (header == "MEAS:VOLT?") return fmt::format("{:+.6E}", on ? o->set_V : 0.0);
+    const double drawn = station_.supply_current_A();
+    return fmt::format("{:+.6E}", on ? std::min(drawn, o->limit_A) : 0.0);
+  }
+  push_error("-113,\"Undefined header\"");
+  return std::nullopt;
+}
+
 std::optional<std::string> HeadEmulator::handle(const std::string& line) {
   const auto [header, args] = split(line);
+  if (SupplyEmulator::handles(header)) return supply_.handle(line);
   if (header == "MOVE") {
     if (const auto a = number(args)) {  // finite only: MOVE nan is refused
       station_.head_move(*a);

@@ -176,8 +176,9 @@ double StationSim::dmm_read_V(double range_V, double nplc) {
       u.coefficients.k1_A_per_g * (1.0 + u.k1_tc_ppm_per_C * 1e-6 * (temperature - u.reference_C));
   const double noise_g = u.white_noise_g / std::sqrt(integration_s) * n(rng_);
   const double drift_g = drift_g_locked(t);
-  const double v_true = true_output_V(head_true_angle_deg_locked(t), temperature) +
-                        (noise_g + drift_g) * k1 * options_.resistance_ohm;
+  const double v_true = powered_ ? true_output_V(head_true_angle_deg_locked(t), temperature) +
+                                       (noise_g + drift_g) * k1 * options_.resistance_ohm
+                                 : 0.0;
   const DmmSim& d = options_.dmm;
   const double range = dmm_range_for(range_V);
   double gain = d.gain_error, offset = d.offset_V;
@@ -192,6 +193,25 @@ double StationSim::dmm_read_V(double range_V, double nplc) {
   const double step = range * std::pow(10.0, -std::floor(d.resolution_digits));
   v = std::round(v / step) * step;
   return v;
+}
+
+void StationSim::supply_output(bool on) {
+  std::lock_guard lock(mutex_);
+  powered_ = on;
+}
+
+bool StationSim::supply_output_on() const {
+  std::lock_guard lock(mutex_);
+  return powered_;
+}
+
+double StationSim::supply_current_A() {
+  std::lock_guard lock(mutex_);
+  if (!powered_) return 0.0;
+  const double t = now_s();
+  const double output_A =
+      true_output_V(head_true_angle_deg_locked(t), chamber_C_locked(t)) / options_.resistance_ohm;
+  return options_.unit.supply_current_A + std::abs(output_A);
 }
 
 double StationSim::level_rad() {

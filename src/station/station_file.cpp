@@ -203,6 +203,7 @@ simulator::StationSimOptions read_simulator(const TomlReader& rd, const toml::ta
                  "k0_tc_ug_per_C",
                  "k1_tc_ppm_per_C",
                  "reference_C",
+                 "supply_current_mA",
                  "reference_date",
                  "k1_drift_ppm_per_year",
                  "k0_drift_ug_per_year",
@@ -227,6 +228,9 @@ simulator::StationSimOptions read_simulator(const TomlReader& rd, const toml::ta
   micro("k0_tc_ug_per_C", o.unit.k0_tc_g_per_C);
   if (auto v = rd.optional_number(u, "k1_tc_ppm_per_C", up)) o.unit.k1_tc_ppm_per_C = *v;
   if (auto v = rd.optional_number(u, "reference_C", up)) o.unit.reference_C = *v;
+  if (u.contains("supply_current_mA")) {
+    o.unit.supply_current_A = rd.non_negative(u, "supply_current_mA", up) * 1e-3;
+  }
   age_unit(rd, u, up, o);
   if (u.contains("mounting")) {
     const auto m = model::parse_mounting(rd.string(u, "mounting", up));

@@ -12,6 +12,7 @@
 
 #include "accelcal/instruments/instrument_error.hpp"
 #include "accelcal/instruments/positioner.hpp"
+#include "accelcal/instruments/power_supply.hpp"
 #include "accelcal/instruments/scpi_client.hpp"
 #include "accelcal/instruments/transport.hpp"
 #include "accelcal/instruments/voltmeter.hpp"
@@ -126,6 +127,93 @@ TEST(SimServer, TransientFaultsAreRetried) {
     const auto v = dmm.read();
     EXPECT_EQ(v.size(), 3u);
     EXPECT_EQ(client.faults_recovered(), 1);
+  }
+}
+
+// The unit's power supply (issue 21), on the head controller's port of the simulated station:
+// set and read back, switched off and on (the unit's output and draw follow), and its own
+// readings of voltage and current.
+TEST(SimSupply, SetSwitchedAndMeasured) {
+  simulator::StationSimOptions o = seed_like_station();
+  o.unit.white_noise_g = 0.0;
+  o.dmm.noise_V_at_1plc = 0.0;
+  simulator::StationSim station(o);
+  simulator::SimServer server(station, 0, 0);
+  auto link = link_to(server.head_port());
+  instruments::ScpiClient client(*link, "supply");
+  instruments::ScpiSupply supply(client);
+  supply.configure({"P25V", 15.0, 0.1});
+  EXPECT_TRUE(supply.output_on());  // the simulated unit is powered from the start
+  // 25 mA of its own and its output current at 0 deg: |K0 + delta_o| K1 (both tiny) ~ 0.
+  const double output_A = std::abs(station.true_output_V(0.0, 23.0)) / o.resistance_ohm;
+  instruments::SupplyReading r = supply.measure();
+  EXPECT_DOUBLE_EQ(r.voltage_V, 15.0);
+  EXPECT_NEAR(r.current_A, 0.025 + output_A, 1e-6);
+  supply.output(false);
+  EXPECT_FALSE(supply.output_on());
+  EXPECT_FALSE(station.supply_output_on());
+  EXPECT_EQ(supply.measure().current_A, 0.0);
+  // Unpowered, the unit gives nothing: the DMM reads its own offset (0 here).
+  EXPECT_EQ(station.dmm_read_V(1.0, 10.0), 0.0);
+  supply.output(true);
+  EXPECT_TRUE(station.supply_output_on());
+  EXPECT_NEAR(station.dmm_read_V(1.0, 10.0), station.true_output_V(0.0, 23.0), 1e-6);
+}
+
+// What the supply refuses lands in its error queue and is reported with the setting that caused
+// it: an output it does not have, a voltage beyond the output's rating.
+TEST(SimSupply, RefusedSettingsAreReported) {
+  simulator::StationSim station(seed_like_station());
+  simulator::SimServer server(station, 0, 0);
+  auto link = link_to(server.head_port());
+  instruments::ScpiClient client(*link, "supply");
+  instruments::ScpiSupply supply(client);
+  for (const auto& [settings, error] :
+       {std::pair<instruments::SupplySettings, std::string>{{"P25V", 30.0, 0.1}, "-222"},
+        {{"P99V", 15.0, 0.1}, "-224"},
+        {{"N25V", 15.0, 0.1}, "-222"}}) {
+    SCOPED_TRACE(settings.output + " " + std::to_string(settings.voltage_V));
+    try {
+      supply.configure(settings);
+      FAIL() << "accepted";
+    } catch (const instruments::InstrumentError& e) {
+      EXPECT_EQ(e.kind(), FaultKind::instrument);
+      EXPECT_NE(std::string(e.what()).find(error), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("after APPL " + settings.output), std::string::npos)
+          << e.what();
+    }
+  }
+  supply.configure({"N25V", -15.0, 0.1});  // the negative output takes a negative voltage
+  EXPECT_THROW(supply.configure({"P25V", 15.0, 0.0}), Error);  // no current limit: refused here
+  EXPECT_THROW(supply.configure({"P25V, OUTP OFF", 15.0, 0.1}), Error);
+}
+
+// A supply that stops answering: after the retries the fault is a timeout or a lost link, naming
+// the address; one stalled reply is ridden through.
+TEST(SimSupply, NoReplyIsATimeout) {
+  simulator::StationSim station(seed_like_station());
+  simulator::FaultPlan stall_once;
+  stall_once.stall_at = 1;
+  stall_once.stall = 700ms;
+  {
+    simulator::SimServer server(station, 0, 0, {}, stall_once);
+    auto link = link_to(server.head_port());
+    instruments::ScpiClient client(*link, "supply", {300ms, 2});
+    instruments::ScpiSupply supply(client);
+    EXPECT_TRUE(supply.output_on());
+    EXPECT_EQ(client.faults_recovered(), 1);
+  }
+  simulator::SimServer server(station, 0, 0);
+  auto link = link_to(server.head_port());
+  instruments::ScpiClient client(*link, "supply", {300ms, 1});
+  instruments::ScpiSupply supply(client);
+  server.stop();
+  try {
+    supply.output_on();
+    FAIL() << "answered";
+  } catch (const instruments::InstrumentError& e) {
+    EXPECT_TRUE(e.kind() == FaultKind::timeout || e.kind() == FaultKind::disconnected) << e.what();
+    EXPECT_NE(e.instrument().find("127.0.0.1:"), std::string::npos) << e.instrument();
   }
 }
 

@@ -40,6 +40,8 @@ class ScpiClient {
   void check_errors(const std::string& context);
 
   const std::string& name() const { return name_; }
+  /// The time allowed for a reply (LinkOptions::timeout).
+  std::chrono::milliseconds timeout() const { return options_.timeout; }
   /// How often the link was reopened after a transient fault: a change says the instrument at
   /// the other end may have been restarted since.
   int faults_recovered() const { return recovered_; }

@@ -3,7 +3,8 @@
 // MEAS:VOLT:DC?, SYST:ERR?, and the queries CONF?, VOLT:DC:RANG?, VOLT:DC:NPLC?, TRIG:SOUR?,
 // SAMP:COUN?) and the dividing head the default ASCII protocol of
 // accelcal::instruments::PositionerProtocol (MOVE <deg>, POS?, STAT?), and on the same port the
-// level (TILT?, in urad) and the chamber (TEMP?, TEMP:SET <degC>). Faults can be injected
+// level (TILT?, in urad), the chamber (TEMP?, TEMP:SET <degC>) and the unit's power supply (an
+// E3631A's APPL, OUTP, MEAS:VOLT?, MEAS:CURR?, SYST:ERR?). Faults can be injected
 // once per link: a dropped connection, a stalled reply, a garbled reply.
 #pragma once
 
@@ -47,13 +48,43 @@ class DmmEmulator {
   std::vector<std::string> errors_;
 };
 
+/// The unit's power supply, an E3631A's subset: APPL <output>,<V>[,<A>], APPL? <output>,
+/// OUTP ON|OFF|1|0, OUTP?, MEAS:VOLT? and MEAS:CURR? [<output>], SYST:ERR?, *CLS, *RST. An
+/// output name other than P6V, P25V or N25V, or a value beyond its ratings, is an error in the
+/// queue (-224 "Illegal parameter value", -222 "Data out of range"), as on the instrument.
+class SupplyEmulator {
+ public:
+  static constexpr std::size_t kErrorQueueLength = 20;
+  explicit SupplyEmulator(StationSim& station);
+  /// Whether `header` (normalised, e.g. "MEAS:CURR?") is one of the supply's.
+  static bool handles(const std::string& header);
+  std::optional<std::string> handle(const std::string& line);
+
+ private:
+  struct Output {
+    double max_V, max_A;  ///< the rating; N25V's voltage is negative, down to -max_V
+    double set_V = 0.0, limit_A = 0.0;
+  };
+  void push_error(std::string error);
+  Output* output_named(const std::string& name);
+
+  StationSim& station_;
+  std::mutex mutex_;
+  std::vector<std::pair<std::string, Output>> outputs_;
+  std::string selected_ = "P25V";  ///< the output MEAS? reads without one named
+  std::vector<std::string> errors_;
+};
+
+/// The dividing head's controller; on the simulated station the level, the chamber and the
+/// unit's power supply answer on its port too (the supply's *IDN? is the controller's).
 class HeadEmulator {
  public:
-  explicit HeadEmulator(StationSim& station) : station_(station) {}
+  explicit HeadEmulator(StationSim& station) : station_(station), supply_(station) {}
   std::optional<std::string> handle(const std::string& line);
 
  private:
   StationSim& station_;
+  SupplyEmulator supply_;
 };
 
 /// Served on 127.0.0.1 like a LAN instrument, and bounded like one: at most kMaxClients

@@ -27,6 +27,7 @@ struct UnitSim {
   double k0_tc_g_per_C = 0.0;    ///< bias change per degree from reference_C
   double k1_tc_ppm_per_C = 0.0;  ///< scale-factor change per degree
   double reference_C = 23.0;
+  double supply_current_A = 0.025;  ///< drawn from its power supply while on (output current apart)
 };
 
 /// How the unit changes between calibrations (issue 19): a steady drift of its scale factor and
@@ -109,6 +110,13 @@ class StationSim {
   double dmm_range_for(double range_V) const;  ///< the smallest range >= range_V
   const DmmSim& dmm() const { return options_.dmm; }
 
+  // The unit's power supply: the unit is powered from the start; with the supply's output off it
+  // gives no output and draws nothing.
+  void supply_output(bool on);
+  bool supply_output_on() const;
+  /// The current the unit draws now, A: its own and its output current.
+  double supply_current_A();
+
   // Level and chamber.
   double level_rad();
   void chamber_set_C(double setpoint_C);
@@ -134,6 +142,7 @@ class StationSim {
   // Drift: flicker as a bank of first-order Markov processes, plus a random walk.
   std::vector<double> markov_state_, markov_tau_s_;
   double walk_g_ = 0.0, drift_t_s_ = 0.0;
+  bool powered_ = true;
 };
 
 }  // namespace accelcal::simulator
