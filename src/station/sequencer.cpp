@@ -239,11 +239,75 @@ Progress progress(const RunOutcome& out, const Step& s, long done_at_start, Cloc
   return p;
 }
 
+// Switches the unit's supply on at its setting and waits its stabilisation time; nothing without
+// a supply. Throws InstrumentError when the supply refuses.
+void power_on(instruments::PowerSupply& supply, const SupplySpec& spec, store::Store& db,
+              long run_id, const StationFile& station, const SequencerHooks& h) {
+  supply.configure(spec.settings);
+  supply.output(true);
+  const instruments::SupplyReading r = supply.measure();
+  db.add_event(run_id, "supply",
+               fmt::format("unit powered: {} set to {} V, limit {} A; reads {:.4f} V, {:.4f} A",
+                           spec.settings.output, spec.settings.voltage_V,
+                           spec.settings.current_limit_A, r.voltage_V, r.current_A));
+  wait(spec.stabilise_s / station.clock_scale, h);
+}
+
+// Switches the unit's supply off, however the run ended; a supply that cannot be switched off
+// is said in the events and in the run's reason, for the operator to switch it off by hand.
+void power_off(instruments::PowerSupply& supply, store::Store& db, long run_id, RunOutcome& out) {
+  try {
+    supply.output(false);
+    db.add_event(run_id, "supply", "unit switched off");
+  } catch (const Error& e) {
+    const std::string why = std::string("the unit's supply could not be switched off: ") +
+                            e.what() + "; switch it off by hand";
+    out.reason = out.reason.empty() ? why : out.reason + "; " + why;
+    try {
+      db.add_event(run_id, "fault", why);
+      if (out.status != store::RunStatus::running) db.set_status(run_id, out.status, out.reason);
+    } catch (const Error&) {
+      // The database failed too: the caller still has the reason.
+    }
+  }
+}
+
+RunOutcome run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
+                     instruments::Positioner& head, const Sequence& sequence,
+                     const StationFile& station, const SequencerHooks& hooks, Environment env);
+
 }  // namespace
 
 RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& dmm,
                         instruments::Positioner& head, const Sequence& sequence,
                         const StationFile& station, const SequencerHooks& hooks, Environment env) {
+  if (env.supply == nullptr || !station.supply) {
+    return run_steps(db, run_id, dmm, head, sequence, station, hooks, env);
+  }
+  RunOutcome out;
+  try {
+    power_on(*env.supply, *station.supply, db, run_id, station, hooks);
+    out = run_steps(db, run_id, dmm, head, sequence, station, hooks, env);
+  } catch (const instruments::InstrumentError& e) {
+    // The supply refused to power the unit: no step was taken.
+    out.status = store::RunStatus::interrupted;
+    out.reason = e.what();
+    db.add_event(run_id, "fault", e.what());
+    db.set_status(run_id, out.status, out.reason);
+  } catch (...) {
+    RunOutcome failed;
+    power_off(*env.supply, db, run_id, failed);
+    throw;
+  }
+  power_off(*env.supply, db, run_id, out);
+  return out;
+}
+
+namespace {
+
+RunOutcome run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
+                     instruments::Positioner& head, const Sequence& sequence,
+                     const StationFile& station, const SequencerHooks& hooks, Environment env) {
   const std::vector<Step> steps = expand(sequence);
   if (!sequence.temperatures_C.empty() && (env.chamber == nullptr || !station.chamber)) {
     throw Error(
@@ -323,5 +387,7 @@ RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& d
   db.set_status(run_id, store::RunStatus::complete, "");
   return out;
 }
+
+}  // namespace
 
 }  // namespace accelcal::station

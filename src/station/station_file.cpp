@@ -302,8 +302,9 @@ simulator::StationSimOptions read_simulator(const TomlReader& rd, const toml::ta
 StationFile parse_station_file(const std::string& text, const std::string& file) {
   TomlReader rd(file);
   const toml::table root = rd.parse(text);
-  rd.allow_only(root, "the station file",
-                {"title", "dmm", "positioner", "level", "thermometer", "chamber", "simulator"});
+  rd.allow_only(
+      root, "the station file",
+      {"title", "dmm", "positioner", "level", "thermometer", "chamber", "supply", "simulator"});
   StationFile s;
   s.file = file;
   s.text = text;
@@ -404,6 +405,25 @@ StationFile parse_station_file(const std::string& text, const std::string& file)
     if (c.contains("soak_timeout_s"))
       ch.soak_timeout_s = rd.positive(c, "soak_timeout_s", "chamber");
     s.chamber = ch;
+  }
+  if (const toml::node* pn = root.get("supply")) {
+    const toml::table& ps = rd.table(*pn, "supply");
+    rd.allow_only(ps, "supply",
+                  link_keys_and({"output", "voltage_V", "current_limit_A", "stabilise_s"}));
+    SupplySpec sp;
+    sp.link = read_link(rd, ps, "supply");
+    if (ps.contains("output")) sp.settings.output = rd.string(ps, "output", "supply");
+    if (auto v = rd.optional_number(ps, "voltage_V", "supply")) sp.settings.voltage_V = *v;
+    if (ps.contains("current_limit_A")) {
+      sp.settings.current_limit_A = rd.positive(ps, "current_limit_A", "supply");
+    }
+    if (ps.contains("stabilise_s")) sp.stabilise_s = rd.non_negative(ps, "stabilise_s", "supply");
+    try {
+      sp.settings.validate();
+    } catch (const Error& e) {
+      rd.fail_table(ps, "supply", e.message());
+    }
+    s.supply = sp;
   }
   if (const toml::node* sim = root.get("simulator")) {
     const toml::table& t = rd.table(*sim, "simulator");

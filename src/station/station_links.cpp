@@ -24,6 +24,11 @@ StationLinks::StationLinks(const StationFile& st, int samples, RetryObserver on_
                      instruments::QueriedValue(*chamber_client_, st.chamber->temperature));
     env_.chamber = &*chamber_;
   }
+  if (st.supply) {
+    supply_client_ = client(st.supply->link, "supply", instruments::kMaxReplyBytes);
+    supply_.emplace(*supply_client_);
+    env_.supply = &*supply_;
+  }
 }
 
 std::unique_ptr<instruments::ScpiClient> StationLinks::client(const LinkSpec& spec,

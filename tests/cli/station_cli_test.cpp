@@ -658,5 +658,99 @@ TEST(CliStation, BadStationAndPlanFiles) {
   EXPECT_THAT(no_run.err, HasSubstr("no run 77 to resume"));
 }
 
+// Issue 21: a station with the unit's power supply ([supply], on the simulated head controller's
+// port) powers the unit for the run and switches it off however the run ends.
+const char* const kSupplyTable =
+    "[supply]\ntcp = \"127.0.0.1:5026\"\noutput = \"P25V\"\nvoltage_V = 15\n"
+    "current_limit_A = 0.1\nstabilise_s = 2\n\n[simulator]\n";
+
+// One line to the simulated supply and, for a query, its reply (empty for a command).
+std::string to_supply(int port, const std::string& line) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  std::string reply;
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0) {
+    const std::string out = line + "\n" + (line.back() == '?' ? "" : "OUTP?\n");
+    if (::send(fd, out.data(), out.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(out.size())) {
+      timeval tv{5, 0};
+      ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+      char c = 0;
+      while (::recv(fd, &c, 1, 0) == 1 && c != '\n') reply += c;
+    }
+  }
+  ::close(fd);
+  return reply;
+}
+
+int events_of_kind(const nlohmann::json& shown, const std::string& kind, const std::string& text) {
+  int n = 0;
+  for (const auto& e : shown["events"]) {
+    n += e["kind"] == kind && e["message"].get<std::string>().find(text) != std::string::npos;
+  }
+  return n;
+}
+
+TEST(CliStation, SupplyOnForTheRunAndOffAtItsEnd) {
+  const std::string db = temp_path("supply-end.db");
+  SimStation s("001", "supply-end", {}, {{"[simulator]\n", kSupplyTable}});
+  ASSERT_TRUE(s.server);
+  ASSERT_EQ(to_supply(s.port + 1, "OUTP OFF"), "0");  // the unit starts unpowered
+  const auto r = run_accelcal({"run", source_path("examples/station/campaign-001.toml"),
+                               "--station", s.station_file, "--db", db, "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(to_supply(s.port + 1, "OUTP?"), "0");  // switched off at the end
+  const auto shown = json_of(run_accelcal({"db", "show", "1", "--db", db, "--json"}));
+  EXPECT_EQ(events_of_kind(shown, "supply", "unit powered: P25V set to 15 V, limit 0.1 A"), 1);
+  EXPECT_EQ(events_of_kind(shown, "supply", "unit switched off"), 1);
+  // Powered while it measured: K1 is the simulated unit's (0.199835 mA/g), not a dead unit's.
+  const auto fit = json_of(run_accelcal({"fit", "--db", db, "--run", "1", "--json"}));
+  ASSERT_EQ(fit["fits"].size(), 8u);
+  EXPECT_NEAR(fit["fits"][0]["k1_mA_per_g"].get<double>(), 0.199835, 2e-5);
+}
+
+TEST(CliStation, SupplyOffAfterCtrlC) {
+  const std::string db = temp_path("supply-sigint.db");
+  SimStation s("001", "supply-sigint", {}, {{"[simulator]\n", kSupplyTable}});
+  ASSERT_TRUE(s.server);
+  ASSERT_EQ(to_supply(s.port + 1, "OUTP OFF"), "0");
+  const std::string log = temp_path("supply-sigint-run.log");
+  Background run({"run", source_path("examples/station/campaign-001.toml"), "--station",
+                  s.station_file, "--db", db},
+                 log);
+  ASSERT_THAT(wait_for_output(log, "step 2/32", 60.0), HasSubstr("step 2/32"));
+  EXPECT_EQ(to_supply(s.port + 1, "OUTP?"), "1");  // powered while it runs
+  ::kill(run.pid(), SIGINT);
+  const int status = run.wait(30.0);
+  ASSERT_NE(status, -1) << "the run did not stop on SIGINT";
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1);
+  EXPECT_EQ(to_supply(s.port + 1, "OUTP?"), "0");
+  const auto shown = json_of(run_accelcal({"db", "show", "1", "--db", db, "--json"}));
+  EXPECT_EQ(shown["status"], "interrupted");
+  EXPECT_EQ(events_of_kind(shown, "supply", "unit switched off"), 1);
+}
+
+// The DMM's link cut at every READ? from the fifth on: the run stops on the fault, and the unit
+// is switched off all the same.
+TEST(CliStation, SupplyOffWhenALinkFails) {
+  const std::string db = temp_path("supply-fault.db");
+  SimStation s("001", "supply-fault", {}, {{"[simulator]\n", kSupplyTable}});
+  ASSERT_TRUE(s.server);
+  LineProxy proxy(s.port, {"--cut", "up", "READ\\?", "5+"}, "supply-fault");
+  ASSERT_NE(proxy.port, 0);
+  s.point_dmm_at(proxy.port);
+  ASSERT_EQ(to_supply(s.port + 1, "OUTP OFF"), "0");
+  const auto r = run_accelcal({"run", source_path("examples/station/campaign-001.toml"),
+                               "--station", s.station_file, "--db", db});
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(to_supply(s.port + 1, "OUTP?"), "0");
+  const auto shown = json_of(run_accelcal({"db", "show", "1", "--db", db, "--json"}));
+  EXPECT_EQ(shown["status"], "interrupted");
+  EXPECT_GE(events_of_kind(shown, "fault", "disconnected"), 1) << shown["events"].dump(1);
+  EXPECT_EQ(events_of_kind(shown, "supply", "unit switched off"), 1);
+}
+
 }  // namespace
 }  // namespace accelcal::testing

@@ -56,6 +56,7 @@ struct Environment {
   instruments::Chamber* chamber = nullptr;
   instruments::Level* level = nullptr;
   instruments::Thermometer* thermometer = nullptr;  ///< preferred to the chamber's reading
+  instruments::PowerSupply* supply = nullptr;       ///< the unit's power (StationFile::supply)
 };
 
 struct RunOutcome {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "accelcal/instruments/positioner.hpp"
+#include "accelcal/instruments/power_supply.hpp"
 #include "accelcal/instruments/scpi_client.hpp"
 #include "accelcal/instruments/sensors.hpp"
 #include "accelcal/instruments/transport.hpp"
@@ -35,6 +36,14 @@ struct ChamberSpec {
   double soak_timeout_s = 14400.0;
 };
 
+/// The unit's power supply: switched on, at its setting, when a run starts and off on every way
+/// it ends.
+struct SupplySpec {
+  LinkSpec link;
+  instruments::SupplySettings settings;
+  double stabilise_s = 0.0;  ///< wait after switching on before the first step (station clock)
+};
+
 struct StationFile {
   std::string file;
   std::string text;  ///< the file as read
@@ -54,6 +63,7 @@ struct StationFile {
   /// A thermometer on the unit, read at every step (else the chamber's own reading is kept).
   std::optional<LevelSpec> thermometer;
   std::optional<ChamberSpec> chamber;  ///< needed by plans with temperatures_C
+  std::optional<SupplySpec> supply;    ///< the unit's power, when the station switches it
   /// How many times faster than real time the station's clock runs: 1 for instruments, the
   /// simulated station's time_scale for it. The sequencer's settle and soak waits divide by it.
   double clock_scale = 1.0;

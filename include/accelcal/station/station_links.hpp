@@ -1,5 +1,6 @@
 // The station's instruments, connected as its station file says: the DMM and the head, and the
-// level, thermometer and chamber when the station has them, each on a link of its own.
+// level, thermometer, chamber and the unit's power supply when the station has them, each on a link
+// of its own.
 #pragma once
 
 #include <functional>
@@ -42,12 +43,13 @@ class StationLinks {
   RetryObserver on_retry_;
   std::vector<std::unique_ptr<instruments::Transport>> links_;  // outlive their clients
   std::unique_ptr<instruments::ScpiClient> dmm_client_, head_client_, level_client_,
-      thermometer_client_, chamber_client_;
+      thermometer_client_, chamber_client_, supply_client_;
   std::optional<instruments::ScpiDmm> dmm_;
   std::optional<instruments::AsciiPositioner> head_;
   std::optional<instruments::Level> level_;
   std::optional<instruments::Thermometer> thermometer_;
   std::optional<instruments::Chamber> chamber_;
+  std::optional<instruments::ScpiSupply> supply_;
   Environment env_;
 };
 
