@@ -131,7 +131,7 @@ accelcal_module(analysis
   SOURCES analysis/tumble_fit.cpp analysis/budget.cpp analysis/calibration.cpp
           analysis/stored_run.cpp analysis/allan.cpp analysis/json.cpp analysis/tempco.cpp
           analysis/curvefit.cpp analysis/tables.cpp analysis/last_calibration.cpp
-          analysis/stored_report.cpp
+          analysis/stored_report.cpp analysis/turn_on.cpp
   PUBLIC_DEPS accelcal::calibration accelcal::fit accelcal::io accelcal::stats accelcal::uncertainty
               accelcal::store accelcal::seed nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt)

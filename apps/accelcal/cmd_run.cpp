@@ -13,6 +13,7 @@
 #include "accelcal/analysis/calibration.hpp"
 #include "accelcal/analysis/last_calibration.hpp"
 #include "accelcal/analysis/stored_run.hpp"
+#include "accelcal/analysis/turn_on.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/instruments/instrument_error.hpp"
 #include "accelcal/station/campaign.hpp"
@@ -47,6 +48,26 @@ std::string clock_text(double s) {
 
 using Json = analysis::Json;
 
+// The turn-on repeatability as a table: each coefficient's spread across turn-ons and its
+// turn-on part.
+void print_turn_on(std::ostream& out, const Json& t) {
+  out << "\nTurn-on to turn-on repeatability, unit " << t["unit"].get<std::string>() << " ("
+      << t["turn_ons"].get<int>() << " turn-ons):\n";
+  if (!t["usable"].get<bool>()) {
+    out << "  not evaluated: " << t["reason"].get<std::string>() << '\n';
+    return;
+  }
+  for (const auto& q : t["quantities"]) {
+    const auto& ci = q["sigma_turn_on_interval_95"];
+    out << fmt::format(
+        "  {:<12} mean {:.8g}  s across turn-ons {:.3g}  in-run {:.3g}  turn-on "
+        "sigma {:.3g} (95 %: {:.2g} to {:.2g})\n",
+        q["quantity"].get<std::string>(), q["mean"].get<double>(), q["s_between"].get<double>(),
+        q["s_in_run"].get<double>(), q["sigma_turn_on"].get<double>(), ci[0].get<double>(),
+        ci[1].get<double>());
+  }
+}
+
 // The analysis at the end of a complete run, under its stored plan: the fit with the
 // instruments' uncertainty and, for four-point runs, the budget, both stored with the run.
 int analyse(store::Store& db, long run_id, const RunArgs& a) {
@@ -59,15 +80,19 @@ int analyse(store::Store& db, long run_id, const RunArgs& a) {
   db.save_result(run_id, "fit", fit.dump());
   if (result.budget)
     db.save_result(run_id, "budget", analysis::budget_document(plan, catalogue, result).dump());
+  const Json turn_on = analysis::turn_on_section(run.data, result, plan);
+  if (!turn_on.is_null()) db.save_result(run_id, "turn_on_repeatability", turn_on.dump());
   if (a.json) {
-    std::cout << std::setw(2) << Json{{"run_id", run_id}, {"status", "complete"}, {"fit", fit}}
-              << '\n';
+    Json out{{"run_id", run_id}, {"status", "complete"}, {"fit", fit}};
+    if (!turn_on.is_null()) out["turn_on_repeatability"] = turn_on;
+    std::cout << std::setw(2) << out << '\n';
   } else {
     std::cout << "\nResults of run " << run_id << " (unit " << run.record.unit << "):\n";
     print_fit_table(std::cout, result.fit, plan.mounting);
     print_uncertainty_table(std::cout, result.fit);
     std::cout << "\nRepeatability (Type A, s with divisor n − 1):\n";
     print_summary_table(std::cout, result.fit);
+    if (!turn_on.is_null()) print_turn_on(std::cout, turn_on);
   }
   return result.usable() ? 0 : 1;
 }

@@ -147,7 +147,8 @@ Json report_document(ReportParts parts, const std::string& version) {
               {"fit", std::move(parts.fit)},
               {"budget", std::move(parts.budget)},
               {"allan", std::move(parts.allan)},
-              {"temperature", std::move(parts.temperature)}};
+              {"temperature", std::move(parts.temperature)},
+              {"turn_on_repeatability", std::move(parts.turn_on)}};
 }
 
 }  // namespace accelcal::analysis

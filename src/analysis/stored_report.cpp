@@ -6,6 +6,7 @@
 
 #include "accelcal/analysis/last_calibration.hpp"
 #include "accelcal/analysis/tempco.hpp"
+#include "accelcal/analysis/turn_on.hpp"
 
 namespace accelcal::analysis {
 
@@ -22,6 +23,7 @@ void evaluate_report(const calibration::Plan& plan, const calibration::Catalogue
   parts.fit = fit_document(data, result);
   parts.budget = budget_document(plan, catalogue, result);
   parts.temperature = temperature_section(data, result.fit, options.reference_C);
+  parts.turn_on = turn_on_section(data, result, plan);
 }
 
 ReportParts stored_report_parts(const store::Store& db, long run_id,

@@ -86,12 +86,13 @@ Plan parse_plan_table(const TomlReader& rd, const toml::table& root, const Catal
   rd.allow_only(root, "the plan",
                 {"title", "mounting", "positions_deg", "coverage", "coverage_factor",
                  "nominal_output_V", "gravity", "lab", "dmm", "resistor", "level", "encoder",
-                 "published", "sequence", "item", "customer", "limits"});
+                 "published", "sequence", "turn_on", "item", "customer", "limits"});
   Plan p;
   read_item_and_customer(rd, root, p);
   read_limits(rd, root, p);
   p.file = path;
   p.title = rd.optional_string(root, "title", "");
+  p.turn_on = root.contains("turn_on");
   if (root.contains("mounting")) {
     const auto m = model::parse_mounting(rd.string(root, "mounting", ""));
     if (!m) rd.fail(*root.get("mounting"), "mounting", "mounting must be \"oa\" or \"pa\"");

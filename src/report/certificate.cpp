@@ -386,7 +386,7 @@ std::string budget_section(const Json* budget) {
 }
 
 std::string verdicts(const Json& doc, const Json* budget) {
-  std::string o = "<section id=\"verdicts\">\n<h2>11. Validation</h2>\n<ul>\n";
+  std::string o = "<section id=\"verdicts\">\n<h2>12. Validation</h2>\n<ul>\n";
   auto item = [&](bool ok, const std::string& what) {
     o += std::string("<li><span class=\"") +
          (ok ? "verdict-ok\">passed" : "verdict-attention\">attention") + "</span>: " + esc(what) +
@@ -470,6 +470,7 @@ std::string certificate_html(const Json& doc) {
   o += monte_carlo_chart(budget);
   o += allan_chart(doc);
   o += temperature_chart_section(doc);
+  o += turn_on_section(doc);
   o += verdicts(doc, budget);
   o += "<p class=\"statement\">The expanded uncertainty U is the combined standard uncertainty "
        "multiplied by the coverage factor k, for the stated coverage probability (JCGM "

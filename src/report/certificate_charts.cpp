@@ -395,4 +395,59 @@ std::string temperature_chart_section(const Json& doc) {
   return o + "</section>\n";
 }
 
+std::string turn_on_section(const Json& doc) {
+  std::string o = "<section id=\"static-tests\">\n<h2>11. Other static tests</h2>\n";
+  const Json* t = section(doc, "turn_on_repeatability");
+  if (t == nullptr) {
+    return o +
+           "<p>None in this run: turn-on repeatability is a plan of its own "
+           "(docs/test-programme.md).</p>\n</section>\n";
+  }
+  o += "<h3 id=\"turn-on\">Turn-on to turn-on repeatability</h3>\n";
+  if (!t->value("usable", false)) {
+    return o + "<p>Not evaluated: " + esc(text(*t, "reason")) + ".</p>\n</section>\n";
+  }
+  std::string rows;
+  for (const auto& q : (*t)["quantities"]) {
+    const bool k1 = text(q, "quantity") == "k1_mA_per_g";
+    const std::string unit = k1 ? "mA/g" : "µg";
+    const int digits = k1 ? 3 : 3;
+    auto v = [&](const char* key) {
+      return esc(significant(number(q, key).value_or(NAN), digits));
+    };
+    const Json& ci = q["sigma_turn_on_interval_95"];
+    rows += row(
+        {k1 ? "K1 (" + unit + ")" : "K0 (" + unit + ")",
+         esc(significant(number(q, "mean").value_or(NAN), k1 ? 8 : 5)), v("s_between"),
+         v("s_in_run"),
+         v("sigma_turn_on") +
+             (k1 && number(q, "sigma_turn_on_ppm")
+                  ? " (" + esc(significant(*number(q, "sigma_turn_on_ppm"), 3)) + " ppm)"
+                  : std::string()),
+         esc(significant(ci[0].get<double>(), 2) + " to " + significant(ci[1].get<double>(), 2))});
+    Series values{"each turn-on", {}, {}, Mark::line_and_points, kColors[0], false, {}, {}};
+    for (std::size_t i = 0; i < q["values"].size(); ++i) {
+      values.x.push_back(static_cast<double>(i + 1));
+      values.y.push_back(q["values"][i].get<double>());
+    }
+    Chart chart("chart-turn-on-" + std::string(k1 ? "k1" : "k0"),
+                std::string(k1 ? "K1" : "K0") + " at each turn-on, unit " + text(*t, "unit"),
+                Axis{"turn-on", "", false, {}, {}, {}},
+                Axis{k1 ? "K1" : "K0", unit, false, {}, {}, {}});
+    chart.add(std::move(values));
+    o += figure(chart.svg(),
+                std::string(k1 ? "K1" : "K0") +
+                    " of each turn-on's four-point tumble, in the order of the turn-ons.");
+  }
+  o += "<table>\n" +
+       row({"Quantity", "Mean", "s across turn-ons", "s from the run's own readings", "Turn-on σ",
+            "Turn-on σ, 95 % interval"},
+           true) +
+       rows + "</table>\n<p>" + esc(std::to_string(t->value("turn_ons", 0))) +
+       " turn-ons, each after a power cycle of the unit; the turn-on σ is the spread across "
+       "turn-ons less the part the run's own readings explain (ISO 5725-2 §7.4), its interval "
+       "from the chi-square distribution of the spread.</p>\n";
+  return o + "</section>\n";
+}
+
 }  // namespace accelcal::report::detail

@@ -38,5 +38,7 @@ std::string run_charts(const Json& doc, const Json* budget);
 std::string monte_carlo_chart(const Json* budget);
 std::string allan_chart(const Json& doc);
 std::string temperature_chart_section(const Json& doc);
+/// Section 11: the other static tests of the run (turn-on repeatability), or that there are none.
+std::string turn_on_section(const Json& doc);
 
 }  // namespace accelcal::report::detail

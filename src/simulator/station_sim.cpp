@@ -42,6 +42,7 @@ StationSim::StationSim(StationSimOptions options)
     : options_(std::move(options)),
       start_(std::chrono::steady_clock::now()),
       rng_(options_.seed),
+      turn_on_rng_(options_.seed ^ 0x7475726e5f6f6eULL),
       chamber_from_C_(options_.chamber_start_C),
       chamber_set_C_(options_.chamber_start_C) {
   options_.validate();
@@ -176,9 +177,11 @@ double StationSim::dmm_read_V(double range_V, double nplc) {
       u.coefficients.k1_A_per_g * (1.0 + u.k1_tc_ppm_per_C * 1e-6 * (temperature - u.reference_C));
   const double noise_g = u.white_noise_g / std::sqrt(integration_s) * n(rng_);
   const double drift_g = drift_g_locked(t);
-  const double v_true = powered_ ? true_output_V(head_true_angle_deg_locked(t), temperature) +
-                                       (noise_g + drift_g) * k1 * options_.resistance_ohm
-                                 : 0.0;
+  const double v_true = powered_
+                            ? (true_output_V(head_true_angle_deg_locked(t), temperature) +
+                               (noise_g + drift_g + turn_on_k0_g_) * k1 * options_.resistance_ohm) *
+                                  (1.0 + turn_on_k1_rel_)
+                            : 0.0;
   const DmmSim& d = options_.dmm;
   const double range = dmm_range_for(range_V);
   double gain = d.gain_error, offset = d.offset_V;
@@ -197,6 +200,14 @@ double StationSim::dmm_read_V(double range_V, double nplc) {
 
 void StationSim::supply_output(bool on) {
   std::lock_guard lock(mutex_);
+  if (on && !powered_) {
+    // A turn-on: the unit settles to a bias and a scale factor of this turn-on's own.
+    // From a generator of their own: the k-th turn-on's values depend on the seed alone, not on
+    // how many readings came before it.
+    std::normal_distribution<double> n(0.0, 1.0);
+    turn_on_k0_g_ = options_.unit.turn_on_k0_sigma_g * n(turn_on_rng_);
+    turn_on_k1_rel_ = options_.unit.turn_on_k1_sigma_ppm * 1e-6 * n(turn_on_rng_);
+  }
   powered_ = on;
 }
 

@@ -83,6 +83,21 @@ Sequence parse_sequence(const std::string& plan_text, const std::string& file) {
       s.temperatures_C.push_back(*v);
     }
   }
+  if (const toml::node* on = root.get("turn_on")) {
+    const toml::table& to = rd.table(*on, "turn_on");
+    rd.allow_only(to, "turn_on", {"cool_down_s", "stabilise_s"});
+    Sequence::TurnOn turn_on;
+    for (const auto& [key, into] :
+         {std::pair<const char*, double*>{"cool_down_s", &turn_on.cool_down_s},
+          {"stabilise_s", &turn_on.stabilise_s}}) {
+      if (!to.contains(key)) continue;
+      *into = rd.quantity(to, key, "turn_on", "s");
+      if (!(*into >= 0.0)) {
+        rd.fail(*to.get(key), std::string("turn_on.") + key, std::string(key) + " must be >= 0");
+      }
+    }
+    s.turn_on = turn_on;
+  }
   return s;
 }
 

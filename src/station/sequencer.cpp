@@ -272,6 +272,25 @@ void power_off(instruments::PowerSupply& supply, store::Store& db, long run_id, 
   }
 }
 
+// One turn-on of a turn-on repeatability test: the unit off for the cool-down, on again at the
+// supply's setting, and stabilised before the run's first reading.
+void power_cycle(instruments::PowerSupply& supply, const SupplySpec& spec,
+                 const Sequence::TurnOn& turn_on, long run, store::Store& db, long run_id,
+                 const StationFile& station, const SequencerHooks& h) {
+  supply.output(false);
+  wait(turn_on.cool_down_s / station.clock_scale, h);
+  if (stopping(h)) return;
+  supply.configure(spec.settings);
+  supply.output(true);
+  const instruments::SupplyReading r = supply.measure();
+  db.add_event(
+      run_id, "turn_on",
+      fmt::format("run {}: off for {:g} s, on again ({:.4f} V, {:.4f} A), stabilising "
+                  "for {:g} s",
+                  run, turn_on.cool_down_s, r.voltage_V, r.current_A, turn_on.stabilise_s));
+  wait(turn_on.stabilise_s / station.clock_scale, h);
+}
+
 RunOutcome run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
                      instruments::Positioner& head, const Sequence& sequence,
                      const StationFile& station, const SequencerHooks& hooks, Environment env);
@@ -286,7 +305,8 @@ RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& d
   }
   RunOutcome out;
   try {
-    power_on(*env.supply, *station.supply, db, run_id, station, hooks);
+    // A turn-on test powers the unit at each run (run_steps); any other run once, here.
+    if (!sequence.turn_on) power_on(*env.supply, *station.supply, db, run_id, station, hooks);
     out = run_steps(db, run_id, dmm, head, sequence, station, hooks, env);
   } catch (const instruments::InstrumentError& e) {
     // The supply refused to power the unit: no step was taken.
@@ -314,6 +334,12 @@ RunOutcome run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
         "the plan's sequence has temperatures_C, but the station file has no [chamber] "
         "to set them (docs/station-file.md)",
         SourceLocation{station.file, 0, 0, "chamber"});
+  }
+  if (sequence.turn_on && (env.supply == nullptr || !station.supply)) {
+    throw Error(
+        "the plan has [turn_on], but the station file has no [supply] to switch the unit "
+        "(docs/station-file.md)",
+        SourceLocation{station.file, 0, 0, "supply"});
   }
   RunOutcome out;
   out.steps_total = static_cast<long>(steps.size());
@@ -363,6 +389,17 @@ RunOutcome run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
         ++soaks.done;
       }
       soaks.ahead = soaks_after(steps, k);
+      const bool new_run = k == static_cast<std::size_t>(done) || steps[k - 1].repeat != s.repeat;
+      if (sequence.turn_on && new_run) {
+        if (k > 0 && steps[k - 1].repeat == s.repeat) {
+          db.add_event(run_id, "warning",
+                       fmt::format("run {} resumes at step {} after a new turn-on: its positions "
+                                   "span two turn-ons",
+                                   s.repeat, k + 1));
+        }
+        power_cycle(*env.supply, *station.supply, *sequence.turn_on, s.repeat, db, run_id, station,
+                    hooks);
+      }
       if (stopping(hooks)) return interrupted("interrupted", "stopped by the operator");
       if (env.level != nullptr && (k == 0 || steps[k - 1].repeat != s.repeat)) {
         db.add_event(

@@ -204,6 +204,8 @@ simulator::StationSimOptions read_simulator(const TomlReader& rd, const toml::ta
                  "k1_tc_ppm_per_C",
                  "reference_C",
                  "supply_current_mA",
+                 "turn_on_k0_sigma_ug",
+                 "turn_on_k1_sigma_ppm",
                  "reference_date",
                  "k1_drift_ppm_per_year",
                  "k0_drift_ug_per_year",
@@ -226,6 +228,12 @@ simulator::StationSimOptions read_simulator(const TomlReader& rd, const toml::ta
   micro("bias_instability_ug", o.unit.bias_instability_g);
   micro("random_walk_ug_per_sqrt_s", o.unit.random_walk_g_per_sqrt_s);
   micro("k0_tc_ug_per_C", o.unit.k0_tc_g_per_C);
+  if (u.contains("turn_on_k0_sigma_ug")) {
+    o.unit.turn_on_k0_sigma_g = rd.non_negative(u, "turn_on_k0_sigma_ug", up) * 1e-6;
+  }
+  if (u.contains("turn_on_k1_sigma_ppm")) {
+    o.unit.turn_on_k1_sigma_ppm = rd.non_negative(u, "turn_on_k1_sigma_ppm", up);
+  }
   if (auto v = rd.optional_number(u, "k1_tc_ppm_per_C", up)) o.unit.k1_tc_ppm_per_C = *v;
   if (auto v = rd.optional_number(u, "reference_C", up)) o.unit.reference_C = *v;
   if (u.contains("supply_current_mA")) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <boost/math/distributions/chi_squared.hpp>
+#include <cmath>
 
 #include "accelcal/core/check.hpp"
 
@@ -42,6 +43,19 @@ VarianceTest chi_square_variance_test(double observed_s, std::size_t n, double p
         upper < lower ? SpreadVerdict::more_than_predicted : SpreadVerdict::less_than_predicted;
   }
   return t;
+}
+
+// [NISTeHandbook] §7.2.3.1: (n − 1) s² / σ² is chi-square with n − 1 degrees of freedom.
+SdInterval sd_confidence_interval(double s, double dof, double confidence) {
+  if (!(dof >= 1.0)) throw Error("a standard deviation's interval needs dof >= 1");
+  check::non_negative(s, "standard deviation");
+  if (!(confidence > 0.0 && confidence < 1.0))
+    throw Error("the confidence must lie in (0, 1), got " + format_number(confidence));
+  const boost::math::chi_squared_distribution<double> chi2(dof);
+  const double alpha = 1.0 - confidence;
+  const double hi_q = boost::math::quantile(chi2, 1.0 - alpha / 2.0);
+  const double lo_q = boost::math::quantile(chi2, alpha / 2.0);
+  return {s * std::sqrt(dof / hi_q), s * std::sqrt(dof / lo_q)};
 }
 
 }  // namespace accelcal::stats

@@ -87,6 +87,7 @@ struct ReportParts {
   Json budget = nullptr;       ///< budget_document, or null
   Json allan = nullptr;        ///< allan_json, or null
   Json temperature = nullptr;  ///< temperature_section, or null
+  Json turn_on = nullptr;      ///< turn_on_section, or null
 };
 
 /// The report's document (docs/json.md, "report"): its parts with a title and a date. The HTML

@@ -50,6 +50,7 @@ struct Customer {
 struct Plan {
   std::string file;
   std::string title;
+  bool turn_on = false;  ///< the plan has [turn_on]: each run after a power cycle of the unit
   model::Mounting mounting = model::Mounting::output_axis_along_head;
   double coverage_probability = 0.95;
   std::optional<double> coverage_factor;

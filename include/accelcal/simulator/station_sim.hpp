@@ -28,6 +28,10 @@ struct UnitSim {
   double k1_tc_ppm_per_C = 0.0;  ///< scale-factor change per degree
   double reference_C = 23.0;
   double supply_current_A = 0.025;  ///< drawn from its power supply while on (output current apart)
+  /// At each turn-on the bias and the scale factor take new values about their own, normal with
+  /// these standard deviations (turn-on to turn-on repeatability).
+  double turn_on_k0_sigma_g = 0.0;
+  double turn_on_k1_sigma_ppm = 0.0;
 };
 
 /// How the unit changes between calibrations (issue 19): a steady drift of its scale factor and
@@ -135,6 +139,7 @@ class StationSim {
   std::chrono::steady_clock::time_point start_;
   mutable std::mutex mutex_;
   std::mt19937_64 rng_;
+  std::mt19937_64 turn_on_rng_;  ///< the turn-ons' departures (UnitSim::turn_on_*)
   // Head motion: from from_deg at move_start_s towards target_deg.
   double from_deg_ = 0.0, target_deg_ = 0.0, move_start_s_ = 0.0;
   // Chamber: first order from start_C at set_s towards setpoint.
@@ -143,6 +148,7 @@ class StationSim {
   std::vector<double> markov_state_, markov_tau_s_;
   double walk_g_ = 0.0, drift_t_s_ = 0.0;
   bool powered_ = true;
+  double turn_on_k0_g_ = 0.0, turn_on_k1_rel_ = 0.0;  ///< this turn-on's departures
 };
 
 }  // namespace accelcal::simulator

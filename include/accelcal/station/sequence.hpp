@@ -23,6 +23,12 @@ struct Sequence {
   int runs = 1;
   /// Chamber set points, degC, each soaked before its runs; empty: no chamber (the room's).
   std::vector<double> temperatures_C;
+  /// The plan's [turn_on]: each run after a power cycle of the unit (turn-on repeatability).
+  struct TurnOn {
+    double cool_down_s = 600.0;  ///< off before each turn-on (station clock)
+    double stabilise_s = 300.0;  ///< on before the run's first reading
+  };
+  std::optional<TurnOn> turn_on;
 };
 
 struct Step {

@@ -28,4 +28,14 @@ struct VarianceTest {
 VarianceTest chi_square_variance_test(double observed_s, std::size_t n, double predicted_sd,
                                       double alpha = 0.05);
 
+/// The two-sided confidence interval of a population standard deviation from an experimental
+/// one `s` with `dof` degrees of freedom (normal data): sqrt(dof s² / χ²) at the chi-square
+/// quantiles 1 − α/2 and α/2 ([NISTeHandbook] §7.2.3.1). Throws accelcal::Error for dof < 1,
+/// s < 0 or a confidence outside (0, 1).
+struct SdInterval {
+  double lower = 0.0;
+  double upper = 0.0;
+};
+SdInterval sd_confidence_interval(double s, double dof, double confidence = 0.95);
+
 }  // namespace accelcal::stats
