@@ -312,8 +312,12 @@ RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& d
     // The supply refused to power the unit: no step was taken.
     out.status = store::RunStatus::interrupted;
     out.reason = e.what();
-    db.add_event(run_id, "fault", e.what());
-    db.set_status(run_id, out.status, out.reason);
+    try {
+      db.add_event(run_id, "fault", e.what());
+      db.set_status(run_id, out.status, out.reason);
+    } catch (const Error&) {
+      // The database failed too: the run stays marked running, which a resume accepts.
+    }
   } catch (...) {
     RunOutcome failed;
     power_off(*env.supply, db, run_id, failed);
