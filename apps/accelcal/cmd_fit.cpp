@@ -9,6 +9,7 @@
 
 #include "accelcal/analysis/calibration.hpp"
 #include "accelcal/analysis/last_calibration.hpp"
+#include "accelcal/analysis/stored_report.hpp"
 #include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/analysis/tables.hpp"
 #include "accelcal/calibration/plan.hpp"
@@ -132,10 +133,7 @@ int run_fit(FitArgs a) {
   if (write_table_outputs(a.tables, {analysis::fit_table(report)})) return all_usable ? 0 : 1;
   if (a.json) {
     analysis::Json doc = analysis::fit_document(data, result);
-    if (a.partial) {
-      doc["preliminary"] = {{"run_status", std::string(store::to_string(stored->record.status))},
-                            {"left_out", left_out}};
-    }
+    if (a.partial) doc["preliminary"] = analysis::preliminary_json(stored->record, left_out);
     std::cout << std::setw(2) << doc << '\n';
     return all_usable ? 0 : 1;
   }

@@ -37,6 +37,10 @@ ReportParts stored_report_parts(const store::Store& db, long run_id,
   return parts;
 }
 
+Json preliminary_json(const store::RunRecord& record, const std::vector<std::string>& left_out) {
+  return {{"run_status", std::string(store::to_string(record.status))}, {"left_out", left_out}};
+}
+
 StoredFit stored_fit(const store::Store& db, long run_id, const calibration::Catalogue& catalogue,
                      bool partial) {
   StoredRun run = load_stored_run(db, run_id, catalogue);
@@ -53,10 +57,7 @@ StoredFit stored_fit(const store::Store& db, long run_id, const calibration::Cat
   const calibration::Plan* plan = run.plan ? &*run.plan : nullptr;
   const CalibrationAnalysis result = analyse_stored_run(db, run, plan, o, catalogue);
   out.document = fit_document(run.data, result);
-  if (partial) {
-    out.document["preliminary"] = {{"run_status", std::string(store::to_string(run.record.status))},
-                                   {"left_out", out.left_out}};
-  }
+  if (partial) out.document["preliminary"] = preliminary_json(run.record, out.left_out);
   out.usable = true;
   for (const auto& f : result.fit.fits) out.usable = out.usable && f.usable;
   return out;

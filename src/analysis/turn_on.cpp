@@ -5,23 +5,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "accelcal/stats/summary.hpp"
 #include "accelcal/stats/variance_test.hpp"
 
 namespace accelcal::analysis {
 
 namespace {
-
-double mean_of(const std::vector<double>& v) {
-  double m = 0.0;
-  for (double x : v) m += x / static_cast<double>(v.size());
-  return m;
-}
-
-double s_of(const std::vector<double>& v, double mean) {
-  double ss = 0.0;
-  for (double x : v) ss += (x - mean) * (x - mean);
-  return std::sqrt(ss / static_cast<double>(v.size() - 1));
-}
 
 // The standard deviation of one position's mean output from the readings' scatter, pooled over
 // every position of the runs ([ISO5725-2] §7.4.4: the repeatability variance pooled over cells),
@@ -50,8 +39,9 @@ TurnOnQuantity quantity(const std::string& key, std::vector<double> values, doub
   TurnOnQuantity q;
   q.key = key;
   q.values = std::move(values);
-  q.mean = mean_of(q.values);
-  q.s_between = s_of(q.values, q.mean);
+  const stats::Summary summary = stats::summarize(q.values);  // n >= 3 here: s is there
+  q.mean = summary.mean;
+  q.s_between = *summary.s;
   q.s_in_run = s_in_run;
   auto component = [&](double s) { return std::sqrt(std::max(0.0, s * s - s_in_run * s_in_run)); };
   q.sigma_turn_on = component(q.s_between);
@@ -93,7 +83,7 @@ TurnOnRepeatability turn_on_repeatability(const io::TumbleData& data, const FitR
   // A run's K1 = (I90 − I270) / 2g and K0 = (I0 + I180) / 2 K1 at θ0 = 0 (docs/conventions.md):
   // each a difference or sum of two position means, so √2 σ_I over 2g, or over 2 K1.
   const double sd_A = sd_V.value_or(0.0) / resistance_ohm;
-  const double k1_mean_A_per_g = mean_of(k1) * 1e-3;
+  const double k1_mean_A_per_g = stats::summarize(k1).mean * 1e-3;
   t.quantities.push_back(
       quantity("k0_ug", k0, std::sqrt(2.0) * sd_A / (2.0 * k1_mean_A_per_g) * 1e6));
   TurnOnQuantity q1 = quantity("k1_mA_per_g", k1, std::sqrt(2.0) * sd_A / (2.0 * gravity_g) * 1e3);

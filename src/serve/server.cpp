@@ -244,7 +244,7 @@ struct Server::Impl {
   // A run's results, made again only when its readings or status change.
   struct Cached {
     long readings = -1;
-    store::RunStatus status = store::RunStatus::running;
+    std::string status;
     Json results;
   };
   std::map<long, Cached> results;
@@ -269,11 +269,12 @@ struct Server::Impl {
     std::lock_guard<std::mutex> lock(db_mutex);
     std::optional<Json> state = live::run_state_json(db, id, catalogue);
     if (!state) return std::nullopt;
+    // Fitted again only when the readings or the status changed since the last request.
     const long readings = (*state)["readings"].get<long>();
-    const std::optional<store::RunRecord> record = db.run(id);
+    const std::string status = (*state)["status"].get<std::string>();
     Cached& c = results[id];
-    if (c.readings != readings || c.status != record->status) {
-      c = {readings, record->status, live::run_results_json(db, *record, catalogue)};
+    if (c.readings != readings || c.status != status) {
+      c = {readings, status, live::run_results_json(db, *db.run(id), catalogue)};
     }
     (*state)["results"] = c.results;
     return state;

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <thread>
 
 #include "accelcal/instruments/instrument_error.hpp"
@@ -118,6 +119,7 @@ void soak(instruments::Chamber& chamber, const StationFile& station, double set_
   const auto deadline = start + std::chrono::duration<double>(spec.soak_timeout_s / scale);
   auto within_since = Clock::time_point::max();
   double next_minute_s = 0.0;  // of the station's clock: a soak event at its start and each minute
+  std::optional<Clock::time_point> last_state;  // the chamber's state last stored
   while (!stopping(h)) {
     const double t = chamber.temperature_C();
     const auto now = Clock::now();
@@ -130,7 +132,12 @@ void soak(instruments::Chamber& chamber, const StationFile& station, double set_
         t - set_C,   std::min(held, spec.soak_s),
         spec.soak_s, std::chrono::duration<double>(now - start).count() * scale};
     const bool soaked = within && held >= spec.soak_s;
-    db.save_result(run_id, "chamber", chamber_state_json(progress, soaked));
+    // For a viewer in another process; a committed write costs a sync, so at most once a wall
+    // second (the chamber is polled every poll_interval_s), and always at the end of the soak.
+    if (soaked || !last_state || now - *last_state >= std::chrono::seconds(1)) {
+      db.save_result(run_id, "chamber", chamber_state_json(progress, soaked));
+      last_state = now;
+    }
     if (progress.elapsed_s >= next_minute_s) {
       db.add_event(run_id, "soak", soak_message(progress, spec.soak_tolerance_C));
       next_minute_s += 60.0;

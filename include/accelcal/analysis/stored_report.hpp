@@ -46,6 +46,10 @@ struct StoredFit {
   std::vector<std::string> left_out;  ///< tumbles not fitted, with partial
   bool usable = false;                ///< every fitted tumble usable
 };
+/// What a fit document carries under "preliminary" for a run's complete tumbles: the run's
+/// status and the tumbles left out.
+Json preliminary_json(const store::RunRecord& record, const std::vector<std::string>& left_out);
+
 /// Under the run's stored plan and the fit's default settings. Throws accelcal::Error as
 /// load_stored_run and analyse_stored_run do, and (partial) when no tumble is complete.
 StoredFit stored_fit(const store::Store& db, long run_id, const calibration::Catalogue& catalogue,
