@@ -148,6 +148,8 @@ TEST(SimSupply, SetSwitchedAndMeasured) {
   const double output_A = std::abs(station.true_output_V(0.0, 23.0)) / o.resistance_ohm;
   instruments::SupplyReading r = supply.measure();
   EXPECT_DOUBLE_EQ(r.voltage_V, 15.0);
+  // The reply has 7 significant digits (+2.500000E-02); the head's true angle differs from 0 deg
+  // by its settling, which moves the output current by far less than 1e-6 A.
   EXPECT_NEAR(r.current_A, 0.025 + output_A, 1e-6);
   supply.output(false);
   EXPECT_FALSE(supply.output_on());

@@ -35,6 +35,16 @@ io::TumbleRun tumble(long run, double k0_g, double k1) {
   return r;
 }
 
+// Runs of unit 001 whose bias is -250 ug moved by dk0_ug at each turn-on (K1 steady).
+io::TumbleData turn_ons(const std::vector<double>& dk0_ug) {
+  io::TumbleData data;
+  data.output_unit = "V";
+  for (std::size_t i = 0; i < dk0_ug.size(); ++i) {
+    data.runs.push_back(tumble(static_cast<long>(i) + 1, (-250 + dk0_ug[i]) * 1e-6, kK1));
+  }
+  return data;
+}
+
 FitReport fitted(const io::TumbleData& data) {
   FitSettings s;
   s.resistance_ohm = kR;
@@ -60,7 +70,7 @@ TEST(TurnOn, SpreadAcrossTurnOnsLessTheInRunPart) {
   const TurnOnQuantity& k1 = t.quantities[1];
   EXPECT_EQ(k0.key, "k0_ug");
   // The four-point closed form gives each K0 exactly (to rounding): their s is the moves' s.
-  EXPECT_NEAR(k0.s_between, std::sqrt(2000.0 / 3.0), 1e-6);
+  EXPECT_NEAR(k0.s_between, std::sqrt(2000.0 / 3.0), 1e-6);  // 1e-6 ug: the fit's rounding
   // In-run: a position mean scatters 2 uV / sqrt(10) = 0.632 uV, i.e. 1.265e-9 A; K0 is a sum of
   // two such means over 2 K1: sqrt(2) 1.265e-9 / (2 x 2e-4 A/g) = 4.47 ug (K1 within 40 ppm of
   // 2e-4, which moves this by less than 1e-4 of it).
@@ -70,6 +80,8 @@ TEST(TurnOn, SpreadAcrossTurnOnsLessTheInRunPart) {
               1e-9);
   // 95 % chi-square interval of s with 3 dof: s sqrt(3 / 9.348) to s sqrt(3 / 0.2158)
   // (chi-square quantiles 0.975 and 0.025 of 3 dof, NIST/SEMATECH e-Handbook table 1.3.6.7.4).
+  // The table's four digits carry 5e-5 relative of the quantile: 0.01 ug and 0.05 ug cover
+  // what that moves the two ends (about 15 ug and 96 ug here).
   const double lo = k0.s_between * std::sqrt(3.0 / 9.348),
                hi = k0.s_between * std::sqrt(3.0 / 0.2158);
   EXPECT_NEAR(k0.sigma_lower, std::sqrt(lo * lo - s_in_run_ug * s_in_run_ug), 0.01);
@@ -81,23 +93,23 @@ TEST(TurnOn, SpreadAcrossTurnOnsLessTheInRunPart) {
   EXPECT_NEAR(k1.s_in_run, std::sqrt(2.0) * kSample / std::sqrt(10.0) / kR / 2 * 1e3, 1e-12);
 }
 
-TEST(TurnOn, AsSteadyAsTheReadingsIsNoTurnOnSpread) {
-  // The same unit at every turn-on: whatever spread there is, the readings explain it all.
-  io::TumbleData data;
-  data.output_unit = "V";
-  for (int i = 0; i < 5; ++i) data.runs.push_back(tumble(i + 1, -250e-6, kK1));
+TEST(TurnOn, ASpreadTheReadingsExplainIsNoTurnOnSpread) {
+  // Moves of -1, 0, +1, 0, 0 ug (s = 0.71 ug) beside an in-run part of 4.47 ug: the turn-on sigma
+  // is 0, not the square root of a negative number; the interval's upper end, s sqrt(4 / 0.4844)
+  // = 2.03 ug (chi-square quantile 0.025 of 4 dof), is below the in-run part as well.
+  const io::TumbleData data = turn_ons({-1, 0, 1, 0, 0});
   const TurnOnRepeatability t = turn_on_repeatability(data, fitted(data), kR, 1.0);
   ASSERT_TRUE(t.usable);
-  for (const auto& q : t.quantities) {
-    EXPECT_EQ(q.sigma_turn_on, 0.0) << q.key;  // never an imaginary or negative sigma
-    EXPECT_GE(q.sigma_upper, 0.0) << q.key;
-  }
+  const TurnOnQuantity& k0 = t.quantities[0];
+  EXPECT_NEAR(k0.s_between, std::sqrt(0.5), 1e-6);
+  EXPECT_GT(k0.s_in_run, k0.s_between);
+  EXPECT_EQ(k0.sigma_turn_on, 0.0);
+  EXPECT_EQ(k0.sigma_lower, 0.0);
+  EXPECT_EQ(k0.sigma_upper, 0.0);
 }
 
 TEST(TurnOn, TooFewTurnOnsSaySo) {
-  io::TumbleData data;
-  data.output_unit = "V";
-  for (int i = 0; i < 2; ++i) data.runs.push_back(tumble(i + 1, -250e-6, kK1));
+  const io::TumbleData data = turn_ons({0, 10});
   const TurnOnRepeatability t = turn_on_repeatability(data, fitted(data), kR, 1.0);
   EXPECT_FALSE(t.usable);
   EXPECT_NE(t.reason.find("at least 3"), std::string::npos) << t.reason;
