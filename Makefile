@@ -52,7 +52,7 @@ test-sanitizers: deps
 # serve's connection pool beside a running campaign. A report fails the test (exit code 66).
 TSAN_DIR ?= build-tsan
 TSAN_FLAGS = -fsanitize=thread -fno-omit-frame-pointer
-TSAN_TESTS = StoreTest|StoreLocation|SimServer|SimStation|StationFaults|StationLeases|FaultCampaign|CliStation|CliDb|ServeInChromium|ServeOptions|LiveRunView
+TSAN_TESTS = StoreTest|StoreLocation|SimServer|SimStation|StationFaults|StationLeases|FaultCampaign|CliStation|CliDb|ServeInChromium|CliServe|ServeOptions|LiveRunView
 test-tsan: deps
 	@cmake -S . -B $(TSAN_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACCELCAL_BUILD_BENCH=OFF \
 	  -DACCELCAL_WERROR=OFF \

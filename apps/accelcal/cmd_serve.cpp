@@ -21,11 +21,13 @@ int serve_command(ServeArgs a) {
   if (!a.token_file.empty()) a.options.token = serve::read_token_file(a.token_file);
   a.options.catalogue = catalogue_directory(a.options.catalogue);
   serve::Server server(a.options);
-  std::cout << fmt::format("accelcal serve: {} (database {}, read-only{}); SIGTERM or Ctrl-C stops",
-                           server.url(), a.options.database,
-                           a.options.token.empty() ? "" : "; every request needs the access token")
-            << std::endl;
-  const int signal = serve::run_until_signalled(server);
+  const int signal = serve::run_until_signalled(server, [&] {
+    std::cout << fmt::format(
+                     "accelcal serve: {} (database {}, read-only{}); SIGTERM or Ctrl-C stops",
+                     server.url(), a.options.database,
+                     a.options.token.empty() ? "" : "; every request needs the access token")
+              << std::endl;
+  });
   std::cout << "accelcal serve: stopped" << (signal > 0 ? fmt::format(" (signal {})", signal) : "")
             << std::endl;
   return 0;

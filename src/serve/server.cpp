@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <condition_variable>
 #include <cstring>
 #include <deque>
@@ -490,7 +491,7 @@ void Server::stop() {
   impl_->http.stop();
 }
 
-int run_until_signalled(Server& server) {
+int run_until_signalled(Server& server, const std::function<void()>& ready) {
   sigset_t signals;
   sigemptyset(&signals);
   sigaddset(&signals, SIGINT);
@@ -501,12 +502,20 @@ int run_until_signalled(Server& server) {
     server.run();
     ended = true;
   });
+  // Only now, with the signals taken by this thread, is the server announced: a signal sent on
+  // seeing the announcement can no longer end the process uncleanly.
+  if (ready) ready();
   int signal = 0;
   while (!ended && signal <= 0) {
     const timespec wait{0, 200'000'000};
     signal = sigtimedwait(&signals, nullptr, &wait);
   }
-  server.stop();
+  // A stop before the serving thread has begun to listen is lost (the library stops a server
+  // that runs): asked again until it has ended.
+  while (!ended) {
+    server.stop();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   serving.join();
   return std::max(signal, 0);
 }

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -58,9 +59,11 @@ class Server {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Serves until SIGTERM or SIGINT (blocked in the calling thread and the server's, taken by a
-/// thread of its own), then stops cleanly: connections in hand are answered, none is cut off
-/// mid-response. Call before starting any other thread. Returns the signal.
-int run_until_signalled(Server& server);
+/// Serves until SIGTERM or SIGINT (blocked in the calling thread and the server's, and taken by
+/// the calling thread), then stops cleanly: connections in hand are answered, none is cut off
+/// mid-response. `ready` (e.g. printing the address) is called once the signals are blocked and
+/// the server is starting, so that a signal sent on its word stops the server cleanly. Call
+/// before starting any other thread. Returns the signal.
+int run_until_signalled(Server& server, const std::function<void()>& ready = {});
 
 }  // namespace accelcal::serve
