@@ -7,7 +7,8 @@
 #   uncertainty -> core (stats and units inside)
 #   calibration -> uncertainty, fit, model (units inside)
 #   simulator -> model;  station -> instruments, simulator, store (units inside)
-#   seed -> calibration, io;  analysis -> calibration, fit, io, stats, uncertainty, store, seed
+#   seed -> calibration, io;  analysis -> calibration, fit, io, stats, uncertainty, store, station,
+#   seed
 #   live -> store, station, calibration (analysis and report inside);  serve -> nothing public
 #   (live, analysis, history, report and cpp-httplib inside)
 # fit and uncertainty are siblings: neither uses the other.
@@ -27,8 +28,9 @@ accelcal_module(model
 
 accelcal_module(fit
   SOURCES fit/four_point.cpp fit/n_position.cpp fit/polynomial.cpp fit/temperature.cpp
+          fit/exponential.cpp
   PUBLIC_DEPS accelcal::model Eigen3::Eigen
-  PRIVATE_DEPS fmt::fmt)
+  PRIVATE_DEPS Boost::boost fmt::fmt)
 
 accelcal_module(uncertainty
   SOURCES
@@ -98,7 +100,7 @@ accelcal_module(store
 
 accelcal_module(report
   SOURCES report/svg_chart.cpp report/certificate.cpp report/certificate_parts.cpp
-          report/certificate_charts.cpp report/pdf.cpp
+          report/certificate_charts.cpp report/static_test_charts.cpp report/pdf.cpp
   PUBLIC_DEPS accelcal::core nlohmann_json::nlohmann_json
   PRIVATE_DEPS accelcal::model fmt::fmt)
 
@@ -131,9 +133,10 @@ accelcal_module(analysis
   SOURCES analysis/tumble_fit.cpp analysis/budget.cpp analysis/calibration.cpp
           analysis/stored_run.cpp analysis/allan.cpp analysis/json.cpp analysis/tempco.cpp
           analysis/curvefit.cpp analysis/tables.cpp analysis/last_calibration.cpp
-          analysis/stored_report.cpp analysis/turn_on.cpp
+          analysis/stored_report.cpp analysis/turn_on.cpp analysis/record_tests.cpp
+          analysis/threshold.cpp analysis/static_tests.cpp
   PUBLIC_DEPS accelcal::calibration accelcal::fit accelcal::io accelcal::stats accelcal::uncertainty
-              accelcal::store accelcal::seed nlohmann_json::nlohmann_json
+              accelcal::store accelcal::station accelcal::seed nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt)
 
 # history: a unit's calibrations across years, their drift and its recalibration interval.

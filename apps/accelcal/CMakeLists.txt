@@ -1,6 +1,7 @@
 add_library(accelcal_cli STATIC
   text_table.cpp
   fit_output.cpp
+  static_test_output.cpp
   cmd_fit.cpp
   cmd_demo.cpp
   cmd_uncertainty.cpp

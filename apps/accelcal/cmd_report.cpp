@@ -85,7 +85,11 @@ int run_report(const ReportArgs& a) {
     parts.allan["record_unit"] = a.allan_unit;
   }
   bool usable = true;
-  for (const auto& f : parts.fit["fits"]) usable = usable && f.value("usable", false);
+  if (!parts.static_key.empty()) {
+    usable = parts.static_test.value("usable", false);
+  } else {
+    for (const auto& f : parts.fit["fits"]) usable = usable && f.value("usable", false);
+  }
   const analysis::Json doc = analysis::report_document(std::move(parts), ACCELCAL_VERSION);
   if (!a.html.empty()) file::write_output(a.html, report::certificate_html(doc), output_options(a));
   if (a.json) {

@@ -12,6 +12,7 @@
 
 #include "accelcal/analysis/calibration.hpp"
 #include "accelcal/analysis/last_calibration.hpp"
+#include "accelcal/analysis/static_tests.hpp"
 #include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/analysis/turn_on.hpp"
 #include "accelcal/core/error.hpp"
@@ -20,6 +21,7 @@
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
 #include "fit_output.hpp"
+#include "static_test_output.hpp"
 
 namespace accelcal::cli {
 
@@ -48,32 +50,29 @@ std::string clock_text(double s) {
 
 using Json = analysis::Json;
 
-// The turn-on repeatability as a table: each coefficient's spread across turn-ons and its
-// turn-on part.
-void print_turn_on(std::ostream& out, const Json& t) {
-  out << "\nTurn-on to turn-on repeatability, unit " << t["unit"].get<std::string>() << " ("
-      << t["turn_ons"].get<int>() << " turn-ons):\n";
-  if (!t["usable"].get<bool>()) {
-    out << "  not evaluated: " << t["reason"].get<std::string>() << '\n';
-    return;
+// A warm-up, bias stability or threshold run's analysis, stored with the run.
+int analyse_static_test(store::Store& db, long run_id, const analysis::StaticTestSection& t,
+                        const std::string& unit, const RunArgs& a) {
+  db.save_result(run_id, t.key, t.document.dump());
+  if (a.json) {
+    std::cout << std::setw(2)
+              << Json{{"run_id", run_id}, {"status", "complete"}, {t.key, t.document}} << '\n';
+  } else {
+    std::cout << "\nResults of run " << run_id << " (unit " << unit << "):\n";
+    print_static_test(std::cout, t.key, t.document);
   }
-  for (const auto& q : t["quantities"]) {
-    const auto& ci = q["sigma_turn_on_interval_95"];
-    out << fmt::format(
-        "  {:<12} mean {:.8g}  s across turn-ons {:.3g}  in-run {:.3g}  turn-on "
-        "sigma {:.3g} (95 %: {:.2g} to {:.2g})\n",
-        q["quantity"].get<std::string>(), q["mean"].get<double>(), q["s_between"].get<double>(),
-        q["s_in_run"].get<double>(), q["sigma_turn_on"].get<double>(), ci[0].get<double>(),
-        ci[1].get<double>());
-  }
+  return t.document["usable"].get<bool>() ? 0 : 1;
 }
 
 // The analysis at the end of a complete run, under its stored plan: the fit with the
-// instruments' uncertainty and, for four-point runs, the budget, both stored with the run.
+// instruments' uncertainty and, for four-point runs, the budget, both stored with the run; or
+// the run's other static test.
 int analyse(store::Store& db, long run_id, const RunArgs& a) {
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
   const analysis::StoredRun run = analysis::load_stored_run(db, run_id, catalogue);
   const calibration::Plan& plan = analysis::plan_of(run, db.path());
+  if (const auto t = analysis::static_test_section(db, run.record, plan))
+    return analyse_static_test(db, run_id, *t, run.record.unit, a);
   const analysis::CalibrationAnalysis result =
       analysis::analyse_stored_run(db, run, &plan, {}, catalogue);
   const Json fit = analysis::fit_document(run.data, result);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <utility>
 
 #include "accelcal/core/check.hpp"
 #include "accelcal/core/error.hpp"
@@ -130,25 +131,35 @@ Json budget_document(const calibration::Plan& plan, const calibration::Catalogue
 
 Json report_document(ReportParts parts, const std::string& version) {
   std::vector<std::string> units;
-  for (const auto& f : parts.fit["fits"]) {
+  const Json fits = parts.fit.is_object() ? parts.fit.value("fits", Json::array()) : Json::array();
+  for (const auto& f : fits) {
     const auto u = f.value("unit", std::string());
     if (std::find(units.begin(), units.end(), u) == units.end()) units.push_back(u);
   }
   std::string list;
   for (const auto& u : units) list += (list.empty() ? "" : ", ") + u;
-  Json meta{{"title", "Calibration of accelerometer" + std::string(units.size() > 1 ? "s " : " ") +
-                          list + " in the Earth's gravity field"},
+  if (!parts.static_key.empty()) list = parts.static_test.value("unit", std::string());
+  const std::string title =
+      parts.static_key == "warm_up"          ? "Warm-up of accelerometer " + list
+      : parts.static_key == "bias_stability" ? "Short-term bias stability of accelerometer " + list
+      : parts.static_key == "threshold"
+          ? "Threshold and resolution of accelerometer " + list
+          : "Calibration of accelerometer" + std::string(units.size() > 1 ? "s " : " ") + list +
+                " in the Earth's gravity field";
+  Json meta{{"title", title},
             {"source", parts.source},
             {"generated_utc", store::utc_now()},
             {"accelcal_version", version}};
-  return Json{{"report", std::move(meta)},
-              {"identification",
-               parts.identification.is_null() ? Json::object() : std::move(parts.identification)},
-              {"fit", std::move(parts.fit)},
-              {"budget", std::move(parts.budget)},
-              {"allan", std::move(parts.allan)},
-              {"temperature", std::move(parts.temperature)},
-              {"turn_on_repeatability", std::move(parts.turn_on)}};
+  Json doc{{"report", std::move(meta)},
+           {"identification",
+            parts.identification.is_null() ? Json::object() : std::move(parts.identification)},
+           {"fit", std::move(parts.fit)},
+           {"budget", std::move(parts.budget)},
+           {"allan", std::move(parts.allan)},
+           {"temperature", std::move(parts.temperature)},
+           {"turn_on_repeatability", std::move(parts.turn_on)}};
+  if (!parts.static_key.empty()) doc[parts.static_key] = std::move(parts.static_test);
+  return doc;
 }
 
 }  // namespace accelcal::analysis

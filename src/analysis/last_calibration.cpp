@@ -118,10 +118,30 @@ void add_last_calibration_warnings(const std::vector<CalibrationComparison>& com
   }
 }
 
+namespace {
+
+// A warm-up, bias stability or threshold run has no tumble to fit: say what it is and where its
+// result is, rather than which angle its "tumble" lacks.
+void refuse_static_test(const StoredRun& run, const std::string& db_path) {
+  if (!run.plan) return;
+  const char* table = run.plan->test == calibration::StaticTest::warm_up          ? "warm_up"
+                      : run.plan->test == calibration::StaticTest::bias_stability ? "bias_stability"
+                      : run.plan->test == calibration::StaticTest::threshold      ? "threshold"
+                                                                                  : nullptr;
+  if (table == nullptr) return;
+  throw Error(fmt::format("run {} is a [{}] test, not tumbles to fit: its result is the run's "
+                          "\"{}\" (accelcal report --run {} --db {}, or db show {} --json)",
+                          run.record.id, table, table, run.record.id, db_path, run.record.id),
+              SourceLocation{db_path, 0, 0, "run " + std::to_string(run.record.id)});
+}
+
+}  // namespace
+
 CalibrationAnalysis analyse_stored_run(const store::Store& db, const StoredRun& run,
                                        const calibration::Plan* plan,
                                        const AnalysisOptions& options,
                                        const calibration::Catalogue& catalogue) {
+  refuse_static_test(run, db.path());
   CalibrationAnalysis a = analyse(run.data, plan, options);
   add_last_calibration_warnings(compare_with_last_calibration(db, run, a, catalogue), a.fit);
   return a;

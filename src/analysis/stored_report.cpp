@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "accelcal/analysis/last_calibration.hpp"
+#include "accelcal/analysis/static_tests.hpp"
 #include "accelcal/analysis/tempco.hpp"
 #include "accelcal/analysis/turn_on.hpp"
 
@@ -31,7 +32,14 @@ ReportParts stored_report_parts(const store::Store& db, long run_id,
                                 const ReportOptions& options, const std::string& override_plan) {
   const StoredRun run = load_stored_run(db, run_id, catalogue, override_plan);
   ReportParts parts;
-  evaluate_report(plan_of(run, db.path()), catalogue, run.data, options, parts, &db, &run);
+  const calibration::Plan& plan = plan_of(run, db.path());
+  if (auto t = static_test_section(db, run.record, plan)) {
+    parts.fit = nullptr;
+    parts.static_key = t->key;
+    parts.static_test = std::move(t->document);
+  } else {
+    evaluate_report(plan, catalogue, run.data, options, parts, &db, &run);
+  }
   parts.source = fmt::format("run {} in {}", run_id, db.path());
   parts.identification = stored_identification(db, run.record);
   return parts;

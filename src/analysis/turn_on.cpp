@@ -120,7 +120,7 @@ Json turn_on_json(const TurnOnRepeatability& t) {
 
 Json turn_on_section(const io::TumbleData& data, const CalibrationAnalysis& analysis,
                      const calibration::Plan& plan) {
-  if (!plan.turn_on) return nullptr;
+  if (plan.test != calibration::StaticTest::turn_on) return nullptr;
   const double r = analysis.settings.resistance_ohm.value_or(plan.resistor_ohm);
   return turn_on_json(
       turn_on_repeatability(data, analysis.fit, r, analysis.settings.options.gravity_g));

@@ -83,16 +83,22 @@ void read_limits(const TomlReader& rd, const toml::table& root, Plan& p) {
 
 Plan parse_plan_table(const TomlReader& rd, const toml::table& root, const Catalogue& catalogue) {
   const std::string& path = rd.file();
-  rd.allow_only(root, "the plan",
-                {"title", "mounting", "positions_deg", "coverage", "coverage_factor",
-                 "nominal_output_V", "gravity", "lab", "dmm", "resistor", "level", "encoder",
-                 "published", "sequence", "turn_on", "item", "customer", "limits"});
+  rd.allow_only(
+      root, "the plan",
+      {"title",     "mounting", "positions_deg", "coverage", "coverage_factor", "nominal_output_V",
+       "gravity",   "lab",      "dmm",           "resistor", "level",           "encoder",
+       "published", "sequence", "turn_on",       "warm_up",  "bias_stability",  "threshold",
+       "item",      "customer", "limits"});
   Plan p;
   read_item_and_customer(rd, root, p);
   read_limits(rd, root, p);
   p.file = path;
   p.title = rd.optional_string(root, "title", "");
-  p.turn_on = root.contains("turn_on");
+  // The tables themselves are the sequencer's to read (station::parse_sequence).
+  if (root.contains("turn_on")) p.test = StaticTest::turn_on;
+  if (root.contains("warm_up")) p.test = StaticTest::warm_up;
+  if (root.contains("bias_stability")) p.test = StaticTest::bias_stability;
+  if (root.contains("threshold")) p.test = StaticTest::threshold;
   if (root.contains("mounting")) {
     const auto m = model::parse_mounting(rd.string(root, "mounting", ""));
     if (!m) rd.fail(*root.get("mounting"), "mounting", "mounting must be \"oa\" or \"pa\"");

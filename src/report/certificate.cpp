@@ -450,6 +450,30 @@ std::string data_island(const nlohmann::ordered_json& doc) {
   return out;
 }
 
+// The report of a run that is one of the other static tests (no tumble to fit): what was
+// tested and on which station, and the test's results.
+std::string static_test_html(const Json& doc, const std::string& head) {
+  const Json& id = doc.contains("identification") ? doc["identification"] : Json::object();
+  std::string o = head;
+  o += "<section id=\"identification\">\n<h2>1. Identification</h2>\n<table class=\"kv\">\n";
+  o += row({"Station", esc(text(id, "station"))});
+  o += row({"Test plan", esc(text(id, "plan"))});
+  if (id.contains("run_id") && !id["run_id"].is_null())
+    o += row(
+        {"Run in the database", esc(text(id, "run_id") + ", started " + text(id, "started_utc") +
+                                    ", ended " + text(id, "ended_utc"))});
+  std::string instruments;
+  for (const auto& i : id.value("instruments", Json::array()))
+    instruments += "<li>" + esc(text(i, "role")) + ": " + esc(text(i, "identity")) + "</li>";
+  if (!instruments.empty()) o += row({"Instruments", "<ul>" + instruments + "</ul>"});
+  o += "</table>\n</section>\n";
+  o += "<section id=\"static-tests\">\n<h2>2. Results</h2>\n" + static_tests_parts(doc) +
+       "</section>\n";
+  o += "<p class=\"statement\">The results refer to the unit as tested, under the conditions "
+       "above. Every number here is in the JSON document embedded in this file.</p>\n";
+  return o;
+}
+
 std::string certificate_html(const Json& doc) {
   const Json& meta = doc.at("report");
   const Json* budget = section(doc, "budget");
@@ -461,6 +485,11 @@ std::string certificate_html(const Json& doc) {
   o += "<header>\n<h1>" + esc(text(meta, "title")) + "</h1>\n<p>Report of " +
        esc(text(meta, "source")) + " · generated " + esc(text(meta, "generated_utc")) +
        " by accelcal " + esc(text(meta, "accelcal_version")) + "</p>\n</header>\n";
+  if (section(doc, "fit") == nullptr) {
+    return static_test_html(doc, o) +
+           "<script type=\"application/json\" id=\"accelcal-report-data\">" + data_island(doc) +
+           "</script>\n</body>\n</html>\n";
+  }
   o += identification(doc, budget);
   o += conditions_and_method(doc, budget);
   o += results(doc, budget);
@@ -470,7 +499,7 @@ std::string certificate_html(const Json& doc) {
   o += monte_carlo_chart(budget);
   o += allan_chart(doc);
   o += temperature_chart_section(doc);
-  o += turn_on_section(doc);
+  o += static_tests_section(doc);
   o += verdicts(doc, budget);
   o += "<p class=\"statement\">The expanded uncertainty U is the combined standard uncertainty "
        "multiplied by the coverage factor k, for the stated coverage probability (JCGM "

@@ -395,17 +395,11 @@ std::string temperature_chart_section(const Json& doc) {
   return o + "</section>\n";
 }
 
-std::string turn_on_section(const Json& doc) {
-  std::string o = "<section id=\"static-tests\">\n<h2>11. Other static tests</h2>\n";
-  const Json* t = section(doc, "turn_on_repeatability");
-  if (t == nullptr) {
-    return o +
-           "<p>None in this run: turn-on repeatability is a plan of its own "
-           "(docs/test-programme.md).</p>\n</section>\n";
-  }
-  o += "<h3 id=\"turn-on\">Turn-on to turn-on repeatability</h3>\n";
+std::string turn_on_part(const Json& turn_on) {
+  const Json* t = &turn_on;
+  std::string o = "<h3 id=\"turn-on\">Turn-on to turn-on repeatability</h3>\n";
   if (!t->value("usable", false)) {
-    return o + "<p>Not evaluated: " + esc(text(*t, "reason")) + ".</p>\n</section>\n";
+    return o + "<p>Not evaluated: " + esc(text(*t, "reason")) + ".</p>\n";
   }
   std::string rows;
   for (const auto& q : (*t)["quantities"]) {
@@ -447,7 +441,7 @@ std::string turn_on_section(const Json& doc) {
        " turn-ons, each after a power cycle of the unit; the turn-on σ is the spread across "
        "turn-ons less the part the run's own readings explain (ISO 5725-2 §7.4), its interval "
        "from the chi-square distribution of the spread.</p>\n";
-  return o + "</section>\n";
+  return o;
 }
 
 }  // namespace accelcal::report::detail

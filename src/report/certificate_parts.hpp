@@ -38,7 +38,13 @@ std::string run_charts(const Json& doc, const Json* budget);
 std::string monte_carlo_chart(const Json* budget);
 std::string allan_chart(const Json& doc);
 std::string temperature_chart_section(const Json& doc);
-/// Section 11: the other static tests of the run (turn-on repeatability), or that there are none.
-std::string turn_on_section(const Json& doc);
+/// One static test's part of section 11 (static_test_charts.cpp has the others).
+std::string turn_on_part(const Json& turn_on);
+/// The static tests the document has (turn-on, warm-up, bias stability, threshold), each under
+/// an <h3>; empty when it has none.
+std::string static_tests_parts(const Json& doc);
+/// Section 11: the other static tests of the run, or that there are none, and where the
+/// linearity is.
+std::string static_tests_section(const Json& doc);
 
 }  // namespace accelcal::report::detail

@@ -156,13 +156,17 @@ std::optional<std::string> DmmEmulator::handle(const std::string& line) {
     return std::nullopt;
   }
   if (header == "READ?" || header == "MEAS:VOLT:DC?") {
-    // The readings take their integration time, on the station's clock.
+    // The readings take their integration time, on the station's clock, one after another:
+    // each sample is of the middle of its own integration.
     const int count = header == "READ?" ? samples_ : 1;
-    const double seconds = count * nplc_ / 50.0 / station_.options().time_scale;
-    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+    const double integration_s = nplc_ / 50.0;
+    const double start_s = station_.now_s();
+    std::this_thread::sleep_for(
+        std::chrono::duration<double>(count * integration_s / station_.options().time_scale));
     std::string reply;
     for (int i = 0; i < count; ++i) {
-      reply += (i ? "," : "") + fmt::format("{:+.8E}", station_.dmm_read_V(range_V_, nplc_));
+      const double at_s = start_s + (i + 0.5) * integration_s;
+      reply += (i ? "," : "") + fmt::format("{:+.8E}", station_.dmm_read_V(range_V_, nplc_, at_s));
     }
     return reply;
   }
@@ -293,7 +297,7 @@ std::optional<std::string> HeadEmulator::handle(const std::string& line) {
     }
     return "ERR bad angle '" + args + "'";
   }
-  if (header == "POS?") return fmt::format("POS {:.4f}", station_.head_position_deg());
+  if (header == "POS?") return fmt::format("POS {:.7f}", station_.head_position_deg());
   if (header == "STAT?") return station_.head_settled() ? "READY" : "BUSY";
   if (header == "*IDN?") return "ACCELCAL,SIMULATED-HEAD,0,1";
   // The level and the chamber share the head's controller on the simulated station.

@@ -26,6 +26,8 @@ void StationSimOptions::validate() const {
   check::non_negative(unit.white_noise_g, "white_noise");
   check::non_negative(unit.bias_instability_g, "bias_instability");
   check::non_negative(unit.random_walk_g_per_sqrt_s, "random_walk");
+  check::non_negative(unit.warm_up_time_constant_s, "warm_up_time_constant_s");
+  check::non_negative(unit.dead_band_g, "dead_band");
   check::positive(head.rate_deg_per_s, "head rate_deg_per_s");
   check::non_negative(head.settle_s, "head settle_s");
   check::non_negative(dmm.noise_V_at_1plc, "dmm noise");
@@ -94,11 +96,11 @@ double StationSim::head_true_angle_deg_locked(double t) {
     angle = from_deg_ + dir * h.rate_deg_per_s * (t - move_start_s_);
   } else {
     const double since = t - move_start_s_ - travel;
-    // A move overshoots and settles back; a head that has not moved does neither.
-    const bool moved = travel > 0.0;
+    // A move overshoots and settles back, by at most a tenth of a short move; a head that has
+    // not moved does neither.
+    const double overshoot = std::min(h.overshoot_deg, 0.1 * std::abs(target_deg_ - from_deg_));
     angle =
-        target_deg_ +
-        (moved && h.settle_s > 0.0 ? dir * h.overshoot_deg * std::exp(-since / h.settle_s) : 0.0);
+        target_deg_ + (h.settle_s > 0.0 ? dir * overshoot * std::exp(-since / h.settle_s) : 0.0);
   }
   double error_arcsec = 0.0;
   const double th = units::deg_to_rad(angle);
@@ -166,9 +168,31 @@ double StationSim::dmm_range_for(double range_V) const {
   return options_.dmm.ranges_V.back();
 }
 
+// The unit's output at rest in the dead band: it follows the true output only once that has
+// moved by dead_band_g from where the output was left.
+double StationSim::dead_band_output_V_locked(double v_true, double k1_A_per_g) {
+  const double band_V = options_.unit.dead_band_g * k1_A_per_g * options_.resistance_ohm;
+  if (!held_ || std::abs(v_true - held_V_) >= band_V) {
+    held_V_ = v_true;
+    held_ = true;
+  }
+  return held_V_;
+}
+
+// The warm-up transient's part of the bias now, g.
+double StationSim::warm_up_g_locked(double t) const {
+  const UnitSim& u = options_.unit;
+  if (u.warm_up_amplitude_g == 0.0 || !(u.warm_up_time_constant_s > 0.0)) return 0.0;
+  return u.warm_up_amplitude_g * std::exp(-(t - on_since_s_) / u.warm_up_time_constant_s);
+}
+
 double StationSim::dmm_read_V(double range_V, double nplc) {
+  return dmm_read_V(range_V, nplc, now_s());
+}
+
+double StationSim::dmm_read_V(double range_V, double nplc, double at_s) {
   std::lock_guard lock(mutex_);
-  const double t = now_s();
+  const double t = at_s;
   const double temperature = chamber_C_locked(t);
   const UnitSim& u = options_.unit;
   const double integration_s = nplc / kLineHz;
@@ -176,12 +200,13 @@ double StationSim::dmm_read_V(double range_V, double nplc) {
   const double k1 =
       u.coefficients.k1_A_per_g * (1.0 + u.k1_tc_ppm_per_C * 1e-6 * (temperature - u.reference_C));
   const double noise_g = u.white_noise_g / std::sqrt(integration_s) * n(rng_);
-  const double drift_g = drift_g_locked(t);
-  const double v_true = powered_
-                            ? (true_output_V(head_true_angle_deg_locked(t), temperature) +
-                               (noise_g + drift_g + turn_on_k0_g_) * k1 * options_.resistance_ohm) *
-                                  (1.0 + turn_on_k1_rel_)
-                            : 0.0;
+  const double drift_g = drift_g_locked(t) + warm_up_g_locked(t);
+  const double v_input =
+      dead_band_output_V_locked(true_output_V(head_true_angle_deg_locked(t), temperature), k1);
+  const double v_true =
+      powered_ ? (v_input + (noise_g + drift_g + turn_on_k0_g_) * k1 * options_.resistance_ohm) *
+                     (1.0 + turn_on_k1_rel_)
+               : 0.0;
   const DmmSim& d = options_.dmm;
   const double range = dmm_range_for(range_V);
   double gain = d.gain_error, offset = d.offset_V;
@@ -207,6 +232,7 @@ void StationSim::supply_output(bool on) {
     std::normal_distribution<double> n(0.0, 1.0);
     turn_on_k0_g_ = options_.unit.turn_on_k0_sigma_g * n(turn_on_rng_);
     turn_on_k1_rel_ = options_.unit.turn_on_k1_sigma_ppm * 1e-6 * n(turn_on_rng_);
+    on_since_s_ = now_s();
   }
   powered_ = on;
 }

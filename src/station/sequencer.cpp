@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <thread>
 
@@ -168,6 +169,7 @@ struct Measured {
   std::vector<double> values;
   double head_deg = 0.0;  ///< the head's reading after the samples were taken
   instruments::ActiveSettings dmm;
+  double late_s = 0.0;  ///< a record's reading: how long after its time it was taken (station s)
 };
 
 // One step's samples, taken with the head verified at the planned angle before and after them:
@@ -279,7 +281,7 @@ void power_off(instruments::PowerSupply& supply, store::Store& db, long run_id, 
   }
 }
 
-// One turn-on of a turn-on repeatability test: the unit off for the cool-down, on again at the
+// A turn-on of a turn-on repeatability test: the unit off for the cool-down, on again at the
 // supply's setting, and stabilised before the run's first reading.
 void power_cycle(instruments::PowerSupply& supply, const SupplySpec& spec,
                  const Sequence::TurnOn& turn_on, long run, store::Store& db, long run_id,
@@ -298,6 +300,104 @@ void power_cycle(instruments::PowerSupply& supply, const SupplySpec& spec,
   wait(turn_on.stabilise_s / station.clock_scale, h);
 }
 
+// A warm-up's turn-on: the unit off for the cool-down and on again, the record timed from the
+// moment it is switched on. Everything slow (the event, reading the supply back) is done
+// before that moment or after the record, so that the first reading is taken at the turn-on.
+std::optional<Clock::time_point> warm_up_turn_on(instruments::PowerSupply& supply,
+                                                 const SupplySpec& spec, double cool_down_s,
+                                                 long run, store::Store& db, long run_id,
+                                                 const StationFile& station,
+                                                 const SequencerHooks& h) {
+  supply.output(false);
+  wait(cool_down_s / station.clock_scale, h);
+  if (stopping(h)) return std::nullopt;
+  supply.configure(spec.settings);
+  db.add_event(run_id, "turn_on",
+               fmt::format("run {}: off for {:g} s; switched on now, the record timed from the "
+                           "turn-on",
+                           run, cool_down_s));
+  supply.output(true);
+  return Clock::now();
+}
+
+// A record's reading at its due time. The head is not moved between a record's readings (the
+// run's first step put it there), but its angle is verified after the samples as at any step;
+// how late it was taken is returned with it.
+std::optional<Measured> measure_when_due(instruments::Voltmeter& dmm, instruments::Positioner& head,
+                                         const StationFile& station, const Step& step,
+                                         Clock::time_point due, const SequencerHooks& h) {
+  const auto now = Clock::now();
+  if (now < due) wait(std::chrono::duration<double>(due - now).count(), h);
+  if (stopping(h)) return std::nullopt;
+  const double late_s =
+      std::chrono::duration<double>(Clock::now() - due).count() * station.clock_scale;
+  Measured m;
+  m.values = dmm.read();
+  m.dmm = dmm.active();
+  m.head_deg = head.position_deg();
+  const double off = angle_difference_deg(m.head_deg, step.angle_deg);
+  if (std::abs(off) > station.position_tolerance_deg) {
+    throw instruments::InstrumentError(
+        instruments::FaultKind::instrument, "positioner",
+        fmt::format("step {}: during the record the head reports {} deg for the planned {} deg; "
+                    "the samples are not kept",
+                    step.index + 1, m.head_deg, step.angle_deg));
+  }
+  m.late_s = late_s;
+  return m;
+}
+
+// A record's reading taken more than half an interval late is an event: its time is the
+// stamp's, not the one it was due at.
+void note_if_late(const Measured& m, const Step& step, double interval_s, store::Store& db,
+                  long run_id) {
+  if (!(m.late_s > interval_s / 2.0)) return;
+  db.add_event(run_id, "late",
+               fmt::format("step {}: read {:.3g} s after its time (interval {:g} s)",
+                           step.index + 1, m.late_s, interval_s));
+}
+
+// A threshold test's steps need a head that resolves them: its commanded angles and the
+// tolerance it is verified to within must be finer than the smallest step.
+void check_head_resolves(const Sequence& sequence, const StationFile& station) {
+  double smallest = 360.0;
+  for (const ThresholdPoint& p : threshold_points(*sequence.threshold)) {
+    if (!p.stepped) continue;
+    const double base = std::asin(sequence.threshold->inputs_g[p.input]) * 180.0 / std::numbers::pi;
+    smallest = std::min(smallest, std::abs(p.angle_deg - base));
+  }
+  const double resolution = std::pow(10.0, -station.head.angle_decimals);
+  if (10.0 * resolution > smallest || 2.0 * station.position_tolerance_deg > smallest) {
+    throw Error(
+        fmt::format("the threshold test's smallest step turns the head by {:.3g} deg, which the "
+                    "positioner does not resolve: it is commanded to {} decimals ({:g} deg) and "
+                    "verified within {:g} deg; give angle_decimals and position_tolerance_deg "
+                    "finer than a tenth and a half of the step",
+                    smallest, station.head.angle_decimals, resolution,
+                    station.position_tolerance_deg),
+        SourceLocation{station.file, 0, 0, "positioner.angle_decimals"});
+  }
+}
+
+// Refuses a plan the station cannot run: set points without a chamber, a test that switches
+// the unit without a supply, steps finer than the head.
+void check_station_runs(const Sequence& sequence, const StationFile& station,
+                        const Environment& env) {
+  if (!sequence.temperatures_C.empty() && (env.chamber == nullptr || !station.chamber)) {
+    throw Error(
+        "the plan's sequence has temperatures_C, but the station file has no [chamber] "
+        "to set them (docs/station-file.md)",
+        SourceLocation{station.file, 0, 0, "chamber"});
+  }
+  if (powers_per_run(sequence) && (env.supply == nullptr || !station.supply)) {
+    throw Error(fmt::format("the plan has [{}], but the station file has no [supply] to switch "
+                            "the unit (docs/station-file.md)",
+                            sequence.turn_on ? "turn_on" : "warm_up"),
+                SourceLocation{station.file, 0, 0, "supply"});
+  }
+  if (sequence.threshold) check_head_resolves(sequence, station);
+}
+
 RunOutcome run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
                      instruments::Positioner& head, const Sequence& sequence,
                      const StationFile& station, const SequencerHooks& hooks, Environment env);
@@ -313,7 +413,8 @@ RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& d
   RunOutcome out;
   try {
     // A turn-on test powers the unit at each run (run_steps); any other run once, here.
-    if (!sequence.turn_on) power_on(*env.supply, *station.supply, db, run_id, station, hooks);
+    if (!powers_per_run(sequence))
+      power_on(*env.supply, *station.supply, db, run_id, station, hooks);
     out = run_steps(db, run_id, dmm, head, sequence, station, hooks, env);
   } catch (const instruments::InstrumentError& e) {
     // The supply refused to power the unit: no step was taken.
@@ -336,22 +437,59 @@ RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& d
 
 namespace {
 
+Clock::duration wall(double station_s, const StationFile& station) {
+  return std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(station_s / station.clock_scale));
+}
+
+// A run resumed part way: its readings span two starts of the unit or of the record.
+void warn_resumed_mid_run(const Sequence& sequence, const Step& s, store::Store& db, long run_id) {
+  if (powers_per_run(sequence)) {
+    db.add_event(run_id, "warning",
+                 fmt::format("run {} resumes at step {} after a new turn-on: its readings span "
+                             "two turn-ons",
+                             s.repeat, s.index + 1));
+  } else if (is_record(sequence)) {
+    db.add_event(run_id, "warning",
+                 fmt::format("run {} resumes its record at step {}: the record has a gap there",
+                             s.repeat, s.index + 1));
+  }
+}
+
+// What a run does before its first reading: a turn-on test's power cycle; a record's move to
+// its position (a warm-up's before the turn-on, so that the record starts with it) and the time
+// its readings count from. False when a stop was asked meanwhile.
+bool begin_run(instruments::Positioner& head, const Environment& env, const StationFile& station,
+               const Sequence& sequence, const Step& s, store::Store& db, long run_id,
+               const SequencerHooks& hooks, Clock::time_point& record_start) {
+  if (sequence.turn_on) {
+    power_cycle(*env.supply, *station.supply, *sequence.turn_on, s.repeat, db, run_id, station,
+                hooks);
+  }
+  if (env.level != nullptr) {
+    db.add_event(
+        run_id, "level",
+        fmt::format("run {}: base tilt {:.3f} urad", s.repeat, env.level->tilt_rad() * 1e6));
+  }
+  if (!s.due_s) return !stopping(hooks);
+  if (!move_verified(head, station, s, sequence.settle_s, db, run_id, hooks)) return false;
+  // Resumed part way, the rest of the record keeps its spacing from here (a warm-up's from a
+  // new turn-on: the unit is off until it).
+  record_start = Clock::now() - wall(*s.due_s, station);
+  if (sequence.warm_up) {
+    const auto on = warm_up_turn_on(*env.supply, *station.supply, sequence.warm_up->cool_down_s,
+                                    s.repeat, db, run_id, station, hooks);
+    if (!on) return false;
+    record_start = *on - wall(*s.due_s, station);
+  }
+  return !stopping(hooks);
+}
+
 RunOutcome run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
                      instruments::Positioner& head, const Sequence& sequence,
                      const StationFile& station, const SequencerHooks& hooks, Environment env) {
   const std::vector<Step> steps = expand(sequence);
-  if (!sequence.temperatures_C.empty() && (env.chamber == nullptr || !station.chamber)) {
-    throw Error(
-        "the plan's sequence has temperatures_C, but the station file has no [chamber] "
-        "to set them (docs/station-file.md)",
-        SourceLocation{station.file, 0, 0, "chamber"});
-  }
-  if (sequence.turn_on && (env.supply == nullptr || !station.supply)) {
-    throw Error(
-        "the plan has [turn_on], but the station file has no [supply] to switch the unit "
-        "(docs/station-file.md)",
-        SourceLocation{station.file, 0, 0, "supply"});
-  }
+  check_station_runs(sequence, station, env);
   RunOutcome out;
   out.steps_total = static_cast<long>(steps.size());
   // Steps commit whole and in order: the next step is the one after the last stored.
@@ -382,12 +520,18 @@ RunOutcome run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
   };
 
   const auto start = Clock::now();
+  Clock::time_point record_start = start;  // a record's first reading is due then
   SoakTally soaks;
   if (station.chamber) soaks.planned_wall_s = station.chamber->soak_s / station.clock_scale;
   try {
     instruments::VoltmeterSettings settings = station.dmm;
     settings.samples = sequence.samples;
     dmm.configure(settings);
+    if (const double warm_s = warm_up_before_s(sequence); warm_s > 0.0 && done < out.steps_total) {
+      db.add_event(run_id, "warm_up",
+                   fmt::format("the unit on for {:g} s before the first reading", warm_s));
+      wait(warm_s / station.clock_scale, hooks);
+    }
     for (std::size_t k = static_cast<std::size_t>(done); k < steps.size(); ++k) {
       if (stopping(hooks)) return interrupted("interrupted", "stopped by the operator");
       const Step& s = steps[k];
@@ -401,26 +545,20 @@ RunOutcome run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
       }
       soaks.ahead = soaks_after(steps, k);
       const bool new_run = k == static_cast<std::size_t>(done) || steps[k - 1].repeat != s.repeat;
-      if (sequence.turn_on && new_run) {
-        if (k > 0 && steps[k - 1].repeat == s.repeat) {
-          db.add_event(run_id, "warning",
-                       fmt::format("run {} resumes at step {} after a new turn-on: its positions "
-                                   "span two turn-ons",
-                                   s.repeat, k + 1));
+      if (new_run) {
+        if (k > 0 && steps[k - 1].repeat == s.repeat) warn_resumed_mid_run(sequence, s, db, run_id);
+        if (!begin_run(head, env, station, sequence, s, db, run_id, hooks, record_start)) {
+          return interrupted("interrupted", "stopped by the operator");
         }
-        power_cycle(*env.supply, *station.supply, *sequence.turn_on, s.repeat, db, run_id, station,
-                    hooks);
       }
       if (stopping(hooks)) return interrupted("interrupted", "stopped by the operator");
-      if (env.level != nullptr && (k == 0 || steps[k - 1].repeat != s.repeat)) {
-        db.add_event(
-            run_id, "level",
-            fmt::format("run {}: base tilt {:.3f} urad", s.repeat, env.level->tilt_rad() * 1e6));
-      }
       const std::optional<Measured> m =
-          measure_step(dmm, head, station, s, sequence.settle_s, db, run_id, hooks);
+          s.due_s ? measure_when_due(dmm, head, station, s, record_start + wall(*s.due_s, station),
+                                     hooks)
+                  : measure_step(dmm, head, station, s, sequence.settle_s, db, run_id, hooks);
       if (!m) return interrupted("interrupted", "stopped by the operator");
       db.add_readings(run_id, readings_of(s, sequence, *m, temperature_now(env), hooks));
+      note_if_late(*m, s, record_interval_s(sequence), db, run_id);
       out.steps_done = s.index + 1;
       if (hooks.heartbeat) hooks.heartbeat();
       if (hooks.progress) hooks.progress(progress(out, s, done, start, soaks));

@@ -206,6 +206,9 @@ simulator::StationSimOptions read_simulator(const TomlReader& rd, const toml::ta
                  "supply_current_mA",
                  "turn_on_k0_sigma_ug",
                  "turn_on_k1_sigma_ppm",
+                 "warm_up_amplitude_ug",
+                 "warm_up_time_constant_s",
+                 "dead_band_ug",
                  "reference_date",
                  "k1_drift_ppm_per_year",
                  "k0_drift_ug_per_year",
@@ -234,6 +237,12 @@ simulator::StationSimOptions read_simulator(const TomlReader& rd, const toml::ta
   if (u.contains("turn_on_k1_sigma_ppm")) {
     o.unit.turn_on_k1_sigma_ppm = rd.non_negative(u, "turn_on_k1_sigma_ppm", up);
   }
+  micro("warm_up_amplitude_ug", o.unit.warm_up_amplitude_g);
+  if (u.contains("warm_up_time_constant_s")) {
+    o.unit.warm_up_time_constant_s = rd.positive(u, "warm_up_time_constant_s", up);
+  }
+  if (u.contains("dead_band_ug"))
+    o.unit.dead_band_g = rd.non_negative(u, "dead_band_ug", up) * 1e-6;
   if (auto v = rd.optional_number(u, "k1_tc_ppm_per_C", up)) o.unit.k1_tc_ppm_per_C = *v;
   if (auto v = rd.optional_number(u, "reference_C", up)) o.unit.reference_C = *v;
   if (u.contains("supply_current_mA")) {

@@ -87,7 +87,20 @@ def check(path, expect_charts):
 
     # Shown numbers against the document: each value span is its JSON number rounded.
     checked = 0
-    summaries = island["fit"]["summaries"]
+    for span in root.iter(XHTML + "span"):
+        path = span.get("data-path")
+        if path is None:
+            continue
+        # A static test's number: its place in the document, e.g. warm_up.runs.0.time_constant_s.
+        value = island
+        for part in path.split("."):
+            value = value[int(part)] if isinstance(value, list) else value.get(part)
+        shown = span.text.strip()
+        decimals = len(shown.split(".")[1]) if "." in shown else 0
+        if value is None or abs(float(shown) - value) > 0.5 * 10.0 ** (-decimals) * (1 + 1e-9):
+            problems.append(f"shown {path} = {shown} is not the document's {value}")
+        checked += 1
+    summaries = island["fit"]["summaries"] if island.get("fit") else []
     for span in root.iter(XHTML + "span"):
         key = span.get("data-key")
         if key is None:

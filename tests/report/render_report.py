@@ -79,6 +79,8 @@ def main():
     p.add_argument("--out", required=True)
     p.add_argument("--expect-charts", default="")
     p.add_argument("--expect-text", action="append", default=[])
+    p.add_argument("--height", type=int, default=7200,
+                   help="of the screenshot, px: a short report (one static test) needs less")
     a = p.parse_args()
     os.makedirs(a.out, exist_ok=True)
     problems = []
@@ -120,7 +122,7 @@ def main():
     for f in (png, pdf, blank_png):
         if os.path.exists(f):
             os.remove(f)
-    shot = ["--window-size=900,7200", "--hide-scrollbars"]
+    shot = [f"--window-size=900,{a.height}", "--hide-scrollbars"]
     chromium(a.chromium, [f"--screenshot={png}", *shot], url)
     chromium(a.chromium, [f"--screenshot={blank_png}", *shot], "file://" + os.path.abspath(blank_html))
     chromium(a.chromium, [f"--print-to-pdf={pdf}", "--no-pdf-header-footer"], url)

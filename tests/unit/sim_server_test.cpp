@@ -346,7 +346,7 @@ TEST(SimServer, LinesAnglesAndErrorQueueAreBounded) {
   instruments::ScpiClient head(*head_link, "head");
   EXPECT_EQ(head.query("MOVE nan"), "ERR bad angle 'nan'");
   EXPECT_EQ(head.query("MOVE inf"), "ERR bad angle 'inf'");
-  EXPECT_EQ(head.query("POS?"), "POS 0.0000");
+  EXPECT_EQ(head.query("POS?"), "POS 0.0000000");
 
   auto link = link_to(server.dmm_port());
   instruments::ScpiClient dmm(*link, "DMM");

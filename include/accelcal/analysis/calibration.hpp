@@ -88,6 +88,10 @@ struct ReportParts {
   Json allan = nullptr;        ///< allan_json, or null
   Json temperature = nullptr;  ///< temperature_section, or null
   Json turn_on = nullptr;      ///< turn_on_section, or null
+  /// A run of another static test instead of tumbles (fit null): its key (warm_up,
+  /// bias_stability, threshold) and document (static_test_section).
+  std::string static_key;
+  Json static_test = nullptr;
 };
 
 /// The report's document (docs/json.md, "report"): its parts with a title and a date. The HTML

@@ -47,10 +47,14 @@ struct Customer {
   std::string address;
 };
 
+/// What a plan's runs measure: tumbles (with a chamber's set points, the temperature
+/// coefficients), or one of the other static tests its table names (docs/test-programme.md).
+enum class StaticTest { tumble, turn_on, warm_up, bias_stability, threshold };
+
 struct Plan {
   std::string file;
   std::string title;
-  bool turn_on = false;  ///< the plan has [turn_on]: each run after a power cycle of the unit
+  StaticTest test = StaticTest::tumble;
   model::Mounting mounting = model::Mounting::output_axis_along_head;
   double coverage_probability = 0.95;
   std::optional<double> coverage_factor;

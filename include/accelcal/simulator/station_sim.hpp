@@ -32,6 +32,13 @@ struct UnitSim {
   /// these standard deviations (turn-on to turn-on repeatability).
   double turn_on_k0_sigma_g = 0.0;
   double turn_on_k1_sigma_ppm = 0.0;
+  /// After each turn-on the bias settles exponentially: warm_up_amplitude_g above its final
+  /// value at the turn-on, decaying with warm_up_time_constant_s. The unit is warm at the start.
+  double warm_up_amplitude_g = 0.0;
+  double warm_up_time_constant_s = 0.0;
+  /// The input is seen only in changes of at least this much: the indicated acceleration
+  /// stays where it was until its input has moved by dead_band_g (threshold, resolution).
+  double dead_band_g = 0.0;
 };
 
 /// How the unit changes between calibrations (issue 19): a steady drift of its scale factor and
@@ -111,6 +118,9 @@ class StationSim {
   // DMM: one reading on a range at an integration time; throws nothing: an input beyond the
   // range reads as the SCPI overload value 9.9E37.
   double dmm_read_V(double range_V, double nplc);
+  /// The same at simulated time `at_s` (not before the last reading's): a sample of a READ?
+  /// integrating after others.
+  double dmm_read_V(double range_V, double nplc, double at_s);
   double dmm_range_for(double range_V) const;  ///< the smallest range >= range_V
   const DmmSim& dmm() const { return options_.dmm; }
 
@@ -134,6 +144,8 @@ class StationSim {
   double head_true_angle_deg_locked(double t);
   double chamber_C_locked(double t);
   double drift_g_locked(double t);
+  double dead_band_output_V_locked(double v_true, double k1_A_per_g);
+  double warm_up_g_locked(double t) const;
 
   StationSimOptions options_;
   std::chrono::steady_clock::time_point start_;
@@ -149,6 +161,9 @@ class StationSim {
   double walk_g_ = 0.0, drift_t_s_ = 0.0;
   bool powered_ = true;
   double turn_on_k0_g_ = 0.0, turn_on_k1_rel_ = 0.0;  ///< this turn-on's departures
+  double on_since_s_ = -1e300;                        ///< the last turn-on (warm at the start)
+  double held_V_ = 0.0;                               ///< the dead band's output
+  bool held_ = false;
 };
 
 }  // namespace accelcal::simulator

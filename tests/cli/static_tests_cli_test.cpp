@@ -1,0 +1,167 @@
+// The other static tests of issue 21 end to end: each example plan run on the simulated station
+// (examples/station/simulated-001.toml, through sim-server and run) recovers what the simulated
+// unit was given, and its report section renders in Chromium.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "run_command.hpp"
+#include "sim_station.hpp"
+
+namespace accelcal::testing {
+namespace {
+
+// The example station's unit: K1 R per the plans' nominal output at +1 g (0.199835 mA/g × 500
+// ohm over 0.1 V): what a g of the unit reads as in the analyses.
+constexpr double kReadsAs = 0.199835e-3 * 500.0 / 0.1;
+
+// Renders the stored run's report in headless Chromium with its charts and a text.
+void expect_report(const std::string& db, const std::string& tag, const std::string& charts,
+                   const std::string& title) {
+  const std::string html = temp_path(tag + "-report.html");
+  const auto rep = run_accelcal({"report", "--run", "1", "--db", db, "--html", html});
+  ASSERT_EQ(rep.status, 0) << rep.err;
+  const auto checked = run_program(
+      "python3", {source_path("tests/report/check_report.py"), html, "--expect-charts", charts});
+  EXPECT_EQ(checked.status, 0) << checked.out << checked.err;
+  const auto rendered =
+      run_program("python3", {source_path("tests/report/render_report.py"), "--html", html, "--out",
+                              temp_path(tag + "-render"), "--expect-charts", charts,
+                              "--expect-text", title, "--height", "2400"});
+  EXPECT_EQ(rendered.status, 0) << rendered.out << rendered.err;
+}
+
+// Within `k` standard uncertainties: one simulated campaign per test, so k = 3 (a false alarm
+// once in 370 for a normal error) rather than the 95 % interval's 2.
+void expect_within(double value, double u, double truth, double k, const std::string& what) {
+  EXPECT_LE(std::abs(value - truth), k * u)
+      << what << " = " << value << " ± " << u << ", simulated " << truth;
+}
+
+// Runs examples/station/campaign-001-`tag`.toml on the simulated station into `db`; its
+// result under `key`, or null (with a failure) when the run did not give a usable one.
+nlohmann::json run_example(const std::string& tag, const std::string& key, const std::string& db) {
+  SimStation s("001", tag);
+  if (!s.server) {
+    ADD_FAILURE() << "no simulated station";
+    return nullptr;
+  }
+  const auto r = run_accelcal({"run", source_path("examples/station/campaign-001-" + tag + ".toml"),
+                               "--station", s.station_file, "--db", db, "--json"});
+  const auto j = r.status == 0 ? json_of(r) : nlohmann::json();
+  if (!j.contains(key) || !j[key]["usable"].get<bool>()) {
+    ADD_FAILURE() << "exit " << r.status << ": " << r.out << r.err;
+    return nullptr;
+  }
+  return j[key];
+}
+
+TEST(CliStation, WarmUpRecoversTheSimulatedTransient) {
+  const std::string db = temp_path("warm-up.db");
+  const auto w = run_example("warm-up", "warm_up", db);
+  ASSERT_FALSE(w.is_null());
+  EXPECT_EQ(w["late_readings"], 0);
+  const auto& run = w["runs"][0];
+  EXPECT_EQ(run["t_s"].size(), 181u);  // 900 s every 5 s, from the turn-on
+  // simulated-001.toml: 200 ug above the final bias at the turn-on, time constant 60 s; the
+  // band 10 ug, reached after 60 ln(200 / 10) s.
+  const double amplitude = 200.0 * kReadsAs;
+  expect_within(run["time_constant_s"], run["u_time_constant_s"], 60.0, 3.0, "time constant");
+  expect_within(run["amplitude_ug"], run["u_amplitude_ug"], amplitude, 3.0, "amplitude");
+  expect_within(run["time_to_band_s"], run["u_time_to_band_s"], 60.0 * std::log(amplitude / 10.0),
+                3.0, "time to band");
+  // The readings reach the band about when the fit says (their own noise, 2 ug, moves it).
+  EXPECT_NEAR(run["observed_time_to_band_s"].get<double>(), run["time_to_band_s"].get<double>(),
+              60.0);
+  expect_report(db, "warm-up", "chart-warm-up-1", "Warm-up");
+}
+
+// The expected sample variance of consecutive averages of m readings (one every dt_s) of the
+// simulator's flicker: its bank of first-order Markov processes, three per decade of time
+// constant from 1 s to 10^6 s, each of variance B² ln(10) / (3 π) (station_sim.cpp), over a
+// record of n averages: E[s²] = n / (n − 1) (R(0) − var(mean)).
+double flicker_variance_of_averages(double b, double dt_s, int m, int n) {
+  double total = 0.0;
+  for (int i = 0; i < 18; ++i) {
+    const double tau = std::pow(10.0, i / 3.0);
+    const double v = b * b * std::log(10.0) / 3.0 / M_PI;
+    const double rho = std::exp(-dt_s / tau);
+    std::vector<double> r(static_cast<std::size_t>(n));  // covariance of averages d apart
+    for (int d = 0; d < n; ++d) {
+      double sum = 0.0;
+      for (int a = 0; a < m; ++a)
+        for (int c = 0; c < m; ++c) sum += std::pow(rho, std::abs(d * m + c - a));
+      r[static_cast<std::size_t>(d)] = v * sum / (m * m);
+    }
+    double var_mean = n * r[0];
+    for (int d = 1; d < n; ++d) var_mean += 2.0 * (n - d) * r[static_cast<std::size_t>(d)];
+    var_mean /= static_cast<double>(n) * n;
+    total += n / (n - 1.0) * (r[0] - var_mean);
+  }
+  return total;
+}
+
+TEST(CliStation, BiasStabilityRecoversTheSimulatedNoise) {
+  const std::string db = temp_path("bias-stability.db");
+  const auto b = run_example("bias-stability", "bias_stability", db);
+  ASSERT_FALSE(b.is_null());
+  const auto& run = b["runs"][0];
+  EXPECT_EQ(run["readings"], 1800);
+  EXPECT_EQ(run["averages"], 360);
+  // One reading's noise in V (simulated-001.toml): the unit's 3 ug over a 1 s average, read at
+  // 10 NPLC (0.2 s); the DMM's 1.5 uV at 1 NPLC, over sqrt(10); its 1 uV digit (6 digits of the
+  // 1 V range), uniform. Then as g at 0.1 V/g.
+  const double unit_V = 3e-6 * 0.199835e-3 * 500.0 / std::sqrt(0.2);
+  const double dmm_V = 1.5e-6 / std::sqrt(10.0);
+  const double digit_V = 1e-6 / std::sqrt(12.0);
+  const double reading_g = std::sqrt(unit_V * unit_V + dmm_V * dmm_V + digit_V * digit_V) / 0.1;
+  // Averages of 5 readings 2 s apart, with the unit's bias instability of 0.3 ug beside.
+  const double truth_ug =
+      1e6 * std::sqrt(reading_g * reading_g / 5.0 +
+                      flicker_variance_of_averages(0.3e-6, 2.0, 5, 360) * kReadsAs * kReadsAs);
+  const auto& ci = run["stability_interval_95_ug"];
+  EXPECT_LE(ci[0].get<double>(), truth_ug) << run["stability_ug"];
+  EXPECT_GE(ci[1].get<double>(), truth_ug) << run["stability_ug"];
+  // The Allan deviation at one interval is a reading's own noise (white: 1800 terms, about 2 %).
+  EXPECT_NEAR(run["allan"][0]["tau_s"].get<double>(), 2.0, 1e-12);
+  EXPECT_NEAR(run["allan"][0]["adev_ug"].get<double>(), reading_g * 1e6, 0.08 * reading_g * 1e6);
+  expect_report(db, "bias-stability", "chart-bias-stability-1,chart-bias-averages-1",
+                "Short-term bias stability");
+}
+
+TEST(CliStation, ThresholdFindsTheSimulatedDeadBand) {
+  const std::string db = temp_path("threshold.db");
+  const auto t = run_example("threshold", "threshold", db);
+  ASSERT_FALSE(t.is_null());
+  const auto& inputs = t["runs"][0]["inputs"];
+  ASSERT_EQ(inputs.size(), 2u);
+  EXPECT_EQ(inputs[0]["kind"], "threshold");
+  EXPECT_EQ(inputs[1]["kind"], "resolution");
+  for (const auto& in : inputs) {
+    // simulated-001.toml: a dead band of 6 ug; the plan's steps 2, 4, 8, 16, 32 ug. The
+    // threshold lies between the largest step that fails and the smallest that passes.
+    ASSERT_FALSE(in["result_ug"].is_null()) << in.dump();
+    ASSERT_FALSE(in["below_ug"].is_null()) << in.dump();
+    EXPECT_LT(in["below_ug"].get<double>(), 6.0) << in.dump();
+    EXPECT_GE(in["result_ug"].get<double>(), 6.0) << in.dump();
+    EXPECT_NEAR(in["result_ug"].get<double>(), 8.0, 0.05) << in.dump();
+  }
+  expect_report(db, "threshold", "chart-threshold-1,chart-resolution-1",
+                "Threshold and resolution");
+}
+
+TEST(CliStation, ThresholdRefusedOnAHeadThatCannotResolveItsSteps) {
+  const std::string db = temp_path("threshold-coarse.db");
+  SimStation s("001", "threshold-coarse", {}, {{"angle_decimals = 6", "angle_decimals = 4"}});
+  ASSERT_TRUE(s.server);
+  const auto r = run_accelcal({"run", source_path("examples/station/campaign-001-threshold.toml"),
+                               "--station", s.station_file, "--db", db});
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("angle_decimals"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("does not resolve"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace accelcal::testing
