@@ -12,3 +12,11 @@ accelcal_warnings(bench_monte_carlo)
 add_executable(bench_analysis analysis_bench.cpp)
 target_link_libraries(bench_analysis PRIVATE accelcal::fit accelcal::stats benchmark::benchmark)
 accelcal_warnings(bench_analysis)
+
+# One quick run of each benchmark in the test suite, so that a benchmark that no longer builds or
+# runs is noticed; their figures are never asserted (speed is measured here, not tested).
+if(ACCELCAL_BUILD_TESTS)
+  foreach(b bench_fit bench_monte_carlo bench_analysis)
+    add_test(NAME BenchSmoke.${b} COMMAND ${b} --benchmark_min_time=0.001)
+  endforeach()
+endif()

@@ -1,0 +1,111 @@
+#!/usr/bin/python3
+"""Every row of the speed table of docs/performance.md in one sitting: accelcal against its NumPy
+twin, whole processes, the median wall time of REPEAT alternating pairs and the peak resident
+memory of each, the ratio beside the goal.
+
+Usage: bench/side_by_side.py [--build build] [--repeat 5] [--rows mc-heavy,mc-light,adev-1e7,adev-1e8]
+Needs Debian's python3-numpy (scripts/install-deps --bench) and a Release build.
+"""
+import argparse
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+
+
+def run(cmd):
+    """Wall time (s) and peak resident memory (MB) of one whole process."""
+    start = time.perf_counter()
+    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    _, status, usage = os.wait4(p.pid, 0)
+    wall = time.perf_counter() - start
+    p.returncode = os.waitstatus_to_exitcode(status)
+    if p.returncode != 0:
+        sys.exit(f"side_by_side: {' '.join(cmd)} failed (exit {p.returncode}): "
+                 f"{p.stderr.read().decode(errors='replace')}")
+    return wall, usage.ru_maxrss / 1024.0
+
+
+def record(path, n):
+    """n standard normal float64 samples (seed 1), written once per sitting."""
+    import numpy as np
+    rng = np.random.default_rng(1)
+    with open(path, "wb") as f:
+        left = n
+        while left:
+            k = min(left, 10_000_000)
+            rng.standard_normal(k).tofile(f)
+            left -= k
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--build", default=os.path.join(ROOT, "build"))
+    p.add_argument("--repeat", type=int, default=5)
+    p.add_argument("--rows", default="mc-heavy,mc-light,adev-1e7,adev-1e8")
+    a = p.parse_args()
+    accelcal = os.path.join(a.build, "apps", "accelcal", "accelcal")
+    py = "/usr/bin/python3"  # Debian's, with python3-numpy (scripts/install-deps --bench)
+    tmp = tempfile.mkdtemp(prefix="accelcal-bench-")
+    rows = {
+        "mc-heavy": ("JCGM 101 MC, k1-proper.toml (ten inputs), 1e7 trials",
+                     [accelcal, "uncertainty", os.path.join(ROOT, "examples/yu-xiong-2018/k1-proper.toml"),
+                      "--mc", "10000000", "--json"],
+                     [py, os.path.join(HERE, "numpy_k1_mc.py"), "1e7"], 20.0),
+        "mc-light": ("JCGM 101 MC, k1-light.toml (six inputs, no encoder angles), 1e7 trials",
+                     [accelcal, "uncertainty", os.path.join(HERE, "k1-light.toml"), "--mc",
+                      "10000000", "--json"],
+                     [py, os.path.join(HERE, "numpy_k1_mc.py"), "1e7", "1", "--light"], 15.0),
+        "adev-1e7": ("overlapping ADEV, octave tau, 1e7 float64 samples",
+                     [accelcal, "allan", os.path.join(tmp, "rec7.f64"), "--rate-hz", "100"],
+                     [py, os.path.join(HERE, "numpy_oadev.py"), os.path.join(tmp, "rec7.f64"), "100"],
+                     20.0),
+        "adev-1e8": ("overlapping ADEV, octave tau, 1e8 float64 samples",
+                     [accelcal, "allan", os.path.join(tmp, "rec8.f64"), "--rate-hz", "100"],
+                     None, None),
+    }
+    wanted = [r for r in a.rows.split(",") if r]
+    if "adev-1e7" in wanted:
+        record(os.path.join(tmp, "rec7.f64"), 10_000_000)
+    if "adev-1e8" in wanted:
+        record(os.path.join(tmp, "rec8.f64"), 100_000_000)
+    import numpy
+    print(f"machine: {os.cpu_count()} cores; numpy {numpy.__version__}; "
+          f"median of {a.repeat} alternating pairs, whole processes")
+    print("| work | accelcal (s) | peak MB | NumPy (s) | peak MB | ratio | goal |")
+    print("|---|---|---|---|---|---|---|")
+    for key in wanted:
+        title, ours, theirs, goal = rows[key]
+        run(ours)  # the files into the page cache, the program into memory
+        if theirs:
+            run(theirs)
+        times, mem, t_np, m_np = [], 0.0, [], 0.0
+        for _ in range(a.repeat):
+            t, m = run(ours)
+            times.append(t)
+            mem = max(mem, m)
+            if theirs:
+                t, m = run(theirs)
+                t_np.append(t)
+                m_np = max(m_np, m)
+        ours_s = statistics.median(times)
+        if theirs:
+            np_s = statistics.median(t_np)
+            print(f"| {title} | {ours_s:.3f} | {mem:.0f} | {np_s:.3f} | {m_np:.0f} | "
+                  f"{np_s / ours_s:.1f}× | ≥ {goal:g}× |")
+        else:
+            print(f"| {title} | {ours_s:.3f} (range {min(times):.3f}–{max(times):.3f}) | {mem:.0f} "
+                  f"| — | — | — | ≤ 1.0 s |")
+    for f in ("rec7.f64", "rec8.f64"):
+        if os.path.exists(os.path.join(tmp, f)):
+            os.remove(os.path.join(tmp, f))
+    os.rmdir(tmp)
+
+
+if __name__ == "__main__":
+    main()
