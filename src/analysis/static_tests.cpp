@@ -35,6 +35,17 @@ std::pair<bool, std::string> overall(const std::vector<R>& runs) {
   return {true, ""};
 }
 
+// How the run's reading times are read: from its station file, as the run stored it. A
+// simulated station's readings are stamped by the host's clock unless its [simulator] date
+// starts a station's clock for them. An imported run has no station file: its stamps are the
+// file's times, at 50 Hz mains unless known.
+RecordClock record_clock(const store::RunRecord& run) {
+  if (run.station_text.empty()) return {};
+  const station::StationFile station = station::parse_station_file(
+      run.station_text, "the station file of run " + std::to_string(run.id));
+  return {station.dmm.line_hz, station.clock_start_utc.empty() ? station.clock_scale : 1.0};
+}
+
 long late_events(const store::Store& db, long run_id) {
   long n = 0;
   for (const store::Event& e : db.events(run_id)) n += e.kind == "late";
@@ -178,12 +189,7 @@ std::optional<StaticTestSection> static_test_section(const store::Store& db,
   const station::Sequence sequence = station::parse_sequence(run.plan_text, run.plan_file);
   const std::vector<store::Reading> readings = db.readings(run.id);
   const double volts_per_g = plan.nominal_output_V;
-  const station::StationFile station = station::parse_station_file(
-      run.station_text, "the station file of run " + std::to_string(run.id));
-  // A simulated station's readings are stamped by the host's clock unless its [simulator] date
-  // starts a station's clock for them.
-  const RecordClock clock{station.dmm.line_hz,
-                          station.clock_start_utc.empty() ? station.clock_scale : 1.0};
+  const RecordClock clock = record_clock(run);
   if (sequence.warm_up) {
     std::vector<WarmUpResult> runs;
     for (const RecordSeries& s : record_series(readings, sequence, volts_per_g, clock))

@@ -89,9 +89,14 @@ ThresholdResult threshold(const std::vector<store::Reading>& readings, long run,
     ++p.n;
   }
   const std::vector<station::ThresholdPoint> points = station::threshold_points(spec);
-  if (by_step.size() != points.size()) {
-    r.reason =
-        fmt::format("run {} has {} of the plan's {} positions", run, by_step.size(), points.size());
+  // The run's positions are its steps first .. first + n - 1, in the plan's order (an imported
+  // run numbered otherwise is not one the plan describes).
+  const bool as_planned =
+      by_step.size() == points.size() &&
+      (by_step.empty() || by_step.rbegin()->first == first + static_cast<long>(points.size()) - 1);
+  if (!as_planned) {
+    r.reason = fmt::format("run {} has {} of the plan's {} positions, or not in its order", run,
+                           by_step.size(), points.size());
     return r;
   }
   // groups[(input, step)] = (base positions, stepped positions)

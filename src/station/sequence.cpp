@@ -161,6 +161,32 @@ void read_test_tables(const detail::TomlReader& rd, const toml::table& root, Seq
   }
 }
 
+// The steps a run of the plan takes, counted without expanding them.
+double steps_per_run(const Sequence& s) {
+  if (is_record(s)) {
+    const double duration = s.warm_up ? s.warm_up->duration_s : s.bias_stability->duration_s;
+    return std::floor(duration / record_interval_s(s) + 1e-9) + 1.0;
+  }
+  if (s.threshold) {
+    return static_cast<double>(s.threshold->inputs_g.size() * s.threshold->steps_g.size()) *
+           (2.0 * s.threshold->cycles + 1.0);
+  }
+  return static_cast<double>(s.positions_deg.size()) * (s.order == Order::both ? 2.0 : 1.0);
+}
+
+// A plan of more steps than a station takes in years is a mistake in it, and would not fit in
+// memory: refused at its runs.
+void check_size(const detail::TomlReader& rd, const toml::table& t, const Sequence& s) {
+  constexpr double kMaxSteps = 1e7;
+  const double steps = steps_per_run(s) * s.runs *
+                       static_cast<double>(std::max<std::size_t>(1, s.temperatures_C.size()));
+  if (steps > kMaxSteps) {
+    rd.fail(*t.get("runs"), "sequence.runs",
+            fmt::format("the plan has {:.0f} steps ({:.0f} a run): at most {:.0f}", steps,
+                        steps_per_run(s), kMaxSteps));
+  }
+}
+
 }  // namespace
 
 Sequence parse_sequence(const std::string& plan_text, const std::string& file) {
@@ -245,6 +271,7 @@ Sequence parse_sequence(const std::string& plan_text, const std::string& file) {
     }
   }
   read_test_tables(rd, root, s);
+  check_size(rd, t, s);
   return s;
 }
 

@@ -161,6 +161,21 @@ TEST(Threshold, SmallestPassingStepAboveTheDeadBand) {
               std::cos(M_PI / 6.0), 1e-4);
 }
 
+TEST(Threshold, PositionsNotAsPlannedAreNotUsable) {
+  // A run whose steps are not the plan's (one renumbered, as an imported file might): said so,
+  // not a crash.
+  station::Sequence::Threshold spec;
+  spec.inputs_g = {0.0};
+  spec.steps_g = {1e-6, 10e-6};
+  auto readings = threshold_readings(spec, 5e-6, 0.1);
+  for (auto& r : readings) {
+    if (r.step == 3) r.step = 40;
+  }
+  const analysis::ThresholdResult r = analysis::threshold(readings, 1, spec, 0.1, 1.0, 1e-7);
+  EXPECT_FALSE(r.usable);
+  EXPECT_NE(r.reason.find("not in its order"), std::string::npos) << r.reason;
+}
+
 TEST(Threshold, AllStepsWithinTheDeadBandIsNotUsable) {
   station::Sequence::Threshold spec;
   spec.inputs_g = {0.0};
@@ -216,6 +231,11 @@ band = "10 ug"
               "positions_deg = [0]\n[turn_on]\n[warm_up]\nduration_s = "
               "100\ninterval_s = 5\nband = \"10 ug\"\n",
           "a plan is one test");
+  // A million readings a run, 100 000 runs: refused at its line, not expanded.
+  refused(
+      "[sequence]\nunit = \"001\"\nsamples = 1\nruns = 100000\npositions_deg = [0]\n"
+      "[bias_stability]\nduration_s = 1000000\ninterval_s = 1\naverage_s = 10\n",
+      "at most 10000000");
 }
 
 // A unit of K1 0.2 mA/g (0.1 V/g across 500 ohm) without noise, read by a DMM without noise
