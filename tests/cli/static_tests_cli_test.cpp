@@ -62,15 +62,17 @@ TEST(CliStation, WarmUpRecoversTheSimulatedTransient) {
   const std::string db = temp_path("warm-up.db");
   const auto w = run_example("warm-up", "warm_up", db);
   ASSERT_FALSE(w.is_null());
-  // A loaded machine (a sanitizer build) takes some readings late (events "late"): each then
-  // sits at the time it was taken, so the record still spans the 900 s it was due to.
   const auto& run = w["runs"][0];
+  // A loaded machine (a sanitizer build) takes some readings late (events "late"), by seconds of
+  // the station's clock: each then sits at the time it was taken (its stamp), in order.
   ASSERT_EQ(run["t_s"].size(), 181u);  // 900 s every 5 s, from the turn-on
   for (std::size_t i = 1; i < run["t_s"].size(); ++i)
-    EXPECT_GT(run["t_s"][i].get<double>(), run["t_s"][i - 1].get<double>()) << i;
-  // The first at the middle of its READ? (20 samples at 10 NPLC: 4 s), the last 900 s later.
-  EXPECT_NEAR(run["t_s"][0].get<double>(), 2.0, 0.5);
-  EXPECT_NEAR(run["t_s"][180].get<double>() - run["t_s"][0].get<double>(), 900.0, 5.0);
+    EXPECT_GE(run["t_s"][i].get<double>(), run["t_s"][i - 1].get<double>()) << i;
+  // The first at the middle of its READ? (20 samples at 10 NPLC: 4 s); the last 900 s after it
+  // or more (no reading is taken early), less what the first was late by unflagged (at most half
+  // an interval).
+  EXPECT_NEAR(run["t_s"][0].get<double>(), 2.0, 1e-9);
+  EXPECT_GE(run["t_s"][180].get<double>() - run["t_s"][0].get<double>(), 900.0 - 2.5);
   // simulated-001.toml: 200 ug above the final bias at the turn-on, time constant 60 s; the
   // band 10 ug, reached after 60 ln(200 / 10) s.
   const double amplitude = 200.0 * kReadsAs;
