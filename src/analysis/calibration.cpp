@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <utility>
 
 #include "accelcal/core/check.hpp"
 #include "accelcal/core/error.hpp"

@@ -101,10 +101,11 @@ ExponentialFit fit_exponential(std::span<const double> t, std::span<const double
         std::exp(lo), std::exp(hi));
     return f;
   }
-  const auto [log_tau, rss] = boost::math::tools::brent_find_minima(
-      [&](double lt) { return solve_linear(t, y, std::exp(lt)).rss; },
-      lo + (hi - lo) * (best - 1) / kGrid, lo + (hi - lo) * (best + 1) / kGrid, 40);
-  (void)rss;
+  const double log_tau =
+      boost::math::tools::brent_find_minima(
+          [&](double lt) { return solve_linear(t, y, std::exp(lt)).rss; },
+          lo + (hi - lo) * (best - 1) / kGrid, lo + (hi - lo) * (best + 1) / kGrid, 40)
+          .first;
   const Linear l = solve_linear(t, y, std::exp(log_tau));
   // The amplitude at the record's first point until it is moved back to t = 0 below.
   f.final_value = l.final_value;

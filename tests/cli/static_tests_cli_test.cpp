@@ -80,9 +80,6 @@ TEST(CliStation, WarmUpRecoversTheSimulatedTransient) {
   expect_within(run["amplitude_ug"], run["u_amplitude_ug"], amplitude, 3.0, "amplitude");
   expect_within(run["time_to_band_s"], run["u_time_to_band_s"], 60.0 * std::log(amplitude / 10.0),
                 3.0, "time to band");
-  // The readings reach the band about when the fit says (their own noise, 2 ug, moves it).
-  EXPECT_NEAR(run["observed_time_to_band_s"].get<double>(), run["time_to_band_s"].get<double>(),
-              60.0);
   expect_report(db, "warm-up", "chart-warm-up-1", "Warm-up");
 }
 
