@@ -24,4 +24,10 @@ function(accelcal_module name)
                                                     EXPORT_NAME ${name})
   set_property(GLOBAL APPEND PROPERTY ACCELCAL_MODULES accelcal_${name})
   accelcal_warnings(accelcal_${name})
+  # No a * b + c fused into one rounding: the kernels built for several instruction sets
+  # (src/common/clones.hpp) must give the same numbers on every machine, and GCC 12 fuses by
+  # default in C++ even with -std=c++20 where FMA is available (the AVX-512 clone).
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(accelcal_${name} PRIVATE -ffp-contract=off)
+  endif()
 endfunction()

@@ -60,6 +60,7 @@ accelcal_module(stats
           stats/variance_test.cpp stats/comparison.cpp
   PUBLIC_DEPS accelcal::core
   PRIVATE_DEPS Boost::boost Eigen3::Eigen Threads::Threads)
+target_include_directories(accelcal_stats PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 
 accelcal_module(io
   SOURCES io/csv.cpp io/table.cpp io/tumble_data.cpp

@@ -6,9 +6,10 @@
 
 namespace accelcal::cli {
 
-/// Re-executes argv with the tunable set, unless GLIBC_TUNABLES is already set (the user's
-/// choice is kept) or ACCELCAL_MALLOC_HUGE_PAGES=0. Returns only if it does not re-execute or
-/// the exec fails, in which case the program simply runs on as it is.
-void use_huge_page_heap(char** argv);
+/// Re-executes argv with the tunable set when the command is one whose heap grows with its input
+/// (fit, curvefit, tempco, report, history, db), unless GLIBC_TUNABLES is already set (the
+/// user's choice is kept) or ACCELCAL_MALLOC_HUGE_PAGES=0. Returns only if it does not
+/// re-execute or the exec fails, in which case the program simply runs on as it is.
+void use_huge_page_heap(int argc, char** argv);
 
 }  // namespace accelcal::cli

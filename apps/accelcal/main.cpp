@@ -53,7 +53,7 @@ bool unknown_command(const CLI::App& app, int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  accelcal::cli::use_huge_page_heap(argv);
+  accelcal::cli::use_huge_page_heap(argc, argv);
   CLI::App app{
       "accelcal: calibration of precision accelerometers in the Earth's gravity field.\n"
       "Tumble-test fits of the static model, with repeatability and uncertainty."};

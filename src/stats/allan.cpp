@@ -10,6 +10,7 @@
 #include "accelcal/core/check.hpp"
 #include "accelcal/core/huge_array.hpp"
 #include "accelcal/stats/allan_edf.hpp"
+#include "clones.hpp"
 
 namespace accelcal::stats {
 
@@ -95,6 +96,29 @@ struct SecondDifferenceSeries {
   std::size_t terms;  ///< n_t
 };
 
+// The sum of (x[i + 2m] - 2 x[i + m] + x[i])^2 over i < n in 8 lanes of double, the lanes added
+// pairwise at the end: the same operations in the same order on every instruction set.
+ACCELCAL_CLONES
+double block_sum_of_squares(const double* x, std::size_t m, std::size_t n) {
+  const double* x1 = x + m;
+  const double* x2 = x + 2 * m;
+  double lane[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    for (std::size_t l = 0; l < 8; ++l) {
+      const double d = x2[i + l] - 2.0 * x1[i + l] + x[i + l];
+      lane[l] += d * d;
+    }
+  }
+  double tail = 0.0;
+  for (; i < n; ++i) {
+    const double d = x2[i] - 2.0 * x1[i] + x[i];
+    tail += d * d;
+  }
+  return ((lane[0] + lane[1]) + (lane[2] + lane[3])) + ((lane[4] + lane[5]) + (lane[6] + lane[7])) +
+         tail;
+}
+
 std::vector<long double> fused_second_difference_sums(std::span<const SecondDifferenceSeries> ts) {
   constexpr std::size_t kBlockTerms = 65536;
   std::size_t longest = 0;
@@ -108,24 +132,7 @@ std::vector<long double> fused_second_difference_sums(std::span<const SecondDiff
         const SecondDifferenceSeries& t = ts[k];
         if (start >= t.terms) continue;
         const std::size_t end = std::min(t.terms, start + kBlockTerms);
-        const double* x0 = t.base;
-        const double* x1 = t.base + t.m;
-        const double* x2 = t.base + 2 * t.m;
-        double lane[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-        std::size_t i = start;
-        for (; i + 8 <= end; i += 8) {
-          for (std::size_t l = 0; l < 8; ++l) {
-            const double d = x2[i + l] - 2.0 * x1[i + l] + x0[i + l];
-            lane[l] += d * d;
-          }
-        }
-        double tail = 0.0;
-        for (; i < end; ++i) {
-          const double d = x2[i] - 2.0 * x1[i] + x0[i];
-          tail += d * d;
-        }
-        acc[k] += ((lane[0] + lane[1]) + (lane[2] + lane[3])) +
-                  ((lane[4] + lane[5]) + (lane[6] + lane[7])) + tail;
+        acc[k] += block_sum_of_squares(t.base + start, t.m, end - start);
       }
     }
     return acc;

@@ -1,6 +1,7 @@
-// Function multiversioning for the Monte Carlo kernels: GCC compiles a function marked
-// ACCELCAL_CLONES for several instruction sets and picks one at load time. The clones run the
-// same operations in the same order (no contraction into FMA: ISO C++ mode), so results do not
+// Function multiversioning for the hot kernels (Monte Carlo, Allan sums): GCC compiles a function
+// marked ACCELCAL_CLONES for several instruction sets and picks one at load time. The clones run
+// the same operations in the same order (no contraction into FMA: -ffp-contract=off, set for every
+// module in cmake/AccelcalModule.cmake), so results do not
 // depend on the clone picked. Not under ThreadSanitizer: the clones' resolver runs while the
 // program is loaded, before the sanitizer's runtime is up, and its instrumented code crashes.
 #pragma once
