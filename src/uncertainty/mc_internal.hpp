@@ -36,8 +36,21 @@ void parallel_for(std::uint64_t n, unsigned threads, Task&& task) {
 
 using accelcal::HugeArray;
 
-/// [JCGM101] 7.7 intervals of y (all finite, between lo and hi) on `threads` threads.
+/// The fine histogram that finds the coverage intervals' tails: kFineBins equal bins from the
+/// smallest value lo to the largest, scale = kFineBins / (hi - lo). Made only for M of at least
+/// kMinFineValues (fewer values are sorted whole).
+inline constexpr std::size_t kFineBins = 65536;
+inline constexpr std::size_t kMinFineValues = 4 * kFineBins;
+inline std::size_t fine_bin(double v, double lo, double scale) {
+  const double b = (v - lo) * scale;  // >= 0: v >= lo
+  return b >= static_cast<double>(kFineBins - 1)
+             ? kFineBins - 1
+             : static_cast<std::size_t>(static_cast<std::int64_t>(b));
+}
+
+/// [JCGM101] 7.7 intervals of y (all finite, between lo and hi) on `threads` threads. `fine`,
+/// when not empty, is y's fine histogram already counted (kFineBins counts).
 CoverageIntervals intervals_of(std::span<const double> y, double p, double lo, double hi,
-                               unsigned threads);
+                               unsigned threads, std::span<const std::uint64_t> fine = {});
 
 }  // namespace accelcal::uncertainty::detail

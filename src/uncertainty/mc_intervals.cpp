@@ -12,13 +12,6 @@ namespace detail {
 
 namespace {
 
-constexpr std::size_t kFineBins = 65536;
-
-std::size_t fine_bin(double v, double lo, double scale) {
-  const double b = (v - lo) * scale;
-  return b >= static_cast<double>(kFineBins - 1) ? kFineBins - 1 : static_cast<std::size_t>(b);
-}
-
 // Order-preserving map of doubles (no NaN) to unsigned integers, and back.
 std::uint64_t key(double d) {
   const auto u = std::bit_cast<std::uint64_t>(d);
@@ -85,7 +78,7 @@ CoverageIntervals from_tails(const std::uint64_t* low, const std::uint64_t* high
 // take part: a fine histogram finds them, they are copied out as sort keys, and only they are
 // sorted.
 CoverageIntervals intervals_of(std::span<const double> y, double p, double lo, double hi,
-                               unsigned threads) {
+                               unsigned threads, std::span<const std::uint64_t> fine) {
   const std::size_t m = y.size();
   const auto q = static_cast<std::size_t>(std::floor(p * static_cast<double>(m) + 0.5));
   if (q >= m) {
@@ -103,18 +96,24 @@ CoverageIntervals intervals_of(std::span<const double> y, double p, double lo, d
   const std::uint64_t segments = (m + kBlock - 1) / kBlock;
   std::size_t below = 0, b_lo = 0, above = 0, b_hi = kFineBins - 1;
   const double scale = static_cast<double>(kFineBins) / (hi - lo);
-  if (m >= 4 * kFineBins) {
-    std::vector<std::vector<std::uint32_t>> hist(threads, std::vector<std::uint32_t>(kFineBins, 0));
-    parallel_for(segments, threads, [&](std::uint64_t s, unsigned id) {
-      const std::size_t a = s * kBlock;
-      const std::size_t b = std::min<std::size_t>(m, a + kBlock);
-      auto& h = hist[id];
-      for (std::size_t i = a; i < b; ++i) h[fine_bin(y[i], lo, scale)]++;
-    });
-    std::vector<std::uint64_t> counts(kFineBins, 0);
-    for (const auto& h : hist) {
-      for (std::size_t b = 0; b < kFineBins; ++b) counts[b] += h[b];
+  if (m >= kMinFineValues) {
+    std::vector<std::uint64_t> counted;
+    if (fine.empty()) {
+      std::vector<std::vector<std::uint32_t>> hist(threads,
+                                                   std::vector<std::uint32_t>(kFineBins, 0));
+      parallel_for(segments, threads, [&](std::uint64_t s, unsigned id) {
+        const std::size_t a = s * kBlock;
+        const std::size_t b = std::min<std::size_t>(m, a + kBlock);
+        auto& h = hist[id];
+        for (std::size_t i = a; i < b; ++i) h[fine_bin(y[i], lo, scale)]++;
+      });
+      counted.assign(kFineBins, 0);
+      for (const auto& h : hist) {
+        for (std::size_t b = 0; b < kFineBins; ++b) counted[b] += h[b];
+      }
+      fine = counted;
     }
+    const std::span<const std::uint64_t> counts = fine;
     for (; b_lo < kFineBins; ++b_lo) {
       below += counts[b_lo];
       if (below >= l) break;
@@ -140,17 +139,32 @@ CoverageIntervals intervals_of(std::span<const double> y, double p, double lo, d
   std::uint64_t* low_tmp = high + above;
   std::uint64_t* high_tmp = low_tmp + below;
   std::atomic<std::size_t> low_used{0}, high_used{0};
-  parallel_for(segments, threads, [&](std::uint64_t s, unsigned) {
+  // fine_bin(v) = min(floor(at), kFineBins - 1) for at = (v - lo) scale >= 0: at most b_lo when
+  // at < b_lo + 1 (any at for the last bin), at least b_hi when at >= b_hi.
+  const double low_edge = b_lo + 1 >= kFineBins ? HUGE_VAL : static_cast<double>(b_lo + 1);
+  const double high_edge = static_cast<double>(b_hi);
+  // Each thread's keys of one segment, written without a branch: every key is stored at the
+  // next free place, and the place taken only if the value belongs (the tails' members come in
+  // random order, and a branch on them would be mispredicted about once in ten).
+  std::vector<std::vector<std::uint64_t>> low_of(threads, std::vector<std::uint64_t>(kBlock)),
+      high_of(threads, std::vector<std::uint64_t>(kBlock));
+  parallel_for(segments, threads, [&](std::uint64_t s, unsigned id) {
     const std::size_t a = s * kBlock;
     const std::size_t b = std::min<std::size_t>(m, a + kBlock);
-    std::vector<std::uint64_t> low_local, high_local;
+    std::uint64_t* low_local = low_of[id].data();
+    std::uint64_t* high_local = high_of[id].data();
+    std::size_t n_low = 0, n_high = 0;
+    const double* v = y.data();
     for (std::size_t i = a; i < b; ++i) {
-      const std::size_t bin = fine_bin(y[i], lo, scale);
-      if (bin <= b_lo) low_local.push_back(key(y[i]));
-      if (bin >= b_hi) high_local.push_back(key(y[i]));
+      const double at = (v[i] - lo) * scale;
+      const std::uint64_t k = key(v[i]);
+      low_local[n_low] = k;
+      n_low += at < low_edge ? 1 : 0;
+      high_local[n_high] = k;
+      n_high += at >= high_edge ? 1 : 0;
     }
-    std::copy(low_local.begin(), low_local.end(), low + low_used.fetch_add(low_local.size()));
-    std::copy(high_local.begin(), high_local.end(), high + high_used.fetch_add(high_local.size()));
+    std::copy(low_local, low_local + n_low, low + low_used.fetch_add(n_low));
+    std::copy(high_local, high_local + n_high, high + high_used.fetch_add(n_high));
   });
   const std::uint64_t* sorted[2] = {nullptr, nullptr};
   parallel_for(2, threads, [&](std::uint64_t which, unsigned) {

@@ -80,6 +80,39 @@ void generate_block(const InputSampler& sampler, Worker& w, std::uint64_t seed,
   }
 }
 
+// The first pass over one segment of kBlock values: their sum, smallest, largest, and how many
+// are not finite. Made while a block is generated (its values still in cache) or by a pass.
+struct SegmentSums {
+  double sum = 0.0;
+  double lo = 0.0;
+  double hi = 0.0;
+  std::uint64_t non_finite = 0;
+};
+
+SegmentSums segment_sums(const double* y, std::size_t n) {
+  SegmentSums s{0.0, y[0], y[0], 0};
+  for (std::size_t i = 0; i < n; ++i) {
+    s.sum += y[i];
+    s.lo = std::min(s.lo, y[i]);
+    s.hi = std::max(s.hi, y[i]);
+    s.non_finite += std::isfinite(y[i]) ? 0 : 1;
+  }
+  return s;
+}
+
+std::uint64_t segments_of(std::size_t m) {
+  return (m + kBlock - 1) / kBlock;
+}
+
+std::vector<SegmentSums> segment_sums_of(std::span<const double> y, unsigned threads) {
+  std::vector<SegmentSums> out(segments_of(y.size()));
+  parallel_for(out.size(), threads, [&](std::uint64_t s, unsigned) {
+    const std::size_t a = s * kBlock;
+    out[s] = segment_sums(y.data() + a, std::min<std::size_t>(y.size(), a + kBlock) - a);
+  });
+  return out;
+}
+
 struct Moments {
   double mean = 0.0;
   double sd = 0.0;
@@ -88,80 +121,115 @@ struct Moments {
   std::uint64_t non_finite = 0;
 };
 
-// Mean and standard deviation by two passes over fixed segments, summed in segment order, so
-// the result does not depend on the number of threads.
-Moments moments(std::span<const double> y, unsigned threads) {
-  const std::uint64_t segments = (y.size() + kBlock - 1) / kBlock;
-  std::vector<double> sum(segments), sq(segments), lo(segments), hi(segments);
-  std::vector<std::uint64_t> bad(segments);
-  parallel_for(segments, threads, [&](std::uint64_t s, unsigned) {
-    const std::size_t a = s * kBlock;
-    const std::size_t b = std::min<std::size_t>(y.size(), a + kBlock);
-    double acc = 0.0, mn = y[a], mx = y[a];
-    std::uint64_t nb = 0;
-    for (std::size_t i = a; i < b; ++i) {
-      acc += y[i];
-      mn = std::min(mn, y[i]);
-      mx = std::max(mx, y[i]);
-      nb += std::isfinite(y[i]) ? 0 : 1;
-    }
-    sum[s] = acc;
-    lo[s] = mn;
-    hi[s] = mx;
-    bad[s] = nb;
-  });
-  Moments m;
-  for (std::uint64_t s = 0; s < segments; ++s) {
-    m.mean += sum[s];
-    m.non_finite += bad[s];
+// Everything one output's values give besides the intervals: the moments, the plot's histogram
+// and the fine histogram the intervals' tails are found with (when `histograms`).
+struct Summary {
+  Moments moments;
+  Histogram plot;
+  std::vector<std::uint64_t> fine;  ///< empty: too few values for it, or all values equal
+};
+
+// Mean and standard deviation from the segments' sums and one more pass over fixed segments for
+// the squared deviations and both histograms, summed in segment order, so that nothing depends
+// on the number of threads.
+Summary summarise(std::span<const double> y, std::span<const SegmentSums> seg, unsigned threads,
+                  bool histograms) {
+  Summary out;
+  Moments& m = out.moments;
+  for (const SegmentSums& s : seg) {
+    m.mean += s.sum;
+    m.non_finite += s.non_finite;
   }
-  if (m.non_finite > 0) return m;
+  if (m.non_finite > 0) return out;
   m.mean /= static_cast<double>(y.size());
-  parallel_for(segments, threads, [&](std::uint64_t s, unsigned) {
+  m.lo = seg[0].lo;
+  m.hi = seg[0].hi;
+  for (const SegmentSums& s : seg) {
+    m.lo = std::min(m.lo, s.lo);
+    m.hi = std::max(m.hi, s.hi);
+  }
+  const bool spread = m.hi > m.lo;
+  const bool fine = histograms && spread && y.size() >= detail::kMinFineValues;
+  const double plot_scale = spread ? static_cast<double>(kPlotBins) / (m.hi - m.lo) : 0.0;
+  const double fine_scale = spread ? static_cast<double>(detail::kFineBins) / (m.hi - m.lo) : 0.0;
+  std::vector<double> sq(seg.size());
+  std::vector<std::vector<std::uint64_t>> plot(histograms ? threads : 0,
+                                               std::vector<std::uint64_t>(kPlotBins, 0));
+  std::vector<std::vector<std::uint32_t>> fine_of(fine ? threads : 0,
+                                                  std::vector<std::uint32_t>(detail::kFineBins, 0));
+  parallel_for(seg.size(), threads, [&](std::uint64_t s, unsigned id) {
     const std::size_t a = s * kBlock;
     const std::size_t b = std::min<std::size_t>(y.size(), a + kBlock);
     double acc = 0.0;
     for (std::size_t i = a; i < b; ++i) acc += (y[i] - m.mean) * (y[i] - m.mean);
     sq[s] = acc;
-  });
-  double ss = 0.0;
-  m.lo = lo[0];
-  m.hi = hi[0];
-  for (std::uint64_t s = 0; s < segments; ++s) {
-    ss += sq[s];
-    m.lo = std::min(m.lo, lo[s]);
-    m.hi = std::max(m.hi, hi[s]);
-  }
-  // [JCGM101] eq. (13): u^2(y) = sum (y_r - y)^2 / (M - 1).
-  m.sd = y.size() > 1 ? std::sqrt(ss / static_cast<double>(y.size() - 1)) : 0.0;
-  return m;
-}
-
-// kPlotBins equal bins from the smallest to the largest value.
-Histogram plot_histogram(std::span<const double> y, double lo, double hi, unsigned threads) {
-  Histogram h;
-  h.low = lo;
-  h.high = hi;
-  h.counts.assign(kPlotBins, 0);
-  if (!(hi > lo)) {
-    h.counts[0] = y.size();
-    return h;
-  }
-  const double scale = static_cast<double>(kPlotBins) / (hi - lo);
-  const std::uint64_t segments = (y.size() + kBlock - 1) / kBlock;
-  std::vector<std::vector<std::uint64_t>> counts(threads, std::vector<std::uint64_t>(kPlotBins, 0));
-  parallel_for(segments, threads, [&](std::uint64_t s, unsigned id) {
-    const std::size_t a = s * kBlock;
-    const std::size_t b = std::min<std::size_t>(y.size(), a + kBlock);
-    for (std::size_t i = a; i < b; ++i) {
-      const double bin = (y[i] - lo) * scale;
-      counts[id][bin >= kPlotBins - 1 ? kPlotBins - 1 : static_cast<std::size_t>(bin)]++;
+    if (histograms && spread) {
+      std::uint64_t* counts = plot[id].data();
+      for (std::size_t i = a; i < b; ++i) {
+        const double bin = (y[i] - m.lo) * plot_scale;
+        counts[bin >= kPlotBins - 1 ? kPlotBins - 1 : static_cast<std::size_t>(bin)]++;
+      }
+    }
+    if (fine) {
+      std::uint32_t* counts = fine_of[id].data();
+      for (std::size_t i = a; i < b; ++i) counts[detail::fine_bin(y[i], m.lo, fine_scale)]++;
     }
   });
-  for (const auto& c : counts) {
-    for (std::size_t b = 0; b < kPlotBins; ++b) h.counts[b] += c[b];
+  double ss = 0.0;
+  for (double v : sq) ss += v;
+  // [JCGM101] eq. (13): u^2(y) = sum (y_r - y)^2 / (M - 1).
+  m.sd = y.size() > 1 ? std::sqrt(ss / static_cast<double>(y.size() - 1)) : 0.0;
+  if (histograms) {
+    // kPlotBins equal bins from the smallest to the largest value.
+    out.plot.low = m.lo;
+    out.plot.high = m.hi;
+    out.plot.counts.assign(kPlotBins, 0);
+    if (!spread) out.plot.counts[0] = y.size();
+    for (const auto& c : plot) {
+      for (std::size_t b = 0; b < kPlotBins && spread; ++b) out.plot.counts[b] += c[b];
+    }
   }
-  return h;
+  if (fine) {
+    out.fine.assign(detail::kFineBins, 0);
+    for (const auto& h : fine_of) {
+      for (std::size_t b = 0; b < detail::kFineBins; ++b) out.fine[b] += h[b];
+    }
+  }
+  return out;
+}
+
+Moments moments(std::span<const double> y, unsigned threads) {
+  return summarise(y, segment_sums_of(y, threads), threads, false).moments;
+}
+
+// Correlation coefficients of the outputs' values, the cross sums over fixed segments.
+Eigen::MatrixXd output_correlation(const std::vector<double*>& values, std::uint64_t m,
+                                   const std::vector<MonteCarloOutput>& outputs, unsigned threads) {
+  const auto n_out = static_cast<Eigen::Index>(values.size());
+  Eigen::MatrixXd r = Eigen::MatrixXd::Identity(n_out, n_out);
+  std::vector<double> part(segments_of(m));
+  for (Eigen::Index a = 0; a < n_out; ++a) {
+    for (Eigen::Index b = a + 1; b < n_out; ++b) {
+      const double* ya = values[static_cast<std::size_t>(a)];
+      const double* yb = values[static_cast<std::size_t>(b)];
+      const double ma = outputs[static_cast<std::size_t>(a)].mean;
+      const double mb = outputs[static_cast<std::size_t>(b)].mean;
+      parallel_for(part.size(), threads, [&](std::uint64_t s, unsigned) {
+        const std::uint64_t t0 = s * kBlock;
+        const std::uint64_t t1 = std::min<std::uint64_t>(m, t0 + kBlock);
+        double acc = 0.0;
+        for (std::uint64_t t = t0; t < t1; ++t) acc += (ya[t] - ma) * (yb[t] - mb);
+        part[s] = acc;
+      });
+      double sum = 0.0;
+      for (double v : part) sum += v;
+      const double den = outputs[static_cast<std::size_t>(a)].std_uncertainty *
+                         outputs[static_cast<std::size_t>(b)].std_uncertainty *
+                         static_cast<double>(m - 1);
+      r(a, b) = r(b, a) = den > 0.0 ? sum / den : 0.0;
+    }
+  }
+  return r;
 }
 
 }  // namespace
@@ -215,16 +283,19 @@ MonteCarloResult run_impl(const std::vector<Input>& inputs,
   const double p = options.coverage_probability;
 
   std::vector<detail::HugeArray<double>> values;
+  std::vector<std::vector<SegmentSums>> sums(n_out);  // fixed M: made as the blocks are
   if (!options.adaptive) {
     const std::uint64_t m = options.trials;
     for (std::size_t k = 0; k < n_out; ++k) values.emplace_back(m);
     std::vector<double*> out;
     for (auto& v : values) out.push_back(v.data());
-    const std::uint64_t blocks = (m + kBlock - 1) / kBlock;
+    const std::uint64_t blocks = segments_of(m);
+    for (auto& s : sums) s.resize(blocks);
     std::atomic<std::uint64_t> done{0};
     parallel_for(blocks, threads, [&](std::uint64_t b, unsigned id) {
-      generate_block(sampler, *workers[id], options.seed, b, std::min(kBlock, m - b * kBlock), out,
-                     b * kBlock);
+      const std::uint64_t count = std::min(kBlock, m - b * kBlock);
+      generate_block(sampler, *workers[id], options.seed, b, count, out, b * kBlock);
+      for (std::size_t k = 0; k < n_out; ++k) sums[k][b] = segment_sums(out[k] + b * kBlock, count);
       const std::uint64_t d = ++done;
       if (options.progress && id == 0)
         options.progress(static_cast<double>(d) / static_cast<double>(blocks));
@@ -319,9 +390,12 @@ MonteCarloResult run_impl(const std::vector<Input>& inputs,
 
   // Results per output over all trials.
   const std::uint64_t m = result.trials;
+  std::vector<std::vector<std::uint64_t>> fine(n_out);
   for (std::size_t k = 0; k < n_out; ++k) {
     std::span<double> y(values[k].data(), m);
-    const Moments mo = moments(y, threads);
+    if (sums[k].empty()) sums[k] = segment_sums_of(y, threads);
+    Summary summary = summarise(y, sums[k], threads, true);
+    const Moments& mo = summary.moments;
     if (mo.non_finite > 0) {
       result.usable = false;
       result.reason = fmt::format(
@@ -336,30 +410,17 @@ MonteCarloResult run_impl(const std::vector<Input>& inputs,
     o.unit = units[k];
     o.mean = mo.mean;
     o.std_uncertainty = mo.sd;
-    o.histogram = plot_histogram(y, mo.lo, mo.hi, threads);
+    o.histogram = std::move(summary.plot);
+    fine[k] = std::move(summary.fine);
     result.outputs.push_back(std::move(o));
   }
-  // Correlation of the outputs' values.
-  result.correlation =
-      Eigen::MatrixXd::Identity(static_cast<Eigen::Index>(n_out), static_cast<Eigen::Index>(n_out));
-  for (std::size_t a = 0; a < n_out; ++a) {
-    for (std::size_t b = a + 1; b < n_out; ++b) {
-      double s = 0.0;
-      const double* ya = values[a].data();
-      const double* yb = values[b].data();
-      for (std::uint64_t t = 0; t < m; ++t)
-        s += (ya[t] - result.outputs[a].mean) * (yb[t] - result.outputs[b].mean);
-      const double den = result.outputs[a].std_uncertainty * result.outputs[b].std_uncertainty *
-                         static_cast<double>(m - 1);
-      const double r = den > 0.0 ? s / den : 0.0;
-      result.correlation(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) = r;
-      result.correlation(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(a)) = r;
-    }
-  }
+  std::vector<double*> all;
+  for (auto& v : values) all.push_back(v.data());
+  result.correlation = output_correlation(all, m, result.outputs, threads);
   for (std::size_t k = 0; k < n_out; ++k) {
     auto& o = result.outputs[k];
     std::span<double> y(values[k].data(), m);
-    o.intervals = intervals_of(y, p, o.histogram.low, o.histogram.high, threads);
+    o.intervals = intervals_of(y, p, o.histogram.low, o.histogram.high, threads, fine[k]);
     if (guf != nullptr && k < guf->outputs.size()) {
       // [JCGM101] 8.2: d_low = |y - U_p - y_low|, d_high = |y + U_p - y_high|, against delta of
       // n_dig digits of the GUM u(y).

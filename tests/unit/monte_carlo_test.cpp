@@ -242,14 +242,17 @@ TEST(CoverageIntervals, OrderStatisticsByHand) {
 }
 
 // Against a full sort on skewed data: both intervals equal to the brute-force answer.
-TEST(CoverageIntervals, MatchFullSortOnSkewedData) {
+// 200 001 values are sorted whole; from 4 x 65536 on, the tails are found with a histogram first.
+class CoverageIntervalsOf : public ::testing::TestWithParam<std::size_t> {};
+
+TEST_P(CoverageIntervalsOf, MatchFullSortOnSkewedData) {
   std::mt19937_64 rng(17);
   std::exponential_distribution<double> ex(1.0);
-  std::vector<double> y(200001);
+  std::vector<double> y(GetParam());
   for (auto& v : y) v = ex(rng);
   const double lo = *std::min_element(y.begin(), y.end());
   const double hi = *std::max_element(y.begin(), y.end());
-  for (double p : {0.95, 0.99, 0.6827}) {
+  for (double p : {0.95, 0.99, 0.6827, 0.5}) {
     const auto iv = coverage_intervals(y, p, lo, hi);
     std::vector<double> s = y;
     std::sort(s.begin(), s.end());
@@ -269,6 +272,9 @@ TEST(CoverageIntervals, MatchFullSortOnSkewedData) {
   }
   EXPECT_THROW(coverage_intervals(std::vector<double>{1.0, 2.0}, 0.95, 1.0, 2.0), Error);
 }
+
+INSTANTIATE_TEST_SUITE_P(SortedWholeAndByHistogram, CoverageIntervalsOf,
+                         ::testing::Values(200001, 400001));
 
 // [JCGM101] 7.9.2: u(y) = 1.5 with n_dig = 2 is 15 x 10^-1, so delta = 0.05.
 TEST(MonteCarlo, NumericalTolerance) {
