@@ -4,19 +4,21 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <bit>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
-#include <memory>
+#include <cstring>
 #include <span>
 #include <sstream>
+#include <thread>
 
 #include "accelcal/core/error.hpp"
+#include "accelcal/core/huge_array.hpp"
 #include "accelcal/core/units.hpp"
 #include "accelcal/io/csv.hpp"
 
@@ -26,47 +28,58 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-// Raw little-endian float64, as long records are kept: mapped, not copied.
-class MappedRecord {
- public:
-  explicit MappedRecord(const std::string& path) {
-    fd_ = ::open(path.c_str(), O_RDONLY);
-    if (fd_ < 0) throw Error("cannot open file for reading", SourceLocation{path, 0, 0, ""});
-    struct stat st {};
-    ::fstat(fd_, &st);
-    if (!S_ISREG(st.st_mode)) {
-      ::close(fd_);
-      throw Error(S_ISDIR(st.st_mode) ? "is a directory, not a file" : "is not a regular file",
+// Raw little-endian float64, as long records are kept: read once into huge pages, one place in,
+// so that the phase is made where the samples lie (stats::Phase::in_place). A mapped file would
+// cost a page fault for every 4 KiB of it on the virtual machines accelcal runs on (25 ms for
+// 10^7 samples), where reading into huge pages costs 14 ms.
+HugeArray<double> read_binary_record(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) throw Error("cannot open file for reading", SourceLocation{path, 0, 0, ""});
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  ::fstat(fd, &st);
+  if (!S_ISREG(st.st_mode)) {
+    throw Error(S_ISDIR(st.st_mode) ? "is a directory, not a file" : "is not a regular file",
+                SourceLocation{path, 0, 0, ""});
+  }
+  const auto bytes = static_cast<std::size_t>(st.st_size);
+  if (bytes == 0 || bytes % 8 != 0) {
+    throw Error("a binary record is float64 samples, 8 bytes each, but the file has " +
+                    std::to_string(bytes) + " bytes",
+                SourceLocation{path, 0, 0, ""});
+  }
+  static_assert(std::endian::native == std::endian::little, "binary records are little-endian");
+  HugeArray<double> buffer(bytes / 8 + 1);
+  auto* to = reinterpret_cast<char*>(buffer.data() + 1);
+  // Bytes [a, b) of the file; 0 when read, else the errno or -1 for a file that ended early.
+  auto read_range = [&](std::size_t a, std::size_t b) -> int {
+    for (std::size_t done = a; done < b;) {
+      const ssize_t got = ::pread(fd, to + done, b - done, static_cast<off_t>(done));
+      if (got <= 0) return got == 0 ? -1 : errno;
+      done += static_cast<std::size_t>(got);
+    }
+    return 0;
+  };
+  // A long record in two halves at once: the copy and the first touch of the huge pages are
+  // most of the time, and each half's are its own.
+  int status[2] = {0, 0};
+  const std::size_t half = bytes < (std::size_t{16} << 20) ? bytes : bytes / 2;
+  {
+    std::jthread second([&] { status[1] = read_range(half, bytes); });
+    status[0] = read_range(0, half);
+  }
+  for (int failed : status) {
+    if (failed != 0) {
+      throw Error(failed < 0 ? "the file ended before its size (it changed while being read)"
+                             : std::string("cannot read the file: ") + std::strerror(failed),
                   SourceLocation{path, 0, 0, ""});
     }
-    bytes_ = static_cast<std::size_t>(st.st_size);
-    if (bytes_ == 0 || bytes_ % 8 != 0) {
-      ::close(fd_);
-      throw Error("a binary record is float64 samples, 8 bytes each, but the file has " +
-                      std::to_string(bytes_) + " bytes",
-                  SourceLocation{path, 0, 0, ""});
-    }
-    map_ = ::mmap(nullptr, bytes_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd_, 0);
-    if (map_ == MAP_FAILED) {
-      ::close(fd_);
-      throw Error("cannot map the file", SourceLocation{path, 0, 0, ""});
-    }
-    ::madvise(map_, bytes_, MADV_SEQUENTIAL);
-    static_assert(std::endian::native == std::endian::little, "binary records are little-endian");
   }
-  MappedRecord(const MappedRecord&) = delete;
-  MappedRecord& operator=(const MappedRecord&) = delete;
-  ~MappedRecord() {
-    if (map_ != nullptr && map_ != MAP_FAILED) ::munmap(map_, bytes_);
-    if (fd_ >= 0) ::close(fd_);
-  }
-  std::span<const double> samples() const { return {static_cast<const double*>(map_), bytes_ / 8}; }
-
- private:
-  int fd_ = -1;
-  void* map_ = nullptr;
-  std::size_t bytes_ = 0;
-};
+  return buffer;
+}
 
 // A logger's time column, by its name: its step in seconds per unit of the column, or nothing.
 std::optional<double> time_column_scale(std::string name) {
@@ -175,43 +188,37 @@ AllanAnalysis analyse_allan(const AllanRequest& a) {
   const bool binary =
       a.format == "binary" ||
       (a.format == "auto" && (a.file.ends_with(".bin") || a.file.ends_with(".f64")));
-  std::unique_ptr<MappedRecord> mapped;
-  CsvRecord from_csv;
-  if (binary) {
-    mapped = std::make_unique<MappedRecord>(a.file);
-  } else {
-    from_csv = read_csv_column(a.file, a.column, a.rate_hz);
-  }
-  const std::span<const double> y =
-      mapped ? mapped->samples() : std::span<const double>(from_csv.samples);
   const auto kind = a.kind == "mdev"     ? stats::AllanKind::mdev
                     : a.kind == "totdev" ? stats::AllanKind::totdev
                                          : stats::AllanKind::oadev;
-  std::vector<std::size_t> m;
-  try {
-    m = factors(a, y.size(), kind);
-  } catch (const Error& e) {
-    if (e.where()) throw;
-    throw Error(e.message(), SourceLocation{a.file, 0, 0, ""});
-  }
-  std::vector<stats::AllanPoint> points;
+  auto at_file = [&](auto&& step) {
+    try {
+      return step();
+    } catch (const Error& e) {
+      if (e.where()) throw;
+      throw Error(e.message(), SourceLocation{a.file, 0, 0, ""});
+    }
+  };
+  CsvRecord from_csv;
+  if (!binary) from_csv = read_csv_column(a.file, a.column, a.rate_hz);
+  const stats::Phase phase = at_file([&] {
+    return binary ? stats::Phase::in_place(read_binary_record(a.file), a.rate_hz)
+                  : stats::Phase(from_csv.samples, a.rate_hz);
+  });
+  const std::size_t n = phase.samples();
+  const std::vector<std::size_t> m = at_file([&] { return factors(a, n, kind); });
   stats::AllanOptions options;
   options.noise_alpha = a.noise_alpha;
-  try {
-    points = stats::allan_deviation(y, a.rate_hz, kind, m, options);
-  } catch (const Error& e) {
-    if (e.where()) throw;
-    throw Error(e.message(), SourceLocation{a.file, 0, 0, ""});
-  }
-  // Noise terms are read from the overlapping ADEV (IEEE 952 style).
-  const auto adev =
-      kind == stats::AllanKind::oadev
-          ? points
-          : stats::allan_deviation(
-                y, a.rate_hz, stats::AllanKind::oadev,
-                stats::allan_factors("octave", y.size(), stats::AllanKind::oadev), options);
+  std::vector<stats::AllanPoint> points =
+      at_file([&] { return stats::allan_deviation(phase, kind, m, options); });
+  // Noise terms are read from the overlapping ADEV (IEEE 952 style), of the same phase.
+  const auto adev = kind == stats::AllanKind::oadev
+                        ? points
+                        : stats::allan_deviation(
+                              phase, stats::AllanKind::oadev,
+                              stats::allan_factors("octave", n, stats::AllanKind::oadev), options);
   const auto terms = stats::noise_terms(adev, a.unit);
-  return AllanAnalysis{y.size(), std::move(points), std::move(terms), from_csv.column,
+  return AllanAnalysis{n, std::move(points), std::move(terms), from_csv.column,
                        std::move(from_csv.notes)};
 }
 

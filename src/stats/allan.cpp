@@ -191,27 +191,65 @@ void AllanOptions::validate() const {
   }
 }
 
-std::vector<AllanPoint> allan_deviation(std::span<const double> y, double rate_hz, AllanKind kind,
-                                        std::span<const std::size_t> factors,
-                                        const AllanOptions& options) {
-  options.validate();
+namespace {
+
+void check_samples(std::size_t n, double rate_hz) {
   check::positive(rate_hz, "rate_hz");
-  if (y.size() < 3)
-    throw Error("an Allan deviation needs at least 3 samples, got " + std::to_string(y.size()));
+  if (n < 3) throw Error("an Allan deviation needs at least 3 samples, got " + std::to_string(n));
+}
+
+// Throws for a factor the record of n samples cannot give `kind` at; returns the largest.
+std::size_t check_factors(std::size_t n, double rate_hz, AllanKind kind,
+                          std::span<const std::size_t> factors) {
   const double tau0 = 1.0 / rate_hz;
-  const std::size_t max_m = kind == AllanKind::mdev ? y.size() / 3 : (y.size() - 1) / 2;
+  const std::size_t max_m = kind == AllanKind::mdev ? n / 3 : (n - 1) / 2;
   std::size_t largest = 0;
   for (std::size_t m : factors) {
     if (m < 1 || m > max_m) {
       throw Error("tau = " + format_number(static_cast<double>(m) * tau0) +
                   " s is longer than the record allows for this deviation: at most " +
-                  format_number(static_cast<double>(max_m) * tau0) + " s (" +
-                  std::to_string(y.size()) + " samples at " + format_number(rate_hz) + " Hz)");
+                  format_number(static_cast<double>(max_m) * tau0) + " s (" + std::to_string(n) +
+                  " samples at " + format_number(rate_hz) + " Hz)");
     }
     largest = std::max(largest, m);
   }
-  PhaseBuffer x(y.size() + 1);
-  phase(y, tau0, x);
+  return largest;
+}
+
+}  // namespace
+
+Phase::Phase(HugeArray<double> x, double rate_hz) : x_(std::move(x)), rate_hz_(rate_hz) {}
+
+Phase::Phase(std::span<const double> samples, double rate_hz)
+    : x_(samples.size() + 1), rate_hz_(rate_hz) {
+  check_samples(samples.size(), rate_hz);
+  phase(samples, 1.0 / rate_hz, x_);
+}
+
+Phase Phase::in_place(HugeArray<double> buffer, double rate_hz) {
+  const std::size_t n = buffer.size() == 0 ? 0 : buffer.size() - 1;
+  check_samples(n, rate_hz);
+  // Sample i is read before phase value i + 1 is written over it (src/stats/allan.cpp, phase).
+  phase(std::span<const double>(buffer.data() + 1, n), 1.0 / rate_hz, buffer);
+  return Phase(std::move(buffer), rate_hz);
+}
+
+std::vector<AllanPoint> allan_deviation(std::span<const double> y, double rate_hz, AllanKind kind,
+                                        std::span<const std::size_t> factors,
+                                        const AllanOptions& options) {
+  options.validate();
+  check_samples(y.size(), rate_hz);
+  check_factors(y.size(), rate_hz, kind, factors);
+  return allan_deviation(Phase(y, rate_hz), kind, factors, options);
+}
+
+std::vector<AllanPoint> allan_deviation(const Phase& ph, AllanKind kind,
+                                        std::span<const std::size_t> factors,
+                                        const AllanOptions& options) {
+  options.validate();
+  const std::size_t largest = check_factors(ph.samples(), ph.rate_hz(), kind, factors);
+  const double tau0 = 1.0 / ph.rate_hz();
+  const std::span<const double> x = ph.values();
   const std::size_t nx = x.size();
 
   // The sums of each deviation, one per factor.
@@ -295,6 +333,19 @@ std::vector<AllanPoint> allan_deviation(std::span<const double> y, double rate_h
     }
   }
 
+  // The noise type at each tau from the data, the taus shared between two threads (each is
+  // its own strided pass over the phase).
+  std::vector<std::optional<int>> identified(factors.size());
+  if (!options.noise_alpha) {
+    auto identify = [&](std::size_t first) {
+      for (std::size_t k = first; k < factors.size(); k += 2) {
+        identified[k] = identify_noise_alpha(x, factors[k]);
+      }
+    };
+    std::thread other(identify, 1);
+    identify(0);
+    other.join();
+  }
   std::vector<AllanPoint> out;
   for (std::size_t k = 0; k < factors.size(); ++k) {
     AllanPoint p;
@@ -311,7 +362,7 @@ std::vector<AllanPoint> allan_deviation(std::span<const double> y, double rate_h
     if (options.noise_alpha) {
       p.noise_alpha = *options.noise_alpha;
       p.noise_source = "given";
-    } else if (const auto id = identify_noise_alpha({x.data(), nx}, m)) {
+    } else if (const auto id = identified[k]) {
       // Noise reddens with tau (quantisation and white noise at short tau, random walks at
       // long): a type whiter than at the shorter tau is a misreading of few averages, and
       // would give too narrow an interval, so the shorter tau's type bounds it.
@@ -329,7 +380,7 @@ std::vector<AllanPoint> allan_deviation(std::span<const double> y, double rate_h
       p.noise_source = "assumed";
     }
     p.edf = kind == AllanKind::totdev
-                ? totdev_edf(p.noise_alpha, m, y.size())
+                ? totdev_edf(p.noise_alpha, m, ph.samples())
                 : greenhall_edf(p.noise_alpha, m, nx, kind == AllanKind::mdev);
     confidence(p);
     out.push_back(p);

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "accelcal/core/error.hpp"
@@ -160,6 +162,42 @@ TEST(Allan, BadInput) {
   EXPECT_THROW(allan_factors("weekly", 100, AllanKind::oadev), Error);
   EXPECT_THROW(allan_factors("octave", 0, AllanKind::oadev), Error);  // (n - 1) / 2 would wrap
   EXPECT_THROW(allan_factors("octave", 2, AllanKind::totdev), Error);
+}
+
+// A phase made where the samples lie (a record read from its file) is the phase made from a copy,
+// bit for bit, for every kind; on both sides of the two-thread split (400 000 samples) and of
+// the phase's 4096-sample blocks.
+TEST(Allan, PhaseInPlaceIsThePhaseOfACopy) {
+  for (std::size_t n : {std::size_t{4099}, std::size_t{400001}}) {
+    const auto y = white(n, 1.5, 6);
+    HugeArray<double> buffer(n + 1);
+    std::copy(y.begin(), y.end(), buffer.data() + 1);
+    const Phase in_place = Phase::in_place(std::move(buffer), 50.0);
+    const Phase copied(y, 50.0);
+    ASSERT_EQ(in_place.samples(), n);
+    for (std::size_t i = 0; i <= n; ++i) ASSERT_EQ(in_place.values()[i], copied.values()[i]) << i;
+    for (AllanKind kind : {AllanKind::oadev, AllanKind::mdev, AllanKind::totdev}) {
+      const auto factors = allan_factors("octave", n, kind);
+      const auto a = allan_deviation(in_place, kind, factors);
+      const auto b = allan_deviation(y, 50.0, kind, factors);
+      ASSERT_EQ(a.size(), b.size());
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        EXPECT_EQ(a[k].deviation, b[k].deviation);
+        EXPECT_EQ(a[k].noise_alpha, b[k].noise_alpha);
+      }
+    }
+  }
+  HugeArray<double> gap(11);
+  for (std::size_t i = 0; i < gap.size(); ++i) gap.data()[i] = 1.0;
+  gap.data()[4] = std::nan("");
+  try {
+    Phase::in_place(std::move(gap), 1.0);
+    ADD_FAILURE() << "a record with a NaN has no phase";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("sample 4 is not a finite number"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(Phase::in_place(HugeArray<double>(3), 1.0), Error);  // two samples
 }
 
 }  // namespace

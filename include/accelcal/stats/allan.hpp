@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "accelcal/core/huge_array.hpp"
+
 namespace accelcal::stats {
 
 enum class AllanKind { oadev, mdev, totdev };
@@ -44,10 +46,37 @@ struct AllanOptions {
 std::vector<std::size_t> allan_factors(const std::string& spacing, std::size_t n_samples,
                                        AllanKind kind);
 
+/// The phase x_0 = 0, x_k = tau0 sum_{i<k} (y_i - mean) of N rate samples y at a fixed rate
+/// (the SP 1065 §5.2 form, centred so that long records keep their digits): what every deviation
+/// of the family is computed from. Made once, it serves as many deviations as are asked of it.
+class Phase {
+ public:
+  /// From samples in memory (copied). Throws accelcal::Error for rate <= 0, fewer than 3
+  /// samples or a sample that is not finite (naming it).
+  Phase(std::span<const double> samples, double rate_hz);
+  /// From N samples already in buffer[1 .. N] (buffer[0] unused), as a long record is read from
+  /// its file: the phase is made where they lie, and a record takes its own size in memory once.
+  /// Throws as the other constructor does.
+  static Phase in_place(HugeArray<double> buffer, double rate_hz);
+
+  std::size_t samples() const { return x_.size() - 1; }
+  double rate_hz() const { return rate_hz_; }
+  std::span<const double> values() const { return {x_.data(), x_.size()}; }  ///< x_0 .. x_N
+
+ private:
+  Phase(HugeArray<double> x, double rate_hz);
+  HugeArray<double> x_;
+  double rate_hz_ = 0.0;
+};
+
 /// The deviation of `kind` at each averaging factor. Throws accelcal::Error for rate <= 0, a
 /// non-finite sample, or a factor too large for the record (naming it and the largest allowed).
 std::vector<AllanPoint> allan_deviation(std::span<const double> samples, double rate_hz,
                                         AllanKind kind, std::span<const std::size_t> factors,
+                                        const AllanOptions& options = {});
+/// The same from a record's phase.
+std::vector<AllanPoint> allan_deviation(const Phase& phase, AllanKind kind,
+                                        std::span<const std::size_t> factors,
                                         const AllanOptions& options = {});
 
 struct NoiseTerm {
