@@ -3,7 +3,10 @@
 twin, whole processes, the median wall time of REPEAT alternating pairs and the peak resident
 memory of each, the ratio beside the goal.
 
-Usage: bench/side_by_side.py [--build build] [--repeat 5] [--rows mc-heavy,mc-light,adev-1e7,adev-1e8]
+Usage: bench/side_by_side.py [--build build] [--before OTHER_BUILD] [--repeat 5]
+                             [--rows mc-heavy,mc-light,adev-1e7,adev-1e8]
+With --before, a second build (an earlier commit's) runs in the same alternation, so that what a
+change bought is measured in the same sitting as the ratio.
 Needs Debian's python3-numpy (scripts/install-deps --bench) and a Release build.
 """
 import argparse
@@ -48,7 +51,9 @@ def main():
     p.add_argument("--build", default=os.path.join(ROOT, "build"))
     p.add_argument("--repeat", type=int, default=5)
     p.add_argument("--rows", default="mc-heavy,mc-light,adev-1e7,adev-1e8")
+    p.add_argument("--before", help="another build directory, measured beside --build")
     a = p.parse_args()
+    before = os.path.join(a.before, "apps", "accelcal", "accelcal") if a.before else None
     accelcal = os.path.join(a.build, "apps", "accelcal", "accelcal")
     py = "/usr/bin/python3"  # Debian's, with python3-numpy (scripts/install-deps --bench)
     tmp = tempfile.mkdtemp(prefix="accelcal-bench-")
@@ -77,30 +82,37 @@ def main():
     import numpy
     print(f"machine: {os.cpu_count()} cores; numpy {numpy.__version__}; "
           f"median of {a.repeat} alternating pairs, whole processes")
-    print("| work | accelcal (s) | peak MB | NumPy (s) | peak MB | ratio | goal |")
-    print("|---|---|---|---|---|---|---|")
+    head = "| work |" + (" before (s) | peak MB |" if before else "")
+    print(head + " accelcal (s) | peak MB | NumPy (s) | peak MB | ratio | goal |")
+    print("|---" * (9 if before else 7) + "|")
     for key in wanted:
         title, ours, theirs, goal = rows[key]
-        run(ours)  # the files into the page cache, the program into memory
-        if theirs:
-            run(theirs)
-        times, mem, t_np, m_np = [], 0.0, [], 0.0
+        earlier = [before] + ours[1:] if before else None
+        for cmd in (earlier, ours, theirs):  # the files into the page cache, programs into memory
+            if cmd:
+                run(cmd)
+        sides = {"before": earlier, "ours": ours, "numpy": theirs}
+        times = {k: [] for k in sides}
+        mem = {k: 0.0 for k in sides}
         for _ in range(a.repeat):
-            t, m = run(ours)
-            times.append(t)
-            mem = max(mem, m)
-            if theirs:
-                t, m = run(theirs)
-                t_np.append(t)
-                m_np = max(m_np, m)
-        ours_s = statistics.median(times)
+            for k, cmd in sides.items():
+                if cmd:
+                    t, m = run(cmd)
+                    times[k].append(t)
+                    mem[k] = max(mem[k], m)
+
+        def cell(k):
+            med = statistics.median(times[k])
+            spread = f" ({min(times[k]):.3f}–{max(times[k]):.3f})" if not theirs else ""
+            return f" {med:.3f}{spread} | {mem[k]:.0f} |"
+
+        line = f"| {title} |" + (cell("before") if before else "") + cell("ours")
         if theirs:
-            np_s = statistics.median(t_np)
-            print(f"| {title} | {ours_s:.3f} | {mem:.0f} | {np_s:.3f} | {m_np:.0f} | "
-                  f"{np_s / ours_s:.1f}× | ≥ {goal:g}× |")
+            ratio = statistics.median(times["numpy"]) / statistics.median(times["ours"])
+            line += cell("numpy") + f" {ratio:.1f}× | ≥ {goal:g}× |"
         else:
-            print(f"| {title} | {ours_s:.3f} (range {min(times):.3f}–{max(times):.3f}) | {mem:.0f} "
-                  f"| — | — | — | ≤ 1.0 s |")
+            line += " — | — | — | ≤ 1.0 s |"
+        print(line)
     for f in ("rec7.f64", "rec8.f64"):
         if os.path.exists(os.path.join(tmp, f)):
             os.remove(os.path.join(tmp, f))

@@ -49,8 +49,9 @@ inline std::size_t fine_bin(double v, double lo, double scale) {
 }
 
 /// [JCGM101] 7.7 intervals of y (all finite, between lo and hi) on `threads` threads. `fine`,
-/// when not empty, is y's fine histogram already counted (kFineBins counts).
+/// when not empty, is y's fine histogram already counted, released once read (kFineBins counts; at
+/// most 2^32 - 1 values, as Monte Carlo's 2e9 trials are).
 CoverageIntervals intervals_of(std::span<const double> y, double p, double lo, double hi,
-                               unsigned threads, std::span<const std::uint64_t> fine = {});
+                               unsigned threads, std::vector<std::uint32_t> fine = {});
 
 }  // namespace accelcal::uncertainty::detail

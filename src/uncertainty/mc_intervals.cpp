@@ -78,7 +78,7 @@ CoverageIntervals from_tails(const std::uint64_t* low, const std::uint64_t* high
 // take part: a fine histogram finds them, they are copied out as sort keys, and only they are
 // sorted.
 CoverageIntervals intervals_of(std::span<const double> y, double p, double lo, double hi,
-                               unsigned threads, std::span<const std::uint64_t> fine) {
+                               unsigned threads, std::vector<std::uint32_t> fine) {
   const std::size_t m = y.size();
   const auto q = static_cast<std::size_t>(std::floor(p * static_cast<double>(m) + 0.5));
   if (q >= m) {
@@ -97,23 +97,21 @@ CoverageIntervals intervals_of(std::span<const double> y, double p, double lo, d
   std::size_t below = 0, b_lo = 0, above = 0, b_hi = kFineBins - 1;
   const double scale = static_cast<double>(kFineBins) / (hi - lo);
   if (m >= kMinFineValues) {
-    std::vector<std::uint64_t> counted;
+    std::vector<std::vector<std::uint32_t>> hist;
     if (fine.empty()) {
-      std::vector<std::vector<std::uint32_t>> hist(threads,
-                                                   std::vector<std::uint32_t>(kFineBins, 0));
+      hist.assign(threads, std::vector<std::uint32_t>(kFineBins, 0));
       parallel_for(segments, threads, [&](std::uint64_t s, unsigned id) {
         const std::size_t a = s * kBlock;
         const std::size_t b = std::min<std::size_t>(m, a + kBlock);
         auto& h = hist[id];
         for (std::size_t i = a; i < b; ++i) h[fine_bin(y[i], lo, scale)]++;
       });
-      counted.assign(kFineBins, 0);
-      for (const auto& h : hist) {
-        for (std::size_t b = 0; b < kFineBins; ++b) counted[b] += h[b];
+      for (std::size_t t = 1; t < hist.size(); ++t) {
+        for (std::size_t b = 0; b < kFineBins; ++b) hist[0][b] += hist[t][b];
       }
-      fine = counted;
+      fine = std::move(hist[0]);
     }
-    const std::span<const std::uint64_t> counts = fine;
+    const std::span<const std::uint32_t> counts = fine;
     for (; b_lo < kFineBins; ++b_lo) {
       below += counts[b_lo];
       if (below >= l) break;
@@ -122,6 +120,7 @@ CoverageIntervals intervals_of(std::span<const double> y, double p, double lo, d
       above += counts[b_hi];
       if (above >= l || b_hi == 0) break;
     }
+    std::vector<std::uint32_t>().swap(fine);  // its memory back before the tails take theirs
   } else {
     b_lo = kFineBins;  // small: no histogram, sort everything
   }
@@ -143,28 +142,31 @@ CoverageIntervals intervals_of(std::span<const double> y, double p, double lo, d
   // at < b_lo + 1 (any at for the last bin), at least b_hi when at >= b_hi.
   const double low_edge = b_lo + 1 >= kFineBins ? HUGE_VAL : static_cast<double>(b_lo + 1);
   const double high_edge = static_cast<double>(b_hi);
-  // Each thread's keys of one segment, written without a branch: every key is stored at the
-  // next free place, and the place taken only if the value belongs (the tails' members come in
-  // random order, and a branch on them would be mispredicted about once in ten).
-  std::vector<std::vector<std::uint64_t>> low_of(threads, std::vector<std::uint64_t>(kBlock)),
-      high_of(threads, std::vector<std::uint64_t>(kBlock));
+  // Each thread gathers keys a chunk of a segment at a time, written without a branch: every
+  // key is stored at the next free place, and the place taken only if the value belongs (the
+  // tails' members come in random order, and a branch on them would be mispredicted about once
+  // in ten). A value is in one tail at most (b_lo < b_hi): low keys fill the chunk's buffer from
+  // the front, high keys from the back, and the two never meet.
+  constexpr std::size_t kChunk = 2048;
+  std::vector<std::vector<std::uint64_t>> chunk_of(threads, std::vector<std::uint64_t>(kChunk));
   parallel_for(segments, threads, [&](std::uint64_t s, unsigned id) {
-    const std::size_t a = s * kBlock;
-    const std::size_t b = std::min<std::size_t>(m, a + kBlock);
-    std::uint64_t* low_local = low_of[id].data();
-    std::uint64_t* high_local = high_of[id].data();
-    std::size_t n_low = 0, n_high = 0;
+    std::uint64_t* buffer = chunk_of[id].data();
     const double* v = y.data();
-    for (std::size_t i = a; i < b; ++i) {
-      const double at = (v[i] - lo) * scale;
-      const std::uint64_t k = key(v[i]);
-      low_local[n_low] = k;
-      n_low += at < low_edge ? 1 : 0;
-      high_local[n_high] = k;
-      n_high += at >= high_edge ? 1 : 0;
+    const std::size_t end = std::min<std::size_t>(m, (s + 1) * kBlock);
+    for (std::size_t a = s * kBlock; a < end; a += kChunk) {
+      const std::size_t b = std::min(end, a + kChunk);
+      std::size_t n_low = 0, n_high = 0;
+      for (std::size_t i = a; i < b; ++i) {
+        const double at = (v[i] - lo) * scale;
+        const std::uint64_t k = key(v[i]);
+        buffer[n_low] = k;
+        n_low += at < low_edge ? 1 : 0;
+        buffer[kChunk - 1 - n_high] = k;
+        n_high += at >= high_edge ? 1 : 0;
+      }
+      std::copy(buffer, buffer + n_low, low + low_used.fetch_add(n_low));
+      std::copy(buffer + kChunk - n_high, buffer + kChunk, high + high_used.fetch_add(n_high));
     }
-    std::copy(low_local, low_local + n_low, low + low_used.fetch_add(n_low));
-    std::copy(high_local, high_local + n_high, high + high_used.fetch_add(n_high));
   });
   const std::uint64_t* sorted[2] = {nullptr, nullptr};
   parallel_for(2, threads, [&](std::uint64_t which, unsigned) {

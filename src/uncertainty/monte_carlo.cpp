@@ -126,7 +126,7 @@ struct Moments {
 struct Summary {
   Moments moments;
   Histogram plot;
-  std::vector<std::uint64_t> fine;  ///< empty: too few values for it, or all values equal
+  std::vector<std::uint32_t> fine;  ///< empty: too few values for it, or all values equal
 };
 
 // Mean and standard deviation from the segments' sums and one more pass over fixed segments for
@@ -189,11 +189,11 @@ Summary summarise(std::span<const double> y, std::span<const SegmentSums> seg, u
       for (std::size_t b = 0; b < kPlotBins && spread; ++b) out.plot.counts[b] += c[b];
     }
   }
-  if (fine) {
-    out.fine.assign(detail::kFineBins, 0);
-    for (const auto& h : fine_of) {
-      for (std::size_t b = 0; b < detail::kFineBins; ++b) out.fine[b] += h[b];
+  if (fine) {  // at most 2e9 trials: a bin's count fits
+    for (std::size_t t = 1; t < fine_of.size(); ++t) {
+      for (std::size_t b = 0; b < detail::kFineBins; ++b) fine_of[0][b] += fine_of[t][b];
     }
+    out.fine = std::move(fine_of[0]);
   }
   return out;
 }
@@ -390,7 +390,7 @@ MonteCarloResult run_impl(const std::vector<Input>& inputs,
 
   // Results per output over all trials.
   const std::uint64_t m = result.trials;
-  std::vector<std::vector<std::uint64_t>> fine(n_out);
+  std::vector<std::vector<std::uint32_t>> fine(n_out);
   for (std::size_t k = 0; k < n_out; ++k) {
     std::span<double> y(values[k].data(), m);
     if (sums[k].empty()) sums[k] = segment_sums_of(y, threads);
@@ -420,7 +420,8 @@ MonteCarloResult run_impl(const std::vector<Input>& inputs,
   for (std::size_t k = 0; k < n_out; ++k) {
     auto& o = result.outputs[k];
     std::span<double> y(values[k].data(), m);
-    o.intervals = intervals_of(y, p, o.histogram.low, o.histogram.high, threads, fine[k]);
+    o.intervals =
+        intervals_of(y, p, o.histogram.low, o.histogram.high, threads, std::move(fine[k]));
     if (guf != nullptr && k < guf->outputs.size()) {
       // [JCGM101] 8.2: d_low = |y - U_p - y_low|, d_high = |y + U_p - y_high|, against delta of
       // n_dig digits of the GUM u(y).

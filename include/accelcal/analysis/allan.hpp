@@ -1,4 +1,4 @@
-// The Allan analysis of a static record (read from CSV or mapped float64): its deviations at the
+// The Allan analysis of a static record (read from CSV or raw float64): its deviations at the
 // chosen taus and its noise terms, as `accelcal allan` and the report's Allan section show them.
 #pragma once
 
