@@ -4,6 +4,7 @@
 #include <boost/math/distributions/chi_squared.hpp>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <thread>
 
@@ -119,6 +120,64 @@ double block_sum_of_squares(const double* x, std::size_t m, std::size_t n) {
          tail;
 }
 
+// Four doubles as one value (GCC and Clang vector extension): each operation is the same
+// operation on each of the four. Two of them hold the eight lanes of block_sum_of_squares (one
+// of eight doubles would do, but GCC 12 lowers it badly for AVX2: slower than the plain loop).
+typedef double Quad __attribute__((vector_size(32)));
+
+// block_sum_of_squares for the C factors m, 2m, ..., 2^(C-1) m over the same n terms (n a
+// multiple of 8) in one sweep: the streams x[i + 2^k m] they share are loaded once for all of
+// them. Each factor's sum is exactly block_sum_of_squares's: the same lanes in the same order.
+template <std::size_t C>
+ACCELCAL_CLONES void chain_sums_of_squares(const double* x, std::size_t m, std::size_t n,
+                                           double* out) {
+  Quad low[C] = {}, high[C] = {};  // lanes 0-3 and 4-7
+  for (std::size_t i = 0; i < n; i += 8) {
+    Quad x0_low, x0_high, x1_low, x1_high, x2_low, x2_high;  // unaligned loads
+    std::memcpy(&x0_low, x + i, sizeof(Quad));
+    std::memcpy(&x0_high, x + i + 4, sizeof(Quad));
+    std::memcpy(&x1_low, x + i + m, sizeof(Quad));
+    std::memcpy(&x1_high, x + i + m + 4, sizeof(Quad));
+    for (std::size_t k = 0; k < C; ++k) {
+      const double* x2 = x + i + (m << (k + 1));
+      std::memcpy(&x2_low, x2, sizeof(Quad));
+      std::memcpy(&x2_high, x2 + 4, sizeof(Quad));
+      const Quad d_low = x2_low - 2.0 * x1_low + x0_low;
+      const Quad d_high = x2_high - 2.0 * x1_high + x0_high;
+      low[k] += d_low * d_low;
+      high[k] += d_high * d_high;
+      x1_low = x2_low;  // factor 2^(k+1) m's x1 is this one's x2
+      x1_high = x2_high;
+    }
+  }
+  for (std::size_t k = 0; k < C; ++k) {
+    const Quad& a = low[k];
+    const Quad& b = high[k];
+    out[k] = ((a[0] + a[1]) + (a[2] + a[3])) + ((b[0] + b[1]) + (b[2] + b[3])) + 0.0;
+  }
+}
+
+constexpr std::size_t kChain = 8;  // factors summed in one sweep at most
+
+void chain_sums(std::size_t c, const double* x, std::size_t m, std::size_t n, double* out) {
+  switch (c) {
+    case 2:
+      return chain_sums_of_squares<2>(x, m, n, out);
+    case 3:
+      return chain_sums_of_squares<3>(x, m, n, out);
+    case 4:
+      return chain_sums_of_squares<4>(x, m, n, out);
+    case 5:
+      return chain_sums_of_squares<5>(x, m, n, out);
+    case 6:
+      return chain_sums_of_squares<6>(x, m, n, out);
+    case 7:
+      return chain_sums_of_squares<7>(x, m, n, out);
+    default:
+      return chain_sums_of_squares<kChain>(x, m, n, out);
+  }
+}
+
 std::vector<long double> fused_second_difference_sums(std::span<const SecondDifferenceSeries> ts) {
   constexpr std::size_t kBlockTerms = 65536;
   std::size_t longest = 0;
@@ -128,11 +187,28 @@ std::vector<long double> fused_second_difference_sums(std::span<const SecondDiff
     std::vector<long double> acc(ts.size(), 0.0L);
     for (std::size_t b = b0; b < b1; ++b) {
       const std::size_t start = b * kBlockTerms;
-      for (std::size_t k = 0; k < ts.size(); ++k) {
+      for (std::size_t k = 0; k < ts.size();) {
         const SecondDifferenceSeries& t = ts[k];
-        if (start >= t.terms) continue;
+        if (start >= t.terms) {
+          ++k;
+          continue;
+        }
+        // Octave factors over the same phase, each with a whole block here, go in one sweep.
+        std::size_t c = 1;
+        while (c < kChain && k + c < ts.size() && ts[k + c].base == t.base &&
+               ts[k + c].m == (t.m << c) && start + kBlockTerms <= ts[k + c].terms) {
+          ++c;
+        }
+        if (c >= 2) {
+          double sums[kChain];
+          chain_sums(c, t.base + start, t.m, kBlockTerms, sums);
+          for (std::size_t j = 0; j < c; ++j) acc[k + j] += sums[j];
+          k += c;
+          continue;
+        }
         const std::size_t end = std::min(t.terms, start + kBlockTerms);
         acc[k] += block_sum_of_squares(t.base + start, t.m, end - start);
+        ++k;
       }
     }
     return acc;

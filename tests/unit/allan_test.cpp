@@ -200,5 +200,21 @@ TEST(Allan, PhaseInPlaceIsThePhaseOfACopy) {
   EXPECT_THROW(Phase::in_place(HugeArray<double>(3), 1.0), Error);  // two samples
 }
 
+// Octave factors are summed several at a time, in one sweep over the phase; a factor asked for
+// alone is summed by itself. Both must give the same bits (the same lanes in the same order), in
+// whole blocks of 65536 terms and in the last, partial ones.
+TEST(Allan, OctaveFactorsSummedTogetherAsAlone) {
+  const auto y = white(700001, 1.0, 7);
+  const Phase phase(y, 10.0);
+  const auto octave = allan_factors("octave", y.size(), AllanKind::oadev);
+  ASSERT_GE(octave.size(), 18u);
+  const auto together = allan_deviation(phase, AllanKind::oadev, octave);
+  for (std::size_t k = 0; k < octave.size(); ++k) {
+    const std::vector<std::size_t> one{octave[k]};
+    EXPECT_EQ(allan_deviation(phase, AllanKind::oadev, one)[0].deviation, together[k].deviation)
+        << "m = " << octave[k];
+  }
+}
+
 }  // namespace
 }  // namespace accelcal::stats
