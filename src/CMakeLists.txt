@@ -11,7 +11,8 @@
 #   seed
 #   live -> store, station, calibration (analysis and report inside);  serve -> nothing public
 #   (live, analysis, history, report and cpp-httplib inside)
-# fit and uncertainty are siblings: neither uses the other.
+# fit and uncertainty are siblings: neither uses the other. The store's PostgreSQL back end is
+# a module of its own (accelcal_store_postgresql, libpqxx inside), loaded when one is opened.
 accelcal_module(core
   SOURCES core/error.cpp core/file.cpp core/gravity.cpp core/rounding.cpp core/text.cpp
           core/units.cpp core/utc.cpp
@@ -95,9 +96,27 @@ accelcal_module(simulator
   PRIVATE_DEPS fmt::fmt)
 
 accelcal_module(store
-  SOURCES store/store.cpp store/schema.cpp store/sqlite_backend.cpp store/postgresql_backend.cpp
+  SOURCES store/store.cpp store/schema.cpp store/sqlite_backend.cpp store/postgresql_loader.cpp
   PUBLIC_DEPS accelcal::core
-  PRIVATE_DEPS SQLite::SQLite3 PkgConfig::PQXX fmt::fmt)
+  PRIVATE_DEPS SQLite::SQLite3 fmt::fmt ${CMAKE_DL_LIBS})
+# The PostgreSQL back end is a module loaded when a postgresql:// database is opened
+# (docs/decisions/0017-postgresql-module.md): libpq's 25 shared libraries are then loaded by the
+# runs that use it, not by every run. Its own undefined symbols (the store's helpers,
+# accelcal::Error) are the program's, which therefore exports its symbols (--export-dynamic,
+# passed on to every program that links the store).
+include(GNUInstallDirs)
+add_library(accelcal_store_postgresql MODULE store/postgresql_backend.cpp)
+target_include_directories(accelcal_store_postgresql PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(accelcal_store_postgresql PRIVATE PkgConfig::PQXX)
+target_compile_definitions(accelcal_store_postgresql PRIVATE ACCELCAL_VERSION="${PROJECT_VERSION}")
+set_target_properties(accelcal_store_postgresql PROPERTIES CXX_VISIBILITY_PRESET hidden
+                                                           VISIBILITY_INLINES_HIDDEN ON)
+accelcal_warnings(accelcal_store_postgresql)
+add_dependencies(accelcal_store accelcal_store_postgresql)
+target_compile_definitions(accelcal_store PRIVATE
+  ACCELCAL_VERSION="${PROJECT_VERSION}" ACCELCAL_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
+  ACCELCAL_POSTGRESQL_MODULE_BUILT="$<TARGET_FILE:accelcal_store_postgresql>")
+target_link_options(accelcal_store INTERFACE -Wl,--export-dynamic)
 
 accelcal_module(report
   SOURCES report/svg_chart.cpp report/certificate.cpp report/certificate_parts.cpp

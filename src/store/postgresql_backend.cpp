@@ -7,6 +7,7 @@
 #include <charconv>
 
 #include "accelcal/core/error.hpp"
+#include "postgresql_module.hpp"
 #include "schema.hpp"
 
 namespace accelcal::store::detail {
@@ -592,15 +593,12 @@ class PostgresqlBackend final : public Backend {
   std::vector<std::string> secrets_;
 };
 
-}  // namespace
-
-std::unique_ptr<Backend> open_postgresql(const std::string& url, const std::string& location,
-                                         Access access) {
+std::unique_ptr<Backend> open_backend(const std::string& url, const std::string& location,
+                                      Access access) {
   return std::make_unique<PostgresqlBackend>(url, location, access);
 }
 
-void create_postgresql_at_version(const std::string& url, const std::string& location,
-                                  int version) {
+void create_at_version(const std::string& url, const std::string& location, int version) {
   // The back end's constructor would migrate to the newest version; open without it.
   struct Raw {
     static void run(const std::string& u, const std::string& loc, int v) {
@@ -627,4 +625,14 @@ void create_postgresql_at_version(const std::string& url, const std::string& loc
   }
 }
 
+}  // namespace
+
 }  // namespace accelcal::store::detail
+
+extern "C" __attribute__((visibility("default"))) const accelcal::store::detail::PostgresqlModule*
+accelcal_store_postgresql_module() {
+  static const accelcal::store::detail::PostgresqlModule module{
+      ACCELCAL_VERSION, &accelcal::store::detail::open_backend,
+      &accelcal::store::detail::create_at_version};
+  return &module;
+}
