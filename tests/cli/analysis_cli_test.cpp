@@ -7,6 +7,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <vector>
 
 #include "run_command.hpp"
 
@@ -181,6 +182,55 @@ TEST(CliAllan, BinaryRecordOfWhiteNoise) {
   EXPECT_EQ(run_accelcal({"allan", file, "--rate-hz", "100", "--kind", "mdev", "--taus", "decade"})
                 .status,
             0);
+}
+
+// Issue 22 made the Allan deviations faster (the record read into huge pages, its phase made in
+// place, octave factors summed together, kernels for AVX2 and AVX-512) on the condition that the
+// results stay those of before to 1e-12 relative. The deviations below are accelcal's at 70200d1,
+// before those changes, of a record anyone can rebuild: two Weyl sequences, 1 000 003 samples at
+// 10 Hz (past the two-thread split of 400 000 and over many whole blocks of 65 536 terms).
+TEST(CliAllan, DeviationsAsBeforeTheSpeedWork) {
+  const std::string file = temp_path("weyl.f64");
+  {
+    std::ofstream out(file, std::ios::binary);
+    for (long i = 0; i < 1000003; ++i) {
+      const auto x = static_cast<double>(i);
+      const double v =
+          std::fmod(x * 0.6180339887498949, 1.0) + std::fmod(x * 1.4142135623730951, 1.0) - 1.0;
+      out.write(reinterpret_cast<const char*>(&v), sizeof v);
+    }
+  }
+  const std::map<std::string, std::vector<double>> before = {
+      {"oadev",
+       {0.4892597344820048, 0.24356675056873078, 0.1615986235081842, 0.07689004443200709,
+        0.043251549447157527, 0.022978243049898286, 0.013343973035917047, 0.005846715336397536,
+        0.0032343985353882475, 0.0018096382569480296, 0.0008398405863813515, 0.0005079159408979921,
+        0.0002611438574850196, 0.00012071375733401407, 6.99696381614754e-05, 3.405625861597384e-05,
+        1.721026654849119e-05, 9.124451166402348e-06, 4.29058396665568e-06}},
+      {"totdev",
+       {0.4892597344820048, 0.2435685646201172, 0.16159911162591903, 0.07689206055591098,
+        0.04325312535447846, 0.02297883183448749, 0.013344963965218897, 0.005847533453938608,
+        0.0032356266323634187, 0.001810445734646847, 0.0008418291661355195, 0.0005100062516611778,
+        0.0002625995055385597, 0.00012282026171673888, 7.213401044404646e-05, 3.527650729125043e-05,
+        1.854078911282459e-05, 1.0375504705566333e-05, 6.3715825748246575e-06}},
+      {"mdev",
+       {0.48925973448199184, 0.1839797784474736, 0.08629782138360542, 0.04148141027087725,
+        0.021255125253350063, 0.010411195535923796, 0.005081386867477399, 0.0025078675195805544,
+        0.0012880984927951516, 0.0006633621495200047, 0.00032211578045853416,
+        0.00015980541337853597, 8.108129076609697e-05, 4.268088053980183e-05, 2.442973312418571e-05,
+        1.0947506264867045e-05, 5.043615944755004e-06, 2.0596448587559604e-06,
+        9.24176252291383e-07}}};
+  for (const auto& [kind, expected] : before) {
+    const auto r = run_accelcal({"allan", file, "--rate-hz", "10", "--kind", kind, "--json"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["points"].size(), expected.size()) << kind;
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+      const double got = j["points"][k]["deviation"].get<double>();
+      EXPECT_NEAR(got, expected[k], 1e-12 * expected[k])
+          << kind << " at tau " << j["points"][k]["tau_s"];
+    }
+  }
 }
 
 // A logger's CSV starts with time (issue 17: the first column was taken, the Allan deviation of
