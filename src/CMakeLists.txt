@@ -7,7 +7,7 @@
 #   uncertainty -> core (stats and units inside)
 #   calibration -> uncertainty, fit, model (units inside)
 #   simulator -> model;  station -> instruments, simulator, store (units inside)
-#   seed -> calibration, io;  analysis -> calibration, fit, io, stats, uncertainty, store, station,
+#   seed -> calibration, io, stats;  analysis -> calibration, fit, io, stats, uncertainty, store, station,
 #   seed
 #   live -> store, station, calibration (analysis and report inside);  serve -> nothing public
 #   (live, analysis, history, report and cpp-httplib inside)
@@ -144,7 +144,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SEED_DIR}/table
                                                                ${SEED_DIR}/plan.toml)
 accelcal_module(seed
   SOURCES seed/published_budget.cpp seed/seed.cpp
-  PUBLIC_DEPS accelcal::calibration accelcal::io accelcal::uncertainty nlohmann_json::nlohmann_json)
+  PUBLIC_DEPS accelcal::calibration accelcal::io accelcal::stats accelcal::uncertainty
+              nlohmann_json::nlohmann_json)
 target_include_directories(accelcal_seed PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # analysis: one calibration's analysis for every front end (fit, budget, report, run): runs

@@ -161,12 +161,11 @@ void print_repeatability(std::ostream& out, const io::TumbleData& data, const Fi
     t.row({s.unit, "data (eq. 7)", std::to_string(s.summary.n), fmt::format("{:.2e}", *s.summary.s),
            fmt::format("{:.2e}", s.population_std_deviation),
            fmt::format("{:.2e}", s.summary.range), paper_s, paper_range});
-    const auto column = seed::paper_k1_column(data, s.unit);
-    if (column.size() > 1) {
-      const auto c = stats::summarize(column);
-      t.row({s.unit, "paper's column", std::to_string(c.n), fmt::format("{:.2e}", *c.s),
-             fmt::format("{:.2e}", stats::population_std_deviation(column)),
-             fmt::format("{:.2e}", c.range), paper_s, paper_range});
+    if (const auto c = seed::paper_k1_statistics(data, s.unit)) {
+      t.row({s.unit, "paper's column", std::to_string(c->summary.n),
+             fmt::format("{:.2e}", *c->summary.s),
+             fmt::format("{:.2e}", c->population_std_deviation),
+             fmt::format("{:.2e}", c->summary.range), paper_s, paper_range});
     }
   }
   t.print(out);

@@ -66,10 +66,11 @@ HugeArray<double> read_binary_record(const std::string& path) {
   // A long record in two halves at once: the copy and the first touch of the huge pages are
   // most of the time, and each half's are its own.
   int status[2] = {0, 0};
-  const std::size_t half = bytes < (std::size_t{16} << 20) ? bytes : bytes / 2;
-  {
-    std::jthread second([&] { status[1] = read_range(half, bytes); });
-    status[0] = read_range(0, half);
+  if (bytes < (std::size_t{16} << 20)) {
+    status[0] = read_range(0, bytes);
+  } else {
+    std::jthread second([&] { status[1] = read_range(bytes / 2, bytes); });
+    status[0] = read_range(0, bytes / 2);
   }
   for (int failed : status) {
     if (failed != 0) {

@@ -134,8 +134,8 @@ Json published_budget_json(const PublishedK1Budget& b) {
       {"budget", std::move(rows)}};
 }
 
-// Type A statistics of the paper's own K1 column, to show which formula its figures used.
-std::vector<double> paper_k1_column(const io::TumbleData& data, const std::string& unit) {
+std::optional<PaperColumn> paper_k1_statistics(const io::TumbleData& data,
+                                               const std::string& unit) {
   std::vector<double> v;
   for (const auto& run : data.runs) {
     if (run.unit != unit) continue;
@@ -143,7 +143,8 @@ std::vector<double> paper_k1_column(const io::TumbleData& data, const std::strin
       if (r.quantity == "K1") v.push_back(units::A_per_g_to_mA_per_g(r.value_si));
     }
   }
-  return v;
+  if (v.size() < 2) return std::nullopt;
+  return PaperColumn{stats::summarize(v), stats::population_std_deviation(v)};
 }
 
 }  // namespace accelcal::seed

@@ -313,9 +313,6 @@ Phase Phase::in_place(HugeArray<double> buffer, double rate_hz) {
 std::vector<AllanPoint> allan_deviation(std::span<const double> y, double rate_hz, AllanKind kind,
                                         std::span<const std::size_t> factors,
                                         const AllanOptions& options) {
-  options.validate();
-  check_samples(y.size(), rate_hz);
-  check_factors(y.size(), rate_hz, kind, factors);
   return allan_deviation(Phase(y, rate_hz), kind, factors, options);
 }
 

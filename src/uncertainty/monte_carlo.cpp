@@ -282,13 +282,20 @@ MonteCarloResult run_impl(const std::vector<Input>& inputs,
   }
   const double p = options.coverage_probability;
 
+  // [JCGM101] 7.9.4: adaptive batches of M = max(ceil(100 / (1 - p)), 10^4) trials, each its
+  // own stream, at most max_trials of them in all.
+  const std::uint64_t batch =
+      std::max<std::uint64_t>(10000, static_cast<std::uint64_t>(std::ceil(100.0 / (1.0 - p))));
+  const std::uint64_t max_batches = std::max<std::uint64_t>(2, options.max_trials / batch);
   std::vector<detail::HugeArray<double>> values;
+  for (std::size_t k = 0; k < n_out; ++k) {
+    values.emplace_back(options.adaptive ? max_batches * batch : options.trials);
+  }
+  std::vector<double*> out;  // values[k].data()
+  for (auto& v : values) out.push_back(v.data());
   std::vector<std::vector<SegmentSums>> sums(n_out);  // fixed M: made as the blocks are
   if (!options.adaptive) {
     const std::uint64_t m = options.trials;
-    for (std::size_t k = 0; k < n_out; ++k) values.emplace_back(m);
-    std::vector<double*> out;
-    for (auto& v : values) out.push_back(v.data());
     const std::uint64_t blocks = segments_of(m);
     for (auto& s : sums) s.resize(blocks);
     std::atomic<std::uint64_t> done{0};
@@ -304,17 +311,11 @@ MonteCarloResult run_impl(const std::vector<Input>& inputs,
     result.batches = 1;
     result.batch_trials = m;
   } else {
-    // [JCGM101] 7.9.4: batches of M = max(ceil(100 / (1 - p)), 10^4) trials, each its own stream;
-    // after every batch h >= 2, stop when twice the standard deviations of the batch results
-    // (y, u(y), y_low, y_high) are all within delta. Batches are made `threads` at a time; the
-    // stopping test runs batch by batch, so the result does not depend on the thread count.
-    const std::uint64_t batch =
-        std::max<std::uint64_t>(10000, static_cast<std::uint64_t>(std::ceil(100.0 / (1.0 - p))));
-    const std::uint64_t max_batches = std::max<std::uint64_t>(2, options.max_trials / batch);
+    // [JCGM101] 7.9.4: after every batch h >= 2, stop when twice the standard deviations of the
+    // batch results (y, u(y), y_low, y_high) are all within delta. Batches are made `threads` at
+    // a time; the stopping test runs batch by batch, so the result does not depend on the
+    // thread count.
     result.batch_trials = batch;
-    for (std::size_t k = 0; k < n_out; ++k) values.emplace_back(max_batches * batch);
-    std::vector<double*> out;
-    for (auto& v : values) out.push_back(v.data());
     struct BatchStats {
       double y, u, low, high;
     };
@@ -414,9 +415,7 @@ MonteCarloResult run_impl(const std::vector<Input>& inputs,
     fine[k] = std::move(summary.fine);
     result.outputs.push_back(std::move(o));
   }
-  std::vector<double*> all;
-  for (auto& v : values) all.push_back(v.data());
-  result.correlation = output_correlation(all, m, result.outputs, threads);
+  result.correlation = output_correlation(out, m, result.outputs, threads);
   for (std::size_t k = 0; k < n_out; ++k) {
     auto& o = result.outputs[k];
     std::span<double> y(values[k].data(), m);

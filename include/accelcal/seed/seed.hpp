@@ -5,12 +5,14 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "accelcal/calibration/plan.hpp"
 #include "accelcal/io/tumble_data.hpp"
 #include "accelcal/seed/published_budget.hpp"
+#include "accelcal/stats/summary.hpp"
 #include "accelcal/uncertainty/model_file.hpp"
 
 namespace accelcal::seed {
@@ -37,7 +39,12 @@ Json published_terms_json(const PublishedK1Budget& b, const std::string& basis);
 /// The published arithmetic in the record shape of `accelcal uncertainty --json`.
 Json published_budget_json(const PublishedK1Budget& b);
 
-/// The K1 reference column of a unit's runs (the paper's own figures), mA/g.
-std::vector<double> paper_k1_column(const io::TumbleData& data, const std::string& unit);
+/// Type A statistics of the paper's own K1 column for a unit (its reference figures, mA/g): which
+/// divisor the paper's s used shows beside the data's. Empty for fewer than two runs.
+struct PaperColumn {
+  stats::Summary summary;
+  double population_std_deviation = 0.0;  ///< divisor n
+};
+std::optional<PaperColumn> paper_k1_statistics(const io::TumbleData& data, const std::string& unit);
 
 }  // namespace accelcal::seed
