@@ -506,6 +506,7 @@ void use_plan(FitSettings& settings, const calibration::Plan& plan) {
   settings.options.level_angle_rad = plan.level_angle_rad;
   settings.options.gravity_g = plan.gravity_g;
   settings.options.mounting = plan.mounting;
+  if (!plan.fit_terms.empty()) settings.terms = plan.fit_terms;
 }
 
 bool all_four_point(const FitReport& report) {

@@ -1,5 +1,7 @@
 #include "accelcal/calibration/plan.hpp"
 
+#include "accelcal/fit/n_position.hpp"
+
 #include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
@@ -56,10 +58,8 @@ void read_limits(const TomlReader& rd, const toml::table& root, Plan& p) {
     const std::string path = "limits." + name;
     const model::CoefficientInfo* info = model::coefficient_by_name(name);
     if (info == nullptr) {
-      std::string names;
-      for (const auto& c : model::coefficients())
-        names += (names.empty() ? "" : ", ") + std::string(c.name);
-      rd.fail(value, path, "'" + name + "' is not a coefficient: expected one of " + names);
+      rd.fail(value, path,
+              "'" + name + "' is not a coefficient: expected one of " + model::coefficient_names());
     }
     const toml::table& l = rd.table(value, path);
     rd.allow_only(l, path, {"lower", "upper"});
@@ -81,6 +81,32 @@ void read_limits(const TomlReader& rd, const toml::table& root, Plan& p) {
             [](const SpecLimit& a, const SpecLimit& b) { return a.coefficient < b.coefficient; });
 }
 
+// [fit] terms = ["K1", "K0", "K2", "delta_o"]: the model an N-position run is fitted with.
+void read_fit_terms(const TomlReader& rd, const toml::table& root, Plan& p) {
+  const toml::node* n = root.get("fit");
+  if (n == nullptr) return;
+  const toml::table& t = rd.table(*n, "fit");
+  rd.allow_only(t, "fit", {"terms"});
+  const toml::node& list = rd.required(t, "terms", "fit");
+  const toml::array* a = list.as_array();
+  if (a == nullptr || a->empty()) rd.fail(list, "fit.terms", "fit.terms must be a list of terms");
+  for (const toml::node& e : *a) {
+    const auto name = e.value<std::string>();
+    const auto term = name ? fit::term_from_name(*name) : std::nullopt;
+    if (!term) {
+      rd.fail(e, "fit.terms", "each of fit.terms must be one of " + model::coefficient_names());
+    }
+    if (std::find(p.fit_terms.begin(), p.fit_terms.end(), *term) != p.fit_terms.end()) {
+      rd.fail(e, "fit.terms", "the term " + *name + " is given twice");
+    }
+    p.fit_terms.push_back(*term);
+  }
+  if (std::find(p.fit_terms.begin(), p.fit_terms.end(), model::Coefficient::k1) ==
+      p.fit_terms.end()) {
+    rd.fail(list, "fit.terms", "fit.terms must include K1");
+  }
+}
+
 Plan parse_plan_table(const TomlReader& rd, const toml::table& root, const Catalogue& catalogue) {
   const std::string& path = rd.file();
   rd.allow_only(
@@ -88,10 +114,11 @@ Plan parse_plan_table(const TomlReader& rd, const toml::table& root, const Catal
       {"title",     "mounting", "positions_deg", "coverage", "coverage_factor", "nominal_output_V",
        "gravity",   "lab",      "dmm",           "resistor", "level",           "encoder",
        "published", "sequence", "turn_on",       "warm_up",  "bias_stability",  "threshold",
-       "item",      "customer", "limits"});
+       "item",      "customer", "limits",        "fit"});
   Plan p;
   read_item_and_customer(rd, root, p);
   read_limits(rd, root, p);
+  read_fit_terms(rd, root, p);
   p.file = path;
   p.title = rd.optional_string(root, "title", "");
   // The tables themselves are the sequencer's to read (station::parse_sequence).

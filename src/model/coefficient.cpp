@@ -43,6 +43,12 @@ const CoefficientInfo* coefficient_by_name(std::string_view name) {
   return nullptr;
 }
 
+std::string coefficient_names() {
+  std::string names;
+  for (const auto& c : coefficients()) names += (names.empty() ? "" : ", ") + std::string(c.name);
+  return names;
+}
+
 std::string label(const CoefficientInfo& c) {
   return std::string(c.symbol) + " (" + std::string(c.unit) + ")";
 }

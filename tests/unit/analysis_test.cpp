@@ -73,6 +73,23 @@ TEST(Analysis, EachRunsUncertaintyIsAtItsOwnReadings) {
       << a.fit.warnings[1];
 }
 
+// A plan's [fit] terms are what its N-position runs are fitted with (issue 23); without them
+// the largest set the positions identify.
+TEST(Analysis, PlanFitTermsChooseTheNPositionModel) {
+  auto plan = seed_plan();
+  const auto data = io::read_tumble_csv_file(source("examples/long-form/sn2001-12-position.csv"));
+  const CalibrationAnalysis largest = analyse(data, &plan, {});
+  ASSERT_TRUE(largest.fit.fits.at(0).n_position);
+  EXPECT_EQ(largest.fit.fits[0].n_position->terms.size(), 6u);  // K1, K0, delta_o, K2, K3, Kip
+  using C = model::Coefficient;
+  plan.fit_terms = {C::k1, C::k0, C::delta_o, C::k2};
+  const CalibrationAnalysis four = analyse(data, &plan, {});
+  const auto& terms = four.fit.fits.at(0).n_position->terms;
+  ASSERT_EQ(terms.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(terms[i].term, plan.fit_terms[i]);
+  EXPECT_EQ(four.fit.fits[0].uncertainty_basis, "instruments");
+}
+
 // The warning is per unit: Table 1 (both units at 0.1 V, the plan's nominal output) has none; a
 // file of SN1042 and SN3003 (both 0.6 V) warns of each (the first version stopped at the first
 // warning, so SN3003 went unwarned).

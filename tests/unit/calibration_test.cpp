@@ -197,6 +197,25 @@ TEST(Plan, Errors) {
             std::string::npos);
 }
 
+// [fit] terms: the model an N-position run is fitted with (issue 23: a design fitting the
+// four-point model's terms at twelve positions), checked at its line.
+TEST(Plan, FitTerms) {
+  const Plan p = plan_from(std::string(kPlanTail) + "[fit]\nterms = [\"K1\", \"K0\", \"K2\"]\n");
+  EXPECT_EQ(p.fit_terms,
+            (std::vector<model::Coefficient>{model::Coefficient::k1, model::Coefficient::k0,
+                                             model::Coefficient::k2}));
+  EXPECT_TRUE(seed_plan().fit_terms.empty());
+  auto error = [](const std::string& fit) {
+    return testing::error_message([&] { plan_from(std::string(kPlanTail) + "[fit]\n" + fit); });
+  };
+  EXPECT_NE(error("terms = [\"K1\", \"K7\"]\n").find("each of fit.terms must be one of K1, K0"),
+            std::string::npos);
+  EXPECT_NE(error("terms = [\"K1\", \"K0\", \"K0\"]\n").find("the term K0 is given twice"),
+            std::string::npos);
+  EXPECT_NE(error("terms = [\"K0\"]\n").find("fit.terms must include K1"), std::string::npos);
+  EXPECT_NE(error("order = 3\n").find("unknown key 'order'"), std::string::npos);
+}
+
 // A value with its unit where a key's name gives one (issue 17: "500 Ω in a file"): converted
 // by the units library, and a value of another quantity refused at its line.
 TEST(Plan, ValuesWithTheirUnits) {

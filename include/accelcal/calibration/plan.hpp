@@ -96,6 +96,10 @@ struct Plan {
 
   std::optional<PublishedFigures> published;
 
+  /// [fit] terms: the terms an N-position run is fitted with; empty: the largest set its
+  /// positions identify (accelcal/fit/n_position.hpp).
+  std::vector<model::Coefficient> fit_terms;
+
   std::optional<Item> item;          ///< [item], when the plan says
   std::optional<Customer> customer;  ///< [customer], when the plan says
   std::vector<SpecLimit> limits;     ///< [limits], in Coefficient order

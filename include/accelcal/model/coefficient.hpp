@@ -32,6 +32,9 @@ std::span<const CoefficientInfo> coefficients();
 const CoefficientInfo& info(Coefficient c);
 const CoefficientInfo* coefficient_by_key(std::string_view key);
 const CoefficientInfo* coefficient_by_name(std::string_view name);
+/// Every coefficient's name, comma-separated in Coefficient order ("K1, K0, delta_o, ..."), for
+/// messages that list what would be right.
+std::string coefficient_names();
 /// The table heading of a coefficient, e.g. "K3 (µg/g³)".
 std::string label(const CoefficientInfo& c);
 
