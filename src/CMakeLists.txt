@@ -9,6 +9,7 @@
 #   simulator -> model;  station -> instruments, simulator, store (units inside)
 #   seed -> calibration, io, stats;  analysis -> calibration, fit, io, stats, uncertainty, store, station,
 #   seed
+#   design -> calibration (analysis, simulator, fit, uncertainty inside)
 #   live -> store, station, calibration (analysis and report inside);  serve -> nothing public
 #   (live, analysis, history, report and cpp-httplib inside)
 # fit and uncertainty are siblings: neither uses the other. The store's PostgreSQL back end is
@@ -185,6 +186,16 @@ accelcal_module(certificate
                tomlplusplus::tomlplusplus fmt::fmt)
 target_include_directories(accelcal_certificate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common
                                                         ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+# design: the cheapest campaign reaching target uncertainties, checked by simulating it
+# (docs/design.md): the station's budget of each candidate plan, the simulated station, the
+# analysis of its runs.
+accelcal_module(design
+  SOURCES design/spec.cpp design/predict.cpp design/design.cpp design/verify.cpp design/json.cpp
+  PUBLIC_DEPS accelcal::calibration accelcal::model accelcal::core nlohmann_json::nlohmann_json
+  PRIVATE_DEPS accelcal::analysis accelcal::simulator accelcal::fit accelcal::uncertainty
+               accelcal::stats accelcal::io accelcal::units tomlplusplus::tomlplusplus fmt::fmt)
+target_include_directories(accelcal_design PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 
 # live: what an operator sees of the run database while the station measures, as JSON and as
 # self-contained pages (the web view's; docs/serve.md).

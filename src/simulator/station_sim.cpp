@@ -60,8 +60,16 @@ StationSim::StationSim(StationSimOptions options)
 }
 
 double StationSim::now_s() const {
+  if (options_.manual_clock) return manual_time_s_;
   const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start_;
   return wall.count() * options_.time_scale;
+}
+
+void StationSim::set_time_s(double t_s) {
+  if (!options_.manual_clock)
+    throw Error("set_time_s: this simulated station runs on the wall clock");
+  std::lock_guard lock(mutex_);
+  manual_time_s_ = std::max(manual_time_s_, t_s);
 }
 
 void StationSim::head_move(double angle_deg) {
@@ -101,6 +109,9 @@ double StationSim::head_true_angle_deg_locked(double t) {
     const double overshoot = std::min(h.overshoot_deg, 0.1 * std::abs(target_deg_ - from_deg_));
     angle =
         target_deg_ + (h.settle_s > 0.0 ? dir * overshoot * std::exp(-since / h.settle_s) : 0.0);
+    for (const auto& e : h.position_errors) {
+      if (std::abs(e.angle_deg - target_deg_) <= 1e-9) angle += units::rad_to_deg(e.error_rad);
+    }
   }
   double error_arcsec = 0.0;
   const double th = units::deg_to_rad(angle);

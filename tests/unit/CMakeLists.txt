@@ -25,3 +25,5 @@ accelcal_test(unit_analysis SOURCES analysis_test.cpp analysis_io_test.cpp turn_
 # The Monte Carlo kernels (batch_eval, batch_math, sampler) are the module's private headers.
 target_include_directories(unit_uncertainty PRIVATE ${PROJECT_SOURCE_DIR}/src)
 accelcal_test(unit_live SOURCES live_test.cpp LIBS accelcal::live accelcal::serve)
+accelcal_test(unit_design SOURCES design_test.cpp
+              LIBS accelcal::design accelcal::simulator accelcal::uncertainty)

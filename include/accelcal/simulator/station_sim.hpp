@@ -67,6 +67,14 @@ struct HeadSim {
   double settle_s = 2.0;  ///< after arriving, the angle error decays with this time constant
   double overshoot_deg = 0.05;
   std::vector<Harmonic> angle_error;  ///< actual = commanded + sum a_k sin(k theta + phi_k)
+  /// The error of particular indexing angles, added at rest there: a grating's ruling error at
+  /// the lines a plan uses (a test design's simulated campaigns draw them from the encoder's
+  /// specification).
+  struct PositionError {
+    double angle_deg;
+    double error_rad;
+  };
+  std::vector<PositionError> position_errors;
 };
 
 struct DmmSim {
@@ -96,6 +104,9 @@ struct StationSimOptions {
   double chamber_start_C = 23.0;
   double chamber_time_constant_s = 600.0;
   double time_scale = 1.0;  ///< simulated seconds per wall second
+  /// The clock moves only when told (StationSim::set_time_s), not with the wall clock: a
+  /// program driving the station in its own time (a test design's simulated campaigns).
+  bool manual_clock = false;
   /// The simulated date and time the campaign starts at (the station's clock, UTC,
   /// utc::format), when the station file sets one; empty: the host's clock.
   std::string start_utc;
@@ -109,6 +120,9 @@ class StationSim {
 
   /// Simulated seconds since the start.
   double now_s() const;
+  /// With options.manual_clock: moves the clock to `t_s` (never back). Throws accelcal::Error
+  /// on a station whose clock is the wall clock's.
+  void set_time_s(double t_s);
 
   // Dividing head.
   void head_move(double angle_deg);
@@ -164,6 +178,7 @@ class StationSim {
   double on_since_s_ = -1e300;                        ///< the last turn-on (warm at the start)
   double held_V_ = 0.0;                               ///< the dead band's output
   bool held_ = false;
+  double manual_time_s_ = 0.0;
 };
 
 }  // namespace accelcal::simulator
