@@ -3,9 +3,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <ctime>
+#include <limits>
 #include <thread>
 
 #include "accelcal/core/error.hpp"
@@ -578,13 +581,50 @@ class SqliteBackend final : public Backend {
     }
   }
 
-  void check_version_read_only() {
-    int version = 0;
+  // Seconds since the database or its write-ahead log last changed (infinite if neither can
+  // be read).
+  double seconds_since_written() const {
+    double newest = 0.0;
+    for (const std::string& f : {path_, path_ + "-wal"}) {
+      struct stat st {};
+      if (::stat(f.c_str(), &st) == 0) {
+        newest =
+            std::max(newest, static_cast<double>(st.st_mtim.tv_sec) + st.st_mtim.tv_nsec * 1e-9);
+      }
+    }
+    if (newest == 0.0) return std::numeric_limits<double>::infinity();
+    timespec now{};
+    ::clock_gettime(CLOCK_REALTIME, &now);
+    return static_cast<double>(now.tv_sec) + now.tv_nsec * 1e-9 - newest;
+  }
+
+  // The schema version, or -1 while a new database has no version yet.
+  int version_or_none() {
     try {
-      version = schema_version();
-    } catch (const Error& e) {
-      throw Error(e.message() + " (is this an accelcal database?)",
-                  SourceLocation{path_, 0, 0, ""});
+      return schema_version();
+    } catch (const Error&) {
+      return -1;
+    }
+  }
+
+  void check_version_read_only() {
+    // A database a writer is creating or migrating shows the versions on the way there, one
+    // migration per transaction: while its files keep changing, wait for it (as a second writer
+    // waits, in open_schema), up to 10 s. An old database, unchanged for longer, is refused at
+    // once.
+    int version = version_or_none();
+    for (int wait = 0; version < kSchemaVersion && wait < 200 && seconds_since_written() < 10.0;
+         ++wait) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      version = version_or_none();
+    }
+    if (version < 0) {
+      try {
+        version = schema_version();
+      } catch (const Error& e) {
+        throw Error(e.message() + " (is this an accelcal database?)",
+                    SourceLocation{path_, 0, 0, ""});
+      }
     }
     if (version != kSchemaVersion) {
       throw Error(

@@ -4,9 +4,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <algorithm>
 #include <chrono>
+
 #include <fstream>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -404,6 +408,36 @@ TEST_P(StoreTest, RefusesWhatIsNotOurs) {
               std::string::npos)
         << e.what();
   }
+}
+
+// A viewer (accelcal serve) that opens a new database while the station's run is still migrating
+// it saw a version on the way (3 of 4) and refused it as read-only (the web-view test failed so
+// under the sanitizers): it waits for the writer while the files change. A database left at an
+// old version for longer than that is refused at once.
+TEST_P(StoreTest, ViewerWaitsForADatabaseBeingMigrated) {
+  if (postgresql()) GTEST_SKIP() << "the wait reads the files' times: SQLite's";
+  const std::string path = fresh("migrating.db");
+  create_database_at_version(path, kSchemaVersion - 1);
+  std::thread writer([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    Store migrated(path);  // opened writable: migrates to the current version
+  });
+  const auto start = std::chrono::steady_clock::now();
+  std::optional<Store> viewer;
+  EXPECT_NO_THROW(viewer.emplace(path, Access::read_only));
+  writer.join();
+  if (viewer) {
+    EXPECT_EQ(viewer->schema_version(), kSchemaVersion);
+  }
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+  // Old and unchanged: refused without waiting.
+  const std::string old = fresh("old.db");
+  create_database_at_version(old, kSchemaVersion - 1);
+  const timespec long_ago[2] = {{1000000000, 0}, {1000000000, 0}};
+  ASSERT_EQ(::utimensat(AT_FDCWD, old.c_str(), long_ago, 0), 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_THROW(Store(old, Access::read_only), Error);
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(2));
 }
 
 // A database written by the first schema is migrated on open, its runs and readings intact and
