@@ -42,13 +42,16 @@ std::string with_ppm(double v, const design::Prediction& p, const design::Design
 
 void print_design(const design::Design& d, const design::DesignSpec& spec) {
   std::cout << fmt::format(
-      "  positions   {} ({} deg)\n  readings    {} a position, {} run{}\n  DMM         {} {} at "
+      "  mounting    {}\n  positions   {} ({} deg)\n  readings    {} a position, {} run{}\n  DMM   "
+      "      {} {} at "
       "{:g} "
-      "NPLC\n  resistor    {}\n  time        {:.1f} min at the station ({:.1f} min a run)\n  "
-      "fitted      {}\n\n",
+      "NPLC\n  resistor    {}\n  level       {}\n  encoder     {}\n  time        {:.1f} min at the "
+      "station ({:.1f} min a run)\n  fitted      {}\n\n",
+      d.settings.mounting ? std::string(model::code(*d.settings.mounting)) : "the plan's",
       d.position_set, fmt::join(d.positions_deg, ", "), d.samples, d.runs, d.runs == 1 ? "" : "s",
       d.settings.dmm_range, d.settings.dmm_interval, d.settings.nplc, d.settings.resistor_name,
-      d.total_time_s / 60.0, d.run_time_s / 60.0, fmt::join(d.fitted_terms, ", "));
+      d.settings.level_name, d.settings.encoder_name, d.total_time_s / 60.0, d.run_time_s / 60.0,
+      fmt::join(d.fitted_terms, ", "));
   TextTable t;
   t.column("coefficient", TextTable::Align::left)
       .column("u systematic")
@@ -167,9 +170,7 @@ void add_design_command(CLI::App& app, Action& action) {
   auto args = std::make_shared<DesignArgs>();
   CLI::App* cmd = app.add_subcommand(
       "design", "The cheapest campaign that reaches target uncertainties (docs/design.md)");
-  cmd->add_option("SPEC", args->spec, "Design specification (TOML, docs/design.md)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  cmd->add_option("SPEC", args->spec, "Design specification (TOML, docs/design.md)")->required();
   cmd->add_option("--catalogue", args->catalogue, "Instrument catalogue directory");
   cmd->add_option("--write-plan", args->write_plan,
                   "Write the chosen design as a plan file that `accelcal run` executes");

@@ -37,19 +37,24 @@ toml::table spec_plan_table(const DesignSpec& spec) {
   return accelcal::detail::TomlReader(spec.plan_file).parse(spec.plan_text);
 }
 
-// The spec's plan with `s` in it: the DMM's range, interval and NPLC, the resistor.
+// The spec's plan with `s` in it: the DMM's range, interval and NPLC (when chosen: > 0), the
+// resistor's, level's and encoder's tables.
 toml::table configured_plan(const DesignSpec& spec, const Settings& s) {
   toml::table t = spec_plan_table(spec);
   toml::table* dmm = t["dmm"].as_table();
   if (dmm == nullptr)
     throw Error("the plan has no [dmm]", SourceLocation{spec.plan_file, 0, 0, "dmm"});
+  if (s.mounting) t.insert_or_assign("mounting", std::string(model::code(*s.mounting)));
   dmm->insert_or_assign("range", s.dmm_range);
   dmm->insert_or_assign("interval", s.dmm_interval);
-  dmm->insert_or_assign("nplc", s.nplc);
-  if (!spec.candidates.resistors.empty()) {
-    const ResistorOption& r = spec.candidates.resistors.at(s.resistor);
-    t.insert_or_assign("resistor", accelcal::detail::TomlReader(spec.file).parse(r.toml));
-  }
+  if (s.nplc > 0.0) dmm->insert_or_assign("nplc", s.nplc);
+  auto replace = [&](const char* key, const std::vector<TableOption>& options, std::size_t i) {
+    if (options.empty()) return;
+    t.insert_or_assign(key, accelcal::detail::TomlReader(spec.file).parse(options.at(i).toml));
+  };
+  replace("resistor", spec.candidates.resistors, s.resistor);
+  replace("level", spec.candidates.levels, s.level);
+  replace("encoder", spec.candidates.encoders, s.encoder);
   return t;
 }
 
@@ -67,8 +72,32 @@ calibration::Plan plan_of(const DesignSpec& spec, const Settings& s,
   return calibration::parse_plan(text_of(configured_plan(spec, s)), spec.plan_file, catalogue);
 }
 
+// A candidate that does not make a plan, said at the candidate's place in the spec (the plan
+// made from it is text of the design's own, whose lines are nobody's).
+[[noreturn]] void refuse_candidate(const DesignSpec& spec, const Settings& s, const Error& e) {
+  const std::string field = e.where() ? e.where()->field : "";
+  const Candidates& c = spec.candidates;
+  auto option = [&](const char* key, const std::vector<TableOption>& o, std::size_t i) {
+    throw Error(fmt::format("the {} '{}' does not make a plan with {}: {}", key, o.at(i).name,
+                            spec.plan_file, e.message()),
+                o.at(i).where);
+  };
+  if (field.starts_with("resistor") && !c.resistors.empty())
+    option("resistor", c.resistors, s.resistor);
+  if (field.starts_with("level") && !c.levels.empty()) option("level", c.levels, s.level);
+  if (field.starts_with("encoder") && !c.encoders.empty()) option("encoder", c.encoders, s.encoder);
+  SourceLocation where = c.where;
+  where.field = "candidates";
+  throw Error(fmt::format("the DMM's {} range on its {} specification does not make a plan with "
+                          "{}: {}",
+                          s.dmm_range, s.dmm_interval, spec.plan_file, e.message()),
+              where);
+}
+
 std::vector<Config> configurations(const DesignSpec& spec,
                                    const calibration::Catalogue& catalogue) {
+  // The plan as written first: its own errors at its own lines.
+  (void)calibration::parse_plan(spec.plan_text, spec.plan_file, catalogue);
   const toml::table base = spec_plan_table(spec);
   const auto* dmm = base["dmm"].as_table();
   auto plan_string = [&](const char* key) {
@@ -79,16 +108,38 @@ std::vector<Config> configurations(const DesignSpec& spec,
   if (ranges.empty()) ranges.push_back(plan_string("range"));
   std::vector<std::string> intervals = spec.candidates.dmm_intervals;
   if (intervals.empty()) intervals.push_back(plan_string("interval"));
-  const std::size_t resistors = std::max<std::size_t>(1, spec.candidates.resistors.size());
+  auto count = [](const std::vector<TableOption>& o) { return std::max<std::size_t>(1, o.size()); };
+  auto name = [](const std::vector<TableOption>& o, std::size_t i) {
+    return o.empty() ? std::string("the plan's") : o[i].name;
+  };
+  const Candidates& c = spec.candidates;
+  std::vector<std::optional<model::Mounting>> mountings(c.mountings.begin(), c.mountings.end());
+  if (mountings.empty()) mountings.push_back(std::nullopt);
   std::vector<Config> out;
-  for (const auto& range : ranges) {
-    for (const auto& interval : intervals) {
-      for (std::size_t r = 0; r < resistors; ++r) {
-        {
-          Settings s{
-              range, interval, spec.candidates.nplc.front(), r,
-              spec.candidates.resistors.empty() ? "the plan's" : spec.candidates.resistors[r].name};
-          out.push_back({s, plan_of(spec, s, catalogue)});
+  for (const auto& mounting : mountings) {
+    for (const auto& range : ranges) {
+      for (const auto& interval : intervals) {
+        for (std::size_t r = 0; r < count(c.resistors); ++r) {
+          for (std::size_t l = 0; l < count(c.levels); ++l) {
+            for (std::size_t e = 0; e < count(c.encoders); ++e) {
+              Settings s{mounting,
+                         range,
+                         interval,
+                         0.0,
+                         r,
+                         l,
+                         e,
+                         name(c.resistors, r),
+                         name(c.levels, l),
+                         name(c.encoders, e)};
+              try {
+                out.push_back({s, plan_of(spec, s, catalogue)});
+                out.back().settings.mounting = out.back().plan.mounting;
+              } catch (const Error& error) {
+                refuse_candidate(spec, s, error);
+              }
+            }
+          }
         }
       }
     }
@@ -102,10 +153,11 @@ bool on_grid(double angle, double step) {
   return std::abs(q - std::round(q)) <= 1e-9 * std::max(1.0, std::abs(q));
 }
 
-// A position set and the terms its runs are fitted with (empty: the largest set it identifies).
+// A position set and how its runs are fitted: with the largest set of terms it identifies, or
+// with the four-point model's terms (and the wanted ones), which depend on the mounting.
 struct PositionChoice {
   std::vector<double> positions;
-  std::vector<model::Coefficient> terms;
+  bool four_point_model = false;
   std::string name;
 };
 
@@ -139,7 +191,7 @@ std::string terms_text(const std::vector<model::Coefficient>& terms) {
 // Equally spaced: for trigonometric fitting of degree d (the static model is one of degree 3
 // in the indexing angle) N >= 2d + 1 equally spaced positions are D-optimal among designs of N
 // positions ([Pukelsheim1993] ch. 9), whatever the parametrisation.
-std::vector<PositionChoice> position_choices(const DesignSpec& spec, const calibration::Plan& plan,
+std::vector<PositionChoice> position_choices(const DesignSpec& spec,
                                              std::vector<std::string>& notes) {
   std::vector<PositionChoice> out;
   for (int count : spec.candidates.position_counts) {
@@ -151,12 +203,11 @@ std::vector<PositionChoice> position_choices(const DesignSpec& spec, const calib
       continue;
     }
     if (count == 4) {
-      out.push_back({p, {}, position_set_name(count)});
+      out.push_back({p, false, position_set_name(count)});
       continue;
     }
-    out.push_back({p, {}, position_set_name(count) + ", the terms they identify"});
-    const auto terms = four_point_terms(spec, plan);
-    out.push_back({p, terms, position_set_name(count) + ", fitting " + terms_text(terms)});
+    out.push_back({p, false, position_set_name(count) + ", the terms they identify"});
+    out.push_back({p, true, position_set_name(count) + ", fitting the four-point model's terms"});
   }
   return out;
 }
@@ -251,7 +302,10 @@ class Search {
          std::vector<std::string>& notes)
       : spec_(spec),
         configs_(configurations(spec, catalogue)),
-        sets_(position_choices(spec, configs_.front().plan, notes)) {
+        sets_(position_choices(spec, notes)),
+        nplcs_(spec.candidates.nplc.empty()
+                   ? std::vector<double>{configs_.front().plan.dmm_nplc.value_or(10.0)}
+                   : spec.candidates.nplc) {
     budgets(notes);
   }
 
@@ -274,7 +328,7 @@ class Search {
     for (std::size_t c = 0; c < configs_.size(); ++c) {
       for (std::size_t s = 0; s < sets_.size(); ++s) {
         if (!parts_[c][s].usable) continue;
-        for (double nplc : spec_.candidates.nplc) {
+        for (double nplc : nplcs_) {
           for (int samples : spec_.candidates.samples) add_runs(c, s, nplc, samples, all);
         }
       }
@@ -290,8 +344,11 @@ class Search {
     d.settings = c.settings;
     d.settings.nplc = e.nplc;
     d.positions_deg = set.positions;
-    d.position_set = set.name;
-    d.fit_terms = set.terms;
+    d.fit_terms = terms_of(e.config, e.position_set);
+    d.position_set = d.fit_terms.empty()
+                         ? set.name
+                         : position_set_name(static_cast<int>(set.positions.size())) +
+                               ", fitting " + terms_text(d.fit_terms);
     d.nominal_output_V =
         spec_.unit.coefficients.k1_A_per_g * c.plan.resistor_ohm * c.plan.gravity_g;
     d.samples = e.samples;
@@ -316,7 +373,7 @@ class Search {
       for (std::size_t s = 0; s < sets_.size(); ++s) {
         const PositionChoice& set = sets_[s];
         parts_[c].push_back(
-            detail::position_set_parts(spec_, configs_[c].plan, set.positions, set.terms));
+            detail::position_set_parts(spec_, configs_[c].plan, set.positions, terms_of(c, s)));
         auto& p = parts_[c].back();
         if (p.usable && s > 0 && sets_[s - 1].positions == set.positions &&
             parts_[c][s - 1].usable && parts_[c][s - 1].fitted_terms == p.fitted_terms) {
@@ -329,6 +386,11 @@ class Search {
         }
       }
     }
+  }
+
+  std::vector<model::Coefficient> terms_of(std::size_t config, std::size_t set) const {
+    return sets_[set].four_point_model ? four_point_terms(spec_, configs_[config].plan)
+                                       : std::vector<model::Coefficient>{};
   }
 
   UnreachableTarget lowest(std::size_t i) const {
@@ -391,6 +453,7 @@ class Search {
   const DesignSpec& spec_;
   std::vector<Config> configs_;
   std::vector<PositionChoice> sets_;
+  std::vector<double> nplcs_;
   std::vector<std::vector<detail::PositionSetParts>> parts_;
 };
 

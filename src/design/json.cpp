@@ -7,10 +7,13 @@ namespace {
 using J = nlohmann::ordered_json;
 
 J settings_json(const Settings& s) {
-  return J{{"dmm_range", s.dmm_range},
+  return J{{"mounting", s.mounting ? J(std::string(model::code(*s.mounting))) : J("the plan's")},
+           {"dmm_range", s.dmm_range},
            {"dmm_interval", s.dmm_interval},
            {"nplc", s.nplc},
-           {"resistor", s.resistor_name}};
+           {"resistor", s.resistor_name},
+           {"level", s.level_name},
+           {"encoder", s.encoder_name}};
 }
 
 // K1's uncertainties also in ppm of the unit's expected K1.

@@ -177,12 +177,23 @@ void read_candidates(const TomlReader& rd, const toml::table& root, DesignSpec& 
   if (t == nullptr) return;
   const std::string p = "candidates";
   rd.allow_only(*t, p,
-                {"dmm_ranges", "dmm_intervals", "nplc", "positions", "samples", "max_runs",
-                 "dmm_noise_uV_at_1plc", "resistor"});
+                {"mountings", "dmm_ranges", "dmm_intervals", "nplc", "positions", "samples",
+                 "max_runs", "dmm_noise_uV_at_1plc", "resistor", "level", "encoder"});
   Candidates& c = s.candidates;
+  c.where = detail::toml_location(rd.file(), t->source(), p);
+  for (const auto& code : string_list(rd, *t, "mountings", p)) {
+    const auto m = model::parse_mounting(code);
+    if (!m) {
+      rd.fail(*t->get("mountings"), p + ".mountings",
+              "'" + code +
+                  "' is not a mounting: give \"oa\" (output axis along the head) or "
+                  "\"pa\" (pendulous axis)");
+    }
+    c.mountings.push_back(*m);
+  }
   c.dmm_ranges = string_list(rd, *t, "dmm_ranges", p);
   c.dmm_intervals = string_list(rd, *t, "dmm_intervals", p);
-  c.nplc = number_list<double>(rd, *t, "nplc", p, c.nplc);
+  c.nplc = number_list<double>(rd, *t, "nplc", p, {});
   c.position_counts = number_list<int>(rd, *t, "positions", p, c.position_counts);
   for (int n : c.position_counts) {
     if (n != 4 && n < 8) {
@@ -203,14 +214,20 @@ void read_candidates(const TomlReader& rd, const toml::table& root, DesignSpec& 
   if (t->contains("dmm_noise_uV_at_1plc")) {
     c.dmm_noise_V_at_1plc = rd.non_negative(*t, "dmm_noise_uV_at_1plc", p) * 1e-6;
   }
-  if (t->contains("resistor")) {
-    for (const toml::table* r : rd.array_of_tables(*t, "resistor")) {
+  auto options = [&](std::string_view key, std::vector<TableOption>& out) {
+    if (!t->contains(key)) return;
+    for (const toml::table* r : rd.array_of_tables(*t, key)) {
       toml::table copy = *r;
-      const std::string name = rd.string(*r, "name", p + ".resistor");
+      const std::string path = p + "." + std::string(key);
+      const std::string name = rd.string(*r, "name", path);
       copy.erase("name");
-      c.resistors.push_back({name, table_text(std::move(copy))});
+      out.push_back(
+          {name, table_text(std::move(copy)), detail::toml_location(rd.file(), r->source(), path)});
     }
-  }
+  };
+  options("resistor", c.resistors);
+  options("level", c.levels);
+  options("encoder", c.encoders);
 }
 
 void read_costs(const TomlReader& rd, const toml::table& root, Costs& c) {

@@ -115,7 +115,8 @@ class Docs {
         a = source_path(a);
       } else if (a.rfind('-', 0) != 0 && a.find("://") == std::string::npos &&
                  (a.ends_with(".db") || a.ends_with(".html") || a.ends_with(".json") ||
-                  a.ends_with(".csv") || a.ends_with(".pdf") || a.ends_with(".xlsx"))) {
+                  a.ends_with(".csv") || a.ends_with(".pdf") || a.ends_with(".xlsx") ||
+                  a.ends_with(".toml"))) {
         a = temp_path("docs-" + a);
       }
     }

@@ -179,6 +179,37 @@ TEST(Design, SeedStationReachesFortyPpmAndFiftyMicrog) {
   EXPECT_EQ(plan.fit_terms, r.chosen->fit_terms);
 }
 
+// A candidate level or encoder replaces the plan's table: the plan of a design with the second
+// level reads that level's digits.
+TEST(Design, CandidateTablesReplaceThePlans) {
+  const auto s = spec_from(
+      "[unit]\nk1_mA_per_g = 0.2\n[targets]\nK1 = \"1000 ppm\"\n[candidates]\nsamples = [2]\n"
+      "max_runs = 1\n[[candidates.level]]\nname = \"within 200 digits\"\ncatalogue = \"nt-11\"\n"
+      "reading_digits = 200\n[[candidates.level]]\nname = \"within 20 digits\"\n"
+      "catalogue = \"nt-11\"\nreading_digits = 20\n");
+  ASSERT_EQ(s.candidates.levels.size(), 2u);
+  const auto r = design::design_campaign(s, catalogue());
+  ASSERT_TRUE(r.usable()) << r.reason;
+  design::Design d = *r.chosen;
+  d.settings.level = 1;
+  EXPECT_EQ(design::design_plan(s, d, catalogue()).level_reading_digits, 20.0);
+  d.settings.level = 0;
+  EXPECT_EQ(design::design_plan(s, d, catalogue()).level_reading_digits, 200.0);
+}
+
+// A candidate that does not make a plan is refused at its own line in the spec, not at a line
+// of the plan text made from it.
+TEST(Design, CandidateThatMakesNoPlanIsNamedAtItsLine) {
+  const auto s = spec_from(
+      "[unit]\nk1_mA_per_g = 0.2\n[targets]\nK1 = \"40 ppm\"\n[[candidates.resistor]]\n"
+      "name = \"unmeasured\"\nvalue_ohm = 500\ntcr_ppm_per_C = 15\n");
+  const std::string e = error_of([&] { design::design_campaign(s, catalogue()); });
+  EXPECT_EQ(e.find("spec.toml:6:1 (field 'candidates.resistor'): the resistor 'unmeasured' does "
+                   "not make a plan with"),
+            0u)
+      << e;
+}
+
 // 200 simulated campaigns of that design (seed 1): the results' spread is the predicted u
 // (within 15 %, the sampling spread of s for 200 campaigns being 5 %), and the fraction within
 // the predicted 95 % U lies in 0.93 to 0.97 (issue 23's bounds).

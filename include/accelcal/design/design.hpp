@@ -21,11 +21,14 @@ namespace accelcal::design {
 
 /// The instrument settings of a candidate.
 struct Settings {
+  std::optional<model::Mounting> mounting;  ///< none: the plan's
   std::string dmm_range;
   std::string dmm_interval;
   double nplc = 10.0;
-  std::size_t resistor = 0;  ///< index in Candidates::resistors (0 with the plan's own)
-  std::string resistor_name;
+  /// Indices in Candidates::resistors, levels and encoders (0 with the plan's own), and their
+  /// names ("the plan's" for the plan's own).
+  std::size_t resistor = 0, level = 0, encoder = 0;
+  std::string resistor_name, level_name, encoder_name;
 };
 
 /// A group of the budget's components with one name (every position's ruling error is one),

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "accelcal/core/error.hpp"
 #include "accelcal/model/coefficient.hpp"
 #include "accelcal/model/static_model.hpp"
 
@@ -40,23 +41,29 @@ struct Target {
   std::string as_given;  ///< as the spec wrote it, e.g. "40 ppm"
 };
 
-/// One way of knowing the sampling resistor: a [resistor] table as plan files write it.
-struct ResistorOption {
+/// One candidate for one of the plan's instrument tables ([resistor]: how R is known;
+/// [level]; [encoder]): the table as plan files write it, under a name of its own.
+struct TableOption {
   std::string name;
-  std::string toml;  ///< the table's keys, in TOML
+  std::string toml;      ///< the table's keys, in TOML
+  SourceLocation where;  ///< its table in the spec, for messages
 };
 
 /// What the design may choose among. Empty lists mean the plan's own setting.
 struct Candidates {
+  std::vector<model::Mounting> mountings;  ///< which axis lies along the head's
   std::vector<std::string> dmm_ranges;     ///< of the plan's DMM, its dcv function
   std::vector<std::string> dmm_intervals;  ///< calibration intervals of its specifications
-  std::vector<double> nplc{10.0};
+  std::vector<double> nplc;                ///< empty: the plan's [dmm] nplc, else 10
   /// 4: the four-point tumble; N >= 8: N equally spaced positions (least squares).
   std::vector<int> position_counts{4};
   std::vector<int> samples{10};  ///< readings per position
   int max_runs = 20;
-  std::vector<ResistorOption> resistors;
+  std::vector<TableOption> resistors;
+  std::vector<TableOption> levels;
+  std::vector<TableOption> encoders;
   double dmm_noise_V_at_1plc = 0.0;  ///< the DMM's reading noise; falls as 1/sqrt(NPLC)
+  SourceLocation where;              ///< the [candidates] table in the spec, for messages
 };
 
 /// Station time of each action ([costs]).
