@@ -564,10 +564,14 @@ class SqliteBackend final : public Backend {
     int rc = sqlite3_open_v2(path_.c_str(), &db_, flags, nullptr);
     if (rc == SQLITE_OK && read_only_) {
       // A WAL database read-only in a directory where its -shm cannot be made: read the file
-      // as it stands, which is all of it when no -wal is left beside it.
+      // as it stands, which is all of it when no -wal is left beside it. A database a writer
+      // holds locked is waited for, not read as it stands (it was: a viewer opening a database
+      // as its run created it never saw the run).
+      sqlite3_busy_timeout(db_, 10000);
       rc = sqlite3_exec(db_, "SELECT 1 FROM sqlite_master LIMIT 1", nullptr, nullptr, nullptr);
       struct stat wal {};
-      if (rc != SQLITE_OK && ::stat((path_ + "-wal").c_str(), &wal) != 0) {
+      if (rc != SQLITE_OK && (rc & 0xff) != SQLITE_BUSY &&
+          ::stat((path_ + "-wal").c_str(), &wal) != 0) {
         sqlite3_close(db_);
         db_ = nullptr;
         rc = sqlite3_open_v2(("file:" + path_ + "?immutable=1").c_str(), &db_, flags, nullptr);
@@ -598,6 +602,13 @@ class SqliteBackend final : public Backend {
     return static_cast<double>(now.tv_sec) + now.tv_nsec * 1e-9 - newest;
   }
 
+  void reopen() {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    open_connection();
+    sqlite3_busy_timeout(db_, 10000);
+  }
+
   // The schema version, or -1 while a new database has no version yet.
   int version_or_none() {
     try {
@@ -616,6 +627,7 @@ class SqliteBackend final : public Backend {
     for (int wait = 0; version < kSchemaVersion && wait < 200 && seconds_since_written() < 10.0;
          ++wait) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      reopen();  // a connection that read the file as it stood would not see the writer's work
       version = version_or_none();
     }
     if (version < 0) {

@@ -440,6 +440,31 @@ TEST_P(StoreTest, ViewerWaitsForADatabaseBeingMigrated) {
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(2));
 }
 
+// The same viewer opening the file while the run that creates it holds it locked: it read the
+// file as it stood, for good (no meta table: "is this an accelcal database?", the web-view test
+// under the sanitizers again). It waits for the lock and then for the schema.
+TEST_P(StoreTest, ViewerWaitsForADatabaseBeingCreated) {
+  if (postgresql()) GTEST_SKIP() << "SQLite's file locks";
+  const std::string path = fresh("creating.db");
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(raw, "BEGIN EXCLUSIVE", nullptr, nullptr, nullptr), SQLITE_OK);
+  std::thread writer([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    sqlite3_exec(raw, "COMMIT", nullptr, nullptr, nullptr);
+    sqlite3_close(raw);
+    Store created(path);  // the run's own open: the schema made
+  });
+  const auto start = std::chrono::steady_clock::now();
+  std::optional<Store> viewer;
+  EXPECT_NO_THROW(viewer.emplace(path, Access::read_only));
+  writer.join();
+  if (viewer) {
+    EXPECT_EQ(viewer->schema_version(), kSchemaVersion);
+  }
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+}
+
 // A database written by the first schema is migrated on open, its runs and readings intact and
 // the new tables filled from them.
 TEST_P(StoreTest, MigratesFromSchemaOne) {
