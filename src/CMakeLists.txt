@@ -14,9 +14,31 @@
 #   (live, analysis, history, report and cpp-httplib inside)
 # fit and uncertainty are siblings: neither uses the other. The store's PostgreSQL back end is
 # a module of its own (accelcal_store_postgresql, libpqxx inside), loaded when one is opened.
+# The version and the commit built from (decision 0019): one generated source, so that a new
+# commit recompiles it alone. Configuring again when HEAD moves keeps the commit current.
+find_package(Git QUIET)
+set(ACCELCAL_COMMIT "")
+if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE ACCELCAL_COMMIT
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  execute_process(COMMAND ${GIT_EXECUTABLE} status --porcelain --untracked-files=no
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE ACCELCAL_DIRTY
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(ACCELCAL_COMMIT AND ACCELCAL_DIRTY)
+    string(APPEND ACCELCAL_COMMIT "+")
+  endif()
+  foreach(f HEAD index)
+    if(EXISTS ${PROJECT_SOURCE_DIR}/.git/${f})
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/.git/${f})
+    endif()
+  endforeach()
+endif()
+configure_file(core/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp @ONLY)
+
 accelcal_module(core
   SOURCES core/error.cpp core/file.cpp core/gravity.cpp core/rounding.cpp core/text.cpp
-          core/units.cpp core/utc.cpp
+          core/units.cpp core/utc.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp
   PRIVATE_DEPS OpenSSL::Crypto fmt::fmt)
 
 accelcal_module(units

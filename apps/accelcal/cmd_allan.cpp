@@ -8,6 +8,7 @@
 #include "accelcal/analysis/allan.hpp"
 #include "accelcal/analysis/tables.hpp"
 #include "commands.hpp"
+#include "json_output.hpp"
 #include "quantity_option.hpp"
 #include "table_output.hpp"
 #include "text_table.hpp"
@@ -51,7 +52,7 @@ int run_allan(AllanArgs a) {
   const auto& terms = result.terms;
   if (write_table_outputs(a.tables, {analysis::allan_table(result, a.unit)})) return 0;
   if (a.json) {
-    std::cout << analysis::allan_json(a, result).dump(2) << '\n';
+    print_json(analysis::allan_json(a, result));
     return 0;
   }
   std::cout << fmt::format("accelcal allan: {} ({} samples at {} Hz), {}\n\n", a.file,

@@ -18,6 +18,7 @@
 #include "budget_output.hpp"
 #include "commands.hpp"
 #include "data_file_options.hpp"
+#include "json_output.hpp"
 #include "table_output.hpp"
 
 namespace accelcal::cli {
@@ -91,7 +92,7 @@ int run_budget(BudgetArgs a) {
     return 0;
   }
   if (a.json) {
-    std::cout << std::setw(2) << analysis::budget_json(*plan, catalogue, report) << '\n';
+    print_json(analysis::budget_json(*plan, catalogue, report));
   } else {
     print_budget_report(std::cout, *plan, report);
   }

@@ -18,6 +18,7 @@
 #include "accelcal/report/pdf.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
+#include "json_output.hpp"
 #include "text_table.hpp"
 
 namespace accelcal::cli {
@@ -101,7 +102,7 @@ int certificate_issue(const CertificateArgs& a) {
     Json j = certificate::record_json(c);
     j["html"] = html.empty() ? Json(nullptr) : Json(html);
     j["pdf"] = pdf.written ? Json(a.pdf) : Json(nullptr);
-    std::cout << std::setw(2) << j << '\n';
+    print_json(j);
   } else {
     std::cout << fmt::format("certificate {} issued for run {}{}{}{}\n", c.number, c.run_id,
                              c.replaces.empty() ? "" : ", replacing " + c.replaces,
@@ -124,7 +125,7 @@ int certificate_list(const CertificateArgs& a) {
   if (a.json) {
     Json j = Json::array();
     for (const auto& c : all) j.push_back(certificate::record_json(c));
-    std::cout << std::setw(2) << j << '\n';
+    print_json(j);
     return 0;
   }
   TextTable t;
@@ -159,7 +160,7 @@ int certificate_show(const CertificateArgs& a) {
   if (a.json || a.html.empty()) {
     Json j = certificate::record_json(c);
     j["document"] = Json::parse(c.document);
-    std::cout << std::setw(2) << j << '\n';
+    print_json(j);
   }
   return 0;
 }
@@ -172,13 +173,11 @@ int certificate_verify(const CertificateArgs& a) {
   const bool intact = v.intact;
   const std::string& reason = v.reason;
   if (a.json) {
-    std::cout << std::setw(2)
-              << Json{{"file", a.file},
-                      {"number", v.number},
-                      {"intact", intact},
-                      {"document_sha256", v.document_sha256},
-                      {"reason", intact ? Json(nullptr) : Json(reason)}}
-              << '\n';
+    print_json(Json{{"file", a.file},
+                    {"number", v.number},
+                    {"intact", intact},
+                    {"document_sha256", v.document_sha256},
+                    {"reason", intact ? Json(nullptr) : Json(reason)}});
   } else if (intact) {
     std::cout << fmt::format("{}: certificate {} is intact (document SHA-256 {})\n", a.file,
                              v.number, v.document_sha256);

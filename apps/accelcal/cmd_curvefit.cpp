@@ -10,6 +10,7 @@
 #include "accelcal/analysis/curvefit.hpp"
 #include "accelcal/analysis/tables.hpp"
 #include "commands.hpp"
+#include "json_output.hpp"
 #include "table_output.hpp"
 #include "text_table.hpp"
 
@@ -34,7 +35,7 @@ int run_curvefit(CurvefitArgs a) {
   }
   if (write_table_outputs(a.tables, {analysis::curvefit_table(cf)})) return 0;
   if (a.json) {
-    std::cout << std::setw(2) << analysis::column_fit_json(a, cf) << '\n';
+    print_json(analysis::column_fit_json(a, cf));
     return f.usable ? 0 : 1;
   }
   std::cout << "accelcal curvefit: " << a.file << ", " << a.y << " = B0 + B1 " << a.x

@@ -23,6 +23,7 @@
 #include "commands.hpp"
 #include "data_file_options.hpp"
 #include "fit_output.hpp"
+#include "json_output.hpp"
 
 #include "accelcal/analysis/stored_run.hpp"
 #include "text_table.hpp"
@@ -52,7 +53,7 @@ int db_list(const DbArgs& a) {
   if (a.json) {
     Json j = Json::array();
     for (const auto& r : runs) j.push_back(analysis::run_record_json(db, r));
-    std::cout << std::setw(2) << j << '\n';
+    print_json(j);
     return 0;
   }
   TextTable t;
@@ -79,7 +80,7 @@ int db_show(const DbArgs& a) {
                 SourceLocation{db.path(), 0, 0, "run"});
   }
   if (a.json) {
-    std::cout << std::setw(2) << analysis::stored_run_json(db, *r) << '\n';
+    print_json(analysis::stored_run_json(db, *r));
     return 0;
   }
   std::cout << fmt::format(
@@ -172,12 +173,10 @@ int db_check(const DbArgs& a) {
   const store::Store db(a.db, store::Access::check);
   const std::string result = db.integrity_check();
   if (a.json) {
-    std::cout << std::setw(2)
-              << Json{{"database", db.path()},
-                      {"backend", db.backend()},
-                      {"result", result},
-                      {"ok", result == "ok"}}
-              << '\n';
+    print_json(Json{{"database", db.path()},
+                    {"backend", db.backend()},
+                    {"result", result},
+                    {"ok", result == "ok"}});
   } else {
     std::cout << fmt::format("{} ({}): {}\n", db.path(), db.backend(), result);
   }

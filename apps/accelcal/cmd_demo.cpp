@@ -12,6 +12,7 @@
 #include "accelcal/calibration/station_model.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/units.hpp"
+#include "accelcal/core/version.hpp"
 #include "accelcal/report/certificate.hpp"
 #include "accelcal/seed/paper.hpp"
 #include "accelcal/seed/seed.hpp"
@@ -20,6 +21,7 @@
 #include "budget_output.hpp"
 #include "commands.hpp"
 #include "fit_output.hpp"
+#include "json_output.hpp"
 #include "text_table.hpp"
 #include "uncertainty_output.hpp"
 
@@ -226,7 +228,7 @@ int run_demo(const DemoArgs& a) {
     // The demo's own default file is its to replace; a file the user named is not.
     output.force = a.force || !a.report_named;
     if (!a.data.empty()) output.inputs.push_back(a.data);
-    const Json doc = analysis::report_document(std::move(parts), ACCELCAL_VERSION);
+    const Json doc = analysis::report_document(std::move(parts), version_line());
     file::write_output(a.report, report::certificate_html(doc), output);
   }
 
@@ -240,7 +242,7 @@ int run_demo(const DemoArgs& a) {
     j["proper_budget"] = analysis::propagation_json(proper_model, proper_model.options, proper);
     j["station_budget"] = analysis::budget_json(
         *station.plan, calibration::Catalogue(catalogue_directory("")), station.report());
-    std::cout << std::setw(2) << j << '\n';
+    print_json(j);
     return 0;
   }
 

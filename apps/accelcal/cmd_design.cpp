@@ -15,6 +15,7 @@
 #include "accelcal/design/spec.hpp"
 #include "accelcal/design/verify.hpp"
 #include "commands.hpp"
+#include "json_output.hpp"
 #include "text_table.hpp"
 
 namespace accelcal::cli {
@@ -143,7 +144,7 @@ int run_design(const DesignArgs& a) {
     verified = design::verify_design(spec, *r.chosen, catalogue, o);
   }
   if (a.json) {
-    std::cout << design::result_json(spec, r, verified).dump(2) << '\n';
+    print_json(design::result_json(spec, r, verified));
     return r.usable() ? 0 : 1;
   }
   std::cout << "accelcal design: " << spec.file << (spec.title.empty() ? "" : "\n  " + spec.title)

@@ -18,6 +18,7 @@
 #include "commands.hpp"
 #include "data_file_options.hpp"
 #include "fit_output.hpp"
+#include "json_output.hpp"
 #include "quantity_option.hpp"
 #include "table_output.hpp"
 
@@ -134,7 +135,7 @@ int run_fit(FitArgs a) {
   if (a.json) {
     analysis::Json doc = analysis::fit_document(data, result);
     if (a.partial) doc["preliminary"] = analysis::preliminary_json(stored->record, left_out);
-    std::cout << std::setw(2) << doc << '\n';
+    print_json(doc);
     return all_usable ? 0 : 1;
   }
   std::cout << "accelcal fit: " << data.file << " ("

@@ -12,6 +12,7 @@
 #include "accelcal/history/unit_history.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
+#include "json_output.hpp"
 #include "text_table.hpp"
 
 namespace accelcal::cli {
@@ -124,7 +125,7 @@ int history_command(const HistoryArgs& a) {
     if (!a.json) std::cout << "history of unit " << h.serial << " written to " << a.html << '\n';
   }
   if (a.json) {
-    std::cout << std::setw(2) << history::history_json(h, a.options) << '\n';
+    print_json(history::history_json(h, a.options));
     return 0;
   }
   std::cout << fmt::format("unit {}: {} calibration(s) from {} to {}\n", h.serial,

@@ -12,10 +12,12 @@
 #include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/calibration/plan.hpp"
 #include "accelcal/core/file.hpp"
+#include "accelcal/core/version.hpp"
 #include "accelcal/report/certificate.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
 #include "data_file_options.hpp"
+#include "json_output.hpp"
 #include "quantity_option.hpp"
 
 namespace accelcal::cli {
@@ -90,10 +92,10 @@ int run_report(const ReportArgs& a) {
   } else {
     for (const auto& f : parts.fit["fits"]) usable = usable && f.value("usable", false);
   }
-  const analysis::Json doc = analysis::report_document(std::move(parts), ACCELCAL_VERSION);
+  const analysis::Json doc = analysis::report_document(std::move(parts), version_line());
   if (!a.html.empty()) file::write_output(a.html, report::certificate_html(doc), output_options(a));
   if (a.json) {
-    std::cout << std::setw(2) << doc << '\n';
+    print_json(doc);
   } else {
     std::cout << "accelcal report: " << doc["report"]["title"].get<std::string>()
               << "\n  written to " << a.html << '\n';

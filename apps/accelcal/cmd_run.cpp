@@ -21,6 +21,7 @@
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
 #include "fit_output.hpp"
+#include "json_output.hpp"
 #include "static_test_output.hpp"
 
 namespace accelcal::cli {
@@ -55,8 +56,7 @@ int analyse_static_test(store::Store& db, long run_id, const analysis::StaticTes
                         const std::string& unit, const RunArgs& a) {
   db.save_result(run_id, t.key, t.document.dump());
   if (a.json) {
-    std::cout << std::setw(2)
-              << Json{{"run_id", run_id}, {"status", "complete"}, {t.key, t.document}} << '\n';
+    print_json(Json{{"run_id", run_id}, {"status", "complete"}, {t.key, t.document}});
   } else {
     std::cout << "\nResults of run " << run_id << " (unit " << unit << "):\n";
     print_static_test(std::cout, t.key, t.document);
@@ -84,7 +84,7 @@ int analyse(store::Store& db, long run_id, const RunArgs& a) {
   if (a.json) {
     Json out{{"run_id", run_id}, {"status", "complete"}, {"fit", fit}};
     if (!turn_on.is_null()) out["turn_on_repeatability"] = turn_on;
-    std::cout << std::setw(2) << out << '\n';
+    print_json(out);
   } else {
     std::cout << "\nResults of run " << run_id << " (unit " << run.record.unit << "):\n";
     print_fit_table(std::cout, result.fit, plan.mounting);
@@ -106,15 +106,13 @@ void print_interrupted(store::Store& db, long run_id, const store::RunRecord& ru
     // The database cannot be reached: the count is unknown, the resume advice still holds.
   }
   if (a.json) {
-    std::cout << std::setw(2)
-              << Json{{"run_id", run_id},
-                      {"status", store::to_string(outcome.status)},
-                      {"reason", outcome.reason},
-                      {"readings", have ? Json(*have) : Json(nullptr)},
-                      {"planned_readings", run.planned_readings},
-                      {"resume",
-                       fmt::format("accelcal run --resume {} --db {}", run_id, db.path())}}
-              << '\n';
+    print_json(
+        Json{{"run_id", run_id},
+             {"status", store::to_string(outcome.status)},
+             {"reason", outcome.reason},
+             {"readings", have ? Json(*have) : Json(nullptr)},
+             {"planned_readings", run.planned_readings},
+             {"resume", fmt::format("accelcal run --resume {} --db {}", run_id, db.path())}});
   } else {
     std::cerr << fmt::format(
         "accelcal: run {} interrupted after {} of {} readings: {}\n  resume with: accelcal "

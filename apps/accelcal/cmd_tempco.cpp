@@ -15,6 +15,7 @@
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
 #include "data_file_options.hpp"
+#include "json_output.hpp"
 #include "quantity_option.hpp"
 #include "table_output.hpp"
 #include "text_table.hpp"
@@ -66,7 +67,7 @@ int run_tempco(TempcoArgs a) {
   const std::vector<analysis::UnitCurves> units = analysis::temperature_curves(data, report, o);
   if (write_table_outputs(a.tables, {analysis::tempco_table(units)})) return 0;
   if (a.json) {
-    std::cout << analysis::tempco_json(data.file, o, units).dump(2) << '\n';
+    print_json(analysis::tempco_json(data.file, o, units));
     return 0;
   }
   std::cout << "accelcal tempco: " << data.file << ", degree " << a.degree << " in T, reference "

@@ -11,6 +11,7 @@
 
 #include "accelcal/analysis/calibration.hpp"
 #include "commands.hpp"
+#include "json_output.hpp"
 #include "uncertainty_output.hpp"
 
 namespace accelcal::cli {
@@ -74,7 +75,7 @@ int run_uncertainty(const UncertaintyArgs& a) {
   if (a.json) {
     auto j = analysis::propagation_json(model, options, result);
     if (mc) j["monte_carlo"] = analysis::monte_carlo_json(*mc);
-    std::cout << std::setw(2) << j << '\n';
+    print_json(j);
   } else {
     print_propagation(std::cout, model, options, result);
     if (mc) print_monte_carlo(std::cout, result, *mc);

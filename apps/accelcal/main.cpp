@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "accelcal/core/error.hpp"
+#include "accelcal/core/version.hpp"
 #include "commands.hpp"
 #include "huge_page_heap.hpp"
 
@@ -58,7 +59,7 @@ int main(int argc, char** argv) {
       "accelcal: calibration of precision accelerometers in the Earth's gravity field.\n"
       "Tumble-test fits of the static model, with repeatability and uncertainty."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "accelcal " ACCELCAL_VERSION);
+  app.set_version_flag("--version", "accelcal " + accelcal::version_line());
   app.footer("Run 'accelcal COMMAND --help' for a command's options and an example.");
 
   accelcal::cli::Action action;

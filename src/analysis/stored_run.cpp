@@ -262,7 +262,8 @@ Json run_record_json(const store::Store& db, const store::RunRecord& r) {
               {"readings", db.readings_count(r.id)},
               {"planned_readings", r.planned_readings},
               {"started_utc", r.started_utc},
-              {"ended_utc", r.ended_utc}};
+              {"ended_utc", r.ended_utc},
+              {"accelcal_version", r.accelcal_version}};
 }
 
 Json stored_run_json(const store::Store& db, const store::RunRecord& r) {
@@ -293,6 +294,7 @@ Json stored_identification(const store::Store& db, const store::RunRecord& run) 
               {"status", store::to_string(run.status)},
               {"started_utc", run.started_utc},
               {"ended_utc", run.ended_utc},
+              {"run_accelcal_version", run.accelcal_version},
               {"instruments", std::move(instruments)},
               {"faults_ridden_through", std::move(faults)}};
 }

@@ -1,4 +1,5 @@
 #include "accelcal/certificate/content.hpp"
+#include "accelcal/core/version.hpp"
 
 #include <fmt/format.h>
 
@@ -178,6 +179,7 @@ Content gather(const store::Store& db, const store::RunRecord& run, const calibr
   c.customer = customer_of(plan.customer, options.customer);
   c.method = plan.title;
   c.plan_name = std::filesystem::path(run.plan_file).filename().string();
+  c.software = std::string("accelcal ") + version_line();
   const std::vector<store::Reading> readings = db.readings(run.id);
   for (const auto& r : readings) {
     if (c.calibrated_from_utc.empty() || r.time_utc < c.calibrated_from_utc)
@@ -287,6 +289,7 @@ Json document(const Content& c) {
             {"to_utc", c.calibrated_to_utc},
             {"method", c.method},
             {"plan", c.plan_name},
+            {"software", c.software},
             {"next_calibration_utc",
              c.next_calibration_utc.empty() ? Json(nullptr) : Json(c.next_calibration_utc)},
             {"next_calibration_basis",

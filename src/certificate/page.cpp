@@ -61,6 +61,14 @@ std::string whole(const std::string& text) {
   return "<td class=\"whole\">" + report::xml_escape(text) + "</td>";
 }
 
+// The software that evaluated the results, when the document names it (certificates issued
+// before it did do not).
+std::string software_sentence(const Page& p, const Json& cal) {
+  const std::string software = text_of(cal, "software");
+  if (software.empty()) return "";
+  return " " + report::xml_escape(p.fill("software_text", fmt::arg("software", software)));
+}
+
 std::string environment_text(const Page& p) {
   const Json& e = p.doc().at("environment");
   if (e.at("temperature_min_C").is_null()) return p.word("environment_not_measured");
@@ -252,7 +260,7 @@ std::string render_html(const Json& d) {
           "<p>" +
               report::xml_escape(p.fill("method_text", fmt::arg("plan", text_of(cal, "plan")),
                                         fmt::arg("title", text_of(cal, "method")))) +
-              "</p>",
+              software_sentence(p, cal) + "</p>",
           "keep");
   section(out, p.esc("environment"), "<p>" + report::xml_escape(environment_text(p)) + "</p>",
           "keep");

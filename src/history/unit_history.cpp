@@ -11,6 +11,7 @@
 #include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/utc.hpp"
+#include "accelcal/core/version.hpp"
 
 namespace accelcal::history {
 
@@ -270,7 +271,8 @@ Json history_json(const UnitHistory& h, const HistoryOptions& options) {
                 {"confidence", options.confidence},
                 {"sided", "one-sided"},
                 {"max_interval_years", options.max_interval_years}}},
-              {"notes", h.notes}};
+              {"notes", h.notes},
+              {"accelcal_version", version_line()}};
 }
 
 }  // namespace accelcal::history

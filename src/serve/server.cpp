@@ -1,4 +1,5 @@
 #include "accelcal/serve/server.hpp"
+#include "accelcal/core/version.hpp"
 
 #include <arpa/inet.h>
 #include <fmt/format.h>
@@ -303,7 +304,7 @@ struct Server::Impl {
     try {
       analysis::ReportParts parts = analysis::stored_report_parts(db, id, catalogue, {});
       std::string html =
-          report::certificate_html(analysis::report_document(std::move(parts), ACCELCAL_VERSION));
+          report::certificate_html(analysis::report_document(std::move(parts), version_line()));
       return reports[id] = std::move(html);
     } catch (const Error& e) {
       status = 422;

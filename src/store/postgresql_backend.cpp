@@ -76,12 +76,13 @@ RunRecord run_of(const pqxx::row& row) {
   r.started_utc = row[9].as<std::string>();
   r.ended_utc = row[10].as<std::string>();
   r.source_sha256 = row[11].as<std::string>();
+  r.accelcal_version = row[12].as<std::string>();
   return r;
 }
 
 constexpr const char* kRunColumns =
     "id, unit, station, plan_file, plan_text, station_text, planned_readings, status, reason, "
-    "started_utc, ended_utc, source_sha256";
+    "started_utc, ended_utc, source_sha256, accelcal_version";
 
 class PostgresqlBackend final : public Backend {
  private:
@@ -192,14 +193,15 @@ class PostgresqlBackend final : public Backend {
     p.add(r.unit).add(r.station).add(r.plan_file).add(r.plan_text).add(r.station_text);
     p.add(r.planned_readings).add(std::string(to_string(r.status))).add(r.reason);
     p.add(r.started_utc.empty() ? utc_now() : r.started_utc).add(r.source_sha256);
+    p.add(r.accelcal_version);
     const auto out =
         exec(t,
              "INSERT INTO runs (unit, station, plan_file, plan_text, station_text, "
              "planned_readings, status, reason, started_utc, unit_id, station_id, plan_id, "
-             "source_sha256) "
+             "source_sha256, accelcal_version) "
              "VALUES ($1,$2,$3,$4,$5,$6,$7,$8,$9, (SELECT id FROM units WHERE serial = $1), "
              "(SELECT id FROM stations WHERE text = $5), (SELECT id FROM plans WHERE text = $4), "
-             "$10) RETURNING id",
+             "$10, $11) RETURNING id",
              p);
     return out[0][0].as<long>();
   }

@@ -130,6 +130,10 @@ CREATE TABLE certificates (
   UNIQUE (counter, sequence_number));
 {immutable certificates}
 )sql",
+    // 5: the version of accelcal that stored each run (empty for the runs before).
+    R"sql(
+ALTER TABLE runs ADD COLUMN accelcal_version TEXT NOT NULL DEFAULT '';
+)sql",
 };
 static_assert(std::size(kMigrations) == kSchemaVersion);
 

@@ -121,6 +121,7 @@ RunRecord run_of(const Statement& s) {
   r.started_utc = s.text(9);
   r.ended_utc = s.text(10);
   r.source_sha256 = s.text(11);
+  r.accelcal_version = s.text(12);
   return r;
 }
 
@@ -132,7 +133,7 @@ Certificate certificate_of(const Statement& s) {
 
 constexpr const char* kRunColumns =
     "id, unit, station, plan_file, plan_text, station_text, planned_readings, status, reason, "
-    "started_utc, ended_utc, source_sha256";
+    "started_utc, ended_utc, source_sha256, accelcal_version";
 
 class SqliteBackend final : public Backend {
  private:
@@ -244,15 +245,16 @@ class SqliteBackend final : public Backend {
         db_,
         "INSERT INTO runs (unit, station, plan_file, plan_text, station_text, "
         "planned_readings, status, reason, started_utc, unit_id, station_id, plan_id, "
-        "source_sha256) "
+        "source_sha256, accelcal_version) "
         "VALUES (?,?,?,?,?,?,?,?,?, (SELECT id FROM units WHERE serial = ?1), "
-        "(SELECT id FROM stations WHERE text = ?5), (SELECT id FROM plans WHERE text = ?4), ?10)",
+        "(SELECT id FROM stations WHERE text = ?5), (SELECT id FROM plans WHERE text = ?4), ?10, "
+        "?11)",
         path_);
     s.bind(1, r.unit).bind(2, r.station).bind(3, r.plan_file).bind(4, r.plan_text);
     s.bind(5, r.station_text).bind(6, r.planned_readings);
     s.bind(7, std::string(to_string(r.status)));
     s.bind(8, r.reason).bind(9, r.started_utc.empty() ? utc_now() : r.started_utc);
-    s.bind(10, r.source_sha256);
+    s.bind(10, r.source_sha256).bind(11, r.accelcal_version);
     s.step();
     return static_cast<long>(sqlite3_last_insert_rowid(db_));
   }

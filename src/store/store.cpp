@@ -1,4 +1,5 @@
 #include "accelcal/store/store.hpp"
+#include "accelcal/core/version.hpp"
 
 #include <fmt/format.h>
 #include <signal.h>
@@ -277,7 +278,12 @@ const char* Store::backend() const {
   return backend_->name();
 }
 std::vector<long> Store::import_runs(std::span<const ImportedRun> runs) {
-  return backend_->import_runs(runs);
+  // Each run stamped with the accelcal that stored it, as create_run does.
+  std::vector<ImportedRun> stamped(runs.begin(), runs.end());
+  for (auto& r : stamped) {
+    if (r.run.accelcal_version.empty()) r.run.accelcal_version = version_line();
+  }
+  return backend_->import_runs(stamped);
 }
 
 void Store::backup(const std::string& path) const {
@@ -285,7 +291,10 @@ void Store::backup(const std::string& path) const {
 }
 
 long Store::create_run(const RunRecord& run) {
-  return backend_->create_run(run);
+  if (!run.accelcal_version.empty()) return backend_->create_run(run);
+  RunRecord stamped = run;
+  stamped.accelcal_version = version_line();
+  return backend_->create_run(stamped);
 }
 void Store::add_readings(long run_id, std::span<const Reading> readings) {
   backend_->add_readings(run_id, readings);

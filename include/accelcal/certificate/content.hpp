@@ -75,6 +75,8 @@ struct Content {
   std::optional<calibration::Customer> customer;
   std::string method;     ///< the plan's title
   std::string plan_name;  ///< the plan's file name, without its directory
+  /// The software that evaluated the results: "accelcal 0.1.0 (commit ...)" ([ISO17025] §7.11).
+  std::string software;
   long run_id = 0;
   Environment environment;
   std::vector<ResultLine> results;

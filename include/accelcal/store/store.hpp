@@ -39,6 +39,9 @@ struct RunRecord {
   /// For an imported run: the SHA-256 of the file it came from, so that importing the same
   /// file again is noticed (empty for a measured run).
   std::string source_sha256;
+  /// The accelcal that stored the run ("0.1.0 (commit ...)", [ISO17025] §7.11): create_run fills
+  /// it in when empty. Empty for runs stored before schema version 5.
+  std::string accelcal_version;
 };
 
 struct Reading {
@@ -107,7 +110,7 @@ enum class Access {
 };
 
 /// The schema version this build writes and reads.
-inline constexpr int kSchemaVersion = 4;
+inline constexpr int kSchemaVersion = 5;
 
 namespace detail {
 class Backend;
