@@ -7,7 +7,7 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 export CCACHE_BASEDIR := $(CURDIR)
 export CCACHE_NOHASHDIR := true
 
-.PHONY: all run test test-sanitizers test-tsan fuzz deps configure build format clean
+.PHONY: all run test test-sanitizers test-tsan fuzz deps configure build format clean package
 
 all: build
 
@@ -19,6 +19,11 @@ configure: deps
 
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
+
+# A Debian package of the program, the library and its CMake package files, the catalogue and
+# the examples (CPack; README, "Install from the package"): build/accelcal_VERSION_ARCH.deb.
+package: build
+	@cd $(BUILD_DIR) && cpack -G DEB
 
 run: build
 	@$(BUILD_DIR)/apps/accelcal/accelcal demo --force --report $(BUILD_DIR)/yu-xiong-2018-report.html

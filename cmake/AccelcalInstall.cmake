@@ -27,3 +27,29 @@ install(FILES ${PROJECT_BINARY_DIR}/accelcalConfig.cmake
               ${PROJECT_BINARY_DIR}/accelcalConfigVersion.cmake
               ${PROJECT_SOURCE_DIR}/cmake/FindUDUNITS2.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/accelcal)
+# The examples and the project's own documents, where Debian keeps a package's.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
+install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/CHANGELOG.md
+              ${PROJECT_SOURCE_DIR}/CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} RENAME copyright)
+
+# `make package`: a Debian package of all of the above under /usr (CPack, decision 0019). Its
+# Depends are the runtime libraries the program and the PostgreSQL module link, found by
+# dpkg-shlibdeps; building against the installed library needs the -dev packages of its
+# public dependencies too, which it recommends.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME accelcal)
+set(CPACK_PACKAGE_VENDOR "accelcal contributors")
+set(CPACK_PACKAGE_CONTACT "accelcal contributors")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS
+    "cmake, g++, libeigen3-dev, nlohmann-json3-dev, libfmt-dev, libtomlplusplus-dev, libudunits2-dev, libsqlite3-dev, libssl-dev, libboost-dev")
+set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
+    "Calibration of precision accelerometers in the Earth's gravity field\n The accelcal program and C++ library: tumble fits with covariance, GUM and Monte\n Carlo uncertainty from the instruments' specifications, the test station's\n sequencer and run database, reports, certificates and test design.")
+include(CPack)

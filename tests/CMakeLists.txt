@@ -27,6 +27,15 @@ add_test(NAME example_find_package
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-example ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(example_find_package PROPERTIES TIMEOUT 300)
 
+# The Debian package (issue 24): built, described, unpacked into a scratch root, its program run
+# and the find_package example built against it. A sanitizer build's program needs the
+# sanitizers' runtime, which no package provides: Release builds only.
+if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  add_test(NAME package_install
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-package ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(package_install PROPERTIES TIMEOUT 600)
+endif()
+
 # The web view against a campaign as it runs: sim-server, run and serve as three processes, the
 # pages in headless Chromium (issue 20).
 add_test(NAME ServeInChromium.LiveCampaign
