@@ -410,6 +410,19 @@ TEST_P(StoreTest, RefusesWhatIsNotOurs) {
   }
 }
 
+// A viewer opened on `path` while `writer` works on it: it opens, at the current version, within
+// the 10 s the store waits for a writer (sqlite_backend.cpp, check_version_read_only).
+void expect_viewer_waits_for(const std::string& path, std::thread& writer) {
+  const auto start = std::chrono::steady_clock::now();
+  std::optional<Store> viewer;
+  EXPECT_NO_THROW(viewer.emplace(path, Access::read_only));
+  writer.join();
+  if (viewer) {
+    EXPECT_EQ(viewer->schema_version(), kSchemaVersion);
+  }
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+}
+
 // A viewer (accelcal serve) that opens a new database while the station's run is still migrating
 // it saw a version on the way (3 of 4) and refused it as read-only (the web-view test failed so
 // under the sanitizers): it waits for the writer while the files change. A database left at an
@@ -422,14 +435,7 @@ TEST_P(StoreTest, ViewerWaitsForADatabaseBeingMigrated) {
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     Store migrated(path);  // opened writable: migrates to the current version
   });
-  const auto start = std::chrono::steady_clock::now();
-  std::optional<Store> viewer;
-  EXPECT_NO_THROW(viewer.emplace(path, Access::read_only));
-  writer.join();
-  if (viewer) {
-    EXPECT_EQ(viewer->schema_version(), kSchemaVersion);
-  }
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+  expect_viewer_waits_for(path, writer);
   // Old and unchanged: refused without waiting.
   const std::string old = fresh("old.db");
   create_database_at_version(old, kSchemaVersion - 1);
@@ -455,14 +461,7 @@ TEST_P(StoreTest, ViewerWaitsForADatabaseBeingCreated) {
     sqlite3_close(raw);
     Store created(path);  // the run's own open: the schema made
   });
-  const auto start = std::chrono::steady_clock::now();
-  std::optional<Store> viewer;
-  EXPECT_NO_THROW(viewer.emplace(path, Access::read_only));
-  writer.join();
-  if (viewer) {
-    EXPECT_EQ(viewer->schema_version(), kSchemaVersion);
-  }
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+  expect_viewer_waits_for(path, writer);
 }
 
 // A database written by the first schema is migrated on open, its runs and readings intact and
