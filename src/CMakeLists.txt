@@ -1,7 +1,8 @@
 # Modules and the direction of their dependencies (each links what it includes, no more):
 #   model, stats, store, report, instruments, units -> core;  fit -> model
 #   certificate -> analysis, store (report inside for its HTML helpers, units through the TOML
-#   reader, history for the recommended next date);  history -> analysis, store (uncertainty, stats and report inside)
+#   reader and for the DCC's SI units, history for the recommended next date, libxml2 for the
+#   DCC);  history -> analysis, store (uncertainty, stats and report inside)
 #   io -> core (stats inside for averages, model inside for the mounting's codes)
 #   spreadsheet -> io (libxlsxwriter inside)
 #   uncertainty -> core (stats and units inside)
@@ -198,14 +199,25 @@ configure_file(certificate/labels_data.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/genera
                @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
                                        ${CMAKE_CURRENT_SOURCE_DIR}/certificate/labels.toml)
+# The Digital Calibration Certificate's schemas (PTB's, LGPL-3.0, unchanged), compiled in so
+# that every DCC written or read is validated against them (libxml2 inside).
+set(DCC_SCHEMA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/certificate/dcc-schema)
+file(READ ${DCC_SCHEMA_DIR}/dcc-3.1.2.xsd ACCELCAL_DCC_XSD)
+file(READ ${DCC_SCHEMA_DIR}/SI_Format-2.1.0.xsd ACCELCAL_SI_XSD)
+configure_file(certificate/dcc_schema_data.hpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/dcc_schema_data.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DCC_SCHEMA_DIR}/dcc-3.1.2.xsd
+                                                               ${DCC_SCHEMA_DIR}/SI_Format-2.1.0.xsd)
 accelcal_module(certificate
   SOURCES certificate/lab_profile.cpp certificate/content.cpp certificate/issue.cpp
           certificate/inventory.cpp certificate/conformity.cpp certificate/labels.cpp
-          certificate/page.cpp
+          certificate/page.cpp certificate/xml.cpp certificate/dcc_schema.cpp
+          certificate/dcc_parts.cpp certificate/dcc_write.cpp certificate/dcc_results.cpp
+          certificate/dcc_read.cpp certificate/dcc_json.cpp
   PUBLIC_DEPS accelcal::analysis accelcal::store accelcal::calibration accelcal::core
               nlohmann_json::nlohmann_json
   PRIVATE_DEPS accelcal::model accelcal::report accelcal::units accelcal::history
-               tomlplusplus::tomlplusplus fmt::fmt)
+               tomlplusplus::tomlplusplus fmt::fmt LibXml2::LibXml2)
 target_include_directories(accelcal_certificate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common
                                                         ${CMAKE_CURRENT_BINARY_DIR}/generated)
 

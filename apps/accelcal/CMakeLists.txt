@@ -18,6 +18,7 @@ add_library(accelcal_cli STATIC
   cmd_history.cpp
   cmd_serve.cpp
   cmd_design.cpp
+  cmd_dcc.cpp
   data_file_options.cpp
   quantity_option.cpp
   table_output.cpp

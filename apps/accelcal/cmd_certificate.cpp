@@ -32,6 +32,7 @@ struct CertificateArgs {
   long run = 0;
   std::string lab;
   std::string html;
+  std::string dcc;  ///< issue, show: the DCC's file
   std::string number;
   std::string file;
   std::string catalogue;
@@ -66,6 +67,7 @@ certificate::GatherOptions gather_options(const CertificateArgs& a,
   o.language = a.lang;
   o.item = a.item;
   o.customer = a.customer;
+  o.with_dcc = !a.dcc.empty();
   return o;
 }
 
@@ -81,6 +83,7 @@ int certificate_issue(const CertificateArgs& a) {
   const std::string html = html_file_of(a);
   if (!html.empty()) file::check_output(html, output_options(a));
   if (!a.pdf.empty()) file::check_output(a.pdf, output_options(a));
+  if (!a.dcc.empty()) file::check_output(a.dcc, output_options(a));
   const certificate::LabProfile lab = certificate::read_lab_profile(a.lab);
   const std::string inventory_file = a.inventory.empty() ? lab.inventory : a.inventory;
   if (inventory_file.empty()) {
@@ -95,6 +98,7 @@ int certificate_issue(const CertificateArgs& a) {
   const certificate::Issued issued =
       certificate::issue(db, a.run, lab, catalogue, gather_options(a, inventory));
   if (!html.empty()) file::write_output(html, issued.html, output_options(a));
+  if (!a.dcc.empty()) file::write_output(a.dcc, issued.dcc, output_options(a));
   report::PdfResult pdf;
   if (!a.pdf.empty()) pdf = report::print_pdf(html, a.pdf, {});
   const store::Certificate& c = issued.certificate;
@@ -102,12 +106,18 @@ int certificate_issue(const CertificateArgs& a) {
     Json j = certificate::record_json(c);
     j["html"] = html.empty() ? Json(nullptr) : Json(html);
     j["pdf"] = pdf.written ? Json(a.pdf) : Json(nullptr);
+    j["dcc"] = a.dcc.empty() ? Json(nullptr) : Json(a.dcc);
     print_json(j);
   } else {
-    std::cout << fmt::format("certificate {} issued for run {}{}{}{}\n", c.number, c.run_id,
-                             c.replaces.empty() ? "" : ", replacing " + c.replaces,
-                             html.empty() ? "" : ", written to " + html,
-                             pdf.written ? " and " + a.pdf : "");
+    std::vector<std::string> files;
+    for (const std::string* f : {&html, &a.dcc}) {
+      if (!f->empty()) files.push_back(*f);
+    }
+    if (pdf.written) files.push_back(a.pdf);
+    std::cout << fmt::format(
+        "certificate {} issued for run {}{}{}\n", c.number, c.run_id,
+        c.replaces.empty() ? "" : ", replacing " + c.replaces,
+        files.empty() ? "" : ", written to " + fmt::format("{}", fmt::join(files, ", ")));
   }
   if (!a.pdf.empty() && !pdf.written) {
     std::cerr << fmt::format(
@@ -157,7 +167,8 @@ int certificate_show(const CertificateArgs& a) {
   if (!a.html.empty()) {
     file::write_output(a.html, certificate::page_of(c), output_options(a));
   }
-  if (a.json || a.html.empty()) {
+  if (!a.dcc.empty()) file::write_output(a.dcc, certificate::dcc_of(c), output_options(a));
+  if (a.json || (a.html.empty() && a.dcc.empty())) {
     Json j = certificate::record_json(c);
     j["document"] = Json::parse(c.document);
     print_json(j);
@@ -166,10 +177,10 @@ int certificate_show(const CertificateArgs& a) {
 }
 
 int certificate_verify(const CertificateArgs& a) {
-  const std::string html = file::read_text(a.file);
+  const std::string text = file::read_text(a.file);
   std::optional<store::Store> db;
   if (!a.verify_db.empty()) db.emplace(a.verify_db, store::Access::existing);
-  const certificate::Verification v = certificate::verify(html, db ? &*db : nullptr);
+  const certificate::Verification v = certificate::verify(text, db ? &*db : nullptr);
   const bool intact = v.intact;
   const std::string& reason = v.reason;
   if (a.json) {
@@ -205,6 +216,9 @@ void add_certificate_command(CLI::App& app, Action& action) {
   issue->add_option("--lab", args->lab, "The issuing lab's profile (docs/lab-profile.md)")
       ->required();
   issue->add_option("--html", args->html, "Write the certificate's page to this file");
+  issue->add_option("--dcc", args->dcc,
+                    "Also write its Digital Calibration Certificate (PTB DCC 3.1.2 XML, "
+                    "validated, registered with it) to this file");
   issue->add_option("--pdf", args->pdf,
                     "Also print it to this PDF (A4, headless Chromium; with no --html the page "
                     "goes beside it as .html)");
@@ -225,12 +239,12 @@ void add_certificate_command(CLI::App& app, Action& action) {
   issue->add_option("--customer", args->customer.name, "The customer's name");
   issue->add_option("--customer-address", args->customer.address, "The customer's address");
   issue->add_option("--catalogue", args->catalogue, "Instrument catalogue for the analysis");
-  issue->add_flag("--force", args->force, "Replace an existing --html or --pdf file");
+  issue->add_flag("--force", args->force, "Replace an existing --html, --pdf or --dcc file");
   issue->add_flag("--json", args->json, "Write JSON instead of text");
   issue->footer(
       "The plan's [item] and [customer] are the defaults of the item and customer options.\n"
       "Example:\n  accelcal certificate issue --run 1 --db lab.db --lab examples/lab/lab.toml "
-      "--pdf certificate.pdf --lang zh");
+      "--pdf certificate.pdf --dcc certificate.xml --lang zh");
   issue->callback([args, &action] { action = [args] { return certificate_issue(*args); }; });
   CLI::App* list = cmd->add_subcommand("list", "The issued certificates, in order of issue");
   add_db(list);
@@ -243,8 +257,9 @@ void add_certificate_command(CLI::App& app, Action& action) {
   auto* of_run = show->add_option("--run", args->run, "Or the latest certificate of this run");
   number->excludes(of_run);
   show->add_option("--html", args->html, "Write its page again (the bytes issued) to this file");
-  show->add_flag("--force", args->force, "Replace an existing --html file");
-  show->add_flag("--json", args->json, "Write JSON (also when --html is given)");
+  show->add_option("--dcc", args->dcc, "Write its DCC again (the bytes issued) to this file");
+  show->add_flag("--force", args->force, "Replace an existing --html or --dcc file");
+  show->add_flag("--json", args->json, "Write JSON (also when --html or --dcc is given)");
   show->footer("Example:\n  accelcal certificate show --run 1 --db lab.db --json");
   show->callback([args, &action, number, of_run] {
     if (number->count() + of_run->count() == 0) {
@@ -253,12 +268,16 @@ void add_certificate_command(CLI::App& app, Action& action) {
     action = [args] { return certificate_show(*args); };
   });
   CLI::App* verify = cmd->add_subcommand(
-      "verify", "Check a certificate's page: intact (exit 0) or changed after issue (exit 1)");
-  verify->add_option("FILE", args->file, "The certificate's HTML page")->required();
+      "verify",
+      "Check a certificate's page or DCC: intact (exit 0) or changed after issue (exit 1)");
+  verify->add_option("FILE", args->file, "The certificate's HTML page or its DCC (XML)")
+      ->required();
   verify->add_option("--db", args->verify_db,
                      "Also compare the file with the page stored when it was issued");
   verify->add_flag("--json", args->json, "Write JSON instead of text");
-  verify->footer("Example:\n  accelcal certificate verify certificate.html --db lab.db");
+  verify->footer(
+      "Examples:\n  accelcal certificate verify certificate.html --db lab.db\n"
+      "  accelcal certificate verify certificate.xml --db lab.db");
   verify->callback([args, &action] { action = [args] { return certificate_verify(*args); }; });
 }
 

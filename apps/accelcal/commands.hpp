@@ -28,6 +28,7 @@ void add_certificate_command(CLI::App& app, Action& action);
 void add_history_command(CLI::App& app, Action& action);
 void add_serve_command(CLI::App& app, Action& action);
 void add_design_command(CLI::App& app, Action& action);
+void add_dcc_command(CLI::App& app, Action& action);
 
 /// The instrument catalogue directory: `given` (a --catalogue option) if not empty, else
 /// $ACCELCAL_CATALOGUE, else the project's catalogue/.

@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
   accelcal::cli::add_history_command(app, action);
   accelcal::cli::add_serve_command(app, action);
   accelcal::cli::add_design_command(app, action);
+  accelcal::cli::add_dcc_command(app, action);
 
   if (unknown_command(app, argc, argv)) return 2;
   try {

@@ -114,7 +114,8 @@ std::vector<TracedInstrument> traced_instruments(const store::Store& db, long ru
   for (const auto& [role, identity] : used) {
     const InventoryEntry& e = inventory_entry(inv, role, identity);
     out.push_back(TracedInstrument{role, identity.empty() ? e.identity : identity, e.certificate,
-                                   e.calibrated_by, e.due, e.due < last_reading_date});
+                                   e.calibrated_by, e.due, e.due < last_reading_date,
+                                   e.dcc_sha256});
   }
   return out;
 }
@@ -245,12 +246,15 @@ Json results_json(const std::vector<ResultLine>& lines) {
 Json instruments_json(const std::vector<TracedInstrument>& list) {
   Json instruments = Json::array();
   for (const auto& i : list) {
-    instruments.push_back({{"role", i.role},
-                           {"identity", i.identity},
-                           {"certificate", i.certificate},
-                           {"calibrated_by", i.calibrated_by},
-                           {"due", i.due},
-                           {"overdue", i.overdue}});
+    instruments.push_back(
+        {{"role", i.role},
+         {"identity", i.identity},
+         {"certificate", i.certificate},
+         {"calibrated_by", i.calibrated_by},
+         {"due", i.due},
+         {"overdue", i.overdue},
+         {"certificate_sha256",
+          i.certificate_sha256.empty() ? Json(nullptr) : Json(i.certificate_sha256)}});
   }
   return instruments;
 }
@@ -265,15 +269,20 @@ Json document(const Content& c) {
   if (c.customer) customer = Json{{"name", c.customer->name}, {"address", c.customer->address}};
   return Json{
       {"certificate",
-       Json{{"number", c.number},
-            {"replaces", c.replaces.empty() ? Json(nullptr) : Json(c.replaces)},
-            {"issued_utc", c.issued_utc},
-            {"language", c.language},
-            {"decision_rule",
-             c.decision_rule == DecisionRule::guarded_acceptance ? "guarded" : "simple"}}},
+       Json{
+           {"number", c.number},
+           {"replaces", c.replaces.empty() ? Json(nullptr) : Json(c.replaces)},
+           {"replaces_sha256", c.replaces_sha256.empty() ? Json(nullptr) : Json(c.replaces_sha256)},
+           {"issued_utc", c.issued_utc},
+           {"language", c.language},
+           {"decision_rule",
+            c.decision_rule == DecisionRule::guarded_acceptance ? "guarded" : "simple"}}},
       {"lab", Json{{"id", c.lab.id},
                    {"name", c.lab.name},
                    {"address", c.lab.address},
+                   {"country", c.lab.country},
+                   {"city", c.lab.city},
+                   {"email", c.lab.email},
                    {"accreditation_body", c.lab.accreditation_body},
                    {"accreditation_number", c.lab.accreditation_number},
                    {"logo", c.lab.logo},

@@ -7,6 +7,7 @@
 #include "accelcal/analysis/last_calibration.hpp"
 #include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/certificate/content.hpp"
+#include "accelcal/certificate/dcc.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/history/unit_history.hpp"
@@ -54,24 +55,38 @@ Issued issue(store::Store& db, long run_id, const LabProfile& lab,
   store::Certificate c;
   c.counter = lab.counter(year);
   c.run_id = run_id;
-  if (const auto latest = latest_of_run(db, run_id)) c.replaces = latest->number;
+  const auto latest = latest_of_run(db, run_id);
+  if (latest) c.replaces = latest->number;
   Issued out;
   out.certificate = db.issue_certificate(
       c, [&](long seq) { return lab.numbering.format(year, seq); },
       [&](store::Certificate& s) {
         content.number = s.number;
         content.replaces = s.replaces;
+        if (latest && latest->number == s.replaces) content.replaces_sha256 = latest->sha256;
         content.issued_utc = s.issued_utc;
         const Json d = document(content);
         s.document = d.dump();
         out.html = render_html(d);
         s.sha256 = file::sha256_hex(out.html);
+        if (options.with_dcc) {
+          out.dcc = dcc_xml(d, out.html);
+          s.dcc_sha256 = file::sha256_hex(out.dcc);
+        }
       });
   return out;
 }
 
 std::string page_of(const store::Certificate& c) {
   return render_html(Json::parse(c.document));
+}
+
+std::string dcc_of(const store::Certificate& c) {
+  if (c.dcc_sha256.empty()) {
+    throw Error("certificate " + c.number +
+                " was issued without a DCC: issue the run again with --dcc (an amendment)");
+  }
+  return dcc_xml(Json::parse(c.document), page_of(c));
 }
 
 std::optional<store::Certificate> latest_of_run(const store::Store& db, long run_id) {
@@ -87,19 +102,26 @@ Json record_json(const store::Certificate& c) {
               {"run_id", c.run_id},
               {"replaces", c.replaces.empty() ? Json(nullptr) : Json(c.replaces)},
               {"issued_utc", c.issued_utc},
-              {"sha256", c.sha256}};
+              {"sha256", c.sha256},
+              {"dcc_sha256", c.dcc_sha256.empty() ? Json(nullptr) : Json(c.dcc_sha256)}};
 }
 
-Verification verify(const std::string& html, const store::Store* db) {
-  Verification v = verify_html(html);
+Verification verify(const std::string& text, const store::Store* db) {
+  const bool dcc = is_xml(text);
+  Verification v = dcc ? verify_dcc(text) : verify_html(text);
   if (!v.intact || db == nullptr) return v;
   const auto stored = db->certificate(v.number);
+  const std::string sha = file::sha256_hex(text);
   if (!stored) {
     v.intact = false;
     v.reason = "certificate " + v.number + " was never issued in " + db->path();
-  } else if (stored->sha256 != file::sha256_hex(html)) {
+  } else if (dcc && stored->dcc_sha256.empty()) {
     v.intact = false;
-    v.reason = "the file is not the page issued as " + v.number + " (its SHA-256 differs)";
+    v.reason = "certificate " + v.number + " was issued without a DCC";
+  } else if ((dcc ? stored->dcc_sha256 : stored->sha256) != sha) {
+    v.intact = false;
+    v.reason = std::string("the file is not the ") + (dcc ? "DCC" : "page") + " issued as " +
+               v.number + " (its SHA-256 differs)";
   }
   return v;
 }

@@ -96,7 +96,8 @@ LabProfile parse_lab_profile(const std::string& text, const std::string& file) {
   LabProfile p;
   p.file = file;
   const toml::table& lab = rd.table(rd.required(root, "lab", ""), "lab");
-  rd.allow_only(lab, "lab", {"id", "name", "address", "logo", "inventory"});
+  rd.allow_only(lab, "lab",
+                {"id", "name", "address", "country", "city", "email", "logo", "inventory"});
   if (lab.contains("inventory")) {
     const std::string inv = rd.string(lab, "inventory", "lab");
     const std::filesystem::path path(inv);
@@ -109,6 +110,15 @@ LabProfile parse_lab_profile(const std::string& text, const std::string& file) {
   }
   p.name = rd.string(lab, "name", "lab");
   p.address = rd.string(lab, "address", "lab");
+  p.country = rd.optional_string(lab, "country", "lab");
+  if (!p.country.empty() &&
+      (p.country.size() != 2 || !std::isupper(static_cast<unsigned char>(p.country[0])) ||
+       !std::isupper(static_cast<unsigned char>(p.country[1])))) {
+    rd.fail(*lab.get("country"), "lab.country",
+            "the country is an ISO 3166-1 code of two capital letters, e.g. \"CN\" or \"DE\"");
+  }
+  p.city = rd.optional_string(lab, "city", "lab");
+  p.email = rd.optional_string(lab, "email", "lab");
   p.logo = rd.optional_string(lab, "logo", "lab");
   if (!p.logo.empty() && p.logo.rfind("data:image/", 0) != 0) {
     rd.fail(*lab.get("logo"), "lab.logo",

@@ -304,6 +304,7 @@ Verification verify_html(const std::string& html) {
   }
   v.number = text_of(d.at("certificate"), "number");
   v.document_sha256 = document_sha256(d);
+  v.document = d;
   std::string again;
   try {
     again = render_html(d);

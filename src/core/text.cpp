@@ -1,5 +1,7 @@
 #include "accelcal/core/text.hpp"
 
+#include <openssl/evp.h>
+
 #include <iconv.h>
 
 #include <cctype>
@@ -116,6 +118,36 @@ std::string to_utf8(std::string_view bytes, const std::string& encoding, const s
                 SourceLocation{file, 0, 0, ""});
   }
   out.resize(out.size() - out_left);
+  return out;
+}
+
+// Base64 by OpenSSL's EVP block coder (decision 0010): one maintained implementation.
+std::string base64_encode(std::string_view bytes) {
+  std::string out(4 * ((bytes.size() + 2) / 3), '\0');
+  const int n = EVP_EncodeBlock(reinterpret_cast<unsigned char*>(out.data()),
+                                reinterpret_cast<const unsigned char*>(bytes.data()),
+                                static_cast<int>(bytes.size()));
+  out.resize(static_cast<std::size_t>(n));
+  return out;
+}
+
+std::optional<std::string> base64_decode(std::string_view text) {
+  std::string compact;
+  compact.reserve(text.size());
+  for (const char c : text) {
+    if (c != ' ' && c != '\n' && c != '\r' && c != '\t') compact += c;
+  }
+  if (compact.size() % 4 != 0) return std::nullopt;
+  std::string out(compact.size() / 4 * 3, '\0');
+  const int n = EVP_DecodeBlock(reinterpret_cast<unsigned char*>(out.data()),
+                                reinterpret_cast<const unsigned char*>(compact.data()),
+                                static_cast<int>(compact.size()));
+  if (n < 0) return std::nullopt;
+  // EVP_DecodeBlock counts the padding's bytes as data: take them off again.
+  std::size_t size = static_cast<std::size_t>(n);
+  if (!compact.empty() && compact.back() == '=') --size;
+  if (compact.size() >= 2 && compact[compact.size() - 2] == '=') --size;
+  out.resize(size);
   return out;
 }
 

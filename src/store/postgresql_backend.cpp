@@ -443,7 +443,7 @@ class PostgresqlBackend final : public Backend {
   static Certificate certificate_of(const pqxx::row& r) {
     return Certificate{r[0].as<std::string>(), r[1].as<std::string>(), r[2].as<long>(),
                        r[3].as<long>(),        r[4].as<std::string>(), r[5].as<std::string>(),
-                       r[6].as<std::string>(), r[7].as<std::string>()};
+                       r[6].as<std::string>(), r[7].as<std::string>(), r[8].as<std::string>()};
   }
 
   // The counter's row is locked by the upsert until the transaction ends: a second process
@@ -469,7 +469,7 @@ class PostgresqlBackend final : public Backend {
       if (complete) complete(out);
       exec(t,
            "INSERT INTO certificates (number, counter, sequence_number, run_id, replaces, "
-           "issued_utc, document, sha256) VALUES ($1, $2, $3, $4, $5, $6, $7, $8)",
+           "issued_utc, document, sha256, dcc_sha256) VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9)",
            Params{}
                .add(out.number)
                .add(out.counter)
@@ -478,7 +478,8 @@ class PostgresqlBackend final : public Backend {
                .add(out.replaces)
                .add(out.issued_utc)
                .add(out.document)
-               .add(out.sha256));
+               .add(out.sha256)
+               .add(out.dcc_sha256));
       return out;
     });
   }

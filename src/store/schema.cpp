@@ -134,6 +134,11 @@ CREATE TABLE certificates (
     R"sql(
 ALTER TABLE runs ADD COLUMN accelcal_version TEXT NOT NULL DEFAULT '';
 )sql",
+    // 6: the SHA-256 of a certificate's Digital Calibration Certificate, issued with it (empty
+    // for one issued without, and for the certificates before).
+    R"sql(
+ALTER TABLE certificates ADD COLUMN dcc_sha256 TEXT NOT NULL DEFAULT '';
+)sql",
 };
 static_assert(std::size(kMigrations) == kSchemaVersion);
 

@@ -127,8 +127,8 @@ RunRecord run_of(const Statement& s) {
 
 // A row of kCertificateColumns.
 Certificate certificate_of(const Statement& s) {
-  return Certificate{s.text(0), s.text(1), s.integer(2), s.integer(3),
-                     s.text(4), s.text(5), s.text(6),    s.text(7)};
+  return Certificate{s.text(0), s.text(1), s.integer(2), s.integer(3), s.text(4),
+                     s.text(5), s.text(6), s.text(7),    s.text(8)};
 }
 
 constexpr const char* kRunColumns =
@@ -469,10 +469,11 @@ class SqliteBackend final : public Backend {
       if (complete) complete(out);
       Statement s(db_,
                   "INSERT INTO certificates (number, counter, sequence_number, run_id, replaces, "
-                  "issued_utc, document, sha256) VALUES (?,?,?,?,?,?,?,?)",
+                  "issued_utc, document, sha256, dcc_sha256) VALUES (?,?,?,?,?,?,?,?,?)",
                   path_);
       s.bind(1, out.number).bind(2, out.counter).bind(3, out.sequence).bind(4, out.run_id);
       s.bind(5, out.replaces).bind(6, out.issued_utc).bind(7, out.document).bind(8, out.sha256);
+      s.bind(9, out.dcc_sha256);
       s.step();
       return out;
     });

@@ -43,6 +43,8 @@ struct TracedInstrument {
   std::string calibrated_by;
   std::string due;       ///< YYYY-MM-DD
   bool overdue = false;  ///< its calibration was due before the last reading
+  /// The SHA-256 of its certificate's DCC, where the inventory read the calibration from one.
+  std::string certificate_sha256;
 };
 
 /// What `certificate issue` is told beside the run and the lab.
@@ -56,6 +58,8 @@ struct GatherOptions {
   /// line's --serial, --customer, ...).
   calibration::Item item;
   calibration::Customer customer;
+  /// issue(): write the certificate's DCC too (dcc.hpp), registered with it by its SHA-256.
+  bool with_dcc = false;
 };
 
 /// The measured environment during the readings: the unit's temperature where the station
@@ -67,8 +71,9 @@ struct Environment {
 
 struct Content {
   std::string number;
-  std::string replaces;                                ///< the number it amends, or empty
-  std::string issued_utc;                              ///< as stored
+  std::string replaces;         ///< the number it amends, or empty
+  std::string replaces_sha256;  ///< the SHA-256 of the page it amends, where it amends one
+  std::string issued_utc;       ///< as stored
   std::string calibrated_from_utc, calibrated_to_utc;  ///< the first and last reading's time
   LabProfile lab;
   calibration::Item item;
@@ -115,6 +120,7 @@ struct Verification {
   std::string number;
   std::string document_sha256;
   std::string reason;  ///< why not intact
+  Json document;       ///< the embedded document, where it could be read
 };
 
 /// The embedded document read back from `html`, the page rendered again from it and compared

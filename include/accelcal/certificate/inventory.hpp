@@ -18,7 +18,11 @@ struct InventoryEntry {
   std::string certificate;    ///< its calibration certificate's number
   std::string calibrated_by;  ///< the laboratory that issued that certificate
   std::string due;            ///< the date its calibration is due, YYYY-MM-DD
-  std::size_t line = 0;       ///< where it is in the file (messages)
+  /// Where the entry names the DCC of its calibration certificate (`dcc`): that file, and its
+  /// SHA-256 (the certificate, its issuer and the due date were read from it).
+  std::string dcc;
+  std::string dcc_sha256;
+  std::size_t line = 0;  ///< where it is in the file (messages)
 };
 
 struct Inventory {

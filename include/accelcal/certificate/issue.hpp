@@ -17,6 +17,7 @@ namespace accelcal::certificate {
 struct Issued {
   store::Certificate certificate;  ///< as stored (its document and the page's SHA-256)
   std::string html;                ///< the page, whose SHA-256 is certificate.sha256
+  std::string dcc;  ///< its DCC, with options.with_dcc (SHA-256 certificate.dcc_sha256)
 };
 
 /// Throws accelcal::Error naming the database for a run that is not there or not complete,
@@ -29,14 +30,19 @@ Issued issue(store::Store& db, long run_id, const LabProfile& lab,
 /// it was issued.
 std::string page_of(const store::Certificate& c);
 
+/// The DCC of a stored certificate, written again from its document and page: the same bytes as
+/// when it was issued. Throws accelcal::Error for a certificate issued without one.
+std::string dcc_of(const store::Certificate& c);
+
 /// The latest certificate issued for `run_id` (the one issuing it again amends), if any.
 std::optional<store::Certificate> latest_of_run(const store::Store& db, long run_id);
 
 /// A certificate's record as `certificate issue|list|show --json` write it (docs/certificate.md).
 nlohmann::ordered_json record_json(const store::Certificate& c);
 
-/// verify_html, and with `db` also whether the file is the page stored when it was issued (its
-/// SHA-256): that finds a page forged with a recomputed document hash too.
+/// verify_html for a page, verify_dcc for a DCC (is_xml); with `db` also whether the file is
+/// the page or the DCC stored when it was issued (its SHA-256): that finds a file forged with a
+/// recomputed document hash too.
 Verification verify(const std::string& html, const store::Store* db);
 
 }  // namespace accelcal::certificate

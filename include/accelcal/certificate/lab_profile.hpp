@@ -47,6 +47,12 @@ struct LabProfile {
   std::string id;    ///< a short stable key the certificate counter is kept under
   std::string name;
   std::string address;
+  /// Where the lab is, as its Digital Calibration Certificates state it: the country as an
+  /// ISO 3166-1 code of two capital letters (CN, DE), the city, an e-mail address. Empty where
+  /// the profile gives none; a DCC needs the country.
+  std::string country;
+  std::string city;
+  std::string email;
   std::string accreditation_body;    ///< e.g. CNAS; empty: not accredited
   std::string accreditation_number;  ///< e.g. CNAS L0000
   std::string logo;                  ///< a data: URL of an image, or empty

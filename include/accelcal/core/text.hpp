@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -28,5 +29,10 @@ bool needs_escaping(std::string_view s, bool keep_tab = false);
 /// Throws accelcal::Error naming `file` for an encoding iconv does not know, or a byte
 /// sequence that is not valid in it (with its offset).
 std::string to_utf8(std::string_view bytes, const std::string& encoding, const std::string& file);
+
+/// `bytes` in Base64 (RFC 4648, one line, with padding).
+std::string base64_encode(std::string_view bytes);
+/// The bytes of Base64 text (spaces and line breaks ignored), or nothing when it is not Base64.
+std::optional<std::string> base64_decode(std::string_view text);
 
 }  // namespace accelcal::text

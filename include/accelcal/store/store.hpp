@@ -94,8 +94,9 @@ struct Certificate {
   long run_id = 0;
   std::string replaces;  ///< the number of the certificate it amends; empty for a first issue
   std::string issued_utc;
-  std::string document;  ///< the embedded document (JSON)
-  std::string sha256;    ///< of the rendered file
+  std::string document;    ///< the embedded document (JSON)
+  std::string sha256;      ///< of the rendered file
+  std::string dcc_sha256;  ///< of its Digital Calibration Certificate; empty when none was issued
 };
 
 /// How a command opens the database.
@@ -110,7 +111,7 @@ enum class Access {
 };
 
 /// The schema version this build writes and reads.
-inline constexpr int kSchemaVersion = 5;
+inline constexpr int kSchemaVersion = 6;
 
 namespace detail {
 class Backend;
