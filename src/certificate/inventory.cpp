@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "accelcal/certificate/dcc.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
 #include "toml_reader.hpp"
@@ -47,6 +49,41 @@ std::string date_of(const detail::TomlReader& rd, const toml::table& t, const st
   rd.fail(n, path + ".due", "'due' must be a date, written as 2027-03-01 (no quotes)");
 }
 
+// The calibration of an entry that names its certificate's DCC (`dcc`, relative to the
+// inventory): the certificate's number and issuer and the recalibration date it states, or
+// the entry's own `due` where the lab sets the interval itself.
+void from_dcc(const detail::TomlReader& rd, const toml::table& t, const std::string& file,
+              InventoryEntry& e) {
+  for (const char* key : {"certificate", "calibrated_by"}) {
+    if (t.contains(key)) {
+      rd.fail(*t.get(key), std::string("instrument.") + key,
+              std::string("'") + key + "' is read from the instrument's DCC (dcc): give one or the other");
+    }
+  }
+  const std::filesystem::path named(rd.string(t, "dcc", "instrument"));
+  e.dcc = named.is_absolute() ? named.string()
+                              : (std::filesystem::path(file).parent_path() / named).string();
+  std::string text;
+  Dcc d;
+  try {
+    text = file::read_text(e.dcc);
+    d = read_dcc(text, e.dcc);
+  } catch (const Error& err) {
+    rd.fail(*t.get("dcc"), "instrument.dcc", std::string("its DCC cannot be used: ") + err.what());
+  }
+  e.certificate = d.number;
+  e.calibrated_by = d.laboratory;
+  e.dcc_sha256 = file::sha256_hex(text);
+  if (t.contains("due")) {
+    e.due = date_of(rd, t, "instrument");
+  } else if (!d.recalibration_date.empty()) {
+    e.due = d.recalibration_date;
+  } else {
+    rd.fail(*t.get("dcc"), "instrument.dcc",
+            "its DCC (" + e.dcc + ") states no recalibration date: give 'due' as well");
+  }
+}
+
 }  // namespace
 
 bool same_instrument(const std::string& idn_a, const std::string& idn_b) {
@@ -74,14 +111,19 @@ Inventory parse_inventory(const std::string& text, const std::string& file) {
   }
   for (const toml::node& n : *a) {
     const toml::table& t = rd.table(n, "instrument");
-    rd.allow_only(t, "instrument", {"role", "identity", "certificate", "calibrated_by", "due"});
+    rd.allow_only(t, "instrument",
+                  {"role", "identity", "certificate", "calibrated_by", "due", "dcc"});
     InventoryEntry e;
     e.line = static_cast<std::size_t>(t.source().begin.line);
     e.role = rd.string(t, "role", "instrument");
     e.identity = rd.string(t, "identity", "instrument");
-    e.certificate = rd.string(t, "certificate", "instrument");
-    e.calibrated_by = rd.string(t, "calibrated_by", "instrument");
-    e.due = date_of(rd, t, "instrument");
+    if (t.contains("dcc")) {
+      from_dcc(rd, t, file, e);
+    } else {
+      e.certificate = rd.string(t, "certificate", "instrument");
+      e.calibrated_by = rd.string(t, "calibrated_by", "instrument");
+      e.due = date_of(rd, t, "instrument");
+    }
     for (const auto& other : inv.instruments) {
       if (other.role == e.role && same_instrument(other.identity, e.identity)) {
         rd.fail_table(t, "instrument",

@@ -18,7 +18,7 @@ accelcal_test(unit_store SOURCES store_test.cpp LIBS accelcal::store SQLite::SQL
 accelcal_test(unit_report SOURCES report_test.cpp LIBS accelcal::report)
 accelcal_test(unit_station SOURCES station_file_test.cpp campaign_test.cpp LIBS accelcal::station)
 accelcal_test(unit_history SOURCES history_test.cpp LIBS accelcal::history)
-accelcal_test(unit_certificate SOURCES lab_profile_test.cpp certificate_parts_test.cpp
+accelcal_test(unit_certificate SOURCES lab_profile_test.cpp certificate_parts_test.cpp certificate_dcc_test.cpp
               LIBS accelcal::certificate)
 accelcal_test(unit_analysis SOURCES analysis_test.cpp analysis_io_test.cpp turn_on_test.cpp
               static_tests_test.cpp LIBS accelcal::analysis accelcal::simulator)

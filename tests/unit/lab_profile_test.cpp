@@ -68,6 +68,8 @@ TEST(LabProfile, ReadsTheExampleLab) {
   EXPECT_EQ(p.counter(2026), "example-accel-lab/2026");  // counted from 1 each year
   EXPECT_EQ(p.decision_rule, DecisionRule::simple_acceptance);
   EXPECT_EQ(p.language, "en");
+  EXPECT_EQ(p.country, "CN");  // what its DCCs state
+  EXPECT_EQ(p.email, "calibration@lab.example");
 }
 
 TEST(LabProfile, DefaultsAndErrorsNameTheirKey) {
@@ -89,6 +91,9 @@ TEST(LabProfile, DefaultsAndErrorsNameTheirKey) {
       message_of("[lab]\nid = \"a\"\nname = \"x\"\naddress = \"y\"\nlogo = \"http://x/y.png\"\n"
                  "[[signatory]]\nname = \"n\"\nrole = \"r\"\n"),
       HasSubstr("inline image"));
+  EXPECT_THAT(message_of("[lab]\nid = \"a\"\nname = \"x\"\naddress = \"y\"\ncountry = \"China\"\n"
+                         "[[signatory]]\nname = \"n\"\nrole = \"r\"\n"),
+              HasSubstr("ISO 3166-1 code of two capital letters"));
 }
 
 }  // namespace
