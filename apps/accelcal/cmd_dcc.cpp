@@ -82,7 +82,7 @@ void add_dcc_command(CLI::App& app, Action& action) {
   read->add_flag("--json", args->json, "Write JSON instead of text");
   read->footer(
       "Example:\n  accelcal dcc read certificate.xml\n"
-      "  accelcal dcc read dmm-calibration.xml --json");
+      "  accelcal dcc read tests/reference/dcc/dmm-calibration.xml --json");
   read->callback([args, &action] { action = [args] { return dcc_read(*args); }; });
 }
 

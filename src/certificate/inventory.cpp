@@ -57,7 +57,8 @@ void from_dcc(const detail::TomlReader& rd, const toml::table& t, const std::str
   for (const char* key : {"certificate", "calibrated_by"}) {
     if (t.contains(key)) {
       rd.fail(*t.get(key), std::string("instrument.") + key,
-              std::string("'") + key + "' is read from the instrument's DCC (dcc): give one or the other");
+              std::string("'") + key +
+                  "' is read from the instrument's DCC (dcc): give one or the other");
     }
   }
   const std::filesystem::path named(rd.string(t, "dcc", "instrument"));

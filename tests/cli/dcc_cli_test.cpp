@@ -126,8 +126,8 @@ TEST(CliDcc, IssuedWithTheCertificateValidAndTheSameNumbers) {
   // K1 in SI: mA/g to A s²/m is 1e-3 / g_n, g_n = 9.80665 m/s² exactly.
   const auto& k1 = result_of(read, "K1")["values"];
   EXPECT_EQ(k1[0]["unit"], "\\ampere\\second\\tothe{2}\\metre\\tothe{-1}");
-  EXPECT_NEAR(k1[0]["value"].get<double>(), doc["results"][0]["value"].get<double>() * 1e-3 / 9.80665,
-              1e-15 * 2.1e-5);
+  EXPECT_NEAR(k1[0]["value"].get<double>(),
+              doc["results"][0]["value"].get<double>() * 1e-3 / 9.80665, 1e-15 * 2.1e-5);
   // The DMM's calibration came from its DCC: number, laboratory, recalibration date, hash.
   const auto& dmm = doc["instruments"][0];
   EXPECT_EQ(dmm["certificate"], "NIM-DCV-2026-0412");
@@ -140,10 +140,10 @@ TEST(CliDcc, IssuedWithTheCertificateValidAndTheSameNumbers) {
   EXPECT_EQ(run_accelcal({"certificate", "verify", dcc, "--db", db}).status, 0);
   EXPECT_EQ(run_accelcal({"certificate", "verify", dcc}).status, 0);
   const std::string again = temp_path("dcc-1-again.xml");
-  ASSERT_EQ(run_accelcal({"certificate", "show", record["number"], "--db", db, "--dcc", again,
-                          "--force"})
-                .status,
-            0);
+  ASSERT_EQ(
+      run_accelcal({"certificate", "show", record["number"], "--db", db, "--dcc", again, "--force"})
+          .status,
+      0);
   EXPECT_EQ(read_file(again), xml);
   // One digit of K1's value changed in the DCC: found.
   std::string changed = xml;
@@ -162,8 +162,8 @@ TEST(CliDcc, IssuedWithTheCertificateValidAndTheSameNumbers) {
   // languages like the first, with the same measurement results.
   const std::string dcc_zh = temp_path("dcc-2.xml");
   const auto amended = run_accelcal({"certificate", "issue", "--run", "1", "--db", db, "--lab",
-                                     kLab, "--inventory", inventory_with_dmm_dcc(), "--lang",
-                                     "zh", "--dcc", dcc_zh, "--force", "--json"});
+                                     kLab, "--inventory", inventory_with_dmm_dcc(), "--lang", "zh",
+                                     "--dcc", dcc_zh, "--force", "--json"});
   ASSERT_EQ(amended.status, 0) << amended.err;
   const nlohmann::json read_zh = dcc_read(dcc_zh);
   EXPECT_EQ(read_zh["replaces"], record["number"]);
@@ -180,8 +180,8 @@ TEST(CliDcc, IssuedWithTheCertificateValidAndTheSameNumbers) {
   EXPECT_EQ(run_accelcal({"certificate", "verify", dcc_zh, "--db", db}).status, 0);
   EXPECT_EQ(run_accelcal({"certificate", "verify", page, "--db", db}).status, 0);
   // Issued without --dcc: there is none to write again.
-  const auto plain = run_accelcal({"certificate", "issue", "--run", "1", "--db", db, "--lab",
-                                   kLab, "--json"});
+  const auto plain =
+      run_accelcal({"certificate", "issue", "--run", "1", "--db", db, "--lab", kLab, "--json"});
   ASSERT_EQ(plain.status, 0) << plain.err;
   const auto none = run_accelcal({"certificate", "show", nlohmann::json::parse(plain.out)["number"],
                                   "--db", db, "--dcc", temp_path("dcc-none.xml"), "--force"});

@@ -223,6 +223,7 @@ TEST(Docs, EveryExampleRunsAsWritten) {
                                                        {"certificate", "list"},
                                                        {"certificate", "show"},
                                                        {"certificate", "verify"},
+                                                       {"dcc", "read"},
                                                        {"serve"}};
   for (const auto& c : commands) {
     const auto h = help_examples(c);
