@@ -49,7 +49,7 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS
-    "cmake, g++, libeigen3-dev, nlohmann-json3-dev, libfmt-dev, libtomlplusplus-dev, libudunits2-dev, libsqlite3-dev, libssl-dev, libboost-dev")
+    "cmake, g++, libeigen3-dev, nlohmann-json3-dev, libfmt-dev, libtomlplusplus-dev, libudunits2-dev, libsqlite3-dev, libssl-dev, libboost-dev, libxml2-dev")
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
     "Calibration of precision accelerometers in the Earth's gravity field\n The accelcal program and C++ library: tumble fits with covariance, GUM and Monte\n Carlo uncertainty from the instruments' specifications, the test station's\n sequencer and run database, reports, certificates and test design.")
 include(CPack)
