@@ -49,6 +49,29 @@ std::string date_of(const detail::TomlReader& rd, const toml::table& t, const st
   rd.fail(n, path + ".due", "'due' must be a date, written as 2027-03-01 (no quotes)");
 }
 
+// Whether a DCC is of the instrument an entry names by its *IDN? reply: one of its items has
+// the reply's serial among its identifications. An identity in words (not a reply) cannot be
+// compared and is taken as it is.
+bool dcc_of_instrument(const Dcc& d, const std::string& identity) {
+  const std::vector<std::string> f = idn_fields(identity);
+  if (identity.find(',') == std::string::npos || f.size() < 3) return true;
+  for (const auto& item : d.items) {
+    for (const auto& id : item.identifications) {
+      if (normalised(id.second) == f[2]) return true;
+    }
+  }
+  return false;
+}
+
+std::string items_of(const Dcc& d) {
+  std::string out;
+  for (const auto& item : d.items) {
+    out += (out.empty() ? "" : "; ") + item.manufacturer + " " + item.model;
+    for (const auto& id : item.identifications) out += ", " + id.first + " " + id.second;
+  }
+  return out;
+}
+
 // The calibration of an entry that names its certificate's DCC (`dcc`, relative to the
 // inventory): the certificate's number and issuer and the recalibration date it states, or
 // the entry's own `due` where the lab sets the interval itself.
@@ -71,6 +94,11 @@ void from_dcc(const detail::TomlReader& rd, const toml::table& t, const std::str
     d = read_dcc(text, e.dcc);
   } catch (const Error& err) {
     rd.fail(*t.get("dcc"), "instrument.dcc", std::string("its DCC cannot be used: ") + err.what());
+  }
+  if (!dcc_of_instrument(d, e.identity)) {
+    rd.fail(*t.get("dcc"), "instrument.dcc",
+            "its DCC (" + e.dcc + ", certificate " + d.number + ") is of " + items_of(d) +
+                ", not of '" + e.identity + "' (the serial differs)");
   }
   e.certificate = d.number;
   e.calibrated_by = d.laboratory;

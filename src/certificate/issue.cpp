@@ -86,7 +86,14 @@ std::string dcc_of(const store::Certificate& c) {
     throw Error("certificate " + c.number +
                 " was issued without a DCC: issue the run again with --dcc (an amendment)");
   }
-  return dcc_xml(Json::parse(c.document), page_of(c));
+  std::string dcc = dcc_xml(Json::parse(c.document), page_of(c));
+  // Written by another version of the writer, the bytes would differ: not the DCC issued.
+  if (file::sha256_hex(dcc) != c.dcc_sha256) {
+    throw Error("the DCC of certificate " + c.number + " written again is not the one issued " +
+                "(SHA-256 " + c.dcc_sha256 + "): it was issued by another version of accelcal; " +
+                "give the customer the file issued");
+  }
+  return dcc;
 }
 
 std::optional<store::Certificate> latest_of_run(const store::Store& db, long run_id) {

@@ -6,7 +6,9 @@
 #include <string>
 
 #include "accelcal/certificate/dcc.hpp"
+#include "accelcal/certificate/issue.hpp"
 #include "accelcal/core/error.hpp"
+#include "accelcal/core/file.hpp"
 
 namespace accelcal::certificate {
 namespace {
@@ -102,6 +104,25 @@ TEST(Dcc, WrittenValidAndReadBackWithItsSiForms) {
   EXPECT_THAT(xml, HasSubstr("<dcc:value>cd34</dcc:value>"));
   // The same document gives the same bytes (what verify_dcc relies on).
   EXPECT_EQ(dcc_xml(document_of_test(), "<html>page</html>"), xml);
+}
+
+// A stored certificate's DCC written again is the one issued, or refused: never other bytes
+// handed out as "the file issued".
+TEST(Dcc, WrittenAgainOnlyAsIssued) {
+  store::Certificate c;
+  c.number = "T-0002";
+  c.document = document_of_test().dump();
+  EXPECT_THROW(dcc_of(c), Error);  // issued without one
+  const std::string issued = dcc_xml(document_of_test(), page_of(c));
+  c.dcc_sha256 = file::sha256_hex(issued);
+  EXPECT_EQ(dcc_of(c), issued);
+  c.dcc_sha256 = file::sha256_hex(issued + " ");
+  try {
+    dcc_of(c);
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("is not the one issued"));
+  }
 }
 
 TEST(Dcc, ALabWithoutCountryIsSaidSo) {

@@ -108,6 +108,34 @@ TEST(Inventory, ErrorsNameTheFileLineAndKey) {
   EXPECT_THAT(inventory_error(no_certificate), HasSubstr("missing 'certificate'"));
 }
 
+// An entry's calibration from its certificate's DCC (tests/reference/dcc/dmm-calibration.xml,
+// made by hand): number, laboratory and recalibration date read from it, and refused for a
+// DMM of another serial.
+TEST(Inventory, CalibrationFromTheInstrumentsDcc) {
+  const std::string dcc =
+      std::string(ACCELCAL_SOURCE_DIR) + "/tests/reference/dcc/dmm-calibration.xml";
+  const std::string entry =
+      "[[instrument]]\nrole = \"dmm\"\nidentity = \"HEWLETT-PACKARD,34401A,0\"\n"
+      "dcc = \"" +
+      dcc + "\"\n";
+  const Inventory inv = parse_inventory(entry, "instruments.toml");
+  ASSERT_EQ(inv.instruments.size(), 1u);
+  EXPECT_EQ(inv.instruments[0].certificate, "NIM-DCV-2026-0412");
+  EXPECT_EQ(inv.instruments[0].calibrated_by, "Example National Metrology Institute");
+  EXPECT_EQ(inv.instruments[0].due, "2027-09-30");  // its basic_recalibration statement
+  EXPECT_EQ(inv.instruments[0].dcc_sha256.size(), 64u);
+  EXPECT_EQ(parse_inventory(entry + "due = 2027-03-31\n", "i.toml").instruments[0].due,
+            "2027-03-31");  // the lab's own interval over the DCC's
+  std::string other = entry;
+  other.replace(other.find(",0\""), 3, ",7\"");
+  EXPECT_THAT(inventory_error(other), HasSubstr("not of 'HEWLETT-PACKARD,34401A,7'"));
+  EXPECT_THAT(inventory_error(entry + "certificate = \"X\"\n"),
+              HasSubstr("read from the instrument's DCC"));
+  std::string missing = entry;
+  missing.replace(missing.find("dmm-calibration.xml"), 19, "no-such.xml");
+  EXPECT_THAT(inventory_error(missing), HasSubstr("its DCC cannot be used"));
+}
+
 TEST(Labels, EveryLanguageHasEveryLabel) {
   const auto languages = label_languages();
   ASSERT_EQ(languages, (std::vector<std::string>{"en", "zh"}));

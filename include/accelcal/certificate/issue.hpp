@@ -31,7 +31,8 @@ Issued issue(store::Store& db, long run_id, const LabProfile& lab,
 std::string page_of(const store::Certificate& c);
 
 /// The DCC of a stored certificate, written again from its document and page: the same bytes as
-/// when it was issued. Throws accelcal::Error for a certificate issued without one.
+/// when it was issued. Throws accelcal::Error for a certificate issued without one, and when
+/// the bytes written again are not those issued (another version of the writer).
 std::string dcc_of(const store::Certificate& c);
 
 /// The latest certificate issued for `run_id` (the one issuing it again amends), if any.
