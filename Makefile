@@ -77,7 +77,7 @@ fuzz: deps
 	  -DACCELCAL_BUILD_FUZZ=ON -DACCELCAL_BUILD_TESTS=OFF -DACCELCAL_BUILD_BENCH=OFF \
 	  -DACCELCAL_WERROR=OFF -DCMAKE_CXX_FLAGS="$(FUZZ_FLAGS)" >/dev/null
 	@cmake --build $(FUZZ_DIR) -j $(JOBS) --target fuzz_tumble_csv fuzz_model_file \
-	  fuzz_station_files fuzz_scpi fuzz_allan
+	  fuzz_station_files fuzz_scpi fuzz_allan fuzz_dcc
 	@scripts/run-fuzz $(FUZZ_DIR) $(FUZZ_SECONDS)
 
 format:
