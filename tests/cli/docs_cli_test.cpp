@@ -116,7 +116,7 @@ class Docs {
       } else if (a.rfind('-', 0) != 0 && a.find("://") == std::string::npos &&
                  (a.ends_with(".db") || a.ends_with(".html") || a.ends_with(".json") ||
                   a.ends_with(".csv") || a.ends_with(".pdf") || a.ends_with(".xlsx") ||
-                  a.ends_with(".toml"))) {
+                  a.ends_with(".toml") || a.ends_with(".xml"))) {
         a = temp_path("docs-" + a);
       }
     }
