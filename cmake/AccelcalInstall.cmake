@@ -13,7 +13,8 @@ install(TARGETS ${ACCELCAL_MODULE_TARGETS} EXPORT accelcalTargets
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/accelcal DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS accelcal RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The PostgreSQL back end, loaded by the program from PREFIX/LIBDIR/accelcal (decision 0017).
-install(TARGETS accelcal_store_postgresql LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/accelcal)
+install(TARGETS accelcal_store_postgresql accelcal_certificate_dcc
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/accelcal)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/catalogue/
         DESTINATION ${CMAKE_INSTALL_DATADIR}/accelcal/catalogue)
 install(EXPORT accelcalTargets NAMESPACE accelcal::

@@ -1,8 +1,8 @@
 # Modules and the direction of their dependencies (each links what it includes, no more):
 #   model, stats, store, report, instruments, units -> core;  fit -> model
 #   certificate -> analysis, store (report inside for its HTML helpers, units through the TOML
-#   reader and for the DCC's SI units, history for the recommended next date, libxml2 for the
-#   DCC);  history -> analysis, store (uncertainty, stats and report inside)
+#   reader and for the DCC's SI units, history for the recommended next date; the DCC's writer
+#   and reader a module of their own, accelcal_certificate_dcc, libxml2 inside, loaded on use);  history -> analysis, store (uncertainty, stats and report inside)
 #   io -> core (stats inside for averages, model inside for the mounting's codes)
 #   spreadsheet -> io (libxlsxwriter inside)
 #   uncertainty -> core (stats and units inside)
@@ -123,6 +123,7 @@ accelcal_module(store
   SOURCES store/store.cpp store/schema.cpp store/sqlite_backend.cpp store/postgresql_loader.cpp
   PUBLIC_DEPS accelcal::core
   PRIVATE_DEPS SQLite::SQLite3 fmt::fmt ${CMAKE_DL_LIBS})
+target_include_directories(accelcal_store PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 # The PostgreSQL back end is a module loaded when a postgresql:// database is opened
 # (docs/decisions/0017-postgresql-module.md): libpq's 25 shared libraries are then loaded by the
 # runs that use it, not by every run. Its own undefined symbols (the store's helpers,
@@ -211,15 +212,37 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DCC_SCHEMA_DIR}
 accelcal_module(certificate
   SOURCES certificate/lab_profile.cpp certificate/content.cpp certificate/issue.cpp
           certificate/inventory.cpp certificate/conformity.cpp certificate/labels.cpp
-          certificate/page.cpp certificate/xml.cpp certificate/dcc_schema.cpp
-          certificate/dcc_parts.cpp certificate/dcc_write.cpp certificate/dcc_results.cpp
-          certificate/dcc_read.cpp certificate/dcc_json.cpp
+          certificate/page.cpp certificate/dcc_verify.cpp certificate/dcc_json.cpp
   PUBLIC_DEPS accelcal::analysis accelcal::store accelcal::calibration accelcal::core
               nlohmann_json::nlohmann_json
   PRIVATE_DEPS accelcal::model accelcal::report accelcal::units accelcal::history
-               tomlplusplus::tomlplusplus fmt::fmt LibXml2::LibXml2)
+               tomlplusplus::tomlplusplus fmt::fmt ${CMAKE_DL_LIBS})
 target_include_directories(accelcal_certificate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common
                                                         ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# The DCC's writer and reader are a module loaded when a DCC is written or read (decision
+# 0020): libxml2, with ICU and liblzma, is then loaded by the runs that use it, not by every
+# run. Its undefined symbols (labels, Base64, units, accelcal::Error) are the program's, which
+# exports them (--export-dynamic, from the store).
+add_library(accelcal_certificate_dcc MODULE
+  certificate/xml.cpp certificate/dcc_schema.cpp certificate/dcc_parts.cpp
+  certificate/dcc_write.cpp certificate/dcc_results.cpp certificate/dcc_read.cpp
+  certificate/dcc_module.cpp)
+target_include_directories(accelcal_certificate_dcc PRIVATE ${PROJECT_SOURCE_DIR}/include
+                                                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(accelcal_certificate_dcc PRIVATE LibXml2::LibXml2 fmt::fmt
+                                                       nlohmann_json::nlohmann_json Eigen3::Eigen
+                                                       Boost::headers)
+target_compile_definitions(accelcal_certificate_dcc PRIVATE ACCELCAL_VERSION="${PROJECT_VERSION}")
+set_target_properties(accelcal_certificate_dcc PROPERTIES CXX_VISIBILITY_PRESET hidden
+                                                          VISIBILITY_INLINES_HIDDEN ON)
+accelcal_warnings(accelcal_certificate_dcc)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(accelcal_certificate_dcc PRIVATE -ffp-contract=off)
+endif()
+add_dependencies(accelcal_certificate accelcal_certificate_dcc)
+target_compile_definitions(accelcal_certificate PRIVATE
+  ACCELCAL_VERSION="${PROJECT_VERSION}" ACCELCAL_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
+  ACCELCAL_DCC_MODULE_BUILT="$<TARGET_FILE:accelcal_certificate_dcc>")
 
 # design: the cheapest campaign reaching target uncertainties, checked by simulating it
 # (docs/design.md): the station's budget of each candidate plan, the simulated station, the

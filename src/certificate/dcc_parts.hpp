@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "accelcal/certificate/dcc.hpp"
 #include "accelcal/certificate/labels.hpp"
 #include "xml.hpp"
 
@@ -63,6 +64,12 @@ void hybrid(Element parent, const std::string& label_text, const std::string& un
 /// dcc:software of accelcal in `list` (a dccSoftware or usedSoftware), from the document's
 /// calibration.software ("accelcal 0.1.0 (commit ...)").
 void software(Element list, const nlohmann::ordered_json& document);
+
+/// The DCC of a certificate's document and page (dcc_xml, in the module).
+std::string write(const nlohmann::ordered_json& document, const std::string& html);
+
+/// A DCC read and validated (read_dcc, in the module).
+Dcc read(std::string_view xml, const std::string& file, const std::string& language);
 
 /// The measurement results of a certificate's document, one per set point.
 void measurement_results(Element root, const nlohmann::ordered_json& document);

@@ -13,6 +13,7 @@
 #include "accelcal/certificate/dcc.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/text.hpp"
+#include "dcc_parts.hpp"
 #include "xml.hpp"
 
 namespace accelcal::certificate {
@@ -201,14 +202,7 @@ std::string schema_problems(const std::vector<xml::Problem>& problems) {
 
 }  // namespace
 
-bool is_xml(std::string_view text) {
-  const auto first = text.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
-  return first != std::string_view::npos && text.substr(first, 1) == "<" &&
-         text.substr(first, 9) != "<!DOCTYPE" && text.substr(first, 9) != "<!doctype" &&
-         text.substr(first, 5) != "<html";
-}
-
-Dcc read_dcc(std::string_view text, const std::string& file, const std::string& language) {
+Dcc dcc_detail::read(std::string_view text, const std::string& file, const std::string& language) {
   const xml::Doc doc = xml::parse(text, file);
   if (const auto problems = xml::validate(doc.get()); !problems.empty()) {
     throw Error(
@@ -227,44 +221,6 @@ Dcc read_dcc(std::string_view text, const std::string& file, const std::string& 
     d.embedded = text::base64_decode(text_of(child(page, "dataBase64"))).value_or("");
   }
   return d;
-}
-
-Verification verify_dcc(const std::string& text) {
-  Verification v;
-  Dcc d;
-  try {
-    d = read_dcc(text, "the DCC");
-  } catch (const Error& e) {
-    v.reason = e.message();
-    return v;
-  }
-  v.number = d.number;
-  if (d.embedded_mime_type != "text/html" || d.embedded.empty()) {
-    v.reason = "the DCC carries no certificate page (dcc:document): not a DCC accelcal issued";
-    return v;
-  }
-  const Verification page = verify_html(d.embedded);
-  if (!page.intact) {
-    v.reason = "the certificate page it carries is not intact: " + page.reason;
-    return v;
-  }
-  v.document_sha256 = page.document_sha256;
-  v.document = page.document;
-  std::string again;
-  try {
-    again = dcc_xml(page.document, d.embedded);
-  } catch (const std::exception& e) {
-    v.reason = std::string("the DCC cannot be written again from its certificate: ") + e.what();
-    return v;
-  }
-  if (again != text) {
-    v.reason =
-        "the DCC differs from the one its certificate's document makes: it was changed after "
-        "issue";
-    return v;
-  }
-  v.intact = true;
-  return v;
 }
 
 }  // namespace accelcal::certificate

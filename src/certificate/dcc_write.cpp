@@ -220,7 +220,7 @@ std::string problems_text(const std::vector<xml::Problem>& problems) {
 
 }  // namespace
 
-std::string dcc_xml(const Json& d, const std::string& html) {
+std::string dcc_detail::write(const Json& d, const std::string& html) {
   const std::string number = text_of(d.at("certificate"), "number");
   if (text_of(d.at("lab"), "country").empty()) {
     throw Error("certificate " + number +

@@ -1,16 +1,10 @@
 // Opening a postgresql:// database: the PostgreSQL back end is loaded from its module the first
 // time one is asked for (postgresql_module.hpp).
-#include <dlfcn.h>
-#include <unistd.h>
-
-#include <climits>
-#include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <string>
-#include <vector>
 
 #include "accelcal/core/error.hpp"
+#include "module_loader.hpp"
 #include "postgresql_module.hpp"
 #include "schema.hpp"
 
@@ -18,27 +12,11 @@ namespace accelcal::store::detail {
 
 namespace {
 
-constexpr const char* kModuleFile = "libaccelcal_store_postgresql.so";
+using accelcal::detail::ModuleFile;
+using accelcal::detail::open_module;
+using accelcal::detail::OpenedModule;
 
-// Where the module may be, in the order tried: ACCELCAL_POSTGRESQL_MODULE (a file), beside an
-// installed program (PREFIX/bin/accelcal and PREFIX/LIBDIR/accelcal/), and the build tree.
-std::vector<std::string> module_candidates() {
-  std::vector<std::string> out;
-  if (const char* env = std::getenv("ACCELCAL_POSTGRESQL_MODULE"); env != nullptr && *env) {
-    out.emplace_back(env);
-    return out;
-  }
-  char self[PATH_MAX];
-  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
-  if (n > 0) {
-    const std::filesystem::path program(std::string(self, static_cast<std::size_t>(n)));
-    out.push_back(
-        (program.parent_path().parent_path() / ACCELCAL_INSTALL_LIBDIR / "accelcal" / kModuleFile)
-            .string());
-  }
-  out.emplace_back(ACCELCAL_POSTGRESQL_MODULE_BUILT);
-  return out;
-}
+constexpr const char* kModuleFile = "libaccelcal_store_postgresql.so";
 
 struct Loaded {
   const PostgresqlModule* module = nullptr;
@@ -46,30 +24,26 @@ struct Loaded {
 };
 
 Loaded load() {
-  std::string tried;
-  for (const std::string& path : module_candidates()) {
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) {
-      tried += (tried.empty() ? "" : ", ") + path;
-      continue;
-    }
-    void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (handle == nullptr) {
-      return {nullptr, "cannot load the PostgreSQL back end " + path + ": " + ::dlerror()};
-    }
-    using Entry = const PostgresqlModule* (*)();
-    auto entry = reinterpret_cast<Entry>(::dlsym(handle, "accelcal_store_postgresql_module"));
-    if (entry == nullptr) return {nullptr, path + " is not accelcal's PostgreSQL back end"};
-    const PostgresqlModule* m = entry();
-    if (std::strcmp(m->version, ACCELCAL_VERSION) != 0) {
-      return {nullptr, path + " is the PostgreSQL back end of accelcal " + m->version +
-                           ", this program is " + ACCELCAL_VERSION + ": install them together"};
-    }
-    return {m, ""};
+  const ModuleFile file{kModuleFile,
+                        "ACCELCAL_POSTGRESQL_MODULE",
+                        ACCELCAL_INSTALL_LIBDIR,
+                        ACCELCAL_POSTGRESQL_MODULE_BUILT,
+                        "accelcal_store_postgresql_module",
+                        "PostgreSQL back end"};
+  const OpenedModule opened = open_module(file);
+  if (opened.missing) {
+    return {nullptr, "PostgreSQL support is not installed: accelcal looked for its back end " +
+                         std::string(kModuleFile) + " at " + opened.text +
+                         " (set ACCELCAL_POSTGRESQL_MODULE to the file to use another place)"};
   }
-  return {nullptr, "PostgreSQL support is not installed: accelcal looked for its back end " +
-                       std::string(kModuleFile) + " at " + tried +
-                       " (set ACCELCAL_POSTGRESQL_MODULE to the file to use another place)"};
+  if (opened.entry == nullptr) return {nullptr, opened.text};
+  using Entry = const PostgresqlModule* (*)();
+  const PostgresqlModule* m = reinterpret_cast<Entry>(opened.entry)();
+  if (std::strcmp(m->version, ACCELCAL_VERSION) != 0) {
+    return {nullptr, opened.text + " is the PostgreSQL back end of accelcal " + m->version +
+                         ", this program is " + ACCELCAL_VERSION + ": install them together"};
+  }
+  return {m, ""};
 }
 
 // Loaded once; the module stays loaded for the program's life.

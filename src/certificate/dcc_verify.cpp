@@ -1,0 +1,104 @@
+// Checking a DCC as a certificate file, and the DCC's writer and reader from their module
+// (dcc_module.hpp), loaded the first time one is asked for.
+#include <cstring>
+#include <string>
+
+#include "accelcal/certificate/dcc.hpp"
+#include "accelcal/core/error.hpp"
+#include "dcc_module.hpp"
+#include "module_loader.hpp"
+
+namespace accelcal::certificate {
+
+namespace {
+
+struct Loaded {
+  const detail::DccModule* module = nullptr;
+  std::string error;  // why there is none
+};
+
+Loaded load() {
+  const accelcal::detail::ModuleFile file{
+      "libaccelcal_certificate_dcc.so",  "ACCELCAL_DCC_MODULE",
+      ACCELCAL_INSTALL_LIBDIR,           ACCELCAL_DCC_MODULE_BUILT,
+      "accelcal_certificate_dcc_module", "Digital Calibration Certificate module"};
+  const accelcal::detail::OpenedModule opened = accelcal::detail::open_module(file);
+  if (opened.missing) {
+    return {nullptr,
+            "the Digital Calibration Certificate module is not installed: accelcal "
+            "looked for libaccelcal_certificate_dcc.so at " +
+                opened.text + " (set ACCELCAL_DCC_MODULE to the file to use another place)"};
+  }
+  if (opened.entry == nullptr) return {nullptr, opened.text};
+  using Entry = const detail::DccModule* (*)();
+  const detail::DccModule* m = reinterpret_cast<Entry>(opened.entry)();
+  if (std::strcmp(m->version, ACCELCAL_VERSION) != 0) {
+    return {nullptr, opened.text + " is the DCC module of accelcal " + m->version +
+                         ", this program is " + ACCELCAL_VERSION + ": install them together"};
+  }
+  return {m, ""};
+}
+
+// Loaded once; the module stays loaded for the program's life.
+const detail::DccModule& module() {
+  static const Loaded loaded = load();
+  if (loaded.module == nullptr) throw Error(loaded.error);
+  return *loaded.module;
+}
+
+}  // namespace
+
+std::string dcc_xml(const Json& document, const std::string& html) {
+  return module().write(document, html);
+}
+
+Dcc read_dcc(std::string_view xml, const std::string& file, const std::string& language) {
+  return module().read(xml, file, language);
+}
+
+bool is_xml(std::string_view text) {
+  const auto first = text.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
+  return first != std::string_view::npos && text.substr(first, 1) == "<" &&
+         text.substr(first, 9) != "<!DOCTYPE" && text.substr(first, 9) != "<!doctype" &&
+         text.substr(first, 5) != "<html";
+}
+
+Verification verify_dcc(const std::string& text) {
+  Verification v;
+  Dcc d;
+  try {
+    d = read_dcc(text, "the DCC");
+  } catch (const Error& e) {
+    v.reason = e.message();
+    return v;
+  }
+  v.number = d.number;
+  if (d.embedded_mime_type != "text/html" || d.embedded.empty()) {
+    v.reason = "the DCC carries no certificate page (dcc:document): not a DCC accelcal issued";
+    return v;
+  }
+  const Verification page = verify_html(d.embedded);
+  if (!page.intact) {
+    v.reason = "the certificate page it carries is not intact: " + page.reason;
+    return v;
+  }
+  v.document_sha256 = page.document_sha256;
+  v.document = page.document;
+  std::string again;
+  try {
+    again = dcc_xml(page.document, d.embedded);
+  } catch (const std::exception& e) {
+    v.reason = std::string("the DCC cannot be written again from its certificate: ") + e.what();
+    return v;
+  }
+  if (again != text) {
+    v.reason =
+        "the DCC differs from the one its certificate's document makes: it was changed after "
+        "issue";
+    return v;
+  }
+  v.intact = true;
+  return v;
+}
+
+}  // namespace accelcal::certificate
