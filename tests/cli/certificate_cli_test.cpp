@@ -24,21 +24,6 @@ namespace fs = std::filesystem;
 
 const std::string kLab = source_path("examples/lab/lab.toml");
 
-// The example campaign, two of its runs, stored in a database of this test's own.
-std::string campaign_database(const std::string& name) {
-  const std::string db = temp_path(name);
-  fs::remove(db);
-  std::string plan = read_file(source_path("examples/station/campaign-001.toml"));
-  replace_all(plan, "runs = 8", "runs = 2");
-  const std::string plan_file = temp_path(name + "-plan.toml");
-  std::ofstream(plan_file) << plan;
-  SimStation s("001", name);
-  EXPECT_TRUE(s.server);
-  const auto r = run_accelcal({"run", plan_file, "--station", s.station_file, "--db", db});
-  EXPECT_EQ(r.status, 0) << r.err;
-  return db;
-}
-
 TEST(CliCertificate, IssuedAmendedAndVerified) {
   const std::string db = campaign_database("certificate.db");
   const std::string year =

@@ -27,20 +27,6 @@ const std::string kLab = source_path("examples/lab/lab.toml");
 const std::string kSchema = source_path("src/certificate/dcc-schema/dcc-3.1.2.xsd");
 const std::string kHandMade = source_path("tests/reference/dcc/dmm-calibration.xml");
 
-std::string campaign_database(const std::string& name) {
-  const std::string db = temp_path(name);
-  fs::remove(db);
-  std::string plan = read_file(source_path("examples/station/campaign-001.toml"));
-  replace_all(plan, "runs = 8", "runs = 2");
-  const std::string plan_file = temp_path(name + "-plan.toml");
-  std::ofstream(plan_file) << plan;
-  SimStation s("001", name);
-  EXPECT_TRUE(s.server);
-  const auto r = run_accelcal({"run", plan_file, "--station", s.station_file, "--db", db});
-  EXPECT_EQ(r.status, 0) << r.err;
-  return db;
-}
-
 // The example inventory with the DMM's calibration taken from its certificate's DCC.
 std::string inventory_with_dmm_dcc() {
   std::string text = read_file(source_path("examples/lab/instruments.toml"));

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -190,6 +191,22 @@ inline void expect_dmm_as_planned(const std::string& db, long run_id, double ran
     }
   }
   EXPECT_EQ(wrong, 0);
+}
+
+/// The example campaign (examples/station/campaign-001.toml), two of its runs, run on a
+/// simulated station into a database of the test's own: what the certificate tests issue from.
+inline std::string campaign_database(const std::string& name) {
+  const std::string db = temp_path(name);
+  std::remove(db.c_str());
+  std::string plan = read_file(source_path("examples/station/campaign-001.toml"));
+  replace_all(plan, "runs = 8", "runs = 2");
+  const std::string plan_file = temp_path(name + "-plan.toml");
+  std::ofstream(plan_file) << plan;
+  SimStation s("001", name);
+  EXPECT_TRUE(s.server);
+  const auto r = run_accelcal({"run", plan_file, "--station", s.station_file, "--db", db});
+  EXPECT_EQ(r.status, 0) << r.err;
+  return db;
 }
 
 }  // namespace accelcal::testing
