@@ -51,15 +51,11 @@ void fill(double* x, double v, std::size_t n) {
   for (std::size_t t = 0; t < n; ++t) x[t] = v;
 }
 
-// x += w1 u1 + w2 u2 + c (u2 may be null).
+// x += w1 u1 + w2 u2 + c.
 ACCELCAL_CLONES
 void add_linear(double* __restrict x, const double* __restrict u1, const double* __restrict u2,
                 double w1, double w2, double c, std::size_t n) {
-  if (u2 == nullptr) {
-    for (std::size_t t = 0; t < n; ++t) x[t] += w1 * u1[t] + c;
-  } else {
-    for (std::size_t t = 0; t < n; ++t) x[t] += w1 * u1[t] + w2 * u2[t] + c;
-  }
+  for (std::size_t t = 0; t < n; ++t) x[t] += w1 * u1[t] + w2 * u2[t] + c;
 }
 
 }  // namespace
@@ -124,8 +120,7 @@ void InputSampler::sample(TrialStreams& s, std::span<double* const> x, std::size
         for (std::size_t t = 0; t < n; ++t) xi[t] += c.std_uncertainty * normal(s.scalar);
         break;
       case Distribution::rectangular:  // [JCGM101] 6.4.2.4: a (2U - 1)
-        s.uniform.fill_uniform(u1, n);
-        add_linear(xi, u1, nullptr, 2.0 * a, 0.0, -a, n);
+        s.uniform.add_uniform(xi, n, 2.0 * a, -a);
         break;
       case Distribution::triangular:  // [JCGM101] 6.4.5.4: a (U1 + U2 - 1)
         s.uniform.fill_uniform(u1, n);

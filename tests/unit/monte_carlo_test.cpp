@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -37,6 +38,22 @@ TEST(Random, LanesAreScalarStreams) {
     for (std::size_t step = 0; step < 5; ++step) {
       EXPECT_EQ(u[step * 8 + l], static_cast<double>(g() >> 11) * 0x1.0p-53);
     }
+  }
+}
+
+// add_uniform adds w U + c of the very uniforms fill_uniform writes, the stream left where
+// fill_uniform leaves it (n not a multiple of the lanes included).
+TEST(Random, AddUniformAddsTheSameDraws) {
+  for (const std::size_t n : {std::size_t{1024}, std::size_t{13}}) {
+    Xoshiro256ppX8 a(9), b(9);
+    std::vector<double> u(n), x(n, 0.25);
+    a.fill_uniform(u.data(), n);
+    b.add_uniform(x.data(), n, 2e-5, -1e-5);
+    for (std::size_t t = 0; t < n; ++t) EXPECT_EQ(x[t], 0.25 + (2e-5 * u[t] + -1e-5)) << t;
+    a.fill_uniform(u.data(), 8);
+    std::vector<double> next(8);
+    b.fill_uniform(next.data(), 8);
+    EXPECT_EQ(u[0], next[0]);
   }
 }
 
@@ -83,8 +100,7 @@ TEST(BatchMath, SinCosWithinTwoUlp) {
     // Relative ulps are meaningless at a zero of the function: compare absolutely there.
     const double es = std::sin(x[i]);
     const double ec = std::cos(x[i]);
-    worst_s =
-        std::max(worst_s, std::abs(es) < 1e-3 ? std::abs(s[i] - es) / 1e-19 * 0 : ulps(s[i], es));
+    worst_s = std::max(worst_s, std::abs(es) < 1e-3 ? 0.0 : ulps(s[i], es));
     worst_c = std::max(worst_c, std::abs(ec) < 1e-3 ? 0.0 : ulps(c[i], ec));
     ASSERT_LE(std::abs(s[i] - es), 4e-16 * std::max(1.0, std::abs(x[i]) * 1e-6)) << x[i];
     ASSERT_LE(std::abs(c[i] - ec), 4e-16 * std::max(1.0, std::abs(x[i]) * 1e-6)) << x[i];
@@ -95,6 +111,36 @@ TEST(BatchMath, SinCosWithinTwoUlp) {
   double out = 0.0;
   batch::sin(&nan, &out, 1);
   EXPECT_TRUE(std::isnan(out));
+}
+
+// An array all in one quadrant (small angles, or a nominal angle plus small ones) is computed
+// with one polynomial and one sign: the same bits as the element-wise selection, which an array
+// spanning quadrants takes, and within 2 ulp of the C library.
+TEST(BatchMath, OneQuadrantGivesTheSameBits) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> d(-1e-4, 1e-4);
+  for (int k = -5; k <= 5; ++k) {
+    for (const double centre : {0.0, 1e-7, 0.3}) {
+      const double c = k * std::numbers::pi / 2 + centre;
+      std::vector<double> x(1000);
+      for (double& v : x) v = c + d(rng);
+      std::vector<double> mixed = x;
+      mixed.push_back(c + 1.5);  // another quadrant: the element-wise path
+      for (const bool cosine : {false, true}) {
+        std::vector<double> one(x.size()), all(mixed.size());
+        (cosine ? batch::cos : batch::sin)(x.data(), one.data(), x.size());
+        (cosine ? batch::cos : batch::sin)(mixed.data(), all.data(), mixed.size());
+        for (std::size_t i = 0; i < x.size(); ++i) {
+          ASSERT_EQ(std::bit_cast<std::uint64_t>(one[i]), std::bit_cast<std::uint64_t>(all[i]))
+              << (cosine ? "cos(" : "sin(") << x[i] << ")";
+          const double ref = cosine ? std::cos(x[i]) : std::sin(x[i]);
+          ASSERT_LE(std::abs(one[i] - ref),
+                    2.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(ref), 1e-3))
+              << x[i];
+        }
+      }
+    }
+  }
 }
 
 // The batch evaluator against the scalar tree on random inputs, every operation used.

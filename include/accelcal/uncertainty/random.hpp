@@ -86,6 +86,10 @@ class Xoshiro256ppX8 {
   /// Writes n uniform doubles in [0, 1) (53 random bits each). n is rounded up to the lanes.
   void fill_uniform(double* out, std::size_t n);
 
+  /// x[t] += w U_t + c for the n uniforms U_t fill_uniform would write, without storing them:
+  /// a rectangular draw added to an input in one pass.
+  void add_uniform(double* x, std::size_t n, double w, double c);
+
  private:
   alignas(64) std::uint64_t s_[4][kLanes];
 };
