@@ -30,6 +30,8 @@ using detail::kBlock;
 using detail::parallel_for;
 
 constexpr std::size_t kPlotBins = 64;
+constexpr std::size_t kFinePerPlot = detail::kFineBins / kPlotBins;
+static_assert(kFinePerPlot * kPlotBins == detail::kFineBins && std::has_single_bit(kFinePerPlot));
 
 unsigned thread_count(unsigned requested) {
   if (requested > 0) return requested;
@@ -152,6 +154,11 @@ Summary summarise(std::span<const double> y, std::span<const SegmentSums> seg, u
   const bool fine = histograms && spread && y.size() >= detail::kMinFineValues;
   const double plot_scale = spread ? static_cast<double>(kPlotBins) / (m.hi - m.lo) : 0.0;
   const double fine_scale = spread ? static_cast<double>(detail::kFineBins) / (m.hi - m.lo) : 0.0;
+  // The plot's bins are the fine histogram's, kFinePerPlot at a time: the two scales differ by
+  // that power of two exactly, so (y - lo) times the fine scale is exactly kFinePerPlot times
+  // (y - lo) times the plot's, and a value's plot bin is its fine bin over kFinePerPlot (the last
+  // bins' clamps agree too). Counted once, not twice. Not where a scale overflowed.
+  const bool plot_from_fine = fine && fine_scale == plot_scale * kFinePerPlot;
   std::vector<double> sq(seg.size());
   std::vector<std::vector<std::uint64_t>> plot(histograms ? threads : 0,
                                                std::vector<std::uint64_t>(kPlotBins, 0));
@@ -163,7 +170,7 @@ Summary summarise(std::span<const double> y, std::span<const SegmentSums> seg, u
     double acc = 0.0;
     for (std::size_t i = a; i < b; ++i) acc += (y[i] - m.mean) * (y[i] - m.mean);
     sq[s] = acc;
-    if (histograms && spread) {
+    if (histograms && spread && !plot_from_fine) {
       std::uint64_t* counts = plot[id].data();
       for (std::size_t i = a; i < b; ++i) {
         const double bin = (y[i] - m.lo) * plot_scale;
@@ -192,6 +199,11 @@ Summary summarise(std::span<const double> y, std::span<const SegmentSums> seg, u
   if (fine) {  // at most 2e9 trials: a bin's count fits
     for (std::size_t t = 1; t < fine_of.size(); ++t) {
       for (std::size_t b = 0; b < detail::kFineBins; ++b) fine_of[0][b] += fine_of[t][b];
+    }
+    if (plot_from_fine) {
+      for (std::size_t b = 0; b < detail::kFineBins; ++b) {
+        out.plot.counts[b / kFinePerPlot] += fine_of[0][b];
+      }
     }
     out.fine = std::move(fine_of[0]);
   }

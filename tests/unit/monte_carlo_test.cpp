@@ -424,6 +424,43 @@ TEST(MonteCarlo, HistogramCountsEveryTrial) {
   EXPECT_LT(r.outputs[0].histogram.low, r.outputs[0].intervals.shortest.low);
 }
 
+// Each trial is in the plot bin its value says, (y - lo) 64 / (hi - lo) truncated, the largest
+// in the last: the values drawn again here from the run's own streams (y = a, one rectangular
+// component), with enough trials (300 000) for the fine histogram the plot is summed from.
+TEST(MonteCarlo, HistogramBinsEachTrialAsItsValueSays) {
+  SmallModel m;
+  m.inputs = {input_with("a", 2.0, rectangular_component(0.5))};
+  m.expressions.push_back(Expression::parse("a"));
+  MonteCarloOptions o;
+  o.trials = 300'000;
+  o.seed = 77;
+  const auto r = run_monte_carlo(m.inputs, {}, m.expressions, {"y"}, {""}, o);
+  ASSERT_TRUE(r.usable);
+  const InputSampler sampler(m.inputs, Eigen::MatrixXd::Identity(1, 1));
+  std::vector<double> y;
+  std::vector<double> x(InputSampler::kChunk), scratch;
+  const std::vector<double*> slots{x.data()};
+  for (std::uint64_t block = 0; y.size() < o.trials; ++block) {
+    TrialStreams streams(o.seed, block);
+    for (std::size_t t = 0; t < 65536 && y.size() < o.trials; t += InputSampler::kChunk) {
+      sampler.sample(streams, slots, InputSampler::kChunk, scratch);
+      y.insert(y.end(), x.begin(), x.end());
+    }
+  }
+  y.resize(o.trials);
+  const auto [lo, hi] = std::minmax_element(y.begin(), y.end());
+  const auto& h = r.outputs[0].histogram;
+  EXPECT_EQ(h.low, *lo);
+  EXPECT_EQ(h.high, *hi);
+  std::vector<std::uint64_t> counts(64, 0);
+  const double scale = 64.0 / (*hi - *lo);
+  for (double v : y) {
+    const double at = (v - *lo) * scale;
+    counts[at >= 63.0 ? 63 : static_cast<std::size_t>(at)]++;
+  }
+  EXPECT_EQ(h.counts, counts);
+}
+
 TEST(MonteCarlo, RejectsBadOptions) {
   MonteCarloOptions o;
   o.trials = 1;
