@@ -12,8 +12,9 @@ install(TARGETS ${ACCELCAL_MODULE_TARGETS} EXPORT accelcalTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/accelcal DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS accelcal RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# The PostgreSQL back end, loaded by the program from PREFIX/LIBDIR/accelcal (decision 0017).
-install(TARGETS accelcal_store_postgresql accelcal_certificate_dcc
+# The modules the program loads on use from PREFIX/LIBDIR/accelcal (decisions 0017, 0020, 0021).
+install(TARGETS accelcal_store_postgresql accelcal_certificate_dcc accelcal_serve_http
+                accelcal_spreadsheet_xlsx
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/accelcal)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/catalogue/
         DESTINATION ${CMAKE_INSTALL_DATADIR}/accelcal/catalogue)

@@ -4,7 +4,8 @@
 #   reader and for the DCC's SI units, history for the recommended next date; the DCC's writer
 #   and reader a module of their own, accelcal_certificate_dcc, libxml2 inside, loaded on use);  history -> analysis, store (uncertainty, stats and report inside)
 #   io -> core (stats inside for averages, model inside for the mounting's codes)
-#   spreadsheet -> io (libxlsxwriter inside)
+#   spreadsheet -> io (its writer a module of its own, accelcal_spreadsheet_xlsx, libxlsxwriter
+#   inside, loaded on use)
 #   uncertainty -> core (stats and units inside)
 #   calibration -> uncertainty, fit, model (units inside)
 #   simulator -> model;  station -> instruments, simulator, store (units inside)
@@ -12,7 +13,8 @@
 #   seed
 #   design -> calibration (analysis, simulator, fit, uncertainty inside)
 #   live -> store, station, calibration (analysis and report inside);  serve -> nothing public
-#   (live, analysis, history, report and cpp-httplib inside)
+#   (live, analysis, history, report inside; the HTTP server a module of its own,
+#   accelcal_serve_http, cpp-httplib inside, loaded on use)
 # fit and uncertainty are siblings: neither uses the other. The store's PostgreSQL back end is
 # a module of its own (accelcal_store_postgresql, libpqxx inside), loaded when one is opened.
 # The version and the commit built from (decision 0019): one generated source, so that a new
@@ -37,10 +39,12 @@ if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
 endif()
 configure_file(core/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp @ONLY)
 
+# core: OpenSSL's libcrypto is loaded on first use (decision 0021): its headers only here.
 accelcal_module(core
-  SOURCES core/error.cpp core/file.cpp core/gravity.cpp core/rounding.cpp core/text.cpp
-          core/units.cpp core/utc.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp
-  PRIVATE_DEPS OpenSSL::Crypto fmt::fmt)
+  SOURCES core/crypto.cpp core/error.cpp core/file.cpp core/gravity.cpp core/rounding.cpp
+          core/text.cpp core/units.cpp core/utc.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp
+  PRIVATE_DEPS fmt::fmt ${CMAKE_DL_LIBS})
+target_include_directories(accelcal_core PRIVATE ${OPENSSL_INCLUDE_DIR})
 
 accelcal_module(units
   SOURCES units/unit.cpp
@@ -92,11 +96,16 @@ accelcal_module(io
   PUBLIC_DEPS accelcal::core
   PRIVATE_DEPS accelcal::stats accelcal::model fmt::fmt)
 
-# spreadsheet: io's tables as Excel workbooks (libxlsxwriter).
+# spreadsheet: io's tables as Excel workbooks. The writer, libxlsxwriter inside, is a module of
+# its own, accelcal_spreadsheet_xlsx, loaded the first time a workbook is written (decision
+# 0021); its undefined symbols (io, core) are the program's.
+include(GNUInstallDirs)
 accelcal_module(spreadsheet
   SOURCES spreadsheet/xlsx.cpp
-  PUBLIC_DEPS accelcal::io accelcal::core
-  PRIVATE_DEPS PkgConfig::XLSXWRITER fmt::fmt)
+  PUBLIC_DEPS accelcal::io accelcal::core)
+accelcal_loaded_module(spreadsheet_xlsx FOR spreadsheet BUILT_MACRO ACCELCAL_XLSX_MODULE_BUILT
+  SOURCES spreadsheet/xlsx_writer.cpp
+  LIBS PkgConfig::XLSXWRITER fmt::fmt)
 
 # calibration: the tumble test's measurement model from the instruments' specifications.
 accelcal_module(calibration
@@ -129,19 +138,9 @@ target_include_directories(accelcal_store PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/co
 # runs that use it, not by every run. Its own undefined symbols (the store's helpers,
 # accelcal::Error) are the program's, which therefore exports its symbols (--export-dynamic,
 # passed on to every program that links the store).
-include(GNUInstallDirs)
-add_library(accelcal_store_postgresql MODULE store/postgresql_backend.cpp)
-target_include_directories(accelcal_store_postgresql PRIVATE ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(accelcal_store_postgresql PRIVATE PkgConfig::PQXX)
-target_compile_definitions(accelcal_store_postgresql PRIVATE ACCELCAL_VERSION="${PROJECT_VERSION}")
-set_target_properties(accelcal_store_postgresql PROPERTIES CXX_VISIBILITY_PRESET hidden
-                                                           VISIBILITY_INLINES_HIDDEN ON)
-accelcal_warnings(accelcal_store_postgresql)
-add_dependencies(accelcal_store accelcal_store_postgresql)
-target_compile_definitions(accelcal_store PRIVATE
-  ACCELCAL_VERSION="${PROJECT_VERSION}" ACCELCAL_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
-  ACCELCAL_POSTGRESQL_MODULE_BUILT="$<TARGET_FILE:accelcal_store_postgresql>")
-target_link_options(accelcal_store INTERFACE -Wl,--export-dynamic)
+accelcal_loaded_module(store_postgresql FOR store BUILT_MACRO ACCELCAL_POSTGRESQL_MODULE_BUILT
+  SOURCES store/postgresql_backend.cpp
+  LIBS PkgConfig::PQXX)
 
 accelcal_module(report
   SOURCES report/svg_chart.cpp report/certificate.cpp report/certificate_parts.cpp
@@ -223,26 +222,12 @@ target_include_directories(accelcal_certificate PRIVATE ${CMAKE_CURRENT_SOURCE_D
 # 0020): libxml2, with ICU and liblzma, is then loaded by the runs that use it, not by every
 # run. Its undefined symbols (labels, Base64, units, accelcal::Error) are the program's, which
 # exports them (--export-dynamic, from the store).
-add_library(accelcal_certificate_dcc MODULE
-  certificate/xml.cpp certificate/dcc_schema.cpp certificate/dcc_parts.cpp
-  certificate/dcc_write.cpp certificate/dcc_results.cpp certificate/dcc_read.cpp
-  certificate/dcc_module.cpp)
-target_include_directories(accelcal_certificate_dcc PRIVATE ${PROJECT_SOURCE_DIR}/include
-                                                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(accelcal_certificate_dcc PRIVATE LibXml2::LibXml2 fmt::fmt
-                                                       nlohmann_json::nlohmann_json Eigen3::Eigen
-                                                       Boost::headers)
-target_compile_definitions(accelcal_certificate_dcc PRIVATE ACCELCAL_VERSION="${PROJECT_VERSION}")
-set_target_properties(accelcal_certificate_dcc PROPERTIES CXX_VISIBILITY_PRESET hidden
-                                                          VISIBILITY_INLINES_HIDDEN ON)
-accelcal_warnings(accelcal_certificate_dcc)
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(accelcal_certificate_dcc PRIVATE -ffp-contract=off)
-endif()
-add_dependencies(accelcal_certificate accelcal_certificate_dcc)
-target_compile_definitions(accelcal_certificate PRIVATE
-  ACCELCAL_VERSION="${PROJECT_VERSION}" ACCELCAL_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
-  ACCELCAL_DCC_MODULE_BUILT="$<TARGET_FILE:accelcal_certificate_dcc>")
+accelcal_loaded_module(certificate_dcc FOR certificate BUILT_MACRO ACCELCAL_DCC_MODULE_BUILT
+  SOURCES certificate/xml.cpp certificate/dcc_schema.cpp certificate/dcc_parts.cpp
+          certificate/dcc_write.cpp certificate/dcc_results.cpp certificate/dcc_read.cpp
+          certificate/dcc_module.cpp
+  LIBS LibXml2::LibXml2 fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen Boost::headers)
+target_include_directories(accelcal_certificate_dcc PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # design: the cheapest campaign reaching target uncertainties, checked by simulating it
 # (docs/design.md): the station's budget of each candidate plan, the simulated station, the
@@ -262,10 +247,15 @@ accelcal_module(live
               nlohmann_json::nlohmann_json
   PRIVATE_DEPS accelcal::analysis accelcal::report fmt::fmt)
 
-# serve: the web view over HTTP (cpp-httplib inside, decision 0016).
+# serve: the web view over HTTP (decision 0016). The HTTP server, cpp-httplib with OpenSSL,
+# zlib and Brotli inside, is a module of its own, accelcal_serve_http, loaded when a server is
+# made (decision 0021); its undefined symbols (live, analysis, history, report, store,
+# calibration, core) are the program's, which links those modules for the other commands too.
 accelcal_module(serve
   SOURCES serve/server.cpp
   PRIVATE_DEPS accelcal::live accelcal::analysis accelcal::history accelcal::report
-               accelcal::store accelcal::calibration accelcal::core PkgConfig::HTTPLIB
-               OpenSSL::Crypto fmt::fmt Threads::Threads)
-target_compile_definitions(accelcal_serve PRIVATE ACCELCAL_VERSION="${PROJECT_VERSION}")
+               accelcal::store accelcal::calibration accelcal::core fmt::fmt Threads::Threads)
+accelcal_loaded_module(serve_http FOR serve BUILT_MACRO ACCELCAL_SERVE_MODULE_BUILT
+  SOURCES serve/http_server.cpp
+  LIBS PkgConfig::HTTPLIB OpenSSL::Crypto fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen
+       Boost::headers Threads::Threads)

@@ -12,36 +12,13 @@ namespace accelcal::certificate {
 
 namespace {
 
-struct Loaded {
-  const detail::DccModule* module = nullptr;
-  std::string error;  // why there is none
-};
-
-Loaded load() {
-  const accelcal::detail::ModuleFile file{
-      "libaccelcal_certificate_dcc.so",  "ACCELCAL_DCC_MODULE",
-      ACCELCAL_INSTALL_LIBDIR,           ACCELCAL_DCC_MODULE_BUILT,
-      "accelcal_certificate_dcc_module", "Digital Calibration Certificate module"};
-  const accelcal::detail::OpenedModule opened = accelcal::detail::open_module(file);
-  if (opened.missing) {
-    return {nullptr,
-            "the Digital Calibration Certificate module is not installed: accelcal "
-            "looked for libaccelcal_certificate_dcc.so at " +
-                opened.text + " (set ACCELCAL_DCC_MODULE to the file to use another place)"};
-  }
-  if (opened.entry == nullptr) return {nullptr, opened.text};
-  using Entry = const detail::DccModule* (*)();
-  const detail::DccModule* m = reinterpret_cast<Entry>(opened.entry)();
-  if (std::strcmp(m->version, ACCELCAL_VERSION) != 0) {
-    return {nullptr, opened.text + " is the DCC module of accelcal " + m->version +
-                         ", this program is " + ACCELCAL_VERSION + ": install them together"};
-  }
-  return {m, ""};
-}
-
 // Loaded once; the module stays loaded for the program's life.
 const detail::DccModule& module() {
-  static const Loaded loaded = load();
+  static const auto loaded = accelcal::detail::load_module<detail::DccModule>(
+      {"libaccelcal_certificate_dcc.so", "ACCELCAL_DCC_MODULE", ACCELCAL_INSTALL_LIBDIR,
+       ACCELCAL_DCC_MODULE_BUILT, "accelcal_certificate_dcc_module",
+       "Digital Calibration Certificate module"},
+      ACCELCAL_VERSION);
   if (loaded.module == nullptr) throw Error(loaded.error);
   return *loaded.module;
 }

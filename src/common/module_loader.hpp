@@ -1,6 +1,7 @@
 // A module of the program: a shared library of its own, loaded the first time it is needed, so
 // that the libraries it brings are not loaded by every run (the PostgreSQL back end, decision
-// 0017; the Digital Calibration Certificate, decision 0020). Its undefined symbols are the
+// 0017; the Digital Calibration Certificate, decision 0020; the web view's HTTP server and the
+// spreadsheet writer, decision 0021). Its undefined symbols are the
 // program's, which exports them (--export-dynamic, src/CMakeLists.txt). Internal.
 #pragma once
 
@@ -9,6 +10,7 @@
 
 #include <climits>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -66,6 +68,35 @@ inline OpenedModule open_module(const ModuleFile& m) {
     return {entry, false, path};
   }
   return {nullptr, true, tried};
+}
+
+/// A module whose entry point returns `const Module*`, a struct whose first member is the
+/// project version it was built with; `module` is null when it could not be had, and `error`
+/// says why.
+template <class Module>
+struct LoadedModule {
+  const Module* module = nullptr;
+  std::string error;
+};
+
+/// Opens the module, calls its entry point and checks that it was built with this program's
+/// version (`version`). The messages name the module (`m.what`), where it was looked for and
+/// the variable that names another file.
+template <class Module>
+LoadedModule<Module> load_module(const ModuleFile& m, const char* version) {
+  const OpenedModule opened = open_module(m);
+  if (opened.missing) {
+    return {nullptr, "the " + m.what + " is not installed: accelcal looked for " + m.file + " at " +
+                         opened.text + " (set " + m.env + " to the file to use another place)"};
+  }
+  if (opened.entry == nullptr) return {nullptr, opened.text};
+  using Entry = const Module* (*)();
+  const Module* module = reinterpret_cast<Entry>(opened.entry)();
+  if (std::strcmp(module->version, version) != 0) {
+    return {nullptr, opened.text + " is the " + m.what + " of accelcal " + module->version +
+                         ", this program is " + version + ": install them together"};
+  }
+  return {module, ""};
 }
 
 }  // namespace accelcal::detail

@@ -1,13 +1,12 @@
 #include "accelcal/core/text.hpp"
 
-#include <openssl/evp.h>
-
 #include <iconv.h>
 
 #include <cctype>
 #include <cerrno>
 
 #include "accelcal/core/error.hpp"
+#include "crypto.hpp"
 
 namespace accelcal::text {
 
@@ -121,12 +120,13 @@ std::string to_utf8(std::string_view bytes, const std::string& encoding, const s
   return out;
 }
 
-// Base64 by OpenSSL's EVP block coder (decision 0010): one maintained implementation.
+// Base64 by OpenSSL's EVP block coder (decision 0010): one maintained implementation, loaded
+// on first use (decision 0021).
 std::string base64_encode(std::string_view bytes) {
   std::string out(4 * ((bytes.size() + 2) / 3), '\0');
-  const int n = EVP_EncodeBlock(reinterpret_cast<unsigned char*>(out.data()),
-                                reinterpret_cast<const unsigned char*>(bytes.data()),
-                                static_cast<int>(bytes.size()));
+  const int n = detail::crypto().encode_block(reinterpret_cast<unsigned char*>(out.data()),
+                                              reinterpret_cast<const unsigned char*>(bytes.data()),
+                                              static_cast<int>(bytes.size()));
   out.resize(static_cast<std::size_t>(n));
   return out;
 }
@@ -139,9 +139,9 @@ std::optional<std::string> base64_decode(std::string_view text) {
   }
   if (compact.size() % 4 != 0) return std::nullopt;
   std::string out(compact.size() / 4 * 3, '\0');
-  const int n = EVP_DecodeBlock(reinterpret_cast<unsigned char*>(out.data()),
-                                reinterpret_cast<const unsigned char*>(compact.data()),
-                                static_cast<int>(compact.size()));
+  const int n = detail::crypto().decode_block(
+      reinterpret_cast<unsigned char*>(out.data()),
+      reinterpret_cast<const unsigned char*>(compact.data()), static_cast<int>(compact.size()));
   if (n < 0) return std::nullopt;
   // EVP_DecodeBlock counts the padding's bytes as data: take them off again.
   std::size_t size = static_cast<std::size_t>(n);

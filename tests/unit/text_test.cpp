@@ -1,6 +1,11 @@
 // UTF-8 validation and visible escaping of text from instruments and files.
 #include <gtest/gtest.h>
 
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "accelcal/core/file.hpp"
 #include "accelcal/core/text.hpp"
 
 namespace accelcal {
@@ -29,6 +34,28 @@ TEST(Text, PrintableEscapesWhatCannotBeShown) {
   EXPECT_FALSE(text::needs_escaping("K1 \xc2\xb5g"));
   EXPECT_TRUE(text::needs_escaping("\xb1\xb8"));
   EXPECT_TRUE(text::is_valid_utf8(text::printable("\xb1\xb8\xd7\xa2\x01")));
+}
+
+// OpenSSL's libcrypto, loaded on first use (decision 0021): SHA-256 of the FIPS 180-2 example
+// messages (appendix B.1 "abc", and the empty message's published digest), and Base64 of the
+// RFC 4648 section 10 test vectors, padding included, decoded back.
+TEST(Text, Sha256AndBase64ByTheLoadedLibrary) {
+  EXPECT_EQ(file::sha256_hex("abc"),
+            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(file::sha256_hex(""),
+            "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  const std::pair<const char*, const char*> vectors[] = {{"", ""},
+                                                         {"f", "Zg=="},
+                                                         {"fo", "Zm8="},
+                                                         {"foo", "Zm9v"},
+                                                         {"foob", "Zm9vYg=="},
+                                                         {"fooba", "Zm9vYmE="},
+                                                         {"foobar", "Zm9vYmFy"}};
+  for (const auto& [plain, coded] : vectors) {
+    EXPECT_EQ(text::base64_encode(plain), coded);
+    EXPECT_EQ(text::base64_decode(coded), std::optional<std::string>(plain)) << coded;
+  }
+  EXPECT_EQ(text::base64_decode("Zm9"), std::nullopt);  // not a whole number of groups
 }
 
 }  // namespace
