@@ -45,6 +45,45 @@ long double block_sum(std::span<const double> y, std::size_t a, std::size_t b, d
   return total;
 }
 
+// x_{i+1} = out[i] for i in [a0, b0): (base + local) tau0, local the running sum of y - mean
+// within each block of 4096 from a0 and base the total before the block (from acc, the total
+// before a0). The running sum of one block is a chain of dependent adds, bound by their
+// latency: four blocks' chains are made together, their values kept in `out`, and each then
+// offset by its base in a vectorised sweep while the four are in cache. The same operations in
+// the same order as one block after another, so the same bits. y[i] and out[i] may be one place
+// (in_place): each is read before it is written.
+void running_phase(std::span<const double> y, double mean, double tau0, long double acc,
+                   std::size_t a0, std::size_t b0, double* out) {
+  constexpr std::size_t kBlock = 4096;
+  constexpr std::size_t kChains = 4;
+  std::size_t a = a0;
+  for (; a + kChains * kBlock <= b0; a += kChains * kBlock) {
+    double local[kChains] = {};
+    for (std::size_t i = a; i < a + kBlock; ++i) {
+      for (std::size_t c = 0; c < kChains; ++c) {
+        local[c] += y[i + c * kBlock] - mean;
+        out[i + c * kBlock] = local[c];
+      }
+    }
+    for (std::size_t c = 0; c < kChains; ++c) {
+      const double base = static_cast<double>(acc);
+      double* o = out + a + c * kBlock;
+      for (std::size_t i = 0; i < kBlock; ++i) o[i] = (base + o[i]) * tau0;
+      acc += local[c];
+    }
+  }
+  for (; a < b0; a += kBlock) {
+    const std::size_t b = std::min(b0, a + kBlock);
+    double local = 0.0;
+    const double base = static_cast<double>(acc);
+    for (std::size_t i = a; i < b; ++i) {
+      local += y[i] - mean;
+      out[i] = (base + local) * tau0;
+    }
+    acc += local;
+  }
+}
+
 // Phase x_0 = 0, x_k = tau0 sum_{i<k} (y_i - mean): the SP 1065 §5.2 form of rate data, centred
 // so that the sums keep their digits over long records (the deviations do not see a constant).
 // Blocks of 4096 are summed in double, the running total carried in long double; the two halves
@@ -70,17 +109,7 @@ void phase(std::span<const double> y, double tau0, PhaseBuffer& x) {
   const long double second_base = half_sum[0] - static_cast<long double>(mean) * h;
   x.data()[0] = 0.0;
   in_two_halves(y.size(), [&](std::size_t a0, std::size_t b0) {
-    long double acc = a0 == 0 ? 0.0L : second_base;
-    for (std::size_t a = a0; a < b0; a += 4096) {
-      const std::size_t b = std::min(b0, a + 4096);
-      double local = 0.0;
-      const double base = static_cast<double>(acc);
-      for (std::size_t i = a; i < b; ++i) {
-        local += y[i] - mean;
-        x.data()[i + 1] = (base + local) * tau0;
-      }
-      acc += local;
-    }
+    running_phase(y, mean, tau0, a0 == 0 ? 0.0L : second_base, a0, b0, x.data() + 1);
   });
 }
 

@@ -164,6 +164,46 @@ TEST(Allan, BadInput) {
   EXPECT_THROW(allan_factors("octave", 2, AllanKind::totdev), Error);
 }
 
+// The phase as its definition in src/stats/allan.cpp states it, made here one block after
+// another in the plainest way: halves [0, n/2) and [n/2, n), blocks of 4096 from each half's
+// start summed in double and added in long double; x_{i+1} = (base + local) tau0 with local the
+// running sum of y - mean in its block. The program's, which makes four blocks' sums at once,
+// gives the same bits: for a record of several groups of four blocks and a remainder in each
+// half, on one thread and on two (from 400 000 samples).
+TEST(Allan, PhaseIsTheBlockwiseRunningSum) {
+  for (std::size_t n : {std::size_t{100001}, std::size_t{400003}}) {
+    const auto y = white(n, 0.7, 9);
+    const double tau0 = 1.0 / 40.0;
+    const std::size_t h = n / 2;
+    long double half[2] = {0.0L, 0.0L};
+    for (int side = 0; side < 2; ++side) {
+      const std::size_t a0 = side == 0 ? 0 : h, b0 = side == 0 ? h : n;
+      for (std::size_t a = a0; a < b0; a += 4096) {
+        double block = 0.0;
+        for (std::size_t i = a; i < std::min(b0, a + 4096); ++i) block += y[i];
+        half[side] += block;
+      }
+    }
+    const double mean = static_cast<double>((half[0] + half[1]) / static_cast<long double>(n));
+    std::vector<double> x(n + 1, 0.0);
+    for (int side = 0; side < 2; ++side) {
+      const std::size_t a0 = side == 0 ? 0 : h, b0 = side == 0 ? h : n;
+      long double acc = side == 0 ? 0.0L : half[0] - static_cast<long double>(mean) * h;
+      for (std::size_t a = a0; a < b0; a += 4096) {
+        double local = 0.0;
+        const double base = static_cast<double>(acc);
+        for (std::size_t i = a; i < std::min(b0, a + 4096); ++i) {
+          local += y[i] - mean;
+          x[i + 1] = (base + local) * tau0;
+        }
+        acc += local;
+      }
+    }
+    const Phase phase(y, 1.0 / tau0);
+    for (std::size_t i = 0; i <= n; ++i) ASSERT_EQ(phase.values()[i], x[i]) << n << " " << i;
+  }
+}
+
 // A phase made where the samples lie (a record read from its file) is the phase made from a copy,
 // bit for bit, for every kind; on both sides of the two-thread split (400 000 samples) and of
 // the phase's 4096-sample blocks.
