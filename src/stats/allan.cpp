@@ -1,6 +1,7 @@
 #include "accelcal/stats/allan.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <boost/math/distributions/chi_squared.hpp>
 #include <cmath>
 #include <cstdlib>
@@ -118,8 +119,8 @@ void phase(std::span<const double> y, double tau0, PhaseBuffer& x) {
 // every tau's terms of that block are summed before the next, so that the short-tau terms come
 // from cache and, for octave tau, the long-tau streams (offsets m and 2m) are shared between
 // neighbouring tau (measured: 64 Ki terms beat 4 Ki and 16 Ki on this project's machines, see
-// docs/performance.md). Per (block, tau) 8 lanes of double, the block sums in long double; the
-// blocks split over two threads at a fixed point, so the result does not depend on the machine.
+// docs/performance.md). Per (block, tau) 8 lanes of double, the block sums added in long double
+// in a fixed order, whichever thread made them, so the result does not depend on the machine.
 struct SecondDifferenceSeries {
   const double* base;  ///< p_t
   std::size_t m;
@@ -207,48 +208,68 @@ void chain_sums(std::size_t c, const double* x, std::size_t m, std::size_t n, do
   }
 }
 
+// Every tau's sum of block b's terms into part[k] (left 0 for a tau with no terms there).
+void block_sums(std::span<const SecondDifferenceSeries> ts, std::size_t b, std::size_t block_terms,
+                double* part) {
+  const std::size_t start = b * block_terms;
+  for (std::size_t k = 0; k < ts.size();) {
+    const SecondDifferenceSeries& t = ts[k];
+    if (start >= t.terms) {
+      ++k;
+      continue;
+    }
+    // Octave factors over the same phase, each with a whole block here, go in one sweep.
+    std::size_t c = 1;
+    while (c < kChain && k + c < ts.size() && ts[k + c].base == t.base &&
+           ts[k + c].m == (t.m << c) && start + block_terms <= ts[k + c].terms) {
+      ++c;
+    }
+    if (c >= 2) {
+      chain_sums(c, t.base + start, t.m, block_terms, part + k);
+      k += c;
+      continue;
+    }
+    const std::size_t end = std::min(t.terms, start + block_terms);
+    part[k] = block_sum_of_squares(t.base + start, t.m, end - start);
+    ++k;
+  }
+}
+
 std::vector<long double> fused_second_difference_sums(std::span<const SecondDifferenceSeries> ts) {
   constexpr std::size_t kBlockTerms = 65536;
   std::size_t longest = 0;
   for (const auto& t : ts) longest = std::max(longest, t.terms);
   const std::size_t blocks = (longest + kBlockTerms - 1) / kBlockTerms;
-  auto range = [&](std::size_t b0, std::size_t b1) {
-    std::vector<long double> acc(ts.size(), 0.0L);
+  const std::size_t n_tau = ts.size();
+  std::vector<double> part(blocks * n_tau, 0.0);
+  // The blocks taken one at a time by two threads from a shared count: the later blocks have
+  // fewer taus' terms, and a core the machine slows does fewer of them.
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t b = next++; b < blocks; b = next++) {
+      block_sums(ts, b, kBlockTerms, part.data() + b * n_tau);
+    }
+  };
+  if (longest < 400000) {
+    work();
+  } else {
+    std::thread worker(work);
+    work();
+    worker.join();
+  }
+  // The totals in a fixed order whatever thread made which block: the blocks of each half in
+  // order, in long double, then the halves (one run of blocks for short records).
+  auto total = [&](std::size_t b0, std::size_t b1) {
+    std::vector<long double> acc(n_tau, 0.0L);
     for (std::size_t b = b0; b < b1; ++b) {
-      const std::size_t start = b * kBlockTerms;
-      for (std::size_t k = 0; k < ts.size();) {
-        const SecondDifferenceSeries& t = ts[k];
-        if (start >= t.terms) {
-          ++k;
-          continue;
-        }
-        // Octave factors over the same phase, each with a whole block here, go in one sweep.
-        std::size_t c = 1;
-        while (c < kChain && k + c < ts.size() && ts[k + c].base == t.base &&
-               ts[k + c].m == (t.m << c) && start + kBlockTerms <= ts[k + c].terms) {
-          ++c;
-        }
-        if (c >= 2) {
-          double sums[kChain];
-          chain_sums(c, t.base + start, t.m, kBlockTerms, sums);
-          for (std::size_t j = 0; j < c; ++j) acc[k + j] += sums[j];
-          k += c;
-          continue;
-        }
-        const std::size_t end = std::min(t.terms, start + kBlockTerms);
-        acc[k] += block_sum_of_squares(t.base + start, t.m, end - start);
-        ++k;
-      }
+      for (std::size_t k = 0; k < n_tau; ++k) acc[k] += part[b * n_tau + k];
     }
     return acc;
   };
-  if (longest < 400000) return range(0, blocks);
-  const std::size_t half = blocks / 2;
-  std::vector<long double> second;
-  std::thread worker([&] { second = range(half, blocks); });
-  std::vector<long double> first = range(0, half);
-  worker.join();
-  for (std::size_t k = 0; k < first.size(); ++k) first[k] += second[k];
+  if (longest < 400000) return total(0, blocks);
+  std::vector<long double> first = total(0, blocks / 2);
+  const std::vector<long double> second = total(blocks / 2, blocks);
+  for (std::size_t k = 0; k < n_tau; ++k) first[k] += second[k];
   return first;
 }
 
