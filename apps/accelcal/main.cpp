@@ -27,16 +27,41 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+struct Command {
+  const char* name;
+  void (*add)(CLI::App&, accelcal::cli::Action&);
+};
+
+// Every command, by the name its add function gives it.
+constexpr Command kCommands[] = {
+    {"fit", accelcal::cli::add_fit_command},
+    {"uncertainty", accelcal::cli::add_uncertainty_command},
+    {"budget", accelcal::cli::add_budget_command},
+    {"curvefit", accelcal::cli::add_curvefit_command},
+    {"tempco", accelcal::cli::add_tempco_command},
+    {"allan", accelcal::cli::add_allan_command},
+    {"demo", accelcal::cli::add_demo_command},
+    {"run", accelcal::cli::add_run_command},
+    {"sim-server", accelcal::cli::add_sim_server_command},
+    {"db", accelcal::cli::add_db_command},
+    {"report", accelcal::cli::add_report_command},
+    {"certificate", accelcal::cli::add_certificate_command},
+    {"history", accelcal::cli::add_history_command},
+    {"serve", accelcal::cli::add_serve_command},
+    {"design", accelcal::cli::add_design_command},
+    {"dcc", accelcal::cli::add_dcc_command},
+};
+
 // "accelcal fitt": no such command. The nearest one (within two edits) is suggested, and the
 // list of commands given; nothing when the first word is an option or a command.
-bool unknown_command(const CLI::App& app, int argc, char** argv) {
+bool unknown_command(int argc, char** argv) {
   if (argc < 2 || argv[1][0] == '-') return false;
   const std::string word = argv[1];
   std::string best;
   std::size_t best_distance = 3;
   std::string names;
-  for (const CLI::App* sub : app.get_subcommands({})) {
-    const std::string& name = sub->get_name();
+  for (const Command& c : kCommands) {
+    const std::string name = c.name;
     if (name == word) return false;
     names += (names.empty() ? "" : ", ") + name;
     const std::size_t d = edit_distance(word, name);
@@ -51,6 +76,16 @@ bool unknown_command(const CLI::App& app, int argc, char** argv) {
   return true;
 }
 
+// Whether the command `c` is built: the one named first on the command line alone, every one
+// for the program's own help (their options are most of a run's 1 ms of set-up), none for
+// --version.
+bool wanted(const Command& c, int argc, char** argv) {
+  if (argc < 2) return true;
+  const std::string first = argv[1];
+  if (first == "--version") return false;
+  return first[0] == '-' || first == c.name;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -62,25 +97,11 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "accelcal " + accelcal::version_line());
   app.footer("Run 'accelcal COMMAND --help' for a command's options and an example.");
 
+  if (unknown_command(argc, argv)) return 2;
   accelcal::cli::Action action;
-  accelcal::cli::add_fit_command(app, action);
-  accelcal::cli::add_uncertainty_command(app, action);
-  accelcal::cli::add_budget_command(app, action);
-  accelcal::cli::add_curvefit_command(app, action);
-  accelcal::cli::add_tempco_command(app, action);
-  accelcal::cli::add_allan_command(app, action);
-  accelcal::cli::add_demo_command(app, action);
-  accelcal::cli::add_run_command(app, action);
-  accelcal::cli::add_sim_server_command(app, action);
-  accelcal::cli::add_db_command(app, action);
-  accelcal::cli::add_report_command(app, action);
-  accelcal::cli::add_certificate_command(app, action);
-  accelcal::cli::add_history_command(app, action);
-  accelcal::cli::add_serve_command(app, action);
-  accelcal::cli::add_design_command(app, action);
-  accelcal::cli::add_dcc_command(app, action);
-
-  if (unknown_command(app, argc, argv)) return 2;
+  for (const Command& c : kCommands) {
+    if (wanted(c, argc, argv)) c.add(app, action);
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

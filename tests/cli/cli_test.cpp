@@ -123,6 +123,25 @@ TEST(Cli, MistypedCommandSuggestsTheNearest) {
   EXPECT_THAT(far.err, HasSubstr("'calibrate' is not a command\n"));
 }
 
+// Only the command named is built (issue 22: building every command's options was 1 ms of each
+// run's start-up): each one named is found with its options, the program's help lists all of
+// them, and --version builds none.
+TEST(Cli, EachCommandIsBuiltWhenNamed) {
+  const auto help = run_accelcal({"--help"});
+  EXPECT_EQ(help.status, 0) << help.err;
+  for (const char* name :
+       {"fit", "uncertainty", "budget", "curvefit", "tempco", "allan", "demo", "run", "sim-server",
+        "db", "report", "certificate", "history", "serve", "design", "dcc"}) {
+    const auto r = run_accelcal({name, "--help"});
+    EXPECT_EQ(r.status, 0) << name << ": " << r.err;
+    EXPECT_THAT(r.out, HasSubstr(std::string(" ") + name + " [OPTIONS]")) << name;
+    EXPECT_THAT(help.out, HasSubstr(std::string("  ") + name + " ")) << name;
+  }
+  const auto version = run_accelcal({"--version"});
+  EXPECT_EQ(version.status, 0) << version.err;
+  EXPECT_THAT(version.out, HasSubstr("accelcal 0."));
+}
+
 // The reference column's difference is headed by its quantity and label, in the quantity's
 // unit: "K1 − paper (mA/g)", not "− K1_paper_mA_per_g".
 TEST(CliFit, ReferenceDifferenceHeading) {
