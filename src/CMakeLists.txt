@@ -85,7 +85,7 @@ set_source_files_properties(uncertainty/batch_eval.cpp uncertainty/batch_math.cp
                             uncertainty/sampler.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
 accelcal_module(stats
-  SOURCES stats/allan.cpp stats/allan_edf.cpp stats/power_law_noise.cpp stats/summary.cpp
+  SOURCES stats/allan.cpp stats/allan_edf.cpp stats/allan_sums.cpp stats/power_law_noise.cpp stats/summary.cpp
           stats/variance_test.cpp stats/comparison.cpp
   PUBLIC_DEPS accelcal::core
   PRIVATE_DEPS Boost::boost Eigen3::Eigen Threads::Threads)

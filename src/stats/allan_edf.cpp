@@ -236,12 +236,24 @@ double totdev_edf(int alpha, std::size_t m, std::size_t n_rate) {
   return std::max(adev, totdev_table11_edf(alpha, m, n_rate));
 }
 
+std::size_t noise_averages(std::size_t nx, std::size_t m) {
+  if (m < 1 || nx < 2) return 0;
+  return std::min<std::size_t>((nx - 1) / m, std::size_t{1} << 16);
+}
+
 std::optional<int> identify_noise_alpha(std::span<const double> x, std::size_t m) {
-  if (m < 1 || x.size() < 2) return std::nullopt;
-  const std::size_t count = std::min<std::size_t>((x.size() - 1) / m, std::size_t{1} << 16);
+  const std::size_t count = noise_averages(x.size(), m);
   if (count < 30) return std::nullopt;
+  std::vector<double> at(count + 1);
+  for (std::size_t j = 0; j <= count; ++j) at[j] = x[j * m];
+  return identify_noise_alpha_at(at);
+}
+
+std::optional<int> identify_noise_alpha_at(std::span<const double> at) {
+  if (at.size() < 31) return std::nullopt;
+  const std::size_t count = at.size() - 1;
   std::vector<double> z(count);
-  for (std::size_t j = 0; j < count; ++j) z[j] = x[(j + 1) * m] - x[j * m];
+  for (std::size_t j = 0; j < count; ++j) z[j] = at[j + 1] - at[j];
   // [RileyGreenhall2004]: difference until the lag-1 autocorrelation r1 gives
   // delta = r1 / (1 + r1) < 0.25 (stationary), at most d_max = 2 times for the Allan variances;
   // then p = -2 (delta + d) and, for rate data, alpha = round(p).

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -8,7 +10,9 @@
 
 #include "accelcal/core/error.hpp"
 #include "accelcal/stats/allan.hpp"
+#include "accelcal/stats/allan_edf.hpp"
 #include "accelcal/stats/power_law_noise.hpp"
+#include "stats/allan_sums.hpp"
 
 namespace accelcal::stats {
 namespace {
@@ -253,6 +257,58 @@ TEST(Allan, OctaveFactorsSummedTogetherAsAlone) {
     const std::vector<std::size_t> one{octave[k]};
     EXPECT_EQ(allan_deviation(phase, AllanKind::oadev, one)[0].deviation, together[k].deviation)
         << "m = " << octave[k];
+  }
+}
+
+// The phase values the noise identification reads are gathered during the sums' sweep (the
+// strided reads were most of the identification's time): every one is the phase's own,
+// x[j m] for j up to the count, for octave and listed factors, in the first and last blocks,
+// on one thread (a short record) and two. The overlapping ADEV then identifies each tau's noise
+// as identify_noise_alpha does on the phase, on a record whose noise reddens with tau (white
+// rate plus a random walk).
+TEST(Allan, NoiseIdentifiedFromGatheredPhaseAsFromThePhase) {
+  std::vector<double> y = white(900001, 1.0, 12);
+  double walk = 0.0;
+  const auto steps = white(y.size(), 2e-3, 13);
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] += (walk += steps[i]);
+  const Phase phase(y, 100.0);
+  const std::vector<std::size_t> listed{3, 10, 77, 1000, 4096, 30000, 65537, 200000};
+  for (const auto& factors : {allan_factors("octave", y.size(), AllanKind::oadev), listed}) {
+    const auto points = allan_deviation(phase, AllanKind::oadev, factors);
+    std::set<int> seen;
+    for (const auto& p : points) {
+      const auto id = identify_noise_alpha(phase.values(), p.m);
+      if (p.noise_source == "identified") {
+        ASSERT_TRUE(id.has_value()) << p.m;
+        EXPECT_EQ(p.noise_alpha, *id) << "m = " << p.m;
+        seen.insert(*id);
+      } else if (p.noise_source == "bounded") {
+        ASSERT_TRUE(id.has_value()) << p.m;
+        EXPECT_GT(*id, p.noise_alpha) << "m = " << p.m;
+      } else {
+        EXPECT_FALSE(id.has_value()) << "m = " << p.m << " " << p.noise_source;
+      }
+    }
+    EXPECT_GE(seen.size(), 2u);  // white at short tau, redder at long
+  }
+  for (const std::size_t n : {std::size_t{5000}, std::size_t{900001}}) {
+    const Phase p(std::vector<double>(y.begin(), y.begin() + static_cast<long>(n)), 100.0);
+    const std::span<const double> x = p.values();
+    const auto factors = allan_factors("octave", n, AllanKind::oadev);
+    std::vector<detail::SecondDifferenceSeries> series;
+    std::vector<std::vector<double>> storage;
+    std::vector<detail::PhaseSamples> samples;
+    for (std::size_t m : factors) {
+      series.push_back({x.data(), m, x.size() - 2 * m});
+      storage.emplace_back(noise_averages(x.size(), m) + 1, -1.0);
+    }
+    for (std::size_t k = 0; k < factors.size(); ++k) samples.push_back({factors[k], storage[k]});
+    detail::fused_second_difference_sums(series, samples, x.data(), x.size());
+    for (const auto& s : samples) {
+      for (std::size_t j = 0; j < s.at.size(); ++j) {
+        ASSERT_EQ(s.at[j], x[j * s.m]) << "n " << n << " m " << s.m << " j " << j;
+      }
+    }
   }
 }
 

@@ -38,6 +38,14 @@ double totdev_edf(int alpha, std::size_t m, std::size_t n_rate);
 /// exist (too few for the method).
 std::optional<int> identify_noise_alpha(std::span<const double> phase, std::size_t m);
 
+/// How many averages identify_noise_alpha reads at factor m from a phase of nx values: the
+/// phase values x_{jm}, j = 0 .. that count, are all it uses.
+std::size_t noise_averages(std::size_t nx, std::size_t m);
+
+/// identify_noise_alpha from those phase values, at[j] = x_{jm} (j = 0 .. noise_averages),
+/// gathered by the caller: the same result.
+std::optional<int> identify_noise_alpha_at(std::span<const double> at);
+
 namespace detail {
 /// The same EDF from the basic sum over all J = 3 m terms with the estimator's own filter
 /// factor, without the paper's shortcuts for large J (tables, J_max = 100): slow for large m; for
