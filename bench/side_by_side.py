@@ -35,15 +35,19 @@ def run(cmd):
 
 
 def record(path, n):
-    """n standard normal float64 samples (seed 1), written once per sitting."""
-    import numpy as np
-    rng = np.random.default_rng(1)
-    with open(path, "wb") as f:
-        left = n
-        while left:
-            k = min(left, 10_000_000)
-            rng.standard_normal(k).tofile(f)
-            left -= k
+    """n standard normal float64 samples (seed 1), written once per sitting by a process of its
+    own: the harness stays small, so that a child's peak resident memory (which counts what it
+    shared with this process until its exec) and its start are its own."""
+    subprocess.run(["/usr/bin/python3", "-c", f"""
+import numpy as np
+rng = np.random.default_rng(1)
+with open({path!r}, "wb") as f:
+    left = {n}
+    while left:
+        k = min(left, 10_000_000)
+        rng.standard_normal(k).tofile(f)
+        left -= k
+"""], check=True)
 
 
 def main():
@@ -79,8 +83,9 @@ def main():
         record(os.path.join(tmp, "rec7.f64"), 10_000_000)
     if "adev-1e8" in wanted:
         record(os.path.join(tmp, "rec8.f64"), 100_000_000)
-    import numpy
-    print(f"machine: {os.cpu_count()} cores; numpy {numpy.__version__}; "
+    numpy_version = subprocess.run([py, "-c", "import numpy; print(numpy.__version__)"],
+                                   capture_output=True, text=True, check=True).stdout.strip()
+    print(f"machine: {os.cpu_count()} cores; numpy {numpy_version}; "
           f"median of {a.repeat} alternating pairs, whole processes")
     head = "| work |" + (" before (s) | peak MB |" if before else "")
     print(head + " accelcal (s) | peak MB | NumPy (s) | peak MB | ratio | goal |")
