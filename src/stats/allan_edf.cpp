@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "accelcal/core/error.hpp"
@@ -236,6 +237,38 @@ double totdev_edf(int alpha, std::size_t m, std::size_t n_rate) {
   return std::max(adev, totdev_table11_edf(alpha, m, n_rate));
 }
 
+namespace {
+
+// The sum of term(i) for i < n in 8 lanes (i mod 8), added pairwise at the end: no chain of
+// dependent adds as long as n (the identification's sums were bound by their latency), and the
+// same operations in the same order on every machine.
+template <class Term>
+double lane_sum(std::size_t n, Term term) {
+  double lane[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    for (std::size_t l = 0; l < 8; ++l) lane[l] += term(i + l);
+  }
+  for (std::size_t l = 0; i < n; ++i, ++l) lane[l] += term(i);
+  return ((lane[0] + lane[1]) + (lane[2] + lane[3])) + ((lane[4] + lane[5]) + (lane[6] + lane[7]));
+}
+
+// delta = r1 / (1 + r1) of the series term(0 .. n - 1), r1 its lag-1 autocorrelation; empty for
+// a constant series.
+template <class Term>
+std::optional<double> lag1_delta(std::size_t n, Term term) {
+  const double mean = lane_sum(n, term) / static_cast<double>(n);
+  const double den =
+      lane_sum(n, [&](std::size_t i) { return (term(i) - mean) * (term(i) - mean); });
+  const double num =
+      lane_sum(n - 1, [&](std::size_t i) { return (term(i) - mean) * (term(i + 1) - mean); });
+  if (!(den > 0.0)) return std::nullopt;
+  const double r1 = num / den;
+  return r1 / (1.0 + r1);
+}
+
+}  // namespace
+
 std::size_t noise_averages(std::size_t nx, std::size_t m) {
   if (m < 1 || nx < 2) return 0;
   return std::min<std::size_t>((nx - 1) / m, std::size_t{1} << 16);
@@ -252,31 +285,26 @@ std::optional<int> identify_noise_alpha(std::span<const double> x, std::size_t m
 std::optional<int> identify_noise_alpha_at(std::span<const double> at) {
   if (at.size() < 31) return std::nullopt;
   const std::size_t count = at.size() - 1;
-  std::vector<double> z(count);
-  for (std::size_t j = 0; j < count; ++j) z[j] = at[j + 1] - at[j];
   // [RileyGreenhall2004]: difference until the lag-1 autocorrelation r1 gives
   // delta = r1 / (1 + r1) < 0.25 (stationary), at most d_max = 2 times for the Allan variances;
-  // then p = -2 (delta + d) and, for rate data, alpha = round(p).
+  // then p = -2 (delta + d) and, for rate data, alpha = round(p). The averages are the phase
+  // values' differences, taken as they are read; only a further difference is stored.
   constexpr int kDmax = 2;
+  std::optional<double> delta = lag1_delta(count, [&](std::size_t i) { return at[i + 1] - at[i]; });
+  std::vector<double> z;
   for (int d = 0;; ++d) {
-    double mean = 0.0;
-    for (double v : z) mean += v;
-    mean /= static_cast<double>(z.size());
-    double num = 0.0, den = 0.0;
-    for (std::size_t i = 0; i < z.size(); ++i) {
-      const double c = z[i] - mean;
-      den += c * c;
-      if (i + 1 < z.size()) num += c * (z[i + 1] - mean);
-    }
-    if (!(den > 0.0)) return std::nullopt;
-    const double r1 = num / den;
-    const double delta = r1 / (1.0 + r1);
-    if (delta < 0.25 || d >= kDmax) {
-      const double p = -2.0 * (delta + d);
+    if (!delta) return std::nullopt;
+    if (*delta < 0.25 || d >= kDmax) {
+      const double p = -2.0 * (*delta + d);
       return std::clamp(static_cast<int>(std::lround(p)), -2, 2);
+    }
+    if (d == 0) {
+      z.resize(count);
+      for (std::size_t j = 0; j < count; ++j) z[j] = at[j + 1] - at[j];
     }
     for (std::size_t i = 0; i + 1 < z.size(); ++i) z[i] = z[i + 1] - z[i];
     z.pop_back();
+    delta = lag1_delta(z.size(), [&](std::size_t i) { return z[i]; });
   }
 }
 
