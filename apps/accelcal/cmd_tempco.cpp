@@ -12,6 +12,7 @@
 #include "accelcal/analysis/tables.hpp"
 #include "accelcal/analysis/tempco.hpp"
 #include "accelcal/calibration/catalogue.hpp"
+#include "accelcal/core/units.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
 #include "data_file_options.hpp"
@@ -85,17 +86,17 @@ int run_tempco(TempcoArgs a) {
     auto pm = [](double v, double s, const char* f) {
       return fmt::format(fmt::runtime(std::string(f) + " ± {:.2g}"), v, s);
     };
+    const std::optional<analysis::RelativeSlope> tc = analysis::relative_slope(u.k1);
+    const std::optional<double> k1_hysteresis = analysis::k1_relative_hysteresis(u);
     t.row({u.unit, std::to_string(u.temperature_C.size()),
            u.k1.usable ? pm(u.k1.value, u.k1.u_value, "{:.8f}") : u.k1.reason,
-           u.k1.usable ? pm(u.k1.slope_per_C / u.k1.value * 1e6,
-                            u.k1.u_slope_per_C / u.k1.value * 1e6, "{:.3f}")
-                       : "—",
+           tc ? pm(units::relative_to_ppm(tc->per_C), units::relative_to_ppm(tc->u_per_C), "{:.3f}")
+              : "—",
            u.k0.usable ? pm(u.k0.value, u.k0.u_value, "{:.2f}") : u.k0.reason,
            u.k0.usable ? pm(u.k0.slope_per_C, u.k0.u_slope_per_C, "{:.3f}") : "—",
-           u.k1_hysteresis && u.k1.usable
-               ? fmt::format("{:.3g} at {:g} °C", u.k1_hysteresis->difference / u.k1.value * 1e6,
-                             u.k1_hysteresis->temperature_C)
-               : "—",
+           k1_hysteresis ? fmt::format("{:.3g} at {:g} °C", units::relative_to_ppm(*k1_hysteresis),
+                                       u.k1_hysteresis->temperature_C)
+                         : "—",
            u.k0_hysteresis ? fmt::format("{:.3g} at {:g} °C", u.k0_hysteresis->difference,
                                          u.k0_hysteresis->temperature_C)
                            : "—"});

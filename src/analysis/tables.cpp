@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "accelcal/core/units.hpp"
 #include "accelcal/uncertainty/input.hpp"
 
 namespace accelcal::analysis {
@@ -233,8 +234,9 @@ Table tempco_table(const std::vector<UnitCurves>& units) {
             {u.unit, c.name, c.c.reference_C, {}, {}, "not usable: " + c.c.reason, {}, {}, {}});
         continue;
       }
-      const double slope = c.relative ? c.c.slope_per_C / c.c.value * 1e6 : c.c.slope_per_C;
-      const double u_slope = c.relative ? c.c.u_slope_per_C / c.c.value * 1e6 : c.c.u_slope_per_C;
+      const std::optional<RelativeSlope> r = relative_slope(c.c);
+      const double slope = c.relative ? units::relative_to_ppm(r->per_C) : c.c.slope_per_C;
+      const double u_slope = c.relative ? units::relative_to_ppm(r->u_per_C) : c.c.u_slope_per_C;
       t.add_row({u.unit, c.name, c.c.reference_C, c.c.value, c.c.u_value, c.unit, slope, u_slope,
                  c.slope_unit});
     }

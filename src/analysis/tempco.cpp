@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "accelcal/core/error.hpp"
+#include "accelcal/core/units.hpp"
 
 namespace accelcal::analysis {
 
@@ -71,26 +72,34 @@ std::vector<UnitCurves> temperature_curves(const io::TumbleData& data, const Fit
   return units;
 }
 
+std::optional<RelativeSlope> relative_slope(const fit::TemperatureCurve& curve) {
+  if (!curve.usable) return std::nullopt;
+  return RelativeSlope{curve.slope_per_C / curve.value, curve.u_slope_per_C / curve.value};
+}
+
+std::optional<double> k1_relative_hysteresis(const UnitCurves& unit) {
+  if (!unit.k1_hysteresis || !unit.k1.usable) return std::nullopt;
+  return unit.k1_hysteresis->difference / unit.k1.value;
+}
+
 Json tempco_json(const std::string& file, const TempcoOptions& options,
                  const std::vector<UnitCurves>& units) {
   Json out = Json::array();
   for (const auto& u : units) {
-    // Scale-factor coefficient relative to K1 at the reference (ppm/degC); K1's own
-    // uncertainty is left out of the ratio's (it is far smaller).
-    const double ppm = u.k1.usable ? u.k1.slope_per_C / u.k1.value * 1e6 : 0.0;
-    const double u_ppm = u.k1.usable ? u.k1.u_slope_per_C / u.k1.value * 1e6 : 0.0;
-    out.push_back(
-        Json{{"unit", u.unit},
-             {"runs", u.temperature_C.size()},
-             {"reference_C", options.reference_C},
-             {"k1_mA_per_g", curve_json(u.k1)},
-             {"k0_ug", curve_json(u.k0)},
-             {"scale_factor_tc_ppm_per_C", u.k1.usable ? Json(ppm) : Json(nullptr)},
-             {"scale_factor_tc_std_uncertainty", u.k1.usable ? Json(u_ppm) : Json(nullptr)},
-             {"bias_tc_ug_per_C", u.k0.usable ? Json(u.k0.slope_per_C) : Json(nullptr)},
-             {"bias_tc_std_uncertainty", u.k0.usable ? Json(u.k0.u_slope_per_C) : Json(nullptr)},
-             {"k1_hysteresis_mA_per_g", hysteresis_json(u.k1_hysteresis)},
-             {"k0_hysteresis_ug", hysteresis_json(u.k0_hysteresis)}});
+    const std::optional<RelativeSlope> tc = relative_slope(u.k1);
+    out.push_back(Json{
+        {"unit", u.unit},
+        {"runs", u.temperature_C.size()},
+        {"reference_C", options.reference_C},
+        {"k1_mA_per_g", curve_json(u.k1)},
+        {"k0_ug", curve_json(u.k0)},
+        {"scale_factor_tc_ppm_per_C", tc ? Json(units::relative_to_ppm(tc->per_C)) : Json(nullptr)},
+        {"scale_factor_tc_std_uncertainty",
+         tc ? Json(units::relative_to_ppm(tc->u_per_C)) : Json(nullptr)},
+        {"bias_tc_ug_per_C", u.k0.usable ? Json(u.k0.slope_per_C) : Json(nullptr)},
+        {"bias_tc_std_uncertainty", u.k0.usable ? Json(u.k0.u_slope_per_C) : Json(nullptr)},
+        {"k1_hysteresis_mA_per_g", hysteresis_json(u.k1_hysteresis)},
+        {"k0_hysteresis_ug", hysteresis_json(u.k0_hysteresis)}});
   }
   return Json{{"file", file}, {"degree", options.degree}, {"units", std::move(out)}};
 }

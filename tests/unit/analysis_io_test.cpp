@@ -179,9 +179,19 @@ TEST(Tempco, CoefficientsOfTheSyntheticCampaign) {
   ASSERT_TRUE(u.k1.usable);
   // 1 ppm/degC: the file's 0.5 uV reading noise on 600 mV is 1 ppm of K1 per run, over a 40 degC
   // span with 8 runs that is well under 1 ppm/degC of slope.
-  EXPECT_NEAR(u.k1.slope_per_C / u.k1.value * 1e6, 40.0, 1.0);
+  const auto tc = relative_slope(u.k1);
+  ASSERT_TRUE(tc);
+  EXPECT_NEAR(tc->per_C, 40e-6, 1e-6);
+  EXPECT_GT(tc->u_per_C, 0.0);
+  EXPECT_LT(tc->u_per_C, 1e-6);
   EXPECT_NEAR(u.k0.slope_per_C, 2.0, 0.1);
-  EXPECT_EQ(tempco_json(data.file, o, units)["units"].size(), 1u);
+  const Json j = tempco_json(data.file, o, units);
+  ASSERT_EQ(j["units"].size(), 1u);
+  // The JSON's ppm/degC is this coefficient, to the bit.
+  EXPECT_EQ(j["units"][0]["scale_factor_tc_ppm_per_C"].get<double>(), tc->per_C * 1e6);
+  fit::TemperatureCurve unusable = u.k1;
+  unusable.usable = false;
+  EXPECT_FALSE(relative_slope(unusable));
 }
 
 }  // namespace

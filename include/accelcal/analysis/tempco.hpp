@@ -26,6 +26,20 @@ struct UnitCurves {
   std::optional<fit::Hysteresis> k1_hysteresis, k0_hysteresis;
 };
 
+/// A curve's slope relative to its value at the reference, per degC, and the slope's standard
+/// uncertainty relative to the same value (the value's own uncertainty is left out: it is far
+/// smaller): of K1's curve, the scale-factor temperature coefficient. Empty for a curve that is
+/// not usable.
+struct RelativeSlope {
+  double per_C = 0.0;
+  double u_per_C = 0.0;
+};
+std::optional<RelativeSlope> relative_slope(const fit::TemperatureCurve& curve);
+
+/// K1's thermal hysteresis relative to K1 at the reference; empty without a hysteresis or a
+/// usable K1 curve.
+std::optional<double> k1_relative_hysteresis(const UnitCurves& unit);
+
 /// The curves of every unit of `data`, fitted (`fits`, fit_tumble_data of `data`). Throws
 /// accelcal::Error naming the run for a run without temperatures.
 std::vector<UnitCurves> temperature_curves(const io::TumbleData& data, const FitReport& fits,

@@ -50,6 +50,9 @@ constexpr double m_per_s2_to_g(double accel_m_per_s2) {
   return accel_m_per_s2 / constants::standard_gravity_m_per_s2;
 }
 
+constexpr double relative_to_ppm(double ratio) {
+  return ratio * 1e6;  // as the JSON's ppm were always made (dividing by micro rounds apart)
+}
 constexpr double A_per_g_to_mA_per_g(double k1_A_per_g) {
   return k1_A_per_g / milli;
 }
