@@ -8,9 +8,7 @@
 #include <vector>
 
 #include "accelcal/analysis/calibration.hpp"
-#include "accelcal/analysis/last_calibration.hpp"
 #include "accelcal/analysis/stored_report.hpp"
-#include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/analysis/tables.hpp"
 #include "accelcal/calibration/plan.hpp"
 #include "accelcal/core/error.hpp"
@@ -84,58 +82,42 @@ void apply_options(const FitArgs& a, FitSettings& settings, bool from_plan,
   if (!a.terms.empty()) settings.terms = fit::parse_terms(a.terms);
 }
 
-int run_fit(FitArgs a) {
-  a.tables.inputs = {a.file, a.plan, a.db};
-  check_table_outputs(a.tables);
-  const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
-  std::optional<analysis::StoredRun> stored;
-  std::optional<calibration::Plan> plan;
+// A stored run's fit (analysis::stored_fit) under its plan and the options given over it, each
+// option that replaces the plan's said on standard error.
+analysis::StoredFit fit_stored_run(const FitArgs& a, const calibration::Catalogue& catalogue) {
+  const store::Store db(a.db, store::Access::existing);
   std::vector<std::string> overrides;
-  io::TumbleData data;
-  std::optional<store::Store> db;
-  std::vector<std::string> left_out;
-  if (!a.db.empty()) {
-    db.emplace(a.db, store::Access::existing);
-    stored = analysis::load_stored_run(*db, *a.run, catalogue, a.plan);
-    if (stored->plan_overridden) overrides.push_back("--plan " + a.plan);
-    if (a.partial) {
-      analysis::CompleteTumbles complete = analysis::complete_tumbles(stored->data);
-      left_out = std::move(complete.left_out);
-      stored->data = std::move(complete.data);
-      std::cerr << fmt::format(
-          "accelcal fit: preliminary: run {} is {}; its {} complete "
-          "tumble(s) fitted{}\n",
-          *a.run, store::to_string(stored->record.status), stored->data.runs.size(),
-          left_out.empty() ? "" : ", left out:");
-      for (const auto& l : left_out) std::cerr << "  " << l << '\n';
-    }
-    plan = stored->plan;
-    data = stored->data;
-  } else {
-    if (!a.plan.empty()) plan = calibration::read_plan(a.plan, catalogue);
-    data = read_data_file(a.file, a.file_options, "fit");
+  analysis::StoredFitOptions o;
+  o.partial = a.partial;
+  o.override_plan = a.plan;
+  o.adjust = [&](FitSettings& settings) {
+    apply_options(a, settings, settings.plan != nullptr, overrides);
+  };
+  analysis::StoredFit f = analysis::stored_fit(db, *a.run, catalogue, o);
+  if (a.partial) {
+    std::cerr << fmt::format(
+        "accelcal fit: preliminary: run {} is {}; its {} complete "
+        "tumble(s) fitted{}\n",
+        *a.run, store::to_string(f.record.status), f.run->data.runs.size(),
+        f.left_out.empty() ? "" : ", left out:");
+    for (const auto& l : f.left_out) std::cerr << "  " << l << '\n';
   }
-  analysis::AnalysisOptions o;
-  if (plan) analysis::use_plan(o.fit, *plan);
-  o.keep_fit_settings = true;
-  apply_options(a, o.fit, stored && plan, overrides);
+  if (f.run->plan_overridden) overrides.insert(overrides.begin(), "--plan " + a.plan);
   for (const auto& w : overrides) {
     std::cerr << "accelcal fit: " << w << " given: it replaces the stored plan's\n";
   }
-  const calibration::Plan* p = plan ? &*plan : nullptr;
-  const analysis::CalibrationAnalysis result =
-      stored ? analysis::analyse_stored_run(*db, *stored, p, o, catalogue)
-             : analysis::analyse(data, p, o);
+  return f;
+}
+
+// The tables (or the JSON, or the table files) of a fit.
+int print_fit(const FitArgs& a, const io::TumbleData& data,
+              const analysis::CalibrationAnalysis& result, const analysis::Json& document) {
   const FitReport& report = result.fit;
   const FitSettings& settings = result.settings;
-  bool all_usable = true;
-  for (const auto& f : report.fits) all_usable = all_usable && f.usable;
-
+  const bool all_usable = result.usable();
   if (write_table_outputs(a.tables, {analysis::fit_table(report)})) return all_usable ? 0 : 1;
   if (a.json) {
-    analysis::Json doc = analysis::fit_document(data, result);
-    if (a.partial) doc["preliminary"] = analysis::preliminary_json(stored->record, left_out);
-    print_json(doc);
+    print_json(document);
     return all_usable ? 0 : 1;
   }
   std::cout << "accelcal fit: " << data.file << " ("
@@ -181,6 +163,26 @@ int run_fit(FitArgs a) {
     }
   }
   return all_usable ? 0 : 1;
+}
+
+int run_fit(FitArgs a) {
+  a.tables.inputs = {a.file, a.plan, a.db};
+  check_table_outputs(a.tables);
+  const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
+  if (!a.db.empty()) {
+    const analysis::StoredFit f = fit_stored_run(a, catalogue);
+    return print_fit(a, f.run->data, f.analysis, f.document);
+  }
+  std::optional<calibration::Plan> plan;
+  if (!a.plan.empty()) plan = calibration::read_plan(a.plan, catalogue);
+  const io::TumbleData data = read_data_file(a.file, a.file_options, "fit");
+  analysis::AnalysisOptions o;
+  if (plan) analysis::use_plan(o.fit, *plan);
+  o.keep_fit_settings = true;
+  std::vector<std::string> none;  // a data file's plan is never overridden (the options check)
+  apply_options(a, o.fit, false, none);
+  const analysis::CalibrationAnalysis result = analysis::analyse(data, plan ? &*plan : nullptr, o);
+  return print_fit(a, data, result, analysis::fit_document(data, result));
 }
 
 }  // namespace

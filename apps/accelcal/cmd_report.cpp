@@ -86,12 +86,7 @@ int run_report(const ReportArgs& a) {
     parts.allan = analysis::allan_json(r, analysis::analyse_allan(r));
     parts.allan["record_unit"] = a.allan_unit;
   }
-  bool usable = true;
-  if (!parts.static_key.empty()) {
-    usable = parts.static_test.value("usable", false);
-  } else {
-    for (const auto& f : parts.fit["fits"]) usable = usable && f.value("usable", false);
-  }
+  const bool usable = parts.usable();
   const analysis::Json doc = analysis::report_document(std::move(parts), version_line());
   if (!a.html.empty()) file::write_output(a.html, report::certificate_html(doc), output_options(a));
   if (a.json) {

@@ -10,11 +10,7 @@
 #include <iostream>
 #include <optional>
 
-#include "accelcal/analysis/calibration.hpp"
-#include "accelcal/analysis/last_calibration.hpp"
-#include "accelcal/analysis/static_tests.hpp"
-#include "accelcal/analysis/stored_run.hpp"
-#include "accelcal/analysis/turn_on.hpp"
+#include "accelcal/analysis/stored_report.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/instruments/instrument_error.hpp"
 #include "accelcal/station/campaign.hpp"
@@ -51,49 +47,34 @@ std::string clock_text(double s) {
 
 using Json = analysis::Json;
 
-// A warm-up, bias stability or threshold run's analysis, stored with the run.
-int analyse_static_test(store::Store& db, long run_id, const analysis::StaticTestSection& t,
-                        const std::string& unit, const RunArgs& a) {
-  db.save_result(run_id, t.key, t.document.dump());
-  if (a.json) {
-    print_json(Json{{"run_id", run_id}, {"status", "complete"}, {t.key, t.document}});
-  } else {
-    std::cout << "\nResults of run " << run_id << " (unit " << unit << "):\n";
-    print_static_test(std::cout, t.key, t.document);
-  }
-  return t.document["usable"].get<bool>() ? 0 : 1;
-}
-
-// The analysis at the end of a complete run, under its stored plan: the fit with the
-// instruments' uncertainty and, for four-point runs, the budget, both stored with the run; or
-// the run's other static test.
+// The results stored at the end of a complete run (analysis::store_finished_run), printed.
 int analyse(store::Store& db, long run_id, const RunArgs& a) {
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
-  const analysis::StoredRun run = analysis::load_stored_run(db, run_id, catalogue);
-  const calibration::Plan& plan = analysis::plan_of(run, db.path());
-  if (const auto t = analysis::static_test_section(db, run.record, plan))
-    return analyse_static_test(db, run_id, *t, run.record.unit, a);
-  const analysis::CalibrationAnalysis result =
-      analysis::analyse_stored_run(db, run, &plan, {}, catalogue);
-  const Json fit = analysis::fit_document(run.data, result);
-  db.save_result(run_id, "fit", fit.dump());
-  if (result.budget)
-    db.save_result(run_id, "budget", analysis::budget_document(plan, catalogue, result).dump());
-  const Json turn_on = analysis::turn_on_section(run.data, result, plan);
-  if (!turn_on.is_null()) db.save_result(run_id, "turn_on_repeatability", turn_on.dump());
+  const analysis::FinishedRun done = analysis::store_finished_run(db, run_id, catalogue);
+  const std::string& unit = done.run->record.unit;
   if (a.json) {
-    Json out{{"run_id", run_id}, {"status", "complete"}, {"fit", fit}};
-    if (!turn_on.is_null()) out["turn_on_repeatability"] = turn_on;
+    Json out{{"run_id", run_id}, {"status", "complete"}};
+    if (done.static_test) {
+      out[done.static_test->key] = done.static_test->document;
+    } else {
+      out["fit"] = done.fit;
+      if (!done.turn_on.is_null()) out["turn_on_repeatability"] = done.turn_on;
+    }
     print_json(out);
   } else {
-    std::cout << "\nResults of run " << run_id << " (unit " << run.record.unit << "):\n";
-    print_fit_table(std::cout, result.fit, plan.mounting);
-    print_uncertainty_table(std::cout, result.fit);
-    std::cout << "\nRepeatability (Type A, s with divisor n − 1):\n";
-    print_summary_table(std::cout, result.fit);
-    if (!turn_on.is_null()) print_turn_on(std::cout, turn_on);
+    std::cout << "\nResults of run " << run_id << " (unit " << unit << "):\n";
+    if (done.static_test) {
+      print_static_test(std::cout, done.static_test->key, done.static_test->document);
+    } else {
+      const analysis::FitReport& fit = done.calibration->fit;
+      print_fit_table(std::cout, fit, done.plan().mounting);
+      print_uncertainty_table(std::cout, fit);
+      std::cout << "\nRepeatability (Type A, s with divisor n − 1):\n";
+      print_summary_table(std::cout, fit);
+      if (!done.turn_on.is_null()) print_turn_on(std::cout, done.turn_on);
+    }
   }
-  return result.usable() ? 0 : 1;
+  return done.usable() ? 0 : 1;
 }
 
 // Says where an interrupted run stands and how to resume it, even with the database gone.

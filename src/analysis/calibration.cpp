@@ -128,6 +128,15 @@ Json budget_document(const calibration::Plan& plan, const calibration::Catalogue
   return j;
 }
 
+bool ReportParts::usable() const {
+  if (!static_key.empty()) return static_test.is_object() && static_test.value("usable", false);
+  if (!fit.is_object() || !fit.contains("fits")) return false;
+  for (const auto& f : fit["fits"]) {
+    if (!f.is_object() || !f.value("usable", false)) return false;
+  }
+  return true;
+}
+
 Json report_document(ReportParts parts, const std::string& version) {
   std::vector<std::string> units;
   const Json fits = parts.fit.is_object() ? parts.fit.value("fits", Json::array()) : Json::array();

@@ -50,24 +50,55 @@ Json preliminary_json(const store::RunRecord& record, const std::vector<std::str
 }
 
 StoredFit stored_fit(const store::Store& db, long run_id, const calibration::Catalogue& catalogue,
-                     bool partial) {
-  StoredRun run = load_stored_run(db, run_id, catalogue);
+                     const StoredFitOptions& options) {
+  StoredRun run = load_stored_run(db, run_id, catalogue, options.override_plan);
   StoredFit out;
   out.record = run.record;
-  if (partial) {
+  if (options.partial) {
     CompleteTumbles complete = complete_tumbles(run.data);
     out.left_out = std::move(complete.left_out);
     run.data = std::move(complete.data);
   }
+  out.run = std::make_unique<const StoredRun>(std::move(run));
   AnalysisOptions o;
-  if (run.plan) use_plan(o.fit, *run.plan);
+  if (out.run->plan) use_plan(o.fit, *out.run->plan);
   o.keep_fit_settings = true;
-  const calibration::Plan* plan = run.plan ? &*run.plan : nullptr;
-  const CalibrationAnalysis result = analyse_stored_run(db, run, plan, o, catalogue);
-  out.document = fit_document(run.data, result);
-  if (partial) out.document["preliminary"] = preliminary_json(run.record, out.left_out);
-  out.usable = true;
-  for (const auto& f : result.fit.fits) out.usable = out.usable && f.usable;
+  if (options.adjust) options.adjust(o.fit);
+  const calibration::Plan* plan = out.run->plan ? &*out.run->plan : nullptr;
+  out.analysis = analyse_stored_run(db, *out.run, plan, o, catalogue);
+  out.document = fit_document(out.run->data, out.analysis);
+  if (options.partial) out.document["preliminary"] = preliminary_json(out.record, out.left_out);
+  out.usable = out.analysis.usable();
+  return out;
+}
+
+const calibration::Plan& FinishedRun::plan() const {
+  return *run->plan;
+}
+
+bool FinishedRun::usable() const {
+  if (static_test) return static_test->document.value("usable", false);
+  return calibration && calibration->usable();
+}
+
+FinishedRun store_finished_run(store::Store& db, long run_id,
+                               const calibration::Catalogue& catalogue) {
+  FinishedRun out;
+  out.run = std::make_unique<const StoredRun>(load_stored_run(db, run_id, catalogue));
+  const calibration::Plan& plan = plan_of(*out.run, db.path());
+  out.static_test = static_test_section(db, out.run->record, plan);
+  if (out.static_test) {
+    db.save_result(run_id, out.static_test->key, out.static_test->document.dump());
+    return out;
+  }
+  out.calibration = analyse_stored_run(db, *out.run, &plan, {}, catalogue);
+  out.fit = fit_document(out.run->data, *out.calibration);
+  db.save_result(run_id, "fit", out.fit.dump());
+  if (out.calibration->budget) {
+    db.save_result(run_id, "budget", budget_document(plan, catalogue, *out.calibration).dump());
+  }
+  out.turn_on = turn_on_section(out.run->data, *out.calibration, plan);
+  if (!out.turn_on.is_null()) db.save_result(run_id, "turn_on_repeatability", out.turn_on.dump());
   return out;
 }
 

@@ -159,7 +159,9 @@ Json run_results_json(const store::Store& db, const store::RunRecord& record,
                       const calibration::Catalogue& catalogue) {
   const bool complete = record.status == store::RunStatus::complete;
   try {
-    analysis::StoredFit fit = analysis::stored_fit(db, record.id, catalogue, !complete);
+    analysis::StoredFitOptions options;
+    options.partial = !complete;
+    analysis::StoredFit fit = analysis::stored_fit(db, record.id, catalogue, options);
     return {{"preliminary", !complete},
             {"left_out", fit.left_out},
             {"usable", fit.usable},

@@ -13,6 +13,7 @@
 #include "accelcal/analysis/calibration.hpp"
 #include "accelcal/analysis/curvefit.hpp"
 #include "accelcal/analysis/json.hpp"
+#include "accelcal/analysis/stored_report.hpp"
 #include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/analysis/tempco.hpp"
 #include "accelcal/core/file.hpp"
@@ -163,6 +164,64 @@ TEST(ColumnFit, TwoColumnsOfAFile) {
   const std::string message = testing::error_message([&] { fit_columns(r); });
   EXPECT_NE(message.find("no column 'time' (x); the columns are: t, v"), std::string::npos)
       << message;
+}
+
+// The results a complete run stores when it ends (what `accelcal run` does, for any front end):
+// examples/long-form/sn1042.csv stored as run under the seed's plan (R = 500 ohm, as the file's
+// header says it was made), its header's K1 = 1.2 mA/g.
+TEST(StoredRun, AFinishedRunStoresItsFitAndBudget) {
+  const std::string csv = source("examples/long-form/sn1042.csv");
+  const std::string text = file::read_text(csv);
+  const std::string db_path = testing::scratch_path("finished-run.db");
+  std::filesystem::remove(db_path);
+  store::Store db(db_path, store::Access::create);
+  auto runs = imported_runs(csv, text, file::sha256_hex(text));
+  ASSERT_EQ(runs.size(), 1u);
+  const long without_plan = db.import_runs(runs).at(0);
+  runs[0].run.plan_text = file::read_text(source("examples/yu-xiong-2018/plan.toml"));
+  const long id = db.import_runs(runs).at(0);
+
+  const FinishedRun done = store_finished_run(db, id, catalogue());
+  EXPECT_FALSE(done.static_test);
+  ASSERT_TRUE(done.calibration);
+  EXPECT_TRUE(done.usable());
+  EXPECT_DOUBLE_EQ(done.plan().resistor_ohm, 500.0);
+  ASSERT_EQ(done.calibration->fit.fits.size(), 3u);
+  // 1.2e-5 mA/g (10 ppm): the file's 0.5 uV noise is under 1 ppm of the 600 mV outputs, and
+  // the seed plan's theta0 differs from the file's by well under a milliradian (cos, 1e-7).
+  for (const auto& f : done.calibration->fit.fits) {
+    EXPECT_NEAR(reported_value(f.result, 0), 1.2, 1.2e-5) << "run " << f.run;
+  }
+  // Stored with the run: the fit as its document, the four-point runs' budget; no turn-on.
+  EXPECT_EQ(db.result(id, "fit"), done.fit.dump());
+  const auto budget = db.result(id, "budget");
+  ASSERT_TRUE(budget);
+  EXPECT_FALSE(budget->empty());
+  EXPECT_FALSE(db.result(id, "turn_on_repeatability"));
+  EXPECT_TRUE(done.turn_on.is_null());
+  // A run without a plan is refused, naming the run, and nothing is stored with it.
+  const std::string message =
+      testing::error_message([&] { store_finished_run(db, without_plan, catalogue()); });
+  EXPECT_NE(message.find("run " + std::to_string(without_plan) + " has no plan stored"),
+            std::string::npos)
+      << message;
+  EXPECT_FALSE(db.result(without_plan, "fit"));
+}
+
+// A report's usability: its static test's verdict, else every fitted run's.
+TEST(ReportParts, UsableWhenItsTestOrEveryFitIs) {
+  ReportParts p;
+  EXPECT_FALSE(p.usable());  // no results at all
+  p.fit = Json{{"fits", Json::array({Json{{"usable", true}}, Json{{"usable", true}}})}};
+  EXPECT_TRUE(p.usable());
+  p.fit["fits"][1]["usable"] = false;
+  EXPECT_FALSE(p.usable());
+  p.fit = nullptr;
+  p.static_key = "warm_up";
+  p.static_test = Json{{"usable", true}};
+  EXPECT_TRUE(p.usable());
+  p.static_test["usable"] = false;
+  EXPECT_FALSE(p.usable());
 }
 
 // examples/long-form/sn3003-temperature.csv (its header): K1 = 1.2 mA/g (1 + 40e-6 (T - 25) +

@@ -92,6 +92,9 @@ struct ReportParts {
   /// bias_stability, threshold) and document (static_test_section).
   std::string static_key;
   Json static_test = nullptr;
+  /// Whether the report's results may be used: its static test's verdict, else every fitted
+  /// run usable. What `accelcal report` exits with.
+  bool usable() const;
 };
 
 /// The report's document (docs/json.md, "report"): its parts with a title and a date. The HTML

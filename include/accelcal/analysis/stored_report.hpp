@@ -4,10 +4,14 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "accelcal/analysis/calibration.hpp"
+#include "accelcal/analysis/static_tests.hpp"
 #include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/calibration/catalogue.hpp"
 #include "accelcal/calibration/plan.hpp"
@@ -37,11 +41,23 @@ ReportParts stored_report_parts(const store::Store& db, long run_id,
                                 const ReportOptions& options,
                                 const std::string& override_plan = "");
 
-/// A stored run's fit as `accelcal fit --db DB --run N [--partial] --json` writes it: every tumble
-/// of a complete run; of a run still going (or interrupted), with `partial`, its complete tumbles
-/// only, the document then carrying "preliminary" (the run's status and the tumbles left out).
+/// What to fit of a stored run, and how.
+struct StoredFitOptions {
+  /// Of a run still going (or interrupted), its complete tumbles only; the document then
+  /// carries "preliminary" (the run's status and the tumbles left out).
+  bool partial = false;
+  std::string override_plan;  ///< a plan file to fit under instead of the stored plan
+  /// A front end's own settings over the plan's (`accelcal fit --resistance-ohm`, ...), applied
+  /// after use_plan; settings.plan says whether there is a plan. May be empty.
+  std::function<void(FitSettings&)> adjust;
+};
+
+/// A stored run's fit as `accelcal fit --db DB --run N [--partial] --json` writes it and the web
+/// view shows it: every tumble of a complete run, or with partial the complete ones.
 struct StoredFit {
+  std::unique_ptr<const StoredRun> run;  ///< the data fitted; the analysis points into its plan
   store::RunRecord record;
+  CalibrationAnalysis analysis;
   Json document;                      ///< fit_document, with "preliminary" when partial
   std::vector<std::string> left_out;  ///< tumbles not fitted, with partial
   bool usable = false;                ///< every fitted tumble usable
@@ -50,9 +66,30 @@ struct StoredFit {
 /// status and the tumbles left out.
 Json preliminary_json(const store::RunRecord& record, const std::vector<std::string>& left_out);
 
-/// Under the run's stored plan and the fit's default settings. Throws accelcal::Error as
-/// load_stored_run and analyse_stored_run do, and (partial) when no tumble is complete.
+/// Under the run's stored plan (or options.override_plan) and the fit's default settings.
+/// Throws accelcal::Error as load_stored_run and analyse_stored_run do, and (partial) when no
+/// tumble is complete.
 StoredFit stored_fit(const store::Store& db, long run_id, const calibration::Catalogue& catalogue,
-                     bool partial);
+                     const StoredFitOptions& options);
+
+/// A complete run's results, as they are stored with it when the run ends (`accelcal run`, or any
+/// front end that drives a campaign): a warm-up, bias stability or threshold run's analysis; else
+/// the fit with the instruments' uncertainty, for four-point runs the budget, for a turn-on test
+/// its section, each saved under its key (fit, budget, turn_on_repeatability).
+struct FinishedRun {
+  std::unique_ptr<const StoredRun> run;  ///< held apart: the analysis points into its plan
+  std::optional<StaticTestSection> static_test;
+  std::optional<CalibrationAnalysis> calibration;  ///< when not a static test
+  Json fit = nullptr;                              ///< fit_document of the calibration
+  Json turn_on = nullptr;                          ///< turn_on_section, or null
+  const calibration::Plan& plan() const;           ///< the stored plan it was analysed under
+  /// The static test's verdict, else every fitted run usable.
+  bool usable() const;
+};
+
+/// Analyses stored run `run_id` under its stored plan and saves the results with it. Throws
+/// accelcal::Error as load_stored_run and analyse_stored_run do, and for a run without a plan.
+FinishedRun store_finished_run(store::Store& db, long run_id,
+                               const calibration::Catalogue& catalogue);
 
 }  // namespace accelcal::analysis
