@@ -179,7 +179,7 @@ accelcal_module(analysis
           analysis/stored_run.cpp analysis/allan.cpp analysis/json.cpp analysis/tempco.cpp
           analysis/curvefit.cpp analysis/tables.cpp analysis/last_calibration.cpp
           analysis/stored_report.cpp analysis/turn_on.cpp analysis/record_tests.cpp
-          analysis/threshold.cpp analysis/static_tests.cpp
+          analysis/threshold.cpp analysis/static_tests.cpp analysis/seed_demo.cpp
   PUBLIC_DEPS accelcal::calibration accelcal::fit accelcal::io accelcal::stats accelcal::uncertainty
               accelcal::store accelcal::station accelcal::seed nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt)

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "accelcal/analysis/calibration.hpp"
+#include "accelcal/analysis/seed_demo.hpp"
 #include "accelcal/calibration/station_model.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/units.hpp"
@@ -42,32 +42,12 @@ struct DemoArgs {
 using analysis::FitReport;
 using analysis::Json;
 
-// Section 6 and the report: the same Table 1 (built in, or --data) analysed under the seed
-// station's plan, its budget from the instrument catalogue, and the spread test.
-struct StationPart {
-  std::unique_ptr<calibration::Plan> plan;  // the analysis points into it
-  analysis::CalibrationAnalysis analysis;
-  const analysis::BudgetReport& report() const { return *analysis.budget; }
-};
-
-StationPart station_part(const io::TumbleData& data) {
-  const calibration::Catalogue catalogue(catalogue_directory(""));
-  StationPart s{std::make_unique<calibration::Plan>(seed::station_plan(catalogue)), {}};
-  analysis::AnalysisOptions o;
-  o.monte_carlo_trials = 200000;
-  o.run_monte_carlo = false;
-  s.analysis = analysis::analyse(data, s.plan.get(), o);
-  if (!s.analysis.budget)
-    throw Error(data.file + ": the demo's station budget needs four-point runs");
-  return s;
-}
-
-void print_station(std::ostream& out, const StationPart& s) {
-  const auto& k1 = s.report().nominal.outputs.at(0);
+void print_station(std::ostream& out, const analysis::SeedDemo& s) {
+  const auto& k1 = s.station_budget().nominal.outputs.at(0);
   out << "6. The station's own budget: examples/yu-xiong-2018/plan.toml and catalogue/ (one DMM\n"
          "   on one range: its gain and its offset are each one input, common to all readings)\n";
   print_budget_table(out, k1);
-  const auto& mc = s.report().monte_carlo->outputs.at(0);
+  const auto& mc = s.station_budget().monte_carlo->outputs.at(0);
   out << fmt::format(
       "\n  u_c(K1) = {:.3g} mA/g, U = {:.3g} mA/g (k = {:.3g}); Monte Carlo ({} trials): u = "
       "{:.3g} "
@@ -75,17 +55,16 @@ void print_station(std::ostream& out, const StationPart& s) {
       "resistor's "
       "rectangular terms dominate.\n",
       k1.std_uncertainty, k1.expanded_uncertainty, k1.coverage_factor,
-      s.report().monte_carlo->trials, mc.std_uncertainty, mc.intervals.symmetric.low,
+      s.station_budget().monte_carlo->trials, mc.std_uncertainty, mc.intervals.symmetric.low,
       mc.intervals.symmetric.high);
   out << "  Lower than section 5 because the DMM's offset cancels in E90 − E270 and only its gain\n"
          "  (0.004 % of reading) remains, instead of two independent reading errors.\n\n";
   out << "7. Run-to-run spread against the random effects alone (two-sided χ² test, α = 0.05)\n";
-  print_spread_table(out, s.report());
+  print_spread_table(out, s.station_budget());
   // What the table says, in words: K1 per unit, then the other coefficients.
   out << "  The station's random effects are the lab temperature's effect on R (its temperature\n"
          "  anywhere in the lab band, run by run) and the encoder's counting error.\n";
-  bool others_more = true;
-  for (const auto& r : s.report().spread) {
+  for (const auto& r : s.station_budget().spread) {
     if (r.coefficient == "K1") {
       out << fmt::format(
           "  K1 of unit {}: predicted σ = {:.2g} mA/g, observed s = {:.2g} mA/g: {}.\n", r.unit,
@@ -96,11 +75,9 @@ void print_station(std::ostream& out, const StationPart& s) {
               ? "more spread than they explain"
               : "less spread than they predict (runs closer in temperature than "
                 "the whole band?)");
-    } else {
-      others_more = others_more && r.test.verdict == stats::SpreadVerdict::more_than_predicted;
     }
   }
-  if (others_more && !s.report().spread.empty()) {
+  if (s.others_spread_more()) {
     out << "  K0, K2 and the misalignment spread far more than any instrument's random error: the\n"
            "  accelerometer's own bias and misalignment change from run to run.\n";
   }
@@ -205,44 +182,24 @@ void print_budget(std::ostream& out, const seed::PublishedK1Budget& printed,
 }
 
 int run_demo(const DemoArgs& a) {
-  const io::TumbleData data = a.data.empty() ? seed::table1() : io::read_tumble_csv_file(a.data);
-  analysis::FitSettings settings;
-  settings.resistance_ohm = paper::resistance_ohm;
-  const FitReport report = analysis::fit_tumble_data(data, settings);
-  const auto printed = seed::published_k1_budget(seed::published_inputs(true));
-  const auto exact = seed::published_k1_budget(seed::published_inputs(false));
-  const auto proper_model = seed::k1_proper_model();
-  const auto proper = uncertainty::propagate(proper_model.inputs, proper_model.correlations,
-                                             proper_model.function(), proper_model.output_names(),
-                                             proper_model.output_units(), proper_model.options);
-  const StationPart station = station_part(data);
+  const calibration::Catalogue catalogue(catalogue_directory(""));
+  const analysis::SeedDemo demo = analysis::seed_demo(
+      a.data.empty() ? seed::table1() : io::read_tumble_csv_file(a.data), catalogue);
+  const io::TumbleData& data = demo.data;
+  const FitReport& report = demo.fit;
   // The report: the same fit and station budget as the sections below and the JSON.
   if (!a.report.empty()) {
-    analysis::ReportParts parts;
-    parts.source = a.data.empty() ? "the seed paper's Table 1 (Yu & Xiong 2018)" : a.data;
-    parts.identification = Json{{"plan", station.plan->file}};
-    parts.fit = analysis::fit_document(data, station.analysis);
-    parts.budget = analysis::budget_document(
-        *station.plan, calibration::Catalogue(catalogue_directory("")), station.analysis);
     file::OutputOptions output;
     // The demo's own default file is its to replace; a file the user named is not.
     output.force = a.force || !a.report_named;
     if (!a.data.empty()) output.inputs.push_back(a.data);
-    const Json doc = analysis::report_document(std::move(parts), version_line());
+    const Json doc = analysis::seed_demo_report(
+        demo, catalogue, a.data.empty() ? "the seed paper's Table 1 (Yu & Xiong 2018)" : a.data,
+        version_line());
     file::write_output(a.report, report::certificate_html(doc), output);
   }
-
   if (a.json) {
-    Json j = analysis::fit_report_json(data, settings, report);
-    if (!a.report.empty()) j["report_file"] = a.report;
-    j["published_budget"] =
-        seed::published_terms_json(printed, "the paper's rounded standard uncertainties");
-    j["published_budget_unrounded"] =
-        seed::published_terms_json(exact, "the paper's bounds, no rounding");
-    j["proper_budget"] = analysis::propagation_json(proper_model, proper_model.options, proper);
-    j["station_budget"] = analysis::budget_json(
-        *station.plan, calibration::Catalogue(catalogue_directory("")), station.report());
-    print_json(j);
+    print_json(analysis::seed_demo_json(demo, catalogue, a.report));
     return 0;
   }
 
@@ -259,7 +216,7 @@ int run_demo(const DemoArgs& a) {
                "  accelcal computes from the data and shows the difference.\n\n";
 
   std::cout << "2. All coefficients of every run (four-point closed form)\n";
-  print_fit_table(std::cout, report, settings.options.mounting);
+  print_fit_table(std::cout, report, demo.settings.options.mounting);
 
   std::cout << "\n3. Repeatability of K1 (mA/g)\n";
   print_repeatability(std::cout, data, report);
@@ -268,15 +225,15 @@ int run_demo(const DemoArgs& a) {
                "n − 1.\n\n";
 
   std::cout << "4. The paper's K1 budget, as published (§3, eq. 18)\n";
-  print_budget(std::cout, printed, exact);
+  print_budget(std::cout, demo.printed, demo.exact);
   std::cout
       << "  This is the paper's arithmetic reproduced as published: fixed multiplicities,\n"
          "  nominal outputs, R counted twice, no correlation (see docs/yu-xiong-2018.md).\n\n";
 
   // The model file states K1 in A/g (as the paper's equations); shown in mA/g like the rest.
-  const auto k1 = uncertainty::expressed_in(proper.outputs.at(0), "mA/g");
+  const auto k1 = uncertainty::expressed_in(demo.proper.outputs.at(0), "mA/g");
   std::cout << "5. The same sources, each quantity entered once (JCGM 100 eq. 10; "
-            << proper_model.file << ")\n";
+            << demo.proper_model.file << ")\n";
   print_budget_table(std::cout, k1);
   std::cout << fmt::format(
       "\n  u_c(K1) = {:.3g} mA/g, U = {:.3g} mA/g (k = {:.3g}, p = 0.95); published: u_c = "
@@ -288,7 +245,7 @@ int run_demo(const DemoArgs& a) {
          "  sensitivity at θ0 = 0, counts the one resistor twice, and gives the encoder a\n"
          "  first-order effect it does not have: at 90° and 270° an angle error changes the\n"
          "  gravity component only as its cosine, to second order.\n\n";
-  print_station(std::cout, station);
+  print_station(std::cout, demo);
   if (!a.report.empty()) {
     std::cout << "\nThe report (results, budget, charts; open it in a browser): " << a.report
               << '\n';

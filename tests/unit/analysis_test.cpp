@@ -8,8 +8,10 @@
 #include <string>
 
 #include "accelcal/analysis/calibration.hpp"
+#include "accelcal/analysis/seed_demo.hpp"
 #include "accelcal/analysis/tumble_fit.hpp"
 #include "accelcal/io/tumble_data.hpp"
+#include "accelcal/seed/seed.hpp"
 
 namespace accelcal::analysis {
 namespace {
@@ -192,6 +194,49 @@ TEST(Analysis, OptionsAreChecked) {
   o.fit.set_point_tolerance_C = 2.0;
   o.monte_carlo_trials = 10;
   EXPECT_THROW(o.validate(), Error);
+}
+
+// The demo's analysis of [YuXiong2018] Table 1, every number `accelcal demo` prints: each run's K1
+// within 2e-5 mA/g of the paper's column (seed digest §7.3: eq. (7) of the printed outputs
+// differs from it by up to 1.73e-5 mA/g), eq. (18) from the printed u(x) 2.66e-8 A/g (§3.5,
+// stated as 2.6e-8), and the station's budget under the seed plan with its Monte Carlo, in
+// which K0, K2 and the misalignment spread more than the station's random effects predict.
+TEST(SeedDemo, TableOneAsPublishedAndTheStationsBudget) {
+  const calibration::Catalogue catalogue(source("catalogue"));
+  const SeedDemo d = seed_demo(seed::table1(), catalogue);
+  ASSERT_EQ(d.fit.fits.size(), 16u);
+  for (const auto& f : d.fit.fits) {
+    ASSERT_FALSE(f.references.empty());
+    EXPECT_NEAR(reported_value(f.result, 0), f.references[0].value_si * 1e3, 2e-5)
+        << "unit " << f.unit << " run " << f.run;
+  }
+  EXPECT_NEAR(d.printed.u_c_A_per_g, 2.66e-8, 0.005e-8);
+  EXPECT_GT(d.exact.u_c_A_per_g, 0.0);
+  ASSERT_EQ(d.proper.outputs.size(), 1u);
+  ASSERT_TRUE(d.station.budget);
+  ASSERT_TRUE(d.station_budget().monte_carlo);
+  EXPECT_EQ(d.station_budget().monte_carlo->trials, 200000u);
+  EXPECT_TRUE(d.others_spread_more());
+  EXPECT_FALSE(seed_demo_json(d, catalogue, "").contains("report_file"));
+  EXPECT_EQ(seed_demo_json(d, catalogue, "r.html")["report_file"], "r.html");
+  EXPECT_EQ(seed_demo_report(d, catalogue, "Table 1", "0")["report"]["source"], "Table 1");
+}
+
+// Runs that are not four-point runs have no station budget: refused naming the file.
+TEST(SeedDemo, RunsOfOtherPositionsAreRefused) {
+  const calibration::Catalogue catalogue(source("catalogue"));
+  io::TumbleData data = seed::table1();
+  data.file = "eight.csv";
+  for (auto& run : data.runs) {
+    run.positions.insert(run.positions.end(), run.positions.begin(), run.positions.end());
+    for (std::size_t p = 4; p < 8; ++p) run.positions[p].angle_deg += 45.0;
+  }
+  try {
+    seed_demo(data, catalogue);
+    FAIL() << "an eight-position file was taken";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("eight.csv"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -1,0 +1,50 @@
+// The seed paper [YuXiong2018] end to end from its Table 1, as `accelcal demo` shows it: the
+// table recomputed by eq. (7), the paper's K1 budget as published and with each quantity
+// entered once, and the station's own budget under the seed plan, with the report of that
+// analysis. Every number the demo prints is here, for any front end.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "accelcal/analysis/calibration.hpp"
+#include "accelcal/calibration/catalogue.hpp"
+#include "accelcal/calibration/plan.hpp"
+#include "accelcal/io/tumble_data.hpp"
+#include "accelcal/seed/published_budget.hpp"
+#include "accelcal/uncertainty/model_file.hpp"
+
+namespace accelcal::analysis {
+
+struct SeedDemo {
+  io::TumbleData data;
+  FitSettings settings;                   ///< the paper's: R = 500 ohm, theta0 = 0, g = 1 g_n
+  FitReport fit;                          ///< every run, four-point closed form, without a plan
+  seed::PublishedK1Budget printed;        ///< eq. (18) from the paper's rounded u(x)
+  seed::PublishedK1Budget exact;          ///< eq. (18) from its bounds, no rounding
+  uncertainty::ModelFile proper_model;    ///< each quantity entered once (k1-proper.toml)
+  uncertainty::PropagationResult proper;  ///< the GUM evaluation of proper_model
+  /// The seed station's plan (examples/yu-xiong-2018/plan.toml with the catalogue); held apart
+  /// because the station analysis points into it.
+  std::unique_ptr<const calibration::Plan> plan;
+  CalibrationAnalysis station;  ///< under the plan, with its budget (Monte Carlo at nominal)
+  const BudgetReport& station_budget() const { return *station.budget; }
+  /// Whether every coefficient but K1 spreads more than the station's random effects predict
+  /// (the accelerometer's own bias and misalignment changing from run to run); false without
+  /// a spread test.
+  bool others_spread_more() const;
+};
+
+/// `data` (the paper's Table 1, or a file of the same runs) analysed as the demo does. Throws
+/// accelcal::Error naming the file when its runs are not four-point runs.
+SeedDemo seed_demo(io::TumbleData data, const calibration::Catalogue& catalogue);
+
+/// The report of the demo's station analysis, of `source` (docs/json.md, "report").
+Json seed_demo_report(const SeedDemo& demo, const calibration::Catalogue& catalogue,
+                      const std::string& source, const std::string& version);
+
+/// `accelcal demo --json` (docs/json.md, "demo"); `report_file` the report's, empty for none.
+Json seed_demo_json(const SeedDemo& demo, const calibration::Catalogue& catalogue,
+                    const std::string& report_file);
+
+}  // namespace accelcal::analysis
