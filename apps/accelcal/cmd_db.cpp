@@ -116,51 +116,26 @@ int db_export(const DbArgs& a) {
 }
 
 int db_import(const DbArgs& a) {
-  // The file is read once: its bytes as stored identify it, their UTF-8 text is parsed.
-  const std::string bytes = file::read_text(a.file);
-  const std::string sha256 = file::sha256_hex(bytes);
-  io::CsvDialect dialect = a.file_options.dialect();
-  const std::string text = accelcal::text::to_utf8(bytes, dialect.encoding, a.file);
-  dialect.encoding.clear();  // the text is UTF-8 now
-  std::istringstream in(text);
-  const io::TumbleData checked = io::read_tumble_csv(in, a.file, dialect);  // validates everything
-  for (const auto& note : checked.notes) {
-    std::cerr << "accelcal db import: note: " << a.file << ": " << note << '\n';
-  }
-  if (checked.form != io::TumbleForm::long_form ||
-      checked.output_kind != units::OutputKind::voltage) {
-    throw Error(
-        "import takes the long form with voltage outputs (unit,run,angle_deg,output_V, "
-        "...)",
-        SourceLocation{a.file, 1, 1, ""});
-  }
-  store::Store db(a.db);
-  if (!a.again) {
-    for (const auto& r : db.runs()) {
-      if (r.source_sha256 == sha256) {
-        throw Error(fmt::format("this file's content was imported before, as run {} (from {}, "
-                                "{}): give --again to import it once more",
-                                r.id, r.plan_file, r.started_utc),
-                    SourceLocation{a.file, 0, 0, ""});
-      }
-    }
-  }
-  std::string date_utc;
+  analysis::ImportRequest request;
+  request.file = a.file;
+  request.dialect = a.file_options.dialect();
+  request.plan = a.plan;
   if (!a.date.empty()) {
     const auto d = utc::parse(a.date);
     if (!d) {
       throw Error("--date '" + a.date +
                   "' is not a date: write it as 2026-03-01 or 2026-03-01T09:00:00Z");
     }
-    date_utc = utc::format(*d);
+    request.date_utc = utc::format(*d);
   }
-  std::vector<store::ImportedRun> runs =
-      analysis::imported_runs(a.file, text, sha256, dialect, date_utc);
-  if (!a.plan.empty()) {
-    analysis::attach_plan(runs, a.plan, file::read_text(a.plan),
-                          calibration::Catalogue(catalogue_directory("")));
+  // Checked whole before the database is opened: a file refused leaves no database behind.
+  const analysis::CheckedImport checked =
+      analysis::check_import(request, calibration::Catalogue(catalogue_directory("")));
+  for (const auto& note : checked.notes) {
+    std::cerr << "accelcal db import: note: " << a.file << ": " << note << '\n';
   }
-  const std::vector<long> ids = db.import_runs(runs);
+  store::Store db(a.db);
+  const std::vector<long> ids = analysis::store_import(db, checked, a.again);
   std::cout << fmt::format("imported {} run(s) from {} into {}:", ids.size(), a.file, db.path());
   for (long id : ids) std::cout << ' ' << id;
   std::cout << '\n';

@@ -8,6 +8,8 @@
 #include <tuple>
 #include <vector>
 
+#include "accelcal/core/error.hpp"
+#include "accelcal/core/file.hpp"
 #include "accelcal/core/text.hpp"
 #include "accelcal/core/utc.hpp"
 #include "accelcal/io/csv.hpp"
@@ -98,6 +100,45 @@ void attach_plan(std::vector<store::ImportedRun>& runs, const std::string& plan_
     r.run.plan_file = plan_file;
     r.run.plan_text = plan_text;
   }
+}
+
+CheckedImport check_import(const ImportRequest& request, const calibration::Catalogue& catalogue) {
+  CheckedImport out;
+  out.file = request.file;
+  const std::string bytes = file::read_text(request.file);
+  out.sha256 = file::sha256_hex(bytes);
+  io::CsvDialect dialect = request.dialect;
+  const std::string text = accelcal::text::to_utf8(bytes, dialect.encoding, request.file);
+  dialect.encoding.clear();  // the text is UTF-8 now
+  std::istringstream in(text);
+  const io::TumbleData checked = io::read_tumble_csv(in, request.file, dialect);
+  out.notes = checked.notes;
+  if (checked.form != io::TumbleForm::long_form ||
+      checked.output_kind != units::OutputKind::voltage) {
+    throw Error(
+        "import takes the long form with voltage outputs (unit,run,angle_deg,output_V, "
+        "...)",
+        SourceLocation{request.file, 1, 1, ""});
+  }
+  out.runs = imported_runs(request.file, text, out.sha256, dialect, request.date_utc);
+  if (!request.plan.empty()) {
+    attach_plan(out.runs, request.plan, file::read_text(request.plan), catalogue);
+  }
+  return out;
+}
+
+std::vector<long> store_import(store::Store& db, const CheckedImport& checked, bool again) {
+  if (!again) {
+    for (const auto& r : db.runs()) {
+      if (r.source_sha256 == checked.sha256) {
+        throw Error(fmt::format("this file's content was imported before, as run {} (from {}, "
+                                "{}): give --again to import it once more",
+                                r.id, r.plan_file, r.started_utc),
+                    SourceLocation{checked.file, 0, 0, ""});
+      }
+    }
+  }
+  return db.import_runs(checked.runs);
 }
 
 CompleteTumbles complete_tumbles(const io::TumbleData& data) {

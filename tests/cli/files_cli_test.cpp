@@ -258,6 +258,19 @@ TEST(CliDb, ImportIsWholeOrNothing) {
   EXPECT_EQ(runs[0]["readings"], 36);
 }
 
+// An import refused for its plan leaves no database behind: the file and its plan are checked
+// before the database is opened (it was created, empty, before the plan was read).
+TEST(CliDb, ImportRefusedForItsPlanCreatesNoDatabase) {
+  const std::string plan = temp_path("import-bad-plan.toml");
+  std::ofstream(plan) << "[dut]\nname = \"x\"\nbroken = \n";
+  const std::string db = temp_path("import-bad-plan.db");
+  std::filesystem::remove(db);
+  const auto r = run_accelcal({"db", "import", source_path(kSn1042), "--db", db, "--plan", plan});
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.err, HasSubstr("import-bad-plan.toml:3:10"));
+  EXPECT_FALSE(std::filesystem::exists(db));
+}
+
 // A reading's value changed in the file (one bit of one double), which SQLite's own checks do
 // not see: reading it is refused, naming the reading, and db check reports it (exit 1). A
 // damaged page is refused on opening (PRAGMA quick_check).

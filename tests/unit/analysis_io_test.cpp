@@ -166,6 +166,39 @@ TEST(ColumnFit, TwoColumnsOfAFile) {
       << message;
 }
 
+// A file imported as `accelcal db import` does: checked whole before any database is touched,
+// and its content stored once unless asked again. examples/long-form/sn1042.csv: one unit, 36
+// readings; examples/yu-xiong-2018/table1.csv is the wide form in mV, which import refuses.
+TEST(StoredRun, AFileIsCheckedWholeThenStoredOnce) {
+  ImportRequest request;
+  request.file = source("examples/long-form/sn1042.csv");
+  request.plan = source("examples/yu-xiong-2018/plan.toml");
+  const CheckedImport checked = check_import(request, catalogue());
+  EXPECT_EQ(checked.sha256, file::sha256_hex(file::read_text(request.file)));
+  ASSERT_EQ(checked.runs.size(), 1u);
+  EXPECT_EQ(checked.runs[0].readings.size(), 36u);
+  EXPECT_EQ(checked.runs[0].run.plan_text, file::read_text(request.plan));
+
+  ImportRequest wide;
+  wide.file = source("examples/yu-xiong-2018/table1.csv");
+  const std::string message = testing::error_message([&] { check_import(wide, catalogue()); });
+  EXPECT_NE(message.find("import takes the long form with voltage outputs"), std::string::npos)
+      << message;
+  EXPECT_NE(message.find("table1.csv:1"), std::string::npos) << message;
+
+  const std::string db_path = testing::scratch_path("import-once.db");
+  std::filesystem::remove(db_path);
+  store::Store db(db_path, store::Access::create);
+  const std::vector<long> first = store_import(db, checked, false);
+  ASSERT_EQ(first.size(), 1u);
+  const std::string again = testing::error_message([&] { store_import(db, checked, false); });
+  EXPECT_NE(again.find("imported before, as run " + std::to_string(first[0])), std::string::npos)
+      << again;
+  EXPECT_EQ(db.runs().size(), 1u);  // nothing stored by the refusal
+  EXPECT_EQ(store_import(db, checked, true).size(), 1u);
+  EXPECT_EQ(db.runs().size(), 2u);
+}
+
 // The results a complete run stores when it ends (what `accelcal run` does, for any front end):
 // examples/long-form/sn1042.csv stored as run under the seed's plan (R = 500 ohm, as the file's
 // header says it was made), its header's K1 = 1.2 mA/g.

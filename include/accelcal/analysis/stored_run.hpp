@@ -7,8 +7,9 @@
 #include <vector>
 
 #include "accelcal/analysis/json.hpp"
+#include "accelcal/calibration/catalogue.hpp"
 #include "accelcal/calibration/plan.hpp"
-
+#include "accelcal/io/csv.hpp"
 #include "accelcal/io/tumble_data.hpp"
 #include "accelcal/store/store.hpp"
 
@@ -63,6 +64,31 @@ std::vector<store::ImportedRun> imported_runs(const std::string& file, const std
 /// like measured runs. Throws accelcal::Error naming the plan's file, line and key.
 void attach_plan(std::vector<store::ImportedRun>& runs, const std::string& plan_file,
                  const std::string& plan_text, const calibration::Catalogue& catalogue);
+
+/// A long-form CSV file to import as runs (`accelcal db import`, or any front end).
+struct ImportRequest {
+  std::string file;
+  io::CsvDialect dialect;  ///< how the file is written, its encoding too
+  std::string date_utc;    ///< the readings' date where the file has no time_utc (utc::format)
+  std::string plan;        ///< the plan file the readings were measured under; empty: none
+};
+
+/// A file read for import, checked whole before any database is opened: its bytes read once
+/// (their SHA-256 identifies the file, their text is parsed), the runs as imported_runs makes
+/// them with the plan attached, and the reader's notes.
+struct CheckedImport {
+  std::string file;
+  std::string sha256;
+  std::vector<store::ImportedRun> runs;
+  std::vector<std::string> notes;
+};
+/// Throws accelcal::Error at the file's line and column for what the reader refuses, and for a
+/// file that is not the long form with voltage outputs; as attach_plan for its plan.
+CheckedImport check_import(const ImportRequest& request, const calibration::Catalogue& catalogue);
+
+/// Stores the checked runs, returning their ids. A file whose content was imported before is
+/// refused, naming that run, unless `again`; nothing is stored then.
+std::vector<long> store_import(store::Store& db, const CheckedImport& checked, bool again);
 
 /// A run's record as `accelcal db list --json` gives it (docs/json.md).
 Json run_record_json(const store::Store& db, const store::RunRecord& r);
