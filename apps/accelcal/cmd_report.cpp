@@ -73,9 +73,7 @@ int run_report(const ReportArgs& a) {
   } else {
     const calibration::Plan plan = calibration::read_plan(a.plan, catalogue);
     const io::TumbleData data = read_data_file(a.data, a.file_options, "report");
-    analysis::evaluate_report(plan, catalogue, data, report_options(a), parts);
-    parts.source = fmt::format("{} under the plan {}", a.data, a.plan);
-    parts.identification = analysis::Json{{"plan", a.plan}};
+    parts = analysis::file_report_parts(plan, a.plan, data, catalogue, report_options(a));
   }
   if (!a.allan.empty()) {
     analysis::AllanRequest r;
@@ -83,8 +81,7 @@ int run_report(const ReportArgs& a) {
     r.rate_hz = a.allan_rate_hz;
     r.column = a.allan_column;
     if (a.allan_unit != "record unit") r.unit = a.allan_unit;
-    parts.allan = analysis::allan_json(r, analysis::analyse_allan(r));
-    parts.allan["record_unit"] = a.allan_unit;
+    parts.allan = analysis::report_allan_section(r);
   }
   const bool usable = parts.usable();
   const analysis::Json doc = analysis::report_document(std::move(parts), version_line());

@@ -27,6 +27,22 @@ void evaluate_report(const calibration::Plan& plan, const calibration::Catalogue
   parts.turn_on = turn_on_section(data, result, plan);
 }
 
+ReportParts file_report_parts(const calibration::Plan& plan, const std::string& plan_file,
+                              const io::TumbleData& data, const calibration::Catalogue& catalogue,
+                              const ReportOptions& options) {
+  ReportParts parts;
+  evaluate_report(plan, catalogue, data, options, parts);
+  parts.source = fmt::format("{} under the plan {}", data.file, plan_file);
+  parts.identification = Json{{"plan", plan_file}};
+  return parts;
+}
+
+Json report_allan_section(const AllanRequest& request) {
+  Json section = allan_json(request, analyse_allan(request));
+  section["record_unit"] = request.unit.empty() ? std::string("record unit") : request.unit;
+  return section;
+}
+
 ReportParts stored_report_parts(const store::Store& db, long run_id,
                                 const calibration::Catalogue& catalogue,
                                 const ReportOptions& options, const std::string& override_plan) {

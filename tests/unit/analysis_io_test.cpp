@@ -257,6 +257,31 @@ TEST(ReportParts, UsableWhenItsTestOrEveryFitIs) {
   EXPECT_FALSE(p.usable());
 }
 
+// `accelcal report --data FILE --plan PLAN --allan RECORD`: the parts of Table 1 under the seed
+// plan (its 16 runs, usable, with the station budget) and the record's Allan section.
+TEST(ReportParts, OfAFileUnderItsPlanWithAnAllanRecord) {
+  const std::string plan_file = source("examples/yu-xiong-2018/plan.toml");
+  const calibration::Plan plan = calibration::read_plan(plan_file, catalogue());
+  const io::TumbleData data = io::read_tumble_csv_file(source("examples/yu-xiong-2018/table1.csv"));
+  ReportOptions o;
+  o.monte_carlo_trials = 10000;
+  const ReportParts p = file_report_parts(plan, plan_file, data, catalogue(), o);
+  EXPECT_EQ(p.source, data.file + " under the plan " + plan_file);
+  EXPECT_EQ(p.identification["plan"], plan_file);
+  EXPECT_EQ(p.fit["fits"].size(), 16u);
+  EXPECT_FALSE(p.budget.is_null());
+  EXPECT_TRUE(p.usable());
+
+  AllanRequest r;
+  r.file = source("examples/allan/static-100hz.csv");
+  r.rate_hz = 100.0;
+  const Json allan = report_allan_section(r);
+  EXPECT_EQ(allan["record_unit"], "record unit");
+  EXPECT_FALSE(allan["points"].empty());
+  r.unit = "V";
+  EXPECT_EQ(report_allan_section(r)["record_unit"], "V");
+}
+
 // examples/long-form/sn3003-temperature.csv (its header): K1 = 1.2 mA/g (1 + 40e-6 (T - 25) +
 // 0.2e-6 (T - 25)^2), so a quadratic's slope at 25 degC is 40 ppm/degC of K1 and K0's 2 ug/degC.
 TEST(Tempco, CoefficientsOfTheSyntheticCampaign) {

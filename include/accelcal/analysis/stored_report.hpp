@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "accelcal/analysis/allan.hpp"
 #include "accelcal/analysis/calibration.hpp"
 #include "accelcal/analysis/static_tests.hpp"
 #include "accelcal/analysis/stored_run.hpp"
@@ -32,6 +33,16 @@ struct ReportOptions {
 void evaluate_report(const calibration::Plan& plan, const calibration::Catalogue& catalogue,
                      const io::TumbleData& data, const ReportOptions& options, ReportParts& parts,
                      const store::Store* db = nullptr, const StoredRun* run = nullptr);
+
+/// The report's parts of a data file's runs `data` under `plan` (read from `plan_file`): what
+/// `accelcal report --data FILE --plan PLAN` renders.
+ReportParts file_report_parts(const calibration::Plan& plan, const std::string& plan_file,
+                              const io::TumbleData& data, const calibration::Catalogue& catalogue,
+                              const ReportOptions& options);
+
+/// The report's Allan section (docs/json.md, "report"): allan_json of the record, with
+/// `record_unit` for its chart (the request's unit, else "record unit").
+Json report_allan_section(const AllanRequest& request);
 
 /// The report's parts of stored run `run_id` under its stored plan (or `override_plan`, read from
 /// that file): what `accelcal report --run N --db DB` renders. Throws accelcal::Error for an
