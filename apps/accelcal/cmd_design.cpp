@@ -36,7 +36,7 @@ struct DesignArgs {
 std::string with_ppm(double v, const design::Prediction& p, const design::DesignSpec& spec) {
   std::string s = fmt::format("{:.4g}", v);
   if (p.coefficient == model::Coefficient::k1) {
-    s += fmt::format(" ({:.3g} ppm)", v / (spec.unit.coefficients.k1_A_per_g * 1e3) * 1e6);
+    s += fmt::format(" ({:.3g} ppm)", design::k1_ppm(v, spec));
   }
   return s;
 }

@@ -272,6 +272,11 @@ void DesignOptions::validate() const {
   if (pareto_limit < 2) throw Error("pareto_limit must be at least 2");
 }
 
+double k1_ppm(double value, const DesignSpec& spec) {
+  const double k1 = spec.unit.coefficients.k1_A_per_g * model::info(model::Coefficient::k1).from_si;
+  return value / k1 * 1e6;
+}
+
 std::vector<double> position_set(int count) {
   if (count == 4) return {0.0, 90.0, 180.0, 270.0};
   std::vector<double> out;
@@ -423,8 +428,7 @@ class Search {
     auto in_unit = [&](double v) {
       std::string text = fmt::format("{:.3g} {}", v, best.unit);
       if (t.coefficient == model::Coefficient::k1) {
-        text += fmt::format(" ({:.3g} ppm)",
-                            v / (spec_.unit.coefficients.k1_A_per_g * info.from_si) * 1e6);
+        text += fmt::format(" ({:.3g} ppm)", k1_ppm(v, spec_));
       }
       return text;
     };

@@ -19,9 +19,8 @@ J settings_json(const Settings& s) {
 // K1's uncertainties also in ppm of the unit's expected K1.
 void add_ppm(J& j, const Prediction& p, const DesignSpec& spec) {
   if (p.coefficient != model::Coefficient::k1) return;
-  const double k1 = spec.unit.coefficients.k1_A_per_g * model::info(p.coefficient).from_si;
-  j["expanded_ppm"] = p.expanded / k1 * 1e6;
-  j["target_ppm"] = p.target / k1 * 1e6;
+  j["expanded_ppm"] = k1_ppm(p.expanded, spec);
+  j["target_ppm"] = k1_ppm(p.target, spec);
 }
 
 }  // namespace

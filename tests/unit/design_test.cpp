@@ -52,6 +52,8 @@ TEST(DesignSpec, ReadsTargetsInPpmAndUnits) {
   EXPECT_NEAR(s.targets[1].expanded, 50.0, 1e-9);          // µg
   EXPECT_NEAR(s.unit.white_noise_g, 3e-6, 1e-18);
   EXPECT_EQ(s.unit_serial, "001");
+  // And back: the target is 40 ppm of the unit's 0.2 mA/g, as the tables and the JSON say.
+  EXPECT_NEAR(design::k1_ppm(s.targets[0].expanded, s), 40.0, 1e-9);
 }
 
 TEST(DesignSpec, MalformedSpecsNameTheLineAndKey) {

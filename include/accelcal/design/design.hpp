@@ -120,6 +120,10 @@ calibration::Plan design_plan(const DesignSpec& spec, const Design& d,
 /// The positions of a set of `count` (4: the four-point tumble), in degrees.
 std::vector<double> position_set(int count);
 
+/// A K1 figure (value, u or U in K1's printed unit, mA/g) in ppm of the unit's expected K1:
+/// how targets for K1 are usually set.
+double k1_ppm(double value, const DesignSpec& spec);
+
 /// The station time of one run of `positions` (the cost model of docs/design.md).
 double run_time_s(const Costs& c, const std::vector<double>& positions_deg, int samples,
                   double nplc);
