@@ -42,6 +42,7 @@ struct CertificateArgs {
   std::string decision_rule;
   std::string lang;
   bool allow_overdue = false;
+  bool per_local_g = false;
   calibration::Item item;
   calibration::Customer customer;
   bool force = false;
@@ -60,6 +61,7 @@ certificate::GatherOptions gather_options(const CertificateArgs& a,
   certificate::GatherOptions o;
   o.inventory = &inventory;
   o.allow_overdue = a.allow_overdue;
+  o.allow_local_g = a.per_local_g;
   if (!a.decision_rule.empty()) {
     o.decision_rule = a.decision_rule == "guarded" ? certificate::DecisionRule::guarded_acceptance
                                                    : certificate::DecisionRule::simple_acceptance;
@@ -228,6 +230,9 @@ void add_certificate_command(CLI::App& app, Action& action) {
                     "The lab's instruments and their calibrations (default: the lab profile's)");
   issue->add_flag("--allow-overdue", args->allow_overdue,
                   "Issue although an instrument was past its calibration due date (stated)");
+  issue->add_flag("--per-local-g", args->per_local_g,
+                  "Issue results per local g when the plan does not state the site's gravity "
+                  "(taken as g_n, not measured): the certificate says that they are not per g_n");
   issue
       ->add_option("--decision-rule", args->decision_rule,
                    "simple (w = 0) or guarded (w = U); default: the lab's")

@@ -117,6 +117,17 @@ void print_table1(std::ostream& out, const io::TumbleData& data, const FitReport
   t.print(out);
 }
 
+// Table 1 is per local g (the paper's site, its gravity not stated); per g_n at normal gravity
+// near its institute.
+void print_per_g_n(std::ostream& out, const analysis::SeedDemo& demo) {
+  out << "  K1 here is per local g, as the paper publishes it (Beijing; the paper states no site\n"
+         "  gravity). Per g_n = 9.80665 m/s² at "
+      << gravity::describe(demo.beijing) << ", the mean K1 would be:";
+  for (const auto& [unit, k1] : demo.k1_per_g_n_at_beijing)
+    out << fmt::format(" {} {:.7f} mA/g;", unit, k1);
+  out << "\n\n";
+}
+
 void print_repeatability(std::ostream& out, const io::TumbleData& data, const FitReport& report) {
   TextTable t;
   t.column("unit", TextTable::Align::left)
@@ -222,7 +233,8 @@ int run_demo(const DemoArgs& a) {
   print_repeatability(std::cout, data, report);
   std::cout << "  The paper's figures match the population formula (divisor n) applied to its own\n"
                "  K1 column; the experimental standard deviation of JCGM 100 4.2.2 divides by "
-               "n − 1.\n\n";
+               "n − 1.\n";
+  print_per_g_n(std::cout, demo);
 
   std::cout << "4. The paper's K1 budget, as published (§3, eq. 18)\n";
   print_budget(std::cout, demo.printed, demo.exact);

@@ -69,10 +69,14 @@ void apply_options(const FitArgs& a, FitSettings& settings, bool from_plan,
     note("--mounting");
   }
   if (a.latitude_deg) {
-    settings.options.gravity_g = gravity::normal_gravity_g(*a.latitude_deg, a.height_m);
+    gravity::ComputedSpec spec;
+    spec.latitude_deg = *a.latitude_deg;
+    spec.height_m = a.height_m;
+    analysis::set_gravity(settings, gravity::computed(spec));
     note("--latitude-deg");
   } else if (a.gravity_g) {
-    settings.options.gravity_g = *a.gravity_g;
+    analysis::set_gravity(settings, gravity::measured(*a.gravity_g * constants::standard_gravity_m_per_s2, 0.0,
+                                                      "--gravity-g on the command line"));
     note("--gravity-g");
   }
   settings.options.angle_tolerance_deg = a.angle_tolerance_deg;
@@ -129,12 +133,12 @@ int print_fit(const FitArgs& a, const io::TumbleData& data,
             << "; ";
   if (settings.resistance_ohm) std::cout << "R = " << *settings.resistance_ohm << " ohm, ";
   std::cout << "theta0 = " << settings.options.level_angle_rad
-            << " rad, g = " << settings.options.gravity_g << " g_n, mounting "
+            << " rad, " << gravity::describe(settings.gravity) << ", mounting "
             << model::to_string(settings.options.mounting);
   bool file_mountings = false;
   for (const auto& f : report.fits) file_mountings = file_mountings || f.both_mountings;
   if (file_mountings) std::cout << " (runs in both mountings: as the file's mounting column says)";
-  std::cout << "\n\n";
+  std::cout << "\n  coefficients per " << gravity::basis_text(settings.gravity) << "\n\n";
   print_fit_table(std::cout, report, settings.options.mounting);
   print_uncertainty_table(std::cout, report);
   std::cout << "\nRepeatability per unit (Type A, s with divisor n − 1, JCGM 100 4.2):\n";
@@ -219,9 +223,11 @@ void add_fit_command(CLI::App& app, Action& action) {
                              "arcsec (default 0)")
                  ->transform(in_unit("rad", "--level-angle-rad"));
   auto* g = cmd->add_option("--gravity-g", args->gravity_g,
-                            "Local gravity in units of g_n = 9.80665 m/s^2 (default 1)");
+                            "Local gravity in units of g_n = 9.80665 m/s^2, measured (default: not "
+                            "measured, taken as g_n, and the coefficients are per local g)");
   auto* lat = cmd->add_option("--latitude-deg", args->latitude_deg,
-                              "Use GRS80 normal gravity at this geodetic latitude instead");
+                              "Local gravity computed instead: GRS80 normal gravity at this geodetic "
+                              "latitude (u 50 mGal for the anomaly it omits)");
   cmd->add_option("--height-m", args->height_m,
                   "Ellipsoidal height for --latitude-deg, m (default 0)")
       ->needs(lat);

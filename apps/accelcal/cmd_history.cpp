@@ -162,6 +162,10 @@ void add_history_command(CLI::App& app, Action& action) {
                   "The longest interval recommended (default 5 years)");
   cmd->add_option("--html", args->html,
                   "Write the history's page (charts of each coefficient) to this file");
+  cmd->add_flag("--convert-local-g", args->options.convert_local_g,
+                "Join calibrations per local g (their plan's site gravity assumed) to those per "
+                "g_n by analysing them again with the site gravity of the newest run per g_n "
+                "(only if they were made at that site); each is named in the notes");
   cmd->add_flag("--force", args->force, "Replace an existing --html file");
   cmd->add_flag("--json", args->json, "Write JSON instead of tables");
   cmd->footer("Example:\n  accelcal history 001 --db lab.db --html history-001.html");

@@ -167,6 +167,20 @@ Json fit_json(const RunFit& f) {
   return j;
 }
 
+Json gravity_json(const gravity::SiteGravity& g) {
+  return Json{{"per", g.per_standard_gravity() ? "g_n" : "local_g"},
+              {"g_n_m_s2", constants::standard_gravity_m_per_s2},
+              {"origin", gravity::to_string(g.origin)},
+              {"value_m_s2", g.value_m_per_s2},
+              {"std_uncertainty_m_s2", g.std_uncertainty_m_per_s2},
+              {"value_g", g.value_g()},
+              {"std_uncertainty_g", g.std_uncertainty_g()},
+              {"site", g.site.empty() ? Json(nullptr) : Json(g.site)},
+              {"source", g.source},
+              {"latitude_deg", json_number(g.latitude_deg)},
+              {"height_m", json_number(g.height_m)}};
+}
+
 Json fit_report_json(const io::TumbleData& data, const FitSettings& settings,
                      const FitReport& report) {
   Json input{{"file", data.file},
@@ -175,6 +189,7 @@ Json fit_report_json(const io::TumbleData& data, const FitSettings& settings,
              {"resistance_ohm", json_number(settings.resistance_ohm)},
              {"level_angle_rad", settings.options.level_angle_rad},
              {"gravity_g", settings.options.gravity_g},
+             {"gravity", gravity_json(settings.gravity)},
              {"mounting", model::to_string(settings.options.mounting)},
              {"angle_tolerance_deg", settings.options.angle_tolerance_deg}};
   Json fits = Json::array();
@@ -378,8 +393,9 @@ Json budget_json(const calibration::Plan& plan, const calibration::Catalogue& ca
                        {"catalogue", catalogue.directory()},
                        {"lab_temperature_C", plan.lab_temperature_C},
                        {"lab_half_range_C", plan.lab_half_range_C},
-                       {"gravity_g", plan.gravity_g},
-                       {"u_gravity_g", plan.u_gravity_g},
+                       {"gravity_g", plan.gravity.value_g()},
+                       {"u_gravity_g", plan.gravity.std_uncertainty_g()},
+                       {"gravity", gravity_json(plan.gravity)},
                        {"coverage_probability", plan.coverage_probability},
                        {"instruments", std::move(instruments)}}},
          {"data", report.data_file.empty() ? Json(nullptr) : Json(report.data_file)},

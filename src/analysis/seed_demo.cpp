@@ -25,6 +25,16 @@ SeedDemo seed_demo(io::TumbleData data, const calibration::Catalogue& catalogue)
   d.data = std::move(data);
   d.settings.resistance_ohm = seed::paper::resistance_ohm;
   d.fit = fit_tumble_data(d.data, d.settings);
+  gravity::ComputedSpec site;
+  site.latitude_deg = seed::paper::site_latitude_deg;
+  site.height_m = seed::paper::site_height_m;
+  site.site = "Beijing (near the paper's institute; illustrative)";
+  d.beijing = gravity::computed(site);
+  for (const auto& s : d.fit.summaries) {
+    if (s.quantity != "k1_mA_per_g") continue;
+    d.k1_per_g_n_at_beijing.emplace_back(
+        s.unit, gravity::k1_per_standard_gravity(s.summary.mean, d.beijing.value_m_per_s2));
+  }
   d.printed = seed::published_k1_budget(seed::published_inputs(true));
   d.exact = seed::published_k1_budget(seed::published_inputs(false));
   d.proper_model = seed::k1_proper_model();
@@ -54,6 +64,11 @@ Json seed_demo_report(const SeedDemo& demo, const calibration::Catalogue& catalo
 Json seed_demo_json(const SeedDemo& demo, const calibration::Catalogue& catalogue,
                     const std::string& report_file) {
   Json j = fit_report_json(demo.data, demo.settings, demo.fit);
+  Json per_g_n = Json::array();
+  for (const auto& [unit, k1] : demo.k1_per_g_n_at_beijing)
+    per_g_n.push_back(Json{{"unit", unit}, {"k1_mA_per_g_n", k1}});
+  j["per_g_n_at_beijing"] = Json{{"gravity", gravity_json(demo.beijing)},
+                                 {"mean_k1", std::move(per_g_n)}};
   if (!report_file.empty()) j["report_file"] = report_file;
   j["published_budget"] =
       seed::published_terms_json(demo.printed, "the paper's rounded standard uncertainties");

@@ -211,7 +211,7 @@ std::optional<StaticTestSection> static_test_section(const store::Store& db,
   std::vector<ThresholdResult> runs;
   for (long r = 1; r <= sequence.runs; ++r) {
     runs.push_back(
-        threshold(readings, r, *sequence.threshold, volts_per_g, plan.gravity_g, u_angle_rad));
+        threshold(readings, r, *sequence.threshold, volts_per_g, plan.gravity.value_g(), u_angle_rad));
   }
   return StaticTestSection{"threshold", threshold_json(run.unit, runs, *sequence.threshold)};
 }

@@ -13,6 +13,7 @@
 #include "accelcal/core/text.hpp"
 #include "accelcal/core/utc.hpp"
 #include "accelcal/io/csv.hpp"
+#include "accelcal/station/station_file.hpp"
 #include "accelcal/stats/summary.hpp"
 
 namespace accelcal::analysis {
@@ -83,12 +84,20 @@ io::TumbleData tumble_data_of_run(const store::Store& db, long run_id) {
 StoredRun load_stored_run(const store::Store& db, long run_id,
                           const calibration::Catalogue& catalogue,
                           const std::string& override_plan) {
-  StoredRun r{run_or_throw(db, run_id), tumble_data_of_run(db, run_id), std::nullopt, false};
+  StoredRun r{run_or_throw(db, run_id), tumble_data_of_run(db, run_id), std::nullopt, false, {}};
   if (!override_plan.empty()) {
     r.plan = calibration::read_plan(override_plan, catalogue);
     r.plan_overridden = true;
   } else if (!r.record.plan_text.empty()) {
     r.plan = calibration::parse_plan(r.record.plan_text, r.record.plan_file, catalogue);
+  }
+  if (r.plan && !r.record.station_text.empty()) {
+    // The station's [site] gravity, for a plan that states none of its own.
+    const station::StationFile station =
+        station::parse_station_file(r.record.station_text, r.record.station);
+    if (station.site_gravity) {
+      r.gravity_note = calibration::apply_site_gravity(*r.plan, *station.site_gravity);
+    }
   }
   return r;
 }

@@ -313,7 +313,7 @@ void check_nominal_output(FitReport& report, const io::TumbleData& data, const F
   for (const QuantitySummary& q : report.summaries) {
     if (q.quantity != "k1_mA_per_g" || q.summary.n == 0) continue;
     if (std::find(warned.begin(), warned.end(), q.unit) != warned.end()) continue;
-    const double own_V = q.summary.mean * units::milli * s.plan->gravity_g * s.plan->resistor_ohm;
+    const double own_V = q.summary.mean * units::milli * s.plan->gravity.value_g() * s.plan->resistor_ohm;
     if (std::abs(own_V - nominal_V) <= 0.2 * nominal_V) continue;
     warned.push_back(q.unit);
     report.warnings.push_back(fmt::format(
@@ -443,6 +443,9 @@ std::vector<RunGroup> group_runs(const io::TumbleData& data, double set_point_to
 
 FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& settings) {
   settings.options.validate();
+  if (settings.options.gravity_g != settings.gravity.value_g()) {
+    throw std::logic_error("fit_tumble_data: options.gravity_g differs from the stated gravity");
+  }
   double amperes_per_output = 1.0;
   if (data.output_kind == units::OutputKind::voltage) {
     if (!settings.resistance_ohm) {
@@ -504,9 +507,14 @@ void use_plan(FitSettings& settings, const calibration::Plan& plan) {
   settings.plan = &plan;
   settings.resistance_ohm = plan.resistor_ohm;
   settings.options.level_angle_rad = plan.level_angle_rad;
-  settings.options.gravity_g = plan.gravity_g;
+  set_gravity(settings, plan.gravity);
   settings.options.mounting = plan.mounting;
   if (!plan.fit_terms.empty()) settings.terms = plan.fit_terms;
+}
+
+void set_gravity(FitSettings& settings, const gravity::SiteGravity& gravity) {
+  settings.gravity = gravity;
+  settings.options.gravity_g = gravity.value_g();
 }
 
 bool all_four_point(const FitReport& report) {

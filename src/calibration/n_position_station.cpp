@@ -127,7 +127,7 @@ StationModel n_position_station_model(const Plan& plan, std::span<const Position
     for (std::size_t i = 0; i < positions.size(); ++i) {
       const double c =
           fit::design_column(t, model::gravity_components(f.mounting[i], f.angle_rad[i],
-                                                          plan.level_angle_rad, plan.gravity_g));
+                                                          plan.level_angle_rad, plan.gravity.value_g()));
       sum += c * c;
     }
     if (!(sum > 0.0)) {

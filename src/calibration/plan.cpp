@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "error_class_key.hpp"
+#include "gravity_table.hpp"
 #include "toml_reader.hpp"
 
 namespace accelcal::calibration {
@@ -157,12 +158,8 @@ Plan parse_plan_table(const TomlReader& rd, const toml::table& root, const Catal
     p.nominal_output_V = rd.positive_quantity(root, "nominal_output_V", "", "V");
 
   if (const toml::node* n = root.get("gravity")) {
-    const toml::table& g = rd.table(*n, "gravity");
-    rd.allow_only(g, "gravity", {"value_g", "std_uncertainty_g"});
-    p.gravity_g = rd.positive(g, "value_g", "gravity");
-    p.u_gravity_g = rd.optional_number(g, "std_uncertainty_g", "gravity").value_or(0.0);
-    if (!(p.u_gravity_g >= 0.0))
-      rd.fail(*g.get("std_uncertainty_g"), "gravity.std_uncertainty_g", "must be >= 0");
+    p.gravity = accelcal::detail::read_gravity_table(rd, rd.table(*n, "gravity"), "gravity");
+    p.gravity_stated = true;
   }
   if (const toml::node* n = root.get("lab")) {
     const toml::table& lab = rd.table(*n, "lab");
@@ -269,6 +266,20 @@ Plan read_plan(const std::string& path, const Catalogue& catalogue) {
 Plan parse_plan(const std::string& text, const std::string& file, const Catalogue& catalogue) {
   const TomlReader rd(file);
   return parse_plan_table(rd, rd.parse(text), catalogue);
+}
+
+std::string apply_site_gravity(Plan& plan, const gravity::SiteGravity& site) {
+  if (!plan.gravity_stated) {
+    plan.gravity = site;
+    return {};
+  }
+  const gravity::SiteGravity& own = plan.gravity;
+  if (own.origin == site.origin && own.value_m_per_s2 == site.value_m_per_s2 &&
+      own.std_uncertainty_m_per_s2 == site.std_uncertainty_m_per_s2) {
+    return {};
+  }
+  return "the plan's [gravity] (" + gravity::describe(own) + ") is used instead of the station's "
+         "site gravity (" + gravity::describe(site) + ")";
 }
 
 }  // namespace accelcal::calibration

@@ -168,14 +168,28 @@ void refuse_overdue(const std::vector<TracedInstrument>& instruments, const std:
   }
 }
 
+// Results per local g are not per the g = g_n they are printed with: issued only when asked.
+void refuse_local_g(const calibration::Plan& plan, const GatherOptions& options) {
+  if (plan.gravity.per_standard_gravity() || options.allow_local_g) return;
+  throw Error("the plan " + plan.file +
+                  " does not state the site's gravity (it is taken as g_n), so the results are "
+                  "per local g, not per g_n = 9.80665 m/s^2: state it in the plan's [gravity] "
+                  "or the station's [site] (measured, or latitude_deg and height_m; "
+                  "docs/plan-file.md), or issue with --per-local-g: the certificate then says so",
+              SourceLocation{plan.file, 0, 0, "gravity"});
+}
+
 }  // namespace
 
 Content gather(const store::Store& db, const store::RunRecord& run, const calibration::Plan& plan,
                const analysis::CalibrationAnalysis& analysis, const LabProfile& lab,
                const GatherOptions& options) {
+  refuse_local_g(plan, options);
   Content c;
   c.lab = lab;
   c.run_id = run.id;
+  c.gravity = plan.gravity;
+  c.mounting = plan.mounting;
   c.item = item_of(plan.item.value_or(calibration::Item{"", "", run.unit, ""}), options.item);
   c.customer = customer_of(plan.customer, options.customer);
   c.method = plan.title;
@@ -307,6 +321,8 @@ Json document(const Content& c) {
                            {"temperature_max_C", analysis::json_number(c.environment.max_C)},
                            {"temperature_mean_C", analysis::json_number(c.environment.mean_C)},
                            {"readings_with_temperature", c.environment.readings_with_temperature}}},
+      {"basis", Json{{"mounting", model::to_string(c.mounting)},
+                     {"gravity", analysis::gravity_json(c.gravity)}}},
       {"results", results_json(c.results)},
       {"instruments", instruments_json(c.instruments)}};
 }

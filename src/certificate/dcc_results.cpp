@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "basis_text.hpp"
 #include "dcc_parts.hpp"
 #include "document_text.hpp"
 
@@ -91,6 +92,29 @@ void temperature_quantity(Element data, const char* ref_type, const char* key, c
   si_real(q, key, v.get<double>(), "\\degreecelsius");
 }
 
+// The site's gravity the results are per (certificates whose document states it): its value
+// with U at k = 2 where measured or computed, and the page's sentence in every language.
+void gravity_condition(Element list, const Json& d) {
+  if (!d.contains("basis")) return;
+  const Json& g = d.at("basis").at("gravity");
+  Element c = list.add("influenceCondition");
+  c.attribute("refType", "accelcal_localGravity");
+  words(c, "name", "dcc_gravity");
+  words_by(c, "description",
+           [&](const std::string& lang) { return detail::gravity_statement(lang, g); });
+  Element data = c.add("data");
+  if (text_of(g, "per") != "g_n") {
+    words(data, "text", "gravity_local");
+    return;
+  }
+  Element q = data.add("quantity");
+  q.attribute("refType", "accelcal_localGravity");
+  words(q, "name", "dcc_gravity");
+  const double k = detail::kGravityCoverageFactor;
+  si_real(q, "g_L", g.at("value_m_s2").get<double>(), "\\metre\\second\\tothe{-2}",
+          k * g.at("std_uncertainty_m_s2").get<double>(), k, 0.9545);
+}
+
 // The temperature at the unit during the readings, and the set point of these results.
 void influence_conditions(Element result, const Json& d, const Json& set_point) {
   const Json& env = d.at("environment");
@@ -117,6 +141,7 @@ void influence_conditions(Element result, const Json& d, const Json& set_point) 
     words(q, "name", "column_set_point");
     si_real(q, "set point", set_point.get<double>(), "\\degreecelsius");
   }
+  gravity_condition(list, d);
 }
 
 // [DCC312] stringConformityStatementStatusType: a conditional verdict is a conditional pass

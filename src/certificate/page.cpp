@@ -12,6 +12,7 @@
 #include "accelcal/report/certificate.hpp"
 #include "accelcal/report/svg_chart.hpp"
 #include "document_text.hpp"
+#include "basis_text.hpp"
 
 namespace accelcal::certificate {
 
@@ -77,6 +78,14 @@ std::string environment_text(const Page& p) {
                 fmt::arg("max", fmt::format("{:.1f}", e.at("temperature_max_C").get<double>())),
                 fmt::arg("mean", fmt::format("{:.1f}", e.at("temperature_mean_C").get<double>())),
                 fmt::arg("n", e.at("readings_with_temperature").get<long>()));
+}
+
+// What the results are per (certificates issued before the page said so have no basis).
+std::string basis_section(const Page& p) {
+  std::string body;
+  for (const auto& s : detail::basis_sentences(p.lang(), p.doc().at("basis")))
+    body += "<p>" + report::xml_escape(s) + "</p>";
+  return body;
 }
 
 std::string set_point(const Page& p, const Json& r) {
@@ -265,6 +274,7 @@ std::string render_html(const Json& d) {
   section(out, p.esc("environment"), "<p>" + report::xml_escape(environment_text(p)) + "</p>",
           "keep");
   section(out, p.esc("results"), results_table(p));
+  if (d.contains("basis")) section(out, p.esc("basis"), basis_section(p), "keep");
   section(out, p.esc("uncertainty"), "<p>" + p.esc("uncertainty_text") + "</p>", "keep");
   section(out, p.esc("conformity"), conformity_section(p));
   section(out, p.esc("instruments"), instruments_section(p, to));

@@ -355,7 +355,7 @@ class Search {
                          : position_set_name(static_cast<int>(set.positions.size())) +
                                ", fitting " + terms_text(d.fit_terms);
     d.nominal_output_V =
-        spec_.unit.coefficients.k1_A_per_g * c.plan.resistor_ohm * c.plan.gravity_g;
+        spec_.unit.coefficients.k1_A_per_g * c.plan.resistor_ohm * c.plan.gravity.value_g();
     d.samples = e.samples;
     d.runs = e.runs;
     d.run_time_s = run_time_s(spec_.costs, d.positions_deg, e.samples, e.nplc);

@@ -24,7 +24,7 @@ bool is_four_point(const std::vector<double>& p) {
 
 double expected_output_V(const DesignSpec& spec, const calibration::Plan& plan, double angle_deg) {
   const auto a = model::gravity_components(plan.mounting, units::deg_to_rad(angle_deg),
-                                           plan.level_angle_rad, plan.gravity_g);
+                                           plan.level_angle_rad, plan.gravity.value_g());
   return model::output_voltage_V(spec.unit.coefficients, a, plan.resistor_ohm);
 }
 
@@ -123,7 +123,7 @@ PositionSetParts position_set_parts(const DesignSpec& spec, const calibration::P
   }
   fit::NPositionOptions fo;
   fo.level_angle_rad = plan.level_angle_rad;
-  fo.gravity_g = plan.gravity_g;
+  fo.gravity_g = plan.gravity.value_g();
   fo.mounting = plan.mounting;
   if (!is_four_point(angles)) fo.terms = terms;
   fit::NPositionResult identified;

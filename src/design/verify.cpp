@@ -67,7 +67,7 @@ class StationErrors {
     o.dmm.gain_error = gain;
     o.dmm.offset_V = offset;
     o.resistance_ohm = resistor * (1.0 + plan_.tcr_ppm_per_C * 1e-6 * dt);
-    o.gravity_g = plan_.gravity_g;
+    o.gravity_g = plan_.gravity.value_g();
     o.level_angle_rad = plan_.level_angle_rad + level;
     return o;
   }

@@ -92,6 +92,48 @@ void choose_next_calibration(UnitHistory& h) {
   }
 }
 
+std::string run_list(const std::vector<std::pair<Calibration, analysis::CalibrationAnalysis>>& a,
+                     const std::string& per) {
+  std::string out;
+  for (const auto& [c, unused] : a) {
+    if (c.gravity_per == per) out += (out.empty() ? "" : ", ") + std::to_string(c.run_id);
+  }
+  return out;
+}
+
+// Coefficients per local g and per g_n are not one quantity: mixed, they are refused, or (when
+// asked) those per local g are analysed again with the site gravity of the newest run per g_n.
+void join_gravity_bases(UnitHistory& h,
+                        std::vector<std::pair<Calibration, analysis::CalibrationAnalysis>>& a,
+                        std::vector<analysis::StoredRun>& runs, const HistoryOptions& options) {
+  const std::string local = run_list(a, "local_g");
+  const std::string standard = run_list(a, "g_n");
+  if (local.empty() || standard.empty()) return;
+  if (!options.convert_local_g) {
+    throw Error("the calibrations of unit '" + h.serial + "' are per different g: run(s) " +
+                local + " per local g (their plan does not state the site's gravity), run(s) " +
+                standard + " per g_n. Give --convert-local-g to analyse the former again with "
+                "the site gravity of the newest run per g_n (if they were made at that site)");
+  }
+  std::size_t newest = a.size();
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].first.gravity_per == "g_n" &&
+        (newest == a.size() || a[i].first.date_utc >= a[newest].first.date_utc)) {
+      newest = i;
+    }
+  }
+  const gravity::SiteGravity site = runs[newest].plan->gravity;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].first.gravity_per != "local_g") continue;
+    runs[i].plan->gravity = site;
+    runs[i].plan->gravity_stated = true;
+    a[i].first.gravity_per = "g_n";
+    h.notes.push_back("run " + std::to_string(a[i].first.run_id) +
+                      " (per local g) converted to per g_n with the site gravity of run " +
+                      std::to_string(a[newest].first.run_id) + ": " + gravity::describe(site));
+  }
+}
+
 }  // namespace
 
 UnitHistory unit_history(const store::Store& db, const std::string& serial,
@@ -100,6 +142,7 @@ UnitHistory unit_history(const store::Store& db, const std::string& serial,
   UnitHistory h;
   h.serial = serial;
   std::vector<std::pair<Calibration, analysis::CalibrationAnalysis>> analysed;
+  std::vector<analysis::StoredRun> loaded_runs;  // beside analysed, index for index
   std::optional<calibration::Plan> latest_plan;
   std::string latest_date;
   for (const auto& record : db.runs()) {
@@ -124,15 +167,21 @@ UnitHistory unit_history(const store::Store& db, const std::string& serial,
       continue;
     }
     Calibration c{record.id, last_reading_utc(db, record.id),
-                  std::filesystem::path(record.plan_file).filename().string()};
+                  std::filesystem::path(record.plan_file).filename().string(),
+                  run.plan->gravity.per_standard_gravity() ? "g_n" : "local_g"};
     if (!options.until_utc.empty() && c.date_utc > options.until_utc) continue;
-    // The fit alone: analyse_stored_run would also analyse the run before it for its warning,
-    // which the history does itself, step by step.
-    analysed.emplace_back(c, analysis::analyse(run.data, &*run.plan, {}));
+    loaded_runs.push_back(*loaded);
+    analysed.emplace_back(c, analysis::CalibrationAnalysis{});
     if (c.date_utc >= latest_date) {
       latest_date = c.date_utc;
       latest_plan = run.plan;
     }
+  }
+  join_gravity_bases(h, analysed, loaded_runs, options);
+  for (std::size_t i = 0; i < analysed.size(); ++i) {
+    // The fit alone: analyse_stored_run would also analyse the run before it for its warning,
+    // which the history does itself, step by step.
+    analysed[i].second = analysis::analyse(loaded_runs[i].data, &*loaded_runs[i].plan, {});
   }
   if (analysed.empty()) {
     throw Error("no complete run of unit '" + serial + "' with its plan in " + db.path() +
@@ -233,7 +282,10 @@ Json interval_json(const Interval& i) {
 Json history_json(const UnitHistory& h, const HistoryOptions& options) {
   Json calibrations = Json::array();
   for (const auto& c : h.calibrations) {
-    calibrations.push_back({{"run_id", c.run_id}, {"date_utc", c.date_utc}, {"plan", c.plan}});
+    calibrations.push_back({{"run_id", c.run_id},
+                            {"date_utc", c.date_utc},
+                            {"plan", c.plan},
+                            {"gravity_per", c.gravity_per}});
   }
   Json coefficients = Json::array();
   for (const auto& c : h.coefficients) {

@@ -150,6 +150,25 @@ std::string identification(const Json& doc, const Json* budget) {
   return o;
 }
 
+// What the coefficients are per: the fit's stated gravity (documents made before it was stated
+// carry only gravity_g, the local gravity in g_n).
+std::string gravity_text(const Json& input) {
+  if (input.contains("gravity") && input["gravity"].is_object()) {
+    const Json& g = input["gravity"];
+    if (text(g, "per") != "g_n")
+      return "local gravity not measured (taken as g_n): coefficients per local g, not per g_n";
+    std::string s = fmt::format("g = g_n = 9.80665 m/s²; local gravity {} ± {} m/s² (u, {}",
+                                significant(number(g, "value_m_s2").value_or(0.0), 8),
+                                significant(number(g, "std_uncertainty_m_s2").value_or(0.0), 2),
+                                text(g, "origin"));
+    if (!text(g, "source").empty()) s += ": " + text(g, "source");
+    return s + ")";
+  }
+  const double g = number(input, "gravity_g").value_or(1.0);
+  return g == 1.0 ? "the local g; K1 is per local g (1 g = the local gravity)"
+                  : "the input is " + significant(g, 8) + " local g";
+}
+
 std::string conditions_and_method(const Json& doc, const Json* budget) {
   const Json& fit = doc["fit"];
   const Json& input = fit["input"];
@@ -178,9 +197,7 @@ std::string conditions_and_method(const Json& doc, const Json* budget) {
   if (tmin <= tmax)
     o += row({"Temperature at the unit",
               esc(fmt::format("{:.2f} °C to {:.2f} °C (recorded with the readings)", tmin, tmax))});
-  const double g = number(input, "gravity_g").value_or(1.0);
-  o += row({"Gravity", esc(g == 1.0 ? "the local g; K1 is per local g (1 g = the local gravity)"
-                                    : "the input is " + significant(g, 8) + " local g")});
+  o += row({"Gravity", esc(gravity_text(input))});
   o += row({"Base level angle θ0",
             esc(significant(number(input, "level_angle_rad").value_or(0.0), 3) + " rad")});
   o += "</table>\n</section>\n";

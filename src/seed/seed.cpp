@@ -55,7 +55,7 @@ PublishedK1Budget published_arithmetic(const calibration::Plan& plan) {
   in.e270_V = -plan.nominal_output_V;
   in.resistance_ohm = plan.resistor_ohm;
   in.level_angle_rad = plan.level_angle_rad;
-  in.gravity_g = plan.gravity_g;
+  in.gravity_g = plan.gravity.value_g();
   in.coverage_factor = plan.coverage_factor.value_or(2.0);
   if (plan.published) {
     in.u_level_angle_rad = plan.published->u_level_rad;

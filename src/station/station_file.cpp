@@ -11,6 +11,7 @@
 
 #include "accelcal/core/units.hpp"
 #include "accelcal/core/utc.hpp"
+#include "gravity_table.hpp"
 #include "toml_reader.hpp"
 
 namespace accelcal::station {
@@ -165,10 +166,49 @@ void age_unit(const TomlReader& rd, const toml::table& u, const std::string& up,
   o.unit = simulator::aged(o.unit, a, years);
 }
 
-simulator::StationSimOptions read_simulator(const TomlReader& rd, const toml::table& t) {
+// The simulated station's gravity: gravity_m_s2, normal gravity at latitude_deg (and
+// height_m), or gravity_g (in g_n); else the site's, else g_n.
+double simulated_gravity_g(const TomlReader& rd, const toml::table& t,
+                           const std::optional<gravity::SiteGravity>& site) {
+  const int given = int(t.contains("gravity_m_s2")) + int(t.contains("latitude_deg")) +
+                    int(t.contains("gravity_g"));
+  if (given > 1) {
+    rd.fail_table(t, "simulator",
+                  "give the simulated station's gravity one way: gravity_m_s2, latitude_deg "
+                  "(with height_m) or gravity_g");
+  }
+  if (t.contains("height_m") && !t.contains("latitude_deg"))
+    rd.fail(*t.get("height_m"), "simulator.height_m", "height_m goes with latitude_deg");
+  if (t.contains("gravity_g")) {
+    const double g = rd.positive(t, "gravity_g", "simulator");
+    check_gravity_range(rd, *t.get("gravity_g"), "simulator.gravity_g",
+                        g * constants::standard_gravity_m_per_s2);
+    return g;
+  }
+  if (t.contains("gravity_m_s2")) {
+    const double v = acceleration_m_s2(rd, t, "gravity_m_s2", "simulator");
+    check_gravity_range(rd, *t.get("gravity_m_s2"), "simulator.gravity_m_s2", v);
+    return v / constants::standard_gravity_m_per_s2;
+  }
+  if (t.contains("latitude_deg")) {
+    gravity::ComputedSpec spec;
+    spec.latitude_deg = rd.number(t, "latitude_deg", "simulator");
+    if (t.contains("height_m")) spec.height_m = rd.quantity(t, "height_m", "simulator", "m");
+    try {
+      return gravity::computed(spec).value_g();
+    } catch (const Error& e) {
+      rd.fail(*t.get("latitude_deg"), "simulator.latitude_deg", e.message());
+    }
+  }
+  return site ? site->value_g() : 1.0;
+}
+
+simulator::StationSimOptions read_simulator(const TomlReader& rd, const toml::table& t,
+                                            const std::optional<gravity::SiteGravity>& site) {
   rd.allow_only(t, "simulator",
-                {"port", "time_scale", "seed", "resistance_ohm", "gravity_g", "level_angle_urad",
-                 "chamber_C", "chamber_time_constant_s", "unit", "head", "dmm", "date"});
+                {"port", "time_scale", "seed", "resistance_ohm", "gravity_g", "gravity_m_s2",
+                 "latitude_deg", "height_m", "level_angle_urad", "chamber_C",
+                 "chamber_time_constant_s", "unit", "head", "dmm", "date"});
   simulator::StationSimOptions o;
   if (t.contains("date")) o.start_utc = utc::format(date_key(rd, t, "date", "simulator"));
   if (t.contains("time_scale")) o.time_scale = rd.positive(t, "time_scale", "simulator");
@@ -176,7 +216,7 @@ simulator::StationSimOptions read_simulator(const TomlReader& rd, const toml::ta
     o.seed = static_cast<std::uint64_t>(whole(rd, t, "seed", "simulator", 0, 2147483647));
   if (t.contains("resistance_ohm"))
     o.resistance_ohm = rd.positive(t, "resistance_ohm", "simulator");
-  if (t.contains("gravity_g")) o.gravity_g = rd.positive(t, "gravity_g", "simulator");
+  o.gravity_g = simulated_gravity_g(rd, t, site);
   if (auto v = rd.optional_number(t, "level_angle_urad", "simulator"))
     o.level_angle_rad = *v * 1e-6;
   if (auto v = rd.optional_number(t, "chamber_C", "simulator")) o.chamber_start_C = *v;
@@ -321,11 +361,15 @@ StationFile parse_station_file(const std::string& text, const std::string& file)
   const toml::table root = rd.parse(text);
   rd.allow_only(
       root, "the station file",
-      {"title", "dmm", "positioner", "level", "thermometer", "chamber", "supply", "simulator"});
+      {"title", "site", "dmm", "positioner", "level", "thermometer", "chamber", "supply",
+       "simulator"});
   StationFile s;
   s.file = file;
   s.text = text;
   s.title = rd.optional_string(root, "title", "");
+  if (const toml::node* site = root.get("site")) {
+    s.site_gravity = read_gravity_table(rd, rd.table(*site, "site"), "site");
+  }
 
   const toml::table& d = rd.table(rd.required(root, "dmm", ""), "dmm");
   rd.allow_only(d, "dmm", link_keys_and({"range_V", "nplc", "line_hz"}));
@@ -445,7 +489,7 @@ StationFile parse_station_file(const std::string& text, const std::string& file)
   if (const toml::node* sim = root.get("simulator")) {
     const toml::table& t = rd.table(*sim, "simulator");
     if (t.contains("port")) s.simulator_port = whole(rd, t, "port", "simulator", 0, 65534);
-    s.simulator = read_simulator(rd, t);
+    s.simulator = read_simulator(rd, t, s.site_gravity);
     s.clock_scale = s.simulator->time_scale;
     s.clock_start_utc = s.simulator->start_utc;
   }

@@ -1,4 +1,4 @@
-accelcal_test(cli_accelcal SOURCES cli_test.cpp uncertainty_cli_test.cpp budget_cli_test.cpp analysis_cli_test.cpp station_cli_test.cpp supply_cli_test.cpp static_tests_cli_test.cpp serve_cli_test.cpp bad_corpus_test.cpp report_cli_test.cpp files_cli_test.cpp docs_cli_test.cpp tables_cli_test.cpp certificate_cli_test.cpp dcc_cli_test.cpp history_cli_test.cpp design_cli_test.cpp version_cli_test.cpp modules_cli_test.cpp run_command.cpp LIBS nlohmann_json::nlohmann_json PkgConfig::PQXX accelcal::store)
+accelcal_test(cli_accelcal SOURCES cli_test.cpp uncertainty_cli_test.cpp budget_cli_test.cpp analysis_cli_test.cpp station_cli_test.cpp supply_cli_test.cpp static_tests_cli_test.cpp serve_cli_test.cpp bad_corpus_test.cpp report_cli_test.cpp files_cli_test.cpp docs_cli_test.cpp tables_cli_test.cpp certificate_cli_test.cpp dcc_cli_test.cpp gravity_cli_test.cpp history_cli_test.cpp design_cli_test.cpp version_cli_test.cpp modules_cli_test.cpp run_command.cpp LIBS nlohmann_json::nlohmann_json PkgConfig::PQXX accelcal::store)
 target_compile_definitions(cli_accelcal PRIVATE ACCELCAL_BINARY="$<TARGET_FILE:accelcal>")
 add_dependencies(cli_accelcal accelcal)
 

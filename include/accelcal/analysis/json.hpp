@@ -28,6 +28,11 @@ Json json_number(const std::optional<double>& v);
 std::optional<std::size_t> reference_quantity_index(const io::ReferenceValue& ref,
                                                     model::Mounting mounting);
 
+/// The site's gravity a document's results are per (docs/json.md, "gravity"): value and its
+/// standard uncertainty in m/s^2 and g_n, origin, source, site, and what the coefficients are
+/// per ("g_n" or "local_g").
+Json gravity_json(const gravity::SiteGravity& g);
+
 Json summary_json(const QuantitySummary& s);
 Json fit_json(const RunFit& f);
 /// `accelcal fit --json`.

@@ -6,6 +6,8 @@
 
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "accelcal/analysis/calibration.hpp"
 #include "accelcal/calibration/catalogue.hpp"
@@ -29,6 +31,11 @@ struct SeedDemo {
   std::unique_ptr<const calibration::Plan> plan;
   CalibrationAnalysis station;  ///< under the plan, with its budget (Monte Carlo at nominal)
   const BudgetReport& station_budget() const { return *station.budget; }
+  /// Table 1 is per local g at Beijing, as published; normal gravity near the paper's institute
+  /// (seed::paper::site_latitude_deg) says what its K1 would be per g_n.
+  gravity::SiteGravity beijing;
+  /// Each unit's mean K1 per g_n at `beijing`, mA/g, in the order of fit.summaries.
+  std::vector<std::pair<std::string, double>> k1_per_g_n_at_beijing;
   /// Whether every coefficient but K1 spreads more than the station's random effects predict
   /// (the accelerometer's own bias and misalignment changing from run to run); false without
   /// a spread test.

@@ -27,6 +27,8 @@ struct StoredRun {
   io::TumbleData data;
   std::optional<calibration::Plan> plan;  ///< absent for an imported run without its plan
   bool plan_overridden = false;
+  /// Where the plan's own [gravity] is used over the station's [site] gravity, the note saying so.
+  std::string gravity_note;
 };
 
 /// Throws accelcal::Error for an unknown run, one without readings, or a stored plan that no

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "accelcal/calibration/catalogue.hpp"
+#include "accelcal/core/gravity.hpp"
 #include "accelcal/model/coefficient.hpp"
 #include "accelcal/model/static_model.hpp"
 
@@ -60,8 +61,12 @@ struct Plan {
   std::optional<double> coverage_factor;
   double nominal_output_V = 0.1;  ///< the output at +1 g, for an evaluation without data
 
-  double gravity_g = 1.0;
-  double u_gravity_g = 0.0;
+  /// The site's gravity ([gravity]): the fit's input accelerations are (g_local / g_n) sin phi,
+  /// so that coefficients are per g_n, and its uncertainty is the budget's input g. Taken as g_n
+  /// (coefficients per local g) when the plan states none, unless the station's [site] gives it
+  /// (apply_site_gravity).
+  gravity::SiteGravity gravity = gravity::assumed_standard();
+  bool gravity_stated = false;  ///< the plan has a [gravity] table of its own
 
   double lab_temperature_C = 23.0;
   double lab_half_range_C = 5.0;
@@ -111,5 +116,9 @@ struct Plan {
 Plan read_plan(const std::string& path, const Catalogue& catalogue);
 /// The same from text; `file` names it in messages (a plan stored with a run).
 Plan parse_plan(const std::string& text, const std::string& file, const Catalogue& catalogue);
+
+/// The station's site gravity (its station file's [site]) for a plan that states none; a plan's
+/// own [gravity] stays, with a note when it differs from the site's. Returns the note, if any.
+std::string apply_site_gravity(Plan& plan, const gravity::SiteGravity& site);
 
 }  // namespace accelcal::calibration

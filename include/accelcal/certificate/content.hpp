@@ -12,6 +12,8 @@
 #include "accelcal/certificate/conformity.hpp"
 #include "accelcal/certificate/inventory.hpp"
 #include "accelcal/certificate/lab_profile.hpp"
+#include "accelcal/core/gravity.hpp"
+#include "accelcal/model/static_model.hpp"
 #include "accelcal/store/store.hpp"
 
 namespace accelcal::certificate {
@@ -52,6 +54,9 @@ struct GatherOptions {
   const Inventory* inventory = nullptr;  ///< required: the lab's instruments
   /// Issue although an instrument was past its due date (the certificate says so).
   bool allow_overdue = false;
+  /// Issue results per local g (a plan whose site gravity is assumed, not measured or computed):
+  /// the certificate then says that they are not per g_n.
+  bool allow_local_g = false;
   std::optional<DecisionRule> decision_rule;  ///< else the lab's default
   std::string language;                       ///< en or zh; empty: the lab's
   /// Fields that replace the plan's [item] and [customer] where they are not empty (the command
@@ -84,6 +89,10 @@ struct Content {
   std::string software;
   long run_id = 0;
   Environment environment;
+  /// What the results are per: the site's gravity of the plan, and the mounting whose axes the
+  /// misalignments' signs refer to.
+  gravity::SiteGravity gravity;
+  model::Mounting mounting = model::Mounting::output_axis_along_head;
   std::vector<ResultLine> results;
   DecisionRule decision_rule = DecisionRule::simple_acceptance;
   std::string language = "en";
@@ -98,7 +107,8 @@ struct Content {
 /// unit as its serial) with the options' fields over it; the customer likewise. Throws
 /// accelcal::Error when the analysis has no result with an uncertainty to state (a run without a
 /// plan), when an instrument of the run is not in the inventory, and when one was past its due date
-/// at the last reading without `allow_overdue` (naming the instrument and the date).
+/// at the last reading without `allow_overdue` (naming the instrument and the date), and when
+/// the plan's site gravity is assumed (results per local g) without `allow_local_g`.
 Content gather(const store::Store& db, const store::RunRecord& run, const calibration::Plan& plan,
                const analysis::CalibrationAnalysis& analysis, const LabProfile& lab,
                const GatherOptions& options);

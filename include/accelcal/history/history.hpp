@@ -88,6 +88,10 @@ struct HistoryOptions {
   /// Only calibrations dated on or before this (utc::format); empty: all. A certificate of an
   /// earlier run states the history as it stood then.
   std::string until_utc;
+  /// Calibrations per local g (their plan's site gravity assumed) join those per g_n only when
+  /// converted: analysed again with the site gravity of the newest calibration per g_n (the same
+  /// site, as the user asserts by asking). Without it, mixed bases are refused.
+  bool convert_local_g = false;
   void validate() const;
 };
 

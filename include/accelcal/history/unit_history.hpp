@@ -18,6 +18,9 @@ struct Calibration {
   long run_id = 0;
   std::string date_utc;  ///< the last reading's time
   std::string plan;      ///< the plan's file name
+  /// What its coefficients are per: "g_n", or "local_g" (the site's gravity assumed). A run
+  /// converted (HistoryOptions::convert_local_g) is "g_n" with a note.
+  std::string gravity_per = "g_n";
 };
 
 struct UnitHistory {

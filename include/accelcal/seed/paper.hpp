@@ -19,6 +19,11 @@ inline constexpr double u_angle_rad = 2.8e-5;     // eq. (12), 5.8"
 inline constexpr double u_resistance_ohm = 0.04;  // eq. (16)
 inline constexpr double resistance_ohm = 500.0;   // §3.4, RX70 nominal
 
+// The paper's institute, Beijing 100095 (Haidian): a site near it for the demo's per-g_n figures
+// (the paper does not state its site's gravity; these are illustrative, not the paper's).
+inline constexpr double site_latitude_deg = 40.05;
+inline constexpr double site_height_m = 60.0;
+
 // §3.5: the result.
 inline constexpr double u_c_A_per_g = 2.6e-8;
 inline constexpr double expanded_mA_per_g = 5.2e-5;  // k = 2

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "accelcal/core/gravity.hpp"
 #include "accelcal/instruments/positioner.hpp"
 #include "accelcal/instruments/power_supply.hpp"
 #include "accelcal/instruments/scpi_client.hpp"
@@ -48,6 +49,9 @@ struct StationFile {
   std::string file;
   std::string text;  ///< the file as read
   std::string title;
+  /// The site's gravity ([site]): what the station's plans are per g_n with, where a plan states
+  /// none of its own (calibration::apply_site_gravity).
+  std::optional<gravity::SiteGravity> site_gravity;
   LinkSpec dmm_link;
   instruments::VoltmeterSettings dmm;  ///< samples come from the plan's sequence
   LinkSpec head_link;

@@ -1,0 +1,209 @@
+// What K1 is per (issue 38): a campaign at a site whose gravity is not g_n. The simulated
+// station stands at latitude 31.2°, 10 m (Shanghai: GRS80 normal gravity 9.794168 m/s²,
+// 0.998727 g_n), its unit's truth per g_n; the plan states the site's gravity computed from the
+// same latitude and height. fit, report, certificate and DCC give K1 per g_n within U of the
+// truth, the budget lists g; the same readings with the gravity assumed (taken as g_n) are
+// per local g, 1 273 ppm off, marked so, and refused by certificate issue unless asked.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "run_command.hpp"
+#include "sim_station.hpp"
+
+namespace accelcal::testing {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kLab = source_path("examples/lab/lab.toml");
+const std::string kSchema = source_path("src/certificate/dcc-schema/dcc-3.1.2.xsd");
+
+// The simulated unit's K1 (examples/station/simulated-001.toml), per g_n: what the station's
+// readings are made of at any site. Each turn-on moves it by 30 ppm (1 sigma).
+constexpr double kTrueK1_mA_per_g = 0.199835;
+// GRS80 normal gravity at 31.2°, 10 m (Somigliana with [Moritz2000]'s constants and the
+// second-order height series; computed independently in Python to 1e-12).
+constexpr double kShanghai_m_s2 = 9.794167534556;
+
+const char* kExampleGravity =
+    "[gravity]                        # the site's gravity: K1 and the others are per g_n\n"
+    "site = \"Example lab, Beijing (Haidian)\"\n"
+    "value_m_s2 = 9.801486            # an example survey value: replace with your site's\n"
+    "std_uncertainty_m_s2 = 2e-7      # 0.02 mGal\n"
+    "source = \"example: relative gravimeter tie to a national gravity network station, report "
+    "EX-2026-001\"\n";
+
+const char* kExampleSite =
+    "[site]                     # where the station stands: its gravity (the simulator's too)\n"
+    "site = \"Example lab, Beijing (Haidian)\"\n"
+    "value_m_s2 = 9.801486      # an example survey value: replace with your site's\n"
+    "std_uncertainty_m_s2 = 2e-7\n"
+    "source = \"example: relative gravimeter tie to a national gravity network station, report "
+    "EX-2026-001\"\n";
+
+// The example campaign of two runs with another [gravity] table.
+std::string plan_with_gravity(const std::string& name, const std::string& gravity) {
+  std::string plan = read_file(source_path("examples/station/campaign-001.toml"));
+  replace_all(plan, "runs = 8", "runs = 2");
+  EXPECT_NE(plan.find(kExampleGravity), std::string::npos);
+  replace_all(plan, kExampleGravity, gravity);
+  const std::string file = temp_path(name);
+  std::ofstream(file) << plan;
+  return file;
+}
+
+const nlohmann::json* value_of(const nlohmann::json& fit, const std::string& key) {
+  for (const auto& v : fit["values"])
+    if (v["key"] == key) return &v;
+  return nullptr;
+}
+
+struct Shanghai : ::testing::Test {
+  static void SetUpTestSuite() {
+    db = temp_path("gravity-shanghai.db");
+    std::remove(db.c_str());
+    computed = plan_with_gravity("gravity-computed.toml",
+                                 "[gravity]\nsite = \"Shanghai\"\nlatitude_deg = 31.2\n"
+                                 "height_m = 10\n");
+    assumed = plan_with_gravity("gravity-assumed.toml", "[gravity]\nassume_standard = true\n");
+    // The station at Shanghai: no [site] of its own, the simulator told its latitude.
+    SimStation s("001", "gravity-shanghai",
+                 {},
+                 {{kExampleSite, ""},
+                  {"resistance_ohm = 500\n", "resistance_ohm = 500\nlatitude_deg = 31.2\nheight_m = 10\n"}});
+    ASSERT_TRUE(s.server);
+    const auto a = run_accelcal({"run", computed, "--station", s.station_file, "--db", db});
+    ASSERT_EQ(a.status, 0) << a.err;  // runs 1 and 2
+    const auto b = run_accelcal({"run", assumed, "--station", s.station_file, "--db", db});
+    ASSERT_EQ(b.status, 0) << b.err;  // runs 3 and 4
+  }
+  static std::string db, computed, assumed;
+};
+std::string Shanghai::db, Shanghai::computed, Shanghai::assumed;
+
+TEST_F(Shanghai, FitIsPerGnWithinUOfTheTruth) {
+  for (const char* run : {"1", "2"}) {
+    const auto r = run_accelcal({"fit", "--db", db, "--run", run, "--json"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = json_of(r);
+    const auto& g = j["input"]["gravity"];
+    EXPECT_EQ(g["per"], "g_n");
+    EXPECT_EQ(g["origin"], "computed");
+    EXPECT_NEAR(g["value_m_s2"].get<double>(), kShanghai_m_s2, 1e-9);
+    EXPECT_DOUBLE_EQ(g["std_uncertainty_m_s2"].get<double>(), 5e-4);  // 50 mGal, the default
+    const auto* k1 = value_of(j["fits"][0], "k1_mA_per_g");
+    ASSERT_NE(k1, nullptr);
+    const double U = (*k1)["expanded_uncertainty"].get<double>();
+    EXPECT_LT(std::abs((*k1)["value"].get<double>() - kTrueK1_mA_per_g), U) << "run " << run;
+  }
+}
+
+TEST_F(Shanghai, AssumedGravityIsPerLocalGAndFarFromTheTruth) {
+  const auto r = run_accelcal({"fit", "--db", db, "--run", "3", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = json_of(r);
+  EXPECT_EQ(j["input"]["gravity"]["per"], "local_g");
+  EXPECT_EQ(j["input"]["gravity"]["origin"], "assumed");
+  const auto* k1 = value_of(j["fits"][0], "k1_mA_per_g");
+  ASSERT_NE(k1, nullptr);
+  // Per local g the scale factor is smaller by g_L / g_n: 1 273 ppm, many times its U.
+  const double k1_local = (*k1)["value"].get<double>();
+  EXPECT_NEAR(k1_local / kTrueK1_mA_per_g, kShanghai_m_s2 / 9.80665, 2e-4);
+  EXPECT_GT(std::abs(k1_local - kTrueK1_mA_per_g), 4.0 * (*k1)["expanded_uncertainty"].get<double>());
+  const auto text = run_accelcal({"fit", "--db", db, "--run", "3"});
+  EXPECT_THAT(text.out, HasSubstr("coefficients per g = local g (local gravity not measured)"));
+}
+
+TEST_F(Shanghai, BudgetListsGWithItsUncertaintyAndShare) {
+  const auto r = run_accelcal({"budget", computed, "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = json_of(r);
+  EXPECT_EQ(j["plan"]["gravity"]["per"], "g_n");
+  bool found = false;
+  for (const auto& row : j["proper_budget"]["budget"]) {
+    if (row["input"] != "g" || row["kind"] == "correlation") continue;
+    found = true;
+    EXPECT_NEAR(row["std_uncertainty"].get<double>(), 5e-4 / 9.80665, 1e-12);
+    EXPECT_GT(row["percent"].get<double>(), 0.0) << row;
+  }
+  EXPECT_TRUE(found) << j["proper_budget"]["budget"].dump();
+}
+
+TEST_F(Shanghai, ReportStatesTheGravity) {
+  const std::string html = temp_path("gravity-report.html");
+  const auto r = run_accelcal({"report", "--db", db, "--run", "1", "--html", html, "--force"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(read_file(html), HasSubstr("g = g_n = 9.80665 m/s²; local gravity 9.7941675"));
+}
+
+TEST_F(Shanghai, CertificateAndDccPerGnWithinUOfTheTruth) {
+  const std::string page = temp_path("gravity-1.html");
+  const std::string dcc = temp_path("gravity-1.xml");
+  const auto issued =
+      run_accelcal({"certificate", "issue", "--run", "1", "--db", db, "--lab", kLab, "--html",
+                    page, "--dcc", dcc, "--force", "--json"});
+  ASSERT_EQ(issued.status, 0) << issued.err;
+  const auto record = json_of(issued);
+  const auto shown = json_of(
+      run_accelcal({"certificate", "show", record["number"], "--db", db, "--json"}));
+  const auto& doc = shown["document"];
+  EXPECT_EQ(doc["basis"]["gravity"]["per"], "g_n");
+  const auto& k1 = doc["results"][0];
+  ASSERT_EQ(k1["quantity"], "K1");
+  EXPECT_LT(std::abs(k1["value"].get<double>() - kTrueK1_mA_per_g),
+            k1["expanded_uncertainty"].get<double>());
+  const std::string html = read_file(page);
+  EXPECT_THAT(html, HasSubstr("g = g_n = 9.80665 m/s²; local gravity g_L = 9.794168 m/s² ± 0.001 "
+                              "m/s² (k = 2; Shanghai, normal gravity computed"));
+  EXPECT_THAT(html, HasSubstr("I / K1 = K0 + a_i + K2 a_i² + δo a_p − δp a_o"));
+  // The DCC: valid, local gravity as an influence condition with its U, K1 as on the page.
+  const auto lint = run_program("xmllint", {"--noout", "--schema", kSchema, dcc});
+  EXPECT_EQ(lint.status, 0) << lint.err;
+  const std::string xml = read_file(dcc);
+  EXPECT_THAT(xml, HasSubstr("refType=\"accelcal_localGravity\""));
+  EXPECT_THAT(xml, HasSubstr("<si:unit>\\metre\\second\\tothe{-2}</si:unit>"));
+  const auto read = json_of(run_accelcal({"dcc", "read", dcc, "--json"}));
+  bool k1_found = false;
+  for (const auto& q : read["results"]) {
+    if (q["ref_type"] != "accelcal_K1") continue;
+    k1_found = true;
+    EXPECT_LT(std::abs(q["values"][1]["value"].get<double>() - kTrueK1_mA_per_g),
+              q["values"][1]["expanded_uncertainty"].get<double>());
+  }
+  EXPECT_TRUE(k1_found);
+}
+
+TEST_F(Shanghai, CertificatePerLocalGOnlyWhenAsked) {
+  const auto refused = run_accelcal(
+      {"certificate", "issue", "--run", "3", "--db", db, "--lab", kLab, "--json"});
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_THAT(refused.err, HasSubstr("per local g, not per g_n"));
+  EXPECT_THAT(refused.err, HasSubstr("--per-local-g"));
+  const std::string page = temp_path("gravity-3.html");
+  const auto issued = run_accelcal({"certificate", "issue", "--run", "3", "--db", db, "--lab",
+                                    kLab, "--per-local-g", "--html", page, "--force"});
+  ASSERT_EQ(issued.status, 0) << issued.err;
+  EXPECT_THAT(read_file(page), HasSubstr("the results are per local g, not per g_n"));
+}
+
+// The history does not join calibrations per local g to those per g_n unless asked to convert,
+// and then names each converted run.
+TEST_F(Shanghai, HistoryRefusesMixedBasesUnlessConverted) {
+  const auto refused = run_accelcal({"history", "001", "--db", db});
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_THAT(refused.err, HasSubstr("run(s) 3, 4 per local g"));
+  const auto converted = run_accelcal({"history", "001", "--db", db, "--convert-local-g", "--json"});
+  ASSERT_EQ(converted.status, 0) << converted.err;
+  const auto j = json_of(converted);
+  EXPECT_THAT(j.dump(), HasSubstr("run 3 (per local g) converted to per g_n with the site gravity "
+                                  "of run 2"));
+}
+
+}  // namespace
+}  // namespace accelcal::testing
