@@ -143,6 +143,7 @@ CalibrationAnalysis analyse_stored_run(const store::Store& db, const StoredRun& 
                                        const calibration::Catalogue& catalogue) {
   refuse_static_test(run, db.path());
   CalibrationAnalysis a = analyse(run.data, plan, options);
+  if (!run.gravity_note.empty()) a.fit.warnings.push_back(run.gravity_note);
   add_last_calibration_warnings(compare_with_last_calibration(db, run, a, catalogue), a.fit);
   return a;
 }

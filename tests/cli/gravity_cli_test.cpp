@@ -58,10 +58,14 @@ std::string plan_with_gravity(const std::string& name, const std::string& gravit
   return file;
 }
 
-const nlohmann::json* value_of(const nlohmann::json& fit, const std::string& key) {
-  for (const auto& v : fit["values"])
-    if (v["key"] == key) return &v;
-  return nullptr;
+// A fit's K1 and its expanded uncertainty from the instruments (docs/json.md, fit).
+struct K1 {
+  double value = 0.0;
+  double U = 0.0;
+};
+K1 k1_of(const nlohmann::json& fit) {
+  return {fit.at("k1_mA_per_g").get<double>(),
+          fit.at("expanded_uncertainty").at("k1_mA_per_g").get<double>()};
 }
 
 struct Shanghai : ::testing::Test {
@@ -79,70 +83,24 @@ struct Shanghai : ::testing::Test {
                   {"resistance_ohm = 500\n", "resistance_ohm = 500\nlatitude_deg = 31.2\nheight_m = 10\n"}});
     ASSERT_TRUE(s.server);
     const auto a = run_accelcal({"run", computed, "--station", s.station_file, "--db", db});
-    ASSERT_EQ(a.status, 0) << a.err;  // runs 1 and 2
+    ASSERT_EQ(a.status, 0) << a.err;  // run 1, two tumbles
     const auto b = run_accelcal({"run", assumed, "--station", s.station_file, "--db", db});
-    ASSERT_EQ(b.status, 0) << b.err;  // runs 3 and 4
+    ASSERT_EQ(b.status, 0) << b.err;  // run 2, two tumbles
   }
   static std::string db, computed, assumed;
 };
 std::string Shanghai::db, Shanghai::computed, Shanghai::assumed;
 
-TEST_F(Shanghai, FitIsPerGnWithinUOfTheTruth) {
-  for (const char* run : {"1", "2"}) {
-    const auto r = run_accelcal({"fit", "--db", db, "--run", run, "--json"});
-    ASSERT_EQ(r.status, 0) << r.err;
-    const auto j = json_of(r);
-    const auto& g = j["input"]["gravity"];
-    EXPECT_EQ(g["per"], "g_n");
-    EXPECT_EQ(g["origin"], "computed");
-    EXPECT_NEAR(g["value_m_s2"].get<double>(), kShanghai_m_s2, 1e-9);
-    EXPECT_DOUBLE_EQ(g["std_uncertainty_m_s2"].get<double>(), 5e-4);  // 50 mGal, the default
-    const auto* k1 = value_of(j["fits"][0], "k1_mA_per_g");
-    ASSERT_NE(k1, nullptr);
-    const double U = (*k1)["expanded_uncertainty"].get<double>();
-    EXPECT_LT(std::abs((*k1)["value"].get<double>() - kTrueK1_mA_per_g), U) << "run " << run;
-  }
-}
-
-TEST_F(Shanghai, AssumedGravityIsPerLocalGAndFarFromTheTruth) {
-  const auto r = run_accelcal({"fit", "--db", db, "--run", "3", "--json"});
-  ASSERT_EQ(r.status, 0) << r.err;
-  const auto j = json_of(r);
-  EXPECT_EQ(j["input"]["gravity"]["per"], "local_g");
-  EXPECT_EQ(j["input"]["gravity"]["origin"], "assumed");
-  const auto* k1 = value_of(j["fits"][0], "k1_mA_per_g");
-  ASSERT_NE(k1, nullptr);
-  // Per local g the scale factor is smaller by g_L / g_n: 1 273 ppm, many times its U.
-  const double k1_local = (*k1)["value"].get<double>();
-  EXPECT_NEAR(k1_local / kTrueK1_mA_per_g, kShanghai_m_s2 / 9.80665, 2e-4);
-  EXPECT_GT(std::abs(k1_local - kTrueK1_mA_per_g), 4.0 * (*k1)["expanded_uncertainty"].get<double>());
-  const auto text = run_accelcal({"fit", "--db", db, "--run", "3"});
-  EXPECT_THAT(text.out, HasSubstr("coefficients per g = local g (local gravity not measured)"));
-}
-
-TEST_F(Shanghai, BudgetListsGWithItsUncertaintyAndShare) {
-  const auto r = run_accelcal({"budget", computed, "--json"});
-  ASSERT_EQ(r.status, 0) << r.err;
-  const auto j = json_of(r);
-  EXPECT_EQ(j["plan"]["gravity"]["per"], "g_n");
-  bool found = false;
-  for (const auto& row : j["proper_budget"]["budget"]) {
-    if (row["input"] != "g" || row["kind"] == "correlation") continue;
-    found = true;
-    EXPECT_NEAR(row["std_uncertainty"].get<double>(), 5e-4 / 9.80665, 1e-12);
-    EXPECT_GT(row["percent"].get<double>(), 0.0) << row;
-  }
-  EXPECT_TRUE(found) << j["proper_budget"]["budget"].dump();
-}
-
-TEST_F(Shanghai, ReportStatesTheGravity) {
+void report_states_the_gravity() {
+  const std::string db = Shanghai::db;
   const std::string html = temp_path("gravity-report.html");
   const auto r = run_accelcal({"report", "--db", db, "--run", "1", "--html", html, "--force"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_THAT(read_file(html), HasSubstr("g = g_n = 9.80665 m/s²; local gravity 9.7941675"));
 }
 
-TEST_F(Shanghai, CertificateAndDccPerGnWithinUOfTheTruth) {
+void certificate_and_dcc_per_g_n() {
+  const std::string db = Shanghai::db;
   const std::string page = temp_path("gravity-1.html");
   const std::string dcc = temp_path("gravity-1.xml");
   const auto issued =
@@ -179,30 +137,86 @@ TEST_F(Shanghai, CertificateAndDccPerGnWithinUOfTheTruth) {
   EXPECT_TRUE(k1_found);
 }
 
-TEST_F(Shanghai, CertificatePerLocalGOnlyWhenAsked) {
+void certificate_per_local_g_only_when_asked() {
+  const std::string db = Shanghai::db;
   const auto refused = run_accelcal(
-      {"certificate", "issue", "--run", "3", "--db", db, "--lab", kLab, "--json"});
+      {"certificate", "issue", "--run", "2", "--db", db, "--lab", kLab, "--json"});
   EXPECT_EQ(refused.status, 2);
   EXPECT_THAT(refused.err, HasSubstr("per local g, not per g_n"));
   EXPECT_THAT(refused.err, HasSubstr("--per-local-g"));
-  const std::string page = temp_path("gravity-3.html");
-  const auto issued = run_accelcal({"certificate", "issue", "--run", "3", "--db", db, "--lab",
+  const std::string page = temp_path("gravity-2.html");
+  const auto issued = run_accelcal({"certificate", "issue", "--run", "2", "--db", db, "--lab",
                                     kLab, "--per-local-g", "--html", page, "--force"});
   ASSERT_EQ(issued.status, 0) << issued.err;
   EXPECT_THAT(read_file(page), HasSubstr("the results are per local g, not per g_n"));
 }
+
+TEST_F(Shanghai, PerGnInFitReportCertificateAndDcc) {
+  const auto r = run_accelcal({"fit", "--db", db, "--run", "1", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = json_of(r);
+  const auto& g = j["input"]["gravity"];
+  EXPECT_EQ(g["per"], "g_n");
+  EXPECT_EQ(g["origin"], "computed");
+  EXPECT_NEAR(g["value_m_s2"].get<double>(), kShanghai_m_s2, 1e-9);
+  EXPECT_DOUBLE_EQ(g["std_uncertainty_m_s2"].get<double>(), 5e-4);  // 50 mGal, the default
+  ASSERT_EQ(j["fits"].size(), 2u);
+  for (const auto& f : j["fits"]) {
+    const K1 k1 = k1_of(f);
+    EXPECT_LT(std::abs(k1.value - kTrueK1_mA_per_g), k1.U) << "tumble " << f["run"];
+  }
+  report_states_the_gravity();
+  certificate_and_dcc_per_g_n();
+}
+
+TEST_F(Shanghai, PerLocalGWhenAssumedAndCertifiedOnlyWhenAsked) {
+  const auto r = run_accelcal({"fit", "--db", db, "--run", "2", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = json_of(r);
+  EXPECT_EQ(j["input"]["gravity"]["per"], "local_g");
+  EXPECT_EQ(j["input"]["gravity"]["origin"], "assumed");
+  // Per local g the scale factor is smaller by g_L / g_n: 1 273 ppm, many times its U.
+  for (const auto& f : j["fits"]) {
+    const K1 k1 = k1_of(f);
+    EXPECT_NEAR(k1.value / kTrueK1_mA_per_g, kShanghai_m_s2 / 9.80665, 2e-4);
+    EXPECT_GT(std::abs(k1.value - kTrueK1_mA_per_g), 4.0 * k1.U);
+  }
+  const auto text = run_accelcal({"fit", "--db", db, "--run", "2"});
+  EXPECT_THAT(text.out, HasSubstr("coefficients per g = local g (local gravity not measured)"));
+  certificate_per_local_g_only_when_asked();
+}
+
+TEST(CliGravity, BudgetListsGWithItsUncertaintyAndShare) {
+  const std::string computed = plan_with_gravity(
+      "gravity-budget.toml", "[gravity]\nsite = \"Shanghai\"\nlatitude_deg = 31.2\nheight_m = 10\n");
+  const auto r = run_accelcal({"budget", computed, "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = json_of(r);
+  EXPECT_EQ(j["plan"]["gravity"]["per"], "g_n");
+  bool found = false;
+  for (const auto& row : j["proper_budget"]["budget"]) {
+    if (row["input"] != "g" || row["kind"] == "correlation") continue;
+    found = true;
+    EXPECT_NEAR(row["std_uncertainty"].get<double>(), 5e-4 / 9.80665, 1e-12);
+    EXPECT_GT(row["percent"].get<double>(), 0.0) << row;
+  }
+  EXPECT_TRUE(found) << j["proper_budget"]["budget"].dump();
+}
+
+
+
 
 // The history does not join calibrations per local g to those per g_n unless asked to convert,
 // and then names each converted run.
 TEST_F(Shanghai, HistoryRefusesMixedBasesUnlessConverted) {
   const auto refused = run_accelcal({"history", "001", "--db", db});
   EXPECT_EQ(refused.status, 2);
-  EXPECT_THAT(refused.err, HasSubstr("run(s) 3, 4 per local g"));
+  EXPECT_THAT(refused.err, HasSubstr("run(s) 2 per local g"));
   const auto converted = run_accelcal({"history", "001", "--db", db, "--convert-local-g", "--json"});
   ASSERT_EQ(converted.status, 0) << converted.err;
   const auto j = json_of(converted);
-  EXPECT_THAT(j.dump(), HasSubstr("run 3 (per local g) converted to per g_n with the site gravity "
-                                  "of run 2"));
+  EXPECT_THAT(j.dump(), HasSubstr("run 2 (per local g) converted to per g_n with the site gravity "
+                                  "of run 1"));
 }
 
 }  // namespace

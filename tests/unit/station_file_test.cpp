@@ -54,6 +54,45 @@ TEST(StationFile, PositionSettingsOutOfBoundsAreRefusedByKey) {
 
 // A unit that ages (issue 19): its coefficients of reference_date drifted to the station's
 // date; the station's clock starts at that date.
+// The station's site gravity (issue 38), and the simulated station at it unless told otherwise:
+// by latitude and height (GRS80 normal gravity at 31.2 deg, 10 m is 9.794167534556 m/s^2), in
+// m/s^2 or in g_n.
+TEST(StationFile, SiteGravityAndTheSimulatorsGravity) {
+  const std::string site =
+      "[site]\nsite = \"hall 2\"\nvalue_m_s2 = 9.7941\nstd_uncertainty_m_s2 = 1e-7\n"
+      "source = \"survey\"\n";
+  const std::string unit = "[simulator.unit]\nk1_mA_per_g = 0.2\n";
+  const auto at_site =
+      station::parse_station_file(station_text("") + site + "[simulator]\n" + unit, "s.toml");
+  ASSERT_TRUE(at_site.site_gravity);
+  EXPECT_EQ(at_site.site_gravity->site, "hall 2");
+  EXPECT_DOUBLE_EQ(at_site.simulator->gravity_g, 9.7941 / 9.80665);
+  const auto by_latitude = station::parse_station_file(
+      station_text("") + "[simulator]\nlatitude_deg = 31.2\nheight_m = 10\n" + unit, "s.toml");
+  EXPECT_FALSE(by_latitude.site_gravity);
+  EXPECT_NEAR(by_latitude.simulator->gravity_g * 9.80665, 9.794167534556, 1e-9);
+  const auto in_m_s2 = station::parse_station_file(
+      station_text("") + "[simulator]\ngravity_m_s2 = \"979000 mGal\"\n" + unit, "s.toml");
+  EXPECT_NEAR(in_m_s2.simulator->gravity_g, 9.79 / 9.80665, 1e-12);
+  EXPECT_DOUBLE_EQ(
+      station::parse_station_file(station_text("") + "[simulator]\n" + unit, "s.toml")
+          .simulator->gravity_g,
+      1.0);
+  for (const auto& [extra, message] :
+       {std::pair<std::string, std::string>{"gravity_m_s2 = 9.5\n",
+                                            "field 'simulator.gravity_m_s2'): 9.5 m/s^2 is not "
+                                            "gravity on the Earth's surface"},
+        {"gravity_g = 1\nlatitude_deg = 30\n", "give the simulated station's gravity one way"},
+        {"height_m = 10\n", "height_m goes with latitude_deg"}}) {
+    try {
+      station::parse_station_file(station_text("") + "[simulator]\n" + extra + unit, "s.toml");
+      ADD_FAILURE() << extra;
+    } catch (const Error& e) {
+      EXPECT_THAT(e.what(), ::testing::HasSubstr(message)) << extra;
+    }
+  }
+}
+
 TEST(StationFile, SimulatedUnitAgesToTheStationsDate) {
   const std::string sim =
       "[simulator]\ndate = 2026-03-01T09:00:00Z\n[simulator.unit]\nk1_mA_per_g = 0.2\n"
