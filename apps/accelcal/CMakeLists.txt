@@ -3,6 +3,7 @@ add_library(accelcal_cli STATIC
   fit_output.cpp
   static_test_output.cpp
   cmd_fit.cpp
+  gravity_options.cpp
   cmd_demo.cpp
   cmd_uncertainty.cpp
   cmd_budget.cpp

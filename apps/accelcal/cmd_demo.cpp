@@ -120,12 +120,20 @@ void print_table1(std::ostream& out, const io::TumbleData& data, const FitReport
 // Table 1 is per local g (the paper's site, its gravity not stated); per g_n at normal gravity
 // near its institute.
 void print_per_g_n(std::ostream& out, const analysis::SeedDemo& demo) {
-  out << "  K1 here is per local g, as the paper publishes it (Beijing; the paper states no site\n"
-         "  gravity). Per g_n = 9.80665 m/s² at "
-      << gravity::describe(demo.beijing) << ", the mean K1 would be:";
-  for (const auto& [unit, k1] : demo.k1_per_g_n_at_beijing)
-    out << fmt::format(" {} {:.7f} mA/g;", unit, k1);
-  out << "\n\n";
+  const gravity::SiteGravity& g = demo.beijing;
+  out << "  K1 here is per local g, as the paper publishes it (it states no site gravity). Per\n"
+      << fmt::format(
+             "  g_n = 9.80665 m/s², at normal gravity near the paper's institute in Beijing "
+             "(GRS80,\n  {:g}°, {:g} m: {:.7f} m/s² ± {:.1g} m/s²), the mean K1 would be\n ",
+             *g.latitude_deg, *g.height_m, g.value_m_per_s2, g.std_uncertainty_m_per_s2);
+  for (std::size_t i = 0; i < demo.k1_per_g_n_at_beijing.size(); ++i) {
+    const auto& [unit, k1] = demo.k1_per_g_n_at_beijing[i];
+    out << (i == 0                                       ? " "
+            : i + 1 == demo.k1_per_g_n_at_beijing.size() ? " and "
+                                                         : ", ")
+        << fmt::format("{:.7f} mA/g (unit {})", k1, unit);
+  }
+  out << ".\n\n";
 }
 
 void print_repeatability(std::ostream& out, const io::TumbleData& data, const FitReport& report) {

@@ -16,6 +16,7 @@
 #include "commands.hpp"
 #include "data_file_options.hpp"
 #include "fit_output.hpp"
+#include "gravity_options.hpp"
 #include "json_output.hpp"
 #include "quantity_option.hpp"
 #include "table_output.hpp"
@@ -28,9 +29,7 @@ struct FitArgs {
   std::string file;
   std::optional<double> resistance_ohm;
   std::optional<double> level_angle_rad;
-  std::optional<double> gravity_g;
-  std::optional<double> latitude_deg;
-  double height_m = 0.0;
+  GravityArgs gravity;
   std::optional<std::string> mounting;
   double angle_tolerance_deg = 1e-3;
   std::string method = "auto";
@@ -68,16 +67,11 @@ void apply_options(const FitArgs& a, FitSettings& settings, bool from_plan,
     settings.options.mounting = *model::parse_mounting(*a.mounting);  // checked by the option
     note("--mounting");
   }
-  if (a.latitude_deg) {
-    gravity::ComputedSpec spec;
-    spec.latitude_deg = *a.latitude_deg;
-    spec.height_m = a.height_m;
-    analysis::set_gravity(settings, gravity::computed(spec));
-    note("--latitude-deg");
-  } else if (a.gravity_g) {
-    analysis::set_gravity(settings, gravity::measured(*a.gravity_g * constants::standard_gravity_m_per_s2, 0.0,
-                                                      "--gravity-g on the command line"));
-    note("--gravity-g");
+  if (const auto g = gravity_of(a.gravity)) {
+    analysis::set_gravity(settings, *g);
+    note(a.gravity.latitude_deg ? "--latitude-deg"
+         : a.gravity.gravity_g  ? "--gravity-g"
+                                : "--gravity-m-s2");
   }
   settings.options.angle_tolerance_deg = a.angle_tolerance_deg;
   settings.method = a.method == "four-point"   ? FitMethod::four_point
@@ -132,8 +126,8 @@ int print_fit(const FitArgs& a, const io::TumbleData& data,
                                    : "")
             << "; ";
   if (settings.resistance_ohm) std::cout << "R = " << *settings.resistance_ohm << " ohm, ";
-  std::cout << "theta0 = " << settings.options.level_angle_rad
-            << " rad, " << gravity::describe(settings.gravity) << ", mounting "
+  std::cout << "theta0 = " << settings.options.level_angle_rad << " rad, "
+            << gravity::describe(settings.gravity) << ", mounting "
             << model::to_string(settings.options.mounting);
   bool file_mountings = false;
   for (const auto& f : report.fits) file_mountings = file_mountings || f.both_mountings;
@@ -222,16 +216,7 @@ void add_fit_command(CLI::App& app, Action& action) {
                              "Base level angle theta0 in rad, or with a unit such as urad or "
                              "arcsec (default 0)")
                  ->transform(in_unit("rad", "--level-angle-rad"));
-  auto* g = cmd->add_option("--gravity-g", args->gravity_g,
-                            "Local gravity in units of g_n = 9.80665 m/s^2, measured (default: not "
-                            "measured, taken as g_n, and the coefficients are per local g)");
-  auto* lat = cmd->add_option("--latitude-deg", args->latitude_deg,
-                              "Local gravity computed instead: GRS80 normal gravity at this geodetic "
-                              "latitude (u 50 mGal for the anomaly it omits)");
-  cmd->add_option("--height-m", args->height_m,
-                  "Ellipsoidal height for --latitude-deg, m (default 0)")
-      ->needs(lat);
-  g->excludes(lat);
+  const GravityOptions g = add_gravity_options(*cmd, args->gravity);
   auto* mounting =
       cmd->add_option("--mounting", args->mounting,
                       "oa: output axis along the head axis (default); pa: pendulous axis")
@@ -261,12 +246,12 @@ void add_fit_command(CLI::App& app, Action& action) {
       "  accelcal fit examples/yu-xiong-2018/table1.csv --plan examples/yu-xiong-2018/plan.toml "
       "--xlsx table1-fit.xlsx\n"
       "  accelcal fit --db lab.db --run 1          # under the plan stored with the run");
-  cmd->callback([args, &action, plan, file, r, t0, g, lat, mounting] {
+  cmd->callback([args, &action, plan, file, r, t0, g, mounting] {
     if (args->file.empty() && args->db.empty()) {
       throw CLI::ValidationError("FILE", "give a tumble data file, or --db DB --run ID");
     }
     // A file's plan supplies R, theta0, g and the mounting; a stored run's may be overridden.
-    for (auto* o : {r, t0, g, lat, mounting}) {
+    for (auto* o : {r, t0, g.m_s2, g.g, g.latitude, mounting}) {
       if (file->count() > 0 && plan->count() > 0 && o->count() > 0)
         throw CLI::ValidationError(
             o->get_name(), "--plan excludes " + o->get_name() + ": a data file's plan gives it");

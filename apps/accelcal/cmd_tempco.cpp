@@ -16,6 +16,7 @@
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
 #include "data_file_options.hpp"
+#include "gravity_options.hpp"
 #include "json_output.hpp"
 #include "quantity_option.hpp"
 #include "table_output.hpp"
@@ -31,6 +32,7 @@ struct TempcoArgs {
   long run = 0;
   std::string catalogue;
   std::optional<double> resistance_ohm;
+  GravityArgs gravity;  ///< for a file: what its coefficients are per
   int degree = 1;
   double reference_C = 25.0;
   bool json = false;
@@ -61,6 +63,7 @@ int run_tempco(TempcoArgs a) {
   const io::TumbleData data = a.db.empty() ? read_data_file(a.file, a.file_options, "tempco")
                                            : stored_campaign(a, settings, plan);
   if (a.resistance_ohm) settings.resistance_ohm = a.resistance_ohm;
+  if (const auto g = gravity_of(a.gravity)) analysis::set_gravity(settings, *g);
   const analysis::FitReport report = analysis::fit_tumble_data(data, settings);
   analysis::TempcoOptions o;
   o.degree = a.degree;
@@ -68,7 +71,9 @@ int run_tempco(TempcoArgs a) {
   const std::vector<analysis::UnitCurves> units = analysis::temperature_curves(data, report, o);
   if (write_table_outputs(a.tables, {analysis::tempco_table(units)})) return 0;
   if (a.json) {
-    print_json(analysis::tempco_json(data.file, o, units));
+    analysis::Json j = analysis::tempco_json(data.file, o, units);
+    j["gravity"] = analysis::gravity_json(settings.gravity);
+    print_json(j);
     return 0;
   }
   std::cout << "accelcal tempco: " << data.file << ", degree " << a.degree << " in T, reference "
@@ -131,6 +136,8 @@ void add_tempco_command(CLI::App& app, Action& action) {
   auto* json = cmd->add_flag("--json", args->json, "Write JSON instead of tables");
   add_table_output_options(cmd, args->tables, json, "one row per unit and temperature coefficient");
   add_data_file_options(cmd, args->file_options);
+  const GravityOptions g = add_gravity_options(*cmd, args->gravity);
+  for (CLI::Option* o : {g.m_s2, g.g, g.latitude}) o->excludes(db);
   cmd->footer(
       "Example:\n"
       "  accelcal tempco examples/long-form/sn3003-temperature.csv --resistance-ohm 500 --degree "

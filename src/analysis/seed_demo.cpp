@@ -67,8 +67,8 @@ Json seed_demo_json(const SeedDemo& demo, const calibration::Catalogue& catalogu
   Json per_g_n = Json::array();
   for (const auto& [unit, k1] : demo.k1_per_g_n_at_beijing)
     per_g_n.push_back(Json{{"unit", unit}, {"k1_mA_per_g_n", k1}});
-  j["per_g_n_at_beijing"] = Json{{"gravity", gravity_json(demo.beijing)},
-                                 {"mean_k1", std::move(per_g_n)}};
+  j["per_g_n_at_beijing"] =
+      Json{{"gravity", gravity_json(demo.beijing)}, {"mean_k1", std::move(per_g_n)}};
   if (!report_file.empty()) j["report_file"] = report_file;
   j["published_budget"] =
       seed::published_terms_json(demo.printed, "the paper's rounded standard uncertainties");

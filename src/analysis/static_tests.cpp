@@ -210,8 +210,8 @@ std::optional<StaticTestSection> static_test_section(const store::Store& db,
       plan.encoder.counting_error_arcsec / 3600.0 * std::numbers::pi / 180.0 / std::sqrt(3.0);
   std::vector<ThresholdResult> runs;
   for (long r = 1; r <= sequence.runs; ++r) {
-    runs.push_back(
-        threshold(readings, r, *sequence.threshold, volts_per_g, plan.gravity.value_g(), u_angle_rad));
+    runs.push_back(threshold(readings, r, *sequence.threshold, volts_per_g, plan.gravity.value_g(),
+                             u_angle_rad));
   }
   return StaticTestSection{"threshold", threshold_json(run.unit, runs, *sequence.threshold)};
 }

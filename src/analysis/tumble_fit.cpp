@@ -313,7 +313,8 @@ void check_nominal_output(FitReport& report, const io::TumbleData& data, const F
   for (const QuantitySummary& q : report.summaries) {
     if (q.quantity != "k1_mA_per_g" || q.summary.n == 0) continue;
     if (std::find(warned.begin(), warned.end(), q.unit) != warned.end()) continue;
-    const double own_V = q.summary.mean * units::milli * s.plan->gravity.value_g() * s.plan->resistor_ohm;
+    const double own_V =
+        q.summary.mean * units::milli * s.plan->gravity.value_g() * s.plan->resistor_ohm;
     if (std::abs(own_V - nominal_V) <= 0.2 * nominal_V) continue;
     warned.push_back(q.unit);
     report.warnings.push_back(fmt::format(

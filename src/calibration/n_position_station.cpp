@@ -125,9 +125,9 @@ StationModel n_position_station_model(const Plan& plan, std::span<const Position
   for (fit::Term t : terms) {
     double sum = 0.0;
     for (std::size_t i = 0; i < positions.size(); ++i) {
-      const double c =
-          fit::design_column(t, model::gravity_components(f.mounting[i], f.angle_rad[i],
-                                                          plan.level_angle_rad, plan.gravity.value_g()));
+      const double c = fit::design_column(
+          t, model::gravity_components(f.mounting[i], f.angle_rad[i], plan.level_angle_rad,
+                                       plan.gravity.value_g()));
       sum += c * c;
     }
     if (!(sum > 0.0)) {

@@ -274,12 +274,20 @@ std::string apply_site_gravity(Plan& plan, const gravity::SiteGravity& site) {
     return {};
   }
   const gravity::SiteGravity& own = plan.gravity;
+  if (!own.per_standard_gravity() && site.per_standard_gravity()) {
+    // An assumption gives way to what the station knows of its site.
+    plan.gravity = site;
+    return "the plan assumes g_n for the site's gravity; the station's site gravity (" +
+           gravity::describe(site) + ") is used instead";
+  }
   if (own.origin == site.origin && own.value_m_per_s2 == site.value_m_per_s2 &&
       own.std_uncertainty_m_per_s2 == site.std_uncertainty_m_per_s2) {
     return {};
   }
-  return "the plan's [gravity] (" + gravity::describe(own) + ") is used instead of the station's "
-         "site gravity (" + gravity::describe(site) + ")";
+  return "the plan's [gravity] (" + gravity::describe(own) +
+         ") is used instead of the station's "
+         "site gravity (" +
+         gravity::describe(site) + ")";
 }
 
 }  // namespace accelcal::calibration

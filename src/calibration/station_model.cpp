@@ -160,7 +160,8 @@ void detail::add_station_inputs(StationModel& m, const Plan& plan,
     add(e, {plan.ruling_class, plan.counting_class});
   }
   Input g = exact("g", "g", plan.gravity.value_g());
-  g.description = "local gravity in g_n (" + std::string(gravity::to_string(plan.gravity.origin)) + ")";
+  g.description =
+      "local gravity in g_n (" + std::string(gravity::to_string(plan.gravity.origin)) + ")";
   if (plan.gravity.std_uncertainty_g() > 0.0) {
     g.components.push_back(
         named(uncertainty::normal_component(plan.gravity.std_uncertainty_g()),

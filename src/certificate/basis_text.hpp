@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -26,11 +28,14 @@ inline std::string gravity_statement(const std::string& lang, const nlohmann::or
   std::string where = label(lang, origin == "measured" ? "origin_measured" : "origin_computed");
   if (!text_of(g, "source").empty()) where += ": " + text_of(g, "source");
   if (!text_of(g, "site").empty()) where = text_of(g, "site") + ", " + where;
-  return fmt::format(fmt::runtime(label(lang, "gravity_standard")),
-                     fmt::arg("value", fmt::format("{:.6f}", g.at("value_m_s2").get<double>())),
-                     fmt::arg("U", fmt::format("{:.2g}", kGravityCoverageFactor * u)),
-                     fmt::arg("k", fmt::format("{:g}", kGravityCoverageFactor)),
-                     fmt::arg("where", where));
+  // U to two significant digits and the value to the same decimal place ([JCGM100] 7.2.6).
+  const double U = kGravityCoverageFactor * u;
+  const int decimals = U > 0.0 ? std::max(0, 1 - static_cast<int>(std::floor(std::log10(U)))) : 6;
+  return fmt::format(
+      fmt::runtime(label(lang, "gravity_standard")),
+      fmt::arg("value", fmt::format("{:.{}f}", g.at("value_m_s2").get<double>(), decimals)),
+      fmt::arg("U", fmt::format("{:.{}f}", U, decimals)),
+      fmt::arg("k", fmt::format("{:g}", kGravityCoverageFactor)), fmt::arg("where", where));
 }
 
 /// The sentences of the basis: the model, the mounting's axes and signs, the gravity.

@@ -11,8 +11,8 @@
 #include "accelcal/core/error.hpp"
 #include "accelcal/report/certificate.hpp"
 #include "accelcal/report/svg_chart.hpp"
-#include "document_text.hpp"
 #include "basis_text.hpp"
+#include "document_text.hpp"
 
 namespace accelcal::certificate {
 

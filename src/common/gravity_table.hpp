@@ -35,8 +35,8 @@ inline double acceleration_m_s2(const TomlReader& rd, const toml::table& t, std:
   return v;
 }
 
-inline void check_gravity_range(const TomlReader& rd, const toml::node& n,
-                                const std::string& field, double value_m_s2) {
+inline void check_gravity_range(const TomlReader& rd, const toml::node& n, const std::string& field,
+                                double value_m_s2) {
   if (!(value_m_s2 >= gravity::lowest_m_per_s2 && value_m_s2 <= gravity::highest_m_per_s2)) {
     rd.fail(n, field,
             fmt::format("{} m/s^2 is not gravity on the Earth's surface: give a value between "
@@ -131,7 +131,8 @@ inline gravity::SiteGravity legacy_gravity(const TomlReader& rd, const toml::tab
                                            const std::string& path, const std::string& site) {
   const double v = rd.positive(g, "value_g", path);
   const double u = rd.optional_number(g, "std_uncertainty_g", path).value_or(0.0);
-  if (!(u >= 0.0)) rd.fail(*g.get("std_uncertainty_g"), path + ".std_uncertainty_g", "must be >= 0");
+  if (!(u >= 0.0))
+    rd.fail(*g.get("std_uncertainty_g"), path + ".std_uncertainty_g", "must be >= 0");
   if (v == 1.0 && u == 0.0) return gravity::assumed_standard();
   const double g_n = constants::standard_gravity_m_per_s2;
   check_gravity_range(rd, *g.get("value_g"), path + ".value_g", v * g_n);
@@ -144,10 +145,19 @@ inline gravity::SiteGravity legacy_gravity(const TomlReader& rd, const toml::tab
 inline gravity::SiteGravity read_gravity_table(const TomlReader& rd, const toml::table& g,
                                                const std::string& path,
                                                std::vector<std::string_view> extra = {}) {
-  std::vector<std::string_view> keys{
-      "site",   "value_m_s2",  "std_uncertainty_m_s2", "expanded_uncertainty_m_s2",
-      "coverage_factor", "source", "latitude_deg", "height_m", "formula",
-      "terrain_density_kg_m3", "assume_standard", "value_g", "std_uncertainty_g"};
+  std::vector<std::string_view> keys{"site",
+                                     "value_m_s2",
+                                     "std_uncertainty_m_s2",
+                                     "expanded_uncertainty_m_s2",
+                                     "coverage_factor",
+                                     "source",
+                                     "latitude_deg",
+                                     "height_m",
+                                     "formula",
+                                     "terrain_density_kg_m3",
+                                     "assume_standard",
+                                     "value_g",
+                                     "std_uncertainty_g"};
   keys.insert(keys.end(), extra.begin(), extra.end());
   rd.allow_only(g, path, keys);
   const std::string site = rd.optional_string(g, "site", path);

@@ -58,16 +58,15 @@ double igf1980(double latitude_deg, double height_m) {
   check::in_range(height_m, -12000.0, 12000.0, "height_m");
   const double s2 = sin2_latitude(latitude_deg);
   const double sin_2phi = std::sin(2.0 * units::deg_to_rad(latitude_deg));
-  return 9.780327 * (1.0 + 0.0053024 * s2 - 0.0000058 * sin_2phi * sin_2phi) -
-         3.086e-6 * height_m;
+  return 9.780327 * (1.0 + 0.0053024 * s2 - 0.0000058 * sin_2phi * sin_2phi) - 3.086e-6 * height_m;
 }
 
 void check_site_value(double value_m_per_s2, const char* what) {
   if (!(value_m_per_s2 >= lowest_m_per_s2 && value_m_per_s2 <= highest_m_per_s2)) {
-    throw Error(fmt::format("{} {} m/s^2 is not gravity on the Earth's surface: it lies between "
-                            "{} and {} m/s^2 (9.78 at the equator, 9.83 at the poles)",
-                            what, format_number(value_m_per_s2), lowest_m_per_s2,
-                            highest_m_per_s2));
+    throw Error(
+        fmt::format("{} {} m/s^2 is not gravity on the Earth's surface: it lies between "
+                    "{} and {} m/s^2 (9.78 at the equator, 9.83 at the poles)",
+                    what, format_number(value_m_per_s2), lowest_m_per_s2, highest_m_per_s2));
   }
 }
 
@@ -87,9 +86,12 @@ double normal_gravity_g(double latitude_deg, double height_m) {
 
 const char* to_string(Formula f) {
   switch (f) {
-    case Formula::grs80: return "grs80";
-    case Formula::wgs84: return "wgs84";
-    case Formula::igf1980: return "igf1980";
+    case Formula::grs80:
+      return "grs80";
+    case Formula::wgs84:
+      return "wgs84";
+    case Formula::igf1980:
+      return "igf1980";
   }
   return "grs80";
 }
@@ -103,9 +105,12 @@ std::optional<Formula> parse_formula(const std::string& name) {
 
 double normal_gravity_m_per_s2(double latitude_deg, double height_m, Formula formula) {
   switch (formula) {
-    case Formula::grs80: return above_ellipsoid(kGrs80, latitude_deg, height_m);
-    case Formula::wgs84: return above_ellipsoid(kWgs84, latitude_deg, height_m);
-    case Formula::igf1980: return igf1980(latitude_deg, height_m);
+    case Formula::grs80:
+      return above_ellipsoid(kGrs80, latitude_deg, height_m);
+    case Formula::wgs84:
+      return above_ellipsoid(kWgs84, latitude_deg, height_m);
+    case Formula::igf1980:
+      return igf1980(latitude_deg, height_m);
   }
   return above_ellipsoid(kGrs80, latitude_deg, height_m);
 }
@@ -119,9 +124,12 @@ double bouguer_plate_m_per_s2(double density_kg_per_m3, double height_m) {
 
 const char* to_string(Origin o) {
   switch (o) {
-    case Origin::measured: return "measured";
-    case Origin::computed: return "computed";
-    case Origin::assumed: return "assumed";
+    case Origin::measured:
+      return "measured";
+    case Origin::computed:
+      return "computed";
+    case Origin::assumed:
+      return "assumed";
   }
   return "assumed";
 }

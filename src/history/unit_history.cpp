@@ -110,9 +110,9 @@ void join_gravity_bases(UnitHistory& h,
   const std::string standard = run_list(a, "g_n");
   if (local.empty() || standard.empty()) return;
   if (!options.convert_local_g) {
-    throw Error("the calibrations of unit '" + h.serial + "' are per different g: run(s) " +
-                local + " per local g (their plan does not state the site's gravity), run(s) " +
-                standard + " per g_n. Give --convert-local-g to analyse the former again with "
+    throw Error("the calibrations of unit '" + h.serial + "' are per different g: run(s) " + local +
+                " per local g (their plan does not state the site's gravity), run(s) " + standard +
+                " per g_n. Give --convert-local-g to analyse the former again with "
                 "the site gravity of the newest run per g_n (if they were made at that site)");
   }
   std::size_t newest = a.size();
@@ -128,6 +128,7 @@ void join_gravity_bases(UnitHistory& h,
     runs[i].plan->gravity = site;
     runs[i].plan->gravity_stated = true;
     a[i].first.gravity_per = "g_n";
+    a[i].first.gravity = site;
     h.notes.push_back("run " + std::to_string(a[i].first.run_id) +
                       " (per local g) converted to per g_n with the site gravity of run " +
                       std::to_string(a[newest].first.run_id) + ": " + gravity::describe(site));
@@ -168,7 +169,7 @@ UnitHistory unit_history(const store::Store& db, const std::string& serial,
     }
     Calibration c{record.id, last_reading_utc(db, record.id),
                   std::filesystem::path(record.plan_file).filename().string(),
-                  run.plan->gravity.per_standard_gravity() ? "g_n" : "local_g"};
+                  run.plan->gravity.per_standard_gravity() ? "g_n" : "local_g", run.plan->gravity};
     if (!options.until_utc.empty() && c.date_utc > options.until_utc) continue;
     loaded_runs.push_back(*loaded);
     analysed.emplace_back(c, analysis::CalibrationAnalysis{});
@@ -285,7 +286,8 @@ Json history_json(const UnitHistory& h, const HistoryOptions& options) {
     calibrations.push_back({{"run_id", c.run_id},
                             {"date_utc", c.date_utc},
                             {"plan", c.plan},
-                            {"gravity_per", c.gravity_per}});
+                            {"gravity_per", c.gravity_per},
+                            {"gravity", analysis::gravity_json(c.gravity)}});
   }
   Json coefficients = Json::array();
   for (const auto& c : h.coefficients) {

@@ -359,10 +359,9 @@ simulator::StationSimOptions read_simulator(const TomlReader& rd, const toml::ta
 StationFile parse_station_file(const std::string& text, const std::string& file) {
   TomlReader rd(file);
   const toml::table root = rd.parse(text);
-  rd.allow_only(
-      root, "the station file",
-      {"title", "site", "dmm", "positioner", "level", "thermometer", "chamber", "supply",
-       "simulator"});
+  rd.allow_only(root, "the station file",
+                {"title", "site", "dmm", "positioner", "level", "thermometer", "chamber", "supply",
+                 "simulator"});
   StationFile s;
   s.file = file;
   s.text = text;

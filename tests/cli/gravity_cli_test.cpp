@@ -77,10 +77,10 @@ struct Shanghai : ::testing::Test {
                                  "height_m = 10\n");
     assumed = plan_with_gravity("gravity-assumed.toml", "[gravity]\nassume_standard = true\n");
     // The station at Shanghai: no [site] of its own, the simulator told its latitude.
-    SimStation s("001", "gravity-shanghai",
-                 {},
-                 {{kExampleSite, ""},
-                  {"resistance_ohm = 500\n", "resistance_ohm = 500\nlatitude_deg = 31.2\nheight_m = 10\n"}});
+    SimStation s(
+        "001", "gravity-shanghai", {},
+        {{kExampleSite, ""},
+         {"resistance_ohm = 500\n", "resistance_ohm = 500\nlatitude_deg = 31.2\nheight_m = 10\n"}});
     ASSERT_TRUE(s.server);
     const auto a = run_accelcal({"run", computed, "--station", s.station_file, "--db", db});
     ASSERT_EQ(a.status, 0) << a.err;  // run 1, two tumbles
@@ -103,13 +103,12 @@ void certificate_and_dcc_per_g_n() {
   const std::string db = Shanghai::db;
   const std::string page = temp_path("gravity-1.html");
   const std::string dcc = temp_path("gravity-1.xml");
-  const auto issued =
-      run_accelcal({"certificate", "issue", "--run", "1", "--db", db, "--lab", kLab, "--html",
-                    page, "--dcc", dcc, "--force", "--json"});
+  const auto issued = run_accelcal({"certificate", "issue", "--run", "1", "--db", db, "--lab", kLab,
+                                    "--html", page, "--dcc", dcc, "--force", "--json"});
   ASSERT_EQ(issued.status, 0) << issued.err;
   const auto record = json_of(issued);
-  const auto shown = json_of(
-      run_accelcal({"certificate", "show", record["number"], "--db", db, "--json"}));
+  const auto shown =
+      json_of(run_accelcal({"certificate", "show", record["number"], "--db", db, "--json"}));
   const auto& doc = shown["document"];
   EXPECT_EQ(doc["basis"]["gravity"]["per"], "g_n");
   const auto& k1 = doc["results"][0];
@@ -117,7 +116,7 @@ void certificate_and_dcc_per_g_n() {
   EXPECT_LT(std::abs(k1["value"].get<double>() - kTrueK1_mA_per_g),
             k1["expanded_uncertainty"].get<double>());
   const std::string html = read_file(page);
-  EXPECT_THAT(html, HasSubstr("g = g_n = 9.80665 m/s²; local gravity g_L = 9.794168 m/s² ± 0.001 "
+  EXPECT_THAT(html, HasSubstr("g = g_n = 9.80665 m/s²; local gravity g_L = 9.7942 m/s² ± 0.0010 "
                               "m/s² (k = 2; Shanghai, normal gravity computed"));
   EXPECT_THAT(html, HasSubstr("I / K1 = K0 + a_i + K2 a_i² + δo a_p − δp a_o"));
   // The DCC: valid, local gravity as an influence condition with its U, K1 as on the page.
@@ -139,14 +138,14 @@ void certificate_and_dcc_per_g_n() {
 
 void certificate_per_local_g_only_when_asked() {
   const std::string db = Shanghai::db;
-  const auto refused = run_accelcal(
-      {"certificate", "issue", "--run", "2", "--db", db, "--lab", kLab, "--json"});
+  const auto refused =
+      run_accelcal({"certificate", "issue", "--run", "2", "--db", db, "--lab", kLab, "--json"});
   EXPECT_EQ(refused.status, 2);
   EXPECT_THAT(refused.err, HasSubstr("per local g, not per g_n"));
   EXPECT_THAT(refused.err, HasSubstr("--per-local-g"));
   const std::string page = temp_path("gravity-2.html");
-  const auto issued = run_accelcal({"certificate", "issue", "--run", "2", "--db", db, "--lab",
-                                    kLab, "--per-local-g", "--html", page, "--force"});
+  const auto issued = run_accelcal({"certificate", "issue", "--run", "2", "--db", db, "--lab", kLab,
+                                    "--per-local-g", "--html", page, "--force"});
   ASSERT_EQ(issued.status, 0) << issued.err;
   EXPECT_THAT(read_file(page), HasSubstr("the results are per local g, not per g_n"));
 }
@@ -187,8 +186,9 @@ TEST_F(Shanghai, PerLocalGWhenAssumedAndCertifiedOnlyWhenAsked) {
 }
 
 TEST(CliGravity, BudgetListsGWithItsUncertaintyAndShare) {
-  const std::string computed = plan_with_gravity(
-      "gravity-budget.toml", "[gravity]\nsite = \"Shanghai\"\nlatitude_deg = 31.2\nheight_m = 10\n");
+  const std::string computed =
+      plan_with_gravity("gravity-budget.toml",
+                        "[gravity]\nsite = \"Shanghai\"\nlatitude_deg = 31.2\nheight_m = 10\n");
   const auto r = run_accelcal({"budget", computed, "--json"});
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = json_of(r);
@@ -203,16 +203,14 @@ TEST(CliGravity, BudgetListsGWithItsUncertaintyAndShare) {
   EXPECT_TRUE(found) << j["proper_budget"]["budget"].dump();
 }
 
-
-
-
 // The history does not join calibrations per local g to those per g_n unless asked to convert,
 // and then names each converted run.
 TEST_F(Shanghai, HistoryRefusesMixedBasesUnlessConverted) {
   const auto refused = run_accelcal({"history", "001", "--db", db});
   EXPECT_EQ(refused.status, 2);
   EXPECT_THAT(refused.err, HasSubstr("run(s) 2 per local g"));
-  const auto converted = run_accelcal({"history", "001", "--db", db, "--convert-local-g", "--json"});
+  const auto converted =
+      run_accelcal({"history", "001", "--db", db, "--convert-local-g", "--json"});
   ASSERT_EQ(converted.status, 0) << converted.err;
   const auto j = json_of(converted);
   EXPECT_THAT(j.dump(), HasSubstr("run 2 (per local g) converted to per g_n with the site gravity "

@@ -394,7 +394,10 @@ TEST(CliStation, TemperatureStepsWithSoak) {
     EXPECT_TRUE(std::abs(t - 20.0) < 0.15 || std::abs(t - 40.0) < 0.15) << line;
   }
   EXPECT_EQ(rows, 2 * 2 * 4 * 5);
-  const auto tc = run_accelcal({"tempco", csv, "--resistance-ohm", "500", "--json"});
+  // The exported file has no plan: its site's gravity (examples/station/campaign-001-temperature
+  // .toml) is given as the stored run's plan gives it.
+  const auto tc = run_accelcal(
+      {"tempco", csv, "--resistance-ohm", "500", "--gravity-m-s2", "9.801486", "--json"});
   ASSERT_EQ(tc.status, 0) << tc.err;
   const auto j = json_of(tc);
   const auto& unit = j["units"][0];
@@ -624,9 +627,9 @@ TEST(CliStation, BadStationAndPlanFiles) {
     std::string message;
   } cases[] = {
       {station_with("port.toml", "127.0.0.1:5025", "127.0.0.1:99999"),
-       "port.toml:7:7 (field 'dmm.tcp'): tcp: port must lie in 1..65535, got 99999"},
+       "port.toml:13:7 (field 'dmm.tcp'): tcp: port must lie in 1..65535, got 99999"},
       {station_with("notcp.toml", "tcp = \"127.0.0.1:5025\"", "tcpp = \"x\""),
-       "notcp.toml:7:1 (field 'dmm.tcpp'): unknown key 'tcpp' in dmm"},
+       "notcp.toml:13:1 (field 'dmm.tcpp'): unknown key 'tcpp' in dmm"},
       {station_with("regex.toml", "POS ([-+0-9.eE]+)", "POS ([-+0-9.eE]+"),
        "is not a regular expression"},
       {station_with("nogroup.toml", "POS ([-+0-9.eE]+)", "POS [-+0-9.eE]+"),

@@ -203,7 +203,8 @@ TEST(Plan, SiteGravity) {
   const Plan measured = plan_from(
       "[gravity]\nsite = \"lab 2\"\nvalue_m_s2 = \"979416.8 mGal\"\n"
       "expanded_uncertainty_m_s2 = \"0.01 mGal\"\ncoverage_factor = 2\n"
-      "source = \"FG5 survey, certificate G-17\"\n" + std::string(kPlanTail));
+      "source = \"FG5 survey, certificate G-17\"\n" +
+      std::string(kPlanTail));
   EXPECT_EQ(measured.gravity.origin, gravity::Origin::measured);
   EXPECT_NEAR(measured.gravity.value_m_per_s2, 9.794168, 1e-12);
   EXPECT_NEAR(measured.gravity.std_uncertainty_m_per_s2, 5e-8, 1e-20);
@@ -211,40 +212,42 @@ TEST(Plan, SiteGravity) {
   EXPECT_TRUE(measured.gravity_stated);
   const Plan in_g_n = plan_from(
       "[gravity]\nvalue_m_s2 = \"0.998727 g_n\"\nstd_uncertainty_m_s2 = 1e-6\n"
-      "source = \"network point 17\"\n" + std::string(kPlanTail));
+      "source = \"network point 17\"\n" +
+      std::string(kPlanTail));
   EXPECT_NEAR(in_g_n.gravity.value_g(), 0.998727, 1e-12);
-  const Plan computed = plan_from("[gravity]\nlatitude_deg = 31.2\nheight_m = \"10 m\"\n" +
-                                  std::string(kPlanTail));
+  const Plan computed =
+      plan_from("[gravity]\nlatitude_deg = 31.2\nheight_m = \"10 m\"\n" + std::string(kPlanTail));
   EXPECT_EQ(computed.gravity.origin, gravity::Origin::computed);
   EXPECT_NEAR(computed.gravity.value_m_per_s2, 9.794167534556, 1e-9);
   EXPECT_DOUBLE_EQ(computed.gravity.std_uncertainty_m_per_s2, 5e-4);
   // No [gravity]: taken as g_n, per local g; so is the older value_g = 1.
   EXPECT_FALSE(plan_from(kPlanTail).gravity.per_standard_gravity());
   EXPECT_FALSE(plan_from(kPlanTail).gravity_stated);
-  EXPECT_FALSE(
-      plan_from("[gravity]\nvalue_g = 1.0\n" + std::string(kPlanTail)).gravity.per_standard_gravity());
+  EXPECT_FALSE(plan_from("[gravity]\nvalue_g = 1.0\n" + std::string(kPlanTail))
+                   .gravity.per_standard_gravity());
   EXPECT_FALSE(plan_from("[gravity]\nassume_standard = true\n" + std::string(kPlanTail))
                    .gravity.per_standard_gravity());
   auto message = [](const std::string& gravity) {
     return testing::error_message([&] { plan_from(gravity + kPlanTail); });
   };
-  EXPECT_NE(message("[gravity]\nvalue_m_s2 = 9.7\nstd_uncertainty_m_s2 = 0\nsource = \"x\"\n")
-                .find("field 'gravity.value_m_s2'): 9.7 m/s^2 is not gravity on the Earth's surface"),
-            std::string::npos);
+  EXPECT_NE(
+      message("[gravity]\nvalue_m_s2 = 9.7\nstd_uncertainty_m_s2 = 0\nsource = \"x\"\n")
+          .find("field 'gravity.value_m_s2'): 9.7 m/s^2 is not gravity on the Earth's surface"),
+      std::string::npos);
   EXPECT_NE(message("[gravity]\nvalue_m_s2 = 9.79\nstd_uncertainty_m_s2 = 1e-6\n")
                 .find("a measured gravity needs its source"),
             std::string::npos);
   EXPECT_NE(message("[gravity]\nvalue_m_s2 = 9.79\nsource = \"x\"\n")
                 .find("a measured gravity needs its uncertainty"),
             std::string::npos);
-  EXPECT_NE(message("[gravity]\nvalue_m_s2 = \"9.79 m\"\nstd_uncertainty_m_s2 = 0\nsource = \"x\"\n")
-                .find("gravity.value_m_s2"),
-            std::string::npos);
+  EXPECT_NE(
+      message("[gravity]\nvalue_m_s2 = \"9.79 m\"\nstd_uncertainty_m_s2 = 0\nsource = \"x\"\n")
+          .find("gravity.value_m_s2"),
+      std::string::npos);
   EXPECT_NE(message("[gravity]\nlatitude_deg = 31.2\nheight_m = 10\nassume_standard = true\n")
                 .find("give one way of knowing the site's gravity"),
             std::string::npos);
-  EXPECT_NE(message("[gravity]\n").find("say how the site's gravity is known"),
-            std::string::npos);
+  EXPECT_NE(message("[gravity]\n").find("say how the site's gravity is known"), std::string::npos);
   EXPECT_NE(message("[gravity]\nassume_standard = false\n").find("assume_standard must be true"),
             std::string::npos);
   EXPECT_NE(message("[gravity]\nlatitude_deg = 95\nheight_m = 0\n")
@@ -262,6 +265,10 @@ TEST(Plan, StationSiteGravity) {
   EXPECT_NE(apply_site_gravity(own, site).find("is used instead of the station's site gravity"),
             std::string::npos);
   EXPECT_EQ(own.gravity.origin, gravity::Origin::computed);
+  // An assumption gives way to the site's gravity, with a note.
+  Plan assumed = plan_from("[gravity]\nassume_standard = true\n" + std::string(kPlanTail));
+  EXPECT_NE(apply_site_gravity(assumed, site).find("the plan assumes g_n"), std::string::npos);
+  EXPECT_EQ(assumed.gravity.origin, gravity::Origin::measured);
 }
 
 // [fit] terms: the model an N-position run is fitted with (issue 23: a design fitting the

@@ -74,10 +74,9 @@ TEST(StationFile, SiteGravityAndTheSimulatorsGravity) {
   const auto in_m_s2 = station::parse_station_file(
       station_text("") + "[simulator]\ngravity_m_s2 = \"979000 mGal\"\n" + unit, "s.toml");
   EXPECT_NEAR(in_m_s2.simulator->gravity_g, 9.79 / 9.80665, 1e-12);
-  EXPECT_DOUBLE_EQ(
-      station::parse_station_file(station_text("") + "[simulator]\n" + unit, "s.toml")
-          .simulator->gravity_g,
-      1.0);
+  EXPECT_DOUBLE_EQ(station::parse_station_file(station_text("") + "[simulator]\n" + unit, "s.toml")
+                       .simulator->gravity_g,
+                   1.0);
   for (const auto& [extra, message] :
        {std::pair<std::string, std::string>{"gravity_m_s2 = 9.5\n",
                                             "field 'simulator.gravity_m_s2'): 9.5 m/s^2 is not "

@@ -117,8 +117,9 @@ Plan read_plan(const std::string& path, const Catalogue& catalogue);
 /// The same from text; `file` names it in messages (a plan stored with a run).
 Plan parse_plan(const std::string& text, const std::string& file, const Catalogue& catalogue);
 
-/// The station's site gravity (its station file's [site]) for a plan that states none; a plan's
-/// own [gravity] stays, with a note when it differs from the site's. Returns the note, if any.
+/// The station's site gravity (its station file's [site]) for a plan that states none, or that
+/// assumes g_n (with a note); a plan's own measured or computed [gravity] stays, with a note when
+/// it differs from the site's. Returns the note, if any.
 std::string apply_site_gravity(Plan& plan, const gravity::SiteGravity& site);
 
 }  // namespace accelcal::calibration

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "accelcal/calibration/catalogue.hpp"
+#include "accelcal/core/gravity.hpp"
 #include "accelcal/history/history.hpp"
 #include "accelcal/store/store.hpp"
 
@@ -21,6 +22,7 @@ struct Calibration {
   /// What its coefficients are per: "g_n", or "local_g" (the site's gravity assumed). A run
   /// converted (HistoryOptions::convert_local_g) is "g_n" with a note.
   std::string gravity_per = "g_n";
+  gravity::SiteGravity gravity;  ///< the site's gravity it was analysed with
 };
 
 struct UnitHistory {
