@@ -6,6 +6,7 @@
 #include <string>
 
 #include "accelcal/serve/server.hpp"
+#include "accelcal/store/store.hpp"
 #include "commands.hpp"
 
 namespace accelcal::cli {
@@ -24,7 +25,7 @@ int serve_command(ServeArgs a) {
   const int signal = serve::run_until_signalled(server, [&] {
     std::cout << fmt::format(
                      "accelcal serve: {} (database {}, read-only{}); SIGTERM or Ctrl-C stops",
-                     server.url(), a.options.database,
+                     server.url(), store::redacted_location(a.options.database),
                      a.options.token.empty() ? "" : "; every request needs the access token")
               << std::endl;
   });
@@ -49,6 +50,9 @@ void add_serve_command(CLI::App& app, Action& action) {
   cmd->add_option("--token-file", args->token_file,
                   "File whose first line is the access token every request must carry")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--allowed-host", args->options.allowed_hosts,
+                  "A host name the pages are reached by, beside the loopback names and the bound "
+                  "address (repeatable): requests naming any other Host are answered 421");
   cmd->add_option("--catalogue", args->options.catalogue, "Instrument catalogue for the analysis");
   cmd->add_option("--poll-ms", args->options.poll_ms,
                   "How often the pages ask for news, ms (default 2000)");

@@ -329,6 +329,15 @@ struct HttpServer {
       answer_error(req, res, 503, "the server is busy: try again in a moment");
       return R::Handled;
     }
+    if (!host_allowed(req.get_header_value("Host"), options)) {
+      res.set_header("Connection", "close");
+      answer_error(req, res, 421,
+                   "this server answers for localhost, its loopback addresses, the address it "
+                   "listens on and the names given with --allowed-host, not for '" +
+                       req.get_header_value("Host") +
+                       "': a page of another site must not read the run database");
+      return R::Handled;
+    }
     if (req.method != "GET" && req.method != "HEAD") {
       res.set_header("Allow", "GET, HEAD");
       answer_error(req, res, 405, "the database is read-only here: only GET and HEAD are answered");

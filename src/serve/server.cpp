@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -47,6 +48,33 @@ const detail::ServeModule& module() {
 }
 
 }  // namespace
+
+namespace {
+
+// The name of a Host header without its port: "[::1]:8080" -> "::1", "Lab-PC:80" -> "lab-pc".
+std::string host_name(std::string h) {
+  for (auto& c : h) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (!h.empty() && h.front() == '[') {
+    const auto close = h.find(']');
+    return close == std::string::npos ? h : h.substr(1, close - 1);
+  }
+  const auto colon = h.find(':');
+  if (colon != std::string::npos && h.find(':', colon + 1) == std::string::npos) h.resize(colon);
+  if (!h.empty() && h.back() == '.') h.pop_back();  // "localhost." is localhost
+  return h;
+}
+
+}  // namespace
+
+bool host_allowed(const std::string& host_header, const ServeOptions& options) {
+  if (host_header.empty()) return true;
+  const std::string name = host_name(host_header);
+  if (is_loopback(name) || name == host_name(options.bind)) return true;
+  for (const auto& a : options.allowed_hosts) {
+    if (name == host_name(a)) return true;
+  }
+  return false;
+}
 
 void ServeOptions::validate() const {
   if (port < 0 || port > 65535) {

@@ -8,8 +8,10 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
+#include "postgresql_db.hpp"
 #include "run_command.hpp"
 #include "sim_station.hpp"
 
@@ -37,6 +39,29 @@ TEST(CliServe, StopsOnASignalSentAsSoonAsItServes) {
     EXPECT_THAT(read_file(log),
                 HasSubstr("accelcal serve: stopped (signal " + std::to_string(signal) + ")"));
   }
+}
+
+// Issue 39: the start line named the database as given, a PostgreSQL URL with its password.
+TEST(CliServe, TheStartLineShowsNoPassword) {
+  const char* url_env = std::getenv("ACCELCAL_TEST_POSTGRESQL_PW_URL");
+  const char* password_env = std::getenv("ACCELCAL_TEST_POSTGRESQL_PASSWORD");
+  if (url_env == nullptr || password_env == nullptr) {
+    if (postgresql_required()) FAIL() << "scripts/with-postgresql set no password role";
+    GTEST_SKIP() << "no PostgreSQL role with a password (scripts/with-postgresql makes one)";
+  }
+  const std::string url = url_env, password = password_env;
+  const std::string with_password =
+      "postgresql://accelcal_pw:" + password + "@" + url.substr(url.find('@') + 1);
+  const auto imported = run_accelcal({"db", "import", source_path("examples/long-form/sn1042.csv"),
+                                      "--db", with_password, "--again"});
+  ASSERT_EQ(imported.status, 0) << imported.err;
+  const std::string log = temp_path("serve-password.log");
+  Background serve({"serve", "--db", with_password, "--port", "0"}, log);
+  ASSERT_THAT(wait_for_output(log, "accelcal serve: http://127.0.0.1:", 20.0),
+              HasSubstr("(database postgresql://accelcal_pw@"));
+  ::kill(serve.pid(), SIGTERM);
+  EXPECT_NE(serve.wait(20.0), -1);
+  EXPECT_THAT(read_file(log), ::testing::Not(HasSubstr(password)));
 }
 
 }  // namespace

@@ -271,6 +271,13 @@ def request_bounds(base):
         codes = list(pool.map(lambda _: get(base + "/api/runs", timeout=30)[0], range(40)))
     check(all(c in (200, 503) for c in codes) and 200 in codes,
           f"40 clients at once are all answered (200 or 503): {sorted(set(codes))}")
+    # A page of another site whose name was rebound to this address (DNS rebinding).
+    status, _, body = get(base + "/api/runs", headers={"Host": "evil.example"})
+    check(status == 421 and b'"unit"' not in body,
+          f"a foreign Host is answered 421, without the runs: {status}")
+    port = base.rsplit(":", 1)[1].strip("/")
+    status, _, _ = get(base + "/api/runs", headers={"Host": "localhost:" + port})
+    check(status == 200, f"Host localhost is answered: {status}")
     status, headers, _ = get(base + "/")
     check("default-src 'none'" in headers.get("Content-Security-Policy", ""),
           "pages carry a Content-Security-Policy that loads nothing from elsewhere")

@@ -162,5 +162,25 @@ TEST(ServeOptions, OtherHostsOnlyWithAToken) {
   EXPECT_THROW(o.validate(), Error);
 }
 
+// Issue 39: any Host was answered, so a page of another site whose name was rebound to
+// 127.0.0.1 could read the run database from the station's browser.
+TEST(ServeOptions, OnlyItsOwnHostNames) {
+  serve::ServeOptions o;
+  for (const char* h : {"127.0.0.1:8080", "localhost", "LOCALHOST:8080", "localhost.:80",
+                        "[::1]:8080", "127.0.0.2", ""}) {
+    EXPECT_TRUE(serve::host_allowed(h, o)) << h;
+  }
+  for (const char* h : {"evil.example", "evil.example:8080", "127.0.0.1.evil.example",
+                        "192.168.1.20:8080", "localhost.evil.example"}) {
+    EXPECT_FALSE(serve::host_allowed(h, o)) << h;
+  }
+  o.bind = "192.168.1.20";
+  o.allowed_hosts = {"Lab-PC", "lab-pc.example.org"};
+  EXPECT_TRUE(serve::host_allowed("192.168.1.20:8080", o));
+  EXPECT_TRUE(serve::host_allowed("lab-pc:8080", o));
+  EXPECT_TRUE(serve::host_allowed("LAB-PC.example.org", o));
+  EXPECT_FALSE(serve::host_allowed("evil.example", o));
+}
+
 }  // namespace
 }  // namespace accelcal

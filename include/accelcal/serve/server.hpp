@@ -11,6 +11,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace accelcal::serve {
 
@@ -26,6 +27,10 @@ struct ServeOptions {
   std::size_t max_body = 0;      ///< bytes; a GET needs none (413 beyond)
   int timeout_s = 5;             ///< to read a request and to write a response
   int poll_ms = 2000;            ///< how often the pages ask for news
+  /// Host names (or addresses) requests may name in their Host header beside the loopback
+  /// names and the bound address: a page of another site that a DNS name rebound to this host
+  /// is answered 421, not with the run database.
+  std::vector<std::string> allowed_hosts;
   /// Throws accelcal::Error naming the option: a port outside 0..65535, a non-loopback address
   /// without a token, a token shorter than 16 characters or with spaces, counts below 1.
   void validate() const;
@@ -33,6 +38,11 @@ struct ServeOptions {
 
 /// 127.0.0.0/8, ::1 and "localhost".
 bool is_loopback(const std::string& address);
+
+/// Whether a request's Host header (with or without its port, IPv6 in brackets) names this
+/// server: a loopback name, the address it is bound to, or one of options.allowed_hosts,
+/// compared without regard to case. An absent Host (HTTP/1.0) is allowed.
+bool host_allowed(const std::string& host_header, const ServeOptions& options);
 
 /// The token of a token file: its first line without the line end. Throws accelcal::Error naming
 /// the file when it cannot be read or the token is empty.
