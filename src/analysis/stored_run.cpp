@@ -266,7 +266,8 @@ std::vector<store::ImportedRun> imported_runs(const std::string& file, const std
       if (!instant) {
         throw Error("time_utc '" + cell +
                         "' is not a time in UTC: write it as ISO 8601, 2026-03-01T09:00:00Z "
-                        "(or with its offset, +08:00), or a date, 2026-03-01",
+                        "(or with its offset, +08:00), or a date, 2026-03-01; " +
+                        std::string(utc::kRangeText),
                     t.where(row, *c_time));
       }
       r.time_utc = utc::format(*instant);

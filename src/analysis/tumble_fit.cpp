@@ -129,6 +129,67 @@ KeyedValue keyed(std::string key, double value, std::optional<double> u_residual
   return v;
 }
 
+// Bounds no reading of a pendulous servo accelerometer can reach: a DMM's overload value
+// (±9.9E+37 on 34401A-class meters) or a mislabelled unit, never an output to fit.
+// A mean this large holds a DMM's overload value (9.9E+37) among its samples, whatever their
+// number: no output of a servo unit comes near it in any unit.
+constexpr double kOverload = 1e30;
+constexpr double kLargestCurrent_A = 0.1;  // servo units give a few mA at 1 g, 30 mA at most
+constexpr double kOverRange = 1.2;         // a DMM reads to 120 % of its range
+constexpr double kColdest_C = -100.0, kHottest_C = 250.0;
+
+// Why a position's readings cannot be fitted, if they cannot: not finite, the overload value,
+// beyond any servo accelerometer's output, beyond the plan's DMM range, or a temperature no
+// calibration is made at.
+std::optional<std::string> implausible(const io::PositionReading& p, double amperes, bool voltages,
+                                       const FitSettings& s) {
+  const double v = p.mean_output;
+  const std::string at = fmt::format("the position at {:g} deg", p.angle_deg);
+  if (!std::isfinite(v)) return at + " has an output that is not a finite number";
+  if (std::abs(v) >= kOverload) {
+    return fmt::format(
+        "{} reads {:.3g}: a DMM's overload value (9.9E+37) among its samples, "
+        "or beyond any reading",
+        at, v);
+  }
+  if (std::abs(v * amperes) > kLargestCurrent_A) {
+    return fmt::format(
+        "{} reads {:.4g} A, beyond any servo accelerometer's output ({:g} A): check "
+        "the output's unit and the resistor",
+        at, v * amperes, kLargestCurrent_A);
+  }
+  if (voltages && s.plan != nullptr && std::abs(v) > kOverRange * s.plan->dmm_range.full_scale) {
+    return fmt::format("{} reads {:.6g} V, beyond the plan's DMM range ({})", at, v,
+                       s.plan->dmm_range.name);
+  }
+  if (p.temperature_C && !(*p.temperature_C >= kColdest_C && *p.temperature_C <= kHottest_C)) {
+    return fmt::format("{} has a temperature of {:.4g} °C, outside {:g} to {:g} °C", at,
+                       *p.temperature_C, kColdest_C, kHottest_C);
+  }
+  return std::nullopt;
+}
+
+// A run one of whose positions cannot be fitted: not usable, with the position's reason.
+std::optional<RunFit> implausible_run(const io::TumbleRun& run, double amperes, bool voltages,
+                                      const FitSettings& s, bool four, model::Mounting mounting) {
+  for (const auto& p : run.positions) {
+    const auto why = implausible(p, amperes, voltages, s);
+    if (!why) continue;
+    RunFit f;
+    f.method = four ? "four_point" : "n_position";
+    f.mounting = mounting;
+    f.usable = false;
+    f.reason = *why + " (" + to_string(p.where) + ")";
+    if (!four) {
+      f.n_position = fit::NPositionResult{};
+      f.n_position->usable = false;
+      f.n_position->reason = f.reason;
+    }
+    return f;
+  }
+  return std::nullopt;
+}
+
 RunFit fit_four_point_run(const io::TumbleRun& run, double amperes, const FitSettings& s,
                           model::Mounting mounting) {
   RunFit f;
@@ -478,8 +539,12 @@ FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& setting
     const bool four =
         settings.method == FitMethod::four_point ||
         (settings.method == FitMethod::automatic && run.positions.size() < 8 && !both);
-    RunFit f = four ? fit_four_point_run(run, amperes_per_output, settings, first)
-                    : fit_n_position_run(run, amperes_per_output, settings);
+    const bool voltages = data.output_kind == units::OutputKind::voltage;
+    std::optional<RunFit> refused =
+        implausible_run(run, amperes_per_output, voltages, settings, four, first);
+    RunFit f = refused ? std::move(*refused)
+               : four  ? fit_four_point_run(run, amperes_per_output, settings, first)
+                       : fit_n_position_run(run, amperes_per_output, settings);
     f.unit = run.unit;
     f.run = run.run;
     if (settings.plan != nullptr && f.usable) add_instrument_uncertainty(f, data, run, settings);

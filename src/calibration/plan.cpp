@@ -1,6 +1,7 @@
 #include "accelcal/calibration/plan.hpp"
 
 #include "accelcal/fit/n_position.hpp"
+#include "accelcal/uncertainty/propagation.hpp"
 
 #include <fmt/format.h>
 #include <algorithm>
@@ -150,6 +151,13 @@ Plan parse_plan_table(const TomlReader& rd, const toml::table& root, const Catal
   if (auto c = rd.optional_number(root, "coverage", "")) {
     if (!(*c > 0.0 && *c < 1.0))
       rd.fail(*root.get("coverage"), "coverage", "coverage must lie in (0, 1)");
+    if (*c > uncertainty::kHighestCoverage) {
+      rd.fail(*root.get("coverage"), "coverage",
+              "coverage " + format_number(*c) +
+                  " is too close to 1 (the coverage factor grows "
+                  "without bound): give at most " +
+                  format_number(uncertainty::kHighestCoverage));
+    }
     p.coverage_probability = *c;
   }
   if (root.contains("coverage_factor"))

@@ -69,7 +69,7 @@ std::optional<Instant> parse(std::string_view s) {
   const auto mo = digits(s, at, 2);
   if (!mo || !take(s, at, '-')) return std::nullopt;
   const auto d = digits(s, at, 2);
-  if (!d) return std::nullopt;
+  if (!d || *y < kFirstYear || *y > kLastYear) return std::nullopt;
   const year_month_day ymd{year(*y), month(static_cast<unsigned>(*mo)),
                            day(static_cast<unsigned>(*d))};
   if (!ymd.ok()) return std::nullopt;

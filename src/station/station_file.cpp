@@ -125,7 +125,9 @@ utc::Instant date_key(const TomlReader& rd, const toml::table& t, std::string_vi
   const auto instant = utc::parse(text);
   if (!instant) {
     rd.fail(n, path + "." + std::string(key),
-            "'" + std::string(key) + "' must be a date such as 2024-03-01 or 2024-03-01T09:00:00Z");
+            "'" + std::string(key) +
+                "' must be a date such as 2024-03-01 or 2024-03-01T09:00:00Z (" + utc::kRangeText +
+                ")");
   }
   return *instant;
 }

@@ -409,6 +409,13 @@ void read_options(const Reader& rd, const toml::table& root, PropagationOptions&
     if (!(*p > 0.0 && *p < 1.0)) {
       rd.fail(*root.get("coverage"), "coverage", "'coverage' must lie strictly between 0 and 1");
     }
+    if (*p > kHighestCoverage) {
+      rd.fail(*root.get("coverage"), "coverage",
+              "'coverage' " + format_number(*p) +
+                  " is too close to 1 (the coverage factor grows "
+                  "without bound): give at most " +
+                  format_number(kHighestCoverage));
+    }
     options.coverage_probability = *p;
   }
   if (auto k = rd.optional_number(root, "coverage_factor", "")) {

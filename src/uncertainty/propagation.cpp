@@ -38,9 +38,9 @@ std::string_view to_string(DofMethod m) {
 void PropagationOptions::validate() const {
   if (coverage_factor) {
     check::positive(*coverage_factor, "coverage_factor");
-  } else if (!(coverage_probability > 0.0 && coverage_probability < 1.0)) {
-    throw Error("coverage probability must lie strictly between 0 and 1, got " +
-                format_number(coverage_probability));
+  } else if (!(coverage_probability > 0.0 && coverage_probability <= kHighestCoverage)) {
+    throw Error("coverage probability must lie in (0, " + format_number(kHighestCoverage) +
+                "], got " + format_number(coverage_probability));
   }
   if (order != 1 && order != 2) {
     throw Error("order must be 1 or 2, got " + std::to_string(order));

@@ -16,9 +16,17 @@ std::string format(Instant t);
 /// "YYYY-MM-DD".
 std::string date(Instant t);
 
+/// The years an Instant holds here: a signed 64-bit count of nanoseconds reaches 1677 to 2262,
+/// and a date beyond it would wrap around silently. Dates outside these years are refused.
+inline constexpr int kFirstYear = 1900;
+inline constexpr int kLastYear = 2199;
+/// For messages: "dates from 1900-01-01 to 2199-12-31".
+inline constexpr const char* kRangeText = "dates from 1900-01-01 to 2199-12-31";
+
 /// Reads "YYYY-MM-DD", "YYYY-MM-DDTHH:MM[:SS[.fff]]" followed by "Z" or nothing (UTC), or by
 /// an offset "+HH:MM"/"-HH:MM"; a space may stand for the "T". Nothing else: no local times,
-/// no week dates. Empty for text that is not such a date or names a day that does not exist.
+/// no week dates. Empty for text that is not such a date, names a day that does not exist, or
+/// lies outside kFirstYear to kLastYear.
 std::optional<Instant> parse(std::string_view text);
 
 /// The mean Julian year, 365.25 days: the unit of drift rates per year.

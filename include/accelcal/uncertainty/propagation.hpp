@@ -19,8 +19,13 @@ struct Correlation {
   double coefficient = 0.0;
 };
 
+/// The highest coverage probability accepted: closer to 1 the coverage factor grows without
+/// bound (and the normal quantile leaves double range at 1 - 1e-16).
+inline constexpr double kHighestCoverage = 0.999999;
+
 struct PropagationOptions {
-  /// Coverage probability p for the coverage factor from Student t. Default 0.95.
+  /// Coverage probability p for the coverage factor from Student t. Default 0.95; at most
+  /// kHighestCoverage.
   double coverage_probability = 0.95;
   /// A fixed coverage factor k (e.g. 2) instead of one from p and nu_eff.
   std::optional<double> coverage_factor;
