@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -44,6 +45,8 @@ struct CertificateArgs {
   bool allow_overdue = false;
   bool per_local_g = false;
   calibration::Item item;
+  std::string serial_correction;
+  std::string clock_deviation;
   calibration::Customer customer;
   bool force = false;
   bool json = false;
@@ -69,6 +72,8 @@ certificate::GatherOptions gather_options(const CertificateArgs& a,
   o.language = a.lang;
   o.item = a.item;
   o.customer = a.customer;
+  o.serial_correction = a.serial_correction;
+  o.clock_deviation = a.clock_deviation;
   o.with_dcc = !a.dcc.empty();
   return o;
 }
@@ -83,6 +88,10 @@ std::string html_file_of(const CertificateArgs& a) {
 
 int certificate_issue(const CertificateArgs& a) {
   const std::string html = html_file_of(a);
+  // Before anything is numbered: outputs that would overwrite each other are refused.
+  file::check_distinct_outputs({{a.html.empty() ? "the HTML beside --pdf" : "--html", html},
+                                {"--pdf", a.pdf},
+                                {"--dcc", a.dcc}});
   if (!html.empty()) file::check_output(html, output_options(a));
   if (!a.pdf.empty()) file::check_output(a.pdf, output_options(a));
   if (!a.dcc.empty()) file::check_output(a.dcc, output_options(a));
@@ -97,10 +106,18 @@ int certificate_issue(const CertificateArgs& a) {
   const certificate::Inventory inventory = certificate::read_inventory(inventory_file);
   store::Store db(a.db, store::Access::existing);
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
+  // Written before the number is committed, put in place after: a file that cannot be written
+  // leaves the number unused.
+  std::vector<std::unique_ptr<file::StagedOutput>> staged;
+  const auto stage = [&](const certificate::Issued& i) {
+    if (!html.empty())
+      staged.push_back(std::make_unique<file::StagedOutput>(html, i.html, output_options(a)));
+    if (!a.dcc.empty())
+      staged.push_back(std::make_unique<file::StagedOutput>(a.dcc, i.dcc, output_options(a)));
+  };
   const certificate::Issued issued =
-      certificate::issue(db, a.run, lab, catalogue, gather_options(a, inventory));
-  if (!html.empty()) file::write_output(html, issued.html, output_options(a));
-  if (!a.dcc.empty()) file::write_output(a.dcc, issued.dcc, output_options(a));
+      certificate::issue(db, a.run, lab, catalogue, gather_options(a, inventory), stage);
+  for (auto& s : staged) s->commit();
   report::PdfResult pdf;
   if (!a.pdf.empty()) pdf = report::print_pdf(html, a.pdf, {});
   const store::Certificate& c = issued.certificate;
@@ -166,13 +183,14 @@ store::Certificate named_certificate(const store::Store& db, const CertificateAr
 int certificate_show(const CertificateArgs& a) {
   const store::Store db(a.db, store::Access::existing);
   const store::Certificate c = named_certificate(db, a);
+  const Json document = certificate::document_of(c, db.path());  // checked before any output
   if (!a.html.empty()) {
     file::write_output(a.html, certificate::page_of(c), output_options(a));
   }
   if (!a.dcc.empty()) file::write_output(a.dcc, certificate::dcc_of(c), output_options(a));
   if (a.json || (a.html.empty() && a.dcc.empty())) {
     Json j = certificate::record_json(c);
-    j["document"] = Json::parse(c.document);
+    j["document"] = document;
     print_json(j);
   }
   return 0;
@@ -239,7 +257,16 @@ void add_certificate_command(CLI::App& app, Action& action) {
       ->check(CLI::IsMember({"simple", "guarded"}));
   issue->add_option("--manufacturer", args->item.manufacturer, "The item's manufacturer");
   issue->add_option("--model", args->item.model, "The item's model");
-  issue->add_option("--serial", args->item.serial, "The item's serial number");
+  issue->add_option("--serial", args->item.serial,
+                    "The item's serial number: the measured unit's (the plan's [item] or the "
+                    "run's unit) unless --serial-correction says why not");
+  issue->add_option("--serial-correction", args->serial_correction,
+                    "Why --serial differs from the unit recorded for the run (e.g. \"label "
+                    "misread at receipt\"): stated on the certificate as a deviation");
+  issue->add_option("--clock-deviation", args->clock_deviation,
+                    "Why readings whose times go backwards or lie in the future may be "
+                    "certified (e.g. \"station clock set back at 14:02, dates checked against "
+                    "the log\"): stated on the certificate as a deviation");
   issue->add_option("--description", args->item.description, "What the item is");
   issue->add_option("--customer", args->customer.name, "The customer's name");
   issue->add_option("--customer-address", args->customer.address, "The customer's address");

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 #include "accelcal/calibration/catalogue.hpp"
+#include "accelcal/certificate/issue.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/text.hpp"
@@ -124,7 +125,8 @@ int db_import(const DbArgs& a) {
     const auto d = utc::parse(a.date);
     if (!d) {
       throw Error("--date '" + a.date +
-                  "' is not a date: write it as 2026-03-01 or 2026-03-01T09:00:00Z");
+                  "' is not a date: write it as 2026-03-01 or 2026-03-01T09:00:00Z (" +
+                  utc::kRangeText + ")");
     }
     request.date_utc = utc::format(*d);
   }
@@ -146,7 +148,12 @@ int db_import(const DbArgs& a) {
 // own invariants. Exit 1 when it finds a problem.
 int db_check(const DbArgs& a) {
   const store::Store db(a.db, store::Access::check);
-  const std::string result = db.integrity_check();
+  std::string result = db.integrity_check();
+  if (db.schema_version() == store::kSchemaVersion) {
+    for (const std::string& problem : certificate::changed_certificates(db)) {
+      result = result == "ok" ? problem : result + "; " + problem;
+    }
+  }
   if (a.json) {
     print_json(Json{{"database", db.path()},
                     {"backend", db.backend()},

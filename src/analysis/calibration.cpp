@@ -154,10 +154,12 @@ Json report_document(ReportParts parts, const std::string& version) {
           ? "Threshold and resolution of accelerometer " + list
           : "Calibration of accelerometer" + std::string(units.size() > 1 ? "s " : " ") + list +
                 " in the Earth's gravity field";
-  Json meta{{"title", title},
+  const bool complete = parts.run_status.empty() || parts.run_status == "complete";
+  Json meta{{"title", complete ? title : "PRELIMINARY, run " + parts.run_status + ": " + title},
             {"source", parts.source},
             {"generated_utc", store::utc_now()},
             {"accelcal_version", version}};
+  if (!complete) meta["run_status"] = parts.run_status;
   Json doc{{"report", std::move(meta)},
            {"identification",
             parts.identification.is_null() ? Json::object() : std::move(parts.identification)},

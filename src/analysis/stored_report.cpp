@@ -58,6 +58,7 @@ ReportParts stored_report_parts(const store::Store& db, long run_id,
   }
   parts.source = fmt::format("run {} in {}", run_id, db.path());
   parts.identification = stored_identification(db, run.record);
+  parts.run_status = store::to_string(run.record.status);
   return parts;
 }
 

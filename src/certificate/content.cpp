@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/rounding.hpp"
+#include "accelcal/core/utc.hpp"
 #include "accelcal/model/coefficient.hpp"
 #include "document_text.hpp"
 
@@ -168,6 +170,39 @@ void refuse_overdue(const std::vector<TracedInstrument>& instruments, const std:
   }
 }
 
+// What the readings' times say of the station's clock: a time before the one before it (the
+// clock moved back, between an interruption and its resume, say), or a reading dated after
+// the time of issue. Empty when neither.
+std::string clock_problem(const std::vector<store::Reading>& readings) {
+  std::string latest;
+  for (const auto& r : readings) {
+    if (!latest.empty() && r.time_utc < latest) {
+      return "the readings' times go backwards at step " + std::to_string(r.step) + " sample " +
+             std::to_string(r.sample) + " (" + r.time_utc + " after " + latest +
+             "): the station's clock moved back";
+    }
+    latest = std::max(latest, r.time_utc);
+  }
+  const auto now = utc::parse(store::utc_now());
+  const auto last = utc::parse(latest);
+  if (now && last && *last > *now + std::chrono::minutes(5)) {
+    return "the last reading is dated " + latest + ", after the time of issue " +
+           utc::format(*now) + ": the station's clock is ahead";
+  }
+  return {};
+}
+
+// A tumble that could not be fitted (an overload, a reading beyond any unit's output, a
+// position missing) leaves the calibration incomplete: no certificate states the others alone.
+void refuse_unusable(const analysis::CalibrationAnalysis& a, long run_id) {
+  for (const auto& f : a.fit.fits) {
+    if (f.usable) continue;
+    throw Error("run " + std::to_string(run_id) + ": tumble " + std::to_string(f.run) +
+                " of unit " + f.unit + " is not usable (" + f.reason +
+                "): a certificate states complete calibrations only; measure the unit again");
+  }
+}
+
 // Results per local g are not per the g = g_n they are printed with: issued only when asked.
 void refuse_local_g(const calibration::Plan& plan, const GatherOptions& options) {
   if (plan.gravity.per_standard_gravity() || options.allow_local_g) return;
@@ -185,12 +220,25 @@ Content gather(const store::Store& db, const store::RunRecord& run, const calibr
                const analysis::CalibrationAnalysis& analysis, const LabProfile& lab,
                const GatherOptions& options) {
   refuse_local_g(plan, options);
+  refuse_unusable(analysis, run.id);
   Content c;
   c.lab = lab;
   c.run_id = run.id;
   c.gravity = plan.gravity;
   c.mounting = plan.mounting;
-  c.item = item_of(plan.item.value_or(calibration::Item{"", "", run.unit, ""}), options.item);
+  const calibration::Item measured = plan.item.value_or(calibration::Item{"", "", run.unit, ""});
+  c.item = item_of(measured, options.item);
+  if (c.item.serial != measured.serial) {
+    if (options.serial_correction.empty()) {
+      throw Error("--serial " + c.item.serial + " is not the unit measured in run " +
+                  std::to_string(run.id) + " (serial " + measured.serial +
+                  (plan.item ? ", the plan's [item]" : ", the run's unit") +
+                  "): a certificate names the unit that was measured. If the record is wrong, "
+                  "give the reason with --serial-correction \"...\": the certificate states it");
+    }
+    c.deviations.push_back("serial number " + c.item.serial + " stated instead of " +
+                           measured.serial + " as recorded: " + options.serial_correction);
+  }
   c.customer = customer_of(plan.customer, options.customer);
   c.method = plan.title;
   c.plan_name = std::filesystem::path(run.plan_file).filename().string();
@@ -202,6 +250,15 @@ Content gather(const store::Store& db, const store::RunRecord& run, const calibr
     if (r.time_utc > c.calibrated_to_utc) c.calibrated_to_utc = r.time_utc;
   }
   c.environment = environment_of(readings);
+  if (const std::string clock = clock_problem(readings); !clock.empty()) {
+    if (options.clock_deviation.empty()) {
+      throw Error("run " + std::to_string(run.id) + ": " + clock +
+                      ". The dates of calibration would be wrong: correct the record, or state "
+                      "the deviation with --clock-deviation \"...\" (the certificate then says so)",
+                  SourceLocation{db.path(), 0, 0, "readings"});
+    }
+    c.deviations.push_back("the dates of calibration: " + clock + "; " + options.clock_deviation);
+  }
   c.decision_rule = options.decision_rule.value_or(lab.decision_rule);
   c.language = options.language.empty() ? lab.language : options.language;
   if (!has_labels(c.language)) {
@@ -281,7 +338,7 @@ Json document(const Content& c) {
     signatories.push_back({{"name", s.name}, {"role", s.role}});
   Json customer = nullptr;
   if (c.customer) customer = Json{{"name", c.customer->name}, {"address", c.customer->address}};
-  return Json{
+  Json d{
       {"certificate",
        Json{
            {"number", c.number},
@@ -325,6 +382,8 @@ Json document(const Content& c) {
                      {"gravity", analysis::gravity_json(c.gravity)}}},
       {"results", results_json(c.results)},
       {"instruments", instruments_json(c.instruments)}};
+  if (!c.deviations.empty()) d["deviations"] = c.deviations;  // older documents have none
+  return d;
 }
 
 std::string document_sha256(const Json& document) {

@@ -38,7 +38,8 @@ void add_next_calibration(const store::Store& db, Content& content,
 }  // namespace
 
 Issued issue(store::Store& db, long run_id, const LabProfile& lab,
-             const calibration::Catalogue& catalogue, const GatherOptions& options) {
+             const calibration::Catalogue& catalogue, const GatherOptions& options,
+             const std::function<void(const Issued&)>& stage) {
   const analysis::StoredRun run = analysis::load_stored_run(db, run_id, catalogue);
   if (run.record.status != store::RunStatus::complete) {
     throw Error("run " + std::to_string(run_id) + " is " +
@@ -55,15 +56,14 @@ Issued issue(store::Store& db, long run_id, const LabProfile& lab,
   store::Certificate c;
   c.counter = lab.counter(year);
   c.run_id = run_id;
-  const auto latest = latest_of_run(db, run_id);
-  if (latest) c.replaces = latest->number;
+  c.replaces_latest = true;  // found in the issuing transaction: concurrent issuers chain
   Issued out;
   out.certificate = db.issue_certificate(
       c, [&](long seq) { return lab.numbering.format(year, seq); },
       [&](store::Certificate& s) {
         content.number = s.number;
         content.replaces = s.replaces;
-        if (latest && latest->number == s.replaces) content.replaces_sha256 = latest->sha256;
+        content.replaces_sha256 = s.replaced_sha256;
         content.issued_utc = s.issued_utc;
         const Json d = document(content);
         s.document = d.dump();
@@ -73,12 +73,32 @@ Issued issue(store::Store& db, long run_id, const LabProfile& lab,
           out.dcc = dcc_xml(d, out.html);
           s.dcc_sha256 = file::sha256_hex(out.dcc);
         }
+        if (stage) stage(out);  // the files on disk before the number is committed
       });
   return out;
 }
 
+Json document_of(const store::Certificate& c, const std::string& database) {
+  const auto changed = [&] {
+    return Error("certificate " + c.number +
+                     ": its stored document does not make the page issued (the page's SHA-256 "
+                     "was recorded at issue): the database was changed after the certificate "
+                     "was issued (or accelcal has changed how the page is made since); restore it "
+                     "from a backup, or give the customer the file issued",
+                 SourceLocation{database, 0, 0, "certificates"});
+  };
+  Json d;
+  try {
+    d = Json::parse(c.document);
+    if (file::sha256_hex(render_html(d)) == c.sha256) return d;
+  } catch (const std::exception&) {
+    // Not JSON, or not a document the page can be rendered from: changed all the same.
+  }
+  throw changed();
+}
+
 std::string page_of(const store::Certificate& c) {
-  return render_html(Json::parse(c.document));
+  return render_html(document_of(c));
 }
 
 std::string dcc_of(const store::Certificate& c) {
@@ -86,7 +106,7 @@ std::string dcc_of(const store::Certificate& c) {
     throw Error("certificate " + c.number +
                 " was issued without a DCC: issue the run again with --dcc (an amendment)");
   }
-  std::string dcc = dcc_xml(Json::parse(c.document), page_of(c));
+  std::string dcc = dcc_xml(document_of(c), page_of(c));
   // Written by another version of the writer, the bytes would differ: not the DCC issued.
   if (file::sha256_hex(dcc) != c.dcc_sha256) {
     throw Error("the DCC of certificate " + c.number + " written again is not the one issued " +
@@ -94,6 +114,18 @@ std::string dcc_of(const store::Certificate& c) {
                 "give the customer the file issued");
   }
   return dcc;
+}
+
+std::vector<std::string> changed_certificates(const store::Store& db) {
+  std::vector<std::string> out;
+  for (const auto& c : db.certificates()) {
+    try {
+      (void)document_of(c, db.path());
+    } catch (const Error& e) {
+      out.push_back(e.message());
+    }
+  }
+  return out;
 }
 
 std::optional<store::Certificate> latest_of_run(const store::Store& db, long run_id) {

@@ -273,6 +273,13 @@ std::string render_html(const Json& d) {
           "keep");
   section(out, p.esc("environment"), "<p>" + report::xml_escape(environment_text(p)) + "</p>",
           "keep");
+  if (d.contains("deviations")) {
+    std::string body;
+    for (const auto& text : d.at("deviations")) {
+      body += "<p class=\"overdue\">" + report::xml_escape(text.get<std::string>()) + "</p>";
+    }
+    section(out, p.esc("deviations"), body, "keep");
+  }
   section(out, p.esc("results"), results_table(p));
   if (d.contains("basis")) section(out, p.esc("basis"), basis_section(p), "keep");
   section(out, p.esc("uncertainty"), "<p>" + p.esc("uncertainty_text") + "</p>", "keep");

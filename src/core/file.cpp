@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <sstream>
 
 #include "accelcal/core/error.hpp"
@@ -72,8 +73,28 @@ std::string directory_of(const std::string& path) {
 
 }  // namespace
 
+// A path as one name, whether it exists or not: absolute, without "." and "..".
+static std::string one_name(const std::string& path) {
+  std::error_code ec;
+  const auto p = std::filesystem::weakly_canonical(std::filesystem::absolute(path), ec);
+  return ec ? std::filesystem::absolute(path).lexically_normal().string() : p.string();
+}
+
 void check_output(const std::string& path, const OutputOptions& options) {
   const SourceLocation where{path, 0, 0, ""};
+  // By name first: a database's -wal or -shm that does not exist yet is still the database's
+  // (SQLite would take a file of that name for its journal).
+  for (const std::string& input : options.inputs) {
+    if (input.empty()) continue;
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
+      if (one_name(path) == one_name(input + suffix)) {
+        throw Error("is " + (std::string(suffix).empty() ? "" : std::string("part of ")) +
+                        "an input of this command (" + input +
+                        "): an output never replaces it; name another file",
+                    where);
+      }
+    }
+  }
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) {
     if (errno == ENOENT) return;  // a new file (a dangling link is replaced, not followed)
@@ -95,7 +116,29 @@ void check_output(const std::string& path, const OutputOptions& options) {
   }
 }
 
-void write_output(const std::string& path, std::string_view content, const OutputOptions& options) {
+void check_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    for (std::size_t j = i + 1; j < outputs.size(); ++j) {
+      const auto& [a, pa] = outputs[i];
+      const auto& [b, pb] = outputs[j];
+      if (pa.empty() || pb.empty() || one_name(pa) != one_name(pb)) continue;
+      throw Error(a + " and " + b + " name the same file: give each output a file of its own",
+                  SourceLocation{pa, 0, 0, ""});
+    }
+  }
+}
+
+namespace {
+
+[[noreturn]] void cannot_write(int err, const std::string& path) {
+  throw Error(std::string("cannot write the file: ") + std::strerror(err) +
+                  (err == ENOSPC ? " (free space, then write it again)" : ""),
+              SourceLocation{path, 0, 0, ""});
+}
+
+// `content` in a new temporary beside `path`, flushed: its name. Nothing is left on failure.
+std::string write_temporary(const std::string& path, std::string_view content,
+                            const OutputOptions& options) {
   const SourceLocation where{path, 0, 0, ""};
   if (path.empty() || path.back() == '/') throw Error("name a file to write", where);
   check_output(path, options);
@@ -119,13 +162,29 @@ void write_output(const std::string& path, std::string_view content, const Outpu
   }
   if (err == 0 && ::fsync(fd) != 0) err = errno;
   if (::close(fd) != 0 && err == 0) err = errno;
-  if (err == 0 && ::rename(tmp.c_str(), path.c_str()) != 0) err = errno;
   if (err != 0) {
     ::unlink(tmp.c_str());
-    throw Error(std::string("cannot write the file: ") + std::strerror(err) +
-                    (err == ENOSPC ? " (free space, then write it again)" : ""),
-                where);
+    cannot_write(err, path);
   }
+  return tmp;
+}
+
+}  // namespace
+
+void write_output(const std::string& path, std::string_view content, const OutputOptions& options) {
+  StagedOutput(path, content, options).commit();
+}
+
+StagedOutput::StagedOutput(std::string path, std::string_view content, const OutputOptions& options)
+    : path_(std::move(path)), tmp_(write_temporary(path_, content, options)) {}
+
+StagedOutput::~StagedOutput() {
+  if (!tmp_.empty()) ::unlink(tmp_.c_str());
+}
+
+void StagedOutput::commit() {
+  if (::rename(tmp_.c_str(), path_.c_str()) != 0) cannot_write(errno, path_);
+  tmp_.clear();
 }
 
 }  // namespace accelcal::file

@@ -491,6 +491,21 @@ std::string static_test_html(const Json& doc, const std::string& head) {
   return o;
 }
 
+// A run that is not complete (interrupted, failed, still running): said at the top of the report
+// and, printed, at the top of every page.
+std::string not_complete_style(const Json& meta) {
+  if (!meta.contains("run_status")) return "";
+  return "\n@page { @top-center { content: \"PRELIMINARY: run " + text(meta, "run_status") +
+         ", not a complete calibration\"; font: bold 9pt sans-serif; } }\n"
+         ".not-complete { border: 2px solid #b00; padding: 4px 8px; font-weight: bold; }\n";
+}
+
+std::string not_complete_banner(const Json& meta) {
+  if (!meta.contains("run_status")) return "";
+  return "<p class=\"not-complete\">PRELIMINARY: this run is " + esc(text(meta, "run_status")) +
+         ", not complete; its results are not a calibration.</p>\n";
+}
+
 std::string certificate_html(const Json& doc) {
   const Json& meta = doc.at("report");
   const Json* budget = section(doc, "budget");
@@ -498,10 +513,12 @@ std::string certificate_html(const Json& doc) {
       "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n<meta "
       "charset=\"utf-8\"/>\n<meta name=\"viewport\" content=\"width=device-width, "
       "initial-scale=1\"/>\n<title>" +
-      esc(text(meta, "title")) + "</title>\n<style>" + style() + "</style>\n</head>\n<body>\n";
-  o += "<header>\n<h1>" + esc(text(meta, "title")) + "</h1>\n<p>Report of " +
-       esc(text(meta, "source")) + " · generated " + esc(text(meta, "generated_utc")) +
-       " by accelcal " + esc(text(meta, "accelcal_version")) + "</p>\n</header>\n";
+      esc(text(meta, "title")) + "</title>\n<style>" + style() + not_complete_style(meta) +
+      "</style>\n</head>\n<body>\n";
+  o += "<header>\n<h1>" + esc(text(meta, "title")) + "</h1>\n" + not_complete_banner(meta) +
+       "<p>Report of " + esc(text(meta, "source")) + " · generated " +
+       esc(text(meta, "generated_utc")) + " by accelcal " + esc(text(meta, "accelcal_version")) +
+       "</p>\n</header>\n";
   if (section(doc, "fit") == nullptr) {
     return static_test_html(doc, o) +
            "<script type=\"application/json\" id=\"accelcal-report-data\">" + data_island(doc) +

@@ -45,21 +45,60 @@ bool is_pdf(const std::string& file) {
   return in.gcount() == 5 && std::string(head, 5) == "%PDF-";
 }
 
-// Waits for `pid` up to `timeout_s`; kills it (its process group) when it takes longer.
-// Returns its exit status, or -1 when it was killed or did not exit normally.
-int wait_for(pid_t pid, double timeout_s) {
+// SIGTERM and SIGINT are held while the browser prints (where the caller has not blocked them
+// itself): one that comes stops the print, whose files are removed, before it ends the program.
+class HeldStopSignals {
+ public:
+  HeldStopSignals() {
+    sigemptyset(&stop_);
+    sigaddset(&stop_, SIGTERM);
+    sigaddset(&stop_, SIGINT);
+    ::pthread_sigmask(SIG_BLOCK, &stop_, &old_);
+    held_ = !sigismember(&old_, SIGTERM) && !sigismember(&old_, SIGINT);
+  }
+  ~HeldStopSignals() { ::pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+  HeldStopSignals(const HeldStopSignals&) = delete;
+  HeldStopSignals& operator=(const HeldStopSignals&) = delete;
+
+  /// The mask the browser runs with: the caller's.
+  const sigset_t& caller_mask() const { return old_; }
+  /// Waits up to `ms` for a stop signal; 0 when none came (or they were the caller's to take).
+  int wait(int ms) const {
+    if (!held_) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+      return 0;
+    }
+    const timespec t{0, ms * 1000000L};
+    const int sig = ::sigtimedwait(&stop_, nullptr, &t);
+    return sig > 0 ? sig : 0;
+  }
+  /// Restores the caller's mask and delivers `sig` as it would have been.
+  void deliver(int sig) {
+    ::pthread_sigmask(SIG_SETMASK, &old_, nullptr);
+    ::raise(sig);
+  }
+
+ private:
+  sigset_t stop_{}, old_{};
+  bool held_ = false;
+};
+
+// Waits for `pid` up to `timeout_s`; kills it (its process group) when it takes longer or a stop
+// signal comes. Returns its exit status, or -1 when it was killed or did not exit normally;
+// `stopped_by` is the signal that stopped it, if one did.
+int wait_for(pid_t pid, double timeout_s, const HeldStopSignals& signals, int& stopped_by) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   int status = 0;
   while (true) {
     const pid_t r = ::waitpid(pid, &status, WNOHANG);
     if (r == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     if (r < 0) return -1;
-    if (std::chrono::steady_clock::now() > deadline) {
+    stopped_by = signals.wait(50);
+    if (stopped_by != 0 || std::chrono::steady_clock::now() > deadline) {
       ::kill(-pid, SIGKILL);
       ::waitpid(pid, &status, 0);
       return -1;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
 }
 
@@ -82,6 +121,7 @@ std::optional<std::string> find_chromium(const PdfOptions& options) {
 PdfResult print_pdf(const std::string& html_file, const std::string& pdf_file,
                     const PdfOptions& options) {
   PdfResult result;
+  HeldStopSignals signals;
   const auto browser = find_chromium(options);
   if (!browser) {
     result.reason =
@@ -124,15 +164,24 @@ PdfResult print_pdf(const std::string& html_file, const std::string& pdf_file,
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);  // killed with its children
+  // Killed with its children; the browser takes signals as the caller would.
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK);
   posix_spawnattr_setpgroup(&attr, 0);
+  posix_spawnattr_setsigmask(&attr, &signals.caller_mask());
   pid_t pid = 0;
   const int spawned = posix_spawn(&pid, browser->c_str(), &actions, &attr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
   int status = -1;
-  if (spawned == 0) status = wait_for(pid, options.timeout_s);
+  int stopped_by = 0;
+  if (spawned == 0) status = wait_for(pid, options.timeout_s, signals, stopped_by);
   fs::remove_all(profile, ec);
+  if (stopped_by != 0) {
+    fs::remove(out, ec);
+    signals.deliver(stopped_by);  // ends the program, as the signal would have
+    result.reason = "stopped by signal " + std::to_string(stopped_by);
+    return result;
+  }
   if (spawned != 0) {
     result.reason = "cannot start " + *browser;
   } else if (status != 0) {

@@ -7,6 +7,7 @@
 #include <charconv>
 
 #include "accelcal/core/error.hpp"
+#include "accelcal/core/file.hpp"
 #include "postgresql_module.hpp"
 #include "schema.hpp"
 
@@ -77,12 +78,14 @@ RunRecord run_of(const pqxx::row& row) {
   r.ended_utc = row[10].as<std::string>();
   r.source_sha256 = row[11].as<std::string>();
   r.accelcal_version = row[12].as<std::string>();
+  r.plan_sha256 = row[13].as<std::string>();
+  r.station_sha256 = row[14].as<std::string>();
   return r;
 }
 
 constexpr const char* kRunColumns =
     "id, unit, station, plan_file, plan_text, station_text, planned_readings, status, reason, "
-    "started_utc, ended_utc, source_sha256, accelcal_version";
+    "started_utc, ended_utc, source_sha256, accelcal_version, plan_sha256, station_sha256";
 
 class PostgresqlBackend final : public Backend {
  private:
@@ -193,15 +196,15 @@ class PostgresqlBackend final : public Backend {
     p.add(r.unit).add(r.station).add(r.plan_file).add(r.plan_text).add(r.station_text);
     p.add(r.planned_readings).add(std::string(to_string(r.status))).add(r.reason);
     p.add(r.started_utc.empty() ? utc_now() : r.started_utc).add(r.source_sha256);
-    p.add(r.accelcal_version);
+    p.add(r.accelcal_version).add(r.plan_sha256).add(r.station_sha256);
     const auto out =
         exec(t,
              "INSERT INTO runs (unit, station, plan_file, plan_text, station_text, "
              "planned_readings, status, reason, started_utc, unit_id, station_id, plan_id, "
-             "source_sha256, accelcal_version) "
+             "source_sha256, accelcal_version, plan_sha256, station_sha256) "
              "VALUES ($1,$2,$3,$4,$5,$6,$7,$8,$9, (SELECT id FROM units WHERE serial = $1), "
              "(SELECT id FROM stations WHERE text = $5), (SELECT id FROM plans WHERE text = $4), "
-             "$10, $11) RETURNING id",
+             "$10, $11, $12, $13) RETURNING id",
              p);
     return out[0][0].as<long>();
   }
@@ -331,9 +334,10 @@ class PostgresqlBackend final : public Backend {
   void save_result(long run_id, const std::string& kind, const std::string& json) override {
     work([&](pqxx::work& t) {
       exec(t,
-           "INSERT INTO results (run_id, kind, json) VALUES ($1, $2, $3) "
-           "ON CONFLICT (run_id, kind) DO UPDATE SET json = excluded.json",
-           Params{}.add(run_id).add(kind).add(json));
+           "INSERT INTO results (run_id, kind, json, sha256) VALUES ($1, $2, $3, $4) "
+           "ON CONFLICT (run_id, kind) DO UPDATE SET json = excluded.json, "
+           "sha256 = excluded.sha256",
+           Params{}.add(run_id).add(kind).add(json).add(file::sha256_hex(json)));
       return 0;
     });
   }
@@ -419,12 +423,25 @@ class PostgresqlBackend final : public Backend {
     });
   }
 
-  std::optional<std::string> result(long run_id, const std::string& kind) override {
-    return work([&](pqxx::work& t) -> std::optional<std::string> {
-      const auto r = exec(t, "SELECT json FROM results WHERE run_id = $1 AND kind = $2",
+  std::vector<std::string> result_kinds(long run_id) override {
+    return work([&](pqxx::work& t) {
+      std::vector<std::string> out;
+      for (const auto& r : exec(t, "SELECT kind FROM results WHERE run_id = $1 ORDER BY kind",
+                                Params{}.add(run_id))) {
+        out.push_back(r[0].as<std::string>());
+      }
+      return out;
+    });
+  }
+
+  std::optional<std::pair<std::string, std::string>> result(long run_id,
+                                                            const std::string& kind) override {
+    using Stored = std::optional<std::pair<std::string, std::string>>;
+    return work([&](pqxx::work& t) -> Stored {
+      const auto r = exec(t, "SELECT json, sha256 FROM results WHERE run_id = $1 AND kind = $2",
                           Params{}.add(run_id).add(kind));
       if (r.empty()) return std::nullopt;
-      return r[0][0].as<std::string>();
+      return std::pair(r[0][0].as<std::string>(), r[0][1].as<std::string>());
     });
   }
 
@@ -441,9 +458,17 @@ class PostgresqlBackend final : public Backend {
   }
 
   static Certificate certificate_of(const pqxx::row& r) {
-    return Certificate{r[0].as<std::string>(), r[1].as<std::string>(), r[2].as<long>(),
-                       r[3].as<long>(),        r[4].as<std::string>(), r[5].as<std::string>(),
-                       r[6].as<std::string>(), r[7].as<std::string>(), r[8].as<std::string>()};
+    return Certificate{r[0].as<std::string>(),
+                       r[1].as<std::string>(),
+                       r[2].as<long>(),
+                       r[3].as<long>(),
+                       r[4].as<std::string>(),
+                       r[5].as<std::string>(),
+                       r[6].as<std::string>(),
+                       r[7].as<std::string>(),
+                       r[8].as<std::string>(),
+                       false,
+                       {}};
   }
 
   // The counter's row is locked by the upsert until the transaction ends: a second process
@@ -460,6 +485,18 @@ class PostgresqlBackend final : public Backend {
                "certificate_counters.last_sequence + 1 RETURNING last_sequence",
                Params{}.add(c.counter))[0][0]
               .as<long>();
+      if (c.replaces_latest) {
+        // The counter's row is locked until commit: a second issuer waits above for the first.
+        out.replaces.clear();
+        for (const auto& r : exec(t,
+                                  std::string("SELECT number, sha256 FROM certificates WHERE "
+                                              "run_id = $1 ORDER BY ") +
+                                      kCertificateOrder,
+                                  Params{}.add(c.run_id))) {
+          out.replaces = r[0].as<std::string>();
+          out.replaced_sha256 = r[1].as<std::string>();
+        }
+      }
       out.number = number_of(out.sequence);
       if (!exec(t, "SELECT 1 FROM certificates WHERE number = $1", Params{}.add(out.number))
                .empty()) {

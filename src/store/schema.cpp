@@ -139,6 +139,17 @@ ALTER TABLE runs ADD COLUMN accelcal_version TEXT NOT NULL DEFAULT '';
     R"sql(
 ALTER TABLE certificates ADD COLUMN dcc_sha256 TEXT NOT NULL DEFAULT '';
 )sql",
+    // 7: the SHA-256 of each stored plan and station file (the copies the analysis reads) and
+    // of each stored result, checked on every read; the runs and results stored before get
+    // theirs here, once, and the database records that the migration computed them.
+    R"sql(
+ALTER TABLE runs ADD COLUMN plan_sha256 TEXT NOT NULL DEFAULT '';
+ALTER TABLE runs ADD COLUMN station_sha256 TEXT NOT NULL DEFAULT '';
+ALTER TABLE results ADD COLUMN sha256 TEXT NOT NULL DEFAULT '';
+UPDATE runs SET plan_sha256 = {sha256(plan_text)}, station_sha256 = {sha256(station_text)};
+UPDATE results SET sha256 = {sha256(json)};
+INSERT INTO meta (key, value) VALUES ('checksums_computed_by', 'the migration to schema 7');
+)sql",
 };
 static_assert(std::size(kMigrations) == kSchemaVersion);
 
@@ -156,6 +167,13 @@ std::string migration_sql(int from_version, Dialect d) {
   replace_all(sql, "{int}", pg ? "BIGINT" : "INTEGER");
   replace_all(sql, "{real}", pg ? "DOUBLE PRECISION" : "REAL");
   replace_all(sql, "{seq}", pg ? "seq BIGSERIAL NOT NULL,\n  " : "");
+  // SHA-256 in hexadecimal of a text column's UTF-8 bytes: PostgreSQL's own function, SQLite's
+  // accelcal_sha256 (registered on every connection, file::sha256_hex).
+  for (const char* column : {"plan_text", "station_text", "json"}) {
+    replace_all(sql, std::string("{sha256(") + column + ")}",
+                pg ? std::string("encode(sha256(convert_to(") + column + ", 'UTF8')), 'hex')"
+                   : std::string("accelcal_sha256(") + column + ")");
+  }
   // A table whose rows may be added, never changed or deleted.
   replace_all(sql, "{immutable certificates}",
               pg ? "CREATE FUNCTION certificates_immutable() RETURNS trigger LANGUAGE plpgsql AS "

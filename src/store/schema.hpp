@@ -52,7 +52,11 @@ class Backend {
   virtual long readings_count(long run_id) = 0;
   virtual long next_step(long run_id) = 0;
   virtual std::vector<Event> events(long run_id) = 0;
-  virtual std::optional<std::string> result(long run_id, const std::string& kind) = 0;
+  /// The kinds of result stored for a run.
+  virtual std::vector<std::string> result_kinds(long run_id) = 0;
+  /// A stored result's JSON and the SHA-256 stored with it.
+  virtual std::optional<std::pair<std::string, std::string>> result(long run_id,
+                                                                    const std::string& kind) = 0;
   virtual std::vector<std::pair<std::string, std::string>> instruments(long run_id) = 0;
   virtual std::vector<std::string> units() = 0;
   virtual Certificate issue_certificate(const Certificate& c,

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "accelcal/core/error.hpp"
+#include "accelcal/core/file.hpp"
 #include "schema.hpp"
 #include "sqlite_statement.hpp"
 
@@ -34,18 +35,20 @@ RunRecord run_of(const Statement& s) {
   r.ended_utc = s.text(10);
   r.source_sha256 = s.text(11);
   r.accelcal_version = s.text(12);
+  r.plan_sha256 = s.text(13);
+  r.station_sha256 = s.text(14);
   return r;
 }
 
 // A row of kCertificateColumns.
 Certificate certificate_of(const Statement& s) {
-  return Certificate{s.text(0), s.text(1), s.integer(2), s.integer(3), s.text(4),
-                     s.text(5), s.text(6), s.text(7),    s.text(8)};
+  return Certificate{s.text(0), s.text(1), s.integer(2), s.integer(3), s.text(4), s.text(5),
+                     s.text(6), s.text(7), s.text(8),    false,        {}};
 }
 
 constexpr const char* kRunColumns =
     "id, unit, station, plan_file, plan_text, station_text, planned_readings, status, reason, "
-    "started_utc, ended_utc, source_sha256, accelcal_version";
+    "started_utc, ended_utc, source_sha256, accelcal_version, plan_sha256, station_sha256";
 
 class SqliteBackend final : public Backend {
  private:
@@ -157,16 +160,17 @@ class SqliteBackend final : public Backend {
         db_,
         "INSERT INTO runs (unit, station, plan_file, plan_text, station_text, "
         "planned_readings, status, reason, started_utc, unit_id, station_id, plan_id, "
-        "source_sha256, accelcal_version) "
+        "source_sha256, accelcal_version, plan_sha256, station_sha256) "
         "VALUES (?,?,?,?,?,?,?,?,?, (SELECT id FROM units WHERE serial = ?1), "
         "(SELECT id FROM stations WHERE text = ?5), (SELECT id FROM plans WHERE text = ?4), ?10, "
-        "?11)",
+        "?11, ?12, ?13)",
         path_);
     s.bind(1, r.unit).bind(2, r.station).bind(3, r.plan_file).bind(4, r.plan_text);
     s.bind(5, r.station_text).bind(6, r.planned_readings);
     s.bind(7, std::string(to_string(r.status)));
     s.bind(8, r.reason).bind(9, r.started_utc.empty() ? utc_now() : r.started_utc);
     s.bind(10, r.source_sha256).bind(11, r.accelcal_version);
+    s.bind(12, r.plan_sha256).bind(13, r.station_sha256);
     s.step();
     return static_cast<long>(sqlite3_last_insert_rowid(db_));
   }
@@ -272,8 +276,9 @@ class SqliteBackend final : public Backend {
   }
 
   void save_result(long run_id, const std::string& kind, const std::string& json) override {
-    Statement s(db_, "INSERT OR REPLACE INTO results (run_id, kind, json) VALUES (?,?,?)", path_);
-    s.bind(1, run_id).bind(2, kind).bind(3, json);
+    Statement s(db_, "INSERT OR REPLACE INTO results (run_id, kind, json, sha256) VALUES (?,?,?,?)",
+                path_);
+    s.bind(1, run_id).bind(2, kind).bind(3, json).bind(4, file::sha256_hex(json));
     s.step();
   }
 
@@ -344,11 +349,20 @@ class SqliteBackend final : public Backend {
     return out;
   }
 
-  std::optional<std::string> result(long run_id, const std::string& kind) override {
-    Statement s(db_, "SELECT json FROM results WHERE run_id = ? AND kind = ?", path_);
+  std::vector<std::string> result_kinds(long run_id) override {
+    Statement s(db_, "SELECT kind FROM results WHERE run_id = ? ORDER BY kind", path_);
+    s.bind(1, run_id);
+    std::vector<std::string> out;
+    while (s.step()) out.push_back(s.text(0));
+    return out;
+  }
+
+  std::optional<std::pair<std::string, std::string>> result(long run_id,
+                                                            const std::string& kind) override {
+    Statement s(db_, "SELECT json, sha256 FROM results WHERE run_id = ? AND kind = ?", path_);
     s.bind(1, run_id).bind(2, kind);
     if (!s.step()) return std::nullopt;
-    return s.text(0);
+    return std::pair(s.text(0), s.text(1));
   }
 
   std::vector<std::pair<std::string, std::string>> instruments(long run_id) override {
@@ -373,6 +387,20 @@ class SqliteBackend final : public Backend {
       next.step();
       Certificate out = c;
       out.sequence = next.integer(0);
+      if (c.replaces_latest) {
+        // After the counter's row is written: a second issuer waits here for the first.
+        Statement latest(db_,
+                         std::string("SELECT number, sha256 FROM certificates WHERE run_id = ? "
+                                     "ORDER BY ") +
+                             kCertificateOrder,
+                         path_);
+        latest.bind(1, c.run_id);
+        out.replaces.clear();
+        while (latest.step()) {
+          out.replaces = latest.text(0);
+          out.replaced_sha256 = latest.text(1);
+        }
+      }
       out.number = number_of(out.sequence);
       Statement seen(db_, "SELECT 1 FROM certificates WHERE number = ?", path_);
       seen.bind(1, out.number);
@@ -497,6 +525,22 @@ class SqliteBackend final : public Backend {
       sqlite3_close(db_);
       db_ = nullptr;
       throw Error("cannot open the database: " + why, SourceLocation{path_, 0, 0, ""});
+    }
+    // accelcal_sha256(text): the SHA-256 the checksums are made of, for the migration that
+    // computes those of older rows (schema.cpp, migration 7).
+    sqlite3_create_function_v2(db_, "accelcal_sha256", 1, SQLITE_UTF8 | SQLITE_DETERMINISTIC,
+                               nullptr, sha256_function, nullptr, nullptr, nullptr);
+  }
+
+  static void sha256_function(sqlite3_context* context, int, sqlite3_value** values) {
+    const auto* text = reinterpret_cast<const char*>(sqlite3_value_text(values[0]));
+    const int bytes = sqlite3_value_bytes(values[0]);
+    try {
+      const std::string hex = file::sha256_hex(
+          std::string_view(text == nullptr ? "" : text, static_cast<std::size_t>(bytes)));
+      sqlite3_result_text(context, hex.c_str(), static_cast<int>(hex.size()), SQLITE_TRANSIENT);
+    } catch (const std::exception& e) {
+      sqlite3_result_error(context, e.what(), -1);
     }
   }
 

@@ -16,6 +16,7 @@
 #include <random>
 
 #include "accelcal/core/error.hpp"
+#include "accelcal/core/file.hpp"
 #include "schema.hpp"
 
 namespace accelcal::store {
@@ -277,13 +278,42 @@ RunRecord Store::with_lease_status(RunRecord r, const std::vector<Lease>& leases
 const char* Store::backend() const {
   return backend_->name();
 }
-std::vector<long> Store::import_runs(std::span<const ImportedRun> runs) {
-  // Each run stamped with the accelcal that stored it, as create_run does.
-  std::vector<ImportedRun> stamped(runs.begin(), runs.end());
-  for (auto& r : stamped) {
-    if (r.run.accelcal_version.empty()) r.run.accelcal_version = version_line();
+namespace {
+
+// A run as it is stored: the accelcal that stored it, and the checksums of its texts.
+RunRecord stamped(RunRecord r) {
+  if (r.accelcal_version.empty()) r.accelcal_version = version_line();
+  r.plan_sha256 = file::sha256_hex(r.plan_text);
+  r.station_sha256 = file::sha256_hex(r.station_text);
+  return r;
+}
+
+// A stored text whose checksum no longer matches: the database was changed under accelcal.
+Error changed_record(const std::string& what, const std::string& location) {
+  return Error(what +
+                   " does not match the checksum stored with it: the database was damaged or "
+                   "changed outside accelcal (nothing from it is used); restore it from a backup",
+               SourceLocation{location, 0, 0, ""});
+}
+
+void verify_run(const RunRecord& r, const std::string& location) {
+  // Runs of a database not yet migrated to schema 7 have none (it is read-only here).
+  if (!r.plan_sha256.empty() && file::sha256_hex(r.plan_text) != r.plan_sha256) {
+    throw changed_record("run " + std::to_string(r.id) + ": its stored plan (runs.plan_text)",
+                         location);
   }
-  return backend_->import_runs(stamped);
+  if (!r.station_sha256.empty() && file::sha256_hex(r.station_text) != r.station_sha256) {
+    throw changed_record(
+        "run " + std::to_string(r.id) + ": its stored station file (runs.station_text)", location);
+  }
+}
+
+}  // namespace
+
+std::vector<long> Store::import_runs(std::span<const ImportedRun> runs) {
+  std::vector<ImportedRun> out(runs.begin(), runs.end());
+  for (auto& r : out) r.run = stamped(std::move(r.run));
+  return backend_->import_runs(out);
 }
 
 void Store::backup(const std::string& path) const {
@@ -291,10 +321,7 @@ void Store::backup(const std::string& path) const {
 }
 
 long Store::create_run(const RunRecord& run) {
-  if (!run.accelcal_version.empty()) return backend_->create_run(run);
-  RunRecord stamped = run;
-  stamped.accelcal_version = version_line();
-  return backend_->create_run(stamped);
+  return backend_->create_run(stamped(run));
 }
 void Store::add_readings(long run_id, std::span<const Reading> readings) {
   backend_->add_readings(run_id, readings);
@@ -313,12 +340,14 @@ void Store::record_instrument(long run_id, const std::string& role, const std::s
 }
 std::optional<RunRecord> Store::run(long run_id) const {
   auto r = backend_->run(run_id);
+  if (r) verify_run(*r, location_);
   if (r && r->status == RunStatus::running)
     r = with_lease_status(std::move(*r), backend_->leases());
   return r;
 }
 std::vector<RunRecord> Store::runs() const {
   std::vector<RunRecord> out = backend_->runs();
+  for (const RunRecord& r : out) verify_run(r, location_);
   const std::vector<Lease> leases = backend_->leases();
   for (RunRecord& r : out) r = with_lease_status(std::move(r), leases);
   return out;
@@ -336,7 +365,13 @@ std::vector<Event> Store::events(long run_id) const {
   return backend_->events(run_id);
 }
 std::optional<std::string> Store::result(long run_id, const std::string& kind) const {
-  return backend_->result(run_id, kind);
+  auto stored = backend_->result(run_id, kind);
+  if (!stored) return std::nullopt;
+  if (!stored->second.empty() && file::sha256_hex(stored->first) != stored->second) {
+    throw changed_record("run " + std::to_string(run_id) + ": its stored result '" + kind + "'",
+                         location_);
+  }
+  return std::move(stored->first);
 }
 std::vector<std::pair<std::string, std::string>> Store::instruments(long run_id) const {
   return backend_->instruments(run_id);
@@ -383,10 +418,25 @@ std::string Store::integrity_check() const {
     // Checksums are kept from schema 3 on (a database that is not migrated has none).
     if (backend_->schema_version() != kSchemaVersion) return out;
     for (const RunRecord& r : backend_->runs()) {
+      const auto note = [&](const Error& e) {
+        changed += (changed.empty() ? "" : "; ") + e.message();
+      };
+      try {
+        verify_run(r, location_);
+      } catch (const Error& e) {
+        note(e);
+      }
       try {
         backend_->readings(r.id);
       } catch (const Error& e) {
-        changed += (changed.empty() ? "" : "; ") + e.message();
+        note(e);
+      }
+      for (const std::string& kind : backend_->result_kinds(r.id)) {
+        try {
+          (void)result(r.id, kind);
+        } catch (const Error& e) {
+          note(e);
+        }
       }
     }
   } catch (const Error& e) {

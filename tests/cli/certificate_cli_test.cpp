@@ -2,8 +2,11 @@
 // campaign on the simulated station, numbered by the database, amended, verified.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 
 #include <cctype>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -12,7 +15,10 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
+#include <vector>
 
+#include "postgresql_db.hpp"
 #include "run_command.hpp"
 #include "sim_station.hpp"
 
@@ -105,6 +111,54 @@ TEST(CliCertificate, IssuedAmendedAndVerified) {
       run_accelcal({"certificate", "show", first_number, "--db", db, "--html", again_page}).status,
       0);
   EXPECT_EQ(read_file(again_page), html);
+}
+
+// Five processes issuing for one run at once make one original and a chain of four
+// amendments, each replacing the one before (issue 39: the chain forked, four certificates all
+// "replacing" the first, as each had looked up the run's latest before its transaction).
+void expect_one_chain_from_five_issuers(const std::string& db) {
+  std::vector<std::unique_ptr<Background>> issuers;
+  for (int k = 0; k < 5; ++k) {
+    issuers.push_back(
+        std::make_unique<Background>(std::vector<std::string>{"certificate", "issue", "--run", "1",
+                                                              "--db", db, "--lab", kLab, "--json"},
+                                     temp_path("chain-issuer-" + std::to_string(k) + ".log")));
+  }
+  for (auto& p : issuers) EXPECT_EQ(p->wait(120.0), 0);
+  const auto list =
+      nlohmann::json::parse(run_accelcal({"certificate", "list", "--db", db, "--json"}).out);
+  ASSERT_EQ(list.size(), 5u);
+  std::set<std::string> replaced;
+  int originals = 0;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (list[i]["replaces"].is_null()) {
+      ++originals;
+      EXPECT_EQ(i, 0u) << "the original is the first issued";
+    } else {
+      EXPECT_EQ(list[i]["replaces"], list[i - 1]["number"]) << "each replaces the one before";
+      replaced.insert(list[i]["replaces"].get<std::string>());
+    }
+  }
+  EXPECT_EQ(originals, 1);
+  EXPECT_EQ(replaced.size(), 4u);  // no certificate replaced twice: no fork
+}
+
+TEST(CliCertificate, IssuersAtOnceMakeOneChainOnSqlite) {
+  expect_one_chain_from_five_issuers(campaign_database("certificates-chain.db"));
+}
+
+TEST(CliCertificate, IssuersAtOnceMakeOneChainOnPostgresql) {
+  ACCELCAL_NEED_POSTGRESQL();
+  const std::string db = fresh_postgresql_database("certificate_chain");
+  std::string plan = read_file(source_path("examples/station/campaign-001.toml"));
+  replace_all(plan, "runs = 8", "runs = 2");
+  const std::string plan_file = temp_path("chain-plan.toml");
+  std::ofstream(plan_file) << plan;
+  SimStation s("001", "chain-pg");
+  ASSERT_TRUE(s.server);
+  const auto r = run_accelcal({"run", plan_file, "--station", s.station_file, "--db", db});
+  ASSERT_EQ(r.status, 0) << r.err;
+  expect_one_chain_from_five_issuers(db);
 }
 
 // Two processes issuing certificates of one lab at once get different, consecutive numbers.
@@ -299,10 +353,19 @@ TEST(CliCertificate, OverdueInstrumentBlocksIssue) {
 }
 
 // The item and the customer from the command line over the plan's; the guarded rule from the
-// command line over the lab's, with K0 near its limit stated as conditional.
+// command line over the lab's, with K0 near its limit stated as conditional. A serial that is
+// not the measured unit's is refused unless its correction is stated (issue 39: it certified a
+// unit that was not measured), and the certificate then shows the correction as a deviation.
 TEST(CliCertificate, ItemCustomerAndRuleFromTheCommandLine) {
   const std::string db = campaign_database("certificate-options.db");
   const std::string page = temp_path("certificate-options.html");
+  const auto refused = run_accelcal(
+      {"certificate", "issue", "--run", "1", "--db", db, "--lab", kLab, "--serial", "SN-0815"});
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_THAT(refused.err, HasSubstr("--serial SN-0815 is not the unit measured in run 1 "
+                                     "(serial 001, the plan's [item])"));
+  EXPECT_THAT(refused.err, HasSubstr("--serial-correction"));
+  EXPECT_EQ(run_accelcal({"certificate", "list", "--db", db, "--json"}).out, "[]\n");
   const auto issued = run_accelcal({"certificate",
                                     "issue",
                                     "--run",
@@ -313,6 +376,8 @@ TEST(CliCertificate, ItemCustomerAndRuleFromTheCommandLine) {
                                     kLab,
                                     "--serial",
                                     "SN-0815",
+                                    "--serial-correction",
+                                    "label misread at receipt",
                                     "--customer",
                                     "Other Instruments Co.",
                                     "--customer-address",
@@ -332,6 +397,10 @@ TEST(CliCertificate, ItemCustomerAndRuleFromTheCommandLine) {
   EXPECT_EQ(shown["certificate"]["decision_rule"], "guarded");
   const std::string html = read_file(page);
   EXPECT_THAT(html, HasSubstr("SN-0815"));
+  EXPECT_THAT(html, HasSubstr("Deviations from the record"));
+  EXPECT_THAT(html, HasSubstr("serial number SN-0815 stated instead of 001 as recorded: label "
+                              "misread at receipt"));
+  EXPECT_EQ(shown["deviations"].size(), 1u);
   EXPECT_THAT(html, HasSubstr("Other Instruments Co., 3 Other Street"));
   EXPECT_THAT(html, HasSubstr("guarded acceptance with guard band w = U"));
   for (const auto& r : shown["results"]) {
@@ -379,6 +448,69 @@ TEST(CliCertificate, RefusesWhatItCannotIssue) {
   const auto unknown = run_accelcal({"certificate", "show", "ACC-1999-0001", "--db", db});
   EXPECT_EQ(unknown.status, 2);
   EXPECT_THAT(unknown.err, HasSubstr("no certificate ACC-1999-0001"));
+}
+
+// Issue 39: outputs that name one file (--html X --dcc X, --pdf y.pdf --html y.pdf, --pdf z.html
+// whose HTML beside it is z.html) overwrote each other after the certificate was numbered; they
+// are refused before, and no number is used.
+TEST(CliCertificate, OutputsThatCollideAreRefusedBeforeNumbering) {
+  const std::string db = campaign_database("collide.db");
+  const std::string x = temp_path("x.html"), y = temp_path("y.pdf"), z = temp_path("z.html");
+  const std::vector<std::vector<std::string>> outputs{
+      {"--html", x, "--dcc", x}, {"--pdf", y, "--html", y}, {"--pdf", z}};
+  for (const auto& o : outputs) {
+    std::vector<std::string> args{"certificate", "issue", "--run", "1", "--db", db, "--lab", kLab};
+    args.insert(args.end(), o.begin(), o.end());
+    const auto r = run_accelcal(args);
+    EXPECT_EQ(r.status, 2) << o[0] << " " << o[1];
+    EXPECT_THAT(r.err, HasSubstr("name the same file: give each output a file of its own"));
+  }
+  EXPECT_EQ(run_accelcal({"certificate", "list", "--db", db, "--json"}).out, "[]\n");
+  // A page that cannot be written (its directory is missing) used the number up; now the
+  // files are written before the number is committed, and the next issue takes it.
+  const auto missing = run_accelcal({"certificate", "issue", "--run", "1", "--db", db, "--lab",
+                                     kLab, "--html", temp_path("no-such-dir") + "/c.html"});
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_THAT(missing.err, HasSubstr("cannot write the file"));
+  EXPECT_EQ(run_accelcal({"certificate", "list", "--db", db, "--json"}).out, "[]\n");
+  const auto issued = run_accelcal({"certificate", "issue", "--run", "1", "--db", db, "--lab", kLab,
+                                    "--html", temp_path("c.html"), "--json"});
+  ASSERT_EQ(issued.status, 0) << issued.err;
+  EXPECT_TRUE(json_of(issued)["number"].get<std::string>().ends_with("-0001"));
+  // A backup named as the database's write-ahead log or shared memory would become them.
+  for (const char* suffix : {"-wal", "-shm"}) {
+    const auto b = run_accelcal({"db", "backup", db + suffix, "--db", db});
+    EXPECT_EQ(b.status, 2) << suffix;
+    EXPECT_THAT(b.err, HasSubstr("is part of an input of this command")) << suffix;
+  }
+}
+
+// Issue 39: a SIGTERM while Chromium printed left the .pdf.part and the browser's temporary
+// profile (2.3 MB) behind; the print is now stopped, both removed, and the signal then ends the
+// program as it would have.
+TEST(CliCertificate, ASignalWhilePrintingLeavesNoPartOrProfile) {
+  const std::string db = campaign_database("signal-pdf.db");
+  const fs::path tmp = temp_path("tmp-for-chromium");
+  fs::create_directories(tmp);
+  const std::string pdf = temp_path("signal.pdf");
+  ::setenv("TMPDIR", tmp.c_str(), 1);
+  Background issuer({"certificate", "issue", "--run", "1", "--db", db, "--lab", kLab, "--pdf", pdf},
+                    temp_path("signal-pdf.log"));
+  ::unsetenv("TMPDIR");
+  bool printing = false;
+  for (int i = 0; i < 400 && !printing; ++i) {
+    for (const auto& e : fs::directory_iterator(tmp)) {
+      printing = printing || e.path().filename().string().starts_with("accelcal-chromium-");
+    }
+    if (!printing) std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  ASSERT_TRUE(printing) << read_file(temp_path("signal-pdf.log"));
+  ::kill(issuer.pid(), SIGTERM);
+  const int status = issuer.wait(30.0);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << status;
+  EXPECT_TRUE(fs::is_empty(tmp)) << fs::directory_iterator(tmp)->path();
+  EXPECT_FALSE(fs::exists(pdf + ".part"));
+  EXPECT_FALSE(fs::exists(pdf));
 }
 
 }  // namespace

@@ -11,8 +11,10 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "accelcal/store/store.hpp"
 #include "postgresql_db.hpp"
 #include "run_command.hpp"
+#include "sim_station.hpp"
 
 namespace accelcal::testing {
 namespace {
@@ -230,6 +232,27 @@ TEST(CliReport, BadInputExitsTwoAndSaysWhatIsMissing) {
     EXPECT_EQ(r.status, 2) << c.args.back() << "\n" << r.err;
     EXPECT_THAT(r.err + r.out, HasSubstr(c.message)) << c.args.back();
   }
+}
+
+// Issue 39: the report of a run that did not complete read like a calibration; it says so in
+// its title, at its top and, printed, at the top of every page.
+TEST(CliReport, ARunNotCompleteSaysSoOnEveryPage) {
+  const std::string db = campaign_database("report-interrupted.db");
+  store::Store(db).set_status(1, store::RunStatus::interrupted, "the head stopped answering");
+  const std::string html = temp_path("report-interrupted.html");
+  const auto r = run_accelcal({"report", "--run", "1", "--db", db, "--html", html, "--json"});
+  ASSERT_NE(r.status, 2) << r.err;
+  const auto doc = json_of(r);
+  EXPECT_THAT(doc["report"]["title"].get<std::string>(),
+              HasSubstr("PRELIMINARY, run interrupted: Calibration of accelerometer 001"));
+  EXPECT_EQ(doc["report"]["run_status"], "interrupted");
+  const std::string page = read_file(html);
+  EXPECT_THAT(page, HasSubstr("@top-center { content: \"PRELIMINARY: run interrupted"));
+  EXPECT_THAT(page, HasSubstr("this run is interrupted, not complete"));
+  // A complete run's report has none of it.
+  store::Store(db).set_status(1, store::RunStatus::complete, "");
+  const auto c = run_accelcal({"report", "--run", "1", "--db", db, "--json"});
+  EXPECT_FALSE(json_of(c)["report"].contains("run_status"));
 }
 
 }  // namespace

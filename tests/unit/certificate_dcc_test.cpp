@@ -112,7 +112,8 @@ TEST(Dcc, WrittenAgainOnlyAsIssued) {
   store::Certificate c;
   c.number = "T-0002";
   c.document = document_of_test().dump();
-  EXPECT_THROW(dcc_of(c), Error);  // issued without one
+  c.sha256 = file::sha256_hex(render_html(document_of_test()));  // the page's, as issued
+  EXPECT_THROW(dcc_of(c), Error);                                // issued without one
   const std::string issued = dcc_xml(document_of_test(), page_of(c));
   c.dcc_sha256 = file::sha256_hex(issued);
   EXPECT_EQ(dcc_of(c), issued);

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "accelcal/core/error.hpp"
+#include "accelcal/core/file.hpp"
 #include "accelcal/store/store.hpp"
 #include "postgresql_db.hpp"
 #include "scratch.hpp"
@@ -475,9 +476,14 @@ TEST_P(StoreTest, MigratesFromSchemaOne) {
        "'plan text', 'station text', 2, 'complete', '2026-01-01T00:00:00Z');"
        "INSERT INTO readings (run_id, step, repeat, angle_deg, direction, "
        "mounting, sample, output_V, time_utc) VALUES (1, 0, 1, 90, 'forward', "
-       "'oa', 0, 0.1, 't'), (1, 0, 1, 90, 'forward', 'oa', 1, 0.2, 't');");
+       "'oa', 0, 0.1, 't'), (1, 0, 1, 90, 'forward', 'oa', 1, 0.2, 't');"
+       "INSERT INTO results (run_id, kind, json) VALUES (1, 'fit', '{\"k1\": 1}');");
   Store s(path);
   EXPECT_EQ(s.schema_version(), kSchemaVersion);
+  // Schema 7 computed the checksums of what was stored before it, on both back ends alike.
+  EXPECT_EQ(s.run(1)->plan_sha256, file::sha256_hex("plan text"));
+  EXPECT_EQ(s.run(1)->station_sha256, file::sha256_hex("station text"));
+  EXPECT_EQ(s.result(1, "fit"), std::optional<std::string>("{\"k1\": 1}"));
   EXPECT_EQ(s.units(), std::vector<std::string>{"SN7"});
   EXPECT_EQ(s.readings_count(1), 2);
   EXPECT_EQ(s.run(1)->plan_text, "plan text");

@@ -92,6 +92,9 @@ struct ReportParts {
   /// bias_stability, threshold) and document (static_test_section).
   std::string static_key;
   Json static_test = nullptr;
+  /// A stored run's status (store::to_string): a report of a run that is not complete says so
+  /// in its title and on every page. Empty for a data file.
+  std::string run_status;
   /// Whether the report's results may be used: its static test's verdict, else every fitted
   /// run usable. What `accelcal report` exits with.
   bool usable() const;

@@ -63,6 +63,12 @@ struct GatherOptions {
   /// line's --serial, --customer, ...).
   calibration::Item item;
   calibration::Customer customer;
+  /// Why the item's serial differs from the unit measured (item.serial over the run's): without
+  /// it such a serial is refused; with it the certificate states the correction as a deviation.
+  std::string serial_correction;
+  /// Why readings whose times go backwards (the station's clock moved back) or lie in the future
+  /// may still be certified: without it they are refused; with it the certificate states it.
+  std::string clock_deviation;
   /// issue(): write the certificate's DCC too (dcc.hpp), registered with it by its SHA-256.
   bool with_dcc = false;
 };
@@ -100,6 +106,9 @@ struct Content {
   std::string next_calibration_utc;
   std::string next_calibration_basis;
   std::vector<TracedInstrument> instruments;
+  /// Departures from the record the certificate states ([ISO17025] §7.8.2.1 (m)): a serial
+  /// corrected at issue, with its reason.
+  std::vector<std::string> deviations;
 };
 
 /// Everything but the number, the replaced number and the time of issue, which the store gives

@@ -3,9 +3,11 @@
 // SHA-256; issuing a run again is an amendment of its latest certificate ([ISO17025] §7.8.8).
 #pragma once
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "accelcal/calibration/catalogue.hpp"
 #include "accelcal/certificate/content.hpp"
@@ -23,17 +25,31 @@ struct Issued {
 /// Throws accelcal::Error naming the database for a run that is not there or not complete,
 /// one without a stored plan or without a result to state, an instrument missing from the
 /// inventory or overdue (gather), or whatever the store refuses; nothing is stored then.
+/// `stage`, when given, is called with the page and the DCC inside the issuing transaction,
+/// before the number is committed: a front end writes its files there (file::StagedOutput), so
+/// that a file that cannot be written (a missing directory, a full disk) leaves the number
+/// unused instead of burnt.
 Issued issue(store::Store& db, long run_id, const LabProfile& lab,
-             const calibration::Catalogue& catalogue, const GatherOptions& options);
+             const calibration::Catalogue& catalogue, const GatherOptions& options,
+             const std::function<void(const Issued&)>& stage = {});
 
 /// The page of a stored certificate, rendered again from its document: the same bytes as when
 /// it was issued.
 std::string page_of(const store::Certificate& c);
 
+/// The certificate's stored document, checked first: the page it renders must be the one
+/// issued (its SHA-256, recorded at issue). Throws accelcal::Error naming the certificate and
+/// `database` when it is not (the document was changed in the database after issue).
+nlohmann::ordered_json document_of(const store::Certificate& c, const std::string& database = "");
+
 /// The DCC of a stored certificate, written again from its document and page: the same bytes as
 /// when it was issued. Throws accelcal::Error for a certificate issued without one, and when
 /// the bytes written again are not those issued (another version of the writer).
 std::string dcc_of(const store::Certificate& c);
+
+/// What `db check` finds of the stored certificates: each whose document no longer makes the
+/// page issued (document_of), one line each; empty when all are intact.
+std::vector<std::string> changed_certificates(const store::Store& db);
 
 /// The latest certificate issued for `run_id` (the one issuing it again amends), if any.
 std::optional<store::Certificate> latest_of_run(const store::Store& db, long run_id);

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace accelcal::file {
@@ -34,11 +35,32 @@ struct OutputOptions {
 /// existing file without force, a directory): for a command to check before its work.
 void check_output(const std::string& path, const OutputOptions& options);
 
+/// Throws accelcal::Error when two of a command's outputs, given as (option, path), name one
+/// file (by name, or by link where it exists): each would overwrite the other.
+void check_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& outputs);
+
 /// Writes `content` to `path` whole or not at all: into a new file of a name no other
 /// process can predict, created exclusively in the same directory (O_EXCL, never through a
 /// symbolic link), flushed to disk, then renamed over `path`. Throws accelcal::Error naming
 /// `path` when it is an input, exists without `force`, is a directory, or cannot be written
 /// (and then leaves nothing behind).
 void write_output(const std::string& path, std::string_view content, const OutputOptions& options);
+
+/// An output written whole and flushed to its temporary beside `path` (as write_output does),
+/// put in place only by commit(): for files that must be on disk before something else is
+/// committed (a certificate's number). Never committed, the temporary is removed. Throws
+/// accelcal::Error as write_output does.
+class StagedOutput {
+ public:
+  StagedOutput(std::string path, std::string_view content, const OutputOptions& options);
+  ~StagedOutput();
+  StagedOutput(const StagedOutput&) = delete;
+  StagedOutput& operator=(const StagedOutput&) = delete;
+  /// Renames the temporary over the path. Throws accelcal::Error naming the path on failure.
+  void commit();
+
+ private:
+  std::string path_, tmp_;
+};
 
 }  // namespace accelcal::file

@@ -42,6 +42,11 @@ struct RunRecord {
   /// The accelcal that stored the run ("0.1.0 (commit ...)", [ISO17025] §7.11): create_run fills
   /// it in when empty. Empty for runs stored before schema version 5.
   std::string accelcal_version;
+  /// SHA-256 of plan_text and of station_text as stored (schema 7; computed for older runs by
+  /// the migration): every read checks them, so that a changed stored plan is refused, not
+  /// analysed. create_run and import_runs fill them in.
+  std::string plan_sha256;
+  std::string station_sha256;
 };
 
 struct Reading {
@@ -97,6 +102,11 @@ struct Certificate {
   std::string document;    ///< the embedded document (JSON)
   std::string sha256;      ///< of the rendered file
   std::string dcc_sha256;  ///< of its Digital Calibration Certificate; empty when none was issued
+  /// For issue_certificate, not stored: replace the run's latest certificate, as found inside
+  /// the issuing transaction (so that issuers at once make one chain, never a fork); `replaces`
+  /// and `replaced_sha256` (that certificate's page hash) are then filled in.
+  bool replaces_latest = false;
+  std::string replaced_sha256;
 };
 
 /// How a command opens the database.
@@ -111,7 +121,7 @@ enum class Access {
 };
 
 /// The schema version this build writes and reads.
-inline constexpr int kSchemaVersion = 6;
+inline constexpr int kSchemaVersion = 7;
 
 namespace detail {
 class Backend;
@@ -176,7 +186,9 @@ class Store {
   /// (the document and the rendered file's hash). Returns it as stored. Throws accelcal::Error
   /// naming the database for an unknown run, a number issued before, or a `replaces` that is
   /// not a certificate of the same run; whatever throws (complete too), nothing is stored and
-  /// the counter keeps its value.
+  /// the counter keeps its value. With c.replaces_latest the run's latest certificate is found
+  /// after the counter has moved, in the same transaction: five processes issuing for one run
+  /// at once make one original and a chain of four amendments, on both back ends.
   Certificate issue_certificate(Certificate c, const std::function<std::string(long)>& number_of,
                                 const std::function<void(Certificate&)>& complete = {});
   /// Every issued certificate, in order of issue.
