@@ -14,9 +14,24 @@ namespace accelcal::uncertainty {
 
 namespace {
 
+// u times the t quantile with nu degrees of freedom at probability p.
+double scaled_t_quantile(double u, double nu, double p) {
+  const double clamped = std::min(std::max(p, 1e-300), 1.0 - 1e-16);
+  return u * boost::math::quantile(boost::math::students_t_distribution<double>(nu), clamped);
+}
+
+// A component drawn as a scaled and shifted t ([JCGM101] 6.4.9): a Student t or Type A one,
+// and a standard uncertainty given with finite degrees of freedom (6.4.9.7), which a normal
+// draw would make as narrow as infinite ones.
+bool drawn_as_t(const Component& c) {
+  return c.distribution == Distribution::student_t || c.distribution == Distribution::type_a ||
+         (c.distribution == Distribution::normal && std::isfinite(c.dof));
+}
+
 // Inverse distribution functions of the zero-mean components, for the copula.
 double inverse_cdf(const Component& c, double u, double z) {
   const double a = c.half_width;
+  if (drawn_as_t(c)) return scaled_t_quantile(c.std_uncertainty, c.dof, u);
   switch (c.distribution) {
     case Distribution::normal:
       return c.std_uncertainty * z;
@@ -36,11 +51,8 @@ double inverse_cdf(const Component& c, double u, double z) {
       return -b + (u - flank) / h;
     }
     case Distribution::student_t:
-    case Distribution::type_a: {
-      const double clamped = std::min(std::max(u, 1e-300), 1.0 - 1e-16);
-      return c.std_uncertainty *
-             boost::math::quantile(boost::math::students_t_distribution<double>(c.dof), clamped);
-    }
+    case Distribution::type_a:
+      break;  // drawn_as_t
   }
   return 0.0;
 }
@@ -115,6 +127,11 @@ void InputSampler::sample(TrialStreams& s, std::span<double* const> x, std::size
     double* xi = x[d.input];
     const Component& c = d.component;
     const double a = c.half_width;
+    if (drawn_as_t(c)) {  // [JCGM101] 6.4.9.7: scale times t with nu dof
+      boost::random::student_t_distribution<double> student(c.dof);
+      for (std::size_t t = 0; t < n; ++t) xi[t] += c.std_uncertainty * student(s.scalar);
+      continue;
+    }
     switch (c.distribution) {
       case Distribution::normal:
         for (std::size_t t = 0; t < n; ++t) xi[t] += c.std_uncertainty * normal(s.scalar);
@@ -138,12 +155,9 @@ void InputSampler::sample(TrialStreams& s, std::span<double* const> x, std::size
         batch::sin(u1, tmp, n);
         for (std::size_t t = 0; t < n; ++t) xi[t] += a * tmp[t];
         break;
-      case Distribution::student_t:  // [JCGM101] 6.4.9.7: scale times t with nu dof
-      case Distribution::type_a: {
-        boost::random::student_t_distribution<double> student(c.dof);
-        for (std::size_t t = 0; t < n; ++t) xi[t] += c.std_uncertainty * student(s.scalar);
-        break;
-      }
+      case Distribution::student_t:
+      case Distribution::type_a:
+        break;  // drawn_as_t
     }
   }
   if (!correlated_.empty()) {

@@ -385,6 +385,34 @@ TEST(MonteCarlo, SameSeedSameResultsOnAnyThreadCount) {
   }
 }
 
+// Issue 45: an input given as a standard uncertainty with finite degrees of freedom is, for
+// Monte Carlo, a scaled and shifted t ([JCGM101] 6.4.9.7); it was drawn normal, so that the
+// interval of y = x with nu = 4 was the normal 1.96 u. Its 95 % probabilistically symmetric
+// half-width is t_0.975(4) u = 2.776 u (the t quantile); alone and in a correlated pair.
+TEST(MonteCarlo, FiniteDegreesOfFreedomAreDrawnAsT) {
+  SmallModel m;
+  m.inputs = {input_with("x", 0.0, normal_component(1.0, 4.0))};
+  m.expressions.push_back(Expression::parse("x"));
+  MonteCarloOptions o;
+  o.trials = 2'000'000;
+  o.seed = 7;
+  const auto r = run_monte_carlo(m.inputs, {}, m.expressions, {"y"}, {""}, o);
+  ASSERT_TRUE(r.usable) << r.reason;
+  const auto& i = r.outputs[0].intervals.symmetric;
+  // 2e6 trials: the 2.5 % quantile of t_4 to about 0.5 %.
+  EXPECT_NEAR(0.5 * (i.high - i.low), 2.7764451, 0.02);
+  // In a correlated group (the copula), the same margin.
+  SmallModel pair;
+  pair.inputs = {input_with("x", 0.0, normal_component(1.0, 4.0)),
+                 input_with("w", 0.0, normal_component(1.0))};
+  pair.expressions.push_back(Expression::parse("x"));
+  const std::vector<Correlation> c{{"x", "w", 0.5}};
+  const auto rc = run_monte_carlo(pair.inputs, c, pair.expressions, {"y"}, {""}, o);
+  ASSERT_TRUE(rc.usable) << rc.reason;
+  const auto& ic = rc.outputs[0].intervals.symmetric;
+  EXPECT_NEAR(0.5 * (ic.high - ic.low), 2.7764451, 0.02);
+}
+
 TEST(MonteCarlo, AdaptiveStopsAndSaysHowManyTrials) {
   MonteCarloOptions o;
   o.adaptive = true;
