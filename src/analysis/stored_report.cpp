@@ -66,6 +66,38 @@ Json preliminary_json(const store::RunRecord& record, const std::vector<std::str
   return {{"run_status", std::string(store::to_string(record.status))}, {"left_out", left_out}};
 }
 
+namespace {
+
+// One plan (issue 46): settings a front end put over the plan's make a plan of their own, so
+// that the uncertainty model is evaluated at the R, theta0 and g the fit used (it read the
+// stored plan's: fit --resistance-ohm 600 gave K1 at 600 ohm with its u at 500).
+std::unique_ptr<const calibration::Plan> overridden_plan(const calibration::Plan& plan,
+                                                         const FitSettings& s) {
+  const bool same =
+      s.resistance_ohm == plan.resistor_ohm && s.options.level_angle_rad == plan.level_angle_rad &&
+      s.options.mounting == plan.mounting && s.gravity.origin == plan.gravity.origin &&
+      s.gravity.value_m_per_s2 == plan.gravity.value_m_per_s2 &&
+      s.gravity.std_uncertainty_m_per_s2 == plan.gravity.std_uncertainty_m_per_s2;
+  if (same) return nullptr;
+  auto p = std::make_unique<calibration::Plan>(plan);
+  if (s.resistance_ohm && *s.resistance_ohm != plan.resistor_ohm) {
+    // The resistor's bounds go with its value, relative to it: a plan stating the new value
+    // derives them from its instrument's specification, whose range term (a small part of it)
+    // does not scale; the relative uncertainty the plan gives is kept.
+    const double scale = *s.resistance_ohm / plan.resistor_ohm;
+    p->resistor_ohm = *s.resistance_ohm;
+    p->resistor_half_width_ohm *= scale;
+    p->resistor_certificate_u_ohm *= scale;
+  }
+  p->level_angle_rad = s.options.level_angle_rad;
+  p->mounting = s.options.mounting;
+  p->gravity = s.gravity;
+  p->gravity_stated = true;
+  return p;
+}
+
+}  // namespace
+
 StoredFit stored_fit(const store::Store& db, long run_id, const calibration::Catalogue& catalogue,
                      const StoredFitOptions& options) {
   StoredRun run = load_stored_run(db, run_id, catalogue, options.override_plan);
@@ -82,6 +114,10 @@ StoredFit stored_fit(const store::Store& db, long run_id, const calibration::Cat
   o.keep_fit_settings = true;
   if (options.adjust) options.adjust(o.fit);
   const calibration::Plan* plan = out.run->plan ? &*out.run->plan : nullptr;
+  if (plan != nullptr) {
+    out.overridden = overridden_plan(*plan, o.fit);
+    if (out.overridden) plan = o.fit.plan = out.overridden.get();
+  }
   out.analysis = analyse_stored_run(db, *out.run, plan, o, catalogue);
   out.document = fit_document(out.run->data, out.analysis);
   if (options.partial) out.document["preliminary"] = preliminary_json(out.record, out.left_out);

@@ -130,9 +130,8 @@ KeyedValue keyed(std::string key, double value, std::optional<double> u_residual
 }
 
 // Bounds no reading of a pendulous servo accelerometer can reach: a DMM's overload value
-// (±9.9E+37 on 34401A-class meters) or a mislabelled unit, never an output to fit.
-// A mean this large holds a DMM's overload value (9.9E+37) among its samples, whatever their
-// number: no output of a servo unit comes near it in any unit.
+// (±9.9E+37 on 34401A-class meters) or a mislabelled unit, never an output to fit. A mean beyond
+// kOverload holds an overload value among its samples, whatever their number.
 constexpr double kOverload = 1e30;
 constexpr double kLargestCurrent_A = 0.1;  // servo units give a few mA at 1 g, 30 mA at most
 constexpr double kOverRange = 1.2;         // a DMM reads to 120 % of its range

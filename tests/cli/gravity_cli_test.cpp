@@ -203,6 +203,33 @@ TEST(CliGravity, BudgetListsGWithItsUncertaintyAndShare) {
   EXPECT_TRUE(found) << j["proper_budget"]["budget"].dump();
 }
 
+// One plan (issue 46): a setting given over a stored run's plan is the plan the uncertainty is
+// evaluated with too. fit --resistance-ohm 600 gave K1 at 600 ohm with the u of K1 at the
+// plan's 500 ohm (U unchanged while K1 fell by 1/1.2); now it is, to 2 %, the U of a plan of
+// 600 ohm.
+TEST_F(Shanghai, AnOverriddenResistorIsTheUncertaintysToo) {
+  std::string text = read_file(computed);
+  replace_all(text, "value_ohm = 500", "value_ohm = 600");
+  const std::string plan600 = temp_path("plan-600-ohm.toml");
+  std::ofstream(plan600) << text;
+  const auto base = run_accelcal({"fit", "--db", db, "--run", "1", "--json"});
+  const auto over =
+      run_accelcal({"fit", "--db", db, "--run", "1", "--resistance-ohm", "600", "--json"});
+  const auto as_plan = run_accelcal({"fit", "--db", db, "--run", "1", "--plan", plan600, "--json"});
+  ASSERT_EQ(base.status, 0) << base.err;
+  ASSERT_EQ(over.status, 0) << over.err;
+  ASSERT_EQ(as_plan.status, 0) << as_plan.err;
+  const K1 a = k1_of(json_of(base)["fits"][0]);
+  const K1 b = k1_of(json_of(over)["fits"][0]);
+  const K1 c = k1_of(json_of(as_plan)["fits"][0]);
+  EXPECT_NEAR(b.value / a.value, 500.0 / 600.0, 1e-12);
+  EXPECT_NEAR(b.value, c.value, 1e-15);
+  // The override scales the resistor's bound with its value; the plan of 600 ohm derives it from
+  // the DMM's specification, whose range term does not scale: 1.4 % apart in U.
+  EXPECT_NEAR(b.U / c.U, 1.0, 0.02);
+  EXPECT_GT(std::abs(b.U / a.U - 1.0), 0.03);  // not the 500 ohm plan's U (before: equal)
+}
+
 // The history does not join calibrations per local g to those per g_n unless asked to convert,
 // and then names each converted run.
 TEST_F(Shanghai, HistoryRefusesMixedBasesUnlessConverted) {

@@ -67,6 +67,9 @@ struct StoredFitOptions {
 /// view shows it: every tumble of a complete run, or with partial the complete ones.
 struct StoredFit {
   std::unique_ptr<const StoredRun> run;  ///< the data fitted; the analysis points into its plan
+  /// The stored plan with the front end's settings over it (R, theta0, g, the mounting), when
+  /// they differ from the plan's: the fit and the uncertainty model then read this one plan.
+  std::unique_ptr<const calibration::Plan> overridden;
   store::RunRecord record;
   CalibrationAnalysis analysis;
   Json document;                      ///< fit_document, with "preliminary" when partial

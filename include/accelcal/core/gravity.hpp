@@ -115,8 +115,8 @@ double k1_per_standard_gravity(double k1_per_local_g, double local_gravity_m_per
 /// computed: GRS80 normal gravity at ...) at SITE", or "local gravity not measured: taken as g_n".
 std::string describe(const SiteGravity& g);
 
-/// What the coefficients are per, for people: "g_n = 9.80665 m/s²" or "local g (local gravity not
-/// measured)".
+/// What the coefficients are per, for people: "g = g_n = 9.80665 m/s²" or "g = local g (local
+/// gravity not measured)".
 std::string basis_text(const SiteGravity& g);
 
 }  // namespace accelcal::gravity
