@@ -207,7 +207,7 @@ void refuse_unusable(const analysis::CalibrationAnalysis& a, long run_id) {
 void refuse_local_g(const calibration::Plan& plan, const GatherOptions& options) {
   if (plan.gravity.per_standard_gravity() || options.allow_local_g) return;
   throw Error("the plan " + plan.file +
-                  " does not state the site's gravity (it is taken as g_n), so the results are "
+                  " takes the site's gravity as g_n without measuring it, so the results are "
                   "per local g, not per g_n = 9.80665 m/s^2: state it in the plan's [gravity] "
                   "or the station's [site] (measured, or latitude_deg and height_m; "
                   "docs/plan-file.md), or issue with --per-local-g: the certificate then says so",
