@@ -68,7 +68,7 @@ void apply_options(const FitArgs& a, FitSettings& settings, bool from_plan,
     note("--mounting");
   }
   if (const auto g = gravity_of(a.gravity)) {
-    analysis::set_gravity(settings, *g);
+    settings.gravity = *g;
     note(a.gravity.latitude_deg ? "--latitude-deg"
          : a.gravity.gravity_g  ? "--gravity-g"
                                 : "--gravity-m-s2");

@@ -63,7 +63,7 @@ int run_tempco(TempcoArgs a) {
   const io::TumbleData data = a.db.empty() ? read_data_file(a.file, a.file_options, "tempco")
                                            : stored_campaign(a, settings, plan);
   if (a.resistance_ohm) settings.resistance_ohm = a.resistance_ohm;
-  if (const auto g = gravity_of(a.gravity)) analysis::set_gravity(settings, *g);
+  if (const auto g = gravity_of(a.gravity)) settings.gravity = *g;
   const analysis::FitReport report = analysis::fit_tumble_data(data, settings);
   analysis::TempcoOptions o;
   o.degree = a.degree;

@@ -188,7 +188,7 @@ Json fit_report_json(const io::TumbleData& data, const FitSettings& settings,
              {"output_unit", data.output_unit},
              {"resistance_ohm", json_number(settings.resistance_ohm)},
              {"level_angle_rad", settings.options.level_angle_rad},
-             {"gravity_g", settings.options.gravity_g},
+             {"gravity_g", settings.gravity.value_g()},
              {"gravity", gravity_json(settings.gravity)},
              {"mounting", model::to_string(settings.options.mounting)},
              {"angle_tolerance_deg", settings.options.angle_tolerance_deg}};

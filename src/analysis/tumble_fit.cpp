@@ -223,7 +223,7 @@ RunFit fit_n_position_run(const io::TumbleRun& run, double amperes, const FitSet
                                  [&](model::Mounting m) { return m != f.mounting; });
   fit::NPositionOptions o;
   o.level_angle_rad = s.options.level_angle_rad;
-  o.gravity_g = s.options.gravity_g;
+  o.gravity_g = s.gravity.value_g();
   o.mounting = s.options.mounting;
   o.terms = s.terms;
   try {
@@ -502,11 +502,11 @@ std::vector<RunGroup> group_runs(const io::TumbleData& data, double set_point_to
   return groups;
 }
 
-FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& settings) {
+FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& given) {
+  // The fits' gravity is the stated one's value: one state, derived here.
+  FitSettings settings = given;
+  settings.options.gravity_g = given.gravity.value_g();
   settings.options.validate();
-  if (settings.options.gravity_g != settings.gravity.value_g()) {
-    throw std::logic_error("fit_tumble_data: options.gravity_g differs from the stated gravity");
-  }
   double amperes_per_output = 1.0;
   if (data.output_kind == units::OutputKind::voltage) {
     if (!settings.resistance_ohm) {
@@ -572,14 +572,9 @@ void use_plan(FitSettings& settings, const calibration::Plan& plan) {
   settings.plan = &plan;
   settings.resistance_ohm = plan.resistor_ohm;
   settings.options.level_angle_rad = plan.level_angle_rad;
-  set_gravity(settings, plan.gravity);
+  settings.gravity = plan.gravity;
   settings.options.mounting = plan.mounting;
   if (!plan.fit_terms.empty()) settings.terms = plan.fit_terms;
-}
-
-void set_gravity(FitSettings& settings, const gravity::SiteGravity& gravity) {
-  settings.gravity = gravity;
-  settings.options.gravity_g = gravity.value_g();
 }
 
 bool all_four_point(const FitReport& report) {

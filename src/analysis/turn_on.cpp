@@ -123,7 +123,7 @@ Json turn_on_section(const io::TumbleData& data, const CalibrationAnalysis& anal
   if (plan.test != calibration::StaticTest::turn_on) return nullptr;
   const double r = analysis.settings.resistance_ohm.value_or(plan.resistor_ohm);
   return turn_on_json(
-      turn_on_repeatability(data, analysis.fit, r, analysis.settings.options.gravity_g));
+      turn_on_repeatability(data, analysis.fit, r, analysis.settings.gravity.value_g()));
 }
 
 }  // namespace accelcal::analysis

@@ -171,12 +171,12 @@ UnitHistory unit_history(const store::Store& db, const std::string& serial,
                   std::filesystem::path(record.plan_file).filename().string(),
                   run.plan->gravity.per_standard_gravity() ? "g_n" : "local_g", run.plan->gravity};
     if (!options.until_utc.empty() && c.date_utc > options.until_utc) continue;
-    loaded_runs.push_back(*loaded);
-    analysed.emplace_back(c, analysis::CalibrationAnalysis{});
     if (c.date_utc >= latest_date) {
       latest_date = c.date_utc;
       latest_plan = run.plan;
     }
+    loaded_runs.push_back(std::move(*loaded));  // its readings, not copied
+    analysed.emplace_back(c, analysis::CalibrationAnalysis{});
   }
   join_gravity_bases(h, analysed, loaded_runs, options);
   for (std::size_t i = 0; i < analysed.size(); ++i) {

@@ -25,7 +25,7 @@ enum class FitMethod { automatic, four_point, n_position };
 struct FitSettings {
   /// Sampling resistor, ohm; required when the outputs are voltages.
   std::optional<double> resistance_ohm;
-  /// options.gravity_g is gravity.value_g(): set both with set_gravity.
+  /// options.gravity_g is not read: the fit takes gravity.value_g().
   fit::FourPointOptions options;
   /// The site's gravity the coefficients are per g_n with (or, assumed, per local g); every
   /// document states it next to the results.
@@ -182,9 +182,6 @@ FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& setting
 /// Settings taken from a station's plan: R, theta0, g, the mounting, and the plan itself (so
 /// that each run's uncertainty comes from the instruments). `plan` must outlive the settings.
 void use_plan(FitSettings& settings, const calibration::Plan& plan);
-
-/// The site's gravity of a fit: the statement and the value its input accelerations use.
-void set_gravity(FitSettings& settings, const gravity::SiteGravity& gravity);
 
 /// true when every run took the four-point closed form (what the station budget models).
 bool all_four_point(const FitReport& report);
