@@ -345,13 +345,8 @@ TEST(CliDb, PostgresqlModuleMissingIsSaidSo) {
 // PGPASSWORD or from a password file (~/.pgpass, or the one PGPASSFILE names). Without one the
 // message says so; a wrong one in the URL never shows.
 TEST(CliDb, PostgresqlPasswordFromEnvironmentOrFile) {
-  const char* url_env = std::getenv("ACCELCAL_TEST_POSTGRESQL_PW_URL");
-  const char* password_env = std::getenv("ACCELCAL_TEST_POSTGRESQL_PASSWORD");
-  if (url_env == nullptr || password_env == nullptr) {
-    if (postgresql_required()) FAIL() << "scripts/with-postgresql set no password role";
-    GTEST_SKIP() << "no PostgreSQL role with a password (scripts/with-postgresql makes one)";
-  }
-  const std::string url = url_env, password = password_env;
+  ACCELCAL_NEED_POSTGRESQL_PASSWORD_ROLE();
+  const std::string url = postgresql_password_url(), password = postgresql_password();
   const auto none = run_accelcal({"db", "list", "--db", url});
   EXPECT_EQ(none.status, 2);
   EXPECT_THAT(none.err, HasSubstr("give the password in PGPASSWORD, or in ~/.pgpass"));

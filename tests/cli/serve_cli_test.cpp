@@ -43,13 +43,8 @@ TEST(CliServe, StopsOnASignalSentAsSoonAsItServes) {
 
 // Issue 39: the start line named the database as given, a PostgreSQL URL with its password.
 TEST(CliServe, TheStartLineShowsNoPassword) {
-  const char* url_env = std::getenv("ACCELCAL_TEST_POSTGRESQL_PW_URL");
-  const char* password_env = std::getenv("ACCELCAL_TEST_POSTGRESQL_PASSWORD");
-  if (url_env == nullptr || password_env == nullptr) {
-    if (postgresql_required()) FAIL() << "scripts/with-postgresql set no password role";
-    GTEST_SKIP() << "no PostgreSQL role with a password (scripts/with-postgresql makes one)";
-  }
-  const std::string url = url_env, password = password_env;
+  ACCELCAL_NEED_POSTGRESQL_PASSWORD_ROLE();
+  const std::string url = postgresql_password_url(), password = postgresql_password();
   const std::string with_password =
       "postgresql://accelcal_pw:" + password + "@" + url.substr(url.find('@') + 1);
   const auto imported = run_accelcal({"db", "import", source_path("examples/long-form/sn1042.csv"),

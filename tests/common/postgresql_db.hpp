@@ -35,6 +35,28 @@ inline bool postgresql_required() {
     }                                                                                      \
   } while (0)
 
+/// The role with a password that scripts/with-postgresql makes: its URL (without the password)
+/// and the password; empty without the script.
+inline std::string postgresql_password_url() {
+  const char* url = std::getenv("ACCELCAL_TEST_POSTGRESQL_PW_URL");
+  return url != nullptr ? url : "";
+}
+inline std::string postgresql_password() {
+  const char* pw = std::getenv("ACCELCAL_TEST_POSTGRESQL_PASSWORD");
+  return pw != nullptr ? pw : "";
+}
+
+/// As ACCELCAL_NEED_POSTGRESQL, for a test of the role with a password.
+#define ACCELCAL_NEED_POSTGRESQL_PASSWORD_ROLE()                                                \
+  do {                                                                                          \
+    if (::accelcal::testing::postgresql_password_url().empty() ||                               \
+        ::accelcal::testing::postgresql_password().empty()) {                                   \
+      if (::accelcal::testing::postgresql_required())                                           \
+        FAIL() << "scripts/with-postgresql set no password role";                               \
+      GTEST_SKIP() << "no PostgreSQL role with a password (scripts/with-postgresql makes one)"; \
+    }                                                                                           \
+  } while (0)
+
 /// Creates (dropping any earlier one) the database `name`, unique to this process, and
 /// returns its URL.
 inline std::string fresh_postgresql_database(const std::string& name) {
