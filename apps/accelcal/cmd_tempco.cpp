@@ -71,9 +71,7 @@ int run_tempco(TempcoArgs a) {
   const std::vector<analysis::UnitCurves> units = analysis::temperature_curves(data, report, o);
   if (write_table_outputs(a.tables, {analysis::tempco_table(units)})) return 0;
   if (a.json) {
-    analysis::Json j = analysis::tempco_json(data.file, o, units);
-    j["gravity"] = analysis::gravity_json(settings.gravity);
-    print_json(j);
+    print_json(analysis::tempco_json(data.file, o, units, settings.gravity));
     return 0;
   }
   std::cout << "accelcal tempco: " << data.file << ", degree " << a.degree << " in T, reference "

@@ -178,7 +178,9 @@ Json gravity_json(const gravity::SiteGravity& g) {
               {"site", g.site.empty() ? Json(nullptr) : Json(g.site)},
               {"source", g.source},
               {"latitude_deg", json_number(g.latitude_deg)},
-              {"height_m", json_number(g.height_m)}};
+              {"height_m", json_number(g.height_m)},
+              {"basis", gravity::basis_text(g)},
+              {"description", gravity::describe(g)}};
 }
 
 Json fit_report_json(const io::TumbleData& data, const FitSettings& settings,

@@ -83,7 +83,8 @@ std::optional<double> k1_relative_hysteresis(const UnitCurves& unit) {
 }
 
 Json tempco_json(const std::string& file, const TempcoOptions& options,
-                 const std::vector<UnitCurves>& units) {
+                 const std::vector<UnitCurves>& units,
+                 const std::optional<gravity::SiteGravity>& gravity) {
   Json out = Json::array();
   for (const auto& u : units) {
     const std::optional<RelativeSlope> tc = relative_slope(u.k1);
@@ -101,7 +102,9 @@ Json tempco_json(const std::string& file, const TempcoOptions& options,
         {"k1_hysteresis_mA_per_g", hysteresis_json(u.k1_hysteresis)},
         {"k0_hysteresis_ug", hysteresis_json(u.k0_hysteresis)}});
   }
-  return Json{{"file", file}, {"degree", options.degree}, {"units", std::move(out)}};
+  Json doc{{"file", file}, {"degree", options.degree}, {"units", std::move(out)}};
+  if (gravity) doc["gravity"] = gravity_json(*gravity);
+  return doc;
 }
 
 namespace {

@@ -154,15 +154,8 @@ std::string identification(const Json& doc, const Json* budget) {
 // carry only gravity_g, the local gravity in g_n).
 std::string gravity_text(const Json& input) {
   if (input.contains("gravity") && input["gravity"].is_object()) {
-    const Json& g = input["gravity"];
-    if (text(g, "per") != "g_n")
-      return "local gravity not measured (taken as g_n): coefficients per local g, not per g_n";
-    std::string s = fmt::format("g = g_n = 9.80665 m/s²; local gravity {} ± {} m/s² (u, {}",
-                                significant(number(g, "value_m_s2").value_or(0.0), 8),
-                                significant(number(g, "std_uncertainty_m_s2").value_or(0.0), 2),
-                                text(g, "origin"));
-    if (!text(g, "source").empty()) s += ": " + text(g, "source");
-    return s + ")";
+    const Json& g = input["gravity"];  // as gravity::basis_text and describe wrote it
+    return text(g, "basis") + "; " + text(g, "description");
   }
   const double g = number(input, "gravity_g").value_or(1.0);
   return g == 1.0 ? "the local g; K1 is per local g (1 g = the local gravity)"

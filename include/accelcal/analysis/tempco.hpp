@@ -51,8 +51,10 @@ std::vector<UnitCurves> temperature_curves(const io::TumbleData& data, const Fit
 /// at two set points, or a run has no temperature.
 Json temperature_section(const io::TumbleData& data, const FitReport& fits, double reference_C);
 
-/// `accelcal tempco --json` (docs/json.md).
+/// `accelcal tempco --json` (docs/json.md), with the gravity its coefficients are per where
+/// given (gravity_json).
 Json tempco_json(const std::string& file, const TempcoOptions& options,
-                 const std::vector<UnitCurves>& units);
+                 const std::vector<UnitCurves>& units,
+                 const std::optional<gravity::SiteGravity>& gravity = std::nullopt);
 
 }  // namespace accelcal::analysis
