@@ -1,5 +1,6 @@
 #include "accelcal/uncertainty/input.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "accelcal/core/check.hpp"
@@ -117,10 +118,18 @@ TypeA type_a_component(std::span<const double> observations) {
   return {s.mean, c};
 }
 
+// The root sum of squares scaled by the largest component, so that components whose squares
+// would underflow or overflow double precision still combine to their true size.
 double Input::std_uncertainty() const {
+  double largest = 0.0;
+  for (const auto& c : components) largest = std::max(largest, std::abs(c.std_uncertainty));
+  if (largest == 0.0 || !std::isfinite(largest)) return largest;
   double sum = 0.0;
-  for (const auto& c : components) sum += c.std_uncertainty * c.std_uncertainty;
-  return std::sqrt(sum);
+  for (const auto& c : components) {
+    const double x = c.std_uncertainty / largest;
+    sum += x * x;
+  }
+  return largest * std::sqrt(sum);
 }
 
 double Input::dof() const {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "accelcal/core/check.hpp"
@@ -384,6 +385,26 @@ struct Evaluation {
   bool higher;  ///< second-order derivatives computed
 };
 
+// A u_c^2 that double cannot hold: the squares of the contributions c_i u(x_i) overflow to
+// infinity or underflow to zero. Reported as u_c = inf or 0 it would be wrong, so it is
+// refused with the scale that would fit.
+void refuse_out_of_range(const Eigen::VectorXd& c, const Eigen::VectorXd& u, double var,
+                         const std::string& name, const std::string& unit) {
+  double largest = 0.0;
+  for (Index i = 0; i < c.size(); ++i) largest = std::max(largest, std::abs(c(i) * u(i)));
+  const double low = std::sqrt(std::numeric_limits<double>::min());
+  const double high = std::sqrt(std::numeric_limits<double>::max());
+  const bool overflow = !std::isfinite(var) || !(largest < high);
+  const bool underflow = largest > 0.0 && largest < low;
+  if (!overflow && !underflow) return;
+  const std::string in_unit = unit.empty() ? "" : " " + unit;
+  throw Error(fmt::format(
+      "u_c^2 of output '{}' is beyond the range of double precision: the largest contribution "
+      "c*u(x) is {:.3g}{}, whose square {}; state the model's quantities in units nearer to "
+      "their values (e.g. um instead of m) so that every c*u(x) lies between 1e-150 and 1e150",
+      name, largest, in_unit, overflow ? "overflows" : "underflows"));
+}
+
 // Output k: u_c (first order, and with the second-order terms), its budget, nu_eff, k, U.
 OutputResult propagate_output(const Evaluation& e, std::size_t k, const std::string& name,
                               const std::string& unit, const PropagationOptions& options) {
@@ -394,6 +415,7 @@ OutputResult propagate_output(const Evaluation& e, std::size_t k, const std::str
   out.value = e.d.value[k];
   // [JCGM100] eq. (13): u_c^2 = sum_i sum_j c_i c_j u(x_i, x_j).
   const double var1 = std::max(0.0, c.dot(e.ux * c));
+  refuse_out_of_range(c, e.u, var1, name, unit);
   out.first_order_std_uncertainty = std::sqrt(var1);
   const std::vector<VarianceTerm> second =
       e.higher ? higher_order_terms(e.d, k, c, e.u, e.input_dof) : std::vector<VarianceTerm>{};
