@@ -43,7 +43,7 @@ configure_file(core/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version
 accelcal_module(core
   SOURCES core/crypto.cpp core/error.cpp core/file.cpp core/gravity.cpp core/rounding.cpp
           core/text.cpp core/units.cpp core/utc.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp
-  PRIVATE_DEPS fmt::fmt ${CMAKE_DL_LIBS})
+  PRIVATE_DEPS fmt::fmt PkgConfig::UTF8PROC ${CMAKE_DL_LIBS})
 target_include_directories(accelcal_core PRIVATE ${OPENSSL_INCLUDE_DIR})
 
 accelcal_module(units
@@ -130,6 +130,7 @@ accelcal_module(simulator
 
 accelcal_module(store
   SOURCES store/store.cpp store/schema.cpp store/sqlite_backend.cpp store/postgresql_loader.cpp
+          store/unit_names.cpp
   PUBLIC_DEPS accelcal::core
   PRIVATE_DEPS SQLite::SQLite3 fmt::fmt ${CMAKE_DL_LIBS})
 target_include_directories(accelcal_store PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)

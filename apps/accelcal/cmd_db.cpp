@@ -21,6 +21,7 @@
 #include "accelcal/io/csv.hpp"
 #include "accelcal/io/tumble_data.hpp"
 #include "accelcal/store/store.hpp"
+#include "accelcal/store/unit_names.hpp"
 #include "commands.hpp"
 #include "data_file_options.hpp"
 #include "fit_output.hpp"
@@ -51,9 +52,14 @@ struct DbArgs {
 int db_list(const DbArgs& a) {
   const store::Store db(a.db, store::Access::existing);
   const auto runs = db.runs();
+  const auto lookalikes = store::lookalike_units(runs);
   if (a.json) {
     Json j = Json::array();
-    for (const auto& r : runs) j.push_back(analysis::run_record_json(db, r));
+    for (const auto& r : runs) {
+      Json record = analysis::run_record_json(db, r);
+      record["possible_duplicate_of"] = store::other_spellings(lookalikes, r.unit);
+      j.push_back(record);
+    }
     print_json(j);
     return 0;
   }
@@ -70,6 +76,10 @@ int db_list(const DbArgs& a) {
            r.reason});
   }
   t.print(std::cout);
+  for (const auto& group : lookalikes) {
+    fmt::print("possible duplicate: units {} differ only by case, width or white space\n",
+               store::describe(group));
+  }
   return 0;
 }
 

@@ -39,7 +39,7 @@ void read_item_and_customer(const TomlReader& rd, const toml::table& root, Plan&
     rd.allow_only(t, "item", {"manufacturer", "model", "serial", "description"});
     p.item =
         Item{rd.optional_string(t, "manufacturer", "item"), rd.optional_string(t, "model", "item"),
-             rd.string(t, "serial", "item"), rd.optional_string(t, "description", "item")};
+             rd.name(t, "serial", "item"), rd.optional_string(t, "description", "item")};
   }
   if (const toml::node* n = root.get("customer")) {
     const toml::table& t = rd.table(*n, "customer");

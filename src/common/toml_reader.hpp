@@ -15,6 +15,7 @@
 
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
+#include "accelcal/core/text.hpp"
 #include "accelcal/units/unit.hpp"
 #include "toml_depth.hpp"
 
@@ -144,6 +145,19 @@ class TomlReader {
     const toml::node& n = required(t, key, path);
     if (!n.is_string()) fail(n, join(path, key), "'" + std::string(key) + "' must be a string");
     return *n.value<std::string>();
+  }
+
+  /// A serial number or unit name, as text::normalise_name keeps it (NFC, trimmed), or a
+  /// failure at the key saying what character it may not hold.
+  std::string name(const toml::table& t, std::string_view key, const std::string& path) const {
+    const std::string s = string(t, key, path);
+    const text::Name n = text::normalise_name(s);
+    if (!n.problem.empty()) {
+      fail(*t.get(key), join(path, key),
+           "'" + std::string(key) + "' \"" + text::printable(s) +
+               "\" is not a usable name: " + n.problem + " (write it as printable text)");
+    }
+    return n.value;
   }
 
   std::string optional_string(const toml::table& t, std::string_view key,

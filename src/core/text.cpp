@@ -1,9 +1,14 @@
 #include "accelcal/core/text.hpp"
 
+#include <fmt/format.h>
 #include <iconv.h>
+#include <utf8proc.h>
 
 #include <cctype>
 #include <cerrno>
+#include <cstdlib>
+#include <memory>
+#include <vector>
 
 #include "accelcal/core/error.hpp"
 #include "crypto.hpp"
@@ -52,7 +57,98 @@ void append_escape(std::string& out, unsigned char c) {
   out += hex[c & 0xf];
 }
 
+// The code points of valid UTF-8 text.
+std::vector<utf8proc_int32_t> code_points(std::string_view s) {
+  std::vector<utf8proc_int32_t> out;
+  const auto* p = reinterpret_cast<const utf8proc_uint8_t*>(s.data());
+  for (std::size_t i = 0; i < s.size();) {
+    utf8proc_int32_t c = 0;
+    const utf8proc_ssize_t n =
+        utf8proc_iterate(p + i, static_cast<utf8proc_ssize_t>(s.size() - i), &c);
+    if (n <= 0) break;
+    out.push_back(c);
+    i += static_cast<std::size_t>(n);
+  }
+  return out;
+}
+
+std::string to_utf8(const std::vector<utf8proc_int32_t>& cps) {
+  std::string out;
+  utf8proc_uint8_t buf[4];
+  for (const auto c : cps) {
+    const utf8proc_ssize_t n = utf8proc_encode_char(c, buf);
+    out.append(reinterpret_cast<const char*>(buf), static_cast<std::size_t>(n));
+  }
+  return out;
+}
+
+// Unicode's White_Space property: the space separators, tab to carriage return, NEL.
+bool is_white_space(utf8proc_int32_t c) {
+  return (c >= 0x09 && c <= 0x0d) || c == 0x85 || utf8proc_category(c) == UTF8PROC_CATEGORY_ZS ||
+         c == 0x2028 || c == 0x2029;
+}
+
+// Characters no name may hold: controls, format characters (zero-width space and joiners,
+// the byte-order mark, bidirectional marks), line and paragraph separators, surrogates.
+bool is_refused_in_name(utf8proc_int32_t c) {
+  switch (utf8proc_category(c)) {
+    case UTF8PROC_CATEGORY_CC:
+    case UTF8PROC_CATEGORY_CF:
+    case UTF8PROC_CATEGORY_ZL:
+    case UTF8PROC_CATEGORY_ZP:
+    case UTF8PROC_CATEGORY_CS:
+      return true;
+    default:
+      return false;
+  }
+}
+
+// A utf8proc result, freed with free().
+std::string take_utf8proc(utf8proc_uint8_t* p) {
+  if (p == nullptr) return {};
+  const std::unique_ptr<utf8proc_uint8_t, decltype(&std::free)> hold(p, &std::free);
+  return std::string(reinterpret_cast<const char*>(p));
+}
+
 }  // namespace
+
+Name normalise_name(std::string_view s) {
+  Name n;
+  if (const std::size_t bad = first_invalid_utf8(s); bad != std::string_view::npos) {
+    n.problem = fmt::format("byte {} is not UTF-8", bad + 1);
+    return n;
+  }
+  std::vector<utf8proc_int32_t> cps = code_points(s);
+  std::size_t first = 0;
+  std::size_t last = cps.size();
+  while (first < last && is_white_space(cps[first])) ++first;
+  while (last > first && is_white_space(cps[last - 1])) --last;
+  if (first == last) {
+    n.problem = "it is empty";
+    return n;
+  }
+  for (std::size_t i = first; i < last; ++i) {
+    if (is_refused_in_name(cps[i])) {
+      n.problem = fmt::format("character {} is U+{:04X} ({}), which no name may hold", i + 1,
+                              static_cast<unsigned>(cps[i]), utf8proc_category_string(cps[i]));
+      return n;
+    }
+  }
+  const std::string trimmed =
+      to_utf8(std::vector<utf8proc_int32_t>(cps.begin() + static_cast<std::ptrdiff_t>(first),
+                                            cps.begin() + static_cast<std::ptrdiff_t>(last)));
+  n.value = take_utf8proc(utf8proc_NFC(reinterpret_cast<const utf8proc_uint8_t*>(trimmed.c_str())));
+  n.changed = n.value != s;
+  return n;
+}
+
+std::string name_key(std::string_view s) {
+  const std::string folded = take_utf8proc(
+      utf8proc_NFKC_Casefold(reinterpret_cast<const utf8proc_uint8_t*>(std::string(s).c_str())));
+  std::vector<utf8proc_int32_t> cps = code_points(folded);
+  std::erase_if(cps, is_white_space);
+  return to_utf8(cps);
+}
 
 std::size_t first_invalid_utf8(std::string_view s) {
   for (std::size_t i = 0; i < s.size();) {

@@ -65,7 +65,7 @@ void read_unit(const TomlReader& rd, const toml::table& root, DesignSpec& s) {
   for (auto&& [key, value] : *t) {
     const std::string k(key.str());
     if (k == "serial") {
-      s.unit_serial = rd.string(*t, "serial", "unit");
+      s.unit_serial = rd.name(*t, "serial", "unit");
     } else if (k == "white_noise_ug") {
       s.unit.white_noise_g = rd.non_negative(*t, k, "unit") * 1e-6;
     } else if (k == "bias_instability_ug") {

@@ -10,8 +10,10 @@
 #include "accelcal/analysis/json.hpp"
 #include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/core/error.hpp"
+#include "accelcal/core/text.hpp"
 #include "accelcal/core/utc.hpp"
 #include "accelcal/core/version.hpp"
+#include "accelcal/store/unit_names.hpp"
 
 namespace accelcal::history {
 
@@ -25,9 +27,40 @@ std::string last_reading_utc(const store::Store& db, long run_id) {
   return last;
 }
 
+// Names compared as they are kept now (NFC, trimmed): runs stored before names were normalised
+// where they enter join their unit's history.
+bool same_name(const std::string& stored, const std::string& serial) {
+  return stored == serial || text::normalise_name(stored).value == serial;
+}
+
 bool is_of_unit(const analysis::StoredRun& run, const std::string& serial) {
-  if (run.record.unit == serial) return true;
-  return run.plan && run.plan->item && run.plan->item->serial == serial;
+  if (same_name(run.record.unit, serial)) return true;
+  return run.plan && run.plan->item && same_name(run.plan->item->serial, serial);
+}
+
+// The serial asked for, as serials are kept.
+std::string normalised_serial(const std::string& serial) {
+  const text::Name n = text::normalise_name(serial);
+  if (!n.problem.empty()) {
+    throw Error("the serial \"" + text::printable(serial) +
+                "\" is not a usable name: " + n.problem + " (write it as printable text)");
+  }
+  return n.value;
+}
+
+// Other spellings of the unit's name in the database, differing only by case, width or white
+// space: possibly the same unit, whose runs this history would then leave out.
+std::vector<std::string> lookalikes_of(const store::Store& db, const std::string& serial) {
+  std::vector<std::string> out;
+  const std::string key = text::name_key(serial);
+  for (const auto& group : store::lookalike_units(db.runs())) {
+    const auto& s = group.spellings;
+    const bool ours = std::any_of(s.begin(), s.end(), [&](const store::UnitSpelling& u) {
+      return text::name_key(u.unit) == key;
+    });
+    if (ours) out.push_back(store::describe(group));
+  }
+  return out;
 }
 
 // Calibrations at room temperature differ by a degree or so from one year to the next; set
@@ -137,11 +170,19 @@ void join_gravity_bases(UnitHistory& h,
 
 }  // namespace
 
-UnitHistory unit_history(const store::Store& db, const std::string& serial,
+UnitHistory unit_history(const store::Store& db, const std::string& given_serial,
                          const calibration::Catalogue& catalogue, const HistoryOptions& options) {
   options.validate();
   UnitHistory h;
-  h.serial = serial;
+  h.serial = normalised_serial(given_serial);
+  const std::string& serial = h.serial;
+  for (const std::string& l : lookalikes_of(db, serial)) {
+    h.possible_duplicates.push_back(l);
+    h.notes.push_back("unit names that differ only by case, width or white space: " + l +
+                      "; if they are one unit, correct the records; this history has the runs "
+                      "of '" +
+                      text::printable(serial) + "' alone");
+  }
   std::vector<std::pair<Calibration, analysis::CalibrationAnalysis>> analysed;
   std::vector<analysis::StoredRun> loaded_runs;  // beside analysed, index for index
   std::optional<calibration::Plan> latest_plan;
@@ -154,7 +195,7 @@ UnitHistory unit_history(const store::Store& db, const std::string& serial,
     } catch (const Error& e) {
       // A run whose stored plan no longer reads (a catalogue entry since removed, say) is
       // named, not allowed to hide the rest of the unit's history.
-      if (record.unit == serial) {
+      if (same_name(record.unit, serial)) {
         h.notes.push_back("run " + std::to_string(record.id) + " cannot be analysed (" +
                           e.message() + "): left out of the history");
       }
@@ -326,6 +367,7 @@ Json history_json(const UnitHistory& h, const HistoryOptions& options) {
                 {"sided", "one-sided"},
                 {"max_interval_years", options.max_interval_years}}},
               {"notes", h.notes},
+              {"possible_duplicates", h.possible_duplicates},
               {"accelcal_version", version_line()}};
 }
 

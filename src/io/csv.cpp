@@ -281,6 +281,18 @@ CsvTable read_csv_file(const std::string& path, const CsvDialect& dialect) {
   return read_csv(in, path, dialect);
 }
 
+std::string parse_unit_name(const CsvTable& table, const CsvRow& row, std::size_t index) {
+  const std::string& given = row.fields[index].text;
+  if (given.empty()) throw Error("missing unit identifier", table.where(row, index));
+  const text::Name n = text::normalise_name(given);
+  if (!n.problem.empty()) {
+    throw Error("unit identifier \"" + text::printable(given) +
+                    "\" is not a usable name: " + n.problem + " (write it as printable text)",
+                table.where(row, index));
+  }
+  return n.value;
+}
+
 double parse_number(const CsvTable& table, const CsvRow& row, std::size_t index) {
   const std::string& field = row.fields.at(index).text;
   const SourceLocation loc = table.where(row, index);

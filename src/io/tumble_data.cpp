@@ -99,12 +99,6 @@ std::size_t required_column(const CsvTable& t, std::string_view name, std::strin
   return static_cast<std::size_t>(i);
 }
 
-std::string unit_name(const CsvTable& t, const CsvRow& row, std::size_t index) {
-  const std::string& text = row.fields[index].text;
-  if (text.empty()) throw Error("missing unit identifier", t.where(row, index));
-  return text;
-}
-
 void require_rows(const CsvTable& t) {
   if (t.rows.empty()) {
     throw Error("no data rows after the header", SourceLocation{t.file, t.header.line + 1, 1, ""});
@@ -253,7 +247,7 @@ TumbleData read_long(const CsvTable& t) {
   samples.position.reserve(t.rows.size());
   samples.output.reserve(t.rows.size());
   for (const CsvRow& row : t.rows) {
-    std::string unit_id = unit_name(t, row, c_unit);
+    std::string unit_id = parse_unit_name(t, row, c_unit);
     const long run = parse_integer(t, row, c_run, 1, kMaxRun);
     const double angle = parse_number(t, row, c_angle);
     const double output = parse_number(t, row, *c_output) * unit.to_si;
@@ -387,7 +381,7 @@ TumbleData read_wide(const CsvTable& t) {
   std::map<std::pair<std::string, long>, std::size_t> seen;
   for (const CsvRow& row : t.rows) {
     TumbleRun r;
-    r.unit = unit_name(t, row, c_unit);
+    r.unit = parse_unit_name(t, row, c_unit);
     r.run = parse_integer(t, row, c_run, 1, kMaxRun);
     r.where = t.where(row, c_unit);
     auto [it, inserted] = seen.try_emplace({r.unit, r.run}, row.line);

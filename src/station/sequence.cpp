@@ -203,8 +203,7 @@ Sequence parse_sequence(const std::string& plan_text, const std::string& file) {
                 {"unit", "positions_deg", "order", "settle_s", "samples", "runs", "mounting",
                  "temperatures_C"});
   Sequence s;
-  s.unit = rd.string(t, "unit", "sequence");
-  if (s.unit.empty()) rd.fail(*t.get("unit"), "sequence.unit", "the unit must not be empty");
+  s.unit = rd.name(t, "unit", "sequence");
   const bool threshold = root.contains("threshold");
   if (threshold && t.contains("positions_deg")) {
     rd.fail(*t.get("positions_deg"), "sequence.positions_deg",

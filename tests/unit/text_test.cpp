@@ -58,5 +58,43 @@ TEST(Text, Sha256AndBase64ByTheLoadedLibrary) {
   EXPECT_EQ(text::base64_decode("Zm9"), std::nullopt);  // not a whole number of groups
 }
 
+// Serial numbers and unit names: NFC (Unicode Standard Annex #15: e + U+0301 composes to
+// U+00E9), trimmed of white space including NBSP and U+3000, and refused with a control,
+// zero-width or bidirectional character in them.
+TEST(Text, NamesAreNormalisedWhereTheyEnter) {
+  EXPECT_EQ(text::normalise_name("SN-001").value, "SN-001");
+  EXPECT_FALSE(text::normalise_name("SN-001").changed);
+  EXPECT_EQ(text::normalise_name("Caf\x65\xcc\x81-7").value, "Caf\xc3\xa9-7");
+  EXPECT_TRUE(text::normalise_name("Caf\x65\xcc\x81-7").changed);
+  EXPECT_EQ(text::normalise_name(" \xc2\xa0SN 001\t\xe3\x80\x80").value, "SN 001");
+  EXPECT_EQ(text::normalise_name("SN\xe2\x80\x8b"
+                                 "001")
+                .problem,
+            "character 3 is U+200B (Cf), which no name may hold");
+  EXPECT_EQ(text::normalise_name("SN\x1b"
+                                 "001")
+                .problem,
+            "character 3 is U+001B (Cc), which no name may hold");
+  EXPECT_EQ(text::normalise_name("SN\xe2\x80\xae"
+                                 "100")
+                .problem,
+            "character 3 is U+202E (Cf), which no name may hold");
+  EXPECT_EQ(text::normalise_name(" \xc2\xa0 ").problem, "it is empty");
+  EXPECT_EQ(text::normalise_name("SN\xff").problem, "byte 3 is not UTF-8");
+}
+
+// Names that differ only by case, width or white space share a key; others do not.
+TEST(Text, LookalikeNamesShareAKey) {
+  const std::string key = text::name_key("SN-001");
+  EXPECT_EQ(text::name_key("sn-001"), key);
+  EXPECT_EQ(text::name_key("\xef\xbc\xb3\xef\xbc\xae-\xef\xbc\x90\xef\xbc\x90\xef\xbc\x91"),
+            key);  // full width
+  EXPECT_EQ(text::name_key("SN -\xc2\xa0"
+                           "001"),
+            key);
+  EXPECT_NE(text::name_key("SN-002"), key);
+  EXPECT_EQ(text::name_key("Caf\x65\xcc\x81"), text::name_key("CAF\xc3\x89"));
+}
+
 }  // namespace
 }  // namespace accelcal

@@ -24,6 +24,22 @@ std::string printable(std::string_view s, bool keep_tab = false);
 /// Whether `printable(s)` would change `s`.
 bool needs_escaping(std::string_view s, bool keep_tab = false);
 
+/// A serial number or unit name as it is kept: in Unicode normalisation form C, white space
+/// around it trimmed. When it cannot be one, `value` is empty and `problem` says why: not
+/// UTF-8, empty, or holding a control, format (zero-width, bidirectional) or line-separator
+/// character, named by its code point and position.
+struct Name {
+  std::string value;
+  std::string problem;
+  bool changed = false;  ///< `value` differs from the text given (normalised or trimmed)
+};
+Name normalise_name(std::string_view s);
+
+/// The key that two names share when they differ only by case, width (full-width forms),
+/// other compatibility forms or white space: NFKC case-folded, white space removed. Names with
+/// one key and different spellings are possible duplicates of one unit.
+std::string name_key(std::string_view s);
+
 /// `bytes` in the character encoding `encoding` (an iconv name: gbk, gb18030, latin1,
 /// windows-1252, utf-16, ...; utf-8 or an empty name leaves them as they are) as UTF-8.
 /// Throws accelcal::Error naming `file` for an encoding iconv does not know, or a byte

@@ -30,6 +30,9 @@ struct UnitHistory {
   std::vector<Calibration> calibrations;  ///< in date order
   std::vector<CoefficientHistory> coefficients;
   std::vector<std::string> notes;  ///< runs left out, and why
+  /// Other spellings of the unit's name in the database (case, width, white space), each
+  /// group as store::describe words it.
+  std::vector<std::string> possible_duplicates;
   /// The earliest recommended next calibration over the coefficients with an interval.
   std::string next_calibration_utc;
   std::string next_calibration_basis;  ///< which coefficient decides it, or why there is none

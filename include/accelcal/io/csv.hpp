@@ -76,6 +76,11 @@ CsvTable read_csv_file(const std::string& path, const CsvDialect& dialect);
 /// number, trailing characters, NaN, infinity, a decimal comma the table does not allow).
 double parse_number(const CsvTable& table, const CsvRow& row, std::size_t index);
 
+/// A field that names a unit (a serial number), as names are kept: Unicode NFC, white space
+/// around it trimmed (text::normalise_name). Throws accelcal::Error naming the location when
+/// it is empty or holds a control or zero-width character.
+std::string parse_unit_name(const CsvTable& table, const CsvRow& row, std::size_t index);
+
 /// Parses a whole field as an integer in [lo, hi]; throws accelcal::Error otherwise.
 long parse_integer(const CsvTable& table, const CsvRow& row, std::size_t index, long lo, long hi);
 
