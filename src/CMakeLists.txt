@@ -130,7 +130,7 @@ accelcal_module(simulator
 
 accelcal_module(store
   SOURCES store/store.cpp store/schema.cpp store/sqlite_backend.cpp store/postgresql_loader.cpp
-          store/unit_names.cpp
+          store/unit_names.cpp store/clock_check.cpp
   PUBLIC_DEPS accelcal::core
   PRIVATE_DEPS SQLite::SQLite3 fmt::fmt ${CMAKE_DL_LIBS})
 target_include_directories(accelcal_store PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)

@@ -15,6 +15,7 @@
 #include "accelcal/io/csv.hpp"
 #include "accelcal/station/station_file.hpp"
 #include "accelcal/stats/summary.hpp"
+#include "accelcal/store/clock_check.hpp"
 
 namespace accelcal::analysis {
 
@@ -246,7 +247,7 @@ std::vector<store::ImportedRun> imported_runs(const std::string& file, const std
   std::map<std::string, std::vector<store::Reading>> readings_of;
   std::vector<std::string> unit_order;
   for (const auto& row : t.rows) {
-    const std::string unit = row.fields[c_unit].text;
+    const std::string unit = io::parse_unit_name(t, row, c_unit);
     auto [it, inserted] = readings_of.try_emplace(unit);
     if (inserted) unit_order.push_back(unit);
     store::Reading r;
@@ -331,12 +332,33 @@ Json stored_run_json(const store::Store& db, const store::RunRecord& r) {
 
 // What a stored run is and rode through: its station, instruments, faults retried, moves
 // commanded again.
+namespace {
+
+// What the run's events and its readings' times say of the station's clock (store::
+// clock_findings), each once: an event the sequencer recorded, then what the times show that
+// no event says (an imported run has no events).
+Json clock_of(const store::Store& db, long run_id, const std::vector<store::Event>& events) {
+  std::vector<std::string> said;
+  for (const auto& e : events) {
+    if (e.kind == "clock_jump") said.push_back(e.message);
+  }
+  for (const auto& f : store::clock_findings(db.readings(run_id), store::utc_now())) {
+    const bool known = std::any_of(said.begin(), said.end(),
+                                   [&](const std::string& m) { return m.rfind(f, 0) == 0; });
+    if (!known) said.push_back(f);
+  }
+  return said;
+}
+
+}  // namespace
+
 Json stored_identification(const store::Store& db, const store::RunRecord& run) {
   Json instruments = Json::array();
   for (const auto& [role, identity] : db.instruments(run.id))
     instruments.push_back(Json{{"role", role}, {"identity", identity}});
   Json faults{{"retry", 0}, {"position", 0}};
-  for (const auto& e : db.events(run.id)) {
+  const std::vector<store::Event> events = db.events(run.id);
+  for (const auto& e : events) {
     if (faults.contains(e.kind)) faults[e.kind] = faults[e.kind].get<int>() + 1;
   }
   return Json{{"station", run.station},
@@ -347,7 +369,8 @@ Json stored_identification(const store::Store& db, const store::RunRecord& run) 
               {"ended_utc", run.ended_utc},
               {"run_accelcal_version", run.accelcal_version},
               {"instruments", std::move(instruments)},
-              {"faults_ridden_through", std::move(faults)}};
+              {"faults_ridden_through", std::move(faults)},
+              {"clock", clock_of(db, run.id, events)}};
 }
 
 std::string run_csv(const store::Store& db, long run_id) {

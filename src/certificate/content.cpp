@@ -14,8 +14,10 @@
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/rounding.hpp"
+#include "accelcal/core/text.hpp"
 #include "accelcal/core/utc.hpp"
 #include "accelcal/model/coefficient.hpp"
+#include "accelcal/store/clock_check.hpp"
 #include "document_text.hpp"
 
 namespace accelcal::certificate {
@@ -136,10 +138,22 @@ void take(std::string& field, const std::string& given) {
   if (!given.empty()) field = given;
 }
 
+// A --serial as serials are kept (NFC, trimmed), so that one typed in another form of the
+// same characters is the same serial; refused when no serial could hold it.
+std::string given_serial(const std::string& serial) {
+  if (serial.empty()) return serial;
+  const text::Name n = text::normalise_name(serial);
+  if (!n.problem.empty()) {
+    throw Error("--serial \"" + text::printable(serial) +
+                "\" is not a usable serial number: " + n.problem + " (write it as printable text)");
+  }
+  return n.value;
+}
+
 calibration::Item item_of(calibration::Item item, const calibration::Item& given) {
   take(item.manufacturer, given.manufacturer);
   take(item.model, given.model);
-  take(item.serial, given.serial);
+  take(item.serial, given_serial(given.serial));
   take(item.description, given.description);
   return item;
 }
@@ -168,28 +182,6 @@ void refuse_overdue(const std::vector<TracedInstrument>& instruments, const std:
                 ": its results are not traceable. Calibrate it and measure again, or issue "
                 "with --allow-overdue: the certificate then says so");
   }
-}
-
-// What the readings' times say of the station's clock: a time before the one before it (the
-// clock moved back, between an interruption and its resume, say), or a reading dated after
-// the time of issue. Empty when neither.
-std::string clock_problem(const std::vector<store::Reading>& readings) {
-  std::string latest;
-  for (const auto& r : readings) {
-    if (!latest.empty() && r.time_utc < latest) {
-      return "the readings' times go backwards at step " + std::to_string(r.step) + " sample " +
-             std::to_string(r.sample) + " (" + r.time_utc + " after " + latest +
-             "): the station's clock moved back";
-    }
-    latest = std::max(latest, r.time_utc);
-  }
-  const auto now = utc::parse(store::utc_now());
-  const auto last = utc::parse(latest);
-  if (now && last && *last > *now + std::chrono::minutes(5)) {
-    return "the last reading is dated " + latest + ", after the time of issue " +
-           utc::format(*now) + ": the station's clock is ahead";
-  }
-  return {};
 }
 
 // A tumble that could not be fitted (an overload, a reading beyond any unit's output, a
@@ -250,7 +242,9 @@ Content gather(const store::Store& db, const store::RunRecord& run, const calibr
     if (r.time_utc > c.calibrated_to_utc) c.calibrated_to_utc = r.time_utc;
   }
   c.environment = environment_of(readings);
-  if (const std::string clock = clock_problem(readings); !clock.empty()) {
+  const std::vector<std::string> findings = store::clock_findings(readings, store::utc_now());
+  if (!findings.empty()) {
+    const std::string& clock = findings.front();
     if (options.clock_deviation.empty()) {
       throw Error("run " + std::to_string(run.id) + ": " + clock +
                       ". The dates of calibration would be wrong: correct the record, or state "

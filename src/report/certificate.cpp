@@ -146,6 +146,13 @@ std::string identification(const Json& doc, const Json* budget) {
                               "events)",
                               f.value("retry", 0), f.value("position", 0)))});
   }
+  if (id.contains("clock") && id["clock"].is_array() && !id["clock"].empty()) {
+    std::string items;
+    for (const auto& c : id["clock"]) items += "<li>" + esc(c.get<std::string>()) + "</li>";
+    o += row({"Station clock",
+              "<span class=\"verdict-attention\">the readings' dates are in doubt</span><ul>" +
+                  items + "</ul>"});
+  }
   o += "</table>\n</section>\n";
   return o;
 }

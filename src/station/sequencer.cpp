@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -11,6 +12,7 @@
 #include <thread>
 
 #include "accelcal/instruments/instrument_error.hpp"
+#include "accelcal/store/clock_check.hpp"
 
 namespace accelcal::station {
 
@@ -217,6 +219,40 @@ std::vector<store::Reading> readings_of(const Step& s, const Sequence& sequence,
   }
   return readings;
 }
+
+// The station's clock as its readings show it: a step stamped before the readings stored
+// before it (the clock moved back, between an interruption and the resume, say) and readings
+// dated ahead of this computer's clock are recorded as events of the run, once each kind per
+// start, so that the report shows them and a certificate is not issued over them unnoticed.
+struct ClockWatch {
+  std::string latest;  ///< the latest time stored so far
+  bool back_noted = false;
+  bool ahead_noted = false;
+
+  void start(const store::Store& db, long run_id) {
+    for (const auto& r : db.readings(run_id)) latest = std::max(latest, r.time_utc);
+  }
+
+  void check(const std::vector<store::Reading>& step, bool first_after_resume, store::Store& db,
+             long run_id) {
+    if (step.empty()) return;
+    const store::Reading& r = step.front();
+    if (!back_noted && !latest.empty() && r.time_utc < latest) {
+      db.add_event(run_id, "clock_jump",
+                   store::clock_moved_back(r, latest) +
+                       (first_after_resume ? " between the interruption and the resume" : ""));
+      back_noted = true;
+    }
+    if (!ahead_noted) {
+      const std::vector<std::string> ahead = store::clock_findings({r}, store::utc_now());
+      if (!ahead.empty()) {
+        db.add_event(run_id, "clock_jump", ahead.front());
+        ahead_noted = true;
+      }
+    }
+    for (const auto& x : step) latest = std::max(latest, x.time_utc);
+  }
+};
 
 // The time soaks took since this start or resume, and how many are still to come.
 struct SoakTally {
@@ -522,6 +558,8 @@ RunOutcome run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
   const auto start = Clock::now();
   Clock::time_point record_start = start;  // a record's first reading is due then
   SoakTally soaks;
+  ClockWatch clock;
+  clock.start(db, run_id);
   if (station.chamber) soaks.planned_wall_s = station.chamber->soak_s / station.clock_scale;
   try {
     instruments::VoltmeterSettings settings = station.dmm;
@@ -557,7 +595,10 @@ RunOutcome run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
                                      hooks)
                   : measure_step(dmm, head, station, s, sequence.settle_s, db, run_id, hooks);
       if (!m) return interrupted("interrupted", "stopped by the operator");
-      db.add_readings(run_id, readings_of(s, sequence, *m, temperature_now(env), hooks));
+      const std::vector<store::Reading> stamped =
+          readings_of(s, sequence, *m, temperature_now(env), hooks);
+      clock.check(stamped, done > 0 && k == static_cast<std::size_t>(done), db, run_id);
+      db.add_readings(run_id, stamped);
       note_if_late(*m, s, record_interval_s(sequence), db, run_id);
       out.steps_done = s.index + 1;
       if (hooks.heartbeat) hooks.heartbeat();

@@ -7,12 +7,16 @@
 
 #include <fmt/format.h>
 
+#include <signal.h>
+
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "accelcal/core/utc.hpp"
 #include "run_command.hpp"
@@ -170,6 +174,59 @@ TEST(CliImplausible, ReadingsWhoseClockMovedAreCertifiedOnlyWithTheDeviation) {
     EXPECT_THAT(read_file(page), HasSubstr("station clock checked against the log"));
     EXPECT_THAT(read_file(page), HasSubstr(why));
   }
+}
+
+// Waits (at most 30 s) until run 1 in `db` has readings.
+void wait_for_readings(const std::string& db) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (std::chrono::steady_clock::now() < deadline) {
+    const auto r = run_accelcal({"db", "show", "--run", "1", "--db", db, "--json"});
+    if (r.status == 0 && json_of(r)["readings"].get<int>() > 0) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
+// Before: a run interrupted on a station whose clock read 2024-03-01 and resumed after the clock
+// was set back to 2023-01-01 stored its readings with no word of it, `report` showed nothing,
+// and the certificate stated calibration dates a year apart. Now the resume records the jump as
+// an event, the report shows it and the certificate waits for the deviation.
+TEST(CliImplausible, AClockSetBackBetweenInterruptionAndResumeIsAnEvent) {
+  const std::string db = temp_path("clock-resume.db");
+  std::filesystem::remove(db);
+  SimStation first("001", "clock-first", {},
+                   {{"[simulator]\n", "[simulator]\ndate = 2024-03-01T09:00:00Z\n"}});
+  ASSERT_TRUE(first.server);
+  {
+    Background run({"run", source_path("examples/station/campaign-001.toml"), "--station",
+                    first.station_file, "--db", db},
+                   temp_path("clock-resume-run.log"));
+    wait_for_readings(db);
+    ::kill(run.pid(), SIGINT);
+    ASSERT_NE(run.wait(20.0), -1) << "the run did not stop on SIGINT";
+  }
+  SimStation second("001", "clock-second", {},
+                    {{"[simulator]\n", "[simulator]\ndate = 2023-01-01T09:00:00Z\n"}});
+  ASSERT_TRUE(second.server);
+  const auto resumed = run_accelcal({"run", "--resume", "1", "--db", db, "--station",
+                                     second.station_file, "--station-changed", "--json"});
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  const auto shown = json_of(run_accelcal({"db", "show", "--run", "1", "--db", db, "--json"}));
+  std::string jump;
+  for (const auto& e : shown["events"]) {
+    if (e["kind"] == "clock_jump") jump = e["message"];
+  }
+  EXPECT_THAT(jump, HasSubstr("the readings' times go backwards at step"));
+  EXPECT_THAT(jump, HasSubstr("between the interruption and the resume"));
+  const std::string page = temp_path("clock-resume-report.html");
+  std::filesystem::remove(page);
+  const auto report = run_accelcal({"report", "--run", "1", "--db", db, "--html", page});
+  ASSERT_EQ(report.status, 0) << report.err;
+  EXPECT_THAT(read_file(page), HasSubstr("Station clock"));
+  EXPECT_THAT(read_file(page), HasSubstr("between the interruption and the resume"));
+  const auto refused =
+      run_accelcal({"certificate", "issue", "--run", "1", "--db", db, "--lab", kLab, "--json"});
+  EXPECT_EQ(refused.status, 2) << refused.out;
+  EXPECT_THAT(refused.err, HasSubstr("--clock-deviation"));
 }
 
 }  // namespace
