@@ -257,6 +257,6 @@ accelcal_module(serve
   PRIVATE_DEPS accelcal::live accelcal::analysis accelcal::history accelcal::report
                accelcal::store accelcal::calibration accelcal::core fmt::fmt Threads::Threads)
 accelcal_loaded_module(serve_http FOR serve BUILT_MACRO ACCELCAL_SERVE_MODULE_BUILT
-  SOURCES serve/http_server.cpp
+  SOURCES serve/http_server.cpp serve/connection_watch.cpp
   LIBS PkgConfig::HTTPLIB OpenSSL::Crypto fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen
        Boost::headers Threads::Threads)

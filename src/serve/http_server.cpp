@@ -1,10 +1,12 @@
 // The web view's HTTP server (cpp-httplib, decision 0016), the module libaccelcal_serve_http.so
 // (serve_module.hpp): the routes, the bounds on what a request may be, the answers.
 #include "accelcal/core/version.hpp"
+#include "connection_watch.hpp"
 #include "serve_module.hpp"
 
 #include <fmt/format.h>
 #include <openssl/crypto.h>
+#include <sys/stat.h>
 
 #include <cerrno>
 #include <condition_variable>
@@ -188,6 +190,7 @@ struct HttpServer {
   calibration::Catalogue catalogue;
   httplib::Server http;
   int port = 0;
+  std::unique_ptr<ConnectionWatch> watch;  // made once the port is bound
   std::mutex db_mutex;  // one connection to the database, one request at a time on it
   // A run's results, made again only when its readings or status change.
   struct Cached {
@@ -201,7 +204,44 @@ struct HttpServer {
   explicit HttpServer(ServeOptions o)
       : options(std::move(o)),
         db(options.database, store::Access::read_only),
-        catalogue(options.catalogue) {}
+        catalogue(options.catalogue),
+        opened(identity_of(options.database)) {}
+
+  // The database file as it was opened (device and inode), to tell when it is deleted or
+  // replaced under the server: the open connection would go on reading the old file, or
+  // misread a new one as damaged. Nothing for a PostgreSQL database.
+  struct FileIdentity {
+    bool file = false;
+    dev_t device = 0;
+    ino_t inode = 0;
+  };
+  FileIdentity opened;
+
+  static FileIdentity identity_of(const std::string& database) {
+    struct stat st {};
+    if (database.rfind("postgresql://", 0) == 0 || database.rfind("postgres://", 0) == 0 ||
+        ::stat(database.c_str(), &st) != 0) {
+      return {};
+    }
+    return {true, st.st_dev, st.st_ino};
+  }
+
+  // What became of the database file since it was opened: empty when it is still there.
+  std::string database_moved() const {
+    if (!opened.file) return {};
+    struct stat st {};
+    if (::stat(options.database.c_str(), &st) != 0) {
+      return "the database " + options.database +
+             " was deleted or moved away while this server was running: it is gone from there, "
+             "so nothing here is current; start accelcal serve again on the database";
+    }
+    if (st.st_dev != opened.device || st.st_ino != opened.inode) {
+      return "the database " + options.database +
+             " was replaced by another file while this server was running (restored from a "
+             "backup or copied over, say): start accelcal serve again to show the new one";
+    }
+    return {};
+  }
 
   live::PageOptions page_options(const httplib::Request& req) const {
     live::PageOptions p;
@@ -338,6 +378,10 @@ struct HttpServer {
                        "': a page of another site must not read the run database");
       return R::Handled;
     }
+    if (const std::string moved = database_moved(); !moved.empty()) {
+      answer_error(req, res, 503, moved);
+      return R::Handled;
+    }
     if (req.method != "GET" && req.method != "HEAD") {
       res.set_header("Allow", "GET, HEAD");
       answer_error(req, res, 405, "the database is read-only here: only GET and HEAD are answered");
@@ -383,8 +427,13 @@ struct HttpServer {
          "img-src data:; connect-src 'self'; base-uri 'none'; form-action 'none'; "
          "frame-ancestors 'none'"},
     });
-    http.set_pre_routing_handler(
-        [this](const httplib::Request& req, httplib::Response& res) { return screen(req, res); });
+    http.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+      if (watch) watch->request_read(req.remote_addr, req.remote_port);
+      return screen(req, res);
+    });
+    http.set_logger([this](const httplib::Request& req, const httplib::Response&) {
+      if (watch) watch->answered(req.remote_addr, req.remote_port);
+    });
     http.set_exception_handler(
         [](const httplib::Request& req, httplib::Response& res, std::exception_ptr ep) {
           std::string what = "unknown error";
@@ -421,6 +470,9 @@ struct HttpServer {
                       "or is the address not one of this host's?)",
                       o.bind, o.port, std::strerror(errno)));
     }
+    // A whole request within twice the per-read timeout of its connection or its last answer
+    // (the second for the wait in the queue when every worker is busy).
+    watch = std::make_unique<ConnectionWatch>(port, std::chrono::seconds(2 * o.timeout_s));
   }
 };
 
@@ -449,7 +501,9 @@ void run_server(void* s) {
   static_cast<HttpServer*>(s)->http.listen_after_bind();
 }
 void stop_server(void* s) {
-  static_cast<HttpServer*>(s)->http.stop();
+  auto* server = static_cast<HttpServer*>(s);
+  server->http.stop();
+  if (server->watch) server->watch->close_all();
 }
 
 constexpr accelcal::serve::detail::ServeModule kModule{ACCELCAL_VERSION, open_server, close_server,
