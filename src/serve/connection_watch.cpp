@@ -9,6 +9,7 @@
 
 #include <cstdlib>
 #include <set>
+#include <string_view>
 #include <vector>
 
 namespace accelcal::serve {
@@ -70,6 +71,17 @@ bool still_connected_to(const Socket& s) {
   socklen_t len = sizeof remote;
   if (getpeername(s.fd, reinterpret_cast<sockaddr*>(&remote), &len) != 0) return false;
   return peer_of(remote, len) == s.peer;
+}
+
+// Whether a whole request head waits unread on the connection: one that came in time but
+// waits in the queue for a worker, which is not to be dropped for the queue's wait. Looked at
+// without taking the bytes (MSG_PEEK); a worker reading the request has taken what came.
+bool request_waiting(int fd) {
+  char buf[16384];
+  const ssize_t n = ::recv(fd, buf, sizeof buf, MSG_PEEK | MSG_DONTWAIT);
+  if (n <= 0) return false;
+  const std::string_view head(buf, static_cast<std::size_t>(n));
+  return head.find("\r\n\r\n") != std::string_view::npos || n == sizeof buf;
 }
 
 }  // namespace
@@ -136,7 +148,7 @@ void ConnectionWatch::scan() {
     auto [it, added] = connections_.try_emplace(s.peer);
     Connection& c = it->second;
     if (c.shut) continue;
-    const bool late = !c.answering && now - c.since > deadline_;
+    const bool late = !c.answering && now - c.since > deadline_ && !request_waiting(s.fd);
     if ((closing_ || late) && still_connected_to(s)) {
       ::shutdown(s.fd, SHUT_RDWR);
       c.shut = true;

@@ -2,8 +2,9 @@
 // request, so a client that sends one byte every few seconds holds a worker as long as it
 // likes, and 24 of them made `serve` unreachable for a minute (issue 39). The watch gives each
 // connection a deadline to deliver its request, counted from its accept or from its last
-// answer, and shuts down the connections that miss it; on stop it shuts down all of them, so
-// that SIGTERM is not held up by a slow client either.
+// answer, and shuts down the connections that miss it (not one whose whole request waits in
+// the queue for a worker); on stop it shuts down all of them, so that SIGTERM is not held up
+// by a slow client either.
 #pragma once
 
 #include <atomic>
