@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "certificate_chain.hpp"
 #include "postgresql_db.hpp"
 #include "run_command.hpp"
 #include "sim_station.hpp"
@@ -113,52 +114,15 @@ TEST(CliCertificate, IssuedAmendedAndVerified) {
   EXPECT_EQ(read_file(again_page), html);
 }
 
-// Five processes issuing for one run at once make one original and a chain of four
-// amendments, each replacing the one before (issue 39: the chain forked, four certificates all
-// "replacing" the first, as each had looked up the run's latest before its transaction).
-void expect_one_chain_from_five_issuers(const std::string& db) {
-  std::vector<std::unique_ptr<Background>> issuers;
-  for (int k = 0; k < 5; ++k) {
-    issuers.push_back(
-        std::make_unique<Background>(std::vector<std::string>{"certificate", "issue", "--run", "1",
-                                                              "--db", db, "--lab", kLab, "--json"},
-                                     temp_path("chain-issuer-" + std::to_string(k) + ".log")));
-  }
-  for (auto& p : issuers) EXPECT_EQ(p->wait(120.0), 0);
-  const auto list =
-      nlohmann::json::parse(run_accelcal({"certificate", "list", "--db", db, "--json"}).out);
-  ASSERT_EQ(list.size(), 5u);
-  std::set<std::string> replaced;
-  int originals = 0;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    if (list[i]["replaces"].is_null()) {
-      ++originals;
-      EXPECT_EQ(i, 0u) << "the original is the first issued";
-    } else {
-      EXPECT_EQ(list[i]["replaces"], list[i - 1]["number"]) << "each replaces the one before";
-      replaced.insert(list[i]["replaces"].get<std::string>());
-    }
-  }
-  EXPECT_EQ(originals, 1);
-  EXPECT_EQ(replaced.size(), 4u);  // no certificate replaced twice: no fork
-}
-
 TEST(CliCertificate, IssuersAtOnceMakeOneChainOnSqlite) {
-  expect_one_chain_from_five_issuers(campaign_database("certificates-chain.db"));
+  EXPECT_EQ(five_issuers_chain_problem(campaign_database("certificates-chain.db"), kLab), "");
 }
 
 TEST(CliCertificate, IssuersAtOnceMakeOneChainOnPostgresql) {
   ACCELCAL_NEED_POSTGRESQL();
   const std::string db = fresh_postgresql_database("certificate_chain");
-  std::string plan = read_file(source_path("examples/station/campaign-001.toml"));
-  replace_all(plan, "runs = 8", "runs = 2");
-  const std::string plan_file = temp_path("chain-plan.toml");
-  std::ofstream(plan_file) << plan;
-  SimStation s("001", "chain-pg");
-  ASSERT_TRUE(s.server);
-  const auto r = run_accelcal({"run", plan_file, "--station", s.station_file, "--db", db});
-  ASSERT_EQ(r.status, 0) << r.err;
-  expect_one_chain_from_five_issuers(db);
+  run_campaign_into(db, "chain-pg");
+  EXPECT_EQ(five_issuers_chain_problem(db, kLab), "");
 }
 
 // Two processes issuing certificates of one lab at once get different, consecutive numbers.

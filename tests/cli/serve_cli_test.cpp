@@ -23,6 +23,7 @@
 
 #include "postgresql_db.hpp"
 #include "run_command.hpp"
+#include "serve_probe.hpp"
 #include "sim_station.hpp"
 
 namespace accelcal::testing {
@@ -69,65 +70,6 @@ TEST(CliServe, TheStartLineShowsNoPassword) {
   EXPECT_THAT(read_file(log), ::testing::Not(HasSubstr(password)));
 }
 
-// The port `serve --port 0` announced in its log.
-int served_port(const std::string& log) {
-  const std::string line = wait_for_output(log, "accelcal serve: http://127.0.0.1:", 20.0);
-  const auto at = line.find("http://127.0.0.1:");
-  if (at == std::string::npos) return -1;
-  return std::atoi(line.c_str() + at + 17);
-}
-
-// examples/long-form/sn1042.csv imported into a new database, and `serve` on it.
-struct Served {
-  std::string db, log;
-  std::unique_ptr<Background> serve;
-  int port = -1;
-
-  explicit Served(const std::string& tag)
-      : db(temp_path(tag + ".db")), log(temp_path(tag + ".log")) {
-    std::filesystem::remove(db);
-    const auto imported =
-        run_accelcal({"db", "import", source_path("examples/long-form/sn1042.csv"), "--db", db});
-    EXPECT_EQ(imported.status, 0) << imported.err;
-    serve = std::make_unique<Background>(
-        std::vector<std::string>{"serve", "--db", db, "--port", "0"}, log);
-    port = served_port(log);
-  }
-};
-
-// A connection to 127.0.0.1:port, or -1; its reads give up after `timeout_s`.
-int connect_to(int port, int timeout_s) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  if (fd < 0) return -1;
-  timeval tv{timeout_s, 0};
-  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_port = htons(static_cast<uint16_t>(port));
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
-    ::close(fd);
-    return -1;
-  }
-  return fd;
-}
-
-// GET `path` on a fresh connection: the whole answer, or what came before `timeout_s`.
-std::string get(int port, const std::string& path, int timeout_s) {
-  const int fd = connect_to(port, timeout_s);
-  if (fd < 0) return {};
-  const std::string request =
-      "GET " + path + " HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n";
-  std::string answer;
-  if (::send(fd, request.data(), request.size(), MSG_NOSIGNAL) ==
-      static_cast<ssize_t>(request.size())) {
-    char buf[4096];
-    for (ssize_t n; (n = ::recv(fd, buf, sizeof buf, 0)) > 0;) answer.append(buf, buf + n);
-  }
-  ::close(fd);
-  return answer;
-}
-
 // Before: 24 clients sending a request a byte a second (each byte within the read timeout) held
 // every worker and the queue: serve was unreachable for over 50 s, and SIGTERM took 62 s. Now a
 // request must arrive whole within 10 s of its connection, and a stop closes every connection.
@@ -135,21 +77,8 @@ TEST(CliServe, SlowClientsDoNotHoldTheServer) {
   Served served("serve-slow");
   const int port = served.port;
   ASSERT_GT(port, 0) << read_file(served.log);
-  std::vector<int> slow;
-  for (int i = 0; i < 24; ++i) {
-    const int fd = connect_to(port, 1);
-    ASSERT_GE(fd, 0);
-    const std::string start = "GET /api/runs HTTP/1.1\r\nHost: 127.0.0.1\r\n";
-    ::send(fd, start.data(), start.size(), MSG_NOSIGNAL);
-    slow.push_back(fd);
-  }
-  std::atomic<bool> done{false};
-  std::thread trickle([&] {  // one byte a second on each, for at most 40 s
-    for (int t = 0; t < 40 && !done; ++t) {
-      for (const int fd : slow) ::send(fd, "X", 1, MSG_NOSIGNAL);
-      std::this_thread::sleep_for(std::chrono::seconds(1));
-    }
-  });
+  auto slow = std::make_unique<SlowClients>(port, 24);
+  ASSERT_EQ(slow->connected(), 24u);
   std::this_thread::sleep_for(std::chrono::seconds(1));
   const auto asked = std::chrono::steady_clock::now();
   const std::string answer = get(port, "/api/runs", 30);
@@ -163,9 +92,7 @@ TEST(CliServe, SlowClientsDoNotHoldTheServer) {
   const int status = served.serve->wait(30.0);
   const double stop_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - signalled).count();
-  done = true;
-  trickle.join();
-  for (const int fd : slow) ::close(fd);
+  slow.reset();
   ASSERT_NE(status, -1) << "still serving 30 s after SIGTERM";
   EXPECT_LT(stop_s, 10.0) << "SIGTERM took " << stop_s << " s";
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read_file(served.log);

@@ -194,10 +194,8 @@ inline void expect_dmm_as_planned(const std::string& db, long run_id, double ran
 }
 
 /// The example campaign (examples/station/campaign-001.toml), two of its runs, run on a
-/// simulated station into a database of the test's own: what the certificate tests issue from.
-inline std::string campaign_database(const std::string& name) {
-  const std::string db = temp_path(name);
-  std::remove(db.c_str());
+/// simulated station into `db` (a file or a PostgreSQL URL): what certificates are issued from.
+inline void run_campaign_into(const std::string& db, const std::string& name) {
   std::string plan = read_file(source_path("examples/station/campaign-001.toml"));
   replace_all(plan, "runs = 8", "runs = 2");
   const std::string plan_file = temp_path(name + "-plan.toml");
@@ -206,6 +204,13 @@ inline std::string campaign_database(const std::string& name) {
   EXPECT_TRUE(s.server);
   const auto r = run_accelcal({"run", plan_file, "--station", s.station_file, "--db", db});
   EXPECT_EQ(r.status, 0) << r.err;
+}
+
+/// run_campaign_into a new SQLite database of the test's own.
+inline std::string campaign_database(const std::string& name) {
+  const std::string db = temp_path(name);
+  std::remove(db.c_str());
+  run_campaign_into(db, name);
   return db;
 }
 
