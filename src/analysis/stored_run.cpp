@@ -148,7 +148,13 @@ std::vector<long> store_import(store::Store& db, const CheckedImport& checked, b
       }
     }
   }
-  return db.import_runs(checked.runs);
+  const std::vector<long> ids = db.import_runs(checked.runs);
+  // What the file's times say of the clock that stamped them, recorded as the station's are.
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    for (const auto& f : store::clock_findings(checked.runs[i].readings, store::utc_now()))
+      db.add_event(ids[i], "clock_jump", f);
+  }
+  return ids;
 }
 
 CompleteTumbles complete_tumbles(const io::TumbleData& data) {

@@ -161,6 +161,13 @@ TEST(CliImplausible, ReadingsWhoseClockMovedAreCertifiedOnlyWithTheDeviation) {
         {ahead, "after the time of issue"}}) {
     const std::string db = temp_path("clock-" + std::to_string(k++) + ".db");
     ASSERT_EQ(run_accelcal({"db", "import", file, "--db", db, "--plan", plan}).status, 0);
+    const auto shown = json_of(run_accelcal({"db", "show", "--run", "1", "--db", db, "--json"}));
+    bool recorded = false;
+    for (const auto& e : shown["events"]) {
+      recorded = recorded || (e["kind"] == "clock_jump" &&
+                              e["message"].get<std::string>().find(why) != std::string::npos);
+    }
+    EXPECT_TRUE(recorded) << "the import records the clock's jump as an event: " << shown["events"];
     const auto refused =
         run_accelcal({"certificate", "issue", "--run", "1", "--db", db, "--lab", kLab, "--json"});
     EXPECT_EQ(refused.status, 2) << refused.out;
