@@ -7,14 +7,19 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 export CCACHE_BASEDIR := $(CURDIR)
 export CCACHE_NOHASHDIR := true
 
-.PHONY: all run test test-sanitizers test-tsan fuzz deps configure build format clean package
+.PHONY: all run test test-sanitizers test-tsan fuzz deps hooks configure build format clean package
 
 all: build
 
 deps:
 	@scripts/install-deps
 
-configure: deps
+# The repository's hooks (.githooks: commit subjects of at most 72 characters), in a clone.
+hooks:
+	@if [ -d .git ] && [ "$$(git config core.hooksPath)" != .githooks ]; then \
+	  git config core.hooksPath .githooks; fi
+
+configure: deps hooks
 	@cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) >/dev/null
 
 build: configure

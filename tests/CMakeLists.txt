@@ -19,6 +19,11 @@ add_subdirectory(report)
 
 add_test(NAME references_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-references
          ${PROJECT_SOURCE_DIR})
+# The commit-msg hook that `make` installs: subjects of at most 72 characters.
+add_test(NAME commit_msg_hook COMMAND sh ${PROJECT_SOURCE_DIR}/tests/tools/commit_msg_test.sh
+         ${PROJECT_SOURCE_DIR})
+add_test(NAME decisions_index COMMAND sh ${PROJECT_SOURCE_DIR}/tests/tools/decisions_index_test.sh
+         ${PROJECT_SOURCE_DIR})
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
