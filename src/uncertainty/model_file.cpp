@@ -593,7 +593,7 @@ void read_correlations(const Reader& rd, const toml::table& root, ModelFile& m,
       ++ci;
       const std::string path = "correlation[" + std::to_string(ci) + "]";
       const toml::table& t = *e.as_table();
-      rd.allow_only(t, path, {"inputs", "coefficient"});
+      rd.allow_only(t, path, {"inputs", "coefficient", "joint_sample"});
       if (!t.contains("inputs")) {
         throw Error(
             "a correlation needs 'inputs' (two names), and 'coefficient' unless both "
@@ -616,11 +616,20 @@ void read_correlations(const Reader& rd, const toml::table& root, ModelFile& m,
         c.coefficient = rd.number(t, "coefficient", path);
       } else if (c.a != c.b) {
         c.coefficient = coefficient_from_samples(rd, root, c, t, path);
+        c.joint_sample = true;  // samples of one set of simultaneous observations
       }
       if (c.a == c.b) rd.fail(names, path + ".inputs", "an input cannot be correlated with itself");
       if (!(std::abs(c.coefficient) <= 1.0)) {
         rd.fail(*t.get("coefficient"), path + ".coefficient",
                 "'coefficient' must lie in [-1, 1], got " + format_number(c.coefficient));
+      }
+      if (const toml::node* j = t.get("joint_sample")) {
+        if (!j->is_boolean()) {
+          rd.fail(*j, path + ".joint_sample",
+                  "'joint_sample' is true (the inputs come from one set of simultaneous "
+                  "observations) or false (they were evaluated apart)");
+        }
+        c.joint_sample = *j->value<bool>();
       }
       m.correlations.push_back(c);
     }

@@ -30,6 +30,8 @@ std::string_view to_string(DofMethod m) {
       return "welch_satterthwaite";
     case DofMethod::correlated_groups:
       return "correlated_groups";
+    case DofMethod::smallest_nu_in_group:
+      return "correlated_groups_smallest_nu";
     case DofMethod::unavailable:
       return "unavailable";
   }
@@ -259,18 +261,28 @@ std::string names_of(const std::vector<Input>& inputs, const std::vector<std::si
   return s;
 }
 
-// The common nu of a correlated group, when one applies: every input a single component with
-// the same finite nu (one set of simultaneous observations), or every component of infinite nu.
-std::optional<double> group_dof(const std::vector<Input>& inputs,
-                                const std::vector<std::size_t>& group) {
-  bool all_infinite = true;
-  for (std::size_t i : group) {
-    for (const auto& comp : inputs[i].components)
-      all_infinite = all_infinite && std::isinf(comp.dof);
+// What the correlations of a group say of its origin: false when any says its inputs were
+// evaluated apart, true when any says one joint sample (and none says apart), else unset.
+std::optional<bool> stated_joint(const std::vector<Input>& inputs,
+                                 const std::vector<std::size_t>& group,
+                                 const std::vector<Correlation>& correlations) {
+  auto in_group = [&](const std::string& name) {
+    return std::any_of(group.begin(), group.end(),
+                       [&](std::size_t i) { return inputs[i].name == name; });
+  };
+  std::optional<bool> joint;
+  for (const auto& c : correlations) {
+    if (!c.joint_sample || !in_group(c.a) || !in_group(c.b)) continue;
+    if (!*c.joint_sample) return false;
+    joint = true;
   }
-  if (all_infinite) return kInfiniteDof;
+  return joint;
+}
+
+// The common nu of a group's inputs when each is one component with the same nu.
+std::optional<double> common_dof(const std::vector<Input>& inputs,
+                                 const std::vector<std::size_t>& group) {
   const auto& first = inputs[group.front()].components;
-  if (first.size() != 1) return std::nullopt;
   for (std::size_t i : group) {
     const auto& comps = inputs[i].components;
     if (comps.size() != 1 || comps.front().dof != first.front().dof) return std::nullopt;
@@ -278,10 +290,56 @@ std::optional<double> group_dof(const std::vector<Input>& inputs,
   return first.front().dof;
 }
 
+double smallest_dof(const std::vector<Input>& inputs, const std::vector<std::size_t>& group) {
+  double nu = kInfiniteDof;
+  for (std::size_t i : group) {
+    for (const auto& comp : inputs[i].components) nu = std::min(nu, comp.dof);
+  }
+  return nu;
+}
+
+// The nu a correlated group counts with, and how it was found, in words:
+// - infinite when every component is (Type B inputs);
+// - the common nu of one joint sample (exact: [Anderson2003] ch. 7), stated or assumed where
+//   the inputs' nu agree and no correlation says otherwise;
+// - else the smallest nu of its components (conservative: no exact formula, [Willink2007]).
+struct GroupDof {
+  double nu = kInfiniteDof;
+  bool smallest = false;
+  std::string note;
+};
+
+GroupDof group_dof(const std::vector<Input>& inputs, const std::vector<std::size_t>& group,
+                   const std::vector<Correlation>& correlations) {
+  const std::string names = "the correlated inputs " + names_of(inputs, group);
+  const double least = smallest_dof(inputs, group);
+  if (std::isinf(least)) return {kInfiniteDof, false, names + " count as one group of infinite nu"};
+  const std::optional<bool> joint = stated_joint(inputs, group, correlations);
+  const std::optional<double> common = common_dof(inputs, group);
+  if (joint.value_or(true) && common) {
+    return {*common, false,
+            fmt::format("{} count as one group with nu = {:g}, {} one set of simultaneous "
+                        "observations",
+                        names, *common, joint ? "as stated, from" : "assumed to be from")};
+  }
+  if (joint && *joint) {
+    throw Error(names + " are said to come from one joint sample (joint_sample = true), but " +
+                "their uncertainties do not share one nu: one sample gives every input the same " +
+                "nu = n - 1 and a single component");
+  }
+  return {least, true,
+          fmt::format("{} count as one group with the smallest nu of its components, {:g} ({}): "
+                      "a conservative rule, as no exact formula holds",
+                      names, least,
+                      joint ? "evaluated apart, joint_sample = false"
+                            : "their nu differ or they have several components")};
+}
+
 // The variance terms whose estimates are independent, for Satterthwaite's formula: each
-// component of an uncorrelated input, c^T U c of each correlated group that has a common nu.
+// component of an uncorrelated input, c^T U c of each correlated group with its nu.
 DofTerms first_order_terms(const std::vector<Input>& inputs, const Eigen::MatrixXd& r,
-                           const Eigen::MatrixXd& ux, const Eigen::VectorXd& c) {
+                           const Eigen::MatrixXd& ux, const Eigen::VectorXd& c,
+                           const std::vector<Correlation>& correlations) {
   DofTerms out;
   for (const auto& group : correlation_groups(r)) {
     if (group.size() == 1) {
@@ -292,14 +350,7 @@ DofTerms first_order_terms(const std::vector<Input>& inputs, const Eigen::Matrix
       }
       continue;
     }
-    const std::optional<double> nu = group_dof(inputs, group);
-    if (!nu) {
-      out.method = DofMethod::unavailable;
-      out.note = "the correlated inputs " + names_of(inputs, group) +
-                 " do not share one nu from a single set of simultaneous observations (their "
-                 "nu differ, or they have several components): no formula for nu_eff holds";
-      return out;
-    }
+    const GroupDof g = group_dof(inputs, group, correlations);
     double v = 0.0;
     for (std::size_t i : group) {
       for (std::size_t j : group) {
@@ -308,11 +359,13 @@ DofTerms first_order_terms(const std::vector<Input>& inputs, const Eigen::Matrix
         v += c(ii) * c(jj) * ux(ii, jj);
       }
     }
-    out.terms.push_back({v, *nu});
-    out.method = DofMethod::correlated_groups;
-    out.note += (out.note.empty() ? "" : "; ") + std::string("the correlated inputs ") +
-                names_of(inputs, group) + " count as one group" +
-                (std::isinf(*nu) ? " of infinite nu" : fmt::format(" with nu = {:g}", *nu));
+    out.terms.push_back({v, g.nu});
+    if (g.smallest) {
+      out.method = DofMethod::smallest_nu_in_group;
+    } else if (out.method != DofMethod::smallest_nu_in_group) {
+      out.method = DofMethod::correlated_groups;
+    }
+    out.note += (out.note.empty() ? "" : "; ") + g.note;
   }
   return out;
 }
@@ -383,6 +436,7 @@ struct Evaluation {
   const std::vector<double>& input_dof;
   const ModelDerivatives& d;
   bool higher;  ///< second-order derivatives computed
+  const std::vector<Correlation>& correlations;
 };
 
 // A u_c^2 that double cannot hold: the squares of the contributions c_i u(x_i) overflow to
@@ -449,7 +503,7 @@ OutputResult propagate_output(const Evaluation& e, std::size_t k, const std::str
                        return std::abs(a.percent) > std::abs(b.percent);
                      });
   }
-  DofTerms dof = first_order_terms(e.inputs, e.r, e.ux, c);
+  DofTerms dof = first_order_terms(e.inputs, e.r, e.ux, c, e.correlations);
   if (options.order == 2 && !second.empty()) {
     dof.terms.insert(dof.terms.end(), second.begin(), second.end());
     dof.note += (dof.note.empty() ? "" : "; ") +
@@ -500,7 +554,7 @@ PropagationResult propagate(const std::vector<Input>& inputs,
 
   PropagationResult result;
   output_covariance(d.jacobian, ux, result);
-  const Evaluation e{inputs, r, ux, u, input_dof, d, higher};
+  const Evaluation e{inputs, r, ux, u, input_dof, d, higher, correlations};
   for (std::size_t k = 0; k < m; ++k) {
     result.outputs.push_back(propagate_output(e, k, output_names[k], output_units[k], options));
   }

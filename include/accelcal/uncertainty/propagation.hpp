@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "accelcal/uncertainty/input.hpp"
@@ -14,9 +15,19 @@
 namespace accelcal::uncertainty {
 
 struct Correlation {
+  Correlation() = default;
+  Correlation(std::string input_a, std::string input_b, double r,
+              std::optional<bool> joint = std::nullopt)
+      : a(std::move(input_a)), b(std::move(input_b)), coefficient(r), joint_sample(joint) {}
+
   std::string a;
   std::string b;
   double coefficient = 0.0;
+  /// Whether the two estimates come from one set of simultaneous observations (a joint Type A
+  /// evaluation), which decides the degrees of freedom of their group (DofMethod): true, they
+  /// do; false, they were evaluated apart; unset, assumed so when their nu agree (the budget's
+  /// dof_note says it was assumed).
+  std::optional<bool> joint_sample;
 };
 
 /// The highest coverage probability accepted: closer to 1 the coverage factor grows without
@@ -79,8 +90,14 @@ enum class DofMethod {
   /// of simultaneous observations (the estimate is a scaled chi-square, [Anderson2003] ch. 7), as
   /// in [JCGM100] H.2.
   correlated_groups,
-  /// No formula holds (correlated inputs whose nu differ, or that have several components):
-  /// there is no nu_eff, and k is the normal distribution's (a warning says so).
+  /// As correlated_groups, but a group not from one joint sample (its inputs' nu differ, they
+  /// have several components, or a correlation says joint_sample = false) counts with the
+  /// smallest nu of its components: no exact formula holds there ([Willink2007]), and the
+  /// smallest nu understates nu_eff, so that k errs on the large side.
+  smallest_nu_in_group,
+  /// No formula holds: there is no nu_eff, and k is the normal distribution's (a warning says
+  /// so). Not made by this version (a group takes its smallest nu instead); read in documents
+  /// of earlier ones.
   unavailable,
 };
 
