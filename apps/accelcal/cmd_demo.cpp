@@ -11,6 +11,7 @@
 #include "accelcal/analysis/seed_demo.hpp"
 #include "accelcal/calibration/station_model.hpp"
 #include "accelcal/core/file.hpp"
+#include "accelcal/core/rounding.hpp"
 #include "accelcal/core/units.hpp"
 #include "accelcal/core/version.hpp"
 #include "accelcal/report/certificate.hpp"
@@ -42,6 +43,11 @@ struct DemoArgs {
 using analysis::FitReport;
 using analysis::Json;
 
+// `x` at the place of the rounded uncertainty `u` ([JCGM100] 7.2.6): an interval's ends.
+std::string at_place_of(double x, double u) {
+  return rounding::at_place(x, rounding::round_uncertainty(u).last_place);
+}
+
 void print_station(std::ostream& out, const analysis::SeedDemo& s) {
   const auto& k1 = s.station_budget().nominal.outputs.at(0);
   out << "6. The station's own budget: examples/yu-xiong-2018/plan.toml and catalogue/ (one DMM\n"
@@ -49,14 +55,14 @@ void print_station(std::ostream& out, const analysis::SeedDemo& s) {
   print_budget_table(out, k1);
   const auto& mc = s.station_budget().monte_carlo->outputs.at(0);
   out << fmt::format(
-      "\n  u_c(K1) = {:.3g} mA/g, U = {:.3g} mA/g (k = {:.3g}); Monte Carlo ({} trials): u = "
-      "{:.3g} "
-      "mA/g,\n  95 % interval [{:.7f}, {:.7f}] mA/g, narrower than ±1.96 u_c because the "
-      "resistor's "
+      "\n  u_c(K1) = {} mA/g, U = {} mA/g (k = {:.3g}); Monte Carlo ({} trials): u = {} mA/g,\n"
+      "  95 % interval [{}, {}] mA/g, narrower than ±1.96 u_c because the resistor's "
       "rectangular terms dominate.\n",
-      k1.std_uncertainty, k1.expanded_uncertainty, k1.coverage_factor,
-      s.station_budget().monte_carlo->trials, mc.std_uncertainty, mc.intervals.symmetric.low,
-      mc.intervals.symmetric.high);
+      rounding::uncertainty_text(k1.std_uncertainty),
+      rounding::uncertainty_text(k1.expanded_uncertainty), k1.coverage_factor,
+      s.station_budget().monte_carlo->trials, rounding::uncertainty_text(mc.std_uncertainty),
+      at_place_of(mc.intervals.symmetric.low, mc.std_uncertainty),
+      at_place_of(mc.intervals.symmetric.high, mc.std_uncertainty));
   out << "  Lower than section 5 because the DMM's offset cancels in E90 − E270 and only its gain\n"
          "  (0.004 % of reading) remains, instead of two independent reading errors.\n\n";
   out << "7. Run-to-run spread against the random effects alone (two-sided χ² test, α = 0.05)\n";
@@ -256,9 +262,10 @@ int run_demo(const DemoArgs& a) {
             << demo.proper_model.file << ")\n";
   print_budget_table(std::cout, k1);
   std::cout << fmt::format(
-      "\n  u_c(K1) = {:.3g} mA/g, U = {:.3g} mA/g (k = {:.3g}, p = 0.95); published: u_c = "
+      "\n  u_c(K1) = {} mA/g, U = {} mA/g (k = {:.3g}, p = 0.95); published: u_c = "
       "{:.1e} mA/g.\n",
-      k1.std_uncertainty, k1.expanded_uncertainty, k1.coverage_factor,
+      rounding::uncertainty_text(k1.std_uncertainty),
+      rounding::uncertainty_text(k1.expanded_uncertainty), k1.coverage_factor,
       units::A_per_g_to_mA_per_g(paper::u_c_A_per_g));
   std::cout
       << "  They differ because eq. 18 counts four DMM readings where only E90 and E270 carry\n"

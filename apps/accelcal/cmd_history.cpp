@@ -9,6 +9,7 @@
 
 #include "accelcal/calibration/catalogue.hpp"
 #include "accelcal/core/file.hpp"
+#include "accelcal/core/rounding.hpp"
 #include "accelcal/history/unit_history.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
@@ -29,6 +30,12 @@ struct HistoryArgs {
   bool json = false;
 };
 
+// A change stated with its U: at the place of the rounded U, with its sign.
+std::string signed_at_place(double change, double U) {
+  const std::string text = rounding::round_result(change, U).value;
+  return change >= 0.0 && text.front() != '-' ? "+" + text : text;
+}
+
 std::string set_point_text(const history::CoefficientHistory& c) {
   return c.temperature_C ? fmt::format(" at {:g} °C", *c.temperature_C) : std::string();
 }
@@ -46,17 +53,19 @@ void print_points(const history::CoefficientHistory& c, const std::string& unit)
       .column("", TextTable::Align::left);
   for (std::size_t i = 0; i < c.points.size(); ++i) {
     const auto& p = c.points[i];
-    std::vector<std::string> row = {
-        p.date_utc.substr(0, 10), std::to_string(p.run_id), fmt::format("{:.7g}", p.value),
-        fmt::format("{:.2g}", p.expanded_uncertainty), fmt::format("{:.2f}", p.coverage_factor)};
+    // Each value with its U as stated ([JCGM100] 7.2.6): U to two digits, the value to its place.
+    const rounding::RoundedResult stated = rounding::round_result(p.value, p.expanded_uncertainty);
+    std::vector<std::string> row = {p.date_utc.substr(0, 10), std::to_string(p.run_id),
+                                    stated.value, stated.uncertainty,
+                                    fmt::format("{:.2f}", p.coverage_factor)};
     if (i == 0) {
       row.insert(row.end(), {"", "", "", ""});
     } else {
       const auto& s = c.steps[i - 1];
-      row.insert(
-          row.end(),
-          {fmt::format("{:+.3g}", s.change), fmt::format("{:.2g}", s.expanded_uncertainty),
-           fmt::format("{:.2f}", s.normalised_error), s.consistent ? "consistent" : "CHANGED"});
+      row.insert(row.end(), {signed_at_place(s.change, s.expanded_uncertainty),
+                             rounding::uncertainty_text(s.expanded_uncertainty),
+                             fmt::format("{:.2f}", s.normalised_error),
+                             s.consistent ? "consistent" : "CHANGED"});
     }
     t.row(row);
   }

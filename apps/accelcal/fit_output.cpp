@@ -1,5 +1,7 @@
 #include "fit_output.hpp"
 
+#include "accelcal/core/rounding.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -132,13 +134,17 @@ void print_summary_table(std::ostream& out, const FitReport& report) {
   for (const auto& s : report.summaries) {
     std::vector<std::string> cells{s.unit};
     if (warm) cells.push_back(s.temperature_C ? fmt::format("{:.1f}", *s.temperature_C) : "");
-    cells.insert(cells.end(),
-                 {s.quantity, std::to_string(s.summary.n), format_value(s.quantity, s.summary.mean),
-                  opt(s.summary.s), opt(s.summary.s_mean)});
+    // A mean stated with its U: U to two significant digits and the mean to its place
+    // ([JCGM100] 7.2.6); without a U, to the quantity's usual digits.
+    const std::string mean =
+        s.mean ? rounding::round_result(s.summary.mean, s.mean->expanded_uncertainty).value
+               : format_value(s.quantity, s.summary.mean);
+    cells.insert(cells.end(), {s.quantity, std::to_string(s.summary.n), mean, opt(s.summary.s),
+                               opt(s.summary.s_mean)});
     if (with_u) {
-      cells.push_back(s.mean ? format_spread(s.mean->expanded_uncertainty) : "");
+      cells.push_back(s.mean ? rounding::uncertainty_text(s.mean->expanded_uncertainty) : "");
       cells.push_back(s.mean ? fmt::format("{:.3g}", s.mean->coverage_factor) : "");
-      cells.push_back(s.one_run ? format_spread(s.one_run->expanded_uncertainty) : "");
+      cells.push_back(s.one_run ? rounding::uncertainty_text(s.one_run->expanded_uncertainty) : "");
     }
     cells.insert(cells.end(),
                  {format_value(s.quantity, s.summary.min), format_value(s.quantity, s.summary.max),

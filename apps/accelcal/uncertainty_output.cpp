@@ -29,9 +29,7 @@ std::string dof_text(const uncertainty::OutputResult& o) {
 
 // A standard uncertainty as stated: two significant digits.
 std::string u_text(double u) {
-  if (!(u > 0.0) || !std::isfinite(u)) return rounding::significant(u, 2);
-  const auto r = rounding::round_uncertainty(u);
-  return rounding::at_place(r.value, r.last_place);
+  return rounding::uncertainty_text(u);
 }
 
 std::string method_text(const uncertainty::PropagationOptions& o) {

@@ -106,4 +106,10 @@ std::string p_value(double p, int digits) {
   return fmt::format("{:.{}g}", p, std::max(1, digits));
 }
 
+std::string uncertainty_text(double u, const Options& opts) {
+  if (!(u > 0.0) || !std::isfinite(u)) return significant(u, 2);
+  const RoundedUncertainty r = round_uncertainty(u, opts);
+  return at_place(r.value, r.last_place);
+}
+
 }  // namespace accelcal::rounding

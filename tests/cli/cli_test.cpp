@@ -441,7 +441,8 @@ TEST(CliDemo, ReproducesTheSeedPaper) {
   EXPECT_THAT(r.out, HasSubstr("5.2e-05 mA/g"));
   EXPECT_THAT(r.out, HasSubstr("3.0e-06"));  // the paper's s for unit 001, shown beside ours
   EXPECT_THAT(r.out, HasSubstr("each quantity entered once"));
-  EXPECT_THAT(r.out, HasSubstr("u_c(K1) = 1.86e-05 mA/g"));
+  // u_c and U to two significant digits ([JCGM100] 7.2.6): 1.86e-05 and 3.65e-05 before.
+  EXPECT_THAT(r.out, HasSubstr("u_c(K1) = 0.000019 mA/g, U = 0.000037 mA/g"));
   EXPECT_THAT(r.out, HasSubstr("c·u(x) (mA/g)"));
   std::istringstream lines(r.out);
   for (std::string line; std::getline(lines, line);) {
@@ -450,7 +451,7 @@ TEST(CliDemo, ReproducesTheSeedPaper) {
   }
   EXPECT_THAT(r.out, HasSubstr("They differ because"));
   EXPECT_THAT(r.out, HasSubstr("6. The station's own budget"));
-  EXPECT_THAT(r.out, HasSubstr("u_c(K1) = 1.7e-05 mA/g"));
+  EXPECT_THAT(r.out, HasSubstr("u_c(K1) = 0.000017 mA/g, U = 0.000033 mA/g"));
   EXPECT_THAT(r.out, HasSubstr("7. Run-to-run spread against the random effects alone"));
   EXPECT_THAT(r.out, HasSubstr("K1 of unit 002: predicted σ = 8.7e-06 mA/g"));
 }

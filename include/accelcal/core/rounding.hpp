@@ -42,6 +42,10 @@ struct RoundedResult {
 /// positive, the value is shown to 7 significant digits and the uncertainty as "—".
 RoundedResult round_result(double value, double U, const Options& opts = {});
 
+/// An uncertainty alone as people read it: round_uncertainty's digits at their place; for a
+/// `u` not finite and positive, significant(u, 2).
+std::string uncertainty_text(double u, const Options& opts = {});
+
 /// `x` written to the decimal place 10^last_place (fixed or scientific, as round_result does).
 std::string at_place(double x, int last_place);
 
