@@ -1,5 +1,6 @@
 #include "accelcal/analysis/curvefit.hpp"
 
+#include <algorithm>
 #include <optional>
 #include <vector>
 
@@ -42,15 +43,53 @@ ColumnFit fit_columns(const ColumnFitRequest& request) {
       }
     }
   }
+  std::vector<double> offset(x.size());
+  std::transform(x.begin(), x.end(), offset.begin(), [&](double v) { return v - request.x0; });
+  ColumnFit out;
+  out.n = x.size();
   try {
-    return {u ? fit::fit_polynomial(x, y, request.degree, std::span<const double>(*u))
-              : fit::fit_polynomial(x, y, request.degree),
-            x.size()};
+    out.fit = u ? fit::fit_polynomial(offset, y, request.degree, std::span<const double>(*u))
+                : fit::fit_polynomial(offset, y, request.degree);
   } catch (const Error& e) {
     if (e.where()) throw;
     throw Error(e.message(), SourceLocation{request.file, 0, 0, ""});
   }
+  if (!out.fit.usable) return out;
+  out.correlation = fit::coefficient_correlation(out.fit);
+  for (const double at : request.at) {
+    fit::Prediction p = fit::predict(out.fit, at - request.x0);
+    p.x = at;
+    out.predictions.push_back(p);
+  }
+  return out;
 }
+
+namespace {
+
+Json matrix_json(const Eigen::MatrixXd& m) {
+  Json rows = Json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    Json row = Json::array();
+    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+Json predictions_json(const std::vector<fit::Prediction>& predictions) {
+  Json out = Json::array();
+  for (const auto& p : predictions) {
+    out.push_back({{"x", p.x},
+                   {"value", p.value},
+                   {"std_uncertainty", p.std_uncertainty},
+                   {"new_observation_std_uncertainty",
+                    p.new_observation_std_uncertainty ? Json(*p.new_observation_std_uncertainty)
+                                                      : Json(nullptr)}});
+  }
+  return out;
+}
+
+}  // namespace
 
 Json column_fit_json(const ColumnFitRequest& a, const ColumnFit& r) {
   const fit::PolynomialFit& f = r.fit;
@@ -60,15 +99,10 @@ Json column_fit_json(const ColumnFitRequest& a, const ColumnFit& r) {
                             {"value", f.coefficients[j]},
                             {"std_uncertainty", f.std_uncertainty[j]}});
   }
-  Json cov = Json::array();
-  for (Eigen::Index i = 0; i < f.covariance.rows(); ++i) {
-    Json row = Json::array();
-    for (Eigen::Index j = 0; j < f.covariance.cols(); ++j) row.push_back(f.covariance(i, j));
-    cov.push_back(std::move(row));
-  }
   return Json{{"file", a.file},
               {"x", a.x},
               {"y", a.y},
+              {"x0", a.x0},
               {"degree", a.degree},
               {"n", r.n},
               {"dof", f.dof},
@@ -76,7 +110,9 @@ Json column_fit_json(const ColumnFitRequest& a, const ColumnFit& r) {
               {"usable", f.usable},
               {"reason", f.usable ? Json(nullptr) : Json(f.reason)},
               {"coefficients", std::move(coefficients)},
-              {"covariance", std::move(cov)},
+              {"covariance", matrix_json(f.covariance)},
+              {"correlation", matrix_json(r.correlation)},
+              {"predictions", predictions_json(r.predictions)},
               {"residual_std", f.residual_std},
               {"condition", f.condition},
               {"warnings", f.warnings}};

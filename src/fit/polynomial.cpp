@@ -1,5 +1,6 @@
 #include "accelcal/fit/polynomial.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "accelcal/core/error.hpp"
@@ -116,6 +117,36 @@ double log_relative_error(double value, double certified) {
   if (diff == 0.0) return 15.0;
   const double lre = certified == 0.0 ? -std::log10(diff) : -std::log10(diff / std::abs(certified));
   return std::min(15.0, lre);
+}
+
+// [JCGM100] eq. (13) over the coefficients: u^2(y(x)) = a^T V a, a_j = x^j.
+Prediction predict(const PolynomialFit& f, double x) {
+  if (!f.usable) throw Error("no prediction from a fit that is not usable: " + f.reason);
+  const auto m = static_cast<Eigen::Index>(f.coefficients.size());
+  Eigen::VectorXd a(m);
+  double power = 1.0;
+  for (Eigen::Index j = 0; j < m; ++j, power *= x) a(j) = power;
+  Prediction p;
+  p.x = x;
+  for (Eigen::Index j = m - 1; j >= 0; --j) p.value = p.value * x + f.coefficients[j];
+  p.std_uncertainty = std::sqrt(std::max(0.0, a.dot(f.covariance * a)));
+  if (!f.weighted && f.dof > 0) {
+    p.new_observation_std_uncertainty = std::hypot(p.std_uncertainty, f.residual_std);
+  }
+  return p;
+}
+
+// [JCGM100] eq. (14): r(x_i, x_j) = u(x_i, x_j) / (u(x_i) u(x_j)).
+Eigen::MatrixXd coefficient_correlation(const PolynomialFit& f) {
+  const Eigen::Index m = f.covariance.rows();
+  Eigen::MatrixXd r(m, m);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    for (Eigen::Index j = 0; j < m; ++j) {
+      const double d = std::sqrt(f.covariance(i, i) * f.covariance(j, j));
+      r(i, j) = i == j ? 1.0 : (d > 0.0 ? f.covariance(i, j) / d : 0.0);
+    }
+  }
+  return r;
 }
 
 }  // namespace accelcal::fit

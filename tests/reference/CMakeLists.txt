@@ -5,3 +5,4 @@ accelcal_test(reference_uncertainty
   SOURCES gum_examples_test.cpp sensitivity_fd_test.cpp monte_carlo_reference_test.cpp
   LIBS accelcal::uncertainty)
 accelcal_test(reference_fit SOURCES nist_strd_test.cpp LIBS accelcal::fit)
+accelcal_test(reference_curvefit SOURCES gum_h3_test.cpp LIBS accelcal::analysis)

@@ -43,6 +43,25 @@ std::string conditioning_warning(double condition);
 PolynomialFit fit_polynomial(std::span<const double> x, std::span<const double> y, int degree,
                              std::optional<std::span<const double>> u_y = std::nullopt);
 
+/// The fitted curve at one x.
+struct Prediction {
+  double x = 0.0;
+  double value = 0.0;            ///< B0 + B1 x + ... + Bn x^n
+  double std_uncertainty = 0.0;  ///< of the value, from the coefficients' covariance
+  /// Of one new observation at x: sqrt(u^2 + s^2), with s the residual standard deviation; only
+  /// for an unweighted fit, whose residuals estimate the observations' scatter.
+  std::optional<double> new_observation_std_uncertainty;
+};
+
+/// The curve of a usable fit at `x` (in the fit's own x, an offset already taken off): u^2 =
+/// a^T V a with a = (1, x, ..., x^n), [JCGM100] eq. (13) over the correlated coefficients, which
+/// for a line is eq. (H.15). Throws accelcal::Error for a fit that is not usable.
+Prediction predict(const PolynomialFit& f, double x);
+
+/// The coefficients' correlation matrix, r_ij = V_ij / (u_i u_j) ([JCGM100] eq. (14); H.3 gives
+/// r(y1, y2) = -0.930 for its line).
+Eigen::MatrixXd coefficient_correlation(const PolynomialFit& f);
+
 /// The log relative error of a value against a certified one: -log10(|v - c| / |c|), or
 /// -log10|v - c| for c = 0; capped at 15 (agreement to all digits of a double).
 double log_relative_error(double value, double certified);
