@@ -66,16 +66,6 @@ ColumnFit fit_columns(const ColumnFitRequest& request) {
 
 namespace {
 
-Json matrix_json(const Eigen::MatrixXd& m) {
-  Json rows = Json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    Json row = Json::array();
-    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
-
 Json predictions_json(const std::vector<fit::Prediction>& predictions) {
   Json out = Json::array();
   for (const auto& p : predictions) {

@@ -43,6 +43,16 @@ std::optional<std::size_t> reference_quantity_index(const io::ReferenceValue& re
   return std::nullopt;
 }
 
+Json matrix_json(const Eigen::MatrixXd& m) {
+  Json rows = Json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    Json row = Json::array();
+    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 Json json_number(const std::optional<double>& v) {
   return v ? Json(*v) : Json(nullptr);
 }
@@ -277,15 +287,6 @@ Json propagation_json(const std::string& file, const std::string& title,
   }
   Json names = Json::array();
   for (const auto& o : result.outputs) names.push_back(o.name);
-  auto matrix = [](const Eigen::MatrixXd& m) {
-    Json rows = Json::array();
-    for (Eigen::Index i = 0; i < m.rows(); ++i) {
-      Json row = Json::array();
-      for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
-      rows.push_back(std::move(row));
-    }
-    return rows;
-  };
   Json warnings = file_warnings;
   return Json{
       {"file", file},
@@ -299,8 +300,8 @@ Json propagation_json(const std::string& file, const std::string& title,
             {"truncate_dof", options.truncate_dof}}},
       {"outputs", std::move(outputs)},
       {"budget", std::move(budget)},
-      {"output_correlation", Json{{"outputs", names}, {"matrix", matrix(result.correlation)}}},
-      {"output_covariance", Json{{"outputs", names}, {"matrix", matrix(result.covariance)}}},
+      {"output_correlation", Json{{"outputs", names}, {"matrix", matrix_json(result.correlation)}}},
+      {"output_covariance", Json{{"outputs", names}, {"matrix", matrix_json(result.covariance)}}},
       {"warnings", std::move(warnings)}};
 }
 

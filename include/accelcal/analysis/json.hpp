@@ -3,6 +3,7 @@
 // the report is rendered from.
 #pragma once
 
+#include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -22,6 +23,9 @@ using Json = nlohmann::ordered_json;
 
 /// A number as JSON, or null when absent.
 Json json_number(const std::optional<double>& v);
+
+/// A matrix as JSON, an array of its rows.
+Json matrix_json(const Eigen::MatrixXd& m);
 
 /// A reference value compared with the fit: its index among reported_quantities, or empty when
 /// the file's reference quantity is not one the fit reports (delta_o with the PA mounting).
