@@ -186,6 +186,12 @@ int certificate_show(const CertificateArgs& a) {
   const Json document = certificate::document_of(c, db.path());  // checked before any output
   if (!a.html.empty()) {
     file::write_output(a.html, certificate::page_of(c), output_options(a));
+    if (!certificate::page_as_issued(c)) {
+      std::cerr << "accelcal certificate: note: " << a.html << " is the certificate's document ("
+                << "as issued) on a page of this version of accelcal, whose presentation differs "
+                   "from the page issued (SHA-256 "
+                << c.sha256 << ")\n";
+    }
   }
   if (!a.dcc.empty()) file::write_output(a.dcc, certificate::dcc_of(c), output_options(a));
   if (a.json || (a.html.empty() && a.dcc.empty())) {

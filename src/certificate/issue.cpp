@@ -78,23 +78,32 @@ Issued issue(store::Store& db, long run_id, const LabProfile& lab,
   return out;
 }
 
+// A document whose checksum (schema 8) does not match, or that no longer makes the page issued
+// (a certificate without one: checked through its page, as before schema 8).
 Json document_of(const store::Certificate& c, const std::string& database) {
-  const auto changed = [&] {
-    return Error("certificate " + c.number +
-                     ": its stored document does not make the page issued (the page's SHA-256 "
-                     "was recorded at issue): the database was changed after the certificate "
-                     "was issued (or accelcal has changed how the page is made since); restore it "
+  const auto changed = [&](const std::string& how) {
+    return Error("certificate " + c.number + ": its stored document " + how +
+                     ": the database was changed after the certificate was issued; restore it "
                      "from a backup, or give the customer the file issued",
                  SourceLocation{database, 0, 0, "certificates"});
   };
+  if (!c.document_sha256.empty() && file::sha256_hex(c.document) != c.document_sha256) {
+    throw changed("does not match the checksum stored with it");
+  }
   Json d;
   try {
     d = Json::parse(c.document);
-    if (file::sha256_hex(render_html(d)) == c.sha256) return d;
+    if (!c.document_sha256.empty() || file::sha256_hex(render_html(d)) == c.sha256) return d;
   } catch (const std::exception&) {
     // Not JSON, or not a document the page can be rendered from: changed all the same.
   }
-  throw changed();
+  throw changed(c.document_sha256.empty() ? "does not make the page issued (its SHA-256 was "
+                                            "recorded at issue)"
+                                          : "is not a certificate's document");
+}
+
+bool page_as_issued(const store::Certificate& c) {
+  return file::sha256_hex(page_of(c)) == c.sha256;
 }
 
 std::string page_of(const store::Certificate& c) {

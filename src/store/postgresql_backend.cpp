@@ -467,6 +467,7 @@ class PostgresqlBackend final : public Backend {
                        r[6].as<std::string>(),
                        r[7].as<std::string>(),
                        r[8].as<std::string>(),
+                       r[9].as<std::string>(),
                        false,
                        {}};
   }
@@ -506,7 +507,8 @@ class PostgresqlBackend final : public Backend {
       if (complete) complete(out);
       exec(t,
            "INSERT INTO certificates (number, counter, sequence_number, run_id, replaces, "
-           "issued_utc, document, sha256, dcc_sha256) VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9)",
+           "issued_utc, document, sha256, dcc_sha256, document_sha256) "
+           "VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10)",
            Params{}
                .add(out.number)
                .add(out.counter)
@@ -516,7 +518,8 @@ class PostgresqlBackend final : public Backend {
                .add(out.issued_utc)
                .add(out.document)
                .add(out.sha256)
-               .add(out.dcc_sha256));
+               .add(out.dcc_sha256)
+               .add(out.document_sha256));
       return out;
     });
   }

@@ -150,6 +150,16 @@ UPDATE runs SET plan_sha256 = {sha256(plan_text)}, station_sha256 = {sha256(stat
 UPDATE results SET sha256 = {sha256(json)};
 INSERT INTO meta (key, value) VALUES ('checksums_computed_by', 'the migration to schema 7');
 )sql",
+    // 8: the SHA-256 of each certificate's stored document, checked where it is read: the page's
+    // (schema 4) also changes when a later version makes the page otherwise. The certificates
+    // issued before get theirs here, once, with the table unlocked for this update alone.
+    R"sql(
+ALTER TABLE certificates ADD COLUMN document_sha256 TEXT NOT NULL DEFAULT '';
+{unlock certificates}
+UPDATE certificates SET document_sha256 = {sha256(document)};
+{lock certificates}
+INSERT INTO meta (key, value) VALUES ('document_checksums_computed_by', 'the migration to schema 8');
+)sql",
 };
 static_assert(std::size(kMigrations) == kSchemaVersion);
 
@@ -169,11 +179,22 @@ std::string migration_sql(int from_version, Dialect d) {
   replace_all(sql, "{seq}", pg ? "seq BIGSERIAL NOT NULL,\n  " : "");
   // SHA-256 in hexadecimal of a text column's UTF-8 bytes: PostgreSQL's own function, SQLite's
   // accelcal_sha256 (registered on every connection, file::sha256_hex).
-  for (const char* column : {"plan_text", "station_text", "json"}) {
+  for (const char* column : {"plan_text", "station_text", "json", "document"}) {
     replace_all(sql, std::string("{sha256(") + column + ")}",
                 pg ? std::string("encode(sha256(convert_to(") + column + ", 'UTF8')), 'hex')"
                    : std::string("accelcal_sha256(") + column + ")");
   }
+  // The update trigger taken off for a migration's own update, and put back.
+  const std::string no_update =
+      pg ? "CREATE TRIGGER certificates_immutable BEFORE UPDATE OR DELETE ON "
+           "certificates FOR EACH ROW EXECUTE FUNCTION certificates_immutable();"
+         : "CREATE TRIGGER certificates_no_update BEFORE UPDATE ON certificates BEGIN "
+           "SELECT RAISE(ABORT, 'an issued certificate is never changed or deleted: "
+           "issue an amendment'); END;";
+  replace_all(sql, "{unlock certificates}",
+              pg ? "DROP TRIGGER certificates_immutable ON certificates;"
+                 : "DROP TRIGGER certificates_no_update;");
+  replace_all(sql, "{lock certificates}", no_update);
   // A table whose rows may be added, never changed or deleted.
   replace_all(sql, "{immutable certificates}",
               pg ? "CREATE FUNCTION certificates_immutable() RETURNS trigger LANGUAGE plpgsql AS "

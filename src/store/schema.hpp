@@ -79,7 +79,8 @@ class Backend {
 
 /// The certificates' columns as Certificate has them, and their order of issue.
 inline constexpr const char* kCertificateColumns =
-    "number, counter, sequence_number, run_id, replaces, issued_utc, document, sha256, dcc_sha256";
+    "number, counter, sequence_number, run_id, replaces, issued_utc, document, sha256, dcc_sha256, "
+    "document_sha256";
 inline constexpr const char* kCertificateOrder = "issued_utc, counter, sequence_number";
 
 /// Why a certificate cannot take `number`: one was issued with it before.

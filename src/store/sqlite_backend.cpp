@@ -43,12 +43,25 @@ RunRecord run_of(const Statement& s) {
 // A row of kCertificateColumns.
 Certificate certificate_of(const Statement& s) {
   return Certificate{s.text(0), s.text(1), s.integer(2), s.integer(3), s.text(4), s.text(5),
-                     s.text(6), s.text(7), s.text(8),    false,        {}};
+                     s.text(6), s.text(7), s.text(8),    s.text(9),    false,     {}};
 }
 
 constexpr const char* kRunColumns =
     "id, unit, station, plan_file, plan_text, station_text, planned_readings, status, reason, "
     "started_utc, ended_utc, source_sha256, accelcal_version, plan_sha256, station_sha256";
+
+// accelcal_sha256(text) for SQL: the SHA-256 in hexadecimal the checksums are made of.
+void sha256_function(sqlite3_context* context, int, sqlite3_value** values) {
+  const auto* text = reinterpret_cast<const char*>(sqlite3_value_text(values[0]));
+  const int bytes = sqlite3_value_bytes(values[0]);
+  try {
+    const std::string hex = file::sha256_hex(
+        std::string_view(text == nullptr ? "" : text, static_cast<std::size_t>(bytes)));
+    sqlite3_result_text(context, hex.c_str(), static_cast<int>(hex.size()), SQLITE_TRANSIENT);
+  } catch (const std::exception& e) {
+    sqlite3_result_error(context, e.what(), -1);
+  }
+}
 
 class SqliteBackend final : public Backend {
  private:
@@ -409,11 +422,12 @@ class SqliteBackend final : public Backend {
       if (complete) complete(out);
       Statement s(db_,
                   "INSERT INTO certificates (number, counter, sequence_number, run_id, replaces, "
-                  "issued_utc, document, sha256, dcc_sha256) VALUES (?,?,?,?,?,?,?,?,?)",
+                  "issued_utc, document, sha256, dcc_sha256, document_sha256) "
+                  "VALUES (?,?,?,?,?,?,?,?,?,?)",
                   path_);
       s.bind(1, out.number).bind(2, out.counter).bind(3, out.sequence).bind(4, out.run_id);
       s.bind(5, out.replaces).bind(6, out.issued_utc).bind(7, out.document).bind(8, out.sha256);
-      s.bind(9, out.dcc_sha256);
+      s.bind(9, out.dcc_sha256).bind(10, out.document_sha256);
       s.step();
       return out;
     });
@@ -532,18 +546,6 @@ class SqliteBackend final : public Backend {
                                nullptr, sha256_function, nullptr, nullptr, nullptr);
   }
 
-  static void sha256_function(sqlite3_context* context, int, sqlite3_value** values) {
-    const auto* text = reinterpret_cast<const char*>(sqlite3_value_text(values[0]));
-    const int bytes = sqlite3_value_bytes(values[0]);
-    try {
-      const std::string hex = file::sha256_hex(
-          std::string_view(text == nullptr ? "" : text, static_cast<std::size_t>(bytes)));
-      sqlite3_result_text(context, hex.c_str(), static_cast<int>(hex.size()), SQLITE_TRANSIENT);
-    } catch (const std::exception& e) {
-      sqlite3_result_error(context, e.what(), -1);
-    }
-  }
-
   // Seconds since the database or its write-ahead log last changed (infinite if neither can
   // be read).
   double seconds_since_written() const {
@@ -643,6 +645,9 @@ void create_sqlite_at_version(const std::string& path, int version) {
     sqlite3_close(db);
     throw Error("cannot create the database", SourceLocation{path, 0, 0, ""});
   }
+  // The migrations that compute checksums call it (schema 7 and 8).
+  sqlite3_create_function_v2(db, "accelcal_sha256", 1, SQLITE_UTF8 | SQLITE_DETERMINISTIC, nullptr,
+                             sha256_function, nullptr, nullptr, nullptr);
   std::string sql = "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);";
   for (int v = 0; v < version; ++v) sql += migration_sql(v, Dialect::sqlite);
   sql += set_version_sql(version) + ";";

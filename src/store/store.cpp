@@ -400,7 +400,12 @@ Certificate Store::issue_certificate(Certificate c,
                   where);
     }
   }
-  return backend_->issue_certificate(c, number_of, complete);
+  // The document's checksum is taken as it is stored, after the caller has completed it.
+  const auto with_checksum = [&](Certificate& out) {
+    if (complete) complete(out);
+    out.document_sha256 = file::sha256_hex(out.document);
+  };
+  return backend_->issue_certificate(c, number_of, with_checksum);
 }
 
 std::vector<Certificate> Store::certificates() const {

@@ -100,11 +100,12 @@ TEST(CliStoredRecords, AChangedCertificateDocumentIsRefused) {
   const auto shown = run_accelcal({"certificate", "show", number, "--db", db, "--html", page});
   EXPECT_EQ(shown.status, 2);
   EXPECT_THAT(shown.err, HasSubstr("certificate " + number +
-                                   ": its stored document does not make the page issued"));
+                                   ": its stored document does not match the checksum stored "
+                                   "with it"));
   EXPECT_FALSE(std::ifstream(page).good());  // nothing written
   const auto check = run_accelcal({"db", "check", "--db", db});
   EXPECT_EQ(check.status, 1);
-  EXPECT_THAT(check.out, HasSubstr("its stored document does not make the page issued"));
+  EXPECT_THAT(check.out, HasSubstr("its stored document does not match the checksum"));
 }
 
 }  // namespace

@@ -498,6 +498,27 @@ TEST_P(StoreTest, MigratesFromSchemaOne) {
   EXPECT_EQ(s.instruments(2)[0].first, "dmm");
 }
 
+// Schema 8: a certificate stored before it gets the checksum of its document in the migration
+// (through the table's lock, which holds again afterwards), on both back ends alike.
+TEST_P(StoreTest, MigratesCertificatesToTheirDocumentChecksum) {
+  const std::string path = fresh("v7.db");
+  create_database_at_version(path, 7);
+  exec(path,
+       "INSERT INTO runs (unit, station, plan_file, plan_text, station_text, "
+       "planned_readings, status, started_utc, plan_sha256, station_sha256) VALUES ('SN7', 'st', "
+       "'p.toml', 'plan text', 'station text', 2, 'complete', '2026-01-01T00:00:00Z', '" +
+           file::sha256_hex("plan text") + "', '" + file::sha256_hex("station text") +
+           "');"
+           "INSERT INTO certificates (number, counter, sequence_number, run_id, issued_utc, "
+           "document, sha256) VALUES ('C-1', 'lab', 1, 1, '2026-01-02T00:00:00Z', "
+           "'{\"number\": \"C-1\"}', 'page');");
+  Store s(path);
+  EXPECT_EQ(s.schema_version(), kSchemaVersion);
+  ASSERT_EQ(s.certificates().size(), 1u);
+  EXPECT_EQ(s.certificates()[0].document_sha256, file::sha256_hex("{\"number\": \"C-1\"}"));
+  EXPECT_TRUE(refuses(path, "UPDATE certificates SET document = 'x'"));
+}
+
 // kill -9 in the middle of writing: after reopening, the database is intact and holds whole
 // positions only (each position's samples commit together). Bounded: the writer is killed
 // after 300 ms and the test waits for it.

@@ -33,13 +33,17 @@ Issued issue(store::Store& db, long run_id, const LabProfile& lab,
              const calibration::Catalogue& catalogue, const GatherOptions& options,
              const std::function<void(const Issued&)>& stage = {});
 
-/// The page of a stored certificate, rendered again from its document: the same bytes as when
-/// it was issued.
+/// The page of a stored certificate, rendered again from its document: the bytes issued, unless
+/// a later version of accelcal makes pages otherwise (page_as_issued says which).
 std::string page_of(const store::Certificate& c);
 
-/// The certificate's stored document, checked first: the page it renders must be the one
-/// issued (its SHA-256, recorded at issue). Throws accelcal::Error naming the certificate and
-/// `database` when it is not (the document was changed in the database after issue).
+/// Whether page_of gives the page issued, byte for byte (its SHA-256, recorded at issue).
+bool page_as_issued(const store::Certificate& c);
+
+/// The certificate's stored document, checked first against the SHA-256 stored with it (schema
+/// 8; a certificate without one, through the page it renders). Throws accelcal::Error naming
+/// the certificate and `database` when it does not match: the document was changed in the
+/// database after issue.
 nlohmann::ordered_json document_of(const store::Certificate& c, const std::string& database = "");
 
 /// The DCC of a stored certificate, written again from its document and page: the same bytes as
@@ -47,8 +51,8 @@ nlohmann::ordered_json document_of(const store::Certificate& c, const std::strin
 /// the bytes written again are not those issued (another version of the writer).
 std::string dcc_of(const store::Certificate& c);
 
-/// What `db check` finds of the stored certificates: each whose document no longer makes the
-/// page issued (document_of), one line each; empty when all are intact.
+/// What `db check` finds of the stored certificates: each whose document does not match its
+/// checksum (document_of), one line each; empty when all are intact.
 std::vector<std::string> changed_certificates(const store::Store& db);
 
 /// The latest certificate issued for `run_id` (the one issuing it again amends), if any.

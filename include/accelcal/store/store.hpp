@@ -102,6 +102,10 @@ struct Certificate {
   std::string document;    ///< the embedded document (JSON)
   std::string sha256;      ///< of the rendered file
   std::string dcc_sha256;  ///< of its Digital Calibration Certificate; empty when none was issued
+  /// Of `document` as stored (schema 8; computed for older certificates by the migration):
+  /// what certificate::document_of checks, so that a changed document is refused while a page
+  /// made again by a later version may differ in its presentation. issue_certificate fills it.
+  std::string document_sha256;
   /// For issue_certificate, not stored: replace the run's latest certificate, as found inside
   /// the issuing transaction (so that issuers at once make one chain, never a fork); `replaces`
   /// and `replaced_sha256` (that certificate's page hash) are then filled in.
@@ -121,7 +125,7 @@ enum class Access {
 };
 
 /// The schema version this build writes and reads.
-inline constexpr int kSchemaVersion = 7;
+inline constexpr int kSchemaVersion = 8;
 
 namespace detail {
 class Backend;
