@@ -20,8 +20,10 @@ std::string_view to_string(Verdict v) {
   switch (v) {
     case Verdict::pass:
       return "pass";
-    case Verdict::conditional:
-      return "conditional";
+    case Verdict::conditional_pass:
+      return "conditional_pass";
+    case Verdict::conditional_fail:
+      return "conditional_fail";
     case Verdict::fail:
       break;
   }
@@ -36,9 +38,10 @@ double conformance_probability(double y, double u, const Limits& limits) {
   return upper - lower;
 }
 
-// [ILACG8] §4.2.1 (w = 0: pass inside the tolerance limits, fail outside) and §4.2.2 (w = U:
-// pass inside the limits narrowed by w, fail outside the limits widened by w, conditional
-// between).
+// [ILACG8] §4.2.1 (w = 0: pass inside the tolerance limits, fail outside) and §4.2.3, the
+// non-binary statement (w = U: pass inside the limits narrowed by w, fail outside the limits
+// widened by w; between, a conditional pass inside the tolerance limits and a conditional fail
+// outside them).
 Conformity decide(double y, double U, double k, const Limits& limits, DecisionRule rule) {
   Conformity c;
   c.limits = limits;
@@ -47,7 +50,7 @@ Conformity decide(double y, double U, double k, const Limits& limits, DecisionRu
   if (within(y, limits, c.guard_band)) {
     c.verdict = Verdict::pass;
   } else if (within(y, limits, -c.guard_band)) {
-    c.verdict = Verdict::conditional;
+    c.verdict = within(y, limits, 0.0) ? Verdict::conditional_pass : Verdict::conditional_fail;
   } else {
     c.verdict = Verdict::fail;
   }

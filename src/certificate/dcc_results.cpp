@@ -144,10 +144,12 @@ void influence_conditions(Element result, const Json& d, const Json& set_point) 
   gravity_condition(list, d);
 }
 
-// [DCC312] stringConformityStatementStatusType: a conditional verdict is a conditional pass
-// inside the limits and a conditional fail outside them.
+// [DCC312] stringConformityStatementStatusType: conditionalPass, conditionalFail. A document of
+// an earlier version says "conditional" alone: a pass inside the limits, a fail outside them.
 std::string conformity_status(const Json& c, double value) {
   const std::string v = text_of(c, "verdict");
+  if (v == "conditional_pass") return "conditionalPass";
+  if (v == "conditional_fail") return "conditionalFail";
   if (v != "conditional") return v;
   const bool inside = (c.at("lower").is_null() || value >= c.at("lower").get<double>()) &&
                       (c.at("upper").is_null() || value <= c.at("upper").get<double>());

@@ -366,14 +366,17 @@ TEST(CliCertificate, ItemCustomerAndRuleFromTheCommandLine) {
                               "misread at receipt"));
   EXPECT_EQ(shown["deviations"].size(), 1u);
   EXPECT_THAT(html, HasSubstr("Other Instruments Co., 3 Other Street"));
-  EXPECT_THAT(html, HasSubstr("guarded acceptance with guard band w = U"));
+  EXPECT_THAT(html, HasSubstr("guarded acceptance with guard band w = U, a non-binary "
+                              "statement (ILAC-G8:09/2019 §4.2.3)"));
   for (const auto& r : shown["results"]) {
     if (r["conformity"].is_null()) continue;
     const double y = r["value"], U = r["expanded_uncertainty"];
     const double lower = r["conformity"]["lower"], upper = r["conformity"]["upper"];
-    const std::string expected = (y >= lower + U && y <= upper - U)   ? "pass"
-                                 : (y >= lower - U && y <= upper + U) ? "conditional"
-                                                                      : "fail";
+    const bool inside = y >= lower && y <= upper;
+    const std::string expected = (y >= lower + U && y <= upper - U) ? "pass"
+                                 : (y >= lower - U && y <= upper + U)
+                                     ? (inside ? "conditional_pass" : "conditional_fail")
+                                     : "fail";
     EXPECT_EQ(r["conformity"]["verdict"], expected) << r["quantity"];
   }
 }

@@ -47,18 +47,22 @@ TEST(Conformity, SimpleAcceptance) {
   EXPECT_NEAR(*out.specific_risk, 0.5 - 0.0089, 1e-3);  // the risk of a false reject
 }
 
-// ILAC-G8:09/2019 §4.2.2 with w = U, stated non-binary: pass inside the limits narrowed by U,
-// fail beyond them widened by U, conditional in between.
+// ILAC-G8:09/2019 §4.2.3, the non-binary statement with w = U: pass inside the limits narrowed
+// by U, fail beyond them widened by U; in between a conditional pass inside the tolerance limit
+// and a conditional fail outside it (before, one "conditional" for both, cited as §4.2.2).
 TEST(Conformity, GuardedAcceptanceWithWEqualToU) {
   const Limits l{std::nullopt, 300.0};
   const auto verdict = [&](double y) {
     return decide(y, 88.0, 2.0, l, DecisionRule::guarded_acceptance).verdict;
   };
   EXPECT_EQ(verdict(212.0), Verdict::pass);
-  EXPECT_EQ(verdict(212.5), Verdict::conditional);
-  EXPECT_EQ(verdict(300.0), Verdict::conditional);
-  EXPECT_EQ(verdict(388.0), Verdict::conditional);
+  EXPECT_EQ(verdict(212.5), Verdict::conditional_pass);
+  EXPECT_EQ(verdict(300.0), Verdict::conditional_pass);
+  EXPECT_EQ(verdict(300.5), Verdict::conditional_fail);
+  EXPECT_EQ(verdict(388.0), Verdict::conditional_fail);
   EXPECT_EQ(verdict(388.5), Verdict::fail);
+  EXPECT_EQ(to_string(Verdict::conditional_pass), "conditional_pass");
+  EXPECT_EQ(to_string(Verdict::conditional_fail), "conditional_fail");
   const Conformity c = decide(250.0, 88.0, 2.0, l, DecisionRule::guarded_acceptance);
   EXPECT_EQ(c.guard_band, 88.0);
   EXPECT_FALSE(c.specific_risk);  // a conditional verdict claims neither

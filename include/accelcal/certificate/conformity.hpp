@@ -12,9 +12,10 @@
 namespace accelcal::certificate {
 
 enum class Verdict {
-  pass,         ///< within the acceptance limits
-  conditional,  ///< guarded acceptance: within w of a tolerance limit, on either side
-  fail,         ///< outside the tolerance limits (simple) or beyond them by more than w
+  pass,              ///< within the acceptance limits
+  conditional_pass,  ///< guarded acceptance: within the tolerance limits, but within w of one
+  conditional_fail,  ///< guarded acceptance: outside the tolerance limits, by less than w
+  fail,              ///< outside the tolerance limits (simple) or beyond them by more than w
 };
 
 std::string_view to_string(Verdict v);
@@ -38,8 +39,8 @@ struct Conformity {
 double conformance_probability(double y, double u, const Limits& limits);
 
 /// The verdict for a value `y` with expanded uncertainty `U` and coverage factor `k` under
-/// `rule` ([ILACG8] §4.2.1 simple acceptance, §4.2.2 guarded acceptance with w = U and its
-/// non-binary statement: pass, conditional, fail).
+/// `rule` ([ILACG8] §4.2.1, the binary statement of simple acceptance; §4.2.3, the non-binary
+/// statement with a guard band w = U: pass, conditional pass, conditional fail, fail).
 Conformity decide(double y, double U, double k, const Limits& limits, DecisionRule rule);
 
 }  // namespace accelcal::certificate
