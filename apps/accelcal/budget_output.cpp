@@ -48,7 +48,8 @@ void print_budget_report(std::ostream& out, const calibration::Plan& plan,
       "u_c(K1) = {:.3g} mA/g, U = {:.3g} mA/g (k = {:g})\n",
       report.published.u_c_A_per_g / units::milli, report.published.expanded_A_per_g / units::milli,
       report.published.coverage_factor);
-  out << "\nEach quantity once, at nominal readings (every instrument error an input of its own)\n";
+  out << "\nEach quantity once, at " << report.evaluated_at
+      << " (every instrument error an input of its own)\n";
   print_propagation_results(out, report.nominal);
   out << "\nBudget of K1 (mA/g)\n";
   print_budget_table(out, report.nominal.outputs.at(0));

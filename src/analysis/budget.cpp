@@ -92,6 +92,15 @@ BudgetReport evaluate_budget(const calibration::Plan& plan, const io::TumbleData
   }
   // Runs and fits correspond, so a group's run indices are budget indices too.
   for (const RunGroup& g : fits.groups) add_spread(plan, g, r);
+  if (!fits.groups.empty()) {
+    const RunGroup& g = fits.groups.front();
+    r.nominal_model = calibration::station_model(plan, mean_readings(r, g));
+    r.nominal = propagate_model(r.nominal_model, r.nominal_model.inputs, plan);
+    r.evaluated_at =
+        fmt::format("the mean readings of unit {} ({} run{}{})", g.unit, g.runs.size(),
+                    g.runs.size() == 1 ? "" : "s",
+                    g.temperature_C ? fmt::format(", {:.1f} °C", *g.temperature_C) : std::string());
+  }
   return r;
 }
 

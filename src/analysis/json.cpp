@@ -348,6 +348,19 @@ Json monte_carlo_json(const uncertainty::MonteCarloResult& mc) {
       {"warnings", mc.warnings}};
 }
 
+namespace {
+
+// The station's budget, with the readings it was evaluated at (BudgetReport::evaluated_at).
+Json proper_budget_json(const calibration::Plan& plan,
+                        const uncertainty::PropagationOptions& options,
+                        const BudgetReport& report) {
+  Json j = propagation_json(plan.file, plan.title, {}, options, report.nominal);
+  j["evaluated_at"] = report.evaluated_at;
+  return j;
+}
+
+}  // namespace
+
 Json budget_json(const calibration::Plan& plan, const calibration::Catalogue& catalogue,
                  const BudgetReport& report) {
   const auto options = calibration::propagation_options(plan);
@@ -403,7 +416,7 @@ Json budget_json(const calibration::Plan& plan, const calibration::Catalogue& ca
                        {"instruments", std::move(instruments)}}},
          {"data", report.data_file.empty() ? Json(nullptr) : Json(report.data_file)},
          {"published_budget", seed::published_budget_json(report.published)},
-         {"proper_budget", propagation_json(plan.file, plan.title, {}, options, report.nominal)},
+         {"proper_budget", proper_budget_json(plan, options, report)},
          {"runs", std::move(runs)},
          {"repeatability", std::move(spread)}};
   if (report.monte_carlo) j["monte_carlo"] = monte_carlo_json(*report.monte_carlo);

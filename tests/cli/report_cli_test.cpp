@@ -98,6 +98,13 @@ TEST(CliReport, UnitFarFromTheNominalHasItsOwnU) {
   EXPECT_EQ(mc["unit"], "SN1042");
   // Within 1e-4 mA/g: the trials' mean scatters by u / sqrt(20000) = 7e-7 mA/g about K1.
   EXPECT_NEAR(mc["monte_carlo"]["outputs"][0]["mean"].get<double>(), 1.2, 1e-4);
+  // The document's station budget and its Monte Carlo are of this unit too: before, both were at
+  // the plan's nominal 0.2 mA/g unit (U 3.3e-5 mA/g), beside this unit's own U.
+  const auto& proper = doc["budget"]["proper_budget"];
+  EXPECT_EQ(proper["evaluated_at"], "the mean readings of unit SN1042 (3 runs, 23.2 °C)");
+  EXPECT_NEAR(proper["outputs"][0]["value"].get<double>(), 1.2, 1e-5);
+  EXPECT_NEAR(proper["outputs"][0]["expanded_uncertainty"].get<double>(), 2.0e-4, 0.05e-4);
+  EXPECT_NEAR(doc["budget"]["monte_carlo"]["outputs"][0]["mean"].get<double>(), 1.2, 1e-4);
   // The HTML shows these numbers (the checker compares every shown one with the document).
   std::ifstream in(html);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -38,11 +38,15 @@ struct SpreadResult {
 struct BudgetReport {
   std::string data_file;              ///< empty without data
   seed::PublishedK1Budget published;  ///< the seed paper's eq. (18) from this station
+  /// The station's budget, each quantity once: at the plan's nominal readings without data;
+  /// with data at the first unit's mean readings, so that no result names the uncertainty of
+  /// another unit (the plan's nominal one) beside the unit measured.
   calibration::StationModel nominal_model;
-  uncertainty::PropagationResult nominal;  ///< each quantity once, at nominal readings
+  uncertainty::PropagationResult nominal;
+  std::string evaluated_at = "the plan's nominal readings";  ///< which readings, in words
   std::vector<RunBudget> runs;
   std::vector<SpreadResult> spread;
-  std::optional<uncertainty::MonteCarloResult> monte_carlo;  ///< at nominal readings
+  std::optional<uncertainty::MonteCarloResult> monte_carlo;  ///< of `nominal`, at its readings
 };
 
 /// A plan at nominal readings alone (no data).
@@ -54,7 +58,7 @@ BudgetReport evaluate_budget(const calibration::Plan& plan);
 BudgetReport evaluate_budget(const calibration::Plan& plan, const io::TumbleData& data,
                              const FitReport& fits);
 
-/// Monte Carlo ([JCGM101]) at the plan's nominal readings.
+/// Monte Carlo ([JCGM101]) of the station's budget, at its readings (evaluated_at).
 uncertainty::MonteCarloResult budget_monte_carlo(const calibration::Plan& plan,
                                                  const BudgetReport& report, std::uint64_t trials,
                                                  std::uint64_t seed);
