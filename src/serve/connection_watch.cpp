@@ -145,8 +145,7 @@ void ConnectionWatch::scan() {
   std::lock_guard<std::mutex> lock(mutex_);
   for (const Socket& s : open) {
     seen.insert(s.peer);
-    auto [it, added] = connections_.try_emplace(s.peer);
-    Connection& c = it->second;
+    Connection& c = connections_[s.peer];  // a new one's deadline counts from now
     if (c.shut) continue;
     const bool late = !c.answering && now - c.since > deadline_ && !request_waiting(s.fd);
     if ((closing_ || late) && still_connected_to(s)) {
