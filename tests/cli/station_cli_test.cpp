@@ -284,7 +284,9 @@ TEST(CliStation, FullDiskStopsCleanlyAndResumes) {
   {
     std::ofstream f(filler, std::ios::binary);
     const std::string block(4096, 'x');
-    for (std::size_t n = 0; n + 4096 + 320 * 1024 < free_bytes; n += 4096) f << block;
+    // Left free: 512 KiB, of which creating the database takes about 290 KiB of write-ahead
+    // log (schema 8), so that some steps are stored before the disk fills, and not all 32.
+    for (std::size_t n = 0; n + 4096 + 512 * 1024 < free_bytes; n += 4096) f << block;
   }
   const std::string db = (dir / "run.db").string();
   SimStation s("001", "full-disk");
