@@ -63,13 +63,17 @@ test-sanitizers: deps
 TSAN_DIR ?= build-tsan
 TSAN_FLAGS = -fsanitize=thread -fno-omit-frame-pointer
 TSAN_TESTS = StoreTest|StoreLocation|SimServer|SimStation|StationFaults|StationLeases|FaultCampaign|CliStation|CliDb|ServeInChromium|CliServe|ServeOptions|LiveRunView
+# Races are looked for in accelcal's own (instrumented) code: the Debian libraries it links, built
+# without ThreadSanitizer, synchronise in ways TSan cannot see (cpp-httplib's workers serving
+# several connections at once were reported inside the library's memcmp and operator new), so
+# their calls into TSan's interceptors are not checked (ignore_noninstrumented_modules).
 test-tsan: deps
 	@cmake -S . -B $(TSAN_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACCELCAL_BUILD_BENCH=OFF \
 	  -DACCELCAL_WERROR=OFF \
 	  -DCMAKE_CXX_FLAGS="$(TSAN_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(TSAN_FLAGS)" >/dev/null
 	@cmake --build $(TSAN_DIR) -j $(JOBS) --target accelcal unit_store unit_sim_server \
 	  cli_station_faults cli_accelcal unit_live
-	@TSAN_OPTIONS=halt_on_error=1:exitcode=66:second_deadlock_stack=1 \
+	@TSAN_OPTIONS=halt_on_error=1:exitcode=66:second_deadlock_stack=1:ignore_noninstrumented_modules=1 \
 	  scripts/with-postgresql ctest --test-dir $(TSAN_DIR) --output-on-failure -j $(JOBS) \
 	  -R '$(TSAN_TESTS)'
 
