@@ -24,7 +24,7 @@ std::string budget_number(double v) {
 }
 
 std::string dof_text(const uncertainty::OutputResult& o) {
-  return o.dof_method == uncertainty::DofMethod::unavailable ? "—" : dof_text(o.dof_eff);
+  return dof_text(o.dof_eff);
 }
 
 // A standard uncertainty as stated: two significant digits.

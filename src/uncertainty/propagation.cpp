@@ -32,10 +32,8 @@ std::string_view to_string(DofMethod m) {
       return "correlated_groups";
     case DofMethod::smallest_nu_in_group:
       return "correlated_groups_smallest_nu";
-    case DofMethod::unavailable:
-      return "unavailable";
   }
-  return "unavailable";
+  return "welch_satterthwaite";
 }
 
 void PropagationOptions::validate() const {
@@ -375,7 +373,7 @@ DofTerms first_order_terms(const std::vector<Input>& inputs, const Eigen::Matrix
 void add_coverage(const DofTerms& dof, const PropagationOptions& options, OutputResult& out) {
   out.dof_method = dof.method;
   out.dof_note = dof.note;
-  out.dof_eff = dof.method == DofMethod::unavailable ? kInfiniteDof : satterthwaite(dof.terms);
+  out.dof_eff = satterthwaite(dof.terms);
   if (options.coverage_factor) {
     out.coverage_factor = *options.coverage_factor;
   } else {
@@ -383,12 +381,7 @@ void add_coverage(const DofTerms& dof, const PropagationOptions& options, Output
     double nu_used = out.dof_eff;
     out.coverage_factor =
         coverage_factor(options.coverage_probability, out.dof_eff, options.truncate_dof, &nu_used);
-    if (dof.method == DofMethod::unavailable) {
-      out.warnings.push_back(fmt::format(
-          "{} has no nu_eff: {}; k = {:.3f} is the normal distribution's, which understates U "
-          "when the inputs' nu are small: run Monte Carlo (--mc) for the interval",
-          out.name, dof.note, out.coverage_factor));
-    } else if (nu_used > out.dof_eff) {
+    if (nu_used > out.dof_eff) {
       out.warnings.push_back(
           fmt::format("nu_eff of {} is {:.3g}, below 1: k = {:.3f} is taken from Student t with "
                       "nu = 1",

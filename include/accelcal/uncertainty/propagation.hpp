@@ -95,10 +95,6 @@ enum class DofMethod {
   /// smallest nu of its components: no exact formula holds there ([Willink2007]), and the
   /// smallest nu understates nu_eff, so that k errs on the large side.
   smallest_nu_in_group,
-  /// No formula holds: there is no nu_eff, and k is the normal distribution's (a warning says
-  /// so). Not made by this version (a group takes its smallest nu instead); read in documents
-  /// of earlier ones.
-  unavailable,
 };
 
 std::string_view to_string(DofMethod m);
@@ -110,7 +106,7 @@ struct OutputResult {
   double std_uncertainty = 0.0;              ///< u_c, including higher-order terms if asked
   double first_order_std_uncertainty = 0.0;  ///< [JCGM100] eq. (13)
   std::optional<double> higher_order_std_uncertainty;  ///< eq. (13) + eq. (14), when computable
-  double dof_eff = kInfiniteDof;  ///< infinite when unavailable (see dof_method)
+  double dof_eff = kInfiniteDof;                       ///< Satterthwaite's over dof_method's terms
   DofMethod dof_method = DofMethod::welch_satterthwaite;
   std::string dof_note;  ///< what the method did, in words (groups, second-order terms)
   double coverage_factor = 0.0;
