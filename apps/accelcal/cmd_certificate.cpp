@@ -185,8 +185,9 @@ int certificate_show(const CertificateArgs& a) {
   const store::Certificate c = named_certificate(db, a);
   const Json document = certificate::document_of(c, db.path());  // checked before any output
   if (!a.html.empty()) {
-    file::write_output(a.html, certificate::page_of(c), output_options(a));
-    if (!certificate::page_as_issued(c)) {
+    const std::string page = certificate::render_html(document);  // the checked document's
+    file::write_output(a.html, page, output_options(a));
+    if (file::sha256_hex(page) != c.sha256) {
       std::cerr << "accelcal certificate: note: " << a.html << " is the certificate's document ("
                 << "as issued) on a page of this version of accelcal, whose presentation differs "
                    "from the page issued (SHA-256 "

@@ -102,10 +102,6 @@ Json document_of(const store::Certificate& c, const std::string& database) {
                                           : "is not a certificate's document");
 }
 
-bool page_as_issued(const store::Certificate& c) {
-  return file::sha256_hex(page_of(c)) == c.sha256;
-}
-
 std::string page_of(const store::Certificate& c) {
   return render_html(document_of(c));
 }

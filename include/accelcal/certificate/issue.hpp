@@ -34,11 +34,8 @@ Issued issue(store::Store& db, long run_id, const LabProfile& lab,
              const std::function<void(const Issued&)>& stage = {});
 
 /// The page of a stored certificate, rendered again from its document: the bytes issued, unless
-/// a later version of accelcal makes pages otherwise (page_as_issued says which).
+/// a later version of accelcal makes pages otherwise (their SHA-256 then differs from c.sha256).
 std::string page_of(const store::Certificate& c);
-
-/// Whether page_of gives the page issued, byte for byte (its SHA-256, recorded at issue).
-bool page_as_issued(const store::Certificate& c);
 
 /// The certificate's stored document, checked first against the SHA-256 stored with it (schema
 /// 8; a certificate without one, through the page it renders). Throws accelcal::Error naming
