@@ -18,6 +18,9 @@ constexpr double kLineHz = 50.0;
 // (IEEE 952 annex C, as accelcal::stats reads it).
 constexpr int kMarkovPerDecade = 3;
 constexpr int kMarkovDecades = 6;
+// The drift's grid on the station's clock (drift_g_locked), and the most steps taken one by one.
+constexpr double kDriftStep_s = 0.1;
+constexpr double kMaxDriftSteps = 1e6;
 
 }  // namespace
 
@@ -45,6 +48,7 @@ StationSim::StationSim(StationSimOptions options)
       start_(std::chrono::steady_clock::now()),
       rng_(options_.seed),
       turn_on_rng_(options_.seed ^ 0x7475726e5f6f6eULL),
+      drift_rng_(options_.seed ^ 0x64726966745f67ULL),
       chamber_from_C_(options_.chamber_start_C),
       chamber_set_C_(options_.chamber_start_C) {
   options_.validate();
@@ -56,7 +60,7 @@ StationSim::StationSim(StationSimOptions options)
   const double sigma = options_.unit.bias_instability_g *
                        std::sqrt(std::log(10.0) / kMarkovPerDecade / std::numbers::pi);
   std::normal_distribution<double> n(0.0, sigma);
-  for (auto& s : markov_state_) s = n(rng_);
+  for (auto& s : markov_state_) s = n(drift_rng_);
 }
 
 double StationSim::now_s() const {
@@ -75,6 +79,8 @@ void StationSim::set_time_s(double t_s) {
 void StationSim::head_move(double angle_deg) {
   std::lock_guard lock(mutex_);
   const double t = now_s();
+  settle_dead_band_locked(t);  // the move before, if the head came to rest at its end
+  arrival_pending_ = true;
   from_deg_ = head_true_angle_deg_locked(t);  // a move may start from anywhere on the path
   target_deg_ = angle_deg;
   move_start_s_ = t;
@@ -107,18 +113,29 @@ double StationSim::head_true_angle_deg_locked(double t) {
     // A move overshoots and settles back, by at most a tenth of a short move; a head that has
     // not moved does neither.
     const double overshoot = std::min(h.overshoot_deg, 0.1 * std::abs(target_deg_ - from_deg_));
-    angle =
-        target_deg_ + (h.settle_s > 0.0 ? dir * overshoot * std::exp(-since / h.settle_s) : 0.0);
-    for (const auto& e : h.position_errors) {
-      if (std::abs(e.angle_deg - target_deg_) <= 1e-9) angle += units::rad_to_deg(e.error_rad);
-    }
+    angle = at_position_deg_locked() +
+            (h.settle_s > 0.0 ? dir * overshoot * std::exp(-since / h.settle_s) : 0.0);
   }
+  return with_angle_error(angle);
+}
+
+// The grating's error at an angle ([simulator.head] angle_error).
+double StationSim::with_angle_error(double angle_deg) const {
   double error_arcsec = 0.0;
-  const double th = units::deg_to_rad(angle);
-  for (const auto& k : h.angle_error) {
+  const double th = units::deg_to_rad(angle_deg);
+  for (const auto& k : options_.head.angle_error) {
     error_arcsec += k.amplitude_arcsec * std::sin(k.order * th + k.phase_rad);
   }
-  return angle + error_arcsec / 3600.0;
+  return angle_deg + error_arcsec / 3600.0;
+}
+
+// The head's target with the position's own error ([simulator.head] position_errors).
+double StationSim::at_position_deg_locked() const {
+  double angle = target_deg_;
+  for (const auto& e : options_.head.position_errors) {
+    if (std::abs(e.angle_deg - target_deg_) <= 1e-9) angle += units::rad_to_deg(e.error_rad);
+  }
+  return angle;
 }
 
 double StationSim::chamber_C_locked(double t) {
@@ -126,20 +143,35 @@ double StationSim::chamber_C_locked(double t) {
                               std::exp(-(t - chamber_set_s_) / options_.chamber_time_constant_s);
 }
 
+// The drift on a grid of the station's own clock: its value at t is that of the last grid point
+// at or before t, so that it is a function of the clock and the seed alone, whatever the times
+// the readings come at (the host's scheduling). Each grid step is the exact update of the
+// Markov processes and the walk over kDriftStep_s.
 double StationSim::drift_g_locked(double t) {
-  const double dt = std::max(0.0, t - drift_t_s_);
-  drift_t_s_ = std::max(drift_t_s_, t);
-  std::normal_distribution<double> n(0.0, 1.0);
   const double sigma = options_.unit.bias_instability_g *
                        std::sqrt(std::log(10.0) / kMarkovPerDecade / std::numbers::pi);
-  double sum = 0.0;
-  for (std::size_t i = 0; i < markov_state_.size(); ++i) {
-    const double a = std::exp(-dt / markov_tau_s_[i]);
-    markov_state_[i] = a * markov_state_[i] + sigma * std::sqrt(1.0 - a * a) * n(rng_);
-    sum += markov_state_[i];
+  const auto advance = [&](double dt) {
+    std::normal_distribution<double> n(0.0, 1.0);
+    for (std::size_t i = 0; i < markov_state_.size(); ++i) {
+      const double a = std::exp(-dt / markov_tau_s_[i]);
+      markov_state_[i] = a * markov_state_[i] + sigma * std::sqrt(1.0 - a * a) * n(drift_rng_);
+    }
+    walk_g_ += options_.unit.random_walk_g_per_sqrt_s * std::sqrt(dt) * n(drift_rng_);
+  };
+  // Grid points counted, not summed, so that every reading sees the same grid (1e-9 of a step
+  // against t / step landing just under a whole number).
+  const double target = std::floor(std::max(t, 0.0) / kDriftStep_s + 1e-9);
+  const double steps = target - drift_steps_;
+  if (steps >= 1.0) {
+    // A gap of more than a day of the station's clock between readings: crossed in one update
+    // but for its last step (the processes' state is then as likely, if not the same grid's).
+    if (steps > kMaxDriftSteps) advance((steps - 1.0) * kDriftStep_s);
+    for (double k = 0.0; k < std::min(steps, kMaxDriftSteps); ++k) advance(kDriftStep_s);
+    drift_steps_ = target;
   }
-  walk_g_ += options_.unit.random_walk_g_per_sqrt_s * std::sqrt(dt) * n(rng_);
-  return sum + walk_g_;
+  double sum = walk_g_;
+  for (double m : markov_state_) sum += m;
+  return sum;
 }
 
 UnitSim aged(const UnitSim& unit, const AgingSim& aging, double years) {
@@ -179,15 +211,35 @@ double StationSim::dmm_range_for(double range_V) const {
   return options_.dmm.ranges_V.back();
 }
 
-// The unit's output at rest in the dead band: it follows the true output only once that has
-// moved by dead_band_g from where the output was left.
-double StationSim::dead_band_output_V_locked(double v_true, double k1_A_per_g) {
-  const double band_V = options_.unit.dead_band_g * k1_A_per_g * options_.resistance_ohm;
-  if (!held_ || std::abs(v_true - held_V_) >= band_V) {
-    held_V_ = v_true;
+// The dead band's state moves only when the head comes to rest at the end of a move: to the
+// input at rest there, if that is at least dead_band_g from where the output was left. So it is
+// a function of the commanded moves and the station's clock, not of when readings were taken
+// (a reading during the move or the settling used to move it, by as much as the residual
+// overshoot at that moment).
+void StationSim::settle_dead_band_locked(double t) {
+  const double travel = std::abs(target_deg_ - from_deg_) / options_.head.rate_deg_per_s;
+  const double arrival = move_start_s_ + travel;
+  if (!arrival_pending_ || t < arrival) return;
+  arrival_pending_ = false;
+  const double temperature = chamber_C_locked(arrival);
+  const UnitSim& u = options_.unit;
+  const double k1 =
+      u.coefficients.k1_A_per_g * (1.0 + u.k1_tc_ppm_per_C * 1e-6 * (temperature - u.reference_C));
+  const double band_V = u.dead_band_g * k1 * options_.resistance_ohm;
+  const double v_rest = true_output_V(with_angle_error(at_position_deg_locked()), temperature);
+  if (!held_ || std::abs(v_rest - held_V_) >= band_V) {
+    held_V_ = v_rest;
     held_ = true;
   }
-  return held_V_;
+}
+
+// The unit's output now: where the dead band holds it while the input is within the band of
+// it, else the input itself (on the way, or once a temperature has moved it).
+double StationSim::dead_band_output_V_locked(double t, double v_true, double k1_A_per_g) {
+  settle_dead_band_locked(t);
+  const double band_V = options_.unit.dead_band_g * k1_A_per_g * options_.resistance_ohm;
+  if (held_ && std::abs(v_true - held_V_) < band_V) return held_V_;
+  return v_true;
 }
 
 // The warm-up transient's part of the bias now, g.
@@ -213,7 +265,7 @@ double StationSim::dmm_read_V(double range_V, double nplc, double at_s) {
   const double noise_g = u.white_noise_g / std::sqrt(integration_s) * n(rng_);
   const double drift_g = drift_g_locked(t) + warm_up_g_locked(t);
   const double v_input =
-      dead_band_output_V_locked(true_output_V(head_true_angle_deg_locked(t), temperature), k1);
+      dead_band_output_V_locked(t, true_output_V(head_true_angle_deg_locked(t), temperature), k1);
   const double v_true =
       powered_ ? (v_input + (noise_g + drift_g + turn_on_k0_g_) * k1 * options_.resistance_ohm) *
                      (1.0 + turn_on_k1_rel_)

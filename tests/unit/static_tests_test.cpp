@@ -14,6 +14,7 @@
 #include "accelcal/fit/exponential.hpp"
 #include "accelcal/simulator/station_sim.hpp"
 #include "accelcal/station/sequence.hpp"
+#include "accelcal/stats/summary.hpp"
 
 namespace accelcal {
 namespace {
@@ -282,6 +283,89 @@ TEST(SimUnit, DeadBandHoldsChangesSmallerThanIt) {
   EXPECT_NEAR(read_at(8e-6), 8e-6, 1e-9);  // beyond it: follows
   EXPECT_NEAR(read_at(4e-6), 8e-6, 1e-9);  // back by less than the band: held
   EXPECT_NEAR(read_at(-2e-6), -2e-6, 1e-9);
+}
+
+// Issue 45: the dead band held the output where the last reading had left it, so that a
+// reading during the settling after a move (whose residual overshoot depends on the host's
+// timing) moved it. Its state now moves when the head comes to rest.
+TEST(SimUnit, DeadBandDoesNotDependOnWhenReadingsAreTaken) {
+  simulator::StationSimOptions o = quiet_station();
+  o.unit.dead_band_g = 5e-6;
+  o.head.settle_s = 2.0;  // the default overshoot of 0.05 deg decays with it
+  o.manual_clock = true;
+  const double v_per_g = 0.2e-3 * 500.0;
+  auto campaign = [&](bool read_while_settling) {
+    simulator::StationSim sim(o);
+    sim.head_move(30.0);
+    sim.set_time_s(100.0);
+    sim.head_move(0.0);  // 1 s of travel, then an overshoot of 873 ug decaying
+    if (read_while_settling) {
+      sim.set_time_s(114.0);  // 13 s after arriving: 1.3 ug of overshoot left
+      sim.dmm_read_V(1.0, 10.0);
+    }
+    sim.set_time_s(200.0);
+    return sim.dmm_read_V(1.0, 10.0) / v_per_g;
+  };
+  const double read_early = campaign(true);
+  const double read_once = campaign(false);
+  EXPECT_EQ(read_early, read_once);
+  EXPECT_NEAR(read_once, 0.0, 1e-9);
+}
+
+// The drift is one function of the station's clock: read every second or once, the reading at
+// the end is the same.
+TEST(SimUnit, DriftIsAFunctionOfTheStationsClock) {
+  simulator::StationSimOptions o = quiet_station();
+  o.unit.bias_instability_g = 5e-6;
+  o.unit.random_walk_g_per_sqrt_s = 1e-7;
+  o.manual_clock = true;
+  auto read_at_end = [&](double every_s) {
+    simulator::StationSim sim(o);
+    for (double t = every_s; t < 100.0; t += every_s) {
+      sim.set_time_s(t);
+      sim.dmm_read_V(1.0, 10.0);
+    }
+    sim.set_time_s(100.0);
+    return sim.dmm_read_V(1.0, 10.0);
+  };
+  const double often = read_at_end(0.37);
+  const double once = read_at_end(100.0);
+  EXPECT_EQ(often, once);
+  EXPECT_NE(once, 0.0);  // the drift is there to be compared
+}
+
+// The simulator is deterministic in its seed, so one campaign is one draw: over seeds, the
+// scatter of 10 s averages of its readings is what its noise model says (the CLI test of the
+// bias stability takes one seed's campaign against its 95 % interval).
+TEST(SimUnit, ScatterOfAveragesOverSeedsIsTheNoiseModels) {
+  constexpr int kSeeds = 40;
+  double sum_sd = 0.0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    simulator::StationSimOptions o = quiet_station();
+    o.unit.white_noise_g = 3e-6;
+    o.dmm.noise_V_at_1plc = 1.5e-6;
+    o.dmm.resolution_digits = 6.5;
+    o.seed = static_cast<std::uint64_t>(seed);
+    o.manual_clock = true;
+    simulator::StationSim sim(o);
+    std::vector<double> averages;
+    double sum = 0.0;
+    for (int i = 1; i <= 1800; ++i) {
+      sim.set_time_s(2.0 * i);
+      sum += sim.dmm_read_V(1.0, 10.0) / 5.0;
+      if (i % 5 == 0) {
+        averages.push_back(sum);
+        sum = 0.0;
+      }
+    }
+    sum_sd += *stats::summarize(averages).s / kSeeds;
+  }
+  // One reading: the unit's 3 ug over 1 s at 0.2 s of integration, 0.1 V/g; the DMM's 1.5 uV at
+  // 1 NPLC over sqrt(10); its 1 uV digit, uniform. An average of five: over sqrt(5).
+  const double unit_V = 3e-6 / std::sqrt(0.2) * 0.2e-3 * 500.0;
+  const double reading_V = std::sqrt(unit_V * unit_V + 1.5e-6 * 1.5e-6 / 10.0 + 1e-12 / 12.0);
+  // Each seed's s has a relative standard deviation of 1 / sqrt(2 * 359): 0.6 % over 40 seeds.
+  EXPECT_NEAR(sum_sd, reading_V / std::sqrt(5.0), 0.02 * reading_V / std::sqrt(5.0));
 }
 
 }  // namespace

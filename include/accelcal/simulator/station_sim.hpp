@@ -37,7 +37,9 @@ struct UnitSim {
   double warm_up_amplitude_g = 0.0;
   double warm_up_time_constant_s = 0.0;
   /// The input is seen only in changes of at least this much: the indicated acceleration
-  /// stays where it was until its input has moved by dead_band_g (threshold, resolution).
+  /// stays where it was until its input has moved by dead_band_g (threshold, resolution). The
+  /// state moves when the head comes to rest after a move, so that it depends on the moves
+  /// and not on when the readings are taken.
   double dead_band_g = 0.0;
 };
 
@@ -158,7 +160,10 @@ class StationSim {
   double head_true_angle_deg_locked(double t);
   double chamber_C_locked(double t);
   double drift_g_locked(double t);
-  double dead_band_output_V_locked(double v_true, double k1_A_per_g);
+  double with_angle_error(double angle_deg) const;
+  double at_position_deg_locked() const;
+  void settle_dead_band_locked(double t);
+  double dead_band_output_V_locked(double t, double v_true, double k1_A_per_g);
   double warm_up_g_locked(double t) const;
 
   StationSimOptions options_;
@@ -166,18 +171,21 @@ class StationSim {
   mutable std::mutex mutex_;
   std::mt19937_64 rng_;
   std::mt19937_64 turn_on_rng_;  ///< the turn-ons' departures (UnitSim::turn_on_*)
+  std::mt19937_64 drift_rng_;    ///< the drift's steps on its grid (drift_g_locked)
   // Head motion: from from_deg at move_start_s towards target_deg.
   double from_deg_ = 0.0, target_deg_ = 0.0, move_start_s_ = 0.0;
   // Chamber: first order from start_C at set_s towards setpoint.
   double chamber_from_C_, chamber_set_C_, chamber_set_s_ = 0.0;
   // Drift: flicker as a bank of first-order Markov processes, plus a random walk.
   std::vector<double> markov_state_, markov_tau_s_;
-  double walk_g_ = 0.0, drift_t_s_ = 0.0;
+  double walk_g_ = 0.0;
+  double drift_steps_ = 0.0;  ///< grid points of the drift taken (drift_g_locked)
   bool powered_ = true;
   double turn_on_k0_g_ = 0.0, turn_on_k1_rel_ = 0.0;  ///< this turn-on's departures
   double on_since_s_ = -1e300;                        ///< the last turn-on (warm at the start)
   double held_V_ = 0.0;                               ///< the dead band's output
   bool held_ = false;
+  bool arrival_pending_ = true;  ///< the head has not yet come to rest at its last target
   double manual_time_s_ = 0.0;
 };
 
