@@ -98,14 +98,37 @@ struct Walker {
       fail(i, "'" + e.text(i) + "' " + verb + " " + term(n.a, *a) + " and " + term(n.b, *b) +
                   ", which measure different quantities" + units::gram_hint(*a, *b));
     }
-    if ((a->has_offset() || b->has_offset()) && a->text() != b->text()) {
-      fail(i, "'" + e.text(i) + "' " + verb + " " + term(n.a, *a) + " and " + term(n.b, *b) +
-                  ": a unit with an offset (degC) combines only with itself; give both in one "
-                  "unit");
-    }
+    if (a->has_offset() || b->has_offset()) return with_offset(i, verb, *a, *b);
     const double f = b->factor_to(*a);
     if (f != 1.0) factors[static_cast<std::size_t>(n.b)] *= f;
     return a;
+  }
+
+  // Temperatures on a scale with an origin (degC) in a sum: a temperature minus a temperature in
+  // the same unit is a difference (kelvin-sized, as UDUNITS-2 types a product of degC: GUM
+  // H.3's t - t0); a temperature plus or minus a difference is a temperature in its unit, the
+  // difference scaled to it (mK to degC by 0.001); two temperatures in one unit may be added or
+  // compared (min, max). Anything else would need the origins, which a sum cannot know.
+  std::optional<Unit> with_offset(int i, const char* verb, const Unit& a, const Unit& b) {
+    const ExprNode& n = node(i);
+    const bool sum = n.op == Op::add || n.op == Op::sub;
+    if (a.has_offset() && b.has_offset()) {
+      if (a.text() != b.text()) {
+        fail(i, "'" + e.text(i) + "' " + verb + " " + term(n.a, a) + " and " + term(n.b, b) +
+                    ": temperatures on scales with different origins; give both in one unit");
+      }
+      return n.op == Op::sub ? a.without_offset() : a;
+    }
+    if (!sum || (n.op == Op::sub && b.has_offset())) {
+      fail(i, "'" + e.text(i) + "' " + verb + " " + term(n.a, a) + " and " + term(n.b, b) +
+                  ": a temperature on a scale with an origin (degC) and a temperature "
+                  "difference; a difference may be added to a temperature or taken from it");
+    }
+    const Unit& temperature = a.has_offset() ? a : b;
+    const int difference = a.has_offset() ? n.b : n.a;
+    const double f = (a.has_offset() ? b : a).factor_to(temperature.without_offset());
+    if (f != 1.0) factors[static_cast<std::size_t>(difference)] *= f;
+    return temperature;
   }
 
   // Node `arg` must be a pure number: converted to one (degrees, %, ppm scale to 1).

@@ -186,6 +186,21 @@ bool Unit::has_offset() const {
 
 namespace {
 
+std::string formatted(const ut_unit* u);
+
+}  // namespace
+
+Unit Unit::without_offset() const {
+  if (!has_offset()) return *this;
+  const std::lock_guard lock(library_mutex());
+  // UDUNITS-2 drops the origin in a product: the unit times one keeps the scale alone.
+  ut_unit* u = ut_multiply(handle_->unit, ut_get_dimensionless_unit_one(unit_system()));
+  if (u == nullptr) throw Error("cannot take the scale of " + text_);
+  return Unit(std::make_shared<Handle>(u), formatted(u));
+}
+
+namespace {
+
 std::string formatted(const ut_unit* u) {
   char buf[256];
   const int n = ut_format(u, buf, sizeof buf, UT_ASCII);

@@ -28,6 +28,18 @@ OutputResult evaluate(const ModelFile& m) {
 
 constexpr double nm = 1e-6;  // mm
 
+// [JCGM100] H.3.4: the thermometer's correction b = y1 + y2 (t - t0) at t = 30 degC from the
+// line's coefficients and their correlation: b = -0.1494 degC, u = 0.0041 degC. The model is
+// written as the GUM writes it, with t and t0 in degC: their difference is a temperature
+// difference and y1 plus it a temperature (issue 45: the sum was refused before).
+TEST(GumH3, CorrectionOfTheThermometerAsWritten) {
+  const ModelFile m = example("uncertainty/gum-h3-thermometer-correction.toml");
+  EXPECT_EQ(m.output_units().at(0), "degC");
+  const auto r = evaluate(m);
+  EXPECT_NEAR(r.value, -0.1494, 0.00005);
+  EXPECT_NEAR(r.std_uncertainty, 0.0041, 0.00005);
+}
+
 // [JCGM100] H.1: l = 50.000838 mm, u_c = 32 nm, nu_eff = 16, k99 = 2.92, U99 = 93 nm.
 TEST(GumH1, EndGaugeFirstOrder) {
   const auto r = evaluate(example("uncertainty/gum-h1-end-gauge.toml"));

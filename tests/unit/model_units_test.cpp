@@ -132,10 +132,31 @@ TEST(ModelUnits, UnknownUnitIsRefusedWhereItIsWritten) {
               HasSubstr("(field 'output[1].unit'): unknown unit"));
 }
 
-// A unit with an offset combines only with itself: degC + K would add 20 to 293.15.
-TEST(ModelUnits, OffsetUnitsDoNotMix) {
-  EXPECT_THAT(error_of(model("a + b", "K", input("a", 20, "degC") + input("b", 1, "K"))),
-              HasSubstr("a unit with an offset (degC) combines only with itself"));
+// Temperatures on a scale with an origin (issue 45): their difference is a difference, a
+// difference added to one is a temperature, and nothing else that would need the origins.
+TEST(ModelUnits, TemperaturesAndTheirDifferences) {
+  const std::string temperatures = input("t", 30, "degC") + input("t0", 20, "degC");
+  EXPECT_NEAR(value_of(parse(model("t - t0", "K", temperatures))), 10.0, 1e-12);
+  EXPECT_NEAR(value_of(parse(model("t - t0", "mK", temperatures))), 10000.0, 1e-9);
+  // A temperature plus a difference in another unit of its size: 20 degC + 500 mK.
+  EXPECT_NEAR(value_of(parse(model("t0 + d", "degC", temperatures + input("d", 500, "mK")))), 20.5,
+              1e-12);
+  EXPECT_NEAR(value_of(parse(model("d + t0", "degC", temperatures + input("d", 1, "K")))), 21.0,
+              1e-12);
+  // As UDUNITS-2 types a product, a temperature times a number is kelvin-sized: no origin.
+  EXPECT_NEAR(value_of(parse(model("2 * t0", "K", temperatures))), 40.0, 1e-12);
+  // The output's declared unit must match what the equation gives: a temperature is not K.
+  EXPECT_THAT(error_of(model("t0 + d", "K", temperatures + input("d", 1, "K"))),
+              HasSubstr("declared in K"));
+  // Taking a temperature from a difference, or mixing scales with different origins, would
+  // need the origins: refused.
+  EXPECT_THAT(error_of(model("d - t0", "K", temperatures + input("d", 1, "K"))),
+              HasSubstr("a difference may be added to a temperature or taken from it"));
+  EXPECT_THAT(error_of(model("t0 + f", "degC", temperatures + input("f", 68, "degF"))),
+              HasSubstr("scales with different origins"));
+  EXPECT_THAT(error_of(model("max(t0, d)", "degC", temperatures + input("d", 1, "K"))),
+              HasSubstr("a temperature on a scale with an origin (degC) and a temperature "
+                        "difference"));
   // A temperature difference times a coefficient per degC is a number, as in JCGM 100 H.1.
   EXPECT_NEAR(value_of(parse(
                   model("1 + a * t", "", input("a", 1e-5, "1/degC") + input("t", -0.1, "degC")))),
@@ -158,6 +179,8 @@ TEST(Units, ParseAndConvert) {
   EXPECT_DOUBLE_EQ(Unit::parse("kOhm").factor_to(Unit::parse("ohm")), 1000.0);
   EXPECT_TRUE(Unit::parse("").dimensionless());
   EXPECT_TRUE(Unit::parse("degC").has_offset());
+  EXPECT_FALSE(Unit::parse("degC").without_offset().has_offset());
+  EXPECT_EQ(Unit::parse("degC").without_offset().factor_to(Unit::parse("K")), 1.0);
   EXPECT_FALSE(Unit::parse("K").has_offset());
   EXPECT_FALSE(Unit::parse("m").commensurable(Unit::parse("s")));
   EXPECT_FALSE(Unit::try_parse("no_such_unit"));

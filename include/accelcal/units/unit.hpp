@@ -46,6 +46,10 @@ class Unit {
   bool has_offset() const;
   /// Not logarithmic, and without an origin unless it is a temperature's (degC).
   bool is_linear() const;
+  /// The unit of a difference of two values in this one: itself, or for a unit with an offset
+  /// the same scale without its origin (degC: a kelvin-sized unit, whose text is "K"), as
+  /// UDUNITS-2 gives for a product with one.
+  Unit without_offset() const;
 
   Unit operator*(const Unit& other) const;
   Unit operator/(const Unit& other) const;
