@@ -2,7 +2,7 @@
 #   model, stats, store, report, instruments, units -> core;  fit -> model
 #   certificate -> analysis, store (report inside for its HTML helpers, units through the TOML
 #   reader and for the DCC's SI units, history for the recommended next date; the DCC's writer
-#   and reader a module of their own, accelcal_certificate_dcc, libxml2 inside, loaded on use);  history -> analysis, store (uncertainty, stats and report inside)
+#   and reader a module of their own, accelcal_certificate_dcc, libxml2 inside, loaded on use);  history -> analysis, store (uncertainty, stats, report and Eigen inside)
 #   io -> core (stats inside for averages, model inside for the mounting's codes)
 #   spreadsheet -> io (its writer a module of its own, accelcal_spreadsheet_xlsx, libxlsxwriter
 #   inside, loaded on use)
@@ -190,7 +190,7 @@ accelcal_module(history
   SOURCES history/history.cpp history/unit_history.cpp history/page.cpp
   PUBLIC_DEPS accelcal::analysis accelcal::store accelcal::calibration accelcal::model
               accelcal::core nlohmann_json::nlohmann_json
-  PRIVATE_DEPS accelcal::uncertainty accelcal::stats accelcal::report fmt::fmt)
+  PRIVATE_DEPS accelcal::uncertainty accelcal::stats accelcal::report fmt::fmt Eigen3::Eigen)
 
 # certificate: calibration certificates a lab issues: its profile and numbering, what a
 # certificate states (from a stored run's analysis), its page and its verification.

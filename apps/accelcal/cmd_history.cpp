@@ -85,6 +85,12 @@ void print_coefficient(const history::CoefficientHistory& c) {
         d.scale > 1.0 ? fmt::format(", scaled by the Birge ratio {:.2f}", d.birge_ratio) : "",
         std::abs(d.t_statistic), d.significant ? ">" : "<=", d.critical,
         d.significant ? "a significant drift" : "no significant drift");
+    if (d.shared_sources > 0) {
+      std::cout << fmt::format(
+          "  generalised least squares: {} component source(s) shared by the calibrations, "
+          "which cancel in the drift\n",
+          d.shared_sources);
+    }
   } else {
     std::cout << "  drift: " << c.drift_reason << '\n';
   }

@@ -285,6 +285,25 @@ calibration::StationModel run_station_model(const RunFit& f, const io::TumbleDat
   return calibration::n_position_station_model(plan, positions, terms);
 }
 
+// The rows of a budget of the systematic components alone, each with its source in the model.
+std::vector<SystematicPart> systematic_parts(const calibration::StationModel& m,
+                                             const uncertainty::OutputResult& out) {
+  std::vector<SystematicPart> parts;
+  for (const auto& row : out.budget) {
+    if (row.kind != uncertainty::BudgetRow::Kind::component || row.contribution == 0.0) continue;
+    for (std::size_t i = 0; i < m.inputs.size(); ++i) {
+      if (m.inputs[i].name != row.input) continue;
+      for (std::size_t c = 0; c < m.inputs[i].components.size(); ++c) {
+        if (m.inputs[i].components[c].name == row.component &&
+            m.classes[i][c] == calibration::ErrorClass::systematic) {
+          parts.push_back({m.sources[i][c], row.contribution});
+        }
+      }
+    }
+  }
+  return parts;
+}
+
 // The coefficients' uncertainty from the plan's instruments: the station's measurement model of
 // the run propagated by the engine, all components and then each class alone. The four-point
 // model is small enough for the second-order terms the plan's options ask for; an N-position
@@ -313,6 +332,7 @@ void add_instrument_uncertainty(RunFit& f, const io::TumbleData& data, const io:
     v.dof_eff = out.dof_eff;
     v.u_systematic = systematic.outputs.at(k).std_uncertainty;
     v.dof_systematic = systematic.outputs.at(k).dof_eff;
+    v.systematic_parts = systematic_parts(m, systematic.outputs.at(k));
     v.u_random = random.outputs.at(k).std_uncertainty;
   }
   f.instrument_result = std::move(all);
@@ -417,6 +437,30 @@ void check_plausibility(FitReport& report) {
 
 }  // namespace
 
+namespace {
+
+// Each source's contribution averaged over the runs (0 in a run without it), scaled so that
+// the squares add up to u_systematic², the mean's systematic part.
+std::vector<SystematicPart> averaged_parts(std::span<const KeyedValue> runs, double u_systematic) {
+  std::vector<SystematicPart> parts;
+  for (const KeyedValue& v : runs) {
+    for (const SystematicPart& p : v.systematic_parts) {
+      auto it = std::find_if(parts.begin(), parts.end(),
+                             [&](const SystematicPart& q) { return q.source == p.source; });
+      if (it == parts.end()) it = parts.insert(parts.end(), {p.source, 0.0});
+      it->contribution += p.contribution / static_cast<double>(runs.size());
+    }
+  }
+  double sum = 0.0;
+  for (const auto& p : parts) sum += p.contribution * p.contribution;
+  if (sum > 0.0) {
+    for (auto& p : parts) p.contribution *= u_systematic / std::sqrt(sum);
+  }
+  return parts;
+}
+
+}  // namespace
+
 const char* to_string(RandomBasis b) {
   return b == RandomBasis::observed_spread ? "observed_spread" : "budget";
 }
@@ -436,6 +480,7 @@ MeanUncertainty mean_uncertainty(std::span<const double> values, std::span<const
   const double n = static_cast<double>(runs.size());
   m.u_systematic /= n;
   m.dof_systematic = dof_sys_sum / n;
+  m.systematic_parts = averaged_parts(runs, m.u_systematic);
   // The random part: the runs' s / sqrt(n), or the budget's random part over sqrt(n) where that
   // is larger, so that runs which happen to agree closely are not credited with less scatter
   // than the station's random effects allow.

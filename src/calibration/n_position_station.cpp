@@ -135,7 +135,7 @@ StationModel n_position_station_model(const Plan& plan, std::span<const Position
     }
     f.column_scale.push_back(1.0 / std::sqrt(sum));
   }
-  StationModel m{{}, {}, uncertainty::ModelFunction(terms.size(), f), {}, {}};
+  StationModel m{{}, {}, uncertainty::ModelFunction(terms.size(), f), {}, {}, {}};
   detail::add_station_inputs(m, plan, readings, angle_errors);
   for (fit::Term t : terms) {
     m.output_names.push_back(fit::term_name(t));

@@ -95,9 +95,15 @@ RunReadings nominal_readings(const Plan& plan) {
 void detail::add_station_inputs(StationModel& m, const Plan& plan,
                                 std::span<const ReadingInput> readings,
                                 std::span<const std::string> angle_errors) {
-  auto add = [&m](Input in, std::vector<ErrorClass> classes) {
+  // `of`: the instrument or survey the input's components come from (its description if none).
+  auto add = [&m](Input in, std::vector<ErrorClass> classes, const std::string& of = "") {
+    std::vector<std::string> sources;
+    for (const auto& c : in.components) {
+      sources.push_back(in.name + "/" + c.name + " · " + (of.empty() ? in.description : of));
+    }
     m.inputs.push_back(std::move(in));
     m.classes.push_back(std::move(classes));
+    m.sources.push_back(std::move(sources));
   };
   for (const auto& reading : readings) {
     Input e = exact(reading.name, "V", reading.output_V);
@@ -166,14 +172,15 @@ void detail::add_station_inputs(StationModel& m, const Plan& plan,
     g.components.push_back(
         named(uncertainty::normal_component(plan.gravity.std_uncertainty_g()),
               "local gravity (" + std::string(gravity::to_string(plan.gravity.origin)) + ")"));
-    add(g, {ErrorClass::systematic});
+    add(g, {ErrorClass::systematic}, gravity::describe(plan.gravity));
   } else {
     add(g, {});
   }
 }
 
 StationModel station_model(const Plan& plan, const RunReadings& readings) {
-  StationModel m{{}, {}, uncertainty::ModelFunction(4, FourPointStation{plan.mounting}), {}, {}};
+  StationModel m{{}, {}, uncertainty::ModelFunction(4, FourPointStation{plan.mounting}),
+                 {}, {}, {}};
   const char* names[4] = {"E0", "E90", "E180", "E270"};
   const char* dnames[4] = {"d0", "d90", "d180", "d270"};
   std::vector<detail::ReadingInput> r;

@@ -1,12 +1,14 @@
 #include "accelcal/history/history.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
+#include <set>
 
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/utc.hpp"
-#include "accelcal/stats/comparison.hpp"
 #include "accelcal/uncertainty/coverage.hpp"
 
 namespace accelcal::history {
@@ -46,11 +48,11 @@ bool trend(const std::vector<Point>& points) {
   return false;
 }
 
-// Whether value ± k u_pred at `years` leaves the tolerance, and by which limit.
+// Whether value ± k u_next at `years` leaves the tolerance, and by which limit.
 std::string leaves(const Drift& d, double k, double years,
                    const calibration::ToleranceLimits& tolerance) {
   const double y = d.intercept + d.rate_per_year * years;
-  const double band = k * d.prediction_u(years);
+  const double band = k * d.next_calibration_u(years);
   if (tolerance.upper && y + band > *tolerance.upper) return "upper";
   if (tolerance.lower && y - band < *tolerance.lower) return "lower";
   return "";
@@ -69,13 +71,34 @@ void HistoryOptions::validate() const {
   }
 }
 
+// [JCGM100] F.1.2.3: a component from one standard or instrument in both is fully correlated.
+double shared_covariance(const Point& a, const Point& b) {
+  double c = 0.0;
+  for (const auto& x : a.shared) {
+    for (const auto& y : b.shared) {
+      if (x.source == y.source) c += x.contribution * y.contribution;
+    }
+  }
+  return c;
+}
+
 double Drift::prediction_u(double years) const {
   const double v =
       u_intercept * u_intercept + years * years * u_rate * u_rate + 2.0 * years * covariance;
   return std::sqrt(std::max(v, 0.0));
 }
 
-// [ISO13528] §9.7 (stats::normalised_error) at each step.
+// var(y_next − ŷ(t)) = var(ŷ(t)) + var(y_next) − 2 cov(y_next, ŷ(t)), the last through the
+// sources the next calibration shares with those of the line ([JCGM100] eq. (13) for the
+// difference of two correlated estimates).
+double Drift::next_calibration_u(double years) const {
+  const double line = prediction_u(years);
+  const double v = line * line + next_variance - 2.0 * (next_cov_intercept + years * next_cov_rate);
+  return std::sqrt(std::max(v, 0.0));
+}
+
+// [ISO13528] §9.7 at each step, the change's uncertainty from both calibrations' with their
+// covariance ([JCGM100] eq. (13) for a difference): U(Δ)² = U_a² + U_b² − 2 k_a k_b cov(a, b).
 std::vector<Step> steps_of(const std::vector<Point>& points) {
   std::vector<Step> out;
   for (std::size_t i = 1; i < points.size(); ++i) {
@@ -85,62 +108,119 @@ std::vector<Step> steps_of(const std::vector<Point>& points) {
     s.from_run = a.run_id;
     s.to_run = b.run_id;
     s.change = b.value - a.value;
-    s.expanded_uncertainty = std::hypot(a.expanded_uncertainty, b.expanded_uncertainty);
-    s.normalised_error =
-        stats::normalised_error(b.value, b.expanded_uncertainty, a.value, a.expanded_uncertainty);
+    const double shared = a.coverage_factor * b.coverage_factor * shared_covariance(a, b);
+    s.expanded_uncertainty = std::sqrt(
+        std::max(0.0, a.expanded_uncertainty * a.expanded_uncertainty +
+                          b.expanded_uncertainty * b.expanded_uncertainty - 2.0 * shared));
+    s.normalised_error = s.expanded_uncertainty > 0.0 ? s.change / s.expanded_uncertainty : 0.0;
     s.consistent = std::abs(s.normalised_error) <= 1.0;
     out.push_back(s);
   }
   return out;
 }
 
-// [JCGM100] H.3 (the straight line by least squares), here weighted by 1/u_i²: with
-// S = Σw, Sx = Σw t, Sxx = Σw t², D = S Sxx − Sx², the rate is (S Σw t y − Sx Σw y) / D,
-// var(rate) = S / D, var(intercept) = Sxx / D, cov = −Sx / D. Where chi² / (n − 2) exceeds 1 the
-// uncertainties are scaled by the Birge ratio and the test uses Student t at n − 2 degrees of
-// freedom; otherwise they stand as stated and the test uses the normal distribution.
-std::optional<Drift> drift_of(const std::vector<Point>& all, std::string* reason) {
-  const std::vector<Point> points = with_uncertainty(all);
-  if (points.size() < 3) {
-    if (reason != nullptr) {
-      *reason =
-          "a drift line needs three or more calibrations with their uncertainty, this "
-          "history has " +
-          std::to_string(points.size());
+namespace {
+
+// The calibrations' covariance matrix: u_i² on the diagonal, shared_covariance between two.
+Eigen::MatrixXd covariance_matrix(const std::vector<Point>& points) {
+  const auto n = static_cast<Eigen::Index>(points.size());
+  Eigen::MatrixXd v(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Point& p = points[static_cast<std::size_t>(i)];
+    v(i, i) = p.std_uncertainty() * p.std_uncertainty();
+    for (Eigen::Index j = 0; j < i; ++j) {
+      v(i, j) = v(j, i) = shared_covariance(p, points[static_cast<std::size_t>(j)]);
     }
-    return std::nullopt;
   }
-  double S = 0, Sx = 0, Sy = 0, Sxx = 0, Sxy = 0;
+  return v;
+}
+
+std::size_t count_shared_sources(const std::vector<Point>& points) {
+  std::map<std::string, std::size_t> seen;
   for (const auto& p : points) {
-    const double w = 1.0 / (p.std_uncertainty() * p.std_uncertainty());
-    S += w;
-    Sx += w * p.years;
-    Sy += w * p.value;
-    Sxx += w * p.years * p.years;
-    Sxy += w * p.years * p.value;
+    std::set<std::string> own;
+    for (const auto& s : p.shared) own.insert(s.source);
+    for (const auto& s : own) ++seen[s];
   }
-  const double D = S * Sxx - Sx * Sx;
-  if (!(D > 0.0) || !std::isfinite(D)) {
-    if (reason != nullptr) *reason = "the calibrations are all on one date: no drift line";
-    return std::nullopt;
-  }
-  Drift d;
-  d.rate_per_year = (S * Sxy - Sx * Sy) / D;
-  d.intercept = (Sxx * Sy - Sx * Sxy) / D;
-  for (const auto& p : points) {
-    const double r = (p.value - d.intercept - d.rate_per_year * p.years) / p.std_uncertainty();
-    d.chi_squared += r * r;
-  }
-  d.dof = points.size() - 2;
+  return static_cast<std::size_t>(
+      std::count_if(seen.begin(), seen.end(), [](const auto& e) { return e.second > 1; }));
+}
+
+// The Birge ratio of the line's chi² at n − 2 degrees of freedom, and the scale it sets.
+void scale_by_scatter(Drift& d, std::size_t n) {
+  d.dof = n - 2;
   d.birge_ratio = std::sqrt(d.chi_squared / static_cast<double>(d.dof));
   d.scale = std::max(1.0, d.birge_ratio);
-  d.u_rate = d.scale * std::sqrt(S / D);
-  d.u_intercept = d.scale * std::sqrt(Sxx / D);
-  d.covariance = d.scale * d.scale * (-Sx / D);
+}
+
+// Whether the rate differs from zero: |t| against the two-sided 95 % point.
+void test_rate(Drift& d) {
   d.t_statistic = d.rate_per_year / d.u_rate;
   const double nu = d.scale > 1.0 ? static_cast<double>(d.dof) : INFINITY;
   d.critical = uncertainty::coverage_factor(0.95, nu, false);
   d.significant = std::abs(d.t_statistic) > d.critical;
+}
+
+}  // namespace
+
+// Generalised least squares for the straight line y = a + b t ([JCGM100] H.3 with the
+// calibrations' covariance V in place of its weights; [JCGM100] F.1.2.3 for V): with X = [1 t],
+// (a, b) = (X' V⁻¹ X)⁻¹ X' V⁻¹ y, their covariance (X' V⁻¹ X)⁻¹ and χ² = r' V⁻¹ r. Where
+// χ² / (n − 2) exceeds 1 the uncertainties are scaled by the Birge ratio and the test uses
+// Student t at n − 2 degrees of freedom; otherwise they stand as stated and the test uses the
+// normal distribution. With no shared sources, V is diagonal and this is the weighted line.
+std::optional<Drift> drift_of(const std::vector<Point>& all, std::string* reason) {
+  const std::vector<Point> points = with_uncertainty(all);
+  auto refuse = [&](std::string why) -> std::optional<Drift> {
+    if (reason != nullptr) *reason = std::move(why);
+    return std::nullopt;
+  };
+  if (points.size() < 3) {
+    return refuse(
+        "a drift line needs three or more calibrations with their uncertainty, this history "
+        "has " +
+        std::to_string(points.size()));
+  }
+  const bool one_date = std::all_of(points.begin(), points.end(),
+                                    [&](const Point& p) { return p.years == points[0].years; });
+  if (one_date) return refuse("the calibrations are all on one date: no drift line");
+  const auto n = static_cast<Eigen::Index>(points.size());
+  Eigen::MatrixXd x(n, 2);
+  Eigen::VectorXd y(n), shared_with_last(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Point& p = points[static_cast<std::size_t>(i)];
+    x(i, 0) = 1.0;
+    x(i, 1) = p.years;
+    y(i) = p.value;
+    shared_with_last(i) = shared_covariance(p, points.back());
+  }
+  const Eigen::LLT<Eigen::MatrixXd> v(covariance_matrix(points));
+  if (v.info() != Eigen::Success) {
+    return refuse(
+        "the calibrations' covariance is singular (calibrations whose uncertainty is all "
+        "shared with others): no drift line");
+  }
+  const Eigen::MatrixXd wx = v.solve(x);
+  const Eigen::Matrix2d c = (x.transpose() * wx).inverse();
+  const Eigen::Vector2d beta = c * (wx.transpose() * y);
+  const Eigen::VectorXd r = y - x * beta;
+  Drift d;
+  d.intercept = beta(0);
+  d.rate_per_year = beta(1);
+  d.chi_squared = r.dot(v.solve(r));
+  scale_by_scatter(d, points.size());
+  const double s2 = d.scale * d.scale;
+  d.u_rate = d.scale * std::sqrt(c(1, 1));
+  d.u_intercept = d.scale * std::sqrt(c(0, 0));
+  d.covariance = s2 * c(0, 1);
+  test_rate(d);
+  d.shared_sources = count_shared_sources(points);
+  // The next calibration shares the last one's sources: cov(y_next, (a, b)) = C X' V⁻¹ v.
+  const Eigen::Vector2d g = c * (wx.transpose() * shared_with_last);
+  const double u_last = points.back().std_uncertainty();
+  d.next_variance = s2 * u_last * u_last;
+  d.next_cov_intercept = s2 * g(0);
+  d.next_cov_rate = s2 * g(1);
   return d;
 }
 

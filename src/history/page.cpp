@@ -61,22 +61,30 @@ std::string chart_of(const UnitHistory& h, const CoefficientHistory& c,
     report::Series line;
     line.name = "drift line";
     line.color = "#c55a11";
-    report::Band band;
-    band.name = fmt::format("prediction band (k = {:.2f}, {:g} % one-sided)", k,
-                            100.0 * options.confidence);
+    report::Band band, confidence;
+    band.name =
+        fmt::format("prediction band of the next calibration (k = {:.2f}, {:g} % one-sided)", k,
+                    100.0 * options.confidence);
     band.color = "#f4cccc";
+    confidence.name = fmt::format("confidence band of the line (k = {:.2f})", k);
+    confidence.color = "#e6b8af";
     const int n = 50;
     for (int i = 0; i <= n; ++i) {
       const double t = end * i / n;
       const double value = c.drift->intercept + c.drift->rate_per_year * t;
-      const double w = k * c.drift->prediction_u(t);
+      const double w = k * c.drift->next_calibration_u(t);
+      const double wl = k * c.drift->prediction_u(t);
       line.x.push_back(to_decimal_year(h, t));
       line.y.push_back(value);
       band.x.push_back(line.x.back());
       band.low.push_back(value - w);
       band.high.push_back(value + w);
+      confidence.x.push_back(line.x.back());
+      confidence.low.push_back(value - wl);
+      confidence.high.push_back(value + wl);
     }
     chart.add(band);
+    chart.add(confidence);
     chart.add(line);
   }
   auto rule = [&](bool vertical, double at, const std::string& label, const char* color) {
@@ -98,9 +106,10 @@ std::string chart_of(const UnitHistory& h, const CoefficientHistory& c,
   }
   return "<figure>" + chart.svg() + "<figcaption>" +
          xml_escape(std::string(info.symbol) +
-                    ": each calibration with its expanded uncertainty; the weighted drift line "
-                    "and its one-sided prediction band; the tolerance from the plan's [limits]; "
-                    "the recommended next calibration.") +
+                    ": each calibration with its expanded uncertainty; the drift line with the "
+                    "confidence band of the line and the prediction band of a next calibration "
+                    "(one-sided); the tolerance from the plan's [limits]; the recommended next "
+                    "calibration, from the prediction band.") +
          "</figcaption></figure>\n";
 }
 

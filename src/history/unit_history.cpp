@@ -95,6 +95,9 @@ void add_points(const analysis::CalibrationAnalysis& a, const Calibration& c,
     p.value = q.summary.mean;
     p.expanded_uncertainty = q.mean->expanded_uncertainty;
     p.coverage_factor = q.mean->coverage_factor;
+    for (const auto& part : q.mean->systematic_parts) {
+      p.shared.push_back({part.source, part.contribution});
+    }
     h.points.push_back(p);
   }
 }
@@ -259,12 +262,17 @@ UnitHistory unit_history(const store::Store& db, const std::string& given_serial
 namespace {
 
 Json point_json(const Point& p) {
+  Json shared = Json::array();
+  for (const auto& s : p.shared) {
+    shared.push_back({{"source", s.source}, {"contribution", s.contribution}});
+  }
   return Json{{"run_id", p.run_id},
               {"date_utc", p.date_utc},
               {"years", p.years},
               {"value", p.value},
               {"expanded_uncertainty", p.expanded_uncertainty},
-              {"coverage_factor", p.coverage_factor}};
+              {"coverage_factor", p.coverage_factor},
+              {"shared", std::move(shared)}};
 }
 
 Json step_json(const Step& s) {
@@ -278,19 +286,37 @@ Json step_json(const Step& s) {
 
 Json drift_json(const std::optional<Drift>& d, const std::string& reason) {
   if (!d) return Json{{"available", false}, {"reason", reason}};
-  return Json{{"available", true},
-              {"rate_per_year", d->rate_per_year},
-              {"u_rate_per_year", d->u_rate},
-              {"intercept", d->intercept},
-              {"u_intercept", d->u_intercept},
-              {"covariance", d->covariance},
-              {"chi_squared", d->chi_squared},
-              {"dof", d->dof},
-              {"birge_ratio", d->birge_ratio},
-              {"scale", d->scale},
-              {"t_statistic", d->t_statistic},
-              {"critical", d->critical},
-              {"significant", d->significant}};
+  return Json{
+      {"available", true},
+      {"rate_per_year", d->rate_per_year},
+      {"u_rate_per_year", d->u_rate},
+      {"intercept", d->intercept},
+      {"u_intercept", d->u_intercept},
+      {"covariance", d->covariance},
+      {"chi_squared", d->chi_squared},
+      {"dof", d->dof},
+      {"birge_ratio", d->birge_ratio},
+      {"scale", d->scale},
+      {"t_statistic", d->t_statistic},
+      {"critical", d->critical},
+      {"significant", d->significant},
+      {"method", d->shared_sources > 0 ? "generalised least squares" : "weighted least squares"},
+      {"shared_sources", d->shared_sources}};
+}
+
+// The line's confidence band and the next calibration's prediction band at the last
+// calibration and at the recommended date (or the last calibration's where there is none).
+Json bands_json(const CoefficientHistory& c) {
+  if (!c.drift || c.points.empty()) return nullptr;
+  Json out = Json::array();
+  const double last = c.points.back().years;
+  for (const double t : {last, last + (c.interval.available ? c.interval.years_after_last : 0.0)}) {
+    out.push_back({{"years", t},
+                   {"value", c.drift->intercept + c.drift->rate_per_year * t},
+                   {"u_line", c.drift->prediction_u(t)},
+                   {"u_next_calibration", c.drift->next_calibration_u(t)}});
+  }
+  return out;
 }
 
 Json stability_json(const std::optional<Stability>& s) {
@@ -348,6 +374,7 @@ Json history_json(const UnitHistory& h, const HistoryOptions& options) {
                                 {"points", std::move(points)},
                                 {"steps", std::move(steps)},
                                 {"drift", drift_json(c.drift, c.drift_reason)},
+                                {"bands", bands_json(c)},
                                 {"stability", stability_json(c.stability)},
                                 {"control_chart", chart_json(c.chart)},
                                 {"tolerance", std::move(tolerance)},

@@ -73,6 +73,23 @@ TEST(CliHistory, FiveYearlyCalibrationsOfAnAgingUnit) {
   EXPECT_NEAR(k1_rate_ppm, 20.0, 2.0 * k1_u_ppm);
   EXPECT_NEAR(k0["drift"]["rate_per_year"].get<double>(), 30.0,
               2.0 * k0["drift"]["u_rate_per_year"].get<double>());
+  std::cerr << "DEBUG k0 " << k0["drift"].dump() << "\nDEBUG k1 " << k1["drift"].dump()
+            << "\nDEBUG bands " << k0["bands"].dump() << k0["interval"].dump()
+            << k1["interval"].dump() << "\nDEBUG shared " << k0["points"][0]["shared"].dump()
+            << "\nDEBUG steps " << k0["steps"].dump() << "\n";
+  // Issue 45: the five calibrations share the station's DMM, resistor, level, grating and g;
+  // with their covariance the K0 drift's u is about 0.55 ug/year and its Birge ratio about 0.8,
+  // where counting the shared parts as independent gave 14 ug/year, a Birge ratio of 0.03 and
+  // |t| = 2.1, and called each year's change of 30 ug consistent (E_n about 0.24).
+  EXPECT_EQ(k0["drift"]["method"], "generalised least squares");
+  EXPECT_GT(k0["drift"]["shared_sources"].get<int>(), 0);
+  EXPECT_LT(k0["drift"]["u_rate_per_year"].get<double>(), 2.0);
+  EXPECT_GT(k0["drift"]["birge_ratio"].get<double>(), 0.2);
+  EXPECT_TRUE(k0["drift"]["significant"].get<bool>());
+  for (const auto& s : k0["steps"]) EXPECT_GT(s["normalised_error"].get<double>(), 1.0) << s;
+  ASSERT_EQ(k0["bands"].size(), 2u);
+  EXPECT_LT(k0["bands"][0]["u_next_calibration"].get<double>(),
+            k0["bands"][0]["u_line"].get<double>());
   for (const auto* c : {&k1, &k0}) {
     ASSERT_EQ((*c)["steps"].size(), 4u);
     for (const auto& s : (*c)["steps"]) EXPECT_TRUE(s["normalised_error"].is_number());

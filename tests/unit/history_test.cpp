@@ -189,6 +189,154 @@ TEST(History, IntervalWhereTheLineMeetsTheTolerance) {
   EXPECT_NEAR(far.years_after_last, 5.0, 1e-9);
 }
 
+// Points as `points` makes them, each with a part `shared_u` of its u from one source common
+// to all (the same resistor calibration, say): u² = own² + shared².
+std::vector<Point> sharing(const std::vector<double>& years, const std::vector<double>& y,
+                           double own_u, double shared_u) {
+  auto out = points(years, y, std::hypot(own_u, shared_u));
+  for (auto& p : out) p.shared.push_back({"R/resistor · certificate EX-1", shared_u});
+  return out;
+}
+
+// Issue 45: what calibrations share cancels in their change. One source common to every
+// calibration: V = D + c² 1 1', and since 1 is the line's first column the shared error is
+// absorbed by the intercept. So, by hand (the weighted line on the own parts alone, equal
+// weights, t = 0..4): b and u(b) = own / sqrt(Σ(t − t̄)²) = own / sqrt(10); u²(a) = own² Σt² /
+// (n Σ(t − t̄)²) + c² = own² 30/50 + c²; the next calibration's band at t: the line's own part,
+// own² (1/n + (t − t̄)² / 10), plus its own own², the shared c² cancelling.
+TEST(History, SharedComponentsCancelInTheDrift) {
+  const std::vector<double> t{0, 1, 2, 3, 4};
+  const double own = 5.0, c = 50.0;
+  // A K0 drifting by 28 ug/year, the values on the line but for -1, +1, 0, -1, +1 ug.
+  const std::vector<double> e{-1.0, 1.0, 0.0, -1.0, 1.0};
+  std::vector<double> y;
+  for (std::size_t i = 0; i < t.size(); ++i) y.push_back(-260.0 + 28.0 * t[i] + e[i]);
+  std::string reason;
+  const auto d = drift_of(sharing(t, y, own, c), &reason);
+  ASSERT_TRUE(d) << reason;
+  // b = 28 + Σ(t − 2) e / Σ(t − 2)², Σ(t − 2) e = (−2)(−1) + (−1)(1) + 0 + (1)(−1) + (2)(1)
+  // = 2: b = 28.2.
+  EXPECT_NEAR(d->rate_per_year, 28.2, 1e-9);
+  EXPECT_NEAR(d->u_rate, own / std::sqrt(10.0), 1e-9);
+  EXPECT_NEAR(d->u_intercept, std::sqrt(own * own * 30.0 / 50.0 + c * c), 1e-9);
+  EXPECT_EQ(d->shared_sources, 1u);
+  EXPECT_TRUE(d->significant);  // t = 28.2 / 1.58 = 17.8
+  // Its chi² is the own parts' alone: Σ r² / own² with the residuals of the fitted line.
+  double chi2 = 0.0;
+  const double a = d->intercept;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double r = y[i] - a - 28.2 * t[i];
+    chi2 += r * r / (own * own);
+  }
+  EXPECT_NEAR(d->chi_squared, chi2, 1e-9);
+  EXPECT_NEAR(d->scale, 1.0, 0.0);
+  for (const double at : {4.0, 5.0, 6.5}) {
+    const double line_own = own * own * (1.0 / 5.0 + (at - 2.0) * (at - 2.0) / 10.0);
+    EXPECT_NEAR(d->next_calibration_u(at), std::sqrt(line_own + own * own), 1e-9) << at;
+    EXPECT_NEAR(d->prediction_u(at), std::sqrt(line_own + c * c), 1e-9) << at;
+  }
+  // Counted as independent, the same calibrations scatter a hundred times less than their u
+  // says (Birge ratio 0.02) and the drift is not significant: what the history did before.
+  const auto independent = drift_of(points(t, y, std::hypot(own, c)), &reason);
+  ASSERT_TRUE(independent);
+  EXPECT_LT(independent->birge_ratio, 0.05);
+  EXPECT_FALSE(independent->significant);
+  // A step's change: U(Δ)² = U_a² + U_b² − 2 k_a k_b c² = 2 (2 own)².
+  const auto s = steps_of(sharing(t, y, own, c));
+  EXPECT_NEAR(s[0].expanded_uncertainty, std::sqrt(2.0) * 2.0 * own, 1e-9);
+  EXPECT_NEAR(s[0].normalised_error, (y[1] - y[0]) / (std::sqrt(2.0) * 2.0 * own), 1e-9);
+}
+
+// Sources shared by some calibrations only (a DMM recalibrated after the third): the GLS line
+// against the normal equations written out here with the covariance matrix by hand.
+TEST(History, GeneralisedLineMatchesItsNormalEquations) {
+  const std::vector<double> t{0, 1, 2, 3, 4, 5};
+  const std::vector<double> y{1.0, 1.9, 3.2, 3.9, 5.1, 6.0};
+  auto p = points(t, y, 0.5);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p[i].shared.push_back({i < 3 ? "dmm · certificate A" : "dmm · certificate B", 0.3});
+    p[i].shared.push_back({"g · survey", 0.2});
+  }
+  std::string reason;
+  const auto d = drift_of(p, &reason);
+  ASSERT_TRUE(d) << reason;
+  // V: 0.25 on the diagonal; 0.09 + 0.04 within a certificate, 0.04 across.
+  const std::size_t n = t.size();
+  std::vector<std::vector<double>> v(n, std::vector<double>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) {
+      v[i][j] = i == j ? 0.25 : ((i < 3) == (j < 3) ? 0.13 : 0.04);
+    }
+  }
+  // W = V⁻¹ by Gauss-Jordan, then the 2 × 2 normal equations X'WX β = X'Wy.
+  std::vector<std::vector<double>> w(n, std::vector<double>(n, 0.0));
+  for (std::size_t i = 0; i < n; ++i) w[i][i] = 1.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double pivot = v[k][k];
+    for (std::size_t j = 0; j < n; ++j) {
+      v[k][j] /= pivot;
+      w[k][j] /= pivot;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i == k) continue;
+      const double f = v[i][k];
+      for (std::size_t j = 0; j < n; ++j) {
+        v[i][j] -= f * v[k][j];
+        w[i][j] -= f * w[k][j];
+      }
+    }
+  }
+  double s00 = 0, s01 = 0, s11 = 0, b0 = 0, b1 = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) {
+      s00 += w[i][j];
+      s01 += w[i][j] * t[j];
+      s11 += t[i] * w[i][j] * t[j];
+      b0 += w[i][j] * y[j];
+      b1 += t[i] * w[i][j] * y[j];
+    }
+  }
+  const double det = s00 * s11 - s01 * s01;
+  EXPECT_NEAR(d->rate_per_year, (s00 * b1 - s01 * b0) / det, 1e-12);
+  EXPECT_NEAR(d->intercept, (s11 * b0 - s01 * b1) / det, 1e-12);
+  EXPECT_NEAR(d->u_rate, d->scale * std::sqrt(s00 / det), 1e-12);
+  EXPECT_NEAR(d->u_intercept, d->scale * std::sqrt(s11 / det), 1e-12);
+  EXPECT_EQ(d->shared_sources, 3u);
+}
+
+// The prediction band of a next calibration covers it as often as it says: synthetic
+// histories of five yearly calibrations with an own error (u 2) and one shared with the next
+// (u 10), a true drift of 3 per year; the sixth calibration against the band of the first five.
+TEST(History, PredictionBandCoversTheNextCalibration) {
+  std::mt19937_64 rng(20261224);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  const double own = 2.0, shared = 10.0;
+  const std::vector<double> t{0, 1, 2, 3, 4};
+  int covered = 0, covered_line = 0;
+  constexpr int kTrials = 4000;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    const double common = shared * n01(rng);
+    std::vector<double> y;
+    for (double ti : t) y.push_back(100.0 + 3.0 * ti + common + own * n01(rng));
+    const double next = 100.0 + 3.0 * 5.0 + common + own * n01(rng);
+    std::string reason;
+    const auto d = drift_of(sharing(t, y, own, shared), &reason);
+    ASSERT_TRUE(d) << reason;
+    const double k = d->critical;  // two-sided 95 %: normal, or Student t where scaled
+    const double predicted = d->intercept + d->rate_per_year * 5.0;
+    if (std::abs(next - predicted) <= k * d->next_calibration_u(5.0)) ++covered;
+    if (std::abs(next - predicted) <= k * d->prediction_u(5.0)) ++covered_line;
+  }
+  const double coverage = static_cast<double>(covered) / kTrials;
+  // Nominal 95 %; a little above where the scatter test scales the band up (as the drift test
+  // is, DriftTestHasItsStatedSize). 4000 trials: a standard error of 0.34 %.
+  EXPECT_GT(coverage, 0.94);
+  EXPECT_LT(coverage, 0.975);
+  // The line's band alone (with the shared part in the intercept) covers far more: not the
+  // band of a next calibration, whose shared error is the line's too.
+  EXPECT_GT(static_cast<double>(covered_line) / kTrials, 0.995);
+}
+
 TEST(Utc, ParsesAndFormatsInstants) {
   const auto t = utc::parse("2024-02-29T23:59:59.5Z");
   ASSERT_TRUE(t);

@@ -43,6 +43,14 @@ struct FitSettings {
   double set_point_tolerance_C = 2.0;
 };
 
+/// One systematic component of a value's uncertainty from the plan's instruments and where it
+/// comes from (calibration::StationModel::sources): runs with a source in common share that
+/// component's error.
+struct SystematicPart {
+  std::string source;
+  double contribution = 0.0;  ///< c u, in the value's unit (signed as the sensitivity)
+};
+
 /// A reported value: its JSON key (with its unit, e.g. k1_mA_per_g) and value in that unit.
 struct KeyedValue {
   std::string key;
@@ -58,6 +66,7 @@ struct KeyedValue {
   /// plan's classes), with the systematic part's nu_eff.
   std::optional<double> u_systematic;
   std::optional<double> u_random;
+  std::vector<SystematicPart> systematic_parts;  ///< u_systematic's components, by source
   std::optional<double> dof_systematic;
 };
 
@@ -110,6 +119,9 @@ const char* to_string(RandomBasis b);
 struct MeanUncertainty {
   double u_systematic = 0.0;
   double dof_systematic = 0.0;  ///< infinite when every systematic component is
+  /// u_systematic by source: each source's contribution averaged over the runs, scaled so that
+  /// their squares add up to u_systematic².
+  std::vector<SystematicPart> systematic_parts;
   double u_random = 0.0;
   double dof_random = 0.0;
   RandomBasis random_basis = RandomBasis::observed_spread;

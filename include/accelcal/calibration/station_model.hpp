@@ -41,6 +41,10 @@ struct StationModel {
   uncertainty::ModelFunction function;
   std::vector<std::string> output_names;  ///< K1, K0, K2, delta_o (or delta_p)
   std::vector<std::string> output_units;  ///< mA/g, µg, µg/g², µrad (as every output spells them)
+  /// sources[i][c]: where component c of input i comes from, as one text: the input, the
+  /// component and the instrument (or survey) it is of. Two runs' components with one source
+  /// have one error: what calibrations on one station share (a unit's history).
+  std::vector<std::vector<std::string>> sources;
 };
 
 StationModel station_model(const Plan& plan, const RunReadings& readings);

@@ -14,6 +14,15 @@
 
 namespace accelcal::history {
 
+/// A part of a calibration's uncertainty that other calibrations may share: a systematic
+/// component of its budget with the source it comes from (an instrument as the plan names it
+/// with its calibration, the site's gravity survey). Calibrations with a source in common have
+/// that component's error in common.
+struct SharedPart {
+  std::string source;
+  double contribution = 0.0;  ///< c u in the coefficient's reported unit, signed
+};
+
 /// One calibration's result for one coefficient.
 struct Point {
   long run_id = 0;
@@ -22,21 +31,30 @@ struct Point {
   double value = 0.0;    ///< in the coefficient's reported unit
   double expanded_uncertainty = 0.0;
   double coverage_factor = 2.0;
+  /// The systematic parts of std_uncertainty() by source; the rest is this calibration's own.
+  std::vector<SharedPart> shared;
   double std_uncertainty() const { return expanded_uncertainty / coverage_factor; }
 };
+
+/// The covariance of two calibrations' values through the sources they share: the sum of the
+/// products of their contributions (for a point with itself, its shared variance alone).
+double shared_covariance(const Point& a, const Point& b);
 
 /// The change from one calibration to the next ([ISO13528] §9.7).
 struct Step {
   long from_run = 0, to_run = 0;
-  double change = 0.0;                ///< value now − value before
-  double expanded_uncertainty = 0.0;  ///< sqrt(U_now² + U_before²)
-  double normalised_error = 0.0;      ///< E_n = change / expanded_uncertainty
-  bool consistent = true;             ///< |E_n| <= 1
+  double change = 0.0;  ///< value now − value before
+  /// sqrt(U_now² + U_before² − 2 k_now k_before cov): what the two share cancels in the change.
+  double expanded_uncertainty = 0.0;
+  double normalised_error = 0.0;  ///< E_n = change / expanded_uncertainty
+  bool consistent = true;         ///< |E_n| <= 1
 };
 
-/// The straight line value = intercept + rate × years, fitted by weighted least squares with
-/// weights 1/u² ([JCGM100] H.3), its uncertainty scaled by the Birge ratio where the points
-/// scatter more than their uncertainties say.
+/// The straight line value = intercept + rate × years, fitted by generalised least squares with
+/// the covariance of the calibrations (their own parts independent, their shared parts fully
+/// correlated: weighted least squares with weights 1/u² where they share nothing, [JCGM100]
+/// H.3), its uncertainty scaled by the Birge ratio where the points scatter more than their
+/// uncertainties say.
 struct Drift {
   double intercept = 0.0;  ///< at the first calibration's date
   double rate_per_year = 0.0;
@@ -49,7 +67,17 @@ struct Drift {
   double t_statistic = 0.0;  ///< rate / u_rate
   double critical = 0.0;     ///< the two-sided 95 % point the test compares |t| with
   bool significant = false;  ///< |t| > critical
-  double prediction_u(double years) const;  ///< u of intercept + rate × years
+  std::size_t shared_sources = 0;  ///< sources shared by two or more calibrations
+  /// The next calibration, taken to share the last one's sources and to have its own part as
+  /// large as the last one's: its variance, and its covariance with the intercept and the rate
+  /// (through what it shares with the calibrations of the line), scaled as they are.
+  double next_variance = 0.0;
+  double next_cov_intercept = 0.0, next_cov_rate = 0.0;
+  /// u of the line intercept + rate × years (its confidence band).
+  double prediction_u(double years) const;
+  /// u of the difference between a calibration at `years` and the line there (its prediction
+  /// band): the line's u, the calibration's own, less what they share.
+  double next_calibration_u(double years) const;
 };
 
 /// How much the unit's coefficient varies across calibrations ([GJB1037A]: long-term
@@ -129,7 +157,8 @@ std::optional<ControlChart> control_chart_of(const std::vector<Point>& points);
 /// Student t at the drift's dof where its uncertainty was scaled by the scatter.
 double prediction_factor(const Drift& drift, const HistoryOptions& options);
 
-/// The date at which value ± k u_pred first leaves `tolerance` after the last point (k the
+/// The date at which value ± k u_next first leaves `tolerance` after the last point, u_next the
+/// prediction band's for a next calibration (Drift::next_calibration_u; k the
 /// one-sided quantile at options.confidence: normal, or Student t at the drift's dof when its
 /// uncertainty was scaled by the scatter), capped at options.max_interval_years. Refused with a
 /// reason without a tolerance, without a drift line, or with fewer than three dates.
