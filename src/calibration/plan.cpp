@@ -28,6 +28,12 @@ auto at_table(const TomlReader& rd, const toml::table& t, const std::string& pat
   }
 }
 
+// An instrument's `certificate_number`, as names are kept; "" when the table has none.
+std::string certificate_number(const TomlReader& rd, const toml::table& t,
+                               const std::string& path) {
+  return t.contains("certificate_number") ? rd.name(t, "certificate_number", path) : "";
+}
+
 }  // namespace
 
 namespace {
@@ -180,7 +186,9 @@ Plan parse_plan_table(const TomlReader& rd, const toml::table& root, const Catal
 
   const toml::table& dmm = rd.table(rd.required(root, "dmm", ""), "dmm");
   rd.allow_only(dmm, "dmm",
-                {"catalogue", "function", "range", "interval", "nplc", "gain", "offset"});
+                {"catalogue", "function", "range", "interval", "nplc", "gain", "offset",
+                 "certificate_number"});
+  p.dmm_certificate = certificate_number(rd, dmm, "dmm");
   if (dmm.contains("nplc")) p.dmm_nplc = rd.positive(dmm, "nplc", "dmm");
   p.dmm =
       at_table(rd, dmm, "dmm", [&] { return catalogue.dmm(rd.string(dmm, "catalogue", "dmm")); });
@@ -207,7 +215,9 @@ Plan parse_plan_table(const TomlReader& rd, const toml::table& root, const Catal
   }
   if (const toml::node* c = res.get("certificate")) {
     const toml::table& cert = rd.table(*c, "resistor.certificate");
-    rd.allow_only(cert, "resistor.certificate", {"expanded_ohm", "coverage_factor", "class"});
+    rd.allow_only(cert, "resistor.certificate",
+                  {"expanded_ohm", "coverage_factor", "class", "certificate_number"});
+    p.resistor_certificate = certificate_number(rd, cert, "resistor.certificate");
     const double big_u = rd.non_negative(cert, "expanded_ohm", "resistor.certificate");
     const double k = rd.positive(cert, "coverage_factor", "resistor.certificate");
     p.resistor_certificate_u_ohm = big_u / k;
@@ -217,7 +227,8 @@ Plan parse_plan_table(const TomlReader& rd, const toml::table& root, const Catal
   } else {
     const toml::table& meas = rd.table(*res.get("measured"), "resistor.measured");
     rd.allow_only(meas, "resistor.measured",
-                  {"catalogue", "function", "range", "interval", "class"});
+                  {"catalogue", "function", "range", "interval", "class", "certificate_number"});
+    p.resistor_certificate = certificate_number(rd, meas, "resistor.measured");
     const Dmm ohmmeter = at_table(rd, meas, "resistor.measured", [&] {
       return catalogue.dmm(rd.string(meas, "catalogue", "resistor.measured"));
     });
@@ -237,7 +248,9 @@ Plan parse_plan_table(const TomlReader& rd, const toml::table& root, const Catal
   }
 
   const toml::table& lev = rd.table(rd.required(root, "level", ""), "level");
-  rd.allow_only(lev, "level", {"catalogue", "reading_digits", "angle_rad", "class"});
+  rd.allow_only(lev, "level",
+                {"catalogue", "reading_digits", "angle_rad", "class", "certificate_number"});
+  p.level_certificate = certificate_number(rd, lev, "level");
   p.level = at_table(rd, lev, "level",
                      [&] { return catalogue.level(rd.string(lev, "catalogue", "level")); });
   p.level_reading_digits = rd.non_negative(lev, "reading_digits", "level");
@@ -245,7 +258,8 @@ Plan parse_plan_table(const TomlReader& rd, const toml::table& root, const Catal
   p.level_class = detail::error_class_key(rd, lev, "class", "level", p.level.level_class);
 
   const toml::table& enc = rd.table(rd.required(root, "encoder", ""), "encoder");
-  rd.allow_only(enc, "encoder", {"catalogue", "ruling", "counting"});
+  rd.allow_only(enc, "encoder", {"catalogue", "ruling", "counting", "certificate_number"});
+  p.encoder_certificate = certificate_number(rd, enc, "encoder");
   p.encoder = at_table(rd, enc, "encoder",
                        [&] { return catalogue.encoder(rd.string(enc, "catalogue", "encoder")); });
   p.ruling_class = detail::error_class_key(rd, enc, "ruling", "encoder", p.encoder.ruling_class);

@@ -84,6 +84,12 @@ Component named(Component c, std::string name) {
   return c;
 }
 
+// An instrument as a source of errors: its description, with the certificate it is under when
+// the plan names one.
+std::string under(const std::string& description, const std::string& certificate) {
+  return certificate.empty() ? description : description + ", certificate " + certificate;
+}
+
 }  // namespace
 
 RunReadings nominal_readings(const Plan& plan) {
@@ -125,12 +131,12 @@ void detail::add_station_inputs(StationModel& m, const Plan& plan,
   gain.description = dmm + ": % of reading, common to all readings on the range";
   gain.components.push_back(
       named(uncertainty::rectangular_component(plan.dmm_bounds.gain_relative), "gain"));
-  add(gain, {plan.gain_class});
+  add(gain, {plan.gain_class}, under(gain.description, plan.dmm_certificate));
   Input offset = exact("dmm_offset", "V", 0.0);
   offset.description = dmm + ": % of range, common to all readings on the range";
   offset.components.push_back(
       named(uncertainty::rectangular_component(plan.dmm_bounds.offset), "offset"));
-  add(offset, {plan.offset_class});
+  add(offset, {plan.offset_class}, under(offset.description, plan.dmm_certificate));
 
   Input r = exact("R", "ohm", plan.resistor_ohm);
   r.description = "sampling resistor";
@@ -145,14 +151,15 @@ void detail::add_station_inputs(StationModel& m, const Plan& plan,
       named(uncertainty::rectangular_component(plan.resistor_ohm * plan.tcr_ppm_per_C * 1e-6 *
                                                plan.lab_half_range_C),
             "temperature coefficient over the lab band"));
-  add(r, {plan.resistor_class, plan.temperature_class});
+  add(r, {plan.resistor_class, plan.temperature_class},
+      under(r.description + ", " + plan.resistor_instrument, plan.resistor_certificate));
 
   Input t0 = exact("t0", "rad", plan.level_angle_rad);
   t0.description = "base level angle, " + plan.level.name;
   t0.components.push_back(
       named(uncertainty::rectangular_component(plan.level.max_error_rad(plan.level_reading_digits)),
             "level"));
-  add(t0, {plan.level_class});
+  add(t0, {plan.level_class}, under(t0.description, plan.level_certificate));
 
   for (const auto& d : angle_errors) {
     Input e = exact(d, "rad", 0.0);
@@ -163,7 +170,8 @@ void detail::add_station_inputs(StationModel& m, const Plan& plan,
     e.components.push_back(named(uncertainty::rectangular_component(
                                      units::arcsec_to_rad(plan.encoder.counting_error_arcsec)),
                                  "counting"));
-    add(e, {plan.ruling_class, plan.counting_class});
+    add(e, {plan.ruling_class, plan.counting_class},
+        under(e.description, plan.encoder_certificate));
   }
   Input g = exact("g", "g", plan.gravity.value_g());
   g.description =

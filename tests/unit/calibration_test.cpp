@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <numbers>
 #include <random>
 
@@ -447,6 +448,48 @@ BothMountingsCase both_mountings_case(std::uint64_t seed, double noise_V) {
 }
 
 // At zero instrument errors the model is the fit: the same terms, the same values.
+// The sources a unit's history matches calibrations by (issue 45): the instrument as the plan
+// names it, with its certificate when the plan gives one; a new certificate is a new source.
+TEST(StationModel, SourcesNameTheInstrumentsCertificate) {
+  std::ifstream in(std::string(ACCELCAL_SOURCE_DIR) + "/examples/yu-xiong-2018/plan.toml");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto with_dmm_certificate = [&](const std::string& number) {
+    std::string t = text;
+    const std::string at = "interval = \"1y\"\n";
+    t.insert(t.find(at) + at.size(), "certificate_number = \"" + number + "\"\n");
+    return parse_plan(t, "plan.toml", project_catalogue());
+  };
+  const auto source_of = [](const Plan& p, const std::string& input) {
+    const StationModel m = station_model(p, nominal_readings(p));
+    for (std::size_t i = 0; i < m.inputs.size(); ++i) {
+      if (m.inputs[i].name == input) return m.sources.at(i).at(0);
+    }
+    return std::string("none");
+  };
+  const Plan a = with_dmm_certificate("NIM-DCV-2026-0412");
+  const Plan b = with_dmm_certificate("NIM-DCV-2027-0388");
+  EXPECT_EQ(a.dmm_certificate, "NIM-DCV-2026-0412");
+  EXPECT_THAT(source_of(a, "dmm_gain"), ::testing::HasSubstr("certificate NIM-DCV-2026-0412"));
+  EXPECT_NE(source_of(a, "dmm_gain"), source_of(b, "dmm_gain"));
+  EXPECT_EQ(source_of(a, "dmm_gain"),
+            source_of(with_dmm_certificate("NIM-DCV-2026-0412"), "dmm_gain"));
+  // The other instruments are the same in both (the seed plan assumes g_n: g has no component).
+  for (const char* same : {"R", "t0", "d0"}) {
+    EXPECT_EQ(source_of(a, same), source_of(b, same)) << same;
+  }
+  // Each component of each input has its source.
+  const StationModel m = station_model(a, nominal_readings(a));
+  ASSERT_EQ(m.sources.size(), m.inputs.size());
+  for (std::size_t i = 0; i < m.inputs.size(); ++i) {
+    EXPECT_EQ(m.sources[i].size(), m.inputs[i].components.size()) << m.inputs[i].name;
+  }
+  // A certificate number is a name: control characters are refused at the key.
+  std::string bad = text;
+  bad.insert(bad.find("[level]\n") + 8, "certificate_number = \"EX\\u0007-1\"\n");
+  EXPECT_THAT(testing::error_message([&] { parse_plan(bad, "plan.toml", project_catalogue()); }),
+              ::testing::HasSubstr("level.certificate_number"));
+}
+
 TEST(NPositionStation, ReducesToTheFit) {
   const auto b = both_mountings_case(11, 1e-7);
   const auto& r = b.fit;

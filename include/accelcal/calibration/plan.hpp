@@ -99,6 +99,12 @@ struct Plan {
   ErrorClass ruling_class = ErrorClass::systematic;
   ErrorClass counting_class = ErrorClass::random;
 
+  /// The calibration certificate each instrument is under, when the plan names it
+  /// (`certificate_number` in [dmm], [resistor.measured] or [resistor.certificate], [level],
+  /// [encoder]): calibrations under one certificate share its errors, under two they do not
+  /// (a unit's history, docs/history.md).
+  std::string dmm_certificate, resistor_certificate, level_certificate, encoder_certificate;
+
   std::optional<PublishedFigures> published;
 
   /// [fit] terms: the terms an N-position run is fitted with; empty: the largest set its
