@@ -25,7 +25,7 @@ TEST(CliDesign, SeedStationGetsADesignItsCoverageAndItsPlan) {
   const std::string plan = temp_path("designed-plan.toml");
   std::filesystem::remove(plan);
   const auto r = run_accelcal({"design", source_path("examples/design/seed-k1-k0.toml"), "--json",
-                               "--verify", "200", "--write-plan", plan});
+                               "--verify", "400", "--write-plan", plan});
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = json_of(r);
   ASSERT_TRUE(j["usable"].get<bool>());
@@ -37,14 +37,15 @@ TEST(CliDesign, SeedStationGetsADesignItsCoverageAndItsPlan) {
     EXPECT_TRUE((*p)["met"].get<bool>()) << name;
   }
   EXPECT_LE((*prediction(d, "K1"))["expanded_ppm"].get<double>(), 40.0);
-  // 200 campaigns: the coverage of the 95 % U in 0.93 to 0.97, with its binomial u.
+  // 400 campaigns (as DesignVerify.SeedDesignCoversAsPredicted, which says why not 200): the
+  // coverage of the 95 % U in 0.93 to 0.97, with its binomial u.
   const auto& v = j["verification"];
-  EXPECT_EQ(v["campaigns"], 200);
+  EXPECT_EQ(v["campaigns"], 400);
   for (const auto& c : v["coefficients"]) {
     EXPECT_GE(c["coverage"].get<double>(), 0.93) << c["coefficient"];
     EXPECT_LE(c["coverage"].get<double>(), 0.97) << c["coefficient"];
     const double cov = c["coverage"].get<double>();
-    EXPECT_NEAR(c["coverage_std_uncertainty"].get<double>(), std::sqrt(cov * (1 - cov) / 200),
+    EXPECT_NEAR(c["coverage_std_uncertainty"].get<double>(), std::sqrt(cov * (1 - cov) / 400),
                 1e-12);
   }
   const std::string text = read_file(plan);

@@ -212,23 +212,26 @@ TEST(Design, CandidateThatMakesNoPlanIsNamedAtItsLine) {
       << e;
 }
 
-// 200 simulated campaigns of that design (seed 1): the results' spread is the predicted u
-// (within 15 %, the sampling spread of s for 200 campaigns being 5 %), and the fraction within
-// the predicted 95 % U lies in 0.93 to 0.97 (issue 23's bounds).
+// 400 simulated campaigns of that design (seed 1): the results' spread is the predicted u
+// (within 15 %, the sampling spread of s for 400 campaigns being 3.5 %), and the fraction within
+// the predicted 95 % U lies in 0.93 to 0.97 (issue 23's bounds). 400 rather than the 200 of
+// issue 23: a coverage from 200 has a binomial u of 1.5 %, so that the bounds are 1.3 of them
+// either side and one campaign decides (K0 covered 195 of 200 once the simulator's drift drew
+// from a generator of its own); from 400 it has 1.1 %.
 TEST(DesignVerify, SeedDesignCoversAsPredicted) {
   const auto s = design::read_design_spec(kDesigns + "/seed-k1-k0.toml");
   const auto cat = catalogue();
   const auto r = design::design_campaign(s, cat);
   ASSERT_TRUE(r.usable());
   design::VerifyOptions o;
-  o.campaigns = 200;
+  o.campaigns = 400;
   const auto v = design::verify_design(s, *r.chosen, cat, o);
   ASSERT_EQ(v.coefficients.size(), 2u);
   for (const auto& c : v.coefficients) {
     EXPECT_NEAR(c.spread / c.predicted_u, 1.0, 0.15) << c.name;
     EXPECT_GE(c.coverage, 0.93) << c.name;
     EXPECT_LE(c.coverage, 0.97) << c.name;
-    EXPECT_LT(std::abs(c.mean_error), 4.0 * c.spread / std::sqrt(200.0)) << c.name;
+    EXPECT_LT(std::abs(c.mean_error), 4.0 * c.spread / std::sqrt(400.0)) << c.name;
   }
 }
 
