@@ -7,7 +7,7 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 export CCACHE_BASEDIR := $(CURDIR)
 export CCACHE_NOHASHDIR := true
 
-.PHONY: all run test test-sanitizers test-tsan fuzz deps hooks configure build format clean package
+.PHONY: all run test test-sanitizers test-tsan fuzz deps hooks configure build format clean package docs
 
 all: build
 
@@ -29,6 +29,12 @@ build: configure
 # the examples (CPack; README, "Install from the package"): build/accelcal_VERSION_ARCH.deb.
 package: build
 	@cd $(BUILD_DIR) && cpack -G DEB
+
+# The API reference of the installed headers (Doxygen, docs/Doxyfile): any warning fails it.
+docs: deps
+	@mkdir -p $(BUILD_DIR)/docs
+	@(cat docs/Doxyfile; echo "OUTPUT_DIRECTORY = $(BUILD_DIR)/docs/api") | doxygen -
+	@echo "API reference: $(BUILD_DIR)/docs/api/html/index.html"
 
 run: build
 	@$(BUILD_DIR)/apps/accelcal/accelcal demo --force --report $(BUILD_DIR)/yu-xiong-2018-report.html

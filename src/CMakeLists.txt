@@ -260,3 +260,11 @@ accelcal_loaded_module(serve_http FOR serve BUILT_MACRO ACCELCAL_SERVE_MODULE_BU
   SOURCES serve/http_server.cpp serve/connection_watch.cpp
   LIBS PkgConfig::HTTPLIB OpenSSL::Crypto fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen
        Boost::headers Threads::Threads)
+
+# accelcal::accelcal: every module, for a program that wants the whole library through the
+# umbrella header accelcal/accelcal.hpp (installed and exported with the modules).
+get_property(accelcal_all_modules GLOBAL PROPERTY ACCELCAL_MODULES)
+add_library(accelcal_all INTERFACE)
+add_library(accelcal::accelcal ALIAS accelcal_all)
+target_link_libraries(accelcal_all INTERFACE ${accelcal_all_modules})
+set_target_properties(accelcal_all PROPERTIES EXPORT_NAME accelcal)

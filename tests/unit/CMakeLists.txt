@@ -28,3 +28,5 @@ target_include_directories(unit_stats PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the 
 accelcal_test(unit_live SOURCES live_test.cpp LIBS accelcal::live accelcal::serve)
 accelcal_test(unit_design SOURCES design_test.cpp
               LIBS accelcal::design accelcal::simulator accelcal::uncertainty)
+# The umbrella header and target (issue 46): every public header, every module.
+accelcal_test(unit_umbrella SOURCES umbrella_test.cpp LIBS accelcal::accelcal)

@@ -27,7 +27,7 @@ std::string dcc_xml(const Json& document, const std::string& html);
 struct DccValue {
   std::string label;
   double value = 0.0;
-  std::string unit;  ///< as D-SI writes it: \ampere\second\tothe{2}\metre\tothe{-1}, |mA/g
+  std::string unit;  ///< as D-SI writes it: `\ampere\second\tothe{2}\metre\tothe{-1}`, |mA/g
   std::optional<double> expanded_uncertainty;
   std::optional<double> coverage_factor;
   std::optional<double> coverage_probability;

@@ -18,7 +18,7 @@ inline bool is_valid_utf8(std::string_view s) {
 }
 
 /// `s` with every byte that is not valid UTF-8, and every control character (C0, DEL; tab
-/// kept when `keep_tab`), written as a visible \xNN escape; a backslash stays as it is.
+/// kept when `keep_tab`), written as a visible `\xNN` escape; a backslash stays as it is.
 std::string printable(std::string_view s, bool keep_tab = false);
 
 /// Whether `printable(s)` would change `s`.

@@ -26,7 +26,7 @@ inline constexpr std::size_t kMaxPattern = 256;
 std::regex compile_reply_pattern(const std::string& pattern, const std::string& what);
 
 /// A reply as messages show it: quoted, cut after 60 bytes, control characters and bytes that
-/// are not UTF-8 written as \xNN.
+/// are not UTF-8 written as `\xNN`.
 std::string quoted_reply(std::string_view reply);
 
 /// SCPI-1999 Vol. 1 §7.2.1: the value instruments send for an overload, +-9.9E37.

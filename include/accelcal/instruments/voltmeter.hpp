@@ -36,7 +36,7 @@ class Voltmeter {
   virtual ActiveSettings active() const = 0;
 };
 
-/// CONF:VOLT:DC <range>; VOLT:DC:NPLC <n>; TRIG:SOUR IMM; SAMP:COUN <n>; then CONF?,
+/// `CONF:VOLT:DC <range>; VOLT:DC:NPLC <n>; TRIG:SOUR IMM; SAMP:COUN <n>`; then CONF?,
 /// VOLT:DC:NPLC?, TRIG:SOUR? and SAMP:COUN? read back; READ?. After the link was reopened (the
 /// instrument may have been power-cycled, and be at its defaults) the configuration is sent
 /// and read back again before the next reading, and a reading during which the link was

@@ -32,8 +32,8 @@ struct CsvRow {
 
 /// How a file is written, as a spreadsheet saves it.
 struct CsvDialect {
-  /// ',', ';' or '\t'; 0: told from the header line (the one of them it contains most; ','
-  /// when it has none).
+  /// A comma, a semicolon or a tab; 0: told from the header line (the one of them it contains
+  /// most; a comma when it has none).
   char delimiter = 0;
   /// Read numbers with a decimal comma (0,1234). By default that is accepted when the separator
   /// is ';' or a tab, where a comma cannot separate fields; with ',' it cannot be asked for.

@@ -30,8 +30,8 @@ Rounded round_to_uncertainty(double value, double U);
 /// `v` to `digits` significant digits, in fixed notation where that is short enough.
 std::string significant(double v, int digits);
 
-/// A document as the text of a <script type="application/json"> element: its compact JSON with
-/// <, > and & written as \u escapes, so that no string in it can end the element.
+/// A document as the text of a `<script type="application/json">` element: its compact JSON
+/// with `<`, `>` and `&` written as `\u` escapes, so that no string in it can end the element.
 std::string data_island(const nlohmann::ordered_json& doc);
 
 /// A unit as printed: ug → µg, ug/g2 → µg/g², urad → µrad, others unchanged.

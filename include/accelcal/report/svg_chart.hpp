@@ -78,7 +78,7 @@ class Chart {
   Chart& add(Histogram h);
   /// The number of data elements drawn (points, segments of lines, bars, bands).
   std::size_t data_count() const;
-  /// The chart as an <svg> element, `width` × `height` in CSS pixels (it scales to fit).
+  /// The chart as an `<svg>` element, `width` × `height` in CSS pixels (it scales to fit).
   std::string svg(int width = 640, int height = 360) const;
 
  private:
@@ -102,7 +102,7 @@ std::string bar_chart_svg(const std::string& id, const std::string& title,
                           const std::string& value_format = "{:.3g}", int width = 640);
 
 /// The CSS the charts are drawn with (frame, grid, ticks, labels): a page that embeds charts
-/// puts it in its <style>.
+/// puts it in its `<style>`.
 std::string chart_css();
 
 /// `text` as an element id (a chart's): letters and digits kept, anything else '-'.

@@ -48,8 +48,8 @@ class DmmEmulator {
   std::vector<std::string> errors_;
 };
 
-/// The unit's power supply, an E3631A's subset: APPL <output>,<V>[,<A>], APPL? <output>,
-/// OUTP ON|OFF|1|0, OUTP?, MEAS:VOLT? and MEAS:CURR? [<output>], SYST:ERR?, *CLS, *RST. An
+/// The unit's power supply, an E3631A's subset: `APPL <output>,<V>[,<A>]`, `APPL? <output>`,
+/// OUTP ON|OFF|1|0, OUTP?, MEAS:VOLT? and `MEAS:CURR? [<output>]`, SYST:ERR?, *CLS, *RST. An
 /// output name other than P6V, P25V or N25V, or a value beyond its ratings, is an error in the
 /// queue (-224 "Illegal parameter value", -222 "Data out of range"), as on the instrument.
 class SupplyEmulator {
