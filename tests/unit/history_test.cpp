@@ -312,7 +312,7 @@ TEST(History, PredictionBandCoversTheNextCalibration) {
   std::normal_distribution<double> n01(0.0, 1.0);
   const double own = 2.0, shared = 10.0;
   const std::vector<double> t{0, 1, 2, 3, 4};
-  int covered = 0, covered_line = 0;
+  int stated = 0, used = 0, line = 0;
   constexpr int kTrials = 4000;
   for (int trial = 0; trial < kTrials; ++trial) {
     const double common = shared * n01(rng);
@@ -322,19 +322,23 @@ TEST(History, PredictionBandCoversTheNextCalibration) {
     std::string reason;
     const auto d = drift_of(sharing(t, y, own, shared), &reason);
     ASSERT_TRUE(d) << reason;
-    const double k = d->critical;  // two-sided 95 %: normal, or Student t where scaled
-    const double predicted = d->intercept + d->rate_per_year * 5.0;
-    if (std::abs(next - predicted) <= k * d->next_calibration_u(5.0)) ++covered;
-    if (std::abs(next - predicted) <= k * d->prediction_u(5.0)) ++covered_line;
+    const double miss = std::abs(next - (d->intercept + d->rate_per_year * 5.0));
+    // The band from the stated uncertainties, k = 1.96.
+    if (miss <= 1.959964 * d->next_calibration_u(5.0) / d->scale) ++stated;
+    // As the history uses it: scaled by the Birge ratio where that exceeds 1, with Student t.
+    if (miss <= d->critical * d->next_calibration_u(5.0)) ++used;
+    if (miss <= d->critical * d->prediction_u(5.0)) ++line;
   }
-  const double coverage = static_cast<double>(covered) / kTrials;
-  // Nominal 95 %; a little above where the scatter test scales the band up (as the drift test
-  // is, DriftTestHasItsStatedSize). 4000 trials: a standard error of 0.34 %.
-  EXPECT_GT(coverage, 0.94);
-  EXPECT_LT(coverage, 0.975);
+  // 4000 trials: a standard error of 0.34 % about 95 %. The stated band covers as it says
+  // (95.05 % when this was written).
+  EXPECT_NEAR(static_cast<double>(stated) / kTrials, 0.95, 0.011);
+  // Scaling where the scatter happens to exceed the stated u (dof 3) only widens it: 97.1 %,
+  // as the drift test's size is below 5 % (DriftTestHasItsStatedSize).
+  EXPECT_GE(static_cast<double>(used) / kTrials, 0.95);
+  EXPECT_LT(static_cast<double>(used) / kTrials, 0.98);
   // The line's band alone (with the shared part in the intercept) covers far more: not the
   // band of a next calibration, whose shared error is the line's too.
-  EXPECT_GT(static_cast<double>(covered_line) / kTrials, 0.995);
+  EXPECT_GT(static_cast<double>(line) / kTrials, 0.995);
 }
 
 TEST(Utc, ParsesAndFormatsInstants) {
