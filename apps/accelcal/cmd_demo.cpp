@@ -153,7 +153,7 @@ void print_repeatability(std::ostream& out, const io::TumbleData& data, const Fi
       .column("paper: s")
       .column("paper: range");
   for (const auto& s : report.summaries) {
-    if (s.quantity != "k1_mA_per_g") continue;
+    if (s.coefficient != model::Coefficient::k1) continue;
     std::string paper_s = "—";
     std::string paper_range = "—";
     for (const auto& p : paper::repeatability) {

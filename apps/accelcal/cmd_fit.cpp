@@ -145,7 +145,7 @@ int print_fit(const FitArgs& a, const io::TumbleData& data,
   }
   bool any_four = false;
   for (const auto& f : report.fits) {
-    any_four = any_four || f.method == "four_point";
+    any_four = any_four || f.method == analysis::FitMethod::four_point;
     if (f.n_position && !f.n_position->combinations.empty()) {
       std::string names;
       for (const auto& t : f.n_position->not_identified) names += (names.empty() ? "" : ", ") + t;

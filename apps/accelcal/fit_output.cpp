@@ -93,7 +93,7 @@ void print_uncertainty_table(std::ostream& out, const FitReport& report) {
   std::vector<std::string> keys;
   bool any = false;
   for (const auto& f : report.fits) {
-    any = any || f.uncertainty_basis != "none";
+    any = any || f.uncertainty_basis != analysis::UncertaintyBasis::none;
     for (const auto& v : f.values) {
       if (std::find(keys.begin(), keys.end(), v.key) == keys.end()) keys.push_back(v.key);
     }
@@ -105,8 +105,8 @@ void print_uncertainty_table(std::ostream& out, const FitReport& report) {
   t.column("unit", TextTable::Align::left).column("run").column("from", TextTable::Align::left);
   for (const auto& k : keys) t.column("u " + analysis::key_label(k));
   for (const auto& f : report.fits) {
-    if (f.uncertainty_basis == "none") continue;
-    std::vector<std::string> cells{f.unit, std::to_string(f.run), f.uncertainty_basis};
+    if (f.uncertainty_basis == analysis::UncertaintyBasis::none) continue;
+    std::vector<std::string> cells{f.unit, std::to_string(f.run), to_string(f.uncertainty_basis)};
     for (const auto& k : keys) {
       const KeyedValue* v = f.find(k);
       cells.push_back(v != nullptr && v->std_uncertainty ? format_spread(*v->std_uncertainty)

@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
     const auto data = accelcal::io::read_tumble_csv_file(argv[1]);
     const auto result = accelcal::analysis::analyse(data, &plan, {});
     for (const auto& s : result.fit.summaries) {
-      if (s.quantity != "k1_mA_per_g" || !s.mean) continue;
+      if (s.coefficient != accelcal::model::Coefficient::k1 || !s.mean) continue;
       std::printf("unit %s: K1 = %.7f mA/g over %zu runs, U = %.2g mA/g (k = %.2f)\n",
                   s.unit.c_str(), s.summary.mean, s.summary.n, s.mean->expanded_uncertainty,
                   s.mean->coverage_factor);

@@ -81,7 +81,7 @@ BudgetReport evaluate_budget(const calibration::Plan& plan, const io::TumbleData
     b.run = run.run;
     b.temperature_C = f.temperature_C;
     b.readings = four_point_readings(data, run);  // names a run off the four positions
-    if (f.method != "four_point" || !f.instrument_result) {
+    if (f.method != FitMethod::four_point || !f.instrument_result) {
       throw Error(fmt::format("unit {} run {}: the station budget models the four-point tumble "
                               "fitted under the plan",
                               run.unit, run.run),

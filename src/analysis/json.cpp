@@ -93,11 +93,11 @@ Json fit_json(const RunFit& f) {
   const model::Mounting mounting = f.mounting;
   Json j{{"unit", f.unit},
          {"run", f.run},
-         {"method", f.method},
+         {"method", to_string(f.method)},
          {"mounting", f.mounting_name()},
          {"usable", f.usable}};
   j["reason"] = f.usable ? Json(nullptr) : Json(f.reason);
-  if (f.method == "four_point") {
+  if (f.method == FitMethod::four_point) {
     for (const auto& q : reported_quantities(mounting)) {
       const KeyedValue* v = f.find(q.key);
       j[q.key] = v != nullptr ? Json(v->value) : Json(nullptr);
@@ -133,8 +133,8 @@ Json fit_json(const RunFit& f) {
     }
     j["outliers"] = std::move(out);
   }
-  j["uncertainty_basis"] = f.uncertainty_basis;
-  if (f.uncertainty_basis != "none") {
+  j["uncertainty_basis"] = to_string(f.uncertainty_basis);
+  if (f.uncertainty_basis != UncertaintyBasis::none) {
     Json used = Json::object(), residuals = Json::object(), instruments = Json::object();
     for (const auto& v : f.values) {
       used[v.key] = json_number(v.std_uncertainty);
@@ -143,7 +143,7 @@ Json fit_json(const RunFit& f) {
     }
     j["std_uncertainty"] = std::move(used);
     if (f.n_position) j["u_residuals"] = std::move(residuals);
-    if (f.uncertainty_basis == "instruments") {
+    if (f.uncertainty_basis == UncertaintyBasis::instruments) {
       j["u_instruments"] = std::move(instruments);
       Json expanded = Json::object(), k = Json::object();
       for (const auto& v : f.values) {

@@ -27,7 +27,7 @@ std::optional<store::RunRecord> previous_run(const store::Store& db, const store
 const QuantitySummary* k1_at(const FitReport& report, const std::string& unit,
                              const std::optional<double>& temperature_C, double tolerance_C) {
   for (const auto& q : report.summaries) {
-    if (q.quantity != "k1_mA_per_g" || q.unit != unit || q.summary.n == 0) continue;
+    if (q.coefficient != model::Coefficient::k1 || q.unit != unit || q.summary.n == 0) continue;
     const bool same =
         temperature_C.has_value() == q.temperature_C.has_value() &&
         (!temperature_C || std::abs(*temperature_C - *q.temperature_C) <= tolerance_C);
@@ -85,7 +85,7 @@ std::vector<CalibrationComparison> compare_with_last_calibration(
   }
   std::vector<CalibrationComparison> out;
   for (const auto& q : now.fit.summaries) {
-    if (q.quantity != "k1_mA_per_g" || q.summary.n == 0) continue;
+    if (q.coefficient != model::Coefficient::k1 || q.summary.n == 0) continue;
     const QuantitySummary* b =
         k1_at(before->fit, q.unit, q.temperature_C, now.settings.set_point_tolerance_C);
     if (b != nullptr && b->summary.mean != 0.0) out.push_back(compare(q, *b, *previous));

@@ -31,7 +31,7 @@ SeedDemo seed_demo(io::TumbleData data, const calibration::Catalogue& catalogue)
   site.site = "Beijing (near the paper's institute; illustrative)";
   d.beijing = gravity::computed(site);
   for (const auto& s : d.fit.summaries) {
-    if (s.quantity != "k1_mA_per_g") continue;
+    if (s.coefficient != model::Coefficient::k1) continue;
     d.k1_per_g_n_at_beijing.emplace_back(
         s.unit, gravity::k1_per_standard_gravity(s.summary.mean, d.beijing.value_m_per_s2));
   }

@@ -96,7 +96,8 @@ Table fit_table(const FitReport& report) {
     for (const auto& v : f.values) {
       const auto [name, unit] = name_and_unit(v.key);
       t.add_row({f.unit, run, name, v.key, v.value, unit, cell(v.std_uncertainty),
-                 cell(v.expanded_uncertainty), cell(v.coverage_factor), f.uncertainty_basis});
+                 cell(v.expanded_uncertainty), cell(v.coverage_factor),
+                 to_string(f.uncertainty_basis)});
     }
   }
   return t;

@@ -122,6 +122,7 @@ model::Mounting mounting_of(const io::PositionReading& p, model::Mounting otherw
 // A coefficient as the fit reports it; u_residuals: from an N-position fit's residuals.
 KeyedValue keyed(std::string key, double value, std::optional<double> u_residuals) {
   KeyedValue v;
+  if (const model::CoefficientInfo* info = model::coefficient_by_key(key)) v.coefficient = info->id;
   v.key = std::move(key);
   v.value = value;
   v.std_uncertainty = u_residuals;
@@ -175,7 +176,7 @@ std::optional<RunFit> implausible_run(const io::TumbleRun& run, double amperes, 
     const auto why = implausible(p, amperes, voltages, s);
     if (!why) continue;
     RunFit f;
-    f.method = four ? "four_point" : "n_position";
+    f.method = four ? FitMethod::four_point : FitMethod::n_position;
     f.mounting = mounting;
     f.usable = false;
     f.reason = *why + " (" + to_string(p.where) + ")";
@@ -192,7 +193,7 @@ std::optional<RunFit> implausible_run(const io::TumbleRun& run, double amperes, 
 RunFit fit_four_point_run(const io::TumbleRun& run, double amperes, const FitSettings& s,
                           model::Mounting mounting) {
   RunFit f;
-  f.method = "four_point";
+  f.method = FitMethod::four_point;
   f.mounting = mounting;
   const auto outputs = four_point_outputs(run, amperes, s.options.angle_tolerance_deg);
   fit::FourPointOptions options = s.options;
@@ -210,7 +211,7 @@ RunFit fit_four_point_run(const io::TumbleRun& run, double amperes, const FitSet
 
 RunFit fit_n_position_run(const io::TumbleRun& run, double amperes, const FitSettings& s) {
   RunFit f;
-  f.method = "n_position";
+  f.method = FitMethod::n_position;
   std::vector<double> angles, currents;
   std::vector<model::Mounting> mountings;
   for (const auto& p : run.positions) {
@@ -261,7 +262,7 @@ RunFit fit_n_position_run(const io::TumbleRun& run, double amperes, const FitSet
   }
   for (const auto& t : f.n_position->terms)
     f.values.push_back(keyed(t.key, t.value, t.std_uncertainty));
-  f.uncertainty_basis = "residuals";
+  f.uncertainty_basis = UncertaintyBasis::residuals;
   return f;
 }
 
@@ -269,7 +270,7 @@ RunFit fit_n_position_run(const io::TumbleRun& run, double amperes, const FitSet
 calibration::StationModel run_station_model(const RunFit& f, const io::TumbleData& data,
                                             const io::TumbleRun& run, const FitSettings& s) {
   const calibration::Plan& plan = *s.plan;
-  if (f.method == "four_point") {
+  if (f.method == FitMethod::four_point) {
     calibration::Plan p = plan;
     p.mounting = f.mounting;
     return calibration::station_model(p, four_point_readings(data, run));
@@ -313,7 +314,7 @@ void add_instrument_uncertainty(RunFit& f, const io::TumbleData& data, const io:
                                 const FitSettings& s) {
   const calibration::StationModel m = run_station_model(f, data, run, s);
   uncertainty::PropagationOptions o = calibration::propagation_options(*s.plan);
-  if (f.method != "four_point") o.higher_order_auto_limit = 0;
+  if (f.method != FitMethod::four_point) o.higher_order_auto_limit = 0;
   auto propagate = [&](const std::vector<uncertainty::Input>& inputs) {
     return uncertainty::propagate(inputs, {}, m.function, m.output_names, m.output_units, o);
   };
@@ -336,7 +337,7 @@ void add_instrument_uncertainty(RunFit& f, const io::TumbleData& data, const io:
     v.u_random = random.outputs.at(k).std_uncertainty;
   }
   f.instrument_result = std::move(all);
-  f.uncertainty_basis = "instruments";
+  f.uncertainty_basis = UncertaintyBasis::instruments;
 }
 
 std::optional<double> run_temperature(const io::TumbleRun& run) {
@@ -372,6 +373,7 @@ QuantitySummary summarise(const FitReport& report, const RunGroup& g, const std:
   q.temperature_C = g.temperature_C;
   for (std::size_t i : g.runs) q.runs.push_back(report.fits[i].run);
   q.quantity = key;
+  if (const model::CoefficientInfo* info = model::coefficient_by_key(key)) q.coefficient = info->id;
   q.summary = stats::summarize(values);
   q.population_std_deviation = stats::population_std_deviation(values);
   if (s.plan != nullptr && !with_u.empty() && with_u.size() == values.size()) {
@@ -391,7 +393,7 @@ void check_nominal_output(FitReport& report, const io::TumbleData& data, const F
   const double nominal_V = s.plan->nominal_output_V;
   std::vector<std::string> warned;
   for (const QuantitySummary& q : report.summaries) {
-    if (q.quantity != "k1_mA_per_g" || q.summary.n == 0) continue;
+    if (q.coefficient != model::Coefficient::k1 || q.summary.n == 0) continue;
     if (std::find(warned.begin(), warned.end(), q.unit) != warned.end()) continue;
     const double own_V =
         q.summary.mean * units::milli * s.plan->gravity.value_g() * s.plan->resistor_ohm;
@@ -421,12 +423,12 @@ void check_plausibility(FitReport& report) {
   for (const QuantitySummary& q : report.summaries) {
     if (q.summary.n == 0) continue;
     const double m = std::abs(q.summary.mean);
-    if (q.quantity == "k0_ug" && m > kImplausibleK0_ug) {
+    if (q.coefficient == model::Coefficient::k0 && m > kImplausibleK0_ug) {
       report.warnings.push_back(fmt::format(
           "unit {}: |K0| = {:.4g} µg is above 0.1 g, implausible for a servo accelerometer: check "
           "the output columns' units (one mislabelled column shifts the bias)",
           q.unit, m));
-    } else if (q.quantity == "k2_ug_per_g2" && m > kImplausibleK2_ug) {
+    } else if (q.coefficient == model::Coefficient::k2 && m > kImplausibleK2_ug) {
       report.warnings.push_back(fmt::format(
           "unit {}: |K2| = {:.4g} µg/g² is above 1 %/g, implausible for a servo accelerometer: "
           "check the output columns' units and the angles",
@@ -460,6 +462,30 @@ std::vector<SystematicPart> averaged_parts(std::span<const KeyedValue> runs, dou
 }
 
 }  // namespace
+
+const char* to_string(FitMethod m) {
+  switch (m) {
+    case FitMethod::automatic:
+      return "automatic";
+    case FitMethod::four_point:
+      return "four_point";
+    case FitMethod::n_position:
+      return "n_position";
+  }
+  return "?";
+}
+
+const char* to_string(UncertaintyBasis b) {
+  switch (b) {
+    case UncertaintyBasis::none:
+      return "none";
+    case UncertaintyBasis::instruments:
+      return "instruments";
+    case UncertaintyBasis::residuals:
+      return "residuals";
+  }
+  return "?";
+}
 
 const char* to_string(RandomBasis b) {
   return b == RandomBasis::observed_spread ? "observed_spread" : "budget";
@@ -624,7 +650,7 @@ void use_plan(FitSettings& settings, const calibration::Plan& plan) {
 
 bool all_four_point(const FitReport& report) {
   return std::all_of(report.fits.begin(), report.fits.end(),
-                     [](const RunFit& f) { return f.method == "four_point"; });
+                     [](const RunFit& f) { return f.method == FitMethod::four_point; });
 }
 
 }  // namespace accelcal::analysis

@@ -64,7 +64,7 @@ TurnOnRepeatability turn_on_repeatability(const io::TumbleData& data, const FitR
       t.notes.push_back(fmt::format("unit {} run {} left out: one unit per test", f.unit, f.run));
       continue;
     }
-    if (!f.usable || f.method != "four_point") {
+    if (!f.usable || f.method != FitMethod::four_point) {
       t.notes.push_back(fmt::format("run {} left out: {}", f.run,
                                     f.usable ? "not a four-point tumble" : f.reason));
       continue;

@@ -49,8 +49,8 @@ std::vector<ResultLine> results_of(const analysis::CalibrationAnalysis& a,
   std::vector<ResultLine> out;
   for (const auto& q : a.fit.summaries) {
     if (!q.mean || !(q.mean->expanded_uncertainty > 0.0)) continue;
-    const model::CoefficientInfo* info = model::coefficient_by_key(q.quantity);
-    if (info == nullptr) continue;
+    if (!q.coefficient) continue;
+    const model::CoefficientInfo* info = &model::info(*q.coefficient);
     ResultLine r;
     r.quantity = std::string(info->name);
     r.symbol = std::string(info->symbol);

@@ -86,9 +86,8 @@ CoefficientHistory& history_of(std::vector<CoefficientHistory>& all, model::Coef
 void add_points(const analysis::CalibrationAnalysis& a, const Calibration& c,
                 std::vector<CoefficientHistory>& all) {
   for (const auto& q : a.fit.summaries) {
-    const model::CoefficientInfo* info = model::coefficient_by_key(q.quantity);
-    if (info == nullptr || !q.mean || !(q.mean->expanded_uncertainty > 0.0)) continue;
-    CoefficientHistory& h = history_of(all, info->id, q.temperature_C);
+    if (!q.coefficient || !q.mean || !(q.mean->expanded_uncertainty > 0.0)) continue;
+    CoefficientHistory& h = history_of(all, *q.coefficient, q.temperature_C);
     Point p;
     p.run_id = c.run_id;
     p.date_utc = c.date_utc;

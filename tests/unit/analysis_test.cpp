@@ -89,7 +89,7 @@ TEST(Analysis, PlanFitTermsChooseTheNPositionModel) {
   const auto& terms = four.fit.fits.at(0).n_position->terms;
   ASSERT_EQ(terms.size(), 4u);
   for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(terms[i].term, plan.fit_terms[i]);
-  EXPECT_EQ(four.fit.fits[0].uncertainty_basis, "instruments");
+  EXPECT_EQ(four.fit.fits[0].uncertainty_basis, UncertaintyBasis::instruments);
 }
 
 // The warning is per unit: Table 1 (both units at 0.1 V, the plan's nominal output) has none; a

@@ -15,12 +15,24 @@
 #include "accelcal/fit/four_point.hpp"
 #include "accelcal/fit/n_position.hpp"
 #include "accelcal/io/tumble_data.hpp"
+#include "accelcal/model/coefficient.hpp"
 #include "accelcal/stats/summary.hpp"
 #include "accelcal/uncertainty/propagation.hpp"
 
 namespace accelcal::analysis {
 
 enum class FitMethod { automatic, four_point, n_position };
+/// "automatic", "four_point" or "n_position", as the JSON writes a run's method.
+const char* to_string(FitMethod m);
+
+/// Where a run's std_uncertainty comes from.
+enum class UncertaintyBasis {
+  none,         ///< four points without a plan
+  instruments,  ///< a plan was given: the station's budget
+  residuals,    ///< an N-position fit without a plan: the fit's residuals
+};
+/// "none", "instruments" or "residuals", as the JSON writes it.
+const char* to_string(UncertaintyBasis b);
 
 struct FitSettings {
   /// Sampling resistor, ohm; required when the outputs are voltages.
@@ -54,6 +66,8 @@ struct SystematicPart {
 /// A reported value: its JSON key (with its unit, e.g. k1_mA_per_g) and value in that unit.
 struct KeyedValue {
   std::string key;
+  /// The static model's coefficient the value is (none for a quantity that is not one).
+  std::optional<model::Coefficient> coefficient;
   double value = 0.0;
   std::optional<double> std_uncertainty;  ///< the one used (RunFit::uncertainty_basis)
   std::optional<double> u_residuals;      ///< from the residuals of an N-position fit
@@ -81,15 +95,14 @@ struct SequenceHysteresis {
 struct RunFit {
   std::string unit;
   long run = 0;
-  std::string method;  ///< four_point or n_position
+  FitMethod method = FitMethod::four_point;  ///< four_point or n_position
   /// The run's mounting (the file's, else --mounting); for a run in both, the default.
   model::Mounting mounting = model::Mounting::output_axis_along_head;
   bool both_mountings = false;
   bool usable = false;
   std::string reason;
-  /// Where std_uncertainty comes from: "instruments" (a plan was given), "residuals" (an
-  /// N-position fit without a plan) or "none" (four points without a plan).
-  std::string uncertainty_basis = "none";
+  /// Where std_uncertainty comes from.
+  UncertaintyBasis uncertainty_basis = UncertaintyBasis::none;
   std::vector<KeyedValue> values;  ///< the reported coefficients, in report order
   fit::FourPointResult result;     ///< the four-point result (method four_point)
   std::optional<fit::NPositionResult> n_position;
@@ -149,9 +162,10 @@ struct RunGroup {
 /// One reported quantity over the usable runs of a unit at one set point.
 struct QuantitySummary {
   std::string unit;
-  std::optional<double> temperature_C;  ///< the set point (RunGroup::temperature_C)
-  std::vector<long> runs;               ///< the group's run numbers
-  std::string quantity;                 ///< JSON key of the quantity, e.g. k1_mA_per_g
+  std::optional<double> temperature_C;            ///< the set point (RunGroup::temperature_C)
+  std::vector<long> runs;                         ///< the group's run numbers
+  std::string quantity;                           ///< JSON key of the quantity, e.g. k1_mA_per_g
+  std::optional<model::Coefficient> coefficient;  ///< the coefficient it is, where it is one
   stats::Summary summary;
   double population_std_deviation = 0.0;  ///< divisor n; shown only where asked for
   std::optional<RunUncertainty> one_run;  ///< with a plan
