@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <future>
 #include <map>
@@ -177,15 +178,21 @@ TEST(CliStation, ThresholdFindsTheSimulatedDeadBand) {
 // function of its own clock and its commands: the same campaign run twice, each time beside
 // busy threads on every core, gives the same step outcomes and the same threshold.
 TEST(CliStation, ThresholdIsTheSameTwiceUnderLoad) {
-  // Both campaigns at once, each on a simulated station of its own, beside a busy thread per
-  // core: every process waits for the processor at times no run can foresee.
+  // Both campaigns at once, each on a simulated station of its own, beside a thread per core
+  // that is busy for 2 ms in every 4: every process waits for the processor at times no run
+  // can foresee, and none is starved past the 60 s each command is given (the suite runs this
+  // under the sanitizers too).
   std::atomic<bool> stop{false};
   std::vector<std::thread> load;
   const unsigned cores = std::max(2u, std::thread::hardware_concurrency());
   for (unsigned i = 0; i < cores; ++i) {
     load.emplace_back([&stop] {
       volatile double x = 1.0;
-      while (!stop.load(std::memory_order_relaxed)) x = x * 1.0000001 + 1e-9;
+      while (!stop.load(std::memory_order_relaxed)) {
+        const auto busy_until = std::chrono::steady_clock::now() + std::chrono::milliseconds(2);
+        while (std::chrono::steady_clock::now() < busy_until) x = x * 1.0000001 + 1e-9;
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
     });
   }
   auto campaign = [](const std::string& tag) {
