@@ -165,8 +165,12 @@ double StationSim::drift_g_locked(double t) {
   if (steps >= 1.0) {
     // A gap of more than a day of the station's clock between readings: crossed in one update
     // but for its last step (the processes' state is then as likely, if not the same grid's).
-    if (steps > kMaxDriftSteps) advance((steps - 1.0) * kDriftStep_s);
-    for (double k = 0.0; k < std::min(steps, kMaxDriftSteps); ++k) advance(kDriftStep_s);
+    if (steps > kMaxDriftSteps) {
+      advance((steps - 1.0) * kDriftStep_s);
+      advance(kDriftStep_s);
+    } else {
+      for (double k = 0.0; k < steps; ++k) advance(kDriftStep_s);
+    }
     drift_steps_ = target;
   }
   double sum = walk_g_;

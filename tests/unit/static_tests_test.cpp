@@ -334,6 +334,26 @@ TEST(SimUnit, DriftIsAFunctionOfTheStationsClock) {
   EXPECT_NE(once, 0.0);  // the drift is there to be compared
 }
 
+// A gap of more than a million grid steps between readings is crossed in one update: the
+// random walk's variance is sigma² t all the same (1600 seeds: the mean square within 12 %, its
+// sampling spread being 3.5 %; counting the last million steps twice gave 33 % more).
+TEST(SimUnit, DriftAcrossALongGapHasTheWalksVariance) {
+  constexpr int kSeeds = 1600;
+  const double sigma = 1e-6, t = 3e5;  // g/sqrt(s); 3e6 steps of 0.1 s
+  double mean_square = 0.0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    simulator::StationSimOptions o = quiet_station();
+    o.unit.random_walk_g_per_sqrt_s = sigma;
+    o.seed = static_cast<std::uint64_t>(seed);
+    o.manual_clock = true;
+    simulator::StationSim sim(o);
+    sim.set_time_s(t);
+    const double g = sim.dmm_read_V(10.0, 10.0) / (0.2e-3 * 500.0);
+    mean_square += g * g / kSeeds;
+  }
+  EXPECT_NEAR(mean_square / (sigma * sigma * t), 1.0, 0.12);
+}
+
 // The simulator is deterministic in its seed, so one campaign is one draw: over seeds, the
 // scatter of 10 s averages of its readings is what its noise model says (the CLI test of the
 // bias stability takes one seed's campaign against its 95 % interval).
