@@ -49,6 +49,7 @@ StationSim::StationSim(StationSimOptions options)
       rng_(options_.seed),
       turn_on_rng_(options_.seed ^ 0x7475726e5f6f6eULL),
       drift_rng_(options_.seed ^ 0x64726966745f67ULL),
+      level_rng_(options_.seed ^ 0x6c6576656c5f6eULL),
       chamber_from_C_(options_.chamber_start_C),
       chamber_set_C_(options_.chamber_start_C) {
   options_.validate();
@@ -321,7 +322,7 @@ double StationSim::supply_current_A() {
 double StationSim::level_rad() {
   std::lock_guard lock(mutex_);
   std::normal_distribution<double> n(0.0, 1.0);
-  return options_.level_angle_rad + options_.level_noise_rad * n(rng_);
+  return options_.level_angle_rad + options_.level_noise_rad * n(level_rng_);
 }
 
 void StationSim::chamber_set_C(double setpoint_C) {

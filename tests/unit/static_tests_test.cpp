@@ -334,6 +334,27 @@ TEST(SimUnit, DriftIsAFunctionOfTheStationsClock) {
   EXPECT_NE(once, 0.0);  // the drift is there to be compared
 }
 
+// The k-th reading's noise is the same however often the level was read before it (a
+// sequencer that polls the level while it waits, as often as the host's timing lets it).
+TEST(SimUnit, ReadingsDoNotDependOnOtherQueries) {
+  simulator::StationSimOptions o = quiet_station();
+  o.unit.white_noise_g = 3e-6;
+  o.dmm.noise_V_at_1plc = 1.5e-6;
+  o.level_noise_rad = 1e-6;
+  o.manual_clock = true;
+  auto readings = [&](int level_reads_between) {
+    simulator::StationSim sim(o);
+    std::vector<double> out;
+    for (int i = 1; i <= 20; ++i) {
+      for (int k = 0; k < level_reads_between * i; ++k) sim.level_rad();
+      sim.set_time_s(i);
+      out.push_back(sim.dmm_read_V(1.0, 10.0));
+    }
+    return out;
+  };
+  EXPECT_EQ(readings(0), readings(3));
+}
+
 // A gap of more than a million grid steps between readings is crossed in one update: the
 // random walk's variance is sigma² t all the same (1600 seeds: the mean square within 12 %, its
 // sampling spread being 3.5 %; counting the last million steps twice gave 33 % more).

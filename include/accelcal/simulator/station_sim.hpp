@@ -169,9 +169,12 @@ class StationSim {
   StationSimOptions options_;
   std::chrono::steady_clock::time_point start_;
   mutable std::mutex mutex_;
-  std::mt19937_64 rng_;
+  // One generator per kind of draw, so that each sequence depends on its own queries alone: the
+  // k-th DMM reading's noise is the same however often the level was read before it.
+  std::mt19937_64 rng_;          ///< the DMM readings' noise (the unit's and the DMM's)
   std::mt19937_64 turn_on_rng_;  ///< the turn-ons' departures (UnitSim::turn_on_*)
   std::mt19937_64 drift_rng_;    ///< the drift's steps on its grid (drift_g_locked)
+  std::mt19937_64 level_rng_;    ///< the level's noise
   // Head motion: from from_deg at move_start_s towards target_deg.
   double from_deg_ = 0.0, target_deg_ = 0.0, move_start_s_ = 0.0;
   // Chamber: first order from start_C at set_s towards setpoint.
