@@ -219,9 +219,12 @@ TEST(CliStation, ThresholdIsTheSameTwiceUnderLoad) {
       const auto& sa = a[i]["steps"][k];
       const auto& sb = b[i]["steps"][k];
       EXPECT_EQ(sa["passed"], sb["passed"]) << sa.dump() << "\n" << sb.dump();
-      // The same readings but for the drift between them, whose steps follow the host's timing:
-      // well within a tenth of the smallest step.
-      EXPECT_NEAR(sa["change_ug"].get<double>(), sb["change_ug"].get<double>(), 0.2)
+      // The same noise, reading for reading; but the station's clock runs with the wall clock,
+      // so each reading is taken at an instant of the host's timing, where the unit's flicker
+      // (0.3 ug, its fastest terms moving within a second) is not the same: a step's change
+      // agreed within 0.29 ug in Release runs and 0.22 ug under the sanitizers. Within 0.6 ug,
+      // a tenth of the dead band; the outcome and the threshold exactly (above).
+      EXPECT_NEAR(sa["change_ug"].get<double>(), sb["change_ug"].get<double>(), 0.6)
           << sa.dump() << "\n"
           << sb.dump();
     }
