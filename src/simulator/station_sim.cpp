@@ -18,9 +18,12 @@ constexpr double kLineHz = 50.0;
 // (IEEE 952 annex C, as accelcal::stats reads it).
 constexpr int kMarkovPerDecade = 3;
 constexpr int kMarkovDecades = 6;
-// The drift's grid on the station's clock (drift_g_locked), and the most steps taken one by one.
+// The drift's grid on the station's clock (drift_g_locked), and the most steps taken one by one:
+// a longer gap between readings (10 s) is crossed in one update, so that no reading waits for
+// thousands of steps (a sanitizer build took seconds of the station's clock for them, enough to
+// bend a warm-up's fit).
 constexpr double kDriftStep_s = 0.1;
-constexpr double kMaxDriftSteps = 1e6;
+constexpr double kMaxDriftSteps = 100;
 
 }  // namespace
 
@@ -164,8 +167,8 @@ double StationSim::drift_g_locked(double t) {
   const double target = std::floor(std::max(t, 0.0) / kDriftStep_s + 1e-9);
   const double steps = target - drift_steps_;
   if (steps >= 1.0) {
-    // A gap of more than a day of the station's clock between readings: crossed in one update
-    // but for its last step (the processes' state is then as likely, if not the same grid's).
+    // A gap of more than kMaxDriftSteps between readings: crossed in one update but for its
+    // last step (the processes' state is then as likely, if not the same grid's).
     if (steps > kMaxDriftSteps) {
       advance((steps - 1.0) * kDriftStep_s);
       advance(kDriftStep_s);

@@ -328,8 +328,9 @@ TEST(SimUnit, DriftIsAFunctionOfTheStationsClock) {
     sim.set_time_s(100.0);
     return sim.dmm_read_V(1.0, 10.0);
   };
+  // Gaps within the grid's 100 steps (10 s) are stepped through: the same drift at the end.
   const double often = read_at_end(0.37);
-  const double once = read_at_end(100.0);
+  const double once = read_at_end(9.9);
   EXPECT_EQ(often, once);
   EXPECT_NE(once, 0.0);  // the drift is there to be compared
 }
@@ -355,9 +356,9 @@ TEST(SimUnit, ReadingsDoNotDependOnOtherQueries) {
   EXPECT_EQ(readings(0), readings(3));
 }
 
-// A gap of more than a million grid steps between readings is crossed in one update: the
+// A gap of more than 100 grid steps between readings is crossed in one update: the
 // random walk's variance is sigma² t all the same (1600 seeds: the mean square within 12 %, its
-// sampling spread being 3.5 %; counting the last million steps twice gave 33 % more).
+// sampling spread being 3.5 %).
 TEST(SimUnit, DriftAcrossALongGapHasTheWalksVariance) {
   constexpr int kSeeds = 1600;
   const double sigma = 1e-6, t = 3e5;  // g/sqrt(s); 3e6 steps of 0.1 s
