@@ -9,6 +9,7 @@
 
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/utc.hpp"
+#include "accelcal/stats/comparison.hpp"
 #include "accelcal/uncertainty/coverage.hpp"
 
 namespace accelcal::history {
@@ -97,8 +98,8 @@ double Drift::next_calibration_u(double years) const {
   return std::sqrt(std::max(v, 0.0));
 }
 
-// [ISO13528] §9.7 at each step, the change's uncertainty from both calibrations' with their
-// covariance ([JCGM100] eq. (13) for a difference): U(Δ)² = U_a² + U_b² − 2 k_a k_b cov(a, b).
+// [ISO13528] §9.7 at each step (stats::normalised_error), the change's uncertainty from both
+// calibrations' with what they share: U(Δ)² = U_a² + U_b² − 2 k_a k_b cov(a, b).
 std::vector<Step> steps_of(const std::vector<Point>& points) {
   std::vector<Step> out;
   for (std::size_t i = 1; i < points.size(); ++i) {
@@ -109,10 +110,10 @@ std::vector<Step> steps_of(const std::vector<Point>& points) {
     s.to_run = b.run_id;
     s.change = b.value - a.value;
     const double shared = a.coverage_factor * b.coverage_factor * shared_covariance(a, b);
-    s.expanded_uncertainty = std::sqrt(
-        std::max(0.0, a.expanded_uncertainty * a.expanded_uncertainty +
-                          b.expanded_uncertainty * b.expanded_uncertainty - 2.0 * shared));
-    s.normalised_error = s.expanded_uncertainty > 0.0 ? s.change / s.expanded_uncertainty : 0.0;
+    s.expanded_uncertainty =
+        stats::difference_uncertainty(b.expanded_uncertainty, a.expanded_uncertainty, shared);
+    s.normalised_error = stats::normalised_error(b.value, b.expanded_uncertainty, a.value,
+                                                 a.expanded_uncertainty, shared);
     s.consistent = std::abs(s.normalised_error) <= 1.0;
     out.push_back(s);
   }

@@ -201,12 +201,18 @@ UnitSim aged(const UnitSim& unit, const AgingSim& aging, double years) {
   return u;
 }
 
+// The unit's scale factor at a temperature (k1_tc_ppm_per_C about reference_C).
+double StationSim::k1_at(double temperature_C) const {
+  const UnitSim& u = options_.unit;
+  return u.coefficients.k1_A_per_g *
+         (1.0 + u.k1_tc_ppm_per_C * 1e-6 * (temperature_C - u.reference_C));
+}
+
 double StationSim::true_output_V(double angle_deg, double temperature_C) const {
   const UnitSim& u = options_.unit;
   model::Coefficients c = u.coefficients;
-  const double dt = temperature_C - u.reference_C;
-  c.k0_g += u.k0_tc_g_per_C * dt;
-  c.k1_A_per_g *= 1.0 + u.k1_tc_ppm_per_C * 1e-6 * dt;
+  c.k0_g += u.k0_tc_g_per_C * (temperature_C - u.reference_C);
+  c.k1_A_per_g = k1_at(temperature_C);
   const auto a = model::gravity_components(u.mounting, units::deg_to_rad(angle_deg),
                                            options_.level_angle_rad, options_.gravity_g);
   return model::output_voltage_V(c, a, options_.resistance_ohm);
@@ -230,10 +236,7 @@ void StationSim::settle_dead_band_locked(double t) {
   if (!arrival_pending_ || t < arrival) return;
   arrival_pending_ = false;
   const double temperature = chamber_C_locked(arrival);
-  const UnitSim& u = options_.unit;
-  const double k1 =
-      u.coefficients.k1_A_per_g * (1.0 + u.k1_tc_ppm_per_C * 1e-6 * (temperature - u.reference_C));
-  const double band_V = u.dead_band_g * k1 * options_.resistance_ohm;
+  const double band_V = options_.unit.dead_band_g * k1_at(temperature) * options_.resistance_ohm;
   const double v_rest = true_output_V(with_angle_error(at_position_deg_locked()), temperature);
   if (!held_ || std::abs(v_rest - held_V_) >= band_V) {
     held_V_ = v_rest;
@@ -268,8 +271,7 @@ double StationSim::dmm_read_V(double range_V, double nplc, double at_s) {
   const UnitSim& u = options_.unit;
   const double integration_s = nplc / kLineHz;
   std::normal_distribution<double> n(0.0, 1.0);
-  const double k1 =
-      u.coefficients.k1_A_per_g * (1.0 + u.k1_tc_ppm_per_C * 1e-6 * (temperature - u.reference_C));
+  const double k1 = k1_at(temperature);
   const double noise_g = u.white_noise_g / std::sqrt(integration_s) * n(rng_);
   const double drift_g = drift_g_locked(t) + warm_up_g_locked(t);
   const double v_input =

@@ -189,6 +189,18 @@ TEST(History, IntervalWhereTheLineMeetsTheTolerance) {
   EXPECT_NEAR(far.years_after_last, 5.0, 1e-9);
 }
 
+// A change whose whole uncertainty the two calibrations share is exact: E_n is infinite when the
+// values differ (stats::normalised_error), not 0 as if they agreed.
+TEST(History, AChangeWithNothingOwnIsNotCalledConsistent) {
+  auto p = points({0, 1}, {10.0, 10.3}, 0.1);
+  for (auto& q : p) q.shared.push_back({"all of it", 0.1});
+  const auto s = steps_of(p);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].expanded_uncertainty, 0.0);
+  EXPECT_TRUE(std::isinf(s[0].normalised_error));
+  EXPECT_FALSE(s[0].consistent);
+}
+
 // Points as `points` makes them, each with a part `shared_u` of its u from one source common
 // to all (the same resistor calibration, say): u² = own² + shared².
 std::vector<Point> sharing(const std::vector<double>& years, const std::vector<double>& y,

@@ -161,6 +161,7 @@ class StationSim {
   double chamber_C_locked(double t);
   double drift_g_locked(double t);
   double with_angle_error(double angle_deg) const;
+  double k1_at(double temperature_C) const;
   double at_position_deg_locked() const;
   void settle_dead_band_locked(double t);
   double dead_band_output_V_locked(double t, double v_true, double k1_A_per_g);
