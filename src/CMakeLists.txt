@@ -150,7 +150,7 @@ accelcal_module(report
   PRIVATE_DEPS accelcal::model fmt::fmt)
 
 accelcal_module(station
-  SOURCES station/station_file.cpp station/sequence.cpp station/sequencer.cpp
+  SOURCES station/station_file.cpp station/sequence.cpp station/sequencer.cpp station/timeline.cpp
           station/station_links.cpp station/campaign.cpp station/plan_check.cpp
   PUBLIC_DEPS accelcal::instruments accelcal::simulator accelcal::store
   PRIVATE_DEPS accelcal::units tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json)

@@ -49,4 +49,27 @@ void Chamber::set_point_C(double c) {
   client_.command(cmd);
 }
 
+double SimulatedClock::now_s() {
+  return client_.query_parsed<double>(
+      "SIM:TIME?", std::chrono::milliseconds(3000),
+      [this](const std::string& reply) { return parse_scpi_number(reply, client_.name()); });
+}
+
+void SimulatedClock::move_to_s(double t_s) {
+  if (!std::isfinite(t_s) || t_s < 0.0) {
+    throw Error("simulated clock: the time to move to is not a finite number of seconds >= 0");
+  }
+  // 17 digits: the station holds the very double sent, and a repeat of the command on a
+  // reconnect leaves it there.
+  client_.command(fmt::format("SIM:TIME {:.17g}", t_s));
+  const double now = now_s();
+  if (now != t_s) {
+    throw InstrumentError(FaultKind::instrument, client_.name(),
+                          fmt::format("the simulated station's clock reads {:.17g} s after it "
+                                      "was moved to {:.17g} s: another client moves it, or it "
+                                      "runs with the wall clock ([simulator] clock)",
+                                      now, t_s));
+  }
+}
+
 }  // namespace accelcal::instruments

@@ -168,6 +168,9 @@ std::optional<std::string> DmmEmulator::handle(const std::string& line) {
       const double at_s = start_s + (i + 0.5) * integration_s;
       reply += (i ? "," : "") + fmt::format("{:+.8E}", station_.dmm_read_V(range_V_, nplc_, at_s));
     }
+    // A clock that moves by commands moves by the integrations: the next command comes after
+    // them, however long the host took to send it.
+    if (station_.options().manual_clock) station_.set_time_s(start_s + count * integration_s);
     return reply;
   }
   push_error("-113,\"Undefined header\"");
@@ -287,6 +290,20 @@ std::optional<std::string> SupplyEmulator::handle(const std::string& line) {
   return std::nullopt;
 }
 
+// The station's clock, in simulated seconds since its start: read with SIM:TIME?, and, where it
+// moves by commands ([simulator] clock = "commands"), moved to a later time with SIM:TIME t
+// (an earlier one leaves it where it is, so that a command repeated on a reconnect moves it
+// once). Printed to 17 digits: a client computing the next time from a reply reaches the
+// same double the station holds. A command that cannot be done (a clock with the wall
+// clock's, a time that is not a number) leaves the clock and sends nothing, as a command
+// with no reply must: the client reads the clock back.
+std::optional<std::string> HeadEmulator::clock(const std::string& header, const std::string& args) {
+  if (header == "SIM:TIME?") return fmt::format("{:.17g}", station_.now_s());
+  const auto t = number(args);
+  if (station_.options().manual_clock && t && *t >= 0.0) station_.set_time_s(*t);
+  return std::nullopt;
+}
+
 std::optional<std::string> HeadEmulator::handle(const std::string& line) {
   const auto [header, args] = split(line);
   if (SupplyEmulator::handles(header)) return supply_.handle(line);
@@ -300,6 +317,7 @@ std::optional<std::string> HeadEmulator::handle(const std::string& line) {
   if (header == "POS?") return fmt::format("POS {:.7f}", station_.head_position_deg());
   if (header == "STAT?") return station_.head_settled() ? "READY" : "BUSY";
   if (header == "*IDN?") return "ACCELCAL,SIMULATED-HEAD,0,1";
+  if (header == "SIM:TIME?" || header == "SIM:TIME") return clock(header, args);
   // The level and the chamber share the head's controller on the simulated station.
   if (header == "TILT?") return fmt::format("{:+.4E}", station_.level_rad() * 1e6);  // urad
   if (header == "TEMP?") return fmt::format("{:+.4f}", station_.chamber_C());

@@ -76,8 +76,10 @@ double StationSim::now_s() const {
 void StationSim::set_time_s(double t_s) {
   if (!options_.manual_clock)
     throw Error("set_time_s: this simulated station runs on the wall clock");
+  // Never back: the head's path, the chamber and the drift are stepped forward from it. Only
+  // one thread moves it at a time (the lock), readers load it at any moment.
   std::lock_guard lock(mutex_);
-  manual_time_s_ = std::max(manual_time_s_, t_s);
+  if (t_s > manual_time_s_.load()) manual_time_s_.store(t_s);
 }
 
 void StationSim::head_move(double angle_deg) {

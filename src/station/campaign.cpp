@@ -86,20 +86,40 @@ Campaign open_campaign(store::Store& db, const CampaignRequest& r) {
 
 namespace {
 
-// The simulated station's clock: its start date plus the elapsed time at its time scale.
-std::function<std::string()> station_clock(const StationFile& station) {
+// The seconds of a simulated station's clock since now: the host's steady clock at the time
+// scale, or its own clock where that moves by commands.
+std::function<double()> station_seconds(const StationFile& station,
+                                        instruments::SimulatedClock* clock) {
+  if (clock != nullptr) return [clock, from = clock->now_s()] { return clock->now_s() - from; };
+  return [t0 = std::chrono::steady_clock::now(), scale = station.clock_scale] {
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - t0;
+    return elapsed.count() * scale;
+  };
+}
+
+std::string stamp(utc::Instant start, double elapsed_s) {
+  return utc::format(start + std::chrono::duration_cast<std::chrono::system_clock::duration>(
+                                 std::chrono::duration<double>(elapsed_s)));
+}
+
+// The readings' stamps on a simulated station: its [simulator] date plus the station's time
+// since this start; without a date, a clock that moves by commands stamps from the host's time
+// now at the host's pace (its seconds over time_scale, which the analysis scales back), so that
+// a record's times are the station's and not the host's delays between its commands.
+std::function<std::string()> station_clock(const StationFile& station,
+                                           instruments::SimulatedClock* clock) {
+  const std::function<double()> seconds = station_seconds(station, clock);
+  if (station.clock_start_utc.empty()) {
+    return [seconds, start = std::chrono::system_clock::now(), scale = station.clock_scale] {
+      return stamp(start, seconds() / scale);
+    };
+  }
   const auto start = utc::parse(station.clock_start_utc);
   if (!start) {
     throw Error("the station's clock start '" + station.clock_start_utc + "' is not a date",
                 SourceLocation{station.file, 0, 0, "simulator.date"});
   }
-  const auto t0 = std::chrono::steady_clock::now();
-  const double scale = station.clock_scale;
-  return [at = *start, t0, scale] {
-    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - t0;
-    return utc::format(
-        at + std::chrono::duration_cast<std::chrono::system_clock::duration>(elapsed * scale));
-  };
+  return [seconds, start = *start] { return stamp(start, seconds()); };
 }
 
 }  // namespace
@@ -122,11 +142,19 @@ RunOutcome drive_campaign(store::Store& db, const Campaign& c, SequencerHooks ho
                fmt::format("DMM set up for DC volts, {:g} V range, {:g} NPLC ({})",
                            c.station.dmm.range_V, c.station.dmm.nplc, c.station.file));
   if (!hooks.heartbeat) hooks.heartbeat = [&db] { db.renew_leases(); };
+  instruments::SimulatedClock* clock = links.environment().clock;
   if (!hooks.clock && !c.station.clock_start_utc.empty()) {
-    hooks.clock = station_clock(c.station);
+    hooks.clock = station_clock(c.station, clock);
     db.add_event(run_id, "clock",
                  "readings stamped by the simulated station's clock, from " +
                      c.station.clock_start_utc + " ([simulator] date of " + c.station.file + ")");
+  } else if (!hooks.clock && clock != nullptr) {
+    hooks.clock = station_clock(c.station, clock);
+    db.add_event(run_id, "clock",
+                 fmt::format("readings stamped by the simulated station's clock, which moves by "
+                             "the run's commands, from this computer's time at this start at "
+                             "1/{:g} of its pace ([simulator] clock of {})",
+                             c.station.clock_scale, c.station.file));
   }
   return run_sequence(db, run_id, links.dmm(), links.head(), c.sequence, c.station, hooks,
                       links.environment());

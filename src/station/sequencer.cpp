@@ -13,6 +13,7 @@
 
 #include "accelcal/instruments/instrument_error.hpp"
 #include "accelcal/store/clock_check.hpp"
+#include "timeline.hpp"
 
 namespace accelcal::station {
 
@@ -24,29 +25,25 @@ bool stopping(const SequencerHooks& h) {
   return h.stop != nullptr && h.stop->load();
 }
 
-// Sleeps for `seconds`, waking early when a stop is requested.
-void wait(double seconds, const SequencerHooks& h) {
-  const auto until = Clock::now() + std::chrono::duration<double>(seconds);
-  while (Clock::now() < until && !stopping(h)) {
-    if (h.heartbeat) h.heartbeat();
-    std::this_thread::sleep_for(std::min<Clock::duration>(
-        std::chrono::milliseconds(20),
-        std::chrono::duration_cast<Clock::duration>(until - Clock::now())));
-  }
+// The time between two polls of an instrument, station seconds (poll_interval_s is the host's).
+double poll_s(const StationFile& station) {
+  return station.poll_interval_s * station.clock_scale;
 }
 
+// The deadline is the host's: it guards against a head that never answers READY, however
+// its clock runs.
 void settle(instruments::Positioner& head, const StationFile& station, double angle_deg,
-            const SequencerHooks& h) {
+            Timeline& time) {
   const auto deadline = Clock::now() + std::chrono::duration<double>(station.settle_timeout_s);
   while (!head.settled()) {
-    if (stopping(h)) return;
+    if (time.stopping()) return;
     if (Clock::now() > deadline) {
       throw instruments::InstrumentError(
           instruments::FaultKind::timeout, "positioner",
           fmt::format("the head did not report settled at {} deg within {} s (settle_timeout_s)",
                       angle_deg, station.settle_timeout_s));
     }
-    wait(station.poll_interval_s, h);
+    time.wait_s(poll_s(station));
   }
 }
 
@@ -66,13 +63,12 @@ double angle_difference_deg(double a_deg, double b_deg) {
 // nothing when a stop was requested while waiting.
 std::optional<double> move_verified(instruments::Positioner& head, const StationFile& station,
                                     const Step& step, double settle_s, store::Store& db,
-                                    long run_id, const SequencerHooks& h) {
+                                    long run_id, Timeline& time) {
   for (int attempt = 0;; ++attempt) {
     head.move_to(step.angle_deg);
-    settle(head, station, step.angle_deg, h);
-    // A simulated station runs its clock time_scale times faster; so does the waiting.
-    wait(settle_s / station.clock_scale, h);
-    if (stopping(h)) return std::nullopt;
+    settle(head, station, step.angle_deg, time);
+    time.wait_s(settle_s);
+    if (time.stopping()) return std::nullopt;
     const double reported = head.position_deg();
     const double off = angle_difference_deg(reported, step.angle_deg);
     if (std::abs(off) <= station.position_tolerance_deg) return reported;
@@ -112,31 +108,30 @@ std::string soak_message(const SoakProgress& p, double tolerance_C) {
 }
 
 // Sets the chamber and waits until it has stayed within the tolerance for the soak time.
+// Times are the station's (Timeline), so that a simulated chamber soaks the same way however
+// the host schedules the polls.
 void soak(instruments::Chamber& chamber, const StationFile& station, double set_C, store::Store& db,
-          long run_id, const SequencerHooks& h) {
+          long run_id, const SequencerHooks& h, Timeline& time) {
   const ChamberSpec& spec = *station.chamber;
-  const double scale = station.clock_scale;
   chamber.set_point_C(set_C);
   db.add_event(run_id, "chamber", fmt::format("set point {} degC", set_C));
-  const auto start = Clock::now();
-  const auto deadline = start + std::chrono::duration<double>(spec.soak_timeout_s / scale);
-  auto within_since = Clock::time_point::max();
+  const double start_s = time.now_s();
+  std::optional<double> within_since_s;
   double next_minute_s = 0.0;  // of the station's clock: a soak event at its start and each minute
-  std::optional<Clock::time_point> last_state;  // the chamber's state last stored
-  while (!stopping(h)) {
+  std::optional<Clock::time_point> last_state;  // the chamber's state last stored (host)
+  while (!time.stopping()) {
     const double t = chamber.temperature_C();
-    const auto now = Clock::now();
+    const double now_s = time.now_s();
     const bool within = std::abs(t - set_C) <= spec.soak_tolerance_C;
-    if (within && within_since == Clock::time_point::max()) within_since = now;
-    const double held =
-        within ? std::chrono::duration<double>(now - within_since).count() * scale : 0.0;
+    if (!within) within_since_s.reset();
+    if (within && !within_since_s) within_since_s = now_s;
+    const double held = within ? now_s - *within_since_s : 0.0;
     const SoakProgress progress{
-        set_C,       t,
-        t - set_C,   std::min(held, spec.soak_s),
-        spec.soak_s, std::chrono::duration<double>(now - start).count() * scale};
+        set_C, t, t - set_C, std::min(held, spec.soak_s), spec.soak_s, now_s - start_s};
     const bool soaked = within && held >= spec.soak_s;
     // For a viewer in another process; a committed write costs a sync, so at most once a wall
     // second (the chamber is polled every poll_interval_s), and always at the end of the soak.
+    const auto now = Clock::now();
     if (soaked || !last_state || now - *last_state >= std::chrono::seconds(1)) {
       db.save_result(run_id, "chamber", chamber_state_json(progress, soaked));
       last_state = now;
@@ -146,24 +141,20 @@ void soak(instruments::Chamber& chamber, const StationFile& station, double set_
       next_minute_s += 60.0;
     }
     if (h.soak) h.soak(progress);
-    if (within) {
-      if (soaked) {
-        db.add_event(run_id, "chamber",
-                     fmt::format("soaked at {} degC ({:.4f} degC read) after {:.0f} s", set_C, t,
-                                 progress.elapsed_s));
-        return;
-      }
-    } else {
-      within_since = Clock::time_point::max();
+    if (soaked) {
+      db.add_event(run_id, "chamber",
+                   fmt::format("soaked at {} degC ({:.4f} degC read) after {:.0f} s", set_C, t,
+                               progress.elapsed_s));
+      return;
     }
-    if (now > deadline) {
+    if (progress.elapsed_s > spec.soak_timeout_s) {
       throw instruments::InstrumentError(
           instruments::FaultKind::timeout, "chamber",
           fmt::format("not within {} degC of {} degC for {} s inside soak_timeout_s = {} s (last "
                       "read {:.3f} degC)",
                       spec.soak_tolerance_C, set_C, spec.soak_s, spec.soak_timeout_s, t));
     }
-    wait(station.poll_interval_s, h);
+    time.wait_s(poll_s(station));
   }
 }
 
@@ -179,9 +170,9 @@ struct Measured {
 // otherwise leave samples at another angle behind a position checked before them.
 std::optional<Measured> measure_step(instruments::Voltmeter& dmm, instruments::Positioner& head,
                                      const StationFile& station, const Step& step, double settle_s,
-                                     store::Store& db, long run_id, const SequencerHooks& h) {
+                                     store::Store& db, long run_id, Timeline& time) {
   for (int attempt = 0;; ++attempt) {
-    if (!move_verified(head, station, step, settle_s, db, run_id, h)) return std::nullopt;
+    if (!move_verified(head, station, step, settle_s, db, run_id, time)) return std::nullopt;
     Measured m;
     m.values = dmm.read();
     m.dmm = dmm.active();
@@ -287,7 +278,7 @@ Progress progress(const RunOutcome& out, const Step& s, long done_at_start, Cloc
 // Switches the unit's supply on at its setting and waits its stabilisation time; nothing without
 // a supply. Throws InstrumentError when the supply refuses.
 void power_on(instruments::PowerSupply& supply, const SupplySpec& spec, store::Store& db,
-              long run_id, const StationFile& station, const SequencerHooks& h) {
+              long run_id, Timeline& time) {
   supply.configure(spec.settings);
   supply.output(true);
   const instruments::SupplyReading r = supply.measure();
@@ -295,7 +286,7 @@ void power_on(instruments::PowerSupply& supply, const SupplySpec& spec, store::S
                fmt::format("unit powered: {} set to {} V, limit {} A; reads {:.4f} V, {:.4f} A",
                            spec.settings.output, spec.settings.voltage_V,
                            spec.settings.current_limit_A, r.voltage_V, r.current_A));
-  wait(spec.stabilise_s / station.clock_scale, h);
+  time.wait_s(spec.stabilise_s);
 }
 
 // Switches the unit's supply off, however the run ended; a supply that cannot be switched off
@@ -321,10 +312,10 @@ void power_off(instruments::PowerSupply& supply, store::Store& db, long run_id, 
 // supply's setting, and stabilised before the run's first reading.
 void power_cycle(instruments::PowerSupply& supply, const SupplySpec& spec,
                  const Sequence::TurnOn& turn_on, long run, store::Store& db, long run_id,
-                 const StationFile& station, const SequencerHooks& h) {
+                 Timeline& time) {
   supply.output(false);
-  wait(turn_on.cool_down_s / station.clock_scale, h);
-  if (stopping(h)) return;
+  time.wait_s(turn_on.cool_down_s);
+  if (time.stopping()) return;
   supply.configure(spec.settings);
   supply.output(true);
   const instruments::SupplyReading r = supply.measure();
@@ -333,40 +324,38 @@ void power_cycle(instruments::PowerSupply& supply, const SupplySpec& spec,
       fmt::format("run {}: off for {:g} s, on again ({:.4f} V, {:.4f} A), stabilising "
                   "for {:g} s",
                   run, turn_on.cool_down_s, r.voltage_V, r.current_A, turn_on.stabilise_s));
-  wait(turn_on.stabilise_s / station.clock_scale, h);
+  time.wait_s(turn_on.stabilise_s);
 }
 
 // A warm-up's turn-on: the unit off for the cool-down and on again, the record timed from the
 // moment it is switched on. Everything slow (the event, reading the supply back) is done
 // before that moment or after the record, so that the first reading is taken at the turn-on.
-std::optional<Clock::time_point> warm_up_turn_on(instruments::PowerSupply& supply,
-                                                 const SupplySpec& spec, double cool_down_s,
-                                                 long run, store::Store& db, long run_id,
-                                                 const StationFile& station,
-                                                 const SequencerHooks& h) {
+// Returns the station's time of the turn-on.
+std::optional<double> warm_up_turn_on(instruments::PowerSupply& supply, const SupplySpec& spec,
+                                      double cool_down_s, long run, store::Store& db, long run_id,
+                                      Timeline& time) {
   supply.output(false);
-  wait(cool_down_s / station.clock_scale, h);
-  if (stopping(h)) return std::nullopt;
+  time.wait_s(cool_down_s);
+  if (time.stopping()) return std::nullopt;
   supply.configure(spec.settings);
   db.add_event(run_id, "turn_on",
                fmt::format("run {}: off for {:g} s; switched on now, the record timed from the "
                            "turn-on",
                            run, cool_down_s));
   supply.output(true);
-  return Clock::now();
+  return time.now_s();
 }
 
 // A record's reading at its due time. The head is not moved between a record's readings (the
 // run's first step put it there), but its angle is verified after the samples as at any step;
 // how late it was taken is returned with it.
 std::optional<Measured> measure_when_due(instruments::Voltmeter& dmm, instruments::Positioner& head,
-                                         const StationFile& station, const Step& step,
-                                         Clock::time_point due, const SequencerHooks& h) {
-  const auto now = Clock::now();
-  if (now < due) wait(std::chrono::duration<double>(due - now).count(), h);
-  if (stopping(h)) return std::nullopt;
-  const double late_s =
-      std::chrono::duration<double>(Clock::now() - due).count() * station.clock_scale;
+                                         const StationFile& station, const Step& step, double due_s,
+                                         Timeline& time) {
+  const double now_s = time.now_s();
+  if (now_s < due_s) time.wait_s(due_s - now_s);
+  if (time.stopping()) return std::nullopt;
+  const double late_s = time.now_s() - due_s;
   Measured m;
   m.values = dmm.read();
   m.dmm = dmm.active();
@@ -436,22 +425,23 @@ void check_station_runs(const Sequence& sequence, const StationFile& station,
 
 RunOutcome run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
                      instruments::Positioner& head, const Sequence& sequence,
-                     const StationFile& station, const SequencerHooks& hooks, Environment env);
+                     const StationFile& station, const SequencerHooks& hooks, Environment env,
+                     Timeline& time);
 
 }  // namespace
 
 RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& dmm,
                         instruments::Positioner& head, const Sequence& sequence,
                         const StationFile& station, const SequencerHooks& hooks, Environment env) {
+  Timeline time(station, env.clock, hooks);
   if (env.supply == nullptr || !station.supply) {
-    return run_steps(db, run_id, dmm, head, sequence, station, hooks, env);
+    return run_steps(db, run_id, dmm, head, sequence, station, hooks, env, time);
   }
   RunOutcome out;
   try {
     // A turn-on test powers the unit at each run (run_steps); any other run once, here.
-    if (!powers_per_run(sequence))
-      power_on(*env.supply, *station.supply, db, run_id, station, hooks);
-    out = run_steps(db, run_id, dmm, head, sequence, station, hooks, env);
+    if (!powers_per_run(sequence)) power_on(*env.supply, *station.supply, db, run_id, time);
+    out = run_steps(db, run_id, dmm, head, sequence, station, hooks, env, time);
   } catch (const instruments::InstrumentError& e) {
     // The supply refused to power the unit: no step was taken.
     out.status = store::RunStatus::interrupted;
@@ -473,11 +463,6 @@ RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& d
 
 namespace {
 
-Clock::duration wall(double station_s, const StationFile& station) {
-  return std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(station_s / station.clock_scale));
-}
-
 // A run resumed part way: its readings span two starts of the unit or of the record.
 void warn_resumed_mid_run(const Sequence& sequence, const Step& s, store::Store& db, long run_id) {
   if (powers_per_run(sequence)) {
@@ -494,36 +479,36 @@ void warn_resumed_mid_run(const Sequence& sequence, const Step& s, store::Store&
 
 // What a run does before its first reading: a turn-on test's power cycle; a record's move to
 // its position (a warm-up's before the turn-on, so that the record starts with it) and the time
-// its readings count from. False when a stop was asked meanwhile.
+// its readings count from (station seconds). False when a stop was asked meanwhile.
 bool begin_run(instruments::Positioner& head, const Environment& env, const StationFile& station,
                const Sequence& sequence, const Step& s, store::Store& db, long run_id,
-               const SequencerHooks& hooks, Clock::time_point& record_start) {
+               Timeline& time, double& record_start_s) {
   if (sequence.turn_on) {
-    power_cycle(*env.supply, *station.supply, *sequence.turn_on, s.repeat, db, run_id, station,
-                hooks);
+    power_cycle(*env.supply, *station.supply, *sequence.turn_on, s.repeat, db, run_id, time);
   }
   if (env.level != nullptr) {
     db.add_event(
         run_id, "level",
         fmt::format("run {}: base tilt {:.3f} urad", s.repeat, env.level->tilt_rad() * 1e6));
   }
-  if (!s.due_s) return !stopping(hooks);
-  if (!move_verified(head, station, s, sequence.settle_s, db, run_id, hooks)) return false;
+  if (!s.due_s) return !time.stopping();
+  if (!move_verified(head, station, s, sequence.settle_s, db, run_id, time)) return false;
   // Resumed part way, the rest of the record keeps its spacing from here (a warm-up's from a
   // new turn-on: the unit is off until it).
-  record_start = Clock::now() - wall(*s.due_s, station);
+  record_start_s = time.now_s() - *s.due_s;
   if (sequence.warm_up) {
     const auto on = warm_up_turn_on(*env.supply, *station.supply, sequence.warm_up->cool_down_s,
-                                    s.repeat, db, run_id, station, hooks);
+                                    s.repeat, db, run_id, time);
     if (!on) return false;
-    record_start = *on - wall(*s.due_s, station);
+    record_start_s = *on - *s.due_s;
   }
-  return !stopping(hooks);
+  return !time.stopping();
 }
 
 RunOutcome run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
                      instruments::Positioner& head, const Sequence& sequence,
-                     const StationFile& station, const SequencerHooks& hooks, Environment env) {
+                     const StationFile& station, const SequencerHooks& hooks, Environment env,
+                     Timeline& time) {
   const std::vector<Step> steps = expand(sequence);
   check_station_runs(sequence, station, env);
   RunOutcome out;
@@ -556,7 +541,7 @@ RunOutcome run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
   };
 
   const auto start = Clock::now();
-  Clock::time_point record_start = start;  // a record's first reading is due then
+  double record_start_s = time.now_s();  // a record's first reading is due then
   SoakTally soaks;
   ClockWatch clock;
   clock.start(db, run_id);
@@ -568,7 +553,7 @@ RunOutcome run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
     if (const double warm_s = warm_up_before_s(sequence); warm_s > 0.0 && done < out.steps_total) {
       db.add_event(run_id, "warm_up",
                    fmt::format("the unit on for {:g} s before the first reading", warm_s));
-      wait(warm_s / station.clock_scale, hooks);
+      time.wait_s(warm_s);
     }
     for (std::size_t k = static_cast<std::size_t>(done); k < steps.size(); ++k) {
       if (stopping(hooks)) return interrupted("interrupted", "stopped by the operator");
@@ -577,7 +562,7 @@ RunOutcome run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
           s.set_C && (k == static_cast<std::size_t>(done) || steps[k - 1].set_C != s.set_C);
       if (new_set_point) {
         const auto soak_start = Clock::now();
-        soak(*env.chamber, station, *s.set_C, db, run_id, hooks);
+        soak(*env.chamber, station, *s.set_C, db, run_id, hooks, time);
         soaks.wall_s += std::chrono::duration<double>(Clock::now() - soak_start).count();
         ++soaks.done;
       }
@@ -585,15 +570,14 @@ RunOutcome run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
       const bool new_run = k == static_cast<std::size_t>(done) || steps[k - 1].repeat != s.repeat;
       if (new_run) {
         if (k > 0 && steps[k - 1].repeat == s.repeat) warn_resumed_mid_run(sequence, s, db, run_id);
-        if (!begin_run(head, env, station, sequence, s, db, run_id, hooks, record_start)) {
+        if (!begin_run(head, env, station, sequence, s, db, run_id, time, record_start_s)) {
           return interrupted("interrupted", "stopped by the operator");
         }
       }
       if (stopping(hooks)) return interrupted("interrupted", "stopped by the operator");
       const std::optional<Measured> m =
-          s.due_s ? measure_when_due(dmm, head, station, s, record_start + wall(*s.due_s, station),
-                                     hooks)
-                  : measure_step(dmm, head, station, s, sequence.settle_s, db, run_id, hooks);
+          s.due_s ? measure_when_due(dmm, head, station, s, record_start_s + *s.due_s, time)
+                  : measure_step(dmm, head, station, s, sequence.settle_s, db, run_id, time);
       if (!m) return interrupted("interrupted", "stopped by the operator");
       const std::vector<store::Reading> stamped =
           readings_of(s, sequence, *m, temperature_now(env), hooks);

@@ -210,8 +210,18 @@ simulator::StationSimOptions read_simulator(const TomlReader& rd, const toml::ta
   rd.allow_only(t, "simulator",
                 {"port", "time_scale", "seed", "resistance_ohm", "gravity_g", "gravity_m_s2",
                  "latitude_deg", "height_m", "level_angle_urad", "chamber_C",
-                 "chamber_time_constant_s", "unit", "head", "dmm", "date"});
+                 "chamber_time_constant_s", "unit", "head", "dmm", "date", "clock"});
   simulator::StationSimOptions o;
+  if (t.contains("clock")) {
+    const std::string c = rd.string(t, "clock", "simulator");
+    if (c != "wall" && c != "commands") {
+      rd.fail(*t.get("clock"), "simulator.clock",
+              "'" + c +
+                  "' is not a clock: \"commands\" (moved by the run's commands, "
+                  "reproducible) or \"wall\" (with the wall clock at time_scale)");
+    }
+    o.manual_clock = c == "commands";
+  }
   if (t.contains("date")) o.start_utc = utc::format(date_key(rd, t, "date", "simulator"));
   if (t.contains("time_scale")) o.time_scale = rd.positive(t, "time_scale", "simulator");
   if (t.contains("seed"))

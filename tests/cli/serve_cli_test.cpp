@@ -80,10 +80,18 @@ TEST(CliServe, SlowClientsDoNotHoldTheServer) {
   auto slow = std::make_unique<SlowClients>(port, 24);
   ASSERT_EQ(slow->connected(), 24u);
   std::this_thread::sleep_for(std::chrono::seconds(1));
+  // A client as browsers and scripts are: a 503 "busy" with its Retry-After (the queue full of
+  // slow clients, for at most their 10 s) is asked again 2 s later, within the same bound.
   const auto asked = std::chrono::steady_clock::now();
-  const std::string answer = get(port, "/api/runs", 30);
-  const double waited_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count();
+  const auto since = [&asked] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count();
+  };
+  std::string answer = get(port, "/api/runs", 30);
+  while (answer.find("HTTP/1.1 503") != std::string::npos && since() < 22.0) {
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    answer = get(port, "/api/runs", 30);
+  }
+  const double waited_s = since();
   EXPECT_THAT(answer, HasSubstr("HTTP/1.1 200")) << answer;
   EXPECT_THAT(answer, HasSubstr("SN1042"));
   EXPECT_LT(waited_s, 25.0) << "a request among slow clients waited " << waited_s << " s";

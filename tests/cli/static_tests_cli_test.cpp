@@ -10,6 +10,7 @@
 #include <future>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -178,8 +179,11 @@ TEST(CliStation, ThresholdFindsTheSimulatedDeadBand) {
 
 // Issue 45: two campaigns with the same seed gave 16 ug and 8 ug about 0 g, the dead band
 // holding the output where the host's scheduling had last left it. The station's state is a
-// function of its own clock and its commands: the same campaign run twice, each time beside
-// busy threads on every core, gives the same step outcomes and the same threshold.
+// function of its own clock and its commands ([simulator] clock = "commands"): the same
+// campaign run twice, each time beside busy threads on every core, gives the same readings bit
+// for bit, so the same step outcomes and the same threshold. (Before the clock moved by
+// commands the readings differed by the unit's flicker at the instants the host took them,
+// a step's change by up to 0.29 ug.)
 TEST(CliStation, ThresholdIsTheSameTwiceUnderLoad) {
   // Both campaigns at once, each on a simulated station of its own, beside a thread per core
   // that is busy for 2 ms in every 4: every process waits for the processor at times no run
@@ -198,8 +202,12 @@ TEST(CliStation, ThresholdIsTheSameTwiceUnderLoad) {
       }
     });
   }
+  // The DMM resolves 1 nV (9 digits of its 1 V range, not the 34401A's 6): its 1 uV digit
+  // would hide most of what the host's timing did to the unit's flicker (0.05 ug in a tenth of
+  // a second is 5 nV), and two runs on the wall clock could then agree by luck.
   auto campaign = [](const std::string& tag) {
-    return run_example(tag, "threshold", temp_path(tag + ".db"), "threshold");
+    return run_example(tag, "threshold", temp_path(tag + ".db"), "threshold",
+                       {{"resolution_digits = 6.5", "resolution_digits = 9"}});
   };
   auto later = std::async(std::launch::async, campaign, "threshold-load-2");
   const auto first = campaign("threshold-load-1");
@@ -208,6 +216,22 @@ TEST(CliStation, ThresholdIsTheSameTwiceUnderLoad) {
   for (auto& th : load) th.join();
   ASSERT_FALSE(first.is_null());
   ASSERT_FALSE(second.is_null());
+  // Every reading, to the last digit stored (db export prints each as it round-trips).
+  const auto readings = [](const std::string& tag) {
+    const auto csv = run_accelcal({"db", "export", "1", "--db", temp_path(tag + ".db")});
+    EXPECT_EQ(csv.status, 0) << csv.err;
+    return csv.out;
+  };
+  std::istringstream a_csv(readings("threshold-load-1")), b_csv(readings("threshold-load-2"));
+  std::string a_line, b_line;
+  int lines = 0, differing = 0;
+  while (std::getline(a_csv, a_line) && std::getline(b_csv, b_line)) {
+    ++lines;
+    if (a_line != b_line && differing++ == 0) ADD_FAILURE() << a_line << "\n" << b_line;
+  }
+  EXPECT_FALSE(std::getline(b_csv, b_line)) << "the second run has more readings";
+  EXPECT_GT(lines, 100);
+  EXPECT_EQ(differing, 0) << "of " << lines << " lines";
   const auto& a = first["runs"][0]["inputs"];
   const auto& b = second["runs"][0]["inputs"];
   ASSERT_EQ(a.size(), b.size());
@@ -219,14 +243,7 @@ TEST(CliStation, ThresholdIsTheSameTwiceUnderLoad) {
       const auto& sa = a[i]["steps"][k];
       const auto& sb = b[i]["steps"][k];
       EXPECT_EQ(sa["passed"], sb["passed"]) << sa.dump() << "\n" << sb.dump();
-      // The same noise, reading for reading; but the station's clock runs with the wall clock,
-      // so each reading is taken at an instant of the host's timing, where the unit's flicker
-      // (0.3 ug, its fastest terms moving within a second) is not the same: a step's change
-      // agreed within 0.29 ug in Release runs and 0.22 ug under the sanitizers. Within 0.6 ug,
-      // a tenth of the dead band; the outcome and the threshold exactly (above).
-      EXPECT_NEAR(sa["change_ug"].get<double>(), sb["change_ug"].get<double>(), 0.6)
-          << sa.dump() << "\n"
-          << sb.dump();
+      EXPECT_EQ(sa["change_ug"], sb["change_ug"]) << sa.dump() << "\n" << sb.dump();
     }
   }
 }

@@ -14,6 +14,7 @@
 #include "accelcal/instruments/positioner.hpp"
 #include "accelcal/instruments/power_supply.hpp"
 #include "accelcal/instruments/scpi_client.hpp"
+#include "accelcal/instruments/sensors.hpp"
 #include "accelcal/instruments/transport.hpp"
 #include "accelcal/instruments/voltmeter.hpp"
 #include "accelcal/simulator/scpi_server.hpp"
@@ -360,6 +361,104 @@ TEST(SimServer, LinesAnglesAndErrorQueueAreBounded) {
   ASSERT_EQ(queue.size(), simulator::DmmEmulator::kErrorQueueLength);
   EXPECT_EQ(queue.front(), "-113,\"Undefined header\"");
   EXPECT_EQ(queue.back(), "-350,\"Queue overflow\"");
+}
+
+// Issue 45: a station whose clock moves by commands ([simulator] clock = "commands") is the same
+// station however long the host takes between them. Its clock moves only with SIM:TIME and by
+// each READ?'s integrations; the head stays BUSY until the clock has passed its travel and
+// settling, whatever the wall clock did meanwhile; and two stations of one seed, given the
+// same commands with different pauses between them, give the same readings bit for bit (the
+// unit's flicker and walk included).
+struct CommandedStation {
+  simulator::StationSim station;
+  simulator::SimServer server;
+  std::unique_ptr<instruments::Transport> dmm_link, head_link;
+  instruments::ScpiClient dmm_client, head_client;
+  instruments::ScpiDmm dmm;
+  instruments::AsciiPositioner head;
+  instruments::SimulatedClock clock;
+
+  static simulator::StationSimOptions options() {
+    simulator::StationSimOptions o = seed_like_station();
+    o.manual_clock = true;
+    o.unit.bias_instability_g = 0.3e-6;
+    o.unit.random_walk_g_per_sqrt_s = 0.05e-6;
+    o.unit.dead_band_g = 6e-6;
+    return o;
+  }
+  CommandedStation()
+      : station(options()),
+        server(station, 0, 0),
+        dmm_link(link_to(server.dmm_port())),
+        head_link(link_to(server.head_port())),
+        dmm_client(*dmm_link, "DMM"),
+        head_client(*head_link, "head"),
+        dmm(dmm_client),
+        head(head_client, {}),
+        clock(head_client) {}
+};
+
+// Moves to each angle, lets the station's clock run until the head is settled (1 s at a time)
+// and reads; `pause` is slept on the host before each command.
+std::vector<double> commanded_campaign(CommandedStation& s, std::chrono::milliseconds pause) {
+  s.dmm.configure({1.0, 10.0, 5, 50.0});
+  std::vector<double> all;
+  for (double angle : {90.0, 0.0, 0.001, 270.0, 180.0}) {
+    std::this_thread::sleep_for(pause);
+    s.head.move_to(angle);
+    while (!s.head.settled()) {
+      std::this_thread::sleep_for(pause);
+      s.clock.move_to_s(s.clock.now_s() + 1.0);
+    }
+    std::this_thread::sleep_for(pause);
+    for (double v : s.dmm.read()) all.push_back(v);
+  }
+  return all;
+}
+
+TEST(SimServer, ClockMovesByCommandsAlone) {
+  CommandedStation s;
+  EXPECT_EQ(s.clock.now_s(), 0.0);
+  s.head.move_to(90.0);                // 3 s of travel at 30 deg/s, then 3 x 0.5 s of settling
+  std::this_thread::sleep_for(100ms);  // 10 s of a wall clock at time scale 100
+  EXPECT_EQ(s.clock.now_s(), 0.0);
+  EXPECT_FALSE(s.head.settled());
+  s.clock.move_to_s(4.0);
+  EXPECT_FALSE(s.head.settled());
+  s.clock.move_to_s(4.5);
+  EXPECT_TRUE(s.head.settled());
+  // An earlier time leaves the clock where it is; read back, that is a fault of the clock.
+  EXPECT_THROW(s.clock.move_to_s(2.0), instruments::InstrumentError);
+  EXPECT_EQ(s.clock.now_s(), 4.5);
+  // 20 readings at 10 NPLC (0.2 s each on a 50 Hz line) move it by 4 s.
+  s.dmm.configure({1.0, 10.0, 20, 50.0});
+  ASSERT_EQ(s.dmm.read().size(), 20u);
+  EXPECT_DOUBLE_EQ(s.clock.now_s(), 8.5);
+}
+
+TEST(SimServer, CommandedClockGivesTheSameReadingsAtAnyPace) {
+  CommandedStation fast, slow;
+  const std::vector<double> a = commanded_campaign(fast, 0ms);
+  const std::vector<double> b = commanded_campaign(slow, 15ms);
+  ASSERT_EQ(a.size(), 25u);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(fast.clock.now_s(), slow.clock.now_s());
+}
+
+// A station with the wall clock's: SIM:TIME is read, but moving it is refused on read-back.
+TEST(SimServer, WallClockIsNotMovedByCommands) {
+  simulator::StationSim station(seed_like_station());
+  simulator::SimServer server(station, 0, 0);
+  auto head_link = link_to(server.head_port());
+  instruments::ScpiClient head_client(*head_link, "head");
+  instruments::SimulatedClock clock(head_client);
+  EXPECT_GE(clock.now_s(), 0.0);
+  try {
+    clock.move_to_s(1e6);
+    ADD_FAILURE() << "a wall clock was moved";
+  } catch (const instruments::InstrumentError& e) {
+    EXPECT_NE(std::string(e.what()).find("wall clock"), std::string::npos) << e.what();
+  }
 }
 
 // stop() (what SIGTERM calls) returns at once even with a client that sends queries and never

@@ -64,4 +64,20 @@ class Chamber {
   QueriedValue temperature_;
 };
 
+/// The simulated station's clock where it moves only by commands ([simulator] clock =
+/// "commands", docs/station-file.md): the run that drives the station lets its waits pass on
+/// it, so that the station's state depends on what it was told and not on the host's timing.
+class SimulatedClock {
+ public:
+  explicit SimulatedClock(ScpiClient& client) : client_(client) {}
+  /// The station's time, simulated seconds since it started (SIM:TIME?).
+  double now_s();
+  /// Moves the clock to `t_s` (SIM:TIME) and reads it back; a clock that does not reach it
+  /// (another client moved it on, or it runs with the wall clock) is an InstrumentError.
+  void move_to_s(double t_s);
+
+ private:
+  ScpiClient& client_;
+};
+
 }  // namespace accelcal::instruments

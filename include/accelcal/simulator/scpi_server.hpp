@@ -83,6 +83,8 @@ class HeadEmulator {
   std::optional<std::string> handle(const std::string& line);
 
  private:
+  std::optional<std::string> clock(const std::string& header, const std::string& args);
+
   StationSim& station_;
   SupplyEmulator supply_;
 };

@@ -7,6 +7,7 @@
 // head share one station.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <mutex>
@@ -107,7 +108,9 @@ struct StationSimOptions {
   double chamber_time_constant_s = 600.0;
   double time_scale = 1.0;  ///< simulated seconds per wall second
   /// The clock moves only when told (StationSim::set_time_s), not with the wall clock: a
-  /// program driving the station in its own time (a test design's simulated campaigns).
+  /// program driving the station in its own time (a test design's simulated campaigns), or
+  /// the SCPI servers' clients with SIM:TIME and READ? ([simulator] clock = "commands"), so
+  /// that the station's state is a function of its commands and not of the host's scheduling.
   bool manual_clock = false;
   /// The simulated date and time the campaign starts at (the station's clock, UTC,
   /// utc::format), when the station file sets one; empty: the host's clock.
@@ -190,7 +193,7 @@ class StationSim {
   double held_V_ = 0.0;                               ///< the dead band's output
   bool held_ = false;
   bool arrival_pending_ = true;  ///< the head has not yet come to rest at its last target
-  double manual_time_s_ = 0.0;
+  std::atomic<double> manual_time_s_{0.0};
 };
 
 }  // namespace accelcal::simulator

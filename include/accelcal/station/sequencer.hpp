@@ -51,12 +51,15 @@ struct SequencerHooks {
 };
 
 /// The station's optional instruments: a chamber for plans with temperatures, a level read at
-/// the start of each run, a thermometer read at every step.
+/// the start of each run, a thermometer read at every step, a simulated station's clock.
 struct Environment {
   instruments::Chamber* chamber = nullptr;
   instruments::Level* level = nullptr;
   instruments::Thermometer* thermometer = nullptr;  ///< preferred to the chamber's reading
   instruments::PowerSupply* supply = nullptr;       ///< the unit's power (StationFile::supply)
+  /// A simulated station's clock that moves by commands ([simulator] clock = "commands"): the
+  /// run's waits pass on it. Null: the host's clock at StationFile::clock_scale.
+  instruments::SimulatedClock* clock = nullptr;
 };
 
 struct RunOutcome {

@@ -1,6 +1,7 @@
 // The station's instruments, connected as its station file says: the DMM and the head, and the
 // level, thermometer, chamber and the unit's power supply when the station has them, each on a link
-// of its own.
+// of its own; on a simulated station whose clock moves by commands, that clock too (on the
+// head's controller, as the simulator serves it).
 #pragma once
 
 #include <functional>
@@ -43,13 +44,14 @@ class StationLinks {
   RetryObserver on_retry_;
   std::vector<std::unique_ptr<instruments::Transport>> links_;  // outlive their clients
   std::unique_ptr<instruments::ScpiClient> dmm_client_, head_client_, level_client_,
-      thermometer_client_, chamber_client_, supply_client_;
+      thermometer_client_, chamber_client_, supply_client_, clock_client_;
   std::optional<instruments::ScpiDmm> dmm_;
   std::optional<instruments::AsciiPositioner> head_;
   std::optional<instruments::Level> level_;
   std::optional<instruments::Thermometer> thermometer_;
   std::optional<instruments::Chamber> chamber_;
   std::optional<instruments::ScpiSupply> supply_;
+  std::optional<instruments::SimulatedClock> clock_;
   Environment env_;
 };
 
