@@ -5,6 +5,7 @@
 #include <string>
 
 #include "accelcal/certificate/dcc.hpp"
+#include "accelcal/certificate/dcc_json.hpp"
 #include "accelcal/core/error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

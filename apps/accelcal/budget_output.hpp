@@ -1,5 +1,5 @@
 // Tables of the station's budget (`accelcal budget`, the demo); its JSON is written by the
-// analysis library (accelcal/analysis/json.hpp).
+// analysis library (accelcal/analysis/analysis_json.hpp).
 #pragma once
 
 #include <ostream>

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "accelcal/analysis/allan.hpp"
+#include "accelcal/analysis/allan_json.hpp"
 #include "accelcal/analysis/tables.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "accelcal/analysis/analysis_json.hpp"
 #include "accelcal/analysis/calibration.hpp"
 #include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/analysis/tables.hpp"

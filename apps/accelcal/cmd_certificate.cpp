@@ -11,8 +11,10 @@
 #include <string>
 
 #include "accelcal/certificate/content.hpp"
+#include "accelcal/certificate/content_json.hpp"
 #include "accelcal/certificate/inventory.hpp"
 #include "accelcal/certificate/issue.hpp"
+#include "accelcal/certificate/issue_json.hpp"
 #include "accelcal/certificate/lab_profile.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "accelcal/analysis/curvefit.hpp"
+#include "accelcal/analysis/curvefit_json.hpp"
 #include "accelcal/analysis/tables.hpp"
 #include "accelcal/core/rounding.hpp"
 #include "commands.hpp"

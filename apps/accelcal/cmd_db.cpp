@@ -28,6 +28,7 @@
 #include "json_output.hpp"
 
 #include "accelcal/analysis/stored_run.hpp"
+#include "accelcal/analysis/stored_run_json.hpp"
 #include "text_table.hpp"
 
 namespace accelcal::cli {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "accelcal/certificate/dcc.hpp"
+#include "accelcal/certificate/dcc_json.hpp"
 #include "accelcal/core/file.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"

@@ -9,12 +9,14 @@
 #include <string>
 
 #include "accelcal/analysis/seed_demo.hpp"
+#include "accelcal/analysis/seed_demo_json.hpp"
 #include "accelcal/calibration/station_model.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/rounding.hpp"
 #include "accelcal/core/units.hpp"
 #include "accelcal/core/version.hpp"
 #include "accelcal/report/certificate.hpp"
+#include "accelcal/report/certificate_json.hpp"
 #include "accelcal/seed/paper.hpp"
 #include "accelcal/seed/seed.hpp"
 #include "accelcal/uncertainty/model_file.hpp"

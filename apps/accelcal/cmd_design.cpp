@@ -11,7 +11,7 @@
 #include "accelcal/calibration/catalogue.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/design/design.hpp"
-#include "accelcal/design/json.hpp"
+#include "accelcal/design/design_json.hpp"
 #include "accelcal/design/spec.hpp"
 #include "accelcal/design/verify.hpp"
 #include "commands.hpp"

@@ -8,7 +8,8 @@
 #include <vector>
 
 #include "accelcal/analysis/calibration.hpp"
-#include "accelcal/analysis/stored_report.hpp"
+#include "accelcal/analysis/calibration_json.hpp"
+#include "accelcal/analysis/stored_report_json.hpp"
 #include "accelcal/analysis/tables.hpp"
 #include "accelcal/calibration/plan.hpp"
 #include "accelcal/core/error.hpp"

@@ -10,6 +10,7 @@
 #include "accelcal/calibration/catalogue.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/rounding.hpp"
+#include "accelcal/history/history_json.hpp"
 #include "accelcal/history/unit_history.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"

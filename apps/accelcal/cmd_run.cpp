@@ -10,7 +10,7 @@
 #include <iostream>
 #include <optional>
 
-#include "accelcal/analysis/stored_report.hpp"
+#include "accelcal/analysis/stored_report_json.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/instruments/instrument_error.hpp"
 #include "accelcal/station/campaign.hpp"

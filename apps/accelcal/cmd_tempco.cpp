@@ -11,6 +11,7 @@
 #include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/analysis/tables.hpp"
 #include "accelcal/analysis/tempco.hpp"
+#include "accelcal/analysis/tempco_json.hpp"
 #include "accelcal/calibration/catalogue.hpp"
 #include "accelcal/core/units.hpp"
 #include "accelcal/store/store.hpp"

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "accelcal/analysis/analysis_json.hpp"
 #include "accelcal/analysis/calibration.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"

@@ -6,7 +6,7 @@
 
 #include <algorithm>
 
-#include "accelcal/analysis/json.hpp"
+#include "accelcal/analysis/analysis_json.hpp"
 #include "text_table.hpp"
 
 namespace accelcal::cli {

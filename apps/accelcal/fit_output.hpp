@@ -1,4 +1,4 @@
-// Tables of fit results (their JSON is written by accelcal/analysis/json.hpp).
+// Tables of fit results (their JSON is written by accelcal/analysis/analysis_json.hpp).
 #pragma once
 
 #include <ostream>

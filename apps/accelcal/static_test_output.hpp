@@ -5,7 +5,7 @@
 #include <ostream>
 #include <string>
 
-#include "accelcal/analysis/json.hpp"
+#include "accelcal/analysis/analysis_json.hpp"
 
 namespace accelcal::cli {
 

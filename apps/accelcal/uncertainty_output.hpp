@@ -1,4 +1,4 @@
-// Tables of an uncertainty evaluation (its JSON: accelcal/analysis/json.hpp).
+// Tables of an uncertainty evaluation (its JSON: accelcal/analysis/analysis_json.hpp).
 #pragma once
 
 #include <ostream>

@@ -5,19 +5,27 @@
 #pragma once
 
 #include "accelcal/analysis/allan.hpp"
+#include "accelcal/analysis/allan_json.hpp"
+#include "accelcal/analysis/analysis_json.hpp"
 #include "accelcal/analysis/budget.hpp"
 #include "accelcal/analysis/calibration.hpp"
+#include "accelcal/analysis/calibration_json.hpp"
 #include "accelcal/analysis/curvefit.hpp"
-#include "accelcal/analysis/json.hpp"
+#include "accelcal/analysis/curvefit_json.hpp"
 #include "accelcal/analysis/last_calibration.hpp"
 #include "accelcal/analysis/seed_demo.hpp"
+#include "accelcal/analysis/seed_demo_json.hpp"
 #include "accelcal/analysis/static_tests.hpp"
-#include "accelcal/analysis/stored_report.hpp"
+#include "accelcal/analysis/static_tests_json.hpp"
+#include "accelcal/analysis/stored_report_json.hpp"
 #include "accelcal/analysis/stored_run.hpp"
+#include "accelcal/analysis/stored_run_json.hpp"
 #include "accelcal/analysis/tables.hpp"
 #include "accelcal/analysis/tempco.hpp"
+#include "accelcal/analysis/tempco_json.hpp"
 #include "accelcal/analysis/tumble_fit.hpp"
 #include "accelcal/analysis/turn_on.hpp"
+#include "accelcal/analysis/turn_on_json.hpp"
 
 #include "accelcal/calibration/catalogue.hpp"
 #include "accelcal/calibration/n_position_station.hpp"
@@ -26,9 +34,12 @@
 
 #include "accelcal/certificate/conformity.hpp"
 #include "accelcal/certificate/content.hpp"
+#include "accelcal/certificate/content_json.hpp"
 #include "accelcal/certificate/dcc.hpp"
+#include "accelcal/certificate/dcc_json.hpp"
 #include "accelcal/certificate/inventory.hpp"
 #include "accelcal/certificate/issue.hpp"
+#include "accelcal/certificate/issue_json.hpp"
 #include "accelcal/certificate/lab_profile.hpp"
 #include "accelcal/certificate/labels.hpp"
 
@@ -46,7 +57,7 @@
 #include "accelcal/core/version.hpp"
 
 #include "accelcal/design/design.hpp"
-#include "accelcal/design/json.hpp"
+#include "accelcal/design/design_json.hpp"
 #include "accelcal/design/spec.hpp"
 #include "accelcal/design/verify.hpp"
 
@@ -57,6 +68,7 @@
 #include "accelcal/fit/temperature.hpp"
 
 #include "accelcal/history/history.hpp"
+#include "accelcal/history/history_json.hpp"
 #include "accelcal/history/unit_history.hpp"
 
 #include "accelcal/instruments/instrument_error.hpp"
@@ -73,19 +85,21 @@
 #include "accelcal/io/tumble_data.hpp"
 
 #include "accelcal/live/eta.hpp"
-#include "accelcal/live/pages.hpp"
-#include "accelcal/live/run_view.hpp"
+#include "accelcal/live/pages_json.hpp"
+#include "accelcal/live/run_view_json.hpp"
 
 #include "accelcal/model/coefficient.hpp"
 #include "accelcal/model/static_model.hpp"
 
 #include "accelcal/report/certificate.hpp"
+#include "accelcal/report/certificate_json.hpp"
 #include "accelcal/report/pdf.hpp"
 #include "accelcal/report/svg_chart.hpp"
 
 #include "accelcal/seed/paper.hpp"
 #include "accelcal/seed/published_budget.hpp"
 #include "accelcal/seed/seed.hpp"
+#include "accelcal/seed/seed_json.hpp"
 
 #include "accelcal/serve/server.hpp"
 

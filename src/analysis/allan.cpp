@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "accelcal/analysis/allan_json.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/huge_array.hpp"
 #include "accelcal/core/units.hpp"

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "accelcal/analysis/analysis_json.hpp"
+#include "accelcal/analysis/calibration_json.hpp"
 #include "accelcal/core/check.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/store/store.hpp"

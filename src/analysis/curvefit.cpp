@@ -4,6 +4,8 @@
 #include <optional>
 #include <vector>
 
+#include "accelcal/analysis/analysis_json.hpp"
+#include "accelcal/analysis/curvefit_json.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/io/csv.hpp"
 

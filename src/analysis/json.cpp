@@ -1,6 +1,6 @@
 // The JSON documents of the analysis (docs/json.md), written from its typed results: what
 // `--json` prints, what a station run stores, and what the report is rendered from.
-#include "accelcal/analysis/json.hpp"
+#include "accelcal/analysis/analysis_json.hpp"
 
 #include <fmt/format.h>
 
@@ -9,6 +9,7 @@
 #include "accelcal/core/units.hpp"
 #include "accelcal/fit/four_point.hpp"
 #include "accelcal/seed/seed.hpp"
+#include "accelcal/seed/seed_json.hpp"
 
 namespace accelcal::analysis {
 

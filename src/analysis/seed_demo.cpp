@@ -2,10 +2,13 @@
 
 #include <utility>
 
-#include "accelcal/analysis/json.hpp"
+#include "accelcal/analysis/analysis_json.hpp"
+#include "accelcal/analysis/calibration_json.hpp"
+#include "accelcal/analysis/seed_demo_json.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/seed/paper.hpp"
 #include "accelcal/seed/seed.hpp"
+#include "accelcal/seed/seed_json.hpp"
 
 namespace accelcal::analysis {
 

@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include "accelcal/analysis/static_tests.hpp"
+#include "accelcal/analysis/static_tests_json.hpp"
 #include "accelcal/station/station_file.hpp"
 
 namespace accelcal::analysis {

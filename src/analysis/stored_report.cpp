@@ -1,13 +1,19 @@
-#include "accelcal/analysis/stored_report.hpp"
+#include "accelcal/analysis/stored_report_json.hpp"
 
 #include <fmt/format.h>
 
 #include <utility>
 
+#include "accelcal/analysis/allan_json.hpp"
+#include "accelcal/analysis/calibration_json.hpp"
 #include "accelcal/analysis/last_calibration.hpp"
 #include "accelcal/analysis/static_tests.hpp"
+#include "accelcal/analysis/static_tests_json.hpp"
+#include "accelcal/analysis/stored_run_json.hpp"
 #include "accelcal/analysis/tempco.hpp"
+#include "accelcal/analysis/tempco_json.hpp"
 #include "accelcal/analysis/turn_on.hpp"
+#include "accelcal/analysis/turn_on_json.hpp"
 
 namespace accelcal::analysis {
 

@@ -8,6 +8,7 @@
 #include <tuple>
 #include <vector>
 
+#include "accelcal/analysis/stored_run_json.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/text.hpp"

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "accelcal/analysis/analysis_json.hpp"
+#include "accelcal/analysis/tempco_json.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/units.hpp"
 

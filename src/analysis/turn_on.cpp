@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "accelcal/analysis/turn_on_json.hpp"
 #include "accelcal/stats/summary.hpp"
 #include "accelcal/stats/variance_test.hpp"
 

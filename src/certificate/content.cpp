@@ -9,7 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "accelcal/analysis/json.hpp"
+#include "accelcal/analysis/analysis_json.hpp"
+#include "accelcal/certificate/content_json.hpp"
 #include "accelcal/certificate/labels.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"

@@ -1,4 +1,5 @@
 // `dcc read --json` (docs/json.md): what read_dcc found, field by field.
+#include "accelcal/certificate/dcc_json.hpp"
 #include "accelcal/certificate/dcc.hpp"
 
 namespace accelcal::certificate {

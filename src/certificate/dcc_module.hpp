@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "accelcal/certificate/content_json.hpp"
 #include "accelcal/certificate/dcc.hpp"
 
 namespace accelcal::certificate::detail {

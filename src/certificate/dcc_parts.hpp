@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "accelcal/certificate/dcc.hpp"
+#include "accelcal/certificate/dcc_json.hpp"
 #include "accelcal/certificate/labels.hpp"
 #include "xml.hpp"
 

@@ -3,7 +3,9 @@
 #include <cstring>
 #include <string>
 
+#include "accelcal/certificate/content_json.hpp"
 #include "accelcal/certificate/dcc.hpp"
+#include "accelcal/certificate/dcc_json.hpp"
 #include "accelcal/core/error.hpp"
 #include "dcc_module.hpp"
 #include "module_loader.hpp"

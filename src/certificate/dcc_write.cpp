@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "accelcal/certificate/dcc.hpp"
+#include "accelcal/certificate/dcc_json.hpp"
 #include "accelcal/certificate/labels.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/text.hpp"

@@ -7,9 +7,11 @@
 #include <utility>
 
 #include "accelcal/certificate/content.hpp"
+#include "accelcal/certificate/content_json.hpp"
 #include "accelcal/certificate/labels.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/report/certificate.hpp"
+#include "accelcal/report/certificate_json.hpp"
 #include "accelcal/report/svg_chart.hpp"
 #include "basis_text.hpp"
 #include "document_text.hpp"

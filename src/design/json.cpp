@@ -1,4 +1,4 @@
-#include "accelcal/design/json.hpp"
+#include "accelcal/design/design_json.hpp"
 
 namespace accelcal::design {
 

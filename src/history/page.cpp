@@ -7,8 +7,10 @@
 #include <vector>
 
 #include "accelcal/core/utc.hpp"
+#include "accelcal/history/history_json.hpp"
 #include "accelcal/history/unit_history.hpp"
 #include "accelcal/report/certificate.hpp"
+#include "accelcal/report/certificate_json.hpp"
 #include "accelcal/report/svg_chart.hpp"
 
 namespace accelcal::history {

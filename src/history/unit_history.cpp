@@ -6,13 +6,14 @@
 #include <optional>
 #include <string>
 
+#include "accelcal/analysis/analysis_json.hpp"
 #include "accelcal/analysis/calibration.hpp"
-#include "accelcal/analysis/json.hpp"
 #include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/text.hpp"
 #include "accelcal/core/utc.hpp"
 #include "accelcal/core/version.hpp"
+#include "accelcal/history/history_json.hpp"
 #include "accelcal/store/unit_names.hpp"
 
 namespace accelcal::history {

@@ -1,8 +1,9 @@
-#include "accelcal/live/pages.hpp"
+#include "accelcal/live/pages_json.hpp"
 
 #include <fmt/format.h>
 
 #include "accelcal/report/certificate.hpp"
+#include "accelcal/report/certificate_json.hpp"
 #include "accelcal/report/svg_chart.hpp"
 
 namespace accelcal::live {

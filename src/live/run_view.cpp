@@ -1,4 +1,4 @@
-#include "accelcal/live/run_view.hpp"
+#include "accelcal/live/run_view_json.hpp"
 
 #include "accelcal/live/eta.hpp"
 
@@ -6,8 +6,9 @@
 #include <chrono>
 #include <vector>
 
-#include "accelcal/analysis/stored_report.hpp"
+#include "accelcal/analysis/stored_report_json.hpp"
 #include "accelcal/calibration/plan.hpp"
+#include "accelcal/certificate/issue_json.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/station/sequence.hpp"
 

@@ -12,6 +12,7 @@
 #include <set>
 
 #include "accelcal/core/rounding.hpp"
+#include "accelcal/report/certificate_json.hpp"
 #include "accelcal/report/svg_chart.hpp"
 #include "certificate_parts.hpp"
 

@@ -5,6 +5,7 @@
 
 #include "accelcal/core/units.hpp"
 #include "accelcal/seed/paper.hpp"
+#include "accelcal/seed/seed_json.hpp"
 #include "accelcal/uncertainty/type_b.hpp"
 #include "seed_data.hpp"
 

@@ -21,13 +21,16 @@
 #include <utility>
 #include <vector>
 
-#include "accelcal/analysis/stored_report.hpp"
+#include "accelcal/analysis/calibration_json.hpp"
+#include "accelcal/analysis/stored_report_json.hpp"
 #include "accelcal/calibration/catalogue.hpp"
 #include "accelcal/core/error.hpp"
+#include "accelcal/history/history_json.hpp"
 #include "accelcal/history/unit_history.hpp"
-#include "accelcal/live/pages.hpp"
-#include "accelcal/live/run_view.hpp"
+#include "accelcal/live/pages_json.hpp"
+#include "accelcal/live/run_view_json.hpp"
 #include "accelcal/report/certificate.hpp"
+#include "accelcal/report/certificate_json.hpp"
 #include "accelcal/store/store.hpp"
 
 // Last: through <resolv.h> it defines the macro _res, a parameter name in Eigen's headers.

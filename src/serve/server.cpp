@@ -17,8 +17,8 @@
 #include <utility>
 
 #include "accelcal/core/error.hpp"
-#include "accelcal/live/pages.hpp"
-#include "accelcal/live/run_view.hpp"
+#include "accelcal/live/pages_json.hpp"
+#include "accelcal/live/run_view_json.hpp"
 #include "module_loader.hpp"
 #include "serve_module.hpp"
 

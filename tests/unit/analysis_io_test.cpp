@@ -10,12 +10,16 @@
 #include <string>
 
 #include "accelcal/analysis/allan.hpp"
+#include "accelcal/analysis/allan_json.hpp"
+#include "accelcal/analysis/analysis_json.hpp"
 #include "accelcal/analysis/calibration.hpp"
+#include "accelcal/analysis/calibration_json.hpp"
 #include "accelcal/analysis/curvefit.hpp"
-#include "accelcal/analysis/json.hpp"
-#include "accelcal/analysis/stored_report.hpp"
+#include "accelcal/analysis/curvefit_json.hpp"
+#include "accelcal/analysis/stored_report_json.hpp"
 #include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/analysis/tempco.hpp"
+#include "accelcal/analysis/tempco_json.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/io/tumble_data.hpp"
 #include "accelcal/store/store.hpp"

@@ -9,6 +9,7 @@
 
 #include "accelcal/analysis/calibration.hpp"
 #include "accelcal/analysis/seed_demo.hpp"
+#include "accelcal/analysis/seed_demo_json.hpp"
 #include "accelcal/analysis/tumble_fit.hpp"
 #include "accelcal/io/tumble_data.hpp"
 #include "accelcal/seed/seed.hpp"

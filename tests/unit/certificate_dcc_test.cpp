@@ -5,7 +5,9 @@
 
 #include <string>
 
+#include "accelcal/certificate/content_json.hpp"
 #include "accelcal/certificate/dcc.hpp"
+#include "accelcal/certificate/dcc_json.hpp"
 #include "accelcal/certificate/issue.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"

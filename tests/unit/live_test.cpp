@@ -9,7 +9,7 @@
 #include "accelcal/calibration/catalogue.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/live/eta.hpp"
-#include "accelcal/live/run_view.hpp"
+#include "accelcal/live/run_view_json.hpp"
 #include "accelcal/serve/server.hpp"
 #include "accelcal/station/sequence.hpp"
 #include "accelcal/store/store.hpp"

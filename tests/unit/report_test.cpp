@@ -7,6 +7,7 @@
 
 #include "accelcal/core/error.hpp"
 #include "accelcal/report/certificate.hpp"
+#include "accelcal/report/certificate_json.hpp"
 #include "accelcal/report/svg_chart.hpp"
 
 namespace accelcal::report {

@@ -8,6 +8,7 @@
 
 #include "accelcal/analysis/tumble_fit.hpp"
 #include "accelcal/analysis/turn_on.hpp"
+#include "accelcal/analysis/turn_on_json.hpp"
 #include "accelcal/io/tumble_data.hpp"
 
 namespace accelcal::analysis {

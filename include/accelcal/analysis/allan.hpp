@@ -2,7 +2,6 @@
 // chosen taus and its noise terms, as `accelcal allan` and the report's Allan section show them.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,8 +31,5 @@ struct AllanAnalysis {
 
 /// Throws accelcal::Error naming the file for a record that cannot be read or analysed.
 AllanAnalysis analyse_allan(const AllanRequest& r);
-
-/// The record of `accelcal allan --json` (docs/json.md).
-nlohmann::ordered_json allan_json(const AllanRequest& r, const AllanAnalysis& a);
 
 }  // namespace accelcal::analysis

@@ -5,7 +5,6 @@
 #include <string>
 #include <vector>
 
-#include "accelcal/analysis/json.hpp"
 #include "accelcal/fit/polynomial.hpp"
 
 namespace accelcal::analysis {
@@ -34,8 +33,5 @@ struct ColumnFit {
 /// Throws accelcal::Error naming the file, line and column for a column that is not there, a
 /// cell that is not a number, u(y) <= 0, or a file without data rows.
 ColumnFit fit_columns(const ColumnFitRequest& request);
-
-/// `accelcal curvefit --json` (docs/json.md).
-Json column_fit_json(const ColumnFitRequest& request, const ColumnFit& result);
 
 }  // namespace accelcal::analysis

@@ -46,12 +46,4 @@ struct SeedDemo {
 /// accelcal::Error naming the file when its runs are not four-point runs.
 SeedDemo seed_demo(io::TumbleData data, const calibration::Catalogue& catalogue);
 
-/// The report of the demo's station analysis, of `source` (docs/json.md, "report").
-Json seed_demo_report(const SeedDemo& demo, const calibration::Catalogue& catalogue,
-                      const std::string& source, const std::string& version);
-
-/// `accelcal demo --json` (docs/json.md, "demo"); `report_file` the report's, empty for none.
-Json seed_demo_json(const SeedDemo& demo, const calibration::Catalogue& catalogue,
-                    const std::string& report_file);
-
 }  // namespace accelcal::analysis

@@ -9,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include "accelcal/analysis/json.hpp"
 #include "accelcal/calibration/plan.hpp"
 #include "accelcal/fit/exponential.hpp"
 #include "accelcal/station/sequence.hpp"
@@ -117,24 +116,5 @@ struct ThresholdResult {
 ThresholdResult threshold(const std::vector<store::Reading>& readings, long run,
                           const station::Sequence::Threshold& spec, double volts_per_g,
                           double gravity_g, double u_angle_rad);
-
-/// As `accelcal run --json` writes them under "warm_up", "bias_stability" and "threshold"
-/// (docs/json.md); `late` counts the readings taken more than half an interval late.
-Json warm_up_json(const std::string& unit, const std::vector<WarmUpResult>& runs, long late,
-                  const station::Sequence::WarmUp& spec);
-Json bias_stability_json(const std::string& unit, const std::vector<BiasStabilityResult>& runs,
-                         long late, const station::Sequence::BiasStability& spec);
-Json threshold_json(const std::string& unit, const std::vector<ThresholdResult>& runs,
-                    const station::Sequence::Threshold& spec);
-
-/// A stored run's static test as its plan names it: {key, document}, key one of warm_up,
-/// bias_stability, threshold; empty for a tumble, turn-on or temperature plan.
-struct StaticTestSection {
-  std::string key;
-  Json document = nullptr;
-};
-std::optional<StaticTestSection> static_test_section(const store::Store& db,
-                                                     const store::RunRecord& run,
-                                                     const calibration::Plan& plan);
 
 }  // namespace accelcal::analysis

@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "accelcal/analysis/json.hpp"
 #include "accelcal/calibration/catalogue.hpp"
 #include "accelcal/calibration/plan.hpp"
 #include "accelcal/io/csv.hpp"
@@ -91,14 +90,6 @@ CheckedImport check_import(const ImportRequest& request, const calibration::Cata
 /// Stores the checked runs, returning their ids. A file whose content was imported before is
 /// refused, naming that run, unless `again`; nothing is stored then.
 std::vector<long> store_import(store::Store& db, const CheckedImport& checked, bool again);
-
-/// A run's record as `accelcal db list --json` gives it (docs/json.md).
-Json run_record_json(const store::Store& db, const store::RunRecord& r);
-/// The record with its events and stored results, as `accelcal db show --json` gives it.
-Json stored_run_json(const store::Store& db, const store::RunRecord& r);
-/// The report's identification of a stored run: station, plan, status, times, the instruments
-/// as they answered *IDN?, and the faults the run rode through (counted from its events).
-Json stored_identification(const store::Store& db, const store::RunRecord& run);
 
 /// The long-form CSV of a run's readings, one row per sample (docs/formats.md).
 std::string run_csv(const store::Store& db, long run_id);

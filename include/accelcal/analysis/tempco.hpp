@@ -7,7 +7,6 @@
 #include <string>
 #include <vector>
 
-#include "accelcal/analysis/json.hpp"
 #include "accelcal/analysis/tumble_fit.hpp"
 #include "accelcal/fit/temperature.hpp"
 #include "accelcal/io/tumble_data.hpp"
@@ -44,17 +43,5 @@ std::optional<double> k1_relative_hysteresis(const UnitCurves& unit);
 /// accelcal::Error naming the run for a run without temperatures.
 std::vector<UnitCurves> temperature_curves(const io::TumbleData& data, const FitReport& fits,
                                            const TempcoOptions& options);
-
-/// The report's temperature section (docs/report.md): tempco_json of the units at two or more
-/// set points, with each usable run's temperature, K1 and K0 in run order (the rising and
-/// falling parts of a campaign), at the reference `reference_C`. Null when no unit has runs
-/// at two set points, or a run has no temperature.
-Json temperature_section(const io::TumbleData& data, const FitReport& fits, double reference_C);
-
-/// `accelcal tempco --json` (docs/json.md), with the gravity its coefficients are per where
-/// given (gravity_json).
-Json tempco_json(const std::string& file, const TempcoOptions& options,
-                 const std::vector<UnitCurves>& units,
-                 const std::optional<gravity::SiteGravity>& gravity = std::nullopt);
 
 }  // namespace accelcal::analysis

@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "accelcal/analysis/calibration.hpp"
-#include "accelcal/analysis/json.hpp"
 #include "accelcal/analysis/tumble_fit.hpp"
 #include "accelcal/io/tumble_data.hpp"
 
@@ -47,13 +46,5 @@ struct TurnOnRepeatability {
 /// that are not four-point tumbles, give a result that says it is not usable and why.
 TurnOnRepeatability turn_on_repeatability(const io::TumbleData& data, const FitReport& fits,
                                           double resistance_ohm, double gravity_g);
-
-/// As `accelcal run --json` writes it under "turn_on_repeatability" (docs/json.md).
-Json turn_on_json(const TurnOnRepeatability& t);
-
-/// The turn-on section of a run analysed under `plan` (R and g as the fit used them): null
-/// unless the plan is a turn-on test ([turn_on]).
-Json turn_on_section(const io::TumbleData& data, const CalibrationAnalysis& analysis,
-                     const calibration::Plan& plan);
 
 }  // namespace accelcal::analysis

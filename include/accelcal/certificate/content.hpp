@@ -3,7 +3,6 @@
 // which its HTML is rendered and against which `certificate verify` checks a file.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,8 +16,6 @@
 #include "accelcal/store/store.hpp"
 
 namespace accelcal::certificate {
-
-using Json = nlohmann::ordered_json;
 
 /// One result as stated: a coefficient at a set point, its value and U rounded together
 /// ([JCGM100] 7.2.6), with k and the coverage probability.
@@ -121,29 +118,5 @@ struct Content {
 Content gather(const store::Store& db, const store::RunRecord& run, const calibration::Plan& plan,
                const analysis::CalibrationAnalysis& analysis, const LabProfile& lab,
                const GatherOptions& options);
-
-/// The document embedded in the certificate (docs/certificate.md).
-Json document(const Content& c);
-
-/// The certificate as a self-contained HTML page for A4 in the document's language (labels.hpp):
-/// the number, "Page x of y" and the document's SHA-256 on every printed page, the document
-/// embedded (script type application/json).
-std::string render_html(const Json& document);
-
-/// SHA-256 of the document as embedded (its compact JSON text).
-std::string document_sha256(const Json& document);
-
-/// What `certificate verify` finds in a certificate file.
-struct Verification {
-  bool intact = false;
-  std::string number;
-  std::string document_sha256;
-  std::string reason;  ///< why not intact
-  Json document;       ///< the embedded document, where it could be read
-};
-
-/// The embedded document read back from `html`, the page rendered again from it and compared
-/// with the file byte for byte: any change to a shown number or to the document breaks it.
-Verification verify_html(const std::string& html);
 
 }  // namespace accelcal::certificate

@@ -5,23 +5,12 @@
 // Certificate").
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "accelcal/certificate/content.hpp"
-
 namespace accelcal::certificate {
-
-/// The DCC of an issued certificate: from its document (content.hpp, document()) and the page
-/// rendered from it, which it carries as its dcc:document. Every text element is written in
-/// English and in Chinese. Validated against the schema before it is returned: a document that
-/// does not validate is a defect of this library (std::logic_error), never written. Throws
-/// accelcal::Error when the document lacks what a DCC must state: the lab's country ([lab]
-/// country in the lab profile).
-std::string dcc_xml(const Json& document, const std::string& html);
 
 /// A value of a D-SI quantity in one unit, with its expanded uncertainty where stated.
 struct DccValue {
@@ -76,14 +65,7 @@ struct Dcc {
 /// and the line: not well-formed XML, or every problem the schema finds (its own messages).
 Dcc read_dcc(std::string_view xml, const std::string& file, const std::string& language = "en");
 
-/// `dcc read --json` (docs/json.md).
-nlohmann::ordered_json dcc_json(const Dcc& d);
-
 /// Whether a certificate file is an XML document (a DCC) rather than a page.
 bool is_xml(std::string_view text);
-
-/// A DCC read back: valid, its page intact (verify_html), and the DCC written again from that
-/// page's document and the page the same bytes as the file.
-Verification verify_dcc(const std::string& xml);
 
 }  // namespace accelcal::certificate

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,12 +36,6 @@ Issued issue(store::Store& db, long run_id, const LabProfile& lab,
 /// a later version of accelcal makes pages otherwise (their SHA-256 then differs from c.sha256).
 std::string page_of(const store::Certificate& c);
 
-/// The certificate's stored document, checked first against the SHA-256 stored with it (schema
-/// 8; a certificate without one, through the page it renders). Throws accelcal::Error naming
-/// the certificate and `database` when it does not match: the document was changed in the
-/// database after issue.
-nlohmann::ordered_json document_of(const store::Certificate& c, const std::string& database = "");
-
 /// The DCC of a stored certificate, written again from its document and page: the same bytes as
 /// when it was issued. Throws accelcal::Error for a certificate issued without one, and when
 /// the bytes written again are not those issued (another version of the writer).
@@ -54,13 +47,5 @@ std::vector<std::string> changed_certificates(const store::Store& db);
 
 /// The latest certificate issued for `run_id` (the one issuing it again amends), if any.
 std::optional<store::Certificate> latest_of_run(const store::Store& db, long run_id);
-
-/// A certificate's record as `certificate issue|list|show --json` write it (docs/certificate.md).
-nlohmann::ordered_json record_json(const store::Certificate& c);
-
-/// verify_html for a page, verify_dcc for a DCC (is_xml); with `db` also whether the file is
-/// the page or the DCC stored when it was issued (its SHA-256): that finds a file forged with a
-/// recomputed document hash too.
-Verification verify(const std::string& html, const store::Store* db);
 
 }  // namespace accelcal::certificate

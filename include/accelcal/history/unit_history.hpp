@@ -3,7 +3,6 @@
 // date order, each coefficient followed across them (history.hpp).
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,9 +40,6 @@ struct UnitHistory {
 /// Throws accelcal::Error naming the database when it holds no complete run of `serial`.
 UnitHistory unit_history(const store::Store& db, const std::string& serial,
                          const calibration::Catalogue& catalogue, const HistoryOptions& options);
-
-/// As `accelcal history --json` writes it (docs/history.md).
-nlohmann::ordered_json history_json(const UnitHistory& h, const HistoryOptions& options);
 
 /// The history as a self-contained HTML page: per coefficient its values with U bars against
 /// the date, the drift line with its prediction band, the tolerance limits and the recommended

@@ -10,14 +10,9 @@
 // <script type="application/json" id="accelcal-report-data"> element, for machines.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <string>
 
 namespace accelcal::report {
-
-/// The report for the document `doc` (keys: report, identification, fit, budget, allan; every
-/// one but report and fit may be null).
-std::string certificate_html(const nlohmann::ordered_json& doc);
 
 /// `value` and its expanded uncertainty `U`, both to the decimal place of U's second
 /// significant digit (JCGM 100 7.2.6, by accelcal/core/rounding.hpp): (0.1998352, 3.33e-5)
@@ -29,10 +24,6 @@ Rounded round_to_uncertainty(double value, double U);
 
 /// `v` to `digits` significant digits, in fixed notation where that is short enough.
 std::string significant(double v, int digits);
-
-/// A document as the text of a `<script type="application/json">` element: its compact JSON
-/// with `<`, `>` and `&` written as `\u` escapes, so that no string in it can end the element.
-std::string data_island(const nlohmann::ordered_json& doc);
 
 /// A unit as printed: ug → µg, ug/g2 → µg/g², urad → µrad, others unchanged.
 std::string pretty_unit(const std::string& unit);

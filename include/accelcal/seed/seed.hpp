@@ -4,7 +4,6 @@
 // the paper's arithmetic, shown beside a proper evaluation, never one.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,8 +15,6 @@
 #include "accelcal/uncertainty/model_file.hpp"
 
 namespace accelcal::seed {
-
-using Json = nlohmann::ordered_json;
 
 /// The paper's Table 1 (examples/yu-xiong-2018/table1.csv, compiled in).
 io::TumbleData table1();
@@ -32,12 +29,6 @@ PublishedK1Inputs published_inputs(bool as_printed);
 
 /// [YuXiong2018] eq. (18) from a plan's instruments (or from its `published` figures).
 PublishedK1Budget published_arithmetic(const calibration::Plan& plan);
-
-/// The eq. (18) terms as the demo's JSON gives them (docs/json.md, "demo").
-Json published_terms_json(const PublishedK1Budget& b, const std::string& basis);
-
-/// The published arithmetic in the record shape of `accelcal uncertainty --json`.
-Json published_budget_json(const PublishedK1Budget& b);
 
 /// Type A statistics of the paper's own K1 column for a unit (its reference figures, mA/g): which
 /// divisor the paper's s used shows beside the data's. Empty for fewer than two runs.

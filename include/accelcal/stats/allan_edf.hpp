@@ -51,6 +51,7 @@ namespace detail {
 /// factor, without the paper's shortcuts for large J (tables, J_max = 100): slow for large m; for
 /// checking the shortcuts.
 double greenhall_edf_full_sum(int alpha, std::size_t m, std::size_t n_phase, bool modified);
+
 }  // namespace detail
 
 }  // namespace accelcal::stats

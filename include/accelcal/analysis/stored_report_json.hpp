@@ -11,9 +11,13 @@
 #include <vector>
 
 #include "accelcal/analysis/allan.hpp"
+#include "accelcal/analysis/allan_json.hpp"
 #include "accelcal/analysis/calibration.hpp"
+#include "accelcal/analysis/calibration_json.hpp"
 #include "accelcal/analysis/static_tests.hpp"
+#include "accelcal/analysis/static_tests_json.hpp"
 #include "accelcal/analysis/stored_run.hpp"
+#include "accelcal/analysis/turn_on_json.hpp"
 #include "accelcal/calibration/catalogue.hpp"
 #include "accelcal/calibration/plan.hpp"
 #include "accelcal/io/tumble_data.hpp"

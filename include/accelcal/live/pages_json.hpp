@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "accelcal/live/run_view.hpp"
+#include "accelcal/live/run_view_json.hpp"
 
 namespace accelcal::live {
 

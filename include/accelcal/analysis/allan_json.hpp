@@ -1,0 +1,13 @@
+// An Allan analysis as `accelcal allan --json` writes it (docs/json.md).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "accelcal/analysis/allan.hpp"
+
+namespace accelcal::analysis {
+
+/// The record of `accelcal allan --json` (docs/json.md).
+nlohmann::ordered_json allan_json(const AllanRequest& r, const AllanAnalysis& a);
+
+}  // namespace accelcal::analysis

@@ -1,0 +1,19 @@
+// Stored runs as `accelcal db list|show --json` and the report's identification write them
+// (docs/json.md).
+#pragma once
+
+#include "accelcal/analysis/analysis_json.hpp"
+#include "accelcal/analysis/stored_run.hpp"
+#include "accelcal/store/store.hpp"
+
+namespace accelcal::analysis {
+
+/// A run's record as `accelcal db list --json` gives it (docs/json.md).
+Json run_record_json(const store::Store& db, const store::RunRecord& r);
+/// The record with its events and stored results, as `accelcal db show --json` gives it.
+Json stored_run_json(const store::Store& db, const store::RunRecord& r);
+/// The report's identification of a stored run: station, plan, status, times, the instruments
+/// as they answered *IDN?, and the faults the run rode through (counted from its events).
+Json stored_identification(const store::Store& db, const store::RunRecord& run);
+
+}  // namespace accelcal::analysis
