@@ -9,7 +9,7 @@
 
 namespace accelcal::cli {
 
-using analysis::BudgetReport;
+using analysis::BudgetResult;
 
 namespace {
 
@@ -19,7 +19,7 @@ std::string set_point_text(const std::optional<double>& t) {
 
 }  // namespace
 
-void print_spread_table(std::ostream& out, const BudgetReport& report) {
+void print_spread_table(std::ostream& out, const BudgetResult& report) {
   TextTable t;
   t.column("unit", TextTable::Align::left)
       .column("°C")
@@ -40,7 +40,7 @@ void print_spread_table(std::ostream& out, const BudgetReport& report) {
 }
 
 void print_budget_report(std::ostream& out, const calibration::Plan& plan,
-                         const BudgetReport& report) {
+                         const BudgetResult& report) {
   out << "accelcal budget: " << plan.file << '\n';
   if (!plan.title.empty()) out << "  " << plan.title << '\n';
   out << fmt::format(

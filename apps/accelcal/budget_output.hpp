@@ -9,9 +9,9 @@
 namespace accelcal::cli {
 
 void print_budget_report(std::ostream& out, const calibration::Plan& plan,
-                         const analysis::BudgetReport& report);
+                         const analysis::BudgetResult& report);
 
 /// The repeatability table alone (used by the demo).
-void print_spread_table(std::ostream& out, const analysis::BudgetReport& report);
+void print_spread_table(std::ostream& out, const analysis::BudgetResult& report);
 
 }  // namespace accelcal::cli

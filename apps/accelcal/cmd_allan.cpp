@@ -20,9 +20,9 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-using analysis::AllanRequest;
+using analysis::AllanFileOptions;
 
-struct AllanArgs : AllanRequest {
+struct AllanArgs : AllanFileOptions {
   bool json = false;
   TableOutputArgs tables;
 };
@@ -45,7 +45,7 @@ const char* noise_name(int alpha) {
 int run_allan(AllanArgs a) {
   a.tables.inputs = {a.file};
   check_table_outputs(a.tables);
-  const analysis::AllanAnalysis result = analysis::analyse_allan(a);
+  const analysis::AllanFileResult result = analysis::analyse_allan(a);
   for (const auto& note : result.notes) {
     std::cerr << "accelcal allan: note: " << a.file << ": " << note << '\n';
   }

@@ -68,7 +68,7 @@ int run_budget(BudgetArgs a) {
   check_table_outputs(a.tables);
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
   std::optional<calibration::Plan> plan;
-  analysis::BudgetReport report;
+  analysis::BudgetResult report;
   if (!a.db.empty()) {
     const store::Store db(a.db, store::Access::existing);
     const analysis::StoredRun run = analysis::load_stored_run(db, *a.run, catalogue, a.plan);

@@ -20,7 +20,7 @@ namespace accelcal::cli {
 
 namespace {
 
-struct CurvefitArgs : analysis::ColumnFitRequest {
+struct CurvefitArgs : analysis::ColumnFitOptions {
   bool json = false;
   bool new_observation = false;
   TableOutputArgs tables;

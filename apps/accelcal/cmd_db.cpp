@@ -128,7 +128,7 @@ int db_export(const DbArgs& a) {
 }
 
 int db_import(const DbArgs& a) {
-  analysis::ImportRequest request;
+  analysis::ImportOptions request;
   request.file = a.file;
   request.dialect = a.file_options.dialect();
   request.plan = a.plan;

@@ -42,7 +42,7 @@ struct DemoArgs {
   bool report_named = false;  ///< --report was given
 };
 
-using analysis::FitReport;
+using analysis::FitResult;
 using analysis::Json;
 
 // `x` at the place of the rounded uncertainty `u` ([JCGM100] 7.2.6): an interval's ends.
@@ -93,7 +93,7 @@ void print_station(std::ostream& out, const analysis::SeedDemo& s) {
          "  every run alike, so the absolute u_c(K1) above stays a separate result.\n";
 }
 
-void print_table1(std::ostream& out, const io::TumbleData& data, const FitReport& report) {
+void print_table1(std::ostream& out, const io::TumbleData& data, const FitResult& report) {
   TextTable t;
   t.column("unit", TextTable::Align::left).column("run");
   for (const char* h : {"E0 (mV)", "E90 (mV)", "E180 (mV)", "E270 (mV)"}) t.column(h);
@@ -144,7 +144,7 @@ void print_per_g_n(std::ostream& out, const analysis::SeedDemo& demo) {
   out << ".\n\n";
 }
 
-void print_repeatability(std::ostream& out, const io::TumbleData& data, const FitReport& report) {
+void print_repeatability(std::ostream& out, const io::TumbleData& data, const FitResult& report) {
   TextTable t;
   t.column("unit", TextTable::Align::left)
       .column("K1 from", TextTable::Align::left)
@@ -213,7 +213,7 @@ int run_demo(const DemoArgs& a) {
   const analysis::SeedDemo demo = analysis::seed_demo(
       a.data.empty() ? seed::table1() : io::read_tumble_csv_file(a.data), catalogue);
   const io::TumbleData& data = demo.data;
-  const FitReport& report = demo.fit;
+  const FitResult& report = demo.fit;
   // The report: the same fit and station budget as the sections below and the JSON.
   if (!a.report.empty()) {
     file::OutputOptions output;

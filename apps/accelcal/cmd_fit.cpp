@@ -46,12 +46,12 @@ struct FitArgs {
 };
 
 using analysis::FitMethod;
-using analysis::FitReport;
-using analysis::FitSettings;
+using analysis::FitOptions;
+using analysis::FitResult;
 
 // The settings given on the command line over `settings` (a plan's, or the defaults); each one
 // that replaces a plan's is named in `overrides`.
-void apply_options(const FitArgs& a, FitSettings& settings, bool from_plan,
+void apply_options(const FitArgs& a, FitOptions& settings, bool from_plan,
                    std::vector<std::string>& overrides) {
   auto note = [&](const char* what) {
     if (from_plan) overrides.push_back(what);
@@ -89,7 +89,7 @@ analysis::StoredFit fit_stored_run(const FitArgs& a, const calibration::Catalogu
   analysis::StoredFitOptions o;
   o.partial = a.partial;
   o.override_plan = a.plan;
-  o.adjust = [&](FitSettings& settings) {
+  o.adjust = [&](FitOptions& settings) {
     apply_options(a, settings, settings.plan != nullptr, overrides);
   };
   analysis::StoredFit f = analysis::stored_fit(db, *a.run, catalogue, o);
@@ -110,9 +110,9 @@ analysis::StoredFit fit_stored_run(const FitArgs& a, const calibration::Catalogu
 
 // The tables (or the JSON, or the table files) of a fit.
 int print_fit(const FitArgs& a, const io::TumbleData& data,
-              const analysis::CalibrationAnalysis& result, const analysis::Json& document) {
-  const FitReport& report = result.fit;
-  const FitSettings& settings = result.settings;
+              const analysis::CalibrationResult& result, const analysis::Json& document) {
+  const FitResult& report = result.fit;
+  const FitOptions& settings = result.settings;
   const bool all_usable = result.usable();
   if (write_table_outputs(a.tables, {analysis::fit_table(report)})) return all_usable ? 0 : 1;
   if (a.json) {
@@ -180,7 +180,7 @@ int run_fit(FitArgs a) {
   o.keep_fit_settings = true;
   std::vector<std::string> none;  // a data file's plan is never overridden (the options check)
   apply_options(a, o.fit, false, none);
-  const analysis::CalibrationAnalysis result = analysis::analyse(data, plan ? &*plan : nullptr, o);
+  const analysis::CalibrationResult result = analysis::analyse(data, plan ? &*plan : nullptr, o);
   return print_fit(a, data, result, analysis::fit_document(data, result));
 }
 

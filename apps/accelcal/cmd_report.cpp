@@ -78,7 +78,7 @@ int run_report(const ReportArgs& a) {
     parts = analysis::file_report_parts(plan, a.plan, data, catalogue, report_options(a));
   }
   if (!a.allan.empty()) {
-    analysis::AllanRequest r;
+    analysis::AllanFileOptions r;
     r.file = a.allan;
     r.rate_hz = a.allan_rate_hz;
     r.column = a.allan_column;

@@ -66,7 +66,7 @@ int analyse(store::Store& db, long run_id, const RunArgs& a) {
     if (done.static_test) {
       print_static_test(std::cout, done.static_test->key, done.static_test->document);
     } else {
-      const analysis::FitReport& fit = done.calibration->fit;
+      const analysis::FitResult& fit = done.calibration->fit;
       print_fit_table(std::cout, fit, done.plan().mounting);
       print_uncertainty_table(std::cout, fit);
       std::cout << "\nRepeatability (Type A, s with divisor n − 1):\n";
@@ -79,7 +79,7 @@ int analyse(store::Store& db, long run_id, const RunArgs& a) {
 
 // Says where an interrupted run stands and how to resume it, even with the database gone.
 void print_interrupted(store::Store& db, long run_id, const store::RunRecord& run,
-                       const station::RunOutcome& outcome, const RunArgs& a) {
+                       const station::RunResult& outcome, const RunArgs& a) {
   std::optional<long> have;
   try {
     have = db.readings_count(run_id);
@@ -105,7 +105,7 @@ void print_interrupted(store::Store& db, long run_id, const store::RunRecord& ru
 
 // The campaign of the arguments; a resume on another station file says how to allow it.
 station::Campaign open(store::Store& db, const RunArgs& a) {
-  station::CampaignRequest r;
+  station::CampaignOptions r;
   r.plan_path = a.plan;
   r.resume = a.resume;
   r.station_path = a.station;
@@ -163,14 +163,14 @@ void line_progress(station::SequencerHooks& hooks, std::ostream& out) {
 }
 
 // Runs the sequence with its progress as the arguments ask.
-station::RunOutcome drive(store::Store& db, const station::Campaign& c, const RunArgs& a) {
+station::RunResult drive(store::Store& db, const station::Campaign& c, const RunArgs& a) {
   station::SequencerHooks hooks;
   hooks.stop = &g_stop;
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   const std::string mode = a.progress.empty() ? (terminal ? "bar" : "lines") : a.progress;
   if (mode == "bar") bar_progress(hooks);
   if (mode == "lines") line_progress(hooks, a.json ? std::cerr : std::cout);
-  station::RunOutcome outcome = station::drive_campaign(db, c, hooks);
+  station::RunResult outcome = station::drive_campaign(db, c, hooks);
   if (mode == "bar") std::cerr << '\n';
   return outcome;
 }
@@ -190,7 +190,7 @@ int run_plan(const RunArgs& a) {
 
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
-  station::RunOutcome outcome;
+  station::RunResult outcome;
   try {
     outcome = drive(db, campaign, a);
   } catch (const Error& e) {

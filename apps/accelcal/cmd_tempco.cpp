@@ -43,7 +43,7 @@ struct TempcoArgs {
 
 // A stored campaign's readings, with R, theta0, g and the mounting from its plan (coefficients
 // only, as from its exported file).
-io::TumbleData stored_campaign(const TempcoArgs& a, analysis::FitSettings& settings,
+io::TumbleData stored_campaign(const TempcoArgs& a, analysis::FitOptions& settings,
                                std::optional<calibration::Plan>& plan) {
   const store::Store db(a.db, store::Access::existing);
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
@@ -59,13 +59,13 @@ io::TumbleData stored_campaign(const TempcoArgs& a, analysis::FitSettings& setti
 int run_tempco(TempcoArgs a) {
   a.tables.inputs = {a.file.empty() ? a.db : a.file};
   check_table_outputs(a.tables);
-  analysis::FitSettings settings;
+  analysis::FitOptions settings;
   std::optional<calibration::Plan> plan;
   const io::TumbleData data = a.db.empty() ? read_data_file(a.file, a.file_options, "tempco")
                                            : stored_campaign(a, settings, plan);
   if (a.resistance_ohm) settings.resistance_ohm = a.resistance_ohm;
   if (const auto g = gravity_of(a.gravity)) settings.gravity = *g;
-  const analysis::FitReport report = analysis::fit_tumble_data(data, settings);
+  const analysis::FitResult report = analysis::fit_tumble_data(data, settings);
   analysis::TempcoOptions o;
   o.degree = a.degree;
   o.reference_C = a.reference_C;

@@ -27,7 +27,7 @@ std::string format_spread(double v) {
 
 }  // namespace
 
-void print_fit_table(std::ostream& out, const FitReport& report, model::Mounting mounting) {
+void print_fit_table(std::ostream& out, const FitResult& report, model::Mounting mounting) {
   const auto quantities = analysis::reported_quantities(mounting);
   // Columns: every reported key, in order of first appearance.
   std::vector<std::string> keys;
@@ -89,7 +89,7 @@ void print_fit_table(std::ostream& out, const FitReport& report, model::Mounting
   }
 }
 
-void print_uncertainty_table(std::ostream& out, const FitReport& report) {
+void print_uncertainty_table(std::ostream& out, const FitResult& report) {
   std::vector<std::string> keys;
   bool any = false;
   for (const auto& f : report.fits) {
@@ -117,7 +117,7 @@ void print_uncertainty_table(std::ostream& out, const FitReport& report) {
   t.print(out);
 }
 
-void print_summary_table(std::ostream& out, const FitReport& report) {
+void print_summary_table(std::ostream& out, const FitResult& report) {
   bool warm = false, with_u = false;
   for (const auto& s : report.summaries) {
     warm = warm || s.temperature_C.has_value();

@@ -7,12 +7,12 @@
 
 namespace accelcal::cli {
 
-using analysis::FitReport;
+using analysis::FitResult;
 
-void print_fit_table(std::ostream& out, const FitReport& report, model::Mounting mounting);
+void print_fit_table(std::ostream& out, const FitResult& report, model::Mounting mounting);
 /// The standard uncertainty of every coefficient per run and where it came from (nothing when
 /// no run has one).
-void print_uncertainty_table(std::ostream& out, const FitReport& report);
-void print_summary_table(std::ostream& out, const FitReport& report);
+void print_uncertainty_table(std::ostream& out, const FitResult& report);
+void print_summary_table(std::ostream& out, const FitResult& report);
 
 }  // namespace accelcal::cli

@@ -162,7 +162,7 @@ CsvRecord read_csv_column(const std::string& path, const std::string& column, do
   return out;
 }
 
-std::vector<std::size_t> factors(const AllanRequest& a, std::size_t n, stats::AllanKind kind) {
+std::vector<std::size_t> factors(const AllanFileOptions& a, std::size_t n, stats::AllanKind kind) {
   if (a.taus == "octave" || a.taus == "decade" || a.taus == "all")
     return stats::allan_factors(a.taus, n, kind);
   // A list of tau in seconds, each a whole number of samples.
@@ -186,7 +186,7 @@ std::vector<std::size_t> factors(const AllanRequest& a, std::size_t n, stats::Al
 
 }  // namespace
 
-AllanAnalysis analyse_allan(const AllanRequest& a) {
+AllanFileResult analyse_allan(const AllanFileOptions& a) {
   const bool binary =
       a.format == "binary" ||
       (a.format == "auto" && (a.file.ends_with(".bin") || a.file.ends_with(".f64")));
@@ -220,11 +220,11 @@ AllanAnalysis analyse_allan(const AllanRequest& a) {
                               phase, stats::AllanKind::oadev,
                               stats::allan_factors("octave", n, stats::AllanKind::oadev), options);
   const auto terms = stats::noise_terms(adev, a.unit);
-  return AllanAnalysis{n, std::move(points), std::move(terms), from_csv.column,
-                       std::move(from_csv.notes)};
+  return AllanFileResult{n, std::move(points), std::move(terms), from_csv.column,
+                         std::move(from_csv.notes)};
 }
 
-Json allan_json(const AllanRequest& a, const AllanAnalysis& analysis) {
+Json allan_json(const AllanFileOptions& a, const AllanFileResult& analysis) {
   const auto& points = analysis.points;
   const auto& terms = analysis.terms;
   Json pts = Json::array();

@@ -20,7 +20,7 @@ uncertainty::PropagationResult propagate_model(const calibration::StationModel& 
 
 // The spread of a group's runs against the spread the random components alone predict at the
 // group's mean readings.
-void add_spread(const calibration::Plan& plan, const RunGroup& g, BudgetReport& r) {
+void add_spread(const calibration::Plan& plan, const RunGroup& g, BudgetResult& r) {
   const std::vector<std::size_t>& idx = g.runs;
   if (idx.size() < 2) return;
   const auto m = calibration::station_model(plan, mean_readings(r, g));
@@ -39,7 +39,7 @@ void add_spread(const calibration::Plan& plan, const RunGroup& g, BudgetReport& 
 
 }  // namespace
 
-calibration::RunReadings mean_readings(const BudgetReport& b, const RunGroup& g) {
+calibration::RunReadings mean_readings(const BudgetResult& b, const RunGroup& g) {
   calibration::RunReadings mean;
   for (std::size_t k = 0; k < 4; ++k) {
     double sum = 0.0;
@@ -61,17 +61,17 @@ const char* verdict_text(stats::SpreadVerdict v) {
   return "";
 }
 
-BudgetReport evaluate_budget(const calibration::Plan& plan) {
-  BudgetReport r;
+BudgetResult evaluate_budget(const calibration::Plan& plan) {
+  BudgetResult r;
   r.published = seed::published_arithmetic(plan);
   r.nominal_model = calibration::station_model(plan, calibration::nominal_readings(plan));
   r.nominal = propagate_model(r.nominal_model, r.nominal_model.inputs, plan);
   return r;
 }
 
-BudgetReport evaluate_budget(const calibration::Plan& plan, const io::TumbleData& data,
-                             const FitReport& fits) {
-  BudgetReport r = evaluate_budget(plan);
+BudgetResult evaluate_budget(const calibration::Plan& plan, const io::TumbleData& data,
+                             const FitResult& fits) {
+  BudgetResult r = evaluate_budget(plan);
   r.data_file = data.file;
   for (std::size_t i = 0; i < data.runs.size(); ++i) {
     const io::TumbleRun& run = data.runs[i];
@@ -105,7 +105,7 @@ BudgetReport evaluate_budget(const calibration::Plan& plan, const io::TumbleData
 }
 
 uncertainty::MonteCarloResult budget_monte_carlo(const calibration::Plan& plan,
-                                                 const BudgetReport& report, std::uint64_t trials,
+                                                 const BudgetResult& report, std::uint64_t trials,
                                                  std::uint64_t seed) {
   uncertainty::MonteCarloOptions o;
   o.trials = trials;
@@ -116,7 +116,7 @@ uncertainty::MonteCarloResult budget_monte_carlo(const calibration::Plan& plan,
                                       &report.nominal);
 }
 
-void add_run_monte_carlo(const calibration::Plan& plan, BudgetReport& report, std::uint64_t trials,
+void add_run_monte_carlo(const calibration::Plan& plan, BudgetResult& report, std::uint64_t trials,
                          std::uint64_t seed) {
   uncertainty::MonteCarloOptions o;
   o.trials = trials;

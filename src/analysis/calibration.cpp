@@ -14,7 +14,7 @@ namespace accelcal::analysis {
 
 namespace {
 
-UnitMonteCarlo unit_monte_carlo(const calibration::Plan& plan, const BudgetReport& b,
+UnitMonteCarlo unit_monte_carlo(const calibration::Plan& plan, const BudgetResult& b,
                                 const RunGroup& g, std::uint64_t trials, std::uint64_t seed) {
   const auto m = calibration::station_model(plan, mean_readings(b, g));
   UnitMonteCarlo u{g.unit, g.temperature_C, {}, {}};
@@ -40,14 +40,14 @@ void AnalysisOptions::validate() const {
   }
 }
 
-bool CalibrationAnalysis::usable() const {
+bool CalibrationResult::usable() const {
   return std::all_of(fit.fits.begin(), fit.fits.end(), [](const RunFit& f) { return f.usable; });
 }
 
-CalibrationAnalysis analyse(const io::TumbleData& data, const calibration::Plan* plan,
-                            const AnalysisOptions& options) {
+CalibrationResult analyse(const io::TumbleData& data, const calibration::Plan* plan,
+                          const AnalysisOptions& options) {
   options.validate();
-  CalibrationAnalysis a;
+  CalibrationResult a;
   a.settings = options.fit;
   if (plan != nullptr) {
     if (options.keep_fit_settings) {
@@ -75,9 +75,9 @@ CalibrationAnalysis analyse(const io::TumbleData& data, const calibration::Plan*
   return a;
 }
 
-BudgetReport station_budget(const io::TumbleData& data, const calibration::Plan& plan,
+BudgetResult station_budget(const io::TumbleData& data, const calibration::Plan& plan,
                             const AnalysisOptions& options) {
-  CalibrationAnalysis result = analyse(data, &plan, options);
+  CalibrationResult result = analyse(data, &plan, options);
   if (!result.budget) {
     for (const auto& f : result.fit.fits) {
       if (!f.usable)
@@ -110,12 +110,12 @@ ModelEvaluation evaluate_model(const uncertainty::ModelFile& model,
   return e;
 }
 
-Json fit_document(const io::TumbleData& data, const CalibrationAnalysis& a) {
+Json fit_document(const io::TumbleData& data, const CalibrationResult& a) {
   return fit_report_json(data, a.settings, a.fit);
 }
 
 Json budget_document(const calibration::Plan& plan, const calibration::Catalogue& catalogue,
-                     const CalibrationAnalysis& a) {
+                     const CalibrationResult& a) {
   if (!a.budget) return nullptr;
   Json j = budget_json(plan, catalogue, *a.budget);
   if (a.unit_monte_carlo) {

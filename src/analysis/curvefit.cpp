@@ -28,7 +28,7 @@ std::vector<double> column(const io::CsvTable& t, const std::string& name, const
 
 }  // namespace
 
-ColumnFit fit_columns(const ColumnFitRequest& request) {
+ColumnFit fit_columns(const ColumnFitOptions& request) {
   const io::CsvTable t = io::read_csv_file(request.file, request.encoding);
   if (t.rows.empty()) {
     throw Error("no data rows after the header", SourceLocation{t.file, t.header.line + 1, 1, ""});
@@ -83,7 +83,7 @@ Json predictions_json(const std::vector<fit::Prediction>& predictions) {
 
 }  // namespace
 
-Json column_fit_json(const ColumnFitRequest& a, const ColumnFit& r) {
+Json column_fit_json(const ColumnFitOptions& a, const ColumnFit& r) {
   const fit::PolynomialFit& f = r.fit;
   Json coefficients = Json::array();
   for (std::size_t j = 0; j < f.coefficients.size(); ++j) {

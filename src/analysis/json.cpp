@@ -194,8 +194,8 @@ Json gravity_json(const gravity::SiteGravity& g) {
               {"description", gravity::describe(g)}};
 }
 
-Json fit_report_json(const io::TumbleData& data, const FitSettings& settings,
-                     const FitReport& report) {
+Json fit_report_json(const io::TumbleData& data, const FitOptions& settings,
+                     const FitResult& report) {
   Json input{{"file", data.file},
              {"form", data.form == io::TumbleForm::long_form ? "long" : "wide"},
              {"output_unit", data.output_unit},
@@ -351,10 +351,10 @@ Json monte_carlo_json(const uncertainty::MonteCarloResult& mc) {
 
 namespace {
 
-// The station's budget, with the readings it was evaluated at (BudgetReport::evaluated_at).
+// The station's budget, with the readings it was evaluated at (BudgetResult::evaluated_at).
 Json proper_budget_json(const calibration::Plan& plan,
                         const uncertainty::PropagationOptions& options,
-                        const BudgetReport& report) {
+                        const BudgetResult& report) {
   Json j = propagation_json(plan.file, plan.title, {}, options, report.nominal);
   j["evaluated_at"] = report.evaluated_at;
   return j;
@@ -363,7 +363,7 @@ Json proper_budget_json(const calibration::Plan& plan,
 }  // namespace
 
 Json budget_json(const calibration::Plan& plan, const calibration::Catalogue& catalogue,
-                 const BudgetReport& report) {
+                 const BudgetResult& report) {
   const auto options = calibration::propagation_options(plan);
   Json runs = Json::array();
   for (const auto& b : report.runs) {

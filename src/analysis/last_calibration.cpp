@@ -24,7 +24,7 @@ std::optional<store::RunRecord> previous_run(const store::Store& db, const store
   return best;
 }
 
-const QuantitySummary* k1_at(const FitReport& report, const std::string& unit,
+const QuantitySummary* k1_at(const FitResult& report, const std::string& unit,
                              const std::optional<double>& temperature_C, double tolerance_C) {
   for (const auto& q : report.summaries) {
     if (q.coefficient != model::Coefficient::k1 || q.unit != unit || q.summary.n == 0) continue;
@@ -68,11 +68,11 @@ CalibrationComparison compare(const QuantitySummary& now, const QuantitySummary&
 }  // namespace
 
 std::vector<CalibrationComparison> compare_with_last_calibration(
-    const store::Store& db, const StoredRun& run, const CalibrationAnalysis& now,
+    const store::Store& db, const StoredRun& run, const CalibrationResult& now,
     const calibration::Catalogue& catalogue) {
   const auto previous = previous_run(db, run.record);
   if (!previous) return {};
-  std::optional<CalibrationAnalysis> before;
+  std::optional<CalibrationResult> before;
   try {
     const StoredRun p = load_stored_run(db, previous->id, catalogue);
     AnalysisOptions o;
@@ -94,7 +94,7 @@ std::vector<CalibrationComparison> compare_with_last_calibration(
 }
 
 void add_last_calibration_warnings(const std::vector<CalibrationComparison>& comparisons,
-                                   FitReport& report) {
+                                   FitResult& report) {
   for (const auto& c : comparisons) {
     if (c.consistent) continue;
     const std::string at =
@@ -137,12 +137,11 @@ void refuse_static_test(const StoredRun& run, const std::string& db_path) {
 
 }  // namespace
 
-CalibrationAnalysis analyse_stored_run(const store::Store& db, const StoredRun& run,
-                                       const calibration::Plan* plan,
-                                       const AnalysisOptions& options,
-                                       const calibration::Catalogue& catalogue) {
+CalibrationResult analyse_stored_run(const store::Store& db, const StoredRun& run,
+                                     const calibration::Plan* plan, const AnalysisOptions& options,
+                                     const calibration::Catalogue& catalogue) {
   refuse_static_test(run, db.path());
-  CalibrationAnalysis a = analyse(run.data, plan, options);
+  CalibrationResult a = analyse(run.data, plan, options);
   if (!run.gravity_note.empty()) a.fit.warnings.push_back(run.gravity_note);
   add_last_calibration_warnings(compare_with_last_calibration(db, run, a, catalogue), a.fit);
   return a;

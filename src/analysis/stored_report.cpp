@@ -24,9 +24,9 @@ void evaluate_report(const calibration::Plan& plan, const calibration::Catalogue
   o.monte_carlo_trials = options.monte_carlo_trials;
   o.seed = options.seed;
   o.run_monte_carlo = false;
-  const CalibrationAnalysis result = db != nullptr && run != nullptr
-                                         ? analyse_stored_run(*db, *run, &plan, o, catalogue)
-                                         : analyse(data, &plan, o);
+  const CalibrationResult result = db != nullptr && run != nullptr
+                                       ? analyse_stored_run(*db, *run, &plan, o, catalogue)
+                                       : analyse(data, &plan, o);
   parts.fit = fit_document(data, result);
   parts.budget = budget_document(plan, catalogue, result);
   parts.temperature = temperature_section(data, result.fit, options.reference_C);
@@ -43,7 +43,7 @@ ReportParts file_report_parts(const calibration::Plan& plan, const std::string& 
   return parts;
 }
 
-Json report_allan_section(const AllanRequest& request) {
+Json report_allan_section(const AllanFileOptions& request) {
   Json section = allan_json(request, analyse_allan(request));
   section["record_unit"] = request.unit.empty() ? std::string("record unit") : request.unit;
   return section;
@@ -78,7 +78,7 @@ namespace {
 // that the uncertainty model is evaluated at the R, theta0 and g the fit used (it read the
 // stored plan's: fit --resistance-ohm 600 gave K1 at 600 ohm with its u at 500).
 std::unique_ptr<const calibration::Plan> overridden_plan(const calibration::Plan& plan,
-                                                         const FitSettings& s) {
+                                                         const FitOptions& s) {
   const bool same =
       s.resistance_ohm == plan.resistor_ohm && s.options.level_angle_rad == plan.level_angle_rad &&
       s.options.mounting == plan.mounting && s.gravity.origin == plan.gravity.origin &&

@@ -113,7 +113,7 @@ void attach_plan(std::vector<store::ImportedRun>& runs, const std::string& plan_
   }
 }
 
-CheckedImport check_import(const ImportRequest& request, const calibration::Catalogue& catalogue) {
+CheckedImport check_import(const ImportOptions& request, const calibration::Catalogue& catalogue) {
   CheckedImport out;
   out.file = request.file;
   const std::string bytes = file::read_text(request.file);

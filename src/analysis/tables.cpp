@@ -76,7 +76,7 @@ std::string kind_text(uncertainty::BudgetRow::Kind k) {
 
 }  // namespace
 
-Table fit_table(const FitReport& report) {
+Table fit_table(const FitResult& report) {
   Table t = table("fit", {{"unit"},
                           {"run"},
                           {"coefficient"},
@@ -103,7 +103,7 @@ Table fit_table(const FitReport& report) {
   return t;
 }
 
-Table budget_table(const BudgetReport& report) {
+Table budget_table(const BudgetResult& report) {
   Table t = table("budget", {{"unit"},
                              {"run"},
                              {"temperature_C", "temperature", "°C"},
@@ -127,7 +127,7 @@ Table budget_table(const BudgetReport& report) {
   return t;
 }
 
-Table budget_components_table(const BudgetReport& report) {
+Table budget_components_table(const BudgetResult& report) {
   Table t = table("components", {{"coefficient"},
                                  {"kind"},
                                  {"input"},
@@ -161,7 +161,7 @@ Table budget_components_table(const BudgetReport& report) {
   return t;
 }
 
-Table repeatability_table(const BudgetReport& report) {
+Table repeatability_table(const BudgetResult& report) {
   Table t = table("repeatability", {{"unit"},
                                     {"temperature_C", "temperature", "°C"},
                                     {"coefficient"},
@@ -183,7 +183,7 @@ Table repeatability_table(const BudgetReport& report) {
   return t;
 }
 
-Table allan_table(const AllanAnalysis& a, const std::string& unit) {
+Table allan_table(const AllanFileResult& a, const std::string& unit) {
   Table t = table("allan", {{"tau_s", "tau", "s"},
                             {"deviation", "deviation", unit},
                             {"ci_low", "68 % low", unit},

@@ -38,7 +38,7 @@ Json hysteresis_json(const std::optional<fit::Hysteresis>& h) {
 
 }  // namespace
 
-std::vector<UnitCurves> temperature_curves(const io::TumbleData& data, const FitReport& report,
+std::vector<UnitCurves> temperature_curves(const io::TumbleData& data, const FitResult& report,
                                            const TempcoOptions& options) {
   std::vector<UnitCurves> units;
   for (std::size_t i = 0; i < data.runs.size(); ++i) {
@@ -137,7 +137,7 @@ bool at_two_set_points(const io::TumbleData& data, double tolerance_C) {
 
 }  // namespace
 
-Json temperature_section(const io::TumbleData& data, const FitReport& fits, double reference_C) {
+Json temperature_section(const io::TumbleData& data, const FitResult& fits, double reference_C) {
   if (!at_two_set_points(data, 2.0)) return nullptr;
   TempcoOptions o;
   o.reference_C = reference_C;

@@ -142,7 +142,7 @@ constexpr double kColdest_C = -100.0, kHottest_C = 250.0;
 // beyond any servo accelerometer's output, beyond the plan's DMM range, or a temperature no
 // calibration is made at.
 std::optional<std::string> implausible(const io::PositionReading& p, double amperes, bool voltages,
-                                       const FitSettings& s) {
+                                       const FitOptions& s) {
   const double v = p.mean_output;
   const std::string at = fmt::format("the position at {:g} deg", p.angle_deg);
   if (!std::isfinite(v)) return at + " has an output that is not a finite number";
@@ -171,7 +171,7 @@ std::optional<std::string> implausible(const io::PositionReading& p, double ampe
 
 // A run one of whose positions cannot be fitted: not usable, with the position's reason.
 std::optional<RunFit> implausible_run(const io::TumbleRun& run, double amperes, bool voltages,
-                                      const FitSettings& s, bool four, model::Mounting mounting) {
+                                      const FitOptions& s, bool four, model::Mounting mounting) {
   for (const auto& p : run.positions) {
     const auto why = implausible(p, amperes, voltages, s);
     if (!why) continue;
@@ -190,7 +190,7 @@ std::optional<RunFit> implausible_run(const io::TumbleRun& run, double amperes, 
   return std::nullopt;
 }
 
-RunFit fit_four_point_run(const io::TumbleRun& run, double amperes, const FitSettings& s,
+RunFit fit_four_point_run(const io::TumbleRun& run, double amperes, const FitOptions& s,
                           model::Mounting mounting) {
   RunFit f;
   f.method = FitMethod::four_point;
@@ -209,7 +209,7 @@ RunFit fit_four_point_run(const io::TumbleRun& run, double amperes, const FitSet
   return f;
 }
 
-RunFit fit_n_position_run(const io::TumbleRun& run, double amperes, const FitSettings& s) {
+RunFit fit_n_position_run(const io::TumbleRun& run, double amperes, const FitOptions& s) {
   RunFit f;
   f.method = FitMethod::n_position;
   std::vector<double> angles, currents;
@@ -268,7 +268,7 @@ RunFit fit_n_position_run(const io::TumbleRun& run, double amperes, const FitSet
 
 // The station's measurement model of a fitted run, from the plan's instruments.
 calibration::StationModel run_station_model(const RunFit& f, const io::TumbleData& data,
-                                            const io::TumbleRun& run, const FitSettings& s) {
+                                            const io::TumbleRun& run, const FitOptions& s) {
   const calibration::Plan& plan = *s.plan;
   if (f.method == FitMethod::four_point) {
     calibration::Plan p = plan;
@@ -311,7 +311,7 @@ std::vector<SystematicPart> systematic_parts(const calibration::StationModel& m,
 // model (inputs per position) is taken to first order, its model being linear but for the
 // angles' sines.
 void add_instrument_uncertainty(RunFit& f, const io::TumbleData& data, const io::TumbleRun& run,
-                                const FitSettings& s) {
+                                const FitOptions& s) {
   const calibration::StationModel m = run_station_model(f, data, run, s);
   uncertainty::PropagationOptions o = calibration::propagation_options(*s.plan);
   if (f.method != FitMethod::four_point) o.higher_order_auto_limit = 0;
@@ -352,8 +352,8 @@ std::optional<double> run_temperature(const io::TumbleRun& run) {
 
 // The summaries of one quantity over a group's usable runs, with the uncertainty of one run and
 // of the mean when the runs have it from a plan.
-QuantitySummary summarise(const FitReport& report, const RunGroup& g, const std::string& key,
-                          const FitSettings& s) {
+QuantitySummary summarise(const FitResult& report, const RunGroup& g, const std::string& key,
+                          const FitOptions& s) {
   std::vector<double> values;
   std::vector<KeyedValue> with_u;
   std::optional<RunUncertainty> one_run;
@@ -388,7 +388,7 @@ QuantitySummary summarise(const FitReport& report, const RunGroup& g, const std:
 // A plan's nominal output far from a unit's own: its nominal budget (and the published
 // arithmetic) describe another unit, so say so, once per unit. The readings' uncertainties scale
 // with the readings, so beyond 20 % the nominal U is visibly not this unit's.
-void check_nominal_output(FitReport& report, const io::TumbleData& data, const FitSettings& s) {
+void check_nominal_output(FitResult& report, const io::TumbleData& data, const FitOptions& s) {
   if (s.plan == nullptr || data.output_kind != units::OutputKind::voltage) return;
   const double nominal_V = s.plan->nominal_output_V;
   std::vector<std::string> warned;
@@ -419,7 +419,7 @@ void check_nominal_output(FitReport& report, const io::TumbleData& data, const F
 // (one output in V among mV ones gives a bias of tenths of g).
 constexpr double kImplausibleK0_ug = 1e5;  // 0.1 g
 constexpr double kImplausibleK2_ug = 1e4;  // 1 %/g
-void check_plausibility(FitReport& report) {
+void check_plausibility(FitResult& report) {
   for (const QuantitySummary& q : report.summaries) {
     if (q.summary.n == 0) continue;
     const double m = std::abs(q.summary.mean);
@@ -573,9 +573,9 @@ std::vector<RunGroup> group_runs(const io::TumbleData& data, double set_point_to
   return groups;
 }
 
-FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& given) {
+FitResult fit_tumble_data(const io::TumbleData& data, const FitOptions& given) {
   // The fits' gravity is the stated one's value: one state, derived here.
-  FitSettings settings = given;
+  FitOptions settings = given;
   settings.options.gravity_g = given.gravity.value_g();
   settings.options.validate();
   double amperes_per_output = 1.0;
@@ -590,7 +590,7 @@ FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& given) 
     check::positive(*settings.resistance_ohm, "--resistance-ohm");
   }
 
-  FitReport report;
+  FitResult report;
   for (const auto& run : data.runs) {
     // Automatic: the N-position fit for runs of 8 or more positions (a multi-position tumble)
     // or in both mountings; otherwise the four-point closed form, which checks its four
@@ -639,7 +639,7 @@ FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& given) 
   return report;
 }
 
-void use_plan(FitSettings& settings, const calibration::Plan& plan) {
+void use_plan(FitOptions& settings, const calibration::Plan& plan) {
   settings.plan = &plan;
   settings.resistance_ohm = plan.resistor_ohm;
   settings.options.level_angle_rad = plan.level_angle_rad;
@@ -648,7 +648,7 @@ void use_plan(FitSettings& settings, const calibration::Plan& plan) {
   if (!plan.fit_terms.empty()) settings.terms = plan.fit_terms;
 }
 
-bool all_four_point(const FitReport& report) {
+bool all_four_point(const FitResult& report) {
   return std::all_of(report.fits.begin(), report.fits.end(),
                      [](const RunFit& f) { return f.method == FitMethod::four_point; });
 }

@@ -55,7 +55,7 @@ TurnOnQuantity quantity(const std::string& key, std::vector<double> values, doub
 
 }  // namespace
 
-TurnOnRepeatability turn_on_repeatability(const io::TumbleData& data, const FitReport& fits,
+TurnOnRepeatability turn_on_repeatability(const io::TumbleData& data, const FitResult& fits,
                                           double resistance_ohm, double gravity_g) {
   TurnOnRepeatability t;
   std::vector<double> k0, k1;
@@ -119,7 +119,7 @@ Json turn_on_json(const TurnOnRepeatability& t) {
            "sqrt(s_between^2 - s_in_run^2) (ISO 5725-2 7.4)"}};
 }
 
-Json turn_on_section(const io::TumbleData& data, const CalibrationAnalysis& analysis,
+Json turn_on_section(const io::TumbleData& data, const CalibrationResult& analysis,
                      const calibration::Plan& plan) {
   if (plan.test != calibration::StaticTest::turn_on) return nullptr;
   const double r = analysis.settings.resistance_ohm.value_or(plan.resistor_ohm);

@@ -45,7 +45,7 @@ Environment environment_of(const std::vector<store::Reading>& readings) {
   return e;
 }
 
-std::vector<ResultLine> results_of(const analysis::CalibrationAnalysis& a,
+std::vector<ResultLine> results_of(const analysis::CalibrationResult& a,
                                    const calibration::Plan& plan) {
   std::vector<ResultLine> out;
   for (const auto& q : a.fit.summaries) {
@@ -187,7 +187,7 @@ void refuse_overdue(const std::vector<TracedInstrument>& instruments, const std:
 
 // A tumble that could not be fitted (an overload, a reading beyond any unit's output, a
 // position missing) leaves the calibration incomplete: no certificate states the others alone.
-void refuse_unusable(const analysis::CalibrationAnalysis& a, long run_id) {
+void refuse_unusable(const analysis::CalibrationResult& a, long run_id) {
   for (const auto& f : a.fit.fits) {
     if (f.usable) continue;
     throw Error("run " + std::to_string(run_id) + ": tumble " + std::to_string(f.run) +
@@ -210,7 +210,7 @@ void refuse_local_g(const calibration::Plan& plan, const GatherOptions& options)
 }  // namespace
 
 Content gather(const store::Store& db, const store::RunRecord& run, const calibration::Plan& plan,
-               const analysis::CalibrationAnalysis& analysis, const LabProfile& lab,
+               const analysis::CalibrationResult& analysis, const LabProfile& lab,
                const GatherOptions& options) {
   refuse_local_g(plan, options);
   refuse_unusable(analysis, run.id);

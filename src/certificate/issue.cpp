@@ -51,8 +51,7 @@ Issued issue(store::Store& db, long run_id, const LabProfile& lab,
                 SourceLocation{db.path(), 0, 0, "run"});
   }
   const calibration::Plan& plan = analysis::plan_of(run, db.path());
-  const analysis::CalibrationAnalysis a =
-      analysis::analyse_stored_run(db, run, &plan, {}, catalogue);
+  const analysis::CalibrationResult a = analysis::analyse_stored_run(db, run, &plan, {}, catalogue);
   Content content = gather(db, run.record, plan, a, lab, options);
   add_next_calibration(db, content, catalogue);
   const int year = std::stoi(store::utc_now().substr(0, 4));

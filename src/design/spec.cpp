@@ -105,14 +105,14 @@ void read_allan_record(const TomlReader& rd, const toml::table& root, const std:
   }
   const std::string given = rd.string(t, "allan_record", "unit");
   const std::filesystem::path p(given);
-  analysis::AllanRequest req;
+  analysis::AllanFileOptions req;
   req.file =
       (p.is_absolute() ? p : std::filesystem::path(directory) / p).lexically_normal().string();
   req.rate_hz = rd.positive(t, "allan_rate_hz", "unit");
   req.column = rd.optional_string(t, "allan_column", "unit");
   req.unit = "V";
   try {
-    const analysis::AllanAnalysis a = analysis::analyse_allan(req);
+    const analysis::AllanFileResult a = analysis::analyse_allan(req);
     for (const auto& point : a.points) s.unit.allan.push_back({point.tau_s, point.deviation});
   } catch (const Error& e) {
     rd.fail(*t.get("allan_record"), "unit.allan_record",

@@ -163,7 +163,7 @@ CampaignResult simulate_campaign(const DesignSpec& spec, const Design& d,
     data.runs.push_back(simulate_run(spec, d, plan, sim, run));
   }
   analysis::AnalysisOptions options;
-  const analysis::CalibrationAnalysis a = analysis::analyse(data, &plan, options);
+  const analysis::CalibrationResult a = analysis::analyse(data, &plan, options);
   CampaignResult out;
   for (const Target& t : spec.targets) {
     const std::string key(model::info(t.coefficient).key);

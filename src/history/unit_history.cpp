@@ -84,7 +84,7 @@ CoefficientHistory& history_of(std::vector<CoefficientHistory>& all, model::Coef
   return all.back();
 }
 
-void add_points(const analysis::CalibrationAnalysis& a, const Calibration& c,
+void add_points(const analysis::CalibrationResult& a, const Calibration& c,
                 std::vector<CoefficientHistory>& all) {
   for (const auto& q : a.fit.summaries) {
     if (!q.coefficient || !q.mean || !(q.mean->expanded_uncertainty > 0.0)) continue;
@@ -128,7 +128,7 @@ void choose_next_calibration(UnitHistory& h) {
   }
 }
 
-std::string run_list(const std::vector<std::pair<Calibration, analysis::CalibrationAnalysis>>& a,
+std::string run_list(const std::vector<std::pair<Calibration, analysis::CalibrationResult>>& a,
                      const std::string& per) {
   std::string out;
   for (const auto& [c, unused] : a) {
@@ -140,7 +140,7 @@ std::string run_list(const std::vector<std::pair<Calibration, analysis::Calibrat
 // Coefficients per local g and per g_n are not one quantity: mixed, they are refused, or (when
 // asked) those per local g are analysed again with the site gravity of the newest run per g_n.
 void join_gravity_bases(UnitHistory& h,
-                        std::vector<std::pair<Calibration, analysis::CalibrationAnalysis>>& a,
+                        std::vector<std::pair<Calibration, analysis::CalibrationResult>>& a,
                         std::vector<analysis::StoredRun>& runs, const HistoryOptions& options) {
   const std::string local = run_list(a, "local_g");
   const std::string standard = run_list(a, "g_n");
@@ -186,7 +186,7 @@ UnitHistory unit_history(const store::Store& db, const std::string& given_serial
                       "of '" +
                       text::printable(serial) + "' alone");
   }
-  std::vector<std::pair<Calibration, analysis::CalibrationAnalysis>> analysed;
+  std::vector<std::pair<Calibration, analysis::CalibrationResult>> analysed;
   std::vector<analysis::StoredRun> loaded_runs;  // beside analysed, index for index
   std::optional<calibration::Plan> latest_plan;
   std::string latest_date;
@@ -220,7 +220,7 @@ UnitHistory unit_history(const store::Store& db, const std::string& given_serial
       latest_plan = run.plan;
     }
     loaded_runs.push_back(std::move(*loaded));  // its readings, not copied
-    analysed.emplace_back(c, analysis::CalibrationAnalysis{});
+    analysed.emplace_back(c, analysis::CalibrationResult{});
   }
   join_gravity_bases(h, analysed, loaded_runs, options);
   for (std::size_t i = 0; i < analysed.size(); ++i) {

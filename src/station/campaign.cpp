@@ -31,7 +31,7 @@ store::RunRecord resumable(store::Store& db, long id) {
 
 // A resumed run continues on the station file it started with: another one only when asked
 // for, and then it is an event of the run.
-void check_station_file(store::Store& db, const Campaign& c, const CampaignRequest& r) {
+void check_station_file(store::Store& db, const Campaign& c, const CampaignOptions& r) {
   if (!r.resume || r.station_path.empty() || c.station.text == c.run.station_text) return;
   if (!r.station_changed) {
     throw StationChangedError(
@@ -45,7 +45,7 @@ void check_station_file(store::Store& db, const Campaign& c, const CampaignReque
 
 }  // namespace
 
-Campaign open_campaign(store::Store& db, const CampaignRequest& r) {
+Campaign open_campaign(store::Store& db, const CampaignOptions& r) {
   if (db.read_only()) {
     throw Error("the database is read-only: a run writes every reading to it",
                 SourceLocation{db.path(), 0, 0, ""});
@@ -124,7 +124,7 @@ std::function<std::string()> station_clock(const StationFile& station,
 
 }  // namespace
 
-RunOutcome drive_campaign(store::Store& db, const Campaign& c, SequencerHooks hooks) {
+RunResult drive_campaign(store::Store& db, const Campaign& c, SequencerHooks hooks) {
   const long run_id = c.run.id;
   StationLinks links(
       c.station, c.sequence.samples,

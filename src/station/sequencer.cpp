@@ -259,7 +259,7 @@ int soaks_after(const std::vector<Step>& steps, std::size_t k) {
   return n;
 }
 
-Progress progress(const RunOutcome& out, const Step& s, long done_at_start, Clock::time_point start,
+Progress progress(const RunResult& out, const Step& s, long done_at_start, Clock::time_point start,
                   const SoakTally& soaks) {
   Progress p;
   p.done = out.steps_done;
@@ -291,7 +291,7 @@ void power_on(instruments::PowerSupply& supply, const SupplySpec& spec, store::S
 
 // Switches the unit's supply off, however the run ended; a supply that cannot be switched off
 // is said in the events and in the run's reason, for the operator to switch it off by hand.
-void power_off(instruments::PowerSupply& supply, store::Store& db, long run_id, RunOutcome& out) {
+void power_off(instruments::PowerSupply& supply, store::Store& db, long run_id, RunResult& out) {
   try {
     supply.output(false);
     db.add_event(run_id, "supply", "unit switched off");
@@ -423,21 +423,21 @@ void check_station_runs(const Sequence& sequence, const StationFile& station,
   if (sequence.threshold) check_head_resolves(sequence, station);
 }
 
-RunOutcome run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
-                     instruments::Positioner& head, const Sequence& sequence,
-                     const StationFile& station, const SequencerHooks& hooks, Environment env,
-                     Timeline& time);
+RunResult run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
+                    instruments::Positioner& head, const Sequence& sequence,
+                    const StationFile& station, const SequencerHooks& hooks, Environment env,
+                    Timeline& time);
 
 }  // namespace
 
-RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& dmm,
-                        instruments::Positioner& head, const Sequence& sequence,
-                        const StationFile& station, const SequencerHooks& hooks, Environment env) {
+RunResult run_sequence(store::Store& db, long run_id, instruments::Voltmeter& dmm,
+                       instruments::Positioner& head, const Sequence& sequence,
+                       const StationFile& station, const SequencerHooks& hooks, Environment env) {
   Timeline time(station, env.clock, hooks);
   if (env.supply == nullptr || !station.supply) {
     return run_steps(db, run_id, dmm, head, sequence, station, hooks, env, time);
   }
-  RunOutcome out;
+  RunResult out;
   try {
     // A turn-on test powers the unit at each run (run_steps); any other run once, here.
     if (!powers_per_run(sequence)) power_on(*env.supply, *station.supply, db, run_id, time);
@@ -453,7 +453,7 @@ RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& d
       // The database failed too: the run stays marked running, which a resume accepts.
     }
   } catch (...) {
-    RunOutcome failed;
+    RunResult failed;
     power_off(*env.supply, db, run_id, failed);
     throw;
   }
@@ -505,13 +505,13 @@ bool begin_run(instruments::Positioner& head, const Environment& env, const Stat
   return !time.stopping();
 }
 
-RunOutcome run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
-                     instruments::Positioner& head, const Sequence& sequence,
-                     const StationFile& station, const SequencerHooks& hooks, Environment env,
-                     Timeline& time) {
+RunResult run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
+                    instruments::Positioner& head, const Sequence& sequence,
+                    const StationFile& station, const SequencerHooks& hooks, Environment env,
+                    Timeline& time) {
   const std::vector<Step> steps = expand(sequence);
   check_station_runs(sequence, station, env);
-  RunOutcome out;
+  RunResult out;
   out.steps_total = static_cast<long>(steps.size());
   // Steps commit whole and in order: the next step is the one after the last stored.
   const long done = db.next_step(run_id);

@@ -12,7 +12,7 @@ namespace accelcal::analysis {
 namespace {
 
 TEST(GumH3, ThermometerLineCorrelationAndPrediction) {
-  ColumnFitRequest r;
+  ColumnFitOptions r;
   r.file = std::string(ACCELCAL_SOURCE_DIR) + "/tests/reference/data/gum-h3-thermometer.csv";
   r.x = "t_C";
   r.y = "b_C";

@@ -86,7 +86,7 @@ TEST(StoredRun, AnImportedRunReadsAsItsFileAndAsksForItsPlan) {
 
 // White noise of sigma 1 at 1 Hz: its overlapping Allan deviation at tau is 1/sqrt(tau)
 // (IEEE 1139 / [IEEE952]: for white FM noise sigma_y(tau) = sigma / sqrt(tau / tau0)).
-TEST(AllanAnalysis, WhiteNoiseFallsAsOneOverRootTau) {
+TEST(AllanFileResult, WhiteNoiseFallsAsOneOverRootTau) {
   const std::string path = testing::scratch_path("white.csv");
   {
     std::ofstream out(path);
@@ -95,11 +95,11 @@ TEST(AllanAnalysis, WhiteNoiseFallsAsOneOverRootTau) {
     std::normal_distribution<double> n(0.0, 1.0);
     for (int i = 0; i < 20000; ++i) out << n(rng) << '\n';
   }
-  AllanRequest r;
+  AllanFileOptions r;
   r.file = path;
   r.rate_hz = 1.0;
   r.taus = "1,16,256";
-  const AllanAnalysis a = analyse_allan(r);
+  const AllanFileResult a = analyse_allan(r);
   ASSERT_EQ(a.points.size(), 3u);
   EXPECT_EQ(a.samples, 20000u);
   // 15 %: at tau = 256 s the overlapping estimate has about 20000 / 256 = 78 degrees of freedom
@@ -122,7 +122,7 @@ TEST(AllanAnalysis, WhiteNoiseFallsAsOneOverRootTau) {
 TEST(AnalysisJson, FitDocumentCarriesTheSummariesUncertainties) {
   const auto plan = calibration::read_plan(source("examples/yu-xiong-2018/plan.toml"), catalogue());
   const auto data = io::read_tumble_csv_file(source("examples/long-form/sn1042.csv"));
-  const CalibrationAnalysis a = analyse(data, &plan, {});
+  const CalibrationResult a = analyse(data, &plan, {});
   const Json doc = fit_document(data, a);
   ASSERT_EQ(doc["summaries"].size(), a.fit.summaries.size());
   for (std::size_t i = 0; i < a.fit.summaries.size(); ++i) {
@@ -154,7 +154,7 @@ TEST(ColumnFit, TwoColumnsOfAFile) {
     std::ofstream out(path);
     out << "t,v\n0,1\n1,3\n2,5\n";
   }
-  ColumnFitRequest r;
+  ColumnFitOptions r;
   r.file = path;
   r.x = "t";
   r.y = "v";
@@ -174,7 +174,7 @@ TEST(ColumnFit, TwoColumnsOfAFile) {
 // and its content stored once unless asked again. examples/long-form/sn1042.csv: one unit, 36
 // readings; examples/yu-xiong-2018/table1.csv is the wide form in mV, which import refuses.
 TEST(StoredRun, AFileIsCheckedWholeThenStoredOnce) {
-  ImportRequest request;
+  ImportOptions request;
   request.file = source("examples/long-form/sn1042.csv");
   request.plan = source("examples/yu-xiong-2018/plan.toml");
   const CheckedImport checked = check_import(request, catalogue());
@@ -183,7 +183,7 @@ TEST(StoredRun, AFileIsCheckedWholeThenStoredOnce) {
   EXPECT_EQ(checked.runs[0].readings.size(), 36u);
   EXPECT_EQ(checked.runs[0].run.plan_text, file::read_text(request.plan));
 
-  ImportRequest wide;
+  ImportOptions wide;
   wide.file = source("examples/yu-xiong-2018/table1.csv");
   const std::string message = testing::error_message([&] { check_import(wide, catalogue()); });
   EXPECT_NE(message.find("import takes the long form with voltage outputs"), std::string::npos)
@@ -276,7 +276,7 @@ TEST(ReportParts, OfAFileUnderItsPlanWithAnAllanRecord) {
   EXPECT_FALSE(p.budget.is_null());
   EXPECT_TRUE(p.usable());
 
-  AllanRequest r;
+  AllanFileOptions r;
   r.file = source("examples/allan/static-100hz.csv");
   r.rate_hz = 100.0;
   const Json allan = report_allan_section(r);
@@ -290,7 +290,7 @@ TEST(ReportParts, OfAFileUnderItsPlanWithAnAllanRecord) {
 // 0.2e-6 (T - 25)^2), so a quadratic's slope at 25 degC is 40 ppm/degC of K1 and K0's 2 ug/degC.
 TEST(Tempco, CoefficientsOfTheSyntheticCampaign) {
   const auto data = io::read_tumble_csv_file(source("examples/long-form/sn3003-temperature.csv"));
-  FitSettings s;
+  FitOptions s;
   s.resistance_ohm = 500.0;
   TempcoOptions o;
   o.degree = 2;

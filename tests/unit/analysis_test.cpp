@@ -26,7 +26,7 @@ calibration::Plan seed_plan() {
                                 calibration::Catalogue(source("catalogue")));
 }
 
-const QuantitySummary& k1_summary(const FitReport& r, std::size_t group = 0) {
+const QuantitySummary& k1_summary(const FitResult& r, std::size_t group = 0) {
   std::size_t seen = 0;
   for (const auto& s : r.summaries) {
     if (s.quantity == "k1_mA_per_g" && seen++ == group) return s;
@@ -44,7 +44,7 @@ const QuantitySummary& k1_summary(const FitReport& r, std::size_t group = 0) {
 TEST(Analysis, EachRunsUncertaintyIsAtItsOwnReadings) {
   const auto plan = seed_plan();
   const auto data = io::read_tumble_csv_file(source("examples/long-form/sn1042.csv"));
-  const CalibrationAnalysis a = analyse(data, &plan, {});
+  const CalibrationResult a = analyse(data, &plan, {});
   ASSERT_TRUE(a.usable());
   const double k1 = 1.2;  // mA/g
   const double u_run =
@@ -81,12 +81,12 @@ TEST(Analysis, EachRunsUncertaintyIsAtItsOwnReadings) {
 TEST(Analysis, PlanFitTermsChooseTheNPositionModel) {
   auto plan = seed_plan();
   const auto data = io::read_tumble_csv_file(source("examples/long-form/sn2001-12-position.csv"));
-  const CalibrationAnalysis largest = analyse(data, &plan, {});
+  const CalibrationResult largest = analyse(data, &plan, {});
   ASSERT_TRUE(largest.fit.fits.at(0).n_position);
   EXPECT_EQ(largest.fit.fits[0].n_position->terms.size(), 6u);  // K1, K0, delta_o, K2, K3, Kip
   using C = model::Coefficient;
   plan.fit_terms = {C::k1, C::k0, C::delta_o, C::k2};
-  const CalibrationAnalysis four = analyse(data, &plan, {});
+  const CalibrationResult four = analyse(data, &plan, {});
   const auto& terms = four.fit.fits.at(0).n_position->terms;
   ASSERT_EQ(terms.size(), 4u);
   for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(terms[i].term, plan.fit_terms[i]);
@@ -117,7 +117,7 @@ TEST(Analysis, NominalOutputWarningIsPerUnit) {
 TEST(Analysis, TheBudgetIsTheFitsEvaluation) {
   const auto plan = seed_plan();
   const auto data = io::read_tumble_csv_file(source("examples/yu-xiong-2018/table1.csv"));
-  const CalibrationAnalysis a = analyse(data, &plan, {});
+  const CalibrationResult a = analyse(data, &plan, {});
   ASSERT_TRUE(a.budget);
   ASSERT_EQ(a.budget->runs.size(), a.fit.fits.size());
   for (std::size_t i = 0; i < a.fit.fits.size(); ++i) {
@@ -152,9 +152,9 @@ TEST(Analysis, TemperatureCampaignsArePerSetPoint) {
   EXPECT_EQ(groups[0].runs, (std::vector<std::size_t>{0, 4, 5}));
   EXPECT_EQ(groups[1].runs, (std::vector<std::size_t>{1, 3, 6}));
   EXPECT_EQ(groups[2].runs, (std::vector<std::size_t>{2, 7}));
-  FitSettings s;
+  FitOptions s;
   s.resistance_ohm = 500.0;
-  const FitReport r = fit_tumble_data(data, s);
+  const FitResult r = fit_tumble_data(data, s);
   // K1 = 1.2 mA/g (1 + 40e-6 (T - 25) + 0.2e-6 (T - 25)^2), the file's header.
   for (std::size_t g = 0; g < 3; ++g) {
     const double t = 20.0 * static_cast<double>(g + 1) - 25.0;

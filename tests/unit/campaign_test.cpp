@@ -25,8 +25,8 @@ std::string fresh_db(const std::string& name) {
   return path;
 }
 
-CampaignRequest seed_request() {
-  CampaignRequest r;
+CampaignOptions seed_request() {
+  CampaignOptions r;
   r.plan_path = source("examples/station/campaign-001.toml");
   r.station_path = source("examples/station/simulated-001.toml");
   return r;
@@ -48,7 +48,7 @@ TEST(Campaign, ANewRunIsRecordedWithItsPlanAndStation) {
 
 TEST(Campaign, AResumeIsRefusedWhereThereIsNothingToResume) {
   store::Store db(fresh_db("campaign-resume.db"), store::Access::create);
-  CampaignRequest r;
+  CampaignOptions r;
   r.resume = 99;
   EXPECT_NE(testing::error_message([&] { open_campaign(db, r); }).find("no run 99 to resume"),
             std::string::npos);
@@ -69,7 +69,7 @@ TEST(Campaign, AnotherStationFileOnlyWhenAskedFor) {
     std::ofstream out(moved);
     out << file::read_text(seed_request().station_path) << "\n# moved\n";
   }
-  CampaignRequest r;
+  CampaignOptions r;
   r.resume = id;
   r.station_path = moved;
   EXPECT_THROW(open_campaign(db, r), StationChangedError);

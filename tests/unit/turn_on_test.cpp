@@ -46,8 +46,8 @@ io::TumbleData turn_ons(const std::vector<double>& dk0_ug) {
   return data;
 }
 
-FitReport fitted(const io::TumbleData& data) {
-  FitSettings s;
+FitResult fitted(const io::TumbleData& data) {
+  FitOptions s;
   s.resistance_ohm = kR;
   s.method = FitMethod::four_point;
   return fit_tumble_data(data, s);

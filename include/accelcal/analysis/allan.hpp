@@ -10,7 +10,7 @@
 
 namespace accelcal::analysis {
 
-struct AllanRequest {
+struct AllanFileOptions {
   std::string file;
   double rate_hz = 0.0;
   std::string column;  ///< CSV column; empty: the first that is not time (t, time, time_s, ...)
@@ -21,7 +21,7 @@ struct AllanRequest {
   std::string unit;  ///< the record's unit, for the noise terms (empty: "(record unit)")
 };
 
-struct AllanAnalysis {
+struct AllanFileResult {
   std::size_t samples = 0;
   std::vector<stats::AllanPoint> points;
   std::vector<stats::NoiseTerm> terms;  ///< from the overlapping ADEV
@@ -30,6 +30,6 @@ struct AllanAnalysis {
 };
 
 /// Throws accelcal::Error naming the file for a record that cannot be read or analysed.
-AllanAnalysis analyse_allan(const AllanRequest& r);
+AllanFileResult analyse_allan(const AllanFileOptions& r);
 
 }  // namespace accelcal::analysis

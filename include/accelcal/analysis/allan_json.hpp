@@ -8,6 +8,6 @@
 namespace accelcal::analysis {
 
 /// The record of `accelcal allan --json` (docs/json.md).
-nlohmann::ordered_json allan_json(const AllanRequest& r, const AllanAnalysis& a);
+nlohmann::ordered_json allan_json(const AllanFileOptions& r, const AllanFileResult& a);
 
 }  // namespace accelcal::analysis

@@ -40,8 +40,8 @@ Json gravity_json(const gravity::SiteGravity& g);
 Json summary_json(const QuantitySummary& s);
 Json fit_json(const RunFit& f);
 /// `accelcal fit --json`.
-Json fit_report_json(const io::TumbleData& data, const FitSettings& settings,
-                     const FitReport& report);
+Json fit_report_json(const io::TumbleData& data, const FitOptions& settings,
+                     const FitResult& report);
 
 /// `accelcal uncertainty --json` (and each budget of `accelcal budget --json`).
 Json propagation_json(const uncertainty::ModelFile& model,
@@ -55,6 +55,6 @@ Json monte_carlo_json(const uncertainty::MonteCarloResult& mc);
 
 /// `accelcal budget --json`.
 Json budget_json(const calibration::Plan& plan, const calibration::Catalogue& catalogue,
-                 const BudgetReport& report);
+                 const BudgetResult& report);
 
 }  // namespace accelcal::analysis

@@ -35,7 +35,7 @@ struct SpreadResult {
   stats::VarianceTest test;
 };
 
-struct BudgetReport {
+struct BudgetResult {
   std::string data_file;              ///< empty without data
   seed::PublishedK1Budget published;  ///< the seed paper's eq. (18) from this station
   /// The station's budget, each quantity once: at the plan's nominal readings without data;
@@ -50,25 +50,25 @@ struct BudgetReport {
 };
 
 /// A plan at nominal readings alone (no data).
-BudgetReport evaluate_budget(const calibration::Plan& plan);
+BudgetResult evaluate_budget(const calibration::Plan& plan);
 
 /// A plan at nominal readings and at every run of `data`, whose fit under the plan is `fits`
 /// (fit_tumble_data with use_plan; every run four-point). Throws accelcal::Error when a run is
 /// not a four-point run or was fitted without the plan.
-BudgetReport evaluate_budget(const calibration::Plan& plan, const io::TumbleData& data,
-                             const FitReport& fits);
+BudgetResult evaluate_budget(const calibration::Plan& plan, const io::TumbleData& data,
+                             const FitResult& fits);
 
 /// Monte Carlo ([JCGM101]) of the station's budget, at its readings (evaluated_at).
 uncertainty::MonteCarloResult budget_monte_carlo(const calibration::Plan& plan,
-                                                 const BudgetReport& report, std::uint64_t trials,
+                                                 const BudgetResult& report, std::uint64_t trials,
                                                  std::uint64_t seed);
 
 /// Monte Carlo at every run's readings (each run seeded from `seed` and its index).
-void add_run_monte_carlo(const calibration::Plan& plan, BudgetReport& report, std::uint64_t trials,
+void add_run_monte_carlo(const calibration::Plan& plan, BudgetResult& report, std::uint64_t trials,
                          std::uint64_t seed);
 
-/// The mean readings of a group of the report's runs (RunGroup::runs index BudgetReport::runs).
-calibration::RunReadings mean_readings(const BudgetReport& b, const RunGroup& g);
+/// The mean readings of a group of the report's runs (RunGroup::runs index BudgetResult::runs).
+calibration::RunReadings mean_readings(const BudgetResult& b, const RunGroup& g);
 
 /// Words for a verdict of the spread test, as tables and the report show it.
 const char* verdict_text(stats::SpreadVerdict v);

@@ -20,7 +20,7 @@ namespace accelcal::analysis {
 struct AnalysisOptions {
   /// How to fit. With a plan, its R, theta0, g and mounting replace these settings' own
   /// (use_plan), unless keep_fit_settings.
-  FitSettings fit;
+  FitOptions fit;
   bool keep_fit_settings = false;
   /// Monte Carlo trials of the budget: at nominal readings, at each run's readings and at the
   /// first unit's mean readings (the report's histogram); 0: none.
@@ -40,11 +40,11 @@ struct UnitMonteCarlo {
   uncertainty::MonteCarloResult mc;
 };
 
-struct CalibrationAnalysis {
-  FitSettings settings;  ///< as used (its plan points into the caller's plan)
-  FitReport fit;
+struct CalibrationResult {
+  FitOptions settings;  ///< as used (its plan points into the caller's plan)
+  FitResult fit;
   /// The station's budget: with a plan when every run is a four-point run.
-  std::optional<BudgetReport> budget;
+  std::optional<BudgetResult> budget;
   std::optional<UnitMonteCarlo> unit_monte_carlo;
   /// Every run usable.
   bool usable() const;
@@ -52,13 +52,13 @@ struct CalibrationAnalysis {
 
 /// Analyses `data` under `plan` (may be null: coefficients only, with the residuals' u for an
 /// N-position fit). `plan` must outlive the result. Throws accelcal::Error on bad input.
-CalibrationAnalysis analyse(const io::TumbleData& data, const calibration::Plan* plan,
-                            const AnalysisOptions& options);
+CalibrationResult analyse(const io::TumbleData& data, const calibration::Plan* plan,
+                          const AnalysisOptions& options);
 
 /// The station's budget of `data` under `plan` (the analysis's, which every run's fit shares).
 /// Throws accelcal::Error naming the run that is not usable, or saying the runs are not
 /// four-point runs (their uncertainty is then in the fit).
-BudgetReport station_budget(const io::TumbleData& data, const calibration::Plan& plan,
+BudgetResult station_budget(const io::TumbleData& data, const calibration::Plan& plan,
                             const AnalysisOptions& options);
 
 /// A measurement model file evaluated: the GUM result and, when asked, Monte Carlo.

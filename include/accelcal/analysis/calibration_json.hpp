@@ -11,9 +11,9 @@ namespace accelcal::analysis {
 
 /// The document of the analysis, as the report embeds it (docs/json.md, "report"): `fit` and,
 /// with a budget, `budget` as `accelcal fit --json` and `accelcal budget --json` write them.
-Json fit_document(const io::TumbleData& data, const CalibrationAnalysis& a);
+Json fit_document(const io::TumbleData& data, const CalibrationResult& a);
 Json budget_document(const calibration::Plan& plan, const calibration::Catalogue& catalogue,
-                     const CalibrationAnalysis& a);
+                     const CalibrationResult& a);
 
 /// What a report is of and what it holds: each part as its command writes it.
 struct ReportParts {

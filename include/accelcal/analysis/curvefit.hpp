@@ -9,7 +9,7 @@
 
 namespace accelcal::analysis {
 
-struct ColumnFitRequest {
+struct ColumnFitOptions {
   std::string file;
   std::string x;  ///< column names
   std::string y;
@@ -32,6 +32,6 @@ struct ColumnFit {
 
 /// Throws accelcal::Error naming the file, line and column for a column that is not there, a
 /// cell that is not a number, u(y) <= 0, or a file without data rows.
-ColumnFit fit_columns(const ColumnFitRequest& request);
+ColumnFit fit_columns(const ColumnFitOptions& request);
 
 }  // namespace accelcal::analysis

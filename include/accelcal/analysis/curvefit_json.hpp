@@ -7,6 +7,6 @@
 namespace accelcal::analysis {
 
 /// `accelcal curvefit --json` (docs/json.md).
-Json column_fit_json(const ColumnFitRequest& request, const ColumnFit& result);
+Json column_fit_json(const ColumnFitOptions& request, const ColumnFit& result);
 
 }  // namespace accelcal::analysis

@@ -40,19 +40,18 @@ inline constexpr double kGrossChange = 0.01;
 /// A previous run without a plan (an import) is fitted with this analysis's settings (its R,
 /// theta0, g and mounting), the same station assumed.
 std::vector<CalibrationComparison> compare_with_last_calibration(
-    const store::Store& db, const StoredRun& run, const CalibrationAnalysis& now,
+    const store::Store& db, const StoredRun& run, const CalibrationResult& now,
     const calibration::Catalogue& catalogue);
 
 /// A warning for each comparison that is not consistent, added to `report.warnings`.
 void add_last_calibration_warnings(const std::vector<CalibrationComparison>& comparisons,
-                                   FitReport& report);
+                                   FitResult& report);
 
 /// A stored run analysed as analyse() does (under `plan`, which must outlive the result; null:
 /// coefficients only), its fit's warnings including the comparison with the unit's last
 /// calibration: what `fit`, `report` and `run` do with a run of the database.
-CalibrationAnalysis analyse_stored_run(const store::Store& db, const StoredRun& run,
-                                       const calibration::Plan* plan,
-                                       const AnalysisOptions& options,
-                                       const calibration::Catalogue& catalogue);
+CalibrationResult analyse_stored_run(const store::Store& db, const StoredRun& run,
+                                     const calibration::Plan* plan, const AnalysisOptions& options,
+                                     const calibration::Catalogue& catalogue);
 
 }  // namespace accelcal::analysis

@@ -20,8 +20,8 @@ namespace accelcal::analysis {
 
 struct SeedDemo {
   io::TumbleData data;
-  FitSettings settings;                   ///< the paper's: R = 500 ohm, theta0 = 0, g = 1 g_n
-  FitReport fit;                          ///< every run, four-point closed form, without a plan
+  FitOptions settings;                    ///< the paper's: R = 500 ohm, theta0 = 0, g = 1 g_n
+  FitResult fit;                          ///< every run, four-point closed form, without a plan
   seed::PublishedK1Budget printed;        ///< eq. (18) from the paper's rounded u(x)
   seed::PublishedK1Budget exact;          ///< eq. (18) from its bounds, no rounding
   uncertainty::ModelFile proper_model;    ///< each quantity entered once (k1-proper.toml)
@@ -29,8 +29,8 @@ struct SeedDemo {
   /// The seed station's plan (examples/yu-xiong-2018/plan.toml with the catalogue); held apart
   /// because the station analysis points into it.
   std::unique_ptr<const calibration::Plan> plan;
-  CalibrationAnalysis station;  ///< under the plan, with its budget (Monte Carlo at nominal)
-  const BudgetReport& station_budget() const { return *station.budget; }
+  CalibrationResult station;  ///< under the plan, with its budget (Monte Carlo at nominal)
+  const BudgetResult& station_budget() const { return *station.budget; }
   /// Table 1 is per local g at Beijing, as published; normal gravity near the paper's institute
   /// (seed::paper::site_latitude_deg) says what its K1 would be per g_n.
   gravity::SiteGravity beijing;

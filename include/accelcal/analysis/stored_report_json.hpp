@@ -46,7 +46,7 @@ ReportParts file_report_parts(const calibration::Plan& plan, const std::string& 
 
 /// The report's Allan section (docs/json.md, "report"): allan_json of the record, with
 /// `record_unit` for its chart (the request's unit, else "record unit").
-Json report_allan_section(const AllanRequest& request);
+Json report_allan_section(const AllanFileOptions& request);
 
 /// The report's parts of stored run `run_id` under its stored plan (or `override_plan`, read from
 /// that file): what `accelcal report --run N --db DB` renders. Throws accelcal::Error for an
@@ -64,7 +64,7 @@ struct StoredFitOptions {
   std::string override_plan;  ///< a plan file to fit under instead of the stored plan
   /// A front end's own settings over the plan's (`accelcal fit --resistance-ohm`, ...), applied
   /// after use_plan; settings.plan says whether there is a plan. May be empty.
-  std::function<void(FitSettings&)> adjust;
+  std::function<void(FitOptions&)> adjust;
 };
 
 /// A stored run's fit as `accelcal fit --db DB --run N [--partial] --json` writes it and the web
@@ -75,7 +75,7 @@ struct StoredFit {
   /// they differ from the plan's: the fit and the uncertainty model then read this one plan.
   std::unique_ptr<const calibration::Plan> overridden;
   store::RunRecord record;
-  CalibrationAnalysis analysis;
+  CalibrationResult analysis;
   Json document;                      ///< fit_document, with "preliminary" when partial
   std::vector<std::string> left_out;  ///< tumbles not fitted, with partial
   bool usable = false;                ///< every fitted tumble usable
@@ -97,10 +97,10 @@ StoredFit stored_fit(const store::Store& db, long run_id, const calibration::Cat
 struct FinishedRun {
   std::unique_ptr<const StoredRun> run;  ///< held apart: the analysis points into its plan
   std::optional<StaticTestSection> static_test;
-  std::optional<CalibrationAnalysis> calibration;  ///< when not a static test
-  Json fit = nullptr;                              ///< fit_document of the calibration
-  Json turn_on = nullptr;                          ///< turn_on_section, or null
-  const calibration::Plan& plan() const;           ///< the stored plan it was analysed under
+  std::optional<CalibrationResult> calibration;  ///< when not a static test
+  Json fit = nullptr;                            ///< fit_document of the calibration
+  Json turn_on = nullptr;                        ///< turn_on_section, or null
+  const calibration::Plan& plan() const;         ///< the stored plan it was analysed under
   /// The static test's verdict, else every fitted run usable.
   bool usable() const;
 };

@@ -67,7 +67,7 @@ void attach_plan(std::vector<store::ImportedRun>& runs, const std::string& plan_
                  const std::string& plan_text, const calibration::Catalogue& catalogue);
 
 /// A long-form CSV file to import as runs (`accelcal db import`, or any front end).
-struct ImportRequest {
+struct ImportOptions {
   std::string file;
   io::CsvDialect dialect;  ///< how the file is written, its encoding too
   std::string date_utc;    ///< the readings' date where the file has no time_utc (utc::format)
@@ -85,7 +85,7 @@ struct CheckedImport {
 };
 /// Throws accelcal::Error at the file's line and column for what the reader refuses, and for a
 /// file that is not the long form with voltage outputs; as attach_plan for its plan.
-CheckedImport check_import(const ImportRequest& request, const calibration::Catalogue& catalogue);
+CheckedImport check_import(const ImportOptions& request, const calibration::Catalogue& catalogue);
 
 /// Stores the checked runs, returning their ids. A file whose content was imported before is
 /// refused, naming that run, unless `again`; nothing is stored then.

@@ -19,27 +19,27 @@ namespace accelcal::analysis {
 /// coverage_factor,uncertainty_basis — one row per run and reported coefficient; empty cells
 /// where there is no uncertainty (four points without a plan) or no value (an unusable run,
 /// with its reason in the last column).
-io::Table fit_table(const FitReport& report);
+io::Table fit_table(const FitResult& report);
 
 /// The budget's outputs: unit,run,temperature_C,coefficient,value,value_unit,std_uncertainty,
 /// dof_eff,coverage_factor,coverage_probability,expanded_uncertainty,interval_low,interval_high,
 /// mc_std_uncertainty,mc_interval_low,mc_interval_high — a row per coefficient at the plan's
 /// nominal readings (unit and run empty), then per run and coefficient at its own readings; an
 /// infinite dof_eff is empty, as are the Monte Carlo cells without --mc.
-io::Table budget_table(const BudgetReport& report);
+io::Table budget_table(const BudgetResult& report);
 
 /// The nominal budget's components: coefficient,input,component,value,input_unit,
 /// std_uncertainty,dof,sensitivity,contribution,contribution_unit,percent — a row per
 /// component and correlation term of each output (docs/json.md's proper_budget).
-io::Table budget_components_table(const BudgetReport& report);
+io::Table budget_components_table(const BudgetResult& report);
 
 /// The repeatability test per unit and set point: unit,temperature_C,coefficient,
 /// coefficient_unit,n,observed_s,predicted_sd,statistic,dof,p_value,alpha,verdict.
-io::Table repeatability_table(const BudgetReport& report);
+io::Table repeatability_table(const BudgetResult& report);
 
 /// tau_s,deviation,ci_low,ci_high,edf,noise_alpha,n — one row per averaging time, the deviation
 /// in the record's unit (`unit`, empty when not known).
-io::Table allan_table(const AllanAnalysis& a, const std::string& unit);
+io::Table allan_table(const AllanFileResult& a, const std::string& unit);
 
 /// coefficient,power,value,std_uncertainty — one row per coefficient B0..Bn of y = sum Bj x^j,
 /// in the units of the file's columns.

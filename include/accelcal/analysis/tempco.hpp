@@ -41,7 +41,7 @@ std::optional<double> k1_relative_hysteresis(const UnitCurves& unit);
 
 /// The curves of every unit of `data`, fitted (`fits`, fit_tumble_data of `data`). Throws
 /// accelcal::Error naming the run for a run without temperatures.
-std::vector<UnitCurves> temperature_curves(const io::TumbleData& data, const FitReport& fits,
+std::vector<UnitCurves> temperature_curves(const io::TumbleData& data, const FitResult& fits,
                                            const TempcoOptions& options);
 
 }  // namespace accelcal::analysis

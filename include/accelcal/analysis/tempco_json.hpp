@@ -16,7 +16,7 @@ namespace accelcal::analysis {
 /// set points, with each usable run's temperature, K1 and K0 in run order (the rising and
 /// falling parts of a campaign), at the reference `reference_C`. Null when no unit has runs
 /// at two set points, or a run has no temperature.
-Json temperature_section(const io::TumbleData& data, const FitReport& fits, double reference_C);
+Json temperature_section(const io::TumbleData& data, const FitResult& fits, double reference_C);
 
 /// `accelcal tempco --json` (docs/json.md), with the gravity its coefficients are per where
 /// given (gravity_json).

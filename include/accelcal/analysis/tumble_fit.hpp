@@ -34,7 +34,7 @@ enum class UncertaintyBasis {
 /// "none", "instruments" or "residuals", as the JSON writes it.
 const char* to_string(UncertaintyBasis b);
 
-struct FitSettings {
+struct FitOptions {
   /// Sampling resistor, ohm; required when the outputs are voltages.
   std::optional<double> resistance_ohm;
   /// options.gravity_g is not read: the fit takes gravity.value_g().
@@ -156,7 +156,7 @@ struct RunUncertainty {
 struct RunGroup {
   std::string unit;
   std::optional<double> temperature_C;  ///< the mean of its runs' temperatures; none: no chamber
-  std::vector<std::size_t> runs;        ///< indices into the data's runs (and FitReport::fits)
+  std::vector<std::size_t> runs;        ///< indices into the data's runs (and FitResult::fits)
 };
 
 /// One reported quantity over the usable runs of a unit at one set point.
@@ -172,7 +172,7 @@ struct QuantitySummary {
   std::optional<MeanUncertainty> mean;    ///< with a plan: the uncertainty of summary.mean
 };
 
-struct FitReport {
+struct FitResult {
   std::vector<RunFit> fits;
   std::vector<RunGroup> groups;
   std::vector<QuantitySummary> summaries;
@@ -203,14 +203,14 @@ fit::FourPointOutputs four_point_outputs(const io::TumbleRun& run, double ampere
 calibration::RunReadings four_point_readings(const io::TumbleData& data, const io::TumbleRun& run);
 
 /// Fits every run and summarises every unit. Throws accelcal::Error on bad input.
-FitReport fit_tumble_data(const io::TumbleData& data, const FitSettings& settings);
+FitResult fit_tumble_data(const io::TumbleData& data, const FitOptions& settings);
 
 /// Settings taken from a station's plan: R, theta0, g, the mounting, and the plan itself (so
 /// that each run's uncertainty comes from the instruments). `plan` must outlive the settings.
-void use_plan(FitSettings& settings, const calibration::Plan& plan);
+void use_plan(FitOptions& settings, const calibration::Plan& plan);
 
 /// true when every run took the four-point closed form (what the station budget models).
-bool all_four_point(const FitReport& report);
+bool all_four_point(const FitResult& report);
 
 /// Name and scale of a four-point reported quantity: the JSON key and the factor from SI.
 struct ReportedQuantity {

@@ -44,7 +44,7 @@ struct TurnOnRepeatability {
 /// From the runs of `data` (one unit; each run after a turn-on) and their four-point fits with
 /// the output resistance `resistance_ohm` (outputs in V). Fewer than three usable runs, or runs
 /// that are not four-point tumbles, give a result that says it is not usable and why.
-TurnOnRepeatability turn_on_repeatability(const io::TumbleData& data, const FitReport& fits,
+TurnOnRepeatability turn_on_repeatability(const io::TumbleData& data, const FitResult& fits,
                                           double resistance_ohm, double gravity_g);
 
 }  // namespace accelcal::analysis

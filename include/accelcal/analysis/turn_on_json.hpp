@@ -15,7 +15,7 @@ Json turn_on_json(const TurnOnRepeatability& t);
 
 /// The turn-on section of a run analysed under `plan` (R and g as the fit used them): null
 /// unless the plan is a turn-on test ([turn_on]).
-Json turn_on_section(const io::TumbleData& data, const CalibrationAnalysis& analysis,
+Json turn_on_section(const io::TumbleData& data, const CalibrationResult& analysis,
                      const calibration::Plan& plan);
 
 }  // namespace accelcal::analysis

@@ -116,7 +116,7 @@ struct Content {
 /// at the last reading without `allow_overdue` (naming the instrument and the date), and when
 /// the plan's site gravity is assumed (results per local g) without `allow_local_g`.
 Content gather(const store::Store& db, const store::RunRecord& run, const calibration::Plan& plan,
-               const analysis::CalibrationAnalysis& analysis, const LabProfile& lab,
+               const analysis::CalibrationResult& analysis, const LabProfile& lab,
                const GatherOptions& options);
 
 }  // namespace accelcal::certificate

@@ -16,7 +16,7 @@
 
 namespace accelcal::station {
 
-struct CampaignRequest {
+struct CampaignOptions {
   std::string plan_path;       ///< a new run: its plan file
   std::optional<long> resume;  ///< or the stored run to continue
   /// The station file; on a resume empty means the one the run started with.
@@ -46,11 +46,11 @@ struct Campaign {
 /// per station). Throws accelcal::Error naming the database or file for a run that is not
 /// there, one that is complete, a plan or station file that does not read, and
 /// StationChangedError as above.
-Campaign open_campaign(store::Store& db, const CampaignRequest& request);
+Campaign open_campaign(store::Store& db, const CampaignOptions& request);
 
 /// Connects the station's instruments (the faults each link rides through and the DMM's
 /// identity are events of the run) and runs the sequence with `hooks` (whose heartbeat, when
 /// empty, renews this Store's leases).
-RunOutcome drive_campaign(store::Store& db, const Campaign& c, SequencerHooks hooks);
+RunResult drive_campaign(store::Store& db, const Campaign& c, SequencerHooks hooks);
 
 }  // namespace accelcal::station

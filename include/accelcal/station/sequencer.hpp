@@ -62,7 +62,7 @@ struct Environment {
   instruments::SimulatedClock* clock = nullptr;
 };
 
-struct RunOutcome {
+struct RunResult {
   store::RunStatus status = store::RunStatus::running;
   std::string reason;
   long steps_done = 0;
@@ -72,9 +72,9 @@ struct RunOutcome {
 /// Runs (or resumes) run `run_id` from its first step without readings. Before the first step
 /// at each chamber set point the chamber is set and soaked (within soak_tolerance_C for soak_s);
 /// throws accelcal::Error if the plan has set points and `env` no chamber.
-RunOutcome run_sequence(store::Store& db, long run_id, instruments::Voltmeter& dmm,
-                        instruments::Positioner& head, const Sequence& sequence,
-                        const StationFile& station, const SequencerHooks& hooks,
-                        Environment env = {});
+RunResult run_sequence(store::Store& db, long run_id, instruments::Voltmeter& dmm,
+                       instruments::Positioner& head, const Sequence& sequence,
+                       const StationFile& station, const SequencerHooks& hooks,
+                       Environment env = {});
 
 }  // namespace accelcal::station
