@@ -237,7 +237,7 @@ RunFit fit_n_position_run(const io::TumbleRun& run, double amperes, const FitOpt
   f.reason = f.n_position->reason;
   // Hysteresis between the forward and reverse sequences at the angles both visit.
   if (f.usable) {
-    const double k1_A_per_g = f.n_position->terms.front().value * units::milli;
+    const double k1_A_per_g = f.n_position->terms.front().value;
     SequenceHysteresis h;
     double sum = 0.0;
     for (const auto& fw : run.positions) {
@@ -260,8 +260,9 @@ RunFit fit_n_position_run(const io::TumbleRun& run, double amperes, const FitOpt
       f.hysteresis = h;
     }
   }
+  // The fit is in SI; the run's values are in their keys' units, as the documents write them.
   for (const auto& t : f.n_position->terms)
-    f.values.push_back(keyed(t.key, t.value, t.std_uncertainty));
+    f.values.push_back(keyed(t.key, t.reported(), t.reported_std_uncertainty()));
   f.uncertainty_basis = UncertaintyBasis::residuals;
   return f;
 }

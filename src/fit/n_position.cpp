@@ -17,10 +17,6 @@ constexpr Term kAll[kTermCount] = {Term::k1, Term::k0,  Term::delta_o, Term::del
                                    Term::k3, Term::kip, Term::kio,     Term::kpp,     Term::koo};
 
 // Reported unit factor from the model's own (SI, g-based) value.
-double unit_factor(Term t) {
-  return model::info(t).from_si;
-}
-
 // The terms only the pendulous-axis mounting exercises (a_o != 0).
 bool needs_pendulous_axis(Term t) {
   return t == Term::delta_p || t == Term::kio || t == Term::koo;
@@ -267,7 +263,8 @@ std::vector<double> residual_harmonics(std::span<const double> angles_deg,
   return out;
 }
 
-// Reported terms: K1 = beta_0; the others beta_k / K1, with the covariance by the delta method.
+// Reported terms, in SI: K1 = beta_0; the others beta_k / K1, with the covariance by the delta
+// method.
 void report_terms(const std::vector<int>& kept, const Solution& s, const Eigen::MatrixXd& cov_beta,
                   NPositionResult& r) {
   const auto p = static_cast<Index>(kept.size());
@@ -275,15 +272,14 @@ void report_terms(const std::vector<int>& kept, const Solution& s, const Eigen::
   Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(p, p);
   for (Index k = 0; k < p; ++k) {
     const Term t = kAll[kept[static_cast<std::size_t>(k)]];
-    const double f = unit_factor(t);
     FittedTerm ft{t, term_key(t), term_name(t), 0.0, std::nullopt};
     if (k == 0) {
-      ft.value = k1 * f;
-      jac(0, 0) = f;
+      ft.value = k1;
+      jac(0, 0) = 1.0;
     } else {
-      ft.value = s.beta(k) / k1 * f;
-      jac(k, k) = f / k1;
-      jac(k, 0) = -s.beta(k) / (k1 * k1) * f;
+      ft.value = s.beta(k) / k1;
+      jac(k, k) = 1.0 / k1;
+      jac(k, 0) = -s.beta(k) / (k1 * k1);
     }
     r.terms.push_back(ft);
   }

@@ -499,9 +499,9 @@ TEST(NPositionStation, ReducesToTheFit) {
   std::vector<double> x;
   for (const auto& in : m.inputs) x.push_back(in.value);
   const auto y = m.function(std::span<const double>(x));
-  EXPECT_NEAR(y[0] / r.terms[0].value, 1.0, 1e-13);
+  EXPECT_NEAR(y[0] / r.terms[0].reported(), 1.0, 1e-13);
   for (std::size_t k = 1; k < y.size(); ++k) {
-    EXPECT_NEAR(y[k], r.terms[k].value, 1e-8) << r.terms[k].name;  // ug, urad
+    EXPECT_NEAR(y[k], r.terms[k].reported(), 1e-8) << r.terms[k].name;  // ug, urad
   }
 }
 
@@ -521,7 +521,8 @@ TEST(NPositionStation, EngineCovarianceIsTheLeastSquaresOne) {
       uncertainty::propagate(readings_only, {}, m.function, m.output_names, m.output_units, po);
   const double scale = (u_V / p.resistor_ohm) / r.residual_std_A;
   for (std::size_t k = 0; k < terms.size(); ++k) {
-    const double expected = std::sqrt(r.covariance(k, k)) * scale;
+    // The fit's covariance is SI, the model's outputs are in the reported units.
+    const double expected = std::sqrt(r.covariance(k, k)) * model::info(terms[k]).from_si * scale;
     EXPECT_NEAR(res.outputs[k].std_uncertainty / expected, 1.0, 1e-6) << m.output_names[k];
   }
   // The gain alone: u(K1) = K1 a / sqrt(3), every ratio term untouched.

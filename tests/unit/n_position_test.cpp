@@ -42,12 +42,12 @@ TEST(NPosition, RecoversTheStandardsNotesCase) {
     const auto r = fit_n_position(p.angles_deg, p.current_A, {});
     ASSERT_TRUE(r.usable) << r.reason;
     ASSERT_EQ(r.terms.size(), 6u);
-    EXPECT_NEAR(r.find(Term::k1)->value, 1.2, 1e-12);
-    EXPECT_NEAR(r.find(Term::k0)->value, 50.0, 1e-9);
-    EXPECT_NEAR(r.find(Term::k2)->value, 10.0, 1e-9);
-    EXPECT_NEAR(r.find(Term::k3)->value, 2.0, 1e-9);
-    EXPECT_NEAR(r.find(Term::kip)->value, 20.0, 1e-9);
-    EXPECT_NEAR(r.find(Term::delta_o)->value, 100.0, 1e-9);
+    EXPECT_NEAR(r.find(Term::k1)->reported(), 1.2, 1e-12);
+    EXPECT_NEAR(r.find(Term::k0)->reported(), 50.0, 1e-9);
+    EXPECT_NEAR(r.find(Term::k2)->reported(), 10.0, 1e-9);
+    EXPECT_NEAR(r.find(Term::k3)->reported(), 2.0, 1e-9);
+    EXPECT_NEAR(r.find(Term::kip)->reported(), 20.0, 1e-9);
+    EXPECT_NEAR(r.find(Term::delta_o)->reported(), 100.0, 1e-9);
     EXPECT_EQ(r.find(Term::kpp), nullptr);      // Kpp is never reported by itself
     EXPECT_EQ(r.find(Term::delta_p), nullptr);  // not in this mounting's model
     ASSERT_EQ(r.not_identified.size(), 1u);
@@ -66,8 +66,8 @@ TEST(NPosition, KppIsFoldedAndTheGuardRefusesIt) {
   c.kpp_g_per_g2 = 7e-6;
   const auto p = simulate(c, Mounting::output_axis_along_head, 12, 0.0, 1.0);
   const auto r = fit_n_position(p.angles_deg, p.current_A, {});
-  EXPECT_NEAR(r.find(Term::k0)->value, 57.0, 1e-9);
-  EXPECT_NEAR(r.find(Term::k2)->value, 3.0, 1e-9);
+  EXPECT_NEAR(r.find(Term::k0)->reported(), 57.0, 1e-9);
+  EXPECT_NEAR(r.find(Term::k2)->reported(), 3.0, 1e-9);
   bool k0_says = false, k2_says = false;
   for (const auto& s : r.combinations) {
     k0_says = k0_says || s == "K0 reports K0 +1 Kpp";
@@ -93,7 +93,7 @@ TEST(NPosition, FourPositionsIdentifyFourTerms) {
   const auto p = simulate(c, Mounting::output_axis_along_head, 4, 0.0, 1.0);
   const auto r = fit_n_position(p.angles_deg, p.current_A, {});
   ASSERT_EQ(r.terms.size(), 4u);
-  EXPECT_NEAR(r.find(Term::k1)->value, 1.2000024, 1e-12);  // K1 (1 + K3), as the closed form
+  EXPECT_NEAR(r.find(Term::k1)->reported(), 1.2000024, 1e-12);  // K1 (1 + K3), as the closed form
   EXPECT_EQ(r.dof, 0u);
   EXPECT_FALSE(r.terms[0].std_uncertainty);  // no residual degrees of freedom
 }
@@ -124,11 +124,11 @@ TEST(NPosition, RandomCasesAndOutliers) {
     }
     const auto r = fit_n_position(p.angles_deg, p.current_A, o);
     ASSERT_TRUE(r.usable);
-    EXPECT_NEAR(r.find(Term::k1)->value / (c.k1_A_per_g * 1e3), 1.0, 1e-10);
-    EXPECT_NEAR(r.find(Term::k3)->value, c.k3_g_per_g3 * 1e6, 1e-6);
+    EXPECT_NEAR(r.find(Term::k1)->reported() / (c.k1_A_per_g * 1e3), 1.0, 1e-10);
+    EXPECT_NEAR(r.find(Term::k3)->reported(), c.k3_g_per_g3 * 1e6, 1e-6);
     const double mis = m == Mounting::output_axis_along_head ? c.delta_o_rad : c.delta_p_rad;
     const Term mis_term = m == Mounting::output_axis_along_head ? Term::delta_o : Term::delta_p;
-    EXPECT_NEAR(r.find(mis_term)->value, mis * 1e6, 1e-6);
+    EXPECT_NEAR(r.find(mis_term)->reported(), mis * 1e6, 1e-6);
   }
   Coefficients c;
   c.k1_A_per_g = 1e-3;
@@ -194,15 +194,15 @@ TEST(NPosition, BothMountingsTogether) {
   ASSERT_TRUE(r.usable) << r.reason;
   ASSERT_EQ(r.terms.size(), 9u);
   ASSERT_EQ(r.not_identified, std::vector<std::string>{"Koo"});
-  EXPECT_NEAR(r.find(Term::k1)->value, 1.2, 1e-12);
-  EXPECT_NEAR(r.find(Term::k0)->value, 50.0 + g * g * 3.0, 1e-8);
-  EXPECT_NEAR(r.find(Term::k2)->value, 10.0 - 3.0, 1e-8);
-  EXPECT_NEAR(r.find(Term::kpp)->value, 7.0 - 3.0, 1e-8);
-  EXPECT_NEAR(r.find(Term::k3)->value, 2.0, 1e-8);
-  EXPECT_NEAR(r.find(Term::kip)->value, 20.0, 1e-8);
-  EXPECT_NEAR(r.find(Term::kio)->value, -15.0, 1e-8);
-  EXPECT_NEAR(r.find(Term::delta_o)->value, 100.0, 1e-8);
-  EXPECT_NEAR(r.find(Term::delta_p)->value, -40.0, 1e-8);
+  EXPECT_NEAR(r.find(Term::k1)->reported(), 1.2, 1e-12);
+  EXPECT_NEAR(r.find(Term::k0)->reported(), 50.0 + g * g * 3.0, 1e-8);
+  EXPECT_NEAR(r.find(Term::k2)->reported(), 10.0 - 3.0, 1e-8);
+  EXPECT_NEAR(r.find(Term::kpp)->reported(), 7.0 - 3.0, 1e-8);
+  EXPECT_NEAR(r.find(Term::k3)->reported(), 2.0, 1e-8);
+  EXPECT_NEAR(r.find(Term::kip)->reported(), 20.0, 1e-8);
+  EXPECT_NEAR(r.find(Term::kio)->reported(), -15.0, 1e-8);
+  EXPECT_NEAR(r.find(Term::delta_o)->reported(), 100.0, 1e-8);
+  EXPECT_NEAR(r.find(Term::delta_p)->reported(), -40.0, 1e-8);
   int koo_said = 0;
   for (const auto& s : r.combinations) koo_said += s.ends_with(" Koo") ? 1 : 0;
   EXPECT_EQ(koo_said, 3);  // into K0, K2 and Kpp

@@ -53,12 +53,21 @@ struct NPositionOptions {
   void validate() const;
 };
 
+/// A fitted term in SI (K1 in A/g, K0 in g, K2 in g/g², K3 in g/g³, angles in rad); reported()
+/// gives it in the unit of its key, as the documents write it.
 struct FittedTerm {
   Term term;
   std::string key;                        ///< e.g. k3_ug_per_g3
   std::string name;                       ///< e.g. K3
-  double value = 0.0;                     ///< in the key's unit
-  std::optional<double> std_uncertainty;  ///< from the residuals; absent without residual dof
+  double value = 0.0;                     ///< SI
+  std::optional<double> std_uncertainty;  ///< SI, from the residuals; absent without residual dof
+
+  /// The value and its standard uncertainty in the key's unit (mA/g, µg, µrad, ...).
+  double reported() const { return value * model::info(term).from_si; }
+  std::optional<double> reported_std_uncertainty() const {
+    if (!std_uncertainty) return std::nullopt;
+    return *std_uncertainty * model::info(term).from_si;
+  }
 };
 
 struct NPositionResult {
@@ -77,7 +86,7 @@ struct NPositionResult {
   /// the highest the positions resolve ((N - 1) / 2, at most 8). Harmonics the model's own terms
   /// span come out near zero; a dividing head's angle error shows at the others.
   std::vector<double> residual_harmonics_A;
-  /// The covariance of the reported terms (in their units); empty without residual dof.
+  /// The covariance of the reported terms, SI; empty without residual dof.
   Eigen::MatrixXd covariance;
   double condition = 0.0;             ///< of the column-scaled design of the kept terms
   std::vector<std::string> warnings;  ///< e.g. an ill-conditioned design
