@@ -9,8 +9,8 @@
 
 namespace accelcal::certificate {
 
-/// The DCC of an issued certificate: from its document (content.hpp, document()) and the page
-/// rendered from it, which it carries as its dcc:document. Every text element is written in
+/// The DCC of an issued certificate: from its document (content_json.hpp, document()) and the
+/// page rendered from it, which it carries as its dcc:document. Every text element is written in
 /// English and in Chinese. Validated against the schema before it is returned: a document that
 /// does not validate is a defect of this library (std::logic_error), never written. Throws
 /// accelcal::Error when the document lacks what a DCC must state: the lab's country ([lab]
