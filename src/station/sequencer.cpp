@@ -154,7 +154,7 @@ void soak(instruments::Chamber& chamber, const StationFile& station, double set_
                       "read {:.3f} degC)",
                       spec.soak_tolerance_C, set_C, spec.soak_s, spec.soak_timeout_s, t));
     }
-    time.wait_s(poll_s(station));
+    time.wait_until_s(now_s + poll_s(station));  // the clock as read above: one query a poll
   }
 }
 
@@ -352,8 +352,7 @@ std::optional<double> warm_up_turn_on(instruments::PowerSupply& supply, const Su
 std::optional<Measured> measure_when_due(instruments::Voltmeter& dmm, instruments::Positioner& head,
                                          const StationFile& station, const Step& step, double due_s,
                                          Timeline& time) {
-  const double now_s = time.now_s();
-  if (now_s < due_s) time.wait_s(due_s - now_s);
+  time.wait_until_s(due_s);
   if (time.stopping()) return std::nullopt;
   const double late_s = time.now_s() - due_s;
   Measured m;

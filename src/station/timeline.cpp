@@ -23,9 +23,7 @@ bool Timeline::stopping() const {
   return hooks_.stop != nullptr && hooks_.stop->load();
 }
 
-void Timeline::wait_s(double station_s) {
-  if (!(station_s > 0.0)) return;
-  const double from_s = clock_ != nullptr ? clock_->now_s() : 0.0;
+double Timeline::sleep_s(double station_s) {
   const auto begin = Clock::now();
   const auto until = begin + std::chrono::duration<double>(station_s / scale_);
   while (Clock::now() < until && !stopping()) {
@@ -34,13 +32,26 @@ void Timeline::wait_s(double station_s) {
         std::chrono::milliseconds(20),
         std::chrono::duration_cast<Clock::duration>(until - Clock::now())));
   }
-  if (clock_ == nullptr) return;
   // The whole wait, not the host's measure of it; a stop cuts it where it came.
-  const double waited_s =
-      stopping() ? std::min(station_s,
-                            std::chrono::duration<double>(Clock::now() - begin).count() * scale_)
-                 : station_s;
-  clock_->move_to_s(from_s + waited_s);
+  if (!stopping()) return station_s;
+  return std::min(station_s, std::chrono::duration<double>(Clock::now() - begin).count() * scale_);
+}
+
+void Timeline::wait_s(double station_s) {
+  if (!(station_s > 0.0)) return;
+  if (clock_ == nullptr) {
+    sleep_s(station_s);
+    return;
+  }
+  const double from_s = clock_->now_s();
+  clock_->move_to_s(from_s + sleep_s(station_s));
+}
+
+void Timeline::wait_until_s(double t_s) {
+  const double from_s = now_s();
+  if (!(t_s > from_s)) return;
+  const double slept_s = sleep_s(t_s - from_s);
+  if (clock_ != nullptr) clock_->move_to_s(stopping() ? from_s + slept_s : t_s);
 }
 
 }  // namespace accelcal::station

@@ -25,10 +25,16 @@ class Timeline {
   /// stop and calling the heartbeat meanwhile; a simulated clock is moved on by the time
   /// waited (all of it unless stopped).
   void wait_s(double station_s);
+  /// Lets the station's time pass until `t_s` (now_s's scale), as wait_s does; nothing when it
+  /// has passed. A simulated clock is moved to `t_s` itself, not to a sum of waits.
+  void wait_until_s(double t_s);
   bool stopping() const;
 
  private:
   double host_s() const;
+  /// Sleeps `station_s` on the host at the time scale, waking for a stop; returns the station
+  /// seconds slept.
+  double sleep_s(double station_s);
 
   double scale_;
   instruments::SimulatedClock* clock_;
