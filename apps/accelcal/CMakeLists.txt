@@ -1,5 +1,4 @@
 add_library(accelcal_cli STATIC
-  text_table.cpp
   fit_output.cpp
   static_test_output.cpp
   cmd_fit.cpp

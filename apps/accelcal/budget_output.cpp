@@ -4,7 +4,7 @@
 
 #include "accelcal/core/rounding.hpp"
 #include "accelcal/core/units.hpp"
-#include "text_table.hpp"
+#include "accelcal/io/text_table.hpp"
 #include "uncertainty_output.hpp"
 
 namespace accelcal::cli {
@@ -20,16 +20,16 @@ std::string set_point_text(const std::optional<double>& t) {
 }  // namespace
 
 void print_spread_table(std::ostream& out, const BudgetResult& report) {
-  TextTable t;
-  t.column("unit", TextTable::Align::left)
+  io::TextTable t;
+  t.column("unit", io::TextTable::Align::left)
       .column("°C")
-      .column("coefficient", TextTable::Align::left)
+      .column("coefficient", io::TextTable::Align::left)
       .column("n")
       .column("observed s")
       .column("predicted σ (random)")
       .column("χ²")
       .column("p")
-      .column("verdict", TextTable::Align::left);
+      .column("verdict", io::TextTable::Align::left);
   for (const auto& s : report.spread) {
     t.row({s.unit, set_point_text(s.temperature_C), s.coefficient + " (" + s.coefficient_unit + ")",
            std::to_string(s.test.n), fmt::format("{:.3g}", s.test.observed_s),
@@ -55,8 +55,8 @@ void print_budget_report(std::ostream& out, const calibration::Plan& plan,
   print_budget_table(out, report.nominal.outputs.at(0));
   if (!report.runs.empty()) {
     out << "\nEvery run of " << report.data_file << " at its own readings (all components)\n";
-    TextTable t;
-    t.column("unit", TextTable::Align::left).column("run");
+    io::TextTable t;
+    t.column("unit", io::TextTable::Align::left).column("run");
     for (const auto& o : report.nominal.outputs) {
       t.column(o.name + " (" + o.unit + ")").column("U");
     }

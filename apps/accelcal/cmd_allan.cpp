@@ -8,11 +8,11 @@
 #include "accelcal/analysis/allan.hpp"
 #include "accelcal/analysis/allan_json.hpp"
 #include "accelcal/analysis/tables.hpp"
+#include "accelcal/io/text_table.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"
 #include "quantity_option.hpp"
 #include "table_output.hpp"
-#include "text_table.hpp"
 
 namespace accelcal::cli {
 
@@ -58,13 +58,13 @@ int run_allan(AllanArgs a) {
   }
   std::cout << fmt::format("accelcal allan: {} ({} samples at {} Hz), {}\n\n", a.file,
                            result.samples, a.rate_hz, a.kind);
-  TextTable t;
+  io::TextTable t;
   t.column("tau (s)")
       .column(a.kind)
       .column("68 % low")
       .column("68 % high")
       .column("edf")
-      .column("noise (alpha)", TextTable::Align::left)
+      .column("noise (alpha)", io::TextTable::Align::left)
       .column("terms");
   for (const auto& p : points) {
     t.row({fmt::format("{:.6g}", p.tau_s), fmt::format("{:.4g}", p.deviation),

@@ -18,11 +18,11 @@
 #include "accelcal/certificate/lab_profile.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
+#include "accelcal/io/text_table.hpp"
 #include "accelcal/report/pdf.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"
-#include "text_table.hpp"
 
 namespace accelcal::cli {
 
@@ -159,11 +159,11 @@ int certificate_list(const CertificateArgs& a) {
     print_json(j);
     return 0;
   }
-  TextTable t;
-  t.column("number", TextTable::Align::left)
+  io::TextTable t;
+  t.column("number", io::TextTable::Align::left)
       .column("run")
-      .column("issued (UTC)", TextTable::Align::left)
-      .column("replaces", TextTable::Align::left);
+      .column("issued (UTC)", io::TextTable::Align::left)
+      .column("replaces", io::TextTable::Align::left);
   for (const auto& c : all) t.row({c.number, std::to_string(c.run_id), c.issued_utc, c.replaces});
   t.print(std::cout);
   return 0;

@@ -11,10 +11,10 @@
 #include "accelcal/analysis/curvefit_json.hpp"
 #include "accelcal/analysis/tables.hpp"
 #include "accelcal/core/rounding.hpp"
+#include "accelcal/io/text_table.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"
 #include "table_output.hpp"
-#include "text_table.hpp"
 
 namespace accelcal::cli {
 
@@ -28,8 +28,8 @@ struct CurvefitArgs : analysis::ColumnFitOptions {
 
 // The coefficients' correlation matrix, three decimals (GUM H.3 states r = -0.930).
 void print_correlation(const Eigen::MatrixXd& r) {
-  TextTable t;
-  t.column("r", TextTable::Align::left);
+  io::TextTable t;
+  t.column("r", io::TextTable::Align::left);
   for (Eigen::Index j = 0; j < r.cols(); ++j) t.column("B" + std::to_string(j));
   for (Eigen::Index i = 0; i < r.rows(); ++i) {
     std::vector<std::string> row{"B" + std::to_string(i)};
@@ -43,7 +43,7 @@ void print_correlation(const Eigen::MatrixXd& r) {
 // The curve at the x asked for: y with its u (two digits, y to its place, JCGM 100 7.2.6).
 void print_predictions(const CurvefitArgs& a, const std::vector<fit::Prediction>& predictions) {
   if (predictions.empty()) return;
-  TextTable t;
+  io::TextTable t;
   t.column(a.x).column(a.y).column("u");
   if (a.new_observation) t.column("u of a new observation");
   for (const auto& p : predictions) {
@@ -85,8 +85,10 @@ int run_curvefit(CurvefitArgs a) {
     std::cout << "  not usable: " << f.reason << '\n';
     return 1;
   }
-  TextTable table;
-  table.column("coefficient", TextTable::Align::left).column("value").column("std. uncertainty");
+  io::TextTable table;
+  table.column("coefficient", io::TextTable::Align::left)
+      .column("value")
+      .column("std. uncertainty");
   for (std::size_t j = 0; j < f.coefficients.size(); ++j) {
     table.row({"B" + std::to_string(j), fmt::format("{:.15g}", f.coefficients[j]),
                fmt::format("{:.6g}", f.std_uncertainty[j])});

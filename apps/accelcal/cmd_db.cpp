@@ -29,7 +29,7 @@
 
 #include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/analysis/stored_run_json.hpp"
-#include "text_table.hpp"
+#include "accelcal/io/text_table.hpp"
 
 namespace accelcal::cli {
 
@@ -64,13 +64,13 @@ int db_list(const DbArgs& a) {
     print_json(j);
     return 0;
   }
-  TextTable t;
+  io::TextTable t;
   t.column("run")
-      .column("unit", TextTable::Align::left)
-      .column("status", TextTable::Align::left)
+      .column("unit", io::TextTable::Align::left)
+      .column("status", io::TextTable::Align::left)
       .column("readings")
-      .column("started (UTC)", TextTable::Align::left)
-      .column("reason", TextTable::Align::left);
+      .column("started (UTC)", io::TextTable::Align::left)
+      .column("reason", io::TextTable::Align::left);
   for (const auto& r : runs) {
     t.row({std::to_string(r.id), r.unit, store::to_string(r.status),
            fmt::format("{}/{}", db.readings_count(r.id), r.planned_readings), r.started_utc,

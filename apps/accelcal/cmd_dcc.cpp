@@ -9,9 +9,9 @@
 #include "accelcal/certificate/dcc.hpp"
 #include "accelcal/certificate/dcc_json.hpp"
 #include "accelcal/core/file.hpp"
+#include "accelcal/io/text_table.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"
-#include "text_table.hpp"
 
 namespace accelcal::cli {
 
@@ -51,10 +51,10 @@ int dcc_read(const DccArgs& a) {
     return 0;
   }
   print_header(d);
-  TextTable t;
-  t.column("result", TextTable::Align::left)
+  io::TextTable t;
+  t.column("result", io::TextTable::Align::left)
       .column("value")
-      .column("unit", TextTable::Align::left)
+      .column("unit", io::TextTable::Align::left)
       .column("U")
       .column("k")
       .column("p");

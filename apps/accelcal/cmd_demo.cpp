@@ -15,6 +15,7 @@
 #include "accelcal/core/rounding.hpp"
 #include "accelcal/core/units.hpp"
 #include "accelcal/core/version.hpp"
+#include "accelcal/io/text_table.hpp"
 #include "accelcal/report/certificate.hpp"
 #include "accelcal/report/certificate_json.hpp"
 #include "accelcal/seed/paper.hpp"
@@ -25,7 +26,6 @@
 #include "commands.hpp"
 #include "fit_output.hpp"
 #include "json_output.hpp"
-#include "text_table.hpp"
 #include "uncertainty_output.hpp"
 
 namespace accelcal::cli {
@@ -94,8 +94,8 @@ void print_station(std::ostream& out, const analysis::SeedDemo& s) {
 }
 
 void print_table1(std::ostream& out, const io::TumbleData& data, const FitResult& report) {
-  TextTable t;
-  t.column("unit", TextTable::Align::left).column("run");
+  io::TextTable t;
+  t.column("unit", io::TextTable::Align::left).column("run");
   for (const char* h : {"E0 (mV)", "E90 (mV)", "E180 (mV)", "E270 (mV)"}) t.column(h);
   t.column("K1 (mA/g)").column("K1 paper (mA/g)").column("difference (mA/g)");
   for (std::size_t i = 0; i < report.fits.size(); ++i) {
@@ -145,9 +145,9 @@ void print_per_g_n(std::ostream& out, const analysis::SeedDemo& demo) {
 }
 
 void print_repeatability(std::ostream& out, const io::TumbleData& data, const FitResult& report) {
-  TextTable t;
-  t.column("unit", TextTable::Align::left)
-      .column("K1 from", TextTable::Align::left)
+  io::TextTable t;
+  t.column("unit", io::TextTable::Align::left)
+      .column("K1 from", io::TextTable::Align::left)
       .column("n")
       .column("s (n−1)")
       .column("σ (n), population")
@@ -179,11 +179,11 @@ void print_repeatability(std::ostream& out, const io::TumbleData& data, const Fi
 
 void print_budget(std::ostream& out, const seed::PublishedK1Budget& printed,
                   const seed::PublishedK1Budget& exact) {
-  TextTable t;
-  t.column("source", TextTable::Align::left)
-      .column("paper", TextTable::Align::left)
+  io::TextTable t;
+  t.column("source", io::TextTable::Align::left)
+      .column("paper", io::TextTable::Align::left)
       .column("u(x)")
-      .column("unit", TextTable::Align::left)
+      .column("unit", io::TextTable::Align::left)
       .column("|c| (mA/g per unit)")
       .column("|c|·u (mA/g)")
       .column("× in eq. 18");

@@ -14,9 +14,9 @@
 #include "accelcal/design/design_json.hpp"
 #include "accelcal/design/spec.hpp"
 #include "accelcal/design/verify.hpp"
+#include "accelcal/io/text_table.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"
-#include "text_table.hpp"
 
 namespace accelcal::cli {
 
@@ -53,16 +53,16 @@ void print_design(const design::Design& d, const design::DesignSpec& spec) {
       d.settings.dmm_range, d.settings.dmm_interval, d.settings.nplc, d.settings.resistor_name,
       d.settings.level_name, d.settings.encoder_name, d.total_time_s / 60.0, d.run_time_s / 60.0,
       fmt::join(d.fitted_terms, ", "));
-  TextTable t;
-  t.column("coefficient", TextTable::Align::left)
+  io::TextTable t;
+  t.column("coefficient", io::TextTable::Align::left)
       .column("u systematic")
       .column("u random/run")
       .column("k")
       .column("U predicted")
       .column("target")
-      .column("met", TextTable::Align::left)
-      .column("largest systematic component", TextTable::Align::left)
-      .column("unit", TextTable::Align::left);
+      .column("met", io::TextTable::Align::left)
+      .column("largest systematic component", io::TextTable::Align::left)
+      .column("unit", io::TextTable::Align::left);
   for (const auto& p : d.predictions) {
     t.row({p.name, fmt::format("{:.3g}", p.u_systematic), fmt::format("{:.3g}", p.u_random_run),
            fmt::format("{:.2f}", p.coverage_factor), with_ppm(p.expanded, p, spec),
@@ -75,14 +75,14 @@ void print_design(const design::Design& d, const design::DesignSpec& spec) {
 void print_pareto(const design::DesignResult& r) {
   std::cout << "\nU against station time (each line cheaper than the next and further from the "
                "targets; worst U/target over the targets)\n";
-  TextTable t;
+  io::TextTable t;
   t.column("time (min)")
       .column("worst U/target")
-      .column("positions", TextTable::Align::left)
+      .column("positions", io::TextTable::Align::left)
       .column("readings")
       .column("runs")
-      .column("DMM", TextTable::Align::left)
-      .column("resistor", TextTable::Align::left);
+      .column("DMM", io::TextTable::Align::left)
+      .column("resistor", io::TextTable::Align::left);
   for (const auto& d : r.pareto) {
     t.row({fmt::format("{:.1f}", d.total_time_s / 60.0), fmt::format("{:.3f}", d.worst_ratio()),
            d.position_set, std::to_string(d.samples), std::to_string(d.runs),
@@ -98,14 +98,14 @@ void print_verification(const design::VerifyResult& v) {
       "\nChecked by simulation: {} campaigns on the simulated station, instruments drawn from "
       "their specifications\n",
       v.campaigns);
-  TextTable t;
-  t.column("coefficient", TextTable::Align::left)
+  io::TextTable t;
+  t.column("coefficient", io::TextTable::Align::left)
       .column("mean error")
       .column("spread (s)")
       .column("u predicted")
       .column("coverage of predicted U")
       .column("coverage of stated U")
-      .column("unit", TextTable::Align::left);
+      .column("unit", io::TextTable::Align::left);
   for (const auto& c : v.coefficients) {
     t.row(
         {c.name, fmt::format("{:.3g}", c.mean_error), fmt::format("{:.3g}", c.spread),

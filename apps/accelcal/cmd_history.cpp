@@ -12,10 +12,10 @@
 #include "accelcal/core/rounding.hpp"
 #include "accelcal/history/history_json.hpp"
 #include "accelcal/history/unit_history.hpp"
+#include "accelcal/io/text_table.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"
-#include "text_table.hpp"
 
 namespace accelcal::cli {
 
@@ -42,8 +42,8 @@ std::string set_point_text(const history::CoefficientHistory& c) {
 }
 
 void print_points(const history::CoefficientHistory& c, const std::string& unit) {
-  TextTable t;
-  t.column("date (UTC)", TextTable::Align::left)
+  io::TextTable t;
+  t.column("date (UTC)", io::TextTable::Align::left)
       .column("run")
       .column("value (" + unit + ")")
       .column("U")
@@ -51,7 +51,7 @@ void print_points(const history::CoefficientHistory& c, const std::string& unit)
       .column("change")
       .column("U(change)")
       .column("E_n")
-      .column("", TextTable::Align::left);
+      .column("", io::TextTable::Align::left);
   for (std::size_t i = 0; i < c.points.size(); ++i) {
     const auto& p = c.points[i];
     // Each value with its U as stated ([JCGM100] 7.2.6): U to two digits, the value to its place.

@@ -14,6 +14,7 @@
 #include "accelcal/analysis/tempco_json.hpp"
 #include "accelcal/calibration/catalogue.hpp"
 #include "accelcal/core/units.hpp"
+#include "accelcal/io/text_table.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
 #include "data_file_options.hpp"
@@ -21,7 +22,6 @@
 #include "json_output.hpp"
 #include "quantity_option.hpp"
 #include "table_output.hpp"
-#include "text_table.hpp"
 
 namespace accelcal::cli {
 
@@ -77,8 +77,8 @@ int run_tempco(TempcoArgs a) {
   }
   std::cout << "accelcal tempco: " << data.file << ", degree " << a.degree << " in T, reference "
             << a.reference_C << " degC\n\n";
-  TextTable t;
-  t.column("unit", TextTable::Align::left)
+  io::TextTable t;
+  t.column("unit", io::TextTable::Align::left)
       .column("runs")
       .column("K1 at ref (mA/g)")
       .column("SF TC (ppm/°C)")

@@ -7,7 +7,7 @@
 #include <algorithm>
 
 #include "accelcal/analysis/analysis_json.hpp"
-#include "text_table.hpp"
+#include "accelcal/io/text_table.hpp"
 
 namespace accelcal::cli {
 
@@ -39,8 +39,8 @@ void print_fit_table(std::ostream& out, const FitResult& report, model::Mounting
   if (keys.empty()) {
     for (const auto& q : quantities) keys.push_back(q.key);
   }
-  TextTable t;
-  t.column("unit", TextTable::Align::left).column("run");
+  io::TextTable t;
+  t.column("unit", io::TextTable::Align::left).column("run");
   for (const auto& k : keys) t.column(analysis::key_label(k));
   // One difference column per reference column of the file.
   std::vector<std::string> ref_columns;
@@ -101,8 +101,10 @@ void print_uncertainty_table(std::ostream& out, const FitResult& report) {
   if (!any) return;
   out << "\nStandard uncertainties of the coefficients (u; from the instruments through the "
          "uncertainty engine when a plan is given, else from the residuals):\n";
-  TextTable t;
-  t.column("unit", TextTable::Align::left).column("run").column("from", TextTable::Align::left);
+  io::TextTable t;
+  t.column("unit", io::TextTable::Align::left)
+      .column("run")
+      .column("from", io::TextTable::Align::left);
   for (const auto& k : keys) t.column("u " + analysis::key_label(k));
   for (const auto& f : report.fits) {
     if (f.uncertainty_basis == analysis::UncertaintyBasis::none) continue;
@@ -123,10 +125,10 @@ void print_summary_table(std::ostream& out, const FitResult& report) {
     warm = warm || s.temperature_C.has_value();
     with_u = with_u || s.mean.has_value();
   }
-  TextTable t;
-  t.column("unit", TextTable::Align::left);
+  io::TextTable t;
+  t.column("unit", io::TextTable::Align::left);
   if (warm) t.column("°C");
-  t.column("quantity", TextTable::Align::left).column("n").column("mean").column("s (n−1)");
+  t.column("quantity", io::TextTable::Align::left).column("n").column("mean").column("s (n−1)");
   t.column("s/√n");
   if (with_u) t.column("U of the mean").column("k").column("U of one run");
   t.column("min").column("max").column("range");

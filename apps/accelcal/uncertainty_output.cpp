@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "accelcal/core/rounding.hpp"
-#include "text_table.hpp"
+#include "accelcal/io/text_table.hpp"
 
 namespace accelcal::cli {
 
@@ -66,14 +66,14 @@ void print_monte_carlo(std::ostream& out, const uncertainty::PropagationResult& 
     return;
   }
   const std::string p = fmt::format("{:g} %", 100.0 * mc.coverage_probability);
-  TextTable t;
-  t.column("output", TextTable::Align::left)
-      .column("method", TextTable::Align::left)
+  io::TextTable t;
+  t.column("output", io::TextTable::Align::left)
+      .column("method", io::TextTable::Align::left)
       .column("value")
       .column("u")
-      .column("interval " + p + " (GUM: y ± U; MC: symmetric)", TextTable::Align::left)
-      .column("shortest " + p, TextTable::Align::left)
-      .column("unit", TextTable::Align::left);
+      .column("interval " + p + " (GUM: y ± U; MC: symmetric)", io::TextTable::Align::left)
+      .column("shortest " + p, io::TextTable::Align::left)
+      .column("unit", io::TextTable::Align::left);
   for (std::size_t k = 0; k < mc.outputs.size(); ++k) {
     const auto& m = mc.outputs[k];
     const auto& g = guf.outputs.at(k);
@@ -107,13 +107,13 @@ void print_monte_carlo(std::ostream& out, const uncertainty::PropagationResult& 
 }
 
 void print_budget_table(std::ostream& out, const uncertainty::OutputResult& o) {
-  TextTable t;
-  t.column("input", TextTable::Align::left)
-      .column("component", TextTable::Align::left)
+  io::TextTable t;
+  t.column("input", io::TextTable::Align::left)
+      .column("component", io::TextTable::Align::left)
       .column("value")
       .column("u(x)")
-      .column("unit", TextTable::Align::left)
-      .column("distribution", TextTable::Align::left)
+      .column("unit", io::TextTable::Align::left)
+      .column("distribution", io::TextTable::Align::left)
       .column("ν")
       .column("c")
       .column(o.unit.empty() ? std::string("c·u(x)") : "c·u(x) (" + o.unit + ")")
@@ -141,15 +141,15 @@ void print_budget_table(std::ostream& out, const uncertainty::OutputResult& o) {
 }
 
 void print_propagation_results(std::ostream& out, const uncertainty::PropagationResult& result) {
-  TextTable t;
-  t.column("output", TextTable::Align::left)
+  io::TextTable t;
+  t.column("output", io::TextTable::Align::left)
       .column("value")
       .column("u_c")
       .column("ν_eff")
       .column("k")
       .column("U")
-      .column("interval", TextTable::Align::left)
-      .column("unit", TextTable::Align::left);
+      .column("interval", io::TextTable::Align::left)
+      .column("unit", io::TextTable::Align::left);
   for (const auto& o : result.outputs) {
     // [JCGM100] 7.2.6: U to two significant digits, the estimate and the ends to its place.
     const auto r = rounding::round_result(o.value, o.expanded_uncertainty);
@@ -176,8 +176,8 @@ void print_propagation(std::ostream& out, const uncertainty::ModelFile& model,
   }
   if (result.outputs.size() > 1) {
     out << "\nCorrelation of the outputs (first order)\n";
-    TextTable c;
-    c.column("", TextTable::Align::left);
+    io::TextTable c;
+    c.column("", io::TextTable::Align::left);
     for (const auto& o : result.outputs) c.column(o.name);
     for (std::size_t i = 0; i < result.outputs.size(); ++i) {
       std::vector<std::string> row{result.outputs[i].name};

@@ -82,6 +82,7 @@
 
 #include "accelcal/io/csv.hpp"
 #include "accelcal/io/table.hpp"
+#include "accelcal/io/text_table.hpp"
 #include "accelcal/io/tumble_data.hpp"
 
 #include "accelcal/live/eta.hpp"

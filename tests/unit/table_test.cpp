@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <sstream>
 #include <string>
 
 #include "accelcal/core/error.hpp"
 #include "accelcal/io/table.hpp"
+#include "accelcal/io/text_table.hpp"
 #include "accelcal/spreadsheet/xlsx.hpp"
 #include "scratch.hpp"
 
@@ -100,6 +102,24 @@ TEST(Workbook, NumbersThatAreNotFiniteAreWrittenAsTheirWord) {
   EXPECT_THAT(xml, HasSubstr("<c r=\"A2\" t=\"s\">"));
   EXPECT_THAT(xml, HasSubstr("<c r=\"A3\"><v>2.5</v></c>"));
   EXPECT_THAT(xml, ::testing::Not(HasSubstr("INF")));
+}
+
+// The CLI's text tables, now the library's: columns as wide as their widest cell in code points
+// (µ is one), right-aligned unless asked otherwise, trailing blanks dropped; a row with another
+// number of cells than the columns is refused (it was an assert, read out of bounds in a
+// release build).
+TEST(TextTable, AlignsByCodePointsAndRefusesRaggedRows) {
+  io::TextTable t;
+  t.column("unit", io::TextTable::Align::left).column("K0 (µg)");
+  t.row({"001", "-260"}).row({"2002", "5"});
+  std::ostringstream out;
+  t.print(out);
+  EXPECT_EQ(out.str(),
+            "  unit  K0 (µg)\n"
+            "  -------------\n"
+            "  001      -260\n"
+            "  2002        5\n");
+  EXPECT_THROW(t.row({"003"}), Error);
 }
 
 }  // namespace

@@ -1,10 +1,11 @@
-#include "text_table.hpp"
+#include "accelcal/io/text_table.hpp"
 
 #include <algorithm>
-#include <cassert>
 #include <sstream>
 
-namespace accelcal::cli {
+#include "accelcal/core/error.hpp"
+
+namespace accelcal::io {
 
 namespace {
 
@@ -30,7 +31,10 @@ TextTable& TextTable::column(std::string header, Align align) {
 }
 
 TextTable& TextTable::row(std::vector<std::string> cells) {
-  assert(cells.size() == headers_.size());
+  if (cells.size() != headers_.size()) {
+    throw Error("text table: a row of " + std::to_string(cells.size()) + " cells for " +
+                std::to_string(headers_.size()) + " columns");
+  }
   rows_.push_back(std::move(cells));
   return *this;
 }
@@ -60,4 +64,4 @@ void TextTable::print(std::ostream& out, const std::string& indent) const {
   for (const auto& r : rows_) line(r);
 }
 
-}  // namespace accelcal::cli
+}  // namespace accelcal::io
