@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include "accelcal/calibration/sequence.hpp"
 #include "accelcal/core/error.hpp"
-#include "accelcal/station/sequence.hpp"
 #include "accelcal/station/station_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -15,10 +15,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const accelcal::Error&) {
   }
   try {
-    const auto s = accelcal::station::parse_sequence(text, "fuzz-plan.toml");
+    const auto s = accelcal::calibration::parse_sequence(text, "fuzz-plan.toml");
     const double steps = static_cast<double>(s.positions_deg.size()) * s.runs *
                          static_cast<double>(std::max<std::size_t>(1, s.temperatures_C.size()));
-    if (steps < 1e5) (void)accelcal::station::expand(s);
+    if (steps < 1e5) (void)accelcal::calibration::expand(s);
   } catch (const accelcal::Error&) {
   }
   return 0;

@@ -1,19 +1,22 @@
 # Modules and the direction of their dependencies (each links what it includes, no more):
 #   model, stats, store, report, instruments, units -> core;  fit -> model
-#   certificate -> analysis, store (report inside for its HTML helpers, units through the TOML
-#   reader and for the DCC's SI units, history for the recommended next date; the DCC's writer
-#   and reader a module of their own, accelcal_certificate_dcc, libxml2 inside, loaded on use);  history -> analysis, store (uncertainty, stats, report and Eigen inside)
+#   certificate -> analysis, campaign, store (report inside for its HTML helpers, units through
+#   the TOML reader and for the DCC's SI units, history for the recommended next date; the DCC's
+#   writer and reader a module of their own, accelcal_certificate_dcc, libxml2 inside, loaded on
+#   use)
+#   history -> analysis, campaign, store (uncertainty, stats, report and Eigen inside)
 #   io -> core (stats inside for averages, model inside for the mounting's codes)
 #   spreadsheet -> io (its writer a module of its own, accelcal_spreadsheet_xlsx, libxlsxwriter
 #   inside, loaded on use)
 #   uncertainty -> core (stats and units inside)
-#   calibration -> uncertainty, fit, model (units inside)
-#   simulator -> model;  station -> instruments, simulator, store (units inside)
-#   seed -> calibration, io, stats;  analysis -> calibration, fit, io, stats, uncertainty, store, station,
-#   seed
+#   calibration -> uncertainty, fit, model (units inside; the whole plan file, its [sequence] too)
+#   simulator -> model;  station -> calibration, instruments, simulator, store (units inside)
+#   analysis -> calibration, fit, io, stats, uncertainty (from data and plan alone)
+#   seed -> analysis, calibration, io, stats, uncertainty (the paper's figures and the demo)
+#   campaign -> analysis, store, calibration, io (seed, station and stats inside: stored runs)
 #   design -> calibration (analysis, simulator, fit, uncertainty inside)
-#   live -> store, station, calibration (analysis and report inside);  serve -> nothing public
-#   (live, analysis, history, report inside; the HTTP server a module of its own,
+#   live -> store, station, calibration (analysis, campaign and report inside);  serve -> nothing
+#   public (live, analysis, campaign, history, report inside; the HTTP server a module of its own,
 #   accelcal_serve_http, cpp-httplib inside, loaded on use)
 # fit and uncertainty are siblings: neither uses the other. The store's PostgreSQL back end is
 # a module of its own (accelcal_store_postgresql, libpqxx inside), loaded when one is opened.
@@ -110,7 +113,7 @@ accelcal_loaded_module(spreadsheet_xlsx FOR spreadsheet BUILT_MACRO ACCELCAL_XLS
 # calibration: the tumble test's measurement model from the instruments' specifications.
 accelcal_module(calibration
   SOURCES calibration/catalogue.cpp calibration/plan.cpp calibration/station_model.cpp
-          calibration/n_position_station.cpp
+          calibration/n_position_station.cpp calibration/sequence.cpp
   PUBLIC_DEPS accelcal::uncertainty accelcal::model accelcal::fit
   PRIVATE_DEPS accelcal::units tomlplusplus::tomlplusplus fmt::fmt)
 target_include_directories(accelcal_calibration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
@@ -150,11 +153,23 @@ accelcal_module(report
   PRIVATE_DEPS accelcal::model fmt::fmt)
 
 accelcal_module(station
-  SOURCES station/station_file.cpp station/sequence.cpp station/sequencer.cpp station/timeline.cpp
+  SOURCES station/station_file.cpp station/sequencer.cpp station/timeline.cpp
           station/station_links.cpp station/campaign.cpp station/plan_check.cpp
-  PUBLIC_DEPS accelcal::instruments accelcal::simulator accelcal::store
+  PUBLIC_DEPS accelcal::calibration accelcal::instruments accelcal::simulator accelcal::store
   PRIVATE_DEPS accelcal::units tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json)
 target_include_directories(accelcal_station PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+
+# analysis: one calibration's analysis for every front end, from its data and plan alone (fit,
+# budget, report, run): runs fitted with their uncertainty, units summarised per set point, the
+# budget, the static tests of a record, their JSON. No database, no station.
+accelcal_module(analysis
+  SOURCES analysis/tumble_fit.cpp analysis/budget.cpp analysis/calibration.cpp
+          analysis/allan.cpp analysis/json.cpp analysis/tempco.cpp analysis/curvefit.cpp
+          analysis/tables.cpp analysis/turn_on.cpp analysis/record_tests.cpp analysis/threshold.cpp
+          analysis/static_tests_json.cpp
+  PUBLIC_DEPS accelcal::calibration accelcal::fit accelcal::io accelcal::stats accelcal::uncertainty
+              nlohmann_json::nlohmann_json
+  PRIVATE_DEPS fmt::fmt)
 
 # seed: the seed paper's own figures and arithmetic, shown beside accelcal's (never used by it).
 # The paper's Table 1, its plan and its K1 model are compiled in, so that `accelcal demo` runs
@@ -168,27 +183,26 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SEED_DIR}/table
                                                                ${SEED_DIR}/k1-proper.toml
                                                                ${SEED_DIR}/plan.toml)
 accelcal_module(seed
-  SOURCES seed/published_budget.cpp seed/seed.cpp
-  PUBLIC_DEPS accelcal::calibration accelcal::io accelcal::stats accelcal::uncertainty
-              nlohmann_json::nlohmann_json)
+  SOURCES seed/published_budget.cpp seed/seed.cpp seed/demo.cpp
+  PUBLIC_DEPS accelcal::analysis accelcal::calibration accelcal::io accelcal::stats
+              accelcal::uncertainty nlohmann_json::nlohmann_json
+  PRIVATE_DEPS fmt::fmt)
 target_include_directories(accelcal_seed PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
-# analysis: one calibration's analysis for every front end (fit, budget, report, run): runs
-# fitted with their uncertainty, units summarised per set point, the budget, their JSON.
-accelcal_module(analysis
-  SOURCES analysis/tumble_fit.cpp analysis/budget.cpp analysis/calibration.cpp
-          analysis/stored_run.cpp analysis/allan.cpp analysis/json.cpp analysis/tempco.cpp
-          analysis/curvefit.cpp analysis/tables.cpp analysis/last_calibration.cpp
-          analysis/stored_report.cpp analysis/turn_on.cpp analysis/record_tests.cpp
-          analysis/threshold.cpp analysis/static_tests.cpp analysis/seed_demo.cpp
-  PUBLIC_DEPS accelcal::calibration accelcal::fit accelcal::io accelcal::stats accelcal::uncertainty
-              accelcal::store accelcal::station accelcal::seed nlohmann_json::nlohmann_json
-  PRIVATE_DEPS fmt::fmt)
+# campaign: the runs a station stored, as the analysis reads them: a stored run's data and
+# plan, imports and exports, the reports of stored runs with the last calibration beside them,
+# a stored run's static test.
+accelcal_module(campaign
+  SOURCES campaign/stored_run.cpp campaign/stored_report.cpp campaign/last_calibration.cpp
+          campaign/static_tests.cpp
+  PUBLIC_DEPS accelcal::analysis accelcal::store accelcal::calibration accelcal::io
+              nlohmann_json::nlohmann_json
+  PRIVATE_DEPS accelcal::seed accelcal::station accelcal::stats fmt::fmt)
 
 # history: a unit's calibrations across years, their drift and its recalibration interval.
 accelcal_module(history
   SOURCES history/history.cpp history/unit_history.cpp history/page.cpp
-  PUBLIC_DEPS accelcal::analysis accelcal::store accelcal::calibration accelcal::model
+  PUBLIC_DEPS accelcal::analysis accelcal::campaign accelcal::store accelcal::calibration accelcal::model
               accelcal::core nlohmann_json::nlohmann_json
   PRIVATE_DEPS accelcal::uncertainty accelcal::stats accelcal::report fmt::fmt Eigen3::Eigen)
 
@@ -213,7 +227,7 @@ accelcal_module(certificate
   SOURCES certificate/lab_profile.cpp certificate/content.cpp certificate/issue.cpp
           certificate/inventory.cpp certificate/conformity.cpp certificate/labels.cpp
           certificate/page.cpp certificate/dcc_verify.cpp certificate/dcc_json.cpp
-  PUBLIC_DEPS accelcal::analysis accelcal::store accelcal::calibration accelcal::core
+  PUBLIC_DEPS accelcal::analysis accelcal::campaign accelcal::store accelcal::calibration accelcal::core
               nlohmann_json::nlohmann_json
   PRIVATE_DEPS accelcal::model accelcal::report accelcal::units accelcal::history
                tomlplusplus::tomlplusplus fmt::fmt ${CMAKE_DL_LIBS})
@@ -246,7 +260,7 @@ accelcal_module(live
   SOURCES live/eta.cpp live/run_view.cpp live/pages.cpp
   PUBLIC_DEPS accelcal::store accelcal::station accelcal::calibration accelcal::core
               nlohmann_json::nlohmann_json
-  PRIVATE_DEPS accelcal::analysis accelcal::report fmt::fmt)
+  PRIVATE_DEPS accelcal::analysis accelcal::campaign accelcal::report fmt::fmt)
 
 # serve: the web view over HTTP (decision 0016). The HTTP server, cpp-httplib with OpenSSL,
 # zlib and Brotli inside, is a module of its own, accelcal_serve_http, loaded when a server is
@@ -254,7 +268,7 @@ accelcal_module(live
 # calibration, core) are the program's, which links those modules for the other commands too.
 accelcal_module(serve
   SOURCES serve/server.cpp
-  PRIVATE_DEPS accelcal::live accelcal::analysis accelcal::history accelcal::report
+  PRIVATE_DEPS accelcal::live accelcal::analysis accelcal::campaign accelcal::history accelcal::report
                accelcal::store accelcal::calibration accelcal::core fmt::fmt Threads::Threads)
 accelcal_loaded_module(serve_http FOR serve BUILT_MACRO ACCELCAL_SERVE_MODULE_BUILT
   SOURCES serve/http_server.cpp serve/connection_watch.cpp

@@ -5,6 +5,7 @@
 #include "accelcal/core/rounding.hpp"
 #include "accelcal/core/units.hpp"
 #include "accelcal/io/text_table.hpp"
+#include "accelcal/seed/seed.hpp"
 #include "uncertainty_output.hpp"
 
 namespace accelcal::cli {
@@ -43,11 +44,12 @@ void print_budget_report(std::ostream& out, const calibration::Plan& plan,
                          const BudgetResult& report) {
   out << "accelcal budget: " << plan.file << '\n';
   if (!plan.title.empty()) out << "  " << plan.title << '\n';
+  const seed::PublishedK1Budget published = seed::published_arithmetic(plan);
   out << fmt::format(
       "\nThe published arithmetic (Yu & Xiong 2018 eq. 18) from this station: "
       "u_c(K1) = {:.3g} mA/g, U = {:.3g} mA/g (k = {:g})\n",
-      report.published.u_c_A_per_g / units::milli, report.published.expanded_A_per_g / units::milli,
-      report.published.coverage_factor);
+      published.u_c_A_per_g / units::milli, published.expanded_A_per_g / units::milli,
+      published.coverage_factor);
   out << "\nEach quantity once, at " << report.evaluated_at
       << " (every instrument error an input of its own)\n";
   print_propagation_results(out, report.nominal);

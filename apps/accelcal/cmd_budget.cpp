@@ -13,9 +13,10 @@
 
 #include "accelcal/analysis/analysis_json.hpp"
 #include "accelcal/analysis/calibration.hpp"
-#include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/analysis/tables.hpp"
+#include "accelcal/campaign/stored_run.hpp"
 #include "accelcal/io/tumble_data.hpp"
+#include "accelcal/seed/seed_json.hpp"
 #include "budget_output.hpp"
 #include "commands.hpp"
 #include "data_file_options.hpp"
@@ -71,10 +72,10 @@ int run_budget(BudgetArgs a) {
   analysis::BudgetResult report;
   if (!a.db.empty()) {
     const store::Store db(a.db, store::Access::existing);
-    const analysis::StoredRun run = analysis::load_stored_run(db, *a.run, catalogue, a.plan);
+    const campaign::StoredRun run = campaign::load_stored_run(db, *a.run, catalogue, a.plan);
     if (run.plan_overridden)
       std::cerr << "accelcal budget: PLAN " << a.plan << " given: it replaces the stored plan\n";
-    plan = analysis::plan_of(run, db.path());
+    plan = campaign::plan_of(run, db.path());
     report = analysis::station_budget(run.data, *plan, options_of(a));
   } else {
     if (a.plan.empty()) throw Error("give the test plan (PLAN), or a stored run with --db --run");
@@ -93,7 +94,7 @@ int run_budget(BudgetArgs a) {
     return 0;
   }
   if (a.json) {
-    print_json(analysis::budget_json(*plan, catalogue, report));
+    print_json(seed::with_published_budget(analysis::budget_json(*plan, catalogue, report), *plan));
   } else {
     print_budget_report(std::cout, *plan, report);
   }

@@ -27,8 +27,8 @@
 #include "fit_output.hpp"
 #include "json_output.hpp"
 
-#include "accelcal/analysis/stored_run.hpp"
-#include "accelcal/analysis/stored_run_json.hpp"
+#include "accelcal/campaign/stored_run.hpp"
+#include "accelcal/campaign/stored_run_json.hpp"
 #include "accelcal/io/text_table.hpp"
 
 namespace accelcal::cli {
@@ -57,7 +57,7 @@ int db_list(const DbArgs& a) {
   if (a.json) {
     Json j = Json::array();
     for (const auto& r : runs) {
-      Json record = analysis::run_record_json(db, r);
+      Json record = campaign::run_record_json(db, r);
       record["possible_duplicate_of"] = store::other_spellings(lookalikes, r.unit);
       j.push_back(record);
     }
@@ -92,7 +92,7 @@ int db_show(const DbArgs& a) {
                 SourceLocation{db.path(), 0, 0, "run"});
   }
   if (a.json) {
-    print_json(analysis::stored_run_json(db, *r));
+    print_json(campaign::stored_run_json(db, *r));
     return 0;
   }
   std::cout << fmt::format(
@@ -118,7 +118,7 @@ file::OutputOptions output_options(const DbArgs& a) {
 int db_export(const DbArgs& a) {
   if (!a.out.empty()) file::check_output(a.out, output_options(a));
   const store::Store db(a.db, store::Access::existing);
-  const std::string csv = analysis::run_csv(db, a.run);
+  const std::string csv = campaign::run_csv(db, a.run);
   if (a.out.empty()) {
     std::cout << csv;
   } else {
@@ -128,7 +128,7 @@ int db_export(const DbArgs& a) {
 }
 
 int db_import(const DbArgs& a) {
-  analysis::ImportOptions request;
+  campaign::ImportOptions request;
   request.file = a.file;
   request.dialect = a.file_options.dialect();
   request.plan = a.plan;
@@ -142,13 +142,13 @@ int db_import(const DbArgs& a) {
     request.date_utc = utc::format(*d);
   }
   // Checked whole before the database is opened: a file refused leaves no database behind.
-  const analysis::CheckedImport checked =
-      analysis::check_import(request, calibration::Catalogue(catalogue_directory("")));
+  const campaign::CheckedImport checked =
+      campaign::check_import(request, calibration::Catalogue(catalogue_directory("")));
   for (const auto& note : checked.notes) {
     std::cerr << "accelcal db import: note: " << a.file << ": " << note << '\n';
   }
   store::Store db(a.db);
-  const std::vector<long> ids = analysis::store_import(db, checked, a.again);
+  const std::vector<long> ids = campaign::store_import(db, checked, a.again);
   std::cout << fmt::format("imported {} run(s) from {} into {}:", ids.size(), a.file, db.path());
   for (long id : ids) std::cout << ' ' << id;
   std::cout << '\n';

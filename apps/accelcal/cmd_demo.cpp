@@ -8,8 +8,6 @@
 #include <sstream>
 #include <string>
 
-#include "accelcal/analysis/seed_demo.hpp"
-#include "accelcal/analysis/seed_demo_json.hpp"
 #include "accelcal/calibration/station_model.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/rounding.hpp"
@@ -18,6 +16,8 @@
 #include "accelcal/io/text_table.hpp"
 #include "accelcal/report/certificate.hpp"
 #include "accelcal/report/certificate_json.hpp"
+#include "accelcal/seed/demo.hpp"
+#include "accelcal/seed/demo_json.hpp"
 #include "accelcal/seed/paper.hpp"
 #include "accelcal/seed/seed.hpp"
 #include "accelcal/uncertainty/model_file.hpp"
@@ -50,7 +50,7 @@ std::string at_place_of(double x, double u) {
   return rounding::at_place(x, rounding::round_uncertainty(u).last_place);
 }
 
-void print_station(std::ostream& out, const analysis::SeedDemo& s) {
+void print_station(std::ostream& out, const seed::SeedDemo& s) {
   const auto& k1 = s.station_budget().nominal.outputs.at(0);
   out << "6. The station's own budget: examples/yu-xiong-2018/plan.toml and catalogue/ (one DMM\n"
          "   on one range: its gain and its offset are each one input, common to all readings)\n";
@@ -127,7 +127,7 @@ void print_table1(std::ostream& out, const io::TumbleData& data, const FitResult
 
 // Table 1 is per local g (the paper's site, its gravity not stated); per g_n at normal gravity
 // near its institute.
-void print_per_g_n(std::ostream& out, const analysis::SeedDemo& demo) {
+void print_per_g_n(std::ostream& out, const seed::SeedDemo& demo) {
   const gravity::SiteGravity& g = demo.beijing;
   out << "  K1 here is per local g, as the paper publishes it (it states no site gravity). Per\n"
       << fmt::format(
@@ -210,7 +210,7 @@ void print_budget(std::ostream& out, const seed::PublishedK1Budget& printed,
 
 int run_demo(const DemoArgs& a) {
   const calibration::Catalogue catalogue(catalogue_directory(""));
-  const analysis::SeedDemo demo = analysis::seed_demo(
+  const seed::SeedDemo demo = seed::seed_demo(
       a.data.empty() ? seed::table1() : io::read_tumble_csv_file(a.data), catalogue);
   const io::TumbleData& data = demo.data;
   const FitResult& report = demo.fit;
@@ -220,13 +220,13 @@ int run_demo(const DemoArgs& a) {
     // The demo's own default file is its to replace; a file the user named is not.
     output.force = a.force || !a.report_named;
     if (!a.data.empty()) output.inputs.push_back(a.data);
-    const Json doc = analysis::seed_demo_report(
+    const Json doc = seed::seed_demo_report(
         demo, catalogue, a.data.empty() ? "the seed paper's Table 1 (Yu & Xiong 2018)" : a.data,
         version_line());
     file::write_output(a.report, report::certificate_html(doc), output);
   }
   if (a.json) {
-    print_json(analysis::seed_demo_json(demo, catalogue, a.report));
+    print_json(seed::seed_demo_json(demo, catalogue, a.report));
     return 0;
   }
 

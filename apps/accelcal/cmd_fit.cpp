@@ -9,9 +9,9 @@
 
 #include "accelcal/analysis/calibration.hpp"
 #include "accelcal/analysis/calibration_json.hpp"
-#include "accelcal/analysis/stored_report_json.hpp"
 #include "accelcal/analysis/tables.hpp"
 #include "accelcal/calibration/plan.hpp"
+#include "accelcal/campaign/stored_report_json.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/gravity.hpp"
 #include "commands.hpp"
@@ -81,18 +81,18 @@ void apply_options(const FitArgs& a, FitOptions& settings, bool from_plan,
   if (!a.terms.empty()) settings.terms = fit::parse_terms(a.terms);
 }
 
-// A stored run's fit (analysis::stored_fit) under its plan and the options given over it, each
+// A stored run's fit (campaign::stored_fit) under its plan and the options given over it, each
 // option that replaces the plan's said on standard error.
-analysis::StoredFit fit_stored_run(const FitArgs& a, const calibration::Catalogue& catalogue) {
+campaign::StoredFit fit_stored_run(const FitArgs& a, const calibration::Catalogue& catalogue) {
   const store::Store db(a.db, store::Access::existing);
   std::vector<std::string> overrides;
-  analysis::StoredFitOptions o;
+  campaign::StoredFitOptions o;
   o.partial = a.partial;
   o.override_plan = a.plan;
   o.adjust = [&](FitOptions& settings) {
     apply_options(a, settings, settings.plan != nullptr, overrides);
   };
-  analysis::StoredFit f = analysis::stored_fit(db, *a.run, catalogue, o);
+  campaign::StoredFit f = campaign::stored_fit(db, *a.run, catalogue, o);
   if (a.partial) {
     std::cerr << fmt::format(
         "accelcal fit: preliminary: run {} is {}; its {} complete "
@@ -169,7 +169,7 @@ int run_fit(FitArgs a) {
   check_table_outputs(a.tables);
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
   if (!a.db.empty()) {
-    const analysis::StoredFit f = fit_stored_run(a, catalogue);
+    const campaign::StoredFit f = fit_stored_run(a, catalogue);
     return print_fit(a, f.run->data, f.analysis, f.document);
   }
   std::optional<calibration::Plan> plan;

@@ -8,10 +8,10 @@
 #include "accelcal/analysis/allan.hpp"
 #include "accelcal/analysis/calibration.hpp"
 #include "accelcal/analysis/calibration_json.hpp"
-#include "accelcal/analysis/last_calibration.hpp"
-#include "accelcal/analysis/stored_report_json.hpp"
-#include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/calibration/plan.hpp"
+#include "accelcal/campaign/last_calibration.hpp"
+#include "accelcal/campaign/stored_report_json.hpp"
+#include "accelcal/campaign/stored_run.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/version.hpp"
 #include "accelcal/report/certificate.hpp"
@@ -55,8 +55,8 @@ file::OutputOptions output_options(const ReportArgs& a) {
   return o;
 }
 
-analysis::ReportOptions report_options(const ReportArgs& a) {
-  analysis::ReportOptions o;
+campaign::ReportOptions report_options(const ReportArgs& a) {
+  campaign::ReportOptions o;
   o.monte_carlo_trials = a.mc;
   o.seed = a.seed;
   o.reference_C = a.reference_C;
@@ -71,11 +71,11 @@ int run_report(const ReportArgs& a) {
   analysis::ReportParts parts;
   if (a.run) {
     const store::Store db(a.db, store::Access::existing);
-    parts = analysis::stored_report_parts(db, *a.run, catalogue, report_options(a), a.plan);
+    parts = campaign::stored_report_parts(db, *a.run, catalogue, report_options(a), a.plan);
   } else {
     const calibration::Plan plan = calibration::read_plan(a.plan, catalogue);
     const io::TumbleData data = read_data_file(a.data, a.file_options, "report");
-    parts = analysis::file_report_parts(plan, a.plan, data, catalogue, report_options(a));
+    parts = campaign::file_report_parts(plan, a.plan, data, catalogue, report_options(a));
   }
   if (!a.allan.empty()) {
     analysis::AllanFileOptions r;
@@ -83,7 +83,7 @@ int run_report(const ReportArgs& a) {
     r.rate_hz = a.allan_rate_hz;
     r.column = a.allan_column;
     if (a.allan_unit != "record unit") r.unit = a.allan_unit;
-    parts.allan = analysis::report_allan_section(r);
+    parts.allan = campaign::report_allan_section(r);
   }
   const bool usable = parts.usable();
   const analysis::Json doc = analysis::report_document(std::move(parts), version_line());

@@ -10,7 +10,7 @@
 #include <iostream>
 #include <optional>
 
-#include "accelcal/analysis/stored_report_json.hpp"
+#include "accelcal/campaign/stored_report_json.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/instruments/instrument_error.hpp"
 #include "accelcal/station/campaign.hpp"
@@ -47,10 +47,10 @@ std::string clock_text(double s) {
 
 using Json = analysis::Json;
 
-// The results stored at the end of a complete run (analysis::store_finished_run), printed.
+// The results stored at the end of a complete run (campaign::store_finished_run), printed.
 int analyse(store::Store& db, long run_id, const RunArgs& a) {
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
-  const analysis::FinishedRun done = analysis::store_finished_run(db, run_id, catalogue);
+  const campaign::FinishedRun done = campaign::store_finished_run(db, run_id, catalogue);
   const std::string& unit = done.run->record.unit;
   if (a.json) {
     Json out{{"run_id", run_id}, {"status", "complete"}};

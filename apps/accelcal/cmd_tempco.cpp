@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/analysis/tables.hpp"
 #include "accelcal/analysis/tempco.hpp"
 #include "accelcal/analysis/tempco_json.hpp"
 #include "accelcal/calibration/catalogue.hpp"
+#include "accelcal/campaign/stored_run.hpp"
 #include "accelcal/core/units.hpp"
 #include "accelcal/io/text_table.hpp"
 #include "accelcal/store/store.hpp"
@@ -47,7 +47,7 @@ io::TumbleData stored_campaign(const TempcoArgs& a, analysis::FitOptions& settin
                                std::optional<calibration::Plan>& plan) {
   const store::Store db(a.db, store::Access::existing);
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
-  analysis::StoredRun run = analysis::load_stored_run(db, a.run, catalogue);
+  campaign::StoredRun run = campaign::load_stored_run(db, a.run, catalogue);
   plan = std::move(run.plan);
   if (plan) {
     analysis::use_plan(settings, *plan);

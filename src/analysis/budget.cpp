@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include "accelcal/core/error.hpp"
-#include "accelcal/seed/seed.hpp"
 #include "accelcal/stats/summary.hpp"
 #include "accelcal/uncertainty/random.hpp"
 
@@ -63,7 +62,6 @@ const char* verdict_text(stats::SpreadVerdict v) {
 
 BudgetResult evaluate_budget(const calibration::Plan& plan) {
   BudgetResult r;
-  r.published = seed::published_arithmetic(plan);
   r.nominal_model = calibration::station_model(plan, calibration::nominal_readings(plan));
   r.nominal = propagate_model(r.nominal_model, r.nominal_model.inputs, plan);
   return r;

@@ -3,12 +3,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 
 #include "accelcal/analysis/analysis_json.hpp"
 #include "accelcal/analysis/calibration_json.hpp"
 #include "accelcal/core/check.hpp"
 #include "accelcal/core/error.hpp"
-#include "accelcal/store/store.hpp"
+#include "accelcal/core/utc.hpp"
 
 namespace accelcal::analysis {
 
@@ -159,7 +160,7 @@ Json report_document(ReportParts parts, const std::string& version) {
   const bool complete = parts.run_status.empty() || parts.run_status == "complete";
   Json meta{{"title", complete ? title : "PRELIMINARY, run " + parts.run_status + ": " + title},
             {"source", parts.source},
-            {"generated_utc", store::utc_now()},
+            {"generated_utc", utc::format(std::chrono::system_clock::now())},
             {"accelcal_version", version}};
   if (!complete) meta["run_status"] = parts.run_status;
   Json doc{{"report", std::move(meta)},

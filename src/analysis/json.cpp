@@ -8,8 +8,6 @@
 
 #include "accelcal/core/units.hpp"
 #include "accelcal/fit/four_point.hpp"
-#include "accelcal/seed/seed.hpp"
-#include "accelcal/seed/seed_json.hpp"
 
 namespace accelcal::analysis {
 
@@ -416,7 +414,6 @@ Json budget_json(const calibration::Plan& plan, const calibration::Catalogue& ca
                        {"coverage_probability", plan.coverage_probability},
                        {"instruments", std::move(instruments)}}},
          {"data", report.data_file.empty() ? Json(nullptr) : Json(report.data_file)},
-         {"published_budget", seed::published_budget_json(report.published)},
          {"proper_budget", proper_budget_json(plan, options, report)},
          {"runs", std::move(runs)},
          {"repeatability", std::move(spread)}};

@@ -32,12 +32,12 @@ double stamp_seconds(const std::string& time_utc) {
 
 }  // namespace
 
-std::vector<RecordSeries> record_series(const std::vector<store::Reading>& readings,
-                                        const station::Sequence& sequence, double volts_per_g,
+std::vector<RecordSeries> record_series(const std::vector<RecordReading>& readings,
+                                        const calibration::Sequence& sequence, double volts_per_g,
                                         const RecordClock& clock) {
-  const std::vector<station::Step> steps = station::expand(sequence);
+  const std::vector<calibration::Step> steps = calibration::expand(sequence);
   std::map<long, ReadingTime> by_step;
-  for (const store::Reading& r : readings) {
+  for (const RecordReading& r : readings) {
     ReadingTime& t = by_step[r.step];
     if (t.samples == 0) t.stamp_s = stamp_seconds(r.time_utc);
     t.sum_V += r.output_V;
@@ -48,7 +48,7 @@ std::vector<RecordSeries> record_series(const std::vector<store::Reading>& readi
   double first_stamp_s = 0.0, first_due_s = 0.0;
   for (const auto& [step, t] : by_step) {
     if (step < 0 || step >= static_cast<long>(steps.size())) continue;
-    const station::Step& s = steps[static_cast<std::size_t>(step)];
+    const calibration::Step& s = steps[static_cast<std::size_t>(step)];
     if (out.empty() || out.back().run != s.repeat) {
       out.push_back({s.repeat, {}, {}, t.samples});
       first_stamp_s = t.stamp_s;
@@ -117,7 +117,7 @@ std::optional<double> observed_time_to_band(const RecordSeries& s, double final_
 
 }  // namespace
 
-WarmUpResult warm_up(const RecordSeries& series, const station::Sequence::WarmUp& spec) {
+WarmUpResult warm_up(const RecordSeries& series, const calibration::Sequence::WarmUp& spec) {
   WarmUpResult w;
   w.run = series.run;
   w.series = series;
@@ -148,7 +148,7 @@ WarmUpResult warm_up(const RecordSeries& series, const station::Sequence::WarmUp
 }
 
 BiasStabilityResult bias_stability(const RecordSeries& series,
-                                   const station::Sequence::BiasStability& spec) {
+                                   const calibration::Sequence::BiasStability& spec) {
   BiasStabilityResult b;
   b.run = series.run;
   b.series = series;

@@ -72,15 +72,15 @@ void conclude(ThresholdInput& in) {
 
 }  // namespace
 
-ThresholdResult threshold(const std::vector<store::Reading>& readings, long run,
-                          const station::Sequence::Threshold& spec, double volts_per_g,
+ThresholdResult threshold(const std::vector<RecordReading>& readings, long run,
+                          const calibration::Sequence::Threshold& spec, double volts_per_g,
                           double gravity_g, double u_angle_rad) {
   ThresholdResult r;
   r.run = run;
   r.fraction = spec.fraction;
   std::map<long, PositionMean> by_step;
   long first = -1;
-  for (const store::Reading& x : readings) {
+  for (const RecordReading& x : readings) {
     if (x.repeat != run) continue;
     if (first < 0 || x.step < first) first = x.step;
     PositionMean& p = by_step[x.step];
@@ -88,7 +88,7 @@ ThresholdResult threshold(const std::vector<store::Reading>& readings, long run,
     p.head_deg += x.head_deg.value_or(x.angle_deg);
     ++p.n;
   }
-  const std::vector<station::ThresholdPoint> points = station::threshold_points(spec);
+  const std::vector<calibration::ThresholdPoint> points = calibration::threshold_points(spec);
   // The run's positions are its steps first .. first + n - 1, in the plan's order (an imported
   // run numbered otherwise is not one the plan describes).
   const bool as_planned =

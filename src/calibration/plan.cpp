@@ -129,7 +129,7 @@ Plan parse_plan_table(const TomlReader& rd, const toml::table& root, const Catal
   read_fit_terms(rd, root, p);
   p.file = path;
   p.title = rd.optional_string(root, "title", "");
-  // The tables themselves are the sequencer's to read (station::parse_sequence).
+  // The tables themselves are the sequencer's to read (calibration::parse_sequence).
   if (root.contains("turn_on")) p.test = StaticTest::turn_on;
   if (root.contains("warm_up")) p.test = StaticTest::warm_up;
   if (root.contains("bias_stability")) p.test = StaticTest::bias_stability;

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "accelcal/analysis/last_calibration.hpp"
-#include "accelcal/analysis/stored_run.hpp"
+#include "accelcal/campaign/last_calibration.hpp"
+#include "accelcal/campaign/stored_run.hpp"
 #include "accelcal/certificate/content.hpp"
 #include "accelcal/certificate/content_json.hpp"
 #include "accelcal/certificate/dcc.hpp"
@@ -43,15 +43,15 @@ void add_next_calibration(const store::Store& db, Content& content,
 Issued issue(store::Store& db, long run_id, const LabProfile& lab,
              const calibration::Catalogue& catalogue, const GatherOptions& options,
              const std::function<void(const Issued&)>& stage) {
-  const analysis::StoredRun run = analysis::load_stored_run(db, run_id, catalogue);
+  const campaign::StoredRun run = campaign::load_stored_run(db, run_id, catalogue);
   if (run.record.status != store::RunStatus::complete) {
     throw Error("run " + std::to_string(run_id) + " is " +
                     std::string(store::to_string(run.record.status)) +
                     ": a certificate states a complete calibration",
                 SourceLocation{db.path(), 0, 0, "run"});
   }
-  const calibration::Plan& plan = analysis::plan_of(run, db.path());
-  const analysis::CalibrationResult a = analysis::analyse_stored_run(db, run, &plan, {}, catalogue);
+  const calibration::Plan& plan = campaign::plan_of(run, db.path());
+  const analysis::CalibrationResult a = campaign::analyse_stored_run(db, run, &plan, {}, catalogue);
   Content content = gather(db, run.record, plan, a, lab, options);
   add_next_calibration(db, content, catalogue);
   const int year = std::stoi(store::utc_now().substr(0, 4));

@@ -8,7 +8,7 @@
 
 #include "accelcal/analysis/analysis_json.hpp"
 #include "accelcal/analysis/calibration.hpp"
-#include "accelcal/analysis/stored_run.hpp"
+#include "accelcal/campaign/stored_run.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/text.hpp"
 #include "accelcal/core/utc.hpp"
@@ -34,7 +34,7 @@ bool same_name(const std::string& stored, const std::string& serial) {
   return stored == serial || text::normalise_name(stored).value == serial;
 }
 
-bool is_of_unit(const analysis::StoredRun& run, const std::string& serial) {
+bool is_of_unit(const campaign::StoredRun& run, const std::string& serial) {
   if (same_name(run.record.unit, serial)) return true;
   return run.plan && run.plan->item && same_name(run.plan->item->serial, serial);
 }
@@ -141,7 +141,7 @@ std::string run_list(const std::vector<std::pair<Calibration, analysis::Calibrat
 // asked) those per local g are analysed again with the site gravity of the newest run per g_n.
 void join_gravity_bases(UnitHistory& h,
                         std::vector<std::pair<Calibration, analysis::CalibrationResult>>& a,
-                        std::vector<analysis::StoredRun>& runs, const HistoryOptions& options) {
+                        std::vector<campaign::StoredRun>& runs, const HistoryOptions& options) {
   const std::string local = run_list(a, "local_g");
   const std::string standard = run_list(a, "g_n");
   if (local.empty() || standard.empty()) return;
@@ -187,14 +187,14 @@ UnitHistory unit_history(const store::Store& db, const std::string& given_serial
                       text::printable(serial) + "' alone");
   }
   std::vector<std::pair<Calibration, analysis::CalibrationResult>> analysed;
-  std::vector<analysis::StoredRun> loaded_runs;  // beside analysed, index for index
+  std::vector<campaign::StoredRun> loaded_runs;  // beside analysed, index for index
   std::optional<calibration::Plan> latest_plan;
   std::string latest_date;
   for (const auto& record : db.runs()) {
     if (record.status != store::RunStatus::complete) continue;
-    std::optional<analysis::StoredRun> loaded;
+    std::optional<campaign::StoredRun> loaded;
     try {
-      loaded = analysis::load_stored_run(db, record.id, catalogue);
+      loaded = campaign::load_stored_run(db, record.id, catalogue);
     } catch (const Error& e) {
       // A run whose stored plan no longer reads (a catalogue entry since removed, say) is
       // named, not allowed to hide the rest of the unit's history.
@@ -204,7 +204,7 @@ UnitHistory unit_history(const store::Store& db, const std::string& given_serial
       }
       continue;
     }
-    const analysis::StoredRun& run = *loaded;
+    const campaign::StoredRun& run = *loaded;
     if (!is_of_unit(run, serial)) continue;
     if (!run.plan) {
       h.notes.push_back("run " + std::to_string(record.id) +

@@ -8,7 +8,7 @@ namespace accelcal::live {
 
 namespace {
 
-using station::Step;
+using calibration::Step;
 
 double seconds_between(utc::Instant a, utc::Instant b) {
   return std::chrono::duration<double>(b - a).count();

@@ -6,17 +6,17 @@
 #include <chrono>
 #include <vector>
 
-#include "accelcal/analysis/stored_report_json.hpp"
 #include "accelcal/calibration/plan.hpp"
+#include "accelcal/calibration/sequence.hpp"
+#include "accelcal/campaign/stored_report_json.hpp"
 #include "accelcal/certificate/issue_json.hpp"
 #include "accelcal/core/error.hpp"
-#include "accelcal/station/sequence.hpp"
 
 namespace accelcal::live {
 
 namespace {
 
-using station::Step;
+using calibration::Step;
 
 Json nullable(const std::optional<double>& v) {
   return v ? Json(*v) : Json(nullptr);
@@ -32,10 +32,10 @@ std::optional<utc::Instant> instant(const std::string& text) {
 
 // The plan's sequence as the sequencer takes it; empty for a run without a plan that reads (an
 // import).
-std::optional<station::Sequence> sequence_of(const store::RunRecord& r) {
+std::optional<calibration::Sequence> sequence_of(const store::RunRecord& r) {
   if (r.plan_text.empty()) return std::nullopt;
   try {
-    return station::parse_sequence(r.plan_text, r.plan_file);
+    return calibration::parse_sequence(r.plan_text, r.plan_file);
   } catch (const Error&) {
     return std::nullopt;
   }
@@ -92,8 +92,8 @@ Json record_json(const store::Store& db, const store::RunRecord& r) {
 
 Json progress_json(const store::Store& db, const store::RunRecord& r,
                    const std::vector<store::Event>& events, const RunViewOptions& options) {
-  const std::optional<station::Sequence> sequence = sequence_of(r);
-  const std::vector<Step> steps = sequence ? station::expand(*sequence) : std::vector<Step>{};
+  const std::optional<calibration::Sequence> sequence = sequence_of(r);
+  const std::vector<Step> steps = sequence ? calibration::expand(*sequence) : std::vector<Step>{};
   const long done = db.next_step(r.id);
   const utc::Instant now = options.now.value_or(std::chrono::system_clock::now());
   Json p;
@@ -160,9 +160,9 @@ Json run_results_json(const store::Store& db, const store::RunRecord& record,
                       const calibration::Catalogue& catalogue) {
   const bool complete = record.status == store::RunStatus::complete;
   try {
-    analysis::StoredFitOptions options;
+    campaign::StoredFitOptions options;
     options.partial = !complete;
-    analysis::StoredFit fit = analysis::stored_fit(db, record.id, catalogue, options);
+    campaign::StoredFit fit = campaign::stored_fit(db, record.id, catalogue, options);
     return {{"preliminary", !complete},
             {"left_out", fit.left_out},
             {"usable", fit.usable},

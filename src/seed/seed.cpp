@@ -135,6 +135,16 @@ Json published_budget_json(const PublishedK1Budget& b) {
       {"budget", std::move(rows)}};
 }
 
+Json with_published_budget(Json budget, const calibration::Plan& plan) {
+  if (!budget.is_object()) return budget;
+  Json out = Json::object();
+  for (auto& [key, value] : budget.items()) {
+    out[key] = std::move(value);
+    if (key == "data") out["published_budget"] = published_budget_json(published_arithmetic(plan));
+  }
+  return out;
+}
+
 std::optional<PaperColumn> paper_k1_statistics(const io::TumbleData& data,
                                                const std::string& unit) {
   std::vector<double> v;

@@ -22,8 +22,8 @@
 #include <vector>
 
 #include "accelcal/analysis/calibration_json.hpp"
-#include "accelcal/analysis/stored_report_json.hpp"
 #include "accelcal/calibration/catalogue.hpp"
+#include "accelcal/campaign/stored_report_json.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/history/history_json.hpp"
 #include "accelcal/history/unit_history.hpp"
@@ -291,7 +291,7 @@ struct HttpServer {
       return std::nullopt;
     }
     try {
-      analysis::ReportParts parts = analysis::stored_report_parts(db, id, catalogue, {});
+      analysis::ReportParts parts = campaign::stored_report_parts(db, id, catalogue, {});
       std::string html =
           report::certificate_html(analysis::report_document(std::move(parts), version_line()));
       return reports[id] = std::move(html);

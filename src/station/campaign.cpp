@@ -60,7 +60,7 @@ Campaign open_campaign(store::Store& db, const CampaignOptions& r) {
   }
   // The plan is always the one the run started with; the station file may be given anew on a
   // resume (an instrument's address may have changed), else the stored one is used.
-  c.sequence = parse_sequence(c.run.plan_text, c.run.plan_file);
+  c.sequence = calibration::parse_sequence(c.run.plan_text, c.run.plan_file);
   c.station = !r.station_path.empty()
                   ? read_station_file(r.station_path)
                   : parse_station_file(c.run.station_text, "(stored station file)");
@@ -74,7 +74,8 @@ Campaign open_campaign(store::Store& db, const CampaignOptions& r) {
     c.run.unit = c.sequence.unit;
     c.run.station = c.station.title;
     c.run.station_text = c.station.text;
-    c.run.planned_readings = static_cast<long>(expand(c.sequence).size()) * c.sequence.samples;
+    c.run.planned_readings =
+        static_cast<long>(calibration::expand(c.sequence).size()) * c.sequence.samples;
     c.run.id = db.create_run(c.run);
     db.acquire_lease("run:" + std::to_string(c.run.id), c.run.id);
     db.acquire_lease(station_lease, c.run.id);

@@ -62,8 +62,8 @@ double angle_difference_deg(double a_deg, double b_deg) {
 // an event); one that persists is a fault. Returns the verified angle the head reports, or
 // nothing when a stop was requested while waiting.
 std::optional<double> move_verified(instruments::Positioner& head, const StationFile& station,
-                                    const Step& step, double settle_s, store::Store& db,
-                                    long run_id, Timeline& time) {
+                                    const calibration::Step& step, double settle_s,
+                                    store::Store& db, long run_id, Timeline& time) {
   for (int attempt = 0;; ++attempt) {
     head.move_to(step.angle_deg);
     settle(head, station, step.angle_deg, time);
@@ -169,8 +169,9 @@ struct Measured {
 // a head restarted or moved during the reading (its controller power-cycled, say) would
 // otherwise leave samples at another angle behind a position checked before them.
 std::optional<Measured> measure_step(instruments::Voltmeter& dmm, instruments::Positioner& head,
-                                     const StationFile& station, const Step& step, double settle_s,
-                                     store::Store& db, long run_id, Timeline& time) {
+                                     const StationFile& station, const calibration::Step& step,
+                                     double settle_s, store::Store& db, long run_id,
+                                     Timeline& time) {
   for (int attempt = 0;; ++attempt) {
     if (!move_verified(head, station, step, settle_s, db, run_id, time)) return std::nullopt;
     Measured m;
@@ -198,7 +199,8 @@ std::optional<double> temperature_now(const Environment& env) {
 }
 
 // A step's samples as stored, with what was verified of them.
-std::vector<store::Reading> readings_of(const Step& s, const Sequence& sequence, const Measured& m,
+std::vector<store::Reading> readings_of(const calibration::Step& s,
+                                        const calibration::Sequence& sequence, const Measured& m,
                                         std::optional<double> temperature,
                                         const SequencerHooks& hooks) {
   const std::string now = hooks.clock ? hooks.clock() : store::utc_now();
@@ -253,14 +255,14 @@ struct SoakTally {
   double planned_wall_s = 0.0;  ///< the plan's soak_s on the wall clock, before the first
 };
 
-int soaks_after(const std::vector<Step>& steps, std::size_t k) {
+int soaks_after(const std::vector<calibration::Step>& steps, std::size_t k) {
   int n = 0;
   for (std::size_t i = k + 1; i < steps.size(); ++i) n += steps[i].set_C != steps[i - 1].set_C;
   return n;
 }
 
-Progress progress(const RunResult& out, const Step& s, long done_at_start, Clock::time_point start,
-                  const SoakTally& soaks) {
+Progress progress(const RunResult& out, const calibration::Step& s, long done_at_start,
+                  Clock::time_point start, const SoakTally& soaks) {
   Progress p;
   p.done = out.steps_done;
   p.total = out.steps_total;
@@ -311,8 +313,8 @@ void power_off(instruments::PowerSupply& supply, store::Store& db, long run_id, 
 // A turn-on of a turn-on repeatability test: the unit off for the cool-down, on again at the
 // supply's setting, and stabilised before the run's first reading.
 void power_cycle(instruments::PowerSupply& supply, const SupplySpec& spec,
-                 const Sequence::TurnOn& turn_on, long run, store::Store& db, long run_id,
-                 Timeline& time) {
+                 const calibration::Sequence::TurnOn& turn_on, long run, store::Store& db,
+                 long run_id, Timeline& time) {
   supply.output(false);
   time.wait_s(turn_on.cool_down_s);
   if (time.stopping()) return;
@@ -350,8 +352,8 @@ std::optional<double> warm_up_turn_on(instruments::PowerSupply& supply, const Su
 // run's first step put it there), but its angle is verified after the samples as at any step;
 // how late it was taken is returned with it.
 std::optional<Measured> measure_when_due(instruments::Voltmeter& dmm, instruments::Positioner& head,
-                                         const StationFile& station, const Step& step, double due_s,
-                                         Timeline& time) {
+                                         const StationFile& station, const calibration::Step& step,
+                                         double due_s, Timeline& time) {
   time.wait_until_s(due_s);
   if (time.stopping()) return std::nullopt;
   const double late_s = time.now_s() - due_s;
@@ -373,8 +375,8 @@ std::optional<Measured> measure_when_due(instruments::Voltmeter& dmm, instrument
 
 // A record's reading taken more than half an interval late is an event: its time is the
 // stamp's, not the one it was due at.
-void note_if_late(const Measured& m, const Step& step, double interval_s, store::Store& db,
-                  long run_id) {
+void note_if_late(const Measured& m, const calibration::Step& step, double interval_s,
+                  store::Store& db, long run_id) {
   if (!(m.late_s > interval_s / 2.0)) return;
   db.add_event(run_id, "late",
                fmt::format("step {}: read {:.3g} s after its time (interval {:g} s)",
@@ -383,9 +385,9 @@ void note_if_late(const Measured& m, const Step& step, double interval_s, store:
 
 // A threshold test's steps need a head that resolves them: its commanded angles and the
 // tolerance it is verified to within must be finer than the smallest step.
-void check_head_resolves(const Sequence& sequence, const StationFile& station) {
+void check_head_resolves(const calibration::Sequence& sequence, const StationFile& station) {
   double smallest = 360.0;
-  for (const ThresholdPoint& p : threshold_points(*sequence.threshold)) {
+  for (const calibration::ThresholdPoint& p : calibration::threshold_points(*sequence.threshold)) {
     if (!p.stepped) continue;
     const double base = std::asin(sequence.threshold->inputs_g[p.input]) * 180.0 / std::numbers::pi;
     smallest = std::min(smallest, std::abs(p.angle_deg - base));
@@ -405,7 +407,7 @@ void check_head_resolves(const Sequence& sequence, const StationFile& station) {
 
 // Refuses a plan the station cannot run: set points without a chamber, a test that switches
 // the unit without a supply, steps finer than the head.
-void check_station_runs(const Sequence& sequence, const StationFile& station,
+void check_station_runs(const calibration::Sequence& sequence, const StationFile& station,
                         const Environment& env) {
   if (!sequence.temperatures_C.empty() && (env.chamber == nullptr || !station.chamber)) {
     throw Error(
@@ -413,7 +415,7 @@ void check_station_runs(const Sequence& sequence, const StationFile& station,
         "to set them (docs/station-file.md)",
         SourceLocation{station.file, 0, 0, "chamber"});
   }
-  if (powers_per_run(sequence) && (env.supply == nullptr || !station.supply)) {
+  if (calibration::powers_per_run(sequence) && (env.supply == nullptr || !station.supply)) {
     throw Error(fmt::format("the plan has [{}], but the station file has no [supply] to switch "
                             "the unit (docs/station-file.md)",
                             sequence.turn_on ? "turn_on" : "warm_up"),
@@ -423,14 +425,14 @@ void check_station_runs(const Sequence& sequence, const StationFile& station,
 }
 
 RunResult run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
-                    instruments::Positioner& head, const Sequence& sequence,
+                    instruments::Positioner& head, const calibration::Sequence& sequence,
                     const StationFile& station, const SequencerHooks& hooks, Environment env,
                     Timeline& time);
 
 }  // namespace
 
 RunResult run_sequence(store::Store& db, long run_id, instruments::Voltmeter& dmm,
-                       instruments::Positioner& head, const Sequence& sequence,
+                       instruments::Positioner& head, const calibration::Sequence& sequence,
                        const StationFile& station, const SequencerHooks& hooks, Environment env) {
   Timeline time(station, env.clock, hooks);
   if (env.supply == nullptr || !station.supply) {
@@ -439,7 +441,8 @@ RunResult run_sequence(store::Store& db, long run_id, instruments::Voltmeter& dm
   RunResult out;
   try {
     // A turn-on test powers the unit at each run (run_steps); any other run once, here.
-    if (!powers_per_run(sequence)) power_on(*env.supply, *station.supply, db, run_id, time);
+    if (!calibration::powers_per_run(sequence))
+      power_on(*env.supply, *station.supply, db, run_id, time);
     out = run_steps(db, run_id, dmm, head, sequence, station, hooks, env, time);
   } catch (const instruments::InstrumentError& e) {
     // The supply refused to power the unit: no step was taken.
@@ -463,13 +466,14 @@ RunResult run_sequence(store::Store& db, long run_id, instruments::Voltmeter& dm
 namespace {
 
 // A run resumed part way: its readings span two starts of the unit or of the record.
-void warn_resumed_mid_run(const Sequence& sequence, const Step& s, store::Store& db, long run_id) {
-  if (powers_per_run(sequence)) {
+void warn_resumed_mid_run(const calibration::Sequence& sequence, const calibration::Step& s,
+                          store::Store& db, long run_id) {
+  if (calibration::powers_per_run(sequence)) {
     db.add_event(run_id, "warning",
                  fmt::format("run {} resumes at step {} after a new turn-on: its readings span "
                              "two turn-ons",
                              s.repeat, s.index + 1));
-  } else if (is_record(sequence)) {
+  } else if (calibration::is_record(sequence)) {
     db.add_event(run_id, "warning",
                  fmt::format("run {} resumes its record at step {}: the record has a gap there",
                              s.repeat, s.index + 1));
@@ -480,8 +484,8 @@ void warn_resumed_mid_run(const Sequence& sequence, const Step& s, store::Store&
 // its position (a warm-up's before the turn-on, so that the record starts with it) and the time
 // its readings count from (station seconds). False when a stop was asked meanwhile.
 bool begin_run(instruments::Positioner& head, const Environment& env, const StationFile& station,
-               const Sequence& sequence, const Step& s, store::Store& db, long run_id,
-               Timeline& time, double& record_start_s) {
+               const calibration::Sequence& sequence, const calibration::Step& s, store::Store& db,
+               long run_id, Timeline& time, double& record_start_s) {
   if (sequence.turn_on) {
     power_cycle(*env.supply, *station.supply, *sequence.turn_on, s.repeat, db, run_id, time);
   }
@@ -505,10 +509,10 @@ bool begin_run(instruments::Positioner& head, const Environment& env, const Stat
 }
 
 RunResult run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
-                    instruments::Positioner& head, const Sequence& sequence,
+                    instruments::Positioner& head, const calibration::Sequence& sequence,
                     const StationFile& station, const SequencerHooks& hooks, Environment env,
                     Timeline& time) {
-  const std::vector<Step> steps = expand(sequence);
+  const std::vector<calibration::Step> steps = calibration::expand(sequence);
   check_station_runs(sequence, station, env);
   RunResult out;
   out.steps_total = static_cast<long>(steps.size());
@@ -549,14 +553,15 @@ RunResult run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
     instruments::VoltmeterSettings settings = station.dmm;
     settings.samples = sequence.samples;
     dmm.configure(settings);
-    if (const double warm_s = warm_up_before_s(sequence); warm_s > 0.0 && done < out.steps_total) {
+    if (const double warm_s = calibration::warm_up_before_s(sequence);
+        warm_s > 0.0 && done < out.steps_total) {
       db.add_event(run_id, "warm_up",
                    fmt::format("the unit on for {:g} s before the first reading", warm_s));
       time.wait_s(warm_s);
     }
     for (std::size_t k = static_cast<std::size_t>(done); k < steps.size(); ++k) {
       if (stopping(hooks)) return interrupted("interrupted", "stopped by the operator");
-      const Step& s = steps[k];
+      const calibration::Step& s = steps[k];
       const bool new_set_point =
           s.set_C && (k == static_cast<std::size_t>(done) || steps[k - 1].set_C != s.set_C);
       if (new_set_point) {
@@ -582,7 +587,7 @@ RunResult run_steps(store::Store& db, long run_id, instruments::Voltmeter& dmm,
           readings_of(s, sequence, *m, temperature_now(env), hooks);
       clock.check(stamped, done > 0 && k == static_cast<std::size_t>(done), db, run_id);
       db.add_readings(run_id, stamped);
-      note_if_late(*m, s, record_interval_s(sequence), db, run_id);
+      note_if_late(*m, s, calibration::record_interval_s(sequence), db, run_id);
       out.steps_done = s.index + 1;
       if (hooks.heartbeat) hooks.heartbeat();
       if (hooks.progress) hooks.progress(progress(out, s, done, start, soaks));

@@ -21,7 +21,8 @@ accelcal_test(unit_history SOURCES history_test.cpp LIBS accelcal::history)
 accelcal_test(unit_certificate SOURCES lab_profile_test.cpp certificate_parts_test.cpp certificate_dcc_test.cpp
               LIBS accelcal::certificate)
 accelcal_test(unit_analysis SOURCES analysis_test.cpp analysis_io_test.cpp turn_on_test.cpp
-              static_tests_test.cpp LIBS accelcal::analysis accelcal::simulator)
+              static_tests_test.cpp LIBS accelcal::analysis accelcal::campaign accelcal::seed
+              accelcal::station accelcal::simulator)
 # The Monte Carlo kernels (batch_eval, batch_math, sampler) are the module's private headers.
 target_include_directories(unit_uncertainty PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(unit_stats PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the Allan sums' header

@@ -16,18 +16,20 @@
 #include "accelcal/analysis/calibration_json.hpp"
 #include "accelcal/analysis/curvefit.hpp"
 #include "accelcal/analysis/curvefit_json.hpp"
-#include "accelcal/analysis/stored_report_json.hpp"
-#include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/analysis/tempco.hpp"
 #include "accelcal/analysis/tempco_json.hpp"
+#include "accelcal/campaign/stored_report_json.hpp"
+#include "accelcal/campaign/stored_run.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/io/tumble_data.hpp"
 #include "accelcal/store/store.hpp"
 #include "error_message.hpp"
 #include "scratch.hpp"
 
-namespace accelcal::analysis {
+namespace accelcal::campaign {
 namespace {
+
+using namespace analysis;
 
 std::string source(const std::string& relative) {
   return std::string(ACCELCAL_SOURCE_DIR) + "/" + relative;
@@ -142,10 +144,12 @@ TEST(AnalysisJson, FitDocumentCarriesTheSummariesUncertainties) {
 }
 
 }  // namespace
-}  // namespace accelcal::analysis
+}  // namespace accelcal::campaign
 
-namespace accelcal::analysis {
+namespace accelcal::campaign {
 namespace {
+
+using namespace analysis;
 
 // A straight line through (0, 1), (1, 3), (2, 5): B0 = 1, B1 = 2 exactly, no residual.
 TEST(ColumnFit, TwoColumnsOfAFile) {
@@ -316,10 +320,12 @@ TEST(Tempco, CoefficientsOfTheSyntheticCampaign) {
 }
 
 }  // namespace
-}  // namespace accelcal::analysis
+}  // namespace accelcal::campaign
 
-namespace accelcal::analysis {
+namespace accelcal::campaign {
 namespace {
+
+using namespace analysis;
 
 // [JCGM101] 9.2.2 (examples/uncertainty/jcgm101-9.2-additive-normal.toml): Y = X1 + X2 + X3 + X4,
 // each N(0, 1): u(y) = 2.00 by the GUM and by Monte Carlo (10^5 trials: within 1 %).
@@ -339,4 +345,4 @@ TEST(ModelEvaluation, GumAndMonteCarloOfAModelFile) {
 }
 
 }  // namespace
-}  // namespace accelcal::analysis
+}  // namespace accelcal::campaign

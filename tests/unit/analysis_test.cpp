@@ -8,14 +8,19 @@
 #include <string>
 
 #include "accelcal/analysis/calibration.hpp"
-#include "accelcal/analysis/seed_demo.hpp"
-#include "accelcal/analysis/seed_demo_json.hpp"
 #include "accelcal/analysis/tumble_fit.hpp"
 #include "accelcal/io/tumble_data.hpp"
+#include "accelcal/seed/demo.hpp"
+#include "accelcal/seed/demo_json.hpp"
 #include "accelcal/seed/seed.hpp"
 
 namespace accelcal::analysis {
 namespace {
+
+using seed::seed_demo;
+using seed::seed_demo_json;
+using seed::seed_demo_report;
+using seed::SeedDemo;
 
 std::string source(const std::string& relative) {
   return std::string(ACCELCAL_SOURCE_DIR) + "/" + relative;

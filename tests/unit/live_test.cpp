@@ -7,11 +7,11 @@
 #include <vector>
 
 #include "accelcal/calibration/catalogue.hpp"
+#include "accelcal/calibration/sequence.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/live/eta.hpp"
 #include "accelcal/live/run_view_json.hpp"
 #include "accelcal/serve/server.hpp"
-#include "accelcal/station/sequence.hpp"
 #include "accelcal/store/store.hpp"
 #include "scratch.hpp"
 
@@ -28,17 +28,17 @@ std::string at(double s) {
 }
 
 // Two set points of `per` steps each (25 °C, then 35 °C).
-std::vector<station::Step> two_set_points(int per) {
-  station::Sequence s;
+std::vector<calibration::Step> two_set_points(int per) {
+  calibration::Sequence s;
   s.unit = "001";
   s.positions_deg = {0, 90, 180, 270};
   s.runs = per / 4;
   s.temperatures_C = {25, 35};
-  return station::expand(s);
+  return calibration::expand(s);
 }
 
 TEST(LiveEta, StepsAtTheirPaceWithoutSoaks) {
-  std::vector<station::Step> steps(10);
+  std::vector<calibration::Step> steps(10);
   // 4 steps in 40 s: 6 left at 10 s each.
   const auto eta = live::remaining_s(steps, 4, {t0, 0}, {}, t0 + seconds(40));
   ASSERT_TRUE(eta);
@@ -82,7 +82,7 @@ TEST(LiveEta, UnknownWhileTheFirstSoakGoesOn) {
 }
 
 TEST(LiveEta, AResumedRunIsPacedFromItsResume) {
-  std::vector<station::Step> steps(10);
+  std::vector<calibration::Step> steps(10);
   const std::vector<store::Event> events{{at(3600), "resumed", "from step 5 of 10"}};
   const live::PaceStart from = live::pace_start(t0, events);
   EXPECT_EQ(from.steps_done, 4);

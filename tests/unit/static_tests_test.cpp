@@ -1,5 +1,5 @@
 // The other static tests' arithmetic (analysis/static_tests.hpp, fit/exponential.hpp) on data
-// with known answers, the plan tables they read (station::parse_sequence) and the simulated
+// with known answers, the plan tables they read (calibration::parse_sequence) and the simulated
 // unit's warm-up and dead band (simulator::StationSim).
 #include <gtest/gtest.h>
 
@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "accelcal/analysis/static_tests.hpp"
+#include "accelcal/calibration/sequence.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/fit/exponential.hpp"
 #include "accelcal/simulator/station_sim.hpp"
-#include "accelcal/station/sequence.hpp"
 #include "accelcal/stats/summary.hpp"
 
 namespace accelcal {
@@ -77,7 +77,7 @@ TEST(WarmUp, TimeToBandFromTheFitAndTheReadings) {
     s.t_s.push_back(x);
     s.a_g.push_back(100e-6 + 50e-6 * std::exp(-x / 30.0));
   }
-  station::Sequence::WarmUp spec;
+  calibration::Sequence::WarmUp spec;
   spec.band_g = 5e-6;
   const analysis::WarmUpResult w = analysis::warm_up(s, spec);
   ASSERT_TRUE(w.usable) << w.reason;
@@ -96,7 +96,7 @@ TEST(BiasStability, AveragesTheirSpreadAndInterval) {
     s.t_s.push_back(i);
     s.a_g.push_back((i / 10) % 2 ? 2e-6 : 0.0);
   }
-  station::Sequence::BiasStability spec;
+  calibration::Sequence::BiasStability spec;
   spec.duration_s = 200;
   spec.interval_s = 1;
   spec.average_s = 10;
@@ -114,21 +114,20 @@ TEST(BiasStability, AveragesTheirSpreadAndInterval) {
 
 // A threshold run's readings: at each position the unit reads K (a - a_held) where a_held
 // follows the input only in changes of at least `dead_band_g` (the simulator's model).
-std::vector<store::Reading> threshold_readings(const station::Sequence::Threshold& spec,
-                                               double dead_band_g, double volts_per_g) {
-  std::vector<store::Reading> out;
+std::vector<analysis::RecordReading> threshold_readings(
+    const calibration::Sequence::Threshold& spec, double dead_band_g, double volts_per_g) {
+  std::vector<analysis::RecordReading> out;
   double held = -1.0;
   long step = 0;
-  for (const auto& p : station::threshold_points(spec)) {
+  for (const auto& p : calibration::threshold_points(spec)) {
     const double a = std::sin(p.angle_deg * M_PI / 180.0);
     if (std::abs(a - held) >= dead_band_g) held = a;
     for (long k = 0; k < 4; ++k) {
-      store::Reading r;
+      analysis::RecordReading r;
       r.step = step;
       r.repeat = 1;
       r.angle_deg = p.angle_deg;
       r.head_deg = p.angle_deg;
-      r.sample = k;
       r.output_V = volts_per_g * held + (k % 2 ? 1e-8 : -1e-8);
       out.push_back(r);
     }
@@ -138,7 +137,7 @@ std::vector<store::Reading> threshold_readings(const station::Sequence::Threshol
 }
 
 TEST(Threshold, SmallestPassingStepAboveTheDeadBand) {
-  station::Sequence::Threshold spec;
+  calibration::Sequence::Threshold spec;
   spec.inputs_g = {0.0, 0.5};
   spec.steps_g = {1e-6, 3e-6, 10e-6, 30e-6};
   spec.cycles = 2;
@@ -165,7 +164,7 @@ TEST(Threshold, SmallestPassingStepAboveTheDeadBand) {
 TEST(Threshold, PositionsNotAsPlannedAreNotUsable) {
   // A run whose steps are not the plan's (one renumbered, as an imported file might): said so,
   // not a crash.
-  station::Sequence::Threshold spec;
+  calibration::Sequence::Threshold spec;
   spec.inputs_g = {0.0};
   spec.steps_g = {1e-6, 10e-6};
   auto readings = threshold_readings(spec, 5e-6, 0.1);
@@ -178,7 +177,7 @@ TEST(Threshold, PositionsNotAsPlannedAreNotUsable) {
 }
 
 TEST(Threshold, AllStepsWithinTheDeadBandIsNotUsable) {
-  station::Sequence::Threshold spec;
+  calibration::Sequence::Threshold spec;
   spec.inputs_g = {0.0};
   spec.steps_g = {1e-6, 2e-6};
   const auto readings = threshold_readings(spec, 5e-6, 0.1);
@@ -201,16 +200,16 @@ duration_s = 100
 interval_s = 5
 band = "10 ug"
 )";
-  const station::Sequence s = station::parse_sequence(warm, "warm.toml");
+  const calibration::Sequence s = calibration::parse_sequence(warm, "warm.toml");
   ASSERT_TRUE(s.warm_up);
   EXPECT_DOUBLE_EQ(s.warm_up->band_g, 10e-6);
-  const auto steps = station::expand(s);
+  const auto steps = calibration::expand(s);
   ASSERT_EQ(steps.size(), 21u);  // 0 to 100 s every 5 s
   EXPECT_DOUBLE_EQ(*steps.back().due_s, 100.0);
 
   auto refused = [](const std::string& text, const std::string& says) {
     try {
-      station::parse_sequence(text, "plan.toml");
+      calibration::parse_sequence(text, "plan.toml");
       ADD_FAILURE() << "accepted: " << text;
     } catch (const Error& e) {
       EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();

@@ -12,7 +12,6 @@
 #include "accelcal/analysis/tumble_fit.hpp"
 #include "accelcal/calibration/station_model.hpp"
 #include "accelcal/io/tumble_data.hpp"
-#include "accelcal/seed/published_budget.hpp"
 #include "accelcal/stats/variance_test.hpp"
 #include "accelcal/uncertainty/monte_carlo.hpp"
 
@@ -36,8 +35,7 @@ struct SpreadResult {
 };
 
 struct BudgetResult {
-  std::string data_file;              ///< empty without data
-  seed::PublishedK1Budget published;  ///< the seed paper's eq. (18) from this station
+  std::string data_file;  ///< empty without data
   /// The station's budget, each quantity once: at the plan's nominal readings without data;
   /// with data at the first unit's mean readings, so that no result names the uncertainty of
   /// another unit (the plan's nominal one) beside the unit measured.

@@ -1,7 +1,7 @@
 // The static tests other than the tumble that the same station performs ([GJB1037A];
 // [IEEE1293] §12.3): the warm-up from a turn-on, the short-term bias stability, and the
 // threshold and resolution by small tilts of the head. Each from a stored run's readings under
-// the plan's test table (station::Sequence), outputs converted to g by the plan's nominal
+// the plan's test table (calibration::Sequence), outputs converted to g by the plan's nominal
 // output at +1 g.
 #pragma once
 
@@ -10,12 +10,23 @@
 #include <vector>
 
 #include "accelcal/calibration/plan.hpp"
+#include "accelcal/calibration/sequence.hpp"
 #include "accelcal/fit/exponential.hpp"
-#include "accelcal/station/sequence.hpp"
 #include "accelcal/stats/allan.hpp"
-#include "accelcal/store/store.hpp"
 
 namespace accelcal::analysis {
+
+/// One sample of a record as the station took it (a stored run's readings, campaign's
+/// record_readings).
+struct RecordReading {
+  long step = 0;    ///< index in the plan's sequence of positions
+  long repeat = 1;  ///< the plan's run number
+  double angle_deg = 0.0;
+  std::optional<double> head_deg;  ///< the head's reading of its angle
+  double output_V = 0.0;
+  std::string time_utc;        ///< the end of its READ?
+  std::optional<double> nplc;  ///< the DMM's integration time as read back, PLC
+};
 
 /// One run of a record test: the mean output of each reading time as an indicated
 /// acceleration, g, at its time from the run's start (a warm-up's turn-on), s.
@@ -39,8 +50,8 @@ struct RecordClock {
 /// The runs of a record plan: each reading time's mean output as indicated acceleration
 /// (`volts_per_g`), at its time from the run's first reading, which is taken at the time it was
 /// due (a warm-up's turn-on, a record's start).
-std::vector<RecordSeries> record_series(const std::vector<store::Reading>& readings,
-                                        const station::Sequence& sequence, double volts_per_g,
+std::vector<RecordSeries> record_series(const std::vector<RecordReading>& readings,
+                                        const calibration::Sequence& sequence, double volts_per_g,
                                         const RecordClock& clock);
 
 struct WarmUpResult {
@@ -62,7 +73,7 @@ struct WarmUpResult {
   std::optional<double> observed_time_to_band_s;
 };
 
-WarmUpResult warm_up(const RecordSeries& series, const station::Sequence::WarmUp& spec);
+WarmUpResult warm_up(const RecordSeries& series, const calibration::Sequence::WarmUp& spec);
 
 struct BiasStabilityResult {
   long run = 0;
@@ -78,7 +89,7 @@ struct BiasStabilityResult {
 };
 
 BiasStabilityResult bias_stability(const RecordSeries& series,
-                                   const station::Sequence::BiasStability& spec);
+                                   const calibration::Sequence::BiasStability& spec);
 
 /// One step size about one input.
 struct ThresholdStep {
@@ -113,8 +124,8 @@ struct ThresholdResult {
 
 /// From one run's readings; `u_angle_rad` is the standard uncertainty of one position's angle
 /// from the encoder's counting (random) error, `gravity_g` the local g.
-ThresholdResult threshold(const std::vector<store::Reading>& readings, long run,
-                          const station::Sequence::Threshold& spec, double volts_per_g,
+ThresholdResult threshold(const std::vector<RecordReading>& readings, long run,
+                          const calibration::Sequence::Threshold& spec, double volts_per_g,
                           double gravity_g, double u_angle_rad);
 
 }  // namespace accelcal::analysis

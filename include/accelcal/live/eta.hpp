@@ -6,8 +6,8 @@
 #include <optional>
 #include <vector>
 
+#include "accelcal/calibration/sequence.hpp"
 #include "accelcal/core/utc.hpp"
-#include "accelcal/station/sequence.hpp"
 #include "accelcal/store/store.hpp"
 
 namespace accelcal::live {
@@ -33,7 +33,7 @@ PaceStart pace_start(utc::Instant started, const std::vector<store::Event>& even
 /// steps at the pace since `from` (the soaks' time taken out), each soak still ahead at the mean
 /// of the completed ones, the soak under way by what that mean leaves of it. Empty while no
 /// step has been timed since `from`, or a soak is ahead and none has completed; 0 when done.
-std::optional<double> remaining_s(const std::vector<station::Step>& steps, long done,
+std::optional<double> remaining_s(const std::vector<calibration::Step>& steps, long done,
                                   const PaceStart& from, const std::vector<TimedSoak>& soaks,
                                   utc::Instant now);
 

@@ -34,7 +34,7 @@ std::optional<Json> run_state_json(const store::Store& db, long run_id,
                                    const calibration::Catalogue& catalogue,
                                    const RunViewOptions& options = {});
 
-/// The results of run `record`: its fit (analysis::stored_fit) when complete, else the
+/// The results of run `record`: its fit (campaign::stored_fit) when complete, else the
 /// preliminary fit of its complete tumbles; {"error": why} when there is nothing to fit yet or
 /// the run cannot be fitted (never throws for a run's content).
 Json run_results_json(const store::Store& db, const store::RunRecord& record,

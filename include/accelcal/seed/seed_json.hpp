@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "accelcal/calibration/plan.hpp"
 #include "accelcal/seed/published_budget.hpp"
 
 namespace accelcal::seed {
@@ -15,5 +16,9 @@ Json published_terms_json(const PublishedK1Budget& b, const std::string& basis);
 
 /// The published arithmetic in the record shape of `accelcal uncertainty --json`.
 Json published_budget_json(const PublishedK1Budget& b);
+
+/// A station budget's document (analysis::budget_json) with the seed paper's arithmetic from the
+/// same plan beside it, as `published_budget` after `data` (docs/json.md, "budget").
+Json with_published_budget(Json budget, const calibration::Plan& plan);
 
 }  // namespace accelcal::seed

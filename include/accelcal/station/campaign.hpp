@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "accelcal/station/sequence.hpp"
+#include "accelcal/calibration/sequence.hpp"
 #include "accelcal/station/sequencer.hpp"
 #include "accelcal/station/station_file.hpp"
 #include "accelcal/store/store.hpp"
@@ -33,8 +33,8 @@ class StationChangedError : public Error {
 };
 
 struct Campaign {
-  store::RunRecord run;  ///< its id is the run's in the database
-  Sequence sequence;     ///< always the plan the run started with
+  store::RunRecord run;            ///< its id is the run's in the database
+  calibration::Sequence sequence;  ///< always the plan the run started with
   StationFile station;
   bool resumed = false;
   /// Where the station departs from what the plan's budget assumed (plan_check.hpp), found

@@ -8,10 +8,10 @@
 #include <functional>
 #include <string>
 
+#include "accelcal/calibration/sequence.hpp"
 #include "accelcal/instruments/positioner.hpp"
 #include "accelcal/instruments/sensors.hpp"
 #include "accelcal/instruments/voltmeter.hpp"
-#include "accelcal/station/sequence.hpp"
 #include "accelcal/station/station_file.hpp"
 #include "accelcal/store/store.hpp"
 
@@ -73,7 +73,7 @@ struct RunResult {
 /// at each chamber set point the chamber is set and soaked (within soak_tolerance_C for soak_s);
 /// throws accelcal::Error if the plan has set points and `env` no chamber.
 RunResult run_sequence(store::Store& db, long run_id, instruments::Voltmeter& dmm,
-                       instruments::Positioner& head, const Sequence& sequence,
+                       instruments::Positioner& head, const calibration::Sequence& sequence,
                        const StationFile& station, const SequencerHooks& hooks,
                        Environment env = {});
 

@@ -12,7 +12,7 @@
 #include "accelcal/io/tumble_data.hpp"
 #include "accelcal/store/store.hpp"
 
-namespace accelcal::analysis {
+namespace accelcal::campaign {
 
 /// The readings of run `run_id`, averaged per (run number, angle, direction, mounting) as the
 /// long-form reader does; outputs in V. Throws accelcal::Error for an unknown run or one without
@@ -94,4 +94,4 @@ std::vector<long> store_import(store::Store& db, const CheckedImport& checked, b
 /// The long-form CSV of a run's readings, one row per sample (docs/formats.md).
 std::string run_csv(const store::Store& db, long run_id);
 
-}  // namespace accelcal::analysis
+}  // namespace accelcal::campaign

@@ -1,10 +1,6 @@
-// The static tests' JSON documents, and a stored run's test as its plan names it.
-#include <cmath>
-#include <numbers>
-
-#include "accelcal/analysis/static_tests.hpp"
+// The static tests' JSON documents.
 #include "accelcal/analysis/static_tests_json.hpp"
-#include "accelcal/station/station_file.hpp"
+#include "accelcal/analysis/static_tests.hpp"
 
 namespace accelcal::analysis {
 
@@ -36,27 +32,10 @@ std::pair<bool, std::string> overall(const std::vector<R>& runs) {
   return {true, ""};
 }
 
-// How the run's reading times are read: from its station file, as the run stored it. A
-// simulated station's readings are stamped by the host's clock unless its [simulator] date
-// starts a station's clock for them. An imported run has no station file: its stamps are the
-// file's times, at 50 Hz mains unless known.
-RecordClock record_clock(const store::RunRecord& run) {
-  if (run.station_text.empty()) return {};
-  const station::StationFile station = station::parse_station_file(
-      run.station_text, "the station file of run " + std::to_string(run.id));
-  return {station.dmm.line_hz, station.clock_start_utc.empty() ? station.clock_scale : 1.0};
-}
-
-long late_events(const store::Store& db, long run_id) {
-  long n = 0;
-  for (const store::Event& e : db.events(run_id)) n += e.kind == "late";
-  return n;
-}
-
 }  // namespace
 
 Json warm_up_json(const std::string& unit, const std::vector<WarmUpResult>& runs, long late,
-                  const station::Sequence::WarmUp& spec) {
+                  const calibration::Sequence::WarmUp& spec) {
   Json rs = Json::array();
   for (const WarmUpResult& w : runs) {
     Json j{{"run", w.run}, {"usable", w.usable}, {"reason", reason_of(w.usable, w.reason)}};
@@ -97,7 +76,7 @@ Json warm_up_json(const std::string& unit, const std::vector<WarmUpResult>& runs
 }
 
 Json bias_stability_json(const std::string& unit, const std::vector<BiasStabilityResult>& runs,
-                         long late, const station::Sequence::BiasStability& spec) {
+                         long late, const calibration::Sequence::BiasStability& spec) {
   Json rs = Json::array();
   for (const BiasStabilityResult& b : runs) {
     Json j{{"run", b.run},
@@ -137,7 +116,7 @@ Json bias_stability_json(const std::string& unit, const std::vector<BiasStabilit
 }
 
 Json threshold_json(const std::string& unit, const std::vector<ThresholdResult>& runs,
-                    const station::Sequence::Threshold& spec) {
+                    const calibration::Sequence::Threshold& spec) {
   Json rs = Json::array();
   for (const ThresholdResult& r : runs) {
     Json inputs = Json::array();
@@ -177,44 +156,6 @@ Json threshold_json(const std::string& unit, const std::vector<ThresholdResult>&
            "passes when the output change is at least fraction of the change its input gives "
            "(nominal output at +1 g); the result is the smallest step from which every larger "
            "one passes (IEEE 1293 12.3)"}};
-}
-
-std::optional<StaticTestSection> static_test_section(const store::Store& db,
-                                                     const store::RunRecord& run,
-                                                     const calibration::Plan& plan) {
-  using calibration::StaticTest;
-  if (plan.test != StaticTest::warm_up && plan.test != StaticTest::bias_stability &&
-      plan.test != StaticTest::threshold) {
-    return std::nullopt;  // tumbles (an imported run's plan has no [sequence] at all)
-  }
-  const station::Sequence sequence = station::parse_sequence(run.plan_text, run.plan_file);
-  const std::vector<store::Reading> readings = db.readings(run.id);
-  const double volts_per_g = plan.nominal_output_V;
-  const RecordClock clock = record_clock(run);
-  if (sequence.warm_up) {
-    std::vector<WarmUpResult> runs;
-    for (const RecordSeries& s : record_series(readings, sequence, volts_per_g, clock))
-      runs.push_back(warm_up(s, *sequence.warm_up));
-    return StaticTestSection{
-        "warm_up", warm_up_json(run.unit, runs, late_events(db, run.id), *sequence.warm_up)};
-  }
-  if (sequence.bias_stability) {
-    std::vector<BiasStabilityResult> runs;
-    for (const RecordSeries& s : record_series(readings, sequence, volts_per_g, clock))
-      runs.push_back(bias_stability(s, *sequence.bias_stability));
-    return StaticTestSection{
-        "bias_stability",
-        bias_stability_json(run.unit, runs, late_events(db, run.id), *sequence.bias_stability)};
-  }
-  // The encoder's counting error, rectangular of half-width counting_error_arcsec.
-  const double u_angle_rad =
-      plan.encoder.counting_error_arcsec / 3600.0 * std::numbers::pi / 180.0 / std::sqrt(3.0);
-  std::vector<ThresholdResult> runs;
-  for (long r = 1; r <= sequence.runs; ++r) {
-    runs.push_back(threshold(readings, r, *sequence.threshold, volts_per_g, plan.gravity.value_g(),
-                             u_angle_rad));
-  }
-  return StaticTestSection{"threshold", threshold_json(run.unit, runs, *sequence.threshold)};
 }
 
 }  // namespace accelcal::analysis

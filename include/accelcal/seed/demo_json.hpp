@@ -4,10 +4,11 @@
 
 #include <string>
 #include "accelcal/analysis/analysis_json.hpp"
-#include "accelcal/analysis/seed_demo.hpp"
 #include "accelcal/calibration/catalogue.hpp"
+#include "accelcal/seed/demo.hpp"
+#include "accelcal/seed/seed_json.hpp"
 
-namespace accelcal::analysis {
+namespace accelcal::seed {
 
 /// The report of the demo's station analysis, of `source` (docs/json.md, "report").
 Json seed_demo_report(const SeedDemo& demo, const calibration::Catalogue& catalogue,
@@ -17,4 +18,4 @@ Json seed_demo_report(const SeedDemo& demo, const calibration::Catalogue& catalo
 Json seed_demo_json(const SeedDemo& demo, const calibration::Catalogue& catalogue,
                     const std::string& report_file);
 
-}  // namespace accelcal::analysis
+}  // namespace accelcal::seed

@@ -1,4 +1,4 @@
-#include "accelcal/station/sequence.hpp"
+#include "accelcal/calibration/sequence.hpp"
 
 #include <fmt/format.h>
 
@@ -11,7 +11,7 @@
 
 #include "toml_reader.hpp"
 
-namespace accelcal::station {
+namespace accelcal::calibration {
 
 namespace {
 
@@ -344,4 +344,4 @@ std::vector<Step> expand(const Sequence& s) {
   return out;
 }
 
-}  // namespace accelcal::station
+}  // namespace accelcal::calibration

@@ -1,16 +1,19 @@
-#include "accelcal/analysis/seed_demo.hpp"
+#include "accelcal/seed/demo.hpp"
 
 #include <utility>
 
 #include "accelcal/analysis/analysis_json.hpp"
 #include "accelcal/analysis/calibration_json.hpp"
-#include "accelcal/analysis/seed_demo_json.hpp"
 #include "accelcal/core/error.hpp"
+#include "accelcal/seed/demo_json.hpp"
 #include "accelcal/seed/paper.hpp"
 #include "accelcal/seed/seed.hpp"
 #include "accelcal/seed/seed_json.hpp"
 
-namespace accelcal::analysis {
+namespace accelcal::seed {
+
+using analysis::AnalysisOptions;
+using analysis::ReportParts;
 
 bool SeedDemo::others_spread_more() const {
   const auto& spread = station_budget().spread;
@@ -27,7 +30,7 @@ SeedDemo seed_demo(io::TumbleData data, const calibration::Catalogue& catalogue)
   SeedDemo d;
   d.data = std::move(data);
   d.settings.resistance_ohm = seed::paper::resistance_ohm;
-  d.fit = fit_tumble_data(d.data, d.settings);
+  d.fit = analysis::fit_tumble_data(d.data, d.settings);
   gravity::ComputedSpec site;
   site.latitude_deg = seed::paper::site_latitude_deg;
   site.height_m = seed::paper::site_height_m;
@@ -48,7 +51,7 @@ SeedDemo seed_demo(io::TumbleData data, const calibration::Catalogue& catalogue)
   AnalysisOptions o;
   o.monte_carlo_trials = 200000;
   o.run_monte_carlo = false;
-  d.station = analyse(d.data, d.plan.get(), o);
+  d.station = analysis::analyse(d.data, d.plan.get(), o);
   if (!d.station.budget)
     throw Error(d.data.file + ": the demo's station budget needs four-point runs");
   return d;
@@ -59,27 +62,30 @@ Json seed_demo_report(const SeedDemo& demo, const calibration::Catalogue& catalo
   ReportParts parts;
   parts.source = source;
   parts.identification = Json{{"plan", demo.plan->file}};
-  parts.fit = fit_document(demo.data, demo.station);
-  parts.budget = budget_document(*demo.plan, catalogue, demo.station);
-  return report_document(std::move(parts), version);
+  parts.fit = analysis::fit_document(demo.data, demo.station);
+  parts.budget = with_published_budget(
+      analysis::budget_document(*demo.plan, catalogue, demo.station), *demo.plan);
+  return analysis::report_document(std::move(parts), version);
 }
 
 Json seed_demo_json(const SeedDemo& demo, const calibration::Catalogue& catalogue,
                     const std::string& report_file) {
-  Json j = fit_report_json(demo.data, demo.settings, demo.fit);
+  Json j = analysis::fit_report_json(demo.data, demo.settings, demo.fit);
   Json per_g_n = Json::array();
   for (const auto& [unit, k1] : demo.k1_per_g_n_at_beijing)
     per_g_n.push_back(Json{{"unit", unit}, {"k1_mA_per_g_n", k1}});
   j["per_g_n_at_beijing"] =
-      Json{{"gravity", gravity_json(demo.beijing)}, {"mean_k1", std::move(per_g_n)}};
+      Json{{"gravity", analysis::gravity_json(demo.beijing)}, {"mean_k1", std::move(per_g_n)}};
   if (!report_file.empty()) j["report_file"] = report_file;
   j["published_budget"] =
       seed::published_terms_json(demo.printed, "the paper's rounded standard uncertainties");
   j["published_budget_unrounded"] =
       seed::published_terms_json(demo.exact, "the paper's bounds, no rounding");
-  j["proper_budget"] = propagation_json(demo.proper_model, demo.proper_model.options, demo.proper);
-  j["station_budget"] = budget_json(*demo.plan, catalogue, demo.station_budget());
+  j["proper_budget"] =
+      analysis::propagation_json(demo.proper_model, demo.proper_model.options, demo.proper);
+  j["station_budget"] = with_published_budget(
+      analysis::budget_json(*demo.plan, catalogue, demo.station_budget()), *demo.plan);
   return j;
 }
 
-}  // namespace accelcal::analysis
+}  // namespace accelcal::seed

@@ -1,4 +1,4 @@
-#include "accelcal/analysis/last_calibration.hpp"
+#include "accelcal/campaign/last_calibration.hpp"
 
 #include <fmt/format.h>
 
@@ -10,7 +10,7 @@
 #include "accelcal/core/error.hpp"
 #include "accelcal/stats/comparison.hpp"
 
-namespace accelcal::analysis {
+namespace accelcal::campaign {
 
 namespace {
 
@@ -24,8 +24,9 @@ std::optional<store::RunRecord> previous_run(const store::Store& db, const store
   return best;
 }
 
-const QuantitySummary* k1_at(const FitResult& report, const std::string& unit,
-                             const std::optional<double>& temperature_C, double tolerance_C) {
+const analysis::QuantitySummary* k1_at(const analysis::FitResult& report, const std::string& unit,
+                                       const std::optional<double>& temperature_C,
+                                       double tolerance_C) {
   for (const auto& q : report.summaries) {
     if (q.coefficient != model::Coefficient::k1 || q.unit != unit || q.summary.n == 0) continue;
     const bool same =
@@ -36,12 +37,13 @@ const QuantitySummary* k1_at(const FitResult& report, const std::string& unit,
   return nullptr;
 }
 
-std::optional<double> expanded_of(const QuantitySummary& q) {
+std::optional<double> expanded_of(const analysis::QuantitySummary& q) {
   if (!q.mean) return std::nullopt;
   return q.mean->expanded_uncertainty;
 }
 
-CalibrationComparison compare(const QuantitySummary& now, const QuantitySummary& before,
+CalibrationComparison compare(const analysis::QuantitySummary& now,
+                              const analysis::QuantitySummary& before,
                               const store::RunRecord& previous) {
   CalibrationComparison c;
   c.unit = now.unit;
@@ -68,14 +70,14 @@ CalibrationComparison compare(const QuantitySummary& now, const QuantitySummary&
 }  // namespace
 
 std::vector<CalibrationComparison> compare_with_last_calibration(
-    const store::Store& db, const StoredRun& run, const CalibrationResult& now,
+    const store::Store& db, const StoredRun& run, const analysis::CalibrationResult& now,
     const calibration::Catalogue& catalogue) {
   const auto previous = previous_run(db, run.record);
   if (!previous) return {};
-  std::optional<CalibrationResult> before;
+  std::optional<analysis::CalibrationResult> before;
   try {
     const StoredRun p = load_stored_run(db, previous->id, catalogue);
-    AnalysisOptions o;
+    analysis::AnalysisOptions o;
     o.fit = now.settings;
     o.fit.plan = nullptr;
     o.keep_fit_settings = !p.plan;  // an import: this run's R, theta0, g and mounting
@@ -86,7 +88,7 @@ std::vector<CalibrationComparison> compare_with_last_calibration(
   std::vector<CalibrationComparison> out;
   for (const auto& q : now.fit.summaries) {
     if (q.coefficient != model::Coefficient::k1 || q.summary.n == 0) continue;
-    const QuantitySummary* b =
+    const analysis::QuantitySummary* b =
         k1_at(before->fit, q.unit, q.temperature_C, now.settings.set_point_tolerance_C);
     if (b != nullptr && b->summary.mean != 0.0) out.push_back(compare(q, *b, *previous));
   }
@@ -94,7 +96,7 @@ std::vector<CalibrationComparison> compare_with_last_calibration(
 }
 
 void add_last_calibration_warnings(const std::vector<CalibrationComparison>& comparisons,
-                                   FitResult& report) {
+                                   analysis::FitResult& report) {
   for (const auto& c : comparisons) {
     if (c.consistent) continue;
     const std::string at =
@@ -137,14 +139,15 @@ void refuse_static_test(const StoredRun& run, const std::string& db_path) {
 
 }  // namespace
 
-CalibrationResult analyse_stored_run(const store::Store& db, const StoredRun& run,
-                                     const calibration::Plan* plan, const AnalysisOptions& options,
-                                     const calibration::Catalogue& catalogue) {
+analysis::CalibrationResult analyse_stored_run(const store::Store& db, const StoredRun& run,
+                                               const calibration::Plan* plan,
+                                               const analysis::AnalysisOptions& options,
+                                               const calibration::Catalogue& catalogue) {
   refuse_static_test(run, db.path());
-  CalibrationResult a = analyse(run.data, plan, options);
+  analysis::CalibrationResult a = analyse(run.data, plan, options);
   if (!run.gravity_note.empty()) a.fit.warnings.push_back(run.gravity_note);
   add_last_calibration_warnings(compare_with_last_calibration(db, run, a, catalogue), a.fit);
   return a;
 }
 
-}  // namespace accelcal::analysis
+}  // namespace accelcal::campaign

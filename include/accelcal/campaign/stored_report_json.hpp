@@ -16,14 +16,17 @@
 #include "accelcal/analysis/calibration_json.hpp"
 #include "accelcal/analysis/static_tests.hpp"
 #include "accelcal/analysis/static_tests_json.hpp"
-#include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/analysis/turn_on_json.hpp"
 #include "accelcal/calibration/catalogue.hpp"
 #include "accelcal/calibration/plan.hpp"
+#include "accelcal/campaign/static_tests_json.hpp"
+#include "accelcal/campaign/stored_run.hpp"
 #include "accelcal/io/tumble_data.hpp"
 #include "accelcal/store/store.hpp"
 
-namespace accelcal::analysis {
+namespace accelcal::campaign {
+
+using analysis::Json;
 
 struct ReportOptions {
   std::uint64_t monte_carlo_trials = 200000;  ///< of the budget at the first unit's readings
@@ -35,26 +38,28 @@ struct ReportOptions {
 /// into `parts`. With `db` and `run` (the stored run `data` is of), the fit is also compared
 /// with the unit's last calibration. Throws accelcal::Error on bad input.
 void evaluate_report(const calibration::Plan& plan, const calibration::Catalogue& catalogue,
-                     const io::TumbleData& data, const ReportOptions& options, ReportParts& parts,
-                     const store::Store* db = nullptr, const StoredRun* run = nullptr);
+                     const io::TumbleData& data, const ReportOptions& options,
+                     analysis::ReportParts& parts, const store::Store* db = nullptr,
+                     const StoredRun* run = nullptr);
 
 /// The report's parts of a data file's runs `data` under `plan` (read from `plan_file`): what
 /// `accelcal report --data FILE --plan PLAN` renders.
-ReportParts file_report_parts(const calibration::Plan& plan, const std::string& plan_file,
-                              const io::TumbleData& data, const calibration::Catalogue& catalogue,
-                              const ReportOptions& options);
+analysis::ReportParts file_report_parts(const calibration::Plan& plan, const std::string& plan_file,
+                                        const io::TumbleData& data,
+                                        const calibration::Catalogue& catalogue,
+                                        const ReportOptions& options);
 
 /// The report's Allan section (docs/json.md, "report"): allan_json of the record, with
 /// `record_unit` for its chart (the request's unit, else "record unit").
-Json report_allan_section(const AllanFileOptions& request);
+Json report_allan_section(const analysis::AllanFileOptions& request);
 
 /// The report's parts of stored run `run_id` under its stored plan (or `override_plan`, read from
 /// that file): what `accelcal report --run N --db DB` renders. Throws accelcal::Error for an
 /// unknown run, one without readings or without a plan, or one that is not complete enough to fit.
-ReportParts stored_report_parts(const store::Store& db, long run_id,
-                                const calibration::Catalogue& catalogue,
-                                const ReportOptions& options,
-                                const std::string& override_plan = "");
+analysis::ReportParts stored_report_parts(const store::Store& db, long run_id,
+                                          const calibration::Catalogue& catalogue,
+                                          const ReportOptions& options,
+                                          const std::string& override_plan = "");
 
 /// What to fit of a stored run, and how.
 struct StoredFitOptions {
@@ -64,7 +69,7 @@ struct StoredFitOptions {
   std::string override_plan;  ///< a plan file to fit under instead of the stored plan
   /// A front end's own settings over the plan's (`accelcal fit --resistance-ohm`, ...), applied
   /// after use_plan; settings.plan says whether there is a plan. May be empty.
-  std::function<void(FitOptions&)> adjust;
+  std::function<void(analysis::FitOptions&)> adjust;
 };
 
 /// A stored run's fit as `accelcal fit --db DB --run N [--partial] --json` writes it and the web
@@ -75,7 +80,7 @@ struct StoredFit {
   /// they differ from the plan's: the fit and the uncertainty model then read this one plan.
   std::unique_ptr<const calibration::Plan> overridden;
   store::RunRecord record;
-  CalibrationResult analysis;
+  analysis::CalibrationResult analysis;
   Json document;                      ///< fit_document, with "preliminary" when partial
   std::vector<std::string> left_out;  ///< tumbles not fitted, with partial
   bool usable = false;                ///< every fitted tumble usable
@@ -97,10 +102,10 @@ StoredFit stored_fit(const store::Store& db, long run_id, const calibration::Cat
 struct FinishedRun {
   std::unique_ptr<const StoredRun> run;  ///< held apart: the analysis points into its plan
   std::optional<StaticTestSection> static_test;
-  std::optional<CalibrationResult> calibration;  ///< when not a static test
-  Json fit = nullptr;                            ///< fit_document of the calibration
-  Json turn_on = nullptr;                        ///< turn_on_section, or null
-  const calibration::Plan& plan() const;         ///< the stored plan it was analysed under
+  std::optional<analysis::CalibrationResult> calibration;  ///< when not a static test
+  Json fit = nullptr;                                      ///< fit_document of the calibration
+  Json turn_on = nullptr;                                  ///< turn_on_section, or null
+  const calibration::Plan& plan() const;  ///< the stored plan it was analysed under
   /// The static test's verdict, else every fitted run usable.
   bool usable() const;
 };
@@ -110,4 +115,4 @@ struct FinishedRun {
 FinishedRun store_finished_run(store::Store& db, long run_id,
                                const calibration::Catalogue& catalogue);
 
-}  // namespace accelcal::analysis
+}  // namespace accelcal::campaign

@@ -1,4 +1,4 @@
-#include "accelcal/analysis/stored_run.hpp"
+#include "accelcal/campaign/stored_run.hpp"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 #include <tuple>
 #include <vector>
 
-#include "accelcal/analysis/stored_run_json.hpp"
+#include "accelcal/campaign/stored_run_json.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/text.hpp"
@@ -18,7 +18,7 @@
 #include "accelcal/stats/summary.hpp"
 #include "accelcal/store/clock_check.hpp"
 
-namespace accelcal::analysis {
+namespace accelcal::campaign {
 
 namespace {
 
@@ -402,4 +402,4 @@ std::string run_csv(const store::Store& db, long run_id) {
   return out;
 }
 
-}  // namespace accelcal::analysis
+}  // namespace accelcal::campaign

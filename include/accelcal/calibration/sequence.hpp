@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace accelcal::station {
+namespace accelcal::calibration {
 
 enum class Order { forward, reverse, both };
 
@@ -107,4 +107,4 @@ Sequence read_sequence(const std::string& plan_path);
 /// interval apart; a threshold test's run its threshold_points.
 std::vector<Step> expand(const Sequence& s);
 
-}  // namespace accelcal::station
+}  // namespace accelcal::calibration

@@ -3,10 +3,12 @@
 #pragma once
 
 #include "accelcal/analysis/analysis_json.hpp"
-#include "accelcal/analysis/stored_run.hpp"
+#include "accelcal/campaign/stored_run.hpp"
 #include "accelcal/store/store.hpp"
 
-namespace accelcal::analysis {
+namespace accelcal::campaign {
+
+using analysis::Json;
 
 /// A run's record as `accelcal db list --json` gives it (docs/json.md).
 Json run_record_json(const store::Store& db, const store::RunRecord& r);
@@ -16,4 +18,4 @@ Json stored_run_json(const store::Store& db, const store::RunRecord& r);
 /// as they answered *IDN?, and the faults the run rode through (counted from its events).
 Json stored_identification(const store::Store& db, const store::RunRecord& run);
 
-}  // namespace accelcal::analysis
+}  // namespace accelcal::campaign

@@ -8,12 +8,12 @@
 #include <vector>
 
 #include "accelcal/analysis/calibration.hpp"
-#include "accelcal/analysis/stored_run.hpp"
 #include "accelcal/analysis/tumble_fit.hpp"
 #include "accelcal/calibration/catalogue.hpp"
+#include "accelcal/campaign/stored_run.hpp"
 #include "accelcal/store/store.hpp"
 
-namespace accelcal::analysis {
+namespace accelcal::campaign {
 
 /// K1 of one set point now and at the unit's previous calibration.
 struct CalibrationComparison {
@@ -40,18 +40,19 @@ inline constexpr double kGrossChange = 0.01;
 /// A previous run without a plan (an import) is fitted with this analysis's settings (its R,
 /// theta0, g and mounting), the same station assumed.
 std::vector<CalibrationComparison> compare_with_last_calibration(
-    const store::Store& db, const StoredRun& run, const CalibrationResult& now,
+    const store::Store& db, const StoredRun& run, const analysis::CalibrationResult& now,
     const calibration::Catalogue& catalogue);
 
 /// A warning for each comparison that is not consistent, added to `report.warnings`.
 void add_last_calibration_warnings(const std::vector<CalibrationComparison>& comparisons,
-                                   FitResult& report);
+                                   analysis::FitResult& report);
 
 /// A stored run analysed as analyse() does (under `plan`, which must outlive the result; null:
 /// coefficients only), its fit's warnings including the comparison with the unit's last
 /// calibration: what `fit`, `report` and `run` do with a run of the database.
-CalibrationResult analyse_stored_run(const store::Store& db, const StoredRun& run,
-                                     const calibration::Plan* plan, const AnalysisOptions& options,
-                                     const calibration::Catalogue& catalogue);
+analysis::CalibrationResult analyse_stored_run(const store::Store& db, const StoredRun& run,
+                                               const calibration::Plan* plan,
+                                               const analysis::AnalysisOptions& options,
+                                               const calibration::Catalogue& catalogue);
 
-}  // namespace accelcal::analysis
+}  // namespace accelcal::campaign

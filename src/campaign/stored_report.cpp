@@ -1,4 +1,4 @@
-#include "accelcal/analysis/stored_report_json.hpp"
+#include "accelcal/campaign/stored_report_json.hpp"
 
 #include <fmt/format.h>
 
@@ -6,54 +6,58 @@
 
 #include "accelcal/analysis/allan_json.hpp"
 #include "accelcal/analysis/calibration_json.hpp"
-#include "accelcal/analysis/last_calibration.hpp"
 #include "accelcal/analysis/static_tests.hpp"
 #include "accelcal/analysis/static_tests_json.hpp"
-#include "accelcal/analysis/stored_run_json.hpp"
 #include "accelcal/analysis/tempco.hpp"
 #include "accelcal/analysis/tempco_json.hpp"
 #include "accelcal/analysis/turn_on.hpp"
 #include "accelcal/analysis/turn_on_json.hpp"
+#include "accelcal/campaign/last_calibration.hpp"
+#include "accelcal/campaign/stored_run_json.hpp"
+#include "accelcal/seed/seed_json.hpp"
 
-namespace accelcal::analysis {
+namespace accelcal::campaign {
 
 void evaluate_report(const calibration::Plan& plan, const calibration::Catalogue& catalogue,
-                     const io::TumbleData& data, const ReportOptions& options, ReportParts& parts,
-                     const store::Store* db, const StoredRun* run) {
-  AnalysisOptions o;
+                     const io::TumbleData& data, const ReportOptions& options,
+                     analysis::ReportParts& parts, const store::Store* db, const StoredRun* run) {
+  analysis::AnalysisOptions o;
   o.monte_carlo_trials = options.monte_carlo_trials;
   o.seed = options.seed;
   o.run_monte_carlo = false;
-  const CalibrationResult result = db != nullptr && run != nullptr
-                                       ? analyse_stored_run(*db, *run, &plan, o, catalogue)
-                                       : analyse(data, &plan, o);
+  const analysis::CalibrationResult result =
+      db != nullptr && run != nullptr ? analyse_stored_run(*db, *run, &plan, o, catalogue)
+                                      : analyse(data, &plan, o);
   parts.fit = fit_document(data, result);
-  parts.budget = budget_document(plan, catalogue, result);
+  parts.budget =
+      seed::with_published_budget(analysis::budget_document(plan, catalogue, result), plan);
   parts.temperature = temperature_section(data, result.fit, options.reference_C);
   parts.turn_on = turn_on_section(data, result, plan);
 }
 
-ReportParts file_report_parts(const calibration::Plan& plan, const std::string& plan_file,
-                              const io::TumbleData& data, const calibration::Catalogue& catalogue,
-                              const ReportOptions& options) {
-  ReportParts parts;
+analysis::ReportParts file_report_parts(const calibration::Plan& plan, const std::string& plan_file,
+                                        const io::TumbleData& data,
+                                        const calibration::Catalogue& catalogue,
+                                        const ReportOptions& options) {
+  analysis::ReportParts parts;
   evaluate_report(plan, catalogue, data, options, parts);
   parts.source = fmt::format("{} under the plan {}", data.file, plan_file);
   parts.identification = Json{{"plan", plan_file}};
   return parts;
 }
 
-Json report_allan_section(const AllanFileOptions& request) {
+Json report_allan_section(const analysis::AllanFileOptions& request) {
   Json section = allan_json(request, analyse_allan(request));
   section["record_unit"] = request.unit.empty() ? std::string("record unit") : request.unit;
   return section;
 }
 
-ReportParts stored_report_parts(const store::Store& db, long run_id,
-                                const calibration::Catalogue& catalogue,
-                                const ReportOptions& options, const std::string& override_plan) {
+analysis::ReportParts stored_report_parts(const store::Store& db, long run_id,
+                                          const calibration::Catalogue& catalogue,
+                                          const ReportOptions& options,
+                                          const std::string& override_plan) {
   const StoredRun run = load_stored_run(db, run_id, catalogue, override_plan);
-  ReportParts parts;
+  analysis::ReportParts parts;
   const calibration::Plan& plan = plan_of(run, db.path());
   if (auto t = static_test_section(db, run.record, plan)) {
     parts.fit = nullptr;
@@ -78,7 +82,7 @@ namespace {
 // that the uncertainty model is evaluated at the R, theta0 and g the fit used (it read the
 // stored plan's: fit --resistance-ohm 600 gave K1 at 600 ohm with its u at 500).
 std::unique_ptr<const calibration::Plan> overridden_plan(const calibration::Plan& plan,
-                                                         const FitOptions& s) {
+                                                         const analysis::FitOptions& s) {
   const bool same =
       s.resistance_ohm == plan.resistor_ohm && s.options.level_angle_rad == plan.level_angle_rad &&
       s.options.mounting == plan.mounting && s.gravity.origin == plan.gravity.origin &&
@@ -115,7 +119,7 @@ StoredFit stored_fit(const store::Store& db, long run_id, const calibration::Cat
     run.data = std::move(complete.data);
   }
   out.run = std::make_unique<const StoredRun>(std::move(run));
-  AnalysisOptions o;
+  analysis::AnalysisOptions o;
   if (out.run->plan) use_plan(o.fit, *out.run->plan);
   o.keep_fit_settings = true;
   if (options.adjust) options.adjust(o.fit);
@@ -154,11 +158,14 @@ FinishedRun store_finished_run(store::Store& db, long run_id,
   out.fit = fit_document(out.run->data, *out.calibration);
   db.save_result(run_id, "fit", out.fit.dump());
   if (out.calibration->budget) {
-    db.save_result(run_id, "budget", budget_document(plan, catalogue, *out.calibration).dump());
+    db.save_result(run_id, "budget",
+                   seed::with_published_budget(
+                       analysis::budget_document(plan, catalogue, *out.calibration), plan)
+                       .dump());
   }
   out.turn_on = turn_on_section(out.run->data, *out.calibration, plan);
   if (!out.turn_on.is_null()) db.save_result(run_id, "turn_on_repeatability", out.turn_on.dump());
   return out;
 }
 
-}  // namespace accelcal::analysis
+}  // namespace accelcal::campaign

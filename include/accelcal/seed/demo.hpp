@@ -16,23 +16,24 @@
 #include "accelcal/seed/published_budget.hpp"
 #include "accelcal/uncertainty/model_file.hpp"
 
-namespace accelcal::analysis {
+namespace accelcal::seed {
 
 struct SeedDemo {
   io::TumbleData data;
-  FitOptions settings;                    ///< the paper's: R = 500 ohm, theta0 = 0, g = 1 g_n
-  FitResult fit;                          ///< every run, four-point closed form, without a plan
-  seed::PublishedK1Budget printed;        ///< eq. (18) from the paper's rounded u(x)
-  seed::PublishedK1Budget exact;          ///< eq. (18) from its bounds, no rounding
+  analysis::FitOptions settings;          ///< the paper's: R = 500 ohm, theta0 = 0, g = 1 g_n
+  analysis::FitResult fit;                ///< every run, four-point closed form, without a plan
+  PublishedK1Budget printed;              ///< eq. (18) from the paper's rounded u(x)
+  PublishedK1Budget exact;                ///< eq. (18) from its bounds, no rounding
   uncertainty::ModelFile proper_model;    ///< each quantity entered once (k1-proper.toml)
   uncertainty::PropagationResult proper;  ///< the GUM evaluation of proper_model
   /// The seed station's plan (examples/yu-xiong-2018/plan.toml with the catalogue); held apart
   /// because the station analysis points into it.
   std::unique_ptr<const calibration::Plan> plan;
-  CalibrationResult station;  ///< under the plan, with its budget (Monte Carlo at nominal)
-  const BudgetResult& station_budget() const { return *station.budget; }
+  analysis::CalibrationResult
+      station;  ///< under the plan, with its budget (Monte Carlo at nominal)
+  const analysis::BudgetResult& station_budget() const { return *station.budget; }
   /// Table 1 is per local g at Beijing, as published; normal gravity near the paper's institute
-  /// (seed::paper::site_latitude_deg) says what its K1 would be per g_n.
+  /// (paper::site_latitude_deg) says what its K1 would be per g_n.
   gravity::SiteGravity beijing;
   /// Each unit's mean K1 per g_n at `beijing`, mA/g, in the order of fit.summaries.
   std::vector<std::pair<std::string, double>> k1_per_g_n_at_beijing;
@@ -46,4 +47,4 @@ struct SeedDemo {
 /// accelcal::Error naming the file when its runs are not four-point runs.
 SeedDemo seed_demo(io::TumbleData data, const calibration::Catalogue& catalogue);
 
-}  // namespace accelcal::analysis
+}  // namespace accelcal::seed
