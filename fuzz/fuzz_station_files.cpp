@@ -1,4 +1,5 @@
-// libFuzzer target: station files and the plan's [sequence] table (and its expansion).
+// libFuzzer target: station files, their [simulator] table, and the plan's [sequence] table
+// (and its expansion).
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -6,12 +7,17 @@
 
 #include "accelcal/calibration/sequence.hpp"
 #include "accelcal/core/error.hpp"
+#include "accelcal/simulator/station_sim_file.hpp"
 #include "accelcal/station/station_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     (void)accelcal::station::parse_station_file(text, "fuzz-station.toml");
+  } catch (const accelcal::Error&) {
+  }
+  try {
+    (void)accelcal::simulator::parse_station_sim(text, "fuzz-station.toml");
   } catch (const accelcal::Error&) {
   }
   try {

@@ -10,7 +10,8 @@
 #   inside, loaded on use)
 #   uncertainty -> core (stats and units inside)
 #   calibration -> uncertainty, fit, model (units inside; the whole plan file, its [sequence] too)
-#   simulator -> model;  station -> calibration, instruments, simulator, store (units inside)
+#   simulator -> model (units inside, for its [simulator] table);  station -> calibration,
+#   instruments, store (units inside)
 #   analysis -> calibration, fit, io, stats, uncertainty (from data and plan alone)
 #   seed -> analysis, calibration, io, stats, uncertainty (the paper's figures and the demo)
 #   campaign -> analysis, store, calibration, io (seed, station and stats inside: stored runs)
@@ -127,9 +128,10 @@ accelcal_module(instruments
   PRIVATE_DEPS fmt::fmt)
 
 accelcal_module(simulator
-  SOURCES simulator/station_sim.cpp simulator/scpi_server.cpp
+  SOURCES simulator/station_sim.cpp simulator/scpi_server.cpp simulator/station_sim_file.cpp
   PUBLIC_DEPS accelcal::model Threads::Threads
-  PRIVATE_DEPS fmt::fmt)
+  PRIVATE_DEPS accelcal::units tomlplusplus::tomlplusplus fmt::fmt)
+target_include_directories(accelcal_simulator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 
 accelcal_module(store
   SOURCES store/store.cpp store/schema.cpp store/sqlite_backend.cpp store/postgresql_loader.cpp
@@ -155,7 +157,7 @@ accelcal_module(report
 accelcal_module(station
   SOURCES station/station_file.cpp station/sequencer.cpp station/timeline.cpp
           station/station_links.cpp station/campaign.cpp station/plan_check.cpp
-  PUBLIC_DEPS accelcal::calibration accelcal::instruments accelcal::simulator accelcal::store
+  PUBLIC_DEPS accelcal::calibration accelcal::instruments accelcal::store
   PRIVATE_DEPS accelcal::units tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json)
 target_include_directories(accelcal_station PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 

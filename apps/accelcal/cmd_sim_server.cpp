@@ -11,6 +11,7 @@
 
 #include "accelcal/core/error.hpp"
 #include "accelcal/simulator/scpi_server.hpp"
+#include "accelcal/simulator/station_sim_file.hpp"
 #include "accelcal/station/station_file.hpp"
 #include "commands.hpp"
 
@@ -38,23 +39,18 @@ int run_sim_server(SimArgs a) {
                 format_number(*a.duration_s));
   }
   const station::StationFile s = station::read_station_file(a.station);
-  if (!s.simulator) {
-    throw Error(
-        "the station file has no [simulator] table: sim-server needs the simulated "
-        "unit (docs/station-file.md)",
-        SourceLocation{a.station, 0, 0, "simulator"});
-  }
+  const simulator::StationSimOptions options = simulator::parse_station_sim(s.text, s.file);
   const int port = a.port.value_or(s.simulator_port);
   if (port < 0 || port > 65534) throw Error("--port must lie in 0..65534");
   a.dmm_faults.stall = std::chrono::milliseconds(a.stall_ms);
-  simulator::StationSim station(*s.simulator);
+  simulator::StationSim station(options);
   simulator::SimServer server(station, port, port == 0 ? 0 : port + 1, a.dmm_faults);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   std::cout << fmt::format(
                    "accelcal sim-server: DMM on 127.0.0.1:{}, head on 127.0.0.1:{} (time scale "
                    "{}); Ctrl-C stops",
-                   server.dmm_port(), server.head_port(), s.simulator->time_scale)
+                   server.dmm_port(), server.head_port(), options.time_scale)
             << std::endl;
   // inf (or anything past a century) means until stopped; the conversion of a larger number
   // to the clock's ticks would overflow into the past.

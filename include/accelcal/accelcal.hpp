@@ -88,6 +88,7 @@
 #include "accelcal/serve/server.hpp"
 #include "accelcal/simulator/scpi_server.hpp"
 #include "accelcal/simulator/station_sim.hpp"
+#include "accelcal/simulator/station_sim_file.hpp"
 #include "accelcal/spreadsheet/xlsx.hpp"
 #include "accelcal/station/campaign.hpp"
 #include "accelcal/station/plan_check.hpp"

@@ -29,7 +29,7 @@ StationLinks::StationLinks(const StationFile& st, int samples, RetryObserver on_
     supply_.emplace(*supply_client_);
     env_.supply = &*supply_;
   }
-  if (st.simulator && st.simulator->manual_clock) {
+  if (st.commanded_clock) {
     clock_client_ = client(st.head_link, "simulated clock", instruments::kMaxReplyBytes);
     clock_.emplace(*clock_client_);
     env_.clock = &*clock_;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "accelcal/core/error.hpp"
+#include "accelcal/simulator/station_sim_file.hpp"
 #include "accelcal/station/plan_check.hpp"
 #include "accelcal/station/station_file.hpp"
 
@@ -62,21 +63,24 @@ TEST(StationFile, SiteGravityAndTheSimulatorsGravity) {
       "[site]\nsite = \"hall 2\"\nvalue_m_s2 = 9.7941\nstd_uncertainty_m_s2 = 1e-7\n"
       "source = \"survey\"\n";
   const std::string unit = "[simulator.unit]\nk1_mA_per_g = 0.2\n";
-  const auto at_site =
-      station::parse_station_file(station_text("") + site + "[simulator]\n" + unit, "s.toml");
+  const std::string at_site_text = station_text("") + site + "[simulator]\n" + unit;
+  const auto at_site = station::parse_station_file(at_site_text, "s.toml");
   ASSERT_TRUE(at_site.site_gravity);
   EXPECT_EQ(at_site.site_gravity->site, "hall 2");
-  EXPECT_DOUBLE_EQ(at_site.simulator->gravity_g, 9.7941 / 9.80665);
-  const auto by_latitude = station::parse_station_file(
-      station_text("") + "[simulator]\nlatitude_deg = 31.2\nheight_m = 10\n" + unit, "s.toml");
-  EXPECT_FALSE(by_latitude.site_gravity);
-  EXPECT_NEAR(by_latitude.simulator->gravity_g * 9.80665, 9.794167534556, 1e-9);
-  const auto in_m_s2 = station::parse_station_file(
+  EXPECT_TRUE(at_site.simulated);
+  EXPECT_DOUBLE_EQ(simulator::parse_station_sim(at_site_text, "s.toml").gravity_g,
+                   9.7941 / 9.80665);
+  const std::string by_latitude_text =
+      station_text("") + "[simulator]\nlatitude_deg = 31.2\nheight_m = 10\n" + unit;
+  EXPECT_FALSE(station::parse_station_file(by_latitude_text, "s.toml").site_gravity);
+  const auto by_latitude = simulator::parse_station_sim(by_latitude_text, "s.toml");
+  EXPECT_NEAR(by_latitude.gravity_g * 9.80665, 9.794167534556, 1e-9);
+  const auto in_m_s2 = simulator::parse_station_sim(
       station_text("") + "[simulator]\ngravity_m_s2 = \"979000 mGal\"\n" + unit, "s.toml");
-  EXPECT_NEAR(in_m_s2.simulator->gravity_g, 9.79 / 9.80665, 1e-12);
-  EXPECT_DOUBLE_EQ(station::parse_station_file(station_text("") + "[simulator]\n" + unit, "s.toml")
-                       .simulator->gravity_g,
-                   1.0);
+  EXPECT_NEAR(in_m_s2.gravity_g, 9.79 / 9.80665, 1e-12);
+  EXPECT_DOUBLE_EQ(
+      simulator::parse_station_sim(station_text("") + "[simulator]\n" + unit, "s.toml").gravity_g,
+      1.0);
   for (const auto& [extra, message] :
        {std::pair<std::string, std::string>{"gravity_m_s2 = 9.5\n",
                                             "field 'simulator.gravity_m_s2'): 9.5 m/s^2 is not "
@@ -84,7 +88,7 @@ TEST(StationFile, SiteGravityAndTheSimulatorsGravity) {
         {"gravity_g = 1\nlatitude_deg = 30\n", "give the simulated station's gravity one way"},
         {"height_m = 10\n", "height_m goes with latitude_deg"}}) {
     try {
-      station::parse_station_file(station_text("") + "[simulator]\n" + extra + unit, "s.toml");
+      simulator::parse_station_sim(station_text("") + "[simulator]\n" + extra + unit, "s.toml");
       ADD_FAILURE() << extra;
     } catch (const Error& e) {
       EXPECT_THAT(e.what(), ::testing::HasSubstr(message)) << extra;
@@ -97,24 +101,24 @@ TEST(StationFile, SimulatedUnitAgesToTheStationsDate) {
       "[simulator]\ndate = 2026-03-01T09:00:00Z\n[simulator.unit]\nk1_mA_per_g = 0.2\n"
       "k0_ug = -100\nreference_date = 2022-03-01\nk1_drift_ppm_per_year = 20\n"
       "k0_drift_ug_per_year = 30\n";
-  const auto s = station::parse_station_file(station_text("") + sim, "s.toml");
-  EXPECT_EQ(s.clock_start_utc, "2026-03-01T09:00:00.000Z");
+  EXPECT_EQ(station::parse_station_file(station_text("") + sim, "s.toml").clock_start_utc,
+            "2026-03-01T09:00:00.000Z");
+  const auto s = simulator::parse_station_sim(station_text("") + sim, "s.toml");
   // 2022-03-01 to 2026-03-01T09:00Z: (1461 days + 9 h) / 365.25 days = 4.001027 years.
   const double years = (1461.0 + 9.0 / 24.0) / 365.25;
-  ASSERT_TRUE(s.simulator);
-  EXPECT_NEAR(s.simulator->unit.coefficients.k1_A_per_g, 0.2e-3 * (1.0 + 20e-6 * years), 1e-15);
-  EXPECT_NEAR(s.simulator->unit.coefficients.k0_g, (-100.0 + 30.0 * years) * 1e-6, 1e-12);
+  EXPECT_NEAR(s.unit.coefficients.k1_A_per_g, 0.2e-3 * (1.0 + 20e-6 * years), 1e-15);
+  EXPECT_NEAR(s.unit.coefficients.k0_g, (-100.0 + 30.0 * years) * 1e-6, 1e-12);
   for (const auto& [extra, message] :
        {std::pair<std::string, std::string>{"k1_drift_ppm_per_year = 20\n",
                                             "needs the date its coefficients hold"},
         {"reference_date = 2027-01-01\n", "a unit ages forward only"},
         {"reference_date = \"1 March 2022\"\n", "must be a date such as 2024-03-01"}}) {
     try {
-      station::parse_station_file(station_text("") +
-                                      "[simulator]\ndate = 2026-03-01\n[simulator.unit]\n"
-                                      "k1_mA_per_g = 0.2\n" +
-                                      extra,
-                                  "s.toml");
+      simulator::parse_station_sim(station_text("") +
+                                       "[simulator]\ndate = 2026-03-01\n[simulator.unit]\n"
+                                       "k1_mA_per_g = 0.2\n" +
+                                       extra,
+                                   "s.toml");
       ADD_FAILURE() << extra;
     } catch (const Error& e) {
       EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();

@@ -12,7 +12,6 @@
 #include "accelcal/instruments/sensors.hpp"
 #include "accelcal/instruments/transport.hpp"
 #include "accelcal/instruments/voltmeter.hpp"
-#include "accelcal/simulator/station_sim.hpp"
 
 namespace accelcal::station {
 
@@ -75,9 +74,11 @@ struct StationFile {
   /// date, so that a history of yearly calibrations can be rehearsed; empty: the host's clock.
   /// Readings are stamped start + elapsed × clock_scale.
   std::string clock_start_utc;
-  /// The simulated station's own settings ([simulator]): read by sim-server, never by the
-  /// sequencer.
-  std::optional<simulator::StationSimOptions> simulator;
+  /// A simulated station ([simulator]): its own settings are the simulator's
+  /// (simulator::parse_station_sim, read by sim-server); the station reads the clock and port.
+  bool simulated = false;
+  /// [simulator] clock = "commands": the station's clock moves by the run's commands alone.
+  bool commanded_clock = false;
   int simulator_port = 5025;  ///< the DMM's; the head's is the next
 };
 
