@@ -1,11 +1,12 @@
 # Modules and the direction of their dependencies (each links what it includes, no more):
-#   model, stats, store, report, instruments, units -> core;  fit -> model
+#   model, stats, report, instruments, units -> core;  store -> model (directions, mountings);
+#   fit -> model
 #   certificate -> analysis, campaign, store (report inside for its HTML helpers, units through
 #   the TOML reader and for the DCC's SI units, history for the recommended next date; the DCC's
 #   writer and reader a module of their own, accelcal_certificate_dcc, libxml2 inside, loaded on
 #   use)
 #   history -> analysis, campaign, store (uncertainty, stats, report and Eigen inside)
-#   io -> core (stats inside for averages, model inside for the mounting's codes)
+#   io -> model, core (stats inside for averages; model for directions and mountings)
 #   spreadsheet -> io (its writer a module of its own, accelcal_spreadsheet_xlsx, libxlsxwriter
 #   inside, loaded on use)
 #   uncertainty -> core (stats and units inside)
@@ -97,8 +98,8 @@ target_include_directories(accelcal_stats PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/co
 
 accelcal_module(io
   SOURCES io/csv.cpp io/table.cpp io/text_table.cpp io/tumble_data.cpp
-  PUBLIC_DEPS accelcal::core
-  PRIVATE_DEPS accelcal::stats accelcal::model fmt::fmt)
+  PUBLIC_DEPS accelcal::model accelcal::core
+  PRIVATE_DEPS accelcal::stats fmt::fmt)
 
 # spreadsheet: io's tables as Excel workbooks. The writer, libxlsxwriter inside, is a module of
 # its own, accelcal_spreadsheet_xlsx, loaded the first time a workbook is written (decision
@@ -136,7 +137,7 @@ target_include_directories(accelcal_simulator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR
 accelcal_module(store
   SOURCES store/store.cpp store/schema.cpp store/sqlite_backend.cpp store/postgresql_loader.cpp
           store/unit_names.cpp store/clock_check.cpp
-  PUBLIC_DEPS accelcal::core
+  PUBLIC_DEPS accelcal::model accelcal::core
   PRIVATE_DEPS SQLite::SQLite3 fmt::fmt ${CMAKE_DL_LIBS})
 target_include_directories(accelcal_store PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 # The PostgreSQL back end is a module loaded when a postgresql:// database is opened

@@ -15,6 +15,12 @@ using uncertainty::BudgetRow;
 
 namespace {
 
+// A direction or mounting as the documents write it: its code, or "" when the file did not say.
+template <class E>
+std::string code_or_empty(const std::optional<E>& e) {
+  return e ? std::string(model::code(*e)) : std::string();
+}
+
 Json dof_json(double dof) {
   return std::isinf(dof) ? Json(nullptr) : Json(dof);
 }
@@ -210,8 +216,8 @@ Json fit_report_json(const io::TumbleData& data, const FitOptions& settings,
     Json observations = Json::array();
     for (const auto& p : data.runs.at(i).positions) {
       observations.push_back(Json{{"angle_deg", p.angle_deg},
-                                  {"direction", p.direction},
-                                  {"mounting", p.mounting},
+                                  {"direction", code_or_empty(p.direction)},
+                                  {"mounting", code_or_empty(p.mounting)},
                                   {"mean_output", p.mean_output},
                                   {"samples", p.samples},
                                   {"temperature_C", json_number(p.temperature_C)}});

@@ -116,7 +116,7 @@ calibration::RunReadings four_point_readings(const io::TumbleData& data, const i
 namespace {
 
 model::Mounting mounting_of(const io::PositionReading& p, model::Mounting otherwise) {
-  return model::parse_mounting(p.mounting).value_or(otherwise);
+  return p.mounting.value_or(otherwise);
 }
 
 // A coefficient as the fit reports it; u_residuals: from an N-position fit's residuals.
@@ -241,9 +241,9 @@ RunFit fit_n_position_run(const io::TumbleRun& run, double amperes, const FitOpt
     SequenceHysteresis h;
     double sum = 0.0;
     for (const auto& fw : run.positions) {
-      if (fw.direction != "forward") continue;
+      if (fw.direction != model::Direction::forward) continue;
       for (const auto& rv : run.positions) {
-        if (rv.direction != "reverse" || rv.mounting != fw.mounting ||
+        if (rv.direction != model::Direction::reverse || rv.mounting != fw.mounting ||
             std::abs(rv.angle_deg - fw.angle_deg) > 1e-9)
           continue;
         const double d_ug = (rv.mean_output - fw.mean_output) * amperes / k1_A_per_g / units::micro;

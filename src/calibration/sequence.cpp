@@ -234,10 +234,9 @@ Sequence parse_sequence(const std::string& plan_text, const std::string& file) {
     rd.fail(*t.get("order"), "sequence.order", "order must be forward, reverse or both");
   }
   if (t.contains("mounting")) {
-    s.mounting = rd.string(t, "mounting", "sequence");
-    if (!model::parse_mounting(s.mounting)) {
-      rd.fail(*t.get("mounting"), "sequence.mounting", "mounting must be \"oa\" or \"pa\"");
-    }
+    const auto m = model::parse_mounting(rd.string(t, "mounting", "sequence"));
+    if (!m) rd.fail(*t.get("mounting"), "sequence.mounting", "mounting must be \"oa\" or \"pa\"");
+    s.mounting = *m;
   }
   if (t.contains("settle_s")) {
     s.settle_s = rd.quantity(t, "settle_s", "sequence", "s");
@@ -306,7 +305,7 @@ namespace {
 
 // One run's angles and, for a record, when each reading is due.
 void add_run(const Sequence& s, std::vector<Step>& out, long repeat, std::optional<double> set_C) {
-  auto add = [&](double angle, const char* direction, std::optional<double> due = {}) {
+  auto add = [&](double angle, model::Direction direction, std::optional<double> due = {}) {
     out.push_back({static_cast<long>(out.size()), repeat, angle, direction, set_C, due});
   };
   if (is_record(s)) {
@@ -315,19 +314,20 @@ void add_run(const Sequence& s, std::vector<Step>& out, long repeat, std::option
     // A warm-up's record holds its first reading at the turn-on and its last at duration_s;
     // a stability record duration_s / interval_s readings.
     const long n = static_cast<long>(std::floor(duration / interval + 1e-9)) + (s.warm_up ? 1 : 0);
-    for (long k = 0; k < n; ++k) add(s.positions_deg[0], "forward", k * interval);
+    for (long k = 0; k < n; ++k) add(s.positions_deg[0], model::Direction::forward, k * interval);
     return;
   }
   if (s.threshold) {
-    for (const ThresholdPoint& p : threshold_points(*s.threshold)) add(p.angle_deg, "forward");
+    for (const ThresholdPoint& p : threshold_points(*s.threshold))
+      add(p.angle_deg, model::Direction::forward);
     return;
   }
   if (s.order != Order::reverse) {
-    for (double a : s.positions_deg) add(a, "forward");
+    for (double a : s.positions_deg) add(a, model::Direction::forward);
   }
   if (s.order != Order::forward) {
     for (auto it = s.positions_deg.rbegin(); it != s.positions_deg.rend(); ++it)
-      add(*it, "reverse");
+      add(*it, model::Direction::reverse);
   }
 }
 

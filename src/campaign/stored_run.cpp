@@ -22,6 +22,17 @@ namespace accelcal::campaign {
 
 namespace {
 
+// A direction or mounting cell of an imported file, parsed by `parse`; `what` names what is
+// expected in the message.
+template <class Parse>
+auto import_code(const io::CsvTable& t, const io::CsvRow& row, std::size_t column, Parse parse,
+                 const char* what) {
+  const std::string& cell = row.fields[column].text;
+  const auto v = parse(cell);
+  if (!v) throw Error("'" + cell + "' is not " + what, t.where(row, column));
+  return *v;
+}
+
 store::RunRecord run_or_throw(const store::Store& db, long run_id) {
   const auto run = db.run(run_id);
   if (!run) {
@@ -48,7 +59,7 @@ io::TumbleData tumble_data_of_run(const store::Store& db, long run_id) {
   d.output_unit = "V";
   // One tumble run per repeat; positions in order of first appearance.
   std::map<long, std::size_t> run_index;
-  using Key = std::tuple<long, double, std::string, std::string>;
+  using Key = std::tuple<long, double, model::Direction, model::Mounting>;
   std::map<Key, std::vector<double>> values, temperatures;
   std::vector<Key> order;
   for (const auto& r : readings) {
@@ -260,9 +271,11 @@ std::vector<store::ImportedRun> imported_runs(const std::string& file, const std
     store::Reading r;
     r.repeat = static_cast<long>(io::parse_number(t, row, c_run));
     r.angle_deg = io::parse_number(t, row, c_angle);
-    r.direction = c_dir ? row.fields[*c_dir].text : "forward";
-    r.mounting = c_mount ? row.fields[*c_mount].text
-                         : std::string(model::code(model::Mounting::output_axis_along_head));
+    if (c_dir)
+      r.direction =
+          import_code(t, row, *c_dir, model::parse_direction, "a direction: forward or reverse");
+    if (c_mount)
+      r.mounting = import_code(t, row, *c_mount, model::parse_mounting, "a mounting: oa or pa");
     r.output_V = io::parse_number(t, row, *c_out) * scale;
     if (c_temp && !row.fields[*c_temp].text.empty()) {
       r.temperature_C = io::parse_number(t, row, *c_temp);
@@ -287,7 +300,7 @@ std::vector<store::ImportedRun> imported_runs(const std::string& file, const std
     store::ImportedRun imported;
     std::vector<store::Reading>& entry = readings_of[unit];
     // Steps in order of first appearance of each position; samples numbered within.
-    std::map<std::tuple<long, double, std::string, std::string>, long> step_of;
+    std::map<std::tuple<long, double, model::Direction, model::Mounting>, long> step_of;
     std::map<long, long> samples;
     for (auto& r : entry) {
       auto [at, added] = step_of.try_emplace({r.repeat, r.angle_deg, r.direction, r.mounting},
@@ -395,8 +408,8 @@ std::string run_csv(const store::Store& db, long run_id) {
     unit = q + "\"";
   }
   for (const auto& r : readings) {
-    out += fmt::format("{},{},{},{},{},{}", unit, r.repeat, r.angle_deg, r.direction, r.mounting,
-                       format_number(r.output_V));
+    out += fmt::format("{},{},{},{},{},{}", unit, r.repeat, r.angle_deg, model::code(r.direction),
+                       model::code(r.mounting), format_number(r.output_V));
     out += temperature ? "," + format_number(*r.temperature_C) + "\n" : "\n";
   }
   return out;

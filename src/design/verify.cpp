@@ -137,7 +137,7 @@ io::TumbleRun simulate_run(const DesignSpec& spec, const Design& d, const calibr
     p.mean_output = s.mean;
     p.s_output = s.s;
     p.samples = v.size();
-    p.mounting = std::string(model::code(plan.mounting));
+    p.mounting = plan.mounting;
     r.positions.push_back(p);
   }
   return r;

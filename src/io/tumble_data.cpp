@@ -251,19 +251,21 @@ TumbleData read_long(const CsvTable& t) {
     const long run = parse_integer(t, row, c_run, 1, kMaxRun);
     const double angle = parse_number(t, row, c_angle);
     const double output = parse_number(t, row, *c_output) * unit.to_si;
-    std::string direction;
+    std::optional<model::Direction> direction;
     if (c_direction) {
-      direction = row.fields[*c_direction].text;
-      if (direction != "forward" && direction != "reverse") {
-        throw Error("'" + direction + "' is not a direction: expected forward or reverse",
+      const std::string& text = row.fields[*c_direction].text;
+      direction = model::parse_direction(text);
+      if (!direction) {
+        throw Error("'" + text + "' is not a direction: expected forward or reverse",
                     t.where(row, *c_direction));
       }
     }
-    std::string mounting;
+    std::optional<model::Mounting> mounting;
     if (c_mounting) {
-      mounting = row.fields[*c_mounting].text;
-      if (!model::parse_mounting(mounting)) {
-        throw Error("'" + mounting +
+      const std::string& text = row.fields[*c_mounting].text;
+      mounting = model::parse_mounting(text);
+      if (!mounting) {
+        throw Error("'" + text +
                         "' is not a mounting: expected oa (output axis along the head) or pa "
                         "(pendulous axis along the head)",
                     t.where(row, *c_mounting));

@@ -50,9 +50,13 @@ std::string plan_title(const store::RunRecord& r, const calibration::Catalogue& 
   }
 }
 
-Json step_json(const Step& s, const std::string& mounting) {
-  return {{"step", s.index + 1},      {"run", s.repeat},      {"angle_deg", s.angle_deg},
-          {"direction", s.direction}, {"mounting", mounting}, {"set_point_C", nullable(s.set_C)}};
+Json step_json(const Step& s, model::Mounting mounting) {
+  return {{"step", s.index + 1},
+          {"run", s.repeat},
+          {"angle_deg", s.angle_deg},
+          {"direction", std::string(model::code(s.direction))},
+          {"mounting", std::string(model::code(mounting))},
+          {"set_point_C", nullable(s.set_C)}};
 }
 
 Json reading_json(const store::Reading& r) {

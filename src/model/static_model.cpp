@@ -12,6 +12,16 @@ std::optional<Mounting> parse_mounting(std::string_view c) {
   return std::nullopt;
 }
 
+std::string_view code(Direction d) {
+  return d == Direction::forward ? "forward" : "reverse";
+}
+
+std::optional<Direction> parse_direction(std::string_view c) {
+  if (c == "forward") return Direction::forward;
+  if (c == "reverse") return Direction::reverse;
+  return std::nullopt;
+}
+
 std::string_view to_string(Mounting m) {
   switch (m) {
     case Mounting::output_axis_along_head:

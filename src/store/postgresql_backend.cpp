@@ -225,8 +225,13 @@ class PostgresqlBackend final : public Backend {
         sql += n == 0 ? "(" : ", (";
         for (int c = 0; c < kColumns; ++c) sql += (c == 0 ? "$" : ", $") + std::to_string(++n);
         sql += ")";
-        p.add(run_id).add(r.step).add(r.repeat).add(r.angle_deg).add(r.direction);
-        p.add(r.mounting).add(r.sample).add(r.output_V).add(r.head_deg).add(r.temperature_C);
+        p.add(run_id).add(r.step).add(r.repeat).add(r.angle_deg);
+        p.add(std::string(model::code(r.direction)))
+            .add(std::string(model::code(r.mounting)))
+            .add(r.sample)
+            .add(r.output_V)
+            .add(r.head_deg)
+            .add(r.temperature_C);
         p.add(r.time_utc).add(r.range_V).add(r.nplc).add(reading_checksum(run_id, r));
       }
       exec(t, sql, p);
@@ -384,9 +389,9 @@ class PostgresqlBackend final : public Backend {
         r.step = row[0].as<long>();
         r.repeat = row[1].as<long>();
         r.angle_deg = row[2].as<double>();
-        r.direction = row[3].as<std::string>();
-        r.mounting = row[4].as<std::string>();
         r.sample = row[5].as<long>();
+        read_reading_codes(run_id, r, row[3].as<std::string>(), row[4].as<std::string>(),
+                           location_);
         r.output_V = row[6].as<double>();
         r.head_deg = optional_real(row[7]);
         r.temperature_C = optional_real(row[8]);

@@ -262,8 +262,9 @@ struct Fnv1a {
 
 long reading_checksum(long run_id, const Reading& r) {
   Fnv1a f;
-  f.number(run_id).number(r.step).number(r.repeat).number(r.angle_deg).text(r.direction);
-  f.text(r.mounting).number(r.sample).number(r.output_V).number(r.head_deg);
+  f.number(run_id).number(r.step).number(r.repeat).number(r.angle_deg);
+  f.text(std::string(model::code(r.direction))).text(std::string(model::code(r.mounting)));
+  f.number(r.sample).number(r.output_V).number(r.head_deg);
   f.number(r.temperature_C).text(r.time_utc).number(r.range_V).number(r.nplc);
   return static_cast<long>(f.h);
 }
@@ -277,6 +278,24 @@ void verify_reading(long run_id, const Reading& r, std::optional<long> stored,
                     "damaged or changed outside accelcal); restore it from a backup",
                 SourceLocation{location, 0, 0, ""});
   }
+}
+
+void read_reading_codes(long run_id, Reading& r, const std::string& direction,
+                        const std::string& mounting, const std::string& location) {
+  const auto d = model::parse_direction(direction);
+  const auto m = model::parse_mounting(mounting);
+  if (d && m) {
+    r.direction = *d;
+    r.mounting = *m;
+    return;
+  }
+  throw Error("run " + std::to_string(run_id) + " step " + std::to_string(r.step) + " sample " +
+                  std::to_string(r.sample) + ": the stored " +
+                  (d ? "mounting '" + mounting + "' is not oa or pa"
+                     : "direction '" + direction + "' is not forward or reverse") +
+                  " (the database was damaged or changed outside accelcal); restore it from a "
+                  "backup",
+              SourceLocation{location, 0, 0, ""});
 }
 
 RunStatus status_of(const std::string& s) {

@@ -30,6 +30,10 @@ RunStatus status_of(const std::string& s);
 /// changed by damage to the file, which SQLite's own checks cannot see, is caught on reading.
 long reading_checksum(long run_id, const Reading& r);
 /// Throws accelcal::Error naming the reading if `stored` (when there is one) does not match.
+/// A stored reading's direction and mounting from their text: a text no run writes is a damaged
+/// record (accelcal::Error naming the run, step and sample).
+void read_reading_codes(long run_id, Reading& r, const std::string& direction,
+                        const std::string& mounting, const std::string& location);
 void verify_reading(long run_id, const Reading& r, std::optional<long> stored,
                     const std::string& location);
 

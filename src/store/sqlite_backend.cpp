@@ -198,7 +198,10 @@ class SqliteBackend final : public Backend {
       Reading r = given;
       if (r.time_utc.empty()) r.time_utc = utc_now();
       s.bind(1, run_id).bind(2, r.step).bind(3, r.repeat).bind(4, r.angle_deg);
-      s.bind(5, r.direction).bind(6, r.mounting).bind(7, r.sample).bind(8, r.output_V);
+      s.bind(5, std::string(model::code(r.direction)))
+          .bind(6, std::string(model::code(r.mounting)))
+          .bind(7, r.sample)
+          .bind(8, r.output_V);
       s.bind(9, r.head_deg).bind(10, r.temperature_C);
       s.bind(11, r.time_utc);
       s.bind(12, r.range_V).bind(13, r.nplc).bind(14, reading_checksum(run_id, r));
@@ -330,9 +333,8 @@ class SqliteBackend final : public Backend {
       r.step = s.integer(0);
       r.repeat = s.integer(1);
       r.angle_deg = s.real(2);
-      r.direction = s.text(3);
-      r.mounting = s.text(4);
       r.sample = s.integer(5);
+      read_reading_codes(run_id, r, s.text(3), s.text(4), path_);
       r.output_V = s.real(6);
       r.head_deg = s.optional_real(7);
       r.temperature_C = s.optional_real(8);

@@ -112,8 +112,8 @@ TEST(LiveRunView, ARunningRunsStepAndProgress) {
     db.acquire_lease("run:1", id);
     std::vector<store::Reading> step0(2);
     for (long i = 0; i < 2; ++i) {
-      step0[i].direction = "forward";
-      step0[i].mounting = "oa";
+      step0[i].direction = model::Direction::forward;
+      step0[i].mounting = model::Mounting::output_axis_along_head;
       step0[i].sample = i;
       step0[i].output_V = 1e-4 * (1.0 + 0.1 * i);
       step0[i].time_utc = store::utc_now();

@@ -1,3 +1,4 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sqlite3.h>
@@ -96,8 +97,18 @@ std::vector<Reading> position(long step, int samples) {
   std::vector<Reading> out;
   for (int k = 0; k < samples; ++k) {
     const double angle = 90.0 * static_cast<double>(step % 4);
-    out.push_back(
-        Reading{step, 1, angle, "forward", "oa", k, 0.1 + 1e-7 * k, angle, {}, "", 1.0, 10.0});
+    out.push_back(Reading{step,
+                          1,
+                          angle,
+                          model::Direction::forward,
+                          model::Mounting::output_axis_along_head,
+                          k,
+                          0.1 + 1e-7 * k,
+                          angle,
+                          {},
+                          "",
+                          1.0,
+                          10.0});
   }
   return out;
 }
@@ -137,6 +148,33 @@ TEST_P(StoreTest, RunsAndReadingsRoundTrip) {
   EXPECT_EQ(*s.result(id, "fit"), "{\"k1\": 1}");
   EXPECT_FALSE(s.run(id + 1));
   EXPECT_EQ(s.integrity_check(), "ok");
+}
+
+// A reading's direction and mounting are types (issue 46): stored as their codes, read back as
+// the same values, and a code no run writes is a damaged record, named by run, step and sample.
+TEST_P(StoreTest, DirectionAndMountingRoundTripAndRefuseDamage) {
+  const std::string path = fresh("codes.db");
+  Store s(path);
+  const long id = s.create_run(a_run());
+  std::vector<Reading> p = position(0, 2);
+  p[1].direction = model::Direction::reverse;
+  p[1].mounting = model::Mounting::pendulous_axis_along_head;
+  s.add_readings(id, p);
+  const auto back = s.readings(id);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].direction, model::Direction::forward);
+  EXPECT_EQ(back[0].mounting, model::Mounting::output_axis_along_head);
+  EXPECT_EQ(back[1].direction, model::Direction::reverse);
+  EXPECT_EQ(back[1].mounting, model::Mounting::pendulous_axis_along_head);
+  exec(path, "UPDATE readings SET direction = 'sideways' WHERE sample = 1");
+  try {
+    (void)s.readings(id);
+    ADD_FAILURE() << "a damaged direction was read";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("run " + std::to_string(id) +
+                                               " step 0 sample 1: the stored direction "
+                                               "'sideways' is not forward or reverse"));
+  }
 }
 
 // A viewer's connection (accelcal serve): it reads what a station writes meanwhile and cannot

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "accelcal/model/static_model.hpp"
+
 namespace accelcal::calibration {
 
 enum class Order { forward, reverse, both };
@@ -16,7 +18,7 @@ struct Sequence {
   std::string unit;
   std::vector<double> positions_deg;
   Order order = Order::forward;
-  std::string mounting = "oa";
+  model::Mounting mounting = model::Mounting::output_axis_along_head;
   /// Wait after the head reports settled, s (of the station's clock: a simulated station with
   /// time_scale 100 waits a hundredth of it).
   double settle_s = 2.0;
@@ -92,7 +94,7 @@ struct Step {
   long index = 0;   ///< 0-based, over the whole plan
   long repeat = 1;  ///< the run number, 1-based, counting on from one temperature to the next
   double angle_deg = 0.0;
-  std::string direction;        ///< forward or reverse
+  model::Direction direction = model::Direction::forward;
   std::optional<double> set_C;  ///< the chamber set point of this step, if the plan has one
   /// A record's reading: its time from the run's start (a warm-up's turn-on), station seconds.
   std::optional<double> due_s;

@@ -11,6 +11,7 @@
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/units.hpp"
 #include "accelcal/io/csv.hpp"
+#include "accelcal/model/static_model.hpp"
 
 namespace accelcal::io {
 
@@ -22,11 +23,10 @@ struct PositionReading {
   double mean_output = 0.0;        ///< V or A (TumbleData::output_kind)
   std::optional<double> s_output;  ///< scatter of the rows, divisor n - 1; absent for one row
   std::size_t samples = 0;
-  std::optional<double> temperature_C;  ///< mean of the rows' temperature_C, when given
-  std::string direction;  ///< "forward" or "reverse" sequence, when the file says; else empty
-  /// "oa" (output axis along the head) or "pa" (pendulous axis), when the file says; else empty
-  /// (the mounting the command is told).
-  std::string mounting;
+  std::optional<double> temperature_C;        ///< mean of the rows' temperature_C, when given
+  std::optional<model::Direction> direction;  ///< when the file says
+  /// When the file says; else the mounting the command is told.
+  std::optional<model::Mounting> mounting;
   SourceLocation where;  ///< first row of this position, angle field
 };
 

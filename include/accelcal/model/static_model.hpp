@@ -57,6 +57,15 @@ std::string_view code(Mounting m);
 /// and options parses mountings here.
 std::optional<Mounting> parse_mounting(std::string_view code);
 
+/// Which way the head turns through a tumble's positions: a forward sequence and its reverse
+/// (hysteresis is the difference of the two at one angle).
+enum class Direction { forward, reverse };
+
+/// "forward" or "reverse", in files, the database and the documents.
+std::string_view code(Direction d);
+/// The direction of a code as code() gives it; nullopt for anything else.
+std::optional<Direction> parse_direction(std::string_view code);
+
 /// Specific-force components along IA, PA, OA, in g.
 template <class T>
 struct GravityComponents {

@@ -19,6 +19,8 @@
 #include <utility>
 #include <vector>
 
+#include "accelcal/model/static_model.hpp"
+
 namespace accelcal::store {
 
 enum class RunStatus { running, interrupted, complete, failed };
@@ -53,9 +55,9 @@ struct Reading {
   long step = 0;    ///< index in the plan's sequence of positions
   long repeat = 1;  ///< the plan's run number
   double angle_deg = 0.0;
-  std::string direction;  ///< forward or reverse
-  std::string mounting;   ///< oa or pa
-  long sample = 0;        ///< index within the position's READ?
+  model::Direction direction = model::Direction::forward;
+  model::Mounting mounting = model::Mounting::output_axis_along_head;
+  long sample = 0;  ///< index within the position's READ?
   double output_V = 0.0;
   std::optional<double> head_deg;       ///< the head's reading of its angle
   std::optional<double> temperature_C;  ///< the chamber's, when there is one
