@@ -169,7 +169,8 @@ accelcal_module(analysis
   SOURCES analysis/tumble_fit.cpp analysis/budget.cpp analysis/calibration.cpp
           analysis/allan.cpp analysis/json.cpp analysis/tempco.cpp analysis/curvefit.cpp
           analysis/tables.cpp analysis/turn_on.cpp analysis/record_tests.cpp analysis/threshold.cpp
-          analysis/static_tests_json.cpp
+          analysis/static_tests_json.cpp analysis/fit_text.cpp analysis/budget_text.cpp
+          analysis/uncertainty_text.cpp
   PUBLIC_DEPS accelcal::calibration accelcal::fit accelcal::io accelcal::stats accelcal::uncertainty
               nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt)
@@ -186,7 +187,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SEED_DIR}/table
                                                                ${SEED_DIR}/k1-proper.toml
                                                                ${SEED_DIR}/plan.toml)
 accelcal_module(seed
-  SOURCES seed/published_budget.cpp seed/seed.cpp seed/demo.cpp
+  SOURCES seed/published_budget.cpp seed/seed.cpp seed/demo.cpp seed/demo_text.cpp
   PUBLIC_DEPS accelcal::analysis accelcal::calibration accelcal::io accelcal::stats
               accelcal::uncertainty nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt)

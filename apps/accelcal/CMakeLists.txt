@@ -1,5 +1,4 @@
 add_library(accelcal_cli STATIC
-  fit_output.cpp
   static_test_output.cpp
   cmd_fit.cpp
   gravity_options.cpp
@@ -9,7 +8,6 @@ add_library(accelcal_cli STATIC
   cmd_curvefit.cpp
   cmd_tempco.cpp
   cmd_allan.cpp
-  budget_output.cpp
   cmd_run.cpp
   cmd_sim_server.cpp
   cmd_db.cpp
@@ -21,8 +19,7 @@ add_library(accelcal_cli STATIC
   cmd_dcc.cpp
   data_file_options.cpp
   quantity_option.cpp
-  table_output.cpp
-  uncertainty_output.cpp)
+  table_output.cpp)
 target_include_directories(accelcal_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(accelcal_cli PUBLIC
   accelcal::core accelcal::model accelcal::fit accelcal::uncertainty accelcal::stats accelcal::io

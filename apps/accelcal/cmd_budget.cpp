@@ -12,12 +12,14 @@
 #include <string>
 
 #include "accelcal/analysis/analysis_json.hpp"
+#include "accelcal/analysis/budget_text.hpp"
 #include "accelcal/analysis/calibration.hpp"
 #include "accelcal/analysis/tables.hpp"
 #include "accelcal/campaign/stored_run.hpp"
+#include "accelcal/core/units.hpp"
 #include "accelcal/io/tumble_data.hpp"
+#include "accelcal/seed/seed.hpp"
 #include "accelcal/seed/seed_json.hpp"
-#include "budget_output.hpp"
 #include "commands.hpp"
 #include "data_file_options.hpp"
 #include "json_output.hpp"
@@ -42,6 +44,18 @@ std::string catalogue_directory(const std::string& given) {
 }
 
 namespace {
+
+// The plan and, beside the station's budget, the seed paper's arithmetic from the same station.
+void print_budget_header(std::ostream& out, const calibration::Plan& plan) {
+  out << "accelcal budget: " << plan.file << '\n';
+  if (!plan.title.empty()) out << "  " << plan.title << '\n';
+  const seed::PublishedK1Budget published = seed::published_arithmetic(plan);
+  out << fmt::format(
+      "\nThe published arithmetic (Yu & Xiong 2018 eq. 18) from this station: "
+      "u_c(K1) = {:.3g} mA/g, U = {:.3g} mA/g (k = {:g})\n",
+      published.u_c_A_per_g / units::milli, published.expanded_A_per_g / units::milli,
+      published.coverage_factor);
+}
 
 struct BudgetArgs {
   std::string plan;
@@ -96,7 +110,8 @@ int run_budget(BudgetArgs a) {
   if (a.json) {
     print_json(seed::with_published_budget(analysis::budget_json(*plan, catalogue, report), *plan));
   } else {
-    print_budget_report(std::cout, *plan, report);
+    print_budget_header(std::cout, *plan);
+    analysis::print_budget_report(std::cout, report);
   }
   return 0;
 }

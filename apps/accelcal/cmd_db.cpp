@@ -24,7 +24,6 @@
 #include "accelcal/store/unit_names.hpp"
 #include "commands.hpp"
 #include "data_file_options.hpp"
-#include "fit_output.hpp"
 #include "json_output.hpp"
 
 #include "accelcal/campaign/stored_run.hpp"

@@ -9,6 +9,7 @@
 
 #include "accelcal/analysis/calibration.hpp"
 #include "accelcal/analysis/calibration_json.hpp"
+#include "accelcal/analysis/fit_text.hpp"
 #include "accelcal/analysis/tables.hpp"
 #include "accelcal/calibration/plan.hpp"
 #include "accelcal/campaign/stored_report_json.hpp"
@@ -16,7 +17,6 @@
 #include "accelcal/core/gravity.hpp"
 #include "commands.hpp"
 #include "data_file_options.hpp"
-#include "fit_output.hpp"
 #include "gravity_options.hpp"
 #include "json_output.hpp"
 #include "quantity_option.hpp"
@@ -134,10 +134,10 @@ int print_fit(const FitArgs& a, const io::TumbleData& data,
   for (const auto& f : report.fits) file_mountings = file_mountings || f.both_mountings;
   if (file_mountings) std::cout << " (runs in both mountings: as the file's mounting column says)";
   std::cout << "\n  coefficients per " << gravity::basis_text(settings.gravity) << "\n\n";
-  print_fit_table(std::cout, report, settings.options.mounting);
-  print_uncertainty_table(std::cout, report);
+  analysis::print_fit_table(std::cout, report, settings.options.mounting);
+  analysis::print_uncertainty_table(std::cout, report);
   std::cout << "\nRepeatability per unit (Type A, s with divisor n − 1, JCGM 100 4.2):\n";
-  print_summary_table(std::cout, report);
+  analysis::print_summary_table(std::cout, report);
   for (const auto& f : report.fits) {
     if (!f.n_position) continue;
     for (const auto& w : f.n_position->warnings) {

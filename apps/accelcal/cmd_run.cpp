@@ -10,13 +10,13 @@
 #include <iostream>
 #include <optional>
 
+#include "accelcal/analysis/fit_text.hpp"
 #include "accelcal/campaign/stored_report_json.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/instruments/instrument_error.hpp"
 #include "accelcal/station/campaign.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
-#include "fit_output.hpp"
 #include "json_output.hpp"
 #include "static_test_output.hpp"
 
@@ -67,10 +67,10 @@ int analyse(store::Store& db, long run_id, const RunArgs& a) {
       print_static_test(std::cout, done.static_test->key, done.static_test->document);
     } else {
       const analysis::FitResult& fit = done.calibration->fit;
-      print_fit_table(std::cout, fit, done.plan().mounting);
-      print_uncertainty_table(std::cout, fit);
+      analysis::print_fit_table(std::cout, fit, done.plan().mounting);
+      analysis::print_uncertainty_table(std::cout, fit);
       std::cout << "\nRepeatability (Type A, s with divisor n − 1):\n";
-      print_summary_table(std::cout, fit);
+      analysis::print_summary_table(std::cout, fit);
       if (!done.turn_on.is_null()) print_turn_on(std::cout, done.turn_on);
     }
   }

@@ -11,9 +11,9 @@
 
 #include "accelcal/analysis/analysis_json.hpp"
 #include "accelcal/analysis/calibration.hpp"
+#include "accelcal/analysis/uncertainty_text.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"
-#include "uncertainty_output.hpp"
 
 namespace accelcal::cli {
 
@@ -78,8 +78,8 @@ int run_uncertainty(const UncertaintyArgs& a) {
     if (mc) j["monte_carlo"] = analysis::monte_carlo_json(*mc);
     print_json(j);
   } else {
-    print_propagation(std::cout, model, options, result);
-    if (mc) print_monte_carlo(std::cout, result, *mc);
+    analysis::print_propagation(std::cout, model, options, result);
+    if (mc) analysis::print_monte_carlo(std::cout, result, *mc);
   }
   return mc && !mc->usable ? 1 : 0;
 }

@@ -1,13 +1,12 @@
-// Tables of fit results (their JSON is written by accelcal/analysis/analysis_json.hpp).
+// Fit results as text for a terminal: the tables `accelcal fit`, `run` and `demo` print (their
+// JSON is written by accelcal/analysis/analysis_json.hpp).
 #pragma once
 
 #include <ostream>
 
 #include "accelcal/analysis/tumble_fit.hpp"
 
-namespace accelcal::cli {
-
-using analysis::FitResult;
+namespace accelcal::analysis {
 
 void print_fit_table(std::ostream& out, const FitResult& report, model::Mounting mounting);
 /// The standard uncertainty of every coefficient per run and where it came from (nothing when
@@ -15,4 +14,4 @@ void print_fit_table(std::ostream& out, const FitResult& report, model::Mounting
 void print_uncertainty_table(std::ostream& out, const FitResult& report);
 void print_summary_table(std::ostream& out, const FitResult& report);
 
-}  // namespace accelcal::cli
+}  // namespace accelcal::analysis

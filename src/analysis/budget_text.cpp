@@ -1,16 +1,13 @@
-#include "budget_output.hpp"
+#include "accelcal/analysis/budget_text.hpp"
 
 #include <fmt/format.h>
 
+#include "accelcal/analysis/uncertainty_text.hpp"
 #include "accelcal/core/rounding.hpp"
 #include "accelcal/core/units.hpp"
 #include "accelcal/io/text_table.hpp"
-#include "accelcal/seed/seed.hpp"
-#include "uncertainty_output.hpp"
 
-namespace accelcal::cli {
-
-using analysis::BudgetResult;
+namespace accelcal::analysis {
 
 namespace {
 
@@ -35,21 +32,12 @@ void print_spread_table(std::ostream& out, const BudgetResult& report) {
     t.row({s.unit, set_point_text(s.temperature_C), s.coefficient + " (" + s.coefficient_unit + ")",
            std::to_string(s.test.n), fmt::format("{:.3g}", s.test.observed_s),
            fmt::format("{:.3g}", s.test.predicted_sd), fmt::format("{:.3g}", s.test.statistic),
-           rounding::p_value(s.test.p_value), analysis::verdict_text(s.test.verdict)});
+           rounding::p_value(s.test.p_value), verdict_text(s.test.verdict)});
   }
   t.print(out);
 }
 
-void print_budget_report(std::ostream& out, const calibration::Plan& plan,
-                         const BudgetResult& report) {
-  out << "accelcal budget: " << plan.file << '\n';
-  if (!plan.title.empty()) out << "  " << plan.title << '\n';
-  const seed::PublishedK1Budget published = seed::published_arithmetic(plan);
-  out << fmt::format(
-      "\nThe published arithmetic (Yu & Xiong 2018 eq. 18) from this station: "
-      "u_c(K1) = {:.3g} mA/g, U = {:.3g} mA/g (k = {:g})\n",
-      published.u_c_A_per_g / units::milli, published.expanded_A_per_g / units::milli,
-      published.coverage_factor);
+void print_budget_report(std::ostream& out, const BudgetResult& report) {
   out << "\nEach quantity once, at " << report.evaluated_at
       << " (every instrument error an input of its own)\n";
   print_propagation_results(out, report.nominal);
@@ -79,4 +67,4 @@ void print_budget_report(std::ostream& out, const calibration::Plan& plan,
   if (report.monte_carlo) print_monte_carlo(out, report.nominal, *report.monte_carlo);
 }
 
-}  // namespace accelcal::cli
+}  // namespace accelcal::analysis

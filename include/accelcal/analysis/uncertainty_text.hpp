@@ -1,4 +1,5 @@
-// Tables of an uncertainty evaluation (its JSON: accelcal/analysis/analysis_json.hpp).
+// An uncertainty evaluation as text for a terminal: the tables `accelcal uncertainty`, `budget`
+// and `demo` print (its JSON: accelcal/analysis/analysis_json.hpp).
 #pragma once
 
 #include <ostream>
@@ -9,7 +10,7 @@
 #include "accelcal/uncertainty/monte_carlo.hpp"
 #include "accelcal/uncertainty/propagation.hpp"
 
-namespace accelcal::cli {
+namespace accelcal::analysis {
 
 /// A value written to the resolution its uncertainty warrants (two digits of u and one guard);
 /// trailing zeros are kept (they are significant) unless strip_zeros.
@@ -29,4 +30,4 @@ void print_propagation_results(std::ostream& out, const uncertainty::Propagation
 /// The budget table of one output (used by the demo too).
 void print_budget_table(std::ostream& out, const uncertainty::OutputResult& r);
 
-}  // namespace accelcal::cli
+}  // namespace accelcal::analysis

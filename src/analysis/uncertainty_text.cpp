@@ -1,4 +1,4 @@
-#include "uncertainty_output.hpp"
+#include "accelcal/analysis/uncertainty_text.hpp"
 
 #include <fmt/format.h>
 
@@ -7,7 +7,7 @@
 #include "accelcal/core/rounding.hpp"
 #include "accelcal/io/text_table.hpp"
 
-namespace accelcal::cli {
+namespace accelcal::analysis {
 
 using uncertainty::BudgetRow;
 
@@ -198,4 +198,4 @@ void print_propagation(std::ostream& out, const uncertainty::ModelFile& model,
   }
 }
 
-}  // namespace accelcal::cli
+}  // namespace accelcal::analysis

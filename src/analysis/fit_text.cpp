@@ -1,4 +1,4 @@
-#include "fit_output.hpp"
+#include "accelcal/analysis/fit_text.hpp"
 
 #include "accelcal/core/rounding.hpp"
 
@@ -9,7 +9,7 @@
 #include "accelcal/analysis/analysis_json.hpp"
 #include "accelcal/io/text_table.hpp"
 
-namespace accelcal::cli {
+namespace accelcal::analysis {
 
 using analysis::KeyedValue;
 using analysis::reference_quantity_index;
@@ -162,4 +162,4 @@ void print_summary_table(std::ostream& out, const FitResult& report) {
   for (const auto& w : report.warnings) out << "\n  warning: " << w << '\n';
 }
 
-}  // namespace accelcal::cli
+}  // namespace accelcal::analysis
