@@ -17,6 +17,7 @@
 
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
+#include "accelcal/core/utc.hpp"
 #include "schema.hpp"
 
 namespace accelcal::store {
@@ -132,16 +133,7 @@ std::string redacted_location(const std::string& location) {
 }
 
 std::string utc_now() {
-  const auto now = std::chrono::system_clock::now();
-  const std::time_t t = std::chrono::system_clock::to_time_t(now);
-  const auto ms =
-      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", tm.tm_year + 1900,
-                tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec, static_cast<int>(ms));
-  return buf;
+  return utc::format(std::chrono::system_clock::now());
 }
 
 Store::Store(const std::string& location, Access access) : location_(redacted_location(location)) {

@@ -14,7 +14,7 @@ accelcal_test(unit_calibration SOURCES calibration_test.cpp LIBS accelcal::calib
 accelcal_test(unit_robustness SOURCES robustness_test.cpp LIBS accelcal::uncertainty accelcal::io accelcal::station)
 accelcal_test(unit_instruments SOURCES scpi_test.cpp serial_test.cpp LIBS accelcal::instruments)
 accelcal_test(unit_sim_server SOURCES sim_server_test.cpp LIBS accelcal::instruments accelcal::simulator)
-accelcal_test(unit_store SOURCES store_test.cpp LIBS accelcal::store SQLite::SQLite3 PkgConfig::PQXX)
+accelcal_test(unit_store SOURCES store_test.cpp store_location_test.cpp LIBS accelcal::store SQLite::SQLite3 PkgConfig::PQXX)
 accelcal_test(unit_report SOURCES report_test.cpp LIBS accelcal::report)
 accelcal_test(unit_station SOURCES station_file_test.cpp campaign_test.cpp LIBS accelcal::station accelcal::simulator)
 accelcal_test(unit_history SOURCES history_test.cpp LIBS accelcal::history)
