@@ -12,10 +12,9 @@ install(TARGETS ${ACCELCAL_MODULE_TARGETS} accelcal_all EXPORT accelcalTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/accelcal DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS accelcal RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# The modules the program loads on use from PREFIX/LIBDIR/accelcal (decisions 0017, 0020, 0021).
-install(TARGETS accelcal_store_postgresql accelcal_certificate_dcc accelcal_serve_http
-                accelcal_spreadsheet_xlsx
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/accelcal)
+# The program with every back end, which accelcal runs for the command lines that need one
+# (decision 0027).
+install(TARGETS accelcal_full RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/accelcal)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/catalogue/
         DESTINATION ${CMAKE_INSTALL_DATADIR}/accelcal/catalogue)
 install(EXPORT accelcalTargets NAMESPACE accelcal::
@@ -36,7 +35,7 @@ install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/CHANGELOG.md
 install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} RENAME copyright)
 
 # `make package`: a Debian package of all of the above under /usr (CPack, decision 0019). Its
-# Depends are the runtime libraries the program and the PostgreSQL module link, found by
+# Depends are the runtime libraries the two programs link, found by
 # dpkg-shlibdeps; building against the installed library needs the -dev packages of its
 # public dependencies too, which it recommends.
 set(CPACK_GENERATOR DEB)

@@ -32,30 +32,16 @@ function(accelcal_module name)
   endif()
 endfunction()
 
-# accelcal_loaded_module(<name> FOR <module> BUILT_MACRO <macro> SOURCES ... LIBS ...)
-# A module the program loads on use (src/common/module_loader.hpp; decisions 0017, 0020, 0021):
-# a MODULE library accelcal_<name> whose one exported symbol is its entry point, built with the
-# project's warnings and rounding, and made whenever accelcal_<module>, which loads it, is. That
-# module is told the version, the install's library directory and where the build tree has the
-# file (<macro>), and passes --export-dynamic on: the loaded module's undefined symbols are the
-# program's.
-function(accelcal_loaded_module name)
-  cmake_parse_arguments(M "" "FOR;BUILT_MACRO" "SOURCES;LIBS" ${ARGN})
-  add_library(accelcal_${name} MODULE ${M_SOURCES})
-  target_include_directories(accelcal_${name} PRIVATE ${PROJECT_SOURCE_DIR}/include)
-  target_link_libraries(accelcal_${name} PRIVATE ${M_LIBS})
-  target_compile_definitions(accelcal_${name} PRIVATE ACCELCAL_VERSION="${PROJECT_VERSION}")
-  set_target_properties(accelcal_${name} PROPERTIES CXX_VISIBILITY_PRESET hidden
-                                                    VISIBILITY_INLINES_HIDDEN ON)
-  accelcal_warnings(accelcal_${name})
-  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(accelcal_${name} PRIVATE -ffp-contract=off)
-  endif()
-  add_dependencies(accelcal_${M_FOR} accelcal_${name})
-  target_compile_definitions(accelcal_${M_FOR} PRIVATE
-    ACCELCAL_VERSION="${PROJECT_VERSION}" ACCELCAL_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
-    ${M_BUILT_MACRO}="$<TARGET_FILE:accelcal_${name}>")
-  target_include_directories(accelcal_${M_FOR} PRIVATE ${PROJECT_SOURCE_DIR}/src/common)
-  target_link_libraries(accelcal_${M_FOR} PRIVATE ${CMAKE_DL_LIBS})
-  target_link_options(accelcal_${M_FOR} INTERFACE -Wl,--export-dynamic)
+# accelcal_backend(<name> FOR <module> ENTRY <symbol> SOURCES ... LIBS ...)
+# An optional back end of a module (decision 0027): a static module accelcal::<name> of its
+# own, linked by the programs that want it (the package has all of them; ACCELCAL_WITH_*
+# leaves one out of a build). <module> declares <symbol>, the back end's one entry point,
+# weak and finds it null where the back end is not linked; linking accelcal::<name> links the
+# entry point (--undefined), so a program that names the target has the back end whether or
+# not it calls it by name.
+function(accelcal_backend name)
+  cmake_parse_arguments(M "" "FOR;ENTRY" "SOURCES;LIBS" ${ARGN})
+  accelcal_module(${name} SOURCES ${M_SOURCES} PUBLIC_DEPS accelcal::${M_FOR} PRIVATE_DEPS ${M_LIBS})
+  target_link_options(accelcal_${name} INTERFACE "LINKER:--undefined=${M_ENTRY}")
+  set_property(GLOBAL APPEND PROPERTY ACCELCAL_BACKENDS accelcal::${name})
 endfunction()

@@ -2,13 +2,10 @@
 #   model, stats, report, instruments, units -> core;  store -> model (directions, mountings);
 #   fit -> model
 #   certificate -> analysis, campaign, store (report inside for its HTML helpers, units through
-#   the TOML reader and for the DCC's SI units, history for the recommended next date; the DCC's
-#   writer and reader a module of their own, accelcal_certificate_dcc, libxml2 inside, loaded on
-#   use)
+#   the TOML reader and for the DCC's SI units, history for the recommended next date)
 #   history -> analysis, campaign, store (uncertainty, stats, report and Eigen inside)
 #   io -> model, core (stats inside for averages; model for directions and mountings)
-#   spreadsheet -> io (its writer a module of its own, accelcal_spreadsheet_xlsx, libxlsxwriter
-#   inside, loaded on use)
+#   spreadsheet -> io
 #   uncertainty -> core (stats and units inside)
 #   calibration -> uncertainty, fit, model (units inside; the whole plan file, its [sequence] too)
 #   simulator -> model (units inside, for its [simulator] table);  station -> calibration,
@@ -17,11 +14,11 @@
 #   seed -> analysis, calibration, io, stats, uncertainty (the paper's figures and the demo)
 #   campaign -> analysis, store, calibration, io (seed, station and stats inside: stored runs)
 #   design -> calibration (analysis, simulator, fit, uncertainty inside)
-#   live -> store, station, calibration (analysis, campaign and report inside);  serve -> nothing
-#   public (live, analysis, campaign, history, report inside; the HTTP server a module of its own,
-#   accelcal_serve_http, cpp-httplib inside, loaded on use)
-# fit and uncertainty are siblings: neither uses the other. The store's PostgreSQL back end is
-# a module of its own (accelcal_store_postgresql, libpqxx inside), loaded when one is opened.
+#   live -> store, station, calibration (analysis, campaign and report inside);  serve -> core
+# fit and uncertainty are siblings: neither uses the other. The optional back ends (decision
+# 0027), each linked by the programs that want it: store_postgresql -> store (libpqxx inside),
+# spreadsheet_xlsx -> spreadsheet (libxlsxwriter), certificate_dcc -> certificate (libxml2),
+# serve_http -> serve (cpp-httplib; live, analysis, campaign, history, report inside).
 # The version and the commit built from (decision 0019): one generated source, so that a new
 # commit recompiles it alone. Configuring again when HEAD moves keeps the commit current.
 find_package(Git QUIET)
@@ -44,12 +41,11 @@ if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
 endif()
 configure_file(core/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp @ONLY)
 
-# core: OpenSSL's libcrypto is loaded on first use (decision 0021): its headers only here.
+# core: SHA-256 and Base64 from OpenSSL's libcrypto (decision 0027: linked as usual).
 accelcal_module(core
-  SOURCES core/crypto.cpp core/error.cpp core/file.cpp core/gravity.cpp core/rounding.cpp
+  SOURCES core/error.cpp core/file.cpp core/gravity.cpp core/rounding.cpp
           core/text.cpp core/units.cpp core/utc.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp
-  PRIVATE_DEPS fmt::fmt PkgConfig::UTF8PROC ${CMAKE_DL_LIBS})
-target_include_directories(accelcal_core PRIVATE ${OPENSSL_INCLUDE_DIR})
+  PRIVATE_DEPS fmt::fmt PkgConfig::UTF8PROC OpenSSL::Crypto)
 
 accelcal_module(units
   SOURCES units/unit.cpp
@@ -101,16 +97,17 @@ accelcal_module(io
   PUBLIC_DEPS accelcal::model accelcal::core
   PRIVATE_DEPS accelcal::stats fmt::fmt)
 
-# spreadsheet: io's tables as Excel workbooks. The writer, libxlsxwriter inside, is a module of
-# its own, accelcal_spreadsheet_xlsx, loaded the first time a workbook is written (decision
-# 0021); its undefined symbols (io, core) are the program's.
-include(GNUInstallDirs)
+# spreadsheet: io's tables as Excel workbooks. The writer, libxlsxwriter inside, is the back
+# end accelcal::spreadsheet_xlsx (decision 0027).
 accelcal_module(spreadsheet
   SOURCES spreadsheet/xlsx.cpp
   PUBLIC_DEPS accelcal::io accelcal::core)
-accelcal_loaded_module(spreadsheet_xlsx FOR spreadsheet BUILT_MACRO ACCELCAL_XLSX_MODULE_BUILT
-  SOURCES spreadsheet/xlsx_writer.cpp
-  LIBS PkgConfig::XLSXWRITER fmt::fmt)
+target_include_directories(accelcal_spreadsheet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+if(ACCELCAL_WITH_XLSX)
+  accelcal_backend(spreadsheet_xlsx FOR spreadsheet ENTRY accelcal_spreadsheet_xlsx_module
+    SOURCES spreadsheet/xlsx_writer.cpp
+    LIBS PkgConfig::XLSXWRITER fmt::fmt)
+endif()
 
 # calibration: the tumble test's measurement model from the instruments' specifications.
 accelcal_module(calibration
@@ -138,16 +135,16 @@ accelcal_module(store
   SOURCES store/store.cpp store/schema.cpp store/sqlite_backend.cpp store/postgresql_loader.cpp
           store/unit_names.cpp store/clock_check.cpp
   PUBLIC_DEPS accelcal::model accelcal::core
-  PRIVATE_DEPS SQLite::SQLite3 fmt::fmt ${CMAKE_DL_LIBS})
+  PRIVATE_DEPS SQLite::SQLite3 fmt::fmt)
 target_include_directories(accelcal_store PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
-# The PostgreSQL back end is a module loaded when a postgresql:// database is opened
-# (docs/decisions/0017-postgresql-module.md): libpq's 25 shared libraries are then loaded by the
-# runs that use it, not by every run. Its own undefined symbols (the store's helpers,
-# accelcal::Error) are the program's, which therefore exports its symbols (--export-dynamic,
-# passed on to every program that links the store).
-accelcal_loaded_module(store_postgresql FOR store BUILT_MACRO ACCELCAL_POSTGRESQL_MODULE_BUILT
-  SOURCES store/postgresql_backend.cpp
-  LIBS PkgConfig::PQXX)
+# The PostgreSQL back end, libpqxx inside, is accelcal::store_postgresql (decision 0027): libpq
+# brings 25 shared libraries, which a program that never opens a postgresql:// database need
+# not load.
+if(ACCELCAL_WITH_POSTGRESQL)
+  accelcal_backend(store_postgresql FOR store ENTRY accelcal_store_postgresql_module
+    SOURCES store/postgresql_backend.cpp
+    LIBS PkgConfig::PQXX fmt::fmt)
+endif()
 
 accelcal_module(report
   SOURCES report/svg_chart.cpp report/certificate.cpp report/certificate_parts.cpp
@@ -234,19 +231,21 @@ accelcal_module(certificate
   PUBLIC_DEPS accelcal::analysis accelcal::campaign accelcal::store accelcal::calibration accelcal::core
               nlohmann_json::nlohmann_json
   PRIVATE_DEPS accelcal::model accelcal::report accelcal::units accelcal::history
-               tomlplusplus::tomlplusplus fmt::fmt ${CMAKE_DL_LIBS})
+               tomlplusplus::tomlplusplus fmt::fmt)
 target_include_directories(accelcal_certificate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common
                                                         ${CMAKE_CURRENT_BINARY_DIR}/generated)
-# The DCC's writer and reader are a module loaded when a DCC is written or read (decision
-# 0020): libxml2, with ICU and liblzma, is then loaded by the runs that use it, not by every
-# run. Its undefined symbols (labels, Base64, units, accelcal::Error) are the program's, which
-# exports them (--export-dynamic, from the store).
-accelcal_loaded_module(certificate_dcc FOR certificate BUILT_MACRO ACCELCAL_DCC_MODULE_BUILT
-  SOURCES certificate/xml.cpp certificate/dcc_schema.cpp certificate/dcc_parts.cpp
-          certificate/dcc_write.cpp certificate/dcc_results.cpp certificate/dcc_read.cpp
-          certificate/dcc_module.cpp
-  LIBS LibXml2::LibXml2 fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen Boost::headers)
-target_include_directories(accelcal_certificate_dcc PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# The DCC's writer and reader, libxml2 inside (with ICU and liblzma), are the back end
+# accelcal::certificate_dcc (decision 0027).
+if(ACCELCAL_WITH_DCC)
+  accelcal_backend(certificate_dcc FOR certificate ENTRY accelcal_certificate_dcc_module
+    SOURCES certificate/xml.cpp certificate/dcc_schema.cpp certificate/dcc_parts.cpp
+            certificate/dcc_write.cpp certificate/dcc_results.cpp certificate/dcc_read.cpp
+            certificate/dcc_module.cpp
+    LIBS accelcal::units accelcal::model LibXml2::LibXml2 fmt::fmt nlohmann_json::nlohmann_json
+         Eigen3::Eigen Boost::headers)
+  target_include_directories(accelcal_certificate_dcc PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated
+                                                              ${CMAKE_CURRENT_SOURCE_DIR}/common)
+endif()
 
 # design: the cheapest campaign reaching target uncertainties, checked by simulating it
 # (docs/design.md): the station's budget of each candidate plan, the simulated station, the
@@ -267,17 +266,19 @@ accelcal_module(live
   PRIVATE_DEPS accelcal::analysis accelcal::campaign accelcal::report fmt::fmt)
 
 # serve: the web view over HTTP (decision 0016). The HTTP server, cpp-httplib with OpenSSL,
-# zlib and Brotli inside, is a module of its own, accelcal_serve_http, loaded when a server is
-# made (decision 0021); its undefined symbols (live, analysis, history, report, store,
-# calibration, core) are the program's, which links those modules for the other commands too.
+# zlib and Brotli inside, is the back end accelcal::serve_http (decision 0027).
 accelcal_module(serve
   SOURCES serve/server.cpp
-  PRIVATE_DEPS accelcal::live accelcal::analysis accelcal::campaign accelcal::history accelcal::report
-               accelcal::store accelcal::calibration accelcal::core fmt::fmt Threads::Threads)
-accelcal_loaded_module(serve_http FOR serve BUILT_MACRO ACCELCAL_SERVE_MODULE_BUILT
-  SOURCES serve/http_server.cpp serve/connection_watch.cpp
-  LIBS PkgConfig::HTTPLIB OpenSSL::Crypto fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen
-       Boost::headers Threads::Threads)
+  PUBLIC_DEPS accelcal::core
+  PRIVATE_DEPS fmt::fmt Threads::Threads)
+target_include_directories(accelcal_serve PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+if(ACCELCAL_WITH_HTTP)
+  accelcal_backend(serve_http FOR serve ENTRY accelcal_serve_http_module
+    SOURCES serve/http_server.cpp serve/connection_watch.cpp
+    LIBS accelcal::live accelcal::analysis accelcal::campaign accelcal::history accelcal::report
+         accelcal::store accelcal::calibration PkgConfig::HTTPLIB OpenSSL::Crypto fmt::fmt
+         nlohmann_json::nlohmann_json Eigen3::Eigen Boost::headers Threads::Threads)
+endif()
 
 # accelcal::accelcal: every module, for a program that wants the whole library through the
 # umbrella header accelcal/accelcal.hpp (installed and exported with the modules).

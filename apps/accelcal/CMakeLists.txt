@@ -30,7 +30,22 @@ accelcal_warnings(accelcal_cli)
 target_compile_definitions(accelcal_cli PRIVATE
   ACCELCAL_VERSION="${PROJECT_VERSION}")
 
-add_executable(accelcal main.cpp huge_page_heap.cpp)
+# Two programs of one command line (decision 0027). accelcal links no optional back end, so
+# that the commands most runs are made of start without loading their libraries; a command
+# line that needs one (dispatch.cpp) is run by accelcal-full, which links every back end this
+# build has, beside accelcal in the build tree and in LIBEXECDIR/accelcal when installed.
+include(GNUInstallDirs)
+add_executable(accelcal main.cpp dispatch.cpp huge_page_heap.cpp)
+target_compile_definitions(accelcal PRIVATE ACCELCAL_VERSION="${PROJECT_VERSION}"
+                                            ACCELCAL_FRONT=1
+                                            ACCELCAL_INSTALL_LIBEXECDIR="${CMAKE_INSTALL_LIBEXECDIR}")
+get_property(accelcal_backends GLOBAL PROPERTY ACCELCAL_BACKENDS)
+add_executable(accelcal_full main.cpp huge_page_heap.cpp)
+set_target_properties(accelcal_full PROPERTIES OUTPUT_NAME accelcal-full)
+target_compile_definitions(accelcal_full PRIVATE ACCELCAL_VERSION="${PROJECT_VERSION}")
+target_link_libraries(accelcal_full PRIVATE accelcal_cli ${accelcal_backends})
+accelcal_warnings(accelcal_full)
+add_dependencies(accelcal accelcal_full)
 # The program finds its instrument catalogue beside itself (catalogue/, in the build tree) or in
 # ../share/accelcal/catalogue (installed); no path of the source tree is compiled in.
 add_custom_target(accelcal_catalogue
@@ -39,5 +54,4 @@ add_custom_target(accelcal_catalogue
   COMMENT "Catalogue beside the program")
 add_dependencies(accelcal accelcal_catalogue)
 target_link_libraries(accelcal PRIVATE accelcal_cli)
-target_compile_definitions(accelcal PRIVATE ACCELCAL_VERSION="${PROJECT_VERSION}")
 accelcal_warnings(accelcal)

@@ -7,6 +7,7 @@
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/version.hpp"
 #include "commands.hpp"
+#include "dispatch.hpp"
 #include "huge_page_heap.hpp"
 
 namespace {
@@ -89,6 +90,9 @@ bool wanted(const Command& c, int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+#ifdef ACCELCAL_FRONT
+  if (accelcal::cli::needs_backends(argc, argv)) return accelcal::cli::run_full_program(argv);
+#endif
   accelcal::cli::use_huge_page_heap(argc, argv);
   CLI::App app{
       "accelcal: calibration of precision accelerometers in the Earth's gravity field.\n"

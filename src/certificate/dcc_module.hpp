@@ -1,8 +1,6 @@
-// The Digital Calibration Certificate's writer and reader as a module of their own,
-// libaccelcal_certificate_dcc.so, loaded the first time a DCC is written or read (decision
-// 0020): libxml2 brings ICU and liblzma, whose loading cost every run of the program 2 ms of
-// start-up, DCC or not. Its undefined symbols (the labels, Base64, the units, accelcal::Error)
-// are the program's, which exports them.
+// The Digital Calibration Certificate's writer and reader, the back end
+// accelcal::certificate_dcc (decision 0027): libxml2 brings ICU and liblzma, which a program
+// that never writes or reads a DCC need not load.
 #pragma once
 
 #include <string>
@@ -13,14 +11,14 @@
 
 namespace accelcal::certificate::detail {
 
-/// What the module hands the program; `version` is the project version it was built with.
+/// What the back end hands the certificate module.
 struct DccModule {
-  const char* version;
   std::string (*write)(const Json& document, const std::string& html);
   Dcc (*read)(std::string_view xml, const std::string& file, const std::string& language);
 };
 
 }  // namespace accelcal::certificate::detail
 
-/// The module's one entry point, found by name with dlsym.
-extern "C" const accelcal::certificate::detail::DccModule* accelcal_certificate_dcc_module();
+/// The back end's one entry point: weak, null in a program without the back end.
+extern "C" [[gnu::weak]] const accelcal::certificate::detail::DccModule*
+accelcal_certificate_dcc_module();

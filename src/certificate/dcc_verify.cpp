@@ -1,28 +1,25 @@
-// Checking a DCC as a certificate file, and the DCC's writer and reader from their module
-// (dcc_module.hpp), loaded the first time one is asked for.
-#include <cstring>
+// Checking a DCC as a certificate file, and the DCC's writer and reader from their back end
+// (dcc_module.hpp) where the program links it.
 #include <string>
 
 #include "accelcal/certificate/content_json.hpp"
 #include "accelcal/certificate/dcc.hpp"
 #include "accelcal/certificate/dcc_json.hpp"
 #include "accelcal/core/error.hpp"
+#include "backend.hpp"
 #include "dcc_module.hpp"
-#include "module_loader.hpp"
 
 namespace accelcal::certificate {
 
 namespace {
 
-// Loaded once; the module stays loaded for the program's life.
 const detail::DccModule& module() {
-  static const auto loaded = accelcal::detail::load_module<detail::DccModule>(
-      {"libaccelcal_certificate_dcc.so", "ACCELCAL_DCC_MODULE", ACCELCAL_INSTALL_LIBDIR,
-       ACCELCAL_DCC_MODULE_BUILT, "accelcal_certificate_dcc_module",
-       "Digital Calibration Certificate module"},
-      ACCELCAL_VERSION);
-  if (loaded.module == nullptr) throw Error(loaded.error);
-  return *loaded.module;
+  if (accelcal_certificate_dcc_module == nullptr) {
+    throw Error(
+        accelcal::detail::missing_backend("Digital Calibration Certificate writer and reader",
+                                          "certificate_dcc", "ACCELCAL_WITH_DCC"));
+  }
+  return *accelcal_certificate_dcc_module();
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "accelcal/core/file.hpp"
 
 #include <fcntl.h>
+#include <openssl/evp.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -10,7 +11,6 @@
 #include <sstream>
 
 #include "accelcal/core/error.hpp"
-#include "crypto.hpp"
 
 namespace accelcal::file {
 
@@ -40,12 +40,10 @@ std::string read_text(const std::string& path) {
 }
 
 std::string sha256_hex(std::string_view data) {
-  // OpenSSL's EVP interface (decision 0010): a maintained, validated implementation, loaded on
-  // first use (decision 0021).
-  const detail::Crypto& c = detail::crypto();
+  // OpenSSL's EVP interface (decision 0010): a maintained, validated implementation.
   unsigned char digest[EVP_MAX_MD_SIZE];
   unsigned int length = 0;
-  if (c.digest(data.data(), data.size(), digest, &length, c.sha256(), nullptr) != 1) {
+  if (::EVP_Digest(data.data(), data.size(), digest, &length, ::EVP_sha256(), nullptr) != 1) {
     throw Error("SHA-256 could not be computed (OpenSSL EVP_Digest failed)");
   }
   static const char* hex = "0123456789abcdef";

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <iconv.h>
+#include <openssl/evp.h>
 #include <utf8proc.h>
 
 #include <cctype>
@@ -11,7 +12,6 @@
 #include <vector>
 
 #include "accelcal/core/error.hpp"
-#include "crypto.hpp"
 
 namespace accelcal::text {
 
@@ -216,13 +216,12 @@ std::string to_utf8(std::string_view bytes, const std::string& encoding, const s
   return out;
 }
 
-// Base64 by OpenSSL's EVP block coder (decision 0010): one maintained implementation, loaded
-// on first use (decision 0021).
+// Base64 by OpenSSL's EVP block coder (decision 0010): one maintained implementation.
 std::string base64_encode(std::string_view bytes) {
   std::string out(4 * ((bytes.size() + 2) / 3), '\0');
-  const int n = detail::crypto().encode_block(reinterpret_cast<unsigned char*>(out.data()),
-                                              reinterpret_cast<const unsigned char*>(bytes.data()),
-                                              static_cast<int>(bytes.size()));
+  const int n = ::EVP_EncodeBlock(reinterpret_cast<unsigned char*>(out.data()),
+                                  reinterpret_cast<const unsigned char*>(bytes.data()),
+                                  static_cast<int>(bytes.size()));
   out.resize(static_cast<std::size_t>(n));
   return out;
 }
@@ -235,9 +234,9 @@ std::optional<std::string> base64_decode(std::string_view text) {
   }
   if (compact.size() % 4 != 0) return std::nullopt;
   std::string out(compact.size() / 4 * 3, '\0');
-  const int n = detail::crypto().decode_block(
-      reinterpret_cast<unsigned char*>(out.data()),
-      reinterpret_cast<const unsigned char*>(compact.data()), static_cast<int>(compact.size()));
+  const int n = ::EVP_DecodeBlock(reinterpret_cast<unsigned char*>(out.data()),
+                                  reinterpret_cast<const unsigned char*>(compact.data()),
+                                  static_cast<int>(compact.size()));
   if (n < 0) return std::nullopt;
   // EVP_DecodeBlock counts the padding's bytes as data: take them off again.
   std::size_t size = static_cast<std::size_t>(n);

@@ -1,4 +1,4 @@
-// The web view's HTTP server (cpp-httplib, decision 0016), the module libaccelcal_serve_http.so
+// The web view's HTTP server (cpp-httplib, decision 0016), the back end accelcal::serve_http
 // (serve_module.hpp): the routes, the bounds on what a request may be, the answers.
 #include "accelcal/core/version.hpp"
 #include "connection_watch.hpp"
@@ -509,12 +509,11 @@ void stop_server(void* s) {
   if (server->watch) server->watch->close_all();
 }
 
-constexpr accelcal::serve::detail::ServeModule kModule{ACCELCAL_VERSION, open_server, close_server,
-                                                       server_port,      run_server,  stop_server};
+constexpr accelcal::serve::detail::ServeModule kModule{open_server, close_server, server_port,
+                                                       run_server, stop_server};
 
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) const accelcal::serve::detail::ServeModule*
-accelcal_serve_http_module() {
+extern "C" const accelcal::serve::detail::ServeModule* accelcal_serve_http_module() {
   return &kModule;
 }

@@ -1,5 +1,5 @@
-// `accelcal serve`'s options and the server's face in the program: the HTTP server itself is
-// the module libaccelcal_serve_http.so (serve_module.hpp), loaded when a server is made.
+// `accelcal serve`'s options and the server's face: the HTTP server itself is the back end
+// accelcal::serve_http (serve_module.hpp).
 #include "accelcal/serve/server.hpp"
 
 #include <arpa/inet.h>
@@ -17,34 +17,19 @@
 #include <utility>
 
 #include "accelcal/core/error.hpp"
-#include "accelcal/live/pages_json.hpp"
-#include "accelcal/live/run_view_json.hpp"
-#include "module_loader.hpp"
+#include "backend.hpp"
 #include "serve_module.hpp"
 
 namespace accelcal::serve {
 
 namespace {
 
-// The live pages and documents the module shows, which no command of the program calls itself:
-// named here so that the program links them, for the module to find (decision 0021). The other
-// modules it calls (analysis, history, report, store) the program uses anyway.
-[[gnu::used]] const void* const kForTheModule[] = {
-    reinterpret_cast<const void*>(&live::run_list_json),
-    reinterpret_cast<const void*>(&live::run_list_page),
-    reinterpret_cast<const void*>(&live::run_state_json),
-    reinterpret_cast<const void*>(&live::run_results_json),
-    reinterpret_cast<const void*>(&live::run_page),
-    reinterpret_cast<const void*>(&live::message_page)};
-
-// Loaded once; the module stays loaded for the program's life.
 const detail::ServeModule& module() {
-  static const auto loaded = accelcal::detail::load_module<detail::ServeModule>(
-      {"libaccelcal_serve_http.so", "ACCELCAL_SERVE_MODULE", ACCELCAL_INSTALL_LIBDIR,
-       ACCELCAL_SERVE_MODULE_BUILT, "accelcal_serve_http_module", "web view's HTTP module"},
-      ACCELCAL_VERSION);
-  if (loaded.module == nullptr) throw Error(loaded.error);
-  return *loaded.module;
+  if (accelcal_serve_http_module == nullptr) {
+    throw Error(accelcal::detail::missing_backend("web view's HTTP server", "serve_http",
+                                                  "ACCELCAL_WITH_HTTP"));
+  }
+  return *accelcal_serve_http_module();
 }
 
 }  // namespace

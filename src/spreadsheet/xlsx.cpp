@@ -1,23 +1,20 @@
-// Workbooks from the program: the writer is the module libaccelcal_spreadsheet_xlsx.so
-// (xlsx_module.hpp), loaded the first time one is written.
+// Workbooks: the writer is the back end accelcal::spreadsheet_xlsx (xlsx_module.hpp).
 #include "accelcal/spreadsheet/xlsx.hpp"
 
 #include "accelcal/core/error.hpp"
-#include "module_loader.hpp"
+#include "backend.hpp"
 #include "xlsx_module.hpp"
 
 namespace accelcal::spreadsheet {
 
 namespace {
 
-// Loaded once; the module stays loaded for the program's life.
 const detail::XlsxModule& module() {
-  static const auto loaded = accelcal::detail::load_module<detail::XlsxModule>(
-      {"libaccelcal_spreadsheet_xlsx.so", "ACCELCAL_XLSX_MODULE", ACCELCAL_INSTALL_LIBDIR,
-       ACCELCAL_XLSX_MODULE_BUILT, "accelcal_spreadsheet_xlsx_module", "spreadsheet module"},
-      ACCELCAL_VERSION);
-  if (loaded.module == nullptr) throw Error(loaded.error);
-  return *loaded.module;
+  if (accelcal_spreadsheet_xlsx_module == nullptr) {
+    throw Error(accelcal::detail::missing_backend("spreadsheet writer", "spreadsheet_xlsx",
+                                                  "ACCELCAL_WITH_XLSX"));
+  }
+  return *accelcal_spreadsheet_xlsx_module();
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// The spreadsheet writer, the module libaccelcal_spreadsheet_xlsx.so (xlsx_module.hpp):
+// The spreadsheet writer, the back end accelcal::spreadsheet_xlsx (xlsx_module.hpp):
 // io's tables as an Excel workbook by libxlsxwriter (decision 0013).
 #include "xlsx_module.hpp"
 
@@ -125,13 +125,12 @@ std::string workbook(const std::vector<io::Table>& tables) {
   return file::read_text(scratch_file);
 }
 
-constexpr detail::XlsxModule kModule{ACCELCAL_VERSION, workbook};
+constexpr detail::XlsxModule kModule{workbook};
 
 }  // namespace
 
 }  // namespace accelcal::spreadsheet
 
-extern "C" __attribute__((visibility("default"))) const accelcal::spreadsheet::detail::XlsxModule*
-accelcal_spreadsheet_xlsx_module() {
+extern "C" const accelcal::spreadsheet::detail::XlsxModule* accelcal_spreadsheet_xlsx_module() {
   return &accelcal::spreadsheet::kModule;
 }

@@ -677,10 +677,8 @@ void create_at_version(const std::string& url, const std::string& location, int 
 
 }  // namespace accelcal::store::detail
 
-extern "C" __attribute__((visibility("default"))) const accelcal::store::detail::PostgresqlModule*
-accelcal_store_postgresql_module() {
+extern "C" const accelcal::store::detail::PostgresqlModule* accelcal_store_postgresql_module() {
   static const accelcal::store::detail::PostgresqlModule module{
-      ACCELCAL_VERSION, &accelcal::store::detail::open_backend,
-      &accelcal::store::detail::create_at_version};
+      &accelcal::store::detail::open_backend, &accelcal::store::detail::create_at_version};
   return &module;
 }

@@ -1,10 +1,9 @@
-// Opening a postgresql:// database: the PostgreSQL back end is loaded from its module the first
-// time one is asked for (postgresql_module.hpp).
-#include <cstring>
+// Opening a postgresql:// database: through the PostgreSQL back end (postgresql_module.hpp)
+// where the program links it.
 #include <string>
 
 #include "accelcal/core/error.hpp"
-#include "module_loader.hpp"
+#include "backend.hpp"
 #include "postgresql_module.hpp"
 #include "schema.hpp"
 
@@ -12,45 +11,13 @@ namespace accelcal::store::detail {
 
 namespace {
 
-using accelcal::detail::ModuleFile;
-using accelcal::detail::open_module;
-using accelcal::detail::OpenedModule;
-
-constexpr const char* kModuleFile = "libaccelcal_store_postgresql.so";
-
-struct Loaded {
-  const PostgresqlModule* module = nullptr;
-  std::string error;  ///< why there is none
-};
-
-Loaded load() {
-  const ModuleFile file{kModuleFile,
-                        "ACCELCAL_POSTGRESQL_MODULE",
-                        ACCELCAL_INSTALL_LIBDIR,
-                        ACCELCAL_POSTGRESQL_MODULE_BUILT,
-                        "accelcal_store_postgresql_module",
-                        "PostgreSQL back end"};
-  const OpenedModule opened = open_module(file);
-  if (opened.missing) {
-    return {nullptr, "PostgreSQL support is not installed: accelcal looked for its back end " +
-                         std::string(kModuleFile) + " at " + opened.text +
-                         " (set ACCELCAL_POSTGRESQL_MODULE to the file to use another place)"};
-  }
-  if (opened.entry == nullptr) return {nullptr, opened.text};
-  using Entry = const PostgresqlModule* (*)();
-  const PostgresqlModule* m = reinterpret_cast<Entry>(opened.entry)();
-  if (std::strcmp(m->version, ACCELCAL_VERSION) != 0) {
-    return {nullptr, opened.text + " is the PostgreSQL back end of accelcal " + m->version +
-                         ", this program is " + ACCELCAL_VERSION + ": install them together"};
-  }
-  return {m, ""};
-}
-
-// Loaded once; the module stays loaded for the program's life.
 const PostgresqlModule& module(const std::string& location) {
-  static const Loaded loaded = load();
-  if (loaded.module == nullptr) throw Error(loaded.error, SourceLocation{location, 0, 0, ""});
-  return *loaded.module;
+  if (accelcal_store_postgresql_module == nullptr) {
+    throw Error(accelcal::detail::missing_backend("PostgreSQL back end", "store_postgresql",
+                                                  "ACCELCAL_WITH_POSTGRESQL"),
+                SourceLocation{location, 0, 0, ""});
+  }
+  return *accelcal_store_postgresql_module();
 }
 
 }  // namespace

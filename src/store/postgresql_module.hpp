@@ -1,8 +1,6 @@
-// The PostgreSQL back end as a module of its own, libaccelcal_store_postgresql.so, loaded the
-// first time a postgresql:// database is opened (docs/decisions/0017-postgresql-module.md):
-// libpq brings 25 shared libraries (Kerberos, LDAP, TLS) whose loading cost every run of the
-// program 6 ms of start-up, PostgreSQL or not. The module's own undefined symbols (the store's
-// schema and text helpers, accelcal::Error) come from the program, which exports them.
+// The PostgreSQL back end's face to the store (decision 0027): accelcal::store_postgresql,
+// libpqxx inside, whose libpq brings 25 shared libraries (Kerberos, LDAP, TLS) that a program
+// which never opens a postgresql:// database need not load.
 #pragma once
 
 #include <memory>
@@ -12,10 +10,8 @@
 
 namespace accelcal::store::detail {
 
-/// What the module hands the program. `version` is the project version it was built with: a
-/// module of another build is refused rather than called through a table that may not match.
+/// What the back end hands the store.
 struct PostgresqlModule {
-  const char* version;
   std::unique_ptr<Backend> (*open)(const std::string& url, const std::string& location,
                                    Access access);
   void (*create_at_version)(const std::string& url, const std::string& location, int version);
@@ -23,5 +19,6 @@ struct PostgresqlModule {
 
 }  // namespace accelcal::store::detail
 
-/// The module's one entry point, found by name with dlsym.
-extern "C" const accelcal::store::detail::PostgresqlModule* accelcal_store_postgresql_module();
+/// The back end's one entry point: weak, null in a program without the back end.
+extern "C" [[gnu::weak]] const accelcal::store::detail::PostgresqlModule*
+accelcal_store_postgresql_module();

@@ -215,23 +215,5 @@ TEST(CliDcc, ReadsOneMadeByHandAndRefusesAnInvalidOne) {
   EXPECT_EQ(run_accelcal({"dcc", "read", temp_path("no-such.xml")}).status, 2);
 }
 
-// The DCC's writer and reader are a module loaded on use (decision 0020): without it a DCC
-// cannot be read and the command says where it looked; a certificate without --dcc is issued
-// as before. The program itself no longer loads libxml2.
-TEST(CliDcc, ModuleMissingIsSaidSo) {
-  ::setenv("ACCELCAL_DCC_MODULE", "/nonexistent/libaccelcal_certificate_dcc.so", 1);
-  const auto read = run_accelcal({"dcc", "read", kHandMade});
-  const auto version = run_accelcal({"--version"});
-  ::unsetenv("ACCELCAL_DCC_MODULE");
-  EXPECT_EQ(read.status, 2);
-  EXPECT_THAT(read.err, HasSubstr("Digital Calibration Certificate module is not installed"));
-  EXPECT_THAT(read.err, HasSubstr("/nonexistent/libaccelcal_certificate_dcc.so"));
-  EXPECT_THAT(read.err, HasSubstr("set ACCELCAL_DCC_MODULE"));
-  EXPECT_EQ(version.status, 0);
-  const auto ldd = run_program("ldd", {ACCELCAL_BINARY});
-  EXPECT_EQ(ldd.status, 0) << ldd.err;
-  EXPECT_THAT(ldd.out, ::testing::Not(HasSubstr("libxml2")));
-}
-
 }  // namespace
 }  // namespace accelcal::testing

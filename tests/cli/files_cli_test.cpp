@@ -325,22 +325,6 @@ TEST(CliDb, BackupIsACompleteCopy) {
   EXPECT_THAT(self.err, HasSubstr("is an input of this command"));
 }
 
-// The PostgreSQL back end is a module of its own, loaded only when a postgresql:// database is
-// opened (decision 0017): without it the command says so and where to point, and SQLite works on.
-TEST(CliDb, PostgresqlModuleMissingIsSaidSo) {
-  const std::string db = temp_path("no-postgresql-module.db");
-  fs::remove(db);
-  ::setenv("ACCELCAL_POSTGRESQL_MODULE", "/nonexistent/libaccelcal_store_postgresql.so", 1);
-  const auto pg = run_accelcal({"db", "list", "--db", "postgresql://accelcal@127.0.0.1:9/none"});
-  const auto sqlite = run_accelcal({"db", "import", source_path(kSn1042), "--db", db});
-  ::unsetenv("ACCELCAL_POSTGRESQL_MODULE");
-  EXPECT_EQ(pg.status, 2);
-  EXPECT_THAT(pg.err, HasSubstr("PostgreSQL support is not installed"));
-  EXPECT_THAT(pg.err, HasSubstr("/nonexistent/libaccelcal_store_postgresql.so"));
-  EXPECT_THAT(pg.err, HasSubstr("set ACCELCAL_POSTGRESQL_MODULE"));
-  EXPECT_EQ(sqlite.status, 0) << sqlite.err;
-}
-
 // A PostgreSQL password need not be on the command line at all: libpq takes it from
 // PGPASSWORD or from a password file (~/.pgpass, or the one PGPASSFILE names). Without one the
 // message says so; a wrong one in the URL never shows.

@@ -1,0 +1,66 @@
+#include "dispatch.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <string_view>
+
+namespace accelcal::cli {
+
+bool needs_backends(int argc, char** argv) {
+  if (argc < 2) return false;
+  const std::string_view command = argv[1];
+  if (command == "certificate" || command == "dcc" || command == "serve") return true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view word = argv[i];
+    if (word == "--xlsx" || word.starts_with("--xlsx=")) return true;
+    if (word.find("postgresql://") != std::string_view::npos ||
+        word.find("postgres://") != std::string_view::npos) {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string full_program(std::string& tried) {
+  if (const char* env = std::getenv("ACCELCAL_FULL_PROGRAM"); env != nullptr && *env != '\0') {
+    if (::access(env, X_OK) == 0) return env;
+    tried = env;
+    return "";
+  }
+  std::error_code ec;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) {
+    tried = "(the program's own path, /proc/self/exe, cannot be read)";
+    return "";
+  }
+  const auto dir = self.parent_path();
+  for (const auto& candidate :
+       {dir / "accelcal-full",
+        dir.parent_path() / ACCELCAL_INSTALL_LIBEXECDIR / "accelcal" / "accelcal-full"}) {
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate.string();
+    tried += (tried.empty() ? "" : ", ") + candidate.string();
+  }
+  return "";
+}
+
+int run_full_program(char** argv) {
+  std::string tried;
+  const std::string program = full_program(tried);
+  if (program.empty()) {
+    std::cerr << "accelcal: error: this command needs accelcal-full (the program with the "
+                 "PostgreSQL, DCC, web and workbook back ends), which is not installed: looked "
+                 "at "
+              << tried << " (set ACCELCAL_FULL_PROGRAM to the file to use another place)\n";
+    return 2;
+  }
+  ::execv(program.c_str(), argv);
+  std::cerr << "accelcal: error: cannot run " << program << ": " << std::strerror(errno) << '\n';
+  return 2;
+}
+
+}  // namespace accelcal::cli
