@@ -167,7 +167,8 @@ accelcal_module(analysis
           analysis/allan.cpp analysis/json.cpp analysis/tempco.cpp analysis/curvefit.cpp
           analysis/tables.cpp analysis/turn_on.cpp analysis/record_tests.cpp analysis/threshold.cpp
           analysis/static_tests_json.cpp analysis/fit_text.cpp analysis/budget_text.cpp
-          analysis/uncertainty_text.cpp
+          analysis/uncertainty_text.cpp analysis/allan_text.cpp analysis/curvefit_text.cpp
+          analysis/tempco_text.cpp
   PUBLIC_DEPS accelcal::calibration accelcal::fit accelcal::io accelcal::stats accelcal::uncertainty
               nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt)
@@ -202,10 +203,10 @@ accelcal_module(campaign
 
 # history: a unit's calibrations across years, their drift and its recalibration interval.
 accelcal_module(history
-  SOURCES history/history.cpp history/unit_history.cpp history/page.cpp
+  SOURCES history/history.cpp history/unit_history.cpp history/page.cpp history/history_text.cpp
   PUBLIC_DEPS accelcal::analysis accelcal::campaign accelcal::store accelcal::calibration accelcal::model
               accelcal::core nlohmann_json::nlohmann_json
-  PRIVATE_DEPS accelcal::uncertainty accelcal::stats accelcal::report fmt::fmt Eigen3::Eigen)
+  PRIVATE_DEPS accelcal::uncertainty accelcal::stats accelcal::report accelcal::io fmt::fmt Eigen3::Eigen)
 
 # certificate: calibration certificates a lab issues: its profile and numbering, what a
 # certificate states (from a stored run's analysis), its page and its verification.
@@ -252,6 +253,7 @@ endif()
 # analysis of its runs.
 accelcal_module(design
   SOURCES design/spec.cpp design/predict.cpp design/design.cpp design/verify.cpp design/json.cpp
+          design/design_text.cpp
   PUBLIC_DEPS accelcal::calibration accelcal::model accelcal::core nlohmann_json::nlohmann_json
   PRIVATE_DEPS accelcal::analysis accelcal::simulator accelcal::fit accelcal::uncertainty
                accelcal::stats accelcal::io accelcal::units tomlplusplus::tomlplusplus fmt::fmt)

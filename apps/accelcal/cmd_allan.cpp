@@ -1,14 +1,12 @@
 // `accelcal allan FILE --rate-hz F`: the Allan family of a static record and its noise terms.
-#include <fmt/format.h>
-
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "accelcal/analysis/allan.hpp"
 #include "accelcal/analysis/allan_json.hpp"
+#include "accelcal/analysis/allan_text.hpp"
 #include "accelcal/analysis/tables.hpp"
-#include "accelcal/io/text_table.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"
 #include "quantity_option.hpp"
@@ -27,21 +25,6 @@ struct AllanArgs : AllanFileOptions {
   TableOutputArgs tables;
 };
 
-const char* noise_name(int alpha) {
-  switch (alpha) {
-    case 2:
-      return "white phase";
-    case 1:
-      return "flicker phase";
-    case 0:
-      return "white rate";
-    case -1:
-      return "flicker rate";
-    default:
-      return "random-walk rate";
-  }
-}
-
 int run_allan(AllanArgs a) {
   a.tables.inputs = {a.file};
   check_table_outputs(a.tables);
@@ -49,39 +32,12 @@ int run_allan(AllanArgs a) {
   for (const auto& note : result.notes) {
     std::cerr << "accelcal allan: note: " << a.file << ": " << note << '\n';
   }
-  const auto& points = result.points;
-  const auto& terms = result.terms;
   if (write_table_outputs(a.tables, {analysis::allan_table(result, a.unit)})) return 0;
   if (a.json) {
     print_json(analysis::allan_json(a, result));
     return 0;
   }
-  std::cout << fmt::format("accelcal allan: {} ({} samples at {} Hz), {}\n\n", a.file,
-                           result.samples, a.rate_hz, a.kind);
-  io::TextTable t;
-  t.column("tau (s)")
-      .column(a.kind)
-      .column("68 % low")
-      .column("68 % high")
-      .column("edf")
-      .column("noise (alpha)", io::TextTable::Align::left)
-      .column("terms");
-  for (const auto& p : points) {
-    t.row({fmt::format("{:.6g}", p.tau_s), fmt::format("{:.4g}", p.deviation),
-           p.ci_low ? fmt::format("{:.4g}", *p.ci_low) : "—",
-           p.ci_high ? fmt::format("{:.4g}", *p.ci_high) : "—", fmt::format("{:.3g}", p.edf),
-           fmt::format("{} ({:+d}, {})", noise_name(p.noise_alpha), p.noise_alpha, p.noise_source),
-           std::to_string(p.n)});
-  }
-  t.print(std::cout);
-  if (!terms.empty()) {
-    std::cout << "\nNoise terms (from the overlapping ADEV)\n";
-    for (const auto& nt : terms) {
-      std::cout << fmt::format("  {}: {:.4g} ± {:.2g} {} (read at tau = {:.4g} s, slope {:+.2f})\n",
-                               nt.name, nt.value, nt.std_uncertainty, nt.unit_note, nt.tau_s,
-                               nt.slope);
-    }
-  }
+  analysis::print_allan(std::cout, a, result);
   return 0;
 }
 

@@ -1,17 +1,11 @@
 // `accelcal curvefit FILE --x COL --y COL --degree N`: polynomial least squares of two columns.
-#include <fmt/format.h>
-
-#include <iomanip>
 #include <iostream>
-#include <optional>
 #include <string>
-#include <vector>
 
 #include "accelcal/analysis/curvefit.hpp"
 #include "accelcal/analysis/curvefit_json.hpp"
+#include "accelcal/analysis/curvefit_text.hpp"
 #include "accelcal/analysis/tables.hpp"
-#include "accelcal/core/rounding.hpp"
-#include "accelcal/io/text_table.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"
 #include "table_output.hpp"
@@ -25,40 +19,6 @@ struct CurvefitArgs : analysis::ColumnFitOptions {
   bool new_observation = false;
   TableOutputArgs tables;
 };
-
-// The coefficients' correlation matrix, three decimals (GUM H.3 states r = -0.930).
-void print_correlation(const Eigen::MatrixXd& r) {
-  io::TextTable t;
-  t.column("r", io::TextTable::Align::left);
-  for (Eigen::Index j = 0; j < r.cols(); ++j) t.column("B" + std::to_string(j));
-  for (Eigen::Index i = 0; i < r.rows(); ++i) {
-    std::vector<std::string> row{"B" + std::to_string(i)};
-    for (Eigen::Index j = 0; j < r.cols(); ++j) row.push_back(fmt::format("{:.3f}", r(i, j)));
-    t.row(std::move(row));
-  }
-  std::cout << "\nCorrelation of the coefficients:\n";
-  t.print(std::cout);
-}
-
-// The curve at the x asked for: y with its u (two digits, y to its place, JCGM 100 7.2.6).
-void print_predictions(const CurvefitArgs& a, const std::vector<fit::Prediction>& predictions) {
-  if (predictions.empty()) return;
-  io::TextTable t;
-  t.column(a.x).column(a.y).column("u");
-  if (a.new_observation) t.column("u of a new observation");
-  for (const auto& p : predictions) {
-    const rounding::RoundedResult r = rounding::round_result(p.value, p.std_uncertainty);
-    std::vector<std::string> row{fmt::format("{:g}", p.x), r.value, r.uncertainty};
-    if (a.new_observation) {
-      row.push_back(p.new_observation_std_uncertainty
-                        ? rounding::uncertainty_text(*p.new_observation_std_uncertainty)
-                        : "— (weighted fit)");
-    }
-    t.row(std::move(row));
-  }
-  std::cout << "\nPredicted (u from the coefficients' covariance, JCGM 100 eq. 13):\n";
-  t.print(std::cout);
-}
 
 int run_curvefit(CurvefitArgs a) {
   a.tables.inputs = {a.file};
@@ -75,33 +35,7 @@ int run_curvefit(CurvefitArgs a) {
     print_json(analysis::column_fit_json(a, cf));
     return f.usable ? 0 : 1;
   }
-  const std::string x = a.x0 == 0.0 ? a.x : "(" + a.x + " - " + fmt::format("{:g}", a.x0) + ")";
-  std::cout << "accelcal curvefit: " << a.file << ", " << a.y << " = B0 + B1 " << x
-            << (a.degree > 1 ? " + ... + B" + std::to_string(a.degree) + " " + x + "^" +
-                                   std::to_string(a.degree)
-                             : "")
-            << (f.weighted ? ", weighted by 1/u(" + a.y + ")^2" : "") << "\n\n";
-  if (!f.usable) {
-    std::cout << "  not usable: " << f.reason << '\n';
-    return 1;
-  }
-  io::TextTable table;
-  table.column("coefficient", io::TextTable::Align::left)
-      .column("value")
-      .column("std. uncertainty");
-  for (std::size_t j = 0; j < f.coefficients.size(); ++j) {
-    table.row({"B" + std::to_string(j), fmt::format("{:.15g}", f.coefficients[j]),
-               fmt::format("{:.6g}", f.std_uncertainty[j])});
-  }
-  table.print(std::cout);
-  std::cout << fmt::format(
-      "\n  n = {}, dof = {}, residual standard deviation = {:.6g}, condition of the "
-      "scaled design = {:.3g}\n",
-      cf.n, f.dof, f.residual_std, f.condition);
-  for (const auto& w : f.warnings) std::cout << "  warning: " << w << '\n';
-  if (f.coefficients.size() > 1) print_correlation(cf.correlation);
-  print_predictions(a, cf.predictions);
-  return 0;
+  return analysis::print_column_fit(std::cout, a, cf, a.new_observation) ? 0 : 1;
 }
 
 }  // namespace

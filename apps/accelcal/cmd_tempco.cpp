@@ -1,20 +1,15 @@
 // `accelcal tempco FILE`: scale-factor and bias temperature coefficients from runs at several
 // temperatures, with thermal hysteresis.
-#include <fmt/format.h>
-
 #include <iostream>
-#include <map>
 #include <optional>
 #include <string>
-#include <vector>
 
 #include "accelcal/analysis/tables.hpp"
 #include "accelcal/analysis/tempco.hpp"
 #include "accelcal/analysis/tempco_json.hpp"
+#include "accelcal/analysis/tempco_text.hpp"
 #include "accelcal/calibration/catalogue.hpp"
 #include "accelcal/campaign/stored_run.hpp"
-#include "accelcal/core/units.hpp"
-#include "accelcal/io/text_table.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
 #include "data_file_options.hpp"
@@ -75,37 +70,7 @@ int run_tempco(TempcoArgs a) {
     print_json(analysis::tempco_json(data.file, o, units, settings.gravity));
     return 0;
   }
-  std::cout << "accelcal tempco: " << data.file << ", degree " << a.degree << " in T, reference "
-            << a.reference_C << " degC\n\n";
-  io::TextTable t;
-  t.column("unit", io::TextTable::Align::left)
-      .column("runs")
-      .column("K1 at ref (mA/g)")
-      .column("SF TC (ppm/°C)")
-      .column("K0 at ref (µg)")
-      .column("bias TC (µg/°C)")
-      .column("K1 hysteresis (ppm)")
-      .column("K0 hysteresis (µg)");
-  for (const auto& u : units) {
-    auto pm = [](double v, double s, const char* f) {
-      return fmt::format(fmt::runtime(std::string(f) + " ± {:.2g}"), v, s);
-    };
-    const std::optional<analysis::RelativeSlope> tc = analysis::relative_slope(u.k1);
-    const std::optional<double> k1_hysteresis = analysis::k1_relative_hysteresis(u);
-    t.row({u.unit, std::to_string(u.temperature_C.size()),
-           u.k1.usable ? pm(u.k1.value, u.k1.u_value, "{:.8f}") : u.k1.reason,
-           tc ? pm(units::relative_to_ppm(tc->per_C), units::relative_to_ppm(tc->u_per_C), "{:.3f}")
-              : "—",
-           u.k0.usable ? pm(u.k0.value, u.k0.u_value, "{:.2f}") : u.k0.reason,
-           u.k0.usable ? pm(u.k0.slope_per_C, u.k0.u_slope_per_C, "{:.3f}") : "—",
-           k1_hysteresis ? fmt::format("{:.3g} at {:g} °C", units::relative_to_ppm(*k1_hysteresis),
-                                       u.k1_hysteresis->temperature_C)
-                         : "—",
-           u.k0_hysteresis ? fmt::format("{:.3g} at {:g} °C", u.k0_hysteresis->difference,
-                                         u.k0_hysteresis->temperature_C)
-                           : "—"});
-  }
-  t.print(std::cout);
+  analysis::print_tempco(std::cout, data.file, o, units);
   return 0;
 }
 
