@@ -196,7 +196,7 @@ target_include_directories(accelcal_seed PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/gen
 # a stored run's static test.
 accelcal_module(campaign
   SOURCES campaign/stored_run.cpp campaign/stored_report.cpp campaign/last_calibration.cpp
-          campaign/static_tests.cpp
+          campaign/static_tests.cpp campaign/stored_run_text.cpp
   PUBLIC_DEPS accelcal::analysis accelcal::store accelcal::calibration accelcal::io
               nlohmann_json::nlohmann_json
   PRIVATE_DEPS accelcal::seed accelcal::station accelcal::stats fmt::fmt)
@@ -229,9 +229,10 @@ accelcal_module(certificate
   SOURCES certificate/lab_profile.cpp certificate/content.cpp certificate/issue.cpp
           certificate/inventory.cpp certificate/conformity.cpp certificate/labels.cpp
           certificate/page.cpp certificate/dcc_verify.cpp certificate/dcc_json.cpp
+          certificate/issue_files.cpp
   PUBLIC_DEPS accelcal::analysis accelcal::campaign accelcal::store accelcal::calibration accelcal::core
               nlohmann_json::nlohmann_json
-  PRIVATE_DEPS accelcal::model accelcal::report accelcal::units accelcal::history
+  PRIVATE_DEPS accelcal::model accelcal::report accelcal::units accelcal::history accelcal::io
                tomlplusplus::tomlplusplus fmt::fmt)
 target_include_directories(accelcal_certificate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common
                                                         ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -2,24 +2,17 @@
 // under a lab profile, numbered and kept by the run database (docs/certificate.md).
 #include <fmt/format.h>
 
-#include <filesystem>
-#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
-#include "accelcal/certificate/content.hpp"
 #include "accelcal/certificate/content_json.hpp"
-#include "accelcal/certificate/inventory.hpp"
-#include "accelcal/certificate/issue.hpp"
+#include "accelcal/certificate/issue_files.hpp"
 #include "accelcal/certificate/issue_json.hpp"
-#include "accelcal/certificate/lab_profile.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
-#include "accelcal/io/text_table.hpp"
-#include "accelcal/report/pdf.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"
@@ -61,10 +54,8 @@ file::OutputOptions output_options(const CertificateArgs& a) {
   return o;
 }
 
-certificate::GatherOptions gather_options(const CertificateArgs& a,
-                                          const certificate::Inventory& inventory) {
+certificate::GatherOptions gather_options(const CertificateArgs& a) {
   certificate::GatherOptions o;
-  o.inventory = &inventory;
   o.allow_overdue = a.allow_overdue;
   o.allow_local_g = a.per_local_g;
   if (!a.decision_rule.empty()) {
@@ -76,75 +67,32 @@ certificate::GatherOptions gather_options(const CertificateArgs& a,
   o.customer = a.customer;
   o.serial_correction = a.serial_correction;
   o.clock_deviation = a.clock_deviation;
-  o.with_dcc = !a.dcc.empty();
   return o;
 }
 
-// The HTML beside the PDF when only --pdf is given: printed from it, and kept when no PDF
-// could be made.
-std::string html_file_of(const CertificateArgs& a) {
-  if (!a.html.empty() || a.pdf.empty()) return a.html;
-  std::filesystem::path p(a.pdf);
-  return p.replace_extension(".html").string();
-}
-
 int certificate_issue(const CertificateArgs& a) {
-  const std::string html = html_file_of(a);
-  // Before anything is numbered: outputs that would overwrite each other are refused.
-  file::check_distinct_outputs({{a.html.empty() ? "the HTML beside --pdf" : "--html", html},
-                                {"--pdf", a.pdf},
-                                {"--dcc", a.dcc}});
-  if (!html.empty()) file::check_output(html, output_options(a));
-  if (!a.pdf.empty()) file::check_output(a.pdf, output_options(a));
-  if (!a.dcc.empty()) file::check_output(a.dcc, output_options(a));
-  const certificate::LabProfile lab = certificate::read_lab_profile(a.lab);
-  const std::string inventory_file = a.inventory.empty() ? lab.inventory : a.inventory;
-  if (inventory_file.empty()) {
-    throw Error(
-        "no instrument inventory: the lab profile names none ([lab] inventory) and "
-        "--inventory was not given; a certificate states each instrument's calibration",
-        SourceLocation{a.lab, 0, 0, "lab.inventory"});
-  }
-  const certificate::Inventory inventory = certificate::read_inventory(inventory_file);
-  store::Store db(a.db, store::Access::existing);
-  const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
-  // Written before the number is committed, put in place after: a file that cannot be written
-  // leaves the number unused.
-  std::vector<std::unique_ptr<file::StagedOutput>> staged;
-  const auto stage = [&](const certificate::Issued& i) {
-    if (!html.empty())
-      staged.push_back(std::make_unique<file::StagedOutput>(html, i.html, output_options(a)));
-    if (!a.dcc.empty())
-      staged.push_back(std::make_unique<file::StagedOutput>(a.dcc, i.dcc, output_options(a)));
-  };
-  const certificate::Issued issued =
-      certificate::issue(db, a.run, lab, catalogue, gather_options(a, inventory), stage);
-  for (auto& s : staged) s->commit();
-  report::PdfResult pdf;
-  if (!a.pdf.empty()) pdf = report::print_pdf(html, a.pdf, {});
-  const store::Certificate& c = issued.certificate;
+  certificate::IssueFilesOptions o;
+  o.database = a.db;
+  o.run = a.run;
+  o.catalogue = catalogue_directory(a.catalogue);
+  o.lab = a.lab;
+  o.inventory = a.inventory;
+  o.html = a.html;
+  o.pdf = a.pdf;
+  o.dcc = a.dcc;
+  o.force = a.force;
+  o.gather = gather_options(a);
+  const certificate::IssueFilesResult r = certificate::issue_to_files(o);
   if (a.json) {
-    Json j = certificate::record_json(c);
-    j["html"] = html.empty() ? Json(nullptr) : Json(html);
-    j["pdf"] = pdf.written ? Json(a.pdf) : Json(nullptr);
-    j["dcc"] = a.dcc.empty() ? Json(nullptr) : Json(a.dcc);
-    print_json(j);
+    print_json(certificate::issued_files_json(r));
   } else {
-    std::vector<std::string> files;
-    for (const std::string* f : {&html, &a.dcc}) {
-      if (!f->empty()) files.push_back(*f);
-    }
-    if (pdf.written) files.push_back(a.pdf);
-    std::cout << fmt::format(
-        "certificate {} issued for run {}{}{}\n", c.number, c.run_id,
-        c.replaces.empty() ? "" : ", replacing " + c.replaces,
-        files.empty() ? "" : ", written to " + fmt::format("{}", fmt::join(files, ", ")));
+    certificate::print_issued(std::cout, r);
   }
-  if (!a.pdf.empty() && !pdf.written) {
+  if (!r.usable()) {
     std::cerr << fmt::format(
         "accelcal: certificate {} is issued and its HTML is in {}, but no PDF was written: "
         "{}\n",
-        c.number, html, pdf.reason);
+        r.certificate.number, r.html, r.pdf_reason);
     return 1;
   }
   return 0;
@@ -157,15 +105,9 @@ int certificate_list(const CertificateArgs& a) {
     Json j = Json::array();
     for (const auto& c : all) j.push_back(certificate::record_json(c));
     print_json(j);
-    return 0;
+  } else {
+    certificate::print_certificate_list(std::cout, all);
   }
-  io::TextTable t;
-  t.column("number", io::TextTable::Align::left)
-      .column("run")
-      .column("issued (UTC)", io::TextTable::Align::left)
-      .column("replaces", io::TextTable::Align::left);
-  for (const auto& c : all) t.row({c.number, std::to_string(c.run_id), c.issued_utc, c.replaces});
-  t.print(std::cout);
   return 0;
 }
 
@@ -210,21 +152,12 @@ int certificate_verify(const CertificateArgs& a) {
   std::optional<store::Store> db;
   if (!a.verify_db.empty()) db.emplace(a.verify_db, store::Access::existing);
   const certificate::Verification v = certificate::verify(text, db ? &*db : nullptr);
-  const bool intact = v.intact;
-  const std::string& reason = v.reason;
   if (a.json) {
-    print_json(Json{{"file", a.file},
-                    {"number", v.number},
-                    {"intact", intact},
-                    {"document_sha256", v.document_sha256},
-                    {"reason", intact ? Json(nullptr) : Json(reason)}});
-  } else if (intact) {
-    std::cout << fmt::format("{}: certificate {} is intact (document SHA-256 {})\n", a.file,
-                             v.number, v.document_sha256);
+    print_json(certificate::verification_json(a.file, v));
   } else {
-    std::cout << fmt::format("{}: NOT intact: {}\n", a.file, reason);
+    certificate::print_verification(std::cout, a.file, v);
   }
-  return intact ? 0 : 1;
+  return v.intact ? 0 : 1;
 }
 
 }  // namespace

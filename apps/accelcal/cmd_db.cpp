@@ -1,34 +1,22 @@
 // `accelcal db`: the runs in a database: list, show, export as CSV, import a CSV.
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <fstream>
-#include <iomanip>
 #include <iostream>
-#include <map>
-#include <optional>
-#include <sstream>
-#include <tuple>
+#include <nlohmann/json.hpp>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include "accelcal/calibration/catalogue.hpp"
+#include "accelcal/campaign/stored_run.hpp"
+#include "accelcal/campaign/stored_run_json.hpp"
+#include "accelcal/campaign/stored_run_text.hpp"
 #include "accelcal/certificate/issue.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
-#include "accelcal/core/text.hpp"
 #include "accelcal/core/utc.hpp"
-#include "accelcal/io/csv.hpp"
-#include "accelcal/io/tumble_data.hpp"
 #include "accelcal/store/store.hpp"
-#include "accelcal/store/unit_names.hpp"
 #include "commands.hpp"
 #include "data_file_options.hpp"
 #include "json_output.hpp"
-
-#include "accelcal/campaign/stored_run.hpp"
-#include "accelcal/campaign/stored_run_json.hpp"
-#include "accelcal/io/text_table.hpp"
 
 namespace accelcal::cli {
 
@@ -51,34 +39,10 @@ struct DbArgs {
 
 int db_list(const DbArgs& a) {
   const store::Store db(a.db, store::Access::existing);
-  const auto runs = db.runs();
-  const auto lookalikes = store::lookalike_units(runs);
   if (a.json) {
-    Json j = Json::array();
-    for (const auto& r : runs) {
-      Json record = campaign::run_record_json(db, r);
-      record["possible_duplicate_of"] = store::other_spellings(lookalikes, r.unit);
-      j.push_back(record);
-    }
-    print_json(j);
-    return 0;
-  }
-  io::TextTable t;
-  t.column("run")
-      .column("unit", io::TextTable::Align::left)
-      .column("status", io::TextTable::Align::left)
-      .column("readings")
-      .column("started (UTC)", io::TextTable::Align::left)
-      .column("reason", io::TextTable::Align::left);
-  for (const auto& r : runs) {
-    t.row({std::to_string(r.id), r.unit, store::to_string(r.status),
-           fmt::format("{}/{}", db.readings_count(r.id), r.planned_readings), r.started_utc,
-           r.reason});
-  }
-  t.print(std::cout);
-  for (const auto& group : lookalikes) {
-    fmt::print("possible duplicate: units {} differ only by case, width or white space\n",
-               store::describe(group));
+    print_json(campaign::run_list_json(db));
+  } else {
+    campaign::print_run_list(std::cout, db);
   }
   return 0;
 }
@@ -92,16 +56,8 @@ int db_show(const DbArgs& a) {
   }
   if (a.json) {
     print_json(campaign::stored_run_json(db, *r));
-    return 0;
-  }
-  std::cout << fmt::format(
-      "run {}: unit {}, station '{}', plan {}\n  status {}{}\n  readings {}/{}, "
-      "started {}{}\n",
-      r->id, r->unit, r->station, r->plan_file, store::to_string(r->status),
-      r->reason.empty() ? "" : " (" + r->reason + ")", db.readings_count(r->id),
-      r->planned_readings, r->started_utc, r->ended_utc.empty() ? "" : ", ended " + r->ended_utc);
-  for (const auto& e : db.events(a.run)) {
-    std::cout << fmt::format("  {}  {}: {}\n", e.time_utc, e.kind, e.message);
+  } else {
+    campaign::print_stored_run(std::cout, db, *r);
   }
   return 0;
 }
@@ -158,12 +114,7 @@ int db_import(const DbArgs& a) {
 // own invariants. Exit 1 when it finds a problem.
 int db_check(const DbArgs& a) {
   const store::Store db(a.db, store::Access::check);
-  std::string result = db.integrity_check();
-  if (db.schema_version() == store::kSchemaVersion) {
-    for (const std::string& problem : certificate::changed_certificates(db)) {
-      result = result == "ok" ? problem : result + "; " + problem;
-    }
-  }
+  const std::string result = certificate::check_database(db);
   if (a.json) {
     print_json(Json{{"database", db.path()},
                     {"backend", db.backend()},

@@ -123,6 +123,16 @@ std::string dcc_of(const store::Certificate& c) {
   return dcc;
 }
 
+std::string check_database(const store::Store& db) {
+  std::string result = db.integrity_check();
+  if (db.schema_version() == store::kSchemaVersion) {
+    for (const std::string& problem : changed_certificates(db)) {
+      result = result == "ok" ? problem : result + "; " + problem;
+    }
+  }
+  return result;
+}
+
 std::vector<std::string> changed_certificates(const store::Store& db) {
   std::vector<std::string> out;
   for (const auto& c : db.certificates()) {

@@ -45,6 +45,11 @@ std::string dcc_of(const store::Certificate& c);
 /// checksum (document_of), one line each; empty when all are intact.
 std::vector<std::string> changed_certificates(const store::Store& db);
 
+/// `db check`: every check the database offers (SQLite's full integrity check, or on
+/// PostgreSQL the store's own invariants) and, at the current schema, the stored certificates'
+/// checksums. "ok", or the problems found joined by "; ".
+std::string check_database(const store::Store& db);
+
 /// The latest certificate issued for `run_id` (the one issuing it again amends), if any.
 std::optional<store::Certificate> latest_of_run(const store::Store& db, long run_id);
 

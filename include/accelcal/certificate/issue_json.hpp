@@ -2,10 +2,12 @@
 // file against them.
 #pragma once
 
+#include <ostream>
 #include <string>
 
 #include "accelcal/certificate/content_json.hpp"
 #include "accelcal/certificate/issue.hpp"
+#include "accelcal/certificate/issue_files.hpp"
 #include "accelcal/store/store.hpp"
 
 namespace accelcal::certificate {
@@ -23,5 +25,14 @@ nlohmann::ordered_json record_json(const store::Certificate& c);
 /// the page or the DCC stored when it was issued (its SHA-256): that finds a file forged with a
 /// recomputed document hash too.
 Verification verify(const std::string& html, const store::Store* db);
+
+/// `certificate issue --json`: the record with the files written.
+nlohmann::ordered_json issued_files_json(const IssueFilesResult& result);
+
+/// "FILE: certificate N is intact (document SHA-256 ...)" or "FILE: NOT intact: why".
+void print_verification(std::ostream& out, const std::string& file, const Verification& v);
+
+/// `certificate verify --json`.
+nlohmann::ordered_json verification_json(const std::string& file, const Verification& v);
 
 }  // namespace accelcal::certificate
