@@ -155,6 +155,7 @@ accelcal_module(report
 accelcal_module(station
   SOURCES station/station_file.cpp station/sequencer.cpp station/timeline.cpp
           station/station_links.cpp station/campaign.cpp station/plan_check.cpp
+          station/progress_text.cpp
   PUBLIC_DEPS accelcal::calibration accelcal::instruments accelcal::store
   PRIVATE_DEPS accelcal::units tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json)
 target_include_directories(accelcal_station PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
@@ -168,7 +169,7 @@ accelcal_module(analysis
           analysis/tables.cpp analysis/turn_on.cpp analysis/record_tests.cpp analysis/threshold.cpp
           analysis/static_tests_json.cpp analysis/fit_text.cpp analysis/budget_text.cpp
           analysis/uncertainty_text.cpp analysis/allan_text.cpp analysis/curvefit_text.cpp
-          analysis/tempco_text.cpp
+          analysis/tempco_text.cpp analysis/static_tests_text.cpp
   PUBLIC_DEPS accelcal::calibration accelcal::fit accelcal::io accelcal::stats accelcal::uncertainty
               nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt)
@@ -196,7 +197,7 @@ target_include_directories(accelcal_seed PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/gen
 # a stored run's static test.
 accelcal_module(campaign
   SOURCES campaign/stored_run.cpp campaign/stored_report.cpp campaign/last_calibration.cpp
-          campaign/static_tests.cpp campaign/stored_run_text.cpp
+          campaign/static_tests.cpp campaign/stored_run_text.cpp campaign/finished_run.cpp
   PUBLIC_DEPS accelcal::analysis accelcal::store accelcal::calibration accelcal::io
               nlohmann_json::nlohmann_json
   PRIVATE_DEPS accelcal::seed accelcal::station accelcal::stats fmt::fmt)

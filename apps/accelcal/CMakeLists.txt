@@ -1,5 +1,4 @@
 add_library(accelcal_cli STATIC
-  static_test_output.cpp
   cmd_fit.cpp
   gravity_options.cpp
   cmd_demo.cpp

@@ -1,9 +1,7 @@
 #include <fmt/format.h>
 
-#include <iomanip>
 #include <iostream>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -14,7 +12,6 @@
 #include "accelcal/calibration/plan.hpp"
 #include "accelcal/campaign/stored_report_json.hpp"
 #include "accelcal/core/error.hpp"
-#include "accelcal/core/gravity.hpp"
 #include "commands.hpp"
 #include "data_file_options.hpp"
 #include "gravity_options.hpp"
@@ -111,56 +108,13 @@ campaign::StoredFit fit_stored_run(const FitArgs& a, const calibration::Catalogu
 // The tables (or the JSON, or the table files) of a fit.
 int print_fit(const FitArgs& a, const io::TumbleData& data,
               const analysis::CalibrationResult& result, const analysis::Json& document) {
-  const FitResult& report = result.fit;
-  const FitOptions& settings = result.settings;
   const bool all_usable = result.usable();
-  if (write_table_outputs(a.tables, {analysis::fit_table(report)})) return all_usable ? 0 : 1;
+  if (write_table_outputs(a.tables, {analysis::fit_table(result.fit)})) return all_usable ? 0 : 1;
   if (a.json) {
     print_json(document);
     return all_usable ? 0 : 1;
   }
-  std::cout << "accelcal fit: " << data.file << " ("
-            << (data.form == io::TumbleForm::long_form ? "long" : "wide") << " form, outputs in "
-            << data.output_unit << ")\n"
-            << "  method " << a.method
-            << (a.method == "auto" ? " (four-point closed form below 8 positions, else N-position)"
-                                   : "")
-            << "; ";
-  if (settings.resistance_ohm) std::cout << "R = " << *settings.resistance_ohm << " ohm, ";
-  std::cout << "theta0 = " << settings.options.level_angle_rad << " rad, "
-            << gravity::describe(settings.gravity) << ", mounting "
-            << model::to_string(settings.options.mounting);
-  bool file_mountings = false;
-  for (const auto& f : report.fits) file_mountings = file_mountings || f.both_mountings;
-  if (file_mountings) std::cout << " (runs in both mountings: as the file's mounting column says)";
-  std::cout << "\n  coefficients per " << gravity::basis_text(settings.gravity) << "\n\n";
-  analysis::print_fit_table(std::cout, report, settings.options.mounting);
-  analysis::print_uncertainty_table(std::cout, report);
-  std::cout << "\nRepeatability per unit (Type A, s with divisor n − 1, JCGM 100 4.2):\n";
-  analysis::print_summary_table(std::cout, report);
-  for (const auto& f : report.fits) {
-    if (!f.n_position) continue;
-    for (const auto& w : f.n_position->warnings) {
-      std::cout << "\nUnit " << f.unit << " run " << f.run << ": warning: " << w << '\n';
-    }
-  }
-  bool any_four = false;
-  for (const auto& f : report.fits) {
-    any_four = any_four || f.method == analysis::FitMethod::four_point;
-    if (f.n_position && !f.n_position->combinations.empty()) {
-      std::string names;
-      for (const auto& t : f.n_position->not_identified) names += (names.empty() ? "" : ", ") + t;
-      std::cout << "\nUnit " << f.unit << " run " << f.run << ": not identified " << names
-                << "; reported combinations:\n";
-      for (const auto& c : f.n_position->combinations) std::cout << "  - " << c << '\n';
-    }
-  }
-  if (any_four) {
-    std::cout << "\nWhat four points cannot separate:\n";
-    for (const auto& l : fit::four_point_limitations(settings.options.mounting)) {
-      std::cout << "  - " << l << '\n';
-    }
-  }
+  analysis::print_calibration_fit(std::cout, data, result, a.method);
   return all_usable ? 0 : 1;
 }
 

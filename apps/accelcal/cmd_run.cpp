@@ -6,19 +6,17 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <iomanip>
 #include <iostream>
 #include <optional>
 
-#include "accelcal/analysis/fit_text.hpp"
 #include "accelcal/campaign/stored_report_json.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/instruments/instrument_error.hpp"
 #include "accelcal/station/campaign.hpp"
+#include "accelcal/station/progress_text.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"
-#include "static_test_output.hpp"
 
 namespace accelcal::cli {
 
@@ -40,39 +38,16 @@ struct RunArgs {
   std::string progress;  ///< bar, lines or none; empty: a bar on a terminal, else lines
 };
 
-std::string clock_text(double s) {
-  const long t = static_cast<long>(s + 0.5);
-  return fmt::format("{}:{:02d}:{:02d}", t / 3600, (t / 60) % 60, t % 60);
-}
-
 using Json = analysis::Json;
 
 // The results stored at the end of a complete run (campaign::store_finished_run), printed.
 int analyse(store::Store& db, long run_id, const RunArgs& a) {
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
   const campaign::FinishedRun done = campaign::store_finished_run(db, run_id, catalogue);
-  const std::string& unit = done.run->record.unit;
   if (a.json) {
-    Json out{{"run_id", run_id}, {"status", "complete"}};
-    if (done.static_test) {
-      out[done.static_test->key] = done.static_test->document;
-    } else {
-      out["fit"] = done.fit;
-      if (!done.turn_on.is_null()) out["turn_on_repeatability"] = done.turn_on;
-    }
-    print_json(out);
+    print_json(campaign::finished_run_json(run_id, done));
   } else {
-    std::cout << "\nResults of run " << run_id << " (unit " << unit << "):\n";
-    if (done.static_test) {
-      print_static_test(std::cout, done.static_test->key, done.static_test->document);
-    } else {
-      const analysis::FitResult& fit = done.calibration->fit;
-      analysis::print_fit_table(std::cout, fit, done.plan().mounting);
-      analysis::print_uncertainty_table(std::cout, fit);
-      std::cout << "\nRepeatability (Type A, s with divisor n − 1):\n";
-      analysis::print_summary_table(std::cout, fit);
-      if (!done.turn_on.is_null()) print_turn_on(std::cout, done.turn_on);
-    }
+    campaign::print_finished_run(std::cout, run_id, done);
   }
   return done.usable() ? 0 : 1;
 }
@@ -120,45 +95,32 @@ station::Campaign open(store::Store& db, const RunArgs& a) {
   }
 }
 
-std::string step_text(const station::Progress& p) {
-  return fmt::format("step {}/{}  run {}  {:g} deg  elapsed {}  ETA {}", p.done, p.total, p.repeat,
-                     p.angle_deg, clock_text(p.elapsed_s), clock_text(p.eta_s));
-}
-
-std::string soak_text(const station::SoakProgress& s) {
-  return fmt::format(
-      "soaking at {:g} °C: chamber {:.2f} °C ({:+.2f} °C), {}", s.set_C, s.temperature_C,
-      s.distance_C,
-      s.held_s > 0.0
-          ? fmt::format("{} of {} held, {} left", clock_text(s.held_s), clock_text(s.soak_s),
-                        clock_text(s.soak_s - s.held_s))
-          : fmt::format("not yet within tolerance, then {} to hold", clock_text(s.soak_s)));
-}
-
 // A bar redrawn in place on a terminal (five times a second at most during a soak).
 void bar_progress(station::SequencerHooks& hooks) {
   hooks.progress = [](const station::Progress& p) {
-    std::cerr << "\r  " << step_text(p) << "   " << std::flush;
+    std::cerr << "\r  " << station::step_text(p) << "   " << std::flush;
   };
   hooks.soak =
       [last = std::chrono::steady_clock::time_point{}](const station::SoakProgress& s) mutable {
         const auto now = std::chrono::steady_clock::now();
         if (now - last < std::chrono::milliseconds(200)) return;
         last = now;
-        std::cerr << "\r  " << soak_text(s) << "   " << std::flush;
+        std::cerr << "\r  " << station::soak_text(s) << "   " << std::flush;
       };
 }
 
 // One line per step and per minute of a soak (of the station's clock), each flushed: what a log
 // file shows while the campaign runs. On standard output, or standard error under --json.
 void line_progress(station::SequencerHooks& hooks, std::ostream& out) {
-  hooks.progress = [&out](const station::Progress& p) { out << step_text(p) << std::endl; };
+  hooks.progress = [&out](const station::Progress& p) {
+    out << station::step_text(p) << std::endl;
+  };
   hooks.soak = [&out, minute = -1.0, set = 0.0](const station::SoakProgress& s) mutable {
     if (s.set_C != set) minute = -1.0, set = s.set_C;
     const double m = std::floor(s.elapsed_s / 60.0);
     if (m <= minute) return;
     minute = m;
-    out << soak_text(s) << std::endl;
+    out << station::soak_text(s) << std::endl;
   };
 }
 

@@ -103,6 +103,7 @@
 #include "accelcal/spreadsheet/xlsx.hpp"
 #include "accelcal/station/campaign.hpp"
 #include "accelcal/station/plan_check.hpp"
+#include "accelcal/station/progress_text.hpp"
 #include "accelcal/station/sequencer.hpp"
 #include "accelcal/station/station_file.hpp"
 #include "accelcal/station/station_links.hpp"

@@ -7,6 +7,8 @@
 #include <algorithm>
 
 #include "accelcal/analysis/analysis_json.hpp"
+#include "accelcal/core/gravity.hpp"
+#include "accelcal/fit/four_point.hpp"
 #include "accelcal/io/text_table.hpp"
 
 namespace accelcal::analysis {
@@ -160,6 +162,53 @@ void print_summary_table(std::ostream& out, const FitResult& report) {
            "largest of the runs' own.\n";
   }
   for (const auto& w : report.warnings) out << "\n  warning: " << w << '\n';
+}
+
+void print_calibration_fit(std::ostream& out, const io::TumbleData& data,
+                           const CalibrationResult& result, const std::string& method) {
+  const FitResult& report = result.fit;
+  const FitOptions& settings = result.settings;
+  out << "accelcal fit: " << data.file << " ("
+      << (data.form == io::TumbleForm::long_form ? "long" : "wide") << " form, outputs in "
+      << data.output_unit << ")\n"
+      << "  method " << method
+      << (method == "auto" ? " (four-point closed form below 8 positions, else N-position)" : "")
+      << "; ";
+  if (settings.resistance_ohm) out << "R = " << *settings.resistance_ohm << " ohm, ";
+  out << "theta0 = " << settings.options.level_angle_rad << " rad, "
+      << gravity::describe(settings.gravity) << ", mounting "
+      << model::to_string(settings.options.mounting);
+  bool file_mountings = false;
+  for (const auto& f : report.fits) file_mountings = file_mountings || f.both_mountings;
+  if (file_mountings) out << " (runs in both mountings: as the file's mounting column says)";
+  out << "\n  coefficients per " << gravity::basis_text(settings.gravity) << "\n\n";
+  print_fit_table(out, report, settings.options.mounting);
+  print_uncertainty_table(out, report);
+  out << "\nRepeatability per unit (Type A, s with divisor n − 1, JCGM 100 4.2):\n";
+  print_summary_table(out, report);
+  for (const auto& f : report.fits) {
+    if (!f.n_position) continue;
+    for (const auto& w : f.n_position->warnings) {
+      out << "\nUnit " << f.unit << " run " << f.run << ": warning: " << w << '\n';
+    }
+  }
+  bool any_four = false;
+  for (const auto& f : report.fits) {
+    any_four = any_four || f.method == FitMethod::four_point;
+    if (f.n_position && !f.n_position->combinations.empty()) {
+      std::string names;
+      for (const auto& t : f.n_position->not_identified) names += (names.empty() ? "" : ", ") + t;
+      out << "\nUnit " << f.unit << " run " << f.run << ": not identified " << names
+          << "; reported combinations:\n";
+      for (const auto& c : f.n_position->combinations) out << "  - " << c << '\n';
+    }
+  }
+  if (any_four) {
+    out << "\nWhat four points cannot separate:\n";
+    for (const auto& l : fit::four_point_limitations(settings.options.mounting)) {
+      out << "  - " << l << '\n';
+    }
+  }
 }
 
 }  // namespace accelcal::analysis

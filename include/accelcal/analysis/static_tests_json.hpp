@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -18,5 +19,11 @@ Json bias_stability_json(const std::string& unit, const std::vector<BiasStabilit
                          long late, const calibration::Sequence::BiasStability& spec);
 Json threshold_json(const std::string& unit, const std::vector<ThresholdResult>& runs,
                     const calibration::Sequence::Threshold& spec);
+
+/// A turn-on repeatability document (docs/json.md, "turn_on_repeatability") as text.
+void print_turn_on(std::ostream& out, const Json& t);
+/// A warm-up, bias stability or threshold document, named by its key, as text: what
+/// `accelcal run` prints at the end of a static test.
+void print_static_test(std::ostream& out, const std::string& key, const Json& doc);
 
 }  // namespace accelcal::analysis

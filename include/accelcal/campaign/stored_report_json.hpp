@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -114,5 +115,13 @@ struct FinishedRun {
 /// accelcal::Error as load_stored_run and analyse_stored_run do, and for a run without a plan.
 FinishedRun store_finished_run(store::Store& db, long run_id,
                                const calibration::Catalogue& catalogue);
+
+/// `accelcal run --json` at the end of a complete run: its id, "complete", and the static
+/// test's document under its key, or the fit with the turn-on repeatability.
+Json finished_run_json(long run_id, const FinishedRun& done);
+
+/// What `accelcal run` prints at the end of a complete run: the static test's results, or the
+/// fit, uncertainty and repeatability tables with the turn-on repeatability.
+void print_finished_run(std::ostream& out, long run_id, const FinishedRun& done);
 
 }  // namespace accelcal::campaign

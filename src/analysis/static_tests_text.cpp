@@ -1,10 +1,8 @@
-#include "static_test_output.hpp"
+#include "accelcal/analysis/static_tests_json.hpp"
 
 #include <fmt/format.h>
 
-namespace accelcal::cli {
-
-using analysis::Json;
+namespace accelcal::analysis {
 
 namespace {
 
@@ -114,4 +112,4 @@ void print_static_test(std::ostream& out, const std::string& key, const Json& do
     out << "  not usable: " << doc["reason"].get<std::string>() << '\n';
 }
 
-}  // namespace accelcal::cli
+}  // namespace accelcal::analysis
