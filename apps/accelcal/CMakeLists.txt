@@ -4,6 +4,7 @@ add_library(accelcal_cli STATIC
   cmd_demo.cpp
   cmd_uncertainty.cpp
   cmd_budget.cpp
+  catalogue_directory.cpp
   cmd_curvefit.cpp
   cmd_tempco.cpp
   cmd_allan.cpp

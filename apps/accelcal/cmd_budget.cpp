@@ -1,13 +1,6 @@
 // `accelcal budget PLAN.toml [--data FILE]`: the tumble test's uncertainty from the instruments'
 // specifications, and whether the run-to-run spread is what the random effects explain.
-#include <fmt/format.h>
-
-#include <cmath>
-#include <cstdlib>
-#include <filesystem>
-#include <iomanip>
 #include <iostream>
-#include <map>
 #include <optional>
 #include <string>
 
@@ -16,8 +9,7 @@
 #include "accelcal/analysis/calibration.hpp"
 #include "accelcal/analysis/tables.hpp"
 #include "accelcal/campaign/stored_run.hpp"
-#include "accelcal/core/units.hpp"
-#include "accelcal/io/tumble_data.hpp"
+#include "accelcal/seed/demo_text.hpp"
 #include "accelcal/seed/seed.hpp"
 #include "accelcal/seed/seed_json.hpp"
 #include "commands.hpp"
@@ -27,37 +19,7 @@
 
 namespace accelcal::cli {
 
-std::string catalogue_directory(const std::string& given) {
-  if (!given.empty()) return given;
-  if (const char* env = std::getenv("ACCELCAL_CATALOGUE")) return env;
-  // Beside the program (a build tree), else where it is installed (bin/../share/accelcal, or
-  // libexec/accelcal/../../share/accelcal for accelcal-full).
-  std::error_code ec;
-  const auto program = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    for (const auto& candidate :
-         {program.parent_path() / "catalogue",
-          program.parent_path().parent_path() / "share" / "accelcal" / "catalogue",
-          program.parent_path().parent_path().parent_path() / "share" / "accelcal" / "catalogue"}) {
-      if (std::filesystem::is_directory(candidate, ec)) return candidate.string();
-    }
-  }
-  return "catalogue";  // the working directory's, as a last resort (named in any error)
-}
-
 namespace {
-
-// The plan and, beside the station's budget, the seed paper's arithmetic from the same station.
-void print_budget_header(std::ostream& out, const calibration::Plan& plan) {
-  out << "accelcal budget: " << plan.file << '\n';
-  if (!plan.title.empty()) out << "  " << plan.title << '\n';
-  const seed::PublishedK1Budget published = seed::published_arithmetic(plan);
-  out << fmt::format(
-      "\nThe published arithmetic (Yu & Xiong 2018 eq. 18) from this station: "
-      "u_c(K1) = {:.3g} mA/g, U = {:.3g} mA/g (k = {:g})\n",
-      published.u_c_A_per_g / units::milli, published.expanded_A_per_g / units::milli,
-      published.coverage_factor);
-}
 
 struct BudgetArgs {
   std::string plan;
@@ -112,7 +74,7 @@ int run_budget(BudgetArgs a) {
   if (a.json) {
     print_json(seed::with_published_budget(analysis::budget_json(*plan, catalogue, report), *plan));
   } else {
-    print_budget_header(std::cout, *plan);
+    seed::print_budget_header(std::cout, *plan);
     analysis::print_budget_report(std::cout, report);
   }
   return 0;

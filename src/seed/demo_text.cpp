@@ -237,4 +237,16 @@ void print_demo(std::ostream& out, const SeedDemo& demo) {
   print_station(out, demo);
 }
 
+// The plan and, beside the station's budget, the seed paper's arithmetic from the same station.
+void print_budget_header(std::ostream& out, const calibration::Plan& plan) {
+  out << "accelcal budget: " << plan.file << '\n';
+  if (!plan.title.empty()) out << "  " << plan.title << '\n';
+  const PublishedK1Budget published = published_arithmetic(plan);
+  out << fmt::format(
+      "\nThe published arithmetic (Yu & Xiong 2018 eq. 18) from this station: "
+      "u_c(K1) = {:.3g} mA/g, U = {:.3g} mA/g (k = {:g})\n",
+      published.u_c_A_per_g / units::milli, published.expanded_A_per_g / units::milli,
+      published.coverage_factor);
+}
+
 }  // namespace accelcal::seed
