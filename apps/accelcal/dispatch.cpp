@@ -49,6 +49,14 @@ std::string full_program(std::string& tried) {
 }
 
 int run_full_program(char** argv) {
+  // Set by the exec below: a second dispatch means ACCELCAL_FULL_PROGRAM names a program
+  // without the back ends (this one, say), which would run itself for ever.
+  if (std::getenv(kDispatched) != nullptr) {
+    std::cerr << "accelcal: error: " << std::getenv(kDispatched)
+              << " was run as accelcal-full but has no back ends (is ACCELCAL_FULL_PROGRAM "
+                 "the accelcal program itself?)\n";
+    return 2;
+  }
   std::string tried;
   const std::string program = full_program(tried);
   if (program.empty()) {
@@ -58,6 +66,7 @@ int run_full_program(char** argv) {
               << tried << " (set ACCELCAL_FULL_PROGRAM to the file to use another place)\n";
     return 2;
   }
+  ::setenv(kDispatched, program.c_str(), 1);
   ::execv(program.c_str(), argv);
   std::cerr << "accelcal: error: cannot run " << program << ": " << std::strerror(errno) << '\n';
   return 2;

@@ -18,6 +18,9 @@ bool needs_backends(int argc, char** argv);
 /// looked for, when it is in none of them.
 std::string full_program(std::string& tried);
 
+/// Set to the program accelcal runs as accelcal-full, in that program's environment.
+inline constexpr const char* kDispatched = "ACCELCAL_DISPATCHED_TO";
+
 /// Runs the command line in accelcal-full in place of this program. Returns only when it
 /// cannot, with the exit status 2 after saying why on standard error.
 int run_full_program(char** argv);

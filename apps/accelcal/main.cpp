@@ -1,3 +1,5 @@
+#include <stdlib.h>
+
 #include <algorithm>
 #include <exception>
 #include <iostream>
@@ -92,6 +94,8 @@ bool wanted(const Command& c, int argc, char** argv) {
 int main(int argc, char** argv) {
 #ifdef ACCELCAL_FRONT
   if (accelcal::cli::needs_backends(argc, argv)) return accelcal::cli::run_full_program(argv);
+#else
+  ::unsetenv(accelcal::cli::kDispatched);  // so that an accelcal it runs dispatches again
 #endif
   accelcal::cli::use_huge_page_heap(argc, argv);
   CLI::App app{

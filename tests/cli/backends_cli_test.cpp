@@ -66,6 +66,17 @@ TEST(CliBackends, AMissingFullProgramIsSaidSo) {
   EXPECT_EQ(version.status, 0) << version.err;
 }
 
+// ACCELCAL_FULL_PROGRAM naming the front program itself: refused at the second dispatch
+// instead of the program running itself for ever.
+TEST(CliBackends, AFullProgramWithoutBackEndsIsRefused) {
+  ::setenv("ACCELCAL_FULL_PROGRAM", ACCELCAL_BINARY, 1);
+  const auto r =
+      run_accelcal({"dcc", "read", source_path("tests/reference/dcc/dmm-calibration.xml")});
+  ::unsetenv("ACCELCAL_FULL_PROGRAM");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr("was run as accelcal-full but has no back ends"));
+}
+
 // Through accelcal-full the same command lines work: a workbook is written, a DCC read.
 TEST(CliBackends, TheFullProgramRunsThem) {
   const std::string workbook = temp_path("through-full-program.xlsx");
