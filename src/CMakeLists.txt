@@ -2,8 +2,9 @@
 #   model, stats, report, instruments, units -> core;  store -> model (directions, mountings);
 #   fit -> model
 #   certificate -> analysis, campaign, store (report inside for its HTML helpers, units through
-#   the TOML reader and for the DCC's SI units, history for the recommended next date)
-#   history -> analysis, campaign, store (uncertainty, stats, report and Eigen inside)
+#   the TOML reader and for the DCC's SI units, history for the recommended next date, io for
+#   the text tables it prints)
+#   history -> analysis, campaign, store (uncertainty, stats, report, io and Eigen inside)
 #   io -> model, core (stats inside for averages; model for directions and mountings)
 #   spreadsheet -> io
 #   uncertainty -> core (stats and units inside)
