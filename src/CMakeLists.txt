@@ -231,7 +231,7 @@ accelcal_module(certificate
   SOURCES certificate/lab_profile.cpp certificate/content.cpp certificate/issue.cpp
           certificate/inventory.cpp certificate/conformity.cpp certificate/labels.cpp
           certificate/page.cpp certificate/dcc_verify.cpp certificate/dcc_json.cpp
-          certificate/issue_files.cpp
+          certificate/issue_files.cpp certificate/dcc_text.cpp
   PUBLIC_DEPS accelcal::analysis accelcal::campaign accelcal::store accelcal::calibration accelcal::core
               nlohmann_json::nlohmann_json
   PRIVATE_DEPS accelcal::model accelcal::report accelcal::units accelcal::history accelcal::io

@@ -1,15 +1,13 @@
 // `accelcal dcc read FILE.xml`: a Digital Calibration Certificate (ours or another lab's),
 // validated against the DCC 3.1.2 schema, its identification and every result with its unit
 // and expanded uncertainty.
-#include <fmt/format.h>
-
 #include <iostream>
 #include <string>
 
 #include "accelcal/certificate/dcc.hpp"
 #include "accelcal/certificate/dcc_json.hpp"
+#include "accelcal/certificate/dcc_text.hpp"
 #include "accelcal/core/file.hpp"
-#include "accelcal/io/text_table.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"
 
@@ -23,50 +21,13 @@ struct DccArgs {
   bool json = false;
 };
 
-std::string or_dash(const std::optional<double>& v) {
-  return v ? fmt::format("{}", *v) : "—";
-}
-
-void print_header(const certificate::Dcc& d) {
-  std::cout << fmt::format("{}: DCC {} (schema {})\n", d.file, d.number, d.schema_version);
-  std::cout << fmt::format("  laboratory  {} ({})\n", d.laboratory, d.country);
-  if (!d.customer.empty()) std::cout << fmt::format("  customer    {}\n", d.customer);
-  for (const auto& i : d.items) {
-    std::string ids;
-    for (const auto& [name, value] : i.identifications) ids += fmt::format(", {} {}", name, value);
-    std::cout << fmt::format("  item        {}, {} {}{}\n", i.name, i.manufacturer, i.model, ids);
-  }
-  std::cout << fmt::format("  performed   {} to {}\n", d.begin_date, d.end_date);
-  if (!d.replaces.empty()) std::cout << fmt::format("  replaces    {}\n", d.replaces);
-  if (!d.recalibration_date.empty()) {
-    std::cout << fmt::format("  recalibrate {}\n", d.recalibration_date);
-  }
-  if (!d.software.empty()) std::cout << fmt::format("  software    {}\n", d.software);
-}
-
 int dcc_read(const DccArgs& a) {
   const certificate::Dcc d = certificate::read_dcc(file::read_text(a.file), a.file, a.lang);
   if (a.json) {
     print_json(certificate::dcc_json(d));
     return 0;
   }
-  print_header(d);
-  io::TextTable t;
-  t.column("result", io::TextTable::Align::left)
-      .column("value")
-      .column("unit", io::TextTable::Align::left)
-      .column("U")
-      .column("k")
-      .column("p");
-  for (const auto& q : d.quantities) {
-    const std::string name = q.name.empty() ? q.result : q.result + ": " + q.name;
-    if (q.values.empty()) t.row({name, q.text, "", "", "", ""});
-    for (const auto& v : q.values) {
-      t.row({name, fmt::format("{}", v.value), v.unit, or_dash(v.expanded_uncertainty),
-             or_dash(v.coverage_factor), or_dash(v.coverage_probability)});
-    }
-  }
-  t.print(std::cout);
+  certificate::print_dcc(std::cout, d);
   return 0;
 }
 

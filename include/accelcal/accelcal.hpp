@@ -36,6 +36,7 @@
 #include "accelcal/certificate/content_json.hpp"
 #include "accelcal/certificate/dcc.hpp"
 #include "accelcal/certificate/dcc_json.hpp"
+#include "accelcal/certificate/dcc_text.hpp"
 #include "accelcal/certificate/inventory.hpp"
 #include "accelcal/certificate/issue.hpp"
 #include "accelcal/certificate/issue_files.hpp"

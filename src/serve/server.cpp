@@ -32,10 +32,6 @@ const detail::ServeModule& module() {
   return *accelcal_serve_http_module();
 }
 
-}  // namespace
-
-namespace {
-
 // The name of a Host header without its port: "[::1]:8080" -> "::1", "Lab-PC:80" -> "lab-pc".
 std::string host_name(std::string h) {
   for (auto& c : h) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
