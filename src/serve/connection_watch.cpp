@@ -4,12 +4,15 @@
 #include <dirent.h>
 #include <netdb.h>
 #include <netinet/in.h>
+#include <pthread.h>
+#include <signal.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <set>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace accelcal::serve {
@@ -84,10 +87,24 @@ bool request_waiting(int fd) {
   return head.find("\r\n\r\n") != std::string_view::npos || n == sizeof buf;
 }
 
+// A thread started with every signal blocked. The server is made before
+// run_until_signalled blocks SIGTERM and SIGINT for the program's threads; a thread started
+// here with them open could be the one the kernel gives a signal to, whose default action
+// then ends the process uncleanly (seen as a serve killed by the signal it was sent).
+template <class F>
+std::thread without_signals(F f) {
+  sigset_t all, before;
+  sigfillset(&all);
+  pthread_sigmask(SIG_SETMASK, &all, &before);
+  std::thread t(std::move(f));
+  pthread_sigmask(SIG_SETMASK, &before, nullptr);
+  return t;
+}
+
 }  // namespace
 
 ConnectionWatch::ConnectionWatch(int port, std::chrono::milliseconds request_deadline)
-    : port_(port), deadline_(request_deadline), thread_([this] { run(); }) {}
+    : port_(port), deadline_(request_deadline), thread_(without_signals([this] { run(); })) {}
 
 ConnectionWatch::~ConnectionWatch() {
   {

@@ -26,7 +26,8 @@ accelcal_test(unit_analysis SOURCES analysis_test.cpp analysis_io_test.cpp turn_
 # The Monte Carlo kernels (batch_eval, batch_math, sampler) are the module's private headers.
 target_include_directories(unit_uncertainty PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(unit_stats PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the Allan sums' header
-accelcal_test(unit_live SOURCES live_test.cpp LIBS accelcal::live accelcal::serve)
+accelcal_test(unit_live SOURCES live_test.cpp serve_signals_test.cpp
+              LIBS accelcal::live accelcal::serve_http)
 accelcal_test(unit_design SOURCES design_test.cpp
               LIBS accelcal::design accelcal::simulator accelcal::uncertainty)
 # The umbrella header and target (issue 46): every public header, every module.
