@@ -3,15 +3,12 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <chrono>
-#include <cmath>
 #include <csignal>
 #include <iostream>
 #include <optional>
 
 #include "accelcal/campaign/stored_report_json.hpp"
 #include "accelcal/core/error.hpp"
-#include "accelcal/instruments/instrument_error.hpp"
 #include "accelcal/station/campaign.hpp"
 #include "accelcal/station/progress_text.hpp"
 #include "accelcal/store/store.hpp"
@@ -38,8 +35,6 @@ struct RunArgs {
   std::string progress;  ///< bar, lines or none; empty: a bar on a terminal, else lines
 };
 
-using Json = analysis::Json;
-
 // The results stored at the end of a complete run (campaign::store_finished_run), printed.
 int analyse(store::Store& db, long run_id, const RunArgs& a) {
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
@@ -50,32 +45,6 @@ int analyse(store::Store& db, long run_id, const RunArgs& a) {
     campaign::print_finished_run(std::cout, run_id, done);
   }
   return done.usable() ? 0 : 1;
-}
-
-// Says where an interrupted run stands and how to resume it, even with the database gone.
-void print_interrupted(store::Store& db, long run_id, const store::RunRecord& run,
-                       const station::RunResult& outcome, const RunArgs& a) {
-  std::optional<long> have;
-  try {
-    have = db.readings_count(run_id);
-  } catch (const Error&) {
-    // The database cannot be reached: the count is unknown, the resume advice still holds.
-  }
-  if (a.json) {
-    print_json(
-        Json{{"run_id", run_id},
-             {"status", store::to_string(outcome.status)},
-             {"reason", outcome.reason},
-             {"readings", have ? Json(*have) : Json(nullptr)},
-             {"planned_readings", run.planned_readings},
-             {"resume", fmt::format("accelcal run --resume {} --db {}", run_id, db.path())}});
-  } else {
-    std::cerr << fmt::format(
-        "accelcal: run {} interrupted after {} of {} readings: {}\n  resume with: accelcal "
-        "run --resume {} --db {}\n",
-        run_id, have ? std::to_string(*have) : std::string("(not known: no database)"),
-        run.planned_readings, outcome.reason, run_id, db.path());
-  }
 }
 
 // The campaign of the arguments; a resume on another station file says how to allow it.
@@ -95,44 +64,18 @@ station::Campaign open(store::Store& db, const RunArgs& a) {
   }
 }
 
-// A bar redrawn in place on a terminal (five times a second at most during a soak).
-void bar_progress(station::SequencerHooks& hooks) {
-  hooks.progress = [](const station::Progress& p) {
-    std::cerr << "\r  " << station::step_text(p) << "   " << std::flush;
-  };
-  hooks.soak =
-      [last = std::chrono::steady_clock::time_point{}](const station::SoakProgress& s) mutable {
-        const auto now = std::chrono::steady_clock::now();
-        if (now - last < std::chrono::milliseconds(200)) return;
-        last = now;
-        std::cerr << "\r  " << station::soak_text(s) << "   " << std::flush;
-      };
-}
-
-// One line per step and per minute of a soak (of the station's clock), each flushed: what a log
-// file shows while the campaign runs. On standard output, or standard error under --json.
-void line_progress(station::SequencerHooks& hooks, std::ostream& out) {
-  hooks.progress = [&out](const station::Progress& p) {
-    out << station::step_text(p) << std::endl;
-  };
-  hooks.soak = [&out, minute = -1.0, set = 0.0](const station::SoakProgress& s) mutable {
-    if (s.set_C != set) minute = -1.0, set = s.set_C;
-    const double m = std::floor(s.elapsed_s / 60.0);
-    if (m <= minute) return;
-    minute = m;
-    out << station::soak_text(s) << std::endl;
-  };
-}
-
-// Runs the sequence with its progress as the arguments ask.
+// Runs the sequence with its progress as the arguments ask: by default a bar on a terminal,
+// else lines (on standard output, or standard error under --json).
 station::RunResult drive(store::Store& db, const station::Campaign& c, const RunArgs& a) {
   station::SequencerHooks hooks;
   hooks.stop = &g_stop;
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   const std::string mode = a.progress.empty() ? (terminal ? "bar" : "lines") : a.progress;
-  if (mode == "bar") bar_progress(hooks);
-  if (mode == "lines") line_progress(hooks, a.json ? std::cerr : std::cout);
-  station::RunResult outcome = station::drive_campaign(db, c, hooks);
+  const station::ProgressStyle style = mode == "bar"     ? station::ProgressStyle::bar
+                                       : mode == "lines" ? station::ProgressStyle::lines
+                                                         : station::ProgressStyle::none;
+  station::show_progress(hooks, style, mode == "bar" || a.json ? std::cerr : std::cout);
+  station::RunResult outcome = station::drive_campaign_to_stop(db, c, hooks);
   if (mode == "bar") std::cerr << '\n';
   return outcome;
 }
@@ -152,27 +95,14 @@ int run_plan(const RunArgs& a) {
 
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
-  station::RunResult outcome;
-  try {
-    outcome = drive(db, campaign, a);
-  } catch (const Error& e) {
-    // A link that could not be opened at all (nothing was measured this time), or the database
-    // lost before the sequencer's own handling (a server that went away; the store's errors
-    // name the database): the run stops, resumable, like any lasting fault. Bad input is not
-    // a fault of the run.
-    const bool database = e.where() && e.where()->file == db.path();
-    if (dynamic_cast<const instruments::InstrumentError*>(&e) == nullptr && !database) throw;
-    outcome.status = store::RunStatus::interrupted;
-    outcome.reason = e.what();
-    try {
-      db.add_event(run_id, "fault", e.what());
-      db.set_status(run_id, store::RunStatus::interrupted, e.what());
-    } catch (const Error&) {
-      // Not recorded: the run reads as interrupted anyway once its lease goes stale.
-    }
-  }
+  const station::RunResult outcome = drive(db, campaign, a);
   if (outcome.status != store::RunStatus::complete) {
-    print_interrupted(db, run_id, run, outcome, a);
+    const auto stopped = campaign::stopped_run(db, run, outcome.status, outcome.reason);
+    if (a.json) {
+      print_json(campaign::stopped_run_json(stopped));
+    } else {
+      campaign::print_stopped_run(std::cerr, stopped);
+    }
     return 1;
   }
   return analyse(db, run_id, a);

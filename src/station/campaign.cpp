@@ -3,9 +3,11 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <utility>
 
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/utc.hpp"
+#include "accelcal/instruments/instrument_error.hpp"
 #include "accelcal/station/plan_check.hpp"
 #include "accelcal/station/station_links.hpp"
 
@@ -159,6 +161,26 @@ RunResult drive_campaign(store::Store& db, const Campaign& c, SequencerHooks hoo
   }
   return run_sequence(db, run_id, links.dmm(), links.head(), c.sequence, c.station, hooks,
                       links.environment());
+}
+
+RunResult drive_campaign_to_stop(store::Store& db, const Campaign& c, SequencerHooks hooks) {
+  try {
+    return drive_campaign(db, c, std::move(hooks));
+  } catch (const Error& e) {
+    // The store's errors name the database.
+    const bool database = e.where() && e.where()->file == db.path();
+    if (dynamic_cast<const instruments::InstrumentError*>(&e) == nullptr && !database) throw;
+    RunResult stopped;
+    stopped.status = store::RunStatus::interrupted;
+    stopped.reason = e.what();
+    try {
+      db.add_event(c.run.id, "fault", e.what());
+      db.set_status(c.run.id, store::RunStatus::interrupted, e.what());
+    } catch (const Error&) {
+      // Not recorded: the run reads as interrupted anyway once its lease goes stale.
+    }
+    return stopped;
+  }
 }
 
 }  // namespace accelcal::station

@@ -2,6 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
+#include <cmath>
+#include <ostream>
+
 namespace accelcal::station {
 
 std::string clock_text(double s) {
@@ -22,6 +26,39 @@ std::string soak_text(const SoakProgress& s) {
           ? fmt::format("{} of {} held, {} left", clock_text(s.held_s), clock_text(s.soak_s),
                         clock_text(s.soak_s - s.held_s))
           : fmt::format("not yet within tolerance, then {} to hold", clock_text(s.soak_s)));
+}
+
+namespace {
+
+void bar_progress(SequencerHooks& hooks, std::ostream& out) {
+  hooks.progress = [&out](const Progress& p) {
+    out << "\r  " << step_text(p) << "   " << std::flush;
+  };
+  hooks.soak = [&out,
+                last = std::chrono::steady_clock::time_point{}](const SoakProgress& s) mutable {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last < std::chrono::milliseconds(200)) return;
+    last = now;
+    out << "\r  " << soak_text(s) << "   " << std::flush;
+  };
+}
+
+void line_progress(SequencerHooks& hooks, std::ostream& out) {
+  hooks.progress = [&out](const Progress& p) { out << step_text(p) << std::endl; };
+  hooks.soak = [&out, minute = -1.0, set = 0.0](const SoakProgress& s) mutable {
+    if (s.set_C != set) minute = -1.0, set = s.set_C;
+    const double m = std::floor(s.elapsed_s / 60.0);
+    if (m <= minute) return;
+    minute = m;
+    out << soak_text(s) << std::endl;
+  };
+}
+
+}  // namespace
+
+void show_progress(SequencerHooks& hooks, ProgressStyle style, std::ostream& out) {
+  if (style == ProgressStyle::bar) bar_progress(hooks, out);
+  if (style == ProgressStyle::lines) line_progress(hooks, out);
 }
 
 }  // namespace accelcal::station

@@ -124,4 +124,26 @@ Json finished_run_json(long run_id, const FinishedRun& done);
 /// fit, uncertainty and repeatability tables with the turn-on repeatability.
 void print_finished_run(std::ostream& out, long run_id, const FinishedRun& done);
 
+/// Where a run that stopped before its end stands, and the command that resumes it.
+struct StoppedRun {
+  long run_id = 0;
+  store::RunStatus status = store::RunStatus::interrupted;
+  std::string reason;
+  std::optional<long> readings;  ///< stored; none when the database cannot be reached
+  long planned_readings = 0;
+  std::string resume;  ///< "accelcal run --resume N --db DB"
+};
+
+/// The stopped run `run` with `status` for `reason`: its readings counted where `db` answers,
+/// since the advice to resume holds even with the database gone.
+StoppedRun stopped_run(const store::Store& db, const store::RunRecord& run, store::RunStatus status,
+                       const std::string& reason);
+
+/// `accelcal run --json` of a stopped run: run_id, status, reason, readings (null when not
+/// known), planned_readings and resume.
+Json stopped_run_json(const StoppedRun& r);
+
+/// "accelcal: run N interrupted after M of P readings: REASON", and how to resume it.
+void print_stopped_run(std::ostream& out, const StoppedRun& r);
+
 }  // namespace accelcal::campaign

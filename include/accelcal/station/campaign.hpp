@@ -53,4 +53,10 @@ Campaign open_campaign(store::Store& db, const CampaignOptions& request);
 /// empty, renews this Store's leases).
 RunResult drive_campaign(store::Store& db, const Campaign& c, SequencerHooks hooks);
 
+/// drive_campaign, with a link that could not be opened at all (nothing was measured this
+/// time) or the database lost before the sequencer's own handling (a server that went away)
+/// stopping the run as interrupted and resumable, like any lasting fault: the fault is recorded
+/// where the database still answers. Bad input is not a fault of the run and is thrown.
+RunResult drive_campaign_to_stop(store::Store& db, const Campaign& c, SequencerHooks hooks);
+
 }  // namespace accelcal::station

@@ -2,6 +2,7 @@
 // to a log while the station measures.
 #pragma once
 
+#include <ostream>
 #include <string>
 
 #include "accelcal/station/sequencer.hpp"
@@ -17,5 +18,14 @@ std::string step_text(const Progress& p);
 /// "soaking at 60 °C: chamber 59.87 °C (-0.13 °C), 0:05:00 of 0:30:00 held, 0:25:00 left", or
 /// the time still to hold once within the tolerance.
 std::string soak_text(const SoakProgress& s);
+
+/// How a campaign's progress is shown: a bar redrawn in place (a terminal), one line per step
+/// and per minute of a soak (a log), or not at all.
+enum class ProgressStyle { bar, lines, none };
+
+/// Sets the hooks' progress and soak to write step_text and soak_text to `out` in `style`: a
+/// bar at most five times a second during a soak; lines of the station's clock's minutes, each
+/// flushed, so that a log shows them while the campaign runs.
+void show_progress(SequencerHooks& hooks, ProgressStyle style, std::ostream& out);
 
 }  // namespace accelcal::station
