@@ -45,7 +45,8 @@ configure_file(core/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version
 # core: SHA-256 and Base64 from OpenSSL's libcrypto (decision 0027: linked as usual).
 accelcal_module(core
   SOURCES core/error.cpp core/file.cpp core/gravity.cpp core/rounding.cpp
-          core/text.cpp core/units.cpp core/utc.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp
+          core/text.cpp core/units.cpp core/utc.cpp core/huge_page_heap.cpp
+          ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp
   PRIVATE_DEPS fmt::fmt PkgConfig::UTF8PROC OpenSSL::Crypto)
 
 accelcal_module(units
@@ -231,7 +232,7 @@ accelcal_module(certificate
   SOURCES certificate/lab_profile.cpp certificate/content.cpp certificate/issue.cpp
           certificate/inventory.cpp certificate/conformity.cpp certificate/labels.cpp
           certificate/page.cpp certificate/dcc_verify.cpp certificate/dcc_json.cpp
-          certificate/issue_files.cpp certificate/dcc_text.cpp
+          certificate/issue_files.cpp certificate/dcc_text.cpp certificate/show.cpp
   PUBLIC_DEPS accelcal::analysis accelcal::campaign accelcal::store accelcal::calibration accelcal::core
               nlohmann_json::nlohmann_json
   PRIVATE_DEPS accelcal::model accelcal::report accelcal::units accelcal::history accelcal::io

@@ -4,11 +4,9 @@
 
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
-#include "accelcal/certificate/content_json.hpp"
 #include "accelcal/certificate/issue_files.hpp"
 #include "accelcal/certificate/issue_json.hpp"
 #include "accelcal/core/error.hpp"
@@ -21,68 +19,26 @@ namespace accelcal::cli {
 
 namespace {
 
-using Json = nlohmann::ordered_json;
-
 struct CertificateArgs {
   std::string db = "accelcal.db";
-  long run = 0;
-  std::string lab;
-  std::string html;
-  std::string dcc;  ///< issue, show: the DCC's file
-  std::string number;
-  std::string file;
+  certificate::IssueFilesOptions issue;
+  certificate::ShowOptions show;
   std::string catalogue;
+  std::string file;       ///< verify: the page or DCC
   std::string verify_db;  ///< verify: the database to compare with (none by default)
-  std::string pdf;
-  std::string inventory;  ///< else the lab profile's
   std::string decision_rule;
-  std::string lang;
-  bool allow_overdue = false;
-  bool per_local_g = false;
-  calibration::Item item;
-  std::string serial_correction;
-  std::string clock_deviation;
-  calibration::Customer customer;
-  bool force = false;
   bool json = false;
 };
 
-file::OutputOptions output_options(const CertificateArgs& a) {
-  file::OutputOptions o;
-  o.force = a.force;
-  o.inputs = {a.db, a.lab};
-  return o;
-}
-
-certificate::GatherOptions gather_options(const CertificateArgs& a) {
-  certificate::GatherOptions o;
-  o.allow_overdue = a.allow_overdue;
-  o.allow_local_g = a.per_local_g;
+int certificate_issue(CertificateArgs a) {
+  a.issue.database = a.db;
+  a.issue.catalogue = catalogue_directory(a.catalogue);
   if (!a.decision_rule.empty()) {
-    o.decision_rule = a.decision_rule == "guarded" ? certificate::DecisionRule::guarded_acceptance
-                                                   : certificate::DecisionRule::simple_acceptance;
+    a.issue.gather.decision_rule = a.decision_rule == "guarded"
+                                       ? certificate::DecisionRule::guarded_acceptance
+                                       : certificate::DecisionRule::simple_acceptance;
   }
-  o.language = a.lang;
-  o.item = a.item;
-  o.customer = a.customer;
-  o.serial_correction = a.serial_correction;
-  o.clock_deviation = a.clock_deviation;
-  return o;
-}
-
-int certificate_issue(const CertificateArgs& a) {
-  certificate::IssueFilesOptions o;
-  o.database = a.db;
-  o.run = a.run;
-  o.catalogue = catalogue_directory(a.catalogue);
-  o.lab = a.lab;
-  o.inventory = a.inventory;
-  o.html = a.html;
-  o.pdf = a.pdf;
-  o.dcc = a.dcc;
-  o.force = a.force;
-  o.gather = gather_options(a);
-  const certificate::IssueFilesResult r = certificate::issue_to_files(o);
+  const certificate::IssueFilesResult r = certificate::issue_to_files(a.issue);
   if (a.json) {
     print_json(certificate::issued_files_json(r));
   } else {
@@ -100,49 +56,20 @@ int certificate_issue(const CertificateArgs& a) {
 
 int certificate_list(const CertificateArgs& a) {
   const store::Store db(a.db, store::Access::existing);
-  const auto all = db.certificates();
   if (a.json) {
-    Json j = Json::array();
-    for (const auto& c : all) j.push_back(certificate::record_json(c));
-    print_json(j);
+    print_json(certificate::certificates_json(db.certificates()));
   } else {
-    certificate::print_certificate_list(std::cout, all);
+    certificate::print_certificate_list(std::cout, db.certificates());
   }
   return 0;
 }
 
-// The certificate named by its number, or a run's latest.
-store::Certificate named_certificate(const store::Store& db, const CertificateArgs& a) {
-  const auto c =
-      a.number.empty() ? certificate::latest_of_run(db, a.run) : db.certificate(a.number);
-  if (!c) {
-    throw Error((a.number.empty() ? "no certificate of run " + std::to_string(a.run)
-                                  : "no certificate " + a.number) +
-                    " was issued here (certificate list shows them)",
-                SourceLocation{db.path(), 0, 0, ""});
-  }
-  return *c;
-}
-
 int certificate_show(const CertificateArgs& a) {
   const store::Store db(a.db, store::Access::existing);
-  const store::Certificate c = named_certificate(db, a);
-  const Json document = certificate::document_of(c, db.path());  // checked before any output
-  if (!a.html.empty()) {
-    const std::string page = certificate::render_html(document);  // the checked document's
-    file::write_output(a.html, page, output_options(a));
-    if (file::sha256_hex(page) != c.sha256) {
-      std::cerr << "accelcal certificate: note: " << a.html << " is the certificate's document ("
-                << "as issued) on a page of this version of accelcal, whose presentation differs "
-                   "from the page issued (SHA-256 "
-                << c.sha256 << ")\n";
-    }
-  }
-  if (!a.dcc.empty()) file::write_output(a.dcc, certificate::dcc_of(c), output_options(a));
-  if (a.json || (a.html.empty() && a.dcc.empty())) {
-    Json j = certificate::record_json(c);
-    j["document"] = document;
-    print_json(j);
+  const certificate::ShowResult r = certificate::show_to_files(db, a.show);
+  if (!r.note.empty()) std::cerr << "accelcal certificate: note: " << r.note << '\n';
+  if (a.json || (a.show.html.empty() && a.show.dcc.empty())) {
+    print_json(certificate::shown_json(r));
   }
   return 0;
 }
@@ -174,46 +101,50 @@ void add_certificate_command(CLI::App& app, Action& action) {
   CLI::App* issue = cmd->add_subcommand(
       "issue", "Issue the next certificate of a complete run (again: an amendment)");
   add_db(issue);
-  issue->add_option("--run", args->run, "The run")->required();
-  issue->add_option("--lab", args->lab, "The issuing lab's profile (docs/lab-profile.md)")
+  issue->add_option("--run", args->issue.run, "The run")->required();
+  issue->add_option("--lab", args->issue.lab, "The issuing lab's profile (docs/lab-profile.md)")
       ->required();
-  issue->add_option("--html", args->html, "Write the certificate's page to this file");
-  issue->add_option("--dcc", args->dcc,
+  issue->add_option("--html", args->issue.html, "Write the certificate's page to this file");
+  issue->add_option("--dcc", args->issue.dcc,
                     "Also write its Digital Calibration Certificate (PTB DCC 3.1.2 XML, "
                     "validated, registered with it) to this file");
-  issue->add_option("--pdf", args->pdf,
+  issue->add_option("--pdf", args->issue.pdf,
                     "Also print it to this PDF (A4, headless Chromium; with no --html the page "
                     "goes beside it as .html)");
-  issue->add_option("--lang", args->lang, "Language of the certificate (default: the lab's)")
+  issue
+      ->add_option("--lang", args->issue.gather.language,
+                   "Language of the certificate (default: the lab's)")
       ->check(CLI::IsMember({"en", "zh"}));
-  issue->add_option("--inventory", args->inventory,
+  issue->add_option("--inventory", args->issue.inventory,
                     "The lab's instruments and their calibrations (default: the lab profile's)");
-  issue->add_flag("--allow-overdue", args->allow_overdue,
+  issue->add_flag("--allow-overdue", args->issue.gather.allow_overdue,
                   "Issue although an instrument was past its calibration due date (stated)");
-  issue->add_flag("--per-local-g", args->per_local_g,
+  issue->add_flag("--per-local-g", args->issue.gather.allow_local_g,
                   "Issue results per local g when the plan does not state the site's gravity "
                   "(taken as g_n, not measured): the certificate says that they are not per g_n");
   issue
       ->add_option("--decision-rule", args->decision_rule,
                    "simple (w = 0) or guarded (w = U); default: the lab's")
       ->check(CLI::IsMember({"simple", "guarded"}));
-  issue->add_option("--manufacturer", args->item.manufacturer, "The item's manufacturer");
-  issue->add_option("--model", args->item.model, "The item's model");
-  issue->add_option("--serial", args->item.serial,
+  issue->add_option("--manufacturer", args->issue.gather.item.manufacturer,
+                    "The item's manufacturer");
+  issue->add_option("--model", args->issue.gather.item.model, "The item's model");
+  issue->add_option("--serial", args->issue.gather.item.serial,
                     "The item's serial number: the measured unit's (the plan's [item] or the "
                     "run's unit) unless --serial-correction says why not");
-  issue->add_option("--serial-correction", args->serial_correction,
+  issue->add_option("--serial-correction", args->issue.gather.serial_correction,
                     "Why --serial differs from the unit recorded for the run (e.g. \"label "
                     "misread at receipt\"): stated on the certificate as a deviation");
-  issue->add_option("--clock-deviation", args->clock_deviation,
+  issue->add_option("--clock-deviation", args->issue.gather.clock_deviation,
                     "Why readings whose times go backwards or lie in the future may be "
                     "certified (e.g. \"station clock set back at 14:02, dates checked against "
                     "the log\"): stated on the certificate as a deviation");
-  issue->add_option("--description", args->item.description, "What the item is");
-  issue->add_option("--customer", args->customer.name, "The customer's name");
-  issue->add_option("--customer-address", args->customer.address, "The customer's address");
+  issue->add_option("--description", args->issue.gather.item.description, "What the item is");
+  issue->add_option("--customer", args->issue.gather.customer.name, "The customer's name");
+  issue->add_option("--customer-address", args->issue.gather.customer.address,
+                    "The customer's address");
   issue->add_option("--catalogue", args->catalogue, "Instrument catalogue for the analysis");
-  issue->add_flag("--force", args->force, "Replace an existing --html, --pdf or --dcc file");
+  issue->add_flag("--force", args->issue.force, "Replace an existing --html, --pdf or --dcc file");
   issue->add_flag("--json", args->json, "Write JSON instead of text");
   issue->footer(
       "The plan's [item] and [customer] are the defaults of the item and customer options.\n"
@@ -227,12 +158,13 @@ void add_certificate_command(CLI::App& app, Action& action) {
   list->callback([args, &action] { action = [args] { return certificate_list(*args); }; });
   CLI::App* show = cmd->add_subcommand("show", "One issued certificate: its record and document");
   add_db(show);
-  auto* number = show->add_option("NUMBER", args->number, "The certificate's number");
-  auto* of_run = show->add_option("--run", args->run, "Or the latest certificate of this run");
+  auto* number = show->add_option("NUMBER", args->show.number, "The certificate's number");
+  auto* of_run = show->add_option("--run", args->show.run, "Or the latest certificate of this run");
   number->excludes(of_run);
-  show->add_option("--html", args->html, "Write its page again (the bytes issued) to this file");
-  show->add_option("--dcc", args->dcc, "Write its DCC again (the bytes issued) to this file");
-  show->add_flag("--force", args->force, "Replace an existing --html or --dcc file");
+  show->add_option("--html", args->show.html,
+                   "Write its page again (the bytes issued) to this file");
+  show->add_option("--dcc", args->show.dcc, "Write its DCC again (the bytes issued) to this file");
+  show->add_flag("--force", args->show.force, "Replace an existing --html or --dcc file");
   show->add_flag("--json", args->json, "Write JSON (also when --html or --dcc is given)");
   show->footer("Example:\n  accelcal certificate show --run 1 --db lab.db --json");
   show->callback([args, &action, number, of_run] {

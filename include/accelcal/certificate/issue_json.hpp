@@ -4,6 +4,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "accelcal/certificate/content_json.hpp"
 #include "accelcal/certificate/issue.hpp"
@@ -28,6 +29,33 @@ Verification verify(const std::string& html, const store::Store* db);
 
 /// `certificate issue --json`: the record with the files written.
 nlohmann::ordered_json issued_files_json(const IssueFilesResult& result);
+
+/// `certificate list --json`: record_json of each, in order of issue.
+nlohmann::ordered_json certificates_json(const std::vector<store::Certificate>& all);
+
+/// Which issued certificate to show, and the files to write it to again.
+struct ShowOptions {
+  std::string number;  ///< the certificate's number; empty: the latest of `run`
+  long run = 0;
+  std::string html;  ///< its page, rendered again from the document as issued; empty: none
+  std::string dcc;   ///< its DCC, the bytes issued; empty: none
+  bool force = false;
+};
+
+struct ShowResult {
+  store::Certificate record;
+  nlohmann::ordered_json document;  ///< document_of the record: checked before any file
+  /// Set when the page written differs from the page issued (another version's presentation
+  /// of the same document): what a front end says about it.
+  std::string note;
+};
+
+/// Throws accelcal::Error naming the database when no such certificate was issued there,
+/// when the stored document was changed after issue, and for a file that cannot be written.
+ShowResult show_to_files(const store::Store& db, const ShowOptions& options);
+
+/// `certificate show --json`: the record with its document.
+nlohmann::ordered_json shown_json(const ShowResult& shown);
 
 /// "FILE: certificate N is intact (document SHA-256 ...)" or "FILE: NOT intact: why".
 void print_verification(std::ostream& out, const std::string& file, const Verification& v);
