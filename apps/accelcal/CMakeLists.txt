@@ -35,12 +35,12 @@ target_compile_definitions(accelcal_cli PRIVATE
 # line that needs one (dispatch.cpp) is run by accelcal-full, which links every back end this
 # build has, beside accelcal in the build tree and in LIBEXECDIR/accelcal when installed.
 include(GNUInstallDirs)
-add_executable(accelcal main.cpp dispatch.cpp huge_page_heap.cpp)
+add_executable(accelcal main.cpp dispatch.cpp)
 target_compile_definitions(accelcal PRIVATE ACCELCAL_VERSION="${PROJECT_VERSION}"
                                             ACCELCAL_FRONT=1
                                             ACCELCAL_INSTALL_LIBEXECDIR="${CMAKE_INSTALL_LIBEXECDIR}")
 get_property(accelcal_backends GLOBAL PROPERTY ACCELCAL_BACKENDS)
-add_executable(accelcal_full main.cpp huge_page_heap.cpp)
+add_executable(accelcal_full main.cpp)
 set_target_properties(accelcal_full PROPERTIES OUTPUT_NAME accelcal-full)
 target_compile_definitions(accelcal_full PRIVATE ACCELCAL_VERSION="${PROJECT_VERSION}")
 target_link_libraries(accelcal_full PRIVATE accelcal_cli ${accelcal_backends})

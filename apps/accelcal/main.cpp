@@ -1,34 +1,18 @@
 #include <stdlib.h>
 
-#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "accelcal/core/error.hpp"
+#include "accelcal/core/huge_page_heap.hpp"
+#include "accelcal/core/text.hpp"
 #include "accelcal/core/version.hpp"
 #include "commands.hpp"
 #include "dispatch.hpp"
-#include "huge_page_heap.hpp"
 
 namespace {
-
-// Levenshtein distance, for the command a mistyped one is closest to.
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1] ? 1 : 0)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
 
 struct Command {
   const char* name;
@@ -60,21 +44,16 @@ constexpr Command kCommands[] = {
 bool unknown_command(int argc, char** argv) {
   if (argc < 2 || argv[1][0] == '-') return false;
   const std::string word = argv[1];
-  std::string best;
-  std::size_t best_distance = 3;
-  std::string names;
+  std::vector<std::string> names;
   for (const Command& c : kCommands) {
-    const std::string name = c.name;
-    if (name == word) return false;
-    names += (names.empty() ? "" : ", ") + name;
-    const std::size_t d = edit_distance(word, name);
-    if (d < best_distance) {
-      best_distance = d;
-      best = name;
-    }
+    if (c.name == word) return false;
+    names.emplace_back(c.name);
   }
+  const std::string best = accelcal::text::nearest_name(word, names, 2);
+  std::string list;
+  for (const auto& name : names) list += (list.empty() ? "" : ", ") + name;
   std::cerr << "accelcal: error: '" << word << "' is not a command"
-            << (best.empty() ? "" : ": did you mean '" + best + "'?") << "\n  commands: " << names
+            << (best.empty() ? "" : ": did you mean '" + best + "'?") << "\n  commands: " << list
             << "\n  (accelcal COMMAND --help shows a command's options and an example)\n";
   return true;
 }
@@ -97,7 +76,11 @@ int main(int argc, char** argv) {
 #else
   ::unsetenv(accelcal::cli::kDispatched);  // so that an accelcal it runs dispatches again
 #endif
-  accelcal::cli::use_huge_page_heap(argc, argv);
+  // The commands whose ordinary heap grows with their input: tables of readings, runs from the
+  // database, the documents made of them. The others keep their large arrays in
+  // accelcal::HugeArray or never grow large, and would pay the second start-up for nothing.
+  accelcal::use_huge_page_heap(argc, argv,
+                               {"fit", "curvefit", "tempco", "report", "history", "db"});
   CLI::App app{
       "accelcal: calibration of precision accelerometers in the Earth's gravity field.\n"
       "Tumble-test fits of the static model, with repeatability and uncertainty."};

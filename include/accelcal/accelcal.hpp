@@ -50,6 +50,7 @@
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/gravity.hpp"
 #include "accelcal/core/huge_array.hpp"
+#include "accelcal/core/huge_page_heap.hpp"
 #include "accelcal/core/rounding.hpp"
 #include "accelcal/core/text.hpp"
 #include "accelcal/core/units.hpp"

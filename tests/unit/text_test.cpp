@@ -96,5 +96,18 @@ TEST(Text, LookalikeNamesShareAKey) {
   EXPECT_EQ(text::name_key("Caf\x65\xcc\x81"), text::name_key("CAF\xc3\x89"));
 }
 
+// "fitt" is one deletion from "fit"; "dbb" one from "db"; "zzzzz" is more than two edits from
+// every name. Of names equally near, the first is taken ("cat" -> "bat", before "hat").
+TEST(Text, NearestNameWithinTheEditsAllowed) {
+  const std::vector<std::string> names{"fit", "db", "design", "demo"};
+  EXPECT_EQ(text::nearest_name("fitt", names, 2), "fit");
+  EXPECT_EQ(text::nearest_name("dbb", names, 2), "db");
+  EXPECT_EQ(text::nearest_name("desing", names, 2), "design");  // two substitutions
+  EXPECT_EQ(text::nearest_name("zzzzz", names, 2), "");
+  EXPECT_EQ(text::nearest_name("desing", names, 1), "");
+  EXPECT_EQ(text::nearest_name("cat", {"bat", "hat"}, 1), "bat");
+  EXPECT_EQ(text::nearest_name("", {}, 2), "");
+}
+
 }  // namespace
 }  // namespace accelcal

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace accelcal::text {
 
@@ -50,5 +51,11 @@ std::string to_utf8(std::string_view bytes, const std::string& encoding, const s
 std::string base64_encode(std::string_view bytes);
 /// The bytes of Base64 text (spaces and line breaks ignored), or nothing when it is not Base64.
 std::optional<std::string> base64_decode(std::string_view text);
+
+/// Of `names`, the one nearest to `word` in Levenshtein distance (insertions, deletions and
+/// substitutions of bytes) if it is within `max_edits`, else empty: what "did you mean" offers
+/// for a mistyped command or key. The first of equally near names is taken.
+std::string nearest_name(std::string_view word, const std::vector<std::string>& names,
+                         std::size_t max_edits);
 
 }  // namespace accelcal::text

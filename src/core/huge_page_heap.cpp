@@ -1,6 +1,5 @@
-#include "huge_page_heap.hpp"
+#include "accelcal/core/huge_page_heap.hpp"
 
-#include <array>
 #include <cstdlib>
 #include <cstring>
 #include <string_view>
@@ -9,20 +8,14 @@
 #include <unistd.h>
 #endif
 
-namespace accelcal::cli {
+namespace accelcal {
 
 namespace {
 
-// The commands whose ordinary heap grows with their input: tables of readings, runs from the
-// database, the documents made of them. The others (allan, uncertainty, budget, run, ...) keep
-// their large arrays in accelcal::HugeArray or never grow large, and would pay the second
-// start-up for nothing.
-bool heap_grows_with_input(int argc, char** argv) {
-  constexpr std::array<std::string_view, 6> kCommands = {"fit",    "curvefit", "tempco",
-                                                         "report", "history",  "db"};
+bool heap_grows_with_input(int argc, char** argv, const std::vector<std::string_view>& commands) {
   for (int i = 1; i < argc; ++i) {
     if (argv[i][0] == '-') continue;  // an option before the command
-    for (std::string_view c : kCommands) {
+    for (std::string_view c : commands) {
       if (c == argv[i]) return true;
     }
     return false;
@@ -32,9 +25,9 @@ bool heap_grows_with_input(int argc, char** argv) {
 
 }  // namespace
 
-void use_huge_page_heap(int argc, char** argv) {
+void use_huge_page_heap(int argc, char** argv, const std::vector<std::string_view>& commands) {
 #if defined(__linux__) && defined(__GLIBC__)
-  if (!heap_grows_with_input(argc, argv)) return;
+  if (!heap_grows_with_input(argc, argv, commands)) return;
   if (std::getenv("GLIBC_TUNABLES") != nullptr) return;
   if (const char* off = std::getenv("ACCELCAL_MALLOC_HUGE_PAGES");
       off != nullptr && std::strcmp(off, "0") == 0)
@@ -46,7 +39,8 @@ void use_huge_page_heap(int argc, char** argv) {
 #else
   (void)argc;
   (void)argv;
+  (void)commands;
 #endif
 }
 
-}  // namespace accelcal::cli
+}  // namespace accelcal
