@@ -1,9 +1,6 @@
 #include "data_file_options.hpp"
 
-#include <algorithm>
 #include <iostream>
-
-#include "accelcal/core/error.hpp"
 
 namespace accelcal::cli {
 
@@ -11,24 +8,8 @@ io::CsvDialect DataFileOptions::dialect() const {
   io::CsvDialect d;
   d.encoding = encoding;
   d.decimal_comma = decimal_comma;
-  if (delimiter == "," || delimiter == ";") {
-    d.delimiter = delimiter[0];
-  } else if (delimiter == "tab" || delimiter == "\t") {
-    d.delimiter = '\t';
-  } else if (!delimiter.empty()) {
-    throw Error("--delimiter '" + delimiter + "': give ',', ';' or tab");
-  }
-  std::size_t start = 0;
-  while (!columns.empty() && start <= columns.size()) {
-    const std::size_t end = std::min(columns.find(',', start), columns.size());
-    const std::string item = columns.substr(start, end - start);
-    const std::size_t eq = item.find('=');
-    if (eq == std::string::npos) {
-      throw Error("--columns '" + item + "': give FILE_NAME=NAME, e.g. Spannung=output_V");
-    }
-    d.columns.emplace_back(item.substr(0, eq), item.substr(eq + 1));
-    start = end + 1;
-  }
+  d.delimiter = io::parse_delimiter(delimiter, "--delimiter");
+  d.columns = io::parse_column_renames(columns, "--columns");
   d.validate();
   return d;
 }

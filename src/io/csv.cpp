@@ -84,6 +84,30 @@ CsvRow split_line(std::string_view line, std::size_t line_no, const std::string&
 
 }  // namespace
 
+char parse_delimiter(const std::string& name, const std::string& what) {
+  if (name == "," || name == ";") return name[0];
+  if (name == "tab" || name == "\t") return '\t';
+  if (!name.empty()) throw Error(what + " '" + name + "': give ',', ';' or tab");
+  return 0;
+}
+
+std::vector<std::pair<std::string, std::string>> parse_column_renames(const std::string& text,
+                                                                      const std::string& what) {
+  std::vector<std::pair<std::string, std::string>> renames;
+  std::size_t start = 0;
+  while (!text.empty() && start <= text.size()) {
+    const std::size_t end = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, end - start);
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos) {
+      throw Error(what + " '" + item + "': give FILE_NAME=NAME, e.g. Spannung=output_V");
+    }
+    renames.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+    start = end + 1;
+  }
+  return renames;
+}
+
 std::string delimiter_name(char delimiter) {
   if (delimiter == '\t') return "a tab";
   return std::string("'") + delimiter + "'";

@@ -114,5 +114,21 @@ TEST(Csv, Integers) {
   EXPECT_THROW(parse_integer(t, t.rows[2], 0, 1, 10), Error);
 }
 
+// The separators and column renames a lab writes on a command line (docs/formats.md).
+TEST(Csv, DelimiterAndColumnRenamesAsWritten) {
+  EXPECT_EQ(parse_delimiter("", "--delimiter"), 0);
+  EXPECT_EQ(parse_delimiter(";", "--delimiter"), ';');
+  EXPECT_EQ(parse_delimiter("tab", "--delimiter"), '\t');
+  EXPECT_EQ(testing::error_message([] { parse_delimiter("|", "--delimiter"); }),
+            "--delimiter '|': give ',', ';' or tab");
+  const auto renames = parse_column_renames("Spannung=output_V,Winkel=angle_deg", "--columns");
+  ASSERT_EQ(renames.size(), 2u);
+  EXPECT_EQ(renames[1].first, "Winkel");
+  EXPECT_EQ(renames[1].second, "angle_deg");
+  EXPECT_TRUE(parse_column_renames("", "--columns").empty());
+  EXPECT_EQ(testing::error_message([] { parse_column_renames("a=b,c", "--columns"); }),
+            "--columns 'c': give FILE_NAME=NAME, e.g. Spannung=output_V");
+}
+
 }  // namespace
 }  // namespace accelcal::io

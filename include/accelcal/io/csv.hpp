@@ -47,6 +47,16 @@ struct CsvDialect {
   void validate() const;
 };
 
+/// A separator named as people write it: ",", ";", "tab" or a tab character; "": told from the
+/// header line (0). Throws accelcal::Error starting with `what` (e.g. "--delimiter") for any
+/// other.
+char parse_delimiter(const std::string& name, const std::string& what);
+
+/// Column renames written "Spannung=output_V,Winkel=angle_deg" (CsvDialect::columns); "": none.
+/// Throws accelcal::Error starting with `what` for an item without '='.
+std::vector<std::pair<std::string, std::string>> parse_column_renames(const std::string& text,
+                                                                      const std::string& what);
+
 /// The separator's name for messages: "','", "';'" or "tab".
 std::string delimiter_name(char delimiter);
 
