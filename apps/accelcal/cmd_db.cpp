@@ -2,14 +2,13 @@
 #include <fmt/format.h>
 
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "accelcal/calibration/catalogue.hpp"
 #include "accelcal/campaign/stored_run.hpp"
 #include "accelcal/campaign/stored_run_json.hpp"
 #include "accelcal/campaign/stored_run_text.hpp"
-#include "accelcal/certificate/issue.hpp"
+#include "accelcal/certificate/issue_json.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/utc.hpp"
@@ -21,8 +20,6 @@
 namespace accelcal::cli {
 
 namespace {
-
-using Json = nlohmann::ordered_json;
 
 struct DbArgs {
   std::string db = "accelcal.db";
@@ -116,12 +113,9 @@ int db_check(const DbArgs& a) {
   const store::Store db(a.db, store::Access::check);
   const std::string result = certificate::check_database(db);
   if (a.json) {
-    print_json(Json{{"database", db.path()},
-                    {"backend", db.backend()},
-                    {"result", result},
-                    {"ok", result == "ok"}});
+    print_json(certificate::database_check_json(db, result));
   } else {
-    std::cout << fmt::format("{} ({}): {}\n", db.path(), db.backend(), result);
+    certificate::print_database_check(std::cout, db, result);
   }
   return result == "ok" ? 0 : 1;
 }

@@ -1,4 +1,7 @@
-// A stored certificate shown again, as `accelcal certificate list|show` do (issue_json.hpp).
+// Stored certificates shown again, as `accelcal certificate list|show` do, and the database
+// check's result (issue_json.hpp, issue_files.hpp).
+#include <fmt/format.h>
+
 #include <string>
 
 #include "accelcal/certificate/issue_json.hpp"
@@ -55,6 +58,17 @@ Json shown_json(const ShowResult& shown) {
   Json j = record_json(shown.record);
   j["document"] = shown.document;
   return j;
+}
+
+Json database_check_json(const store::Store& db, const std::string& result) {
+  return Json{{"database", db.path()},
+              {"backend", db.backend()},
+              {"result", result},
+              {"ok", result == "ok"}};
+}
+
+void print_database_check(std::ostream& out, const store::Store& db, const std::string& result) {
+  out << fmt::format("{} ({}): {}\n", db.path(), db.backend(), result);
 }
 
 }  // namespace accelcal::certificate

@@ -49,4 +49,7 @@ void print_issued(std::ostream& out, const IssueFilesResult& result);
 /// The issued certificates in order of issue: number, run, date, what each replaces.
 void print_certificate_list(std::ostream& out, const std::vector<store::Certificate>& all);
 
+/// "DATABASE (BACKEND): RESULT", check_database's result as `db check` prints it.
+void print_database_check(std::ostream& out, const store::Store& db, const std::string& result);
+
 }  // namespace accelcal::certificate

@@ -57,6 +57,9 @@ ShowResult show_to_files(const store::Store& db, const ShowOptions& options);
 /// `certificate show --json`: the record with its document.
 nlohmann::ordered_json shown_json(const ShowResult& shown);
 
+/// `db check --json` of check_database's `result`: database, backend, result, ok.
+nlohmann::ordered_json database_check_json(const store::Store& db, const std::string& result);
+
 /// "FILE: certificate N is intact (document SHA-256 ...)" or "FILE: NOT intact: why".
 void print_verification(std::ostream& out, const std::string& file, const Verification& v);
 
