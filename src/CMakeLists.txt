@@ -149,8 +149,8 @@ if(ACCELCAL_WITH_POSTGRESQL)
 endif()
 
 accelcal_module(report
-  SOURCES report/svg_chart.cpp report/certificate.cpp report/certificate_parts.cpp
-          report/certificate_charts.cpp report/static_test_charts.cpp report/pdf.cpp
+  SOURCES report/svg_chart.cpp report/page.cpp report/page_parts.cpp
+          report/page_charts.cpp report/static_test_charts.cpp report/pdf.cpp
   PUBLIC_DEPS accelcal::core nlohmann_json::nlohmann_json
   PRIVATE_DEPS accelcal::model fmt::fmt)
 

@@ -6,8 +6,8 @@
 
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/version.hpp"
-#include "accelcal/report/certificate.hpp"
-#include "accelcal/report/certificate_json.hpp"
+#include "accelcal/report/page.hpp"
+#include "accelcal/report/page_json.hpp"
 #include "accelcal/seed/demo.hpp"
 #include "accelcal/seed/demo_json.hpp"
 #include "accelcal/seed/demo_text.hpp"
@@ -42,7 +42,7 @@ int run_demo(const DemoArgs& a) {
     const Json doc = seed::seed_demo_report(
         demo, catalogue, a.data.empty() ? "the seed paper's Table 1 (Yu & Xiong 2018)" : a.data,
         version_line());
-    file::write_output(a.report, report::certificate_html(doc), output);
+    file::write_output(a.report, report::report_html(doc), output);
   }
   if (a.json) {
     print_json(seed::seed_demo_json(demo, catalogue, a.report));

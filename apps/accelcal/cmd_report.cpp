@@ -2,20 +2,14 @@
 // one self-contained HTML file (docs/report.md).
 #include <fmt/format.h>
 
-#include <iomanip>
 #include <iostream>
 
 #include "accelcal/analysis/allan.hpp"
-#include "accelcal/analysis/calibration.hpp"
 #include "accelcal/analysis/calibration_json.hpp"
-#include "accelcal/calibration/plan.hpp"
-#include "accelcal/campaign/last_calibration.hpp"
 #include "accelcal/campaign/stored_report_json.hpp"
-#include "accelcal/campaign/stored_run.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/version.hpp"
-#include "accelcal/report/certificate.hpp"
-#include "accelcal/report/certificate_json.hpp"
+#include "accelcal/report/page_json.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
 #include "data_file_options.hpp"
@@ -73,9 +67,8 @@ int run_report(const ReportArgs& a) {
     const store::Store db(a.db, store::Access::existing);
     parts = campaign::stored_report_parts(db, *a.run, catalogue, report_options(a), a.plan);
   } else {
-    const calibration::Plan plan = calibration::read_plan(a.plan, catalogue);
     const io::TumbleData data = read_data_file(a.data, a.file_options, "report");
-    parts = campaign::file_report_parts(plan, a.plan, data, catalogue, report_options(a));
+    parts = campaign::file_report_parts(a.plan, data, catalogue, report_options(a));
   }
   if (!a.allan.empty()) {
     analysis::AllanFileOptions r;
@@ -87,7 +80,7 @@ int run_report(const ReportArgs& a) {
   }
   const bool usable = parts.usable();
   const analysis::Json doc = analysis::report_document(std::move(parts), version_line());
-  if (!a.html.empty()) file::write_output(a.html, report::certificate_html(doc), output_options(a));
+  if (!a.html.empty()) file::write_output(a.html, report::report_html(doc), output_options(a));
   if (a.json) {
     print_json(doc);
   } else {

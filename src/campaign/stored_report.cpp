@@ -46,6 +46,13 @@ analysis::ReportParts file_report_parts(const calibration::Plan& plan, const std
   return parts;
 }
 
+analysis::ReportParts file_report_parts(const std::string& plan_file, const io::TumbleData& data,
+                                        const calibration::Catalogue& catalogue,
+                                        const ReportOptions& options) {
+  return file_report_parts(calibration::read_plan(plan_file, catalogue), plan_file, data, catalogue,
+                           options);
+}
+
 Json report_allan_section(const analysis::AllanFileOptions& request) {
   Json section = allan_json(request, analyse_allan(request));
   section["record_unit"] = request.unit.empty() ? std::string("record unit") : request.unit;

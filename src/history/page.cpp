@@ -9,8 +9,8 @@
 #include "accelcal/core/utc.hpp"
 #include "accelcal/history/history_json.hpp"
 #include "accelcal/history/unit_history.hpp"
-#include "accelcal/report/certificate.hpp"
-#include "accelcal/report/certificate_json.hpp"
+#include "accelcal/report/page.hpp"
+#include "accelcal/report/page_json.hpp"
 #include "accelcal/report/svg_chart.hpp"
 
 namespace accelcal::history {

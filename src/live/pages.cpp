@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
-#include "accelcal/report/certificate.hpp"
-#include "accelcal/report/certificate_json.hpp"
+#include "accelcal/report/page.hpp"
+#include "accelcal/report/page_json.hpp"
 #include "accelcal/report/svg_chart.hpp"
 
 namespace accelcal::live {

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "accelcal/report/certificate.hpp"
+#include "accelcal/report/page.hpp"
 #include "accelcal/report/svg_chart.hpp"
-#include "certificate_parts.hpp"
+#include "page_parts.hpp"
 
 namespace accelcal::report::detail {
 

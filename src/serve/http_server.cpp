@@ -29,8 +29,8 @@
 #include "accelcal/history/unit_history.hpp"
 #include "accelcal/live/pages_json.hpp"
 #include "accelcal/live/run_view_json.hpp"
-#include "accelcal/report/certificate.hpp"
-#include "accelcal/report/certificate_json.hpp"
+#include "accelcal/report/page.hpp"
+#include "accelcal/report/page_json.hpp"
 #include "accelcal/store/store.hpp"
 
 // Last: through <resolv.h> it defines the macro _res, a parameter name in Eigen's headers.
@@ -293,7 +293,7 @@ struct HttpServer {
     try {
       analysis::ReportParts parts = campaign::stored_report_parts(db, id, catalogue, {});
       std::string html =
-          report::certificate_html(analysis::report_document(std::move(parts), version_line()));
+          report::report_html(analysis::report_document(std::move(parts), version_line()));
       return reports[id] = std::move(html);
     } catch (const Error& e) {
       status = 422;

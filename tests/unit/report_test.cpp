@@ -6,8 +6,8 @@
 #include <regex>
 
 #include "accelcal/core/error.hpp"
-#include "accelcal/report/certificate.hpp"
-#include "accelcal/report/certificate_json.hpp"
+#include "accelcal/report/page.hpp"
+#include "accelcal/report/page_json.hpp"
 #include "accelcal/report/svg_chart.hpp"
 
 namespace accelcal::report {
@@ -181,7 +181,7 @@ nlohmann::ordered_json small_document() {
 
 TEST(Certificate, HasEverySectionAndCarriesItsDocument) {
   const auto doc = small_document();
-  const std::string html = certificate_html(doc);
+  const std::string html = report_html(doc);
   for (const char* id : {"identification", "conditions", "method", "results", "budget", "residuals",
                          "repeatability", "monte-carlo", "allan", "temperature", "verdicts"})
     EXPECT_NE(html.find(std::string("<section id=\"") + id + "\">"), std::string::npos) << id;

@@ -50,6 +50,11 @@ analysis::ReportParts file_report_parts(const calibration::Plan& plan, const std
                                         const calibration::Catalogue& catalogue,
                                         const ReportOptions& options);
 
+/// The same with the plan read from `plan_file` (calibration::read_plan's errors).
+analysis::ReportParts file_report_parts(const std::string& plan_file, const io::TumbleData& data,
+                                        const calibration::Catalogue& catalogue,
+                                        const ReportOptions& options);
+
 /// The report's Allan section (docs/json.md, "report"): allan_json of the record, with
 /// `record_unit` for its chart (the request's unit, else "record unit").
 Json report_allan_section(const analysis::AllanFileOptions& request);

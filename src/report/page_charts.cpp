@@ -6,9 +6,9 @@
 #include <cmath>
 #include <map>
 
-#include "accelcal/report/certificate.hpp"
+#include "accelcal/report/page.hpp"
 #include "accelcal/report/svg_chart.hpp"
-#include "certificate_parts.hpp"
+#include "page_parts.hpp"
 
 namespace accelcal::report::detail {
 

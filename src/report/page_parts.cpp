@@ -1,4 +1,4 @@
-#include "certificate_parts.hpp"
+#include "page_parts.hpp"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-#include "accelcal/report/certificate.hpp"
+#include "accelcal/report/page.hpp"
 
 #include "accelcal/model/coefficient.hpp"
 
@@ -12,9 +12,9 @@
 #include <set>
 
 #include "accelcal/core/rounding.hpp"
-#include "accelcal/report/certificate_json.hpp"
+#include "accelcal/report/page_json.hpp"
 #include "accelcal/report/svg_chart.hpp"
-#include "certificate_parts.hpp"
+#include "page_parts.hpp"
 
 namespace accelcal::report {
 
@@ -507,7 +507,7 @@ std::string not_complete_banner(const Json& meta) {
          ", not complete; its results are not a calibration.</p>\n";
 }
 
-std::string certificate_html(const Json& doc) {
+std::string report_html(const Json& doc) {
   const Json& meta = doc.at("report");
   const Json* budget = section(doc, "budget");
   std::string o =

@@ -9,7 +9,7 @@ namespace accelcal::report {
 
 /// The report for the document `doc` (keys: report, identification, fit, budget, allan; every
 /// one but report and fit may be null).
-std::string certificate_html(const nlohmann::ordered_json& doc);
+std::string report_html(const nlohmann::ordered_json& doc);
 
 /// A document as the text of a `<script type="application/json">` element: its compact JSON
 /// with `<`, `>` and `&` written as `\u` escapes, so that no string in it can end the element.

@@ -1,5 +1,5 @@
 // Internal to the report module: what the certificate's sections share, and the chart
-// sections (certificate_charts.cpp). Each section takes the report document (certificate.hpp)
+// sections (page_charts.cpp). Each section takes the report document (page.hpp)
 // and returns its HTML.
 #pragma once
 
