@@ -95,7 +95,7 @@ accelcal_module(stats
 target_include_directories(accelcal_stats PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 
 accelcal_module(io
-  SOURCES io/csv.cpp io/table.cpp io/text_table.cpp io/tumble_data.cpp
+  SOURCES io/csv.cpp io/table.cpp io/tumble_data.cpp
   PUBLIC_DEPS accelcal::model accelcal::core
   PRIVATE_DEPS accelcal::stats fmt::fmt)
 

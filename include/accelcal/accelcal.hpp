@@ -80,7 +80,6 @@
 #include "accelcal/instruments/voltmeter.hpp"
 #include "accelcal/io/csv.hpp"
 #include "accelcal/io/table.hpp"
-#include "accelcal/io/text_table.hpp"
 #include "accelcal/io/tumble_data.hpp"
 #include "accelcal/live/eta.hpp"
 #include "accelcal/live/pages_json.hpp"

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "accelcal/io/text_table.hpp"
+#include "accelcal/io/table.hpp"
 
 namespace accelcal::analysis {
 
@@ -26,13 +26,13 @@ const char* noise_name(int alpha) {
 void print_allan(std::ostream& out, const AllanFileOptions& a, const AllanFileResult& result) {
   out << fmt::format("accelcal allan: {} ({} samples at {} Hz), {}\n\n", a.file, result.samples,
                      a.rate_hz, a.kind);
-  io::TextTable t;
+  io::Table t;
   t.column("tau (s)")
       .column(a.kind)
       .column("68 % low")
       .column("68 % high")
       .column("edf")
-      .column("noise (alpha)", io::TextTable::Align::left)
+      .column("noise (alpha)", io::Align::left)
       .column("terms");
   for (const auto& p : result.points) {
     t.row({fmt::format("{:.6g}", p.tau_s), fmt::format("{:.4g}", p.deviation),
@@ -41,7 +41,7 @@ void print_allan(std::ostream& out, const AllanFileOptions& a, const AllanFileRe
            fmt::format("{} ({:+d}, {})", noise_name(p.noise_alpha), p.noise_alpha, p.noise_source),
            std::to_string(p.n)});
   }
-  t.print(out);
+  io::print_text(out, t);
   if (!result.terms.empty()) {
     out << "\nNoise terms (from the overlapping ADEV)\n";
     for (const auto& nt : result.terms) {

@@ -5,7 +5,7 @@
 #include "accelcal/analysis/uncertainty_text.hpp"
 #include "accelcal/core/rounding.hpp"
 #include "accelcal/core/units.hpp"
-#include "accelcal/io/text_table.hpp"
+#include "accelcal/io/table.hpp"
 
 namespace accelcal::analysis {
 
@@ -18,23 +18,23 @@ std::string set_point_text(const std::optional<double>& t) {
 }  // namespace
 
 void print_spread_table(std::ostream& out, const BudgetResult& report) {
-  io::TextTable t;
-  t.column("unit", io::TextTable::Align::left)
+  io::Table t;
+  t.column("unit", io::Align::left)
       .column("°C")
-      .column("coefficient", io::TextTable::Align::left)
+      .column("coefficient", io::Align::left)
       .column("n")
       .column("observed s")
       .column("predicted σ (random)")
       .column("χ²")
       .column("p")
-      .column("verdict", io::TextTable::Align::left);
+      .column("verdict", io::Align::left);
   for (const auto& s : report.spread) {
     t.row({s.unit, set_point_text(s.temperature_C), s.coefficient + " (" + s.coefficient_unit + ")",
            std::to_string(s.test.n), fmt::format("{:.3g}", s.test.observed_s),
            fmt::format("{:.3g}", s.test.predicted_sd), fmt::format("{:.3g}", s.test.statistic),
            rounding::p_value(s.test.p_value), verdict_text(s.test.verdict)});
   }
-  t.print(out);
+  io::print_text(out, t);
 }
 
 void print_budget_report(std::ostream& out, const BudgetResult& report) {
@@ -45,13 +45,13 @@ void print_budget_report(std::ostream& out, const BudgetResult& report) {
   print_budget_table(out, report.nominal.outputs.at(0));
   if (!report.runs.empty()) {
     out << "\nEvery run of " << report.data_file << " at its own readings (all components)\n";
-    io::TextTable t;
-    t.column("unit", io::TextTable::Align::left).column("run");
+    io::Table t;
+    t.column("unit", io::Align::left).column("run");
     for (const auto& o : report.nominal.outputs) {
       t.column(o.name + " (" + o.unit + ")").column("U");
     }
     for (const auto& b : report.runs) {
-      std::vector<std::string> cells{b.unit, std::to_string(b.run)};
+      std::vector<io::TableCell> cells{b.unit, std::to_string(b.run)};
       for (const auto& o : b.result.outputs) {
         const auto r = rounding::round_result(o.value, o.expanded_uncertainty);
         cells.push_back(r.value);
@@ -59,7 +59,7 @@ void print_budget_report(std::ostream& out, const BudgetResult& report) {
       }
       t.row(std::move(cells));
     }
-    t.print(out);
+    io::print_text(out, t);
     out << "\nRun-to-run spread against the random components alone (two-sided χ² test, α = "
            "0.05)\n";
     print_spread_table(out, report);

@@ -9,7 +9,7 @@
 #include "accelcal/analysis/analysis_json.hpp"
 #include "accelcal/core/gravity.hpp"
 #include "accelcal/fit/four_point.hpp"
-#include "accelcal/io/text_table.hpp"
+#include "accelcal/io/table.hpp"
 
 namespace accelcal::analysis {
 
@@ -41,8 +41,8 @@ void print_fit_table(std::ostream& out, const FitResult& report, model::Mounting
   if (keys.empty()) {
     for (const auto& q : quantities) keys.push_back(q.key);
   }
-  io::TextTable t;
-  t.column("unit", io::TextTable::Align::left).column("run");
+  io::Table t;
+  t.column("unit", io::Align::left).column("run");
   for (const auto& k : keys) t.column(analysis::key_label(k));
   // One difference column per reference column of the file.
   std::vector<std::string> ref_columns;
@@ -63,7 +63,7 @@ void print_fit_table(std::ostream& out, const FitResult& report, model::Mounting
   }
   bool any_unusable = false;
   for (const auto& f : report.fits) {
-    std::vector<std::string> cells{f.unit, std::to_string(f.run)};
+    std::vector<io::TableCell> cells{f.unit, std::to_string(f.run)};
     for (const auto& k : keys) {
       const KeyedValue* v = f.find(k);
       cells.push_back(f.usable && v != nullptr ? format_value(k, v->value) : "—");
@@ -82,7 +82,7 @@ void print_fit_table(std::ostream& out, const FitResult& report, model::Mounting
     any_unusable = any_unusable || !f.usable;
     t.row(std::move(cells));
   }
-  t.print(out);
+  io::print_text(out, t);
   if (any_unusable) {
     out << "\n  Not usable:\n";
     for (const auto& f : report.fits) {
@@ -103,14 +103,12 @@ void print_uncertainty_table(std::ostream& out, const FitResult& report) {
   if (!any) return;
   out << "\nStandard uncertainties of the coefficients (u; from the instruments through the "
          "uncertainty engine when a plan is given, else from the residuals):\n";
-  io::TextTable t;
-  t.column("unit", io::TextTable::Align::left)
-      .column("run")
-      .column("from", io::TextTable::Align::left);
+  io::Table t;
+  t.column("unit", io::Align::left).column("run").column("from", io::Align::left);
   for (const auto& k : keys) t.column("u " + analysis::key_label(k));
   for (const auto& f : report.fits) {
     if (f.uncertainty_basis == analysis::UncertaintyBasis::none) continue;
-    std::vector<std::string> cells{f.unit, std::to_string(f.run), to_string(f.uncertainty_basis)};
+    std::vector<io::TableCell> cells{f.unit, std::to_string(f.run), to_string(f.uncertainty_basis)};
     for (const auto& k : keys) {
       const KeyedValue* v = f.find(k);
       cells.push_back(v != nullptr && v->std_uncertainty ? format_spread(*v->std_uncertainty)
@@ -118,7 +116,7 @@ void print_uncertainty_table(std::ostream& out, const FitResult& report) {
     }
     t.row(std::move(cells));
   }
-  t.print(out);
+  io::print_text(out, t);
 }
 
 void print_summary_table(std::ostream& out, const FitResult& report) {
@@ -127,16 +125,16 @@ void print_summary_table(std::ostream& out, const FitResult& report) {
     warm = warm || s.temperature_C.has_value();
     with_u = with_u || s.mean.has_value();
   }
-  io::TextTable t;
-  t.column("unit", io::TextTable::Align::left);
+  io::Table t;
+  t.column("unit", io::Align::left);
   if (warm) t.column("°C");
-  t.column("quantity", io::TextTable::Align::left).column("n").column("mean").column("s (n−1)");
+  t.column("quantity", io::Align::left).column("n").column("mean").column("s (n−1)");
   t.column("s/√n");
   if (with_u) t.column("U of the mean").column("k").column("U of one run");
   t.column("min").column("max").column("range");
   auto opt = [](const std::optional<double>& v) { return v ? format_spread(*v) : "—"; };
   for (const auto& s : report.summaries) {
-    std::vector<std::string> cells{s.unit};
+    std::vector<io::TableCell> cells{s.unit};
     if (warm) cells.push_back(s.temperature_C ? fmt::format("{:.1f}", *s.temperature_C) : "");
     // A mean stated with its U: U to two significant digits and the mean to its place
     // ([JCGM100] 7.2.6); without a U, to the quantity's usual digits.
@@ -155,7 +153,7 @@ void print_summary_table(std::ostream& out, const FitResult& report) {
                   format_spread(s.summary.range)});
     t.row(std::move(cells));
   }
-  t.print(out);
+  io::print_text(out, t);
   if (with_u) {
     out << "\n  U of the mean: its systematic components once, its random ones through s/√n of "
            "the runs or, where larger, the budget's random part over √n; U of one run: the "

@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "accelcal/core/units.hpp"
-#include "accelcal/io/text_table.hpp"
+#include "accelcal/io/table.hpp"
 
 namespace accelcal::analysis {
 
@@ -13,8 +13,8 @@ void print_tempco(std::ostream& out, const std::string& file, const TempcoOption
                   const std::vector<UnitCurves>& units) {
   out << "accelcal tempco: " << file << ", degree " << o.degree << " in T, reference "
       << o.reference_C << " degC\n\n";
-  io::TextTable t;
-  t.column("unit", io::TextTable::Align::left)
+  io::Table t;
+  t.column("unit", io::Align::left)
       .column("runs")
       .column("K1 at ref (mA/g)")
       .column("SF TC (ppm/°C)")
@@ -41,7 +41,7 @@ void print_tempco(std::ostream& out, const std::string& file, const TempcoOption
                                          u.k0_hysteresis->temperature_C)
                            : "—"});
   }
-  t.print(out);
+  io::print_text(out, t);
 }
 
 }  // namespace accelcal::analysis

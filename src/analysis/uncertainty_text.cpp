@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "accelcal/core/rounding.hpp"
-#include "accelcal/io/text_table.hpp"
+#include "accelcal/io/table.hpp"
 
 namespace accelcal::analysis {
 
@@ -66,14 +66,14 @@ void print_monte_carlo(std::ostream& out, const uncertainty::PropagationResult& 
     return;
   }
   const std::string p = fmt::format("{:g} %", 100.0 * mc.coverage_probability);
-  io::TextTable t;
-  t.column("output", io::TextTable::Align::left)
-      .column("method", io::TextTable::Align::left)
+  io::Table t;
+  t.column("output", io::Align::left)
+      .column("method", io::Align::left)
       .column("value")
       .column("u")
-      .column("interval " + p + " (GUM: y ± U; MC: symmetric)", io::TextTable::Align::left)
-      .column("shortest " + p, io::TextTable::Align::left)
-      .column("unit", io::TextTable::Align::left);
+      .column("interval " + p + " (GUM: y ± U; MC: symmetric)", io::Align::left)
+      .column("shortest " + p, io::Align::left)
+      .column("unit", io::Align::left);
   for (std::size_t k = 0; k < mc.outputs.size(); ++k) {
     const auto& m = mc.outputs[k];
     const auto& g = guf.outputs.at(k);
@@ -93,7 +93,7 @@ void print_monte_carlo(std::ostream& out, const uncertainty::PropagationResult& 
            iv(m.intervals.symmetric.low, m.intervals.symmetric.high),
            iv(m.intervals.shortest.low, m.intervals.shortest.high), m.unit});
   }
-  t.print(out);
+  io::print_text(out, t);
   bool any = false;
   for (const auto& m : mc.outputs) {
     if (!m.validation) continue;
@@ -107,13 +107,13 @@ void print_monte_carlo(std::ostream& out, const uncertainty::PropagationResult& 
 }
 
 void print_budget_table(std::ostream& out, const uncertainty::OutputResult& o) {
-  io::TextTable t;
-  t.column("input", io::TextTable::Align::left)
-      .column("component", io::TextTable::Align::left)
+  io::Table t;
+  t.column("input", io::Align::left)
+      .column("component", io::Align::left)
       .column("value")
       .column("u(x)")
-      .column("unit", io::TextTable::Align::left)
-      .column("distribution", io::TextTable::Align::left)
+      .column("unit", io::Align::left)
+      .column("distribution", io::Align::left)
       .column("ν")
       .column("c")
       .column(o.unit.empty() ? std::string("c·u(x)") : "c·u(x) (" + o.unit + ")")
@@ -137,19 +137,19 @@ void print_budget_table(std::ostream& out, const uncertainty::OutputResult& o) {
              r.distribution ? budget_number(r.contribution) : "", r.distribution ? share : ""});
     }
   }
-  t.print(out);
+  io::print_text(out, t);
 }
 
 void print_propagation_results(std::ostream& out, const uncertainty::PropagationResult& result) {
-  io::TextTable t;
-  t.column("output", io::TextTable::Align::left)
+  io::Table t;
+  t.column("output", io::Align::left)
       .column("value")
       .column("u_c")
       .column("ν_eff")
       .column("k")
       .column("U")
-      .column("interval", io::TextTable::Align::left)
-      .column("unit", io::TextTable::Align::left);
+      .column("interval", io::Align::left)
+      .column("unit", io::Align::left);
   for (const auto& o : result.outputs) {
     // [JCGM100] 7.2.6: U to two significant digits, the estimate and the ends to its place.
     const auto r = rounding::round_result(o.value, o.expanded_uncertainty);
@@ -157,7 +157,7 @@ void print_propagation_results(std::ostream& out, const uncertainty::Propagation
            rounding::significant(o.coverage_factor, 3), r.uncertainty,
            "[" + r.low + ", " + r.high + "]", o.unit});
   }
-  t.print(out);
+  io::print_text(out, t);
   for (const auto& o : result.outputs) {
     if (!o.dof_note.empty()) out << "  ν_eff of " << o.name << ": " << o.dof_note << '\n';
   }
@@ -176,18 +176,18 @@ void print_propagation(std::ostream& out, const uncertainty::ModelFile& model,
   }
   if (result.outputs.size() > 1) {
     out << "\nCorrelation of the outputs (first order)\n";
-    io::TextTable c;
-    c.column("", io::TextTable::Align::left);
+    io::Table c;
+    c.column("", io::Align::left);
     for (const auto& o : result.outputs) c.column(o.name);
     for (std::size_t i = 0; i < result.outputs.size(); ++i) {
-      std::vector<std::string> row{result.outputs[i].name};
+      std::vector<io::TableCell> row{result.outputs[i].name};
       for (std::size_t j = 0; j < result.outputs.size(); ++j) {
         row.push_back(fmt::format("{:.3f}", result.correlation(static_cast<Eigen::Index>(i),
                                                                static_cast<Eigen::Index>(j))));
       }
       c.row(std::move(row));
     }
-    c.print(out);
+    io::print_text(out, c);
   }
   std::vector<std::string> warnings = model.warnings;
   for (const auto& o : result.outputs)

@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "accelcal/campaign/stored_run_json.hpp"
-#include "accelcal/io/text_table.hpp"
+#include "accelcal/io/table.hpp"
 #include "accelcal/store/unit_names.hpp"
 
 namespace accelcal::campaign {
@@ -23,19 +23,19 @@ Json run_list_json(const store::Store& db) {
 void print_run_list(std::ostream& out, const store::Store& db) {
   const auto runs = db.runs();
   const auto lookalikes = store::lookalike_units(runs);
-  io::TextTable t;
+  io::Table t;
   t.column("run")
-      .column("unit", io::TextTable::Align::left)
-      .column("status", io::TextTable::Align::left)
+      .column("unit", io::Align::left)
+      .column("status", io::Align::left)
       .column("readings")
-      .column("started (UTC)", io::TextTable::Align::left)
-      .column("reason", io::TextTable::Align::left);
+      .column("started (UTC)", io::Align::left)
+      .column("reason", io::Align::left);
   for (const auto& r : runs) {
     t.row({std::to_string(r.id), r.unit, store::to_string(r.status),
            fmt::format("{}/{}", db.readings_count(r.id), r.planned_readings), r.started_utc,
            r.reason});
   }
-  t.print(out);
+  io::print_text(out, t);
   for (const auto& group : lookalikes) {
     out << fmt::format("possible duplicate: units {} differ only by case, width or white space\n",
                        store::describe(group));

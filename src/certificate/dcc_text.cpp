@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "accelcal/io/text_table.hpp"
+#include "accelcal/io/table.hpp"
 
 namespace accelcal::certificate {
 
@@ -36,10 +36,10 @@ void print_header(std::ostream& out, const Dcc& d) {
 
 void print_dcc(std::ostream& out, const Dcc& d) {
   print_header(out, d);
-  io::TextTable t;
-  t.column("result", io::TextTable::Align::left)
+  io::Table t;
+  t.column("result", io::Align::left)
       .column("value")
-      .column("unit", io::TextTable::Align::left)
+      .column("unit", io::Align::left)
       .column("U")
       .column("k")
       .column("p");
@@ -51,7 +51,7 @@ void print_dcc(std::ostream& out, const Dcc& d) {
              or_dash(v.coverage_factor), or_dash(v.coverage_probability)});
     }
   }
-  t.print(out);
+  io::print_text(out, t);
 }
 
 }  // namespace accelcal::certificate

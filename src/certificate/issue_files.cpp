@@ -10,7 +10,7 @@
 #include "accelcal/certificate/lab_profile.hpp"
 #include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
-#include "accelcal/io/text_table.hpp"
+#include "accelcal/io/table.hpp"
 #include "accelcal/report/pdf.hpp"
 
 namespace accelcal::certificate {
@@ -113,13 +113,13 @@ void print_issued(std::ostream& out, const IssueFilesResult& r) {
 }
 
 void print_certificate_list(std::ostream& out, const std::vector<store::Certificate>& all) {
-  io::TextTable t;
-  t.column("number", io::TextTable::Align::left)
+  io::Table t;
+  t.column("number", io::Align::left)
       .column("run")
-      .column("issued (UTC)", io::TextTable::Align::left)
-      .column("replaces", io::TextTable::Align::left);
+      .column("issued (UTC)", io::Align::left)
+      .column("replaces", io::Align::left);
   for (const auto& c : all) t.row({c.number, std::to_string(c.run_id), c.issued_utc, c.replaces});
-  t.print(out);
+  io::print_text(out, t);
 }
 
 void print_verification(std::ostream& out, const std::string& file, const Verification& v) {

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "accelcal/io/text_table.hpp"
+#include "accelcal/io/table.hpp"
 
 namespace accelcal::design {
 
@@ -31,36 +31,36 @@ void print_design(std::ostream& out, const Design& d, const DesignSpec& spec) {
       d.settings.dmm_range, d.settings.dmm_interval, d.settings.nplc, d.settings.resistor_name,
       d.settings.level_name, d.settings.encoder_name, d.total_time_s / 60.0, d.run_time_s / 60.0,
       fmt::join(d.fitted_terms, ", "));
-  io::TextTable t;
-  t.column("coefficient", io::TextTable::Align::left)
+  io::Table t;
+  t.column("coefficient", io::Align::left)
       .column("u systematic")
       .column("u random/run")
       .column("k")
       .column("U predicted")
       .column("target")
-      .column("met", io::TextTable::Align::left)
-      .column("largest systematic component", io::TextTable::Align::left)
-      .column("unit", io::TextTable::Align::left);
+      .column("met", io::Align::left)
+      .column("largest systematic component", io::Align::left)
+      .column("unit", io::Align::left);
   for (const auto& p : d.predictions) {
     t.row({p.name, fmt::format("{:.3g}", p.u_systematic), fmt::format("{:.3g}", p.u_random_run),
            fmt::format("{:.2f}", p.coverage_factor), with_ppm(p.expanded, p, spec),
            with_ppm(p.target, p, spec), p.met() ? "yes" : "no",
            fmt::format("{} ({:.3g})", p.dominant.name, p.dominant.std_uncertainty), p.unit});
   }
-  t.print(out);
+  io::print_text(out, t);
 }
 
 void print_pareto(std::ostream& out, const DesignResult& r) {
   out << "\nU against station time (each line cheaper than the next and further from the "
          "targets; worst U/target over the targets)\n";
-  io::TextTable t;
+  io::Table t;
   t.column("time (min)")
       .column("worst U/target")
-      .column("positions", io::TextTable::Align::left)
+      .column("positions", io::Align::left)
       .column("readings")
       .column("runs")
-      .column("DMM", io::TextTable::Align::left)
-      .column("resistor", io::TextTable::Align::left);
+      .column("DMM", io::Align::left)
+      .column("resistor", io::Align::left);
   for (const auto& d : r.pareto) {
     t.row({fmt::format("{:.1f}", d.total_time_s / 60.0), fmt::format("{:.3f}", d.worst_ratio()),
            d.position_set, std::to_string(d.samples), std::to_string(d.runs),
@@ -68,7 +68,7 @@ void print_pareto(std::ostream& out, const DesignResult& r) {
                        d.settings.nplc),
            d.settings.resistor_name});
   }
-  t.print(out);
+  io::print_text(out, t);
 }
 
 void print_verification(std::ostream& out, const VerifyResult& v) {
@@ -76,14 +76,14 @@ void print_verification(std::ostream& out, const VerifyResult& v) {
       "\nChecked by simulation: {} campaigns on the simulated station, instruments drawn from "
       "their specifications\n",
       v.campaigns);
-  io::TextTable t;
-  t.column("coefficient", io::TextTable::Align::left)
+  io::Table t;
+  t.column("coefficient", io::Align::left)
       .column("mean error")
       .column("spread (s)")
       .column("u predicted")
       .column("coverage of predicted U")
       .column("coverage of stated U")
-      .column("unit", io::TextTable::Align::left);
+      .column("unit", io::Align::left);
   for (const auto& c : v.coefficients) {
     t.row(
         {c.name, fmt::format("{:.3g}", c.mean_error), fmt::format("{:.3g}", c.spread),
@@ -91,7 +91,7 @@ void print_verification(std::ostream& out, const VerifyResult& v) {
          fmt::format("{:.3f} ± {:.3f} ({} of {})", c.coverage, c.coverage_u, c.within, v.campaigns),
          fmt::format("{:.3f}", c.coverage_stated), c.unit});
   }
-  t.print(out);
+  io::print_text(out, t);
   out << fmt::format(
       "  (U is meant to cover {:g} %; ± is the binomial standard uncertainty of the fraction)\n",
       v.coverage_probability * 100.0);

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "accelcal/core/rounding.hpp"
-#include "accelcal/io/text_table.hpp"
+#include "accelcal/io/table.hpp"
 #include "accelcal/model/coefficient.hpp"
 
 namespace accelcal::history {
@@ -25,8 +25,8 @@ std::string set_point_text(const CoefficientHistory& c) {
 }
 
 void print_points(std::ostream& out, const CoefficientHistory& c, const std::string& unit) {
-  io::TextTable t;
-  t.column("date (UTC)", io::TextTable::Align::left)
+  io::Table t;
+  t.column("date (UTC)", io::Align::left)
       .column("run")
       .column("value (" + unit + ")")
       .column("U")
@@ -34,14 +34,14 @@ void print_points(std::ostream& out, const CoefficientHistory& c, const std::str
       .column("change")
       .column("U(change)")
       .column("E_n")
-      .column("", io::TextTable::Align::left);
+      .column("", io::Align::left);
   for (std::size_t i = 0; i < c.points.size(); ++i) {
     const auto& p = c.points[i];
     // Each value with its U as stated ([JCGM100] 7.2.6): U to two digits, the value to its place.
     const rounding::RoundedResult stated = rounding::round_result(p.value, p.expanded_uncertainty);
-    std::vector<std::string> row = {p.date_utc.substr(0, 10), std::to_string(p.run_id),
-                                    stated.value, stated.uncertainty,
-                                    fmt::format("{:.2f}", p.coverage_factor)};
+    std::vector<io::TableCell> row = {p.date_utc.substr(0, 10), std::to_string(p.run_id),
+                                      stated.value, stated.uncertainty,
+                                      fmt::format("{:.2f}", p.coverage_factor)};
     if (i == 0) {
       row.insert(row.end(), {"", "", "", ""});
     } else {
@@ -53,7 +53,7 @@ void print_points(std::ostream& out, const CoefficientHistory& c, const std::str
     }
     t.row(row);
   }
-  t.print(out);
+  io::print_text(out, t);
 }
 
 void print_coefficient(std::ostream& out, const CoefficientHistory& c) {

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -32,7 +34,68 @@ std::string line(const std::vector<std::string>& cells) {
   return s + "\n";
 }
 
+// Display width of UTF-8 text: counts code points, not bytes (the tables use µ, θ, δ, ²).
+std::size_t display_width(const std::string& s) {
+  return static_cast<std::size_t>(
+      std::count_if(s.begin(), s.end(), [](char c) { return (c & 0xC0) != 0x80; }));
+}
+
+void pad(std::ostream& out, const std::string& text, std::size_t width, Align align) {
+  const std::size_t fill = width - std::min(width, display_width(text));
+  if (align == Align::right) out << std::string(fill, ' ');
+  out << text;
+  if (align == Align::left) out << std::string(fill, ' ');
+}
+
+struct PeopleText {
+  std::string operator()(std::monostate) const { return {}; }
+  std::string operator()(double v) const { return fmt::format("{}", v); }
+  std::string operator()(const std::string& s) const { return s; }
+};
+
 }  // namespace
+
+Table& Table::column(std::string header, Align align) {
+  columns.emplace_back(std::move(header), std::string(), std::string(), align);
+  return *this;
+}
+
+Table& Table::row(std::vector<TableCell> cells) {
+  add_row(std::move(cells));
+  return *this;
+}
+
+void print_text(std::ostream& out, const Table& t, const std::string& indent) {
+  std::vector<std::string> header;
+  for (const auto& c : t.columns) header.push_back(header_with_unit(c));
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& r : t.rows) {
+    rows.emplace_back();
+    for (const auto& c : r) rows.back().push_back(std::visit(PeopleText{}, c));
+  }
+  std::vector<std::size_t> width(header.size());
+  for (std::size_t c = 0; c < header.size(); ++c) {
+    width[c] = display_width(header[c]);
+    for (const auto& r : rows) width[c] = std::max(width[c], display_width(r[c]));
+  }
+  // Cells padded to their column; the line's trailing blanks dropped.
+  auto line = [&](const std::vector<std::string>& cells) {
+    std::ostringstream s;
+    s << indent;
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      if (c > 0) s << "  ";
+      pad(s, cells[c], width[c], t.columns[c].align);
+    }
+    std::string text = s.str();
+    text.erase(text.find_last_not_of(' ') + 1);
+    out << text << '\n';
+  };
+  line(header);
+  std::size_t total = 0;
+  for (std::size_t c = 0; c < width.size(); ++c) total += width[c] + (c > 0 ? 2 : 0);
+  out << indent << std::string(total, '-') << '\n';
+  for (const auto& r : rows) line(r);
+}
 
 void Table::add_row(std::vector<TableCell> cells) {
   if (cells.size() != columns.size()) {

@@ -12,7 +12,7 @@
 #include "accelcal/analysis/uncertainty_text.hpp"
 #include "accelcal/core/rounding.hpp"
 #include "accelcal/core/units.hpp"
-#include "accelcal/io/text_table.hpp"
+#include "accelcal/io/table.hpp"
 #include "accelcal/seed/paper.hpp"
 #include "accelcal/seed/seed.hpp"
 #include "accelcal/uncertainty/model_file.hpp"
@@ -73,14 +73,14 @@ void print_station(std::ostream& out, const SeedDemo& s) {
 }
 
 void print_table1(std::ostream& out, const io::TumbleData& data, const FitResult& report) {
-  io::TextTable t;
-  t.column("unit", io::TextTable::Align::left).column("run");
+  io::Table t;
+  t.column("unit", io::Align::left).column("run");
   for (const char* h : {"E0 (mV)", "E90 (mV)", "E180 (mV)", "E270 (mV)"}) t.column(h);
   t.column("K1 (mA/g)").column("K1 paper (mA/g)").column("difference (mA/g)");
   for (std::size_t i = 0; i < report.fits.size(); ++i) {
     const auto& f = report.fits[i];
     const auto& run = data.runs[i];
-    std::vector<std::string> cells{f.unit, std::to_string(f.run)};
+    std::vector<io::TableCell> cells{f.unit, std::to_string(f.run)};
     // Voltages at 0/90/180/270 deg, whatever the order of the file's positions.
     const auto e = analysis::four_point_outputs(run, 1.0, 1e-6);
     for (double e_V : {e.at_0_A, e.at_90_A, e.at_180_A, e.at_270_A}) {
@@ -101,7 +101,7 @@ void print_table1(std::ostream& out, const io::TumbleData& data, const FitResult
     cells.push_back(diff);
     t.row(std::move(cells));
   }
-  t.print(out);
+  io::print_text(out, t);
 }
 
 // Table 1 is per local g (the paper's site, its gravity not stated); per g_n at normal gravity
@@ -124,9 +124,9 @@ void print_per_g_n(std::ostream& out, const SeedDemo& demo) {
 }
 
 void print_repeatability(std::ostream& out, const io::TumbleData& data, const FitResult& report) {
-  io::TextTable t;
-  t.column("unit", io::TextTable::Align::left)
-      .column("K1 from", io::TextTable::Align::left)
+  io::Table t;
+  t.column("unit", io::Align::left)
+      .column("K1 from", io::Align::left)
       .column("n")
       .column("s (n−1)")
       .column("σ (n), population")
@@ -153,16 +153,16 @@ void print_repeatability(std::ostream& out, const io::TumbleData& data, const Fi
              fmt::format("{:.2e}", c->summary.range), paper_s, paper_range});
     }
   }
-  t.print(out);
+  io::print_text(out, t);
 }
 
 void print_budget(std::ostream& out, const PublishedK1Budget& printed,
                   const PublishedK1Budget& exact) {
-  io::TextTable t;
-  t.column("source", io::TextTable::Align::left)
-      .column("paper", io::TextTable::Align::left)
+  io::Table t;
+  t.column("source", io::Align::left)
+      .column("paper", io::Align::left)
       .column("u(x)")
-      .column("unit", io::TextTable::Align::left)
+      .column("unit", io::Align::left)
       .column("|c| (mA/g per unit)")
       .column("|c|·u (mA/g)")
       .column("× in eq. 18");
@@ -172,7 +172,7 @@ void print_budget(std::ostream& out, const PublishedK1Budget& printed,
            fmt::format("{:.3g}", units::A_per_g_to_mA_per_g(term.contribution_A_per_g)),
            std::to_string(term.multiplicity)});
   }
-  t.print(out);
+  io::print_text(out, t);
   out << fmt::format(
       "\n  u_c(K1) = sqrt(2 u²(θ0) + 4 u²(E) + 4 u²(a) + 2 u²(R))        (eq. 18)\n"
       "          = {:.3g} mA/g from the paper's rounded u(x); published: {:.1e} mA/g\n"

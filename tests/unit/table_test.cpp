@@ -11,7 +11,6 @@
 
 #include "accelcal/core/error.hpp"
 #include "accelcal/io/table.hpp"
-#include "accelcal/io/text_table.hpp"
 #include "accelcal/spreadsheet/xlsx.hpp"
 #include "scratch.hpp"
 
@@ -104,22 +103,41 @@ TEST(Workbook, NumbersThatAreNotFiniteAreWrittenAsTheirWord) {
   EXPECT_THAT(xml, ::testing::Not(HasSubstr("INF")));
 }
 
-// The CLI's text tables, now the library's: columns as wide as their widest cell in code points
-// (µ is one), right-aligned unless asked otherwise, trailing blanks dropped; a row with another
-// number of cells than the columns is refused (it was an assert, read out of bounds in a
-// release build).
-TEST(TextTable, AlignsByCodePointsAndRefusesRaggedRows) {
-  io::TextTable t;
-  t.column("unit", io::TextTable::Align::left).column("K0 (µg)");
+// The CLI's text tables are io::Tables printed for people: columns as wide as their widest cell
+// in code points (µ is one), right-aligned unless asked otherwise, trailing blanks dropped; a
+// row with another number of cells than the columns is refused (it was an assert, read out of
+// bounds in a release build).
+TEST(TableText, AlignsByCodePointsAndRefusesRaggedRows) {
+  io::Table t;
+  t.column("unit", io::Align::left).column("K0 (µg)");
   t.row({"001", "-260"}).row({"2002", "5"});
   std::ostringstream out;
-  t.print(out);
+  io::print_text(out, t);
   EXPECT_EQ(out.str(),
             "  unit  K0 (µg)\n"
             "  -------------\n"
             "  001      -260\n"
             "  2002        5\n");
   EXPECT_THROW(t.row({"003"}), Error);
+}
+
+// The same table that goes to CSV and a workbook prints for people: headers with their units,
+// numbers in their shortest form (as in the CSV), an empty cell blank.
+TEST(TableText, AResultsTablePrintsWithItsUnits) {
+  io::Table t{
+      "allan",
+      {{"tau_s", "tau", "s"}, {"deviation", "ADEV", "V"}, {"note", "", "", io::Align::left}},
+      {}};
+  t.add_row({0.01, 1.25e-6, std::string("white")});
+  t.add_row({0.1, io::TableCell(), std::string("")});
+  std::ostringstream out;
+  io::print_text(out, t, "");
+  EXPECT_EQ(out.str(),
+            "tau (s)  ADEV (V)  note\n"
+            "------------------------\n"
+            "   0.01  1.25e-06  white\n"
+            "    0.1\n");
+  EXPECT_EQ(io::to_csv(t), "tau_s,deviation,note\n0.01,1.25e-06,white\n0.1,,\n");
 }
 
 }  // namespace
