@@ -1,10 +1,8 @@
 add_library(accelcal_cli STATIC
   cmd_fit.cpp
-  gravity_options.cpp
   cmd_demo.cpp
   cmd_uncertainty.cpp
   cmd_budget.cpp
-  catalogue_directory.cpp
   cmd_curvefit.cpp
   cmd_tempco.cpp
   cmd_allan.cpp
@@ -17,9 +15,7 @@ add_library(accelcal_cli STATIC
   cmd_serve.cpp
   cmd_design.cpp
   cmd_dcc.cpp
-  data_file_options.cpp
-  quantity_option.cpp
-  table_output.cpp)
+  options.cpp)
 target_include_directories(accelcal_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(accelcal_cli PUBLIC
   accelcal::core accelcal::model accelcal::fit accelcal::uncertainty accelcal::stats accelcal::io

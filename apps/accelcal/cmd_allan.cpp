@@ -1,16 +1,11 @@
 // `accelcal allan FILE --rate-hz F`: the Allan family of a static record and its noise terms.
-#include <iostream>
 #include <nlohmann/json.hpp>
-#include <string>
 
 #include "accelcal/analysis/allan.hpp"
 #include "accelcal/analysis/allan_json.hpp"
 #include "accelcal/analysis/allan_text.hpp"
 #include "accelcal/analysis/tables.hpp"
 #include "commands.hpp"
-#include "json_output.hpp"
-#include "quantity_option.hpp"
-#include "table_output.hpp"
 
 namespace accelcal::cli {
 

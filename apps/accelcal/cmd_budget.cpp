@@ -1,9 +1,5 @@
 // `accelcal budget PLAN.toml [--data FILE]`: the tumble test's uncertainty from the instruments'
 // specifications, and whether the run-to-run spread is what the random effects explain.
-#include <iostream>
-#include <optional>
-#include <string>
-
 #include "accelcal/analysis/analysis_json.hpp"
 #include "accelcal/analysis/budget_text.hpp"
 #include "accelcal/analysis/calibration.hpp"
@@ -13,9 +9,6 @@
 #include "accelcal/seed/seed.hpp"
 #include "accelcal/seed/seed_json.hpp"
 #include "commands.hpp"
-#include "data_file_options.hpp"
-#include "json_output.hpp"
-#include "table_output.hpp"
 
 namespace accelcal::cli {
 

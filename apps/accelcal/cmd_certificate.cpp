@@ -2,18 +2,11 @@
 // under a lab profile, numbered and kept by the run database (docs/certificate.md).
 #include <fmt/format.h>
 
-#include <iostream>
-#include <memory>
-#include <optional>
-#include <string>
-
 #include "accelcal/certificate/issue_files.hpp"
 #include "accelcal/certificate/issue_json.hpp"
-#include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
-#include "json_output.hpp"
 
 namespace accelcal::cli {
 

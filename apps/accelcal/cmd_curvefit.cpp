@@ -1,14 +1,9 @@
 // `accelcal curvefit FILE --x COL --y COL --degree N`: polynomial least squares of two columns.
-#include <iostream>
-#include <string>
-
 #include "accelcal/analysis/curvefit.hpp"
 #include "accelcal/analysis/curvefit_json.hpp"
 #include "accelcal/analysis/curvefit_text.hpp"
 #include "accelcal/analysis/tables.hpp"
 #include "commands.hpp"
-#include "json_output.hpp"
-#include "table_output.hpp"
 
 namespace accelcal::cli {
 

@@ -1,21 +1,15 @@
 // `accelcal db`: the runs in a database: list, show, export as CSV, import a CSV.
 #include <fmt/format.h>
 
-#include <iostream>
-#include <vector>
-
 #include "accelcal/calibration/catalogue.hpp"
 #include "accelcal/campaign/stored_run.hpp"
 #include "accelcal/campaign/stored_run_json.hpp"
 #include "accelcal/campaign/stored_run_text.hpp"
 #include "accelcal/certificate/issue_json.hpp"
-#include "accelcal/core/error.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/utc.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
-#include "data_file_options.hpp"
-#include "json_output.hpp"
 
 namespace accelcal::cli {
 

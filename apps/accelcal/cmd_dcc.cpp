@@ -1,15 +1,11 @@
 // `accelcal dcc read FILE.xml`: a Digital Calibration Certificate (ours or another lab's),
 // validated against the DCC 3.1.2 schema, its identification and every result with its unit
 // and expanded uncertainty.
-#include <iostream>
-#include <string>
-
 #include "accelcal/certificate/dcc.hpp"
 #include "accelcal/certificate/dcc_json.hpp"
 #include "accelcal/certificate/dcc_text.hpp"
 #include "accelcal/core/file.hpp"
 #include "commands.hpp"
-#include "json_output.hpp"
 
 namespace accelcal::cli {
 

@@ -1,8 +1,5 @@
 // `accelcal demo`: the seed paper [YuXiong2018] end to end, from its Table 1.
 #include <fstream>
-#include <iostream>
-#include <memory>
-#include <string>
 
 #include "accelcal/core/file.hpp"
 #include "accelcal/core/version.hpp"
@@ -13,7 +10,6 @@
 #include "accelcal/seed/demo_text.hpp"
 #include "accelcal/seed/seed.hpp"
 #include "commands.hpp"
-#include "json_output.hpp"
 
 namespace accelcal::cli {
 

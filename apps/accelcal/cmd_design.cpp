@@ -4,10 +4,6 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <iostream>
-#include <optional>
-#include <string>
-
 #include "accelcal/calibration/catalogue.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/design/design.hpp"
@@ -16,7 +12,6 @@
 #include "accelcal/design/spec.hpp"
 #include "accelcal/design/verify.hpp"
 #include "commands.hpp"
-#include "json_output.hpp"
 
 namespace accelcal::cli {
 

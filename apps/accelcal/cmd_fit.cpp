@@ -1,9 +1,3 @@
-#include <fmt/format.h>
-
-#include <iostream>
-#include <optional>
-#include <string>
-#include <vector>
 
 #include "accelcal/analysis/calibration.hpp"
 #include "accelcal/analysis/calibration_json.hpp"
@@ -11,13 +5,7 @@
 #include "accelcal/analysis/tables.hpp"
 #include "accelcal/calibration/plan.hpp"
 #include "accelcal/campaign/stored_report_json.hpp"
-#include "accelcal/core/error.hpp"
 #include "commands.hpp"
-#include "data_file_options.hpp"
-#include "gravity_options.hpp"
-#include "json_output.hpp"
-#include "quantity_option.hpp"
-#include "table_output.hpp"
 
 namespace accelcal::cli {
 
@@ -90,14 +78,7 @@ campaign::StoredFit fit_stored_run(const FitArgs& a, const calibration::Catalogu
     apply_options(a, settings, settings.plan != nullptr, overrides);
   };
   campaign::StoredFit f = campaign::stored_fit(db, *a.run, catalogue, o);
-  if (a.partial) {
-    std::cerr << fmt::format(
-        "accelcal fit: preliminary: run {} is {}; its {} complete "
-        "tumble(s) fitted{}\n",
-        *a.run, store::to_string(f.record.status), f.run->data.runs.size(),
-        f.left_out.empty() ? "" : ", left out:");
-    for (const auto& l : f.left_out) std::cerr << "  " << l << '\n';
-  }
+  if (a.partial) std::cerr << "accelcal fit: " << campaign::preliminary_text(*a.run, f);
   if (f.run->plan_overridden) overrides.insert(overrides.begin(), "--plan " + a.plan);
   for (const auto& w : overrides) {
     std::cerr << "accelcal fit: " << w << " given: it replaces the stored plan's\n";
@@ -108,14 +89,10 @@ campaign::StoredFit fit_stored_run(const FitArgs& a, const calibration::Catalogu
 // The tables (or the JSON, or the table files) of a fit.
 int print_fit(const FitArgs& a, const io::TumbleData& data,
               const analysis::CalibrationResult& result, const analysis::Json& document) {
-  const bool all_usable = result.usable();
-  if (write_table_outputs(a.tables, {analysis::fit_table(result.fit)})) return all_usable ? 0 : 1;
-  if (a.json) {
-    print_json(document);
-    return all_usable ? 0 : 1;
-  }
-  analysis::print_calibration_fit(std::cout, data, result, a.method);
-  return all_usable ? 0 : 1;
+  const bool csv = write_table_outputs(a.tables, {analysis::fit_table(result.fit)});
+  if (!csv && a.json) print_json(document);
+  if (!csv && !a.json) analysis::print_calibration_fit(std::cout, data, result, a.method);
+  return result.usable() ? 0 : 1;
 }
 
 int run_fit(FitArgs a) {

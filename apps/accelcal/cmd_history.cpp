@@ -1,9 +1,6 @@
 // `accelcal history SERIAL --db DB`: a unit's calibrations in date order, the change at each
 // step with E_n, each coefficient's drift, stability and control chart, and the recommended next
 // calibration (docs/history.md). The numbers come from history::unit_history; this prints them.
-#include <iostream>
-#include <string>
-
 #include "accelcal/calibration/catalogue.hpp"
 #include "accelcal/core/file.hpp"
 #include "accelcal/history/history_json.hpp"
@@ -11,7 +8,6 @@
 #include "accelcal/history/unit_history.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
-#include "json_output.hpp"
 
 namespace accelcal::cli {
 

@@ -2,8 +2,6 @@
 // one self-contained HTML file (docs/report.md).
 #include <fmt/format.h>
 
-#include <iostream>
-
 #include "accelcal/analysis/allan.hpp"
 #include "accelcal/analysis/calibration_json.hpp"
 #include "accelcal/campaign/stored_report_json.hpp"
@@ -12,9 +10,6 @@
 #include "accelcal/report/page_json.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
-#include "data_file_options.hpp"
-#include "json_output.hpp"
-#include "quantity_option.hpp"
 
 namespace accelcal::cli {
 

@@ -4,16 +4,12 @@
 
 #include <atomic>
 #include <csignal>
-#include <iostream>
-#include <optional>
 
 #include "accelcal/campaign/stored_report_json.hpp"
-#include "accelcal/core/error.hpp"
 #include "accelcal/station/campaign.hpp"
 #include "accelcal/station/progress_text.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
-#include "json_output.hpp"
 
 namespace accelcal::cli {
 

@@ -1,10 +1,6 @@
 // `accelcal serve`: the run database in a browser while the station measures (docs/serve.md).
 #include <fmt/format.h>
 
-#include <iostream>
-#include <memory>
-#include <string>
-
 #include "accelcal/serve/server.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"

@@ -5,11 +5,8 @@
 
 #include <atomic>
 #include <chrono>
-#include <iostream>
-#include <optional>
 #include <thread>
 
-#include "accelcal/core/error.hpp"
 #include "accelcal/simulator/scpi_server.hpp"
 #include "accelcal/simulator/station_sim_file.hpp"
 #include "accelcal/station/station_file.hpp"

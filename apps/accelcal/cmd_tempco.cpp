@@ -1,9 +1,5 @@
 // `accelcal tempco FILE`: scale-factor and bias temperature coefficients from runs at several
 // temperatures, with thermal hysteresis.
-#include <iostream>
-#include <optional>
-#include <string>
-
 #include "accelcal/analysis/tables.hpp"
 #include "accelcal/analysis/tempco.hpp"
 #include "accelcal/analysis/tempco_json.hpp"
@@ -12,11 +8,6 @@
 #include "accelcal/campaign/stored_run.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
-#include "data_file_options.hpp"
-#include "gravity_options.hpp"
-#include "json_output.hpp"
-#include "quantity_option.hpp"
-#include "table_output.hpp"
 
 namespace accelcal::cli {
 

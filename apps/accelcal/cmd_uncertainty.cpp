@@ -2,18 +2,12 @@
 
 #include <cstdint>
 #include <cstdio>
-#include <functional>
 #include <iomanip>
-#include <iostream>
-#include <optional>
-#include <string>
-#include <vector>
 
 #include "accelcal/analysis/analysis_json.hpp"
 #include "accelcal/analysis/calibration.hpp"
 #include "accelcal/analysis/uncertainty_text.hpp"
 #include "commands.hpp"
-#include "json_output.hpp"
 
 namespace accelcal::cli {
 

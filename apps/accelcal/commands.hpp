@@ -5,9 +5,12 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <memory>
 #include <string>
 
+#include "accelcal/calibration/catalogue.hpp"
 #include "accelcal/core/error.hpp"
+#include "options.hpp"
 
 namespace accelcal::cli {
 
@@ -30,8 +33,6 @@ void add_serve_command(CLI::App& app, Action& action);
 void add_design_command(CLI::App& app, Action& action);
 void add_dcc_command(CLI::App& app, Action& action);
 
-/// The instrument catalogue directory: `given` (a --catalogue option) if not empty, else
-/// $ACCELCAL_CATALOGUE, else the project's catalogue/.
-std::string catalogue_directory(const std::string& given);
+using calibration::catalogue_directory;
 
 }  // namespace accelcal::cli

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include "accelcal/units/unit.hpp"
 
@@ -239,6 +240,24 @@ Encoder Catalogue::encoder(const std::string& id) const {
         detail::error_class_key(rd, classes, "counting", "classes", e.counting_class);
   }
   return e;
+}
+
+std::string catalogue_directory(const std::string& given) {
+  if (!given.empty()) return given;
+  if (const char* env = std::getenv("ACCELCAL_CATALOGUE")) return env;
+  // Beside the program (a build tree), else where it is installed (bin/../share/accelcal, or
+  // libexec/accelcal/../../share/accelcal for accelcal-full).
+  std::error_code ec;
+  const auto program = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    for (const auto& candidate :
+         {program.parent_path() / "catalogue",
+          program.parent_path().parent_path() / "share" / "accelcal" / "catalogue",
+          program.parent_path().parent_path().parent_path() / "share" / "accelcal" / "catalogue"}) {
+      if (std::filesystem::is_directory(candidate, ec)) return candidate.string();
+    }
+  }
+  return "catalogue";  // the working directory's, as a last resort (named in any error)
 }
 
 }  // namespace accelcal::calibration

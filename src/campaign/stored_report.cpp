@@ -83,6 +83,15 @@ Json preliminary_json(const store::RunRecord& record, const std::vector<std::str
   return {{"run_status", std::string(store::to_string(record.status))}, {"left_out", left_out}};
 }
 
+std::string preliminary_text(long run_id, const StoredFit& fit) {
+  std::string text =
+      fmt::format("preliminary: run {} is {}; its {} complete tumble(s) fitted{}\n", run_id,
+                  store::to_string(fit.record.status), fit.run->data.runs.size(),
+                  fit.left_out.empty() ? "" : ", left out:");
+  for (const auto& l : fit.left_out) text += "  " + l + '\n';
+  return text;
+}
+
 namespace {
 
 // One plan (issue 46): settings a front end put over the plan's make a plan of their own, so

@@ -78,6 +78,12 @@ struct Encoder {
   ErrorClass counting_class = ErrorClass::random;
 };
 
+/// The instrument catalogue's directory a program uses: `given` (its --catalogue option) if not
+/// empty, else $ACCELCAL_CATALOGUE, else catalogue/ beside the program (a build tree), else
+/// share/accelcal/catalogue of its installation (bin/../share, or libexec/accelcal/../../share
+/// for accelcal-full), else the working directory's catalogue/ (named in any error).
+std::string catalogue_directory(const std::string& given);
+
 /// Reads catalogue entries from a directory of TOML files (`<id>.toml`). Each reader throws
 /// accelcal::Error naming the file, line and key on malformed entries, and on a missing file
 /// names the directory and the entries it holds.

@@ -95,6 +95,10 @@ struct StoredFit {
 /// status and the tumbles left out.
 Json preliminary_json(const store::RunRecord& record, const std::vector<std::string>& left_out);
 
+/// "preliminary: run N is STATUS; its K complete tumble(s) fitted[, left out:]" and a line for
+/// each tumble left out: what a front end says of a partial fit (StoredFitOptions::partial).
+std::string preliminary_text(long run_id, const StoredFit& fit);
+
 /// Under the run's stored plan (or options.override_plan) and the fit's default settings.
 /// Throws accelcal::Error as load_stored_run and analyse_stored_run do, and (partial) when no
 /// tumble is complete.
