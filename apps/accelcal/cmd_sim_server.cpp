@@ -5,7 +5,7 @@
 
 #include <atomic>
 #include <chrono>
-#include <thread>
+#include <cmath>
 
 #include "accelcal/simulator/scpi_server.hpp"
 #include "accelcal/simulator/station_sim_file.hpp"
@@ -49,18 +49,7 @@ int run_sim_server(SimArgs a) {
                    "{}); Ctrl-C stops",
                    server.dmm_port(), server.head_port(), options.time_scale)
             << std::endl;
-  // inf (or anything past a century) means until stopped; the conversion of a larger number
-  // to the clock's ticks would overflow into the past.
-  constexpr double kForever_s = 3.2e9;
-  const auto until = a.duration_s && *a.duration_s < kForever_s
-                         ? std::chrono::steady_clock::now() +
-                               std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                   std::chrono::duration<double>(*a.duration_s))
-                         : std::chrono::steady_clock::time_point::max();
-  while (!g_stop && std::chrono::steady_clock::now() < until) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  server.stop();
+  server.serve_until(g_stop, a.duration_s.value_or(HUGE_VAL));
   return 0;
 }
 

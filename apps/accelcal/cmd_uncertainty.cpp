@@ -1,8 +1,8 @@
+// `accelcal uncertainty MODEL.toml`: a measurement model file through the GUM and Monte Carlo.
 #include <unistd.h>
 
 #include <cstdint>
 #include <cstdio>
-#include <iomanip>
 
 #include "accelcal/analysis/analysis_json.hpp"
 #include "accelcal/analysis/calibration.hpp"
@@ -21,12 +21,8 @@ struct UncertaintyArgs {
   bool fractional_dof = false;
   std::string sort;
   bool json = false;
-  std::optional<std::uint64_t> mc_trials;
-  bool mc_adaptive = false;
-  int digits = 2;
-  std::uint64_t seed = 1;
-  unsigned threads = 0;
-  std::uint64_t mc_max = 50'000'000;
+  uncertainty::MonteCarloOptions mc;  ///< with --mc or --mc-adaptive
+  bool monte_carlo = false;
 };
 
 // A one-line progress indicator on a terminal; nothing when stderr is a file or pipe.
@@ -52,14 +48,9 @@ int run_uncertainty(const UncertaintyArgs& a) {
   if (a.sort == "file") options.sort = uncertainty::PropagationOptions::Sort::file;
 
   std::optional<uncertainty::MonteCarloOptions> mo;
-  if (a.mc_trials || a.mc_adaptive) {
-    mo.emplace();
-    mo->trials = a.mc_trials.value_or(0);
-    mo->adaptive = a.mc_adaptive;
-    mo->digits = a.digits;
-    mo->seed = a.seed;
-    mo->threads = a.threads;
-    mo->max_trials = a.mc_max;
+  if (a.monte_carlo) {
+    mo = a.mc;
+    if (mo->adaptive) mo->trials = 0;
     mo->coverage_probability = options.coverage_probability;
     mo->progress = progress_indicator();
   }
@@ -97,20 +88,21 @@ void add_uncertainty_command(CLI::App& app, Action& action) {
                 "Look up t at the fractional nu_eff instead of truncating it");
   cmd->add_option("--sort", args->sort, "Budget rows in file order or by share")
       ->check(CLI::IsMember({"file", "share"}));
-  auto* mc = cmd->add_option("--mc", args->mc_trials,
+  auto* mc = cmd->add_option("--mc", args->mc.trials,
                              "Also run Monte Carlo (JCGM 101) with this many trials, e.g. 1000000");
-  auto* adaptive = cmd->add_flag("--mc-adaptive", args->mc_adaptive,
+  auto* adaptive = cmd->add_flag("--mc-adaptive", args->mc.adaptive,
                                  "Also run adaptive Monte Carlo (JCGM 101 7.9) until --digits are "
                                  "stable");
   mc->excludes(adaptive);
-  cmd->add_option("--digits", args->digits,
+  cmd->add_option("--digits", args->mc.digits,
                   "Significant digits of u for adaptive Monte Carlo and validation (default 2)")
       ->check(CLI::Range(1, 6));
-  cmd->add_option("--seed", args->seed,
+  cmd->add_option("--seed", args->mc.seed,
                   "Random seed; the same seed gives the same numbers (default 1)");
-  cmd->add_option("--threads", args->threads, "Threads for Monte Carlo (default: all cores)")
+  cmd->add_option("--threads", args->mc.threads, "Threads for Monte Carlo (default: all cores)")
       ->check(CLI::Range(1u, 1024u));
-  cmd->add_option("--mc-max", args->mc_max, "Cap on adaptive Monte Carlo trials (default 50000000)")
+  cmd->add_option("--mc-max", args->mc.max_trials,
+                  "Cap on adaptive Monte Carlo trials (default 50000000)")
       ->check(CLI::Range(std::uint64_t{20000}, std::uint64_t{2'000'000'000}));
   cmd->add_flag("--json", args->json, "Write JSON (docs/json.md) instead of tables");
   cmd->footer(
@@ -119,7 +111,10 @@ void add_uncertainty_command(CLI::App& app, Action& action) {
       "  accelcal uncertainty examples/uncertainty/jcgm101-9.3-mass.toml --order 2 --json\n"
       "  accelcal uncertainty examples/yu-xiong-2018/k1-proper.toml --mc 1000000 --seed 7\n"
       "  accelcal uncertainty examples/uncertainty/jcgm101-9.3-mass.toml --mc-adaptive --digits 2");
-  cmd->callback([args, &action] { action = [args] { return run_uncertainty(*args); }; });
+  cmd->callback([args, &action, mc, adaptive] {
+    args->monte_carlo = mc->count() + adaptive->count() > 0;
+    action = [args] { return run_uncertainty(*args); };
+  });
 }
 
 }  // namespace accelcal::cli

@@ -456,6 +456,20 @@ void SimServer::serve(int fd, Listener& l, bool dmm) {
   }
 }
 
+void SimServer::serve_until(const std::atomic<bool>& stop_flag, double duration_s) {
+  // The conversion of a larger number to the clock's ticks would overflow into the past.
+  constexpr double kForever_s = 3.2e9;
+  const auto until = duration_s < kForever_s
+                         ? std::chrono::steady_clock::now() +
+                               std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                   std::chrono::duration<double>(duration_s))
+                         : std::chrono::steady_clock::time_point::max();
+  while (!stop_flag && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  stop();
+}
+
 void SimServer::stop() {
   if (stopping_.exchange(true)) return;
   for (Listener* l : {&dmm_, &head_}) {

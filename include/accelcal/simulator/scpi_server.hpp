@@ -109,6 +109,9 @@ class SimServer {
   /// Connections being served now.
   std::size_t connections();
   void stop();
+  /// Serves until `stop_flag` is set or `duration_s` has passed (inf, or anything past a
+  /// century: until stopped), looking at the flag every 50 ms, then stops.
+  void serve_until(const std::atomic<bool>& stop_flag, double duration_s);
 
  private:
   struct Listener {
