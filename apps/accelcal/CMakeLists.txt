@@ -1,5 +1,6 @@
 add_library(accelcal_cli STATIC
   cmd_fit.cpp
+  cmd_fit_run.cpp
   cmd_demo.cpp
   cmd_uncertainty.cpp
   cmd_budget.cpp
@@ -9,8 +10,10 @@ add_library(accelcal_cli STATIC
   cmd_run.cpp
   cmd_sim_server.cpp
   cmd_db.cpp
+  cmd_db_import.cpp
   cmd_report.cpp
   cmd_certificate.cpp
+  cmd_certificate_issue.cpp
   cmd_history.cpp
   cmd_serve.cpp
   cmd_design.cpp

@@ -93,9 +93,7 @@ void add_budget_command(CLI::App& app, Action& action) {
   db->needs(run);
   run->needs(db);
   data->excludes(db);
-  cmd->add_option("--catalogue", args->catalogue,
-                  "Directory of instrument entries (default: $ACCELCAL_CATALOGUE, else the "
-                  "project's catalogue/)");
+  add_catalogue_option(cmd, args->catalogue);
   cmd->add_option(
          "--mc", args->mc,
          "Also run Monte Carlo with this many trials, at nominal readings and at every run's")

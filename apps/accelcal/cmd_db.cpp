@@ -1,13 +1,12 @@
-// `accelcal db`: the runs in a database: list, show, export as CSV, import a CSV.
+// `accelcal db`: the runs in a database: list, show, export as CSV, check, back up (and import
+// a CSV, cmd_db_import.cpp).
 #include <fmt/format.h>
 
-#include "accelcal/calibration/catalogue.hpp"
 #include "accelcal/campaign/stored_run.hpp"
 #include "accelcal/campaign/stored_run_json.hpp"
 #include "accelcal/campaign/stored_run_text.hpp"
 #include "accelcal/certificate/issue_json.hpp"
 #include "accelcal/core/file.hpp"
-#include "accelcal/core/utc.hpp"
 #include "accelcal/store/store.hpp"
 #include "commands.hpp"
 
@@ -18,14 +17,9 @@ namespace {
 struct DbArgs {
   std::string db = "accelcal.db";
   long run = 0;
-  std::string file;
   std::string out;
   bool json = false;
   bool force = false;
-  bool again = false;
-  DataFileOptions file_options;  ///< import: how the file is written
-  std::string date;              ///< import: the readings' date, where the file has no time_utc
-  std::string plan;              ///< import: the plan the readings were measured under
 };
 
 int db_list(const DbArgs& a) {
@@ -73,34 +67,6 @@ int db_export(const DbArgs& a) {
   return 0;
 }
 
-int db_import(const DbArgs& a) {
-  campaign::ImportOptions request;
-  request.file = a.file;
-  request.dialect = a.file_options.dialect();
-  request.plan = a.plan;
-  if (!a.date.empty()) {
-    const auto d = utc::parse(a.date);
-    if (!d) {
-      throw Error("--date '" + a.date +
-                  "' is not a date: write it as 2026-03-01 or 2026-03-01T09:00:00Z (" +
-                  utc::kRangeText + ")");
-    }
-    request.date_utc = utc::format(*d);
-  }
-  // Checked whole before the database is opened: a file refused leaves no database behind.
-  const campaign::CheckedImport checked =
-      campaign::check_import(request, calibration::Catalogue(catalogue_directory("")));
-  for (const auto& note : checked.notes) {
-    std::cerr << "accelcal db import: note: " << a.file << ": " << note << '\n';
-  }
-  store::Store db(a.db);
-  const std::vector<long> ids = campaign::store_import(db, checked, a.again);
-  std::cout << fmt::format("imported {} run(s) from {} into {}:", ids.size(), a.file, db.path());
-  for (long id : ids) std::cout << ' ' << id;
-  std::cout << '\n';
-  return 0;
-}
-
 // Every check the database offers: SQLite's full integrity check, or on PostgreSQL the store's
 // own invariants. Exit 1 when it finds a problem.
 int db_check(const DbArgs& a) {
@@ -129,10 +95,6 @@ void add_db_command(CLI::App& app, Action& action) {
   CLI::App* cmd =
       app.add_subcommand("db", "The run database: list, show, export, import, check, backup");
   cmd->require_subcommand(1);
-  auto add_db = [&](CLI::App* c) {
-    c->add_option("--db", args->db,
-                  "Run database: an SQLite file (default accelcal.db) or a postgresql:// URL");
-  };
   // A run is named --run N, as in fit, budget and report; the positional N is kept for one
   // release (docs/json.md, "Naming a run").
   auto add_run = [&](CLI::App* c, int (*command)(const DbArgs&)) {
@@ -145,42 +107,32 @@ void add_db_command(CLI::App& app, Action& action) {
     });
   };
   CLI::App* list = cmd->add_subcommand("list", "The runs, one line each");
-  add_db(list);
+  add_db_option(list, args->db);
   list->add_flag("--json", args->json, "JSON instead of a table");
   list->footer("Example:\n  accelcal db list --db lab.db");
   list->callback([args, &action] { action = [args] { return db_list(*args); }; });
   CLI::App* show = cmd->add_subcommand("show", "One run: its record, events and result");
-  add_db(show);
+  add_db_option(show, args->db);
   add_run(show, db_show);
   show->add_flag("--json", args->json, "JSON instead of text");
   show->footer("Example:\n  accelcal db show --run 1 --db lab.db --json");
   CLI::App* exp = cmd->add_subcommand("export", "A run's readings as long-form CSV");
-  add_db(exp);
+  add_db_option(exp, args->db);
   add_run(exp, db_export);
   exp->add_option("--out", args->out,
                   "File to write (default: standard output); a new file, never the database");
   exp->add_flag("--force", args->force, "Replace an existing file");
   exp->footer("Example:\n  accelcal db export --run 1 --db lab.db --out run1.csv");
-  CLI::App* imp = cmd->add_subcommand("import", "Long-form CSV readings as new runs");
-  add_db(imp);
-  imp->add_option("FILE", args->file, "Long-form tumble CSV with voltage outputs")->required();
-  imp->add_flag("--again", args->again, "Import a file whose content was imported before");
-  imp->add_option("--plan", args->plan,
-                  "The plan the readings were measured under, stored with the runs");
-  imp->add_option("--date", args->date,
-                  "When the readings were taken (UTC), for a file without a time_utc column");
-  add_data_file_options(imp, args->file_options);
-  imp->footer("Example:\n  accelcal db import examples/long-form/sn1042.csv --db lab.db");
-  imp->callback([args, &action] { action = [args] { return db_import(*args); }; });
+  add_db_import(*cmd, action);
   CLI::App* check = cmd->add_subcommand(
       "check", "Check the whole database for damage (SQLite integrity_check); exit 1 if any");
-  add_db(check);
+  add_db_option(check, args->db);
   check->add_flag("--json", args->json, "JSON instead of text");
   check->footer("Example:\n  accelcal db check --db lab.db");
   check->callback([args, &action] { action = [args] { return db_check(*args); }; });
   CLI::App* backup =
       cmd->add_subcommand("backup", "Copy a database safely while stations may be writing to it");
-  add_db(backup);
+  add_db_option(backup, args->db);
   backup->add_option("OUT", args->out, "The backup file to write (a new file)")->required();
   backup->add_flag("--force", args->force, "Replace an existing file");
   backup->footer("Example:\n  accelcal db backup lab-2026-12-15.db --db lab.db");

@@ -67,7 +67,7 @@ void add_design_command(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand(
       "design", "The cheapest campaign that reaches target uncertainties (docs/design.md)");
   cmd->add_option("SPEC", args->spec, "Design specification (TOML, docs/design.md)")->required();
-  cmd->add_option("--catalogue", args->catalogue, "Instrument catalogue directory");
+  add_catalogue_option(cmd, args->catalogue);
   cmd->add_option("--write-plan", args->write_plan,
                   "Write the chosen design as a plan file that `accelcal run` executes");
   cmd->add_option("--verify", args->verify,

@@ -57,9 +57,8 @@ void add_history_command(CLI::App& app, Action& action) {
   cmd->add_option("SERIAL", args->serial,
                   "The unit: a run's unit, or the serial of its plan's [item]")
       ->required();
-  cmd->add_option("--db", args->db,
-                  "Run database: an SQLite file (default accelcal.db) or a postgresql:// URL");
-  cmd->add_option("--catalogue", args->catalogue, "Instrument catalogue for the analysis");
+  add_db_option(cmd, args->db);
+  add_catalogue_option(cmd, args->catalogue);
   cmd->add_option("--confidence", args->options.confidence,
                   "One-sided confidence that the unit stays within its tolerance (default 0.95)");
   cmd->add_option("--max-interval-years", args->options.max_interval_years,

@@ -123,9 +123,7 @@ void add_report_command(CLI::App& app, Action& action) {
   cmd->add_option("--reference-C", args->reference_C,
                   "A temperature campaign's reference temperature, degC (default 25)")
       ->transform(in_unit("degC", "--reference-C"));
-  cmd->add_option("--catalogue", args->catalogue,
-                  "Directory of instrument entries (default: $ACCELCAL_CATALOGUE, else the "
-                  "project's catalogue/)");
+  add_catalogue_option(cmd, args->catalogue);
   cmd->add_flag("--json", args->json, "Write the report's JSON document (docs/json.md) to stdout");
   add_data_file_options(cmd, args->file_options);
   cmd->footer(

@@ -112,10 +112,9 @@ void add_run_command(CLI::App& app, Action& action) {
       "run", "Run a test plan on a station; every reading is stored as it is taken");
   cmd->add_option("PLAN", args->plan, "Test plan with a [sequence] table (docs/plan-file.md)");
   cmd->add_option("--station", args->station, "Station file (docs/station-file.md)");
-  cmd->add_option("--db", args->db,
-                  "Run database: an SQLite file (default accelcal.db) or a postgresql:// URL");
+  add_db_option(cmd, args->db);
   cmd->add_option("--resume", args->resume, "Continue an interrupted run where it stopped");
-  cmd->add_option("--catalogue", args->catalogue, "Instrument catalogue for the analysis");
+  add_catalogue_option(cmd, args->catalogue);
   cmd->add_flag("--json", args->json, "Write JSON instead of tables");
   cmd->add_option("--progress", args->progress,
                   "bar (redrawn on a terminal), lines (one per step and soak minute, for a log) "

@@ -49,7 +49,7 @@ void add_serve_command(CLI::App& app, Action& action) {
   cmd->add_option("--allowed-host", args->options.allowed_hosts,
                   "A host name the pages are reached by, beside the loopback names and the bound "
                   "address (repeatable): requests naming any other Host are answered 421");
-  cmd->add_option("--catalogue", args->options.catalogue, "Instrument catalogue for the analysis");
+  add_catalogue_option(cmd, args->options.catalogue);
   cmd->add_option("--poll-ms", args->options.poll_ms,
                   "How often the pages ask for news, ms (default 2000)");
   cmd->footer(

@@ -79,7 +79,7 @@ void add_tempco_command(CLI::App& app, Action& action) {
   file->excludes(db);
   db->needs(run);
   run->needs(db);
-  cmd->add_option("--catalogue", args->catalogue, "Instrument catalogue for a stored run's plan");
+  add_catalogue_option(cmd, args->catalogue);
   cmd->add_option("--resistance-ohm", args->resistance_ohm,
                   "Sampling resistor R in ohm (500, or with a unit: 500Ω, 0.5 kOhm)")
       ->transform(in_unit("ohm", "--resistance-ohm"));

@@ -26,8 +26,12 @@ void add_allan_command(CLI::App& app, Action& action);
 void add_sim_server_command(CLI::App& app, Action& action);
 void add_run_command(CLI::App& app, Action& action);
 void add_db_command(CLI::App& app, Action& action);
+/// `db import`, a subcommand of `db`.
+void add_db_import(CLI::App& db, Action& action);
 void add_report_command(CLI::App& app, Action& action);
 void add_certificate_command(CLI::App& app, Action& action);
+/// `certificate issue`, a subcommand of `certificate`.
+void add_certificate_issue(CLI::App& certificate, Action& action);
 void add_history_command(CLI::App& app, Action& action);
 void add_serve_command(CLI::App& app, Action& action);
 void add_design_command(CLI::App& app, Action& action);

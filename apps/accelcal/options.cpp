@@ -131,4 +131,15 @@ io::TumbleData read_data_file(const std::string& path, const DataFileOptions& o,
   return data;
 }
 
+CLI::Option* add_catalogue_option(CLI::App* cmd, std::string& directory) {
+  return cmd->add_option("--catalogue", directory,
+                         "Directory of instrument entries (default: $ACCELCAL_CATALOGUE, else the "
+                         "catalogue installed with accelcal)");
+}
+
+CLI::Option* add_db_option(CLI::App* cmd, std::string& db) {
+  return cmd->add_option(
+      "--db", db, "Run database: an SQLite file (default accelcal.db) or a postgresql:// URL");
+}
+
 }  // namespace accelcal::cli

@@ -102,4 +102,10 @@ void print_json(Json doc, std::ostream& out = std::cout) {
   out << doc.dump(2) << '\n';
 }
 
+/// --catalogue: the instrument catalogue's directory (calibration::catalogue_directory).
+CLI::Option* add_catalogue_option(CLI::App* cmd, std::string& directory);
+
+/// --db: the run database, an SQLite file (default accelcal.db) or a postgresql:// URL.
+CLI::Option* add_db_option(CLI::App* cmd, std::string& db);
+
 }  // namespace accelcal::cli

@@ -31,7 +31,7 @@ accelcal_test(unit_live SOURCES live_test.cpp serve_signals_test.cpp
 accelcal_test(unit_design SOURCES design_test.cpp
               LIBS accelcal::design accelcal::simulator accelcal::uncertainty)
 # The umbrella header and target (issue 46): every public header, every module.
-accelcal_test(unit_umbrella SOURCES umbrella_test.cpp LIBS accelcal::accelcal)
+accelcal_test(unit_umbrella SOURCES umbrella_test.cpp apps_layout_test.cpp LIBS accelcal::accelcal)
 # The modules without their back ends (decision 0027): what a program that links none says.
 accelcal_test(unit_backend_absent SOURCES backend_absent_test.cpp
               LIBS accelcal::store accelcal::spreadsheet accelcal::certificate accelcal::serve)
