@@ -37,6 +37,45 @@ Placeholder parse_placeholder(const std::string& inner, const std::string& patte
                   pattern, inner));
 }
 
+bool blank(const std::string& s) {
+  return s.find_first_not_of(" \t\r\n") == std::string::npos;
+}
+
+// The role that authorises, as written in English or Chinese, case and outer blanks aside.
+bool is_approver_role(std::string role) {
+  role.erase(0, role.find_first_not_of(" \t"));
+  role.erase(role.find_last_not_of(" \t") + 1);
+  for (char& c : role) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return role == "approved by" || role == "批准人" || role == "批准";
+}
+
+// A signatory with a name and a role, neither blank: the certificate shows both.
+Signatory read_signatory(const detail::TomlReader& rd, const toml::node& e) {
+  const toml::table& t = rd.table(e, "signatory");
+  rd.allow_only(t, "signatory", {"name", "role"});
+  Signatory s{rd.string(t, "name", "signatory"), rd.string(t, "role", "signatory")};
+  for (const auto& [key, value] : {std::pair{"name", &s.name}, std::pair{"role", &s.role}}) {
+    if (blank(*value)) {
+      rd.fail(*t.get(key), std::string("signatory.") + key,
+              std::string("is empty: give the ") +
+                  (key == std::string("name") ? "person's name" : "role, e.g. \"approved by\"") +
+                  " as the certificate shows it");
+    }
+  }
+  return s;
+}
+
+// [ISO17025] §7.8.2.1 (o): a certificate names who authorised it, so one signatory approves.
+void check_someone_approves(const detail::TomlReader& rd, const toml::node& list,
+                            const std::vector<Signatory>& all) {
+  for (const Signatory& s : all) {
+    if (is_approver_role(s.role)) return;
+  }
+  rd.fail(list, "signatory",
+          "no signatory approves: give one [[signatory]] with role = \"approved by\" (批准人), "
+          "the person who authorises the certificate (ISO/IEC 17025 7.8.2.1 o)");
+}
+
 }  // namespace
 
 NumberPattern::NumberPattern(std::string text) : text_(std::move(text)) {
@@ -135,11 +174,8 @@ LabProfile parse_lab_profile(const std::string& text, const std::string& file) {
   if (list == nullptr || list->empty()) {
     rd.fail(s, "signatory", "give at least one [[signatory]] with name and role");
   }
-  for (const toml::node& e : *list) {
-    const toml::table& t = rd.table(e, "signatory");
-    rd.allow_only(t, "signatory", {"name", "role"});
-    p.signatories.push_back({rd.string(t, "name", "signatory"), rd.string(t, "role", "signatory")});
-  }
+  for (const toml::node& e : *list) p.signatories.push_back(read_signatory(rd, e));
+  check_someone_approves(rd, s, p.signatories);
   if (const toml::node* c = root.get("certificate")) {
     const toml::table& cert = rd.table(*c, "certificate");
     rd.allow_only(cert, "certificate", {"number_pattern", "decision_rule", "language"});

@@ -96,5 +96,24 @@ TEST(LabProfile, DefaultsAndErrorsNameTheirKey) {
               HasSubstr("ISO 3166-1 code of two capital letters"));
 }
 
+// Issue 40: a lab profile with no approver, or an empty approver name, issued certificates that
+// name nobody as authorising them (ISO/IEC 17025 7.8.2.1 o). Now refused, naming the line.
+TEST(LabProfile, RefusesAProfileWithoutANamedApprover) {
+  const std::string lab = "[lab]\nid = \"a\"\nname = \"x\"\naddress = \"y\"\n";
+  EXPECT_THAT(message_of(lab + "[[signatory]]\nname = \"Li Ming\"\nrole = \"calibrated by\"\n"),
+              HasSubstr("no signatory approves"));
+  const std::string blank_name =
+      message_of(lab + "[[signatory]]\nname = \" \"\nrole = \"approved by\"\n");
+  EXPECT_THAT(blank_name, HasSubstr("lab.toml:6"));
+  EXPECT_THAT(blank_name, HasSubstr("signatory.name"));
+  EXPECT_THAT(blank_name, HasSubstr("is empty"));
+  EXPECT_THAT(message_of(lab + "[[signatory]]\nname = \"Zhang Wei\"\nrole = \"\"\n"),
+              HasSubstr("signatory.role"));
+  // The role as the Chinese page writes it, or in capitals, approves too.
+  EXPECT_EQ(message_of(lab + "[[signatory]]\nname = \"张伟\"\nrole = \"批准人\"\n"), "(accepted)");
+  EXPECT_EQ(message_of(lab + "[[signatory]]\nname = \"Zhang Wei\"\nrole = \" Approved By\"\n"),
+            "(accepted)");
+}
+
 }  // namespace
 }  // namespace accelcal::certificate
