@@ -48,7 +48,7 @@ int certificate_verify(const CertificateArgs& a) {
   } else {
     certificate::print_verification(std::cout, a.file, v);
   }
-  return v.intact ? 0 : 1;
+  return v.in_force() ? 0 : 1;
 }
 
 }  // namespace
@@ -83,7 +83,8 @@ void add_certificate_command(CLI::App& app, Action& action) {
   });
   CLI::App* verify = cmd->add_subcommand(
       "verify",
-      "Check a certificate's page or DCC: intact (exit 0) or changed after issue (exit 1)");
+      "Check a certificate's page or DCC: intact (exit 0), or changed after issue or (with "
+      "--db) replaced (exit 1)");
   verify->add_option("FILE", args->file, "The certificate's HTML page or its DCC (XML)")
       ->required();
   verify->add_option("--db", args->verify_db,

@@ -179,6 +179,14 @@ Verification verify(const std::string& text, const store::Store* db) {
     v.reason = std::string("the file is not the ") + (dcc ? "DCC" : "page") + " issued as " +
                v.number + " (its SHA-256 differs)";
   }
+  if (!v.intact) return v;
+  for (const auto& later : db->certificates()) {
+    if (later.replaces == v.number) {
+      v.replaced_by = later.number;
+      v.replaced_utc = later.issued_utc;
+      break;
+    }
+  }
   return v;
 }
 

@@ -123,7 +123,12 @@ void print_certificate_list(std::ostream& out, const std::vector<store::Certific
 }
 
 void print_verification(std::ostream& out, const std::string& file, const Verification& v) {
-  if (v.intact) {
+  if (v.intact && !v.replaced_by.empty()) {
+    out << fmt::format(
+        "{}: certificate {} is intact (document SHA-256 {}) but NOT in force: replaced by {}, "
+        "issued {}\n",
+        file, v.number, v.document_sha256, v.replaced_by, v.replaced_utc);
+  } else if (v.intact) {
     out << fmt::format("{}: certificate {} is intact (document SHA-256 {})\n", file, v.number,
                        v.document_sha256);
   } else {
@@ -136,7 +141,10 @@ Json verification_json(const std::string& file, const Verification& v) {
               {"number", v.number},
               {"intact", v.intact},
               {"document_sha256", v.document_sha256},
-              {"reason", v.intact ? Json(nullptr) : Json(v.reason)}};
+              {"reason", v.intact ? Json(nullptr) : Json(v.reason)},
+              {"in_force", v.in_force()},
+              {"replaced_by", v.replaced_by.empty() ? Json(nullptr) : Json(v.replaced_by)},
+              {"replaced_utc", v.replaced_utc.empty() ? Json(nullptr) : Json(v.replaced_utc)}};
 }
 
 }  // namespace accelcal::certificate

@@ -105,6 +105,18 @@ TEST(CliCertificate, IssuedAmendedAndVerified) {
   const auto list =
       nlohmann::json::parse(run_accelcal({"certificate", "list", "--db", db, "--json"}).out);
   ASSERT_EQ(list.size(), 2u);  // both kept
+  // Issue 40: the replaced certificate verified as intact with exit 0 against the database that
+  // holds its amendment. It is still intact (its file alone cannot tell), but not in force.
+  EXPECT_EQ(run_accelcal({"certificate", "verify", page}).status, 0);
+  const auto replaced = run_accelcal({"certificate", "verify", page, "--db", db, "--json"});
+  EXPECT_EQ(replaced.status, 1) << replaced.out;
+  const auto verdict = nlohmann::json::parse(replaced.out);
+  EXPECT_TRUE(verdict["intact"].get<bool>());
+  EXPECT_FALSE(verdict["in_force"].get<bool>());
+  EXPECT_EQ(verdict["replaced_by"], "ACC-" + year + "-0002");
+  EXPECT_EQ(verdict["replaced_utc"], amended["issued_utc"]);
+  EXPECT_THAT(run_accelcal({"certificate", "verify", page, "--db", db}).out,
+              HasSubstr("NOT in force: replaced by ACC-" + year + "-0002, issued "));
   // The stored page is the issued one, byte for byte.
   const std::string again_page = temp_path("certificate-1-again.html");
   fs::remove(again_page);

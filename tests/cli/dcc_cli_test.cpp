@@ -164,7 +164,15 @@ TEST(CliDcc, IssuedWithTheCertificateValidAndTheSameNumbers) {
   EXPECT_EQ(between(xml, "<dcc:measurementResults>", "</dcc:measurementResults>"),
             between(xml_zh, "<dcc:measurementResults>", "</dcc:measurementResults>"));
   EXPECT_EQ(run_accelcal({"certificate", "verify", dcc_zh, "--db", db}).status, 0);
-  EXPECT_EQ(run_accelcal({"certificate", "verify", page, "--db", db}).status, 0);
+  // The first certificate's page and DCC, replaced by the amendment: intact, but not in force
+  // (issue 40; this said 0, "intact", before).
+  for (const std::string* first : {&page, &dcc}) {
+    const auto replaced = run_accelcal({"certificate", "verify", *first, "--db", db});
+    EXPECT_EQ(replaced.status, 1) << replaced.out;
+    EXPECT_THAT(replaced.out,
+                HasSubstr("NOT in force: replaced by " +
+                          nlohmann::json::parse(amended.out)["number"].get<std::string>()));
+  }
   // Issued without --dcc: there is none to write again.
   const auto plain =
       run_accelcal({"certificate", "issue", "--run", "1", "--db", db, "--lab", kLab, "--json"});

@@ -29,6 +29,12 @@ struct Verification {
   std::string document_sha256;
   std::string reason;  ///< why not intact
   Json document;       ///< the embedded document, where it could be read
+  /// Compared with the database (verify with a Store): the certificate that replaces this one
+  /// ([ISO17025] §7.8.8), and when it was issued. The file is then intact but not in force.
+  std::string replaced_by;
+  std::string replaced_utc;
+  /// Intact, and not replaced as far as the check could tell.
+  bool in_force() const { return intact && replaced_by.empty(); }
 };
 
 /// The embedded document read back from `html`, the page rendered again from it and compared
