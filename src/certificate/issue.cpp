@@ -180,12 +180,9 @@ Verification verify(const std::string& text, const store::Store* db) {
                v.number + " (its SHA-256 differs)";
   }
   if (!v.intact) return v;
-  for (const auto& later : db->certificates()) {
-    if (later.replaces == v.number) {
-      v.replaced_by = later.number;
-      v.replaced_utc = later.issued_utc;
-      break;
-    }
+  if (const auto later = db->replacement_of(v.number)) {
+    v.replaced_by = later->number;
+    v.replaced_utc = later->issued_utc;
   }
   return v;
 }

@@ -550,6 +550,18 @@ class PostgresqlBackend final : public Backend {
     });
   }
 
+  std::optional<Certificate> replacement_of(const std::string& number) override {
+    return work([&](pqxx::work& t) -> std::optional<Certificate> {
+      const auto r = exec(t,
+                          std::string("SELECT ") + kCertificateColumns +
+                              " FROM certificates WHERE replaces = $1 ORDER BY " +
+                              kCertificateOrder + " LIMIT 1",
+                          Params{}.add(number));
+      if (r.empty()) return std::nullopt;
+      return certificate_of(r[0]);
+    });
+  }
+
   std::vector<std::string> units() override {
     return work([&](pqxx::work& t) {
       std::vector<std::string> out;

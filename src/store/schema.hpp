@@ -68,6 +68,7 @@ class Backend {
                                         const std::function<void(Certificate&)>& complete) = 0;
   virtual std::vector<Certificate> certificates() = 0;
   virtual std::optional<Certificate> certificate(const std::string& number) = 0;
+  virtual std::optional<Certificate> replacement_of(const std::string& number) = 0;
   virtual std::string integrity_check() = 0;
   virtual int schema_version() = 0;
   virtual bool read_only() const { return false; }

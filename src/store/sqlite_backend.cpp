@@ -456,6 +456,17 @@ class SqliteBackend final : public Backend {
     return certificate_of(s);
   }
 
+  std::optional<Certificate> replacement_of(const std::string& number) override {
+    Statement s(db_,
+                std::string("SELECT ") + kCertificateColumns +
+                    " FROM certificates WHERE replaces = ? ORDER BY " + kCertificateOrder +
+                    " LIMIT 1",
+                path_);
+    s.bind(1, number);
+    if (!s.step()) return std::nullopt;
+    return certificate_of(s);
+  }
+
   std::vector<std::string> units() override {
     Statement s(db_, "SELECT serial FROM units ORDER BY id", path_);
     std::vector<std::string> out;

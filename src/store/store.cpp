@@ -407,6 +407,10 @@ std::vector<Certificate> Store::certificates() const {
 std::optional<Certificate> Store::certificate(const std::string& number) const {
   return backend_->certificate(number);
 }
+
+std::optional<Certificate> Store::replacement_of(const std::string& number) const {
+  return backend_->replacement_of(number);
+}
 std::string Store::integrity_check() const {
   std::string out = backend_->integrity_check();
   // The values themselves, against the checksum stored with each reading.

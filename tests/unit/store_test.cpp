@@ -234,6 +234,8 @@ TEST_P(StoreTest, CertificatesAreNumberedOnceAndNeverChanged) {
   const Certificate amended = s.issue_certificate(c, number);
   EXPECT_EQ(amended.number, "ACC-2026-002");
   EXPECT_EQ(s.certificate("ACC-2026-002")->replaces, "ACC-2026-001");
+  EXPECT_EQ(s.replacement_of("ACC-2026-001")->number, "ACC-2026-002");
+  EXPECT_FALSE(s.replacement_of("ACC-2026-002"));  // the one in force
   // Another counter (next year's) starts at 1; a replaced number must be this run's own.
   Certificate next_year = c;
   next_year.counter = "lab/2027";

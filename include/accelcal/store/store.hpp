@@ -200,6 +200,8 @@ class Store {
   /// Every issued certificate, in order of issue.
   std::vector<Certificate> certificates() const;
   std::optional<Certificate> certificate(const std::string& number) const;
+  /// The certificate that amends certificate `number` (whose `replaces` names it), if any.
+  std::optional<Certificate> replacement_of(const std::string& number) const;
 
   /// Takes the lease `name` for this process, or throws accelcal::Error naming its holder if
   /// a live one has it. A lease is stale, and is taken over, when its heartbeat is older than
