@@ -21,11 +21,13 @@ std::string field(const std::string& s) {
   return out + "\"";
 }
 
+// A cell as text: for CSV (quoted where RFC 4180 asks) or for people (as it is).
 struct CellText {
+  bool csv = true;
   std::string operator()(std::monostate) const { return {}; }
   // fmt's shortest round-trip form: every digit the JSON has, read back equal.
   std::string operator()(double v) const { return fmt::format("{}", v); }
-  std::string operator()(const std::string& s) const { return field(s); }
+  std::string operator()(const std::string& s) const { return csv ? field(s) : s; }
 };
 
 std::string line(const std::vector<std::string>& cells) {
@@ -47,12 +49,6 @@ void pad(std::ostream& out, const std::string& text, std::size_t width, Align al
   if (align == Align::left) out << std::string(fill, ' ');
 }
 
-struct PeopleText {
-  std::string operator()(std::monostate) const { return {}; }
-  std::string operator()(double v) const { return fmt::format("{}", v); }
-  std::string operator()(const std::string& s) const { return s; }
-};
-
 }  // namespace
 
 Table& Table::column(std::string header, Align align) {
@@ -71,7 +67,7 @@ void print_text(std::ostream& out, const Table& t, const std::string& indent) {
   std::vector<std::vector<std::string>> rows;
   for (const auto& r : t.rows) {
     rows.emplace_back();
-    for (const auto& c : r) rows.back().push_back(std::visit(PeopleText{}, c));
+    for (const auto& c : r) rows.back().push_back(std::visit(CellText{false}, c));
   }
   std::vector<std::size_t> width(header.size());
   for (std::size_t c = 0; c < header.size(); ++c) {
