@@ -65,14 +65,16 @@ station::Campaign open(store::Store& db, const RunArgs& a) {
 station::RunResult drive(store::Store& db, const station::Campaign& c, const RunArgs& a) {
   station::SequencerHooks hooks;
   hooks.stop = &g_stop;
-  const bool terminal = ::isatty(STDERR_FILENO) != 0;
-  const std::string mode = a.progress.empty() ? (terminal ? "bar" : "lines") : a.progress;
-  const station::ProgressStyle style = mode == "bar"     ? station::ProgressStyle::bar
-                                       : mode == "lines" ? station::ProgressStyle::lines
-                                                         : station::ProgressStyle::none;
-  station::show_progress(hooks, style, mode == "bar" || a.json ? std::cerr : std::cout);
+  using station::ProgressStyle;
+  const ProgressStyle style = a.progress == "bar"            ? ProgressStyle::bar
+                              : a.progress == "lines"        ? ProgressStyle::lines
+                              : a.progress == "none"         ? ProgressStyle::none
+                              : ::isatty(STDERR_FILENO) != 0 ? ProgressStyle::bar
+                                                             : ProgressStyle::lines;
+  station::show_progress(hooks, style,
+                         style == ProgressStyle::bar || a.json ? std::cerr : std::cout);
   station::RunResult outcome = station::drive_campaign_to_stop(db, c, hooks);
-  if (mode == "bar") std::cerr << '\n';
+  if (style == ProgressStyle::bar) std::cerr << '\n';
   return outcome;
 }
 

@@ -10,6 +10,7 @@
 
 namespace accelcal {
 
+#if defined(__linux__) && defined(__GLIBC__)
 namespace {
 
 bool heap_grows_with_input(int argc, char** argv, const std::vector<std::string_view>& commands) {
@@ -24,6 +25,7 @@ bool heap_grows_with_input(int argc, char** argv, const std::vector<std::string_
 }
 
 }  // namespace
+#endif
 
 void use_huge_page_heap(int argc, char** argv, const std::vector<std::string_view>& commands) {
 #if defined(__linux__) && defined(__GLIBC__)
