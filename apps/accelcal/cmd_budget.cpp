@@ -20,24 +20,16 @@ struct BudgetArgs {
   std::string catalogue;
   std::string db;
   std::optional<long> run;
-  std::optional<std::uint64_t> mc;
-  std::uint64_t seed = 1;
+  analysis::AnalysisOptions options;  ///< --mc and --seed
   bool json = false;
   TableOutputArgs tables;
   DataFileOptions file_options;
 };
 
-analysis::AnalysisOptions options_of(const BudgetArgs& a) {
-  analysis::AnalysisOptions o;
-  o.monte_carlo_trials = a.mc.value_or(0);
-  o.seed = a.seed;
-  o.unit_monte_carlo = false;
-  return o;
-}
-
 int run_budget(BudgetArgs a) {
   a.tables.inputs = {a.plan, a.data, a.db};
   check_table_outputs(a.tables);
+  a.options.unit_monte_carlo = false;  // a report's histogram, not a budget's
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
   std::optional<calibration::Plan> plan;
   analysis::BudgetResult report;
@@ -47,16 +39,19 @@ int run_budget(BudgetArgs a) {
     if (run.plan_overridden)
       std::cerr << "accelcal budget: PLAN " << a.plan << " given: it replaces the stored plan\n";
     plan = campaign::plan_of(run, db.path());
-    report = analysis::station_budget(run.data, *plan, options_of(a));
+    report = analysis::station_budget(run.data, *plan, a.options);
   } else {
     if (a.plan.empty()) throw Error("give the test plan (PLAN), or a stored run with --db --run");
     plan = calibration::read_plan(a.plan, catalogue);
     if (!a.data.empty()) {
       report = analysis::station_budget(read_data_file(a.data, a.file_options, "budget"), *plan,
-                                        options_of(a));
+                                        a.options);
     } else {
       report = analysis::evaluate_budget(*plan);
-      if (a.mc) report.monte_carlo = analysis::budget_monte_carlo(*plan, report, *a.mc, a.seed);
+      const std::uint64_t trials = a.options.monte_carlo_trials;
+      if (trials > 0) {
+        report.monte_carlo = analysis::budget_monte_carlo(*plan, report, trials, a.options.seed);
+      }
     }
   }
   if (write_table_outputs(
@@ -95,10 +90,10 @@ void add_budget_command(CLI::App& app, Action& action) {
   data->excludes(db);
   add_catalogue_option(cmd, args->catalogue);
   cmd->add_option(
-         "--mc", args->mc,
+         "--mc", args->options.monte_carlo_trials,
          "Also run Monte Carlo with this many trials, at nominal readings and at every run's")
       ->check(CLI::Range(std::uint64_t{10000}, std::uint64_t{100'000'000}));
-  cmd->add_option("--seed", args->seed, "Random seed for --mc (default 1)");
+  cmd->add_option("--seed", args->options.seed, "Random seed for --mc (default 1)");
   auto* json = cmd->add_flag("--json", args->json, "Write JSON (docs/json.md) instead of tables");
   add_table_output_options(cmd, args->tables, json,
                            "one row per coefficient at nominal readings, then per run and "

@@ -34,25 +34,18 @@ int db_list(const DbArgs& a) {
 
 int db_show(const DbArgs& a) {
   const store::Store db(a.db, store::Access::existing);
-  const auto r = db.run(a.run);
-  if (!r) {
-    throw Error("no run " + std::to_string(a.run) + " in the database",
-                SourceLocation{db.path(), 0, 0, "run"});
-  }
+  const store::RunRecord r = campaign::existing_run(db, a.run);
   if (a.json) {
-    print_json(campaign::stored_run_json(db, *r));
+    print_json(campaign::stored_run_json(db, r));
   } else {
-    campaign::print_stored_run(std::cout, db, *r);
+    campaign::print_stored_run(std::cout, db, r);
   }
   return 0;
 }
 
 // An output of a db command may replace an older file (with --force), never the database.
 file::OutputOptions output_options(const DbArgs& a) {
-  file::OutputOptions o;
-  o.force = a.force;
-  if (!store::is_postgresql_url(a.db)) o.inputs.push_back(a.db);
-  return o;
+  return {a.force, {a.db}};
 }
 
 int db_export(const DbArgs& a) {

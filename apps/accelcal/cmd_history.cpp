@@ -24,20 +24,13 @@ struct HistoryArgs {
 };
 
 int history_command(const HistoryArgs& a) {
-  if (!a.html.empty()) {
-    file::OutputOptions o;
-    o.force = a.force;
-    o.inputs = {a.db};
-    file::check_output(a.html, o);
-  }
+  const file::OutputOptions out{a.force, {a.db}};
+  if (!a.html.empty()) file::check_output(a.html, out);
   const store::Store db(a.db, store::Access::existing);
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
   const history::UnitHistory h = history::unit_history(db, a.serial, catalogue, a.options);
   if (!a.html.empty()) {
-    file::OutputOptions o;
-    o.force = a.force;
-    o.inputs = {a.db};
-    file::write_output(a.html, history::history_html(h, a.options), o);
+    file::write_output(a.html, history::history_html(h, a.options), out);
     if (!a.json) std::cout << "history of unit " << h.serial << " written to " << a.html << '\n';
   }
   if (a.json) {

@@ -22,60 +22,32 @@ struct ReportArgs {
   std::string plan;
   std::string catalogue;
   std::string html;
-  std::uint64_t mc = 200000;
-  std::uint64_t seed = 1;
-  std::string allan;
-  double allan_rate_hz = 0.0;
-  std::string allan_column;
-  std::string allan_unit = "record unit";
-  double reference_C = 25.0;  ///< of a temperature campaign's coefficients
+  campaign::ReportOptions report;
+  analysis::AllanFileOptions allan;  ///< with --allan: a static record's section
   bool json = false;
   bool force = false;
   DataFileOptions file_options;
 };
 
-// The report's file may replace an older report (with --force), never what it is made from.
-file::OutputOptions output_options(const ReportArgs& a) {
-  file::OutputOptions o;
-  o.force = a.force;
-  for (const std::string* input : {&a.data, &a.plan, &a.allan, &a.db}) {
-    if (!input->empty() && !store::is_postgresql_url(*input)) o.inputs.push_back(*input);
-  }
-  return o;
-}
-
-campaign::ReportOptions report_options(const ReportArgs& a) {
-  campaign::ReportOptions o;
-  o.monte_carlo_trials = a.mc;
-  o.seed = a.seed;
-  o.reference_C = a.reference_C;
-  return o;
-}
-
 int run_report(const ReportArgs& a) {
   if (a.html.empty() && !a.json)
     throw Error("say where the report goes: --html OUT.html (or --json for the document)");
-  if (!a.html.empty()) file::check_output(a.html, output_options(a));
+  // The report's file may replace an older report (with --force), never what it is made from.
+  const file::OutputOptions out{a.force, {a.data, a.plan, a.allan.file, a.db}};
+  if (!a.html.empty()) file::check_output(a.html, out);
   const calibration::Catalogue catalogue(catalogue_directory(a.catalogue));
   analysis::ReportParts parts;
   if (a.run) {
     const store::Store db(a.db, store::Access::existing);
-    parts = campaign::stored_report_parts(db, *a.run, catalogue, report_options(a), a.plan);
+    parts = campaign::stored_report_parts(db, *a.run, catalogue, a.report, a.plan);
   } else {
     const io::TumbleData data = read_data_file(a.data, a.file_options, "report");
-    parts = campaign::file_report_parts(a.plan, data, catalogue, report_options(a));
+    parts = campaign::file_report_parts(a.plan, data, catalogue, a.report);
   }
-  if (!a.allan.empty()) {
-    analysis::AllanFileOptions r;
-    r.file = a.allan;
-    r.rate_hz = a.allan_rate_hz;
-    r.column = a.allan_column;
-    if (a.allan_unit != "record unit") r.unit = a.allan_unit;
-    parts.allan = campaign::report_allan_section(r);
-  }
+  if (!a.allan.file.empty()) parts.allan = campaign::report_allan_section(a.allan);
   const bool usable = parts.usable();
   const analysis::Json doc = analysis::report_document(std::move(parts), version_line());
-  if (!a.html.empty()) file::write_output(a.html, report::report_html(doc), output_options(a));
+  if (!a.html.empty()) file::write_output(a.html, report::report_html(doc), out);
   if (a.json) {
     print_json(doc);
   } else {
@@ -108,19 +80,19 @@ void add_report_command(CLI::App& app, Action& action) {
   data->excludes(run);
   data->excludes(run_id);
   data->needs(plan);
-  data->excludes(run);
   cmd->add_option("--html", args->html,
                   "Write the report here (a new file; never one of the command's inputs)");
   cmd->add_flag("--force", args->force, "Replace an existing report file");
-  cmd->add_option("--mc", args->mc, "Monte Carlo trials for the K1 distribution (default 200000)")
+  cmd->add_option("--mc", args->report.monte_carlo_trials,
+                  "Monte Carlo trials for the K1 distribution (default 200000)")
       ->check(CLI::Range(std::uint64_t{10000}, std::uint64_t{100'000'000}));
-  cmd->add_option("--seed", args->seed, "Random seed for the Monte Carlo (default 1)");
-  cmd->add_option("--allan", args->allan,
+  cmd->add_option("--seed", args->report.seed, "Random seed for the Monte Carlo (default 1)");
+  cmd->add_option("--allan", args->allan.file,
                   "A static record (CSV or float64) to add its Allan deviation and noise terms");
-  cmd->add_option("--allan-rate-hz", args->allan_rate_hz, "The record's sampling rate, Hz");
-  cmd->add_option("--allan-column", args->allan_column, "The record's CSV column (default: first)");
-  cmd->add_option("--allan-unit", args->allan_unit, "The record's unit, for the chart (e.g. V)");
-  cmd->add_option("--reference-C", args->reference_C,
+  cmd->add_option("--allan-rate-hz", args->allan.rate_hz, "The record's sampling rate, Hz");
+  cmd->add_option("--allan-column", args->allan.column, "The record's CSV column (default: first)");
+  cmd->add_option("--allan-unit", args->allan.unit, "The record's unit, for the chart (e.g. V)");
+  cmd->add_option("--reference-C", args->report.reference_C,
                   "A temperature campaign's reference temperature, degC (default 25)")
       ->transform(in_unit("degC", "--reference-C"));
   add_catalogue_option(cmd, args->catalogue);
@@ -137,7 +109,7 @@ void add_report_command(CLI::App& app, Action& action) {
       throw CLI::ValidationError("report", "give --run N --db DB, or --data FILE --plan PLAN");
     if (args->run && db->count() == 0)
       throw CLI::ValidationError("--run", "needs --db DB, the database the run is in");
-    if (!args->allan.empty() && !(args->allan_rate_hz > 0.0))
+    if (!args->allan.file.empty() && !(args->allan.rate_hz > 0.0))
       throw CLI::ValidationError("--allan", "needs --allan-rate-hz, the record's sampling rate");
     action = [args] { return run_report(*args); };
   });

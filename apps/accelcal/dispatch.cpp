@@ -5,9 +5,10 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <iostream>
 #include <string_view>
+
+#include "accelcal/core/file.hpp"
 
 namespace accelcal::cli {
 
@@ -32,20 +33,9 @@ std::string full_program(std::string& tried) {
     tried = env;
     return "";
   }
-  std::error_code ec;
-  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) {
-    tried = "(the program's own path, /proc/self/exe, cannot be read)";
-    return "";
-  }
-  const auto dir = self.parent_path();
-  for (const auto& candidate :
-       {dir / "accelcal-full",
-        dir.parent_path() / ACCELCAL_INSTALL_LIBEXECDIR / "accelcal" / "accelcal-full"}) {
-    if (::access(candidate.c_str(), X_OK) == 0) return candidate.string();
-    tried += (tried.empty() ? "" : ", ") + candidate.string();
-  }
-  return "";
+  return file::beside_program({"accelcal-full", std::string("../") + ACCELCAL_INSTALL_LIBEXECDIR +
+                                                    "/accelcal/accelcal-full"},
+                              file::Installed::program, &tried);
 }
 
 int run_full_program(char** argv) {

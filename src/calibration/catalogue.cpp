@@ -9,6 +9,7 @@
 #include "accelcal/units/unit.hpp"
 
 #include "accelcal/core/error.hpp"
+#include "accelcal/core/file.hpp"
 #include "accelcal/core/units.hpp"
 #include "error_class_key.hpp"
 #include "toml_reader.hpp"
@@ -247,16 +248,10 @@ std::string catalogue_directory(const std::string& given) {
   if (const char* env = std::getenv("ACCELCAL_CATALOGUE")) return env;
   // Beside the program (a build tree), else where it is installed (bin/../share/accelcal, or
   // libexec/accelcal/../../share/accelcal for accelcal-full).
-  std::error_code ec;
-  const auto program = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    for (const auto& candidate :
-         {program.parent_path() / "catalogue",
-          program.parent_path().parent_path() / "share" / "accelcal" / "catalogue",
-          program.parent_path().parent_path().parent_path() / "share" / "accelcal" / "catalogue"}) {
-      if (std::filesystem::is_directory(candidate, ec)) return candidate.string();
-    }
-  }
+  const std::string found = file::beside_program(
+      {"catalogue", "../share/accelcal/catalogue", "../../share/accelcal/catalogue"},
+      file::Installed::directory);
+  if (!found.empty()) return found;
   return "catalogue";  // the working directory's, as a last resort (named in any error)
 }
 

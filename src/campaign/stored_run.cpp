@@ -33,7 +33,9 @@ auto import_code(const io::CsvTable& t, const io::CsvRow& row, std::size_t colum
   return *v;
 }
 
-store::RunRecord run_or_throw(const store::Store& db, long run_id) {
+}  // namespace
+
+store::RunRecord existing_run(const store::Store& db, long run_id) {
   const auto run = db.run(run_id);
   if (!run) {
     throw Error("no run " + std::to_string(run_id) +
@@ -43,10 +45,8 @@ store::RunRecord run_or_throw(const store::Store& db, long run_id) {
   return *run;
 }
 
-}  // namespace
-
 io::TumbleData tumble_data_of_run(const store::Store& db, long run_id) {
-  const store::RunRecord run = run_or_throw(db, run_id);
+  const store::RunRecord run = existing_run(db, run_id);
   const auto readings = db.readings(run_id);
   if (readings.empty()) {
     throw Error("run " + std::to_string(run_id) + " has no readings yet",
@@ -97,7 +97,7 @@ io::TumbleData tumble_data_of_run(const store::Store& db, long run_id) {
 StoredRun load_stored_run(const store::Store& db, long run_id,
                           const calibration::Catalogue& catalogue,
                           const std::string& override_plan) {
-  StoredRun r{run_or_throw(db, run_id), tumble_data_of_run(db, run_id), std::nullopt, false, {}};
+  StoredRun r{existing_run(db, run_id), tumble_data_of_run(db, run_id), std::nullopt, false, {}};
   if (!override_plan.empty()) {
     r.plan = calibration::read_plan(override_plan, catalogue);
     r.plan_overridden = true;
@@ -394,7 +394,7 @@ Json stored_identification(const store::Store& db, const store::RunRecord& run) 
 }
 
 std::string run_csv(const store::Store& db, long run_id) {
-  const store::RunRecord run = run_or_throw(db, run_id);
+  const store::RunRecord run = existing_run(db, run_id);
   const auto readings = db.readings(run_id);
   bool temperature = !readings.empty();
   for (const auto& r : readings) temperature = temperature && r.temperature_C.has_value();

@@ -185,4 +185,24 @@ void StagedOutput::commit() {
   tmp_.clear();
 }
 
+std::string beside_program(const std::vector<std::string>& relative, Installed kind,
+                           std::string* tried) {
+  std::error_code ec;
+  const auto program = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) {
+    if (tried != nullptr) *tried = "(the program's own path, /proc/self/exe, cannot be read)";
+    return "";
+  }
+  for (const std::string& path : relative) {
+    const std::filesystem::path candidate = (program.parent_path() / path).lexically_normal();
+    const bool found = kind == Installed::directory
+                           ? std::filesystem::is_directory(candidate, ec)
+                           : std::filesystem::is_regular_file(candidate, ec) &&
+                                 ::access(candidate.c_str(), X_OK) == 0;
+    if (found) return candidate.string();
+    if (tried != nullptr) *tried += (tried->empty() ? "" : ", ") + candidate.string();
+  }
+  return "";
+}
+
 }  // namespace accelcal::file

@@ -1,6 +1,7 @@
 // UTF-8 validation and visible escaping of text from instruments and files.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <utility>
@@ -107,6 +108,23 @@ TEST(Text, NearestNameWithinTheEditsAllowed) {
   EXPECT_EQ(text::nearest_name("desing", names, 1), "");
   EXPECT_EQ(text::nearest_name("cat", {"bat", "hat"}, 1), "bat");
   EXPECT_EQ(text::nearest_name("", {}, 2), "");
+}
+
+// The catalogue and accelcal-full are found from the running program's own directory: here the
+// test program's, which holds the test program itself and no "no-such-entry".
+TEST(Text, FilesAreFoundBesideTheProgram) {
+  std::string tried;
+  EXPECT_EQ(file::beside_program({"no-such-entry", "../no-such-entry"}, file::Installed::directory,
+                                 &tried),
+            "");
+  EXPECT_NE(tried.find("no-such-entry, "), std::string::npos) << tried;
+  EXPECT_EQ(tried.find("/../"), std::string::npos) << "paths are shown normalised: " << tried;
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe").filename().string();
+  EXPECT_NE(file::beside_program({"no-such-entry", self}, file::Installed::program), "");
+  EXPECT_NE(file::beside_program({"."}, file::Installed::directory), "");
+  // A directory is "executable" to access(2); it is not a program.
+  EXPECT_EQ(file::beside_program({"."}, file::Installed::program), "");
+  EXPECT_EQ(file::beside_program({self}, file::Installed::directory), "");
 }
 
 }  // namespace

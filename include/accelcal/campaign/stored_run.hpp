@@ -14,6 +14,10 @@
 
 namespace accelcal::campaign {
 
+/// The record of run `run_id`; throws accelcal::Error naming the database when it has no such
+/// run.
+store::RunRecord existing_run(const store::Store& db, long run_id);
+
 /// The readings of run `run_id`, averaged per (run number, angle, direction, mounting) as the
 /// long-form reader does; outputs in V. Throws accelcal::Error for an unknown run or one without
 /// readings.

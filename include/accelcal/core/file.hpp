@@ -63,4 +63,15 @@ class StagedOutput {
   std::string path_, tmp_;
 };
 
+/// What a file installed with the program is: a directory (the instrument catalogue) or a
+/// program (accelcal-full).
+enum class Installed { directory, program };
+
+/// The first of `relative` (paths from the running program's directory: "catalogue" in a build
+/// tree, "../share/accelcal/catalogue" when installed) that is a `kind`. Empty when none is,
+/// with `tried` (when given) listing the paths looked at, or saying that the program's own path
+/// cannot be read. Linux: the program is /proc/self/exe.
+std::string beside_program(const std::vector<std::string>& relative, Installed kind,
+                           std::string* tried = nullptr);
+
 }  // namespace accelcal::file
