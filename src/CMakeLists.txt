@@ -1,9 +1,9 @@
 # Modules and the direction of their dependencies (each links what it includes, no more):
 #   model, stats, report, instruments, units -> core;  store -> model (directions, mountings);
 #   fit -> model
-#   certificate -> analysis, campaign, store (report inside for its HTML helpers, units through
-#   the TOML reader and for the DCC's SI units, history for the recommended next date, io for
-#   the text tables it prints)
+#   certificate -> analysis, campaign, store (access inside for who may issue, report for its
+#   HTML helpers, units through the TOML reader and for the DCC's SI units, history for the
+#   recommended next date, io for the text tables it prints)
 #   history -> analysis, campaign, store (uncertainty, stats, report, io and Eigen inside)
 #   io -> model, core (stats inside for averages; model for directions and mountings)
 #   spreadsheet -> io
@@ -15,6 +15,7 @@
 #   seed -> analysis, calibration, io, stats, uncertainty (the paper's figures and the demo)
 #   campaign -> analysis, store, calibration, io (seed, station and stats inside: stored runs)
 #   design -> calibration (analysis, simulator, fit, uncertainty inside)
+#   access -> store (io inside for its tables; libsodium for the password hashes)
 #   live -> store, station, calibration (analysis, campaign and report inside);  serve -> core
 # fit and uncertainty are siblings: neither uses the other. The optional back ends (decision
 # 0027), each linked by the programs that want it: store_postgresql -> store (libpqxx inside),
@@ -134,7 +135,8 @@ accelcal_module(simulator
 target_include_directories(accelcal_simulator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 
 accelcal_module(store
-  SOURCES store/store.cpp store/schema.cpp store/sqlite_backend.cpp store/postgresql_loader.cpp
+  SOURCES store/store.cpp store/schema.cpp store/people.cpp store/sqlite_backend.cpp
+          store/postgresql_loader.cpp
           store/unit_names.cpp store/clock_check.cpp
   PUBLIC_DEPS accelcal::model accelcal::core
   PRIVATE_DEPS SQLite::SQLite3 fmt::fmt)
@@ -147,6 +149,12 @@ if(ACCELCAL_WITH_POSTGRESQL)
     SOURCES store/postgresql_backend.cpp
     LIBS PkgConfig::PQXX fmt::fmt)
 endif()
+
+# access: users' passwords (Argon2id by libsodium), signing in, the roles of each action.
+accelcal_module(access
+  SOURCES access/access.cpp access/people_json.cpp access/people_text.cpp
+  PUBLIC_DEPS accelcal::store accelcal::core nlohmann_json::nlohmann_json
+  PRIVATE_DEPS accelcal::io PkgConfig::SODIUM)
 
 accelcal_module(report
   SOURCES report/svg_chart.cpp report/page.cpp report/page_parts.cpp
@@ -235,7 +243,7 @@ accelcal_module(certificate
           certificate/issue_files.cpp certificate/dcc_text.cpp certificate/show.cpp
   PUBLIC_DEPS accelcal::analysis accelcal::campaign accelcal::store accelcal::calibration accelcal::core
               nlohmann_json::nlohmann_json
-  PRIVATE_DEPS accelcal::model accelcal::report accelcal::units accelcal::history accelcal::io
+  PRIVATE_DEPS accelcal::access accelcal::model accelcal::report accelcal::units accelcal::history accelcal::io
                tomlplusplus::tomlplusplus fmt::fmt)
 target_include_directories(accelcal_certificate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common
                                                         ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -18,12 +18,14 @@ add_library(accelcal_cli STATIC
   cmd_serve.cpp
   cmd_design.cpp
   cmd_dcc.cpp
+  cmd_user.cpp
+  cmd_audit.cpp
   options.cpp)
 target_include_directories(accelcal_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(accelcal_cli PUBLIC
   accelcal::core accelcal::model accelcal::fit accelcal::uncertainty accelcal::stats accelcal::io
   accelcal::units accelcal::calibration accelcal::station accelcal::simulator accelcal::store accelcal::report accelcal::analysis accelcal::campaign accelcal::seed accelcal::spreadsheet accelcal::certificate
-  accelcal::history accelcal::serve accelcal::design
+  accelcal::history accelcal::serve accelcal::design accelcal::access
   CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 accelcal_warnings(accelcal_cli)
 target_compile_definitions(accelcal_cli PRIVATE

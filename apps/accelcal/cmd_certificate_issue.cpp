@@ -21,6 +21,8 @@ struct IssueArgs {
 int certificate_issue(IssueArgs a) {
   a.issue.database = a.db;
   a.issue.catalogue = catalogue_directory(a.catalogue);
+  const std::string user = a.issue.user;
+  a.issue.password = [user] { return access::read_password("Password for " + user + ": "); };
   if (!a.decision_rule.empty()) {
     a.issue.gather.decision_rule = a.decision_rule == "guarded"
                                        ? certificate::DecisionRule::guarded_acceptance
@@ -92,6 +94,7 @@ void add_certificate_issue(CLI::App& certificate, Action& action) {
   issue->add_option("--customer-address", args->issue.gather.customer.address,
                     "The customer's address");
   add_catalogue_option(issue, args->catalogue);
+  add_user_option(issue, args->issue.user, "An approver (in a database with users)");
   issue->add_flag("--force", args->issue.force, "Replace an existing --html, --pdf or --dcc file");
   issue->add_flag("--json", args->json, "Write JSON instead of text");
   issue->footer(

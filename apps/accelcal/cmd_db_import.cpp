@@ -17,6 +17,7 @@ struct ImportArgs {
   DataFileOptions file_options;  ///< how the file is written
   std::string date;              ///< the readings' date, where the file has no time_utc
   std::string plan;              ///< the plan the readings were measured under
+  std::string user;              ///< a technician, in a database with users
 };
 
 int db_import(const ImportArgs& a) {
@@ -40,6 +41,7 @@ int db_import(const ImportArgs& a) {
     std::cerr << "accelcal db import: note: " << a.file << ": " << note << '\n';
   }
   store::Store db(a.db);
+  authorise(db, a.user, access::Action::import);
   const std::vector<long> ids = campaign::store_import(db, checked, a.again);
   std::cout << fmt::format("imported {} run(s) from {} into {}:", ids.size(), a.file, db.path());
   for (long id : ids) std::cout << ' ' << id;
@@ -60,6 +62,7 @@ void add_db_import(CLI::App& db, Action& action) {
   imp->add_option("--date", args->date,
                   "When the readings were taken (UTC), for a file without a time_utc column");
   add_data_file_options(imp, args->file_options);
+  add_user_option(imp, args->user, "A technician (in a database with users)");
   imp->footer("Example:\n  accelcal db import examples/long-form/sn1042.csv --db lab.db");
   imp->callback([args, &action] { action = [args] { return db_import(*args); }; });
 }

@@ -28,6 +28,7 @@ struct RunArgs {
   std::string catalogue;
   bool json = false;
   bool station_changed = false;
+  std::string user;      ///< a technician, in a database with users
   std::string progress;  ///< bar, lines or none; empty: a bar on a terminal, else lines
 };
 
@@ -80,6 +81,7 @@ station::RunResult drive(store::Store& db, const station::Campaign& c, const Run
 
 int run_plan(const RunArgs& a) {
   store::Store db(a.db, a.resume ? store::Access::existing : store::Access::create);
+  authorise(db, a.user, access::Action::run);
   const station::Campaign campaign = open(db, a);
   const store::RunRecord& run = campaign.run;
   const long run_id = run.id;
@@ -117,6 +119,7 @@ void add_run_command(CLI::App& app, Action& action) {
   add_db_option(cmd, args->db);
   cmd->add_option("--resume", args->resume, "Continue an interrupted run where it stopped");
   add_catalogue_option(cmd, args->catalogue);
+  add_user_option(cmd, args->user, "A technician (in a database with users)");
   cmd->add_flag("--json", args->json, "Write JSON instead of tables");
   cmd->add_option("--progress", args->progress,
                   "bar (redrawn on a terminal), lines (one per step and soak minute, for a log) "

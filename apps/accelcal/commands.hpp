@@ -36,6 +36,8 @@ void add_history_command(CLI::App& app, Action& action);
 void add_serve_command(CLI::App& app, Action& action);
 void add_design_command(CLI::App& app, Action& action);
 void add_dcc_command(CLI::App& app, Action& action);
+void add_user_command(CLI::App& app, Action& action);
+void add_audit_command(CLI::App& app, Action& action);
 
 using calibration::catalogue_directory;
 

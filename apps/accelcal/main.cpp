@@ -37,6 +37,8 @@ constexpr Command kCommands[] = {
     {"serve", accelcal::cli::add_serve_command},
     {"design", accelcal::cli::add_design_command},
     {"dcc", accelcal::cli::add_dcc_command},
+    {"user", accelcal::cli::add_user_command},
+    {"audit", accelcal::cli::add_audit_command},
 };
 
 // "accelcal fitt": no such command. The nearest one (within two edits) is suggested, and the

@@ -142,4 +142,14 @@ CLI::Option* add_db_option(CLI::App* cmd, std::string& db) {
       "--db", db, "Run database: an SQLite file (default accelcal.db) or a postgresql:// URL");
 }
 
+CLI::Option* add_user_option(CLI::App* cmd, std::string& user, const std::string& help) {
+  return cmd->add_option("--user", user,
+                         help + "; its password from $ACCELCAL_PASSWORD_FILE, else typed");
+}
+
+void authorise(store::Store& db, const std::string& user, access::Action action) {
+  access::authorise(
+      db, user, [&] { return access::read_password("Password for " + user + ": "); }, action);
+}
+
 }  // namespace accelcal::cli

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "accelcal/access/access.hpp"
 #include "accelcal/core/gravity.hpp"
 #include "accelcal/core/version.hpp"
 #include "accelcal/io/csv.hpp"
@@ -104,6 +105,13 @@ void print_json(Json doc, std::ostream& out = std::cout) {
 
 /// --catalogue: the instrument catalogue's directory (calibration::catalogue_directory).
 CLI::Option* add_catalogue_option(CLI::App* cmd, std::string& directory);
+
+/// --user NAME: who does a recorded action (docs/users.md); `help` says who may.
+CLI::Option* add_user_option(CLI::App* cmd, std::string& user, const std::string& help);
+
+/// access::authorise with the password asked for when needed (ACCELCAL_PASSWORD_FILE, else
+/// the terminal).
+void authorise(store::Store& db, const std::string& user, access::Action action);
 
 /// --db: the run database, an SQLite file (default accelcal.db) or a postgresql:// URL.
 CLI::Option* add_db_option(CLI::App* cmd, std::string& db);

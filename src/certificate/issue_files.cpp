@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "accelcal/access/access.hpp"
 #include "accelcal/certificate/inventory.hpp"
 #include "accelcal/certificate/issue_json.hpp"
 #include "accelcal/certificate/lab_profile.hpp"
@@ -64,6 +65,7 @@ IssueFilesResult issue_to_files(const IssueFilesOptions& o) {
   const LabProfile lab = read_lab_profile(o.lab);
   const Inventory inventory = inventory_of(o, lab);
   store::Store db(o.database, store::Access::existing);
+  access::authorise(db, o.user, o.password, access::Action::issue);
   const calibration::Catalogue catalogue(o.catalogue);
   GatherOptions gather = o.gather;
   gather.inventory = &inventory;

@@ -131,6 +131,37 @@ class PostgresqlBackend final : public Backend {
     return line;
   }
 
+  static AuditEntry audit_entry_of(const pqxx::row& r) {
+    return AuditEntry{r[0].as<long>(),        r[1].as<std::string>(), r[2].as<std::string>(),
+                      r[3].as<std::string>(), r[4].as<std::string>(), r[5].as<std::string>(),
+                      r[6].as<std::string>(), r[7].as<std::string>(), r[8].as<std::string>()};
+  }
+
+  // Inside transaction `t`: `entry` numbered and sealed after the last one, and written. The
+  // table is locked against other writers (not readers) until commit, so that two appends at
+  // once cannot both follow the same entry.
+  static AuditEntry insert_audit(pqxx::work& t, const AuditEntry& entry) {
+    exec(t, "LOCK TABLE audit IN SHARE ROW EXCLUSIVE MODE");
+    const auto last =
+        exec(t, std::string("SELECT ") + kAuditColumns + " FROM audit ORDER BY id DESC LIMIT 1");
+    const AuditEntry e =
+        seal_next(entry, last.empty() ? std::nullopt : std::optional(audit_entry_of(last[0])));
+    exec(t,
+         std::string("INSERT INTO audit (") + kAuditColumns +
+             ") VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9)",
+         Params{}
+             .add(e.id)
+             .add(e.time_utc)
+             .add(e.user)
+             .add(e.action)
+             .add(e.object)
+             .add(e.detail)
+             .add(e.content_sha256)
+             .add(e.previous_sha256)
+             .add(e.sha256));
+    return e;
+  }
+
   long scalar(const char* sql, long run_id) {
     return work([&](pqxx::work& t) { return exec(t, sql, Params{}.add(run_id))[0][0].as<long>(); });
   }
@@ -525,6 +556,63 @@ class PostgresqlBackend final : public Backend {
                .add(out.sha256)
                .add(out.dcc_sha256)
                .add(out.document_sha256));
+      return out;
+    });
+  }
+
+  std::vector<User> users() override {
+    return work([&](pqxx::work& t) {
+      std::vector<User> out;
+      for (const auto& r : exec(t,
+                                "SELECT name, full_name, roles, password_hash, active, "
+                                "created_utc FROM users ORDER BY name")) {
+        const auto name = r[0].as<std::string>();
+        out.push_back(User{name, r[1].as<std::string>(),
+                           roles_of(r[2].as<std::string>(), name, location_),
+                           r[3].as<std::string>(), r[4].as<long>() != 0, r[5].as<std::string>()});
+      }
+      return out;
+    });
+  }
+
+  void save_user(const User& u, bool create, const AuditEntry& entry) override {
+    work([&](pqxx::work& t) {
+      exec(t,
+           create ? "INSERT INTO users (full_name, roles, password_hash, active, created_utc, "
+                    "name) VALUES ($1, $2, $3, $4, $5, $6)"
+                  : "UPDATE users SET full_name = $1, roles = $2, password_hash = $3, "
+                    "active = $4, created_utc = $5 WHERE name = $6",
+           Params{}
+               .add(u.full_name)
+               .add(stored_roles(u.roles))
+               .add(u.password_hash)
+               .add(u.active ? 1L : 0L)
+               .add(u.created_utc)
+               .add(u.name));
+      insert_audit(t, entry);
+      return 0;
+    });
+  }
+
+  AuditEntry append_audit(const AuditEntry& entry) override {
+    return work([&](pqxx::work& t) { return insert_audit(t, entry); });
+  }
+
+  std::optional<std::string> meta(const std::string& key) override {
+    return work([&](pqxx::work& t) -> std::optional<std::string> {
+      const auto r = exec(t, "SELECT value FROM meta WHERE key = $1", Params{}.add(key));
+      if (r.empty()) return std::nullopt;
+      return r[0][0].as<std::string>();
+    });
+  }
+
+  std::vector<AuditEntry> audit_entries() override {
+    return work([&](pqxx::work& t) {
+      std::vector<AuditEntry> out;
+      for (const auto& r :
+           exec(t, std::string("SELECT ") + kAuditColumns + " FROM audit ORDER BY id")) {
+        out.push_back(audit_entry_of(r));
+      }
       return out;
     });
   }

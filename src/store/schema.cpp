@@ -160,8 +160,56 @@ UPDATE certificates SET document_sha256 = {sha256(document)};
 {lock certificates}
 INSERT INTO meta (key, value) VALUES ('document_checksums_computed_by', 'the migration to schema 8');
 )sql",
+    // 9: the lab's users with their roles and password hashes, and the audit trail. A user is
+    // disabled, never deleted (the trail names them); an audit entry is never changed or
+    // deleted, and each is numbered by its writer from the last (no gaps, unlike a sequence).
+    R"sql(
+CREATE TABLE users (
+  name TEXT PRIMARY KEY,
+  full_name TEXT NOT NULL,
+  roles TEXT NOT NULL,
+  password_hash TEXT NOT NULL,
+  active {int} NOT NULL,
+  created_utc TEXT NOT NULL);
+CREATE TABLE audit (
+  id {int} PRIMARY KEY,
+  time_utc TEXT NOT NULL,
+  user_name TEXT NOT NULL,
+  action TEXT NOT NULL,
+  object TEXT NOT NULL,
+  detail TEXT NOT NULL,
+  content_sha256 TEXT NOT NULL,
+  previous_sha256 TEXT NOT NULL,
+  sha256 TEXT NOT NULL);
+{append only audit}
+{no delete users}
+INSERT INTO meta (key, value) SELECT 'audit_first_run', CAST(COALESCE(MAX(id), 0) + 1 AS TEXT)
+  FROM runs;
+INSERT INTO meta (key, value) VALUES ('audit_began_utc', {now});
+)sql",
 };
 static_assert(std::size(kMigrations) == kSchemaVersion);
+
+constexpr const char* kAuditRefusal =
+    "an audit entry is never changed or deleted: the trail only grows";
+constexpr const char* kUserRefusal =
+    "a user is never deleted (the audit trail names them): disable it";
+
+// A trigger that refuses `events` (UPDATE, DELETE, or on PostgreSQL UPDATE OR DELETE) on
+// `table` with `message`; PostgreSQL's with its function.
+std::string refusing_trigger_sql(bool pg, const std::string& table, const std::string& events,
+                                 const std::string& message, const std::string& suffix) {
+  const std::string name = table + "_refused" + suffix;
+  if (pg) {
+    return "CREATE FUNCTION " + name +
+           "() RETURNS trigger LANGUAGE plpgsql AS $$ BEGIN RAISE "
+           "EXCEPTION '" +
+           message + "'; END $$;\nCREATE TRIGGER " + name + " BEFORE " + events + " ON " + table +
+           " FOR EACH ROW EXECUTE FUNCTION " + name + "();";
+  }
+  return "CREATE TRIGGER " + name + " BEFORE " + events + " ON " + table +
+         " BEGIN SELECT RAISE(ABORT, '" + message + "'); END;";
+}
 
 void replace_all(std::string& s, const std::string& from, const std::string& to) {
   for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
@@ -208,6 +256,18 @@ std::string migration_sql(int from_version, Dialect d) {
                    "CREATE TRIGGER certificates_no_delete BEFORE DELETE ON certificates BEGIN "
                    "SELECT RAISE(ABORT, 'an issued certificate is never changed or deleted: "
                    "issue an amendment'); END;");
+  const auto refuse = [pg](const std::string& table, const std::string& events,
+                           const std::string& message, const std::string& suffix = "") {
+    return refusing_trigger_sql(pg, table, events, message, suffix);
+  };
+  replace_all(sql, "{append only audit}",
+              pg ? refuse("audit", "UPDATE OR DELETE", kAuditRefusal)
+                 : refuse("audit", "UPDATE", kAuditRefusal) + "\n" +
+                       refuse("audit", "DELETE", kAuditRefusal, "_delete"));
+  replace_all(sql, "{now}",
+              pg ? "to_char(now() AT TIME ZONE 'UTC', 'YYYY-MM-DD\"T\"HH24:MI:SS.MS\"Z\"')"
+                 : "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')");
+  replace_all(sql, "{no delete users}", refuse("users", "DELETE", kUserRefusal));
   return sql;
 }
 

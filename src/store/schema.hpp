@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "accelcal/store/people.hpp"
 #include "accelcal/store/store.hpp"
 
 namespace accelcal::store::detail {
@@ -80,7 +81,30 @@ class Backend {
   virtual bool renew_lease(const std::string& name, const std::string& holder,
                            const std::string& now_utc) = 0;
   virtual void drop_lease(const std::string& name, const std::string& holder) = 0;
+  virtual std::vector<User> users() = 0;
+  /// Stores `u` (a new user with `create`, else over the record of that name) and appends
+  /// `entry`, in one transaction.
+  virtual void save_user(const User& u, bool create, const AuditEntry& entry) = 0;
+  /// Appends `entry` after the last one: numbered, timed and sealed (seal_next) inside the
+  /// transaction, so that two writers at once make one chain. Returns it as written.
+  virtual AuditEntry append_audit(const AuditEntry& entry) = 0;
+  virtual std::vector<AuditEntry> audit_entries() = 0;
+  /// A value of the meta table (none: no such key).
+  virtual std::optional<std::string> meta(const std::string& key) = 0;
 };
+
+/// The audit table's columns as AuditEntry has them.
+inline constexpr const char* kAuditColumns =
+    "id, time_utc, user_name, action, object, detail, content_sha256, previous_sha256, sha256";
+
+/// `entry` as the one after `last` (none: the first): its id, time and seal.
+AuditEntry seal_next(AuditEntry entry, const std::optional<AuditEntry>& last);
+
+/// A user's roles as stored ("technician,approver"), and back; a stored word that is no role
+/// is a damaged record (accelcal::Error naming the user).
+std::string stored_roles(const std::vector<Role>& roles);
+std::vector<Role> roles_of(const std::string& stored, const std::string& user,
+                           const std::string& location);
 
 /// The certificates' columns as Certificate has them, and their order of issue.
 inline constexpr const char* kCertificateColumns =

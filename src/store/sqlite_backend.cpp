@@ -80,6 +80,27 @@ class SqliteBackend final : public Backend {
     }
   }
 
+  static AuditEntry audit_entry_of(const Statement& s) {
+    return AuditEntry{s.integer(0), s.text(1), s.text(2), s.text(3), s.text(4),
+                      s.text(5),    s.text(6), s.text(7), s.text(8)};
+  }
+
+  // Inside a transaction: `entry` numbered and sealed after the last one, and written.
+  AuditEntry insert_audit(const AuditEntry& entry) {
+    Statement last(db_,
+                   std::string("SELECT ") + kAuditColumns + " FROM audit ORDER BY id DESC LIMIT 1",
+                   path_);
+    const AuditEntry e =
+        seal_next(entry, last.step() ? std::optional(audit_entry_of(last)) : std::nullopt);
+    Statement s(db_,
+                std::string("INSERT INTO audit (") + kAuditColumns + ") VALUES (?,?,?,?,?,?,?,?,?)",
+                path_);
+    s.bind(1, e.id).bind(2, e.time_utc).bind(3, e.user).bind(4, e.action).bind(5, e.object);
+    s.bind(6, e.detail).bind(7, e.content_sha256).bind(8, e.previous_sha256).bind(9, e.sha256);
+    s.step();
+    return e;
+  }
+
   long scalar(const char* sql, long run_id) {
     Statement s(db_, sql, path_);
     s.bind(1, run_id);
@@ -433,6 +454,53 @@ class SqliteBackend final : public Backend {
       s.step();
       return out;
     });
+  }
+
+  std::vector<User> users() override {
+    Statement s(db_,
+                "SELECT name, full_name, roles, password_hash, active, created_utc FROM users "
+                "ORDER BY name",
+                path_);
+    std::vector<User> out;
+    while (s.step()) {
+      out.push_back(User{s.text(0), s.text(1), roles_of(s.text(2), s.text(0), path_), s.text(3),
+                         s.integer(4) != 0, s.text(5)});
+    }
+    return out;
+  }
+
+  void save_user(const User& u, bool create, const AuditEntry& entry) override {
+    transaction([&] {
+      Statement s(db_,
+                  create ? "INSERT INTO users (full_name, roles, password_hash, active, "
+                           "created_utc, name) VALUES (?,?,?,?,?,?)"
+                         : "UPDATE users SET full_name = ?, roles = ?, password_hash = ?, "
+                           "active = ?, created_utc = ? WHERE name = ?",
+                  path_);
+      s.bind(1, u.full_name).bind(2, stored_roles(u.roles)).bind(3, u.password_hash);
+      s.bind(4, u.active ? 1L : 0L).bind(5, u.created_utc).bind(6, u.name);
+      s.step();
+      insert_audit(entry);
+      return 0;
+    });
+  }
+
+  AuditEntry append_audit(const AuditEntry& entry) override {
+    return transaction([&] { return insert_audit(entry); });
+  }
+
+  std::optional<std::string> meta(const std::string& key) override {
+    Statement s(db_, "SELECT value FROM meta WHERE key = ?", path_);
+    s.bind(1, key);
+    if (!s.step()) return std::nullopt;
+    return s.text(0);
+  }
+
+  std::vector<AuditEntry> audit_entries() override {
+    Statement s(db_, std::string("SELECT ") + kAuditColumns + " FROM audit ORDER BY id", path_);
+    std::vector<AuditEntry> out;
+    while (s.step()) out.push_back(audit_entry_of(s));
+    return out;
   }
 
   std::vector<Certificate> certificates() override {

@@ -305,7 +305,12 @@ void verify_run(const RunRecord& r, const std::string& location) {
 std::vector<long> Store::import_runs(std::span<const ImportedRun> runs) {
   std::vector<ImportedRun> out(runs.begin(), runs.end());
   for (auto& r : out) r.run = stamped(std::move(r.run));
-  return backend_->import_runs(out);
+  const std::vector<long> ids = backend_->import_runs(out);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    audit("run.import", "run " + std::to_string(ids[i]), "unit " + out[i].run.unit,
+          out[i].run.source_sha256);
+  }
+  return ids;
 }
 
 void Store::backup(const std::string& path) const {
@@ -313,13 +318,18 @@ void Store::backup(const std::string& path) const {
 }
 
 long Store::create_run(const RunRecord& run) {
-  return backend_->create_run(stamped(run));
+  const RunRecord r = stamped(run);
+  const long id = backend_->create_run(r);
+  audit("run.start", "run " + std::to_string(id), "unit " + r.unit + ", plan " + r.plan_file,
+        r.plan_sha256);
+  return id;
 }
 void Store::add_readings(long run_id, std::span<const Reading> readings) {
   backend_->add_readings(run_id, readings);
 }
 void Store::set_status(long run_id, RunStatus status, const std::string& reason) {
   backend_->set_status(run_id, status, reason);
+  audit(std::string("run.") + to_string(status), "run " + std::to_string(run_id), reason);
 }
 void Store::add_event(long run_id, const std::string& kind, const std::string& message) {
   backend_->add_event(run_id, kind, message);
@@ -397,7 +407,12 @@ Certificate Store::issue_certificate(Certificate c,
     if (complete) complete(out);
     out.document_sha256 = file::sha256_hex(out.document);
   };
-  return backend_->issue_certificate(c, number_of, with_checksum);
+  const Certificate issued = backend_->issue_certificate(c, number_of, with_checksum);
+  audit("certificate.issue", "certificate " + issued.number,
+        "run " + std::to_string(issued.run_id) +
+            (issued.replaces.empty() ? "" : ", replaces " + issued.replaces),
+        issued.sha256);
+  return issued;
 }
 
 std::vector<Certificate> Store::certificates() const {

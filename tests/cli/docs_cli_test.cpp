@@ -224,6 +224,9 @@ TEST(Docs, EveryExampleRunsAsWritten) {
                                                        {"certificate", "show"},
                                                        {"certificate", "verify"},
                                                        {"dcc", "read"},
+                                                       {"audit"},
+                                                       {"audit", "verify"},
+                                                       {"user", "list"},
                                                        {"serve"}};
   for (const auto& c : commands) {
     const auto h = help_examples(c);

@@ -260,6 +260,65 @@ TEST_P(StoreTest, CertificatesAreNumberedOnceAndNeverChanged) {
   EXPECT_EQ(s.certificate("ACC-2026-001")->document, "{\"k1\": 1}");
 }
 
+// The audit trail (schema 9): runs, certificates and user changes each leave an entry sealed
+// with the one before; two writers at once make one chain numbered 1..N; the database refuses
+// to change or delete an entry or a user; an entry changed or taken out behind the store's
+// back (its refusing trigger dropped first, as someone with the database's own tools could)
+// is named by check_audit_chain.
+TEST_P(StoreTest, AuditTrailIsOneChainThatOnlyGrows) {
+  const std::string path = fresh("audit.db");
+  Store s(path);
+  EXPECT_TRUE(s.audit_trail().empty());
+  const long run = s.create_run(a_run());
+  s.set_status(run, RunStatus::complete, "");
+  User u{"wang.li", "Wang Li", {Role::technician, Role::approver}, "hash", true, utc_now()};
+  s.save_user(u, true, "user.add", "");
+  EXPECT_THROW(s.save_user(u, true, "user.add", ""), Error);  // a name once
+  s.set_actor("wang.li");
+  u.active = false;
+  s.save_user(u, false, "user.disable", "");
+  EXPECT_FALSE(s.user("wang.li")->active);
+  EXPECT_EQ(s.user("wang.li")->roles, (std::vector<Role>{Role::technician, Role::approver}));
+  {
+    Store other(path);
+    std::thread a([&] {
+      for (int i = 0; i < 20; ++i) s.audit("test.a", "object a");
+    });
+    std::thread b([&] {
+      for (int i = 0; i < 20; ++i) other.audit("test.b", "object b");
+    });
+    a.join();
+    b.join();
+  }
+  const auto trail = s.audit_trail();
+  ASSERT_EQ(trail.size(), 44u);
+  EXPECT_EQ(trail[0].action, "run.start");
+  EXPECT_EQ(trail[0].object, "run " + std::to_string(run));
+  EXPECT_EQ(trail[1].action, "run.complete");
+  EXPECT_EQ(trail[2].action, "user.add");
+  EXPECT_EQ(trail[3].user, "wang.li");
+  EXPECT_EQ(trail.back().id, 44);
+  EXPECT_TRUE(check_audit_chain(trail).ok);
+  EXPECT_EQ(check_audit_chain(trail).entries, 44);
+  EXPECT_TRUE(refuses(path, "UPDATE audit SET detail = 'x' WHERE id = 3"));
+  EXPECT_TRUE(refuses(path, "DELETE FROM audit WHERE id = 44"));
+  EXPECT_TRUE(refuses(path, "DELETE FROM users"));
+  EXPECT_EQ(s.audit_trail().size(), 44u);
+
+  exec(path, postgresql() ? "DROP TRIGGER audit_refused ON audit" : "DROP TRIGGER audit_refused");
+  exec(path, "UPDATE audit SET detail = 'nothing happened' WHERE id = 3");
+  AuditCheck changed = check_audit_chain(s.audit_trail());
+  EXPECT_FALSE(changed.ok);
+  EXPECT_EQ(changed.first_bad_id, 3);
+  EXPECT_NE(changed.problem.find("changed after it was written"), std::string::npos);
+  if (!postgresql()) exec(path, "DROP TRIGGER audit_refused_delete");
+  exec(path, "DELETE FROM audit WHERE id <= 3");  // the changed one and those before it
+  const AuditCheck removed = check_audit_chain(s.audit_trail());
+  EXPECT_FALSE(removed.ok);
+  EXPECT_EQ(removed.first_bad_id, 4);
+  EXPECT_NE(removed.problem.find("taken out"), std::string::npos) << removed.problem;
+}
+
 // Two stations issuing at once (two connections, 2 x 20 certificates of one lab): every value
 // of the counter once, 1 to 40, and no number twice.
 TEST_P(StoreTest, CertificatesIssuedAtOnceGetConsecutiveNumbers) {

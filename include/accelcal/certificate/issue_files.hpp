@@ -3,6 +3,7 @@
 // that cannot be written leaves the number unused), the PDF printed from the page after.
 #pragma once
 
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -23,7 +24,11 @@ struct IssueFilesOptions {
   std::string pdf;        ///< printed from the page by headless Chromium; empty: none
   std::string dcc;        ///< the DCC's file; empty: none
   bool force = false;     ///< replace existing files
-  GatherOptions gather;   ///< its inventory and with_dcc are set from the files above
+  /// Who issues: in a database with users, an approver signed in with `password` (asked only
+  /// then; accelcal::access::authorise). Empty in a database without users.
+  std::string user;
+  std::function<std::string()> password;
+  GatherOptions gather;  ///< its inventory and with_dcc are set from the files above
 };
 
 struct IssueFilesResult {

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "accelcal/model/static_model.hpp"
+#include "accelcal/store/people.hpp"
 
 namespace accelcal::store {
 
@@ -127,7 +128,7 @@ enum class Access {
 };
 
 /// The schema version this build writes and reads.
-inline constexpr int kSchemaVersion = 8;
+inline constexpr int kSchemaVersion = 9;
 
 namespace detail {
 class Backend;
@@ -216,6 +217,32 @@ class Store {
   /// Whether `l` is held by a live process (see acquire_lease).
   bool is_live(const Lease& l) const;
 
+  // The lab's people and the audit trail (accelcal/store/people.hpp; src/store/people.cpp).
+
+  /// Who the audit entries written through this Store name: a user once signed in
+  /// (accelcal::access::sign_in sets it), else "os:LOGIN", the operating system account.
+  void set_actor(const std::string& name) { actor_ = name; }
+  std::string actor() const;
+  /// Every user, by name.
+  std::vector<User> users() const;
+  std::optional<User> user(const std::string& name) const;
+  /// Adds `u` (with `create`) or stores its changed record, with its audit entry (`action`,
+  /// e.g. "user.add", and `detail`) in the same transaction. Throws accelcal::Error naming the
+  /// database for a name taken before (create) or unknown.
+  void save_user(const User& u, bool create, const std::string& action, const std::string& detail);
+  /// Appends an entry by the actor to the audit trail and returns it as written.
+  AuditEntry audit(const std::string& action, const std::string& object,
+                   const std::string& detail = "", const std::string& content_sha256 = "");
+  /// The whole audit trail, in the order written.
+  std::vector<AuditEntry> audit_trail() const;
+  /// Where the trail began (the migration to schema 9): the first run it records, and the time
+  /// from which certificates are recorded. The records before have no entries.
+  struct AuditStart {
+    long first_run = 1;
+    std::string began_utc;
+  };
+  AuditStart audit_start() const;
+
   /// Whether the database was opened read-only (an SQLite file the user may not write).
   bool read_only() const;
   /// "ok" or the problems found: every reading against its checksum, and SQLite's PRAGMA
@@ -232,6 +259,7 @@ class Store {
  private:
   std::unique_ptr<detail::Backend> backend_;
   std::string location_;
+  std::string actor_;              ///< empty: the operating system account
   std::string holder_;             ///< this process's token
   std::vector<std::string> held_;  ///< names of the leases taken
   double last_renewal_s_ = 0.0;    ///< steady clock, s
