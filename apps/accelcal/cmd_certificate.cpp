@@ -15,8 +15,20 @@ struct CertificateArgs {
   certificate::ShowOptions show;
   std::string file;       ///< verify: the page or DCC
   std::string verify_db;  ///< verify: the database to compare with (none by default)
+  std::string number;     ///< withdraw: the certificate
+  std::string reason;     ///< withdraw: why
+  std::string user;       ///< withdraw: an approver, in a database with users
   bool json = false;
 };
+
+int certificate_withdraw(const CertificateArgs& a) {
+  store::Store db(a.db, store::Access::existing);
+  authorise(db, a.user, access::Action::withdraw);
+  const store::Withdrawal w = db.withdraw_certificate(a.number, a.reason);
+  std::cout << "certificate " << w.number << " withdrawn " << w.withdrawn_utc << " by " << w.user
+            << ": " << w.reason << '\n';
+  return 0;
+}
 
 int certificate_list(const CertificateArgs& a) {
   const store::Store db(a.db, store::Access::existing);
@@ -56,7 +68,8 @@ int certificate_verify(const CertificateArgs& a) {
 void add_certificate_command(CLI::App& app, Action& action) {
   auto args = std::make_shared<CertificateArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "certificate", "Calibration certificates of stored runs: issue, list, show, verify");
+      "certificate",
+      "Calibration certificates of stored runs: issue, list, show, verify, withdraw");
   cmd->require_subcommand(1);
   add_certificate_issue(*cmd, action);
   CLI::App* list = cmd->add_subcommand("list", "The issued certificates, in order of issue");
@@ -94,6 +107,17 @@ void add_certificate_command(CLI::App& app, Action& action) {
       "Examples:\n  accelcal certificate verify certificate.html --db lab.db\n"
       "  accelcal certificate verify certificate.xml --db lab.db");
   verify->callback([args, &action] { action = [args] { return certificate_verify(*args); }; });
+  CLI::App* withdraw = cmd->add_subcommand(
+      "withdraw",
+      "Withdraw a certificate without a replacement, with the reason (kept, not in force)");
+  withdraw->add_option("NUMBER", args->number, "The certificate's number")->required();
+  withdraw->add_option("--reason", args->reason, "Why, as the customer will read it")->required();
+  add_db_option(withdraw, args->db);
+  add_user_option(withdraw, args->user, "An approver (in a database with users)");
+  withdraw->footer(
+      "Example:\n  accelcal certificate withdraw ACC-2026-0001 --reason \"the unit's serial was "
+      "misread\" --db lab.db");
+  withdraw->callback([args, &action] { action = [args] { return certificate_withdraw(*args); }; });
 }
 
 }  // namespace accelcal::cli

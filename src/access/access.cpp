@@ -80,6 +80,7 @@ std::vector<store::Role> roles_for(Action a) {
     case Action::import:
       return {Role::technician};
     case Action::issue:
+    case Action::withdraw:
       return {Role::approver};
     case Action::manage_users:
       return {Role::administrator};
@@ -95,6 +96,8 @@ std::string_view describe(Action a) {
       return "import readings";
     case Action::issue:
       return "issue a certificate";
+    case Action::withdraw:
+      return "withdraw a certificate";
     case Action::manage_users:
       return "manage users";
   }

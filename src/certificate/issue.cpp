@@ -184,6 +184,7 @@ Verification verify(const std::string& text, const store::Store* db) {
     v.replaced_by = later->number;
     v.replaced_utc = later->issued_utc;
   }
+  v.withdrawn = db->withdrawal_of(v.number);
   return v;
 }
 

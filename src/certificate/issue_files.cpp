@@ -130,6 +130,12 @@ void print_verification(std::ostream& out, const std::string& file, const Verifi
         "{}: certificate {} is intact (document SHA-256 {}) but NOT in force: replaced by {}, "
         "issued {}\n",
         file, v.number, v.document_sha256, v.replaced_by, v.replaced_utc);
+  } else if (v.intact && v.withdrawn) {
+    out << fmt::format(
+        "{}: certificate {} is intact (document SHA-256 {}) but NOT in force: withdrawn {} by "
+        "{}: {}\n",
+        file, v.number, v.document_sha256, v.withdrawn->withdrawn_utc, v.withdrawn->user,
+        v.withdrawn->reason);
   } else if (v.intact) {
     out << fmt::format("{}: certificate {} is intact (document SHA-256 {})\n", file, v.number,
                        v.document_sha256);
@@ -146,7 +152,11 @@ Json verification_json(const std::string& file, const Verification& v) {
               {"reason", v.intact ? Json(nullptr) : Json(v.reason)},
               {"in_force", v.in_force()},
               {"replaced_by", v.replaced_by.empty() ? Json(nullptr) : Json(v.replaced_by)},
-              {"replaced_utc", v.replaced_utc.empty() ? Json(nullptr) : Json(v.replaced_utc)}};
+              {"replaced_utc", v.replaced_utc.empty() ? Json(nullptr) : Json(v.replaced_utc)},
+              {"withdrawn", v.withdrawn ? Json{{"utc", v.withdrawn->withdrawn_utc},
+                                               {"user", v.withdrawn->user},
+                                               {"reason", v.withdrawn->reason}}
+                                        : Json(nullptr)}};
 }
 
 }  // namespace accelcal::certificate

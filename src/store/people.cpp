@@ -181,6 +181,39 @@ AuditEntry Store::audit(const std::string& action, const std::string& object,
   return backend_->append_audit(e);
 }
 
+Withdrawal Store::withdraw_certificate(const std::string& number, const std::string& reason) {
+  const SourceLocation where{location_, 0, 0, "certificates"};
+  if (reason.find_first_not_of(" \t\n") == std::string::npos) {
+    throw Error("certificate " + number +
+                    ": say why it is withdrawn (--reason), as the "
+                    "customer and an assessor will read it",
+                where);
+  }
+  if (!certificate(number)) throw Error("certificate " + number + " was never issued here", where);
+  if (const auto later = replacement_of(number)) {
+    throw Error("certificate " + number + " is replaced by " + later->number +
+                    ", the one in force: withdraw that one",
+                where);
+  }
+  if (const auto before = withdrawal_of(number)) {
+    throw Error("certificate " + number + " was withdrawn on " + before->withdrawn_utc +
+                    " already (" + before->reason + ")",
+                where);
+  }
+  const Withdrawal w{number, utc_now(), actor(), reason};
+  AuditEntry e;
+  e.user = w.user;
+  e.action = "certificate.withdraw";
+  e.object = "certificate " + number;
+  e.detail = reason;
+  backend_->withdraw(w, e);
+  return w;
+}
+
+std::optional<Withdrawal> Store::withdrawal_of(const std::string& number) const {
+  return backend_->withdrawal(number);
+}
+
 std::vector<AuditEntry> Store::audit_trail() const {
   return backend_->audit_entries();
 }

@@ -598,6 +598,29 @@ class PostgresqlBackend final : public Backend {
     return work([&](pqxx::work& t) { return insert_audit(t, entry); });
   }
 
+  void withdraw(const Withdrawal& w, const AuditEntry& entry) override {
+    work([&](pqxx::work& t) {
+      exec(t,
+           "INSERT INTO withdrawals (number, withdrawn_utc, user_name, reason) "
+           "VALUES ($1, $2, $3, $4)",
+           Params{}.add(w.number).add(w.withdrawn_utc).add(w.user).add(w.reason));
+      insert_audit(t, entry);
+      return 0;
+    });
+  }
+
+  std::optional<Withdrawal> withdrawal(const std::string& number) override {
+    return work([&](pqxx::work& t) -> std::optional<Withdrawal> {
+      const auto r = exec(t,
+                          "SELECT number, withdrawn_utc, user_name, reason FROM withdrawals "
+                          "WHERE number = $1",
+                          Params{}.add(number));
+      if (r.empty()) return std::nullopt;
+      return Withdrawal{r[0][0].as<std::string>(), r[0][1].as<std::string>(),
+                        r[0][2].as<std::string>(), r[0][3].as<std::string>()};
+    });
+  }
+
   std::optional<std::string> meta(const std::string& key) override {
     return work([&](pqxx::work& t) -> std::optional<std::string> {
       const auto r = exec(t, "SELECT value FROM meta WHERE key = $1", Params{}.add(key));

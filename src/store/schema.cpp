@@ -160,9 +160,10 @@ UPDATE certificates SET document_sha256 = {sha256(document)};
 {lock certificates}
 INSERT INTO meta (key, value) VALUES ('document_checksums_computed_by', 'the migration to schema 8');
 )sql",
-    // 9: the lab's users with their roles and password hashes, and the audit trail. A user is
-    // disabled, never deleted (the trail names them); an audit entry is never changed or
-    // deleted, and each is numbered by its writer from the last (no gaps, unlike a sequence).
+    // 9: the lab's users with their roles and password hashes, the audit trail, and the
+    // certificates withdrawn ([ISO17025] §7.8.8). A user is disabled, never deleted (the trail
+    // names them); an audit entry and a withdrawal are never changed or deleted, and each entry
+    // is numbered by its writer from the last (no gaps, unlike a sequence).
     R"sql(
 CREATE TABLE users (
   name TEXT PRIMARY KEY,
@@ -181,7 +182,13 @@ CREATE TABLE audit (
   content_sha256 TEXT NOT NULL,
   previous_sha256 TEXT NOT NULL,
   sha256 TEXT NOT NULL);
+CREATE TABLE withdrawals (
+  number TEXT PRIMARY KEY REFERENCES certificates(number),
+  withdrawn_utc TEXT NOT NULL,
+  user_name TEXT NOT NULL,
+  reason TEXT NOT NULL);
 {append only audit}
+{append only withdrawals}
 {no delete users}
 INSERT INTO meta (key, value) SELECT 'audit_first_run', CAST(COALESCE(MAX(id), 0) + 1 AS TEXT)
   FROM runs;
@@ -267,6 +274,11 @@ std::string migration_sql(int from_version, Dialect d) {
   replace_all(sql, "{now}",
               pg ? "to_char(now() AT TIME ZONE 'UTC', 'YYYY-MM-DD\"T\"HH24:MI:SS.MS\"Z\"')"
                  : "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')");
+  constexpr const char* kWithdrawalRefusal = "a withdrawal is never changed or taken back";
+  replace_all(sql, "{append only withdrawals}",
+              pg ? refuse("withdrawals", "UPDATE OR DELETE", kWithdrawalRefusal)
+                 : refuse("withdrawals", "UPDATE", kWithdrawalRefusal) + "\n" +
+                       refuse("withdrawals", "DELETE", kWithdrawalRefusal, "_delete"));
   replace_all(sql, "{no delete users}", refuse("users", "DELETE", kUserRefusal));
   return sql;
 }

@@ -89,6 +89,9 @@ class Backend {
   /// transaction, so that two writers at once make one chain. Returns it as written.
   virtual AuditEntry append_audit(const AuditEntry& entry) = 0;
   virtual std::vector<AuditEntry> audit_entries() = 0;
+  /// Stores `w` and appends `entry` in one transaction.
+  virtual void withdraw(const Withdrawal& w, const AuditEntry& entry) = 0;
+  virtual std::optional<Withdrawal> withdrawal(const std::string& number) = 0;
   /// A value of the meta table (none: no such key).
   virtual std::optional<std::string> meta(const std::string& key) = 0;
 };

@@ -489,6 +489,28 @@ class SqliteBackend final : public Backend {
     return transaction([&] { return insert_audit(entry); });
   }
 
+  void withdraw(const Withdrawal& w, const AuditEntry& entry) override {
+    transaction([&] {
+      Statement s(db_,
+                  "INSERT INTO withdrawals (number, withdrawn_utc, user_name, reason) "
+                  "VALUES (?,?,?,?)",
+                  path_);
+      s.bind(1, w.number).bind(2, w.withdrawn_utc).bind(3, w.user).bind(4, w.reason);
+      s.step();
+      insert_audit(entry);
+      return 0;
+    });
+  }
+
+  std::optional<Withdrawal> withdrawal(const std::string& number) override {
+    Statement s(db_,
+                "SELECT number, withdrawn_utc, user_name, reason FROM withdrawals WHERE number = ?",
+                path_);
+    s.bind(1, number);
+    if (!s.step()) return std::nullopt;
+    return Withdrawal{s.text(0), s.text(1), s.text(2), s.text(3)};
+  }
+
   std::optional<std::string> meta(const std::string& key) override {
     Statement s(db_, "SELECT value FROM meta WHERE key = ?", path_);
     s.bind(1, key);

@@ -6,6 +6,7 @@
 #include <sqlite3.h>
 #include <stdlib.h>
 
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -172,6 +173,51 @@ TEST(CliUsers, RolesDecideWhoMayActAndTheTrailRecordsIt) {
   const auto check = nlohmann::json::parse(r.out);
   EXPECT_EQ(check["ok"], false);
   EXPECT_EQ(check["first_bad_entry"]["id"], changed);
+}
+
+// A certificate withdrawn without a replacement (ISO/IEC 17025 §7.8.8): before, verify of its
+// page answered "intact" with exit 0 and nothing could withdraw it. Now it stays, not in force:
+// verify says when, by whom and why, exit 1; a second withdrawal and a blank reason are refused;
+// the trail records it.
+TEST(CliUsers, WithdrawnCertificateIsNoLongerInForce) {
+  const std::string db = campaign_database("withdrawn.db");
+  const std::string page = temp_path("withdrawn.html");
+  std::remove(page.c_str());
+  auto r = run_accelcal(
+      {"certificate", "issue", "--run", "1", "--db", db, "--lab", kLab, "--html", page, "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string number = nlohmann::json::parse(r.out)["number"];
+  r = run_accelcal({"certificate", "withdraw", number, "--reason", "  ", "--db", db});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr("say why it is withdrawn"));
+  r = run_accelcal({"certificate", "withdraw", "ACC-1999-0001", "--reason", "x", "--db", db});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr("was never issued here"));
+  r = run_accelcal(
+      {"certificate", "withdraw", number, "--reason", "the unit's serial was misread", "--db", db});
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = run_accelcal({"certificate", "withdraw", number, "--reason", "again", "--db", db});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr("withdrawn on"));
+  r = run_accelcal({"certificate", "verify", page, "--db", db});
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("NOT in force: withdrawn"));
+  EXPECT_THAT(r.out, HasSubstr("the unit's serial was misread"));
+  r = run_accelcal({"certificate", "verify", page, "--db", db, "--json"});
+  EXPECT_EQ(r.status, 1);
+  const auto v = nlohmann::json::parse(r.out);
+  EXPECT_EQ(v["intact"], true);
+  EXPECT_EQ(v["in_force"], false);
+  EXPECT_EQ(v["withdrawn"]["reason"], "the unit's serial was misread");
+  EXPECT_EQ(v["withdrawn"]["user"].get<std::string>().rfind("os:", 0), 0u);
+  r = run_accelcal({"certificate", "verify", page});  // the file alone cannot know
+  EXPECT_EQ(r.status, 0);
+  r = run_accelcal({"audit", "--db", db, "--certificate", number, "--json"});
+  const auto trail = nlohmann::json::parse(r.out)["audit"];
+  ASSERT_EQ(trail.size(), 2u);
+  EXPECT_EQ(trail[1]["action"], "certificate.withdraw");
+  EXPECT_EQ(trail[1]["detail"], "the unit's serial was misread");
+  EXPECT_EQ(run_accelcal({"audit", "verify", "--db", db}).status, 0);
 }
 
 }  // namespace

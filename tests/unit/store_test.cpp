@@ -304,11 +304,30 @@ TEST_P(StoreTest, AuditTrailIsOneChainThatOnlyGrows) {
   EXPECT_TRUE(refuses(path, "DELETE FROM audit WHERE id = 44"));
   EXPECT_TRUE(refuses(path, "DELETE FROM users"));
   EXPECT_EQ(s.audit_trail().size(), 44u);
+  // A withdrawal: once, with a reason, for a certificate in force; never changed afterwards.
+  Certificate c;
+  c.counter = "lab/2026";
+  c.run_id = run;
+  c.document = "{}";
+  c.sha256 = std::string(64, 'b');
+  const Certificate issued =
+      s.issue_certificate(c, [](long n) { return "W-" + std::to_string(n); });
+  EXPECT_THROW(s.withdraw_certificate(issued.number, " "), Error);
+  EXPECT_THROW(s.withdraw_certificate("W-99", "typo"), Error);
+  EXPECT_EQ(s.withdraw_certificate(issued.number, "wrong unit").reason, "wrong unit");
+  EXPECT_THROW(s.withdraw_certificate(issued.number, "again"), Error);
+  EXPECT_EQ(s.withdrawal_of(issued.number)->user, "wang.li");
+  EXPECT_FALSE(s.withdrawal_of("W-99"));
+  EXPECT_TRUE(refuses(path, "UPDATE withdrawals SET reason = 'x'"));
+  EXPECT_TRUE(refuses(path, "DELETE FROM withdrawals"));
+  ASSERT_EQ(s.audit_trail().size(), 46u);
+  EXPECT_EQ(s.audit_trail().back().action, "certificate.withdraw");
 
   exec(path, postgresql() ? "DROP TRIGGER audit_refused ON audit" : "DROP TRIGGER audit_refused");
   exec(path, "UPDATE audit SET detail = 'nothing happened' WHERE id = 3");
   AuditCheck changed = check_audit_chain(s.audit_trail());
   EXPECT_FALSE(changed.ok);
+  EXPECT_EQ(changed.entries, 3);  // read up to the first that breaks the chain
   EXPECT_EQ(changed.first_bad_id, 3);
   EXPECT_NE(changed.problem.find("changed after it was written"), std::string::npos);
   if (!postgresql()) exec(path, "DROP TRIGGER audit_refused_delete");

@@ -33,6 +33,7 @@ enum class Action {
   run,           ///< start or resume a campaign
   import,        ///< import readings
   issue,         ///< issue a certificate
+  withdraw,      ///< withdraw a certificate
   manage_users,  ///< add, disable, enable a user; set another user's password
 };
 

@@ -3,9 +3,11 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "accelcal/certificate/content.hpp"
+#include "accelcal/store/people.hpp"
 
 namespace accelcal::certificate {
 
@@ -33,8 +35,10 @@ struct Verification {
   /// ([ISO17025] §7.8.8), and when it was issued. The file is then intact but not in force.
   std::string replaced_by;
   std::string replaced_utc;
-  /// Intact, and not replaced as far as the check could tell.
-  bool in_force() const { return intact && replaced_by.empty(); }
+  /// Compared with the database: withdrawn without a replacement, when, by whom and why.
+  std::optional<store::Withdrawal> withdrawn;
+  /// Intact, and neither replaced nor withdrawn as far as the check could tell.
+  bool in_force() const { return intact && replaced_by.empty() && !withdrawn; }
 };
 
 /// The embedded document read back from `html`, the page rendered again from it and compared

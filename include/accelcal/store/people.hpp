@@ -52,6 +52,15 @@ struct AuditEntry {
   std::string sha256;
 };
 
+/// A certificate withdrawn without a replacement ([ISO17025] §7.8.8): it stays in the database,
+/// no longer in force.
+struct Withdrawal {
+  std::string number;
+  std::string withdrawn_utc;
+  std::string user;  ///< who withdrew it (the actor)
+  std::string reason;
+};
+
 /// The seal of `e`: SHA-256 of its id, time, user, action, object, detail, content hash and
 /// previous seal, each length-prefixed so that no two entries share a text.
 std::string audit_seal(const AuditEntry& e);

@@ -233,6 +233,11 @@ class Store {
   /// Appends an entry by the actor to the audit trail and returns it as written.
   AuditEntry audit(const std::string& action, const std::string& object,
                    const std::string& detail = "", const std::string& content_sha256 = "");
+  /// Withdraws certificate `number` without a replacement, for `reason`, with its audit entry
+  /// (one transaction). Throws accelcal::Error naming the database for a certificate never
+  /// issued, one replaced (withdraw the one in force), one withdrawn before, or no reason.
+  Withdrawal withdraw_certificate(const std::string& number, const std::string& reason);
+  std::optional<Withdrawal> withdrawal_of(const std::string& number) const;
   /// The whole audit trail, in the order written.
   std::vector<AuditEntry> audit_trail() const;
   /// Where the trail began (the migration to schema 9): the first run it records, and the time
