@@ -8,6 +8,7 @@ add_library(accelcal_cli STATIC
   cmd_tempco.cpp
   cmd_allan.cpp
   cmd_run.cpp
+  cmd_run_void.cpp
   cmd_sim_server.cpp
   cmd_db.cpp
   cmd_db_import.cpp

@@ -132,7 +132,9 @@ void add_run_command(CLI::App& app, Action& action) {
       "  accelcal run examples/station/campaign-001.toml --station "
       "examples/station/simulated-001.toml --db lab.db\n"
       "  accelcal run --resume 1 --db lab.db");
-  cmd->callback([args, &action] {
+  add_run_void(*cmd, action);
+  cmd->callback([args, &action, cmd] {
+    if (cmd->got_subcommand("void")) return;
     if (args->plan.empty() == !args->resume) {
       throw CLI::ValidationError("run", "give either PLAN (a new run) or --resume RUN_ID");
     }

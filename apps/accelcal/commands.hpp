@@ -26,6 +26,8 @@ void add_allan_command(CLI::App& app, Action& action);
 void add_sim_server_command(CLI::App& app, Action& action);
 void add_run_command(CLI::App& app, Action& action);
 void add_db_command(CLI::App& app, Action& action);
+/// `run void`, a subcommand of `run`.
+void add_run_void(CLI::App& run, Action& action);
 /// `db import`, a subcommand of `db`.
 void add_db_import(CLI::App& db, Action& action);
 void add_report_command(CLI::App& app, Action& action);

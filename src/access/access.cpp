@@ -79,6 +79,8 @@ std::vector<store::Role> roles_for(Action a) {
     case Action::run:
     case Action::import:
       return {Role::technician};
+    case Action::void_run:
+      return {Role::technician, Role::approver};
     case Action::issue:
     case Action::withdraw:
       return {Role::approver};
@@ -98,6 +100,8 @@ std::string_view describe(Action a) {
       return "issue a certificate";
     case Action::withdraw:
       return "withdraw a certificate";
+    case Action::void_run:
+      return "make a run void";
     case Action::manage_users:
       return "manage users";
   }
@@ -137,8 +141,9 @@ std::optional<store::User> authorise(store::Store& db, const std::string& name,
   const std::vector<store::Role> allowed = roles_for(a);
   if (std::none_of(allowed.begin(), allowed.end(), [&](store::Role r) { return user.has(r); })) {
     throw Error("user " + name + " (" + store::roles_text(user.roles) + ") may not " +
-                    std::string(describe(a)) + ": that needs the role " +
-                    store::roles_text(allowed),
+                    std::string(describe(a)) + ": that needs the role" +
+                    (allowed.size() > 1 ? "s " : " ") + store::roles_text(allowed) +
+                    (allowed.size() > 1 ? " (either)" : ""),
                 where);
   }
   db.set_actor(user.name);

@@ -18,7 +18,10 @@ namespace {
 std::optional<store::RunRecord> previous_run(const store::Store& db, const store::RunRecord& run) {
   std::optional<store::RunRecord> best;
   for (const auto& r : db.runs()) {
-    if (r.id >= run.id || r.unit != run.unit || r.status != store::RunStatus::complete) continue;
+    if (r.id >= run.id || r.unit != run.unit || r.status != store::RunStatus::complete ||
+        r.voided) {
+      continue;
+    }
     if (!best || r.id > best->id) best = r;
   }
   return best;

@@ -335,7 +335,11 @@ Json run_record_json(const store::Store& db, const store::RunRecord& r) {
               {"planned_readings", r.planned_readings},
               {"started_utc", r.started_utc},
               {"ended_utc", r.ended_utc},
-              {"accelcal_version", r.accelcal_version}};
+              {"accelcal_version", r.accelcal_version},
+              {"void", r.voided ? Json{{"utc", r.voided->voided_utc},
+                                       {"user", r.voided->user},
+                                       {"reason", r.voided->reason}}
+                                : Json(nullptr)}};
 }
 
 Json stored_run_json(const store::Store& db, const store::RunRecord& r) {

@@ -31,9 +31,10 @@ void print_run_list(std::ostream& out, const store::Store& db) {
       .column("started (UTC)", io::Align::left)
       .column("reason", io::Align::left);
   for (const auto& r : runs) {
-    t.row({std::to_string(r.id), r.unit, store::to_string(r.status),
+    t.row({std::to_string(r.id), r.unit,
+           std::string(store::to_string(r.status)) + (r.voided ? ", void" : ""),
            fmt::format("{}/{}", db.readings_count(r.id), r.planned_readings), r.started_utc,
-           r.reason});
+           r.voided ? r.voided->reason : r.reason});
   }
   io::print_text(out, t);
   for (const auto& group : lookalikes) {
@@ -49,6 +50,10 @@ void print_stored_run(std::ostream& out, const store::Store& db, const store::Ru
       r.id, r.unit, r.station, r.plan_file, store::to_string(r.status),
       r.reason.empty() ? "" : " (" + r.reason + ")", db.readings_count(r.id), r.planned_readings,
       r.started_utc, r.ended_utc.empty() ? "" : ", ended " + r.ended_utc);
+  if (r.voided) {
+    out << fmt::format("  VOID since {} by {}: {}\n", r.voided->voided_utc, r.voided->user,
+                       r.voided->reason);
+  }
   for (const auto& e : db.events(r.id)) {
     out << fmt::format("  {}  {}: {}\n", e.time_utc, e.kind, e.message);
   }

@@ -50,6 +50,11 @@ Issued issue(store::Store& db, long run_id, const LabProfile& lab,
                     ": a certificate states a complete calibration",
                 SourceLocation{db.path(), 0, 0, "run"});
   }
+  if (const auto& v = run.record.voided) {
+    throw Error("run " + std::to_string(run_id) + " was made void on " + v->voided_utc + " by " +
+                    v->user + " (" + v->reason + "): a void run is never certified",
+                SourceLocation{db.path(), 0, 0, "run"});
+  }
   const calibration::Plan& plan = campaign::plan_of(run, db.path());
   const analysis::CalibrationResult a = campaign::analyse_stored_run(db, run, &plan, {}, catalogue);
   Content content = gather(db, run.record, plan, a, lab, options);

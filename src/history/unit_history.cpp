@@ -192,6 +192,13 @@ UnitHistory unit_history(const store::Store& db, const std::string& given_serial
   std::string latest_date;
   for (const auto& record : db.runs()) {
     if (record.status != store::RunStatus::complete) continue;
+    if (record.voided) {
+      if (same_name(record.unit, serial)) {
+        h.notes.push_back("run " + std::to_string(record.id) + " is void (" +
+                          record.voided->reason + "): left out of the history");
+      }
+      continue;
+    }
     std::optional<campaign::StoredRun> loaded;
     try {
       loaded = campaign::load_stored_run(db, record.id, catalogue);

@@ -210,6 +210,29 @@ Withdrawal Store::withdraw_certificate(const std::string& number, const std::str
   return w;
 }
 
+RunVoid Store::void_run(long run_id, const std::string& reason) {
+  const SourceLocation where{location_, 0, 0, "runs"};
+  const std::string name = "run " + std::to_string(run_id);
+  if (reason.find_first_not_of(" \t\n") == std::string::npos) {
+    throw Error(name + ": say why it is void (--reason), as its history will show it", where);
+  }
+  const auto r = run(run_id);
+  if (!r) throw Error("no " + name + " in the database", where);
+  if (r->voided) {
+    throw Error(name + " was made void on " + r->voided->voided_utc + " already (" +
+                    r->voided->reason + ")",
+                where);
+  }
+  const RunVoid v{run_id, utc_now(), actor(), reason};
+  AuditEntry e;
+  e.user = v.user;
+  e.action = "run.void";
+  e.object = name;
+  e.detail = reason;
+  backend_->void_run(v, e);
+  return v;
+}
+
 std::optional<Withdrawal> Store::withdrawal_of(const std::string& number) const {
   return backend_->withdrawal(number);
 }

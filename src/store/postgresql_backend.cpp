@@ -621,6 +621,27 @@ class PostgresqlBackend final : public Backend {
     });
   }
 
+  void void_run(const RunVoid& v, const AuditEntry& entry) override {
+    work([&](pqxx::work& t) {
+      exec(t, "INSERT INTO voids (run_id, voided_utc, user_name, reason) VALUES ($1, $2, $3, $4)",
+           Params{}.add(v.run_id).add(v.voided_utc).add(v.user).add(v.reason));
+      insert_audit(t, entry);
+      return 0;
+    });
+  }
+
+  std::vector<RunVoid> voids() override {
+    return work([&](pqxx::work& t) {
+      std::vector<RunVoid> out;
+      for (const auto& r :
+           exec(t, "SELECT run_id, voided_utc, user_name, reason FROM voids ORDER BY run_id")) {
+        out.push_back(RunVoid{r[0].as<long>(), r[1].as<std::string>(), r[2].as<std::string>(),
+                              r[3].as<std::string>()});
+      }
+      return out;
+    });
+  }
+
   std::optional<std::string> meta(const std::string& key) override {
     return work([&](pqxx::work& t) -> std::optional<std::string> {
       const auto r = exec(t, "SELECT value FROM meta WHERE key = $1", Params{}.add(key));

@@ -160,10 +160,10 @@ UPDATE certificates SET document_sha256 = {sha256(document)};
 {lock certificates}
 INSERT INTO meta (key, value) VALUES ('document_checksums_computed_by', 'the migration to schema 8');
 )sql",
-    // 9: the lab's users with their roles and password hashes, the audit trail, and the
-    // certificates withdrawn ([ISO17025] §7.8.8). A user is disabled, never deleted (the trail
-    // names them); an audit entry and a withdrawal are never changed or deleted, and each entry
-    // is numbered by its writer from the last (no gaps, unlike a sequence).
+    // 9: the lab's users with their roles and password hashes, the audit trail, the
+    // certificates withdrawn ([ISO17025] §7.8.8) and the runs made void. A user is disabled, never
+    // deleted (the trail names them); an audit entry and a withdrawal are never changed or deleted,
+    // and each entry is numbered by its writer from the last (no gaps, unlike a sequence).
     R"sql(
 CREATE TABLE users (
   name TEXT PRIMARY KEY,
@@ -187,7 +187,13 @@ CREATE TABLE withdrawals (
   withdrawn_utc TEXT NOT NULL,
   user_name TEXT NOT NULL,
   reason TEXT NOT NULL);
+CREATE TABLE voids (
+  run_id {int} PRIMARY KEY REFERENCES runs(id),
+  voided_utc TEXT NOT NULL,
+  user_name TEXT NOT NULL,
+  reason TEXT NOT NULL);
 {append only audit}
+{append only voids}
 {append only withdrawals}
 {no delete users}
 INSERT INTO meta (key, value) SELECT 'audit_first_run', CAST(COALESCE(MAX(id), 0) + 1 AS TEXT)
@@ -279,6 +285,11 @@ std::string migration_sql(int from_version, Dialect d) {
               pg ? refuse("withdrawals", "UPDATE OR DELETE", kWithdrawalRefusal)
                  : refuse("withdrawals", "UPDATE", kWithdrawalRefusal) + "\n" +
                        refuse("withdrawals", "DELETE", kWithdrawalRefusal, "_delete"));
+  constexpr const char* kVoidRefusal = "a void run stays void: its record is never changed";
+  replace_all(sql, "{append only voids}",
+              pg ? refuse("voids", "UPDATE OR DELETE", kVoidRefusal)
+                 : refuse("voids", "UPDATE", kVoidRefusal) + "\n" +
+                       refuse("voids", "DELETE", kVoidRefusal, "_delete"));
   replace_all(sql, "{no delete users}", refuse("users", "DELETE", kUserRefusal));
   return sql;
 }

@@ -92,6 +92,8 @@ class Backend {
   /// Stores `w` and appends `entry` in one transaction.
   virtual void withdraw(const Withdrawal& w, const AuditEntry& entry) = 0;
   virtual std::optional<Withdrawal> withdrawal(const std::string& number) = 0;
+  virtual void void_run(const RunVoid& v, const AuditEntry& entry) = 0;
+  virtual std::vector<RunVoid> voids() = 0;
   /// A value of the meta table (none: no such key).
   virtual std::optional<std::string> meta(const std::string& key) = 0;
 };

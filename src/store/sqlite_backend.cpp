@@ -511,6 +511,25 @@ class SqliteBackend final : public Backend {
     return Withdrawal{s.text(0), s.text(1), s.text(2), s.text(3)};
   }
 
+  void void_run(const RunVoid& v, const AuditEntry& entry) override {
+    transaction([&] {
+      Statement s(db_, "INSERT INTO voids (run_id, voided_utc, user_name, reason) VALUES (?,?,?,?)",
+                  path_);
+      s.bind(1, v.run_id).bind(2, v.voided_utc).bind(3, v.user).bind(4, v.reason);
+      s.step();
+      insert_audit(entry);
+      return 0;
+    });
+  }
+
+  std::vector<RunVoid> voids() override {
+    Statement s(db_, "SELECT run_id, voided_utc, user_name, reason FROM voids ORDER BY run_id",
+                path_);
+    std::vector<RunVoid> out;
+    while (s.step()) out.push_back(RunVoid{s.integer(0), s.text(1), s.text(2), s.text(3)});
+    return out;
+  }
+
   std::optional<std::string> meta(const std::string& key) override {
     Statement s(db_, "SELECT value FROM meta WHERE key = ?", path_);
     s.bind(1, key);

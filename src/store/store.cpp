@@ -345,6 +345,11 @@ std::optional<RunRecord> Store::run(long run_id) const {
   if (r) verify_run(*r, location_);
   if (r && r->status == RunStatus::running)
     r = with_lease_status(std::move(*r), backend_->leases());
+  if (r) {
+    for (RunVoid& v : backend_->voids()) {
+      if (v.run_id == r->id) r->voided = std::move(v);
+    }
+  }
   return r;
 }
 std::vector<RunRecord> Store::runs() const {
@@ -352,6 +357,12 @@ std::vector<RunRecord> Store::runs() const {
   for (const RunRecord& r : out) verify_run(r, location_);
   const std::vector<Lease> leases = backend_->leases();
   for (RunRecord& r : out) r = with_lease_status(std::move(r), leases);
+  const std::vector<RunVoid> voids = backend_->voids();
+  for (RunRecord& r : out) {
+    for (const RunVoid& v : voids) {
+      if (v.run_id == r.id) r.voided = v;
+    }
+  }
   return out;
 }
 std::vector<Reading> Store::readings(long run_id) const {

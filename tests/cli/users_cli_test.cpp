@@ -220,5 +220,45 @@ TEST(CliUsers, WithdrawnCertificateIsNoLongerInForce) {
   EXPECT_EQ(run_accelcal({"audit", "verify", "--db", db}).status, 0);
 }
 
+// A wrong run could not be taken out of a unit's history (issue 40): `run void N --reason`
+// keeps its readings and takes it out of the history and of certification, saying why.
+TEST(CliUsers, VoidRunLeavesHistoryAndCertification) {
+  const std::string db = temp_path("void.db");
+  std::remove(db.c_str());
+  const std::string data = source_path("examples/long-form/sn1042.csv");
+  const std::string plan = source_path("examples/yu-xiong-2018/plan.toml");
+  for (const char* date : {"2026-03-01", "2026-04-01"}) {
+    const auto r =
+        run_accelcal({"db", "import", data, "--db", db, "--plan", plan, "--date", date, "--again"});
+    ASSERT_EQ(r.status, 0) << r.err;
+  }
+  auto r = run_accelcal({"run", "void", "2", "--reason", "", "--db", db});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr("say why it is void"));
+  r = run_accelcal({"run", "void", "2", "--reason", "mounted upside down", "--db", db});
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = run_accelcal({"run", "void", "2", "--reason", "again", "--db", db});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr("already"));
+  r = run_accelcal({"history", "SN1042", "--db", db, "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto h = nlohmann::json::parse(r.out);
+  ASSERT_EQ(h["calibrations"].size(), 1u);
+  EXPECT_THAT(h["notes"].dump(), HasSubstr("run 2 is void (mounted upside down)"));
+  r = run_accelcal({"certificate", "issue", "--run", "2", "--db", db, "--lab", kLab});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr("a void run is never certified"));
+  r = run_accelcal({"db", "show", "--run", "2", "--db", db, "--json"});
+  const auto shown = nlohmann::json::parse(r.out);
+  EXPECT_EQ(shown["void"]["reason"], "mounted upside down");
+  EXPECT_EQ(shown["readings"], 36);  // kept
+  r = run_accelcal({"db", "list", "--db", db});
+  EXPECT_THAT(r.out, HasSubstr("complete, void"));
+  r = run_accelcal({"audit", "--db", db, "--run", "2", "--json"});
+  const auto trail = nlohmann::json::parse(r.out)["audit"];
+  ASSERT_EQ(trail.size(), 2u);
+  EXPECT_EQ(trail[1]["action"], "run.void");
+}
+
 }  // namespace
 }  // namespace accelcal::testing

@@ -34,6 +34,7 @@ enum class Action {
   import,        ///< import readings
   issue,         ///< issue a certificate
   withdraw,      ///< withdraw a certificate
+  void_run,      ///< make a run void
   manage_users,  ///< add, disable, enable a user; set another user's password
 };
 

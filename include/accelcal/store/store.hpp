@@ -27,6 +27,15 @@ namespace accelcal::store {
 enum class RunStatus { running, interrupted, complete, failed };
 const char* to_string(RunStatus s);
 
+/// A run taken out of a unit's history and of certification, with the reason; its readings
+/// stay (issue 40).
+struct RunVoid {
+  long run_id = 0;
+  std::string voided_utc;
+  std::string user;
+  std::string reason;
+};
+
 struct RunRecord {
   long id = 0;
   std::string unit;
@@ -50,6 +59,8 @@ struct RunRecord {
   /// analysed. create_run and import_runs fill them in.
   std::string plan_sha256;
   std::string station_sha256;
+  /// Set when the run was made void (Store::void_run); run() and runs() fill it in.
+  std::optional<RunVoid> voided;
 };
 
 struct Reading {
@@ -238,6 +249,10 @@ class Store {
   /// issued, one replaced (withdraw the one in force), one withdrawn before, or no reason.
   Withdrawal withdraw_certificate(const std::string& number, const std::string& reason);
   std::optional<Withdrawal> withdrawal_of(const std::string& number) const;
+  /// Makes run `run_id` void for `reason`, with its audit entry (one transaction): its readings
+  /// stay, but no history, comparison or certificate uses it. Throws accelcal::Error naming the
+  /// database for an unknown run, one void before, or no reason.
+  RunVoid void_run(long run_id, const std::string& reason);
   /// The whole audit trail, in the order written.
   std::vector<AuditEntry> audit_trail() const;
   /// Where the trail began (the migration to schema 9): the first run it records, and the time
