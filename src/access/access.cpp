@@ -267,8 +267,10 @@ std::vector<store::AuditEntry> audit_of(const std::vector<store::AuditEntry>& en
                                         const AuditFilter& f) {
   std::vector<store::AuditEntry> out;
   for (const auto& e : entries) {
-    if (f.run && e.object != "run " + std::to_string(*f.run) &&
-        e.detail.find("run " + std::to_string(*f.run)) != 0) {
+    // A run's own entries, and those whose detail begins with it ("run 3, replaces ..."):
+    // the certificates of the run. "run 1" is not "run 12".
+    const std::string run = f.run ? "run " + std::to_string(*f.run) : "";
+    if (f.run && e.object != run && e.detail != run && e.detail.rfind(run + ",", 0) != 0) {
       continue;
     }
     if (!f.certificate.empty() && e.object != "certificate " + f.certificate) continue;

@@ -15,6 +15,7 @@ accelcal_test(unit_robustness SOURCES robustness_test.cpp LIBS accelcal::uncerta
 accelcal_test(unit_instruments SOURCES scpi_test.cpp serial_test.cpp LIBS accelcal::instruments)
 accelcal_test(unit_sim_server SOURCES sim_server_test.cpp LIBS accelcal::instruments accelcal::simulator)
 accelcal_test(unit_store SOURCES store_test.cpp store_location_test.cpp LIBS accelcal::store_postgresql SQLite::SQLite3 PkgConfig::PQXX)
+accelcal_test(unit_access SOURCES access_test.cpp LIBS accelcal::access)
 accelcal_test(unit_report SOURCES report_test.cpp LIBS accelcal::report)
 accelcal_test(unit_station SOURCES station_file_test.cpp campaign_test.cpp LIBS accelcal::station accelcal::simulator)
 accelcal_test(unit_history SOURCES history_test.cpp LIBS accelcal::history)
