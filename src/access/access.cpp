@@ -244,23 +244,11 @@ void authorise_password_change(store::Store& db, const std::string& acting,
 }
 
 std::vector<store::Role> parse_roles(const std::string& text) {
-  std::vector<store::Role> roles;
-  std::size_t from = 0;
-  while (from <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', from), text.size());
-    std::string word = text.substr(from, comma - from);
-    word.erase(0, word.find_first_not_of(' '));
-    word.erase(word.find_last_not_of(' ') + 1);
-    const auto role = store::parse_role(word);
-    if (!role) {
-      throw Error("--role: '" + word +
-                  "' is not a role: technician, reviewer, approver or administrator (several "
-                  "with commas)");
-    }
-    if (std::find(roles.begin(), roles.end(), *role) == roles.end()) roles.push_back(*role);
-    from = comma + 1;
-  }
-  return roles;
+  std::string bad;
+  if (auto roles = store::parse_roles_text(text, bad)) return *roles;
+  throw Error("--role: '" + bad +
+              "' is not a role: technician, reviewer, approver or administrator (several with "
+              "commas)");
 }
 
 std::vector<store::AuditEntry> audit_of(const std::vector<store::AuditEntry>& entries,

@@ -39,10 +39,29 @@ std::optional<Role> parse_role(std::string_view text) {
   return std::nullopt;
 }
 
-std::string roles_text(const std::vector<Role>& roles) {
+std::string roles_text(const std::vector<Role>& roles, std::string_view separator) {
   std::string out;
-  for (Role r : roles) out += (out.empty() ? "" : ", ") + std::string(code(r));
+  for (Role r : roles) out += (out.empty() ? "" : std::string(separator)) + std::string(code(r));
   return out;
+}
+
+std::optional<std::vector<Role>> parse_roles_text(std::string_view text, std::string& bad) {
+  std::vector<Role> roles;
+  std::size_t from = 0;
+  while (from <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', from), text.size());
+    std::string_view word = text.substr(from, comma - from);
+    while (!word.empty() && word.front() == ' ') word.remove_prefix(1);
+    while (!word.empty() && word.back() == ' ') word.remove_suffix(1);
+    const auto role = parse_role(word);
+    if (!role) {
+      bad = std::string(word);
+      return std::nullopt;
+    }
+    if (std::find(roles.begin(), roles.end(), *role) == roles.end()) roles.push_back(*role);
+    from = comma + 1;
+  }
+  return roles;
 }
 
 bool User::has(Role r) const {
@@ -95,29 +114,14 @@ AuditEntry seal_next(AuditEntry entry, const std::optional<AuditEntry>& last) {
   return entry;
 }
 
-std::string stored_roles(const std::vector<Role>& roles) {
-  std::string out;
-  for (Role r : roles) out += (out.empty() ? "" : ",") + std::string(code(r));
-  return out;
-}
-
 std::vector<Role> roles_of(const std::string& stored, const std::string& user,
                            const std::string& location) {
-  std::vector<Role> roles;
-  std::size_t from = 0;
-  while (from <= stored.size()) {
-    const std::size_t comma = std::min(stored.find(',', from), stored.size());
-    const auto role = parse_role(std::string_view(stored).substr(from, comma - from));
-    if (!role) {
-      throw Error("user " + user + ": the stored roles '" + stored +
-                      "' are not technician, reviewer, approver or administrator (the database "
-                      "was damaged or changed outside accelcal)",
-                  SourceLocation{location, 0, 0, "users"});
-    }
-    roles.push_back(*role);
-    from = comma + 1;
-  }
-  return roles;
+  std::string bad;
+  if (auto roles = parse_roles_text(stored, bad)) return *roles;
+  throw Error("user " + user + ": the stored roles '" + stored +
+                  "' are not technician, reviewer, approver or administrator (the database "
+                  "was damaged or changed outside accelcal)",
+              SourceLocation{location, 0, 0, "users"});
 }
 
 }  // namespace detail

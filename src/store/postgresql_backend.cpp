@@ -584,7 +584,7 @@ class PostgresqlBackend final : public Backend {
                     "active = $4, created_utc = $5 WHERE name = $6",
            Params{}
                .add(u.full_name)
-               .add(stored_roles(u.roles))
+               .add(roles_text(u.roles, ","))
                .add(u.password_hash)
                .add(u.active ? 1L : 0L)
                .add(u.created_utc)

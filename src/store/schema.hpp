@@ -105,9 +105,8 @@ inline constexpr const char* kAuditColumns =
 /// `entry` as the one after `last` (none: the first): its id, time and seal.
 AuditEntry seal_next(AuditEntry entry, const std::optional<AuditEntry>& last);
 
-/// A user's roles as stored ("technician,approver"), and back; a stored word that is no role
-/// is a damaged record (accelcal::Error naming the user).
-std::string stored_roles(const std::vector<Role>& roles);
+/// A user's roles as stored ("technician,approver": roles_text with ","); a stored word that
+/// is no role is a damaged record (accelcal::Error naming the user).
 std::vector<Role> roles_of(const std::string& stored, const std::string& user,
                            const std::string& location);
 

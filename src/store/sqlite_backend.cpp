@@ -477,7 +477,7 @@ class SqliteBackend final : public Backend {
                          : "UPDATE users SET full_name = ?, roles = ?, password_hash = ?, "
                            "active = ?, created_utc = ? WHERE name = ?",
                   path_);
-      s.bind(1, u.full_name).bind(2, stored_roles(u.roles)).bind(3, u.password_hash);
+      s.bind(1, u.full_name).bind(2, roles_text(u.roles, ",")).bind(3, u.password_hash);
       s.bind(4, u.active ? 1L : 0L).bind(5, u.created_utc).bind(6, u.name);
       s.step();
       insert_audit(entry);

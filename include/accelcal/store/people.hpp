@@ -21,8 +21,11 @@ enum class Role {
 
 std::string_view code(Role r);
 std::optional<Role> parse_role(std::string_view code);
-/// "technician, approver": the roles as a user's record lists them.
-std::string roles_text(const std::vector<Role>& roles);
+/// "technician, approver": the roles joined by `separator` (the database stores them with ",").
+std::string roles_text(const std::vector<Role>& roles, std::string_view separator = ", ");
+/// The roles of "technician, approver" (blanks around each word ignored, a role named twice
+/// kept once); none, with `bad` set to the word, where a word is no role.
+std::optional<std::vector<Role>> parse_roles_text(std::string_view text, std::string& bad);
 
 struct User {
   std::string name;       ///< the sign-in name, e.g. "wang.li"
